@@ -1,0 +1,3 @@
+from autocop_cli.cli import main
+
+main()
