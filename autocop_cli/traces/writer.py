@@ -1,0 +1,194 @@
+"""Writing a trace, fast: the recorder logs hundreds of thousands of rows a second.
+
+The format follows the file suffix: ``.jsonl`` (one JSON object a line, the header first) or
+``.csv`` (a ``# {header JSON}`` line, a header row, states as ``state.0, state.1, ...`` columns).
+The file is written atomically: it appears under its name only when the ``with`` block ends
+without an error.
+
+Speed: the JSON text of each distinct state and action is computed once and cached, and rows are
+formatted with f-strings and written in large chunks. Since the cache is keyed by the state
+tuple, a state variable must keep one type through a trace (``1`` and ``True`` hash alike).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+from contextlib import ExitStack
+from pathlib import Path
+from typing import Any
+
+from autocop_cli.errors import AutocopError
+from autocop_cli.fileio import atomic_open
+from autocop_cli.traces.schema import DEFAULT_SOURCE, State, TraceHeader, TraceRow
+
+_CHUNK_ROWS = 4096
+
+
+def trace_format(path: str | os.PathLike[str]) -> str:
+    """``"jsonl"`` or ``"csv"``, from the file suffix."""
+    suffix = Path(path).suffix.lower()
+    if suffix in (".jsonl", ".ndjson", ".json"):
+        return "jsonl"
+    if suffix == ".csv":
+        return "csv"
+    raise AutocopError(f"{path}: unknown trace format '{suffix}': expected a .jsonl or .csv file name")
+
+
+def _check_state(state: State) -> None:
+    if not isinstance(state, tuple) or not all(
+        isinstance(v, (int, str)) and type(v).__module__ == "builtins" for v in state
+    ):
+        raise AutocopError(
+            f"trace state {state!r}: expected a tuple of Python ints, booleans or strings"
+        )
+
+
+def _encode_reward(reward: float) -> str:
+    value = float(reward)
+    if value - value != 0.0:  # NaN or infinite: not representable in JSON
+        raise AutocopError(f"trace reward {reward!r}: expected a finite number")
+    return repr(value)
+
+
+class TraceWriter:
+    """``with TraceWriter(path, header) as out: out.write_fields(...)``."""
+
+    def __init__(self, path: str | os.PathLike[str], header: TraceHeader | None) -> None:
+        self.path = Path(path)
+        self.header = header
+        self.format = trace_format(path)
+        self.rows_written = 0
+        self._stack: ExitStack | None = None
+        self._handle: Any = None
+        self._buffer: list[str] = []
+        self._text: dict[Any, str] = {}  # JSONL: state tuple / action name -> JSON text
+        self._cells: dict[State, tuple[str, ...]] = {}  # CSV: state tuple -> cells
+        self._csv: Any = None
+        self._width: int | None = None
+
+    def __enter__(self) -> TraceWriter:
+        self._stack = ExitStack()
+        self._handle = self._stack.enter_context(atomic_open(self.path))
+        if self.header is not None:
+            prefix = "" if self.format == "jsonl" else "# "
+            self._handle.write(prefix + json.dumps(self.header.to_document(), separators=(",", ":")) + "\n")
+        if self.format == "csv":
+            self._csv = csv.writer(self._handle, lineterminator="\n")
+        return self
+
+    def __exit__(self, exc_type: Any, exc: Any, tb: Any) -> bool:
+        assert self._stack is not None
+        try:
+            if exc_type is None:
+                if self.format == "csv" and self._width is None:
+                    self._write_csv_header(len(self.header.goal_states[0]) if self.header and self.header.goal_states else 0)
+                self._flush()
+        except BaseException as error:
+            self._stack.__exit__(type(error), error, error.__traceback__)
+            raise
+        return bool(self._stack.__exit__(exc_type, exc, tb))
+
+    def write(self, row: TraceRow) -> None:
+        self.write_fields(
+            row.t, row.episode, row.state, row.action, row.reward, row.next_state, row.done,
+            source=row.source, event=row.event, ticks=row.ticks,
+        )
+
+    def write_fields(
+        self,
+        t: int,
+        episode: int,
+        state: State,
+        action: str,
+        reward: float,
+        next_state: State,
+        done: bool,
+        source: str = DEFAULT_SOURCE,
+        event: str | None = None,
+        ticks: int = 1,
+    ) -> None:
+        if self._csv is not None:
+            self._write_csv(t, episode, state, action, reward, next_state, done, source, event, ticks)
+            return
+        text = self._text
+        s = text.get(state) or self._encode_state(state)
+        ns = text.get(next_state) or self._encode_state(next_state)
+        a = text.get(action) or self._encode_action(action)
+        r = _encode_reward(reward)
+        d = "true" if done else "false"
+        if source == DEFAULT_SOURCE and event is None and ticks == 1:
+            line = f'{{"t":{t},"episode":{episode},"state":{s},"action":{a},"reward":{r},"next_state":{ns},"done":{d}}}\n'
+        else:
+            extra = "" if source == DEFAULT_SOURCE else f',"source":{json.dumps(source)}'
+            if event is not None:
+                extra += f',"event":{json.dumps(event)}'
+            if ticks != 1:
+                extra += f',"ticks":{int(ticks)}'
+            line = f'{{"t":{t},"episode":{episode},"state":{s},"action":{a},"reward":{r},"next_state":{ns},"done":{d}{extra}}}\n'
+        buffer = self._buffer
+        buffer.append(line)
+        self.rows_written += 1
+        if len(buffer) >= _CHUNK_ROWS:
+            self._flush()
+
+    # ---- helpers ---------------------------------------------------------------------------
+
+    def _flush(self) -> None:
+        if self._buffer:
+            self._handle.write("".join(self._buffer))
+            self._buffer.clear()
+
+    def _encode_state(self, state: State) -> str:
+        _check_state(state)
+        encoded = json.dumps(list(state), separators=(",", ":"), ensure_ascii=False)
+        self._text[state] = encoded
+        return encoded
+
+    def _encode_action(self, action: str) -> str:
+        if not isinstance(action, str) or not action:
+            raise AutocopError(f"trace action {action!r}: expected a non-empty action name")
+        encoded = json.dumps(action, ensure_ascii=False)
+        self._text[action] = encoded
+        return encoded
+
+    def _state_cells(self, state: State) -> tuple[str, ...]:
+        cells = self._cells.get(state)
+        if cells is None:
+            _check_state(state)
+            if self._width is None:
+                self._write_csv_header(len(state))
+            if len(state) != self._width:
+                raise AutocopError(
+                    f"trace state {state!r}: expected {self._width} values like the first row's state"
+                )
+            cells = tuple(("true" if v else "false") if isinstance(v, bool) else str(v) for v in state)
+            self._cells[state] = cells
+        return cells
+
+    def _write_csv_header(self, width: int) -> None:
+        self._width = width
+        if width:
+            state = [f"state.{i}" for i in range(width)]
+            next_state = [f"next_state.{i}" for i in range(width)]
+        else:  # no row and no goal state to size the columns: JSON-list columns
+            state, next_state = ["state"], ["next_state"]
+        self._csv.writerow(
+            ["t", "episode", *state, "action", "reward", *next_state, "done", "source", "event", "ticks"]
+        )
+
+    def _write_csv(
+        self, t: int, episode: int, state: State, action: str, reward: float,
+        next_state: State, done: bool, source: str, event: str | None, ticks: int,
+    ) -> None:
+        if not isinstance(action, str) or not action:
+            raise AutocopError(f"trace action {action!r}: expected a non-empty action name")
+        self._csv.writerow(
+            (
+                int(t), int(episode), *self._state_cells(state), action, _encode_reward(reward),
+                *self._state_cells(next_state), "true" if done else "false", source,
+                "" if event is None else event, int(ticks),
+            )
+        )
+        self.rows_written += 1
