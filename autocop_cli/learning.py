@@ -1,0 +1,492 @@
+"""Learning which mined option to keep (the paper's ADAPTATION GENERATION; SPEC §6).
+
+SMDP Q-learning against a simulator, over the atomic actions plus the options mined for each
+state, then the selection of one option per state as that state's adaptation.
+
+## The algorithm (``learn``)
+
+* The action set of a state is its atomic actions plus the options mined from that state (an
+  option is available only in the state it was mined from, its start state).
+* ε-greedy choice (ε 0.2), ties among the greedy values broken by the seeded random stream.
+* An atomic action is one tick: ``Q(s,a) += α [r + γ max_b Q(s',b) − Q(s,a)]``.
+* An option runs its actions open-loop, one tick at a time through ``env.step``, as the paper's
+  adaptation does (a fixed sequence: if it meets new traffic or passes the goal mid-way it carries
+  on). It stops early only when the episode ends (terminated or truncated). After k ticks with
+  rewards r₀…r_{k−1}, ending in s′:
+  ``Q(s,o) += α [Σᵢ γⁱ rᵢ + γᵏ max_b Q(s′,b) − Q(s,o)]``, with no bootstrap term after a
+  termination and with one after a truncation (a time limit is not the end of the task).
+* Intra-option learning (``LearnParams.intra_option``, on by default): each primitive action run
+  inside an option also gets its own one-step update, since otherwise the SMDP updates starve the
+  primitives that the options are compared with.
+* An option may contain adaptation tokens (context names, ``Context_60_0_1``: an adaptation that
+  was executed when the trace was logged). They expand, recursively, into the actions of the
+  adaptations in force (``adaptations_in_force``); an unknown token or a cycle is an error before
+  learning starts.
+* Option values start from what the trace says (``option_init="mean_return"``): the observed
+  discounted return of the option, Σ γⁱ rᵢ over its own ticks. That is the SMDP target with a
+  zero bootstrap, the same starting point as the atomic values (which start at 0), so learning
+  refines the trace's estimate rather than starting blind. ``option_init="zero"`` starts every
+  option at 0.
+* The budget is a number of decisions (``decisions``, the paper's 8000 for the continuing driving
+  task) or of episodes (``episodes``, 600 for the warehouse). A decision is one choice: an atomic
+  action (one tick) or an option (its ticks).
+
+## Selection (``select_adaptations``)
+
+A state gets an adaptation when its best option is as good as its best atomic action, within a
+tolerance: ``q(best option) >= best atomic q − margin``, where ``margin = tolerance × scale`` and
+``scale`` is the largest absolute atomic Q-value in the table (so ``tolerance`` is relative to the
+size of the task's returns: 0.05 = 5 %). In a deterministic stretch an option and the primitive
+path it abbreviates converge to the same value, so an exact comparison would flip on noise.
+Among the options within the margin of the best value (option or atomic), the one seen most often
+in the trace wins, then the shorter one. An option must have been executed at least once while
+learning to be chosen (a value that rests only on the trace is not evidence). ``select=
+"best-option"`` keeps the best option of every state that has one, as the authors' prototype did.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document
+from autocop_cli.mining import Option, OptionSet
+from autocop_cli.naming import context_name, is_context_name
+from autocop_cli.sims.base import RandomStream
+
+State = tuple[int | bool | str, ...]
+
+ADAPTATIONS_SCHEMA = "autocop/adaptations"
+DEFAULT_DECISIONS = 8000  # the paper's driving run
+DEFAULT_EPISODES = 600  # the paper's warehouse run
+
+
+# ---- hyperparameters ------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class LearnParams:
+    decisions: int | None = None  # budget of decisions; default 8000 for a continuing task
+    episodes: int | None = None  # budget of episodes; default 600 for an episodic task
+    alpha: float = 0.1  # learning rate
+    gamma: float = 0.6  # discount factor
+    epsilon: float = 0.2  # exploration while learning
+    seed: int = 0  # seeds both the simulator (reset) and the learner's random stream
+    intra_option: bool = True  # primitives run inside an option update their own values
+    option_init: Literal["mean_return", "zero"] = "mean_return"
+    tolerance: float = 0.05  # selection margin, relative to the largest |atomic Q|
+    select: Literal["tolerance", "best-option"] = "tolerance"
+
+    def check(self) -> None:
+        if self.decisions is not None and self.episodes is not None:
+            raise AutocopError("give a budget of decisions (--steps) or of episodes (--episodes), not both")
+        for name in ("decisions", "episodes"):
+            value = getattr(self, name)
+            if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
+                raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
+        if not 0.0 < self.alpha <= 1.0:
+            raise AutocopError(f"alpha: expected a number in (0, 1], got {self.alpha!r}")
+        if not 0.0 <= self.gamma <= 1.0:
+            raise AutocopError(f"gamma: expected a number in [0, 1], got {self.gamma!r}")
+        if not 0.0 <= self.epsilon <= 1.0:
+            raise AutocopError(f"epsilon: expected a number in [0, 1], got {self.epsilon!r}")
+        if not (self.tolerance >= 0.0 and math.isfinite(self.tolerance)):
+            raise AutocopError(f"tolerance: expected a number >= 0, got {self.tolerance!r}")
+        if self.option_init not in ("mean_return", "zero"):
+            raise AutocopError(f"option_init: expected 'mean_return' or 'zero', got {self.option_init!r}")
+        if self.select not in ("tolerance", "best-option"):
+            raise AutocopError(f"select: expected 'tolerance' or 'best-option', got {self.select!r}")
+
+
+# ---- results --------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Adaptation:
+    context: str
+    state: State
+    actions: tuple[str, ...]
+    q: float
+    best_atomic_q: float
+    count: int
+
+
+@dataclass
+class OptionQTable:
+    """Q-values per state: the atomic actions first, then the state's options in mined order.
+
+    ``values[state][i]`` is the value of atomic action ``i`` for ``i < len(actions)`` and of
+    ``options[state][i - len(actions)]`` after that; ``tries`` counts the decisions that chose
+    each entry while learning.
+    """
+
+    actions: tuple[str, ...]
+    values: dict[State, list[float]]
+    options: dict[State, tuple[Option, ...]]
+    tries: dict[State, list[int]]
+
+    def atomic(self, state: State) -> list[float]:
+        return self.values.get(state, [0.0] * len(self.actions))[: len(self.actions)]
+
+    def option_values(self, state: State) -> list[tuple[Option, float]]:
+        row = self.values.get(state)
+        opts = self.options.get(state, ())
+        if row is None:
+            return [(o, 0.0) for o in opts]
+        return list(zip(opts, row[len(self.actions):]))
+
+
+@dataclass
+class LearnResult:
+    table: OptionQTable
+    adaptations: list[Adaptation]
+    decisions: int
+    ticks: int
+    episodes: int  # episodes finished (terminated or truncated)
+    options_executed: int
+    seconds: float
+    metrics: dict[str, float] = field(default_factory=dict)  # the simulator's, over the run
+
+    @property
+    def ticks_per_second(self) -> float:
+        return self.ticks / self.seconds if self.seconds > 0 else float("inf")
+
+
+# ---- options as the learner runs them -------------------------------------------------------
+
+
+def expand_options(
+    options: OptionSet,
+    actions: Sequence[str],
+    adaptations_in_force: Mapping[str, Sequence[str]] | None = None,
+) -> dict[State, tuple[tuple[int, ...], ...]]:
+    """Each state's options as sequences of atomic action indices.
+
+    An adaptation token expands into the actions of the adaptation in force under that name,
+    recursively. An action that is neither an atomic action nor an adaptation in force, or an
+    adaptation that (through others) contains itself, raises ``AutocopError``.
+    """
+    index = {name: i for i, name in enumerate(actions)}
+    in_force = dict(adaptations_in_force or {})
+    flat: dict[str, tuple[int, ...]] = {}
+
+    def expand_token(token: str, path: tuple[str, ...]) -> tuple[int, ...]:
+        if token in index:
+            return (index[token],)
+        if token in flat:
+            return flat[token]
+        if token in path:
+            cycle = " -> ".join(path[path.index(token):] + (token,))
+            raise AutocopError(f"adaptation cycle: {cycle}: an adaptation cannot contain itself")
+        if token not in in_force:
+            kind = "adaptation" if is_context_name(token) else "action"
+            raise AutocopError(
+                f"option action '{token}' is not an atomic action of the simulator "
+                f"({', '.join(actions)})" + (" nor an adaptation in force" if kind == "adaptation" else "")
+            )
+        result: tuple[int, ...] = ()
+        for inner in in_force[token]:
+            result += expand_token(inner, path + (token,))
+        flat[token] = result
+        return result
+
+    for name in in_force:  # reject a cycle among the adaptations even if no option uses it
+        expand_token(name, ())
+    expanded = {}
+    for entry in options.states:
+        sequences = []
+        for option in entry.options:
+            sequence = sum((expand_token(a, ()) for a in option.actions), ())
+            if not sequence:
+                raise AutocopError(f"option {list(option.actions)} of state {list(entry.state)} runs no action")
+            sequences.append(sequence)
+        expanded[entry.state] = tuple(sequences)
+    return expanded
+
+
+# ---- the algorithm --------------------------------------------------------------------------
+
+
+def learn(
+    options: OptionSet,
+    env: Any,
+    params: LearnParams,
+    adaptations_in_force: Mapping[str, Sequence[str]] | None = None,
+) -> LearnResult:
+    """SMDP Q-learning over atomic actions and mined options, then adaptation selection."""
+    params.check()
+    decisions_budget, episodes_budget = _budget(env, params)
+    actions = tuple(env.actions)
+    n_atomic = len(actions)
+    sequences = expand_options(options, actions, adaptations_in_force)
+    mined = {entry.state: entry.options for entry in options.states}
+
+    values: dict[State, list[float]] = {}
+    tries: dict[State, list[int]] = {}
+    for state, opts in mined.items():
+        start = [o.mean_return if params.option_init == "mean_return" else 0.0 for o in opts]
+        values[state] = [0.0] * n_atomic + start
+        tries[state] = [0] * (n_atomic + len(opts))
+    zeros = [0.0] * n_atomic
+    no_tries = [0] * n_atomic
+
+    alpha, gamma, epsilon, intra = params.alpha, params.gamma, params.epsilon, params.intra_option
+    rng = RandomStream(params.seed)
+    random, below = rng.random, rng.integers
+    step = env.step
+    get_row = values.get
+
+    decisions = ticks = episodes = options_executed = 0
+    state, _ = env.reset(seed=params.seed)
+    row = get_row(state)
+    if row is None:
+        row = values[state] = zeros.copy()
+        tries[state] = no_tries.copy()
+    started = time.perf_counter()
+    while decisions < decisions_budget and episodes < episodes_budget:
+        # ε-greedy choice over the state's atomic actions and options
+        if random() < epsilon:
+            choice = below(len(row))
+        else:
+            best = max(row)
+            if row.count(best) == 1:
+                choice = row.index(best)
+            else:
+                ties = [i for i, v in enumerate(row) if v == best]
+                choice = ties[below(len(ties))]
+        decisions += 1
+        tries[state][choice] += 1
+
+        if choice < n_atomic:
+            state, reward, terminated, truncated, _ = step(choice)
+            ticks += 1
+            next_row = get_row(state)
+            if next_row is None:
+                next_row = values[state] = zeros.copy()
+                tries[state] = no_tries.copy()
+            target = reward if terminated else reward + gamma * max(next_row)
+            row[choice] += alpha * (target - row[choice])
+        else:
+            options_executed += 1
+            discounted = 0.0
+            discount = 1.0
+            inner_row = row
+            for action in sequences[state][choice - n_atomic]:
+                state, reward, terminated, truncated, _ = step(action)
+                ticks += 1
+                next_row = get_row(state)
+                if next_row is None:
+                    next_row = values[state] = zeros.copy()
+                    tries[state] = no_tries.copy()
+                if intra:
+                    target = reward if terminated else reward + gamma * max(next_row)
+                    inner_row[action] += alpha * (target - inner_row[action])
+                discounted += discount * reward
+                discount *= gamma
+                inner_row = next_row
+                if terminated or truncated:
+                    break
+            target = discounted if terminated else discounted + discount * max(next_row)
+            row[choice] += alpha * (target - row[choice])
+
+        if terminated or truncated:
+            episodes += 1
+            state, _ = env.reset()
+            next_row = get_row(state)
+            if next_row is None:
+                next_row = values[state] = zeros.copy()
+                tries[state] = no_tries.copy()
+        row = next_row
+    seconds = time.perf_counter() - started
+
+    table = OptionQTable(actions, values, mined, tries)
+    return LearnResult(
+        table=table,
+        adaptations=select_adaptations(table, params.tolerance, params.select),
+        decisions=decisions,
+        ticks=ticks,
+        episodes=episodes,
+        options_executed=options_executed,
+        seconds=seconds,
+        metrics=dict(env.metrics),
+    )
+
+
+def _budget(env: Any, params: LearnParams) -> tuple[float, float]:
+    """(decisions, episodes) limits; the one not given is unlimited."""
+    decisions, episodes = params.decisions, params.episodes
+    if decisions is None and episodes is None:
+        if env.episodic:
+            episodes = DEFAULT_EPISODES
+        else:
+            decisions = DEFAULT_DECISIONS
+    if episodes is not None and not env.episodic:
+        raise AutocopError(
+            f"{env.spec} is a continuing task (its episodes never end): give a budget of decisions (--steps)"
+        )
+    return (
+        math.inf if decisions is None else decisions,
+        math.inf if episodes is None else episodes,
+    )
+
+
+# ---- selection ------------------------------------------------------------------------------
+
+
+def select_adaptations(
+    table: OptionQTable,
+    tolerance: float = 0.05,
+    select: Literal["tolerance", "best-option"] = "tolerance",
+) -> list[Adaptation]:
+    """One adaptation per state whose best option is worth it (module docstring), sorted by state."""
+    n_atomic = len(table.actions)
+    scale = max((abs(v) for row in table.values.values() for v in row[:n_atomic]), default=0.0)
+    margin = tolerance * scale
+    chosen: list[Adaptation] = []
+    for state in sorted(table.options, key=state_sort_key):
+        opts = table.options[state]
+        row = table.values.get(state)
+        tried = table.tries.get(state)
+        if not opts or row is None or tried is None:
+            continue
+        best_atomic = max(row[:n_atomic])
+        candidates = [i for i in range(len(opts)) if tried[n_atomic + i] > 0]
+        if not candidates:
+            continue
+        best_option = max(row[n_atomic + i] for i in candidates)
+        if select == "best-option":
+            floor = best_option
+        else:
+            if best_option < best_atomic - margin:
+                continue
+            floor = max(best_atomic, best_option) - margin
+        winner = min(
+            (i for i in candidates if row[n_atomic + i] >= floor),
+            key=lambda i: (-opts[i].count, len(opts[i].actions), -row[n_atomic + i], opts[i].actions),
+        )
+        chosen.append(
+            Adaptation(
+                context=context_name(state),
+                state=state,
+                actions=opts[winner].actions,
+                q=row[n_atomic + winner],
+                best_atomic_q=best_atomic,
+                count=opts[winner].count,
+            )
+        )
+    return chosen
+
+
+def state_sort_key(state: State) -> tuple:
+    """States in a stable order: numbers (and booleans) by value, before strings."""
+    return tuple((1, v) if isinstance(v, str) else (0, v) for v in state)
+
+
+# ---- adaptations.yaml -----------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class AdaptationsFile:
+    """The content of an adaptations.yaml file."""
+
+    adaptations: tuple[Adaptation, ...]
+    actions: tuple[str, ...]  # the simulator's atomic actions
+    sim: dict | None  # {sim, params}: enough to rebuild the simulator with sims.make
+    qtable: str | None  # file name of the Q-table, beside the adaptations file
+    selection: dict  # {select, tolerance}
+    provenance: dict
+
+
+def write_adaptations(
+    path: str | os.PathLike[str],
+    adaptations: Sequence[Adaptation],
+    *,
+    actions: Sequence[str],
+    sim: Mapping[str, Any] | None,
+    qtable: str | None,
+    provenance: Mapping[str, Any],
+    selection: Mapping[str, Any] | None = None,
+) -> None:
+    """Write adaptations.yaml (schema autocop/adaptations@1), atomically, sorted by state."""
+    document = {
+        "schema": f"{ADAPTATIONS_SCHEMA}@1",
+        "provenance": dict(provenance),
+        "sim": None if sim is None else dict(sim),
+        "actions": list(actions),
+        "qtable": qtable,
+        "selection": dict(selection or {}),
+        "adaptations": [
+            {
+                "context": a.context,
+                "state": list(a.state),
+                "actions": list(a.actions),
+                "q": round(float(a.q), 6),
+                "best_atomic_q": round(float(a.best_atomic_q), 6),
+                "count": int(a.count),
+            }
+            for a in sorted(adaptations, key=lambda a: state_sort_key(a.state))
+        ],
+    }
+    atomic_write_text(path, dump_yaml(document))
+
+
+def read_adaptations(path: str | os.PathLike[str]) -> AdaptationsFile:
+    """Read and check adaptations.yaml; a bad field raises ``InputError`` naming it."""
+    where = str(path)
+    document = load_document(path, ADAPTATIONS_SCHEMA)
+
+    def bad(field_name: str, expected: str, got: object) -> InputError:
+        return InputError(where, expected, field=field_name, got=got)
+
+    actions = document.get("actions")
+    if not isinstance(actions, list) or not actions or not all(isinstance(a, str) for a in actions):
+        raise bad("actions", "a non-empty list of action names", actions)
+    sim = document.get("sim")
+    if sim is not None and not (isinstance(sim, dict) and isinstance(sim.get("sim"), str)):
+        raise bad("sim", "null or a mapping {sim: NAME, params: {...}}", sim)
+    qtable = document.get("qtable")
+    if qtable is not None and not isinstance(qtable, str):
+        raise bad("qtable", "a file name or null", qtable)
+    selection = document.get("selection") or {}
+    if not isinstance(selection, dict):
+        raise bad("selection", "a mapping", selection)
+    provenance = document.get("provenance") or {}
+    if not isinstance(provenance, dict):
+        raise bad("provenance", "a mapping", provenance)
+    entries = document.get("adaptations")
+    if entries is None:
+        entries = []
+    if not isinstance(entries, list):
+        raise bad("adaptations", "a list of adaptations", entries)
+    adaptations = []
+    for i, entry in enumerate(entries):
+        at = f"adaptations[{i}]"
+        if not isinstance(entry, dict):
+            raise bad(at, "a mapping {context, state, actions, q, best_atomic_q, count}", entry)
+        state = entry.get("state")
+        if not (isinstance(state, list) and state and all(isinstance(v, (int, str)) for v in state)):
+            raise bad(f"{at}.state", "a list of ints, booleans or strings", state)
+        state = tuple(state)
+        context = entry.get("context")
+        if context != context_name(state):
+            raise bad(f"{at}.context", f"'{context_name(state)}' (the name of its state)", context)
+        option = entry.get("actions")
+        if not (isinstance(option, list) and option and all(isinstance(a, str) for a in option)):
+            raise bad(f"{at}.actions", "a non-empty list of action names", option)
+        numbers = {}
+        for name in ("q", "best_atomic_q"):
+            value = entry.get(name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise bad(f"{at}.{name}", "a finite number", value)
+            numbers[name] = float(value)
+        count = entry.get("count")
+        if isinstance(count, bool) or not isinstance(count, int) or count < 0:
+            raise bad(f"{at}.count", "an integer >= 0", count)
+        adaptations.append(Adaptation(context, state, tuple(option), numbers["q"], numbers["best_atomic_q"], count))
+    return AdaptationsFile(tuple(adaptations), tuple(actions), sim, qtable, selection, provenance)

@@ -1,0 +1,283 @@
+"""SMDP Q-learning and adaptation selection on a small chain whose numbers can be checked by hand."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.learning import (
+    Adaptation,
+    LearnParams,
+    OptionQTable,
+    expand_options,
+    learn,
+    read_adaptations,
+    select_adaptations,
+    write_adaptations,
+)
+from autocop_cli.mining import MineParams, Option, OptionSet, StateOptions
+
+
+class Chain:
+    """States (0,) .. (4,). ``right`` moves +1, ``left`` −1, ``stay`` stays; each costs −1 except
+    entering (3,), which pays +10. ``terminal``: entering (3,) ends the episode; ``time_limit``:
+    the episode is truncated after that many ticks."""
+
+    spec = "chain"
+    actions = ["right", "left", "stay"]
+
+    def __init__(self, terminal: bool = False, time_limit: int | None = None) -> None:
+        self.terminal = terminal
+        self.time_limit = time_limit
+        self.episodic = terminal or time_limit is not None
+        self.position = 0
+        self.ticks = 0
+        self.resets = 0
+        self.log: list[tuple[int, int]] = []  # (position before, action index) per tick
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        return {"ticks": self.ticks}
+
+    def reset(self, seed=None, state=None):
+        self.position = 0 if state is None else state[0]
+        self.resets += 1
+        return (self.position,), {}
+
+    def step(self, action):
+        self.log.append((self.position, action))
+        self.ticks += 1
+        move = {0: 1, 1: -1, 2: 0}[action]
+        self.position = min(4, max(0, self.position + move))
+        reward = 10.0 if (self.position == 3 and move) else -1.0
+        terminated = self.terminal and self.position == 3
+        truncated = self.time_limit is not None and len(self.log) % self.time_limit == 0
+        return (self.position,), reward, terminated, truncated, {}
+
+    def is_goal(self, state):
+        return state == (3,)
+
+    def goal_event(self, state, action, next_state):
+        return None
+
+    def goal_states(self):
+        return [(3,)]
+
+    def describe(self):
+        return {"sim": self.spec, "params": {}}
+
+
+def option_set(per_state: dict[tuple, list[tuple[tuple[str, ...], int, float]]]) -> OptionSet:
+    return OptionSet(
+        states=tuple(
+            StateOptions(state, tuple(Option(actions, count, ret) for actions, count, ret in opts))
+            for state, opts in sorted(per_state.items())
+        ),
+        sim=None,
+        params=MineParams(),
+        provenance={},
+    )
+
+
+# Options: three rights from (0,) (its trace return 3.0 makes it the greedy first choice), and
+# from (3,) an option worth 4.0 so that the bootstrap term of the first update is not zero.
+OPTIONS = option_set({(0,): [(("right", "right", "right"), 5, 3.0)], (3,): [(("left", "right"), 1, 4.0)]})
+ONE_GREEDY_DECISION = dict(decisions=1, alpha=0.5, gamma=0.5, epsilon=0.0)
+
+
+def test_smdp_target_of_a_three_step_option_with_bootstrap():
+    env = Chain(terminal=False)
+    result = learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION))
+    values = result.table.values
+    assert env.log == [(0, 0), (1, 0), (2, 0)]  # the option ran its three actions, one tick each
+    assert (result.decisions, result.ticks, result.options_executed) == (1, 3, 1)
+    # rewards −1, −1, +10: Σ γ^i r_i = −1 − 0.5 + 0.25·10 = 1.0; bootstrap γ³·max Q((3,)) = 0.125·4.0
+    # Q((0,), o) = 3.0 + 0.5·(1.0 + 0.5 − 3.0) = 2.25
+    assert values[(0,)][3] == pytest.approx(2.25)
+    # intra-option one-step updates of the primitives it ran
+    assert values[(0,)][0] == pytest.approx(0.5 * (-1 + 0.5 * 0.0))
+    assert values[(1,)][0] == pytest.approx(0.5 * (-1 + 0.5 * 0.0))
+    assert values[(2,)][0] == pytest.approx(0.5 * (10 + 0.5 * 4.0))
+    assert values[(3,)] == [0.0, 0.0, 0.0, 4.0]
+
+
+def test_smdp_target_of_a_three_step_option_that_terminates():
+    env = Chain(terminal=True)
+    result = learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION))
+    values = result.table.values
+    # no bootstrap after a termination: Q((0,), o) = 3.0 + 0.5·(1.0 − 3.0) = 2.0
+    assert values[(0,)][3] == pytest.approx(2.0)
+    assert values[(2,)][0] == pytest.approx(0.5 * 10)
+    assert (result.episodes, env.resets) == (1, 2)  # the episode ended and the next one started
+
+
+def test_truncation_stops_the_option_and_still_bootstraps():
+    env = Chain(terminal=False, time_limit=2)
+    result = learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION))
+    assert env.log == [(0, 0), (1, 0)]  # stopped after 2 of its 3 actions
+    assert result.ticks == 2 and result.episodes == 1
+    # Σ γ^i r_i = −1 − 0.5 = −1.5; bootstrap γ²·max Q((2,)) where Q((2,), right) is still 0
+    assert result.table.values[(0,)][3] == pytest.approx(3.0 + 0.5 * (-1.5 + 0.25 * 0.0 - 3.0))
+
+
+def test_an_option_that_ends_the_episode_stops_there():
+    options = option_set({(0,): [(("right", "right", "right", "left", "left"), 1, 5.0)]})
+    env = Chain(terminal=True)
+    result = learn(options, env, LearnParams(**ONE_GREEDY_DECISION))
+    assert result.ticks == 3 and env.log == [(0, 0), (1, 0), (2, 0)]
+
+
+def test_intra_option_learning_can_be_turned_off():
+    env = Chain(terminal=False)
+    result = learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION, intra_option=False))
+    assert result.table.values[(0,)][:3] == [0.0, 0.0, 0.0]
+    assert (1,) in result.table.values and result.table.values[(1,)] == [0.0, 0.0, 0.0]
+    assert result.table.values[(0,)][3] == pytest.approx(2.25)
+
+
+def test_option_values_may_start_at_zero():
+    result = learn(OPTIONS, Chain(), LearnParams(**ONE_GREEDY_DECISION, option_init="zero"))
+    assert result.table.values[(3,)] == [0.0, 0.0, 0.0, 0.0]
+
+
+def test_an_option_and_its_primitive_path_converge_to_the_same_value():
+    """The reason selection needs a tolerance: on a deterministic stretch both estimate the same
+    return, here −1 − γ + γ²·10 = 1.0 from (0,) to the terminal (3,)."""
+    env = Chain(terminal=True)
+    result = learn(OPTIONS, env, LearnParams(episodes=3000, alpha=0.1, gamma=0.5, epsilon=0.3, seed=1))
+    row = result.table.values[(0,)]
+    assert row[3] == pytest.approx(1.0, abs=1e-3)
+    assert max(row[:3]) == pytest.approx(1.0, abs=1e-3)
+
+
+def test_same_seed_same_table_and_another_seed_another_run():
+    options = option_set({(0,): [(("right", "right", "right"), 5, 0.0), (("stay", "right"), 1, 0.0)]})
+
+    def run(seed):
+        return learn(options, Chain(terminal=True), LearnParams(episodes=50, seed=seed)).table.values
+
+    assert run(3) == run(3)
+    assert run(3) != run(4)
+
+
+def test_adaptation_tokens_expand_recursively_when_they_run():
+    options = option_set({(0,): [(("Context_1", "right"), 2, 9.0)]})
+    in_force = {"Context_1": ("Context_2", "right"), "Context_2": ("right",)}
+    env = Chain(terminal=True)
+    result = learn(options, env, LearnParams(**ONE_GREEDY_DECISION), adaptations_in_force=in_force)
+    assert env.log == [(0, 0), (1, 0), (2, 0)] and result.ticks == 3
+    assert expand_options(options, Chain.actions, in_force) == {(0,): ((0, 0, 0),)}
+
+
+def test_a_cycle_of_adaptations_is_rejected_before_learning():
+    options = option_set({(0,): [(("Context_1", "right"), 2, 0.0)]})
+    env = Chain()
+    with pytest.raises(AutocopError, match="cycle: Context_1 -> Context_2 -> Context_1"):
+        learn(options, env, LearnParams(decisions=10),
+              adaptations_in_force={"Context_1": ("Context_2",), "Context_2": ("Context_1", "right")})
+    assert env.log == []
+
+
+def test_an_unknown_action_or_adaptation_is_rejected():
+    with pytest.raises(AutocopError, match="'jump' is not an atomic action"):
+        expand_options(option_set({(0,): [(("jump", "right"), 1, 0.0)]}), Chain.actions)
+    with pytest.raises(AutocopError, match="nor an adaptation in force"):
+        expand_options(option_set({(0,): [(("Context_9", "right"), 1, 0.0)]}), Chain.actions)
+
+
+def test_budgets():
+    with pytest.raises(AutocopError, match="continuing task"):
+        learn(OPTIONS, Chain(), LearnParams(episodes=3))
+    with pytest.raises(AutocopError, match="not both"):
+        learn(OPTIONS, Chain(terminal=True), LearnParams(episodes=3, decisions=3))
+    result = learn(OPTIONS, Chain(terminal=True), LearnParams(episodes=7))
+    assert result.episodes == 7
+    result = learn(OPTIONS, Chain(terminal=True), LearnParams(decisions=40))
+    assert result.decisions == 40 and result.ticks >= 40
+
+
+# ---- selection ------------------------------------------------------------------------------
+
+
+def table(rows: dict[tuple, tuple[list[float], list[tuple[tuple[str, ...], int, float]]]]) -> OptionQTable:
+    """rows: state -> (atomic values, [(option actions, trace count, learned value)]); every
+    entry counts as tried once."""
+    values, options, tries = {}, {}, {}
+    for state, (atomic, opts) in rows.items():
+        options[state] = tuple(Option(actions, count, 0.0) for actions, count, _ in opts)
+        values[state] = list(atomic) + [q for _, _, q in opts]
+        tries[state] = [1] * len(values[state])
+    return OptionQTable(tuple(Chain.actions), values, options, tries)
+
+
+def test_a_state_gets_an_adaptation_when_its_best_option_is_within_the_tolerance():
+    t = table({
+        (0,): ([10.0, 0.0, 0.0], [(("right", "right"), 3, 9.6)]),  # 0.4 below: within 0.05 × 10
+        (1,): ([5.0, 0.0, 0.0], [(("right", "left"), 3, 4.0)]),  # 1.0 below: not within
+    })
+    chosen = select_adaptations(t, tolerance=0.05)
+    assert chosen == [Adaptation("Context_0", (0,), ("right", "right"), 9.6, 10.0, 3)]
+    assert select_adaptations(t, tolerance=0.0) == []
+
+
+def test_ties_within_the_tolerance_go_to_the_most_seen_then_the_shorter_option():
+    t = table({
+        (0,): ([10.0, 0.0, 0.0], [
+            (("right", "right", "stay"), 2, 10.3),  # the best value, seen twice
+            (("stay", "right", "right"), 7, 9.7),  # within 0.5 of 10.3 and seen most
+            (("right", "right"), 7, 9.9),  # as often, and shorter
+            (("left", "right", "right"), 50, 9.0),  # seen most but not within the tolerance
+        ]),
+    })
+    (winner,) = select_adaptations(t, tolerance=0.05)
+    assert winner.actions == ("right", "right") and winner.count == 7
+
+
+def test_best_option_selection_keeps_every_state_with_an_option():
+    t = table({(1,): ([5.0, 0.0, 0.0], [(("right", "left"), 3, 1.0), (("left", "left"), 1, 2.0)])})
+    assert select_adaptations(t, tolerance=0.05) == []
+    (winner,) = select_adaptations(t, select="best-option")
+    assert winner.actions == ("left", "left") and winner.best_atomic_q == 5.0
+
+
+def test_an_option_never_tried_while_learning_is_not_chosen():
+    t = table({(0,): ([0.0, 0.0, 0.0], [(("right", "right"), 3, 9.0)])})
+    t.tries[(0,)][3] = 0
+    assert select_adaptations(t, select="best-option") == []
+
+
+# ---- adaptations.yaml -----------------------------------------------------------------------
+
+
+def test_adaptations_file_round_trip_sorted_by_state(tmp_path):
+    path = tmp_path / "adaptations.yaml"
+    adaptations = [
+        Adaptation("Context_60_0_1", (60, 0, 1), ("steer_left", "steer_right"), 7.25, 7.3, 656),
+        Adaptation("Context_2_3_false", (2, 3, False), ("south", "dropoff"), 1.0, 1.0, 4),
+    ]
+    write_adaptations(path, adaptations, actions=["a", "b"], sim={"sim": "driving", "params": {}},
+                      qtable="qtable.json", provenance={"seed": 0}, selection={"select": "tolerance"})
+    text = path.read_text()
+    assert text.startswith("schema: autocop/adaptations@1\n")
+    loaded = read_adaptations(path)
+    assert list(loaded.adaptations) == sorted(adaptations, key=lambda a: a.state[0])
+    assert (loaded.actions, loaded.qtable, loaded.sim["sim"]) == (("a", "b"), "qtable.json", "driving")
+
+
+@pytest.mark.parametrize(
+    "entry, field",
+    [
+        ("{context: Context_1, state: [2], actions: [a], q: 1, best_atomic_q: 1, count: 1}", "adaptations[0].context"),
+        ("{context: Context_1, state: [1], actions: [], q: 1, best_atomic_q: 1, count: 1}", "adaptations[0].actions"),
+        ("{context: Context_1, state: [1], actions: [a], q: x, best_atomic_q: 1, count: 1}", "adaptations[0].q"),
+        ("{context: Context_1, state: [1], actions: [a], q: 1, best_atomic_q: 1, count: -1}", "adaptations[0].count"),
+        ("{context: Context_1, state: 1, actions: [a], q: 1, best_atomic_q: 1, count: 1}", "adaptations[0].state"),
+    ],
+)
+def test_a_bad_adaptations_file_names_the_field(tmp_path, entry, field):
+    path = tmp_path / "adaptations.yaml"
+    path.write_text(f"schema: autocop/adaptations@1\nactions: [a]\nadaptations:\n- {entry}\n")
+    with pytest.raises(InputError, match=re.escape(f"field '{field}'")):
+        read_adaptations(path)
