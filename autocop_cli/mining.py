@@ -1,0 +1,376 @@
+"""Option mining (SPEC §5; the paper's Listing 1, OPTION EXTRACTION).
+
+For each trace row whose state is not a goal, the candidate option is the sequence of actions of
+that row and the following ones up to the first row that ends it: its next state is a goal, a
+goal event fires (the row's ``event``, or the goal's event function), or its episode terminates
+(``done``). A candidate that needs more than ``max_len`` actions is not an option, and none
+crosses an episode boundary (a truncated episode's unfinished sequences are dropped, and so are
+they at a gap in the trace). Identical sequences from the same start state are counted, with the
+mean of their discounted returns ``sum(gamma**k * r_k)``.
+
+Mining is incremental: ``IncrementalMiner.feed`` takes the rows batch after batch, keeping the
+unfinished sequences (at most ``max_len`` rows) between batches, so the result does not depend on
+the batch size and the online loop never re-reads a trace. An action that names an executed
+adaptation (``Context_60_0_1``) is one token of a sequence (options within options); a sequence
+from a state that contains the adaptation of that same state would run itself, and is dropped.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections import deque
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import asdict, dataclass
+from typing import Any
+
+from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance
+from autocop_cli.naming import context_name, is_context_name
+from autocop_cli.traces.reader import read_trace, typed_value
+from autocop_cli.traces.schema import State, TraceHeader, TraceRow
+
+OPTIONS_SCHEMA = "autocop/options"
+
+
+@dataclass(frozen=True)
+class MineParams:
+    max_len: int = 10
+    min_len: int = 2
+    min_count: int = 1
+    gamma: float = 0.6
+
+    def __post_init__(self) -> None:
+        for name in ("max_len", "min_len", "min_count"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise AutocopError(f"mining parameter {name} = {value!r}: expected an integer >= 1")
+        if self.min_len > self.max_len:
+            raise AutocopError(
+                f"mining parameters: min_len {self.min_len} is above max_len {self.max_len}"
+            )
+        if isinstance(self.gamma, bool) or not isinstance(self.gamma, (int, float)) or not 0 <= self.gamma <= 1:
+            raise AutocopError(f"mining parameter gamma = {self.gamma!r}: expected a number in [0, 1]")
+
+
+@dataclass(frozen=True)
+class Goal:
+    states: frozenset[State]
+    event: Callable[[State, str, State], str | None] | None = None
+
+
+@dataclass(frozen=True)
+class Option:
+    actions: tuple[str, ...]
+    count: int
+    mean_return: float
+
+
+@dataclass(frozen=True)
+class StateOptions:
+    state: State
+    options: tuple[Option, ...]  # count descending, then actions
+
+
+@dataclass(frozen=True)
+class OptionSet:
+    states: tuple[StateOptions, ...]  # sorted by state
+    sim: dict | None
+    params: MineParams
+    provenance: dict
+    goal_states: tuple[State, ...] = ()
+
+    @property
+    def option_count(self) -> int:
+        return sum(len(s.options) for s in self.states)
+
+
+def state_sort_key(state: Sequence[Any]) -> tuple:
+    """Orders states whose values mix types: booleans, then numbers, then strings, per position."""
+    return tuple(
+        (0, v) if isinstance(v, bool) else (1, v) if isinstance(v, (int, float)) else (2, str(v))
+        for v in state
+    )
+
+
+class IncrementalMiner:
+    """Candidate options from rows fed batch by batch; ``snapshot()`` at any time."""
+
+    def __init__(
+        self, goal: Goal, params: MineParams = MineParams(), *,
+        sim: dict | None = None, provenance: dict | None = None,
+    ) -> None:
+        self.goal = goal
+        self.params = params
+        self.sim = sim
+        self.provenance = dict(provenance or {})
+        self.rows = 0
+        # start state -> action sequence -> [count, sum of discounted returns]
+        self._stats: dict[State, dict[tuple[str, ...], list]] = {}
+        # The unfinished sequences: the rows since the last end, at most max_len of them.
+        self._states: deque[State] = deque(maxlen=params.max_len)
+        self._actions: deque[str] = deque(maxlen=params.max_len)
+        self._rewards: deque[float] = deque(maxlen=params.max_len)
+        self._episode: int | None = None
+        self._expected: State | None = None
+        self._context_names: dict[State, str | None] = {}
+
+    def feed(self, batch: Iterable[TraceRow]) -> None:
+        goals = self.goal.states
+        goal_event = self.goal.event
+        states, actions, rewards = self._states, self._actions, self._rewards
+        episode, expected = self._episode, self._expected
+        count = 0
+        for row in batch:
+            count += 1
+            state = row.state
+            if row.episode != episode or (state is not expected and state != expected):
+                # A new episode or a gap: no pending sequence continues through it.
+                episode = row.episode
+                if states:
+                    states.clear()
+                    actions.clear()
+                    rewards.clear()
+            next_state = expected = row.next_state
+            if state in goals:
+                # Nothing is pending here (the row before ended in this goal state, or a gap
+                # cleared the window) and a goal state starts no option.
+                continue
+            states.append(state)
+            actions.append(row.action)
+            rewards.append(row.reward)
+            if (
+                next_state in goals or row.event is not None or row.done
+                or (goal_event is not None and goal_event(state, row.action, next_state) is not None)
+            ):
+                self._record(list(states), tuple(actions), list(rewards))
+                states.clear()
+                actions.clear()
+                rewards.clear()
+        self._episode, self._expected = episode, expected
+        self.rows += count
+
+    def _record(self, states: list[State], actions: tuple[str, ...], rewards: list[float]) -> None:
+        """Count the sequences from each start in the window to its end (the last row)."""
+        gamma, min_len = self.params.gamma, self.params.min_len
+        nested = any(map(is_context_name, actions))
+        stats = self._stats
+        length = len(actions)
+        discounted = 0.0
+        for k in range(length - 1, -1, -1):
+            discounted = rewards[k] + gamma * discounted
+            if length - k < min_len:
+                continue
+            sequence = actions[k:]
+            start = states[k]
+            if nested and self._context_of(start) in sequence:
+                continue
+            per_state = stats.get(start)
+            if per_state is None:
+                per_state = stats[start] = {}
+            entry = per_state.get(sequence)
+            if entry is None:
+                per_state[sequence] = [1, discounted]
+            else:
+                entry[0] += 1
+                entry[1] += discounted
+
+    def _context_of(self, state: State) -> str | None:
+        if state not in self._context_names:
+            try:
+                self._context_names[state] = context_name(state)
+            except AutocopError:  # a state no adaptation can be named after
+                self._context_names[state] = None
+        return self._context_names[state]
+
+    def snapshot(self) -> OptionSet:
+        min_count = self.params.min_count
+        result = []
+        for state in sorted(self._stats, key=state_sort_key):
+            options = [
+                Option(sequence, count, total / count)
+                for sequence, (count, total) in self._stats[state].items()
+                if count >= min_count
+            ]
+            if options:
+                options.sort(key=lambda o: (-o.count, o.actions))
+                result.append(StateOptions(state, tuple(options)))
+        return OptionSet(
+            tuple(result), self.sim, self.params, self.provenance,
+            tuple(sorted(self.goal.states, key=state_sort_key)),
+        )
+
+
+def mine(
+    batches: Iterable[Iterable[TraceRow]], goal: Goal, params: MineParams = MineParams(), *,
+    sim: dict | None = None, provenance: dict | None = None,
+) -> OptionSet:
+    miner = IncrementalMiner(goal, params, sim=sim, provenance=provenance)
+    for batch in batches:
+        miner.feed(batch)
+    return miner.snapshot()
+
+
+def parse_state(text: str) -> State:
+    """``"60,0,4"`` -> ``(60, 0, 4)``; values typed like trace cells (int, number, true/false, text)."""
+    cells = [c.strip() for c in text.split(",")]
+    if not text.strip() or not all(cells):
+        raise AutocopError(f"goal state '{text}': expected comma-separated values, like 60,0,4")
+    return tuple(typed_value(c) for c in cells)
+
+
+def goal_for(
+    header: TraceHeader | None, sim: str | None = None, goal_states: Sequence[State] | None = None
+) -> tuple[Goal, dict | None]:
+    """The goal of a trace and the simulator it names: ``goal_states`` if given, else those of
+    the simulator ``sim`` (with its goal events), else those in the trace header."""
+    sim_document = None if header is None or header.sim is None else {"sim": header.sim, "params": dict(header.params)}
+    event = None
+    states: list[State] | None = list(goal_states) if goal_states else None
+    if sim is not None:
+        from autocop_cli import sims
+
+        env = sims.make(sim)
+        sim_document = env.describe()
+        event = env.goal_event
+        if states is None:
+            states = [tuple(s) for s in env.goal_states()]
+    if states is None and header is not None:
+        states = list(header.goal_states)
+    if states is None:
+        raise AutocopError(
+            "no goal: the trace has no autocop header naming one; give --sim SIM or --goal-state V1,V2,..."
+        )
+    return Goal(frozenset(states), event), sim_document
+
+
+def mine_trace(
+    trace: str | os.PathLike[str],
+    output: str | os.PathLike[str] | None = None,
+    *,
+    params: MineParams = MineParams(),
+    sim: str | None = None,
+    goal_states: Sequence[State] | None = None,
+    batch_size: int = 500,
+    mapping: str | os.PathLike[str] | None = None,
+    on_warning: Callable[[str], None] | None = None,
+) -> OptionSet:
+    """Read ``trace``, mine its options and write them to ``output`` (when given).
+
+    The output is written only when the whole trace was read; the batch size does not change it.
+    """
+    header, batches = read_trace(trace, batch_size=batch_size, mapping=mapping, on_warning=on_warning)
+    goal, sim_document = goal_for(header, sim, goal_states)
+    parameters: dict[str, Any] = {}
+    if sim is not None:
+        parameters["sim"] = sim
+    if goal_states:
+        parameters["goal_states"] = [list(s) for s in goal_states]
+    parameters["mining"] = asdict(params)
+    option_set = mine(batches, goal, params, sim=sim_document)
+    inputs = [trace] if mapping is None else [trace, mapping]
+    option_set = OptionSet(
+        option_set.states, option_set.sim, option_set.params,
+        provenance("mine", inputs, parameters), option_set.goal_states,
+    )
+    if output is not None:
+        write_options(output, option_set)
+    return option_set
+
+
+# ---- options.yaml ------------------------------------------------------------------------------
+
+
+def options_document(option_set: OptionSet) -> dict[str, Any]:
+    return {
+        "schema": f"{OPTIONS_SCHEMA}@1",
+        "provenance": option_set.provenance,
+        "sim": option_set.sim,
+        "goal_states": [list(s) for s in option_set.goal_states],
+        "mining": asdict(option_set.params),
+        "states": [
+            {
+                "state": list(entry.state),
+                "options": [
+                    {"actions": list(o.actions), "count": o.count, "mean_return": round(o.mean_return, 6)}
+                    for o in entry.options
+                ],
+            }
+            for entry in option_set.states
+        ],
+    }
+
+
+def write_options(path: str | os.PathLike[str], option_set: OptionSet) -> None:
+    atomic_write_text(path, dump_yaml(options_document(option_set)))
+
+
+def read_options(path: str | os.PathLike[str]) -> OptionSet:
+    path = str(path)
+    document = load_document(path, OPTIONS_SCHEMA)
+
+    def fail(field: str, expected: str, got: Any) -> InputError:
+        return InputError(path, expected, field=field, got=got)
+
+    def state_of(value: Any, field: str) -> State:
+        if not isinstance(value, list) or not value or not all(
+            isinstance(v, (int, float, str)) for v in value
+        ):
+            raise fail(field, "a non-empty list of state values", value)
+        return tuple(value)
+
+    mining = document.get("mining")
+    if not isinstance(mining, dict):
+        raise fail("mining", "a mapping of max_len, min_len, min_count, gamma", mining)
+    try:
+        params = MineParams(**mining)
+    except TypeError:
+        raise fail("mining", "only the keys max_len, min_len, min_count, gamma", sorted(mining)) from None
+    sim = document.get("sim")
+    if sim is not None and not (isinstance(sim, dict) and isinstance(sim.get("sim"), str)):
+        raise fail("sim", "null or a mapping with 'sim' and 'params'", sim)
+    goals = document.get("goal_states") or []
+    if not isinstance(goals, list):
+        raise fail("goal_states", "a list of states", goals)
+    states_in = document.get("states")
+    if not isinstance(states_in, list):
+        raise fail("states", "a list of {state, options}", states_in)
+    states = []
+    for i, entry in enumerate(states_in):
+        where = f"states[{i}]"
+        if not isinstance(entry, dict) or not isinstance(entry.get("options"), list):
+            raise fail(where, "a mapping with 'state' and 'options' (a list)", entry)
+        options = []
+        for j, option in enumerate(entry["options"]):
+            at = f"{where}.options[{j}]"
+            if not isinstance(option, dict):
+                raise fail(at, "a mapping with actions, count, mean_return", option)
+            actions, count, mean = option.get("actions"), option.get("count"), option.get("mean_return")
+            if not isinstance(actions, list) or not actions or not all(isinstance(a, str) and a for a in actions):
+                raise fail(f"{at}.actions", "a non-empty list of action names", actions)
+            if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+                raise fail(f"{at}.count", "an integer >= 1", count)
+            if isinstance(mean, bool) or not isinstance(mean, (int, float)) or not math.isfinite(mean):
+                raise fail(f"{at}.mean_return", "a number", mean)
+            options.append(Option(tuple(actions), count, float(mean)))
+        states.append(StateOptions(state_of(entry.get("state"), f"{where}.state"), tuple(options)))
+    provenance_block = document.get("provenance") or {}
+    return OptionSet(
+        tuple(states), sim, params, dict(provenance_block),
+        tuple(state_of(g, f"goal_states[{k}]") for k, g in enumerate(goals)),
+    )
+
+
+def summary(option_set: OptionSet, limit: int = 10) -> str:
+    """"N options in M states" and the top option of the busiest states (the paper's Table 1)."""
+    lines = [f"{option_set.option_count} options in {len(option_set.states)} states"]
+    busiest = sorted(
+        option_set.states,
+        key=lambda s: (-sum(o.count for o in s.options), state_sort_key(s.state)),
+    )[:limit]
+    if busiest:
+        rows = [(str(list(s.state)), str(s.options[0].count), ", ".join(s.options[0].actions)) for s in busiest]
+        width = max(len("state"), *(len(r[0]) for r in rows))
+        lines.append(f"{'state':<{width}}  {'executions':>10}  top option")
+        lines += [f"{state:<{width}}  {count:>10}  {actions}" for state, count, actions in rows]
+    return "\n".join(lines)

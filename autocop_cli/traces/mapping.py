@@ -1,0 +1,210 @@
+"""Column mappings: how the columns of a delimited log become trace rows.
+
+A foreign log (written by another system) is read through a mapping YAML file::
+
+    header: true                 # the first line names the columns (default true)
+    delimiter: ","               # default ","
+    state: [0, 1, 2]             # state columns, by header name or 0-based index
+    action: 3
+    next_state: [4, 5, 6]
+    reward: 0                    # a number: a constant reward; a name or {column: N}: a column
+    done: finished               # optional; also optional: t, episode, source, event, ticks
+    actions: {L: steer_left}     # optional renames of action names
+
+A column is named by its header name or by its 0-based index (an index is needed when the header
+repeats a name). ``reward`` is the exception: a plain number there is a constant reward (the
+paper allows a log without rewards), so a reward column is given by name or as ``{column: N}``.
+An autocop CSV trace is read through the mapping its header row implies (``native_mapping``).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from dataclasses import dataclass, field
+from typing import Any
+
+import yaml
+
+from autocop_cli.errors import AutocopError, InputError
+
+Column = int | str
+
+_SINGLE_COLUMNS = ("action", "done", "t", "episode", "source", "event", "ticks")
+_KEYS = ("header", "delimiter", "state", "next_state", "reward", "actions", *_SINGLE_COLUMNS)
+
+
+@dataclass(frozen=True)
+class TraceMapping:
+    state: tuple[Column, ...]
+    action: Column
+    next_state: tuple[Column, ...]
+    reward_column: Column | None = None
+    reward_constant: float = 0.0
+    done: Column | None = None
+    t: Column | None = None
+    episode: Column | None = None
+    source: Column | None = None
+    event: Column | None = None
+    ticks: Column | None = None
+    actions: dict[str, str] = field(default_factory=dict)
+    header: bool = True
+    delimiter: str = ","
+    # True when state / next_state are single columns holding JSON lists (autocop CSV traces).
+    json_states: bool = False
+
+
+def load_mapping(path: str | os.PathLike[str]) -> TraceMapping:
+    path = str(path)
+    try:
+        with open(path, encoding="utf-8") as handle:
+            document = yaml.safe_load(handle)
+    except FileNotFoundError:
+        raise AutocopError(f"{path}: no such file") from None
+    except UnicodeDecodeError as exc:
+        raise InputError(path, "UTF-8 text", got=f"byte {exc.object[exc.start]:#x}") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line = None if mark is None else mark.line + 1
+        raise InputError(path, "a YAML mapping", line=line, got=str(exc).splitlines()[0]) from None
+    return mapping_from_document(document, path)
+
+
+def mapping_from_document(document: Any, path: str) -> TraceMapping:
+    if not isinstance(document, dict):
+        raise InputError(path, "a column mapping (a YAML mapping with state, action, next_state, reward)", got=document)
+    unknown = sorted(set(map(str, document)) - set(_KEYS))
+    if unknown:
+        raise InputError(path, f"one of {', '.join(_KEYS)}", field=unknown[0], got="an unknown key")
+    for key in ("state", "action", "next_state"):
+        if key not in document:
+            raise InputError(path, "a column (the key is missing)", field=key)
+
+    def columns(key: str) -> tuple[Column, ...]:
+        value = document[key]
+        value = value if isinstance(value, list) else [value]
+        if not value:
+            raise InputError(path, "at least one column", field=key, got=value)
+        return tuple(column(key, v) for v in value)
+
+    def column(key: str, value: Any) -> Column:
+        if isinstance(value, bool) or not isinstance(value, (int, str)) or value == "":
+            raise InputError(path, "a column name or a 0-based column index", field=key, got=value)
+        if isinstance(value, int) and value < 0:
+            raise InputError(path, "a 0-based column index (>= 0)", field=key, got=value)
+        return value
+
+    state, next_state = columns("state"), columns("next_state")
+    if len(state) != len(next_state):
+        raise InputError(path, f"{len(state)} columns, as many as 'state'", field="next_state", got=list(next_state))
+
+    reward = document.get("reward", 0)
+    reward_column: Column | None = None
+    reward_constant = 0.0
+    if isinstance(reward, dict):
+        if set(reward) == {"column"}:
+            reward_column = column("reward", reward["column"])
+        elif set(reward) == {"constant"} and _is_number(reward["constant"]):
+            reward_constant = float(reward["constant"])
+        else:
+            raise InputError(path, "a number, a column name, {column: N} or {constant: X}", field="reward", got=reward)
+    elif _is_number(reward):
+        reward_constant = float(reward)
+    else:
+        reward_column = column("reward", reward)
+
+    renames = document.get("actions") or {}
+    if not isinstance(renames, dict) or not all(isinstance(v, str) and v for v in renames.values()):
+        raise InputError(path, "a mapping from logged action names to action names", field="actions", got=renames)
+    header = document.get("header", True)
+    if not isinstance(header, bool):
+        raise InputError(path, "true or false", field="header", got=header)
+    delimiter = document.get("delimiter", ",")
+    if not isinstance(delimiter, str) or len(delimiter) != 1:
+        raise InputError(path, "one character", field="delimiter", got=delimiter)
+    singles = {k: column(k, document[k]) for k in _SINGLE_COLUMNS if document.get(k) is not None}
+    return TraceMapping(
+        state=state,
+        next_state=next_state,
+        reward_column=reward_column,
+        reward_constant=reward_constant,
+        actions={str(k): v for k, v in renames.items()},
+        header=header,
+        delimiter=delimiter,
+        **singles,
+    )
+
+
+_STATE_COLUMN = re.compile(r"(next_state|state)\.(\d+)\Z")
+
+
+def native_mapping(names: list[str], path: str, line: int) -> TraceMapping:
+    """The mapping implied by the header row of an autocop CSV trace (SPEC §4)."""
+    numbered: dict[str, dict[int, int]] = {"state": {}, "next_state": {}}
+    for index, name in enumerate(names):
+        match = _STATE_COLUMN.match(name)
+        if match:
+            numbered[match.group(1)][int(match.group(2))] = index
+    found = {name: i for i, name in reversed(list(enumerate(names)))}
+
+    def state_columns(key: str) -> tuple[tuple[Column, ...], bool]:
+        if key in found:
+            return (found[key],), True
+        positions = numbered[key]
+        if not positions:
+            raise InputError(path, f"a '{key}' column or '{key}.0', '{key}.1', ... columns", line=line, field=key)
+        if sorted(positions) != list(range(len(positions))):
+            raise InputError(path, f"columns {key}.0 to {key}.{len(positions) - 1}", line=line, field=key, got=sorted(positions))
+        return tuple(positions[i] for i in range(len(positions))), False
+
+    state, json_state = state_columns("state")
+    next_state, json_next = state_columns("next_state")
+    for key in ("action", "reward"):
+        if key not in found:
+            raise InputError(path, f"a '{key}' column", line=line, field=key)
+    if json_state != json_next or len(state) != len(next_state):
+        raise InputError(path, "next_state columns shaped like the state columns", line=line, field="next_state")
+    return TraceMapping(
+        state=state,
+        action=found["action"],
+        next_state=next_state,
+        reward_column=found["reward"],
+        json_states=json_state,
+        **{k: found[k] for k in ("done", "t", "episode", "source", "event", "ticks") if k in found},
+    )
+
+
+def resolve(mapping: TraceMapping, names: list[str] | None, path: str, mapping_name: str) -> dict[str, Any]:
+    """Column indices for each field of ``mapping``, checked against the header ``names``."""
+
+    def index(key: str, ref: Column) -> int:
+        if isinstance(ref, int):
+            if names is not None and ref >= len(names):
+                raise InputError(mapping_name, f"a column index below {len(names)} (the columns of {path})", field=key, got=ref)
+            return ref
+        if names is None:
+            raise InputError(mapping_name, f"a 0-based column index ({path} has no header row)", field=key, got=ref)
+        hits = [i for i, name in enumerate(names) if name == ref]
+        if not hits:
+            raise InputError(mapping_name, f"a column of {path} (one of {', '.join(names)})", field=key, got=ref)
+        if len(hits) > 1:
+            raise InputError(
+                mapping_name, f"an unambiguous column: '{ref}' is at indices {hits}, name one by index",
+                field=key, got=ref,
+            )
+        return hits[0]
+
+    columns: dict[str, Any] = {
+        "state": [index("state", c) for c in mapping.state],
+        "next_state": [index("next_state", c) for c in mapping.next_state],
+        "action": index("action", mapping.action),
+        "reward": None if mapping.reward_column is None else index("reward", mapping.reward_column),
+    }
+    for key in ("done", "t", "episode", "source", "event", "ticks"):
+        ref = getattr(mapping, key)
+        columns[key] = None if ref is None else index(key, ref)
+    return columns
+
+
+def _is_number(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
