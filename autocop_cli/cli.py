@@ -60,3 +60,42 @@ def _root(
 # ---- commands ------------------------------------------------------------------------------
 # One function per command, in pipeline order: record, mine, learn, generate, run, evaluate,
 # online, demo. Each parses options and calls one library function.
+
+
+@app.command("mine")
+def mine_command(
+    trace: Path = typer.Argument(..., metavar="TRACE", help="The trace: a .jsonl or .csv file written by 'autocop record', or any delimited log with --mapping."),
+    output: Path = typer.Option(Path("options.yaml"), "-o", "--output", help="Where to write the mined options."),
+    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v3. Default: the trace's header."),
+    goal_state: Optional[list[str]] = typer.Option(None, "--goal-state", metavar="V1,V2,...", help="A goal state as comma-separated values, e.g. 60,0,4 (repeat for several). Overrides the trace header and --sim's goal states."),
+    max_len: int = typer.Option(10, "--max-len", help="Longest option, in actions: a sequence that does not reach the goal within it is not an option."),
+    min_len: int = typer.Option(2, "--min-len", help="Shortest option kept (a 1-action option is just an atomic action)."),
+    min_count: int = typer.Option(1, "--min-count", help="Keep an option only if it occurs at least this many times from its state."),
+    batch_size: int = typer.Option(500, "--batch-size", help="Rows read per batch (the result does not depend on it)."),
+    mapping: Optional[Path] = typer.Option(None, "--mapping", metavar="MAP.yaml", help="A mapping YAML naming the state, action, next-state and reward columns of a foreign log."),
+) -> None:
+    """Mine candidate options: the action sequences that lead from each state to the goal.
+
+    Prints "N options in M states" and the most frequent option of the busiest states; writes
+    options.yaml (nothing is written if the trace is rejected). Gaps in the trace (a state that
+    is not the previous row's next state) are reported as warnings.
+    """
+    from autocop_cli.mining import MineParams, mine_trace, parse_state, summary
+
+    gaps: list[str] = []
+    option_set = mine_trace(
+        trace,
+        output,
+        params=MineParams(max_len=max_len, min_len=min_len, min_count=min_count),
+        sim=sim,
+        goal_states=[parse_state(text) for text in goal_state or []],
+        batch_size=batch_size,
+        mapping=mapping,
+        on_warning=gaps.append,
+    )
+    for message in gaps[:5]:
+        typer.echo(f"warning: {message}", err=True)
+    if len(gaps) > 5:
+        typer.echo(f"warning: {len(gaps) - 5} more gaps in {trace}", err=True)
+    typer.echo(summary(option_set))
+    typer.echo(f"wrote {output}")
