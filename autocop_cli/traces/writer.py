@@ -113,8 +113,13 @@ class TraceWriter:
             self._write_csv(t, episode, state, action, reward, next_state, done, source, event, ticks)
             return
         text = self._text
-        s = text.get(state) or self._encode_state(state)
-        ns = text.get(next_state) or self._encode_state(next_state)
+        try:
+            s = text.get(state) or self._encode_state(state)
+            ns = text.get(next_state) or self._encode_state(next_state)
+        except TypeError:  # an unhashable state (a list)
+            _check_state(state)
+            _check_state(next_state)
+            raise
         a = text.get(action) or self._encode_action(action)
         r = _encode_reward(reward)
         d = "true" if done else "false"
@@ -154,7 +159,11 @@ class TraceWriter:
         return encoded
 
     def _state_cells(self, state: State) -> tuple[str, ...]:
-        cells = self._cells.get(state)
+        try:
+            cells = self._cells.get(state)
+        except TypeError:  # an unhashable state (a list)
+            _check_state(state)
+            raise
         if cells is None:
             _check_state(state)
             if self._width is None:

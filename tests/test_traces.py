@@ -1,0 +1,245 @@
+"""Trace files: writing, reading back, foreign logs through a mapping, and every bad input."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import warnings
+
+import pytest
+
+from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.traces import TraceHeader, TraceRow, TraceWriter, read_trace
+
+HEADER = TraceHeader(
+    "driving", {"speed_limit": 60}, ["straight", "slow_down", "speed_up", "steer_left", "steer_right"],
+    [(60, 0, 4)], {"autocop": "test"},
+)
+ROWS = [
+    TraceRow(0, 0, (60, 0, 4), "straight", 8.0, (60, 0, 2), False),
+    TraceRow(1, 0, (60, 0, 2), "straight", 0.0, (60, 0, 1), False),
+    TraceRow(2, 0, (60, 0, 1), "Context_60_0_1", 3.0, (60, 0, 4), False,
+             source="adaptation:Context_60_0_1", ticks=2),
+    TraceRow(4, 1, (0, 1, 4), "steer_right", -6.0, (0, 0, 4), True, event="dropoff"),
+]
+
+
+def all_rows(path, **kwargs):
+    header, batches = read_trace(path, **kwargs)
+    return header, [row for batch in batches for row in batch]
+
+
+def write_text(tmp_path, name, text, mode="w"):
+    path = tmp_path / name
+    if isinstance(text, bytes):
+        path.write_bytes(text)
+    else:
+        path.write_text(text, encoding="utf-8")
+    return path
+
+
+@pytest.mark.parametrize("suffix", ["jsonl", "csv"])
+def test_written_trace_reads_back_identical(tmp_path, suffix):
+    path = tmp_path / f"trace.{suffix}"
+    with TraceWriter(path, HEADER) as out:
+        for row in ROWS:
+            out.write(row)
+    header, rows = all_rows(path, on_warning=lambda m: None)
+    assert header == HEADER
+    assert rows == ROWS
+
+
+def test_jsonl_rows_carry_optional_fields_only_when_not_default(tmp_path):
+    path = tmp_path / "trace.jsonl"
+    with TraceWriter(path, HEADER) as out:
+        for row in ROWS:
+            out.write(row)
+    lines = path.read_text().splitlines()
+    assert lines[1] == ('{"t":0,"episode":0,"state":[60,0,4],"action":"straight","reward":8.0,'
+                        '"next_state":[60,0,2],"done":false}')
+    assert '"source":"adaptation:Context_60_0_1"' in lines[3] and '"ticks":2' in lines[3]
+    assert '"event":"dropoff"' in lines[4] and '"source"' not in lines[4]
+
+
+def test_writer_leaves_nothing_behind_on_error(tmp_path):
+    path = tmp_path / "trace.jsonl"
+    with pytest.raises(RuntimeError):
+        with TraceWriter(path, HEADER) as out:
+            out.write(ROWS[0])
+            raise RuntimeError("recording failed")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_writer_refuses_values_a_trace_cannot_hold(tmp_path):
+    with pytest.raises(AutocopError, match="finite"):
+        with TraceWriter(tmp_path / "t.jsonl", None) as out:
+            out.write_fields(0, 0, (1,), "a", float("nan"), (2,), False)
+    with pytest.raises(AutocopError, match="tuple"):
+        with TraceWriter(tmp_path / "t.jsonl", None) as out:
+            out.write_fields(0, 0, [1], "a", 0.0, (2,), False)
+    with pytest.raises(AutocopError, match=r"\.jsonl or \.csv"):
+        TraceWriter(tmp_path / "t.txt", None)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_batches_respect_batch_size_and_keep_order(tmp_path):
+    path = tmp_path / "trace.jsonl"
+    with TraceWriter(path, None) as out:
+        for t in range(1234):
+            out.write_fields(t, 0, (t % 7,), "a", 1.0, ((t + 1) % 7,), False)
+    header, batches = read_trace(path, batch_size=100)
+    sizes = [len(b) for b in batches]
+    assert header is None
+    assert sizes == [100] * 12 + [34]
+    _, rows = all_rows(path, batch_size=7)
+    assert [r.t for r in rows] == list(range(1234))
+
+
+def test_csv_with_json_list_states_and_typed_values(tmp_path):
+    path = write_text(
+        tmp_path, "trace.csv",
+        't,episode,state,action,reward,next_state,done\n'
+        '0,0,"[2, 3, false]",pickup,10,"[2, 3, true]",false\n'
+        '1,0,"[2, 3, true]",east,-1.5,"[2, 4, true]",true\n',
+    )
+    header, rows = all_rows(path)
+    assert header is None
+    assert rows[0].state == (2, 3, False) and rows[0].next_state == (2, 3, True)
+    assert rows[0].reward == 10.0 and isinstance(rows[0].reward, float)
+    assert rows[1].done is True and rows[1].reward == -1.5
+
+
+ISSUE_LOG = (
+    "Speed,Lane,Proximity,action,Speed,next_lane,next_proximity,crashes,wrong_lane,over_speed\n"
+    "50,0,2,straight,50,0,1,0,0,0\n"
+    "50,0,1,L,50,1,4,0,0,0\n"
+    "50,1,4,speed_up,60,1,4,0,1,0\n"
+)
+
+
+def test_foreign_log_through_the_issue_mapping(tmp_path):
+    log = write_text(tmp_path, "cars.log", ISSUE_LOG)
+    mapping = write_text(
+        tmp_path, "map.yaml", "{state: [0, 1, 2], action: 3, next_state: [4, 5, 6], reward: 0, actions: {L: steer_left}}\n"
+    )
+    header, rows = all_rows(log, mapping=mapping)
+    assert header is None
+    assert [r.state for r in rows] == [(50, 0, 2), (50, 0, 1), (50, 1, 4)]
+    assert [r.next_state for r in rows] == [(50, 0, 1), (50, 1, 4), (60, 1, 4)]
+    assert [r.action for r in rows] == ["straight", "steer_left", "speed_up"]
+    assert all(r.reward == 0.0 and not r.done and r.episode == 0 for r in rows)
+    assert [r.t for r in rows] == [0, 1, 2]
+
+
+def test_mapping_by_name_reward_column_and_no_header(tmp_path):
+    log = write_text(tmp_path, "log.tsv", "1\tup\t2\t-1\tno\n2\tup\t3\t5.5\tyes\n")
+    mapping = write_text(
+        tmp_path, "map.yaml",
+        "header: false\ndelimiter: \"\\t\"\nstate: 0\naction: 1\nnext_state: 2\nreward: {column: 3}\n",
+    )
+    _, rows = all_rows(log, mapping=mapping)
+    assert [(r.state, r.action, r.reward, r.next_state) for r in rows] == [
+        ((1,), "up", -1.0, (2,)), ((2,), "up", 5.5, (3,))
+    ]
+    named = write_text(tmp_path, "named.csv", "s,a,r,s2,end\n1,up,2,2,true\n")
+    mapping = write_text(tmp_path, "m2.yaml", "state: [s]\naction: a\nnext_state: [s2]\nreward: r\ndone: end\n")
+    _, rows = all_rows(named, mapping=mapping)
+    assert rows == [TraceRow(0, 0, (1,), "up", 2.0, (2,), True)]
+
+
+def test_mapping_errors_name_the_mapping_and_the_field(tmp_path):
+    log = write_text(tmp_path, "cars.log", ISSUE_LOG)
+    ambiguous = write_text(tmp_path, "a.yaml", "{state: [Speed, Lane, Proximity], action: 3, next_state: [4, 5, 6]}\n")
+    with pytest.raises(InputError, match=r"a\.yaml: field 'state'.*'Speed' is at indices \[0, 4\]"):
+        read_trace(log, mapping=ambiguous)
+    unknown = write_text(tmp_path, "u.yaml", "{state: [0], action: 3, next_state: [4], rewrd: 1}\n")
+    with pytest.raises(InputError, match=r"u\.yaml: field 'rewrd'"):
+        read_trace(log, mapping=unknown)
+    missing = write_text(tmp_path, "m.yaml", "{state: [0], action: nope, next_state: [4]}\n")
+    with pytest.raises(InputError, match=r"m\.yaml: field 'action': expected a column of"):
+        read_trace(log, mapping=missing)
+
+
+# ---- bad input: one error naming file, line and field ------------------------------------------
+
+GOOD = '{"t":%d,"episode":0,"state":[%d,0],"action":"a","reward":1.0,"next_state":[%d,0],"done":false}\n'
+
+
+def good_lines(n):
+    return "".join(GOOD % (t, t, t + 1) for t in range(n))
+
+
+@pytest.mark.parametrize(
+    "name, content, pattern",
+    [
+        ("truncated.jsonl", good_lines(3) + '{"t":3,"episode":0,"state":[3,0],"act',
+         r"truncated\.jsonl:4: expected a complete JSON object \(the last line is truncated\)"),
+        ("fields.csv", "t,episode,state.0,action,reward,next_state.0,done\n0,0,1,a,1.0,2,false\n1,0,2,a,1.0\n",
+         r"fields\.csv:3: expected 7 fields, got '5 fields'"),
+        ("reward.jsonl", good_lines(2) + GOOD.replace('"reward":1.0', '"reward":"high"') % (2, 2, 3),
+         r"reward\.jsonl:3: field 'reward': expected a number, got 'high'"),
+        ("reward.csv", "t,episode,state.0,action,reward,next_state.0,done\n0,0,1,a,n/a,2,false\n",
+         r"reward\.csv:2: field 'reward': expected a number, got 'n/a'"),
+        ("empty.jsonl", "", r"empty\.jsonl: expected a trace: a header line and rows, found an empty file"),
+        ("empty.csv", "", r"empty\.csv: expected a trace: a header row and rows, found an empty file"),
+        ("header.jsonl", '{"schema":"autocop/trace@1","sim":null}\n', r"header\.jsonl: expected at least one trace row"),
+        ("header.csv", "t,episode,state.0,action,reward,next_state.0,done\n", r"header\.csv: expected at least one trace row"),
+        ("bytes.jsonl", good_lines(2).encode() + GOOD.replace('"a"', '"\xff"').encode("latin-1") % (2, 2, 3),
+         r"bytes\.jsonl:3: expected UTF-8 text, got 'byte 0xff'"),
+        ("bytes.csv", b"t,episode,state.0,action,reward,next_state.0,done\n0,0,1,caf\xe9,1.0,2,false\n",
+         r"bytes\.csv:2: expected UTF-8 text, got 'byte 0xe9'"),
+        ("width.jsonl", good_lines(2) + '{"t":2,"episode":0,"state":[2,0,9],"action":"a","reward":1.0,"next_state":[3,0],"done":false}\n',
+         r"width\.jsonl:3: field 'state': expected 2 state values, like the state on line 1"),
+        ("missing.jsonl", good_lines(1) + '{"t":1,"episode":0,"state":[1,0],"action":"a","reward":1.0,"done":false}\n',
+         r"missing\.jsonl:2: field 'next_state': expected a value \(the field is missing\)"),
+        ("ticks.jsonl", good_lines(2) + GOOD % (1, 2, 3), r"ticks\.jsonl:3: field 't': expected a tick index greater"),
+        ("done.jsonl", GOOD.replace("false", '"no"') % (0, 0, 1), r"done\.jsonl:1: field 'done': expected true or false"),
+        ("schema.jsonl", '{"schema":"autocop/trace@9"}\n' + good_lines(1), r"schema\.jsonl:1: field 'schema'"),
+    ],
+)
+def test_bad_input_names_file_line_and_field(tmp_path, name, content, pattern):
+    path = write_text(tmp_path, name, content)
+    with pytest.raises(InputError, match=pattern):
+        header, batches = read_trace(path, batch_size=2)
+        for _ in batches:
+            pass
+
+
+def test_gap_is_a_warning_not_an_error(tmp_path):
+    text = GOOD % (0, 0, 1) + GOOD % (1, 5, 6) + GOOD % (2, 6, 7)
+    path = write_text(tmp_path, "gap.jsonl", text)
+    seen = []
+    _, rows = all_rows(path, on_warning=seen.append)
+    assert len(rows) == 3
+    assert seen == [f"{path}:2: gap in the trace: state [5, 0] is not the previous row's next_state [1, 0]"]
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        all_rows(path)
+    assert [str(w.message) for w in caught] == seen
+
+
+def test_a_new_episode_or_a_done_row_is_not_a_gap(tmp_path):
+    path = tmp_path / "episodes.jsonl"
+    with TraceWriter(path, None) as out:
+        out.write_fields(0, 0, (1,), "a", 0.0, (2,), True)
+        out.write_fields(1, 0, (0,), "a", 0.0, (1,), False)  # reset after done
+        out.write_fields(2, 1, (0,), "a", 0.0, (1,), False)  # new episode
+    seen = []
+    all_rows(path, on_warning=seen.append)
+    assert seen == []
+
+
+def test_cli_rejects_bad_trace_with_one_line_and_writes_nothing(tmp_path):
+    path = write_text(tmp_path, "bad.jsonl", good_lines(3) + '{"t":3,')
+    out = tmp_path / "options.yaml"
+    result = subprocess.run(
+        [sys.executable, "-m", "autocop_cli", "mine", str(path), "--goal-state", "3,0", "-o", str(out)],
+        capture_output=True, text=True,
+    )
+    assert result.returncode == 1
+    assert result.stderr.strip().splitlines() == [
+        f"error: {path}:4: expected a complete JSON object (the last line is truncated), "
+        "got 'Expecting property name enclosed in double quotes'"
+    ]
+    assert not out.exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.jsonl"]
