@@ -1,0 +1,611 @@
+"""The COP runtime's rules (SPEC §2), one test per rule, and its isolation per thread and task."""
+
+from __future__ import annotations
+
+import asyncio
+import threading
+
+import pytest
+
+from autocop_cli.cop import (
+    ActivationAgePolicy,
+    ActiveContext,
+    ChainLink,
+    Context,
+    CopError,
+    PriorityPolicy,
+    StrictPolicy,
+    Trait,
+    active_contexts,
+    proceed,
+    resolved_chain,
+    set_policy,
+)
+from autocop_cli.errors import AutocopError
+
+
+class Agent:
+    def __init__(self) -> None:
+        self.log: list[str] = []
+
+    def drive(self, speed, lane=0):
+        return ["base", speed, lane]
+
+    def steer_left(self):
+        self.log.append("left")
+
+    def steer_right(self):
+        self.log.append("right")
+
+
+def tagging(name: str) -> Trait:
+    """A variation of `drive` that records its name and proceeds with the same arguments."""
+    return Trait({"drive": lambda self, speed, lane=0: [name] + proceed()})
+
+
+@pytest.fixture(autouse=True)
+def clean_runtime():
+    """Each test starts and ends with nothing active and the default policy."""
+    assert active_contexts() == []
+    yield
+    leftovers = [record.context for record in active_contexts()]
+    for ctx in leftovers:
+        while ctx.is_active:
+            ctx.deactivate()
+    set_policy(ActivationAgePolicy())
+    assert not leftovers, f"test left contexts active: {leftovers}"
+
+
+# --- contexts and activation ---------------------------------------------------------------
+
+
+def test_context_keeps_name_and_metadata():
+    ctx = Context("Context_60_0_1", state=(60, 0, 1), priority=2)
+    assert ctx.name == "Context_60_0_1"
+    assert ctx.metadata == {"state": (60, 0, 1), "priority": 2}
+    assert not ctx.is_active
+    with pytest.raises(CopError, match="non-empty string"):
+        Context("")
+
+
+def test_activation_counts_and_only_the_last_deactivation_withdraws():
+    agent, ctx = Agent(), Context("A")
+    ctx.adapt(agent, tagging("A"))
+    ctx.activate()
+    ctx.activate()
+    ctx.deactivate()
+    assert ctx.is_active
+    assert agent.drive(1) == ["A", "base", 1, 0]
+    ctx.deactivate()
+    assert not ctx.is_active
+    assert agent.drive(1) == ["base", 1, 0]
+
+
+def test_reactivating_an_active_context_does_not_make_it_younger():
+    agent, older, younger = Agent(), Context("older"), Context("younger")
+    older.adapt(agent, tagging("older"))
+    younger.adapt(agent, tagging("younger"))
+    older.activate()
+    younger.activate()
+    older.activate()  # 1 -> 2: no effect on the order
+    assert agent.drive(1)[:2] == ["younger", "older"]
+    with older:  # already active: no effect on the order either
+        assert agent.drive(1)[:2] == ["younger", "older"]
+    older.deactivate()
+    older.deactivate()
+    younger.deactivate()
+
+
+def test_deactivating_an_inactive_context_raises_a_clear_error():
+    ctx = Context("Context_2_3_false")
+    with pytest.raises(CopError, match="cannot deactivate context 'Context_2_3_false': it is not"):
+        ctx.deactivate()
+    with ctx:
+        with pytest.raises(CopError, match="activation by a `with` block ends with the block"):
+            ctx.deactivate()
+        assert ctx.is_active
+    assert issubclass(CopError, AutocopError)
+
+
+def test_with_block_is_nestable_and_reentrant():
+    agent, ctx = Agent(), Context("A")
+    ctx.adapt(agent, tagging("A"))
+    with ctx as entered:
+        assert entered is ctx
+        with ctx:
+            assert agent.drive(1) == ["A", "base", 1, 0]
+            assert active_contexts()[0].count == 2
+        assert ctx.is_active
+        assert agent.drive(1) == ["A", "base", 1, 0]
+    assert not ctx.is_active
+    assert agent.drive(1) == ["base", 1, 0]
+
+
+def test_with_block_ends_on_an_exception_which_propagates():
+    agent, ctx = Agent(), Context("A")
+    ctx.adapt(agent, tagging("A"))
+    with pytest.raises(KeyError):
+        with ctx:
+            raise KeyError("boom")
+    assert not ctx.is_active
+    assert "drive" not in vars(agent)
+
+
+# --- traits --------------------------------------------------------------------------------
+
+
+def test_trait_from_a_class_body_with_inherited_methods():
+    class Base(Trait):
+        def option(self):
+            return "base trait"
+
+        def steer(self):
+            return "steer"
+
+    class Overtake(Base):
+        def option(self):
+            self.steer_left()
+            self.steer_right()
+            return "overtaken"
+
+    assert set(Overtake().methods) == {"option", "steer"}
+    agent, ctx = Agent(), Context("Context_60_0_1")
+    ctx.adapt(agent, Overtake)  # the class itself, or Overtake()
+    with ctx:
+        assert agent.option() == "overtaken"
+        assert agent.steer() == "steer"
+    assert agent.log == ["left", "right"]
+
+
+def test_trait_from_a_dict_both_spellings():
+    def option(self):
+        return "dict"
+
+    for trait in (Trait.from_dict({"option": option}), Trait({"option": option})):
+        assert dict(trait.methods) == {"option": option}
+
+
+@pytest.mark.parametrize(
+    "methods, message",
+    [
+        ({"speed": 3}, "must be a plain function"),
+        ({"__call__": lambda self: None}, "dunder"),
+        ({"methods": lambda self: None}, "reserved"),
+        ({"not a name": lambda self: None}, "identifier"),
+        ({"opt": staticmethod(lambda: None)}, "must be a plain function"),
+    ],
+)
+def test_trait_rejects_what_cannot_be_a_variation(methods, message):
+    with pytest.raises(CopError, match=message):
+        Trait(methods)
+
+
+def test_trait_class_body_rejects_data_attributes():
+    class WithData(Trait):
+        speed = 3
+
+    with pytest.raises(CopError, match="'speed' must be a plain function"):
+        WithData()
+
+
+def test_adapt_rejects_something_that_is_not_a_trait():
+    with pytest.raises(CopError, match="expected a Trait"):
+        Context("A").adapt(Agent(), {"drive": lambda self: None})
+
+
+# --- adaptation ----------------------------------------------------------------------------
+
+
+def test_variation_in_force_only_while_active_and_withdrawn_completely():
+    agent, ctx = Agent(), Context("A")
+    original = Agent.__dict__["drive"]
+
+    def drive(self, speed, lane=0):
+        self.last_speed = speed  # a data attribute set by the variation
+        return ["A"] + proceed()
+
+    ctx.adapt(agent, Trait({"drive": drive}))
+    assert agent.drive(1) == ["base", 1, 0]
+    assert "drive" not in vars(agent)
+    with ctx:
+        assert agent.drive(5) == ["A", "base", 5, 0]
+    assert "drive" not in vars(agent)
+    assert Agent.__dict__["drive"] is original
+    assert agent.last_speed == 5  # data attributes are never reset
+    assert agent.drive(1) == ["base", 1, 0]
+
+
+def test_an_instance_attribute_under_the_variation_is_restored():
+    agent, ctx = Agent(), Context("A")
+    own = lambda speed, lane=0: ["own", speed]  # noqa: E731
+    agent.drive = own
+    ctx.adapt(agent, tagging("A"))
+    with ctx:
+        assert agent.drive(2) == ["A", "own", 2]
+    assert vars(agent)["drive"] is own
+
+
+def test_a_trait_can_add_a_method_and_proceed_past_it_raises():
+    agent, ctx = Agent(), Context("Context_60_0_1")
+
+    def option(self):
+        self.steer_left()
+        return proceed()
+
+    ctx.adapt(agent, Trait({"option": option}))
+    assert not hasattr(agent, "option")
+    with ctx:
+        with pytest.raises(CopError, match="no base method"):
+            agent.option()
+        assert agent.log == ["left"]
+        assert resolved_chain(agent, "option") == [ChainLink(ctx, option)]
+    assert not hasattr(agent, "option")
+
+
+def test_adapting_the_same_method_twice_in_one_context_raises_and_changes_nothing():
+    agent, ctx = Agent(), Context("A")
+    ctx.adapt(agent, tagging("A"))
+    second = Trait({"option": lambda self: "option", "drive": lambda self, speed: "second"})
+    with pytest.raises(CopError, match=r"context 'A' already adapts <Agent object>\.drive"):
+        ctx.adapt(agent, second)
+    with ctx:
+        assert not hasattr(agent, "option")  # all or nothing
+        assert agent.drive(1) == ["A", "base", 1, 0]
+    # Another context may adapt the same method.
+    Context("B").adapt(agent, second)
+
+
+def test_adapt_and_unadapt_while_active_take_effect_at_once():
+    agent, ctx = Agent(), Context("A")
+    trait = tagging("A")
+    with ctx:
+        ctx.adapt(agent, trait)
+        assert agent.drive(1) == ["A", "base", 1, 0]
+        ctx.unadapt(agent, trait)
+        assert agent.drive(1) == ["base", 1, 0]
+        assert "drive" not in vars(agent)
+        ctx.adapt(agent, trait)  # re-adapting after unadapt is allowed (hot reload)
+        assert agent.drive(1) == ["A", "base", 1, 0]
+    with pytest.raises(CopError, match="no adaptation of <Agent object>"):
+        Context("B").unadapt(agent, trait)
+
+
+def test_adapting_a_class_affects_all_its_instances_and_subclasses():
+    class Car(Agent):
+        pass
+
+    class Truck(Car):
+        pass
+
+    before, ctx = Car(), Context("A")
+    ctx.adapt(Car, tagging("A"))
+    with ctx:
+        after = Car()
+        assert before.drive(1) == ["A", "base", 1, 0]
+        assert after.drive(1) == ["A", "base", 1, 0]
+        assert Truck().drive(1) == ["A", "base", 1, 0]
+        assert Agent().drive(1) == ["base", 1, 0]
+    assert "drive" not in Car.__dict__
+    assert before.drive(1) == ["base", 1, 0]
+
+
+def test_instance_variations_run_before_class_variations():
+    class Car(Agent):
+        pass
+
+    car, on_class, on_instance = Car(), Context("class"), Context("instance")
+    on_instance.adapt(car, tagging("instance"))
+    on_class.adapt(Car, tagging("class"))
+    on_instance.activate()
+    on_class.activate()  # younger, but a class variation
+    assert car.drive(1) == ["instance", "class", "base", 1, 0]
+    assert Car().drive(1) == ["class", "base", 1, 0]
+    chain = resolved_chain(car, "drive")
+    assert [link.context for link in chain] == [on_instance, on_class, None]
+    assert chain[-1].function is Agent.__dict__["drive"]
+    on_class.deactivate()
+    on_instance.deactivate()
+
+
+@pytest.mark.parametrize(
+    "target, trait, message",
+    [
+        (dict, tagging("x"), "built-in class dict"),
+        (3, tagging("x"), "has no __dict__"),
+    ],
+)
+def test_adapt_rejects_targets_it_cannot_change(target, trait, message):
+    with pytest.raises(CopError, match=message):
+        Context("A").adapt(target, trait)
+
+
+def test_adapt_rejects_static_methods_properties_and_slots():
+    class Odd:
+        __slots__ = ()
+
+        @staticmethod
+        def tool():
+            return 1
+
+        @property
+        def speed(self):
+            return 1
+
+    ctx = Context("A")
+    with pytest.raises(CopError, match="Odd.tool: it is a staticmethod"):
+        ctx.adapt(Odd, Trait({"tool": lambda self: 2}))
+    with pytest.raises(CopError, match="no __dict__"):
+        ctx.adapt(Odd(), Trait({"tool": lambda self: 2}))
+
+    class WithProperty:
+        @property
+        def speed(self):
+            return 1
+
+    with pytest.raises(CopError, match="defines it as a property"):
+        ctx.adapt(WithProperty(), Trait({"speed": lambda self: 2}))
+
+
+# --- composition and proceed ---------------------------------------------------------------
+
+
+def test_most_recently_activated_runs_first_and_proceed_ends_at_the_base():
+    agent = Agent()
+    contexts = [Context(name) for name in "ABC"]
+    for ctx in contexts:
+        ctx.adapt(agent, tagging(ctx.name))
+    with contexts[0], contexts[2], contexts[1]:
+        assert agent.drive(1) == ["B", "C", "A", "base", 1, 0]
+
+
+def test_proceed_passes_new_arguments_or_reuses_the_current_ones():
+    agent, outer, inner = Agent(), Context("outer"), Context("inner")
+    inner.adapt(agent, Trait({"drive": lambda self, speed, lane=0: proceed()}))
+    outer.adapt(agent, Trait({"drive": lambda self, speed, lane=0: proceed(speed * 10, lane=3)}))
+    with inner, outer:
+        # outer changes the arguments; inner's proceed() passes on what inner received.
+        assert agent.drive(2) == ["base", 20, 3]
+        assert agent.drive(speed=2, lane=1) == ["base", 20, 3]
+    with inner:
+        assert agent.drive(2, lane=5) == ["base", 2, 5]
+
+
+def test_proceed_outside_a_variation_or_from_the_base_raises():
+    with pytest.raises(CopError, match="outside a behavioral variation"):
+        proceed()
+
+    class Sneaky:
+        def act(self):
+            return proceed()
+
+    sneaky, ctx = Sneaky(), Context("A")
+    ctx.adapt(sneaky, Trait({"act": lambda self: ["A", proceed()]}))
+    with ctx:
+        with pytest.raises(CopError, match=r"from the base method of <Sneaky object>\.act"):
+            sneaky.act()
+
+
+def test_exceptions_propagate_and_leave_the_chain_as_before():
+    agent, outer, inner = Agent(), Context("outer"), Context("inner")
+
+    def failing(self, speed, lane=0):
+        if speed < 0:
+            raise ValueError("negative speed")
+        return ["inner"] + proceed()
+
+    def recovering(self, speed, lane=0):
+        try:
+            return ["outer"] + proceed()
+        except ValueError:
+            return ["outer recovered"] + proceed(abs(speed))
+
+    inner.adapt(agent, Trait({"drive": failing}))
+    outer.adapt(agent, Trait({"drive": recovering}))
+    with inner:
+        with pytest.raises(ValueError, match="negative speed"):
+            agent.drive(-1)
+        assert agent.drive(1) == ["inner", "base", 1, 0]
+        with outer:
+            assert agent.drive(-4) == ["outer recovered", "inner", "base", 4, 0]
+            assert agent.drive(4) == ["outer", "inner", "base", 4, 0]
+    with pytest.raises(CopError, match="outside a behavioral variation"):
+        proceed()  # no frame was left behind
+    assert agent.drive(1) == ["base", 1, 0]
+    assert "drive" not in vars(agent)
+
+
+# --- policies ------------------------------------------------------------------------------
+
+
+def test_priority_policy_orders_by_priority_then_age():
+    agent = Agent()
+    low, high = Context("low", priority=1), Context("high", priority=5)
+    also_high = Context("h2", priority=5)
+    for ctx in (low, high, also_high):
+        ctx.adapt(agent, tagging(ctx.name))
+    previous = set_policy(PriorityPolicy())
+    assert isinstance(previous, ActivationAgePolicy)
+    with high, also_high, low:
+        assert agent.drive(1)[:3] == ["h2", "high", "low"]
+    with Context("bad", priority="high") as bad:
+        bad.adapt(agent, tagging("bad"))
+        with pytest.raises(CopError, match="'priority' must be a number"):
+            agent.drive(1)
+
+
+def test_strict_policy_raises_on_a_conflict_only():
+    agent, first, second = Agent(), Context("first"), Context("second")
+    first.adapt(agent, tagging("first"))
+    second.adapt(agent, Trait({"option": lambda self: "second"}))
+    set_policy(StrictPolicy())
+    with first, second:  # different methods: no conflict
+        assert agent.drive(1) == ["first", "base", 1, 0]
+    second.adapt(agent, tagging("second"))
+    with first:
+        assert agent.drive(1) == ["first", "base", 1, 0]
+        with second:
+            with pytest.raises(CopError, match="conflict on <Agent object>.drive"):
+                agent.drive(1)
+            with pytest.raises(CopError, match="conflict"):
+                resolved_chain(agent, "drive")
+        assert agent.drive(1) == ["first", "base", 1, 0]
+
+
+def test_a_policy_must_order_exactly_the_candidates():
+    class Dropping:
+        def order(self, method, candidates):
+            return candidates[:1]
+
+    agent, a, b = Agent(), Context("a"), Context("b")
+    a.adapt(agent, tagging("a"))
+    b.adapt(agent, tagging("b"))
+    with pytest.raises(CopError, match="needs an order"):
+        set_policy(object())
+    set_policy(Dropping())
+    with a, b:
+        with pytest.raises(CopError, match="did not return a permutation"):
+            agent.drive(1)
+
+
+# --- introspection -------------------------------------------------------------------------
+
+
+def test_active_contexts_reports_age_and_count_youngest_first():
+    a, b, c = Context("a"), Context("b"), Context("c")
+    a.activate()
+    a.activate()
+    b.activate()
+    with c:
+        records = active_contexts()
+        assert [r.context for r in records] == [c, b, a]
+        assert [r.count for r in records] == [1, 1, 2]
+        assert [r.age for r in records] == sorted(r.age for r in records)
+        assert records[0].age == 0
+        assert isinstance(records[0], ActiveContext)
+    assert [r.context for r in active_contexts()] == [b, a]
+    for ctx in (a, a, b):
+        ctx.deactivate()
+
+
+def test_resolved_chain_lists_what_would_run():
+    agent, a, b = Agent(), Context("a"), Context("b")
+    first, second = tagging("a"), tagging("b")
+    a.adapt(agent, first)
+    b.adapt(Agent, second)
+    base = Agent.__dict__["drive"]
+    assert resolved_chain(agent, "drive") == [ChainLink(None, base)]
+    with b, a:
+        assert resolved_chain(agent, "drive") == [
+            ChainLink(a, first.methods["drive"]),
+            ChainLink(b, second.methods["drive"]),
+            ChainLink(None, base),
+        ]
+        assert resolved_chain(Agent, "drive") == [
+            ChainLink(b, second.methods["drive"]),
+            ChainLink(None, base),
+        ]
+    assert resolved_chain(agent, "fly") == []
+
+
+# --- isolation per thread and per asyncio task ---------------------------------------------
+
+
+def test_with_block_is_seen_only_by_its_thread_global_activation_by_all():
+    agent, scoped, shared = Agent(), Context("scoped"), Context("shared")
+    scoped.adapt(agent, tagging("scoped"))
+    shared.adapt(agent, tagging("shared"))
+    inside, checked = threading.Event(), threading.Event()
+    seen: dict[str, list] = {}
+
+    def worker():
+        with scoped:
+            inside.set()
+            checked.wait(5)
+            seen["worker"] = agent.drive(1)
+
+    thread = threading.Thread(target=worker)
+    thread.start()
+    inside.wait(5)
+    seen["main"] = agent.drive(1)
+    shared.activate()
+    seen["main shared"] = agent.drive(1)
+    checked.set()
+    thread.join(5)
+    shared.deactivate()
+    assert seen["main"] == ["base", 1, 0]
+    assert seen["main shared"] == ["shared", "base", 1, 0]
+    assert seen["worker"] == ["shared", "scoped", "base", 1, 0]
+    assert "drive" not in vars(agent)
+
+
+def test_threads_in_the_middle_of_a_chain_do_not_disturb_each_other():
+    agent, ctx = Agent(), Context("A")
+    in_variation, release = threading.Event(), threading.Event()
+
+    def slow(self, speed, lane=0):
+        if speed == 1:
+            in_variation.set()
+            release.wait(5)
+        return ["A"] + proceed()
+
+    ctx.adapt(agent, Trait({"drive": slow}))
+    ctx.activate()
+    results = {}
+    thread = threading.Thread(target=lambda: results.setdefault("slow", agent.drive(1)))
+    thread.start()
+    in_variation.wait(5)
+    results["fast"] = [agent.drive(2) for _ in range(3)]
+    release.set()
+    thread.join(5)
+    ctx.deactivate()
+    assert results["slow"] == ["A", "base", 1, 0]
+    assert results["fast"] == [["A", "base", 2, 0]] * 3
+
+
+def test_with_block_is_isolated_per_asyncio_task():
+    agent, ctx = Agent(), Context("A")
+    ctx.adapt(agent, tagging("A"))
+
+    async def scoped(entered: asyncio.Event, done: asyncio.Event):
+        with ctx:
+            entered.set()
+            await done.wait()
+            return agent.drive(1)
+
+    async def other(entered: asyncio.Event, done: asyncio.Event):
+        await entered.wait()
+        result = agent.drive(1)
+        done.set()
+        return result
+
+    async def main():
+        entered, done = asyncio.Event(), asyncio.Event()
+        return await asyncio.gather(scoped(entered, done), other(entered, done))
+
+    inside, outside = asyncio.run(main())
+    assert inside == ["A", "base", 1, 0]
+    assert outside == ["base", 1, 0]
+
+
+def test_a_task_started_in_a_with_block_sees_it_only_while_the_block_is_open():
+    agent, ctx = Agent(), Context("A")
+    ctx.adapt(agent, tagging("A"))
+
+    async def child(block_closed: asyncio.Event):
+        during = agent.drive(1)
+        await block_closed.wait()
+        return during, agent.drive(1), ctx.is_active
+
+    async def main():
+        block_closed = asyncio.Event()
+        with ctx:
+            task = asyncio.create_task(child(block_closed))
+            await asyncio.sleep(0)
+        block_closed.set()
+        return await task
+
+    during, after, still_active = asyncio.run(main())
+    assert during == ["A", "base", 1, 0]
+    assert after == ["base", 1, 0]
+    assert not still_active
+    assert "drive" not in vars(agent)
