@@ -62,6 +62,46 @@ def _root(
 # online, demo. Each parses options and calls one library function.
 
 
+@app.command("record")
+def record_command(
+    sim: str = typer.Option(..., "--sim", metavar="SIM", help="The simulator: driving, warehouse, gymnasium:ID (discrete spaces, e.g. gymnasium:Taxi-v4) or package.module:Class."),
+    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Record this many ticks (decisions of the atomic agent)."),
+    episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Record this many episodes (episodic simulators only)."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the agent: the same seed gives the same trace, byte for byte."),
+    output: Path = typer.Option(..., "-o", "--output", metavar="FILE", help="The trace to write: .jsonl or .csv."),
+    config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults, e.g. 'speed_limit: 80' or 'packages: [[2, 3], [0, 4]]'."),
+    qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Also write the learned atomic Q-table (JSON), the baseline of 'autocop evaluate'."),
+    max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (for environments without a time limit)."),
+) -> None:
+    """Record a trace: train the atomic Q-learning agent in a simulator and log every tick.
+
+    The agent explores with epsilon 0.2 (alpha 0.1, gamma 0.6): the trace is its training run.
+    Give exactly one of --steps and --episodes. The trace's first line names the simulator, its
+    parameters and goal states, so later commands need no flags. Prints a summary of the
+    simulator's metrics. Nothing is written if the run fails or is interrupted.
+    """
+    from contextlib import nullcontext
+
+    from autocop_cli.record import record
+
+    total = steps if steps is not None else episodes
+    show = sys.stderr.isatty() and (total or 0) > 1
+    with typer.progressbar(length=total or 1, label="recording", file=sys.stderr) if show else nullcontext() as bar:
+        done = [0]
+
+        def progress(ticks: int, finished_episodes: int) -> None:
+            now = ticks if steps is not None else finished_episodes
+            bar.update(now - done[0])
+            done[0] = now
+
+        summary = record(
+            sim, output, steps=steps, episodes=episodes, seed=seed, config=config,
+            qtable_out=qtable_out, max_ticks=max_ticks, progress=progress if show else None,
+        )
+    for line in summary.lines():
+        typer.echo(line)
+
+
 @app.command("mine")
 def mine_command(
     trace: Path = typer.Argument(..., metavar="TRACE", help="The trace: a .jsonl or .csv file written by 'autocop record', or any delimited log with --mapping."),

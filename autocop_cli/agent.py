@@ -1,0 +1,294 @@
+"""Tabular Q-learning over atomic actions: the agent whose run is the trace, and the baseline.
+
+Q(s, a) <- Q(s, a) + alpha [r + gamma max_a' Q(s', a') - Q(s, a)] (no bootstrap when the episode
+terminated), epsilon-greedy: with probability epsilon a uniformly random action, otherwise the
+greedy one, ties broken at random. Every random number comes from one seeded ``RandomStream``,
+so a run is reproducible from its seed. Unvisited states have Q = 0 for every action.
+
+The Q-table file (``autocop/qtable@1``, docs/ARCHITECTURE.md) holds atomic values per state and,
+once ``learn`` has run, option values too.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.fileio import atomic_write_text, load_document
+from autocop_cli.sims.base import RandomStream, State
+
+__all__ = [
+    "AtomicAgent", "QParams", "QTable", "RandomStream", "TrainResult", "agent_stream",
+    "load_qtable", "save_qtable", "state_sort_key", "train_atomic",
+]
+
+QTABLE_SCHEMA = "autocop/qtable@1"
+
+
+@dataclass(frozen=True)
+class QParams:
+    """Learning parameters (the paper's defaults)."""
+
+    alpha: float = 0.1
+    gamma: float = 0.6
+    epsilon: float = 0.2  # while exploring (training; the recorded run)
+    epsilon_exploit: float = 0.001  # while exploiting (evaluation, the deployed policy)
+
+    def __post_init__(self) -> None:
+        for name, low_open in (("alpha", True), ("gamma", False), ("epsilon", False), ("epsilon_exploit", False)):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not (
+                (0.0 < value <= 1.0) if low_open else (0.0 <= value <= 1.0)
+            ):
+                interval = "(0, 1]" if low_open else "[0, 1]"
+                raise AutocopError(f"learning parameter '{name}': expected a number in {interval}, got {value!r}")
+
+
+def agent_stream(seed: int | None) -> RandomStream:
+    """The agent's random stream for a run seeded ``seed`` (independent of the simulator's,
+    which is seeded with ``seed`` itself)."""
+    return RandomStream(None if seed is None else (seed, 1))
+
+
+def state_sort_key(state: Sequence[Any]) -> tuple:
+    """A total order on states whose values mix booleans, integers and strings."""
+    return tuple((0, int(v), "") if isinstance(v, bool) else (1, v, "") if isinstance(v, int) else (2, 0, str(v)) for v in state)
+
+
+@dataclass
+class QTable:
+    """Q-values: ``atomic[state]`` is a list, one value per action (in ``actions`` order);
+    ``options[state]`` maps an option's action sequence to its value (written by ``learn``)."""
+
+    actions: list[str]
+    atomic: dict[State, list[float]] = field(default_factory=dict)
+    options: dict[State, dict[tuple[str, ...], float]] = field(default_factory=dict)
+    sim: dict[str, Any] | None = None
+    provenance: dict[str, Any] = field(default_factory=dict)
+
+    def row(self, state: State) -> list[float]:
+        """The atomic values of ``state`` (zeros for a state not seen yet, then kept)."""
+        values = self.atomic.get(state)
+        if values is None:
+            values = self.atomic[state] = [0.0] * len(self.actions)
+        return values
+
+
+class AtomicAgent:
+    """An epsilon-greedy tabular Q-learner over the actions of an environment."""
+
+    def __init__(
+        self,
+        actions: Sequence[str],
+        params: QParams = QParams(),
+        stream: RandomStream | None = None,
+        table: QTable | None = None,
+    ) -> None:
+        self.actions = list(actions)
+        self.params = params
+        self.stream = stream or RandomStream(None)
+        self.table = table or QTable(self.actions)
+        if self.table.actions != self.actions:
+            raise AutocopError(
+                f"Q-table actions {self.table.actions} do not match the environment's {self.actions}"
+            )
+
+    def act(self, state: State, explore: bool = True) -> int:
+        """An action index: random with probability epsilon (``epsilon_exploit`` when not
+        exploring), else greedy."""
+        epsilon = self.params.epsilon if explore else self.params.epsilon_exploit
+        if self.stream.random() < epsilon:
+            return self.stream.integers(len(self.actions))
+        return self.greedy(state)
+
+    def greedy(self, state: State) -> int:
+        """The best action in ``state``, a tie broken at random."""
+        values = self.table.row(state)
+        best = max(values)
+        if values.count(best) == 1:
+            return values.index(best)
+        ties = [i for i, v in enumerate(values) if v == best]
+        return ties[self.stream.integers(len(ties))]
+
+    def update(self, state: State, action: int, reward: float, next_state: State, terminated: bool) -> None:
+        values = self.table.row(state)
+        target = reward if terminated else reward + self.params.gamma * max(self.table.row(next_state))
+        values[action] += self.params.alpha * (target - values[action])
+
+
+@dataclass
+class TrainResult:
+    agent: AtomicAgent
+    ticks: int
+    episodes: int  # episodes ended (terminated or truncated); 0 for a continuing task
+    metrics: dict[str, float]
+
+
+# on_tick(t, episode, state, action, reward, next_state, terminated, info)
+TickCallback = Callable[[int, int, State, int, float, State, bool, Mapping], None]
+
+
+def train_atomic(
+    env: Any,
+    *,
+    steps: int | None = None,
+    episodes: int | None = None,
+    params: QParams = QParams(),
+    seed: int | None = 0,
+    max_ticks: int | None = None,
+    agent: AtomicAgent | None = None,
+    on_tick: TickCallback | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> TrainResult:
+    """Train an ``AtomicAgent`` (epsilon = ``params.epsilon`` throughout) for ``steps`` ticks or
+    ``episodes`` episodes, from ``env.reset(seed=seed)``.
+
+    ``on_tick`` sees every transition, in order; ``progress(ticks, episodes)`` is told the totals
+    done so far every few thousand ticks and at the end. ``max_ticks`` truncates the episodes of an episodic
+    environment after that many ticks. For a continuing task (``env.episodic`` false) only
+    ``steps`` makes sense.
+    """
+    if (steps is None) == (episodes is None):
+        raise AutocopError("give either a number of steps or a number of episodes")
+    for name, value in (("steps", steps), ("episodes", episodes), ("max_ticks", max_ticks)):
+        if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
+            raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
+    if not env.episodic and (episodes is not None or max_ticks is not None):
+        raise AutocopError(
+            f"{env.spec} is a continuing task (it has no episodes): give a number of steps, without max_ticks"
+        )
+    agent = agent or AtomicAgent(env.actions, params, agent_stream(seed))
+    # The agent's rules (act, greedy, update) inlined: this loop runs hundreds of thousands of
+    # ticks a second, and a method call per rule would cost a third of that.
+    row = agent.table.row
+    table = agent.table.atomic
+    random = agent.stream.random
+    n_actions = len(agent.actions)
+    alpha = agent.params.alpha
+    gamma = agent.params.gamma
+    epsilon = agent.params.epsilon
+    step = env.step
+    cap = max_ticks or 0
+    limit = steps if steps is not None else -1
+    target_episodes = episodes if episodes is not None else -1
+
+    state, _ = env.reset(seed=seed)
+    values = row(state)
+    t = episode = episode_ticks = 0
+    reported = 0
+    while t != limit:
+        if random() < epsilon:
+            action = int(random() * n_actions)
+        else:
+            best = max(values)
+            if values.count(best) == 1:
+                action = values.index(best)
+            else:
+                ties = [i for i, v in enumerate(values) if v == best]
+                action = ties[int(random() * len(ties))]
+        next_state, reward, terminated, truncated, info = step(action)
+        next_values = table.get(next_state)
+        if next_values is None:
+            next_values = row(next_state)
+        if terminated:
+            values[action] += alpha * (reward - values[action])
+        else:
+            values[action] += alpha * (reward + gamma * max(next_values) - values[action])
+        if on_tick is not None:
+            on_tick(t, episode, state, action, reward, next_state, terminated, info)
+        t += 1
+        if progress is not None and t - reported >= 4096:
+            progress(t, episode)
+            reported = t
+        episode_ticks += 1
+        if terminated or truncated or episode_ticks == cap:
+            episode += 1
+            episode_ticks = 0
+            if episode == target_episodes:
+                break
+            state, _ = env.reset()
+            values = row(state)
+        else:
+            state = next_state
+            values = next_values
+    if progress is not None:
+        progress(t, episode)
+    return TrainResult(agent, t, episode if env.episodic else 0, env.metrics)
+
+
+# ---- the Q-table file ---------------------------------------------------------------------------
+
+
+def save_qtable(
+    path: str | os.PathLike[str],
+    table: QTable,
+    *,
+    sim: Mapping[str, Any] | None = None,
+    provenance: Mapping[str, Any] | None = None,
+) -> None:
+    """Write ``table`` as ``autocop/qtable@1`` JSON, one state a line, states sorted."""
+    head = {
+        "schema": QTABLE_SCHEMA,
+        "provenance": dict(provenance if provenance is not None else table.provenance),
+        "sim": dict(sim) if sim is not None else table.sim,
+        "actions": list(table.actions),
+    }
+    states = sorted(set(table.atomic) | set(table.options), key=state_sort_key)
+    lines = []
+    for state in states:
+        atomic = table.atomic.get(state) or [0.0] * len(table.actions)
+        options = [
+            {"actions": list(actions), "q": float(q)}
+            for actions, q in sorted(table.options.get(state, {}).items())
+        ]
+        entry = {"state": list(state), "atomic": [float(v) for v in atomic], "options": options}
+        lines.append(json.dumps(entry, separators=(",", ":"), ensure_ascii=False))
+    text = json.dumps(head, separators=(",", ":"), ensure_ascii=False)[:-1]
+    text += ',"states":[\n' + ",\n".join(lines) + ("\n" if lines else "") + "]}\n"
+    atomic_write_text(path, text)
+
+
+def load_qtable(path: str | os.PathLike[str]) -> QTable:
+    """Read a Q-table file; a malformed one raises ``InputError`` naming the field."""
+    where = str(path)
+    document = load_document(path, "autocop/qtable")
+    actions = document.get("actions")
+    if not isinstance(actions, list) or not actions or not all(isinstance(a, str) for a in actions):
+        raise InputError(where, "a non-empty list of action names", field="actions", got=actions)
+    sim = document.get("sim")
+    if sim is not None and not isinstance(sim, dict):
+        raise InputError(where, "a mapping {sim, params} or null", field="sim", got=sim)
+    entries = document.get("states")
+    if not isinstance(entries, list):
+        raise InputError(where, "a list of states", field="states", got=entries)
+    table = QTable(list(actions), sim=sim, provenance=document.get("provenance") or {})
+    for i, entry in enumerate(entries):
+        name = f"states[{i}]"
+        if not isinstance(entry, dict):
+            raise InputError(where, "a mapping {state, atomic, options}", field=name, got=entry)
+        state = entry.get("state")
+        if not isinstance(state, list) or not state or not all(isinstance(v, (int, str)) for v in state):
+            raise InputError(where, "a list of ints, booleans or strings", field=f"{name}.state", got=state)
+        atomic = entry.get("atomic")
+        if not isinstance(atomic, list) or len(atomic) != len(actions) or not all(_is_number(v) for v in atomic):
+            raise InputError(where, f"a list of {len(actions)} numbers", field=f"{name}.atomic", got=atomic)
+        key = tuple(state)
+        table.atomic[key] = [float(v) for v in atomic]
+        options = entry.get("options", [])
+        if not isinstance(options, list):
+            raise InputError(where, "a list of {actions, q}", field=f"{name}.options", got=options)
+        for j, option in enumerate(options):
+            sequence = option.get("actions") if isinstance(option, dict) else None
+            q = option.get("q") if isinstance(option, dict) else None
+            if not isinstance(sequence, list) or not sequence or not all(isinstance(a, str) for a in sequence) or not _is_number(q):
+                raise InputError(where, "{actions: [names...], q: number}", field=f"{name}.options[{j}]", got=option)
+            table.options.setdefault(key, {})[tuple(sequence)] = float(q)
+    return table
+
+
+def _is_number(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)

@@ -1,0 +1,270 @@
+"""The environment protocol every simulator implements, and the checking of simulator parameters.
+
+An environment follows Gymnasium's signatures, so that a Gymnasium environment plugs in
+unchanged, plus what Auto-COP needs on top: named actions, states as tuples, a goal (states and
+goal events) and per-tick metrics.
+
+``step`` is the hot loop of recording and of learning. Its ``info`` is a shared, read-only
+mapping (``types.MappingProxyType``): the same empty one whenever no goal event fires, one per
+event otherwise. Never mutate it; copy it (``dict(info)``) to keep or extend it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import types
+import typing
+from collections.abc import Mapping
+from typing import Any, Protocol, runtime_checkable
+
+import yaml
+
+from autocop_cli.errors import AutocopError, InputError
+
+State = tuple[int | bool | str, ...]
+
+NO_INFO: Mapping[str, Any] = types.MappingProxyType({})
+"""The ``info`` of every tick on which nothing fires (shared: do not mutate)."""
+
+
+def event_info(event: str) -> Mapping[str, Any]:
+    """The shared, read-only ``info`` of a tick on which the goal event ``event`` fires."""
+    return types.MappingProxyType({"goal_event": event})
+
+
+@runtime_checkable
+class Environment(Protocol):
+    spec: str
+    actions: list[str]
+    episodic: bool
+
+    @property
+    def metrics(self) -> dict[str, float]: ...
+
+    def reset(self, seed: int | None = None, state: State | None = None) -> tuple[State, Mapping]: ...
+
+    def step(self, action: int | str) -> tuple[State, float, bool, bool, Mapping]: ...
+
+    def is_goal(self, state: State) -> bool: ...
+
+    def goal_event(self, state: State, action: str, next_state: State) -> str | None: ...
+
+    def goal_states(self) -> list[State]: ...
+
+    def describe(self) -> dict[str, Any]: ...
+
+
+def action_index(actions: list[str], action: int | str) -> int:
+    """The index of ``action`` (a name or an index) in ``actions``; an unknown one is an error."""
+    if isinstance(action, str):
+        try:
+            return actions.index(action)
+        except ValueError:
+            raise AutocopError(
+                f"unknown action '{action}': expected one of {', '.join(actions)}"
+            ) from None
+    if isinstance(action, bool) or not 0 <= int(action) < len(actions):
+        raise AutocopError(f"action index {action!r} out of range: expected 0..{len(actions) - 1}")
+    return int(action)
+
+
+# ---- parameters -----------------------------------------------------------------------------
+# A simulator's parameters are a frozen dataclass. Each field's metadata may carry ``doc`` (what
+# it means), ``expected`` (the error text for a bad value) and ``valid`` (a predicate on the
+# converted value); the dataclass may add a ``check()`` for rules that span several fields, which
+# returns ``(field, expected, got)`` for the first rule broken, or None.
+
+
+def load_params(cls: type, source: str | os.PathLike[str] | Mapping[str, Any] | None, base: Any = None) -> Any:
+    """The parameters of ``cls`` (a simulator class with a ``Params`` dataclass, or that dataclass)
+    from a YAML file or a mapping, on top of ``base`` (default: the defaults).
+
+    An unknown key, a value of the wrong type or out of range raises one ``AutocopError`` (an
+    ``InputError`` naming the file, line and field when it comes from a file).
+    """
+    params_cls = getattr(cls, "Params", cls)
+    where, values, lines = _read_source(source)
+    fields = {f.name: f for f in dataclasses.fields(params_cls)}
+    hints = typing.get_type_hints(params_cls)
+    current = base if base is not None else params_cls()
+    changes: dict[str, Any] = {}
+    for key, value in values.items():
+        line = lines.get(key)
+        spec = fields.get(key)
+        if spec is None:
+            raise InputError(where, f"a known parameter ({', '.join(fields)})", line=line, field=str(key))
+        expected = spec.metadata.get("expected", _describe_type(hints[key]))
+        try:
+            converted = _convert(value, hints[key])
+        except ValueError:
+            raise InputError(where, expected, line=line, field=key, got=value) from None
+        valid = spec.metadata.get("valid")
+        if valid is not None and not valid(converted):
+            raise InputError(where, expected, line=line, field=key, got=value)
+        changes[key] = converted
+    result = dataclasses.replace(current, **changes)
+    check = getattr(result, "check", None)
+    problem = check() if check is not None else None
+    if problem is not None:
+        key, expected, got = problem
+        raise InputError(where, expected, line=lines.get(key), field=key, got=got)
+    return result
+
+
+def params_document(params: Any) -> dict[str, Any]:
+    """Parameters as plain YAML/JSON values (tuples become lists), in field order."""
+    return {f.name: _plain(getattr(params, f.name)) for f in dataclasses.fields(params)}
+
+
+def _plain(value: Any) -> Any:
+    if isinstance(value, (tuple, list)):
+        return [_plain(v) for v in value]
+    return value
+
+
+def _read_source(source: Any) -> tuple[str, Mapping[str, Any], dict[str, int]]:
+    if source is None:
+        return "parameters", {}, {}
+    if isinstance(source, Mapping):
+        return "parameters", source, {}
+    path = str(source)
+    try:
+        with open(path, encoding="utf-8") as handle:
+            text = handle.read()
+    except FileNotFoundError:
+        raise AutocopError(f"{path}: no such file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise AutocopError(f"{path}: cannot read the file: {exc}") from None
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        values = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line = None if mark is None else mark.line + 1
+        raise InputError(path, "valid YAML", line=line, got=str(exc).splitlines()[0]) from None
+    if values is None:
+        return path, {}, {}
+    if not isinstance(values, dict):
+        raise InputError(path, "a mapping of parameter names to values", line=1, got=type(values).__name__)
+    lines = {k.value: k.start_mark.line + 1 for k, _ in node.value} if isinstance(node, yaml.MappingNode) else {}
+    return path, values, lines
+
+
+def _convert(value: Any, hint: Any) -> Any:
+    """``value`` as the type ``hint`` (int, float, bool, str, tuples, lists, unions, Literal)."""
+    origin = typing.get_origin(hint)
+    args = typing.get_args(hint)
+    if origin in (types.UnionType, typing.Union):
+        for option in args:
+            try:
+                return _convert(value, option)
+            except ValueError:
+                continue
+        raise ValueError
+    if origin is typing.Literal:
+        if value in args and type(value) in {type(a) for a in args}:
+            return value
+        raise ValueError
+    if origin is tuple:
+        if not isinstance(value, (list, tuple)):
+            raise ValueError
+        if len(args) == 2 and args[1] is Ellipsis:
+            return tuple(_convert(v, args[0]) for v in value)
+        if len(value) != len(args):
+            raise ValueError
+        return tuple(_convert(v, a) for v, a in zip(value, args))
+    if hint is bool:
+        if isinstance(value, bool):
+            return value
+        raise ValueError
+    if hint is int:
+        if isinstance(value, int) and not isinstance(value, bool):
+            return value
+        raise ValueError
+    if hint is float:
+        if isinstance(value, (int, float)) and not isinstance(value, bool) and value - value == 0:
+            return float(value)
+        raise ValueError
+    if hint is str:
+        if isinstance(value, str):
+            return value
+        raise ValueError
+    raise TypeError(f"unsupported parameter type {hint!r}")
+
+
+def _describe_type(hint: Any) -> str:
+    origin = typing.get_origin(hint)
+    args = typing.get_args(hint)
+    if origin in (types.UnionType, typing.Union):
+        return " or ".join(_describe_type(a) for a in args)
+    if origin is typing.Literal:
+        return " or ".join(repr(a) for a in args)
+    if origin is tuple:
+        if len(args) == 2 and args[1] is Ellipsis:
+            return f"a list of ({_describe_type(args[0])})"
+        return f"a list of {len(args)} {_describe_type(args[0])}s" if len(set(args)) == 1 else "a list"
+    return {bool: "true or false", int: "an integer", float: "a number", str: "a string"}.get(hint, str(hint))
+
+
+class ScheduledChanges:
+    """Parameter changes at given ticks (the non-stationary scenario of the online loop).
+
+    Ticks count from the last ``reset(seed=...)``; a change at tick N applies before tick N runs
+    (the N+1-th ``step`` after the seeded reset). A seeded reset restores the original parameters
+    and re-arms every change, so that a run is reproducible from its seed.
+    """
+
+    def __init__(self) -> None:
+        self.changes: list[tuple[int, str, Any]] = []
+        self._pending: list[tuple[int, str, Any]] = []
+        self.next_tick: int = -1  # the tick of the next pending change, -1 when none
+
+    def add(self, tick: int, param: str, value: Any) -> None:
+        if isinstance(tick, bool) or not isinstance(tick, int) or tick < 0:
+            raise AutocopError(f"scheduled change of '{param}': expected a tick >= 0, got {tick!r}")
+        self.changes.append((tick, param, value))
+        self.changes.sort(key=lambda change: change[0])
+        self.rearm()
+
+    def rearm(self) -> None:
+        self._pending = list(self.changes)
+        self.next_tick = self._pending[0][0] if self._pending else -1
+
+    def due(self, tick: int) -> dict[str, Any]:
+        """The changes that apply at ``tick`` (removed from the pending ones)."""
+        due: dict[str, Any] = {}
+        while self._pending and self._pending[0][0] <= tick:
+            _, param, value = self._pending.pop(0)
+            due[param] = value
+        self.next_tick = self._pending[0][0] if self._pending else -1
+        return due
+
+    def document(self) -> list[dict[str, Any]]:
+        return [{"tick": t, "param": p, "value": _plain(v)} for t, p, v in self.changes]
+
+
+class RandomStream:
+    """Uniform random numbers from ``numpy.random.default_rng(seed)``, drawn in chunks.
+
+    A hot loop needs one number at a time; asking numpy for each costs about a microsecond, so
+    the numbers are drawn 4096 at a time and handed out one by one. ``random()`` is in [0, 1);
+    ``integers(n)`` is in [0, n) (from the same stream: ``int(random() * n)``). The sequence
+    depends only on the seed.
+    """
+
+    __slots__ = ("random",)
+
+    def __init__(self, seed: int | list[int] | tuple[int, ...] | None, chunk: int = 4096) -> None:
+        import numpy
+
+        rng = numpy.random.default_rng(list(seed) if isinstance(seed, tuple) else seed)
+
+        def numbers() -> typing.Iterator[float]:
+            while True:
+                yield from rng.random(chunk).tolist()
+
+        self.random: typing.Callable[[], float] = numbers().__next__
+
+    def integers(self, n: int) -> int:
+        return int(self.random() * n)

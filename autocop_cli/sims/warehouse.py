@@ -1,0 +1,262 @@
+"""The warehouse delivery robot (``warehouse``): an episodic task inspired by Taxi-v3 (SPEC §3.2).
+
+The robot fetches a package on an n × n grid and delivers it to the front desk.
+
+## State ``(x, y, available)``: n × n × 2 states (50 by default)
+
+| variable    | values                                                              |
+|-------------|---------------------------------------------------------------------|
+| `x`         | row, 0 (north) .. n − 1                                             |
+| `y`         | column, 0 (west) .. n − 1                                           |
+| `available` | true while the robot carries nothing (free for a pickup)            |
+
+The paper's ``[2,3,false]`` is "at (2, 3) carrying a package".
+
+## Actions (in index order)
+
+| index | name      | effect                                                     |
+|-------|-----------|------------------------------------------------------------|
+| 0     | `north`   | x − 1                                                      |
+| 1     | `south`   | x + 1                                                      |
+| 2     | `east`    | y + 1                                                      |
+| 3     | `west`    | y − 1                                                      |
+| 4     | `pickup`  | take the package, if free and at the package               |
+| 5     | `dropoff` | hand the package over, if carrying and at the desk         |
+
+A move into the boundary or into a wall cell leaves the robot in place.
+
+## Rewards
+
+| event                                     | reward |
+|-------------------------------------------|--------|
+| correct dropoff (at the desk, carrying)   | +20, the episode terminates |
+| correct pickup (at the package, free)     | +10    |
+| wrong pickup or wrong dropoff             | −10    |
+| any other action                          | −1     |
+
+## Episodes
+
+Defaults are the paper's example: a 5 × 5 grid, start (0, 0), package (2, 3), desk (4, 1), no
+walls. Several package positions may be given: one is drawn per episode. ``start: random``
+draws a free (non-wall) cell per episode. An episode terminates with the delivery and is
+truncated after ``max_ticks`` (200) ticks. The goal events are ``pickup`` and ``dropoff`` (a
+correct one each), reported in ``info["goal_event"]``.
+
+## Metrics (per tick, since the last ``reset(seed=...)``)
+
+``episodes`` (ended: delivered or truncated), ``deliveries``, ``truncated``, ``pickups``,
+``wrong_pickups``, ``wrong_dropoffs``, ``ticks``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+from autocop_cli.errors import AutocopError
+from autocop_cli.sims.base import (
+    NO_INFO,
+    RandomStream,
+    State,
+    action_index,
+    event_info,
+    params_document,
+)
+
+ACTIONS = ["north", "south", "east", "west", "pickup", "dropoff"]
+_MOVES = ((-1, 0), (1, 0), (0, 1), (0, -1))
+PICKUP_INFO = event_info("pickup")
+DROPOFF_INFO = event_info("dropoff")
+
+Cell = tuple[int, int]
+
+
+def _param(default: Any, doc: str, expected: str | None = None, valid: Any = None) -> Any:
+    metadata: dict[str, Any] = {"doc": doc}
+    if expected is not None:
+        metadata["expected"] = expected
+    if valid is not None:
+        metadata["valid"] = valid
+    return field(default=default, metadata=metadata)
+
+
+@dataclass(frozen=True)
+class WarehouseParams:
+    size: int = _param(5, "the grid is size × size", "an integer in [2, 100]", lambda v: 2 <= v <= 100)
+    start: Cell | Literal["random"] = _param((0, 0), "start cell [x, y], or random (a free cell per episode)", "a cell [x, y] or 'random'")
+    packages: tuple[Cell, ...] = _param(((2, 3),), "package cells [[x, y], ...]: one is drawn per episode", "a non-empty list of cells [x, y]", lambda v: len(v) > 0)
+    desk: Cell = _param((4, 1), "the front desk cell [x, y]", "a cell [x, y]")
+    walls: tuple[Cell, ...] = _param((), "wall cells [[x, y], ...] the robot cannot enter", "a list of cells [x, y]")
+    max_ticks: int = _param(200, "ticks after which an episode is truncated", "an integer >= 1", lambda v: v >= 1)
+    reward_delivery: float = _param(20.0, "reward of a correct dropoff")
+    reward_pickup: float = _param(10.0, "reward of a correct pickup")
+    reward_wrong: float = _param(-10.0, "reward of a wrong pickup or dropoff")
+    reward_step: float = _param(-1.0, "reward of any other action")
+
+    def check(self) -> tuple[str, str, Any] | None:
+        inside = f"cells inside the {self.size} × {self.size} grid"
+        for cell in self.walls:
+            if not self._inside(cell):
+                return "walls", inside, cell
+        free = f"{inside}, not on a wall"
+        cells = [("desk", self.desk)] + [("packages", c) for c in self.packages]
+        if self.start != "random":
+            cells.append(("start", self.start))
+        for name, cell in cells:
+            if not self._inside(cell) or cell in self.walls:
+                return name, free, list(cell)
+        return None
+
+    def _inside(self, cell: Cell) -> bool:
+        return 0 <= cell[0] < self.size and 0 <= cell[1] < self.size
+
+
+class WarehouseEnv:
+    """The delivery robot; ``WarehouseEnv(params)`` or ``sims.make("warehouse", ...)``."""
+
+    Params = WarehouseParams
+    spec = "warehouse"
+    actions = ACTIONS
+    episodic = True
+
+    def __init__(self, params: WarehouseParams | None = None) -> None:
+        self.params = p = params or WarehouseParams()
+        n = p.size
+        walls = {x * n + y for x, y in p.walls}
+        self._free_cells = [c for c in range(n * n) if c not in walls]
+        # _moves[cell][action]: the cell a move leads to (itself at the boundary or a wall).
+        self._moves = []
+        for cell in range(n * n):
+            x, y = divmod(cell, n)
+            row = []
+            for dx, dy in _MOVES:
+                nx, ny = x + dx, y + dy
+                inside = 0 <= nx < n and 0 <= ny < n and nx * n + ny not in walls
+                row.append(nx * n + ny if inside else cell)
+            self._moves.append(row)
+        # _states[cell * 2 + carrying]: the state tuple (x, y, available).
+        self._states = [(c // n, c % n, not carrying) for c in range(n * n) for carrying in (False, True)]
+        self._package_cells = [x * n + y for x, y in p.packages]
+        self._desk = p.desk[0] * n + p.desk[1]
+        self._max_ticks = p.max_ticks
+        self._reward_delivery = p.reward_delivery
+        self._reward_pickup = p.reward_pickup
+        self._reward_wrong = p.reward_wrong
+        self._reward_step = p.reward_step
+        self._stream = RandomStream(None)
+        self._zero_metrics()
+        self._begin(None)
+
+    # ---- the protocol ------------------------------------------------------------------------
+
+    def reset(self, seed: int | None = None, state: State | None = None) -> tuple[State, Mapping]:
+        """Start an episode: a package is drawn (when there are several), then the start cell
+        (``start: random``). ``state=(x, y, available)`` starts there instead; with
+        ``available`` false the robot already carries the drawn package. ``reset(seed=S)`` also
+        restarts the random stream and the metrics."""
+        if seed is not None:
+            self._stream = RandomStream(seed)
+            self._zero_metrics()
+        self._begin(None if state is None else self._check_state(state))
+        return self._states[self._cell * 2 + self._carrying], NO_INFO
+
+    def step(self, action: int | str) -> tuple[State, float, bool, bool, Mapping]:
+        if action.__class__ is not int:
+            action = action_index(self.actions, action)
+        cell = self._cell
+        carrying = self._carrying
+        terminated = False
+        info = NO_INFO
+        if action < 4:
+            cell = self._moves[cell][action]
+            reward = self._reward_step
+        elif action == 4:
+            if not carrying and cell == self._package:
+                carrying = True
+                reward = self._reward_pickup
+                info = PICKUP_INFO
+                self._pickups += 1
+            else:
+                reward = self._reward_wrong
+                self._wrong_pickups += 1
+        else:
+            if carrying and cell == self._desk:
+                carrying = False
+                self._package = -1  # delivered
+                reward = self._reward_delivery
+                terminated = True
+                info = DROPOFF_INFO
+                self._deliveries += 1
+            else:
+                reward = self._reward_wrong
+                self._wrong_dropoffs += 1
+        self._cell = cell
+        self._carrying = carrying
+        self._ticks += 1
+        ticks = self._episode_ticks = self._episode_ticks + 1
+        truncated = not terminated and ticks >= self._max_ticks
+        if terminated or truncated:
+            self._episodes += 1
+            self._truncated += truncated
+        return self._states[cell * 2 + carrying], reward, terminated, truncated, info
+
+    def is_goal(self, state: State) -> bool:
+        """No state is a goal in itself: the goals are the pickup and dropoff events."""
+        return False
+
+    def goal_event(self, state: State, action: str, next_state: State) -> str | None:
+        """``pickup`` or ``dropoff`` for a correct one: the only transitions that change
+        ``available`` (free -> carrying, carrying -> free)."""
+        if action == "pickup" and state[2] and not next_state[2]:
+            return "pickup"
+        if action == "dropoff" and not state[2] and next_state[2]:
+            return "dropoff"
+        return None
+
+    def goal_states(self) -> list[State]:
+        return []
+
+    @property
+    def metrics(self) -> dict[str, float]:
+        return {
+            "episodes": self._episodes, "deliveries": self._deliveries, "truncated": self._truncated,
+            "pickups": self._pickups, "wrong_pickups": self._wrong_pickups,
+            "wrong_dropoffs": self._wrong_dropoffs, "ticks": self._ticks,
+        }
+
+    def describe(self) -> dict[str, Any]:
+        return {"sim": self.spec, "params": params_document(self.params)}
+
+    # ---- internals ---------------------------------------------------------------------------
+
+    def _zero_metrics(self) -> None:
+        self._episodes = self._deliveries = self._truncated = 0
+        self._pickups = self._wrong_pickups = self._wrong_dropoffs = self._ticks = 0
+
+    def _begin(self, placed: tuple[int, bool] | None) -> None:
+        packages = self._package_cells
+        self._package = packages[self._stream.integers(len(packages))] if len(packages) > 1 else packages[0]
+        if placed is not None:
+            self._cell, self._carrying = placed
+        elif self.params.start == "random":
+            self._cell = self._free_cells[self._stream.integers(len(self._free_cells))]
+            self._carrying = False
+        else:
+            self._cell = self.params.start[0] * self.params.size + self.params.start[1]
+            self._carrying = False
+        self._episode_ticks = 0
+
+    def _check_state(self, state: State) -> tuple[int, bool]:
+        n = self.params.size
+        try:
+            x, y, available = state
+        except (TypeError, ValueError):
+            raise AutocopError(f"warehouse state {state!r}: expected (x, y, available)") from None
+        cell = x * n + y if isinstance(x, int) and isinstance(y, int) and 0 <= x < n and 0 <= y < n else -1
+        if not isinstance(available, bool) or cell not in self._free_cells:
+            raise AutocopError(
+                f"warehouse state {state!r}: expected a free cell of the {n} × {n} grid and "
+                "available true or false"
+            )
+        return cell, not available
