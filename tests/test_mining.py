@@ -1,0 +1,318 @@
+"""Option mining: the extraction rule (SPEC §5), batch independence, options.yaml, the command."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.mining import (
+    Goal, IncrementalMiner, MineParams, Option, OptionSet, mine, mine_trace, read_options,
+    write_options,
+)
+from autocop_cli.traces import TraceHeader, TraceRow, TraceWriter
+
+GOAL = Goal(frozenset({(60, 0, 4)}))
+
+
+def rows_of(*steps, episode=0, start_t=0):
+    """Rows from (state, action, reward, next_state[, done[, event]]) steps."""
+    rows = []
+    for t, step in enumerate(steps, start_t):
+        state, action, reward, next_state, *rest = step
+        done = rest[0] if rest else False
+        event = rest[1] if len(rest) > 1 else None
+        rows.append(TraceRow(t, episode, state, action, float(reward), next_state, done, event=event))
+    return rows
+
+
+def options_by_state(option_set):
+    return {s.state: [(o.actions, o.count) for o in s.options] for s in option_set.states}
+
+
+OVERTAKE = rows_of(
+    ((60, 0, 4), "straight", 8, (60, 0, 2)),
+    ((60, 0, 2), "straight", 0, (60, 0, 1)),
+    ((60, 0, 1), "steer_left", -5, (60, 1, 4)),
+    ((60, 1, 4), "steer_right", 8, (60, 0, 4)),
+    ((60, 0, 4), "straight", 8, (60, 0, 4)),
+)
+
+
+def test_every_non_goal_row_starts_a_candidate_that_ends_at_the_goal():
+    result = mine([OVERTAKE], GOAL)
+    assert options_by_state(result) == {
+        (60, 0, 2): [(("straight", "steer_left", "steer_right"), 1)],
+        (60, 0, 1): [(("steer_left", "steer_right"), 1)],
+    }
+    # (60,1,4) -> [steer_right] has one action: below min_len 2. Goal states start nothing.
+    by_state = {s.state: s.options[0] for s in result.states}
+    assert by_state[(60, 0, 1)].mean_return == pytest.approx(-5 + 0.6 * 8)
+    assert by_state[(60, 0, 2)].mean_return == pytest.approx(0 + 0.6 * -5 + 0.36 * 8)
+
+
+def test_identical_sequences_are_counted_and_sorted_by_count_then_actions():
+    rows = []
+    for k in range(3):
+        rows += rows_of(
+            ((60, 0, 1), "steer_left", -5, (60, 1, 4)),
+            ((60, 1, 4), "steer_right", 8, (60, 0, 4)),
+            start_t=len(rows),
+        )
+    rows += rows_of(
+        ((60, 0, 1), "steer_left", -5, (60, 1, 4)),
+        ((60, 1, 4), "speed_up", -5, (70, 1, 4)),
+        ((70, 1, 4), "slow_down", -5, (60, 1, 4)),
+        ((60, 1, 4), "steer_right", 8, (60, 0, 4)),
+        ((60, 0, 1), "a_first", 0, (60, 0, 2)),
+        ((60, 0, 2), "x", 0, (60, 0, 4)),
+        start_t=len(rows),
+    )
+    got = options_by_state(mine([rows], GOAL))
+    assert got[(60, 0, 1)] == [
+        (("steer_left", "steer_right"), 3),
+        (("a_first", "x"), 1),
+        (("steer_left", "speed_up", "slow_down", "steer_right"), 1),
+    ]
+    assert mine([rows], GOAL, MineParams(min_count=2)).states[0].options == (
+        Option(("steer_left", "steer_right"), 3, pytest.approx(-5 + 0.6 * 8)),
+    )
+
+
+def test_sequences_longer_than_max_len_are_not_options():
+    loop = [((1,), "a", -1, (2,)), ((2,), "b", -1, (1,))] * 3 + [((1,), "c", 1, (9,))]
+    rows = rows_of(*loop)
+    goal = Goal(frozenset({(9,)}))
+    lengths = {len(o.actions) for s in mine([rows], goal, MineParams(max_len=4)).states for o in s.options}
+    assert lengths == {2, 3, 4}
+    lengths = {len(o.actions) for s in mine([rows], goal, MineParams(max_len=10)).states for o in s.options}
+    assert lengths == {2, 3, 4, 5, 6, 7}
+
+
+def test_no_sequence_crosses_an_episode_boundary_or_a_gap():
+    truncated = rows_of(((1,), "a", 0, (2,)), ((2,), "b", 0, (3,)), episode=0)
+    following = rows_of(((3,), "c", 0, (2,)), ((2,), "d", 0, (9,)), episode=1, start_t=2)
+    goal = Goal(frozenset({(9,)}))
+    assert options_by_state(mine([truncated + following], goal)) == {(3,): [(("c", "d"), 1)]}
+    gap = rows_of(((1,), "a", 0, (2,)), ((5,), "b", 0, (3,)), ((3,), "c", 0, (9,)))
+    assert options_by_state(mine([gap], goal)) == {(5,): [(("b", "c"), 1)]}
+
+
+def test_done_and_goal_events_end_a_candidate():
+    rows = rows_of(
+        ((0, 0, True), "east", -1, (0, 1, True)),
+        ((0, 1, True), "pickup", 10, (0, 1, False), False, "pickup"),
+        ((0, 1, False), "south", -1, (1, 1, False)),
+        ((1, 1, False), "dropoff", 20, (1, 1, False), True),
+    )
+    got = options_by_state(mine([rows], Goal(frozenset())))
+    assert got == {(0, 0, True): [(("east", "pickup"), 1)], (0, 1, False): [(("south", "dropoff"), 1)]}
+    plain = [TraceRow(r.t, r.episode, r.state, r.action, r.reward, r.next_state, r.done) for r in rows]
+
+    def pickup_event(state, action, next_state):
+        return "pickup" if action == "pickup" else None
+
+    assert options_by_state(mine([plain], Goal(frozenset(), pickup_event))) == got
+
+
+def test_adaptation_tokens_are_kept_and_self_references_dropped():
+    rows = rows_of(
+        ((60, 0, 2), "straight", 0, (60, 0, 1)),
+        ((60, 0, 1), "Context_60_0_1", 3, (60, 0, 4)),
+        ((60, 0, 4), "speed_up", -6, (70, 0, 4)),
+        ((70, 0, 4), "steer_left", -5, (70, 1, 4)),
+        ((70, 1, 4), "Context_70_0_4", 0, (60, 0, 4)),
+    )
+    got = options_by_state(mine([rows], GOAL))
+    assert got[(60, 0, 2)] == [(("straight", "Context_60_0_1"), 1)]
+    # From (70,0,4) the sequence would execute its own adaptation Context_70_0_4: a cycle.
+    assert (70, 0, 4) not in got
+
+
+def test_params_are_checked():
+    with pytest.raises(AutocopError, match="max_len"):
+        MineParams(max_len=0)
+    with pytest.raises(AutocopError, match="min_len 5 is above max_len 3"):
+        MineParams(max_len=3, min_len=5)
+    with pytest.raises(AutocopError, match="gamma"):
+        MineParams(gamma=1.5)
+
+
+# ---- batch independence and the reference rule ------------------------------------------------
+
+
+def reference_mine(rows, goal_states, params):
+    """SPEC §5 read literally: for each row, scan forward; no incremental state at all."""
+    found = defaultdict(lambda: [0, 0.0])
+    for i, start in enumerate(rows):
+        if start.state in goal_states:
+            continue
+        for j in range(i, min(i + params.max_len, len(rows))):
+            row = rows[j]
+            if j > i:
+                before = rows[j - 1]
+                if row.episode != before.episode or row.state != before.next_state:
+                    break
+            if row.next_state in goal_states or row.event is not None or row.done:
+                actions = tuple(r.action for r in rows[i : j + 1])
+                if len(actions) >= params.min_len:
+                    entry = found[(start.state, actions)]
+                    entry[0] += 1
+                    entry[1] += sum(params.gamma**k * r.reward for k, r in enumerate(rows[i : j + 1]))
+                break
+    return {key: (count, total / count) for key, (count, total) in found.items() if count >= params.min_count}
+
+
+@st.composite
+def random_traces(draw):
+    n = draw(st.integers(0, 120))
+    rows, state, episode = [], draw(st.integers(0, 4)), 0
+    for t in range(n):
+        if draw(st.integers(0, 9)) == 0:
+            episode += 1
+        if draw(st.integers(0, 14)) == 0:
+            state = draw(st.integers(0, 4))  # a gap
+        next_state = draw(st.integers(0, 4))
+        rows.append(TraceRow(
+            t, episode, (state,), draw(st.sampled_from(["a", "b", "Context_1"])),
+            float(draw(st.integers(-3, 3))), (next_state,), draw(st.integers(0, 19)) == 0,
+            event=draw(st.sampled_from([None] * 15 + ["e"])),
+        ))
+        state = next_state
+    return rows
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    rows=random_traces(),
+    batch_size=st.integers(1, 40),
+    params=st.builds(MineParams, max_len=st.integers(2, 6), min_len=st.integers(1, 2), min_count=st.integers(1, 2)),
+)
+def test_result_is_independent_of_batch_size_and_matches_the_rule(rows, batch_size, params):
+    goal = Goal(frozenset({(4,)}))
+    whole = mine([rows], goal, params)
+    batched = mine((rows[k : k + batch_size] for k in range(0, len(rows), batch_size)), goal, params)
+    assert batched == whole
+    got = {(s.state, o.actions): (o.count, o.mean_return) for s in whole.states for o in s.options}
+    expected = {
+        key: value for key, value in reference_mine(rows, goal.states, params).items()
+        if not (key[0] == (1,) and "Context_1" in key[1])  # self-reference: a cycle
+    }
+    assert got.keys() == expected.keys()
+    for key, (count, mean) in got.items():
+        assert count == expected[key][0]
+        assert math.isclose(mean, expected[key][1], abs_tol=1e-9)
+
+
+def test_snapshot_while_feeding_sees_the_rows_so_far():
+    miner = IncrementalMiner(GOAL)
+    miner.feed(OVERTAKE[:3])
+    assert miner.snapshot().states == ()  # the overtake has not reached the goal yet
+    miner.feed(OVERTAKE[3:])
+    assert options_by_state(miner.snapshot()) == options_by_state(mine([OVERTAKE], GOAL))
+    assert miner.rows == len(OVERTAKE)
+
+
+# ---- options.yaml and the command -------------------------------------------------------------
+
+HEADER = TraceHeader("driving", {"speed_limit": 60}, ["straight", "steer_left", "steer_right"], [(60, 0, 4)], {})
+
+
+def write_trace(path, rows, header=HEADER):
+    with TraceWriter(path, header) as out:
+        for row in rows:
+            out.write(row)
+    return path
+
+
+def test_options_yaml_round_trip(tmp_path):
+    result = mine([OVERTAKE], GOAL, sim={"sim": "driving", "params": {}}, provenance={"command": "mine"})
+    result = OptionSet(result.states, result.sim, result.params, result.provenance, ((60, 0, 4),))
+    path = tmp_path / "options.yaml"
+    write_options(path, result)
+    text = path.read_text()
+    assert text.startswith("schema: autocop/options@1\nprovenance:\n")
+    assert "- state: [60, 0, 1]\n  options:\n  - actions: [steer_left, steer_right]\n    count: 1\n" in text
+    back = read_options(path)
+    assert back.states[0].state == (60, 0, 1)
+    assert [(s.state, s.options[0].actions) for s in back.states] == [(s.state, s.options[0].actions) for s in result.states]
+    assert back.goal_states == ((60, 0, 4),) and back.params == MineParams() and back.sim == result.sim
+    path.write_text(text.replace("    count: 1\n", "    count: many\n", 1))
+    with pytest.raises(InputError, match=r"field 'states\[0\]\.options\[0\]\.count': expected an integer >= 1"):
+        read_options(path)
+
+
+def test_mine_trace_output_is_byte_identical_whatever_the_batch_size(tmp_path):
+    trace = write_trace(tmp_path / "trace.jsonl", OVERTAKE * 1)
+    texts = set()
+    for batch_size in (1, 2, 500):
+        out = tmp_path / f"options-{batch_size}.yaml"
+        mine_trace(trace, out, batch_size=batch_size)
+        texts.add(out.read_text())
+    assert len(texts) == 1
+    (text,) = texts
+    assert "file: trace.jsonl" in text and str(tmp_path) not in text
+
+
+def run_cli(*args, cwd):
+    return subprocess.run([sys.executable, "-m", "autocop_cli", "mine", *map(str, args)],
+                          capture_output=True, text=True, cwd=cwd)
+
+
+def test_cli_mines_a_recorded_trace_with_no_other_flag(tmp_path):
+    write_trace(tmp_path / "trace.jsonl", OVERTAKE)
+    result = run_cli("trace.jsonl", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()
+    assert lines[0] == "2 options in 2 states"
+    assert lines[1].split() == ["state", "executions", "top", "option"]
+    assert lines[2].split() == ["[60,", "0,", "1]", "1", "steer_left,", "steer_right"]
+    assert lines[3].split() == ["[60,", "0,", "2]", "1", "straight,", "steer_left,", "steer_right"]
+    assert read_options(tmp_path / "options.yaml").sim == {"sim": "driving", "params": {"speed_limit": 60}}
+
+
+def test_cli_goal_state_for_a_headerless_trace_and_no_goal_is_an_error(tmp_path):
+    write_trace(tmp_path / "plain.jsonl", OVERTAKE, header=None)
+    result = run_cli("plain.jsonl", cwd=tmp_path)
+    assert result.returncode == 1
+    assert result.stderr.startswith("error: no goal: ") and not (tmp_path / "options.yaml").exists()
+    result = run_cli("plain.jsonl", "--goal-state", "60,1,4", "-o", "o.yaml", "--min-len", "1", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    states = {s.state for s in read_options(tmp_path / "o.yaml").states}
+    assert states == {(60, 0, 4), (60, 0, 2), (60, 0, 1)}  # each reaches (60,1,4) by steer_left
+
+
+def test_cli_mines_the_issue_foreign_log_with_a_sim_goal(tmp_path):
+    log = tmp_path / "cars.log"
+    log.write_text(
+        "Speed,Lane,Proximity,action,Speed,next_lane,next_proximity,crashes,wrong_lane,over_speed\n"
+        "60,0,2,straight,60,0,1,0,0,0\n60,0,1,steer_left,60,1,4,0,0,0\n60,1,4,steer_right,60,0,4,0,1,0\n"
+    )
+    (tmp_path / "map.yaml").write_text("{state: [0, 1, 2], action: 3, next_state: [4, 5, 6], reward: 0}\n")
+    result = run_cli("cars.log", "--mapping", "map.yaml", "--sim", "driving", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    option_set = read_options(tmp_path / "options.yaml")
+    assert option_set.goal_states == ((60, 0, 4),) and option_set.sim["sim"] == "driving"
+    assert {s.state: s.options[0].actions for s in option_set.states} == {
+        (60, 0, 2): ("straight", "steer_left", "steer_right"), (60, 0, 1): ("steer_left", "steer_right"),
+    }
+    inputs = [i["file"] for i in option_set.provenance["inputs"]]
+    assert inputs == ["cars.log", "map.yaml"]
+
+
+COMMITTED = Path(__file__).resolve().parent.parent / "traces" / "driving.jsonl"
+
+
+@pytest.mark.skipif(not COMMITTED.exists(), reason="traces/driving.jsonl is not committed yet")
+def test_committed_driving_trace_yields_the_paper_overtakes():
+    result = mine_trace(COMMITTED)
+    top = {s.state: s.options[0].actions for s in result.states}
+    assert top[(60, 0, 1)] == ("steer_left", "steer_right")
+    assert top[(50, 0, 1)] == ("steer_left", "speed_up", "steer_right")
