@@ -139,3 +139,24 @@ def mine_command(
         typer.echo(f"warning: {len(gaps) - 5} more gaps in {trace}", err=True)
     typer.echo(summary(option_set))
     typer.echo(f"wrote {output}")
+
+
+@app.command("generate")
+def generate_command(
+    adaptations: Path = typer.Argument(Path("adaptations.yaml"), metavar="ADAPTATIONS_FILE", help="The learned adaptations (written by autocop learn)."),
+    lang: str = typer.Option(..., "--lang", metavar="py|js", help="Target: py (autocop_cli.cop modules) or js (Context Traits, CommonJS)."),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", metavar="DIR", help="Output folder, replaced as a whole [default: generated/<sim>/<lang>]."),
+) -> None:
+    """Generate one COP module per adaptation, plus an index that installs them all.
+
+    Each module holds a context named after its state (Context_60_0_1), a behavioral variation
+    (BAContext_60_0_1) whose option() runs the learned actions in order, and install(agent),
+    which adapts an agent. Python modules use autocop_cli.cop; JavaScript modules use the
+    Context Traits API (require("context-traits")). Names from the trace are checked first: an
+    action that is not a plain identifier of the language is rejected and nothing is written.
+    The folder is replaced atomically; a folder autocop did not generate is never replaced.
+    """
+    from autocop_cli.codegen import generate
+
+    result = generate(adaptations, lang, output)
+    typer.echo(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")

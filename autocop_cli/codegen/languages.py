@@ -1,0 +1,208 @@
+"""What each target language allows: method names, reserved words, literals, comments, layout.
+
+Trace contents are untrusted (SPEC §7). Every piece of trace text that reaches generated code
+passes through here: an action becomes a method name only if it is a plain ASCII identifier that
+is not reserved in the target language, and every other value is written as a literal by
+``literal`` (numbers, booleans, and strings JSON-escaped to ASCII, which is valid in both
+languages). Layout decisions (where a sequence is split over lines) are made here too, so that
+the output is formatted by construction: black's style for Python, prettier's for JavaScript.
+"""
+
+from __future__ import annotations
+
+import json
+import keyword
+import math
+import re
+from abc import ABC, abstractmethod
+from collections.abc import Sequence
+
+# An action name as it may appear in a trace: letters first (no leading underscore, so no
+# dunder or private names), then letters, digits and underscores; ASCII only.
+ACTION_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]{0,63}")
+# The methods the COP runtimes themselves use on an adapted object.
+COP_METHODS = frozenset({"option", "proceed"})
+_LINE_BREAKS = frozenset("\r\n\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029")
+
+JS_RESERVED = frozenset(
+    """
+    arguments await break case catch class const continue debugger default delete do else enum
+    eval export extends false finally for function if implements import in instanceof interface
+    let new null package private protected public return static super switch this throw true try
+    typeof var void while with yield undefined NaN Infinity
+    constructor hasOwnProperty isPrototypeOf propertyIsEnumerable toLocaleString toString valueOf
+    """.split()
+)
+PY_RESERVED = frozenset(keyword.kwlist)
+
+
+def snake_case(name: str) -> str:
+    """``steerLeft`` -> ``steer_left``; a snake_case name is returned unchanged."""
+    return re.sub(r"(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])", "_", name).lower()
+
+
+def camel_case(name: str) -> str:
+    """``steer_left`` -> ``steerLeft``; derived from the snake_case form, so both agree."""
+    first, *rest = [part for part in snake_case(name).split("_") if part]
+    return first + "".join(part[0].upper() + part[1:] for part in rest)
+
+
+class Language(ABC):
+    """A target language. Subclasses fill in the rules; the planner only calls these methods."""
+
+    name: str
+    title: str
+    extension: str
+    index_file: str
+    install_all: str
+    comment_prefix: str
+    line_length: int
+    indent: str
+    reserved: frozenset[str]
+
+    @abstractmethod
+    def method_name(self, action: str) -> str: ...
+
+    @abstractmethod
+    def literal(self, value: object) -> str: ...
+
+    @abstractmethod
+    def sequence(self, prefix: str, items: Sequence[str], suffix: str = "") -> str: ...
+
+    @abstractmethod
+    def constant(self, name: str, items: Sequence[str]) -> str:
+        """The statement binding ``name`` to an immutable sequence of ``items`` (literals)."""
+
+    @abstractmethod
+    def docs(self, lines: Sequence[str]) -> str:
+        """A module's documentation (a docstring, or a comment block) made of ``lines``."""
+
+    @abstractmethod
+    def index_imports(self, modules: Sequence[str]) -> str:
+        """The statements of the index that import ``modules``, with their trailing blank line."""
+
+    @abstractmethod
+    def index_list(self, modules: Sequence[str]) -> str:
+        """The index's list of the modules (each item on its own line)."""
+
+    def listing(self, prefix: str, items: Sequence[str], suffix: str) -> str:
+        """A list literal with one item a line and a trailing comma (stable under formatters)."""
+        if not items:
+            return prefix + suffix
+        return prefix + "\n" + "".join(f"{self.indent}{item},\n" for item in items) + suffix
+
+    def comment(self, text: str) -> str:
+        # Everything that reaches a comment is fixed text, validated names, numbers or
+        # JSON-escaped ASCII, so a line break here is a bug, not bad input.
+        assert not _LINE_BREAKS.intersection(text), text
+        return f"{self.comment_prefix} {text}".rstrip()
+
+    def method_problem(self, action: str) -> str | None:
+        """Why ``action`` cannot become a method in this language, or None if it can."""
+        if not ACTION_NAME.fullmatch(action):
+            return "an action name made of ASCII letters, digits and '_', starting with a letter"
+        method = self.method_name(action)
+        if method in self.reserved:
+            return f"an action name that is not reserved in {self.title} ('{method}' is)"
+        if method in COP_METHODS:
+            return f"an action name other than {sorted(COP_METHODS)} (used by the COP runtime)"
+        return None
+
+    def _scalar(self, value: object, true: str, false: str) -> str:
+        if isinstance(value, bool):
+            return true if value else false
+        if isinstance(value, int):
+            return str(value)
+        if isinstance(value, float) and math.isfinite(value):
+            return repr(value)
+        if isinstance(value, str):
+            return json.dumps(value, ensure_ascii=True)
+        raise TypeError(f"no {self.title} literal for {value!r}")
+
+    def _fits(self, line: str) -> bool:
+        return len(line) <= self.line_length
+
+
+class Python(Language):
+    name = "py"
+    title = "Python"
+    extension = ".py"
+    index_file = "__init__.py"
+    install_all = "install_all(agent)"
+    comment_prefix = "#"
+    line_length = 88
+    indent = "    "
+    reserved = PY_RESERVED
+
+    def method_name(self, action: str) -> str:
+        return snake_case(action)
+
+    def literal(self, value: object) -> str:
+        return self._scalar(value, "True", "False")
+
+    def sequence(self, prefix: str, items: Sequence[str], suffix: str = "") -> str:
+        """``prefix`` + a tuple of ``items`` + ``suffix``, split one item a line when too long."""
+        inner = ", ".join(items) + ("," if len(items) == 1 else "")
+        line = f"{prefix}({inner}){suffix}"
+        if self._fits(line):
+            return line
+        body = "".join(f"{self.indent}{item},\n" for item in items)
+        return f"{prefix}(\n{body}){suffix}"
+
+    def constant(self, name: str, items: Sequence[str]) -> str:
+        return self.sequence(f"{name} = ", items)
+
+    def docs(self, lines: Sequence[str]) -> str:
+        # Lines are validated names, numbers and fixed text: nothing can close the docstring.
+        assert not any('""' in line or "\\" in line for line in lines), lines
+        body = "\n".join(lines)
+        return f'"""{body}\n"""' if len(lines) > 1 else f'"""{body}"""'
+
+    def index_imports(self, modules: Sequence[str]) -> str:
+        return "".join(f"from . import {module}\n" for module in modules) + ("\n" if modules else "")
+
+    def index_list(self, modules: Sequence[str]) -> str:
+        return self.listing("MODULES = [", modules, "]")
+
+
+class JavaScript(Language):
+    name = "js"
+    title = "JavaScript"
+    extension = ".js"
+    index_file = "index.js"
+    install_all = "installAll(agent)"
+    comment_prefix = "//"
+    line_length = 80
+    indent = "  "
+    reserved = JS_RESERVED
+
+    def method_name(self, action: str) -> str:
+        return camel_case(action)
+
+    def literal(self, value: object) -> str:
+        if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 2**53 - 1:
+            raise ValueError(f"{value} is not exactly representable as a JavaScript number")
+        return self._scalar(value, "true", "false")
+
+    def sequence(self, prefix: str, items: Sequence[str], suffix: str = "") -> str:
+        """``prefix`` + an array of ``items`` + ``suffix``, split one item a line when too long."""
+        line = f"{prefix}[{', '.join(items)}]{suffix}"
+        if self._fits(line):
+            return line
+        body = "".join(f"{self.indent}{item},\n" for item in items)
+        return f"{prefix}[\n{body}]{suffix}"
+
+    def constant(self, name: str, items: Sequence[str]) -> str:
+        return self.sequence(f"const {name} = Object.freeze(", items, ");")
+
+    def docs(self, lines: Sequence[str]) -> str:
+        return "\n".join(self.comment(line) for line in lines)
+
+    def index_imports(self, modules: Sequence[str]) -> str:
+        return ""  # CommonJS: the list itself requires the modules
+
+    def index_list(self, modules: Sequence[str]) -> str:
+        return self.listing("const modules = [", [f'require("./{m}")' for m in modules], "];")
+
+
+LANGUAGES: dict[str, Language] = {language.name: language for language in (Python(), JavaScript())}

@@ -1,0 +1,367 @@
+"use strict";
+/*
+ * Context Traits for Node (CommonJS): the part of the Context Traits API
+ * (https://github.com/tagae/context-traits) that autocop's generated adaptations use, written
+ * anew on the same foundations: npm's traits@0.4.0 for traits, underscore for collections.
+ *
+ *   const cop = require("context-traits");
+ *   const ctx = new cop.Context({ name: "Context_60_0_1" }); // or new cop.Context("...")
+ *   ctx.adapt(agent, cop.Trait({ option: function () { this.steerLeft(); } }));
+ *   ctx.activate(); agent.option(); ctx.deactivate();
+ *
+ * Semantics, as in the original:
+ * - activation counting: activate() and deactivate() nest, behaviour changes only on 0 -> 1 and
+ *   1 -> 0, and deactivating an inactive context throws;
+ * - youngest activation first: when active contexts adapt the same property of an object, the
+ *   most recently activated one is deployed (the activation-age policy of the context manager);
+ * - this.proceed() inside an adapted method calls the next older variation, and finally the
+ *   object's own method; with no arguments it passes on the arguments of the current call;
+ * - adapting a property twice in one context throws at adapt().
+ * Deliberate differences: withdrawing an adaptation removes what it deployed (the original only
+ * redeploys the youngest remaining trait, which can leave a withdrawn method in place or reset
+ * data properties); proceed() reaches a base method inherited from a prototype; namespaces and
+ * the browser loader of context modules are not provided.
+ */
+
+const _ = require("underscore");
+const { Trait } = require("traits");
+
+// ---- policies ----------------------------------------------------------------------------
+
+class Policy {
+  // The adaptations of one object, most preferred first (a new array).
+  order(adaptations) {
+    return adaptations.slice().sort((first, second) => {
+      if (first.object !== second.object) {
+        throw new Error("Refusing to order adaptations of different objects");
+      }
+      return this.compare(first, second);
+    });
+  }
+
+  compare() {
+    throw new Error("There is no criterium to order adaptations");
+  }
+
+  name() {
+    return "anonymous";
+  }
+
+  toString() {
+    return `${this.name()} policy`;
+  }
+}
+
+class ActivationAgePolicy extends Policy {
+  compare(first, second) {
+    return first.context.activationAge() - second.context.activationAge();
+  }
+
+  name() {
+    return "activation age";
+  }
+}
+
+// ---- adaptations and the manager that deploys them ---------------------------------------
+
+class Adaptation {
+  constructor(context, object, trait) {
+    this.context = context;
+    this.object = object;
+    this.trait = trait; // property name -> descriptor (methods traced, proceed included)
+  }
+
+  toString() {
+    return `Adaptation for ${this.object} in ${this.context}`;
+  }
+}
+
+class Manager {
+  constructor() {
+    this.active = new WeakMap(); // object -> its deployed adaptations, in deployment order
+    this.chains = new WeakMap(); // object -> cache: ordered chain and methods by name
+    this.deployed = new WeakMap(); // object -> names of the properties this runtime deployed
+    this.invocations = []; // [name, args, method] of every traced method still running
+    this.policy = new ActivationAgePolicy();
+    this.totalActivations = 0;
+  }
+
+  deployAdaptation(adaptation) {
+    const list = this.active.get(adaptation.object) || [];
+    list.push(adaptation);
+    this.active.set(adaptation.object, list);
+    this.updateBehaviorOf(adaptation.object);
+  }
+
+  withdrawAdaptation(adaptation) {
+    const list = this.active.get(adaptation.object) || [];
+    const index = list.indexOf(adaptation);
+    if (index === -1) {
+      throw new Error("Attempt to withdraw unmanaged adaptation");
+    }
+    list.splice(index, 1);
+    this.updateBehaviorOf(adaptation.object);
+  }
+
+  adaptationChainFor(object) {
+    let cache = this.chains.get(object);
+    if (cache === undefined) {
+      const relevant = this.active.get(object) || [];
+      if (relevant.length === 0) {
+        throw new Error(`No adaptations found for ${object}`);
+      }
+      cache = { chain: this.policy.order(relevant), methods: new Map() };
+      this.chains.set(object, cache);
+    }
+    return cache.chain;
+  }
+
+  // Deploy, per property, the variation of the most preferred adaptation that has it; remove
+  // what a withdrawn adaptation had deployed and no remaining one provides.
+  updateBehaviorOf(object) {
+    this.chains.delete(object);
+    const winners = new Map();
+    for (const adaptation of this.adaptationChainFor(object)) {
+      for (const name of Object.getOwnPropertyNames(adaptation.trait)) {
+        const descriptor = adaptation.trait[name];
+        if (!winners.has(name) && !descriptor.required) {
+          winners.set(name, descriptor);
+        }
+      }
+    }
+    for (const name of this.deployed.get(object) || []) {
+      if (!winners.has(name)) {
+        delete object[name];
+      }
+    }
+    winners.forEach((descriptor, name) => {
+      Object.defineProperty(object, name, deployable(descriptor));
+    });
+    this.deployed.set(object, new Set(winners.keys()));
+    return this;
+  }
+
+  // The methods called by successive proceed()s for `name` on `object`, youngest first.
+  orderedMethods(object, name) {
+    this.adaptationChainFor(object);
+    const cache = this.chains.get(object);
+    let methods = cache.methods.get(name);
+    if (methods === undefined) {
+      methods = cache.chain
+        .map((adaptation) => adaptation.trait[name])
+        .filter((descriptor) => descriptor !== undefined && _.isFunction(descriptor.value))
+        .map((descriptor) => descriptor.value);
+      const inherited = inheritedMethod(object, name);
+      if (inherited !== undefined) {
+        methods.push(inherited);
+      }
+      cache.methods.set(name, methods);
+    }
+    return methods;
+  }
+}
+
+function deployable(descriptor) {
+  if ("get" in descriptor || "set" in descriptor) {
+    return { get: descriptor.get, set: descriptor.set, enumerable: true, configurable: true };
+  }
+  return { value: descriptor.value, writable: true, enumerable: true, configurable: true };
+}
+
+// ---- traced methods and proceed ----------------------------------------------------------
+
+const inheritedWrappers = new WeakMap(); // prototype method -> its traced wrapper
+
+function traceableMethod(name, method) {
+  const wrapper = function () {
+    const invocations = manager.invocations;
+    invocations.push([name, arguments, wrapper]);
+    try {
+      return method.apply(this, arguments);
+    } finally {
+      invocations.pop();
+    }
+  };
+  return wrapper;
+}
+
+function traceableTrait(trait) {
+  const traced = {};
+  for (const name of Object.getOwnPropertyNames(trait)) {
+    const descriptor = trait[name];
+    traced[name] = _.isFunction(descriptor.value)
+      ? _.extend({}, descriptor, { value: traceableMethod(name, descriptor.value) })
+      : descriptor;
+  }
+  return Object.freeze(traced);
+}
+
+// A method the object inherits and has no own version of: the end of a proceed chain.
+function inheritedMethod(object, name) {
+  const base = contexts.Default.adaptationFor(object);
+  if (base !== undefined && base.trait[name] !== undefined) {
+    return undefined;
+  }
+  const prototype = Object.getPrototypeOf(object);
+  const method = prototype === null ? undefined : prototype[name];
+  if (!_.isFunction(method)) {
+    return undefined;
+  }
+  let wrapper = inheritedWrappers.get(method);
+  if (wrapper === undefined) {
+    wrapper = traceableMethod(name, method);
+    inheritedWrappers.set(method, wrapper);
+  }
+  return wrapper;
+}
+
+const Extensible = Trait({
+  proceed: function () {
+    const invocations = manager.invocations;
+    if (invocations.length === 0) {
+      throw new Error("Proceed must be called from an adaptation");
+    }
+    const [name, args, method] = invocations[invocations.length - 1];
+    const alternatives = manager.orderedMethods(this, name);
+    const index = alternatives.indexOf(method);
+    if (index === -1) {
+      throw new Error("Cannot proceed from an inactive adaptation");
+    }
+    if (index + 1 === alternatives.length) {
+      throw new Error("Cannot proceed further");
+    }
+    return alternatives[index + 1].apply(this, arguments.length === 0 ? args : arguments);
+  },
+});
+
+// ---- composition strategies --------------------------------------------------------------
+
+function withoutConflicts(trait, adaptation) {
+  for (const name of Object.getOwnPropertyNames(trait)) {
+    if (trait[name].conflict) {
+      throw new Error(`Property '${name}' already adapted for ${adaptation.object} in ${adaptation.context}`);
+    }
+  }
+  return trait;
+}
+
+const strategies = {
+  // A context adapting an object again: a property adapted twice is an error.
+  compose: (adaptation, trait) => withoutConflicts(Trait.compose(adaptation.trait, trait), adaptation),
+  // The default context recording an object's own methods: what it already has stays.
+  preserve: (adaptation, trait) => Trait.override(adaptation.trait, trait),
+};
+
+// The object's own methods, except what this runtime deployed: its base behaviour.
+function baseTrait(object) {
+  const deployed = manager.deployed.get(object) || new Set();
+  const record = {};
+  for (const name of Object.getOwnPropertyNames(object)) {
+    const descriptor = Object.getOwnPropertyDescriptor(object, name);
+    if (!deployed.has(name) && _.isFunction(descriptor.value)) {
+      record[name] = descriptor.value;
+    }
+  }
+  return Trait(record);
+}
+
+function isTrait(value) {
+  return (
+    _.isObject(value) &&
+    Object.getOwnPropertyNames(value).every((name) => {
+      const descriptor = value[name];
+      return _.isObject(descriptor) && ("value" in descriptor || "get" in descriptor || "set" in descriptor);
+    })
+  );
+}
+
+// ---- contexts ----------------------------------------------------------------------------
+
+class Context {
+  // `new Context({ name: "..." })` (the form the generated code uses) or `new Context("...")`.
+  constructor(spec) {
+    this.activationCount = 0;
+    this.adaptations = [];
+    this.manager = manager;
+    const name = _.isString(spec) ? spec : spec != null ? spec.name : undefined;
+    this.contextName = name == null ? "anonymous" : String(name);
+  }
+
+  name() {
+    return this.contextName;
+  }
+
+  toString() {
+    return `${this.name()} context`;
+  }
+
+  activate() {
+    if (++this.activationCount === 1) {
+      this.activationStamp = ++this.manager.totalActivations;
+      this.adaptations.forEach((adaptation) => this.manager.deployAdaptation(adaptation));
+    }
+    return this;
+  }
+
+  deactivate() {
+    if (this.activationCount === 0) {
+      throw new Error("Cannot deactivate inactive context");
+    }
+    if (--this.activationCount === 0) {
+      this.adaptations.forEach((adaptation) => this.manager.withdrawAdaptation(adaptation));
+      delete this.activationStamp;
+    }
+    return this;
+  }
+
+  isActive() {
+    return this.activationCount > 0;
+  }
+
+  // How many activations of any context happened since this one's (0: the youngest).
+  activationAge() {
+    return this.manager.totalActivations - this.activationStamp;
+  }
+
+  adapt(object, trait) {
+    if (!(object instanceof Object)) {
+      throw new Error(`Values of type ${typeof object} cannot be adapted.`);
+    }
+    if (!isTrait(trait)) {
+      throw new TypeError(`${this}: adapt(object, trait) expects a trait made with Trait({...})`);
+    }
+    contexts.Default.addAdaptation(object, baseTrait(object), strategies.preserve);
+    return this.addAdaptation(object, trait, strategies.compose);
+  }
+
+  addAdaptation(object, trait, strategy) {
+    const traced = traceableTrait(trait);
+    let adaptation = this.adaptationFor(object);
+    if (adaptation) {
+      adaptation.trait = strategy(adaptation, traced);
+      if (this.isActive()) {
+        this.manager.updateBehaviorOf(object);
+      }
+    } else {
+      adaptation = new Adaptation(this, object, null);
+      adaptation.trait = withoutConflicts(Trait.compose(traced, Extensible), adaptation);
+      this.adaptations.push(adaptation);
+      if (this.isActive()) {
+        this.manager.deployAdaptation(adaptation);
+      }
+    }
+    return this;
+  }
+
+  adaptationFor(object) {
+    return _.find(this.adaptations, (adaptation) => adaptation.object === object);
+  }
+}
+
+// One manager coordinates all contexts; the default context holds the base behaviour of every
+// adapted object and is always active.
+const manager = new Manager();
+const contexts = { Default: new Context("default") };
+contexts.Default.activate();
+
+module.exports = { Context, Policy, ActivationAgePolicy, Trait, contexts };
