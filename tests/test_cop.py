@@ -165,6 +165,14 @@ def test_trait_from_a_dict_both_spellings():
         assert dict(trait.methods) == {"option": option}
 
 
+async def async_variation(self):
+    return await proceed()
+
+
+def generator_variation(self):
+    yield proceed()
+
+
 @pytest.mark.parametrize(
     "methods, message",
     [
@@ -173,6 +181,8 @@ def test_trait_from_a_dict_both_spellings():
         ({"methods": lambda self: None}, "reserved"),
         ({"not a name": lambda self: None}, "identifier"),
         ({"opt": staticmethod(lambda: None)}, "must be a plain function"),
+        ({"opt": async_variation}, "synchronous"),
+        ({"opt": generator_variation}, "synchronous"),
     ],
 )
 def test_trait_rejects_what_cannot_be_a_variation(methods, message):

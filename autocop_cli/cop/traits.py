@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import inspect
 import keyword
 from collections.abc import Callable, Mapping
 from types import FunctionType, MappingProxyType
@@ -11,6 +12,7 @@ from autocop_cli.cop.errors import CopError
 
 # Names a trait's own machinery uses; a variation cannot be called like this.
 _RESERVED = frozenset({"methods", "from_dict"})
+_SUSPENDING = inspect.CO_GENERATOR | inspect.CO_COROUTINE | inspect.CO_ASYNC_GENERATOR
 
 
 class Trait:
@@ -25,7 +27,8 @@ class Trait:
 
     or from functions: ``Trait({"option": func})`` / ``Trait.from_dict({...})``. Methods of a
     subclass's parents (up to `Trait`) are part of it, overridden as usual. Members must be plain
-    functions with public or `_private` names; dunder names cannot be adapted per object.
+    synchronous functions (not `async def`, not generators) with public or `_private` names;
+    dunder names cannot be adapted per object.
     """
 
     methods: Mapping[str, Callable[..., Any]]
@@ -79,4 +82,9 @@ def _check_member(where: str, name: object, value: object) -> None:
         raise CopError(
             f"{where}: {name!r} must be a plain function (def or lambda), "
             f"got {type(value).__name__}"
+        )
+    if value.__code__.co_flags & _SUSPENDING:
+        # Its body would run after the dispatcher returned, where proceed() has no chain.
+        raise CopError(
+            f"{where}: {name!r} must be a synchronous function, not a coroutine or generator"
         )
