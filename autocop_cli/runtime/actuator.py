@@ -1,0 +1,97 @@
+"""The running system as generated adaptations see it: an object whose methods are the actions.
+
+A generated module adapts an agent with a variation whose ``option()`` calls action methods in
+order (``self.steer_left(); self.steer_right()``). :func:`make_agent` builds that agent around an
+environment: each action method performs one tick through ``env.step`` and accumulates the
+reward and tick count of the current decision. Once a tick ends the episode (terminated or
+truncated) the remaining actions of the decision do nothing: an option that ends an episode
+stops there.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from autocop_cli.codegen.languages import LANGUAGES
+
+State = tuple[int | bool | str, ...]
+_PYTHON = LANGUAGES["py"]
+
+
+class Agent:
+    """The controlled system: ``env`` plus one method per action (built by :func:`make_agent`).
+
+    Per decision: ``begin_decision()``, then any number of action calls, then read
+    ``decision_ticks``, ``decision_reward``, ``state`` and ``episode_over``.
+    """
+
+    actions: tuple[str, ...] = ()
+
+    def __init__(self, env: Any) -> None:
+        self.env = env
+        self.state: State = ()
+        self.info: Mapping[str, Any] = {}
+        self.ticks = 0
+        self.decision_ticks = 0
+        self.decision_reward = 0.0
+        self.episode_over = False
+        self.terminated = False
+
+    def reset(self, seed: int | None = None) -> State:
+        self.state, self.info = self.env.reset(seed=seed)
+        self.episode_over = False
+        self.terminated = False
+        return self.state
+
+    def begin_decision(self) -> None:
+        self.decision_ticks = 0
+        self.decision_reward = 0.0
+
+    def act(self, index: int) -> None:
+        """One tick of action ``index`` (nothing once the episode is over)."""
+        if self.episode_over:
+            return
+        self.state, reward, terminated, truncated, self.info = self.env.step(index)
+        self.decision_reward += reward
+        self.decision_ticks += 1
+        self.ticks += 1
+        if terminated or truncated:
+            self.episode_over = True
+            self.terminated = terminated
+
+    def has_action(self, name: str) -> bool:
+        """Whether generated code can call ``name``: one of the actions, with its method."""
+        return name in self.actions and _PYTHON.method_name(name) in type(self).__dict__
+
+    def __repr__(self) -> str:
+        return f"<{type(self).__name__} state={list(self.state)}>"
+
+
+_CLASSES: dict[tuple[str, ...], type[Agent]] = {}
+
+
+def make_agent(env: Any) -> Agent:
+    """An :class:`Agent` for ``env`` whose class has one method per action of the environment."""
+    actions = tuple(env.actions)
+    cls = _CLASSES.get(actions)
+    if cls is None:
+        namespace: dict[str, Any] = {"actions": actions, "__slots__": ()}
+        for index, action in enumerate(actions):
+            # The method generated code calls for this action (codegen's own naming rule). An
+            # action that cannot be a method cannot be in generated code either; the atomic
+            # policy still takes it by index.
+            name = _PYTHON.method_name(action)
+            if _PYTHON.method_problem(action) is None and name not in namespace and not hasattr(Agent, name):
+                namespace[name] = _action_method(index, name)
+        cls = _CLASSES[actions] = type("Agent", (Agent,), namespace)
+    return cls(env)
+
+
+def _action_method(index: int, name: str) -> Any:
+    def perform(self: Agent) -> None:
+        self.act(index)
+
+    perform.__name__ = perform.__qualname__ = name
+    perform.__doc__ = f"One tick of the action '{name}'."
+    return perform

@@ -1,0 +1,228 @@
+"""The control loop of a running system with adaptations (SPEC §8).
+
+At each decision point: if the current state has an adaptation, activate its context, call
+``agent.option()`` (the behavioral variation, through the COP runtime) and deactivate it;
+otherwise take one atomic action of the learned atomic policy (greedy on the Q-table, epsilon
+0.001, ties and exploration from the agent's own seeded stream, independent of the simulator's).
+A decision that runs an adaptation takes as many ticks as its option has actions.
+
+The folder of adaptations is checked for changed files every ``check_every`` decisions (a
+``stat`` per file; see ``benchmarks/runtime_overhead.py`` for what that costs), so a module
+regenerated while the loop runs is in force from the next check on, without a restart.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from autocop_cli.agent import AtomicAgent, QParams, QTable, agent_stream, load_qtable
+from autocop_cli.errors import AutocopError
+from autocop_cli.runtime.actuator import Agent, make_agent
+from autocop_cli.runtime.loader import AdaptationRuntime, ReloadEvent
+
+State = tuple[int | bool | str, ...]
+
+DEFAULT_CHECK_EVERY = 500
+DEFAULT_DECISIONS = 8000  # the paper's driving run
+DEFAULT_EPISODES = 600  # the paper's warehouse evaluation
+
+
+@dataclass(frozen=True)
+class Decision:
+    """One decision point, as the online loop logs it (an adaptation is one row, SPEC §4)."""
+
+    episode: int
+    state: State
+    action: str  # the atomic action's name, or the context name of the adaptation
+    reward: float  # the plain sum of the rewards of its ticks
+    next_state: State
+    done: bool  # the episode terminated
+    ticks: int
+    source: str  # "atomic" or "adaptation:Context_..."
+    event: str | None
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """What a run did: decisions, ticks, adaptations executed, interventions, the sim's metrics."""
+
+    sim: str
+    seed: int | None
+    decisions: int
+    ticks: int
+    adaptations: int  # decisions that executed an adaptation
+    interventions: int  # decisions taken in a state whose goal is not met
+    episodes: int  # episodes ended (terminated or truncated); 0 for a continuing task
+    metrics: dict[str, float] = field(default_factory=dict)  # the simulator's, over the run
+    reloads: tuple[ReloadEvent, ...] = ()
+
+
+def find_qtable(adaptations_dir: str | os.PathLike[str]) -> Path:
+    """The Q-table saved with a folder of generated adaptations: ``DIR/qtable.json`` or
+    ``DIR/../qtable.json`` (``generated/driving/py`` -> ``generated/driving/qtable.json``)."""
+    folder = Path(adaptations_dir)
+    for candidate in (folder / "qtable.json", folder.parent / "qtable.json"):
+        if candidate.is_file():
+            return candidate
+    raise AutocopError(
+        f"{folder}: no qtable.json in this folder or the one above it; give the atomic "
+        "policy's Q-table with --qtable FILE"
+    )
+
+
+def module_folder(adaptations_dir: str | os.PathLike[str]) -> Path:
+    """The folder of Python modules: ``DIR/py`` when DIR is a ``generated/<sim>`` folder, else DIR."""
+    folder = Path(adaptations_dir)
+    if not folder.is_dir():
+        raise AutocopError(f"{folder}: no such folder of generated adaptations")
+    return folder / "py" if (folder / "py").is_dir() else folder
+
+
+def make_env(sim: str, table: QTable, config: str | os.PathLike[str] | None = None) -> Any:
+    """The simulator ``sim`` as the Q-table was learned on it (its recorded parameters and
+    schedule), unless ``config`` (a YAML file over the defaults) says otherwise."""
+    from autocop_cli.sims import make
+
+    recorded = table.sim or {}
+    if recorded.get("sim") not in (None, sim):
+        raise AutocopError(f"the Q-table was learned on the simulator '{recorded['sim']}', not '{sim}'")
+    if config is not None or not recorded:
+        return make(sim, config)
+    return make(sim, recorded.get("params") or {}, recorded.get("schedule"))
+
+
+def atomic_policy(env: Any, table: QTable, seed: int | None, params: QParams = QParams()) -> AtomicAgent:
+    """The learned atomic policy on ``env``: exploits ``table`` (epsilon ``params.epsilon_exploit``)."""
+    if list(table.actions) != list(env.actions):
+        raise AutocopError(
+            f"the Q-table's actions {list(table.actions)} are not the simulator's {list(env.actions)}"
+        )
+    # A copy: exploiting leaves the saved table as it was (row() adds unseen states).
+    copy = QTable(list(table.actions), {s: list(v) for s, v in table.atomic.items()})
+    return AtomicAgent(env.actions, params, agent_stream(seed), copy)
+
+
+def control(
+    env: Any,
+    policy: AtomicAgent,
+    runtime: AdaptationRuntime | None = None,
+    *,
+    agent: Agent | None = None,
+    decisions: int | None = None,
+    episodes: int | None = None,
+    seed: int | None = 0,
+    check_every: int = DEFAULT_CHECK_EVERY,
+    on_decision: Callable[[Decision], None] | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> RunResult:
+    """Run the system from ``env.reset(seed=seed)`` for ``decisions`` decision points or
+    ``episodes`` episodes, with the adaptations of ``runtime`` (None: the atomic policy alone).
+
+    ``agent`` is the object the runtime's adaptations are installed on (default: a new one).
+    ``on_decision`` sees every decision; ``progress(decisions)`` is told every 1000.
+    """
+    if (decisions is None) == (episodes is None):
+        raise AutocopError("give either a number of decisions (steps) or a number of episodes")
+    for name, value in (("steps", decisions), ("episodes", episodes), ("check_every", check_every)):
+        if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
+            raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
+    if episodes is not None and not env.episodic:
+        raise AutocopError(f"{env.spec} is a continuing task (it has no episodes): give a number of steps")
+    if agent is None:
+        if runtime is not None:
+            agent = runtime.agent
+        else:
+            agent = make_agent(env)
+    elif runtime is not None and runtime.agent is not agent:
+        raise AutocopError("the runtime's adaptations are installed on another agent")
+
+    limit = decisions if decisions is not None else -1
+    episode_limit = episodes if episodes is not None else -1
+    in_force = runtime.adaptations if runtime is not None else {}
+    choose = policy.act
+    is_goal = env.is_goal
+    begin, act = agent.begin_decision, agent.act
+    reloads: list[ReloadEvent] = []
+    done = adapted = interventions = ended = 0
+    state = agent.reset(seed)
+    while done != limit:
+        begin()
+        adaptation = in_force.get(state)
+        if adaptation is None:
+            action = choose(state, False)
+            act(action)
+        else:
+            _execute(adaptation, agent, runtime, reloads)
+            adapted += 1
+        if not is_goal(state):
+            interventions += 1
+        done += 1
+        if on_decision is not None:
+            name = policy.actions[action] if adaptation is None else adaptation.name
+            source = "atomic" if adaptation is None else f"adaptation:{adaptation.name}"
+            event = agent.info.get("goal_event")
+            on_decision(Decision(ended, state, name, agent.decision_reward, agent.state,
+                                 agent.terminated, agent.decision_ticks, source, event))
+        if agent.episode_over:
+            ended += 1
+            if ended == episode_limit:
+                break
+            agent.reset()
+        state = agent.state
+        if runtime is not None and done % check_every == 0:
+            reloads.extend(runtime.refresh())
+        if progress is not None and done % 1000 == 0:
+            progress(done)
+    if progress is not None:
+        progress(done)
+    return RunResult(env.spec, seed, done, agent.ticks, adapted, interventions,
+                     ended if env.episodic else 0, env.metrics, tuple(reloads))
+
+
+def _execute(adaptation: Any, agent: Agent, runtime: AdaptationRuntime | None, reloads: list) -> None:
+    context = adaptation.context
+    context.activate()
+    try:
+        agent.option()
+    except Exception as exc:  # a broken variation: report it, withdraw it, keep the system going
+        if runtime is None:
+            raise
+        event = runtime.withdraw(adaptation.state, f"{type(exc).__name__}: {exc}")
+        if event is not None:
+            reloads.append(event)
+    finally:
+        context.deactivate()
+
+
+def run(
+    sim: str,
+    adaptations_dir: str | os.PathLike[str] | None,
+    *,
+    decisions: int | None = None,
+    episodes: int | None = None,
+    seed: int = 0,
+    qtable: str | os.PathLike[str] | None = None,
+    config: str | os.PathLike[str] | None = None,
+    check_every: int = DEFAULT_CHECK_EVERY,
+    on_problem: Callable[[str], None] | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> RunResult:
+    """``autocop run``: the system ``sim`` with the adaptations of ``adaptations_dir`` (None:
+    the atomic policy alone), acting on ``qtable`` (default: the one saved with them)."""
+    if adaptations_dir is None and qtable is None:
+        raise AutocopError("give a folder of adaptations, a Q-table (--qtable), or both")
+    table = load_qtable(qtable if qtable is not None else find_qtable(adaptations_dir))
+    env = make_env(sim, table, config)
+    policy = atomic_policy(env, table, seed)
+    if adaptations_dir is None:
+        return control(env, policy, decisions=decisions, episodes=episodes, seed=seed, progress=progress)
+    runtime = AdaptationRuntime(module_folder(adaptations_dir), make_agent(env), on_problem=on_problem)
+    try:
+        return control(env, policy, runtime, decisions=decisions, episodes=episodes, seed=seed,
+                       check_every=check_every, progress=progress)
+    finally:
+        runtime.close()

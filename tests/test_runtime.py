@@ -1,0 +1,295 @@
+"""The hot-loading runtime and the control loop (SPEC §8), against hand-written modules."""
+
+from __future__ import annotations
+
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from autocop_cli import cop
+from autocop_cli.agent import QTable, save_qtable
+from autocop_cli.errors import AutocopError
+from autocop_cli.runtime import AdaptationRuntime, control, make_agent
+from autocop_cli.runtime.control import atomic_policy, find_qtable, module_folder, run
+from autocop_cli.sims import make
+
+
+def write_module(
+    folder: Path, state: tuple, actions: tuple[str, ...], *, extra: str = "", then: str = ""
+) -> Path:
+    """A module shaped like the generated ones (context, trait, STATE, ACTIONS, install);
+    ``then`` is a statement the option runs after its actions."""
+    name = "Context_" + "_".join(str(v).lower() for v in state)
+    calls = "\n".join(f"        self.{a}()" for a in actions) + (f"\n        {then}" if then else "")
+    text = textwrap.dedent(
+        f"""\
+        from autocop_cli.cop import Context, Trait
+
+        STATE = {state!r}
+        ACTIONS = {actions!r}
+        context = Context({name!r}, state=STATE)
+
+
+        class BA{name}(Trait):
+            def option(self):
+        {{calls}}
+
+
+        trait = BA{name}
+
+
+        def install(agent):
+            context.adapt(agent, trait)
+        """
+    ).replace("{calls}", calls) + extra
+    path = folder / f"{name.lower()}.py"
+    path.write_text(text)
+    return path
+
+
+class Recorder:
+    """A stand-in system: records the actions its adapted option calls."""
+
+    actions = ("steer_left", "steer_right", "speed_up", "straight")
+
+    def __init__(self) -> None:
+        self.calls: list[str] = []
+
+    def has_action(self, name: str) -> bool:
+        return name in self.actions
+
+    def __getattr__(self, name: str):
+        if name in Recorder.actions:
+            return lambda: self.calls.append(name)
+        raise AttributeError(name)
+
+
+def run_option(runtime: AdaptationRuntime, agent: Recorder, state: tuple) -> list[str]:
+    agent.calls.clear()
+    adaptation = runtime.adaptations[state]
+    with adaptation.context:
+        agent.option()
+    return list(agent.calls)
+
+
+def test_loads_each_module_and_maps_its_state(tmp_path):
+    write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    write_module(tmp_path, (50, 0, 1), ("steer_left", "speed_up", "steer_right"))
+    agent = Recorder()
+    runtime = AdaptationRuntime(tmp_path, agent)
+    assert sorted(runtime.adaptations) == [(50, 0, 1), (60, 0, 1)]
+    assert runtime.adaptations[(60, 0, 1)].name == "Context_60_0_1"
+    assert run_option(runtime, agent, (50, 0, 1)) == ["steer_left", "speed_up", "steer_right"]
+    # Outside its context the variation is not in force.
+    with pytest.raises(Exception):
+        agent.option()
+    runtime.close()
+
+
+def test_changed_file_replaces_the_adaptation_and_leaves_no_module_behind(tmp_path):
+    path = write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    agent = Recorder()
+    runtime = AdaptationRuntime(tmp_path, agent)
+    modules_before = set(sys.modules)
+    write_module(tmp_path, (60, 0, 1), ("straight", "steer_left", "steer_right"))
+    (event,) = runtime.refresh()
+    assert (event.kind, event.context) == ("replaced", "Context_60_0_1")
+    assert event.old_actions == ("steer_left", "steer_right")
+    assert run_option(runtime, agent, (60, 0, 1)) == ["straight", "steer_left", "steer_right"]
+    assert set(sys.modules) == modules_before
+    # Same content rewritten: nothing reloads.
+    path.write_text(path.read_text())
+    assert runtime.refresh() == []
+    runtime.close()
+
+
+@pytest.mark.parametrize(
+    "breakage, expected",
+    [
+        ("def broken(:\n", "line"),
+        ("raise RuntimeError('boom')\n", "RuntimeError: boom"),
+        ("ACTIONS = ('fly',)\n", "unknown action(s) fly"),
+        ("del install\n", "no 'install'"),
+    ],
+)
+def test_a_broken_module_is_reported_and_the_previous_version_stays(tmp_path, breakage, expected):
+    write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    problems: list[str] = []
+    agent = Recorder()
+    runtime = AdaptationRuntime(tmp_path, agent, on_problem=problems.append)
+    write_module(tmp_path, (60, 0, 1), ("speed_up",), extra=breakage)
+    (event,) = runtime.refresh()
+    assert event.kind == "failed"
+    assert len(problems) == 1 and expected in problems[0] and "stays in force" in problems[0]
+    assert run_option(runtime, agent, (60, 0, 1)) == ["steer_left", "steer_right"]
+    # Reported once per broken version, not at every check.
+    assert runtime.refresh() == [] and len(problems) == 1
+    # Fixing the file loads the fix.
+    write_module(tmp_path, (60, 0, 1), ("speed_up", "steer_right"))
+    assert [e.kind for e in runtime.refresh()] == ["replaced"]
+    assert run_option(runtime, agent, (60, 0, 1)) == ["speed_up", "steer_right"]
+    runtime.close()
+
+
+def test_a_broken_new_module_warns_by_default(tmp_path):
+    (tmp_path / "context_1.py").write_text("this is not python\n")
+    with pytest.warns(UserWarning, match="context_1.py: cannot load"):
+        runtime = AdaptationRuntime(tmp_path, Recorder())
+    assert len(runtime) == 0
+
+
+def test_a_removed_file_withdraws_its_adaptation(tmp_path):
+    path = write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    agent = Recorder()
+    runtime = AdaptationRuntime(tmp_path, agent)
+    path.unlink()
+    (event,) = runtime.refresh()
+    assert (event.kind, event.context) == ("withdrawn", "Context_60_0_1")
+    assert runtime.adaptations == {}
+    assert cop.resolved_chain(agent, "option") == []
+
+
+def test_two_modules_for_one_state_keep_the_first(tmp_path):
+    write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    duplicate = tmp_path / "context_60_0_1_copy.py"
+    duplicate.write_text((tmp_path / "context_60_0_1.py").read_text())
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, Recorder(), on_problem=problems.append)
+    assert len(runtime) == 1 and "already has an adaptation" in problems[0]
+
+
+def test_a_missing_folder_is_one_clear_error(tmp_path):
+    with pytest.raises(AutocopError, match="no such folder"):
+        AdaptationRuntime(tmp_path / "nope", Recorder())
+
+
+# ---- the agent and the control loop ---------------------------------------------------------
+
+
+def driving_policy(env, seed: int = 0, **overrides: str):
+    """A hand-written atomic policy (as a Q-table): reach 60 km/h in lane 0, overtake from
+    (60, 0, 1), steer back once past; ``overrides`` maps "60_0_2"-style states to actions."""
+    table = QTable(list(env.actions))
+    for speed in range(0, 90, 10):
+        for lane in (0, 1):
+            for proximity in (1, 2, 3, 4):
+                if lane == 1:
+                    action = "steer_right" if proximity == 4 else "straight"
+                elif speed != 60:
+                    action = "speed_up" if speed < 60 else "slow_down"
+                else:
+                    action = "steer_left" if proximity == 1 else "straight"
+                action = overrides.get(f"{speed}_{lane}_{proximity}", action)
+                table.atomic[(speed, lane, proximity)] = [float(a == action) for a in env.actions]
+    return table, atomic_policy(env, table, seed)
+
+
+def test_agent_methods_are_the_simulator_actions_one_tick_each():
+    env = make("driving", traffic=False)
+    agent = make_agent(env)
+    agent.reset(seed=0)
+    assert agent.state == (0, 0, 4)
+    agent.begin_decision()
+    agent.speed_up()
+    agent.steer_left()
+    assert (agent.state, agent.decision_ticks, agent.ticks) == ((10, 1, 4), 2, 2)
+    assert agent.has_action("steer_left") and not agent.has_action("fly")
+
+
+def test_an_option_that_ends_the_episode_stops_there():
+    env = make("warehouse", start=[4, 1], packages=[[4, 1]])
+    agent = make_agent(env)
+    agent.reset(seed=0)
+    agent.begin_decision()
+    agent.pickup()
+    agent.dropoff()  # delivered: the episode terminates
+    agent.north()
+    assert agent.episode_over and agent.terminated and agent.decision_ticks == 2
+
+
+def test_control_loop_runs_adaptations_through_the_cop_runtime(tmp_path):
+    env = make("driving")
+    write_module(tmp_path, (60, 0, 2), ("straight", "steer_left", "steer_right"))
+    agent = make_agent(env)
+    runtime = AdaptationRuntime(tmp_path, agent)
+    context = runtime.adaptations[(60, 0, 2)].context
+    seen_active = []
+    original = type(agent).steer_left
+
+    def spy(self):
+        seen_active.append([c.context.name for c in cop.active_contexts()])
+        original(self)
+
+    type(agent).steer_left = spy
+    try:
+        _, policy = driving_policy(env)
+        decisions = []
+        result = control(env, policy, runtime, decisions=400, seed=3, on_decision=decisions.append)
+    finally:
+        type(agent).steer_left = original
+        runtime.close()
+    adapted = [d for d in decisions if d.source == "adaptation:Context_60_0_2"]
+    assert result.adaptations == len(adapted) > 0
+    assert all(d.action == "Context_60_0_2" and d.ticks == 3 for d in adapted)
+    assert result.ticks == sum(d.ticks for d in decisions) == 400 + 2 * len(adapted)
+    # Every steer_left inside the option ran while the adaptation's context was active.
+    assert ["Context_60_0_2"] in seen_active
+    assert not context.is_active
+
+
+def test_running_loop_picks_up_a_regenerated_module(tmp_path):
+    env = make("driving")
+    agent = make_agent(env)
+    runtime = AdaptationRuntime(tmp_path, agent)  # empty at first: atomic only
+    _, policy = driving_policy(env)
+    sources = []
+
+    def on_decision(decision):
+        sources.append(decision.source)
+        if len(sources) == 200:  # regenerated while the loop runs
+            write_module(tmp_path, (60, 0, 2), ("straight", "steer_left", "steer_right"))
+
+    result = control(env, policy, runtime, decisions=600, seed=1, check_every=10, on_decision=on_decision)
+    runtime.close()
+    assert "adaptation:Context_60_0_2" not in sources[:210]
+    assert "adaptation:Context_60_0_2" in sources[210:]
+    assert [e.kind for e in result.reloads] == ["loaded"]
+
+
+def test_an_adaptation_that_raises_is_withdrawn_and_the_loop_goes_on(tmp_path):
+    env = make("driving")
+    write_module(tmp_path, (60, 0, 2), ("straight",), then="raise RuntimeError('boom')")
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, make_agent(env), on_problem=problems.append)
+    _, policy = driving_policy(env)
+    result = control(env, policy, runtime, decisions=300, seed=1)
+    assert result.decisions == 300 and result.adaptations >= 1
+    assert runtime.adaptations == {} and "withdrawn: RuntimeError: boom" in problems[0]
+    assert [e.kind for e in result.reloads] == ["withdrawn"]
+
+
+def test_qtable_is_found_beside_the_generated_folder(tmp_path):
+    (tmp_path / "py").mkdir()
+    save_qtable(tmp_path / "qtable.json", QTable(["a"]))
+    assert module_folder(tmp_path) == tmp_path / "py"
+    assert find_qtable(tmp_path / "py") == tmp_path / "qtable.json"
+    assert find_qtable(tmp_path) == tmp_path / "qtable.json"
+    elsewhere = tmp_path / "py" / "other"
+    elsewhere.mkdir()
+    with pytest.raises(AutocopError, match="--qtable"):
+        find_qtable(elsewhere)
+
+
+def test_run_is_reproducible_from_its_seed(tmp_path):
+    env = make("driving")
+    table, _ = driving_policy(env)
+    save_qtable(tmp_path / "qtable.json", table, sim=env.describe())
+    (tmp_path / "py").mkdir()
+    write_module(tmp_path / "py", (60, 0, 2), ("straight", "steer_left", "steer_right"))
+    first = run("driving", tmp_path, decisions=500, seed=7)
+    second = run("driving", tmp_path, decisions=500, seed=7)
+    assert first == second and first.adaptations > 0
+    atomic = run("driving", None, decisions=500, seed=7, qtable=tmp_path / "qtable.json")
+    assert atomic.adaptations == 0 and atomic.ticks == 500
