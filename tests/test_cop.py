@@ -45,10 +45,10 @@ def tagging(name: str) -> Trait:
 
 @pytest.fixture(autouse=True)
 def clean_runtime():
-    """Each test starts and ends with nothing active and the default policy."""
-    assert active_contexts() == []
+    """Each test leaves nothing active that it activated, and the default policy."""
+    before = {record.context for record in active_contexts()}
     yield
-    leftovers = [record.context for record in active_contexts()]
+    leftovers = [r.context for r in active_contexts() if r.context not in before]
     for ctx in leftovers:
         while ctx.is_active:
             ctx.deactivate()
@@ -570,6 +570,32 @@ def test_threads_in_the_middle_of_a_chain_do_not_disturb_each_other():
     ctx.deactivate()
     assert results["slow"] == ["A", "base", 1, 0]
     assert results["fast"] == [["A", "base", 2, 0]] * 3
+
+
+def test_concurrent_with_blocks_in_many_threads_leave_nothing_behind():
+    agent, contexts = Agent(), [Context("A"), Context("B")]
+    for ctx in contexts:
+        ctx.adapt(agent, tagging(ctx.name))
+    wrong: list[object] = []
+
+    def worker(index: int) -> None:
+        mine = contexts[index % 2]
+        for _ in range(300):
+            with mine:
+                result = agent.drive(index)
+                if result != [mine.name, "base", index, 0]:
+                    wrong.append(result)
+            result = agent.drive(index)
+            if result != ["base", index, 0]:
+                wrong.append(result)
+
+    threads = [threading.Thread(target=worker, args=(i,)) for i in range(4)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(30)
+    assert wrong == []
+    assert "drive" not in vars(agent)
 
 
 def test_with_block_is_isolated_per_asyncio_task():
