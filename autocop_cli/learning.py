@@ -51,14 +51,13 @@ import os
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, Literal
 
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document
 from autocop_cli.mining import Option, OptionSet
 from autocop_cli.naming import context_name, is_context_name
-from autocop_cli.sims.base import RandomStream
+from autocop_cli.agent import QTable, agent_stream, state_sort_key
 
 State = tuple[int | bool | str, ...]
 
@@ -79,14 +78,16 @@ class LearnParams:
     epsilon: float = 0.2  # exploration while learning
     seed: int = 0  # seeds both the simulator (reset) and the learner's random stream
     intra_option: bool = True  # primitives run inside an option update their own values
+    match_options: bool = True  # ticks that spell an option update it, whatever chose them
     option_init: Literal["mean_return", "zero"] = "mean_return"
     tolerance: float = 0.05  # selection margin, relative to the largest |atomic Q|
     select: Literal["tolerance", "best-option"] = "tolerance"
+    max_ticks: int | None = None  # truncate the episodes of an episodic task after this many ticks
 
     def check(self) -> None:
         if self.decisions is not None and self.episodes is not None:
             raise AutocopError("give a budget of decisions (--steps) or of episodes (--episodes), not both")
-        for name in ("decisions", "episodes"):
+        for name in ("decisions", "episodes", "max_ticks"):
             value = getattr(self, name)
             if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
                 raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
@@ -109,46 +110,22 @@ class LearnParams:
 
 @dataclass(frozen=True)
 class Adaptation:
-    context: str
+    context: str  # the context's name, from the state (naming.context_name)
     state: State
-    actions: tuple[str, ...]
-    q: float
-    best_atomic_q: float
-    count: int
-
-
-@dataclass
-class OptionQTable:
-    """Q-values per state: the atomic actions first, then the state's options in mined order.
-
-    ``values[state][i]`` is the value of atomic action ``i`` for ``i < len(actions)`` and of
-    ``options[state][i - len(actions)]`` after that; ``tries`` counts the decisions that chose
-    each entry while learning.
-    """
-
-    actions: tuple[str, ...]
-    values: dict[State, list[float]]
-    options: dict[State, tuple[Option, ...]]
-    tries: dict[State, list[int]]
-
-    def atomic(self, state: State) -> list[float]:
-        return self.values.get(state, [0.0] * len(self.actions))[: len(self.actions)]
-
-    def option_values(self, state: State) -> list[tuple[Option, float]]:
-        row = self.values.get(state)
-        opts = self.options.get(state, ())
-        if row is None:
-            return [(o, 0.0) for o in opts]
-        return list(zip(opts, row[len(self.actions):]))
+    actions: tuple[str, ...]  # the option as mined (adaptation tokens kept)
+    q: float  # its learned value
+    best_atomic_q: float  # the best atomic action's value in that state
+    count: int  # how often the trace executed it
 
 
 @dataclass
 class LearnResult:
-    table: OptionQTable
+    qtable: QTable  # atomic values of every state met, option values of every mined option
+    samples: dict[State, dict[tuple[str, ...], int]]  # SMDP updates each option received
     adaptations: list[Adaptation]
     decisions: int
     ticks: int
-    episodes: int  # episodes finished (terminated or truncated)
+    episodes: int  # episodes ended (terminated or truncated)
     options_executed: int
     seconds: float
     metrics: dict[str, float] = field(default_factory=dict)  # the simulator's, over the run
@@ -218,8 +195,13 @@ def learn(
     env: Any,
     params: LearnParams,
     adaptations_in_force: Mapping[str, Sequence[str]] | None = None,
+    start_from: QTable | None = None,
 ) -> LearnResult:
-    """SMDP Q-learning over atomic actions and mined options, then adaptation selection."""
+    """SMDP Q-learning over atomic actions and mined options (module docstring), then selection.
+
+    ``start_from`` continues from an earlier Q-table (same actions): its atomic and option values
+    replace the starting ones where it has them.
+    """
     params.check()
     decisions_budget, episodes_budget = _budget(env, params)
     actions = tuple(env.actions)
@@ -227,88 +209,143 @@ def learn(
     sequences = expand_options(options, actions, adaptations_in_force)
     mined = {entry.state: entry.options for entry in options.states}
 
+    # One list per state: the atomic values, then the state's options in mined order (its
+    # "columns"), then the largest of them, kept up to date by ``update`` so that the bootstrap
+    # max_b Q(s', b) of a tick is one lookup, not a scan of up to hundreds of options.
     values: dict[State, list[float]] = {}
-    tries: dict[State, list[int]] = {}
     for state, opts in mined.items():
         start = [o.mean_return if params.option_init == "mean_return" else 0.0 for o in opts]
         values[state] = [0.0] * n_atomic + start
-        tries[state] = [0] * (n_atomic + len(opts))
-    zeros = [0.0] * n_atomic
-    no_tries = [0] * n_atomic
+    if start_from is not None:
+        _warm_start(values, mined, start_from, actions)
+    for row in values.values():
+        row.append(max(row))
+    zeros = [0.0] * (n_atomic + 1)
+    samples = {state: [0] * (n_atomic + len(opts)) for state, opts in mined.items()}
+    tries = _sequence_tries(sequences, n_atomic)
 
-    alpha, gamma, epsilon, intra = params.alpha, params.gamma, params.epsilon, params.intra_option
-    rng = RandomStream(params.seed)
-    random, below = rng.random, rng.integers
+    alpha, gamma, epsilon = params.alpha, params.gamma, params.epsilon
+    intra, match = params.intra_option, params.match_options
+    stream = agent_stream(params.seed)
+    random, below = stream.random, stream.integers
     step = env.step
     get_row = values.get
+    get_trie = tries.get
+    cap = params.max_ticks or 0  # 0: never reached, episode ticks start at 1
+    minus_infinity = -math.inf
 
-    decisions = ticks = episodes = options_executed = 0
+    def update(row: list[float], column: int, target: float) -> None:
+        old = row[column]
+        new = row[column] = old + alpha * (target - old)
+        if new > row[-1]:
+            row[-1] = new
+        elif new < old == row[-1]:  # the best value went down: find the best again
+            row[-1] = minus_infinity
+            row[-1] = max(row)
+
+    decisions = ticks = episodes = options_executed = episode_ticks = 0
+    # Sequences being followed: [trie node, start row, start samples, Σ γ^i r_i, γ^k]
+    active: list[list] = []
     state, _ = env.reset(seed=params.seed)
     row = get_row(state)
     if row is None:
         row = values[state] = zeros.copy()
-        tries[state] = no_tries.copy()
     started = time.perf_counter()
     while decisions < decisions_budget and episodes < episodes_budget:
-        # ε-greedy choice over the state's atomic actions and options
+        # ε-greedy over the state's atomic actions and options, ties broken by the stream
         if random() < epsilon:
-            choice = below(len(row))
+            choice = below(len(row) - 1)
         else:
-            best = max(row)
-            if row.count(best) == 1:
-                choice = row.index(best)
-            else:
-                ties = [i for i, v in enumerate(row) if v == best]
-                choice = ties[below(len(ties))]
+            best = row[-1]
+            choice = row.index(best)
+            tied = row.count(best) - 1
+            if tied > 1:
+                for _ in range(below(tied)):
+                    choice = row.index(best, choice + 1)
         decisions += 1
-        tries[state][choice] += 1
-
         if choice < n_atomic:
-            state, reward, terminated, truncated, _ = step(choice)
+            sequence = (choice,)
+            one_step = True
+        else:
+            sequence = sequences[state][choice - n_atomic]
+            one_step = intra
+            options_executed += 1
+        start_row = here = row
+        start_samples = samples.get(state)
+        discounted = 0.0
+        discount = 1.0
+
+        # run the choice one tick at a time (an option open-loop, stopping only at an episode end)
+        for action in sequence:
+            if match:
+                trie = get_trie(state)
+                if trie is not None:
+                    active.append([trie, here, samples[state], 0.0, 1.0])
+            state, reward, terminated, truncated, _ = step(action)
             ticks += 1
+            episode_ticks += 1
+            if episode_ticks == cap:
+                truncated = True
             next_row = get_row(state)
             if next_row is None:
                 next_row = values[state] = zeros.copy()
-                tries[state] = no_tries.copy()
-            target = reward if terminated else reward + gamma * max(next_row)
-            row[choice] += alpha * (target - row[choice])
-        else:
-            options_executed += 1
-            discounted = 0.0
-            discount = 1.0
-            inner_row = row
-            for action in sequences[state][choice - n_atomic]:
-                state, reward, terminated, truncated, _ = step(action)
-                ticks += 1
-                next_row = get_row(state)
-                if next_row is None:
-                    next_row = values[state] = zeros.copy()
-                    tries[state] = no_tries.copy()
-                if intra:
-                    target = reward if terminated else reward + gamma * max(next_row)
-                    inner_row[action] += alpha * (target - inner_row[action])
-                discounted += discount * reward
-                discount *= gamma
-                inner_row = next_row
-                if terminated or truncated:
-                    break
-            target = discounted if terminated else discounted + discount * max(next_row)
-            row[choice] += alpha * (target - row[choice])
+            bootstrap = 0.0 if terminated else next_row[-1]
+            if one_step:
+                update(here, action, reward + gamma * bootstrap)
+            ended = terminated or truncated
+            if active:
+                # every option spelled by the actions just run, from where it was spelled from,
+                # gets an SMDP update (on an episode end: every option cut short there)
+                following = []
+                for track in active:
+                    node = track[0][0].get(action)
+                    if node is None:
+                        continue
+                    track[3] += track[4] * reward
+                    track[4] *= gamma
+                    columns = node[2] if ended else node[1]
+                    if columns:
+                        target = track[3] + track[4] * bootstrap
+                        origin, counts = track[1], track[2]
+                        for column in columns:
+                            update(origin, column, target)
+                            counts[column] += 1
+                    if node[0] and not ended:
+                        track[0] = node
+                        following.append(track)
+                active = following
+            discounted += discount * reward
+            discount *= gamma
+            here = next_row
+            if ended:
+                break
 
-        if terminated or truncated:
+        if choice >= n_atomic and not match:
+            update(start_row, choice, discounted + discount * bootstrap)
+            start_samples[choice] += 1
+        if ended:
             episodes += 1
+            episode_ticks = 0
             state, _ = env.reset()
             next_row = get_row(state)
             if next_row is None:
                 next_row = values[state] = zeros.copy()
-                tries[state] = no_tries.copy()
         row = next_row
     seconds = time.perf_counter() - started
 
-    table = OptionQTable(actions, values, mined, tries)
+    qtable = QTable(list(actions), sim=env.describe())
+    for state, row in values.items():
+        qtable.atomic[state] = row[:n_atomic]
+        opts = mined.get(state)
+        if opts:
+            qtable.options[state] = {o.actions: q for o, q in zip(opts, row[n_atomic:-1])}
+    option_samples = {
+        state: {o.actions: n for o, n in zip(opts, samples[state][n_atomic:])} for state, opts in mined.items()
+    }
     return LearnResult(
-        table=table,
-        adaptations=select_adaptations(table, params.tolerance, params.select),
+        qtable=qtable,
+        samples=option_samples,
+        adaptations=select_adaptations(qtable, options, option_samples, params.tolerance, params.select),
         decisions=decisions,
         ticks=ticks,
         episodes=episodes,
@@ -316,6 +353,26 @@ def learn(
         seconds=seconds,
         metrics=dict(env.metrics),
     )
+
+
+def _sequence_tries(sequences: Mapping[State, tuple[tuple[int, ...], ...]], n_atomic: int) -> dict[State, list]:
+    """Per state, its options' action sequences as a trie, to follow the ticks as they run.
+
+    A node is ``[children by action, columns of the options that end here, columns of the
+    options that end here or below]``; an option's column is ``n_atomic + its index``.
+    """
+    tries = {}
+    for state, state_sequences in sequences.items():
+        root: list = [{}, (), ()]
+        for i, sequence in enumerate(state_sequences):
+            column = n_atomic + i
+            node = root
+            for action in sequence:
+                node = node[0].setdefault(action, [{}, (), ()])
+                node[2] += (column,)
+            node[1] += (column,)
+        tries[state] = root
+    return tries
 
 
 def _budget(env: Any, params: LearnParams) -> tuple[float, float]:
@@ -326,9 +383,10 @@ def _budget(env: Any, params: LearnParams) -> tuple[float, float]:
             episodes = DEFAULT_EPISODES
         else:
             decisions = DEFAULT_DECISIONS
-    if episodes is not None and not env.episodic:
+    if not env.episodic and (episodes is not None or params.max_ticks is not None):
         raise AutocopError(
-            f"{env.spec} is a continuing task (its episodes never end): give a budget of decisions (--steps)"
+            f"{env.spec} is a continuing task (it has no episodes): give a budget of decisions "
+            "(--steps), without max_ticks"
         )
     return (
         math.inf if decisions is None else decisions,
@@ -336,56 +394,71 @@ def _budget(env: Any, params: LearnParams) -> tuple[float, float]:
     )
 
 
+def _warm_start(
+    values: dict[State, list[float]],
+    mined: Mapping[State, tuple[Option, ...]],
+    start_from: QTable,
+    actions: tuple[str, ...],
+) -> None:
+    if tuple(start_from.actions) != actions:
+        raise AutocopError(
+            f"the Q-table to start from has the actions {list(start_from.actions)}, "
+            f"the simulator {list(actions)}"
+        )
+    n_atomic = len(actions)
+    for state, atomic in start_from.atomic.items():
+        row = values.setdefault(state, [0.0] * n_atomic)
+        row[:n_atomic] = atomic
+    for state, known in start_from.options.items():
+        row = values.get(state)
+        for i, option in enumerate(mined.get(state, ())):
+            if option.actions in known:
+                row[n_atomic + i] = known[option.actions]
+
+
 # ---- selection ------------------------------------------------------------------------------
 
 
 def select_adaptations(
-    table: OptionQTable,
+    qtable: QTable,
+    options: OptionSet,
+    samples: Mapping[State, Mapping[tuple[str, ...], int]] | None = None,
     tolerance: float = 0.05,
     select: Literal["tolerance", "best-option"] = "tolerance",
 ) -> list[Adaptation]:
-    """One adaptation per state whose best option is worth it (module docstring), sorted by state."""
-    n_atomic = len(table.actions)
-    scale = max((abs(v) for row in table.values.values() for v in row[:n_atomic]), default=0.0)
+    """One adaptation per state whose best option is worth it (module docstring), sorted by state.
+
+    ``samples`` (from ``LearnResult``) says how many updates each option received while
+    learning; without it every option with a value counts as learned.
+    """
+    scale = max((abs(v) for row in qtable.atomic.values() for v in row), default=0.0)
     margin = tolerance * scale
     chosen: list[Adaptation] = []
-    for state in sorted(table.options, key=state_sort_key):
-        opts = table.options[state]
-        row = table.values.get(state)
-        tried = table.tries.get(state)
-        if not opts or row is None or tried is None:
+    for entry in sorted(options.states, key=lambda e: state_sort_key(e.state)):
+        state = entry.state
+        known = qtable.options.get(state, {})
+        atomic = qtable.atomic.get(state)
+        learned = samples.get(state, {}) if samples is not None else None
+        candidates = [
+            (option, known[option.actions]) for option in entry.options
+            if option.actions in known and (learned is None or learned.get(option.actions, 0) > 0)
+        ]
+        if not candidates or atomic is None:
             continue
-        best_atomic = max(row[:n_atomic])
-        candidates = [i for i in range(len(opts)) if tried[n_atomic + i] > 0]
-        if not candidates:
-            continue
-        best_option = max(row[n_atomic + i] for i in candidates)
+        best_atomic = max(atomic)
+        best_option = max(q for _, q in candidates)
         if select == "best-option":
             floor = best_option
         else:
             if best_option < best_atomic - margin:
                 continue
             floor = max(best_atomic, best_option) - margin
-        winner = min(
-            (i for i in candidates if row[n_atomic + i] >= floor),
-            key=lambda i: (-opts[i].count, len(opts[i].actions), -row[n_atomic + i], opts[i].actions),
+        option, q = min(
+            ((o, q) for o, q in candidates if q >= floor),
+            key=lambda oq: (-oq[0].count, len(oq[0].actions), -oq[1], oq[0].actions),
         )
-        chosen.append(
-            Adaptation(
-                context=context_name(state),
-                state=state,
-                actions=opts[winner].actions,
-                q=row[n_atomic + winner],
-                best_atomic_q=best_atomic,
-                count=opts[winner].count,
-            )
-        )
+        chosen.append(Adaptation(context_name(state), state, option.actions, q, best_atomic, option.count))
     return chosen
-
-
-def state_sort_key(state: State) -> tuple:
-    """States in a stable order: numbers (and booleans) by value, before strings."""
-    return tuple((1, v) if isinstance(v, str) else (0, v) for v in state)
 
 
 # ---- adaptations.yaml -----------------------------------------------------------------------

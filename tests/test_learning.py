@@ -10,13 +10,13 @@ from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.learning import (
     Adaptation,
     LearnParams,
-    OptionQTable,
     expand_options,
     learn,
     read_adaptations,
     select_adaptations,
     write_adaptations,
 )
+from autocop_cli.agent import QTable
 from autocop_cli.mining import MineParams, Option, OptionSet, StateOptions
 
 
@@ -87,29 +87,32 @@ OPTIONS = option_set({(0,): [(("right", "right", "right"), 5, 3.0)], (3,): [(("l
 ONE_GREEDY_DECISION = dict(decisions=1, alpha=0.5, gamma=0.5, epsilon=0.0)
 
 
+THREE_RIGHTS = ("right", "right", "right")
+
+
 def test_smdp_target_of_a_three_step_option_with_bootstrap():
     env = Chain(terminal=False)
     result = learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION))
-    values = result.table.values
+    atomic, options = result.qtable.atomic, result.qtable.options
     assert env.log == [(0, 0), (1, 0), (2, 0)]  # the option ran its three actions, one tick each
     assert (result.decisions, result.ticks, result.options_executed) == (1, 3, 1)
+    assert result.samples[(0,)] == {THREE_RIGHTS: 1}
     # rewards −1, −1, +10: Σ γ^i r_i = −1 − 0.5 + 0.25·10 = 1.0; bootstrap γ³·max Q((3,)) = 0.125·4.0
     # Q((0,), o) = 3.0 + 0.5·(1.0 + 0.5 − 3.0) = 2.25
-    assert values[(0,)][3] == pytest.approx(2.25)
+    assert options[(0,)][THREE_RIGHTS] == pytest.approx(2.25)
     # intra-option one-step updates of the primitives it ran
-    assert values[(0,)][0] == pytest.approx(0.5 * (-1 + 0.5 * 0.0))
-    assert values[(1,)][0] == pytest.approx(0.5 * (-1 + 0.5 * 0.0))
-    assert values[(2,)][0] == pytest.approx(0.5 * (10 + 0.5 * 4.0))
-    assert values[(3,)] == [0.0, 0.0, 0.0, 4.0]
+    assert atomic[(0,)] == pytest.approx([0.5 * (-1 + 0.5 * 0.0), 0.0, 0.0])
+    assert atomic[(1,)] == pytest.approx([0.5 * (-1 + 0.5 * 0.0), 0.0, 0.0])
+    assert atomic[(2,)] == pytest.approx([0.5 * (10 + 0.5 * 4.0), 0.0, 0.0])
+    assert (atomic[(3,)], options[(3,)]) == ([0.0, 0.0, 0.0], {("left", "right"): 4.0})
 
 
 def test_smdp_target_of_a_three_step_option_that_terminates():
     env = Chain(terminal=True)
     result = learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION))
-    values = result.table.values
     # no bootstrap after a termination: Q((0,), o) = 3.0 + 0.5·(1.0 − 3.0) = 2.0
-    assert values[(0,)][3] == pytest.approx(2.0)
-    assert values[(2,)][0] == pytest.approx(0.5 * 10)
+    assert result.qtable.options[(0,)][THREE_RIGHTS] == pytest.approx(2.0)
+    assert result.qtable.atomic[(2,)][0] == pytest.approx(0.5 * 10)
     assert (result.episodes, env.resets) == (1, 2)  # the episode ended and the next one started
 
 
@@ -119,7 +122,7 @@ def test_truncation_stops_the_option_and_still_bootstraps():
     assert env.log == [(0, 0), (1, 0)]  # stopped after 2 of its 3 actions
     assert result.ticks == 2 and result.episodes == 1
     # Σ γ^i r_i = −1 − 0.5 = −1.5; bootstrap γ²·max Q((2,)) where Q((2,), right) is still 0
-    assert result.table.values[(0,)][3] == pytest.approx(3.0 + 0.5 * (-1.5 + 0.25 * 0.0 - 3.0))
+    assert result.qtable.options[(0,)][THREE_RIGHTS] == pytest.approx(3.0 + 0.5 * (-1.5 + 0.25 * 0.0 - 3.0))
 
 
 def test_an_option_that_ends_the_episode_stops_there():
@@ -132,14 +135,14 @@ def test_an_option_that_ends_the_episode_stops_there():
 def test_intra_option_learning_can_be_turned_off():
     env = Chain(terminal=False)
     result = learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION, intra_option=False))
-    assert result.table.values[(0,)][:3] == [0.0, 0.0, 0.0]
-    assert (1,) in result.table.values and result.table.values[(1,)] == [0.0, 0.0, 0.0]
-    assert result.table.values[(0,)][3] == pytest.approx(2.25)
+    assert result.qtable.atomic[(0,)] == [0.0, 0.0, 0.0]
+    assert result.qtable.atomic[(1,)] == [0.0, 0.0, 0.0]
+    assert result.qtable.options[(0,)][THREE_RIGHTS] == pytest.approx(2.25)
 
 
 def test_option_values_may_start_at_zero():
     result = learn(OPTIONS, Chain(), LearnParams(**ONE_GREEDY_DECISION, option_init="zero"))
-    assert result.table.values[(3,)] == [0.0, 0.0, 0.0, 0.0]
+    assert result.qtable.options[(3,)] == {("left", "right"): 0.0}
 
 
 def test_an_option_and_its_primitive_path_converge_to_the_same_value():
@@ -147,16 +150,16 @@ def test_an_option_and_its_primitive_path_converge_to_the_same_value():
     return, here −1 − γ + γ²·10 = 1.0 from (0,) to the terminal (3,)."""
     env = Chain(terminal=True)
     result = learn(OPTIONS, env, LearnParams(episodes=3000, alpha=0.1, gamma=0.5, epsilon=0.3, seed=1))
-    row = result.table.values[(0,)]
-    assert row[3] == pytest.approx(1.0, abs=1e-3)
-    assert max(row[:3]) == pytest.approx(1.0, abs=1e-3)
+    assert result.qtable.options[(0,)][THREE_RIGHTS] == pytest.approx(1.0, abs=1e-3)
+    assert max(result.qtable.atomic[(0,)]) == pytest.approx(1.0, abs=1e-3)
 
 
 def test_same_seed_same_table_and_another_seed_another_run():
     options = option_set({(0,): [(("right", "right", "right"), 5, 0.0), (("stay", "right"), 1, 0.0)]})
 
     def run(seed):
-        return learn(options, Chain(terminal=True), LearnParams(episodes=50, seed=seed)).table.values
+        table = learn(options, Chain(terminal=True), LearnParams(episodes=50, seed=seed)).qtable
+        return table.atomic, table.options
 
     assert run(3) == run(3)
     assert run(3) != run(4)
@@ -201,15 +204,16 @@ def test_budgets():
 # ---- selection ------------------------------------------------------------------------------
 
 
-def table(rows: dict[tuple, tuple[list[float], list[tuple[tuple[str, ...], int, float]]]]) -> OptionQTable:
-    """rows: state -> (atomic values, [(option actions, trace count, learned value)]); every
-    entry counts as tried once."""
-    values, options, tries = {}, {}, {}
+def table(rows: dict[tuple, tuple[list[float], list[tuple[tuple[str, ...], int, float]]]]):
+    """rows: state -> (atomic values, [(option actions, trace count, learned value)]).
+    Returns (Q-table, options); every option counts as tried once."""
+    qtable = QTable(list(Chain.actions))
+    per_state = {}
     for state, (atomic, opts) in rows.items():
-        options[state] = tuple(Option(actions, count, 0.0) for actions, count, _ in opts)
-        values[state] = list(atomic) + [q for _, _, q in opts]
-        tries[state] = [1] * len(values[state])
-    return OptionQTable(tuple(Chain.actions), values, options, tries)
+        qtable.atomic[state] = list(atomic)
+        qtable.options[state] = {actions: q for actions, _, q in opts}
+        per_state[state] = [(actions, count, 0.0) for actions, count, _ in opts]
+    return qtable, option_set(per_state)
 
 
 def test_a_state_gets_an_adaptation_when_its_best_option_is_within_the_tolerance():
@@ -217,9 +221,9 @@ def test_a_state_gets_an_adaptation_when_its_best_option_is_within_the_tolerance
         (0,): ([10.0, 0.0, 0.0], [(("right", "right"), 3, 9.6)]),  # 0.4 below: within 0.05 × 10
         (1,): ([5.0, 0.0, 0.0], [(("right", "left"), 3, 4.0)]),  # 1.0 below: not within
     })
-    chosen = select_adaptations(t, tolerance=0.05)
+    chosen = select_adaptations(*t, tolerance=0.05)
     assert chosen == [Adaptation("Context_0", (0,), ("right", "right"), 9.6, 10.0, 3)]
-    assert select_adaptations(t, tolerance=0.0) == []
+    assert select_adaptations(*t, tolerance=0.0) == []
 
 
 def test_ties_within_the_tolerance_go_to_the_most_seen_then_the_shorter_option():
@@ -231,21 +235,22 @@ def test_ties_within_the_tolerance_go_to_the_most_seen_then_the_shorter_option()
             (("left", "right", "right"), 50, 9.0),  # seen most but not within the tolerance
         ]),
     })
-    (winner,) = select_adaptations(t, tolerance=0.05)
+    (winner,) = select_adaptations(*t, tolerance=0.05)
     assert winner.actions == ("right", "right") and winner.count == 7
 
 
 def test_best_option_selection_keeps_every_state_with_an_option():
     t = table({(1,): ([5.0, 0.0, 0.0], [(("right", "left"), 3, 1.0), (("left", "left"), 1, 2.0)])})
-    assert select_adaptations(t, tolerance=0.05) == []
-    (winner,) = select_adaptations(t, select="best-option")
+    assert select_adaptations(*t, tolerance=0.05) == []
+    (winner,) = select_adaptations(*t, select="best-option")
     assert winner.actions == ("left", "left") and winner.best_atomic_q == 5.0
 
 
 def test_an_option_never_tried_while_learning_is_not_chosen():
-    t = table({(0,): ([0.0, 0.0, 0.0], [(("right", "right"), 3, 9.0)])})
-    t.tries[(0,)][3] = 0
-    assert select_adaptations(t, select="best-option") == []
+    qtable, options = table({(0,): ([0.0, 0.0, 0.0], [(("right", "right"), 3, 9.0)])})
+    samples = {(0,): {("right", "right"): 0}}
+    assert select_adaptations(qtable, options, samples, select="best-option") == []
+    assert len(select_adaptations(qtable, options, None, select="best-option")) == 1
 
 
 # ---- adaptations.yaml -----------------------------------------------------------------------
@@ -281,3 +286,20 @@ def test_a_bad_adaptations_file_names_the_field(tmp_path, entry, field):
     path.write_text(f"schema: autocop/adaptations@1\nactions: [a]\nadaptations:\n- {entry}\n")
     with pytest.raises(InputError, match=re.escape(f"field '{field}'")):
         read_adaptations(path)
+
+
+def test_learning_can_continue_from_an_earlier_table():
+    earlier = QTable(list(Chain.actions), atomic={(0,): [1.0, 2.0, 3.0]}, options={(0,): {THREE_RIGHTS: 7.0}})
+    env = Chain(terminal=True)
+    result = learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION), start_from=earlier)
+    # the option (7.0) is greedy; its target is 1.0: 7.0 + 0.5·(1.0 − 7.0) = 4.0
+    assert result.qtable.options[(0,)][THREE_RIGHTS] == pytest.approx(4.0)
+    assert result.qtable.atomic[(0,)][1:] == [2.0, 3.0]
+    with pytest.raises(AutocopError, match="actions"):
+        learn(OPTIONS, env, LearnParams(decisions=1), start_from=QTable(["up", "down"]))
+
+
+def test_max_ticks_truncates_an_episode_inside_an_option():
+    env = Chain(terminal=True)
+    result = learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION, max_ticks=2))
+    assert env.log == [(0, 0), (1, 0)] and result.episodes == 1
