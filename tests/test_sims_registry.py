@@ -1,0 +1,166 @@
+"""sims.make: the bundled simulators, parameter files, Gymnasium environments, user classes."""
+
+import textwrap
+
+import pytest
+
+from autocop_cli import sims
+from autocop_cli.errors import AutocopError, InputError
+
+
+def test_unknown_simulator():
+    with pytest.raises(AutocopError, match="unknown simulator 'racing'"):
+        sims.make("racing")
+
+
+def test_a_yaml_file_overrides_parameters_and_keywords_override_the_file(tmp_path):
+    config = tmp_path / "road.yaml"
+    config.write_text("speed_limit: 80\nspawn_probability: 0.5\n")
+    env = sims.make("driving", config, spawn_probability=0.25)
+    assert env.describe()["params"]["speed_limit"] == 80
+    assert env.describe()["params"]["spawn_probability"] == 0.25
+    assert env.goal_states() == [(80, 0, 4)]
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("traffic: true\nspeed_limt: 60\n", "road.yaml:2: field 'speed_limt': expected a known parameter"),
+        ("speed_limit: fast\n", "road.yaml:1: field 'speed_limit': expected a multiple of 10 in [10, 80], got 'fast'"),
+        ("spawn_probability: 1.5\n", "road.yaml:1: field 'spawn_probability': expected a probability in [0, 1], got 1.5"),
+        ("traffic: 1\n", "road.yaml:1: field 'traffic': expected true or false, got 1"),
+        ("- 1\n", "road.yaml:1: expected a mapping of parameter names to values"),
+        ("speed_limit: [\n", "road.yaml:2: expected valid YAML"),
+        ("spawn_gap: 800\nvehicle_range: 700\n", "road.yaml:2: field 'vehicle_range': expected at least spawn_gap (800), got 700"),
+    ],
+)
+def test_bad_parameter_files_give_one_line_naming_file_line_and_field(tmp_path, text, message):
+    config = tmp_path / "road.yaml"
+    config.write_text(text)
+    with pytest.raises(InputError) as caught:
+        sims.load_params(sims.DrivingEnv, config)
+    assert str(caught.value).startswith(str(tmp_path / message)) and "\n" not in str(caught.value)
+
+
+def test_missing_parameter_file():
+    with pytest.raises(AutocopError, match="no such file"):
+        sims.make("warehouse", "/nonexistent/robot.yaml")
+
+
+def test_load_params_accepts_a_mapping_and_converts_lists_to_tuples():
+    params = sims.load_params(sims.WarehouseParams, {"packages": [[1, 1], [3, 3]], "start": "random"})
+    assert params.packages == ((1, 1), (3, 3)) and params.start == "random"
+
+
+def test_describe_rebuilds_the_same_environment():
+    env = sims.make("warehouse", size=6, packages=[[5, 5]], start="random")
+    described = env.describe()
+    again = sims.make(described["sim"], described["params"])
+    assert again.describe() == described
+    driving = sims.make("driving", speed_limit=70)
+    driving.schedule_change(100, "traffic", False)
+    d = driving.describe()
+    rebuilt = sims.make(d["sim"], d["params"], d.get("schedule"))
+    assert rebuilt.describe() == d
+
+
+def test_gymnasium_environment_with_discrete_spaces():
+    env = sims.make("gymnasium:FrozenLake-v1", is_slippery=False)
+    assert env.actions == ["a0", "a1", "a2", "a3"] and env.episodic
+    assert env.reset(seed=0)[0] == (0,)
+    assert env.step(2)[:3] == ((1,), 0.0, False)  # right
+    assert env.step("a1")[0] == (5,)  # down
+    assert env.describe() == {"sim": "gymnasium:FrozenLake-v1", "params": {"is_slippery": False, "max_ticks": 100}}
+    assert env.reset(state=(14,))[0] == (14,)
+    assert env.step(2)[1:3] == (1.0, True)
+
+
+def test_gymnasium_episodes_are_capped_by_max_ticks():
+    env = sims.make("gymnasium:FrozenLake-v1", is_slippery=False, max_ticks=3)
+    env.reset(seed=0)
+    assert [env.step(0)[3] for _ in range(3)] == [False, False, True]
+
+
+@pytest.mark.parametrize(
+    "spec, message",
+    [
+        ("gymnasium:CartPole-v1", "expected a Discrete observation space, got Box"),
+        ("gymnasium:NoSuchEnv-v0", "gymnasium:NoSuchEnv-v0: "),
+    ],
+)
+def test_gymnasium_errors(spec, message):
+    with pytest.raises(AutocopError, match=message):
+        sims.make(spec)
+
+
+USER_MODULE = '''
+from dataclasses import dataclass
+
+
+class Corridor:
+    """A bare environment: walk right to the end of a corridor."""
+
+    actions = ["left", "right"]
+
+    def __init__(self, length=3):
+        self.length = length
+
+    def reset(self, seed=None, state=None):
+        self.x = 0 if state is None else state[0]
+        return (self.x,), {}
+
+    def step(self, action):
+        self.x = max(0, self.x + (1 if action in (1, "right") else -1))
+        done = self.x >= self.length
+        return (self.x,), (1.0 if done else 0.0), done, False, {}
+
+
+@dataclass(frozen=True)
+class LineParams:
+    length: int = 3
+
+
+class Line(Corridor):
+    Params = LineParams
+
+    def __init__(self, params):
+        self.params = params
+        super().__init__(params.length)
+'''
+
+
+@pytest.fixture()
+def user_module(tmp_path, monkeypatch):
+    (tmp_path / "my_envs.py").write_text(textwrap.dedent(USER_MODULE))
+    monkeypatch.syspath_prepend(str(tmp_path))
+    yield "my_envs"
+
+
+def test_a_users_class_by_import_path_gets_neutral_defaults(user_module):
+    env = sims.make(f"{user_module}:Corridor", length=2)
+    assert env.actions == ["left", "right"] and env.episodic
+    assert env.reset(seed=0)[0] == (0,)
+    assert env.step("right")[0] == (1,)
+    assert env.step(1)[:3] == ((2,), 1.0, True)
+    assert not env.is_goal((2,)) and env.goal_event((1,), "right", (2,)) is None
+    assert env.describe() == {"sim": "my_envs:Corridor", "params": {"length": 2}}
+    assert env.metrics == {}
+
+
+def test_a_users_class_with_a_params_dataclass_is_validated(user_module):
+    assert sims.make(f"{user_module}:Line", length=5).env.length == 5
+    with pytest.raises(InputError, match="field 'length': expected an integer"):
+        sims.make(f"{user_module}:Line", length="long")
+
+
+@pytest.mark.parametrize(
+    "spec, message",
+    [
+        ("no_such_module_xyz:Env", "cannot import module 'no_such_module_xyz'"),
+        ("my_envs:Missing", "has no class 'Missing'"),
+        ("my_envs:LineParams", "missing actions, reset, step"),
+    ],
+)
+def test_bad_user_classes(user_module, spec, message):
+    with pytest.raises(AutocopError, match=message):
+        sims.make(spec)
