@@ -17,8 +17,10 @@ from a state that contains the adaptation of that same state would run itself, a
 
 from __future__ import annotations
 
+import json
 import math
 import os
+import re
 from collections import deque
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import asdict, dataclass
@@ -282,27 +284,77 @@ def mine_trace(
 
 
 def options_document(option_set: OptionSet) -> dict[str, Any]:
+    """options.yaml as a document (mean returns rounded to 6 decimals, as in the file)."""
+    document = _options_head(option_set)
+    document["states"] = [
+        {
+            "state": list(entry.state),
+            "options": [
+                {"actions": list(o.actions), "count": o.count, "mean_return": round(o.mean_return, 6)}
+                for o in entry.options
+            ],
+        }
+        for entry in option_set.states
+    ]
+    return document
+
+
+def _options_head(option_set: OptionSet) -> dict[str, Any]:
     return {
         "schema": f"{OPTIONS_SCHEMA}@1",
         "provenance": option_set.provenance,
         "sim": option_set.sim,
         "goal_states": [list(s) for s in option_set.goal_states],
         "mining": asdict(option_set.params),
-        "states": [
-            {
-                "state": list(entry.state),
-                "options": [
-                    {"actions": list(o.actions), "count": o.count, "mean_return": round(o.mean_return, 6)}
-                    for o in entry.options
-                ],
-            }
-            for entry in option_set.states
-        ],
     }
 
 
 def write_options(path: str | os.PathLike[str], option_set: OptionSet) -> None:
-    atomic_write_text(path, dump_yaml(options_document(option_set)))
+    """Write options.yaml. The ``states`` list (tens of thousands of options for a long trace)
+    is emitted directly, in the layout ``dump_yaml`` uses: PyYAML takes seconds and a hundred MB
+    for it."""
+    parts = [dump_yaml(_options_head(option_set)), "states:"]
+    if not option_set.states:
+        parts.append(" []")
+    for entry in option_set.states:
+        parts.append(f"\n- state: {_flow(entry.state)}\n  options:")
+        if not entry.options:
+            parts.append(" []")
+        for o in entry.options:
+            parts.append(
+                f"\n  - actions: {_flow(o.actions)}\n    count: {o.count}\n    mean_return: {_decimal(o.mean_return)}"
+            )
+    parts.append("\n")
+    atomic_write_text(path, "".join(parts))
+
+
+def _decimal(value: float) -> str:
+    """Rounded to 6 decimals, always with a dot and never an exponent: -0.2, 3.0."""
+    text = f"{round(value, 6):.6f}".rstrip("0")
+    return text + "0" if text.endswith(".") else text
+
+
+_PLAIN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+_YAML_WORDS = {"true", "false", "yes", "no", "on", "off", "null", "y", "n"}
+
+
+def _flow(values: Sequence[Any]) -> str:
+    """A flow list of scalars: ``[steer_left, steer_right]``, ``[2, 3, false]``."""
+    return "[" + ", ".join(map(_scalar, values)) + "]"
+
+
+def _scalar(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        text = repr(value)  # YAML 1.1 wants a dot in a float: 1e-07 -> 1.0e-07
+        return text.replace("e", ".0e") if "." not in text else text
+    text = str(value)
+    if _PLAIN.match(text) and text.lower() not in _YAML_WORDS:
+        return text
+    return json.dumps(text, ensure_ascii=False)  # a double-quoted YAML scalar
 
 
 def read_options(path: str | os.PathLike[str]) -> OptionSet:

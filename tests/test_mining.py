@@ -14,8 +14,8 @@ from hypothesis import strategies as st
 
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.mining import (
-    Goal, IncrementalMiner, MineParams, Option, OptionSet, mine, mine_trace, read_options,
-    write_options,
+    Goal, IncrementalMiner, MineParams, Option, OptionSet, StateOptions, mine, mine_trace,
+    options_document, read_options, write_options,
 )
 from autocop_cli.traces import TraceHeader, TraceRow, TraceWriter
 
@@ -316,3 +316,21 @@ def test_committed_driving_trace_yields_the_paper_overtakes():
     top = {s.state: s.options[0].actions for s in result.states}
     assert top[(60, 0, 1)] == ("steer_left", "steer_right")
     assert top[(50, 0, 1)] == ("steer_left", "speed_up", "steer_right")
+
+
+def test_options_file_is_the_yaml_of_its_document(tmp_path):
+    import yaml
+
+    states = (
+        StateOptions((2, 3, False), (Option(("east", "Context_2_4_false"), 3, -1e-7), Option(("on", "60"), 1, 12.5))),
+        StateOptions(("x y", 1.5e-7, -4), (Option(("a b", 'q"uote'), 2, 1 / 3),)),
+    )
+    option_set = OptionSet(states, None, MineParams(), {"command": "mine"}, ((4, 1, True),))
+    path = tmp_path / "options.yaml"
+    write_options(path, option_set)
+    assert yaml.safe_load(path.read_text()) == options_document(option_set)
+    assert "- actions: [east, Context_2_4_false]\n    count: 3\n    mean_return: -0.0\n" in path.read_text()
+    assert read_options(path).states[1].options[0].mean_return == round(1 / 3, 6)
+    empty = OptionSet((), None, MineParams(), {}, ())
+    write_options(path, empty)
+    assert yaml.safe_load(path.read_text()) == options_document(empty)
