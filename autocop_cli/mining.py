@@ -421,7 +421,7 @@ def summary(option_set: OptionSet, limit: int = 10) -> str:
         key=lambda s: (-sum(o.count for o in s.options), state_sort_key(s.state)),
     )[:limit]
     if busiest:
-        rows = [(str(list(s.state)), str(s.options[0].count), ", ".join(s.options[0].actions)) for s in busiest]
+        rows = [(_flow(s.state), str(s.options[0].count), ", ".join(s.options[0].actions)) for s in busiest]
         width = max(len("state"), *(len(r[0]) for r in rows))
         lines.append(f"{'state':<{width}}  {'executions':>10}  top option")
         lines += [f"{state:<{width}}  {count:>10}  {actions}" for state, count, actions in rows]

@@ -334,3 +334,23 @@ def test_options_file_is_the_yaml_of_its_document(tmp_path):
     empty = OptionSet((), None, MineParams(), {}, ())
     write_options(path, empty)
     assert yaml.safe_load(path.read_text()) == options_document(empty)
+
+
+WAREHOUSE = COMMITTED.with_name("warehouse.jsonl")
+
+
+@pytest.mark.skipif(not WAREHOUSE.exists(), reason="traces/warehouse.jsonl is not committed yet")
+def test_sim_goal_events_on_a_foreign_log_match_the_recorded_events(tmp_path):
+    import json
+
+    header, *lines = WAREHOUSE.read_text().splitlines()[:3001]
+    plain = tmp_path / "plain.jsonl"  # no header, no events: the goal comes from --sim
+    with_events = tmp_path / "events.jsonl"
+    with_events.write_text("\n".join([header, *lines]) + "\n")
+    rows = [json.loads(line) for line in lines]
+    assert any("event" in row for row in rows)
+    plain.write_text("".join(json.dumps({k: v for k, v in row.items() if k != "event"}) + "\n" for row in rows))
+    recorded = mine_trace(with_events)
+    from_sim = mine_trace(plain, sim="warehouse")
+    assert from_sim.sim["sim"] == "warehouse"
+    assert from_sim.states == recorded.states and len(recorded.states) > 10
