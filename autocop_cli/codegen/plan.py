@@ -194,13 +194,14 @@ def _header(
         return json.dumps(value, ensure_ascii=True, sort_keys=True)
 
     lines = [
-        f"{GENERATED_MARK}; regenerate with: autocop generate --lang {language.name}",
+        f"{GENERATED_MARK}: autocop generate --lang {language.name}",
         f"schema: {SCHEMA}",
         "provenance:",
     ]
     for key, value in provenance.items():
         if key == "inputs":
-            lines += [f"  input: {text(i['file'])} sha256 {_hex(i['sha256'])}" for i in value]
+            for item in value:
+                lines += [f"  input: {text(item['file'])}", f"    sha256: {_hex(item['sha256'])}"]
         else:
             lines.append(f"  {key}: {text(value)}")
     lines.append(f"simulator: {text(adaptations.sim)}")

@@ -1,0 +1,169 @@
+"use strict";
+// The Context Traits runtime in js/ (required by its package name, as generated code does):
+// activation counting, youngest activation first, proceed, the duplicate-property error.
+
+const test = require("node:test");
+const assert = require("node:assert/strict");
+const cop = require("context-traits");
+const { Context, Trait } = cop;
+
+function makeAgent(log) {
+  return {
+    speed: 0,
+    greet(who) {
+      log.push(`base:${who}`);
+      return `hello ${who}`;
+    },
+  };
+}
+
+test("a variation is in force only while its context is active", () => {
+  const log = [];
+  const agent = makeAgent(log);
+  const ctx = new Context({ name: "Polite" });
+  ctx.adapt(agent, Trait({ greet: function (who) { return `good day ${who}`; } }));
+  assert.equal(agent.greet("ann"), "hello ann");
+  ctx.activate();
+  assert.equal(agent.greet("ann"), "good day ann");
+  ctx.deactivate();
+  assert.equal(agent.greet("ann"), "hello ann");
+});
+
+test("activations are counted: only the last deactivate withdraws, one more throws", () => {
+  const agent = makeAgent([]);
+  const ctx = new Context({ name: "Counted" });
+  ctx.adapt(agent, Trait({ greet: function () { return "adapted"; } }));
+  ctx.activate();
+  ctx.activate();
+  ctx.deactivate();
+  assert.equal(ctx.isActive(), true);
+  assert.equal(agent.greet("x"), "adapted");
+  ctx.deactivate();
+  assert.equal(ctx.isActive(), false);
+  assert.equal(agent.greet("x"), "hello x");
+  assert.throws(() => ctx.deactivate(), /Cannot deactivate inactive context/);
+});
+
+test("the youngest activation runs first; re-activating makes a context young again", () => {
+  const agent = makeAgent([]);
+  const older = new Context({ name: "Older" });
+  const younger = new Context({ name: "Younger" });
+  older.adapt(agent, Trait({ greet: function () { return "older"; } }));
+  younger.adapt(agent, Trait({ greet: function () { return "younger"; } }));
+  older.activate();
+  younger.activate();
+  assert.equal(agent.greet(), "younger");
+  older.activate(); // nested: counted, not re-stamped
+  assert.equal(agent.greet(), "younger");
+  older.deactivate();
+  older.deactivate();
+  older.activate();
+  assert.equal(agent.greet(), "older");
+  younger.deactivate();
+  assert.equal(agent.greet(), "older");
+  older.deactivate();
+  assert.equal(agent.greet("z"), "hello z");
+});
+
+test("proceed() calls the next older variation, then the base method", () => {
+  const log = [];
+  const agent = makeAgent(log);
+  const outer = new Context({ name: "Outer" });
+  const inner = new Context({ name: "Inner" });
+  outer.adapt(agent, Trait({ greet: function (who) { log.push("outer"); return `[${this.proceed()}]`; } }));
+  inner.adapt(agent, Trait({ greet: function (who) { log.push("inner"); return `(${this.proceed(who.toUpperCase())})`; } }));
+  outer.activate();
+  inner.activate();
+  assert.equal(agent.greet("bo"), "([hello BO])");
+  assert.deepEqual(log, ["inner", "outer", "base:BO"]);
+  inner.deactivate();
+  outer.deactivate();
+});
+
+test("proceed from the base method or outside any adaptation throws", () => {
+  const agent = {
+    greet() { return this.proceed(); },
+  };
+  const ctx = new Context({ name: "Thin" });
+  ctx.adapt(agent, Trait({ greet: function () { return `thin ${this.proceed()}`; } }));
+  assert.throws(() => agent.greet(), /Cannot proceed further/);
+  assert.throws(() => agent.proceed(), /Proceed must be called from an adaptation/);
+});
+
+test("an exception propagates and leaves the chain intact", () => {
+  const agent = makeAgent([]);
+  const ctx = new Context({ name: "Failing" });
+  let fail = true;
+  ctx.adapt(agent, Trait({
+    greet: function (who) {
+      if (fail) {
+        throw new Error("boom");
+      }
+      return `ok ${this.proceed()}`;
+    },
+  }));
+  ctx.activate();
+  assert.throws(() => agent.greet("a"), /boom/);
+  fail = false;
+  assert.equal(agent.greet("a"), "ok hello a");
+  assert.equal(ctx.manager.invocations.length, 0);
+  ctx.deactivate();
+});
+
+test("a property adapted twice in one context throws; other properties compose", () => {
+  const agent = makeAgent([]);
+  const ctx = new Context({ name: "Twice" });
+  ctx.adapt(agent, Trait({ greet: function () { return "one"; } }));
+  ctx.adapt(agent, Trait({ wave: function () { return "wave"; } }));
+  assert.throws(
+    () => ctx.adapt(agent, Trait({ greet: function () { return "two"; } })),
+    /Property 'greet' already adapted for .* in Twice context/,
+  );
+  ctx.activate();
+  assert.equal(agent.greet(), "one");
+  assert.equal(agent.wave(), "wave");
+  ctx.deactivate();
+  // The same method in two contexts is composition, not a conflict.
+  const other = new Context({ name: "Other" });
+  other.adapt(agent, Trait({ greet: function () { return "other"; } }));
+});
+
+test("withdrawal leaves no method behind and never resets data", () => {
+  const agent = makeAgent([]);
+  const ctx = new Context({ name: "Option" });
+  ctx.adapt(agent, Trait({ option: function () { this.speed += 10; } }));
+  assert.equal(agent.option, undefined);
+  ctx.activate();
+  agent.option();
+  agent.option();
+  ctx.deactivate();
+  assert.equal(agent.option, undefined);
+  assert.equal(agent.speed, 20);
+});
+
+test("methods inherited from a class are the base that proceed reaches", () => {
+  class Car {
+    drive() { return "drive"; }
+  }
+  const car = new Car();
+  const ctx = new Context({ name: "Careful" });
+  ctx.adapt(car, Trait({ drive: function () { return `carefully ${this.proceed()}`; } }));
+  ctx.activate();
+  assert.equal(car.drive(), "carefully drive");
+  ctx.deactivate();
+  assert.equal(car.drive(), "drive");
+  assert.equal(Object.prototype.hasOwnProperty.call(car, "drive"), false);
+});
+
+test("adapt refuses values that are not objects and variations that are not traits", () => {
+  const ctx = new Context({ name: "Strict" });
+  assert.throws(() => ctx.adapt(42, Trait({})), /Values of type number cannot be adapted/);
+  assert.throws(() => ctx.adapt({}, { option() {} }), TypeError);
+});
+
+test("contexts are named by { name } or a string, and the default context is active", () => {
+  assert.equal(new Context({ name: "Context_60_0_1" }).name(), "Context_60_0_1");
+  assert.equal(String(new Context("Plain")), "Plain context");
+  assert.equal(new Context().name(), "anonymous");
+  assert.equal(cop.contexts.Default.isActive(), true);
+});

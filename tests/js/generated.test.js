@@ -1,0 +1,162 @@
+"use strict";
+// The JavaScript that `autocop generate --lang js` writes, run on the Context Traits runtime:
+// the fixtures in tests/js/fixtures/<sim>/js (kept current by tests/test_codegen_golden.py) and
+// every committed generated/<sim>/js.
+
+const test = require("node:test");
+const assert = require("node:assert/strict");
+const fs = require("node:fs");
+const os = require("node:os");
+const path = require("node:path");
+const { spawnSync } = require("node:child_process");
+const cop = require("context-traits");
+
+const root = path.resolve(__dirname, "..", "..");
+const fixtures = path.join(__dirname, "fixtures");
+
+function generatedFolders() {
+  const folders = [];
+  for (const base of [fixtures, path.join(root, "generated")]) {
+    if (!fs.existsSync(base)) {
+      continue;
+    }
+    for (const sim of fs.readdirSync(base).sort()) {
+      const folder = path.join(base, sim, "js");
+      if (fs.existsSync(path.join(folder, "index.js"))) {
+        folders.push(folder);
+      }
+    }
+  }
+  return folders;
+}
+
+function camelCase(action) {
+  return action.replace(/_+([a-z0-9])/g, (_, letter) => letter.toUpperCase());
+}
+
+// An agent whose atomic actions record their calls; `option` is what the contexts adapt.
+function recordingAgent(methods) {
+  const calls = [];
+  const agent = { calls };
+  for (const method of methods) {
+    agent[method] = function () {
+      calls.push(method);
+    };
+  }
+  return agent;
+}
+
+// What option() must call: the actions in order, an adaptation's own actions in its place.
+function expectedCalls(byName, actions) {
+  return actions.flatMap((action) =>
+    byName.has(action) ? expectedCalls(byName, byName.get(action).ACTIONS) : [camelCase(action)],
+  );
+}
+
+test("the driving fixture runs the paper's options", () => {
+  const index = require(path.join(fixtures, "driving", "js"));
+  const agent = recordingAgent(["straight", "slowDown", "speedUp", "steerLeft", "steerRight"]);
+  index.installAll(agent);
+  const byName = new Map(index.modules.map((module) => [module.name, module]));
+  const run = (name) => {
+    agent.calls.length = 0;
+    byName.get(name).context.activate();
+    agent.option();
+    byName.get(name).context.deactivate();
+    return agent.calls.slice();
+  };
+  assert.deepEqual(run("Context_60_0_1"), ["steerLeft", "steerRight"]);
+  assert.deepEqual(run("Context_50_0_1"), ["steerLeft", "speedUp", "steerRight"]);
+  assert.deepEqual(run("Context_40_0_1"), ["speedUp", "steerLeft", "speedUp", "steerRight"]);
+  assert.equal(agent.option, undefined);
+});
+
+test("the warehouse fixture delivers with one option", () => {
+  const index = require(path.join(fixtures, "warehouse", "js"));
+  const agent = recordingAgent(["north", "south", "east", "west", "pickup", "dropoff"]);
+  index.installAll(agent);
+  const module = index.modules.find((m) => m.name === "Context_2_3_false");
+  assert.deepEqual(module.STATE, [2, 3, false]);
+  module.context.activate();
+  agent.option();
+  module.context.deactivate();
+  assert.deepEqual(agent.calls, ["south", "west", "west", "south", "dropoff"]);
+});
+
+for (const folder of generatedFolders()) {
+  const label = path.relative(root, folder);
+
+  test(`${label}: every module is a context, a trait and an association`, () => {
+    const index = require(folder);
+    assert.ok(index.modules.length > 0 || label.startsWith("generated"));
+    for (const module of index.modules) {
+      const tokens = module.STATE.map((v) => (v === true ? "true" : v === false ? "false" : String(v)));
+      assert.equal(module.name, `Context_${tokens.join("_").replace(/-/g, "m")}`);
+      assert.ok(module.context instanceof cop.Context);
+      assert.equal(module.context.name(), module.name);
+      assert.equal(typeof module.trait.option.value, "function");
+      assert.ok(Object.isFrozen(module.STATE) && Object.isFrozen(module.ACTIONS));
+    }
+  });
+
+  test(`${label}: option() runs the actions in order, only while the context is active`, () => {
+    const index = require(folder);
+    const byName = new Map(index.modules.map((module) => [module.name, module]));
+    const methods = new Set();
+    for (const module of index.modules) {
+      expectedCalls(byName, module.ACTIONS).forEach((method) => methods.add(method));
+    }
+    const agent = recordingAgent(methods);
+    index.installAll(agent);
+    for (const module of index.modules) {
+      agent.calls.length = 0;
+      assert.equal(agent.option, undefined);
+      module.context.activate();
+      agent.option();
+      module.context.deactivate();
+      assert.deepEqual(agent.calls, expectedCalls(byName, module.ACTIONS));
+    }
+    assert.throws(() => index.installAll(agent), /already adapted/);
+  });
+
+  test(`${label}: with two contexts active the youngest one's option runs`, (t) => {
+    const index = require(folder);
+    if (index.modules.length < 2) {
+      t.skip("fewer than two adaptations");
+      return;
+    }
+    const [first, second] = index.modules;
+    const byName = new Map(index.modules.map((module) => [module.name, module]));
+    const agent = recordingAgent(new Set([...expectedCalls(byName, first.ACTIONS), ...expectedCalls(byName, second.ACTIONS)]));
+    first.install(agent);
+    second.install(agent);
+    second.context.activate();
+    first.context.activate();
+    agent.option();
+    first.context.deactivate();
+    second.context.deactivate();
+    assert.deepEqual(agent.calls, expectedCalls(byName, first.ACTIONS));
+  });
+}
+
+// The generator itself (Python) must refuse hostile names before writing anything; run it when
+// a Python with autocop is at hand (CI: the activated virtual environment).
+test("a hostile action name is rejected and no JavaScript is written", (t) => {
+  const python = process.env.PYTHON || "python";
+  const probe = spawnSync(python, ["-c", "import autocop_cli.codegen"], { encoding: "utf8" });
+  if (probe.status !== 0) {
+    t.skip(`no Python with autocop (${python}); set PYTHON`);
+    return;
+  }
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), "autocop-hostile-"));
+  const source = fs.readFileSync(path.join(fixtures, "driving", "adaptations.yaml"), "utf8");
+  const hostile = "x(); require('child_process').execSync('touch pwned')";
+  fs.writeFileSync(path.join(dir, "adaptations.yaml"), source.replace("[steer_left, steer_right]", `[steer_left, ${JSON.stringify(hostile)}]`));
+  const out = path.join(dir, "js");
+  const result = spawnSync(python, ["-m", "autocop_cli", "generate", path.join(dir, "adaptations.yaml"), "--lang", "js", "-o", out], { encoding: "utf8" });
+  assert.equal(result.status, 1);
+  assert.match(result.stderr, /^error: .*adaptations\.yaml:\d+: field 'adaptations\[2\]\.actions\[1\]'/);
+  assert.equal(result.stderr.trim().split("\n").length, 1);
+  assert.equal(fs.existsSync(out), false);
+  fs.rmSync(dir, { recursive: true });
+});
