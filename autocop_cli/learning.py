@@ -122,6 +122,7 @@ class Adaptation:
 class LearnResult:
     qtable: QTable  # atomic values of every state met, option values of every mined option
     samples: dict[State, dict[tuple[str, ...], int]]  # SMDP updates each option received
+    atomic_samples: dict[State, list[int]]  # one-step updates per atomic action (states with options)
     adaptations: list[Adaptation]
     decisions: int
     ticks: int
@@ -271,7 +272,7 @@ def learn(
             one_step = intra
             options_executed += 1
         start_row = here = row
-        start_samples = samples.get(state)
+        start_samples = here_samples = samples.get(state)
         discounted = 0.0
         discount = 1.0
 
@@ -292,6 +293,8 @@ def learn(
             bootstrap = 0.0 if terminated else next_row[-1]
             if one_step:
                 update(here, action, reward + gamma * bootstrap)
+                if here_samples is not None:
+                    here_samples[action] += 1
             ended = terminated or truncated
             if active:
                 # every option spelled by the actions just run, from where it was spelled from,
@@ -317,6 +320,7 @@ def learn(
             discounted += discount * reward
             discount *= gamma
             here = next_row
+            here_samples = samples.get(state)
             if ended:
                 break
 
@@ -342,10 +346,14 @@ def learn(
     option_samples = {
         state: {o.actions: n for o, n in zip(opts, samples[state][n_atomic:])} for state, opts in mined.items()
     }
+    atomic_samples = {state: counts[:n_atomic] for state, counts in samples.items()}
     return LearnResult(
         qtable=qtable,
         samples=option_samples,
-        adaptations=select_adaptations(qtable, options, option_samples, params.tolerance, params.select),
+        atomic_samples=atomic_samples,
+        adaptations=select_adaptations(
+            qtable, options, option_samples, atomic_samples, params.tolerance, params.select
+        ),
         decisions=decisions,
         ticks=ticks,
         episodes=episodes,
@@ -423,16 +431,17 @@ def select_adaptations(
     qtable: QTable,
     options: OptionSet,
     samples: Mapping[State, Mapping[tuple[str, ...], int]] | None = None,
+    atomic_samples: Mapping[State, Sequence[int]] | None = None,
     tolerance: float = 0.05,
     select: Literal["tolerance", "best-option"] = "tolerance",
 ) -> list[Adaptation]:
     """One adaptation per state whose best option is worth it (module docstring), sorted by state.
 
-    ``samples`` (from ``LearnResult``) says how many updates each option received while
-    learning; without it every option with a value counts as learned.
+    ``samples`` and ``atomic_samples`` (from ``LearnResult``) say how many updates each option
+    and each atomic action received while learning: a value never updated is only its starting
+    guess and takes no part. Without them every value counts as learned.
     """
-    scale = max((abs(v) for row in qtable.atomic.values() for v in row), default=0.0)
-    margin = tolerance * scale
+    margin = selection_margin(qtable, tolerance)
     chosen: list[Adaptation] = []
     for entry in sorted(options.states, key=lambda e: state_sort_key(e.state)):
         state = entry.state
@@ -445,11 +454,16 @@ def select_adaptations(
         ]
         if not candidates or atomic is None:
             continue
-        best_atomic = max(atomic)
+        counts = atomic_samples.get(state) if atomic_samples is not None else None
+        learned_atomic = [q for i, q in enumerate(atomic) if counts is None or counts[i] > 0]
         best_option = max(q for _, q in candidates)
         if select == "best-option":
+            best_atomic = max(learned_atomic or atomic)
             floor = best_option
         else:
+            if not learned_atomic:
+                continue  # nothing to compare the options with
+            best_atomic = max(learned_atomic)
             if best_option < best_atomic - margin:
                 continue
             floor = max(best_atomic, best_option) - margin
@@ -459,6 +473,12 @@ def select_adaptations(
         )
         chosen.append(Adaptation(context_name(state), state, option.actions, q, best_atomic, option.count))
     return chosen
+
+
+def selection_margin(qtable: QTable, tolerance: float) -> float:
+    """How far below the best atomic value an option may be and still count as as good:
+    ``tolerance`` times the largest absolute atomic value in the table."""
+    return tolerance * max((abs(v) for row in qtable.atomic.values() for v in row), default=0.0)
 
 
 # ---- adaptations.yaml -----------------------------------------------------------------------
