@@ -71,6 +71,8 @@ def record(
     ``progress(ticks, episodes)`` is called with the totals every few thousand ticks.
     """
     trace_format(out_path)  # an unknown suffix is an error before any work is done
+    if not isinstance(sim, str) and config is not None:
+        raise AutocopError("a config applies to a simulator named by its spec, not to an environment object")
     env = make(sim, config) if isinstance(sim, str) else sim
     described = env.describe()
     parameters: dict[str, Any] = {"sim": env.spec}
@@ -114,7 +116,8 @@ class JsonlRows:
     action, reward, next state, done), and a run repeats the same few hundred transitions, so
     that text is formatted once per distinct transition and cached (cleared when it grows past
     ``CACHE_LIMIT`` entries, for rewards that never repeat); a row with a goal event is keyed by
-    its event too. ``on_tick`` is a ``train_atomic`` callback; call ``flush()`` at the end.
+    its event too. ``on_tick`` is a ``train_atomic`` callback; call ``flush()`` at the end. As
+    with ``TraceWriter``, a state variable keeps one type through a trace (``1 == True``).
     """
 
     CACHE_LIMIT = 100_000
