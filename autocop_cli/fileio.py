@@ -103,6 +103,10 @@ def atomic_replace_dir(target: str | os.PathLike[str], files: Mapping[str, str])
         raise
 
 
+# libyaml's loader is about 5x faster on large options files; PyYAML falls back to pure Python.
+_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 class _Dumper(yaml.SafeDumper):
     """Block style for mappings, flow style for short lists of scalars (states, action lists)."""
 
@@ -135,7 +139,7 @@ def load_document(path: str | os.PathLike[str], schema: str) -> dict[str, Any]:
     """
     try:
         with open(path, encoding="utf-8") as handle:
-            document = yaml.safe_load(handle)
+            document = yaml.load(handle, Loader=_Loader)
     except FileNotFoundError:
         raise AutocopError(f"{path}: no such file") from None
     except UnicodeDecodeError as exc:
