@@ -160,3 +160,88 @@ def generate_command(
 
     result = generate(adaptations, lang, output)
     typer.echo(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
+
+
+def _progress_to_stderr(label: str, total: int):
+    """A progress bar on a terminal (nothing when stderr is a file or a pipe): (bar, update)."""
+    from contextlib import nullcontext
+
+    if not sys.stderr.isatty() or total <= 1:
+        return nullcontext(), None
+    bar = typer.progressbar(length=total, label=label, file=sys.stderr)
+    done = [0]
+
+    def update(now: int) -> None:
+        bar.update(now - done[0])
+        done[0] = now
+
+    return bar, update
+
+
+@app.command("run")
+def run_command(
+    sim: str = typer.Option(..., "--sim", metavar="SIM", help="The simulator the adaptations were learned on: driving, warehouse, gymnasium:ID or package.module:Class."),
+    adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
+    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Run this many decision points (an adaptation is one decision of several ticks)."),
+    episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Run this many episodes (episodic simulators only)."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the simulator's traffic and of the policy's exploration."),
+    json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Also write the figures of the run as JSON (schema autocop/run@1)."),
+    qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table [default: DIR/qtable.json or DIR/../qtable.json]."),
+    config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
+    check_every: int = typer.Option(500, "--check-every", min=0, help="Look for changed, new or removed modules every N decisions (0: never)."),
+) -> None:
+    """Run the system with its generated adaptations, hot-loaded from DIR.
+
+    At each decision point: if the state has an adaptation, its context is activated,
+    agent.option() runs the learned option through the COP runtime, and the context is
+    deactivated; otherwise the atomic policy (greedy on the Q-table, epsilon 0.001) takes one
+    action. Modules regenerated while it runs are reloaded; a module that fails to load is
+    reported and its previous version stays in force; a removed module is withdrawn.
+    """
+    from autocop_cli.runtime.control import run
+
+    bar, update = _progress_to_stderr("running", steps or 0)
+    with bar:
+        result = run(
+            sim, adaptations, decisions=steps, episodes=episodes, seed=seed, qtable=qtable,
+            config=config, json_out=json_out, check_every=check_every,
+            on_problem=lambda message: typer.echo(f"warning: {message}", err=True), progress=update,
+        )
+    for line in result.lines():
+        typer.echo(line)
+    if json_out is not None:
+        typer.echo(f"wrote {json_out}")
+
+
+@app.command("evaluate")
+def evaluate_command(
+    sim: str = typer.Option(..., "--sim", metavar="SIM", help="The simulator the adaptations were learned on."),
+    adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
+    seeds: int = typer.Option(10, "--seeds", min=2, help="Number of seeds (runs per arm); the interval needs at least 2."),
+    first_seed: int = typer.Option(1, "--first-seed", help="The seeds are FIRST .. FIRST+N-1 (the committed traces were recorded with seed 0)."),
+    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Decision points per run [default: 8000 for a continuing task]."),
+    episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Episodes per run [default: 600 for an episodic task]."),
+    json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1)."),
+    qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table, used by both arms [default: DIR/qtable.json or DIR/../qtable.json]."),
+    config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
+) -> None:
+    """Compare the atomic policy with Auto-COP (atomic + adaptations), SPEC §9.
+
+    Both arms act on the same Q-table for the same number of decision points (or episodes), on
+    the same seeds, so they meet the same traffic; the only difference is the adaptations.
+    Prints mean and 95% interval (Student's t) per metric beside the paper's figures, and
+    whether the targets are met: interventions (decisions in a state whose goal is not met) at
+    most half, violation rates per 1000 ticks no worse (driving); 100% deliveries and at most
+    half the decisions per episode (warehouse).
+    """
+    from autocop_cli.runtime.evaluate import evaluate, write_evaluation
+
+    evaluation = evaluate(
+        sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
+        qtable=qtable, config=config,
+        progress=(lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None,
+    )
+    typer.echo(evaluation.table())
+    if json_out is not None:
+        write_evaluation(json_out, evaluation)
+        typer.echo(f"wrote {json_out}")

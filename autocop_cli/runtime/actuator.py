@@ -39,7 +39,10 @@ class Agent:
         self.terminated = False
 
     def reset(self, seed: int | None = None) -> State:
+        """Start an episode; a seeded reset also restarts the tick count (like the metrics)."""
         self.state, self.info = self.env.reset(seed=seed)
+        if seed is not None:
+            self.ticks = 0
         self.episode_over = False
         self.terminated = False
         return self.state

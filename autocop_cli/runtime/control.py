@@ -13,6 +13,7 @@ regenerated while the loop runs is in force from the next check on, without a re
 
 from __future__ import annotations
 
+import math
 import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -21,6 +22,7 @@ from typing import Any
 
 from autocop_cli.agent import AtomicAgent, QParams, QTable, agent_stream, load_qtable
 from autocop_cli.errors import AutocopError
+from autocop_cli.fileio import atomic_write_text, dump_json, provenance
 from autocop_cli.runtime.actuator import Agent, make_agent
 from autocop_cli.runtime.loader import AdaptationRuntime, ReloadEvent
 
@@ -29,6 +31,10 @@ State = tuple[int | bool | str, ...]
 DEFAULT_CHECK_EVERY = 500
 DEFAULT_DECISIONS = 8000  # the paper's driving run
 DEFAULT_EPISODES = 600  # the paper's warehouse evaluation
+RUN_SCHEMA = "autocop/run@1"
+# Counters also reported per 1000 ticks for a continuing task (the arms of an evaluation run
+# different numbers of ticks in the same number of decisions).
+PER_1000_TICKS = ("interventions", "crashes", "wrong_lane", "over_limit", "too_slow")
 
 
 @dataclass(frozen=True)
@@ -57,8 +63,65 @@ class RunResult:
     adaptations: int  # decisions that executed an adaptation
     interventions: int  # decisions taken in a state whose goal is not met
     episodes: int  # episodes ended (terminated or truncated); 0 for a continuing task
+    episodic: bool
     metrics: dict[str, float] = field(default_factory=dict)  # the simulator's, over the run
     reloads: tuple[ReloadEvent, ...] = ()
+
+    def figures(self) -> dict[str, float]:
+        """The run in numbers: counts, the simulator's metrics, then rates (per episode for an
+        episodic task, per 1000 ticks for a continuing one)."""
+        ticks = self.ticks
+        figures: dict[str, float] = {
+            "decisions": self.decisions,
+            "actions": ticks,
+            "adaptations": self.adaptations,
+            "interventions": self.interventions,
+            "actions_per_decision": ticks / self.decisions,
+        }
+        metrics = {k: v for k, v in self.metrics.items() if k not in ("ticks", "episodes")}
+        if self.episodic:
+            episodes = self.episodes
+            figures["episodes"] = episodes
+            if "deliveries" in metrics:
+                figures["success_rate"] = metrics["deliveries"] / episodes if episodes else math.nan
+            figures["decisions_per_episode"] = self.decisions / episodes if episodes else math.nan
+            figures["ticks_per_episode"] = ticks / episodes if episodes else math.nan
+        figures.update(metrics)
+        if not self.episodic:
+            for name in PER_1000_TICKS:
+                if name in figures:
+                    figures[f"{name}_per_1000_ticks"] = 1000.0 * figures[name] / ticks
+        return figures
+
+    def lines(self) -> list[str]:
+        """The summary ``autocop run`` prints."""
+        figures = self.figures()
+        head = (f"{self.decisions} decisions, {self.ticks} ticks ({figures['actions_per_decision']:.3g} a decision), "
+                f"{self.adaptations} adaptations executed, {self.interventions} interventions")
+        if self.episodic:
+            head += f", {self.episodes} episodes"
+        rest = [k for k in figures if k not in ("decisions", "actions", "adaptations", "interventions", "actions_per_decision", "episodes")]
+        lines = [head, "  ".join(f"{k} {_short(figures[k])}" for k in rest)]
+        lines += [f"{e.kind} {e.file}" + (f" ({e.message})" if e.message else "") for e in self.reloads]
+        return lines
+
+    def document(self, origin: dict[str, Any]) -> dict[str, Any]:
+        """The ``autocop/run@1`` JSON of ``autocop run --json``."""
+        return {
+            "schema": RUN_SCHEMA,
+            "provenance": origin,
+            "sim": self.sim,
+            "seed": self.seed,
+            "figures": {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in self.figures().items()},
+            "reloads": [
+                {k: (list(v) if isinstance(v, tuple) else v) for k, v in vars(e).items() if v is not None}
+                for e in self.reloads
+            ],
+        }
+
+
+def _short(value: float) -> str:
+    return str(int(value)) if float(value).is_integer() else f"{value:.4g}"
 
 
 def find_qtable(adaptations_dir: str | os.PathLike[str]) -> Path:
@@ -123,13 +186,15 @@ def control(
     ``episodes`` episodes, with the adaptations of ``runtime`` (None: the atomic policy alone).
 
     ``agent`` is the object the runtime's adaptations are installed on (default: a new one).
+    The runtime's folder is checked for changes every ``check_every`` decisions (0: never, for a
+    run whose inputs must not change, such as an evaluation).
     ``on_decision`` sees every decision; ``progress(decisions)`` is told every 1000.
     """
     if (decisions is None) == (episodes is None):
         raise AutocopError("give either a number of decisions (steps) or a number of episodes")
-    for name, value in (("steps", decisions), ("episodes", episodes), ("check_every", check_every)):
-        if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
-            raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
+    for name, value, least in (("steps", decisions, 1), ("episodes", episodes, 1), ("check_every", check_every, 0)):
+        if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < least):
+            raise AutocopError(f"{name}: expected an integer >= {least}, got {value!r}")
     if episodes is not None and not env.episodic:
         raise AutocopError(f"{env.spec} is a continuing task (it has no episodes): give a number of steps")
     if agent is None:
@@ -143,6 +208,7 @@ def control(
     limit = decisions if decisions is not None else -1
     episode_limit = episodes if episodes is not None else -1
     in_force = runtime.adaptations if runtime is not None else {}
+    watch = runtime is not None and check_every > 0
     choose = policy.act
     is_goal = env.is_goal
     begin, act = agent.begin_decision, agent.act
@@ -173,14 +239,14 @@ def control(
                 break
             agent.reset()
         state = agent.state
-        if runtime is not None and done % check_every == 0:
+        if watch and done % check_every == 0:
             reloads.extend(runtime.refresh())
         if progress is not None and done % 1000 == 0:
             progress(done)
     if progress is not None:
         progress(done)
     return RunResult(env.spec, seed, done, agent.ticks, adapted, interventions,
-                     ended if env.episodic else 0, env.metrics, tuple(reloads))
+                     ended if env.episodic else 0, env.episodic, env.metrics, tuple(reloads))
 
 
 def _execute(adaptation: Any, agent: Agent, runtime: AdaptationRuntime | None, reloads: list) -> None:
@@ -207,22 +273,35 @@ def run(
     seed: int = 0,
     qtable: str | os.PathLike[str] | None = None,
     config: str | os.PathLike[str] | None = None,
+    json_out: str | os.PathLike[str] | None = None,
     check_every: int = DEFAULT_CHECK_EVERY,
     on_problem: Callable[[str], None] | None = None,
     progress: Callable[[int], None] | None = None,
 ) -> RunResult:
     """``autocop run``: the system ``sim`` with the adaptations of ``adaptations_dir`` (None:
-    the atomic policy alone), acting on ``qtable`` (default: the one saved with them)."""
+    the atomic policy alone), acting on ``qtable`` (default: the one saved with them), for
+    ``decisions`` decision points or ``episodes`` episodes; with ``json_out``, the result is
+    also written there (``autocop/run@1``)."""
     if adaptations_dir is None and qtable is None:
         raise AutocopError("give a folder of adaptations, a Q-table (--qtable), or both")
-    table = load_qtable(qtable if qtable is not None else find_qtable(adaptations_dir))
+    folder = None if adaptations_dir is None else module_folder(adaptations_dir)
+    qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
+    table = load_qtable(qtable_path)
     env = make_env(sim, table, config)
     policy = atomic_policy(env, table, seed)
-    if adaptations_dir is None:
-        return control(env, policy, decisions=decisions, episodes=episodes, seed=seed, progress=progress)
-    runtime = AdaptationRuntime(module_folder(adaptations_dir), make_agent(env), on_problem=on_problem)
-    try:
-        return control(env, policy, runtime, decisions=decisions, episodes=episodes, seed=seed,
-                       check_every=check_every, progress=progress)
-    finally:
-        runtime.close()
+    inputs: list[Path] = [qtable_path] + ([Path(config)] if config is not None else [])
+    if folder is None:
+        result = control(env, policy, decisions=decisions, episodes=episodes, seed=seed, progress=progress)
+    else:
+        runtime = AdaptationRuntime(folder, make_agent(env), on_problem=on_problem)
+        inputs += [folder / name for name in sorted(a.file for a in runtime.adaptations.values())]
+        try:
+            result = control(env, policy, runtime, decisions=decisions, episodes=episodes, seed=seed,
+                             check_every=check_every, progress=progress)
+        finally:
+            runtime.close()
+    if json_out is not None:
+        budget = {"decisions": decisions} if decisions is not None else {"episodes": episodes}
+        origin = provenance("run", inputs, {"sim": sim, **budget, "check_every": check_every}, seed)
+        atomic_write_text(json_out, dump_json(result.document(origin)))
+    return result

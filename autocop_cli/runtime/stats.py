@@ -71,8 +71,11 @@ def summarize(values: Sequence[float], confidence: float = 0.95) -> Summary:
     return Summary(mean, mean - half, mean + half, tuple(float(v) for v in values))
 
 
-def _round(value: float) -> float | int:
-    """Plain numbers in output files: integers stay integers, others get 6 significant digits."""
+def _round(value: float) -> float | int | None:
+    """Plain numbers in output files: integers stay integers, others get 6 significant digits,
+    an undefined value (no episode ended, say) is null."""
+    if not math.isfinite(value):
+        return None
     if float(value).is_integer():
         return int(value)
     return float(f"{value:.6g}")

@@ -1,0 +1,152 @@
+"""The evaluation protocol (SPEC §9): intervals, the JSON document, the targets, the CLI."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+
+import pytest
+
+from autocop_cli.agent import save_qtable
+from autocop_cli.errors import AutocopError
+from autocop_cli.runtime.evaluate import evaluate, write_evaluation
+from autocop_cli.runtime.stats import summarize, t_quantile
+from autocop_cli.sims import make
+from tests.test_runtime import driving_policy, write_module
+
+# Two-sided 95% quantiles of Student's t (published tables).
+T_TABLE = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 9: 2.262, 10: 2.228, 20: 2.086, 30: 2.042, 120: 1.980}
+
+
+@pytest.mark.parametrize("dof, expected", sorted(T_TABLE.items()))
+def test_t_quantile_matches_the_published_table(dof, expected):
+    assert t_quantile(0.95, dof) == pytest.approx(expected, abs=5e-4)
+
+
+def test_interval_of_the_mean():
+    summary = summarize([1.0, 2.0, 3.0, 4.0])
+    half = 3.182446 * math.sqrt((5 / 3) / 4)
+    assert summary.mean == 2.5
+    assert (summary.low, summary.high) == pytest.approx((2.5 - half, 2.5 + half))
+    assert summarize([7, 7, 7]).document() == {"mean": 7, "ci95": [7, 7], "values": [7, 7, 7]}
+    with pytest.raises(ValueError):
+        summarize([1.0])
+
+
+@pytest.fixture
+def driving_folder(tmp_path):
+    """generated/driving-like folder: the hand-written policy's Q-table and one overtake."""
+    env = make("driving")
+    table, _ = driving_policy(env)
+    save_qtable(tmp_path / "qtable.json", table, sim=env.describe())
+    (tmp_path / "py").mkdir()
+    write_module(tmp_path / "py", (60, 0, 2), ("straight", "steer_left", "steer_right"))
+    return tmp_path
+
+
+def test_evaluation_document_has_both_arms_with_intervals(driving_folder, tmp_path):
+    evaluation = evaluate("driving", driving_folder, seeds=3, decisions=1500)
+    out = tmp_path / "evaluation.json"
+    write_evaluation(out, evaluation)
+    document = json.loads(out.read_text())
+    assert document["schema"] == "autocop/evaluation@1"
+    assert document["provenance"]["command"] == "evaluate"
+    assert [i["file"] for i in document["provenance"]["inputs"]] == ["qtable.json", "context_60_0_2.py"]
+    assert document["sim"]["sim"] == "driving" and document["seeds"] == [1, 2, 3]
+    for arm in ("atomic", "autocop"):
+        metrics = document["arms"][arm]
+        for name in ("decisions", "actions", "adaptations", "interventions", "crashes", "wrong_lane",
+                     "over_limit", "too_slow", "vehicles", "crashes_per_1000_ticks"):
+            entry = metrics[name]
+            assert len(entry["values"]) == 3
+            low, high = entry["ci95"]
+            assert low <= entry["mean"] <= high
+        assert metrics["decisions"]["values"] == [1500, 1500, 1500]
+    atomic, autocop = document["arms"]["atomic"], document["arms"]["autocop"]
+    assert atomic["adaptations"]["mean"] == 0 and atomic["actions"]["mean"] == 1500
+    # The overtake runs as one decision of 3 ticks: 2 more ticks per adaptation executed.
+    assert autocop["actions"]["values"] == [1500 + 2 * n for n in autocop["adaptations"]["values"]]
+    assert autocop["interventions"]["mean"] < atomic["interventions"]["mean"]
+    assert {t["name"].split()[0] for t in document["targets"]} >= {"Auto-COP", "crashes_per_1000_ticks"}
+
+
+def test_evaluation_is_reproducible(driving_folder, tmp_path):
+    first, second = tmp_path / "a.json", tmp_path / "b.json"
+    write_evaluation(first, evaluate("driving", driving_folder, seeds=2, decisions=500))
+    write_evaluation(second, evaluate("driving", driving_folder, seeds=2, decisions=500))
+    assert first.read_bytes() == second.read_bytes()
+
+
+def test_both_arms_meet_the_same_traffic(driving_folder):
+    """Without adaptations in the way (a state never reached), the arms are identical."""
+    for path in (driving_folder / "py").iterdir():
+        path.unlink()
+    write_module(driving_folder / "py", (80, 1, 1), ("slow_down", "steer_right"))
+    evaluation = evaluate("driving", driving_folder, seeds=2, decisions=800)
+    for name in ("vehicles", "crashes", "wrong_lane", "interventions", "actions"):
+        assert evaluation.arms["atomic"][name].values == evaluation.arms["autocop"][name].values
+
+
+def test_warehouse_figures_per_episode(tmp_path):
+    env = make("warehouse")
+    from autocop_cli.agent import QTable
+
+    # Atomic policy: the 11-action path of the paper (east, east, east, south, south, pickup,
+    # south, south, west, west, dropoff) written as a Q-table.
+    path = {(0, 0, True): "east", (0, 1, True): "east", (0, 2, True): "east", (0, 3, True): "south",
+            (1, 3, True): "south", (2, 3, True): "pickup", (2, 3, False): "south", (3, 3, False): "south",
+            (4, 3, False): "west", (4, 2, False): "west", (4, 1, False): "dropoff"}
+    table = QTable(list(env.actions), {s: [float(a == best) for a in env.actions] for s, best in path.items()})
+    save_qtable(tmp_path / "qtable.json", table, sim=env.describe())
+    write_module(tmp_path, (0, 0, True), ("east", "east", "east", "south", "south", "pickup"))
+    write_module(tmp_path, (2, 3, False), ("south", "south", "west", "west", "dropoff"))
+    evaluation = evaluate("warehouse", tmp_path, seeds=2, episodes=50)
+    autocop, atomic = evaluation.arms["autocop"], evaluation.arms["atomic"]
+    assert autocop["success_rate"].values == (1.0, 1.0)
+    assert autocop["decisions_per_episode"].mean == 2
+    assert atomic["decisions_per_episode"].mean == pytest.approx(11, abs=0.2)
+    assert autocop["ticks_per_episode"].mean == 11
+    assert all(t.met for t in evaluation.targets), evaluation.table()
+
+
+def test_bad_evaluations_are_one_clear_error(driving_folder, tmp_path):
+    with pytest.raises(AutocopError, match="an integer >= 2"):
+        evaluate("driving", driving_folder, seeds=1)
+    with pytest.raises(AutocopError, match="learned on the simulator 'driving'"):
+        evaluate("warehouse", driving_folder, seeds=2)
+    (driving_folder / "py" / "context_9.py").write_text("syntax error(\n")
+    with pytest.raises(AutocopError, match="cannot evaluate: .*context_9.py"):
+        evaluate("driving", driving_folder, seeds=2)
+
+
+def test_evaluate_command_prints_the_table_and_writes_json(driving_folder, tmp_path):
+    out = tmp_path / "e.json"
+    result = subprocess.run(
+        [sys.executable, "-m", "autocop_cli", "evaluate", "--sim", "driving", "--adaptations",
+         str(driving_folder / "py"), "--seeds", "2", "--steps", "300", "--json", str(out)],
+        capture_output=True, text=True,
+    )
+    assert result.returncode == 0, result.stderr
+    assert "paper Auto-COP" in result.stdout and "interventions" in result.stdout
+    assert json.loads(out.read_text())["schema"] == "autocop/evaluation@1"
+    bad = subprocess.run(
+        [sys.executable, "-m", "autocop_cli", "evaluate", "--sim", "driving", "--adaptations",
+         str(tmp_path / "missing"), "--seeds", "2"],
+        capture_output=True, text=True,
+    )
+    assert bad.returncode == 1 and bad.stderr.startswith("error: ") and "Traceback" not in bad.stderr
+
+
+def test_run_command_summary_and_json(driving_folder, tmp_path):
+    out = tmp_path / "run.json"
+    result = subprocess.run(
+        [sys.executable, "-m", "autocop_cli", "run", "--sim", "driving", "--adaptations",
+         str(driving_folder), "--steps", "400", "--seed", "2", "--json", str(out)],
+        capture_output=True, text=True,
+    )
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.startswith("400 decisions")
+    document = json.loads(out.read_text())
+    assert document["schema"] == "autocop/run@1" and document["figures"]["decisions"] == 400
