@@ -141,6 +141,49 @@ def mine_command(
     typer.echo(f"wrote {output}")
 
 
+@app.command("learn")
+def learn_command(
+    options: Path = typer.Argument(Path("options.yaml"), metavar="OPTIONS_FILE", help="The mined options (written by autocop mine)."),
+    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="The simulator to learn against [default: the one the trace was recorded with, with its parameters]."),
+    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Learn for this many decisions (an option is one decision of several ticks) [default for a continuing task: 8000]."),
+    episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Learn for this many episodes (episodic simulators) [default: 600]."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the learner: the same seed gives the same files, byte for byte."),
+    output: Path = typer.Option(Path("adaptations.yaml"), "-o", "--output", metavar="FILE", help="Where to write the adaptations."),
+    qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Where to write the learned Q-table (atomic and option values) [default: qtable.json beside the adaptations]."),
+    config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the recorded ones, e.g. 'speed_limit: 80'."),
+    tolerance: float = typer.Option(0.05, "--tolerance", min=0.0, help="A state gets an adaptation when its best option is within this fraction of the table's largest |atomic Q| of its best atomic action."),
+    select: str = typer.Option("tolerance", "--select", metavar="tolerance|best-option", help="tolerance: keep an option only where it is as good as the atomic actions; best-option: keep the best option of every state that has one (the authors' prototype)."),
+    no_intra_option: bool = typer.Option(False, "--no-intra-option", help="Do not update the one-step values of the primitive actions run inside an option."),
+    no_match_options: bool = typer.Option(False, "--no-match-options", help="Update an option only when it is chosen, not also when the actions taken spell it."),
+    option_init: str = typer.Option("mean-return", "--option-init", metavar="mean-return|zero", help="Start option values from their discounted return in the trace, or from 0."),
+    max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (episodic environments without a time limit)."),
+    in_force: Optional[Path] = typer.Option(None, "--in-force", metavar="ADAPTATIONS_FILE", help="Adaptations in force when the trace was logged: options that contain their context names run their actions."),
+) -> None:
+    """Learn which mined option to keep in each state, and write the adaptations.
+
+    SMDP Q-learning against the simulator (alpha 0.1, gamma 0.6, epsilon 0.2) over each state's
+    atomic actions plus the options mined from it; an option runs open-loop, one tick at a time.
+    A state gets an adaptation when its best option is as good as its best atomic action, within
+    --tolerance; ties go to the option seen most often in the trace, then the shorter one.
+    Prints the winners beside the paper's view; writes adaptations.yaml and the Q-table.
+    """
+    from autocop_cli.learning import LearnParams, learn_file, summary
+
+    if select not in ("tolerance", "best-option"):
+        raise AutocopError(f"--select: expected tolerance or best-option, got {select!r}")
+    if option_init not in ("mean-return", "zero"):
+        raise AutocopError(f"--option-init: expected mean-return or zero, got {option_init!r}")
+    params = LearnParams(
+        decisions=steps, episodes=episodes, seed=seed, tolerance=tolerance, select=select,
+        intra_option=not no_intra_option, match_options=not no_match_options,
+        option_init=option_init.replace("-", "_"), max_ticks=max_ticks,
+    )
+    result = learn_file(options, output, sim=sim, config=config, params=params, qtable_out=qtable_out, in_force=in_force)
+    typer.echo(summary(result, result.qtable.sim["sim"], params))
+    qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
+    typer.echo(f"wrote {output} and {qtable_name}")
+
+
 @app.command("generate")
 def generate_command(
     adaptations: Path = typer.Argument(Path("adaptations.yaml"), metavar="ADAPTATIONS_FILE", help="The learned adaptations (written by autocop learn)."),

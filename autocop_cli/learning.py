@@ -50,14 +50,18 @@ import math
 import os
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
 from typing import Any, Literal
 
+import yaml
+
+from autocop_cli.agent import QTable, agent_stream, save_qtable, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
-from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document
-from autocop_cli.mining import Option, OptionSet
+from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance
+from autocop_cli.mining import Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name
-from autocop_cli.agent import QTable, agent_stream, state_sort_key
+from autocop_cli.sims import make
 
 State = tuple[int | bool | str, ...]
 
@@ -583,3 +587,124 @@ def read_adaptations(path: str | os.PathLike[str]) -> AdaptationsFile:
             raise bad(f"{at}.count", "an integer >= 0", count)
         adaptations.append(Adaptation(context, state, tuple(option), numbers["q"], numbers["best_atomic_q"], count))
     return AdaptationsFile(tuple(adaptations), tuple(actions), sim, qtable, selection, provenance)
+
+
+# ---- the command ----------------------------------------------------------------------------
+
+# The adaptations the paper reports (Table 1, Listings 4-5; the robot's path in §4.2) and the
+# (60,0,2) overtake of SPEC §3.1, shown beside the learned ones.
+PAPER_ADAPTATIONS: dict[str, dict[State, tuple[str, ...]]] = {
+    "driving": {
+        (50, 0, 1): ("steer_left", "speed_up", "steer_right"),
+        (60, 0, 1): ("steer_left", "steer_right"),
+        (60, 0, 2): ("straight", "steer_left", "steer_right"),
+    },
+    "warehouse": {
+        (0, 0, True): ("east", "south", "east"),
+        (2, 3, False): ("south", "west", "west", "south", "dropoff"),
+    },
+}
+
+
+def learn_file(
+    options_path: str | os.PathLike[str],
+    output: str | os.PathLike[str] = "adaptations.yaml",
+    *,
+    sim: str | None = None,
+    config: str | os.PathLike[str] | None = None,
+    params: LearnParams = LearnParams(),
+    qtable_out: str | os.PathLike[str] | None = None,
+    in_force: str | os.PathLike[str] | None = None,
+) -> LearnResult:
+    """``autocop learn``: read options.yaml, learn against the simulator, write adaptations.yaml
+    and the Q-table (default ``qtable.json`` beside it).
+
+    ``sim`` defaults to the simulator the options' trace was recorded with, and its parameters
+    to the recorded ones (``config``, a YAML file, overrides them). ``in_force`` is an
+    adaptations.yaml whose adaptations expand the adaptation tokens found in options.
+    """
+    options = read_options(options_path)
+    recorded = options.sim or {}
+    name = sim or recorded.get("sim")
+    if name is None:
+        raise AutocopError(f"{options_path}: the options name no simulator (mined from a foreign log): give --sim SIM")
+    base = dict(recorded.get("params") or {}) if recorded.get("sim") == name else {}
+    if config is not None:
+        try:
+            with open(config, encoding="utf-8") as handle:
+                overridden = yaml.safe_load(handle)
+        except (OSError, UnicodeDecodeError, yaml.YAMLError):
+            overridden = None  # make() reports what is wrong with the file
+        if isinstance(overridden, dict):
+            base = {k: v for k, v in base.items() if k not in overridden}
+    env = make(name, config, **base)
+    adaptations_in_force = None
+    if in_force is not None:
+        adaptations_in_force = {a.context: a.actions for a in read_adaptations(in_force).adaptations}
+
+    decisions, episodes = _budget(env, params)
+    params = replace(  # the budget in force, for the provenance
+        params,
+        decisions=None if decisions == math.inf else int(decisions),
+        episodes=None if episodes == math.inf else int(episodes),
+    )
+    result = learn(options, env, params, adaptations_in_force)
+
+    output = Path(output)
+    qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")
+    inputs = [p for p in (options_path, config, in_force) if p is not None]
+    parameters = {"sim": name, **{k: v for k, v in asdict(params).items() if k != "seed" and v is not None}}
+    stamp = provenance("learn", inputs, parameters, params.seed)
+    described = env.describe()
+    save_qtable(qtable_path, result.qtable, sim=described, provenance=stamp)
+    write_adaptations(
+        output,
+        result.adaptations,
+        actions=env.actions,
+        sim=described,
+        qtable=Path(os.path.relpath(qtable_path, output.parent)).as_posix(),
+        provenance=stamp,
+        selection={"select": params.select, "tolerance": params.tolerance,
+                   "margin": round(selection_margin(result.qtable, params.tolerance), 6)},
+    )
+    return result
+
+
+def summary(result: LearnResult, sim: str, params: LearnParams = LearnParams()) -> str:
+    """What ``autocop learn`` prints: the run's figures and the table of winners, in the
+    paper's view (state, action sequence, executions) with the values and the paper's choice."""
+    with_options = len(result.qtable.options)
+    lines = [
+        f"learned {sim}: {result.decisions} decisions, {result.ticks} ticks "
+        f"({result.options_executed} options executed"
+        + (f", {result.episodes} episodes" if result.episodes else "")
+        + f"), {result.ticks_per_second:,.0f} ticks/s",
+        f"{len(result.adaptations)} adaptations in {with_options} states with options "
+        f"(select {params.select}, tolerance {params.tolerance}: "
+        f"margin {selection_margin(result.qtable, params.tolerance):.3f})",
+    ]
+    paper = PAPER_ADAPTATIONS.get(sim, {})
+    rows = [("state", "actions", "q", "best atomic q", "count", "paper")]
+    for a in result.adaptations:
+        known = paper.get(a.state)
+        rows.append((
+            "[" + ", ".join(_value_text(v) for v in a.state) + "]",
+            ", ".join(a.actions),
+            f"{a.q:.3f}",
+            f"{a.best_atomic_q:.3f}",
+            str(a.count),
+            "" if known is None else ("same" if known == a.actions else ", ".join(known)),
+        ))
+    if len(rows) > 1:
+        widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
+        for row in rows:
+            cells = [
+                cell.rjust(width) if 2 <= i <= 4 else cell.ljust(width)
+                for i, (cell, width) in enumerate(zip(row, widths))
+            ]
+            lines.append("  ".join(cells).rstrip())
+    return "\n".join(lines)
+
+
+def _value_text(value: object) -> str:
+    return ("true" if value else "false") if isinstance(value, bool) else str(value)
