@@ -105,7 +105,11 @@ def atomic_replace_dir(target: str | os.PathLike[str], files: Mapping[str, str])
             if old.exists():
                 shutil.rmtree(old)
             os.replace(target, old)
-            os.replace(staging, target)
+            try:
+                os.replace(staging, target)
+            except BaseException:
+                os.replace(old, target)  # put the previous folder back before reporting
+                raise
             shutil.rmtree(old)
         else:
             os.replace(staging, target)

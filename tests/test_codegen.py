@@ -215,14 +215,7 @@ def _fail_at_the_swap(monkeypatch, fileio, out):
     "inject",
     [
         _fail_while_writing,
-        pytest.param(
-            _fail_at_the_swap,
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="fileio.atomic_replace_dir does not move the old folder back when the "
-                "second rename fails (reported; fileio is not codegen's module)",
-            ),
-        ),
+        _fail_at_the_swap,
     ],
 )
 def test_a_failed_write_leaves_the_previous_folder_as_it_was(tmp_path, monkeypatch, inject):
