@@ -143,7 +143,7 @@ for (const folder of generatedFolders()) {
 // a Python with autocop is at hand (CI: the activated virtual environment).
 test("a hostile action name is rejected and no JavaScript is written", (t) => {
   const python = process.env.PYTHON || "python";
-  const probe = spawnSync(python, ["-c", "import autocop_cli.codegen"], { encoding: "utf8" });
+  const probe = spawnSync(python, ["-m", "autocop_cli", "--version"], { encoding: "utf8" });
   if (probe.status !== 0) {
     t.skip(`no Python with autocop (${python}); set PYTHON`);
     return;
