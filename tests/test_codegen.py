@@ -204,7 +204,7 @@ def _fail_at_the_swap(monkeypatch, fileio, out):
     real_replace = fileio.os.replace
 
     def failing_replace(src, dst):
-        if Path(dst) == out:
+        if Path(dst) == out and not Path(src).name.endswith(".old"):  # the new folder's swap-in
             raise OSError("disk full")
         real_replace(src, dst)
 
