@@ -288,3 +288,23 @@ def evaluate_command(
     if json_out is not None:
         write_evaluation(json_out, evaluation)
         typer.echo(f"wrote {json_out}")
+
+
+@app.command("demo")
+def demo_command(
+    sim: str = typer.Option("all", "--sim", metavar="driving|warehouse|all", help="Which bundled simulator to run the pipeline on."),
+    workdir: Path = typer.Option(Path("autocop-demo"), "--workdir", metavar="DIR", help="Where every file goes (the committed traces/ and generated/ are not touched)."),
+) -> None:
+    """The main job: record, mine, learn, generate (Python and JavaScript) and evaluate.
+
+    On each bundled simulator, with the paper's budgets (driving: 8000 decisions; warehouse:
+    600 episodes; seed 0), then the evaluation over 10 seeds: atomic policy vs Auto-COP.
+    Prints each stage as it finishes, the comparison tables beside the paper's figures, and
+    the paths of everything it wrote. Needs no network; takes a few seconds.
+    """
+    from autocop_cli.demo import SIMULATORS, demo, report
+
+    if sim not in (*SIMULATORS, "all"):
+        raise AutocopError(f"--sim {sim}: expected driving, warehouse or all")
+    result = demo(SIMULATORS if sim == "all" else (sim,), workdir, progress=lambda line: typer.echo(line, err=True))
+    typer.echo(report(result))

@@ -1,0 +1,175 @@
+"""The main job, end to end: record, mine, learn, generate (Python and JavaScript), evaluate.
+
+``autocop demo`` runs every stage of the pipeline on the bundled simulators, in a work folder of
+its own (default ``./autocop-demo/``; the committed ``traces/`` and ``generated/`` are never
+touched unless that folder is given), with the paper's budgets: a driving trace of 8000
+decisions and a warehouse trace of 600 episodes (seed 0), learning over the same budgets, and
+the evaluation of SPEC §9 over 10 seeds. Per simulator it writes::
+
+    WORKDIR/<sim>/trace.jsonl            the atomic agent's run (record)
+    WORKDIR/<sim>/atomic-qtable.json     its Q-table (the atomic baseline)
+    WORKDIR/<sim>/options.yaml           mined options (mine)
+    WORKDIR/<sim>/adaptations.yaml       the adaptations learned (learn)
+    WORKDIR/<sim>/qtable.json            the Q-table learned with them, which the runtime acts on
+    WORKDIR/<sim>/py/  WORKDIR/<sim>/js/  the generated modules (generate)
+    WORKDIR/<sim>/evaluation.json        atomic vs Auto-COP (evaluate)
+
+so ``autocop run --sim driving --adaptations autocop-demo/driving --steps 8000`` runs the result.
+
+Learning starts from the recorded atomic Q-table (``learn(..., start_from=...)``): the learner
+refines the atomic values the trace's agent already has and adds the options. Starting from zero
+instead leaves the rarely visited states (the low speeds after a crash or at the start) with
+untrained atomic values, and a greedy policy on them stalls at 0 km/h.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from autocop_cli.errors import AutocopError
+
+SIMULATORS = ("driving", "warehouse")
+DEFAULT_WORKDIR = Path("autocop-demo")
+
+
+@dataclass(frozen=True)
+class Budget:
+    """How much each stage runs: ``steps`` for the continuing driving task, ``episodes`` for the
+    episodic warehouse."""
+
+    record: int
+    learn: int
+    evaluate: int
+    seeds: int
+
+
+# The paper's budgets, and a small version of the same run for tests.
+FULL = {"driving": Budget(8000, 8000, 8000, 10), "warehouse": Budget(600, 600, 600, 10)}
+QUICK = {"driving": Budget(3000, 3000, 1000, 2), "warehouse": Budget(200, 200, 50, 2)}
+
+
+@dataclass
+class SimDemo:
+    sim: str
+    folder: Path
+    files: list[Path]
+    adaptations: int
+    evaluation: object  # runtime.evaluate.Evaluation
+    seconds: float
+
+
+@dataclass
+class DemoResult:
+    workdir: Path
+    sims: list[SimDemo]
+    seconds: float
+
+    @property
+    def files(self) -> list[Path]:
+        return [path for sim in self.sims for path in sim.files]
+
+
+def demo(
+    sims: Sequence[str] = SIMULATORS,
+    workdir: str | os.PathLike[str] = DEFAULT_WORKDIR,
+    *,
+    quick: bool = False,
+    seed: int = 0,
+    progress: Callable[[str], None] | None = None,
+) -> DemoResult:
+    """Run the whole pipeline for each simulator in ``sims`` inside ``workdir``.
+
+    ``quick`` uses small budgets (for tests: the same stages, the same code). ``progress`` is
+    told what each stage did as it finishes.
+    """
+    unknown = [s for s in sims if s not in SIMULATORS]
+    if unknown or not sims:
+        raise AutocopError(f"demo simulator {', '.join(unknown) or '(none)'}: expected driving, warehouse or all")
+    say = progress or (lambda message: None)
+    budgets = QUICK if quick else FULL
+    started = time.perf_counter()
+    results = [_one(sim, Path(workdir) / sim, budgets[sim], seed, say) for sim in sims]
+    return DemoResult(Path(workdir), results, time.perf_counter() - started)
+
+
+def _one(sim: str, folder: Path, budget: Budget, seed: int, say: Callable[[str], None]) -> SimDemo:
+    from autocop_cli.agent import load_qtable, save_qtable
+    from autocop_cli.codegen import generate
+    from autocop_cli.fileio import provenance
+    from autocop_cli.learning import LearnParams, learn, write_adaptations
+    from autocop_cli.mining import mine_trace, summary
+    from autocop_cli.record import record
+    from autocop_cli.runtime.evaluate import evaluate, write_evaluation
+    from autocop_cli.sims import make
+
+    started = time.perf_counter()
+    folder.mkdir(parents=True, exist_ok=True)
+    env = make(sim)
+    episodic = env.episodic
+    unit = "episodes" if episodic else "decisions"
+
+    def stage(number: int, name: str, began: float, what: str) -> None:
+        say(f"[{sim}] {number}/5 {name:<8} {what} ({time.perf_counter() - began:.1f} s)")
+
+    began = time.perf_counter()
+    trace, atomic = folder / "trace.jsonl", folder / "atomic-qtable.json"
+    recorded = record(
+        env, trace, seed=seed, qtable_out=atomic,
+        **({"episodes": budget.record} if episodic else {"steps": budget.record}),
+    )
+    stage(1, "record", began, f"{recorded.ticks} ticks" + (f" in {recorded.episodes} episodes" if episodic else "") + f" -> {trace}")
+
+    began = time.perf_counter()
+    options_file = folder / "options.yaml"
+    options = mine_trace(trace, options_file)
+    stage(2, "mine", began, f"{summary(options, limit=0)} -> {options_file}")
+
+    began = time.perf_counter()
+    params = LearnParams(seed=seed, **({"episodes": budget.learn} if episodic else {"decisions": budget.learn}))
+    learned = learn(options, make(sim), params, start_from=load_qtable(atomic))
+    adaptations_file, qtable_file = folder / "adaptations.yaml", folder / "qtable.json"
+    origin = provenance("learn", [options_file, atomic], {"sim": sim, unit: budget.learn}, seed)
+    described = env.describe()
+    save_qtable(qtable_file, learned.qtable, sim=described, provenance=origin)
+    write_adaptations(
+        adaptations_file, learned.adaptations, actions=env.actions, sim=described,
+        qtable=qtable_file.name, provenance=origin,
+        selection={"select": params.select, "tolerance": params.tolerance},
+    )
+    stage(3, "learn", began, f"{len(learned.adaptations)} adaptations -> {adaptations_file}")
+
+    began = time.perf_counter()
+    generated = [generate(adaptations_file, lang, folder / lang) for lang in ("py", "js")]
+    stage(4, "generate", began, " and ".join(f"{g.out_dir} ({len(g.files)} files)" for g in generated))
+
+    began = time.perf_counter()
+    evaluation_file = folder / "evaluation.json"
+    evaluation = evaluate(
+        sim, folder, seeds=budget.seeds, **({"episodes": budget.evaluate} if episodic else {"decisions": budget.evaluate}),
+    )
+    write_evaluation(evaluation_file, evaluation)
+    stage(5, "evaluate", began, f"{budget.seeds} seeds x 2 arms x {budget.evaluate} {unit} -> {evaluation_file}")
+
+    files = [trace, atomic, options_file, adaptations_file, qtable_file]
+    files += [g.out_dir for g in generated] + [evaluation_file]
+    return SimDemo(sim, folder, files, len(learned.adaptations), evaluation, time.perf_counter() - started)
+
+
+def report(result: DemoResult) -> str:
+    """The end of ``autocop demo``: the comparison tables and the paths of everything written."""
+    parts = []
+    for sim in result.sims:
+        parts.append(sim.evaluation.table())
+        parts.append("")
+    parts.append(f"wrote, in {result.workdir}/ ({result.seconds:.1f} s):")
+    for sim in result.sims:
+        for path in sim.files:
+            parts.append(f"  {path}{'/' if path.is_dir() else ''}")
+    first = result.sims[0]
+    budget = "--episodes 600" if first.sim == "warehouse" else "--steps 8000"
+    parts.append(f"next: autocop run --sim {first.sim} --adaptations {first.folder} {budget}")
+    return "\n".join(parts)
