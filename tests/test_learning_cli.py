@@ -1,0 +1,82 @@
+"""`autocop learn` end to end: files written, reproducible, read back by the next stages."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from autocop_cli.agent import load_qtable
+from autocop_cli.learning import read_adaptations
+from autocop_cli.mining import mine_trace
+
+TRACES = Path(__file__).resolve().parent.parent / "traces"
+
+
+def run_cli(*args, cwd):
+    return subprocess.run([sys.executable, "-m", "autocop_cli", "learn", *map(str, args)],
+                          capture_output=True, text=True, cwd=cwd)
+
+
+@pytest.fixture(scope="module")
+def options_dir(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("learn")
+    mine_trace(TRACES / "driving.jsonl", folder / "options.yaml")
+    mine_trace(TRACES / "warehouse.jsonl", folder / "warehouse.yaml")
+    return folder
+
+
+def test_learn_writes_adaptations_and_qtable_byte_identically_for_a_seed(options_dir):
+    result = run_cli("options.yaml", "-o", "out/adaptations.yaml", cwd=options_dir)
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()
+    assert lines[0].startswith("learned driving: 8000 decisions, ")
+    assert lines[2].split() == ["state", "actions", "q", "best", "atomic", "q", "count", "paper"]
+    assert any(line.startswith("[60, 0, 1]  steer_left, steer_right ") and line.endswith("same") for line in lines)
+    first = {name: (options_dir / "out" / name).read_bytes() for name in ("adaptations.yaml", "qtable.json")}
+
+    adaptations = read_adaptations(options_dir / "out" / "adaptations.yaml")
+    assert adaptations.sim["sim"] == "driving" and adaptations.qtable == "qtable.json"
+    assert adaptations.provenance["parameters"]["decisions"] == 8000
+    assert adaptations.provenance["inputs"][0]["file"] == "options.yaml"
+    assert [a.state for a in adaptations.adaptations] == sorted(a.state for a in adaptations.adaptations)
+    qtable = load_qtable(options_dir / "out" / "qtable.json")
+    assert qtable.options[(60, 0, 1)][("steer_left", "steer_right")] == pytest.approx(
+        next(a.q for a in adaptations.adaptations if a.state == (60, 0, 1)), abs=1e-6)
+    assert str(options_dir) not in first["adaptations.yaml"].decode() + first["qtable.json"].decode()
+
+    assert run_cli("options.yaml", "-o", "out/adaptations.yaml", cwd=options_dir).returncode == 0
+    assert first == {name: (options_dir / "out" / name).read_bytes() for name in first}
+    other = run_cli("options.yaml", "-o", "seed1.yaml", "--qtable-out", "q/seed1.json", "--seed", "1", cwd=options_dir)
+    assert other.returncode == 0, other.stderr
+    assert read_adaptations(options_dir / "seed1.yaml").qtable == "q/seed1.json"
+    assert (options_dir / "q" / "seed1.json").read_bytes() != first["qtable.json"]
+
+
+def test_best_option_selection_keeps_more_states(options_dir):
+    assert run_cli("warehouse.yaml", "-o", "w.yaml", cwd=options_dir).returncode == 0
+    assert run_cli("warehouse.yaml", "-o", "wb.yaml", "--select", "best-option", cwd=options_dir).returncode == 0
+    default = read_adaptations(options_dir / "w.yaml").adaptations
+    best = read_adaptations(options_dir / "wb.yaml").adaptations
+    assert {a.state for a in default} < {a.state for a in best}
+    assert read_adaptations(options_dir / "w.yaml").provenance["parameters"]["episodes"] == 600
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["options.yaml", "--episodes", "3"], "error: driving is a continuing task"),
+        (["options.yaml", "--sim", "warehouse"], "error: option action 'speed_up' is not an atomic action"),
+        (["options.yaml", "--select", "best"], "error: --select: expected tolerance or best-option"),
+        (["missing.yaml"], "error: missing.yaml: no such file"),
+        (["options.yaml", "--config", "bad.yaml"], "error: bad.yaml:1: field 'speed_limt'"),
+    ],
+)
+def test_bad_input_is_one_error_line_and_nothing_written(options_dir, args, message):
+    (options_dir / "bad.yaml").write_text("speed_limt: 50\n")
+    result = run_cli(*args, "-o", "never.yaml", cwd=options_dir)
+    assert result.returncode == 1
+    assert result.stderr.startswith(message) and result.stderr.count("\n") == 1, result.stderr
+    assert not (options_dir / "never.yaml").exists()
