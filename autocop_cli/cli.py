@@ -158,6 +158,7 @@ def learn_command(
     option_init: str = typer.Option("mean-return", "--option-init", metavar="mean-return|zero", help="Start option values from their discounted return in the trace, or from 0."),
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (episodic environments without a time limit)."),
     in_force: Optional[Path] = typer.Option(None, "--in-force", metavar="ADAPTATIONS_FILE", help="Adaptations in force when the trace was logged: options that contain their context names run their actions."),
+    start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="Start from the values of this Q-table, e.g. the atomic one written by 'autocop record --qtable-out' (rarely visited states then keep what the recording agent learned)."),
 ) -> None:
     """Learn which mined option to keep in each state, and write the adaptations.
 
@@ -178,7 +179,10 @@ def learn_command(
         intra_option=not no_intra_option, match_options=not no_match_options,
         option_init=option_init.replace("-", "_"), max_ticks=max_ticks,
     )
-    result = learn_file(options, output, sim=sim, config=config, params=params, qtable_out=qtable_out, in_force=in_force)
+    result = learn_file(
+        options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,
+        in_force=in_force, start_from=start_from,
+    )
     typer.echo(summary(result, result.qtable.sim["sim"], params))
     qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
     typer.echo(f"wrote {output} and {qtable_name}")

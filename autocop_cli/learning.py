@@ -56,7 +56,7 @@ from typing import Any, Literal
 
 import yaml
 
-from autocop_cli.agent import QTable, agent_stream, save_qtable, state_sort_key
+from autocop_cli.agent import QTable, agent_stream, load_qtable, save_qtable, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance
 from autocop_cli.mining import Option, OptionSet, read_options
@@ -615,6 +615,7 @@ def learn_file(
     params: LearnParams = LearnParams(),
     qtable_out: str | os.PathLike[str] | None = None,
     in_force: str | os.PathLike[str] | None = None,
+    start_from: str | os.PathLike[str] | None = None,
 ) -> LearnResult:
     """``autocop learn``: read options.yaml, learn against the simulator, write adaptations.yaml
     and the Q-table (default ``qtable.json`` beside it).
@@ -622,6 +623,8 @@ def learn_file(
     ``sim`` defaults to the simulator the options' trace was recorded with, and its parameters
     to the recorded ones (``config``, a YAML file, overrides them). ``in_force`` is an
     adaptations.yaml whose adaptations expand the adaptation tokens found in options.
+    ``start_from`` is a Q-table file (e.g. the atomic one ``autocop record --qtable-out`` wrote)
+    whose values learning starts from.
     """
     options = read_options(options_path)
     recorded = options.sim or {}
@@ -648,11 +651,11 @@ def learn_file(
         decisions=None if decisions == math.inf else int(decisions),
         episodes=None if episodes == math.inf else int(episodes),
     )
-    result = learn(options, env, params, adaptations_in_force)
+    result = learn(options, env, params, adaptations_in_force, None if start_from is None else load_qtable(start_from))
 
     output = Path(output)
     qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")
-    inputs = [p for p in (options_path, config, in_force) if p is not None]
+    inputs = [p for p in (options_path, config, in_force, start_from) if p is not None]
     parameters = {"sim": name, **{k: v for k, v in asdict(params).items() if k != "seed" and v is not None}}
     stamp = provenance("learn", inputs, parameters, params.seed)
     described = env.describe()
