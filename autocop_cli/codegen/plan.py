@@ -59,29 +59,29 @@ class Plan:
     index: IndexView
 
 
-def plan(adaptations: Source, language: Language, provenance: Mapping[str, Any]) -> Plan:
-    """Check ``adaptations`` for ``language`` and decide the content of every output file."""
+def plan(source: Source, language: Language, provenance: Mapping[str, Any]) -> Plan:
+    """Check the adaptations of ``source`` for ``language``; decide the text of every file."""
     entries = sorted(
-        enumerate(adaptations.document.adaptations), key=lambda item: state_sort_key(item[1].state)
+        enumerate(source.document.adaptations), key=lambda item: state_sort_key(item[1].state)
     )
     by_context = {}
     for i, adaptation in entries:
-        _check_literals(adaptations, language, i, adaptation)
+        _check_literals(source, language, i, adaptation)
         if adaptation.context in by_context:
-            raise adaptations.error(
+            raise source.error(
                 "one adaptation per state", ("adaptations", i, "state"), list(adaptation.state)
             )
         by_context[adaptation.context] = (i, adaptation)
     expanded = {
-        context: _expand(adaptations, language, by_context, context, ()) for context in by_context
+        context: _expand(source, language, by_context, context, ()) for context in by_context
     }
-    _check_distinct_methods(adaptations, language, by_context)
-    header = _header(adaptations, language, provenance)
+    _check_distinct_methods(source, language, by_context)
+    header = _header(source, language, provenance)
     modules = tuple(
         _module(language, adaptation, expanded[adaptation.context], header)
         for _, adaptation in entries
     )
-    _check_distinct_files(adaptations, by_context, modules)
+    _check_distinct_files(source, by_context, modules)
     names = [module.module_name for module in modules]
     index = IndexView(
         file_name=language.index_file,
@@ -100,24 +100,24 @@ def plan(adaptations: Source, language: Language, provenance: Mapping[str, Any])
 
 
 def _check_literals(
-    adaptations: Source, language: Language, i: int, adaptation: Adaptation
+    source: Source, language: Language, i: int, adaptation: Adaptation
 ) -> None:
     # learning.read_adaptations checked the state and its context name; here: what the target
     # language can write exactly (a JavaScript number is exact only up to 2**53).
     for j, value in enumerate(adaptation.state):
-        _literal(adaptations, language, value, ("adaptations", i, "state", j))
-    _literal(adaptations, language, adaptation.count, ("adaptations", i, "count"))
+        _literal(source, language, value, ("adaptations", i, "state", j))
+    _literal(source, language, adaptation.count, ("adaptations", i, "count"))
 
 
-def _literal(adaptations: Source, language: Language, value: object, where: FieldPath) -> str:
+def _literal(source: Source, language: Language, value: object, where: FieldPath) -> str:
     try:
         return language.literal(value)
     except ValueError as exc:
-        raise adaptations.error(f"a value {language.title} can represent ({exc})", where, value) from None
+        raise source.error(f"a value {language.title} can represent ({exc})", where, value) from None
 
 
 def _expand(
-    adaptations: Source,
+    source: Source,
     language: Language,
     by_context: Mapping[str, tuple[int, Adaptation]],
     context: str,
@@ -132,22 +132,22 @@ def _expand(
         if naming.is_context_name(action):
             if action in outer or action == context:
                 chain = " -> ".join((*outer, context, action))
-                raise adaptations.error("an option without cycles", where, chain)
+                raise source.error("an option without cycles", where, chain)
             if action not in by_context:
-                raise adaptations.error("the context of an adaptation in this file", where, action)
-            atomic.extend(_expand(adaptations, language, by_context, action, (*outer, context)))
+                raise source.error("the context of an adaptation in this file", where, action)
+            atomic.extend(_expand(source, language, by_context, action, (*outer, context)))
             continue
         problem = language.method_problem(action)
         if problem is not None:
-            raise adaptations.error(problem, where, action)
-        if action not in adaptations.document.actions:
-            raise adaptations.error("one of the simulator's actions (the file's 'actions')", where, action)
+            raise source.error(problem, where, action)
+        if action not in source.document.actions:
+            raise source.error("one of the simulator's actions (the file's 'actions')", where, action)
         atomic.append(action)
     return tuple(atomic)
 
 
 def _check_distinct_methods(
-    adaptations: Source, language: Language, by_context: Mapping[str, tuple[int, Adaptation]]
+    source: Source, language: Language, by_context: Mapping[str, tuple[int, Adaptation]]
 ) -> None:
     seen: dict[str, str] = {}
     for i, adaptation in by_context.values():
@@ -156,7 +156,7 @@ def _check_distinct_methods(
                 continue
             method = language.method_name(action)
             if seen.setdefault(method, action) != action:
-                raise adaptations.error(
+                raise source.error(
                     f"action names that give distinct {language.title} methods "
                     f"('{seen[method]}' is also '{method}')",
                     ("adaptations", i, "actions", j),
@@ -165,7 +165,7 @@ def _check_distinct_methods(
 
 
 def _check_distinct_files(
-    adaptations: Source,
+    source: Source,
     by_context: Mapping[str, tuple[int, Adaptation]],
     modules: tuple[ModuleView, ...],
 ) -> None:
@@ -175,7 +175,7 @@ def _check_distinct_files(
         other = seen.setdefault(module.file_name.lower(), module.context)
         if other != module.context:
             i, adaptation = by_context[module.context]
-            raise adaptations.error(
+            raise source.error(
                 f"states whose file names differ in more than case ('{other}')",
                 ("adaptations", i, "state"),
                 list(adaptation.state),
@@ -183,7 +183,7 @@ def _check_distinct_files(
 
 
 def _header(
-    adaptations: Source, language: Language, provenance: Mapping[str, Any]
+    source: Source, language: Language, provenance: Mapping[str, Any]
 ) -> tuple[str, ...]:
     """The comment block at the top of every file: the mark, the schema and the provenance.
 
@@ -204,7 +204,7 @@ def _header(
                 lines += [f"  input: {text(item['file'])}", f"    sha256: {_hex(item['sha256'])}"]
         else:
             lines.append(f"  {key}: {text(value)}")
-    lines.append(f"simulator: {text(adaptations.sim)}")
+    lines.append(f"simulator: {text(source.sim)}")
     return tuple(language.comment(line) for line in lines)
 
 

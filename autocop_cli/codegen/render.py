@@ -54,13 +54,13 @@ def render(code_plan: Plan) -> dict[str, str]:
     return files
 
 
-def default_output_dir(adaptations: Source, lang: str) -> Path:
+def default_output_dir(source: Source, lang: str) -> Path:
     """``generated/<sim>/<lang>``; the simulator's name is made safe as one folder name."""
-    sim = adaptations.sim
+    sim = source.sim
     folder = "" if sim is None else re.sub(r"[^A-Za-z0-9_.-]+", "_", sim).strip("._")
     if not folder:
         raise AutocopError(
-            f"{adaptations.path}: names no simulator to name the output folder after; pass -o DIR"
+            f"{source.path}: names no simulator to name the output folder after; pass -o DIR"
         )
     return Path("generated") / folder / lang
 
@@ -96,12 +96,12 @@ def generate(
     if lang not in LANGUAGES:
         raise AutocopError(f"unknown language {lang!r}: expected one of {', '.join(LANGUAGES)}")
     language = LANGUAGES[lang]
-    adaptations = read_source(adaptations_file)
+    source = read_source(adaptations_file)
     provenance = fileio.provenance("generate", inputs=[adaptations_file], parameters={"lang": lang})
-    files = render(plan(adaptations, language, provenance))
-    target = Path(out_dir) if out_dir is not None else default_output_dir(adaptations, lang)
+    files = render(plan(source, language, provenance))
+    target = Path(out_dir) if out_dir is not None else default_output_dir(source, lang)
     _check_replaceable(target, language)
     fileio.atomic_replace_dir(target, files)
     return GenerateResult(
-        out_dir=target, language=lang, files=tuple(files), adaptations=len(adaptations.document.adaptations)
+        out_dir=target, language=lang, files=tuple(files), adaptations=len(source.document.adaptations)
     )
