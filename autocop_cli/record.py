@@ -9,16 +9,15 @@ on an error or Ctrl-C nothing is left behind.
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, TextIO
+from typing import Any
 
 from autocop_cli.agent import QParams, TrainResult, save_qtable, train_atomic
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import atomic_open, provenance
+from autocop_cli.fileio import provenance
 from autocop_cli.sims import Environment, make
 from autocop_cli.traces import TraceHeader, TraceWriter
 from autocop_cli.traces.writer import trace_format
@@ -98,96 +97,9 @@ def record(
             save_qtable(qtable_out, result.agent.table, sim=described, provenance=origin)
         return result
 
-    if trace_format(out_path) == "jsonl":
-        with atomic_open(out_path) as handle:
-            rows = JsonlRows(handle, header, env.actions)
-            result = train(rows.on_tick)
-            rows.flush()
-    else:
-        with TraceWriter(out_path, header) as writer:
-            result = train(_csv_rows(writer, env.actions))
+    with TraceWriter(out_path, header) as writer:
+        result = train(writer.tick_logger(env.actions))
     return _summary(env, out_path, qtable_out, result)
-
-
-class JsonlRows:
-    """Trace rows as JSONL, the text ``TraceWriter`` writes, at the recorder's speed.
-
-    Everything in a row but ``t`` and ``episode`` is a function of the transition (state,
-    action, reward, next state, done), and a run repeats the same few hundred transitions, so
-    that text is formatted once per distinct transition and cached (cleared when it grows past
-    ``CACHE_LIMIT`` entries, for rewards that never repeat); a row with a goal event is keyed by
-    its event too. ``on_tick`` is a ``train_atomic`` callback; call ``flush()`` at the end. As
-    with ``TraceWriter``, a state variable keeps one type through a trace (``1 == True``).
-    """
-
-    CACHE_LIMIT = 100_000
-
-    def __init__(self, handle: TextIO, header: TraceHeader, actions: list[str]) -> None:
-        self._handle = handle
-        self._actions = [json.dumps(a, ensure_ascii=False) for a in actions]
-        self._tails: dict[tuple, str] = {}
-        self._lines: list[str] = []
-        handle.write(json.dumps(header.to_document(), separators=(",", ":")) + "\n")
-        self.on_tick = self._make_on_tick()
-
-    def _make_on_tick(self) -> Callable[..., None]:
-        tails = self._tails
-        append = self._lines.append
-        flush = self.flush
-        tail_of = self._tail
-
-        def on_tick(t: int, episode: int, state: Any, action: int, reward: float,
-                    next_state: Any, terminated: bool, info: Mapping[str, Any]) -> None:
-            if info:
-                key = (state, action, reward, next_state, terminated, info.get("goal_event"))
-            else:
-                key = (state, action, reward, next_state, terminated, None)
-            tail = tails.get(key)
-            if tail is None:
-                tail = tail_of(key)
-            append(f'{{"t":{t},"episode":{episode}{tail}')
-            if not t & 8191:
-                flush()
-
-        return on_tick
-
-    def _tail(self, key: tuple) -> str:
-        state, action, reward, next_state, terminated, event = key
-        value = float(reward)
-        if value - value != 0.0:
-            raise AutocopError(f"trace reward {reward!r}: expected a finite number")
-        tail = (
-            f',"state":{_state_json(state)},"action":{self._actions[action]},"reward":{value!r},'
-            f'"next_state":{_state_json(next_state)},"done":{"true" if terminated else "false"}'
-        )
-        if event is not None:
-            tail += f',"event":{json.dumps(event, ensure_ascii=False)}'
-        if len(self._tails) >= self.CACHE_LIMIT:
-            self._tails.clear()
-        tail = self._tails[key] = tail + "}\n"
-        return tail
-
-    def flush(self) -> None:
-        self._handle.write("".join(self._lines))
-        self._lines.clear()
-
-
-def _state_json(state: Any) -> str:
-    if not isinstance(state, tuple) or not all(
-        isinstance(v, (int, str)) and type(v).__module__ == "builtins" for v in state
-    ):
-        raise AutocopError(f"trace state {state!r}: expected a tuple of Python ints, booleans or strings")
-    return json.dumps(list(state), separators=(",", ":"), ensure_ascii=False)
-
-
-def _csv_rows(writer: TraceWriter, actions: list[str]) -> Callable[..., None]:
-    write = writer.write_fields
-
-    def on_tick(t: int, episode: int, state: Any, action: int, reward: float,
-                next_state: Any, terminated: bool, info: Mapping[str, Any]) -> None:
-        write(t, episode, state, actions[action], reward, next_state, terminated, event=info.get("goal_event"))
-
-    return on_tick
 
 
 def _summary(env: Environment, out_path: Any, qtable_out: Any, result: TrainResult) -> RecordSummary:

@@ -5,7 +5,7 @@ The format follows the file suffix: ``.jsonl`` (one JSON object a line, the head
 The file is written atomically: it appears under its name only when the ``with`` block ends
 without an error.
 
-Speed: the JSON text of each distinct state and action is computed once and cached, and rows are
+Speed: the JSON text of each distinct transition is computed once and cached, and rows are
 formatted with f-strings and written in large chunks. Since the cache is keyed by the state
 tuple, a state variable must keep one type through a trace (``1`` and ``True`` hash alike).
 """
@@ -17,6 +17,7 @@ import json
 import os
 from contextlib import ExitStack
 from pathlib import Path
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 from autocop_cli.errors import AutocopError
@@ -24,6 +25,7 @@ from autocop_cli.fileio import atomic_open
 from autocop_cli.traces.schema import DEFAULT_SOURCE, State, TraceHeader, TraceRow
 
 _CHUNK_ROWS = 4096
+_CACHE_LIMIT = 100_000
 
 
 def trace_format(path: str | os.PathLike[str]) -> str:
@@ -45,6 +47,11 @@ def _check_state(state: State) -> None:
         )
 
 
+def _state_json(state: State) -> str:
+    _check_state(state)
+    return json.dumps(list(state), separators=(",", ":"), ensure_ascii=False)
+
+
 def _encode_reward(reward: float) -> str:
     value = float(reward)
     if value - value != 0.0:  # NaN or infinite: not representable in JSON
@@ -59,11 +66,11 @@ class TraceWriter:
         self.path = Path(path)
         self.header = header
         self.format = trace_format(path)
-        self.rows_written = 0
+        self._rows_flushed = 0
         self._stack: ExitStack | None = None
         self._handle: Any = None
         self._buffer: list[str] = []
-        self._text: dict[Any, str] = {}  # JSONL: state tuple / action name -> JSON text
+        self._tails: dict[tuple, str] = {}  # JSONL: transition -> row text after t, episode
         self._cells: dict[State, tuple[str, ...]] = {}  # CSV: state tuple -> cells
         self._csv: Any = None
         self._width: int | None = None
@@ -112,51 +119,77 @@ class TraceWriter:
         if self._csv is not None:
             self._write_csv(t, episode, state, action, reward, next_state, done, source, event, ticks)
             return
-        text = self._text
+        key = (state, action, reward, next_state, done, source, event, ticks)
         try:
-            s = text.get(state) or self._encode_state(state)
-            ns = text.get(next_state) or self._encode_state(next_state)
+            tail = self._tails.get(key) or self._tail(key)
         except TypeError:  # an unhashable state (a list)
             _check_state(state)
             _check_state(next_state)
             raise
-        a = text.get(action) or self._encode_action(action)
-        r = _encode_reward(reward)
-        d = "true" if done else "false"
-        if source == DEFAULT_SOURCE and event is None and ticks == 1:
-            line = f'{{"t":{t},"episode":{episode},"state":{s},"action":{a},"reward":{r},"next_state":{ns},"done":{d}}}\n'
-        else:
-            extra = "" if source == DEFAULT_SOURCE else f',"source":{json.dumps(source)}'
-            if event is not None:
-                extra += f',"event":{json.dumps(event)}'
-            if ticks != 1:
-                extra += f',"ticks":{int(ticks)}'
-            line = f'{{"t":{t},"episode":{episode},"state":{s},"action":{a},"reward":{r},"next_state":{ns},"done":{d}{extra}}}\n'
         buffer = self._buffer
-        buffer.append(line)
-        self.rows_written += 1
+        buffer.append(f'{{"t":{t},"episode":{episode}{tail}')
         if len(buffer) >= _CHUNK_ROWS:
             self._flush()
+
+    def tick_logger(self, actions: Sequence[str]) -> Callable[..., None]:
+        """A ``train_atomic`` ``on_tick`` callback that writes each tick as a row, at the
+        recorder's speed (the same text as ``write_fields``)."""
+        if self._csv is not None:
+            write = self.write_fields
+
+            def on_csv_tick(t: int, episode: int, state: State, action: int, reward: float,
+                            next_state: State, terminated: bool, info: Mapping[str, Any]) -> None:
+                write(t, episode, state, actions[action], reward, next_state, terminated,
+                      event=info.get("goal_event"))
+
+            return on_csv_tick
+        tails, tail_of, buffer, flush = self._tails, self._tail, self._buffer, self._flush
+
+        def on_tick(t: int, episode: int, state: State, action: int, reward: float,
+                    next_state: State, terminated: bool, info: Mapping[str, Any]) -> None:
+            key = (state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE,
+                   info.get("goal_event") if info else None, 1)
+            buffer.append(f'{{"t":{t},"episode":{episode}{tails.get(key) or tail_of(key)}')
+            if len(buffer) >= _CHUNK_ROWS:
+                flush()
+
+        return on_tick
+
+    @property
+    def rows_written(self) -> int:
+        return self._rows_flushed + len(self._buffer)
 
     # ---- helpers ---------------------------------------------------------------------------
 
     def _flush(self) -> None:
         if self._buffer:
             self._handle.write("".join(self._buffer))
+            self._rows_flushed += len(self._buffer)
             self._buffer.clear()
 
-    def _encode_state(self, state: State) -> str:
-        _check_state(state)
-        encoded = json.dumps(list(state), separators=(",", ":"), ensure_ascii=False)
-        self._text[state] = encoded
-        return encoded
-
-    def _encode_action(self, action: str) -> str:
+    def _tail(self, key: tuple) -> str:
+        """The JSONL text of a row after ``t`` and ``episode``: a function of the transition
+        alone, and a run repeats the same few hundred transitions, so it is made once per
+        distinct transition (the cache is cleared past ``_CACHE_LIMIT``, for rewards that never
+        repeat)."""
+        state, action, reward, next_state, done, source, event, ticks = key
         if not isinstance(action, str) or not action:
             raise AutocopError(f"trace action {action!r}: expected a non-empty action name")
-        encoded = json.dumps(action, ensure_ascii=False)
-        self._text[action] = encoded
-        return encoded
+        tail = (
+            f',"state":{_state_json(state)},"action":{json.dumps(action, ensure_ascii=False)},'
+            f'"reward":{_encode_reward(reward)},"next_state":{_state_json(next_state)},'
+            f'"done":{"true" if done else "false"}'
+        )
+        if source != DEFAULT_SOURCE:
+            tail += f',"source":{json.dumps(source, ensure_ascii=False)}'
+        if event is not None:
+            tail += f',"event":{json.dumps(event, ensure_ascii=False)}'
+        if ticks != 1:
+            tail += f',"ticks":{int(ticks)}'
+        if len(self._tails) >= _CACHE_LIMIT:
+            self._tails.clear()
+        tail = self._tails[key] = tail + "}\n"
+        return tail
 
     def _state_cells(self, state: State) -> tuple[str, ...]:
         try:
@@ -200,4 +233,4 @@ class TraceWriter:
                 "" if event is None else event, int(ticks),
             )
         )
-        self.rows_written += 1
+        self._rows_flushed += 1
