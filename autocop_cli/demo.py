@@ -113,7 +113,7 @@ def _one(sim: str, folder: Path, budget: Budget, seed: int, say: Callable[[str],
     unit = "episodes" if episodic else "decisions"
 
     def stage(number: int, name: str, began: float, what: str) -> None:
-        say(f"[{sim}] {number}/5 {name:<8} {what} ({time.perf_counter() - began:.1f} s)")
+        say(f"[{sim}] {number}/5 {name:<8} {what} ({time.perf_counter() - began:.2f} s)")
 
     began = time.perf_counter()
     trace, atomic = folder / "trace.jsonl", folder / "atomic-qtable.json"
