@@ -16,7 +16,7 @@ the evaluation of SPEC §9 over 10 seeds. Per simulator it writes::
 
 so ``autocop run --sim driving --adaptations autocop-demo/driving --steps 8000`` runs the result.
 
-Learning starts from the recorded atomic Q-table (``learn(..., start_from=...)``): the learner
+Learning starts from the recorded atomic Q-table (``autocop learn --start-from``): the learner
 refines the atomic values the trace's agent already has and adds the options. Starting from zero
 instead leaves the rarely visited states (the low speeds after a crash or at the start) with
 untrained atomic values, and a greedy policy on them stalls at 0 km/h.
@@ -97,10 +97,8 @@ def demo(
 
 
 def _one(sim: str, folder: Path, budget: Budget, seed: int, say: Callable[[str], None]) -> SimDemo:
-    from autocop_cli.agent import load_qtable, save_qtable
     from autocop_cli.codegen import generate
-    from autocop_cli.fileio import provenance
-    from autocop_cli.learning import LearnParams, learn, write_adaptations
+    from autocop_cli.learning import LearnParams, learn_file
     from autocop_cli.mining import mine_trace, summary
     from autocop_cli.record import record
     from autocop_cli.runtime.evaluate import evaluate, write_evaluation
@@ -129,17 +127,9 @@ def _one(sim: str, folder: Path, budget: Budget, seed: int, say: Callable[[str],
     stage(2, "mine", began, f"{summary(options, limit=0)} -> {options_file}")
 
     began = time.perf_counter()
-    params = LearnParams(seed=seed, **({"episodes": budget.learn} if episodic else {"decisions": budget.learn}))
-    learned = learn(options, make(sim), params, start_from=load_qtable(atomic))
     adaptations_file, qtable_file = folder / "adaptations.yaml", folder / "qtable.json"
-    origin = provenance("learn", [options_file, atomic], {"sim": sim, unit: budget.learn}, seed)
-    described = env.describe()
-    save_qtable(qtable_file, learned.qtable, sim=described, provenance=origin)
-    write_adaptations(
-        adaptations_file, learned.adaptations, actions=env.actions, sim=described,
-        qtable=qtable_file.name, provenance=origin,
-        selection={"select": params.select, "tolerance": params.tolerance},
-    )
+    params = LearnParams(seed=seed, **({"episodes": budget.learn} if episodic else {"decisions": budget.learn}))
+    learned = learn_file(options_file, adaptations_file, params=params, qtable_out=qtable_file, start_from=atomic)
     stage(3, "learn", began, f"{len(learned.adaptations)} adaptations -> {adaptations_file}")
 
     began = time.perf_counter()
