@@ -18,6 +18,13 @@ state, then the selection of one option per state as that state's adaptation.
 * Intra-option learning (``LearnParams.intra_option``, on by default): each primitive action run
   inside an option also gets its own one-step update, since otherwise the SMDP updates starve the
   primitives that the options are compared with.
+* Option matching (``LearnParams.match_options``, on by default): whenever the ticks just run
+  spell an option from the state where they began, whatever chose them (an option, or atomic
+  decisions one after another), that option gets the SMDP update above. What a fixed sequence of
+  actions yields does not depend on what chose it, so these are true samples of its target;
+  without them an option learns only when ε-exploration picks it (ε spread over dozens of
+  options: on the driving trace the overtake from (60,0,1) is tried 3 times in 8000 decisions).
+  An option cut short by an episode end is updated with what it would have got: the same ticks.
 * An option may contain adaptation tokens (context names, ``Context_60_0_1``: an adaptation that
   was executed when the trace was logged). They expand, recursively, into the actions of the
   adaptations in force (``adaptations_in_force``); an unknown token or a cycle is an error before
@@ -39,9 +46,10 @@ tolerance: ``q(best option) >= best atomic q − margin``, where ``margin = tole
 size of the task's returns: 0.05 = 5 %). In a deterministic stretch an option and the primitive
 path it abbreviates converge to the same value, so an exact comparison would flip on noise.
 Among the options within the margin of the best value (option or atomic), the one seen most often
-in the trace wins, then the shorter one. An option must have been executed at least once while
-learning to be chosen (a value that rests only on the trace is not evidence). ``select=
-"best-option"`` keeps the best option of every state that has one, as the authors' prototype did.
+in the trace wins, then the shorter one. A value never updated while learning (an option never
+run, an atomic action never taken) is only its starting guess and takes no part: it is not
+evidence. ``select="best-option"`` keeps the best option of every state that has one, as the
+authors' prototype did.
 """
 
 from __future__ import annotations
