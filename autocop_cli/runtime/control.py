@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 import os
+import textwrap
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -101,7 +102,7 @@ class RunResult:
         if self.episodic:
             head += f", {self.episodes} episodes"
         rest = [k for k in figures if k not in ("decisions", "actions", "adaptations", "interventions", "actions_per_decision", "episodes")]
-        lines = [head, "  ".join(f"{k} {_short(figures[k])}" for k in rest)]
+        lines = [head, *textwrap.wrap("  ".join(f"{k} {_short(figures[k])}" for k in rest), 100)]
         lines += [f"{e.kind} {e.file}" + (f" ({e.message})" if e.message else "") for e in self.reloads]
         return lines
 
