@@ -293,3 +293,36 @@ def test_run_is_reproducible_from_its_seed(tmp_path):
     assert first == second and first.adaptations > 0
     atomic = run("driving", None, decisions=500, seed=7, qtable=tmp_path / "qtable.json")
     assert atomic.adaptations == 0 and atomic.ticks == 500
+
+
+def test_regenerating_the_folder_with_autocop_generate_replaces_what_changed(tmp_path):
+    """The real producer: `generate` swaps the whole folder atomically while the runtime runs."""
+    from autocop_cli.codegen import generate
+    from autocop_cli.fileio import provenance
+    from autocop_cli.learning import Adaptation, write_adaptations
+
+    env = make("driving")
+    source = tmp_path / "adaptations.yaml"
+
+    def regenerate(overtake_60_0_2: tuple[str, ...]) -> None:
+        adaptations = [
+            Adaptation("Context_60_0_1", (60, 0, 1), ("steer_left", "steer_right"), 5.0, 5.0, 10),
+            Adaptation("Context_60_0_2", (60, 0, 2), overtake_60_0_2, 3.0, 3.0, 10),
+        ]
+        write_adaptations(source, adaptations, actions=env.actions, sim=env.describe(),
+                          qtable="qtable.json", provenance=provenance("test"))
+        generate(source, "py", tmp_path / "py")
+
+    regenerate(("steer_right", "steer_left", "steer_right"))
+    agent = make_agent(env)
+    runtime = AdaptationRuntime(tmp_path / "py", agent)
+    assert runtime.adaptations[(60, 0, 2)].actions == ("steer_right", "steer_left", "steer_right")
+    regenerate(("straight", "steer_left", "steer_right"))
+    events = runtime.refresh()
+    # Every file's header names the new adaptations.yaml; only one option changed.
+    assert [(e.kind, e.context) for e in events] == [("reloaded", "Context_60_0_1"), ("replaced", "Context_60_0_2")]
+    agent.reset(seed=0, state=(60, 0, 2))
+    with runtime.adaptations[(60, 0, 2)].context:
+        agent.option()
+    assert agent.state == (60, 0, 4)
+    runtime.close()

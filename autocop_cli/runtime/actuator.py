@@ -38,9 +38,10 @@ class Agent:
         self.episode_over = False
         self.terminated = False
 
-    def reset(self, seed: int | None = None) -> State:
-        """Start an episode; a seeded reset also restarts the tick count (like the metrics)."""
-        self.state, self.info = self.env.reset(seed=seed)
+    def reset(self, seed: int | None = None, state: State | None = None) -> State:
+        """Start an episode (in ``state``, when given); a seeded reset also restarts the tick
+        count, like the simulator's metrics."""
+        self.state, self.info = self.env.reset(seed=seed, state=state)
         if seed is not None:
             self.ticks = 0
         self.episode_over = False

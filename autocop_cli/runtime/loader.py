@@ -65,7 +65,9 @@ class LoadedAdaptation:
 
 @dataclass(frozen=True)
 class ReloadEvent:
-    """What a refresh changed: ``kind`` is ``loaded``, ``replaced``, ``withdrawn`` or ``failed``."""
+    """What a refresh changed: ``kind`` is ``loaded`` (a new module), ``replaced`` (its option
+    changed), ``reloaded`` (new text, same option), ``withdrawn`` (file removed, or the variation
+    raised) or ``failed`` (not loaded; the previous version stays)."""
 
     kind: str
     file: str
@@ -207,9 +209,10 @@ class AdaptationRuntime:
             return ReloadEvent("failed", name, previous.name if previous else None, message=message)
         if previous is None:
             return ReloadEvent("loaded", name, candidate.name, new_actions=candidate.actions)
-        return ReloadEvent(
-            "replaced", name, candidate.name, old_actions=previous.actions, new_actions=candidate.actions
-        )
+        # A regenerated file whose option is the same (its header names the new input file) is
+        # "reloaded"; "replaced" means the adaptation's behaviour changed.
+        kind = "reloaded" if (previous.state, previous.actions) == (candidate.state, candidate.actions) else "replaced"
+        return ReloadEvent(kind, name, candidate.name, old_actions=previous.actions, new_actions=candidate.actions)
 
     def _load(self, name: str, source: bytes, digest: str) -> LoadedAdaptation:
         path = str(self.folder / name)
