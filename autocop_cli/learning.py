@@ -46,7 +46,10 @@ tolerance: ``q(best option) >= best atomic q − margin``, where ``margin = tole
 size of the task's returns: 0.05 = 5 %). In a deterministic stretch an option and the primitive
 path it abbreviates converge to the same value, so an exact comparison would flip on noise.
 Among the options within the margin of the best value (option or atomic), the one seen most often
-in the trace wins, then the shorter one. A value never updated while learning (an option never
+in the trace wins, then the shorter one. Options of a state that do the same thing tick for tick
+in a traffic-free replay (``replay_signature``) are first merged into one maneuver, counted
+together and written with the simulator's earliest actions, so that an idle action (steering
+right in the right lane) never makes a detour into an adaptation. A value never updated while learning (an option never
 run, an atomic action never taken) is only its starting guess and takes no part: it is not
 evidence. ``select="best-option"`` keeps the best option of every state that has one, as the
 authors' prototype did.
@@ -57,7 +60,7 @@ from __future__ import annotations
 import math
 import os
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Hashable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
@@ -364,7 +367,8 @@ def learn(
         samples=option_samples,
         atomic_samples=atomic_samples,
         adaptations=select_adaptations(
-            qtable, options, option_samples, atomic_samples, params.tolerance, params.select
+            qtable, options, option_samples, atomic_samples, params.tolerance, params.select,
+            same_maneuver=replay_signature(env),
         ),
         decisions=decisions,
         ticks=ticks,
@@ -446,12 +450,14 @@ def select_adaptations(
     atomic_samples: Mapping[State, Sequence[int]] | None = None,
     tolerance: float = 0.05,
     select: Literal["tolerance", "best-option"] = "tolerance",
+    same_maneuver: Callable[[State, tuple[str, ...]], Hashable] | None = None,
 ) -> list[Adaptation]:
     """One adaptation per state whose best option is worth it (module docstring), sorted by state.
 
     ``samples`` and ``atomic_samples`` (from ``LearnResult``) say how many updates each option
     and each atomic action received while learning: a value never updated is only its starting
-    guess and takes no part. Without them every value counts as learned.
+    guess and takes no part. Without them every value counts as learned. ``same_maneuver``
+    (``replay_signature``) groups the options of a state that are one maneuver.
     """
     margin = selection_margin(qtable, tolerance)
     chosen: list[Adaptation] = []
@@ -466,6 +472,8 @@ def select_adaptations(
         ]
         if not candidates or atomic is None:
             continue
+        if same_maneuver is not None:
+            candidates = _one_per_maneuver(state, candidates, same_maneuver, learned, qtable.actions)
         counts = atomic_samples.get(state) if atomic_samples is not None else None
         learned_atomic = [q for i, q in enumerate(atomic) if counts is None or counts[i] > 0]
         best_option = max(q for _, q in candidates)
@@ -485,6 +493,63 @@ def select_adaptations(
         )
         chosen.append(Adaptation(context_name(state), state, option.actions, q, best_atomic, option.count))
     return chosen
+
+
+def replay_signature(env: Any) -> Callable[[State, tuple[str, ...]], Hashable] | None:
+    """What an option does, to tell options that are one maneuver apart: the ticks (next state,
+    reward, termination, goal event) of its open-loop run from its state in a copy of ``env``
+    where no new traffic arrives. ``None`` when the environment cannot be rebuilt or started in
+    a given state (then every option stands on its own)."""
+    from autocop_cli.sims import make  # the simulators, only for this replay
+
+    try:
+        described = env.describe()
+        params = dict(described["params"])
+        if "traffic" in params:
+            params["traffic"] = False
+        replay = make(described["sim"], params)
+    except Exception:  # an environment that cannot be rebuilt from its description
+        return None
+
+    def signature(state: State, actions: tuple[str, ...]) -> Hashable:
+        ticks = []
+        try:
+            replay.reset(seed=0, state=state)
+            for action in actions:
+                next_state, reward, terminated, truncated, info = replay.step(action)
+                ticks.append((next_state, reward, terminated, info.get("goal_event")))
+                if terminated or truncated:
+                    break
+        except Exception:  # cannot start there, or an adaptation token: its own maneuver
+            return actions
+        return tuple(ticks)
+
+    return signature
+
+
+def _one_per_maneuver(
+    state: State,
+    candidates: list[tuple[Option, float]],
+    same_maneuver: Callable[[State, tuple[str, ...]], Hashable],
+    learned: Mapping[tuple[str, ...], int] | None,
+    actions: Sequence[str],
+) -> list[tuple[Option, float]]:
+    """Options of one state that do the same thing tick for tick (in lane 0, ``steer_right``
+    changes nothing, so (steer_right, steer_left, steer_right) is the overtake (straight,
+    steer_left, steer_right)) are one maneuver: it counts every time any of them was seen, takes
+    the value of its most updated member, and is written with the simulator's earliest actions
+    (its first action is its base behaviour: driving straight), so no idle steer is kept."""
+    index = {name: i for i, name in enumerate(actions)}
+    groups: dict[Hashable, list[tuple[Option, float]]] = {}
+    for option, q in candidates:
+        groups.setdefault(same_maneuver(state, option.actions), []).append((option, q))
+    merged = []
+    for members in groups.values():
+        written = min(members, key=lambda oq: [index.get(a, len(index)) for a in oq[0].actions])[0]
+        _, q = max(members, key=lambda oq: (learned or {}).get(oq[0].actions, 0))
+        count = sum(option.count for option, _ in members)
+        merged.append((replace(written, count=count), q))
+    return merged
 
 
 def selection_margin(qtable: QTable, tolerance: float) -> float:

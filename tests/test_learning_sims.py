@@ -89,24 +89,27 @@ def _outcome(replayed):
 
 
 def test_the_overtakes_are_the_papers():
-    """(60,0,1) and (50,0,1), where they get an adaptation, are exactly the paper's overtake.
-
-    (60,0,2) cannot be, under the selection rule: in lane 0 ``steer_right`` changes nothing, so
-    (steer_right, steer_left, steer_right) and the paper's (straight, steer_left, steer_right)
-    are the same maneuver with the same value, and the tie goes to the one the trace holds most
-    often — the recording agent's greedy action in (60,0,2) is steer_right (223 times against 6).
-    For that state the test asserts the same maneuver: tick for tick the same states and rewards.
-    """
+    """(60,0,1), (60,0,2) and (50,0,1), where they get an adaptation, are exactly the paper's
+    overtake. In (60,0,2) the trace holds (steer_right, steer_left, steer_right) far more often
+    than the paper's (straight, steer_left, steer_right) — in lane 0 steer_right changes nothing,
+    and it is the recording agent's greedy choice — but the two are one maneuver, written without
+    the idle steer."""
     for seed in range(10):
         for adaptation in learned("driving", seed).adaptations:
             paper = PAPER_OVERTAKES.get(adaptation.state)
-            if paper is None:
-                continue
-            if adaptation.state == (60, 0, 2):
-                same = replay("driving", adaptation.state, adaptation.actions)[:2]
-                assert same == replay("driving", adaptation.state, paper)[:2], (seed, adaptation)
-            else:
+            if paper is not None:
                 assert adaptation.actions == paper, (seed, adaptation)
+
+
+def test_options_that_are_one_maneuver_are_merged_and_written_with_the_base_action():
+    options = {o.actions: o for o in next(e for e in mined("driving").states if e.state == (60, 0, 2)).options}
+    idle = ("steer_right", "steer_left", "steer_right")
+    paper = PAPER_OVERTAKES[(60, 0, 2)]
+    assert options[idle].count > options[paper].count  # the trace's favourite has the idle steer
+    result = learned("driving")
+    (chosen,) = [a for a in result.adaptations if a.state == (60, 0, 2)]
+    assert chosen.actions == paper
+    assert chosen.count >= options[idle].count + options[paper].count
 
 
 def test_an_overtake_is_learned_for_the_default_seed_and_at_least_8_of_10_seeds():
