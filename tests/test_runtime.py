@@ -207,6 +207,7 @@ def test_an_option_that_ends_the_episode_stops_there():
     agent.dropoff()  # delivered: the episode terminates
     agent.north()
     assert agent.episode_over and agent.terminated and agent.decision_ticks == 2
+    assert agent.decision_event == "dropoff" and agent.decision_reward == 30
 
 
 def test_control_loop_runs_adaptations_through_the_cop_runtime(tmp_path):

@@ -23,7 +23,7 @@ class Agent:
     """The controlled system: ``env`` plus one method per action (built by :func:`make_agent`).
 
     Per decision: ``begin_decision()``, then any number of action calls, then read
-    ``decision_ticks``, ``decision_reward``, ``state`` and ``episode_over``.
+    ``decision_ticks``, ``decision_reward``, ``decision_event``, ``state`` and ``episode_over``.
     """
 
     actions: tuple[str, ...] = ()
@@ -35,6 +35,7 @@ class Agent:
         self.ticks = 0
         self.decision_ticks = 0
         self.decision_reward = 0.0
+        self.decision_event: str | None = None  # the last goal event of the decision
         self.episode_over = False
         self.terminated = False
 
@@ -51,12 +52,16 @@ class Agent:
     def begin_decision(self) -> None:
         self.decision_ticks = 0
         self.decision_reward = 0.0
+        self.decision_event = None
 
     def act(self, index: int) -> None:
         """One tick of action ``index`` (nothing once the episode is over)."""
         if self.episode_over:
             return
-        self.state, reward, terminated, truncated, self.info = self.env.step(index)
+        self.state, reward, terminated, truncated, info = self.env.step(index)
+        self.info = info
+        if info:  # the shared empty info on most ticks
+            self.decision_event = info.get("goal_event", self.decision_event)
         self.decision_reward += reward
         self.decision_ticks += 1
         self.ticks += 1

@@ -231,9 +231,8 @@ def control(
         if on_decision is not None:
             name = policy.actions[action] if adaptation is None else adaptation.name
             source = "atomic" if adaptation is None else f"adaptation:{adaptation.name}"
-            event = agent.info.get("goal_event")
-            on_decision(Decision(ended, state, name, agent.decision_reward, agent.state,
-                                 agent.terminated, agent.decision_ticks, source, event))
+            on_decision(Decision(ended, state, name, agent.decision_reward, agent.state, agent.terminated,
+                                 agent.decision_ticks, source, agent.decision_event))
         if agent.episode_over:
             ended += 1
             if ended == episode_limit:
