@@ -146,8 +146,6 @@ def evaluate(
     budget = {"decisions": decisions} if decisions is not None else {"episodes": episodes}
     agent = make_agent(env)
     runtime = AdaptationRuntime(folder, agent, on_problem=_refuse)
-    if not len(runtime):
-        raise AutocopError(f"{folder}: no adaptations to evaluate")
     seed_list = list(range(first_seed, first_seed + seeds))
     values: dict[str, dict[str, list[float]]] = {arm: {} for arm in ARMS}
     try:
