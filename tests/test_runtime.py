@@ -158,6 +158,7 @@ def test_two_modules_for_one_state_keep_the_first(tmp_path):
     problems: list[str] = []
     runtime = AdaptationRuntime(tmp_path, Recorder(), on_problem=problems.append)
     assert len(runtime) == 1 and "already has an adaptation" in problems[0]
+    runtime.close()
 
 
 def test_a_missing_folder_is_one_clear_error(tmp_path):
