@@ -150,3 +150,15 @@ def test_run_command_summary_and_json(driving_folder, tmp_path):
     assert result.stdout.startswith("400 decisions")
     document = json.loads(out.read_text())
     assert document["schema"] == "autocop/run@1" and document["figures"]["decisions"] == 400
+
+
+def test_an_untrained_atomic_policy_is_pointed_out(tmp_path):
+    """A Q-table with no values: the greedy policy wanders and never meets the goal."""
+    from autocop_cli.agent import QTable
+
+    env = make("driving")
+    save_qtable(tmp_path / "qtable.json", QTable(list(env.actions)), sim=env.describe())
+    write_module(tmp_path, (60, 0, 2), ("straight", "steer_left", "steer_right"))
+    evaluation = evaluate("driving", tmp_path, seeds=2, decisions=300)
+    assert "over 90% of its decisions away from the goal" in evaluation.table()
+    assert not evaluation.targets_met

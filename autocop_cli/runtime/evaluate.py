@@ -74,6 +74,7 @@ class Evaluation:
     differences: dict[str, Summary]  # autocop - atomic, paired by seed
     targets: list[Target]
     provenance: dict[str, Any] = field(default_factory=dict)
+    notes: list[str] = field(default_factory=list)  # what a user should check, in plain words
 
     def document(self) -> dict[str, Any]:
         return {
@@ -86,6 +87,7 @@ class Evaluation:
             "arms": {arm: {m: s.document() for m, s in metrics.items()} for arm, metrics in self.arms.items()},
             "differences": {m: s.document() for m, s in self.differences.items()},
             "targets": [{"name": t.name, "met": t.met, "detail": t.detail} for t in self.targets],
+            "notes": list(self.notes),
         }
 
     def table(self) -> str:
@@ -108,6 +110,7 @@ class Evaluation:
         widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
         lines = head + ["  ".join(cell.ljust(w) if i == 0 else cell.rjust(w) for i, (cell, w) in enumerate(zip(row, widths))).rstrip() for row in rows]
         lines += [f"target {'met' if t.met else 'NOT MET'}: {t.name}: {t.detail}" for t in self.targets]
+        lines += [f"note: {note}" for note in self.notes]
         return "\n".join(lines)
 
     @property
@@ -173,6 +176,13 @@ def evaluate(
     origin = provenance("evaluate", [qtable_path, *inputs] + ([config] if config else []), parameters, first_seed)
     evaluation = Evaluation(env.describe(), seed_list, budget, in_force, arms, differences, [], origin)
     evaluation.targets = targets(env.spec, arms, differences)
+    atomic = arms["atomic"]
+    if env.goal_states() and atomic["interventions"].mean > 0.9 * atomic["decisions"].mean:
+        evaluation.notes.append(
+            "the atomic policy spent over 90% of its decisions away from the goal: its "
+            "Q-table's atomic values look untrained (learning from scratch leaves rarely visited states at their starting "
+            "values; learn with --start-from the atomic Q-table of 'autocop record --qtable-out')"
+        )
     return evaluation
 
 
