@@ -22,6 +22,17 @@ import yaml
 
 from autocop_cli.errors import AutocopError, InputError
 
+
+def param(default: Any, doc: str, expected: str | None = None, valid: Any = None) -> Any:
+    """A simulator parameter: a dataclass field whose metadata documents it (``doc``), says what a
+    valid value looks like (``expected``) and checks it (``valid``) for ``load_params``."""
+    metadata: dict[str, Any] = {"doc": doc}
+    if expected is not None:
+        metadata["expected"] = expected
+    if valid is not None:
+        metadata["valid"] = valid
+    return dataclasses.field(default=default, metadata=metadata)
+
 State = tuple[int | bool | str, ...]
 
 NO_INFO: Mapping[str, Any] = types.MappingProxyType({})

@@ -60,11 +60,12 @@ tick), ``ticks``.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 from autocop_cli.errors import AutocopError
 from autocop_cli.sims.base import (
+    param as _param,
     NO_INFO,
     RandomStream,
     ScheduledChanges,
@@ -81,15 +82,6 @@ NO_VEHICLE = 4
 
 def _speed_value(value: int) -> bool:
     return value in SPEEDS
-
-
-def _param(default: Any, doc: str, expected: str | None = None, valid: Any = None) -> Any:
-    metadata = {"doc": doc}
-    if expected is not None:
-        metadata["expected"] = expected
-    if valid is not None:
-        metadata["valid"] = valid
-    return field(default=default, metadata=metadata)
 
 
 @dataclass(frozen=True)

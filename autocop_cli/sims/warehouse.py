@@ -51,11 +51,12 @@ correct one each), reported in ``info["goal_event"]``.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Literal
 
 from autocop_cli.errors import AutocopError
 from autocop_cli.sims.base import (
+    param as _param,
     NO_INFO,
     RandomStream,
     State,
@@ -70,15 +71,6 @@ PICKUP_INFO = event_info("pickup")
 DROPOFF_INFO = event_info("dropoff")
 
 Cell = tuple[int, int]
-
-
-def _param(default: Any, doc: str, expected: str | None = None, valid: Any = None) -> Any:
-    metadata: dict[str, Any] = {"doc": doc}
-    if expected is not None:
-        metadata["expected"] = expected
-    if valid is not None:
-        metadata["valid"] = valid
-    return field(default=default, metadata=metadata)
 
 
 @dataclass(frozen=True)
