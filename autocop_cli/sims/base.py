@@ -33,6 +33,7 @@ def param(default: Any, doc: str, expected: str | None = None, valid: Any = None
         metadata["valid"] = valid
     return dataclasses.field(default=default, metadata=metadata)
 
+
 State = tuple[int | bool | str, ...]
 
 NO_INFO: Mapping[str, Any] = types.MappingProxyType({})
