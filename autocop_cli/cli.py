@@ -294,6 +294,44 @@ def evaluate_command(
         typer.echo(f"wrote {json_out}")
 
 
+@app.command("online")
+def online_command(
+    sim: str = typer.Option(..., "--sim", metavar="SIM", help="The simulator: driving, warehouse, gymnasium:ID or package.module:Class."),
+    steps: int = typer.Option(..., "--steps", min=1, help="Run this many ticks (primitive actions; the last decision completes)."),
+    batch_size: int = typer.Option(500, "--batch-size", min=1, help="Decisions between two rounds of mining the new rows, learning and regenerating."),
+    out: Optional[Path] = typer.Option(None, "--out", metavar="DIR", help="Where the trace, the generated modules (DIR/py), adaptations.yaml, options.yaml and qtable.json go [default: online/<sim>]."),
+    change: Optional[list[str]] = typer.Option(None, "--change", metavar="TICK:PARAM=VALUE", help="Change a simulator parameter at a tick, e.g. 20000:speed_limit=50 (repeat for several)."),
+    timeline: Optional[Path] = typer.Option(None, "--timeline", metavar="FILE", help="Write per batch the tick, the metrics per 1000 ticks and the adaptations created, replaced or withdrawn (.jsonl or .csv)."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
+    config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults."),
+    epsilon: float = typer.Option(0.2, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force."),
+) -> None:
+    """Run the system online (the paper's Listing 1): it acts, logs, mines, learns and
+    regenerates its adaptations as it goes, without a restart.
+
+    It starts with atomic Q-learning. Every batch the new rows are mined, option values are
+    updated by SMDP learning, and a state whose winning option changes gets its module
+    regenerated in DIR/py and hot-loaded; from then on the adaptation runs whenever its context
+    is sensed (with epsilon exploration among the alternatives). After a --change the goal
+    follows the new parameters: adaptations that now earn less are replaced or withdrawn.
+    Ctrl-C stops at the end of the batch with every file written and consistent.
+    """
+    from autocop_cli.online import OnlineParams, online, parse_change
+
+    changes = [parse_change(text) for text in change or []]
+    result = online(
+        sim, steps, out=out, changes=changes, timeline=timeline, seed=seed, config=config,
+        params=OnlineParams(batch_size=batch_size, epsilon=epsilon),
+        on_problem=lambda message: typer.echo(f"warning: {message}", err=True),
+    )
+    for line in result.lines():
+        typer.echo(line)
+    if timeline is not None:
+        typer.echo(f"wrote {timeline}")
+    if result.interrupted:
+        raise KeyboardInterrupt
+
+
 @app.command("demo")
 def demo_command(
     sim: str = typer.Option("all", "--sim", metavar="driving|warehouse|all", help="Which bundled simulator to run the pipeline on."),

@@ -95,14 +95,25 @@ def state_sort_key(state: Sequence[Any]) -> tuple:
     )
 
 
+# on_option(start_state, sequence, discounted_return, end_state, terminated)
+OccurrenceCallback = Callable[[State, tuple[str, ...], float, State, bool], None]
+
+
 class IncrementalMiner:
-    """Candidate options from rows fed batch by batch; ``snapshot()`` at any time."""
+    """Candidate options from rows fed batch by batch; ``snapshot()`` at any time.
+
+    ``goal`` may be replaced between two ``feed`` calls (a changing environment). ``on_option``,
+    when given, is called for every occurrence the miner counts, while ``feed`` reads the row
+    that completes it (the online loop learns option values from them).
+    """
 
     def __init__(
         self, goal: Goal, params: MineParams = MineParams(), *,
         sim: dict | None = None, provenance: dict | None = None,
+        on_option: OccurrenceCallback | None = None,
     ) -> None:
         self.goal = goal
+        self.on_option = on_option
         self.params = params
         self.sim = sim
         self.provenance = dict(provenance or {})
@@ -145,16 +156,20 @@ class IncrementalMiner:
                 next_state in goals or row.event is not None or row.done
                 or (goal_event is not None and goal_event(state, row.action, next_state) is not None)
             ):
-                self._record(list(states), tuple(actions), list(rewards))
+                self._record(list(states), tuple(actions), list(rewards), next_state, row.done)
                 states.clear()
                 actions.clear()
                 rewards.clear()
         self._episode, self._expected = episode, expected
         self.rows += count
 
-    def _record(self, states: list[State], actions: tuple[str, ...], rewards: list[float]) -> None:
+    def _record(
+        self, states: list[State], actions: tuple[str, ...], rewards: list[float],
+        end_state: State, terminated: bool,
+    ) -> None:
         """Count the sequences from each start in the window to its end (the last row)."""
         gamma, min_len = self.params.gamma, self.params.min_len
+        on_option = self.on_option
         nested = any(map(is_context_name, actions))
         stats = self._stats
         length = len(actions)
@@ -176,6 +191,8 @@ class IncrementalMiner:
             else:
                 entry[0] += 1
                 entry[1] += discounted
+            if on_option is not None:
+                on_option(start, sequence, discounted, end_state, terminated)
 
     def _context_of(self, state: State) -> str | None:
         if state not in self._context_names:

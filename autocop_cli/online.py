@@ -1,0 +1,979 @@
+"""The online Auto-COP loop (the paper's Listing 1, whole, and §3.3): a running system that keeps
+logging, mining, learning and regenerating its adaptations, without a restart.
+
+## One decision (``pickAnOption(ε)`` / ``pickAction()``)
+
+* The current state has an adaptation in force (a module loaded by the project's
+  ``AdaptationRuntime``): with probability 1 − ε its context is activated, ``agent.option()``
+  runs through the COP runtime, and the context is deactivated. With probability ε one of the
+  alternatives is tried instead, uniformly: an atomic action or another contending option of the
+  state (one whose value is within the selection margin of the best atomic action), run one tick
+  at a time.
+* Otherwise: ε-greedy atomic Q-learning (ε 0.2, ties broken by the seeded stream).
+
+Every primitive tick, whatever chose it (the atomic policy, an adaptation, an option being
+tried), updates the atomic value of its action: ``Q(s,a) += α [r + γ V(s′) − Q(s,a)]`` with
+``V(s′) = max(max_a Q(s′,a), best contending option of s′)``. An executed adaptation or tried
+option gets the SMDP update of its whole run: ``Q(s,o) += α [Σ γⁱ rᵢ + γᵏ V(s′) − Q(s,o)]``
+(no bootstrap after a termination).
+
+## Logging
+
+Each decision is one trace row: an atomic action, or an executed adaptation as ONE row whose
+action is its context name (``source: adaptation:NAME``, ``ticks: k``, reward the plain sum); a
+tried option is logged tick by tick, as the atomic actions it is made of. The trace is
+``OUT/trace.jsonl``, written atomically when the loop ends (also on Ctrl-C).
+
+## Every batch (``--batch-size`` decisions)
+
+1. The new rows, and only those, are fed to ``mining.IncrementalMiner`` (its pending window
+   carries the sequences that straddle batches). Each occurrence the miner counts (a sequence
+   from a state to the goal) is an SMDP sample of that option: its value is updated from the
+   exact per-tick discounted return of those rows, so options learn from every stretch of ticks
+   that spells them (an option's first sample sets its value). Occurrences may contain context
+   names (options within options); running such an option expands them.
+2. Selection (``learning.select_adaptations``, tolerance 0.05) over each state's contending
+   options: a state gets an adaptation when its best option is as good as its best atomic action
+   within the margin. An adaptation in force stays while it is itself within the margin of the
+   best (no churn between near-equal options); otherwise it is replaced by the winner, or
+   withdrawn when no option is worth it. An adaptation whose option contains a withdrawn one is
+   withdrawn with it; one that contains a replaced one is regenerated (its code inlines it).
+3. Changed modules are regenerated in ``OUT/py/`` (``codegen.plan``/``render``; each file
+   written atomically, then the index and ``OUT/adaptations.yaml``), and the runtime's
+   ``refresh()`` hot-loads them; from the next decision on they are in force.
+
+## A changing environment (``--change TICK:PARAM=VALUE``)
+
+The simulator applies the change at that tick (``schedule_change``). The miner always works with
+the goal in force: when the goal changes, the rows logged before the change are mined with the old
+goal and the miner is replaced by a fresh one for the new goal. Options mined under the old goal
+are dropped with it (an option is a sequence that reaches the goal, and theirs reach a state that
+no longer is one), and so are their values. The adaptations in force are kept as candidates of
+their states: they keep running, their values fall as they now earn less, and they are replaced by
+options mined under the new goal, or withdrawn, once selection says so. Atomic values are kept and
+re-learned by Q-learning.
+
+## Robustness
+
+An exception inside an adaptation is reported, that adaptation is withdrawn (its module removed
+and its option never selected again for that state) and the loop goes on. Ctrl-C (SIGINT) stops
+the loop at the end of the current batch: the trace, the modules, ``adaptations.yaml``,
+``qtable.json`` and the timeline are all written, consistent with each other.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+import re
+import signal
+import threading
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from autocop_cli.agent import QTable, agent_stream, save_qtable, state_sort_key
+from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
+from autocop_cli.errors import AutocopError
+from autocop_cli.fileio import atomic_open, atomic_replace_dir, atomic_write_text, provenance
+from autocop_cli.learning import Adaptation, AdaptationsFile, select_adaptations, selection_margin, write_adaptations
+from autocop_cli.mining import Goal, IncrementalMiner, MineParams, Option, OptionSet, StateOptions, write_options
+from autocop_cli.naming import context_name, is_context_name
+from autocop_cli.runtime import AdaptationRuntime, make_agent
+from autocop_cli.sims import make
+from autocop_cli.traces import TraceHeader, TraceRow, TraceWriter
+
+State = tuple[int | bool | str, ...]
+
+TIMELINE_SCHEMA = "autocop/timeline@1"
+PYTHON = LANGUAGES["py"]
+_CHANGE = re.compile(r"\s*(\d+)\s*:\s*([A-Za-z_][A-Za-z0-9_]*)\s*=(.+)\Z")
+
+
+# ---- inputs ---------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Change:
+    """A parameter change at a tick: ``20000:speed_limit=50``."""
+
+    tick: int
+    param: str
+    value: Any
+
+    def document(self) -> dict[str, Any]:
+        return {"tick": self.tick, "param": self.param, "value": self.value}
+
+
+def parse_change(text: str) -> Change:
+    """``"20000:speed_limit=50"`` -> ``Change(20000, "speed_limit", 50)``; the value is read as
+    YAML (``50`` an integer, ``0.2`` a number, ``true`` a boolean)."""
+    match = _CHANGE.match(text)
+    value: Any = None
+    if match is not None:
+        try:
+            value = yaml.safe_load(match.group(3))
+        except yaml.YAMLError:
+            match = None
+    if match is None or value is None or isinstance(value, (dict, list)) and not value:
+        raise AutocopError(f"--change '{text}': expected TICK:PARAM=VALUE, like 20000:speed_limit=50")
+    return Change(int(match.group(1)), match.group(2), value)
+
+
+@dataclass(frozen=True)
+class OnlineParams:
+    batch_size: int = 500  # decisions between two rounds of mining, learning and generation
+    alpha: float = 0.1
+    gamma: float = 0.6
+    epsilon: float = 0.2  # exploration: atomic ε-greedy, and pickAnOption(ε) where adapted
+    tolerance: float = 0.05  # selection margin, relative to the largest |atomic Q|
+    max_len: int = 10  # longest option mined
+    min_len: int = 2  # shortest option mined
+
+    def check(self) -> None:
+        for name in ("batch_size", "max_len", "min_len"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
+        for name, low_open in (("alpha", True), ("gamma", False), ("epsilon", False)):
+            value = getattr(self, name)
+            if not ((0.0 < value <= 1.0) if low_open else (0.0 <= value <= 1.0)):
+                raise AutocopError(f"{name}: expected a number in {'(0, 1]' if low_open else '[0, 1]'}, got {value!r}")
+        if not (self.tolerance >= 0.0 and math.isfinite(self.tolerance)):
+            raise AutocopError(f"tolerance: expected a number >= 0, got {self.tolerance!r}")
+        MineParams(max_len=self.max_len, min_len=self.min_len, gamma=self.gamma)
+
+
+# ---- results --------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class AdaptationEvent:
+    """An adaptation ``created``, ``replaced`` or ``withdrawn``, or a module that ``failed`` to load."""
+
+    kind: str
+    context: str | None
+    old_actions: tuple[str, ...] | None
+    new_actions: tuple[str, ...] | None
+    reason: str
+
+    def document(self) -> dict[str, Any]:
+        return {
+            "kind": self.kind, "context": self.context,
+            "old_actions": None if self.old_actions is None else list(self.old_actions),
+            "new_actions": None if self.new_actions is None else list(self.new_actions),
+            "reason": self.reason,
+        }
+
+
+@dataclass(frozen=True)
+class BatchRecord:
+    """One line of the timeline."""
+
+    batch: int
+    tick: int  # ticks run so far, at the end of the batch
+    ticks: int  # ticks in this batch
+    decisions: int  # decisions in this batch
+    executed: int  # of which executed an adaptation
+    rates: dict[str, float]  # the simulator's metrics in this batch, per 1000 ticks
+    goal: tuple[State, ...]  # the goal states in force at the end of the batch
+    adaptations: int  # in force at the end of the batch
+    events: tuple[AdaptationEvent, ...]
+
+    def document(self) -> dict[str, Any]:
+        return {
+            "batch": self.batch, "tick": self.tick, "ticks": self.ticks, "decisions": self.decisions,
+            "adaptations_executed": self.executed, "per_1000_ticks": self.rates,
+            "goal_states": [list(s) for s in self.goal], "adaptations": self.adaptations,
+            "events": [e.document() for e in self.events],
+        }
+
+
+@dataclass(frozen=True)
+class OnlineResult:
+    sim: str
+    seed: int
+    out_dir: Path
+    ticks: int
+    decisions: int
+    episodes: int  # episodes ended (0 for a continuing task)
+    batches: int
+    executed: int  # decisions that executed an adaptation
+    in_force: tuple[Adaptation, ...]  # at the end
+    events: tuple[AdaptationEvent, ...]
+    metrics: dict[str, float]  # the simulator's, over the run
+    interrupted: bool
+    timeline: tuple[BatchRecord, ...] = ()
+
+    def count(self, kind: str) -> int:
+        return sum(1 for e in self.events if e.kind == kind)
+
+    def summary(self) -> dict[str, Any]:
+        return {
+            "ticks": self.ticks, "decisions": self.decisions, "episodes": self.episodes,
+            "batches": self.batches, "adaptations_executed": self.executed,
+            "created": self.count("created"), "replaced": self.count("replaced"),
+            "withdrawn": self.count("withdrawn"), "failed": self.count("failed"),
+            "in_force": [{"context": a.context, "actions": list(a.actions)} for a in self.in_force],
+            "metrics": dict(self.metrics),
+            "per_1000_ticks": _rates(self.metrics, {}, self.ticks),
+            "interrupted": self.interrupted,
+        }
+
+    def lines(self) -> list[str]:
+        """What ``autocop online`` prints at the end."""
+        head = f"online {self.sim}: {self.ticks} ticks, {self.decisions} decisions in {self.batches} batches"
+        if self.episodes:
+            head += f", {self.episodes} episodes"
+        out = [head + (" (interrupted)" if self.interrupted else "")]
+        out.append(
+            f"  adaptations: {self.executed} executed; {self.count('created')} created, "
+            f"{self.count('replaced')} replaced, {self.count('withdrawn')} withdrawn, "
+            f"{len(self.in_force)} in force at the end"
+        )
+        if self.count("failed"):
+            out.append(f"  modules that failed to load: {self.count('failed')}")
+        out.extend(f"  {a.context}: {', '.join(a.actions)}" for a in self.in_force)
+        out.extend(f"  {name}: {_number(value)}" for name, value in self.metrics.items())
+        out.append(f"wrote {self.out_dir}: trace.jsonl, options.yaml, adaptations.yaml, qtable.json, py/")
+        return out
+
+
+def _number(value: float) -> str:
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def _rates(now: Mapping[str, float], before: Mapping[str, float], ticks: int) -> dict[str, float]:
+    if ticks <= 0:
+        return {}
+    return {
+        name: round((value - before.get(name, 0)) * 1000.0 / ticks, 3)
+        for name, value in now.items() if name != "ticks"
+    }
+
+
+# ---- the system as the learner sees it ---------------------------------------------------------
+
+
+class _TickLearner:
+    """Sits between the agent and the simulator: every tick, whatever chose it, updates the
+    atomic value of its action, and the discounted return of the current decision accumulates."""
+
+    def __init__(self, env: Any, table: QTable, option_best: dict[State, float], alpha: float, gamma: float) -> None:
+        self.env = env
+        self.actions = env.actions
+        self._step = env.step
+        self._atomic = table.atomic
+        self._row = table.row
+        self._option_best = option_best
+        self._alpha = alpha
+        self._gamma = gamma
+        self.state: State = ()
+        self.discounted = 0.0  # Σ γⁱ rᵢ over the ticks of the current decision
+        self.discount = 1.0  # γᵏ after its k ticks
+        self.event: str | None = None  # the last goal event of the current decision
+
+    def begin(self) -> None:
+        self.discounted = 0.0
+        self.discount = 1.0
+        self.event = None
+
+    def reset(self, seed: int | None = None, state: State | None = None) -> tuple[State, Mapping]:
+        self.state, info = self.env.reset(seed=seed) if state is None else self.env.reset(seed=seed, state=state)
+        self._row(self.state)
+        return self.state, info
+
+    def value(self, state: State) -> float:
+        """V(s): the best atomic value, or the best contending option's when higher."""
+        row = self._atomic.get(state)
+        best = max(row) if row is not None else 0.0
+        option = self._option_best.get(state)
+        return option if option is not None and option > best else best
+
+    def step(self, action: int) -> tuple[State, float, bool, bool, Mapping]:
+        result = self._step(action)
+        next_state, reward, terminated, _, info = result
+        values = self._atomic[self.state]
+        if terminated:
+            target = reward
+        else:
+            following = self._atomic.get(next_state)
+            if following is None:
+                following = self._row(next_state)
+            best = max(following)
+            option = self._option_best.get(next_state)
+            if option is not None and option > best:
+                best = option
+            target = reward + self._gamma * best
+        values[action] += self._alpha * (target - values[action])
+        self.discounted += self.discount * reward
+        self.discount *= self._gamma
+        if info:
+            self.event = info.get("goal_event") or self.event
+        self.state = next_state
+        return result
+
+
+# ---- option values ------------------------------------------------------------------------------
+
+
+class _OptionValues:
+    """Q(s, o) for the mined options, their sample and occurrence counts, and per state the
+    contenders: the options whose value was, when last updated, within the selection margin of the
+    state's best atomic action (the only ones selection can pick, and the alternatives tried)."""
+
+    def __init__(self, table: QTable, alpha: float) -> None:
+        self.table = table
+        self.alpha = alpha
+        self.samples: dict[State, dict[tuple[str, ...], int]] = {}
+        self.counts: dict[State, dict[tuple[str, ...], int]] = {}
+        self.contenders: dict[State, set[tuple[str, ...]]] = {}
+        self.best: dict[State, float] = {}  # max Q over the contenders: part of V(s)
+        self.margin = 0.0
+        self.banned: set[tuple[State, tuple[str, ...]]] = set()
+
+    def update(self, state: State, option: tuple[str, ...], target: float, occurrence: bool) -> None:
+        values = self.table.options.get(state)
+        if values is None:
+            values = self.table.options[state] = {}
+            self.samples[state] = {}
+            self.counts[state] = {}
+            self.contenders[state] = set()
+        old = values.get(option)
+        q = values[option] = target if old is None else old + self.alpha * (target - old)
+        samples = self.samples[state]
+        samples[option] = samples.get(option, 0) + 1
+        if occurrence:
+            counts = self.counts[state]
+            counts[option] = counts.get(option, 0) + 1
+        atomic = self.table.atomic.get(state)
+        floor = (max(atomic) if atomic is not None else 0.0) - self.margin
+        if q >= floor and (state, option) not in self.banned:
+            self.contenders[state].add(option)
+            if q > self.best.get(state, -math.inf):
+                self.best[state] = q
+        else:
+            self.contenders[state].discard(option)
+
+    def rescan(self, state: State, keep: tuple[str, ...] | None) -> None:
+        """Drop the contenders that fell out of the margin (``keep``, the option in force, stays)
+        and recompute the state's best contender."""
+        values = self.table.options.get(state, {})
+        atomic = self.table.atomic.get(state)
+        floor = (max(atomic) if atomic is not None else 0.0) - self.margin
+        contenders = self.contenders.get(state, set())
+        contenders.intersection_update({o for o in contenders if values[o] >= floor or o == keep})
+        best = max((values[o] for o in contenders), default=None)
+        if best is None:
+            self.best.pop(state, None)
+        else:
+            self.best[state] = best
+
+    def forget_all_but(self, kept: Mapping[State, tuple[str, ...]]) -> None:
+        """A new goal: drop every option value except those of the adaptations in force."""
+        for state in list(self.table.options):
+            option = kept.get(state)
+            values, samples, counts = self.table.options[state], self.samples[state], self.counts[state]
+            if option is None or option not in values:
+                del self.table.options[state], self.samples[state], self.counts[state]
+                self.contenders.pop(state, None)
+                self.best.pop(state, None)
+                continue
+            self.table.options[state] = {option: values[option]}
+            self.samples[state] = {option: samples.get(option, 1)}
+            self.counts[state] = {option: counts.get(option, 0)}
+            self.contenders[state] = {option}
+            self.best[state] = values[option]
+
+
+def _expand(
+    tokens: Sequence[str], index: Mapping[str, int], in_force: Mapping[str, Sequence[str]], path: tuple[str, ...]
+) -> tuple[int, ...] | None:
+    """Atomic action indices of ``tokens``, adaptation names expanded through ``in_force``; None
+    when a token is unknown or an adaptation would (through others) run one on ``path``."""
+    result: tuple[int, ...] = ()
+    for token in tokens:
+        position = index.get(token)
+        if position is not None:
+            result += (position,)
+            continue
+        if token in path or token not in in_force:
+            return None
+        inner = _expand(in_force[token], index, in_force, path + (token,))
+        if inner is None:
+            return None
+        result += inner
+    return result
+
+
+# ---- generated modules ------------------------------------------------------------------------
+
+
+class _ModuleWriter:
+    """Keeps ``OUT/py/`` (one module per adaptation, and the index) and ``OUT/adaptations.yaml``
+    equal to a set of adaptations, rewriting only the modules whose code changes."""
+
+    def __init__(self, out: Path, actions: Sequence[str], sim: dict, origin: dict, tolerance: float) -> None:
+        self.out = out
+        self.folder = out / "py"
+        self.actions = tuple(actions)
+        self.sim = sim
+        self.origin = origin
+        self.selection = {"select": "tolerance", "tolerance": tolerance}
+        self.written: dict[str, tuple[str, tuple[str, ...], str]] = {}  # context -> (ACTIONS, methods, file)
+        self.index_text: str | None = None
+        self._prepare()
+
+    def _prepare(self) -> None:
+        """An empty folder of modules; a folder autocop did not generate is never replaced."""
+        folder = self.folder
+        if folder.exists():
+            if not folder.is_dir():
+                raise AutocopError(f"{folder}: exists and is not a folder")
+            index = folder / PYTHON.index_file
+            try:
+                ours = GENERATED_MARK in index.read_text(encoding="utf-8")
+            except (OSError, UnicodeDecodeError):
+                ours = False
+            if any(folder.iterdir()) and not ours:
+                raise AutocopError(
+                    f"{folder}: exists and was not generated by autocop ({PYTHON.index_file} lacks the "
+                    f"'{GENERATED_MARK}' mark); choose a new or empty --out folder"
+                )
+        files = render(self._plan([]))
+        atomic_replace_dir(folder, files)
+        self.index_text = files[PYTHON.index_file]
+        self.write_list([])
+
+    def _plan(self, adaptations: Sequence[Adaptation]) -> Any:
+        document = AdaptationsFile(
+            tuple(adaptations), self.actions, self.sim, "qtable.json", self.selection, self.origin
+        )
+        return plan(Source(self.out / "adaptations.yaml", document), PYTHON, self.origin)
+
+    def write_list(self, adaptations: Sequence[Adaptation]) -> None:
+        """Write ``adaptations.yaml`` (the modules are already in place)."""
+        write_adaptations(
+            self.out / "adaptations.yaml", adaptations, actions=self.actions, sim=self.sim,
+            qtable="qtable.json", provenance=self.origin, selection=self.selection,
+        )
+
+    def write(self, adaptations: Sequence[Adaptation]) -> bool:
+        """Bring the folder to ``adaptations``; True if any module file changed."""
+        full = self._plan(adaptations)
+        changed = [
+            m for m in full.modules
+            if self.written.get(m.context, (None, None, None))[:2] != (m.actions_code, m.methods)
+        ]
+        removed = set(self.written) - {m.context for m in full.modules}
+        if not changed and not removed:
+            return False
+        files = render(dataclasses.replace(full, modules=tuple(changed)))
+        for module in changed:  # new code first, then removals, then the index
+            atomic_write_text(self.folder / module.file_name, files[module.file_name])
+            self.written[module.context] = (module.actions_code, module.methods, module.file_name)
+        for context in sorted(removed):
+            (self.folder / self.written.pop(context)[2]).unlink(missing_ok=True)
+        index = files[full.index.file_name]
+        if index != self.index_text:
+            atomic_write_text(self.folder / full.index.file_name, index)
+            self.index_text = index
+        self.write_list(adaptations)
+        return True
+
+    def forget(self, context: str) -> None:
+        """A module the runtime withdrew (it raised): remove its file."""
+        entry = self.written.pop(context, None)
+        if entry is not None:
+            (self.folder / entry[2]).unlink(missing_ok=True)
+
+
+# ---- the timeline -------------------------------------------------------------------------------
+
+
+def timeline_format(path: str | os.PathLike[str]) -> str:
+    suffix = Path(path).suffix.lower()
+    if suffix in (".jsonl", ".ndjson"):
+        return "jsonl"
+    if suffix == ".csv":
+        return "csv"
+    raise AutocopError(f"{path}: unknown timeline format '{suffix}': expected a .jsonl or .csv file name")
+
+
+def write_timeline(
+    path: str | os.PathLike[str], records: Sequence[BatchRecord], summary: Mapping[str, Any], origin: Mapping[str, Any]
+) -> None:
+    """The timeline: a header line (schema, provenance), one line per batch, the summary last.
+
+    JSONL: one object a line, the summary as ``{"summary": {...}}``. CSV: ``# {header}``, a
+    header row, one row per batch (rates as ``METRIC_per_1000`` columns, events as JSON text),
+    and ``# summary {...}`` as the last line.
+    """
+    fmt = timeline_format(path)
+    head = {"schema": TIMELINE_SCHEMA, "provenance": dict(origin)}
+    with atomic_open(path) as handle:
+        if fmt == "jsonl":
+            handle.write(_json(head))
+            for record in records:
+                handle.write(_json(record.document()))
+            handle.write(_json({"summary": dict(summary)}))
+            return
+        import csv
+
+        metrics = sorted({name for record in records for name in record.rates})
+        writer = csv.writer(handle, lineterminator="\n")
+        handle.write("# " + _json(head))
+        writer.writerow(
+            ["batch", "tick", "ticks", "decisions", "adaptations_executed", "adaptations", "goal_states",
+             *(f"{name}_per_1000" for name in metrics), "events"]
+        )
+        for r in records:
+            writer.writerow(
+                [r.batch, r.tick, r.ticks, r.decisions, r.executed, r.adaptations,
+                 json.dumps([list(s) for s in r.goal], separators=(",", ":")),
+                 *(r.rates.get(name, "") for name in metrics),
+                 json.dumps([e.document() for e in r.events], separators=(",", ":"))]
+            )
+        handle.write("# summary " + _json(dict(summary)))
+
+
+def _json(document: Mapping[str, Any]) -> str:
+    return json.dumps(document, separators=(",", ":"), ensure_ascii=False) + "\n"
+
+
+# ---- Ctrl-C ------------------------------------------------------------------------------------
+
+
+@contextmanager
+def _stop_on_interrupt() -> Iterator[list[bool]]:
+    """``stop[0]`` becomes True on SIGINT (checked at the end of each batch); a second SIGINT
+    interrupts at once. Only the main thread can receive signals; elsewhere nothing is installed."""
+    stop = [False]
+    if threading.current_thread() is not threading.main_thread():
+        yield stop
+        return
+
+    def handler(signum: int, frame: Any) -> None:
+        if stop[0]:
+            raise KeyboardInterrupt
+        stop[0] = True
+
+    previous = signal.signal(signal.SIGINT, handler)
+    try:
+        yield stop
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+# ---- the loop ------------------------------------------------------------------------------
+
+
+def default_out_dir(spec: str) -> Path:
+    """``online/<sim>``, the simulator's name made safe as one folder name."""
+    return Path("online") / (re.sub(r"[^A-Za-z0-9_.-]+", "_", spec).strip("._") or "sim")
+
+
+def online(
+    sim: str,
+    steps: int,
+    *,
+    out: str | os.PathLike[str] | None = None,
+    changes: Sequence[Change] = (),
+    timeline: str | os.PathLike[str] | None = None,
+    seed: int = 0,
+    config: str | os.PathLike[str] | Mapping[str, Any] | None = None,
+    params: OnlineParams = OnlineParams(),
+    on_problem: Callable[[str], None] | None = None,
+    on_batch: Callable[[BatchRecord], None] | None = None,
+) -> OnlineResult:
+    """Run ``sim`` online for ``steps`` ticks (the last decision completes) from
+    ``reset(seed=seed)``: log, mine, learn and regenerate adaptations as it runs (module
+    docstring). Writes ``out`` (default ``online/<sim>``): ``trace.jsonl``, ``py/`` (the modules
+    in force), ``adaptations.yaml``, ``options.yaml`` (the options mined under the final goal),
+    ``qtable.json``; and the timeline when ``timeline`` is given (.jsonl or .csv).
+
+    ``on_problem(message)`` hears of every module that could not be loaded or that raised;
+    ``on_batch(record)`` sees each timeline record as the loop runs.
+    """
+    params.check()
+    if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
+        raise AutocopError(f"steps: expected an integer >= 1, got {steps!r}")
+    if timeline is not None:
+        timeline_format(timeline)
+    env = make(sim, config, schedule=[c.document() for c in changes])
+    problems = [PYTHON.method_problem(a) for a in env.actions]
+    if any(problems):
+        bad = next(a for a, p in zip(env.actions, problems) if p)
+        raise AutocopError(f"{env.spec}: action '{bad}' cannot be called by generated code: expected {problems[env.actions.index(bad)]}")
+    out_dir = Path(out) if out is not None else default_out_dir(env.spec)
+    described = env.describe()
+    parameters: dict[str, Any] = {"sim": env.spec, "steps": steps, **dataclasses.asdict(params)}
+    if changes:
+        parameters["changes"] = [c.document() for c in changes]
+    inputs = [config] if isinstance(config, (str, os.PathLike)) else []
+    origin = provenance("online", inputs, parameters, seed)
+    loop = _Loop(env, out_dir, params, seed, origin, described, on_problem, on_batch)
+    header = TraceHeader(
+        sim=env.spec, params=described["params"], actions=list(env.actions),
+        goal_states=[tuple(s) for s in env.goal_states()], provenance=origin,
+    )
+    try:
+        with TraceWriter(out_dir / "trace.jsonl", header) as writer, _stop_on_interrupt() as stop:
+            loop.run(steps, writer, [c.tick for c in changes], stop)
+        result = loop.finish(timeline)
+    finally:
+        loop.runtime.close()
+    return result
+
+
+class _Loop:
+    """The state of one online run (see ``online``)."""
+
+    def __init__(
+        self, env: Any, out: Path, params: OnlineParams, seed: int, origin: dict, described: dict,
+        on_problem: Callable[[str], None] | None, on_batch: Callable[[BatchRecord], None] | None,
+    ) -> None:
+        self.env = env
+        self.out = out
+        self.params = params
+        self.seed = seed
+        self.origin = origin
+        self.described = described
+        self.on_batch = on_batch
+        self._on_problem = on_problem
+        self.actions = list(env.actions)
+        self.index = {name: i for i, name in enumerate(self.actions)}
+        self.table = QTable(self.actions)
+        self.values = _OptionValues(self.table, params.alpha)
+        self.learner = _TickLearner(env, self.table, self.values.best, params.alpha, params.gamma)
+        self.agent = make_agent(self.learner)
+        self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance)
+        self.pending_events: list[AdaptationEvent] = []
+        self.runtime = AdaptationRuntime(self.modules.folder, self.agent, on_problem=self._problem)
+        self.mine_params = MineParams(max_len=params.max_len, min_len=params.min_len, gamma=params.gamma)
+        self.miner = self._new_miner()
+        self.alternatives: dict[State, list[tuple[tuple[str, ...], tuple[int, ...]]]] = {}
+        self.adaptations: dict[State, Adaptation] = {}  # what was generated, by state
+        # exact per-row returns for the occurrences: Σ γⁱ rᵢ of the row's ticks and γᵏ, for the
+        # rows of the batch being mined and the max_len rows before it
+        self.returns: list[float] = []
+        self.discounts: list[float] = []
+        self.first_row = 0  # global index of returns[0]
+        self.cursor = 0  # global index of the row the miner is reading
+        self.tried: dict[int, tuple[str, ...]] = {}  # first row of a tried option -> the option
+        self.rows_logged = 0
+        self.records: list[BatchRecord] = []
+        self.events: list[AdaptationEvent] = []
+        self.decisions = self.executed = self.episodes = 0
+        self.interrupted = False
+
+    # ---- helpers --------------------------------------------------------------------------
+
+    def _problem(self, message: str) -> None:
+        if self._on_problem is not None:
+            self._on_problem(message)
+
+    def _goal(self) -> Goal:
+        return Goal(frozenset(tuple(s) for s in self.env.goal_states()), self.env.goal_event)
+
+    def _new_miner(self) -> IncrementalMiner:
+        return IncrementalMiner(
+            self._goal(), self.mine_params, sim=self.described, provenance=self.origin,
+            on_option=self._occurrence,
+        )
+
+    def _occurrence(self, start: State, option: tuple[str, ...], _: float, end: State, terminated: bool) -> None:
+        """An occurrence the miner counted, ending at the row it is reading: an SMDP sample."""
+        last = self.cursor - self.first_row
+        first = last - len(option) + 1
+        if self.tried.get(first + self.first_row) == option:
+            return  # a tried option: its run was learned from when it ran
+        returns, discounts = self.returns, self.discounts
+        total, discount = 0.0, 1.0
+        for i in range(first, last + 1):
+            total += discount * returns[i]
+            discount *= discounts[i]
+        target = total if terminated else total + discount * self.learner.value(end)
+        self.values.update(start, option, target, True)
+
+    # ---- deciding ----------------------------------------------------------------------------
+
+    def run(self, steps: int, writer: TraceWriter, change_ticks: list[int], stop: list[bool]) -> None:
+        agent, learner, values = self.agent, self.learner, self.values
+        actions, n_actions = self.actions, len(self.actions)
+        in_force = self.runtime.adaptations
+        atomic = self.table.atomic
+        random = agent_stream(self.seed).random
+        epsilon = self.params.epsilon
+        batch_size = self.params.batch_size
+        begin, act = agent.begin_decision, agent.act
+        begin_learning = learner.begin
+        state = agent.reset(self.seed)
+        episode = 0
+        batch = 0
+        while agent.ticks < steps and not stop[0]:
+            rows: list[TraceRow] = []
+            returns, discounts = self.returns, self.discounts
+            add, add_return, add_discount = rows.append, returns.append, discounts.append
+            metrics_before = self.env.metrics
+            ticks_before = agent.ticks
+            decisions = executed = 0
+            while decisions < batch_size and agent.ticks < steps:
+                decisions += 1
+                t = agent.ticks
+                loaded = in_force.get(state)
+                begin()
+                begin_learning()
+                if loaded is None or random() < epsilon:
+                    alternatives = self.alternatives.get(state) if loaded is not None else None
+                    if loaded is None:
+                        if random() < epsilon:
+                            action = int(random() * n_actions)
+                        else:
+                            row = atomic[state]
+                            best = max(row)
+                            if row.count(best) == 1:
+                                action = row.index(best)
+                            else:
+                                ties = [i for i, v in enumerate(row) if v == best]
+                                action = ties[int(random() * len(ties))]
+                    else:
+                        action = int(random() * (n_actions + (len(alternatives) if alternatives else 0)))
+                    if action < n_actions:
+                        act(action)
+                        add(TraceRow(t, episode, state, actions[action], agent.decision_reward, agent.state,
+                                     agent.terminated, "atomic", learner.event, 1))
+                        add_return(learner.discounted)
+                        add_discount(learner.discount)
+                    else:
+                        self._try(state, alternatives[action - n_actions], t, episode, rows)
+                else:
+                    self._execute(loaded, state)
+                    executed += 1
+                    if agent.decision_ticks:
+                        name = loaded.name
+                        add(TraceRow(t, episode, state, name, agent.decision_reward, agent.state,
+                                     agent.terminated, "adaptation:" + name, learner.event, agent.decision_ticks))
+                        add_return(learner.discounted)
+                        add_discount(learner.discount)
+                if agent.episode_over:
+                    episode += 1
+                    agent.reset()
+                state = agent.state
+            self.decisions += decisions
+            self.executed += executed
+            self.episodes = episode
+            for row in rows:
+                writer.write(row)
+            events = self._end_batch(rows, change_ticks, ticks_before)
+            metrics = self.env.metrics
+            record = BatchRecord(
+                batch, agent.ticks, agent.ticks - ticks_before, decisions, executed,
+                _rates(metrics, metrics_before, agent.ticks - ticks_before),
+                tuple(sorted(self.miner.goal.states, key=repr)), len(in_force), tuple(events),
+            )
+            self.records.append(record)
+            self.events.extend(events)
+            if self.on_batch is not None:
+                self.on_batch(record)
+            batch += 1
+        self.interrupted = stop[0]
+
+    def _execute(self, loaded: Any, state: State) -> None:
+        """Run an adaptation through the COP runtime and learn its value (SMDP)."""
+        agent, learner = self.agent, self.learner
+        context = loaded.context
+        context.activate()
+        try:
+            agent.option()
+        except Exception as exc:  # a broken variation: report it, withdraw it, keep the system going
+            self._withdraw_broken(loaded, f"{type(exc).__name__}: {exc}")
+            return
+        finally:
+            context.deactivate()
+        target = learner.discounted
+        if not agent.terminated:
+            target += learner.discount * learner.value(agent.state)
+        self.values.update(state, loaded.actions, target, False)
+
+    def _try(self, state: State, option: tuple[tuple[str, ...], tuple[int, ...]], t: int, episode: int, rows: list) -> None:
+        """Run a contending option one tick at a time (logged as atomic rows) and learn from it."""
+        agent, learner = self.agent, self.learner
+        tokens, indices = option
+        self.tried[self.rows_logged + len(rows)] = tokens
+        here = state
+        for action in indices:
+            agent.begin_decision()
+            agent.act(action)
+            rows.append(TraceRow(agent.ticks - 1, episode, here, self.actions[action], agent.decision_reward,
+                                 agent.state, agent.terminated, "atomic", agent.info.get("goal_event"), 1))
+            self.returns.append(agent.decision_reward)
+            self.discounts.append(self.params.gamma)
+            here = agent.state
+            if agent.episode_over:
+                break
+        target = learner.discounted
+        if not agent.terminated:
+            target += learner.discount * learner.value(agent.state)
+        self.values.update(state, tokens, target, False)
+
+    def _withdraw_broken(self, loaded: Any, reason: str) -> None:
+        event = self.runtime.withdraw(loaded.state, reason)
+        self.values.banned.add((loaded.state, loaded.actions))
+        self.values.contenders.get(loaded.state, set()).discard(loaded.actions)
+        self.adaptations.pop(loaded.state, None)
+        self.modules.forget(loaded.name)
+        if event is not None:
+            self.pending_events.append(
+                AdaptationEvent("withdrawn", loaded.name, loaded.actions, None, f"raised {reason}")
+            )
+
+    # ---- every batch -------------------------------------------------------------------------
+
+    def _end_batch(self, rows: list[TraceRow], change_ticks: list[int], ticks_before: int) -> list[AdaptationEvent]:
+        events, self.pending_events = self.pending_events, []
+        goal = self._goal()
+        if goal.states == self.miner.goal.states:
+            self._mine(rows, 0)
+        else:
+            # Rows logged before the change are mined with the goal they were logged under.
+            crossed = [t for t in change_ticks if ticks_before <= t <= self.agent.ticks]
+            split = next((i for i, r in enumerate(rows) if r.t >= crossed[-1]), len(rows)) if crossed else 0
+            self._mine(rows[:split], 0)
+            self.miner = self._new_miner()
+            self.values.forget_all_but({s: a.actions for s, a in self.runtime.adaptations.items()})
+            self._mine(rows[split:], split)
+        self.rows_logged += len(rows)
+        drop = len(self.returns) - self.params.max_len
+        if drop > 0:
+            del self.returns[:drop], self.discounts[:drop]
+            self.first_row += drop
+        self.tried = {i: o for i, o in self.tried.items() if i >= self.first_row}
+        events.extend(self._select())
+        return events
+
+    def _mine(self, rows: Sequence[TraceRow], offset: int) -> None:
+        base = self.rows_logged + offset
+
+        def positioned() -> Iterator[TraceRow]:
+            for i, row in enumerate(rows):
+                self.cursor = base + i
+                yield row
+
+        if rows:
+            self.miner.feed(positioned())
+
+    def _select(self) -> list[AdaptationEvent]:
+        """Selection over the contenders, then regeneration and hot reload of what changed."""
+        values, table, index = self.values, self.table, self.index
+        tolerance = self.params.tolerance
+        margin = values.margin = selection_margin(table, tolerance)
+        loaded = self.runtime.adaptations
+        current = {state: adaptation.actions for state, adaptation in loaded.items()}
+        names = {adaptation.name: adaptation.actions for adaptation in loaded.values()}
+        entries = []
+        for state in sorted(set(values.contenders) | set(current), key=state_sort_key):
+            values.rescan(state, current.get(state))
+            own = _context_or_none(state)
+            if own is None:
+                continue
+            counts = values.counts.get(state, {})
+            options = [
+                Option(option, counts.get(option, 0), 0.0)
+                for option in sorted(values.contenders.get(state, ()))
+                if (state, option) not in values.banned and _expand(option, index, names, (own,)) is not None
+            ]
+            if options:
+                entries.append(StateOptions(state, tuple(options)))
+        chosen = {
+            a.state: a for a in select_adaptations(
+                table, OptionSet(tuple(entries), None, self.mine_params, {}), values.samples, tolerance=tolerance
+            )
+        }
+        why: dict[str, str] = {}
+        for state, actions in current.items():
+            option_values = table.options.get(state, {})
+            if actions not in option_values:
+                continue
+            winner = chosen.get(state)
+            if winner is None:
+                why[context_name(state)] = "no option is as good as the best atomic action any more"
+                continue
+            if winner.actions == actions:
+                continue
+            best = max(max(table.atomic[state]), *(option_values[o.actions] for e in entries if e.state == state for o in e.options))
+            if option_values[actions] >= best - margin:  # still within the margin: no churn
+                chosen[state] = dataclasses.replace(winner, actions=actions, q=option_values[actions], count=values.counts.get(state, {}).get(actions, 0))
+            else:
+                why[winner.context] = f"a better option (q {winner.q:.4g} vs {option_values[actions]:.4g})"
+        for state, adaptation in chosen.items():
+            why.setdefault(adaptation.context, f"q {adaptation.q:.4g}, best atomic {adaptation.best_atomic_q:.4g}")
+        # An adaptation whose option runs a withdrawn one (or one in a cycle) goes with it.
+        while True:
+            in_force = {a.context: a.actions for a in chosen.values()}
+            broken = [s for s, a in chosen.items() if _expand(a.actions, index, in_force, (a.context,)) is None]
+            if not broken:
+                break
+            for state in broken:
+                why[chosen.pop(state).context] = "it runs an adaptation that was withdrawn"
+        ordered = sorted(chosen.values(), key=lambda a: state_sort_key(a.state))
+        self.modules.write(ordered)
+        self.adaptations = dict(chosen)
+        events = [self._event(e, why) for e in self.runtime.refresh()]
+        names = {adaptation.name: adaptation.actions for adaptation in loaded.values()}
+        self.alternatives = {}
+        for state, adaptation in loaded.items():
+            own = adaptation.name
+            alternatives = []
+            for option in sorted(values.contenders.get(state, ())):
+                if option == adaptation.actions or (state, option) in values.banned:
+                    continue
+                indices = _expand(option, index, names, (own,))
+                if indices:
+                    alternatives.append((option, indices))
+            self.alternatives[state] = alternatives
+        return events
+
+    @staticmethod
+    def _event(event: Any, why: Mapping[str, str]) -> AdaptationEvent:
+        kind = {"loaded": "created"}.get(event.kind, event.kind)
+        reason = event.message if event.kind == "failed" else why.get(event.context or "", "its module changed on disk")
+        return AdaptationEvent(kind, event.context, event.old_actions, event.new_actions, reason)
+
+    # ---- the end ------------------------------------------------------------------------------
+
+    def finish(self, timeline: str | os.PathLike[str] | None) -> OnlineResult:
+        """Write the final option set, adaptations (with their final values), Q-table, timeline."""
+        table, values = self.table, self.values
+        final = []
+        for state, adaptation in sorted(self.runtime.adaptations.items(), key=lambda item: state_sort_key(item[0])):
+            q = table.options.get(state, {}).get(adaptation.actions, 0.0)
+            best_atomic = max(table.atomic.get(state) or [0.0])
+            count = values.counts.get(state, {}).get(adaptation.actions, 0)
+            final.append(Adaptation(adaptation.name, state, adaptation.actions, q, best_atomic, count))
+        write_options(self.out / "options.yaml", self.miner.snapshot())
+        self.modules.write_list(final)
+        save_qtable(self.out / "qtable.json", table, sim=self.described, provenance=self.origin)
+        result = OnlineResult(
+            sim=self.env.spec, seed=self.seed, out_dir=self.out, ticks=self.agent.ticks,
+            decisions=self.decisions, episodes=self.episodes if self.env.episodic else 0,
+            batches=len(self.records), executed=self.executed, in_force=tuple(final),
+            events=tuple(self.events), metrics=dict(self.env.metrics), interrupted=self.interrupted,
+            timeline=tuple(self.records),
+        )
+        if timeline is not None:
+            write_timeline(timeline, self.records, result.summary(), self.origin)
+        return result
+
+
+def _context_or_none(state: State) -> str | None:
+    try:
+        return context_name(state)
+    except AutocopError:  # a state no adaptation can be named after
+        return None
