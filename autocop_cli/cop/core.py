@@ -103,14 +103,7 @@ class Context:
     @property
     def is_active(self) -> bool:
         """Active globally or in an enclosing `with` block of the current thread or task."""
-        if self._count:
-            return True
-        node = _current_extent()
-        while node is not None:
-            if node.context is self and node.open:
-                return True
-            node = node.parent
-        return False
+        return _is_active_in(self, _current_extent())
 
     def activate(self) -> None:
         """Activate globally (all threads); nested calls count and need as many `deactivate()`."""
@@ -333,7 +326,11 @@ class _Slot:
         """Resolve and cache the chain of functions to call for the current extent."""
         with _lock:
             version = _version
-            functions = [self.entries[r.context] for r in self.ordered(_view(extent))]
+            if len(self.entries) == 1:  # the common case: no order to decide, no view to build
+                ((context, function),) = self.entries.items()
+                functions = [function] if _is_active_in(context, extent) else []
+            else:
+                functions = [self.entries[r.context] for r in self.ordered(_view(extent))]
             functions.append(self._base_call())
             functions.append(self.end)  # so that proceed() needs no bounds check
             chain = tuple(functions)
@@ -401,6 +398,16 @@ def proceed(*args: Any, **kwargs: Any) -> Any:
         return chain[index](obj, *args)
     finally:
         stack.pop()
+
+
+def _is_active_in(context: Context, extent: _Extent | None) -> bool:
+    if context._count:
+        return True
+    while extent is not None:
+        if extent.context is context and extent.open:
+            return True
+        extent = extent.parent
+    return False
 
 
 def _view(extent: _Extent | None) -> dict[Context, list[int]]:
