@@ -34,13 +34,15 @@ tried option is logged tick by tick, as the atomic actions it is made of. The tr
    names (options within options); running such an option expands them.
 2. Selection (``learning.select_adaptations``, tolerance 0.05) over each state's contending
    options: a state gets an adaptation when its best option is as good as its best atomic action
-   within the margin. An adaptation in force stays while it is itself within the margin of the
-   best (no churn between near-equal options); otherwise it is replaced by the winner, or
+   within the margin. An adaptation in force stays while it is within twice the margin of the
+   best value, atomic or option (a band against churn between near-equal values that noise
+   reorders); below that it is replaced by the winner, or
    withdrawn when no option is worth it. An adaptation whose option contains a withdrawn one is
    withdrawn with it; one that contains a replaced one is regenerated (its code inlines it).
 3. Changed modules are regenerated in ``OUT/py/`` (``codegen.plan``/``render``; each file
-   written atomically, then the index and ``OUT/adaptations.yaml``), and the runtime's
-   ``refresh()`` hot-loads them; from the next decision on they are in force.
+   written atomically, the index last), and the runtime's ``refresh()`` hot-loads them; from the
+   next decision on they are in force. ``OUT/adaptations.yaml`` (with the final values),
+   ``options.yaml`` and ``qtable.json`` are written when the loop ends.
 
 ## A changing environment (``--change TICK:PARAM=VALUE``)
 
@@ -87,7 +89,7 @@ from autocop_cli.mining import Goal, IncrementalMiner, MineParams, Option, Optio
 from autocop_cli.naming import context_name, is_context_name
 from autocop_cli.runtime import AdaptationRuntime, make_agent
 from autocop_cli.sims import make
-from autocop_cli.traces import TraceHeader, TraceRow, TraceWriter
+from autocop_cli.traces import TraceHeader, TraceWriter
 
 State = tuple[int | bool | str, ...]
 
@@ -258,12 +260,33 @@ def _rates(now: Mapping[str, float], before: Mapping[str, float], ticks: int) ->
     }
 
 
+@dataclass(slots=True)
+class LoggedRow:
+    """A row of the trace as the loop hands it to the miner: ``TraceRow``'s fields in a plain
+    dataclass, a third of the cost of the frozen one to build (one is built per decision), and
+    the exact discounting of its ticks, for the SMDP samples of the occurrences it is part of."""
+
+    t: int
+    episode: int
+    state: State
+    action: str
+    reward: float
+    next_state: State
+    done: bool
+    source: str = "atomic"
+    event: str | None = None
+    ticks: int = 1
+    discounted: float = 0.0  # Σ γⁱ rᵢ over the row's ticks
+    discount: float = 1.0  # γᵏ after its k ticks
+
+
 # ---- the system as the learner sees it ---------------------------------------------------------
 
 
 class _TickLearner:
     """Sits between the agent and the simulator: every tick, whatever chose it, updates the
-    atomic value of its action, and the discounted return of the current decision accumulates."""
+    atomic value of its action, and the discounted return since ``begin()`` accumulates (read
+    after an adaptation or a tried option; an atomic decision's is its reward)."""
 
     def __init__(self, env: Any, table: QTable, option_best: dict[State, float], alpha: float, gamma: float) -> None:
         self.env = env
@@ -274,7 +297,7 @@ class _TickLearner:
         self._option_best = option_best
         self._alpha = alpha
         self._gamma = gamma
-        self.state: State = ()
+        self._values: list[float] = []  # the atomic values of the state the simulator is in
         self.discounted = 0.0  # Σ γⁱ rᵢ over the ticks of the current decision
         self.discount = 1.0  # γᵏ after its k ticks
         self.event: str | None = None  # the last goal event of the current decision
@@ -285,9 +308,9 @@ class _TickLearner:
         self.event = None
 
     def reset(self, seed: int | None = None, state: State | None = None) -> tuple[State, Mapping]:
-        self.state, info = self.env.reset(seed=seed) if state is None else self.env.reset(seed=seed, state=state)
-        self._row(self.state)
-        return self.state, info
+        start, info = self.env.reset(seed=seed) if state is None else self.env.reset(seed=seed, state=state)
+        self._values = self._row(start)
+        return start, info
 
     def value(self, state: State) -> float:
         """V(s): the best atomic value, or the best contending option's when higher."""
@@ -299,13 +322,13 @@ class _TickLearner:
     def step(self, action: int) -> tuple[State, float, bool, bool, Mapping]:
         result = self._step(action)
         next_state, reward, terminated, _, info = result
-        values = self._atomic[self.state]
+        values = self._values
+        following = self._atomic.get(next_state)
+        if following is None:
+            following = self._row(next_state)
         if terminated:
             target = reward
         else:
-            following = self._atomic.get(next_state)
-            if following is None:
-                following = self._row(next_state)
             best = max(following)
             option = self._option_best.get(next_state)
             if option is not None and option > best:
@@ -316,7 +339,7 @@ class _TickLearner:
         self.discount *= self._gamma
         if info:
             self.event = info.get("goal_event") or self.event
-        self.state = next_state
+        self._values = following
         return result
 
 
@@ -336,6 +359,7 @@ class _OptionValues:
         self.contenders: dict[State, set[tuple[str, ...]]] = {}
         self.best: dict[State, float] = {}  # max Q over the contenders: part of V(s)
         self.margin = 0.0
+        self.dirty: set[State] = set()  # states whose option values changed since the last selection
         self.banned: set[tuple[State, tuple[str, ...]]] = set()
 
     def update(self, state: State, option: tuple[str, ...], target: float, occurrence: bool) -> None:
@@ -345,6 +369,7 @@ class _OptionValues:
             self.samples[state] = {}
             self.counts[state] = {}
             self.contenders[state] = set()
+        self.dirty.add(state)
         old = values.get(option)
         q = values[option] = target if old is None else old + self.alpha * (target - old)
         samples = self.samples[state]
@@ -416,8 +441,10 @@ def _expand(
 
 
 class _ModuleWriter:
-    """Keeps ``OUT/py/`` (one module per adaptation, and the index) and ``OUT/adaptations.yaml``
-    equal to a set of adaptations, rewriting only the modules whose code changes."""
+    """Keeps ``OUT/py/`` equal to a set of adaptations, one module each, rewriting only the
+    modules whose code changes: a changed adaptation, and those whose options run it (their code
+    inlines it). The index (``__init__.py``, to import the folder as a package) and
+    ``adaptations.yaml`` are brought up to date by ``finish``, when the loop ends."""
 
     def __init__(self, out: Path, actions: Sequence[str], sim: dict, origin: dict, tolerance: float) -> None:
         self.out = out
@@ -426,8 +453,8 @@ class _ModuleWriter:
         self.sim = sim
         self.origin = origin
         self.selection = {"select": "tolerance", "tolerance": tolerance}
-        self.written: dict[str, tuple[str, tuple[str, ...], str]] = {}  # context -> (ACTIONS, methods, file)
-        self.index_text: str | None = None
+        self.wanted: dict[str, tuple[str, ...]] = {}  # context -> actions, as written
+        self.files: dict[str, str] = {}  # context -> module file name
         self._prepare()
 
     def _prepare(self) -> None:
@@ -446,10 +473,8 @@ class _ModuleWriter:
                     f"{folder}: exists and was not generated by autocop ({PYTHON.index_file} lacks the "
                     f"'{GENERATED_MARK}' mark); choose a new or empty --out folder"
                 )
-        files = render(self._plan([]))
-        atomic_replace_dir(folder, files)
-        self.index_text = files[PYTHON.index_file]
-        self.write_list([])
+        atomic_replace_dir(folder, render(self._plan([])))
+        self._write_adaptations([])
 
     def _plan(self, adaptations: Sequence[Adaptation]) -> Any:
         document = AdaptationsFile(
@@ -457,41 +482,56 @@ class _ModuleWriter:
         )
         return plan(Source(self.out / "adaptations.yaml", document), PYTHON, self.origin)
 
-    def write_list(self, adaptations: Sequence[Adaptation]) -> None:
-        """Write ``adaptations.yaml`` (the modules are already in place)."""
+    def _write_adaptations(self, adaptations: Sequence[Adaptation]) -> None:
         write_adaptations(
             self.out / "adaptations.yaml", adaptations, actions=self.actions, sim=self.sim,
             qtable="qtable.json", provenance=self.origin, selection=self.selection,
         )
 
     def write(self, adaptations: Sequence[Adaptation]) -> bool:
-        """Bring the folder to ``adaptations``; True if any module file changed."""
-        full = self._plan(adaptations)
-        changed = [
-            m for m in full.modules
-            if self.written.get(m.context, (None, None, None))[:2] != (m.actions_code, m.methods)
-        ]
-        removed = set(self.written) - {m.context for m in full.modules}
-        if not changed and not removed:
+        """Bring the modules to ``adaptations`` (sorted by state); True if a file changed."""
+        wanted = {a.context: a.actions for a in adaptations}
+        if wanted == self.wanted:
             return False
-        files = render(dataclasses.replace(full, modules=tuple(changed)))
-        for module in changed:  # new code first, then removals, then the index
-            atomic_write_text(self.folder / module.file_name, files[module.file_name])
-            self.written[module.context] = (module.actions_code, module.methods, module.file_name)
-        for context in sorted(removed):
-            (self.folder / self.written.pop(context)[2]).unlink(missing_ok=True)
-        index = files[full.index.file_name]
-        if index != self.index_text:
-            atomic_write_text(self.folder / full.index.file_name, index)
-            self.index_text = index
-        self.write_list(adaptations)
+        touched = {c for c in wanted if self.wanted.get(c) != wanted[c]} | (set(self.wanted) - set(wanted))
+
+        def reach(context: str) -> set[str]:  # the context and every adaptation its option runs
+            found, todo = set(), [context]
+            while todo:
+                name = todo.pop()
+                if name not in found:
+                    found.add(name)
+                    todo.extend(a for a in wanted.get(name, ()) if is_context_name(a))
+            return found
+
+        reached = {c: reach(c) for c in wanted}
+        regenerate = {c for c in wanted if reached[c] & touched}
+        needed = set().union(*(reached[c] for c in regenerate)) if regenerate else set()
+        if regenerate:
+            subset = self._plan([a for a in adaptations if a.context in needed])
+            modules = tuple(m for m in subset.modules if m.context in regenerate)
+            files = render(dataclasses.replace(subset, modules=modules))
+            for module in modules:  # new code first, then the removals
+                atomic_write_text(self.folder / module.file_name, files[module.file_name])
+                self.files[module.context] = module.file_name
+        for context in sorted(set(self.wanted) - set(wanted)):
+            (self.folder / self.files.pop(context)).unlink(missing_ok=True)
+        self.wanted = wanted
         return True
+
+    def finish(self, adaptations: Sequence[Adaptation]) -> None:
+        """The index of the modules in force, and ``adaptations.yaml`` with their final values."""
+        full = self._plan(adaptations)
+        files = render(dataclasses.replace(full, modules=()))
+        atomic_write_text(self.folder / full.index.file_name, files[full.index.file_name])
+        self._write_adaptations(adaptations)
 
     def forget(self, context: str) -> None:
         """A module the runtime withdrew (it raised): remove its file."""
-        entry = self.written.pop(context, None)
-        if entry is not None:
-            (self.folder / entry[2]).unlink(missing_ok=True)
+        self.wanted.pop(context, None)
+        name = self.files.pop(context, None)
+        if name is not None:
+            (self.folder / name).unlink(missing_ok=True)
 
 
 # ---- the timeline -------------------------------------------------------------------------------
@@ -660,12 +700,13 @@ class _Loop:
         self.miner = self._new_miner()
         self.alternatives: dict[State, list[tuple[tuple[str, ...], tuple[int, ...]]]] = {}
         self.adaptations: dict[State, Adaptation] = {}  # what was generated, by state
-        # exact per-row returns for the occurrences: Σ γⁱ rᵢ of the row's ticks and γᵏ, for the
-        # rows of the batch being mined and the max_len rows before it
-        self.returns: list[float] = []
-        self.discounts: list[float] = []
-        self.first_row = 0  # global index of returns[0]
+        self._names: dict[State, str | None] = {}
+        # the rows being mined: the max_len rows before the batch (an occurrence may start
+        # there), then the batch's
+        self.window: list[LoggedRow] = []
+        self.first_row = 0  # global index of window[0]
         self.cursor = 0  # global index of the row the miner is reading
+        self._previous: tuple[int, int, float, float] = (-1, 0, 0.0, 1.0)  # the last occurrence's return
         self.tried: dict[int, tuple[str, ...]] = {}  # first row of a tried option -> the option
         self.rows_logged = 0
         self.records: list[BatchRecord] = []
@@ -689,16 +730,25 @@ class _Loop:
         )
 
     def _occurrence(self, start: State, option: tuple[str, ...], _: float, end: State, terminated: bool) -> None:
-        """An occurrence the miner counted, ending at the row it is reading: an SMDP sample."""
+        """An occurrence the miner counted, ending at the row it is reading: an SMDP sample.
+
+        The miner reports the occurrences of one end from the shortest to the longest, so the
+        return of each is the previous one's, one row further back."""
         last = self.cursor - self.first_row
         first = last - len(option) + 1
+        row = self.window[first]
+        previous = self._previous
+        if previous[0] == self.cursor and previous[1] == len(option) - 1:
+            total = row.discounted + row.discount * previous[2]
+            discount = row.discount * previous[3]
+        else:
+            total, discount = 0.0, 1.0
+            for row in self.window[first:last + 1]:
+                total += discount * row.discounted
+                discount *= row.discount
+        self._previous = (self.cursor, len(option), total, discount)
         if self.tried.get(first + self.first_row) == option:
             return  # a tried option: its run was learned from when it ran
-        returns, discounts = self.returns, self.discounts
-        total, discount = 0.0, 1.0
-        for i in range(first, last + 1):
-            total += discount * returns[i]
-            discount *= discounts[i]
         target = total if terminated else total + discount * self.learner.value(end)
         self.values.update(start, option, target, True)
 
@@ -713,14 +763,14 @@ class _Loop:
         epsilon = self.params.epsilon
         batch_size = self.params.batch_size
         begin, act = agent.begin_decision, agent.act
-        begin_learning = learner.begin
+        gamma = self.params.gamma
+        write = self.write = writer.write_fields
         state = agent.reset(self.seed)
         episode = 0
         batch = 0
         while agent.ticks < steps and not stop[0]:
-            rows: list[TraceRow] = []
-            returns, discounts = self.returns, self.discounts
-            add, add_return, add_discount = rows.append, returns.append, discounts.append
+            rows: list[LoggedRow] = []
+            add = rows.append
             metrics_before = self.env.metrics
             ticks_before = agent.ticks
             decisions = executed = 0
@@ -729,7 +779,7 @@ class _Loop:
                 t = agent.ticks
                 loaded = in_force.get(state)
                 begin()
-                begin_learning()
+                learner.event = None
                 if loaded is None or random() < epsilon:
                     alternatives = self.alternatives.get(state) if loaded is not None else None
                     if loaded is None:
@@ -747,21 +797,21 @@ class _Loop:
                         action = int(random() * (n_actions + (len(alternatives) if alternatives else 0)))
                     if action < n_actions:
                         act(action)
-                        add(TraceRow(t, episode, state, actions[action], agent.decision_reward, agent.state,
-                                     agent.terminated, "atomic", learner.event, 1))
-                        add_return(learner.discounted)
-                        add_discount(learner.discount)
+                        name, reward, next_state = actions[action], agent.decision_reward, agent.state
+                        write(t, episode, state, name, reward, next_state, agent.terminated, "atomic", learner.event)
+                        add(LoggedRow(t, episode, state, name, reward, next_state, agent.terminated, "atomic",
+                                      learner.event, 1, reward, gamma))
                     else:
                         self._try(state, alternatives[action - n_actions], t, episode, rows)
                 else:
                     self._execute(loaded, state)
                     executed += 1
                     if agent.decision_ticks:
-                        name = loaded.name
-                        add(TraceRow(t, episode, state, name, agent.decision_reward, agent.state,
-                                     agent.terminated, "adaptation:" + name, learner.event, agent.decision_ticks))
-                        add_return(learner.discounted)
-                        add_discount(learner.discount)
+                        name, reward, next_state, ticks = loaded.name, agent.decision_reward, agent.state, agent.decision_ticks
+                        source = "adaptation:" + name
+                        write(t, episode, state, name, reward, next_state, agent.terminated, source, learner.event, ticks)
+                        add(LoggedRow(t, episode, state, name, reward, next_state, agent.terminated, source,
+                                      learner.event, ticks, learner.discounted, learner.discount))
                 if agent.episode_over:
                     episode += 1
                     agent.reset()
@@ -769,8 +819,6 @@ class _Loop:
             self.decisions += decisions
             self.executed += executed
             self.episodes = episode
-            for row in rows:
-                writer.write(row)
             events = self._end_batch(rows, change_ticks, ticks_before)
             metrics = self.env.metrics
             record = BatchRecord(
@@ -788,6 +836,7 @@ class _Loop:
     def _execute(self, loaded: Any, state: State) -> None:
         """Run an adaptation through the COP runtime and learn its value (SMDP)."""
         agent, learner = self.agent, self.learner
+        learner.begin()
         context = loaded.context
         context.activate()
         try:
@@ -806,15 +855,16 @@ class _Loop:
         """Run a contending option one tick at a time (logged as atomic rows) and learn from it."""
         agent, learner = self.agent, self.learner
         tokens, indices = option
+        learner.begin()
         self.tried[self.rows_logged + len(rows)] = tokens
         here = state
         for action in indices:
             agent.begin_decision()
             agent.act(action)
-            rows.append(TraceRow(agent.ticks - 1, episode, here, self.actions[action], agent.decision_reward,
-                                 agent.state, agent.terminated, "atomic", agent.info.get("goal_event"), 1))
-            self.returns.append(agent.decision_reward)
-            self.discounts.append(self.params.gamma)
+            fields = (agent.ticks - 1, episode, here, self.actions[action], agent.decision_reward,
+                      agent.state, agent.terminated, "atomic", agent.info.get("goal_event"))
+            self.write(*fields)
+            rows.append(LoggedRow(*fields, 1, agent.decision_reward, self.params.gamma))
             here = agent.state
             if agent.episode_over:
                 break
@@ -836,8 +886,9 @@ class _Loop:
 
     # ---- every batch -------------------------------------------------------------------------
 
-    def _end_batch(self, rows: list[TraceRow], change_ticks: list[int], ticks_before: int) -> list[AdaptationEvent]:
+    def _end_batch(self, rows: list[LoggedRow], change_ticks: list[int], ticks_before: int) -> list[AdaptationEvent]:
         events, self.pending_events = self.pending_events, []
+        self.window.extend(rows)
         goal = self._goal()
         if goal.states == self.miner.goal.states:
             self._mine(rows, 0)
@@ -850,18 +901,18 @@ class _Loop:
             self.values.forget_all_but({s: a.actions for s, a in self.runtime.adaptations.items()})
             self._mine(rows[split:], split)
         self.rows_logged += len(rows)
-        drop = len(self.returns) - self.params.max_len
+        drop = len(self.window) - self.params.max_len
         if drop > 0:
-            del self.returns[:drop], self.discounts[:drop]
+            del self.window[:drop]
             self.first_row += drop
         self.tried = {i: o for i, o in self.tried.items() if i >= self.first_row}
         events.extend(self._select())
         return events
 
-    def _mine(self, rows: Sequence[TraceRow], offset: int) -> None:
+    def _mine(self, rows: Sequence[LoggedRow], offset: int) -> None:
         base = self.rows_logged + offset
 
-        def positioned() -> Iterator[TraceRow]:
+        def positioned() -> Iterator[LoggedRow]:
             for i, row in enumerate(rows):
                 self.cursor = base + i
                 yield row
@@ -870,17 +921,20 @@ class _Loop:
             self.miner.feed(positioned())
 
     def _select(self) -> list[AdaptationEvent]:
-        """Selection over the contenders, then regeneration and hot reload of what changed."""
+        """Selection for the states whose option values changed in this batch (the others keep
+        what they have), then regeneration and hot reload of what changed."""
         values, table, index = self.values, self.table, self.index
         tolerance = self.params.tolerance
         margin = values.margin = selection_margin(table, tolerance)
         loaded = self.runtime.adaptations
         current = {state: adaptation.actions for state, adaptation in loaded.items()}
         names = {adaptation.name: adaptation.actions for adaptation in loaded.values()}
+        evaluated = sorted(values.dirty, key=state_sort_key)
+        values.dirty = set()
         entries = []
-        for state in sorted(set(values.contenders) | set(current), key=state_sort_key):
+        for state in evaluated:
             values.rescan(state, current.get(state))
-            own = _context_or_none(state)
+            own = self._name(state)
             if own is None:
                 continue
             counts = values.counts.get(state, {})
@@ -891,28 +945,34 @@ class _Loop:
             ]
             if options:
                 entries.append(StateOptions(state, tuple(options)))
-        chosen = {
+        winners = {
             a.state: a for a in select_adaptations(
                 table, OptionSet(tuple(entries), None, self.mine_params, {}), values.samples, tolerance=tolerance
             )
         }
         why: dict[str, str] = {}
-        for state, actions in current.items():
+        by_state = {entry.state: entry.options for entry in entries}
+        chosen = {state: self.adaptations[state] for state in current if state in self.adaptations}
+        for state in evaluated:
+            winner, actions = winners.get(state), current.get(state)
             option_values = table.options.get(state, {})
-            if actions not in option_values:
+            if actions is None or actions not in option_values or (winner is not None and winner.actions == actions):
+                if winner is not None:
+                    chosen[state] = winner
                 continue
-            winner = chosen.get(state)
-            if winner is None:
-                why[context_name(state)] = "no option is as good as the best atomic action any more"
-                continue
-            if winner.actions == actions:
-                continue
-            best = max(max(table.atomic[state]), *(option_values[o.actions] for e in entries if e.state == state for o in e.options))
-            if option_values[actions] >= best - margin:  # still within the margin: no churn
-                chosen[state] = dataclasses.replace(winner, actions=actions, q=option_values[actions], count=values.counts.get(state, {}).get(actions, 0))
+            q = option_values[actions]
+            best = max((option_values[o.actions] for o in by_state.get(state, ())), default=-math.inf)
+            best = max(best, *table.atomic[state])
+            if q >= best - 2 * margin:  # an adaptation in force stays within twice the margin
+                count = values.counts.get(state, {}).get(actions, 0)
+                chosen[state] = Adaptation(self._name(state), state, actions, q, max(table.atomic[state]), count)
+            elif winner is None:
+                del chosen[state]
+                why[self._name(state)] = f"no option is as good as the best atomic action (q {q:.4g} vs {best:.4g})"
             else:
-                why[winner.context] = f"a better option (q {winner.q:.4g} vs {option_values[actions]:.4g})"
-        for state, adaptation in chosen.items():
+                chosen[state] = winner
+                why[winner.context] = f"a better option (q {winner.q:.4g} vs {q:.4g})"
+        for state, adaptation in winners.items():
             why.setdefault(adaptation.context, f"q {adaptation.q:.4g}, best atomic {adaptation.best_atomic_q:.4g}")
         # An adaptation whose option runs a withdrawn one (or one in a cycle) goes with it.
         while True:
@@ -922,23 +982,39 @@ class _Loop:
                 break
             for state in broken:
                 why[chosen.pop(state).context] = "it runs an adaptation that was withdrawn"
-        ordered = sorted(chosen.values(), key=lambda a: state_sort_key(a.state))
-        self.modules.write(ordered)
-        self.adaptations = dict(chosen)
+        self.modules.write(sorted(chosen.values(), key=lambda a: state_sort_key(a.state)))
+        self.adaptations = chosen
         events = [self._event(e, why) for e in self.runtime.refresh()]
+        # the alternatives tried where an adaptation is in force (all of them after a change,
+        # since an option's expansion depends on the adaptations it runs)
         names = {adaptation.name: adaptation.actions for adaptation in loaded.values()}
-        self.alternatives = {}
-        for state, adaptation in loaded.items():
-            own = adaptation.name
+        if events:
+            self.alternatives = {}
+        for state in (loaded if events else evaluated):
+            adaptation = loaded.get(state)
+            if adaptation is None:
+                self.alternatives.pop(state, None)
+                continue
             alternatives = []
             for option in sorted(values.contenders.get(state, ())):
                 if option == adaptation.actions or (state, option) in values.banned:
                     continue
-                indices = _expand(option, index, names, (own,))
+                indices = _expand(option, index, names, (adaptation.name,))
                 if indices:
                     alternatives.append((option, indices))
             self.alternatives[state] = alternatives
         return events
+
+    def _name(self, state: State) -> str | None:
+        """The context name of ``state`` (cached), None for a state no context can be named after."""
+        name = self._names.get(state, "")
+        if name == "":
+            try:
+                name = context_name(state)
+            except AutocopError:
+                name = None
+            self._names[state] = name
+        return name
 
     @staticmethod
     def _event(event: Any, why: Mapping[str, str]) -> AdaptationEvent:
@@ -958,7 +1034,7 @@ class _Loop:
             count = values.counts.get(state, {}).get(adaptation.actions, 0)
             final.append(Adaptation(adaptation.name, state, adaptation.actions, q, best_atomic, count))
         write_options(self.out / "options.yaml", self.miner.snapshot())
-        self.modules.write_list(final)
+        self.modules.finish(final)
         save_qtable(self.out / "qtable.json", table, sim=self.described, provenance=self.origin)
         result = OnlineResult(
             sim=self.env.spec, seed=self.seed, out_dir=self.out, ticks=self.agent.ticks,
@@ -970,10 +1046,3 @@ class _Loop:
         if timeline is not None:
             write_timeline(timeline, self.records, result.summary(), self.origin)
         return result
-
-
-def _context_or_none(state: State) -> str | None:
-    try:
-        return context_name(state)
-    except AutocopError:  # a state no adaptation can be named after
-        return None

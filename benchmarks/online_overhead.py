@@ -1,0 +1,82 @@
+"""What the online loop costs over plain `autocop run` on the same number of ticks.
+
+`autocop online` acts, logs every decision, mines the new rows every batch, learns option values
+(SMDP) and atomic values, regenerates and hot-reloads modules. `autocop run` (the runtime's
+control loop) only acts: the atomic policy on a Q-table plus the adaptations of a folder, through
+the same COP runtime. The run here uses what the online run ended with (its py/ folder and
+qtable.json), so both execute adaptations. Target: online time per tick <= 2x run's.
+
+    python benchmarks/online_overhead.py [--sim driving] [--steps N] [--repeats R]
+
+Each figure is the best of R runs (the machine is shared; the best run is the least disturbed).
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import tempfile
+import time
+from pathlib import Path
+
+from autocop_cli.online import OnlineParams, online
+from autocop_cli.runtime.control import run
+
+
+def best_of(repeats: int, job):  # -> (seconds, result)
+    best = None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        result = job()
+        seconds = time.perf_counter() - start
+        if best is None or seconds < best[0]:
+            best = (seconds, result)
+    return best
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sim", default="driving")
+    parser.add_argument("--steps", type=int, default=100_000, help="ticks of the online run")
+    parser.add_argument("--batch-size", type=int, default=OnlineParams().batch_size)
+    parser.add_argument("--repeats", type=int, default=3)
+    args = parser.parse_args()
+
+    folder = Path(tempfile.mkdtemp(prefix="autocop-online-bench-"))
+    try:
+        out = folder / "online"
+
+        def online_job():
+            shutil.rmtree(out, ignore_errors=True)
+            return online(args.sim, args.steps, out=out, params=OnlineParams(batch_size=args.batch_size))
+
+        online_seconds, result = best_of(args.repeats, online_job)
+        # the run: the decisions that make (about) the same number of ticks with these adaptations
+        probe = run(args.sim, out, decisions=10_000, seed=0, check_every=0)
+        decisions = max(1, round(10_000 * result.ticks / probe.ticks))
+        run_seconds, ran = best_of(args.repeats, lambda: run(args.sim, out, decisions=decisions, seed=0))
+        atomic_seconds, atomic = best_of(
+            args.repeats, lambda: run(args.sim, None, decisions=result.ticks, seed=0, qtable=out / "qtable.json")
+        )
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+
+    def per_tick(seconds: float, ticks: int) -> float:
+        return seconds / ticks * 1e6
+
+    online_us = per_tick(online_seconds, result.ticks)
+    run_us = per_tick(run_seconds, ran.ticks)
+    atomic_us = per_tick(atomic_seconds, atomic.ticks)
+    print(f"{args.sim}, batch size {args.batch_size}, best of {args.repeats}")
+    print(f"  online : {result.ticks:>8} ticks {online_seconds:7.3f} s  {online_us:6.2f} us/tick  "
+          f"({result.batches} batches, {result.executed} adaptations executed, "
+          f"{len(result.in_force)} in force at the end)")
+    print(f"  run    : {ran.ticks:>8} ticks {run_seconds:7.3f} s  {run_us:6.2f} us/tick  "
+          f"({ran.adaptations} adaptations executed, the online run's final folder and Q-table)")
+    print(f"  run, atomic policy only: {atomic.ticks:>8} ticks {atomic_seconds:7.3f} s  {atomic_us:6.2f} us/tick")
+    ratio = online_us / run_us
+    print(f"  overhead: online / run = {ratio:.2f}x per tick (target <= 2x): {'ok' if ratio <= 2 else 'OVER'}")
+
+
+if __name__ == "__main__":
+    main()
