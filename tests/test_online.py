@@ -1,0 +1,191 @@
+"""The online Auto-COP loop (issue 8): log, mine incrementally, learn, regenerate, hot-reload."""
+
+from __future__ import annotations
+
+import json
+import signal
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from autocop_cli.cli import app
+from autocop_cli.errors import AutocopError
+from autocop_cli.learning import read_adaptations
+from autocop_cli.naming import is_context_name
+from autocop_cli.online import Change, OnlineParams, online, parse_change
+from autocop_cli.runtime import AdaptationRuntime, make_agent
+from autocop_cli.sims import make
+from autocop_cli.traces import read_trace
+
+
+def rows_of(trace: Path) -> list:
+    header, batches = read_trace(trace)
+    return [row for batch in batches for row in batch]
+
+
+def events(result, kind: str | None = None) -> list:
+    return [e for e in result.events if kind is None or e.kind == kind]
+
+
+def window_rates(records, start: int, end: int) -> dict[str, float]:
+    """Metrics per 1000 ticks over the batches that lie within ticks [start, end)."""
+    counts: dict[str, float] = {}
+    ticks = 0
+    for record in records:
+        if record.tick - record.ticks >= start and record.tick <= end:
+            ticks += record.ticks
+            for name, rate in record.rates.items():
+                counts[name] = counts.get(name, 0.0) + rate * record.ticks / 1000
+    assert ticks > 0.5 * (end - start)
+    return {name: value * 1000 / ticks for name, value in counts.items()}
+
+
+def test_driving_online_creates_adaptations_runs_them_and_nests_them(tmp_path: Path) -> None:
+    result = online("driving", 20000, out=tmp_path / "out", seed=0)
+    assert result.ticks >= 20000 and not result.interrupted
+    assert events(result, "created") and result.executed > 100
+    rows = rows_of(tmp_path / "out" / "trace.jsonl")
+    # a row per decision (an option being tried is logged tick by tick), an executed
+    # adaptation one row named after its context
+    assert len(rows) >= result.decisions
+    adapted = [r for r in rows if r.source.startswith("adaptation:")]
+    assert len(adapted) == result.executed
+    assert all(r.action == r.source.split(":", 1)[1] and is_context_name(r.action) for r in adapted)
+    assert any(r.ticks > 1 for r in adapted)
+    assert sum(r.ticks for r in rows) == result.ticks
+    assert all(a.next_state == b.state for a, b in zip(rows, rows[1:]))  # no gap in the log
+    # options within options: some adaptation's option runs another adaptation
+    assert any(any(is_context_name(a) for a in e.new_actions) for e in events(result, "created"))
+    # the folder holds exactly the adaptations in force, loadable by the project's runtime
+    listed = read_adaptations(tmp_path / "out" / "adaptations.yaml").adaptations
+    assert [(a.context, a.actions) for a in listed] == [(a.context, a.actions) for a in result.in_force]
+    runtime = AdaptationRuntime(tmp_path / "out" / "py", make_agent(make("driving")))
+    assert {a.name: a.actions for a in runtime.adaptations.values()} == {a.context: a.actions for a in listed}
+    runtime.close()
+
+
+def test_warehouse_online_creates_adaptations_and_delivers_with_them(tmp_path: Path) -> None:
+    result = online("warehouse", 15000, out=tmp_path / "out", seed=1)
+    assert events(result, "created") and result.executed > 100
+    assert result.episodes > 100 and result.metrics["deliveries"] > 100
+    rows = rows_of(tmp_path / "out" / "trace.jsonl")
+    delivered_by_adaptation = [r for r in rows if r.source.startswith("adaptation:") and r.done]
+    assert delivered_by_adaptation  # an adaptation ended an episode with its dropoff
+    assert all(r.event == "dropoff" for r in delivered_by_adaptation)
+
+
+def test_speed_limit_change_replaces_adaptations_and_recovers(tmp_path: Path) -> None:
+    """60 -> 50 km/h at tick 20000. Rates are measured over the 10000 ticks before the change and
+    the last 10000 ticks of the run, with the same exploration (epsilon 0.2) in both windows, so
+    the exploration's share of wrong-lane and over-limit ticks is the same on both sides; a loop
+    that kept the old adaptations would run over the new limit most of the time."""
+    change = 20000
+    result = online(
+        "driving", 60000, out=tmp_path / "out", timeline=tmp_path / "timeline.jsonl",
+        changes=[Change(change, "speed_limit", 50)], seed=0,
+    )
+    records = result.timeline
+    assert {r.goal for r in records if r.tick <= change} == {((60, 0, 4),)}
+    assert {r.goal for r in records if r.tick - r.ticks > change} == {((50, 0, 4),)}
+    replaced_after = [e for r in records if r.tick - r.ticks >= change for e in r.events if e.kind == "replaced"]
+    assert replaced_after
+    before = window_rates(records, change - 10000, change)
+    right_after = window_rates(records, change, change + 3000)
+    recovered = window_rates(records, result.ticks - 10000, result.ticks)
+    assert right_after["over_limit"] > 2 * before["over_limit"]  # the change did bite
+    for metric in ("wrong_lane", "over_limit"):
+        assert abs(recovered[metric] - before[metric]) <= 0.2 * before[metric], (metric, before, recovered)
+    lines = (tmp_path / "timeline.jsonl").read_text().splitlines()
+    assert json.loads(lines[0])["schema"] == "autocop/timeline@1"
+    assert json.loads(lines[-1])["summary"]["replaced"] == result.count("replaced")
+
+
+def test_same_seed_same_files(tmp_path: Path) -> None:
+    for name in ("a", "b"):
+        online("driving", 4000, out=tmp_path / name, timeline=tmp_path / f"{name}.csv", seed=3,
+               params=OnlineParams(batch_size=200))
+    files = sorted(p.relative_to(tmp_path / "a") for p in (tmp_path / "a").rglob("*") if p.is_file())
+    assert Path("trace.jsonl") in files and any(p.parent == Path("py") for p in files)
+    for name in files:
+        assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes(), name
+    assert (tmp_path / "a.csv").read_bytes() == (tmp_path / "b.csv").read_bytes()
+
+
+def test_an_adaptation_that_raises_is_withdrawn_and_the_loop_goes_on(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    sabotaged: list[str] = []
+    problems: list[str] = []
+
+    def sabotage(record) -> None:
+        # once learning has settled a little, break the module of the overtaking adaptation
+        path = out / "py" / "context_60_0_1.py"
+        if sabotaged or record.batch < 10 or not path.exists():
+            return
+        text = path.read_text().replace(
+            "    def option(self):\n", "    def option(self):\n        self.straight()\n        raise RuntimeError('sensor failure')\n"
+        )
+        path.write_text(text)  # the runtime reloads it at the end of the next batch
+        sabotaged.append("Context_60_0_1")
+
+    result = online("driving", 15000, out=out, seed=0, on_batch=sabotage, on_problem=problems.append)
+    assert result.ticks >= 15000
+    context = sabotaged[0]
+    withdrawn = [e for e in events(result, "withdrawn") if e.context == context and "sensor failure" in e.reason]
+    assert withdrawn and any(context in p and "sensor failure" in p for p in problems)
+    assert all(a.actions != withdrawn[0].old_actions or a.context != context for a in result.in_force)
+    rows = rows_of(out / "trace.jsonl")
+    assert all(a.next_state == b.state for a, b in zip(rows, rows[1:]))
+
+
+def test_ctrl_c_stops_at_the_end_of_the_batch_with_consistent_files(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+
+    def interrupt(record) -> None:
+        if record.batch == 5:
+            signal.raise_signal(signal.SIGINT)
+
+    result = online("driving", 50000, out=out, timeline=tmp_path / "t.jsonl", seed=0,
+                    params=OnlineParams(batch_size=300), on_batch=interrupt)
+    assert result.interrupted and result.batches == 6 and result.decisions == 6 * 300
+    assert sum(r.ticks for r in rows_of(out / "trace.jsonl")) == result.ticks
+    listed = read_adaptations(out / "adaptations.yaml").adaptations
+    modules = sorted(p.name for p in (out / "py").glob("context_*.py"))
+    assert modules == sorted(f"{a.context.lower()}.py" for a in listed)
+    index = (out / "py" / "__init__.py").read_text()
+    assert all(a.context.lower() in index for a in listed)
+    assert json.loads((tmp_path / "t.jsonl").read_text().splitlines()[-1])["summary"]["interrupted"]
+
+
+def test_parse_change() -> None:
+    assert parse_change("20000:speed_limit=50") == Change(20000, "speed_limit", 50)
+    assert parse_change("10:spawn_probability=0.3") == Change(10, "spawn_probability", 0.3)
+    assert parse_change("5:traffic=false") == Change(5, "traffic", False)
+    for bad in ("speed_limit=50", "x:speed_limit=50", "20000:speed_limit", "20000:=5", "-1:speed_limit=50"):
+        with pytest.raises(AutocopError, match="expected TICK:PARAM=VALUE"):
+            parse_change(bad)
+
+
+def test_cli_online_and_its_errors(tmp_path: Path) -> None:
+    runner = CliRunner()
+    out = tmp_path / "out"
+    ok = runner.invoke(app, ["online", "--sim", "warehouse", "--steps", "3000", "--out", str(out),
+                             "--timeline", str(tmp_path / "t.csv")])
+    assert ok.exit_code == 0, ok.output
+    assert "online warehouse: 30" in ok.output and "created" in ok.output
+    lines = (tmp_path / "t.csv").read_text().splitlines()
+    assert lines[0].startswith("# {") and lines[1].startswith("batch,tick,ticks,decisions")
+    assert lines[-1].startswith("# summary {")
+    for args, message in (
+        (["--change", "soon:speed_limit=50"], "expected TICK:PARAM=VALUE"),
+        (["--change", "100:speed_limit=55"], "speed_limit"),
+        (["--timeline", str(tmp_path / "t.txt")], "expected a .jsonl or .csv"),
+    ):
+        bad = runner.invoke(app, ["online", "--sim", "driving", "--steps", "100", "--out", str(tmp_path / "x"), *args])
+        assert bad.exit_code != 0
+        assert message in str(bad.exception) or message in bad.output
+    mine = tmp_path / "mine"
+    (mine / "py").mkdir(parents=True)
+    (mine / "py" / "keep.py").write_text("print('mine')\n")
+    refused = runner.invoke(app, ["online", "--sim", "driving", "--steps", "100", "--out", str(mine)])
+    assert refused.exit_code != 0 and (mine / "py" / "keep.py").exists()
