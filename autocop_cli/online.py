@@ -798,9 +798,9 @@ class _Loop:
                     if action < n_actions:
                         act(action)
                         name, reward, next_state = actions[action], agent.decision_reward, agent.state
-                        write(t, episode, state, name, reward, next_state, agent.terminated, "atomic", learner.event)
-                        add(LoggedRow(t, episode, state, name, reward, next_state, agent.terminated, "atomic",
-                                      learner.event, 1, reward, gamma))
+                        done, event = agent.terminated, learner.event
+                        write(t, episode, state, name, reward, next_state, done, "atomic", event)
+                        add(LoggedRow(t, episode, state, name, reward, next_state, done, "atomic", event, 1, reward, gamma))
                     else:
                         self._try(state, alternatives[action - n_actions], t, episode, rows)
                 else:
@@ -1018,7 +1018,9 @@ class _Loop:
 
     @staticmethod
     def _event(event: Any, why: Mapping[str, str]) -> AdaptationEvent:
-        kind = {"loaded": "created"}.get(event.kind, event.kind)
+        # a module rewritten with the same option tokens runs other actions now (an adaptation
+        # it runs changed) or was edited on disk: to the system, a replacement
+        kind = {"loaded": "created", "reloaded": "replaced"}.get(event.kind, event.kind)
         reason = event.message if event.kind == "failed" else why.get(event.context or "", "its module changed on disk")
         return AdaptationEvent(kind, event.context, event.old_actions, event.new_actions, reason)
 
