@@ -74,7 +74,7 @@ import signal
 import threading
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -755,7 +755,7 @@ class _Loop:
     # ---- deciding ----------------------------------------------------------------------------
 
     def run(self, steps: int, writer: TraceWriter, change_ticks: list[int], stop: list[bool]) -> None:
-        agent, learner, values = self.agent, self.learner, self.values
+        agent, learner = self.agent, self.learner
         actions, n_actions = self.actions, len(self.actions)
         in_force = self.runtime.adaptations
         atomic = self.table.atomic
