@@ -95,8 +95,8 @@ def state_sort_key(state: Sequence[Any]) -> tuple:
     )
 
 
-# on_option(start_state, sequence, discounted_return, end_state, terminated)
-OccurrenceCallback = Callable[[State, tuple[str, ...], float, State, bool], None]
+# on_option(start_state, sequence, discounted_return, end_row): end_row completes the occurrence
+OccurrenceCallback = Callable[[State, tuple[str, ...], float, TraceRow], None]
 
 
 class IncrementalMiner:
@@ -156,7 +156,7 @@ class IncrementalMiner:
                 next_state in goals or row.event is not None or row.done
                 or (goal_event is not None and goal_event(state, row.action, next_state) is not None)
             ):
-                self._record(list(states), tuple(actions), list(rewards), next_state, row.done)
+                self._record(list(states), tuple(actions), list(rewards), row)
                 states.clear()
                 actions.clear()
                 rewards.clear()
@@ -164,8 +164,7 @@ class IncrementalMiner:
         self.rows += count
 
     def _record(
-        self, states: list[State], actions: tuple[str, ...], rewards: list[float],
-        end_state: State, terminated: bool,
+        self, states: list[State], actions: tuple[str, ...], rewards: list[float], end: TraceRow
     ) -> None:
         """Count the sequences from each start in the window to its end (the last row)."""
         gamma, min_len = self.params.gamma, self.params.min_len
@@ -192,7 +191,7 @@ class IncrementalMiner:
                 entry[0] += 1
                 entry[1] += discounted
             if on_option is not None:
-                on_option(start, sequence, discounted, end_state, terminated)
+                on_option(start, sequence, discounted, end)
 
     def _context_of(self, state: State) -> str | None:
         if state not in self._context_names:

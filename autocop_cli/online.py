@@ -95,6 +95,7 @@ State = tuple[int | bool | str, ...]
 
 TIMELINE_SCHEMA = "autocop/timeline@1"
 PYTHON = LANGUAGES["py"]
+EXTERNAL_CHECK_BATCHES = 5  # batches between checks of the module folder for edits by hand
 _CHANGE = re.compile(r"\s*(\d+)\s*:\s*([A-Za-z_][A-Za-z0-9_]*)\s*=(.+)\Z")
 
 
@@ -278,6 +279,7 @@ class LoggedRow:
     ticks: int = 1
     discounted: float = 0.0  # Σ γⁱ rᵢ over the row's ticks
     discount: float = 1.0  # γᵏ after its k ticks
+    index: int = 0  # the row's place in the whole log
 
 
 # ---- the system as the learner sees it ---------------------------------------------------------
@@ -705,7 +707,7 @@ class _Loop:
         # there), then the batch's
         self.window: list[LoggedRow] = []
         self.first_row = 0  # global index of window[0]
-        self.cursor = 0  # global index of the row the miner is reading
+        self.unchecked_batches = 0  # batches since the runtime last checked the module folder
         self._previous: tuple[int, int, float, float] = (-1, 0, 0.0, 1.0)  # the last occurrence's return
         self.tried: dict[int, tuple[str, ...]] = {}  # first row of a tried option -> the option
         self.rows_logged = 0
@@ -729,16 +731,17 @@ class _Loop:
             on_option=self._occurrence,
         )
 
-    def _occurrence(self, start: State, option: tuple[str, ...], _: float, end: State, terminated: bool) -> None:
+    def _occurrence(self, start: State, option: tuple[str, ...], _: float, end_row: LoggedRow) -> None:
         """An occurrence the miner counted, ending at the row it is reading: an SMDP sample.
 
         The miner reports the occurrences of one end from the shortest to the longest, so the
         return of each is the previous one's, one row further back."""
-        last = self.cursor - self.first_row
+        cursor, end, terminated = end_row.index, end_row.next_state, end_row.done
+        last = cursor - self.first_row
         first = last - len(option) + 1
         row = self.window[first]
         previous = self._previous
-        if previous[0] == self.cursor and previous[1] == len(option) - 1:
+        if previous[0] == cursor and previous[1] == len(option) - 1:
             total = row.discounted + row.discount * previous[2]
             discount = row.discount * previous[3]
         else:
@@ -746,7 +749,7 @@ class _Loop:
             for row in self.window[first:last + 1]:
                 total += discount * row.discounted
                 discount *= row.discount
-        self._previous = (self.cursor, len(option), total, discount)
+        self._previous = (cursor, len(option), total, discount)
         if self.tried.get(first + self.first_row) == option:
             return  # a tried option: its run was learned from when it ran
         target = total if terminated else total + discount * self.learner.value(end)
@@ -764,7 +767,6 @@ class _Loop:
         batch_size = self.params.batch_size
         begin, act = agent.begin_decision, agent.act
         gamma = self.params.gamma
-        write = self.write = writer.write_fields
         state = agent.reset(self.seed)
         episode = 0
         batch = 0
@@ -774,6 +776,7 @@ class _Loop:
             metrics_before = self.env.metrics
             ticks_before = agent.ticks
             decisions = executed = 0
+            logged = self.rows_logged
             while decisions < batch_size and agent.ticks < steps:
                 decisions += 1
                 t = agent.ticks
@@ -799,8 +802,8 @@ class _Loop:
                         act(action)
                         name, reward, next_state = actions[action], agent.decision_reward, agent.state
                         done, event = agent.terminated, learner.event
-                        write(t, episode, state, name, reward, next_state, done, "atomic", event)
-                        add(LoggedRow(t, episode, state, name, reward, next_state, done, "atomic", event, 1, reward, gamma))
+                        add(LoggedRow(t, episode, state, name, reward, next_state, done, "atomic", event, 1,
+                                      reward, gamma, logged + len(rows)))
                     else:
                         self._try(state, alternatives[action - n_actions], t, episode, rows)
                 else:
@@ -809,9 +812,8 @@ class _Loop:
                     if agent.decision_ticks:
                         name, reward, next_state, ticks = loaded.name, agent.decision_reward, agent.state, agent.decision_ticks
                         source = "adaptation:" + name
-                        write(t, episode, state, name, reward, next_state, agent.terminated, source, learner.event, ticks)
                         add(LoggedRow(t, episode, state, name, reward, next_state, agent.terminated, source,
-                                      learner.event, ticks, learner.discounted, learner.discount))
+                                      learner.event, ticks, learner.discounted, learner.discount, logged + len(rows)))
                 if agent.episode_over:
                     episode += 1
                     agent.reset()
@@ -819,6 +821,7 @@ class _Loop:
             self.decisions += decisions
             self.executed += executed
             self.episodes = episode
+            writer.write_rows(rows)
             events = self._end_batch(rows, change_ticks, ticks_before)
             metrics = self.env.metrics
             record = BatchRecord(
@@ -863,8 +866,7 @@ class _Loop:
             agent.act(action)
             fields = (agent.ticks - 1, episode, here, self.actions[action], agent.decision_reward,
                       agent.state, agent.terminated, "atomic", agent.info.get("goal_event"))
-            self.write(*fields)
-            rows.append(LoggedRow(*fields, 1, agent.decision_reward, self.params.gamma))
+            rows.append(LoggedRow(*fields, 1, agent.decision_reward, self.params.gamma, self.rows_logged + len(rows)))
             here = agent.state
             if agent.episode_over:
                 break
@@ -891,15 +893,15 @@ class _Loop:
         self.window.extend(rows)
         goal = self._goal()
         if goal.states == self.miner.goal.states:
-            self._mine(rows, 0)
+            self._mine(rows)
         else:
             # Rows logged before the change are mined with the goal they were logged under.
             crossed = [t for t in change_ticks if ticks_before <= t <= self.agent.ticks]
             split = next((i for i, r in enumerate(rows) if r.t >= crossed[-1]), len(rows)) if crossed else 0
-            self._mine(rows[:split], 0)
+            self._mine(rows[:split])
             self.miner = self._new_miner()
             self.values.forget_all_but({s: a.actions for s, a in self.runtime.adaptations.items()})
-            self._mine(rows[split:], split)
+            self._mine(rows[split:])
         self.rows_logged += len(rows)
         drop = len(self.window) - self.params.max_len
         if drop > 0:
@@ -909,16 +911,9 @@ class _Loop:
         events.extend(self._select())
         return events
 
-    def _mine(self, rows: Sequence[LoggedRow], offset: int) -> None:
-        base = self.rows_logged + offset
-
-        def positioned() -> Iterator[LoggedRow]:
-            for i, row in enumerate(rows):
-                self.cursor = base + i
-                yield row
-
+    def _mine(self, rows: Sequence[LoggedRow]) -> None:
         if rows:
-            self.miner.feed(positioned())
+            self.miner.feed(rows)
 
     def _select(self) -> list[AdaptationEvent]:
         """Selection for the states whose option values changed in this batch (the others keep
@@ -982,9 +977,15 @@ class _Loop:
                 break
             for state in broken:
                 why[chosen.pop(state).context] = "it runs an adaptation that was withdrawn"
-        self.modules.write(sorted(chosen.values(), key=lambda a: state_sort_key(a.state)))
+        changed = self.modules.write(sorted(chosen.values(), key=lambda a: state_sort_key(a.state)))
         self.adaptations = chosen
-        events = [self._event(e, why) for e in self.runtime.refresh()]
+        # The folder is checked when the loop rewrote a module, and every few batches for edits
+        # made by hand (a check stats every module: it is not free).
+        self.unchecked_batches += 1
+        events = []
+        if changed or self.unchecked_batches >= EXTERNAL_CHECK_BATCHES:
+            self.unchecked_batches = 0
+            events = [self._event(e, why) for e in self.runtime.refresh()]
         # the alternatives tried where an adaptation is in force (all of them after a change,
         # since an option's expansion depends on the adaptations it runs)
         names = {adaptation.name: adaptation.actions for adaptation in loaded.values()}

@@ -17,7 +17,7 @@ import json
 import os
 from contextlib import ExitStack
 from pathlib import Path
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any
 
 from autocop_cli.errors import AutocopError
@@ -128,6 +128,26 @@ class TraceWriter:
             raise
         buffer = self._buffer
         buffer.append(f'{{"t":{t},"episode":{episode}{tail}')
+        if len(buffer) >= _CHUNK_ROWS:
+            self._flush()
+
+    def write_rows(self, rows: Iterable[Any]) -> None:
+        """Write rows with ``TraceRow``'s attributes (``TraceRow`` or the online loop's rows)."""
+        if self._csv is not None:
+            for row in rows:
+                self._write_csv(row.t, row.episode, row.state, row.action, row.reward, row.next_state,
+                                row.done, row.source, row.event, row.ticks)
+            return
+        tails, tail_of, buffer = self._tails, self._tail, self._buffer
+        for row in rows:
+            key = (row.state, row.action, row.reward, row.next_state, row.done, row.source, row.event, row.ticks)
+            try:
+                tail = tails.get(key) or tail_of(key)
+            except TypeError:  # an unhashable state (a list)
+                _check_state(row.state)
+                _check_state(row.next_state)
+                raise
+            buffer.append(f'{{"t":{row.t},"episode":{row.episode}{tail}')
         if len(buffer) >= _CHUNK_ROWS:
             self._flush()
 
