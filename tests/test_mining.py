@@ -310,7 +310,6 @@ def test_cli_mines_the_issue_foreign_log_with_a_sim_goal(tmp_path):
 COMMITTED = Path(__file__).resolve().parent.parent / "traces" / "driving.jsonl"
 
 
-@pytest.mark.skipif(not COMMITTED.exists(), reason="traces/driving.jsonl is not committed yet")
 def test_committed_driving_trace_yields_the_paper_overtakes():
     result = mine_trace(COMMITTED)
     top = {s.state: s.options[0].actions for s in result.states}
@@ -339,7 +338,6 @@ def test_options_file_is_the_yaml_of_its_document(tmp_path):
 WAREHOUSE = COMMITTED.with_name("warehouse.jsonl")
 
 
-@pytest.mark.skipif(not WAREHOUSE.exists(), reason="traces/warehouse.jsonl is not committed yet")
 def test_sim_goal_events_on_a_foreign_log_match_the_recorded_events(tmp_path):
     import json
 
