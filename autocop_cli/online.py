@@ -72,7 +72,7 @@ import os
 import re
 import signal
 import threading
-from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -287,8 +287,9 @@ class LoggedRow:
 
 class _TickLearner:
     """Sits between the agent and the simulator: every tick, whatever chose it, updates the
-    atomic value of its action, and the discounted return since ``begin()`` accumulates (read
-    after an adaptation or a tried option; an atomic decision's is its reward)."""
+    atomic value of its action. Between ``begin()`` and ``end()`` (an adaptation or a tried
+    option) the discounted return of the ticks accumulates; an atomic decision's is its reward,
+    so the other ticks skip it."""
 
     def __init__(self, env: Any, table: QTable, option_best: dict[State, float], alpha: float, gamma: float) -> None:
         self.env = env
@@ -299,19 +300,24 @@ class _TickLearner:
         self._option_best = option_best
         self._alpha = alpha
         self._gamma = gamma
-        self._values: list[float] = []  # the atomic values of the state the simulator is in
-        self.discounted = 0.0  # Σ γⁱ rᵢ over the ticks of the current decision
-        self.discount = 1.0  # γᵏ after its k ticks
-        self.event: str | None = None  # the last goal event of the current decision
+        self.values: list[float] = []  # the atomic values of the state the simulator is in
+        self._recording = False
+        self._discounted = 0.0  # Σ γⁱ rᵢ over the ticks since begin()
+        self._discount = 1.0  # γᵏ after its k ticks
 
     def begin(self) -> None:
-        self.discounted = 0.0
-        self.discount = 1.0
-        self.event = None
+        self._discounted = 0.0
+        self._discount = 1.0
+        self._recording = True
+
+    def end(self) -> tuple[float, float]:
+        """The discounted return of the ticks since ``begin()`` and γᵏ after them."""
+        self._recording = False
+        return self._discounted, self._discount
 
     def reset(self, seed: int | None = None, state: State | None = None) -> tuple[State, Mapping]:
         start, info = self.env.reset(seed=seed) if state is None else self.env.reset(seed=seed, state=state)
-        self._values = self._row(start)
+        self.values = self._row(start)
         return start, info
 
     def value(self, state: State) -> float:
@@ -323,8 +329,8 @@ class _TickLearner:
 
     def step(self, action: int) -> tuple[State, float, bool, bool, Mapping]:
         result = self._step(action)
-        next_state, reward, terminated, _, info = result
-        values = self._values
+        next_state, reward, terminated, _, _ = result
+        values = self.values
         following = self._atomic.get(next_state)
         if following is None:
             following = self._row(next_state)
@@ -337,11 +343,10 @@ class _TickLearner:
                 best = option
             target = reward + self._gamma * best
         values[action] += self._alpha * (target - values[action])
-        self.discounted += self.discount * reward
-        self.discount *= self._gamma
-        if info:
-            self.event = info.get("goal_event") or self.event
-        self._values = following
+        if self._recording:
+            self._discounted += self._discount * reward
+            self._discount *= self._gamma
+        self.values = following
         return result
 
 
@@ -363,30 +368,35 @@ class _OptionValues:
         self.margin = 0.0
         self.dirty: set[State] = set()  # states whose option values changed since the last selection
         self.banned: set[tuple[State, tuple[str, ...]]] = set()
+        # per state: its option values, samples, counts and contenders (one look-up per sample)
+        self._tables: dict[State, tuple[dict, dict, dict, set]] = {}
 
     def update(self, state: State, option: tuple[str, ...], target: float, occurrence: bool) -> None:
-        values = self.table.options.get(state)
-        if values is None:
-            values = self.table.options[state] = {}
-            self.samples[state] = {}
-            self.counts[state] = {}
-            self.contenders[state] = set()
+        tables = self._tables.get(state)
+        if tables is None:
+            if state not in self.table.options:
+                self.table.options[state] = {}
+                self.samples[state] = {}
+                self.counts[state] = {}
+                self.contenders[state] = set()
+            tables = self._tables[state] = (
+                self.table.options[state], self.samples[state], self.counts[state], self.contenders[state]
+            )
+        values, samples, counts, contenders = tables
         self.dirty.add(state)
         old = values.get(option)
         q = values[option] = target if old is None else old + self.alpha * (target - old)
-        samples = self.samples[state]
         samples[option] = samples.get(option, 0) + 1
         if occurrence:
-            counts = self.counts[state]
             counts[option] = counts.get(option, 0) + 1
         atomic = self.table.atomic.get(state)
         floor = (max(atomic) if atomic is not None else 0.0) - self.margin
-        if q >= floor and (state, option) not in self.banned:
-            self.contenders[state].add(option)
+        if q >= floor and not (self.banned and (state, option) in self.banned):
+            contenders.add(option)
             if q > self.best.get(state, -math.inf):
                 self.best[state] = q
         else:
-            self.contenders[state].discard(option)
+            contenders.discard(option)
 
     def rescan(self, state: State, keep: tuple[str, ...] | None) -> None:
         """Drop the contenders that fell out of the margin (``keep``, the option in force, stays)
@@ -404,6 +414,7 @@ class _OptionValues:
 
     def forget_all_but(self, kept: Mapping[State, tuple[str, ...]]) -> None:
         """A new goal: drop every option value except those of the adaptations in force."""
+        self._tables.clear()
         for state in list(self.table.options):
             option = kept.get(state)
             values, samples, counts = self.table.options[state], self.samples[state], self.counts[state]
@@ -490,11 +501,13 @@ class _ModuleWriter:
             qtable="qtable.json", provenance=self.origin, selection=self.selection,
         )
 
-    def write(self, adaptations: Sequence[Adaptation]) -> bool:
-        """Bring the modules to ``adaptations`` (sorted by state); True if a file changed."""
+    def write(self, adaptations: Iterable[Adaptation]) -> bool:
+        """Bring the modules to ``adaptations``; True if a file changed."""
+        adaptations = list(adaptations)
         wanted = {a.context: a.actions for a in adaptations}
         if wanted == self.wanted:
             return False
+        adaptations.sort(key=lambda a: state_sort_key(a.state))
         touched = {c for c in wanted if self.wanted.get(c) != wanted[c]} | (set(self.wanted) - set(wanted))
 
         def reach(context: str) -> set[str]:  # the context and every adaptation its option runs
@@ -703,6 +716,8 @@ class _Loop:
         self.alternatives: dict[State, list[tuple[tuple[str, ...], tuple[int, ...]]]] = {}
         self.adaptations: dict[State, Adaptation] = {}  # what was generated, by state
         self._names: dict[State, str | None] = {}
+        self._sort_keys: dict[State, tuple] = {}
+        self._checked_in_force: dict[str, tuple[str, ...]] = {}  # options in force that run no withdrawn one
         # the rows being mined: the max_len rows before the batch (an occurrence may start
         # there), then the batch's
         self.window: list[LoggedRow] = []
@@ -761,7 +776,6 @@ class _Loop:
         agent, learner = self.agent, self.learner
         actions, n_actions = self.actions, len(self.actions)
         in_force = self.runtime.adaptations
-        atomic = self.table.atomic
         random = agent_stream(self.seed).random
         epsilon = self.params.epsilon
         batch_size = self.params.batch_size
@@ -770,10 +784,11 @@ class _Loop:
         state = agent.reset(self.seed)
         episode = 0
         batch = 0
+        metrics = self.env.metrics
         while agent.ticks < steps and not stop[0]:
             rows: list[LoggedRow] = []
             add = rows.append
-            metrics_before = self.env.metrics
+            metrics_before = metrics  # nothing ticks between two batches
             ticks_before = agent.ticks
             decisions = executed = 0
             logged = self.rows_logged
@@ -782,14 +797,13 @@ class _Loop:
                 t = agent.ticks
                 loaded = in_force.get(state)
                 begin()
-                learner.event = None
                 if loaded is None or random() < epsilon:
                     alternatives = self.alternatives.get(state) if loaded is not None else None
                     if loaded is None:
                         if random() < epsilon:
                             action = int(random() * n_actions)
                         else:
-                            row = atomic[state]
+                            row = learner.values  # the atomic values of `state`
                             best = max(row)
                             if row.count(best) == 1:
                                 action = row.index(best)
@@ -800,20 +814,19 @@ class _Loop:
                         action = int(random() * (n_actions + (len(alternatives) if alternatives else 0)))
                     if action < n_actions:
                         act(action)
-                        name, reward, next_state = actions[action], agent.decision_reward, agent.state
-                        done, event = agent.terminated, learner.event
-                        add(LoggedRow(t, episode, state, name, reward, next_state, done, "atomic", event, 1,
-                                      reward, gamma, logged + len(rows)))
+                        reward = agent.decision_reward
+                        add(LoggedRow(t, episode, state, actions[action], reward, agent.state, agent.terminated,
+                                      "atomic", agent.decision_event, 1, reward, gamma, logged + len(rows)))
                     else:
                         self._try(state, alternatives[action - n_actions], t, episode, rows)
                 else:
-                    self._execute(loaded, state)
+                    discounted, discount = self._execute(loaded, state)
                     executed += 1
                     if agent.decision_ticks:
-                        name, reward, next_state, ticks = loaded.name, agent.decision_reward, agent.state, agent.decision_ticks
-                        source = "adaptation:" + name
-                        add(LoggedRow(t, episode, state, name, reward, next_state, agent.terminated, source,
-                                      learner.event, ticks, learner.discounted, learner.discount, logged + len(rows)))
+                        name = loaded.name
+                        add(LoggedRow(t, episode, state, name, agent.decision_reward, agent.state, agent.terminated,
+                                      "adaptation:" + name, agent.decision_event, agent.decision_ticks,
+                                      discounted, discount, logged + len(rows)))
                 if agent.episode_over:
                     episode += 1
                     agent.reset()
@@ -836,8 +849,9 @@ class _Loop:
             batch += 1
         self.interrupted = stop[0]
 
-    def _execute(self, loaded: Any, state: State) -> None:
-        """Run an adaptation through the COP runtime and learn its value (SMDP)."""
+    def _execute(self, loaded: Any, state: State) -> tuple[float, float]:
+        """Run an adaptation through the COP runtime and learn its value (SMDP); returns the
+        discounted return of its ticks and γᵏ after them."""
         agent, learner = self.agent, self.learner
         learner.begin()
         context = loaded.context
@@ -846,33 +860,35 @@ class _Loop:
             agent.option()
         except Exception as exc:  # a broken variation: report it, withdraw it, keep the system going
             self._withdraw_broken(loaded, f"{type(exc).__name__}: {exc}")
-            return
+            return learner.end()
         finally:
             context.deactivate()
-        target = learner.discounted
-        if not agent.terminated:
-            target += learner.discount * learner.value(agent.state)
+        discounted, discount = learner.end()
+        target = discounted if agent.terminated else discounted + discount * learner.value(agent.state)
         self.values.update(state, loaded.actions, target, False)
+        return discounted, discount
 
     def _try(self, state: State, option: tuple[tuple[str, ...], tuple[int, ...]], t: int, episode: int, rows: list) -> None:
         """Run a contending option one tick at a time (logged as atomic rows) and learn from it."""
         agent, learner = self.agent, self.learner
+        names, gamma, add = self.actions, self.params.gamma, rows.append
         tokens, indices = option
-        learner.begin()
-        self.tried[self.rows_logged + len(rows)] = tokens
+        index = self.rows_logged + len(rows)
+        self.tried[index] = tokens
         here = state
+        learner.begin()
         for action in indices:
             agent.begin_decision()
             agent.act(action)
-            fields = (agent.ticks - 1, episode, here, self.actions[action], agent.decision_reward,
-                      agent.state, agent.terminated, "atomic", agent.info.get("goal_event"))
-            rows.append(LoggedRow(*fields, 1, agent.decision_reward, self.params.gamma, self.rows_logged + len(rows)))
+            reward = agent.decision_reward
+            add(LoggedRow(agent.ticks - 1, episode, here, names[action], reward, agent.state, agent.terminated,
+                          "atomic", agent.decision_event, 1, reward, gamma, index))
+            index += 1
             here = agent.state
             if agent.episode_over:
                 break
-        target = learner.discounted
-        if not agent.terminated:
-            target += learner.discount * learner.value(agent.state)
+        discounted, discount = learner.end()
+        target = discounted if agent.terminated else discounted + discount * learner.value(agent.state)
         self.values.update(state, tokens, target, False)
 
     def _withdraw_broken(self, loaded: Any, reason: str) -> None:
@@ -919,24 +935,27 @@ class _Loop:
         """Selection for the states whose option values changed in this batch (the others keep
         what they have), then regeneration and hot reload of what changed."""
         values, table, index = self.values, self.table, self.index
+        banned = values.banned
         tolerance = self.params.tolerance
         margin = values.margin = selection_margin(table, tolerance)
         loaded = self.runtime.adaptations
         current = {state: adaptation.actions for state, adaptation in loaded.items()}
         names = {adaptation.name: adaptation.actions for adaptation in loaded.values()}
-        evaluated = sorted(values.dirty, key=state_sort_key)
+        evaluated = sorted(values.dirty, key=self._sort_key)
         values.dirty = set()
         entries = []
+        contending: dict[State, list[tuple[str, ...]]] = {}  # per state, its contenders in order
         for state in evaluated:
             values.rescan(state, current.get(state))
             own = self._name(state)
             if own is None:
                 continue
             counts = values.counts.get(state, {})
+            contending[state] = ordered = sorted(values.contenders.get(state, ()))
             options = [
                 Option(option, counts.get(option, 0), 0.0)
-                for option in sorted(values.contenders.get(state, ()))
-                if (state, option) not in values.banned and _expand(option, index, names, (own,)) is not None
+                for option in ordered
+                if not (banned and (state, option) in banned) and _expand(option, index, names, (own,)) is not None
             ]
             if options:
                 entries.append(StateOptions(state, tuple(options)))
@@ -969,15 +988,19 @@ class _Loop:
                 why[winner.context] = f"a better option (q {winner.q:.4g} vs {q:.4g})"
         for state, adaptation in winners.items():
             why.setdefault(adaptation.context, f"q {adaptation.q:.4g}, best atomic {adaptation.best_atomic_q:.4g}")
-        # An adaptation whose option runs a withdrawn one (or one in a cycle) goes with it.
+        # An adaptation whose option runs a withdrawn one (or one in a cycle) goes with it. Whether
+        # one does depends on the options in force alone: a set already checked needs no check.
         while True:
             in_force = {a.context: a.actions for a in chosen.values()}
+            if in_force == self._checked_in_force:
+                break
             broken = [s for s, a in chosen.items() if _expand(a.actions, index, in_force, (a.context,)) is None]
             if not broken:
+                self._checked_in_force = in_force
                 break
             for state in broken:
                 why[chosen.pop(state).context] = "it runs an adaptation that was withdrawn"
-        changed = self.modules.write(sorted(chosen.values(), key=lambda a: state_sort_key(a.state)))
+        changed = self.modules.write(chosen.values())
         self.adaptations = chosen
         # The folder is checked when the loop rewrote a module, and every few batches for edits
         # made by hand (a check stats every module: it is not free).
@@ -988,23 +1011,33 @@ class _Loop:
             events = [self._event(e, why) for e in self.runtime.refresh()]
         # the alternatives tried where an adaptation is in force (all of them after a change,
         # since an option's expansion depends on the adaptations it runs)
-        names = {adaptation.name: adaptation.actions for adaptation in loaded.values()}
         if events:
+            names = {adaptation.name: adaptation.actions for adaptation in loaded.values()}
             self.alternatives = {}
         for state in (loaded if events else evaluated):
             adaptation = loaded.get(state)
             if adaptation is None:
                 self.alternatives.pop(state, None)
                 continue
+            ordered = contending.get(state)
+            if ordered is None:
+                ordered = sorted(values.contenders.get(state, ()))
             alternatives = []
-            for option in sorted(values.contenders.get(state, ())):
-                if option == adaptation.actions or (state, option) in values.banned:
+            for option in ordered:
+                if option == adaptation.actions or (banned and (state, option) in banned):
                     continue
                 indices = _expand(option, index, names, (adaptation.name,))
                 if indices:
                     alternatives.append((option, indices))
             self.alternatives[state] = alternatives
         return events
+
+    def _sort_key(self, state: State) -> tuple:
+        """``state_sort_key`` of ``state``, cached (selection sorts the same few states every batch)."""
+        key = self._sort_keys.get(state)
+        if key is None:
+            key = self._sort_keys[state] = state_sort_key(state)
+        return key
 
     def _name(self, state: State) -> str | None:
         """The context name of ``state`` (cached), None for a state no context can be named after."""
