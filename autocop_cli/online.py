@@ -289,18 +289,22 @@ class _TickLearner:
     """Sits between the agent and the simulator: every tick, whatever chose it, updates the
     atomic value of its action. Between ``begin()`` and ``end()`` (an adaptation or a tried
     option) the discounted return of the ticks accumulates; an atomic decision's is its reward,
-    so the other ticks skip it."""
+    so the other ticks skip it.
+
+    The learner is the only writer of atomic values, so it keeps each row's maximum beside it
+    (``[row, max(row)]``, what ``max`` returns, kept exact): V(s′) every tick and the greedy choice
+    every decision read it instead of scanning the row."""
 
     def __init__(self, env: Any, table: QTable, option_best: dict[State, float], alpha: float, gamma: float) -> None:
         self.env = env
         self.actions = env.actions
         self._step = env.step
-        self._atomic = table.atomic
         self._row = table.row
+        self._rows: dict[State, list] = {}  # state -> [its atomic values (the table's list), their max]
         self._option_best = option_best
         self._alpha = alpha
         self._gamma = gamma
-        self.values: list[float] = []  # the atomic values of the state the simulator is in
+        self.current: list = [[], 0.0]  # [row, max] of the state the simulator is in
         self._recording = False
         self._discounted = 0.0  # Σ γⁱ rᵢ over the ticks since begin()
         self._discount = 1.0  # γᵏ after its k ticks
@@ -317,36 +321,47 @@ class _TickLearner:
 
     def reset(self, seed: int | None = None, state: State | None = None) -> tuple[State, Mapping]:
         start, info = self.env.reset(seed=seed) if state is None else self.env.reset(seed=seed, state=state)
-        self.values = self._row(start)
+        self.current = self._rows.get(start) or self._add(start)
         return start, info
+
+    def _add(self, state: State) -> list:
+        row = self._row(state)
+        entry = self._rows[state] = [row, max(row)]
+        return entry
 
     def value(self, state: State) -> float:
         """V(s): the best atomic value, or the best contending option's when higher."""
-        row = self._atomic.get(state)
-        best = max(row) if row is not None else 0.0
+        entry = self._rows.get(state)
+        best = entry[1] if entry is not None else 0.0
         option = self._option_best.get(state)
         return option if option is not None and option > best else best
 
     def step(self, action: int) -> tuple[State, float, bool, bool, Mapping]:
         result = self._step(action)
         next_state, reward, terminated, _, _ = result
-        values = self.values
-        following = self._atomic.get(next_state)
+        current = self.current
+        following = self._rows.get(next_state)
         if following is None:
-            following = self._row(next_state)
+            following = self._add(next_state)
         if terminated:
             target = reward
         else:
-            best = max(following)
+            best = following[1]
             option = self._option_best.get(next_state)
             if option is not None and option > best:
                 best = option
             target = reward + self._gamma * best
-        values[action] += self._alpha * (target - values[action])
+        values, top = current
+        old = values[action]
+        new = values[action] = old + self._alpha * (target - old)
+        if new > top:
+            current[1] = new
+        elif not (new < top and old < top):  # the maximum may have moved (ties: max's first one)
+            current[1] = max(values)
         if self._recording:
             self._discounted += self._discount * reward
             self._discount *= self._gamma
-        self.values = following
+        self.current = following
         return result
 
 
@@ -803,8 +818,7 @@ class _Loop:
                         if random() < epsilon:
                             action = int(random() * n_actions)
                         else:
-                            row = learner.values  # the atomic values of `state`
-                            best = max(row)
+                            row, best = learner.current  # the atomic values of `state`, their max
                             if row.count(best) == 1:
                                 action = row.index(best)
                             else:
