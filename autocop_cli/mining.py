@@ -156,7 +156,7 @@ class IncrementalMiner:
                 next_state in goals or row.event is not None or row.done
                 or (goal_event is not None and goal_event(state, row.action, next_state) is not None)
             ):
-                self._record(list(states), tuple(actions), list(rewards), row)
+                self._record(states, tuple(actions), rewards, row)
                 states.clear()
                 actions.clear()
                 rewards.clear()
@@ -164,9 +164,10 @@ class IncrementalMiner:
         self.rows += count
 
     def _record(
-        self, states: list[State], actions: tuple[str, ...], rewards: list[float], end: TraceRow
+        self, states: Sequence[State], actions: tuple[str, ...], rewards: Sequence[float], end: TraceRow
     ) -> None:
-        """Count the sequences from each start in the window to its end (the last row)."""
+        """Count the sequences from each start in the window to its end (the last row). The
+        window is read in place (``feed`` clears it afterwards)."""
         gamma, min_len = self.params.gamma, self.params.min_len
         on_option = self.on_option
         nested = any(map(is_context_name, actions))

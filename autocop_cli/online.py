@@ -295,12 +295,14 @@ class _TickLearner:
     (``[row, max(row)]``, what ``max`` returns, kept exact): V(s′) every tick and the greedy choice
     every decision read it instead of scanning the row."""
 
-    def __init__(self, env: Any, table: QTable, option_best: dict[State, float], alpha: float, gamma: float) -> None:
+    def __init__(
+        self, env: Any, table: QTable, rows: dict[State, list], option_best: dict[State, float], alpha: float, gamma: float
+    ) -> None:
         self.env = env
         self.actions = env.actions
         self._step = env.step
         self._row = table.row
-        self._rows: dict[State, list] = {}  # state -> [its atomic values (the table's list), their max]
+        self._rows = rows  # state -> [its atomic values (the table's list), their max], filled here
         self._option_best = option_best
         self._alpha = alpha
         self._gamma = gamma
@@ -373,8 +375,9 @@ class _OptionValues:
     contenders: the options whose value was, when last updated, within the selection margin of the
     state's best atomic action (the only ones selection can pick, and the alternatives tried)."""
 
-    def __init__(self, table: QTable, alpha: float) -> None:
+    def __init__(self, table: QTable, rows: Mapping[State, list], alpha: float) -> None:
         self.table = table
+        self._rows = rows  # the learner's [atomic values, their max] per state
         self.alpha = alpha
         self.samples: dict[State, dict[tuple[str, ...], int]] = {}
         self.counts: dict[State, dict[tuple[str, ...], int]] = {}
@@ -404,8 +407,8 @@ class _OptionValues:
         samples[option] = samples.get(option, 0) + 1
         if occurrence:
             counts[option] = counts.get(option, 0) + 1
-        atomic = self.table.atomic.get(state)
-        floor = (max(atomic) if atomic is not None else 0.0) - self.margin
+        atomic = self._rows.get(state)
+        floor = (atomic[1] if atomic is not None else 0.0) - self.margin
         if q >= floor and not (self.banned and (state, option) in self.banned):
             contenders.add(option)
             if q > self.best.get(state, -math.inf):
@@ -720,8 +723,9 @@ class _Loop:
         self.actions = list(env.actions)
         self.index = {name: i for i, name in enumerate(self.actions)}
         self.table = QTable(self.actions)
-        self.values = _OptionValues(self.table, params.alpha)
-        self.learner = _TickLearner(env, self.table, self.values.best, params.alpha, params.gamma)
+        rows: dict[State, list] = {}
+        self.values = _OptionValues(self.table, rows, params.alpha)
+        self.learner = _TickLearner(env, self.table, rows, self.values.best, params.alpha, params.gamma)
         self.agent = make_agent(self.learner)
         self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance)
         self.pending_events: list[AdaptationEvent] = []
