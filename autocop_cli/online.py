@@ -1004,8 +1004,7 @@ class _Loop:
             else:
                 chosen[state] = winner
                 why[winner.context] = f"a better option (q {winner.q:.4g} vs {q:.4g})"
-        for state, adaptation in winners.items():
-            why.setdefault(adaptation.context, f"q {adaptation.q:.4g}, best atomic {adaptation.best_atomic_q:.4g}")
+        winning = {adaptation.context: adaptation for adaptation in winners.values()}  # the others' reason
         # An adaptation whose option runs a withdrawn one (or one in a cycle) goes with it. Whether
         # one does depends on the options in force alone: a set already checked needs no check.
         while True:
@@ -1026,7 +1025,7 @@ class _Loop:
         events = []
         if changed or self.unchecked_batches >= EXTERNAL_CHECK_BATCHES:
             self.unchecked_batches = 0
-            events = [self._event(e, why) for e in self.runtime.refresh()]
+            events = [self._event(e, why, winning) for e in self.runtime.refresh()]
         # the alternatives tried where an adaptation is in force (all of them after a change,
         # since an option's expansion depends on the adaptations it runs)
         if events:
@@ -1069,11 +1068,17 @@ class _Loop:
         return name
 
     @staticmethod
-    def _event(event: Any, why: Mapping[str, str]) -> AdaptationEvent:
+    def _event(event: Any, why: Mapping[str, str], winning: Mapping[str, Adaptation]) -> AdaptationEvent:
         # a module rewritten with the same option tokens runs other actions now (an adaptation
         # it runs changed) or was edited on disk: to the system, a replacement
         kind = {"loaded": "created", "reloaded": "replaced"}.get(event.kind, event.kind)
-        reason = event.message if event.kind == "failed" else why.get(event.context or "", "its module changed on disk")
+        reason = event.message if event.kind == "failed" else why.get(event.context or "")
+        if reason is None:  # the reason of a winner is written only when its module changes
+            winner = winning.get(event.context or "")
+            reason = (
+                "its module changed on disk" if winner is None
+                else f"q {winner.q:.4g}, best atomic {winner.best_atomic_q:.4g}"
+            )
         return AdaptationEvent(kind, event.context, event.old_actions, event.new_actions, reason)
 
     # ---- the end ------------------------------------------------------------------------------

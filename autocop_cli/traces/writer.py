@@ -139,6 +139,7 @@ class TraceWriter:
                                 row.done, row.source, row.event, row.ticks)
             return
         tails, tail_of, buffer = self._tails, self._tail, self._buffer
+        episode, episode_text = None, ""  # the text of the episode number, made once per episode
         for row in rows:
             key = (row.state, row.action, row.reward, row.next_state, row.done, row.source, row.event, row.ticks)
             try:
@@ -147,7 +148,10 @@ class TraceWriter:
                 _check_state(row.state)
                 _check_state(row.next_state)
                 raise
-            buffer.append(f'{{"t":{row.t},"episode":{row.episode}{tail}')
+            if row.episode != episode:
+                episode = row.episode
+                episode_text = f',"episode":{episode}'
+            buffer.append(f'{{"t":{row.t}{episode_text}{tail}')
         if len(buffer) >= _CHUNK_ROWS:
             self._flush()
 
