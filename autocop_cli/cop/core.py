@@ -326,11 +326,18 @@ class _Slot:
         """Resolve and cache the chain of functions to call for the current extent."""
         with _lock:
             version = _version
-            if len(self.entries) == 1:  # the common case: no order to decide, no view to build
-                ((context, function),) = self.entries.items()
-                functions = [function] if _is_active_in(context, extent) else []
+            entries = self.entries
+            # The common cases need no order and no view: one context adapts the method, or
+            # (generated adaptations all adapt `option`) only global activations are in force.
+            live: list[Context] | None = None
+            if extent is None:
+                live = [ctx for ctx in _globally_active if ctx in entries]
+            elif len(entries) == 1:
+                live = [ctx for ctx in entries if _is_active_in(ctx, extent)]
+            if live is not None and len(live) < 2:
+                functions = [entries[ctx] for ctx in live]
             else:
-                functions = [self.entries[r.context] for r in self.ordered(_view(extent))]
+                functions = [entries[r.context] for r in self.ordered(_view(extent))]
             functions.append(self._base_call())
             functions.append(self.end)  # so that proceed() needs no bounds check
             chain = tuple(functions)
