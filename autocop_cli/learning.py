@@ -451,15 +451,18 @@ def select_adaptations(
     tolerance: float = 0.05,
     select: Literal["tolerance", "best-option"] = "tolerance",
     same_maneuver: Callable[[State, tuple[str, ...]], Hashable] | None = None,
+    margin: float | None = None,
 ) -> list[Adaptation]:
     """One adaptation per state whose best option is worth it (module docstring), sorted by state.
 
     ``samples`` and ``atomic_samples`` (from ``LearnResult``) say how many updates each option
     and each atomic action received while learning: a value never updated is only its starting
     guess and takes no part. Without them every value counts as learned. ``same_maneuver``
-    (``replay_signature``) groups the options of a state that are one maneuver.
+    (``replay_signature``) groups the options of a state that are one maneuver. ``margin`` is
+    ``selection_margin(qtable, tolerance)``, for a caller that has it already.
     """
-    margin = selection_margin(qtable, tolerance)
+    if margin is None:
+        margin = selection_margin(qtable, tolerance)
     chosen: list[Adaptation] = []
     for entry in sorted(options.states, key=lambda e: state_sort_key(e.state)):
         state = entry.state

@@ -543,7 +543,7 @@ class _ModuleWriter:
         if regenerate:
             subset = self._plan([a for a in adaptations if a.context in needed])
             modules = tuple(m for m in subset.modules if m.context in regenerate)
-            files = render(dataclasses.replace(subset, modules=modules))
+            files = render(dataclasses.replace(subset, modules=modules), with_index=False)
             for module in modules:  # new code first, then the removals
                 atomic_write_text(self.folder / module.file_name, files[module.file_name])
                 self.files[module.context] = module.file_name
@@ -979,7 +979,8 @@ class _Loop:
                 entries.append(StateOptions(state, tuple(options)))
         winners = {
             a.state: a for a in select_adaptations(
-                table, OptionSet(tuple(entries), None, self.mine_params, {}), values.samples, tolerance=tolerance
+                table, OptionSet(tuple(entries), None, self.mine_params, {}), values.samples, tolerance=tolerance,
+                margin=margin,
             )
         }
         why: dict[str, str] = {}

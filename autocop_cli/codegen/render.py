@@ -37,14 +37,16 @@ def _environment() -> jinja2.Environment:
     )
 
 
-def render(code_plan: Plan) -> dict[str, str]:
-    """File name -> text for every file of the plan: the modules in state order, then the index."""
+def render(code_plan: Plan, *, with_index: bool = True) -> dict[str, str]:
+    """File name -> text for every file of the plan: the modules in state order, then the index
+    (left out with ``with_index=False``: the online loop rewrites single modules)."""
     language = code_plan.language
     env = _environment()
     module = env.get_template(f"{language.name}/module{language.extension}.j2")
-    index = env.get_template(f"{language.name}/index{language.extension}.j2")
     files = {view.file_name: module.render(m=view) for view in code_plan.modules}
-    files[code_plan.index.file_name] = index.render(index=code_plan.index)
+    if with_index:
+        index = env.get_template(f"{language.name}/index{language.extension}.j2")
+        files[code_plan.index.file_name] = index.render(index=code_plan.index)
     if language.name == "py":
         for name, text in files.items():
             try:
