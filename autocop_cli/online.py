@@ -89,7 +89,7 @@ from autocop_cli.mining import Goal, IncrementalMiner, MineParams, Option, Optio
 from autocop_cli.naming import context_name, is_context_name
 from autocop_cli.runtime import AdaptationRuntime, make_agent
 from autocop_cli.sims import make
-from autocop_cli.traces import TraceHeader, TraceWriter
+from autocop_cli.traces import TraceHeader, TraceRow, TraceWriter
 
 State = tuple[int | bool | str, ...]
 
@@ -262,21 +262,10 @@ def _rates(now: Mapping[str, float], before: Mapping[str, float], ticks: int) ->
 
 
 @dataclass(slots=True)
-class LoggedRow:
-    """A row of the trace as the loop hands it to the miner: ``TraceRow``'s fields in a plain
-    dataclass, a third of the cost of the frozen one to build (one is built per decision), and
-    the exact discounting of its ticks, for the SMDP samples of the occurrences it is part of."""
+class LoggedRow(TraceRow):
+    """A row of the trace as the loop hands it to the miner, with the exact discounting of its
+    ticks (for the SMDP samples of the occurrences it is part of) and its place in the log."""
 
-    t: int
-    episode: int
-    state: State
-    action: str
-    reward: float
-    next_state: State
-    done: bool
-    source: str = "atomic"
-    event: str | None = None
-    ticks: int = 1
     discounted: float = 0.0  # Σ γⁱ rᵢ over the row's ticks
     discount: float = 1.0  # γᵏ after its k ticks
     index: int = 0  # the row's place in the whole log

@@ -20,8 +20,11 @@ OPTIONAL_FIELDS = ("source", "event", "ticks")
 DEFAULT_SOURCE = "atomic"
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(slots=True)
 class TraceRow:
+    """One row of a trace. Not frozen: a frozen dataclass costs three times as much to build,
+    and the reader builds one per row."""
+
     t: int
     episode: int
     state: State
