@@ -153,8 +153,8 @@ def test_javascript_targets_the_context_traits_api(tmp_path):
     assert 'require("./context_40_0_1"),' in index and "module.exports = { modules, installAll };" in index
 
 
-@pytest.mark.skipif(NODE is None, reason="node is not installed")
 def test_javascript_output_parses_under_node(tmp_path):
+    assert NODE is not None, "Node.js is needed for the JavaScript tests (see the README's Quick start)"
     generate(WAREHOUSE, "js", tmp_path / "js")
     for path in (tmp_path / "js").glob("*.js"):
         checked = subprocess.run([NODE, "--check", str(path)], capture_output=True, text=True)
