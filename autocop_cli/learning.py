@@ -558,7 +558,9 @@ def _one_per_maneuver(
 def selection_margin(qtable: QTable, tolerance: float) -> float:
     """How far below the best atomic value an option may be and still count as as good:
     ``tolerance`` times the largest absolute atomic value in the table."""
-    return tolerance * max((abs(v) for row in qtable.atomic.values() for v in row), default=0.0)
+    # max |v| row by row, as max(row) and -min(row): the online loop asks every batch
+    largest = max((max(max(row), -min(row)) for row in qtable.atomic.values() if row), default=0.0)
+    return tolerance * abs(largest)
 
 
 # ---- adaptations.yaml -----------------------------------------------------------------------

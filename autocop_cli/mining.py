@@ -95,6 +95,8 @@ def state_sort_key(state: Sequence[Any]) -> tuple:
     )
 
 
+_NESTED_CACHE_LIMIT = 100_000
+
 # on_option(start_state, sequence, discounted_return, end_row): end_row completes the occurrence
 OccurrenceCallback = Callable[[State, tuple[str, ...], float, TraceRow], None]
 
@@ -127,6 +129,8 @@ class IncrementalMiner:
         self._episode: int | None = None
         self._expected: State | None = None
         self._context_names: dict[State, str | None] = {}
+        # whether a window's actions name an adaptation (a run repeats the same few windows)
+        self._nested: dict[tuple[str, ...], bool] = {}
 
     def feed(self, batch: Iterable[TraceRow]) -> None:
         goals = self.goal.states
@@ -170,7 +174,11 @@ class IncrementalMiner:
         window is read in place (``feed`` clears it afterwards)."""
         gamma, min_len = self.params.gamma, self.params.min_len
         on_option = self.on_option
-        nested = any(map(is_context_name, actions))
+        nested = self._nested.get(actions)
+        if nested is None:
+            if len(self._nested) >= _NESTED_CACHE_LIMIT:
+                self._nested.clear()
+            nested = self._nested[actions] = any(map(is_context_name, actions))
         stats = self._stats
         length = len(actions)
         discounted = 0.0

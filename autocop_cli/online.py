@@ -87,7 +87,7 @@ from autocop_cli.fileio import atomic_open, atomic_replace_dir, atomic_write_tex
 from autocop_cli.learning import Adaptation, AdaptationsFile, select_adaptations, selection_margin, write_adaptations
 from autocop_cli.mining import Goal, IncrementalMiner, MineParams, Option, OptionSet, StateOptions, write_options
 from autocop_cli.naming import context_name, is_context_name
-from autocop_cli.runtime import AdaptationRuntime, make_agent
+from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.sims import make
 from autocop_cli.traces import TraceHeader, TraceRow, TraceWriter
 
@@ -271,49 +271,60 @@ class LoggedRow(TraceRow):
     index: int = 0  # the row's place in the whole log
 
 
-# ---- the system as the learner sees it ---------------------------------------------------------
+# ---- the system as the loop runs it -------------------------------------------------------------
 
 
-class _TickLearner:
-    """Sits between the agent and the simulator: every tick, whatever chose it, updates the
-    atomic value of its action. Between ``begin()`` and ``end()`` (an adaptation or a tried
-    option) the discounted return of the ticks accumulates; an atomic decision's is its reward,
-    so the other ticks skip it.
+class _TickState:
+    """What every tick of the learning agent reads and writes, in slots: the agent's own
+    attributes live in the dictionary that adapting it (the COP runtime) made concrete, which
+    is slower to reach."""
 
-    The learner is the only writer of atomic values, so it keeps each row's maximum beside it
-    (``[row, max(row)]``, what ``max`` returns, kept exact): V(s′) every tick and the greedy choice
-    every decision read it instead of scanning the row."""
+    __slots__ = ("current", "recording", "discounted", "discount")
+
+    def __init__(self) -> None:
+        self.current: list = [[], 0.0]  # [row, max] of the state the simulator is in
+        self.recording = False
+        self.discounted = 0.0  # Σ γⁱ rᵢ over the ticks since begin()
+        self.discount = 1.0  # γᵏ after its k ticks
+
+
+class _LearningAgent(Agent):
+    """The system as the loop runs it: every tick, whatever chose it (the atomic policy, an
+    adaptation, an option being tried), also updates the atomic value of its action. Between
+    ``begin()`` and ``end()`` (an adaptation or a tried option) the discounted return of the ticks
+    accumulates; an atomic decision's is its reward, so the other ticks skip it.
+
+    Its ``act`` is ``Agent.act`` with the update in the same call, a closure over what it uses:
+    it runs every tick. The agent is the only writer of atomic values, so it keeps each row's
+    maximum beside it (``[row, max(row)]``, what ``max`` returns, kept exact): V(s′) every tick
+    and the greedy choice every decision read it instead of scanning the row."""
 
     def __init__(
         self, env: Any, table: QTable, rows: dict[State, list], option_best: dict[State, float], alpha: float, gamma: float
     ) -> None:
-        self.env = env
-        self.actions = env.actions
-        self._step = env.step
+        super().__init__(env)
         self._row = table.row
         self._rows = rows  # state -> [its atomic values (the table's list), their max], filled here
         self._option_best = option_best
-        self._alpha = alpha
-        self._gamma = gamma
-        self.current: list = [[], 0.0]  # [row, max] of the state the simulator is in
-        self._recording = False
-        self._discounted = 0.0  # Σ γⁱ rᵢ over the ticks since begin()
-        self._discount = 1.0  # γᵏ after its k ticks
+        self.tick = _TickState()
+        self.act = self._learning_act(env.step, alpha, gamma)  # type: ignore[method-assign]
 
     def begin(self) -> None:
-        self._discounted = 0.0
-        self._discount = 1.0
-        self._recording = True
+        tick = self.tick
+        tick.discounted = 0.0
+        tick.discount = 1.0
+        tick.recording = True
 
     def end(self) -> tuple[float, float]:
         """The discounted return of the ticks since ``begin()`` and γᵏ after them."""
-        self._recording = False
-        return self._discounted, self._discount
+        tick = self.tick
+        tick.recording = False
+        return tick.discounted, tick.discount
 
-    def reset(self, seed: int | None = None, state: State | None = None) -> tuple[State, Mapping]:
-        start, info = self.env.reset(seed=seed) if state is None else self.env.reset(seed=seed, state=state)
-        self.current = self._rows.get(start) or self._add(start)
-        return start, info
+    def reset(self, seed: int | None = None, state: State | None = None) -> State:
+        start = super().reset(seed, state)
+        self.tick.current = self._rows.get(start) or self._add(start)
+        return start
 
     def _add(self, state: State) -> list:
         row = self._row(state)
@@ -327,33 +338,50 @@ class _TickLearner:
         option = self._option_best.get(state)
         return option if option is not None and option > best else best
 
-    def step(self, action: int) -> tuple[State, float, bool, bool, Mapping]:
-        result = self._step(action)
-        next_state, reward, terminated, _, _ = result
-        current = self.current
-        following = self._rows.get(next_state)
-        if following is None:
-            following = self._add(next_state)
-        if terminated:
-            target = reward
-        else:
-            best = following[1]
-            option = self._option_best.get(next_state)
-            if option is not None and option > best:
-                best = option
-            target = reward + self._gamma * best
-        values, top = current
-        old = values[action]
-        new = values[action] = old + self._alpha * (target - old)
-        if new > top:
-            current[1] = new
-        elif not (new < top and old < top):  # the maximum may have moved (ties: max's first one)
-            current[1] = max(values)
-        if self._recording:
-            self._discounted += self._discount * reward
-            self._discount *= self._gamma
-        self.current = following
-        return result
+    def _learning_act(self, step: Callable, alpha: float, gamma: float) -> Callable[[int], None]:
+        agent, tick, add = self, self.tick, self._add
+        entry_of, option_of = self._rows.get, self._option_best.get
+
+        def act(index: int) -> None:
+            if agent.episode_over:
+                return
+            next_state, reward, terminated, truncated, info = step(index)
+            current = tick.current
+            following = entry_of(next_state)
+            if following is None:
+                following = add(next_state)
+            if terminated:
+                target = reward
+            else:
+                best = following[1]
+                option = option_of(next_state)
+                if option is not None and option > best:
+                    best = option
+                target = reward + gamma * best
+            values, top = current
+            old = values[index]
+            new = values[index] = old + alpha * (target - old)
+            if new > top:
+                current[1] = new
+            elif not (new < top and old < top):  # the maximum may have moved (ties: max's first one)
+                current[1] = max(values)
+            if tick.recording:
+                tick.discounted += tick.discount * reward
+                tick.discount *= gamma
+            tick.current = following
+            # what Agent.act records of a tick
+            agent.state = next_state
+            agent.info = info
+            if info:
+                agent.decision_event = info.get("goal_event", agent.decision_event)
+            agent.decision_reward += reward
+            agent.decision_ticks += 1
+            agent.ticks += 1
+            if terminated or truncated:
+                agent.episode_over = True
+                agent.terminated = terminated
+
+        return act
 
 
 # ---- option values ------------------------------------------------------------------------------
@@ -366,7 +394,7 @@ class _OptionValues:
 
     def __init__(self, table: QTable, rows: Mapping[State, list], alpha: float) -> None:
         self.table = table
-        self._rows = rows  # the learner's [atomic values, their max] per state
+        self._rows = rows  # the agent's [atomic values, their max] per state
         self.alpha = alpha
         self.samples: dict[State, dict[tuple[str, ...], int]] = {}
         self.counts: dict[State, dict[tuple[str, ...], int]] = {}
@@ -455,6 +483,31 @@ def _expand(
             return None
         result += inner
     return result
+
+
+class _Expansions:
+    """``_expand`` of the options of one state's context, cached while the adaptations in force
+    stay the same (selection expands every contender of every changed state, every batch)."""
+
+    def __init__(self, index: Mapping[str, int]) -> None:
+        self.index = index
+        self.in_force: Mapping[str, Sequence[str]] = {}
+        self._cache: dict[tuple[tuple[str, ...], str], tuple[int, ...] | None] = {}
+
+    def use(self, in_force: Mapping[str, Sequence[str]]) -> None:
+        """Expand through ``in_force`` (context name -> option) from now on."""
+        if in_force != self.in_force:
+            self.in_force = in_force
+            self._cache.clear()
+
+    def of(self, option: tuple[str, ...], context: str) -> tuple[int, ...] | None:
+        """The atomic indices ``option`` runs for ``context`` (None: it cannot run there)."""
+        key = (option, context)
+        cache = self._cache
+        if key in cache:
+            return cache[key]
+        result = cache[key] = _expand(option, self.index, self.in_force, (context,))
+        return result
 
 
 # ---- generated modules ------------------------------------------------------------------------
@@ -714,14 +767,14 @@ class _Loop:
         self.table = QTable(self.actions)
         rows: dict[State, list] = {}
         self.values = _OptionValues(self.table, rows, params.alpha)
-        self.learner = _TickLearner(env, self.table, rows, self.values.best, params.alpha, params.gamma)
-        self.agent = make_agent(self.learner)
+        self.agent = make_agent(env, _LearningAgent, self.table, rows, self.values.best, params.alpha, params.gamma)
         self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance)
         self.pending_events: list[AdaptationEvent] = []
         self.runtime = AdaptationRuntime(self.modules.folder, self.agent, on_problem=self._problem)
         self.mine_params = MineParams(max_len=params.max_len, min_len=params.min_len, gamma=params.gamma)
         self.miner = self._new_miner()
         self.alternatives: dict[State, list[tuple[tuple[str, ...], tuple[int, ...]]]] = {}
+        self.expansions = _Expansions(self.index)
         self.adaptations: dict[State, Adaptation] = {}  # what was generated, by state
         self._names: dict[State, str | None] = {}
         self._sort_keys: dict[State, tuple] = {}
@@ -773,15 +826,17 @@ class _Loop:
                 total += discount * row.discounted
                 discount *= row.discount
         self._previous = (cursor, len(option), total, discount)
-        if self.tried.get(first + self.first_row) == option:
+        if self.tried and self.tried.get(first + self.first_row) == option:
             return  # a tried option: its run was learned from when it ran
-        target = total if terminated else total + discount * self.learner.value(end)
-        self.values.update(start, option, target, True)
+        if not terminated:
+            total += discount * self.agent.value(end)
+        self.values.update(start, option, total, True)
 
     # ---- deciding ----------------------------------------------------------------------------
 
     def run(self, steps: int, writer: TraceWriter, change_ticks: list[int], stop: list[bool]) -> None:
-        agent, learner = self.agent, self.learner
+        agent = self.agent
+        tick = agent.tick
         actions, n_actions = self.actions, len(self.actions)
         in_force = self.runtime.adaptations
         random = agent_stream(self.seed).random
@@ -811,7 +866,7 @@ class _Loop:
                         if random() < epsilon:
                             action = int(random() * n_actions)
                         else:
-                            row, best = learner.current  # the atomic values of `state`, their max
+                            row, best = tick.current  # the atomic values of `state`, their max
                             if row.count(best) == 1:
                                 action = row.index(best)
                             else:
@@ -859,31 +914,31 @@ class _Loop:
     def _execute(self, loaded: Any, state: State) -> tuple[float, float]:
         """Run an adaptation through the COP runtime and learn its value (SMDP); returns the
         discounted return of its ticks and γᵏ after them."""
-        agent, learner = self.agent, self.learner
-        learner.begin()
+        agent = self.agent
+        agent.begin()
         context = loaded.context
         context.activate()
         try:
             agent.option()
         except Exception as exc:  # a broken variation: report it, withdraw it, keep the system going
             self._withdraw_broken(loaded, f"{type(exc).__name__}: {exc}")
-            return learner.end()
+            return agent.end()
         finally:
             context.deactivate()
-        discounted, discount = learner.end()
-        target = discounted if agent.terminated else discounted + discount * learner.value(agent.state)
+        discounted, discount = agent.end()
+        target = discounted if agent.terminated else discounted + discount * agent.value(agent.state)
         self.values.update(state, loaded.actions, target, False)
         return discounted, discount
 
     def _try(self, state: State, option: tuple[tuple[str, ...], tuple[int, ...]], t: int, episode: int, rows: list) -> None:
         """Run a contending option one tick at a time (logged as atomic rows) and learn from it."""
-        agent, learner = self.agent, self.learner
+        agent = self.agent
         names, gamma, add = self.actions, self.params.gamma, rows.append
         tokens, indices = option
         index = self.rows_logged + len(rows)
         self.tried[index] = tokens
         here = state
-        learner.begin()
+        agent.begin()
         for action in indices:
             agent.begin_decision()
             agent.act(action)
@@ -894,8 +949,8 @@ class _Loop:
             here = agent.state
             if agent.episode_over:
                 break
-        discounted, discount = learner.end()
-        target = discounted if agent.terminated else discounted + discount * learner.value(agent.state)
+        discounted, discount = agent.end()
+        target = discounted if agent.terminated else discounted + discount * agent.value(agent.state)
         self.values.update(state, tokens, target, False)
 
     def _withdraw_broken(self, loaded: Any, reason: str) -> None:
@@ -947,7 +1002,8 @@ class _Loop:
         margin = values.margin = selection_margin(table, tolerance)
         loaded = self.runtime.adaptations
         current = {state: adaptation.actions for state, adaptation in loaded.items()}
-        names = {adaptation.name: adaptation.actions for adaptation in loaded.values()}
+        expansions = self.expansions
+        expansions.use({adaptation.name: adaptation.actions for adaptation in loaded.values()})
         evaluated = sorted(values.dirty, key=self._sort_key)
         values.dirty = set()
         entries = []
@@ -962,7 +1018,7 @@ class _Loop:
             options = [
                 Option(option, counts.get(option, 0), 0.0)
                 for option in ordered
-                if not (banned and (state, option) in banned) and _expand(option, index, names, (own,)) is not None
+                if not (banned and (state, option) in banned) and expansions.of(option, own) is not None
             ]
             if options:
                 entries.append(StateOptions(state, tuple(options)))
@@ -1019,7 +1075,7 @@ class _Loop:
         # the alternatives tried where an adaptation is in force (all of them after a change,
         # since an option's expansion depends on the adaptations it runs)
         if events:
-            names = {adaptation.name: adaptation.actions for adaptation in loaded.values()}
+            expansions.use({adaptation.name: adaptation.actions for adaptation in loaded.values()})
             self.alternatives = {}
         for state in (loaded if events else evaluated):
             adaptation = loaded.get(state)
@@ -1033,7 +1089,7 @@ class _Loop:
             for option in ordered:
                 if option == adaptation.actions or (banned and (state, option) in banned):
                     continue
-                indices = _expand(option, index, names, (adaptation.name,))
+                indices = expansions.of(option, adaptation.name)
                 if indices:
                     alternatives.append((option, indices))
             self.alternatives[state] = alternatives

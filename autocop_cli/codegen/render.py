@@ -47,13 +47,20 @@ def render(code_plan: Plan, *, with_index: bool = True) -> dict[str, str]:
     if with_index:
         index = env.get_template(f"{language.name}/index{language.extension}.j2")
         files[code_plan.index.file_name] = index.render(index=code_plan.index)
-    if language.name == "py":
-        for name, text in files.items():
-            try:
-                compile(text, name, "exec")
-            except SyntaxError as exc:  # the planner validated every name: this is a bug
-                raise AutocopError(f"internal error: generated {name} does not compile: {exc}") from exc
     return files
+
+
+def check_compiles(language: Language, files: dict[str, str]) -> None:
+    """Compile each generated Python file once before it is written. The planner validated every
+    name, so a failure is a bug. (The online loop skips this: the runtime compiles every module it
+    loads and keeps the previous version of one that fails.)"""
+    if language.name != "py":
+        return
+    for name, text in files.items():
+        try:
+            compile(text, name, "exec")
+        except SyntaxError as exc:
+            raise AutocopError(f"internal error: generated {name} does not compile: {exc}") from exc
 
 
 def default_output_dir(source: Source, lang: str) -> Path:
@@ -101,6 +108,7 @@ def generate(
     source = read_source(adaptations_file)
     provenance = fileio.provenance("generate", inputs=[adaptations_file], parameters={"lang": lang})
     files = render(plan(source, language, provenance))
+    check_compiles(language, files)
     target = Path(out_dir) if out_dir is not None else default_output_dir(source, lang)
     _check_replaceable(target, language)
     fileio.atomic_replace_dir(target, files)

@@ -77,13 +77,16 @@ class Agent:
         return f"<{type(self).__name__} state={list(self.state)}>"
 
 
-_CLASSES: dict[tuple[str, ...], type[Agent]] = {}
+_CLASSES: dict[tuple[tuple[str, ...], type[Agent]], type[Agent]] = {}
 
 
-def make_agent(env: Any) -> Agent:
-    """An :class:`Agent` for ``env`` whose class has one method per action of the environment."""
+def make_agent(env: Any, base: type[Agent] = Agent, *args: Any) -> Agent:
+    """An :class:`Agent` for ``env`` whose class has one method per action of the environment.
+
+    ``base`` is :class:`Agent` or a subclass (built as ``base(env, *args)``): the online loop's
+    agent also learns as it acts."""
     actions = tuple(env.actions)
-    cls = _CLASSES.get(actions)
+    cls = _CLASSES.get((actions, base))
     if cls is None:
         namespace: dict[str, Any] = {"actions": actions, "__slots__": ()}
         for index, action in enumerate(actions):
@@ -93,8 +96,8 @@ def make_agent(env: Any) -> Agent:
             name = _PYTHON.method_name(action)
             if _PYTHON.method_problem(action) is None and name not in namespace and not hasattr(Agent, name):
                 namespace[name] = _action_method(index, name)
-        cls = _CLASSES[actions] = type("Agent", (Agent,), namespace)
-    return cls(env)
+        cls = _CLASSES[actions, base] = type(base.__name__, (base,), namespace)
+    return cls(env, *args)
 
 
 def _action_method(index: int, name: str) -> Any:
