@@ -299,6 +299,8 @@ class _LearningAgent(Agent):
     maximum beside it (``[row, max(row)]``, what ``max`` returns, kept exact): V(s′) every tick
     and the greedy choice every decision read it instead of scanning the row."""
 
+    __slots__ = ("tick", "act")  # in slots like Agent's (see there)
+
     def __init__(
         self, env: Any, table: QTable, rows: dict[State, list], option_best: dict[State, float], alpha: float, gamma: float
     ) -> None:

@@ -27,6 +27,12 @@ class Agent:
     """
 
     actions: tuple[str, ...] = ()
+    # What every tick reads and writes, in slots; "__dict__" holds the variations the COP runtime
+    # installs on the instance (which makes the dictionary concrete: attributes in it are slower).
+    __slots__ = (
+        "env", "state", "info", "ticks", "decision_ticks", "decision_reward", "decision_event",
+        "episode_over", "terminated", "__dict__",
+    )  # fmt: skip
 
     def __init__(self, env: Any) -> None:
         self.env = env
