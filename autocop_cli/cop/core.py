@@ -115,7 +115,7 @@ class Context:
                 self._stamp = _clock
                 _globally_active[self] = None
                 if not self._open_extents:
-                    self._update_installations()
+                    self._count_live(1)
                 _version += 1
 
     def deactivate(self) -> None:
@@ -133,7 +133,7 @@ class Context:
             if not self._count:
                 del _globally_active[self]
                 if not self._open_extents:
-                    self._update_installations()
+                    self._count_live(-1)
                 _version += 1
 
     def __enter__(self) -> Context:
@@ -143,7 +143,7 @@ class Context:
             node = _Extent(self, _clock, _current_extent())
             self._open_extents += 1
             if self._open_extents == 1 and not self._count:
-                self._update_installations()
+                self._count_live(1)
             _version += 1
         _EXTENT.set(node)
         return self
@@ -160,7 +160,7 @@ class Context:
             node.open = False
             self._open_extents -= 1
             if not self._open_extents and not self._count:
-                self._update_installations()
+                self._count_live(-1)
             _version += 1
 
     def adapt(self, target: object, trait: Trait | type[Trait]) -> None:
@@ -187,6 +187,8 @@ class Context:
                     slot = _slots[(id(target), name)] = _Slot(target, name)
                 slot.entries[self] = function
                 self._adapted[slot] = None
+                if self._count or self._open_extents:
+                    slot.live += 1
                 slot.update_installation()
             _version += 1
 
@@ -207,13 +209,18 @@ class Context:
             for slot in found:
                 del slot.entries[self]
                 del self._adapted[slot]
+                if self._count or self._open_extents:
+                    slot.live -= 1
                 slot.update_installation()
                 if not slot.entries:
                     del _slots[(id(slot.target), slot.name)]
             _version += 1
 
-    def _update_installations(self) -> None:
+    def _count_live(self, change: int) -> None:
+        """This context became active somewhere (+1) or inactive everywhere (-1): each method it
+        adapts counts its live contexts, so activation costs the same however many adapt it."""
         for slot in self._adapted:
+            slot.live += change
             slot.update_installation()
 
 
@@ -250,7 +257,7 @@ class _Slot:
     """The variations of one method of one target, and the dispatcher that runs them."""
 
     __slots__ = (
-        "target", "name", "is_class", "label", "entries", "dispatcher", "installed_value",
+        "target", "name", "is_class", "label", "entries", "live", "dispatcher", "installed_value",
         "had_own", "original", "cache", "end",
     )  # fmt: skip
 
@@ -260,6 +267,7 @@ class _Slot:
         self.is_class = isinstance(target, type)
         self.label = f"{_describe(target)}.{name}"
         self.entries: dict[Context, FunctionType] = {}
+        self.live = 0  # entries whose context is active somewhere (globally or in a block)
         self.dispatcher = _make_dispatcher(self)
         self.installed_value: object = None  # what sits on the target while installed
         self.had_own = False
@@ -268,7 +276,7 @@ class _Slot:
         self.end = _BaseEnd(self.label)
 
     def update_installation(self) -> None:
-        live = any(ctx._count or ctx._open_extents for ctx in self.entries)
+        live = self.live > 0
         if live and self.installed_value is None:
             self._install()
         elif not live and self.installed_value is not None:
