@@ -479,23 +479,40 @@ def select_adaptations(
             candidates = _one_per_maneuver(state, candidates, same_maneuver, learned, qtable.actions)
         counts = atomic_samples.get(state) if atomic_samples is not None else None
         learned_atomic = [q for i, q in enumerate(atomic) if counts is None or counts[i] > 0]
-        best_option = max(q for _, q in candidates)
+        ranked = [(option.actions, option.count, q) for option, q in candidates]
         if select == "best-option":
             best_atomic = max(learned_atomic or atomic)
-            floor = best_option
+            picked = _most_seen(ranked, max(q for _, _, q in ranked))
         else:
             if not learned_atomic:
                 continue  # nothing to compare the options with
             best_atomic = max(learned_atomic)
-            if best_option < best_atomic - margin:
+            picked = choose_option(ranked, best_atomic, margin)
+            if picked is None:
                 continue
-            floor = max(best_atomic, best_option) - margin
-        option, q = min(
-            ((o, q) for o, q in candidates if q >= floor),
-            key=lambda oq: (-oq[0].count, len(oq[0].actions), -oq[1], oq[0].actions),
-        )
-        chosen.append(Adaptation(context_name(state), state, option.actions, q, best_atomic, option.count))
+        actions, count, q = picked
+        chosen.append(Adaptation(context_name(state), state, actions, q, best_atomic, count))
     return chosen
+
+
+Ranked = tuple[tuple[str, ...], int, float]  # an option of a state: (actions, count, q)
+
+
+def choose_option(candidates: Sequence[Ranked], best_atomic: float, margin: float) -> Ranked | None:
+    """The tolerance rule for one state (module docstring): None when the best of
+    ``candidates`` is below ``best_atomic − margin``; else, of those within the margin of the best
+    value (option or atomic), the most seen, then the shortest (the online loop asks per state)."""
+    best_option = max(q for _, _, q in candidates)
+    if best_option < best_atomic - margin:
+        return None
+    return _most_seen(candidates, max(best_atomic, best_option) - margin)
+
+
+def _most_seen(candidates: Sequence[Ranked], floor: float) -> Ranked:
+    return min(
+        (candidate for candidate in candidates if candidate[2] >= floor),
+        key=lambda c: (-c[1], len(c[0]), -c[2], c[0]),
+    )
 
 
 def replay_signature(env: Any) -> Callable[[State, tuple[str, ...]], Hashable] | None:

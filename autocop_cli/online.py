@@ -84,8 +84,8 @@ from autocop_cli.agent import QTable, agent_stream, save_qtable, state_sort_key
 from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_open, atomic_replace_dir, atomic_write_text, provenance
-from autocop_cli.learning import Adaptation, AdaptationsFile, select_adaptations, selection_margin, write_adaptations
-from autocop_cli.mining import Goal, IncrementalMiner, MineParams, Option, OptionSet, StateOptions, write_options
+from autocop_cli.learning import Adaptation, AdaptationsFile, choose_option, selection_margin, write_adaptations
+from autocop_cli.mining import Goal, IncrementalMiner, MineParams, write_options
 from autocop_cli.naming import context_name, is_context_name
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.sims import make
@@ -1008,30 +1008,29 @@ class _Loop:
         expansions.use({adaptation.name: adaptation.actions for adaptation in loaded.values()})
         evaluated = sorted(values.dirty, key=self._sort_key)
         values.dirty = set()
-        entries = []
         contending: dict[State, list[tuple[str, ...]]] = {}  # per state, its contenders in order
+        by_state: dict[State, list[tuple[tuple[str, ...], int, float]]] = {}  # those it can run
+        winners: dict[State, Adaptation] = {}
         for state in evaluated:
             values.rescan(state, current.get(state))
             own = self._name(state)
             if own is None:
                 continue
             counts = values.counts.get(state, {})
+            option_values = table.options.get(state, {})
             contending[state] = ordered = sorted(values.contenders.get(state, ()))
-            options = [
-                Option(option, counts.get(option, 0), 0.0)
+            candidates = by_state[state] = [
+                (option, counts.get(option, 0), option_values[option])
                 for option in ordered
                 if not (banned and (state, option) in banned) and expansions.of(option, own) is not None
             ]
-            if options:
-                entries.append(StateOptions(state, tuple(options)))
-        winners = {
-            a.state: a for a in select_adaptations(
-                table, OptionSet(tuple(entries), None, self.mine_params, {}), values.samples, tolerance=tolerance,
-                margin=margin,
-            )
-        }
+            atomic = table.atomic.get(state)
+            if candidates and atomic is not None:
+                best_atomic = max(atomic)
+                picked = choose_option(candidates, best_atomic, margin)  # learning's selection rule
+                if picked is not None:
+                    winners[state] = Adaptation(own, state, picked[0], picked[2], best_atomic, picked[1])
         why: dict[str, str] = {}
-        by_state = {entry.state: entry.options for entry in entries}
         chosen = {state: self.adaptations[state] for state in current if state in self.adaptations}
         for state in evaluated:
             winner, actions = winners.get(state), current.get(state)
@@ -1041,7 +1040,7 @@ class _Loop:
                     chosen[state] = winner
                 continue
             q = option_values[actions]
-            best = max((option_values[o.actions] for o in by_state.get(state, ())), default=-math.inf)
+            best = max((q for _, _, q in by_state.get(state, ())), default=-math.inf)
             best = max(best, *table.atomic[state])
             if q >= best - 2 * margin:  # an adaptation in force stays within twice the margin
                 count = values.counts.get(state, {}).get(actions, 0)
