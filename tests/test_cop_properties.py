@@ -1,7 +1,8 @@
 """Property tests: random activation programs checked, call by call, against a simple model.
 
 A program is a random tree of steps over a few contexts: global activate / deactivate, `with`
-blocks (nested), calls, and calls where one variation raises. Each context adapts `drive`
+blocks (nested), calls, calls where one variation raises, and hot reloads (a context's trait
+unadapted and adapted again while any activations are in force). Each context adapts `drive`
 (which has a base) and `extra` (which it adds), either on the instance or on its class. The
 model keeps, per context, its global count and stamp and the open `with` blocks, and predicts
 each call's chain: instance variations, then class ones, each youngest first, then the base.
@@ -35,6 +36,7 @@ step = st.deferred(
         st.tuples(st.just("deactivate"), st.integers(0, N_CONTEXTS - 1)),
         st.tuples(st.just("call")),
         st.tuples(st.just("fail"), st.integers(0, N_CONTEXTS - 1)),
+        st.tuples(st.just("reload"), st.integers(0, N_CONTEXTS - 1)),
         st.tuples(st.just("with"), st.integers(0, N_CONTEXTS - 1), st.lists(step, max_size=5)),
     )
 )
@@ -76,6 +78,9 @@ class Model:
         ]
 
 
+traits: list = []  # per context of the current world: (target, trait), for the reload step
+
+
 def make_world(level_of: list[str], priorities: list[int] | None):
     class Agent:
         def drive(self, speed):
@@ -83,6 +88,7 @@ def make_world(level_of: list[str], priorities: list[int] | None):
 
     agent = Agent()
     agent.failing = None
+    traits.clear()
     contexts = [
         Context(f"C{i}", priority=priorities[i] if priorities else 0) for i in range(N_CONTEXTS)
     ]
@@ -101,7 +107,9 @@ def make_world(level_of: list[str], priorities: list[int] | None):
             return [name] + rest
 
         target = agent if level_of[i] == "instance" else Agent
-        ctx.adapt(target, Trait({"drive": drive, "extra": extra}))
+        trait = Trait({"drive": drive, "extra": extra})
+        ctx.adapt(target, trait)
+        traits.append((target, trait))
     return Agent, agent, contexts
 
 
@@ -149,6 +157,12 @@ def run(program, model: Model, agent, contexts, level_of) -> None:
             else:
                 assert agent.drive(1)[-2:] == ["base", 1]
             agent.failing = None
+        elif kind == "reload":
+            (i,) = args
+            target, trait = traits[i]
+            contexts[i].unadapt(target, trait)
+            assert agent.drive(7) == [contexts[j].name for j in model.chain(level_of) if j != i] + ["base", 7]
+            contexts[i].adapt(target, trait)
         elif kind == "with":
             i, body = args
             model.clock += 1
