@@ -39,11 +39,15 @@ def per_call_ns(agent: Agent, calls: int, repeats: int) -> float:
     return best / (calls // 10 * 10)
 
 
-def _activate_call_deactivate(calls: int, repeats: int) -> float:
-    """The control loop's pattern (SPEC §8): activate, call the option, deactivate."""
+def _activate_call_deactivate(calls: int, repeats: int, others: int = 0) -> float:
+    """The control loop's pattern (SPEC §8): activate, call the option, deactivate; ``others``
+    more contexts adapt ``option`` too (one per state, as generated adaptations do) and stay
+    inactive."""
     agent = Agent()
     ctx = Context("Context_60_0_1")
     ctx.adapt(agent, Trait({"option": lambda self: self.drive(1)}))
+    for i in range(others):
+        Context(f"Context_{i}").adapt(agent, Trait({"option": lambda self: self.drive(2)}))
     best = None
     for _ in range(repeats):
         start = time.perf_counter_ns()
@@ -100,6 +104,9 @@ def main() -> None:
 
     figures.append(
         ("activate + option() + deactivate", _activate_call_deactivate(calls // 10, repeats))
+    )
+    figures.append(
+        ("the same, 100 contexts adapt option()", _activate_call_deactivate(calls // 10, repeats, 100))
     )
     width = max(len(label) for label, _ in figures)
     base = figures[0][1]
