@@ -282,7 +282,7 @@ class _TickState:
     __slots__ = ("current", "recording", "discounted", "discount")
 
     def __init__(self) -> None:
-        self.current: list = [[], 0.0]  # [row, max] of the state the simulator is in
+        self.current: list = [[], 0.0, -math.inf]  # the agent's entry of the state the simulator is in
         self.recording = False
         self.discounted = 0.0  # Σ γⁱ rᵢ over the ticks since begin()
         self.discount = 1.0  # γᵏ after its k ticks
@@ -296,18 +296,16 @@ class _LearningAgent(Agent):
 
     Its ``act`` is ``Agent.act`` with the update in the same call, a closure over what it uses:
     it runs every tick. The agent is the only writer of atomic values, so it keeps each row's
-    maximum beside it (``[row, max(row)]``, what ``max`` returns, kept exact): V(s′) every tick
-    and the greedy choice every decision read it instead of scanning the row."""
+    maximum beside it, with the best contending option's value (``[row, max(row), best option
+    or -inf]``, the maximum being what ``max`` returns, kept exact; ``_OptionValues`` writes the
+    third): V(s′) every tick and the greedy choice every decision read it with one look-up."""
 
     __slots__ = ("tick", "act")  # in slots like Agent's (see there)
 
-    def __init__(
-        self, env: Any, table: QTable, rows: dict[State, list], option_best: dict[State, float], alpha: float, gamma: float
-    ) -> None:
+    def __init__(self, env: Any, table: QTable, rows: dict[State, list], alpha: float, gamma: float) -> None:
         super().__init__(env)
         self._row = table.row
-        self._rows = rows  # state -> [its atomic values (the table's list), their max], filled here
-        self._option_best = option_best
+        self._rows = rows  # state -> [its atomic values (the table's list), their max, best option]
         self.tick = _TickState()
         self.act = self._learning_act(env.step, alpha, gamma)  # type: ignore[method-assign]
 
@@ -325,24 +323,26 @@ class _LearningAgent(Agent):
 
     def reset(self, seed: int | None = None, state: State | None = None) -> State:
         start = super().reset(seed, state)
-        self.tick.current = self._rows.get(start) or self._add(start)
+        self.tick.current = self.entry(start)
         return start
 
-    def _add(self, state: State) -> list:
-        row = self._row(state)
-        entry = self._rows[state] = [row, max(row)]
+    def entry(self, state: State) -> list:
+        """``[atomic values, their max, best contending option]`` of ``state``, made on first use."""
+        entry = self._rows.get(state)
+        if entry is None:
+            row = self._row(state)
+            entry = self._rows[state] = [row, max(row), -math.inf]
         return entry
 
     def value(self, state: State) -> float:
         """V(s): the best atomic value, or the best contending option's when higher."""
         entry = self._rows.get(state)
-        best = entry[1] if entry is not None else 0.0
-        option = self._option_best.get(state)
-        return option if option is not None and option > best else best
+        if entry is None:
+            return 0.0
+        return entry[2] if entry[2] > entry[1] else entry[1]
 
     def _learning_act(self, step: Callable, alpha: float, gamma: float) -> Callable[[int], None]:
-        agent, tick, add = self, self.tick, self._add
-        entry_of, option_of = self._rows.get, self._option_best.get
+        agent, tick, add, entry_of = self, self.tick, self.entry, self._rows.get
 
         def act(index: int) -> None:
             if agent.episode_over:
@@ -355,12 +355,9 @@ class _LearningAgent(Agent):
             if terminated:
                 target = reward
             else:
-                best = following[1]
-                option = option_of(next_state)
-                if option is not None and option > best:
-                    best = option
-                target = reward + gamma * best
-            values, top = current
+                best, option = following[1], following[2]
+                target = reward + gamma * (option if option > best else best)
+            values, top = current[0], current[1]
             old = values[index]
             new = values[index] = old + alpha * (target - old)
             if new > top:
@@ -394,19 +391,19 @@ class _OptionValues:
     contenders: the options whose value was, when last updated, within the selection margin of the
     state's best atomic action (the only ones selection can pick, and the alternatives tried)."""
 
-    def __init__(self, table: QTable, rows: Mapping[State, list], alpha: float) -> None:
+    def __init__(self, table: QTable, entry: Callable[[State], list], alpha: float) -> None:
         self.table = table
-        self._rows = rows  # the agent's [atomic values, their max] per state
+        self._entry = entry  # the agent's [atomic values, their max, best contender] of a state
         self.alpha = alpha
         self.samples: dict[State, dict[tuple[str, ...], int]] = {}
         self.counts: dict[State, dict[tuple[str, ...], int]] = {}
         self.contenders: dict[State, set[tuple[str, ...]]] = {}
-        self.best: dict[State, float] = {}  # max Q over the contenders: part of V(s)
         self.margin = 0.0
         self.dirty: set[State] = set()  # states whose option values changed since the last selection
         self.banned: set[tuple[State, tuple[str, ...]]] = set()
-        # per state: its option values, samples, counts and contenders (one look-up per sample)
-        self._tables: dict[State, tuple[dict, dict, dict, set]] = {}
+        # per state: its option values, samples, counts, contenders and the agent's entry (one
+        # look-up per sample)
+        self._tables: dict[State, tuple[dict, dict, dict, set, list]] = {}
 
     def update(self, state: State, option: tuple[str, ...], target: float, occurrence: bool) -> None:
         tables = self._tables.get(state)
@@ -417,21 +414,20 @@ class _OptionValues:
                 self.counts[state] = {}
                 self.contenders[state] = set()
             tables = self._tables[state] = (
-                self.table.options[state], self.samples[state], self.counts[state], self.contenders[state]
+                self.table.options[state], self.samples[state], self.counts[state], self.contenders[state],
+                self._entry(state),  # the state of a sample was visited: its entry exists
             )
-        values, samples, counts, contenders = tables
+        values, samples, counts, contenders, entry = tables
         self.dirty.add(state)
         old = values.get(option)
         q = values[option] = target if old is None else old + self.alpha * (target - old)
         samples[option] = samples.get(option, 0) + 1
         if occurrence:
             counts[option] = counts.get(option, 0) + 1
-        atomic = self._rows.get(state)
-        floor = (atomic[1] if atomic is not None else 0.0) - self.margin
-        if q >= floor and not (self.banned and (state, option) in self.banned):
+        if q >= entry[1] - self.margin and not (self.banned and (state, option) in self.banned):
             contenders.add(option)
-            if q > self.best.get(state, -math.inf):
-                self.best[state] = q
+            if q > entry[2]:
+                entry[2] = q
         else:
             contenders.discard(option)
 
@@ -443,11 +439,7 @@ class _OptionValues:
         floor = (max(atomic) if atomic is not None else 0.0) - self.margin
         contenders = self.contenders.get(state, set())
         contenders.intersection_update({o for o in contenders if values[o] >= floor or o == keep})
-        best = max((values[o] for o in contenders), default=None)
-        if best is None:
-            self.best.pop(state, None)
-        else:
-            self.best[state] = best
+        self._entry(state)[2] = max((values[o] for o in contenders), default=-math.inf)
 
     def forget_all_but(self, kept: Mapping[State, tuple[str, ...]]) -> None:
         """A new goal: drop every option value except those of the adaptations in force."""
@@ -458,13 +450,13 @@ class _OptionValues:
             if option is None or option not in values:
                 del self.table.options[state], self.samples[state], self.counts[state]
                 self.contenders.pop(state, None)
-                self.best.pop(state, None)
+                self._entry(state)[2] = -math.inf
                 continue
             self.table.options[state] = {option: values[option]}
             self.samples[state] = {option: samples.get(option, 1)}
             self.counts[state] = {option: counts.get(option, 0)}
             self.contenders[state] = {option}
-            self.best[state] = values[option]
+            self._entry(state)[2] = values[option]
 
 
 def _expand(
@@ -767,9 +759,8 @@ class _Loop:
         self.actions = list(env.actions)
         self.index = {name: i for i, name in enumerate(self.actions)}
         self.table = QTable(self.actions)
-        rows: dict[State, list] = {}
-        self.values = _OptionValues(self.table, rows, params.alpha)
-        self.agent = make_agent(env, _LearningAgent, self.table, rows, self.values.best, params.alpha, params.gamma)
+        self.agent = make_agent(env, _LearningAgent, self.table, {}, params.alpha, params.gamma)
+        self.values = _OptionValues(self.table, self.agent.entry, params.alpha)
         self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance)
         self.pending_events: list[AdaptationEvent] = []
         self.runtime = AdaptationRuntime(self.modules.folder, self.agent, on_problem=self._problem)
@@ -868,7 +859,7 @@ class _Loop:
                         if random() < epsilon:
                             action = int(random() * n_actions)
                         else:
-                            row, best = tick.current  # the atomic values of `state`, their max
+                            row, best, _ = tick.current  # the atomic values of `state`, their max
                             if row.count(best) == 1:
                                 action = row.index(best)
                             else:
