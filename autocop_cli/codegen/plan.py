@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import re
 import textwrap
-from collections.abc import Mapping
+from collections.abc import Collection, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -59,8 +59,12 @@ class Plan:
     index: IndexView
 
 
-def plan(source: Source, language: Language, provenance: Mapping[str, Any]) -> Plan:
-    """Check the adaptations of ``source`` for ``language``; decide the text of every file."""
+def plan(
+    source: Source, language: Language, provenance: Mapping[str, Any], *, only: Collection[str] | None = None
+) -> Plan:
+    """Check the adaptations of ``source`` for ``language``; decide the text of every file, or,
+    with ``only``, of the modules of those contexts (and the index): every adaptation is still
+    checked, and the others are there for the options that run them (the online loop)."""
     entries = sorted(
         enumerate(source.document.adaptations), key=lambda item: state_sort_key(item[1].state)
     )
@@ -80,9 +84,10 @@ def plan(source: Source, language: Language, provenance: Mapping[str, Any]) -> P
     modules = tuple(
         _module(language, adaptation, expanded[adaptation.context], header)
         for _, adaptation in entries
+        if only is None or adaptation.context in only
     )
-    _check_distinct_files(source, by_context, modules)
-    names = [module.module_name for module in modules]
+    names = [module_name(adaptation.context) for _, adaptation in entries]
+    _check_distinct_files(source, language, by_context, names)
     index = IndexView(
         file_name=language.index_file,
         header=header,
@@ -166,15 +171,16 @@ def _check_distinct_methods(
 
 def _check_distinct_files(
     source: Source,
+    language: Language,
     by_context: Mapping[str, tuple[int, Adaptation]],
-    modules: tuple[ModuleView, ...],
+    names: list[str],
 ) -> None:
     # File names are compared case-insensitively: they must not collide on macOS or Windows.
     seen: dict[str, str] = {}
-    for module in modules:
-        other = seen.setdefault(module.file_name.lower(), module.context)
-        if other != module.context:
-            i, adaptation = by_context[module.context]
+    for context, name in zip(by_context, names):
+        other = seen.setdefault((name + language.extension).lower(), context)
+        if other != context:
+            i, adaptation = by_context[context]
             raise source.error(
                 f"states whose file names differ in more than case ('{other}')",
                 ("adaptations", i, "state"),
@@ -214,11 +220,16 @@ def _hex(digest: str) -> str:
     return digest
 
 
+def module_name(context: str) -> str:
+    """``Context_60_0_1`` -> ``context_60_0_1``, the module (and file) of a context."""
+    return context.lower()
+
+
 def _module(
     language: Language, adaptation: Adaptation, methods: tuple[str, ...], header: tuple[str, ...]
 ) -> ModuleView:
     context = adaptation.context
-    module_name = context.lower()
+    name = module_name(context)
     state = tuple(language.literal(v) for v in adaptation.state)
     state_text = language.sequence("", state)
     steps = ", ".join(language.method_name(action) for action in methods)
@@ -233,8 +244,8 @@ def _module(
         ),
     ]
     return ModuleView(
-        file_name=module_name + language.extension,
-        module_name=module_name,
+        file_name=name + language.extension,
+        module_name=name,
         context=context,
         variation=naming.variation_name(context),
         context_literal=language.literal(context),
