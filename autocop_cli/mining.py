@@ -97,25 +97,26 @@ def state_sort_key(state: Sequence[Any]) -> tuple:
 
 _NESTED_CACHE_LIMIT = 100_000
 
-# on_option(start_state, sequence, discounted_return, end_row): end_row completes the occurrence
-OccurrenceCallback = Callable[[State, tuple[str, ...], float, TraceRow], None]
+# on_occurrences([(start_state, sequence), ...], end_row): the occurrences that end_row completes,
+# shortest first
+OccurrencesCallback = Callable[[list[tuple[State, tuple[str, ...]]], TraceRow], None]
 
 
 class IncrementalMiner:
     """Candidate options from rows fed batch by batch; ``snapshot()`` at any time.
 
-    ``goal`` may be replaced between two ``feed`` calls (a changing environment). ``on_option``,
-    when given, is called for every occurrence the miner counts, while ``feed`` reads the row
-    that completes it (the online loop learns option values from them).
+    ``goal`` may be replaced between two ``feed`` calls (a changing environment).
+    ``on_occurrences``, when given, hears of the occurrences the miner counts, once per row that
+    completes some, while ``feed`` reads it (the online loop learns option values from them).
     """
 
     def __init__(
         self, goal: Goal, params: MineParams = MineParams(), *,
         sim: dict | None = None, provenance: dict | None = None,
-        on_option: OccurrenceCallback | None = None,
+        on_occurrences: OccurrencesCallback | None = None,
     ) -> None:
         self.goal = goal
-        self.on_option = on_option
+        self.on_occurrences = on_occurrences
         self.params = params
         self.sim = sim
         self.provenance = dict(provenance or {})
@@ -173,7 +174,7 @@ class IncrementalMiner:
         """Count the sequences from each start in the window to its end (the last row). The
         window is read in place (``feed`` clears it afterwards)."""
         gamma, min_len = self.params.gamma, self.params.min_len
-        on_option = self.on_option
+        found: list[tuple[State, tuple[str, ...]]] | None = [] if self.on_occurrences is not None else None
         nested = self._nested.get(actions)
         if nested is None:
             if len(self._nested) >= _NESTED_CACHE_LIMIT:
@@ -199,8 +200,10 @@ class IncrementalMiner:
             else:
                 entry[0] += 1
                 entry[1] += discounted
-            if on_option is not None:
-                on_option(start, sequence, discounted, end)
+            if found is not None:
+                found.append((start, sequence))
+        if found:
+            self.on_occurrences(found, end)
 
     def _context_of(self, state: State) -> str | None:
         if state not in self._context_names:

@@ -776,7 +776,6 @@ class _Loop:
         self.window: list[LoggedRow] = []
         self.first_row = 0  # global index of window[0]
         self.unchecked_batches = 0  # batches since the runtime last checked the module folder
-        self._previous: tuple[int, int, float, float] = (-1, 0, 0.0, 1.0)  # the last occurrence's return
         self.tried: dict[int, tuple[str, ...]] = {}  # first row of a tried option -> the option
         self.rows_logged = 0
         self.records: list[BatchRecord] = []
@@ -796,33 +795,32 @@ class _Loop:
     def _new_miner(self) -> IncrementalMiner:
         return IncrementalMiner(
             self._goal(), self.mine_params, sim=self.described, provenance=self.origin,
-            on_option=self._occurrence,
+            on_occurrences=self._occurrences,
         )
 
-    def _occurrence(self, start: State, option: tuple[str, ...], _: float, end_row: LoggedRow) -> None:
-        """An occurrence the miner counted, ending at the row it is reading: an SMDP sample.
-
-        The miner reports the occurrences of one end from the shortest to the longest, so the
-        return of each is the previous one's, one row further back."""
-        cursor, end, terminated = end_row.index, end_row.next_state, end_row.done
-        last = cursor - self.first_row
-        first = last - len(option) + 1
-        row = self.window[first]
-        previous = self._previous
-        if previous[0] == cursor and previous[1] == len(option) - 1:
-            total = row.discounted + row.discount * previous[2]
-            discount = row.discount * previous[3]
-        else:
-            total, discount = 0.0, 1.0
-            for row in self.window[first:last + 1]:
-                total += discount * row.discounted
-                discount *= row.discount
-        self._previous = (cursor, len(option), total, discount)
-        if self.tried and self.tried.get(first + self.first_row) == option:
-            return  # a tried option: its run was learned from when it ran
-        if not terminated:
-            total += discount * self.agent.value(end)
-        self.values.update(start, option, total, True)
+    def _occurrences(self, found: list[tuple[State, tuple[str, ...]]], end_row: LoggedRow) -> None:
+        """The occurrences the miner counted, ending at the row it is reading (shortest first):
+        SMDP samples. The return of each is the previous one's, one row further back."""
+        last = end_row.index - self.first_row
+        end, terminated = end_row.next_state, end_row.done
+        window, tried, offset = self.window, self.tried, self.first_row
+        update, value = self.values.update, self.agent.value
+        length, total, discount = 0, 0.0, 1.0  # the previous occurrence's
+        for start, option in found:
+            first = last - len(option) + 1
+            if length and len(option) == length + 1:
+                row = window[first]
+                total = row.discounted + row.discount * total
+                discount = row.discount * discount
+            else:
+                total, discount = 0.0, 1.0
+                for row in window[first:last + 1]:
+                    total += discount * row.discounted
+                    discount *= row.discount
+            length = len(option)
+            if tried and tried.get(first + offset) == option:
+                continue  # a tried option: its run was learned from when it ran
+            update(start, option, total if terminated else total + discount * value(end), True)
 
     # ---- deciding ----------------------------------------------------------------------------
 
