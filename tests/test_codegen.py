@@ -65,6 +65,33 @@ def snapshot(folder: Path) -> dict[str, bytes]:
 # ---- Python output --------------------------------------------------------------------------
 
 
+def test_plan_only_some_modules_checks_everything_and_writes_those_and_the_whole_index():
+    from autocop_cli.codegen import LANGUAGES, plan, render
+    from autocop_cli.codegen.source import read_source
+
+    source = read_source(DRIVING)
+    full = plan(source, LANGUAGES["py"], {"command": "test"})
+    some = plan(source, LANGUAGES["py"], {"command": "test"}, only={"Context_40_0_1"})
+    assert [m.context for m in some.modules] == ["Context_40_0_1"]
+    assert some.modules[0] == next(m for m in full.modules if m.context == "Context_40_0_1")
+    assert render(some) == {
+        name: text for name, text in render(full).items() if name in ("context_40_0_1.py", "__init__.py")
+    }
+
+
+def test_plan_only_some_modules_still_rejects_a_bad_adaptation_elsewhere(tmp_path):
+    from autocop_cli.codegen import LANGUAGES, plan
+    from autocop_cli.codegen.source import read_source
+
+    def edit(document):
+        document["adaptations"][2]["actions"] = ["fly"]
+
+    source = read_source(write_variant(tmp_path, DRIVING, edit))
+    assert source.document.adaptations[2].context == "Context_60_0_1"
+    with pytest.raises(InputError, match="fly"):
+        plan(source, LANGUAGES["py"], {"command": "test"}, only={"Context_40_0_1"})
+
+
 def test_python_modules_expose_context_trait_state_actions_and_install(tmp_path):
     result = generate(DRIVING, "py", tmp_path / "py")
     assert result.files == ("context_40_0_1.py", "context_50_0_1.py", "context_60_0_1.py", "__init__.py")

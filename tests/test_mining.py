@@ -46,6 +46,20 @@ OVERTAKE = rows_of(
 )
 
 
+def test_on_occurrences_hears_each_counted_occurrence_once_shortest_first_with_its_end_row():
+    heard = []
+    miner = IncrementalMiner(GOAL, on_occurrences=lambda found, end: heard.append((list(found), end)))
+    miner.feed(OVERTAKE[:2])
+    assert heard == []  # nothing has reached the goal yet
+    miner.feed(OVERTAKE[2:])
+    assert heard == [(
+        [((60, 0, 1), ("steer_left", "steer_right")), ((60, 0, 2), ("straight", "steer_left", "steer_right"))],
+        OVERTAKE[3],
+    )]
+    counted = {(s.state, o.actions): o.count for s in miner.snapshot().states for o in s.options}
+    assert counted == {occurrence: 1 for occurrence in heard[0][0]}
+
+
 def test_every_non_goal_row_starts_a_candidate_that_ends_at_the_goal():
     result = mine([OVERTAKE], GOAL)
     assert options_by_state(result) == {
