@@ -387,41 +387,37 @@ class _LearningAgent(Agent):
 
 
 class _OptionValues:
-    """Q(s, o) for the mined options, their sample and occurrence counts, and per state the
-    contenders: the options whose value was, when last updated, within the selection margin of the
+    """Q(s, o) for the mined options, their occurrence counts, and per state the contenders: the options whose value was, when last updated, within the selection margin of the
     state's best atomic action (the only ones selection can pick, and the alternatives tried)."""
 
     def __init__(self, table: QTable, entry: Callable[[State], list], alpha: float) -> None:
         self.table = table
         self._entry = entry  # the agent's [atomic values, their max, best contender] of a state
         self.alpha = alpha
-        self.samples: dict[State, dict[tuple[str, ...], int]] = {}
         self.counts: dict[State, dict[tuple[str, ...], int]] = {}
         self.contenders: dict[State, set[tuple[str, ...]]] = {}
         self.margin = 0.0
         self.dirty: set[State] = set()  # states whose option values changed since the last selection
         self.banned: set[tuple[State, tuple[str, ...]]] = set()
-        # per state: its option values, samples, counts, contenders and the agent's entry (one
-        # look-up per sample)
-        self._tables: dict[State, tuple[dict, dict, dict, set, list]] = {}
+        # per state: its option values, counts, contenders and the agent's entry (one look-up
+        # per sample)
+        self._tables: dict[State, tuple[dict, dict, set, list]] = {}
 
     def update(self, state: State, option: tuple[str, ...], target: float, occurrence: bool) -> None:
         tables = self._tables.get(state)
         if tables is None:
             if state not in self.table.options:
                 self.table.options[state] = {}
-                self.samples[state] = {}
                 self.counts[state] = {}
                 self.contenders[state] = set()
             tables = self._tables[state] = (
-                self.table.options[state], self.samples[state], self.counts[state], self.contenders[state],
+                self.table.options[state], self.counts[state], self.contenders[state],
                 self._entry(state),  # the state of a sample was visited: its entry exists
             )
-        values, samples, counts, contenders, entry = tables
+        values, counts, contenders, entry = tables
         self.dirty.add(state)
         old = values.get(option)
         q = values[option] = target if old is None else old + self.alpha * (target - old)
-        samples[option] = samples.get(option, 0) + 1
         if occurrence:
             counts[option] = counts.get(option, 0) + 1
         if q >= entry[1] - self.margin and not (self.banned and (state, option) in self.banned):
@@ -446,14 +442,13 @@ class _OptionValues:
         self._tables.clear()
         for state in list(self.table.options):
             option = kept.get(state)
-            values, samples, counts = self.table.options[state], self.samples[state], self.counts[state]
+            values, counts = self.table.options[state], self.counts[state]
             if option is None or option not in values:
-                del self.table.options[state], self.samples[state], self.counts[state]
+                del self.table.options[state], self.counts[state]
                 self.contenders.pop(state, None)
                 self._entry(state)[2] = -math.inf
                 continue
             self.table.options[state] = {option: values[option]}
-            self.samples[state] = {option: samples.get(option, 1)}
             self.counts[state] = {option: counts.get(option, 0)}
             self.contenders[state] = {option}
             self._entry(state)[2] = values[option]
