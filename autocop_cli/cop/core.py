@@ -5,8 +5,9 @@ How a call is dispatched, and why it is cheap:
 * Each adapted (target, method) pair has a `_Slot` holding the variations that contexts associate
   with it. The slot installs its dispatcher on the target (class attribute or instance
   `__dict__` entry) only while at least one of those contexts is active somewhere (globally or in
-  some thread's or task's `with` block), and puts the original attribute back otherwise. With
-  nothing active, a call is the plain call.
+  some thread's or task's `with` block), and puts the original attribute back otherwise; it
+  counts those live contexts, so an activation costs the same however many contexts adapt the
+  method. With nothing active, a call is the plain call.
 * The dispatcher caches the resolved chain (the ordered variation functions, then the base) keyed
   by a global version, bumped on every activation or adaptation change, and by the current
   `with` extent. A hit costs a tuple unpack and two comparisons.
