@@ -138,6 +138,7 @@ class IncrementalMiner:
         goal_event = self.goal.event
         states, actions, rewards = self._states, self._actions, self._rewards
         episode, expected = self._episode, self._expected
+        min_len = self.params.min_len
         count = 0
         for row in batch:
             count += 1
@@ -161,7 +162,8 @@ class IncrementalMiner:
                 next_state in goals or row.event is not None or row.done
                 or (goal_event is not None and goal_event(state, row.action, next_state) is not None)
             ):
-                self._record(states, tuple(actions), rewards, row)
+                if len(states) >= min_len:  # a shorter window holds no option
+                    self._record(states, tuple(actions), rewards, row)
                 states.clear()
                 actions.clear()
                 rewards.clear()
