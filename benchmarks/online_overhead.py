@@ -8,7 +8,8 @@ qtable.json), so both execute adaptations. Target: online time per tick <= 2x ru
 
     python benchmarks/online_overhead.py [--sim driving] [--steps N] [--repeats R]
 
-Each figure is the best of R runs (the machine is shared; the best run is the least disturbed).
+Each figure is the best of R runs (the machine is shared; the best run is the least disturbed),
+the three kinds of run interleaved.
 """
 
 from __future__ import annotations
@@ -23,15 +24,14 @@ from autocop_cli.online import OnlineParams, online
 from autocop_cli.runtime.control import run
 
 
-def best_of(repeats: int, job):  # -> (seconds, result)
-    best = None
-    for _ in range(repeats):
-        start = time.perf_counter()
-        result = job()
-        seconds = time.perf_counter() - start
-        if best is None or seconds < best[0]:
-            best = (seconds, result)
-    return best
+def timed(job):  # -> (seconds, result)
+    start = time.perf_counter()
+    result = job()
+    return time.perf_counter() - start, result
+
+
+def best(a, b):
+    return b if a is None or b[0] < a[0] else a
 
 
 def main() -> None:
@@ -50,14 +50,21 @@ def main() -> None:
             shutil.rmtree(out, ignore_errors=True)
             return online(args.sim, args.steps, out=out, params=OnlineParams(batch_size=args.batch_size))
 
-        online_seconds, result = best_of(args.repeats, online_job)
-        # the run: the decisions that make (about) the same number of ticks with these adaptations
-        probe = run(args.sim, out, decisions=10_000, seed=0, check_every=0)
-        decisions = max(1, round(10_000 * result.ticks / probe.ticks))
-        run_seconds, ran = best_of(args.repeats, lambda: run(args.sim, out, decisions=decisions, seed=0))
-        atomic_seconds, atomic = best_of(
-            args.repeats, lambda: run(args.sim, None, decisions=result.ticks, seed=0, qtable=out / "qtable.json")
-        )
+        # Interleaved (online, run, atomic run, then again): a drift in the machine's speed
+        # touches all three alike. The online run's output is the same every time.
+        online_best = run_best = atomic_best = None
+        decisions = 0
+        for _ in range(args.repeats):
+            online_best = best(online_best, timed(online_job))
+            result = online_best[1]
+            if not decisions:  # the decisions that make (about) the same number of ticks
+                probe = run(args.sim, out, decisions=10_000, seed=0, check_every=0)
+                decisions = max(1, round(10_000 * result.ticks / probe.ticks))
+            run_best = best(run_best, timed(lambda: run(args.sim, out, decisions=decisions, seed=0)))
+            atomic_best = best(atomic_best, timed(
+                lambda: run(args.sim, None, decisions=result.ticks, seed=0, qtable=out / "qtable.json")
+            ))
+        (online_seconds, result), (run_seconds, ran), (atomic_seconds, atomic) = online_best, run_best, atomic_best
     finally:
         shutil.rmtree(folder, ignore_errors=True)
 
