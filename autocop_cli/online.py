@@ -32,15 +32,15 @@ tried option is logged tick by tick, as the atomic actions it is made of. The tr
    exact per-tick discounted return of those rows, so options learn from every stretch of ticks
    that spells them (an option's first sample sets its value). Occurrences may contain context
    names (options within options); running such an option expands them.
-2. Selection (``learning.select_adaptations``, tolerance 0.05) over each state's contending
-   options: a state gets an adaptation when its best option is as good as its best atomic action
+2. Selection (learning's rule, ``learning.choose_option``, tolerance 0.05) over the contending
+   options of each state whose values changed: a state gets an adaptation when its best option is as good as its best atomic action
    within the margin. An adaptation in force stays while it is within twice the margin of the
    best value, atomic or option (a band against churn between near-equal values that noise
    reorders); below that it is replaced by the winner, or
    withdrawn when no option is worth it. An adaptation whose option contains a withdrawn one is
    withdrawn with it; one that contains a replaced one is regenerated (its code inlines it).
-3. Changed modules are regenerated in ``OUT/py/`` (``codegen.plan``/``render``; each file
-   written atomically, the index last), and the runtime's ``refresh()`` hot-loads them; from the
+3. Changed modules are regenerated in ``OUT/py/`` (``codegen.plan``/``render`` of those modules;
+   each file written atomically, the index when the loop ends), and the runtime's ``refresh()`` hot-loads them; from the
    next decision on they are in force. ``OUT/adaptations.yaml`` (with the final values),
    ``options.yaml`` and ``qtable.json`` are written when the loop ends.
 
@@ -387,8 +387,9 @@ class _LearningAgent(Agent):
 
 
 class _OptionValues:
-    """Q(s, o) for the mined options, their occurrence counts, and per state the contenders: the options whose value was, when last updated, within the selection margin of the
-    state's best atomic action (the only ones selection can pick, and the alternatives tried)."""
+    """Q(s, o) for the mined options, their occurrence counts, and per state the contenders: the
+    options whose value was, when last updated, within the selection margin of the state's best
+    atomic action (the only ones selection can pick, and the alternatives tried)."""
 
     def __init__(self, table: QTable, entry: Callable[[State], list], alpha: float) -> None:
         self.table = table
@@ -1023,7 +1024,7 @@ class _Loop:
                     chosen[state] = winner
                 continue
             q = option_values[actions]
-            best = max((q for _, _, q in by_state.get(state, ())), default=-math.inf)
+            best = max((value for _, _, value in by_state.get(state, ())), default=-math.inf)
             best = max(best, *table.atomic[state])
             if q >= best - 2 * margin:  # an adaptation in force stays within twice the margin
                 count = values.counts.get(state, {}).get(actions, 0)
