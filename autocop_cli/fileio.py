@@ -11,7 +11,9 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
+import re
 import shutil
 import tempfile
 from collections.abc import Iterable, Mapping
@@ -140,6 +142,36 @@ def dump_yaml(document: Mapping[str, Any]) -> str:
     return yaml.dump(
         dict(document), Dumper=_Dumper, sort_keys=False, allow_unicode=True, width=100
     )
+
+
+_PLAIN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+_YAML_WORDS = {"true", "false", "yes", "no", "on", "off", "null", "y", "n"}
+
+
+def yaml_flow(values: Iterable[Any]) -> str:
+    """A flow list of scalars, as ``dump_yaml`` writes a short one: ``[steer_left, steer_right]``,
+    ``[2, 3, false]``. For the long lists of a file emitted directly (PyYAML's emitter is slow);
+    never wrapped."""
+    return "[" + ", ".join(map(yaml_scalar, values)) + "]"
+
+
+def yaml_scalar(value: Any) -> str:
+    """A YAML scalar that reads back as ``value`` (a bool, int, float or string)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        if value != value:
+            return ".nan"
+        if value in (math.inf, -math.inf):
+            return ".inf" if value > 0 else "-.inf"
+        text = repr(value)  # YAML 1.1 wants a dot in a float: 1e-07 -> 1.0e-07
+        return text.replace("e", ".0e") if "." not in text else text
+    text = str(value)
+    if _PLAIN.match(text) and text.lower() not in _YAML_WORDS:
+        return text
+    return json.dumps(text, ensure_ascii=False)  # a double-quoted YAML scalar
 
 
 def dump_json(document: Mapping[str, Any]) -> str:

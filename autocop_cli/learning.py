@@ -69,7 +69,7 @@ import yaml
 
 from autocop_cli.agent import QTable, agent_stream, load_qtable, save_qtable, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
-from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance
+from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance, yaml_flow, yaml_scalar
 from autocop_cli.mining import Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name
 from autocop_cli.sims import make
@@ -605,27 +605,28 @@ def write_adaptations(
     provenance: Mapping[str, Any],
     selection: Mapping[str, Any] | None = None,
 ) -> None:
-    """Write adaptations.yaml (schema autocop/adaptations@1), atomically, sorted by state."""
-    document = {
+    """Write adaptations.yaml (schema autocop/adaptations@1), atomically, sorted by state. The
+    ``adaptations`` list is emitted directly, in ``dump_yaml``'s layout (PyYAML's emitter takes
+    milliseconds for a few dozen entries, and the online loop writes the file as it ends)."""
+    head = {
         "schema": f"{ADAPTATIONS_SCHEMA}@1",
         "provenance": dict(provenance),
         "sim": None if sim is None else dict(sim),
         "actions": list(actions),
         "qtable": qtable,
         "selection": dict(selection or {}),
-        "adaptations": [
-            {
-                "context": a.context,
-                "state": list(a.state),
-                "actions": list(a.actions),
-                "q": round(float(a.q), 6),
-                "best_atomic_q": round(float(a.best_atomic_q), 6),
-                "count": int(a.count),
-            }
-            for a in sorted(adaptations, key=lambda a: state_sort_key(a.state))
-        ],
     }
-    atomic_write_text(path, dump_yaml(document))
+    parts = [dump_yaml(head), "adaptations:"]
+    if not adaptations:
+        parts.append(" []")
+    for a in sorted(adaptations, key=lambda a: state_sort_key(a.state)):
+        parts.append(
+            f"\n- context: {yaml_scalar(a.context)}\n  state: {yaml_flow(a.state)}\n"
+            f"  actions: {yaml_flow(a.actions)}\n  q: {yaml_scalar(round(float(a.q), 6))}\n"
+            f"  best_atomic_q: {yaml_scalar(round(float(a.best_atomic_q), 6))}\n  count: {int(a.count)}"
+        )
+    parts.append("\n")
+    atomic_write_text(path, "".join(parts))
 
 
 def read_adaptations(path: str | os.PathLike[str]) -> AdaptationsFile:

@@ -17,17 +17,15 @@ from a state that contains the adaptation of that same state would run itself, a
 
 from __future__ import annotations
 
-import json
 import math
 import os
-import re
 from collections import deque
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import asdict, dataclass
 from typing import Any
 
 from autocop_cli.errors import AutocopError, InputError
-from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance
+from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance, yaml_flow
 from autocop_cli.naming import context_name, is_context_name
 from autocop_cli.traces.reader import read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
@@ -347,12 +345,12 @@ def write_options(path: str | os.PathLike[str], option_set: OptionSet) -> None:
     if not option_set.states:
         parts.append(" []")
     for entry in option_set.states:
-        parts.append(f"\n- state: {_flow(entry.state)}\n  options:")
+        parts.append(f"\n- state: {yaml_flow(entry.state)}\n  options:")
         if not entry.options:
             parts.append(" []")
         for o in entry.options:
             parts.append(
-                f"\n  - actions: {_flow(o.actions)}\n    count: {o.count}\n    mean_return: {_decimal(o.mean_return)}"
+                f"\n  - actions: {yaml_flow(o.actions)}\n    count: {o.count}\n    mean_return: {_decimal(o.mean_return)}"
             )
     parts.append("\n")
     atomic_write_text(path, "".join(parts))
@@ -362,29 +360,6 @@ def _decimal(value: float) -> str:
     """Rounded to 6 decimals, always with a dot and never an exponent: -0.2, 3.0."""
     text = f"{round(value, 6):.6f}".rstrip("0")
     return text + "0" if text.endswith(".") else text
-
-
-_PLAIN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
-_YAML_WORDS = {"true", "false", "yes", "no", "on", "off", "null", "y", "n"}
-
-
-def _flow(values: Sequence[Any]) -> str:
-    """A flow list of scalars: ``[steer_left, steer_right]``, ``[2, 3, false]``."""
-    return "[" + ", ".join(map(_scalar, values)) + "]"
-
-
-def _scalar(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, int):
-        return str(value)
-    if isinstance(value, float):
-        text = repr(value)  # YAML 1.1 wants a dot in a float: 1e-07 -> 1.0e-07
-        return text.replace("e", ".0e") if "." not in text else text
-    text = str(value)
-    if _PLAIN.match(text) and text.lower() not in _YAML_WORDS:
-        return text
-    return json.dumps(text, ensure_ascii=False)  # a double-quoted YAML scalar
 
 
 def read_options(path: str | os.PathLike[str]) -> OptionSet:
@@ -451,7 +426,7 @@ def summary(option_set: OptionSet, limit: int = 10) -> str:
         key=lambda s: (-sum(o.count for o in s.options), state_sort_key(s.state)),
     )[:limit]
     if busiest:
-        rows = [(_flow(s.state), str(s.options[0].count), ", ".join(s.options[0].actions)) for s in busiest]
+        rows = [(yaml_flow(s.state), str(s.options[0].count), ", ".join(s.options[0].actions)) for s in busiest]
         width = max(len("state"), *(len(r[0]) for r in rows))
         lines.append(f"{'state':<{width}}  {'executions':>10}  top option")
         lines += [f"{state:<{width}}  {count:>10}  {actions}" for state, count, actions in rows]
