@@ -296,16 +296,18 @@ class _LearningAgent(Agent):
 
     Its ``act`` is ``Agent.act`` with the update in the same call, a closure over what it uses:
     it runs every tick. The agent is the only writer of atomic values, so it keeps each row's
-    maximum beside it, with the best contending option's value (``[row, max(row), best option
-    or -inf]``, the maximum being what ``max`` returns, kept exact; ``_OptionValues`` writes the
-    third): V(s′) every tick and the greedy choice every decision read it with one look-up."""
+    maximum beside it, with the best contending option's value (``_OptionValues`` writes it):
+    V(s′) every tick and the greedy choice every decision read them with one look-up. An entry is
+    ``[row, max(row), best option or -inf, a position of the max, max of the other values]``;
+    the last two keep the max exact without a scan when the best action's value drops (every
+    tick, where rewards are costs), unless it drops below the second best."""
 
     __slots__ = ("tick", "act")  # in slots like Agent's (see there)
 
     def __init__(self, env: Any, table: QTable, rows: dict[State, list], alpha: float, gamma: float) -> None:
         super().__init__(env)
         self._row = table.row
-        self._rows = rows  # state -> [its atomic values (the table's list), their max, best option]
+        self._rows = rows  # state -> its entry (the row is the table's list)
         self.tick = _TickState()
         self.act = self._learning_act(env.step, alpha, gamma)  # type: ignore[method-assign]
 
@@ -327,11 +329,11 @@ class _LearningAgent(Agent):
         return start
 
     def entry(self, state: State) -> list:
-        """``[atomic values, their max, best contending option]`` of ``state``, made on first use."""
+        """``[atomic values, their max, best contending option, ...]`` of ``state``, made on first use."""
         entry = self._rows.get(state)
         if entry is None:
-            row = self._row(state)
-            entry = self._rows[state] = [row, max(row), -math.inf]
+            entry = self._rows[state] = [self._row(state), 0.0, -math.inf, 0, 0.0]
+            _rescan(entry)
         return entry
 
     def value(self, state: State) -> float:
@@ -357,13 +359,20 @@ class _LearningAgent(Agent):
             else:
                 best, option = following[1], following[2]
                 target = reward + gamma * (option if option > best else best)
-            values, top = current[0], current[1]
+            values = current[0]
             old = values[index]
             new = values[index] = old + alpha * (target - old)
-            if new > top:
-                current[1] = new
-            elif not (new < top and old < top):  # the maximum may have moved (ties: max's first one)
-                current[1] = max(values)
+            if index == current[3]:  # the best action
+                if new >= current[4]:
+                    current[1] = new
+                else:
+                    _rescan(current)
+            elif new > current[1]:  # a new best action
+                current[1], current[3], current[4] = new, index, current[1]
+            elif new >= current[4]:
+                current[4] = new
+            elif old == current[4]:  # the second best may have dropped
+                _rescan(current)
             if tick.recording:
                 tick.discounted += tick.discount * reward
                 tick.discount *= gamma
@@ -381,6 +390,15 @@ class _LearningAgent(Agent):
                 agent.terminated = terminated
 
         return act
+
+
+def _rescan(entry: list) -> None:
+    """Recompute an entry's max, a position of it and the max of the other values."""
+    values = entry[0]
+    ordered = sorted(values)
+    top = entry[1] = ordered[-1]
+    entry[3] = values.index(top)
+    entry[4] = ordered[-2] if len(ordered) > 1 else -math.inf
 
 
 # ---- option values ------------------------------------------------------------------------------
@@ -852,7 +870,8 @@ class _Loop:
                         if random() < epsilon:
                             action = int(random() * n_actions)
                         else:
-                            row, best, _ = tick.current  # the atomic values of `state`, their max
+                            current = tick.current
+                            row, best = current[0], current[1]  # the atomic values of `state`, their max
                             if row.count(best) == 1:
                                 action = row.index(best)
                             else:

@@ -189,3 +189,47 @@ def test_cli_online_and_its_errors(tmp_path: Path) -> None:
     (mine / "py" / "keep.py").write_text("print('mine')\n")
     refused = runner.invoke(app, ["online", "--sim", "driving", "--steps", "100", "--out", str(mine)])
     assert refused.exit_code != 0 and (mine / "py" / "keep.py").exists()
+
+
+class _CoinEnv:
+    """Five states, three actions, small integer rewards (ties are common): for the learning
+    agent's bookkeeping."""
+
+    actions = ("a", "b", "c")
+
+    def __init__(self) -> None:
+        import random
+
+        self.random = random.Random(7)
+        self.state = (0,)
+
+    def reset(self, seed=None, state=None):
+        self.state = (0,) if state is None else state
+        return self.state, {}
+
+    def step(self, index):
+        self.state = (self.random.randrange(5),)
+        reward = float(self.random.choice([-2, -1, -1, 0, 1]) + index)
+        return self.state, reward, self.random.random() < 0.05, False, {}
+
+
+def test_the_learning_agent_keeps_each_rows_max_exact() -> None:
+    import random
+
+    from autocop_cli.learning import QTable
+    from autocop_cli.online import _LearningAgent
+
+    env = _CoinEnv()
+    table = QTable(list(env.actions))
+    rows: dict = {}
+    agent = make_agent(env, _LearningAgent, table, rows, 0.5, 0.9)
+    agent.reset(0)
+    choose = random.Random(3)
+    for _ in range(20_000):
+        agent.act(choose.randrange(3))
+        if agent.episode_over:
+            agent.reset()
+    assert len(rows) == 5
+    for values, top, _, at, second in rows.values():
+        assert top == max(values) == values[at]
+        assert second == sorted(values)[-2]
