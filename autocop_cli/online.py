@@ -300,7 +300,8 @@ class _LearningAgent(Agent):
     V(s′) every tick and the greedy choice every decision read them with one look-up. An entry is
     ``[row, max(row), best option or -inf, a position of the max, max of the other values]``;
     the last two keep the max exact without a scan when the best action's value drops (every
-    tick, where rewards are costs), unless it drops below the second best."""
+    tick, where rewards are costs), unless it drops below the second best, and give the greedy
+    action when it is the only best one (second < max)."""
 
     __slots__ = ("tick", "act")  # in slots like Agent's (see there)
 
@@ -870,12 +871,12 @@ class _Loop:
                         if random() < epsilon:
                             action = int(random() * n_actions)
                         else:
-                            current = tick.current
-                            row, best = current[0], current[1]  # the atomic values of `state`, their max
-                            if row.count(best) == 1:
-                                action = row.index(best)
+                            current = tick.current  # the agent's entry of `state`
+                            best = current[1]
+                            if current[4] < best:  # a single best action
+                                action = current[3]
                             else:
-                                ties = [i for i, v in enumerate(row) if v == best]
+                                ties = [i for i, v in enumerate(current[0]) if v == best]
                                 action = ties[int(random() * len(ties))]
                     else:
                         action = int(random() * (n_actions + (len(alternatives) if alternatives else 0)))
