@@ -575,8 +575,10 @@ def _one_per_maneuver(
 def selection_margin(qtable: QTable, tolerance: float) -> float:
     """How far below the best atomic value an option may be and still count as as good:
     ``tolerance`` times the largest absolute atomic value in the table."""
-    # max |v| row by row, as max(row) and -min(row): the online loop asks every batch
-    largest = max((max(max(row), -min(row)) for row in qtable.atomic.values() if row), default=0.0)
+    # as the max of the rows' maxima and minus the min of their minima: the online loop asks
+    # every batch
+    rows = [row for row in qtable.atomic.values() if row]
+    largest = max(max(map(max, rows)), -min(map(min, rows))) if rows else 0.0
     return tolerance * abs(largest)
 
 

@@ -451,11 +451,11 @@ class _OptionValues:
         """Drop the contenders that fell out of the margin (``keep``, the option in force, stays)
         and recompute the state's best contender."""
         values = self.table.options.get(state, {})
-        atomic = self.table.atomic.get(state)
-        floor = (max(atomic) if atomic is not None else 0.0) - self.margin
+        entry = self._entry(state)  # a state with option values was visited: its entry exists
+        floor = entry[1] - self.margin
         contenders = self.contenders.get(state, set())
         contenders.intersection_update({o for o in contenders if values[o] >= floor or o == keep})
-        self._entry(state)[2] = max((values[o] for o in contenders), default=-math.inf)
+        entry[2] = max((values[o] for o in contenders), default=-math.inf)
 
     def forget_all_but(self, kept: Mapping[State, tuple[str, ...]]) -> None:
         """A new goal: drop every option value except those of the adaptations in force."""
@@ -570,13 +570,12 @@ class _ModuleWriter:
             qtable="qtable.json", provenance=self.origin, selection=self.selection,
         )
 
-    def write(self, adaptations: Iterable[Adaptation]) -> bool:
-        """Bring the modules to ``adaptations``; True if a file changed."""
+    def write(self, adaptations: Iterable[Adaptation]) -> set[str]:
+        """Bring the modules to ``adaptations``; the names of the files written or removed."""
         adaptations = list(adaptations)
         wanted = {a.context: a.actions for a in adaptations}
         if wanted == self.wanted:
-            return False
-        adaptations.sort(key=lambda a: state_sort_key(a.state))
+            return set()
         touched = {c for c in wanted if self.wanted.get(c) != wanted[c]} | (set(self.wanted) - set(wanted))
 
         def reach(context: str) -> set[str]:  # the context and every adaptation its option runs
@@ -591,16 +590,20 @@ class _ModuleWriter:
         reached = {c: reach(c) for c in wanted}
         regenerate = {c for c in wanted if reached[c] & touched}
         needed = set().union(*(reached[c] for c in regenerate)) if regenerate else set()
+        changed = set()
         if regenerate:
             subset = self._plan([a for a in adaptations if a.context in needed], regenerate)
             files = render(subset, with_index=False)
             for module in subset.modules:  # new code first, then the removals
                 atomic_write_text(self.folder / module.file_name, files[module.file_name])
                 self.files[module.context] = module.file_name
+                changed.add(module.file_name)
         for context in sorted(set(self.wanted) - set(wanted)):
-            (self.folder / self.files.pop(context)).unlink(missing_ok=True)
+            name = self.files.pop(context)
+            (self.folder / name).unlink(missing_ok=True)
+            changed.add(name)
         self.wanted = wanted
-        return True
+        return changed
 
     def finish(self, adaptations: Sequence[Adaptation]) -> None:
         """The index of the modules in force, and ``adaptations.yaml`` with their final values."""
@@ -1070,13 +1073,15 @@ class _Loop:
                 why[chosen.pop(state).context] = "it runs an adaptation that was withdrawn"
         changed = self.modules.write(chosen.values())
         self.adaptations = chosen
-        # The folder is checked when the loop rewrote a module, and every few batches for edits
-        # made by hand (a check stats every module: it is not free).
+        # The runtime checks the files the loop changed, and every few batches the whole folder,
+        # for edits made by hand (that stats every module: it is not free).
         self.unchecked_batches += 1
         events = []
-        if changed or self.unchecked_batches >= EXTERNAL_CHECK_BATCHES:
+        if self.unchecked_batches >= EXTERNAL_CHECK_BATCHES:
             self.unchecked_batches = 0
             events = [self._event(e, why, winning) for e in self.runtime.refresh()]
+        elif changed:
+            events = [self._event(e, why, winning) for e in self.runtime.refresh(changed)]
         # the alternatives tried where an adaptation is in force (all of them after a change,
         # since an option's expansion depends on the adaptations it runs)
         if events:

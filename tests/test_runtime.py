@@ -151,6 +151,25 @@ def test_a_removed_file_withdraws_its_adaptation(tmp_path):
     assert cop.resolved_chain(agent, "option") == []
 
 
+def test_a_refresh_of_named_files_checks_only_those(tmp_path):
+    first = write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    second = write_module(tmp_path, (50, 0, 1), ("speed_up", "steer_right"))
+    agent = Recorder()
+    runtime = AdaptationRuntime(tmp_path, agent)
+    write_module(tmp_path, (60, 0, 1), ("straight", "steer_right"))
+    second.unlink()
+    new = write_module(tmp_path, (40, 0, 1), ("speed_up", "speed_up"))
+    (event,) = runtime.refresh([first.name])
+    assert (event.kind, event.context) == ("replaced", "Context_60_0_1")
+    assert sorted(runtime.adaptations) == [(50, 0, 1), (60, 0, 1)]  # the others: not looked at
+    assert [(e.kind, e.context) for e in runtime.refresh([second.name, new.name, first.name])] == [
+        ("loaded", "Context_40_0_1"), ("withdrawn", "Context_50_0_1"),
+    ]
+    assert sorted(runtime.adaptations) == [(40, 0, 1), (60, 0, 1)]
+    assert runtime.refresh() == []  # the whole folder: nothing else changed
+    runtime.close()
+
+
 def test_two_modules_for_one_state_keep_the_first(tmp_path):
     write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
     duplicate = tmp_path / "context_60_0_1_copy.py"

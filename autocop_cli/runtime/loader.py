@@ -7,8 +7,9 @@ maps its state to it, so that the control loop can find the adaptation of the cu
 one dictionary look-up.
 
 :meth:`AdaptationRuntime.refresh` compares each file's size and modification time with what it
-saw last (one ``stat`` per file, no read); only a file whose signature changed is read, and only a
-file whose content hash changed is compiled and executed again. Then:
+saw last (one ``stat`` per file, no read; ``refresh(names)`` looks at those files only, for a
+caller that wrote them); only a file whose signature changed is read, and only a file whose
+content hash changed is compiled and executed again. Then:
 
 * a new or changed module replaces the previous version of its file (the old variation is
   unadapted, the new one installed);
@@ -30,7 +31,7 @@ import importlib.util
 import os
 import sys
 import warnings
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
@@ -138,22 +139,33 @@ class AdaptationRuntime:
     def __len__(self) -> int:
         return len(self._by_state)
 
-    def refresh(self) -> list[ReloadEvent]:
-        """Check the folder once; load new and changed modules, withdraw removed ones."""
+    def refresh(self, names: Iterable[str] | None = None) -> list[ReloadEvent]:
+        """Check the folder once; load new and changed modules, withdraw removed ones. With
+        ``names``, check only those files of the folder (a caller that wrote them knows)."""
         try:
-            entries = sorted(
-                (entry.name, entry.stat())
-                for entry in os.scandir(self.folder)
-                if entry.name.endswith(".py") and not entry.name.startswith(("_", "."))
-            )
+            if names is None:
+                entries = sorted(
+                    (entry.name, entry.stat())
+                    for entry in os.scandir(self.folder)
+                    if entry.name.endswith(".py") and not entry.name.startswith(("_", "."))
+                )
+                gone = set(self._seen)
+            else:
+                entries, gone = [], set()
+                for name in sorted(set(names)):
+                    try:
+                        entries.append((name, os.stat(self.folder / name)))
+                    except FileNotFoundError:
+                        gone.add(name)
+                if gone and not self.folder.is_dir():
+                    raise FileNotFoundError(self.folder)
         except FileNotFoundError:
             # The folder is being swapped by an atomic regeneration, or was removed: keep what
             # is in force and look again at the next check.
             return []
         events: list[ReloadEvent] = []
-        present = set()
         for name, stat in entries:
-            present.add(name)
+            gone.discard(name)
             signature = (stat.st_ino, stat.st_size, stat.st_mtime_ns)
             seen = self._seen.get(name)
             if seen is not None and seen.signature == signature:
@@ -161,7 +173,7 @@ class AdaptationRuntime:
             event = self._consider(name, signature, seen)
             if event is not None:
                 events.append(event)
-        for name in sorted(set(self._seen) - present):
+        for name in sorted(gone & set(self._seen)):
             del self._seen[name]
             loaded = self._by_file.pop(name, None)
             if loaded is not None:
