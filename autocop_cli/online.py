@@ -86,7 +86,7 @@ from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_open, atomic_replace_dir, atomic_write_text, provenance
 from autocop_cli.learning import Adaptation, AdaptationsFile, choose_option, selection_margin, write_adaptations
 from autocop_cli.mining import Goal, IncrementalMiner, MineParams, write_options
-from autocop_cli.naming import context_name, is_context_name
+from autocop_cli.naming import context_name
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.sims import make
 from autocop_cli.traces import TraceHeader, TraceRow, TraceWriter
@@ -577,19 +577,15 @@ class _ModuleWriter:
         if wanted == self.wanted:
             return set()
         touched = {c for c in wanted if self.wanted.get(c) != wanted[c]} | (set(self.wanted) - set(wanted))
-
-        def reach(context: str) -> set[str]:  # the context and every adaptation its option runs
-            found, todo = set(), [context]
-            while todo:
-                name = todo.pop()
-                if name not in found:
-                    found.add(name)
-                    todo.extend(a for a in wanted.get(name, ()) if is_context_name(a))
-            return found
-
-        reached = {c: reach(c) for c in wanted}
-        regenerate = {c for c in wanted if reached[c] & touched}
-        needed = set().union(*(reached[c] for c in regenerate)) if regenerate else set()
+        users: dict[str, list[str]] = {}  # context -> the adaptations whose options run it
+        for context, actions in wanted.items():
+            for action in actions:
+                if action in touched or action in wanted:
+                    users.setdefault(action, []).append(context)
+        # to regenerate: the touched ones and, transitively, those that run one of them
+        regenerate = _closure(touched, users.get) & wanted.keys()
+        # to plan with them: every adaptation they run
+        needed = _closure(regenerate, lambda context: [a for a in wanted.get(context, ()) if a in wanted])
         changed = set()
         if regenerate:
             subset = self._plan([a for a in adaptations if a.context in needed], regenerate)
@@ -618,6 +614,17 @@ class _ModuleWriter:
         name = self.files.pop(context, None)
         if name is not None:
             (self.folder / name).unlink(missing_ok=True)
+
+
+def _closure(start: Iterable[str], following: Callable[[str], Iterable[str] | None]) -> set[str]:
+    """``start`` and everything reachable from it through ``following``."""
+    found, todo = set(), list(start)
+    while todo:
+        name = todo.pop()
+        if name not in found:
+            found.add(name)
+            todo.extend(following(name) or ())
+    return found
 
 
 # ---- the timeline -------------------------------------------------------------------------------
