@@ -101,7 +101,8 @@ OccurrencesCallback = Callable[[list[tuple[State, tuple[str, ...]]], TraceRow], 
 
 
 class IncrementalMiner:
-    """Candidate options from rows fed batch by batch; ``snapshot()`` at any time.
+    """Candidate options from rows fed batch by batch; ``snapshot()`` at any time. A row is a
+    ``TraceRow`` or any tuple that starts with its ten items (it is read by index).
 
     ``goal`` may be replaced between two ``feed`` calls (a changing environment).
     ``on_occurrences``, when given, hears of the occurrences the miner counts, once per row that
@@ -138,27 +139,28 @@ class IncrementalMiner:
         episode, expected = self._episode, self._expected
         min_len = self.params.min_len
         count = 0
-        for row in batch:
+        for row in batch:  # TraceRow's items by index (any tuple that starts like one)
             count += 1
-            state = row.state
-            if row.episode != episode or (state is not expected and state != expected):
+            state = row[2]
+            if row[1] != episode or (state is not expected and state != expected):
                 # A new episode or a gap: no pending sequence continues through it.
-                episode = row.episode
+                episode = row[1]
                 if states:
                     states.clear()
                     actions.clear()
                     rewards.clear()
-            next_state = expected = row.next_state
+            next_state = expected = row[5]
             if state in goals:
                 # Nothing is pending here (the row before ended in this goal state, or a gap
                 # cleared the window) and a goal state starts no option.
                 continue
             states.append(state)
-            actions.append(row.action)
-            rewards.append(row.reward)
+            action = row[3]
+            actions.append(action)
+            rewards.append(row[4])
             if (
-                next_state in goals or row.event is not None or row.done
-                or (goal_event is not None and goal_event(state, row.action, next_state) is not None)
+                next_state in goals or row[8] is not None or row[6]
+                or (goal_event is not None and goal_event(state, action, next_state) is not None)
             ):
                 if len(states) >= min_len:  # a shorter window holds no option
                     self._record(states, tuple(actions), rewards, row)

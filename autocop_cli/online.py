@@ -89,7 +89,7 @@ from autocop_cli.mining import Goal, IncrementalMiner, MineParams, write_options
 from autocop_cli.naming import context_name
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.sims import make
-from autocop_cli.traces import TraceHeader, TraceRow, TraceWriter
+from autocop_cli.traces import TraceHeader, TraceWriter
 
 State = tuple[int | bool | str, ...]
 
@@ -261,14 +261,12 @@ def _rates(now: Mapping[str, float], before: Mapping[str, float], ticks: int) ->
     }
 
 
-@dataclass(slots=True)
-class LoggedRow(TraceRow):
-    """A row of the trace as the loop hands it to the miner, with the exact discounting of its
-    ticks (for the SMDP samples of the occurrences it is part of) and its place in the log."""
-
-    discounted: float = 0.0  # Σ γⁱ rᵢ over the row's ticks
-    discount: float = 1.0  # γᵏ after its k ticks
-    index: int = 0  # the row's place in the whole log
+# A row of the trace as the loop hands it to the writer and the miner: a plain tuple (the loop
+# makes one per decision, five times cheaper than an object) of TraceRow's ten items, then the
+# exact discounting of its ticks, for the SMDP samples of the occurrences it is part of
+# (Σ γⁱ rᵢ over them, and γᵏ after its k ticks), and its place in the whole log.
+LoggedRow = tuple
+_DISCOUNTED, _DISCOUNT, _POSITION = 10, 11, 12
 
 
 # ---- the system as the loop runs it -------------------------------------------------------------
@@ -826,8 +824,8 @@ class _Loop:
     def _occurrences(self, found: list[tuple[State, tuple[str, ...]]], end_row: LoggedRow) -> None:
         """The occurrences the miner counted, ending at the row it is reading (shortest first):
         SMDP samples. The return of each is the previous one's, one row further back."""
-        last = end_row.index - self.first_row
-        end, terminated = end_row.next_state, end_row.done
+        last = end_row[_POSITION] - self.first_row
+        end, terminated = end_row[5], end_row[6]  # next_state, done
         window, tried, offset = self.window, self.tried, self.first_row
         update, value = self.values.update, self.agent.value
         length, total, discount = 0, 0.0, 1.0  # the previous occurrence's
@@ -835,13 +833,13 @@ class _Loop:
             first = last - len(option) + 1
             if length and len(option) == length + 1:
                 row = window[first]
-                total = row.discounted + row.discount * total
-                discount = row.discount * discount
+                total = row[_DISCOUNTED] + row[_DISCOUNT] * total
+                discount = row[_DISCOUNT] * discount
             else:
                 total, discount = 0.0, 1.0
                 for row in window[first:last + 1]:
-                    total += discount * row.discounted
-                    discount *= row.discount
+                    total += discount * row[_DISCOUNTED]
+                    discount *= row[_DISCOUNT]
             length = len(option)
             if tried and tried.get(first + offset) == option:
                 continue  # a tried option: its run was learned from when it ran
@@ -893,8 +891,8 @@ class _Loop:
                     if action < n_actions:
                         act(action)
                         reward = agent.decision_reward
-                        add(LoggedRow(t, episode, state, actions[action], reward, agent.state, agent.terminated,
-                                      "atomic", agent.decision_event, 1, reward, gamma, logged + len(rows)))
+                        add((t, episode, state, actions[action], reward, agent.state, agent.terminated,
+                             "atomic", agent.decision_event, 1, reward, gamma, logged + len(rows)))
                     else:
                         self._try(state, alternatives[action - n_actions], t, episode, rows)
                 else:
@@ -902,9 +900,9 @@ class _Loop:
                     executed += 1
                     if agent.decision_ticks:
                         name = loaded.name
-                        add(LoggedRow(t, episode, state, name, agent.decision_reward, agent.state, agent.terminated,
-                                      "adaptation:" + name, agent.decision_event, agent.decision_ticks,
-                                      discounted, discount, logged + len(rows)))
+                        add((t, episode, state, name, agent.decision_reward, agent.state, agent.terminated,
+                             "adaptation:" + name, agent.decision_event, agent.decision_ticks,
+                             discounted, discount, logged + len(rows)))
                 if agent.episode_over:
                     episode += 1
                     agent.reset()
@@ -959,8 +957,8 @@ class _Loop:
             agent.begin_decision()
             agent.act(action)
             reward = agent.decision_reward
-            add(LoggedRow(agent.ticks - 1, episode, here, names[action], reward, agent.state, agent.terminated,
-                          "atomic", agent.decision_event, 1, reward, gamma, index))
+            add((agent.ticks - 1, episode, here, names[action], reward, agent.state, agent.terminated,
+                 "atomic", agent.decision_event, 1, reward, gamma, index))
             index += 1
             here = agent.state
             if agent.episode_over:
@@ -991,7 +989,7 @@ class _Loop:
         else:
             # Rows logged before the change are mined with the goal they were logged under.
             crossed = [t for t in change_ticks if ticks_before <= t <= self.agent.ticks]
-            split = next((i for i, r in enumerate(rows) if r.t >= crossed[-1]), len(rows)) if crossed else 0
+            split = next((i for i, r in enumerate(rows) if r[0] >= crossed[-1]), len(rows)) if crossed else 0
             self._mine(rows[:split])
             self.miner = self._new_miner()
             self.values.forget_all_but({s: a.actions for s, a in self.runtime.adaptations.items()})

@@ -31,6 +31,7 @@ from autocop_cli.traces.schema import DEFAULT_SOURCE, State, TraceHeader, TraceR
 from autocop_cli.traces.writer import trace_format
 
 Batches = Iterator[list[TraceRow]]
+_new_row = tuple.__new__  # TraceRow(...) without the named tuple's __new__ (a Python function)
 _MEMO_LIMIT = 50_000  # memoised row tails / interned states kept before starting afresh
 _INT = re.compile(r"-?\d+\Z")
 _FLOAT = re.compile(r"-?(\d+\.\d*|\.\d+|\d+)([eE][-+]?\d+)?\Z")
@@ -126,7 +127,7 @@ class _Reader:
                 if tail is not None:
                     t, episode = parts[0][5:], parts[1][10:]
                     if t.isdigit() and episode.isdigit() and parts[0][:5] == b'{"t":' and parts[1][:10] == b'"episode":':
-                        rows.append(TraceRow(int(t), int(episode), *tail))
+                        rows.append(_new_row(TraceRow, (int(t), int(episode), *tail)))
                         lines.append(line)
                         continue
             if raw.isspace():
@@ -243,7 +244,7 @@ class _Reader:
                         self._remember(key, tail)
                     t = self.rows if t_index is None else self._count(typed_value(cells[t_index]), line, "t")
                     episode = 0 if episode_index is None else self._count(typed_value(cells[episode_index]), line, "episode")
-                    batch.append(TraceRow(t, episode, *tail))
+                    batch.append(_new_row(TraceRow, (t, episode, *tail)))
                     lines.append(line)
                     self.rows += 1
                 if not batch:

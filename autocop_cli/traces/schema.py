@@ -8,7 +8,7 @@ its atomic actions and its goal states, so that ``autocop mine TRACE`` needs no 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 from autocop_cli.errors import InputError
 
@@ -20,10 +20,10 @@ OPTIONAL_FIELDS = ("source", "event", "ticks")
 DEFAULT_SOURCE = "atomic"
 
 
-@dataclass(slots=True)
-class TraceRow:
-    """One row of a trace. Not frozen: a frozen dataclass costs three times as much to build,
-    and the reader builds one per row."""
+class TraceRow(NamedTuple):
+    """One row of a trace. A tuple, in this field order: readers and the online loop make one
+    per row, and the hot loops that read them (mining, writing) index them; a tuple that starts
+    with these ten items (the online loop's rows add three) reads like a row there."""
 
     t: int
     episode: int

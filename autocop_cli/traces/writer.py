@@ -131,27 +131,27 @@ class TraceWriter:
         if len(buffer) >= _CHUNK_ROWS:
             self._flush()
 
-    def write_rows(self, rows: Iterable[Any]) -> None:
-        """Write rows with ``TraceRow``'s attributes (``TraceRow`` or the online loop's rows)."""
+    def write_rows(self, rows: Iterable[Sequence[Any]]) -> None:
+        """Write rows: ``TraceRow`` or any tuple that starts like one (the online loop's rows).
+        Items 2 to 9 are the transition, the key of the text cache, taken in one slice."""
         if self._csv is not None:
             for row in rows:
-                self._write_csv(row.t, row.episode, row.state, row.action, row.reward, row.next_state,
-                                row.done, row.source, row.event, row.ticks)
+                self._write_csv(*row[:10])
             return
         tails, tail_of, buffer = self._tails, self._tail, self._buffer
         episode, episode_text = None, ""  # the text of the episode number, made once per episode
         for row in rows:
-            key = (row.state, row.action, row.reward, row.next_state, row.done, row.source, row.event, row.ticks)
+            key = row[2:10]
             try:
                 tail = tails.get(key) or tail_of(key)
             except TypeError:  # an unhashable state (a list)
-                _check_state(row.state)
-                _check_state(row.next_state)
+                _check_state(key[0])
+                _check_state(key[3])
                 raise
-            if row.episode != episode:
-                episode = row.episode
+            if row[1] != episode:
+                episode = row[1]
                 episode_text = f',"episode":{episode}'
-            buffer.append(f'{{"t":{row.t}{episode_text}{tail}')
+            buffer.append(f'{{"t":{row[0]}{episode_text}{tail}')
         if len(buffer) >= _CHUNK_ROWS:
             self._flush()
 
