@@ -404,40 +404,45 @@ def _rescan(entry: list) -> None:
 
 
 class _OptionValues:
-    """Q(s, o) for the mined options, their occurrence counts, and per state the contenders: the
-    options whose value was, when last updated, within the selection margin of the state's best
-    atomic action (the only ones selection can pick, and the alternatives tried)."""
+    """Q(s, o) for the mined options with their occurrence counts (``records``: per state,
+    option -> ``[q, count]``, one look-up per sample; ``store`` writes the values into the
+    Q-table), and per state the contenders: the options whose value was, when last updated,
+    within the selection margin of the state's best atomic action (the only ones selection can
+    pick, and the alternatives tried)."""
 
     def __init__(self, table: QTable, entry: Callable[[State], list], alpha: float) -> None:
         self.table = table
-        self._entry = entry  # the agent's [atomic values, their max, best contender] of a state
+        self._entry = entry  # the agent's [atomic values, their max, best contender, ...] of a state
         self.alpha = alpha
-        self.counts: dict[State, dict[tuple[str, ...], int]] = {}
+        self.records: dict[State, dict[tuple[str, ...], list]] = {}
         self.contenders: dict[State, set[tuple[str, ...]]] = {}
         self.margin = 0.0
         self.dirty: set[State] = set()  # states whose option values changed since the last selection
         self.banned: set[tuple[State, tuple[str, ...]]] = set()
-        # per state: its option values, counts, contenders and the agent's entry (one look-up
-        # per sample)
-        self._tables: dict[State, tuple[dict, dict, set, list]] = {}
+        # per state: its records, contenders and the agent's entry (one look-up per sample)
+        self._tables: dict[State, tuple[dict, set, list]] = {}
 
     def update(self, state: State, option: tuple[str, ...], target: float, occurrence: bool) -> None:
         tables = self._tables.get(state)
         if tables is None:
-            if state not in self.table.options:
-                self.table.options[state] = {}
-                self.counts[state] = {}
+            if state not in self.records:
+                self.records[state] = {}
                 self.contenders[state] = set()
             tables = self._tables[state] = (
-                self.table.options[state], self.counts[state], self.contenders[state],
+                self.records[state], self.contenders[state],
                 self._entry(state),  # the state of a sample was visited: its entry exists
             )
-        values, counts, contenders, entry = tables
+        records, contenders, entry = tables
         self.dirty.add(state)
-        old = values.get(option)
-        q = values[option] = target if old is None else old + self.alpha * (target - old)
-        if occurrence:
-            counts[option] = counts.get(option, 0) + 1
+        record = records.get(option)
+        if record is None:
+            q = target
+            records[option] = [q, 1 if occurrence else 0]
+        else:
+            old = record[0]
+            q = record[0] = old + self.alpha * (target - old)
+            if occurrence:
+                record[1] += 1
         if q >= entry[1] - self.margin and not (self.banned and (state, option) in self.banned):
             contenders.add(option)
             if q > entry[2]:
@@ -448,28 +453,33 @@ class _OptionValues:
     def rescan(self, state: State, keep: tuple[str, ...] | None) -> None:
         """Drop the contenders that fell out of the margin (``keep``, the option in force, stays)
         and recompute the state's best contender."""
-        values = self.table.options.get(state, {})
+        records = self.records.get(state, {})
         entry = self._entry(state)  # a state with option values was visited: its entry exists
         floor = entry[1] - self.margin
         contenders = self.contenders.get(state, set())
-        contenders.intersection_update({o for o in contenders if values[o] >= floor or o == keep})
-        entry[2] = max((values[o] for o in contenders), default=-math.inf)
+        contenders.intersection_update({o for o in contenders if records[o][0] >= floor or o == keep})
+        entry[2] = max((records[o][0] for o in contenders), default=-math.inf)
 
     def forget_all_but(self, kept: Mapping[State, tuple[str, ...]]) -> None:
         """A new goal: drop every option value except those of the adaptations in force."""
         self._tables.clear()
-        for state in list(self.table.options):
+        for state in list(self.records):
             option = kept.get(state)
-            values, counts = self.table.options[state], self.counts[state]
-            if option is None or option not in values:
-                del self.table.options[state], self.counts[state]
+            record = None if option is None else self.records[state].get(option)
+            if record is None:
+                del self.records[state]
                 self.contenders.pop(state, None)
                 self._entry(state)[2] = -math.inf
                 continue
-            self.table.options[state] = {option: values[option]}
-            self.counts[state] = {option: counts.get(option, 0)}
+            self.records[state] = {option: record}
             self.contenders[state] = {option}
-            self._entry(state)[2] = values[option]
+            self._entry(state)[2] = record[0]
+
+    def store(self) -> None:
+        """Write the option values into the Q-table."""
+        self.table.options.clear()
+        for state, records in self.records.items():
+            self.table.options[state] = {option: record[0] for option, record in records.items()}
 
 
 def _expand(
@@ -1028,11 +1038,10 @@ class _Loop:
             own = self._name(state)
             if own is None:
                 continue
-            counts = values.counts.get(state, {})
-            option_values = table.options.get(state, {})
+            records = values.records.get(state, {})
             contending[state] = ordered = sorted(values.contenders.get(state, ()))
             candidates = by_state[state] = [
-                (option, counts.get(option, 0), option_values[option])
+                (option, records[option][1], records[option][0])
                 for option in ordered
                 if not (banned and (state, option) in banned) and expansions.of(option, own) is not None
             ]
@@ -1046,16 +1055,15 @@ class _Loop:
         chosen = {state: self.adaptations[state] for state in current if state in self.adaptations}
         for state in evaluated:
             winner, actions = winners.get(state), current.get(state)
-            option_values = table.options.get(state, {})
-            if actions is None or actions not in option_values or (winner is not None and winner.actions == actions):
+            record = None if actions is None else values.records.get(state, {}).get(actions)
+            if record is None or (winner is not None and winner.actions == actions):
                 if winner is not None:
                     chosen[state] = winner
                 continue
-            q = option_values[actions]
+            q, count = record
             best = max((value for _, _, value in by_state.get(state, ())), default=-math.inf)
             best = max(best, *table.atomic[state])
             if q >= best - 2 * margin:  # an adaptation in force stays within twice the margin
-                count = values.counts.get(state, {}).get(actions, 0)
                 chosen[state] = Adaptation(self._name(state), state, actions, q, max(table.atomic[state]), count)
             elif winner is None:
                 del chosen[state]
@@ -1149,12 +1157,12 @@ class _Loop:
         table, values = self.table, self.values
         final = []
         for state, adaptation in sorted(self.runtime.adaptations.items(), key=lambda item: state_sort_key(item[0])):
-            q = table.options.get(state, {}).get(adaptation.actions, 0.0)
+            q, count = values.records.get(state, {}).get(adaptation.actions, (0.0, 0))
             best_atomic = max(table.atomic.get(state) or [0.0])
-            count = values.counts.get(state, {}).get(adaptation.actions, 0)
             final.append(Adaptation(adaptation.name, state, adaptation.actions, q, best_atomic, count))
         write_options(self.out / "options.yaml", self.miner.snapshot())
         self.modules.finish(final)
+        values.store()
         save_qtable(self.out / "qtable.json", table, sim=self.described, provenance=self.origin)
         result = OnlineResult(
             sim=self.env.spec, seed=self.seed, out_dir=self.out, ticks=self.agent.ticks,
