@@ -502,17 +502,24 @@ def choose_option(candidates: Sequence[Ranked], best_atomic: float, margin: floa
     """The tolerance rule for one state (module docstring): None when the best of
     ``candidates`` is below ``best_atomic − margin``; else, of those within the margin of the best
     value (option or atomic), the most seen, then the shortest (the online loop asks per state)."""
-    best_option = max(q for _, _, q in candidates)
+    best_option = max([candidate[2] for candidate in candidates])
     if best_option < best_atomic - margin:
         return None
     return _most_seen(candidates, max(best_atomic, best_option) - margin)
 
 
 def _most_seen(candidates: Sequence[Ranked], floor: float) -> Ranked:
-    return min(
-        (candidate for candidate in candidates if candidate[2] >= floor),
-        key=lambda c: (-c[1], len(c[0]), -c[2], c[0]),
-    )
+    """Of the candidates valued at least ``floor``, the first with the smallest (−count, length,
+    −q, actions) (a loop: the online loop asks every batch, for every changed state)."""
+    chosen: Ranked | None = None
+    chosen_key: tuple = ()
+    for candidate in candidates:
+        if candidate[2] >= floor:
+            key = (-candidate[1], len(candidate[0]), -candidate[2], candidate[0])
+            if chosen is None or key < chosen_key:
+                chosen, chosen_key = candidate, key
+    assert chosen is not None  # the best candidate is at least the floor
+    return chosen
 
 
 def replay_signature(env: Any) -> Callable[[State, tuple[str, ...]], Hashable] | None:

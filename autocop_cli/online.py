@@ -457,8 +457,17 @@ class _OptionValues:
         entry = self._entry(state)  # a state with option values was visited: its entry exists
         floor = entry[1] - self.margin
         contenders = self.contenders.get(state, set())
-        contenders.intersection_update({o for o in contenders if records[o][0] >= floor or o == keep})
-        entry[2] = max((records[o][0] for o in contenders), default=-math.inf)
+        best, dropped = -math.inf, []
+        for option in contenders:
+            q = records[option][0]
+            if q >= floor or option == keep:
+                if q > best:
+                    best = q
+            else:
+                dropped.append(option)
+        if dropped:
+            contenders.difference_update(dropped)
+        entry[2] = best
 
     def forget_all_but(self, kept: Mapping[State, tuple[str, ...]]) -> None:
         """A new goal: drop every option value except those of the adaptations in force."""
