@@ -918,7 +918,7 @@ class _Loop:
                     discounted, discount = self._execute(loaded, state)
                     executed += 1
                     if agent.decision_ticks:
-                        name = loaded.name
+                        name = loaded.context.name
                         add((t, episode, state, name, agent.decision_reward, agent.state, agent.terminated,
                              "adaptation:" + name, agent.decision_event, agent.decision_ticks,
                              discounted, discount, logged + len(rows)))
@@ -948,7 +948,8 @@ class _Loop:
         """Run an adaptation through the COP runtime and learn its value (SMDP); returns the
         discounted return of its ticks and γᵏ after them."""
         agent = self.agent
-        agent.begin()
+        tick = agent.tick
+        tick.discounted, tick.discount, tick.recording = 0.0, 1.0, True  # agent.begin(), inline
         context = loaded.context
         context.activate()
         try:
@@ -958,8 +959,13 @@ class _Loop:
             return agent.end()
         finally:
             context.deactivate()
-        discounted, discount = agent.end()
-        target = discounted if agent.terminated else discounted + discount * agent.value(agent.state)
+        tick.recording = False  # agent.end(), inline
+        discounted, discount = tick.discounted, tick.discount
+        if agent.terminated:
+            target = discounted
+        else:  # V of where the option ended: the agent's entry of its state
+            here = tick.current
+            target = discounted + discount * (here[2] if here[2] > here[1] else here[1])
         self.values.update(state, loaded.actions, target, False)
         return discounted, discount
 
