@@ -800,7 +800,8 @@ class _Loop:
         self.actions = list(env.actions)
         self.index = {name: i for i, name in enumerate(self.actions)}
         self.table = QTable(self.actions)
-        self.agent = make_agent(env, _LearningAgent, self.table, {}, params.alpha, params.gamma)
+        self.entries: dict[State, list] = {}  # the agent's entry of each state it has been in
+        self.agent = make_agent(env, _LearningAgent, self.table, self.entries, params.alpha, params.gamma)
         self.values = _OptionValues(self.table, self.agent.entry, params.alpha)
         self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance)
         self.pending_events: list[AdaptationEvent] = []
@@ -846,7 +847,10 @@ class _Loop:
         last = end_row[_POSITION] - self.first_row
         end, terminated = end_row[5], end_row[6]  # next_state, done
         window, tried, offset = self.window, self.tried, self.first_row
-        update, value = self.values.update, self.agent.value
+        update = self.values.update
+        # V(end) from the agent's entry of the end state (it has been there), read for each
+        # sample: a sample's update may raise it
+        here = self.entries[end]
         length, total, discount = 0, 0.0, 1.0  # the previous occurrence's
         for start, option in found:
             first = last - len(option) + 1
@@ -862,7 +866,8 @@ class _Loop:
             length = len(option)
             if tried and tried.get(first + offset) == option:
                 continue  # a tried option: its run was learned from when it ran
-            update(start, option, total if terminated else total + discount * value(end), True)
+            target = total if terminated else total + discount * (here[2] if here[2] > here[1] else here[1])
+            update(start, option, target, True)
 
     # ---- deciding ----------------------------------------------------------------------------
 
