@@ -150,7 +150,7 @@ class IncrementalMiner:
                     actions.clear()
                     rewards.clear()
             next_state = expected = row[5]
-            if state in goals:
+            if goals and state in goals:  # (an empty set of goal states still hashes the state)
                 # Nothing is pending here (the row before ended in this goal state, or a gap
                 # cleared the window) and a goal state starts no option.
                 continue
@@ -159,7 +159,7 @@ class IncrementalMiner:
             actions.append(action)
             rewards.append(row[4])
             if (
-                next_state in goals or row[8] is not None or row[6]
+                (goals and next_state in goals) or row[8] is not None or row[6]
                 or (goal_event is not None and goal_event(state, action, next_state) is not None)
             ):
                 if len(states) >= min_len:  # a shorter window holds no option
