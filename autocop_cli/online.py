@@ -1041,7 +1041,6 @@ class _Loop:
         """Selection for the states whose option values changed in this batch (the others keep
         what they have), then regeneration and hot reload of what changed."""
         values, table, index = self.values, self.table, self.index
-        banned = values.banned
         tolerance = self.params.tolerance
         margin = values.margin = selection_margin(table, tolerance)
         loaded = self.runtime.adaptations
@@ -1050,8 +1049,10 @@ class _Loop:
         expansions.use({adaptation.name: adaptation.actions for adaptation in loaded.values()})
         evaluated = sorted(values.dirty, key=self._sort_key)
         values.dirty = set()
-        contending: dict[State, list[tuple[str, ...]]] = {}  # per state, its contenders in order
-        by_state: dict[State, list[tuple[tuple[str, ...], int, float]]] = {}  # those it can run
+        # per state, the contenders it can run (in order) with their atomic actions, and as
+        # (option, count, q)
+        runnable: dict[State, list[tuple[tuple[str, ...], tuple[int, ...]]]] = {}
+        by_state: dict[State, list[tuple[tuple[str, ...], int, float]]] = {}
         winners: dict[State, Adaptation] = {}
         for state in evaluated:
             values.rescan(state, current.get(state))
@@ -1059,12 +1060,8 @@ class _Loop:
             if own is None:
                 continue
             records = values.records.get(state, {})
-            contending[state] = ordered = sorted(values.contenders.get(state, ()))
-            candidates = by_state[state] = [
-                (option, records[option][1], records[option][0])
-                for option in ordered
-                if not (banned and (state, option) in banned) and expansions.of(option, own) is not None
-            ]
+            runs = runnable[state] = self._runnable(state, own)
+            candidates = by_state[state] = [(option, records[option][1], records[option][0]) for option, _ in runs]
             atomic = table.atomic.get(state)
             if candidates and atomic is not None:
                 best_atomic = max(atomic)
@@ -1125,18 +1122,23 @@ class _Loop:
             if adaptation is None:
                 self.alternatives.pop(state, None)
                 continue
-            ordered = contending.get(state)
-            if ordered is None:
-                ordered = sorted(values.contenders.get(state, ()))
-            alternatives = []
-            for option in ordered:
-                if option == adaptation.actions or (banned and (state, option) in banned):
-                    continue
-                indices = expansions.of(option, adaptation.name)
-                if indices:
-                    alternatives.append((option, indices))
-            self.alternatives[state] = alternatives
+            runs = None if events else runnable.get(state)
+            if runs is None:
+                runs = self._runnable(state, adaptation.name)
+            self.alternatives[state] = [(option, indices) for option, indices in runs if option != adaptation.actions]
         return events
+
+    def _runnable(self, state: State, context: str) -> list[tuple[tuple[str, ...], tuple[int, ...]]]:
+        """The contenders of ``state`` that its context can run (not banned), in order, with the
+        atomic actions each runs."""
+        banned, expansions = self.values.banned, self.expansions
+        runs = []
+        for option in sorted(self.values.contenders.get(state, ())):
+            if not (banned and (state, option) in banned):
+                indices = expansions.of(option, context)
+                if indices is not None:
+                    runs.append((option, indices))
+        return runs
 
     def _sort_key(self, state: State) -> tuple:
         """``state_sort_key`` of ``state``, cached (selection sorts the same few states every batch)."""
