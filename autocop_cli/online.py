@@ -1053,27 +1053,38 @@ class _Loop:
         # (option, count, q)
         runnable: dict[State, list[tuple[tuple[str, ...], tuple[int, ...]]]] = {}
         by_state: dict[State, list[tuple[tuple[str, ...], int, float]]] = {}
-        winners: dict[State, Adaptation] = {}
+        named: dict[str, State] = {}  # the evaluated states by context name
         for state in evaluated:
             values.rescan(state, current.get(state))
             own = self._name(state)
             if own is None:
                 continue
+            named[own] = state
             records = values.records.get(state, {})
             runs = runnable[state] = self._runnable(state, own)
-            candidates = by_state[state] = [(option, records[option][1], records[option][0]) for option, _ in runs]
-            atomic = table.atomic.get(state)
-            if candidates and atomic is not None:
-                best_atomic = max(atomic)
-                picked = choose_option(candidates, best_atomic, margin)  # learning's selection rule
-                if picked is not None:
-                    winners[state] = Adaptation(own, state, picked[0], picked[2], best_atomic, picked[1])
+            by_state[state] = [(option, records[option][1], records[option][0]) for option, _ in runs]
+        winners: dict[State, Adaptation | None] = {}
+
+        def winner_of(state: State) -> Adaptation | None:
+            """Learning's selection rule for an evaluated state (asked only where it decides
+            something: an adaptation in force that stays needs none)."""
+            if state not in winners:
+                candidates, atomic, winner = by_state.get(state), table.atomic.get(state), None
+                if candidates and atomic is not None:
+                    best_atomic = max(atomic)
+                    picked = choose_option(candidates, best_atomic, margin)
+                    if picked is not None:
+                        winner = Adaptation(self._name(state), state, picked[0], picked[2], best_atomic, picked[1])
+                winners[state] = winner
+            return winners[state]
+
         why: dict[str, str] = {}
         chosen = {state: self.adaptations[state] for state in current if state in self.adaptations}
         for state in evaluated:
-            winner, actions = winners.get(state), current.get(state)
+            actions = current.get(state)
             record = None if actions is None else values.records.get(state, {}).get(actions)
-            if record is None or (winner is not None and winner.actions == actions):
+            if record is None:
+                winner = winner_of(state)
                 if winner is not None:
                     chosen[state] = winner
                 continue
@@ -1081,14 +1092,21 @@ class _Loop:
             best = max((value for _, _, value in by_state.get(state, ())), default=-math.inf)
             best = max(best, *table.atomic[state])
             if q >= best - 2 * margin:  # an adaptation in force stays within twice the margin
+                # (what the rule picks, when it picks this option: it is within the margin)
                 chosen[state] = Adaptation(self._name(state), state, actions, q, max(table.atomic[state]), count)
-            elif winner is None:
+                continue
+            winner = winner_of(state)
+            if winner is None:
                 del chosen[state]
                 why[self._name(state)] = f"no option is as good as the best atomic action (q {q:.4g} vs {best:.4g})"
             else:
                 chosen[state] = winner
                 why[winner.context] = f"a better option (q {winner.q:.4g} vs {q:.4g})"
-        winning = {adaptation.context: adaptation for adaptation in winners.values()}  # the others' reason
+
+        def winning(context: str | None) -> Adaptation | None:  # the reason of the others' events
+            state = named.get(context or "")
+            return None if state is None else winner_of(state)
+
         # An adaptation whose option runs a withdrawn one (or one in a cycle) goes with it. Whether
         # one does depends on the options in force alone: a set already checked needs no check.
         while True:
@@ -1159,13 +1177,15 @@ class _Loop:
         return name
 
     @staticmethod
-    def _event(event: Any, why: Mapping[str, str], winning: Mapping[str, Adaptation]) -> AdaptationEvent:
+    def _event(
+        event: Any, why: Mapping[str, str], winning: Callable[[str | None], Adaptation | None]
+    ) -> AdaptationEvent:
         # a module rewritten with the same option tokens runs other actions now (an adaptation
         # it runs changed) or was edited on disk: to the system, a replacement
         kind = {"loaded": "created", "reloaded": "replaced"}.get(event.kind, event.kind)
         reason = event.message if event.kind == "failed" else why.get(event.context or "")
         if reason is None:  # the reason of a winner is written only when its module changes
-            winner = winning.get(event.context or "")
+            winner = winning(event.context)
             reason = (
                 "its module changed on disk" if winner is None
                 else f"q {winner.q:.4g}, best atomic {winner.best_atomic_q:.4g}"
