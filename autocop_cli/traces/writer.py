@@ -131,14 +131,17 @@ class TraceWriter:
         if len(buffer) >= _CHUNK_ROWS:
             self._flush()
 
-    def write_rows(self, rows: Iterable[Sequence[Any]]) -> None:
+    def write_rows(self, rows: Sequence[Sequence[Any]]) -> None:
         """Write rows: ``TraceRow`` or any tuple that starts like one (the online loop's rows).
-        Items 2 to 9 are the transition, the key of the text cache, taken in one slice."""
+        Items 2 to 9 are the transition, the key of the text cache, taken in one slice; the
+        rows' text goes to the file in one piece."""
         if self._csv is not None:
             for row in rows:
                 self._write_csv(*row[:10])
             return
-        tails, tail_of, buffer = self._tails, self._tail, self._buffer
+        tails, tail_of = self._tails, self._tail
+        parts: list[str] = []
+        extend = parts.extend  # the pieces of each line, joined once (cheaper than a string a row)
         episode, episode_text = None, ""  # the text of the episode number, made once per episode
         for row in rows:
             key = row[2:10]
@@ -151,9 +154,10 @@ class TraceWriter:
             if row[1] != episode:
                 episode = row[1]
                 episode_text = f',"episode":{episode}'
-            buffer.append(f'{{"t":{row[0]}{episode_text}{tail}')
-        if len(buffer) >= _CHUNK_ROWS:
-            self._flush()
+            extend(('{"t":', str(row[0]), episode_text, tail))
+        self._flush()  # the rows written before these
+        self._handle.write("".join(parts))
+        self._rows_flushed += len(rows)
 
     def tick_logger(self, actions: Sequence[str]) -> Callable[..., None]:
         """A ``train_atomic`` ``on_tick`` callback that writes each tick as a row, at the
