@@ -132,15 +132,13 @@ class IncrementalMiner:
         # whether a window's actions name an adaptation (a run repeats the same few windows)
         self._nested: dict[tuple[str, ...], bool] = {}
 
-    def feed(self, batch: Iterable[TraceRow]) -> None:
+    def feed(self, batch: Sequence[TraceRow]) -> None:
         goals = self.goal.states
         goal_event = self.goal.event
         states, actions, rewards = self._states, self._actions, self._rewards
         episode, expected = self._episode, self._expected
         min_len = self.params.min_len
-        count = 0
         for row in batch:  # TraceRow's items by index (any tuple that starts like one)
-            count += 1
             state = row[2]
             if row[1] != episode or (state is not expected and state != expected):
                 # A new episode or a gap: no pending sequence continues through it.
@@ -168,7 +166,7 @@ class IncrementalMiner:
                 actions.clear()
                 rewards.clear()
         self._episode, self._expected = episode, expected
-        self.rows += count
+        self.rows += len(batch)
 
     def _record(
         self, states: Sequence[State], actions: tuple[str, ...], rewards: Sequence[float], end: TraceRow
@@ -234,7 +232,7 @@ class IncrementalMiner:
 
 
 def mine(
-    batches: Iterable[Iterable[TraceRow]], goal: Goal, params: MineParams = MineParams(), *,
+    batches: Iterable[Sequence[TraceRow]], goal: Goal, params: MineParams = MineParams(), *,
     sim: dict | None = None, provenance: dict | None = None,
 ) -> OptionSet:
     miner = IncrementalMiner(goal, params, sim=sim, provenance=provenance)
