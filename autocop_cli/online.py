@@ -42,8 +42,8 @@ tried option is logged tick by tick, as the atomic actions it is made of. The tr
 3. Changed modules are regenerated in ``OUT/py/`` (``codegen.plan``/``render`` of those modules;
    each file written atomically, the index when the loop ends), and the runtime's
    ``refresh(names)`` hot-loads them (every 5 batches ``refresh()`` checks the whole folder, for
-   edits by hand); from the next decision on they are in force. ``OUT/adaptations.yaml`` (with the final values),
-   ``options.yaml`` and ``qtable.json`` are written when the loop ends.
+   edits by hand); from the next decision on they are in force. ``OUT/adaptations.yaml`` (with
+   the final values), ``options.yaml`` and ``qtable.json`` are written when the loop ends.
 
 ## A changing environment (``--change TICK:PARAM=VALUE``)
 
