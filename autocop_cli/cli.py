@@ -159,11 +159,13 @@ def learn_command(
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (episodic environments without a time limit)."),
     in_force: Optional[Path] = typer.Option(None, "--in-force", metavar="ADAPTATIONS_FILE", help="Adaptations in force when the trace was logged: options that contain their context names run their actions."),
     start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="Start from the values of this Q-table, e.g. the atomic one written by 'autocop record --qtable-out' (rarely visited states then keep what the recording agent learned)."),
+    no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Learn options run open-loop, to the end, even where the world leaves their path."),
 ) -> None:
     """Learn which mined option to keep in each state, and write the adaptations.
 
     SMDP Q-learning against the simulator (alpha 0.1, gamma 0.6, epsilon 0.2) over each state's
-    atomic actions plus the options mined from it; an option runs open-loop, one tick at a time.
+    atomic actions plus the options mined from it; an option runs one tick at a time and stops
+    where the state is not the one its path expects (as the generated code does).
     A state gets an adaptation when its best option is as good as its best atomic action, within
     --tolerance; ties go to the option seen most often in the trace, then the shorter one.
     Prints the winners beside the paper's view; writes adaptations.yaml and the Q-table.
@@ -177,7 +179,7 @@ def learn_command(
     params = LearnParams(
         decisions=steps, episodes=episodes, seed=seed, tolerance=tolerance, select=select,
         intra_option=not no_intra_option, match_options=not no_match_options,
-        option_init=option_init.replace("-", "_"), max_ticks=max_ticks,
+        option_init=option_init.replace("-", "_"), max_ticks=max_ticks, interrupt=not no_interrupt,
     )
     result = learn_file(
         options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,
@@ -193,11 +195,13 @@ def generate_command(
     adaptations: Path = typer.Argument(Path("adaptations.yaml"), metavar="ADAPTATIONS_FILE", help="The learned adaptations (written by autocop learn)."),
     lang: str = typer.Option(..., "--lang", metavar="py|js", help="Target: py (autocop_cli.cop modules) or js (Context Traits, CommonJS)."),
     output: Optional[Path] = typer.Option(None, "-o", "--output", metavar="DIR", help="Output folder, replaced as a whole [default: generated/<sim>/<lang>]."),
+    no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Options that run all their actions open-loop, without comparing the state with their path."),
 ) -> None:
     """Generate one COP module per adaptation, plus an index that installs them all.
 
     Each module holds a context named after its state (Context_60_0_1), a behavioral variation
-    (BAContext_60_0_1) whose option() runs the learned actions in order, and install(agent),
+    (BAContext_60_0_1) whose option() runs the learned actions in order, stopping and handing
+    control back where the state is not the one its path expects, and install(agent),
     which adapts an agent. Python modules use autocop_cli.cop; JavaScript modules use the
     Context Traits API (require("context-traits")). Names from the trace are checked first: an
     action that is not a plain identifier of the language is rejected and nothing is written.
@@ -205,7 +209,7 @@ def generate_command(
     """
     from autocop_cli.codegen import generate
 
-    result = generate(adaptations, lang, output)
+    result = generate(adaptations, lang, output, interrupt=not no_interrupt)
     typer.echo(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
 
 
@@ -236,12 +240,13 @@ def run_command(
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
     check_every: int = typer.Option(500, "--check-every", min=0, help="Look for changed, new or removed modules every N decisions (0: never)."),
+    no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run every adaptation to its end, open-loop, even where the world leaves its path."),
 ) -> None:
     """Run the system with its generated adaptations, hot-loaded from DIR.
 
     At each decision point: if the state has an adaptation, its context is activated,
-    agent.option() runs the learned option through the COP runtime, and the context is
-    deactivated; otherwise the atomic policy (greedy on the Q-table, epsilon 0.001) takes one
+    agent.option() runs the learned option through the COP runtime (stopping where the world
+    leaves its path), and the context is deactivated; otherwise the atomic policy (greedy on the Q-table, epsilon 0.001) takes one
     action. Modules regenerated while it runs are reloaded; a module that fails to load is
     reported and its previous version stays in force; a removed module is withdrawn.
     """
@@ -251,7 +256,7 @@ def run_command(
     with bar:
         result = run(
             sim, adaptations, decisions=steps, episodes=episodes, seed=seed, qtable=qtable,
-            config=config, json_out=json_out, check_every=check_every,
+            config=config, json_out=json_out, check_every=check_every, interrupt=not no_interrupt,
             on_problem=lambda message: typer.echo(f"warning: {message}", err=True), progress=update,
         )
     for line in result.lines():
@@ -271,6 +276,7 @@ def evaluate_command(
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table, used by both arms [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
+    no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run every adaptation to its end, open-loop (to compare with the interrupting default)."),
 ) -> None:
     """Compare the atomic policy with Auto-COP (atomic + adaptations), SPEC §9.
 
@@ -285,7 +291,7 @@ def evaluate_command(
 
     evaluation = evaluate(
         sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
-        qtable=qtable, config=config,
+        qtable=qtable, config=config, interrupt=not no_interrupt,
         progress=(lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None,
     )
     typer.echo(evaluation.table())
@@ -305,6 +311,7 @@ def online_command(
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults."),
     epsilon: float = typer.Option(0.2, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force."),
+    no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run adaptations and tried options to their end, open-loop, and generate open-loop modules."),
 ) -> None:
     """Run the system online (the paper's Listing 1): it acts, logs, mines, learns and
     regenerates its adaptations as it goes, without a restart.
@@ -321,7 +328,7 @@ def online_command(
     changes = [parse_change(text) for text in change or []]
     result = online(
         sim, steps, out=out, changes=changes, timeline=timeline, seed=seed, config=config,
-        params=OnlineParams(batch_size=batch_size, epsilon=epsilon),
+        params=OnlineParams(batch_size=batch_size, epsilon=epsilon, interrupt=not no_interrupt),
         on_problem=lambda message: typer.echo(f"warning: {message}", err=True),
     )
     for line in result.lines():

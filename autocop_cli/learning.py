@@ -69,6 +69,7 @@ import yaml
 
 from autocop_cli.agent import QTable, agent_stream, load_qtable, save_qtable, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance, yaml_flow, yaml_scalar
 from autocop_cli.mining import Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name
@@ -79,6 +80,7 @@ State = tuple[int | bool | str, ...]
 ADAPTATIONS_SCHEMA = "autocop/adaptations"
 DEFAULT_DECISIONS = 8000  # the paper's driving run
 DEFAULT_EPISODES = 600  # the paper's warehouse run
+MARGIN_EVERY = 1000  # decisions between two updates of the margin the interruption rule uses
 
 
 # ---- hyperparameters ------------------------------------------------------------------------
@@ -98,6 +100,7 @@ class LearnParams:
     tolerance: float = 0.05  # selection margin, relative to the largest |atomic Q|
     select: Literal["tolerance", "best-option"] = "tolerance"
     max_ticks: int | None = None  # truncate the episodes of an episodic task after this many ticks
+    interrupt: bool = True  # options stop where the world leaves their path (module execution)
 
     def check(self) -> None:
         if self.decisions is not None and self.episodes is not None:
@@ -131,6 +134,9 @@ class Adaptation:
     q: float  # its learned value
     best_atomic_q: float  # the best atomic action's value in that state
     count: int  # how often the trace executed it
+    # the state expected before each atomic action it runs (adaptation tokens expanded), the
+    # first being ``state``; () when unknown (the simulator cannot replay it)
+    path: tuple[State, ...] = ()
 
 
 @dataclass
@@ -238,7 +244,12 @@ def learn(
         row.append(max(row))
     zeros = [0.0] * (n_atomic + 1)
     samples = {state: [0] * (n_atomic + len(opts)) for state, opts in mined.items()}
-    tries = _sequence_tries(sequences, n_atomic)
+    find_path = path_finder(env) if params.interrupt else None
+    paths = {  # per state, each option's expected path (None: not known, runs open-loop)
+        state: tuple(find_path(state, sequence) for sequence in state_sequences)
+        for state, state_sequences in sequences.items()
+    } if find_path is not None else {}
+    tries = _sequence_tries(sequences, n_atomic, paths)
 
     alpha, gamma, epsilon = params.alpha, params.gamma, params.epsilon
     intra, match = params.intra_option, params.match_options
@@ -249,6 +260,7 @@ def learn(
     get_trie = tries.get
     cap = params.max_ticks or 0  # 0: never reached, episode ticks start at 1
     minus_infinity = -math.inf
+    margin = 0.0  # the selection margin of the values so far, for the interruption rule
 
     def update(row: list[float], column: int, target: float) -> None:
         old = row[column]
@@ -268,6 +280,8 @@ def learn(
         row = values[state] = zeros.copy()
     started = time.perf_counter()
     while decisions < decisions_budget and episodes < episodes_budget:
+        if paths and decisions % MARGIN_EVERY == 0:
+            margin = params.tolerance * max((abs(q) for r in values.values() for q in r[:n_atomic]), default=0.0)
         # ε-greedy over the state's atomic actions and options, ties broken by the stream
         if random() < epsilon:
             choice = below(len(row) - 1)
@@ -279,20 +293,29 @@ def learn(
                 for _ in range(below(tied)):
                     choice = row.index(best, choice + 1)
         decisions += 1
+        path = None
         if choice < n_atomic:
             sequence = (choice,)
             one_step = True
         else:
             sequence = sequences[state][choice - n_atomic]
+            if paths:
+                path = paths[state][choice - n_atomic]
             one_step = intra
             options_executed += 1
         start_row = here = row
         start_samples = here_samples = samples.get(state)
         discounted = 0.0
         discount = 1.0
+        stopped = None
 
-        # run the choice one tick at a time (an option open-loop, stopping only at an episode end)
-        for action in sequence:
+        # run the choice one tick at a time (an option as generated code runs it: it stops at an
+        # episode end, and where the interruption rule says so)
+        for i, action in enumerate(sequence):
+            if i and path is not None:
+                stopped = stop_reason(state, path[i], here[action], max(here[:n_atomic]), margin)
+                if stopped is not None:
+                    break
             if match:
                 trie = get_trie(state)
                 if trie is not None:
@@ -321,14 +344,16 @@ def learn(
                         continue
                     track[3] += track[4] * reward
                     track[4] *= gamma
-                    columns = node[2] if ended else node[1]
+                    # off the path, the options below this node stop here: each gets these ticks
+                    off_path = node[3] is not None and state != node[3]
+                    columns = node[2] if ended or off_path else node[1]
                     if columns:
                         target = track[3] + track[4] * bootstrap
                         origin, counts = track[1], track[2]
                         for column in columns:
                             update(origin, column, target)
                             counts[column] += 1
-                    if node[0] and not ended:
+                    if node[0] and not ended and not off_path:
                         track[0] = node
                         following.append(track)
                 active = following
@@ -339,7 +364,9 @@ def learn(
             if ended:
                 break
 
-        if choice >= n_atomic and not match:
+        # an option learns from the ticks it ran, ending where it stopped (matching has done that
+        # unless the value check stopped it, on its path)
+        if choice >= n_atomic and (not match or stopped == NOT_WORTH_IT):
             update(start_row, choice, discounted + discount * bootstrap)
             start_samples[choice] += 1
         if ended:
@@ -362,14 +389,20 @@ def learn(
         state: {o.actions: n for o, n in zip(opts, samples[state][n_atomic:])} for state, opts in mined.items()
     }
     atomic_samples = {state: counts[:n_atomic] for state, counts in samples.items()}
+    adaptations = select_adaptations(
+        qtable, options, option_samples, atomic_samples, params.tolerance, params.select,
+        same_maneuver=replay_signature(env),
+    )
+    find_path = find_path or path_finder(env)  # the adaptations' paths, even if learned open-loop
+    if find_path is not None:
+        for i, a in enumerate(adaptations):
+            sequence = sequences[a.state][[o.actions for o in mined[a.state]].index(a.actions)]
+            adaptations[i] = replace(a, path=find_path(a.state, sequence) or ())
     return LearnResult(
         qtable=qtable,
         samples=option_samples,
         atomic_samples=atomic_samples,
-        adaptations=select_adaptations(
-            qtable, options, option_samples, atomic_samples, params.tolerance, params.select,
-            same_maneuver=replay_signature(env),
-        ),
+        adaptations=adaptations,
         decisions=decisions,
         ticks=ticks,
         episodes=episodes,
@@ -379,21 +412,31 @@ def learn(
     )
 
 
-def _sequence_tries(sequences: Mapping[State, tuple[tuple[int, ...], ...]], n_atomic: int) -> dict[State, list]:
+def _sequence_tries(
+    sequences: Mapping[State, tuple[tuple[int, ...], ...]],
+    n_atomic: int,
+    paths: Mapping[State, tuple[tuple[State, ...] | None, ...]],
+) -> dict[State, list]:
     """Per state, its options' action sequences as a trie, to follow the ticks as they run.
 
     A node is ``[children by action, columns of the options that end here, columns of the
-    options that end here or below]``; an option's column is ``n_atomic + its index``.
+    options that end here or below, the state expected after these actions]``; an option's
+    column is ``n_atomic + its index``. The expected state (None: not checked) is the one before
+    the next action of the options below (their paths agree on a shared start: they are replays
+    of the same actions from the same state).
     """
     tries = {}
     for state, state_sequences in sequences.items():
-        root: list = [{}, (), ()]
-        for i, sequence in enumerate(state_sequences):
+        root: list = [{}, (), (), None]
+        state_paths = paths.get(state) or (None,) * len(state_sequences)
+        for i, (sequence, path) in enumerate(zip(state_sequences, state_paths)):
             column = n_atomic + i
             node = root
-            for action in sequence:
-                node = node[0].setdefault(action, [{}, (), ()])
+            for k, action in enumerate(sequence):
+                node = node[0].setdefault(action, [{}, (), (), None])
                 node[2] += (column,)
+                if path is not None and k + 1 < len(path) and node[3] is None:
+                    node[3] = path[k + 1]
             node[1] += (column,)
         tries[state] = root
     return tries
@@ -522,20 +565,25 @@ def _most_seen(candidates: Sequence[Ranked], floor: float) -> Ranked:
     return chosen
 
 
-def replay_signature(env: Any) -> Callable[[State, tuple[str, ...]], Hashable] | None:
-    """What an option does, to tell options that are one maneuver apart: the ticks (next state,
-    reward, termination, goal event) of its open-loop run from its state in a copy of ``env``
-    where no new traffic arrives. ``None`` when the environment cannot be rebuilt or started in
-    a given state (then every option stands on its own)."""
-    from autocop_cli.sims import make  # the simulators, only for this replay
-
+def _replay_env(env: Any) -> Any | None:
+    """A copy of ``env`` where no new traffic arrives (None: it cannot be rebuilt)."""
     try:
         described = env.describe()
         params = dict(described["params"])
         if "traffic" in params:
             params["traffic"] = False
-        replay = make(described["sim"], params)
+        return make(described["sim"], params)
     except Exception:  # an environment that cannot be rebuilt from its description
+        return None
+
+
+def replay_signature(env: Any) -> Callable[[State, tuple[str, ...]], Hashable] | None:
+    """What an option does, to tell options that are one maneuver apart: the ticks (next state,
+    reward, termination, goal event) of its open-loop run from its state in a copy of ``env``
+    where no new traffic arrives. ``None`` when the environment cannot be rebuilt or started in
+    a given state (then every option stands on its own)."""
+    replay = _replay_env(env)
+    if replay is None:
         return None
 
     def signature(state: State, actions: tuple[str, ...]) -> Hashable:
@@ -552,6 +600,51 @@ def replay_signature(env: Any) -> Callable[[State, tuple[str, ...]], Hashable] |
         return tuple(ticks)
 
     return signature
+
+
+PATH_REPLAYS = 32  # replays of an option whose outcome is random, for its most likely path
+
+
+def path_finder(env: Any) -> Callable[[State, Sequence[int | str]], tuple[State, ...] | None] | None:
+    """The path an option expects (``execution``): the state before each of its atomic actions,
+    from its open-loop replay in a copy of ``env`` where no new traffic arrives. When two
+    replays (seeds 0 and 1) disagree the outcome is random (a slippery lake): the path is then
+    built step by step from ``PATH_REPLAYS`` replays, each state the most common one among the
+    replays that followed the path so far (the first seen on a tie). A replay whose episode ends
+    before the last action expects its last state from there on. The finder answers None for an
+    option it cannot replay (a state the simulator cannot start in); ``path_finder`` is None when
+    the environment cannot be rebuilt."""
+    replay = _replay_env(env)
+    if replay is None:
+        return None
+
+    def run(state: State, actions: Sequence[int | str], seed: int) -> list[State]:
+        path = [replay.reset(seed=seed, state=state)[0]]
+        for action in actions[:-1]:
+            following, _, terminated, truncated, _ = replay.step(action)
+            path.append(following)
+            if terminated or truncated:
+                break
+        return path + [path[-1]] * (len(actions) - len(path))
+
+    def find(state: State, actions: Sequence[int | str]) -> tuple[State, ...] | None:
+        try:
+            first, second = run(state, actions, 0), run(state, actions, 1)
+            if first == second:
+                return tuple(first)
+            runs = [first, second] + [run(state, actions, seed) for seed in range(2, PATH_REPLAYS)]
+        except Exception:  # cannot start there
+            return None
+        path: list[State] = []
+        for k in range(len(actions)):
+            seen: dict[State, int] = {}
+            for taken in runs:
+                seen[taken[k]] = seen.get(taken[k], 0) + 1
+            path.append(max(seen, key=seen.__getitem__))  # the first seen wins a tie
+            runs = [taken for taken in runs if taken[k] == path[-1]]
+        return tuple(path)
+
+    return find
 
 
 def _one_per_maneuver(
@@ -633,6 +726,8 @@ def write_adaptations(
             f"\n- context: {yaml_scalar(a.context)}\n  state: {yaml_flow(a.state)}\n"
             f"  actions: {yaml_flow(a.actions)}\n  q: {yaml_scalar(round(float(a.q), 6))}\n"
             f"  best_atomic_q: {yaml_scalar(round(float(a.best_atomic_q), 6))}\n  count: {int(a.count)}"
+            + "".join(f"\n  - {yaml_flow(expected)}" if i else f"\n  path:\n  - {yaml_flow(expected)}"
+                      for i, expected in enumerate(a.path))
         )
     parts.append("\n")
     atomic_write_text(path, "".join(parts))
@@ -690,8 +785,28 @@ def read_adaptations(path: str | os.PathLike[str]) -> AdaptationsFile:
         count = entry.get("count")
         if isinstance(count, bool) or not isinstance(count, int) or count < 0:
             raise bad(f"{at}.count", "an integer >= 0", count)
-        adaptations.append(Adaptation(context, state, tuple(option), numbers["q"], numbers["best_atomic_q"], count))
+        path = _read_path(entry.get("path"), state, bad, f"{at}.path")
+        adaptations.append(Adaptation(context, state, tuple(option), numbers["q"], numbers["best_atomic_q"], count, path))
     return AdaptationsFile(tuple(adaptations), tuple(actions), sim, qtable, selection, provenance)
+
+
+def _read_path(path: object, state: State, bad: Callable[[str, str, object], InputError], where: str) -> tuple[State, ...]:
+    """An adaptation's ``path``: absent (unknown), or one state a step, the first its own;
+    each state's values are checked like its state's (they reach generated code)."""
+    if path is None:
+        return ()
+    if not isinstance(path, list) or not path:
+        raise bad(where, "a list of states, one per step", path)
+    for k, expected in enumerate(path):
+        if not (isinstance(expected, list) and len(expected) == len(state)):
+            raise bad(f"{where}[{k}]", f"a state of {len(state)} values", expected)
+        try:
+            context_name(expected)  # what naming refuses, a path refuses too
+        except AutocopError:
+            raise bad(f"{where}[{k}]", "a list of ints, booleans or strings of ASCII letters and digits", expected) from None
+    if tuple(path[0]) != state:
+        raise bad(f"{where}[0]", f"the adaptation's state {list(state)}", path[0])
+    return tuple(tuple(expected) for expected in path)
 
 
 # ---- the command ----------------------------------------------------------------------------

@@ -85,10 +85,13 @@ from autocop_cli.agent import QTable, agent_stream, save_qtable, state_sort_key
 from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_open, atomic_replace_dir, atomic_write_text, provenance
-from autocop_cli.learning import Adaptation, AdaptationsFile, choose_option, selection_margin, write_adaptations
+from autocop_cli.execution import stop_reason, worth_continuing
+from autocop_cli.learning import (
+    Adaptation, AdaptationsFile, choose_option, path_finder, selection_margin, write_adaptations,
+)
 from autocop_cli.mining import Goal, IncrementalMiner, MineParams, write_options
 from autocop_cli.naming import context_name
-from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
+from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent, run_adaptation
 from autocop_cli.sims import make
 from autocop_cli.traces import TraceHeader, TraceWriter
 
@@ -139,6 +142,7 @@ class OnlineParams:
     tolerance: float = 0.05  # selection margin, relative to the largest |atomic Q|
     max_len: int = 10  # longest option mined
     min_len: int = 2  # shortest option mined
+    interrupt: bool = True  # options stop where the world leaves their path (autocop_cli.execution)
 
     def check(self) -> None:
         for name in ("batch_size", "max_len", "min_len"):
@@ -214,6 +218,7 @@ class OnlineResult:
     metrics: dict[str, float]  # the simulator's, over the run
     interrupted: bool
     timeline: tuple[BatchRecord, ...] = ()
+    stopped_early: int = 0  # adaptations and tried options stopped off their path (or not worth it)
 
     def count(self, kind: str) -> int:
         return sum(1 for e in self.events if e.kind == kind)
@@ -228,6 +233,7 @@ class OnlineResult:
             "metrics": dict(self.metrics),
             "per_1000_ticks": _rates(self.metrics, {}, self.ticks),
             "interrupted": self.interrupted,
+            "options_stopped_early": self.stopped_early,
         }
 
     def lines(self) -> list[str]:
@@ -239,7 +245,7 @@ class OnlineResult:
         out.append(
             f"  adaptations: {self.executed} executed; {self.count('created')} created, "
             f"{self.count('replaced')} replaced, {self.count('withdrawn')} withdrawn, "
-            f"{len(self.in_force)} in force at the end"
+            f"{len(self.in_force)} in force at the end; {self.stopped_early} options stopped early"
         )
         if self.count("failed"):
             out.append(f"  modules that failed to load: {self.count('failed')}")
@@ -546,10 +552,15 @@ class _ModuleWriter:
     inlines it). The index (``__init__.py``, to import the folder as a package) and
     ``adaptations.yaml`` are brought up to date by ``finish``, when the loop ends."""
 
-    def __init__(self, out: Path, actions: Sequence[str], sim: dict, origin: dict, tolerance: float) -> None:
+    def __init__(
+        self, out: Path, actions: Sequence[str], sim: dict, origin: dict, tolerance: float,
+        path_of: Callable[[State, tuple[int, ...]], tuple[State, ...] | None],
+    ) -> None:
         self.out = out
         self.folder = out / "py"
         self.actions = tuple(actions)
+        self.index = {name: i for i, name in enumerate(self.actions)}
+        self.path_of = path_of  # the path an option expects, from its state and atomic actions
         self.sim = sim
         self.origin = origin
         self.selection = {"select": "tolerance", "tolerance": tolerance}
@@ -576,9 +587,20 @@ class _ModuleWriter:
         atomic_replace_dir(folder, render(self._plan([], ())))
         self._write_adaptations([])
 
+    def _with_paths(self, adaptations: Sequence[Adaptation]) -> list[Adaptation]:
+        """The adaptations with the paths their options expect (none where it is unknown: that
+        module runs open-loop)."""
+        in_force = {a.context: a.actions for a in adaptations}
+        walked = []
+        for a in adaptations:
+            indices = _expand(a.actions, self.index, in_force, (a.context,))
+            path = None if indices is None else self.path_of(a.state, indices)
+            walked.append(dataclasses.replace(a, path=path or ()))
+        return walked
+
     def _plan(self, adaptations: Sequence[Adaptation], only: Collection[str]) -> Any:
         document = AdaptationsFile(
-            tuple(adaptations), self.actions, self.sim, "qtable.json", self.selection, self.origin
+            tuple(self._with_paths(adaptations)), self.actions, self.sim, "qtable.json", self.selection, self.origin
         )
         return plan(Source(self.out / "adaptations.yaml", document), PYTHON, self.origin, only=only)
 
@@ -624,7 +646,7 @@ class _ModuleWriter:
         full = self._plan(adaptations, ())  # every adaptation, no module: the index
         files = render(full)
         atomic_write_text(self.folder / full.index.file_name, files[full.index.file_name])
-        self._write_adaptations(adaptations)
+        self._write_adaptations(self._with_paths(adaptations))
 
     def forget(self, context: str) -> None:
         """A module the runtime withdrew (it raised): remove its file."""
@@ -804,7 +826,12 @@ class _Loop:
         self.entries: dict[State, list] = {}  # the agent's entry of each state it has been in
         self.agent = make_agent(env, _LearningAgent, self.table, self.entries, params.alpha, params.gamma)
         self.values = _OptionValues(self.table, self.agent.entry, params.alpha)
-        self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance)
+        # the path each option expects (learning.path_finder), by start state and atomic actions
+        self.find_path = path_finder(env) if params.interrupt else None
+        self.paths: dict[tuple[State, tuple[int, ...]], tuple[State, ...] | None] = {}
+        self._judge(self.agent, self.index, self.values)
+        self.stopped_early = 0  # adaptations and tried options the interruption rule stopped
+        self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance, self._path)
         self.pending_events: list[AdaptationEvent] = []
         self.runtime = AdaptationRuntime(self.modules.folder, self.agent, on_problem=self._problem)
         self.mine_params = MineParams(max_len=params.max_len, min_len=params.min_len, gamma=params.gamma)
@@ -828,6 +855,28 @@ class _Loop:
         self.interrupted = False
 
     # ---- helpers --------------------------------------------------------------------------
+
+    def _judge(self, agent: _LearningAgent, index: Mapping[str, int], values: _OptionValues) -> None:
+        """The agent's answer to its options' value hook: the atomic values it learns, with the
+        selection margin of the last batch (open-loop without interruption)."""
+        agent.interruptible = self.find_path is not None
+        if not agent.interruptible:
+            return
+        tick = agent.tick
+        methods = {PYTHON.method_name(action): i for action, i in index.items()}
+
+        def worth(method: str) -> bool:
+            entry = tick.current  # the agent's entry of the state it is in
+            return worth_continuing(entry[0][methods[method]], entry[1], values.margin)
+
+        agent.worth_continuing = worth
+
+    def _path(self, state: State, indices: tuple[int, ...]) -> tuple[State, ...] | None:
+        """The path an option expects (None: unknown, or interruption off), cached."""
+        key = (state, indices)
+        if key not in self.paths:
+            self.paths[key] = None if self.find_path is None else self.find_path(state, indices)
+        return self.paths[key]
 
     def _problem(self, message: str) -> None:
         if self._on_problem is not None:
@@ -956,15 +1005,13 @@ class _Loop:
         agent = self.agent
         tick = agent.tick
         tick.discounted, tick.discount, tick.recording = 0.0, 1.0, True  # agent.begin(), inline
-        context = loaded.context
-        context.activate()
         try:
-            agent.option()
+            stopped = run_adaptation(loaded, agent)
         except Exception as exc:  # a broken variation: report it, withdraw it, keep the system going
             self._withdraw_broken(loaded, f"{type(exc).__name__}: {exc}")
             return agent.end()
-        finally:
-            context.deactivate()
+        if stopped is not None and not agent.episode_over:
+            self.stopped_early += 1  # its value is that of the ticks it ran, ending where it stopped
         tick.recording = False  # agent.end(), inline
         discounted, discount = tick.discounted, tick.discount
         if agent.terminated:
@@ -976,15 +1023,24 @@ class _Loop:
         return discounted, discount
 
     def _try(self, state: State, option: tuple[tuple[str, ...], tuple[int, ...]], t: int, episode: int, rows: list) -> None:
-        """Run a contending option one tick at a time (logged as atomic rows) and learn from it."""
+        """Run a contending option one tick at a time (logged as atomic rows), by the rule the
+        generated code follows (it stops where the world leaves its path), and learn from the
+        ticks it ran."""
         agent = self.agent
         names, gamma, add = self.actions, self.params.gamma, rows.append
         tokens, indices = option
         index = self.rows_logged + len(rows)
         self.tried[index] = tokens
+        path = self._path(state, indices)
+        margin, tick = self.values.margin, agent.tick
         here = state
         agent.begin()
-        for action in indices:
+        for k, action in enumerate(indices):
+            if k and path is not None:
+                entry = tick.current  # the agent's entry of `here`
+                if stop_reason(here, path[k], entry[0][action], entry[1], margin) is not None:
+                    self.stopped_early += 1
+                    break
             agent.begin_decision()
             agent.act(action)
             reward = agent.decision_reward
@@ -1212,7 +1268,7 @@ class _Loop:
             decisions=self.decisions, episodes=self.episodes if self.env.episodic else 0,
             batches=len(self.records), executed=self.executed, in_force=tuple(final),
             events=tuple(self.events), metrics=dict(self.env.metrics), interrupted=self.interrupted,
-            timeline=tuple(self.records),
+            timeline=tuple(self.records), stopped_early=self.stopped_early,
         )
         if timeline is not None:
             write_timeline(timeline, self.records, result.summary(), self.origin)

@@ -59,6 +59,7 @@ class Language(ABC):
     line_length: int
     indent: str
     reserved: frozenset[str]
+    null: str  # the literal of no value
 
     @abstractmethod
     def method_name(self, action: str) -> str: ...
@@ -72,6 +73,10 @@ class Language(ABC):
     @abstractmethod
     def constant(self, name: str, items: Sequence[str]) -> str:
         """The statement binding ``name`` to an immutable sequence of ``items`` (literals)."""
+
+    @abstractmethod
+    def steps(self, name: str, items: Sequence[str]) -> str:
+        """The statement binding ``name`` to an immutable sequence of ``items``, one a line."""
 
     @abstractmethod
     def docs(self, lines: Sequence[str]) -> str:
@@ -133,6 +138,7 @@ class Python(Language):
     line_length = 88
     indent = "    "
     reserved = PY_RESERVED
+    null = "None"
 
     def method_name(self, action: str) -> str:
         return snake_case(action)
@@ -151,6 +157,9 @@ class Python(Language):
 
     def constant(self, name: str, items: Sequence[str]) -> str:
         return self.sequence(f"{name} = ", items)
+
+    def steps(self, name: str, items: Sequence[str]) -> str:
+        return self.listing(f"{name} = (", items, ")")
 
     def docs(self, lines: Sequence[str]) -> str:
         # Lines are validated names, numbers and fixed text: nothing can close the docstring.
@@ -175,6 +184,7 @@ class JavaScript(Language):
     line_length = 80
     indent = "  "
     reserved = JS_RESERVED
+    null = "null"
 
     def method_name(self, action: str) -> str:
         return camel_case(action)
@@ -194,6 +204,9 @@ class JavaScript(Language):
 
     def constant(self, name: str, items: Sequence[str]) -> str:
         return self.sequence(f"const {name} = Object.freeze(", items, ");")
+
+    def steps(self, name: str, items: Sequence[str]) -> str:
+        return self.listing(f"const {name} = Object.freeze([", items, "]);")
 
     def docs(self, lines: Sequence[str]) -> str:
         return "\n".join(self.comment(line) for line in lines)

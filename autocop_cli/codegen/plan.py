@@ -39,8 +39,9 @@ class ModuleView:
     doc: str  # the docstring or documentation comment
     state_code: str  # the STATE statement
     actions_code: str  # the ACTIONS statement
+    steps_code: str  # the STEPS statement: (expected state, method) a line
+    interrupt: str  # the literal option() passes on: whether it stops off its path
     metadata: tuple[tuple[str, str], ...]  # (keyword, literal) for the Python Context
-    methods: tuple[str, ...]  # the calls of option(), in order
 
 
 @dataclass(frozen=True)
@@ -60,17 +61,26 @@ class Plan:
 
 
 def plan(
-    source: Source, language: Language, provenance: Mapping[str, Any], *, only: Collection[str] | None = None
+    source: Source,
+    language: Language,
+    provenance: Mapping[str, Any],
+    *,
+    only: Collection[str] | None = None,
+    interrupt: bool = True,
 ) -> Plan:
     """Check the adaptations of ``source`` for ``language``; decide the text of every file, or,
     with ``only``, of the modules of those contexts (and the index): every adaptation is still
-    checked, and the others are there for the options that run them (the online loop)."""
+    checked, and the others are there for the options that run them (the online loop).
+    ``interrupt=False`` makes options that run open-loop (``generate --no-interrupt``); else an
+    adaptation with a path (one state per step) watches it, one without runs open-loop
+    (``generate`` refuses those: ``missing_paths``)."""
     entries = sorted(
         enumerate(source.document.adaptations), key=lambda item: state_sort_key(item[1].state)
     )
     by_context = {}
     for i, adaptation in entries:
         _check_literals(source, language, i, adaptation)
+        _check_path(source, language, i, adaptation)
         if adaptation.context in by_context:
             raise source.error(
                 "one adaptation per state", ("adaptations", i, "state"), list(adaptation.state)
@@ -81,8 +91,16 @@ def plan(
     }
     _check_distinct_methods(source, language, by_context)
     header = _header(source, language, provenance)
+    for context, methods in expanded.items():
+        i, adaptation = by_context[context]
+        if adaptation.path and len(adaptation.path) != len(methods):
+            raise source.error(
+                f"one state per step it runs ({len(methods)}, adaptations expanded)",
+                ("adaptations", i, "path"),
+                f"{len(adaptation.path)} states",
+            )
     modules = tuple(
-        _module(language, adaptation, expanded[adaptation.context], header)
+        _module(language, adaptation, expanded[adaptation.context], header, interrupt)
         for _, adaptation in entries
         if only is None or adaptation.context in only
     )
@@ -112,6 +130,26 @@ def _check_literals(
     for j, value in enumerate(adaptation.state):
         _literal(source, language, value, ("adaptations", i, "state", j))
     _literal(source, language, adaptation.count, ("adaptations", i, "count"))
+
+
+def missing_paths(source: Source) -> None:
+    """Refuse adaptations without a path: their options could not watch it."""
+    for i, adaptation in enumerate(source.document.adaptations):
+        if not adaptation.path:
+            raise source.error(
+                "a path (the state expected before each step, written by autocop learn), "
+                "or generate with --no-interrupt",
+                ("adaptations", i),
+                adaptation.context,
+            )
+
+
+def _check_path(source: Source, language: Language, i: int, adaptation: Adaptation) -> None:
+    # learning.read_adaptations checked each state of the path as it checks a state; here: the
+    # target language writes it exactly.
+    for k, expected in enumerate(adaptation.path):
+        for j, value in enumerate(expected):
+            _literal(source, language, value, ("adaptations", i, "path", k, j))
 
 
 def _literal(source: Source, language: Language, value: object, where: FieldPath) -> str:
@@ -226,22 +264,43 @@ def module_name(context: str) -> str:
 
 
 def _module(
-    language: Language, adaptation: Adaptation, methods: tuple[str, ...], header: tuple[str, ...]
+    language: Language,
+    adaptation: Adaptation,
+    methods: tuple[str, ...],
+    header: tuple[str, ...],
+    interrupt: bool,
 ) -> ModuleView:
     context = adaptation.context
     name = module_name(context)
     state = tuple(language.literal(v) for v in adaptation.state)
     state_text = language.sequence("", state)
-    steps = ", ".join(language.method_name(action) for action in methods)
+    names = tuple(language.method_name(action) for action in methods)
+    interrupt = interrupt and bool(adaptation.path)
+    how = (
+        "one step after the other, stopping (and handing control back) where the state is "
+        "not the one its path expects"
+        if interrupt
+        else "open-loop, one step after the other"
+    )
     summary = [
         f"{context}: the adaptation learned for state {state_text}.",
         "",
         *textwrap.wrap(
-            f"While the context is active, agent.option() runs {steps}. Learned value "
-            f"{adaptation.q!r} (best atomic action: {adaptation.best_atomic_q!r}); the option "
-            f"was executed {adaptation.count} times in the trace.",
+            f"While the context is active, agent.option() runs {', '.join(names)}, {how}. "
+            f"Learned value {adaptation.q!r} (best atomic action: "
+            f"{adaptation.best_atomic_q!r}); the option was executed {adaptation.count} times "
+            "in the trace.",
             width=language.line_length - 4,
         ),
+    ]
+    # an open-loop option without a path expects nothing (it compares nothing)
+    expected_states = [
+        language.sequence("", [language.literal(v) for v in expected])
+        for expected in adaptation.path
+    ] or [language.null] * len(names)
+    steps = [
+        language.sequence("", [expected, language.literal(name)])
+        for expected, name in zip(expected_states, names)
     ]
     return ModuleView(
         file_name=name + language.extension,
@@ -253,11 +312,12 @@ def _module(
         doc=language.docs(summary),
         state_code=language.constant("STATE", state),
         actions_code=language.constant("ACTIONS", [language.literal(a) for a in adaptation.actions]),
+        steps_code=language.steps("STEPS", steps),
+        interrupt=language.literal(interrupt),
         metadata=(
             ("state", "STATE"),
             ("q", language.literal(adaptation.q)),
             ("best_atomic_q", language.literal(adaptation.best_atomic_q)),
             ("count", language.literal(adaptation.count)),
         ),
-        methods=tuple(language.method_name(action) for action in methods),
     )

@@ -12,7 +12,7 @@ import jinja2
 
 from autocop_cli import fileio
 from autocop_cli.codegen.languages import LANGUAGES, Language
-from autocop_cli.codegen.plan import GENERATED_MARK, Plan, plan
+from autocop_cli.codegen.plan import GENERATED_MARK, Plan, missing_paths, plan
 from autocop_cli.codegen.source import Source, read_source
 from autocop_cli.errors import AutocopError
 
@@ -95,9 +95,14 @@ def _check_replaceable(target: Path, language: Language) -> None:
 
 
 def generate(
-    adaptations_file: str | os.PathLike[str], lang: str, out_dir: str | os.PathLike[str] | None = None
+    adaptations_file: str | os.PathLike[str],
+    lang: str,
+    out_dir: str | os.PathLike[str] | None = None,
+    *,
+    interrupt: bool = True,
 ) -> GenerateResult:
-    """Generate the ``lang`` ("py" or "js") modules of ``adaptations_file`` into ``out_dir``.
+    """Generate the ``lang`` ("py" or "js") modules of ``adaptations_file`` into ``out_dir``
+    (``interrupt=False``: options that run open-loop, ``--no-interrupt``).
 
     Everything is validated and rendered before the folder is replaced, atomically: on any error
     the previous folder is left exactly as it was.
@@ -106,8 +111,13 @@ def generate(
         raise AutocopError(f"unknown language {lang!r}: expected one of {', '.join(LANGUAGES)}")
     language = LANGUAGES[lang]
     source = read_source(adaptations_file)
-    provenance = fileio.provenance("generate", inputs=[adaptations_file], parameters={"lang": lang})
-    files = render(plan(source, language, provenance))
+    if interrupt:
+        missing_paths(source)
+    parameters: dict[str, object] = {"lang": lang}
+    if not interrupt:
+        parameters["interrupt"] = False
+    provenance = fileio.provenance("generate", inputs=[adaptations_file], parameters=parameters)
+    files = render(plan(source, language, provenance, interrupt=interrupt))
     check_compiles(language, files)
     target = Path(out_dir) if out_dir is not None else default_output_dir(source, lang)
     _check_replaceable(target, language)

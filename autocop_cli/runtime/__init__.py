@@ -9,10 +9,10 @@
 """
 
 from autocop_cli.runtime.actuator import Agent, make_agent
-from autocop_cli.runtime.control import Decision, RunResult, atomic_policy, control, run
+from autocop_cli.runtime.control import Decision, RunResult, atomic_policy, control, run, run_adaptation
 from autocop_cli.runtime.loader import AdaptationLoadWarning, AdaptationRuntime, LoadedAdaptation, ReloadEvent
 
 __all__ = [
     "AdaptationLoadWarning", "AdaptationRuntime", "Agent", "Decision", "LoadedAdaptation",
-    "ReloadEvent", "RunResult", "atomic_policy", "control", "make_agent", "run",
+    "ReloadEvent", "RunResult", "atomic_policy", "control", "make_agent", "run", "run_adaptation",
 ]

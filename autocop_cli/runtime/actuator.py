@@ -10,10 +10,11 @@ stops there.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 from autocop_cli.codegen.languages import LANGUAGES
+from autocop_cli.execution import worth_continuing
 
 State = tuple[int | bool | str, ...]
 _PYTHON = LANGUAGES["py"]
@@ -31,7 +32,7 @@ class Agent:
     # installs on the instance (which makes the dictionary concrete: attributes in it are slower).
     __slots__ = (
         "env", "state", "info", "ticks", "decision_ticks", "decision_reward", "decision_event",
-        "episode_over", "terminated", "__dict__",
+        "episode_over", "terminated", "interruptible", "worth_continuing", "__dict__",
     )  # fmt: skip
 
     def __init__(self, env: Any) -> None:
@@ -44,6 +45,22 @@ class Agent:
         self.decision_event: str | None = None  # the last goal event of the decision
         self.episode_over = False
         self.terminated = False
+        # what a generated option asks before each step (autocop_cli.execution): whether it
+        # watches its path at all (--no-interrupt: False), and the value hook, when one is set
+        self.interruptible = True
+        self.worth_continuing: Callable[[str], bool] | None = None
+
+    def judge_by(self, values: Mapping[State, Sequence[float]], margin: float) -> None:
+        """Answer generated options' ``worth_continuing(method)`` from the atomic ``values`` of
+        each state (index order of ``actions``): the rule of ``execution.worth_continuing``
+        with ``margin``. A state without values lets the option go on."""
+        index = {_PYTHON.method_name(action): i for i, action in enumerate(self.actions)}
+
+        def worth(method: str) -> bool:
+            row = values.get(self.state)
+            return row is None or worth_continuing(row[index[method]], max(row), margin)
+
+        self.worth_continuing = worth
 
     def reset(self, seed: int | None = None, state: State | None = None) -> State:
         """Start an episode (in ``state``, when given); a seeded reset also restarts the tick

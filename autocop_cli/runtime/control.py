@@ -4,7 +4,13 @@ At each decision point: if the current state has an adaptation, activate its con
 ``agent.option()`` (the behavioral variation, through the COP runtime) and deactivate it;
 otherwise take one atomic action of the learned atomic policy (greedy on the Q-table, epsilon
 0.001, ties and exploration from the agent's own seeded stream, independent of the simulator's).
-A decision that runs an adaptation takes as many ticks as its option has actions.
+A decision that runs an adaptation takes as many ticks as its option ran actions: the option
+stops early where the world leaves its path (``autocop_cli.execution``), and the next decision is
+an ordinary one of the system. The agent answers the options' value hook from the Q-table's
+atomic values with the selection margin (``learning.selection_margin``, tolerance 0.05), unless
+the run is open-loop (``interrupt=False``). The run counts the interruptions (by the step they
+happened at) and, separately, the simulator's violations during adaptations and during atomic
+decisions.
 
 The folder of adaptations is checked for changed files every ``check_every`` decisions (a
 ``stat`` per file; see ``benchmarks/runtime_overhead.py`` for what that costs), so a module
@@ -25,7 +31,9 @@ from autocop_cli.agent import AtomicAgent, QParams, QTable, agent_stream, load_q
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_write_text, dump_json, provenance
 from autocop_cli.runtime.actuator import Agent, make_agent
-from autocop_cli.runtime.loader import AdaptationRuntime, ReloadEvent
+from autocop_cli.execution import NOT_WORTH_IT, Interruption
+from autocop_cli.learning import selection_margin
+from autocop_cli.runtime.loader import AdaptationRuntime, LoadedAdaptation, ReloadEvent
 
 State = tuple[int | bool | str, ...]
 
@@ -36,6 +44,9 @@ RUN_SCHEMA = "autocop/run@1"
 # Counters also reported per 1000 ticks for a continuing task (the arms of an evaluation run
 # different numbers of ticks in the same number of decisions).
 PER_1000_TICKS = ("interventions", "crashes", "wrong_lane", "over_limit", "too_slow")
+# The simulator's counters told apart by what was in control when they happened.
+BY_CHOOSER = ("crashes", "wrong_lane", "over_limit", "too_slow")
+INTERRUPT_TOLERANCE = 0.05  # learning's default selection tolerance: the value hook's margin
 
 
 @dataclass(frozen=True)
@@ -67,6 +78,10 @@ class RunResult:
     episodic: bool
     metrics: dict[str, float] = field(default_factory=dict)  # the simulator's, over the run
     reloads: tuple[ReloadEvent, ...] = ()
+    interruptions: int = 0  # adaptations that stopped before their end (the episode went on)
+    value_stops: int = 0  # of which the value check stopped
+    interrupted_at: dict[int, int] = field(default_factory=dict)  # step (actions run) -> count
+    in_adaptations: dict[str, float] = field(default_factory=dict)  # BY_CHOOSER counters in adaptations
 
     def figures(self) -> dict[str, float]:
         """The run in numbers: counts, the simulator's metrics, then rates (per episode for an
@@ -92,6 +107,24 @@ class RunResult:
             for name in PER_1000_TICKS:
                 if name in figures:
                     figures[f"{name}_per_1000_ticks"] = 1000.0 * figures[name] / ticks
+        figures.update(self.interruption_figures())
+        return figures
+
+    def interruption_figures(self) -> dict[str, float]:
+        """Interrupted executions (their count, per 1000 ticks, their share of the adaptations
+        executed, how many the value check stopped) and the simulator's violations split by what
+        was in control: ``crashes_in_adaptations`` + ``crashes_in_atomic`` = ``crashes``."""
+        figures: dict[str, float] = {
+            "interruptions": self.interruptions,
+            "interruptions_per_1000_ticks": 1000.0 * self.interruptions / self.ticks,
+            "interrupted_share": self.interruptions / self.adaptations if self.adaptations else 0.0,
+            "value_stops": self.value_stops,
+        }
+        for name in BY_CHOOSER:
+            if name in self.metrics:
+                during = self.in_adaptations.get(name, 0)
+                figures[f"{name}_in_adaptations"] = during
+                figures[f"{name}_in_atomic"] = self.metrics[name] - during
         return figures
 
     def lines(self) -> list[str]:
@@ -103,6 +136,9 @@ class RunResult:
             head += f", {self.episodes} episodes"
         rest = [k for k in figures if k not in ("decisions", "actions", "adaptations", "interventions", "actions_per_decision", "episodes")]
         lines = [head, *textwrap.wrap("  ".join(f"{k} {_short(figures[k])}" for k in rest), 100)]
+        if self.interrupted_at:
+            lines.append("interrupted at step (actions run): " + ", ".join(
+                f"{step}: {count}" for step, count in sorted(self.interrupted_at.items())))
         lines += [f"{e.kind} {e.file}" + (f" ({e.message})" if e.message else "") for e in self.reloads]
         return lines
 
@@ -114,6 +150,7 @@ class RunResult:
             "sim": self.sim,
             "seed": self.seed,
             "figures": {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in self.figures().items()},
+            "interrupted_at": {str(step): count for step, count in sorted(self.interrupted_at.items())},
             "reloads": [
                 {k: (list(v) if isinstance(v, tuple) else v) for k, v in vars(e).items() if v is not None}
                 for e in self.reloads
@@ -182,6 +219,7 @@ def control(
     check_every: int = DEFAULT_CHECK_EVERY,
     on_decision: Callable[[Decision], None] | None = None,
     progress: Callable[[int], None] | None = None,
+    interrupt: bool = True,
 ) -> RunResult:
     """Run the system from ``env.reset(seed=seed)`` for ``decisions`` decision points or
     ``episodes`` episodes, with the adaptations of ``runtime`` (None: the atomic policy alone).
@@ -190,6 +228,8 @@ def control(
     The runtime's folder is checked for changes every ``check_every`` decisions (0: never, for a
     run whose inputs must not change, such as an evaluation).
     ``on_decision`` sees every decision; ``progress(decisions)`` is told every 1000.
+    ``interrupt=False`` runs every option open-loop (``--no-interrupt``); else the agent judges
+    its options' steps by ``policy``'s Q-table (module docstring).
     """
     if (decisions is None) == (episodes is None):
         raise AutocopError("give a number of decision points (--steps N) or of episodes (--episodes N), not both")
@@ -206,6 +246,11 @@ def control(
     elif runtime is not None and runtime.agent is not agent:
         raise AutocopError("the runtime's adaptations are installed on another agent")
 
+    agent.interruptible = interrupt
+    if interrupt:
+        agent.judge_by(policy.table.atomic, selection_margin(policy.table, INTERRUPT_TOLERANCE))
+    else:
+        agent.worth_continuing = None
     limit = decisions if decisions is not None else -1
     episode_limit = episodes if episodes is not None else -1
     in_force = runtime.adaptations if runtime is not None else {}
@@ -214,7 +259,10 @@ def control(
     is_goal = env.is_goal
     begin, act = agent.begin_decision, agent.act
     reloads: list[ReloadEvent] = []
-    done = adapted = interventions = ended = 0
+    done = adapted = interventions = ended = interruptions = value_stops = 0
+    interrupted_at: dict[int, int] = {}
+    split = [name for name in BY_CHOOSER if name in env.metrics] if in_force else []
+    in_adaptations = dict.fromkeys(split, 0)
     state = agent.reset(seed)
     while done != limit:
         begin()
@@ -223,8 +271,17 @@ def control(
             action = choose(state, False)
             act(action)
         else:
-            _execute(adaptation, agent, runtime, reloads)
+            before = env.metrics if split else None
+            stopped = _execute(adaptation, agent, runtime, reloads)
             adapted += 1
+            if stopped is not None and not agent.episode_over:
+                interruptions += 1
+                value_stops += stopped.reason == NOT_WORTH_IT
+                interrupted_at[stopped.step] = interrupted_at.get(stopped.step, 0) + 1
+            if before is not None:
+                after = env.metrics
+                for name in split:
+                    in_adaptations[name] += after[name] - before[name]
         if not is_goal(state):
             interventions += 1
         done += 1
@@ -246,22 +303,36 @@ def control(
     if progress is not None:
         progress(done)
     return RunResult(env.spec, seed, done, agent.ticks, adapted, interventions,
-                     ended if env.episodic else 0, env.episodic, env.metrics, tuple(reloads))
+                     ended if env.episodic else 0, env.episodic, env.metrics, tuple(reloads),
+                     interruptions, value_stops, interrupted_at, in_adaptations)
 
 
-def _execute(adaptation: Any, agent: Agent, runtime: AdaptationRuntime | None, reloads: list) -> None:
+def run_adaptation(adaptation: LoadedAdaptation, agent: Any) -> Interruption | None:
+    """Run one adaptation: activate its context, run ``agent.option()`` (the generated steps,
+    through the COP runtime) and deactivate it. Returns why the option stopped early, or None
+    when it ran to its end (or the module says nothing). The one way the control loop and the
+    online loop execute an adaptation; an exception from the variation propagates."""
     context = adaptation.context
     context.activate()
     try:
-        agent.option()
+        stopped = agent.option()
+    finally:
+        context.deactivate()
+    return stopped if isinstance(stopped, Interruption) else None
+
+
+def _execute(
+    adaptation: LoadedAdaptation, agent: Agent, runtime: AdaptationRuntime | None, reloads: list
+) -> Interruption | None:
+    try:
+        return run_adaptation(adaptation, agent)
     except Exception as exc:  # a broken variation: report it, withdraw it, keep the system going
         if runtime is None:
             raise
         event = runtime.withdraw(adaptation.state, f"{type(exc).__name__}: {exc}")
         if event is not None:
             reloads.append(event)
-    finally:
-        context.deactivate()
+        return None
 
 
 def run(
@@ -277,6 +348,7 @@ def run(
     check_every: int = DEFAULT_CHECK_EVERY,
     on_problem: Callable[[str], None] | None = None,
     progress: Callable[[int], None] | None = None,
+    interrupt: bool = True,
 ) -> RunResult:
     """``autocop run``: the system ``sim`` with the adaptations of ``adaptations_dir`` (None:
     the atomic policy alone), acting on ``qtable`` (default: the one saved with them), for
@@ -291,17 +363,19 @@ def run(
     policy = atomic_policy(env, table, seed)
     inputs: list[Path] = [qtable_path] + ([Path(config)] if config is not None else [])
     if folder is None:
-        result = control(env, policy, decisions=decisions, episodes=episodes, seed=seed, progress=progress)
+        result = control(env, policy, decisions=decisions, episodes=episodes, seed=seed, progress=progress,
+                         interrupt=interrupt)
     else:
         runtime = AdaptationRuntime(folder, make_agent(env), on_problem=on_problem)
         inputs += [folder / name for name in sorted(a.file for a in runtime.adaptations.values())]
         try:
             result = control(env, policy, runtime, decisions=decisions, episodes=episodes, seed=seed,
-                             check_every=check_every, progress=progress)
+                             check_every=check_every, progress=progress, interrupt=interrupt)
         finally:
             runtime.close()
     if json_out is not None:
         budget = {"decisions": decisions} if decisions is not None else {"episodes": episodes}
-        origin = provenance("run", inputs, {"sim": sim, **budget, "check_every": check_every}, seed)
+        parameters = {"sim": sim, **budget, "check_every": check_every, "interrupt": interrupt}
+        origin = provenance("run", inputs, parameters, seed)
         atomic_write_text(json_out, dump_json(result.document(origin)))
     return result

@@ -75,6 +75,8 @@ class Evaluation:
     targets: list[Target]
     provenance: dict[str, Any] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)  # what a user should check, in plain words
+    # per arm, the interrupted executions over all seeds by the step they stopped at (actions run)
+    interrupted_at: dict[str, dict[int, int]] = field(default_factory=dict)
 
     def document(self) -> dict[str, Any]:
         return {
@@ -88,6 +90,10 @@ class Evaluation:
             "differences": {m: s.document() for m, s in self.differences.items()},
             "targets": [{"name": t.name, "met": t.met, "detail": t.detail} for t in self.targets],
             "notes": list(self.notes),
+            "interrupted_at": {
+                arm: {str(step): count for step, count in sorted(steps.items())}
+                for arm, steps in self.interrupted_at.items()
+            },
         }
 
     def table(self) -> str:
@@ -109,6 +115,10 @@ class Evaluation:
             ))
         widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
         lines = head + ["  ".join(cell.ljust(w) if i == 0 else cell.rjust(w) for i, (cell, w) in enumerate(zip(row, widths))).rstrip() for row in rows]
+        for arm, steps in self.interrupted_at.items():
+            if steps:
+                lines.append(f"{arm}: interrupted at step (actions run, all seeds): "
+                             + ", ".join(f"{step}: {count}" for step, count in sorted(steps.items())))
         lines += [f"target {'met' if t.met else 'NOT MET'}: {t.name}: {t.detail}" for t in self.targets]
         lines += [f"note: {note}" for note in self.notes]
         return "\n".join(lines)
@@ -129,11 +139,13 @@ def evaluate(
     qtable: str | os.PathLike[str] | None = None,
     config: str | os.PathLike[str] | None = None,
     progress: Callable[[str], None] | None = None,
+    interrupt: bool = True,
 ) -> Evaluation:
     """Run both arms on seeds ``first_seed .. first_seed + seeds - 1`` and summarize them.
 
     The budget defaults to the paper's: 8000 decisions for a continuing task, 600 episodes for
     an episodic one. The adaptations are loaded once and not reloaded during the evaluation.
+    ``interrupt=False`` runs the adaptations open-loop (``--no-interrupt``).
     """
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 2:
         raise AutocopError(f"seeds: expected an integer >= 2 (an interval needs two runs), got {seeds!r}")
@@ -151,15 +163,19 @@ def evaluate(
     runtime = AdaptationRuntime(folder, agent, on_problem=_refuse)
     seed_list = list(range(first_seed, first_seed + seeds))
     values: dict[str, dict[str, list[float]]] = {arm: {} for arm in ARMS}
+    interrupted_at: dict[str, dict[int, int]] = {arm: {} for arm in ARMS}
     try:
         for i, seed in enumerate(seed_list):
             for arm in ARMS:
                 result = control(
                     env, atomic_policy(env, table, seed), runtime if arm == "autocop" else None,
                     agent=agent, decisions=decisions, episodes=episodes, seed=seed, check_every=0,
+                    interrupt=interrupt,
                 )
                 for name, value in result.figures().items():
                     values[arm].setdefault(name, []).append(value)
+                for step, count in result.interrupted_at.items():
+                    interrupted_at[arm][step] = interrupted_at[arm].get(step, 0) + count
             if progress is not None:
                 progress(f"seed {seed} ({i + 1}/{seeds}) done")
         in_force = len(runtime)
@@ -172,9 +188,10 @@ def evaluate(
         for name in values["atomic"]
         if name in values["autocop"]
     }
-    parameters = {"sim": sim, "seeds": seeds, "first_seed": first_seed, **budget}
+    parameters = {"sim": sim, "seeds": seeds, "first_seed": first_seed, **budget, "interrupt": interrupt}
     origin = provenance("evaluate", [qtable_path, *inputs] + ([config] if config else []), parameters, first_seed)
-    evaluation = Evaluation(env.describe(), seed_list, budget, in_force, arms, differences, [], origin)
+    evaluation = Evaluation(env.describe(), seed_list, budget, in_force, arms, differences, [], origin,
+                            interrupted_at=interrupted_at)
     evaluation.targets = targets(env.spec, arms, differences)
     atomic = arms["atomic"]
     if env.goal_states() and atomic["interventions"].mean > 0.9 * atomic["decisions"].mean:
