@@ -18,6 +18,7 @@ provenance:
     option_init: mean_return
     tolerance: 0.05
     select: tolerance
+    interrupt: true
   seed: 0
 sim:
   sim: driving
@@ -41,113 +42,161 @@ qtable: qtable.json
 selection:
   select: tolerance
   tolerance: 0.05
-  margin: 0.854898
+  margin: 0.81229
 adaptations:
 - context: Context_0_0_4
   state: [0, 0, 4]
   actions: [speed_up, speed_up, speed_up, speed_up, speed_up, speed_up]
-  q: -12.855165
-  best_atomic_q: -12.974289
+  q: -13.102109
+  best_atomic_q: -13.028236
   count: 14
+  path:
+  - [0, 0, 4]
+  - [10, 0, 4]
+  - [20, 0, 4]
+  - [30, 0, 4]
+  - [40, 0, 4]
+  - [50, 0, 4]
 - context: Context_10_0_4
   state: [10, 0, 4]
   actions: [speed_up, speed_up, speed_up, speed_up, speed_up]
-  q: -11.450772
-  best_atomic_q: -11.61009
+  q: -11.836848
+  best_atomic_q: -11.713759
   count: 16
+  path:
+  - [10, 0, 4]
+  - [20, 0, 4]
+  - [30, 0, 4]
+  - [40, 0, 4]
+  - [50, 0, 4]
 - context: Context_10_1_4
   state: [10, 1, 4]
   actions: [speed_up, speed_up, speed_up, speed_up, speed_up, steer_right]
-  q: -12.871443
-  best_atomic_q: -12.492916
+  q: -13.005503
+  best_atomic_q: -12.43863
   count: 4
+  path:
+  - [10, 1, 4]
+  - [20, 1, 4]
+  - [30, 1, 4]
+  - [40, 1, 4]
+  - [50, 1, 4]
+  - [60, 1, 4]
 - context: Context_20_0_4
   state: [20, 0, 4]
   actions: [speed_up, speed_up, speed_up, speed_up]
-  q: -8.965889
-  best_atomic_q: -9.343399
+  q: -9.757725
+  best_atomic_q: -9.427555
   count: 18
+  path:
+  - [20, 0, 4]
+  - [30, 0, 4]
+  - [40, 0, 4]
+  - [50, 0, 4]
 - context: Context_20_1_4
   state: [20, 1, 4]
   actions: [speed_up, speed_up, speed_up, speed_up, steer_right]
-  q: -11.309349
-  best_atomic_q: -11.018124
+  q: -11.675839
+  best_atomic_q: -11.087642
   count: 10
+  path:
+  - [20, 1, 4]
+  - [30, 1, 4]
+  - [40, 1, 4]
+  - [50, 1, 4]
+  - [60, 1, 4]
 - context: Context_30_0_4
   state: [30, 0, 4]
   actions: [speed_up, speed_up, speed_up]
-  q: -4.977062
-  best_atomic_q: -5.649963
+  q: -6.095681
+  best_atomic_q: -5.528501
   count: 21
-- context: Context_30_1_4
-  state: [30, 1, 4]
-  actions: [speed_up, speed_up, speed_up, steer_right]
-  q: -8.716998
-  best_atomic_q: -8.182749
-  count: 12
+  path:
+  - [30, 0, 4]
+  - [40, 0, 4]
+  - [50, 0, 4]
 - context: Context_40_0_4
   state: [40, 0, 4]
   actions: [speed_up, speed_up]
-  q: 1.023205
-  best_atomic_q: 1.284382
+  q: 0.645425
+  best_atomic_q: 1.171376
   count: 30
-- context: Context_40_1_4
-  state: [40, 1, 4]
-  actions: [speed_up, speed_up, steer_right]
-  q: -4.010403
-  best_atomic_q: -3.498357
-  count: 20
+  path:
+  - [40, 0, 4]
+  - [50, 0, 4]
 - context: Context_50_0_3
   state: [50, 0, 3]
   actions: [speed_up, steer_left, steer_right]
-  q: 2.773789
-  best_atomic_q: 3.266204
+  q: 3.15258
+  best_atomic_q: 3.195591
   count: 18
-- context: Context_50_1_2
-  state: [50, 1, 2]
+  path:
+  - [50, 0, 3]
+  - [60, 0, 1]
+  - [60, 1, 4]
+- context: Context_50_1_4
+  state: [50, 1, 4]
   actions: [speed_up, steer_right]
-  q: 3.229454
-  best_atomic_q: 3.848275
-  count: 5
+  q: 4.678117
+  best_atomic_q: 4.820942
+  count: 54
+  path:
+  - [50, 1, 4]
+  - [60, 1, 4]
 - context: Context_60_0_1
   state: [60, 0, 1]
   actions: [steer_left, steer_right]
-  q: 5.556584
-  best_atomic_q: 4.910006
+  q: 5.545732
+  best_atomic_q: 4.351904
   count: 259
+  path:
+  - [60, 0, 1]
+  - [60, 1, 4]
 - context: Context_60_0_2
   state: [60, 0, 2]
   actions: [straight, steer_left, steer_right]
-  q: 3.289721
-  best_atomic_q: 3.293078
+  q: 3.327093
+  best_atomic_q: 3.234266
   count: 229
+  path:
+  - [60, 0, 2]
+  - [60, 0, 1]
+  - [60, 1, 4]
+- context: Context_60_1_1
+  state: [60, 1, 1]
+  actions: [steer_left, steer_right]
+  q: 4.361901
+  best_atomic_q: 4.804747
+  count: 11
+  path:
+  - [60, 1, 1]
+  - [60, 1, 4]
 - context: Context_60_1_2
   state: [60, 1, 2]
   actions: [steer_right, steer_left, steer_right]
-  q: 3.128623
-  best_atomic_q: 3.277179
+  q: 2.80503
+  best_atomic_q: 3.124278
   count: 7
+  path:
+  - [60, 1, 2]
+  - [60, 0, 1]
+  - [60, 1, 4]
 - context: Context_70_0_2
   state: [70, 0, 2]
   actions: [slow_down, steer_left, steer_right]
-  q: 2.748495
-  best_atomic_q: 3.199938
+  q: 3.02702
+  best_atomic_q: 3.130396
   count: 5
-- context: Context_70_1_1
-  state: [70, 1, 1]
-  actions: [slow_down, steer_right]
-  q: 0.940389
-  best_atomic_q: 1.592155
-  count: 1
+  path:
+  - [70, 0, 2]
+  - [60, 0, 1]
+  - [60, 1, 4]
 - context: Context_70_1_4
   state: [70, 1, 4]
   actions: [slow_down, steer_right]
-  q: 4.612579
-  best_atomic_q: 4.825491
+  q: 4.453297
+  best_atomic_q: 4.68344
   count: 27
-- context: Context_80_0_4
-  state: [80, 0, 4]
-  actions: [slow_down, slow_down]
-  q: 1.931106
-  best_atomic_q: 2.208432
-  count: 1
+  path:
+  - [70, 1, 4]
+  - [60, 1, 4]

@@ -18,6 +18,7 @@ provenance:
     option_init: mean_return
     tolerance: 0.05
     select: tolerance
+    interrupt: true
   seed: 0
 sim:
   sim: warehouse
@@ -46,219 +47,329 @@ adaptations:
   q: -1.508591
   best_atomic_q: -1.508591
   count: 228
+  path:
+  - [0, 0, true]
+  - [0, 1, true]
+  - [1, 1, true]
+  - [1, 2, true]
+  - [2, 2, true]
+  - [2, 3, true]
 - context: Context_0_1_true
   state: [0, 1, true]
   actions: [south, east, south, east, pickup]
   q: -0.847652
   best_atomic_q: -0.847652
   count: 259
+  path:
+  - [0, 1, true]
+  - [1, 1, true]
+  - [1, 2, true]
+  - [2, 2, true]
+  - [2, 3, true]
 - context: Context_0_2_true
   state: [0, 2, true]
   actions: [south, south, east, pickup]
-  q: 0.244922
-  best_atomic_q: 0.253413
+  q: 0.248604
+  best_atomic_q: 0.252621
   count: 28
-- context: Context_0_3_true
-  state: [0, 3, true]
-  actions: [south, south, pickup]
-  q: 2.024351
-  best_atomic_q: 0.841487
-  count: 4
+  path:
+  - [0, 2, true]
+  - [1, 2, true]
+  - [2, 2, true]
+  - [2, 3, true]
 - context: Context_1_0_true
   state: [1, 0, true]
   actions: [east, east, south, east, pickup]
-  q: -0.861577
-  best_atomic_q: -0.847777
+  q: -0.854312
+  best_atomic_q: -0.848012
   count: 23
-- context: Context_1_1_false
-  state: [1, 1, false]
-  actions: [south, south, south, dropoff]
-  q: 2.36
-  best_atomic_q: 0.8016
-  count: 2
+  path:
+  - [1, 0, true]
+  - [1, 1, true]
+  - [1, 2, true]
+  - [2, 2, true]
+  - [2, 3, true]
 - context: Context_1_1_true
   state: [1, 1, true]
   actions: [east, south, east, pickup]
   q: 0.253914
   best_atomic_q: 0.253914
   count: 315
+  path:
+  - [1, 1, true]
+  - [1, 2, true]
+  - [2, 2, true]
+  - [2, 3, true]
 - context: Context_1_2_false
   state: [1, 2, false]
   actions: [south, west, south, south, dropoff]
   q: 0.416
-  best_atomic_q: -0.447277
+  best_atomic_q: -0.649775
   count: 2
+  path:
+  - [1, 2, false]
+  - [2, 2, false]
+  - [2, 1, false]
+  - [3, 1, false]
+  - [4, 1, false]
 - context: Context_1_2_true
   state: [1, 2, true]
   actions: [south, east, pickup]
   q: 2.089856
   best_atomic_q: 2.089856
   count: 376
+  path:
+  - [1, 2, true]
+  - [2, 2, true]
+  - [2, 3, true]
 - context: Context_1_3_false
   state: [1, 3, false]
   actions: [south, south, west, west, south, dropoff]
   q: -0.7504
-  best_atomic_q: -0.754093
+  best_atomic_q: -0.756654
   count: 14
+  path:
+  - [1, 3, false]
+  - [2, 3, false]
+  - [3, 3, false]
+  - [3, 2, false]
+  - [3, 1, false]
+  - [4, 1, false]
 - context: Context_1_3_true
   state: [1, 3, true]
   actions: [south, pickup]
-  q: 5.148988
-  best_atomic_q: 5.149743
+  q: 5.149065
+  best_atomic_q: 5.149638
   count: 35
-- context: Context_1_4_false
-  state: [1, 4, false]
-  actions: [west, west, south, west, south, south, dropoff]
-  q: -1.45024
-  best_atomic_q: -1.100988
-  count: 1
+  path:
+  - [1, 3, true]
+  - [2, 3, true]
 - context: Context_1_4_true
   state: [1, 4, true]
   actions: [west, south, pickup]
-  q: 2.024351
-  best_atomic_q: 0.63858
+  q: 2.008986
+  best_atomic_q: 0.297397
   count: 1
-- context: Context_2_0_false
-  state: [2, 0, false]
-  actions: [east, south, south, dropoff]
-  q: 2.36
-  best_atomic_q: 0.885553
-  count: 4
+  path:
+  - [1, 4, true]
+  - [1, 3, true]
+  - [2, 3, true]
 - context: Context_2_0_true
   state: [2, 0, true]
   actions: [east, east, east, pickup]
-  q: 0.242813
-  best_atomic_q: 0.170732
+  q: 0.228127
+  best_atomic_q: 0.039617
   count: 11
+  path:
+  - [2, 0, true]
+  - [2, 1, true]
+  - [2, 2, true]
+  - [2, 3, true]
 - context: Context_2_1_false
   state: [2, 1, false]
   actions: [south, south, dropoff]
   q: 5.6
   best_atomic_q: 5.6
   count: 44
+  path:
+  - [2, 1, false]
+  - [3, 1, false]
+  - [4, 1, false]
 - context: Context_2_1_true
   state: [2, 1, true]
   actions: [east, east, pickup]
-  q: 2.08961
-  best_atomic_q: 2.089855
+  q: 2.08878
+  best_atomic_q: 2.08984
   count: 47
+  path:
+  - [2, 1, true]
+  - [2, 2, true]
+  - [2, 3, true]
 - context: Context_2_2_false
   state: [2, 2, false]
   actions: [west, south, south, dropoff]
   q: 2.36
-  best_atomic_q: 2.359999
+  best_atomic_q: 2.36
   count: 24
+  path:
+  - [2, 2, false]
+  - [2, 1, false]
+  - [3, 1, false]
+  - [4, 1, false]
 - context: Context_2_2_true
   state: [2, 2, true]
   actions: [east, pickup]
   q: 5.14976
   best_atomic_q: 5.14976
   count: 496
+  path:
+  - [2, 2, true]
+  - [2, 3, true]
 - context: Context_2_3_false
   state: [2, 3, false]
   actions: [south, west, west, south, dropoff]
   q: 0.416
   best_atomic_q: 0.416
   count: 256
+  path:
+  - [2, 3, false]
+  - [3, 3, false]
+  - [3, 2, false]
+  - [3, 1, false]
+  - [4, 1, false]
 - context: Context_2_4_false
   state: [2, 4, false]
   actions: [west, south, west, west, south, dropoff]
   q: -0.7504
-  best_atomic_q: -0.754148
+  best_atomic_q: -0.759107
   count: 11
+  path:
+  - [2, 4, false]
+  - [2, 3, false]
+  - [3, 3, false]
+  - [3, 2, false]
+  - [3, 1, false]
+  - [4, 1, false]
 - context: Context_2_4_true
   state: [2, 4, true]
   actions: [west, pickup]
-  q: 5.144046
-  best_atomic_q: 5.139535
+  q: 5.127282
+  best_atomic_q: 5.088449
   count: 18
+  path:
+  - [2, 4, true]
+  - [2, 3, true]
 - context: Context_3_0_false
   state: [3, 0, false]
   actions: [east, south, dropoff]
   q: 5.6
-  best_atomic_q: 5.46339
+  best_atomic_q: 5.342944
   count: 20
+  path:
+  - [3, 0, false]
+  - [3, 1, false]
+  - [4, 1, false]
 - context: Context_3_0_true
   state: [3, 0, true]
   actions: [north, east, east, east, pickup]
-  q: -0.873854
-  best_atomic_q: -0.693688
+  q: -0.871234
+  best_atomic_q: -0.712604
   count: 1
+  path:
+  - [3, 0, true]
+  - [2, 0, true]
+  - [2, 1, true]
+  - [2, 2, true]
+  - [2, 3, true]
 - context: Context_3_1_false
   state: [3, 1, false]
   actions: [south, dropoff]
   q: 11.0
   best_atomic_q: 11.0
   count: 467
+  path:
+  - [3, 1, false]
+  - [4, 1, false]
 - context: Context_3_1_true
   state: [3, 1, true]
   actions: [north, east, east, pickup]
-  q: 0.225262
-  best_atomic_q: 0.070421
+  q: 0.205391
+  best_atomic_q: -0.172068
   count: 3
+  path:
+  - [3, 1, true]
+  - [2, 1, true]
+  - [2, 2, true]
+  - [2, 3, true]
 - context: Context_3_2_false
   state: [3, 2, false]
   actions: [west, south, dropoff]
   q: 5.6
   best_atomic_q: 5.6
   count: 350
+  path:
+  - [3, 2, false]
+  - [3, 1, false]
+  - [4, 1, false]
 - context: Context_3_2_true
   state: [3, 2, true]
   actions: [north, east, pickup]
-  q: 2.073206
-  best_atomic_q: 2.084213
+  q: 2.061658
+  best_atomic_q: 2.038286
   count: 16
+  path:
+  - [3, 2, true]
+  - [2, 2, true]
+  - [2, 3, true]
 - context: Context_3_3_false
   state: [3, 3, false]
   actions: [west, west, south, dropoff]
   q: 2.36
   best_atomic_q: 2.36
   count: 304
+  path:
+  - [3, 3, false]
+  - [3, 2, false]
+  - [3, 1, false]
+  - [4, 1, false]
 - context: Context_3_3_true
   state: [3, 3, true]
   actions: [north, pickup]
-  q: 5.144046
-  best_atomic_q: 5.144038
+  q: 5.139009
+  best_atomic_q: 5.13335
   count: 28
+  path:
+  - [3, 3, true]
+  - [2, 3, true]
 - context: Context_3_4_false
   state: [3, 4, false]
   actions: [west, west, west, south, dropoff]
   q: 0.416
-  best_atomic_q: 0.377103
+  best_atomic_q: 0.325641
   count: 12
+  path:
+  - [3, 4, false]
+  - [3, 3, false]
+  - [3, 2, false]
+  - [3, 1, false]
+  - [4, 1, false]
 - context: Context_3_4_true
   state: [3, 4, true]
   actions: [west, north, pickup]
-  q: 2.036797
-  best_atomic_q: 1.407335
+  q: 2.008986
+  best_atomic_q: 0.363153
   count: 1
-- context: Context_4_0_false
-  state: [4, 0, false]
-  actions: [east, dropoff]
-  q: 11.0
-  best_atomic_q: 10.637254
-  count: 22
+  path:
+  - [3, 4, true]
+  - [3, 3, true]
+  - [2, 3, true]
 - context: Context_4_2_false
   state: [4, 2, false]
   actions: [west, dropoff]
   q: 11.0
   best_atomic_q: 11.0
   count: 71
-- context: Context_4_2_true
-  state: [4, 2, true]
-  actions: [north, north, east, pickup]
-  q: 0.210244
-  best_atomic_q: -0.23234
-  count: 1
+  path:
+  - [4, 2, false]
+  - [4, 1, false]
 - context: Context_4_3_false
   state: [4, 3, false]
   actions: [west, west, dropoff]
   q: 5.6
   best_atomic_q: 5.599999
   count: 27
+  path:
+  - [4, 3, false]
+  - [4, 2, false]
+  - [4, 1, false]
 - context: Context_4_4_false
   state: [4, 4, false]
   actions: [west, west, west, dropoff]
   q: 2.36
-  best_atomic_q: 0.844973
+  best_atomic_q: -0.205711
   count: 5
+  path:
+  - [4, 4, false]
+  - [4, 3, false]
+  - [4, 2, false]
+  - [4, 1, false]

@@ -34,16 +34,33 @@ function camelCase(action) {
   return action.replace(/_+([a-z0-9])/g, (_, letter) => letter.toUpperCase());
 }
 
-// An agent whose atomic actions record their calls; `option` is what the contexts adapt.
+// An agent whose atomic actions record their calls; `option` is what the contexts adapt. Its
+// state follows a script: the i-th call sets `state` to `script[i]` (what the world does).
 function recordingAgent(methods) {
   const calls = [];
-  const agent = { calls };
+  const agent = { calls, script: [], state: undefined };
   for (const method of methods) {
     agent[method] = function () {
+      this.state = this.script[calls.length];
       calls.push(method);
     };
   }
   return agent;
+}
+
+// Run one module's option() on `agent` with its state following the module's path (the state
+// expected before each step after the first), but for what `world(i, expected)` changes.
+function runOption(module, agent, world = (i, expected) => expected) {
+  const path = module.STEPS.map(([expected]) => expected);
+  agent.calls.length = 0;
+  agent.state = path[0];
+  agent.script = path.slice(1).map((expected, i) => world(i + 1, expected));
+  module.context.activate();
+  try {
+    return agent.option();
+  } finally {
+    module.context.deactivate();
+  }
 }
 
 // What option() must call: the actions in order, an adaptation's own actions in its place.
@@ -59,10 +76,7 @@ test("the driving fixture runs the paper's options", () => {
   index.installAll(agent);
   const byName = new Map(index.modules.map((module) => [module.name, module]));
   const run = (name) => {
-    agent.calls.length = 0;
-    byName.get(name).context.activate();
-    agent.option();
-    byName.get(name).context.deactivate();
+    assert.equal(runOption(byName.get(name), agent), undefined);
     return agent.calls.slice();
   };
   assert.deepEqual(run("Context_60_0_1"), ["steerLeft", "steerRight"]);
@@ -77,9 +91,8 @@ test("the warehouse fixture delivers with one option", () => {
   index.installAll(agent);
   const module = index.modules.find((m) => m.name === "Context_2_3_false");
   assert.deepEqual(module.STATE, [2, 3, false]);
-  module.context.activate();
-  agent.option();
-  module.context.deactivate();
+  assert.deepEqual(module.STEPS[1], [[3, 3, false], "west"]);
+  assert.equal(runOption(module, agent), undefined);
   assert.deepEqual(agent.calls, ["south", "west", "west", "south", "dropoff"]);
 });
 
@@ -109,14 +122,45 @@ for (const folder of generatedFolders()) {
     const agent = recordingAgent(methods);
     index.installAll(agent);
     for (const module of index.modules) {
-      agent.calls.length = 0;
       assert.equal(agent.option, undefined);
-      module.context.activate();
-      agent.option();
-      module.context.deactivate();
+      assert.equal(runOption(module, agent), undefined);
       assert.deepEqual(agent.calls, expectedCalls(byName, module.ACTIONS));
+      assert.deepEqual(module.STEPS.map(([, method]) => method), agent.calls);
     }
     assert.throws(() => index.installAll(agent), /already adapted/);
+  });
+
+  test(`${label}: option() stops where the world leaves its path, unless told not to`, () => {
+    const index = require(folder);
+    const byName = new Map(index.modules.map((module) => [module.name, module]));
+    const methods = new Set(index.modules.flatMap((module) => expectedCalls(byName, module.ACTIONS)));
+    const agent = recordingAgent(methods);
+    index.installAll(agent);
+    for (const module of index.modules) {
+      const calls = expectedCalls(byName, module.ACTIONS);
+      const off = ["off the path"];
+      for (let k = 1; k < calls.length; k++) {
+        const stopped = runOption(module, agent, (i, expected) => (i === k ? off : expected));
+        assert.deepEqual(agent.calls, calls.slice(0, k));
+        assert.deepEqual(stopped, { step: k, expected: module.STEPS[k][0], observed: off, reason: "state" });
+      }
+      for (let k = 1; k < calls.length; k++) {
+        let asked = 0; // the value hook is asked before each step after the first
+        agent.worthContinuing = (method) => {
+          assert.equal(method, calls[++asked]);
+          return asked < k;
+        };
+        const stopped = runOption(module, agent);
+        assert.deepEqual(agent.calls, calls.slice(0, k));
+        assert.equal(stopped.step, k);
+        assert.equal(stopped.reason, "value");
+      }
+      delete agent.worthContinuing;
+      agent.interruptible = false; // --no-interrupt: every step, whatever the state
+      assert.equal(runOption(module, agent, () => off), undefined);
+      assert.deepEqual(agent.calls, calls);
+      delete agent.interruptible;
+    }
   });
 
   test(`${label}: with two contexts active the youngest one's option runs`, (t) => {
@@ -131,10 +175,11 @@ for (const folder of generatedFolders()) {
     first.install(agent);
     second.install(agent);
     second.context.activate();
-    first.context.activate();
-    agent.option();
-    first.context.deactivate();
-    second.context.deactivate();
+    try {
+      runOption(first, agent);
+    } finally {
+      second.context.deactivate();
+    }
     assert.deepEqual(agent.calls, expectedCalls(byName, first.ACTIONS));
   });
 }

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,8 +12,9 @@
 // Context_20_0_4: the adaptation learned for state [20, 0, 4].
 //
 // While the context is active, agent.option() runs speedUp, speedUp, speedUp,
-// speedUp. Learned value -8.965889 (best atomic action: -9.343399); the option
-// was executed 18 times in the trace.
+// speedUp, one step after the other, stopping (and handing control back) where
+// the state is not the one its path expects. Learned value -9.757725 (best
+// atomic action: -9.427555); the option was executed 18 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
@@ -21,15 +22,54 @@ const Trait = cop.Trait;
 
 const STATE = Object.freeze([20, 0, 4]);
 const ACTIONS = Object.freeze(["speed_up", "speed_up", "speed_up", "speed_up"]);
+// Before each step: the state the option expects, and the method it calls.
+const STEPS = Object.freeze([
+  [[20, 0, 4], "speedUp"],
+  [[30, 0, 4], "speedUp"],
+  [[40, 0, 4], "speedUp"],
+  [[50, 0, 4], "speedUp"],
+]);
+
+// The steps, one after the other. Before each step after the first (unless interrupt is
+// false, or agent.interruptible is false) it stops when agent.state is not the expected one,
+// or when agent.worthContinuing(method), if the agent has it, says no: the rule of
+// autocop_cli/execution.py. Returns undefined when all ran, else why it stopped.
+function runSteps(agent, steps, interrupt) {
+  agent[steps[0][1]]();
+  const watch = interrupt && agent.interruptible !== false;
+  const valued = watch && typeof agent.worthContinuing === "function";
+  for (let k = 1; k < steps.length; k++) {
+    const [expected, method] = steps[k];
+    if (watch) {
+      const observed = agent.state;
+      if (!sameState(observed, expected)) {
+        return { step: k, expected, observed: copy(observed), reason: "state" };
+      }
+      if (valued && !agent.worthContinuing(method)) {
+        return { step: k, expected, observed: copy(observed), reason: "value" };
+      }
+    }
+    agent[method]();
+  }
+  return undefined;
+}
+
+function sameState(observed, expected) {
+  if (!Array.isArray(observed) || observed.length !== expected.length) {
+    return false;
+  }
+  return expected.every((value, i) => observed[i] === value);
+}
+
+function copy(observed) {
+  return Array.isArray(observed) ? observed.slice() : observed;
+}
 
 const Context_20_0_4 = new cop.Context({ name: "Context_20_0_4" });
 
 const BAContext_20_0_4 = Trait({
   option: function () {
-    this.speedUp();
-    this.speedUp();
-    this.speedUp();
-    this.speedUp();
+    return runSteps(this, STEPS, true);
   },
 });
 
@@ -44,5 +84,6 @@ module.exports = {
   trait: BAContext_20_0_4,
   STATE,
   ACTIONS,
+  STEPS,
   install,
 };

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,8 +12,10 @@
 // Context_60_0_2: the adaptation learned for state [60, 0, 2].
 //
 // While the context is active, agent.option() runs straight, steerLeft,
-// steerRight. Learned value 3.289721 (best atomic action: 3.293078); the
-// option was executed 229 times in the trace.
+// steerRight, one step after the other, stopping (and handing control back)
+// where the state is not the one its path expects. Learned value 3.327093
+// (best atomic action: 3.234266); the option was executed 229 times in the
+// trace.
 "use strict";
 
 const cop = require("context-traits");
@@ -21,14 +23,53 @@ const Trait = cop.Trait;
 
 const STATE = Object.freeze([60, 0, 2]);
 const ACTIONS = Object.freeze(["straight", "steer_left", "steer_right"]);
+// Before each step: the state the option expects, and the method it calls.
+const STEPS = Object.freeze([
+  [[60, 0, 2], "straight"],
+  [[60, 0, 1], "steerLeft"],
+  [[60, 1, 4], "steerRight"],
+]);
+
+// The steps, one after the other. Before each step after the first (unless interrupt is
+// false, or agent.interruptible is false) it stops when agent.state is not the expected one,
+// or when agent.worthContinuing(method), if the agent has it, says no: the rule of
+// autocop_cli/execution.py. Returns undefined when all ran, else why it stopped.
+function runSteps(agent, steps, interrupt) {
+  agent[steps[0][1]]();
+  const watch = interrupt && agent.interruptible !== false;
+  const valued = watch && typeof agent.worthContinuing === "function";
+  for (let k = 1; k < steps.length; k++) {
+    const [expected, method] = steps[k];
+    if (watch) {
+      const observed = agent.state;
+      if (!sameState(observed, expected)) {
+        return { step: k, expected, observed: copy(observed), reason: "state" };
+      }
+      if (valued && !agent.worthContinuing(method)) {
+        return { step: k, expected, observed: copy(observed), reason: "value" };
+      }
+    }
+    agent[method]();
+  }
+  return undefined;
+}
+
+function sameState(observed, expected) {
+  if (!Array.isArray(observed) || observed.length !== expected.length) {
+    return false;
+  }
+  return expected.every((value, i) => observed[i] === value);
+}
+
+function copy(observed) {
+  return Array.isArray(observed) ? observed.slice() : observed;
+}
 
 const Context_60_0_2 = new cop.Context({ name: "Context_60_0_2" });
 
 const BAContext_60_0_2 = Trait({
   option: function () {
-    this.straight();
-    this.steerLeft();
-    this.steerRight();
+    return runSteps(this, STEPS, true);
   },
 });
 
@@ -43,5 +84,6 @@ module.exports = {
   trait: BAContext_60_0_2,
   STATE,
   ACTIONS,
+  STEPS,
   install,
 };

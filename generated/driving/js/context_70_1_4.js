@@ -4,16 +4,17 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
 
 // Context_70_1_4: the adaptation learned for state [70, 1, 4].
 //
-// While the context is active, agent.option() runs slowDown, steerRight.
-// Learned value 4.612579 (best atomic action: 4.825491); the option was
-// executed 27 times in the trace.
+// While the context is active, agent.option() runs slowDown, steerRight, one
+// step after the other, stopping (and handing control back) where the state is
+// not the one its path expects. Learned value 4.453297 (best atomic action:
+// 4.68344); the option was executed 27 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
@@ -21,13 +22,52 @@ const Trait = cop.Trait;
 
 const STATE = Object.freeze([70, 1, 4]);
 const ACTIONS = Object.freeze(["slow_down", "steer_right"]);
+// Before each step: the state the option expects, and the method it calls.
+const STEPS = Object.freeze([
+  [[70, 1, 4], "slowDown"],
+  [[60, 1, 4], "steerRight"],
+]);
+
+// The steps, one after the other. Before each step after the first (unless interrupt is
+// false, or agent.interruptible is false) it stops when agent.state is not the expected one,
+// or when agent.worthContinuing(method), if the agent has it, says no: the rule of
+// autocop_cli/execution.py. Returns undefined when all ran, else why it stopped.
+function runSteps(agent, steps, interrupt) {
+  agent[steps[0][1]]();
+  const watch = interrupt && agent.interruptible !== false;
+  const valued = watch && typeof agent.worthContinuing === "function";
+  for (let k = 1; k < steps.length; k++) {
+    const [expected, method] = steps[k];
+    if (watch) {
+      const observed = agent.state;
+      if (!sameState(observed, expected)) {
+        return { step: k, expected, observed: copy(observed), reason: "state" };
+      }
+      if (valued && !agent.worthContinuing(method)) {
+        return { step: k, expected, observed: copy(observed), reason: "value" };
+      }
+    }
+    agent[method]();
+  }
+  return undefined;
+}
+
+function sameState(observed, expected) {
+  if (!Array.isArray(observed) || observed.length !== expected.length) {
+    return false;
+  }
+  return expected.every((value, i) => observed[i] === value);
+}
+
+function copy(observed) {
+  return Array.isArray(observed) ? observed.slice() : observed;
+}
 
 const Context_70_1_4 = new cop.Context({ name: "Context_70_1_4" });
 
 const BAContext_70_1_4 = Trait({
   option: function () {
-    this.slowDown();
-    this.steerRight();
+    return runSteps(this, STEPS, true);
   },
 });
 
@@ -42,5 +82,6 @@ module.exports = {
   trait: BAContext_70_1_4,
   STATE,
   ACTIONS,
+  STEPS,
   install,
 };

@@ -4,12 +4,12 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
 
-// The generated adaptations, one module per context in state order (18).
+// The generated adaptations, one module per context in state order (15).
 //
 // installAll(agent) adapts one agent with all of them.
 "use strict";
@@ -21,18 +21,15 @@ const modules = [
   require("./context_20_0_4"),
   require("./context_20_1_4"),
   require("./context_30_0_4"),
-  require("./context_30_1_4"),
   require("./context_40_0_4"),
-  require("./context_40_1_4"),
   require("./context_50_0_3"),
-  require("./context_50_1_2"),
+  require("./context_50_1_4"),
   require("./context_60_0_1"),
   require("./context_60_0_2"),
+  require("./context_60_1_1"),
   require("./context_60_1_2"),
   require("./context_70_0_2"),
-  require("./context_70_1_1"),
   require("./context_70_1_4"),
-  require("./context_80_0_4"),
 ];
 
 // Adapt agent with every module; each acts while its context is active.

@@ -4,11 +4,11 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""The generated adaptations, one module per context in state order (18).
+"""The generated adaptations, one module per context in state order (15).
 
 install_all(agent) adapts one agent with all of them.
 """
@@ -19,18 +19,15 @@ from . import context_10_1_4
 from . import context_20_0_4
 from . import context_20_1_4
 from . import context_30_0_4
-from . import context_30_1_4
 from . import context_40_0_4
-from . import context_40_1_4
 from . import context_50_0_3
-from . import context_50_1_2
+from . import context_50_1_4
 from . import context_60_0_1
 from . import context_60_0_2
+from . import context_60_1_1
 from . import context_60_1_2
 from . import context_70_0_2
-from . import context_70_1_1
 from . import context_70_1_4
-from . import context_80_0_4
 
 MODULES = [
     context_0_0_4,
@@ -39,18 +36,15 @@ MODULES = [
     context_20_0_4,
     context_20_1_4,
     context_30_0_4,
-    context_30_1_4,
     context_40_0_4,
-    context_40_1_4,
     context_50_0_3,
-    context_50_1_2,
+    context_50_1_4,
     context_60_0_1,
     context_60_0_2,
+    context_60_1_1,
     context_60_1_2,
     context_70_0_2,
-    context_70_1_1,
     context_70_1_4,
-    context_80_0_4,
 ]
 
 

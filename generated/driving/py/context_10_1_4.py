@@ -4,41 +4,49 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_10_1_4: the adaptation learned for state (10, 1, 4).
 
 While the context is active, agent.option() runs speed_up, speed_up, speed_up,
-speed_up, speed_up, steer_right. Learned value -12.871443 (best atomic action:
--12.492916); the option was executed 4 times in the trace.
+speed_up, speed_up, steer_right, one step after the other, stopping (and handing
+control back) where the state is not the one its path expects. Learned value
+-13.005503 (best atomic action: -12.43863); the option was executed 4 times in the
+trace.
 """
 
 from autocop_cli.cop import Context, Trait
+from autocop_cli.execution import run_steps
 
 STATE = (10, 1, 4)
 ACTIONS = ("speed_up", "speed_up", "speed_up", "speed_up", "speed_up", "steer_right")
+# Before each step: the state the option expects, and the method it calls.
+STEPS = (
+    ((10, 1, 4), "speed_up"),
+    ((20, 1, 4), "speed_up"),
+    ((30, 1, 4), "speed_up"),
+    ((40, 1, 4), "speed_up"),
+    ((50, 1, 4), "speed_up"),
+    ((60, 1, 4), "steer_right"),
+)
 
 context = Context(
     "Context_10_1_4",
     state=STATE,
-    q=-12.871443,
-    best_atomic_q=-12.492916,
+    q=-13.005503,
+    best_atomic_q=-12.43863,
     count=4,
 )
 
 
 class BAContext_10_1_4(Trait):
-    """The behavioral variation: the learned option, one action after the other."""
+    """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        self.speed_up()
-        self.speed_up()
-        self.speed_up()
-        self.speed_up()
-        self.speed_up()
-        self.steer_right()
+        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        return run_steps(self, STEPS, interrupt=True)
 
 
 trait = BAContext_10_1_4

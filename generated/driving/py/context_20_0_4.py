@@ -4,39 +4,46 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_20_0_4: the adaptation learned for state (20, 0, 4).
 
 While the context is active, agent.option() runs speed_up, speed_up, speed_up,
-speed_up. Learned value -8.965889 (best atomic action: -9.343399); the option was
-executed 18 times in the trace.
+speed_up, one step after the other, stopping (and handing control back) where the
+state is not the one its path expects. Learned value -9.757725 (best atomic action:
+-9.427555); the option was executed 18 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
+from autocop_cli.execution import run_steps
 
 STATE = (20, 0, 4)
 ACTIONS = ("speed_up", "speed_up", "speed_up", "speed_up")
+# Before each step: the state the option expects, and the method it calls.
+STEPS = (
+    ((20, 0, 4), "speed_up"),
+    ((30, 0, 4), "speed_up"),
+    ((40, 0, 4), "speed_up"),
+    ((50, 0, 4), "speed_up"),
+)
 
 context = Context(
     "Context_20_0_4",
     state=STATE,
-    q=-8.965889,
-    best_atomic_q=-9.343399,
+    q=-9.757725,
+    best_atomic_q=-9.427555,
     count=18,
 )
 
 
 class BAContext_20_0_4(Trait):
-    """The behavioral variation: the learned option, one action after the other."""
+    """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        self.speed_up()
-        self.speed_up()
-        self.speed_up()
-        self.speed_up()
+        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        return run_steps(self, STEPS, interrupt=True)
 
 
 trait = BAContext_20_0_4

@@ -4,40 +4,47 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_20_1_4: the adaptation learned for state (20, 1, 4).
 
 While the context is active, agent.option() runs speed_up, speed_up, speed_up,
-speed_up, steer_right. Learned value -11.309349 (best atomic action: -11.018124);
-the option was executed 10 times in the trace.
+speed_up, steer_right, one step after the other, stopping (and handing control back)
+where the state is not the one its path expects. Learned value -11.675839 (best
+atomic action: -11.087642); the option was executed 10 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
+from autocop_cli.execution import run_steps
 
 STATE = (20, 1, 4)
 ACTIONS = ("speed_up", "speed_up", "speed_up", "speed_up", "steer_right")
+# Before each step: the state the option expects, and the method it calls.
+STEPS = (
+    ((20, 1, 4), "speed_up"),
+    ((30, 1, 4), "speed_up"),
+    ((40, 1, 4), "speed_up"),
+    ((50, 1, 4), "speed_up"),
+    ((60, 1, 4), "steer_right"),
+)
 
 context = Context(
     "Context_20_1_4",
     state=STATE,
-    q=-11.309349,
-    best_atomic_q=-11.018124,
+    q=-11.675839,
+    best_atomic_q=-11.087642,
     count=10,
 )
 
 
 class BAContext_20_1_4(Trait):
-    """The behavioral variation: the learned option, one action after the other."""
+    """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        self.speed_up()
-        self.speed_up()
-        self.speed_up()
-        self.speed_up()
-        self.steer_right()
+        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        return run_steps(self, STEPS, interrupt=True)
 
 
 trait = BAContext_20_1_4

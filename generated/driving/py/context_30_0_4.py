@@ -4,38 +4,45 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_30_0_4: the adaptation learned for state (30, 0, 4).
 
-While the context is active, agent.option() runs speed_up, speed_up, speed_up.
-Learned value -4.977062 (best atomic action: -5.649963); the option was executed 21
-times in the trace.
+While the context is active, agent.option() runs speed_up, speed_up, speed_up, one
+step after the other, stopping (and handing control back) where the state is not the
+one its path expects. Learned value -6.095681 (best atomic action: -5.528501); the
+option was executed 21 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
+from autocop_cli.execution import run_steps
 
 STATE = (30, 0, 4)
 ACTIONS = ("speed_up", "speed_up", "speed_up")
+# Before each step: the state the option expects, and the method it calls.
+STEPS = (
+    ((30, 0, 4), "speed_up"),
+    ((40, 0, 4), "speed_up"),
+    ((50, 0, 4), "speed_up"),
+)
 
 context = Context(
     "Context_30_0_4",
     state=STATE,
-    q=-4.977062,
-    best_atomic_q=-5.649963,
+    q=-6.095681,
+    best_atomic_q=-5.528501,
     count=21,
 )
 
 
 class BAContext_30_0_4(Trait):
-    """The behavioral variation: the learned option, one action after the other."""
+    """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        self.speed_up()
-        self.speed_up()
-        self.speed_up()
+        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        return run_steps(self, STEPS, interrupt=True)
 
 
 trait = BAContext_30_0_4

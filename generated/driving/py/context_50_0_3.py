@@ -4,38 +4,45 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_50_0_3: the adaptation learned for state (50, 0, 3).
 
-While the context is active, agent.option() runs speed_up, steer_left, steer_right.
-Learned value 2.773789 (best atomic action: 3.266204); the option was executed 18
-times in the trace.
+While the context is active, agent.option() runs speed_up, steer_left, steer_right,
+one step after the other, stopping (and handing control back) where the state is not
+the one its path expects. Learned value 3.15258 (best atomic action: 3.195591); the
+option was executed 18 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
+from autocop_cli.execution import run_steps
 
 STATE = (50, 0, 3)
 ACTIONS = ("speed_up", "steer_left", "steer_right")
+# Before each step: the state the option expects, and the method it calls.
+STEPS = (
+    ((50, 0, 3), "speed_up"),
+    ((60, 0, 1), "steer_left"),
+    ((60, 1, 4), "steer_right"),
+)
 
 context = Context(
     "Context_50_0_3",
     state=STATE,
-    q=2.773789,
-    best_atomic_q=3.266204,
+    q=3.15258,
+    best_atomic_q=3.195591,
     count=18,
 )
 
 
 class BAContext_50_0_3(Trait):
-    """The behavioral variation: the learned option, one action after the other."""
+    """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        self.speed_up()
-        self.steer_left()
-        self.steer_right()
+        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        return run_steps(self, STEPS, interrupt=True)
 
 
 trait = BAContext_50_0_3

@@ -4,37 +4,44 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_60_0_1: the adaptation learned for state (60, 0, 1).
 
-While the context is active, agent.option() runs steer_left, steer_right. Learned
-value 5.556584 (best atomic action: 4.910006); the option was executed 259 times in
-the trace.
+While the context is active, agent.option() runs steer_left, steer_right, one step
+after the other, stopping (and handing control back) where the state is not the one
+its path expects. Learned value 5.545732 (best atomic action: 4.351904); the option
+was executed 259 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
+from autocop_cli.execution import run_steps
 
 STATE = (60, 0, 1)
 ACTIONS = ("steer_left", "steer_right")
+# Before each step: the state the option expects, and the method it calls.
+STEPS = (
+    ((60, 0, 1), "steer_left"),
+    ((60, 1, 4), "steer_right"),
+)
 
 context = Context(
     "Context_60_0_1",
     state=STATE,
-    q=5.556584,
-    best_atomic_q=4.910006,
+    q=5.545732,
+    best_atomic_q=4.351904,
     count=259,
 )
 
 
 class BAContext_60_0_1(Trait):
-    """The behavioral variation: the learned option, one action after the other."""
+    """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        self.steer_left()
-        self.steer_right()
+        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        return run_steps(self, STEPS, interrupt=True)
 
 
 trait = BAContext_60_0_1

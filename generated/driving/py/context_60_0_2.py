@@ -4,38 +4,45 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_60_0_2: the adaptation learned for state (60, 0, 2).
 
-While the context is active, agent.option() runs straight, steer_left, steer_right.
-Learned value 3.289721 (best atomic action: 3.293078); the option was executed 229
-times in the trace.
+While the context is active, agent.option() runs straight, steer_left, steer_right,
+one step after the other, stopping (and handing control back) where the state is not
+the one its path expects. Learned value 3.327093 (best atomic action: 3.234266); the
+option was executed 229 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
+from autocop_cli.execution import run_steps
 
 STATE = (60, 0, 2)
 ACTIONS = ("straight", "steer_left", "steer_right")
+# Before each step: the state the option expects, and the method it calls.
+STEPS = (
+    ((60, 0, 2), "straight"),
+    ((60, 0, 1), "steer_left"),
+    ((60, 1, 4), "steer_right"),
+)
 
 context = Context(
     "Context_60_0_2",
     state=STATE,
-    q=3.289721,
-    best_atomic_q=3.293078,
+    q=3.327093,
+    best_atomic_q=3.234266,
     count=229,
 )
 
 
 class BAContext_60_0_2(Trait):
-    """The behavioral variation: the learned option, one action after the other."""
+    """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        self.straight()
-        self.steer_left()
-        self.steer_right()
+        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        return run_steps(self, STEPS, interrupt=True)
 
 
 trait = BAContext_60_0_2

@@ -4,37 +4,44 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_70_1_4: the adaptation learned for state (70, 1, 4).
 
-While the context is active, agent.option() runs slow_down, steer_right. Learned
-value 4.612579 (best atomic action: 4.825491); the option was executed 27 times in
-the trace.
+While the context is active, agent.option() runs slow_down, steer_right, one step
+after the other, stopping (and handing control back) where the state is not the one
+its path expects. Learned value 4.453297 (best atomic action: 4.68344); the option
+was executed 27 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
+from autocop_cli.execution import run_steps
 
 STATE = (70, 1, 4)
 ACTIONS = ("slow_down", "steer_right")
+# Before each step: the state the option expects, and the method it calls.
+STEPS = (
+    ((70, 1, 4), "slow_down"),
+    ((60, 1, 4), "steer_right"),
+)
 
 context = Context(
     "Context_70_1_4",
     state=STATE,
-    q=4.612579,
-    best_atomic_q=4.825491,
+    q=4.453297,
+    best_atomic_q=4.68344,
     count=27,
 )
 
 
 class BAContext_70_1_4(Trait):
-    """The behavioral variation: the learned option, one action after the other."""
+    """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        self.slow_down()
-        self.steer_right()
+        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        return run_steps(self, STEPS, interrupt=True)
 
 
 trait = BAContext_70_1_4

@@ -4,16 +4,17 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_1_1_true: the adaptation learned for state [1, 1, true].
 //
-// While the context is active, agent.option() runs east, south, east, pickup.
-// Learned value 0.253914 (best atomic action: 0.253914); the option was
-// executed 315 times in the trace.
+// While the context is active, agent.option() runs east, south, east, pickup,
+// one step after the other, stopping (and handing control back) where the
+// state is not the one its path expects. Learned value 0.253914 (best atomic
+// action: 0.253914); the option was executed 315 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
@@ -21,15 +22,54 @@ const Trait = cop.Trait;
 
 const STATE = Object.freeze([1, 1, true]);
 const ACTIONS = Object.freeze(["east", "south", "east", "pickup"]);
+// Before each step: the state the option expects, and the method it calls.
+const STEPS = Object.freeze([
+  [[1, 1, true], "east"],
+  [[1, 2, true], "south"],
+  [[2, 2, true], "east"],
+  [[2, 3, true], "pickup"],
+]);
+
+// The steps, one after the other. Before each step after the first (unless interrupt is
+// false, or agent.interruptible is false) it stops when agent.state is not the expected one,
+// or when agent.worthContinuing(method), if the agent has it, says no: the rule of
+// autocop_cli/execution.py. Returns undefined when all ran, else why it stopped.
+function runSteps(agent, steps, interrupt) {
+  agent[steps[0][1]]();
+  const watch = interrupt && agent.interruptible !== false;
+  const valued = watch && typeof agent.worthContinuing === "function";
+  for (let k = 1; k < steps.length; k++) {
+    const [expected, method] = steps[k];
+    if (watch) {
+      const observed = agent.state;
+      if (!sameState(observed, expected)) {
+        return { step: k, expected, observed: copy(observed), reason: "state" };
+      }
+      if (valued && !agent.worthContinuing(method)) {
+        return { step: k, expected, observed: copy(observed), reason: "value" };
+      }
+    }
+    agent[method]();
+  }
+  return undefined;
+}
+
+function sameState(observed, expected) {
+  if (!Array.isArray(observed) || observed.length !== expected.length) {
+    return false;
+  }
+  return expected.every((value, i) => observed[i] === value);
+}
+
+function copy(observed) {
+  return Array.isArray(observed) ? observed.slice() : observed;
+}
 
 const Context_1_1_true = new cop.Context({ name: "Context_1_1_true" });
 
 const BAContext_1_1_true = Trait({
   option: function () {
-    this.east();
-    this.south();
-    this.east();
-    this.pickup();
+    return runSteps(this, STEPS, true);
   },
 });
 
@@ -44,5 +84,6 @@ module.exports = {
   trait: BAContext_1_1_true,
   STATE,
   ACTIONS,
+  STEPS,
   install,
 };

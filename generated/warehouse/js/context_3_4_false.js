@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -12,8 +12,9 @@
 // Context_3_4_false: the adaptation learned for state [3, 4, false].
 //
 // While the context is active, agent.option() runs west, west, west, south,
-// dropoff. Learned value 0.416 (best atomic action: 0.377103); the option was
-// executed 12 times in the trace.
+// dropoff, one step after the other, stopping (and handing control back) where
+// the state is not the one its path expects. Learned value 0.416 (best atomic
+// action: 0.325641); the option was executed 12 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
@@ -21,16 +22,55 @@ const Trait = cop.Trait;
 
 const STATE = Object.freeze([3, 4, false]);
 const ACTIONS = Object.freeze(["west", "west", "west", "south", "dropoff"]);
+// Before each step: the state the option expects, and the method it calls.
+const STEPS = Object.freeze([
+  [[3, 4, false], "west"],
+  [[3, 3, false], "west"],
+  [[3, 2, false], "west"],
+  [[3, 1, false], "south"],
+  [[4, 1, false], "dropoff"],
+]);
+
+// The steps, one after the other. Before each step after the first (unless interrupt is
+// false, or agent.interruptible is false) it stops when agent.state is not the expected one,
+// or when agent.worthContinuing(method), if the agent has it, says no: the rule of
+// autocop_cli/execution.py. Returns undefined when all ran, else why it stopped.
+function runSteps(agent, steps, interrupt) {
+  agent[steps[0][1]]();
+  const watch = interrupt && agent.interruptible !== false;
+  const valued = watch && typeof agent.worthContinuing === "function";
+  for (let k = 1; k < steps.length; k++) {
+    const [expected, method] = steps[k];
+    if (watch) {
+      const observed = agent.state;
+      if (!sameState(observed, expected)) {
+        return { step: k, expected, observed: copy(observed), reason: "state" };
+      }
+      if (valued && !agent.worthContinuing(method)) {
+        return { step: k, expected, observed: copy(observed), reason: "value" };
+      }
+    }
+    agent[method]();
+  }
+  return undefined;
+}
+
+function sameState(observed, expected) {
+  if (!Array.isArray(observed) || observed.length !== expected.length) {
+    return false;
+  }
+  return expected.every((value, i) => observed[i] === value);
+}
+
+function copy(observed) {
+  return Array.isArray(observed) ? observed.slice() : observed;
+}
 
 const Context_3_4_false = new cop.Context({ name: "Context_3_4_false" });
 
 const BAContext_3_4_false = Trait({
   option: function () {
-    this.west();
-    this.west();
-    this.west();
-    this.south();
-    this.dropoff();
+    return runSteps(this, STEPS, true);
   },
 });
 
@@ -45,5 +85,6 @@ module.exports = {
   trait: BAContext_3_4_false,
   STATE,
   ACTIONS,
+  STEPS,
   install,
 };

@@ -4,16 +4,17 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_4_4_false: the adaptation learned for state [4, 4, false].
 //
-// While the context is active, agent.option() runs west, west, west, dropoff.
-// Learned value 2.36 (best atomic action: 0.844973); the option was executed 5
-// times in the trace.
+// While the context is active, agent.option() runs west, west, west, dropoff,
+// one step after the other, stopping (and handing control back) where the
+// state is not the one its path expects. Learned value 2.36 (best atomic
+// action: -0.205711); the option was executed 5 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
@@ -21,15 +22,54 @@ const Trait = cop.Trait;
 
 const STATE = Object.freeze([4, 4, false]);
 const ACTIONS = Object.freeze(["west", "west", "west", "dropoff"]);
+// Before each step: the state the option expects, and the method it calls.
+const STEPS = Object.freeze([
+  [[4, 4, false], "west"],
+  [[4, 3, false], "west"],
+  [[4, 2, false], "west"],
+  [[4, 1, false], "dropoff"],
+]);
+
+// The steps, one after the other. Before each step after the first (unless interrupt is
+// false, or agent.interruptible is false) it stops when agent.state is not the expected one,
+// or when agent.worthContinuing(method), if the agent has it, says no: the rule of
+// autocop_cli/execution.py. Returns undefined when all ran, else why it stopped.
+function runSteps(agent, steps, interrupt) {
+  agent[steps[0][1]]();
+  const watch = interrupt && agent.interruptible !== false;
+  const valued = watch && typeof agent.worthContinuing === "function";
+  for (let k = 1; k < steps.length; k++) {
+    const [expected, method] = steps[k];
+    if (watch) {
+      const observed = agent.state;
+      if (!sameState(observed, expected)) {
+        return { step: k, expected, observed: copy(observed), reason: "state" };
+      }
+      if (valued && !agent.worthContinuing(method)) {
+        return { step: k, expected, observed: copy(observed), reason: "value" };
+      }
+    }
+    agent[method]();
+  }
+  return undefined;
+}
+
+function sameState(observed, expected) {
+  if (!Array.isArray(observed) || observed.length !== expected.length) {
+    return false;
+  }
+  return expected.every((value, i) => observed[i] === value);
+}
+
+function copy(observed) {
+  return Array.isArray(observed) ? observed.slice() : observed;
+}
 
 const Context_4_4_false = new cop.Context({ name: "Context_4_4_false" });
 
 const BAContext_4_4_false = Trait({
   option: function () {
-    this.west();
-    this.west();
-    this.west();
-    this.dropoff();
+    return runSteps(this, STEPS, true);
   },
 });
 
@@ -44,5 +84,6 @@ module.exports = {
   trait: BAContext_4_4_false,
   STATE,
   ACTIONS,
+  STEPS,
   install,
 };

@@ -4,12 +4,12 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
-// The generated adaptations, one module per context in state order (37).
+// The generated adaptations, one module per context in state order (31).
 //
 // installAll(agent) adapts one agent with all of them.
 "use strict";
@@ -18,17 +18,13 @@ const modules = [
   require("./context_0_0_true"),
   require("./context_0_1_true"),
   require("./context_0_2_true"),
-  require("./context_0_3_true"),
   require("./context_1_0_true"),
-  require("./context_1_1_false"),
   require("./context_1_1_true"),
   require("./context_1_2_false"),
   require("./context_1_2_true"),
   require("./context_1_3_false"),
   require("./context_1_3_true"),
-  require("./context_1_4_false"),
   require("./context_1_4_true"),
-  require("./context_2_0_false"),
   require("./context_2_0_true"),
   require("./context_2_1_false"),
   require("./context_2_1_true"),
@@ -47,9 +43,7 @@ const modules = [
   require("./context_3_3_true"),
   require("./context_3_4_false"),
   require("./context_3_4_true"),
-  require("./context_4_0_false"),
   require("./context_4_2_false"),
-  require("./context_4_2_true"),
   require("./context_4_3_false"),
   require("./context_4_4_false"),
 ];

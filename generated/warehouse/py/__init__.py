@@ -4,11 +4,11 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
-"""The generated adaptations, one module per context in state order (37).
+"""The generated adaptations, one module per context in state order (31).
 
 install_all(agent) adapts one agent with all of them.
 """
@@ -16,17 +16,13 @@ install_all(agent) adapts one agent with all of them.
 from . import context_0_0_true
 from . import context_0_1_true
 from . import context_0_2_true
-from . import context_0_3_true
 from . import context_1_0_true
-from . import context_1_1_false
 from . import context_1_1_true
 from . import context_1_2_false
 from . import context_1_2_true
 from . import context_1_3_false
 from . import context_1_3_true
-from . import context_1_4_false
 from . import context_1_4_true
-from . import context_2_0_false
 from . import context_2_0_true
 from . import context_2_1_false
 from . import context_2_1_true
@@ -45,9 +41,7 @@ from . import context_3_3_false
 from . import context_3_3_true
 from . import context_3_4_false
 from . import context_3_4_true
-from . import context_4_0_false
 from . import context_4_2_false
-from . import context_4_2_true
 from . import context_4_3_false
 from . import context_4_4_false
 
@@ -55,17 +49,13 @@ MODULES = [
     context_0_0_true,
     context_0_1_true,
     context_0_2_true,
-    context_0_3_true,
     context_1_0_true,
-    context_1_1_false,
     context_1_1_true,
     context_1_2_false,
     context_1_2_true,
     context_1_3_false,
     context_1_3_true,
-    context_1_4_false,
     context_1_4_true,
-    context_2_0_false,
     context_2_0_true,
     context_2_1_false,
     context_2_1_true,
@@ -84,9 +74,7 @@ MODULES = [
     context_3_3_true,
     context_3_4_false,
     context_3_4_true,
-    context_4_0_false,
     context_4_2_false,
-    context_4_2_true,
     context_4_3_false,
     context_4_4_false,
 ]

@@ -4,41 +4,48 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_3_false: the adaptation learned for state (1, 3, False).
 
 While the context is active, agent.option() runs south, south, west, west, south,
-dropoff. Learned value -0.7504 (best atomic action: -0.754093); the option was
-executed 14 times in the trace.
+dropoff, one step after the other, stopping (and handing control back) where the
+state is not the one its path expects. Learned value -0.7504 (best atomic action:
+-0.756654); the option was executed 14 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
+from autocop_cli.execution import run_steps
 
 STATE = (1, 3, False)
 ACTIONS = ("south", "south", "west", "west", "south", "dropoff")
+# Before each step: the state the option expects, and the method it calls.
+STEPS = (
+    ((1, 3, False), "south"),
+    ((2, 3, False), "south"),
+    ((3, 3, False), "west"),
+    ((3, 2, False), "west"),
+    ((3, 1, False), "south"),
+    ((4, 1, False), "dropoff"),
+)
 
 context = Context(
     "Context_1_3_false",
     state=STATE,
     q=-0.7504,
-    best_atomic_q=-0.754093,
+    best_atomic_q=-0.756654,
     count=14,
 )
 
 
 class BAContext_1_3_false(Trait):
-    """The behavioral variation: the learned option, one action after the other."""
+    """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        self.south()
-        self.south()
-        self.west()
-        self.west()
-        self.south()
-        self.dropoff()
+        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        return run_steps(self, STEPS, interrupt=True)
 
 
 trait = BAContext_1_3_false

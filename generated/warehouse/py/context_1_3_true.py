@@ -4,37 +4,44 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_3_true: the adaptation learned for state (1, 3, True).
 
-While the context is active, agent.option() runs south, pickup. Learned value
-5.148988 (best atomic action: 5.149743); the option was executed 35 times in the
-trace.
+While the context is active, agent.option() runs south, pickup, one step after the
+other, stopping (and handing control back) where the state is not the one its path
+expects. Learned value 5.149065 (best atomic action: 5.149638); the option was
+executed 35 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
+from autocop_cli.execution import run_steps
 
 STATE = (1, 3, True)
 ACTIONS = ("south", "pickup")
+# Before each step: the state the option expects, and the method it calls.
+STEPS = (
+    ((1, 3, True), "south"),
+    ((2, 3, True), "pickup"),
+)
 
 context = Context(
     "Context_1_3_true",
     state=STATE,
-    q=5.148988,
-    best_atomic_q=5.149743,
+    q=5.149065,
+    best_atomic_q=5.149638,
     count=35,
 )
 
 
 class BAContext_1_3_true(Trait):
-    """The behavioral variation: the learned option, one action after the other."""
+    """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        self.south()
-        self.pickup()
+        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        return run_steps(self, STEPS, interrupt=True)
 
 
 trait = BAContext_1_3_true

@@ -4,38 +4,45 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_4_true: the adaptation learned for state (1, 4, True).
 
-While the context is active, agent.option() runs west, south, pickup. Learned value
-2.024351 (best atomic action: 0.63858); the option was executed 1 times in the
-trace.
+While the context is active, agent.option() runs west, south, pickup, one step after
+the other, stopping (and handing control back) where the state is not the one its
+path expects. Learned value 2.008986 (best atomic action: 0.297397); the option was
+executed 1 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
+from autocop_cli.execution import run_steps
 
 STATE = (1, 4, True)
 ACTIONS = ("west", "south", "pickup")
+# Before each step: the state the option expects, and the method it calls.
+STEPS = (
+    ((1, 4, True), "west"),
+    ((1, 3, True), "south"),
+    ((2, 3, True), "pickup"),
+)
 
 context = Context(
     "Context_1_4_true",
     state=STATE,
-    q=2.024351,
-    best_atomic_q=0.63858,
+    q=2.008986,
+    best_atomic_q=0.297397,
     count=1,
 )
 
 
 class BAContext_1_4_true(Trait):
-    """The behavioral variation: the learned option, one action after the other."""
+    """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        self.west()
-        self.south()
-        self.pickup()
+        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        return run_steps(self, STEPS, interrupt=True)
 
 
 trait = BAContext_1_4_true

@@ -4,38 +4,45 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_1_true: the adaptation learned for state (2, 1, True).
 
-While the context is active, agent.option() runs east, east, pickup. Learned value
-2.08961 (best atomic action: 2.089855); the option was executed 47 times in the
-trace.
+While the context is active, agent.option() runs east, east, pickup, one step after
+the other, stopping (and handing control back) where the state is not the one its
+path expects. Learned value 2.08878 (best atomic action: 2.08984); the option was
+executed 47 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
+from autocop_cli.execution import run_steps
 
 STATE = (2, 1, True)
 ACTIONS = ("east", "east", "pickup")
+# Before each step: the state the option expects, and the method it calls.
+STEPS = (
+    ((2, 1, True), "east"),
+    ((2, 2, True), "east"),
+    ((2, 3, True), "pickup"),
+)
 
 context = Context(
     "Context_2_1_true",
     state=STATE,
-    q=2.08961,
-    best_atomic_q=2.089855,
+    q=2.08878,
+    best_atomic_q=2.08984,
     count=47,
 )
 
 
 class BAContext_2_1_true(Trait):
-    """The behavioral variation: the learned option, one action after the other."""
+    """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        self.east()
-        self.east()
-        self.pickup()
+        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        return run_steps(self, STEPS, interrupt=True)
 
 
 trait = BAContext_2_1_true

@@ -4,39 +4,46 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_2_false: the adaptation learned for state (2, 2, False).
 
-While the context is active, agent.option() runs west, south, south, dropoff.
-Learned value 2.36 (best atomic action: 2.359999); the option was executed 24 times
-in the trace.
+While the context is active, agent.option() runs west, south, south, dropoff, one
+step after the other, stopping (and handing control back) where the state is not the
+one its path expects. Learned value 2.36 (best atomic action: 2.36); the option was
+executed 24 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
+from autocop_cli.execution import run_steps
 
 STATE = (2, 2, False)
 ACTIONS = ("west", "south", "south", "dropoff")
+# Before each step: the state the option expects, and the method it calls.
+STEPS = (
+    ((2, 2, False), "west"),
+    ((2, 1, False), "south"),
+    ((3, 1, False), "south"),
+    ((4, 1, False), "dropoff"),
+)
 
 context = Context(
     "Context_2_2_false",
     state=STATE,
     q=2.36,
-    best_atomic_q=2.359999,
+    best_atomic_q=2.36,
     count=24,
 )
 
 
 class BAContext_2_2_false(Trait):
-    """The behavioral variation: the learned option, one action after the other."""
+    """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        self.west()
-        self.south()
-        self.south()
-        self.dropoff()
+        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        return run_steps(self, STEPS, interrupt=True)
 
 
 trait = BAContext_2_2_false
