@@ -218,11 +218,13 @@ def learn(
     params: LearnParams,
     adaptations_in_force: Mapping[str, Sequence[str]] | None = None,
     start_from: QTable | None = None,
+    path_of: Callable[[State, Sequence[int | str]], tuple[State, ...] | None] | None = None,
 ) -> LearnResult:
     """SMDP Q-learning over atomic actions and mined options (module docstring), then selection.
 
     ``start_from`` continues from an earlier Q-table (same actions): its atomic and option values
-    replace the starting ones where it has them.
+    replace the starting ones where it has them. ``path_of(state, actions)`` is the path an
+    option expects (default: ``path_finder(env)``, its replay).
     """
     params.check()
     decisions_budget, episodes_budget = _budget(env, params)
@@ -244,7 +246,8 @@ def learn(
         row.append(max(row))
     zeros = [0.0] * (n_atomic + 1)
     samples = {state: [0] * (n_atomic + len(opts)) for state, opts in mined.items()}
-    find_path = path_finder(env) if params.interrupt else None
+    finder = path_of or path_finder(env)
+    find_path = finder if params.interrupt else None
     paths = {  # per state, each option's expected path (None: not known, runs open-loop)
         state: tuple(find_path(state, sequence) for sequence in state_sequences)
         for state, state_sequences in sequences.items()
@@ -393,11 +396,10 @@ def learn(
         qtable, options, option_samples, atomic_samples, params.tolerance, params.select,
         same_maneuver=replay_signature(env),
     )
-    find_path = find_path or path_finder(env)  # the adaptations' paths, even if learned open-loop
-    if find_path is not None:
+    if finder is not None:  # the adaptations' paths, even if learned open-loop
         for i, a in enumerate(adaptations):
             sequence = sequences[a.state][[o.actions for o in mined[a.state]].index(a.actions)]
-            adaptations[i] = replace(a, path=find_path(a.state, sequence) or ())
+            adaptations[i] = replace(a, path=finder(a.state, sequence) or ())
     return LearnResult(
         qtable=qtable,
         samples=option_samples,

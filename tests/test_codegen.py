@@ -38,15 +38,27 @@ def load_package(folder: Path, name: str):
 
 
 class Recorder:
-    """An agent whose atomic actions record their calls (snake_case, as generated Python calls them)."""
+    """An agent whose atomic actions record their calls (snake_case, as generated Python calls
+    them) and whose state follows the path of the option it runs (``follow(module)``)."""
 
     def __init__(self) -> None:
         self.calls: list[str] = []
+        self.state: tuple = ()
+        self.script: list[tuple] = []
+
+    def follow(self, module) -> None:
+        self.calls.clear()
+        self.state, *self.script = [expected for expected, _ in module.STEPS]
 
     def __getattr__(self, name: str):
-        if name.startswith("_") or name == "option":
+        if name.startswith("_") or name in ("option", "interruptible", "worth_continuing"):
             raise AttributeError(name)
-        return lambda: self.calls.append(name)
+
+        def act():
+            self.calls.append(name)
+            self.state = self.script[len(self.calls) - 1] if len(self.calls) <= len(self.script) else None
+
+        return act
 
 
 def write_variant(tmp_path: Path, source: Path, edit) -> Path:
@@ -121,10 +133,11 @@ def test_python_option_runs_the_actions_in_order_only_while_active(tmp_path):
         "context_40_0_1": ["speed_up", "steer_left", "speed_up", "steer_right"],  # nested option
     }
     for name, calls in expected.items():
-        agent.calls.clear()
+        agent.follow(getattr(package, name))
         with getattr(package, name).context:
-            agent.option()
+            assert agent.option() is None
         assert agent.calls == calls
+    assert package.context_40_0_1.STEPS[1] == ((50, 0, 1), "steer_left")  # the nested path
 
 
 def test_warehouse_state_with_a_boolean(tmp_path):
@@ -135,16 +148,20 @@ def test_warehouse_state_with_a_boolean(tmp_path):
     assert module.context.name == "Context_2_3_false"
     agent = Recorder()
     module.install(agent)
+    agent.follow(module)
     with module.context:
         agent.option()
     assert agent.calls == ["south", "west", "west", "south", "dropoff"]
+    assert module.STEPS[-1] == ((4, 1, False), "dropoff")
 
 
 def test_python_output_is_formatted(tmp_path):
     def long_option(document):
         document["actions"] = ["move_forward_carefully", "turn_towards_the_left_lane", "dropoff"]
         document["adaptations"][1]["actions"] = ["move_forward_carefully", "turn_towards_the_left_lane"] * 3
+        document["adaptations"][1]["path"] = [[2, 3, False]] * 6
         document["adaptations"][0]["actions"] = ["dropoff", "dropoff"]
+        document["adaptations"][0]["path"] = [[0, 0, False]] * 2
 
     generate(write_variant(tmp_path, WAREHOUSE, long_option), "py", tmp_path / "py")
     for path in (tmp_path / "py").glob("*.py"):
@@ -174,7 +191,8 @@ def test_javascript_targets_the_context_traits_api(tmp_path):
     text = (tmp_path / "js" / "context_60_0_1.js").read_text(encoding="utf-8")
     assert 'const cop = require("context-traits");' in text
     assert 'const Context_60_0_1 = new cop.Context({ name: "Context_60_0_1" });' in text
-    assert "const BAContext_60_0_1 = Trait({\n  option: function () {\n    this.steerLeft();\n    this.steerRight();\n  },\n});" in text
+    assert "const BAContext_60_0_1 = Trait({\n  option: function () {\n    return runSteps(this, STEPS, true);\n  },\n});" in text
+    assert 'const STEPS = Object.freeze([\n  [[60, 0, 1], "steerLeft"],\n  [[60, 1, 4], "steerRight"],\n]);' in text
     assert "Context_60_0_1.adapt(agent, BAContext_60_0_1);" in text
     index = (tmp_path / "js" / "index.js").read_text(encoding="utf-8")
     assert 'require("./context_40_0_1"),' in index and "module.exports = { modules, installAll };" in index
@@ -366,6 +384,7 @@ def test_a_state_number_javascript_cannot_hold_is_rejected(tmp_path):
     def edit(document):
         document["adaptations"][2]["state"][0] = 2**60
         document["adaptations"][2]["context"] = f"Context_{2**60}_0_1"
+        document["adaptations"][2]["path"][0][0] = 2**60
 
     source = write_variant(tmp_path, DRIVING, edit)
     with pytest.raises(InputError, match="JavaScript"):

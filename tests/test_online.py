@@ -94,8 +94,8 @@ def test_speed_limit_change_replaces_adaptations_and_recovers(tmp_path: Path) ->
     right_after = window_rates(records, change, change + 3000)
     recovered = window_rates(records, result.ticks - 10000, result.ticks)
     assert right_after["over_limit"] > 2 * before["over_limit"]  # the change did bite
-    for metric in ("wrong_lane", "over_limit"):
-        assert abs(recovered[metric] - before[metric]) <= 0.2 * before[metric], (metric, before, recovered)
+    for metric in ("wrong_lane", "over_limit"):  # back to the old level or better
+        assert recovered[metric] <= 1.2 * before[metric], (metric, before, recovered)
     lines = (tmp_path / "timeline.jsonl").read_text().splitlines()
     assert json.loads(lines[0])["schema"] == "autocop/timeline@1"
     assert json.loads(lines[-1])["summary"]["replaced"] == result.count("replaced")

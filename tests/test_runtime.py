@@ -320,15 +320,19 @@ def test_regenerating_the_folder_with_autocop_generate_replaces_what_changed(tmp
     """The real producer: `generate` swaps the whole folder atomically while the runtime runs."""
     from autocop_cli.codegen import generate
     from autocop_cli.fileio import provenance
-    from autocop_cli.learning import Adaptation, write_adaptations
+    from autocop_cli.learning import Adaptation, path_finder, write_adaptations
 
     env = make("driving")
     source = tmp_path / "adaptations.yaml"
+    path = path_finder(env)
 
     def regenerate(overtake_60_0_2: tuple[str, ...]) -> None:
+        overtake_60_0_1 = ("steer_left", "steer_right")
         adaptations = [
-            Adaptation("Context_60_0_1", (60, 0, 1), ("steer_left", "steer_right"), 5.0, 5.0, 10),
-            Adaptation("Context_60_0_2", (60, 0, 2), overtake_60_0_2, 3.0, 3.0, 10),
+            Adaptation("Context_60_0_1", (60, 0, 1), overtake_60_0_1, 5.0, 5.0, 10,
+                       path((60, 0, 1), overtake_60_0_1)),
+            Adaptation("Context_60_0_2", (60, 0, 2), overtake_60_0_2, 3.0, 3.0, 10,
+                       path((60, 0, 2), overtake_60_0_2)),
         ]
         write_adaptations(source, adaptations, actions=env.actions, sim=env.describe(),
                           qtable="qtable.json", provenance=provenance("test"))

@@ -41,7 +41,7 @@ class BAContext_30_0_4(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)
 
 

@@ -30,10 +30,11 @@ const STEPS = Object.freeze([
   [[2, 3, true], "pickup"],
 ]);
 
-// The steps, one after the other. Before each step after the first (unless interrupt is
-// false, or agent.interruptible is false) it stops when agent.state is not the expected one,
-// or when agent.worthContinuing(method), if the agent has it, says no: the rule of
-// autocop_cli/execution.py. Returns undefined when all ran, else why it stopped.
+// The steps, one after the other. Before each step after the first, unless
+// interrupt or agent.interruptible is false, it stops when agent.state is not
+// the expected one, or when agent.worthContinuing(method), if the agent has
+// it, says no: the rule of autocop_cli/execution.py. Returns undefined when
+// all steps ran, else why it stopped.
 function runSteps(agent, steps, interrupt) {
   agent[steps[0][1]]();
   const watch = interrupt && agent.interruptible !== false;

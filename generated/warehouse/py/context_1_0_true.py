@@ -43,7 +43,7 @@ class BAContext_1_0_true(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
-        """Run the steps; None when all ran, else why it stopped (an ``Interruption``)."""
+        """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)
 
 

@@ -1,0 +1,289 @@
+"""Interruptible options: the rule (autocop_cli.execution), the generated Python and JavaScript
+that follow it, and the loops that run adaptations with it (control, learn)."""
+
+from __future__ import annotations
+
+import json
+import random
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from autocop_cli.agent import QTable
+from autocop_cli.codegen import generate
+from autocop_cli.errors import InputError
+from autocop_cli.execution import NOT_WORTH_IT, STATE_CHANGED, Interruption, run_steps, stop_reason
+from autocop_cli.learning import Adaptation, LearnParams, learn, path_finder, read_adaptations, write_adaptations
+from autocop_cli.mining import MineParams, Option, OptionSet, StateOptions
+from autocop_cli.runtime import AdaptationRuntime, control, make_agent
+from autocop_cli.runtime.control import atomic_policy
+from autocop_cli.sims import make
+
+ROOT = Path(__file__).resolve().parent.parent
+ACTIONS = ("straight", "slow_down", "speed_up", "steer_left", "steer_right")
+
+
+class Scripted:
+    """A system whose state follows a script: the i-th action call sets ``state`` to
+    ``script[i]``; ``worth`` (a list of answers, asked in order) is its value hook, if any."""
+
+    actions = ACTIONS
+
+    def __init__(self, start, script, worth=None, interruptible=True):
+        self.state, self.script, self.calls = start, list(script), []
+        self.interruptible = interruptible
+        if worth is not None:
+            answers = iter(worth)
+            self.worth_continuing = lambda method: next(answers)
+
+    def has_action(self, name):
+        return name in self.actions
+
+    def __getattr__(self, name):
+        if name not in ACTIONS:
+            raise AttributeError(name)
+
+        def act():
+            self.state = self.script[len(self.calls)] if len(self.calls) < len(self.script) else None
+            self.calls.append(name)
+
+        return act
+
+
+def reference(case):
+    """The rule read literally from the module docstring: (calls, stop or None)."""
+    steps, start, script = case["steps"], tuple(case["start"]), [tuple(s) for s in case["script"]]
+    worth = iter(case["worth"]) if case["worth"] is not None else None
+    calls, state = [steps[0][1]], script[0]
+    for k in range(1, len(steps)):
+        expected = tuple(steps[k][0])
+        if case["interruptible"]:
+            if state != expected:
+                return calls, (k, STATE_CHANGED)
+            if worth is not None and not next(worth):
+                return calls, (k, NOT_WORTH_IT)
+        calls.append(steps[k][1])
+        state = script[k] if k < len(script) else None
+    return calls, None
+
+
+def random_cases(count: int, seed: int = 14) -> list[dict]:
+    rng = random.Random(seed)
+    cases = []
+    for _ in range(count):
+        n = rng.randint(2, 7)
+        path = [[rng.randint(0, 2), rng.randint(0, 1), rng.choice([1, 4])] for _ in range(n)]
+        script = [list(p) for p in path[1:]]
+        if rng.random() < 0.6:  # the world leaves the path at some step
+            script[rng.randrange(len(script))][2] = 9
+        worth = None if rng.random() < 0.5 else [rng.random() < 0.85 for _ in range(n)]
+        cases.append({
+            "steps": [[p, rng.choice(ACTIONS)] for p in path], "start": path[0], "script": script,
+            "worth": worth, "interruptible": rng.random() < 0.8,
+        })
+    return cases
+
+
+CASES = random_cases(200)
+
+
+def test_the_library_rule_is_the_documented_one_on_random_paths():
+    for case in CASES:
+        steps = tuple((tuple(p), m) for p, m in case["steps"])
+        agent = Scripted(tuple(case["start"]), [tuple(s) for s in case["script"]], case["worth"], case["interruptible"])
+        stopped = run_steps(agent, steps)
+        calls, expected = reference(case)
+        assert agent.calls == calls
+        assert (None if stopped is None else (stopped.step, stopped.reason)) == expected
+        if stopped is not None:
+            assert stopped.expected == steps[stopped.step][0] and stopped.observed == agent.state
+        # open-loop: every step, whatever happens
+        agent = Scripted(tuple(case["start"]), [tuple(s) for s in case["script"]], case["worth"])
+        assert run_steps(agent, steps, interrupt=False) is None and len(agent.calls) == len(steps)
+
+
+def test_stop_reason_compares_the_state_first_then_the_value():
+    assert stop_reason((1, 2), (1, 2), 5.0, 5.5, 1.0) is None
+    assert stop_reason((1, 2), (1, 3), 9.0, 5.5, 1.0) == STATE_CHANGED
+    assert stop_reason((1, 2), (1, 2), 4.4, 5.5, 1.0) == NOT_WORTH_IT
+
+
+def write_case_adaptations(path: Path, cases: list[dict]) -> None:
+    """One adaptation per case, each in its own state, with the case's steps as its path."""
+    adaptations = []
+    for i, case in enumerate(cases):
+        state = (100 + i, 0, 0)
+        path_states = (state, *(tuple(p) for p, _ in case["steps"][1:]))
+        adaptations.append(Adaptation(
+            f"Context_{100 + i}_0_0", state, tuple(m for _, m in case["steps"]), 1.0, 1.0, 1, path_states,
+        ))
+    write_adaptations(path, adaptations, actions=ACTIONS, sim={"sim": "driving", "params": {}},
+                      qtable=None, provenance={})
+
+
+def test_generated_python_and_javascript_follow_the_library_on_random_paths(tmp_path):
+    cases = CASES[:60]
+    write_case_adaptations(tmp_path / "adaptations.yaml", cases)
+    generate(tmp_path / "adaptations.yaml", "py", tmp_path / "py")
+    generate(tmp_path / "adaptations.yaml", "js", tmp_path / "js")
+    outcomes = []
+    for i, case in enumerate(cases):
+        state = (100 + i, 0, 0)
+        agent = Scripted(state, [tuple(s) for s in case["script"]], case["worth"], case["interruptible"])
+        runtime = AdaptationRuntime(tmp_path / "py", agent)
+        adaptation = runtime.adaptations[state]
+        with adaptation.context:
+            stopped = agent.option()
+        runtime.close()
+        calls, expected = reference(case)
+        assert agent.calls == calls
+        assert (None if stopped is None else (stopped.step, stopped.reason)) == expected
+        outcomes.append({"calls": [c.replace("_", "") for c in calls], "stop": expected})
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("no node to run the generated JavaScript")
+    script = """
+const fs = require("fs");
+const path = require("path");
+const [folder, casesFile] = process.argv.slice(1);
+const cases = JSON.parse(fs.readFileSync(casesFile, "utf8"));
+const index = require(path.resolve(folder));
+const out = cases.map((c, i) => {
+  const module = index.modules.find((m) => m.STATE[0] === 100 + i);
+  const agent = { calls: [], state: module.STATE, interruptible: c.interruptible };
+  const worth = c.worth === null ? null : c.worth.slice();
+  if (worth !== null) agent.worthContinuing = () => worth.shift();
+  for (const action of ["straight", "slow_down", "speed_up", "steer_left", "steer_right"]) {
+    const method = action.replace(/_([a-z])/g, (_, l) => l.toUpperCase());
+    agent[method] = function () {
+      this.state = agent.calls.length < c.script.length ? c.script[agent.calls.length] : null;
+      agent.calls.push(method.toLowerCase());
+    };
+  }
+  module.install(agent);
+  module.context.activate();
+  const stopped = agent.option();
+  module.context.deactivate();
+  return { calls: agent.calls, stop: stopped === undefined ? null : [stopped.step, stopped.reason] };
+});
+process.stdout.write(JSON.stringify(out));
+"""
+    (tmp_path / "cases.json").write_text(json.dumps(cases))
+    ran = subprocess.run([node, "-e", script, str(tmp_path / "js"), str(tmp_path / "cases.json")],
+                         capture_output=True, text=True, cwd=ROOT,
+                         env={"NODE_PATH": str(ROOT / "node_modules"), "PATH": str(Path(node).parent)})
+    assert ran.returncode == 0, ran.stderr
+    expected = [{"calls": [c.lower() for c in o["calls"]], "stop": None if o["stop"] is None else list(o["stop"])}
+                for o in outcomes]
+    assert json.loads(ran.stdout) == expected
+
+
+def test_a_hostile_state_in_a_path_is_refused_like_a_hostile_name(tmp_path):
+    source = (ROOT / "tests/js/fixtures/driving/adaptations.yaml").read_text()
+    hostile = source.replace("  - [50, 1, 4]\n", '  - [50, 1, "x\\"); os.system(1) #"]\n', 1)
+    assert hostile != source
+    (tmp_path / "adaptations.yaml").write_text(hostile)
+    with pytest.raises(InputError, match=r"field 'adaptations\[1\]\.path\[1\]'"):
+        read_adaptations(tmp_path / "adaptations.yaml")
+    short = source.replace("  - [60, 1, 4]\n", "", 1)
+    (tmp_path / "adaptations.yaml").write_text(short)
+    with pytest.raises(InputError, match=r"path.*one state per step"):
+        generate(tmp_path / "adaptations.yaml", "py", tmp_path / "py")
+    assert not (tmp_path / "py").exists()
+
+
+def test_a_file_without_paths_needs_no_interrupt(tmp_path):
+    document = read_adaptations(ROOT / "tests/js/fixtures/warehouse/adaptations.yaml")
+    write_adaptations(tmp_path / "adaptations.yaml", [a.__class__(**{**vars(a), "path": ()}) for a in document.adaptations],
+                      actions=document.actions, sim=document.sim, qtable=None, provenance={})
+    with pytest.raises(InputError, match="--no-interrupt"):
+        generate(tmp_path / "adaptations.yaml", "py", tmp_path / "py")
+    generate(tmp_path / "adaptations.yaml", "py", tmp_path / "py", interrupt=False)
+    text = (tmp_path / "py" / "context_2_3_false.py").read_text()
+    assert "(None, \"west\")," in text and "interrupt=False" in text
+
+
+def driving_module(folder: Path, state: tuple, actions: tuple[str, ...], path: tuple) -> None:
+    write_adaptations(folder / "adaptations.yaml", [Adaptation("Context_" + "_".join(map(str, state)), state, actions, 0.0, 0.0, 1, path)],
+                      actions=ACTIONS, sim={"sim": "driving", "params": {}}, qtable=None, provenance={})
+    generate(folder / "adaptations.yaml", "py", folder / "py")
+
+
+def test_the_control_loop_counts_interruptions_and_where_violations_happen(tmp_path):
+    env = make("driving")
+    # a path no run follows: from (0, 0, 4) the option expects (99, 0, 4) before its second step
+    driving_module(tmp_path, (0, 0, 4), ("speed_up",) * 3, ((0, 0, 4), (99, 0, 4), (20, 0, 4)))
+    table = QTable(list(ACTIONS))
+    figures = {}
+    for interrupt in (True, False):
+        runtime = AdaptationRuntime(tmp_path / "py", make_agent(env))
+        result = control(env, atomic_policy(env, table, 1), runtime, decisions=300, seed=1, interrupt=interrupt)
+        runtime.close()
+        figures[interrupt] = result.figures()
+        if interrupt:
+            assert result.interruptions == result.adaptations > 0 and result.interrupted_at == {1: result.interruptions}
+        else:
+            assert result.interruptions == 0 and result.interrupted_at == {}
+        total = figures[interrupt]
+        assert total["crashes_in_adaptations"] + total["crashes_in_atomic"] == total["crashes"]
+    assert figures[True]["interrupted_share"] == 1.0 and figures[False]["interrupted_share"] == 0.0
+
+
+class Corridor:
+    """A continuing task on a line: ``right`` moves one cell on (reward -1), ``stay`` stays
+    (reward -2); the cell after 2 is 0 again."""
+
+    spec, actions, episodic = "corridor", ["right", "stay"], False
+
+    def __init__(self):
+        self.cell = 0
+
+    def reset(self, seed=None, state=None):
+        self.cell = 0 if state is None else state[0]
+        return (self.cell,), {}
+
+    def step(self, action):
+        if action in (0, "right"):
+            self.cell = (self.cell + 1) % 3
+            return (self.cell,), -1.0, False, False, {}
+        return (self.cell,), -2.0, False, False, {}
+
+    def is_goal(self, state):
+        return False
+
+    def goal_states(self):
+        return []
+
+    def describe(self):
+        return {"sim": self.spec, "params": {}}
+
+    @property
+    def metrics(self):
+        return {}
+
+
+def test_an_interrupted_option_learns_from_the_ticks_it_ran():
+    option = Option(("right", "right", "right"), 1, 100.0)  # valued high: chosen first
+    options = OptionSet((StateOptions((0,), (option,)),), None, MineParams(), {})
+    # the path expects (1,) then (9,): the second check fails, after two ticks
+    params = LearnParams(decisions=1, epsilon=0.0, intra_option=False, match_options=False)
+    result = learn(options, Corridor(), params, path_of=lambda state, actions: ((0,), (1,), (9,)))
+    assert result.ticks == 2
+    target = -1.0 + 0.6 * -1.0 + 0.6**2 * 0.0  # two rewards, then V((2,)) = 0
+    assert result.qtable.options[(0,)][option.actions] == pytest.approx(100.0 + 0.1 * (target - 100.0))
+    open_loop = learn(options, Corridor(), LearnParams(decisions=1, epsilon=0.0, intra_option=False,
+                                                       match_options=False, interrupt=False),
+                      path_of=lambda state, actions: ((0,), (1,), (9,)))
+    assert open_loop.ticks == 3
+
+
+def test_paths_come_from_the_replay_and_are_most_likely_where_the_outcome_is_random():
+    find = path_finder(make("driving"))
+    assert find((0, 0, 4), ("speed_up",) * 3) == ((0, 0, 4), (10, 0, 4), (20, 0, 4))
+    pytest.importorskip("gymnasium")
+    lake = path_finder(make("gymnasium:FrozenLake-v1"))  # slippery: a move goes astray 2 times in 3
+    path = lake((0,), ("a2", "a2", "a1"))
+    assert len(path) == 3 and path[0] == (0,) and set(path[1:]) <= {(0,), (1,), (4,), (2,), (5,), (8,)}
+    assert path == path_finder(make("gymnasium:FrozenLake-v1"))((0,), ("a2", "a2", "a1"))  # reproducible
