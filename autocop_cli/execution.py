@@ -76,8 +76,7 @@ def run_steps(agent: Any, steps: Sequence[Step], interrupt: bool = True) -> Inte
             getattr(agent, method)()
         return None
     worth = getattr(agent, "worth_continuing", None)
-    for k in range(1, len(steps)):
-        expected, method = steps[k]
+    for k, (expected, method) in enumerate(steps[1:], 1):
         observed = agent.state
         if observed != expected:
             return Interruption(k, expected, observed, STATE_CHANGED)

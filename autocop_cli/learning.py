@@ -248,11 +248,17 @@ def learn(
     samples = {state: [0] * (n_atomic + len(opts)) for state, opts in mined.items()}
     finder = path_of or path_finder(env)
     find_path = finder if params.interrupt else None
-    paths = {  # per state, each option's expected path (None: not known, runs open-loop)
-        state: tuple(find_path(state, sequence) for sequence in state_sequences)
-        for state, state_sequences in sequences.items()
-    } if find_path is not None else {}
-    tries = _sequence_tries(sequences, n_atomic, paths)
+    # each option's expected path (None: not known, it runs open-loop), found when first needed:
+    # most mined options never run
+    found_paths: dict[tuple[State, int], tuple[State, ...] | None] = {}
+
+    def path_of_option(state: State, i: int) -> tuple[State, ...] | None:
+        key = (state, i)
+        if key not in found_paths:
+            found_paths[key] = find_path(state, sequences[state][i])
+        return found_paths[key]
+
+    tries = _sequence_tries(sequences, n_atomic, find_path is not None)
 
     alpha, gamma, epsilon = params.alpha, params.gamma, params.epsilon
     intra, match = params.intra_option, params.match_options
@@ -283,7 +289,7 @@ def learn(
         row = values[state] = zeros.copy()
     started = time.perf_counter()
     while decisions < decisions_budget and episodes < episodes_budget:
-        if paths and decisions % MARGIN_EVERY == 0:
+        if find_path is not None and decisions % MARGIN_EVERY == 0:
             margin = params.tolerance * max((abs(q) for r in values.values() for q in r[:n_atomic]), default=0.0)
         # ε-greedy over the state's atomic actions and options, ties broken by the stream
         if random() < epsilon:
@@ -302,8 +308,8 @@ def learn(
             one_step = True
         else:
             sequence = sequences[state][choice - n_atomic]
-            if paths:
-                path = paths[state][choice - n_atomic]
+            if find_path is not None:
+                path = path_of_option(state, choice - n_atomic)
             one_step = intra
             options_executed += 1
         start_row = here = row
@@ -348,7 +354,12 @@ def learn(
                     track[3] += track[4] * reward
                     track[4] *= gamma
                     # off the path, the options below this node stop here: each gets these ticks
-                    off_path = node[3] is not None and state != node[3]
+                    expected = node[3]
+                    if expected is UNRESOLVED:
+                        start, i, k = node[4]
+                        found = path_of_option(start, i)
+                        expected = node[3] = None if found is None else found[k]
+                    off_path = expected is not None and state != expected
                     columns = node[2] if ended or off_path else node[1]
                     if columns:
                         target = track[3] + track[4] * bootstrap
@@ -414,31 +425,33 @@ def learn(
     )
 
 
+UNRESOLVED = object()  # a trie node's expected state, not looked up yet
+
+
 def _sequence_tries(
-    sequences: Mapping[State, tuple[tuple[int, ...], ...]],
-    n_atomic: int,
-    paths: Mapping[State, tuple[tuple[State, ...] | None, ...]],
+    sequences: Mapping[State, tuple[tuple[int, ...], ...]], n_atomic: int, interrupt: bool
 ) -> dict[State, list]:
     """Per state, its options' action sequences as a trie, to follow the ticks as they run.
 
     A node is ``[children by action, columns of the options that end here, columns of the
-    options that end here or below, the state expected after these actions]``; an option's
-    column is ``n_atomic + its index``. The expected state (None: not checked) is the one before
-    the next action of the options below (their paths agree on a shared start: they are replays
-    of the same actions from the same state).
+    options that end here or below, the state expected after these actions, where to find
+    it]``; an option's column is ``n_atomic + its index``. The expected state is the one
+    before the next action of the options below (their paths agree on a shared start: they are
+    replays of the same actions from the same state): ``UNRESOLVED`` until looked up in the
+    path of ``(start state, option index, depth)``, None when not checked (no option continues
+    below, no path, or ``interrupt`` off).
     """
     tries = {}
     for state, state_sequences in sequences.items():
-        root: list = [{}, (), (), None]
-        state_paths = paths.get(state) or (None,) * len(state_sequences)
-        for i, (sequence, path) in enumerate(zip(state_sequences, state_paths)):
+        root: list = [{}, (), (), None, None]
+        for i, sequence in enumerate(state_sequences):
             column = n_atomic + i
             node = root
             for k, action in enumerate(sequence):
-                node = node[0].setdefault(action, [{}, (), (), None])
+                node = node[0].setdefault(action, [{}, (), (), None, None])
                 node[2] += (column,)
-                if path is not None and k + 1 < len(path) and node[3] is None:
-                    node[3] = path[k + 1]
+                if interrupt and k + 1 < len(sequence) and node[4] is None:
+                    node[3], node[4] = UNRESOLVED, (state, i, k + 1)
             node[1] += (column,)
         tries[state] = root
     return tries
@@ -609,18 +622,23 @@ PATH_REPLAYS = 32  # replays of an option whose outcome is random, for its most 
 
 def path_finder(env: Any) -> Callable[[State, Sequence[int | str]], tuple[State, ...] | None] | None:
     """The path an option expects (``execution``): the state before each of its atomic actions,
-    from its open-loop replay in a copy of ``env`` where no new traffic arrives. When two
-    replays (seeds 0 and 1) disagree the outcome is random (a slippery lake): the path is then
-    built step by step from ``PATH_REPLAYS`` replays, each state the most common one among the
-    replays that followed the path so far (the first seen on a tie). A replay whose episode ends
-    before the last action expects its last state from there on. The finder answers None for an
-    option it cannot replay (a state the simulator cannot start in); ``path_finder`` is None when
-    the environment cannot be rebuilt."""
+    from its open-loop replay in a copy of ``env`` where no new traffic arrives (seeded once,
+    then reset in the option's state for each run: a seeded reset costs more than a short
+    replay). When three runs agree, that is the path (a deterministic simulator). Otherwise the
+    outcome is random (a slippery lake): the copy is reset with seed 0 and the path is built
+    step by step from ``PATH_REPLAYS`` runs, each state the most common one among the runs that
+    followed the path so far (the first seen on a tie), which depends on the option alone. A
+    run whose episode ends before the last action expects its last state from there on. The finder answers None for an option it cannot replay (a state the simulator cannot
+    start in); ``path_finder`` is None when the environment cannot be rebuilt."""
     replay = _replay_env(env)
     if replay is None:
         return None
+    try:
+        replay.reset(seed=0)
+    except Exception:
+        return None
 
-    def run(state: State, actions: Sequence[int | str], seed: int) -> list[State]:
+    def run(state: State, actions: Sequence[int | str], seed: int | None = None) -> list[State]:
         path = [replay.reset(seed=seed, state=state)[0]]
         for action in actions[:-1]:
             following, _, terminated, truncated, _ = replay.step(action)
@@ -631,10 +649,10 @@ def path_finder(env: Any) -> Callable[[State, Sequence[int | str]], tuple[State,
 
     def find(state: State, actions: Sequence[int | str]) -> tuple[State, ...] | None:
         try:
-            first, second = run(state, actions, 0), run(state, actions, 1)
-            if first == second:
+            first = run(state, actions)
+            if first == run(state, actions) == run(state, actions):
                 return tuple(first)
-            runs = [first, second] + [run(state, actions, seed) for seed in range(2, PATH_REPLAYS)]
+            runs = [run(state, actions, 0)] + [run(state, actions) for _ in range(1, PATH_REPLAYS)]
         except Exception:  # cannot start there
             return None
         path: list[State] = []
