@@ -54,6 +54,7 @@ class Language(ABC):
     title: str
     extension: str
     index_file: str
+    support_files: tuple[str, ...]  # fixed files the modules need beside them (a template each)
     install_all: str
     comment_prefix: str
     line_length: int
@@ -133,6 +134,7 @@ class Python(Language):
     title = "Python"
     extension = ".py"
     index_file = "__init__.py"
+    support_files = ()  # the modules import autocop_cli.execution
     install_all = "install_all(agent)"
     comment_prefix = "#"
     line_length = 88
@@ -179,6 +181,7 @@ class JavaScript(Language):
     title = "JavaScript"
     extension = ".js"
     index_file = "index.js"
+    support_files = ("steps.js",)  # runSteps: Context Traits has no library of autocop's
     install_all = "installAll(agent)"
     comment_prefix = "//"
     line_length = 80

@@ -38,13 +38,16 @@ def _environment() -> jinja2.Environment:
 
 
 def render(code_plan: Plan, *, with_index: bool = True) -> dict[str, str]:
-    """File name -> text for every file of the plan: the modules in state order, then the index
-    (left out with ``with_index=False``: the online loop rewrites single modules)."""
+    """File name -> text for every file of the plan: the modules in state order, the language's
+    support files, then the index (both left out with ``with_index=False``: the online loop
+    rewrites single modules)."""
     language = code_plan.language
     env = _environment()
     module = env.get_template(f"{language.name}/module{language.extension}.j2")
     files = {view.file_name: module.render(m=view) for view in code_plan.modules}
     if with_index:
+        for name in language.support_files:
+            files[name] = env.get_template(f"{language.name}/{name}.j2").render(header=code_plan.index.header)
         index = env.get_template(f"{language.name}/index{language.extension}.j2")
         files[code_plan.index.file_name] = index.render(index=code_plan.index)
     return files

@@ -18,6 +18,7 @@
 "use strict";
 
 const cop = require("context-traits");
+const { runSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([2, 4, true]);
@@ -27,42 +28,6 @@ const STEPS = Object.freeze([
   [[2, 4, true], "west"],
   [[2, 3, true], "pickup"],
 ]);
-
-// The steps, one after the other. Before each step after the first, unless
-// interrupt or agent.interruptible is false, it stops when agent.state is not
-// the expected one, or when agent.worthContinuing(method), if the agent has
-// it, says no: the rule of autocop_cli/execution.py. Returns undefined when
-// all steps ran, else why it stopped.
-function runSteps(agent, steps, interrupt) {
-  agent[steps[0][1]]();
-  const watch = interrupt && agent.interruptible !== false;
-  const valued = watch && typeof agent.worthContinuing === "function";
-  for (let k = 1; k < steps.length; k++) {
-    const [expected, method] = steps[k];
-    if (watch) {
-      const observed = agent.state;
-      if (!sameState(observed, expected)) {
-        return { step: k, expected, observed: copy(observed), reason: "state" };
-      }
-      if (valued && !agent.worthContinuing(method)) {
-        return { step: k, expected, observed: copy(observed), reason: "value" };
-      }
-    }
-    agent[method]();
-  }
-  return undefined;
-}
-
-function sameState(observed, expected) {
-  if (!Array.isArray(observed) || observed.length !== expected.length) {
-    return false;
-  }
-  return expected.every((value, i) => observed[i] === value);
-}
-
-function copy(observed) {
-  return Array.isArray(observed) ? observed.slice() : observed;
-}
 
 const Context_2_4_true = new cop.Context({ name: "Context_2_4_true" });
 
