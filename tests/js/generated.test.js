@@ -96,8 +96,32 @@ test("the warehouse fixture delivers with one option", () => {
   assert.deepEqual(agent.calls, ["south", "west", "west", "south", "dropoff"]);
 });
 
-for (const folder of generatedFolders()) {
-  const label = path.relative(root, folder);
+// The original library (tagae/context-traits: not on npm, built from its CoffeeScript sources
+// with its dependencies, traits@0.4.0 and underscore, beside the built file): set
+// CONTEXT_TRAITS_ORIGINAL to the built file and every folder is also checked on it, loaded
+// from a copy of the folder whose "context-traits" is the original.
+const original = process.env.CONTEXT_TRAITS_ORIGINAL;
+
+function onOriginal(folder) {
+  const copy = fs.mkdtempSync(path.join(os.tmpdir(), "autocop-original-"));
+  fs.cpSync(folder, path.join(copy, "js"), { recursive: true });
+  const shim = path.join(copy, "node_modules", "context-traits");
+  fs.mkdirSync(shim, { recursive: true });
+  fs.writeFileSync(path.join(shim, "index.js"), `module.exports = require(${JSON.stringify(path.resolve(original))});\n`);
+  return path.join(copy, "js");
+}
+
+const runtimes = [["js/", (folder) => folder, cop]];
+if (original) {
+  runtimes.push(["original Context Traits", onOriginal, require(path.resolve(original))]);
+}
+
+for (const [runtime, place, cop] of runtimes) for (const generated of generatedFolders()) {
+  const folder = place(generated);
+  const label = `${path.relative(root, generated)} on ${runtime}`;
+  // Where the original differs (README): it names a context made with { name } by that object,
+  // leaves a withdrawn method in place, and lets the same trait adapt an object again.
+  const ours = runtime === "js/";
 
   test(`${label}: every module is a context, a trait and an association`, () => {
     const index = require(folder);
@@ -106,7 +130,9 @@ for (const folder of generatedFolders()) {
       const tokens = module.STATE.map((v) => (v === true ? "true" : v === false ? "false" : String(v)));
       assert.equal(module.name, `Context_${tokens.join("_").replace(/-/g, "m")}`);
       assert.ok(module.context instanceof cop.Context);
-      assert.equal(module.context.name(), module.name);
+      if (ours) {
+        assert.equal(module.context.name(), module.name);
+      }
       assert.equal(typeof module.trait.option.value, "function");
       assert.ok(Object.isFrozen(module.STATE) && Object.isFrozen(module.ACTIONS));
     }
@@ -122,12 +148,16 @@ for (const folder of generatedFolders()) {
     const agent = recordingAgent(methods);
     index.installAll(agent);
     for (const module of index.modules) {
-      assert.equal(agent.option, undefined);
+      if (ours) {
+        assert.equal(agent.option, undefined);
+      }
       assert.equal(runOption(module, agent), undefined);
       assert.deepEqual(agent.calls, expectedCalls(byName, module.ACTIONS));
       assert.deepEqual(module.STEPS.map(([, method]) => method), agent.calls);
     }
-    assert.throws(() => index.installAll(agent), /already adapted/);
+    if (ours) {
+      assert.throws(() => index.installAll(agent), /already adapted/); // the original allows it
+    }
   });
 
   test(`${label}: option() stops where the world leaves its path, unless told not to`, () => {
