@@ -9,10 +9,13 @@ state, then the selection of one option per state as that state's adaptation.
   option is available only in the state it was mined from, its start state).
 * ε-greedy choice (ε 0.2), ties among the greedy values broken by the seeded random stream.
 * An atomic action is one tick: ``Q(s,a) += α [r + γ max_b Q(s',b) − Q(s,a)]``.
-* An option runs its actions open-loop, one tick at a time through ``env.step``, as the paper's
-  adaptation does (a fixed sequence: if it meets new traffic or passes the goal mid-way it carries
-  on). It stops early only when the episode ends (terminated or truncated). After k ticks with
-  rewards r₀…r_{k−1}, ending in s′:
+* An option runs its actions one tick at a time through ``env.step``, as the generated
+  adaptation does (``autocop_cli.execution``): before each action after the first it stops when
+  the state is not the one its path expects (``path_finder``: its replay) or when its next
+  action's atomic value is below the state's best by more than the selection margin of the
+  values so far; and when the episode ends (terminated or truncated). ``interrupt=False`` runs
+  it open-loop, as the paper's adaptation did. After the k ticks it ran, with rewards
+  r₀…r_{k−1}, ending in s′:
   ``Q(s,o) += α [Σᵢ γⁱ rᵢ + γᵏ max_b Q(s′,b) − Q(s,o)]``, with no bootstrap term after a
   termination and with one after a truncation (a time limit is not the end of the task).
 * Intra-option learning (``LearnParams.intra_option``, on by default): each primitive action run
@@ -24,7 +27,8 @@ state, then the selection of one option per state as that state's adaptation.
   actions yields does not depend on what chose it, so these are true samples of its target;
   without them an option learns only when ε-exploration picks it (ε spread over dozens of
   options: on the driving trace the overtake from (60,0,1) is tried 3 times in 8000 decisions).
-  An option cut short by an episode end is updated with what it would have got: the same ticks.
+  An option cut short by an episode end is updated with what it would have got: the same ticks;
+  so is every option whose path the ticks leave (it would have stopped there).
 * An option may contain adaptation tokens (context names, ``Context_60_0_1``: an adaptation that
   was executed when the trace was logged). They expand, recursively, into the actions of the
   adaptations in force (``adaptations_in_force``); an unknown token or a cycle is an error before
@@ -356,9 +360,9 @@ def learn(
                     # off the path, the options below this node stop here: each gets these ticks
                     expected = node[3]
                     if expected is UNRESOLVED:
-                        start, i, k = node[4]
-                        found = path_of_option(start, i)
-                        expected = node[3] = None if found is None else found[k]
+                        start, option_index, depth = node[4]
+                        found = path_of_option(start, option_index)
+                        expected = node[3] = None if found is None else found[depth]
                     off_path = expected is not None and state != expected
                     columns = node[2] if ended or off_path else node[1]
                     if columns:

@@ -8,14 +8,17 @@ logging, mining, learning and regenerating its adaptations, without a restart.
   runs through the COP runtime, and the context is deactivated. With probability ε one of the
   alternatives is tried instead, uniformly: an atomic action or another contending option of the
   state (one whose value is within the selection margin of the best atomic action), run one tick
-  at a time.
+  at a time. Both stop where the world leaves the option's path, or where its next action is
+  worth less than the best atomic one by more than the margin (``autocop_cli.execution``; the
+  agent answers the modules' value hook from the values it learns); ``interrupt=False``
+  (``--no-interrupt``) runs them open-loop.
 * Otherwise: ε-greedy atomic Q-learning (ε 0.2, ties broken by the seeded stream).
 
 Every primitive tick, whatever chose it (the atomic policy, an adaptation, an option being
 tried), updates the atomic value of its action: ``Q(s,a) += α [r + γ V(s′) − Q(s,a)]`` with
 ``V(s′) = max(max_a Q(s′,a), best contending option of s′)``. An executed adaptation or tried
-option gets the SMDP update of its whole run: ``Q(s,o) += α [Σ γⁱ rᵢ + γᵏ V(s′) − Q(s,o)]``
-(no bootstrap after a termination).
+option gets the SMDP update of the k ticks it ran, ending where it stopped:
+``Q(s,o) += α [Σ γⁱ rᵢ + γᵏ V(s′) − Q(s,o)]`` (no bootstrap after a termination).
 
 ## Logging
 
@@ -829,7 +832,7 @@ class _Loop:
         # the path each option expects (learning.path_finder), by start state and atomic actions
         self.find_path = path_finder(env) if params.interrupt else None
         self.paths: dict[tuple[State, tuple[int, ...]], tuple[State, ...] | None] = {}
-        self._judge(self.agent, self.index, self.values)
+        self._judge()
         self.stopped_early = 0  # adaptations and tried options the interruption rule stopped
         self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance, self._path)
         self.pending_events: list[AdaptationEvent] = []
@@ -856,14 +859,15 @@ class _Loop:
 
     # ---- helpers --------------------------------------------------------------------------
 
-    def _judge(self, agent: _LearningAgent, index: Mapping[str, int], values: _OptionValues) -> None:
+    def _judge(self) -> None:
         """The agent's answer to its options' value hook: the atomic values it learns, with the
         selection margin of the last batch (open-loop without interruption)."""
+        agent, values = self.agent, self.values
         agent.interruptible = self.find_path is not None
         if not agent.interruptible:
             return
         tick = agent.tick
-        methods = {PYTHON.method_name(action): i for action, i in index.items()}
+        methods = {PYTHON.method_name(action): i for action, i in self.index.items()}
 
         def worth(method: str) -> bool:
             entry = tick.current  # the agent's entry of the state it is in

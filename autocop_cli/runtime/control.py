@@ -29,10 +29,10 @@ from typing import Any
 
 from autocop_cli.agent import AtomicAgent, QParams, QTable, agent_stream, load_qtable
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import atomic_write_text, dump_json, provenance
-from autocop_cli.runtime.actuator import Agent, make_agent
 from autocop_cli.execution import NOT_WORTH_IT, Interruption
+from autocop_cli.fileio import atomic_write_text, dump_json, provenance
 from autocop_cli.learning import selection_margin
+from autocop_cli.runtime.actuator import Agent, make_agent
 from autocop_cli.runtime.loader import AdaptationRuntime, LoadedAdaptation, ReloadEvent
 
 State = tuple[int | bool | str, ...]
