@@ -1,20 +1,20 @@
 """Interruptible adaptations: what a step check costs, and what interrupting changes.
 
-    python benchmarks/interruption.py [--steps N] [--calls N] [--repeats R] [--evaluate]
+    python benchmarks/interruption.py [--steps N] [--calls N] [--repeats R] [--evaluate] [--lake]
 
 1. The COP cost of one step check (``autocop_cli.execution.run_steps``): a generated module of
-   N no-op steps (default 8) run through the COP runtime (activate, ``agent.option()``,
-   deactivate) on the runtime's agent, whose state follows the path, watching its path against running it
-   open-loop (``interrupt=False``), with and without the value hook the runtime's agent has (the
-   Q-table's atomic values); the difference divided by the N - 1 checked steps is the cost of a
-   check. The open-loop module of the same steps (``generate --no-interrupt``) and a hand-unrolled
-   option (``self.a(); self.a(); ...``, what generated code was before) are timed beside.
-   Best of R repeats of ``--calls`` executions.
+   N steps (default 8) run through the COP runtime (activate, ``agent.option()``, deactivate) on
+   the runtime's agent, on a stand-in environment whose state follows the path; watching the
+   path against running it open-loop (``interrupt=False``), with and without the value hook
+   (``Agent.judge_by``); the difference divided by the N - 1 checked steps is the cost of a
+   check. A hand-unrolled option (``self.step(); self.step(); ...``, the open-loop option as it
+   used to be generated) is timed beside. Best of R interleaved repeats of ``--calls`` runs.
 2. With ``--evaluate``: ``autocop evaluate`` over 10 seeds on the committed generated/driving
-   and generated/warehouse, interrupting and ``--no-interrupt``; then the slippery
-   FrozenLake-v1 pipeline (record 20,000 episodes, mine, learn 5,000 episodes, generate; gamma
-   0.99 through the library: the bundled 0.6 gives a lake this long no signal), evaluated over
-   10 seeds of 1,000 episodes, interrupting and not, with the success rate of both arms.
+   and generated/warehouse, interrupting and ``--no-interrupt``.
+3. With ``--lake`` (minutes): the slippery FrozenLake-v1 pipeline (record 20,000 episodes, mine
+   the options seen at least 10 times, learn 5,000 episodes, generate; gamma 0.99 through the
+   library, the CLI's 0.6 leaves a reward 14 steps away almost no signal), evaluated over 10
+   seeds of 1,000 episodes, interrupting and not, with the success rate of both arms.
 """
 
 from __future__ import annotations
@@ -29,6 +29,7 @@ from autocop_cli.execution import run_steps
 from autocop_cli.runtime import make_agent
 
 ROOT = Path(__file__).resolve().parent.parent
+TOTALS = ("crashes", "crashes_in_adaptations", "interruptions", "adaptations")  # also summed over the seeds
 
 
 class Line:
@@ -107,39 +108,44 @@ def step_check(steps: int, calls: int, repeats: int) -> None:
     print(f"step check: {per_check:.3f} us a step (target <= 0.3); with the value hook {with_hook:.3f} us")
 
 
-def evaluations() -> None:
+def show(sim: str, folder: Path, **budget) -> None:
+    """Both arms, interrupting and open-loop, in the figures interruption changes."""
+    from autocop_cli.runtime.evaluate import evaluate
+
+    for interrupt in (True, False):
+        e = evaluate(sim, folder, seeds=10, interrupt=interrupt, **budget)
+        atomic, autocop = e.arms["atomic"], e.arms["autocop"]
+        row = [f"{sim} {'interrupting' if interrupt else '--no-interrupt'}:"]
+        for name in ("interventions_per_1000_ticks", "crashes", "crashes_per_1000_ticks", "crashes_in_adaptations",
+                     "success_rate", "adaptations", "interruptions", "interrupted_share", "value_stops"):
+            if name in autocop:
+                a, b = atomic[name], autocop[name]
+                total = f" (over the seeds {sum(a.values):.4g} vs {sum(b.values):.4g})" if name in TOTALS else ""
+                row.append(f"{name} atomic {a.mean:.4g} vs Auto-COP {b.mean:.4g}{total}")
+        if "reward" in autocop:  # a Gymnasium task: the reward is 1 per success
+            success = [[r / n for r, n in zip(arm["reward"].values, arm["episodes"].values)] for arm in (atomic, autocop)]
+            row.append("success " + " vs ".join(f"{sum(s) / len(s):.4f}" for s in success))
+        print("\n  ".join(row))
+        steps = e.interrupted_at.get("autocop")
+        if steps:
+            print("  interrupted at step: " + ", ".join(f"{k}: {n}" for k, n in sorted(steps.items())))
+
+
+def frozen_lake() -> None:
     from autocop_cli.agent import QParams
     from autocop_cli.codegen import generate
     from autocop_cli.learning import LearnParams, learn_file
     from autocop_cli.mining import MineParams, mine_trace
     from autocop_cli.record import record
-    from autocop_cli.runtime.evaluate import evaluate
 
-    def show(sim: str, folder: Path, **budget) -> None:
-        for interrupt in (True, False):
-            e = evaluate(sim, folder, seeds=10, interrupt=interrupt, **budget)
-            atomic, autocop = e.arms["atomic"], e.arms["autocop"]
-            row = [f"{sim} {'interrupting' if interrupt else '--no-interrupt'}:"]
-            for name in ("interventions_per_1000_ticks", "crashes", "crashes_per_1000_ticks", "crashes_in_adaptations",
-                         "success_rate", "adaptations", "interruptions", "interrupted_share", "value_stops"):
-                if name in autocop:
-                    row.append(f"{name} {atomic[name].mean:.4g} vs {autocop[name].mean:.4g}")
-            if "reward" in autocop:  # a Gymnasium task: the reward is 1 per success
-                success = [[r / n for r, n in zip(arm["reward"].values, arm["episodes"].values)] for arm in (atomic, autocop)]
-                row.append("success " + " vs ".join(f"{sum(s) / len(s):.4f}" for s in success))
-            print("\n  ".join(row))
-            steps = e.interrupted_at.get("autocop")
-            if steps:
-                print("  interrupted at step: " + ", ".join(f"{k}: {n}" for k, n in sorted(steps.items())))
-
-    show("driving", ROOT / "generated" / "driving")
-    show("warehouse", ROOT / "generated" / "warehouse")
     lake, gamma = "gymnasium:FrozenLake-v1", 0.99
     with tempfile.TemporaryDirectory() as workdir:
         folder = Path(workdir)
         record(lake, folder / "trace.jsonl", episodes=20000, seed=0, qtable_out=folder / "atomic.json",
                params=QParams(gamma=gamma))
-        mine_trace(folder / "trace.jsonl", folder / "options.yaml", params=MineParams(gamma=gamma))
+        # options seen at least 10 times: 1,860 of the 50,145 an exploring agent leaves in 20,000
+        # episodes (matching updates every option below a trie node the ticks leave)
+        mine_trace(folder / "trace.jsonl", folder / "options.yaml", params=MineParams(gamma=gamma, min_count=10))
         learned = learn_file(folder / "options.yaml", folder / "adaptations.yaml", start_from=folder / "atomic.json",
                              params=LearnParams(gamma=gamma, episodes=5000, seed=0))
         print(f"{lake}: {len(learned.adaptations)} adaptations")
@@ -153,10 +159,14 @@ def main() -> None:
     parser.add_argument("--calls", type=int, default=20_000)
     parser.add_argument("--repeats", type=int, default=15)
     parser.add_argument("--evaluate", action="store_true")
+    parser.add_argument("--lake", action="store_true")
     args = parser.parse_args()
     step_check(args.steps, args.calls, args.repeats)
     if args.evaluate:
-        evaluations()
+        show("driving", ROOT / "generated" / "driving")
+        show("warehouse", ROOT / "generated" / "warehouse")
+    if args.lake:
+        frozen_lake()
 
 
 if __name__ == "__main__":
