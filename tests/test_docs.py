@@ -1,0 +1,147 @@
+"""Every command output shown in README.md and docs/ is produced by running it, so none goes stale.
+
+A shown example is a fenced block whose first line starts with ``$ ``: the commands (``$ autocop
+...`` or ``$ cat FILE``, a trailing ``# comment`` ignored) each followed by the output they print.
+The examples of one page run in order in one scratch folder that holds copies of ``traces/``,
+``generated/`` and the JavaScript fixtures, so a page can use what its earlier examples wrote.
+``...`` in a shown output stands for any text (several lines, or the rest of a line), as in
+doctest's ELLIPSIS; everything else must match exactly (trailing spaces aside). A block with
+commands only (no output shown) is a usage example and is not run.
+
+``python tests/test_docs.py`` prints what each example prints now, to update a page.
+``docs/simulators.md`` is the bundled simulators' module docstrings, which state their rules;
+``python tests/test_docs.py --simulators`` rewrites it from them.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]
+COPIED = ("traces", "generated", "tests/js/fixtures")
+SIMULATORS_DOC = ROOT / "docs" / "simulators.md"
+
+
+@dataclass(frozen=True)
+class Example:
+    page: Path
+    line: int  # of the command, 1-based
+    command: str
+    shown: str  # the output shown under it
+
+
+def examples(page: Path) -> list[Example]:
+    """The commands with a shown output of one page, in order."""
+    found: list[Example] = []
+    lines = page.read_text(encoding="utf-8").split("\n")
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("```") and i + 1 < len(lines) and lines[i + 1].startswith("$ "):
+            i += 1
+            block: list[tuple[int, str, list[str]]] = []
+            while i < len(lines) and not lines[i].startswith("```"):
+                if lines[i].startswith("$ "):
+                    block.append((i + 1, lines[i][2:], []))
+                else:
+                    block[-1][2].append(lines[i])
+                i += 1
+            if any(output for _, _, output in block):
+                found += [Example(page, n, command, "\n".join(output)) for n, command, output in block]
+        i += 1
+    return found
+
+
+def run(command: str, cwd: Path) -> str:
+    """What the command prints (stdout and stderr as they come), run in ``cwd``."""
+    words = shlex.split(command, comments=True)
+    if words[0] == "cat":
+        return "".join((cwd / name).read_text(encoding="utf-8") for name in words[1:])
+    assert words[0] == "autocop", f"a shown example runs autocop or cat, not {words[0]}"
+    done = subprocess.run(
+        [sys.executable, "-m", "autocop_cli", *words[1:]], cwd=cwd, stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT, text=True, env={**os.environ, "PYTHONUNBUFFERED": "1"},
+    )
+    return done.stdout
+
+
+def matches(shown: str, printed: str) -> bool:
+    """Whether ``printed`` is ``shown`` with each ``...`` standing for any text."""
+    def clean(text: str) -> str:
+        return "\n".join(line.rstrip() for line in text.strip("\n").split("\n"))
+
+    pattern = ".*?".join(re.escape(piece) for piece in clean(shown).split("..."))
+    return re.fullmatch(pattern, clean(printed), re.DOTALL) is not None
+
+
+def scratch(tmp: Path) -> Path:
+    for relative in COPIED:
+        shutil.copytree(ROOT / relative, tmp / relative)
+    return tmp
+
+
+PAGES_WITH_EXAMPLES = [page for page in PAGES if examples(page)]
+
+
+@pytest.mark.parametrize("page", PAGES_WITH_EXAMPLES, ids=lambda p: str(p.relative_to(ROOT)))
+def test_shown_outputs_are_what_the_commands_print(page: Path, tmp_path: Path) -> None:
+    folder = scratch(tmp_path)
+    for example in examples(page):
+        printed = run(example.command, folder)
+        assert matches(example.shown, printed), (
+            f"{page.relative_to(ROOT)}:{example.line}: $ {example.command}\n"
+            f"--- shown\n{example.shown}\n--- printed now\n{printed}"
+        )
+
+
+def test_the_ellipsis_stands_for_any_text_and_nothing_else_is_loose() -> None:
+    assert matches("a\n...\nd", "a\nb\nc\nd")
+    assert matches("rate ... ticks/s", "rate 174,971 ticks/s")
+    assert not matches("a\nd", "a\nb\nd")
+    assert not matches("656 options", "655 options")
+
+
+def simulators_doc() -> str:
+    from autocop_cli.sims import driving, warehouse
+
+    parts = [
+        "# The bundled simulators\n\n"
+        "The rules of `driving` and `warehouse`, as their modules state them "
+        "(`autocop_cli/sims/driving.py`, `autocop_cli/sims/warehouse.py`; a test keeps this page "
+        "equal to those docstrings).\n"
+    ]
+    for module in (driving, warehouse):
+        text = module.__doc__.strip("\n")
+        title, _, body = text.partition("\n")
+        parts.append(f"## {title}\n{re.sub(r'(?m)^## ', '### ', body)}\n")
+    return "\n".join(parts)
+
+
+def test_the_simulator_rules_page_is_the_simulators_docstrings() -> None:
+    assert SIMULATORS_DOC.read_text(encoding="utf-8") == simulators_doc(), (
+        "docs/simulators.md is stale: python tests/test_docs.py --simulators"
+    )
+
+
+if __name__ == "__main__":
+    if sys.argv[1:] == ["--simulators"]:
+        SIMULATORS_DOC.write_text(simulators_doc(), encoding="utf-8")
+        sys.exit(0)
+    import tempfile
+
+    for page in PAGES_WITH_EXAMPLES:
+        with tempfile.TemporaryDirectory() as tmp:
+            folder = scratch(Path(tmp))
+            for example in examples(page):
+                printed = run(example.command, folder)
+                status = "ok" if matches(example.shown, printed) else "DIFFERS"
+                print(f"== {page.relative_to(ROOT)}:{example.line} [{status}] $ {example.command}\n{printed}")
