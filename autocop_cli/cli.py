@@ -104,41 +104,72 @@ def record_command(
 
 @app.command("mine")
 def mine_command(
-    trace: Path = typer.Argument(..., metavar="TRACE", help="The trace: a .jsonl or .csv file written by 'autocop record', or any delimited log with --mapping."),
+    traces: list[str] = typer.Argument(..., metavar="TRACE...", help="The traces: .jsonl or .csv files written by 'autocop record' (or any delimited log with --mapping), folders of them, or glob patterns such as 'fleet/*.jsonl'. Each file is a stream of its own; their options are merged."),
     output: Path = typer.Option(Path("options.yaml"), "-o", "--output", help="Where to write the mined options."),
-    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v3. Default: the trace's header."),
+    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v4. Default: the trace's header."),
     goal_state: Optional[list[str]] = typer.Option(None, "--goal-state", metavar="V1,V2,...", help="A goal state as comma-separated values, e.g. 60,0,4 (repeat for several). Overrides the trace header and --sim's goal states."),
     max_len: int = typer.Option(10, "--max-len", help="Longest option, in actions: a sequence that does not reach the goal within it is not an option."),
     min_len: int = typer.Option(2, "--min-len", help="Shortest option kept (a 1-action option is just an atomic action)."),
     min_count: int = typer.Option(1, "--min-count", help="Keep an option only if it occurs at least this many times from its state."),
     batch_size: int = typer.Option(500, "--batch-size", help="Rows read per batch (the result does not depend on it)."),
     mapping: Optional[Path] = typer.Option(None, "--mapping", metavar="MAP.yaml", help="A mapping YAML naming the state, action, next-state and reward columns of a foreign log."),
+    workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Mine the files on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the result is the same bytes as serially."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Mine the files on an existing Dask cluster (its workers must see the files at the same paths)."),
 ) -> None:
     """Mine candidate options: the action sequences that lead from each state to the goal.
 
     Prints "N options in M states" and the most frequent option of the busiest states; writes
-    options.yaml (nothing is written if the trace is rejected). Gaps in the trace (a state that
+    options.yaml (nothing is written if a trace is rejected). Gaps in a trace (a state that
     is not the previous row's next state) are reported as warnings.
     """
-    from autocop_cli.mining import MineParams, mine_trace, parse_state, summary
+    from autocop_cli.mining import MineParams, mine_traces, parse_state, summary
+    from autocop_cli.parallel import engine
 
     gaps: list[str] = []
-    option_set = mine_trace(
-        trace,
-        output,
-        params=MineParams(max_len=max_len, min_len=min_len, min_count=min_count),
-        sim=sim,
-        goal_states=[parse_state(text) for text in goal_state or []],
-        batch_size=batch_size,
-        mapping=mapping,
-        on_warning=gaps.append,
-    )
+    with engine(workers, scheduler) as runner:
+        _announce(runner)
+        option_set = mine_traces(
+            traces,
+            output,
+            params=MineParams(max_len=max_len, min_len=min_len, min_count=min_count),
+            sim=sim,
+            goal_states=[parse_state(text) for text in goal_state or []],
+            batch_size=batch_size,
+            mapping=mapping,
+            on_warning=gaps.append,
+            engine=runner,
+            on_done=_task_progress("mined", "files"),
+        )
     for message in gaps[:5]:
         typer.echo(f"warning: {message}", err=True)
     if len(gaps) > 5:
-        typer.echo(f"warning: {len(gaps) - 5} more gaps in {trace}", err=True)
+        typer.echo(f"warning: {len(gaps) - 5} more gap warnings", err=True)
     typer.echo(summary(option_set))
     typer.echo(f"wrote {output}")
+
+
+def _announce(runner: object) -> None:
+    """Say on stderr where the tasks of a distributed run go (nothing for a serial run)."""
+    from autocop_cli.parallel import DaskEngine
+
+    if isinstance(runner, DaskEngine):
+        typer.echo(f"running on {runner.description}", err=True)
+        if runner.dashboard:
+            typer.echo(f"dashboard: {runner.dashboard}", err=True)
+
+
+def _task_progress(verb: str, unit: str):
+    """``on_done(finished, total)`` that keeps one line of progress on a terminal's stderr (several
+    tasks only; nothing when stderr is not a terminal)."""
+    if not sys.stderr.isatty():
+        return None
+
+    def on_done(finished: int, total: int) -> None:
+        if total > 1:
+            end = "\n" if finished == total else ""
+            print(f"\r{verb} {finished}/{total} {unit}", end=end, file=sys.stderr, flush=True)
+
+    return on_done
 
 
 @app.command("learn")

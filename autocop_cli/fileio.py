@@ -37,15 +37,17 @@ def sha256_file(path: str | os.PathLike[str]) -> str:
 
 def provenance(
     command: str,
-    inputs: Iterable[str | os.PathLike[str]] = (),
+    inputs: Iterable[str | os.PathLike[str]] | Mapping[str, str] = (),
     parameters: Mapping[str, Any] | None = None,
     seed: int | None = None,
 ) -> dict[str, Any]:
-    """The provenance block of an output file (SPEC §1)."""
+    """The provenance block of an output file. ``inputs`` are the input files (hashed here), or
+    a mapping of each input file to its sha256 when the caller has it already."""
+    digests = inputs if isinstance(inputs, Mapping) else {p: sha256_file(p) for p in inputs}
     return {
         "autocop": __version__,
         "command": command,
-        "inputs": [{"file": Path(p).name, "sha256": sha256_file(p)} for p in inputs],
+        "inputs": [{"file": Path(p).name, "sha256": digest} for p, digest in digests.items()],
         "parameters": dict(parameters or {}),
         "seed": seed,
     }

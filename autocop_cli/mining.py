@@ -17,15 +17,18 @@ from a state that contains the adaptation of that same state would run itself, a
 
 from __future__ import annotations
 
+import glob
 import math
 import os
 from collections import deque
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import asdict, dataclass
+from pathlib import Path
 from typing import Any
 
 from autocop_cli.errors import AutocopError, InputError
-from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance, yaml_flow
+from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance, sha256_file, yaml_flow
+from autocop_cli.parallel import Engine, Progress
 from autocop_cli.naming import context_name, is_context_name
 from autocop_cli.traces.reader import read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
@@ -213,21 +216,59 @@ class IncrementalMiner:
                 self._context_names[state] = None
         return self._context_names[state]
 
+    def counts(self) -> OptionCounts:
+        """What the rows fed so far hold, as counts that merge with another stream's."""
+        return OptionCounts(self._stats, self.rows)
+
     def snapshot(self) -> OptionSet:
-        min_count = self.params.min_count
+        return self.counts().option_set(
+            self.params, sim=self.sim, provenance=self.provenance, goal_states=self.goal.states,
+        )
+
+
+@dataclass
+class OptionCounts:
+    """The occurrences one stream of rows holds: per start state, per action sequence,
+    ``[count, sum of discounted returns]``, and the rows read. Counts and sums add, so the
+    counts of several streams (the traces of a fleet, each mined on its own) merge into one:
+    ``merge`` them in a fixed order (the order of the files) and the sums, floats, come out the
+    same bytes however the streams were spread over processes."""
+
+    stats: dict[State, dict[tuple[str, ...], list]]
+    rows: int = 0
+
+    def merge(self, other: OptionCounts) -> None:
+        """Add ``other``'s occurrences to these (in place; ``other`` is left as it is)."""
+        for state, sequences in other.stats.items():
+            mine = self.stats.get(state)
+            if mine is None:
+                self.stats[state] = {sequence: list(entry) for sequence, entry in sequences.items()}
+                continue
+            for sequence, (count, total) in sequences.items():
+                entry = mine.get(sequence)
+                if entry is None:
+                    mine[sequence] = [count, total]
+                else:
+                    entry[0] += count
+                    entry[1] += total
+        self.rows += other.rows
+
+    def option_set(
+        self, params: MineParams, *, sim: dict | None, provenance: dict, goal_states: Iterable[State],
+    ) -> OptionSet:
+        """The options: those seen at least ``min_count`` times, count descending, then actions."""
         result = []
-        for state in sorted(self._stats, key=state_sort_key):
+        for state in sorted(self.stats, key=state_sort_key):
             options = [
                 Option(sequence, count, total / count)
-                for sequence, (count, total) in self._stats[state].items()
-                if count >= min_count
+                for sequence, (count, total) in self.stats[state].items()
+                if count >= params.min_count
             ]
             if options:
                 options.sort(key=lambda o: (-o.count, o.actions))
                 result.append(StateOptions(state, tuple(options)))
         return OptionSet(
-            tuple(result), self.sim, self.params, self.provenance,
-            tuple(sorted(self.goal.states, key=state_sort_key)),
+            tuple(result), sim, params, provenance, tuple(sorted(goal_states, key=state_sort_key)),
         )
 
 
@@ -277,6 +318,15 @@ def goal_for(
 def mine_trace(
     trace: str | os.PathLike[str],
     output: str | os.PathLike[str] | None = None,
+    **options: Any,
+) -> OptionSet:
+    """``mine_traces([trace], output, **options)``: one trace file."""
+    return mine_traces([trace], output, **options)
+
+
+def mine_traces(
+    traces: Sequence[str | os.PathLike[str]],
+    output: str | os.PathLike[str] | None = None,
     *,
     params: MineParams = MineParams(),
     sim: str | None = None,
@@ -284,28 +334,136 @@ def mine_trace(
     batch_size: int = 500,
     mapping: str | os.PathLike[str] | None = None,
     on_warning: Callable[[str], None] | None = None,
+    engine: Engine | None = None,
+    on_done: Progress | None = None,
 ) -> OptionSet:
-    """Read ``trace``, mine its options and write them to ``output`` (when given).
+    """Mine the options of one or more traces and write them to ``output`` (when given).
 
-    The output is written only when the whole trace was read; the batch size does not change it.
+    ``traces`` are files, folders (their ``.jsonl`` and ``.csv`` files; with a mapping, every
+    file) and glob patterns (``fleet/*.jsonl``), expanded by ``expand_traces``. Each file is a
+    stream of its own (no option crosses from one file into another), mined by one task of
+    ``engine`` (default: serially, here); the files' counts are merged in the order of the
+    files, so the result is the same bytes on any engine and does not depend on the batch size.
+    All the files must name the same simulator and goal. The output is written only when every
+    file was read; ``on_warning`` hears of the gaps, file by file; ``on_done(files mined,
+    files)`` as the tasks finish.
     """
-    header, batches = read_trace(trace, batch_size=batch_size, mapping=mapping, on_warning=on_warning)
-    goal, sim_document = goal_for(header, sim, goal_states)
+    files = expand_traces(traces, mapping is not None)
+    tasks = [
+        MineTask(str(path), params, sim, tuple(goal_states or ()), batch_size, None if mapping is None else str(mapping))
+        for path in files
+    ]
+    mined = (engine or Engine()).map(mine_file, tasks, on_done)
+    first = mined[0]
+    counts = OptionCounts({})
+    for result in mined:
+        if (result.sim, result.goal_states) != (first.sim, first.goal_states):
+            raise AutocopError(
+                f"{result.trace}: its goal {_goal_text(result)} is not that of {first.trace}, "
+                f"{_goal_text(first)}: mine together only traces of one simulator and goal"
+            )
+        if on_warning is not None:
+            for message in result.warnings:
+                on_warning(message)
+            if result.gaps > len(result.warnings):
+                on_warning(f"{result.gaps - len(result.warnings)} more gaps in {result.trace}")
+        counts.merge(result.counts)
     parameters: dict[str, Any] = {}
     if sim is not None:
         parameters["sim"] = sim
     if goal_states:
         parameters["goal_states"] = [list(s) for s in goal_states]
     parameters["mining"] = asdict(params)
-    option_set = mine(batches, goal, params, sim=sim_document)
-    inputs = [trace] if mapping is None else [trace, mapping]
-    option_set = OptionSet(
-        option_set.states, option_set.sim, option_set.params,
-        provenance("mine", inputs, parameters), option_set.goal_states,
+    digests = {result.trace: result.sha256 for result in mined}
+    if mapping is not None:
+        digests[str(mapping)] = sha256_file(mapping)
+    option_set = counts.option_set(
+        params, sim=first.sim, provenance=provenance("mine", digests, parameters), goal_states=first.goal_states,
     )
     if output is not None:
         write_options(output, option_set)
     return option_set
+
+
+def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False) -> list[Path]:
+    """The trace files named by paths, folders and glob patterns, in the order given (a folder's
+    and a pattern's files sorted by name), each once. A folder gives its ``.jsonl`` and ``.csv``
+    files (``mapped``: every file whose name does not start with a dot)."""
+    found: dict[Path, None] = {}
+    for given in traces:
+        text = str(given)
+        if any(c in text for c in "*?["):
+            matches = sorted(Path(p) for p in glob.glob(text) if Path(p).is_file())
+            if not matches:
+                raise AutocopError(f"{text}: no trace file matches this pattern")
+        elif Path(text).is_dir():
+            matches = sorted(
+                p for p in Path(text).iterdir()
+                if p.is_file() and not p.name.startswith(".") and (mapped or p.suffix in (".jsonl", ".csv"))
+            )
+            if not matches:
+                raise AutocopError(f"{text}: a folder with no trace file in it (.jsonl or .csv)")
+        else:
+            matches = [Path(text)]
+        for path in matches:
+            found.setdefault(path, None)
+    if not found:
+        raise AutocopError("no trace given")
+    return list(found)
+
+
+@dataclass(frozen=True)
+class MineTask:
+    """One trace file to mine, with everything a worker process needs (plain values)."""
+
+    trace: str
+    params: MineParams
+    sim: str | None  # take the goal from this simulator (else the trace's header)
+    goal_states: tuple[State, ...]  # these goal states (else the simulator's or the header's)
+    batch_size: int
+    mapping: str | None
+
+
+@dataclass
+class MinedFile:
+    """What mining one file gives: its counts, and what the merge checks and records."""
+
+    trace: str
+    counts: OptionCounts
+    sim: dict | None  # the simulator its goal came from: {sim, params}, or None
+    goal_states: tuple[State, ...]
+    sha256: str
+    warnings: list[str]  # the first gap warnings
+    gaps: int  # how many gaps in all
+
+
+_WARNINGS_KEPT = 5
+
+
+def mine_file(task: MineTask) -> MinedFile:
+    """Mine one trace file from its first row to its last (a task of ``mine_traces``)."""
+    warnings: list[str] = []
+    gaps = [0]
+
+    def warn(message: str) -> None:
+        gaps[0] += 1
+        if len(warnings) < _WARNINGS_KEPT:
+            warnings.append(message)
+
+    header, batches = read_trace(task.trace, batch_size=task.batch_size, mapping=task.mapping, on_warning=warn)
+    goal, sim_document = goal_for(header, task.sim, task.goal_states or None)
+    miner = IncrementalMiner(goal, task.params)
+    for batch in batches:
+        miner.feed(batch)
+    return MinedFile(
+        task.trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
+        sha256_file(task.trace), warnings, gaps[0],
+    )
+
+
+def _goal_text(mined: MinedFile) -> str:
+    sim = "no simulator" if mined.sim is None else f"simulator {mined.sim.get('sim')} {mined.sim.get('params')}"
+    return f"({sim}, goal states {[list(s) for s in mined.goal_states]})"
 
 
 # ---- options.yaml ------------------------------------------------------------------------------

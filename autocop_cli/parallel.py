@@ -1,0 +1,144 @@
+"""Independent tasks run one after another, or on a Dask cluster, with the same results.
+
+A command that has many independent pieces of work (the trace files of a fleet, the seeds of an
+evaluation) hands them to an ``Engine``: ``engine.map(task, items)`` returns the results in the
+order of ``items``, whatever order they finished in, so that a caller that combines them in that
+order gets the same bytes serially and on any number of workers.
+
+* ``engine()`` (no workers, no scheduler): the serial engine, a plain loop in this process.
+* ``engine(workers=N)``: a Dask ``LocalCluster`` of N worker processes (one thread each) on this
+  machine, started for the command and closed after it.
+* ``engine(scheduler="tcp://HOST:PORT")``: an existing Dask cluster (``dask scheduler`` and
+  ``dask worker`` processes); its workers must have autocop installed and see the input files
+  at the same paths.
+
+Dask is an optional extra (``pip install 'autocop[dask]'``) imported only here, only when asked
+for. Fault tolerance is Dask's: the tasks of a worker that dies are run again elsewhere, and as
+every task is a pure function of its item the result does not change.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from typing import Any, TypeVar
+
+from autocop_cli.errors import AutocopError
+
+Item = TypeVar("Item")
+Result = TypeVar("Result")
+# on_done(finished, total): called as each task finishes
+Progress = Callable[[int, int], None]
+
+
+class Engine:
+    """The serial engine: each task in turn, in this process."""
+
+    description = "serial (this process)"
+    dashboard: str | None = None
+
+    def map(self, task: Callable[[Item], Result], items: Sequence[Item], on_done: Progress | None = None) -> list[Result]:
+        results = []
+        for item in items:
+            results.append(task(item))
+            if on_done is not None:
+                on_done(len(results), len(items))
+        return results
+
+
+class DaskEngine(Engine):
+    """Tasks submitted to a Dask client; results gathered in the order of the items."""
+
+    def __init__(self, client: Any, description: str) -> None:
+        self.client = client
+        self.description = description
+        self.dashboard = _dashboard_link(client)
+
+    def map(self, task: Callable[[Item], Result], items: Sequence[Item], on_done: Progress | None = None) -> list[Result]:
+        from dask.distributed import as_completed
+
+        futures = self.client.map(task, list(items), pure=False)
+        try:
+            for finished, future in enumerate(as_completed(futures), 1):
+                if future.status == "error":
+                    break  # gather below raises the task's own exception
+                if on_done is not None:
+                    on_done(finished, len(futures))
+            return self.client.gather(futures)
+        finally:
+            for future in futures:
+                future.release()
+
+
+@contextmanager
+def engine(workers: int | None = None, scheduler: str | None = None) -> Iterator[Engine]:
+    """The engine for ``--workers N`` / ``--scheduler ADDRESS`` (neither: serial)."""
+    if workers is not None and scheduler is not None:
+        raise AutocopError("give --workers (a local cluster) or --scheduler (an existing one), not both")
+    if workers is None and scheduler is None:
+        yield Engine()
+        return
+    if workers is not None and (isinstance(workers, bool) or workers < 1):
+        raise AutocopError(f"--workers: expected an integer >= 1, got {workers!r}")
+    try:
+        from dask.distributed import Client, LocalCluster
+    except ImportError:
+        raise AutocopError(
+            "--workers and --scheduler run on Dask, which is not installed: pip install 'autocop[dask]'"
+        ) from None
+    if scheduler is not None:
+        _check_reachable(scheduler)
+        try:
+            client = Client(scheduler, timeout="10s")
+        except (OSError, TimeoutError) as exc:
+            raise AutocopError(f"--scheduler {scheduler}: cannot reach a Dask scheduler there ({exc})") from None
+        with client:
+            workers_seen = len(client.scheduler_info().get("workers", {}))
+            yield DaskEngine(client, f"Dask cluster at {scheduler} ({workers_seen} workers)")
+        return
+    with LocalCluster(
+        n_workers=workers, threads_per_worker=1, processes=True,
+        dashboard_address=":0" if _has_dashboard() else None, silence_logs=logging.ERROR,
+    ) as cluster, Client(cluster) as client:
+        yield DaskEngine(client, f"Dask local cluster ({workers} worker processes)")
+
+
+def _check_reachable(address: str) -> None:
+    """Refuse at once a tcp:// address where nothing listens (Dask's client would keep retrying
+    until its timeout)."""
+    import socket
+    from urllib.parse import urlsplit
+
+    parts = urlsplit(address if "://" in address else f"tcp://{address}")
+    try:
+        port = parts.port
+    except ValueError:
+        port = None
+    if parts.scheme != "tcp" or not parts.hostname or port is None:
+        if parts.scheme == "tcp":
+            raise AutocopError(f"--scheduler {address}: expected tcp://HOST:PORT")
+        return  # another of Dask's protocols: let Dask connect
+    try:
+        socket.create_connection((parts.hostname, port), timeout=5).close()
+    except OSError as exc:
+        raise AutocopError(f"--scheduler {address}: cannot reach a Dask scheduler there ({exc.strerror or exc})") from None
+
+
+def _has_dashboard() -> bool:
+    try:
+        import bokeh  # noqa: F401  (Dask's dashboard needs it)
+    except ImportError:
+        return False
+    return True
+
+
+def _dashboard_link(client: Any) -> str | None:
+    """The cluster's dashboard address, when its scheduler serves one (Dask's dashboard needs
+    bokeh; ``client.dashboard_link`` answers a default address even when none runs)."""
+    try:
+        if "dashboard" not in client.scheduler_info().get("services", {}):
+            return None
+        return client.dashboard_link or None
+    except Exception:  # a scheduler that does not say
+        return None

@@ -1,0 +1,205 @@
+"""Many traces as one input (a fleet), mined serially or on Dask with the same bytes."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from autocop_cli.errors import AutocopError
+from autocop_cli.mining import MineParams, expand_traces, mine_file, mine_traces, MineTask, OptionCounts
+from autocop_cli.parallel import engine
+from autocop_cli.record import record
+
+ROOT = Path(__file__).resolve().parent.parent
+HEADER = {"schema": "autocop/trace@1", "sim": None, "params": {}, "actions": ["a", "b"],
+          "goal_states": [[9]], "provenance": {}}
+
+
+def write_trace(path: Path, rows: list[tuple]) -> Path:
+    """A JSONL trace of (t, episode, state, action, reward, next_state) rows, goal state (9,)."""
+    lines = [json.dumps(HEADER)]
+    for t, episode, state, action, reward, next_state in rows:
+        lines.append(json.dumps({"t": t, "episode": episode, "state": [state], "action": action,
+                                 "reward": reward, "next_state": [next_state], "done": False}))
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def options(option_set) -> dict:
+    return {(s.state, o.actions): (o.count, o.mean_return) for s in option_set.states for o in s.options}
+
+
+def test_no_option_crosses_from_one_file_into_the_next(tmp_path):
+    # the first file stops mid-way (1 -> 2, no goal yet); the second starts where it stopped
+    first = write_trace(tmp_path / "a.jsonl", [(0, 0, 1, "a", 1.0, 2)])
+    second = write_trace(tmp_path / "b.jsonl", [(0, 0, 2, "b", 2.0, 3), (1, 0, 3, "a", 3.0, 9)])
+    mined = options(mine_traces([first, second]))
+    assert ((1,), ("a", "b", "a")) not in mined
+    assert mined == {((2,), ("b", "a")): (1, 2.0 + 0.6 * 3.0)}
+
+
+def test_files_mined_together_count_as_one_trace_whose_files_are_separate_episodes(tmp_path):
+    paths = []
+    for seed in range(3):
+        paths.append(tmp_path / f"w{seed}.jsonl")
+        record("warehouse", paths[-1], episodes=30, seed=seed)
+    together = options(mine_traces(paths))
+    # the same rows in one file, each file's episodes numbered after the previous file's
+    merged_rows, offset, t = [], 0, 0
+    for path in paths:
+        lines = path.read_text().splitlines()
+        for line in lines[1:]:
+            row = json.loads(line)
+            row["episode"] += offset
+            row["t"] = t
+            t += 1
+            merged_rows.append(json.dumps(row))
+        offset = json.loads(merged_rows[-1])["episode"] + 1
+    one = tmp_path / "one.jsonl"
+    one.write_text("\n".join([paths[0].read_text().splitlines()[0], *merged_rows]) + "\n")
+    alone = options(mine_traces([one]))
+    assert together.keys() == alone.keys()
+    for key, (count, mean) in together.items():
+        assert count == alone[key][0]
+        assert mean == pytest.approx(alone[key][1], abs=1e-12)
+
+
+def test_counts_merge_as_a_monoid_in_the_order_of_the_files(tmp_path):
+    paths = []
+    for seed in range(3):
+        paths.append(tmp_path / f"w{seed}.jsonl")
+        record("warehouse", paths[-1], episodes=20, seed=seed)
+    parts = [mine_file(MineTask(str(p), MineParams(), None, (), 500, None)).counts for p in paths]
+    left = OptionCounts({})
+    for part in parts:
+        left.merge(part)
+    right = OptionCounts({})
+    right.merge(parts[0])
+    tail = OptionCounts({})
+    for part in parts[1:]:
+        tail.merge(part)
+    right.merge(tail)
+    assert {s: {q: e[0] for q, e in d.items()} for s, d in left.stats.items()} == {
+        s: {q: e[0] for q, e in d.items()} for s, d in right.stats.items()
+    }
+    assert left.rows == right.rows == sum(p.rows for p in parts)
+    assert parts[0].stats != left.stats  # merging left the parts as they were
+    assert mine_traces(paths).option_count == sum(len(d) for d in left.stats.values())
+
+
+def test_folders_and_patterns_expand_to_their_trace_files_sorted_each_once(tmp_path):
+    fleet = tmp_path / "fleet"
+    fleet.mkdir()
+    for name in ("r2.jsonl", "r1.jsonl", "r3.csv", "notes.txt", ".r0.jsonl.tmp"):
+        (fleet / name).write_text("")
+    assert [p.name for p in expand_traces([fleet])] == ["r1.jsonl", "r2.jsonl", "r3.csv"]
+    assert [p.name for p in expand_traces([str(fleet / "r*.jsonl"), fleet / "r1.jsonl"])] == ["r1.jsonl", "r2.jsonl"]
+    assert [p.name for p in expand_traces([fleet], mapped=True)] == ["notes.txt", "r1.jsonl", "r2.jsonl", "r3.csv"]
+    with pytest.raises(AutocopError, match="no trace file matches"):
+        expand_traces([str(fleet / "*.parquet")])
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(AutocopError, match="no trace file in it"):
+        expand_traces([tmp_path / "empty"])
+
+
+def test_traces_of_different_goals_are_not_mined_together(tmp_path):
+    driving = tmp_path / "d.jsonl"
+    record("driving", driving, steps=200, seed=0)
+    fast = tmp_path / "fast.jsonl"
+    config = tmp_path / "limit.yaml"
+    config.write_text("speed_limit: 80\n")
+    record("driving", fast, steps=200, seed=0, config=config)
+    with pytest.raises(AutocopError, match="fast.jsonl: its goal .* is not that of .*d.jsonl"):
+        mine_traces([driving, fast])
+
+
+def autocop(*args: str, cwd: Path) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "autocop_cli", *args], cwd=cwd, capture_output=True, text=True)
+
+
+@pytest.fixture(scope="module")
+def fleet(tmp_path_factory) -> Path:
+    folder = tmp_path_factory.mktemp("fleet")
+    for seed in range(4):
+        record("warehouse", folder / "traces" / f"robot{seed}.jsonl", episodes=150, seed=seed)
+    return folder
+
+
+def test_mine_on_a_local_dask_cluster_writes_the_serial_bytes(fleet):
+    serial = autocop("mine", "traces/*.jsonl", "-o", "serial.yaml", cwd=fleet)
+    assert serial.returncode == 0, serial.stderr
+    assert "4 " not in serial.stderr  # no progress line when stderr is not a terminal
+    spread = autocop("mine", "traces", "--workers", "2", "-o", "dask.yaml", cwd=fleet)
+    assert spread.returncode == 0, spread.stderr
+    assert "running on Dask local cluster (2 worker processes)" in spread.stderr
+    assert (fleet / "dask.yaml").read_bytes() == (fleet / "serial.yaml").read_bytes()
+    assert spread.stdout.replace("dask.yaml", "serial.yaml") == serial.stdout
+
+
+def test_a_worker_killed_mid_run_has_its_tasks_rerun_and_the_result_is_unchanged(fleet):
+    paths = sorted((fleet / "traces").glob("*.jsonl")) * 3  # enough tasks to outlive a worker
+    expected = options(mine_traces(paths))
+    with engine(workers=2) as runner:
+        pids = list(runner.client.run(os.getpid).values())
+        killed = []
+
+        def kill_one(finished: int, total: int) -> None:
+            if not killed:
+                os.kill(pids[0], signal.SIGKILL)
+                killed.append(pids[0])
+
+        assert options(mine_traces(paths, engine=runner, on_done=kill_one)) == expected
+    assert killed
+
+
+def test_a_real_cluster_started_with_dask_scheduler_and_dask_worker(fleet, tmp_path):
+    dask = shutil.which("dask", path=str(Path(sys.executable).parent)) or shutil.which("dask")
+    assert dask is not None, "the dask command comes with the test extras (dask[distributed])"
+    address_file = tmp_path / "scheduler.json"
+    processes = [subprocess.Popen(
+        [dask, "scheduler", "--host", "127.0.0.1", "--port", "0", "--dashboard-address", ":0",
+         "--scheduler-file", str(address_file)],
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+    )]
+    try:
+        deadline = time.monotonic() + 60
+        while not address_file.exists() and time.monotonic() < deadline:
+            time.sleep(0.1)
+        address = json.loads(address_file.read_text())["address"]
+        for _ in range(2):
+            processes.append(subprocess.Popen(
+                [dask, "worker", "--scheduler-file", str(address_file), "--nthreads", "1", "--no-dashboard"],
+                cwd=fleet, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+            ))
+        from dask.distributed import Client
+
+        with Client(address, timeout="30s") as client:
+            client.wait_for_workers(2, timeout=60)
+        done = autocop("mine", str(fleet / "traces"), "--scheduler", address, "-o", str(tmp_path / "cluster.yaml"), cwd=fleet)
+        assert done.returncode == 0, done.stderr
+        assert f"Dask cluster at {address} (2 workers)" in done.stderr
+        serial = autocop("mine", str(fleet / "traces"), "-o", str(tmp_path / "serial.yaml"), cwd=fleet)
+        assert (tmp_path / "cluster.yaml").read_bytes() == (tmp_path / "serial.yaml").read_bytes()
+        assert serial.returncode == 0
+    finally:
+        for process in reversed(processes):
+            process.terminate()
+        for process in processes:
+            process.wait(timeout=30)
+
+
+def test_an_unreachable_scheduler_and_two_engines_at_once_are_one_error_line(fleet):
+    done = autocop("mine", "traces", "--scheduler", "tcp://127.0.0.1:9", cwd=fleet)
+    assert done.returncode == 1
+    assert done.stderr.startswith("error: --scheduler tcp://127.0.0.1:9: cannot reach a Dask scheduler")
+    assert len(done.stderr.strip().splitlines()) == 1
+    both = autocop("mine", "traces", "--scheduler", "tcp://127.0.0.1:9", "--workers", "2", cwd=fleet)
+    assert both.returncode == 1 and "not both" in both.stderr
