@@ -151,8 +151,10 @@ def learn_command(
     output: Path = typer.Option(Path("adaptations.yaml"), "-o", "--output", metavar="FILE", help="Where to write the adaptations."),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Where to write the learned Q-table (atomic and option values) [default: qtable.json beside the adaptations]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the recorded ones, e.g. 'speed_limit: 80'."),
-    tolerance: float = typer.Option(0.05, "--tolerance", min=0.0, help="A state gets an adaptation when its best option is within this fraction of the table's largest |atomic Q| of its best atomic action."),
-    select: str = typer.Option("tolerance", "--select", metavar="tolerance|best-option", help="tolerance: keep an option only where it is as good as the atomic actions; best-option: keep the best option of every state that has one (the authors' prototype)."),
+    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units: an atomic action pays it every tick, an option once [default: the simulator's, docs/decision-cost.md; 0 for others]."),
+    select: str = typer.Option("best-value", "--select", metavar="best-value|tolerance|best-option", help="best-value: a state gets an adaptation when its best option has the highest value of the state; tolerance: within --tolerance of its best atomic action; best-option: the best option of every state that has one (the authors' prototype)."),
+    tolerance: float = typer.Option(0.05, "--tolerance", min=0.0, help="With --select tolerance: how far below the best atomic value an option may be, as a fraction of the table's largest |atomic Q|."),
+    gate_rollouts: int = typer.Option(30, "--gate-rollouts", min=0, help="Rollouts per arm of the no-regression gate: each selected option against the atomic policy from its state, on the same seeds (0: no gate)."),
     no_intra_option: bool = typer.Option(False, "--no-intra-option", help="Do not update the one-step values of the primitive actions run inside an option."),
     no_match_options: bool = typer.Option(False, "--no-match-options", help="Update an option only when it is chosen, not also when the actions taken spell it."),
     option_init: str = typer.Option("mean-return", "--option-init", metavar="mean-return|zero", help="Start option values from their discounted return in the trace, or from 0."),
@@ -164,20 +166,25 @@ def learn_command(
 
     SMDP Q-learning against the simulator (alpha 0.1, gamma 0.6, epsilon 0.2) over each state's
     atomic actions plus the options mined from it; an option runs open-loop, one tick at a time.
-    A state gets an adaptation when its best option is as good as its best atomic action, within
-    --tolerance; ties go to the option seen most often in the trace, then the shorter one.
-    Prints the winners beside the paper's view; writes adaptations.yaml and the Q-table.
+    Learning maximizes the return minus --decision-cost per decision. A state gets an adaptation
+    when its best option has the highest value of the state; then the gate runs each winner
+    against the atomic policy from its state and rejects the ones that do worse (printed, and
+    listed in adaptations.yaml). Prints the winners beside the paper's view; writes
+    adaptations.yaml and the Q-table.
     """
     from autocop_cli.learning import LearnParams, learn_file, summary
 
-    if select not in ("tolerance", "best-option"):
-        raise AutocopError(f"--select: expected tolerance or best-option, got {select!r}")
+    if select not in ("best-value", "tolerance", "best-option"):
+        raise AutocopError(f"--select: expected best-value, tolerance or best-option, got {select!r}")
+    if gate_rollouts == 1:
+        raise AutocopError("--gate-rollouts: expected 0 (no gate) or at least 2 (an interval needs two runs)")
     if option_init not in ("mean-return", "zero"):
         raise AutocopError(f"--option-init: expected mean-return or zero, got {option_init!r}")
     params = LearnParams(
         decisions=steps, episodes=episodes, seed=seed, tolerance=tolerance, select=select,
         intra_option=not no_intra_option, match_options=not no_match_options,
-        option_init=option_init.replace("-", "_"), max_ticks=max_ticks,
+        option_init=option_init.replace("-", "_"), max_ticks=max_ticks, decision_cost=decision_cost,
+        gate_rollouts=gate_rollouts,
     )
     result = learn_file(
         options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,

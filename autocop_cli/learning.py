@@ -73,6 +73,7 @@ from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, prov
 from autocop_cli.mining import Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name
 from autocop_cli.sims import make
+from autocop_cli.stats import Summary, summarize
 
 State = tuple[int | bool | str, ...]
 
@@ -95,9 +96,11 @@ class LearnParams:
     intra_option: bool = True  # primitives run inside an option update their own values
     match_options: bool = True  # ticks that spell an option update it, whatever chose them
     option_init: Literal["mean_return", "zero"] = "mean_return"
-    tolerance: float = 0.05  # selection margin, relative to the largest |atomic Q|
-    select: Literal["tolerance", "best-option"] = "tolerance"
+    tolerance: float = 0.05  # select="tolerance" only: margin, relative to the largest |atomic Q|
+    select: Literal["best-value", "tolerance", "best-option"] = "best-value"
     max_ticks: int | None = None  # truncate the episodes of an episodic task after this many ticks
+    decision_cost: float | None = None  # η, in reward units per decision; None: the simulator's default
+    gate_rollouts: int = 30  # rollouts per arm of the no-regression gate; 0: no gate
 
     def check(self) -> None:
         if self.decisions is not None and self.episodes is not None:
@@ -116,8 +119,32 @@ class LearnParams:
             raise AutocopError(f"tolerance: expected a number >= 0, got {self.tolerance!r}")
         if self.option_init not in ("mean_return", "zero"):
             raise AutocopError(f"option_init: expected 'mean_return' or 'zero', got {self.option_init!r}")
-        if self.select not in ("tolerance", "best-option"):
-            raise AutocopError(f"select: expected 'tolerance' or 'best-option', got {self.select!r}")
+        if self.select not in SELECTION_RULES:
+            raise AutocopError(f"select: expected one of {', '.join(SELECTION_RULES)}, got {self.select!r}")
+        if self.decision_cost is not None and not (
+            not isinstance(self.decision_cost, bool) and isinstance(self.decision_cost, (int, float))
+            and self.decision_cost >= 0.0 and math.isfinite(self.decision_cost)
+        ):
+            raise AutocopError(f"decision_cost: expected a number >= 0, got {self.decision_cost!r}")
+        if isinstance(self.gate_rollouts, bool) or not isinstance(self.gate_rollouts, int) or not (
+            self.gate_rollouts == 0 or self.gate_rollouts >= 2
+        ):
+            raise AutocopError(f"gate_rollouts: expected 0 (no gate) or an integer >= 2, got {self.gate_rollouts!r}")
+
+
+SELECTION_RULES = ("best-value", "tolerance", "best-option")
+
+# The decision cost η of each bundled simulator when none is given (docs/decision-cost.md: the
+# trade-off measured by benchmarks/decision_cost.py); any other simulator pays 0, the paper's
+# rule unchanged: an option only where it is worth at least the best atomic action.
+DEFAULT_DECISION_COSTS: dict[str, float] = {"driving": 1.0, "warehouse": 1.0}
+
+
+def decision_cost(env: Any, params: LearnParams) -> float:
+    """η in force: ``params.decision_cost``, else the simulator's default."""
+    if params.decision_cost is not None:
+        return float(params.decision_cost)
+    return DEFAULT_DECISION_COSTS.get(env.spec, 0.0)
 
 
 # ---- results --------------------------------------------------------------------------------
@@ -143,11 +170,18 @@ class LearnResult:
     ticks: int
     episodes: int  # episodes ended (terminated or truncated)
     options_executed: int
-    seconds: float
+    seconds: float  # learning and the gate
     metrics: dict[str, float] = field(default_factory=dict)  # the simulator's, over the run
+    decision_cost: float = 0.0  # η in force
+    checks: list[GateCheck] = field(default_factory=list)  # the gate's verdict on each selected option
+
+    @property
+    def rejected(self) -> list[GateCheck]:
+        return [c for c in self.checks if c.verdict == "rejected"]
 
     @property
     def ticks_per_second(self) -> float:
+        """Learning ticks per second of learning and gate together."""
         return self.ticks / self.seconds if self.seconds > 0 else float("inf")
 
 
@@ -223,6 +257,7 @@ def learn(
     actions = tuple(env.actions)
     n_atomic = len(actions)
     sequences = expand_options(options, actions, adaptations_in_force)
+    cost = decision_cost(env, params)
     mined = {entry.state: entry.options for entry in options.states}
 
     # One list per state: the atomic values, then the state's options in mined order (its
@@ -230,7 +265,7 @@ def learn(
     # max_b Q(s', b) of a tick is one lookup, not a scan of up to hundreds of options.
     values: dict[State, list[float]] = {}
     for state, opts in mined.items():
-        start = [o.mean_return if params.option_init == "mean_return" else 0.0 for o in opts]
+        start = [o.mean_return - cost if params.option_init == "mean_return" else 0.0 for o in opts]
         values[state] = [0.0] * n_atomic + start
     if start_from is not None:
         _warm_start(values, mined, start_from, actions)
@@ -306,8 +341,8 @@ def learn(
             if next_row is None:
                 next_row = values[state] = zeros.copy()
             bootstrap = 0.0 if terminated else next_row[-1]
-            if one_step:
-                update(here, action, reward + gamma * bootstrap)
+            if one_step:  # deciding this action here costs a decision
+                update(here, action, reward - cost + gamma * bootstrap)
                 if here_samples is not None:
                     here_samples[action] += 1
             ended = terminated or truncated
@@ -322,8 +357,8 @@ def learn(
                     track[3] += track[4] * reward
                     track[4] *= gamma
                     columns = node[2] if ended else node[1]
-                    if columns:
-                        target = track[3] + track[4] * bootstrap
+                    if columns:  # the option would have been one decision
+                        target = track[3] + track[4] * bootstrap - cost
                         origin, counts = track[1], track[2]
                         for column in columns:
                             update(origin, column, target)
@@ -340,7 +375,7 @@ def learn(
                 break
 
         if choice >= n_atomic and not match:
-            update(start_row, choice, discounted + discount * bootstrap)
+            update(start_row, choice, discounted + discount * bootstrap - cost)
             start_samples[choice] += 1
         if ended:
             episodes += 1
@@ -362,20 +397,34 @@ def learn(
         state: {o.actions: n for o, n in zip(opts, samples[state][n_atomic:])} for state, opts in mined.items()
     }
     atomic_samples = {state: counts[:n_atomic] for state, counts in samples.items()}
+    metrics = dict(env.metrics)  # before the gate's rollouts
+    selected = select_adaptations(
+        qtable, options, option_samples, atomic_samples, params.tolerance, params.select,
+        same_maneuver=replay_signature(env),
+    )
+    checks: list[GateCheck] = []
+    if params.gate_rollouts:
+        gate_started = time.perf_counter()
+        runs = {state: dict(zip((o.actions for o in mined[state]), sequences[state])) for state in mined}
+        checks = [
+            check_adaptation(env, qtable, a, runs[a.state][a.actions], params.gate_rollouts, params.gamma, cost)
+            for a in selected
+        ]
+        selected = [c.adaptation for c in checks if c.verdict != "rejected"]
+        seconds += time.perf_counter() - gate_started
     return LearnResult(
         qtable=qtable,
         samples=option_samples,
         atomic_samples=atomic_samples,
-        adaptations=select_adaptations(
-            qtable, options, option_samples, atomic_samples, params.tolerance, params.select,
-            same_maneuver=replay_signature(env),
-        ),
+        adaptations=selected,
         decisions=decisions,
         ticks=ticks,
         episodes=episodes,
         options_executed=options_executed,
         seconds=seconds,
-        metrics=dict(env.metrics),
+        metrics=metrics,
+        decision_cost=cost,
+        checks=checks,
     )
 
 
@@ -449,7 +498,7 @@ def select_adaptations(
     samples: Mapping[State, Mapping[tuple[str, ...], int]] | None = None,
     atomic_samples: Mapping[State, Sequence[int]] | None = None,
     tolerance: float = 0.05,
-    select: Literal["tolerance", "best-option"] = "tolerance",
+    select: Literal["best-value", "tolerance", "best-option"] = "best-value",
     same_maneuver: Callable[[State, tuple[str, ...]], Hashable] | None = None,
     margin: float | None = None,
 ) -> list[Adaptation]:
@@ -458,10 +507,12 @@ def select_adaptations(
     ``samples`` and ``atomic_samples`` (from ``LearnResult``) say how many updates each option
     and each atomic action received while learning: a value never updated is only its starting
     guess and takes no part. Without them every value counts as learned. ``same_maneuver``
-    (``replay_signature``) groups the options of a state that are one maneuver. ``margin`` is
-    ``selection_margin(qtable, tolerance)``, for a caller that has it already.
+    (``replay_signature``) groups the options of a state that are one maneuver. ``margin`` (the
+    tolerance rule only) is ``selection_margin(qtable, tolerance)``, for a caller that has it.
     """
-    if margin is None:
+    if select != "tolerance":
+        margin = 0.0  # the paper's rule: the option must have the highest value of its state
+    elif margin is None:
         margin = selection_margin(qtable, tolerance)
     chosen: list[Adaptation] = []
     for entry in sorted(options.states, key=lambda e: state_sort_key(e.state)):
@@ -498,10 +549,13 @@ def select_adaptations(
 Ranked = tuple[tuple[str, ...], int, float]  # an option of a state: (actions, count, q)
 
 
-def choose_option(candidates: Sequence[Ranked], best_atomic: float, margin: float) -> Ranked | None:
-    """The tolerance rule for one state (module docstring): None when the best of
-    ``candidates`` is below ``best_atomic − margin``; else, of those within the margin of the best
-    value (option or atomic), the most seen, then the shortest (the online loop asks per state)."""
+def choose_option(candidates: Sequence[Ranked], best_atomic: float, margin: float = 0.0) -> Ranked | None:
+    """The selection rule for one state (module docstring; ``learn`` and the online loop both
+    ask it). With ``margin`` 0, the paper's rule: the best of ``candidates`` when its value is at
+    least ``best_atomic`` (the highest value of the state), None otherwise; equal values go to
+    the most seen, then the shortest. With a margin (the tolerance rule): None when the best is
+    below ``best_atomic − margin``; else, of those within the margin of the best value (option
+    or atomic), the most seen, then the shortest."""
     best_option = max([candidate[2] for candidate in candidates])
     if best_option < best_atomic - margin:
         return None
@@ -589,6 +643,118 @@ def selection_margin(qtable: QTable, tolerance: float) -> float:
     return tolerance * abs(largest)
 
 
+# ---- the no-regression gate ------------------------------------------------------------------
+
+GATE_TAIL_DISCOUNT = 0.05  # a rollout follows the atomic policy until γ^t falls below this...
+GATE_TAIL_MAX = 50  # ...or for at most this many ticks after the option
+
+
+@dataclass(frozen=True)
+class GateCheck:
+    """The gate's verdict on one selected adaptation: ``kept``, ``rejected`` (its cost-adjusted
+    return is below the atomic policy's beyond the 95 % interval of the paired difference), or
+    ``unchecked`` (the simulator cannot start in its state: it is kept, and said so)."""
+
+    adaptation: Adaptation
+    verdict: Literal["kept", "rejected", "unchecked"]
+    option: Summary | None = None  # cost-adjusted discounted return: the option, then atomic
+    atomic: Summary | None = None  # the atomic policy from the same state, same seeds
+    difference: Summary | None = None  # option − atomic, seed by seed
+    reason: str = ""
+
+    def line(self) -> str:
+        """What ``learn`` prints about a rejected or unchecked adaptation."""
+        name = self.adaptation.context
+        if self.verdict == "unchecked":
+            return f"unchecked {name}: {self.reason}; kept"
+        assert self.option is not None and self.atomic is not None and self.difference is not None
+        return (
+            f"{self.verdict} {name}: return {_interval_text(self.option)} vs atomic "
+            f"{_interval_text(self.atomic)} (difference {_interval_text(self.difference)})"
+        )
+
+    def document(self) -> dict[str, Any]:
+        """Its entry under ``rejected`` in adaptations.yaml."""
+        a = self.adaptation
+        entry: dict[str, Any] = {
+            "context": a.context, "state": list(a.state), "actions": list(a.actions),
+            "q": round(float(a.q), 6), "best_atomic_q": round(float(a.best_atomic_q), 6), "count": a.count,
+        }
+        for name in ("option", "atomic", "difference"):
+            summary = getattr(self, name)
+            if summary is not None:
+                entry[f"{name}_return"] = {"mean": _round6(summary.mean), "ci95": [_round6(summary.low), _round6(summary.high)]}
+        return entry
+
+
+def check_adaptation(
+    env: Any, qtable: QTable, adaptation: Adaptation, sequence: Sequence[int], rollouts: int,
+    gamma: float, cost: float,
+) -> GateCheck:
+    """The no-regression gate for one adaptation: ``rollouts`` pairs of runs from its state,
+    each pair on one seed of the simulator (``env.reset(seed=i, state=state)``, its own traffic
+    or slipping): the option then the atomic policy, against the atomic policy alone, for the
+    same number of ticks (the option's, then until γ^t < 0.05, at most 50), each scored by its
+    discounted return minus η per decision (an option is one) plus γ^T max_a Q(s_T, a) where it
+    did not terminate. Rejected when the 95 % interval of the paired difference is below 0."""
+    state = adaptation.state
+    tail = GATE_TAIL_MAX if gamma >= 1.0 else min(GATE_TAIL_MAX, math.ceil(math.log(GATE_TAIL_DISCOUNT) / math.log(gamma)) if gamma > 0 else 1)
+    horizon = len(sequence) + tail
+    atomic = qtable.atomic
+    scores: dict[bool, list[float]] = {True: [], False: []}
+    try:
+        for seed in range(rollouts):
+            for with_option in (True, False):
+                here, _ = env.reset(seed=seed, state=state)
+                scores[with_option].append(
+                    _rollout(env.step, here, sequence if with_option else (), atomic, horizon, gamma, cost)
+                )
+    except (AutocopError, TypeError, ValueError, NotImplementedError) as exc:
+        reason = f"the simulator cannot start in state {list(state)} ({exc})" if isinstance(exc, AutocopError) else (
+            f"the simulator cannot start in state {list(state)} ({type(exc).__name__}: {exc})"
+        )
+        return GateCheck(adaptation, "unchecked", reason=reason)
+    with_option, without = scores[True], scores[False]
+    difference = summarize([a - b for a, b in zip(with_option, without)])
+    noise = 1e-9 * max(1.0, abs(difference.mean))
+    verdict = "rejected" if difference.high < -noise else "kept"
+    return GateCheck(adaptation, verdict, summarize(with_option), summarize(without), difference)
+
+
+def _rollout(
+    step: Callable, here: State, first: Sequence[int], atomic: Mapping[State, list[float]],
+    horizon: int, gamma: float, cost: float,
+) -> float:
+    """Cost-adjusted discounted return of ``first`` (one decision, open-loop) then the greedy
+    atomic policy, for ``horizon`` ticks, bootstrapped with the best atomic value at the end."""
+    total, discount = -cost, 1.0  # the first decision
+    for t in range(horizon):
+        if t < len(first):
+            action = first[t]
+        else:
+            if t:
+                total -= discount * cost
+            row = atomic.get(here)
+            action = row.index(max(row)) if row else 0
+        here, reward, terminated, truncated, _ = step(action)
+        total += discount * reward
+        discount *= gamma
+        if terminated:
+            return total
+        if truncated:
+            break
+    row = atomic.get(here)
+    return total + discount * (max(row) if row else 0.0)
+
+
+def _round6(value: float) -> float:
+    return float(f"{value:.6g}")
+
+
+def _interval_text(summary: Summary) -> str:
+    return f"{summary.mean:.3g} [{summary.low:.3g}, {summary.high:.3g}]"
+
+
 # ---- adaptations.yaml -----------------------------------------------------------------------
 
 
@@ -600,8 +766,9 @@ class AdaptationsFile:
     actions: tuple[str, ...]  # the simulator's atomic actions
     sim: dict | None  # {sim, params}: enough to rebuild the simulator with sims.make
     qtable: str | None  # file name of the Q-table, beside the adaptations file
-    selection: dict  # {select, tolerance}
+    selection: dict  # {select, decision_cost, gate_rollouts[, tolerance, margin]}
     provenance: dict
+    rejected: tuple[Adaptation, ...] = ()  # selected, then rejected by the gate
 
 
 def write_adaptations(
@@ -613,10 +780,13 @@ def write_adaptations(
     qtable: str | None,
     provenance: Mapping[str, Any],
     selection: Mapping[str, Any] | None = None,
+    checks: Sequence[GateCheck] = (),
 ) -> None:
     """Write adaptations.yaml (schema autocop/adaptations@1), atomically, sorted by state. The
     ``adaptations`` list is emitted directly, in ``dump_yaml``'s layout (PyYAML's emitter takes
-    milliseconds for a few dozen entries, and the online loop writes the file as it ends)."""
+    milliseconds for a few dozen entries, and the online loop writes the file as it ends).
+    ``checks`` (the gate's verdicts) add ``rejected`` (each with the returns the gate measured)
+    and ``unchecked`` (the contexts kept without a check) after the adaptations."""
     head = {
         "schema": f"{ADAPTATIONS_SCHEMA}@1",
         "provenance": dict(provenance),
@@ -635,6 +805,12 @@ def write_adaptations(
             f"  best_atomic_q: {yaml_scalar(round(float(a.best_atomic_q), 6))}\n  count: {int(a.count)}"
         )
     parts.append("\n")
+    if checks:
+        by_state = sorted(checks, key=lambda c: state_sort_key(c.adaptation.state))
+        parts.append(dump_yaml({
+            "rejected": [c.document() for c in by_state if c.verdict == "rejected"],
+            "unchecked": [c.adaptation.context for c in by_state if c.verdict == "unchecked"],
+        }))
     atomic_write_text(path, "".join(parts))
 
 
@@ -661,37 +837,41 @@ def read_adaptations(path: str | os.PathLike[str]) -> AdaptationsFile:
     provenance = document.get("provenance") or {}
     if not isinstance(provenance, dict):
         raise bad("provenance", "a mapping", provenance)
-    entries = document.get("adaptations")
-    if entries is None:
-        entries = []
-    if not isinstance(entries, list):
-        raise bad("adaptations", "a list of adaptations", entries)
-    adaptations = []
-    for i, entry in enumerate(entries):
-        at = f"adaptations[{i}]"
-        if not isinstance(entry, dict):
-            raise bad(at, "a mapping {context, state, actions, q, best_atomic_q, count}", entry)
-        state = entry.get("state")
-        if not (isinstance(state, list) and state and all(isinstance(v, (int, str)) for v in state)):
-            raise bad(f"{at}.state", "a list of ints, booleans or strings", state)
-        state = tuple(state)
-        context = entry.get("context")
-        if context != context_name(state):
-            raise bad(f"{at}.context", f"'{context_name(state)}' (the name of its state)", context)
-        option = entry.get("actions")
-        if not (isinstance(option, list) and option and all(isinstance(a, str) for a in option)):
-            raise bad(f"{at}.actions", "a non-empty list of action names", option)
-        numbers = {}
-        for name in ("q", "best_atomic_q"):
-            value = entry.get(name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-                raise bad(f"{at}.{name}", "a finite number", value)
-            numbers[name] = float(value)
-        count = entry.get("count")
-        if isinstance(count, bool) or not isinstance(count, int) or count < 0:
-            raise bad(f"{at}.count", "an integer >= 0", count)
-        adaptations.append(Adaptation(context, state, tuple(option), numbers["q"], numbers["best_atomic_q"], count))
-    return AdaptationsFile(tuple(adaptations), tuple(actions), sim, qtable, selection, provenance)
+    lists = {}
+    for key in ("adaptations", "rejected"):
+        entries = document.get(key)
+        if entries is None:
+            entries = []
+        if not isinstance(entries, list):
+            raise bad(key, f"a list of {key} adaptations" if key == "rejected" else "a list of adaptations", entries)
+        lists[key] = tuple(_read_adaptation(entry, f"{key}[{i}]", bad) for i, entry in enumerate(entries))
+    return AdaptationsFile(lists["adaptations"], tuple(actions), sim, qtable, selection, provenance, lists["rejected"])
+
+
+def _read_adaptation(entry: Any, at: str, bad: Callable[[str, str, object], InputError]) -> Adaptation:
+    """One entry of adaptations.yaml's ``adaptations`` (or ``rejected``), checked."""
+    if not isinstance(entry, dict):
+        raise bad(at, "a mapping {context, state, actions, q, best_atomic_q, count}", entry)
+    state = entry.get("state")
+    if not (isinstance(state, list) and state and all(isinstance(v, (int, str)) for v in state)):
+        raise bad(f"{at}.state", "a list of ints, booleans or strings", state)
+    state = tuple(state)
+    context = entry.get("context")
+    if context != context_name(state):
+        raise bad(f"{at}.context", f"'{context_name(state)}' (the name of its state)", context)
+    option = entry.get("actions")
+    if not (isinstance(option, list) and option and all(isinstance(a, str) for a in option)):
+        raise bad(f"{at}.actions", "a non-empty list of action names", option)
+    numbers = {}
+    for name in ("q", "best_atomic_q"):
+        value = entry.get(name)
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            raise bad(f"{at}.{name}", "a finite number", value)
+        numbers[name] = float(value)
+    count = entry.get("count")
+    if isinstance(count, bool) or not isinstance(count, int) or count < 0:
+        raise bad(f"{at}.count", "an integer >= 0", count)
+    return Adaptation(context, state, tuple(option), numbers["q"], numbers["best_atomic_q"], count)
 
 
 # ---- the command ----------------------------------------------------------------------------
@@ -751,10 +931,11 @@ def learn_file(
         adaptations_in_force = {a.context: a.actions for a in read_adaptations(in_force).adaptations}
 
     decisions, episodes = _budget(env, params)
-    params = replace(  # the budget in force, for the provenance
+    params = replace(  # the budget and η in force, for the provenance
         params,
         decisions=None if decisions == math.inf else int(decisions),
         episodes=None if episodes == math.inf else int(episodes),
+        decision_cost=decision_cost(env, params),
     )
     result = learn(options, env, params, adaptations_in_force, None if start_from is None else load_qtable(start_from))
 
@@ -772,10 +953,21 @@ def learn_file(
         sim=described,
         qtable=Path(os.path.relpath(qtable_path, output.parent)).as_posix(),
         provenance=stamp,
-        selection={"select": params.select, "tolerance": params.tolerance,
-                   "margin": round(selection_margin(result.qtable, params.tolerance), 6)},
+        selection=selection_document(result, params),
+        checks=result.checks,
     )
     return result
+
+
+def selection_document(result: LearnResult, params: LearnParams) -> dict[str, Any]:
+    """adaptations.yaml's ``selection``: the rule, η, the gate's rollouts (and the margin of the
+    tolerance rule)."""
+    document: dict[str, Any] = {"select": params.select, "decision_cost": result.decision_cost}
+    if params.select == "tolerance":
+        document["tolerance"] = params.tolerance
+        document["margin"] = round(selection_margin(result.qtable, params.tolerance), 6)
+    document["gate_rollouts"] = params.gate_rollouts
+    return document
 
 
 def summary(result: LearnResult, sim: str, params: LearnParams = LearnParams()) -> str:
@@ -788,9 +980,16 @@ def summary(result: LearnResult, sim: str, params: LearnParams = LearnParams()) 
         + (f", {result.episodes} episodes" if result.episodes else "")
         + f"), {result.ticks_per_second:,.0f} ticks/s",
         f"{len(result.adaptations)} adaptations in {with_options} states with options "
-        f"(select {params.select}, tolerance {params.tolerance}: "
-        f"margin {selection_margin(result.qtable, params.tolerance):.3f})",
+        f"(select {params.select}, decision cost {result.decision_cost:g}"
+        + (f", tolerance {params.tolerance}: margin {selection_margin(result.qtable, params.tolerance):.3f}"
+           if params.select == "tolerance" else "")
+        + (f"; gate: {params.gate_rollouts} rollouts, {len(result.rejected)} rejected" if params.gate_rollouts else "; no gate")
+        + ")",
     ]
+    lines += [c.line() for c in result.checks if c.verdict != "kept"]
+    if not result.adaptations:
+        lines.append(f"no adaptations: no option is worth more than the best atomic action at decision cost "
+                     f"{result.decision_cost:g}" + (" once the gate has checked it" if result.rejected else ""))
     paper = PAPER_ADAPTATIONS.get(sim, {})
     rows = [("state", "actions", "q", "best atomic q", "count", "paper")]
     for a in result.adaptations:

@@ -12,7 +12,7 @@ import pytest
 from autocop_cli.agent import save_qtable
 from autocop_cli.errors import AutocopError
 from autocop_cli.runtime.evaluate import evaluate, write_evaluation
-from autocop_cli.runtime.stats import summarize, t_quantile
+from autocop_cli.stats import summarize, t_quantile
 from autocop_cli.sims import make
 from tests.test_runtime import driving_policy, write_module
 

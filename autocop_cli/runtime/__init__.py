@@ -5,7 +5,6 @@
     actuator   make_agent(env): the object whose methods are the simulator's actions
     control    control(...) / run(...): the decision loop of SPEC §8
     evaluate   evaluate(...): atomic vs Auto-COP over the same seeds (SPEC §9)
-    stats      means and 95% t intervals
 """
 
 from autocop_cli.runtime.actuator import Agent, make_agent

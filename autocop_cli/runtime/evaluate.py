@@ -34,7 +34,7 @@ from autocop_cli.runtime.control import (
     module_folder,
 )
 from autocop_cli.runtime.loader import AdaptationRuntime
-from autocop_cli.runtime.stats import Summary, summarize
+from autocop_cli.stats import Summary, summarize
 
 EVALUATION_SCHEMA = "autocop/evaluation@1"
 ARMS = ("atomic", "autocop")
