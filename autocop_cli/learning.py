@@ -268,7 +268,7 @@ def learn(
         start = [o.mean_return - cost if params.option_init == "mean_return" else 0.0 for o in opts]
         values[state] = [0.0] * n_atomic + start
     if start_from is not None:
-        _warm_start(values, mined, start_from, actions)
+        _warm_start(values, mined, start_from, actions, _cost_shift(start_from, cost, params.gamma))
     for row in values.values():
         row.append(max(row))
     zeros = [0.0] * (n_atomic + 1)
@@ -472,7 +472,9 @@ def _warm_start(
     mined: Mapping[State, tuple[Option, ...]],
     start_from: QTable,
     actions: tuple[str, ...],
+    shift: float,
 ) -> None:
+    """Start from ``start_from``'s values, its atomic ones moved by ``shift`` (``_cost_shift``)."""
     if tuple(start_from.actions) != actions:
         raise AutocopError(
             f"the Q-table to start from has the actions {list(start_from.actions)}, "
@@ -481,12 +483,24 @@ def _warm_start(
     n_atomic = len(actions)
     for state, atomic in start_from.atomic.items():
         row = values.setdefault(state, [0.0] * n_atomic)
-        row[:n_atomic] = atomic
+        row[:n_atomic] = [q + shift for q in atomic]
     for state, known in start_from.options.items():
         row = values.get(state)
         for i, option in enumerate(mined.get(state, ())):
             if option.actions in known:
                 row[n_atomic + i] = known[option.actions]
+
+
+def _cost_shift(start_from: QTable, cost: float, gamma: float) -> float:
+    """What η changes in an atomic value learned at another η₀ (the table's provenance; 0 for
+    the table ``record`` writes): a policy that decides every tick pays (η − η₀) / (1 − γ) more
+    over a continuing task, at most that over an episodic one. Without the shift an action that
+    learning never tries keeps a value free of the cost and looks better than the ones it does
+    try; with γ = 1 the sum has no bound and nothing is shifted."""
+    recorded = (start_from.provenance.get("parameters") or {}).get("decision_cost", 0.0)
+    if isinstance(recorded, bool) or not isinstance(recorded, (int, float)) or gamma >= 1.0:
+        return 0.0
+    return -(cost - float(recorded)) / (1.0 - gamma)
 
 
 # ---- selection ------------------------------------------------------------------------------

@@ -1,14 +1,22 @@
-"""Means and 95% confidence intervals with Student's t distribution (no scipy).
+"""Means and 95% confidence intervals: Student's t, and for counts an interval that cannot go
+below zero (no scipy).
 
 For an integer number of degrees of freedom ν the t distribution has a closed form: with
 θ = atan(t / √ν), P(|T| ≤ t) is a finite trigonometric sum (Abramowitz & Stegun 26.7.3–4). The
 quantile is found by bisection on it, which is exact to the precision of a float.
+
+A count (crashes in a run) is summarized by ``summarize_counts``: the exact (Garwood) Poisson
+interval of the total over the runs, divided by the number of runs — it is never below zero, and
+a total of 0 still has an upper bound (3.69 over the runs) — widened where needed to hold the t
+interval cut at zero, which covers counts more dispersed than Poisson's (ticks in the wrong lane
+come in stretches). The Poisson bounds solve P(X ≥ S; λ) = 2.5 % and P(X ≤ S; λ) = 2.5 % by
+bisection on the Poisson distribution function, summed in log space with numpy.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -69,6 +77,60 @@ def summarize(values: Sequence[float], confidence: float = 0.95) -> Summary:
     variance = math.fsum((v - mean) ** 2 for v in values) / (n - 1)
     half = t_quantile(confidence, n - 1) * math.sqrt(variance / n)
     return Summary(mean, mean - half, mean + half, tuple(float(v) for v in values))
+
+
+def poisson_interval(total: int, confidence: float = 0.95) -> tuple[float, float]:
+    """The exact two-sided ``confidence`` interval of a Poisson mean from one observed ``total``."""
+    tail = (1.0 - confidence) / 2
+    low = 0.0 if total == 0 else _solve(lambda mean: 1.0 - _poisson_cdf(total - 1, mean) - tail, total)
+    high = _solve(lambda mean: tail - _poisson_cdf(total, mean), total)
+    return low, high
+
+
+def _poisson_cdf(k: int, mean: float) -> float:
+    """P(X <= k) for X ~ Poisson(mean)."""
+    if mean <= 0.0:
+        return 1.0
+    import numpy
+
+    j = numpy.arange(k + 1, dtype=float)
+    log_factorial = numpy.concatenate(([0.0], numpy.cumsum(numpy.log(j[1:]))))
+    logs = -mean + j * math.log(mean) - log_factorial
+    top = float(logs.max())
+    return min(1.0, math.exp(top) * float(numpy.exp(logs - top).sum()))
+
+
+def _solve(increasing: Callable[[float], float], total: int) -> float:
+    """The root of a function increasing in the Poisson mean, by bisection."""
+    lo, hi = 0.0, total + 10.0 * math.sqrt(total + 1) + 10.0
+    for _ in range(200):
+        mid = (lo + hi) / 2
+        if increasing(mid) < 0:
+            lo = mid
+        else:
+            hi = mid
+        if hi - lo <= 1e-12 * max(hi, 1e-300):
+            break
+    return (lo + hi) / 2
+
+
+def summarize_counts(counts: Sequence[float], exposures: Sequence[float] | None = None, scale: float = 1.0,
+                     confidence: float = 0.95) -> Summary:
+    """A count per run (``exposures`` None), or a rate ``scale × count / exposure`` per run (crashes
+    per 1000 ticks: scale 1000, exposure the run's ticks, pooled over the runs): the mean and an
+    interval that cannot go below zero (module docstring). ``values`` are the per-run figures."""
+    n = len(counts)
+    total = round(math.fsum(counts))
+    if exposures is None:
+        per_run = [float(c) for c in counts]
+        factor = 1.0 / n
+    else:
+        per_run = [scale * c / e for c, e in zip(counts, exposures)]
+        factor = scale / math.fsum(exposures)
+    low, high = poisson_interval(total, confidence)
+    spread = summarize(per_run, confidence)
+    mean = total * factor
+    return Summary(mean, max(0.0, min(low * factor, spread.low)), max(high * factor, spread.high), tuple(per_run))
 
 
 def _round(value: float) -> float | int | None:

@@ -67,6 +67,9 @@ class RunResult:
     episodic: bool
     metrics: dict[str, float] = field(default_factory=dict)  # the simulator's, over the run
     reloads: tuple[ReloadEvent, ...] = ()
+    total_reward: float = 0.0  # the plain sum of every tick's reward
+    successes: int = 0  # episodes that terminated at a goal (a goal event or a goal state)
+    goal_reached: bool = False  # a goal event fired or a goal state was reached at a decision's end
 
     def figures(self) -> dict[str, float]:
         """The run in numbers: counts, the simulator's metrics, then rates (per episode for an
@@ -78,15 +81,20 @@ class RunResult:
             "adaptations": self.adaptations,
             "interventions": self.interventions,
             "actions_per_decision": ticks / self.decisions,
+            "return": self.total_reward,
         }
         metrics = {k: v for k, v in self.metrics.items() if k not in ("ticks", "episodes")}
         if self.episodic:
             episodes = self.episodes
             figures["episodes"] = episodes
-            if "deliveries" in metrics:
-                figures["success_rate"] = metrics["deliveries"] / episodes if episodes else math.nan
+            figures["return_per_episode"] = self.total_reward / episodes if episodes else math.nan
+            figures["successes"] = self.successes
+            figures["success_rate"] = self.successes / episodes if episodes else math.nan
             figures["decisions_per_episode"] = self.decisions / episodes if episodes else math.nan
             figures["ticks_per_episode"] = ticks / episodes if episodes else math.nan
+        else:
+            figures["return_per_tick"] = self.total_reward / ticks
+            figures["decisions_per_1000_ticks"] = 1000.0 * self.decisions / ticks
         figures.update(metrics)
         if not self.episodic:
             for name in PER_1000_TICKS:
@@ -214,7 +222,9 @@ def control(
     is_goal = env.is_goal
     begin, act = agent.begin_decision, agent.act
     reloads: list[ReloadEvent] = []
-    done = adapted = interventions = ended = 0
+    done = adapted = interventions = ended = successes = 0
+    total_reward = 0.0
+    goal_reached = False
     state = agent.reset(seed)
     while done != limit:
         begin()
@@ -228,13 +238,19 @@ def control(
         if not is_goal(state):
             interventions += 1
         done += 1
+        total_reward += agent.decision_reward
         if on_decision is not None:
             name = policy.actions[action] if adaptation is None else adaptation.name
             source = "atomic" if adaptation is None else f"adaptation:{adaptation.name}"
             on_decision(Decision(ended, state, name, agent.decision_reward, agent.state, agent.terminated,
                                  agent.decision_ticks, source, agent.decision_event))
+        if agent.decision_event is not None:
+            goal_reached = True
         if agent.episode_over:
             ended += 1
+            if agent.terminated and (agent.decision_event is not None or is_goal(agent.state)):
+                successes += 1
+                goal_reached = True
             if ended == episode_limit:
                 break
             agent.reset()
@@ -246,7 +262,8 @@ def control(
     if progress is not None:
         progress(done)
     return RunResult(env.spec, seed, done, agent.ticks, adapted, interventions,
-                     ended if env.episodic else 0, env.episodic, env.metrics, tuple(reloads))
+                     ended if env.episodic else 0, env.episodic, env.metrics, tuple(reloads),
+                     total_reward, successes, goal_reached or bool(env.goal_states()))
 
 
 def _execute(adaptation: Any, agent: Agent, runtime: AdaptationRuntime | None, reloads: list) -> None:

@@ -7,8 +7,18 @@ stream (``agent.agent_stream``), so both arms meet the same traffic tick for tic
 are at the same tick. The only difference between the arms is the adaptations: in a state that
 has one, the Auto-COP arm runs it through the COP runtime.
 
-Per metric: the mean over the seeds and its 95% interval (Student's t, n - 1 degrees of freedom),
-and for the targets the paired differences (Auto-COP minus atomic, seed by seed).
+What learning optimizes is reported for every environment: ``return_per_tick`` (a continuing
+task) or ``return_per_episode`` (an episodic one), ``decisions_per_1000_ticks`` or
+``decisions_per_episode``, the cost-adjusted return (``cost_adjusted_return_per_tick`` /
+``_per_episode``: the return minus η per decision, η the decision cost the adaptations were
+learned with unless given), and ``success_rate`` (episodes that terminate at a goal) where the
+environment has a goal.
+
+Per metric: the mean over the seeds and its 95% interval — Student's t (n - 1 degrees of
+freedom), or for a count of the simulator's events and its rate per 1000 ticks
+(``stats.summarize_counts``) an interval that cannot go below zero — and the paired differences
+(Auto-COP minus atomic, seed by seed, Student's t). "No worse" means the paired interval is not
+entirely on the wrong side of zero.
 """
 
 from __future__ import annotations
@@ -34,7 +44,7 @@ from autocop_cli.runtime.control import (
     module_folder,
 )
 from autocop_cli.runtime.loader import AdaptationRuntime
-from autocop_cli.stats import Summary, summarize
+from autocop_cli.stats import Summary, summarize, summarize_counts
 
 EVALUATION_SCHEMA = "autocop/evaluation@1"
 ARMS = ("atomic", "autocop")
@@ -75,6 +85,7 @@ class Evaluation:
     targets: list[Target]
     provenance: dict[str, Any] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)  # what a user should check, in plain words
+    decision_cost: float = 0.0  # η of the cost-adjusted return
 
     def document(self) -> dict[str, Any]:
         return {
@@ -83,6 +94,7 @@ class Evaluation:
             "sim": self.sim,
             "seeds": list(self.seeds),
             "budget": dict(self.budget),
+            "decision_cost": self.decision_cost,
             "adaptations_in_force": self.adaptations,
             "arms": {arm: {m: s.document() for m, s in metrics.items()} for arm, metrics in self.arms.items()},
             "differences": {m: s.document() for m, s in self.differences.items()},
@@ -96,14 +108,17 @@ class Evaluation:
         paper = PAPER.get(sim, {})
         budget = ", ".join(f"{v} {k}" for k, v in self.budget.items())
         head = [f"{sim}: {len(self.seeds)} seeds ({self.seeds[0]}..{self.seeds[-1]}), {budget} per run, "
-                f"{self.adaptations} adaptations in force; mean [95% interval]"]
-        rows = [("metric", "atomic", "Auto-COP", "paper atomic", "paper Auto-COP")]
+                f"{self.adaptations} adaptations in force, decision cost {self.decision_cost:g}; "
+                "mean [95% interval]"]
+        rows = [("metric", "atomic", "Auto-COP", "Auto-COP - atomic", "paper atomic", "paper Auto-COP")]
         for metric in self.arms["atomic"]:
             figures = paper.get(metric)
+            difference = self.differences.get(metric)
             rows.append((
                 metric,
                 _interval(self.arms["atomic"][metric]),
                 _interval(self.arms["autocop"][metric]),
+                "" if difference is None else _interval(difference),
                 "" if figures is None else _number(figures[0]),
                 "" if figures is None else _number(figures[1]),
             ))
@@ -128,12 +143,15 @@ def evaluate(
     episodes: int | None = None,
     qtable: str | os.PathLike[str] | None = None,
     config: str | os.PathLike[str] | None = None,
+    decision_cost: float | None = None,
     progress: Callable[[str], None] | None = None,
 ) -> Evaluation:
     """Run both arms on seeds ``first_seed .. first_seed + seeds - 1`` and summarize them.
 
     The budget defaults to the paper's: 8000 decisions for a continuing task, 600 episodes for
     an episodic one. The adaptations are loaded once and not reloaded during the evaluation.
+    ``decision_cost`` (η of the cost-adjusted return) defaults to the one the Q-table was learned
+    with (its provenance), else the simulator's default.
     """
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 2:
         raise AutocopError(f"seeds: expected an integer >= 2 (an interval needs two runs), got {seeds!r}")
@@ -151,6 +169,7 @@ def evaluate(
     runtime = AdaptationRuntime(folder, agent, on_problem=_refuse)
     seed_list = list(range(first_seed, first_seed + seeds))
     values: dict[str, dict[str, list[float]]] = {arm: {} for arm in ARMS}
+    goal_seen: list[bool] = []
     try:
         for i, seed in enumerate(seed_list):
             for arm in ARMS:
@@ -160,22 +179,39 @@ def evaluate(
                 )
                 for name, value in result.figures().items():
                     values[arm].setdefault(name, []).append(value)
+                goal_seen.append(result.goal_reached)
             if progress is not None:
                 progress(f"seed {seed} ({i + 1}/{seeds}) done")
         in_force = len(runtime)
         inputs = [folder / a.file for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)]
     finally:
         runtime.close()
-    arms = {arm: {name: summarize(v) for name, v in values[arm].items()} for arm in ARMS}
+    if decision_cost is None:
+        decision_cost = learned_decision_cost(table, env.spec)
+    notes = []
+    per = "episode" if env.episodic else "tick"
+    for arm in ARMS:
+        figures = values[arm]
+        exposure = figures["episodes"] if env.episodic else figures["actions"]
+        figures[f"cost_adjusted_return_per_{per}"] = [
+            (r - decision_cost * d) / e if e else math.nan
+            for r, d, e in zip(figures["return"], figures["decisions"], exposure)
+        ]
+    if env.episodic and not any(goal_seen):
+        for arm in ARMS:
+            del values[arm]["successes"], values[arm]["success_rate"]
+        notes.append(f"{env.spec} names no goal (no goal state, no goal event): no success rate; its return is reported")
+    arms = {arm: {name: _summary(name, v, values[arm]) for name, v in values[arm].items()} for arm in ARMS}
     differences = {
         name: summarize([b - a for a, b in zip(values["atomic"][name], values["autocop"][name])])
         for name in values["atomic"]
         if name in values["autocop"]
     }
-    parameters = {"sim": sim, "seeds": seeds, "first_seed": first_seed, **budget}
+    parameters = {"sim": sim, "seeds": seeds, "first_seed": first_seed, **budget, "decision_cost": decision_cost}
     origin = provenance("evaluate", [qtable_path, *inputs] + ([config] if config else []), parameters, first_seed)
-    evaluation = Evaluation(env.describe(), seed_list, budget, in_force, arms, differences, [], origin)
-    evaluation.targets = targets(env.spec, arms, differences)
+    evaluation = Evaluation(env.describe(), seed_list, budget, in_force, arms, differences, [], origin, notes,
+                            decision_cost)
+    evaluation.targets = targets(env.spec, arms, differences, env.episodic)
     atomic = arms["atomic"]
     if env.goal_states() and atomic["interventions"].mean > 0.9 * atomic["decisions"].mean:
         evaluation.notes.append(
@@ -186,14 +222,49 @@ def evaluate(
     return evaluation
 
 
-def targets(sim: str, arms: Mapping[str, Mapping[str, Summary]], differences: Mapping[str, Summary]) -> list[Target]:
-    """The issue's targets for the bundled simulators (none for other simulators)."""
+# The simulator's event counters (and their rates per 1000 ticks) get count intervals.
+COUNT_METRICS = frozenset({
+    "crashes", "wrong_lane", "over_limit", "too_slow", "vehicles", "overtaken", "deliveries", "truncated",
+    "pickups", "wrong_pickups", "wrong_dropoffs", "terminated", "successes",
+})
+
+
+def _summary(name: str, values: list[float], figures: Mapping[str, list[float]]) -> Summary:
+    if name in COUNT_METRICS:
+        return summarize_counts(values)
+    if name.endswith("_per_1000_ticks") and name[: -len("_per_1000_ticks")] in COUNT_METRICS:
+        return summarize_counts(figures[name[: -len("_per_1000_ticks")]], figures["actions"], 1000.0)
+    return summarize(values)
+
+
+def learned_decision_cost(table: Any, spec: str) -> float:
+    """η the Q-table was learned with (``learn``'s provenance), else the simulator's default."""
+    from autocop_cli.learning import DEFAULT_DECISION_COSTS
+
+    recorded = (table.provenance.get("parameters") or {}).get("decision_cost")
+    if isinstance(recorded, (int, float)) and not isinstance(recorded, bool) and recorded >= 0:
+        return float(recorded)
+    return DEFAULT_DECISION_COSTS.get(spec, 0.0)
+
+
+def targets(
+    sim: str, arms: Mapping[str, Mapping[str, Summary]], differences: Mapping[str, Summary], episodic: bool = False
+) -> list[Target]:
+    """The targets: return (and success, where there is a goal) no worse for every environment,
+    and the bundled simulators' own."""
     atomic, autocop = arms["atomic"], arms["autocop"]
     found: list[Target] = []
+    for name in ("return_per_episode" if episodic else "return_per_tick", "success_rate"):
+        if name in differences:
+            diff = differences[name]
+            found.append(Target(
+                f"{name} no worse (95% interval of the paired difference not below 0)", diff.high >= 0,
+                f"{_number(autocop[name].mean)} vs {_number(atomic[name].mean)}, difference {_interval(diff)}",
+            ))
     if sim == "driving":
-        a, b = atomic["interventions"].mean, autocop["interventions"].mean
+        a, b = atomic["interventions_per_1000_ticks"].mean, autocop["interventions_per_1000_ticks"].mean
         found.append(Target(
-            "Auto-COP needs at most half the interventions of the atomic policy", b <= a / 2,
+            "Auto-COP needs at most half the interventions per 1000 ticks of the atomic policy", b <= a / 2,
             f"{_number(b)} vs {_number(a)} ({_ratio(b, a)} of the atomic's)",
         ))
         for name in ("crashes", "wrong_lane", "over_limit"):
