@@ -278,6 +278,10 @@ def evaluate_command(
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table, used by both arms [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
+    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="η of the cost-adjusted return (return minus η per decision) [default: the one the adaptations were learned with]."),
+    decision_costs: Optional[str] = typer.Option(None, "--decision-costs", metavar="ETA,ETA,...", help="The trade-off: learn again at each η (e.g. 0,0.5,1,2,4) from the same options, evaluate each, print decisions and return of both arms per η."),
+    options: Optional[Path] = typer.Option(None, "--options", metavar="OPTIONS_FILE", help="With --decision-costs: the options to learn from [default: options.yaml beside the adaptations]."),
+    start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="With --decision-costs: the Q-table learning starts from (as 'autocop learn --start-from')."),
 ) -> None:
     """Compare the atomic policy with Auto-COP (atomic + adaptations), SPEC §9.
 
@@ -286,13 +290,31 @@ def evaluate_command(
     Prints mean and 95% interval (Student's t) per metric beside the paper's figures, and
     whether the targets are met: interventions (decisions in a state whose goal is not met) at
     most half, violation rates per 1000 ticks no worse (driving); 100% deliveries and at most
-    half the decisions per episode (warehouse).
+    half the decisions per episode (warehouse). Every environment reports return, decisions
+    and the cost-adjusted return per tick or per episode, and success rate where it has a goal.
+    With --decision-costs, prints the trade-off table (one learning and evaluation per η).
     """
-    from autocop_cli.runtime.evaluate import evaluate, write_evaluation
+    from autocop_cli.runtime.evaluate import evaluate, sweep_decision_costs, write_evaluation, write_sweep
+
+    if decision_costs is not None:
+        try:
+            costs = [float(text) for text in decision_costs.split(",")]
+        except ValueError:
+            raise AutocopError(f"--decision-costs '{decision_costs}': expected numbers separated by commas, like 0,0.5,1,2,4") from None
+        sweep = sweep_decision_costs(
+            sim, adaptations, costs, options=options, start_from=start_from, seeds=seeds, first_seed=first_seed,
+            decisions=steps, episodes=episodes,
+            progress=(lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None,
+        )
+        typer.echo(sweep.table())
+        if json_out is not None:
+            write_sweep(json_out, sweep)
+            typer.echo(f"wrote {json_out}")
+        return
 
     evaluation = evaluate(
         sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
-        qtable=qtable, config=config,
+        qtable=qtable, config=config, decision_cost=decision_cost,
         progress=(lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None,
     )
     typer.echo(evaluation.table())
@@ -312,6 +334,7 @@ def online_command(
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults."),
     epsilon: float = typer.Option(0.2, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force."),
+    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units, as in 'autocop learn' [default: the simulator's]."),
 ) -> None:
     """Run the system online (the paper's Listing 1): it acts, logs, mines, learns and
     regenerates its adaptations as it goes, without a restart.
@@ -328,7 +351,7 @@ def online_command(
     changes = [parse_change(text) for text in change or []]
     result = online(
         sim, steps, out=out, changes=changes, timeline=timeline, seed=seed, config=config,
-        params=OnlineParams(batch_size=batch_size, epsilon=epsilon),
+        params=OnlineParams(batch_size=batch_size, epsilon=epsilon, decision_cost=decision_cost),
         on_problem=lambda message: typer.echo(f"warning: {message}", err=True),
     )
     for line in result.lines():

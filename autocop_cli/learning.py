@@ -180,9 +180,14 @@ class LearnResult:
         return [c for c in self.checks if c.verdict == "rejected"]
 
     @property
+    def gate_ticks(self) -> int:
+        return sum(c.ticks for c in self.checks)
+
+    @property
     def ticks_per_second(self) -> float:
-        """Learning ticks per second of learning and gate together."""
-        return self.ticks / self.seconds if self.seconds > 0 else float("inf")
+        """Simulator ticks (learning and the gate's rollouts) per second of both."""
+        ticks = self.ticks + self.gate_ticks
+        return ticks / self.seconds if self.seconds > 0 else float("inf")
 
 
 # ---- options as the learner runs them -------------------------------------------------------
@@ -675,6 +680,7 @@ class GateCheck:
     atomic: Summary | None = None  # the atomic policy from the same state, same seeds
     difference: Summary | None = None  # option − atomic, seed by seed
     reason: str = ""
+    ticks: int = 0  # simulator ticks the rollouts ran
 
     def line(self) -> str:
         """What ``learn`` prints about a rejected or unchecked adaptation."""
@@ -716,31 +722,33 @@ def check_adaptation(
     horizon = len(sequence) + tail
     atomic = qtable.atomic
     scores: dict[bool, list[float]] = {True: [], False: []}
+    ticks = 0
     try:
         for seed in range(rollouts):
             for with_option in (True, False):
                 here, _ = env.reset(seed=seed, state=state)
-                scores[with_option].append(
-                    _rollout(env.step, here, sequence if with_option else (), atomic, horizon, gamma, cost)
-                )
+                score, run = _rollout(env.step, here, sequence if with_option else (), atomic, horizon, gamma, cost)
+                scores[with_option].append(score)
+                ticks += run
     except (AutocopError, TypeError, ValueError, NotImplementedError) as exc:
         reason = f"the simulator cannot start in state {list(state)} ({exc})" if isinstance(exc, AutocopError) else (
             f"the simulator cannot start in state {list(state)} ({type(exc).__name__}: {exc})"
         )
-        return GateCheck(adaptation, "unchecked", reason=reason)
+        return GateCheck(adaptation, "unchecked", reason=reason, ticks=ticks)
     with_option, without = scores[True], scores[False]
     difference = summarize([a - b for a, b in zip(with_option, without)])
     noise = 1e-9 * max(1.0, abs(difference.mean))
     verdict = "rejected" if difference.high < -noise else "kept"
-    return GateCheck(adaptation, verdict, summarize(with_option), summarize(without), difference)
+    return GateCheck(adaptation, verdict, summarize(with_option), summarize(without), difference, ticks=ticks)
 
 
 def _rollout(
     step: Callable, here: State, first: Sequence[int], atomic: Mapping[State, list[float]],
     horizon: int, gamma: float, cost: float,
-) -> float:
+) -> tuple[float, int]:
     """Cost-adjusted discounted return of ``first`` (one decision, open-loop) then the greedy
-    atomic policy, for ``horizon`` ticks, bootstrapped with the best atomic value at the end."""
+    atomic policy, for ``horizon`` ticks, bootstrapped with the best atomic value at the end;
+    and the ticks it ran."""
     total, discount = -cost, 1.0  # the first decision
     for t in range(horizon):
         if t < len(first):
@@ -754,11 +762,11 @@ def _rollout(
         total += discount * reward
         discount *= gamma
         if terminated:
-            return total
+            return total, t + 1
         if truncated:
             break
     row = atomic.get(here)
-    return total + discount * (max(row) if row else 0.0)
+    return total + discount * (max(row) if row else 0.0), t + 1
 
 
 def _round6(value: float) -> float:
@@ -992,7 +1000,7 @@ def summary(result: LearnResult, sim: str, params: LearnParams = LearnParams()) 
         f"learned {sim}: {result.decisions} decisions, {result.ticks} ticks "
         f"({result.options_executed} options executed"
         + (f", {result.episodes} episodes" if result.episodes else "")
-        + f"), {result.ticks_per_second:,.0f} ticks/s",
+        + f"), gate {result.gate_ticks} ticks, {result.ticks_per_second:,.0f} ticks/s",
         f"{len(result.adaptations)} adaptations in {with_options} states with options "
         f"(select {params.select}, decision cost {result.decision_cost:g}"
         + (f", tolerance {params.tolerance}: margin {selection_margin(result.qtable, params.tolerance):.3f}"

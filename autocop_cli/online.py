@@ -11,11 +11,14 @@ logging, mining, learning and regenerating its adaptations, without a restart.
   at a time.
 * Otherwise: ε-greedy atomic Q-learning (ε 0.2, ties broken by the seeded stream).
 
-Every primitive tick, whatever chose it (the atomic policy, an adaptation, an option being
-tried), updates the atomic value of its action: ``Q(s,a) += α [r + γ V(s′) − Q(s,a)]`` with
+Learning's objective (``learning``): the return minus the decision cost η per decision
+(``OnlineParams.decision_cost``, the simulator's default when None). Every primitive tick,
+whatever chose it (the atomic policy, an adaptation, an option being tried), updates the atomic
+value of its action as a decision of its own: ``Q(s,a) += α [r − η + γ V(s′) − Q(s,a)]`` with
 ``V(s′) = max(max_a Q(s′,a), best contending option of s′)``. An executed adaptation or tried
-option gets the SMDP update of its whole run: ``Q(s,o) += α [Σ γⁱ rᵢ + γᵏ V(s′) − Q(s,o)]``
-(no bootstrap after a termination).
+option gets the SMDP update of its whole run, one decision:
+``Q(s,o) += α [Σ γⁱ rᵢ − η + γᵏ V(s′) − Q(s,o)]`` (no bootstrap after a termination), and so
+does each occurrence the miner counts.
 
 ## Logging
 
@@ -32,11 +35,13 @@ tried option is logged tick by tick, as the atomic actions it is made of. The tr
    exact per-tick discounted return of those rows, so options learn from every stretch of ticks
    that spells them (an option's first sample sets its value). Occurrences may contain context
    names (options within options); running such an option expands them.
-2. Selection (learning's rule, ``learning.choose_option``, tolerance 0.05) over the contending
-   options of each state whose values changed: a state gets an adaptation when its best option is as good as its best atomic action
-   within the margin. An adaptation in force stays while it is within twice the margin of the
-   best value, atomic or option (a band against churn between near-equal values that noise
-   reorders); below that it is replaced by the winner, or
+2. Selection (learning's rule, ``learning.choose_option``) over the contending options of each
+   state whose values changed: a state gets an adaptation when its best option has the highest
+   value of the state. The contenders (the options selection looks at, and tries where an
+   adaptation is in force) are those within a margin (``tolerance`` 0.05 of the largest |atomic
+   Q|) of the best atomic value. An adaptation in force stays while it is within twice the
+   margin of the best value, atomic or option (a band against churn between near-equal values
+   that noise reorders); below that it is replaced by the winner, or
    withdrawn when no option is worth it. An adaptation whose option contains a withdrawn one is
    withdrawn with it; one that contains a replaced one is regenerated (its code inlines it).
 3. Changed modules are regenerated in ``OUT/py/`` (``codegen.plan``/``render`` of those modules;
@@ -85,7 +90,14 @@ from autocop_cli.agent import QTable, agent_stream, save_qtable, state_sort_key
 from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_open, atomic_replace_dir, atomic_write_text, provenance
-from autocop_cli.learning import Adaptation, AdaptationsFile, choose_option, selection_margin, write_adaptations
+from autocop_cli.learning import (
+    DEFAULT_DECISION_COSTS,
+    Adaptation,
+    AdaptationsFile,
+    choose_option,
+    selection_margin,
+    write_adaptations,
+)
 from autocop_cli.mining import Goal, IncrementalMiner, MineParams, write_options
 from autocop_cli.naming import context_name
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
@@ -136,7 +148,8 @@ class OnlineParams:
     alpha: float = 0.1
     gamma: float = 0.6
     epsilon: float = 0.2  # exploration: atomic ε-greedy, and pickAnOption(ε) where adapted
-    tolerance: float = 0.05  # selection margin, relative to the largest |atomic Q|
+    tolerance: float = 0.05  # contenders' and in-force band's margin, relative to the largest |atomic Q|
+    decision_cost: float | None = None  # η per decision; None: the simulator's default (learning)
     max_len: int = 10  # longest option mined
     min_len: int = 2  # shortest option mined
 
@@ -151,6 +164,8 @@ class OnlineParams:
                 raise AutocopError(f"{name}: expected a number in {'(0, 1]' if low_open else '[0, 1]'}, got {value!r}")
         if not (self.tolerance >= 0.0 and math.isfinite(self.tolerance)):
             raise AutocopError(f"tolerance: expected a number >= 0, got {self.tolerance!r}")
+        if self.decision_cost is not None and not (self.decision_cost >= 0.0 and math.isfinite(self.decision_cost)):
+            raise AutocopError(f"decision_cost: expected a number >= 0, got {self.decision_cost!r}")
         MineParams(max_len=self.max_len, min_len=self.min_len, gamma=self.gamma)
 
 
@@ -304,12 +319,14 @@ class _LearningAgent(Agent):
 
     __slots__ = ("tick", "act")  # in slots like Agent's (see there)
 
-    def __init__(self, env: Any, table: QTable, rows: dict[State, list], alpha: float, gamma: float) -> None:
+    def __init__(
+        self, env: Any, table: QTable, rows: dict[State, list], alpha: float, gamma: float, cost: float
+    ) -> None:
         super().__init__(env)
         self._row = table.row
         self._rows = rows  # state -> its entry (the row is the table's list)
         self.tick = _TickState()
-        self.act = self._learning_act(env.step, alpha, gamma)  # type: ignore[method-assign]
+        self.act = self._learning_act(env.step, alpha, gamma, cost)  # type: ignore[method-assign]
 
     def begin(self) -> None:
         tick = self.tick
@@ -343,7 +360,7 @@ class _LearningAgent(Agent):
             return 0.0
         return entry[2] if entry[2] > entry[1] else entry[1]
 
-    def _learning_act(self, step: Callable, alpha: float, gamma: float) -> Callable[[int], None]:
+    def _learning_act(self, step: Callable, alpha: float, gamma: float, cost: float) -> Callable[[int], None]:
         agent, tick, add, entry_of = self, self.tick, self.entry, self._rows.get
 
         def act(index: int) -> None:
@@ -354,11 +371,11 @@ class _LearningAgent(Agent):
             following = entry_of(next_state)
             if following is None:
                 following = add(next_state)
-            if terminated:
-                target = reward
+            if terminated:  # the tick's action as a decision of its own: it pays η
+                target = reward - cost
             else:
                 best, option = following[1], following[2]
-                target = reward + gamma * (option if option > best else best)
+                target = reward - cost + gamma * (option if option > best else best)
             values = current[0]
             old = values[index]
             new = values[index] = old + alpha * (target - old)
@@ -546,13 +563,15 @@ class _ModuleWriter:
     inlines it). The index (``__init__.py``, to import the folder as a package) and
     ``adaptations.yaml`` are brought up to date by ``finish``, when the loop ends."""
 
-    def __init__(self, out: Path, actions: Sequence[str], sim: dict, origin: dict, tolerance: float) -> None:
+    def __init__(
+        self, out: Path, actions: Sequence[str], sim: dict, origin: dict, tolerance: float, cost: float
+    ) -> None:
         self.out = out
         self.folder = out / "py"
         self.actions = tuple(actions)
         self.sim = sim
         self.origin = origin
-        self.selection = {"select": "tolerance", "tolerance": tolerance}
+        self.selection = {"select": "best-value", "decision_cost": cost, "tolerance": tolerance}
         self.wanted: dict[str, tuple[str, ...]] = {}  # context -> actions, as written
         self.files: dict[str, str] = {}  # context -> module file name
         self._prepare()
@@ -764,6 +783,8 @@ def online(
         raise AutocopError(f"{env.spec}: action '{bad}' cannot be called by generated code: expected {problems[env.actions.index(bad)]}")
     out_dir = Path(out) if out is not None else default_out_dir(env.spec)
     described = env.describe()
+    if params.decision_cost is None:  # η in force, for the provenance
+        params = dataclasses.replace(params, decision_cost=DEFAULT_DECISION_COSTS.get(env.spec, 0.0))
     parameters: dict[str, Any] = {"sim": env.spec, "steps": steps, **dataclasses.asdict(params)}
     if changes:
         parameters["changes"] = [c.document() for c in changes]
@@ -802,9 +823,10 @@ class _Loop:
         self.index = {name: i for i, name in enumerate(self.actions)}
         self.table = QTable(self.actions)
         self.entries: dict[State, list] = {}  # the agent's entry of each state it has been in
-        self.agent = make_agent(env, _LearningAgent, self.table, self.entries, params.alpha, params.gamma)
+        self.cost = params.decision_cost or 0.0  # resolved by online()
+        self.agent = make_agent(env, _LearningAgent, self.table, self.entries, params.alpha, params.gamma, self.cost)
         self.values = _OptionValues(self.table, self.agent.entry, params.alpha)
-        self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance)
+        self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance, self.cost)
         self.pending_events: list[AdaptationEvent] = []
         self.runtime = AdaptationRuntime(self.modules.folder, self.agent, on_problem=self._problem)
         self.mine_params = MineParams(max_len=params.max_len, min_len=params.min_len, gamma=params.gamma)
@@ -848,7 +870,7 @@ class _Loop:
         last = end_row[_POSITION] - self.first_row
         end, terminated = end_row[5], end_row[6]  # next_state, done
         window, tried, offset = self.window, self.tried, self.first_row
-        update = self.values.update
+        update, cost = self.values.update, self.cost
         # V(end) from the agent's entry of the end state (it has been there), read for each
         # sample: a sample's update may raise it
         here = self.entries[end]
@@ -867,7 +889,7 @@ class _Loop:
             length = len(option)
             if tried and tried.get(first + offset) == option:
                 continue  # a tried option: its run was learned from when it ran
-            target = total if terminated else total + discount * (here[2] if here[2] > here[1] else here[1])
+            target = total - cost + (0.0 if terminated else discount * (here[2] if here[2] > here[1] else here[1]))
             update(start, option, target, True)
 
     # ---- deciding ----------------------------------------------------------------------------
@@ -968,10 +990,10 @@ class _Loop:
         tick.recording = False  # agent.end(), inline
         discounted, discount = tick.discounted, tick.discount
         if agent.terminated:
-            target = discounted
+            target = discounted - self.cost
         else:  # V of where the option ended: the agent's entry of its state
             here = tick.current
-            target = discounted + discount * (here[2] if here[2] > here[1] else here[1])
+            target = discounted - self.cost + discount * (here[2] if here[2] > here[1] else here[1])
         self.values.update(state, loaded.actions, target, False)
         return discounted, discount
 
@@ -995,7 +1017,7 @@ class _Loop:
             if agent.episode_over:
                 break
         discounted, discount = agent.end()
-        target = discounted if agent.terminated else discounted + discount * agent.value(agent.state)
+        target = discounted - self.cost + (0.0 if agent.terminated else discount * agent.value(agent.state))
         self.values.update(state, tokens, target, False)
 
     def _withdraw_broken(self, loaded: Any, reason: str) -> None:
@@ -1073,7 +1095,7 @@ class _Loop:
                 candidates, atomic, winner = by_state.get(state), table.atomic.get(state), None
                 if candidates and atomic is not None:
                     best_atomic = max(atomic)
-                    picked = choose_option(candidates, best_atomic, margin)
+                    picked = choose_option(candidates, best_atomic)
                     if picked is not None:
                         winner = Adaptation(self._name(state), state, picked[0], picked[2], best_atomic, picked[1])
                 winners[state] = winner
@@ -1093,7 +1115,6 @@ class _Loop:
             best = max((value for _, _, value in by_state.get(state, ())), default=-math.inf)
             best = max(best, *table.atomic[state])
             if q >= best - 2 * margin:  # an adaptation in force stays within twice the margin
-                # (what the rule picks, when it picks this option: it is within the margin)
                 chosen[state] = Adaptation(self._name(state), state, actions, q, max(table.atomic[state]), count)
                 continue
             winner = winner_of(state)

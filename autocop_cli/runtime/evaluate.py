@@ -223,9 +223,9 @@ def evaluate(
 
 
 # The simulator's event counters (and their rates per 1000 ticks) get count intervals.
+# (Counts bounded by the episodes, such as deliveries, are not Poisson: they keep Student's t.)
 COUNT_METRICS = frozenset({
-    "crashes", "wrong_lane", "over_limit", "too_slow", "vehicles", "overtaken", "deliveries", "truncated",
-    "pickups", "wrong_pickups", "wrong_dropoffs", "terminated", "successes",
+    "crashes", "wrong_lane", "over_limit", "too_slow", "vehicles", "overtaken", "wrong_pickups", "wrong_dropoffs",
 })
 
 
@@ -315,3 +315,135 @@ def _interval(summary: Summary) -> str:
 
 def _ratio(b: float, a: float) -> str:
     return f"{b / a:.2f}x" if a else "n/a"
+
+
+# ---- the trade-off: one evaluation per decision cost -------------------------------------------
+
+SWEEP_SCHEMA = "autocop/decision-costs@1"
+
+
+@dataclass
+class CostSweep:
+    """``evaluate --decision-costs``: per η, what learning from the same options made of it and
+    its evaluation (both arms act on the Q-table learned at that η)."""
+
+    sim: str
+    episodic: bool
+    costs: list[float]
+    learned: list[tuple[int, int]]  # per η: (adaptations written, rejected by the gate)
+    evaluations: list[Evaluation]
+    provenance: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def names(self) -> tuple[str, str, str]:
+        per = "episode" if self.episodic else "tick"
+        decisions = "decisions_per_episode" if self.episodic else "decisions_per_1000_ticks"
+        return decisions, f"return_per_{per}", f"cost_adjusted_return_per_{per}"
+
+    def pareto(self) -> list[bool]:
+        """Per η: whether no other η gives Auto-COP both fewer decisions and a higher return."""
+        decisions, ret, _ = self.names
+        points = [(e.arms["autocop"][decisions].mean, e.arms["autocop"][ret].mean) for e in self.evaluations]
+        return [
+            not any(d2 <= d and r2 >= r and (d2, r2) != (d, r) for d2, r2 in points)
+            for d, r in points
+        ]
+
+    def table(self) -> str:
+        decisions, ret, adjusted = self.names
+        seeds = self.evaluations[0].seeds if self.evaluations else []
+        head = f"{self.sim}: the trade-off of the decision cost η, {len(seeds)} seeds; mean [95% interval]"
+        rows = [("η", "adaptations", f"{decisions} atomic", "Auto-COP", f"{ret} atomic", "Auto-COP",
+                 "Auto-COP - atomic", f"{adjusted} Auto-COP - atomic", "Pareto")]
+        for cost, (kept, rejected), evaluation, front in zip(self.costs, self.learned, self.evaluations, self.pareto()):
+            atomic, autocop, diff = evaluation.arms["atomic"], evaluation.arms["autocop"], evaluation.differences
+            rows.append((
+                f"{cost:g}", f"{kept} ({rejected} rejected)",
+                _interval(atomic[decisions]), _interval(autocop[decisions]),
+                _interval(atomic[ret]), _interval(autocop[ret]), _interval(diff[ret]), _interval(diff[adjusted]),
+                "yes" if front else "",
+            ))
+        widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
+        return "\n".join([head] + [
+            "  ".join(cell.ljust(w) if i == 0 else cell.rjust(w) for i, (cell, w) in enumerate(zip(row, widths))).rstrip()
+            for row in rows
+        ])
+
+    def document(self) -> dict[str, Any]:
+        return {
+            "schema": SWEEP_SCHEMA,
+            "provenance": self.provenance,
+            "sim": self.sim,
+            "rows": [
+                {"decision_cost": cost, "adaptations": kept, "rejected": rejected, "pareto": front,
+                 **{k: v for k, v in evaluation.document().items() if k not in ("schema", "provenance")}}
+                for cost, (kept, rejected), evaluation, front in zip(self.costs, self.learned, self.evaluations, self.pareto())
+            ],
+        }
+
+
+def sweep_decision_costs(
+    sim: str,
+    adaptations_dir: str | os.PathLike[str],
+    costs: list[float],
+    *,
+    options: str | os.PathLike[str] | None = None,
+    start_from: str | os.PathLike[str] | None = None,
+    seeds: int = 10,
+    first_seed: int = 1,
+    decisions: int | None = None,
+    episodes: int | None = None,
+    progress: Callable[[str], None] | None = None,
+) -> CostSweep:
+    """Learn again at each decision cost in ``costs`` from the options the adaptations of
+    ``adaptations_dir`` were learned from (``options``, default the options.yaml beside their
+    adaptations.yaml), with the same learning parameters and seed (their provenance) and
+    ``start_from``, generate the Python modules and evaluate them (``evaluate``) at that η."""
+    import tempfile
+    from dataclasses import fields, replace
+
+    from autocop_cli.codegen import generate
+    from autocop_cli.learning import LearnParams, learn_file, read_adaptations
+
+    if not costs or any(not (math.isfinite(c) and c >= 0) for c in costs):
+        raise AutocopError(f"--decision-costs: expected a list of numbers >= 0, like 0,0.5,1,2,4; got {costs!r}")
+    found = _beside(adaptations_dir, "adaptations.yaml")
+    options_path = Path(options) if options is not None else _beside(adaptations_dir, "options.yaml")
+    learned = read_adaptations(found).provenance
+    recorded = learned.get("parameters") or {}
+    base = LearnParams(seed=learned.get("seed") or 0, **{
+        f.name: recorded[f.name] for f in fields(LearnParams) if f.name in recorded and f.name != "seed"
+    })
+    sweep = CostSweep(sim, False, [], [], [])
+    with tempfile.TemporaryDirectory(prefix="autocop-sweep-") as work:
+        for cost in costs:
+            folder = Path(work) / f"eta-{len(sweep.costs)}"
+            result = learn_file(options_path, folder / "adaptations.yaml", sim=sim,
+                                params=replace(base, decision_cost=cost), start_from=start_from)
+            generate(folder / "adaptations.yaml", "py", folder / "py")
+            evaluation = evaluate(sim, folder, seeds=seeds, first_seed=first_seed, decisions=decisions,
+                                  episodes=episodes, decision_cost=cost)
+            sweep.costs.append(cost)
+            sweep.learned.append((len(result.adaptations), len(result.rejected)))
+            sweep.evaluations.append(evaluation)
+            sweep.episodic = "episodes" in evaluation.budget
+            if progress is not None:
+                progress(f"decision cost {cost:g}: {len(result.adaptations)} adaptations, evaluated")
+    inputs = [options_path, found] + ([Path(start_from)] if start_from is not None else [])
+    parameters = {"sim": sim, "decision_costs": list(costs), "seeds": seeds, "first_seed": first_seed,
+                  **({"decisions": decisions} if decisions else {}), **({"episodes": episodes} if episodes else {})}
+    sweep.provenance = provenance("evaluate", inputs, parameters, first_seed)
+    return sweep
+
+
+def _beside(adaptations_dir: str | os.PathLike[str], name: str) -> Path:
+    """``name`` in the folder of adaptations or the one above it (``generated/driving/py``)."""
+    folder = Path(adaptations_dir)
+    for candidate in (folder / name, folder.parent / name):
+        if candidate.is_file():
+            return candidate
+    raise AutocopError(f"{folder}: no {name} in this folder or the one above it")
+
+
+def write_sweep(path: str | os.PathLike[str], sweep: CostSweep) -> None:
+    atomic_write_text(path, dump_json(sweep.document()))

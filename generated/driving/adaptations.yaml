@@ -17,7 +17,9 @@ provenance:
     match_options: true
     option_init: mean_return
     tolerance: 0.05
-    select: tolerance
+    select: best-value
+    decision_cost: 1.0
+    gate_rollouts: 30
   seed: 0
 sim:
   sim: driving
@@ -39,115 +41,129 @@ sim:
 actions: [straight, slow_down, speed_up, steer_left, steer_right]
 qtable: qtable.json
 selection:
-  select: tolerance
-  tolerance: 0.05
-  margin: 0.854898
+  select: best-value
+  decision_cost: 1.0
+  gate_rollouts: 30
 adaptations:
 - context: Context_0_0_4
   state: [0, 0, 4]
   actions: [speed_up, speed_up, speed_up, speed_up, speed_up, speed_up]
-  q: -12.855165
-  best_atomic_q: -12.974289
+  q: -14.196304
+  best_atomic_q: -14.993884
   count: 14
+- context: Context_0_1_4
+  state: [0, 1, 4]
+  actions: [speed_up, steer_left, speed_up, speed_up, speed_up, speed_up, speed_up, steer_right]
+  q: -15.286667
+  best_atomic_q: -15.511066
+  count: 1
 - context: Context_10_0_4
   state: [10, 0, 4]
   actions: [speed_up, speed_up, speed_up, speed_up, speed_up]
-  q: -11.450772
-  best_atomic_q: -11.61009
+  q: -13.053235
+  best_atomic_q: -13.927058
   count: 16
 - context: Context_10_1_4
   state: [10, 1, 4]
   actions: [speed_up, speed_up, speed_up, speed_up, speed_up, steer_right]
-  q: -12.871443
-  best_atomic_q: -12.492916
+  q: -13.97163
+  best_atomic_q: -14.778167
   count: 4
 - context: Context_20_0_4
   state: [20, 0, 4]
   actions: [speed_up, speed_up, speed_up, speed_up]
-  q: -8.965889
-  best_atomic_q: -9.343399
+  q: -11.087652
+  best_atomic_q: -11.916408
   count: 18
 - context: Context_20_1_4
   state: [20, 1, 4]
   actions: [speed_up, speed_up, speed_up, speed_up, steer_right]
-  q: -11.309349
-  best_atomic_q: -11.018124
+  q: -12.619383
+  best_atomic_q: -13.492791
   count: 10
 - context: Context_30_0_4
   state: [30, 0, 4]
   actions: [speed_up, speed_up, speed_up]
-  q: -4.977062
-  best_atomic_q: -5.649963
+  q: -7.37345
+  best_atomic_q: -8.015093
   count: 21
 - context: Context_30_1_4
   state: [30, 1, 4]
   actions: [speed_up, speed_up, speed_up, steer_right]
-  q: -8.716998
-  best_atomic_q: -8.182749
+  q: -10.365638
+  best_atomic_q: -11.089459
   count: 12
-- context: Context_40_0_4
-  state: [40, 0, 4]
-  actions: [speed_up, speed_up]
-  q: 1.023205
-  best_atomic_q: 1.284382
-  count: 30
 - context: Context_40_1_4
   state: [40, 1, 4]
   actions: [speed_up, speed_up, steer_right]
-  q: -4.010403
-  best_atomic_q: -3.498357
+  q: -5.50898
+  best_atomic_q: -5.845421
   count: 20
+- context: Context_50_0_1
+  state: [50, 0, 1]
+  actions: [steer_left, speed_up, steer_right]
+  q: -5.46573
+  best_atomic_q: -5.529805
+  count: 13
+- context: Context_50_0_2
+  state: [50, 0, 2]
+  actions: [steer_left, speed_up, steer_right]
+  q: -5.289001
+  best_atomic_q: -5.716537
+  count: 11
 - context: Context_50_0_3
   state: [50, 0, 3]
   actions: [speed_up, steer_left, steer_right]
-  q: 2.773789
-  best_atomic_q: 3.266204
+  q: 1.839951
+  best_atomic_q: 1.16894
   count: 18
+- context: Context_50_1_1
+  state: [50, 1, 1]
+  actions: [speed_up, steer_right]
+  q: 2.428563
+  best_atomic_q: 2.370422
+  count: 17
 - context: Context_50_1_2
   state: [50, 1, 2]
   actions: [speed_up, steer_right]
-  q: 3.229454
-  best_atomic_q: 3.848275
+  q: 2.018979
+  best_atomic_q: 1.510102
   count: 5
 - context: Context_60_0_1
   state: [60, 0, 1]
   actions: [steer_left, steer_right]
-  q: 5.556584
-  best_atomic_q: 4.910006
+  q: 3.677235
+  best_atomic_q: 2.46238
   count: 259
 - context: Context_60_0_2
   state: [60, 0, 2]
   actions: [straight, steer_left, steer_right]
-  q: 3.289721
-  best_atomic_q: 3.293078
+  q: 1.793425
+  best_atomic_q: 1.254303
   count: 229
 - context: Context_60_1_2
   state: [60, 1, 2]
   actions: [steer_right, steer_left, steer_right]
-  q: 3.128623
-  best_atomic_q: 3.277179
+  q: 1.592922
+  best_atomic_q: 1.102147
+  count: 7
+- context: Context_70_0_1
+  state: [70, 0, 1]
+  actions: [steer_left, slow_down, steer_right]
+  q: -5.149456
+  best_atomic_q: -5.316394
   count: 7
 - context: Context_70_0_2
   state: [70, 0, 2]
   actions: [slow_down, steer_left, steer_right]
-  q: 2.748495
-  best_atomic_q: 3.199938
+  q: 1.60563
+  best_atomic_q: 1.053387
   count: 5
-- context: Context_70_1_1
-  state: [70, 1, 1]
-  actions: [slow_down, steer_right]
-  q: 0.940389
-  best_atomic_q: 1.592155
-  count: 1
 - context: Context_70_1_4
   state: [70, 1, 4]
   actions: [slow_down, steer_right]
-  q: 4.612579
-  best_atomic_q: 4.825491
+  q: 2.945819
+  best_atomic_q: 2.398671
   count: 27
-- context: Context_80_0_4
-  state: [80, 0, 4]
-  actions: [slow_down, slow_down]
-  q: 1.931106
-  best_atomic_q: 2.208432
-  count: 1
+rejected: []
+unchecked: []

@@ -17,7 +17,9 @@ provenance:
     match_options: true
     option_init: mean_return
     tolerance: 0.05
-    select: tolerance
+    select: best-value
+    decision_cost: 1.0
+    gate_rollouts: 30
   seed: 0
 sim:
   sim: warehouse
@@ -36,229 +38,201 @@ sim:
 actions: [north, south, east, west, pickup, dropoff]
 qtable: qtable.json
 selection:
-  select: tolerance
-  tolerance: 0.05
-  margin: 1.0
+  select: best-value
+  decision_cost: 1.0
+  gate_rollouts: 30
 adaptations:
 - context: Context_0_0_true
   state: [0, 0, true]
-  actions: [east, south, east, south, east, pickup]
-  q: -1.508591
-  best_atomic_q: -1.508591
-  count: 228
+  actions: [south, east, east, south, east, pickup]
+  q: -2.555164
+  best_atomic_q: -3.155135
+  count: 13
 - context: Context_0_1_true
   state: [0, 1, true]
-  actions: [south, east, south, east, pickup]
-  q: -0.847652
-  best_atomic_q: -0.847652
-  count: 259
+  actions: [east, east, south, south, pickup]
+  q: -1.925274
+  best_atomic_q: -2.52516
+  count: 3
 - context: Context_0_2_true
   state: [0, 2, true]
-  actions: [south, south, east, pickup]
-  q: 0.244922
-  best_atomic_q: 0.253413
-  count: 28
+  actions: [east, south, south, pickup]
+  q: -0.875456
+  best_atomic_q: -1.476355
+  count: 3
 - context: Context_0_3_true
   state: [0, 3, true]
   actions: [south, south, pickup]
-  q: 2.024351
-  best_atomic_q: 0.841487
+  q: 0.874201
+  best_atomic_q: 0.266961
   count: 4
 - context: Context_1_0_true
   state: [1, 0, true]
-  actions: [east, east, south, east, pickup]
-  q: -0.861577
-  best_atomic_q: -0.847777
-  count: 23
+  actions: [east, south, east, east, pickup]
+  q: -1.925274
+  best_atomic_q: -2.525411
+  count: 5
 - context: Context_1_1_false
   state: [1, 1, false]
   actions: [south, south, south, dropoff]
-  q: 2.36
-  best_atomic_q: 0.8016
+  q: 1.36
+  best_atomic_q: -1.5274
   count: 2
 - context: Context_1_1_true
   state: [1, 1, true]
-  actions: [east, south, east, pickup]
-  q: 0.253914
-  best_atomic_q: 0.253914
-  count: 315
+  actions: [east, east, south, pickup]
+  q: -0.875686
+  best_atomic_q: -1.475685
+  count: 15
 - context: Context_1_2_false
   state: [1, 2, false]
-  actions: [south, west, south, south, dropoff]
-  q: 0.416
-  best_atomic_q: -0.447277
-  count: 2
+  actions: [west, south, south, south, dropoff]
+  q: -0.584
+  best_atomic_q: -3.083649
+  count: 1
 - context: Context_1_2_true
   state: [1, 2, true]
-  actions: [south, east, pickup]
-  q: 2.089856
-  best_atomic_q: 2.089856
-  count: 376
+  actions: [east, south, pickup]
+  q: 0.873857
+  best_atomic_q: 0.273856
+  count: 16
 - context: Context_1_3_false
   state: [1, 3, false]
   actions: [south, south, west, west, south, dropoff]
-  q: -0.7504
-  best_atomic_q: -0.754093
+  q: -1.7504
+  best_atomic_q: -2.787816
   count: 14
 - context: Context_1_3_true
   state: [1, 3, true]
   actions: [south, pickup]
-  q: 5.148988
-  best_atomic_q: 5.149743
+  q: 3.78976
+  best_atomic_q: 3.18976
   count: 35
-- context: Context_1_4_false
-  state: [1, 4, false]
-  actions: [west, west, south, west, south, south, dropoff]
-  q: -1.45024
-  best_atomic_q: -1.100988
-  count: 1
-- context: Context_1_4_true
-  state: [1, 4, true]
-  actions: [west, south, pickup]
-  q: 2.024351
-  best_atomic_q: 0.63858
-  count: 1
 - context: Context_2_0_false
   state: [2, 0, false]
   actions: [east, south, south, dropoff]
-  q: 2.36
-  best_atomic_q: 0.885553
+  q: 1.36
+  best_atomic_q: -1.789305
   count: 4
 - context: Context_2_0_true
   state: [2, 0, true]
   actions: [east, east, east, pickup]
-  q: 0.242813
-  best_atomic_q: 0.170732
+  q: -0.875587
+  best_atomic_q: -1.477132
   count: 11
 - context: Context_2_1_false
   state: [2, 1, false]
   actions: [south, south, dropoff]
-  q: 5.6
-  best_atomic_q: 5.6
+  q: 4.6
+  best_atomic_q: 3.999994
   count: 44
 - context: Context_2_1_true
   state: [2, 1, true]
   actions: [east, east, pickup]
-  q: 2.08961
-  best_atomic_q: 2.089855
+  q: 0.873856
+  best_atomic_q: 0.273856
   count: 47
 - context: Context_2_2_false
   state: [2, 2, false]
   actions: [west, south, south, dropoff]
-  q: 2.36
-  best_atomic_q: 2.359999
+  q: 1.36
+  best_atomic_q: 0.759984
   count: 24
 - context: Context_2_2_true
   state: [2, 2, true]
   actions: [east, pickup]
-  q: 5.14976
-  best_atomic_q: 5.14976
+  q: 3.78976
+  best_atomic_q: 3.18976
   count: 496
 - context: Context_2_3_false
   state: [2, 3, false]
   actions: [south, west, west, south, dropoff]
-  q: 0.416
-  best_atomic_q: 0.416
+  q: -0.584
+  best_atomic_q: -1.184
   count: 256
 - context: Context_2_4_false
   state: [2, 4, false]
   actions: [west, south, west, west, south, dropoff]
-  q: -0.7504
-  best_atomic_q: -0.754148
+  q: -1.7504
+  best_atomic_q: -2.669352
   count: 11
 - context: Context_2_4_true
   state: [2, 4, true]
   actions: [west, pickup]
-  q: 5.144046
-  best_atomic_q: 5.139535
+  q: 3.927698
+  best_atomic_q: 2.535718
   count: 18
 - context: Context_3_0_false
   state: [3, 0, false]
   actions: [east, south, dropoff]
-  q: 5.6
-  best_atomic_q: 5.46339
+  q: 4.6
+  best_atomic_q: 3.369914
   count: 20
 - context: Context_3_0_true
   state: [3, 0, true]
   actions: [north, east, east, east, pickup]
-  q: -0.873854
-  best_atomic_q: -0.693688
+  q: -1.892307
+  best_atomic_q: -2.982048
   count: 1
 - context: Context_3_1_false
   state: [3, 1, false]
   actions: [south, dropoff]
-  q: 11.0
-  best_atomic_q: 11.0
+  q: 10.0
+  best_atomic_q: 9.4
   count: 467
-- context: Context_3_1_true
-  state: [3, 1, true]
-  actions: [north, east, east, pickup]
-  q: 0.225262
-  best_atomic_q: 0.070421
-  count: 3
 - context: Context_3_2_false
   state: [3, 2, false]
   actions: [west, south, dropoff]
-  q: 5.6
-  best_atomic_q: 5.6
+  q: 4.6
+  best_atomic_q: 4.0
   count: 350
 - context: Context_3_2_true
   state: [3, 2, true]
   actions: [north, east, pickup]
-  q: 2.073206
-  best_atomic_q: 2.084213
+  q: 0.956619
+  best_atomic_q: -0.308025
   count: 16
 - context: Context_3_3_false
   state: [3, 3, false]
   actions: [west, west, south, dropoff]
-  q: 2.36
-  best_atomic_q: 2.36
+  q: 1.36
+  best_atomic_q: 0.76
   count: 304
 - context: Context_3_3_true
   state: [3, 3, true]
   actions: [north, pickup]
-  q: 5.144046
-  best_atomic_q: 5.144038
+  q: 3.863066
+  best_atomic_q: 2.903076
   count: 28
 - context: Context_3_4_false
   state: [3, 4, false]
   actions: [west, west, west, south, dropoff]
-  q: 0.416
-  best_atomic_q: 0.377103
+  q: -0.584
+  best_atomic_q: -1.728169
   count: 12
-- context: Context_3_4_true
-  state: [3, 4, true]
-  actions: [west, north, pickup]
-  q: 2.036797
-  best_atomic_q: 1.407335
-  count: 1
 - context: Context_4_0_false
   state: [4, 0, false]
   actions: [east, dropoff]
-  q: 11.0
-  best_atomic_q: 10.637254
+  q: 10.0
+  best_atomic_q: 8.518614
   count: 22
 - context: Context_4_2_false
   state: [4, 2, false]
   actions: [west, dropoff]
-  q: 11.0
-  best_atomic_q: 11.0
+  q: 10.0
+  best_atomic_q: 9.4
   count: 71
-- context: Context_4_2_true
-  state: [4, 2, true]
-  actions: [north, north, east, pickup]
-  q: 0.210244
-  best_atomic_q: -0.23234
-  count: 1
 - context: Context_4_3_false
   state: [4, 3, false]
   actions: [west, west, dropoff]
-  q: 5.6
-  best_atomic_q: 5.599999
+  q: 4.6
+  best_atomic_q: 3.999994
   count: 27
 - context: Context_4_4_false
   state: [4, 4, false]
   actions: [west, west, west, dropoff]
-  q: 2.36
-  best_atomic_q: 0.844973
+  q: 1.36
+  best_atomic_q: -1.454804
   count: 5
+rejected: []
+unchecked: []

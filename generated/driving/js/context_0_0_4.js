@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,8 +12,8 @@
 // Context_0_0_4: the adaptation learned for state [0, 0, 4].
 //
 // While the context is active, agent.option() runs speedUp, speedUp, speedUp,
-// speedUp, speedUp, speedUp. Learned value -12.855165 (best atomic action:
-// -12.974289); the option was executed 14 times in the trace.
+// speedUp, speedUp, speedUp. Learned value -14.196304 (best atomic action:
+// -14.993884); the option was executed 14 times in the trace.
 "use strict";
 
 const cop = require("context-traits");

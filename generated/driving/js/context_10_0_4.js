@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,7 +12,7 @@
 // Context_10_0_4: the adaptation learned for state [10, 0, 4].
 //
 // While the context is active, agent.option() runs speedUp, speedUp, speedUp,
-// speedUp, speedUp. Learned value -11.450772 (best atomic action: -11.61009);
+// speedUp, speedUp. Learned value -13.053235 (best atomic action: -13.927058);
 // the option was executed 16 times in the trace.
 "use strict";
 

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,7 +12,7 @@
 // Context_30_0_4: the adaptation learned for state [30, 0, 4].
 //
 // While the context is active, agent.option() runs speedUp, speedUp, speedUp.
-// Learned value -4.977062 (best atomic action: -5.649963); the option was
+// Learned value -7.37345 (best atomic action: -8.015093); the option was
 // executed 21 times in the trace.
 "use strict";
 

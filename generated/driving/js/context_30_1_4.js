@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,7 +12,7 @@
 // Context_30_1_4: the adaptation learned for state [30, 1, 4].
 //
 // While the context is active, agent.option() runs speedUp, speedUp, speedUp,
-// steerRight. Learned value -8.716998 (best atomic action: -8.182749); the
+// steerRight. Learned value -10.365638 (best atomic action: -11.089459); the
 // option was executed 12 times in the trace.
 "use strict";
 

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,8 +12,8 @@
 // Context_50_0_3: the adaptation learned for state [50, 0, 3].
 //
 // While the context is active, agent.option() runs speedUp, steerLeft,
-// steerRight. Learned value 2.773789 (best atomic action: 3.266204); the
-// option was executed 18 times in the trace.
+// steerRight. Learned value 1.839951 (best atomic action: 1.16894); the option
+// was executed 18 times in the trace.
 "use strict";
 
 const cop = require("context-traits");

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,7 +12,7 @@
 // Context_60_0_1: the adaptation learned for state [60, 0, 1].
 //
 // While the context is active, agent.option() runs steerLeft, steerRight.
-// Learned value 5.556584 (best atomic action: 4.910006); the option was
+// Learned value 3.677235 (best atomic action: 2.46238); the option was
 // executed 259 times in the trace.
 "use strict";
 

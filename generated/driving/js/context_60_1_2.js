@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,7 +12,7 @@
 // Context_60_1_2: the adaptation learned for state [60, 1, 2].
 //
 // While the context is active, agent.option() runs steerRight, steerLeft,
-// steerRight. Learned value 3.128623 (best atomic action: 3.277179); the
+// steerRight. Learned value 1.592922 (best atomic action: 1.102147); the
 // option was executed 7 times in the trace.
 "use strict";
 

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,8 +12,8 @@
 // Context_70_0_2: the adaptation learned for state [70, 0, 2].
 //
 // While the context is active, agent.option() runs slowDown, steerLeft,
-// steerRight. Learned value 2.748495 (best atomic action: 3.199938); the
-// option was executed 5 times in the trace.
+// steerRight. Learned value 1.60563 (best atomic action: 1.053387); the option
+// was executed 5 times in the trace.
 "use strict";
 
 const cop = require("context-traits");

@@ -4,35 +4,37 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
 
-// The generated adaptations, one module per context in state order (18).
+// The generated adaptations, one module per context in state order (20).
 //
 // installAll(agent) adapts one agent with all of them.
 "use strict";
 
 const modules = [
   require("./context_0_0_4"),
+  require("./context_0_1_4"),
   require("./context_10_0_4"),
   require("./context_10_1_4"),
   require("./context_20_0_4"),
   require("./context_20_1_4"),
   require("./context_30_0_4"),
   require("./context_30_1_4"),
-  require("./context_40_0_4"),
   require("./context_40_1_4"),
+  require("./context_50_0_1"),
+  require("./context_50_0_2"),
   require("./context_50_0_3"),
+  require("./context_50_1_1"),
   require("./context_50_1_2"),
   require("./context_60_0_1"),
   require("./context_60_0_2"),
   require("./context_60_1_2"),
+  require("./context_70_0_1"),
   require("./context_70_0_2"),
-  require("./context_70_1_1"),
   require("./context_70_1_4"),
-  require("./context_80_0_4"),
 ];
 
 // Adapt agent with every module; each acts while its context is active.

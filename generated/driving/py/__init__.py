@@ -4,53 +4,57 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""The generated adaptations, one module per context in state order (18).
+"""The generated adaptations, one module per context in state order (20).
 
 install_all(agent) adapts one agent with all of them.
 """
 
 from . import context_0_0_4
+from . import context_0_1_4
 from . import context_10_0_4
 from . import context_10_1_4
 from . import context_20_0_4
 from . import context_20_1_4
 from . import context_30_0_4
 from . import context_30_1_4
-from . import context_40_0_4
 from . import context_40_1_4
+from . import context_50_0_1
+from . import context_50_0_2
 from . import context_50_0_3
+from . import context_50_1_1
 from . import context_50_1_2
 from . import context_60_0_1
 from . import context_60_0_2
 from . import context_60_1_2
+from . import context_70_0_1
 from . import context_70_0_2
-from . import context_70_1_1
 from . import context_70_1_4
-from . import context_80_0_4
 
 MODULES = [
     context_0_0_4,
+    context_0_1_4,
     context_10_0_4,
     context_10_1_4,
     context_20_0_4,
     context_20_1_4,
     context_30_0_4,
     context_30_1_4,
-    context_40_0_4,
     context_40_1_4,
+    context_50_0_1,
+    context_50_0_2,
     context_50_0_3,
+    context_50_1_1,
     context_50_1_2,
     context_60_0_1,
     context_60_0_2,
     context_60_1_2,
+    context_70_0_1,
     context_70_0_2,
-    context_70_1_1,
     context_70_1_4,
-    context_80_0_4,
 ]
 
 

@@ -4,15 +4,15 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_0_0_4: the adaptation learned for state (0, 0, 4).
 
 While the context is active, agent.option() runs speed_up, speed_up, speed_up,
-speed_up, speed_up, speed_up. Learned value -12.855165 (best atomic action:
--12.974289); the option was executed 14 times in the trace.
+speed_up, speed_up, speed_up. Learned value -14.196304 (best atomic action:
+-14.993884); the option was executed 14 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -23,8 +23,8 @@ ACTIONS = ("speed_up", "speed_up", "speed_up", "speed_up", "speed_up", "speed_up
 context = Context(
     "Context_0_0_4",
     state=STATE,
-    q=-12.855165,
-    best_atomic_q=-12.974289,
+    q=-14.196304,
+    best_atomic_q=-14.993884,
     count=14,
 )
 

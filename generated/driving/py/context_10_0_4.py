@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_10_0_4: the adaptation learned for state (10, 0, 4).
 
 While the context is active, agent.option() runs speed_up, speed_up, speed_up,
-speed_up, speed_up. Learned value -11.450772 (best atomic action: -11.61009); the
+speed_up, speed_up. Learned value -13.053235 (best atomic action: -13.927058); the
 option was executed 16 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("speed_up", "speed_up", "speed_up", "speed_up", "speed_up")
 context = Context(
     "Context_10_0_4",
     state=STATE,
-    q=-11.450772,
-    best_atomic_q=-11.61009,
+    q=-13.053235,
+    best_atomic_q=-13.927058,
     count=16,
 )
 

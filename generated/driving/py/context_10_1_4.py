@@ -4,15 +4,15 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_10_1_4: the adaptation learned for state (10, 1, 4).
 
 While the context is active, agent.option() runs speed_up, speed_up, speed_up,
-speed_up, speed_up, steer_right. Learned value -12.871443 (best atomic action:
--12.492916); the option was executed 4 times in the trace.
+speed_up, speed_up, steer_right. Learned value -13.97163 (best atomic action:
+-14.778167); the option was executed 4 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -23,8 +23,8 @@ ACTIONS = ("speed_up", "speed_up", "speed_up", "speed_up", "speed_up", "steer_ri
 context = Context(
     "Context_10_1_4",
     state=STATE,
-    q=-12.871443,
-    best_atomic_q=-12.492916,
+    q=-13.97163,
+    best_atomic_q=-14.778167,
     count=4,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_40_1_4: the adaptation learned for state (40, 1, 4).
 
 While the context is active, agent.option() runs speed_up, speed_up, steer_right.
-Learned value -4.010403 (best atomic action: -3.498357); the option was executed 20
+Learned value -5.50898 (best atomic action: -5.845421); the option was executed 20
 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("speed_up", "speed_up", "steer_right")
 context = Context(
     "Context_40_1_4",
     state=STATE,
-    q=-4.010403,
-    best_atomic_q=-3.498357,
+    q=-5.50898,
+    best_atomic_q=-5.845421,
     count=20,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_50_0_3: the adaptation learned for state (50, 0, 3).
 
 While the context is active, agent.option() runs speed_up, steer_left, steer_right.
-Learned value 2.773789 (best atomic action: 3.266204); the option was executed 18
+Learned value 1.839951 (best atomic action: 1.16894); the option was executed 18
 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("speed_up", "steer_left", "steer_right")
 context = Context(
     "Context_50_0_3",
     state=STATE,
-    q=2.773789,
-    best_atomic_q=3.266204,
+    q=1.839951,
+    best_atomic_q=1.16894,
     count=18,
 )
 

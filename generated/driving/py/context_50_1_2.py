@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_50_1_2: the adaptation learned for state (50, 1, 2).
 
 While the context is active, agent.option() runs speed_up, steer_right. Learned
-value 3.229454 (best atomic action: 3.848275); the option was executed 5 times in
+value 2.018979 (best atomic action: 1.510102); the option was executed 5 times in
 the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("speed_up", "steer_right")
 context = Context(
     "Context_50_1_2",
     state=STATE,
-    q=3.229454,
-    best_atomic_q=3.848275,
+    q=2.018979,
+    best_atomic_q=1.510102,
     count=5,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_70_0_2: the adaptation learned for state (70, 0, 2).
 
 While the context is active, agent.option() runs slow_down, steer_left, steer_right.
-Learned value 2.748495 (best atomic action: 3.199938); the option was executed 5
+Learned value 1.60563 (best atomic action: 1.053387); the option was executed 5
 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("slow_down", "steer_left", "steer_right")
 context = Context(
     "Context_70_0_2",
     state=STATE,
-    q=2.748495,
-    best_atomic_q=3.199938,
+    q=1.60563,
+    best_atomic_q=1.053387,
     count=5,
 )
 

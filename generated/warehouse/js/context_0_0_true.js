@@ -4,16 +4,16 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_0_0_true: the adaptation learned for state [0, 0, true].
 //
-// While the context is active, agent.option() runs east, south, east, south,
-// east, pickup. Learned value -1.508591 (best atomic action: -1.508591); the
-// option was executed 228 times in the trace.
+// While the context is active, agent.option() runs south, east, east, south,
+// east, pickup. Learned value -2.555164 (best atomic action: -3.155135); the
+// option was executed 13 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
@@ -21,8 +21,8 @@ const Trait = cop.Trait;
 
 const STATE = Object.freeze([0, 0, true]);
 const ACTIONS = Object.freeze([
-  "east",
   "south",
+  "east",
   "east",
   "south",
   "east",
@@ -33,8 +33,8 @@ const Context_0_0_true = new cop.Context({ name: "Context_0_0_true" });
 
 const BAContext_0_0_true = Trait({
   option: function () {
-    this.east();
     this.south();
+    this.east();
     this.east();
     this.south();
     this.east();

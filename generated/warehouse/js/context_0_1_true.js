@@ -4,32 +4,32 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_0_1_true: the adaptation learned for state [0, 1, true].
 //
-// While the context is active, agent.option() runs south, east, south, east,
-// pickup. Learned value -0.847652 (best atomic action: -0.847652); the option
-// was executed 259 times in the trace.
+// While the context is active, agent.option() runs east, east, south, south,
+// pickup. Learned value -1.925274 (best atomic action: -2.52516); the option
+// was executed 3 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([0, 1, true]);
-const ACTIONS = Object.freeze(["south", "east", "south", "east", "pickup"]);
+const ACTIONS = Object.freeze(["east", "east", "south", "south", "pickup"]);
 
 const Context_0_1_true = new cop.Context({ name: "Context_0_1_true" });
 
 const BAContext_0_1_true = Trait({
   option: function () {
-    this.south();
+    this.east();
     this.east();
     this.south();
-    this.east();
+    this.south();
     this.pickup();
   },
 });

@@ -4,31 +4,31 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_0_2_true: the adaptation learned for state [0, 2, true].
 //
-// While the context is active, agent.option() runs south, south, east, pickup.
-// Learned value 0.244922 (best atomic action: 0.253413); the option was
-// executed 28 times in the trace.
+// While the context is active, agent.option() runs east, south, south, pickup.
+// Learned value -0.875456 (best atomic action: -1.476355); the option was
+// executed 3 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([0, 2, true]);
-const ACTIONS = Object.freeze(["south", "south", "east", "pickup"]);
+const ACTIONS = Object.freeze(["east", "south", "south", "pickup"]);
 
 const Context_0_2_true = new cop.Context({ name: "Context_0_2_true" });
 
 const BAContext_0_2_true = Trait({
   option: function () {
-    this.south();
-    this.south();
     this.east();
+    this.south();
+    this.south();
     this.pickup();
   },
 });

@@ -4,31 +4,31 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_1_1_true: the adaptation learned for state [1, 1, true].
 //
-// While the context is active, agent.option() runs east, south, east, pickup.
-// Learned value 0.253914 (best atomic action: 0.253914); the option was
-// executed 315 times in the trace.
+// While the context is active, agent.option() runs east, east, south, pickup.
+// Learned value -0.875686 (best atomic action: -1.475685); the option was
+// executed 15 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([1, 1, true]);
-const ACTIONS = Object.freeze(["east", "south", "east", "pickup"]);
+const ACTIONS = Object.freeze(["east", "east", "south", "pickup"]);
 
 const Context_1_1_true = new cop.Context({ name: "Context_1_1_true" });
 
 const BAContext_1_1_true = Trait({
   option: function () {
     this.east();
-    this.south();
     this.east();
+    this.south();
     this.pickup();
   },
 });

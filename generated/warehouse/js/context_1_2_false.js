@@ -4,30 +4,30 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_1_2_false: the adaptation learned for state [1, 2, false].
 //
-// While the context is active, agent.option() runs south, west, south, south,
-// dropoff. Learned value 0.416 (best atomic action: -0.447277); the option was
-// executed 2 times in the trace.
+// While the context is active, agent.option() runs west, south, south, south,
+// dropoff. Learned value -0.584 (best atomic action: -3.083649); the option
+// was executed 1 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([1, 2, false]);
-const ACTIONS = Object.freeze(["south", "west", "south", "south", "dropoff"]);
+const ACTIONS = Object.freeze(["west", "south", "south", "south", "dropoff"]);
 
 const Context_1_2_false = new cop.Context({ name: "Context_1_2_false" });
 
 const BAContext_1_2_false = Trait({
   option: function () {
-    this.south();
     this.west();
+    this.south();
     this.south();
     this.south();
     this.dropoff();

@@ -4,30 +4,30 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_1_2_true: the adaptation learned for state [1, 2, true].
 //
-// While the context is active, agent.option() runs south, east, pickup.
-// Learned value 2.089856 (best atomic action: 2.089856); the option was
-// executed 376 times in the trace.
+// While the context is active, agent.option() runs east, south, pickup.
+// Learned value 0.873857 (best atomic action: 0.273856); the option was
+// executed 16 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([1, 2, true]);
-const ACTIONS = Object.freeze(["south", "east", "pickup"]);
+const ACTIONS = Object.freeze(["east", "south", "pickup"]);
 
 const Context_1_2_true = new cop.Context({ name: "Context_1_2_true" });
 
 const BAContext_1_2_true = Trait({
   option: function () {
-    this.south();
     this.east();
+    this.south();
     this.pickup();
   },
 });

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -12,7 +12,7 @@
 // Context_2_1_true: the adaptation learned for state [2, 1, true].
 //
 // While the context is active, agent.option() runs east, east, pickup. Learned
-// value 2.08961 (best atomic action: 2.089855); the option was executed 47
+// value 0.873856 (best atomic action: 0.273856); the option was executed 47
 // times in the trace.
 "use strict";
 

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -12,7 +12,7 @@
 // Context_3_1_false: the adaptation learned for state [3, 1, false].
 //
 // While the context is active, agent.option() runs south, dropoff. Learned
-// value 11.0 (best atomic action: 11.0); the option was executed 467 times in
+// value 10.0 (best atomic action: 9.4); the option was executed 467 times in
 // the trace.
 "use strict";
 

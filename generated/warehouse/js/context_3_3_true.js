@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -12,7 +12,7 @@
 // Context_3_3_true: the adaptation learned for state [3, 3, true].
 //
 // While the context is active, agent.option() runs north, pickup. Learned
-// value 5.144046 (best atomic action: 5.144038); the option was executed 28
+// value 3.863066 (best atomic action: 2.903076); the option was executed 28
 // times in the trace.
 "use strict";
 

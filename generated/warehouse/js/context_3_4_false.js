@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -12,8 +12,8 @@
 // Context_3_4_false: the adaptation learned for state [3, 4, false].
 //
 // While the context is active, agent.option() runs west, west, west, south,
-// dropoff. Learned value 0.416 (best atomic action: 0.377103); the option was
-// executed 12 times in the trace.
+// dropoff. Learned value -0.584 (best atomic action: -1.728169); the option
+// was executed 12 times in the trace.
 "use strict";
 
 const cop = require("context-traits");

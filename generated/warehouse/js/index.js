@@ -4,12 +4,12 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
-// The generated adaptations, one module per context in state order (37).
+// The generated adaptations, one module per context in state order (32).
 //
 // installAll(agent) adapts one agent with all of them.
 "use strict";
@@ -26,8 +26,6 @@ const modules = [
   require("./context_1_2_true"),
   require("./context_1_3_false"),
   require("./context_1_3_true"),
-  require("./context_1_4_false"),
-  require("./context_1_4_true"),
   require("./context_2_0_false"),
   require("./context_2_0_true"),
   require("./context_2_1_false"),
@@ -40,16 +38,13 @@ const modules = [
   require("./context_3_0_false"),
   require("./context_3_0_true"),
   require("./context_3_1_false"),
-  require("./context_3_1_true"),
   require("./context_3_2_false"),
   require("./context_3_2_true"),
   require("./context_3_3_false"),
   require("./context_3_3_true"),
   require("./context_3_4_false"),
-  require("./context_3_4_true"),
   require("./context_4_0_false"),
   require("./context_4_2_false"),
-  require("./context_4_2_true"),
   require("./context_4_3_false"),
   require("./context_4_4_false"),
 ];

@@ -4,11 +4,11 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
-"""The generated adaptations, one module per context in state order (37).
+"""The generated adaptations, one module per context in state order (32).
 
 install_all(agent) adapts one agent with all of them.
 """
@@ -24,8 +24,6 @@ from . import context_1_2_false
 from . import context_1_2_true
 from . import context_1_3_false
 from . import context_1_3_true
-from . import context_1_4_false
-from . import context_1_4_true
 from . import context_2_0_false
 from . import context_2_0_true
 from . import context_2_1_false
@@ -38,16 +36,13 @@ from . import context_2_4_true
 from . import context_3_0_false
 from . import context_3_0_true
 from . import context_3_1_false
-from . import context_3_1_true
 from . import context_3_2_false
 from . import context_3_2_true
 from . import context_3_3_false
 from . import context_3_3_true
 from . import context_3_4_false
-from . import context_3_4_true
 from . import context_4_0_false
 from . import context_4_2_false
-from . import context_4_2_true
 from . import context_4_3_false
 from . import context_4_4_false
 
@@ -63,8 +58,6 @@ MODULES = [
     context_1_2_true,
     context_1_3_false,
     context_1_3_true,
-    context_1_4_false,
-    context_1_4_true,
     context_2_0_false,
     context_2_0_true,
     context_2_1_false,
@@ -77,16 +70,13 @@ MODULES = [
     context_3_0_false,
     context_3_0_true,
     context_3_1_false,
-    context_3_1_true,
     context_3_2_false,
     context_3_2_true,
     context_3_3_false,
     context_3_3_true,
     context_3_4_false,
-    context_3_4_true,
     context_4_0_false,
     context_4_2_false,
-    context_4_2_true,
     context_4_3_false,
     context_4_4_false,
 ]

@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_0_0_true: the adaptation learned for state (0, 0, True).
 
-While the context is active, agent.option() runs east, south, east, south, east,
-pickup. Learned value -1.508591 (best atomic action: -1.508591); the option was
-executed 228 times in the trace.
+While the context is active, agent.option() runs south, east, east, south, east,
+pickup. Learned value -2.555164 (best atomic action: -3.155135); the option was
+executed 13 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (0, 0, True)
-ACTIONS = ("east", "south", "east", "south", "east", "pickup")
+ACTIONS = ("south", "east", "east", "south", "east", "pickup")
 
 context = Context(
     "Context_0_0_true",
     state=STATE,
-    q=-1.508591,
-    best_atomic_q=-1.508591,
-    count=228,
+    q=-2.555164,
+    best_atomic_q=-3.155135,
+    count=13,
 )
 
 
@@ -33,8 +33,8 @@ class BAContext_0_0_true(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.east()
         self.south()
+        self.east()
         self.east()
         self.south()
         self.east()

@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_0_1_true: the adaptation learned for state (0, 1, True).
 
-While the context is active, agent.option() runs south, east, south, east, pickup.
-Learned value -0.847652 (best atomic action: -0.847652); the option was executed 259
+While the context is active, agent.option() runs east, east, south, south, pickup.
+Learned value -1.925274 (best atomic action: -2.52516); the option was executed 3
 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (0, 1, True)
-ACTIONS = ("south", "east", "south", "east", "pickup")
+ACTIONS = ("east", "east", "south", "south", "pickup")
 
 context = Context(
     "Context_0_1_true",
     state=STATE,
-    q=-0.847652,
-    best_atomic_q=-0.847652,
-    count=259,
+    q=-1.925274,
+    best_atomic_q=-2.52516,
+    count=3,
 )
 
 
@@ -33,10 +33,10 @@ class BAContext_0_1_true(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.south()
+        self.east()
         self.east()
         self.south()
-        self.east()
+        self.south()
         self.pickup()
 
 

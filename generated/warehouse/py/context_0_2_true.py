@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_0_2_true: the adaptation learned for state (0, 2, True).
 
-While the context is active, agent.option() runs south, south, east, pickup. Learned
-value 0.244922 (best atomic action: 0.253413); the option was executed 28 times in
+While the context is active, agent.option() runs east, south, south, pickup. Learned
+value -0.875456 (best atomic action: -1.476355); the option was executed 3 times in
 the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (0, 2, True)
-ACTIONS = ("south", "south", "east", "pickup")
+ACTIONS = ("east", "south", "south", "pickup")
 
 context = Context(
     "Context_0_2_true",
     state=STATE,
-    q=0.244922,
-    best_atomic_q=0.253413,
-    count=28,
+    q=-0.875456,
+    best_atomic_q=-1.476355,
+    count=3,
 )
 
 
@@ -33,9 +33,9 @@ class BAContext_0_2_true(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.south()
-        self.south()
         self.east()
+        self.south()
+        self.south()
         self.pickup()
 
 

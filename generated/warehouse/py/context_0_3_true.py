@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_0_3_true: the adaptation learned for state (0, 3, True).
 
 While the context is active, agent.option() runs south, south, pickup. Learned value
-2.024351 (best atomic action: 0.841487); the option was executed 4 times in the
+0.874201 (best atomic action: 0.266961); the option was executed 4 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("south", "south", "pickup")
 context = Context(
     "Context_0_3_true",
     state=STATE,
-    q=2.024351,
-    best_atomic_q=0.841487,
+    q=0.874201,
+    best_atomic_q=0.266961,
     count=4,
 )
 

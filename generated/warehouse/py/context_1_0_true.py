@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_0_true: the adaptation learned for state (1, 0, True).
 
-While the context is active, agent.option() runs east, east, south, east, pickup.
-Learned value -0.861577 (best atomic action: -0.847777); the option was executed 23
+While the context is active, agent.option() runs east, south, east, east, pickup.
+Learned value -1.925274 (best atomic action: -2.525411); the option was executed 5
 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (1, 0, True)
-ACTIONS = ("east", "east", "south", "east", "pickup")
+ACTIONS = ("east", "south", "east", "east", "pickup")
 
 context = Context(
     "Context_1_0_true",
     state=STATE,
-    q=-0.861577,
-    best_atomic_q=-0.847777,
-    count=23,
+    q=-1.925274,
+    best_atomic_q=-2.525411,
+    count=5,
 )
 
 
@@ -34,8 +34,8 @@ class BAContext_1_0_true(Trait):
 
     def option(self):
         self.east()
-        self.east()
         self.south()
+        self.east()
         self.east()
         self.pickup()
 

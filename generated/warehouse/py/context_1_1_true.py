@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_1_true: the adaptation learned for state (1, 1, True).
 
-While the context is active, agent.option() runs east, south, east, pickup. Learned
-value 0.253914 (best atomic action: 0.253914); the option was executed 315 times in
+While the context is active, agent.option() runs east, east, south, pickup. Learned
+value -0.875686 (best atomic action: -1.475685); the option was executed 15 times in
 the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (1, 1, True)
-ACTIONS = ("east", "south", "east", "pickup")
+ACTIONS = ("east", "east", "south", "pickup")
 
 context = Context(
     "Context_1_1_true",
     state=STATE,
-    q=0.253914,
-    best_atomic_q=0.253914,
-    count=315,
+    q=-0.875686,
+    best_atomic_q=-1.475685,
+    count=15,
 )
 
 
@@ -34,8 +34,8 @@ class BAContext_1_1_true(Trait):
 
     def option(self):
         self.east()
-        self.south()
         self.east()
+        self.south()
         self.pickup()
 
 

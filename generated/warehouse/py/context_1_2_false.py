@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_2_false: the adaptation learned for state (1, 2, False).
 
-While the context is active, agent.option() runs south, west, south, south, dropoff.
-Learned value 0.416 (best atomic action: -0.447277); the option was executed 2 times
-in the trace.
+While the context is active, agent.option() runs west, south, south, south, dropoff.
+Learned value -0.584 (best atomic action: -3.083649); the option was executed 1
+times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (1, 2, False)
-ACTIONS = ("south", "west", "south", "south", "dropoff")
+ACTIONS = ("west", "south", "south", "south", "dropoff")
 
 context = Context(
     "Context_1_2_false",
     state=STATE,
-    q=0.416,
-    best_atomic_q=-0.447277,
-    count=2,
+    q=-0.584,
+    best_atomic_q=-3.083649,
+    count=1,
 )
 
 
@@ -33,8 +33,8 @@ class BAContext_1_2_false(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.south()
         self.west()
+        self.south()
         self.south()
         self.south()
         self.dropoff()

@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_2_true: the adaptation learned for state (1, 2, True).
 
-While the context is active, agent.option() runs south, east, pickup. Learned value
-2.089856 (best atomic action: 2.089856); the option was executed 376 times in the
+While the context is active, agent.option() runs east, south, pickup. Learned value
+0.873857 (best atomic action: 0.273856); the option was executed 16 times in the
 trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (1, 2, True)
-ACTIONS = ("south", "east", "pickup")
+ACTIONS = ("east", "south", "pickup")
 
 context = Context(
     "Context_1_2_true",
     state=STATE,
-    q=2.089856,
-    best_atomic_q=2.089856,
-    count=376,
+    q=0.873857,
+    best_atomic_q=0.273856,
+    count=16,
 )
 
 
@@ -33,8 +33,8 @@ class BAContext_1_2_true(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.south()
         self.east()
+        self.south()
         self.pickup()
 
 

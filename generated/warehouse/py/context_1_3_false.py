@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_3_false: the adaptation learned for state (1, 3, False).
 
 While the context is active, agent.option() runs south, south, west, west, south,
-dropoff. Learned value -0.7504 (best atomic action: -0.754093); the option was
+dropoff. Learned value -1.7504 (best atomic action: -2.787816); the option was
 executed 14 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("south", "south", "west", "west", "south", "dropoff")
 context = Context(
     "Context_1_3_false",
     state=STATE,
-    q=-0.7504,
-    best_atomic_q=-0.754093,
+    q=-1.7504,
+    best_atomic_q=-2.787816,
     count=14,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_0_false: the adaptation learned for state (2, 0, False).
 
 While the context is active, agent.option() runs east, south, south, dropoff.
-Learned value 2.36 (best atomic action: 0.885553); the option was executed 4 times
+Learned value 1.36 (best atomic action: -1.789305); the option was executed 4 times
 in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("east", "south", "south", "dropoff")
 context = Context(
     "Context_2_0_false",
     state=STATE,
-    q=2.36,
-    best_atomic_q=0.885553,
+    q=1.36,
+    best_atomic_q=-1.789305,
     count=4,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_2_true: the adaptation learned for state (2, 2, True).
 
-While the context is active, agent.option() runs east, pickup. Learned value 5.14976
-(best atomic action: 5.14976); the option was executed 496 times in the trace.
+While the context is active, agent.option() runs east, pickup. Learned value 3.78976
+(best atomic action: 3.18976); the option was executed 496 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -22,8 +22,8 @@ ACTIONS = ("east", "pickup")
 context = Context(
     "Context_2_2_true",
     state=STATE,
-    q=5.14976,
-    best_atomic_q=5.14976,
+    q=3.78976,
+    best_atomic_q=3.18976,
     count=496,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_4_true: the adaptation learned for state (2, 4, True).
 
 While the context is active, agent.option() runs west, pickup. Learned value
-5.144046 (best atomic action: 5.139535); the option was executed 18 times in the
+3.927698 (best atomic action: 2.535718); the option was executed 18 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("west", "pickup")
 context = Context(
     "Context_2_4_true",
     state=STATE,
-    q=5.144046,
-    best_atomic_q=5.139535,
+    q=3.927698,
+    best_atomic_q=2.535718,
     count=18,
 )
 

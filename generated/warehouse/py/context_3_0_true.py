@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_3_0_true: the adaptation learned for state (3, 0, True).
 
 While the context is active, agent.option() runs north, east, east, east, pickup.
-Learned value -0.873854 (best atomic action: -0.693688); the option was executed 1
+Learned value -1.892307 (best atomic action: -2.982048); the option was executed 1
 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("north", "east", "east", "east", "pickup")
 context = Context(
     "Context_3_0_true",
     state=STATE,
-    q=-0.873854,
-    best_atomic_q=-0.693688,
+    q=-1.892307,
+    best_atomic_q=-2.982048,
     count=1,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_3_3_false: the adaptation learned for state (3, 3, False).
 
 While the context is active, agent.option() runs west, west, south, dropoff. Learned
-value 2.36 (best atomic action: 2.36); the option was executed 304 times in the
+value 1.36 (best atomic action: 0.76); the option was executed 304 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("west", "west", "south", "dropoff")
 context = Context(
     "Context_3_3_false",
     state=STATE,
-    q=2.36,
-    best_atomic_q=2.36,
+    q=1.36,
+    best_atomic_q=0.76,
     count=304,
 )
 

@@ -4,15 +4,15 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_3_4_false: the adaptation learned for state (3, 4, False).
 
 While the context is active, agent.option() runs west, west, west, south, dropoff.
-Learned value 0.416 (best atomic action: 0.377103); the option was executed 12 times
-in the trace.
+Learned value -0.584 (best atomic action: -1.728169); the option was executed 12
+times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -23,8 +23,8 @@ ACTIONS = ("west", "west", "west", "south", "dropoff")
 context = Context(
     "Context_3_4_false",
     state=STATE,
-    q=0.416,
-    best_atomic_q=0.377103,
+    q=-0.584,
+    best_atomic_q=-1.728169,
     count=12,
 )
 

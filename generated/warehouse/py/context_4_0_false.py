@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_4_0_false: the adaptation learned for state (4, 0, False).
 
-While the context is active, agent.option() runs east, dropoff. Learned value 11.0
-(best atomic action: 10.637254); the option was executed 22 times in the trace.
+While the context is active, agent.option() runs east, dropoff. Learned value 10.0
+(best atomic action: 8.518614); the option was executed 22 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -22,8 +22,8 @@ ACTIONS = ("east", "dropoff")
 context = Context(
     "Context_4_0_false",
     state=STATE,
-    q=11.0,
-    best_atomic_q=10.637254,
+    q=10.0,
+    best_atomic_q=8.518614,
     count=22,
 )
 

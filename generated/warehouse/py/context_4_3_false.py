@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: 81d1c06bc1f5cc2af0747e4a8cdbf07e5bbb8d8b589401dc442626fc87f5ea04
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_4_3_false: the adaptation learned for state (4, 3, False).
 
 While the context is active, agent.option() runs west, west, dropoff. Learned value
-5.6 (best atomic action: 5.599999); the option was executed 27 times in the trace.
+4.6 (best atomic action: 3.999994); the option was executed 27 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -22,8 +22,8 @@ ACTIONS = ("west", "west", "dropoff")
 context = Context(
     "Context_4_3_false",
     state=STATE,
-    q=5.6,
-    best_atomic_q=5.599999,
+    q=4.6,
+    best_atomic_q=3.999994,
     count=27,
 )
 

@@ -4,40 +4,41 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_70_1_1: the adaptation learned for state (70, 1, 1).
+"""Context_50_0_1: the adaptation learned for state (50, 0, 1).
 
-While the context is active, agent.option() runs slow_down, steer_right. Learned
-value 0.940389 (best atomic action: 1.592155); the option was executed 1 times in
-the trace.
+While the context is active, agent.option() runs steer_left, speed_up, steer_right.
+Learned value -5.46573 (best atomic action: -5.529805); the option was executed 13
+times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
-STATE = (70, 1, 1)
-ACTIONS = ("slow_down", "steer_right")
+STATE = (50, 0, 1)
+ACTIONS = ("steer_left", "speed_up", "steer_right")
 
 context = Context(
-    "Context_70_1_1",
+    "Context_50_0_1",
     state=STATE,
-    q=0.940389,
-    best_atomic_q=1.592155,
-    count=1,
+    q=-5.46573,
+    best_atomic_q=-5.529805,
+    count=13,
 )
 
 
-class BAContext_70_1_1(Trait):
+class BAContext_50_0_1(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.slow_down()
+        self.steer_left()
+        self.speed_up()
         self.steer_right()
 
 
-trait = BAContext_70_1_1
+trait = BAContext_50_0_1
 
 
 def install(agent):

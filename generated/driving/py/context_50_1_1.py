@@ -4,40 +4,40 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_80_0_4: the adaptation learned for state (80, 0, 4).
+"""Context_50_1_1: the adaptation learned for state (50, 1, 1).
 
-While the context is active, agent.option() runs slow_down, slow_down. Learned value
-1.931106 (best atomic action: 2.208432); the option was executed 1 times in the
-trace.
+While the context is active, agent.option() runs speed_up, steer_right. Learned
+value 2.428563 (best atomic action: 2.370422); the option was executed 17 times in
+the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
-STATE = (80, 0, 4)
-ACTIONS = ("slow_down", "slow_down")
+STATE = (50, 1, 1)
+ACTIONS = ("speed_up", "steer_right")
 
 context = Context(
-    "Context_80_0_4",
+    "Context_50_1_1",
     state=STATE,
-    q=1.931106,
-    best_atomic_q=2.208432,
-    count=1,
+    q=2.428563,
+    best_atomic_q=2.370422,
+    count=17,
 )
 
 
-class BAContext_80_0_4(Trait):
+class BAContext_50_1_1(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.slow_down()
-        self.slow_down()
+        self.speed_up()
+        self.steer_right()
 
 
-trait = BAContext_80_0_4
+trait = BAContext_50_1_1
 
 
 def install(agent):

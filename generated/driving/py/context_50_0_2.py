@@ -4,40 +4,41 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_40_0_4: the adaptation learned for state (40, 0, 4).
+"""Context_50_0_2: the adaptation learned for state (50, 0, 2).
 
-While the context is active, agent.option() runs speed_up, speed_up. Learned value
-1.023205 (best atomic action: 1.284382); the option was executed 30 times in the
-trace.
+While the context is active, agent.option() runs steer_left, speed_up, steer_right.
+Learned value -5.289001 (best atomic action: -5.716537); the option was executed 11
+times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
-STATE = (40, 0, 4)
-ACTIONS = ("speed_up", "speed_up")
+STATE = (50, 0, 2)
+ACTIONS = ("steer_left", "speed_up", "steer_right")
 
 context = Context(
-    "Context_40_0_4",
+    "Context_50_0_2",
     state=STATE,
-    q=1.023205,
-    best_atomic_q=1.284382,
-    count=30,
+    q=-5.289001,
+    best_atomic_q=-5.716537,
+    count=11,
 )
 
 
-class BAContext_40_0_4(Trait):
+class BAContext_50_0_2(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
+        self.steer_left()
         self.speed_up()
-        self.speed_up()
+        self.steer_right()
 
 
-trait = BAContext_40_0_4
+trait = BAContext_50_0_2
 
 
 def install(agent):
