@@ -68,7 +68,7 @@ def test_demo_command_meets_the_targets_in_its_own_folder(tmp_path):
     assert result.returncode == 0, result.stderr
     assert [p.name for p in tmp_path.iterdir()] == ["autocop-demo"]
     assert "NOT MET" not in result.stdout, result.stdout
-    assert result.stdout.count("target met") == 7
+    assert result.stdout.count("target met") == 10
     assert "next: autocop run --sim driving --adaptations autocop-demo/driving" in result.stdout
     for sim in ("driving", "warehouse"):
         document = json.loads((tmp_path / "autocop-demo" / sim / "evaluation.json").read_text())

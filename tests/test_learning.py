@@ -84,7 +84,7 @@ def option_set(per_state: dict[tuple, list[tuple[tuple[str, ...], int, float]]])
 # Options: three rights from (0,) (its trace return 3.0 makes it the greedy first choice), and
 # from (3,) an option worth 4.0 so that the bootstrap term of the first update is not zero.
 OPTIONS = option_set({(0,): [(("right", "right", "right"), 5, 3.0)], (3,): [(("left", "right"), 1, 4.0)]})
-ONE_GREEDY_DECISION = dict(decisions=1, alpha=0.5, gamma=0.5, epsilon=0.0)
+ONE_GREEDY_DECISION = dict(decisions=1, alpha=0.5, gamma=0.5, epsilon=0.0, gate_rollouts=0)
 
 
 THREE_RIGHTS = ("right", "right", "right")
@@ -221,9 +221,9 @@ def test_a_state_gets_an_adaptation_when_its_best_option_is_within_the_tolerance
         (0,): ([10.0, 0.0, 0.0], [(("right", "right"), 3, 9.6)]),  # 0.4 below: within 0.05 × 10
         (1,): ([5.0, 0.0, 0.0], [(("right", "left"), 3, 4.0)]),  # 1.0 below: not within
     })
-    chosen = select_adaptations(*t, tolerance=0.05)
+    chosen = select_adaptations(*t, tolerance=0.05, select="tolerance")
     assert chosen == [Adaptation("Context_0", (0,), ("right", "right"), 9.6, 10.0, 3)]
-    assert select_adaptations(*t, tolerance=0.0) == []
+    assert select_adaptations(*t, tolerance=0.0, select="tolerance") == []
 
 
 def test_ties_within_the_tolerance_go_to_the_most_seen_then_the_shorter_option():
@@ -235,13 +235,13 @@ def test_ties_within_the_tolerance_go_to_the_most_seen_then_the_shorter_option()
             (("left", "right", "right"), 50, 9.0),  # seen most but not within the tolerance
         ]),
     })
-    (winner,) = select_adaptations(*t, tolerance=0.05)
+    (winner,) = select_adaptations(*t, tolerance=0.05, select="tolerance")
     assert winner.actions == ("right", "right") and winner.count == 7
 
 
 def test_best_option_selection_keeps_every_state_with_an_option():
     t = table({(1,): ([5.0, 0.0, 0.0], [(("right", "left"), 3, 1.0), (("left", "left"), 1, 2.0)])})
-    assert select_adaptations(*t, tolerance=0.05) == []
+    assert select_adaptations(*t, tolerance=0.05, select="tolerance") == []
     (winner,) = select_adaptations(*t, select="best-option")
     assert winner.actions == ("left", "left") and winner.best_atomic_q == 5.0
 

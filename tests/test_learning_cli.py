@@ -69,7 +69,7 @@ def test_best_option_selection_keeps_more_states(options_dir):
     [
         (["options.yaml", "--episodes", "3"], "error: driving is a continuing task"),
         (["options.yaml", "--sim", "warehouse"], "error: option action 'speed_up' is not an atomic action"),
-        (["options.yaml", "--select", "best"], "error: --select: expected tolerance or best-option"),
+        (["options.yaml", "--select", "best"], "error: --select: expected best-value, tolerance or best-option"),
         (["missing.yaml"], "error: missing.yaml: no such file"),
         (["options.yaml", "--config", "bad.yaml"], "error: bad.yaml:1: field 'speed_limt'"),
     ],

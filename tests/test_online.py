@@ -222,7 +222,7 @@ def test_the_learning_agent_keeps_each_rows_max_exact() -> None:
     env = _CoinEnv()
     table = QTable(list(env.actions))
     rows: dict = {}
-    agent = make_agent(env, _LearningAgent, table, rows, 0.5, 0.9)
+    agent = make_agent(env, _LearningAgent, table, rows, 0.5, 0.9, 0.0)
     agent.reset(0)
     choose = random.Random(3)
     for _ in range(20_000):
