@@ -412,7 +412,7 @@ def learn(
         gate_started = time.perf_counter()
         runs = {state: dict(zip((o.actions for o in mined[state]), sequences[state])) for state in mined}
         checks = [
-            check_adaptation(env, qtable, a, runs[a.state][a.actions], params.gate_rollouts, params.gamma, cost)
+            check_adaptation(env, qtable, a, runs[a.state][a.actions], params.gate_rollouts, cost)
             for a in selected
         ]
         selected = [c.adaptation for c in checks if c.verdict != "rejected"]
@@ -664,8 +664,9 @@ def selection_margin(qtable: QTable, tolerance: float) -> float:
 
 # ---- the no-regression gate ------------------------------------------------------------------
 
-GATE_TAIL_DISCOUNT = 0.05  # a rollout follows the atomic policy until γ^t falls below this...
-GATE_TAIL_MAX = 50  # ...or for at most this many ticks after the option
+GATE_EPISODE_TICKS = 100  # an episodic rollout runs to the episode's end, at most this many ticks
+GATE_TAIL_TICKS = 20  # a continuing one this many ticks after the option's
+GATE_MORE_ROLLOUTS = 8  # a candidate that looks worse but is not yet shown to be: up to 8× the rollouts
 
 
 @dataclass(frozen=True)
@@ -676,7 +677,7 @@ class GateCheck:
 
     adaptation: Adaptation
     verdict: Literal["kept", "rejected", "unchecked"]
-    option: Summary | None = None  # cost-adjusted discounted return: the option, then atomic
+    option: Summary | None = None  # cost-adjusted return: the option, then the atomic policy
     atomic: Summary | None = None  # the atomic policy from the same state, same seeds
     difference: Summary | None = None  # option − atomic, seed by seed
     reason: str = ""
@@ -708,65 +709,64 @@ class GateCheck:
 
 
 def check_adaptation(
-    env: Any, qtable: QTable, adaptation: Adaptation, sequence: Sequence[int], rollouts: int,
-    gamma: float, cost: float,
+    env: Any, qtable: QTable, adaptation: Adaptation, sequence: Sequence[int], rollouts: int, cost: float,
 ) -> GateCheck:
     """The no-regression gate for one adaptation: ``rollouts`` pairs of runs from its state,
-    each pair on one seed of the simulator (``env.reset(seed=i, state=state)``, its own traffic
-    or slipping): the option then the atomic policy, against the atomic policy alone, for the
-    same number of ticks (the option's, then until γ^t < 0.05, at most 50), each scored by its
-    discounted return minus η per decision (an option is one) plus γ^T max_a Q(s_T, a) where it
-    did not terminate. Rejected when the 95 % interval of the paired difference is below 0."""
+    each pair on one seed of the simulator (``env.reset(seed=i, state=state)``: its own traffic
+    or slipping), the option then the greedy atomic policy against the atomic policy alone. A
+    run is scored as the evaluation scores a system: its plain return minus η per decision (the
+    option is one), over the rest of the episode (at most 100 ticks) for an episodic task, over
+    the option's ticks and 20 more for a continuing one (both arms run as many). Rejected when
+    the 95 % interval of the paired difference (option − atomic) lies below 0. While the
+    interval holds 0 but its mean is below 0, the rollouts are doubled, up to 8 × ``rollouts``:
+    a candidate that looks worse gets the evidence to be rejected (more rollouts can only keep
+    one whose mean comes back to 0 or above)."""
     state = adaptation.state
-    tail = GATE_TAIL_MAX if gamma >= 1.0 else min(GATE_TAIL_MAX, math.ceil(math.log(GATE_TAIL_DISCOUNT) / math.log(gamma)) if gamma > 0 else 1)
-    horizon = len(sequence) + tail
+    horizon = GATE_EPISODE_TICKS if env.episodic else len(sequence) + GATE_TAIL_TICKS
     atomic = qtable.atomic
-    scores: dict[bool, list[float]] = {True: [], False: []}
+    with_option: list[float] = []
+    without: list[float] = []
     ticks = 0
-    try:
-        for seed in range(rollouts):
-            for with_option in (True, False):
-                here, _ = env.reset(seed=seed, state=state)
-                score, run = _rollout(env.step, here, sequence if with_option else (), atomic, horizon, gamma, cost)
-                scores[with_option].append(score)
-                ticks += run
-    except (AutocopError, TypeError, ValueError, NotImplementedError) as exc:
-        reason = f"the simulator cannot start in state {list(state)} ({exc})" if isinstance(exc, AutocopError) else (
-            f"the simulator cannot start in state {list(state)} ({type(exc).__name__}: {exc})"
-        )
-        return GateCheck(adaptation, "unchecked", reason=reason, ticks=ticks)
-    with_option, without = scores[True], scores[False]
-    difference = summarize([a - b for a, b in zip(with_option, without)])
-    noise = 1e-9 * max(1.0, abs(difference.mean))
+    target = rollouts
+    while True:
+        try:
+            for seed in range(len(with_option), target):
+                for scores, first in ((with_option, sequence), (without, ())):
+                    here, _ = env.reset(seed=seed, state=state)
+                    score, run = _rollout(env.step, here, first, atomic, horizon, cost)
+                    scores.append(score)
+                    ticks += run
+        except (AutocopError, TypeError, ValueError, NotImplementedError) as exc:
+            detail = str(exc) if isinstance(exc, AutocopError) else f"{type(exc).__name__}: {exc}"
+            return GateCheck(adaptation, "unchecked", reason=f"the simulator cannot start in state {list(state)} ({detail})", ticks=ticks)
+        difference = summarize([a - b for a, b in zip(with_option, without)])
+        noise = 1e-9 * max(1.0, abs(difference.mean))
+        if difference.high < -noise or difference.mean >= -noise or target >= GATE_MORE_ROLLOUTS * rollouts:
+            break
+        target *= 2
     verdict = "rejected" if difference.high < -noise else "kept"
     return GateCheck(adaptation, verdict, summarize(with_option), summarize(without), difference, ticks=ticks)
 
 
 def _rollout(
-    step: Callable, here: State, first: Sequence[int], atomic: Mapping[State, list[float]],
-    horizon: int, gamma: float, cost: float,
+    step: Callable, here: State, first: Sequence[int], atomic: Mapping[State, list[float]], horizon: int, cost: float,
 ) -> tuple[float, int]:
-    """Cost-adjusted discounted return of ``first`` (one decision, open-loop) then the greedy
-    atomic policy, for ``horizon`` ticks, bootstrapped with the best atomic value at the end;
-    and the ticks it ran."""
-    total, discount = -cost, 1.0  # the first decision
+    """The return minus η per decision of ``first`` (one decision, open-loop) then the greedy
+    atomic policy, until the episode ends or for ``horizon`` ticks; and the ticks it ran."""
+    total = -cost  # the first decision
     for t in range(horizon):
         if t < len(first):
             action = first[t]
         else:
             if t:
-                total -= discount * cost
+                total -= cost
             row = atomic.get(here)
             action = row.index(max(row)) if row else 0
         here, reward, terminated, truncated, _ = step(action)
-        total += discount * reward
-        discount *= gamma
-        if terminated:
+        total += reward
+        if terminated or truncated:
             return total, t + 1
-        if truncated:
-            break
-    row = atomic.get(here)
-    return total + discount * (max(row) if row else 0.0), t + 1
+    return total, horizon
 
 
 def _round6(value: float) -> float:

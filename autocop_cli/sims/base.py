@@ -260,7 +260,8 @@ class RandomStream:
     """Uniform random numbers from ``numpy.random.default_rng(seed)``, drawn in chunks.
 
     A hot loop needs one number at a time; asking numpy for each costs about a microsecond, so
-    the numbers are drawn 4096 at a time and handed out one by one. ``random()`` is in [0, 1);
+    the numbers are drawn 4096 at a time (64 the first time) and handed out one by one.
+    ``random()`` is in [0, 1);
     ``integers(n)`` is in [0, n) (from the same stream: ``int(random() * n)``). The sequence
     depends only on the seed.
     """
@@ -273,6 +274,10 @@ class RandomStream:
         rng = numpy.random.default_rng(list(seed) if isinstance(seed, tuple) else seed)
 
         def numbers() -> typing.Iterator[float]:
+            # a small first chunk: a stream that lives a few ticks (the learner's gate resets
+            # the simulator with a seed for every short rollout) does not pay for 4096 numbers;
+            # the sequence does not depend on the chunks
+            yield from rng.random(min(64, chunk)).tolist()
             while True:
                 yield from rng.random(chunk).tolist()
 

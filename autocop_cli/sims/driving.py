@@ -107,6 +107,10 @@ class DrivingParams:
         return None
 
 
+# Per parameters, the reward of each state in index order.
+_REWARDS: dict[DrivingParams, tuple[float, ...]] = {}
+
+
 def _state_index(speed: int, lane: int, proximity: int) -> int:
     return (speed // 10) * 8 + lane * 4 + proximity - 1
 
@@ -264,7 +268,10 @@ class DrivingEnv:
         self._vehicle_speed = params.vehicle_speed
         self._range = params.vehicle_range
         self._reward_crash = params.reward_crash
-        self._rewards = [self._reward(state) for state in self._states]
+        rewards = _REWARDS.get(params)
+        if rewards is None:  # a seeded reset reconfigures: thousands of them in learning's gate
+            rewards = _REWARDS[params] = tuple(self._reward(state) for state in self._states)
+        self._rewards = rewards
 
     def _reward(self, state: State) -> float:
         speed, lane, proximity = state

@@ -4,24 +4,17 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
+#     sha256: b9b1dc811bf3312900b333f4de75158de608da50f5b73f6cfc60c85fd6d00771
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""The generated adaptations, one module per context in state order (20).
+"""The generated adaptations, one module per context in state order (13).
 
 install_all(agent) adapts one agent with all of them.
 """
 
-from . import context_0_0_4
-from . import context_0_1_4
-from . import context_10_0_4
-from . import context_10_1_4
-from . import context_20_0_4
 from . import context_20_1_4
-from . import context_30_0_4
 from . import context_30_1_4
-from . import context_40_1_4
 from . import context_50_0_1
 from . import context_50_0_2
 from . import context_50_0_3
@@ -35,15 +28,8 @@ from . import context_70_0_2
 from . import context_70_1_4
 
 MODULES = [
-    context_0_0_4,
-    context_0_1_4,
-    context_10_0_4,
-    context_10_1_4,
-    context_20_0_4,
     context_20_1_4,
-    context_30_0_4,
     context_30_1_4,
-    context_40_1_4,
     context_50_0_1,
     context_50_0_2,
     context_50_0_3,

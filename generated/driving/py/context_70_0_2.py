@@ -4,7 +4,7 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 28e913eb04344693f5d8a933dcca9bc7dd73472dfbdf87164dabd115518deab0
+#     sha256: b9b1dc811bf3312900b333f4de75158de608da50f5b73f6cfc60c85fd6d00771
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
