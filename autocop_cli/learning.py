@@ -1,23 +1,27 @@
 """Learning which mined option to keep (the paper's ADAPTATION GENERATION; SPEC §6).
 
 SMDP Q-learning against a simulator, over the atomic actions plus the options mined for each
-state, then the selection of one option per state as that state's adaptation.
+state, then the selection of one option per state as that state's adaptation, then the
+no-regression gate. docs/decision-cost.md has the why and the measured trade-off.
 
 ## The algorithm (``learn``)
 
 * The action set of a state is its atomic actions plus the options mined from that state (an
   option is available only in the state it was mined from, its start state).
+* The objective is the return minus the decision cost η (``LearnParams.decision_cost``, else
+  the simulator's default, ``DEFAULT_DECISION_COSTS``) at every decision.
 * ε-greedy choice (ε 0.2), ties among the greedy values broken by the seeded random stream.
-* An atomic action is one tick: ``Q(s,a) += α [r + γ max_b Q(s',b) − Q(s,a)]``.
+* An atomic action is one tick and one decision: ``Q(s,a) += α [r − η + γ max_b Q(s',b) − Q(s,a)]``.
 * An option runs its actions open-loop, one tick at a time through ``env.step``, as the paper's
   adaptation does (a fixed sequence: if it meets new traffic or passes the goal mid-way it carries
   on). It stops early only when the episode ends (terminated or truncated). After k ticks with
-  rewards r₀…r_{k−1}, ending in s′:
-  ``Q(s,o) += α [Σᵢ γⁱ rᵢ + γᵏ max_b Q(s′,b) − Q(s,o)]``, with no bootstrap term after a
+  rewards r₀…r_{k−1}, ending in s′, one decision:
+  ``Q(s,o) += α [Σᵢ γⁱ rᵢ − η + γᵏ max_b Q(s′,b) − Q(s,o)]``, with no bootstrap term after a
   termination and with one after a truncation (a time limit is not the end of the task).
 * Intra-option learning (``LearnParams.intra_option``, on by default): each primitive action run
   inside an option also gets its own one-step update, since otherwise the SMDP updates starve the
-  primitives that the options are compared with.
+  primitives that the options are compared with. It is the value of deciding that action
+  there, so it pays η like any atomic decision.
 * Option matching (``LearnParams.match_options``, on by default): whenever the ticks just run
   spell an option from the state where they began, whatever chose them (an option, or atomic
   decisions one after another), that option gets the SMDP update above. What a fixed sequence of
@@ -25,34 +29,45 @@ state, then the selection of one option per state as that state's adaptation.
   without them an option learns only when ε-exploration picks it (ε spread over dozens of
   options: on the driving trace the overtake from (60,0,1) is tried 3 times in 8000 decisions).
   An option cut short by an episode end is updated with what it would have got: the same ticks.
+  The target is that of choosing the option: one η, however many decisions chose the ticks.
 * An option may contain adaptation tokens (context names, ``Context_60_0_1``: an adaptation that
   was executed when the trace was logged). They expand, recursively, into the actions of the
   adaptations in force (``adaptations_in_force``); an unknown token or a cycle is an error before
   learning starts.
 * Option values start from what the trace says (``option_init="mean_return"``): the observed
-  discounted return of the option, Σ γⁱ rᵢ over its own ticks. That is the SMDP target with a
-  zero bootstrap, the same starting point as the atomic values (which start at 0), so learning
-  refines the trace's estimate rather than starting blind. ``option_init="zero"`` starts every
-  option at 0.
+  discounted return of the option, Σ γⁱ rᵢ over its own ticks, minus η. That is the SMDP target
+  with a zero bootstrap, the same starting point as the atomic values (which start at 0), so
+  learning refines the trace's estimate rather than starting blind. ``option_init="zero"``
+  starts every option at 0. A Q-table to start from learned at another η₀ has its atomic values
+  moved by −(η − η₀)/(1 − γ) (``_cost_shift``).
 * The budget is a number of decisions (``decisions``, the paper's 8000 for the continuing driving
   task) or of episodes (``episodes``, 600 for the warehouse). A decision is one choice: an atomic
   action (one tick) or an option (its ticks).
 
-## Selection (``select_adaptations``)
+## Selection (``select_adaptations``, one state: ``choose_option``)
 
-A state gets an adaptation when its best option is as good as its best atomic action, within a
-tolerance: ``q(best option) >= best atomic q − margin``, where ``margin = tolerance × scale`` and
-``scale`` is the largest absolute atomic Q-value in the table (so ``tolerance`` is relative to the
-size of the task's returns: 0.05 = 5 %). In a deterministic stretch an option and the primitive
-path it abbreviates converge to the same value, so an exact comparison would flip on noise.
-Among the options within the margin of the best value (option or atomic), the one seen most often
-in the trace wins, then the shorter one. Options of a state that do the same thing tick for tick
+``select="best-value"`` (the default, the paper's rule): a state gets an adaptation when its best
+option has the highest value of the state, at least its best atomic action's; equal values go
+to the option seen most often in the trace, then the shorter one. With η > 0 an option that
+follows the atomic path is worth η(γ + … + γ^(k−1)) more than it, so the rule has something to
+choose; with η = 0 nothing below the best atomic value is ever selected. ``select="tolerance"``
+(an alternative): ``q(best option) >= best atomic q − margin``, ``margin = tolerance × the
+largest absolute atomic Q-value in the table``, then the most seen of the options within the
+margin of the best value (option or atomic). Options of a state that do the same thing tick for tick
 in a traffic-free replay (``replay_signature``) are first merged into one maneuver, counted
 together and written with the simulator's earliest actions, so that an idle action (steering
 right in the right lane) never makes a detour into an adaptation. A value never updated while learning (an option never
 run, an atomic action never taken) is only its starting guess and takes no part: it is not
 evidence. ``select="best-option"`` keeps the best option of every state that has one, as the
 authors' prototype did.
+
+## The no-regression gate (``check_adaptation``)
+
+Each selected option is run in the simulator from its state against the atomic policy, on the
+same seeds (``env.reset(seed=i, state=s)``), ``gate_rollouts`` pairs (more where it looks worse),
+each scored by its plain return minus η per decision; it is rejected when the 95 % interval of
+the paired difference lies below 0, and kept unchecked where the simulator cannot start in its
+state. ``LearnResult.checks`` has every verdict; adaptations.yaml lists the rejected ones.
 """
 
 from __future__ import annotations
