@@ -197,3 +197,40 @@ def test_the_trade_off_table_learns_at_each_cost(tmp_path):
     atomic = rows[1]["arms"]["atomic"]
     assert atomic["cost_adjusted_return_per_episode"]["mean"] == pytest.approx(
         atomic["return_per_episode"]["mean"] - 2 * atomic["decisions_per_episode"]["mean"], abs=1e-3)
+
+
+def test_learn_says_so_when_no_option_is_worth_its_cost():
+    from autocop_cli.learning import summary
+
+    detours = option_set({(0,): [(("left", "left"), 4, 0.0)], (1,): [(("left", "stay"), 2, 0.0)]})
+    result = learn(detours, Chain(terminal=True), LearnParams(episodes=200, gamma=0.5, decision_cost=0.0))
+    assert result.adaptations == []
+    assert summary(result, "chain").splitlines()[-1] == (
+        "no adaptations: no option is worth more than the best atomic action at decision cost 0"
+    )
+
+
+# ---- online ---------------------------------------------------------------------------------
+
+
+def test_the_online_agent_pays_the_cost_at_every_tick():
+    from autocop_cli.online import _LearningAgent
+    from autocop_cli.runtime import make_agent
+
+    env = Chain(terminal=True)
+    table = QTable(list(env.actions))
+    agent = make_agent(env, _LearningAgent, table, {}, 0.5, 0.5, ETA)
+    agent.reset(0)
+    agent.act(0)  # right, from (0,) to (1,): −1, V((1,)) = 0
+    assert table.atomic[(0,)] == [0.5 * (-1 - ETA), 0.0, 0.0]
+
+
+def test_online_records_the_cost_it_learned_with(tmp_path):
+    from autocop_cli.online import OnlineParams, online
+
+    online("warehouse", 3000, out=tmp_path / "out", params=OnlineParams(decision_cost=2.0))
+    document = read_adaptations(tmp_path / "out" / "adaptations.yaml")
+    assert document.selection["select"] == "best-value" and document.selection["decision_cost"] == 2.0
+    assert document.provenance["parameters"]["decision_cost"] == 2.0
+    online("driving", 500, out=tmp_path / "default")
+    assert read_adaptations(tmp_path / "default" / "adaptations.yaml").provenance["parameters"]["decision_cost"] == 1.0
