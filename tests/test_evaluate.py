@@ -69,7 +69,18 @@ def test_evaluation_document_has_both_arms_with_intervals(driving_folder, tmp_pa
     # The overtake runs as one decision of 3 ticks: 2 more ticks per adaptation executed.
     assert autocop["actions"]["values"] == [1500 + 2 * n for n in autocop["adaptations"]["values"]]
     assert autocop["interventions"]["mean"] < atomic["interventions"]["mean"]
-    assert {t["name"].split()[0] for t in document["targets"]} >= {"Auto-COP", "crashes_per_1000_ticks"}
+    assert {t["name"].split()[0] for t in document["targets"]} >= {"Auto-COP", "crashes_per_1000_ticks", "return_per_tick"}
+    # what learning optimizes, under the names, with the paired difference of each
+    for name in ("return_per_tick", "decisions_per_1000_ticks", "cost_adjusted_return_per_tick"):
+        for where in (atomic, autocop, document["differences"]):
+            assert set(where[name]) == {"mean", "ci95", "values"}
+    assert atomic["decisions_per_1000_ticks"]["mean"] == 1000
+    assert document["decision_cost"] == 1.0  # the driving default: the Q-table names none
+    for arm in (atomic, autocop):  # return minus η per decision, per tick
+        for ret, adjusted, decisions, ticks in zip(arm["return"]["values"], arm["cost_adjusted_return_per_tick"]["values"],
+                                                    arm["decisions"]["values"], arm["actions"]["values"]):
+            assert adjusted == pytest.approx((ret - decisions) / ticks, rel=1e-5)
+        assert arm["crashes"]["ci95"][0] >= 0 and arm["crashes_per_1000_ticks"]["ci95"][0] >= 0
 
 
 def test_evaluation_is_reproducible(driving_folder, tmp_path):
