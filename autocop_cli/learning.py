@@ -155,6 +155,14 @@ SELECTION_RULES = ("best-value", "tolerance", "best-option")
 DEFAULT_DECISION_COSTS: dict[str, float] = {"driving": 1.0, "warehouse": 1.0}
 
 
+def smdp_target(discounted: float, discount: float, next_value: float, terminated: bool, cost: float) -> float:
+    """The value of one decision that ran k ticks (an atomic action: k = 1), what ``learn`` and
+    the online loop move Q(s, o) towards: ``Σ γⁱ rᵢ − η + γᵏ V(s′)`` (``discounted``, ``cost``,
+    ``discount`` = γᵏ, ``next_value``), without the bootstrap after a termination. The per-tick
+    updates of both loops inline it (they run every tick)."""
+    return discounted - cost + (0.0 if terminated else discount * next_value)
+
+
 def decision_cost(env: Any, params: LearnParams) -> float:
     """η in force: ``params.decision_cost``, else the simulator's default."""
     if params.decision_cost is not None:
@@ -362,7 +370,7 @@ def learn(
                 next_row = values[state] = zeros.copy()
             bootstrap = 0.0 if terminated else next_row[-1]
             if one_step:  # deciding this action here costs a decision
-                update(here, action, reward - cost + gamma * bootstrap)
+                update(here, action, reward - cost + gamma * bootstrap)  # smdp_target, k = 1
                 if here_samples is not None:
                     here_samples[action] += 1
             ended = terminated or truncated
@@ -378,7 +386,7 @@ def learn(
                     track[4] *= gamma
                     columns = node[2] if ended else node[1]
                     if columns:  # the option would have been one decision
-                        target = track[3] + track[4] * bootstrap - cost
+                        target = track[3] + track[4] * bootstrap - cost  # smdp_target
                         origin, counts = track[1], track[2]
                         for column in columns:
                             update(origin, column, target)
@@ -395,7 +403,7 @@ def learn(
                 break
 
         if choice >= n_atomic and not match:
-            update(start_row, choice, discounted + discount * bootstrap - cost)
+            update(start_row, choice, smdp_target(discounted, discount, bootstrap, False, cost))
             start_samples[choice] += 1
         if ended:
             episodes += 1

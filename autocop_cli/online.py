@@ -96,6 +96,7 @@ from autocop_cli.learning import (
     AdaptationsFile,
     choose_option,
     selection_margin,
+    smdp_target,
     write_adaptations,
 )
 from autocop_cli.mining import Goal, IncrementalMiner, MineParams, write_options
@@ -371,7 +372,7 @@ class _LearningAgent(Agent):
             following = entry_of(next_state)
             if following is None:
                 following = add(next_state)
-            if terminated:  # the tick's action as a decision of its own: it pays η
+            if terminated:  # learning.smdp_target with k = 1: the tick's action pays η
                 target = reward - cost
             else:
                 best, option = following[1], following[2]
@@ -889,7 +890,7 @@ class _Loop:
             length = len(option)
             if tried and tried.get(first + offset) == option:
                 continue  # a tried option: its run was learned from when it ran
-            target = total - cost + (0.0 if terminated else discount * (here[2] if here[2] > here[1] else here[1]))
+            target = smdp_target(total, discount, here[2] if here[2] > here[1] else here[1], terminated, cost)
             update(start, option, target, True)
 
     # ---- deciding ----------------------------------------------------------------------------
@@ -989,11 +990,8 @@ class _Loop:
             context.deactivate()
         tick.recording = False  # agent.end(), inline
         discounted, discount = tick.discounted, tick.discount
-        if agent.terminated:
-            target = discounted - self.cost
-        else:  # V of where the option ended: the agent's entry of its state
-            here = tick.current
-            target = discounted - self.cost + discount * (here[2] if here[2] > here[1] else here[1])
+        here = tick.current  # V of where the option ended: the agent's entry of its state
+        target = smdp_target(discounted, discount, here[2] if here[2] > here[1] else here[1], agent.terminated, self.cost)
         self.values.update(state, loaded.actions, target, False)
         return discounted, discount
 
@@ -1017,7 +1015,7 @@ class _Loop:
             if agent.episode_over:
                 break
         discounted, discount = agent.end()
-        target = discounted - self.cost + (0.0 if agent.terminated else discount * agent.value(agent.state))
+        target = smdp_target(discounted, discount, agent.value(agent.state), agent.terminated, self.cost)
         self.values.update(state, tokens, target, False)
 
     def _withdraw_broken(self, loaded: Any, reason: str) -> None:
