@@ -10,7 +10,8 @@ interval of the total over the runs, divided by the number of runs — it is nev
 a total of 0 still has an upper bound (3.69 over the runs) — widened where needed to hold the t
 interval cut at zero, which covers counts more dispersed than Poisson's (ticks in the wrong lane
 come in stretches). The Poisson bounds solve P(X ≥ S; λ) = 2.5 % and P(X ≤ S; λ) = 2.5 % by
-bisection on the Poisson distribution function, summed in log space with numpy.
+bisection on the Poisson distribution function, summed in log space with numpy (Wilson–Hilferty's
+χ² quantiles above 1000 events).
 """
 
 from __future__ import annotations
@@ -79,12 +80,39 @@ def summarize(values: Sequence[float], confidence: float = 0.95) -> Summary:
     return Summary(mean, mean - half, mean + half, tuple(float(v) for v in values))
 
 
+EXACT_POISSON_UP_TO = 1000  # larger totals: Wilson–Hilferty's χ² quantiles (relative error < 1e-5)
+
+
 def poisson_interval(total: int, confidence: float = 0.95) -> tuple[float, float]:
-    """The exact two-sided ``confidence`` interval of a Poisson mean from one observed ``total``."""
+    """The exact (Garwood) two-sided ``confidence`` interval of a Poisson mean from one observed
+    ``total``: χ²(α/2; 2S)/2 and χ²(1 − α/2; 2S + 2)/2, by bisection on the Poisson distribution
+    function up to 1000 events, from Wilson–Hilferty's χ² quantiles above (ticks in the wrong
+    lane run to thousands)."""
     tail = (1.0 - confidence) / 2
+    if total > EXACT_POISSON_UP_TO:
+        z = _normal_quantile(1.0 - tail)
+        return _chi2_quantile(-z, 2 * total) / 2, _chi2_quantile(z, 2 * total + 2) / 2
     low = 0.0 if total == 0 else _solve(lambda mean: 1.0 - _poisson_cdf(total - 1, mean) - tail, total)
     high = _solve(lambda mean: tail - _poisson_cdf(total, mean), total)
     return low, high
+
+
+def _chi2_quantile(z: float, dof: int) -> float:
+    """Wilson–Hilferty: the χ² quantile of ``dof`` degrees of freedom at the normal quantile ``z``."""
+    h = 2.0 / (9.0 * dof)
+    return dof * (1.0 - h + z * math.sqrt(h)) ** 3
+
+
+@lru_cache(maxsize=None)
+def _normal_quantile(p: float) -> float:
+    lo, hi = -10.0, 10.0
+    for _ in range(200):
+        mid = (lo + hi) / 2
+        if 0.5 * (1.0 + math.erf(mid / math.sqrt(2.0))) < p:
+            lo = mid
+        else:
+            hi = mid
+    return (lo + hi) / 2
 
 
 def _poisson_cdf(k: int, mean: float) -> float:

@@ -167,6 +167,14 @@ def test_poisson_intervals_match_the_published_table():
     assert poisson_interval(10) == pytest.approx((4.795, 18.390), abs=1e-3)
 
 
+def test_large_totals_use_a_chi_square_approximation_as_good_as_exact(monkeypatch):
+    import autocop_cli.stats as stats
+
+    approximate = poisson_interval(1500)
+    monkeypatch.setattr(stats, "EXACT_POISSON_UP_TO", 10**9)
+    assert approximate == pytest.approx(poisson_interval(1500), rel=1e-5)
+
+
 def test_count_intervals_never_go_below_zero():
     rare = summarize_counts([0, 0, 1, 0, 0, 0, 0, 0, 0, 0])
     assert rare.low == 0.0 and rare.mean == 0.1 and rare.high == pytest.approx(5.572 / 10, abs=1e-3)
