@@ -109,7 +109,10 @@ class RunResult:
                 f"{self.adaptations} adaptations executed, {self.interventions} interventions")
         if self.episodic:
             head += f", {self.episodes} episodes"
-        rest = [k for k in figures if k not in ("decisions", "actions", "adaptations", "interventions", "actions_per_decision", "episodes")]
+        shown = ("decisions", "actions", "adaptations", "interventions", "actions_per_decision", "episodes")
+        if not self.goal_reached:  # an environment that names no goal has no success to count
+            shown += ("successes", "success_rate")
+        rest = [k for k in figures if k not in shown]
         lines = [head, *textwrap.wrap("  ".join(f"{k} {_short(figures[k])}" for k in rest), 100)]
         lines += [f"{e.kind} {e.file}" + (f" ({e.message})" if e.message else "") for e in self.reloads]
         return lines
