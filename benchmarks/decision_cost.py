@@ -11,7 +11,8 @@ overtakes at that default.
    prints, then per η the interventions per 1000 ticks (driving) of both arms.
 2. Driving, at η 0 and at the default η: on how many of 10 learning seeds (``learn --seed 0..9``) the
    paper's overtakes emerge: (60,0,1) → steer_left, steer_right and (60,0,2) → straight,
-   steer_left, steer_right (target at the default: 8 of 10 or more).
+   steer_left, steer_right (target at the default: 8 of 10 or more); and, each learned seed
+   evaluated over 10 seeds, whether interventions are halved and the return is no worse.
 3. With ``--gym``: Gymnasium's FrozenLake-v1 (slippery), CliffWalking-v1 and Taxi-v4 through the
    CLI as a user runs them (record 2000 episodes, mine, learn, generate, evaluate 10 seeds ×
    600 episodes; library defaults: γ 0.6, η 0), then Taxi-v4 at γ 0.99 through the library
@@ -31,7 +32,8 @@ import tempfile
 from pathlib import Path
 
 from autocop_cli.learning import DEFAULT_DECISION_COSTS, LearnParams, learn_file
-from autocop_cli.runtime.evaluate import sweep_decision_costs
+from autocop_cli.codegen import generate
+from autocop_cli.runtime.evaluate import evaluate, sweep_decision_costs
 
 ROOT = Path(__file__).resolve().parent.parent
 OVERTAKES = {(60, 0, 1): ("steer_left", "steer_right"), (60, 0, 2): ("straight", "steer_left", "steer_right")}
@@ -51,20 +53,29 @@ def trade_off(sim: str, costs: list[float], seeds: int) -> None:
 
 def overtakes(learning_seeds: int, cost: float) -> None:
     found = {state: 0 for state in OVERTAKES}
+    halved = no_worse = 0
     with tempfile.TemporaryDirectory() as work:
         for seed in range(learning_seeds):
             result = learn_file(
-                ROOT / "generated" / "driving" / "options.yaml", Path(work) / f"{seed}.yaml",
+                ROOT / "generated" / "driving" / "options.yaml", Path(work) / str(seed) / "adaptations.yaml",
                 params=LearnParams(seed=seed, decision_cost=cost), start_from=ROOT / "traces" / "driving.qtable.json",
             )
             learned = {a.state: a.actions for a in result.adaptations}
             for state, actions in OVERTAKES.items():
                 found[state] += learned.get(state) == actions
+            generate(Path(work) / str(seed) / "adaptations.yaml", "py", Path(work) / str(seed) / "py")
+            evaluation = evaluate("driving", Path(work) / str(seed))
+            a, b = (evaluation.arms[arm]["interventions_per_1000_ticks"].mean for arm in ("atomic", "autocop"))
+            diff = evaluation.differences["return_per_tick"]
+            halved += b <= a / 2
+            no_worse += diff.high >= 0
             print(f"  learning seed {seed}: " + "; ".join(
                 f"{list(state)} -> {', '.join(learned[state]) if state in learned else '(none)'}" for state in OVERTAKES
-            ))
+            ) + f"; interventions {b / a:.2f}x, return per tick {diff.mean:+.4f} [{diff.low:.4f}, {diff.high:.4f}]")
     for state, actions in OVERTAKES.items():
         print(f"driving at η {cost:g}: {list(state)} -> {', '.join(actions)} on {found[state]} of {learning_seeds} learning seeds")
+    print(f"driving at η {cost:g}: interventions per 1000 ticks at most half the atomic's on {halved} of "
+          f"{learning_seeds} learning seeds, return per tick no worse on {no_worse}")
 
 
 GYM = ("FrozenLake-v1", "CliffWalking-v1", "Taxi-v4")

@@ -146,10 +146,11 @@ def test_option_values_may_start_at_zero():
 
 
 def test_an_option_and_its_primitive_path_converge_to_the_same_value():
-    """The reason selection needs a tolerance: on a deterministic stretch both estimate the same
-    return, here −1 − γ + γ²·10 = 1.0 from (0,) to the terminal (3,)."""
+    """Without a decision cost, on a deterministic stretch both estimate the same return, here
+    −1 − γ + γ²·10 = 1.0 from (0,) to the terminal (3,): only a cost per decision tells them apart
+    (test_decision_cost)."""
     env = Chain(terminal=True)
-    result = learn(OPTIONS, env, LearnParams(episodes=3000, alpha=0.1, gamma=0.5, epsilon=0.3, seed=1))
+    result = learn(OPTIONS, env, LearnParams(episodes=3000, alpha=0.1, gamma=0.5, epsilon=0.3, seed=1, decision_cost=0.0))
     assert result.qtable.options[(0,)][THREE_RIGHTS] == pytest.approx(1.0, abs=1e-3)
     assert max(result.qtable.atomic[(0,)]) == pytest.approx(1.0, abs=1e-3)
 
