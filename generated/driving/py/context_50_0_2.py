@@ -4,40 +4,41 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: b9b1dc811bf3312900b333f4de75158de608da50f5b73f6cfc60c85fd6d00771
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_70_1_1: the adaptation learned for state (70, 1, 1).
+"""Context_50_0_2: the adaptation learned for state (50, 0, 2).
 
-While the context is active, agent.option() runs slow_down, steer_right. Learned
-value 0.940389 (best atomic action: 1.592155); the option was executed 1 times in
-the trace.
+While the context is active, agent.option() runs steer_left, speed_up, steer_right.
+Learned value -5.289001 (best atomic action: -5.716537); the option was executed 11
+times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
-STATE = (70, 1, 1)
-ACTIONS = ("slow_down", "steer_right")
+STATE = (50, 0, 2)
+ACTIONS = ("steer_left", "speed_up", "steer_right")
 
 context = Context(
-    "Context_70_1_1",
+    "Context_50_0_2",
     state=STATE,
-    q=0.940389,
-    best_atomic_q=1.592155,
-    count=1,
+    q=-5.289001,
+    best_atomic_q=-5.716537,
+    count=11,
 )
 
 
-class BAContext_70_1_1(Trait):
+class BAContext_50_0_2(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.slow_down()
+        self.steer_left()
+        self.speed_up()
         self.steer_right()
 
 
-trait = BAContext_70_1_1
+trait = BAContext_50_0_2
 
 
 def install(agent):
