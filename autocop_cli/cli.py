@@ -313,6 +313,8 @@ def evaluate_command(
     decision_costs: Optional[str] = typer.Option(None, "--decision-costs", metavar="ETA,ETA,...", help="The trade-off: learn again at each η (e.g. 0,0.5,1,2,4) from the same options, evaluate each, print decisions and return of both arms per η."),
     options: Optional[Path] = typer.Option(None, "--options", metavar="OPTIONS_FILE", help="With --decision-costs: the options to learn from [default: options.yaml beside the adaptations]."),
     start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="With --decision-costs: the Q-table learning starts from (as 'autocop learn --start-from')."),
+    workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Run the seeds (with --decision-costs: the decision costs) on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the figures are the same as serially."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Run them on an existing Dask cluster (its workers must see the adaptations at the same paths)."),
 ) -> None:
     """Compare the atomic policy with Auto-COP (atomic + adaptations), SPEC §9.
 
@@ -325,29 +327,33 @@ def evaluate_command(
     and the cost-adjusted return per tick or per episode, and success rate where it has a goal.
     With --decision-costs, prints the trade-off table (one learning and evaluation per η).
     """
+    from autocop_cli.parallel import engine
     from autocop_cli.runtime.evaluate import evaluate, sweep_decision_costs, write_evaluation, write_sweep
 
+    progress = (lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None
     if decision_costs is not None:
         try:
             costs = [float(text) for text in decision_costs.split(",")]
         except ValueError:
             raise AutocopError(f"--decision-costs '{decision_costs}': expected numbers separated by commas, like 0,0.5,1,2,4") from None
-        sweep = sweep_decision_costs(
-            sim, adaptations, costs, options=options, start_from=start_from, seeds=seeds, first_seed=first_seed,
-            decisions=steps, episodes=episodes,
-            progress=(lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None,
-        )
+        with engine(workers, scheduler) as runner:
+            _announce(runner)
+            sweep = sweep_decision_costs(
+                sim, adaptations, costs, options=options, start_from=start_from, seeds=seeds, first_seed=first_seed,
+                decisions=steps, episodes=episodes, progress=progress, engine=runner,
+            )
         typer.echo(sweep.table())
         if json_out is not None:
             write_sweep(json_out, sweep)
             typer.echo(f"wrote {json_out}")
         return
 
-    evaluation = evaluate(
-        sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
-        qtable=qtable, config=config, decision_cost=decision_cost,
-        progress=(lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None,
-    )
+    with engine(workers, scheduler) as runner:
+        _announce(runner)
+        evaluation = evaluate(
+            sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
+            qtable=qtable, config=config, decision_cost=decision_cost, progress=progress, engine=runner,
+        )
     typer.echo(evaluation.table())
     if json_out is not None:
         write_evaluation(json_out, evaluation)

@@ -37,6 +37,8 @@ class Engine:
 
     description = "serial (this process)"
     dashboard: str | None = None
+    slots = 1  # tasks that run at once
+    in_process = True  # tasks run here: they may call back into the caller
 
     def map(self, task: Callable[[Item], Result], items: Sequence[Item], on_done: Progress | None = None) -> list[Result]:
         results = []
@@ -54,6 +56,8 @@ class DaskEngine(Engine):
         self.client = client
         self.description = description
         self.dashboard = _dashboard_link(client)
+        self.slots = max(1, sum(w.get("nthreads", 1) for w in client.scheduler_info().get("workers", {}).values()))
+        self.in_process = False
 
     def map(self, task: Callable[[Item], Result], items: Sequence[Item], on_done: Progress | None = None) -> list[Result]:
         from dask.distributed import as_completed
@@ -134,10 +138,10 @@ def _has_dashboard() -> bool:
 
 
 def _dashboard_link(client: Any) -> str | None:
-    """The cluster's dashboard address, when its scheduler serves one (Dask's dashboard needs
-    bokeh; ``client.dashboard_link`` answers a default address even when none runs)."""
+    """The cluster's dashboard address, when its scheduler serves one (its pages need bokeh,
+    without which the scheduler still serves an HTTP endpoint that shows none of them)."""
     try:
-        if "dashboard" not in client.scheduler_info().get("services", {}):
+        if not _has_dashboard() or "dashboard" not in client.scheduler_info().get("services", {}):
             return None
         return client.dashboard_link or None
     except Exception:  # a scheduler that does not say

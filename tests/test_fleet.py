@@ -203,3 +203,36 @@ def test_an_unreachable_scheduler_and_two_engines_at_once_are_one_error_line(fle
     assert len(done.stderr.strip().splitlines()) == 1
     both = autocop("mine", "traces", "--scheduler", "tcp://127.0.0.1:9", "--workers", "2", cwd=fleet)
     assert both.returncode == 1 and "not both" in both.stderr
+
+
+def test_evaluate_on_two_workers_gives_each_seed_the_serial_figures(tmp_path):
+    serial = autocop("evaluate", "--sim", "warehouse", "--adaptations", str(ROOT / "generated" / "warehouse"),
+                     "--seeds", "4", "--episodes", "50", "--json", "serial.json", cwd=tmp_path)
+    assert serial.returncode == 0, serial.stderr
+    spread = autocop("evaluate", "--sim", "warehouse", "--adaptations", str(ROOT / "generated" / "warehouse"),
+                     "--seeds", "4", "--episodes", "50", "--workers", "2", "--json", "dask.json", cwd=tmp_path)
+    assert spread.returncode == 0, spread.stderr
+    one, two = (json.loads((tmp_path / name).read_text()) for name in ("serial.json", "dask.json"))
+    assert one == two  # per-seed values, summaries, targets and provenance alike
+    assert spread.stdout == serial.stdout.replace("serial.json", "dask.json")
+
+
+def test_seeds_are_cut_into_contiguous_runs_one_per_worker():
+    from autocop_cli.runtime.evaluate import _contiguous
+
+    assert _contiguous(list(range(1, 11)), 3) == [[1, 2, 3, 4], [5, 6, 7], [8, 9, 10]]
+    assert _contiguous([1, 2], 8) == [[1], [2]]
+    assert _contiguous(list(range(5)), 1) == [list(range(5))]
+
+
+def test_a_decision_cost_sweep_on_two_workers_writes_the_serial_table(tmp_path):
+    def sweep(name: str, *flags: str) -> subprocess.CompletedProcess:
+        return autocop(
+            "evaluate", "--sim", "warehouse", "--adaptations", str(ROOT / "generated" / "warehouse"),
+            "--decision-costs", "0,2", "--start-from", str(ROOT / "traces" / "warehouse.qtable.json"),
+            "--seeds", "2", "--episodes", "40", "--json", name, *flags, cwd=tmp_path,
+        )
+
+    serial, spread = sweep("serial.json"), sweep("dask.json", "--workers", "2")
+    assert serial.returncode == 0 and spread.returncode == 0, spread.stderr
+    assert (tmp_path / "serial.json").read_bytes() == (tmp_path / "dask.json").read_bytes()

@@ -27,12 +27,14 @@ import math
 import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 from typing import Any
 
 from autocop_cli.agent import load_qtable
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_write_text, dump_json, provenance
+from autocop_cli.parallel import Engine
 from autocop_cli.runtime.actuator import make_agent
 from autocop_cli.runtime.control import (
     DEFAULT_DECISIONS,
@@ -145,13 +147,16 @@ def evaluate(
     config: str | os.PathLike[str] | None = None,
     decision_cost: float | None = None,
     progress: Callable[[str], None] | None = None,
+    engine: Engine | None = None,
 ) -> Evaluation:
     """Run both arms on seeds ``first_seed .. first_seed + seeds - 1`` and summarize them.
 
     The budget defaults to the paper's: 8000 decisions for a continuing task, 600 episodes for
-    an episodic one. The adaptations are loaded once and not reloaded during the evaluation.
-    ``decision_cost`` (η of the cost-adjusted return) defaults to the one the Q-table was learned
-    with (its provenance), else the simulator's default.
+    an episodic one. The adaptations are loaded once per process and not reloaded during the
+    evaluation. ``decision_cost`` (η of the cost-adjusted return) defaults to the one the Q-table
+    was learned with (its provenance), else the simulator's default. ``engine`` spreads the seeds
+    over its workers in contiguous runs (``parallel``; default: all of them here, in turn); each
+    seed's figures are the same whichever process ran it.
     """
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 2:
         raise AutocopError(f"seeds: expected an integer >= 2 (an interval needs two runs), got {seeds!r}")
@@ -165,27 +170,30 @@ def evaluate(
         else:
             decisions = DEFAULT_DECISIONS
     budget = {"decisions": decisions} if decisions is not None else {"episodes": episodes}
-    agent = make_agent(env)
-    runtime = AdaptationRuntime(folder, agent, on_problem=_refuse)
     seed_list = list(range(first_seed, first_seed + seeds))
+    runner = engine or Engine()
+    runs = [
+        SeedRun(sim, str(folder), str(qtable_path), None if config is None else str(config), tuple(chunk), decisions, episodes)
+        for chunk in _contiguous(seed_list, runner.slots)
+    ]
+
+    def on_seed(seed: int) -> None:
+        if progress is not None:
+            progress(f"seed {seed} ({seed - first_seed + 1}/{seeds}) done")
+
+    task = partial(run_seeds, on_seed=on_seed) if runner.in_process else run_seeds
+    finished = runner.map(task, runs, None if runner.in_process or progress is None else (
+        lambda done, total: progress(f"{done}/{total} runs of seeds done")
+    ))
     values: dict[str, dict[str, list[float]]] = {arm: {} for arm in ARMS}
     goal_seen: list[bool] = []
-    try:
-        for i, seed in enumerate(seed_list):
-            for arm in ARMS:
-                result = control(
-                    env, atomic_policy(env, table, seed), runtime if arm == "autocop" else None,
-                    agent=agent, decisions=decisions, episodes=episodes, seed=seed, check_every=0,
-                )
-                for name, value in result.figures().items():
-                    values[arm].setdefault(name, []).append(value)
-                goal_seen.append(result.goal_reached)
-            if progress is not None:
-                progress(f"seed {seed} ({i + 1}/{seeds}) done")
-        in_force = len(runtime)
-        inputs = [folder / a.file for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)]
-    finally:
-        runtime.close()
+    for result in finished:  # in seed order
+        for arm in ARMS:
+            for name, series in result.figures[arm].items():
+                values[arm].setdefault(name, []).extend(series)
+        goal_seen += result.goal_reached
+    in_force = finished[0].in_force
+    inputs = [folder / name for name in finished[0].files]
     if decision_cost is None:
         decision_cost = learned_decision_cost(table, env.spec)
     notes = []
@@ -220,6 +228,69 @@ def evaluate(
             "values; learn with --start-from the atomic Q-table of 'autocop record --qtable-out')"
         )
     return evaluation
+
+
+@dataclass(frozen=True)
+class SeedRun:
+    """Some seeds of an evaluation, both arms each: what one task (one process) runs."""
+
+    sim: str
+    folder: str  # the modules
+    qtable: str
+    config: str | None
+    seeds: tuple[int, ...]
+    decisions: int | None
+    episodes: int | None
+
+
+@dataclass
+class SeedFigures:
+    """What a ``SeedRun`` measured: per arm, per metric, one value per seed (in seed order)."""
+
+    figures: dict[str, dict[str, list[float]]]
+    goal_reached: list[bool]  # per seed and arm: whether a goal was ever reached
+    in_force: int  # adaptations loaded
+    files: list[str]  # their module files, sorted
+
+
+def run_seeds(run: SeedRun, on_seed: Callable[[int], None] | None = None) -> SeedFigures:
+    """Both arms on each seed of ``run``: the atomic policy alone, then with the adaptations
+    loaded from ``run.folder`` (a task of ``evaluate``; a worker builds its own simulator, agent
+    and runtime)."""
+    table = load_qtable(run.qtable)
+    env = make_env(run.sim, table, run.config)
+    agent = make_agent(env)
+    runtime = AdaptationRuntime(Path(run.folder), agent, on_problem=_refuse)
+    figures: dict[str, dict[str, list[float]]] = {arm: {} for arm in ARMS}
+    goal_reached: list[bool] = []
+    try:
+        for seed in run.seeds:
+            for arm in ARMS:
+                result = control(
+                    env, atomic_policy(env, table, seed), runtime if arm == "autocop" else None,
+                    agent=agent, decisions=run.decisions, episodes=run.episodes, seed=seed, check_every=0,
+                )
+                for name, value in result.figures().items():
+                    figures[arm].setdefault(name, []).append(value)
+                goal_reached.append(result.goal_reached)
+            if on_seed is not None:
+                on_seed(seed)
+        files = sorted(a.file for a in runtime.adaptations.values())
+        return SeedFigures(figures, goal_reached, len(runtime), files)
+    finally:
+        runtime.close()
+
+
+def _contiguous(items: list[int], parts: int) -> list[list[int]]:
+    """``items`` cut into at most ``parts`` contiguous runs of nearly equal length."""
+    parts = max(1, min(parts, len(items)))
+    size, extra = divmod(len(items), parts)
+    runs, start = [], 0
+    for k in range(parts):
+        end = start + size + (1 if k < extra else 0)
+        runs.append(items[start:end])
+        start = end
+    return runs
 
 
 # The simulator's event counters (and their rates per 1000 ticks) get count intervals.
@@ -394,16 +465,16 @@ def sweep_decision_costs(
     decisions: int | None = None,
     episodes: int | None = None,
     progress: Callable[[str], None] | None = None,
+    engine: Engine | None = None,
 ) -> CostSweep:
     """Learn again at each decision cost in ``costs`` from the options the adaptations of
     ``adaptations_dir`` were learned from (``options``, default the options.yaml beside their
     adaptations.yaml), with the same learning parameters and seed (their provenance) and
-    ``start_from``, generate the Python modules and evaluate them (``evaluate``) at that η."""
-    import tempfile
+    ``start_from``, generate the Python modules and evaluate them (``evaluate``) at that η.
+    Each decision cost is one task of ``engine`` (``sweep_cell``; default: here, in turn)."""
     from dataclasses import fields, replace
 
-    from autocop_cli.codegen import generate
-    from autocop_cli.learning import LearnParams, learn_file, read_adaptations
+    from autocop_cli.learning import LearnParams, read_adaptations
 
     if not costs or any(not (math.isfinite(c) and c >= 0) for c in costs):
         raise AutocopError(f"--decision-costs: expected a list of numbers >= 0, like 0,0.5,1,2,4; got {costs!r}")
@@ -414,26 +485,60 @@ def sweep_decision_costs(
     base = LearnParams(seed=learned.get("seed") or 0, **{
         f.name: recorded[f.name] for f in fields(LearnParams) if f.name in recorded and f.name != "seed"
     })
+    cells = [
+        SweepCell(sim, str(options_path), None if start_from is None else str(start_from), replace(base, decision_cost=cost),
+                  seeds, first_seed, decisions, episodes)
+        for cost in costs
+    ]
+    runner = engine or Engine()
+
+    def on_done(done: int, total: int) -> None:
+        if progress is not None:
+            progress(f"{done}/{total} decision costs learned and evaluated")
+
     sweep = CostSweep(sim, False, [], [], [])
-    with tempfile.TemporaryDirectory(prefix="autocop-sweep-") as work:
-        for cost in costs:
-            folder = Path(work) / f"eta-{len(sweep.costs)}"
-            result = learn_file(options_path, folder / "adaptations.yaml", sim=sim,
-                                params=replace(base, decision_cost=cost), start_from=start_from)
-            generate(folder / "adaptations.yaml", "py", folder / "py")
-            evaluation = evaluate(sim, folder, seeds=seeds, first_seed=first_seed, decisions=decisions,
-                                  episodes=episodes, decision_cost=cost)
-            sweep.costs.append(cost)
-            sweep.learned.append((len(result.adaptations), len(result.rejected)))
-            sweep.evaluations.append(evaluation)
-            sweep.episodic = "episodes" in evaluation.budget
-            if progress is not None:
-                progress(f"decision cost {cost:g}: {len(result.adaptations)} adaptations, evaluated")
+    for cost, (adaptations, rejected, evaluation) in zip(costs, runner.map(sweep_cell, cells, on_done)):
+        sweep.costs.append(cost)
+        sweep.learned.append((adaptations, rejected))
+        sweep.evaluations.append(evaluation)
+        sweep.episodic = "episodes" in evaluation.budget
     inputs = [options_path, found] + ([Path(start_from)] if start_from is not None else [])
     parameters = {"sim": sim, "decision_costs": list(costs), "seeds": seeds, "first_seed": first_seed,
                   **({"decisions": decisions} if decisions else {}), **({"episodes": episodes} if episodes else {})}
     sweep.provenance = provenance("evaluate", inputs, parameters, first_seed)
     return sweep
+
+
+@dataclass(frozen=True)
+class SweepCell:
+    """One decision cost of a sweep: learn at it, generate, evaluate (what one task runs)."""
+
+    sim: str
+    options: str
+    start_from: str | None
+    params: Any  # learning.LearnParams, with the cell's decision cost
+    seeds: int
+    first_seed: int
+    decisions: int | None
+    episodes: int | None
+
+
+def sweep_cell(cell: SweepCell) -> tuple[int, int, Evaluation]:
+    """(adaptations learned, rejected by the gate, their evaluation) at ``cell``'s decision
+    cost, in a scratch folder of the process that runs it."""
+    import tempfile
+
+    from autocop_cli.codegen import generate
+    from autocop_cli.learning import learn_file
+
+    with tempfile.TemporaryDirectory(prefix="autocop-sweep-") as work:
+        folder = Path(work)
+        result = learn_file(cell.options, folder / "adaptations.yaml", sim=cell.sim, params=cell.params,
+                            start_from=cell.start_from)
+        generate(folder / "adaptations.yaml", "py", folder / "py")
+        evaluation = evaluate(cell.sim, folder, seeds=cell.seeds, first_seed=cell.first_seed, decisions=cell.decisions,
+                              episodes=cell.episodes, decision_cost=cell.params.decision_cost)
+    return len(result.adaptations), len(result.rejected), evaluation
 
 
 def _beside(adaptations_dir: str | os.PathLike[str], name: str) -> Path:
