@@ -7,8 +7,18 @@ stream (``agent.agent_stream``), so both arms meet the same traffic tick for tic
 are at the same tick. The only difference between the arms is the adaptations: in a state that
 has one, the Auto-COP arm runs it through the COP runtime.
 
-Per metric: the mean over the seeds and its 95% interval (Student's t, n - 1 degrees of freedom),
-and for the targets the paired differences (Auto-COP minus atomic, seed by seed).
+What learning optimizes is reported for every environment: ``return_per_tick`` (a continuing
+task) or ``return_per_episode`` (an episodic one), ``decisions_per_1000_ticks`` or
+``decisions_per_episode``, the cost-adjusted return (``cost_adjusted_return_per_tick`` /
+``_per_episode``: the return minus η per decision, η the decision cost the adaptations were
+learned with unless given), and ``success_rate`` (episodes that terminate at a goal) where the
+environment has a goal.
+
+Per metric: the mean over the seeds and its 95% interval — Student's t (n - 1 degrees of
+freedom), or for a count of the simulator's events and its rate per 1000 ticks
+(``stats.summarize_counts``) an interval that cannot go below zero — and the paired differences
+(Auto-COP minus atomic, seed by seed, Student's t). "No worse" means the paired interval is not
+entirely on the wrong side of zero.
 """
 
 from __future__ import annotations
@@ -17,12 +27,14 @@ import math
 import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 from typing import Any
 
 from autocop_cli.agent import load_qtable
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_write_text, dump_json, provenance
+from autocop_cli.parallel import Engine
 from autocop_cli.runtime.actuator import make_agent
 from autocop_cli.runtime.control import (
     DEFAULT_DECISIONS,
@@ -34,7 +46,7 @@ from autocop_cli.runtime.control import (
     module_folder,
 )
 from autocop_cli.runtime.loader import AdaptationRuntime
-from autocop_cli.runtime.stats import Summary, summarize
+from autocop_cli.stats import Summary, summarize, summarize_counts
 
 EVALUATION_SCHEMA = "autocop/evaluation@1"
 ARMS = ("atomic", "autocop")
@@ -75,6 +87,7 @@ class Evaluation:
     targets: list[Target]
     provenance: dict[str, Any] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)  # what a user should check, in plain words
+    decision_cost: float = 0.0  # η of the cost-adjusted return
     # per arm, the interrupted executions over all seeds by the step they stopped at (actions run)
     interrupted_at: dict[str, dict[int, int]] = field(default_factory=dict)
 
@@ -85,6 +98,7 @@ class Evaluation:
             "sim": self.sim,
             "seeds": list(self.seeds),
             "budget": dict(self.budget),
+            "decision_cost": self.decision_cost,
             "adaptations_in_force": self.adaptations,
             "arms": {arm: {m: s.document() for m, s in metrics.items()} for arm, metrics in self.arms.items()},
             "differences": {m: s.document() for m, s in self.differences.items()},
@@ -102,14 +116,17 @@ class Evaluation:
         paper = PAPER.get(sim, {})
         budget = ", ".join(f"{v} {k}" for k, v in self.budget.items())
         head = [f"{sim}: {len(self.seeds)} seeds ({self.seeds[0]}..{self.seeds[-1]}), {budget} per run, "
-                f"{self.adaptations} adaptations in force; mean [95% interval]"]
-        rows = [("metric", "atomic", "Auto-COP", "paper atomic", "paper Auto-COP")]
+                f"{self.adaptations} adaptations in force, decision cost {self.decision_cost:g}; "
+                "mean [95% interval]"]
+        rows = [("metric", "atomic", "Auto-COP", "Auto-COP - atomic", "paper atomic", "paper Auto-COP")]
         for metric in self.arms["atomic"]:
             figures = paper.get(metric)
+            difference = self.differences.get(metric)
             rows.append((
                 metric,
                 _interval(self.arms["atomic"][metric]),
                 _interval(self.arms["autocop"][metric]),
+                "" if difference is None else _interval(difference),
                 "" if figures is None else _number(figures[0]),
                 "" if figures is None else _number(figures[1]),
             ))
@@ -138,14 +155,20 @@ def evaluate(
     episodes: int | None = None,
     qtable: str | os.PathLike[str] | None = None,
     config: str | os.PathLike[str] | None = None,
+    decision_cost: float | None = None,
     progress: Callable[[str], None] | None = None,
+    engine: Engine | None = None,
     interrupt: bool = True,
 ) -> Evaluation:
     """Run both arms on seeds ``first_seed .. first_seed + seeds - 1`` and summarize them.
 
     The budget defaults to the paper's: 8000 decisions for a continuing task, 600 episodes for
-    an episodic one. The adaptations are loaded once and not reloaded during the evaluation.
-    ``interrupt=False`` runs the adaptations open-loop (``--no-interrupt``).
+    an episodic one. The adaptations are loaded once per process and not reloaded during the
+    evaluation. ``decision_cost`` (η of the cost-adjusted return) defaults to the one the Q-table
+    was learned with (its provenance), else the simulator's default. ``engine`` spreads the seeds
+    over its workers in contiguous runs (``parallel``; default: all of them here, in turn); each
+    seed's figures are the same whichever process ran it. ``interrupt=False`` runs the
+    adaptations open-loop (``--no-interrupt``).
     """
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 2:
         raise AutocopError(f"seeds: expected an integer >= 2 (an interval needs two runs), got {seeds!r}")
@@ -159,40 +182,62 @@ def evaluate(
         else:
             decisions = DEFAULT_DECISIONS
     budget = {"decisions": decisions} if decisions is not None else {"episodes": episodes}
-    agent = make_agent(env)
-    runtime = AdaptationRuntime(folder, agent, on_problem=_refuse)
     seed_list = list(range(first_seed, first_seed + seeds))
+    runner = engine or Engine()
+    runs = [
+        SeedRun(sim, str(folder), str(qtable_path), None if config is None else str(config), tuple(chunk), decisions, episodes,
+                interrupt)
+        for chunk in _contiguous(seed_list, runner.slots)
+    ]
+
+    def on_seed(seed: int) -> None:
+        if progress is not None:
+            progress(f"seed {seed} ({seed - first_seed + 1}/{seeds}) done")
+
+    task = partial(run_seeds, on_seed=on_seed) if runner.in_process else run_seeds
+    finished = runner.map(task, runs, None if runner.in_process or progress is None else (
+        lambda done, total: progress(f"{done}/{total} runs of seeds done")
+    ))
     values: dict[str, dict[str, list[float]]] = {arm: {} for arm in ARMS}
     interrupted_at: dict[str, dict[int, int]] = {arm: {} for arm in ARMS}
-    try:
-        for i, seed in enumerate(seed_list):
-            for arm in ARMS:
-                result = control(
-                    env, atomic_policy(env, table, seed), runtime if arm == "autocop" else None,
-                    agent=agent, decisions=decisions, episodes=episodes, seed=seed, check_every=0,
-                    interrupt=interrupt,
-                )
-                for name, value in result.figures().items():
-                    values[arm].setdefault(name, []).append(value)
-                for step, count in result.interrupted_at.items():
-                    interrupted_at[arm][step] = interrupted_at[arm].get(step, 0) + count
-            if progress is not None:
-                progress(f"seed {seed} ({i + 1}/{seeds}) done")
-        in_force = len(runtime)
-        inputs = [folder / a.file for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)]
-    finally:
-        runtime.close()
-    arms = {arm: {name: summarize(v) for name, v in values[arm].items()} for arm in ARMS}
+    goal_seen: list[bool] = []
+    for result in finished:  # in seed order
+        for arm in ARMS:
+            for name, series in result.figures[arm].items():
+                values[arm].setdefault(name, []).extend(series)
+        goal_seen += result.goal_reached
+        for arm in ARMS:
+            for step, count in result.interrupted_at[arm].items():
+                interrupted_at[arm][step] = interrupted_at[arm].get(step, 0) + count
+    in_force = finished[0].in_force
+    inputs = [folder / name for name in finished[0].files]
+    if decision_cost is None:
+        decision_cost = learned_decision_cost(table, env.spec)
+    notes = []
+    per = "episode" if env.episodic else "tick"
+    for arm in ARMS:
+        figures = values[arm]
+        exposure = figures["episodes"] if env.episodic else figures["actions"]
+        figures[f"cost_adjusted_return_per_{per}"] = [
+            (r - decision_cost * d) / e if e else math.nan
+            for r, d, e in zip(figures["return"], figures["decisions"], exposure)
+        ]
+    if env.episodic and not any(goal_seen):
+        for arm in ARMS:
+            del values[arm]["successes"], values[arm]["success_rate"]
+        notes.append(f"{env.spec} names no goal (no goal state, no goal event): no success rate; its return is reported")
+    arms = {arm: {name: _summary(name, v, values[arm]) for name, v in values[arm].items()} for arm in ARMS}
     differences = {
         name: summarize([b - a for a, b in zip(values["atomic"][name], values["autocop"][name])])
         for name in values["atomic"]
         if name in values["autocop"]
     }
-    parameters = {"sim": sim, "seeds": seeds, "first_seed": first_seed, **budget, "interrupt": interrupt}
+    parameters = {"sim": sim, "seeds": seeds, "first_seed": first_seed, **budget, "decision_cost": decision_cost,
+                  "interrupt": interrupt}
     origin = provenance("evaluate", [qtable_path, *inputs] + ([config] if config else []), parameters, first_seed)
-    evaluation = Evaluation(env.describe(), seed_list, budget, in_force, arms, differences, [], origin,
-                            interrupted_at=interrupted_at)
-    evaluation.targets = targets(env.spec, arms, differences)
+    evaluation = Evaluation(env.describe(), seed_list, budget, in_force, arms, differences, [], origin, notes,
+                            decision_cost, interrupted_at)
+    evaluation.targets = targets(env.spec, arms, differences, env.episodic)
     atomic = arms["atomic"]
     if env.goal_states() and atomic["interventions"].mean > 0.9 * atomic["decisions"].mean:
         evaluation.notes.append(
@@ -203,14 +248,118 @@ def evaluate(
     return evaluation
 
 
-def targets(sim: str, arms: Mapping[str, Mapping[str, Summary]], differences: Mapping[str, Summary]) -> list[Target]:
-    """The issue's targets for the bundled simulators (none for other simulators)."""
+@dataclass(frozen=True)
+class SeedRun:
+    """Some seeds of an evaluation, both arms each: what one task (one process) runs."""
+
+    sim: str
+    folder: str  # the modules
+    qtable: str
+    config: str | None
+    seeds: tuple[int, ...]
+    decisions: int | None
+    episodes: int | None
+    interrupt: bool = True  # False: the adaptations run open-loop
+
+
+@dataclass
+class SeedFigures:
+    """What a ``SeedRun`` measured: per arm, per metric, one value per seed (in seed order)."""
+
+    figures: dict[str, dict[str, list[float]]]
+    goal_reached: list[bool]  # per seed and arm: whether a goal was ever reached
+    in_force: int  # adaptations loaded
+    files: list[str]  # their module files, sorted
+    interrupted_at: dict[str, dict[int, int]]  # per arm: interrupted executions by step, over its seeds
+
+
+def run_seeds(run: SeedRun, on_seed: Callable[[int], None] | None = None) -> SeedFigures:
+    """Both arms on each seed of ``run``: the atomic policy alone, then with the adaptations
+    loaded from ``run.folder`` (a task of ``evaluate``; a worker builds its own simulator, agent
+    and runtime)."""
+    table = load_qtable(run.qtable)
+    env = make_env(run.sim, table, run.config)
+    agent = make_agent(env)
+    runtime = AdaptationRuntime(Path(run.folder), agent, on_problem=_refuse)
+    figures: dict[str, dict[str, list[float]]] = {arm: {} for arm in ARMS}
+    interrupted_at: dict[str, dict[int, int]] = {arm: {} for arm in ARMS}
+    goal_reached: list[bool] = []
+    try:
+        for seed in run.seeds:
+            for arm in ARMS:
+                result = control(
+                    env, atomic_policy(env, table, seed), runtime if arm == "autocop" else None,
+                    agent=agent, decisions=run.decisions, episodes=run.episodes, seed=seed, check_every=0,
+                    interrupt=run.interrupt,
+                )
+                for name, value in result.figures().items():
+                    figures[arm].setdefault(name, []).append(value)
+                for step, count in result.interrupted_at.items():
+                    interrupted_at[arm][step] = interrupted_at[arm].get(step, 0) + count
+                goal_reached.append(result.goal_reached)
+            if on_seed is not None:
+                on_seed(seed)
+        files = sorted(a.file for a in runtime.adaptations.values())
+        return SeedFigures(figures, goal_reached, len(runtime), files, interrupted_at)
+    finally:
+        runtime.close()
+
+
+def _contiguous(items: list[int], parts: int) -> list[list[int]]:
+    """``items`` cut into at most ``parts`` contiguous runs of nearly equal length."""
+    parts = max(1, min(parts, len(items)))
+    size, extra = divmod(len(items), parts)
+    runs, start = [], 0
+    for k in range(parts):
+        end = start + size + (1 if k < extra else 0)
+        runs.append(items[start:end])
+        start = end
+    return runs
+
+
+# The simulator's event counters (and their rates per 1000 ticks) get count intervals.
+# (Counts bounded by the episodes, such as deliveries, are not Poisson: they keep Student's t.)
+COUNT_METRICS = frozenset({
+    "crashes", "wrong_lane", "over_limit", "too_slow", "vehicles", "overtaken", "wrong_pickups", "wrong_dropoffs",
+})
+
+
+def _summary(name: str, values: list[float], figures: Mapping[str, list[float]]) -> Summary:
+    if name in COUNT_METRICS:
+        return summarize_counts(values)
+    if name.endswith("_per_1000_ticks") and name[: -len("_per_1000_ticks")] in COUNT_METRICS:
+        return summarize_counts(figures[name[: -len("_per_1000_ticks")]], figures["actions"], 1000.0)
+    return summarize(values)
+
+
+def learned_decision_cost(table: Any, spec: str) -> float:
+    """η the Q-table was learned with (``learn``'s provenance), else the simulator's default."""
+    from autocop_cli.learning import DEFAULT_DECISION_COSTS
+
+    recorded = (table.provenance.get("parameters") or {}).get("decision_cost")
+    if isinstance(recorded, (int, float)) and not isinstance(recorded, bool) and recorded >= 0:
+        return float(recorded)
+    return DEFAULT_DECISION_COSTS.get(spec, 0.0)
+
+
+def targets(
+    sim: str, arms: Mapping[str, Mapping[str, Summary]], differences: Mapping[str, Summary], episodic: bool = False
+) -> list[Target]:
+    """The targets: return (and success, where there is a goal) no worse for every environment,
+    and the bundled simulators' own."""
     atomic, autocop = arms["atomic"], arms["autocop"]
     found: list[Target] = []
+    for name in ("return_per_episode" if episodic else "return_per_tick", "success_rate"):
+        if name in differences:
+            diff = differences[name]
+            found.append(Target(
+                f"{name} no worse (95% interval of the paired difference not below 0)", diff.high >= 0,
+                f"{_number(autocop[name].mean)} vs {_number(atomic[name].mean)}, difference {_interval(diff)}",
+            ))
     if sim == "driving":
-        a, b = atomic["interventions"].mean, autocop["interventions"].mean
+        a, b = atomic["interventions_per_1000_ticks"].mean, autocop["interventions_per_1000_ticks"].mean
         found.append(Target(
-            "Auto-COP needs at most half the interventions of the atomic policy", b <= a / 2,
+            "Auto-COP needs at most half the interventions per 1000 ticks of the atomic policy", b <= a / 2,
             f"{_number(b)} vs {_number(a)} ({_ratio(b, a)} of the atomic's)",
         ))
         for name in ("crashes", "wrong_lane", "over_limit"):
@@ -261,3 +410,169 @@ def _interval(summary: Summary) -> str:
 
 def _ratio(b: float, a: float) -> str:
     return f"{b / a:.2f}x" if a else "n/a"
+
+
+# ---- the trade-off: one evaluation per decision cost -------------------------------------------
+
+SWEEP_SCHEMA = "autocop/decision-costs@1"
+
+
+@dataclass
+class CostSweep:
+    """``evaluate --decision-costs``: per η, what learning from the same options made of it and
+    its evaluation (both arms act on the Q-table learned at that η)."""
+
+    sim: str
+    episodic: bool
+    costs: list[float]
+    learned: list[tuple[int, int]]  # per η: (adaptations written, rejected by the gate)
+    evaluations: list[Evaluation]
+    provenance: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def names(self) -> tuple[str, str, str]:
+        per = "episode" if self.episodic else "tick"
+        decisions = "decisions_per_episode" if self.episodic else "decisions_per_1000_ticks"
+        return decisions, f"return_per_{per}", f"cost_adjusted_return_per_{per}"
+
+    def pareto(self) -> list[bool]:
+        """Per η: whether no other η gives Auto-COP both fewer decisions and a higher return."""
+        decisions, ret, _ = self.names
+        points = [(e.arms["autocop"][decisions].mean, e.arms["autocop"][ret].mean) for e in self.evaluations]
+        return [
+            not any(d2 <= d and r2 >= r and (d2, r2) != (d, r) for d2, r2 in points)
+            for d, r in points
+        ]
+
+    def table(self) -> str:
+        decisions, ret, adjusted = self.names
+        seeds = self.evaluations[0].seeds if self.evaluations else []
+        head = f"{self.sim}: the trade-off of the decision cost η, {len(seeds)} seeds; mean [95% interval]"
+        rows = [("η", "adaptations", f"{decisions} atomic", "Auto-COP", f"{ret} atomic", "Auto-COP",
+                 "Auto-COP - atomic", f"{adjusted} Auto-COP - atomic", "Pareto")]
+        for cost, (kept, rejected), evaluation, front in zip(self.costs, self.learned, self.evaluations, self.pareto()):
+            atomic, autocop, diff = evaluation.arms["atomic"], evaluation.arms["autocop"], evaluation.differences
+            rows.append((
+                f"{cost:g}", f"{kept} ({rejected} rejected)",
+                _interval(atomic[decisions]), _interval(autocop[decisions]),
+                _interval(atomic[ret]), _interval(autocop[ret]), _interval(diff[ret]), _interval(diff[adjusted]),
+                "yes" if front else "",
+            ))
+        widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
+        return "\n".join([head] + [
+            "  ".join(cell.ljust(w) if i == 0 else cell.rjust(w) for i, (cell, w) in enumerate(zip(row, widths))).rstrip()
+            for row in rows
+        ])
+
+    def document(self) -> dict[str, Any]:
+        return {
+            "schema": SWEEP_SCHEMA,
+            "provenance": self.provenance,
+            "sim": self.sim,
+            "rows": [
+                {"decision_cost": cost, "adaptations": kept, "rejected": rejected, "pareto": front,
+                 **{k: v for k, v in evaluation.document().items() if k not in ("schema", "provenance")}}
+                for cost, (kept, rejected), evaluation, front in zip(self.costs, self.learned, self.evaluations, self.pareto())
+            ],
+        }
+
+
+def sweep_decision_costs(
+    sim: str,
+    adaptations_dir: str | os.PathLike[str],
+    costs: list[float],
+    *,
+    options: str | os.PathLike[str] | None = None,
+    start_from: str | os.PathLike[str] | None = None,
+    seeds: int = 10,
+    first_seed: int = 1,
+    decisions: int | None = None,
+    episodes: int | None = None,
+    progress: Callable[[str], None] | None = None,
+    engine: Engine | None = None,
+) -> CostSweep:
+    """Learn again at each decision cost in ``costs`` from the options the adaptations of
+    ``adaptations_dir`` were learned from (``options``, default the options.yaml beside their
+    adaptations.yaml), with the same learning parameters and seed (their provenance) and
+    ``start_from``, generate the Python modules and evaluate them (``evaluate``) at that η.
+    Each decision cost is one task of ``engine`` (``sweep_cell``; default: here, in turn)."""
+    from dataclasses import fields, replace
+
+    from autocop_cli.learning import LearnParams, read_adaptations
+
+    if not costs or any(not (math.isfinite(c) and c >= 0) for c in costs):
+        raise AutocopError(f"--decision-costs: expected a list of numbers >= 0, like 0,0.5,1,2,4; got {costs!r}")
+    found = _beside(adaptations_dir, "adaptations.yaml")
+    options_path = Path(options) if options is not None else _beside(adaptations_dir, "options.yaml")
+    learned = read_adaptations(found).provenance
+    recorded = learned.get("parameters") or {}
+    base = LearnParams(seed=learned.get("seed") or 0, **{
+        f.name: recorded[f.name] for f in fields(LearnParams) if f.name in recorded and f.name != "seed"
+    })
+    cells = [
+        SweepCell(sim, str(options_path), None if start_from is None else str(start_from), replace(base, decision_cost=cost),
+                  seeds, first_seed, decisions, episodes)
+        for cost in costs
+    ]
+    runner = engine or Engine()
+
+    def on_done(done: int, total: int) -> None:
+        if progress is not None:
+            progress(f"{done}/{total} decision costs learned and evaluated")
+
+    sweep = CostSweep(sim, False, [], [], [])
+    for cost, (adaptations, rejected, evaluation) in zip(costs, runner.map(sweep_cell, cells, on_done)):
+        sweep.costs.append(cost)
+        sweep.learned.append((adaptations, rejected))
+        sweep.evaluations.append(evaluation)
+        sweep.episodic = "episodes" in evaluation.budget
+    inputs = [options_path, found] + ([Path(start_from)] if start_from is not None else [])
+    parameters = {"sim": sim, "decision_costs": list(costs), "seeds": seeds, "first_seed": first_seed,
+                  **({"decisions": decisions} if decisions else {}), **({"episodes": episodes} if episodes else {})}
+    sweep.provenance = provenance("evaluate", inputs, parameters, first_seed)
+    return sweep
+
+
+@dataclass(frozen=True)
+class SweepCell:
+    """One decision cost of a sweep: learn at it, generate, evaluate (what one task runs)."""
+
+    sim: str
+    options: str
+    start_from: str | None
+    params: Any  # learning.LearnParams, with the cell's decision cost
+    seeds: int
+    first_seed: int
+    decisions: int | None
+    episodes: int | None
+
+
+def sweep_cell(cell: SweepCell) -> tuple[int, int, Evaluation]:
+    """(adaptations learned, rejected by the gate, their evaluation) at ``cell``'s decision
+    cost, in a scratch folder of the process that runs it."""
+    import tempfile
+
+    from autocop_cli.codegen import generate
+    from autocop_cli.learning import learn_file
+
+    with tempfile.TemporaryDirectory(prefix="autocop-sweep-") as work:
+        folder = Path(work)
+        result = learn_file(cell.options, folder / "adaptations.yaml", sim=cell.sim, params=cell.params,
+                            start_from=cell.start_from)
+        generate(folder / "adaptations.yaml", "py", folder / "py")
+        evaluation = evaluate(cell.sim, folder, seeds=cell.seeds, first_seed=cell.first_seed, decisions=cell.decisions,
+                              episodes=cell.episodes, decision_cost=cell.params.decision_cost)
+    return len(result.adaptations), len(result.rejected), evaluation
+
+
+def _beside(adaptations_dir: str | os.PathLike[str], name: str) -> Path:
+    """``name`` in the folder of adaptations or the one above it (``generated/driving/py``)."""
+    folder = Path(adaptations_dir)
+    for candidate in (folder / name, folder.parent / name):
+        if candidate.is_file():
+            return candidate
+    raise AutocopError(f"{folder}: no {name} in this folder or the one above it")
+
+
+def write_sweep(path: str | os.PathLike[str], sweep: CostSweep) -> None:
+    atomic_write_text(path, dump_json(sweep.document()))

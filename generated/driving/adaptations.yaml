@@ -17,7 +17,9 @@ provenance:
     match_options: true
     option_init: mean_return
     tolerance: 0.05
-    select: tolerance
+    select: best-value
+    decision_cost: 1.0
+    gate_rollouts: 30
     interrupt: true
   seed: 0
 sim:
@@ -40,15 +42,15 @@ sim:
 actions: [straight, slow_down, speed_up, steer_left, steer_right]
 qtable: qtable.json
 selection:
-  select: tolerance
-  tolerance: 0.05
-  margin: 0.81229
+  select: best-value
+  decision_cost: 1.0
+  gate_rollouts: 30
 adaptations:
 - context: Context_0_0_4
   state: [0, 0, 4]
   actions: [speed_up, speed_up, speed_up, speed_up, speed_up, speed_up]
-  q: -13.102109
-  best_atomic_q: -13.028236
+  q: -14.276698
+  best_atomic_q: -15.253659
   count: 14
   path:
   - [0, 0, 4]
@@ -60,8 +62,8 @@ adaptations:
 - context: Context_10_0_4
   state: [10, 0, 4]
   actions: [speed_up, speed_up, speed_up, speed_up, speed_up]
-  q: -11.836848
-  best_atomic_q: -11.713759
+  q: -13.12783
+  best_atomic_q: -14.044931
   count: 16
   path:
   - [10, 0, 4]
@@ -69,76 +71,61 @@ adaptations:
   - [30, 0, 4]
   - [40, 0, 4]
   - [50, 0, 4]
-- context: Context_10_1_4
-  state: [10, 1, 4]
-  actions: [speed_up, speed_up, speed_up, speed_up, speed_up, steer_right]
-  q: -13.005503
-  best_atomic_q: -12.43863
-  count: 4
-  path:
-  - [10, 1, 4]
-  - [20, 1, 4]
-  - [30, 1, 4]
-  - [40, 1, 4]
-  - [50, 1, 4]
-  - [60, 1, 4]
 - context: Context_20_0_4
   state: [20, 0, 4]
   actions: [speed_up, speed_up, speed_up, speed_up]
-  q: -9.757725
-  best_atomic_q: -9.427555
+  q: -11.21305
+  best_atomic_q: -11.953535
   count: 18
   path:
   - [20, 0, 4]
   - [30, 0, 4]
   - [40, 0, 4]
   - [50, 0, 4]
-- context: Context_20_1_4
-  state: [20, 1, 4]
-  actions: [speed_up, speed_up, speed_up, speed_up, steer_right]
-  q: -11.675839
-  best_atomic_q: -11.087642
-  count: 10
-  path:
-  - [20, 1, 4]
-  - [30, 1, 4]
-  - [40, 1, 4]
-  - [50, 1, 4]
-  - [60, 1, 4]
 - context: Context_30_0_4
   state: [30, 0, 4]
   actions: [speed_up, speed_up, speed_up]
-  q: -6.095681
-  best_atomic_q: -5.528501
+  q: -8.02175
+  best_atomic_q: -8.270089
   count: 21
   path:
   - [30, 0, 4]
   - [40, 0, 4]
   - [50, 0, 4]
-- context: Context_40_0_4
-  state: [40, 0, 4]
-  actions: [speed_up, speed_up]
-  q: 0.645425
-  best_atomic_q: 1.171376
-  count: 30
+- context: Context_50_0_2
+  state: [50, 0, 2]
+  actions: [steer_left, speed_up, steer_right]
+  q: -5.299093
+  best_atomic_q: -5.752288
+  count: 11
   path:
-  - [40, 0, 4]
-  - [50, 0, 4]
+  - [50, 0, 2]
+  - [50, 1, 1]
+  - [60, 1, 4]
 - context: Context_50_0_3
   state: [50, 0, 3]
   actions: [speed_up, steer_left, steer_right]
-  q: 3.15258
-  best_atomic_q: 3.195591
+  q: 1.823921
+  best_atomic_q: 1.137055
   count: 18
   path:
   - [50, 0, 3]
   - [60, 0, 1]
   - [60, 1, 4]
+- context: Context_50_1_2
+  state: [50, 1, 2]
+  actions: [speed_up, steer_right]
+  q: 1.078217
+  best_atomic_q: 0.804822
+  count: 5
+  path:
+  - [50, 1, 2]
+  - [60, 1, 4]
 - context: Context_50_1_4
   state: [50, 1, 4]
   actions: [speed_up, steer_right]
-  q: 4.678117
-  best_atomic_q: 4.820942
+  q: 3.287343
+  best_atomic_q: 2.379541
   count: 54
   path:
   - [50, 1, 4]
@@ -146,8 +133,8 @@ adaptations:
 - context: Context_60_0_1
   state: [60, 0, 1]
   actions: [steer_left, steer_right]
-  q: 5.545732
-  best_atomic_q: 4.351904
+  q: 3.938834
+  best_atomic_q: 2.905219
   count: 259
   path:
   - [60, 0, 1]
@@ -155,8 +142,8 @@ adaptations:
 - context: Context_60_0_2
   state: [60, 0, 2]
   actions: [straight, steer_left, steer_right]
-  q: 3.327093
-  best_atomic_q: 3.234266
+  q: 1.879949
+  best_atomic_q: 1.161528
   count: 229
   path:
   - [60, 0, 2]
@@ -165,8 +152,8 @@ adaptations:
 - context: Context_60_1_1
   state: [60, 1, 1]
   actions: [steer_left, steer_right]
-  q: 4.361901
-  best_atomic_q: 4.804747
+  q: 2.867638
+  best_atomic_q: 2.646594
   count: 11
   path:
   - [60, 1, 1]
@@ -174,29 +161,50 @@ adaptations:
 - context: Context_60_1_2
   state: [60, 1, 2]
   actions: [steer_right, steer_left, steer_right]
-  q: 2.80503
-  best_atomic_q: 3.124278
+  q: 1.726464
+  best_atomic_q: 1.090262
   count: 7
   path:
   - [60, 1, 2]
   - [60, 0, 1]
   - [60, 1, 4]
+- context: Context_70_0_1
+  state: [70, 0, 1]
+  actions: [steer_left, slow_down, steer_right]
+  q: -5.34303
+  best_atomic_q: -5.354063
+  count: 7
+  path:
+  - [70, 0, 1]
+  - [70, 1, 4]
+  - [60, 1, 4]
 - context: Context_70_0_2
   state: [70, 0, 2]
   actions: [slow_down, steer_left, steer_right]
-  q: 3.02702
-  best_atomic_q: 3.130396
+  q: 1.590949
+  best_atomic_q: 0.966007
   count: 5
   path:
   - [70, 0, 2]
   - [60, 0, 1]
   - [60, 1, 4]
-- context: Context_70_1_4
-  state: [70, 1, 4]
+- context: Context_70_1_1
+  state: [70, 1, 1]
   actions: [slow_down, steer_right]
-  q: 4.453297
-  best_atomic_q: 4.68344
-  count: 27
+  q: 0.222763
+  best_atomic_q: -1.316623
+  count: 1
   path:
-  - [70, 1, 4]
+  - [70, 1, 1]
   - [60, 1, 4]
+- context: Context_80_0_4
+  state: [80, 0, 4]
+  actions: [slow_down, slow_down]
+  q: 0.221554
+  best_atomic_q: -0.143884
+  count: 1
+  path:
+  - [80, 0, 4]
+  - [70, 0, 4]
+rejected: []
+unchecked: []

@@ -17,7 +17,9 @@ provenance:
     match_options: true
     option_init: mean_return
     tolerance: 0.05
-    select: tolerance
+    select: best-value
+    decision_cost: 1.0
+    gate_rollouts: 30
     interrupt: true
   seed: 0
 sim:
@@ -37,15 +39,15 @@ sim:
 actions: [north, south, east, west, pickup, dropoff]
 qtable: qtable.json
 selection:
-  select: tolerance
-  tolerance: 0.05
-  margin: 1.0
+  select: best-value
+  decision_cost: 1.0
+  gate_rollouts: 30
 adaptations:
 - context: Context_0_0_true
   state: [0, 0, true]
   actions: [east, south, east, south, east, pickup]
-  q: -1.508591
-  best_atomic_q: -1.508591
+  q: -2.555233
+  best_atomic_q: -3.155228
   count: 228
   path:
   - [0, 0, true]
@@ -56,77 +58,75 @@ adaptations:
   - [2, 3, true]
 - context: Context_0_1_true
   state: [0, 1, true]
-  actions: [south, east, south, east, pickup]
-  q: -0.847652
-  best_atomic_q: -0.847652
-  count: 259
+  actions: [south, east, east, south, pickup]
+  q: -1.925389
+  best_atomic_q: -2.501337
+  count: 12
   path:
   - [0, 1, true]
   - [1, 1, true]
   - [1, 2, true]
-  - [2, 2, true]
+  - [1, 3, true]
   - [2, 3, true]
 - context: Context_0_2_true
   state: [0, 2, true]
-  actions: [south, south, east, pickup]
-  q: 0.248604
-  best_atomic_q: 0.252621
-  count: 28
+  actions: [east, south, south, pickup]
+  q: -0.835464
+  best_atomic_q: -1.475926
+  count: 3
   path:
   - [0, 2, true]
-  - [1, 2, true]
-  - [2, 2, true]
+  - [0, 3, true]
+  - [1, 3, true]
+  - [2, 3, true]
+- context: Context_0_3_true
+  state: [0, 3, true]
+  actions: [south, south, pickup]
+  q: 0.940894
+  best_atomic_q: -1.090578
+  count: 4
+  path:
+  - [0, 3, true]
+  - [1, 3, true]
   - [2, 3, true]
 - context: Context_1_0_true
   state: [1, 0, true]
-  actions: [east, east, south, east, pickup]
-  q: -0.854312
-  best_atomic_q: -0.848012
-  count: 23
+  actions: [south, east, east, east, pickup]
+  q: -1.925389
+  best_atomic_q: -2.525412
+  count: 4
   path:
   - [1, 0, true]
-  - [1, 1, true]
-  - [1, 2, true]
+  - [2, 0, true]
+  - [2, 1, true]
   - [2, 2, true]
   - [2, 3, true]
 - context: Context_1_1_true
   state: [1, 1, true]
-  actions: [east, south, east, pickup]
-  q: 0.253914
-  best_atomic_q: 0.253914
-  count: 315
+  actions: [east, east, south, pickup]
+  q: -0.875686
+  best_atomic_q: -1.475686
+  count: 15
   path:
   - [1, 1, true]
   - [1, 2, true]
-  - [2, 2, true]
+  - [1, 3, true]
   - [2, 3, true]
-- context: Context_1_2_false
-  state: [1, 2, false]
-  actions: [south, west, south, south, dropoff]
-  q: 0.416
-  best_atomic_q: -0.649775
-  count: 2
-  path:
-  - [1, 2, false]
-  - [2, 2, false]
-  - [2, 1, false]
-  - [3, 1, false]
-  - [4, 1, false]
 - context: Context_1_2_true
   state: [1, 2, true]
-  actions: [south, east, pickup]
-  q: 2.089856
-  best_atomic_q: 2.089856
-  count: 376
+  actions: [east, south, pickup]
+  q: 0.873856
+  best_atomic_q: 0.273856
+  count: 16
   path:
   - [1, 2, true]
-  - [2, 2, true]
+  - [1, 3, true]
   - [2, 3, true]
 - context: Context_1_3_false
   state: [1, 3, false]
   actions: [south, south, west, west, south, dropoff]
-  q: -0.7504
-  best_atomic_q: -0.756654
+  q: -1.7504
+  best_atomic_q: -3.173475
   count: 14
   path:
   - [1, 3, false]
@@ -138,27 +138,28 @@ adaptations:
 - context: Context_1_3_true
   state: [1, 3, true]
   actions: [south, pickup]
-  q: 5.149065
-  best_atomic_q: 5.149638
+  q: 3.78976
+  best_atomic_q: 3.18976
   count: 35
   path:
   - [1, 3, true]
   - [2, 3, true]
-- context: Context_1_4_true
-  state: [1, 4, true]
-  actions: [west, south, pickup]
-  q: 2.008986
-  best_atomic_q: 0.297397
-  count: 1
+- context: Context_2_0_false
+  state: [2, 0, false]
+  actions: [east, south, south, dropoff]
+  q: 1.36
+  best_atomic_q: -2.072561
+  count: 4
   path:
-  - [1, 4, true]
-  - [1, 3, true]
-  - [2, 3, true]
+  - [2, 0, false]
+  - [2, 1, false]
+  - [3, 1, false]
+  - [4, 1, false]
 - context: Context_2_0_true
   state: [2, 0, true]
   actions: [east, east, east, pickup]
-  q: 0.228127
-  best_atomic_q: 0.039617
+  q: -0.875648
+  best_atomic_q: -1.476309
   count: 11
   path:
   - [2, 0, true]
@@ -168,8 +169,8 @@ adaptations:
 - context: Context_2_1_false
   state: [2, 1, false]
   actions: [south, south, dropoff]
-  q: 5.6
-  best_atomic_q: 5.6
+  q: 4.6
+  best_atomic_q: 4.0
   count: 44
   path:
   - [2, 1, false]
@@ -178,8 +179,8 @@ adaptations:
 - context: Context_2_1_true
   state: [2, 1, true]
   actions: [east, east, pickup]
-  q: 2.08878
-  best_atomic_q: 2.08984
+  q: 0.873856
+  best_atomic_q: 0.273856
   count: 47
   path:
   - [2, 1, true]
@@ -188,8 +189,8 @@ adaptations:
 - context: Context_2_2_false
   state: [2, 2, false]
   actions: [west, south, south, dropoff]
-  q: 2.36
-  best_atomic_q: 2.36
+  q: 1.36
+  best_atomic_q: 0.76
   count: 24
   path:
   - [2, 2, false]
@@ -199,8 +200,8 @@ adaptations:
 - context: Context_2_2_true
   state: [2, 2, true]
   actions: [east, pickup]
-  q: 5.14976
-  best_atomic_q: 5.14976
+  q: 3.78976
+  best_atomic_q: 3.18976
   count: 496
   path:
   - [2, 2, true]
@@ -208,8 +209,8 @@ adaptations:
 - context: Context_2_3_false
   state: [2, 3, false]
   actions: [south, west, west, south, dropoff]
-  q: 0.416
-  best_atomic_q: 0.416
+  q: -0.584
+  best_atomic_q: -1.184
   count: 256
   path:
   - [2, 3, false]
@@ -220,8 +221,8 @@ adaptations:
 - context: Context_2_4_false
   state: [2, 4, false]
   actions: [west, south, west, west, south, dropoff]
-  q: -0.7504
-  best_atomic_q: -0.759107
+  q: -1.7504
+  best_atomic_q: -2.890548
   count: 11
   path:
   - [2, 4, false]
@@ -230,62 +231,30 @@ adaptations:
   - [3, 2, false]
   - [3, 1, false]
   - [4, 1, false]
-- context: Context_2_4_true
-  state: [2, 4, true]
-  actions: [west, pickup]
-  q: 5.127282
-  best_atomic_q: 5.088449
-  count: 18
-  path:
-  - [2, 4, true]
-  - [2, 3, true]
 - context: Context_3_0_false
   state: [3, 0, false]
   actions: [east, south, dropoff]
-  q: 5.6
-  best_atomic_q: 5.342944
+  q: 4.6
+  best_atomic_q: 3.039649
   count: 20
   path:
   - [3, 0, false]
   - [3, 1, false]
   - [4, 1, false]
-- context: Context_3_0_true
-  state: [3, 0, true]
-  actions: [north, east, east, east, pickup]
-  q: -0.871234
-  best_atomic_q: -0.712604
-  count: 1
-  path:
-  - [3, 0, true]
-  - [2, 0, true]
-  - [2, 1, true]
-  - [2, 2, true]
-  - [2, 3, true]
 - context: Context_3_1_false
   state: [3, 1, false]
   actions: [south, dropoff]
-  q: 11.0
-  best_atomic_q: 11.0
+  q: 10.0
+  best_atomic_q: 9.4
   count: 467
   path:
   - [3, 1, false]
   - [4, 1, false]
-- context: Context_3_1_true
-  state: [3, 1, true]
-  actions: [north, east, east, pickup]
-  q: 0.205391
-  best_atomic_q: -0.172068
-  count: 3
-  path:
-  - [3, 1, true]
-  - [2, 1, true]
-  - [2, 2, true]
-  - [2, 3, true]
 - context: Context_3_2_false
   state: [3, 2, false]
   actions: [west, south, dropoff]
-  q: 5.6
-  best_atomic_q: 5.6
+  q: 4.6
+  best_atomic_q: 4.0
   count: 350
   path:
   - [3, 2, false]
@@ -293,19 +262,19 @@ adaptations:
   - [4, 1, false]
 - context: Context_3_2_true
   state: [3, 2, true]
-  actions: [north, east, pickup]
-  q: 2.061658
-  best_atomic_q: 2.038286
-  count: 16
+  actions: [east, north, pickup]
+  q: 0.987386
+  best_atomic_q: -2.447451
+  count: 1
   path:
   - [3, 2, true]
-  - [2, 2, true]
+  - [3, 3, true]
   - [2, 3, true]
 - context: Context_3_3_false
   state: [3, 3, false]
   actions: [west, west, south, dropoff]
-  q: 2.36
-  best_atomic_q: 2.36
+  q: 1.36
+  best_atomic_q: 0.76
   count: 304
   path:
   - [3, 3, false]
@@ -315,39 +284,38 @@ adaptations:
 - context: Context_3_3_true
   state: [3, 3, true]
   actions: [north, pickup]
-  q: 5.139009
-  best_atomic_q: 5.13335
+  q: 3.960054
+  best_atomic_q: 2.519844
   count: 28
   path:
   - [3, 3, true]
   - [2, 3, true]
 - context: Context_3_4_false
   state: [3, 4, false]
-  actions: [west, west, west, south, dropoff]
-  q: 0.416
-  best_atomic_q: 0.325641
-  count: 12
+  actions: [west, south, west, west, dropoff]
+  q: -0.584
+  best_atomic_q: -2.105555
+  count: 1
   path:
   - [3, 4, false]
   - [3, 3, false]
-  - [3, 2, false]
-  - [3, 1, false]
+  - [4, 3, false]
+  - [4, 2, false]
   - [4, 1, false]
-- context: Context_3_4_true
-  state: [3, 4, true]
-  actions: [west, north, pickup]
-  q: 2.008986
-  best_atomic_q: 0.363153
-  count: 1
+- context: Context_4_0_false
+  state: [4, 0, false]
+  actions: [east, dropoff]
+  q: 10.0
+  best_atomic_q: 7.907429
+  count: 22
   path:
-  - [3, 4, true]
-  - [3, 3, true]
-  - [2, 3, true]
+  - [4, 0, false]
+  - [4, 1, false]
 - context: Context_4_2_false
   state: [4, 2, false]
   actions: [west, dropoff]
-  q: 11.0
-  best_atomic_q: 11.0
+  q: 10.0
+  best_atomic_q: 9.377827
   count: 71
   path:
   - [4, 2, false]
@@ -355,21 +323,12 @@ adaptations:
 - context: Context_4_3_false
   state: [4, 3, false]
   actions: [west, west, dropoff]
-  q: 5.6
-  best_atomic_q: 5.599999
+  q: 4.6
+  best_atomic_q: 3.940933
   count: 27
   path:
   - [4, 3, false]
   - [4, 2, false]
   - [4, 1, false]
-- context: Context_4_4_false
-  state: [4, 4, false]
-  actions: [west, west, west, dropoff]
-  q: 2.36
-  best_atomic_q: -0.205711
-  count: 5
-  path:
-  - [4, 4, false]
-  - [4, 3, false]
-  - [4, 2, false]
-  - [4, 1, false]
+rejected: []
+unchecked: []

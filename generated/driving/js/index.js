@@ -4,12 +4,12 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
+//     sha256: cad08f9a535fb5ea64a3c8c9a41d9fd2a0f07895f8fad5b8e02cc25548f46eb7
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
 
-// The generated adaptations, one module per context in state order (15).
+// The generated adaptations, one module per context in state order (16).
 //
 // installAll(agent) adapts one agent with all of them.
 "use strict";
@@ -17,19 +17,20 @@
 const modules = [
   require("./context_0_0_4"),
   require("./context_10_0_4"),
-  require("./context_10_1_4"),
   require("./context_20_0_4"),
-  require("./context_20_1_4"),
   require("./context_30_0_4"),
-  require("./context_40_0_4"),
+  require("./context_50_0_2"),
   require("./context_50_0_3"),
+  require("./context_50_1_2"),
   require("./context_50_1_4"),
   require("./context_60_0_1"),
   require("./context_60_0_2"),
   require("./context_60_1_1"),
   require("./context_60_1_2"),
+  require("./context_70_0_1"),
   require("./context_70_0_2"),
-  require("./context_70_1_4"),
+  require("./context_70_1_1"),
+  require("./context_80_0_4"),
 ];
 
 // Adapt agent with every module; each acts while its context is active.

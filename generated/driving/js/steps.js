@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
+//     sha256: cad08f9a535fb5ea64a3c8c9a41d9fd2a0f07895f8fad5b8e02cc25548f46eb7
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"

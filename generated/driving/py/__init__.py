@@ -4,47 +4,49 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
+#     sha256: cad08f9a535fb5ea64a3c8c9a41d9fd2a0f07895f8fad5b8e02cc25548f46eb7
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""The generated adaptations, one module per context in state order (15).
+"""The generated adaptations, one module per context in state order (16).
 
 install_all(agent) adapts one agent with all of them.
 """
 
 from . import context_0_0_4
 from . import context_10_0_4
-from . import context_10_1_4
 from . import context_20_0_4
-from . import context_20_1_4
 from . import context_30_0_4
-from . import context_40_0_4
+from . import context_50_0_2
 from . import context_50_0_3
+from . import context_50_1_2
 from . import context_50_1_4
 from . import context_60_0_1
 from . import context_60_0_2
 from . import context_60_1_1
 from . import context_60_1_2
+from . import context_70_0_1
 from . import context_70_0_2
-from . import context_70_1_4
+from . import context_70_1_1
+from . import context_80_0_4
 
 MODULES = [
     context_0_0_4,
     context_10_0_4,
-    context_10_1_4,
     context_20_0_4,
-    context_20_1_4,
     context_30_0_4,
-    context_40_0_4,
+    context_50_0_2,
     context_50_0_3,
+    context_50_1_2,
     context_50_1_4,
     context_60_0_1,
     context_60_0_2,
     context_60_1_1,
     context_60_1_2,
+    context_70_0_1,
     context_70_0_2,
-    context_70_1_4,
+    context_70_1_1,
+    context_80_0_4,
 ]
 
 

@@ -4,7 +4,7 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
+#     sha256: cad08f9a535fb5ea64a3c8c9a41d9fd2a0f07895f8fad5b8e02cc25548f46eb7
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
@@ -12,8 +12,8 @@
 
 While the context is active, agent.option() runs speed_up, speed_up, speed_up,
 speed_up, speed_up, one step after the other, stopping (and handing control back)
-where the state is not the one its path expects. Learned value -11.836848 (best
-atomic action: -11.713759); the option was executed 16 times in the trace.
+where the state is not the one its path expects. Learned value -13.12783 (best
+atomic action: -14.044931); the option was executed 16 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -33,8 +33,8 @@ STEPS = (
 context = Context(
     "Context_10_0_4",
     state=STATE,
-    q=-11.836848,
-    best_atomic_q=-11.713759,
+    q=-13.12783,
+    best_atomic_q=-14.044931,
     count=16,
 )
 

@@ -4,17 +4,17 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+//     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_0_1_true: the adaptation learned for state [0, 1, true].
 //
-// While the context is active, agent.option() runs south, east, south, east,
+// While the context is active, agent.option() runs south, east, east, south,
 // pickup, one step after the other, stopping (and handing control back) where
-// the state is not the one its path expects. Learned value -0.847652 (best
-// atomic action: -0.847652); the option was executed 259 times in the trace.
+// the state is not the one its path expects. Learned value -1.925389 (best
+// atomic action: -2.501337); the option was executed 12 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
@@ -22,13 +22,13 @@ const { runSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([0, 1, true]);
-const ACTIONS = Object.freeze(["south", "east", "south", "east", "pickup"]);
+const ACTIONS = Object.freeze(["south", "east", "east", "south", "pickup"]);
 // Before each step: the state the option expects, and the method it calls.
 const STEPS = Object.freeze([
   [[0, 1, true], "south"],
   [[1, 1, true], "east"],
-  [[1, 2, true], "south"],
-  [[2, 2, true], "east"],
+  [[1, 2, true], "east"],
+  [[1, 3, true], "south"],
   [[2, 3, true], "pickup"],
 ]);
 

@@ -4,17 +4,17 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+//     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_0_2_true: the adaptation learned for state [0, 2, true].
 //
-// While the context is active, agent.option() runs south, south, east, pickup,
+// While the context is active, agent.option() runs east, south, south, pickup,
 // one step after the other, stopping (and handing control back) where the
-// state is not the one its path expects. Learned value 0.248604 (best atomic
-// action: 0.252621); the option was executed 28 times in the trace.
+// state is not the one its path expects. Learned value -0.835464 (best atomic
+// action: -1.475926); the option was executed 3 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
@@ -22,12 +22,12 @@ const { runSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([0, 2, true]);
-const ACTIONS = Object.freeze(["south", "south", "east", "pickup"]);
+const ACTIONS = Object.freeze(["east", "south", "south", "pickup"]);
 // Before each step: the state the option expects, and the method it calls.
 const STEPS = Object.freeze([
-  [[0, 2, true], "south"],
-  [[1, 2, true], "south"],
-  [[2, 2, true], "east"],
+  [[0, 2, true], "east"],
+  [[0, 3, true], "south"],
+  [[1, 3, true], "south"],
   [[2, 3, true], "pickup"],
 ]);
 

@@ -4,17 +4,17 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+//     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_1_0_true: the adaptation learned for state [1, 0, true].
 //
-// While the context is active, agent.option() runs east, east, south, east,
+// While the context is active, agent.option() runs south, east, east, east,
 // pickup, one step after the other, stopping (and handing control back) where
-// the state is not the one its path expects. Learned value -0.854312 (best
-// atomic action: -0.848012); the option was executed 23 times in the trace.
+// the state is not the one its path expects. Learned value -1.925389 (best
+// atomic action: -2.525412); the option was executed 4 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
@@ -22,12 +22,12 @@ const { runSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([1, 0, true]);
-const ACTIONS = Object.freeze(["east", "east", "south", "east", "pickup"]);
+const ACTIONS = Object.freeze(["south", "east", "east", "east", "pickup"]);
 // Before each step: the state the option expects, and the method it calls.
 const STEPS = Object.freeze([
-  [[1, 0, true], "east"],
-  [[1, 1, true], "east"],
-  [[1, 2, true], "south"],
+  [[1, 0, true], "south"],
+  [[2, 0, true], "east"],
+  [[2, 1, true], "east"],
   [[2, 2, true], "east"],
   [[2, 3, true], "pickup"],
 ]);

@@ -4,17 +4,17 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+//     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_1_1_true: the adaptation learned for state [1, 1, true].
 //
-// While the context is active, agent.option() runs east, south, east, pickup,
+// While the context is active, agent.option() runs east, east, south, pickup,
 // one step after the other, stopping (and handing control back) where the
-// state is not the one its path expects. Learned value 0.253914 (best atomic
-// action: 0.253914); the option was executed 315 times in the trace.
+// state is not the one its path expects. Learned value -0.875686 (best atomic
+// action: -1.475686); the option was executed 15 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
@@ -22,12 +22,12 @@ const { runSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([1, 1, true]);
-const ACTIONS = Object.freeze(["east", "south", "east", "pickup"]);
+const ACTIONS = Object.freeze(["east", "east", "south", "pickup"]);
 // Before each step: the state the option expects, and the method it calls.
 const STEPS = Object.freeze([
   [[1, 1, true], "east"],
-  [[1, 2, true], "south"],
-  [[2, 2, true], "east"],
+  [[1, 2, true], "east"],
+  [[1, 3, true], "south"],
   [[2, 3, true], "pickup"],
 ]);
 

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+//     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -13,8 +13,8 @@
 //
 // While the context is active, agent.option() runs south, pickup, one step
 // after the other, stopping (and handing control back) where the state is not
-// the one its path expects. Learned value 5.149065 (best atomic action:
-// 5.149638); the option was executed 35 times in the trace.
+// the one its path expects. Learned value 3.78976 (best atomic action:
+// 3.18976); the option was executed 35 times in the trace.
 "use strict";
 
 const cop = require("context-traits");

@@ -4,17 +4,17 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+//     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_3_2_true: the adaptation learned for state [3, 2, true].
 //
-// While the context is active, agent.option() runs north, east, pickup, one
+// While the context is active, agent.option() runs east, north, pickup, one
 // step after the other, stopping (and handing control back) where the state is
-// not the one its path expects. Learned value 2.061658 (best atomic action:
-// 2.038286); the option was executed 16 times in the trace.
+// not the one its path expects. Learned value 0.987386 (best atomic action:
+// -2.447451); the option was executed 1 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
@@ -22,11 +22,11 @@ const { runSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([3, 2, true]);
-const ACTIONS = Object.freeze(["north", "east", "pickup"]);
+const ACTIONS = Object.freeze(["east", "north", "pickup"]);
 // Before each step: the state the option expects, and the method it calls.
 const STEPS = Object.freeze([
-  [[3, 2, true], "north"],
-  [[2, 2, true], "east"],
+  [[3, 2, true], "east"],
+  [[3, 3, true], "north"],
   [[2, 3, true], "pickup"],
 ]);
 

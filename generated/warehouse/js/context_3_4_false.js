@@ -4,17 +4,17 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+//     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_3_4_false: the adaptation learned for state [3, 4, false].
 //
-// While the context is active, agent.option() runs west, west, west, south,
+// While the context is active, agent.option() runs west, south, west, west,
 // dropoff, one step after the other, stopping (and handing control back) where
-// the state is not the one its path expects. Learned value 0.416 (best atomic
-// action: 0.325641); the option was executed 12 times in the trace.
+// the state is not the one its path expects. Learned value -0.584 (best atomic
+// action: -2.105555); the option was executed 1 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
@@ -22,13 +22,13 @@ const { runSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([3, 4, false]);
-const ACTIONS = Object.freeze(["west", "west", "west", "south", "dropoff"]);
+const ACTIONS = Object.freeze(["west", "south", "west", "west", "dropoff"]);
 // Before each step: the state the option expects, and the method it calls.
 const STEPS = Object.freeze([
   [[3, 4, false], "west"],
-  [[3, 3, false], "west"],
-  [[3, 2, false], "west"],
-  [[3, 1, false], "south"],
+  [[3, 3, false], "south"],
+  [[4, 3, false], "west"],
+  [[4, 2, false], "west"],
   [[4, 1, false], "dropoff"],
 ]);
 

@@ -4,11 +4,11 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
-"""The generated adaptations, one module per context in state order (31).
+"""The generated adaptations, one module per context in state order (27).
 
 install_all(agent) adapts one agent with all of them.
 """
@@ -16,13 +16,13 @@ install_all(agent) adapts one agent with all of them.
 from . import context_0_0_true
 from . import context_0_1_true
 from . import context_0_2_true
+from . import context_0_3_true
 from . import context_1_0_true
 from . import context_1_1_true
-from . import context_1_2_false
 from . import context_1_2_true
 from . import context_1_3_false
 from . import context_1_3_true
-from . import context_1_4_true
+from . import context_2_0_false
 from . import context_2_0_true
 from . import context_2_1_false
 from . import context_2_1_true
@@ -30,32 +30,28 @@ from . import context_2_2_false
 from . import context_2_2_true
 from . import context_2_3_false
 from . import context_2_4_false
-from . import context_2_4_true
 from . import context_3_0_false
-from . import context_3_0_true
 from . import context_3_1_false
-from . import context_3_1_true
 from . import context_3_2_false
 from . import context_3_2_true
 from . import context_3_3_false
 from . import context_3_3_true
 from . import context_3_4_false
-from . import context_3_4_true
+from . import context_4_0_false
 from . import context_4_2_false
 from . import context_4_3_false
-from . import context_4_4_false
 
 MODULES = [
     context_0_0_true,
     context_0_1_true,
     context_0_2_true,
+    context_0_3_true,
     context_1_0_true,
     context_1_1_true,
-    context_1_2_false,
     context_1_2_true,
     context_1_3_false,
     context_1_3_true,
-    context_1_4_true,
+    context_2_0_false,
     context_2_0_true,
     context_2_1_false,
     context_2_1_true,
@@ -63,20 +59,16 @@ MODULES = [
     context_2_2_true,
     context_2_3_false,
     context_2_4_false,
-    context_2_4_true,
     context_3_0_false,
-    context_3_0_true,
     context_3_1_false,
-    context_3_1_true,
     context_3_2_false,
     context_3_2_true,
     context_3_3_false,
     context_3_3_true,
     context_3_4_false,
-    context_3_4_true,
+    context_4_0_false,
     context_4_2_false,
     context_4_3_false,
-    context_4_4_false,
 ]
 
 

@@ -4,38 +4,38 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_0_1_true: the adaptation learned for state (0, 1, True).
 
-While the context is active, agent.option() runs south, east, south, east, pickup,
+While the context is active, agent.option() runs south, east, east, south, pickup,
 one step after the other, stopping (and handing control back) where the state is not
-the one its path expects. Learned value -0.847652 (best atomic action: -0.847652);
-the option was executed 259 times in the trace.
+the one its path expects. Learned value -1.925389 (best atomic action: -2.501337);
+the option was executed 12 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
 
 STATE = (0, 1, True)
-ACTIONS = ("south", "east", "south", "east", "pickup")
+ACTIONS = ("south", "east", "east", "south", "pickup")
 # Before each step: the state the option expects, and the method it calls.
 STEPS = (
     ((0, 1, True), "south"),
     ((1, 1, True), "east"),
-    ((1, 2, True), "south"),
-    ((2, 2, True), "east"),
+    ((1, 2, True), "east"),
+    ((1, 3, True), "south"),
     ((2, 3, True), "pickup"),
 )
 
 context = Context(
     "Context_0_1_true",
     state=STATE,
-    q=-0.847652,
-    best_atomic_q=-0.847652,
-    count=259,
+    q=-1.925389,
+    best_atomic_q=-2.501337,
+    count=12,
 )
 
 

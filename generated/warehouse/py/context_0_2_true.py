@@ -4,37 +4,37 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_0_2_true: the adaptation learned for state (0, 2, True).
 
-While the context is active, agent.option() runs south, south, east, pickup, one
+While the context is active, agent.option() runs east, south, south, pickup, one
 step after the other, stopping (and handing control back) where the state is not the
-one its path expects. Learned value 0.248604 (best atomic action: 0.252621); the
-option was executed 28 times in the trace.
+one its path expects. Learned value -0.835464 (best atomic action: -1.475926); the
+option was executed 3 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
 
 STATE = (0, 2, True)
-ACTIONS = ("south", "south", "east", "pickup")
+ACTIONS = ("east", "south", "south", "pickup")
 # Before each step: the state the option expects, and the method it calls.
 STEPS = (
-    ((0, 2, True), "south"),
-    ((1, 2, True), "south"),
-    ((2, 2, True), "east"),
+    ((0, 2, True), "east"),
+    ((0, 3, True), "south"),
+    ((1, 3, True), "south"),
     ((2, 3, True), "pickup"),
 )
 
 context = Context(
     "Context_0_2_true",
     state=STATE,
-    q=0.248604,
-    best_atomic_q=0.252621,
-    count=28,
+    q=-0.835464,
+    best_atomic_q=-1.475926,
+    count=3,
 )
 
 

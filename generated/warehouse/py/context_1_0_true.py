@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_0_true: the adaptation learned for state (1, 0, True).
 
-While the context is active, agent.option() runs east, east, south, east, pickup,
+While the context is active, agent.option() runs south, east, east, east, pickup,
 one step after the other, stopping (and handing control back) where the state is not
-the one its path expects. Learned value -0.854312 (best atomic action: -0.848012);
-the option was executed 23 times in the trace.
+the one its path expects. Learned value -1.925389 (best atomic action: -2.525412);
+the option was executed 4 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
 
 STATE = (1, 0, True)
-ACTIONS = ("east", "east", "south", "east", "pickup")
+ACTIONS = ("south", "east", "east", "east", "pickup")
 # Before each step: the state the option expects, and the method it calls.
 STEPS = (
-    ((1, 0, True), "east"),
-    ((1, 1, True), "east"),
-    ((1, 2, True), "south"),
+    ((1, 0, True), "south"),
+    ((2, 0, True), "east"),
+    ((2, 1, True), "east"),
     ((2, 2, True), "east"),
     ((2, 3, True), "pickup"),
 )
@@ -33,9 +33,9 @@ STEPS = (
 context = Context(
     "Context_1_0_true",
     state=STATE,
-    q=-0.854312,
-    best_atomic_q=-0.848012,
-    count=23,
+    q=-1.925389,
+    best_atomic_q=-2.525412,
+    count=4,
 )
 
 

@@ -4,37 +4,37 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_1_true: the adaptation learned for state (1, 1, True).
 
-While the context is active, agent.option() runs east, south, east, pickup, one step
+While the context is active, agent.option() runs east, east, south, pickup, one step
 after the other, stopping (and handing control back) where the state is not the one
-its path expects. Learned value 0.253914 (best atomic action: 0.253914); the option
-was executed 315 times in the trace.
+its path expects. Learned value -0.875686 (best atomic action: -1.475686); the
+option was executed 15 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
 
 STATE = (1, 1, True)
-ACTIONS = ("east", "south", "east", "pickup")
+ACTIONS = ("east", "east", "south", "pickup")
 # Before each step: the state the option expects, and the method it calls.
 STEPS = (
     ((1, 1, True), "east"),
-    ((1, 2, True), "south"),
-    ((2, 2, True), "east"),
+    ((1, 2, True), "east"),
+    ((1, 3, True), "south"),
     ((2, 3, True), "pickup"),
 )
 
 context = Context(
     "Context_1_1_true",
     state=STATE,
-    q=0.253914,
-    best_atomic_q=0.253914,
-    count=315,
+    q=-0.875686,
+    best_atomic_q=-1.475686,
+    count=15,
 )
 
 

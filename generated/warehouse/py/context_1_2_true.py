@@ -4,36 +4,36 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_2_true: the adaptation learned for state (1, 2, True).
 
-While the context is active, agent.option() runs south, east, pickup, one step after
+While the context is active, agent.option() runs east, south, pickup, one step after
 the other, stopping (and handing control back) where the state is not the one its
-path expects. Learned value 2.089856 (best atomic action: 2.089856); the option was
-executed 376 times in the trace.
+path expects. Learned value 0.873856 (best atomic action: 0.273856); the option was
+executed 16 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
 
 STATE = (1, 2, True)
-ACTIONS = ("south", "east", "pickup")
+ACTIONS = ("east", "south", "pickup")
 # Before each step: the state the option expects, and the method it calls.
 STEPS = (
-    ((1, 2, True), "south"),
-    ((2, 2, True), "east"),
+    ((1, 2, True), "east"),
+    ((1, 3, True), "south"),
     ((2, 3, True), "pickup"),
 )
 
 context = Context(
     "Context_1_2_true",
     state=STATE,
-    q=2.089856,
-    best_atomic_q=2.089856,
-    count=376,
+    q=0.873856,
+    best_atomic_q=0.273856,
+    count=16,
 )
 
 

@@ -4,7 +4,7 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
@@ -12,7 +12,7 @@
 
 While the context is active, agent.option() runs east, pickup, one step after the
 other, stopping (and handing control back) where the state is not the one its path
-expects. Learned value 5.14976 (best atomic action: 5.14976); the option was
+expects. Learned value 3.78976 (best atomic action: 3.18976); the option was
 executed 496 times in the trace.
 """
 
@@ -30,8 +30,8 @@ STEPS = (
 context = Context(
     "Context_2_2_true",
     state=STATE,
-    q=5.14976,
-    best_atomic_q=5.14976,
+    q=3.78976,
+    best_atomic_q=3.18976,
     count=496,
 )
 

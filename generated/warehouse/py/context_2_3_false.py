@@ -4,7 +4,7 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
@@ -12,7 +12,7 @@
 
 While the context is active, agent.option() runs south, west, west, south, dropoff,
 one step after the other, stopping (and handing control back) where the state is not
-the one its path expects. Learned value 0.416 (best atomic action: 0.416); the
+the one its path expects. Learned value -0.584 (best atomic action: -1.184); the
 option was executed 256 times in the trace.
 """
 
@@ -33,8 +33,8 @@ STEPS = (
 context = Context(
     "Context_2_3_false",
     state=STATE,
-    q=0.416,
-    best_atomic_q=0.416,
+    q=-0.584,
+    best_atomic_q=-1.184,
     count=256,
 )
 

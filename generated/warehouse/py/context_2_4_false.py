@@ -4,7 +4,7 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
@@ -12,8 +12,8 @@
 
 While the context is active, agent.option() runs west, south, west, west, south,
 dropoff, one step after the other, stopping (and handing control back) where the
-state is not the one its path expects. Learned value -0.7504 (best atomic action:
--0.759107); the option was executed 11 times in the trace.
+state is not the one its path expects. Learned value -1.7504 (best atomic action:
+-2.890548); the option was executed 11 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -34,8 +34,8 @@ STEPS = (
 context = Context(
     "Context_2_4_false",
     state=STATE,
-    q=-0.7504,
-    best_atomic_q=-0.759107,
+    q=-1.7504,
+    best_atomic_q=-2.890548,
     count=11,
 )
 

@@ -4,7 +4,7 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
@@ -12,7 +12,7 @@
 
 While the context is active, agent.option() runs west, south, dropoff, one step
 after the other, stopping (and handing control back) where the state is not the one
-its path expects. Learned value 5.6 (best atomic action: 5.6); the option was
+its path expects. Learned value 4.6 (best atomic action: 4.0); the option was
 executed 350 times in the trace.
 """
 
@@ -31,8 +31,8 @@ STEPS = (
 context = Context(
     "Context_3_2_false",
     state=STATE,
-    q=5.6,
-    best_atomic_q=5.6,
+    q=4.6,
+    best_atomic_q=4.0,
     count=350,
 )
 

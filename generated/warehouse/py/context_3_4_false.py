@@ -4,38 +4,38 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_3_4_false: the adaptation learned for state (3, 4, False).
 
-While the context is active, agent.option() runs west, west, west, south, dropoff,
+While the context is active, agent.option() runs west, south, west, west, dropoff,
 one step after the other, stopping (and handing control back) where the state is not
-the one its path expects. Learned value 0.416 (best atomic action: 0.325641); the
-option was executed 12 times in the trace.
+the one its path expects. Learned value -0.584 (best atomic action: -2.105555); the
+option was executed 1 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
 
 STATE = (3, 4, False)
-ACTIONS = ("west", "west", "west", "south", "dropoff")
+ACTIONS = ("west", "south", "west", "west", "dropoff")
 # Before each step: the state the option expects, and the method it calls.
 STEPS = (
     ((3, 4, False), "west"),
-    ((3, 3, False), "west"),
-    ((3, 2, False), "west"),
-    ((3, 1, False), "south"),
+    ((3, 3, False), "south"),
+    ((4, 3, False), "west"),
+    ((4, 2, False), "west"),
     ((4, 1, False), "dropoff"),
 )
 
 context = Context(
     "Context_3_4_false",
     state=STATE,
-    q=0.416,
-    best_atomic_q=0.325641,
-    count=12,
+    q=-0.584,
+    best_atomic_q=-2.105555,
+    count=1,
 )
 
 

@@ -4,39 +4,39 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
+#     sha256: cad08f9a535fb5ea64a3c8c9a41d9fd2a0f07895f8fad5b8e02cc25548f46eb7
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_70_1_4: the adaptation learned for state (70, 1, 4).
+"""Context_50_1_2: the adaptation learned for state (50, 1, 2).
 
-While the context is active, agent.option() runs slow_down, steer_right, one step
+While the context is active, agent.option() runs speed_up, steer_right, one step
 after the other, stopping (and handing control back) where the state is not the one
-its path expects. Learned value 4.453297 (best atomic action: 4.68344); the option
-was executed 27 times in the trace.
+its path expects. Learned value 1.078217 (best atomic action: 0.804822); the option
+was executed 5 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
 
-STATE = (70, 1, 4)
-ACTIONS = ("slow_down", "steer_right")
+STATE = (50, 1, 2)
+ACTIONS = ("speed_up", "steer_right")
 # Before each step: the state the option expects, and the method it calls.
 STEPS = (
-    ((70, 1, 4), "slow_down"),
+    ((50, 1, 2), "speed_up"),
     ((60, 1, 4), "steer_right"),
 )
 
 context = Context(
-    "Context_70_1_4",
+    "Context_50_1_2",
     state=STATE,
-    q=4.453297,
-    best_atomic_q=4.68344,
-    count=27,
+    q=1.078217,
+    best_atomic_q=0.804822,
+    count=5,
 )
 
 
-class BAContext_70_1_4(Trait):
+class BAContext_50_1_2(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
@@ -44,7 +44,7 @@ class BAContext_70_1_4(Trait):
         return run_steps(self, STEPS, interrupt=True)
 
 
-trait = BAContext_70_1_4
+trait = BAContext_50_1_2
 
 
 def install(agent):

@@ -4,34 +4,34 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
+//     sha256: cad08f9a535fb5ea64a3c8c9a41d9fd2a0f07895f8fad5b8e02cc25548f46eb7
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
 
-// Context_70_1_4: the adaptation learned for state [70, 1, 4].
+// Context_80_0_4: the adaptation learned for state [80, 0, 4].
 //
-// While the context is active, agent.option() runs slowDown, steerRight, one
+// While the context is active, agent.option() runs slowDown, slowDown, one
 // step after the other, stopping (and handing control back) where the state is
-// not the one its path expects. Learned value 4.453297 (best atomic action:
-// 4.68344); the option was executed 27 times in the trace.
+// not the one its path expects. Learned value 0.221554 (best atomic action:
+// -0.143884); the option was executed 1 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
 const { runSteps } = require("./steps");
 const Trait = cop.Trait;
 
-const STATE = Object.freeze([70, 1, 4]);
-const ACTIONS = Object.freeze(["slow_down", "steer_right"]);
+const STATE = Object.freeze([80, 0, 4]);
+const ACTIONS = Object.freeze(["slow_down", "slow_down"]);
 // Before each step: the state the option expects, and the method it calls.
 const STEPS = Object.freeze([
-  [[70, 1, 4], "slowDown"],
-  [[60, 1, 4], "steerRight"],
+  [[80, 0, 4], "slowDown"],
+  [[70, 0, 4], "slowDown"],
 ]);
 
-const Context_70_1_4 = new cop.Context({ name: "Context_70_1_4" });
+const Context_80_0_4 = new cop.Context({ name: "Context_80_0_4" });
 
-const BAContext_70_1_4 = Trait({
+const BAContext_80_0_4 = Trait({
   option: function () {
     return runSteps(this, STEPS, true);
   },
@@ -39,13 +39,13 @@ const BAContext_70_1_4 = Trait({
 
 // Adapt agent: while the context is active, agent.option() runs the option.
 function install(agent) {
-  Context_70_1_4.adapt(agent, BAContext_70_1_4);
+  Context_80_0_4.adapt(agent, BAContext_80_0_4);
 }
 
 module.exports = {
-  name: "Context_70_1_4",
-  context: Context_70_1_4,
-  trait: BAContext_70_1_4,
+  name: "Context_80_0_4",
+  context: Context_80_0_4,
+  trait: BAContext_80_0_4,
   STATE,
   ACTIONS,
   STEPS,

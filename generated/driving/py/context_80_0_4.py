@@ -4,39 +4,39 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: cad08f9a535fb5ea64a3c8c9a41d9fd2a0f07895f8fad5b8e02cc25548f46eb7
 #   parameters: {"lang": "py"}
 #   seed: null
-# simulator: "warehouse"
-"""Context_2_4_true: the adaptation learned for state (2, 4, True).
+# simulator: "driving"
+"""Context_80_0_4: the adaptation learned for state (80, 0, 4).
 
-While the context is active, agent.option() runs west, pickup, one step after the
-other, stopping (and handing control back) where the state is not the one its path
-expects. Learned value 5.127282 (best atomic action: 5.088449); the option was
-executed 18 times in the trace.
+While the context is active, agent.option() runs slow_down, slow_down, one step
+after the other, stopping (and handing control back) where the state is not the one
+its path expects. Learned value 0.221554 (best atomic action: -0.143884); the option
+was executed 1 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
 
-STATE = (2, 4, True)
-ACTIONS = ("west", "pickup")
+STATE = (80, 0, 4)
+ACTIONS = ("slow_down", "slow_down")
 # Before each step: the state the option expects, and the method it calls.
 STEPS = (
-    ((2, 4, True), "west"),
-    ((2, 3, True), "pickup"),
+    ((80, 0, 4), "slow_down"),
+    ((70, 0, 4), "slow_down"),
 )
 
 context = Context(
-    "Context_2_4_true",
+    "Context_80_0_4",
     state=STATE,
-    q=5.127282,
-    best_atomic_q=5.088449,
-    count=18,
+    q=0.221554,
+    best_atomic_q=-0.143884,
+    count=1,
 )
 
 
-class BAContext_2_4_true(Trait):
+class BAContext_80_0_4(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
@@ -44,7 +44,7 @@ class BAContext_2_4_true(Trait):
         return run_steps(self, STEPS, interrupt=True)
 
 
-trait = BAContext_2_4_true
+trait = BAContext_80_0_4
 
 
 def install(agent):

@@ -4,35 +4,35 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+//     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
-// Context_1_4_true: the adaptation learned for state [1, 4, true].
+// Context_0_3_true: the adaptation learned for state [0, 3, true].
 //
-// While the context is active, agent.option() runs west, south, pickup, one
+// While the context is active, agent.option() runs south, south, pickup, one
 // step after the other, stopping (and handing control back) where the state is
-// not the one its path expects. Learned value 2.008986 (best atomic action:
-// 0.297397); the option was executed 1 times in the trace.
+// not the one its path expects. Learned value 0.940894 (best atomic action:
+// -1.090578); the option was executed 4 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
 const { runSteps } = require("./steps");
 const Trait = cop.Trait;
 
-const STATE = Object.freeze([1, 4, true]);
-const ACTIONS = Object.freeze(["west", "south", "pickup"]);
+const STATE = Object.freeze([0, 3, true]);
+const ACTIONS = Object.freeze(["south", "south", "pickup"]);
 // Before each step: the state the option expects, and the method it calls.
 const STEPS = Object.freeze([
-  [[1, 4, true], "west"],
+  [[0, 3, true], "south"],
   [[1, 3, true], "south"],
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_1_4_true = new cop.Context({ name: "Context_1_4_true" });
+const Context_0_3_true = new cop.Context({ name: "Context_0_3_true" });
 
-const BAContext_1_4_true = Trait({
+const BAContext_0_3_true = Trait({
   option: function () {
     return runSteps(this, STEPS, true);
   },
@@ -40,13 +40,13 @@ const BAContext_1_4_true = Trait({
 
 // Adapt agent: while the context is active, agent.option() runs the option.
 function install(agent) {
-  Context_1_4_true.adapt(agent, BAContext_1_4_true);
+  Context_0_3_true.adapt(agent, BAContext_0_3_true);
 }
 
 module.exports = {
-  name: "Context_1_4_true",
-  context: Context_1_4_true,
-  trait: BAContext_1_4_true,
+  name: "Context_0_3_true",
+  context: Context_0_3_true,
+  trait: BAContext_0_3_true,
   STATE,
   ACTIONS,
   STEPS,

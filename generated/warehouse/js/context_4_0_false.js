@@ -4,34 +4,34 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
+//     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 //   parameters: {"lang": "js"}
 //   seed: null
-// simulator: "driving"
+// simulator: "warehouse"
 
-// Context_40_0_4: the adaptation learned for state [40, 0, 4].
+// Context_4_0_false: the adaptation learned for state [4, 0, false].
 //
-// While the context is active, agent.option() runs speedUp, speedUp, one step
+// While the context is active, agent.option() runs east, dropoff, one step
 // after the other, stopping (and handing control back) where the state is not
-// the one its path expects. Learned value 0.645425 (best atomic action:
-// 1.171376); the option was executed 30 times in the trace.
+// the one its path expects. Learned value 10.0 (best atomic action: 7.907429);
+// the option was executed 22 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
 const { runSteps } = require("./steps");
 const Trait = cop.Trait;
 
-const STATE = Object.freeze([40, 0, 4]);
-const ACTIONS = Object.freeze(["speed_up", "speed_up"]);
+const STATE = Object.freeze([4, 0, false]);
+const ACTIONS = Object.freeze(["east", "dropoff"]);
 // Before each step: the state the option expects, and the method it calls.
 const STEPS = Object.freeze([
-  [[40, 0, 4], "speedUp"],
-  [[50, 0, 4], "speedUp"],
+  [[4, 0, false], "east"],
+  [[4, 1, false], "dropoff"],
 ]);
 
-const Context_40_0_4 = new cop.Context({ name: "Context_40_0_4" });
+const Context_4_0_false = new cop.Context({ name: "Context_4_0_false" });
 
-const BAContext_40_0_4 = Trait({
+const BAContext_4_0_false = Trait({
   option: function () {
     return runSteps(this, STEPS, true);
   },
@@ -39,13 +39,13 @@ const BAContext_40_0_4 = Trait({
 
 // Adapt agent: while the context is active, agent.option() runs the option.
 function install(agent) {
-  Context_40_0_4.adapt(agent, BAContext_40_0_4);
+  Context_4_0_false.adapt(agent, BAContext_4_0_false);
 }
 
 module.exports = {
-  name: "Context_40_0_4",
-  context: Context_40_0_4,
-  trait: BAContext_40_0_4,
+  name: "Context_4_0_false",
+  context: Context_4_0_false,
+  trait: BAContext_4_0_false,
   STATE,
   ACTIONS,
   STEPS,

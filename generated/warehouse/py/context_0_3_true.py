@@ -4,40 +4,40 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
-"""Context_1_4_true: the adaptation learned for state (1, 4, True).
+"""Context_0_3_true: the adaptation learned for state (0, 3, True).
 
-While the context is active, agent.option() runs west, south, pickup, one step after
-the other, stopping (and handing control back) where the state is not the one its
-path expects. Learned value 2.008986 (best atomic action: 0.297397); the option was
-executed 1 times in the trace.
+While the context is active, agent.option() runs south, south, pickup, one step
+after the other, stopping (and handing control back) where the state is not the one
+its path expects. Learned value 0.940894 (best atomic action: -1.090578); the option
+was executed 4 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
 
-STATE = (1, 4, True)
-ACTIONS = ("west", "south", "pickup")
+STATE = (0, 3, True)
+ACTIONS = ("south", "south", "pickup")
 # Before each step: the state the option expects, and the method it calls.
 STEPS = (
-    ((1, 4, True), "west"),
+    ((0, 3, True), "south"),
     ((1, 3, True), "south"),
     ((2, 3, True), "pickup"),
 )
 
 context = Context(
-    "Context_1_4_true",
+    "Context_0_3_true",
     state=STATE,
-    q=2.008986,
-    best_atomic_q=0.297397,
-    count=1,
+    q=0.940894,
+    best_atomic_q=-1.090578,
+    count=4,
 )
 
 
-class BAContext_1_4_true(Trait):
+class BAContext_0_3_true(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
@@ -45,7 +45,7 @@ class BAContext_1_4_true(Trait):
         return run_steps(self, STEPS, interrupt=True)
 
 
-trait = BAContext_1_4_true
+trait = BAContext_0_3_true
 
 
 def install(agent):

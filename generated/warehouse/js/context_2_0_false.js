@@ -4,37 +4,36 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+//     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
-// Context_1_2_false: the adaptation learned for state [1, 2, false].
+// Context_2_0_false: the adaptation learned for state [2, 0, false].
 //
-// While the context is active, agent.option() runs south, west, south, south,
+// While the context is active, agent.option() runs east, south, south,
 // dropoff, one step after the other, stopping (and handing control back) where
-// the state is not the one its path expects. Learned value 0.416 (best atomic
-// action: -0.649775); the option was executed 2 times in the trace.
+// the state is not the one its path expects. Learned value 1.36 (best atomic
+// action: -2.072561); the option was executed 4 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
 const { runSteps } = require("./steps");
 const Trait = cop.Trait;
 
-const STATE = Object.freeze([1, 2, false]);
-const ACTIONS = Object.freeze(["south", "west", "south", "south", "dropoff"]);
+const STATE = Object.freeze([2, 0, false]);
+const ACTIONS = Object.freeze(["east", "south", "south", "dropoff"]);
 // Before each step: the state the option expects, and the method it calls.
 const STEPS = Object.freeze([
-  [[1, 2, false], "south"],
-  [[2, 2, false], "west"],
+  [[2, 0, false], "east"],
   [[2, 1, false], "south"],
   [[3, 1, false], "south"],
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_1_2_false = new cop.Context({ name: "Context_1_2_false" });
+const Context_2_0_false = new cop.Context({ name: "Context_2_0_false" });
 
-const BAContext_1_2_false = Trait({
+const BAContext_2_0_false = Trait({
   option: function () {
     return runSteps(this, STEPS, true);
   },
@@ -42,13 +41,13 @@ const BAContext_1_2_false = Trait({
 
 // Adapt agent: while the context is active, agent.option() runs the option.
 function install(agent) {
-  Context_1_2_false.adapt(agent, BAContext_1_2_false);
+  Context_2_0_false.adapt(agent, BAContext_2_0_false);
 }
 
 module.exports = {
-  name: "Context_1_2_false",
-  context: Context_1_2_false,
-  trait: BAContext_1_2_false,
+  name: "Context_2_0_false",
+  context: Context_2_0_false,
+  trait: BAContext_2_0_false,
   STATE,
   ACTIONS,
   STEPS,

@@ -4,40 +4,41 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
-"""Context_3_4_true: the adaptation learned for state (3, 4, True).
+"""Context_2_0_false: the adaptation learned for state (2, 0, False).
 
-While the context is active, agent.option() runs west, north, pickup, one step after
-the other, stopping (and handing control back) where the state is not the one its
-path expects. Learned value 2.008986 (best atomic action: 0.363153); the option was
-executed 1 times in the trace.
+While the context is active, agent.option() runs east, south, south, dropoff, one
+step after the other, stopping (and handing control back) where the state is not the
+one its path expects. Learned value 1.36 (best atomic action: -2.072561); the option
+was executed 4 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
 
-STATE = (3, 4, True)
-ACTIONS = ("west", "north", "pickup")
+STATE = (2, 0, False)
+ACTIONS = ("east", "south", "south", "dropoff")
 # Before each step: the state the option expects, and the method it calls.
 STEPS = (
-    ((3, 4, True), "west"),
-    ((3, 3, True), "north"),
-    ((2, 3, True), "pickup"),
+    ((2, 0, False), "east"),
+    ((2, 1, False), "south"),
+    ((3, 1, False), "south"),
+    ((4, 1, False), "dropoff"),
 )
 
 context = Context(
-    "Context_3_4_true",
+    "Context_2_0_false",
     state=STATE,
-    q=2.008986,
-    best_atomic_q=0.363153,
-    count=1,
+    q=1.36,
+    best_atomic_q=-2.072561,
+    count=4,
 )
 
 
-class BAContext_3_4_true(Trait):
+class BAContext_2_0_false(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
@@ -45,7 +46,7 @@ class BAContext_3_4_true(Trait):
         return run_steps(self, STEPS, interrupt=True)
 
 
-trait = BAContext_3_4_true
+trait = BAContext_2_0_false
 
 
 def install(agent):

@@ -4,42 +4,39 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
+#     sha256: cad08f9a535fb5ea64a3c8c9a41d9fd2a0f07895f8fad5b8e02cc25548f46eb7
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_20_1_4: the adaptation learned for state (20, 1, 4).
+"""Context_70_1_1: the adaptation learned for state (70, 1, 1).
 
-While the context is active, agent.option() runs speed_up, speed_up, speed_up,
-speed_up, steer_right, one step after the other, stopping (and handing control back)
-where the state is not the one its path expects. Learned value -11.675839 (best
-atomic action: -11.087642); the option was executed 10 times in the trace.
+While the context is active, agent.option() runs slow_down, steer_right, one step
+after the other, stopping (and handing control back) where the state is not the one
+its path expects. Learned value 0.222763 (best atomic action: -1.316623); the option
+was executed 1 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
 
-STATE = (20, 1, 4)
-ACTIONS = ("speed_up", "speed_up", "speed_up", "speed_up", "steer_right")
+STATE = (70, 1, 1)
+ACTIONS = ("slow_down", "steer_right")
 # Before each step: the state the option expects, and the method it calls.
 STEPS = (
-    ((20, 1, 4), "speed_up"),
-    ((30, 1, 4), "speed_up"),
-    ((40, 1, 4), "speed_up"),
-    ((50, 1, 4), "speed_up"),
+    ((70, 1, 1), "slow_down"),
     ((60, 1, 4), "steer_right"),
 )
 
 context = Context(
-    "Context_20_1_4",
+    "Context_70_1_1",
     state=STATE,
-    q=-11.675839,
-    best_atomic_q=-11.087642,
-    count=10,
+    q=0.222763,
+    best_atomic_q=-1.316623,
+    count=1,
 )
 
 
-class BAContext_20_1_4(Trait):
+class BAContext_70_1_1(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
@@ -47,7 +44,7 @@ class BAContext_20_1_4(Trait):
         return run_steps(self, STEPS, interrupt=True)
 
 
-trait = BAContext_20_1_4
+trait = BAContext_70_1_1
 
 
 def install(agent):

@@ -4,42 +4,39 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
-"""Context_3_0_true: the adaptation learned for state (3, 0, True).
+"""Context_4_0_false: the adaptation learned for state (4, 0, False).
 
-While the context is active, agent.option() runs north, east, east, east, pickup,
-one step after the other, stopping (and handing control back) where the state is not
-the one its path expects. Learned value -0.871234 (best atomic action: -0.712604);
-the option was executed 1 times in the trace.
+While the context is active, agent.option() runs east, dropoff, one step after the
+other, stopping (and handing control back) where the state is not the one its path
+expects. Learned value 10.0 (best atomic action: 7.907429); the option was executed
+22 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
 
-STATE = (3, 0, True)
-ACTIONS = ("north", "east", "east", "east", "pickup")
+STATE = (4, 0, False)
+ACTIONS = ("east", "dropoff")
 # Before each step: the state the option expects, and the method it calls.
 STEPS = (
-    ((3, 0, True), "north"),
-    ((2, 0, True), "east"),
-    ((2, 1, True), "east"),
-    ((2, 2, True), "east"),
-    ((2, 3, True), "pickup"),
+    ((4, 0, False), "east"),
+    ((4, 1, False), "dropoff"),
 )
 
 context = Context(
-    "Context_3_0_true",
+    "Context_4_0_false",
     state=STATE,
-    q=-0.871234,
-    best_atomic_q=-0.712604,
-    count=1,
+    q=10.0,
+    best_atomic_q=7.907429,
+    count=22,
 )
 
 
-class BAContext_3_0_true(Trait):
+class BAContext_4_0_false(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
@@ -47,7 +44,7 @@ class BAContext_3_0_true(Trait):
         return run_steps(self, STEPS, interrupt=True)
 
 
-trait = BAContext_3_0_true
+trait = BAContext_4_0_false
 
 
 def install(agent):

@@ -4,41 +4,40 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5ab895995f71ec9a38628a9e48fe21eadaa6a31790b8dd1308f99cb4c1796e35
+#     sha256: cad08f9a535fb5ea64a3c8c9a41d9fd2a0f07895f8fad5b8e02cc25548f46eb7
 #   parameters: {"lang": "py"}
 #   seed: null
-# simulator: "warehouse"
-"""Context_3_1_true: the adaptation learned for state (3, 1, True).
+# simulator: "driving"
+"""Context_50_0_2: the adaptation learned for state (50, 0, 2).
 
-While the context is active, agent.option() runs north, east, east, pickup, one step
-after the other, stopping (and handing control back) where the state is not the one
-its path expects. Learned value 0.205391 (best atomic action: -0.172068); the option
-was executed 3 times in the trace.
+While the context is active, agent.option() runs steer_left, speed_up, steer_right,
+one step after the other, stopping (and handing control back) where the state is not
+the one its path expects. Learned value -5.299093 (best atomic action: -5.752288);
+the option was executed 11 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
 
-STATE = (3, 1, True)
-ACTIONS = ("north", "east", "east", "pickup")
+STATE = (50, 0, 2)
+ACTIONS = ("steer_left", "speed_up", "steer_right")
 # Before each step: the state the option expects, and the method it calls.
 STEPS = (
-    ((3, 1, True), "north"),
-    ((2, 1, True), "east"),
-    ((2, 2, True), "east"),
-    ((2, 3, True), "pickup"),
+    ((50, 0, 2), "steer_left"),
+    ((50, 1, 1), "speed_up"),
+    ((60, 1, 4), "steer_right"),
 )
 
 context = Context(
-    "Context_3_1_true",
+    "Context_50_0_2",
     state=STATE,
-    q=0.205391,
-    best_atomic_q=-0.172068,
-    count=3,
+    q=-5.299093,
+    best_atomic_q=-5.752288,
+    count=11,
 )
 
 
-class BAContext_3_1_true(Trait):
+class BAContext_50_0_2(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
@@ -46,7 +45,7 @@ class BAContext_3_1_true(Trait):
         return run_steps(self, STEPS, interrupt=True)
 
 
-trait = BAContext_3_1_true
+trait = BAContext_50_0_2
 
 
 def install(agent):

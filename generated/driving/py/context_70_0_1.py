@@ -4,44 +4,40 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: db60f9e8fbe2500c44d4650549baec8205f990dca5290e78ddffa66ac307d6c0
+#     sha256: cad08f9a535fb5ea64a3c8c9a41d9fd2a0f07895f8fad5b8e02cc25548f46eb7
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_10_1_4: the adaptation learned for state (10, 1, 4).
+"""Context_70_0_1: the adaptation learned for state (70, 0, 1).
 
-While the context is active, agent.option() runs speed_up, speed_up, speed_up,
-speed_up, speed_up, steer_right, one step after the other, stopping (and handing
-control back) where the state is not the one its path expects. Learned value
--13.005503 (best atomic action: -12.43863); the option was executed 4 times in the
-trace.
+While the context is active, agent.option() runs steer_left, slow_down, steer_right,
+one step after the other, stopping (and handing control back) where the state is not
+the one its path expects. Learned value -5.34303 (best atomic action: -5.354063);
+the option was executed 7 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
 
-STATE = (10, 1, 4)
-ACTIONS = ("speed_up", "speed_up", "speed_up", "speed_up", "speed_up", "steer_right")
+STATE = (70, 0, 1)
+ACTIONS = ("steer_left", "slow_down", "steer_right")
 # Before each step: the state the option expects, and the method it calls.
 STEPS = (
-    ((10, 1, 4), "speed_up"),
-    ((20, 1, 4), "speed_up"),
-    ((30, 1, 4), "speed_up"),
-    ((40, 1, 4), "speed_up"),
-    ((50, 1, 4), "speed_up"),
+    ((70, 0, 1), "steer_left"),
+    ((70, 1, 4), "slow_down"),
     ((60, 1, 4), "steer_right"),
 )
 
 context = Context(
-    "Context_10_1_4",
+    "Context_70_0_1",
     state=STATE,
-    q=-13.005503,
-    best_atomic_q=-12.43863,
-    count=4,
+    q=-5.34303,
+    best_atomic_q=-5.354063,
+    count=7,
 )
 
 
-class BAContext_10_1_4(Trait):
+class BAContext_70_0_1(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
     def option(self):
@@ -49,7 +45,7 @@ class BAContext_10_1_4(Trait):
         return run_steps(self, STEPS, interrupt=True)
 
 
-trait = BAContext_10_1_4
+trait = BAContext_70_0_1
 
 
 def install(agent):
