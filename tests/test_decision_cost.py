@@ -143,9 +143,10 @@ def test_the_gate_says_when_the_simulator_cannot_start_in_the_state():
 
 
 def test_learn_prints_and_records_what_the_gate_rejects(tmp_path):
-    """Every state's best option (--select best-option) goes to the gate: the worse ones are refused."""
+    """Every state's best option (--select best-option, open-loop: interrupting ones do no worse
+    here) goes to the gate: the worse ones are refused."""
     result = run_cli(
-        "learn", str(ROOT / "generated" / "driving" / "options.yaml"), "--select", "best-option",
+        "learn", str(ROOT / "generated" / "driving" / "options.yaml"), "--select", "best-option", "--no-interrupt",
         "--start-from", str(ROOT / "traces" / "driving.qtable.json"), "-o", "a/adaptations.yaml", cwd=tmp_path,
     )
     assert result.returncode == 0, result.stderr

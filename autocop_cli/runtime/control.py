@@ -45,7 +45,7 @@ RUN_SCHEMA = "autocop/run@1"
 # different numbers of ticks in the same number of decisions).
 PER_1000_TICKS = ("interventions", "crashes", "wrong_lane", "over_limit", "too_slow")
 # The simulator's counters told apart by what was in control when they happened.
-BY_CHOOSER = ("crashes", "wrong_lane", "over_limit", "too_slow")
+BY_CHOOSER = ("crashes",)
 INTERRUPT_TOLERANCE = 0.05  # learning's default selection tolerance: the value hook's margin
 
 
@@ -145,11 +145,15 @@ class RunResult:
         shown = ("decisions", "actions", "adaptations", "interventions", "actions_per_decision", "episodes")
         if not self.goal_reached:  # an environment that names no goal has no success to count
             shown += ("successes", "success_rate")
+        shown += tuple(self.interruption_figures())  # on a line of their own, below
         rest = [k for k in figures if k not in shown]
         lines = [head, *textwrap.wrap("  ".join(f"{k} {_short(figures[k])}" for k in rest), 100)]
-        if self.interrupted_at:
-            lines.append("interrupted at step (actions run): " + ", ".join(
-                f"{step}: {count}" for step, count in sorted(self.interrupted_at.items())))
+        if self.adaptations:
+            line = (f"{self.interruptions} adaptations interrupted ({self.value_stops} by the value check)"
+                    + "".join(f", {count} at step {step}" for step, count in sorted(self.interrupted_at.items())))
+            split = [f"{name} {_short(figures[f'{name}_in_adaptations'])}/{_short(figures[f'{name}_in_atomic'])}"
+                     for name in BY_CHOOSER if f"{name}_in_adaptations" in figures]
+            lines += textwrap.wrap(line + ("; in adaptations/atomic: " + ", ".join(split) if split else ""), 100)
         lines += [f"{e.kind} {e.file}" + (f" ({e.message})" if e.message else "") for e in self.reloads]
         return lines
 
