@@ -4,8 +4,8 @@
 
 1. The COP cost of one step check (``autocop_cli.execution.run_steps``): a generated module of
    N steps (default 8) run through the COP runtime (activate, ``agent.option()``, deactivate) on
-   the runtime's agent, on a stand-in environment whose state follows the path; watching the
-   path against running it open-loop (``interrupt=False``), with and without the value hook
+   a stand-in agent whose state follows the path and whose action costs next to nothing;
+   watching the path against running it open-loop (``interrupt=False``), with and without the value hook
    (``Agent.judge_by``); the difference divided by the N - 1 checked steps is the cost of a
    check. A hand-unrolled option (``self.step(); self.step(); ...``, the open-loop option as it
    used to be generated) is timed beside. Best of R interleaved repeats of ``--calls`` runs.
@@ -26,27 +26,29 @@ from pathlib import Path
 
 from autocop_cli.cop import Context, Trait
 from autocop_cli.execution import run_steps
-from autocop_cli.runtime import make_agent
+from autocop_cli.runtime import Agent
 
 ROOT = Path(__file__).resolve().parent.parent
+NEXT = {(k, 0): (k + 1, 0) for k in range(1000)}
 TOTALS = ("crashes", "crashes_in_adaptations", "interruptions", "adaptations")  # also summed over the seeds
 
 
-class Line:
-    """A stand-in environment with one action, ``step``: one cell along a line, reward 0."""
+class Walker:
+    """A stand-in system whose one action, ``step``, moves it one cell on (no simulator: the
+    action costs next to nothing, so the check is what is timed); its attributes in slots, as
+    the runtime's ``Agent``, whose value hook it borrows (``Agent.judge_by``)."""
 
-    actions = ["step"]
+    actions = ("step",)
+    __slots__ = ("state", "interruptible", "worth_continuing", "__dict__")
+    judge_by = Agent.judge_by
 
     def __init__(self) -> None:
-        self.cell = 0
+        self.state = (0, 0)
+        self.interruptible = True
+        self.worth_continuing = None
 
-    def reset(self, seed=None, state=None):
-        self.cell = 0
-        return (0, 0), {}
-
-    def step(self, action):
-        self.cell += 1
-        return (self.cell, 0), 0.0, False, False, {}
+    def step(self) -> None:
+        self.state = NEXT[self.state]
 
 
 def best(repeats: int, action) -> float:
@@ -82,14 +84,14 @@ def step_check(steps: int, calls: int, repeats: int) -> None:
         ("open-loop (interrupt=False)", Open, False),
         ("hand-unrolled calls (the old generated option)", Unrolled, False),
     ):
-        agent, context = make_agent(Line()), Context(label)
+        agent, context = Walker(), Context(label)
         context.adapt(agent, trait)
         if hook:
             agent.judge_by(values, 0.5)
 
         def execute(agent=agent, context=context) -> None:
             for _ in range(calls):
-                agent.reset()
+                agent.state = (0, 0)
                 context.activate()
                 agent.option()
                 context.deactivate()

@@ -52,13 +52,18 @@ class Agent:
 
     def judge_by(self, values: Mapping[State, Sequence[float]], margin: float) -> None:
         """Answer generated options' ``worth_continuing(method)`` from the atomic ``values`` of
-        each state (index order of ``actions``): the rule of ``execution.worth_continuing``
-        with ``margin``. A state without values lets the option go on."""
-        index = {_PYTHON.method_name(action): i for i, action in enumerate(self.actions)}
+        each state (index order of ``actions``, fixed while they judge: a run's Q-table): the
+        rule of ``execution.worth_continuing`` with ``margin``, worked out per state and action
+        once. A state without values lets the option go on."""
+        methods = [_PYTHON.method_name(action) for action in self.actions]
+        worthy = {
+            state: frozenset(m for m, q in zip(methods, row) if worth_continuing(q, max(row), margin))
+            for state, row in values.items() if row
+        }
+        everything = frozenset(methods)
 
         def worth(method: str) -> bool:
-            row = values.get(self.state)
-            return row is None or worth_continuing(row[index[method]], max(row), margin)
+            return method in worthy.get(self.state, everything)
 
         self.worth_continuing = worth
 
