@@ -11,13 +11,14 @@ once ``learn`` has run, option values too.
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from autocop_cli.errors import AutocopError, InputError
+import msgspec
+
+from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_write_text, load_document
 from autocop_cli.sims.base import RandomStream, State
 
@@ -221,6 +222,38 @@ def train_atomic(
 
 
 # ---- the Q-table file ---------------------------------------------------------------------------
+# One state a line, written by msgspec: a file exactly as written (``_qtable_bytes``) is read back
+# by typed JSON decoding alone; any other (hand-edited) one by the strict generic path.
+
+StateValue = int | bool | str
+
+
+class _QOption(msgspec.Struct, forbid_unknown_fields=True):
+    actions: tuple[str, ...]
+    q: float
+
+
+class _QState(msgspec.Struct, forbid_unknown_fields=True):
+    state: tuple[StateValue, ...]
+    atomic: list[float]
+    options: list[_QOption] = []
+
+
+class _QTableFile(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    schema: str
+    provenance: dict[str, Any] = {}
+    sim: dict[str, Any] | None = None
+    actions: list[str]
+    states: list[_QState]
+
+
+_encode = msgspec.json.Encoder().encode
+
+
+def _qtable_bytes(document: _QTableFile) -> bytes:
+    head = _encode(msgspec.structs.replace(document, states=[]))[: -len(b',"states":[]}')]
+    states = b",\n".join(map(_encode, document.states))
+    return head + b',"states":[\n' + states + (b"\n" if document.states else b"") + b"]}\n"
 
 
 def save_qtable(
@@ -231,64 +264,58 @@ def save_qtable(
     provenance: Mapping[str, Any] | None = None,
 ) -> None:
     """Write ``table`` as ``autocop/qtable@1`` JSON, one state a line, states sorted."""
-    head = {
-        "schema": QTABLE_SCHEMA,
-        "provenance": dict(provenance if provenance is not None else table.provenance),
-        "sim": dict(sim) if sim is not None else table.sim,
-        "actions": list(table.actions),
-    }
     states = sorted(set(table.atomic) | set(table.options), key=state_sort_key)
-    lines = []
-    for state in states:
-        atomic = table.atomic.get(state) or [0.0] * len(table.actions)
-        options = [
-            {"actions": list(actions), "q": float(q)}
-            for actions, q in sorted(table.options.get(state, {}).items())
-        ]
-        entry = {"state": list(state), "atomic": [float(v) for v in atomic], "options": options}
-        lines.append(json.dumps(entry, separators=(",", ":"), ensure_ascii=False))
-    text = json.dumps(head, separators=(",", ":"), ensure_ascii=False)[:-1]
-    text += ',"states":[\n' + ",\n".join(lines) + ("\n" if lines else "") + "]}\n"
-    atomic_write_text(path, text)
+    document = _QTableFile(
+        schema=QTABLE_SCHEMA,
+        provenance=dict(provenance if provenance is not None else table.provenance),
+        sim=dict(sim) if sim is not None else table.sim,
+        actions=list(table.actions),
+        states=[
+            _QState(
+                tuple(state),
+                [float(v) for v in table.atomic.get(state) or [0.0] * len(table.actions)],
+                [_QOption(tuple(a), float(q)) for a, q in sorted(table.options.get(state, {}).items())],
+            )
+            for state in states
+        ],
+    )
+    atomic_write_text(path, _qtable_bytes(document).decode("utf-8"))
 
 
 def load_qtable(path: str | os.PathLike[str]) -> QTable:
-    """Read a Q-table file; a malformed one raises ``InputError`` naming the field."""
-    where = str(path)
-    document = load_document(path, "autocop/qtable")
-    actions = document.get("actions")
-    if not isinstance(actions, list) or not actions or not all(isinstance(a, str) for a in actions):
-        raise InputError(where, "a non-empty list of action names", field="actions", got=actions)
-    sim = document.get("sim")
-    if sim is not None and not isinstance(sim, dict):
-        raise InputError(where, "a mapping {sim, params} or null", field="sim", got=sim)
-    entries = document.get("states")
-    if not isinstance(entries, list):
-        raise InputError(where, "a list of states", field="states", got=entries)
-    table = QTable(list(actions), sim=sim, provenance=document.get("provenance") or {})
-    for i, entry in enumerate(entries):
-        name = f"states[{i}]"
-        if not isinstance(entry, dict):
-            raise InputError(where, "a mapping {state, atomic, options}", field=name, got=entry)
-        state = entry.get("state")
-        if not isinstance(state, list) or not state or not all(isinstance(v, (int, str)) for v in state):
-            raise InputError(where, "a list of ints, booleans or strings", field=f"{name}.state", got=state)
-        atomic = entry.get("atomic")
-        if not isinstance(atomic, list) or len(atomic) != len(actions) or not all(_is_number(v) for v in atomic):
-            raise InputError(where, f"a list of {len(actions)} numbers", field=f"{name}.atomic", got=atomic)
-        key = tuple(state)
-        table.atomic[key] = [float(v) for v in atomic]
-        options = entry.get("options", [])
-        if not isinstance(options, list):
-            raise InputError(where, "a list of {actions, q}", field=f"{name}.options", got=options)
-        for j, option in enumerate(options):
-            sequence = option.get("actions") if isinstance(option, dict) else None
-            q = option.get("q") if isinstance(option, dict) else None
-            if not isinstance(sequence, list) or not sequence or not all(isinstance(a, str) for a in sequence) or not _is_number(q):
-                raise InputError(where, "{actions: [names...], q: number}", field=f"{name}.options[{j}]", got=option)
-            table.options.setdefault(key, {})[tuple(sequence)] = float(q)
+    """Read a Q-table file; a malformed one raises ``InputError`` naming the line and field."""
+    from autocop_cli.sims import check_name
+
+    document = load_document(path, "autocop/qtable", _QTableFile, machine=_qtable_bytes)
+    content: _QTableFile = document.value
+    actions = content.actions
+    if not actions or not all(actions):
+        raise document.error("actions", "a non-empty list of action names", actions)
+    if content.sim is not None:
+        check_name(content.sim.get("sim"), document.path, "sim.sim")
+    table = QTable(list(actions), sim=content.sim, provenance=content.provenance)
+    width = len(actions)
+    for i, entry in enumerate(content.states):
+        if not entry.state:
+            raise document.error(f"states[{i}].state", "a non-empty list of ints, booleans or strings", [])
+        if len(entry.atomic) != width:
+            raise document.error(f"states[{i}].atomic", f"a list of {width} numbers", entry.atomic)
+        if entry.state in table.atomic:
+            raise document.error(f"states[{i}].state", "each state once", list(entry.state))
+        table.atomic[entry.state] = entry.atomic
+        if entry.options:
+            options = table.options[entry.state] = {o.actions: o.q for o in entry.options}
+            if len(options) != len(entry.options) or () in options or not all(map(all, options)):
+                j, actions = _first_bad_option(entry.options)
+                raise document.error(f"states[{i}].options[{j}].actions",
+                                     "a non-empty list of action names, each option once", actions)
     return table
 
 
-def _is_number(value: Any) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool)
+def _first_bad_option(options: Sequence[_QOption]) -> tuple[int, list[str]]:
+    seen: set[tuple[str, ...]] = set()
+    for j, option in enumerate(options):
+        if not option.actions or not all(option.actions) or option.actions in seen:
+            return j, list(option.actions)
+        seen.add(option.actions)
+    raise AssertionError("no bad option")  # only called when there is one

@@ -2,11 +2,14 @@
 
 Each command parses its options and calls one library function; heavy modules (numpy, the
 simulators, jinja2) are imported inside the commands so that ``autocop --help`` stays fast.
-Errors caused by the input are printed as one line, ``error: ...``, with exit status 1.
+Errors caused by the input are printed as one line, ``error: ...``, with exit status 1; so is
+any other failure (a last-resort handler: no traceback reaches the user unless ``--debug`` or
+``AUTOCOP_DEBUG=1`` asks for it, see docs/untrusted-input.md).
 """
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 from typing import Optional
@@ -29,15 +32,54 @@ app = typer.Typer(
 )
 
 
+_debug = [os.environ.get("AUTOCOP_DEBUG", "") not in ("", "0")]
+
+
 def main() -> None:
     try:
         app()
     except AutocopError as exc:
-        print(f"error: {exc}", file=sys.stderr)
+        if _debug[0]:
+            raise
+        print(f"error: {_one_line(str(exc))}", file=sys.stderr)
         raise SystemExit(1) from None
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         raise SystemExit(130) from None
+    except RecursionError:
+        if _debug[0]:
+            raise
+        print("error: input nested too deeply", file=sys.stderr)
+        raise SystemExit(1) from None
+    except MemoryError:
+        if _debug[0]:
+            raise
+        print("error: out of memory", file=sys.stderr)
+        raise SystemExit(1) from None
+    except Exception as exc:  # the last resort: a bug or an unforeseen input, still one line
+        if _debug[0]:
+            raise
+        print(
+            f"error: internal error ({type(exc).__name__}: {_one_line(str(exc))}); "
+            "run again with --debug for the traceback",
+            file=sys.stderr,
+        )
+        raise SystemExit(1) from None
+
+
+def _one_line(message: str, limit: int = 300) -> str:
+    first = message.strip().splitlines()[0] if message.strip() else ""
+    return first if len(first) <= limit else first[: limit - 3] + "..."
+
+
+def _command_line_sim(value: Optional[str]) -> Optional[str]:
+    """--sim may name a Python class (package.module:Class): the command line is the one place
+    that may ask autocop to import code (a file never can)."""
+    if value is None or ":" not in value or value.startswith("gymnasium:"):
+        return value
+    from autocop_cli.sims import import_class
+
+    return import_class(value)
 
 
 def _print_version(value: bool) -> None:
@@ -53,8 +95,12 @@ def _root(
     version: bool = typer.Option(
         False, "--version", callback=_print_version, is_eager=True, help="Print the version and exit."
     ),
+    debug: bool = typer.Option(
+        False, "--debug", help="Show the traceback of a failure instead of one error line (also: AUTOCOP_DEBUG=1)."
+    ),
 ) -> None:
     """Learn context-oriented adaptations from execution traces (Auto-COP)."""
+    _debug[0] = _debug[0] or debug
 
 
 # ---- commands ------------------------------------------------------------------------------
@@ -64,7 +110,7 @@ def _root(
 
 @app.command("record")
 def record_command(
-    sim: str = typer.Option(..., "--sim", metavar="SIM", help="The simulator: driving, warehouse, gymnasium:ID (discrete spaces, e.g. gymnasium:Taxi-v4) or package.module:Class."),
+    sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID (discrete spaces, e.g. gymnasium:Taxi-v4) or package.module:Class."),
     steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Record this many ticks (decisions of the atomic agent)."),
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Record this many episodes (episodic simulators only)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the agent: the same seed gives the same trace, byte for byte."),
@@ -106,7 +152,7 @@ def record_command(
 def mine_command(
     trace: Path = typer.Argument(..., metavar="TRACE", help="The trace: a .jsonl or .csv file written by 'autocop record', or any delimited log with --mapping."),
     output: Path = typer.Option(Path("options.yaml"), "-o", "--output", help="Where to write the mined options."),
-    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v3. Default: the trace's header."),
+    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v3. Default: the trace's header."),
     goal_state: Optional[list[str]] = typer.Option(None, "--goal-state", metavar="V1,V2,...", help="A goal state as comma-separated values, e.g. 60,0,4 (repeat for several). Overrides the trace header and --sim's goal states."),
     max_len: int = typer.Option(10, "--max-len", help="Longest option, in actions: a sequence that does not reach the goal within it is not an option."),
     min_len: int = typer.Option(2, "--min-len", help="Shortest option kept (a 1-action option is just an atomic action)."),
@@ -144,7 +190,7 @@ def mine_command(
 @app.command("learn")
 def learn_command(
     options: Path = typer.Argument(Path("options.yaml"), metavar="OPTIONS_FILE", help="The mined options (written by autocop mine)."),
-    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="The simulator to learn against [default: the one the trace was recorded with, with its parameters]."),
+    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator to learn against [default: the one the trace was recorded with, with its parameters]."),
     steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Learn for this many decisions (an option is one decision of several ticks) [default for a continuing task: 8000]."),
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Learn for this many episodes (episodic simulators) [default: 600]."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the learner: the same seed gives the same files, byte for byte."),
@@ -227,7 +273,7 @@ def _progress_to_stderr(label: str, total: int):
 
 @app.command("run")
 def run_command(
-    sim: str = typer.Option(..., "--sim", metavar="SIM", help="The simulator the adaptations were learned on: driving, warehouse, gymnasium:ID or package.module:Class."),
+    sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator the adaptations were learned on: driving, warehouse, gymnasium:ID or package.module:Class."),
     adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
     steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Run this many decision points (an adaptation is one decision of several ticks)."),
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Run this many episodes (episodic simulators only)."),
@@ -262,7 +308,7 @@ def run_command(
 
 @app.command("evaluate")
 def evaluate_command(
-    sim: str = typer.Option(..., "--sim", metavar="SIM", help="The simulator the adaptations were learned on."),
+    sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator the adaptations were learned on."),
     adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
     seeds: int = typer.Option(10, "--seeds", min=2, help="Number of seeds (runs per arm); the interval needs at least 2."),
     first_seed: int = typer.Option(1, "--first-seed", help="The seeds are FIRST .. FIRST+N-1 (the committed traces were recorded with seed 0)."),
@@ -296,7 +342,7 @@ def evaluate_command(
 
 @app.command("online")
 def online_command(
-    sim: str = typer.Option(..., "--sim", metavar="SIM", help="The simulator: driving, warehouse, gymnasium:ID or package.module:Class."),
+    sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID or package.module:Class."),
     steps: int = typer.Option(..., "--steps", min=1, help="Run this many ticks (primitive actions; the last decision completes)."),
     batch_size: int = typer.Option(500, "--batch-size", min=1, help="Decisions between two rounds of mining the new rows, learning and regenerating."),
     out: Optional[Path] = typer.Option(None, "--out", metavar="DIR", help="Where the trace, the generated modules (DIR/py), adaptations.yaml, options.yaml and qtable.json go [default: online/<sim>]."),

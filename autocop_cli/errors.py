@@ -35,5 +35,39 @@ class InputError(AutocopError):
 
 
 def _short(value: object, limit: int = 60) -> str:
-    text = repr(value)
+    """``repr(value)`` cut to ``limit`` characters, built only as far as it is shown: a value
+    read from a hostile file may be huge (or share parts, as YAML aliases do)."""
+    parts: list[str] = []
+    budget = [limit + 1]
+
+    def put(text: str) -> None:
+        parts.append(text[: budget[0]])
+        budget[0] -= len(parts[-1])
+
+    def walk(item: object) -> None:
+        if budget[0] <= 0:
+            return
+        if isinstance(item, (list, tuple, dict)):
+            opening, closing = {list: "[]", tuple: "()", dict: "{}"}.get(type(item), "[]")
+            put(opening)
+            pairs = item.items() if isinstance(item, dict) else ((None, v) for v in item)
+            for i, (key, member) in enumerate(pairs):
+                if budget[0] <= 0:
+                    return
+                if i:
+                    put(", ")
+                if isinstance(item, dict):
+                    walk(key)
+                    put(": ")
+                walk(member)
+            put(closing)
+        elif isinstance(item, str):
+            put(repr(item[: budget[0]]) if len(item) > budget[0] else repr(item))
+        elif isinstance(item, int) and not isinstance(item, bool) and item.bit_length() > 4 * limit:
+            put(f"<an integer of {item.bit_length()} bits>")
+        else:
+            put(repr(item)[: budget[0]])
+
+    walk(value)
+    text = "".join(parts)
     return text if len(text) <= limit else text[: limit - 3] + "..."

@@ -16,7 +16,7 @@ import os
 import re
 import shutil
 import tempfile
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Iterator, TextIO
@@ -178,26 +178,370 @@ def dump_json(document: Mapping[str, Any]) -> str:
     return json.dumps(document, separators=(",", ":"), ensure_ascii=False) + "\n"
 
 
-def load_document(path: str | os.PathLike[str], schema: str) -> dict[str, Any]:
-    """Read a YAML or JSON file written by autocop and check its ``schema`` field.
+# ---- reading -------------------------------------------------------------------------------
+# Every YAML or JSON file autocop reads (options, adaptations, Q-tables, --config, mappings) is
+# read here, by one strict path: at most MAX_DOCUMENT_BYTES of UTF-8 (a UTF-16 file or a byte
+# order mark is named), one document, no duplicate key, no YAML alias, string keys only, finite
+# numbers, integers of at most MAX_INT_DIGITS digits, at most MAX_DEPTH levels of nesting. A file
+# autocop wrote in its machine layout (``machine_layout``) is read by typed JSON decoding at JSON
+# speed; anything else (hand-edited YAML or JSON) goes through the strict generic parse and is
+# then checked against the same types. docs/untrusted-input.md states these rules.
 
-    ``schema`` is the expected name without the version (``autocop/options``); version 1 is the
-    only one so far.
-    """
+MAX_DOCUMENT_BYTES = 256 << 20
+MAX_DEPTH = 64
+MAX_INT_DIGITS = 100
+
+_SCALAR_TAGS = {
+    "tag:yaml.org,2002:str", "tag:yaml.org,2002:int", "tag:yaml.org,2002:float",
+    "tag:yaml.org,2002:bool", "tag:yaml.org,2002:null",
+}
+_JSON_NAMES = {"int": "an integer", "float": "a number", "str": "a string", "bool": "true or false",
+               "array": "a list", "object": "a mapping", "null": "null"}
+
+
+def read_text(path: str | os.PathLike[str]) -> str:
+    """The text of a UTF-8 file autocop reads (a UTF-8 byte order mark is skipped); a missing,
+    oversized, UTF-16 or non-UTF-8 file is one ``InputError`` naming it."""
+    where = str(path)
     try:
-        with open(path, encoding="utf-8") as handle:
-            document = yaml.load(handle, Loader=_Loader)
+        with open(path, "rb") as handle:
+            data = handle.read(MAX_DOCUMENT_BYTES + 1)
     except FileNotFoundError:
-        raise AutocopError(f"{path}: no such file") from None
+        raise AutocopError(f"{where}: no such file") from None
+    except IsADirectoryError:
+        raise AutocopError(f"{where}: expected a file, got a folder") from None
+    except OSError as exc:
+        raise AutocopError(f"{where}: cannot read the file: {exc.strerror}") from None
+    if len(data) > MAX_DOCUMENT_BYTES:
+        raise InputError(where, f"a file of at most {MAX_DOCUMENT_BYTES >> 20} MiB")
+    if data.startswith((b"\xff\xfe", b"\xfe\xff")):
+        raise InputError(where, "UTF-8 text", got=UnquotedText("UTF-16 or UTF-32 (byte order mark)"))
+    if data.startswith(b"\xef\xbb\xbf"):
+        data = data[3:]
+    try:
+        return data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise InputError(str(path), "UTF-8 text", got=f"byte {exc.object[exc.start]:#x}") from None
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise InputError(where, "UTF-8 text", line=line, got=UnquotedText(f"byte {data[exc.start]:#x}")) from None
+
+
+class UnquotedText(str):
+    """A ``got`` shown as it is, not as a quoted value (``got UTF-16``)."""
+
+    def __repr__(self) -> str:
+        return str(self)
+
+
+def parse_document(path: str | os.PathLike[str], text: str) -> Any:
+    """The value of a YAML or JSON text, strictly (the rules above); ``InputError`` otherwise."""
+    where = str(path)
+    if text.lstrip()[:1] in ("{", "["):
+        try:
+            return _parse_json(where, text)
+        except _NotJson:
+            pass  # a YAML flow document (comments, unquoted words): the YAML path judges it
+    return _parse_yaml(where, text)
+
+
+class _NotJson(Exception):
+    pass
+
+
+class _DuplicateKey(Exception):
+    pass
+
+
+def _parse_json(where: str, text: str) -> Any:
+    def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
+        value = dict(items)
+        if len(value) != len(items):
+            raise _DuplicateKey
+        return value
+
+    def refuse_constant(name: str) -> float:
+        raise _NotFinite(name)
+
+    def finite(token: str) -> float:
+        value = float(token)
+        if value - value != 0:
+            raise _NotFinite(token)
+        return value
+
+    def bounded_int(token: str) -> int:
+        if len(token.lstrip("-")) > MAX_INT_DIGITS:
+            raise _TooLong(token)
+        return int(token)
+
+    try:
+        value = json.loads(
+            text, object_pairs_hook=pairs, parse_constant=refuse_constant, parse_float=finite,
+            parse_int=bounded_int,
+        )
+    except json.JSONDecodeError:
+        raise _NotJson from None
+    except _DuplicateKey:
+        return _parse_yaml(where, text)  # it knows the line of the key
+    except _NotFinite as exc:
+        raise InputError(where, "a finite number", got=UnquotedText(str(exc)[:40])) from None
+    except _TooLong:
+        raise InputError(where, f"an integer of at most {MAX_INT_DIGITS} digits") from None
+    except RecursionError:
+        raise InputError(where, f"at most {MAX_DEPTH} levels of nesting") from None
+    _check_depth(where, value)
+    return value
+
+
+class _NotFinite(Exception):
+    pass
+
+
+class _TooLong(Exception):
+    pass
+
+
+def _check_depth(where: str, value: Any) -> None:
+    pending = [(value, 0)]
+    while pending:
+        item, depth = pending.pop()
+        if depth > MAX_DEPTH:
+            raise InputError(where, f"at most {MAX_DEPTH} levels of nesting")
+        if isinstance(item, dict):
+            pending.extend((v, depth + 1) for v in item.values() if isinstance(v, (dict, list)))
+        elif isinstance(item, list):
+            pending.extend((v, depth + 1) for v in item if isinstance(v, (dict, list)))
+
+
+def _parse_yaml(where: str, text: str, want: tuple[str | int, ...] | None = None) -> Any:
+    """A YAML text built from the parser's events, so that nothing is expanded: an alias, a
+    duplicate key, a non-string key, an unknown tag, a non-finite number or a second document is
+    refused with its line. With ``want`` (a field path), return instead the line of that field
+    (None when it is not there)."""
+    constructor = yaml.constructor.SafeConstructor()
+    resolver = yaml.resolver.Resolver()
+    stack: list[Any] = []  # open containers: [dict, pending key, key line] or [list]
+    paths: list[str | int] = []
+    documents = 0
+    root: Any = None
+
+    def fail(event: Any, expected: str, got: object = None) -> InputError:
+        return InputError(where, expected, line=event.start_mark.line + 1, got=got)
+
+    def add(value: Any, event: Any) -> bool:
+        """Put ``value`` in the open container; True when it is the wanted field."""
+        nonlocal root
+        if not stack:
+            root = value
+            return want == ()
+        top = stack[-1]
+        if isinstance(top[0], list):
+            paths[-1] = len(top[0])
+            top[0].append(value)
+        elif top[1] is _NO_KEY:
+            if not isinstance(value, str):
+                raise fail(event, "a string key", got=value)
+            if value in top[0]:
+                raise fail(event, "each key once", got=UnquotedText(f"'{_cut(value)}' a second time"))
+            top[1] = value
+            paths[-1] = value
+            return False
+        else:
+            top[0][top[1]] = value
+            top[1] = _NO_KEY
+        return want is not None and tuple(paths) == want
+
+    try:
+        for event in yaml.parse(text, Loader=_Loader):
+            kind = type(event)
+            if kind is yaml.AliasEvent:
+                raise fail(event, "no YAML aliases (*name): autocop's files do not expand them", got=UnquotedText(f"*{_cut(event.anchor)}"))
+            if kind is yaml.ScalarEvent:
+                value = _scalar(constructor, resolver, event, fail)
+                if add(value, event):
+                    return event.start_mark.line + 1
+            elif kind in (yaml.MappingStartEvent, yaml.SequenceStartEvent):
+                if event.tag not in (None, "!", "tag:yaml.org,2002:map", "tag:yaml.org,2002:seq"):
+                    raise fail(event, "plain YAML (no tags)", got=event.tag)
+                if len(stack) >= MAX_DEPTH:
+                    raise fail(event, f"at most {MAX_DEPTH} levels of nesting")
+                container: Any = {} if kind is yaml.MappingStartEvent else []
+                if add(container, event):
+                    return event.start_mark.line + 1
+                stack.append([container, _NO_KEY] if isinstance(container, dict) else [container])
+                paths.append(None)  # type: ignore[arg-type]
+            elif kind in (yaml.MappingEndEvent, yaml.SequenceEndEvent):
+                stack.pop()
+                paths.pop()
+            elif kind is yaml.DocumentStartEvent:
+                documents += 1
+                if documents > 1:
+                    raise fail(event, "one YAML document")
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = None if mark is None else mark.line + 1
-        raise InputError(str(path), "valid YAML or JSON", line=line, got=str(exc).splitlines()[0]) from None
-    if not isinstance(document, dict):
-        raise InputError(str(path), f"a {schema} document (a mapping)", got=type(document).__name__)
-    found = document.get("schema")
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise InputError(where, "valid YAML or JSON", line=line, got=UnquotedText(_cut(str(problem)))) from None
+    return None if want is not None else root
+
+
+_NO_KEY = object()
+
+
+def _scalar(constructor: Any, resolver: Any, event: Any, fail: Callable[..., InputError]) -> Any:
+    tag = event.tag
+    if tag is None or tag == "!":
+        tag = resolver.resolve(yaml.ScalarNode, event.value, event.implicit)
+    if tag not in _SCALAR_TAGS:
+        raise fail(event, "a string, number, boolean or null", got=UnquotedText(f"a {tag} value"))
+    if tag == "tag:yaml.org,2002:int" and len(event.value.lstrip("+-").replace("_", "")) > MAX_INT_DIGITS:
+        raise fail(event, f"an integer of at most {MAX_INT_DIGITS} digits")
+    node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark, event.style)
+    value = constructor.construct_object(node)
+    if isinstance(value, float) and value - value != 0:
+        raise fail(event, "a finite number", got=UnquotedText(event.value[:40]))
+    return value
+
+
+def _cut(text: str, limit: int = 40) -> str:
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def line_of(path: str | os.PathLike[str], field: tuple[str | int, ...]) -> int | None:
+    """The 1-based line of the value at ``field`` (``("states", 3, "count")``) in a YAML or
+    JSON file, or None. Only called to report an error, so the file is parsed again."""
+    try:
+        return _parse_yaml(str(path), read_text(path), want=tuple(field))
+    except AutocopError:
+        return None
+
+
+def field_name(field: Sequence[str | int]) -> str:
+    """``("states", 2, "actions", 0)`` -> ``states[2].actions[0]``."""
+    text = ""
+    for key in field:
+        text += f"[{key}]" if isinstance(key, int) else (f".{key}" if text else str(key))
+    return text
+
+
+def field_path(name: str) -> tuple[str | int, ...]:
+    """``states[2].actions[0]`` -> ``("states", 2, "actions", 0)`` (``field_name`` reversed)."""
+    return tuple(int(k) if k.isdigit() else k for k in re.findall(r"[^.\[\]]+", name))
+
+
+class Document:
+    """A file read by ``load_document``: its checked value and a way to report a bad field."""
+
+    def __init__(self, path: str, value: Any) -> None:
+        self.path = path
+        self.value = value
+
+    def error(self, field: str | Sequence[str | int], expected: str, got: object = None) -> InputError:
+        """An ``InputError`` about ``field`` (a name or a path), with its line in the file."""
+        path = field_path(field) if isinstance(field, str) else tuple(field)
+        line = None
+        for depth in range(len(path), -1, -1):  # a missing field: the line of what holds it
+            line = line_of(self.path, path[:depth])
+            if line is not None:
+                break
+        return InputError(self.path, expected, line=line, field=field_name(path) or None, got=got)
+
+
+def read_config(path: str | os.PathLike[str]) -> dict[str, Any]:
+    """A ``--config`` file: a YAML mapping of parameter names to values, read strictly
+    (``{}`` for an empty file)."""
+    values = parse_document(path, read_text(path))
+    if values is None:
+        return {}
+    if not isinstance(values, dict):
+        raise InputError(str(path), "a mapping of parameter names to values", line=1, got=UnquotedText(type(values).__name__))
+    return values
+
+
+class FieldLines:
+    """The line of each top-level key of a file, looked up only when an error names one."""
+
+    def __init__(self, path: str | os.PathLike[str]) -> None:
+        self.path = path
+
+    def get(self, key: object) -> int | None:
+        return line_of(self.path, (key,)) if isinstance(key, str) else None
+
+
+def machine_layout(head: Sequence[tuple[str, bytes]], bulk: str, items: Iterable[bytes]) -> bytes:
+    """The layout autocop writes its options and adaptations in: JSON (so also YAML), one head
+    field a line, then the list ``bulk`` one item a line. ``head`` holds (name, JSON value)::
+
+        {"schema":"autocop/options@1",
+        "provenance":{...},
+        "states":[
+        {...},
+        {...}
+        ]}
+    """
+    parts = [b"{"]
+    for name, value in head:
+        parts += (b'"', name.encode(), b'":', value, b",\n")
+    parts += (b'"', bulk.encode(), b'":[\n')
+    body = b",\n".join(items)
+    parts += (body, b"\n]}\n" if body else b"]}\n")
+    return b"".join(parts)
+
+
+def load_document(
+    path: str | os.PathLike[str],
+    schema: str,
+    kind: type,
+    machine: Callable[[Any], bytes] | None = None,
+) -> Document:
+    """Read a YAML or JSON file of ``schema`` (``autocop/options``; version 1 is the only one)
+    as the ``msgspec.Struct`` ``kind``.
+
+    ``machine(value)`` gives the exact bytes autocop writes for a value: a file that is exactly
+    that is decoded by typed JSON decoding alone (no key can be repeated in it); any other file
+    is parsed strictly (``parse_document``) and converted to ``kind``, and a field of the wrong
+    type is an ``InputError`` naming its line.
+    """
+    import msgspec
+
+    where = str(path)
+    text = read_text(path)
+    if machine is not None and text.startswith("{"):
+        try:
+            value = msgspec.json.decode(text, type=kind)
+        except msgspec.MsgspecError:
+            pass
+        else:
+            if machine(value) == text.encode("utf-8"):
+                return Document(where, value)
+    generic = parse_document(where, text)
+    if not isinstance(generic, dict):
+        raise InputError(where, f"a {schema} document (a mapping)", got=UnquotedText(type(generic).__name__))
+    found = generic.get("schema")
     if found != f"{schema}@1":
-        raise InputError(str(path), f"'{schema}@1'", field="schema", got=found)
+        raise InputError(where, f"'{schema}@1'", line=line_of(where, ("schema",)), field="schema", got=found)
+    document = Document(where, None)
+    try:
+        document.value = msgspec.convert(generic, type=kind)
+    except msgspec.ValidationError as exc:
+        raise _validation_error(document, generic, str(exc)) from None
     return document
+
+
+def _validation_error(document: Document, generic: Any, message: str) -> InputError:
+    """msgspec's ``Expected `int`, got `str` - at `$.states[0].count``` as autocop's error line."""
+    problem, _, at = message.partition(" - at `$")
+    path = list(field_path(at.rstrip("`")))
+    if match := re.match(r"Object missing required field `(.+)`", problem):
+        return document.error([*path, match.group(1)], "a value (the field is missing)")
+    if match := re.match(r"Object contains unknown field `(.+)`", problem):
+        path.append(match.group(1))
+        return document.error(path, "a known field", None)
+    expected = re.sub(r"`([a-z]+)`", lambda m: _JSON_NAMES.get(m.group(1), m.group(1)), problem.split(", got ")[0])
+    expected = expected.removeprefix("Expected ").replace(" | ", " or ")
+    value: Any = generic
+    for key in path:
+        try:
+            value = value[key]
+        except (KeyError, IndexError, TypeError):
+            value = None
+            break
+    return document.error(path, expected, value)

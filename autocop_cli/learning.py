@@ -65,11 +65,11 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
+import msgspec
 
 from autocop_cli.agent import QTable, agent_stream, load_qtable, save_qtable, state_sort_key
-from autocop_cli.errors import AutocopError, InputError
-from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance, yaml_flow, yaml_scalar
+from autocop_cli.errors import AutocopError
+from autocop_cli.fileio import atomic_write_text, load_document, machine_layout, provenance, read_config
 from autocop_cli.mining import Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name
 from autocop_cli.sims import make
@@ -604,6 +604,38 @@ class AdaptationsFile:
     provenance: dict
 
 
+# The file's types: a file exactly as ``_adaptations_bytes`` writes them is read by typed JSON
+# decoding; a hand-edited one by the strict YAML/JSON path, then checked against the same types.
+
+
+class _AdaptationEntry(msgspec.Struct, forbid_unknown_fields=True):
+    context: str
+    state: tuple[int | bool | str, ...]
+    actions: tuple[str, ...]
+    q: float
+    best_atomic_q: float
+    count: int
+
+
+class _AdaptationsFile(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    schema: str
+    provenance: dict[str, Any] = {}
+    sim: dict[str, Any] | None = None
+    actions: list[str]
+    qtable: str | None = None
+    selection: dict[str, Any] = {}
+    adaptations: list[_AdaptationEntry] = []
+
+
+_encode = msgspec.json.Encoder().encode
+
+
+def _adaptations_bytes(document: _AdaptationsFile) -> bytes:
+    """adaptations.yaml in ``machine_layout``: JSON (so YAML), one adaptation a line."""
+    head = [(name, _encode(getattr(document, name))) for name in ("schema", "provenance", "sim", "actions", "qtable", "selection")]
+    return machine_layout(head, "adaptations", map(_encode, document.adaptations))
+
+
 def write_adaptations(
     path: str | os.PathLike[str],
     adaptations: Sequence[Adaptation],
@@ -614,84 +646,51 @@ def write_adaptations(
     provenance: Mapping[str, Any],
     selection: Mapping[str, Any] | None = None,
 ) -> None:
-    """Write adaptations.yaml (schema autocop/adaptations@1), atomically, sorted by state. The
-    ``adaptations`` list is emitted directly, in ``dump_yaml``'s layout (PyYAML's emitter takes
-    milliseconds for a few dozen entries, and the online loop writes the file as it ends)."""
-    head = {
-        "schema": f"{ADAPTATIONS_SCHEMA}@1",
-        "provenance": dict(provenance),
-        "sim": None if sim is None else dict(sim),
-        "actions": list(actions),
-        "qtable": qtable,
-        "selection": dict(selection or {}),
-    }
-    parts = [dump_yaml(head), "adaptations:"]
-    if not adaptations:
-        parts.append(" []")
-    for a in sorted(adaptations, key=lambda a: state_sort_key(a.state)):
-        parts.append(
-            f"\n- context: {yaml_scalar(a.context)}\n  state: {yaml_flow(a.state)}\n"
-            f"  actions: {yaml_flow(a.actions)}\n  q: {yaml_scalar(round(float(a.q), 6))}\n"
-            f"  best_atomic_q: {yaml_scalar(round(float(a.best_atomic_q), 6))}\n  count: {int(a.count)}"
-        )
-    parts.append("\n")
-    atomic_write_text(path, "".join(parts))
+    """Write adaptations.yaml (schema autocop/adaptations@1), atomically, sorted by state."""
+    document = _AdaptationsFile(
+        schema=f"{ADAPTATIONS_SCHEMA}@1",
+        provenance=dict(provenance),
+        sim=None if sim is None else dict(sim),
+        actions=list(actions),
+        qtable=qtable,
+        selection=dict(selection or {}),
+        adaptations=[
+            _AdaptationEntry(a.context, tuple(a.state), tuple(a.actions), round(float(a.q), 6),
+                             round(float(a.best_atomic_q), 6), int(a.count))
+            for a in sorted(adaptations, key=lambda a: state_sort_key(a.state))
+        ],
+    )
+    atomic_write_text(path, _adaptations_bytes(document).decode("utf-8"))
 
 
 def read_adaptations(path: str | os.PathLike[str]) -> AdaptationsFile:
-    """Read and check adaptations.yaml; a bad field raises ``InputError`` naming it."""
-    where = str(path)
-    document = load_document(path, ADAPTATIONS_SCHEMA)
+    """Read and check adaptations.yaml; a bad field raises ``InputError`` naming its line."""
+    from autocop_cli.sims import check_name
 
-    def bad(field_name: str, expected: str, got: object) -> InputError:
-        return InputError(where, expected, field=field_name, got=got)
-
-    actions = document.get("actions")
-    if not isinstance(actions, list) or not actions or not all(isinstance(a, str) for a in actions):
-        raise bad("actions", "a non-empty list of action names", actions)
-    sim = document.get("sim")
-    if sim is not None and not (isinstance(sim, dict) and isinstance(sim.get("sim"), str)):
-        raise bad("sim", "null or a mapping {sim: NAME, params: {...}}", sim)
-    qtable = document.get("qtable")
-    if qtable is not None and not isinstance(qtable, str):
-        raise bad("qtable", "a file name or null", qtable)
-    selection = document.get("selection") or {}
-    if not isinstance(selection, dict):
-        raise bad("selection", "a mapping", selection)
-    provenance = document.get("provenance") or {}
-    if not isinstance(provenance, dict):
-        raise bad("provenance", "a mapping", provenance)
-    entries = document.get("adaptations")
-    if entries is None:
-        entries = []
-    if not isinstance(entries, list):
-        raise bad("adaptations", "a list of adaptations", entries)
+    document = load_document(path, ADAPTATIONS_SCHEMA, _AdaptationsFile, machine=_adaptations_bytes)
+    content: _AdaptationsFile = document.value
+    if not content.actions:
+        raise document.error("actions", "a non-empty list of action names", content.actions)
+    if content.sim is not None:
+        check_name(content.sim.get("sim"), document.path, "sim.sim")
     adaptations = []
-    for i, entry in enumerate(entries):
+    for i, entry in enumerate(content.adaptations):
         at = f"adaptations[{i}]"
-        if not isinstance(entry, dict):
-            raise bad(at, "a mapping {context, state, actions, q, best_atomic_q, count}", entry)
-        state = entry.get("state")
-        if not (isinstance(state, list) and state and all(isinstance(v, (int, str)) for v in state)):
-            raise bad(f"{at}.state", "a list of ints, booleans or strings", state)
-        state = tuple(state)
-        context = entry.get("context")
-        if context != context_name(state):
-            raise bad(f"{at}.context", f"'{context_name(state)}' (the name of its state)", context)
-        option = entry.get("actions")
-        if not (isinstance(option, list) and option and all(isinstance(a, str) for a in option)):
-            raise bad(f"{at}.actions", "a non-empty list of action names", option)
-        numbers = {}
-        for name in ("q", "best_atomic_q"):
-            value = entry.get(name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-                raise bad(f"{at}.{name}", "a finite number", value)
-            numbers[name] = float(value)
-        count = entry.get("count")
-        if isinstance(count, bool) or not isinstance(count, int) or count < 0:
-            raise bad(f"{at}.count", "an integer >= 0", count)
-        adaptations.append(Adaptation(context, state, tuple(option), numbers["q"], numbers["best_atomic_q"], count))
-    return AdaptationsFile(tuple(adaptations), tuple(actions), sim, qtable, selection, provenance)
+        try:
+            expected_context = context_name(entry.state)
+        except AutocopError as exc:
+            raise document.error(f"{at}.state", "a state that names a context (" + str(exc).partition(": expected ")[2] + ")",
+                                 list(entry.state)) from None
+        if entry.context != expected_context:
+            raise document.error(f"{at}.context", f"'{expected_context}' (the name of its state)", entry.context)
+        if not entry.actions:
+            raise document.error(f"{at}.actions", "a non-empty list of action names", [])
+        if entry.count < 0:
+            raise document.error(f"{at}.count", "an integer >= 0", entry.count)
+        adaptations.append(Adaptation(entry.context, entry.state, entry.actions, entry.q, entry.best_atomic_q, entry.count))
+    return AdaptationsFile(
+        tuple(adaptations), tuple(content.actions), content.sim, content.qtable, content.selection, content.provenance
+    )
 
 
 # ---- the command ----------------------------------------------------------------------------
@@ -738,13 +737,8 @@ def learn_file(
         raise AutocopError(f"{options_path}: the options name no simulator (mined from a foreign log): give --sim SIM")
     base = dict(recorded.get("params") or {}) if recorded.get("sim") == name else {}
     if config is not None:
-        try:
-            with open(config, encoding="utf-8") as handle:
-                overridden = yaml.safe_load(handle)
-        except (OSError, UnicodeDecodeError, yaml.YAMLError):
-            overridden = None  # make() reports what is wrong with the file
-        if isinstance(overridden, dict):
-            base = {k: v for k, v in base.items() if k not in overridden}
+        overridden = read_config(config)  # a bad file is reported here, before anything is built
+        base = {k: v for k, v in base.items() if k not in overridden}
     env = make(name, config, **base)
     adaptations_in_force = None
     if in_force is not None:

@@ -17,15 +17,16 @@ from a state that contains the adaptation of that same state would run itself, a
 
 from __future__ import annotations
 
-import math
 import os
 from collections import deque
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import asdict, dataclass
 from typing import Any
 
-from autocop_cli.errors import AutocopError, InputError
-from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance, yaml_flow
+import msgspec
+
+from autocop_cli.errors import AutocopError
+from autocop_cli.fileio import atomic_write_text, load_document, machine_layout, provenance, yaml_flow
 from autocop_cli.naming import context_name, is_context_name
 from autocop_cli.traces.reader import read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
@@ -290,6 +291,10 @@ def mine_trace(
     The output is written only when the whole trace was read; the batch size does not change it.
     """
     header, batches = read_trace(trace, batch_size=batch_size, mapping=mapping, on_warning=on_warning)
+    if header is not None and header.sim is not None:
+        from autocop_cli.sims import check_name
+
+        check_name(header.sim, str(trace), "sim", line=1)  # the header: nothing it names is imported
     goal, sim_document = goal_for(header, sim, goal_states)
     parameters: dict[str, Any] = {}
     if sim is not None:
@@ -313,109 +318,101 @@ def mine_trace(
 
 def options_document(option_set: OptionSet) -> dict[str, Any]:
     """options.yaml as a document (mean returns rounded to 6 decimals, as in the file)."""
-    document = _options_head(option_set)
-    document["states"] = [
-        {
-            "state": list(entry.state),
-            "options": [
-                {"actions": list(o.actions), "count": o.count, "mean_return": round(o.mean_return, 6)}
-                for o in entry.options
-            ],
-        }
-        for entry in option_set.states
-    ]
-    return document
+    return msgspec.json.decode(_options_bytes(_options_file(option_set)))
 
 
-def _options_head(option_set: OptionSet) -> dict[str, Any]:
-    return {
-        "schema": f"{OPTIONS_SCHEMA}@1",
-        "provenance": option_set.provenance,
-        "sim": option_set.sim,
-        "goal_states": [list(s) for s in option_set.goal_states],
-        "mining": asdict(option_set.params),
-    }
+# The file's types: a file exactly as ``_options_bytes`` writes them is read by typed JSON
+# decoding alone (tens of thousands of options in a fraction of a second); a hand-edited one by
+# the strict YAML/JSON path, then checked against the same types.
+
+StateValue = int | bool | float | str
+
+
+class _OptionEntry(msgspec.Struct, forbid_unknown_fields=True):
+    actions: tuple[str, ...]
+    count: int
+    mean_return: float
+
+
+class _StateEntry(msgspec.Struct, forbid_unknown_fields=True):
+    state: tuple[StateValue, ...]
+    options: list[_OptionEntry]
+
+
+class _Mining(msgspec.Struct, forbid_unknown_fields=True):
+    max_len: int
+    min_len: int
+    min_count: int
+    gamma: float
+
+
+class _OptionsFile(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    schema: str
+    provenance: dict[str, Any] = {}
+    sim: dict[str, Any] | None = None
+    goal_states: list[tuple[StateValue, ...]] = []
+    mining: _Mining
+    states: list[_StateEntry]
+
+
+_encode = msgspec.json.Encoder().encode
+
+
+def _options_file(option_set: OptionSet) -> _OptionsFile:
+    return _OptionsFile(
+        schema=f"{OPTIONS_SCHEMA}@1",
+        provenance=option_set.provenance,
+        sim=option_set.sim,
+        goal_states=[tuple(s) for s in option_set.goal_states],
+        mining=_Mining(**asdict(option_set.params)),
+        states=[
+            _StateEntry(entry.state, [_OptionEntry(o.actions, o.count, round(o.mean_return, 6)) for o in entry.options])
+            for entry in option_set.states
+        ],
+    )
+
+
+def _options_bytes(document: _OptionsFile) -> bytes:
+    """options.yaml in ``machine_layout``, each option on a line of its own."""
+    head = [(name, _encode(getattr(document, name))) for name in ("schema", "provenance", "sim", "goal_states", "mining")]
+    return machine_layout(head, "states", (
+        b'{"state":' + _encode(entry.state) + b',"options":[' + b",\n".join(map(_encode, entry.options)) + b"]}"
+        for entry in document.states
+    ))
 
 
 def write_options(path: str | os.PathLike[str], option_set: OptionSet) -> None:
-    """Write options.yaml. The ``states`` list (tens of thousands of options for a long trace)
-    is emitted directly, in the layout ``dump_yaml`` uses: PyYAML takes seconds and a hundred MB
-    for it."""
-    parts = [dump_yaml(_options_head(option_set)), "states:"]
-    if not option_set.states:
-        parts.append(" []")
-    for entry in option_set.states:
-        parts.append(f"\n- state: {yaml_flow(entry.state)}\n  options:")
-        if not entry.options:
-            parts.append(" []")
-        for o in entry.options:
-            parts.append(
-                f"\n  - actions: {yaml_flow(o.actions)}\n    count: {o.count}\n    mean_return: {_decimal(o.mean_return)}"
-            )
-    parts.append("\n")
-    atomic_write_text(path, "".join(parts))
-
-
-def _decimal(value: float) -> str:
-    """Rounded to 6 decimals, always with a dot and never an exponent: -0.2, 3.0."""
-    text = f"{round(value, 6):.6f}".rstrip("0")
-    return text + "0" if text.endswith(".") else text
+    """Write options.yaml (JSON, which is YAML: one option a line)."""
+    atomic_write_text(path, _options_bytes(_options_file(option_set)).decode("utf-8"))
 
 
 def read_options(path: str | os.PathLike[str]) -> OptionSet:
-    path = str(path)
-    document = load_document(path, OPTIONS_SCHEMA)
+    """Read and check options.yaml; a bad field raises ``InputError`` naming its line."""
+    from autocop_cli.sims import check_name
 
-    def fail(field: str, expected: str, got: Any) -> InputError:
-        return InputError(path, expected, field=field, got=got)
-
-    def state_of(value: Any, field: str) -> State:
-        if not isinstance(value, list) or not value or not all(
-            isinstance(v, (int, float, str)) for v in value
-        ):
-            raise fail(field, "a non-empty list of state values", value)
-        return tuple(value)
-
-    mining = document.get("mining")
-    if not isinstance(mining, dict):
-        raise fail("mining", "a mapping of max_len, min_len, min_count, gamma", mining)
+    document = load_document(path, OPTIONS_SCHEMA, _OptionsFile, machine=_options_bytes)
+    content: _OptionsFile = document.value
     try:
-        params = MineParams(**mining)
-    except TypeError:
-        raise fail("mining", "only the keys max_len, min_len, min_count, gamma", sorted(mining)) from None
-    sim = document.get("sim")
-    if sim is not None and not (isinstance(sim, dict) and isinstance(sim.get("sim"), str)):
-        raise fail("sim", "null or a mapping with 'sim' and 'params'", sim)
-    goals = document.get("goal_states") or []
-    if not isinstance(goals, list):
-        raise fail("goal_states", "a list of states", goals)
-    states_in = document.get("states")
-    if not isinstance(states_in, list):
-        raise fail("states", "a list of {state, options}", states_in)
+        params = MineParams(**msgspec.structs.asdict(content.mining))
+    except AutocopError as exc:
+        raise document.error("mining", "max_len >= min_len >= 1, min_count >= 1, gamma in [0, 1]",
+                             msgspec.structs.asdict(content.mining)) from exc
+    if content.sim is not None:
+        check_name(content.sim.get("sim"), document.path, "sim.sim")
+    for k, goal in enumerate(content.goal_states):
+        if not goal:
+            raise document.error(f"goal_states[{k}]", "a non-empty list of state values", [])
     states = []
-    for i, entry in enumerate(states_in):
-        where = f"states[{i}]"
-        if not isinstance(entry, dict) or not isinstance(entry.get("options"), list):
-            raise fail(where, "a mapping with 'state' and 'options' (a list)", entry)
-        options = []
-        for j, option in enumerate(entry["options"]):
-            at = f"{where}.options[{j}]"
-            if not isinstance(option, dict):
-                raise fail(at, "a mapping with actions, count, mean_return", option)
-            actions, count, mean = option.get("actions"), option.get("count"), option.get("mean_return")
-            if not isinstance(actions, list) or not actions or not all(isinstance(a, str) and a for a in actions):
-                raise fail(f"{at}.actions", "a non-empty list of action names", actions)
-            if isinstance(count, bool) or not isinstance(count, int) or count < 1:
-                raise fail(f"{at}.count", "an integer >= 1", count)
-            if isinstance(mean, bool) or not isinstance(mean, (int, float)) or not math.isfinite(mean):
-                raise fail(f"{at}.mean_return", "a number", mean)
-            options.append(Option(tuple(actions), count, float(mean)))
-        states.append(StateOptions(state_of(entry.get("state"), f"{where}.state"), tuple(options)))
-    provenance_block = document.get("provenance") or {}
-    return OptionSet(
-        tuple(states), sim, params, dict(provenance_block),
-        tuple(state_of(g, f"goal_states[{k}]") for k, g in enumerate(goals)),
-    )
+    for i, entry in enumerate(content.states):
+        if not entry.state:
+            raise document.error(f"states[{i}].state", "a non-empty list of state values", [])
+        for j, o in enumerate(entry.options):
+            if not o.actions or not all(o.actions):
+                raise document.error(f"states[{i}].options[{j}].actions", "a non-empty list of action names", list(o.actions))
+            if o.count < 1:
+                raise document.error(f"states[{i}].options[{j}].count", "an integer >= 1", o.count)
+        states.append(StateOptions(entry.state, tuple(Option(o.actions, o.count, o.mean_return) for o in entry.options)))
+    return OptionSet(tuple(states), content.sim, params, content.provenance, tuple(content.goal_states))
 
 
 def summary(option_set: OptionSet, limit: int = 10) -> str:

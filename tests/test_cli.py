@@ -19,6 +19,6 @@ def test_bad_input_is_one_error_line_and_exit_status_1(tmp_path):
     result = autocop("record", "--sim", "nope", "--steps", "5", "-o", str(tmp_path / "t.jsonl"))
     assert result.returncode == 1
     assert result.stderr.strip().splitlines() == [
-        "error: unknown simulator 'nope': expected driving, warehouse, gymnasium:ID or package.module:Class"
+        "error: unknown simulator 'nope': expected a known simulator (driving, warehouse, gymnasium:ID or package.module:Class)"
     ]
     assert not list(tmp_path.iterdir())

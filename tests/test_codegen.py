@@ -8,6 +8,8 @@ dropoff), or variations of them written by the tests.
 
 from __future__ import annotations
 
+import copy
+
 import importlib.util
 import shutil
 import subprocess
@@ -339,7 +341,7 @@ def test_a_reserved_word_of_the_target_language_is_rejected(tmp_path, lang, rese
         (lambda d: d["adaptations"][2]["actions"].__setitem__(0, "straight_ahead"), "actions"),
         (lambda d: d["adaptations"][0]["actions"].__setitem__(1, "Context_70_0_1"), "actions"),
         (lambda d: d["adaptations"][1]["actions"].__setitem__(0, "Context_40_0_1"), "actions"),
-        (lambda d: d["adaptations"].append(dict(d["adaptations"][2])), "state"),
+        (lambda d: d["adaptations"].append(copy.deepcopy(d["adaptations"][2])), "state"),
     ],
     ids=["name-not-its-state", "name-with-code", "state-with-code", "state-newline",
          "unknown-action", "unknown-adaptation", "cycle", "duplicate-state"],

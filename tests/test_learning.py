@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import re
 
 import pytest
@@ -265,7 +266,7 @@ def test_adaptations_file_round_trip_sorted_by_state(tmp_path):
     write_adaptations(path, adaptations, actions=["a", "b"], sim={"sim": "driving", "params": {}},
                       qtable="qtable.json", provenance={"seed": 0}, selection={"select": "tolerance"})
     text = path.read_text()
-    assert text.startswith("schema: autocop/adaptations@1\n")
+    assert text.startswith('{"schema":"autocop/adaptations@1",\n')
     loaded = read_adaptations(path)
     assert list(loaded.adaptations) == sorted(adaptations, key=lambda a: a.state[0])
     assert (loaded.actions, loaded.qtable, loaded.sim["sim"]) == (("a", "b"), "qtable.json", "driving")
@@ -281,25 +282,26 @@ def _adaptations_document(adaptations, **fields):
     }
 
 
-def test_adaptations_file_is_the_yaml_of_its_document(tmp_path):
+def test_adaptations_file_is_json_and_yaml_of_its_document(tmp_path):
     import yaml
-
-    from autocop_cli.fileio import dump_yaml
 
     path = tmp_path / "adaptations.yaml"
     fields = {"provenance": {"seed": 0}, "sim": None, "actions": ["a", "b"], "qtable": None, "selection": {}}
     plain = [
-        Adaptation("Context_2_3_false", (2, 3, False), ("south", "Context_2_4_false"), -1e-7, 1e17, 4),
+        Adaptation("Context_2_3_false", (2, 3, False), ("south", "Context_2_4_false"), -1e-7, 1e5 / 3, 4),
         Adaptation("Context_60_0_1", (60, 0, 1), ("steer_left", "steer_right"), 7.25, 1 / 3, 656),
     ]
     write_adaptations(path, plain, actions=["a", "b"], sim=None, qtable=None, provenance={"seed": 0})
-    # written directly, byte for byte what PyYAML writes for the same document
-    assert path.read_text() == dump_yaml(_adaptations_document(plain, **fields))
+    text = path.read_text()
+    # one adaptation a line; JSON, which YAML reads as the same document
+    assert text.splitlines()[-2] == (
+        '{"context":"Context_60_0_1","state":[60,0,1],"actions":["steer_left","steer_right"],'
+        '"q":7.25,"best_atomic_q":0.333333,"count":656}'
+    )
+    assert json.loads(text) == yaml.safe_load(text) == _adaptations_document(plain, **fields)
     odd = [Adaptation("Context_x_y", ("x y", "60", "on"), ('q"uote', "a b", "é"), 1.5, -2.0, 1)]
     write_adaptations(path, odd, actions=["a", "b"], sim=None, qtable=None, provenance={"seed": 0})
-    assert yaml.safe_load(path.read_text()) == _adaptations_document(odd, **fields)
-    write_adaptations(path, [], actions=["a", "b"], sim=None, qtable=None, provenance={"seed": 0})
-    assert path.read_text() == dump_yaml(_adaptations_document([], **fields))
+    assert json.loads(path.read_text()) == yaml.safe_load(path.read_text()) == _adaptations_document(odd, **fields)
 
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 import subprocess
 import sys
@@ -252,14 +253,17 @@ def test_options_yaml_round_trip(tmp_path):
     path = tmp_path / "options.yaml"
     write_options(path, result)
     text = path.read_text()
-    assert text.startswith("schema: autocop/options@1\nprovenance:\n")
-    assert "- state: [60, 0, 1]\n  options:\n  - actions: [steer_left, steer_right]\n    count: 1\n" in text
+    assert text.startswith('{"schema":"autocop/options@1",\n"provenance":')
+    assert '\n{"state":[60,0,1],"options":[{"actions":["steer_left","steer_right"],"count":1,' in text
     back = read_options(path)
     assert back.states[0].state == (60, 0, 1)
     assert [(s.state, s.options[0].actions) for s in back.states] == [(s.state, s.options[0].actions) for s in result.states]
     assert back.goal_states == ((60, 0, 4),) and back.params == MineParams() and back.sim == result.sim
-    path.write_text(text.replace("    count: 1\n", "    count: many\n", 1))
-    with pytest.raises(InputError, match=r"field 'states\[0\]\.options\[0\]\.count': expected an integer >= 1"):
+    path.write_text(text.replace('"count":1,', '"count":"many",', 1))
+    with pytest.raises(InputError, match=r"options.yaml:7: field 'states\[0\]\.options\[0\]\.count': expected an integer, got 'many'"):
+        read_options(path)
+    path.write_text(text.replace('"count":1,', '"count":0,', 1))
+    with pytest.raises(InputError, match=r"options.yaml:7: field 'states\[0\]\.options\[0\]\.count': expected an integer >= 1, got 0"):
         read_options(path)
 
 
@@ -272,7 +276,7 @@ def test_mine_trace_output_is_byte_identical_whatever_the_batch_size(tmp_path):
         texts.add(out.read_text())
     assert len(texts) == 1
     (text,) = texts
-    assert "file: trace.jsonl" in text and str(tmp_path) not in text
+    assert '"file":"trace.jsonl"' in text and str(tmp_path) not in text
 
 
 def run_cli(*args, cwd):
@@ -341,12 +345,13 @@ def test_options_file_is_the_yaml_of_its_document(tmp_path):
     option_set = OptionSet(states, None, MineParams(), {"command": "mine"}, ((4, 1, True),))
     path = tmp_path / "options.yaml"
     write_options(path, option_set)
-    assert yaml.safe_load(path.read_text()) == options_document(option_set)
-    assert "- actions: [east, Context_2_4_false]\n    count: 3\n    mean_return: -0.0\n" in path.read_text()
+    assert json.loads(path.read_text()) == options_document(option_set)
+    assert yaml.safe_load(path.read_text().replace("1.5e-7", "1.5e-07")) == options_document(option_set)
+    assert '{"actions":["east","Context_2_4_false"],"count":3,"mean_return":-0.0}' in path.read_text()
     assert read_options(path).states[1].options[0].mean_return == round(1 / 3, 6)
     empty = OptionSet((), None, MineParams(), {}, ())
     write_options(path, empty)
-    assert yaml.safe_load(path.read_text()) == options_document(empty)
+    assert json.loads(path.read_text()) == yaml.safe_load(path.read_text()) == options_document(empty)
 
 
 WAREHOUSE = COMMITTED.with_name("warehouse.jsonl")

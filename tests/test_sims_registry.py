@@ -85,7 +85,7 @@ def test_gymnasium_episodes_are_capped_by_max_ticks():
     "spec, message",
     [
         ("gymnasium:CartPole-v1", "expected a Discrete observation space, got Box"),
-        ("gymnasium:NoSuchEnv-v0", "gymnasium:NoSuchEnv-v0: "),
+        ("gymnasium:NoSuchEnv-v0", "'gymnasium:NoSuchEnv-v0': expected an id in Gymnasium's registry"),
     ],
 )
 def test_gymnasium_errors(spec, message):
@@ -137,7 +137,7 @@ def user_module(tmp_path, monkeypatch):
 
 
 def test_a_users_class_by_import_path_gets_neutral_defaults(user_module):
-    env = sims.make(f"{user_module}:Corridor", length=2)
+    env = sims.make(sims.import_class(f"{user_module}:Corridor"), length=2)
     assert env.actions == ["left", "right"] and env.episodic
     assert env.reset(seed=0)[0] == (0,)
     assert env.step("right")[0] == (1,)
@@ -148,9 +148,10 @@ def test_a_users_class_by_import_path_gets_neutral_defaults(user_module):
 
 
 def test_a_users_class_with_a_params_dataclass_is_validated(user_module):
-    assert sims.make(f"{user_module}:Line", length=5).env.length == 5
+    spec = sims.import_class(f"{user_module}:Line")
+    assert sims.make(spec, length=5).env.length == 5
     with pytest.raises(InputError, match="field 'length': expected an integer"):
-        sims.make(f"{user_module}:Line", length="long")
+        sims.make(spec, length="long")
 
 
 @pytest.mark.parametrize(
@@ -163,4 +164,4 @@ def test_a_users_class_with_a_params_dataclass_is_validated(user_module):
 )
 def test_bad_user_classes(user_module, spec, message):
     with pytest.raises(AutocopError, match=message):
-        sims.make(spec)
+        sims.make(sims.import_class(spec))

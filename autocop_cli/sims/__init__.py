@@ -4,28 +4,39 @@
 
 * ``driving``, ``warehouse``: the bundled simulators (SPEC §3), parameters checked against their
   dataclass (``DrivingParams``, ``WarehouseParams``);
-* ``gymnasium:ID``: any Gymnasium environment with discrete observation and action spaces,
-  parameters passed to ``gymnasium.make`` (plus ``max_ticks``, the episode cap);
-* ``package.module:Class``: a user's own environment class. When it has a ``Params`` dataclass,
-  parameters are checked against it and it is built as ``Class(params)``; otherwise
-  ``Class(**params)``. It needs ``actions``, ``reset`` and ``step``; what else the protocol
-  asks for (``episodic``, ``metrics``, ``is_goal``, ``goal_event``, ``goal_states``,
-  ``describe``) gets a neutral default when it is missing.
+* ``gymnasium:ID``: an environment of Gymnasium's registry with discrete observation and action
+  spaces; parameters are checked against the arguments of its constructor (plus ``max_ticks``,
+  the episode cap) and passed to ``gymnasium.make``;
+* ``package.module:Class``: a user's own environment class, once it has been imported by
+  ``import_class`` (which the command line does for its ``--sim`` flag). When it has a ``Params``
+  dataclass, parameters are checked against it and it is built as ``Class(params)``; otherwise
+  ``Class(**params)``, with the parameters checked against its constructor's signature. It needs
+  ``actions``, ``reset`` and ``step``; what else the protocol asks for (``episodic``,
+  ``metrics``, ``is_goal``, ``goal_event``, ``goal_states``, ``describe``) gets a neutral
+  default when it is missing.
+
+Data never names code: ``make`` builds only a *registered* simulator (the bundled ones, an id
+already in Gymnasium's registry, a class imported by ``import_class``), so a trace, options,
+adaptations or Q-table file that names ``subprocess:Popen`` or ``gymnasium:evil:Env`` is refused
+before anything is imported or called. ``check_name`` is that test for a name read from a file.
 """
 
 from __future__ import annotations
 
 import importlib
+import inspect
 import os
+import re
 from collections.abc import Mapping
 from typing import Any
 
-from autocop_cli.errors import AutocopError
+from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.sims.base import (
     NO_INFO,
     Environment,
     RandomStream,
     State,
+    _read_source,
     action_index,
     event_info,
     load_params,
@@ -35,12 +46,78 @@ from autocop_cli.sims.driving import DrivingEnv, DrivingParams
 from autocop_cli.sims.warehouse import WarehouseEnv, WarehouseParams
 
 BUNDLED = {"driving": DrivingEnv, "warehouse": WarehouseEnv}
+IMPORTED: dict[str, type] = {}  # package.module:Class -> the class, filled by import_class only
+EXPECTED = "driving, warehouse, gymnasium:ID or package.module:Class"
 
 __all__ = [
     "BUNDLED", "NO_INFO", "DrivingEnv", "DrivingParams", "Environment", "RandomStream", "State",
-    "WarehouseEnv", "WarehouseParams", "action_index", "event_info", "load_params", "make",
-    "params_document",
+    "WarehouseEnv", "WarehouseParams", "action_index", "check_name", "event_info", "import_class",
+    "load_params", "make", "params_document",
 ]
+
+_CLASS_PATH = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*:[A-Za-z_][A-Za-z0-9_]*\Z")
+# Gymnasium's own id grammar ([namespace/]name[-vN]); a ':' (Gymnasium's "module:id", which
+# imports the module) is never part of it.
+_GYMNASIUM_ID = re.compile(r"([\w.-]+/)?[\w.-]+?(-v\d+)?\Z", re.ASCII)
+
+
+def import_class(spec: str) -> str:
+    """Import the environment class ``package.module:Class`` and register it under ``spec``, so
+    that ``make(spec)`` builds it (and a file naming it resolves to it). Call it only with a name
+    the user gave (the command line's ``--sim``): importing a module runs its code. Any other
+    ``spec`` is returned as it is. Returns ``spec``."""
+    if spec in BUNDLED or spec.startswith("gymnasium:") or ":" not in spec or spec in IMPORTED:
+        return spec
+    if not _CLASS_PATH.match(spec):
+        raise AutocopError(f"simulator '{spec}': expected {EXPECTED}")
+    module_name, _, class_name = spec.partition(":")
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as exc:
+        raise AutocopError(f"simulator '{spec}': cannot import module '{module_name}': {exc}") from None
+    cls = getattr(module, class_name, None)
+    if not isinstance(cls, type):
+        raise AutocopError(f"simulator '{spec}': module '{module_name}' has no class '{class_name}'")
+    IMPORTED[spec] = cls
+    return spec
+
+
+def check_name(spec: object, where: str, field: str = "sim", line: int | None = None) -> str:
+    """``spec`` read from the file ``where``, if it names a registered simulator; else the
+    ``InputError`` that names the file and field. Nothing named by the file is imported."""
+    problem = _unregistered(spec)
+    if problem is not None:
+        raise InputError(where, problem, line=line, field=field, got=spec)
+    assert isinstance(spec, str)
+    return spec
+
+
+def _unregistered(spec: object) -> str | None:
+    """None when ``spec`` names a registered simulator, else what was expected instead."""
+    if not isinstance(spec, str):
+        return f"a simulator name ({EXPECTED})"
+    if spec in BUNDLED or spec in IMPORTED:
+        return None
+    if spec.startswith("gymnasium:"):
+        return _unregistered_gymnasium(spec.partition(":")[2])
+    if ":" in spec:
+        return (
+            "a registered simulator (a Python class is imported only when the command line "
+            "names it, --sim package.module:Class, never because a file does)"
+        )
+    return f"a known simulator ({EXPECTED})"
+
+
+def _unregistered_gymnasium(env_id: str) -> str | None:
+    if not _GYMNASIUM_ID.match(env_id):
+        return "a Gymnasium id (namespace/Name-vN) without a module to import"
+    try:
+        import gymnasium
+    except ImportError:
+        return "gymnasium, which is not installed: pip install 'autocop[gym]'"
+    if env_id not in gymnasium.registry:
+        return "an id in Gymnasium's registry"
+    return None
 
 
 def make(
@@ -55,51 +132,95 @@ def make(
 
     ``d = env.describe(); make(d["sim"], d["params"], d.get("schedule"))`` rebuilds ``env``.
     """
+    problem = _unregistered(spec)
+    if problem is not None:
+        raise AutocopError(f"unknown simulator {_quoted(spec)}: expected {problem}")
     cls = BUNDLED.get(spec)
     if cls is not None:
         env: Any = cls(load_params(cls, params, base=load_params(cls, config)))
     elif spec.startswith("gymnasium:"):
         from autocop_cli.sims.gymnasium_env import GymnasiumEnv
 
-        env = GymnasiumEnv(spec.partition(":")[2], _merged(config, params))
-    elif ":" in spec:
-        env = _user_env(spec, config, params)
+        env_id = spec.partition(":")[2]
+        env = GymnasiumEnv(env_id, _gymnasium_params(env_id, config, params))
     else:
-        raise AutocopError(
-            f"unknown simulator '{spec}': expected driving, warehouse, gymnasium:ID or package.module:Class"
-        )
-    for change in schedule or ():
+        env = _user_env(spec, IMPORTED[spec], config, params)
+    for change in _schedule(schedule):
         if not hasattr(env, "schedule_change"):
             raise AutocopError(f"simulator '{spec}' does not support scheduled parameter changes")
         env.schedule_change(change["tick"], change["param"], change["value"])
     return env
 
 
-def _merged(config: Any, params: Mapping[str, Any]) -> dict[str, Any]:
-    from autocop_cli.sims.base import _read_source
-
-    _, values, _ = _read_source(config)
-    return {**values, **params}
+def _quoted(value: object, limit: int = 80) -> str:
+    text = value[:limit] + "..." if isinstance(value, str) and len(value) > limit else value
+    return f"'{text}'" if isinstance(text, str) else repr(text)[:limit]
 
 
-def _user_env(spec: str, config: Any, params: Mapping[str, Any]) -> Environment:
-    module_name, _, class_name = spec.partition(":")
-    try:
-        module = importlib.import_module(module_name)
-    except ImportError as exc:
-        raise AutocopError(f"simulator '{spec}': cannot import module '{module_name}': {exc}") from None
-    cls = getattr(module, class_name, None)
-    if not isinstance(cls, type):
-        raise AutocopError(f"simulator '{spec}': module '{module_name}' has no class '{class_name}'")
+def _schedule(schedule: Any) -> list[Mapping[str, Any]]:
+    """A schedule as ``describe()`` gives it: a list of ``{tick, param, value}``."""
+    changes = list(schedule or ())
+    for change in changes:
+        if not (isinstance(change, Mapping) and set(change) == {"tick", "param", "value"}
+                and isinstance(change["param"], str)):
+            raise AutocopError(f"scheduled change {_quoted(change)}: expected {{tick, param, value}}")
+    return changes
+
+
+_PLAIN_TYPES = (str, int, float, bool, type(None))
+
+
+def _is_plain(value: Any, depth: int = 0) -> bool:
+    """Plain data (what YAML and JSON give): no object reaches a constructor from a file."""
+    if isinstance(value, _PLAIN_TYPES):
+        return True
+    return depth < 4 and isinstance(value, (list, tuple)) and all(_is_plain(v, depth + 1) for v in value)
+
+
+def _gymnasium_params(env_id: str, config: Any, params: Mapping[str, Any]) -> dict[str, Any]:
+    """The parameters of a Gymnasium environment, checked against the arguments its registered
+    constructor declares (``render_mode`` excepted: autocop does not render) before it is made."""
+    import gymnasium
+    from gymnasium.envs.registration import load_env_creator
+
+    where, values, lines = _read_source(config)
+    merged = {**values, **params}
+    entry_point = gymnasium.spec(env_id).entry_point
+    declared = {"max_ticks"}
+    if isinstance(entry_point, str):
+        entry_point = load_env_creator(entry_point)  # a module of an installed package
+    if callable(entry_point):
+        signature = inspect.signature(entry_point)
+        declared |= {
+            name for name, p in signature.parameters.items()
+            if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY) and name not in ("self", "render_mode")
+        }
+        declared |= set(gymnasium.spec(env_id).kwargs)
+    for key, value in merged.items():
+        line = lines.get(key) if key in values and key not in params else None
+        if key not in declared:
+            known = ", ".join(sorted(declared))
+            raise InputError(where, f"a parameter of gymnasium:{env_id} ({known})", line=line, field=str(key))
+        if not _is_plain(value):
+            raise InputError(where, "a number, string, boolean or list", line=line, field=key, got=value)
+    return merged
+
+
+def _user_env(spec: str, cls: type, config: Any, params: Mapping[str, Any]) -> Environment:
     if hasattr(cls, "Params"):
         env = cls(load_params(cls, params, base=load_params(cls, config)))
         described = params_document(env.params) if hasattr(env, "params") else dict(params)
     else:
-        values = _merged(config, params)
+        where, values, lines = _read_source(config)
+        values = {**values, **params}
         try:
-            env = cls(**values)
+            inspect.signature(cls).bind(**values)
         except TypeError as exc:
             raise AutocopError(f"simulator '{spec}': bad parameters: {exc}") from None
+        for key, value in values.items():
+            if not _is_plain(value):
+                raise InputError(where, "a number, string, boolean or list", line=lines.get(key), field=key, got=value)
+        env = cls(**values)
         described = values
     missing = [name for name in ("actions", "reset", "step") if not hasattr(env, name)]
     if missing:

@@ -18,9 +18,8 @@ import typing
 from collections.abc import Mapping
 from typing import Any, Protocol, runtime_checkable
 
-import yaml
-
 from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.fileio import FieldLines, read_config
 
 
 def param(default: Any, doc: str, expected: str | None = None, valid: Any = None) -> Any:
@@ -135,32 +134,14 @@ def _plain(value: Any) -> Any:
     return value
 
 
-def _read_source(source: Any) -> tuple[str, Mapping[str, Any], dict[str, int]]:
+def _read_source(source: Any) -> tuple[str, Mapping[str, Any], Any]:
+    """(where, values, lines) of a parameter source: a YAML file, a mapping or None; ``lines``
+    answers ``get(key)`` with the key's line in the file (None for a mapping)."""
     if source is None:
         return "parameters", {}, {}
     if isinstance(source, Mapping):
         return "parameters", source, {}
-    path = str(source)
-    try:
-        with open(path, encoding="utf-8") as handle:
-            text = handle.read()
-    except FileNotFoundError:
-        raise AutocopError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise AutocopError(f"{path}: cannot read the file: {exc}") from None
-    try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-        values = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = None if mark is None else mark.line + 1
-        raise InputError(path, "valid YAML", line=line, got=str(exc).splitlines()[0]) from None
-    if values is None:
-        return path, {}, {}
-    if not isinstance(values, dict):
-        raise InputError(path, "a mapping of parameter names to values", line=1, got=type(values).__name__)
-    lines = {k.value: k.start_mark.line + 1 for k, _ in node.value} if isinstance(node, yaml.MappingNode) else {}
-    return path, values, lines
+    return str(source), read_config(source), FieldLines(source)
 
 
 def _convert(value: Any, hint: Any) -> Any:
