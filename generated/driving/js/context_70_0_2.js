@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: 47868b0a2e1aec279fb65b45755f9f41a9d33f52a05e5e648bda9737c5d8f75e
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"

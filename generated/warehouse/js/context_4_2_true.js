@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+//     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
