@@ -20,6 +20,7 @@ import msgspec
 
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_write_text, load_document
+from autocop_cli.naming import text_problem
 from autocop_cli.sims.base import RandomStream, State
 
 __all__ = [
@@ -279,7 +280,11 @@ def save_qtable(
             for state in states
         ],
     )
-    atomic_write_text(path, _qtable_bytes(document).decode("utf-8"))
+    try:
+        data = _qtable_bytes(document)
+    except UnicodeEncodeError as exc:  # nothing is written
+        raise AutocopError(f"{path}: not written: {text_problem(exc)}") from None
+    atomic_write_text(path, data.decode("utf-8"))
 
 
 def load_qtable(path: str | os.PathLike[str]) -> QTable:

@@ -30,11 +30,11 @@ class InputError(AutocopError):
         self.got = got
         where = self.path if line is None else f"{self.path}:{line}"
         what = f"field '{field}': " if field is not None else ""
-        tail = "" if got is None else f", got {_short(got)}"
+        tail = "" if got is None else f", got {short(got)}"
         super().__init__(f"{where}: {what}expected {expected}{tail}")
 
 
-def _short(value: object, limit: int = 60) -> str:
+def short(value: object, limit: int = 60) -> str:
     """``repr(value)`` cut to ``limit`` characters, built only as far as it is shown: a value
     read from a hostile file may be huge (or share parts, as YAML aliases do)."""
     parts: list[str] = []

@@ -287,7 +287,7 @@ def _parse_json(where: str, text: str) -> Any:
         raise InputError(where, f"an integer of at most {MAX_INT_DIGITS} digits") from None
     except RecursionError:
         raise InputError(where, f"at most {MAX_DEPTH} levels of nesting") from None
-    _check_depth(where, value)
+    _check_tree(where, value)
     return value
 
 
@@ -299,16 +299,31 @@ class _TooLong(Exception):
     pass
 
 
-def _check_depth(where: str, value: Any) -> None:
-    pending = [(value, 0)]
+def _check_tree(where: str, value: Any) -> None:
+    """At most MAX_DEPTH levels, and every string valid Unicode (a JSON ``\\udc80`` escape
+    makes a lone surrogate, which no file can hold)."""
+    pending: list[tuple[Any, tuple[str | int, ...]]] = [(value, ())]
     while pending:
-        item, depth = pending.pop()
-        if depth > MAX_DEPTH:
-            raise InputError(where, f"at most {MAX_DEPTH} levels of nesting")
+        item, path = pending.pop()
+        if len(path) > MAX_DEPTH:
+            raise InputError(where, f"at most {MAX_DEPTH} levels of nesting", line=line_of(where, path[:MAX_DEPTH]))
         if isinstance(item, dict):
-            pending.extend((v, depth + 1) for v in item.values() if isinstance(v, (dict, list)))
+            for key, member in item.items():
+                _check_unicode(where, key, path)
+                pending.append((member, (*path, key)))
         elif isinstance(item, list):
-            pending.extend((v, depth + 1) for v in item if isinstance(v, (dict, list)))
+            pending.extend((member, (*path, i)) for i, member in enumerate(item))
+        elif isinstance(item, str):
+            _check_unicode(where, item, path)
+
+
+def _check_unicode(where: str, text: str, path: tuple[str | int, ...]) -> None:
+    if not text.isascii():
+        try:
+            text.encode("utf-8")
+        except UnicodeEncodeError:
+            raise InputError(where, "valid Unicode text (no lone surrogate)", line=line_of(where, path),
+                             field=field_name(path) or None, got=text) from None
 
 
 def _parse_yaml(where: str, text: str, want: tuple[str | int, ...] | None = None) -> Any:
@@ -396,6 +411,11 @@ def _scalar(constructor: Any, resolver: Any, event: Any, fail: Callable[..., Inp
         raise fail(event, f"an integer of at most {MAX_INT_DIGITS} digits")
     node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark, event.style)
     value = constructor.construct_object(node)
+    if isinstance(value, str) and not value.isascii():
+        try:
+            value.encode("utf-8")
+        except UnicodeEncodeError:
+            raise fail(event, "valid Unicode text (no lone surrogate)", got=value) from None
     if isinstance(value, float) and value - value != 0:
         raise fail(event, "a finite number", got=UnquotedText(event.value[:40]))
     return value

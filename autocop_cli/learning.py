@@ -71,7 +71,7 @@ from autocop_cli.agent import QTable, agent_stream, load_qtable, save_qtable, st
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_write_text, load_document, machine_layout, provenance, read_config
 from autocop_cli.mining import Option, OptionSet, read_options
-from autocop_cli.naming import context_name, is_context_name
+from autocop_cli.naming import context_name, is_context_name, text_problem
 from autocop_cli.sims import make
 
 State = tuple[int | bool | str, ...]
@@ -660,7 +660,11 @@ def write_adaptations(
             for a in sorted(adaptations, key=lambda a: state_sort_key(a.state))
         ],
     )
-    atomic_write_text(path, _adaptations_bytes(document).decode("utf-8"))
+    try:
+        data = _adaptations_bytes(document)
+    except UnicodeEncodeError as exc:  # nothing is written
+        raise AutocopError(f"{path}: not written: {text_problem(exc)}") from None
+    atomic_write_text(path, data.decode("utf-8"))
 
 
 def read_adaptations(path: str | os.PathLike[str]) -> AdaptationsFile:

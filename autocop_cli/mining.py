@@ -27,7 +27,7 @@ import msgspec
 
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_write_text, load_document, machine_layout, provenance, yaml_flow
-from autocop_cli.naming import context_name, is_context_name
+from autocop_cli.naming import context_name, is_context_name, text_problem
 from autocop_cli.traces.reader import read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
 
@@ -383,7 +383,11 @@ def _options_bytes(document: _OptionsFile) -> bytes:
 
 def write_options(path: str | os.PathLike[str], option_set: OptionSet) -> None:
     """Write options.yaml (JSON, which is YAML: one option a line)."""
-    atomic_write_text(path, _options_bytes(_options_file(option_set)).decode("utf-8"))
+    try:
+        data = _options_bytes(_options_file(option_set))
+    except UnicodeEncodeError as exc:  # nothing is written
+        raise AutocopError(f"{path}: not written: {text_problem(exc)}") from None
+    atomic_write_text(path, data.decode("utf-8"))
 
 
 def read_options(path: str | os.PathLike[str]) -> OptionSet:

@@ -78,6 +78,10 @@ class Language(ABC):
         """A module's documentation (a docstring, or a comment block) made of ``lines``."""
 
     @abstractmethod
+    def inline(self, items: Sequence[str]) -> str:
+        """The literal of a sequence of ``items`` on one line (what ``sequence`` writes when it fits)."""
+
+    @abstractmethod
     def index_imports(self, modules: Sequence[str]) -> str:
         """The statements of the index that import ``modules``, with their trailing blank line."""
 
@@ -140,10 +144,13 @@ class Python(Language):
     def literal(self, value: object) -> str:
         return self._scalar(value, "True", "False")
 
+    def inline(self, items: Sequence[str]) -> str:
+        """A tuple of ``items`` on one line."""
+        return "(" + ", ".join(items) + ("," if len(items) == 1 else "") + ")"
+
     def sequence(self, prefix: str, items: Sequence[str], suffix: str = "") -> str:
         """``prefix`` + a tuple of ``items`` + ``suffix``, split one item a line when too long."""
-        inner = ", ".join(items) + ("," if len(items) == 1 else "")
-        line = f"{prefix}({inner}){suffix}"
+        line = f"{prefix}{self.inline(items)}{suffix}"
         if self._fits(line):
             return line
         body = "".join(f"{self.indent}{item},\n" for item in items)
@@ -184,9 +191,13 @@ class JavaScript(Language):
             raise ValueError(f"{value} is not exactly representable as a JavaScript number")
         return self._scalar(value, "true", "false")
 
+    def inline(self, items: Sequence[str]) -> str:
+        """An array of ``items`` on one line."""
+        return "[" + ", ".join(items) + "]"
+
     def sequence(self, prefix: str, items: Sequence[str], suffix: str = "") -> str:
         """``prefix`` + an array of ``items`` + ``suffix``, split one item a line when too long."""
-        line = f"{prefix}[{', '.join(items)}]{suffix}"
+        line = f"{prefix}{self.inline(items)}{suffix}"
         if self._fits(line):
             return line
         body = "".join(f"{self.indent}{item},\n" for item in items)

@@ -231,16 +231,18 @@ def _module(
     context = adaptation.context
     name = module_name(context)
     state = tuple(language.literal(v) for v in adaptation.state)
-    state_text = language.sequence("", state)
     steps = ", ".join(language.method_name(action) for action in methods)
+    width = language.line_length - 4
     summary = [
-        f"{context}: the adaptation learned for state {state_text}.",
+        # wrapped at spaces only: a long state stays one literal (a comment line never breaks)
+        *textwrap.wrap(f"{context}: the adaptation learned for state {language.inline(state)}.", width=width,
+                       break_long_words=False, break_on_hyphens=False),
         "",
         *textwrap.wrap(
             f"While the context is active, agent.option() runs {steps}. Learned value "
             f"{adaptation.q!r} (best atomic action: {adaptation.best_atomic_q!r}); the option "
             f"was executed {adaptation.count} times in the trace.",
-            width=language.line_length - 4,
+            width=width,
         ),
     ]
     return ModuleView(

@@ -8,9 +8,8 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
 from autocop_cli.errors import InputError
+from autocop_cli.fileio import field_name, line_of
 from autocop_cli.learning import AdaptationsFile, read_adaptations
 
 FieldPath = tuple[str | int, ...]  # ("adaptations", 2, "actions", 0)
@@ -34,35 +33,3 @@ class Source:
 
 def read_source(path: str | os.PathLike[str]) -> Source:
     return Source(Path(path), read_adaptations(path))
-
-
-def field_name(where: FieldPath) -> str:
-    """``("adaptations", 2, "actions", 0)`` -> ``adaptations[2].actions[0]``."""
-    text = ""
-    for key in where:
-        text += f"[{key}]" if isinstance(key, int) else (f".{key}" if text else key)
-    return text
-
-
-def line_of(path: str | os.PathLike[str], where: FieldPath) -> int | None:
-    """The 1-based line of the value at ``where`` in a YAML file, or None if it is not found.
-
-    Only called to report an error, so the file is parsed again, node by node.
-    """
-    try:
-        with open(path, encoding="utf-8") as handle:
-            node = yaml.compose(handle, Loader=yaml.SafeLoader)
-    except (OSError, yaml.YAMLError, UnicodeDecodeError):
-        return None
-    line = None
-    for key in where:
-        if isinstance(node, yaml.MappingNode) and isinstance(key, str):
-            node = next((value for name, value in node.value if name.value == key), None)
-        elif isinstance(node, yaml.SequenceNode) and isinstance(key, int) and key < len(node.value):
-            node = node.value[key]
-        else:
-            node = None
-        if node is None:
-            break
-        line = node.start_mark.line + 1
-    return line
