@@ -338,8 +338,8 @@ def _parse_yaml(where: str, text: str, want: tuple[str | int, ...] | None = None
     documents = 0
     root: Any = None
 
-    def fail(event: Any, expected: str, got: object = None) -> InputError:
-        return InputError(where, expected, line=event.start_mark.line + 1, got=got)
+    def fail(event: Any, expected: str, got: object = None, field: str | None = None) -> InputError:
+        return InputError(where, expected, line=event.start_mark.line + 1, field=field, got=got)
 
     def add(value: Any, event: Any) -> bool:
         """Put ``value`` in the open container; True when it is the wanted field."""
@@ -355,7 +355,8 @@ def _parse_yaml(where: str, text: str, want: tuple[str | int, ...] | None = None
             if not isinstance(value, str):
                 raise fail(event, "a string key", got=value)
             if value in top[0]:
-                raise fail(event, "each key once", got=UnquotedText(f"'{_cut(value)}' a second time"))
+                raise fail(event, "each key once", UnquotedText(f"'{_cut(value)}' a second time"),
+                           field_name(paths[:-1]) or None)
             top[1] = value
             paths[-1] = value
             return False

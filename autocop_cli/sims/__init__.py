@@ -18,7 +18,7 @@
 Data never names code: ``make`` builds only a *registered* simulator (the bundled ones, an id
 already in Gymnasium's registry, a class imported by ``import_class``), so a trace, options,
 adaptations or Q-table file that names ``subprocess:Popen`` or ``gymnasium:evil:Env`` is refused
-before anything is imported or called. ``check_name`` is that test for a name read from a file.
+before anything is imported or called. ``unregistered`` (and ``check_name``) is that test for a name read from a file.
 """
 
 from __future__ import annotations
@@ -52,7 +52,7 @@ EXPECTED = "driving, warehouse, gymnasium:ID or package.module:Class"
 __all__ = [
     "BUNDLED", "NO_INFO", "DrivingEnv", "DrivingParams", "Environment", "RandomStream", "State",
     "WarehouseEnv", "WarehouseParams", "action_index", "check_name", "event_info", "import_class",
-    "load_params", "make", "params_document",
+    "load_params", "make", "params_document", "unregistered",
 ]
 
 _CLASS_PATH = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*:[A-Za-z_][A-Za-z0-9_]*\Z")
@@ -85,14 +85,14 @@ def import_class(spec: str) -> str:
 def check_name(spec: object, where: str, field: str = "sim", line: int | None = None) -> str:
     """``spec`` read from the file ``where``, if it names a registered simulator; else the
     ``InputError`` that names the file and field. Nothing named by the file is imported."""
-    problem = _unregistered(spec)
+    problem = unregistered(spec)
     if problem is not None:
         raise InputError(where, problem, line=line, field=field, got=spec)
     assert isinstance(spec, str)
     return spec
 
 
-def _unregistered(spec: object) -> str | None:
+def unregistered(spec: object) -> str | None:
     """None when ``spec`` names a registered simulator, else what was expected instead."""
     if not isinstance(spec, str):
         return f"a simulator name ({EXPECTED})"
@@ -132,7 +132,7 @@ def make(
 
     ``d = env.describe(); make(d["sim"], d["params"], d.get("schedule"))`` rebuilds ``env``.
     """
-    problem = _unregistered(spec)
+    problem = unregistered(spec)
     if problem is not None:
         raise AutocopError(f"unknown simulator {_quoted(spec)}: expected {problem}")
     cls = BUNDLED.get(spec)

@@ -1,0 +1,232 @@
+"""Hostile and careless files: no file makes autocop import or run code, and every bad file is
+one error line naming it (docs/untrusted-input.md)."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from autocop_cli import cli
+
+MARKER_MODULE = "autocop_hostile_marker"
+# Each spec, if it were imported and called with its params, would leave the file PWNED behind.
+HOSTILE = {
+    "subprocess:Popen": {"args": ["sh", "-c", "touch PWNED"]},
+    "os:system": {"command": "touch PWNED"},
+    "builtins:eval": {"source": "open('PWNED', 'w')"},
+    f"gymnasium:{MARKER_MODULE}:Evil-v0": {},
+    f"{MARKER_MODULE}:Env": {},
+}
+
+
+@pytest.fixture()
+def hostile_dir(tmp_path, monkeypatch):
+    """A folder with a module that, once imported, writes PWNED; it is on the import path."""
+    (tmp_path / f"{MARKER_MODULE}.py").write_text(
+        "import pathlib\npathlib.Path(__file__).with_name('PWNED').write_text('imported')\n"
+        "class Env:\n    actions = ['a']\n"
+    )
+    monkeypatch.syspath_prepend(str(tmp_path))
+    monkeypatch.chdir(tmp_path)
+    spawned = []
+    monkeypatch.setattr(subprocess.Popen, "__init__", lambda self, *a, **k: spawned.append(a) or 1 / 0)
+    monkeypatch.setattr(os, "system", lambda *a: spawned.append(a))
+    yield tmp_path
+    assert not spawned, "a process was spawned"
+    assert MARKER_MODULE not in sys.modules, "a module named by a file was imported"
+    assert not (tmp_path / "PWNED").exists()
+
+
+def run_autocop(capsys, *args: str) -> tuple[int, list[str]]:
+    """The CLI's main() in this process: exit status and stderr lines."""
+    argv = sys.argv
+    sys.argv = ["autocop", *args]
+    try:
+        cli.main()
+        status = 0
+    except SystemExit as stop:
+        status = stop.code if isinstance(stop.code, int) else 1
+    finally:
+        sys.argv = argv
+    return status, capsys.readouterr().err.strip().splitlines()
+
+
+def options_file(path, sim: str, params: dict) -> None:
+    path.write_text(json.dumps({
+        "schema": "autocop/options@1", "sim": {"sim": sim, "params": params}, "goal_states": [],
+        "mining": {"max_len": 10, "min_len": 2, "min_count": 1, "gamma": 0.6},
+        "states": [{"state": [0], "options": [{"actions": ["a", "a"], "count": 1, "mean_return": 0.0}]}],
+    }, indent=1))
+
+
+def trace_file(path, sim: str, params: dict) -> None:
+    header = {"schema": "autocop/trace@1", "sim": sim, "params": params, "actions": ["a"],
+              "goal_states": [[1]], "provenance": {}}
+    row = {"t": 0, "episode": 0, "state": [0], "action": "a", "reward": 1.0, "next_state": [1], "done": True}
+    path.write_text(json.dumps(header) + "\n" + json.dumps(row) + "\n")
+
+
+def qtable_file(path, sim: str, params: dict) -> None:
+    path.write_text(json.dumps({"schema": "autocop/qtable@1", "provenance": {}, "sim": {"sim": sim, "params": params},
+                                "actions": ["a"], "states": [{"state": [0], "atomic": [0.0], "options": []}]}))
+
+
+def adaptations_file(path, sim: str, params: dict) -> None:
+    path.write_text(json.dumps({"schema": "autocop/adaptations@1", "sim": {"sim": sim, "params": params},
+                                "actions": ["a"], "adaptations": []}))
+
+
+@pytest.mark.parametrize("spec", list(HOSTILE))
+def test_no_file_makes_a_command_import_or_call_what_it_names(hostile_dir, capsys, spec):
+    params = HOSTILE[spec]
+    options_file(hostile_dir / "options.yaml", spec, params)
+    trace_file(hostile_dir / "trace.jsonl", spec, params)
+    qtable_file(hostile_dir / "qtable.json", spec, params)
+    adaptations_file(hostile_dir / "adaptations.yaml", spec, params)
+    (hostile_dir / "gen").mkdir()
+    commands = {
+        "options.yaml:": ["learn", "options.yaml", "--episodes", "1"],
+        "trace.jsonl:1:": ["mine", "trace.jsonl"],
+        "qtable.json:": ["run", "--sim", "driving", "--adaptations", "gen", "--qtable", "qtable.json", "--steps", "1"],
+        "adaptations.yaml:": ["generate", "adaptations.yaml", "--lang", "py", "-o", "out"],
+    }
+    for where, args in commands.items():
+        status, lines = run_autocop(capsys, *args)
+        assert status == 1 and len(lines) == 1, (args, lines)
+        assert lines[0].startswith(f"error: {where}") and "field 'sim" in lines[0], lines[0]
+        assert "registered simulator" in lines[0] or "Gymnasium id" in lines[0], lines[0]
+    assert sorted(p.name for p in hostile_dir.iterdir() if p.name != "__pycache__") == sorted(
+        [f"{MARKER_MODULE}.py", "options.yaml", "trace.jsonl", "qtable.json", "adaptations.yaml", "gen"]
+    )
+
+
+def test_a_class_named_on_the_command_line_is_imported(hostile_dir, capsys):
+    """The command line is the one place that may name code: --sim MODULE:Class imports it."""
+    status, lines = run_autocop(capsys, "record", "--sim", f"{MARKER_MODULE}:Env", "--steps", "1", "-o", "t.jsonl")
+    assert (hostile_dir / "PWNED").read_text() == "imported"
+    (hostile_dir / "PWNED").unlink()
+    sys.modules.pop(MARKER_MODULE)
+    assert status == 1 and lines == [f"error: simulator '{MARKER_MODULE}:Env': expected an environment, missing reset, step"]
+
+
+def test_learn_from_a_hostile_options_file_spawns_nothing_end_to_end(tmp_path):
+    """The same in a fresh process, as a user would run it."""
+    options_file(tmp_path / "options.yaml", "subprocess:Popen", HOSTILE["subprocess:Popen"])
+    result = subprocess.run([sys.executable, "-m", "autocop_cli", "learn", "options.yaml"],
+                            cwd=tmp_path, capture_output=True, text=True)
+    assert result.returncode == 1 and not (tmp_path / "PWNED").exists()
+    assert result.stderr.startswith("error: options.yaml:4: field 'sim.sim': expected a registered simulator")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["options.yaml"]
+
+
+# ---- bad files: one line each ---------------------------------------------------------------
+
+BILLION_LAUGHS = """\
+schema: autocop/adaptations@1
+a: &a ["lol","lol","lol","lol","lol","lol","lol","lol","lol"]
+b: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a]
+c: &c [*b,*b,*b,*b,*b,*b,*b,*b,*b]
+d: &d [*c,*c,*c,*c,*c,*c,*c,*c,*c]
+e: &e [*d,*d,*d,*d,*d,*d,*d,*d,*d]
+f: &f [*e,*e,*e,*e,*e,*e,*e,*e,*e]
+g: &g [*f,*f,*f,*f,*f,*f,*f,*f,*f]
+h: &h [*g,*g,*g,*g,*g,*g,*g,*g,*g]
+actions: [*h,*h,*h,*h,*h,*h,*h,*h,*h]
+"""
+
+QTABLE = {"schema": "autocop/qtable@1", "actions": ["a", "b"], "states": [{"state": [1], "atomic": [1.0, 2.0]}]}
+
+
+@pytest.mark.parametrize(
+    "name, text, expected",
+    [
+        ("adaptations.yaml", BILLION_LAUGHS, "adaptations.yaml:3: expected no YAML aliases"),
+        ("road.yaml", "speed_limit: 60\nspeed_limit: 80\n", "road.yaml:2: expected each key once, got 'speed_limit' a second time"),
+        ("road.yaml", "1: 60\n", "road.yaml:1: expected a string key, got 1"),
+        ("road.yaml", "speed_limit: .nan\n", "road.yaml:1: expected a finite number, got .nan"),
+        ("road.yaml", "speed_limit: !!python/object:os.system {}\n", "road.yaml:1: expected plain YAML (no tags)"),
+        ("road.yaml", "speed_limit: 60\n---\nspeed_limit: 70\n", "road.yaml:2: expected one YAML document"),
+        ("road.yaml", "speed_limit: " + "[" * 200 + "]" * 200 + "\n", "road.yaml:1: expected at most 64 levels of nesting"),
+        ("road.yaml", "speed_limit: " + "9" * 5000 + "\n", "road.yaml:1: expected an integer of at most 100 digits"),
+        ("q.json", json.dumps(QTABLE).replace("2.0", "NaN"), "q.json: expected a finite number, got NaN"),
+        ("q.json", json.dumps(QTABLE).replace("2.0", "1e999"), "q.json: expected a finite number, got 1e999"),
+        ("q.json", json.dumps(QTABLE).replace('"atomic"', '"atomic": [0, 0], "atomic"'),
+         "q.json:1: field 'states[0]': expected each key once, got 'atomic' a second time"),
+        ("q.json", json.dumps(QTABLE).replace('"b"', '"b\\udc80"'),
+         "q.json: field 'actions[1]': expected valid Unicode text (no lone surrogate)"),
+    ],
+    ids=["billion-laughs", "duplicate-key", "int-key", "nan", "python-tag", "two-documents", "deep", "huge-int",
+         "json-nan", "json-overflow", "json-duplicate-key", "lone-surrogate"],
+)
+def test_a_bad_file_is_one_line_naming_file_line_and_field(tmp_path, capsys, monkeypatch, name, text, expected):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / name).write_text(text, encoding="utf-8", errors="surrogatepass")
+    args = {
+        "adaptations.yaml": ["generate", name, "--lang", "py", "-o", "out"],
+        "road.yaml": ["record", "--sim", "driving", "--steps", "1", "--config", name, "-o", "t.jsonl"],
+        "q.json": ["run", "--sim", "driving", "--adaptations", ".", "--qtable", name, "--steps", "1"],
+    }[name]
+    status, lines = run_autocop(capsys, *args)
+    assert status == 1 and len(lines) == 1 and lines[0].startswith(f"error: {expected}"), lines
+    assert sorted(p.name for p in tmp_path.iterdir()) == [name]
+
+
+def test_utf16_and_byte_order_marks_are_named(tmp_path):
+    from autocop_cli.errors import InputError
+    from autocop_cli.fileio import read_config
+
+    path = tmp_path / "road.yaml"
+    path.write_text("speed_limit: 60\n", encoding="utf-16")
+    with pytest.raises(InputError, match="road.yaml: expected UTF-8 text, got UTF-16 or UTF-32 \\(byte order mark\\)"):
+        read_config(path)
+    path.write_bytes(b"\xef\xbb\xbfspeed_limit: 60\n")
+    assert read_config(path) == {"speed_limit": 60}
+    path.write_bytes(b"speed_limit: 60\ntraffic: \xff\n")
+    with pytest.raises(InputError, match="road.yaml:2: expected UTF-8 text, got byte 0xff"):
+        read_config(path)
+
+
+def adaptation_with_state(state: list) -> dict:
+    context = "Context_" + "_".join(map(str, state))
+    return {"schema": "autocop/adaptations@1", "actions": ["straight"], "sim": None, "adaptations": [
+        {"context": context, "state": state,
+         "actions": ["straight", "straight"], "q": 1.0, "best_atomic_q": 1.0, "count": 1}]}
+
+
+def test_a_thirty_value_state_generates_javascript_that_parses(tmp_path, capsys):
+    (tmp_path / "adaptations.yaml").write_text(json.dumps(adaptation_with_state(list(range(30)))))
+    status, _ = run_autocop(capsys, "generate", str(tmp_path / "adaptations.yaml"), "--lang", "js", "-o", str(tmp_path / "js"))
+    assert status == 0
+    for module in (tmp_path / "js").iterdir():
+        subprocess.run(["node", "--check", str(module)], check=True)
+
+
+def test_a_state_too_long_to_name_a_file_is_one_line(tmp_path, capsys):
+    (tmp_path / "adaptations.yaml").write_text(json.dumps(adaptation_with_state([10**99, 10**99, 10**99])))
+    status, lines = run_autocop(capsys, "generate", str(tmp_path / "adaptations.yaml"), "--lang", "py", "-o", str(tmp_path / "py"))
+    assert status == 1 and len(lines) == 1 and "field 'adaptations[0].state'" in lines[0]
+    assert "a name of at most 200 characters" in lines[0] and not (tmp_path / "py").exists()
+
+
+# ---- the last resort ------------------------------------------------------------------------
+
+
+def test_an_unforeseen_failure_is_one_line_and_debug_shows_the_traceback(tmp_path, capsys, monkeypatch):
+    import autocop_cli.mining
+
+    def broken(*args, **kwargs):
+        raise ValueError("something nobody foresaw")
+
+    monkeypatch.setattr(autocop_cli.mining, "mine_trace", broken)
+    trace_file(tmp_path / "trace.jsonl", "driving", {})
+    status, lines = run_autocop(capsys, "mine", str(tmp_path / "trace.jsonl"))
+    assert status == 1 and lines == [
+        "error: internal error (ValueError: something nobody foresaw); run again with --debug for the traceback"
+    ]
+    with pytest.raises(ValueError, match="something nobody foresaw"):
+        run_autocop(capsys, "--debug", "mine", str(tmp_path / "trace.jsonl"))
+    cli._debug[0] = False
