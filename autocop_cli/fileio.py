@@ -329,14 +329,15 @@ def _check_unicode(where: str, text: str, path: tuple[str | int, ...]) -> None:
 def _parse_yaml(where: str, text: str, want: tuple[str | int, ...] | None = None) -> Any:
     """A YAML text built from the parser's events, so that nothing is expanded: an alias, a
     duplicate key, a non-string key, an unknown tag, a non-finite number or a second document is
-    refused with its line. With ``want`` (a field path), return instead the line of that field
-    (None when it is not there)."""
+    refused with its line. With ``want`` (a field path), return instead the line of that field,
+    or of the deepest field on its path that is there (None when there is none)."""
     constructor = yaml.constructor.SafeConstructor()
     resolver = yaml.resolver.Resolver()
     stack: list[Any] = []  # open containers: [dict, pending key, key line] or [list]
     paths: list[str | int] = []
     documents = 0
     root: Any = None
+    found: list[int] = []  # want mode: the line of the deepest field of its path met so far
 
     def fail(event: Any, expected: str, got: object = None, field: str | None = None) -> InputError:
         return InputError(where, expected, line=event.start_mark.line + 1, field=field, got=got)
@@ -346,6 +347,7 @@ def _parse_yaml(where: str, text: str, want: tuple[str | int, ...] | None = None
         nonlocal root
         if not stack:
             root = value
+            found.append(event.start_mark.line + 1)
             return want == ()
         top = stack[-1]
         if isinstance(top[0], list):
@@ -363,7 +365,10 @@ def _parse_yaml(where: str, text: str, want: tuple[str | int, ...] | None = None
         else:
             top[0][top[1]] = value
             top[1] = _NO_KEY
-        return want is not None and tuple(paths) == want
+        if want is None or tuple(paths) != want[: len(paths)]:
+            return False
+        found.append(event.start_mark.line + 1)
+        return len(paths) == len(want)
 
     try:
         for event in yaml.parse(text, Loader=_Loader):
@@ -396,7 +401,9 @@ def _parse_yaml(where: str, text: str, want: tuple[str | int, ...] | None = None
         line = None if mark is None else mark.line + 1
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise InputError(where, "valid YAML or JSON", line=line, got=UnquotedText(_cut(str(problem)))) from None
-    return None if want is not None else root
+    if want is not None:
+        return found[-1] if found else None
+    return root
 
 
 _NO_KEY = object()
@@ -428,7 +435,8 @@ def _cut(text: str, limit: int = 40) -> str:
 
 def line_of(path: str | os.PathLike[str], field: tuple[str | int, ...]) -> int | None:
     """The 1-based line of the value at ``field`` (``("states", 3, "count")``) in a YAML or
-    JSON file, or None. Only called to report an error, so the file is parsed again."""
+    JSON file, or of the deepest field on its path that is there (a missing field: the line of
+    what holds it), or None. Only called to report an error, so the file is parsed again."""
     try:
         return _parse_yaml(str(path), read_text(path), want=tuple(field))
     except AutocopError:
@@ -458,12 +466,7 @@ class Document:
     def error(self, field: str | Sequence[str | int], expected: str, got: object = None) -> InputError:
         """An ``InputError`` about ``field`` (a name or a path), with its line in the file."""
         path = field_path(field) if isinstance(field, str) else tuple(field)
-        line = None
-        for depth in range(len(path), -1, -1):  # a missing field: the line of what holds it
-            line = line_of(self.path, path[:depth])
-            if line is not None:
-                break
-        return InputError(self.path, expected, line=line, field=field_name(path) or None, got=got)
+        return InputError(self.path, expected, line=line_of(self.path, path), field=field_name(path) or None, got=got)
 
 
 def read_config(path: str | os.PathLike[str]) -> dict[str, Any]:
