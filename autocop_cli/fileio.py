@@ -120,7 +120,7 @@ def atomic_replace_dir(target: str | os.PathLike[str], files: Mapping[str, str])
         raise
 
 
-# libyaml's loader is about 5x faster on large options files; PyYAML falls back to pure Python.
+# libyaml parses about 5x faster than pure-Python PyYAML (the strict reader below uses its events).
 _Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 

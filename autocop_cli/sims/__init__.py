@@ -30,7 +30,7 @@ import re
 from collections.abc import Mapping
 from typing import Any
 
-from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.errors import AutocopError, InputError, short
 from autocop_cli.sims.base import (
     NO_INFO,
     Environment,
@@ -134,7 +134,7 @@ def make(
     """
     problem = unregistered(spec)
     if problem is not None:
-        raise AutocopError(f"unknown simulator {_quoted(spec)}: expected {problem}")
+        raise AutocopError(f"unknown simulator {short(spec)}: expected {problem}")
     cls = BUNDLED.get(spec)
     if cls is not None:
         env: Any = cls(load_params(cls, params, base=load_params(cls, config)))
@@ -152,18 +152,13 @@ def make(
     return env
 
 
-def _quoted(value: object, limit: int = 80) -> str:
-    text = value[:limit] + "..." if isinstance(value, str) and len(value) > limit else value
-    return f"'{text}'" if isinstance(text, str) else repr(text)[:limit]
-
-
 def _schedule(schedule: Any) -> list[Mapping[str, Any]]:
     """A schedule as ``describe()`` gives it: a list of ``{tick, param, value}``."""
     changes = list(schedule or ())
     for change in changes:
         if not (isinstance(change, Mapping) and set(change) == {"tick", "param", "value"}
                 and isinstance(change["param"], str)):
-            raise AutocopError(f"scheduled change {_quoted(change)}: expected {{tick, param, value}}")
+            raise AutocopError(f"scheduled change {short(change)}: expected {{tick, param, value}}")
     return changes
 
 
