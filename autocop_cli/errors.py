@@ -29,7 +29,7 @@ class InputError(AutocopError):
         self.expected = expected
         self.got = got
         where = self.path if line is None else f"{self.path}:{line}"
-        what = f"field '{field}': " if field is not None else ""
+        what = f"field '{field if len(field) <= 80 else field[:77] + '...'}': " if field is not None else ""
         tail = "" if got is None else f", got {short(got)}"
         super().__init__(f"{where}: {what}expected {expected}{tail}")
 

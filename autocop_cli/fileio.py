@@ -355,7 +355,7 @@ def _parse_yaml(where: str, text: str, want: tuple[str | int, ...] | None = None
             top[0].append(value)
         elif top[1] is _NO_KEY:
             if not isinstance(value, str):
-                raise fail(event, "a string key", got=value)
+                raise fail(event, "a string key", got=UnquotedText("null") if value is None else value)
             if value in top[0]:
                 raise fail(event, "each key once", UnquotedText(f"'{_cut(value)}' a second time"),
                            field_name(paths[:-1]) or None)
@@ -559,13 +559,20 @@ def _validation_error(document: Document, generic: Any, message: str) -> InputEr
     if match := re.match(r"Object contains unknown field `(.+)`", problem):
         path.append(match.group(1))
         return document.error(path, "a known field", None)
-    expected = re.sub(r"`([a-z]+)`", lambda m: _JSON_NAMES.get(m.group(1), m.group(1)), problem.split(", got ")[0])
-    expected = expected.removeprefix("Expected ").replace(" | ", " or ")
     value: Any = generic
     for key in path:
         try:
             value = value[key]
         except (KeyError, IndexError, TypeError):
-            value = None
-            break
-    return document.error(path, expected, value)
+            return document.error(path, _expected(problem))
+    return document.error(path, _expected(problem), UnquotedText("null") if value is None else value)
+
+
+def _expected(problem: str) -> str:
+    """``Expected `int | null`, got `str``` -> ``an integer or null``."""
+    match = re.match(r"Expected `(.+?)`(.*?)(, got `.+`)?\Z", problem)
+    if match is None:
+        return problem[:1].lower() + problem[1:]  # "Number out of range"
+    names = [_JSON_NAMES.get(name, name) for name in match.group(1).split(" | ")]
+    listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + " or " + names[-1]
+    return listed + match.group(2)
