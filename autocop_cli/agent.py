@@ -19,7 +19,7 @@ from typing import Any
 import msgspec
 
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import atomic_write_text, load_document
+from autocop_cli.fileio import FileHead, atomic_write_text, load_document
 from autocop_cli.naming import text_problem
 from autocop_cli.sims.base import RandomStream, State
 
@@ -240,10 +240,7 @@ class _QState(msgspec.Struct, forbid_unknown_fields=True):
     options: list[_QOption] = []
 
 
-class _QTableFile(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
-    schema: str
-    provenance: dict[str, Any] = {}
-    sim: dict[str, Any] | None = None
+class _QTableFile(FileHead, forbid_unknown_fields=True, kw_only=True):
     actions: list[str]
     states: list[_QState]
 

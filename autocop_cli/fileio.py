@@ -21,6 +21,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Iterator, TextIO
 
+import msgspec
 import yaml
 
 from autocop_cli import __version__
@@ -456,6 +457,14 @@ def field_path(name: str) -> tuple[str | int, ...]:
     return tuple(int(k) if k.isdigit() else k for k in re.findall(r"[^.\[\]]+", name))
 
 
+class FileHead(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    """The fields every file autocop writes begins with (the types of a file derive from it)."""
+
+    schema: str
+    provenance: dict[str, Any] = {}
+    sim: dict[str, Any] | None = None  # {sim, params[, schedule]}: the simulator, or null
+
+
 class Document:
     """A file read by ``load_document``: its checked value and a way to report a bad field."""
 
@@ -524,8 +533,6 @@ def load_document(
     is parsed strictly (``parse_document``) and converted to ``kind``, and a field of the wrong
     type is an ``InputError`` naming its line.
     """
-    import msgspec
-
     where = str(path)
     text = read_text(path)
     if machine is not None and text.startswith("{"):

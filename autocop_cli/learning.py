@@ -69,7 +69,7 @@ import msgspec
 
 from autocop_cli.agent import QTable, agent_stream, load_qtable, save_qtable, state_sort_key
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import atomic_write_text, load_document, machine_layout, provenance, read_config
+from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machine_layout, provenance, read_config
 from autocop_cli.mining import Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name, text_problem
 from autocop_cli.sims import make
@@ -617,10 +617,7 @@ class _AdaptationEntry(msgspec.Struct, forbid_unknown_fields=True):
     count: int
 
 
-class _AdaptationsFile(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
-    schema: str
-    provenance: dict[str, Any] = {}
-    sim: dict[str, Any] | None = None
+class _AdaptationsFile(FileHead, forbid_unknown_fields=True, kw_only=True):
     actions: list[str]
     qtable: str | None = None
     selection: dict[str, Any] = {}

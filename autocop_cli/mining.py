@@ -26,7 +26,7 @@ from typing import Any
 import msgspec
 
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import atomic_write_text, load_document, machine_layout, provenance, yaml_flow
+from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machine_layout, provenance, yaml_flow
 from autocop_cli.naming import context_name, is_context_name, text_problem
 from autocop_cli.traces.reader import read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
@@ -346,10 +346,7 @@ class _Mining(msgspec.Struct, forbid_unknown_fields=True):
     gamma: float
 
 
-class _OptionsFile(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
-    schema: str
-    provenance: dict[str, Any] = {}
-    sim: dict[str, Any] | None = None
+class _OptionsFile(FileHead, forbid_unknown_fields=True, kw_only=True):
     goal_states: list[tuple[StateValue, ...]] = []
     mining: _Mining
     states: list[_StateEntry]
