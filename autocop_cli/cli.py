@@ -38,33 +38,30 @@ _debug = [os.environ.get("AUTOCOP_DEBUG", "") not in ("", "0")]
 def main() -> None:
     try:
         app()
-    except AutocopError as exc:
-        if _debug[0]:
-            raise
-        print(f"error: {_one_line(str(exc))}", file=sys.stderr)
-        raise SystemExit(1) from None
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         raise SystemExit(130) from None
-    except RecursionError:
+    except BrokenPipeError:  # the reader of our output went away (| head): nothing to report
+        sys.stdout = open(os.devnull, "w")  # no second error while Python flushes at exit
+        raise SystemExit(1) from None
+    except Exception as exc:  # whatever it is, one line (the traceback only with --debug)
         if _debug[0]:
             raise
-        print("error: input nested too deeply", file=sys.stderr)
+        print(f"error: {_error_line(exc)}", file=sys.stderr)
         raise SystemExit(1) from None
-    except MemoryError:
-        if _debug[0]:
-            raise
-        print("error: out of memory", file=sys.stderr)
-        raise SystemExit(1) from None
-    except Exception as exc:  # the last resort: a bug or an unforeseen input, still one line
-        if _debug[0]:
-            raise
-        print(
-            f"error: internal error ({type(exc).__name__}: {_one_line(str(exc))}); "
-            "run again with --debug for the traceback",
-            file=sys.stderr,
-        )
-        raise SystemExit(1) from None
+
+
+def _error_line(exc: Exception) -> str:
+    if isinstance(exc, AutocopError):
+        return _one_line(str(exc))
+    if isinstance(exc, OSError) and exc.filename is not None:
+        return f"{exc.filename}: {exc.strerror or type(exc).__name__}"
+    if isinstance(exc, RecursionError):
+        return "input nested too deeply"
+    if isinstance(exc, MemoryError):
+        return "out of memory"
+    # the last resort: a bug or an input nobody foresaw
+    return f"internal error ({type(exc).__name__}: {_one_line(str(exc))}); run again with --debug for the traceback"
 
 
 def _one_line(message: str, limit: int = 300) -> str:

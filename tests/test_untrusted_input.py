@@ -230,3 +230,15 @@ def test_an_unforeseen_failure_is_one_line_and_debug_shows_the_traceback(tmp_pat
     with pytest.raises(ValueError, match="something nobody foresaw"):
         run_autocop(capsys, "--debug", "mine", str(tmp_path / "trace.jsonl"))
     cli._debug[0] = False
+
+
+def test_a_file_the_system_refuses_is_one_line(tmp_path, capsys, monkeypatch):
+    import autocop_cli.mining
+
+    def refused(*args, **kwargs):
+        raise PermissionError(13, "Permission denied", "out/options.yaml")
+
+    monkeypatch.setattr(autocop_cli.mining, "mine_trace", refused)
+    trace_file(tmp_path / "trace.jsonl", "driving", {})
+    status, lines = run_autocop(capsys, "mine", str(tmp_path / "trace.jsonl"))
+    assert status == 1 and lines == ["error: out/options.yaml: Permission denied"]
