@@ -29,9 +29,15 @@ class InputError(AutocopError):
         self.expected = expected
         self.got = got
         where = self.path if line is None else f"{self.path}:{line}"
-        what = f"field '{field if len(field) <= 80 else field[:77] + '...'}': " if field is not None else ""
+        what = f"field '{_printable(field)}': " if field is not None else ""
         tail = "" if got is None else f", got {short(got)}"
         super().__init__(f"{where}: {what}expected {expected}{tail}")
+
+
+def _printable(name: str, limit: int = 80) -> str:
+    """A field name from a file, on one line and cut to ``limit`` characters."""
+    name = name if len(name) <= limit else name[: limit - 3] + "..."
+    return name if name.isprintable() else name.encode("unicode_escape").decode("ascii")
 
 
 def short(value: object, limit: int = 60) -> str:

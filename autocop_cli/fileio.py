@@ -186,9 +186,13 @@ def dump_json(document: Mapping[str, Any]) -> str:
 # numbers, integers of at most MAX_INT_DIGITS digits, at most MAX_DEPTH levels of nesting. A file
 # autocop wrote in its machine layout (``machine_layout``) is read by typed JSON decoding at JSON
 # speed; anything else (hand-edited YAML or JSON) goes through the strict generic parse and is
-# then checked against the same types. docs/untrusted-input.md states these rules.
+# then checked against the same types. The generic parse builds the whole value before it is
+# checked (tens of bytes of memory per byte of a file of tiny items), so it takes only files of
+# at most MAX_GENERIC_BYTES; a larger file is read only in autocop's layout.
+# docs/untrusted-input.md states these rules.
 
-MAX_DOCUMENT_BYTES = 256 << 20
+MAX_DOCUMENT_BYTES = 64 << 20
+MAX_GENERIC_BYTES = 8 << 20
 MAX_DEPTH = 64
 MAX_INT_DIGITS = 100
 
@@ -230,12 +234,15 @@ class UnquotedText(str):
     """A ``got`` shown as it is, not as a quoted value (``got UTF-16``)."""
 
     def __repr__(self) -> str:
-        return str(self)
+        return " ".join(str(self).splitlines())
 
 
 def parse_document(path: str | os.PathLike[str], text: str) -> Any:
-    """The value of a YAML or JSON text, strictly (the rules above); ``InputError`` otherwise."""
+    """The value of a YAML or JSON text of at most MAX_GENERIC_BYTES, strictly (the rules
+    above); ``InputError`` otherwise."""
     where = str(path)
+    if len(text) > MAX_GENERIC_BYTES:
+        raise InputError(where, f"a file of at most {MAX_GENERIC_BYTES >> 20} MiB (larger ones only in the layout autocop writes)")
     if text.lstrip()[:1] in ("{", "["):
         try:
             return _parse_json(where, text)
@@ -327,49 +334,39 @@ def _check_unicode(where: str, text: str, path: tuple[str | int, ...]) -> None:
                              field=field_name(path) or None, got=text) from None
 
 
-def _parse_yaml(where: str, text: str, want: tuple[str | int, ...] | None = None) -> Any:
+def _parse_yaml(where: str, text: str) -> Any:
     """A YAML text built from the parser's events, so that nothing is expanded: an alias, a
     duplicate key, a non-string key, an unknown tag, a non-finite number or a second document is
-    refused with its line. With ``want`` (a field path), return instead the line of that field,
-    or of the deepest field on its path that is there (None when there is none)."""
+    refused with its line."""
     constructor = yaml.constructor.SafeConstructor()
     resolver = yaml.resolver.Resolver()
-    stack: list[Any] = []  # open containers: [dict, pending key, key line] or [list]
-    paths: list[str | int] = []
+    stack: list[list[Any]] = []  # open containers: [dict, pending key] or [list]
+    keys: list[str | int | None] = []  # the field path of the open containers' current members
     documents = 0
     root: Any = None
-    found: list[int] = []  # want mode: the line of the deepest field of its path met so far
 
     def fail(event: Any, expected: str, got: object = None, field: str | None = None) -> InputError:
         return InputError(where, expected, line=event.start_mark.line + 1, field=field, got=got)
 
-    def add(value: Any, event: Any) -> bool:
-        """Put ``value`` in the open container; True when it is the wanted field."""
+    def add(value: Any, event: Any) -> None:
         nonlocal root
         if not stack:
             root = value
-            found.append(event.start_mark.line + 1)
-            return want == ()
+            return
         top = stack[-1]
         if isinstance(top[0], list):
-            paths[-1] = len(top[0])
+            keys[-1] = len(top[0])
             top[0].append(value)
         elif top[1] is _NO_KEY:
             if not isinstance(value, str):
                 raise fail(event, "a string key", got=UnquotedText("null") if value is None else value)
             if value in top[0]:
                 raise fail(event, "each key once", UnquotedText(f"'{_cut(value)}' a second time"),
-                           field_name(paths[:-1]) or None)
-            top[1] = value
-            paths[-1] = value
-            return False
+                           field_name(keys[:-1]) or None)  # type: ignore[arg-type]
+            top[1] = keys[-1] = value
         else:
             top[0][top[1]] = value
             top[1] = _NO_KEY
-        if want is None or tuple(paths) != want[: len(paths)]:
-            return False
-        found.append(event.start_mark.line + 1)
-        return len(paths) == len(want)
 
     try:
         for event in yaml.parse(text, Loader=_Loader):
@@ -377,22 +374,19 @@ def _parse_yaml(where: str, text: str, want: tuple[str | int, ...] | None = None
             if kind is yaml.AliasEvent:
                 raise fail(event, "no YAML aliases (*name): autocop's files do not expand them", got=UnquotedText(f"*{_cut(event.anchor)}"))
             if kind is yaml.ScalarEvent:
-                value = _scalar(constructor, resolver, event, fail)
-                if add(value, event):
-                    return event.start_mark.line + 1
+                add(_scalar(constructor, resolver, event, fail), event)
             elif kind in (yaml.MappingStartEvent, yaml.SequenceStartEvent):
                 if event.tag not in (None, "!", "tag:yaml.org,2002:map", "tag:yaml.org,2002:seq"):
                     raise fail(event, "plain YAML (no tags)", got=event.tag)
                 if len(stack) >= MAX_DEPTH:
                     raise fail(event, f"at most {MAX_DEPTH} levels of nesting")
                 container: Any = {} if kind is yaml.MappingStartEvent else []
-                if add(container, event):
-                    return event.start_mark.line + 1
+                add(container, event)
                 stack.append([container, _NO_KEY] if isinstance(container, dict) else [container])
-                paths.append(None)  # type: ignore[arg-type]
+                keys.append(None)
             elif kind in (yaml.MappingEndEvent, yaml.SequenceEndEvent):
                 stack.pop()
-                paths.pop()
+                keys.pop()
             elif kind is yaml.DocumentStartEvent:
                 documents += 1
                 if documents > 1:
@@ -402,9 +396,51 @@ def _parse_yaml(where: str, text: str, want: tuple[str | int, ...] | None = None
         line = None if mark is None else mark.line + 1
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise InputError(where, "valid YAML or JSON", line=line, got=UnquotedText(_cut(str(problem)))) from None
-    if want is not None:
-        return found[-1] if found else None
     return root
+
+
+def _locate(text: str, want: tuple[str | int, ...]) -> int | None:
+    """The line of the field ``want`` in a YAML or JSON text, or of the deepest field on its path
+    that is there; None when none is. Only the parser's events are looked at (nothing is built),
+    and it stops as soon as it has left the deepest match."""
+    stack: list[list[Any]] = []  # open containers: [is a mapping, expects a key, items so far]
+    path: list[Any] = []
+    best, best_depth = None, -1
+    try:
+        for event in yaml.parse(text, Loader=_Loader):
+            kind = type(event)
+            if kind in (yaml.MappingEndEvent, yaml.SequenceEndEvent):
+                stack.pop()
+                path.pop()
+                if best is not None and len(path) < best_depth:
+                    return best
+                continue
+            if kind not in (yaml.ScalarEvent, yaml.AliasEvent, yaml.MappingStartEvent, yaml.SequenceStartEvent):
+                continue
+            segment: Any = _NO_KEY  # what this node is in its container: a key matches nothing
+            if stack:
+                top = stack[-1]
+                if top[0]:
+                    if top[1]:
+                        path[-1] = event.value if kind is yaml.ScalarEvent else _NO_KEY
+                    else:
+                        segment = path[-1]
+                    top[1] = not top[1]
+                else:
+                    segment = path[-1] = top[2]
+                    top[2] += 1
+            else:
+                segment = None
+            if segment is not _NO_KEY and tuple(path) == want[: len(path)] and len(path) > best_depth:
+                best, best_depth = event.start_mark.line + 1, len(path)
+                if len(path) == len(want):
+                    return best
+            if kind in (yaml.MappingStartEvent, yaml.SequenceStartEvent):
+                stack.append([kind is yaml.MappingStartEvent, True, 0])
+                path.append(_NO_KEY)
+    except yaml.YAMLError:
+        pass
+    return best
 
 
 _NO_KEY = object()
@@ -437,10 +473,13 @@ def _cut(text: str, limit: int = 40) -> str:
 def line_of(path: str | os.PathLike[str], field: tuple[str | int, ...]) -> int | None:
     """The 1-based line of the value at ``field`` (``("states", 3, "count")``) in a YAML or
     JSON file, or of the deepest field on its path that is there (a missing field: the line of
-    what holds it), or None. Only called to report an error, so the file is parsed again."""
+    what holds it), or None (also for a file over MAX_GENERIC_BYTES: too long to scan for an
+    error line). Only called to report an error, so the file is parsed again."""
     try:
-        return _parse_yaml(str(path), read_text(path), want=tuple(field))
-    except AutocopError:
+        if os.path.getsize(path) > MAX_GENERIC_BYTES:
+            return None
+        return _locate(read_text(path), tuple(field))
+    except (AutocopError, OSError):
         return None
 
 
@@ -535,14 +574,19 @@ def load_document(
     """
     where = str(path)
     text = read_text(path)
-    if machine is not None and text.startswith("{"):
+    typed, problem = None, None
+    if text.startswith("{"):
         try:
-            value = msgspec.json.decode(text, type=kind)
-        except msgspec.MsgspecError:
-            pass
+            typed = msgspec.json.decode(text, type=kind)
+        except msgspec.MsgspecError as exc:
+            problem = exc
         else:
-            if machine(value) == text.encode("utf-8"):
-                return Document(where, value)
+            if machine is not None and typed.schema == f"{schema}@1" and machine(typed) == text.encode("utf-8"):
+                return Document(where, typed)
+    if len(text) > MAX_GENERIC_BYTES:  # too large for the generic parse
+        if problem is not None:
+            raise _decoding_error(where, text, problem)
+        raise InputError(where, f"the layout autocop writes (a file over {MAX_GENERIC_BYTES >> 20} MiB is read in no other)")
     generic = parse_document(where, text)
     if not isinstance(generic, dict):
         raise InputError(where, f"a {schema} document (a mapping)", got=UnquotedText(type(generic).__name__))
@@ -557,22 +601,44 @@ def load_document(
     return document
 
 
+def _decoding_error(where: str, text: str, exc: Exception) -> InputError:
+    """msgspec's error about a large file, as autocop's error line (without the value or its
+    line: the file is not parsed again)."""
+    message = str(exc)
+    if isinstance(exc, msgspec.ValidationError):
+        path, expected, got = _problem(message)
+        return InputError(where, expected, field=field_name(path) or None, got=got)
+    offset = re.search(r"\(byte (\d+)\)", message)
+    line = None if offset is None else text.encode("utf-8")[: int(offset.group(1))].count(b"\n") + 1
+    return InputError(where, "valid JSON", line=line, got=UnquotedText(_cut(message[:1].lower() + message[1:], 60)))
+
+
 def _validation_error(document: Document, generic: Any, message: str) -> InputError:
-    """msgspec's ``Expected `int`, got `str` - at `$.states[0].count``` as autocop's error line."""
+    """msgspec's ``Expected `int`, got `str` - at `$.states[0].count``` as autocop's error line,
+    with the value from the generic parse ``generic``."""
+    path, expected, got = _problem(message)
+    if got is not None and path:
+        value: Any = generic
+        for key in path:
+            try:
+                value = value[key]
+            except (KeyError, IndexError, TypeError):
+                break
+        else:
+            got = UnquotedText("null") if value is None else value
+    return document.error(path, expected, got)
+
+
+def _problem(message: str) -> tuple[list[str | int], str, object]:
+    """(field path, what was expected, what was found: a JSON type name) of a msgspec error."""
     problem, _, at = message.partition(" - at `$")
     path = list(field_path(at.rstrip("`")))
-    if match := re.match(r"Object missing required field `(.+)`", problem):
-        return document.error([*path, match.group(1)], "a value (the field is missing)")
-    if match := re.match(r"Object contains unknown field `(.+)`", problem):
-        path.append(match.group(1))
-        return document.error(path, "a known field", None)
-    value: Any = generic
-    for key in path:
-        try:
-            value = value[key]
-        except (KeyError, IndexError, TypeError):
-            return document.error(path, _expected(problem))
-    return document.error(path, _expected(problem), UnquotedText("null") if value is None else value)
+    if match := re.match(r"Object missing required field `(.+)`", problem, re.DOTALL):
+        return [*path, match.group(1)], "a value (the field is missing)", None
+    if match := re.match(r"Object contains unknown field `(.+)`", problem, re.DOTALL):
+        return [*path, match.group(1)], "a known field", None
+    found = re.search(r", got `(.+?)`", problem)
+    return path, _expected(problem), None if found is None else UnquotedText(_JSON_NAMES.get(found.group(1), found.group(1)))
 
 
 def _expected(problem: str) -> str:
