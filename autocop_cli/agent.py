@@ -286,15 +286,14 @@ def save_qtable(
 
 def load_qtable(path: str | os.PathLike[str]) -> QTable:
     """Read a Q-table file; a malformed one raises ``InputError`` naming the line and field."""
-    from autocop_cli.sims import unregistered
+    from autocop_cli.sims import check_sim
 
     document = load_document(path, "autocop/qtable", _QTableFile, machine=_qtable_bytes)
     content: _QTableFile = document.value
     actions = content.actions
     if not actions or not all(actions):
         raise document.error("actions", "a non-empty list of action names", actions)
-    if content.sim is not None and (problem := unregistered(content.sim.get("sim"))) is not None:
-        raise document.error("sim.sim", problem, content.sim.get("sim"))  # nothing it names is imported
+    check_sim(document)  # nothing it names is imported
     table = QTable(list(actions), sim=content.sim, provenance=content.provenance)
     width = len(actions)
     for i, entry in enumerate(content.states):

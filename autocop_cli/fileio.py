@@ -288,7 +288,8 @@ def _parse_json(where: str, text: str) -> Any:
     except json.JSONDecodeError:
         raise _NotJson from None
     except _DuplicateKey:
-        return _parse_yaml(where, text)  # it knows the line of the key
+        _parse_yaml(where, text)  # names the key and its line
+        raise InputError(where, "each key once") from None  # in case YAML reads the keys apart
     except _NotFinite as exc:
         raise InputError(where, "a finite number", got=UnquotedText(str(exc)[:40])) from None
     except _TooLong:

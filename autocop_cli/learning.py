@@ -666,14 +666,13 @@ def write_adaptations(
 
 def read_adaptations(path: str | os.PathLike[str]) -> AdaptationsFile:
     """Read and check adaptations.yaml; a bad field raises ``InputError`` naming its line."""
-    from autocop_cli.sims import unregistered
+    from autocop_cli.sims import check_sim
 
     document = load_document(path, ADAPTATIONS_SCHEMA, _AdaptationsFile, machine=_adaptations_bytes)
     content: _AdaptationsFile = document.value
     if not content.actions:
         raise document.error("actions", "a non-empty list of action names", content.actions)
-    if content.sim is not None and (problem := unregistered(content.sim.get("sim"))) is not None:
-        raise document.error("sim.sim", problem, content.sim.get("sim"))  # nothing it names is imported
+    check_sim(document)  # nothing it names is imported
     adaptations = []
     for i, entry in enumerate(content.adaptations):
         at = f"adaptations[{i}]"

@@ -389,7 +389,7 @@ def write_options(path: str | os.PathLike[str], option_set: OptionSet) -> None:
 
 def read_options(path: str | os.PathLike[str]) -> OptionSet:
     """Read and check options.yaml; a bad field raises ``InputError`` naming its line."""
-    from autocop_cli.sims import unregistered
+    from autocop_cli.sims import check_sim
 
     document = load_document(path, OPTIONS_SCHEMA, _OptionsFile, machine=_options_bytes)
     content: _OptionsFile = document.value
@@ -398,8 +398,7 @@ def read_options(path: str | os.PathLike[str]) -> OptionSet:
     except AutocopError as exc:
         raise document.error("mining", "max_len >= min_len >= 1, min_count >= 1, gamma in [0, 1]",
                              msgspec.structs.asdict(content.mining)) from exc
-    if content.sim is not None and (problem := unregistered(content.sim.get("sim"))) is not None:
-        raise document.error("sim.sim", problem, content.sim.get("sim"))  # nothing it names is imported
+    check_sim(document)  # nothing it names is imported
     for k, goal in enumerate(content.goal_states):
         if not goal:
             raise document.error(f"goal_states[{k}]", "a non-empty list of state values", [])

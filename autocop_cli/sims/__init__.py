@@ -18,7 +18,7 @@
 Data never names code: ``make`` builds only a *registered* simulator (the bundled ones, an id
 already in Gymnasium's registry, a class imported by ``import_class``), so a trace, options,
 adaptations or Q-table file that names ``subprocess:Popen`` or ``gymnasium:evil:Env`` is refused
-before anything is imported or called. ``unregistered`` (and ``check_name``) is that test for a name read from a file.
+before anything is imported or called. ``unregistered`` is that test for a name read from a file (``check_name``, ``check_sim``).
 """
 
 from __future__ import annotations
@@ -31,6 +31,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from autocop_cli.errors import AutocopError, InputError, short
+from autocop_cli.fileio import Document
 from autocop_cli.sims.base import (
     NO_INFO,
     Environment,
@@ -51,7 +52,7 @@ EXPECTED = "driving, warehouse, gymnasium:ID or package.module:Class"
 
 __all__ = [
     "BUNDLED", "NO_INFO", "DrivingEnv", "DrivingParams", "Environment", "RandomStream", "State",
-    "WarehouseEnv", "WarehouseParams", "action_index", "check_name", "event_info", "import_class",
+    "WarehouseEnv", "WarehouseParams", "action_index", "check_name", "check_sim", "event_info", "import_class",
     "load_params", "make", "params_document", "unregistered",
 ]
 
@@ -90,6 +91,26 @@ def check_name(spec: object, where: str, field: str = "sim", line: int | None = 
         raise InputError(where, problem, line=line, field=field, got=spec)
     assert isinstance(spec, str)
     return spec
+
+
+def check_sim(document: Document) -> None:
+    """The ``sim`` field of a file read by ``fileio.load_document`` (null, or ``{sim, params[,
+    schedule]}``) names a registered simulator with a mapping of parameters and a list of
+    scheduled changes; else the ``InputError`` naming its line. Nothing it names is imported."""
+    sim = document.value.sim
+    if sim is None:
+        return
+    unknown = sorted(set(sim) - {"sim", "params", "schedule"})
+    if unknown:
+        raise document.error(f"sim.{unknown[0]}", "one of the fields sim, params, schedule")
+    problem = unregistered(sim.get("sim"))
+    if problem is not None:
+        raise document.error("sim.sim", problem, sim.get("sim"))
+    if not isinstance(sim.get("params", {}), dict):
+        raise document.error("sim.params", "a mapping of parameter names to values", sim["params"])
+    schedule = sim.get("schedule", [])
+    if not (isinstance(schedule, list) and all(isinstance(c, dict) for c in schedule)):
+        raise document.error("sim.schedule", "a list of {tick, param, value}", schedule)
 
 
 def unregistered(spec: object) -> str | None:
