@@ -230,6 +230,14 @@ def read_text(path: str | os.PathLike[str]) -> str:
         raise InputError(where, "UTF-8 text", line=line, got=UnquotedText(f"byte {data[exc.start]:#x}")) from None
 
 
+def _kind_of(value: Any) -> UnquotedText:
+    """What a parsed value is, in words (``a list``), for an error line."""
+    if value is None:
+        return UnquotedText("an empty document")
+    names = {dict: "a mapping", list: "a list", str: "a string", bool: "true or false", int: "an integer", float: "a number"}
+    return UnquotedText(names.get(type(value), type(value).__name__))
+
+
 class UnquotedText(str):
     """A ``got`` shown as it is, not as a quoted value (``got UTF-16``)."""
 
@@ -525,7 +533,7 @@ def read_config(path: str | os.PathLike[str]) -> dict[str, Any]:
     if values is None:
         return {}
     if not isinstance(values, dict):
-        raise InputError(str(path), "a mapping of parameter names to values", line=1, got=UnquotedText(type(values).__name__))
+        raise InputError(str(path), "a mapping of parameter names to values", line=1, got=_kind_of(values))
     return values
 
 
@@ -590,7 +598,7 @@ def load_document(
         raise InputError(where, f"the layout autocop writes (a file over {MAX_GENERIC_BYTES >> 20} MiB is read in no other)")
     generic = parse_document(where, text)
     if not isinstance(generic, dict):
-        raise InputError(where, f"a {schema} document (a mapping)", got=UnquotedText(type(generic).__name__))
+        raise InputError(where, f"an {schema} document (a mapping)", got=_kind_of(generic))
     found = generic.get("schema")
     if found != f"{schema}@1":
         raise InputError(where, f"'{schema}@1'", line=line_of(where, ("schema",)), field="schema", got=found)
