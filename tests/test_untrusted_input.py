@@ -242,3 +242,31 @@ def test_a_file_the_system_refuses_is_one_line(tmp_path, capsys, monkeypatch):
     trace_file(tmp_path / "trace.jsonl", "driving", {})
     status, lines = run_autocop(capsys, "mine", str(tmp_path / "trace.jsonl"))
     assert status == 1 and lines == ["error: out/options.yaml: Permission denied"]
+
+
+# ---- machine files: one meaning whatever the layout ------------------------------------------
+
+COMMITTED = os.path.join(os.path.dirname(__file__), "..", "generated", "driving")
+
+
+@pytest.mark.parametrize("name", ["options.yaml", "adaptations.yaml", "qtable.json"])
+def test_a_machine_file_reads_the_same_in_any_layout_and_a_repeated_key_is_refused(tmp_path, name):
+    import yaml
+
+    from autocop_cli.agent import load_qtable
+    from autocop_cli.errors import InputError
+    from autocop_cli.learning import read_adaptations
+    from autocop_cli.mining import read_options
+
+    read = {"options.yaml": read_options, "adaptations.yaml": read_adaptations, "qtable.json": load_qtable}[name]
+    text = open(os.path.join(COMMITTED, name), encoding="utf-8").read()
+    document = json.loads(text)
+    as_written = read(os.path.join(COMMITTED, name))
+    for layout, other in (("indented", json.dumps(document, indent=2)), ("yaml", yaml.safe_dump(document))):
+        (tmp_path / layout).write_text(other)
+        assert read(tmp_path / layout) == as_written, layout
+    # the same bytes as written, but one key repeated: not autocop's layout, so read strictly
+    first = text.index('"actions":')
+    (tmp_path / name).write_text(text[:first] + '"actions":["x"],' + text[first:])
+    with pytest.raises(InputError, match="expected each key once, got 'actions' a second time"):
+        read(tmp_path / name)
