@@ -194,8 +194,7 @@ def dump_json(document: Mapping[str, Any]) -> str:
 MAX_DOCUMENT_BYTES = 64 << 20
 MAX_GENERIC_BYTES = 8 << 20
 MAX_DEPTH = 64
-MAX_INT_DIGITS = 100
-_LONG_NUMBER = re.compile(r"\d{%d}" % (MAX_INT_DIGITS + 1))  # (or a long run of digits in a string)
+MAX_INT_DIGITS = 4300  # Python's own limit for reading an integer, and msgspec's
 
 _SCALAR_TAGS = {
     "tag:yaml.org,2002:str", "tag:yaml.org,2002:int", "tag:yaml.org,2002:float",
@@ -591,8 +590,7 @@ def load_document(
         except msgspec.MsgspecError as exc:
             problem = exc
         else:
-            if (machine is not None and typed.schema == f"{schema}@1" and not _LONG_NUMBER.search(text)
-                    and machine(typed) == text.encode("utf-8")):
+            if machine is not None and typed.schema == f"{schema}@1" and machine(typed) == text.encode("utf-8"):
                 return Document(where, typed)
     if len(text) > MAX_GENERIC_BYTES:  # too large for the generic parse
         if problem is not None:

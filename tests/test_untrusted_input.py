@@ -151,7 +151,7 @@ QTABLE = {"schema": "autocop/qtable@1", "actions": ["a", "b"], "states": [{"stat
         ("road.yaml", "speed_limit: !!python/object:os.system {}\n", "road.yaml:1: expected plain YAML (no tags)"),
         ("road.yaml", "speed_limit: 60\n---\nspeed_limit: 70\n", "road.yaml:2: expected one YAML document"),
         ("road.yaml", "speed_limit: " + "[" * 200 + "]" * 200 + "\n", "road.yaml:1: expected at most 64 levels of nesting"),
-        ("road.yaml", "speed_limit: " + "9" * 5000 + "\n", "road.yaml:1: expected an integer of at most 100 digits"),
+        ("road.yaml", "speed_limit: " + "9" * 5000 + "\n", "road.yaml:1: expected an integer of at most 4300 digits"),
         ("q.json", json.dumps(QTABLE).replace("2.0", "NaN"), "q.json: expected a finite number, got NaN"),
         ("q.json", json.dumps(QTABLE).replace("2.0", "1e999"), "q.json: expected a finite number, got 1e999"),
         ("q.json", json.dumps(QTABLE).replace('"atomic"', '"atomic": [0, 0], "atomic"'),
