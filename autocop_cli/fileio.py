@@ -38,15 +38,17 @@ def sha256_file(path: str | os.PathLike[str]) -> str:
 
 def provenance(
     command: str,
-    inputs: Iterable[str | os.PathLike[str]] = (),
+    inputs: Iterable[str | os.PathLike[str]] | Mapping[str, str] = (),
     parameters: Mapping[str, Any] | None = None,
     seed: int | None = None,
 ) -> dict[str, Any]:
-    """The provenance block of an output file (SPEC §1)."""
+    """The provenance block of an output file. ``inputs`` are the input files (hashed here), or
+    a mapping of each input file to its sha256 when the caller has it already."""
+    digests = inputs if isinstance(inputs, Mapping) else {p: sha256_file(p) for p in inputs}
     return {
         "autocop": __version__,
         "command": command,
-        "inputs": [{"file": Path(p).name, "sha256": sha256_file(p)} for p in inputs],
+        "inputs": [{"file": Path(p).name, "sha256": digest} for p, digest in digests.items()],
         "parameters": dict(parameters or {}),
         "seed": seed,
     }
@@ -547,9 +549,10 @@ class FieldLines:
         return line_of(self.path, (key,)) if isinstance(key, str) else None
 
 
-def machine_layout(head: Sequence[tuple[str, bytes]], bulk: str, items: Iterable[bytes]) -> bytes:
+def machine_layout(head: Sequence[tuple[str, bytes]], lists: Sequence[tuple[str, Iterable[bytes]]]) -> bytes:
     """The layout autocop writes its options and adaptations in: JSON (so also YAML), one head
-    field a line, then the list ``bulk`` one item a line. ``head`` holds (name, JSON value)::
+    field a line, then each list one item a line. ``head`` holds (name, JSON value), ``lists``
+    (name, JSON items)::
 
         {"schema":"autocop/options@1",
         "provenance":{...},
@@ -561,9 +564,9 @@ def machine_layout(head: Sequence[tuple[str, bytes]], bulk: str, items: Iterable
     parts = [b"{"]
     for name, value in head:
         parts += (b'"', name.encode(), b'":', value, b",\n")
-    parts += (b'"', bulk.encode(), b'":[\n')
-    body = b",\n".join(items)
-    parts += (body, b"\n]}\n" if body else b"]}\n")
+    for i, (name, items) in enumerate(lists):
+        body = b",\n".join(items)
+        parts += (b'"', name.encode(), b'":[\n', body, b"\n]" if body else b"]", b",\n" if i < len(lists) - 1 else b"}\n")
     return b"".join(parts)
 
 

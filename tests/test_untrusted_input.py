@@ -221,7 +221,7 @@ def test_an_unforeseen_failure_is_one_line_and_debug_shows_the_traceback(tmp_pat
     def broken(*args, **kwargs):
         raise ValueError("something nobody foresaw")
 
-    monkeypatch.setattr(autocop_cli.mining, "mine_trace", broken)
+    monkeypatch.setattr(autocop_cli.mining, "mine_traces", broken)
     trace_file(tmp_path / "trace.jsonl", "driving", {})
     status, lines = run_autocop(capsys, "mine", str(tmp_path / "trace.jsonl"))
     assert status == 1 and lines == [
@@ -238,7 +238,7 @@ def test_a_file_the_system_refuses_is_one_line(tmp_path, capsys, monkeypatch):
     def refused(*args, **kwargs):
         raise PermissionError(13, "Permission denied", "out/options.yaml")
 
-    monkeypatch.setattr(autocop_cli.mining, "mine_trace", refused)
+    monkeypatch.setattr(autocop_cli.mining, "mine_traces", refused)
     trace_file(tmp_path / "trace.jsonl", "driving", {})
     status, lines = run_autocop(capsys, "mine", str(tmp_path / "trace.jsonl"))
     assert status == 1 and lines == ["error: out/options.yaml: Permission denied"]

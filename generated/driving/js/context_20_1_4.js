@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 47868b0a2e1aec279fb65b45755f9f41a9d33f52a05e5e648bda9737c5d8f75e
+//     sha256: d88e95ab839199a07818049929958d29bf8d14a77781ab052ed7c9752404510f
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,8 +12,8 @@
 // Context_20_1_4: the adaptation learned for state [20, 1, 4].
 //
 // While the context is active, agent.option() runs speedUp, speedUp, speedUp,
-// speedUp, steerRight. Learned value -11.309349 (best atomic action:
-// -11.018124); the option was executed 10 times in the trace.
+// speedUp, steerRight. Learned value -12.619383 (best atomic action:
+// -13.492791); the option was executed 10 times in the trace.
 "use strict";
 
 const cop = require("context-traits");

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 47868b0a2e1aec279fb65b45755f9f41a9d33f52a05e5e648bda9737c5d8f75e
+//     sha256: d88e95ab839199a07818049929958d29bf8d14a77781ab052ed7c9752404510f
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,8 +12,8 @@
 // Context_50_0_3: the adaptation learned for state [50, 0, 3].
 //
 // While the context is active, agent.option() runs speedUp, steerLeft,
-// steerRight. Learned value 2.773789 (best atomic action: 3.266204); the
-// option was executed 18 times in the trace.
+// steerRight. Learned value 1.839951 (best atomic action: 1.16894); the option
+// was executed 18 times in the trace.
 "use strict";
 
 const cop = require("context-traits");

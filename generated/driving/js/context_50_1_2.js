@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 47868b0a2e1aec279fb65b45755f9f41a9d33f52a05e5e648bda9737c5d8f75e
+//     sha256: d88e95ab839199a07818049929958d29bf8d14a77781ab052ed7c9752404510f
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,7 +12,7 @@
 // Context_50_1_2: the adaptation learned for state [50, 1, 2].
 //
 // While the context is active, agent.option() runs speedUp, steerRight.
-// Learned value 3.229454 (best atomic action: 3.848275); the option was
+// Learned value 2.018979 (best atomic action: 1.510102); the option was
 // executed 5 times in the trace.
 "use strict";
 

@@ -4,15 +4,15 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 47868b0a2e1aec279fb65b45755f9f41a9d33f52a05e5e648bda9737c5d8f75e
+#     sha256: d88e95ab839199a07818049929958d29bf8d14a77781ab052ed7c9752404510f
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_30_1_4: the adaptation learned for state (30, 1, 4).
 
 While the context is active, agent.option() runs speed_up, speed_up, speed_up,
-steer_right. Learned value -8.716998 (best atomic action: -8.182749); the option was
-executed 12 times in the trace.
+steer_right. Learned value -10.365638 (best atomic action: -11.089459); the option
+was executed 12 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -23,8 +23,8 @@ ACTIONS = ("speed_up", "speed_up", "speed_up", "steer_right")
 context = Context(
     "Context_30_1_4",
     state=STATE,
-    q=-8.716998,
-    best_atomic_q=-8.182749,
+    q=-10.365638,
+    best_atomic_q=-11.089459,
     count=12,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 47868b0a2e1aec279fb65b45755f9f41a9d33f52a05e5e648bda9737c5d8f75e
+#     sha256: d88e95ab839199a07818049929958d29bf8d14a77781ab052ed7c9752404510f
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_50_0_3: the adaptation learned for state (50, 0, 3).
 
 While the context is active, agent.option() runs speed_up, steer_left, steer_right.
-Learned value 2.773789 (best atomic action: 3.266204); the option was executed 18
+Learned value 1.839951 (best atomic action: 1.16894); the option was executed 18
 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("speed_up", "steer_left", "steer_right")
 context = Context(
     "Context_50_0_3",
     state=STATE,
-    q=2.773789,
-    best_atomic_q=3.266204,
+    q=1.839951,
+    best_atomic_q=1.16894,
     count=18,
 )
 

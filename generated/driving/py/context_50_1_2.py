@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 47868b0a2e1aec279fb65b45755f9f41a9d33f52a05e5e648bda9737c5d8f75e
+#     sha256: d88e95ab839199a07818049929958d29bf8d14a77781ab052ed7c9752404510f
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_50_1_2: the adaptation learned for state (50, 1, 2).
 
 While the context is active, agent.option() runs speed_up, steer_right. Learned
-value 3.229454 (best atomic action: 3.848275); the option was executed 5 times in
+value 2.018979 (best atomic action: 1.510102); the option was executed 5 times in
 the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("speed_up", "steer_right")
 context = Context(
     "Context_50_1_2",
     state=STATE,
-    q=3.229454,
-    best_atomic_q=3.848275,
+    q=2.018979,
+    best_atomic_q=1.510102,
     count=5,
 )
 

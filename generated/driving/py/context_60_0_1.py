@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 47868b0a2e1aec279fb65b45755f9f41a9d33f52a05e5e648bda9737c5d8f75e
+#     sha256: d88e95ab839199a07818049929958d29bf8d14a77781ab052ed7c9752404510f
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_60_0_1: the adaptation learned for state (60, 0, 1).
 
 While the context is active, agent.option() runs steer_left, steer_right. Learned
-value 5.556584 (best atomic action: 4.910006); the option was executed 259 times in
+value 3.677235 (best atomic action: 2.46238); the option was executed 259 times in
 the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("steer_left", "steer_right")
 context = Context(
     "Context_60_0_1",
     state=STATE,
-    q=5.556584,
-    best_atomic_q=4.910006,
+    q=3.677235,
+    best_atomic_q=2.46238,
     count=259,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 47868b0a2e1aec279fb65b45755f9f41a9d33f52a05e5e648bda9737c5d8f75e
+#     sha256: d88e95ab839199a07818049929958d29bf8d14a77781ab052ed7c9752404510f
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_60_0_2: the adaptation learned for state (60, 0, 2).
 
 While the context is active, agent.option() runs straight, steer_left, steer_right.
-Learned value 3.289721 (best atomic action: 3.293078); the option was executed 229
+Learned value 1.793425 (best atomic action: 1.254303); the option was executed 229
 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("straight", "steer_left", "steer_right")
 context = Context(
     "Context_60_0_2",
     state=STATE,
-    q=3.289721,
-    best_atomic_q=3.293078,
+    q=1.793425,
+    best_atomic_q=1.254303,
     count=229,
 )
 

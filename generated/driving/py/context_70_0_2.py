@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 47868b0a2e1aec279fb65b45755f9f41a9d33f52a05e5e648bda9737c5d8f75e
+#     sha256: d88e95ab839199a07818049929958d29bf8d14a77781ab052ed7c9752404510f
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_70_0_2: the adaptation learned for state (70, 0, 2).
 
 While the context is active, agent.option() runs slow_down, steer_left, steer_right.
-Learned value 2.748495 (best atomic action: 3.199938); the option was executed 5
+Learned value 1.60563 (best atomic action: 1.053387); the option was executed 5
 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("slow_down", "steer_left", "steer_right")
 context = Context(
     "Context_70_0_2",
     state=STATE,
-    q=2.748495,
-    best_atomic_q=3.199938,
+    q=1.60563,
+    best_atomic_q=1.053387,
     count=5,
 )
 

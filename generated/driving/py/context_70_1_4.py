@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 47868b0a2e1aec279fb65b45755f9f41a9d33f52a05e5e648bda9737c5d8f75e
+#     sha256: d88e95ab839199a07818049929958d29bf8d14a77781ab052ed7c9752404510f
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_70_1_4: the adaptation learned for state (70, 1, 4).
 
 While the context is active, agent.option() runs slow_down, steer_right. Learned
-value 4.612579 (best atomic action: 4.825491); the option was executed 27 times in
+value 2.945819 (best atomic action: 2.398671); the option was executed 27 times in
 the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("slow_down", "steer_right")
 context = Context(
     "Context_70_1_4",
     state=STATE,
-    q=4.612579,
-    best_atomic_q=4.825491,
+    q=2.945819,
+    best_atomic_q=2.398671,
     count=27,
 )
 

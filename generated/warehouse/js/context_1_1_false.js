@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+//     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -12,7 +12,7 @@
 // Context_1_1_false: the adaptation learned for state [1, 1, false].
 //
 // While the context is active, agent.option() runs south, south, south,
-// dropoff. Learned value 2.36 (best atomic action: 0.8016); the option was
+// dropoff. Learned value 1.36 (best atomic action: -1.5274); the option was
 // executed 2 times in the trace.
 "use strict";
 

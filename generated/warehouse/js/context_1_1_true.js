@@ -4,31 +4,31 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+//     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_1_1_true: the adaptation learned for state [1, 1, true].
 //
-// While the context is active, agent.option() runs east, south, east, pickup.
-// Learned value 0.253914 (best atomic action: 0.253914); the option was
-// executed 315 times in the trace.
+// While the context is active, agent.option() runs east, east, south, pickup.
+// Learned value -0.875686 (best atomic action: -1.475685); the option was
+// executed 15 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([1, 1, true]);
-const ACTIONS = Object.freeze(["east", "south", "east", "pickup"]);
+const ACTIONS = Object.freeze(["east", "east", "south", "pickup"]);
 
 const Context_1_1_true = new cop.Context({ name: "Context_1_1_true" });
 
 const BAContext_1_1_true = Trait({
   option: function () {
     this.east();
-    this.south();
     this.east();
+    this.south();
     this.pickup();
   },
 });

@@ -4,30 +4,30 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+//     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_1_2_false: the adaptation learned for state [1, 2, false].
 //
-// While the context is active, agent.option() runs south, west, south, south,
-// dropoff. Learned value 0.416 (best atomic action: -0.447277); the option was
-// executed 2 times in the trace.
+// While the context is active, agent.option() runs west, south, south, south,
+// dropoff. Learned value -0.584 (best atomic action: -3.083649); the option
+// was executed 1 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([1, 2, false]);
-const ACTIONS = Object.freeze(["south", "west", "south", "south", "dropoff"]);
+const ACTIONS = Object.freeze(["west", "south", "south", "south", "dropoff"]);
 
 const Context_1_2_false = new cop.Context({ name: "Context_1_2_false" });
 
 const BAContext_1_2_false = Trait({
   option: function () {
-    this.south();
     this.west();
+    this.south();
     this.south();
     this.south();
     this.dropoff();

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+//     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -12,7 +12,7 @@
 // Context_1_3_true: the adaptation learned for state [1, 3, true].
 //
 // While the context is active, agent.option() runs south, pickup. Learned
-// value 5.148988 (best atomic action: 5.149743); the option was executed 35
+// value 3.78976 (best atomic action: 3.18976); the option was executed 35
 // times in the trace.
 "use strict";
 

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+//     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -12,7 +12,7 @@
 // Context_2_1_false: the adaptation learned for state [2, 1, false].
 //
 // While the context is active, agent.option() runs south, south, dropoff.
-// Learned value 5.6 (best atomic action: 5.6); the option was executed 44
+// Learned value 4.6 (best atomic action: 3.999994); the option was executed 44
 // times in the trace.
 "use strict";
 

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+//     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -12,7 +12,7 @@
 // Context_4_2_false: the adaptation learned for state [4, 2, false].
 //
 // While the context is active, agent.option() runs west, dropoff. Learned
-// value 11.0 (best atomic action: 11.0); the option was executed 71 times in
+// value 10.0 (best atomic action: 9.4); the option was executed 71 times in
 // the trace.
 "use strict";
 

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+//     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -12,7 +12,7 @@
 // Context_4_3_false: the adaptation learned for state [4, 3, false].
 //
 // While the context is active, agent.option() runs west, west, dropoff.
-// Learned value 5.6 (best atomic action: 5.599999); the option was executed 27
+// Learned value 4.6 (best atomic action: 3.999994); the option was executed 27
 // times in the trace.
 "use strict";
 

@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_0_2_true: the adaptation learned for state (0, 2, True).
 
-While the context is active, agent.option() runs south, south, east, pickup. Learned
-value 0.244922 (best atomic action: 0.253413); the option was executed 28 times in
+While the context is active, agent.option() runs east, south, south, pickup. Learned
+value -0.875456 (best atomic action: -1.476355); the option was executed 3 times in
 the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (0, 2, True)
-ACTIONS = ("south", "south", "east", "pickup")
+ACTIONS = ("east", "south", "south", "pickup")
 
 context = Context(
     "Context_0_2_true",
     state=STATE,
-    q=0.244922,
-    best_atomic_q=0.253413,
-    count=28,
+    q=-0.875456,
+    best_atomic_q=-1.476355,
+    count=3,
 )
 
 
@@ -33,9 +33,9 @@ class BAContext_0_2_true(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.south()
-        self.south()
         self.east()
+        self.south()
+        self.south()
         self.pickup()
 
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_0_3_true: the adaptation learned for state (0, 3, True).
 
 While the context is active, agent.option() runs south, south, pickup. Learned value
-2.024351 (best atomic action: 0.841487); the option was executed 4 times in the
+0.874201 (best atomic action: 0.266961); the option was executed 4 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("south", "south", "pickup")
 context = Context(
     "Context_0_3_true",
     state=STATE,
-    q=2.024351,
-    best_atomic_q=0.841487,
+    q=0.874201,
+    best_atomic_q=0.266961,
     count=4,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_1_false: the adaptation learned for state (1, 1, False).
 
 While the context is active, agent.option() runs south, south, south, dropoff.
-Learned value 2.36 (best atomic action: 0.8016); the option was executed 2 times in
+Learned value 1.36 (best atomic action: -1.5274); the option was executed 2 times in
 the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("south", "south", "south", "dropoff")
 context = Context(
     "Context_1_1_false",
     state=STATE,
-    q=2.36,
-    best_atomic_q=0.8016,
+    q=1.36,
+    best_atomic_q=-1.5274,
     count=2,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_3_false: the adaptation learned for state (1, 3, False).
 
 While the context is active, agent.option() runs south, south, west, west, south,
-dropoff. Learned value -0.7504 (best atomic action: -0.754093); the option was
+dropoff. Learned value -1.7504 (best atomic action: -2.787816); the option was
 executed 14 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("south", "south", "west", "west", "south", "dropoff")
 context = Context(
     "Context_1_3_false",
     state=STATE,
-    q=-0.7504,
-    best_atomic_q=-0.754093,
+    q=-1.7504,
+    best_atomic_q=-2.787816,
     count=14,
 )
 

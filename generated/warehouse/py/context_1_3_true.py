@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_3_true: the adaptation learned for state (1, 3, True).
 
 While the context is active, agent.option() runs south, pickup. Learned value
-5.148988 (best atomic action: 5.149743); the option was executed 35 times in the
+3.78976 (best atomic action: 3.18976); the option was executed 35 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("south", "pickup")
 context = Context(
     "Context_1_3_true",
     state=STATE,
-    q=5.148988,
-    best_atomic_q=5.149743,
+    q=3.78976,
+    best_atomic_q=3.18976,
     count=35,
 )
 

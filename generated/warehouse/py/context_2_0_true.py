@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_0_true: the adaptation learned for state (2, 0, True).
 
 While the context is active, agent.option() runs east, east, east, pickup. Learned
-value 0.242813 (best atomic action: 0.170732); the option was executed 11 times in
+value -0.875587 (best atomic action: -1.477132); the option was executed 11 times in
 the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("east", "east", "east", "pickup")
 context = Context(
     "Context_2_0_true",
     state=STATE,
-    q=0.242813,
-    best_atomic_q=0.170732,
+    q=-0.875587,
+    best_atomic_q=-1.477132,
     count=11,
 )
 

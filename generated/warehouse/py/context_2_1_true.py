@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_1_true: the adaptation learned for state (2, 1, True).
 
 While the context is active, agent.option() runs east, east, pickup. Learned value
-2.08961 (best atomic action: 2.089855); the option was executed 47 times in the
+0.873856 (best atomic action: 0.273856); the option was executed 47 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("east", "east", "pickup")
 context = Context(
     "Context_2_1_true",
     state=STATE,
-    q=2.08961,
-    best_atomic_q=2.089855,
+    q=0.873856,
+    best_atomic_q=0.273856,
     count=47,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_2_false: the adaptation learned for state (2, 2, False).
 
 While the context is active, agent.option() runs west, south, south, dropoff.
-Learned value 2.36 (best atomic action: 2.359999); the option was executed 24 times
+Learned value 1.36 (best atomic action: 0.759984); the option was executed 24 times
 in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("west", "south", "south", "dropoff")
 context = Context(
     "Context_2_2_false",
     state=STATE,
-    q=2.36,
-    best_atomic_q=2.359999,
+    q=1.36,
+    best_atomic_q=0.759984,
     count=24,
 )
 

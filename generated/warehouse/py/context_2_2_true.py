@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_2_true: the adaptation learned for state (2, 2, True).
 
-While the context is active, agent.option() runs east, pickup. Learned value 5.14976
-(best atomic action: 5.14976); the option was executed 496 times in the trace.
+While the context is active, agent.option() runs east, pickup. Learned value 3.78976
+(best atomic action: 3.18976); the option was executed 496 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -22,8 +22,8 @@ ACTIONS = ("east", "pickup")
 context = Context(
     "Context_2_2_true",
     state=STATE,
-    q=5.14976,
-    best_atomic_q=5.14976,
+    q=3.78976,
+    best_atomic_q=3.18976,
     count=496,
 )
 

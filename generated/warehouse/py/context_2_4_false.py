@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_4_false: the adaptation learned for state (2, 4, False).
 
 While the context is active, agent.option() runs west, south, west, west, south,
-dropoff. Learned value -0.7504 (best atomic action: -0.754148); the option was
+dropoff. Learned value -1.7504 (best atomic action: -2.669352); the option was
 executed 11 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("west", "south", "west", "west", "south", "dropoff")
 context = Context(
     "Context_2_4_false",
     state=STATE,
-    q=-0.7504,
-    best_atomic_q=-0.754148,
+    q=-1.7504,
+    best_atomic_q=-2.669352,
     count=11,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_4_true: the adaptation learned for state (2, 4, True).
 
 While the context is active, agent.option() runs west, pickup. Learned value
-5.144046 (best atomic action: 5.139535); the option was executed 18 times in the
+3.927698 (best atomic action: 2.535718); the option was executed 18 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("west", "pickup")
 context = Context(
     "Context_2_4_true",
     state=STATE,
-    q=5.144046,
-    best_atomic_q=5.139535,
+    q=3.927698,
+    best_atomic_q=2.535718,
     count=18,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_3_0_true: the adaptation learned for state (3, 0, True).
 
 While the context is active, agent.option() runs north, east, east, east, pickup.
-Learned value -0.873854 (best atomic action: -0.693688); the option was executed 1
+Learned value -1.892307 (best atomic action: -2.982048); the option was executed 1
 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("north", "east", "east", "east", "pickup")
 context = Context(
     "Context_3_0_true",
     state=STATE,
-    q=-0.873854,
-    best_atomic_q=-0.693688,
+    q=-1.892307,
+    best_atomic_q=-2.982048,
     count=1,
 )
 

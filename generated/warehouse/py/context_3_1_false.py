@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_3_1_false: the adaptation learned for state (3, 1, False).
 
-While the context is active, agent.option() runs south, dropoff. Learned value 11.0
-(best atomic action: 11.0); the option was executed 467 times in the trace.
+While the context is active, agent.option() runs south, dropoff. Learned value 10.0
+(best atomic action: 9.4); the option was executed 467 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -22,8 +22,8 @@ ACTIONS = ("south", "dropoff")
 context = Context(
     "Context_3_1_false",
     state=STATE,
-    q=11.0,
-    best_atomic_q=11.0,
+    q=10.0,
+    best_atomic_q=9.4,
     count=467,
 )
 

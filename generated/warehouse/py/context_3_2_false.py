@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_3_2_false: the adaptation learned for state (3, 2, False).
 
 While the context is active, agent.option() runs west, south, dropoff. Learned value
-5.6 (best atomic action: 5.6); the option was executed 350 times in the trace.
+4.6 (best atomic action: 4.0); the option was executed 350 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -22,8 +22,8 @@ ACTIONS = ("west", "south", "dropoff")
 context = Context(
     "Context_3_2_false",
     state=STATE,
-    q=5.6,
-    best_atomic_q=5.6,
+    q=4.6,
+    best_atomic_q=4.0,
     count=350,
 )
 

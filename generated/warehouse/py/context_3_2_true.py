@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_3_2_true: the adaptation learned for state (3, 2, True).
 
 While the context is active, agent.option() runs north, east, pickup. Learned value
-2.073206 (best atomic action: 2.084213); the option was executed 16 times in the
+0.956619 (best atomic action: -0.308025); the option was executed 16 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("north", "east", "pickup")
 context = Context(
     "Context_3_2_true",
     state=STATE,
-    q=2.073206,
-    best_atomic_q=2.084213,
+    q=0.956619,
+    best_atomic_q=-0.308025,
     count=16,
 )
 

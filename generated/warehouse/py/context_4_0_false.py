@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_4_0_false: the adaptation learned for state (4, 0, False).
 
-While the context is active, agent.option() runs east, dropoff. Learned value 11.0
-(best atomic action: 10.637254); the option was executed 22 times in the trace.
+While the context is active, agent.option() runs east, dropoff. Learned value 10.0
+(best atomic action: 8.518614); the option was executed 22 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -22,8 +22,8 @@ ACTIONS = ("east", "dropoff")
 context = Context(
     "Context_4_0_false",
     state=STATE,
-    q=11.0,
-    best_atomic_q=10.637254,
+    q=10.0,
+    best_atomic_q=8.518614,
     count=22,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 5663c456ec4671efc0d38de276ac971c487080acf6edd5b3083e4a2cadf21117
+#     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_4_3_false: the adaptation learned for state (4, 3, False).
 
 While the context is active, agent.option() runs west, west, dropoff. Learned value
-5.6 (best atomic action: 5.599999); the option was executed 27 times in the trace.
+4.6 (best atomic action: 3.999994); the option was executed 27 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -22,8 +22,8 @@ ACTIONS = ("west", "west", "dropoff")
 context = Context(
     "Context_4_3_false",
     state=STATE,
-    q=5.6,
-    best_atomic_q=5.599999,
+    q=4.6,
+    best_atomic_q=3.999994,
     count=27,
 )
 

@@ -4,41 +4,41 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 47868b0a2e1aec279fb65b45755f9f41a9d33f52a05e5e648bda9737c5d8f75e
+#     sha256: d88e95ab839199a07818049929958d29bf8d14a77781ab052ed7c9752404510f
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_40_1_4: the adaptation learned for state (40, 1, 4).
+"""Context_50_0_2: the adaptation learned for state (50, 0, 2).
 
-While the context is active, agent.option() runs speed_up, speed_up, steer_right.
-Learned value -4.010403 (best atomic action: -3.498357); the option was executed 20
+While the context is active, agent.option() runs steer_left, speed_up, steer_right.
+Learned value -5.289001 (best atomic action: -5.716537); the option was executed 11
 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
-STATE = (40, 1, 4)
-ACTIONS = ("speed_up", "speed_up", "steer_right")
+STATE = (50, 0, 2)
+ACTIONS = ("steer_left", "speed_up", "steer_right")
 
 context = Context(
-    "Context_40_1_4",
+    "Context_50_0_2",
     state=STATE,
-    q=-4.010403,
-    best_atomic_q=-3.498357,
-    count=20,
+    q=-5.289001,
+    best_atomic_q=-5.716537,
+    count=11,
 )
 
 
-class BAContext_40_1_4(Trait):
+class BAContext_50_0_2(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.speed_up()
+        self.steer_left()
         self.speed_up()
         self.steer_right()
 
 
-trait = BAContext_40_1_4
+trait = BAContext_50_0_2
 
 
 def install(agent):

@@ -4,40 +4,41 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 47868b0a2e1aec279fb65b45755f9f41a9d33f52a05e5e648bda9737c5d8f75e
+#     sha256: d88e95ab839199a07818049929958d29bf8d14a77781ab052ed7c9752404510f
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_40_0_4: the adaptation learned for state (40, 0, 4).
+"""Context_50_0_1: the adaptation learned for state (50, 0, 1).
 
-While the context is active, agent.option() runs speed_up, speed_up. Learned value
-1.023205 (best atomic action: 1.284382); the option was executed 30 times in the
-trace.
+While the context is active, agent.option() runs steer_left, speed_up, steer_right.
+Learned value -5.46573 (best atomic action: -5.529805); the option was executed 13
+times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
-STATE = (40, 0, 4)
-ACTIONS = ("speed_up", "speed_up")
+STATE = (50, 0, 1)
+ACTIONS = ("steer_left", "speed_up", "steer_right")
 
 context = Context(
-    "Context_40_0_4",
+    "Context_50_0_1",
     state=STATE,
-    q=1.023205,
-    best_atomic_q=1.284382,
-    count=30,
+    q=-5.46573,
+    best_atomic_q=-5.529805,
+    count=13,
 )
 
 
-class BAContext_40_0_4(Trait):
+class BAContext_50_0_1(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
+        self.steer_left()
         self.speed_up()
-        self.speed_up()
+        self.steer_right()
 
 
-trait = BAContext_40_0_4
+trait = BAContext_50_0_1
 
 
 def install(agent):

@@ -4,40 +4,41 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 47868b0a2e1aec279fb65b45755f9f41a9d33f52a05e5e648bda9737c5d8f75e
+#     sha256: d88e95ab839199a07818049929958d29bf8d14a77781ab052ed7c9752404510f
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_70_1_1: the adaptation learned for state (70, 1, 1).
+"""Context_70_0_1: the adaptation learned for state (70, 0, 1).
 
-While the context is active, agent.option() runs slow_down, steer_right. Learned
-value 0.940389 (best atomic action: 1.592155); the option was executed 1 times in
-the trace.
+While the context is active, agent.option() runs steer_left, slow_down, steer_right.
+Learned value -5.149456 (best atomic action: -5.316394); the option was executed 7
+times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
-STATE = (70, 1, 1)
-ACTIONS = ("slow_down", "steer_right")
+STATE = (70, 0, 1)
+ACTIONS = ("steer_left", "slow_down", "steer_right")
 
 context = Context(
-    "Context_70_1_1",
+    "Context_70_0_1",
     state=STATE,
-    q=0.940389,
-    best_atomic_q=1.592155,
-    count=1,
+    q=-5.149456,
+    best_atomic_q=-5.316394,
+    count=7,
 )
 
 
-class BAContext_70_1_1(Trait):
+class BAContext_70_0_1(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
+        self.steer_left()
         self.slow_down()
         self.steer_right()
 
 
-trait = BAContext_70_1_1
+trait = BAContext_70_0_1
 
 
 def install(agent):
