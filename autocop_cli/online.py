@@ -84,12 +84,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from autocop_cli.agent import QTable, agent_stream, save_qtable, state_sort_key
 from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import atomic_open, atomic_replace_dir, atomic_write_text, provenance
+from autocop_cli.fileio import atomic_open, atomic_replace_dir, atomic_write_text, parse_document, provenance
 from autocop_cli.learning import (
     DEFAULT_DECISION_COSTS,
     Adaptation,
@@ -135,8 +133,8 @@ def parse_change(text: str) -> Change:
     value: Any = None
     if match is not None:
         try:
-            value = yaml.safe_load(match.group(3))
-        except yaml.YAMLError:
+            value = parse_document("--change", match.group(3))  # strictly: no alias, finite numbers
+        except AutocopError:
             match = None
     if match is None or value is None or isinstance(value, (dict, list)) and not value:
         raise AutocopError(f"--change '{text}': expected TICK:PARAM=VALUE, like 20000:speed_limit=50")
