@@ -18,7 +18,8 @@
 Data never names code: ``make`` builds only a *registered* simulator (the bundled ones, an id
 already in Gymnasium's registry, a class imported by ``import_class``), so a trace, options,
 adaptations or Q-table file that names ``subprocess:Popen`` or ``gymnasium:evil:Env`` is refused
-before anything is imported or called. ``unregistered`` is that test for a name read from a file (``check_name``, ``check_sim``).
+before anything is imported or called. ``unregistered`` is that test for a name read from a
+file (``check_name`` and ``check_sim`` raise the error line that names it).
 """
 
 from __future__ import annotations
@@ -52,8 +53,8 @@ EXPECTED = "driving, warehouse, gymnasium:ID or package.module:Class"
 
 __all__ = [
     "BUNDLED", "NO_INFO", "DrivingEnv", "DrivingParams", "Environment", "RandomStream", "State",
-    "WarehouseEnv", "WarehouseParams", "action_index", "check_name", "check_sim", "event_info", "import_class",
-    "load_params", "make", "params_document", "unregistered",
+    "WarehouseEnv", "WarehouseParams", "action_index", "check_name", "check_sim", "event_info",
+    "import_class", "load_params", "make", "params_document", "unregistered",
 ]
 
 _CLASS_PATH = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*:[A-Za-z_][A-Za-z0-9_]*\Z")
@@ -204,7 +205,10 @@ def _gymnasium_params(env_id: str, config: Any, params: Mapping[str, Any]) -> di
     entry_point = gymnasium.spec(env_id).entry_point
     declared = {"max_ticks"}
     if isinstance(entry_point, str):
-        entry_point = load_env_creator(entry_point)  # a module of an installed package
+        try:
+            entry_point = load_env_creator(entry_point)  # a module of an installed package
+        except (ImportError, AttributeError) as exc:  # e.g. an extra the environment needs
+            raise AutocopError(f"gymnasium:{env_id}: cannot load its environment: {exc}") from None
     if callable(entry_point):
         signature = inspect.signature(entry_point)
         declared |= {
