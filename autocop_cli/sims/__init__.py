@@ -207,7 +207,7 @@ def _gymnasium_params(env_id: str, config: Any, params: Mapping[str, Any]) -> di
     if isinstance(entry_point, str):
         try:
             entry_point = load_env_creator(entry_point)  # a module of an installed package
-        except (ImportError, AttributeError) as exc:  # e.g. an extra the environment needs
+        except Exception as exc:  # an installed package's module, failing its own way (a missing extra)
             raise AutocopError(f"gymnasium:{env_id}: cannot load its environment: {exc}") from None
     if callable(entry_point):
         signature = inspect.signature(entry_point)
