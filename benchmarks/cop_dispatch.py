@@ -1,10 +1,16 @@
-"""Cost of a call through the COP runtime, in nanoseconds per call (best of several repeats).
+"""Cost of a call through the COP runtime, in nanoseconds per call, next to ContextPy3.
 
     python benchmarks/cop_dispatch.py [--calls N] [--repeats R]
 
-Each figure times N calls of `agent.drive(1)` in a loop with `time.perf_counter_ns` and keeps
-the fastest of R repeats; the loop's own cost is included in every figure alike. The variations
-are adapted on the agent instance, as generated adaptations are.
+Each figure times N calls (or N activation rounds) in a loop with `time.perf_counter_ns`. The
+figures are measured in turns, one repeat of each after the other, and each keeps the fastest of
+its R repeats: on a loaded machine the ratios hold even when the absolute figures move. The
+loop's own cost is included in every figure alike. The variations are adapted on the instance,
+as generated adaptations are; each figure has its own objects and contexts.
+
+ContextPy3 (``pip install contextpy3``, or ``pip install -e '.[bench]'``) is the reference: a
+layer-based COP library for Python whose `around` advice and `proceed` match ours. When it is not
+installed its rows are left out.
 """
 
 from __future__ import annotations
@@ -12,8 +18,16 @@ from __future__ import annotations
 import argparse
 import threading
 import time
+from collections.abc import Callable
 
 from autocop_cli.cop import Context, Trait, proceed
+
+TARGETS = {  # the figures the COP runtime promises (docs/cop.md)
+    "activate + option() + deactivate": ("ns", 1000.0),
+    "1 active variation + proceed": ("ns", 450.0),
+    "adapted, nothing active, after activations": ("x plain", 1.1),
+}
+REFERENCE_FACTOR = 5.0  # ... and each at least this many times faster than ContextPy3
 
 
 class Agent:
@@ -25,39 +39,182 @@ def _variation(self, speed):
     return proceed()
 
 
-def per_call_ns(agent: Agent, calls: int, repeats: int) -> float:
-    """The attribute lookup is part of each call, as in user code."""
-    best = None
-    for _ in range(repeats):
+def _calls_of_drive(agent: object) -> Callable[[int], int]:
+    """A timed loop of `agent.drive(1)`, the attribute lookup included as in user code."""
+
+    def run(calls: int) -> int:
         loop = range(calls // 10)
         start = time.perf_counter_ns()
         for _ in loop:
             agent.drive(1); agent.drive(1); agent.drive(1); agent.drive(1); agent.drive(1)  # noqa
             agent.drive(1); agent.drive(1); agent.drive(1); agent.drive(1); agent.drive(1)  # noqa
-        elapsed = time.perf_counter_ns() - start
-        best = elapsed if best is None or elapsed < best else best
-    return best / (calls // 10 * 10)
+        return time.perf_counter_ns() - start
+
+    return run
 
 
-def _activate_call_deactivate(calls: int, repeats: int, others: int = 0) -> float:
-    """The control loop's pattern (SPEC §8): activate, call the option, deactivate; ``others``
-    more contexts adapt ``option`` too (one per state, as generated adaptations do) and stay
-    inactive."""
+def _rounds(step: Callable[[], None]) -> Callable[[int], int]:
+    """A timed loop of `step()`, one call per round (the N of the figures divided by 10)."""
+
+    def run(calls: int) -> int:
+        loop = range(calls // 10)
+        start = time.perf_counter_ns()
+        for _ in loop:
+            step()
+        return (time.perf_counter_ns() - start) * 10
+
+    return run
+
+
+def adapted(contexts: int, active: int) -> Agent:
+    """An agent whose `drive` `contexts` contexts adapt, the first `active` of them active."""
     agent = Agent()
-    ctx = Context("Context_60_0_1")
+    made = [Context(f"Context_{i}") for i in range(contexts)]
+    for ctx in made:
+        ctx.adapt(agent, Trait({"drive": _variation}))
+    for ctx in made[:active]:
+        ctx.activate()
+    return agent
+
+
+def after_activations() -> Agent:
+    """Three contexts adapt `drive`, were active (globally and in `with` blocks), are not now."""
+    agent = Agent()
+    made = [Context(f"Context_{i}") for i in range(3)]
+    for ctx in made:
+        ctx.adapt(agent, Trait({"drive": _variation}))
+    for _ in range(100):
+        for ctx in made:
+            ctx.activate()
+            agent.drive(1)
+            ctx.deactivate()
+            with ctx:
+                agent.drive(1)
+    assert "drive" not in vars(agent)
+    return agent
+
+
+def active_elsewhere() -> tuple[Agent, Callable[[], None]]:
+    """A context active in another thread's `with` block puts the dispatcher in place; here it
+    finds no variation and runs the base. Returns the agent and how to end the other thread."""
+    agent, ctx = Agent(), Context("Context_elsewhere")
+    ctx.adapt(agent, Trait({"drive": _variation}))
+    entered, release = threading.Event(), threading.Event()
+
+    def hold() -> None:
+        with ctx:
+            entered.set()
+            release.wait()
+
+    holder = threading.Thread(target=hold)
+    holder.start()
+    entered.wait()
+
+    def end() -> None:
+        release.set()
+        holder.join()
+
+    return agent, end
+
+
+def activate_call_deactivate(others: int = 0) -> Callable[[], None]:
+    """The control loop's step: activate, call the option, deactivate; ``others`` more contexts
+    adapt ``option`` too (one per state, as generated adaptations do) and stay inactive."""
+    agent, ctx = Agent(), Context("Context_60_0_1")
     ctx.adapt(agent, Trait({"option": lambda self: self.drive(1)}))
     for i in range(others):
         Context(f"Context_{i}").adapt(agent, Trait({"option": lambda self: self.drive(2)}))
-    best = None
-    for _ in range(repeats):
-        start = time.perf_counter_ns()
-        for _ in range(calls):
-            ctx.activate()
+    activate, deactivate = ctx.activate, ctx.deactivate
+
+    def step() -> None:
+        activate()
+        agent.option()
+        deactivate()
+
+    return step
+
+
+def with_block_call() -> Callable[[], None]:
+    agent, ctx = Agent(), Context("Context_with")
+    ctx.adapt(agent, Trait({"option": lambda self: self.drive(1)}))
+
+    def step() -> None:
+        with ctx:
             agent.option()
-            ctx.deactivate()
-        elapsed = time.perf_counter_ns() - start
-        best = elapsed if best is None or elapsed < best else best
-    return best / calls
+
+    return step
+
+
+def contextpy3_figures(cp: object) -> dict[str, Callable[[int], int]]:
+    """The same situations written with ContextPy3 layers and `around` advice."""
+    layers = [cp.Layer(f"L{i}") for i in range(3)]
+    first, second, third = layers
+
+    class Cp3Agent:
+        @cp.base
+        def drive(self, speed):
+            return speed
+
+        @cp.around(first)
+        def drive(self, speed):  # noqa: F811 (ContextPy3 layers a method by redefining it)
+            return cp.proceed(speed)  # ContextPy3 passes on only the arguments given
+
+        @cp.around(second)
+        def drive(self, speed):  # noqa: F811
+            return cp.proceed(speed)  # ContextPy3 passes on only the arguments given
+
+        @cp.around(third)
+        def drive(self, speed):  # noqa: F811
+            return cp.proceed(speed)  # ContextPy3 passes on only the arguments given
+
+        def plain_drive(self, speed):
+            return speed
+
+        @cp.around(first)
+        def option(self):
+            return self.plain_drive(1)
+
+    agent = Cp3Agent()
+
+    def stacked(count: int) -> Callable[[int], int]:
+        run = _calls_of_drive(agent)
+
+        def measured(calls: int) -> int:
+            for layer in layers[:count]:
+                cp.global_activate_layer(layer)
+            try:
+                return run(calls)
+            finally:
+                for layer in layers[:count]:
+                    cp.global_deactivate_layer(layer)
+
+        return measured
+
+    def activate_call_deactivate_cp3() -> None:
+        cp.global_activate_layer(first)
+        agent.option()
+        cp.global_deactivate_layer(first)
+
+    def with_block_cp3() -> None:
+        with cp.active_layer(first):
+            agent.option()
+
+    return {
+        "adapted, nothing active": stacked(0),
+        "1 active variation + proceed": stacked(1),
+        "3 stacked variations + proceed": stacked(3),
+        "activate + option() + deactivate": _rounds(activate_call_deactivate_cp3),
+        "with ctx: option()": _rounds(with_block_cp3),
+    }
+
+
+def measure(figures: dict[str, Callable[[int], int]], calls: int, repeats: int) -> dict[str, float]:
+    best: dict[str, float] = {}
+    for _ in range(repeats):
+        for label, run in figures.items():
+            ns = run(calls) / (calls // 10 * 10)
+            best[label] = min(best.get(label, ns), ns)
+    return best
 
 
 def main() -> None:
@@ -65,53 +222,54 @@ def main() -> None:
     parser.add_argument("--calls", type=int, default=200_000, help="calls per repeat")
     parser.add_argument("--repeats", type=int, default=7, help="repeats; the fastest counts")
     options = parser.parse_args()
-    calls, repeats = options.calls, options.repeats
 
-    figures: list[tuple[str, float]] = []
-    plain = Agent()
-    figures.append(("plain method", per_call_ns(plain, calls, repeats)))
+    elsewhere, end_elsewhere = active_elsewhere()
+    figures = {
+        "plain method": _calls_of_drive(Agent()),
+        "adapted, nothing active": _calls_of_drive(adapted(3, 0)),
+        "adapted, nothing active, after activations": _calls_of_drive(after_activations()),
+        "adapted, active elsewhere only": _calls_of_drive(elsewhere),
+        "1 active variation + proceed": _calls_of_drive(adapted(3, 1)),
+        "3 stacked variations + proceed": _calls_of_drive(adapted(3, 3)),
+        "activate + option() + deactivate": _rounds(activate_call_deactivate()),
+        "the same, 100 contexts adapt option()": _rounds(activate_call_deactivate(100)),
+        "with ctx: option()": _rounds(with_block_call()),
+    }
+    try:
+        import contextpy3
+    except ImportError:
+        reference = {}
+        print("ContextPy3 is not installed (pip install contextpy3): its column is left out\n")
+    else:
+        reference = {f"ContextPy3: {k}": run for k, run in contextpy3_figures(contextpy3).items()}
+    try:
+        best = measure({**figures, **reference}, options.calls, options.repeats)
+    finally:
+        end_elsewhere()
 
-    agent = Agent()
-    contexts = [Context(f"Context_{i}") for i in range(3)]
-    for ctx in contexts:
-        ctx.adapt(agent, Trait({"drive": _variation}))
-    figures.append(("adapted, nothing active", per_call_ns(agent, calls, repeats)))
+    plain = best["plain method"]
+    width = max(len(label) for label in figures)
+    print(f"{'':<{width}}  {'autocop':>10}  {'x plain':>7}  {'ContextPy3':>10}  {'faster':>6}")
+    for label in figures:
+        ns = best[label]
+        line = f"{label:<{width}}  {ns:7.1f} ns  {ns / plain:6.2f}x"
+        ref = best.get(f"ContextPy3: {label}")
+        if ref is not None:
+            line += f"  {ref:7.1f} ns  {ref / ns:5.1f}x"
+        print(line)
 
-    # A context active in another thread's `with` block puts the dispatcher in place; here it
-    # finds no variation and runs the base.
-    entered, release = threading.Event(), threading.Event()
-
-    def hold() -> None:
-        with contexts[0]:
-            entered.set()
-            release.wait()
-
-    holder = threading.Thread(target=hold)
-    holder.start()
-    entered.wait()
-    figures.append(("adapted, active elsewhere only", per_call_ns(agent, calls, repeats)))
-    release.set()
-    holder.join()
-
-    contexts[0].activate()
-    figures.append(("1 active variation + proceed", per_call_ns(agent, calls, repeats)))
-    contexts[1].activate()
-    contexts[2].activate()
-    figures.append(("3 stacked variations + proceed", per_call_ns(agent, calls, repeats)))
-    for ctx in contexts:
-        ctx.deactivate()
-    assert agent.drive(7) == 7 and "drive" not in vars(agent)
-
-    figures.append(
-        ("activate + option() + deactivate", _activate_call_deactivate(calls // 10, repeats))
-    )
-    figures.append(
-        ("the same, 100 contexts adapt option()", _activate_call_deactivate(calls // 10, repeats, 100))
-    )
-    width = max(len(label) for label, _ in figures)
-    base = figures[0][1]
-    for label, ns in figures:
-        print(f"{label:<{width}}  {ns:8.1f} ns/call  ({ns / base:4.2f}x plain)")
+    print("\ntargets:")
+    for label, (unit, limit) in TARGETS.items():
+        value = best[label] if unit == "ns" else best[label] / plain
+        verdict = "met" if value <= limit else "NOT met"
+        print(f"  {label}: {value:.2f} {unit} (target <= {limit:g} {unit}): {verdict}")
+    for label in figures:
+        ref = best.get(f"ContextPy3: {label}")
+        if ref is not None:
+            factor = ref / best[label]
+            verdict = "met" if factor >= REFERENCE_FACTOR else "NOT met"
+            print(f"  {label} vs ContextPy3: {factor:.1f}x faster "
+                  f"(target >= {REFERENCE_FACTOR:g}x): {verdict}")
 
 
 if __name__ == "__main__":

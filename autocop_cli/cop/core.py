@@ -8,9 +8,16 @@ How a call is dispatched, and why it is cheap:
   some thread's or task's `with` block), and puts the original attribute back otherwise; it
   counts those live contexts, so an activation costs the same however many contexts adapt the
   method. With nothing active, a call is the plain call.
-* The dispatcher caches the resolved chain (the ordered variation functions, then the base) keyed
-  by a global version, bumped on every activation or adaptation change, and by the current
-  `with` extent. A hit costs a tuple unpack and two comparisons.
+* A slot memoises its resolved chains (the ordered variation functions, then the base) by the
+  tuple of its contexts active at the call, youngest first: the policy runs once per set of
+  active contexts, not once per activation. An activation, a `with` block or an adaptation
+  changes only the slots of the context concerned (their `version`); other methods keep their
+  chains.
+* The dispatcher keeps the last chain with the slot's version and, when a `with` block of one of
+  its contexts is open somewhere, the `with` extent it was resolved for. A hit costs a tuple
+  unpack and two comparisons. When only global activations are in force, the activation itself
+  puts the memoised chain in place (so the following call hits); a miss resolves the key from
+  immutable snapshots without the lock, and takes the lock only to build a chain the memo lacks.
 * `proceed` finds where it is from a per-thread stack of frames; each call level pushes one
   tuple and pops it in a `finally`, so an exception never leaves the stack or the chain changed.
 
@@ -18,6 +25,11 @@ Activations made with `with ctx:` live in a `contextvars` chain of `_Extent` nod
 seen only by the thread or asyncio task that entered the block (and by tasks it starts while the
 block is open). When the block ends its node is closed: a task that outlived the block no
 longer sees the activation.
+
+A policy's order is memoised per tuple of active contexts: it must depend on the candidates'
+order of age and on the contexts (their metadata), not on the age values or counts alone. The
+base under a variation is looked up again whenever the dispatcher is put in place, so a method
+replaced on the target or its classes while nothing adapting it is active is seen.
 """
 
 from __future__ import annotations
@@ -33,8 +45,8 @@ from autocop_cli.cop.errors import CopError
 from autocop_cli.cop.policies import ActivationAgePolicy, ActiveContext, Policy
 from autocop_cli.cop.traits import Trait, as_trait
 
-_lock = threading.RLock()  # guards every mutation; dispatch on a cache hit takes no lock
-_version = 0  # bumped on every change that can alter a resolved chain
+_lock = threading.RLock()  # guards every mutation; a call takes it only to build a new chain
+_acquire, _release = _lock.acquire, _lock.release  # cheaper than `with _lock` on the hot paths
 _clock = 0  # activation stamps: a larger stamp is a younger activation
 _policy: Policy = ActivationAgePolicy()
 _globally_active: dict[Context, None] = {}
@@ -44,7 +56,11 @@ _EXTENT: ContextVar[_Extent | None] = ContextVar("autocop_cop_extent", default=N
 _current_extent = _EXTENT.get
 
 _ABSENT = object()
+_ANY_EXTENT = object()  # a cached chain that holds in every extent (no `with` block matters)
 _IMMUTABLE_TYPE = 1 << 8  # Py_TPFLAGS_IMMUTABLETYPE: built-in and extension classes
+_MEMO_LIMIT = 4096  # chains memoised per method before the memo starts again
+_VARIADIC = 0x04 | 0x08  # CO_VARARGS | CO_VARKEYWORDS
+_NO_KEYWORDS: dict[str, Any] = {}  # the keyword arguments of a call without any (never changed)
 
 
 class _Calls(threading.local):
@@ -108,21 +124,24 @@ class Context:
 
     def activate(self) -> None:
         """Activate globally (all threads); nested calls count and need as many `deactivate()`."""
-        global _clock, _version
-        with _lock:
+        global _clock
+        _acquire()
+        try:
             self._count += 1
             if self._count == 1:
                 _clock += 1
                 self._stamp = _clock
                 _globally_active[self] = None
-                if not self._open_extents:
-                    self._count_live(1)
-                _version += 1
+                became_live = not self._open_extents
+                for slot in self._adapted:
+                    slot.global_started(self, became_live)
+        finally:
+            _release()
 
     def deactivate(self) -> None:
         """Undo one `activate()`; the last one withdraws the variations. Unpaired: `CopError`."""
-        global _version
-        with _lock:
+        _acquire()
+        try:
             if not self._count:
                 hint = (
                     " globally; its activation by a `with` block ends with the block"
@@ -133,36 +152,43 @@ class Context:
             self._count -= 1
             if not self._count:
                 del _globally_active[self]
-                if not self._open_extents:
-                    self._count_live(-1)
-                _version += 1
+                became_idle = not self._open_extents
+                for slot in self._adapted:
+                    slot.global_ended(self, became_idle)
+        finally:
+            _release()
 
     def __enter__(self) -> Context:
-        global _clock, _version
-        with _lock:
+        global _clock
+        _acquire()
+        try:
             _clock += 1
             node = _Extent(self, _clock, _current_extent())
             self._open_extents += 1
-            if self._open_extents == 1 and not self._count:
-                self._count_live(1)
-            _version += 1
+            became_live = self._open_extents == 1 and not self._count
+            for slot in self._adapted:
+                slot.block_changed(1, became_live)
+        finally:
+            _release()
         _EXTENT.set(node)
         return self
 
     def __exit__(self, *exc_info: object) -> None:
-        global _version
         node = _current_extent()
         if node is None or node.context is not self or not node.open:
             raise CopError(
                 f"`with` block of context {self.name!r} ended out of order (blocks must nest)"
             )
         _EXTENT.set(node.parent)
-        with _lock:
+        _acquire()
+        try:
             node.open = False
             self._open_extents -= 1
-            if not self._open_extents and not self._count:
-                self._count_live(-1)
-            _version += 1
+            became_idle = not self._open_extents and not self._count
+            for slot in self._adapted:
+                slot.block_changed(-1, became_idle)
+        finally:
+            _release()
 
     def adapt(self, target: object, trait: Trait | type[Trait]) -> None:
         """Associate `trait` with `target` (an object, or a class: all its instances).
@@ -171,7 +197,6 @@ class Context:
         replace an existing method (reachable with `proceed()`) or add a new one. Adapting a
         method this context already adapts on `target` raises `CopError`, and nothing changes.
         """
-        global _version
         trait = as_trait(trait)
         _check_target(target, trait)
         with _lock:
@@ -188,14 +213,10 @@ class Context:
                     slot = _slots[(id(target), name)] = _Slot(target, name)
                 slot.entries[self] = function
                 self._adapted[slot] = None
-                if self._count or self._open_extents:
-                    slot.live += 1
-                slot.update_installation()
-            _version += 1
+                slot.entries_changed(self, 1)
 
     def unadapt(self, target: object, trait: Trait | type[Trait]) -> None:
         """Withdraw the association made by `adapt(target, trait)` (for instance on hot reload)."""
-        global _version
         trait = as_trait(trait)
         with _lock:
             found = []
@@ -210,36 +231,33 @@ class Context:
             for slot in found:
                 del slot.entries[self]
                 del self._adapted[slot]
-                if self._count or self._open_extents:
-                    slot.live -= 1
-                slot.update_installation()
+                slot.entries_changed(self, -1)
                 if not slot.entries:
                     del _slots[(id(slot.target), slot.name)]
-            _version += 1
-
-    def _count_live(self, change: int) -> None:
-        """This context became active somewhere (+1) or inactive everywhere (-1): each method it
-        adapts counts its live contexts, so activation costs the same however many adapt it."""
-        for slot in self._adapted:
-            slot.live += change
-            slot.update_installation()
 
 
 class _Missing:
-    """The base of a method a trait adds to an object that does not define it."""
+    """The base of a method a trait adds to an object that does not define it.
 
-    __slots__ = ("label",)
+    It looks the method up again when reached, so one defined on the class since the chain was
+    made is the base after all."""
 
-    def __init__(self, label: str) -> None:
-        self.label = label
+    __slots__ = ("slot",)
 
-    def __call__(self, obj: object, *args: object, **kwargs: object) -> None:
+    def __init__(self, slot: _Slot) -> None:
+        self.slot = slot
+
+    def __call__(self, obj: object, *args: object, **kwargs: object) -> Any:
+        inherited = self.slot.inherited()
+        if inherited is not _ABSENT:
+            return _as_call(inherited)(obj, *args, **kwargs)
+        label = self.slot.label
         if _calls.stack[-1][1]:  # reached through proceed(), not called directly
             raise CopError(
-                f"proceed() from the last variation of {self.label}: there is no base method "
+                f"proceed() from the last variation of {label}: there is no base method "
                 f"(the trait adds it to an object that does not define it)"
             )
-        raise AttributeError(f"{self.label} is not defined and no variation of it is active here")
+        raise AttributeError(f"{label} is not defined and no variation of it is active here")
 
 
 class _BaseEnd:
@@ -255,11 +273,17 @@ class _BaseEnd:
 
 
 class _Slot:
-    """The variations of one method of one target, and the dispatcher that runs them."""
+    """The variations of one method of one target, and the dispatcher that runs them.
+
+    Mutated under the lock only. `global_key`, `memo` and `cache` are replaced rather than
+    changed in place (the memo excepted, which only grows), so a dispatcher reads them without
+    the lock; `version` tells a dispatcher that what it resolved meanwhile is already stale.
+    """
 
     __slots__ = (
-        "target", "name", "is_class", "label", "entries", "live", "dispatcher", "installed_value",
-        "had_own", "original", "cache", "end",
+        "target", "name", "is_class", "label", "entries", "live", "global_key", "blocks",
+        "version", "cache", "memo", "base_source", "dispatcher", "installable", "installed_value",
+        "had_own", "original", "end",
     )  # fmt: skip
 
     def __init__(self, target: object, name: str) -> None:
@@ -269,35 +293,127 @@ class _Slot:
         self.label = f"{_describe(target)}.{name}"
         self.entries: dict[Context, FunctionType] = {}
         self.live = 0  # entries whose context is active somewhere (globally or in a block)
-        self.dispatcher = _make_dispatcher(self)
-        self.installed_value: object = None  # what sits on the target while installed
+        self.global_key: tuple[Context, ...] = ()  # globally active entries, youngest first
+        self.blocks = 0  # open `with` blocks of entries, in all threads and tasks
+        self.version = 0  # bumped on every change of what a call here may resolve to
+        self.cache: tuple = (-1, None, ())  # (version, extent or _ANY_EXTENT, chain)
+        self.memo: dict[tuple[Context, ...], tuple] = {}  # active entries -> chain
+        self.base_source: object = _ABSENT  # what the memoised chains' base was made from
+        self.dispatcher: FunctionType | None = None
+        self.installable: object = None  # what sits on the target while installed
+        self.installed_value: object = None
         self.had_own = False
         self.original: object = None
-        self.cache: tuple = (-1, None, ())
         self.end = _BaseEnd(self.label)
 
-    def update_installation(self) -> None:
-        live = self.live > 0
-        if live and self.installed_value is None:
+    # --- changes (under the lock) ------------------------------------------------------------
+
+    def global_started(self, context: Context, became_live: bool) -> None:
+        key = self.global_key = (context,) + self.global_key
+        version = self.version = self.version + 1
+        if became_live:
+            self.live += 1
+            if self.installed_value is None:
+                self._install()
+        if not self.blocks:  # only global activations matter: the next call finds its chain
+            chain = self.memo.get(key)
+            if chain is not None:
+                self.cache = (version, _ANY_EXTENT, chain)
+
+    def global_ended(self, context: Context, became_idle: bool) -> None:
+        key = self.global_key
+        if len(key) == 1:
+            key = ()
+        else:
+            at = key.index(context)
+            key = key[:at] + key[at + 1 :]
+        self.global_key = key
+        version = self.version = self.version + 1
+        if became_idle:
+            self.live -= 1
+            if not self.live:
+                self._uninstall()
+                return
+        if not self.blocks:
+            chain = self.memo.get(key)
+            if chain is not None:
+                self.cache = (version, _ANY_EXTENT, chain)
+
+    def block_changed(self, change: int, live_change: bool) -> None:
+        """A `with` block of an entry opened (+1) or closed (-1) somewhere."""
+        self.blocks += change
+        self.version += 1
+        if live_change:
+            self._count_live(change)
+
+    def entries_changed(self, context: Context, change: int) -> None:
+        """`context` was added to (+1) or removed from (-1) the entries."""
+        self.memo = {}
+        active = [ctx for ctx in self.entries if ctx._count]
+        self.global_key = tuple(sorted(active, key=lambda ctx: -ctx._stamp))
+        self.blocks = sum(ctx._open_extents for ctx in self.entries)
+        self.version += 1
+        self._choose_dispatcher()
+        if context._count or context._open_extents:
+            self._count_live(change)
+
+    def policy_changed(self) -> None:
+        self.memo = {}
+        self.version += 1
+
+    def base_changed(self) -> None:
+        """A class under this target now has or lacks a dispatcher of the same method."""
+        self.memo = {}
+        self.version += 1
+
+    def _count_live(self, change: int) -> None:
+        self.live += change
+        if self.live and self.installed_value is None:
             self._install()
-        elif not live and self.installed_value is not None:
+        elif not self.live and self.installed_value is not None:
             self._uninstall()
+
+    def _choose_dispatcher(self) -> None:
+        """A dispatcher taking only the object when every variation and the base do (a call
+        with ``*args`` costs several times a plain one), else one taking any arguments."""
+        bare = all(map(_takes_only_self, self.entries.values())) and (
+            self.base_source is _ABSENT or _takes_only_self(self.base_source)
+        )
+        if self.dispatcher is not None and _takes_only_self(self.dispatcher) == bare:
+            return
+        self.dispatcher = _make_dispatcher(self, bare)
+        self.installable = self.dispatcher if self.is_class else MethodType(self.dispatcher, self.target)
+        if self.installed_value is not None:
+            self.installed_value = self.installable
+            if self.is_class:
+                setattr(self.target, self.name, self.installable)
+            else:
+                self.target.__dict__[self.name] = self.installable
 
     def _install(self) -> None:
         target, name = self.target, self.name
+        own = target.__dict__
+        self.had_own = name in own
+        self.original = own.get(name)
+        if self.had_own:
+            source = self.original
+        elif self.is_class:
+            source = self.inherited()
+        elif self.base_source is _ABSENT:
+            source = _ABSENT  # the chains end with a `_Missing`, which looks again when reached
+        else:
+            source = getattr(type(target), name, _ABSENT)  # a C lookup, cached by the type
+        if source is not self.base_source:  # the base changed while nothing was active
+            self.base_source = source
+            self.memo = {}
+            self._choose_dispatcher()
+        self.installed_value = self.installable
         if self.is_class:
-            own = target.__dict__
-            self.had_own = name in own
-            self.original = own.get(name)
-            self.installed_value = self.dispatcher
-            setattr(target, name, self.dispatcher)
+            setattr(target, name, self.installable)
+            self._forget_dependents()
         else:
             # Written into __dict__ directly: a custom or frozen __setattr__ is not involved.
-            own = target.__dict__
-            self.had_own = name in own
-            self.original = own.get(name)
-            self.installed_value = MethodType(self.dispatcher, target)
-            own[name] = self.installed_value
+            own[name] = self.installable
 
     def _uninstall(self) -> None:
         target, name = self.target, self.name
@@ -314,12 +430,74 @@ class _Slot:
         self.installed_value = None
         self.had_own = False
         self.original = None
+        if self.is_class:
+            self._forget_dependents()
 
-    def ordered(self, view: dict[Context, list[int]]) -> list[ActiveContext]:
-        """The active contexts adapting this method, in the order the policy runs them."""
+    def _forget_dependents(self) -> None:
+        """This class's attribute changed: the chains of the same method on its instances and
+        subclasses may end with it as their base."""
+        for slot in _slots.values():
+            if slot is not self and slot.name == self.name and (
+                issubclass(slot.target, self.target)
+                if slot.is_class
+                else isinstance(slot.target, self.target)
+            ):
+                slot.base_changed()
+
+    # --- resolution --------------------------------------------------------------------------
+
+    def resolve(self) -> tuple:
+        """The chain for a call here, memoised by the active entries; cached for the next call."""
+        version = self.version  # read first: a change made meanwhile invalidates what we store
+        extent, key = self._key_here()
+        chain = self.memo.get(key)
+        if chain is None:
+            with _lock:
+                version = self.version
+                extent, key = self._key_here()
+                chain = self.memo.get(key)
+                if chain is None:
+                    chain = self._build(key, extent)
+        self.cache = (version, extent, chain)
+        return chain
+
+    def _key_here(self) -> tuple[object, tuple[Context, ...]]:
+        """(the extent the key holds for, the entries active here youngest first)."""
+        if not self.blocks:
+            return _ANY_EXTENT, self.global_key
+        extent = _current_extent()
+        entries = self.entries
+        starts = {ctx: ctx._stamp for ctx in self.global_key}
+        node = extent
+        while node is not None:
+            ctx = node.context
+            if node.open and ctx in entries:
+                start = starts.get(ctx)
+                if start is None or node.stamp < start:
+                    starts[ctx] = node.stamp
+            node = node.parent
+        if len(starts) < 2:
+            return extent, tuple(starts)
+        return extent, tuple(sorted(starts, key=starts.__getitem__, reverse=True))
+
+    def _build(self, key: tuple[Context, ...], extent: object) -> tuple:
+        """Order the active entries by the policy and memoise the chain (under the lock)."""
+        view = _view(None if extent is _ANY_EXTENT else extent)
+        functions = [self.entries[r.context] for r in self.ordered(view, key)]
+        functions.append(self._base_call())
+        functions.append(self.end)  # so that proceed() needs no bounds check
+        chain = tuple(functions)
+        if len(self.memo) >= _MEMO_LIMIT:
+            self.memo = {}
+        self.memo[key] = chain
+        return chain
+
+    def ordered(self, view: dict[Context, list[int]], active: object = None) -> list[ActiveContext]:
+        """The active contexts adapting this method (`active`, or those of `view`), in the
+        order the policy runs them."""
         candidates = [
             ActiveContext(ctx, _clock - view[ctx][0], view[ctx][1])
-            for ctx in self.entries
+            for ctx in (self.entries if active is None else active)
             if ctx in view
         ]
         if not candidates:
@@ -331,54 +509,58 @@ class _Slot:
             raise CopError(f"policy {_policy!r} did not return a permutation for {self.label}")
         return ordered
 
-    def refresh(self, extent: _Extent | None) -> tuple:
-        """Resolve and cache the chain of functions to call for the current extent."""
-        with _lock:
-            version = _version
-            entries = self.entries
-            # The common cases need no order and no view: one context adapts the method, or
-            # (generated adaptations all adapt `option`) only global activations are in force.
-            live: list[Context] | None = None
-            if extent is None:
-                live = [ctx for ctx in _globally_active if ctx in entries]
-            elif len(entries) == 1:
-                live = [ctx for ctx in entries if _is_active_in(ctx, extent)]
-            if live is not None and len(live) < 2:
-                functions = [entries[ctx] for ctx in live]
-            else:
-                functions = [entries[r.context] for r in self.ordered(_view(extent))]
-            functions.append(self._base_call())
-            functions.append(self.end)  # so that proceed() needs no bounds check
-            chain = tuple(functions)
-            self.cache = (version, extent, chain)
-        return chain
-
     def own_base(self) -> object:
         """The target's own attribute under the dispatcher, or `_ABSENT`."""
         if self.installed_value is not None:
             return self.original if self.had_own else _ABSENT
         return self.target.__dict__.get(self.name, _ABSENT)
 
+    def inherited(self) -> object:
+        """The attribute the target's classes define (the dispatcher of a class excluded)."""
+        mro = self.target.__mro__[1:] if self.is_class else type(self.target).__mro__
+        return _lookup(mro, self.name)
+
     def _base_call(self) -> Callable[..., Any]:
-        """The base as a function of (obj, *args, **kwargs)."""
+        """The base as a function of (obj, *args, **kwargs); the memo is forgotten when the base
+        is no longer what its chains were made from."""
         own = self.own_base()
         if own is not _ABSENT:
+            source = own
             if self.is_class:
-                return _as_call(own)
-            return lambda obj, *args, **kwargs: own(*args, **kwargs)  # an instance attribute
-        mro = self.target.__mro__[1:] if self.is_class else type(self.target).__mro__
-        inherited = _lookup(mro, self.name)
-        if inherited is _ABSENT:
-            return _Missing(self.label)
-        return _as_call(inherited)
+                call = _as_call(own)
+            else:
+                call = lambda obj, *args, **kwargs: own(*args, **kwargs)  # noqa: E731 (instance attribute)
+        else:
+            inherited = self.inherited()
+            if inherited is _ABSENT:
+                source, call = _ABSENT, _Missing(self)
+            else:
+                call = _as_call(inherited)
+                # As `_install` compares it: the class attribute as looked up on the class.
+                source = inherited if self.is_class else getattr(type(self.target), self.name)
+        if source is not self.base_source:
+            self.base_source = source
+            self.memo = {}
+            self._choose_dispatcher()
+        return call
 
 
-def _make_dispatcher(slot: _Slot) -> FunctionType:
+def _takes_only_self(function: object) -> bool:
+    if type(function) is not FunctionType:
+        return False
+    code = function.__code__
+    return code.co_argcount == 1 and not code.co_kwonlyargcount and not code.co_flags & _VARIADIC
+
+
+def _make_dispatcher(slot: _Slot, bare: bool) -> FunctionType:
+    """The function installed as the method: finds the chain, runs its first link."""
+
     def dispatch(self, *args, **kwargs):
         version, extent, chain = slot.cache
-        current = _current_extent()
-        if version != _version or extent is not current:
-            chain = slot.refresh(current)
+        if version != slot.version or (
+            extent is not _ANY_EXTENT and extent is not _current_extent()
+        ):
+            chain = slot.resolve()
         stack = _calls.stack
         stack.append((chain, 0, self, args, kwargs))
         try:
@@ -388,9 +570,23 @@ def _make_dispatcher(slot: _Slot) -> FunctionType:
         finally:
             stack.pop()
 
-    dispatch.__name__ = slot.name
-    dispatch.__qualname__ = slot.label
-    return dispatch
+    def dispatch_bare(self):  # the same, for a method without arguments
+        version, extent, chain = slot.cache
+        if version != slot.version or (
+            extent is not _ANY_EXTENT and extent is not _current_extent()
+        ):
+            chain = slot.resolve()
+        stack = _calls.stack
+        stack.append((chain, 0, self, (), _NO_KEYWORDS))
+        try:
+            return chain[0](self)
+        finally:
+            stack.pop()
+
+    chosen = dispatch_bare if bare else dispatch
+    chosen.__name__ = slot.name
+    chosen.__qualname__ = slot.label
+    return chosen
 
 
 def proceed(*args: Any, **kwargs: Any) -> Any:
@@ -411,6 +607,12 @@ def proceed(*args: Any, **kwargs: Any) -> Any:
     try:
         if kwargs:
             return chain[index](obj, *args, **kwargs)
+        # Explicit arguments for the usual arities: a call with *args costs several times more.
+        count = len(args)
+        if count == 1:
+            return chain[index](obj, args[0])
+        if not count:
+            return chain[index](obj)
         return chain[index](obj, *args)
     finally:
         stack.pop()
@@ -489,12 +691,13 @@ def _level_links(target: object, name: str, view: dict, links: list[ChainLink]) 
 
 def set_policy(policy: Policy) -> Policy:
     """Make `policy` order the variations from now on; returns the previous policy."""
-    global _policy, _version
+    global _policy
     if not callable(getattr(policy, "order", None)):
         raise CopError(f"a policy needs an order(method, candidates) method, got {policy!r}")
     with _lock:
         previous, _policy = _policy, policy
-        _version += 1
+        for slot in _slots.values():
+            slot.policy_changed()
     return previous
 
 
