@@ -424,6 +424,44 @@ def test_exceptions_propagate_and_leave_the_chain_as_before():
     assert "drive" not in vars(agent)
 
 
+def test_a_method_with_plain_parameters_keeps_its_signature_through_the_chain():
+    class Car:
+        def steer(self, angle):
+            return ["base", angle]
+
+    car, first, second = Car(), Context("first"), Context("second")
+    first.adapt(car, Trait({"steer": lambda self, angle: ["first"] + proceed()}))
+    with first:
+        assert car.steer(3) == ["first", "base", 3]
+        assert car.steer(angle=4) == ["first", "base", 4]
+        with pytest.raises(TypeError, match="unexpected keyword argument 'speed'"):
+            car.steer(speed=4)
+        # A variation with another signature, adapted while the method is in force.
+        second.adapt(car, Trait({"steer": lambda self, angle, gain=2: ["second"] + proceed(angle * gain)}))
+        with second:
+            assert car.steer(angle=5) == ["second", "first", "base", 10]
+        assert car.steer(angle=6) == ["first", "base", 6]
+    assert "steer" not in vars(car)
+
+
+def test_a_base_replaced_while_nothing_is_active_is_the_base_next_time():
+    class Car:
+        def drive(self, speed):
+            return ["old", speed]
+
+    car, ctx = Car(), Context("A")
+    ctx.adapt(car, Trait({"drive": lambda self, speed: ["A"] + proceed(), "option": lambda self: proceed()}))
+    with ctx:
+        assert car.drive(1) == ["A", "old", 1]
+        with pytest.raises(CopError, match="no base method"):
+            car.option()
+    Car.drive = lambda self, speed: ["new", speed]
+    Car.option = lambda self: "defined since"
+    with ctx:
+        assert car.drive(1) == ["A", "new", 1]
+        assert car.option() == "defined since"
+
+
 # --- policies ------------------------------------------------------------------------------
 
 

@@ -61,6 +61,7 @@ _IMMUTABLE_TYPE = 1 << 8  # Py_TPFLAGS_IMMUTABLETYPE: built-in and extension cla
 _MEMO_LIMIT = 4096  # chains memoised per method before the memo starts again
 _VARIADIC = 0x04 | 0x08  # CO_VARARGS | CO_VARKEYWORDS
 _NO_KEYWORDS: dict[str, Any] = {}  # the keyword arguments of a call without any (never changed)
+_MAX_FIXED = 4  # parameters (the object included) up to which a dispatcher has the method's own
 
 
 class _Calls(threading.local):
@@ -167,7 +168,7 @@ class Context:
             self._open_extents += 1
             became_live = self._open_extents == 1 and not self._count
             for slot in self._adapted:
-                slot.block_changed(1, became_live)
+                slot.block_opened(node, became_live)
         finally:
             _release()
         _EXTENT.set(node)
@@ -186,7 +187,7 @@ class Context:
             self._open_extents -= 1
             became_idle = not self._open_extents and not self._count
             for slot in self._adapted:
-                slot.block_changed(-1, became_idle)
+                slot.block_closed(became_idle)
         finally:
             _release()
 
@@ -282,8 +283,8 @@ class _Slot:
 
     __slots__ = (
         "target", "name", "is_class", "label", "entries", "live", "global_key", "blocks",
-        "version", "cache", "memo", "base_source", "dispatcher", "installable", "installed_value",
-        "had_own", "original", "end",
+        "version", "cache", "memo", "base_source", "signature", "dispatcher", "installable",
+        "installed_value", "original", "end",
     )  # fmt: skip
 
     def __init__(self, target: object, name: str) -> None:
@@ -299,11 +300,11 @@ class _Slot:
         self.cache: tuple = (-1, None, ())  # (version, extent or _ANY_EXTENT, chain)
         self.memo: dict[tuple[Context, ...], tuple] = {}  # active entries -> chain
         self.base_source: object = _ABSENT  # what the memoised chains' base was made from
+        self.signature: tuple[str, ...] | None = None  # the dispatcher's parameters, if fixed
         self.dispatcher: FunctionType | None = None
         self.installable: object = None  # what sits on the target while installed
         self.installed_value: object = None
-        self.had_own = False
-        self.original: object = None
+        self.original: object = _ABSENT  # the target's own attribute under the dispatcher
         self.end = _BaseEnd(self.label)
 
     # --- changes (under the lock) ------------------------------------------------------------
@@ -339,12 +340,25 @@ class _Slot:
             if chain is not None:
                 self.cache = (version, _ANY_EXTENT, chain)
 
-    def block_changed(self, change: int, live_change: bool) -> None:
-        """A `with` block of an entry opened (+1) or closed (-1) somewhere."""
-        self.blocks += change
-        self.version += 1
-        if live_change:
-            self._count_live(change)
+    def block_opened(self, node: _Extent, became_live: bool) -> None:
+        self.blocks += 1
+        version = self.version = self.version + 1
+        if became_live:
+            self._count_live(1)
+        if self.blocks == 1 and not self.global_key:  # in `node`, its context alone is active
+            chain = self.memo.get((node.context,))
+            if chain is not None:
+                self.cache = (version, node, chain)
+
+    def block_closed(self, became_idle: bool) -> None:
+        self.blocks -= 1
+        version = self.version = self.version + 1
+        if became_idle:
+            self._count_live(-1)
+        if not self.blocks and self.installed_value is not None:
+            chain = self.memo.get(self.global_key)
+            if chain is not None:
+                self.cache = (version, _ANY_EXTENT, chain)
 
     def entries_changed(self, context: Context, change: int) -> None:
         """`context` was added to (+1) or removed from (-1) the entries."""
@@ -374,14 +388,12 @@ class _Slot:
             self._uninstall()
 
     def _choose_dispatcher(self) -> None:
-        """A dispatcher taking only the object when every variation and the base do (a call
-        with ``*args`` costs several times a plain one), else one taking any arguments."""
-        bare = all(map(_takes_only_self, self.entries.values())) and (
-            self.base_source is _ABSENT or _takes_only_self(self.base_source)
-        )
-        if self.dispatcher is not None and _takes_only_self(self.dispatcher) == bare:
+        """Make the dispatcher for the current variations and base, and put it in place."""
+        signature = _shared_signature([*self.entries.values(), self.base_source])
+        if self.dispatcher is not None and self.signature == signature:
             return
-        self.dispatcher = _make_dispatcher(self, bare)
+        self.signature = signature
+        self.dispatcher = _make_dispatcher(self, signature)
         self.installable = self.dispatcher if self.is_class else MethodType(self.dispatcher, self.target)
         if self.installed_value is not None:
             self.installed_value = self.installable
@@ -393,16 +405,12 @@ class _Slot:
     def _install(self) -> None:
         target, name = self.target, self.name
         own = target.__dict__
-        self.had_own = name in own
-        self.original = own.get(name)
-        if self.had_own:
-            source = self.original
-        elif self.is_class:
-            source = self.inherited()
-        elif self.base_source is _ABSENT:
-            source = _ABSENT  # the chains end with a `_Missing`, which looks again when reached
-        else:
-            source = getattr(type(target), name, _ABSENT)  # a C lookup, cached by the type
+        source = self.original = own.get(name, _ABSENT)
+        if source is _ABSENT:  # the base is inherited, if any
+            if self.is_class:
+                source = self.inherited()
+            elif self.base_source is not _ABSENT:  # (else a `_Missing` looks when reached)
+                source = getattr(type(target), name, _ABSENT)  # a C lookup the type caches
         if source is not self.base_source:  # the base changed while nothing was active
             self.base_source = source
             self.memo = {}
@@ -418,18 +426,19 @@ class _Slot:
     def _uninstall(self) -> None:
         target, name = self.target, self.name
         # If the user replaced the attribute meanwhile, their value stays.
-        if target.__dict__.get(name) is self.installed_value:
-            if self.had_own and self.is_class:
-                setattr(target, name, self.original)
-            elif self.had_own:
-                target.__dict__[name] = self.original
-            elif self.is_class:
-                delattr(target, name)
+        own = target.__dict__
+        if own.get(name) is self.installed_value:
+            if self.is_class:
+                if self.original is _ABSENT:
+                    delattr(target, name)
+                else:
+                    setattr(target, name, self.original)
+            elif self.original is _ABSENT:
+                del own[name]
             else:
-                del target.__dict__[name]
+                own[name] = self.original
         self.installed_value = None
-        self.had_own = False
-        self.original = None
+        self.original = _ABSENT
         if self.is_class:
             self._forget_dependents()
 
@@ -512,7 +521,7 @@ class _Slot:
     def own_base(self) -> object:
         """The target's own attribute under the dispatcher, or `_ABSENT`."""
         if self.installed_value is not None:
-            return self.original if self.had_own else _ABSENT
+            return self.original
         return self.target.__dict__.get(self.name, _ABSENT)
 
     def inherited(self) -> object:
@@ -545,48 +554,91 @@ class _Slot:
         return call
 
 
-def _takes_only_self(function: object) -> bool:
-    if type(function) is not FunctionType:
-        return False
-    code = function.__code__
-    return code.co_argcount == 1 and not code.co_kwonlyargcount and not code.co_flags & _VARIADIC
+def _shared_signature(functions: list[object]) -> tuple[str, ...] | None:
+    """The parameter names all `functions` (`_ABSENT` aside) share when they are plain
+    positional-or-keyword ones, up to `_MAX_FIXED` of them; else None."""
+    shared = None
+    for function in functions:
+        if function is _ABSENT:
+            continue
+        if type(function) is not FunctionType or function.__defaults__:
+            return None
+        code = function.__code__
+        if code.co_kwonlyargcount or code.co_posonlyargcount or code.co_flags & _VARIADIC:
+            return None
+        names = code.co_varnames[: code.co_argcount]
+        if shared is None:
+            shared = names
+        elif names != shared:
+            return None
+    if shared is None or not 1 <= len(shared) <= _MAX_FIXED:
+        return None
+    return shared
 
 
-def _make_dispatcher(slot: _Slot, bare: bool) -> FunctionType:
-    """The function installed as the method: finds the chain, runs its first link."""
+def _make_dispatcher(slot: _Slot, signature: tuple[str, ...] | None) -> FunctionType:
+    """The function installed as the method: finds the chain, runs its first link.
 
-    def dispatch(self, *args, **kwargs):
+    With a `signature` (the parameter names every variation and the base share) the dispatcher
+    takes exactly those parameters: a call with ``*args`` costs several times a plain one.
+    """
+    if signature is None:
+
+        def dispatch(self, *args, **kwargs):
+            version, extent, chain = slot.cache
+            if version != slot.version or (
+                extent is not _ANY_EXTENT and extent is not _current_extent()
+            ):
+                chain = slot.resolve()
+            stack = _calls.stack
+            stack.append((chain, 0, self, args, kwargs))
+            try:
+                if kwargs:
+                    return chain[0](self, *args, **kwargs)
+                return chain[0](self, *args)  # a call without a dict to copy is faster
+            finally:
+                stack.pop()
+
+    else:
+        template = _FIXED_DISPATCHERS[len(signature)](slot)
+        code = template.__code__
+        names = signature + code.co_varnames[len(signature) :]
+        if len(set(names)) < len(names):  # a parameter named like a local of the template
+            return _make_dispatcher(slot, None)
+        code = code.replace(co_varnames=names, co_name=slot.name, co_qualname=slot.label)
+        dispatch = FunctionType(code, template.__globals__, slot.name, None, template.__closure__)
+    dispatch.__name__ = slot.name
+    dispatch.__qualname__ = slot.label
+    return dispatch
+
+
+def _fixed_dispatcher(arity: int) -> Callable[[_Slot], FunctionType]:
+    """A maker of dispatchers taking `arity` parameters (the object included), compiled once;
+    `_make_dispatcher` gives its parameters the method's names."""
+    params = ", ".join(f"p{i}" for i in range(arity))
+    rest = ", ".join(f"p{i}" for i in range(1, arity))
+    source = f"""
+def make(slot):
+    def dispatch({params}):
         version, extent, chain = slot.cache
         if version != slot.version or (
             extent is not _ANY_EXTENT and extent is not _current_extent()
         ):
             chain = slot.resolve()
         stack = _calls.stack
-        stack.append((chain, 0, self, args, kwargs))
+        stack.append((chain, 0, p0, ({rest}{"," if rest else ""}), _NO_KEYWORDS))
         try:
-            if kwargs:
-                return chain[0](self, *args, **kwargs)
-            return chain[0](self, *args)  # a call without a dict to copy is faster
+            return chain[0]({params})
         finally:
             stack.pop()
+    return dispatch
+"""
+    namespace: dict[str, Any] = {}
+    exec(compile(source, f"<cop dispatcher of {arity} parameters>", "exec"), globals(), namespace)
+    return namespace["make"]
 
-    def dispatch_bare(self):  # the same, for a method without arguments
-        version, extent, chain = slot.cache
-        if version != slot.version or (
-            extent is not _ANY_EXTENT and extent is not _current_extent()
-        ):
-            chain = slot.resolve()
-        stack = _calls.stack
-        stack.append((chain, 0, self, (), _NO_KEYWORDS))
-        try:
-            return chain[0](self)
-        finally:
-            stack.pop()
 
-    chosen = dispatch_bare if bare else dispatch
-    chosen.__name__ = slot.name
-    chosen.__qualname__ = slot.label
-    return chosen
+_FIXED_DISPATCHERS = {arity: _fixed_dispatcher(arity) for arity in range(1, _MAX_FIXED + 1)}
 
 
 def proceed(*args: Any, **kwargs: Any) -> Any:
