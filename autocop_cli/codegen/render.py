@@ -7,14 +7,16 @@ import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
-
-import jinja2
+from typing import TYPE_CHECKING
 
 from autocop_cli import fileio
 from autocop_cli.codegen.languages import LANGUAGES, Language
 from autocop_cli.codegen.plan import GENERATED_MARK, Plan, plan
 from autocop_cli.codegen.source import Source, read_source
 from autocop_cli.errors import AutocopError
+
+if TYPE_CHECKING:
+    import jinja2
 
 
 @dataclass(frozen=True)
@@ -27,6 +29,8 @@ class GenerateResult:
 
 @functools.cache
 def _environment() -> jinja2.Environment:
+    import jinja2  # here: the runtime imports codegen's naming rules, not the renderer
+
     # The templates ship as the package autocop_cli.templates (pyproject maps templates/ there).
     return jinja2.Environment(
         loader=jinja2.PackageLoader("autocop_cli.templates", "."),

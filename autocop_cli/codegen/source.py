@@ -7,11 +7,13 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import yaml
 
 from autocop_cli.errors import InputError
-from autocop_cli.learning import AdaptationsFile, read_adaptations
+if TYPE_CHECKING:
+    from autocop_cli.learning import AdaptationsFile
 
 FieldPath = tuple[str | int, ...]  # ("adaptations", 2, "actions", 0)
 
@@ -33,6 +35,9 @@ class Source:
 
 
 def read_source(path: str | os.PathLike[str]) -> Source:
+    # Imported here: the runtime imports codegen's naming rules, not the learner's reader.
+    from autocop_cli.learning import read_adaptations
+
     return Source(Path(path), read_adaptations(path))
 
 

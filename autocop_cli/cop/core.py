@@ -34,6 +34,7 @@ replaced on the target or its classes while nothing adapting it is active is see
 
 from __future__ import annotations
 
+import functools
 import threading
 from collections.abc import Callable
 from contextvars import ContextVar
@@ -600,7 +601,7 @@ def _make_dispatcher(slot: _Slot, signature: tuple[str, ...] | None) -> Function
                 stack.pop()
 
     else:
-        template = _FIXED_DISPATCHERS[len(signature)](slot)
+        template = _fixed_dispatcher(len(signature))(slot)
         code = template.__code__
         names = signature + code.co_varnames[len(signature) :]
         if len(set(names)) < len(names):  # a parameter named like a local of the template
@@ -612,9 +613,10 @@ def _make_dispatcher(slot: _Slot, signature: tuple[str, ...] | None) -> Function
     return dispatch
 
 
+@functools.cache
 def _fixed_dispatcher(arity: int) -> Callable[[_Slot], FunctionType]:
-    """A maker of dispatchers taking `arity` parameters (the object included), compiled once;
-    `_make_dispatcher` gives its parameters the method's names."""
+    """A maker of dispatchers taking `arity` parameters (the object included), compiled once
+    when first needed; `_make_dispatcher` gives its parameters the method's names."""
     params = ", ".join(f"p{i}" for i in range(arity))
     rest = ", ".join(f"p{i}" for i in range(1, arity))
     source = f"""
@@ -637,8 +639,6 @@ def make(slot):
     exec(compile(source, f"<cop dispatcher of {arity} parameters>", "exec"), globals(), namespace)
     return namespace["make"]
 
-
-_FIXED_DISPATCHERS = {arity: _fixed_dispatcher(arity) for arity in range(1, _MAX_FIXED + 1)}
 
 
 def proceed(*args: Any, **kwargs: Any) -> Any:
