@@ -175,7 +175,7 @@ class Context:
         _EXTENT.set(node)
         return self
 
-    def __exit__(self, *exc_info: object) -> None:
+    def __exit__(self, exc_type: object, exc: object, traceback: object) -> None:
         node = _current_extent()
         if node is None or node.context is not self or not node.open:
             raise CopError(
