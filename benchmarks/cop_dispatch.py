@@ -4,8 +4,9 @@
 
 Each figure times N calls (or N activation rounds) in a loop with `time.perf_counter_ns`. The
 figures are measured in turns, one repeat of each after the other, and each keeps the fastest of
-its R repeats: on a loaded machine the ratios hold even when the absolute figures move. The
-loop's own cost is included in every figure alike. The variations are adapted on the instance,
+its R repeats. The windows are short (a millisecond or so) and many: on a shared machine most
+windows are interrupted, the fastest of many is not, so the figures and their ratios hold under
+load. The loop's own cost is included in every figure alike. The variations are adapted on the instance,
 as generated adaptations are; each figure has its own objects and contexts.
 
 ContextPy3 (``pip install contextpy3``, or ``pip install -e '.[bench]'``) is the reference: a
@@ -219,8 +220,8 @@ def measure(figures: dict[str, Callable[[int], int]], calls: int, repeats: int) 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--calls", type=int, default=200_000, help="calls per repeat")
-    parser.add_argument("--repeats", type=int, default=7, help="repeats; the fastest counts")
+    parser.add_argument("--calls", type=int, default=1_000, help="calls per repeat")
+    parser.add_argument("--repeats", type=int, default=300, help="repeats; the fastest counts")
     options = parser.parse_args()
 
     elsewhere, end_elsewhere = active_elsewhere()

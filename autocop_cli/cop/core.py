@@ -649,9 +649,10 @@ def proceed(*args: Any, **kwargs: Any) -> Any:
     raises `CopError`.
     """
     stack = _calls.stack
-    if not stack:
-        raise CopError("proceed() called outside a behavioral variation")
-    chain, index, obj, current_args, current_kwargs = stack[-1]
+    try:
+        chain, index, obj, current_args, current_kwargs = stack[-1]
+    except IndexError:  # (a `try` costs nothing until it catches)
+        raise CopError("proceed() called outside a behavioral variation") from None
     index += 1
     if not (args or kwargs):
         args, kwargs = current_args, current_kwargs
