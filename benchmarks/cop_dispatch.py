@@ -6,12 +6,12 @@ Each figure times N calls (or N activation rounds) in a loop with `time.perf_cou
 figures are measured in turns, one repeat of each after the other, and each keeps the fastest of
 its R repeats. The windows are short (a millisecond or so) and many: on a shared machine most
 windows are interrupted, the fastest of many is not, so the figures and their ratios hold under
-load. The loop's own cost is included in every figure alike. The variations are adapted on the instance,
-as generated adaptations are; each figure has its own objects and contexts.
+load. The loop's own cost is included in every figure alike. The variations are adapted on the
+instance, as generated adaptations are; each figure has its own objects and contexts.
 
 ContextPy3 (``pip install contextpy3``, or ``pip install -e '.[bench]'``) is the reference: a
-layer-based COP library for Python whose `around` advice and `proceed` match ours. When it is not
-installed its rows are left out.
+layer-based COP library for Python whose `around` advice and `proceed` match ours. When it is
+not installed its rows are left out.
 """
 
 from __future__ import annotations

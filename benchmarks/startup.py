@@ -5,9 +5,9 @@
 Each command runs N times in a fresh interpreter (best time kept, like hyperfine's minimum);
 `python -c pass` is the interpreter's own floor. For each command the script also reports
 whether numpy was imported, and for `autocop run --steps 1` the import time (``-X importtime``,
-each module's own time) by group: the CLI framework (typer with click and pydantic), numpy, YAML, Jinja, autocop's own
-modules and the rest. Run from the repository root: the commands use the committed
-generated/ and traces/ folders. Everything written goes to a temporary folder.
+each module's own time) by group: the CLI framework (typer with click and pydantic), numpy,
+YAML, Jinja, autocop's own modules and the rest. Run from the repository root: the commands use
+the committed generated/ and traces/ folders. Everything written goes to a temporary folder.
 """
 
 from __future__ import annotations
@@ -105,11 +105,12 @@ def main() -> None:
     for group, microseconds in sorted(groups.items(), key=lambda item: -item[1]):
         print(f"  {group:<32} {microseconds / 1000:6.0f} ms")
     print(f"  {'total':<32} {sum(groups.values()) / 1000:6.0f} ms")
-    worst = max(timings["autocop run --steps 1 (driving)"], timings["autocop run --steps 1 (warehouse)"])
+    worst = max(timings[label] for label in table if label.startswith("autocop run"))
     verdict = "met" if worst <= TARGET_RUN else "NOT met"
     print(f"\ntarget: autocop run --steps 1 <= {TARGET_RUN} s: {worst:.3f} s: {verdict}")
     if os.cpu_count() and os.getloadavg()[0] > os.cpu_count():
-        print(f"(measured under load: load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)")
+        load = os.getloadavg()[0]
+        print(f"(measured under load: load average {load:.1f} on {os.cpu_count()} cores)")
 
 
 if __name__ == "__main__":

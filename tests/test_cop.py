@@ -437,11 +437,16 @@ def test_a_method_with_plain_parameters_keeps_its_signature_through_the_chain():
         with pytest.raises(TypeError, match="unexpected keyword argument 'speed'"):
             car.steer(speed=4)
         # A variation with another signature, adapted while the method is in force.
-        second.adapt(car, Trait({"steer": lambda self, angle, gain=2: ["second"] + proceed(angle * gain)}))
+        doubling = Trait({"steer": lambda self, angle, gain=2: ["second"] + proceed(angle * gain)})
+        second.adapt(car, doubling)
         with second:
             assert car.steer(angle=5) == ["second", "first", "base", 10]
         assert car.steer(angle=6) == ["first", "base", 6]
     assert "steer" not in vars(car)
+
+
+def proceed_only(self):
+    return proceed()
 
 
 def test_a_base_replaced_while_nothing_is_active_is_the_base_next_time():
@@ -450,7 +455,7 @@ def test_a_base_replaced_while_nothing_is_active_is_the_base_next_time():
             return ["old", speed]
 
     car, ctx = Car(), Context("A")
-    ctx.adapt(car, Trait({"drive": lambda self, speed: ["A"] + proceed(), "option": lambda self: proceed()}))
+    ctx.adapt(car, Trait({"drive": lambda self, speed: ["A"] + proceed(), "option": proceed_only}))
     with ctx:
         assert car.drive(1) == ["A", "old", 1]
         with pytest.raises(CopError, match="no base method"):

@@ -59,7 +59,7 @@ _current_extent = _EXTENT.get
 _ABSENT = object()
 _ANY_EXTENT = object()  # a cached chain that holds in every extent (no `with` block matters)
 _IMMUTABLE_TYPE = 1 << 8  # Py_TPFLAGS_IMMUTABLETYPE: built-in and extension classes
-_MEMO_LIMIT = 4096  # chains memoised per method before the memo starts again
+_MEMO_LIMIT = 4096  # chains memoised per method (beyond two per context) before it starts again
 _VARIADIC = 0x04 | 0x08  # CO_VARARGS | CO_VARKEYWORDS
 _NO_KEYWORDS: dict[str, Any] = {}  # the keyword arguments of a call without any (never changed)
 _MAX_FIXED = 4  # parameters (the object included) up to which a dispatcher has the method's own
@@ -215,7 +215,7 @@ class Context:
                     slot = _slots[(id(target), name)] = _Slot(target, name)
                 slot.entries[self] = function
                 self._adapted[slot] = None
-                slot.entries_changed(self, 1)
+                slot.entries_changed(self, function, 1)
 
     def unadapt(self, target: object, trait: Trait | type[Trait]) -> None:
         """Withdraw the association made by `adapt(target, trait)` (for instance on hot reload)."""
@@ -231,9 +231,9 @@ class Context:
                     f"context {self.name!r} has no adaptation of {_describe(target)} by {trait!r}"
                 )
             for slot in found:
-                del slot.entries[self]
+                function = slot.entries.pop(self)
                 del self._adapted[slot]
-                slot.entries_changed(self, -1)
+                slot.entries_changed(self, function, -1)
                 if not slot.entries:
                     del _slots[(id(slot.target), slot.name)]
 
@@ -284,8 +284,8 @@ class _Slot:
 
     __slots__ = (
         "target", "name", "is_class", "label", "entries", "live", "global_key", "blocks",
-        "version", "cache", "memo", "base_source", "signature", "dispatcher", "installable",
-        "installed_value", "original", "end",
+        "version", "cache", "memo", "base_source", "signatures", "signature", "dispatcher",
+        "installable", "installed_value", "original", "end",
     )  # fmt: skip
 
     def __init__(self, target: object, name: str) -> None:
@@ -301,6 +301,7 @@ class _Slot:
         self.cache: tuple = (-1, None, ())  # (version, extent or _ANY_EXTENT, chain)
         self.memo: dict[tuple[Context, ...], tuple] = {}  # active entries -> chain
         self.base_source: object = _ABSENT  # what the memoised chains' base was made from
+        self.signatures: dict[tuple[str, ...] | None, int] = {}  # of the entries, counted
         self.signature: tuple[str, ...] | None = None  # the dispatcher's parameters, if fixed
         self.dispatcher: FunctionType | None = None
         self.installable: object = None  # what sits on the target while installed
@@ -361,12 +362,19 @@ class _Slot:
             if chain is not None:
                 self.cache = (version, _ANY_EXTENT, chain)
 
-    def entries_changed(self, context: Context, change: int) -> None:
-        """`context` was added to (+1) or removed from (-1) the entries."""
+    def entries_changed(self, context: Context, function: FunctionType, change: int) -> None:
+        """`context` was added to (+1) or removed from (-1) the entries, with `function`."""
         self.memo = {}
-        active = [ctx for ctx in self.entries if ctx._count]
-        self.global_key = tuple(sorted(active, key=lambda ctx: -ctx._stamp))
-        self.blocks = sum(ctx._open_extents for ctx in self.entries)
+        signature = _signature(function)
+        self.signatures[signature] = self.signatures.get(signature, 0) + change
+        if not self.signatures[signature]:
+            del self.signatures[signature]
+        if context._count:  # globally active: in the key, youngest first
+            others = [ctx for ctx in self.global_key if ctx is not context]
+            if change > 0:
+                others.append(context)
+            self.global_key = tuple(sorted(others, key=lambda ctx: -ctx._stamp))
+        self.blocks += change * context._open_extents
         self.version += 1
         self._choose_dispatcher()
         if context._count or context._open_extents:
@@ -390,12 +398,16 @@ class _Slot:
 
     def _choose_dispatcher(self) -> None:
         """Make the dispatcher for the current variations and base, and put it in place."""
-        signature = _shared_signature([*self.entries.values(), self.base_source])
+        # One signature shared by every variation (and the base, if any), or the general one.
+        signature = next(iter(self.signatures)) if len(self.signatures) == 1 else None
+        if self.base_source is not _ABSENT and _signature(self.base_source) != signature:
+            signature = None
         if self.dispatcher is not None and self.signature == signature:
             return
         self.signature = signature
         self.dispatcher = _make_dispatcher(self, signature)
-        self.installable = self.dispatcher if self.is_class else MethodType(self.dispatcher, self.target)
+        dispatcher = self.dispatcher
+        self.installable = dispatcher if self.is_class else MethodType(dispatcher, self.target)
         if self.installed_value is not None:
             self.installed_value = self.installable
             if self.is_class:
@@ -497,7 +509,7 @@ class _Slot:
         functions.append(self._base_call())
         functions.append(self.end)  # so that proceed() needs no bounds check
         chain = tuple(functions)
-        if len(self.memo) >= _MEMO_LIMIT:
+        if len(self.memo) >= _MEMO_LIMIT + 2 * len(self.entries):  # each context alone fits
             self.memo = {}
         self.memo[key] = chain
         return chain
@@ -539,7 +551,8 @@ class _Slot:
             if self.is_class:
                 call = _as_call(own)
             else:
-                call = lambda obj, *args, **kwargs: own(*args, **kwargs)  # noqa: E731 (instance attribute)
+                # An instance attribute: called without the object.
+                call = lambda obj, *args, **kwargs: own(*args, **kwargs)  # noqa: E731
         else:
             inherited = self.inherited()
             if inherited is _ABSENT:
@@ -555,26 +568,17 @@ class _Slot:
         return call
 
 
-def _shared_signature(functions: list[object]) -> tuple[str, ...] | None:
-    """The parameter names all `functions` (`_ABSENT` aside) share when they are plain
-    positional-or-keyword ones, up to `_MAX_FIXED` of them; else None."""
-    shared = None
-    for function in functions:
-        if function is _ABSENT:
-            continue
-        if type(function) is not FunctionType or function.__defaults__:
-            return None
-        code = function.__code__
-        if code.co_kwonlyargcount or code.co_posonlyargcount or code.co_flags & _VARIADIC:
-            return None
-        names = code.co_varnames[: code.co_argcount]
-        if shared is None:
-            shared = names
-        elif names != shared:
-            return None
-    if shared is None or not 1 <= len(shared) <= _MAX_FIXED:
+def _signature(function: object) -> tuple[str, ...] | None:
+    """The parameter names of a plain function whose parameters are all positional-or-keyword,
+    without defaults, at most `_MAX_FIXED` (the object included); else None."""
+    if type(function) is not FunctionType or function.__defaults__:
         return None
-    return shared
+    code = function.__code__
+    if code.co_kwonlyargcount or code.co_posonlyargcount or code.co_flags & _VARIADIC:
+        return None
+    if not 1 <= code.co_argcount <= _MAX_FIXED:
+        return None
+    return code.co_varnames[: code.co_argcount]
 
 
 def _make_dispatcher(slot: _Slot, signature: tuple[str, ...] | None) -> FunctionType:
