@@ -405,10 +405,11 @@ class _Slot:
         if self.dispatcher is not None and self.signature == signature:
             return
         self.signature = signature
-        self.dispatcher = _make_dispatcher(self, signature)
-        dispatcher = self.dispatcher
+        dispatcher = self.dispatcher = _make_dispatcher(self, signature)
         self.installable = dispatcher if self.is_class else MethodType(dispatcher, self.target)
-        if self.installed_value is not None:
+        # In place already: replace it (unless the user replaced it meanwhile: theirs stays).
+        installed = self.installed_value
+        if installed is not None and self.target.__dict__.get(self.name) is installed:
             self.installed_value = self.installable
             if self.is_class:
                 setattr(self.target, self.name, self.installable)
