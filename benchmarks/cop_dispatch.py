@@ -17,6 +17,7 @@ not installed its rows are left out.
 from __future__ import annotations
 
 import argparse
+import gc
 import threading
 import time
 from collections.abc import Callable
@@ -210,11 +211,18 @@ def contextpy3_figures(cp: object) -> dict[str, Callable[[int], int]]:
 
 
 def measure(figures: dict[str, Callable[[int], int]], calls: int, repeats: int) -> dict[str, float]:
+    """The fastest window of each figure. As `timeit` does, the garbage collector is off while
+    timing (it is run between rounds), so that no figure pays for another's garbage."""
     best: dict[str, float] = {}
-    for _ in range(repeats):
-        for label, run in figures.items():
-            ns = run(calls) / (calls // 10 * 10)
-            best[label] = min(best.get(label, ns), ns)
+    gc.disable()
+    try:
+        for _ in range(repeats):
+            for label, run in figures.items():
+                ns = run(calls) / (calls // 10 * 10)
+                best[label] = min(best.get(label, ns), ns)
+            gc.collect()
+    finally:
+        gc.enable()
     return best
 
 
