@@ -1,4 +1,4 @@
-"""The COP runtime's rules (SPEC §2), one test per rule, and its isolation per thread and task."""
+"""The COP runtime's rules, one test per rule, and its isolation per thread and task."""
 
 from __future__ import annotations
 

@@ -12,9 +12,10 @@
     with ctx:                           # or ctx.activate() ... ctx.deactivate()
         agent.option()
 
-Semantics (SPEC §2): activation counting; `with` extents isolated per thread and asyncio task;
+Semantics: activation counting; `with` extents isolated per thread and asyncio task;
 a variation is in force only while its context is active; the most recently activated context
 runs first (pluggable policy); `proceed()` runs the next variation, finally the base method.
+How a call is dispatched cheaply: the docstring of `core`, and docs/cop.md.
 """
 
 from autocop_cli.cop.core import (
