@@ -520,6 +520,31 @@ def test_a_policy_must_order_exactly_the_candidates():
             agent.drive(1)
 
 
+def test_a_policy_orders_each_set_of_active_contexts_once():
+    class Counting(ActivationAgePolicy):
+        def __init__(self):
+            self.asked: list[list[str]] = []
+
+        def order(self, method, candidates):
+            self.asked.append([record.context.name for record in candidates])
+            return super().order(method, candidates)
+
+    agent, a, b, unrelated = Agent(), Context("a"), Context("b"), Context("unrelated")
+    a.adapt(agent, tagging("a"))
+    b.adapt(agent, tagging("b"))
+    unrelated.adapt(agent, Trait({"option": lambda self: "other"}))
+    policy = Counting()
+    set_policy(policy)
+    for _ in range(3):
+        with a:
+            assert agent.drive(1) == ["a", "base", 1, 0]
+            with unrelated:  # another method's context: drive's chain stays
+                assert agent.drive(1) == ["a", "base", 1, 0]
+            with b:
+                assert agent.drive(1) == ["b", "a", "base", 1, 0]
+    assert sorted(map(sorted, policy.asked)) == [["a"], ["a", "b"]]
+
+
 # --- introspection -------------------------------------------------------------------------
 
 
