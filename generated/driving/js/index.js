@@ -4,35 +4,30 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: b9b1dc811bf3312900b333f4de75158de608da50f5b73f6cfc60c85fd6d00771
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
 
-// The generated adaptations, one module per context in state order (18).
+// The generated adaptations, one module per context in state order (13).
 //
 // installAll(agent) adapts one agent with all of them.
 "use strict";
 
 const modules = [
-  require("./context_0_0_4"),
-  require("./context_10_0_4"),
-  require("./context_10_1_4"),
-  require("./context_20_0_4"),
   require("./context_20_1_4"),
-  require("./context_30_0_4"),
   require("./context_30_1_4"),
-  require("./context_40_0_4"),
-  require("./context_40_1_4"),
+  require("./context_50_0_1"),
+  require("./context_50_0_2"),
   require("./context_50_0_3"),
+  require("./context_50_1_1"),
   require("./context_50_1_2"),
   require("./context_60_0_1"),
   require("./context_60_0_2"),
   require("./context_60_1_2"),
+  require("./context_70_0_1"),
   require("./context_70_0_2"),
-  require("./context_70_1_1"),
   require("./context_70_1_4"),
-  require("./context_80_0_4"),
 ];
 
 // Adapt agent with every module; each acts while its context is active.
