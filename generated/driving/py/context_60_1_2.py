@@ -4,7 +4,7 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: cad08f9a535fb5ea64a3c8c9a41d9fd2a0f07895f8fad5b8e02cc25548f46eb7
+#     sha256: 85b8116dd5feaa01180736c274acc0a8d046a97cbeba2d98ab2ab5118201c4fe
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 2f73c294bb82946444b3f4df7a8a5ba1910ee5daead92e4248bdbe1d156faf4e
+//     sha256: 4d832894cde38c09222e6699aab4200973a5881840ab5ddd279a17033865b584
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
