@@ -161,9 +161,9 @@ def test_python_output_is_formatted(tmp_path):
     def long_option(document):
         document["actions"] = ["move_forward_carefully", "turn_towards_the_left_lane", "dropoff"]
         document["adaptations"][1]["actions"] = ["move_forward_carefully", "turn_towards_the_left_lane"] * 3
-        document["adaptations"][1]["path"] = [[2, 3, False]] * 6
+        document["adaptations"][1]["path"] = [[2, 3, False] for _ in range(6)]
         document["adaptations"][0]["actions"] = ["dropoff", "dropoff"]
-        document["adaptations"][0]["path"] = [[0, 0, False]] * 2
+        document["adaptations"][0]["path"] = [[0, 0, False] for _ in range(2)]
 
     generate(write_variant(tmp_path, WAREHOUSE, long_option), "py", tmp_path / "py")
     for path in (tmp_path / "py").glob("*.py"):
