@@ -235,7 +235,7 @@ def learn_command(
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (episodic environments without a time limit)."),
     in_force: Optional[Path] = typer.Option(None, "--in-force", metavar="ADAPTATIONS_FILE", help="Adaptations in force when the trace was logged: options that contain their context names run their actions."),
     start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="Start from the values of this Q-table, e.g. the atomic one written by 'autocop record --qtable-out' (rarely visited states then keep what the recording agent learned)."),
-    no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Learn options run open-loop, to the end, even where the world leaves their path."),
+    no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run the options open-loop while learning (to their end, even where the world leaves their path), as before interruption."),
 ) -> None:
     """Learn which mined option to keep in each state, and write the adaptations.
 

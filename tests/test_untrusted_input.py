@@ -194,7 +194,7 @@ def adaptation_with_state(state: list) -> dict:
     context = "Context_" + "_".join(map(str, state))
     return {"schema": "autocop/adaptations@1", "actions": ["straight"], "sim": None, "adaptations": [
         {"context": context, "state": state,
-         "actions": ["straight", "straight"], "q": 1.0, "best_atomic_q": 1.0, "count": 1}]}
+         "actions": ["straight", "straight"], "q": 1.0, "best_atomic_q": 1.0, "count": 1, "path": [state, state]}]}
 
 
 def test_a_thirty_value_state_generates_javascript_that_parses(tmp_path, capsys):
