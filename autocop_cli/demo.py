@@ -11,8 +11,10 @@ the evaluation of SPEC §9 over 10 seeds. Per simulator it writes::
     WORKDIR/<sim>/options.yaml           mined options (mine)
     WORKDIR/<sim>/adaptations.yaml       the adaptations learned (learn)
     WORKDIR/<sim>/qtable.json            the Q-table learned with them, which the runtime acts on
+    WORKDIR/<sim>/learning-curve.json    the return while learning (learn --curve)
     WORKDIR/<sim>/py/  WORKDIR/<sim>/js/  the generated modules (generate)
     WORKDIR/<sim>/evaluation.json        atomic vs Auto-COP (evaluate)
+    WORKDIR/<sim>/report/report.html     all of it in pictures (report), with the figures as files
 
 so ``autocop run --sim driving --adaptations autocop-demo/driving --steps 8000`` runs the result.
 
@@ -60,6 +62,7 @@ class SimDemo:
     adaptations: int
     evaluation: object  # runtime.evaluate.Evaluation
     seconds: float
+    report: Path  # the report's page
 
 
 @dataclass
@@ -101,6 +104,7 @@ def _one(sim: str, folder: Path, budget: Budget, seed: int, say: Callable[[str],
     from autocop_cli.learning import LearnParams, learn_file
     from autocop_cli.mining import mine_trace, summary
     from autocop_cli.record import record
+    from autocop_cli.report import build_report
     from autocop_cli.runtime.evaluate import evaluate, write_evaluation
     from autocop_cli.sims import make
 
@@ -111,7 +115,7 @@ def _one(sim: str, folder: Path, budget: Budget, seed: int, say: Callable[[str],
     unit = "episodes" if episodic else "decisions"
 
     def stage(number: int, name: str, began: float, what: str) -> None:
-        say(f"[{sim}] {number}/5 {name:<8} {what} ({time.perf_counter() - began:.2f} s)")
+        say(f"[{sim}] {number}/6 {name:<8} {what} ({time.perf_counter() - began:.2f} s)")
 
     began = time.perf_counter()
     trace, atomic = folder / "trace.jsonl", folder / "atomic-qtable.json"
@@ -128,8 +132,11 @@ def _one(sim: str, folder: Path, budget: Budget, seed: int, say: Callable[[str],
 
     began = time.perf_counter()
     adaptations_file, qtable_file = folder / "adaptations.yaml", folder / "qtable.json"
+    curve_file = folder / "learning-curve.json"
     params = LearnParams(seed=seed, **({"episodes": budget.learn} if episodic else {"decisions": budget.learn}))
-    learned = learn_file(options_file, adaptations_file, params=params, qtable_out=qtable_file, start_from=atomic)
+    learned = learn_file(
+        options_file, adaptations_file, params=params, qtable_out=qtable_file, start_from=atomic, curve_out=curve_file,
+    )
     stage(3, "learn", began, f"{len(learned.adaptations)} adaptations -> {adaptations_file}")
 
     began = time.perf_counter()
@@ -144,9 +151,13 @@ def _one(sim: str, folder: Path, budget: Budget, seed: int, say: Callable[[str],
     write_evaluation(evaluation_file, evaluation)
     stage(5, "evaluate", began, f"{budget.seeds} seeds x 2 arms x {budget.evaluate} {unit} -> {evaluation_file}")
 
-    files = [trace, atomic, options_file, adaptations_file, qtable_file]
-    files += [g.out_dir for g in generated] + [evaluation_file]
-    return SimDemo(sim, folder, files, len(learned.adaptations), evaluation, time.perf_counter() - started)
+    began = time.perf_counter()
+    page = build_report(evaluation_file, folder / "report", trace=trace, learning=curve_file, adaptations=adaptations_file)
+    stage(6, "report", began, f"{len(page.figures)} figures -> {page.page}")
+
+    files = [trace, atomic, options_file, adaptations_file, qtable_file, curve_file]
+    files += [g.out_dir for g in generated] + [evaluation_file, page.out_dir]
+    return SimDemo(sim, folder, files, len(learned.adaptations), evaluation, time.perf_counter() - started, page.page)
 
 
 def report(result: DemoResult) -> str:
@@ -159,6 +170,8 @@ def report(result: DemoResult) -> str:
     for sim in result.sims:
         for path in sim.files:
             parts.append(f"  {path}{'/' if path.is_dir() else ''}")
+    for sim in result.sims:
+        parts.append(f"report of {sim.sim}: {sim.report} (open it in a browser)")
     first = result.sims[0]
     budget = "--episodes 600" if first.sim == "warehouse" else "--steps 8000"
     parts.append(f"next: autocop run --sim {first.sim} --adaptations {first.folder} {budget}")

@@ -86,8 +86,9 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
         handle.write(text)
 
 
-def atomic_replace_dir(target: str | os.PathLike[str], files: Mapping[str, str]) -> None:
-    """Replace the folder ``target`` by one holding exactly ``files`` (relative name -> text).
+def atomic_replace_dir(target: str | os.PathLike[str], files: Mapping[str, str | bytes]) -> None:
+    """Replace the folder ``target`` by one holding exactly ``files`` (relative name -> text, or
+    bytes for a binary file such as a PNG).
 
     The new folder is built beside the old one and swapped in by renames, so a failure while
     writing leaves the previous folder exactly as it was.
@@ -97,11 +98,14 @@ def atomic_replace_dir(target: str | os.PathLike[str], files: Mapping[str, str])
     staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.", dir=target.parent))
     try:
         os.chmod(staging, _FILE_MODE | 0o111)  # mkdtemp makes 0700
-        for name, text in files.items():
+        for name, content in files.items():
             dest = staging / name
             dest.parent.mkdir(parents=True, exist_ok=True)
+            if isinstance(content, bytes):
+                dest.write_bytes(content)
+                continue
             with open(dest, "w", encoding="utf-8", newline="") as handle:
-                handle.write(text)
+                handle.write(content)
         if target.exists():
             old = target.with_name(f".{target.name}.old")
             if old.exists():

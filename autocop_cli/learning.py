@@ -69,7 +69,7 @@ import yaml
 
 from autocop_cli.agent import QTable, agent_stream, load_qtable, save_qtable, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
-from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance, yaml_flow, yaml_scalar
+from autocop_cli.fileio import atomic_write_text, dump_json, dump_yaml, load_document, provenance, yaml_flow, yaml_scalar
 from autocop_cli.mining import Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name
 from autocop_cli.sims import make
@@ -145,10 +145,65 @@ class LearnResult:
     options_executed: int
     seconds: float
     metrics: dict[str, float] = field(default_factory=dict)  # the simulator's, over the run
+    curve: LearningCurve | None = None  # return while learning, per window of ticks or per episode
 
     @property
     def ticks_per_second(self) -> float:
         return self.ticks / self.seconds if self.seconds > 0 else float("inf")
+
+
+CURVE_SCHEMA = "autocop/learning-curve@1"
+CURVE_TICKS = 1000  # a continuing task's curve has one point per this many ticks (or a few more)
+
+
+@dataclass(frozen=True)
+class LearningCurve:
+    """Return while learning: one point per episode (an episodic task) or per ``CURVE_TICKS``
+    ticks (a continuing one; a point ends at the first decision boundary past its window).
+
+    ``points`` are ``(ticks, episodes, reward)``: the totals so far at the end of each point, the
+    first one ``(0, 0, 0.0)``; the return of a point is the difference of its reward from the
+    previous point's.
+    """
+
+    unit: Literal["episodes", "ticks"]
+    points: tuple[tuple[int, int, float], ...]
+
+    def returns(self) -> list[tuple[int, float]]:
+        """``(episode or end tick, return)``: per episode, or per 1000 ticks scaled to the
+        window's exact length."""
+        out = []
+        for (t0, e0, r0), (t1, e1, r1) in zip(self.points, self.points[1:]):
+            if self.unit == "episodes":
+                out.append((e1, r1 - r0))
+            elif t1 > t0:
+                out.append((t1, (r1 - r0) * 1000.0 / (t1 - t0)))
+        return out
+
+    def document(self, sim: Mapping[str, Any], origin: Mapping[str, Any]) -> dict[str, Any]:
+        return {
+            "schema": CURVE_SCHEMA, "provenance": dict(origin), "sim": dict(sim), "unit": self.unit,
+            "points": [[t, e, round(r, 6)] for t, e, r in self.points],
+        }
+
+
+def read_learning_curve(path: str | os.PathLike[str]) -> LearningCurve:
+    """A learning curve written by ``learn --curve``; a malformed one raises ``InputError``."""
+    document = load_document(path, "autocop/learning-curve")
+    unit, points = document.get("unit"), document.get("points")
+    if unit not in ("episodes", "ticks"):
+        raise InputError(str(path), "'episodes' or 'ticks'", field="unit", got=unit)
+    if not isinstance(points, list) or not points:
+        raise InputError(str(path), "a non-empty list of [ticks, episodes, reward]", field="points", got=points)
+    for i, point in enumerate(points):
+        if not (isinstance(point, list) and len(point) == 3 and all(_is_int(v) for v in point[:2])
+                and isinstance(point[2], (int, float)) and not isinstance(point[2], bool)):
+            raise InputError(str(path), "[ticks, episodes, reward]", field=f"points[{i}]", got=point)
+    return LearningCurve(unit, tuple((t, e, float(r)) for t, e, r in points))
+
+
+def _is_int(value: object) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
 
 
 # ---- options as the learner runs them -------------------------------------------------------
@@ -212,11 +267,13 @@ def learn(
     params: LearnParams,
     adaptations_in_force: Mapping[str, Sequence[str]] | None = None,
     start_from: QTable | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> LearnResult:
     """SMDP Q-learning over atomic actions and mined options (module docstring), then selection.
 
     ``start_from`` continues from an earlier Q-table (same actions): its atomic and option values
-    replace the starting ones where it has them.
+    replace the starting ones where it has them. ``progress(decisions, episodes)`` is told the
+    totals at each point of the learning curve (every episode, or every 1000 ticks).
     """
     params.check()
     decisions_budget, episodes_budget = _budget(env, params)
@@ -260,6 +317,10 @@ def learn(
             row[-1] = max(row)
 
     decisions = ticks = episodes = options_executed = episode_ticks = 0
+    returned = 0.0  # Σ rewards so far, for the learning curve
+    curve = [(0, 0, 0.0)]
+    curve_every = math.inf if env.episodic else CURVE_TICKS  # episodic: a point per episode
+    next_point = curve_every
     # Sequences being followed: [trie node, start row, start samples, Σ γ^i r_i, γ^k]
     active: list[list] = []
     state, _ = env.reset(seed=params.seed)
@@ -332,6 +393,7 @@ def learn(
                         track[0] = node
                         following.append(track)
                 active = following
+            returned += reward
             discounted += discount * reward
             discount *= gamma
             here = next_row
@@ -349,8 +411,15 @@ def learn(
             next_row = get_row(state)
             if next_row is None:
                 next_row = values[state] = zeros.copy()
+        if ended or ticks >= next_point:
+            curve.append((ticks, episodes, returned))
+            next_point = ticks + curve_every
+            if progress is not None:
+                progress(decisions, episodes)
         row = next_row
     seconds = time.perf_counter() - started
+    if not env.episodic and curve[-1][0] != ticks:  # the last window, shorter
+        curve.append((ticks, episodes, returned))
 
     qtable = QTable(list(actions), sim=env.describe())
     for state, row in values.items():
@@ -376,6 +445,7 @@ def learn(
         options_executed=options_executed,
         seconds=seconds,
         metrics=dict(env.metrics),
+        curve=LearningCurve("episodes" if env.episodic else "ticks", tuple(curve)),
     )
 
 
@@ -721,9 +791,12 @@ def learn_file(
     qtable_out: str | os.PathLike[str] | None = None,
     in_force: str | os.PathLike[str] | None = None,
     start_from: str | os.PathLike[str] | None = None,
+    curve_out: str | os.PathLike[str] | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> LearnResult:
     """``autocop learn``: read options.yaml, learn against the simulator, write adaptations.yaml
-    and the Q-table (default ``qtable.json`` beside it).
+    and the Q-table (default ``qtable.json`` beside it), and with ``curve_out`` the learning
+    curve (``autocop/learning-curve@1``, for ``autocop report``).
 
     ``sim`` defaults to the simulator the options' trace was recorded with, and its parameters
     to the recorded ones (``config``, a YAML file, overrides them). ``in_force`` is an
@@ -756,7 +829,10 @@ def learn_file(
         decisions=None if decisions == math.inf else int(decisions),
         episodes=None if episodes == math.inf else int(episodes),
     )
-    result = learn(options, env, params, adaptations_in_force, None if start_from is None else load_qtable(start_from))
+    result = learn(
+        options, env, params, adaptations_in_force, None if start_from is None else load_qtable(start_from),
+        progress=progress,
+    )
 
     output = Path(output)
     qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")
@@ -775,6 +851,8 @@ def learn_file(
         selection={"select": params.select, "tolerance": params.tolerance,
                    "margin": round(selection_margin(result.qtable, params.tolerance), 6)},
     )
+    if curve_out is not None and result.curve is not None:
+        atomic_write_text(curve_out, dump_json(result.curve.document(described, stamp)))
     return result
 
 

@@ -1,0 +1,377 @@
+"""The report's figures, drawn with matplotlib (Agg: no display) from the report model.
+
+Each ``draw_*`` function takes plain data from ``report.model`` and returns a ``Figure``: its
+SVG text and PNG bytes, both deterministic (no date or software version in their metadata, SVG
+ids from a fixed salt), and the numbers it plots, which the page embeds for a reader to check.
+matplotlib is imported here only, on first use: no other command pays for it.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from autocop_cli.learning import _value_text
+from autocop_cli.report.model import (
+    ARM_LABELS,
+    Adaptations,
+    Curve,
+    Evaluation,
+    MetricRow,
+    Sweep,
+    Timeline,
+)
+
+# One colour per arm (atomic, Auto-COP) and per timeline event, readable in print and by the
+# colour-blind (Okabe & Ito's palette).
+COLOURS = {"atomic": "#0072B2", "autocop": "#D55E00", "other": "#009E73"}
+EVENT_COLOURS = {"created": "#009E73", "replaced": "#E69F00", "withdrawn": "#CC79A7", "failed": "#000000"}
+EVENT_MARKERS = {"created": "^", "replaced": "D", "withdrawn": "v", "failed": "x"}
+PATH_COLOURS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#F0E442")
+MOVES = {"north": (-1, 0), "south": (1, 0), "east": (0, 1), "west": (0, -1)}
+STYLE = {
+    "font.family": "DejaVu Sans",  # ships with matplotlib: the same glyphs on every machine
+    "font.size": 9,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "svg.hashsalt": "autocop-report",  # SVG element ids from a fixed salt: the same bytes every run
+    "svg.fonttype": "path",  # text as outlines: the page looks the same without the font
+    "figure.dpi": 100,
+}
+
+
+@dataclass(frozen=True)
+class Figure:
+    name: str  # file stem: learning-curve, metrics, ...
+    title: str
+    caption: str
+    svg: str
+    png: bytes
+    data: dict[str, Any]  # the numbers plotted
+
+
+def _pyplot() -> Any:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _render(name: str, title: str, caption: str, data: dict[str, Any], size: tuple[float, float],
+            draw: Callable[[Any], None]) -> Figure:
+    plt = _pyplot()
+    import matplotlib
+
+    with matplotlib.rc_context(STYLE):
+        figure = plt.figure(figsize=size)
+        try:
+            draw(figure)
+            figure.tight_layout()
+            svg, png = io.StringIO(), io.BytesIO()
+            figure.savefig(svg, format="svg", metadata={"Date": None, "Creator": "autocop"})
+            figure.savefig(png, format="png", dpi=150, metadata={"Software": "autocop"})
+        finally:
+            plt.close(figure)
+    return Figure(name, title, caption, svg.getvalue(), png.getvalue(), data)
+
+
+def _arm_label(arm: str) -> str:
+    return ARM_LABELS.get(arm, arm)
+
+
+def _arm_colour(arm: str) -> str:
+    return COLOURS.get(arm, COLOURS["other"])
+
+
+# ---- learning curves --------------------------------------------------------------------------
+
+
+def draw_learning_curves(curves: Sequence[Curve]) -> Figure:
+    unit = curves[0].unit
+    ylabel = "return per episode" if unit == "episodes" else "return per 1000 ticks"
+    xlabel = "episode" if unit == "episodes" else "tick"
+    window = _smoothing(max(len(c.points) for c in curves)) if unit == "episodes" else 1
+
+    def draw(figure: Any) -> None:
+        axes = figure.add_subplot()
+        for i, curve in enumerate(curves):
+            colour = PATH_COLOURS[i % len(PATH_COLOURS)]
+            xs = [x for x, _ in curve.points]
+            ys = [y for _, y in curve.points]
+            if window > 1:
+                axes.plot(xs, ys, color=colour, alpha=0.2, linewidth=0.8)
+                axes.plot(xs[window - 1:], _moving_mean(ys, window), color=colour, linewidth=1.8,
+                          label=f"{curve.label} (mean of {window})")
+            else:
+                axes.plot(xs, ys, color=colour, linewidth=1.8, marker="o", markersize=3, label=curve.label)
+        axes.set_xlabel(xlabel)
+        axes.set_ylabel(ylabel)
+        axes.legend(loc="lower right", frameon=False)
+
+    caption = (
+        f"The {ylabel} while each learner trains"
+        + (f"; the thick lines are moving means over {window} episodes" if window > 1 else "")
+        + "."
+    )
+    data = {"unit": unit, "series": [{"label": c.label, "points": [list(p) for p in c.points]} for c in curves]}
+    return _render("learning-curve", "Learning curves", caption, data, (8, 3.6), draw)
+
+
+def _smoothing(n: int) -> int:
+    return max(1, min(50, n // 20))
+
+
+def _moving_mean(values: Sequence[float], window: int) -> list[float]:
+    out, total = [], 0.0
+    for i, value in enumerate(values):
+        total += value
+        if i >= window:
+            total -= values[i - window]
+        if i >= window - 1:
+            out.append(total / window)
+    return out
+
+
+# ---- the evaluation's metrics -----------------------------------------------------------------
+
+
+def draw_metrics(evaluation: Evaluation) -> Figure:
+    rows = [row for row in evaluation.metrics if any(i.mean is not None for i in row.arms.values())]
+    columns = 4
+    lines = max(1, math.ceil(len(rows) / columns))
+
+    def draw(figure: Any) -> None:
+        for index, row in enumerate(rows):
+            axes = figure.add_subplot(lines, columns, index + 1)
+            _metric_panel(axes, row, evaluation.arms)
+
+    caption = (
+        f"Each metric of the two arms over {len(evaluation.seeds)} seeds: the mean and its 95 % interval "
+        "(the whisker). The panels' scales differ: read the numbers in the table below."
+    )
+    data = {"metrics": {row.name: {arm: i.document() for arm, i in row.arms.items()} for row in rows}}
+    return _render("metrics", "Atomic policy against Auto-COP", caption, data, (10, 2.1 * lines + 0.3), draw)
+
+
+def _metric_panel(axes: Any, row: MetricRow, arms: Sequence[str]) -> None:
+    shown = [arm for arm in arms if arm in row.arms and row.arms[arm].mean is not None]
+    for position, arm in enumerate(shown):
+        interval = row.arms[arm]
+        low = interval.low if interval.low is not None else interval.mean
+        high = interval.high if interval.high is not None else interval.mean
+        axes.errorbar(
+            [position], [interval.mean], yerr=[[interval.mean - low], [high - interval.mean]],
+            fmt="o", color=_arm_colour(arm), capsize=4, markersize=5,
+        )
+    axes.set_xticks(range(len(shown)), [_arm_label(a) for a in shown])
+    axes.set_xlim(-0.6, len(shown) - 0.4)
+    axes.set_title(row.name.replace("_", " "), fontsize=9)
+    axes.margins(y=0.25)
+    axes.grid(axis="x", visible=False)
+
+
+# ---- the decision-cost sweep ------------------------------------------------------------------
+
+
+def draw_sweep(sweep: Sweep, arms: Sequence[str]) -> Figure:
+    def draw(figure: Any) -> None:
+        axes = figure.add_subplot()
+        for arm in arms:
+            points = [(p.cost, *p.arms[arm]) for p in sweep.points if arm in p.arms]
+            if not points:
+                continue
+            axes.plot([x for _, x, _ in points], [y for _, _, y in points], marker="o", color=_arm_colour(arm),
+                      label=_arm_label(arm))
+            for cost, x, y in points:
+                axes.annotate(f"η={cost:g}", (x, y), textcoords="offset points", xytext=(4, 4), fontsize=8)
+        axes.set_xlabel(sweep.decisions.replace("_", " "))
+        axes.set_ylabel(sweep.returns.replace("_", " "))
+        axes.legend(frameon=False)
+
+    caption = (
+        "Decisions against return at each decision cost η (learning at each η from the same options): "
+        "up and to the left is better."
+    )
+    data = {
+        "decisions": sweep.decisions, "returns": sweep.returns,
+        "points": [{"cost": p.cost, "arms": {a: list(v) for a, v in p.arms.items()}} for p in sweep.points],
+    }
+    return _render("decision-costs", "Decisions against return across decision costs", caption, data, (6.5, 4), draw)
+
+
+# ---- the online timeline ----------------------------------------------------------------------
+
+
+def draw_timeline(timeline: Timeline) -> Figure:
+    metrics = sorted({name for batch in timeline.batches for name in batch.rates})
+    ticks = [batch.tick for batch in timeline.batches]
+    change_ticks = [change.tick for change in timeline.changes]
+
+    def draw(figure: Any) -> None:
+        grid = figure.add_gridspec(1 + len(metrics), 1, height_ratios=[2] + [1] * len(metrics))
+        top = figure.add_subplot(grid[0])
+        top.step(ticks, [b.adaptations for b in timeline.batches], where="post", color="#444444", label="in force")
+        for kind, colour in EVENT_COLOURS.items():
+            hits = [(b.tick, b.adaptations, b.events[kind]) for b in timeline.batches if b.events.get(kind)]
+            if hits:
+                top.scatter([t for t, _, _ in hits], [a for _, a, _ in hits], s=[12 + 8 * n for _, _, n in hits],
+                            marker=EVENT_MARKERS[kind], color=colour, label=f"{kind} ({timeline.totals.get(kind, 0)})",
+                            zorder=3)
+        top.set_ylabel("adaptations")
+        top.legend(loc="upper left", frameon=False, ncol=5, fontsize=8)
+        shared = top
+        for i, name in enumerate(metrics):
+            axes = figure.add_subplot(grid[i + 1], sharex=shared)
+            axes.plot(ticks, [b.rates.get(name, math.nan) for b in timeline.batches], color="#0072B2", linewidth=1)
+            axes.set_ylabel(name.replace("_", " "), rotation=0, ha="right", va="center", fontsize=8)
+            if i < len(metrics) - 1:
+                axes.tick_params(labelbottom=False)
+        figure.axes[-1].set_xlabel("tick (per 1000 ticks, per batch)")
+        for axes in figure.axes:
+            for tick in change_ticks:
+                axes.axvline(tick, color="#CC0000", linestyle="--", linewidth=1)
+        if metrics:
+            top.tick_params(labelbottom=False)
+
+    caption = (
+        "The online loop, batch by batch: the adaptations in force with those created, replaced and "
+        "withdrawn (marker size: how many in the batch), then each metric per 1000 ticks"
+        + (" ; the dashed lines are the changes of the environment." if change_ticks else ".")
+    ).replace(" ;", ";")
+    data = {
+        "ticks": ticks, "adaptations": [b.adaptations for b in timeline.batches],
+        "events": [b.events for b in timeline.batches], "totals": timeline.totals,
+        "rates": {name: [b.rates.get(name) for b in timeline.batches] for name in metrics},
+        "changes": [{"tick": c.tick, "change": c.change, "before": c.before, "after": c.after} for c in timeline.changes],
+    }
+    return _render("online-timeline", "The online loop", caption, data, (9, 2.2 + 0.9 * len(metrics)), draw)
+
+
+# ---- the adaptations --------------------------------------------------------------------------
+
+
+def draw_adaptations(adaptations: Adaptations) -> Figure:
+    data = {
+        "sim": adaptations.sim,
+        "adaptations": [{"context": a.context, "state": list(a.state), "actions": list(a.actions)}
+                        for a in adaptations.items],
+    }
+    if adaptations.sim == "warehouse":
+        return _render("adaptations", "The adaptations on the warehouse floor", _WAREHOUSE_CAPTION, data,
+                       (9, 4.6), lambda figure: _warehouse(figure, adaptations))
+    rows, columns, cells = _state_grid(adaptations)
+    caption = (
+        "Each state that got an adaptation, and its option: rows are the first state variable, columns "
+        "the others. Actions are abbreviated by their initials (" + ", ".join(
+            f"{short} {name}" for name, short in _abbreviations(adaptations).items()) + ")."
+    )
+    size = (max(6.0, 1.1 * len(columns) + 1.5), max(2.5, 0.45 * len(rows) + 1.3))
+    return _render("adaptations", "Which state got which option", caption, data, size,
+                   lambda figure: _grid(figure, rows, columns, cells, _abbreviations(adaptations)))
+
+
+_WAREHOUSE_CAPTION = (
+    "Each adaptation drawn from its start cell (the dot) along the moves of its option, on the grid "
+    "(x: row from the north, y: column from the west); left while the robot is free, right while it "
+    "carries the package. P: package, D: desk, S: start; a square marks a pickup or dropoff."
+)
+
+
+def _warehouse(figure: Any, adaptations: Adaptations) -> None:
+    params = adaptations.params
+    size = int(params.get("size", 5))
+    walls = {tuple(c) for c in params.get("walls") or []}
+    packages = [tuple(c) for c in params.get("packages") or []]
+    desk = tuple(params.get("desk") or ())
+    start = params.get("start")
+    for column, (available, title) in enumerate(((True, "free (looking for the package)"), (False, "carrying the package"))):
+        axes = figure.add_subplot(1, 2, column + 1)
+        axes.set_xlim(-0.5, size - 0.5)
+        axes.set_ylim(size - 0.5, -0.5)
+        axes.set_aspect("equal")
+        axes.set_xticks(range(size))
+        axes.set_yticks(range(size))
+        axes.set_xlabel("y (column)")
+        axes.set_ylabel("x (row)")
+        axes.grid(True, alpha=0.4)
+        axes.set_title(title, fontsize=9)
+        for x, y in walls:
+            axes.add_patch(_rectangle((y - 0.5, x - 0.5), 1, 1, "#999999"))
+        for label, cells in (("P", packages), ("D", [desk] if desk else []),
+                             ("S", [tuple(start)] if isinstance(start, (list, tuple)) else [])):
+            for x, y in cells:
+                axes.text(y + 0.32, x - 0.28, label, fontsize=9, fontweight="bold", color="#555555", ha="center", va="center")
+        mine = [a for a in adaptations.items if len(a.state) == 3 and bool(a.state[2]) == available]
+        for i, adaptation in enumerate(mine):
+            colour = PATH_COLOURS[i % len(PATH_COLOURS)]
+            offset = ((i % 5) - 2) * 0.06
+            x, y = adaptation.state[0], adaptation.state[1]
+            path = [(y + offset, x + offset)]
+            for action in adaptation.actions:
+                dx, dy = MOVES.get(action, (0, 0))
+                if 0 <= x + dx < size and 0 <= y + dy < size and (x + dx, y + dy) not in walls:
+                    x, y = x + dx, y + dy
+                path.append((y + offset, x + offset))
+                if action not in MOVES:
+                    axes.plot([y + offset], [x + offset], marker="s", color=colour, markersize=6)
+            axes.plot([p[0] for p in path], [p[1] for p in path], color=colour, linewidth=2, alpha=0.85)
+            axes.plot([path[0][0]], [path[0][1]], marker="o", color=colour, markersize=7)
+            if len(path) > 1 and path[-1] != path[-2]:
+                axes.annotate("", xy=path[-1], xytext=path[-2],
+                              arrowprops={"arrowstyle": "->", "color": colour, "linewidth": 2})
+
+
+def _rectangle(corner: tuple[float, float], width: float, height: float, colour: str) -> Any:
+    from matplotlib.patches import Rectangle
+
+    return Rectangle(corner, width, height, color=colour)
+
+
+def _state_grid(adaptations: Adaptations) -> tuple[list, list, dict]:
+    """Rows: the distinct first values of the states; columns: the distinct rest; cells: the
+    option of each state."""
+    from autocop_cli.agent import state_sort_key
+
+    states = [a.state for a in adaptations.items]
+    rows = sorted({s[0] for s in states}, key=lambda v: state_sort_key((v,)))
+    columns = sorted({s[1:] for s in states}, key=state_sort_key)
+    cells = {(a.state[0], a.state[1:]): a.actions for a in adaptations.items}
+    return rows, columns, cells
+
+
+def _abbreviations(adaptations: Adaptations) -> dict[str, str]:
+    names = sorted({action for a in adaptations.items for action in a.actions})
+    short: dict[str, str] = {}
+    for name in names:
+        initials = "".join(word[0] for word in name.replace("-", "_").split("_") if word) or name[:1]
+        candidate, extra = initials, 1
+        while candidate in short.values():  # two actions with the same initials: add letters
+            candidate = initials + name[len(initials) - 1 + extra: len(initials) + extra]
+            extra += 1
+            if extra > len(name):
+                candidate = name
+                break
+        short[name] = candidate
+    return short
+
+
+def _grid(figure: Any, rows: list, columns: list, cells: dict, short: dict[str, str]) -> None:
+    axes = figure.add_subplot()
+    axes.set_xlim(-0.5, len(columns) - 0.5)
+    axes.set_ylim(len(rows) - 0.5, -0.5)
+    axes.set_xticks(range(len(columns)), [", ".join(map(_value_text, c)) for c in columns], rotation=30, ha="right")
+    axes.set_yticks(range(len(rows)), [_value_text(r) for r in rows])
+    axes.set_xlabel("the other state variables")
+    axes.set_ylabel("first state variable")
+    axes.grid(False)
+    for (row, rest), actions in cells.items():
+        i, j = rows.index(row), columns.index(rest)
+        axes.add_patch(_rectangle((j - 0.45, i - 0.4), 0.9, 0.8, "#FCE3D2"))
+        axes.text(j, i, " ".join(short[a] for a in actions), ha="center", va="center", fontsize=8)

@@ -1,0 +1,386 @@
+"""What the report shows, read from the result files into plain data (no drawing here).
+
+Each reader checks the part of its file the report uses and raises ``InputError`` naming the
+file and the field; everything else in the files is left alone, so an evaluation with more
+metrics (or fewer) is shown as it is. The model is also what the page embeds as JSON, so a
+reader of the page (or a test) can compare every plotted number with its source.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from autocop_cli.errors import InputError
+from autocop_cli.fileio import load_document
+
+ARM_LABELS = {"atomic": "atomic", "autocop": "Auto-COP"}
+SWEEP_KEYS = ("decision_costs", "sweep")  # where an evaluation keeps its sweep of decision costs
+COST_KEYS = ("decision_cost", "eta", "cost")  # the name of an entry's decision cost
+
+
+@dataclass(frozen=True)
+class Interval:
+    mean: float | None  # None: undefined (no episode ended, say)
+    low: float | None
+    high: float | None
+
+    def document(self) -> dict[str, Any]:
+        return {"mean": self.mean, "ci95": [self.low, self.high]}
+
+
+@dataclass(frozen=True)
+class MetricRow:
+    name: str
+    arms: dict[str, Interval]  # arm -> mean and 95% interval
+    difference: Interval | None  # Auto-COP minus atomic, paired by seed
+
+
+@dataclass(frozen=True)
+class SweepPoint:
+    cost: float
+    arms: dict[str, tuple[float, float]]  # arm -> (decisions, return)
+
+
+@dataclass(frozen=True)
+class Sweep:
+    decisions: str  # the metric on the x axis, e.g. decisions_per_1000_ticks
+    returns: str  # the metric on the y axis, e.g. return_per_tick
+    points: tuple[SweepPoint, ...]
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    sim: str
+    params: dict[str, Any]
+    seeds: list[int]
+    budget: dict[str, Any]
+    adaptations_in_force: int | None
+    arms: tuple[str, ...]
+    metrics: tuple[MetricRow, ...]
+    targets: tuple[dict[str, Any], ...]
+    notes: tuple[str, ...]
+    sweep: Sweep | None
+    sweep_problem: str | None  # a sweep was found but not in a shape this report reads
+    provenance: dict[str, Any]
+
+
+@dataclass(frozen=True)
+class Curve:
+    label: str
+    unit: str  # "episodes" or "ticks"
+    points: tuple[tuple[int, float], ...]  # (episode or end tick, return per episode or per 1000 ticks)
+
+
+@dataclass(frozen=True)
+class TimelineBatch:
+    tick: int  # ticks run at the end of the batch
+    ticks: int  # ticks in the batch
+    adaptations: int  # in force at its end
+    rates: dict[str, float]
+    events: dict[str, int]  # kind -> count in this batch
+
+
+@dataclass(frozen=True)
+class ChangeWindow:
+    tick: int
+    change: str  # "speed_limit=50"
+    before: dict[str, float]  # metric -> rate per 1000 ticks between the previous change and this one
+    after: dict[str, float]  # ... between this change and the next one (or the end)
+
+
+@dataclass(frozen=True)
+class Timeline:
+    batches: tuple[TimelineBatch, ...]
+    changes: tuple[ChangeWindow, ...]
+    totals: dict[str, int]  # created, replaced, withdrawn, failed
+
+
+@dataclass(frozen=True)
+class AdaptationView:
+    context: str
+    state: tuple
+    actions: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Adaptations:
+    sim: str | None
+    params: dict[str, Any]
+    items: tuple[AdaptationView, ...]
+
+
+@dataclass
+class ReportModel:
+    evaluation: Evaluation
+    curves: list[Curve] = field(default_factory=list)
+    timeline: Timeline | None = None
+    adaptations: Adaptations | None = None
+
+
+# ---- the evaluation ---------------------------------------------------------------------------
+
+
+def read_evaluation(path: str | os.PathLike[str]) -> Evaluation:
+    where = str(path)
+    document = load_document(path, "autocop/evaluation")
+    sim = document.get("sim")
+    if not isinstance(sim, dict) or not isinstance(sim.get("sim"), str):
+        raise InputError(where, "a mapping {sim: NAME, params: {...}}", field="sim", got=sim)
+    arms_document = document.get("arms")
+    if not isinstance(arms_document, dict) or not arms_document:
+        raise InputError(where, "a mapping of arms to their metrics", field="arms", got=arms_document)
+    arms = tuple(arms_document)
+    names: list[str] = []
+    for arm, metrics in arms_document.items():
+        if not isinstance(metrics, dict):
+            raise InputError(where, "a mapping of metric names to {mean, ci95, values}", field=f"arms.{arm}", got=metrics)
+        names += [name for name in metrics if name not in names]
+    differences = document.get("differences") or {}
+    if not isinstance(differences, dict):
+        raise InputError(where, "a mapping of metric names to {mean, ci95}", field="differences", got=differences)
+    rows = []
+    for name in names:
+        per_arm = {
+            arm: _interval(where, f"arms.{arm}.{name}", arms_document[arm][name])
+            for arm in arms if name in arms_document[arm]
+        }
+        difference = differences.get(name)
+        rows.append(MetricRow(name, per_arm, None if difference is None else _interval(where, f"differences.{name}", difference)))
+    targets = tuple(t for t in document.get("targets") or [] if isinstance(t, dict))
+    sweep, problem = _sweep(document)
+    seeds = document.get("seeds") if isinstance(document.get("seeds"), list) else []
+    return Evaluation(
+        sim=sim["sim"], params=dict(sim.get("params") or {}), seeds=seeds,
+        budget=dict(document.get("budget") or {}), adaptations_in_force=document.get("adaptations_in_force"),
+        arms=arms, metrics=tuple(rows), targets=targets,
+        notes=tuple(str(n) for n in document.get("notes") or []), sweep=sweep, sweep_problem=problem,
+        provenance=dict(document.get("provenance") or {}),
+    )
+
+
+def _interval(where: str, name: str, entry: Any) -> Interval:
+    expected = "{mean: number or null, ci95: [low, high]}"
+    if not isinstance(entry, dict) or "mean" not in entry:
+        raise InputError(where, expected, field=name, got=entry)
+    mean, ci95 = entry["mean"], entry.get("ci95", [entry["mean"], entry["mean"]])
+    if not (_number_or_null(mean) and isinstance(ci95, list) and len(ci95) == 2 and all(map(_number_or_null, ci95))):
+        raise InputError(where, expected, field=name, got=entry)
+    return Interval(*(None if v is None else float(v) for v in (mean, *ci95)))
+
+
+def _number_or_null(value: Any) -> bool:
+    return value is None or (isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value))
+
+
+def _sweep(document: dict[str, Any]) -> tuple[Sweep | None, str | None]:
+    """The sweep of decision costs, if the evaluation has one: a list of entries, each with its
+    cost (``decision_cost``) and ``arms.<arm>.<metric>.mean`` like the evaluation's own."""
+    entries = next((document[key] for key in SWEEP_KEYS if key in document), None)
+    if entries is None:
+        return None, None
+    expected = (
+        "a list of {decision_cost: η, arms: {ARM: {decisions_per_...: {mean}, return_per_...: {mean}}}}"
+    )
+    if not isinstance(entries, list) or not entries:
+        return None, expected
+    points, axes = [], None
+    for entry in entries:
+        cost = next((entry.get(key) for key in COST_KEYS if isinstance(entry, dict) and key in entry), None)
+        arms = entry.get("arms") if isinstance(entry, dict) else None
+        if not _number_or_null(cost) or cost is None or not isinstance(arms, dict) or not arms:
+            return None, expected
+        found = {}
+        for arm, metrics in arms.items():
+            if not isinstance(metrics, dict):
+                return None, expected
+            decisions = next((m for m in metrics if m.startswith("decisions_per")), None)
+            returns = next((m for m in metrics if m.startswith("return_per")), None)
+            if decisions is None or returns is None:
+                return None, expected
+            axes = axes or (decisions, returns)
+            x, y = (metrics[m].get("mean") if isinstance(metrics[m], dict) else None for m in axes)
+            if not (_number_or_null(x) and _number_or_null(y)) or x is None or y is None:
+                return None, expected
+            found[arm] = (float(x), float(y))
+        points.append(SweepPoint(float(cost), found))
+    assert axes is not None
+    return Sweep(axes[0], axes[1], tuple(sorted(points, key=lambda p: p.cost))), None
+
+
+# ---- learning curves --------------------------------------------------------------------------
+
+
+def curve_from_file(path: str | os.PathLike[str], label: str) -> Curve:
+    """A learning curve written by ``autocop learn --curve``."""
+    from autocop_cli.learning import read_learning_curve
+
+    curve = read_learning_curve(path)
+    return Curve(label, curve.unit, tuple(curve.returns()))
+
+
+def curve_from_trace(path: str | os.PathLike[str], label: str) -> Curve:
+    """The learning curve of the run a trace logged (``autocop record``'s trace is the atomic
+    agent's training run): its return per episode when the trace has episode ends, else per
+    1000 ticks, as ``learn --curve`` counts them."""
+    from autocop_cli.learning import CURVE_TICKS, LearningCurve
+    from autocop_cli.traces import read_trace
+
+    _, batches = read_trace(path, batch_size=5000)
+    points = [(0, 0, 0.0)]
+    ticks = episodes = 0
+    total = 0.0
+    next_point = CURVE_TICKS
+    episode_of_row = None
+    ends: list[tuple[int, int, float]] = []  # a point per episode end
+    windows: list[tuple[int, int, float]] = []  # a point per CURVE_TICKS
+    for batch in batches:
+        for row in batch:
+            if episode_of_row is not None and row.episode != episode_of_row:  # truncated: ended
+                episodes += 1
+                ends.append((ticks, episodes, total))
+            ticks += row.ticks
+            total += row.reward
+            episode_of_row = row.episode
+            if row.done:
+                episodes += 1
+                ends.append((ticks, episodes, total))
+                episode_of_row = None
+            if ticks >= next_point:
+                windows.append((ticks, episodes, total))
+                next_point = ticks + CURVE_TICKS
+    if ends:
+        curve = LearningCurve("episodes", tuple(points + ends))
+    else:
+        if not windows or windows[-1][0] != ticks:
+            windows.append((ticks, episodes, total))
+        curve = LearningCurve("ticks", tuple(points + windows))
+    return Curve(label, curve.unit, tuple(curve.returns()))
+
+
+# ---- the online timeline ----------------------------------------------------------------------
+
+
+def read_timeline(path: str | os.PathLike[str]) -> Timeline:
+    """A timeline written by ``autocop online --timeline`` (.jsonl or .csv)."""
+    from autocop_cli.online import TIMELINE_SCHEMA, timeline_format
+
+    where = str(path)
+    try:
+        with open(path, encoding="utf-8") as handle:
+            lines = handle.read().splitlines()
+    except FileNotFoundError:
+        raise InputError(where, "a timeline file", got="no such file") from None
+    except UnicodeDecodeError as exc:
+        raise InputError(where, "UTF-8 text", got=f"byte {exc.object[exc.start]:#x}") from None
+    if timeline_format(path) == "jsonl":
+        head, records, summary = _timeline_jsonl(where, lines)
+    else:
+        head, records, summary = _timeline_csv(where, lines)
+    if head.get("schema") != TIMELINE_SCHEMA:
+        raise InputError(where, f"'{TIMELINE_SCHEMA}'", line=1, field="schema", got=head.get("schema"))
+    batches = []
+    for line, record in records:
+        try:
+            events: dict[str, int] = {}
+            for event in record["events"]:
+                events[event["kind"]] = events.get(event["kind"], 0) + 1
+            rates = {str(k): float(v) for k, v in record["per_1000_ticks"].items()}
+            batches.append(TimelineBatch(int(record["tick"]), int(record["ticks"]), int(record["adaptations"]), rates, events))
+        except (KeyError, TypeError, ValueError, AttributeError):
+            raise InputError(where, "a batch record {tick, ticks, adaptations, per_1000_ticks, events}", line=line) from None
+    parameters = (head.get("provenance") or {}).get("parameters") or {}
+    changes = [c for c in parameters.get("changes") or [] if isinstance(c, dict) and isinstance(c.get("tick"), int)]
+    windows = _change_windows(batches, changes)
+    totals = {kind: int(summary.get(kind, 0) or 0) for kind in ("created", "replaced", "withdrawn", "failed")}
+    return Timeline(tuple(batches), tuple(windows), totals)
+
+
+def _timeline_jsonl(where: str, lines: list[str]) -> tuple[dict, list[tuple[int, dict]], dict]:
+    documents = []
+    for number, text in enumerate(lines, 1):
+        if not text.strip():
+            continue
+        try:
+            document = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise InputError(where, "one JSON object a line", line=number, got=str(exc)) from None
+        if not isinstance(document, dict):
+            raise InputError(where, "one JSON object a line", line=number, got=type(document).__name__)
+        documents.append((number, document))
+    if not documents:
+        raise InputError(where, "a timeline header line", line=1, got="an empty file")
+    head = documents[0][1]
+    summary = documents[-1][1].get("summary") if len(documents) > 1 else None
+    records = documents[1:-1] if isinstance(summary, dict) else documents[1:]
+    return head, records, summary if isinstance(summary, dict) else {}
+
+
+def _timeline_csv(where: str, lines: list[str]) -> tuple[dict, list[tuple[int, dict]], dict]:
+    if not lines or not lines[0].startswith("# "):
+        raise InputError(where, "a '# {header}' first line", line=1)
+    try:
+        head = json.loads(lines[0][2:])
+        summary = json.loads(lines[-1][len("# summary "):]) if lines[-1].startswith("# summary ") else {}
+    except json.JSONDecodeError as exc:
+        raise InputError(where, "a JSON header and summary", got=str(exc)) from None
+    body = [line for line in lines[1:] if not line.startswith("#")]
+    records = []
+    for number, row in enumerate(csv.DictReader(body), 3):
+        try:
+            rates = {k[: -len("_per_1000")]: float(v) for k, v in row.items() if k.endswith("_per_1000") and v != ""}
+            events = json.loads(row["events"])
+        except (KeyError, ValueError, TypeError):
+            raise InputError(where, "a batch row with rates and events", line=number) from None
+        records.append((number, {"tick": row.get("tick"), "ticks": row.get("ticks"),
+                                 "adaptations": row.get("adaptations"), "per_1000_ticks": rates, "events": events}))
+    return head, records, summary
+
+
+def _change_windows(batches: list[TimelineBatch], changes: list[dict]) -> list[ChangeWindow]:
+    """Per change of the environment, the rates (per 1000 ticks, weighted by the batches' ticks)
+    from the previous change (or the start) up to it, and from it up to the next (or the end).
+    A batch counts where it ends: the one the change falls in is after it."""
+    ordered = sorted(changes, key=lambda c: c["tick"])
+    bounds = [0] + [c["tick"] for c in ordered] + [math.inf]
+
+    def rates(start: float, end: float) -> dict[str, float]:
+        totals: dict[str, float] = {}
+        length = 0
+        for batch in batches:
+            if start < batch.tick <= end:
+                length += batch.ticks
+                for name, rate in batch.rates.items():
+                    totals[name] = totals.get(name, 0.0) + rate * batch.ticks
+        return {name: round(value / length, 3) for name, value in totals.items()} if length else {}
+
+    return [
+        ChangeWindow(c["tick"], f"{c.get('param')}={c.get('value')}", rates(bounds[i], bounds[i + 1]), rates(bounds[i + 1], bounds[i + 2]))
+        for i, c in enumerate(ordered)
+    ]
+
+
+# ---- the adaptations --------------------------------------------------------------------------
+
+
+def read_adaptation_views(path: str | os.PathLike[str]) -> Adaptations:
+    from autocop_cli.learning import read_adaptations
+
+    source = read_adaptations(path)
+    sim = source.sim or {}
+    items = tuple(AdaptationView(a.context, tuple(a.state), tuple(a.actions)) for a in source.adaptations)
+    return Adaptations(sim.get("sim"), dict(sim.get("params") or {}), items)
+
+
+def default_inputs(evaluation: Path) -> dict[str, Path]:
+    """The files a report reads besides the evaluation when none is named, as ``autocop demo``
+    leaves them beside it: the recorded trace, the learning curve, the adaptations, a timeline."""
+    folder = evaluation.parent
+    names = {"trace": "trace.jsonl", "learning": "learning-curve.json", "adaptations": "adaptations.yaml",
+             "timeline": "timeline.jsonl"}
+    return {key: folder / name for key, name in names.items() if (folder / name).is_file()}
