@@ -1,8 +1,10 @@
 """The ``autocop`` command: a thin layer over the library.
 
 Each command parses its options and calls one library function; heavy modules (numpy, the
-simulators, jinja2) are imported inside the commands so that ``autocop --help`` stays fast.
-Errors caused by the input are printed as one line, ``error: ...``, with exit status 1.
+simulators, jinja2, matplotlib) are imported inside the commands so that ``autocop --help``
+stays fast. Errors caused by the input are printed as one line, ``error: ...``, with exit
+status 1. What a command shows while it works (progress bars on a terminal, ``--quiet``) is
+``terminal.Terminal``'s job.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from typing import Optional
 import typer
 
 from autocop_cli.errors import AutocopError
+from autocop_cli.terminal import Terminal
 
 app = typer.Typer(
     name="autocop",
@@ -23,7 +26,7 @@ app = typer.Typer(
         "and generate COP adaptations that a running system loads."
     ),
     no_args_is_help=True,
-    add_completion=False,
+    add_completion=True,
     pretty_exceptions_enable=False,
     rich_markup_mode=None,
 )
@@ -59,7 +62,9 @@ def _root(
 
 # ---- commands ------------------------------------------------------------------------------
 # One function per command, in pipeline order: record, mine, learn, generate, run, evaluate,
-# online, demo. Each parses options and calls one library function.
+# online, report, demo. Each parses options and calls one library function.
+
+QUIET_HELP = "Print nothing but warnings and errors: no progress, no summary."
 
 
 @app.command("record")
@@ -72,6 +77,7 @@ def record_command(
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults, e.g. 'speed_limit: 80' or 'packages: [[2, 3], [0, 4]]'."),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Also write the learned atomic Q-table (JSON), the baseline of 'autocop evaluate'."),
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (for environments without a time limit)."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Record a trace: train the atomic Q-learning agent in a simulator and log every tick.
 
@@ -80,26 +86,18 @@ def record_command(
     parameters and goal states, so later commands need no flags. Prints a summary of the
     simulator's metrics. Nothing is written if the run fails or is interrupted.
     """
-    from contextlib import nullcontext
-
     from autocop_cli.record import record
 
-    total = steps if steps is not None else episodes
-    show = sys.stderr.isatty() and (total or 0) > 1
-    with typer.progressbar(length=total or 1, label="recording", file=sys.stderr) if show else nullcontext() as bar:
-        done = [0]
-
-        def progress(ticks: int, finished_episodes: int) -> None:
-            now = ticks if steps is not None else finished_episodes
-            bar.update(now - done[0])
-            done[0] = now
-
+    terminal = Terminal(quiet)
+    total, unit = (steps, "ticks") if steps is not None else (episodes, "episodes")
+    with terminal.progress("recording", total, unit) as update:
         summary = record(
             sim, output, steps=steps, episodes=episodes, seed=seed, config=config,
-            qtable_out=qtable_out, max_ticks=max_ticks, progress=progress if show else None,
+            qtable_out=qtable_out, max_ticks=max_ticks,
+            progress=None if update is None else lambda ticks, ended: update(ticks if steps is not None else ended),
         )
     for line in summary.lines():
-        typer.echo(line)
+        terminal.say(line)
 
 
 @app.command("mine")
@@ -113,6 +111,7 @@ def mine_command(
     min_count: int = typer.Option(1, "--min-count", help="Keep an option only if it occurs at least this many times from its state."),
     batch_size: int = typer.Option(500, "--batch-size", help="Rows read per batch (the result does not depend on it)."),
     mapping: Optional[Path] = typer.Option(None, "--mapping", metavar="MAP.yaml", help="A mapping YAML naming the state, action, next-state and reward columns of a foreign log."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Mine candidate options: the action sequences that lead from each state to the goal.
 
@@ -122,23 +121,39 @@ def mine_command(
     """
     from autocop_cli.mining import MineParams, mine_trace, parse_state, summary
 
+    terminal = Terminal(quiet)
     gaps: list[str] = []
-    option_set = mine_trace(
-        trace,
-        output,
-        params=MineParams(max_len=max_len, min_len=min_len, min_count=min_count),
-        sim=sim,
-        goal_states=[parse_state(text) for text in goal_state or []],
-        batch_size=batch_size,
-        mapping=mapping,
-        on_warning=gaps.append,
-    )
+    with terminal.progress("mining", _rows_in(trace), "rows") as update:
+        option_set = mine_trace(
+            trace,
+            output,
+            params=MineParams(max_len=max_len, min_len=min_len, min_count=min_count),
+            sim=sim,
+            goal_states=[parse_state(text) for text in goal_state or []],
+            batch_size=batch_size,
+            mapping=mapping,
+            on_warning=gaps.append,
+            progress=update,
+        )
     for message in gaps[:5]:
-        typer.echo(f"warning: {message}", err=True)
+        terminal.warn(message)
     if len(gaps) > 5:
-        typer.echo(f"warning: {len(gaps) - 5} more gaps in {trace}", err=True)
-    typer.echo(summary(option_set))
-    typer.echo(f"wrote {output}")
+        terminal.warn(f"{len(gaps) - 5} more gaps in {trace}")
+    terminal.say(summary(option_set))
+    terminal.say(f"wrote {output}")
+
+
+def _rows_in(trace: Path) -> int | None:
+    """About how many rows the trace has, for the bar's time left: its size over the length of
+    its first lines (None when it cannot be read; mining then reports the error)."""
+    try:
+        size = trace.stat().st_size
+        with open(trace, "rb") as handle:
+            head = handle.read(1 << 20)
+    except OSError:
+        return None
+    lines = head.count(b"\n")
+    return max(1, round(size * lines / len(head))) if lines else None
 
 
 @app.command("learn")
@@ -159,6 +174,8 @@ def learn_command(
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (episodic environments without a time limit)."),
     in_force: Optional[Path] = typer.Option(None, "--in-force", metavar="ADAPTATIONS_FILE", help="Adaptations in force when the trace was logged: options that contain their context names run their actions."),
     start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="Start from the values of this Q-table, e.g. the atomic one written by 'autocop record --qtable-out' (rarely visited states then keep what the recording agent learned)."),
+    curve: Optional[Path] = typer.Option(None, "--curve", metavar="FILE", help="Also write the learning curve (return per 1000 ticks, or per episode) as JSON, for 'autocop report --learning'."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Learn which mined option to keep in each state, and write the adaptations.
 
@@ -179,13 +196,17 @@ def learn_command(
         intra_option=not no_intra_option, match_options=not no_match_options,
         option_init=option_init.replace("-", "_"), max_ticks=max_ticks,
     )
-    result = learn_file(
-        options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,
-        in_force=in_force, start_from=start_from,
-    )
-    typer.echo(summary(result, result.qtable.sim["sim"], params))
+    terminal = Terminal(quiet)
+    unit = "episodes" if episodes else "decisions" if steps else "decisions or episodes"  # the default: the sim's
+    with terminal.progress("learning", steps or episodes, unit) as update:
+        result = learn_file(
+            options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,
+            in_force=in_force, start_from=start_from, curve_out=curve,
+            progress=update,
+        )
+    terminal.say(summary(result, result.qtable.sim["sim"], params))
     qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
-    typer.echo(f"wrote {output} and {qtable_name}")
+    terminal.say(f"wrote {output} and {qtable_name}" + (f" and {curve}" if curve is not None else ""))
 
 
 @app.command("generate")
@@ -193,6 +214,7 @@ def generate_command(
     adaptations: Path = typer.Argument(Path("adaptations.yaml"), metavar="ADAPTATIONS_FILE", help="The learned adaptations (written by autocop learn)."),
     lang: str = typer.Option(..., "--lang", metavar="py|js", help="Target: py (autocop_cli.cop modules) or js (Context Traits, CommonJS)."),
     output: Optional[Path] = typer.Option(None, "-o", "--output", metavar="DIR", help="Output folder, replaced as a whole [default: generated/<sim>/<lang>]."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Generate one COP module per adaptation, plus an index that installs them all.
 
@@ -206,23 +228,7 @@ def generate_command(
     from autocop_cli.codegen import generate
 
     result = generate(adaptations, lang, output)
-    typer.echo(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
-
-
-def _progress_to_stderr(label: str, total: int):
-    """A progress bar on a terminal (nothing when stderr is a file or a pipe): (bar, update)."""
-    from contextlib import nullcontext
-
-    if not sys.stderr.isatty() or total <= 1:
-        return nullcontext(), None
-    bar = typer.progressbar(length=total, label=label, file=sys.stderr)
-    done = [0]
-
-    def update(now: int) -> None:
-        bar.update(now - done[0])
-        done[0] = now
-
-    return bar, update
+    Terminal(quiet).say(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
 
 
 @app.command("run")
@@ -236,6 +242,7 @@ def run_command(
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
     check_every: int = typer.Option(500, "--check-every", min=0, help="Look for changed, new or removed modules every N decisions (0: never)."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Run the system with its generated adaptations, hot-loaded from DIR.
 
@@ -247,17 +254,16 @@ def run_command(
     """
     from autocop_cli.runtime.control import run
 
-    bar, update = _progress_to_stderr("running", steps or 0)
-    with bar:
+    terminal = Terminal(quiet)
+    with terminal.progress("running", steps, "decisions") as update:
         result = run(
             sim, adaptations, decisions=steps, episodes=episodes, seed=seed, qtable=qtable,
-            config=config, json_out=json_out, check_every=check_every,
-            on_problem=lambda message: typer.echo(f"warning: {message}", err=True), progress=update,
+            config=config, json_out=json_out, check_every=check_every, on_problem=terminal.warn, progress=update,
         )
     for line in result.lines():
-        typer.echo(line)
+        terminal.say(line)
     if json_out is not None:
-        typer.echo(f"wrote {json_out}")
+        terminal.say(f"wrote {json_out}")
 
 
 @app.command("evaluate")
@@ -271,6 +277,7 @@ def evaluate_command(
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table, used by both arms [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Compare the atomic policy with Auto-COP (atomic + adaptations), SPEC §9.
 
@@ -283,15 +290,16 @@ def evaluate_command(
     """
     from autocop_cli.runtime.evaluate import evaluate, write_evaluation
 
-    evaluation = evaluate(
-        sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
-        qtable=qtable, config=config,
-        progress=(lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None,
-    )
-    typer.echo(evaluation.table())
+    terminal = Terminal(quiet)
+    with terminal.progress("evaluating", seeds, "seeds") as update:
+        evaluation = evaluate(
+            sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
+            qtable=qtable, config=config, progress=update,
+        )
+    terminal.say(evaluation.table())
     if json_out is not None:
         write_evaluation(json_out, evaluation)
-        typer.echo(f"wrote {json_out}")
+        terminal.say(f"wrote {json_out}")
 
 
 @app.command("online")
@@ -305,6 +313,7 @@ def online_command(
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults."),
     epsilon: float = typer.Option(0.2, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Run the system online (the paper's Listing 1): it acts, logs, mines, learns and
     regenerates its adaptations as it goes, without a restart.
@@ -319,34 +328,83 @@ def online_command(
     from autocop_cli.online import OnlineParams, online, parse_change
 
     changes = [parse_change(text) for text in change or []]
-    result = online(
-        sim, steps, out=out, changes=changes, timeline=timeline, seed=seed, config=config,
-        params=OnlineParams(batch_size=batch_size, epsilon=epsilon),
-        on_problem=lambda message: typer.echo(f"warning: {message}", err=True),
-    )
+    terminal = Terminal(quiet)
+    with terminal.progress("online", steps, "ticks") as update:
+        result = online(
+            sim, steps, out=out, changes=changes, timeline=timeline, seed=seed, config=config,
+            params=OnlineParams(batch_size=batch_size, epsilon=epsilon), on_problem=terminal.warn,
+            on_batch=None if update is None else lambda record: update(min(record.tick, steps)),
+        )
     for line in result.lines():
-        typer.echo(line)
+        terminal.say(line)
     if timeline is not None:
-        typer.echo(f"wrote {timeline}")
+        terminal.say(f"wrote {timeline}")
     if result.interrupted:
         raise KeyboardInterrupt
+
+
+@app.command("report")
+def report_command(
+    evaluation: Path = typer.Argument(..., metavar="EVALUATION", help="The evaluation: the JSON file of 'autocop evaluate --json'."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="The report's folder, replaced as a whole (only if it holds a report) [default: report/ beside EVALUATION]."),
+    trace: Optional[Path] = typer.Option(None, "--trace", metavar="FILE", help="The recorded trace (the atomic learner's run), for its learning curve [default: trace.jsonl beside EVALUATION, if there]."),
+    learning: Optional[Path] = typer.Option(None, "--learning", metavar="FILE", help="The learning curve of 'autocop learn --curve' [default: learning-curve.json beside EVALUATION, if there]."),
+    adaptations: Optional[Path] = typer.Option(None, "--adaptations", metavar="FILE", help="The adaptations.yaml to draw, state by state [default: adaptations.yaml beside EVALUATION, if there]."),
+    timeline: Optional[Path] = typer.Option(None, "--timeline", metavar="FILE", help="The timeline of 'autocop online --timeline', for the online loop's figure [default: timeline.jsonl beside EVALUATION, if there]."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
+) -> None:
+    """Draw the results as one self-contained HTML page, with each figure as SVG and PNG.
+
+    The page shows the learning curves of both learners (atomic Q-learning, and Q-learning with
+    the options), each metric of the two arms with its 95% interval, decisions against return
+    across decision costs when the evaluation swept them, the online loop batch by batch
+    (adaptations created, replaced, withdrawn; the rates before and after each change of the
+    environment), and which state got which option (the grid, for the warehouse). It needs no
+    network: the figures are inline. Also written: report.json, the plotted numbers.
+    """
+    from autocop_cli.report import build_report
+
+    terminal = Terminal(quiet)
+    with terminal.progress("drawing", None, "figures") as update:
+        result = build_report(
+            evaluation, out, trace=trace, learning=learning, adaptations=adaptations, timeline=timeline,
+            progress=update,
+        )
+    read = ", ".join(f"{key} {path}" for key, path in result.inputs.items() if key != "evaluation")
+    terminal.say(f"read {evaluation}" + (f" and {read}" if read else ""))
+    terminal.say(f"wrote {result.out_dir}: {len(result.figures)} figures ({', '.join(result.figures)}) as SVG and PNG, report.json")
+    terminal.say(f"open {result.page}")
 
 
 @app.command("demo")
 def demo_command(
     sim: str = typer.Option("all", "--sim", metavar="driving|warehouse|all", help="Which bundled simulator to run the pipeline on."),
     workdir: Path = typer.Option(Path("autocop-demo"), "--workdir", metavar="DIR", help="Where every file goes (the committed traces/ and generated/ are not touched)."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
-    """The main job: record, mine, learn, generate (Python and JavaScript) and evaluate.
+    """The main job: record, mine, learn, generate (Python and JavaScript), evaluate and report.
 
     On each bundled simulator, with the paper's budgets (driving: 8000 decisions; warehouse:
-    600 episodes; seed 0), then the evaluation over 10 seeds: atomic policy vs Auto-COP.
-    Prints each stage as it finishes, the comparison tables beside the paper's figures, and
-    the paths of everything it wrote. Needs no network; takes a few seconds.
+    600 episodes; seed 0), then the evaluation over 10 seeds: atomic policy vs Auto-COP, and a
+    report of it in pictures (DIR/<sim>/report/report.html). Prints each stage as it finishes,
+    the comparison tables beside the paper's figures, and the paths of everything it wrote.
+    Needs no network; takes a few seconds.
     """
-    from autocop_cli.demo import SIMULATORS, demo, report
+    from autocop_cli.demo import SIMULATORS, STAGES, demo, report
 
     if sim not in (*SIMULATORS, "all"):
         raise AutocopError(f"--sim {sim}: expected driving, warehouse or all")
-    result = demo(SIMULATORS if sim == "all" else (sim,), workdir, progress=lambda line: typer.echo(line, err=True))
-    typer.echo(report(result))
+    sims = SIMULATORS if sim == "all" else (sim,)
+    terminal = Terminal(quiet)
+    with terminal.progress("demo", STAGES * len(sims), "stages") as update:
+        done = [0]
+
+        def stage(line: str) -> None:
+            terminal.note(line)
+            done[0] += 1
+            if update is not None:
+                update(done[0])
+
+        result = demo(sims, workdir, progress=stage)
+    terminal.say(report(result))
+

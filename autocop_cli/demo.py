@@ -35,6 +35,7 @@ from pathlib import Path
 from autocop_cli.errors import AutocopError
 
 SIMULATORS = ("driving", "warehouse")
+STAGES = 6  # record, mine, learn, generate, evaluate, report: one progress line each
 DEFAULT_WORKDIR = Path("autocop-demo")
 
 

@@ -272,8 +272,9 @@ def learn(
     """SMDP Q-learning over atomic actions and mined options (module docstring), then selection.
 
     ``start_from`` continues from an earlier Q-table (same actions): its atomic and option values
-    replace the starting ones where it has them. ``progress(decisions, episodes)`` is told the
-    totals at each point of the learning curve (every episode, or every 1000 ticks).
+    replace the starting ones where it has them. ``progress(done, budget)`` is told the decisions
+    (or episodes, for a budget of episodes) done so far at each point of the learning curve:
+    every episode, or every 1000 ticks.
     """
     params.check()
     decisions_budget, episodes_budget = _budget(env, params)
@@ -415,7 +416,7 @@ def learn(
             curve.append((ticks, episodes, returned))
             next_point = ticks + curve_every
             if progress is not None:
-                progress(decisions, episodes)
+                progress(*((decisions, decisions_budget) if decisions_budget < math.inf else (episodes, episodes_budget)))
         row = next_row
     seconds = time.perf_counter() - started
     if not env.episodic and curve[-1][0] != ticks:  # the last window, shorter

@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 import os
 from collections import deque
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import asdict, dataclass
 from typing import Any
 
@@ -284,12 +284,16 @@ def mine_trace(
     batch_size: int = 500,
     mapping: str | os.PathLike[str] | None = None,
     on_warning: Callable[[str], None] | None = None,
+    progress: Callable[[int], None] | None = None,
 ) -> OptionSet:
     """Read ``trace``, mine its options and write them to ``output`` (when given).
 
     The output is written only when the whole trace was read; the batch size does not change it.
+    ``progress(rows)`` is told the rows read so far, batch by batch.
     """
     header, batches = read_trace(trace, batch_size=batch_size, mapping=mapping, on_warning=on_warning)
+    if progress is not None:
+        batches = _counted(batches, progress)
     goal, sim_document = goal_for(header, sim, goal_states)
     parameters: dict[str, Any] = {}
     if sim is not None:
@@ -306,6 +310,14 @@ def mine_trace(
     if output is not None:
         write_options(output, option_set)
     return option_set
+
+
+def _counted(batches: Iterable[list], progress: Callable[[int], None]) -> Iterator[list]:
+    rows = 0
+    for batch in batches:
+        yield batch
+        rows += len(batch)
+        progress(rows)
 
 
 # ---- options.yaml ------------------------------------------------------------------------------

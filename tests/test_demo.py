@@ -14,7 +14,7 @@ from autocop_cli.runtime import AdaptationRuntime, make_agent
 from autocop_cli.sims import make
 
 EXPECTED = ("trace.jsonl", "atomic-qtable.json", "options.yaml", "adaptations.yaml", "qtable.json",
-            "py", "js", "evaluation.json")
+            "learning-curve.json", "py", "js", "evaluation.json", "report")
 
 
 @pytest.fixture(scope="module")
@@ -26,7 +26,7 @@ def quick_demo(tmp_path_factory):
 
 def test_quick_demo_runs_every_stage_and_writes_every_file(quick_demo):
     result, lines = quick_demo
-    assert [line.split()[1] for line in lines] == ["1/5", "2/5", "3/5", "4/5", "5/5"] * 2
+    assert [line.split()[1] for line in lines] == ["1/6", "2/6", "3/6", "4/6", "5/6", "6/6"] * 2
     for sim in result.sims:
         assert sorted(p.name for p in sim.folder.iterdir()) == sorted(EXPECTED)
         assert sim.adaptations > 0
@@ -47,8 +47,12 @@ def test_demo_outputs_are_reproducible(quick_demo, tmp_path):
     result, _ = quick_demo
     again = demo(("warehouse",), tmp_path, quick=True)
     first, second = result.sims[1].folder, again.sims[0].folder
-    for name in ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json", "evaluation.json",
-                 "py/__init__.py"):
+    report = sorted("report/" + p.name for p in (first / "report").iterdir())
+    assert report == ["report/" + name for name in sorted(
+        ("adaptations.png", "adaptations.svg", "learning-curve.png", "learning-curve.svg", "metrics.png",
+         "metrics.svg", "report.html", "report.json"))]
+    for name in ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json", "learning-curve.json",
+                 "evaluation.json", "py/__init__.py", *report):
         assert (first / name).read_bytes() == (second / name).read_bytes(), name
 
 
@@ -70,6 +74,9 @@ def test_demo_command_meets_the_targets_in_its_own_folder(tmp_path):
     assert "NOT MET" not in result.stdout, result.stdout
     assert result.stdout.count("target met") == 7
     assert "next: autocop run --sim driving --adaptations autocop-demo/driving" in result.stdout
+    for sim in ("driving", "warehouse"):  # it ends by saying where its reports are
+        assert f"report of {sim}: autocop-demo/{sim}/report/report.html" in result.stdout
+        assert (tmp_path / "autocop-demo" / sim / "report" / "report.html").is_file()
     for sim in ("driving", "warehouse"):
         document = json.loads((tmp_path / "autocop-demo" / sim / "evaluation.json").read_text())
         assert document["seeds"] == list(range(1, 11))

@@ -101,23 +101,30 @@ def draw_learning_curves(curves: Sequence[Curve]) -> Figure:
 
     def draw(figure: Any) -> None:
         axes = figure.add_subplot()
+        smoothed: list[float] = []
         for i, curve in enumerate(curves):
             colour = PATH_COLOURS[i % len(PATH_COLOURS)]
             xs = [x for x, _ in curve.points]
             ys = [y for _, y in curve.points]
             if window > 1:
+                means = _moving_mean(ys, window)
+                smoothed += means
                 axes.plot(xs, ys, color=colour, alpha=0.2, linewidth=0.8)
-                axes.plot(xs[window - 1:], _moving_mean(ys, window), color=colour, linewidth=1.8,
-                          label=f"{curve.label} (mean of {window})")
+                axes.plot(xs[window - 1:], means, color=colour, linewidth=1.8, label=f"{curve.label} (mean of {window})")
             else:
                 axes.plot(xs, ys, color=colour, linewidth=1.8, marker="o", markersize=3, label=curve.label)
+        if smoothed:  # the scale of the means: a few disastrous early episodes would flatten them
+            low, high = min(smoothed), max(smoothed)
+            pad = 0.15 * (high - low) or 1.0
+            axes.set_ylim(low - pad, high + pad)
         axes.set_xlabel(xlabel)
         axes.set_ylabel(ylabel)
         axes.legend(loc="lower right", frameon=False)
 
     caption = (
         f"The {ylabel} while each learner trains"
-        + (f"; the thick lines are moving means over {window} episodes" if window > 1 else "")
+        + (f"; the thick lines are moving means over {window} episodes (the axis fits them: the faint "
+           "single episodes may leave it)" if window > 1 else "")
         + "."
     )
     data = {"unit": unit, "series": [{"label": c.label, "points": [list(p) for p in c.points]} for c in curves]}

@@ -6,6 +6,7 @@ import base64
 import functools
 import json
 import os
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -49,11 +50,13 @@ def build_report(
     learning: str | os.PathLike[str] | None = None,
     adaptations: str | os.PathLike[str] | None = None,
     timeline: str | os.PathLike[str] | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> ReportResult:
     """Write the report of ``evaluation`` to the folder ``out`` (default: ``report/`` beside the
     evaluation), replaced as a whole. An input not named is taken from beside the evaluation when a
     file of its usual name is there (``trace.jsonl``, ``learning-curve.json``,
-    ``adaptations.yaml``, ``timeline.jsonl``), else left out with its figure."""
+    ``adaptations.yaml``, ``timeline.jsonl``), else left out with its figure. ``progress(done,
+    figures)`` is told after each figure is drawn."""
     evaluation = Path(evaluation)
     named = {"trace": trace, "learning": learning, "adaptations": adaptations, "timeline": timeline}
     for key, path in named.items():
@@ -64,6 +67,8 @@ def build_report(
         key: Path(path) if path is not None else found[key]
         for key, path in named.items() if path is not None or key in found
     }
+    out_dir = Path(out) if out is not None else evaluation.parent / "report"
+    _check_replaceable(out_dir)
     model = ReportModel(read_evaluation(evaluation))
     if "trace" in inputs:
         model.curves.append(curve_from_trace(inputs["trace"], "atomic Q-learning (the recorded trace)"))
@@ -79,9 +84,7 @@ def build_report(
     if "adaptations" in inputs:
         model.adaptations = read_adaptation_views(inputs["adaptations"])
 
-    drawn = _figures(model)
-    out_dir = Path(out) if out is not None else evaluation.parent / "report"
-    _check_replaceable(out_dir)
+    drawn = _figures(model, progress)
     origin = provenance("report", inputs.values(), {k: Path(v).name for k, v in inputs.items()})
     data = {
         "schema": REPORT_SCHEMA, "provenance": origin,
@@ -98,18 +101,24 @@ def build_report(
     return ReportResult(out_dir, out_dir / PAGE, tuple(f.name for f in drawn), tuple(files), inputs)
 
 
-def _figures(model: ReportModel) -> list[draw.Figure]:
-    evaluation = model.evaluation
-    drawn = []
+def _figures(model: ReportModel, progress: Callable[[int, int], None] | None) -> list[draw.Figure]:
+    """The figures the inputs allow, in page order."""
+    evaluation, timeline, adaptations = model.evaluation, model.timeline, model.adaptations
+    planned: list[Callable[[], draw.Figure]] = []
     if model.curves:
-        drawn.append(draw.draw_learning_curves(model.curves))
-    drawn.append(draw.draw_metrics(evaluation))
+        planned.append(lambda: draw.draw_learning_curves(model.curves))
+    planned.append(lambda: draw.draw_metrics(evaluation))
     if evaluation.sweep is not None:
-        drawn.append(draw.draw_sweep(evaluation.sweep, evaluation.arms))
-    if model.timeline is not None and model.timeline.batches:
-        drawn.append(draw.draw_timeline(model.timeline))
-    if model.adaptations is not None and model.adaptations.items:
-        drawn.append(draw.draw_adaptations(model.adaptations))
+        planned.append(lambda: draw.draw_sweep(evaluation.sweep, evaluation.arms))
+    if timeline is not None and timeline.batches:
+        planned.append(lambda: draw.draw_timeline(timeline))
+    if adaptations is not None and adaptations.items:
+        planned.append(lambda: draw.draw_adaptations(adaptations))
+    drawn = []
+    for figure in planned:
+        drawn.append(figure())
+        if progress is not None:
+            progress(len(drawn), len(planned))
     return drawn
 
 

@@ -128,12 +128,13 @@ def evaluate(
     episodes: int | None = None,
     qtable: str | os.PathLike[str] | None = None,
     config: str | os.PathLike[str] | None = None,
-    progress: Callable[[str], None] | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> Evaluation:
     """Run both arms on seeds ``first_seed .. first_seed + seeds - 1`` and summarize them.
 
     The budget defaults to the paper's: 8000 decisions for a continuing task, 600 episodes for
     an episodic one. The adaptations are loaded once and not reloaded during the evaluation.
+    ``progress(done, seeds)`` is told after each seed.
     """
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 2:
         raise AutocopError(f"seeds: expected an integer >= 2 (an interval needs two runs), got {seeds!r}")
@@ -161,7 +162,7 @@ def evaluate(
                 for name, value in result.figures().items():
                     values[arm].setdefault(name, []).append(value)
             if progress is not None:
-                progress(f"seed {seed} ({i + 1}/{seeds}) done")
+                progress(i + 1, seeds)
         in_force = len(runtime)
         inputs = [folder / a.file for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)]
     finally:

@@ -1,0 +1,106 @@
+"""What the ``autocop`` command shows on a terminal: progress bars (Rich) and quiet mode.
+
+A long command reports its progress through a callback; ``Terminal.progress`` turns the callback
+into a Rich progress bar on stderr, with the rate and the time left, but only when stderr is a
+terminal, ``--quiet`` is off, and the work has gone on for a second (a command that finishes
+sooner shows none). Piped or redirected, a command prints exactly what it printed before: its
+results on stdout, warnings and errors on stderr. Rich is imported only once a bar is shown.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from typing import Any
+
+SHOW_AFTER_SECONDS = 1.0  # a bar appears only once the work has lasted this long
+
+
+class Terminal:
+    def __init__(self, quiet: bool = False) -> None:
+        self.quiet = quiet
+        self.interactive = not quiet and sys.stderr.isatty()
+
+    def say(self, text: str) -> None:
+        """A result line on stdout (nothing with ``--quiet``)."""
+        if not self.quiet:
+            print(text, flush=True)
+
+    def note(self, text: str) -> None:
+        """A line about the work on stderr (nothing with ``--quiet``)."""
+        if not self.quiet:
+            print(text, file=sys.stderr, flush=True)
+
+    def warn(self, text: str) -> None:
+        """A warning on stderr, shown even with ``--quiet``."""
+        print(f"warning: {text}", file=sys.stderr, flush=True)
+
+    @contextmanager
+    def progress(self, label: str, total: float | None, unit: str) -> Iterator[Callable[..., None] | None]:
+        """``with terminal.progress("learning", 8000, "decisions") as update:`` gives a callback
+        ``update(done, total=None)`` (the amount done so far, and the whole when the work knows it
+        better), or None when no bar can be shown, so a library call can skip its reports: pass
+        it as the call's ``progress``."""
+        if not self.interactive:
+            yield None
+            return
+        bar = _LazyBar(label, total, unit)
+        try:
+            yield bar.update
+        finally:
+            bar.finish()
+
+
+class _LazyBar:
+    """A Rich bar that starts on the first update after ``SHOW_AFTER_SECONDS``."""
+
+    def __init__(self, label: str, total: float | None, unit: str) -> None:
+        self.label, self.total, self.unit = label, total, unit
+        self.started = time.perf_counter()
+        self.progress: Any = None
+        self.task: Any = None
+        self.done = 0.0
+
+    def update(self, done: float, total: float | None = None) -> None:
+        self.done = done
+        if total is not None:
+            self.total = total
+        if self.progress is None:
+            if time.perf_counter() - self.started < SHOW_AFTER_SECONDS:
+                return
+            self._start()
+        self.progress.update(self.task, completed=done, total=self.total)
+
+    def _start(self) -> None:
+        from rich.console import Console
+        from rich.progress import (
+            BarColumn, MofNCompleteColumn, Progress, ProgressColumn, TextColumn, TimeElapsedColumn, TimeRemainingColumn,
+        )
+        from rich.text import Text
+
+        unit = self.unit
+
+        class RateColumn(ProgressColumn):
+            """The rate in the work's own unit: '12,345 ticks/s'."""
+
+            def render(self, task: Any) -> Text:
+                speed = task.finished_speed or task.speed
+                return Text("" if speed is None else f"{speed:,.0f} {unit}/s", style="progress.data.speed")
+
+        self.progress = Progress(
+            TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), RateColumn(),
+            TimeElapsedColumn(), TextColumn("eta"), TimeRemainingColumn(),
+            console=Console(file=sys.stderr), transient=False,
+        )
+        self.progress.start()
+        self.task = self.progress.add_task(self.label, total=self.total, completed=self.done)
+
+    def finish(self) -> None:
+        if self.progress is None:
+            return
+        if self.total is not None and sys.exc_info()[0] is None:
+            self.progress.update(self.task, completed=self.total)
+        self.progress.stop()
+

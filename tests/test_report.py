@@ -1,0 +1,275 @@
+"""`autocop report`: the page opens in a real browser, and its figures show the files' numbers."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from autocop_cli.demo import demo
+from autocop_cli.errors import AutocopError
+from autocop_cli.online import Change, online
+from autocop_cli.report import build_report
+from autocop_cli.report.model import curve_from_trace
+from autocop_cli.traces import read_trace
+
+CHROMIUM_FLAGS = [
+    "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+    "--disable-component-update", "--disable-sync", "--no-first-run",
+]
+
+
+@pytest.fixture(scope="module")
+def results(tmp_path_factory):
+    """A quick demo (both simulators: each folder has a report already), an online run with a
+    change and its timeline, and the driving evaluation with a sweep of decision costs added."""
+    workdir = tmp_path_factory.mktemp("report")
+    demo(("driving", "warehouse"), workdir, quick=True)
+    timeline = workdir / "timeline.jsonl"
+    online("driving", 6000, out=workdir / "online", changes=[Change(3000, "speed_limit", 50)], timeline=timeline, seed=0)
+    document = json.loads((workdir / "driving" / "evaluation.json").read_text())
+    document["decision_costs"] = [
+        {"decision_cost": cost, "arms": {
+            arm: {"decisions_per_1000_ticks": {"mean": 1000 - 100 * cost * (arm == "autocop"), "ci95": [0, 0]},
+                  "return_per_tick": {"mean": -1.0 - 0.1 * cost, "ci95": [0, 0]}}
+            for arm in ("atomic", "autocop")
+        }}
+        for cost in (0, 0.5, 1)
+    ]
+    swept = workdir / "swept" / "evaluation.json"
+    swept.parent.mkdir()
+    swept.write_text(json.dumps(document))
+    full = build_report(
+        swept, workdir / "full-report", trace=workdir / "driving" / "trace.jsonl",
+        learning=workdir / "driving" / "learning-curve.json", adaptations=workdir / "driving" / "adaptations.yaml",
+        timeline=timeline,
+    )
+    return workdir, full
+
+
+def embedded_data(page: Path) -> dict:
+    match = re.search(r'<script type="application/json" id="report-data">(.*?)</script>', page.read_text(), re.S)
+    assert match is not None
+    return json.loads(match.group(1))
+
+
+def test_every_figure_is_drawn_and_its_numbers_are_the_evaluations(results):
+    workdir, full = results
+    assert full.figures == ("learning-curve", "metrics", "decision-costs", "online-timeline", "adaptations")
+    for name in full.figures:
+        assert (full.out_dir / f"{name}.png").read_bytes().startswith(b"\x89PNG")
+        assert "<svg" in (full.out_dir / f"{name}.svg").read_text()
+    data = embedded_data(full.page)
+    assert data == json.loads((full.out_dir / "report.json").read_text())
+    assert data["schema"] == "autocop/report@1"
+    assert {i["file"] for i in data["provenance"]["inputs"]} == {
+        "evaluation.json", "trace.jsonl", "learning-curve.json", "adaptations.yaml", "timeline.jsonl"}
+
+    evaluation = json.loads((workdir / "swept" / "evaluation.json").read_text())
+    plotted = data["figures"]["metrics"]["metrics"]
+    for arm, metrics in evaluation["arms"].items():
+        for name, summary in metrics.items():
+            assert plotted[name][arm] == {"mean": summary["mean"], "ci95": summary["ci95"]}, (arm, name)
+    sweep = data["figures"]["decision-costs"]
+    assert [p["cost"] for p in sweep["points"]] == [0, 0.5, 1]
+    assert sweep["points"][2]["arms"]["autocop"] == [900, -1.1]
+
+    adaptations = data["figures"]["adaptations"]["adaptations"]
+    assert len(adaptations) == evaluation["adaptations_in_force"]
+
+
+def test_the_learning_curve_of_a_trace_adds_up_to_its_rewards(results):
+    workdir, full = results
+    for sim in ("driving", "warehouse"):
+        trace = workdir / sim / "trace.jsonl"
+        rows = [row for batch in read_trace(trace)[1] for row in batch]
+        curve = curve_from_trace(trace, "atomic")
+        if sim == "warehouse":  # one point per episode: its return
+            episodes: dict[int, float] = {}
+            for row in rows:
+                episodes[row.episode] = episodes.get(row.episode, 0.0) + row.reward
+            assert [round(r, 6) for _, r in curve.points] == [round(r, 6) for r in episodes.values()]
+        else:  # per 1000 ticks: the windows' returns add up to the whole
+            assert curve.unit == "ticks" and [t for t, _ in curve.points][:3] == [1000, 2000, 3000]
+            windows = [rows[i:i + 1000] for i in range(0, len(rows), 1000)]
+            expected = [sum(r.reward for r in w) * 1000 / len(w) for w in windows]
+            assert [round(r, 6) for _, r in curve.points] == [round(r, 6) for r in expected]
+    plotted = embedded_data(full.page)["figures"]["learning-curve"]["series"][0]["points"]
+    assert plotted == [list(p) for p in curve_from_trace(workdir / "driving" / "trace.jsonl", "atomic").points]
+
+
+def test_the_online_timeline_shows_each_batch_and_the_rates_around_the_change(results):
+    workdir, full = results
+    lines = [json.loads(line) for line in (workdir / "timeline.jsonl").read_text().splitlines()]
+    batches = lines[1:-1]
+    plotted = embedded_data(full.page)["figures"]["online-timeline"]
+    assert plotted["ticks"] == [b["tick"] for b in batches]
+    assert plotted["rates"]["wrong_lane"] == [b["per_1000_ticks"]["wrong_lane"] for b in batches]
+    assert sum(sum(e.values()) for e in plotted["events"]) == sum(len(b["events"]) for b in batches)
+    (change,) = plotted["changes"]
+    assert change["tick"] == 3000 and change["change"] == "speed_limit=50"
+    before = [b for b in batches if b["tick"] <= 3000]
+    expected = sum(b["per_1000_ticks"]["over_limit"] * b["ticks"] for b in before) / sum(b["ticks"] for b in before)
+    assert change["before"]["over_limit"] == round(expected, 3)
+    assert "Rates per 1000 ticks before and after each change" in full.page.read_text()
+
+
+def test_a_folder_that_is_not_a_report_is_never_replaced(results, tmp_path):
+    workdir, _ = results
+    (tmp_path / "notes.txt").write_text("mine")
+    with pytest.raises(AutocopError, match="not an autocop report, not replaced"):
+        build_report(workdir / "driving" / "evaluation.json", tmp_path)
+    assert [p.name for p in tmp_path.iterdir()] == ["notes.txt"]
+
+
+def test_a_bad_evaluation_is_one_error_line(tmp_path):
+    bad = tmp_path / "evaluation.json"
+    bad.write_text(json.dumps({"schema": "autocop/evaluation@1", "sim": {"sim": "driving"},
+                               "arms": {"atomic": {"crashes": {"mean": "many"}}}}))
+    result = subprocess.run([sys.executable, "-m", "autocop_cli", "report", str(bad)], capture_output=True, text=True)
+    assert result.returncode == 1
+    (line,) = result.stderr.strip().splitlines()
+    assert line.startswith(f"error: {bad}: ") and "arms.atomic.crashes" in line and "expected {mean: number" in line
+    assert not (tmp_path / "report").exists()
+
+
+# ---- the page in a browser ----------------------------------------------------------------------
+
+
+def chromium() -> str:
+    found = shutil.which("chromium") or shutil.which("chromium-browser")
+    if found is None:
+        if os.environ.get("CI"):
+            pytest.fail("CI needs Debian's chromium (.ci/run installs it)")
+        pytest.skip("chromium is not installed (apt-get install chromium)")
+    return found
+
+
+class DevTools:
+    """Chromium's DevTools protocol over a pipe (--remote-debugging-pipe: commands on the
+    browser's fd 3, replies and events on its fd 4, each message JSON ended by a NUL byte)."""
+
+    def __init__(self, binary: str, profile: Path) -> None:
+        to_browser_r, self.to_browser = os.pipe()
+        self.from_browser, from_browser_w = os.pipe()
+
+        def wire() -> None:
+            os.dup2(to_browser_r, 3)
+            os.dup2(from_browser_w, 4)
+
+        self.process = subprocess.Popen(
+            [binary, *CHROMIUM_FLAGS, f"--user-data-dir={profile}", "--remote-debugging-pipe", "about:blank"],
+            pass_fds=(3, 4, to_browser_r, from_browser_w), preexec_fn=wire,  # 3, 4: kept after wire()
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+        )
+        os.close(to_browser_r)
+        os.close(from_browser_w)
+        self.buffer = b""
+        self.events: list[dict] = []
+        self.next_id = 0
+
+    def send(self, method: str, params: dict | None = None, session: str | None = None, timeout: float = 30) -> dict:
+        self.next_id += 1
+        message = {"id": self.next_id, "method": method, "params": params or {}}
+        if session is not None:
+            message["sessionId"] = session
+        os.write(self.to_browser, json.dumps(message).encode() + b"\0")
+        while True:
+            reply = self.receive(timeout)
+            if reply.get("id") == self.next_id:
+                assert "error" not in reply, reply
+                return reply["result"]
+            self.events.append(reply)
+
+    def receive(self, timeout: float) -> dict:
+        deadline = time.monotonic() + timeout
+        while b"\0" not in self.buffer:
+            import select
+
+            ready, _, _ = select.select([self.from_browser], [], [], max(0.0, deadline - time.monotonic()))
+            if not ready:
+                raise TimeoutError("chromium did not answer")
+            chunk = os.read(self.from_browser, 1 << 16)
+            if not chunk:
+                raise EOFError("chromium closed the pipe")
+            self.buffer += chunk
+        message, self.buffer = self.buffer.split(b"\0", 1)
+        return json.loads(message)
+
+    def wait_for(self, method: str, timeout: float = 30) -> dict:
+        for event in self.events:
+            if event.get("method") == method:
+                return event
+        while True:
+            event = self.receive(timeout)
+            self.events.append(event)
+            if event.get("method") == method:
+                return event
+
+    def close(self) -> None:
+        try:
+            self.send("Browser.close", timeout=10)
+        except (TimeoutError, EOFError, OSError):
+            pass
+        try:
+            self.process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            self.process.wait()
+        os.close(self.to_browser)
+        os.close(self.from_browser)
+
+
+def open_page(page: Path, profile: Path) -> tuple[list[dict], list[str]]:
+    """The images of ``page`` as the browser sees them, and every error it reported."""
+    browser = DevTools(chromium(), profile)
+    try:
+        target = browser.send("Target.createTarget", {"url": "about:blank"})["targetId"]
+        session = browser.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
+        for domain in ("Page", "Runtime", "Log"):
+            browser.send(f"{domain}.enable", session=session)
+        browser.send("Page.navigate", {"url": page.resolve().as_uri()}, session=session)
+        browser.wait_for("Page.loadEventFired")
+        images = browser.send("Runtime.evaluate", {
+            "expression": "Array.from(document.images).map(i => ({figure: i.dataset.figure, "
+                          "complete: i.complete, width: i.naturalWidth, height: i.naturalHeight}))",
+            "returnByValue": True,
+        }, session=session)["result"]["value"]
+        errors = []
+        for event in browser.events:
+            method, params = event.get("method"), event.get("params", {})
+            if method == "Runtime.exceptionThrown":
+                errors.append(str(params.get("exceptionDetails")))
+            elif method == "Runtime.consoleAPICalled" and params.get("type") in ("error", "warning", "assert"):
+                errors.append(str(params.get("args")))
+            elif method == "Log.entryAdded" and params.get("entry", {}).get("level") in ("error", "warning"):
+                errors.append(params["entry"].get("text", ""))
+        return images, errors
+    finally:
+        browser.close()
+
+
+def test_the_page_opens_in_chromium_with_every_image_and_no_error(results, tmp_path):
+    workdir, full = results
+    for page, figures in ((full.page, full.figures), (workdir / "warehouse" / "report" / "report.html", None)):
+        images, errors = open_page(page, tmp_path / f"profile-{page.parent.parent.name}")
+        assert errors == []
+        assert images and all(i["complete"] and i["width"] > 100 and i["height"] > 100 for i in images), images
+        if figures is not None:
+            assert tuple(i["figure"] for i in images) == figures
+
+
+def test_a_page_that_reached_for_the_network_would_be_caught(results, tmp_path):
+    """The check above can fail: a page whose image is not inline reports an error."""
+    _, full = results
+    broken = tmp_path / "broken.html"
+    broken.write_text(full.page.read_text().replace('src="data:image/svg+xml;base64,', 'src="https://example.invalid/x.svg#', 1))
+    images, errors = open_page(broken, tmp_path / "profile")
+    assert errors and not all(i["complete"] and i["width"] > 0 for i in images)
