@@ -1,7 +1,7 @@
 import subprocess
 import sys
 
-COMMANDS = ["record", "mine", "learn", "generate", "run", "evaluate", "online", "demo"]
+COMMANDS = ["record", "mine", "learn", "generate", "run", "evaluate", "online", "report", "demo"]
 
 
 def autocop(*args: str) -> subprocess.CompletedProcess:
