@@ -73,6 +73,7 @@ from autocop_cli.fileio import atomic_write_text, dump_json, dump_yaml, load_doc
 from autocop_cli.mining import Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name
 from autocop_cli.sims import make
+from autocop_cli.tables import text_table
 
 State = tuple[int | bool | str, ...]
 
@@ -871,7 +872,7 @@ def summary(result: LearnResult, sim: str, params: LearnParams = LearnParams()) 
         f"margin {selection_margin(result.qtable, params.tolerance):.3f})",
     ]
     paper = PAPER_ADAPTATIONS.get(sim, {})
-    rows = [("state", "actions", "q", "best atomic q", "count", "paper")]
+    rows = []
     for a in result.adaptations:
         known = paper.get(a.state)
         rows.append((
@@ -882,14 +883,8 @@ def summary(result: LearnResult, sim: str, params: LearnParams = LearnParams()) 
             str(a.count),
             "" if known is None else ("same" if known == a.actions else ", ".join(known)),
         ))
-    if len(rows) > 1:
-        widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
-        for row in rows:
-            cells = [
-                cell.rjust(width) if 2 <= i <= 4 else cell.ljust(width)
-                for i, (cell, width) in enumerate(zip(row, widths))
-            ]
-            lines.append("  ".join(cells).rstrip())
+    if rows:
+        lines.append(text_table(("state", "actions", "q", "best atomic q", "count", "paper"), rows, right=(2, 3, 4)))
     return "\n".join(lines)
 
 

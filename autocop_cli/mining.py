@@ -27,6 +27,7 @@ from typing import Any
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance, yaml_flow
 from autocop_cli.naming import context_name, is_context_name
+from autocop_cli.tables import text_table
 from autocop_cli.traces.reader import read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
 
@@ -439,7 +440,5 @@ def summary(option_set: OptionSet, limit: int = 10) -> str:
     )[:limit]
     if busiest:
         rows = [(yaml_flow(s.state), str(s.options[0].count), ", ".join(s.options[0].actions)) for s in busiest]
-        width = max(len("state"), *(len(r[0]) for r in rows))
-        lines.append(f"{'state':<{width}}  {'executions':>10}  top option")
-        lines += [f"{state:<{width}}  {count:>10}  {actions}" for state, count, actions in rows]
+        lines.append(text_table(("state", "executions", "top option"), rows, right=(1,)))
     return "\n".join(lines)

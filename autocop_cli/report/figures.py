@@ -31,7 +31,9 @@ COLOURS = {"atomic": "#0072B2", "autocop": "#D55E00", "other": "#009E73"}
 EVENT_COLOURS = {"created": "#009E73", "replaced": "#E69F00", "withdrawn": "#CC79A7", "failed": "#000000"}
 EVENT_MARKERS = {"created": "^", "replaced": "D", "withdrawn": "v", "failed": "x"}
 PATH_COLOURS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#F0E442")
-MOVES = {"north": (-1, 0), "south": (1, 0), "east": (0, 1), "west": (0, -1)}
+MOVES = {"north": (-1, 0), "south": (1, 0), "east": (0, 1), "west": (0, -1)}  # the warehouse's
+# The names of the state variables of a bundled simulator: (the first one, the others).
+STATE_AXES = {"driving": ("the speed (km/h)", "the lane and the proximity of the next vehicle")}
 STYLE = {
     "font.family": "DejaVu Sans",  # ships with matplotlib: the same glyphs on every machine
     "font.size": 9,
@@ -232,7 +234,7 @@ def draw_timeline(timeline: Timeline) -> Figure:
                             marker=EVENT_MARKERS[kind], color=colour, label=f"{kind} ({timeline.totals.get(kind, 0)})",
                             zorder=3)
         top.set_ylabel("adaptations")
-        top.legend(loc="upper left", frameon=False, ncol=5, fontsize=8)
+        top.legend(loc="lower left", bbox_to_anchor=(0, 1.0), frameon=False, ncol=5, fontsize=8)
         shared = top
         for i, name in enumerate(metrics):
             axes = figure.add_subplot(grid[i + 1], sharex=shared)
@@ -240,7 +242,7 @@ def draw_timeline(timeline: Timeline) -> Figure:
             axes.set_ylabel(name.replace("_", " "), rotation=0, ha="right", va="center", fontsize=8)
             if i < len(metrics) - 1:
                 axes.tick_params(labelbottom=False)
-        figure.axes[-1].set_xlabel("tick (per 1000 ticks, per batch)")
+        figure.axes[-1].set_xlabel("tick")
         for axes in figure.axes:
             for tick in change_ticks:
                 axes.axvline(tick, color="#CC0000", linestyle="--", linewidth=1)
@@ -274,14 +276,15 @@ def draw_adaptations(adaptations: Adaptations) -> Figure:
         return _render("adaptations", "The adaptations on the warehouse floor", _WAREHOUSE_CAPTION, data,
                        (9, 4.6), lambda figure: _warehouse(figure, adaptations))
     rows, columns, cells = _state_grid(adaptations)
+    row_label, column_label = STATE_AXES.get(adaptations.sim or "", ("the first state variable", "the others"))
     caption = (
-        "Each state that got an adaptation, and its option: rows are the first state variable, columns "
-        "the others. Actions are abbreviated by their initials (" + ", ".join(
+        f"Each state that got an adaptation, and its option: rows are {row_label}, columns {column_label}. "
+        "Actions are abbreviated by their initials (" + ", ".join(
             f"{short} {name}" for name, short in _abbreviations(adaptations).items()) + ")."
     )
     size = (max(6.0, 1.1 * len(columns) + 1.5), max(2.5, 0.45 * len(rows) + 1.3))
     return _render("adaptations", "Which state got which option", caption, data, size,
-                   lambda figure: _grid(figure, rows, columns, cells, _abbreviations(adaptations)))
+                   lambda figure: _grid(figure, rows, columns, cells, _abbreviations(adaptations), row_label, column_label))
 
 
 _WAREHOUSE_CAPTION = (
@@ -369,14 +372,15 @@ def _abbreviations(adaptations: Adaptations) -> dict[str, str]:
     return short
 
 
-def _grid(figure: Any, rows: list, columns: list, cells: dict, short: dict[str, str]) -> None:
+def _grid(figure: Any, rows: list, columns: list, cells: dict, short: dict[str, str], row_label: str,
+          column_label: str) -> None:
     axes = figure.add_subplot()
     axes.set_xlim(-0.5, len(columns) - 0.5)
     axes.set_ylim(len(rows) - 0.5, -0.5)
     axes.set_xticks(range(len(columns)), [", ".join(map(_value_text, c)) for c in columns], rotation=30, ha="right")
     axes.set_yticks(range(len(rows)), [_value_text(r) for r in rows])
-    axes.set_xlabel("the other state variables")
-    axes.set_ylabel("first state variable")
+    axes.set_xlabel(column_label)
+    axes.set_ylabel(row_label)
     axes.grid(False)
     for (row, rest), actions in cells.items():
         i, j = rows.index(row), columns.index(rest)

@@ -35,6 +35,7 @@ from autocop_cli.runtime.control import (
 )
 from autocop_cli.runtime.loader import AdaptationRuntime
 from autocop_cli.runtime.stats import Summary, summarize
+from autocop_cli.tables import text_table
 
 EVALUATION_SCHEMA = "autocop/evaluation@1"
 ARMS = ("atomic", "autocop")
@@ -97,7 +98,7 @@ class Evaluation:
         budget = ", ".join(f"{v} {k}" for k, v in self.budget.items())
         head = [f"{sim}: {len(self.seeds)} seeds ({self.seeds[0]}..{self.seeds[-1]}), {budget} per run, "
                 f"{self.adaptations} adaptations in force; mean [95% interval]"]
-        rows = [("metric", "atomic", "Auto-COP", "paper atomic", "paper Auto-COP")]
+        rows = []
         for metric in self.arms["atomic"]:
             figures = paper.get(metric)
             rows.append((
@@ -107,8 +108,8 @@ class Evaluation:
                 "" if figures is None else _number(figures[0]),
                 "" if figures is None else _number(figures[1]),
             ))
-        widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
-        lines = head + ["  ".join(cell.ljust(w) if i == 0 else cell.rjust(w) for i, (cell, w) in enumerate(zip(row, widths))).rstrip() for row in rows]
+        header = ("metric", "atomic", "Auto-COP", "paper atomic", "paper Auto-COP")
+        lines = head + [text_table(header, rows, right=range(1, len(header)))]
         lines += [f"target {'met' if t.met else 'NOT MET'}: {t.name}: {t.detail}" for t in self.targets]
         lines += [f"note: {note}" for note in self.notes]
         return "\n".join(lines)
