@@ -17,7 +17,8 @@ from autocop_cli.demo import demo
 from autocop_cli.errors import AutocopError
 from autocop_cli.online import Change, online
 from autocop_cli.report import build_report
-from autocop_cli.report.model import curve_from_trace
+from autocop_cli.report.figures import draw_adaptations, grid_world
+from autocop_cli.report.model import AdaptationView, Adaptations, curve_from_trace
 from autocop_cli.traces import read_trace
 
 CHROMIUM_FLAGS = [
@@ -138,6 +139,22 @@ def test_a_bad_evaluation_is_one_error_line(tmp_path):
     (line,) = result.stderr.strip().splitlines()
     assert line.startswith(f"error: {bad}: ") and "arms.atomic.crashes" in line and "expected {mean: number" in line
     assert not (tmp_path / "report").exists()
+
+
+def test_grid_worlds_draw_each_option_as_the_path_it_is_meant_to_take():
+    warehouse = grid_world("warehouse", {"size": 5, "walls": [[1, 1]], "desk": [4, 1], "packages": [[2, 3]]})
+    # east into the wall stays put, then south twice; pickup does not move
+    assert warehouse.path((1, 0, True), ("east", "south", "south", "pickup")) == [(1, 0), (1, 0), (2, 0), (3, 0), (3, 0)]
+    assert warehouse.marks == {(2, 3): "P", (4, 1): "D"}
+    lake = grid_world("gymnasium:FrozenLake-v1", {"map_name": "4x4"})
+    assert (lake.rows, lake.columns, lake.marks[(1, 1)], lake.marks[(3, 3)]) == (4, 4, "H", "G")
+    assert lake.path((14,), ("a2", "a2", "a3")) == [(3, 2), (3, 3), (3, 3), (2, 3)]  # the grid's edge holds
+    cliff = grid_world("gymnasium:CliffWalking-v1", {})
+    assert cliff.path((36,), ("a0", "a1")) == [(3, 0), (2, 0), (2, 1)]
+    assert grid_world("driving", {}) is None and grid_world("gymnasium:Taxi-v4", {}) is None
+    figure = draw_adaptations(Adaptations("gymnasium:FrozenLake-v1", {}, (AdaptationView("Context_14", (14,), ("a2", "a2")),)))
+    assert figure.title == "The adaptations on the grid" and figure.png.startswith(b"\x89PNG")
+    assert figure.data["adaptations"] == [{"context": "Context_14", "state": [14], "actions": ["a2", "a2"]}]
 
 
 # ---- the page in a browser ----------------------------------------------------------------------

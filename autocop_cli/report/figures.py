@@ -272,9 +272,11 @@ def draw_adaptations(adaptations: Adaptations) -> Figure:
         "adaptations": [{"context": a.context, "state": list(a.state), "actions": list(a.actions)}
                         for a in adaptations.items],
     }
-    if adaptations.sim == "warehouse":
-        return _render("adaptations", "The adaptations on the warehouse floor", _WAREHOUSE_CAPTION, data,
-                       (9, 4.6), lambda figure: _warehouse(figure, adaptations))
+    world = grid_world(adaptations.sim, adaptations.params)
+    if world is not None:
+        width = 4.5 * len(world.panels) * max(1.0, world.columns / world.rows / 1.5)
+        return _render("adaptations", "The adaptations on the grid", world.caption, data,
+                       (min(12.0, width), 4.6), lambda figure: _grid_world(figure, world, adaptations))
     rows, columns, cells = _state_grid(adaptations)
     row_label, column_label = STATE_AXES.get(adaptations.sim or "", ("the first state variable", "the others"))
     caption = (
@@ -287,54 +289,115 @@ def draw_adaptations(adaptations: Adaptations) -> Figure:
                    lambda figure: _grid(figure, rows, columns, cells, _abbreviations(adaptations), row_label, column_label))
 
 
-_WAREHOUSE_CAPTION = (
-    "Each adaptation drawn from its start cell (the dot) along the moves of its option, on the grid "
-    "(x: row from the north, y: column from the west); left while the robot is free, right while it "
-    "carries the package. P: package, D: desk, S: start; a square marks a pickup or dropoff."
-)
+Cell = tuple[int, int]
 
 
-def _warehouse(figure: Any, adaptations: Adaptations) -> None:
-    params = adaptations.params
-    size = int(params.get("size", 5))
-    walls = {tuple(c) for c in params.get("walls") or []}
-    packages = [tuple(c) for c in params.get("packages") or []]
-    desk = tuple(params.get("desk") or ())
-    start = params.get("start")
-    for column, (available, title) in enumerate(((True, "free (looking for the package)"), (False, "carrying the package"))):
-        axes = figure.add_subplot(1, 2, column + 1)
-        axes.set_xlim(-0.5, size - 0.5)
-        axes.set_ylim(size - 0.5, -0.5)
+@dataclass(frozen=True)
+class GridWorld:
+    """A simulator whose states are cells of a grid: where each state is, and what each move does."""
+
+    rows: int
+    columns: int
+    panels: tuple[tuple[str, Callable[[tuple], bool]], ...]  # (title, the states it shows)
+    cell: Callable[[tuple], Cell]  # the (row, column) of a state
+    moves: dict[str, Cell]  # action -> (drow, dcolumn); other actions stay in place
+    walls: frozenset[Cell]  # cells a move cannot enter
+    marks: dict[Cell, str]  # a letter in some cells: S start, G goal, ...
+    caption: str
+
+    def path(self, state: tuple, actions: Sequence[str]) -> list[Cell]:
+        """The cells an option visits from ``state`` if each move goes where it is meant to."""
+        row, column = self.cell(state)
+        cells = [(row, column)]
+        for action in actions:
+            drow, dcolumn = self.moves.get(action, (0, 0))
+            to = (row + drow, column + dcolumn)
+            if 0 <= to[0] < self.rows and 0 <= to[1] < self.columns and to not in self.walls:
+                row, column = to
+            cells.append((row, column))
+        return cells
+
+
+def grid_world(sim: str | None, params: dict[str, Any]) -> GridWorld | None:
+    """The grid of the warehouse or of a Gymnasium grid world (FrozenLake, CliffWalking); None for
+    any other simulator."""
+    drawn = "Each adaptation is drawn from its start cell (the dot) along the moves of its option"
+    if sim == "warehouse":
+        size = int(params.get("size", 5))
+        marks = {tuple(c): "P" for c in params.get("packages") or []}
+        if params.get("desk"):
+            marks[tuple(params["desk"])] = "D"
+        if isinstance(params.get("start"), (list, tuple)):
+            marks[tuple(params["start"])] = "S"
+        return GridWorld(
+            size, size,
+            (("free (looking for the package)", lambda s: len(s) == 3 and bool(s[2])),
+             ("carrying the package", lambda s: len(s) == 3 and not s[2])),
+            lambda s: (s[0], s[1]), dict(MOVES), frozenset(tuple(c) for c in params.get("walls") or []), marks,
+            f"{drawn} (a state [x, y, ...] is row x from the north, column y from the west); left while the robot is free, right while "
+            "it carries the package. P: package, D: desk, S: start; grey: walls; a square marks a pickup or dropoff.",
+        )
+    name = sim.split(":", 1)[1].split("-v")[0] if sim and sim.startswith("gymnasium:") else None
+    if name == "FrozenLake":
+        desc = params.get("desc")
+        if not (isinstance(desc, list) and desc and all(isinstance(line, str) for line in desc)):
+            try:
+                from gymnasium.envs.toy_text.frozen_lake import MAPS
+            except ImportError:
+                return None
+            desc = MAPS.get(params.get("map_name") or "4x4")
+            if desc is None:
+                return None
+        columns = len(desc[0])
+        marks = {(r, c): letter for r, line in enumerate(desc) for c, letter in enumerate(line) if letter in "SHG"}
+        return GridWorld(
+            len(desc), columns, (("", lambda s: len(s) == 1),), lambda s: divmod(int(s[0]), columns),
+            {"a0": (0, -1), "a1": (1, 0), "a2": (0, 1), "a3": (-1, 0)}, frozenset(), marks,
+            f"{drawn} as it is meant to go (on slippery ice a move may slip sideways). S: start, H: hole, G: goal; "
+            "actions a0 left, a1 down, a2 right, a3 up.",
+        )
+    if name == "CliffWalking":
+        marks = {(3, c): "C" for c in range(1, 11)} | {(3, 0): "S", (3, 11): "G"}
+        return GridWorld(
+            4, 12, (("", lambda s: len(s) == 1),), lambda s: divmod(int(s[0]), 12),
+            {"a0": (-1, 0), "a1": (0, 1), "a2": (1, 0), "a3": (0, -1)}, frozenset(), marks,
+            f"{drawn}. S: start, G: goal, C: the cliff (a step into it goes back to the start); actions a0 up, "
+            "a1 right, a2 down, a3 left.",
+        )
+    return None
+
+
+def _grid_world(figure: Any, world: GridWorld, adaptations: Adaptations) -> None:
+    for index, (title, shows) in enumerate(world.panels):
+        axes = figure.add_subplot(1, len(world.panels), index + 1)
+        axes.set_xlim(-0.5, world.columns - 0.5)
+        axes.set_ylim(world.rows - 0.5, -0.5)
         axes.set_aspect("equal")
-        axes.set_xticks(range(size))
-        axes.set_yticks(range(size))
-        axes.set_xlabel("y (column)")
-        axes.set_ylabel("x (row)")
+        axes.set_xticks(range(world.columns))
+        axes.set_yticks(range(world.rows))
+        axes.set_xlabel("column")
+        axes.set_ylabel("row")
         axes.grid(True, alpha=0.4)
-        axes.set_title(title, fontsize=9)
-        for x, y in walls:
-            axes.add_patch(_rectangle((y - 0.5, x - 0.5), 1, 1, "#999999"))
-        for label, cells in (("P", packages), ("D", [desk] if desk else []),
-                             ("S", [tuple(start)] if isinstance(start, (list, tuple)) else [])):
-            for x, y in cells:
-                axes.text(y + 0.32, x - 0.28, label, fontsize=9, fontweight="bold", color="#555555", ha="center", va="center")
-        mine = [a for a in adaptations.items if len(a.state) == 3 and bool(a.state[2]) == available]
-        for i, adaptation in enumerate(mine):
+        if title:
+            axes.set_title(title, fontsize=9)
+        for row, column in world.walls:
+            axes.add_patch(_rectangle((column - 0.5, row - 0.5), 1, 1, "#999999"))
+        for (row, column), letter in world.marks.items():
+            axes.text(column + 0.32, row - 0.28, letter, fontsize=9, fontweight="bold", color="#555555",
+                      ha="center", va="center")
+        shown = [a for a in adaptations.items if shows(a.state)]
+        for i, adaptation in enumerate(shown):
             colour = PATH_COLOURS[i % len(PATH_COLOURS)]
-            offset = ((i % 5) - 2) * 0.06
-            x, y = adaptation.state[0], adaptation.state[1]
-            path = [(y + offset, x + offset)]
-            for action in adaptation.actions:
-                dx, dy = MOVES.get(action, (0, 0))
-                if 0 <= x + dx < size and 0 <= y + dy < size and (x + dx, y + dy) not in walls:
-                    x, y = x + dx, y + dy
-                path.append((y + offset, x + offset))
-                if action not in MOVES:
-                    axes.plot([y + offset], [x + offset], marker="s", color=colour, markersize=6)
-            axes.plot([p[0] for p in path], [p[1] for p in path], color=colour, linewidth=2, alpha=0.85)
-            axes.plot([path[0][0]], [path[0][1]], marker="o", color=colour, markersize=7)
-            if len(path) > 1 and path[-1] != path[-2]:
-                axes.annotate("", xy=path[-1], xytext=path[-2],
+            offset = ((i % 5) - 2) * 0.06  # paths that share cells stay apart
+            cells = world.path(adaptation.state, adaptation.actions)
+            points = [(column + offset, row + offset) for row, column in cells]
+            axes.plot([x for x, _ in points], [y for _, y in points], color=colour, linewidth=2, alpha=0.85)
+            axes.plot(*points[0], marker="o", color=colour, markersize=7)
+            for action, point in zip(adaptation.actions, points[1:]):
+                if action not in world.moves:  # pickup, dropoff, ...: done where the robot stands
+                    axes.plot(*point, marker="s", color=colour, markersize=6)
+            if len(points) > 1 and points[-1] != points[-2]:
+                axes.annotate("", xy=points[-1], xytext=points[-2],
                               arrowprops={"arrowstyle": "->", "color": colour, "linewidth": 2})
 
 
