@@ -197,7 +197,7 @@ def learn_command(
         option_init=option_init.replace("-", "_"), max_ticks=max_ticks,
     )
     terminal = Terminal(quiet)
-    unit = "episodes" if episodes else "decisions" if steps else "decisions or episodes"  # the default: the sim's
+    unit = "episodes" if episodes else "decisions" if steps else ""  # no budget given: the simulator's, either
     with terminal.progress("learning", steps or episodes, unit) as update:
         result = learn_file(
             options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,

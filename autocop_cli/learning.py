@@ -323,6 +323,7 @@ def learn(
     curve = [(0, 0, 0.0)]
     curve_every = math.inf if env.episodic else CURVE_TICKS  # episodic: a point per episode
     next_point = curve_every
+    by_decisions = decisions_budget < math.inf  # what progress counts: decisions, or episodes
     # Sequences being followed: [trie node, start row, start samples, Σ γ^i r_i, γ^k]
     active: list[list] = []
     state, _ = env.reset(seed=params.seed)
@@ -417,7 +418,7 @@ def learn(
             curve.append((ticks, episodes, returned))
             next_point = ticks + curve_every
             if progress is not None:
-                progress(*((decisions, decisions_budget) if decisions_budget < math.inf else (episodes, episodes_budget)))
+                progress(decisions, decisions_budget) if by_decisions else progress(episodes, episodes_budget)
         row = next_row
     seconds = time.perf_counter() - started
     if not env.episodic and curve[-1][0] != ticks:  # the last window, shorter

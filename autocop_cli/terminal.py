@@ -87,7 +87,8 @@ class _LazyBar:
 
             def render(self, task: Any) -> Text:
                 speed = task.finished_speed or task.speed
-                return Text("" if speed is None else f"{speed:,.0f} {unit}/s", style="progress.data.speed")
+                per = f" {unit}/s" if unit else "/s"
+                return Text("" if speed is None else f"{speed:,.0f}{per}", style="progress.data.speed")
 
         self.progress = Progress(
             TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), RateColumn(),
