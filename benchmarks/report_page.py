@@ -1,5 +1,5 @@
 """Seconds to build `autocop report` on the driving assistant's full demo plus an online run, figure
-by figure, and (with --screenshot) the screenshot of the page that docs/report.md shows.
+by figure, and (with --screenshot) the screenshot of the page that docs/commands/report.md shows.
 
     python benchmarks/report_page.py [--screenshot docs/report-driving.png]
 
