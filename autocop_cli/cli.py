@@ -370,8 +370,7 @@ def report_command(
             evaluation, out, trace=trace, learning=learning, adaptations=adaptations, timeline=timeline,
             progress=update,
         )
-    read = ", ".join(f"{key} {path}" for key, path in result.inputs.items() if key != "evaluation")
-    terminal.say(f"read {evaluation}" + (f" and {read}" if read else ""))
+    terminal.say("read " + ", ".join(f"{key} {path}" for key, path in result.inputs.items()))
     terminal.say(f"wrote {result.out_dir}: {len(result.figures)} figures ({', '.join(result.figures)}) as SVG and PNG, report.json")
     terminal.say(f"open {result.page}")
 

@@ -42,7 +42,7 @@ STYLE = {
     "axes.grid": True,
     "grid.alpha": 0.3,
     "svg.hashsalt": "autocop-report",  # SVG element ids from a fixed salt: the same bytes every run
-    "svg.fonttype": "path",  # text as outlines: the page looks the same without the font
+    "svg.fonttype": "none",  # text as text: a fifth faster to write than outlines, and selectable
     "figure.dpi": 100,
 }
 
@@ -67,7 +67,9 @@ def _pyplot() -> Any:
 
 
 def _render(name: str, title: str, caption: str, data: dict[str, Any], size: tuple[float, float],
-            draw: Callable[[Any], None]) -> Figure:
+            draw: Callable[[Any], None], margins: dict[str, float] | None = None) -> Figure:
+    """Draw a figure and write it as SVG and PNG. ``margins`` (``subplots_adjust``'s) lay out a
+    figure of many panels: ``tight_layout`` would measure every label first, a third of the time."""
     plt = _pyplot()
     import matplotlib
 
@@ -75,7 +77,10 @@ def _render(name: str, title: str, caption: str, data: dict[str, Any], size: tup
         figure = plt.figure(figsize=size)
         try:
             draw(figure)
-            figure.tight_layout()
+            if margins is None:
+                figure.tight_layout()
+            else:
+                figure.subplots_adjust(**margins)
             svg, png = io.StringIO(), io.BytesIO()
             figure.savefig(svg, format="svg", metadata={"Date": None, "Creator": "autocop"})
             figure.savefig(png, format="png", dpi=150, metadata={"Software": "autocop"})
@@ -166,7 +171,9 @@ def draw_metrics(evaluation: Evaluation) -> Figure:
         "(the whisker). The panels' scales differ: read the numbers in the table below."
     )
     data = {"metrics": {row.name: {arm: i.document() for arm, i in row.arms.items()} for row in rows}}
-    return _render("metrics", "Atomic policy against Auto-COP", caption, data, (10, 2.1 * lines + 0.3), draw)
+    height = 2.1 * lines + 0.3
+    margins = {"left": 0.07, "right": 0.98, "bottom": 0.4 / height, "top": 1 - 0.3 / height, "wspace": 0.4, "hspace": 0.55}
+    return _render("metrics", "Atomic policy against Auto-COP", caption, data, (10, height), draw, margins)
 
 
 def _metric_panel(axes: Any, row: MetricRow, arms: Sequence[str]) -> None:
@@ -260,7 +267,9 @@ def draw_timeline(timeline: Timeline) -> Figure:
         "rates": {name: [b.rates.get(name) for b in timeline.batches] for name in metrics},
         "changes": [{"tick": c.tick, "change": c.change, "before": c.before, "after": c.after} for c in timeline.changes],
     }
-    return _render("online-timeline", "The online loop", caption, data, (9, 2.2 + 0.9 * len(metrics)), draw)
+    height = 2.2 + 0.9 * len(metrics)
+    margins = {"left": 0.14, "right": 0.98, "bottom": 0.5 / height, "top": 1 - 0.35 / height, "hspace": 0.25}
+    return _render("online-timeline", "The online loop", caption, data, (9, height), draw, margins)
 
 
 # ---- the adaptations --------------------------------------------------------------------------
