@@ -6,6 +6,7 @@ import fcntl
 import json
 import os
 import pty
+import re
 import select
 import struct
 import subprocess
@@ -24,8 +25,10 @@ from autocop_cli.runtime.evaluate import evaluate
 ROOT = Path(__file__).resolve().parent.parent
 TRACES = ROOT / "traces"
 CLI = [sys.executable, "-m", "autocop_cli"]
-# About two seconds of recording: long enough for a bar (it appears after one second).
-LONG_RECORD = ["record", "--sim", "driving", "--steps", "800000", "-o", "trace.jsonl"]
+# About two seconds of evaluation (120 runs of 8000 decisions), writing nothing: long enough for
+# a bar (it appears after one second).
+LONG = ["evaluate", "--sim", "driving", "--adaptations", str(ROOT / "generated" / "driving"), "--seeds", "60",
+        "--steps", "8000"]
 
 
 def run_on_a_terminal(args: list[str], cwd: Path) -> tuple[int, str]:
@@ -54,25 +57,27 @@ def run_on_a_terminal(args: list[str], cwd: Path) -> tuple[int, str]:
 
 
 def test_a_long_command_shows_a_bar_with_rate_and_time_left_on_a_terminal(tmp_path):
-    code, shown = run_on_a_terminal(LONG_RECORD, tmp_path)
+    code, shown = run_on_a_terminal(LONG, tmp_path)
     assert code == 0, shown
-    assert "recording" in shown and "ticks/s" in shown and "eta" in shown
-    assert "800000/800000" in shown.replace(",", "")  # the bar ends full
-    assert "recorded driving: 800000 ticks" in shown  # and the summary follows
+    plain = re.sub(r"\x1b\[[0-9;?]*[A-Za-z]", "", shown)
+    assert "evaluating" in plain and re.search(r"[\d.]+ seeds/s", plain)  # the rate
+    assert re.search(r"eta\s+\d+:\d\d:\d\d", plain)  # the time left, once the rate is known
+    assert "60/60" in plain  # the bar ends full
+    assert "driving: 60 seeds (1..60), 8000 decisions per run" in shown  # and the results follow
 
 
 def test_piped_the_same_command_prints_its_results_only(tmp_path):
-    result = subprocess.run(CLI + LONG_RECORD, capture_output=True, text=True, cwd=tmp_path)
+    result = subprocess.run(CLI + LONG, capture_output=True, text=True, cwd=tmp_path)
     assert result.returncode == 0
     assert result.stderr == ""
-    assert result.stdout.startswith("recorded driving: 800000 ticks")
+    assert result.stdout.startswith("driving: 60 seeds (1..60), 8000 decisions per run")
     assert "\x1b" not in result.stdout
 
 
 def test_quiet_shows_nothing_even_on_a_terminal(tmp_path):
-    code, shown = run_on_a_terminal([*LONG_RECORD, "--quiet"], tmp_path)
+    code, shown = run_on_a_terminal([*LONG, "--quiet", "--json", "evaluation.json"], tmp_path)
     assert code == 0 and shown == ""
-    assert (tmp_path / "trace.jsonl").is_file()
+    assert (tmp_path / "evaluation.json").is_file()
 
 
 def test_every_command_has_quiet():
