@@ -36,7 +36,7 @@ def results(tmp_path_factory):
     timeline = workdir / "timeline.jsonl"
     online("driving", 6000, out=workdir / "online", changes=[Change(3000, "speed_limit", 50)], timeline=timeline, seed=0)
     document = json.loads((workdir / "driving" / "evaluation.json").read_text())
-    document["decision_costs"] = [
+    document["eta_sweep"] = [  # under any name: a sweep is found by its shape
         {"decision_cost": cost, "arms": {
             arm: {"decisions_per_1000_ticks": {"mean": 1000 - 100 * cost * (arm == "autocop"), "ci95": [0, 0]},
                   "return_per_tick": {"mean": -1.0 - 0.1 * cost, "ci95": [0, 0]}}
@@ -91,7 +91,8 @@ def test_the_learning_curve_of_a_trace_adds_up_to_its_rewards(results):
     for sim in ("driving", "warehouse"):
         trace = workdir / sim / "trace.jsonl"
         rows = [row for batch in read_trace(trace)[1] for row in batch]
-        curve = curve_from_trace(trace, "atomic")
+        curve = curve_from_trace(trace)
+        assert curve.label == "atomic Q-learning (the recorded trace)"
         if sim == "warehouse":  # one point per episode: its return
             episodes: dict[int, float] = {}
             for row in rows:
@@ -103,7 +104,7 @@ def test_the_learning_curve_of_a_trace_adds_up_to_its_rewards(results):
             expected = [sum(r.reward for r in w) * 1000 / len(w) for w in windows]
             assert [round(r, 6) for _, r in curve.points] == [round(r, 6) for r in expected]
     plotted = embedded_data(full.page)["figures"]["learning-curve"]["series"][0]["points"]
-    assert plotted == [list(p) for p in curve_from_trace(workdir / "driving" / "trace.jsonl", "atomic").points]
+    assert plotted == [list(p) for p in curve_from_trace(workdir / "driving" / "trace.jsonl").points]
 
 
 def test_the_online_timeline_shows_each_batch_and_the_rates_around_the_change(results):

@@ -21,6 +21,7 @@ from autocop_cli.fileio import load_document
 
 ARM_LABELS = {"atomic": "atomic", "autocop": "Auto-COP"}
 SWEEP_KEYS = ("decision_costs", "sweep")  # where an evaluation keeps its sweep of decision costs
+# (or under any other key: a list of entries that each have a cost and arms)
 COST_KEYS = ("decision_cost", "eta", "cost")  # the name of an entry's decision cost
 
 
@@ -140,7 +141,8 @@ def read_evaluation(path: str | os.PathLike[str]) -> Evaluation:
     for arm, metrics in arms_document.items():
         if not isinstance(metrics, dict):
             raise InputError(where, "a mapping of metric names to {mean, ci95, values}", field=f"arms.{arm}", got=metrics)
-        names += [name for name in metrics if name not in names]
+        # an entry without a mean is not a metric (a later evaluation may keep more there): skipped
+        names += [name for name, entry in metrics.items() if name not in names and isinstance(entry, dict) and "mean" in entry]
     differences = document.get("differences") or {}
     if not isinstance(differences, dict):
         raise InputError(where, "a mapping of metric names to {mean, ci95}", field="differences", got=differences)
@@ -148,10 +150,11 @@ def read_evaluation(path: str | os.PathLike[str]) -> Evaluation:
     for name in names:
         per_arm = {
             arm: _interval(where, f"arms.{arm}.{name}", arms_document[arm][name])
-            for arm in arms if name in arms_document[arm]
+            for arm in arms if isinstance(arms_document[arm].get(name), dict) and "mean" in arms_document[arm][name]
         }
         difference = differences.get(name)
-        rows.append(MetricRow(name, per_arm, None if difference is None else _interval(where, f"differences.{name}", difference)))
+        paired = _interval(where, f"differences.{name}", difference) if isinstance(difference, dict) and "mean" in difference else None
+        rows.append(MetricRow(name, per_arm, paired))
     targets = tuple(t for t in document.get("targets") or [] if isinstance(t, dict))
     sweep, problem = _sweep(document)
     seeds = document.get("seeds") if isinstance(document.get("seeds"), list) else []
@@ -180,10 +183,17 @@ def _number_or_null(value: Any) -> bool:
 
 def _sweep(document: dict[str, Any]) -> tuple[Sweep | None, str | None]:
     """The sweep of decision costs, if the evaluation has one: a list of entries, each with its
-    cost (``decision_cost``) and ``arms.<arm>.<metric>.mean`` like the evaluation's own."""
-    entries = next((document[key] for key in SWEEP_KEYS if key in document), None)
-    if entries is None:
+    cost (``decision_cost``) and ``arms.<arm>.<metric>.mean`` like the evaluation's own; and
+    what was expected, when a sweep is there in another shape."""
+    def looks_swept(value: Any) -> bool:
+        return isinstance(value, list) and bool(value) and all(
+            isinstance(e, dict) and "arms" in e and any(k in e for k in COST_KEYS) for e in value)
+
+    key = next((k for k in SWEEP_KEYS if k in document), None)
+    key = key or next((k for k, value in document.items() if looks_swept(value)), None)
+    if key is None:
         return None, None
+    entries = document[key]
     expected = (
         "a list of {decision_cost: η, arms: {ARM: {decisions_per_...: {mean}, return_per_...: {mean}}}}"
     )
@@ -224,14 +234,19 @@ def curve_from_file(path: str | os.PathLike[str], label: str) -> Curve:
     return Curve(label, curve.unit, tuple(curve.returns()))
 
 
-def curve_from_trace(path: str | os.PathLike[str], label: str) -> Curve:
+TRACE_LABELS = {"record": "atomic Q-learning (the recorded trace)", "online": "the online loop (its trace)"}
+
+
+def curve_from_trace(path: str | os.PathLike[str]) -> Curve:
     """The learning curve of the run a trace logged (``autocop record``'s trace is the atomic
-    agent's training run): its return per episode when the trace has episode ends, else per
-    1000 ticks, as ``learn --curve`` counts them."""
+    agent's training run, ``autocop online``'s the online loop's): its return per episode when
+    the trace has episode ends, else per 1000 ticks, as ``learn --curve`` counts them."""
     from autocop_cli.learning import CURVE_TICKS, LearningCurve
     from autocop_cli.traces import read_trace
 
-    _, batches = read_trace(path, batch_size=5000)
+    header, batches = read_trace(path, batch_size=5000)
+    command = header.provenance.get("command") if header is not None else None
+    label = TRACE_LABELS.get(command, f"the run of {Path(path).name}")
     points = [(0, 0, 0.0)]
     ticks = episodes = 0
     total = 0.0

@@ -71,7 +71,7 @@ def build_report(
     _check_replaceable(out_dir)
     model = ReportModel(read_evaluation(evaluation))
     if "trace" in inputs:
-        model.curves.append(curve_from_trace(inputs["trace"], "atomic Q-learning (the recorded trace)"))
+        model.curves.append(curve_from_trace(inputs["trace"]))
     if "learning" in inputs:
         model.curves.append(curve_from_file(inputs["learning"], "Q-learning with options (learn)"))
     if len({c.unit for c in model.curves}) > 1:
