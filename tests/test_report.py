@@ -18,7 +18,7 @@ from autocop_cli.errors import AutocopError
 from autocop_cli.online import Change, online
 from autocop_cli.report import build_report
 from autocop_cli.report.figures import draw_adaptations, grid_world
-from autocop_cli.report.model import AdaptationView, Adaptations, curve_from_trace
+from autocop_cli.report.model import AdaptationView, Adaptations, curve_from_trace, read_evaluation
 from autocop_cli.traces import read_trace
 
 CHROMIUM_FLAGS = [
@@ -129,6 +129,26 @@ def test_a_folder_that_is_not_a_report_is_never_replaced(results, tmp_path):
     with pytest.raises(AutocopError, match="not an autocop report, not replaced"):
         build_report(workdir / "driving" / "evaluation.json", tmp_path)
     assert [p.name for p in tmp_path.iterdir()] == ["notes.txt"]
+
+
+def test_the_evaluation_is_read_whatever_metrics_it_has(tmp_path):
+    path = tmp_path / "evaluation.json"
+    document = {
+        "schema": "autocop/evaluation@1", "sim": {"sim": "gymnasium:FrozenLake-v1", "params": {}}, "seeds": [1, 2],
+        "arms": {"atomic": {"return_per_episode": {"mean": 0.1, "ci95": [0.05, 0.15], "values": [0.05, 0.15]},
+                            "success_rate": {"mean": None, "ci95": [None, None], "values": []},
+                            "by_cost": [1, 2]},  # not a metric: left alone
+                 "autocop": {"return_per_episode": {"mean": 0.2, "ci95": [0.1, 0.3], "values": [0.1, 0.3]}}},
+        "differences": {"return_per_episode": {"mean": 0.1, "ci95": [0.0, 0.2]}},
+        "decision_costs": [0.5, 1],  # a sweep this report cannot read
+    }
+    path.write_text(json.dumps(document))
+    evaluation = read_evaluation(path)
+    assert [m.name for m in evaluation.metrics] == ["return_per_episode", "success_rate"]
+    first = evaluation.metrics[0]
+    assert first.arms["autocop"].mean == 0.2 and first.difference.low == 0.0
+    assert evaluation.metrics[1].arms["atomic"].mean is None and "autocop" not in evaluation.metrics[1].arms
+    assert evaluation.sweep is None and evaluation.sweep_problem.startswith("a list of {decision_cost")
 
 
 def test_a_bad_evaluation_is_one_error_line(tmp_path):
