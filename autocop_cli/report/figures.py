@@ -162,35 +162,45 @@ def draw_metrics(evaluation: Evaluation) -> Figure:
     lines = max(1, math.ceil(len(rows) / columns))
 
     def draw(figure: Any) -> None:
+        from matplotlib.lines import Line2D
+
         for index, row in enumerate(rows):
-            axes = figure.add_subplot(lines, columns, index + 1)
-            _metric_panel(axes, row, evaluation.arms)
+            _metric_panel(figure.add_subplot(lines, columns, index + 1), row, evaluation.arms)
+        keys = [Line2D([], [], marker="o", linestyle="", color=_arm_colour(arm)) for arm in evaluation.arms]
+        figure.legend(keys, [_arm_label(arm) for arm in evaluation.arms], loc="upper center", ncol=len(keys),
+                      frameon=False)
 
     caption = (
         f"Each metric of the two arms over {len(evaluation.seeds)} seeds: the mean and its 95 % interval "
         "(the whisker). The panels' scales differ: read the numbers in the table below."
     )
     data = {"metrics": {row.name: {arm: i.document() for arm, i in row.arms.items()} for row in rows}}
-    height = 2.1 * lines + 0.3
-    margins = {"left": 0.07, "right": 0.98, "bottom": 0.4 / height, "top": 1 - 0.3 / height, "wspace": 0.4, "hspace": 0.55}
+    height = 1.9 * lines + 0.5
+    margins = {"left": 0.07, "right": 0.98, "bottom": 0.15 / height, "top": 1 - 0.55 / height, "wspace": 0.4,
+               "hspace": 0.45}
     return _render("metrics", "Atomic policy against Auto-COP", caption, data, (10, height), draw, margins)
 
 
 def _metric_panel(axes: Any, row: MetricRow, arms: Sequence[str]) -> None:
-    shown = [arm for arm in arms if arm in row.arms and row.arms[arm].mean is not None]
-    for position, arm in enumerate(shown):
-        interval = row.arms[arm]
+    """One metric: each arm's mean and interval side by side, in the arms' order and colours (the
+    figure's legend names them; no tick labels: 19 panels of them cost a third of the drawing)."""
+    from matplotlib.ticker import MaxNLocator
+
+    for position, arm in enumerate(arms):
+        interval = row.arms.get(arm)
+        if interval is None or interval.mean is None:
+            continue
         low = interval.low if interval.low is not None else interval.mean
         high = interval.high if interval.high is not None else interval.mean
         axes.errorbar(
             [position], [interval.mean], yerr=[[interval.mean - low], [high - interval.mean]],
             fmt="o", color=_arm_colour(arm), capsize=4, markersize=5,
         )
-    axes.set_xticks(range(len(shown)), [_arm_label(a) for a in shown])
-    axes.set_xlim(-0.6, len(shown) - 0.4)
+    axes.set_xticks([])
+    axes.set_xlim(-0.6, len(arms) - 0.4)
+    axes.yaxis.set_major_locator(MaxNLocator(4))
     axes.set_title(row.name.replace("_", " "), fontsize=9)
     axes.margins(y=0.25)
-    axes.grid(axis="x", visible=False)
 
 
 # ---- the decision-cost sweep ------------------------------------------------------------------
