@@ -173,6 +173,9 @@ def test_grid_worlds_draw_each_option_as_the_path_it_is_meant_to_take():
     cliff = grid_world("gymnasium:CliffWalking-v1", {})
     assert cliff.path((36,), ("a0", "a1")) == [(3, 0), (2, 0), (2, 1)]
     assert grid_world("driving", {}) is None and grid_world("gymnasium:Taxi-v4", {}) is None
+    many = tuple(AdaptationView(f"Context_{i}", (i,), ("a$1", "a_2$")) for i in range(500))  # Taxi-like, TeX-like
+    figure = draw_adaptations(Adaptations("gymnasium:Taxi-v4", {}, many))
+    assert "the first 60 of each" in figure.caption and len(figure.data["adaptations"]) == 500
     figure = draw_adaptations(Adaptations("gymnasium:FrozenLake-v1", {}, (AdaptationView("Context_14", (14,), ("a2", "a2")),)))
     assert figure.title == "The adaptations on the grid" and figure.png.startswith(b"\x89PNG")
     assert figure.data["adaptations"] == [{"context": "Context_14", "state": [14], "actions": ["a2", "a2"]}]

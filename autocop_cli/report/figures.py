@@ -32,6 +32,7 @@ EVENT_COLOURS = {"created": "#009E73", "replaced": "#E69F00", "withdrawn": "#CC7
 EVENT_MARKERS = {"created": "^", "replaced": "D", "withdrawn": "v", "failed": "x"}
 PATH_COLOURS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#F0E442")
 MOVES = {"north": (-1, 0), "south": (1, 0), "east": (0, 1), "west": (0, -1)}  # the warehouse's
+GRID_LIMIT = 60  # rows or columns of a state grid drawn at most (a larger one would be unreadable)
 # The names of the state variables of a bundled simulator: (the first one, the others).
 STATE_AXES = {"driving": ("the speed (km/h)", "the lane and the proximity of the next vehicle")}
 STYLE = {
@@ -41,6 +42,7 @@ STYLE = {
     "axes.spines.right": False,
     "axes.grid": True,
     "grid.alpha": 0.3,
+    "text.parse_math": False,  # names come from traces: a "$" in one is a dollar, not TeX
     "svg.hashsalt": "autocop-report",  # SVG element ids from a fixed salt: the same bytes every run
     "svg.fonttype": "none",  # text as text: a fifth faster to write than outlines, and selectable
     "figure.dpi": 100,
@@ -297,10 +299,15 @@ def draw_adaptations(adaptations: Adaptations) -> Figure:
         return _render("adaptations", "The adaptations on the grid", world.caption, data,
                        (min(12.0, width), 4.6), lambda figure: _grid_world(figure, world, adaptations))
     rows, columns, cells = _state_grid(adaptations)
+    shown_rows, shown_columns = rows[:GRID_LIMIT], columns[:GRID_LIMIT]
+    cells = {key: actions for key, actions in cells.items() if key[0] in shown_rows and key[1] in shown_columns}
+    cut = len(rows) > GRID_LIMIT or len(columns) > GRID_LIMIT
+    rows, columns = shown_rows, shown_columns
     row_label, column_label = STATE_AXES.get(adaptations.sim or "", ("the first state variable", "the others"))
     caption = (
-        f"Each state that got an adaptation, and its option: rows are {row_label}, columns {column_label}. "
-        "Actions are abbreviated by their initials (" + ", ".join(
+        f"Each state that got an adaptation, and its option: rows are {row_label}, columns {column_label}"
+        + (f" (the first {GRID_LIMIT} of each; every adaptation is in the table below)" if cut else "")
+        + ". Actions are abbreviated by their initials (" + ", ".join(
             f"{short} {name}" for name, short in _abbreviations(adaptations).items()) + ")."
     )
     size = (max(6.0, 1.1 * len(columns) + 1.5), max(2.5, 0.45 * len(rows) + 1.3))
