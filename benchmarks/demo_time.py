@@ -1,5 +1,5 @@
 """Wall time of `autocop demo --sim all` (record, mine, learn, generate py+js, evaluate over 10
-seeds, for both bundled simulators), end to end as a user runs it: a fresh process, a fresh
+seeds and report, for both bundled simulators), end to end as a user runs it: a fresh process, a fresh
 work folder. Target: under 30 s on this machine.
 
     python benchmarks/demo_time.py [--repeats R]
