@@ -102,50 +102,60 @@ def record_command(
 
 @app.command("mine")
 def mine_command(
-    trace: Path = typer.Argument(..., metavar="TRACE", help="The trace: a .jsonl or .csv file written by 'autocop record', or any delimited log with --mapping."),
+    traces: list[str] = typer.Argument(..., metavar="TRACE...", help="The traces: .jsonl or .csv files written by 'autocop record' (or any delimited log with --mapping), folders of them, or glob patterns such as 'fleet/*.jsonl'. Each file is a stream of its own; their options are merged."),
     output: Path = typer.Option(Path("options.yaml"), "-o", "--output", help="Where to write the mined options."),
-    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v3. Default: the trace's header."),
+    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v4. Default: the trace's header."),
     goal_state: Optional[list[str]] = typer.Option(None, "--goal-state", metavar="V1,V2,...", help="A goal state as comma-separated values, e.g. 60,0,4 (repeat for several). Overrides the trace header and --sim's goal states."),
     max_len: int = typer.Option(10, "--max-len", help="Longest option, in actions: a sequence that does not reach the goal within it is not an option."),
     min_len: int = typer.Option(2, "--min-len", help="Shortest option kept (a 1-action option is just an atomic action)."),
     min_count: int = typer.Option(1, "--min-count", help="Keep an option only if it occurs at least this many times from its state."),
     batch_size: int = typer.Option(500, "--batch-size", help="Rows read per batch (the result does not depend on it)."),
     mapping: Optional[Path] = typer.Option(None, "--mapping", metavar="MAP.yaml", help="A mapping YAML naming the state, action, next-state and reward columns of a foreign log."),
+    workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Mine the files on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the result is the same bytes as serially."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Mine the files on an existing Dask cluster (its workers must see the files at the same paths)."),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Mine candidate options: the action sequences that lead from each state to the goal.
 
     Prints "N options in M states" and the most frequent option of the busiest states; writes
-    options.yaml (nothing is written if the trace is rejected). Gaps in the trace (a state that
+    options.yaml (nothing is written if a trace is rejected). Gaps in a trace (a state that
     is not the previous row's next state) are reported as warnings.
     """
-    from autocop_cli.mining import MineParams, mine_trace, parse_state, summary
+    from autocop_cli.mining import MineParams, expand_traces, mine_traces, parse_state, summary
+    from autocop_cli.parallel import DaskEngine, engine
 
     terminal = Terminal(quiet)
     gaps: list[str] = []
-    with terminal.progress("mining", _rows_in(trace), "rows") as update:
-        option_set = mine_trace(
-            trace,
-            output,
-            params=MineParams(max_len=max_len, min_len=min_len, min_count=min_count),
-            sim=sim,
-            goal_states=[parse_state(text) for text in goal_state or []],
-            batch_size=batch_size,
-            mapping=mapping,
-            on_warning=gaps.append,
-            progress=update,
-        )
+    with engine(workers, scheduler) as runner:
+        _announce(runner)
+        # in this process the bar counts rows (the whole estimated from the files' sizes); on Dask, files
+        serial = not isinstance(runner, DaskEngine)
+        total = (sum(_rows_in(f) or 0 for f in expand_traces(traces, mapping is not None)) or None) if serial else None
+        with terminal.progress("mining", total, "rows" if serial else "files") as update:
+            option_set = mine_traces(
+                traces,
+                output,
+                params=MineParams(max_len=max_len, min_len=min_len, min_count=min_count),
+                sim=sim,
+                goal_states=[parse_state(text) for text in goal_state or []],
+                batch_size=batch_size,
+                mapping=mapping,
+                on_warning=gaps.append,
+                engine=runner,
+                on_done=None if serial else update,
+                on_rows=update if serial else None,
+            )
     for message in gaps[:5]:
         terminal.warn(message)
     if len(gaps) > 5:
-        terminal.warn(f"{len(gaps) - 5} more gaps in {trace}")
+        terminal.warn(f"{len(gaps) - 5} more gap warnings")
     terminal.say(summary(option_set))
     terminal.say(f"wrote {output}")
 
 
 def _rows_in(trace: Path) -> int | None:
-    """About how many rows the trace has, for the bar's time left: its size over the length of
-    its first lines (None when it cannot be read; mining then reports the error)."""
+    """About how many rows a trace has, for the bar's time left: its size over the length of its
+    first lines (None when it cannot be read; mining then reports the error)."""
     try:
         size = trace.stat().st_size
         with open(trace, "rb") as handle:
@@ -154,6 +164,16 @@ def _rows_in(trace: Path) -> int | None:
         return None
     lines = head.count(b"\n")
     return max(1, round(size * lines / len(head))) if lines else None
+
+
+def _announce(runner: object) -> None:
+    """Say on stderr where the tasks of a distributed run go (nothing for a serial run)."""
+    from autocop_cli.parallel import DaskEngine
+
+    if isinstance(runner, DaskEngine):
+        typer.echo(f"running on {runner.description}", err=True)
+        if runner.dashboard:
+            typer.echo(f"dashboard: {runner.dashboard}", err=True)
 
 
 @app.command("learn")
@@ -166,8 +186,10 @@ def learn_command(
     output: Path = typer.Option(Path("adaptations.yaml"), "-o", "--output", metavar="FILE", help="Where to write the adaptations."),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Where to write the learned Q-table (atomic and option values) [default: qtable.json beside the adaptations]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the recorded ones, e.g. 'speed_limit: 80'."),
-    tolerance: float = typer.Option(0.05, "--tolerance", min=0.0, help="A state gets an adaptation when its best option is within this fraction of the table's largest |atomic Q| of its best atomic action."),
-    select: str = typer.Option("tolerance", "--select", metavar="tolerance|best-option", help="tolerance: keep an option only where it is as good as the atomic actions; best-option: keep the best option of every state that has one (the authors' prototype)."),
+    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units: an atomic action pays it every tick, an option once [default: the simulator's, docs/decision-cost.md; 0 for others]."),
+    select: str = typer.Option("best-value", "--select", metavar="best-value|tolerance|best-option", help="best-value: a state gets an adaptation when its best option has the highest value of the state; tolerance: within --tolerance of its best atomic action; best-option: the best option of every state that has one (the authors' prototype)."),
+    tolerance: float = typer.Option(0.05, "--tolerance", min=0.0, help="With --select tolerance: how far below the best atomic value an option may be, as a fraction of the table's largest |atomic Q|."),
+    gate_rollouts: int = typer.Option(30, "--gate-rollouts", min=0, help="Rollouts per arm of the no-regression gate: each selected option against the atomic policy from its state, on the same seeds (0: no gate)."),
     no_intra_option: bool = typer.Option(False, "--no-intra-option", help="Do not update the one-step values of the primitive actions run inside an option."),
     no_match_options: bool = typer.Option(False, "--no-match-options", help="Update an option only when it is chosen, not also when the actions taken spell it."),
     option_init: str = typer.Option("mean-return", "--option-init", metavar="mean-return|zero", help="Start option values from their discounted return in the trace, or from 0."),
@@ -181,20 +203,25 @@ def learn_command(
 
     SMDP Q-learning against the simulator (alpha 0.1, gamma 0.6, epsilon 0.2) over each state's
     atomic actions plus the options mined from it; an option runs open-loop, one tick at a time.
-    A state gets an adaptation when its best option is as good as its best atomic action, within
-    --tolerance; ties go to the option seen most often in the trace, then the shorter one.
-    Prints the winners beside the paper's view; writes adaptations.yaml and the Q-table.
+    Learning maximizes the return minus --decision-cost per decision. A state gets an adaptation
+    when its best option has the highest value of the state; then the gate runs each winner
+    against the atomic policy from its state and rejects the ones that do worse (printed, and
+    listed in adaptations.yaml). Prints the winners beside the paper's view; writes
+    adaptations.yaml and the Q-table.
     """
     from autocop_cli.learning import LearnParams, learn_file, summary
 
-    if select not in ("tolerance", "best-option"):
-        raise AutocopError(f"--select: expected tolerance or best-option, got {select!r}")
+    if select not in ("best-value", "tolerance", "best-option"):
+        raise AutocopError(f"--select: expected best-value, tolerance or best-option, got {select!r}")
+    if gate_rollouts == 1:
+        raise AutocopError("--gate-rollouts: expected 0 (no gate) or at least 2 (an interval needs two runs)")
     if option_init not in ("mean-return", "zero"):
         raise AutocopError(f"--option-init: expected mean-return or zero, got {option_init!r}")
     params = LearnParams(
         decisions=steps, episodes=episodes, seed=seed, tolerance=tolerance, select=select,
         intra_option=not no_intra_option, match_options=not no_match_options,
-        option_init=option_init.replace("-", "_"), max_ticks=max_ticks,
+        option_init=option_init.replace("-", "_"), max_ticks=max_ticks, decision_cost=decision_cost,
+        gate_rollouts=gate_rollouts,
     )
     terminal = Terminal(quiet)
     unit = "episodes" if episodes else "decisions" if steps else ""  # no budget given: the simulator's, either
@@ -277,6 +304,10 @@ def evaluate_command(
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table, used by both arms [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
+    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="η of the cost-adjusted return (return minus η per decision) [default: the one the adaptations were learned with]."),
+    decision_costs: Optional[str] = typer.Option(None, "--decision-costs", metavar="ETA,ETA,...", help="The trade-off: learn again at each η (e.g. 0,0.5,1,2,4) from the same options, evaluate each, print decisions and return of both arms per η."),
+    options: Optional[Path] = typer.Option(None, "--options", metavar="OPTIONS_FILE", help="With --decision-costs: the options to learn from [default: options.yaml beside the adaptations]."),
+    start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="With --decision-costs: the Q-table learning starts from (as 'autocop learn --start-from')."),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Compare the atomic policy with Auto-COP (atomic + adaptations), SPEC §9.
@@ -286,15 +317,33 @@ def evaluate_command(
     Prints mean and 95% interval (Student's t) per metric beside the paper's figures, and
     whether the targets are met: interventions (decisions in a state whose goal is not met) at
     most half, violation rates per 1000 ticks no worse (driving); 100% deliveries and at most
-    half the decisions per episode (warehouse).
+    half the decisions per episode (warehouse). Every environment reports return, decisions
+    and the cost-adjusted return per tick or per episode, and success rate where it has a goal.
+    With --decision-costs, prints the trade-off table (one learning and evaluation per η).
     """
-    from autocop_cli.runtime.evaluate import evaluate, write_evaluation
+    from autocop_cli.runtime.evaluate import evaluate, sweep_decision_costs, write_evaluation, write_sweep
 
     terminal = Terminal(quiet)
+    if decision_costs is not None:
+        try:
+            costs = [float(text) for text in decision_costs.split(",")]
+        except ValueError:
+            raise AutocopError(f"--decision-costs '{decision_costs}': expected numbers separated by commas, like 0,0.5,1,2,4") from None
+        with terminal.progress("learning and evaluating", len(costs), "decision costs") as update:
+            sweep = sweep_decision_costs(
+                sim, adaptations, costs, options=options, start_from=start_from, seeds=seeds, first_seed=first_seed,
+                decisions=steps, episodes=episodes, progress=update,
+            )
+        terminal.say(sweep.table())
+        if json_out is not None:
+            write_sweep(json_out, sweep)
+            terminal.say(f"wrote {json_out}")
+        return
+
     with terminal.progress("evaluating", seeds, "seeds") as update:
         evaluation = evaluate(
             sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
-            qtable=qtable, config=config, progress=update,
+            qtable=qtable, config=config, decision_cost=decision_cost, progress=update,
         )
     terminal.say(evaluation.table())
     if json_out is not None:
@@ -313,6 +362,7 @@ def online_command(
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults."),
     epsilon: float = typer.Option(0.2, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force."),
+    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units, as in 'autocop learn' [default: the simulator's]."),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Run the system online (the paper's Listing 1): it acts, logs, mines, learns and
@@ -332,7 +382,8 @@ def online_command(
     with terminal.progress("online", steps, "ticks") as update:
         result = online(
             sim, steps, out=out, changes=changes, timeline=timeline, seed=seed, config=config,
-            params=OnlineParams(batch_size=batch_size, epsilon=epsilon), on_problem=terminal.warn,
+            params=OnlineParams(batch_size=batch_size, epsilon=epsilon, decision_cost=decision_cost),
+            on_problem=terminal.warn,
             on_batch=None if update is None else lambda record: update(min(record.tick, steps)),
         )
     for line in result.lines():

@@ -4,40 +4,41 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: b9b1dc811bf3312900b333f4de75158de608da50f5b73f6cfc60c85fd6d00771
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_80_0_4: the adaptation learned for state (80, 0, 4).
+"""Context_70_0_1: the adaptation learned for state (70, 0, 1).
 
-While the context is active, agent.option() runs slow_down, slow_down. Learned value
-1.931106 (best atomic action: 2.208432); the option was executed 1 times in the
-trace.
+While the context is active, agent.option() runs steer_left, slow_down, steer_right.
+Learned value -5.149456 (best atomic action: -5.316394); the option was executed 7
+times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
-STATE = (80, 0, 4)
-ACTIONS = ("slow_down", "slow_down")
+STATE = (70, 0, 1)
+ACTIONS = ("steer_left", "slow_down", "steer_right")
 
 context = Context(
-    "Context_80_0_4",
+    "Context_70_0_1",
     state=STATE,
-    q=1.931106,
-    best_atomic_q=2.208432,
-    count=1,
+    q=-5.149456,
+    best_atomic_q=-5.316394,
+    count=7,
 )
 
 
-class BAContext_80_0_4(Trait):
+class BAContext_70_0_1(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
+        self.steer_left()
         self.slow_down()
-        self.slow_down()
+        self.steer_right()
 
 
-trait = BAContext_80_0_4
+trait = BAContext_70_0_1
 
 
 def install(agent):
