@@ -99,7 +99,7 @@ def test_shell_completion_completes_the_commands(tmp_path):
 
 def test_the_long_loops_report_their_progress_up_to_the_whole():
     mined: list[int] = []
-    options = mine_trace(TRACES / "driving.jsonl", progress=mined.append, batch_size=1000)
+    options = mine_trace(TRACES / "driving.jsonl", on_rows=mined.append, batch_size=1000)
     assert mined == sorted(mined) and mined[-1] == sum(1 for _ in open(TRACES / "driving.jsonl")) - 1
 
     learned: list[tuple[int, int]] = []
