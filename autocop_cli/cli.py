@@ -402,6 +402,7 @@ def report_command(
     learning: Optional[Path] = typer.Option(None, "--learning", metavar="FILE", help="The learning curve of 'autocop learn --curve' [default: learning-curve.json beside EVALUATION, if there]."),
     adaptations: Optional[Path] = typer.Option(None, "--adaptations", metavar="FILE", help="The adaptations.yaml to draw, state by state [default: adaptations.yaml beside EVALUATION, if there]."),
     timeline: Optional[Path] = typer.Option(None, "--timeline", metavar="FILE", help="The timeline of 'autocop online --timeline', for the online loop's figure [default: timeline.jsonl beside EVALUATION, if there]."),
+    sweep: Optional[Path] = typer.Option(None, "--sweep", metavar="FILE", help="The trade-off of 'autocop evaluate --decision-costs ... --json FILE', for decisions against return [default: decision-costs.json beside EVALUATION, if there]."),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Draw the results as one self-contained HTML page, with each figure as SVG and PNG.
@@ -418,7 +419,7 @@ def report_command(
     terminal = Terminal(quiet)
     with terminal.progress("drawing", None, "figures") as update:
         result = build_report(
-            evaluation, out, trace=trace, learning=learning, adaptations=adaptations, timeline=timeline,
+            evaluation, out, trace=trace, learning=learning, adaptations=adaptations, timeline=timeline, sweep=sweep,
             progress=update,
         )
     terminal.say("read " + ", ".join(f"{key} {path}" for key, path in result.inputs.items()))

@@ -123,6 +123,25 @@ def test_the_online_timeline_shows_each_batch_and_the_rates_around_the_change(re
     assert "Rates per 1000 ticks before and after each change" in full.page.read_text()
 
 
+def test_the_trade_off_of_evaluate_decision_costs_is_drawn(results, tmp_path):
+    from autocop_cli.runtime.evaluate import sweep_decision_costs, write_sweep
+
+    workdir, _ = results
+    folder = workdir / "driving"
+    write_sweep(tmp_path / "decision-costs.json", sweep_decision_costs(
+        "driving", folder, [0.0, 2.0], start_from=folder / "atomic-qtable.json", seeds=2, decisions=300))
+    built = build_report(folder / "evaluation.json", tmp_path / "report", sweep=tmp_path / "decision-costs.json")
+    assert "decision-costs" in built.figures and built.inputs["sweep"] == tmp_path / "decision-costs.json"
+    rows = json.loads((tmp_path / "decision-costs.json").read_text())["rows"]
+    plotted = embedded_data(built.page)["figures"]["decision-costs"]
+    assert plotted["decisions"] == "decisions_per_1000_ticks" and plotted["returns"] == "return_per_tick"
+    assert [p["cost"] for p in plotted["points"]] == [row["decision_cost"] for row in rows]
+    for point, row in zip(plotted["points"], rows):
+        for arm in ("atomic", "autocop"):
+            metrics = row["arms"][arm]
+            assert point["arms"][arm] == [metrics["decisions_per_1000_ticks"]["mean"], metrics["return_per_tick"]["mean"]]
+
+
 def test_a_folder_that_is_not_a_report_is_never_replaced(results, tmp_path):
     workdir, _ = results
     (tmp_path / "notes.txt").write_text("mine")

@@ -223,6 +223,16 @@ def _sweep(document: dict[str, Any]) -> tuple[Sweep | None, str | None]:
     return Sweep(axes[0], axes[1], tuple(sorted(points, key=lambda p: p.cost))), None
 
 
+def read_sweep(path: str | os.PathLike[str]) -> Sweep:
+    """The trade-off written by ``autocop evaluate --decision-costs ... --json FILE``
+    (``autocop/decision-costs@1``: one row per η, each an evaluation)."""
+    document = load_document(path, "autocop/decision-costs")
+    sweep, problem = _sweep(document)
+    if sweep is None:
+        raise InputError(str(path), problem or "a list of rows, one per decision cost", field="rows")
+    return sweep
+
+
 # ---- learning curves --------------------------------------------------------------------------
 
 
@@ -394,8 +404,9 @@ def read_adaptation_views(path: str | os.PathLike[str]) -> Adaptations:
 
 def default_inputs(evaluation: Path) -> dict[str, Path]:
     """The files a report reads besides the evaluation when none is named, as ``autocop demo``
-    leaves them beside it: the recorded trace, the learning curve, the adaptations, a timeline."""
+    leaves them beside it: the recorded trace, the learning curve, the adaptations, a timeline, a
+    sweep of decision costs."""
     folder = evaluation.parent
     names = {"trace": "trace.jsonl", "learning": "learning-curve.json", "adaptations": "adaptations.yaml",
-             "timeline": "timeline.jsonl"}
+             "timeline": "timeline.jsonl", "sweep": "decision-costs.json"}
     return {key: folder / name for key, name in names.items() if (folder / name).is_file()}

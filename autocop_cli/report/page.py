@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import base64
+import dataclasses
 import functools
 import json
 import os
@@ -24,6 +25,7 @@ from autocop_cli.report.model import (
     default_inputs,
     read_adaptation_views,
     read_evaluation,
+    read_sweep,
     read_timeline,
 )
 from autocop_cli.runtime.evaluate import _number as number_text
@@ -50,15 +52,18 @@ def build_report(
     learning: str | os.PathLike[str] | None = None,
     adaptations: str | os.PathLike[str] | None = None,
     timeline: str | os.PathLike[str] | None = None,
+    sweep: str | os.PathLike[str] | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> ReportResult:
     """Write the report of ``evaluation`` to the folder ``out`` (default: ``report/`` beside the
     evaluation), replaced as a whole. An input not named is taken from beside the evaluation when a
     file of its usual name is there (``trace.jsonl``, ``learning-curve.json``,
-    ``adaptations.yaml``, ``timeline.jsonl``), else left out with its figure. ``progress(done,
+    ``adaptations.yaml``, ``timeline.jsonl``, ``decision-costs.json``), else left out with its
+    figure. ``sweep`` (``evaluate --decision-costs --json``) draws the trade-off when the evaluation
+    has none of its own. ``progress(done,
     figures)`` is told after each figure is drawn."""
     evaluation = Path(evaluation)
-    named = {"trace": trace, "learning": learning, "adaptations": adaptations, "timeline": timeline}
+    named = {"trace": trace, "learning": learning, "adaptations": adaptations, "timeline": timeline, "sweep": sweep}
     for key, path in named.items():
         if path is not None and not Path(path).is_file():
             raise AutocopError(f"{path}: no such file (--{key})")
@@ -70,6 +75,8 @@ def build_report(
     out_dir = Path(out) if out is not None else evaluation.parent / "report"
     _check_replaceable(out_dir)
     model = ReportModel(read_evaluation(evaluation))
+    if "sweep" in inputs and model.evaluation.sweep is None:
+        model.evaluation = dataclasses.replace(model.evaluation, sweep=read_sweep(inputs["sweep"]), sweep_problem=None)
     if "trace" in inputs:
         model.curves.append(curve_from_trace(inputs["trace"]))
     if "learning" in inputs:
