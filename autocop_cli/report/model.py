@@ -62,6 +62,7 @@ class Evaluation:
     seeds: list[int]
     budget: dict[str, Any]
     adaptations_in_force: int | None
+    decision_cost: float | None  # η of the cost-adjusted return, when the evaluation names one
     arms: tuple[str, ...]
     metrics: tuple[MetricRow, ...]
     targets: tuple[dict[str, Any], ...]
@@ -161,7 +162,7 @@ def read_evaluation(path: str | os.PathLike[str]) -> Evaluation:
     return Evaluation(
         sim=sim["sim"], params=dict(sim.get("params") or {}), seeds=seeds,
         budget=dict(document.get("budget") or {}), adaptations_in_force=document.get("adaptations_in_force"),
-        arms=arms, metrics=tuple(rows), targets=targets,
+        decision_cost=cost if _number_or_null(cost := document.get("decision_cost")) else None, arms=arms, metrics=tuple(rows), targets=targets,
         notes=tuple(str(n) for n in document.get("notes") or []), sweep=sweep, sweep_problem=problem,
         provenance=dict(document.get("provenance") or {}),
     )

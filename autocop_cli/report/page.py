@@ -172,6 +172,7 @@ def _page_view(model: ReportModel, drawn: list[draw.Figure], origin: dict, data_
         f"{len(seeds)} seeds" + (f" ({seeds[0]}..{seeds[-1]})" if seeds else "")
         + (f", {budget} per run" if budget else "")
         + (f", {evaluation.adaptations_in_force} adaptations in force" if evaluation.adaptations_in_force is not None else "")
+        + (f", decision cost {evaluation.decision_cost:g}" if evaluation.decision_cost is not None else "")
     )
     has_difference = any(row.difference is not None for row in evaluation.metrics)
     metric_rows = [
