@@ -29,11 +29,51 @@ class InputError(AutocopError):
         self.expected = expected
         self.got = got
         where = self.path if line is None else f"{self.path}:{line}"
-        what = f"field '{field}': " if field is not None else ""
-        tail = "" if got is None else f", got {_short(got)}"
+        what = f"field '{_printable(field)}': " if field is not None else ""
+        tail = "" if got is None else f", got {short(got)}"
         super().__init__(f"{where}: {what}expected {expected}{tail}")
 
 
-def _short(value: object, limit: int = 60) -> str:
-    text = repr(value)
+def _printable(name: str, limit: int = 80) -> str:
+    """A field name from a file, on one line and cut to ``limit`` characters."""
+    name = name if len(name) <= limit else name[: limit - 3] + "..."
+    return name if name.isprintable() else name.encode("unicode_escape").decode("ascii")
+
+
+def short(value: object, limit: int = 60) -> str:
+    """``repr(value)`` cut to ``limit`` characters, built only as far as it is shown: a value
+    read from a hostile file may be huge (or share parts, as YAML aliases do)."""
+    parts: list[str] = []
+    budget = [limit + 1]
+
+    def put(text: str) -> None:
+        parts.append(text[: budget[0]])
+        budget[0] -= len(parts[-1])
+
+    def walk(item: object) -> None:
+        if budget[0] <= 0:
+            return
+        if isinstance(item, (list, tuple, dict)):
+            opening, closing = {list: "[]", tuple: "()", dict: "{}"}.get(type(item), "[]")
+            put(opening)
+            pairs = item.items() if isinstance(item, dict) else ((None, v) for v in item)
+            for i, (key, member) in enumerate(pairs):
+                if budget[0] <= 0:
+                    return
+                if i:
+                    put(", ")
+                if isinstance(item, dict):
+                    walk(key)
+                    put(": ")
+                walk(member)
+            put(closing)
+        elif isinstance(item, str):
+            put(repr(item[: budget[0]]) if len(item) > budget[0] else repr(item))
+        elif isinstance(item, int) and not isinstance(item, bool) and item.bit_length() > 4 * limit:
+            put(f"<an integer of {item.bit_length()} bits>")
+        else:
+            put(repr(item)[: budget[0]])
+
+    walk(value)
+    text = "".join(parts)
     return text if len(text) <= limit else text[: limit - 3] + "..."

@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from autocop_cli.errors import InputError
-from autocop_cli.fileio import load_document
+from autocop_cli.fileio import load_plain
 
 ARM_LABELS = {"atomic": "atomic", "autocop": "Auto-COP"}
 SWEEP_KEYS = ("decision_costs", "sweep")  # where an evaluation keeps its sweep of decision costs
@@ -130,7 +130,7 @@ class ReportModel:
 
 def read_evaluation(path: str | os.PathLike[str]) -> Evaluation:
     where = str(path)
-    document = load_document(path, "autocop/evaluation")
+    document = load_plain(path, "autocop/evaluation")
     sim = document.get("sim")
     if not isinstance(sim, dict) or not isinstance(sim.get("sim"), str):
         raise InputError(where, "a mapping {sim: NAME, params: {...}}", field="sim", got=sim)
@@ -227,7 +227,7 @@ def _sweep(document: dict[str, Any]) -> tuple[Sweep | None, str | None]:
 def read_sweep(path: str | os.PathLike[str]) -> Sweep:
     """The trade-off written by ``autocop evaluate --decision-costs ... --json FILE``
     (``autocop/decision-costs@1``: one row per η, each an evaluation)."""
-    document = load_document(path, "autocop/decision-costs")
+    document = load_plain(path, "autocop/decision-costs")
     sweep, problem = _sweep(document)
     if sweep is None:
         raise InputError(str(path), problem or "a list of rows, one per decision cost", field="rows")
