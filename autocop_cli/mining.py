@@ -17,6 +17,7 @@ from a state that contains the adaptation of that same state would run itself, a
 
 from __future__ import annotations
 
+import functools
 import glob
 import os
 from collections import deque
@@ -31,6 +32,7 @@ from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machine_layout, provenance, sha256_file, yaml_flow
 from autocop_cli.parallel import Engine, Progress
 from autocop_cli.naming import context_name, is_context_name, text_problem
+from autocop_cli.tables import text_table
 from autocop_cli.traces.reader import read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
 
@@ -337,6 +339,7 @@ def mine_traces(
     on_warning: Callable[[str], None] | None = None,
     engine: Engine | None = None,
     on_done: Progress | None = None,
+    on_rows: Callable[[int], None] | None = None,
 ) -> OptionSet:
     """Mine the options of one or more traces and write them to ``output`` (when given).
 
@@ -347,14 +350,25 @@ def mine_traces(
     files, so the result is the same bytes on any engine and does not depend on the batch size.
     All the files must name the same simulator and goal. The output is written only when every
     file was read; ``on_warning`` hears of the gaps, file by file; ``on_done(files mined,
-    files)`` as the tasks finish.
+    files)`` as the tasks finish; ``on_rows(rows)`` the rows read so far, batch by batch, when the
+    files are mined in this process (the serial engine: a Dask worker cannot call back).
     """
     files = expand_traces(traces, mapping is not None)
     tasks = [
         MineTask(str(path), params, sim, tuple(goal_states or ()), batch_size, None if mapping is None else str(mapping))
         for path in files
     ]
-    mined = (engine or Engine()).map(mine_file, tasks, on_done)
+    runner = engine or Engine()
+    task = mine_file
+    if on_rows is not None and runner.in_process:  # the tasks run here: rows can be counted
+        rows = [0]
+
+        def counted(read: int) -> None:
+            rows[0] += read
+            on_rows(rows[0])
+
+        task = functools.partial(mine_file, on_rows=counted)
+    mined = runner.map(task, tasks, on_done)
     first = mined[0]
     counts = OptionCounts({})
     for result in mined:
@@ -441,8 +455,9 @@ class MinedFile:
 _WARNINGS_KEPT = 5
 
 
-def mine_file(task: MineTask) -> MinedFile:
-    """Mine one trace file from its first row to its last (a task of ``mine_traces``)."""
+def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> MinedFile:
+    """Mine one trace file from its first row to its last (a task of ``mine_traces``);
+    ``on_rows(rows)`` hears how many rows each batch had."""
     warnings: list[str] = []
     gaps = [0]
 
@@ -460,6 +475,8 @@ def mine_file(task: MineTask) -> MinedFile:
     miner = IncrementalMiner(goal, task.params)
     for batch in batches:
         miner.feed(batch)
+        if on_rows is not None:
+            on_rows(len(batch))
     return MinedFile(
         task.trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
         sha256_file(task.trace), warnings, gaps[0],
@@ -582,7 +599,5 @@ def summary(option_set: OptionSet, limit: int = 10) -> str:
     )[:limit]
     if busiest:
         rows = [(yaml_flow(s.state), str(s.options[0].count), ", ".join(s.options[0].actions)) for s in busiest]
-        width = max(len("state"), *(len(r[0]) for r in rows))
-        lines.append(f"{'state':<{width}}  {'executions':>10}  top option")
-        lines += [f"{state:<{width}}  {count:>10}  {actions}" for state, count, actions in rows]
+        lines.append(text_table(("state", "executions", "top option"), rows, right=(1,)))
     return "\n".join(lines)

@@ -47,6 +47,7 @@ from autocop_cli.runtime.control import (
 )
 from autocop_cli.runtime.loader import AdaptationRuntime
 from autocop_cli.stats import Summary, summarize, summarize_counts
+from autocop_cli.tables import text_table
 
 EVALUATION_SCHEMA = "autocop/evaluation@1"
 ARMS = ("atomic", "autocop")
@@ -118,7 +119,7 @@ class Evaluation:
         head = [f"{sim}: {len(self.seeds)} seeds ({self.seeds[0]}..{self.seeds[-1]}), {budget} per run, "
                 f"{self.adaptations} adaptations in force, decision cost {self.decision_cost:g}; "
                 "mean [95% interval]"]
-        rows = [("metric", "atomic", "Auto-COP", "Auto-COP - atomic", "paper atomic", "paper Auto-COP")]
+        rows = []
         for metric in self.arms["atomic"]:
             figures = paper.get(metric)
             difference = self.differences.get(metric)
@@ -130,8 +131,8 @@ class Evaluation:
                 "" if figures is None else _number(figures[0]),
                 "" if figures is None else _number(figures[1]),
             ))
-        widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
-        lines = head + ["  ".join(cell.ljust(w) if i == 0 else cell.rjust(w) for i, (cell, w) in enumerate(zip(row, widths))).rstrip() for row in rows]
+        header = ("metric", "atomic", "Auto-COP", "Auto-COP - atomic", "paper atomic", "paper Auto-COP")
+        lines = head + [text_table(header, rows, right=range(1, len(header)))]
         for arm, steps in self.interrupted_at.items():
             if steps:
                 lines.append(f"{arm}: interrupted at step (actions run, all seeds): "
@@ -156,7 +157,7 @@ def evaluate(
     qtable: str | os.PathLike[str] | None = None,
     config: str | os.PathLike[str] | None = None,
     decision_cost: float | None = None,
-    progress: Callable[[str], None] | None = None,
+    progress: Callable[[int, int], None] | None = None,
     engine: Engine | None = None,
     interrupt: bool = True,
 ) -> Evaluation:
@@ -167,7 +168,8 @@ def evaluate(
     evaluation. ``decision_cost`` (η of the cost-adjusted return) defaults to the one the Q-table
     was learned with (its provenance), else the simulator's default. ``engine`` spreads the seeds
     over its workers in contiguous runs (``parallel``; default: all of them here, in turn); each
-    seed's figures are the same whichever process ran it. ``interrupt=False`` runs the
+    seed's figures are the same whichever process ran it. ``progress(done, seeds)`` is told
+    as the seeds are done. ``interrupt=False`` runs the
     adaptations open-loop (``--no-interrupt``).
     """
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 2:
@@ -192,11 +194,11 @@ def evaluate(
 
     def on_seed(seed: int) -> None:
         if progress is not None:
-            progress(f"seed {seed} ({seed - first_seed + 1}/{seeds}) done")
+            progress(seed - first_seed + 1, seeds)
 
     task = partial(run_seeds, on_seed=on_seed) if runner.in_process else run_seeds
     finished = runner.map(task, runs, None if runner.in_process or progress is None else (
-        lambda done, total: progress(f"{done}/{total} runs of seeds done")
+        lambda done, total: progress(done * seeds // total, seeds)  # runs of seeds finish whole
     ))
     values: dict[str, dict[str, list[float]]] = {arm: {} for arm in ARMS}
     interrupted_at: dict[str, dict[int, int]] = {arm: {} for arm in ARMS}
@@ -459,11 +461,7 @@ class CostSweep:
                 _interval(atomic[ret]), _interval(autocop[ret]), _interval(diff[ret]), _interval(diff[adjusted]),
                 "yes" if front else "",
             ))
-        widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
-        return "\n".join([head] + [
-            "  ".join(cell.ljust(w) if i == 0 else cell.rjust(w) for i, (cell, w) in enumerate(zip(row, widths))).rstrip()
-            for row in rows
-        ])
+        return "\n".join([head, text_table(rows[0], rows[1:], right=range(1, len(rows[0])))])
 
     def document(self) -> dict[str, Any]:
         return {
@@ -489,14 +487,15 @@ def sweep_decision_costs(
     first_seed: int = 1,
     decisions: int | None = None,
     episodes: int | None = None,
-    progress: Callable[[str], None] | None = None,
+    progress: Callable[[int, int], None] | None = None,
     engine: Engine | None = None,
 ) -> CostSweep:
     """Learn again at each decision cost in ``costs`` from the options the adaptations of
     ``adaptations_dir`` were learned from (``options``, default the options.yaml beside their
     adaptations.yaml), with the same learning parameters and seed (their provenance) and
     ``start_from``, generate the Python modules and evaluate them (``evaluate``) at that η.
-    Each decision cost is one task of ``engine`` (``sweep_cell``; default: here, in turn)."""
+    Each decision cost is one task of ``engine`` (``sweep_cell``; default: here, in turn);
+    ``progress(done, costs)`` is told as they finish."""
     from dataclasses import fields, replace
 
     from autocop_cli.learning import LearnParams, read_adaptations
@@ -517,12 +516,9 @@ def sweep_decision_costs(
     ]
     runner = engine or Engine()
 
-    def on_done(done: int, total: int) -> None:
-        if progress is not None:
-            progress(f"{done}/{total} decision costs learned and evaluated")
 
     sweep = CostSweep(sim, False, [], [], [])
-    for cost, (adaptations, rejected, evaluation) in zip(costs, runner.map(sweep_cell, cells, on_done)):
+    for cost, (adaptations, rejected, evaluation) in zip(costs, runner.map(sweep_cell, cells, progress)):
         sweep.costs.append(cost)
         sweep.learned.append((adaptations, rejected))
         sweep.evaluations.append(evaluation)
