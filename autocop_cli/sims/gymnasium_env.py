@@ -1,20 +1,44 @@
 """Gymnasium environments with discrete observation and action spaces (``gymnasium:ID``).
 
-An integer observation becomes a 1-tuple state ``(obs,)``. Action names come from the
-environment when it has them (``get_action_meanings()``), else ``a0, a1, ...``. Episodes end at
-the environment's own time limit, or after ``max_ticks`` ticks (default: the registered
-``max_episode_steps``, else 1000), so that recording always makes progress. Gymnasium has no
-goal states or goal events: options end where episodes end. The toy-text environments (Taxi,
-FrozenLake, CliffWalking) can start in a given state (``reset(state=(s,))``).
+## Names
+
+Action names and state variables come from the catalog (``sims/catalog.yaml``) where it knows
+the environment: Taxi's actions are ``south, north, east, west, pickup, dropoff`` and its
+observation decodes into ``(row, col, passenger, destination)``; FrozenLake's are ``left, down,
+right, up`` and ``(row, col)``; CliffWalking's ``up, right, down, left`` and ``(row, col)``.
+Otherwise action names come from the environment (``get_action_meanings()``) or are
+``a0, a1, ...``, and an integer observation is the 1-tuple state ``(obs,)``.
+
+## Goals
+
+The catalog gives the goal events of an environment, each a rule over one transition
+(``sims.rules``): FrozenLake's ``goal`` is ``terminated and reward > 0`` (the gift, not a hole),
+Taxi's ``dropoff`` is ``action == dropoff and terminated`` with the sub-goal ``pickup``,
+CliffWalking's ``goal`` is ``terminated``. The parameter ``goals`` (``--goal EVENT=RULE``, or
+``goals: {EVENT: RULE}`` in a ``--config`` file) replaces them. When a rule fires, ``step``
+reports the event in ``info["goal_event"]`` (the first rule that fires, in the order given), so
+the trace's rows carry it and mining ends options there. A tick on which the episode is
+truncated (a time limit, not the task) never fires a goal. Without goals, options end only where
+episodes terminate.
+
+## Episodes
+
+Episodes end at the environment's own time limit, or after ``max_ticks`` ticks (default: the
+registered ``max_episode_steps``, else 1000), so that recording always makes progress. The
+toy-text environments can start in a given state (``reset(state=...)``, decoded like the states
+they report).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from typing import Any
 
 from autocop_cli.errors import AutocopError
-from autocop_cli.sims.base import NO_INFO, State, action_index
+from autocop_cli.sims import catalog
+from autocop_cli.sims.base import NO_INFO, State, action_index, event_info
+from autocop_cli.sims.rules import parse_rule
 
 DEFAULT_MAX_TICKS = 1000
 
@@ -30,8 +54,14 @@ class GymnasiumEnv:
             raise AutocopError(
                 f"gymnasium:{env_id} needs gymnasium, which is not installed: pip install 'autocop[gym]'"
             ) from None
+        self.spec = f"gymnasium:{env_id}"
+        known = catalog.entry(self.spec)
         kwargs = dict(params or {})
         max_ticks = kwargs.pop("max_ticks", None)
+        goals = kwargs.pop("goals", None)
+        goals = dict(known.goals) if goals is None else goals
+        if not isinstance(goals, Mapping) or not all(isinstance(k, str) and k.isidentifier() for k in goals):
+            raise AutocopError(f"{self.spec}: parameter 'goals': expected a mapping of event names to rules, got {goals!r}")
         try:
             env = gymnasium.make(env_id, **kwargs)
         except gymnasium.error.Error as exc:
@@ -49,18 +79,37 @@ class GymnasiumEnv:
             max_ticks = (env.spec.max_episode_steps if env.spec else None) or DEFAULT_MAX_TICKS
         if isinstance(max_ticks, bool) or not isinstance(max_ticks, int) or max_ticks < 1:
             raise AutocopError(f"gymnasium:{env_id}: parameter 'max_ticks': expected an integer >= 1, got {max_ticks!r}")
-        self.spec = f"gymnasium:{env_id}"
         self._env = env
-        self._params = dict(kwargs, max_ticks=max_ticks)
+        self._params = dict(kwargs, max_ticks=max_ticks, goals=dict(goals))
         self._max_ticks = max_ticks
         self._offset = int(env.action_space.start)
-        meanings = getattr(env.unwrapped, "get_action_meanings", None)
-        names = [str(m) for m in meanings()] if callable(meanings) else []
+        self._observations = int(env.observation_space.n)
+        self._first_observation = int(env.observation_space.start)
         n = int(env.action_space.n)
+        meanings = getattr(env.unwrapped, "get_action_meanings", None)
+        names = list(known.actions or ()) or ([str(m) for m in meanings()] if callable(meanings) else [])
         self.actions = names if len(names) == n and len(set(names)) == n else [f"a{i}" for i in range(n)]
+        self.state_names, self._radices = self._layout(known)
+        self._rules = [
+            (event_info(event), parse_rule(text, self.state_names, self.actions, f"{self.spec}: goal '{event}'"))
+            for event, text in goals.items()
+        ]
         self._states: dict[int, State] = {}
         self._zero_metrics()
         self._episode_ticks = 0
+        self._state_now: State = self._state(self._first_observation)
+
+    def _layout(self, known: catalog.Entry) -> tuple[tuple[str, ...], tuple[int, ...] | None]:
+        """The state variables and the radices an observation decodes with (None: ``(obs,)``)."""
+        if known.radices is None:
+            return ("observation",), None
+        if math.prod(known.radices) != self._observations or self._first_observation != 0:
+            raise AutocopError(
+                f"{self.spec}: with these parameters it has {self._observations} observations, but the "
+                f"catalog decodes {math.prod(known.radices)} into ({', '.join(known.state_names or ())}): "
+                "use the environment id registered for that size (e.g. gymnasium:FrozenLake8x8-v1)"
+            )
+        return tuple(known.state_names or ()), known.radices
 
     def reset(self, seed: int | None = None, state: State | None = None) -> tuple[State, Mapping]:
         if seed is not None:
@@ -68,36 +117,80 @@ class GymnasiumEnv:
         obs, _ = self._env.reset(seed=seed)
         if state is not None:
             inner = self._env.unwrapped
-            if not hasattr(inner, "s") or len(state) != 1 or not self._env.observation_space.contains(state[0]):
+            encoded = self._encode(state)
+            if not hasattr(inner, "s") or encoded is None:
                 raise AutocopError(f"{self.spec}: cannot start in state {state!r}")
-            inner.s = obs = state[0]
+            inner.s = obs = encoded
         self._episode_ticks = 0
-        return self._state(obs), NO_INFO
+        self._state_now = self._state(obs)
+        return self._state_now, NO_INFO
 
     def step(self, action: int | str) -> tuple[State, float, bool, bool, Mapping]:
         if action.__class__ is not int:
             action = action_index(self.actions, action)
         obs, reward, terminated, truncated, _ = self._env.step(action + self._offset)
         self._episode_ticks += 1
+        terminated = bool(terminated)
         truncated = bool(truncated) or (not terminated and self._episode_ticks >= self._max_ticks)
         reward = float(reward)
         self._ticks += 1
         self._reward += reward
         if terminated or truncated:
             self._episodes += 1
-            self._terminated += bool(terminated)
-        return self._state(obs), reward, bool(terminated), truncated, NO_INFO
+            self._terminated += terminated
+        state, next_state = self._state_now, self._state(obs)
+        self._state_now = next_state
+        info = NO_INFO
+        if self._rules and not (truncated and not terminated):
+            transition = (state, self.actions[action], reward, next_state, terminated)
+            for event_info_, rule in self._rules:
+                if rule.fires(transition):
+                    info = event_info_
+                    self._events += 1
+                    if terminated:
+                        self._successes += 1
+                    break
+        return next_state, reward, terminated, truncated, info
 
     def _state(self, obs: Any) -> State:
         state = self._states.get(obs)
         if state is None:
-            state = self._states[obs] = (int(obs),)
+            value = int(obs)
+            if self._radices is None:
+                state = (value,)
+            else:
+                digits = []
+                for radix in reversed(self._radices):
+                    value, digit = divmod(value, radix)
+                    digits.append(digit)
+                state = tuple(reversed(digits))
+            state = self._states[obs] = state
         return state
+
+    def _encode(self, state: State) -> int | None:
+        """The observation of a state this environment reports, or None."""
+        if self._radices is None:
+            ok = len(state) == 1 and self._env.observation_space.contains(state[0])
+            return int(state[0]) if ok else None
+        if len(state) != len(self._radices) or not all(
+            isinstance(v, int) and not isinstance(v, bool) and 0 <= v < r for v, r in zip(state, self._radices)
+        ):
+            return None
+        value = 0
+        for digit, radix in zip(state, self._radices):
+            value = value * radix + digit
+        return value
 
     def is_goal(self, state: State) -> bool:
         return False
 
     def goal_event(self, state: State, action: str, next_state: State) -> str | None:
+        """The goal event of a transition named by its states, for the rules that read nothing
+        else (a rule that reads the reward or the termination is known from the trace's rows,
+        whose ``event`` the environment reported as it ran)."""
+        for info, rule in self._rules:
+            if not rule.needs_outcome and rule.fires((state, action, 0.0, next_state, False)):
+                return info["goal_event"]
         return None
 
     def goal_states(self) -> list[State]:
@@ -105,11 +198,14 @@ class GymnasiumEnv:
 
     @property
     def metrics(self) -> dict[str, float]:
-        return {"episodes": self._episodes, "terminated": self._terminated, "ticks": self._ticks, "reward": self._reward}
+        metrics = {"episodes": self._episodes, "terminated": self._terminated, "ticks": self._ticks, "reward": self._reward}
+        if self._rules:
+            metrics.update(goal_events=self._events, successes=self._successes)
+        return metrics
 
     def describe(self) -> dict[str, Any]:
         return {"sim": self.spec, "params": dict(self._params)}
 
     def _zero_metrics(self) -> None:
-        self._episodes = self._terminated = self._ticks = 0
+        self._episodes = self._terminated = self._ticks = self._events = self._successes = 0
         self._reward = 0.0
