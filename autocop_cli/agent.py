@@ -23,7 +23,7 @@ from autocop_cli.sims.base import RandomStream, State
 
 __all__ = [
     "AtomicAgent", "QParams", "QTable", "RandomStream", "TrainResult", "agent_stream",
-    "load_qtable", "save_qtable", "state_sort_key", "train_atomic",
+    "hyperparams_for", "load_qtable", "save_qtable", "state_sort_key", "train_atomic",
 ]
 
 QTABLE_SCHEMA = "autocop/qtable@1"
@@ -46,6 +46,22 @@ class QParams:
             ):
                 interval = "(0, 1]" if low_open else "[0, 1]"
                 raise AutocopError(f"learning parameter '{name}': expected a number in {interval}, got {value!r}")
+
+
+def hyperparams_for(
+    spec: str,
+    *,
+    user_file: str | os.PathLike[str] | None = None,
+    recorded: Mapping[str, Any] | None = None,
+    **flags: float | None,
+) -> QParams:
+    """The hyperparameters in force for the simulator ``spec``: each from the command line
+    (``flags``: alpha, gamma, epsilon, epsilon_exploit; None when not given), else the user's
+    ``--hyperparams`` file, else ``recorded`` (what the trace was recorded with), else the bundled
+    catalog (``sims/catalog.yaml``), else ``QParams``' defaults."""
+    from autocop_cli.sims import catalog
+
+    return QParams(**catalog.hyperparams(spec, user_file=user_file, recorded=recorded, flags=flags))
 
 
 def agent_stream(seed: int | None) -> RandomStream:

@@ -57,6 +57,32 @@ def _root(
     """Learn context-oriented adaptations from execution traces (Auto-COP)."""
 
 
+# ---- options shared by the commands that learn ------------------------------------------------
+# Hyperparameters RL Zoo style: a flag wins over --hyperparams FILE, which wins over what the
+# trace was recorded with (learn), which wins over the bundled catalog (sims/catalog.yaml).
+
+_ALPHA = typer.Option(None, "--alpha", min=0.0, max=1.0, help="Learning rate in (0, 1] [default: the trace's, else the catalog's for the simulator, else 0.1].")
+_GAMMA = typer.Option(None, "--gamma", min=0.0, max=1.0, help="Discount factor in [0, 1] [default: the trace's, else the catalog's, else 0.6].")
+_EPSILON = typer.Option(None, "--epsilon", min=0.0, max=1.0, help="Exploration while learning: the probability of a random choice [default: the trace's, else the catalog's, else 0.2].")
+_EPSILON_EXPLOIT = typer.Option(None, "--epsilon-exploit", min=0.0, max=1.0, help="Exploration while exploiting, recorded for 'autocop run' and 'evaluate' [default: the trace's, else the catalog's, else 0.001].")
+_HYPERPARAMS = typer.Option(None, "--hyperparams", metavar="FILE.yaml", help="Hyperparameters and budgets keyed by simulator, e.g. 'gymnasium:Taxi-v4: {hyperparams: {gamma: 0.99}, budget: {learn: {episodes: 2000}}}' (the layout of the bundled sims/catalog.yaml).")
+_GOAL = typer.Option(None, "--goal", metavar="EVENT=RULE", help="A goal event of a Gymnasium environment and its rule, e.g. 'goal=terminated and reward > 0' or 'pickup=action == pickup and next.passenger == 4' (repeat for several; replaces the catalog's goals; see docs/gymnasium.md).")
+
+
+_SIM_OF_QTABLE = typer.Option(None, "--sim", metavar="SIM", help="The simulator the adaptations were learned on [default: the one their Q-table names, with its parameters; another one is an error].")
+_REGIME = typer.Option("final", "--regime", metavar="final|scheduled", help="After a learning run that changed parameters (online --change): final runs the parameters after the last change from the first tick, scheduled repeats the changes at their ticks.")
+
+
+def _flags(alpha: float | None, gamma: float | None, epsilon: float | None, epsilon_exploit: float | None) -> dict:
+    return {"alpha": alpha, "gamma": gamma, "epsilon": epsilon, "epsilon_exploit": epsilon_exploit}
+
+
+def _goals(goal: list[str] | None) -> dict[str, str] | None:
+    from autocop_cli.sims.rules import parse_goal
+
+    return dict(parse_goal(text) for text in goal) if goal else None
+
+
 # ---- commands ------------------------------------------------------------------------------
 # One function per command, in pipeline order: record, mine, learn, generate, run, evaluate,
 # online, demo. Each parses options and calls one library function.
@@ -65,25 +91,37 @@ def _root(
 @app.command("record")
 def record_command(
     sim: str = typer.Option(..., "--sim", metavar="SIM", help="The simulator: driving, warehouse, gymnasium:ID (discrete spaces, e.g. gymnasium:Taxi-v4) or package.module:Class."),
-    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Record this many ticks (decisions of the atomic agent)."),
-    episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Record this many episodes (episodic simulators only)."),
+    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Record this many ticks (decisions of the atomic agent) [default: the catalog's budget for the simulator]."),
+    episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Record this many episodes (episodic simulators only) [default: the catalog's budget]."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the agent: the same seed gives the same trace, byte for byte."),
     output: Path = typer.Option(..., "-o", "--output", metavar="FILE", help="The trace to write: .jsonl or .csv."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults, e.g. 'speed_limit: 80' or 'packages: [[2, 3], [0, 4]]'."),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Also write the learned atomic Q-table (JSON), the baseline of 'autocop evaluate'."),
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (for environments without a time limit)."),
+    alpha: Optional[float] = _ALPHA,
+    gamma: Optional[float] = _GAMMA,
+    epsilon: Optional[float] = _EPSILON,
+    epsilon_exploit: Optional[float] = _EPSILON_EXPLOIT,
+    hyperparams: Optional[Path] = _HYPERPARAMS,
+    goal: Optional[list[str]] = _GOAL,
 ) -> None:
     """Record a trace: train the atomic Q-learning agent in a simulator and log every tick.
 
-    The agent explores with epsilon 0.2 (alpha 0.1, gamma 0.6): the trace is its training run.
-    Give exactly one of --steps and --episodes. The trace's first line names the simulator, its
-    parameters and goal states, so later commands need no flags. Prints a summary of the
-    simulator's metrics. Nothing is written if the run fails or is interrupted.
+    The agent explores with epsilon throughout: the trace is its training run. The
+    hyperparameters are the catalog's for the simulator (driving, warehouse: alpha 0.1, gamma
+    0.6, epsilon 0.2; Gymnasium's toy-text environments: gamma 0.99, epsilon 0.1) unless flags
+    or --hyperparams say otherwise, and so is the budget when neither --steps nor --episodes is
+    given. The trace's first line names the simulator, its parameters (goals included), its goal
+    states and the hyperparameters, so later commands need no flags. Prints a summary of the
+    simulator's metrics, and a warning when the states do not determine the rewards. Nothing is
+    written if the run fails or is interrupted.
     """
     from contextlib import nullcontext
 
+    from autocop_cli.agent import hyperparams_for
     from autocop_cli.record import record
 
+    params = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
     total = steps if steps is not None else episodes
     show = sys.stderr.isatty() and (total or 0) > 1
     with typer.progressbar(length=total or 1, label="recording", file=sys.stderr) if show else nullcontext() as bar:
@@ -97,22 +135,26 @@ def record_command(
         summary = record(
             sim, output, steps=steps, episodes=episodes, seed=seed, config=config,
             qtable_out=qtable_out, max_ticks=max_ticks, progress=progress if show else None,
+            params=params, hyperparams_file=hyperparams, goals=_goals(goal),
         )
     for line in summary.lines():
         typer.echo(line)
+    for message in summary.warnings:
+        typer.echo(f"warning: {message}", err=True)
 
 
 @app.command("mine")
 def mine_command(
     trace: Path = typer.Argument(..., metavar="TRACE", help="The trace: a .jsonl or .csv file written by 'autocop record', or any delimited log with --mapping."),
     output: Path = typer.Option(Path("options.yaml"), "-o", "--output", help="Where to write the mined options."),
-    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v3. Default: the trace's header."),
+    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v4. Default: the trace's header."),
     goal_state: Optional[list[str]] = typer.Option(None, "--goal-state", metavar="V1,V2,...", help="A goal state as comma-separated values, e.g. 60,0,4 (repeat for several). Overrides the trace header and --sim's goal states."),
     max_len: int = typer.Option(10, "--max-len", help="Longest option, in actions: a sequence that does not reach the goal within it is not an option."),
     min_len: int = typer.Option(2, "--min-len", help="Shortest option kept (a 1-action option is just an atomic action)."),
     min_count: int = typer.Option(1, "--min-count", help="Keep an option only if it occurs at least this many times from its state."),
     batch_size: int = typer.Option(500, "--batch-size", help="Rows read per batch (the result does not depend on it)."),
     mapping: Optional[Path] = typer.Option(None, "--mapping", metavar="MAP.yaml", help="A mapping YAML naming the state, action, next-state and reward columns of a foreign log."),
+    gamma: Optional[float] = typer.Option(None, "--gamma", min=0.0, max=1.0, help="Discount of the options' mean returns [default: the one the trace was recorded with, else 0.6]."),
 ) -> None:
     """Mine candidate options: the action sequences that lead from each state to the goal.
 
@@ -132,6 +174,7 @@ def mine_command(
         batch_size=batch_size,
         mapping=mapping,
         on_warning=gaps.append,
+        gamma=gamma,
     )
     for message in gaps[:5]:
         typer.echo(f"warning: {message}", err=True)
@@ -159,11 +202,17 @@ def learn_command(
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (episodic environments without a time limit)."),
     in_force: Optional[Path] = typer.Option(None, "--in-force", metavar="ADAPTATIONS_FILE", help="Adaptations in force when the trace was logged: options that contain their context names run their actions."),
     start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="Start from the values of this Q-table, e.g. the atomic one written by 'autocop record --qtable-out' (rarely visited states then keep what the recording agent learned)."),
+    alpha: Optional[float] = _ALPHA,
+    gamma: Optional[float] = _GAMMA,
+    epsilon: Optional[float] = _EPSILON,
+    epsilon_exploit: Optional[float] = _EPSILON_EXPLOIT,
+    hyperparams: Optional[Path] = _HYPERPARAMS,
 ) -> None:
     """Learn which mined option to keep in each state, and write the adaptations.
 
-    SMDP Q-learning against the simulator (alpha 0.1, gamma 0.6, epsilon 0.2) over each state's
-    atomic actions plus the options mined from it; an option runs open-loop, one tick at a time.
+    SMDP Q-learning against the simulator, with the hyperparameters the trace was recorded with
+    (flags and --hyperparams override them), over each state's atomic actions plus the options
+    mined from it; an option runs open-loop, one tick at a time.
     A state gets an adaptation when its best option is as good as its best atomic action, within
     --tolerance; ties go to the option seen most often in the trace, then the shorter one.
     Prints the winners beside the paper's view; writes adaptations.yaml and the Q-table.
@@ -178,10 +227,11 @@ def learn_command(
         decisions=steps, episodes=episodes, seed=seed, tolerance=tolerance, select=select,
         intra_option=not no_intra_option, match_options=not no_match_options,
         option_init=option_init.replace("-", "_"), max_ticks=max_ticks,
+        **_flags(alpha, gamma, epsilon, epsilon_exploit),
     )
     result = learn_file(
         options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,
-        in_force=in_force, start_from=start_from,
+        in_force=in_force, start_from=start_from, hyperparams_file=hyperparams,
     )
     typer.echo(summary(result, result.qtable.sim["sim"], params))
     qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
@@ -227,7 +277,7 @@ def _progress_to_stderr(label: str, total: int):
 
 @app.command("run")
 def run_command(
-    sim: str = typer.Option(..., "--sim", metavar="SIM", help="The simulator the adaptations were learned on: driving, warehouse, gymnasium:ID or package.module:Class."),
+    sim: Optional[str] = _SIM_OF_QTABLE,
     adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
     steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Run this many decision points (an adaptation is one decision of several ticks)."),
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Run this many episodes (episodic simulators only)."),
@@ -236,14 +286,17 @@ def run_command(
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
     check_every: int = typer.Option(500, "--check-every", min=0, help="Look for changed, new or removed modules every N decisions (0: never)."),
+    regime: str = _REGIME,
 ) -> None:
     """Run the system with its generated adaptations, hot-loaded from DIR.
 
     At each decision point: if the state has an adaptation, its context is activated,
     agent.option() runs the learned option through the COP runtime, and the context is
-    deactivated; otherwise the atomic policy (greedy on the Q-table, epsilon 0.001) takes one
-    action. Modules regenerated while it runs are reloaded; a module that fails to load is
-    reported and its previous version stays in force; a removed module is withdrawn.
+    deactivated; otherwise the atomic policy (greedy on the Q-table, with the epsilon_exploit
+    it was learned with, 0.001 by default) takes one action. The simulator and its parameters
+    are those the Q-table was learned on. Modules regenerated while it runs are reloaded; a
+    module that fails to load is reported and its previous version stays in force; a removed
+    module is withdrawn.
     """
     from autocop_cli.runtime.control import run
 
@@ -253,6 +306,7 @@ def run_command(
             sim, adaptations, decisions=steps, episodes=episodes, seed=seed, qtable=qtable,
             config=config, json_out=json_out, check_every=check_every,
             on_problem=lambda message: typer.echo(f"warning: {message}", err=True), progress=update,
+            regime=regime,
         )
     for line in result.lines():
         typer.echo(line)
@@ -262,7 +316,7 @@ def run_command(
 
 @app.command("evaluate")
 def evaluate_command(
-    sim: str = typer.Option(..., "--sim", metavar="SIM", help="The simulator the adaptations were learned on."),
+    sim: Optional[str] = _SIM_OF_QTABLE,
     adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
     seeds: int = typer.Option(10, "--seeds", min=2, help="Number of seeds (runs per arm); the interval needs at least 2."),
     first_seed: int = typer.Option(1, "--first-seed", help="The seeds are FIRST .. FIRST+N-1 (the committed traces were recorded with seed 0)."),
@@ -271,11 +325,14 @@ def evaluate_command(
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table, used by both arms [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
+    regime: str = _REGIME,
 ) -> None:
-    """Compare the atomic policy with Auto-COP (atomic + adaptations), SPEC §9.
+    """Compare the atomic policy with Auto-COP (atomic + adaptations).
 
     Both arms act on the same Q-table for the same number of decision points (or episodes), on
-    the same seeds, so they meet the same traffic; the only difference is the adaptations.
+    the same seeds, so they meet the same traffic; the only difference is the adaptations. The
+    simulator, its parameters and the budget are those the Q-table was learned on and the
+    catalog's; after an online run with --change, a note says which regime was evaluated.
     Prints mean and 95% interval (Student's t) per metric beside the paper's figures, and
     whether the targets are met: interventions (decisions in a state whose goal is not met) at
     most half, violation rates per 1000 ticks no worse (driving); 100% deliveries and at most
@@ -285,7 +342,7 @@ def evaluate_command(
 
     evaluation = evaluate(
         sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
-        qtable=qtable, config=config,
+        qtable=qtable, config=config, regime=regime,
         progress=(lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None,
     )
     typer.echo(evaluation.table())
@@ -304,7 +361,12 @@ def online_command(
     timeline: Optional[Path] = typer.Option(None, "--timeline", metavar="FILE", help="Write per batch the tick, the metrics per 1000 ticks and the adaptations created, replaced or withdrawn (.jsonl or .csv)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults."),
-    epsilon: float = typer.Option(0.2, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force."),
+    epsilon: Optional[float] = typer.Option(None, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force [default: the catalog's for the simulator, else 0.2]."),
+    alpha: Optional[float] = _ALPHA,
+    gamma: Optional[float] = _GAMMA,
+    epsilon_exploit: Optional[float] = _EPSILON_EXPLOIT,
+    hyperparams: Optional[Path] = _HYPERPARAMS,
+    goal: Optional[list[str]] = _GOAL,
 ) -> None:
     """Run the system online (the paper's Listing 1): it acts, logs, mines, learns and
     regenerates its adaptations as it goes, without a restart.
@@ -316,13 +378,17 @@ def online_command(
     follows the new parameters: adaptations that now earn less are replaced or withdrawn.
     Ctrl-C stops at the end of the batch with every file written and consistent.
     """
+    from autocop_cli.agent import hyperparams_for
     from autocop_cli.online import OnlineParams, online, parse_change
 
     changes = [parse_change(text) for text in change or []]
+    chosen = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
     result = online(
         sim, steps, out=out, changes=changes, timeline=timeline, seed=seed, config=config,
-        params=OnlineParams(batch_size=batch_size, epsilon=epsilon),
+        params=OnlineParams(batch_size=batch_size, alpha=chosen.alpha, gamma=chosen.gamma,
+                            epsilon=chosen.epsilon, epsilon_exploit=chosen.epsilon_exploit),
         on_problem=lambda message: typer.echo(f"warning: {message}", err=True),
+        hyperparams_file=hyperparams, goals=_goals(goal),
     )
     for line in result.lines():
         typer.echo(line)

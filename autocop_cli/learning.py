@@ -67,12 +67,12 @@ from typing import Any, Literal
 
 import yaml
 
-from autocop_cli.agent import QTable, agent_stream, load_qtable, save_qtable, state_sort_key
+from autocop_cli.agent import QParams, QTable, agent_stream, load_qtable, save_qtable, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance, yaml_flow, yaml_scalar
-from autocop_cli.mining import Option, OptionSet, read_options
+from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name
-from autocop_cli.sims import make
+from autocop_cli.sims import catalog, make
 
 State = tuple[int | bool | str, ...]
 
@@ -88,9 +88,12 @@ DEFAULT_EPISODES = 600  # the paper's warehouse run
 class LearnParams:
     decisions: int | None = None  # budget of decisions; default 8000 for a continuing task
     episodes: int | None = None  # budget of episodes; default 600 for an episodic task
-    alpha: float = 0.1  # learning rate
-    gamma: float = 0.6  # discount factor
-    epsilon: float = 0.2  # exploration while learning
+    # None: for ``learn_file``, what the trace was recorded with or the catalog's value for the
+    # simulator (sims/catalog.yaml); for ``learn``, the paper's (agent.QParams)
+    alpha: float | None = None  # learning rate
+    gamma: float | None = None  # discount factor
+    epsilon: float | None = None  # exploration while learning
+    epsilon_exploit: float | None = None  # exploration of the policy run and evaluated afterwards
     seed: int = 0  # seeds both the simulator (reset) and the learner's random stream
     intra_option: bool = True  # primitives run inside an option update their own values
     match_options: bool = True  # ticks that spell an option update it, whatever chose them
@@ -106,18 +109,24 @@ class LearnParams:
             value = getattr(self, name)
             if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
                 raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
-        if not 0.0 < self.alpha <= 1.0:
-            raise AutocopError(f"alpha: expected a number in (0, 1], got {self.alpha!r}")
-        if not 0.0 <= self.gamma <= 1.0:
-            raise AutocopError(f"gamma: expected a number in [0, 1], got {self.gamma!r}")
-        if not 0.0 <= self.epsilon <= 1.0:
-            raise AutocopError(f"epsilon: expected a number in [0, 1], got {self.epsilon!r}")
+        QParams(**self.hyperparams())  # each in its range
         if not (self.tolerance >= 0.0 and math.isfinite(self.tolerance)):
             raise AutocopError(f"tolerance: expected a number >= 0, got {self.tolerance!r}")
         if self.option_init not in ("mean_return", "zero"):
             raise AutocopError(f"option_init: expected 'mean_return' or 'zero', got {self.option_init!r}")
         if self.select not in ("tolerance", "best-option"):
             raise AutocopError(f"select: expected 'tolerance' or 'best-option', got {self.select!r}")
+
+
+    def hyperparams(self) -> dict[str, float]:
+        """alpha, gamma, epsilon and epsilon_exploit, the paper's where not given."""
+        defaults = QParams()
+        return {name: getattr(defaults, name) if getattr(self, name) is None else getattr(self, name)
+                for name in HYPERPARAMS}
+
+    def with_hyperparams(self, values: Mapping[str, float]) -> LearnParams:
+        """These parameters with the hyperparameters not given taken from ``values``."""
+        return replace(self, **{k: v for k, v in values.items() if k in HYPERPARAMS and getattr(self, k) is None})
 
 
 # ---- results --------------------------------------------------------------------------------
@@ -240,6 +249,7 @@ def learn(
     samples = {state: [0] * (n_atomic + len(opts)) for state, opts in mined.items()}
     tries = _sequence_tries(sequences, n_atomic)
 
+    params = params.with_hyperparams(params.hyperparams())
     alpha, gamma, epsilon = params.alpha, params.gamma, params.epsilon
     intra, match = params.intra_option, params.match_options
     stream = agent_stream(params.seed)
@@ -721,9 +731,15 @@ def learn_file(
     qtable_out: str | os.PathLike[str] | None = None,
     in_force: str | os.PathLike[str] | None = None,
     start_from: str | os.PathLike[str] | None = None,
+    hyperparams_file: str | os.PathLike[str] | None = None,
 ) -> LearnResult:
     """``autocop learn``: read options.yaml, learn against the simulator, write adaptations.yaml
     and the Q-table (default ``qtable.json`` beside it).
+
+    A hyperparameter ``params`` does not give comes from ``hyperparams_file`` (``--hyperparams``),
+    else from what the options' trace was recorded with, else from the catalog
+    (``sims/catalog.yaml``); a budget not given, from the file or the catalog, else 8000
+    decisions (continuing task) or 600 episodes (episodic). All of them go into the provenance.
 
     ``sim`` defaults to the simulator the options' trace was recorded with, and its parameters
     to the recorded ones (``config``, a YAML file, overrides them). ``in_force`` is an
@@ -750,6 +766,15 @@ def learn_file(
     if in_force is not None:
         adaptations_in_force = {a.context: a.actions for a in read_adaptations(in_force).adaptations}
 
+    mined = options.provenance.get("parameters")
+    recorded_hyperparams = mined.get("hyperparams") if isinstance(mined, dict) else None
+    params = params.with_hyperparams(catalog.hyperparams(
+        name, user_file=hyperparams_file,
+        recorded=recorded_hyperparams if isinstance(recorded_hyperparams, dict) else None,
+    ))
+    if params.decisions is None and params.episodes is None:
+        amount = catalog.budget(name, "learn", hyperparams_file)
+        params = replace(params, decisions=amount.get("steps"), episodes=amount.get("episodes"))
     decisions, episodes = _budget(env, params)
     params = replace(  # the budget in force, for the provenance
         params,
@@ -760,7 +785,7 @@ def learn_file(
 
     output = Path(output)
     qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")
-    inputs = [p for p in (options_path, config, in_force, start_from) if p is not None]
+    inputs = [p for p in (options_path, config, in_force, start_from, hyperparams_file) if p is not None]
     parameters = {"sim": name, **{k: v for k, v in asdict(params).items() if k != "seed" and v is not None}}
     stamp = provenance("learn", inputs, parameters, params.seed)
     described = env.describe()

@@ -21,7 +21,7 @@ import math
 import os
 from collections import deque
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 from autocop_cli.errors import AutocopError, InputError
@@ -274,6 +274,23 @@ def goal_for(
     return Goal(frozenset(states), event), sim_document
 
 
+HYPERPARAMS = ("alpha", "gamma", "epsilon", "epsilon_exploit")
+
+
+def recorded_hyperparams(header: TraceHeader | None) -> dict[str, float]:
+    """The hyperparameters a trace written by ``autocop record`` was recorded with (from its
+    header's provenance), or ``{}``."""
+    if header is None or header.provenance.get("command") not in ("record", "online"):
+        return {}
+    parameters = header.provenance.get("parameters")
+    if not isinstance(parameters, dict):
+        return {}
+    return {
+        k: float(v) for k, v in parameters.items()
+        if k in HYPERPARAMS and isinstance(v, (int, float)) and not isinstance(v, bool) and 0 <= v <= 1
+    }
+
+
 def mine_trace(
     trace: str | os.PathLike[str],
     output: str | os.PathLike[str] | None = None,
@@ -284,12 +301,19 @@ def mine_trace(
     batch_size: int = 500,
     mapping: str | os.PathLike[str] | None = None,
     on_warning: Callable[[str], None] | None = None,
+    gamma: float | None = None,
 ) -> OptionSet:
     """Read ``trace``, mine its options and write them to ``output`` (when given).
 
+    The discounted returns use ``gamma``, by default the discount the trace was recorded with
+    (else ``params.gamma``); the hyperparameters the trace was recorded with are passed on in
+    the provenance (``parameters.hyperparams``), for ``learn`` to continue with them.
     The output is written only when the whole trace was read; the batch size does not change it.
     """
     header, batches = read_trace(trace, batch_size=batch_size, mapping=mapping, on_warning=on_warning)
+    recorded = recorded_hyperparams(header)
+    if gamma is not None or "gamma" in recorded:
+        params = replace(params, gamma=gamma if gamma is not None else recorded["gamma"])
     goal, sim_document = goal_for(header, sim, goal_states)
     parameters: dict[str, Any] = {}
     if sim is not None:
@@ -297,6 +321,8 @@ def mine_trace(
     if goal_states:
         parameters["goal_states"] = [list(s) for s in goal_states]
     parameters["mining"] = asdict(params)
+    if recorded:
+        parameters["hyperparams"] = recorded
     option_set = mine(batches, goal, params, sim=sim_document)
     inputs = [trace] if mapping is None else [trace, mapping]
     option_set = OptionSet(

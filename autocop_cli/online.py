@@ -90,6 +90,7 @@ from autocop_cli.mining import Goal, IncrementalMiner, MineParams, write_options
 from autocop_cli.naming import context_name
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.sims import make
+from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
 
 State = tuple[int | bool | str, ...]
@@ -136,6 +137,7 @@ class OnlineParams:
     alpha: float = 0.1
     gamma: float = 0.6
     epsilon: float = 0.2  # exploration: atomic ε-greedy, and pickAnOption(ε) where adapted
+    epsilon_exploit: float = 0.001  # exploration of the policy run and evaluated afterwards
     tolerance: float = 0.05  # selection margin, relative to the largest |atomic Q|
     max_len: int = 10  # longest option mined
     min_len: int = 2  # shortest option mined
@@ -145,7 +147,7 @@ class OnlineParams:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int) or value < 1:
                 raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
-        for name, low_open in (("alpha", True), ("gamma", False), ("epsilon", False)):
+        for name, low_open in (("alpha", True), ("gamma", False), ("epsilon", False), ("epsilon_exploit", False)):
             value = getattr(self, name)
             if not ((0.0 < value <= 1.0) if low_open else (0.0 <= value <= 1.0)):
                 raise AutocopError(f"{name}: expected a number in {'(0, 1]' if low_open else '[0, 1]'}, got {value!r}")
@@ -742,6 +744,8 @@ def online(
     params: OnlineParams = OnlineParams(),
     on_problem: Callable[[str], None] | None = None,
     on_batch: Callable[[BatchRecord], None] | None = None,
+    hyperparams_file: str | os.PathLike[str] | None = None,
+    goals: Mapping[str, str] | None = None,
 ) -> OnlineResult:
     """Run ``sim`` online for ``steps`` ticks (the last decision completes) from
     ``reset(seed=seed)``: log, mine, learn and regenerate adaptations as it runs (module
@@ -750,14 +754,16 @@ def online(
     ``qtable.json``; and the timeline when ``timeline`` is given (.jsonl or .csv).
 
     ``on_problem(message)`` hears of every module that could not be loaded or that raised;
-    ``on_batch(record)`` sees each timeline record as the loop runs.
+    ``on_batch(record)`` sees each timeline record as the loop runs. ``hyperparams_file`` is the
+    file ``params``' hyperparameters came from (an input of the provenance); ``goals`` (event ->
+    rule) replace a Gymnasium environment's.
     """
     params.check()
     if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
         raise AutocopError(f"steps: expected an integer >= 1, got {steps!r}")
     if timeline is not None:
         timeline_format(timeline)
-    env = make(sim, config, schedule=[c.document() for c in changes])
+    env = make(sim, config, schedule=[c.document() for c in changes], **goal_params(sim, goals))
     problems = [PYTHON.method_problem(a) for a in env.actions]
     if any(problems):
         bad = next(a for a, p in zip(env.actions, problems) if p)
@@ -768,6 +774,8 @@ def online(
     if changes:
         parameters["changes"] = [c.document() for c in changes]
     inputs = [config] if isinstance(config, (str, os.PathLike)) else []
+    if hyperparams_file is not None:
+        inputs.append(hyperparams_file)
     origin = provenance("online", inputs, parameters, seed)
     loop = _Loop(env, out_dir, params, seed, origin, described, on_problem, on_batch)
     header = TraceHeader(

@@ -1,10 +1,16 @@
 """Record a trace: train the atomic agent in a simulator and log every tick (SPEC §4).
 
-The trace IS the training run: the agent explores with epsilon 0.2 throughout, and every
-primitive action it takes becomes a row. The header names the simulator and its parameters, its
+The trace IS the training run: the agent explores with epsilon (0.2 by default; the catalog's
+value for the simulator from the command line) throughout, and every primitive action it takes
+becomes a row. The header names the simulator and its parameters, its
 actions and goal states, so that later commands need no flags to know the goal. The learned
 atomic Q-table can be saved beside it (the atomic baseline). Both files are written atomically:
 on an error or Ctrl-C nothing is left behind.
+
+For an environment autocop does not bundle, the trace is checked as it is written: a transition
+(state, action, next state) seen with different rewards means the reward depends on something the
+state does not show (or is random), and options learned over such states may not repeat what
+they earned; the summary warns about it.
 """
 
 from __future__ import annotations
@@ -15,10 +21,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from autocop_cli.agent import QParams, TrainResult, save_qtable, train_atomic
+from autocop_cli.agent import QParams, TrainResult, hyperparams_for, save_qtable, train_atomic
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import provenance
-from autocop_cli.sims import Environment, make
+from autocop_cli.sims import BUNDLED, Environment, catalog, make
+from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
 from autocop_cli.traces.writer import trace_format
 
@@ -31,6 +38,7 @@ class RecordSummary:
     ticks: int  # = rows = decisions: every atomic decision is one tick
     episodes: int  # episodes ended (0 for a continuing task)
     metrics: dict[str, float]
+    warnings: tuple[str, ...] = ()  # what the user should know about the trace
 
     def lines(self) -> list[str]:
         """The summary a user reads at the end of ``autocop record``."""
@@ -41,8 +49,9 @@ class RecordSummary:
         if self.qtable:
             out.append(f"atomic Q-table -> {self.qtable}")
         out.extend(f"  {name}: {_number(value)}" for name, value in self.metrics.items())
-        if "deliveries" in self.metrics and self.episodes:
-            out.append(f"  success rate: {self.metrics['deliveries'] / self.episodes:.3f}")
+        successes = self.metrics.get("deliveries", self.metrics.get("successes"))
+        if successes is not None and self.episodes:
+            out.append(f"  success rate: {successes / self.episodes:.3f}")
         return out
 
 
@@ -61,25 +70,40 @@ def record(
     qtable_out: str | os.PathLike[str] | None = None,
     max_ticks: int | None = None,
     progress: Callable[[int, int], None] | None = None,
-    params: QParams = QParams(),
+    params: QParams | None = None,
+    hyperparams_file: str | os.PathLike[str] | None = None,
+    goals: Mapping[str, str] | None = None,
 ) -> RecordSummary:
     """Train the atomic agent in ``sim`` (a spec for ``sims.make`` with ``config``, or an
     environment) for ``steps`` ticks or ``episodes`` episodes from ``seed``, writing the trace
     to ``out_path`` (JSONL or CSV by suffix) and, with ``qtable_out``, the learned Q-table.
 
     ``progress(ticks, episodes)`` is called with the totals every few thousand ticks.
+    ``params`` default to the hyperparameters in force for the simulator (``hyperparams_file``,
+    then the catalog: ``agent.hyperparams_for``); without ``steps`` and ``episodes`` the budget
+    is the file's or the catalog's. ``goals`` (event -> rule) replace a Gymnasium environment's.
     """
     trace_format(out_path)  # an unknown suffix is an error before any work is done
     if not isinstance(sim, str) and config is not None:
         raise AutocopError("a config applies to a simulator named by its spec, not to an environment object")
-    env = make(sim, config) if isinstance(sim, str) else sim
+    env = make(sim, config, **goal_params(sim, goals)) if isinstance(sim, str) else sim
+    if params is None:
+        params = hyperparams_for(env.spec, user_file=hyperparams_file)
+    if steps is None and episodes is None:
+        amount = catalog.budget(env.spec, "record", hyperparams_file)
+        if not amount:
+            raise AutocopError(f"give a number of steps or of episodes: the catalog has no budget for {env.spec}")
+        steps, episodes = amount.get("steps"), amount.get("episodes")
     described = env.describe()
     parameters: dict[str, Any] = {"sim": env.spec}
     parameters.update({k: v for k, v in (("steps", steps), ("episodes", episodes), ("max_ticks", max_ticks)) if v is not None})
-    parameters.update(alpha=params.alpha, gamma=params.gamma, epsilon=params.epsilon)
+    parameters.update(alpha=params.alpha, gamma=params.gamma, epsilon=params.epsilon,
+                      epsilon_exploit=params.epsilon_exploit)
     if "schedule" in described:
         parameters["schedule"] = described["schedule"]
     inputs = [config] if isinstance(config, (str, os.PathLike)) else []
+    if hyperparams_file is not None:
+        inputs.append(hyperparams_file)
     origin = provenance("record", inputs, parameters, seed)
     header = TraceHeader(
         sim=env.spec,
@@ -97,12 +121,50 @@ def record(
             save_qtable(qtable_out, result.agent.table, sim=described, provenance=origin)
         return result
 
+    check = None if env.spec in BUNDLED else RewardCheck()
     with TraceWriter(out_path, header) as writer:
-        result = train(writer.tick_logger(env.actions))
-    return _summary(env, out_path, qtable_out, result)
+        log = writer.tick_logger(env.actions)
+        result = train(log if check is None else check.watching(log))
+    warnings = () if check is None else tuple(filter(None, [check.warning(env.actions)]))
+    return _summary(env, out_path, qtable_out, result, warnings)
 
 
-def _summary(env: Environment, out_path: Any, qtable_out: Any, result: TrainResult) -> RecordSummary:
+class RewardCheck:
+    """Whether the states of a trace determine its rewards: the first reward of each transition
+    (state, action, next state), and the transitions met again with another one."""
+
+    def __init__(self) -> None:
+        self.first: dict[tuple, float] = {}
+        self.differing: dict[tuple, tuple[float, float]] = {}
+
+    def watching(self, on_tick: Callable[..., None]) -> Callable[..., None]:
+        """``on_tick`` with each transition checked first (one dictionary lookup a tick)."""
+        first, differing = self.first, self.differing
+
+        def checked(t: int, episode: int, state: Any, action: int, reward: float, next_state: Any,
+                    terminated: bool, info: Any) -> None:
+            key = (state, action, next_state)
+            seen = first.setdefault(key, reward)
+            if seen != reward and key not in differing:
+                differing[key] = (seen, reward)
+            on_tick(t, episode, state, action, reward, next_state, terminated, info)
+
+        return checked
+
+    def warning(self, actions: list[str]) -> str | None:
+        if not self.differing:
+            return None
+        (state, action, next_state), (one, other) = next(iter(self.differing.items()))
+        return (
+            f"{len(self.differing)} of {len(self.first)} transitions gave different rewards, e.g. "
+            f"{list(state)} --{actions[action]}--> {list(next_state)} gave {one:g} and {other:g}: the "
+            "state does not show everything the reward depends on (or the reward is random), so "
+            "an option may not earn again what it earned in the trace"
+        )
+
+
+def _summary(env: Environment, out_path: Any, qtable_out: Any, result: TrainResult,
+             warnings: tuple[str, ...] = ()) -> RecordSummary:
     return RecordSummary(
         sim=env.spec,
         trace=Path(out_path).name,
@@ -110,4 +172,5 @@ def _summary(env: Environment, out_path: Any, qtable_out: Any, result: TrainResu
         ticks=result.ticks,
         episodes=result.episodes,
         metrics=dict(result.metrics),
+        warnings=warnings,
     )

@@ -17,7 +17,7 @@ import math
 import os
 import textwrap
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -67,6 +67,7 @@ class RunResult:
     episodic: bool
     metrics: dict[str, float] = field(default_factory=dict)  # the simulator's, over the run
     reloads: tuple[ReloadEvent, ...] = ()
+    notes: tuple[str, ...] = ()  # what was simulated, when the user should know it
 
     def figures(self) -> dict[str, float]:
         """The run in numbers: counts, the simulator's metrics, then rates (per episode for an
@@ -83,8 +84,11 @@ class RunResult:
         if self.episodic:
             episodes = self.episodes
             figures["episodes"] = episodes
-            if "deliveries" in metrics:
-                figures["success_rate"] = metrics["deliveries"] / episodes if episodes else math.nan
+            successes = metrics.get("deliveries", metrics.get("successes"))  # warehouse; goal rules
+            if successes is not None:
+                figures["success_rate"] = successes / episodes if episodes else math.nan
+            if "reward" in metrics:
+                figures["return_per_episode"] = metrics["reward"] / episodes if episodes else math.nan
             figures["decisions_per_episode"] = self.decisions / episodes if episodes else math.nan
             figures["ticks_per_episode"] = ticks / episodes if episodes else math.nan
         figures.update(metrics)
@@ -104,6 +108,7 @@ class RunResult:
         rest = [k for k in figures if k not in ("decisions", "actions", "adaptations", "interventions", "actions_per_decision", "episodes")]
         lines = [head, *textwrap.wrap("  ".join(f"{k} {_short(figures[k])}" for k in rest), 100)]
         lines += [f"{e.kind} {e.file}" + (f" ({e.message})" if e.message else "") for e in self.reloads]
+        lines += [f"note: {note}" for note in self.notes]
         return lines
 
     def document(self, origin: dict[str, Any]) -> dict[str, Any]:
@@ -146,17 +151,56 @@ def module_folder(adaptations_dir: str | os.PathLike[str]) -> Path:
     return folder / "py" if (folder / "py").is_dir() else folder
 
 
-def make_env(sim: str, table: QTable, config: str | os.PathLike[str] | None = None) -> Any:
-    """The simulator ``sim`` as the Q-table was learned on it (its recorded parameters and
-    schedule), unless ``config`` (a YAML file over the defaults) says otherwise."""
+REGIMES = ("final", "scheduled")
+
+
+@dataclass(frozen=True)
+class System:
+    """The simulator a Q-table was learned on, as ``run`` and ``evaluate`` rebuild it."""
+
+    env: Any
+    exploit: QParams  # the hyperparameters recorded with the Q-table (epsilon_exploit is used)
+    regime: str | None  # which parameters are in force, in words, when the learning run changed them
+
+
+def make_system(
+    sim: str | None,
+    table: QTable,
+    config: str | os.PathLike[str] | None = None,
+    regime: str = "final",
+) -> System:
+    """The simulator the Q-table was learned on (``table.sim``: its name, parameters and
+    schedule of changes) with the hyperparameters of its provenance. ``sim`` may repeat the
+    name (another one is an error); ``config`` (a YAML file over the defaults) replaces the
+    recorded parameters. When the learning run changed parameters (``online --change``), the
+    ``regime`` is ``final``: the parameters after the last change, from the first tick (what
+    the adaptations were learned for last), or ``scheduled``: the changes again at their ticks."""
     from autocop_cli.sims import make
 
+    if regime not in REGIMES:
+        raise AutocopError(f"regime: expected final or scheduled, got {regime!r}")
     recorded = table.sim or {}
-    if recorded.get("sim") not in (None, sim):
-        raise AutocopError(f"the Q-table was learned on the simulator '{recorded['sim']}', not '{sim}'")
+    name = sim or recorded.get("sim")
+    if name is None:
+        raise AutocopError("the Q-table names no simulator: give --sim SIM")
+    if recorded.get("sim") not in (None, name):
+        raise AutocopError(f"the Q-table was learned on the simulator '{recorded['sim']}', not '{name}'")
+    parameters = table.provenance.get("parameters")
+    known = {k: v for k, v in (parameters.items() if isinstance(parameters, dict) else ())
+             if k in ("alpha", "gamma", "epsilon", "epsilon_exploit") and v is not None}
+    exploit = QParams(**known)
     if config is not None or not recorded:
-        return make(sim, config)
-    return make(sim, recorded.get("params") or {}, recorded.get("schedule"))
+        return System(make(name, config), exploit, None)
+    params = dict(recorded.get("params") or {})
+    schedule = list(recorded.get("schedule") or ())
+    if not schedule:
+        return System(make(name, params), exploit, None)
+    changes = ", ".join(f"{c['param']}={c['value']} at tick {c['tick']}" for c in schedule)
+    if regime == "scheduled":
+        return System(make(name, params, schedule), exploit, f"the learning run's changes at their ticks ({changes})")
+    for change in sorted(schedule, key=lambda c: c["tick"]):
+        params[change["param"]] = change["value"]
+    return System(make(name, params), exploit, f"the regime after the learning run's last change ({changes}), from the first tick")
 
 
 def atomic_policy(env: Any, table: QTable, seed: int | None, params: QParams = QParams()) -> AtomicAgent:
@@ -265,7 +309,7 @@ def _execute(adaptation: Any, agent: Agent, runtime: AdaptationRuntime | None, r
 
 
 def run(
-    sim: str,
+    sim: str | None,
     adaptations_dir: str | os.PathLike[str] | None,
     *,
     decisions: int | None = None,
@@ -277,18 +321,21 @@ def run(
     check_every: int = DEFAULT_CHECK_EVERY,
     on_problem: Callable[[str], None] | None = None,
     progress: Callable[[int], None] | None = None,
+    regime: str = "final",
 ) -> RunResult:
-    """``autocop run``: the system ``sim`` with the adaptations of ``adaptations_dir`` (None:
-    the atomic policy alone), acting on ``qtable`` (default: the one saved with them), for
-    ``decisions`` decision points or ``episodes`` episodes; with ``json_out``, the result is
-    also written there (``autocop/run@1``)."""
+    """``autocop run``: the system ``sim`` (default: the one the Q-table names, see
+    ``make_system``) with the adaptations of ``adaptations_dir`` (None: the atomic policy
+    alone), acting on ``qtable`` (default: the one saved with them), for ``decisions`` decision
+    points or ``episodes`` episodes; with ``json_out``, the result is also written there
+    (``autocop/run@1``)."""
     if adaptations_dir is None and qtable is None:
         raise AutocopError("give a folder of adaptations, a Q-table (--qtable), or both")
     folder = None if adaptations_dir is None else module_folder(adaptations_dir)
     qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
     table = load_qtable(qtable_path)
-    env = make_env(sim, table, config)
-    policy = atomic_policy(env, table, seed)
+    system = make_system(sim, table, config, regime)
+    env = system.env
+    policy = atomic_policy(env, table, seed, system.exploit)
     inputs: list[Path] = [qtable_path] + ([Path(config)] if config is not None else [])
     if folder is None:
         result = control(env, policy, decisions=decisions, episodes=episodes, seed=seed, progress=progress)
@@ -300,8 +347,11 @@ def run(
                              check_every=check_every, progress=progress)
         finally:
             runtime.close()
+    if system.regime is not None:
+        result = replace(result, notes=(f"simulated: {system.regime}",))
     if json_out is not None:
         budget = {"decisions": decisions} if decisions is not None else {"episodes": episodes}
-        origin = provenance("run", inputs, {"sim": sim, **budget, "check_every": check_every}, seed)
+        origin = provenance("run", inputs, {"sim": env.spec, **budget, "check_every": check_every,
+                                            **({"regime": regime} if system.regime else {})}, seed)
         atomic_write_text(json_out, dump_json(result.document(origin)))
     return result

@@ -30,11 +30,12 @@ from autocop_cli.runtime.control import (
     atomic_policy,
     control,
     find_qtable,
-    make_env,
+    make_system,
     module_folder,
 )
 from autocop_cli.runtime.loader import AdaptationRuntime
 from autocop_cli.runtime.stats import Summary, summarize
+from autocop_cli.sims import catalog
 
 EVALUATION_SCHEMA = "autocop/evaluation@1"
 ARMS = ("atomic", "autocop")
@@ -119,7 +120,7 @@ class Evaluation:
 
 
 def evaluate(
-    sim: str,
+    sim: str | None,
     adaptations_dir: str | os.PathLike[str],
     *,
     seeds: int = 10,
@@ -129,18 +130,27 @@ def evaluate(
     qtable: str | os.PathLike[str] | None = None,
     config: str | os.PathLike[str] | None = None,
     progress: Callable[[str], None] | None = None,
+    regime: str = "final",
 ) -> Evaluation:
     """Run both arms on seeds ``first_seed .. first_seed + seeds - 1`` and summarize them.
 
-    The budget defaults to the paper's: 8000 decisions for a continuing task, 600 episodes for
-    an episodic one. The adaptations are loaded once and not reloaded during the evaluation.
+    The simulator, its parameters and the policy's exploration are the Q-table's
+    (``control.make_system``; ``sim`` may repeat the name); after a learning run that changed
+    parameters, ``regime`` says which are in force, and a note says which were. The budget
+    defaults to the catalog's for the simulator, else the paper's: 8000 decisions for a
+    continuing task, 600 episodes for an episodic one. The adaptations are loaded once and not
+    reloaded during the evaluation.
     """
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 2:
         raise AutocopError(f"seeds: expected an integer >= 2 (an interval needs two runs), got {seeds!r}")
     folder = module_folder(adaptations_dir)  # first: a missing folder is the clearest error
     qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
     table = load_qtable(qtable_path)
-    env = make_env(sim, table, config)
+    system = make_system(sim, table, config, regime)
+    env = system.env
+    if decisions is None and episodes is None:
+        amount = catalog.budget(env.spec, "evaluate")
+        decisions, episodes = amount.get("steps"), amount.get("episodes")
     if decisions is None and episodes is None:
         if env.episodic:
             episodes = DEFAULT_EPISODES
@@ -155,7 +165,7 @@ def evaluate(
         for i, seed in enumerate(seed_list):
             for arm in ARMS:
                 result = control(
-                    env, atomic_policy(env, table, seed), runtime if arm == "autocop" else None,
+                    env, atomic_policy(env, table, seed, system.exploit), runtime if arm == "autocop" else None,
                     agent=agent, decisions=decisions, episodes=episodes, seed=seed, check_every=0,
                 )
                 for name, value in result.figures().items():
@@ -172,10 +182,13 @@ def evaluate(
         for name in values["atomic"]
         if name in values["autocop"]
     }
-    parameters = {"sim": sim, "seeds": seeds, "first_seed": first_seed, **budget}
+    parameters = {"sim": env.spec, "seeds": seeds, "first_seed": first_seed, **budget,
+                  **({"regime": regime} if system.regime else {})}
     origin = provenance("evaluate", [qtable_path, *inputs] + ([config] if config else []), parameters, first_seed)
     evaluation = Evaluation(env.describe(), seed_list, budget, in_force, arms, differences, [], origin)
     evaluation.targets = targets(env.spec, arms, differences)
+    if system.regime is not None:
+        evaluation.notes.append(f"simulated: {system.regime}")
     atomic = arms["atomic"]
     if env.goal_states() and atomic["interventions"].mean > 0.9 * atomic["decisions"].mean:
         evaluation.notes.append(
