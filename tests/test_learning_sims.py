@@ -14,11 +14,12 @@ from pathlib import Path
 import pytest
 
 from autocop_cli import sims
+from autocop_cli.agent import QParams
 from autocop_cli.learning import LearnParams, learn, selection_margin
 from autocop_cli.mining import mine_trace
 
 TRACES = Path(__file__).resolve().parent.parent / "traces"
-GAMMA = LearnParams().gamma
+GAMMA = QParams().gamma
 PAPER_OVERTAKES = {  # the paper's Table 1 and SPEC §3.1
     (60, 0, 1): ("steer_left", "steer_right"),
     (60, 0, 2): ("straight", "steer_left", "steer_right"),

@@ -152,8 +152,30 @@ def test_nothing_is_left_behind_when_recording_fails(tmp_path):
 def test_gymnasium_environment_trace(tmp_path):
     summary = record("gymnasium:FrozenLake-v1", tmp_path / "f.jsonl", episodes=10, seed=0)
     header, *rows = lines(tmp_path / "f.jsonl")
-    assert header["sim"] == "gymnasium:FrozenLake-v1" and header["actions"] == ["a0", "a1", "a2", "a3"]
-    assert len(rows) == summary.ticks and rows[0]["state"] == [0]
+    assert header["sim"] == "gymnasium:FrozenLake-v1" and header["actions"] == ["left", "down", "right", "up"]
+    assert len(rows) == summary.ticks and rows[0]["state"] == [0, 0]
+    assert header["provenance"]["parameters"]["gamma"] == 0.99  # the catalog's for FrozenLake
+    assert [row["event"] for row in rows if row.get("event")] == ["goal"] * summary.metrics["successes"]
+
+
+def test_record_warns_when_the_states_do_not_determine_the_rewards(tmp_path):
+    class Hidden:
+        """A coin the state does not show decides the reward of 'go'."""
+
+        actions = ["go", "stay"]
+
+        def reset(self, seed=None, state=None):
+            self.coin = 0
+            return (0,), {}
+
+        def step(self, action):
+            self.coin += 1
+            reward = float(self.coin % 2) if action in (0, "go") else 0.0
+            return (0,), reward, self.coin >= 4, False, {}
+
+    summary = record(sims._Completed(Hidden(), "hidden", {}), tmp_path / "h.jsonl", episodes=20, seed=0)
+    assert len(summary.warnings) == 1 and "[0] --go--> [0] gave" in summary.warnings[0]
+    assert record("gymnasium:Taxi-v4", tmp_path / "t.jsonl", episodes=20, seed=0).warnings == ()
 
 
 def test_cli_records_and_prints_a_summary(tmp_path):

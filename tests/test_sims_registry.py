@@ -66,13 +66,52 @@ def test_describe_rebuilds_the_same_environment():
 
 def test_gymnasium_environment_with_discrete_spaces():
     env = sims.make("gymnasium:FrozenLake-v1", is_slippery=False)
-    assert env.actions == ["a0", "a1", "a2", "a3"] and env.episodic
-    assert env.reset(seed=0)[0] == (0,)
-    assert env.step(2)[:3] == ((1,), 0.0, False)  # right
-    assert env.step("a1")[0] == (5,)  # down
-    assert env.describe() == {"sim": "gymnasium:FrozenLake-v1", "params": {"is_slippery": False, "max_ticks": 100}}
-    assert env.reset(state=(14,))[0] == (14,)
-    assert env.step(2)[1:3] == (1.0, True)
+    assert env.actions == ["left", "down", "right", "up"] and env.episodic
+    assert env.reset(seed=0)[0] == (0, 0)  # (row, col)
+    assert env.step(2)[:3] == ((0, 1), 0.0, False)  # right
+    assert env.step("down")[0] == (1, 1)
+    assert env.describe() == {"sim": "gymnasium:FrozenLake-v1", "params": {
+        "is_slippery": False, "max_ticks": 100, "goals": {"goal": "terminated and reward > 0"}}}
+    assert env.reset(state=(3, 2))[0] == (3, 2)
+    assert env.step(2)[1:] == (1.0, True, False, {"goal_event": "goal"})  # the gift
+
+
+def test_a_gymnasium_environment_unknown_to_the_catalog_keeps_integer_states():
+    env = sims.make("gymnasium:CliffWalkingSlippery-v1")
+    assert env.actions == ["a0", "a1", "a2", "a3"] and env.reset(seed=0)[0] == (36,)
+    assert env.describe()["params"]["goals"] == {}
+
+
+def test_taxi_decodes_its_states_and_fires_pickup_then_dropoff():
+    env = sims.make("gymnasium:Taxi-v4")
+    assert env.actions == ["south", "north", "east", "west", "pickup", "dropoff"]
+    assert env.reset(seed=0)[0] == (3, 0, 3, 2) and env.state_names == ("row", "col", "passenger", "destination")
+    env.reset(state=(0, 0, 0, 2))  # at R, passenger waiting at R, bound for Y
+    assert env.step("pickup")[::4] == ((0, 0, 4, 2), {"goal_event": "pickup"})
+    assert env.step("pickup")[4] == {}  # a second pickup is no goal
+    env.reset(state=(4, 0, 4, 2))  # at Y with the passenger
+    state, reward, terminated, truncated, info = env.step("dropoff")
+    assert (reward, terminated, info) == (20.0, True, {"goal_event": "dropoff"})
+    assert env.metrics["successes"] == 1 and env.goal_event((0, 0, 0, 2), "pickup", (0, 0, 4, 2)) == "pickup"
+
+
+def test_a_hole_and_a_time_limit_are_no_goal():
+    env = sims.make("gymnasium:FrozenLake-v1", is_slippery=False, max_ticks=1)
+    env.reset(seed=0, state=(1, 0))
+    assert env.step("right")[2:] == (True, False, {})  # (1, 1) is a hole: terminated, no goal
+    goal_every_tick = sims.make("gymnasium:FrozenLake-v1", is_slippery=False, max_ticks=1, goals={"g": "true"})
+    goal_every_tick.reset(seed=0)
+    assert goal_every_tick.step("left")[2:] == (False, True, {})  # truncated: never a goal
+
+
+def test_a_goal_rule_from_the_parameters_replaces_the_catalogs():
+    env = sims.make("gymnasium:CliffWalking-v1", goals={"edge": "next.col == 11 and not terminated"})
+    env.reset(seed=0, state=(2, 10))
+    assert env.step("right")[4] == {"goal_event": "edge"}
+    with pytest.raises(AutocopError, match="unknown name 'colour'"):
+        sims.make("gymnasium:CliffWalking-v1", goals={"edge": "colour == 1"})
+    with pytest.raises(AutocopError, match="catalog decodes 16 into \\(row, col\\).*FrozenLake8x8-v1"):
+        sims.make("gymnasium:FrozenLake-v1", map_name="8x8")
 
 
 def test_gymnasium_episodes_are_capped_by_max_ticks():

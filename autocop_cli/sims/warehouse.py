@@ -12,6 +12,12 @@ The robot fetches a package on an n × n grid and delivers it to the front desk.
 
 The paper's ``[2,3,false]`` is "at (2, 3) carrying a package".
 
+With several package cells (``packages: [[2, 3], [0, 4]]``) the state has a fourth variable,
+``package``: the index in ``packages`` of the package drawn for the episode (waiting, then
+carried), ``(x, y, available, package)``. Without it the state would not say where the pickup
+is, and the task would not be Markov: the same state would reward a pickup in one episode and
+punish it in the next.
+
 ## Actions (in index order)
 
 | index | name      | effect                                                     |
@@ -127,9 +133,14 @@ class WarehouseEnv:
                 inside = 0 <= nx < n and 0 <= ny < n and nx * n + ny not in walls
                 row.append(nx * n + ny if inside else cell)
             self._moves.append(row)
-        # _states[cell * 2 + carrying]: the state tuple (x, y, available).
-        self._states = [(c // n, c % n, not carrying) for c in range(n * n) for carrying in (False, True)]
+        # _states[(cell * 2 + carrying) * k + package]: the state tuple (x, y, available), with
+        # the package's index as a fourth value when there are k > 1 package cells.
         self._package_cells = [x * n + y for x, y in p.packages]
+        k = self._k = len(self._package_cells)
+        self._states = [
+            (c // n, c % n, not carrying) + ((package,) if k > 1 else ())
+            for c in range(n * n) for carrying in (False, True) for package in range(k)
+        ]
         self._desk = p.desk[0] * n + p.desk[1]
         self._max_ticks = p.max_ticks
         self._reward_delivery = p.reward_delivery
@@ -144,14 +155,15 @@ class WarehouseEnv:
 
     def reset(self, seed: int | None = None, state: State | None = None) -> tuple[State, Mapping]:
         """Start an episode: a package is drawn (when there are several), then the start cell
-        (``start: random``). ``state=(x, y, available)`` starts there instead; with
-        ``available`` false the robot already carries the drawn package. ``reset(seed=S)`` also
+        (``start: random``). ``state=(x, y, available)`` (``(x, y, available, package)`` with
+        several packages) starts there instead, with that package; with ``available`` false the
+        robot already carries it. ``reset(seed=S)`` also
         restarts the random stream and the metrics."""
         if seed is not None:
             self._stream = RandomStream(seed)
             self._zero_metrics()
         self._begin(None if state is None else self._check_state(state))
-        return self._states[self._cell * 2 + self._carrying], NO_INFO
+        return self._states[(self._cell * 2 + self._carrying) * self._k + self._drawn], NO_INFO
 
     def step(self, action: int | str) -> tuple[State, float, bool, bool, Mapping]:
         if action.__class__ is not int:
@@ -191,7 +203,7 @@ class WarehouseEnv:
         if terminated or truncated:
             self._episodes += 1
             self._truncated += truncated
-        return self._states[cell * 2 + carrying], reward, terminated, truncated, info
+        return self._states[(cell * 2 + carrying) * self._k + self._drawn], reward, terminated, truncated, info
 
     def is_goal(self, state: State) -> bool:
         """No state is a goal in itself: the goals are the pickup and dropoff events."""
@@ -226,29 +238,33 @@ class WarehouseEnv:
         self._episodes = self._deliveries = self._truncated = 0
         self._pickups = self._wrong_pickups = self._wrong_dropoffs = self._ticks = 0
 
-    def _begin(self, placed: tuple[int, bool] | None) -> None:
+    def _begin(self, placed: tuple[int, bool, int] | None) -> None:
         packages = self._package_cells
-        self._package = packages[self._stream.integers(len(packages))] if len(packages) > 1 else packages[0]
+        self._drawn = self._stream.integers(len(packages)) if len(packages) > 1 else 0
         if placed is not None:
-            self._cell, self._carrying = placed
+            self._cell, self._carrying, self._drawn = placed
         elif self.params.start == "random":
             self._cell = self._free_cells[self._stream.integers(len(self._free_cells))]
             self._carrying = False
         else:
             self._cell = self.params.start[0] * self.params.size + self.params.start[1]
             self._carrying = False
+        self._package = packages[self._drawn]
         self._episode_ticks = 0
 
-    def _check_state(self, state: State) -> tuple[int, bool]:
-        n = self.params.size
+    def _check_state(self, state: State) -> tuple[int, bool, int]:
+        n, k = self.params.size, self._k
+        shape = "(x, y, available)" if k == 1 else f"(x, y, available, package) with package 0..{k - 1}"
         try:
-            x, y, available = state
+            x, y, available, *rest = state
         except (TypeError, ValueError):
-            raise AutocopError(f"warehouse state {state!r}: expected (x, y, available)") from None
+            raise AutocopError(f"warehouse state {state!r}: expected {shape}") from None
+        package = rest[0] if len(rest) == 1 and k > 1 else 0 if not rest and k == 1 else -1
         cell = x * n + y if isinstance(x, int) and isinstance(y, int) and 0 <= x < n and 0 <= y < n else -1
-        if not isinstance(available, bool) or cell not in self._free_cells:
+        if (not isinstance(available, bool) or cell not in self._free_cells
+                or isinstance(package, bool) or package not in range(k)):
             raise AutocopError(
-                f"warehouse state {state!r}: expected a free cell of the {n} × {n} grid and "
-                "available true or false"
+                f"warehouse state {state!r}: expected {shape}, on a free cell of the {n} × {n} grid "
+                "and available true or false"
             )
-        return cell, not available
+        return cell, not available, package
