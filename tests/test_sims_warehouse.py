@@ -85,17 +85,17 @@ def test_a_random_start_is_a_free_cell_drawn_per_episode():
     assert [again.reset()[0] for _ in range(300)] == starts
 
 
-def test_one_of_several_packages_is_drawn_per_episode():
+def test_one_of_several_packages_is_drawn_per_episode_and_the_state_says_which():
     env = sims.make("warehouse", packages=[[2, 3], [0, 4]])
-    found = set()
-    env.reset(seed=0)
-    for _ in range(40):
-        for cell in ((2, 3), (0, 4)):
-            env.reset(state=(*cell, True))
-            # reset(state) draws the package too; a correct pickup shows where it is.
-            if env.step("pickup")[1] == 10.0:
-                found.add(cell)
-    assert found == {(2, 3), (0, 4)}
+    drawn = {env.reset(seed=0)[0][3]} | {env.reset()[0][3] for _ in range(40)}
+    assert drawn == {0, 1}  # (x, y, available, package)
+    for package, cell in enumerate(((2, 3), (0, 4))):
+        env.reset(state=(*cell, True, package))
+        assert env.step("pickup")[:2] == ((*cell, False, package), 10.0)  # the state was enough
+        env.reset(state=(*cell, True, 1 - package))
+        assert env.step("pickup")[1] == -10.0
+    with pytest.raises(AutocopError, match=r"expected \(x, y, available, package\) with package 0..1"):
+        env.reset(state=(2, 3, True))
 
 
 def test_goal_event_is_a_pure_function_of_the_transition():

@@ -4,15 +4,16 @@ provenance:
   command: learn
   inputs:
   - file: options.yaml
-    sha256: 53a2c4e3aa688d7230708f5730603b6360097b9ba3588269208db7b23dbb6442
+    sha256: cf819ab286af9b914bcdf3f4cdcbda8dd14028afe3de52825fee37809203cf98
   - file: driving.qtable.json
-    sha256: d52208f30f6f8ac68f60a40e9901c0d0b55275c53f55513046f22f61abfed51d
+    sha256: 1c9a76fa7866d665a19d20324dcab403ba0ef2d243f49bfa30d68da589df4bb3
   parameters:
     sim: driving
     decisions: 8000
     alpha: 0.1
     gamma: 0.6
     epsilon: 0.2
+    epsilon_exploit: 0.001
     intra_option: true
     match_options: true
     option_init: mean_return

@@ -4,13 +4,18 @@ provenance:
   command: mine
   inputs:
   - file: driving.jsonl
-    sha256: 7f5a2f1806cb9e6ab43b3cec69cc286858a490e80006d070164e122a82f3c71c
+    sha256: 846b5953620d04a4c879a77d19bde9414a96f81b2eb92ce99eaf24ba88351708
   parameters:
     mining:
       max_len: 10
       min_len: 2
       min_count: 1
       gamma: 0.6
+    hyperparams:
+      alpha: 0.1
+      gamma: 0.6
+      epsilon: 0.2
+      epsilon_exploit: 0.001
   seed: null
 sim:
   sim: driving

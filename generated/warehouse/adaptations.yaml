@@ -4,15 +4,16 @@ provenance:
   command: learn
   inputs:
   - file: options.yaml
-    sha256: a43d590097d15fa35f189750f4629e26de7626d9f0423ace4a86cddd565a4e4b
+    sha256: 74f4c1cdce3b3582c6cd429e2fb3908c2eb58592c2874f9fa81bceb8ed83cf0f
   - file: warehouse.qtable.json
-    sha256: 94a22ccd19ec78c75a6e82943d3b72eaecb1945f16b6d68f6b449b5042d0d1ec
+    sha256: c653d5539a44cfc2c59688b6f7b1755e21c863bf23937e617e508e066ff84421
   parameters:
     sim: warehouse
     episodes: 600
     alpha: 0.1
     gamma: 0.6
     epsilon: 0.2
+    epsilon_exploit: 0.001
     intra_option: true
     match_options: true
     option_init: mean_return

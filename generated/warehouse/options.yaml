@@ -4,13 +4,18 @@ provenance:
   command: mine
   inputs:
   - file: warehouse.jsonl
-    sha256: 18ec62ac59142e0788ec9bc101d033e7718f67fe08aa5bcc06e0a0bd5f83c866
+    sha256: 62b4788cf89279faf7e80abe2624f270993c1fa9e284e206d54f50b791523bf2
   parameters:
     mining:
       max_len: 10
       min_len: 2
       min_count: 1
       gamma: 0.6
+    hyperparams:
+      alpha: 0.1
+      gamma: 0.6
+      epsilon: 0.2
+      epsilon_exploit: 0.001
   seed: null
 sim:
   sim: warehouse
