@@ -194,11 +194,11 @@ def learn_command(
     output: Path = typer.Option(Path("adaptations.yaml"), "-o", "--output", metavar="FILE", help="Where to write the adaptations."),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Where to write the learned Q-table (atomic and option values) [default: qtable.json beside the adaptations]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the recorded ones, e.g. 'speed_limit: 80'."),
-    tolerance: float = typer.Option(0.05, "--tolerance", min=0.0, help="A state gets an adaptation when its best option is within this fraction of the table's largest |atomic Q| of its best atomic action."),
+    tolerance: Optional[float] = typer.Option(None, "--tolerance", min=0.0, help="A state gets an adaptation when its best option is within this fraction of the table's largest |atomic Q| of its best atomic action [default: the catalog's for the simulator, else 0.05]."),
     select: str = typer.Option("tolerance", "--select", metavar="tolerance|best-option", help="tolerance: keep an option only where it is as good as the atomic actions; best-option: keep the best option of every state that has one (the authors' prototype)."),
-    no_intra_option: bool = typer.Option(False, "--no-intra-option", help="Do not update the one-step values of the primitive actions run inside an option."),
-    no_match_options: bool = typer.Option(False, "--no-match-options", help="Update an option only when it is chosen, not also when the actions taken spell it."),
-    option_init: str = typer.Option("mean-return", "--option-init", metavar="mean-return|zero", help="Start option values from their discounted return in the trace, or from 0."),
+    intra_option: Optional[bool] = typer.Option(None, "--intra-option/--no-intra-option", help="Update (or not) the one-step values of the primitive actions run inside an option [default: the catalog's for the simulator, else update]."),
+    match_options: Optional[bool] = typer.Option(None, "--match-options/--no-match-options", help="Update an option also when the actions taken spell it, or only when it is chosen (right for a stochastic environment, where what spelled it chose each action seeing the state) [default: the catalog's, else also]."),
+    option_init: Optional[str] = typer.Option(None, "--option-init", metavar="mean-return|zero", help="Start option values from their discounted return in the trace, or from 0 (in a stochastic environment the trace's returns are those of the runs that reached the goal) [default: the catalog's, else mean-return]."),
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (episodic environments without a time limit)."),
     in_force: Optional[Path] = typer.Option(None, "--in-force", metavar="ADAPTATIONS_FILE", help="Adaptations in force when the trace was logged: options that contain their context names run their actions."),
     start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="Start from the values of this Q-table, e.g. the atomic one written by 'autocop record --qtable-out' (rarely visited states then keep what the recording agent learned)."),
@@ -221,19 +221,19 @@ def learn_command(
 
     if select not in ("tolerance", "best-option"):
         raise AutocopError(f"--select: expected tolerance or best-option, got {select!r}")
-    if option_init not in ("mean-return", "zero"):
+    if option_init not in (None, "mean-return", "zero"):
         raise AutocopError(f"--option-init: expected mean-return or zero, got {option_init!r}")
     params = LearnParams(
         decisions=steps, episodes=episodes, seed=seed, tolerance=tolerance, select=select,
-        intra_option=not no_intra_option, match_options=not no_match_options,
-        option_init=option_init.replace("-", "_"), max_ticks=max_ticks,
+        intra_option=intra_option, match_options=match_options,
+        option_init=None if option_init is None else option_init.replace("-", "_"), max_ticks=max_ticks,
         **_flags(alpha, gamma, epsilon, epsilon_exploit),
     )
     result = learn_file(
         options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,
         in_force=in_force, start_from=start_from, hyperparams_file=hyperparams,
     )
-    typer.echo(summary(result, result.qtable.sim["sim"], params))
+    typer.echo(summary(result, result.qtable.sim["sim"]))
     qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
     typer.echo(f"wrote {output} and {qtable_name}")
 

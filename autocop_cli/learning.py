@@ -95,21 +95,24 @@ class LearnParams:
     epsilon: float | None = None  # exploration while learning
     epsilon_exploit: float | None = None  # exploration of the policy run and evaluated afterwards
     seed: int = 0  # seeds both the simulator (reset) and the learner's random stream
-    intra_option: bool = True  # primitives run inside an option update their own values
-    match_options: bool = True  # ticks that spell an option update it, whatever chose them
-    option_init: Literal["mean_return", "zero"] = "mean_return"
-    tolerance: float = 0.05  # selection margin, relative to the largest |atomic Q|
+    # None: as above, the catalog's setting for the simulator (learn_file), else SETTINGS
+    intra_option: bool | None = None  # primitives run inside an option update their own values
+    match_options: bool | None = None  # ticks that spell an option update it, whatever chose them
+    option_init: Literal["mean_return", "zero"] | None = None
+    tolerance: float | None = None  # selection margin, relative to the largest |atomic Q|
     select: Literal["tolerance", "best-option"] = "tolerance"
     max_ticks: int | None = None  # truncate the episodes of an episodic task after this many ticks
 
     def check(self) -> None:
+        """Every value in its range (a value not given counts as its default)."""
+        self = self.completed()
         if self.decisions is not None and self.episodes is not None:
             raise AutocopError("give a budget of decisions (--steps) or of episodes (--episodes), not both")
         for name in ("decisions", "episodes", "max_ticks"):
             value = getattr(self, name)
             if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
                 raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
-        QParams(**self.hyperparams())  # each in its range
+        QParams(**{name: getattr(self, name) for name in HYPERPARAMS})  # each in its range
         if not (self.tolerance >= 0.0 and math.isfinite(self.tolerance)):
             raise AutocopError(f"tolerance: expected a number >= 0, got {self.tolerance!r}")
         if self.option_init not in ("mean_return", "zero"):
@@ -118,15 +121,19 @@ class LearnParams:
             raise AutocopError(f"select: expected 'tolerance' or 'best-option', got {self.select!r}")
 
 
-    def hyperparams(self) -> dict[str, float]:
-        """alpha, gamma, epsilon and epsilon_exploit, the paper's where not given."""
-        defaults = QParams()
-        return {name: getattr(defaults, name) if getattr(self, name) is None else getattr(self, name)
-                for name in HYPERPARAMS}
+    def completed(self) -> LearnParams:
+        """These parameters with the paper's hyperparameters (``agent.QParams``) and the
+        default ``SETTINGS`` where not given."""
+        paper = QParams()
+        return self.with_defaults({**{name: getattr(paper, name) for name in HYPERPARAMS}, **SETTINGS})
 
-    def with_hyperparams(self, values: Mapping[str, float]) -> LearnParams:
-        """These parameters with the hyperparameters not given taken from ``values``."""
-        return replace(self, **{k: v for k, v in values.items() if k in HYPERPARAMS and getattr(self, k) is None})
+    def with_defaults(self, values: Mapping[str, Any]) -> LearnParams:
+        """These parameters with the hyperparameters and settings not given taken from ``values``."""
+        return replace(self, **{k: v for k, v in values.items() if k in (*HYPERPARAMS, *SETTINGS) and getattr(self, k) is None})
+
+
+# The learner's settings a simulator's catalog entry may tune (``learning:``), and their defaults.
+SETTINGS: dict[str, Any] = {"intra_option": True, "match_options": True, "option_init": "mean_return", "tolerance": 0.05}
 
 
 # ---- results --------------------------------------------------------------------------------
@@ -154,6 +161,7 @@ class LearnResult:
     options_executed: int
     seconds: float
     metrics: dict[str, float] = field(default_factory=dict)  # the simulator's, over the run
+    params: LearnParams | None = None  # what it learned with (every hyperparameter and setting)
 
     @property
     def ticks_per_second(self) -> float:
@@ -227,6 +235,7 @@ def learn(
     ``start_from`` continues from an earlier Q-table (same actions): its atomic and option values
     replace the starting ones where it has them.
     """
+    params = params.completed()
     params.check()
     decisions_budget, episodes_budget = _budget(env, params)
     actions = tuple(env.actions)
@@ -249,7 +258,6 @@ def learn(
     samples = {state: [0] * (n_atomic + len(opts)) for state, opts in mined.items()}
     tries = _sequence_tries(sequences, n_atomic)
 
-    params = params.with_hyperparams(params.hyperparams())
     alpha, gamma, epsilon = params.alpha, params.gamma, params.epsilon
     intra, match = params.intra_option, params.match_options
     stream = agent_stream(params.seed)
@@ -386,6 +394,7 @@ def learn(
         options_executed=options_executed,
         seconds=seconds,
         metrics=dict(env.metrics),
+        params=params,
     )
 
 
@@ -768,10 +777,11 @@ def learn_file(
 
     mined = options.provenance.get("parameters")
     recorded_hyperparams = mined.get("hyperparams") if isinstance(mined, dict) else None
-    params = params.with_hyperparams(catalog.hyperparams(
-        name, user_file=hyperparams_file,
-        recorded=recorded_hyperparams if isinstance(recorded_hyperparams, dict) else None,
-    ))
+    params = params.with_defaults({
+        **catalog.hyperparams(name, user_file=hyperparams_file,
+                              recorded=recorded_hyperparams if isinstance(recorded_hyperparams, dict) else None),
+        **catalog.entry(name, hyperparams_file).learning,
+    }).completed()
     if params.decisions is None and params.episodes is None:
         amount = catalog.budget(name, "learn", hyperparams_file)
         params = replace(params, decisions=amount.get("steps"), episodes=amount.get("episodes"))
@@ -803,9 +813,10 @@ def learn_file(
     return result
 
 
-def summary(result: LearnResult, sim: str, params: LearnParams = LearnParams()) -> str:
+def summary(result: LearnResult, sim: str) -> str:
     """What ``autocop learn`` prints: the run's figures and the table of winners, in the
     paper's view (state, action sequence, executions) with the values and the paper's choice."""
+    params = result.params or LearnParams().completed()
     with_options = len(result.qtable.options)
     lines = [
         f"learned {sim}: {result.decisions} decisions, {result.ticks} ticks "

@@ -3,7 +3,8 @@
 For each trace row whose state is not a goal, the candidate option is the sequence of actions of
 that row and the following ones up to the first row that ends it: its next state is a goal, a
 goal event fires (the row's ``event``, or the goal's event function), or its episode terminates
-(``done``). A candidate that needs more than ``max_len`` actions is not an option, and none
+(``done``) where termination is the goal (not for a Gymnasium environment with goal rules, whose
+events say what reaches the goal: there a termination without one, a failure, ends no option). A candidate that needs more than ``max_len`` actions is not an option, and none
 crosses an episode boundary (a truncated episode's unfinished sequences are dropped, and so are
 they at a gap in the trace). Identical sequences from the same start state are counted, with the
 mean of their discounted returns ``sum(gamma**k * r_k)``.
@@ -20,7 +21,7 @@ from __future__ import annotations
 import math
 import os
 from collections import deque
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass, replace
 from typing import Any
 
@@ -57,6 +58,17 @@ class MineParams:
 class Goal:
     states: frozenset[State]
     event: Callable[[State, str, State], str | None] | None = None
+    # whether an episode's termination reaches the goal; False where goal events say what does
+    # (a Gymnasium environment with goal rules: a FrozenLake hole ends the episode, no option)
+    at_termination: bool = True
+
+
+def goal_at_termination(sim_document: Mapping[str, Any] | None) -> bool:
+    """Whether a trace's termination is a goal, from the simulator it names: not for a
+    Gymnasium environment whose parameters give goal rules."""
+    if not sim_document or not str(sim_document.get("sim", "")).startswith("gymnasium:"):
+        return True
+    return not (sim_document.get("params") or {}).get("goals")
 
 
 @dataclass(frozen=True)
@@ -135,6 +147,7 @@ class IncrementalMiner:
     def feed(self, batch: Sequence[TraceRow]) -> None:
         goals = self.goal.states
         goal_event = self.goal.event
+        at_termination = self.goal.at_termination
         states, actions, rewards = self._states, self._actions, self._rewards
         episode, expected = self._episode, self._expected
         min_len = self.params.min_len
@@ -157,7 +170,7 @@ class IncrementalMiner:
             actions.append(action)
             rewards.append(row[4])
             if (
-                (goals and next_state in goals) or row[8] is not None or row[6]
+                (goals and next_state in goals) or row[8] is not None or (row[6] and at_termination)
                 or (goal_event is not None and goal_event(state, action, next_state) is not None)
             ):
                 if len(states) >= min_len:  # a shorter window holds no option
@@ -271,7 +284,7 @@ def goal_for(
         raise AutocopError(
             "no goal: the trace has no autocop header naming one; give --sim SIM or --goal-state V1,V2,..."
         )
-    return Goal(frozenset(states), event), sim_document
+    return Goal(frozenset(states), event, goal_at_termination(sim_document)), sim_document
 
 
 HYPERPARAMS = ("alpha", "gamma", "epsilon", "epsilon_exploit")

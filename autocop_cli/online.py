@@ -86,7 +86,7 @@ from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_open, atomic_replace_dir, atomic_write_text, provenance
 from autocop_cli.learning import Adaptation, AdaptationsFile, choose_option, selection_margin, write_adaptations
-from autocop_cli.mining import Goal, IncrementalMiner, MineParams, write_options
+from autocop_cli.mining import Goal, IncrementalMiner, MineParams, goal_at_termination, write_options
 from autocop_cli.naming import context_name
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.sims import make
@@ -842,7 +842,8 @@ class _Loop:
             self._on_problem(message)
 
     def _goal(self) -> Goal:
-        return Goal(frozenset(tuple(s) for s in self.env.goal_states()), self.env.goal_event)
+        return Goal(frozenset(tuple(s) for s in self.env.goal_states()), self.env.goal_event,
+                    goal_at_termination(self.described))
 
     def _new_miner(self) -> IncrementalMiner:
         return IncrementalMiner(

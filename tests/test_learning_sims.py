@@ -68,7 +68,7 @@ def test_every_adaptation_reaches_the_goal_safely_and_is_among_the_best_options(
     result = learned(sim)
     assert result.adaptations, "no adaptation learned"
     env = sims.make(sim)
-    margin = selection_margin(result.qtable, LearnParams().tolerance)
+    margin = selection_margin(result.qtable, LearnParams().completed().tolerance)
     by_state = {entry.state: entry.options for entry in mined(sim).states}
     for adaptation in result.adaptations:
         visited, rewards, event, terminated, metrics = replay(sim, adaptation.state, adaptation.actions)

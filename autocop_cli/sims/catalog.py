@@ -7,6 +7,8 @@ The bundled ``catalog.yaml`` (package data) is keyed by simulator (``driving``, 
 * ``hyperparams``: ``alpha`` (learning rate), ``gamma`` (discount), ``epsilon`` (exploration
   while learning: record, learn, online), ``epsilon_exploit`` (exploration while exploiting:
   run, evaluate);
+* ``learning``: the learner's settings (``learn``'s ``--tolerance``, ``--match-options``,
+  ``--option-init``, ``--intra-option``) tuned for the simulator;
 * ``budget``: per command (``record``, ``learn``, ``evaluate``) ``{steps: N}`` or
   ``{episodes: N}``, used when the command is given neither ``--steps`` nor ``--episodes``;
 * Gymnasium only: ``actions`` (names in index order), ``state`` (``names`` of the variables an
@@ -15,7 +17,8 @@ The bundled ``catalog.yaml`` (package data) is keyed by simulator (``driving``, 
   each a rule of ``sims.rules``, in the order they are tried).
 
 A user's file (``--hyperparams FILE.yaml``, the RL Zoo's layout) has the same keys and gives
-``hyperparams`` and ``budget`` only; its values replace the bundled ones key by key.
+``hyperparams``, ``budget`` and ``learning`` only; its values replace the bundled ones key by
+key.
 """
 
 from __future__ import annotations
@@ -34,8 +37,15 @@ from autocop_cli.errors import AutocopError, InputError
 
 HYPERPARAMS = ("alpha", "gamma", "epsilon", "epsilon_exploit")
 COMMANDS = ("record", "learn", "evaluate")
-_USER_SECTIONS = ("hyperparams", "budget")
+_USER_SECTIONS = ("hyperparams", "budget", "learning")
 _BUNDLED_SECTIONS = (*_USER_SECTIONS, "actions", "state", "goals")
+# the learner's settings an entry may tune (learning.LearnParams), with a check of each value
+LEARNING = {
+    "intra_option": ("true or false", lambda v: isinstance(v, bool)),
+    "match_options": ("true or false", lambda v: isinstance(v, bool)),
+    "option_init": ("mean_return or zero", lambda v: v in ("mean_return", "zero")),
+    "tolerance": ("a number >= 0", lambda v: isinstance(v, (int, float)) and not isinstance(v, bool) and 0 <= v < math.inf),
+}
 
 
 @dataclass(frozen=True)
@@ -48,6 +58,7 @@ class Entry:
     state_names: tuple[str, ...] | None = None
     radices: tuple[int, ...] | None = None
     goals: dict[str, str] = field(default_factory=dict)  # event -> rule
+    learning: dict[str, Any] = field(default_factory=dict)  # the learner's settings (LEARNING)
 
 
 def entry(spec: str, user_file: str | os.PathLike[str] | None = None) -> Entry:
@@ -60,7 +71,7 @@ def entry(spec: str, user_file: str | os.PathLike[str] | None = None) -> Entry:
         return bundled
     budget = {**bundled.budget, **mine.budget}
     return Entry({**bundled.hyperparams, **mine.hyperparams}, budget, bundled.actions,
-                 bundled.state_names, bundled.radices, bundled.goals)
+                 bundled.state_names, bundled.radices, bundled.goals, {**bundled.learning, **mine.learning})
 
 
 def hyperparams(
@@ -134,6 +145,7 @@ def read_catalog(path: str | os.PathLike[str], sections: tuple[str, ...] = _USER
             _budgets(body.get("budget") or {}, bad),
             *_names(body, bad),
             goals=_goals(body.get("goals") or {}, bad),
+            learning=_learning(body.get("learning") or {}, bad),
         )
     return entries
 
@@ -183,6 +195,18 @@ def _names(body: Mapping[str, Any], bad: Any) -> tuple[tuple[str, ...] | None, t
             and all(isinstance(r, int) and not isinstance(r, bool) and r >= 1 for r in radices)):
         raise bad(("state",), "{names: [identifiers], radices: [one integer >= 1 per name]}", state)
     return (None if actions is None else tuple(actions)), tuple(names), tuple(radices)
+
+
+def _learning(values: Any, bad: Any) -> dict[str, Any]:
+    if not isinstance(values, dict):
+        raise bad(("learning",), f"a mapping of {', '.join(LEARNING)}", values)
+    for name, value in values.items():
+        if name not in LEARNING:
+            raise bad(("learning", name), f"one of {', '.join(LEARNING)}", name)
+        expected, valid = LEARNING[name]
+        if not valid(value):
+            raise bad(("learning", name), expected, value)
+    return dict(values)
 
 
 def _goals(values: Any, bad: Any) -> dict[str, str]:

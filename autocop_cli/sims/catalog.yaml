@@ -17,7 +17,7 @@ warehouse:
     evaluate: {episodes: 600}
 
 gymnasium:Taxi-v4:
-  hyperparams: {alpha: 0.1, gamma: 0.99, epsilon: 0.1, epsilon_exploit: 0.0}
+  hyperparams: {alpha: 0.1, gamma: 0.99, epsilon: 0.1, epsilon_exploit: 0.001}
   budget:
     record: {episodes: 5000}
     learn: {episodes: 2000}
@@ -29,7 +29,9 @@ gymnasium:Taxi-v4:
     dropoff: action == dropoff and terminated
 
 gymnasium:FrozenLake-v1:
-  hyperparams: {alpha: 0.1, gamma: 0.99, epsilon: 0.1, epsilon_exploit: 0.0}
+  hyperparams: {alpha: 0.1, gamma: 0.99, epsilon: 0.1, epsilon_exploit: 0.001}
+  # slippery: an option runs open-loop, so only its own runs say what it earns
+  learning: {match_options: false, option_init: zero, tolerance: 0.0}
   budget:
     record: {episodes: 20000}
     learn: {episodes: 5000}
@@ -40,7 +42,9 @@ gymnasium:FrozenLake-v1:
     goal: terminated and reward > 0
 
 gymnasium:FrozenLake8x8-v1:
-  hyperparams: {alpha: 0.1, gamma: 0.99, epsilon: 0.1, epsilon_exploit: 0.0}
+  hyperparams: {alpha: 0.1, gamma: 0.99, epsilon: 0.1, epsilon_exploit: 0.001}
+  # slippery: an option runs open-loop, so only its own runs say what it earns
+  learning: {match_options: false, option_init: zero, tolerance: 0.0}
   budget:
     record: {episodes: 50000}
     learn: {episodes: 10000}
@@ -51,7 +55,7 @@ gymnasium:FrozenLake8x8-v1:
     goal: terminated and reward > 0
 
 gymnasium:CliffWalking-v1:
-  hyperparams: {alpha: 0.1, gamma: 0.99, epsilon: 0.1, epsilon_exploit: 0.0}
+  hyperparams: {alpha: 0.1, gamma: 0.99, epsilon: 0.1, epsilon_exploit: 0.001}
   budget:
     record: {episodes: 2000}
     learn: {episodes: 500}
