@@ -47,7 +47,7 @@ gymnasium:FrozenLake8x8-v1:
   learning: {match_options: false, option_init: zero, tolerance: 0.0}
   budget:
     record: {episodes: 50000}
-    learn: {episodes: 10000}
+    learn: {episodes: 3000}
     evaluate: {episodes: 200}
   actions: [left, down, right, up]
   state: {names: [row, col], radices: [8, 8]}
