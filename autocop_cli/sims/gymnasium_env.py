@@ -138,10 +138,10 @@ class GymnasiumEnv:
         if terminated or truncated:
             self._episodes += 1
             self._terminated += terminated
-        state, next_state = self._state_now, self._state(obs)
-        self._state_now = next_state
+        state = self._state_now
+        next_state = self._state_now = self._states.get(obs) or self._state(obs)
         info = NO_INFO
-        if self._rules and not (truncated and not terminated):
+        if self._rules and (terminated or not truncated):
             transition = (state, self.actions[action], reward, next_state, terminated)
             for event_info_, rule in self._rules:
                 if rule.fires(transition):

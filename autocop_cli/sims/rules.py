@@ -94,6 +94,12 @@ class _Parser:
         self.state_names, self.actions = state_names, actions
         self.position = 0
         self.needs_outcome = False
+        self.constants: dict[Evaluate, Any] = {}  # the closures that return a constant, and it
+
+    def constant(self, value: Any, kind: str) -> tuple[Evaluate, str]:
+        closure = lambda t: value  # noqa: E731
+        self.constants[closure] = value
+        return closure, kind
 
     def fail(self, expected: str, at: int | None = None) -> None:
         at = self.position if at is None else at
@@ -127,7 +133,14 @@ class _Parser:
         while self.peek() == "or":
             self.position += 1
             terms.append(self.truth(self.conjunction))
-        return (lambda t: any(term(t) for term in terms)), "truth"
+
+        def any_of(t: Transition) -> bool:  # a loop, not any(generator): this runs every tick
+            for term in terms:
+                if term(t):
+                    return True
+            return False
+
+        return any_of, "truth"
 
     def conjunction(self) -> tuple[Evaluate, str]:
         first = self.position
@@ -139,7 +152,14 @@ class _Parser:
         while self.peek() == "and":
             self.position += 1
             terms.append(self.truth(self.negation))
-        return (lambda t: all(term(t) for term in terms)), "truth"
+
+        def all_of(t: Transition) -> bool:
+            for term in terms:
+                if not term(t):
+                    return False
+            return True
+
+        return all_of, "truth"
 
     def negation(self) -> tuple[Evaluate, str]:
         if self.peek() == "not":
@@ -159,6 +179,9 @@ class _Parser:
         if left_kind != right_kind or (op not in ("==", "!=") and left_kind != "number"):
             self.fail(f"cannot compare a {left_kind} with a {right_kind} by '{op}'", at)
         compare = _COMPARE[op]
+        if right in self.constants:  # the usual case, 'action == pickup': one call a tick
+            constant = self.constants[right]
+            return (lambda t: compare(left(t), constant)), "truth"
         return (lambda t: compare(left(t), right(t))), "truth"
 
     def value(self) -> tuple[Evaluate, str]:
@@ -169,11 +192,9 @@ class _Parser:
                 self.fail("expected a number after '-'", self.position - 1)
             token = "-" + token
         if kind == "number":
-            number = float(token)
-            return (lambda t: number), "number"
+            return self.constant(float(token), "number")
         if kind == "text":
-            text = token[1:-1]
-            return (lambda t: text), "text"
+            return self.constant(token[1:-1], "text")
         if token == "(":
             inner = self.rule()
             if self.peek() != ")":
@@ -188,8 +209,7 @@ class _Parser:
     def name(self, token: str) -> tuple[Evaluate, str]:
         at = self.position - 1
         if token in ("true", "false"):
-            truth = token == "true"
-            return (lambda t: truth), "truth"
+            return self.constant(token == "true", "truth")
         if token in _KEYWORDS:
             self.fail(f"expected a value, not '{token}'", at)
         if token == "action":
@@ -205,7 +225,7 @@ class _Parser:
             index = self.state_names.index(token)
             return (lambda t: t[0][index]), "number"
         if not dot and token in self.actions:
-            return (lambda t: token), "text"
+            return self.constant(token, "text")
         known = ["reward", "terminated", "action", *self.state_names, *(f"next.{n}" for n in self.state_names)]
         self.fail(f"unknown name '{token}': expected {', '.join(known)} or an action name ({', '.join(self.actions)})", at)
         raise AssertionError  # fail raised
