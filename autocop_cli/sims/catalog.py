@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 import os
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from functools import cache
 from importlib import resources
@@ -150,20 +150,33 @@ def read_catalog(path: str | os.PathLike[str], sections: tuple[str, ...] = _USER
     return entries
 
 
+def _is_number(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+# each hyperparameter: what a valid value is, and the check of one
+_HYPERPARAM_CHECKS = {
+    name: ("a number in (0, 1]", lambda v: _is_number(v) and 0 < v <= 1) if name == "alpha"
+    else ("a number in [0, 1]", lambda v: _is_number(v) and 0 <= v <= 1)
+    for name in HYPERPARAMS
+}
+
+
 def _hyperparams(values: Any, bad: Any) -> dict[str, float]:
+    return {name: float(value) for name, value in _checked("hyperparams", values, _HYPERPARAM_CHECKS, bad).items()}
+
+
+def _checked(section: str, values: Any, checks: Mapping[str, tuple[str, Callable[[Any], bool]]], bad: Any) -> dict[str, Any]:
+    """``values``, a mapping of the names in ``checks``, each value valid by its check."""
     if not isinstance(values, dict):
-        raise bad(("hyperparams",), f"a mapping of {', '.join(HYPERPARAMS)}", values)
-    checked = {}
+        raise bad((section,), f"a mapping of {', '.join(checks)}", values)
     for name, value in values.items():
-        if name not in HYPERPARAMS:
-            raise bad(("hyperparams", name), f"one of {', '.join(HYPERPARAMS)}", name)
-        low_open = name == "alpha"
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or not (
-            (0 < value <= 1) if low_open else (0 <= value <= 1)
-        ):
-            raise bad(("hyperparams", name), f"a number in {'(0, 1]' if low_open else '[0, 1]'}", value)
-        checked[name] = float(value)
-    return checked
+        if name not in checks:
+            raise bad((section, name), f"one of {', '.join(checks)}", name)
+        expected, valid = checks[name]
+        if not valid(value):
+            raise bad((section, name), expected, value)
+    return dict(values)
 
 
 def _budgets(values: Any, bad: Any) -> dict[str, dict[str, int]]:
@@ -198,15 +211,7 @@ def _names(body: Mapping[str, Any], bad: Any) -> tuple[tuple[str, ...] | None, t
 
 
 def _learning(values: Any, bad: Any) -> dict[str, Any]:
-    if not isinstance(values, dict):
-        raise bad(("learning",), f"a mapping of {', '.join(LEARNING)}", values)
-    for name, value in values.items():
-        if name not in LEARNING:
-            raise bad(("learning", name), f"one of {', '.join(LEARNING)}", name)
-        expected, valid = LEARNING[name]
-        if not valid(value):
-            raise bad(("learning", name), expected, value)
-    return dict(values)
+    return _checked("learning", values, LEARNING, bad)
 
 
 def _goals(values: Any, bad: Any) -> dict[str, str]:

@@ -124,42 +124,24 @@ class _Parser:
         return closure
 
     def rule(self) -> tuple[Evaluate, str]:
-        first = self.position
-        closure, kind = self.conjunction()
-        if self.peek() != "or":
-            return closure, kind
-        self.position = first
-        terms = [self.truth(self.conjunction)]
-        while self.peek() == "or":
-            self.position += 1
-            terms.append(self.truth(self.conjunction))
-
-        def any_of(t: Transition) -> bool:  # a loop, not any(generator): this runs every tick
-            for term in terms:
-                if term(t):
-                    return True
-            return False
-
-        return any_of, "truth"
+        return self.joined("or", self.conjunction, _any_of)
 
     def conjunction(self) -> tuple[Evaluate, str]:
+        return self.joined("and", self.negation, _all_of)
+
+    def joined(self, word: str, parse: Callable[[], tuple[Evaluate, str]],
+               combine: Callable[[list[Evaluate]], Evaluate]) -> tuple[Evaluate, str]:
+        """``parse (word parse)*``: one term as it is, several joined by ``combine``."""
         first = self.position
-        closure, kind = self.negation()
-        if self.peek() != "and":
+        closure, kind = parse()
+        if self.peek() != word:
             return closure, kind
         self.position = first
-        terms = [self.truth(self.negation)]
-        while self.peek() == "and":
+        terms = [self.truth(parse)]
+        while self.peek() == word:
             self.position += 1
-            terms.append(self.truth(self.negation))
-
-        def all_of(t: Transition) -> bool:
-            for term in terms:
-                if not term(t):
-                    return False
-            return True
-
-        return all_of, "truth"
+            terms.append(self.truth(parse))
+        return combine(terms), "truth"
 
     def negation(self) -> tuple[Evaluate, str]:
         if self.peek() == "not":
@@ -229,6 +211,26 @@ class _Parser:
         known = ["reward", "terminated", "action", *self.state_names, *(f"next.{n}" for n in self.state_names)]
         self.fail(f"unknown name '{token}': expected {', '.join(known)} or an action name ({', '.join(self.actions)})", at)
         raise AssertionError  # fail raised
+
+
+def _any_of(terms: list[Evaluate]) -> Evaluate:
+    def any_of(t: Transition) -> bool:  # a loop, not any(generator): this runs every tick
+        for term in terms:
+            if term(t):
+                return True
+        return False
+
+    return any_of
+
+
+def _all_of(terms: list[Evaluate]) -> Evaluate:
+    def all_of(t: Transition) -> bool:
+        for term in terms:
+            if not term(t):
+                return False
+        return True
+
+    return all_of
 
 
 def parse_goal(text: str) -> tuple[str, str]:
