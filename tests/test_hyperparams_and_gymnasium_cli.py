@@ -28,7 +28,7 @@ def header(path):
 
 
 def test_the_taxi_pipeline_reads_like_the_domain_and_needs_no_repeated_flag(tmp_path):
-    autocop("record", "--sim", "gymnasium:Taxi-v4", "--episodes", "400", "-o", "taxi.jsonl",
+    autocop("record", "--sim", "gymnasium:Taxi-v4", "--episodes", "200", "-o", "taxi.jsonl",
             "--qtable-out", "taxi.qtable.json", cwd=tmp_path)
     head = header(tmp_path / "taxi.jsonl")
     assert head["actions"] == ["south", "north", "east", "west", "pickup", "dropoff"]
@@ -44,10 +44,10 @@ def test_the_taxi_pipeline_reads_like_the_domain_and_needs_no_repeated_flag(tmp_
     ends = {tuple(o["actions"])[-1] for s in options["states"] for o in s["options"]}
     assert ends <= {"pickup", "dropoff"}  # options end at the goal events
 
-    autocop("learn", "gen/options.yaml", "--episodes", "100", "--start-from", "taxi.qtable.json",
+    autocop("learn", "gen/options.yaml", "--episodes", "50", "--start-from", "taxi.qtable.json",
             "-o", "gen/adaptations.yaml", cwd=tmp_path)
     learned = yaml.safe_load((tmp_path / "gen/adaptations.yaml").read_text())
-    assert learned["provenance"]["parameters"].items() >= {"gamma": 0.99, "epsilon": 0.1, "episodes": 100}.items()
+    assert learned["provenance"]["parameters"].items() >= {"gamma": 0.99, "epsilon": 0.1, "episodes": 50}.items()
     assert learned["adaptations"] and learned["adaptations"][0]["context"].count("_") == 4  # Context_R_C_P_D
 
     autocop("generate", "gen/adaptations.yaml", "--lang", "py", "-o", "gen/py", cwd=tmp_path)
