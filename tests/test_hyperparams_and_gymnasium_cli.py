@@ -140,6 +140,7 @@ def test_evaluating_an_online_output_applies_the_changed_regime_and_says_so(tmp_
     assert "note: simulated: the regime after the learning run's last change (speed_limit=50 at tick 1000)" in final.stdout
     scheduled = autocop("run", "--adaptations", "out", "--steps", "300", "--regime", "scheduled", cwd=tmp_path)
     assert "note: simulated: the learning run's changes at their ticks (speed_limit=50 at tick 1000)" in scheduled.stdout
+    assert "note: the runs ended before tick 1000: the change then never applied" in scheduled.stdout
     mismatch = subprocess.run([sys.executable, "-m", "autocop_cli", "run", "--sim", "warehouse", "--adaptations", "out",
                                "--steps", "10"], capture_output=True, text=True, cwd=tmp_path)
     assert mismatch.returncode == 1 and "learned on the simulator 'driving', not 'warehouse'" in mismatch.stderr

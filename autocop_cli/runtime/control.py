@@ -161,6 +161,18 @@ class System:
     env: Any
     exploit: QParams  # the hyperparameters recorded with the Q-table (epsilon_exploit is used)
     regime: str | None  # which parameters are in force, in words, when the learning run changed them
+    change_ticks: tuple[int, ...] = ()  # the ticks of the changes the simulator will apply
+
+    def notes(self, ticks: int) -> tuple[str, ...]:
+        """What to tell about the regime of a run that lasted ``ticks`` ticks."""
+        if self.regime is None:
+            return ()
+        notes = [f"simulated: {self.regime}"]
+        unreached = [tick for tick in self.change_ticks if tick >= ticks]
+        if unreached:
+            notes.append(f"the runs ended before tick {unreached[0]}: the change then never applied "
+                         "(--regime final simulates the regime after the last change)")
+        return tuple(notes)
 
 
 def make_system(
@@ -197,7 +209,8 @@ def make_system(
         return System(make(name, params), exploit, None)
     changes = ", ".join(f"{c['param']}={c['value']} at tick {c['tick']}" for c in schedule)
     if regime == "scheduled":
-        return System(make(name, params, schedule), exploit, f"the learning run's changes at their ticks ({changes})")
+        return System(make(name, params, schedule), exploit, f"the learning run's changes at their ticks ({changes})",
+                      tuple(sorted(c["tick"] for c in schedule)))
     for change in sorted(schedule, key=lambda c: c["tick"]):
         params[change["param"]] = change["value"]
     return System(make(name, params), exploit, f"the regime after the learning run's last change ({changes}), from the first tick")
@@ -348,7 +361,7 @@ def run(
         finally:
             runtime.close()
     if system.regime is not None:
-        result = replace(result, notes=(f"simulated: {system.regime}",))
+        result = replace(result, notes=system.notes(result.ticks))
     if json_out is not None:
         budget = {"decisions": decisions} if decisions is not None else {"episodes": episodes}
         origin = provenance("run", inputs, {"sim": env.spec, **budget, "check_every": check_every,

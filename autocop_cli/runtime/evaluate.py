@@ -187,8 +187,7 @@ def evaluate(
     origin = provenance("evaluate", [qtable_path, *inputs] + ([config] if config else []), parameters, first_seed)
     evaluation = Evaluation(env.describe(), seed_list, budget, in_force, arms, differences, [], origin)
     evaluation.targets = targets(env.spec, arms, differences)
-    if system.regime is not None:
-        evaluation.notes.append(f"simulated: {system.regime}")
+    evaluation.notes.extend(system.notes(int(max(values["atomic"]["actions"] + values["autocop"]["actions"]))))
     atomic = arms["atomic"]
     if env.goal_states() and atomic["interventions"].mean > 0.9 * atomic["decisions"].mean:
         evaluation.notes.append(
