@@ -193,6 +193,9 @@ def test_cli_records_and_prints_a_summary(tmp_path):
         (["--sim", "driving", "--steps", "5", "--episodes", "5"], "either"),
         (["--sim", "gymnasium:CartPole-v1", "--steps", "5"], "expected a Discrete observation space"),
         (["--sim", "driving", "--steps", "5", "--config", "CONFIG"], "field 'speed_limit'"),
+        (["--sim", "gymnasium:CliffWalkingSlippery-v1"], "the catalog has no budget for gymnasium:CliffWalkingSlippery-v1"),
+        (["--sim", "driving", "--steps", "5", "--goal", "g=terminated"], "driving defines its own goals"),
+        (["--sim", "gymnasium:Taxi-v4", "--steps", "5", "--goal", "g=passenger > pickup"], "cannot compare a number with a text"),
     ],
 )
 def test_cli_bad_input_is_one_error_line_and_no_file(tmp_path, args, message):
