@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 30f816d04269dedc9111af8fe0ea82cbc08d7a4c2936fa5cafb6aacd69219f20
+//     sha256: 14925012f6ec9243873ecc672e7b390fe1629591e9baaaaf3cbcc9809e88f38c
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,8 +12,8 @@
 // Context_50_0_3: the adaptation learned for state [50, 0, 3].
 //
 // While the context is active, agent.option() runs speedUp, steerLeft,
-// steerRight. Learned value 2.773789 (best atomic action: 3.266204); the
-// option was executed 18 times in the trace.
+// steerRight. Learned value 1.839951 (best atomic action: 1.16894); the option
+// was executed 18 times in the trace.
 "use strict";
 
 const cop = require("context-traits");

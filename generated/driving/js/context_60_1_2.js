@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 30f816d04269dedc9111af8fe0ea82cbc08d7a4c2936fa5cafb6aacd69219f20
+//     sha256: 14925012f6ec9243873ecc672e7b390fe1629591e9baaaaf3cbcc9809e88f38c
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,7 +12,7 @@
 // Context_60_1_2: the adaptation learned for state [60, 1, 2].
 //
 // While the context is active, agent.option() runs steerRight, steerLeft,
-// steerRight. Learned value 3.128623 (best atomic action: 3.277179); the
+// steerRight. Learned value 1.592922 (best atomic action: 1.102147); the
 // option was executed 7 times in the trace.
 "use strict";
 

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 30f816d04269dedc9111af8fe0ea82cbc08d7a4c2936fa5cafb6aacd69219f20
+//     sha256: 14925012f6ec9243873ecc672e7b390fe1629591e9baaaaf3cbcc9809e88f38c
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,7 +12,7 @@
 // Context_70_1_4: the adaptation learned for state [70, 1, 4].
 //
 // While the context is active, agent.option() runs slowDown, steerRight.
-// Learned value 4.612579 (best atomic action: 4.825491); the option was
+// Learned value 2.945819 (best atomic action: 2.398671); the option was
 // executed 27 times in the trace.
 "use strict";
 

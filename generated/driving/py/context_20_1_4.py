@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 30f816d04269dedc9111af8fe0ea82cbc08d7a4c2936fa5cafb6aacd69219f20
+#     sha256: 14925012f6ec9243873ecc672e7b390fe1629591e9baaaaf3cbcc9809e88f38c
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_20_1_4: the adaptation learned for state (20, 1, 4).
 
 While the context is active, agent.option() runs speed_up, speed_up, speed_up,
-speed_up, steer_right. Learned value -11.309349 (best atomic action: -11.018124);
+speed_up, steer_right. Learned value -12.619383 (best atomic action: -13.492791);
 the option was executed 10 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("speed_up", "speed_up", "speed_up", "speed_up", "steer_right")
 context = Context(
     "Context_20_1_4",
     state=STATE,
-    q=-11.309349,
-    best_atomic_q=-11.018124,
+    q=-12.619383,
+    best_atomic_q=-13.492791,
     count=10,
 )
 

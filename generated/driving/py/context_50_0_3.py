@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 30f816d04269dedc9111af8fe0ea82cbc08d7a4c2936fa5cafb6aacd69219f20
+#     sha256: 14925012f6ec9243873ecc672e7b390fe1629591e9baaaaf3cbcc9809e88f38c
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_50_0_3: the adaptation learned for state (50, 0, 3).
 
 While the context is active, agent.option() runs speed_up, steer_left, steer_right.
-Learned value 2.773789 (best atomic action: 3.266204); the option was executed 18
+Learned value 1.839951 (best atomic action: 1.16894); the option was executed 18
 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("speed_up", "steer_left", "steer_right")
 context = Context(
     "Context_50_0_3",
     state=STATE,
-    q=2.773789,
-    best_atomic_q=3.266204,
+    q=1.839951,
+    best_atomic_q=1.16894,
     count=18,
 )
 

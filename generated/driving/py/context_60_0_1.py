@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 30f816d04269dedc9111af8fe0ea82cbc08d7a4c2936fa5cafb6aacd69219f20
+#     sha256: 14925012f6ec9243873ecc672e7b390fe1629591e9baaaaf3cbcc9809e88f38c
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_60_0_1: the adaptation learned for state (60, 0, 1).
 
 While the context is active, agent.option() runs steer_left, steer_right. Learned
-value 5.556584 (best atomic action: 4.910006); the option was executed 259 times in
+value 3.677235 (best atomic action: 2.46238); the option was executed 259 times in
 the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("steer_left", "steer_right")
 context = Context(
     "Context_60_0_1",
     state=STATE,
-    q=5.556584,
-    best_atomic_q=4.910006,
+    q=3.677235,
+    best_atomic_q=2.46238,
     count=259,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 30f816d04269dedc9111af8fe0ea82cbc08d7a4c2936fa5cafb6aacd69219f20
+#     sha256: 14925012f6ec9243873ecc672e7b390fe1629591e9baaaaf3cbcc9809e88f38c
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_70_1_4: the adaptation learned for state (70, 1, 4).
 
 While the context is active, agent.option() runs slow_down, steer_right. Learned
-value 4.612579 (best atomic action: 4.825491); the option was executed 27 times in
+value 2.945819 (best atomic action: 2.398671); the option was executed 27 times in
 the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("slow_down", "steer_right")
 context = Context(
     "Context_70_1_4",
     state=STATE,
-    q=4.612579,
-    best_atomic_q=4.825491,
+    q=2.945819,
+    best_atomic_q=2.398671,
     count=27,
 )
 

@@ -4,31 +4,31 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+//     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_0_2_true: the adaptation learned for state [0, 2, true].
 //
-// While the context is active, agent.option() runs south, south, east, pickup.
-// Learned value 0.244922 (best atomic action: 0.253413); the option was
-// executed 28 times in the trace.
+// While the context is active, agent.option() runs east, south, south, pickup.
+// Learned value -0.875456 (best atomic action: -1.476355); the option was
+// executed 3 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([0, 2, true]);
-const ACTIONS = Object.freeze(["south", "south", "east", "pickup"]);
+const ACTIONS = Object.freeze(["east", "south", "south", "pickup"]);
 
 const Context_0_2_true = new cop.Context({ name: "Context_0_2_true" });
 
 const BAContext_0_2_true = Trait({
   option: function () {
-    this.south();
-    this.south();
     this.east();
+    this.south();
+    this.south();
     this.pickup();
   },
 });

@@ -4,31 +4,31 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+//     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_1_0_true: the adaptation learned for state [1, 0, true].
 //
-// While the context is active, agent.option() runs east, east, south, east,
-// pickup. Learned value -0.861577 (best atomic action: -0.847777); the option
-// was executed 23 times in the trace.
+// While the context is active, agent.option() runs east, south, east, east,
+// pickup. Learned value -1.925274 (best atomic action: -2.525411); the option
+// was executed 5 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([1, 0, true]);
-const ACTIONS = Object.freeze(["east", "east", "south", "east", "pickup"]);
+const ACTIONS = Object.freeze(["east", "south", "east", "east", "pickup"]);
 
 const Context_1_0_true = new cop.Context({ name: "Context_1_0_true" });
 
 const BAContext_1_0_true = Trait({
   option: function () {
     this.east();
-    this.east();
     this.south();
+    this.east();
     this.east();
     this.pickup();
   },

@@ -4,30 +4,30 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+//     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
 // Context_1_2_false: the adaptation learned for state [1, 2, false].
 //
-// While the context is active, agent.option() runs south, west, south, south,
-// dropoff. Learned value 0.416 (best atomic action: -0.447277); the option was
-// executed 2 times in the trace.
+// While the context is active, agent.option() runs west, south, south, south,
+// dropoff. Learned value -0.584 (best atomic action: -3.083649); the option
+// was executed 1 times in the trace.
 "use strict";
 
 const cop = require("context-traits");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([1, 2, false]);
-const ACTIONS = Object.freeze(["south", "west", "south", "south", "dropoff"]);
+const ACTIONS = Object.freeze(["west", "south", "south", "south", "dropoff"]);
 
 const Context_1_2_false = new cop.Context({ name: "Context_1_2_false" });
 
 const BAContext_1_2_false = Trait({
   option: function () {
-    this.south();
     this.west();
+    this.south();
     this.south();
     this.south();
     this.dropoff();

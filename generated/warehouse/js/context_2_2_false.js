@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+//     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -12,7 +12,7 @@
 // Context_2_2_false: the adaptation learned for state [2, 2, false].
 //
 // While the context is active, agent.option() runs west, south, south,
-// dropoff. Learned value 2.36 (best atomic action: 2.359999); the option was
+// dropoff. Learned value 1.36 (best atomic action: 0.759984); the option was
 // executed 24 times in the trace.
 "use strict";
 

@@ -4,12 +4,12 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+//     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
-// The generated adaptations, one module per context in state order (37).
+// The generated adaptations, one module per context in state order (32).
 //
 // installAll(agent) adapts one agent with all of them.
 "use strict";
@@ -26,8 +26,6 @@ const modules = [
   require("./context_1_2_true"),
   require("./context_1_3_false"),
   require("./context_1_3_true"),
-  require("./context_1_4_false"),
-  require("./context_1_4_true"),
   require("./context_2_0_false"),
   require("./context_2_0_true"),
   require("./context_2_1_false"),
@@ -40,16 +38,13 @@ const modules = [
   require("./context_3_0_false"),
   require("./context_3_0_true"),
   require("./context_3_1_false"),
-  require("./context_3_1_true"),
   require("./context_3_2_false"),
   require("./context_3_2_true"),
   require("./context_3_3_false"),
   require("./context_3_3_true"),
   require("./context_3_4_false"),
-  require("./context_3_4_true"),
   require("./context_4_0_false"),
   require("./context_4_2_false"),
-  require("./context_4_2_true"),
   require("./context_4_3_false"),
   require("./context_4_4_false"),
 ];

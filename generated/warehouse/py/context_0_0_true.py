@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+#     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_0_0_true: the adaptation learned for state (0, 0, True).
 
-While the context is active, agent.option() runs east, south, east, south, east,
-pickup. Learned value -1.508591 (best atomic action: -1.508591); the option was
-executed 228 times in the trace.
+While the context is active, agent.option() runs south, east, east, south, east,
+pickup. Learned value -2.555164 (best atomic action: -3.155135); the option was
+executed 13 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (0, 0, True)
-ACTIONS = ("east", "south", "east", "south", "east", "pickup")
+ACTIONS = ("south", "east", "east", "south", "east", "pickup")
 
 context = Context(
     "Context_0_0_true",
     state=STATE,
-    q=-1.508591,
-    best_atomic_q=-1.508591,
-    count=228,
+    q=-2.555164,
+    best_atomic_q=-3.155135,
+    count=13,
 )
 
 
@@ -33,8 +33,8 @@ class BAContext_0_0_true(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.east()
         self.south()
+        self.east()
         self.east()
         self.south()
         self.east()

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+#     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_0_3_true: the adaptation learned for state (0, 3, True).
 
 While the context is active, agent.option() runs south, south, pickup. Learned value
-2.024351 (best atomic action: 0.841487); the option was executed 4 times in the
+0.874201 (best atomic action: 0.266961); the option was executed 4 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("south", "south", "pickup")
 context = Context(
     "Context_0_3_true",
     state=STATE,
-    q=2.024351,
-    best_atomic_q=0.841487,
+    q=0.874201,
+    best_atomic_q=0.266961,
     count=4,
 )
 

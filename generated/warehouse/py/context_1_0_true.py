@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+#     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_0_true: the adaptation learned for state (1, 0, True).
 
-While the context is active, agent.option() runs east, east, south, east, pickup.
-Learned value -0.861577 (best atomic action: -0.847777); the option was executed 23
+While the context is active, agent.option() runs east, south, east, east, pickup.
+Learned value -1.925274 (best atomic action: -2.525411); the option was executed 5
 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (1, 0, True)
-ACTIONS = ("east", "east", "south", "east", "pickup")
+ACTIONS = ("east", "south", "east", "east", "pickup")
 
 context = Context(
     "Context_1_0_true",
     state=STATE,
-    q=-0.861577,
-    best_atomic_q=-0.847777,
-    count=23,
+    q=-1.925274,
+    best_atomic_q=-2.525411,
+    count=5,
 )
 
 
@@ -34,8 +34,8 @@ class BAContext_1_0_true(Trait):
 
     def option(self):
         self.east()
-        self.east()
         self.south()
+        self.east()
         self.east()
         self.pickup()
 

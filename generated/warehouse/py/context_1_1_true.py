@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+#     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_1_true: the adaptation learned for state (1, 1, True).
 
-While the context is active, agent.option() runs east, south, east, pickup. Learned
-value 0.253914 (best atomic action: 0.253914); the option was executed 315 times in
+While the context is active, agent.option() runs east, east, south, pickup. Learned
+value -0.875686 (best atomic action: -1.475685); the option was executed 15 times in
 the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (1, 1, True)
-ACTIONS = ("east", "south", "east", "pickup")
+ACTIONS = ("east", "east", "south", "pickup")
 
 context = Context(
     "Context_1_1_true",
     state=STATE,
-    q=0.253914,
-    best_atomic_q=0.253914,
-    count=315,
+    q=-0.875686,
+    best_atomic_q=-1.475685,
+    count=15,
 )
 
 
@@ -34,8 +34,8 @@ class BAContext_1_1_true(Trait):
 
     def option(self):
         self.east()
-        self.south()
         self.east()
+        self.south()
         self.pickup()
 
 

@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+#     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_2_false: the adaptation learned for state (1, 2, False).
 
-While the context is active, agent.option() runs south, west, south, south, dropoff.
-Learned value 0.416 (best atomic action: -0.447277); the option was executed 2 times
-in the trace.
+While the context is active, agent.option() runs west, south, south, south, dropoff.
+Learned value -0.584 (best atomic action: -3.083649); the option was executed 1
+times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (1, 2, False)
-ACTIONS = ("south", "west", "south", "south", "dropoff")
+ACTIONS = ("west", "south", "south", "south", "dropoff")
 
 context = Context(
     "Context_1_2_false",
     state=STATE,
-    q=0.416,
-    best_atomic_q=-0.447277,
-    count=2,
+    q=-0.584,
+    best_atomic_q=-3.083649,
+    count=1,
 )
 
 
@@ -33,8 +33,8 @@ class BAContext_1_2_false(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.south()
         self.west()
+        self.south()
         self.south()
         self.south()
         self.dropoff()

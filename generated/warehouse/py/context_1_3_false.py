@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+#     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_3_false: the adaptation learned for state (1, 3, False).
 
 While the context is active, agent.option() runs south, south, west, west, south,
-dropoff. Learned value -0.7504 (best atomic action: -0.754093); the option was
+dropoff. Learned value -1.7504 (best atomic action: -2.787816); the option was
 executed 14 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("south", "south", "west", "west", "south", "dropoff")
 context = Context(
     "Context_1_3_false",
     state=STATE,
-    q=-0.7504,
-    best_atomic_q=-0.754093,
+    q=-1.7504,
+    best_atomic_q=-2.787816,
     count=14,
 )
 

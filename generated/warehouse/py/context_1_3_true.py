@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+#     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_3_true: the adaptation learned for state (1, 3, True).
 
 While the context is active, agent.option() runs south, pickup. Learned value
-5.148988 (best atomic action: 5.149743); the option was executed 35 times in the
+3.78976 (best atomic action: 3.18976); the option was executed 35 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("south", "pickup")
 context = Context(
     "Context_1_3_true",
     state=STATE,
-    q=5.148988,
-    best_atomic_q=5.149743,
+    q=3.78976,
+    best_atomic_q=3.18976,
     count=35,
 )
 

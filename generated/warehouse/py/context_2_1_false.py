@@ -4,14 +4,15 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+#     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_1_false: the adaptation learned for state (2, 1, False).
 
 While the context is active, agent.option() runs south, south, dropoff. Learned
-value 5.6 (best atomic action: 5.6); the option was executed 44 times in the trace.
+value 4.6 (best atomic action: 3.999994); the option was executed 44 times in the
+trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -22,8 +23,8 @@ ACTIONS = ("south", "south", "dropoff")
 context = Context(
     "Context_2_1_false",
     state=STATE,
-    q=5.6,
-    best_atomic_q=5.6,
+    q=4.6,
+    best_atomic_q=3.999994,
     count=44,
 )
 

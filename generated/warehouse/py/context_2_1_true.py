@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+#     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_1_true: the adaptation learned for state (2, 1, True).
 
 While the context is active, agent.option() runs east, east, pickup. Learned value
-2.08961 (best atomic action: 2.089855); the option was executed 47 times in the
+0.873856 (best atomic action: 0.273856); the option was executed 47 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("east", "east", "pickup")
 context = Context(
     "Context_2_1_true",
     state=STATE,
-    q=2.08961,
-    best_atomic_q=2.089855,
+    q=0.873856,
+    best_atomic_q=0.273856,
     count=47,
 )
 

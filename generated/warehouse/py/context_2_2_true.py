@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+#     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_2_true: the adaptation learned for state (2, 2, True).
 
-While the context is active, agent.option() runs east, pickup. Learned value 5.14976
-(best atomic action: 5.14976); the option was executed 496 times in the trace.
+While the context is active, agent.option() runs east, pickup. Learned value 3.78976
+(best atomic action: 3.18976); the option was executed 496 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -22,8 +22,8 @@ ACTIONS = ("east", "pickup")
 context = Context(
     "Context_2_2_true",
     state=STATE,
-    q=5.14976,
-    best_atomic_q=5.14976,
+    q=3.78976,
+    best_atomic_q=3.18976,
     count=496,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+#     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_4_true: the adaptation learned for state (2, 4, True).
 
 While the context is active, agent.option() runs west, pickup. Learned value
-5.144046 (best atomic action: 5.139535); the option was executed 18 times in the
+3.927698 (best atomic action: 2.535718); the option was executed 18 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("west", "pickup")
 context = Context(
     "Context_2_4_true",
     state=STATE,
-    q=5.144046,
-    best_atomic_q=5.139535,
+    q=3.927698,
+    best_atomic_q=2.535718,
     count=18,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+#     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_3_1_false: the adaptation learned for state (3, 1, False).
 
-While the context is active, agent.option() runs south, dropoff. Learned value 11.0
-(best atomic action: 11.0); the option was executed 467 times in the trace.
+While the context is active, agent.option() runs south, dropoff. Learned value 10.0
+(best atomic action: 9.4); the option was executed 467 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -22,8 +22,8 @@ ACTIONS = ("south", "dropoff")
 context = Context(
     "Context_3_1_false",
     state=STATE,
-    q=11.0,
-    best_atomic_q=11.0,
+    q=10.0,
+    best_atomic_q=9.4,
     count=467,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 569cd43bc73cf3fbba3d5f532011f552e696e0d19569c03cd1c8d790a13d4d2b
+#     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_3_3_true: the adaptation learned for state (3, 3, True).
 
 While the context is active, agent.option() runs north, pickup. Learned value
-5.144046 (best atomic action: 5.144038); the option was executed 28 times in the
+3.863066 (best atomic action: 2.903076); the option was executed 28 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("north", "pickup")
 context = Context(
     "Context_3_3_true",
     state=STATE,
-    q=5.144046,
-    best_atomic_q=5.144038,
+    q=3.863066,
+    best_atomic_q=2.903076,
     count=28,
 )
 

@@ -4,41 +4,41 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 30f816d04269dedc9111af8fe0ea82cbc08d7a4c2936fa5cafb6aacd69219f20
+#     sha256: 14925012f6ec9243873ecc672e7b390fe1629591e9baaaaf3cbcc9809e88f38c
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_30_0_4: the adaptation learned for state (30, 0, 4).
+"""Context_70_0_1: the adaptation learned for state (70, 0, 1).
 
-While the context is active, agent.option() runs speed_up, speed_up, speed_up.
-Learned value -4.977062 (best atomic action: -5.649963); the option was executed 21
+While the context is active, agent.option() runs steer_left, slow_down, steer_right.
+Learned value -5.149456 (best atomic action: -5.316394); the option was executed 7
 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
-STATE = (30, 0, 4)
-ACTIONS = ("speed_up", "speed_up", "speed_up")
+STATE = (70, 0, 1)
+ACTIONS = ("steer_left", "slow_down", "steer_right")
 
 context = Context(
-    "Context_30_0_4",
+    "Context_70_0_1",
     state=STATE,
-    q=-4.977062,
-    best_atomic_q=-5.649963,
-    count=21,
+    q=-5.149456,
+    best_atomic_q=-5.316394,
+    count=7,
 )
 
 
-class BAContext_30_0_4(Trait):
+class BAContext_70_0_1(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.speed_up()
-        self.speed_up()
-        self.speed_up()
+        self.steer_left()
+        self.slow_down()
+        self.steer_right()
 
 
-trait = BAContext_30_0_4
+trait = BAContext_70_0_1
 
 
 def install(agent):
