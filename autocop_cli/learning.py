@@ -9,7 +9,7 @@ no-regression gate. docs/decision-cost.md has the why and the measured trade-off
 * The action set of a state is its atomic actions plus the options mined from that state (an
   option is available only in the state it was mined from, its start state).
 * The objective is the return minus the decision cost η (``LearnParams.decision_cost``, else
-  the simulator's default, ``DEFAULT_DECISION_COSTS``) at every decision.
+  the simulator's default, ``default_decision_cost``) at every decision.
 * ε-greedy choice (ε 0.2), ties among the greedy values broken by the seeded random stream.
 * An atomic action is one tick and one decision: ``Q(s,a) += α [r − η + γ max_b Q(s',b) − Q(s,a)]``.
 * An option runs its actions open-loop, one tick at a time through ``env.step``, as the paper's
@@ -155,15 +155,19 @@ class LearnParams:
 
     def with_defaults(self, values: Mapping[str, Any]) -> LearnParams:
         """These parameters with the hyperparameters and settings not given taken from ``values``."""
-        return replace(self, **{k: v for k, v in values.items() if k in (*HYPERPARAMS, *SETTINGS) and getattr(self, k) is None})
+        known = (*HYPERPARAMS, *SETTINGS, "decision_cost")
+        return replace(self, **{k: v for k, v in values.items() if k in known and getattr(self, k) is None})
 
 
 SELECTION_RULES = ("best-value", "tolerance", "best-option")
 
-# The decision cost η of each bundled simulator when none is given (docs/decision-cost.md: the
-# trade-off measured by benchmarks/decision_cost.py); any other simulator pays 0, the paper's
-# rule unchanged: an option only where it is worth at least the best atomic action.
-DEFAULT_DECISION_COSTS: dict[str, float] = {"driving": 1.0, "warehouse": 1.0}
+
+def default_decision_cost(spec: str) -> float:
+    """The decision cost η of a simulator when none is given: its catalog entry's
+    (``learning: {decision_cost: ...}``; driving and warehouse: docs/decision-cost.md, the
+    trade-off measured by benchmarks/decision_cost.py); any other simulator pays 0, the paper's
+    rule unchanged: an option only where it is worth at least the best atomic action."""
+    return float(catalog.entry(spec).learning.get("decision_cost", 0.0))
 
 
 def smdp_target(discounted: float, discount: float, next_value: float, terminated: bool, cost: float) -> float:
@@ -178,7 +182,7 @@ def decision_cost(env: Any, params: LearnParams) -> float:
     """η in force: ``params.decision_cost``, else the simulator's default."""
     if params.decision_cost is not None:
         return float(params.decision_cost)
-    return DEFAULT_DECISION_COSTS.get(env.spec, 0.0)
+    return default_decision_cost(env.spec)
 
 
 # The learner's settings a simulator's catalog entry may tune (``learning:``), and their defaults.

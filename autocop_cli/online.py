@@ -91,10 +91,10 @@ from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_open, atomic_replace_dir, atomic_write_text, provenance
 from autocop_cli.learning import (
-    DEFAULT_DECISION_COSTS,
     Adaptation,
     AdaptationsFile,
     choose_option,
+    default_decision_cost,
     selection_margin,
     smdp_target,
     write_adaptations,
@@ -791,7 +791,7 @@ def online(
     out_dir = Path(out) if out is not None else default_out_dir(env.spec)
     described = env.describe()
     if params.decision_cost is None:  # η in force, for the provenance
-        params = dataclasses.replace(params, decision_cost=DEFAULT_DECISION_COSTS.get(env.spec, 0.0))
+        params = dataclasses.replace(params, decision_cost=default_decision_cost(env.spec))
     parameters: dict[str, Any] = {"sim": env.spec, "steps": steps, **dataclasses.asdict(params)}
     if changes:
         parameters["changes"] = [c.document() for c in changes]

@@ -31,7 +31,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from autocop_cli.learning import DEFAULT_DECISION_COSTS, LearnParams, learn_file
+from autocop_cli.learning import LearnParams, default_decision_cost, learn_file
 from autocop_cli.codegen import generate
 from autocop_cli.runtime.evaluate import evaluate, sweep_decision_costs
 
@@ -164,9 +164,9 @@ def main() -> None:
     for sim in args.sim.split(","):
         trade_off(sim, costs, args.seeds)
     if "driving" in args.sim.split(","):
-        for cost in sorted({0.0, DEFAULT_DECISION_COSTS["driving"]}):
+        for cost in sorted({0.0, default_decision_cost("driving")}):
             overtakes(args.learning_seeds, cost)
-        print(f"target at the default η {DEFAULT_DECISION_COSTS['driving']:g}: 8 of 10 or more")
+        print(f"target at the default η {default_decision_cost('driving'):g}: 8 of 10 or more")
 
 
 if __name__ == "__main__":

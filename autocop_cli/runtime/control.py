@@ -67,10 +67,10 @@ class RunResult:
     episodic: bool
     metrics: dict[str, float] = field(default_factory=dict)  # the simulator's, over the run
     reloads: tuple[ReloadEvent, ...] = ()
-    notes: tuple[str, ...] = ()  # what was simulated, when the user should know it
     total_reward: float = 0.0  # the plain sum of every tick's reward
     successes: int = 0  # episodes that terminated at a goal (a goal event or a goal state)
     goal_reached: bool = False  # a goal event fired or a goal state was reached at a decision's end
+    notes: tuple[str, ...] = ()  # what was simulated, when the user should know it
 
     def figures(self) -> dict[str, float]:
         """The run in numbers: counts, the simulator's metrics, then rates (per episode for an

@@ -250,12 +250,12 @@ def _summary(name: str, values: list[float], figures: Mapping[str, list[float]])
 
 def learned_decision_cost(table: Any, spec: str) -> float:
     """η the Q-table was learned with (``learn``'s provenance), else the simulator's default."""
-    from autocop_cli.learning import DEFAULT_DECISION_COSTS
+    from autocop_cli.learning import default_decision_cost
 
     recorded = (table.provenance.get("parameters") or {}).get("decision_cost")
     if isinstance(recorded, (int, float)) and not isinstance(recorded, bool) and recorded >= 0:
         return float(recorded)
-    return DEFAULT_DECISION_COSTS.get(spec, 0.0)
+    return default_decision_cost(spec)
 
 
 def targets(

@@ -7,8 +7,8 @@ The bundled ``catalog.yaml`` (package data) is keyed by simulator (``driving``, 
 * ``hyperparams``: ``alpha`` (learning rate), ``gamma`` (discount), ``epsilon`` (exploration
   while learning: record, learn, online), ``epsilon_exploit`` (exploration while exploiting:
   run, evaluate);
-* ``learning``: the learner's settings (``learn``'s ``--tolerance``, ``--match-options``,
-  ``--option-init``, ``--intra-option``) tuned for the simulator;
+* ``learning``: the learner's settings (``learn``'s ``--decision-cost``, ``--tolerance``,
+  ``--match-options``, ``--option-init``, ``--intra-option``) tuned for the simulator;
 * ``budget``: per command (``record``, ``learn``, ``evaluate``) ``{steps: N}`` or
   ``{episodes: N}``, used when the command is given neither ``--steps`` nor ``--episodes``;
 * Gymnasium only: ``actions`` (names in index order), ``state`` (``names`` of the variables an
@@ -45,6 +45,7 @@ LEARNING = {
     "match_options": ("true or false", lambda v: isinstance(v, bool)),
     "option_init": ("mean_return or zero", lambda v: v in ("mean_return", "zero")),
     "tolerance": ("a number >= 0", lambda v: isinstance(v, (int, float)) and not isinstance(v, bool) and 0 <= v < math.inf),
+    "decision_cost": ("a number >= 0", lambda v: isinstance(v, (int, float)) and not isinstance(v, bool) and 0 <= v < math.inf),
 }
 
 

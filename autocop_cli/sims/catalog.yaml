@@ -4,6 +4,7 @@
 
 driving:
   hyperparams: {alpha: 0.1, gamma: 0.6, epsilon: 0.2, epsilon_exploit: 0.001}
+  learning: {decision_cost: 1.0}  # docs/decision-cost.md
   budget:
     record: {steps: 8000}
     learn: {steps: 8000}
@@ -11,6 +12,7 @@ driving:
 
 warehouse:
   hyperparams: {alpha: 0.1, gamma: 0.6, epsilon: 0.2, epsilon_exploit: 0.001}
+  learning: {decision_cost: 1.0}
   budget:
     record: {episodes: 600}
     learn: {episodes: 600}
@@ -18,6 +20,7 @@ warehouse:
 
 gymnasium:Taxi-v4:
   hyperparams: {alpha: 0.1, gamma: 0.99, epsilon: 0.1, epsilon_exploit: 0.001}
+  learning: {decision_cost: 1.0}  # what a decision saved is worth: the return is no worse
   budget:
     record: {episodes: 5000}
     learn: {episodes: 2000}
@@ -31,7 +34,7 @@ gymnasium:Taxi-v4:
 gymnasium:FrozenLake-v1:
   hyperparams: {alpha: 0.1, gamma: 0.99, epsilon: 0.1, epsilon_exploit: 0.001}
   # slippery: an option runs open-loop, so only its own runs say what it earns
-  learning: {match_options: false, option_init: zero, tolerance: 0.0}
+  learning: {match_options: false, option_init: zero}
   budget:
     record: {episodes: 20000}
     learn: {episodes: 5000}
@@ -44,7 +47,7 @@ gymnasium:FrozenLake-v1:
 gymnasium:FrozenLake8x8-v1:
   hyperparams: {alpha: 0.1, gamma: 0.99, epsilon: 0.1, epsilon_exploit: 0.001}
   # slippery: an option runs open-loop, so only its own runs say what it earns
-  learning: {match_options: false, option_init: zero, tolerance: 0.0}
+  learning: {match_options: false, option_init: zero}
   budget:
     record: {episodes: 50000}
     learn: {episodes: 3000}
@@ -56,6 +59,7 @@ gymnasium:FrozenLake8x8-v1:
 
 gymnasium:CliffWalking-v1:
   hyperparams: {alpha: 0.1, gamma: 0.99, epsilon: 0.1, epsilon_exploit: 0.001}
+  learning: {decision_cost: 1.0}
   budget:
     record: {episodes: 2000}
     learn: {episodes: 500}
