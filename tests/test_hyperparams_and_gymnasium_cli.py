@@ -47,7 +47,8 @@ def test_the_taxi_pipeline_reads_like_the_domain_and_needs_no_repeated_flag(tmp_
     autocop("learn", "gen/options.yaml", "--episodes", "50", "--start-from", "taxi.qtable.json",
             "-o", "gen/adaptations.yaml", cwd=tmp_path)
     learned = yaml.safe_load((tmp_path / "gen/adaptations.yaml").read_text())
-    assert learned["provenance"]["parameters"].items() >= {"gamma": 0.99, "epsilon": 0.1, "episodes": 50}.items()
+    assert learned["provenance"]["parameters"].items() >= {"gamma": 0.99, "epsilon": 0.1, "episodes": 50,
+                                                            "decision_cost": 1.0}.items()  # the catalog's η
     assert learned["adaptations"] and learned["adaptations"][0]["context"].count("_") == 4  # Context_R_C_P_D
 
     autocop("generate", "gen/adaptations.yaml", "--lang", "py", "-o", "gen/py", cwd=tmp_path)
@@ -65,6 +66,7 @@ def test_flags_override_the_file_which_overrides_the_catalog_and_learn_keeps_the
         warehouse:
           hyperparams: {gamma: 0.8, epsilon: 0.3}
           budget: {record: {episodes: 7}, learn: {episodes: 9}}
+          learning: {decision_cost: 0.5}
     """))
     autocop("record", "--sim", "warehouse", "--hyperparams", "hp.yaml", "--epsilon", "0.25",
             "-o", "w.jsonl", cwd=tmp_path)
@@ -77,7 +79,7 @@ def test_flags_override_the_file_which_overrides_the_catalog_and_learn_keeps_the
     assert learned.items() >= {"episodes": 600, "alpha": 0.2, "gamma": 0.8, "epsilon": 0.25}.items()  # the trace's
     autocop("learn", "options.yaml", "--hyperparams", "hp.yaml", "-o", "b.yaml", cwd=tmp_path)
     learned = yaml.safe_load((tmp_path / "b.yaml").read_text())["provenance"]["parameters"]
-    assert learned.items() >= {"episodes": 9, "gamma": 0.8, "epsilon": 0.3}.items()  # the file's, over the trace's
+    assert learned.items() >= {"episodes": 9, "gamma": 0.8, "epsilon": 0.3, "decision_cost": 0.5}.items()  # the file's
 
 
 @pytest.mark.parametrize(
