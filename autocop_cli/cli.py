@@ -145,7 +145,7 @@ def record_command(
 
 @app.command("mine")
 def mine_command(
-    trace: Path = typer.Argument(..., metavar="TRACE", help="The trace: a .jsonl or .csv file written by 'autocop record', or any delimited log with --mapping."),
+    traces: list[str] = typer.Argument(..., metavar="TRACE...", help="The traces: .jsonl or .csv files written by 'autocop record' (or any delimited log with --mapping), folders of them, or glob patterns such as 'fleet/*.jsonl'. Each file is a stream of its own; their options are merged."),
     output: Path = typer.Option(Path("options.yaml"), "-o", "--output", help="Where to write the mined options."),
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v4. Default: the trace's header."),
     goal_state: Optional[list[str]] = typer.Option(None, "--goal-state", metavar="V1,V2,...", help="A goal state as comma-separated values, e.g. 60,0,4 (repeat for several). Overrides the trace header and --sim's goal states."),
@@ -155,33 +155,64 @@ def mine_command(
     batch_size: int = typer.Option(500, "--batch-size", help="Rows read per batch (the result does not depend on it)."),
     mapping: Optional[Path] = typer.Option(None, "--mapping", metavar="MAP.yaml", help="A mapping YAML naming the state, action, next-state and reward columns of a foreign log."),
     gamma: Optional[float] = typer.Option(None, "--gamma", min=0.0, max=1.0, help="Discount of the options' mean returns [default: the one the trace was recorded with, else 0.6]."),
+    workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Mine the files on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the result is the same bytes as serially."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Mine the files on an existing Dask cluster (its workers must see the files at the same paths)."),
 ) -> None:
     """Mine candidate options: the action sequences that lead from each state to the goal.
 
     Prints "N options in M states" and the most frequent option of the busiest states; writes
-    options.yaml (nothing is written if the trace is rejected). Gaps in the trace (a state that
+    options.yaml (nothing is written if a trace is rejected). Gaps in a trace (a state that
     is not the previous row's next state) are reported as warnings.
     """
-    from autocop_cli.mining import MineParams, mine_trace, parse_state, summary
+    from autocop_cli.mining import MineParams, mine_traces, parse_state, summary
+    from autocop_cli.parallel import engine
 
     gaps: list[str] = []
-    option_set = mine_trace(
-        trace,
-        output,
-        params=MineParams(max_len=max_len, min_len=min_len, min_count=min_count),
-        sim=sim,
-        goal_states=[parse_state(text) for text in goal_state or []],
-        batch_size=batch_size,
-        mapping=mapping,
-        on_warning=gaps.append,
-        gamma=gamma,
-    )
+    with engine(workers, scheduler) as runner:
+        _announce(runner)
+        option_set = mine_traces(
+            traces,
+            output,
+            params=MineParams(max_len=max_len, min_len=min_len, min_count=min_count),
+            sim=sim,
+            goal_states=[parse_state(text) for text in goal_state or []],
+            batch_size=batch_size,
+            mapping=mapping,
+            on_warning=gaps.append,
+            gamma=gamma,
+            engine=runner,
+            on_done=_task_progress("mined", "files"),
+        )
     for message in gaps[:5]:
         typer.echo(f"warning: {message}", err=True)
     if len(gaps) > 5:
-        typer.echo(f"warning: {len(gaps) - 5} more gaps in {trace}", err=True)
+        typer.echo(f"warning: {len(gaps) - 5} more gap warnings", err=True)
     typer.echo(summary(option_set))
     typer.echo(f"wrote {output}")
+
+
+def _announce(runner: object) -> None:
+    """Say on stderr where the tasks of a distributed run go (nothing for a serial run)."""
+    from autocop_cli.parallel import DaskEngine
+
+    if isinstance(runner, DaskEngine):
+        typer.echo(f"running on {runner.description}", err=True)
+        if runner.dashboard:
+            typer.echo(f"dashboard: {runner.dashboard}", err=True)
+
+
+def _task_progress(verb: str, unit: str):
+    """``on_done(finished, total)`` that keeps one line of progress on a terminal's stderr (several
+    tasks only; nothing when stderr is not a terminal)."""
+    if not sys.stderr.isatty():
+        return None
+
+    def on_done(finished: int, total: int) -> None:
+        if total > 1:
+            end = "\n" if finished == total else ""
+            print(f"\r{verb} {finished}/{total} {unit}", end=end, file=sys.stderr, flush=True)
+
+    return on_done
 
 
 @app.command("learn")
@@ -337,6 +368,8 @@ def evaluate_command(
     decision_costs: Optional[str] = typer.Option(None, "--decision-costs", metavar="ETA,ETA,...", help="The trade-off: learn again at each η (e.g. 0,0.5,1,2,4) from the same options, evaluate each, print decisions and return of both arms per η."),
     options: Optional[Path] = typer.Option(None, "--options", metavar="OPTIONS_FILE", help="With --decision-costs: the options to learn from [default: options.yaml beside the adaptations]."),
     start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="With --decision-costs: the Q-table learning starts from (as 'autocop learn --start-from')."),
+    workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Run the seeds (with --decision-costs: the decision costs) on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the figures are the same as serially."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Run them on an existing Dask cluster (its workers must see the adaptations at the same paths)."),
 ) -> None:
     """Compare the atomic policy with Auto-COP (atomic + adaptations).
 
@@ -351,29 +384,33 @@ def evaluate_command(
     and the cost-adjusted return per tick or per episode, and success rate where it has a goal.
     With --decision-costs, prints the trade-off table (one learning and evaluation per η).
     """
+    from autocop_cli.parallel import engine
     from autocop_cli.runtime.evaluate import evaluate, sweep_decision_costs, write_evaluation, write_sweep
 
+    progress = (lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None
     if decision_costs is not None:
         try:
             costs = [float(text) for text in decision_costs.split(",")]
         except ValueError:
             raise AutocopError(f"--decision-costs '{decision_costs}': expected numbers separated by commas, like 0,0.5,1,2,4") from None
-        sweep = sweep_decision_costs(
-            sim, adaptations, costs, options=options, start_from=start_from, seeds=seeds, first_seed=first_seed,
-            decisions=steps, episodes=episodes,
-            progress=(lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None,
-        )
+        with engine(workers, scheduler) as runner:
+            _announce(runner)
+            sweep = sweep_decision_costs(
+                sim, adaptations, costs, options=options, start_from=start_from, seeds=seeds, first_seed=first_seed,
+                decisions=steps, episodes=episodes, progress=progress, engine=runner,
+            )
         typer.echo(sweep.table())
         if json_out is not None:
             write_sweep(json_out, sweep)
             typer.echo(f"wrote {json_out}")
         return
 
-    evaluation = evaluate(
-        sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
-        qtable=qtable, config=config, regime=regime, decision_cost=decision_cost,
-        progress=(lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None,
-    )
+    with engine(workers, scheduler) as runner:
+        _announce(runner)
+        evaluation = evaluate(
+            sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
+            qtable=qtable, config=config, regime=regime, decision_cost=decision_cost, progress=progress, engine=runner,
+        )
     typer.echo(evaluation.table())
     if json_out is not None:
         write_evaluation(json_out, evaluation)

@@ -1,4 +1,4 @@
-"""The COP runtime's rules (SPEC §2), one test per rule, and its isolation per thread and task."""
+"""The COP runtime's rules, one test per rule, and its isolation per thread and task."""
 
 from __future__ import annotations
 
@@ -424,6 +424,49 @@ def test_exceptions_propagate_and_leave_the_chain_as_before():
     assert "drive" not in vars(agent)
 
 
+def test_a_method_with_plain_parameters_keeps_its_signature_through_the_chain():
+    class Car:
+        def steer(self, angle):
+            return ["base", angle]
+
+    car, first, second = Car(), Context("first"), Context("second")
+    first.adapt(car, Trait({"steer": lambda self, angle: ["first"] + proceed()}))
+    with first:
+        assert car.steer(3) == ["first", "base", 3]
+        assert car.steer(angle=4) == ["first", "base", 4]
+        with pytest.raises(TypeError, match="unexpected keyword argument 'speed'"):
+            car.steer(speed=4)
+        # A variation with another signature, adapted while the method is in force.
+        doubling = Trait({"steer": lambda self, angle, gain=2: ["second"] + proceed(angle * gain)})
+        second.adapt(car, doubling)
+        with second:
+            assert car.steer(angle=5) == ["second", "first", "base", 10]
+        assert car.steer(angle=6) == ["first", "base", 6]
+    assert "steer" not in vars(car)
+
+
+def proceed_only(self):
+    return proceed()
+
+
+def test_a_base_replaced_while_nothing_is_active_is_the_base_next_time():
+    class Car:
+        def drive(self, speed):
+            return ["old", speed]
+
+    car, ctx = Car(), Context("A")
+    ctx.adapt(car, Trait({"drive": lambda self, speed: ["A"] + proceed(), "option": proceed_only}))
+    with ctx:
+        assert car.drive(1) == ["A", "old", 1]
+        with pytest.raises(CopError, match="no base method"):
+            car.option()
+    Car.drive = lambda self, speed: ["new", speed]
+    Car.option = lambda self: "defined since"
+    with ctx:
+        assert car.drive(1) == ["A", "new", 1]
+        assert car.option() == "defined since"
+
+
 # --- policies ------------------------------------------------------------------------------
 
 
@@ -475,6 +518,31 @@ def test_a_policy_must_order_exactly_the_candidates():
     with a, b:
         with pytest.raises(CopError, match="did not return a permutation"):
             agent.drive(1)
+
+
+def test_a_policy_orders_each_set_of_active_contexts_once():
+    class Counting(ActivationAgePolicy):
+        def __init__(self):
+            self.asked: list[list[str]] = []
+
+        def order(self, method, candidates):
+            self.asked.append([record.context.name for record in candidates])
+            return super().order(method, candidates)
+
+    agent, a, b, unrelated = Agent(), Context("a"), Context("b"), Context("unrelated")
+    a.adapt(agent, tagging("a"))
+    b.adapt(agent, tagging("b"))
+    unrelated.adapt(agent, Trait({"option": lambda self: "other"}))
+    policy = Counting()
+    set_policy(policy)
+    for _ in range(3):
+        with a:
+            assert agent.drive(1) == ["a", "base", 1, 0]
+            with unrelated:  # another method's context: drive's chain stays
+                assert agent.drive(1) == ["a", "base", 1, 0]
+            with b:
+                assert agent.drive(1) == ["b", "a", "base", 1, 0]
+    assert sorted(map(sorted, policy.asked)) == [["a"], ["a", "b"]]
 
 
 # --- introspection -------------------------------------------------------------------------
