@@ -2,11 +2,14 @@
 
 Each command parses its options and calls one library function; heavy modules (numpy, the
 simulators, jinja2) are imported inside the commands so that ``autocop --help`` stays fast.
-Errors caused by the input are printed as one line, ``error: ...``, with exit status 1.
+Errors caused by the input are printed as one line, ``error: ...``, with exit status 1; so is
+any other failure (a last-resort handler: no traceback reaches the user unless ``--debug`` or
+``AUTOCOP_DEBUG=1`` asks for it, see docs/untrusted-input.md).
 """
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 from typing import Optional
@@ -29,15 +32,51 @@ app = typer.Typer(
 )
 
 
+_debug = [os.environ.get("AUTOCOP_DEBUG", "") not in ("", "0")]
+
+
 def main() -> None:
     try:
         app()
-    except AutocopError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        raise SystemExit(1) from None
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         raise SystemExit(130) from None
+    except BrokenPipeError:  # the reader of our output went away (| head): nothing to report
+        sys.stdout = open(os.devnull, "w")  # no second error while Python flushes at exit
+        raise SystemExit(1) from None
+    except Exception as exc:  # whatever it is, one line (the traceback only with --debug)
+        if _debug[0]:
+            raise
+        print(f"error: {_error_line(exc)}", file=sys.stderr)
+        raise SystemExit(1) from None
+
+
+def _error_line(exc: Exception) -> str:
+    if isinstance(exc, AutocopError):
+        return _one_line(str(exc))
+    if isinstance(exc, OSError) and exc.filename is not None:
+        return f"{exc.filename}: {exc.strerror or type(exc).__name__}"
+    if isinstance(exc, RecursionError):
+        return "input nested too deeply"
+    if isinstance(exc, MemoryError):
+        return "out of memory"
+    # the last resort: a bug or an input nobody foresaw
+    return f"internal error ({type(exc).__name__}: {_one_line(str(exc))}); run again with --debug for the traceback"
+
+
+def _one_line(message: str, limit: int = 300) -> str:
+    first = message.strip().splitlines()[0] if message.strip() else ""
+    return first if len(first) <= limit else first[: limit - 3] + "..."
+
+
+def _command_line_sim(value: Optional[str]) -> Optional[str]:
+    """--sim may name a Python class (package.module:Class): the command line is the one place
+    that may ask autocop to import code (a file never can)."""
+    if value is None or ":" not in value or value.startswith("gymnasium:"):
+        return value
+    from autocop_cli.sims import import_class
+
+    return import_class(value)
 
 
 def _print_version(value: bool) -> None:
@@ -53,8 +92,12 @@ def _root(
     version: bool = typer.Option(
         False, "--version", callback=_print_version, is_eager=True, help="Print the version and exit."
     ),
+    debug: bool = typer.Option(
+        False, "--debug", help="Show the traceback of a failure instead of one error line (also: AUTOCOP_DEBUG=1)."
+    ),
 ) -> None:
     """Learn context-oriented adaptations from execution traces (Auto-COP)."""
+    _debug[0] = _debug[0] or debug
 
 
 # ---- options shared by the commands that learn ------------------------------------------------
@@ -69,7 +112,7 @@ _HYPERPARAMS = typer.Option(None, "--hyperparams", metavar="FILE.yaml", help="Hy
 _GOAL = typer.Option(None, "--goal", metavar="EVENT=RULE", help="A goal event of a Gymnasium environment and its rule, e.g. 'goal=terminated and reward > 0' or 'pickup=action == pickup and next.passenger == 4' (repeat for several; replaces the catalog's goals; see docs/gymnasium.md).")
 
 
-_SIM_OF_QTABLE = typer.Option(None, "--sim", metavar="SIM", help="The simulator the adaptations were learned on [default: the one their Q-table names, with its parameters; another one is an error].")
+_SIM_OF_QTABLE = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator the adaptations were learned on [default: the one their Q-table names, with its parameters; another one is an error].")
 _REGIME = typer.Option("final", "--regime", metavar="final|scheduled", help="After a learning run that changed parameters (online --change): final runs the parameters after the last change from the first tick, scheduled repeats the changes at their ticks.")
 
 
@@ -90,7 +133,7 @@ def _goals(goal: list[str] | None) -> dict[str, str] | None:
 
 @app.command("record")
 def record_command(
-    sim: str = typer.Option(..., "--sim", metavar="SIM", help="The simulator: driving, warehouse, gymnasium:ID (discrete spaces, e.g. gymnasium:Taxi-v4) or package.module:Class."),
+    sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID (discrete spaces, e.g. gymnasium:Taxi-v4) or package.module:Class."),
     steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Record this many ticks (decisions of the atomic agent) [default: the catalog's budget for the simulator]."),
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Record this many episodes (episodic simulators only) [default: the catalog's budget]."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the agent: the same seed gives the same trace, byte for byte."),
@@ -147,7 +190,7 @@ def record_command(
 def mine_command(
     traces: list[str] = typer.Argument(..., metavar="TRACE...", help="The traces: .jsonl or .csv files written by 'autocop record' (or any delimited log with --mapping), folders of them, or glob patterns such as 'fleet/*.jsonl'. Each file is a stream of its own; their options are merged."),
     output: Path = typer.Option(Path("options.yaml"), "-o", "--output", help="Where to write the mined options."),
-    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v4. Default: the trace's header."),
+    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v4. Default: the trace's header."),
     goal_state: Optional[list[str]] = typer.Option(None, "--goal-state", metavar="V1,V2,...", help="A goal state as comma-separated values, e.g. 60,0,4 (repeat for several). Overrides the trace header and --sim's goal states."),
     max_len: int = typer.Option(10, "--max-len", help="Longest option, in actions: a sequence that does not reach the goal within it is not an option."),
     min_len: int = typer.Option(2, "--min-len", help="Shortest option kept (a 1-action option is just an atomic action)."),
@@ -218,7 +261,7 @@ def _task_progress(verb: str, unit: str):
 @app.command("learn")
 def learn_command(
     options: Path = typer.Argument(Path("options.yaml"), metavar="OPTIONS_FILE", help="The mined options (written by autocop mine)."),
-    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="The simulator to learn against [default: the one the trace was recorded with, with its parameters]."),
+    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator to learn against [default: the one the trace was recorded with, with its parameters]."),
     steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Learn for this many decisions (an option is one decision of several ticks) [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Learn for this many episodes (episodic simulators) [default: the catalog's budget, else 600]."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the learner: the same seed gives the same files, byte for byte."),
@@ -419,7 +462,7 @@ def evaluate_command(
 
 @app.command("online")
 def online_command(
-    sim: str = typer.Option(..., "--sim", metavar="SIM", help="The simulator: driving, warehouse, gymnasium:ID or package.module:Class."),
+    sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID or package.module:Class."),
     steps: int = typer.Option(..., "--steps", min=1, help="Run this many ticks (primitive actions; the last decision completes)."),
     batch_size: int = typer.Option(500, "--batch-size", min=1, help="Decisions between two rounds of mining the new rows, learning and regenerating."),
     out: Optional[Path] = typer.Option(None, "--out", metavar="DIR", help="Where the trace, the generated modules (DIR/py), adaptations.yaml, options.yaml and qtable.json go [default: online/<sim>]."),

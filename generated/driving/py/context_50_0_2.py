@@ -4,7 +4,7 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 14925012f6ec9243873ecc672e7b390fe1629591e9baaaaf3cbcc9809e88f38c
+#     sha256: 545c0effb681a8d5e72b655ce9e7441110460cecf9db8bb3928ea784af254fa9
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"

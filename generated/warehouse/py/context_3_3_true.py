@@ -4,7 +4,7 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 7e2feff1439a27109ef0a4bd479fe73ee330a3c5118a86a5315cd06574fcf9ab
+#     sha256: 5c13302f43f7aebf83a617b00a4a7700b2ec4e8e65cdd10c906b336d41ac114f
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
