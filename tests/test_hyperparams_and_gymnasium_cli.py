@@ -154,3 +154,13 @@ def test_a_qtable_without_a_simulator_needs_sim(tmp_path):
 
     with pytest.raises(AutocopError, match="names no simulator: give --sim"):
         make_system(None, QTable(["a"]))
+
+
+def test_goals_in_a_config_file_are_a_mapping_of_rules(tmp_path):
+    from autocop_cli import sims
+
+    (tmp_path / "good.yaml").write_text("goals: {edge: next.col == 11}\n")
+    assert sims.make("gymnasium:CliffWalking-v1", tmp_path / "good.yaml").describe()["params"]["goals"] == {"edge": "next.col == 11"}
+    (tmp_path / "bad.yaml").write_text("max_ticks: 50\ngoals: [terminated]\n")
+    with pytest.raises(InputError, match="bad.yaml:2: field 'goals': expected a mapping of goal events to rules"):
+        sims.make("gymnasium:CliffWalking-v1", tmp_path / "bad.yaml")

@@ -203,7 +203,7 @@ def _gymnasium_params(env_id: str, config: Any, params: Mapping[str, Any]) -> di
     where, values, lines = _read_source(config)
     merged = {**values, **params}
     entry_point = gymnasium.spec(env_id).entry_point
-    declared = {"max_ticks"}
+    declared = {"max_ticks", "goals"}  # autocop's own: the episode cap, the goal rules (sims.rules)
     if isinstance(entry_point, str):
         try:
             entry_point = load_env_creator(entry_point)  # a module of an installed package
@@ -221,7 +221,11 @@ def _gymnasium_params(env_id: str, config: Any, params: Mapping[str, Any]) -> di
         if key not in declared:
             known = ", ".join(sorted(declared))
             raise InputError(where, f"a parameter of gymnasium:{env_id} ({known})", line=line, field=str(key))
-        if not _is_plain(value):
+        if key == "goals":
+            if not (isinstance(value, Mapping) and all(isinstance(k, str) and isinstance(v, str) for k, v in value.items())):
+                raise InputError(where, "a mapping of goal events to rules, e.g. {goal: terminated}", line=line,
+                                 field=key, got=value)
+        elif not _is_plain(value):
             raise InputError(where, "a number, string, boolean or list", line=line, field=key, got=value)
     return merged
 
