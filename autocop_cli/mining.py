@@ -3,7 +3,8 @@
 For each trace row whose state is not a goal, the candidate option is the sequence of actions of
 that row and the following ones up to the first row that ends it: its next state is a goal, a
 goal event fires (the row's ``event``, or the goal's event function), or its episode terminates
-(``done``). A candidate that needs more than ``max_len`` actions is not an option, and none
+(``done``) where termination is the goal (not for a Gymnasium environment with goal rules, whose
+events say what reaches the goal: there a termination without one, a failure, ends no option). A candidate that needs more than ``max_len`` actions is not an option, and none
 crosses an episode boundary (a truncated episode's unfinished sequences are dropped, and so are
 they at a gap in the trace). Identical sequences from the same start state are counted, with the
 mean of their discounted returns ``sum(gamma**k * r_k)``.
@@ -21,8 +22,8 @@ import functools
 import glob
 import os
 from collections import deque
-from collections.abc import Callable, Iterable, Sequence
-from dataclasses import asdict, dataclass
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -63,6 +64,17 @@ class MineParams:
 class Goal:
     states: frozenset[State]
     event: Callable[[State, str, State], str | None] | None = None
+    # whether an episode's termination reaches the goal; False where goal events say what does
+    # (a Gymnasium environment with goal rules: a FrozenLake hole ends the episode, no option)
+    at_termination: bool = True
+
+
+def goal_at_termination(sim_document: Mapping[str, Any] | None) -> bool:
+    """Whether a trace's termination is a goal, from the simulator it names: not for a
+    Gymnasium environment whose parameters give goal rules."""
+    if not sim_document or not str(sim_document.get("sim", "")).startswith("gymnasium:"):
+        return True
+    return not (sim_document.get("params") or {}).get("goals")
 
 
 @dataclass(frozen=True)
@@ -141,6 +153,7 @@ class IncrementalMiner:
     def feed(self, batch: Sequence[TraceRow]) -> None:
         goals = self.goal.states
         goal_event = self.goal.event
+        at_termination = self.goal.at_termination
         states, actions, rewards = self._states, self._actions, self._rewards
         episode, expected = self._episode, self._expected
         min_len = self.params.min_len
@@ -163,7 +176,7 @@ class IncrementalMiner:
             actions.append(action)
             rewards.append(row[4])
             if (
-                (goals and next_state in goals) or row[8] is not None or row[6]
+                (goals and next_state in goals) or row[8] is not None or (row[6] and at_termination)
                 or (goal_event is not None and goal_event(state, action, next_state) is not None)
             ):
                 if len(states) >= min_len:  # a shorter window holds no option
@@ -315,7 +328,24 @@ def goal_for(
         raise AutocopError(
             "no goal: the trace has no autocop header naming one; give --sim SIM or --goal-state V1,V2,..."
         )
-    return Goal(frozenset(states), event), sim_document
+    return Goal(frozenset(states), event, goal_at_termination(sim_document)), sim_document
+
+
+HYPERPARAMS = ("alpha", "gamma", "epsilon", "epsilon_exploit")
+
+
+def recorded_hyperparams(header: TraceHeader | None) -> dict[str, float]:
+    """The hyperparameters a trace written by ``autocop record`` was recorded with (from its
+    header's provenance), or ``{}``."""
+    if header is None or header.provenance.get("command") not in ("record", "online"):
+        return {}
+    parameters = header.provenance.get("parameters")
+    if not isinstance(parameters, dict):
+        return {}
+    return {
+        k: float(v) for k, v in parameters.items()
+        if k in HYPERPARAMS and isinstance(v, (int, float)) and not isinstance(v, bool) and 0 <= v <= 1
+    }
 
 
 def mine_trace(
@@ -337,6 +367,7 @@ def mine_traces(
     batch_size: int = 500,
     mapping: str | os.PathLike[str] | None = None,
     on_warning: Callable[[str], None] | None = None,
+    gamma: float | None = None,
     engine: Engine | None = None,
     on_done: Progress | None = None,
     on_rows: Callable[[int], None] | None = None,
@@ -352,10 +383,18 @@ def mine_traces(
     file was read; ``on_warning`` hears of the gaps, file by file; ``on_done(files mined,
     files)`` as the tasks finish; ``on_rows(rows)`` the rows read so far, batch by batch, when the
     files are mined in this process (the serial engine: a Dask worker cannot call back).
+
+    The discounted returns use ``gamma``, by default the discount the traces were recorded with
+    (else ``params.gamma``); the hyperparameters they were recorded with (when the files agree)
+    are passed on in the provenance (``parameters.hyperparams``), for ``learn`` to continue with
+    them.
     """
     files = expand_traces(traces, mapping is not None)
+    if gamma is not None:
+        params = replace(params, gamma=gamma)
     tasks = [
-        MineTask(str(path), params, sim, tuple(goal_states or ()), batch_size, None if mapping is None else str(mapping))
+        MineTask(str(path), params, sim, tuple(goal_states or ()), batch_size, None if mapping is None else str(mapping),
+                 gamma_from_trace=gamma is None)
         for path in files
     ]
     runner = engine or Engine()
@@ -377,6 +416,11 @@ def mine_traces(
                 f"{result.trace}: its goal {_goal_text(result)} is not that of {first.trace}, "
                 f"{_goal_text(first)}: mine together only traces of one simulator and goal"
             )
+        if result.params != first.params:
+            raise AutocopError(
+                f"{result.trace}: recorded with gamma {result.params.gamma}, {first.trace} with "
+                f"{first.params.gamma}: mine them together with --gamma G"
+            )
         if on_warning is not None:
             for message in result.warnings:
                 on_warning(message)
@@ -388,12 +432,14 @@ def mine_traces(
         parameters["sim"] = sim
     if goal_states:
         parameters["goal_states"] = [list(s) for s in goal_states]
-    parameters["mining"] = asdict(params)
+    parameters["mining"] = asdict(first.params)
+    if first.hyperparams and all(result.hyperparams == first.hyperparams for result in mined):
+        parameters["hyperparams"] = first.hyperparams
     digests = {result.trace: result.sha256 for result in mined}
     if mapping is not None:
         digests[str(mapping)] = sha256_file(mapping)
     option_set = counts.option_set(
-        params, sim=first.sim, provenance=provenance("mine", digests, parameters), goal_states=first.goal_states,
+        first.params, sim=first.sim, provenance=provenance("mine", digests, parameters), goal_states=first.goal_states,
     )
     if output is not None:
         write_options(output, option_set)
@@ -437,6 +483,7 @@ class MineTask:
     goal_states: tuple[State, ...]  # these goal states (else the simulator's or the header's)
     batch_size: int
     mapping: str | None
+    gamma_from_trace: bool = True  # discount with the gamma the trace was recorded with
 
 
 @dataclass
@@ -450,6 +497,8 @@ class MinedFile:
     sha256: str
     warnings: list[str]  # the first gap warnings
     gaps: int  # how many gaps in all
+    params: MineParams  # what it was mined with (the trace's gamma)
+    hyperparams: dict[str, float]  # what the trace was recorded with (recorded_hyperparams)
 
 
 _WARNINGS_KEPT = 5
@@ -472,14 +521,18 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
 
         check_name(header.sim, task.trace, "sim", line=1)  # the header: nothing it names is imported
     goal, sim_document = goal_for(header, task.sim, task.goal_states or None)
-    miner = IncrementalMiner(goal, task.params)
+    recorded = recorded_hyperparams(header)
+    params = task.params
+    if task.gamma_from_trace and "gamma" in recorded:
+        params = replace(params, gamma=recorded["gamma"])
+    miner = IncrementalMiner(goal, params)
     for batch in batches:
         miner.feed(batch)
         if on_rows is not None:
             on_rows(len(batch))
     return MinedFile(
         task.trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
-        sha256_file(task.trace), warnings, gaps[0],
+        sha256_file(task.trace), warnings, gaps[0], params, recorded,
     )
 
 

@@ -42,10 +42,11 @@ from autocop_cli.runtime.control import (
     atomic_policy,
     control,
     find_qtable,
-    make_env,
+    make_system,
     module_folder,
 )
 from autocop_cli.runtime.loader import AdaptationRuntime
+from autocop_cli.sims import catalog
 from autocop_cli.stats import Summary, summarize, summarize_counts
 from autocop_cli.tables import text_table
 
@@ -147,7 +148,7 @@ class Evaluation:
 
 
 def evaluate(
-    sim: str,
+    sim: str | None,
     adaptations_dir: str | os.PathLike[str],
     *,
     seeds: int = 10,
@@ -158,18 +159,22 @@ def evaluate(
     config: str | os.PathLike[str] | None = None,
     decision_cost: float | None = None,
     progress: Callable[[int, int], None] | None = None,
+    regime: str = "final",
     engine: Engine | None = None,
     interrupt: bool = True,
 ) -> Evaluation:
     """Run both arms on seeds ``first_seed .. first_seed + seeds - 1`` and summarize them.
 
-    The budget defaults to the paper's: 8000 decisions for a continuing task, 600 episodes for
-    an episodic one. The adaptations are loaded once per process and not reloaded during the
-    evaluation. ``decision_cost`` (η of the cost-adjusted return) defaults to the one the Q-table
-    was learned with (its provenance), else the simulator's default. ``engine`` spreads the seeds
-    over its workers in contiguous runs (``parallel``; default: all of them here, in turn); each
-    seed's figures are the same whichever process ran it. ``progress(done, seeds)`` is told
-    as the seeds are done. ``interrupt=False`` runs the
+    The simulator, its parameters and the policy's exploration are the Q-table's
+    (``control.make_system``; ``sim`` may repeat the name); after a learning run that changed
+    parameters, ``regime`` says which are in force, and a note says which were. The budget
+    defaults to the catalog's for the simulator, else the paper's: 8000 decisions for a
+    continuing task, 600 episodes for an episodic one. The adaptations are loaded once per
+    process and not reloaded during the evaluation. ``decision_cost`` (η of the cost-adjusted
+    return) defaults to the one the Q-table was learned with (its provenance), else the
+    simulator's default. ``engine`` spreads the seeds over its workers in contiguous runs
+    (``parallel``; default: all of them here, in turn); each seed's figures are the same
+    whichever process ran it. ``progress(done, seeds)`` is told as the seeds are done. ``interrupt=False`` runs the
     adaptations open-loop (``--no-interrupt``).
     """
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 2:
@@ -177,7 +182,11 @@ def evaluate(
     folder = module_folder(adaptations_dir)  # first: a missing folder is the clearest error
     qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
     table = load_qtable(qtable_path)
-    env = make_env(sim, table, config)
+    system = make_system(sim, table, config, regime)
+    env = system.env
+    if decisions is None and episodes is None:
+        amount = catalog.budget(env.spec, "evaluate")
+        decisions, episodes = amount.get("steps"), amount.get("episodes")
     if decisions is None and episodes is None:
         if env.episodic:
             episodes = DEFAULT_EPISODES
@@ -187,8 +196,8 @@ def evaluate(
     seed_list = list(range(first_seed, first_seed + seeds))
     runner = engine or Engine()
     runs = [
-        SeedRun(sim, str(folder), str(qtable_path), None if config is None else str(config), tuple(chunk), decisions, episodes,
-                interrupt)
+        SeedRun(sim, str(folder), str(qtable_path), None if config is None else str(config), tuple(chunk), decisions,
+                episodes, regime, interrupt)
         for chunk in _contiguous(seed_list, runner.slots)
     ]
 
@@ -234,9 +243,10 @@ def evaluate(
         for name in values["atomic"]
         if name in values["autocop"]
     }
-    parameters = {"sim": sim, "seeds": seeds, "first_seed": first_seed, **budget, "decision_cost": decision_cost,
-                  "interrupt": interrupt}
+    parameters = {"sim": env.spec, "seeds": seeds, "first_seed": first_seed, **budget, "decision_cost": decision_cost,
+                  **({"regime": regime} if system.regime else {}), "interrupt": interrupt}
     origin = provenance("evaluate", [qtable_path, *inputs] + ([config] if config else []), parameters, first_seed)
+    notes.extend(system.notes(int(max(values["atomic"]["actions"] + values["autocop"]["actions"]))))
     evaluation = Evaluation(env.describe(), seed_list, budget, in_force, arms, differences, [], origin, notes,
                             decision_cost, interrupted_at)
     evaluation.targets = targets(env.spec, arms, differences, env.episodic)
@@ -254,13 +264,14 @@ def evaluate(
 class SeedRun:
     """Some seeds of an evaluation, both arms each: what one task (one process) runs."""
 
-    sim: str
+    sim: str | None  # None: the one the Q-table names
     folder: str  # the modules
     qtable: str
     config: str | None
     seeds: tuple[int, ...]
     decisions: int | None
     episodes: int | None
+    regime: str = "final"  # see control.make_system
     interrupt: bool = True  # False: the adaptations run open-loop
 
 
@@ -280,7 +291,8 @@ def run_seeds(run: SeedRun, on_seed: Callable[[int], None] | None = None) -> See
     loaded from ``run.folder`` (a task of ``evaluate``; a worker builds its own simulator, agent
     and runtime)."""
     table = load_qtable(run.qtable)
-    env = make_env(run.sim, table, run.config)
+    system = make_system(run.sim, table, run.config, run.regime)
+    env = system.env
     agent = make_agent(env)
     runtime = AdaptationRuntime(Path(run.folder), agent, on_problem=_refuse)
     figures: dict[str, dict[str, list[float]]] = {arm: {} for arm in ARMS}
@@ -290,7 +302,7 @@ def run_seeds(run: SeedRun, on_seed: Callable[[int], None] | None = None) -> See
         for seed in run.seeds:
             for arm in ARMS:
                 result = control(
-                    env, atomic_policy(env, table, seed), runtime if arm == "autocop" else None,
+                    env, atomic_policy(env, table, seed, system.exploit), runtime if arm == "autocop" else None,
                     agent=agent, decisions=run.decisions, episodes=run.episodes, seed=seed, check_every=0,
                     interrupt=run.interrupt,
                 )
@@ -337,12 +349,12 @@ def _summary(name: str, values: list[float], figures: Mapping[str, list[float]])
 
 def learned_decision_cost(table: Any, spec: str) -> float:
     """η the Q-table was learned with (``learn``'s provenance), else the simulator's default."""
-    from autocop_cli.learning import DEFAULT_DECISION_COSTS
+    from autocop_cli.learning import default_decision_cost
 
     recorded = (table.provenance.get("parameters") or {}).get("decision_cost")
     if isinstance(recorded, (int, float)) and not isinstance(recorded, bool) and recorded >= 0:
         return float(recorded)
-    return DEFAULT_DECISION_COSTS.get(spec, 0.0)
+    return default_decision_cost(spec)
 
 
 def targets(
@@ -477,7 +489,7 @@ class CostSweep:
 
 
 def sweep_decision_costs(
-    sim: str,
+    sim: str | None,
     adaptations_dir: str | os.PathLike[str],
     costs: list[float],
     *,
@@ -504,7 +516,9 @@ def sweep_decision_costs(
         raise AutocopError(f"--decision-costs: expected a list of numbers >= 0, like 0,0.5,1,2,4; got {costs!r}")
     found = _beside(adaptations_dir, "adaptations.yaml")
     options_path = Path(options) if options is not None else _beside(adaptations_dir, "options.yaml")
-    learned = read_adaptations(found).provenance
+    adaptations_file = read_adaptations(found)
+    learned = adaptations_file.provenance
+    sim = sim or (adaptations_file.sim or {}).get("sim")  # --sim may be left out, as for evaluate
     recorded = learned.get("parameters") or {}
     base = LearnParams(seed=learned.get("seed") or 0, **{
         f.name: recorded[f.name] for f in fields(LearnParams) if f.name in recorded and f.name != "seed"

@@ -1,5 +1,5 @@
 {"schema":"autocop/options@1",
-"provenance":{"autocop":"0.1.0","command":"mine","inputs":[{"file":"driving.jsonl","sha256":"7f5a2f1806cb9e6ab43b3cec69cc286858a490e80006d070164e122a82f3c71c"}],"parameters":{"mining":{"max_len":10,"min_len":2,"min_count":1,"gamma":0.6}},"seed":null},
+"provenance":{"autocop":"0.1.0","command":"mine","inputs":[{"file":"driving.jsonl","sha256":"846b5953620d04a4c879a77d19bde9414a96f81b2eb92ce99eaf24ba88351708"}],"parameters":{"mining":{"max_len":10,"min_len":2,"min_count":1,"gamma":0.6},"hyperparams":{"alpha":0.1,"gamma":0.6,"epsilon":0.2,"epsilon_exploit":0.001}},"seed":null},
 "sim":{"sim":"driving","params":{"speed_limit":60,"traffic":true,"spawn_probability":0.1,"spawn_gap":500,"spawn_cooldown":3,"vehicle_speed":30,"vehicle_range":1000,"start_speed":0,"start_lane":0,"reward_crash":-8.0,"reward_over_limit":-6.0,"reward_too_slow":-6.0,"reward_wrong_lane":-5.0,"reward_clear":8.0}},
 "goal_states":[[60,0,4]],
 "mining":{"max_len":10,"min_len":2,"min_count":1,"gamma":0.6},

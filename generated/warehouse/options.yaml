@@ -1,5 +1,5 @@
 {"schema":"autocop/options@1",
-"provenance":{"autocop":"0.1.0","command":"mine","inputs":[{"file":"warehouse.jsonl","sha256":"18ec62ac59142e0788ec9bc101d033e7718f67fe08aa5bcc06e0a0bd5f83c866"}],"parameters":{"mining":{"max_len":10,"min_len":2,"min_count":1,"gamma":0.6}},"seed":null},
+"provenance":{"autocop":"0.1.0","command":"mine","inputs":[{"file":"warehouse.jsonl","sha256":"62b4788cf89279faf7e80abe2624f270993c1fa9e284e206d54f50b791523bf2"}],"parameters":{"mining":{"max_len":10,"min_len":2,"min_count":1,"gamma":0.6},"hyperparams":{"alpha":0.1,"gamma":0.6,"epsilon":0.2,"epsilon_exploit":0.001}},"seed":null},
 "sim":{"sim":"warehouse","params":{"size":5,"start":[0,0],"packages":[[2,3]],"desk":[4,1],"walls":[],"max_ticks":200,"reward_delivery":20.0,"reward_pickup":10.0,"reward_wrong":-10.0,"reward_step":-1.0}},
 "goal_states":[],
 "mining":{"max_len":10,"min_len":2,"min_count":1,"gamma":0.6},

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 85b8116dd5feaa01180736c274acc0a8d046a97cbeba2d98ab2ab5118201c4fe
+//     sha256: 97a84e5842f7f9ba363536a9623302422718f73d58403bffc3ad91465f2a3795
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"

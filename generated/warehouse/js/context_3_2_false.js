@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 4d832894cde38c09222e6699aab4200973a5881840ab5ddd279a17033865b584
+//     sha256: 4a29ff84eeed9f68cb2b7215b688c23967c58af6df6e9fc2773f0b5baca36ddd
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
