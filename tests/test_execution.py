@@ -284,6 +284,6 @@ def test_paths_come_from_the_replay_and_are_most_likely_where_the_outcome_is_ran
     assert find((0, 0, 4), ("speed_up",) * 3) == ((0, 0, 4), (10, 0, 4), (20, 0, 4))
     pytest.importorskip("gymnasium")
     lake = path_finder(make("gymnasium:FrozenLake-v1"))  # slippery: a move goes astray 2 times in 3
-    path = lake((0,), ("a2", "a2", "a1"))
+    path = lake((0,), ("right", "right", "down"))
     assert len(path) == 3 and path[0] == (0,) and set(path[1:]) <= {(0,), (1,), (4,), (2,), (5,), (8,)}
-    assert path == path_finder(make("gymnasium:FrozenLake-v1"))((0,), ("a2", "a2", "a1"))  # reproducible
+    assert path == path_finder(make("gymnasium:FrozenLake-v1"))((0,), ("right", "right", "down"))  # reproducible

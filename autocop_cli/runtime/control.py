@@ -382,7 +382,8 @@ def control(
     return RunResult(env.spec, seed, done, agent.ticks, adapted, interventions,
                      ended if env.episodic else 0, env.episodic, env.metrics, tuple(reloads),
                      total_reward, successes, goal_reached or bool(env.goal_states()),
-                     interruptions, value_stops, interrupted_at, in_adaptations)
+                     interruptions=interruptions, value_stops=value_stops, interrupted_at=interrupted_at,
+                     in_adaptations=in_adaptations)
 
 
 def run_adaptation(adaptation: LoadedAdaptation, agent: Any) -> Interruption | None:
