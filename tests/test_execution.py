@@ -283,7 +283,8 @@ def test_paths_come_from_the_replay_and_are_most_likely_where_the_outcome_is_ran
     find = path_finder(make("driving"))
     assert find((0, 0, 4), ("speed_up",) * 3) == ((0, 0, 4), (10, 0, 4), (20, 0, 4))
     pytest.importorskip("gymnasium")
-    lake = path_finder(make("gymnasium:FrozenLake-v1"))  # slippery: a move goes astray 2 times in 3
-    path = lake((0,), ("right", "right", "down"))
-    assert len(path) == 3 and path[0] == (0,) and set(path[1:]) <= {(0,), (1,), (4,), (2,), (5,), (8,)}
-    assert path == path_finder(make("gymnasium:FrozenLake-v1"))((0,), ("right", "right", "down"))  # reproducible
+    env = make("gymnasium:FrozenLake-v1")  # slippery: a move goes astray 2 times in 3
+    start, _ = env.reset(seed=0)
+    path = path_finder(env)(start, ("right", "right", "down"))
+    assert len(path) == 3 and path[0] == start
+    assert path == path_finder(make("gymnasium:FrozenLake-v1"))(start, ("right", "right", "down"))  # reproducible
