@@ -53,7 +53,7 @@ def test_the_taxi_pipeline_reads_like_the_domain_and_needs_no_repeated_flag(tmp_
 
     autocop("generate", "gen/adaptations.yaml", "--lang", "py", "-o", "gen/py", cwd=tmp_path)
     module = next(p for p in (tmp_path / "gen/py").iterdir() if p.name.startswith("context_"))
-    assert any(f"self.{a}()" in module.read_text() for a in ("south", "north", "east", "west", "pickup", "dropoff"))
+    assert any(f'"{a}"),' in module.read_text() for a in ("south", "north", "east", "west", "pickup", "dropoff"))  # a step
     evaluation = autocop("evaluate", "--adaptations", "gen", "--seeds", "2", "--episodes", "20",
                          "--json", "e.json", cwd=tmp_path)  # no --sim: the Q-table names it
     document = json.loads((tmp_path / "e.json").read_text())
