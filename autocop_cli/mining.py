@@ -246,7 +246,10 @@ def parse_state(text: str) -> State:
     cells = [c.strip() for c in text.split(",")]
     if not text.strip() or not all(cells):
         raise AutocopError(f"goal state '{text}': expected comma-separated values, like 60,0,4")
-    return tuple(typed_value(c) for c in cells)
+    try:
+        return tuple(typed_value(c) for c in cells)
+    except ValueError as exc:
+        raise AutocopError(f"goal state '{text[:60]}': expected {exc}") from None
 
 
 def goal_for(

@@ -177,9 +177,9 @@ def good_lines(n):
         ("fields.csv", "t,episode,state.0,action,reward,next_state.0,done\n0,0,1,a,1.0,2,false\n1,0,2,a,1.0\n",
          r"fields\.csv:3: expected 7 fields, got '5 fields'"),
         ("reward.jsonl", good_lines(2) + GOOD.replace('"reward":1.0', '"reward":"high"') % (2, 2, 3),
-         r"reward\.jsonl:3: field 'reward': expected a number, got 'high'"),
+         r"reward\.jsonl:3: field 'reward': expected a finite number, got 'high'"),
         ("reward.csv", "t,episode,state.0,action,reward,next_state.0,done\n0,0,1,a,n/a,2,false\n",
-         r"reward\.csv:2: field 'reward': expected a number, got 'n/a'"),
+         r"reward\.csv:2: field 'reward': expected a finite number, got 'n/a'"),
         ("empty.jsonl", "", r"empty\.jsonl: expected a trace: a header line and rows, found an empty file"),
         ("empty.csv", "", r"empty\.csv: expected a trace: a header row and rows, found an empty file"),
         ("header.jsonl", '{"schema":"autocop/trace@1","sim":null}\n', r"header\.jsonl: expected at least one trace row"),
@@ -239,7 +239,7 @@ def test_cli_rejects_bad_trace_with_one_line_and_writes_nothing(tmp_path):
     assert result.returncode == 1
     assert result.stderr.strip().splitlines() == [
         f"error: {path}:4: expected a complete JSON object (the last line is truncated), "
-        "got 'Expecting property name enclosed in double quotes'"
+        "got '{\"t\":3,'"
     ]
     assert not out.exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.jsonl"]

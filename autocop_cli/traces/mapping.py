@@ -135,33 +135,46 @@ def mapping_from_document(document: Any, path: str) -> TraceMapping:
     )
 
 
-_STATE_COLUMN = re.compile(r"(next_state|state)\.(\d+)\Z")
+_STATE_COLUMN = re.compile(r"(next_state|state)\.([0-9]+)\Z")
+NATIVE_COLUMNS = ("t", "episode", "state", "action", "reward", "next_state", "done", "source", "event", "ticks")
+_REQUIRED_COLUMNS = ("t", "episode", "action", "reward", "done")
 
 
 def native_mapping(names: list[str], path: str, line: int) -> TraceMapping:
-    """The mapping implied by the header row of an autocop CSV trace (SPEC §4)."""
+    """The mapping implied by the header row of an autocop CSV trace: every column known, none
+    twice, none missing (``t, episode, state, action, reward, next_state, done``; ``source``,
+    ``event``, ``ticks`` optional; a state as one JSON-list column or ``state.0, state.1, ...``)."""
+    known = ", ".join((*NATIVE_COLUMNS[:3], "state.0, state.1, ...", *NATIVE_COLUMNS[3:6], "next_state.0, ...", *NATIVE_COLUMNS[6:]))
     numbered: dict[str, dict[int, int]] = {"state": {}, "next_state": {}}
+    found: dict[str, int] = {}
     for index, name in enumerate(names):
         match = _STATE_COLUMN.match(name)
+        if name in found or (match and int(match.group(2)) in numbered[match.group(1)]):
+            raise InputError(path, "each column once", line=line, field=_cut(name), got=f"a second '{_cut(name)}' column")
         if match:
             numbered[match.group(1)][int(match.group(2))] = index
-    found = {name: i for i, name in reversed(list(enumerate(names)))}
+        elif name in NATIVE_COLUMNS:
+            found[name] = index
+        else:
+            raise InputError(path, f"a trace column: {known}", line=line, field=_cut(name), got="an unknown column")
 
     def state_columns(key: str) -> tuple[tuple[Column, ...], bool]:
-        if key in found:
-            return (found[key],), True
         positions = numbered[key]
+        if key in found:
+            if positions:
+                raise InputError(path, f"either a '{key}' column or {key}.N columns", line=line, field=key, got="both")
+            return (found[key],), True
         if not positions:
-            raise InputError(path, f"a '{key}' column or '{key}.0', '{key}.1', ... columns", line=line, field=key)
+            raise InputError(path, f"a '{key}' column or '{key}.0', '{key}.1', ... columns (the columns are {known})", line=line, field=key, got="none")
         if sorted(positions) != list(range(len(positions))):
-            raise InputError(path, f"columns {key}.0 to {key}.{len(positions) - 1}", line=line, field=key, got=sorted(positions))
+            raise InputError(path, f"columns {key}.0 to {key}.{len(positions) - 1}", line=line, field=key, got=sorted(positions)[:10])
         return tuple(positions[i] for i in range(len(positions))), False
 
+    for key in _REQUIRED_COLUMNS:
+        if key not in found:
+            raise InputError(path, f"a '{key}' column (the columns are {known})", line=line, field=key, got="none")
     state, json_state = state_columns("state")
     next_state, json_next = state_columns("next_state")
-    for key in ("action", "reward"):
-        if key not in found:
-            raise InputError(path, f"a '{key}' column", line=line, field=key)
     if json_state != json_next or len(state) != len(next_state):
         raise InputError(path, "next_state columns shaped like the state columns", line=line, field="next_state")
     return TraceMapping(
@@ -207,4 +220,8 @@ def resolve(mapping: TraceMapping, names: list[str] | None, path: str, mapping_n
 
 
 def _is_number(value: Any) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool)
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and value - value == 0
+
+
+def _cut(text: str, limit: int = 40) -> str:
+    return text if len(text) <= limit else text[: limit - 3] + "..."

@@ -1,40 +1,135 @@
-"""Reading a trace as a stream of batches of ``TraceRow`` (SPEC §4), in bounded memory.
+"""Reading a trace as a stream of batches of ``TraceRow``: strictly, fast, in bounded memory.
 
 ``read_trace`` reads the JSONL and CSV traces autocop writes and, through a column mapping, the
-delimited logs of other systems. A row that cannot be read raises ``InputError`` naming the file,
-the line and the field; a gap (a row whose state is not the previous row's next state, within one
-episode) is reported as a warning, since real logs have gaps.
+delimited logs of other systems. Whatever the file holds, it either yields exactly the rows the
+file means or raises one ``InputError`` naming the file, the line and the field; a gap (a row
+whose state is not the previous row's next state, within one episode) is only a warning, since
+real logs have gaps. docs/traces.md states the formats and every rule enforced here.
 
-Speed: a JSONL row written by autocop is ``{"t":N,"episode":E,<rest>}`` and the rest repeats
-(a system visits few distinct state-action-reward-next-state combinations), so the parsed rest is
-memoised by its bytes and only ``t`` and ``episode`` are converted per row; the lines that miss
-the memo are parsed together with one ``json.loads`` call. Parsed states are interned, so equal
-states are one object (cheap to compare, little memory).
+How it reads, strictly and fast at once:
+
+* The file is read in blocks of whole lines (``BLOCK_BYTES``; a line has at most ``LINE_LIMIT``
+  bytes), so the reader's memory is bounded in bytes whatever the file: a block and its rows.
+* JSONL: each line is decoded on its own by msgspec's typed decoding (one JSON object per line,
+  known fields only, each value of its type and range, no NaN, no lone surrogate, states as wide
+  as the first row's), so every layout (separators, key order, optional fields written out)
+  costs the same. msgspec keeps the last of two equal keys (its documented behaviour), so
+  duplicates are caught by counting: every ``"`` of valid JSON delimits a key or a string, and a
+  block's count must be exactly that of the keys and strings its rows decoded to; a repeated key
+  (or an escaped quote) adds some and sends the block down the line-by-line path.
+* CSV: the csv module with a strict dialect; a block must give one record per line, each as wide
+  as the header. The part of a row after ``t`` and ``episode`` repeats (a system visits few
+  distinct transitions), so it is converted once per distinct text and memoised, the memo
+  bounded in bytes (``MEMO_BYTES``); ``t`` and ``episode`` are checked as one string of digits.
+* The checks across rows (ticks increase, gaps) run as C-level ``map``s over a block. The
+  line-by-line path runs only for a block that fails a fast check: it applies every rule to each
+  line and words the error of the first bad one.
 """
 
 from __future__ import annotations
 
 import csv
-import itertools
+import functools
+import gc
 import json
-import math
 import os
 import re
 import warnings
-from collections.abc import Callable, Iterator
-from operator import itemgetter
-from typing import Any
+from collections.abc import Callable, Iterator, Sequence
+from itertools import chain, compress, count, repeat
+from operator import add, attrgetter, itemgetter, lt, ne
+from typing import Annotated, Any, Union
+
+import msgspec
 
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.traces.mapping import TraceMapping, load_mapping, native_mapping, resolve
-from autocop_cli.traces.schema import DEFAULT_SOURCE, State, TraceHeader, TraceRow
+from autocop_cli.traces.schema import DEFAULT_SOURCE, OPTIONAL_FIELDS, ROW_FIELDS, State, TraceHeader, TraceRow
 from autocop_cli.traces.writer import trace_format
 
 Batches = Iterator[list[TraceRow]]
+
+BLOCK_BYTES = 1 << 20  # bytes read at once
+LINE_LIMIT = 1 << 20  # the longest line accepted, in bytes
+MEMO_BYTES = 16 << 20  # CSV: the memo of converted row tails is emptied past this many bytes
+MAX_INT = 2**63 - 1  # integers in a trace (ticks, episodes, state values) fit in 64 bits
+_MEMO_ENTRY_BYTES = 400  # a memo entry's own objects (key tuple, tail tuple, states), roughly
+_GOT_LIMIT = 60  # characters of a bad value quoted in an error
+
+_FIELDS = ROW_FIELDS + OPTIONAL_FIELDS
+_STATE_VALUES = "integers (within 64 bits), booleans or strings"
+EXPECTED = {
+    "t": "a tick index (an integer from 0 to 2**63-1)",
+    "episode": "an episode number (an integer from 0 to 2**63-1)",
+    "state": f"a non-empty list of state values: {_STATE_VALUES}",
+    "next_state": f"a non-empty list of state values: {_STATE_VALUES}",
+    "action": "an action name (a non-empty string)",
+    "reward": "a finite number",
+    "done": "true or false",
+    "source": "a source name (a non-empty string)",
+    "event": "an event name (a non-empty string) or null",
+    "ticks": "a tick count (an integer from 1 to 2**63-1)",
+}
+
 _new_row = tuple.__new__  # TraceRow(...) without the named tuple's __new__ (a Python function)
-_MEMO_LIMIT = 50_000  # memoised row tails / interned states kept before starting afresh
-_INT = re.compile(r"-?\d+\Z")
-_FLOAT = re.compile(r"-?(\d+\.\d*|\.\d+|\d+)([eE][-+]?\d+)?\Z")
+_Count = Annotated[int, msgspec.Meta(ge=0, le=MAX_INT)]
+_StateValue = Union[Annotated[int, msgspec.Meta(ge=-MAX_INT - 1, le=MAX_INT)], bool, str]
+_Name = Annotated[str, msgspec.Meta(min_length=1)]
+
+
+@functools.cache
+def _row_decoder(width: int | None) -> Callable[[bytes], Any]:
+    """msgspec's decoder of a JSONL row whose states hold ``width`` values (any, when None):
+    the fields of ``TraceRow``, in its order, with its defaults (``gc=False``: a row holds no
+    container that could form a cycle)."""
+    state = Annotated[tuple[_StateValue, ...], msgspec.Meta(min_length=width or 1, max_length=width)]
+    row = msgspec.defstruct(
+        "JsonRow",
+        [
+            ("t", _Count), ("episode", _Count), ("state", state), ("action", _Name), ("reward", float),
+            ("next_state", state), ("done", bool), ("source", _Name, DEFAULT_SOURCE),
+            ("event", Union[_Name, None], None), ("ticks", Annotated[int, msgspec.Meta(ge=1, le=MAX_INT)], 1),
+        ],
+        forbid_unknown_fields=True, gc=False,
+    )
+    return msgspec.json.Decoder(row).decode
+
+
+_ABSENT = msgspec.Raw(b"")
+
+
+class _Written(msgspec.Struct, gc=False):
+    """Which optional fields a row writes out (``_ABSENT`` where it does not): for a block whose
+    rows write some at their default value (``"event":null``)."""
+
+    source: msgspec.Raw = _ABSENT
+    event: msgspec.Raw = _ABSENT
+    ticks: msgspec.Raw = _ABSENT
+
+
+class _RawRow(msgspec.Struct):
+    """The text of each field of a row, to quote what a bad field holds in its error."""
+
+    t: msgspec.Raw = _ABSENT
+    episode: msgspec.Raw = _ABSENT
+    state: msgspec.Raw = _ABSENT
+    action: msgspec.Raw = _ABSENT
+    reward: msgspec.Raw = _ABSENT
+    next_state: msgspec.Raw = _ABSENT
+    done: msgspec.Raw = _ABSENT
+    source: msgspec.Raw = _ABSENT
+    event: msgspec.Raw = _ABSENT
+    ticks: msgspec.Raw = _ABSENT
+
+
+_decode_written = msgspec.json.Decoder(_Written).decode
+_decode_raw_row = msgspec.json.Decoder(_RawRow).decode
+_decode_state = msgspec.json.Decoder(Annotated[tuple[_StateValue, ...], msgspec.Meta(min_length=1)]).decode
+_as_tuple = msgspec.structs.astuple
+_DECODE_ERRORS = (msgspec.DecodeError, RecursionError)  # msgspec.ValidationError is a DecodeError
+_WRITTEN = tuple((field, attrgetter(field)) for field in OPTIONAL_FIELDS)
+_T, _STATE, _NEXT_STATE = itemgetter(0), itemgetter(2), itemgetter(5)
+_SOURCE, _EVENT, _TICKS = itemgetter(7), itemgetter(8), itemgetter(9)
 
 
 def read_trace(
@@ -64,321 +159,555 @@ def read_trace(
         raise AutocopError(f"{path}: no such file") from None
     except IsADirectoryError:
         raise AutocopError(f"{path}: is a folder, expected a trace file") from None
+    except OSError as exc:
+        raise AutocopError(f"{path}: cannot read the file: {exc.strerror}") from None
     try:
-        reader = _Reader(path, on_warning)
+        reader = _Reader(path, handle, on_warning)
         if fmt == "jsonl":
-            header, batches = reader.open_jsonl(handle, batch_size)
+            header, blocks = reader.open_jsonl()
         else:
-            header, batches = reader.open_delimited(handle, batch_size, mapping, mapping_name)
+            header, blocks = reader.open_delimited(mapping, mapping_name)
     except BaseException:
         handle.close()
         raise
-    return header, batches
+    return header, _batches(handle, blocks, batch_size)
+
+
+def _batches(handle: Any, blocks: Iterator[list[TraceRow]], batch_size: int) -> Batches:
+    """The rows of each block, regrouped into batches of ``batch_size`` (the last one shorter)."""
+    with handle:
+        pending: list[TraceRow] = []
+        for rows in blocks:
+            pending += rows
+            if len(pending) >= batch_size:
+                full = len(pending) - len(pending) % batch_size
+                for start in range(0, full, batch_size):
+                    yield pending[start:start + batch_size]
+                del pending[:full]
+        if pending:
+            yield pending
 
 
 class _Reader:
-    """The state of one read: memo, interned states, the previous row (for checks across batches)."""
+    """One read of one file: the line reached, the states' width, the previous row (the checks
+    cross blocks) and the CSV memo."""
 
-    def __init__(self, path: str, on_warning: Callable[[str], None] | None) -> None:
+    def __init__(self, path: str, handle: Any, on_warning: Callable[[str], None] | None) -> None:
         self.path = path
+        self.handle = handle
         self.warn = on_warning or (lambda message: warnings.warn(message, stacklevel=2))
-        self.memo: dict[Any, tuple] = {}
-        self.states: dict[tuple, State] = {}
-        self.width: int | None = None
-        self.width_line = 0
-        self.previous: TraceRow | None = None
+        self.line = 1  # the number of the next line to read
         self.rows = 0
+        self.state_width: int | None = None  # values in a state, fixed by the first row
+        self.width_line = 0
+        self.decode_row = _row_decoder(None)
+        self.previous: TraceRow | None = None
+        self.memo: dict[tuple[str, ...], tuple] = {}
+        self.memo_bytes = 0
 
-    # ---- JSONL -------------------------------------------------------------------------------
+    # ---- the file: encoding, lines, blocks -----------------------------------------------------
 
-    def open_jsonl(self, handle: Any, batch_size: int) -> tuple[TraceHeader | None, Batches]:
-        first = handle.readline()
+    def first_line(self, what: str) -> bytes:
+        """Line 1, after checking that the file is UTF-8 text (a UTF-8 byte order mark is
+        skipped: spreadsheets write one)."""
+        first = self.handle.readline(LINE_LIMIT + 1)
         if not first:
-            raise InputError(self.path, "a trace: a header line and rows, found an empty file")
-        header = None
-        if first.lstrip().startswith(b"{") and b'"schema"' in first:
-            header = TraceHeader.from_document(self._json_line(first, 1, last=False), self.path)
-            return header, self._jsonl_batches(handle, batch_size, 2, [])
-        return None, self._jsonl_batches(handle, batch_size, 1, [first])
+            raise InputError(self.path, f"a trace: {what} and rows, found an empty file")
+        if first.startswith((b"\xff\xfe", b"\xfe\xff")):
+            raise InputError(self.path, "UTF-8 text", line=1, got="UTF-16 or UTF-32 text (it starts with a byte order mark)")
+        if first.startswith(b"\xef\xbb\xbf"):
+            first = first[3:]
+        elif first[0] == 0 or first[1:2] == b"\0":
+            raise InputError(self.path, "UTF-8 text", line=1, got="UTF-16 or UTF-32 text (NUL bytes between the characters)")
+        self.check_length(first)
+        self.line = 2
+        return first
 
-    def _jsonl_batches(self, handle: Any, batch_size: int, line: int, pending: list[bytes]) -> Batches:
-        with handle:
-            while True:
-                chunk = pending + list(itertools.islice(handle, batch_size - len(pending)))
-                pending = []
-                if not chunk:
-                    break
-                rows, lines = self._jsonl_rows(chunk, line)
-                line += len(chunk)
-                if rows:
-                    self._check(rows, lines)
-                    yield rows
-        self._finish()
+    def check_length(self, line: bytes) -> None:
+        if len(line) > LINE_LIMIT:
+            raise InputError(self.path, f"lines of at most {LINE_LIMIT} bytes", line=self.line, got="a longer line")
 
-    def _jsonl_rows(self, chunk: list[bytes], first_line: int) -> tuple[list[TraceRow], list[int]]:
-        memo = self.memo
-        rows: list[Any] = []
-        lines: list[int] = []
-        misses: list[tuple[int, int, bytes]] = []
-        for line, raw in enumerate(chunk, first_line):
-            parts = raw.split(b",", 2)
-            if len(parts) == 3:
-                tail = memo.get(parts[2])
-                if tail is not None:
-                    t, episode = parts[0][5:], parts[1][10:]
-                    if t.isdigit() and episode.isdigit() and parts[0][:5] == b'{"t":' and parts[1][:10] == b'"episode":':
-                        rows.append(_new_row(TraceRow, (int(t), int(episode), *tail)))
-                        lines.append(line)
-                        continue
-            if raw.isspace():
-                continue
-            misses.append((len(rows), line, raw))
-            rows.append(None)
-            lines.append(line)
-        if misses:
-            try:
-                objects = json.loads(b"[" + b",".join(raw for _, _, raw in misses) + b"]")
-            except (ValueError, UnicodeDecodeError):
-                objects = None  # locate the bad line below
-            for k, (index, line, raw) in enumerate(misses):
-                last = not raw.endswith(b"\n")
-                document = objects[k] if objects is not None else self._json_line(raw, line, last)
-                rows[index] = self._row_from_document(document, line, raw)
-        return rows, lines
+    def blocks(self) -> Iterator[bytes]:
+        """The rest of the file in blocks of whole lines (the last may lack its newline). The
+        consumer advances ``self.line`` past each block before asking for the next."""
+        carry = b""
+        while True:
+            chunk = self.handle.read(BLOCK_BYTES)
+            data = carry + chunk if carry else chunk
+            if not chunk:
+                if data:
+                    yield data
+                return
+            cut = data.rfind(b"\n") + 1
+            block, carry = data[:cut], data[cut:]
+            if block:
+                yield block
+            self.check_length(carry)
 
-    def _json_line(self, raw: bytes, line: int, last: bool) -> Any:
+    def text(self, block: bytes) -> str:
         try:
-            return json.loads(raw)
+            return block.decode("utf-8")
         except UnicodeDecodeError as exc:
-            raise InputError(self.path, "UTF-8 text", line=line, got=f"byte {exc.object[exc.start]:#x}") from None
-        except ValueError as exc:
-            expected = "a complete JSON object (the last line is truncated)" if last else "a JSON object"
-            raise InputError(self.path, expected, line=line, got=getattr(exc, "msg", str(exc))) from None
+            line = self.line + block.count(b"\n", 0, exc.start)
+            raise InputError(self.path, "UTF-8 text", line=line, got=f"byte {block[exc.start]:#x}") from None
 
-    def _row_from_document(self, document: Any, line: int, raw: bytes) -> TraceRow:
-        if not isinstance(document, dict):
-            raise InputError(self.path, "a JSON object (a trace row)", line=line, got=document)
-        for name in ("t", "episode", "state", "action", "reward", "next_state", "done"):
-            if name not in document:
-                raise InputError(self.path, "a value (the field is missing)", line=line, field=name)
-        t = self._count(document["t"], line, "t")
-        episode = self._count(document["episode"], line, "episode")
-        state = self._state(document["state"], line, "state")
-        next_state = self._state(document["next_state"], line, "next_state")
-        action = self._action(document["action"], line)
-        reward = self._reward(document["reward"], line)
-        done = document["done"]
-        if not isinstance(done, bool):
-            raise InputError(self.path, "true or false", line=line, field="done", got=done)
-        source = document.get("source", DEFAULT_SOURCE)
-        if not isinstance(source, str) or not source:
-            raise InputError(self.path, "a source name", line=line, field="source", got=source)
-        event = document.get("event")
-        if event is not None and (not isinstance(event, str) or not event):
-            raise InputError(self.path, "an event name or null", line=line, field="event", got=event)
-        ticks = self._count(document.get("ticks", 1), line, "ticks", minimum=1)
-        tail = (state, action, reward, next_state, done, source, event, ticks)
-        parts = raw.split(b",", 2)
-        if (
-            len(parts) == 3 and parts[0][:5] == b'{"t":' and parts[1][:10] == b'"episode":'
-            and b'"t"' not in parts[2] and b'"episode"' not in parts[2]
-        ):
-            self._remember(parts[2], tail)
-        return TraceRow(t, episode, *tail)
+    def strict_json(self, raw: bytes, line: int) -> Any:
+        """A line's JSON value, strictly: msgspec judges the grammar (NaN, lone surrogates,
+        trailing data, number range), then ``json`` rebuilds it to refuse a repeated key."""
+        try:
+            msgspec.json.decode(raw)
+            return json.loads(raw, object_pairs_hook=functools.partial(self._unique_keys, line))
+        except msgspec.ValidationError as exc:
+            raise InputError(self.path, "numbers within range", line=line, got=str(exc).split(" - at")[0]) from None
+        except _DECODE_ERRORS as exc:
+            raise self.json_error(raw, line, exc, last=False) from None
 
-    # ---- CSV and mapped delimited logs -------------------------------------------------------
+    def _unique_keys(self, line: int, items: list[tuple[str, Any]]) -> dict[str, Any]:
+        document = dict(items)
+        if len(document) != len(items):
+            seen: set[str] = set()
+            repeated = next(key for key, _ in items if key in seen or seen.add(key))
+            raise InputError(self.path, "each key once in an object", line=line, field=_cut(repeated), got="it twice")
+        return document
+
+    def json_error(self, raw: bytes, line: int, exc: Exception, last: bool) -> InputError:
+        """msgspec's complaint about a line as autocop's error line: the field, what was
+        expected there, the value found (``last``: the file's last line, lacking its newline)."""
+        message = str(exc)
+        if isinstance(exc, RecursionError):
+            return InputError(self.path, "JSON nested a few hundred levels deep at most", line=line, got="deeper nesting")
+        if not isinstance(exc, msgspec.ValidationError):  # malformed JSON
+            message = message.removeprefix("JSON is malformed: ")
+            if "UTF-8" in message:
+                return InputError(self.path, "UTF-8 text", line=line, got=_utf8_problem(raw))
+            if "truncated" in message:
+                expected = "a complete JSON object (the last line is truncated)" if last else "a complete JSON object on this line"
+                return InputError(self.path, expected, line=line, got=_cut(raw.decode("utf-8", "replace").strip()))
+            if "trailing characters" in message:
+                return InputError(self.path, "one JSON object per line", line=line, got="more after the object's end")
+            if "surrogate" in message:
+                return InputError(self.path, "text without lone surrogates (\\ud800-\\udfff)", line=line, got=message)
+            if match := re.search(r"\(byte (\d+)\)", message):  # show where: NaN, a stray comma, ...
+                at = int(match.group(1))
+                message = f"{message.split(' (byte')[0]} at {raw[at:at + 20].decode('utf-8', 'replace')!r}"
+            return InputError(self.path, "a JSON object (one trace row per line, JSON numbers only)", line=line, got=message)
+        if match := re.match(r"Object missing required field `(\w+)`", message):
+            return InputError(self.path, "a value (the field is missing)", line=line, field=match.group(1))
+        if match := re.match(r"Object contains unknown field `(.*)`", message):
+            return InputError(self.path, f"one of the row fields {', '.join(_FIELDS)}", line=line, field=_cut(match.group(1)), got="an unknown field")
+        match = re.search(r" - at `\$\.(\w+)", message)
+        if match is None:  # the line is not an object
+            return InputError(self.path, "a JSON object (a trace row)", line=line, got=_value_text(raw.strip()))
+        field = match.group(1)
+        try:
+            value = getattr(_decode_raw_row(raw), field)
+        except _DECODE_ERRORS:
+            value = _ABSENT
+        got = _value_text(bytes(value)) if value else None
+        if field in ("state", "next_state") and "of length" in message and self.state_width is not None:
+            expected = f"{self.state_width} state values, like the state on line {self.width_line}"
+            return InputError(self.path, expected, line=line, field=field, got=got)
+        return InputError(self.path, EXPECTED[field], line=line, field=field, got=got)
+
+    # ---- JSONL ---------------------------------------------------------------------------------
+
+    def open_jsonl(self) -> tuple[TraceHeader | None, Iterator[list[TraceRow]]]:
+        first = self.first_line("a header line")
+        if first.lstrip()[:1] == b"{" and b'"schema"' in first:
+            document = self.strict_json(first, 1)
+            if isinstance(document, dict) and "schema" in document:
+                return TraceHeader.from_document(document, self.path), self._jsonl_blocks(())
+        self.line = 1
+        return None, self._jsonl_blocks((first,))
+
+    def _jsonl_blocks(self, first: Sequence[bytes]) -> Iterator[list[TraceRow]]:
+        for block in chain(first, self.blocks()):
+            yield _without_gc(self._jsonl_block, block)
+        self.finish()
+
+    def _jsonl_block(self, block: bytes) -> list[TraceRow]:
+        lines = block.split(b"\n")
+        open_end = bool(lines[-1])  # the file's last line, without its newline
+        if not open_end:
+            lines.pop()
+        first = self.line
+        self.line += len(lines)
+        if self.state_width is None and not self._fix_width(lines, first):
+            return self._jsonl_lines(lines, first, open_end)
+        try:
+            rows = list(map(_new_row, repeat(TraceRow), map(_as_tuple, map(self.decode_row, lines))))
+        except _DECODE_ERRORS:
+            return self._jsonl_lines(lines, first, open_end)
+        # The quote count: 16 a row (7 keys and an action name) when no optional field is
+        # written and no state holds a string, which is what autocop's atomic rows are.
+        quotes = block.count(b'"')
+        if quotes != 16 * len(rows) and not self._quotes_agree(quotes, rows, lines):
+            return self._jsonl_lines(lines, first, open_end)
+        self.check(rows, range(first, first + len(rows)))
+        return rows
+
+    def _fix_width(self, lines: list[bytes], first: int) -> bool:
+        """Take the states' width from the first row (False when that row is not readable:
+        the line-by-line path then says why)."""
+        for line, raw in enumerate(lines, first):
+            if raw and not raw.isspace():
+                try:
+                    row = self.decode_row(raw)
+                except _DECODE_ERRORS:
+                    return False
+                self.state_width, self.width_line = len(row.state), line
+                self.decode_row = _row_decoder(len(row.state))
+                return True
+        return False
+
+    def _quotes_agree(self, quotes: int, rows: list[TraceRow], lines: list[bytes]) -> bool:
+        """Whether ``quotes`` is exactly the count of the rows' keys and strings: per row 7
+        keys and an action name, then each optional field written out (a key; a source also
+        its name, an event its name unless null), then the strings in the states. An optional
+        field at its default counts as not written, unless the count needs the exact answer."""
+        n = len(rows)
+        events = n - list(map(_EVENT, rows)).count(None)
+        written = [n - list(map(_SOURCE, rows)).count(DEFAULT_SOURCE), events, n - list(map(_TICKS, rows)).count(1)]
+        strings = _strings_in(map(_STATE, rows)) + _strings_in(map(_NEXT_STATE, rows))
+        expected = 2 * (8 * n + 2 * written[0] + written[1] + written[2] + events + strings)
+        if quotes == expected:
+            return True
+        present = list(map(_decode_written, lines))
+        written = [n - list(map(getter, present)).count(_ABSENT) for _, getter in _WRITTEN]
+        return quotes == 2 * (8 * n + 2 * written[0] + written[1] + written[2] + events + strings)
+
+    def _jsonl_lines(self, lines: list[bytes], first: int, open_end: bool) -> list[TraceRow]:
+        """The line-by-line path: every rule applied to each line, the first bad line named."""
+        rows: list[TraceRow] = []
+        numbers: list[int] = []
+        last = first + len(lines) - 1
+        for line, raw in enumerate(lines, first):
+            if not raw or raw.isspace():
+                continue
+            try:
+                decoded = self.decode_row(raw)
+            except _DECODE_ERRORS as exc:
+                raise self.json_error(raw, line, exc, last=open_end and line == last) from None
+            self.strict_json(raw, line)  # a repeated key
+            if self.state_width is None:
+                self._fix_width([raw], line)
+                if len(decoded.next_state) != self.state_width:
+                    raise InputError(
+                        self.path, f"{self.state_width} state values, like the state on line {line}", line=line,
+                        field="next_state", got=list(decoded.next_state),
+                    )
+            rows.append(_new_row(TraceRow, _as_tuple(decoded)))
+            numbers.append(line)
+        if rows:
+            self.check(rows, numbers)
+        return rows
+
+    # ---- CSV and mapped delimited logs ---------------------------------------------------------
 
     def open_delimited(
-        self, handle: Any, batch_size: int, mapping: TraceMapping | None, mapping_name: str | None
-    ) -> tuple[TraceHeader | None, Batches]:
-        lines = _decoded_lines(handle, self.path)
+        self, mapping: TraceMapping | None, mapping_name: str | None
+    ) -> tuple[TraceHeader | None, Iterator[list[TraceRow]]]:
+        native = mapping is None
+        first = self.first_line("a header row")
         header = None
-        offset = 0
-        first = next(lines, None)
-        if first is None:
-            raise InputError(self.path, "a trace: a header row and rows, found an empty file")
-        if mapping is None and first.startswith("#"):
-            document = self._json_line(first[1:].encode(), 1, last=False)
-            header = TraceHeader.from_document(document, self.path)
-            offset = 1
-            first = None
-        delimiter = "," if mapping is None else mapping.delimiter
-        rows = csv.reader(itertools.chain([first] if first is not None else [], lines), delimiter=delimiter)
+        names_line = first
+        if native and first.startswith(b"#"):
+            header = TraceHeader.from_document(self.strict_json(first[1:], 1), self.path)
+            names_line = self.handle.readline(LINE_LIMIT + 1)
+            self.check_length(names_line)
+            if not names_line.strip():
+                raise InputError(self.path, "a header row naming the columns after the '#' header line", line=2)
+            self.line = 3
+        dialect = {"delimiter": "," if native else mapping.delimiter, "quotechar": '"', "doublequote": True, "strict": True}
         names = None
-        if mapping is None or mapping.header:
-            names = next(rows, None)
-            if names is None:
-                raise InputError(self.path, "a header row after the '#' header line", line=offset + 1)
-            names = [name.strip() for name in names]
-            if mapping is None:
-                mapping = native_mapping(names, self.path, offset + 1)
+        pending: tuple[bytes, ...] = ()
+        if native or mapping.header:
+            text = self.text(names_line).rstrip("\r\n")
+            if "\r" in text:
+                raise InputError(self.path, "lines ending in \\n or \\r\\n", line=self.line - 1, got="a bare \\r inside the line")
+            try:
+                names = [name.strip() for name in next(csv.reader([text], **dialect), [])]
+            except csv.Error as exc:
+                raise InputError(self.path, "a header row of column names", line=self.line - 1, got=str(exc)) from None
+            if native:
+                mapping = native_mapping(names, self.path, self.line - 1)
+        else:
+            self.line = 1
+            pending = (first,)
         columns = resolve(mapping, names, self.path, mapping_name or self.path)
-        return header, self._delimited_batches(handle, rows, offset, batch_size, mapping, columns, names)
-
-    def _delimited_batches(
-        self, handle: Any, rows: Any, offset: int, batch_size: int,
-        mapping: TraceMapping, columns: dict[str, Any], names: list[str] | None,
-    ) -> Batches:
-        width = None if names is None else len(names)
-        tail_indices = [*columns["state"], *columns["next_state"], columns["action"]]
-        tail_indices += [columns[k] for k in ("reward", "done", "source", "event", "ticks") if columns[k] is not None]
-        tail_key = itemgetter(*tail_indices) if len(tail_indices) > 1 else (lambda cells: (cells[tail_indices[0]],))
-        t_index, episode_index = columns["t"], columns["episode"]
-        memo = self.memo
-        with handle:
-            while True:
-                batch: list[TraceRow] = []
-                lines: list[int] = []
-                for cells in itertools.islice(rows, batch_size):
-                    line = offset + rows.line_num
-                    if not cells:
-                        continue
-                    if width is None:
-                        width = len(cells)
-                    if len(cells) != width:
-                        raise InputError(self.path, f"{width} fields", line=line, got=f"{len(cells)} fields")
-                    key = tail_key(cells)
-                    tail = memo.get(key)
-                    if tail is None:
-                        tail = self._tail_from_cells(cells, line, mapping, columns)
-                        self._remember(key, tail)
-                    t = self.rows if t_index is None else self._count(typed_value(cells[t_index]), line, "t")
-                    episode = 0 if episode_index is None else self._count(typed_value(cells[episode_index]), line, "episode")
-                    batch.append(_new_row(TraceRow, (t, episode, *tail)))
-                    lines.append(line)
-                    self.rows += 1
-                if not batch:
-                    break
-                self._check(batch, lines)
-                yield batch
-        self._finish()
-
-    def _tail_from_cells(self, cells: list[str], line: int, mapping: TraceMapping, columns: dict[str, Any]) -> tuple:
-        def states(key: str) -> State:
-            if mapping.json_states:
-                cell = cells[columns[key][0]]
-                try:
-                    value = json.loads(cell)
-                except ValueError:
-                    raise InputError(self.path, "a JSON list of state values", line=line, field=key, got=cell) from None
-                return self._state(value, line, key)
-            values = []
-            for i in columns[key]:
-                if not cells[i].strip():
-                    raise InputError(self.path, "a state value", line=line, field=f"{key} (column {i})", got=cells[i])
-                values.append(typed_value(cells[i]))
-            return self._state(values, line, key)
-
-        action = cells[columns["action"]].strip()
-        action = mapping.actions.get(action, action)
-        reward = mapping.reward_constant
-        if columns["reward"] is not None:
-            reward = self._reward(typed_value(cells[columns["reward"]]), line)
-        done = False
-        if columns["done"] is not None:
-            done = typed_value(cells[columns["done"]])
-            if done in (0, 1) and not isinstance(done, float):
-                done = bool(done)
-            if not isinstance(done, bool):
-                raise InputError(self.path, "true or false (or 1 or 0)", line=line, field="done", got=cells[columns["done"]])
-        source, event, ticks = DEFAULT_SOURCE, None, 1
-        if columns["source"] is not None:
-            source = cells[columns["source"]].strip() or DEFAULT_SOURCE
-        if columns["event"] is not None:
-            event = cells[columns["event"]].strip() or None
-        if columns["ticks"] is not None:
-            ticks = self._count(typed_value(cells[columns["ticks"]]), line, "ticks", minimum=1)
-        return (states("state"), self._action(action, line), reward, states("next_state"), done, source, event, ticks)
+        return header, _Delimited(self, mapping, columns, names, dialect).blocks(pending)
 
     # ---- shared checks -------------------------------------------------------------------------
 
-    def _remember(self, key: Any, tail: tuple) -> None:
-        if len(self.memo) >= _MEMO_LIMIT:
-            self.memo.clear()
-        self.memo[key] = tail
+    def check(self, rows: list[TraceRow], lines: Sequence[int]) -> None:
+        """Ticks increase; a gap within an episode (a state that is not the previous row's next
+        state) is a warning. C-level over the rows; Python only at a fault."""
+        # Before the first row: a row that ended its episode in the first row's state.
+        previous = self.previous or (-1, None, None, None, None, rows[0][2], True)
+        if not all(map(lt, chain((previous[0],), map(_T, rows)), map(_T, rows))):
+            i = next(i for i, row in enumerate(rows) if row[0] <= (rows[i - 1] if i else previous)[0])
+            before = (rows[i - 1] if i else previous)[0]
+            raise InputError(self.path, f"a tick index greater than the previous row's ({before})", line=lines[i], field="t", got=rows[i][0])
+        for i in compress(count(), map(ne, map(_STATE, rows), chain((previous[5],), map(_NEXT_STATE, rows)))):
+            before = rows[i - 1] if i else previous
+            if rows[i][1] == before[1] and not before[6]:
+                self.warn(
+                    f"{self.path}:{lines[i]}: gap in the trace: state {list(rows[i][2])} is not the "
+                    f"previous row's next_state {list(before[5])}"
+                )
+        self.previous = rows[-1]
+        self.rows += len(rows)
 
-    def _count(self, value: Any, line: int, field: str, minimum: int = 0) -> int:
-        if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-            raise InputError(self.path, f"an integer >= {minimum}", line=line, field=field, got=value)
-        return value
-
-    def _action(self, value: Any, line: int) -> str:
-        if not isinstance(value, str) or not value:
-            raise InputError(self.path, "an action name", line=line, field="action", got=value)
-        return value
-
-    def _reward(self, value: Any, line: int) -> float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-            raise InputError(self.path, "a number", line=line, field="reward", got=value)
-        return float(value)
-
-    def _state(self, value: Any, line: int, field: str) -> State:
-        if not isinstance(value, list) or not value:
-            raise InputError(self.path, "a non-empty list of state values", line=line, field=field, got=value)
-        state = tuple(value)
-        # Keyed by the value types too: (1, 0) and (True, False) are equal tuples.
-        key = (state, tuple(map(type, state)))
-        interned = self.states.get(key)
-        if interned is not None:
-            return interned
-        for v in state:
-            if not isinstance(v, (int, float, str)) or (isinstance(v, float) and not math.isfinite(v)):
-                raise InputError(self.path, "state values that are integers, numbers, booleans or strings", line=line, field=field, got=value)
-        if self.width is None:
-            self.width, self.width_line = len(state), line
-        elif len(state) != self.width:
-            raise InputError(
-                self.path, f"{self.width} state values, like the state on line {self.width_line}",
-                line=line, field=field, got=value,
-            )
-        if len(self.states) >= _MEMO_LIMIT:
-            self.states.clear()
-        self.states[key] = state
-        return state
-
-    def _check(self, rows: list[TraceRow], lines: list[int]) -> None:
-        """Ticks increase; a gap within an episode (state != previous next_state) is a warning."""
-        previous = self.previous
-        for row, line in zip(rows, lines):
-            if previous is not None:
-                if row.t <= previous.t:
-                    raise InputError(
-                        self.path, f"a tick index greater than the previous row's ({previous.t})",
-                        line=line, field="t", got=row.t,
-                    )
-                expected = previous.next_state
-                if (
-                    row.state is not expected and row.episode == previous.episode
-                    and not previous.done and row.state != expected
-                ):
-                    self.warn(
-                        f"{self.path}:{line}: gap in the trace: state {list(row.state)} is not the "
-                        f"previous row's next_state {list(expected)}"
-                    )
-            previous = row
-        self.previous = previous
-
-    def _finish(self) -> None:
+    def finish(self) -> None:
         if self.previous is None:
             raise InputError(self.path, "at least one trace row, found none (the file holds only a header)")
 
 
-def _decoded_lines(handle: Any, path: str) -> Iterator[str]:
-    for line, raw in enumerate(handle, 1):
+class _Delimited:
+    """The rows of a CSV trace or a mapped delimited log, block by block."""
+
+    def __init__(self, reader: _Reader, mapping: TraceMapping, columns: dict[str, Any],
+                 names: list[str] | None, dialect: dict[str, Any]) -> None:
+        self.reader = reader
+        self.path = reader.path
+        self.mapping = mapping
+        self.columns = columns
+        self.dialect = dialect
+        self.fields = None if names is None else len(names)  # fields of a record
+        self.highest = max(i for v in columns.values() if v is not None for i in (v if isinstance(v, list) else [v]))
+        tail = [*columns["state"], columns["action"], *columns["next_state"]]
+        tail += [columns[k] for k in ("reward", "done", "source", "event", "ticks") if columns[k] is not None]
+        self.tail_key = itemgetter(*tail)  # at least three columns: always a tuple
+
+    def blocks(self, first: Sequence[bytes]) -> Iterator[list[TraceRow]]:
+        for block in chain(first, self.reader.blocks()):
+            yield _without_gc(self.block, block)
+        self.reader.finish()
+
+    def block(self, block: bytes) -> list[TraceRow]:
+        reader = self.reader
+        text = reader.text(block)
+        first = reader.line
+        if "\r" in text and text.count("\r") != text.count("\r\n"):
+            line = first + text.count("\n", 0, re.search(r"\r(?!\n)", text).start())
+            raise InputError(self.path, "lines ending in \\n or \\r\\n", line=line, got="a bare \\r inside the line")
+        if "\0" in text:
+            raise InputError(self.path, "text without NUL characters", line=first + text.count("\n", 0, text.index("\0")), got="a NUL")
+        lines = text.split("\n")
+        if not lines[-1]:
+            lines.pop()
+        reader.line += len(lines)
         try:
-            yield raw.decode("utf-8")
-        except UnicodeDecodeError as exc:
-            raise InputError(path, "UTF-8 text", line=line, got=f"byte {exc.object[exc.start]:#x}") from None
+            records = list(csv.reader(lines, **self.dialect))
+        except csv.Error:
+            return self.lines(lines, first)
+        if self.fields is None:  # a log without a header row: the first record's width
+            self.fields = next((len(record) for record in records if record), None)
+            if self.fields is not None and self.fields <= self.highest:
+                raise InputError(self.path, f"at least {self.highest + 1} fields (the columns the mapping names)", line=first, got=f"{self.fields} fields")
+        if len(records) != len(lines) or set(map(len, records)) != {self.fields}:
+            return self.lines(lines, first)
+        t, episode = self.counts(records, "t"), self.counts(records, "episode")
+        if t is None or episode is None:
+            return self.lines(lines, first)
+        keys = list(map(self.tail_key, records))
+        try:
+            tails = list(map(reader.memo.__getitem__, keys))
+        except KeyError:
+            tails = [self.tail(key, line) for line, key in enumerate(keys, first)]
+        rows = list(map(_new_row, repeat(TraceRow), map(add, zip(t, episode), tails)))
+        reader.check(rows, range(first, first + len(rows)))
+        return rows
+
+    def counts(self, records: list[list[str]], field: str) -> Sequence[int] | None:
+        """The ``t`` or ``episode`` column as integers when every cell is plain digits (None
+        otherwise: the line-by-line path judges each); without the column, the row's index
+        in the file for ``t`` and 0 for ``episode``."""
+        index = self.columns[field]
+        if index is None:
+            start = self.reader.rows
+            return range(start, start + len(records)) if field == "t" else (0,) * len(records)
+        cells = list(map(itemgetter(index), records))
+        joined = "".join(cells)
+        if not (joined.isascii() and joined.isdigit() and all(cells) and max(map(len, cells)) <= 18):
+            return None
+        return list(map(int, cells))
+
+    def lines(self, lines: list[str], first: int) -> list[TraceRow]:
+        """The line-by-line path: every rule applied to each record, the first bad line named."""
+        records = csv.reader(lines, **self.dialect)
+        rows: list[TraceRow] = []
+        numbers: list[int] = []
+        while True:
+            start = first + records.line_num
+            try:
+                cells = next(records, None)
+            except csv.Error as exc:
+                raise self.csv_error(exc, start) from None
+            if cells is None:
+                break
+            if first + records.line_num - 1 != start:
+                raise InputError(
+                    self.path, "each row on one line", line=start,
+                    got=f"a quoted field running to line {first + records.line_num - 1} (a stray '\"'?)",
+                )
+            if not cells:
+                continue
+            if len(cells) != self.fields:
+                raise InputError(self.path, f"{self.fields} fields", line=start, got=f"{len(cells)} fields")
+            t = self.reader.rows + len(rows) if self.columns["t"] is None else self.count(cells, "t", start)
+            episode = 0 if self.columns["episode"] is None else self.count(cells, "episode", start)
+            rows.append(_new_row(TraceRow, (t, episode, *self.tail(self.tail_key(cells), start))))
+            numbers.append(start)
+        if rows:
+            self.reader.check(rows, numbers)
+        return rows
+
+    def csv_error(self, exc: csv.Error, line: int) -> InputError:
+        message = str(exc)
+        if "field larger than field limit" in message:
+            return InputError(self.path, f"fields of at most {csv.field_size_limit()} characters", line=line, got="a longer field")
+        if "unexpected end of data" in message:
+            return InputError(self.path, "each row on one line", line=line, got="a quoted field that is never closed (a stray '\"'?)")
+        return InputError(self.path, "a delimited row (strict CSV quoting)", line=line, got=message)
+
+    def count(self, cells: list[str], field: str, line: int) -> int:
+        cell = cells[self.columns[field]]
+        value = _typed_cell(cell, self.path, line, field)
+        if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+            raise InputError(self.path, EXPECTED[field], line=line, field=field, got=_cut(cell))
+        return value
+
+    def tail(self, key: tuple[str, ...], line: int) -> tuple:
+        """A row after ``t`` and ``episode``, from the cells that make it (memoised)."""
+        reader = self.reader
+        tail = reader.memo.get(key)
+        if tail is not None:
+            return tail
+        mapping, path = self.mapping, self.path
+        width = len(self.columns["state"])
+        rest = dict(zip((k for k in ("reward", "done", "source", "event", "ticks") if self.columns[k] is not None), key[2 * width + 1:]))
+        action = key[width].strip()
+        action = mapping.actions.get(action, action)
+        if not action:
+            raise InputError(path, EXPECTED["action"], line=line, field="action", got="")
+        reward = mapping.reward_constant
+        if "reward" in rest:
+            reward = _typed_cell(rest["reward"], path, line, "reward")
+            if isinstance(reward, (bool, str)):
+                raise InputError(path, EXPECTED["reward"], line=line, field="reward", got=_cut(rest["reward"]))
+            reward = float(reward)
+        done = False
+        if "done" in rest:
+            done = _typed_cell(rest["done"], path, line, "done")
+            if done in (0, 1) and not isinstance(done, float):
+                done = bool(done)
+            if not isinstance(done, bool):
+                raise InputError(path, "true or false (or 1 or 0)", line=line, field="done", got=_cut(rest["done"]))
+        ticks = 1
+        if rest.get("ticks", "").strip():
+            ticks = _typed_cell(rest["ticks"], path, line, "ticks")
+            if isinstance(ticks, bool) or not isinstance(ticks, int) or ticks < 1:
+                raise InputError(path, EXPECTED["ticks"], line=line, field="ticks", got=_cut(rest["ticks"]))
+        source = rest.get("source", "").strip() or DEFAULT_SOURCE
+        event = rest.get("event", "").strip() or None
+        state = self.state(key[:width], line, "state")
+        next_state = self.state(key[width + 1:2 * width + 1], line, "next_state")
+        tail = (state, action, reward, next_state, done, source, event, ticks)
+        reader.memo_bytes += sum(map(len, key)) + _MEMO_ENTRY_BYTES
+        if reader.memo_bytes > MEMO_BYTES:
+            reader.memo.clear()
+            reader.memo_bytes = 0
+        reader.memo[key] = tail
+        return tail
+
+    def state(self, cells: tuple[str, ...], line: int, field: str) -> State:
+        if self.mapping.json_states:
+            try:
+                state = _decode_state(cells[0].strip())
+            except _DECODE_ERRORS:
+                raise InputError(self.path, f"a JSON list of state values: {_STATE_VALUES}", line=line, field=field, got=_cut(cells[0])) from None
+        else:
+            state = tuple(_typed_cell(cell, self.path, line, field) for cell in cells)
+            for cell, value in zip(cells, state):
+                if not cell.strip() or isinstance(value, float):
+                    raise InputError(self.path, f"state values: {_STATE_VALUES}", line=line, field=field, got=_cut(cell))
+        reader = self.reader
+        if reader.state_width is None:
+            reader.state_width, reader.width_line = len(state), line
+        elif len(state) != reader.state_width:
+            expected = f"{reader.state_width} state values, like the state on line {reader.width_line}"
+            raise InputError(self.path, expected, line=line, field=field, got=list(state)[:10])
+        return state
+
+
+_INT = re.compile(r"-?[0-9]+\Z")
+_FLOAT = re.compile(r"-?([0-9]+\.[0-9]*|\.[0-9]+|[0-9]+)([eE][-+]?[0-9]+)?\Z")
 
 
 def typed_value(cell: str) -> Any:
-    """A cell as a value: an integer, a number, true/false, else the (stripped) string."""
+    """A cell as a value: an integer, a number, true/false, else the (stripped) string.
+    ``ValueError`` (saying what was expected) for an integer beyond 64 bits or a number beyond
+    a float's range."""
     text = cell.strip()
     if _INT.match(text):
-        return int(text)
+        if len(text) > 20 or not -MAX_INT - 1 <= (value := int(text)) <= MAX_INT:
+            raise ValueError("an integer within 64 bits (-2**63 to 2**63-1)")
+        return value
     if _FLOAT.match(text):
-        return float(text)
+        value = float(text)
+        if value - value != 0:
+            raise ValueError("a number within the range of a float")
+        return value
     lowered = text.lower()
     if lowered in ("true", "false"):
         return lowered == "true"
     return text
+
+
+def _typed_cell(cell: str, path: str, line: int, field: str) -> Any:
+    try:
+        return typed_value(cell)
+    except ValueError as exc:
+        raise InputError(path, str(exc), line=line, field=field, got=_cut(cell)) from None
+
+
+def _without_gc(convert: Callable[[bytes], list[TraceRow]], block: bytes) -> list[TraceRow]:
+    """``convert(block)`` with the cyclic garbage collector paused: a block makes tens of
+    thousands of tuples, none of which can be part of a cycle, and collections triggered while
+    they are made cost a third of the reading time. Paused only inside this call (nothing else
+    runs meanwhile); the collector resumes even if the block is refused."""
+    if not gc.isenabled():
+        return convert(block)
+    gc.disable()
+    try:
+        return convert(block)
+    finally:
+        gc.enable()
+
+
+def _strings_in(states: Iterator[State]) -> int:
+    return sum(1 for state in states for value in state if value.__class__ is str)
+
+
+def _cut(text: str, limit: int = _GOT_LIMIT) -> str:
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _value_text(raw: bytes) -> Any:
+    """A bad value as an error shows it: the value when its text is short, else the text cut
+    (never the whole of a huge value)."""
+    if len(raw) <= _GOT_LIMIT:
+        try:
+            return msgspec.json.decode(raw)
+        except _DECODE_ERRORS:
+            pass
+    return _cut(raw[: _GOT_LIMIT * 4].decode("utf-8", "replace"))
+
+
+def _utf8_problem(raw: bytes) -> str:
+    try:
+        raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        return f"byte {raw[exc.start]:#x}"
+    return "invalid UTF-8"
