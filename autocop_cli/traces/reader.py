@@ -37,7 +37,7 @@ import re
 import warnings
 from collections.abc import Callable, Iterator, Sequence
 from itertools import chain, compress, count, repeat
-from operator import add, attrgetter, itemgetter, lt, ne
+from operator import add, attrgetter, itemgetter, lt, methodcaller, ne
 from typing import Annotated, Any, Union
 
 import msgspec
@@ -202,7 +202,7 @@ class _Reader:
         self.width_line = 0
         self.decode_row = _row_decoder(None)
         self.previous: TraceRow | None = None
-        self.memo: dict[tuple[str, ...], tuple] = {}
+        self.memo: dict[str | tuple[str, ...], tuple] = {}  # CSV: row tails by their text
         self.memo_bytes = 0
 
     # ---- the file: encoding, lines, blocks -----------------------------------------------------
@@ -464,7 +464,13 @@ class _Reader:
 
 
 class _Delimited:
-    """The rows of a CSV trace or a mapped delimited log, block by block."""
+    """The rows of a CSV trace or a mapped delimited log, block by block.
+
+    Fast path: when ``t`` and ``episode`` are the leading columns (autocop's CSV), or the log
+    has neither, a line is split once past them and the rest of its text is the memo key, so
+    the csv module parses only the lines whose rest is new. A block where most rests are new
+    (a log with a column that never repeats, like a timestamp) is read through the csv module,
+    memoised by the cells the mapping uses."""
 
     def __init__(self, reader: _Reader, mapping: TraceMapping, columns: dict[str, Any],
                  names: list[str] | None, dialect: dict[str, Any]) -> None:
@@ -478,6 +484,9 @@ class _Delimited:
         tail = [*columns["state"], columns["action"], *columns["next_state"]]
         tail += [columns[k] for k in ("reward", "done", "source", "event", "ticks") if columns[k] is not None]
         self.tail_key = itemgetter(*tail)  # at least three columns: always a tuple
+        leading = [columns[k] for k in ("t", "episode") if columns[k] is not None]
+        self.lead = len(leading) if leading == list(range(len(leading))) else None
+        self.split = methodcaller("split", dialect["delimiter"], self.lead)
 
     def blocks(self, first: Sequence[bytes]) -> Iterator[list[TraceRow]]:
         for block in chain(first, self.reader.blocks()):
@@ -497,14 +506,50 @@ class _Delimited:
         if not lines[-1]:
             lines.pop()
         reader.line += len(lines)
+        rows = (self.rows_by_line(lines, first) if self.lead is not None else None) or self.rows_by_cells(lines, first)
+        reader.check(rows, range(first, first + len(rows)))
+        return rows
+
+    def rows_by_line(self, lines: list[str], first: int) -> list[TraceRow] | None:
+        """The fast path (None when it does not apply to this block)."""
+        reader, lead, memo = self.reader, self.lead, self.reader.memo
+        if lead:
+            parts = list(map(self.split, lines))
+            try:
+                rests = list(map(itemgetter(lead), parts))
+            except IndexError:  # a short line: the csv module says what is wrong
+                return None
+        else:
+            rests = lines
+        try:
+            tails = list(map(memo.__getitem__, rests))
+        except KeyError:
+            new = [i for i, rest in enumerate(rests) if rest not in memo]
+            if 2 * len(new) > len(lines):  # mostly new rests: the csv module reads the block
+                rows = self.rows_by_cells(lines, first)
+                if len(rows) == len(lines):
+                    for i in new:
+                        self.remember(rests[i], rows[i][2:])
+                return rows
+            for i in new:
+                cells = self.record(lines[i], first + i)
+                if cells is None:
+                    return None
+                self.remember(rests[i], self.tail(self.tail_key(cells), first + i))
+            tails = list(map(memo.__getitem__, rests))
+        t, episode = self.counts(parts if lead else lines, "t"), self.counts(parts if lead else lines, "episode")
+        if t is None or episode is None:
+            return None
+        return list(map(_new_row, repeat(TraceRow), map(add, zip(t, episode), tails)))
+
+    def rows_by_cells(self, lines: list[str], first: int) -> list[TraceRow]:
+        """Every line through the csv module; the line-by-line path at the first doubt."""
         try:
             records = list(csv.reader(lines, **self.dialect))
         except csv.Error:
             return self.lines(lines, first)
-        if self.fields is None:  # a log without a header row: the first record's width
-            self.fields = next((len(record) for record in records if record), None)
-            if self.fields is not None and self.fields <= self.highest:
-                raise InputError(self.path, f"at least {self.highest + 1} fields (the columns the mapping names)", line=first, got=f"{self.fields} fields")
+        if self.fields is None:
+            self.fix_fields(records, first)
         if len(records) != len(lines) or set(map(len, records)) != {self.fields}:
             return self.lines(lines, first)
         t, episode = self.counts(records, "t"), self.counts(records, "episode")
@@ -512,32 +557,51 @@ class _Delimited:
             return self.lines(lines, first)
         keys = list(map(self.tail_key, records))
         try:
-            tails = list(map(reader.memo.__getitem__, keys))
+            tails = list(map(self.reader.memo.__getitem__, keys))
         except KeyError:
-            tails = [self.tail(key, line) for line, key in enumerate(keys, first)]
-        rows = list(map(_new_row, repeat(TraceRow), map(add, zip(t, episode), tails)))
-        reader.check(rows, range(first, first + len(rows)))
-        return rows
+            tails = [self.memo_tail(key, line) for line, key in enumerate(keys, first)]
+        return list(map(_new_row, repeat(TraceRow), map(add, zip(t, episode), tails)))
+
+    def record(self, line: str, number: int) -> list[str] | None:
+        """One line's cells, when it is one well-formed record (None: let the slow path judge)."""
+        try:
+            records = list(csv.reader([line], **self.dialect))
+        except csv.Error:
+            return None
+        if self.fields is None:
+            self.fix_fields(records, number)
+        if len(records) != 1 or len(records[0]) != self.fields:
+            return None
+        return records[0]
+
+    def fix_fields(self, records: list[list[str]], line: int) -> None:
+        """A log without a header row: records have as many fields as the first."""
+        self.fields = next((len(record) for record in records if record), None)
+        if self.fields is not None and self.fields <= self.highest:
+            raise InputError(self.path, f"at least {self.highest + 1} fields (the columns the mapping names)", line=line, got=f"{self.fields} fields")
 
     def counts(self, records: list[list[str]], field: str) -> Sequence[int] | None:
-        """The ``t`` or ``episode`` column as integers when every cell is plain digits (None
-        otherwise: the line-by-line path judges each); without the column, the row's index
-        in the file for ``t`` and 0 for ``episode``."""
+        """The ``t`` or ``episode`` column as integers when every cell is plain digits within
+        range (None otherwise: the line-by-line path judges each); without the column, the
+        row's index in the file for ``t`` and 0 for ``episode``."""
         index = self.columns[field]
         if index is None:
             start = self.reader.rows
-            return range(start, start + len(records)) if field == "t" else (0,) * len(records)
+            return range(start, start + len(records)) if field == "t" else repeat(0)
         cells = list(map(itemgetter(index), records))
         joined = "".join(cells)
-        if not (joined.isascii() and joined.isdigit() and all(cells) and max(map(len, cells)) <= 18):
+        if not (joined.isascii() and joined.isdigit()):  # no sign, space, "_" or other digits
             return None
-        return list(map(int, cells))
+        try:
+            values = list(map(int, cells))
+        except ValueError:  # an empty cell, or more digits than int() converts
+            return None
+        return values if max(values) <= MAX_INT else None
 
     def lines(self, lines: list[str], first: int) -> list[TraceRow]:
         """The line-by-line path: every rule applied to each record, the first bad line named."""
         records = csv.reader(lines, **self.dialect)
         rows: list[TraceRow] = []
-        numbers: list[int] = []
         while True:
             start = first + records.line_num
             try:
@@ -551,16 +615,15 @@ class _Delimited:
                     self.path, "each row on one line", line=start,
                     got=f"a quoted field running to line {first + records.line_num - 1} (a stray '\"'?)",
                 )
-            if not cells:
+            if not cells:  # a blank line
                 continue
+            if self.fields is None:
+                self.fix_fields([cells], start)
             if len(cells) != self.fields:
                 raise InputError(self.path, f"{self.fields} fields", line=start, got=f"{len(cells)} fields")
             t = self.reader.rows + len(rows) if self.columns["t"] is None else self.count(cells, "t", start)
             episode = 0 if self.columns["episode"] is None else self.count(cells, "episode", start)
-            rows.append(_new_row(TraceRow, (t, episode, *self.tail(self.tail_key(cells), start))))
-            numbers.append(start)
-        if rows:
-            self.reader.check(rows, numbers)
+            rows.append(_new_row(TraceRow, (t, episode, *self.memo_tail(self.tail_key(cells), start))))
         return rows
 
     def csv_error(self, exc: csv.Error, line: int) -> InputError:
@@ -578,12 +641,24 @@ class _Delimited:
             raise InputError(self.path, EXPECTED[field], line=line, field=field, got=_cut(cell))
         return value
 
-    def tail(self, key: tuple[str, ...], line: int) -> tuple:
-        """A row after ``t`` and ``episode``, from the cells that make it (memoised)."""
+    def memo_tail(self, key: tuple[str, ...], line: int) -> tuple:
+        tail = self.reader.memo.get(key)
+        if tail is None:
+            tail = self.tail(key, line)
+            self.remember(key, tail)
+        return tail
+
+    def remember(self, key: str | tuple[str, ...], tail: tuple) -> None:
+        """Memoise a tail by its text (the rest of a line, or the cells the mapping uses)."""
         reader = self.reader
-        tail = reader.memo.get(key)
-        if tail is not None:
-            return tail
+        reader.memo_bytes += (len(key) if isinstance(key, str) else sum(map(len, key))) + _MEMO_ENTRY_BYTES
+        if reader.memo_bytes > MEMO_BYTES:
+            reader.memo.clear()
+            reader.memo_bytes = 0
+        reader.memo[key] = tail
+
+    def tail(self, key: tuple[str, ...], line: int) -> tuple:
+        """A row after ``t`` and ``episode``, from the cells that make it."""
         mapping, path = self.mapping, self.path
         width = len(self.columns["state"])
         rest = dict(zip((k for k in ("reward", "done", "source", "event", "ticks") if self.columns[k] is not None), key[2 * width + 1:]))
@@ -613,13 +688,7 @@ class _Delimited:
         event = rest.get("event", "").strip() or None
         state = self.state(key[:width], line, "state")
         next_state = self.state(key[width + 1:2 * width + 1], line, "next_state")
-        tail = (state, action, reward, next_state, done, source, event, ticks)
-        reader.memo_bytes += sum(map(len, key)) + _MEMO_ENTRY_BYTES
-        if reader.memo_bytes > MEMO_BYTES:
-            reader.memo.clear()
-            reader.memo_bytes = 0
-        reader.memo[key] = tail
-        return tail
+        return (state, action, reward, next_state, done, source, event, ticks)
 
     def state(self, cells: tuple[str, ...], line: int, field: str) -> State:
         if self.mapping.json_states:
