@@ -49,7 +49,7 @@ from autocop_cli.traces.writer import trace_format
 
 Batches = Iterator[list[TraceRow]]
 
-BLOCK_BYTES = 1 << 20  # bytes read at once
+BLOCK_BYTES = 32 << 10  # bytes read at once: a block's rows are still in the CPU cache when mined
 LINE_LIMIT = 1 << 20  # the longest line accepted, in bytes
 MEMO_BYTES = 16 << 20  # CSV: the memo of converted row tails is emptied past this many bytes
 MAX_INT = 2**63 - 1  # integers in a trace (ticks, episodes, state values) fit in 64 bits
@@ -225,24 +225,33 @@ class _Reader:
 
     def check_length(self, line: bytes) -> None:
         if len(line) > LINE_LIMIT:
-            raise InputError(self.path, f"lines of at most {LINE_LIMIT} bytes", line=self.line, got="a longer line")
+            raise self.long_line()
+
+    def long_line(self) -> InputError:
+        return InputError(self.path, f"lines of at most {LINE_LIMIT} bytes", line=self.line, got="a longer line")
 
     def blocks(self) -> Iterator[bytes]:
         """The rest of the file in blocks of whole lines (the last may lack its newline). The
         consumer advances ``self.line`` past each block before asking for the next."""
-        carry = b""
-        while True:
-            chunk = self.handle.read(BLOCK_BYTES)
-            data = carry + chunk if carry else chunk
-            if not chunk:
-                if data:
-                    yield data
-                return
-            cut = data.rfind(b"\n") + 1
-            block, carry = data[:cut], data[cut:]
-            if block:
-                yield block
-            self.check_length(carry)
+        carry: list[bytes] = []  # the start of a line longer than a block
+        carried = 0
+        while chunk := self.handle.read(BLOCK_BYTES):
+            cut = chunk.rfind(b"\n") + 1
+            if not cut:
+                carry.append(chunk)
+                carried += len(chunk)
+                if carried > LINE_LIMIT:
+                    raise self.long_line()
+                continue
+            if carry:
+                yield b"".join(carry) + chunk[:cut]
+                carry.clear()
+            else:
+                yield chunk[:cut]
+            carry.append(chunk[cut:])
+            carried = len(carry[0])
+        if carried:
+            yield b"".join(carry)
 
     def text(self, block: bytes) -> str:
         try:
