@@ -55,6 +55,7 @@ MEMO_BYTES = 16 << 20  # CSV: the memo of converted row tails is emptied past th
 MAX_INT = 2**63 - 1  # integers in a trace (ticks, episodes, state values) fit in 64 bits
 _MEMO_ENTRY_BYTES = 400  # a memo entry's own objects (key tuple, tail tuple, states), roughly
 _GOT_LIMIT = 60  # characters of a bad value quoted in an error
+_JSON_SPACE = b" \t\r"  # JSON's whitespace, but the newline that ends a line
 
 _FIELDS = ROW_FIELDS + OPTIONAL_FIELDS
 _STATE_VALUES = "integers (within 64 bits), booleans or strings"
@@ -359,7 +360,7 @@ class _Reader:
         """Take the states' width from the first row (False when that row is not readable:
         the line-by-line path then says why)."""
         for line, raw in enumerate(lines, first):
-            if raw and not raw.isspace():
+            if raw.strip(_JSON_SPACE):
                 try:
                     row = self.decode_row(raw)
                 except _DECODE_ERRORS:
@@ -391,11 +392,13 @@ class _Reader:
         numbers: list[int] = []
         last = first + len(lines) - 1
         for line, raw in enumerate(lines, first):
-            if not raw or raw.isspace():
+            if not raw.strip(_JSON_SPACE):  # a blank line
                 continue
             try:
                 decoded = self.decode_row(raw)
             except _DECODE_ERRORS as exc:
+                if rows:  # a fault in an earlier line (a tick going back) is reported first
+                    self.check(rows, numbers)
                 raise self.json_error(raw, line, exc, last=open_end and line == last) from None
             self.strict_json(raw, line)  # a repeated key
             if self.state_width is None:
@@ -515,7 +518,9 @@ class _Delimited:
         if not lines[-1]:
             lines.pop()
         reader.line += len(lines)
-        rows = (self.rows_by_line(lines, first) if self.lead is not None else None) or self.rows_by_cells(lines, first)
+        rows = self.rows_by_line(lines, first) if self.lead is not None else self.rows_by_cells(lines, first)
+        if rows is None:
+            return self.lines(lines, first)
         reader.check(rows, range(first, first + len(rows)))
         return rows
 
@@ -536,7 +541,7 @@ class _Delimited:
             new = [i for i, rest in enumerate(rests) if rest not in memo]
             if 2 * len(new) > len(lines):  # mostly new rests: the csv module reads the block
                 rows = self.rows_by_cells(lines, first)
-                if len(rows) == len(lines):
+                if rows is not None:
                     for i in new:
                         self.remember(rests[i], rows[i][2:])
                 return rows
@@ -551,19 +556,20 @@ class _Delimited:
             return None
         return list(map(_new_row, repeat(TraceRow), map(add, zip(t, episode), tails)))
 
-    def rows_by_cells(self, lines: list[str], first: int) -> list[TraceRow]:
-        """Every line through the csv module; the line-by-line path at the first doubt."""
+    def rows_by_cells(self, lines: list[str], first: int) -> list[TraceRow] | None:
+        """Every line through the csv module, one row a line (None at the first doubt: the
+        line-by-line path judges the block)."""
         try:
             records = list(csv.reader(lines, **self.dialect))
         except csv.Error:
-            return self.lines(lines, first)
+            return None
         if self.fields is None:
             self.fix_fields(records, first)
         if len(records) != len(lines) or set(map(len, records)) != {self.fields}:
-            return self.lines(lines, first)
+            return None
         t, episode = self.counts(records, "t"), self.counts(records, "episode")
         if t is None or episode is None:
-            return self.lines(lines, first)
+            return None
         keys = list(map(self.tail_key, records))
         try:
             tails = list(map(self.reader.memo.__getitem__, keys))
@@ -611,11 +617,14 @@ class _Delimited:
         """The line-by-line path: every rule applied to each record, the first bad line named."""
         records = csv.reader(lines, **self.dialect)
         rows: list[TraceRow] = []
+        numbers: list[int] = []
         while True:
             start = first + records.line_num
             try:
                 cells = next(records, None)
             except csv.Error as exc:
+                if rows:  # a fault in an earlier line (a tick going back) is reported first
+                    self.reader.check(rows, numbers)
                 raise self.csv_error(exc, start) from None
             if cells is None:
                 break
@@ -633,6 +642,9 @@ class _Delimited:
             t = self.reader.rows + len(rows) if self.columns["t"] is None else self.count(cells, "t", start)
             episode = 0 if self.columns["episode"] is None else self.count(cells, "episode", start)
             rows.append(_new_row(TraceRow, (t, episode, *self.memo_tail(self.tail_key(cells), start))))
+            numbers.append(start)
+        if rows:  # blank lines left out: the block's own check would misnumber the rows
+            self.reader.check(rows, numbers)
         return rows
 
     def csv_error(self, exc: csv.Error, line: int) -> InputError:
