@@ -1,0 +1,453 @@
+"""A seeded fuzzer of the trace readers (JSONL, CSV, mapped foreign logs) and of mapping files.
+
+Each case is a small valid trace, rewritten in another valid layout or broken on purpose (a
+repeated key, two rows on a line, a stray quote, NaN, a 5000-digit integer, ...) or at random
+bytes, then read with ``read_trace``. A case passes when the outcome is one of the three a user
+can rely on:
+
+* the input is valid: the rows read are exactly the rows it holds;
+* the input is invalid: one ``AutocopError`` whose message is one line starting with the file's
+  name (and ``:LINE:`` where the fault is on a line);
+* never anything else: no other exception, no rows from an invalid input.
+
+For JSONL, validity and the line at fault come from ``reference_jsonl``: an independent, slow
+statement of the rules on top of Python's ``json`` module, so random byte mutations are judged
+too. For CSV and mapped logs, the cases are built with a known outcome, and random byte
+mutations are only checked for the third rule. ``tests/test_trace_fuzz.py`` runs a few hundred
+cases; ``benchmarks/fuzz_traces.py`` runs thousands, with limits on time and memory.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import random
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from autocop_cli.errors import AutocopError
+from autocop_cli.traces import TraceRow, read_trace
+
+FIELDS = ("t", "episode", "state", "action", "reward", "next_state", "done", "source", "event", "ticks")
+DEFAULTS = {"source": "atomic", "event": None, "ticks": 1}
+MAX_INT = 2**63 - 1
+
+
+@dataclass
+class Case:
+    name: str  # the kind of mutation, for the report
+    path: Path
+    expect: str  # "rows": exactly ``rows``; "error": refused (at ``line`` when given); "any"
+    rows: list[TraceRow] | None = None
+    line: int | None = None
+    mapping: Path | None = None
+
+
+@dataclass
+class Outcome:
+    case: Case
+    ok: bool
+    detail: str
+
+
+# ---- valid traces --------------------------------------------------------------------------------
+
+
+def random_rows(rng: random.Random) -> list[dict[str, Any]]:
+    """A short valid trace: states of one width (ints, booleans, strings), a few episodes,
+    optional fields on some rows."""
+    width = rng.randint(1, 4)
+    kinds = [rng.choice((int, int, bool, str)) for _ in range(width)]
+
+    def state() -> list[Any]:
+        return [
+            rng.randint(-3, 60) if kind is int else rng.random() < 0.5 if kind is bool else rng.choice("abc") + "x"
+            for kind in kinds
+        ]
+
+    rows, t, episode, current = [], rng.randint(0, 5), 0, state()
+    for _ in range(rng.randint(1, 25)):
+        nxt = state() if rng.random() < 0.7 else current
+        row = {"t": t, "episode": episode, "state": current, "action": rng.choice(("a", "go_left", "Context_1", "é")),
+               "reward": rng.choice((0.0, 1.5, -6.0, 1e-7, 3.0)), "next_state": nxt, "done": rng.random() < 0.1}
+        if rng.random() < 0.15:
+            row["source"] = "adaptation:Context_1"
+            row["ticks"] = rng.randint(2, 5)
+        if rng.random() < 0.15:
+            row["event"] = rng.choice(("pickup", "dropoff"))
+        rows.append(row)
+        t += rng.randint(1, 3)
+        if row["done"] or rng.random() < 0.05:
+            episode += 1
+        current = nxt if rng.random() < 0.9 else state()
+    return rows
+
+
+def as_trace_rows(rows: list[dict[str, Any]]) -> list[TraceRow]:
+    return [
+        TraceRow(r["t"], r["episode"], tuple(r["state"]), r["action"], float(r["reward"]), tuple(r["next_state"]),
+                 r["done"], r.get("source", "atomic"), r.get("event"), r.get("ticks", 1))
+        for r in rows
+    ]
+
+
+def jsonl_line(row: dict[str, Any], rng: random.Random, layout: str) -> str:
+    """One row as JSON text in a layout: compact, ``json.dumps`` defaults, keys reordered,
+    optional fields written out at their defaults, ASCII escapes, spaces around."""
+    row = dict(row)
+    if layout == "explicit":
+        row = {**DEFAULTS, **row}
+    if layout == "reordered":
+        keys = list(row)
+        rng.shuffle(keys)
+        row = {k: row[k] for k in keys}
+    if layout == "compact":
+        return json.dumps(row, separators=(",", ":"), ensure_ascii=False)
+    if layout == "spaced":
+        return " \t" + json.dumps(row, separators=(" , ", " : ")) + " "
+    return json.dumps(row)  # the defaults: ", " and ": ", ASCII escapes
+
+
+def write_jsonl(path: Path, rows: list[dict[str, Any]], rng: random.Random, layout: str, newline: str = "\n") -> list[str]:
+    lines = [jsonl_line(row, rng, layout) for row in rows]
+    path.write_bytes("".join(line + newline for line in lines).encode("utf-8"))
+    return lines
+
+
+# ---- the reference: the JSONL rules, slowly and independently --------------------------------------
+
+
+class Refused(Exception):
+    def __init__(self, line: int | None) -> None:
+        self.line = line
+
+
+def reference_jsonl(data: bytes) -> list[TraceRow]:
+    """The rows of a header-less JSONL trace, or ``Refused(line)``: one JSON object per line
+    (blank lines skipped), each key once, known fields, each of its type and range."""
+    if data.startswith(b"\xef\xbb\xbf"):
+        data = data[3:]
+    rows: list[TraceRow] = []
+    width = None
+    lines = data.split(b"\n")
+    for number, raw in enumerate(lines, 1):
+        if len(raw) > (1 << 20):
+            raise Refused(number)
+        if not raw.strip(b" \t\r"):
+            continue
+        try:
+            text = raw.decode("utf-8")
+            value = json.loads(text, object_pairs_hook=_unique, parse_constant=_no_constant)
+        except (ValueError, RecursionError):
+            raise Refused(number) from None
+        if not isinstance(value, dict) or set(value) - set(FIELDS) or set(FIELDS[:7]) - set(value):
+            raise Refused(number)
+        row = {**DEFAULTS, **value}
+        ok = (
+            _count(row["t"], 0) and _count(row["episode"], 0) and _count(row["ticks"], 1)
+            and _state(row["state"]) and _state(row["next_state"]) and len(row["state"]) == len(row["next_state"])
+            and _name(row["action"]) and _name(row["source"]) and (row["event"] is None or _name(row["event"]))
+            and _number(row["reward"]) and isinstance(row["done"], bool)
+        )
+        if not ok or (width is not None and len(row["state"]) != width) or (rows and row["t"] <= rows[-1].t):
+            raise Refused(number)
+        width = len(row["state"])
+        rows.append(as_trace_rows([row])[0])
+    if not rows:
+        raise Refused(None)
+    return rows
+
+
+def _unique(items: list[tuple[str, Any]]) -> dict:
+    if len({k for k, _ in items}) != len(items):
+        raise ValueError("a repeated key")
+    return dict(items)
+
+
+def _no_constant(name: str) -> Any:
+    raise ValueError(name)
+
+
+def _number(value: Any) -> bool:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return False
+    try:
+        return math.isfinite(float(value))
+    except OverflowError:  # an integer beyond any float
+        return False
+
+
+def _count(value: Any, low: int) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool) and low <= value <= MAX_INT
+
+
+def _text(value: str) -> bool:
+    try:
+        value.encode("utf-8")
+    except UnicodeEncodeError:
+        return False
+    return True
+
+
+def _name(value: Any) -> bool:
+    return isinstance(value, str) and bool(value) and _text(value)
+
+
+def _state(value: Any) -> bool:
+    return isinstance(value, list) and bool(value) and all(
+        (isinstance(v, str) and _text(v)) or (isinstance(v, int) and -MAX_INT - 1 <= v <= MAX_INT) for v in value
+    )
+
+
+# ---- mutations -----------------------------------------------------------------------------------
+
+
+def _replace_once(line: str, old: str, new: str) -> str:
+    return line.replace(old, new, 1)
+
+
+JSONL_BREAKS = {
+    "repeated key": lambda line, rng: line[:-1] + ',"t":0}' if line.endswith("}") else line + "x",
+    "repeated optional key": lambda line, rng: line[:-1] + ',"event":null,"event":null}',
+    "unknown field (evnet)": lambda line, rng: line[:-1] + ',"evnet":"x"}',
+    "missing field": lambda line, rng: json.dumps({k: v for k, v in json.loads(line).items() if k != "next_state"}),
+    "NaN reward": lambda line, rng: json.dumps({**json.loads(line), "reward": float("nan")}),
+    "Infinity reward": lambda line, rng: json.dumps({**json.loads(line), "reward": float("inf")}),
+    "1e400 reward": lambda line, rng: json.dumps({**json.loads(line), "reward": 0.5})[:-1].replace("0.5", "1e400") + "}",
+    "huge t": lambda line, rng: json.dumps({**json.loads(line), "t": 10**30}),
+    "5000-digit t": lambda line, rng: json.dumps({**json.loads(line), "t": 0})[:-1].replace('"t": 0', '"t": ' + "9" * 5000) + "}",
+    "huge state value": lambda line, rng: json.dumps({**json.loads(line), "state": [10**25] * len(json.loads(line)["state"])}),
+    "deep nesting": lambda line, rng: json.dumps({**json.loads(line), "state": 0}).replace('"state": 0', '"state": ' + "[" * 5000 + "]" * 5000),
+    "list inside a state": lambda line, rng: json.dumps({**json.loads(line), "state": [[1]] * len(json.loads(line)["state"])}),
+    "lone surrogate": lambda line, rng: json.dumps({**json.loads(line), "action": "x"}).replace('"action": "x"', '"action": "\\ud800"'),
+    "float in a state": lambda line, rng: json.dumps({**json.loads(line), "state": [0.5] * len(json.loads(line)["state"])}),
+    "wrong type": lambda line, rng: json.dumps({**json.loads(line), rng.choice(("t", "done", "reward", "episode")): "1"}),
+    "empty state": lambda line, rng: json.dumps({**json.loads(line), "state": []}),
+    "not an object": lambda line, rng: "[1, 2, 3]",
+    "invalid UTF-8": lambda line, rng: json.dumps({**json.loads(line), "action": "x"}).replace('"action": "x"', '"action": "\udcff"'),
+}
+
+
+def jsonl_cases(rng: random.Random, folder: Path, index: int) -> Case:
+    rows = random_rows(rng)
+    path = folder / f"case{index}.jsonl"
+    roll = rng.random()
+    layout = rng.choice(("compact", "default", "reordered", "explicit", "spaced"))
+    if roll < 0.3:  # a valid layout: the same rows
+        newline = rng.choice(("\n", "\r\n"))
+        write_jsonl(path, rows, rng, layout, newline)
+        if rng.random() < 0.2:
+            path.write_bytes(b"\xef\xbb\xbf" + path.read_bytes() + b"\n \n")
+        return Case(f"valid layout: {layout}", path, "rows", as_trace_rows(rows))
+    lines = [jsonl_line(row, rng, layout) for row in rows]
+    at = rng.randrange(len(lines))
+    if roll < 0.75:
+        name = rng.choice(sorted(JSONL_BREAKS))
+        lines[at] = JSONL_BREAKS[name](lines[at], rng)
+    elif roll < 0.82 and len(lines) > 1 and at + 1 < len(lines):
+        name = "two objects on one line"
+        lines[at:at + 2] = [lines[at] + rng.choice(("", " ", ",")) + lines[at + 1]]
+    elif roll < 0.88:
+        name = "a row split over two lines"
+        line = lines[at]  # cut inside the object, not in the spaces around it
+        cut = rng.randrange(len(line) - len(line.lstrip()) + 1, len(line.rstrip()))
+        lines[at:at + 1] = [lines[at][:cut], lines[at][cut:]]
+    elif roll < 0.92:
+        name = "UTF-16"
+        path.write_bytes("\n".join(lines).encode(rng.choice(("utf-16", "utf-16-le"))))
+        return Case(name, path, "error", line=1)
+    else:
+        name = "random bytes"
+        data = bytearray("\n".join(lines).encode("utf-8", "surrogateescape"))
+        for _ in range(rng.randint(1, 4)):
+            position = rng.randrange(len(data) + 1)
+            choice = rng.random()
+            if choice < 0.4 and data:
+                data[min(position, len(data) - 1)] = rng.randrange(256)
+            elif choice < 0.7:
+                data[position:position] = bytes([rng.choice(b'{}[]",:\n\r\\0123456789e-tnfu ')])
+            else:
+                del data[position:position + rng.randint(1, 8)]
+        path.write_bytes(bytes(data))
+        return _judged(Case(name, path, "any"))
+    path.write_bytes("\n".join(lines).encode("utf-8", "surrogateescape") + b"\n")
+    case = _judged(Case(name, path, "any"))
+    assert case.expect == "error", f"the fuzzer's own mutation {name!r} left {path} valid"
+    return case
+
+
+def _judged(case: Case) -> Case:
+    """The case's expected outcome, from the reference."""
+    try:
+        case.rows = reference_jsonl(case.path.read_bytes())
+        case.expect = "rows"
+    except Refused as refused:
+        case.expect, case.line = "error", refused.line
+    return case
+
+
+CSV_HEADER_NUMBERED = "t,episode,{s},action,reward,{n},done,source,event,ticks"
+
+
+def csv_text(rows: list[dict[str, Any]], rng: random.Random, json_states: bool) -> list[str]:
+    width = len(rows[0]["state"])
+
+    def cell(value: Any) -> str:
+        return "true" if value is True else "false" if value is False else str(value)
+
+    def state_cells(state: list[Any]) -> list[str]:
+        if json_states:
+            return ['"' + json.dumps(state).replace('"', '""') + '"']
+        return [cell(v) for v in state]
+
+    s = "state" if json_states else ",".join(f"state.{i}" for i in range(width))
+    n = "next_state" if json_states else ",".join(f"next_state.{i}" for i in range(width))
+    lines = [CSV_HEADER_NUMBERED.format(s=s, n=n)]
+    for r in rows:
+        lines.append(",".join([
+            str(r["t"]), str(r["episode"]), *state_cells(r["state"]), r["action"], repr(float(r["reward"])),
+            *state_cells(r["next_state"]), cell(r["done"]), r.get("source", "atomic"), r.get("event") or "",
+            str(r.get("ticks", 1)),
+        ]))
+    return lines
+
+
+CSV_BREAKS = {
+    "stray quote": lambda line: line.replace(",", ',"', 1),
+    "bare CR": lambda line: line.replace(",", ",\r", 1),
+    "too few fields": lambda line: line.rsplit(",", 1)[0],
+    "too many fields": lambda line: line + ",x",
+    "reward not a number": lambda line: _cell(line, -4 - line.count('"') // 2, "n/a"),
+    "reward infinite": lambda line: _cell(line, -4 - line.count('"') // 2, "1e999"),
+    "huge integer": lambda line: _cell(line, 0, "9" * 5000),
+    "negative tick": lambda line: _cell(line, 0, "-1"),
+    "tick with a sign": lambda line: _cell(line, 0, "+1"),
+    "field over the size limit": lambda line: line + "x" * 200_000,
+    "NUL": lambda line: line.replace(",", ",\0", 1),
+}
+
+
+def _cell(line: str, index: int, value: str) -> str:
+    """``line`` with the cell at ``index`` replaced (counted from the end when negative; the
+    cells after a JSON-list state hold no quotes, so commas count them)."""
+    cells = line.split(",")
+    cells[index] = value
+    return ",".join(cells)
+
+
+def csv_cases(rng: random.Random, folder: Path, index: int) -> Case:
+    rows = [r for r in random_rows(rng) if all(isinstance(v, (int, bool)) for v in r["state"])] or [
+        {"t": 0, "episode": 0, "state": [1], "action": "a", "reward": 1.0, "next_state": [2], "done": False}
+    ]
+    rows = [{**r, "state": [int(v) if not isinstance(v, bool) else v for v in r["state"]]} for r in rows]
+    path = folder / f"case{index}.csv"
+    lines = csv_text(rows, rng, json_states=rng.random() < 0.3)
+    roll = rng.random()
+    if roll < 0.3:
+        newline = rng.choice(("\n", "\r\n"))
+        data = "".join(line + newline for line in lines).encode("utf-8")
+        if rng.random() < 0.2:
+            data = b"\xef\xbb\xbf" + data
+        path.write_bytes(data)
+        return Case("valid CSV", path, "rows", as_trace_rows(rows))
+    at = rng.randrange(1, len(lines))
+    if roll < 0.45:
+        name = "unknown or missing column"
+        lines[0] = lines[0].replace("event", "evnet") if rng.random() < 0.5 else lines[0].replace("reward,", "")
+        at = 0
+    elif roll < 0.5 and len(lines) > 2:
+        name = "t going back"
+        lines[2] = _cell(lines[2], 0, lines[1].split(",")[0])
+        at = 2
+    elif roll < 0.92:
+        name = rng.choice(sorted(CSV_BREAKS))
+        lines[at] = CSV_BREAKS[name](lines[at])
+    else:
+        name = "random bytes"
+        data = bytearray("\n".join(lines).encode("utf-8"))  # (a short CSV may land here too)
+        for _ in range(rng.randint(1, 4)):
+            position = rng.randrange(len(data) + 1)
+            data[position:position] = bytes([rng.choice(b'",\n\r0123456789atf[] ')])
+        path.write_bytes(bytes(data))
+        return Case(name, path, "any")
+    path.write_bytes(("\n".join(lines) + "\n").encode("utf-8"))
+    return Case(f"CSV: {name}", path, "error", line=at + 1)
+
+
+MAPPING_BREAKS = {
+    "action: null": "{state: [a], action: null, next_state: [c]}",
+    "reward NaN": "{state: [a], action: b, next_state: [c], reward: .nan}",
+    "unknown key": "{state: [a], action: b, next_state: [c], rewrd: 1}",
+    "quote delimiter": "{state: [a], action: b, next_state: [c], delimiter: '\"'}",
+    "missing column": "{state: [a], action: nope, next_state: [c]}",
+    "index out of range": "{state: [100000000000000000000000], action: b, next_state: [c]}",
+    "5000-digit index": "{state: [" + "9" * 5000 + "], action: b, next_state: [c]}",
+    "not a mapping": "[state, action]",
+    "alias bomb": "a: &a [x,x,x,x,x,x,x,x,x]\nb: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a]\nc: &c [*b,*b,*b,*b,*b,*b,*b,*b,*b]\n"
+                  "d: &d [*c,*c,*c,*c,*c,*c,*c,*c,*c]\ne: &e [*d,*d,*d,*d,*d,*d,*d,*d,*d]\nstate: *e\naction: b\nnext_state: [c]\n",
+    "lone surrogate": '{state: [a], action: b, next_state: [c], actions: {x: "\\ud800"}}',
+    "bad YAML": "{state: [a, action: b",
+}
+
+
+def mapping_cases(rng: random.Random, folder: Path, index: int) -> Case:
+    log = folder / f"case{index}.log"
+    mapping = folder / f"case{index}.yaml"
+    n = rng.randint(1, 20)
+    log.write_text("a,b,c,d\n" + "".join(f"{i},{rng.choice('LR')},{i + 1},{i % 3}\n" for i in range(n)), encoding="utf-8")
+    roll = rng.random()
+    if roll < 0.35:
+        mapping.write_text("{state: [a], action: b, next_state: [c], reward: {column: d}, actions: {L: steer_left}}\n")
+        rows = [TraceRow(i, 0, (i,), "steer_left" if a == "L" else "R", float(d), (i + 1,), False)
+                for i, (a, d) in enumerate((line.split(",")[1], int(line.split(",")[3]))
+                                           for line in log.read_text().splitlines()[1:])]
+        return Case("mapped log", log, "rows", rows, mapping=mapping)
+    if roll < 0.85:
+        name = rng.choice(sorted(MAPPING_BREAKS))
+        mapping.write_text(MAPPING_BREAKS[name], encoding="utf-8")
+        return Case(f"mapping: {name}", mapping, "error", mapping=mapping)
+    text = bytearray(b"{state: [a], action: b, next_state: [c], reward: {column: d}}\n")
+    for _ in range(rng.randint(1, 4)):
+        position = rng.randrange(len(text) + 1)
+        text[position:position] = bytes([rng.choice(b"{}[]:,&*!'\"\n -.0123456789abcdnull")])
+    mapping.write_bytes(bytes(text))
+    return Case("mapping: random bytes", mapping, "any", mapping=mapping)
+
+
+KINDS = (jsonl_cases, jsonl_cases, csv_cases, mapping_cases)
+
+
+def make_case(rng: random.Random, folder: Path, index: int) -> Case:
+    return rng.choice(KINDS)(rng, folder, index)
+
+
+# ---- judging ---------------------------------------------------------------------------------
+
+
+def run_case(case: Case) -> Outcome:
+    """Read the case and judge the outcome against the three rules."""
+    target = case.mapping if case.mapping is not None and case.path == case.mapping else case.path
+    log = case.path if case.mapping is None or case.path != case.mapping else case.path.with_suffix(".log")
+    try:
+        _, batches = read_trace(log, batch_size=7, mapping=case.mapping, on_warning=lambda message: None)
+        rows = [row for batch in batches for row in batch]
+    except AutocopError as error:
+        message = str(error)
+        if "\n" in message:
+            return Outcome(case, False, f"an error over several lines: {message[:200]!r}")
+        if not message.startswith(str(target) + ":") and not message.startswith(str(log) + ":"):
+            return Outcome(case, False, f"an error that does not start with the file name: {message[:200]!r}")
+        if case.expect == "rows":
+            return Outcome(case, False, f"valid input refused: {message[:200]}")
+        if case.line is not None and not message.startswith(f"{target}:{case.line}:"):
+            return Outcome(case, False, f"refused at the wrong line (expected {case.line}): {message[:200]}")
+        return Outcome(case, True, message)
+    except Exception as error:  # noqa: BLE001 - the point: no other exception may escape
+        return Outcome(case, False, f"{type(error).__name__} escaped: {str(error)[:200]}")
+    if case.expect == "error":
+        return Outcome(case, False, f"invalid input accepted ({len(rows)} rows)")
+    if case.expect == "rows" and rows != case.rows:
+        first = next((i for i, (a, b) in enumerate(zip(rows, case.rows)) if a != b), min(len(rows), len(case.rows)))
+        return Outcome(case, False, f"rows misread from row {first}: {rows[first:first + 1]} != {case.rows[first:first + 1]}")
+    return Outcome(case, True, f"{len(rows)} rows")
