@@ -1,20 +1,27 @@
-"""Rows per second and peak memory of `autocop mine` on driving traces of 100k and 1M rows, and
-rows per second of parsing the same file alone with the same parser (`read_trace`).
+"""Rows per second and peak memory of `autocop mine` on a driving trace in every layout a user's
+file may have, beside a same-run reference: msgspec's typed decoding alone for JSONL, the csv
+module alone for CSV.
 
-    python benchmarks/mine_throughput.py [--rows 100000,1000000] [--repeats R]
+    python benchmarks/mine_throughput.py [--rows 1000000] [--repeats 3] [--layouts compact,default,reordered,explicit,csv]
 
-The traces are recorded with the driving simulator (`autocop record`: Q-learning, epsilon 0.2,
-so they hold the exploring agent's detours as well as its overtakes) into a temporary folder.
-Each measurement runs in a fresh subprocess so that its peak resident memory (`ru_maxrss`,
-interpreter included) is its own; each figure is the best of R runs (the machine is shared).
-Targets: mining >= 300,000 rows/s end to end (reading, mining, writing options.yaml), mining at
-least half as fast as parsing alone, peak memory flat in the trace length and well under 200 MB.
+The trace is recorded with the driving simulator (`autocop record`: Q-learning, epsilon 0.2, so
+it holds the exploring agent's detours as well as its overtakes) and rewritten, row for row, in
+each layout: ``compact`` (autocop's own), ``default`` (Python's ``json.dumps`` defaults, ``", "``
+and ``": "``), ``reordered`` (the keys in reverse order), ``explicit`` (the optional fields
+written out at their defaults) and ``csv`` (autocop's CSV). Each measurement runs in a fresh
+subprocess so that its peak resident memory (``ru_maxrss``, interpreter included) is its own;
+each figure is the best of R runs. The machine may be shared: the ratio to the reference,
+measured in the same run, is the figure that survives load (the load average is printed), and
+``--clock cpu`` counts the process's CPU time instead of the wall clock.
+Targets: mine >= 600,000 rows/s end to end (reading, mining, writing options.yaml) on every JSONL
+layout, >= 500,000 on CSV, peak memory < 100 MB.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import resource
 import subprocess
 import sys
@@ -22,27 +29,67 @@ import tempfile
 import time
 from pathlib import Path
 
+LAYOUTS = ("compact", "default", "reordered", "explicit", "csv")
+
 
 def child(task: str, trace: str, out: str) -> None:
     """One measurement, in this (fresh) process: prints rows, seconds and peak memory as JSON."""
-    from autocop_cli.mining import mine_trace
-    from autocop_cli.traces import read_trace
-
-    start = time.perf_counter()
+    extra: dict = {}
+    start, cpu_start = time.perf_counter(), time.process_time()
     if task == "mine":
+        from autocop_cli.mining import mine_trace
+
         option_set = mine_trace(trace, out, on_warning=lambda message: None)
         rows = None
         extra = {"options": option_set.option_count, "states": len(option_set.states)}
-    else:
+    elif task == "parse":
+        from autocop_cli.traces import read_trace
+
         _, batches = read_trace(trace, on_warning=lambda message: None)
         rows = sum(len(batch) for batch in batches)
-        extra = {}
-    seconds = time.perf_counter() - start
+    else:
+        rows = reference(trace)
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    print(json.dumps({"rows": rows, "seconds": seconds, "peak_mb": peak_mb, **extra}))
+    print(json.dumps({"rows": rows, "wall": wall, "cpu": cpu, "peak_mb": peak_mb, **extra}))
 
 
-def measure(task: str, trace: Path, repeats: int) -> dict:
+def reference(trace: str) -> int:
+    """The same file's rows through the parser alone: the csv module, or msgspec decoding each
+    JSONL line into a Struct of the row's fields."""
+    if trace.endswith(".csv"):
+        import csv
+
+        with open(trace, encoding="utf-8", newline="") as handle:
+            handle.readline()
+            handle.readline()
+            return sum(1 for _ in csv.reader(handle))
+    import msgspec
+
+    class Row(msgspec.Struct):
+        t: int
+        episode: int
+        state: tuple
+        action: str
+        reward: float
+        next_state: tuple
+        done: bool
+        source: str = "atomic"
+        event: str | None = None
+        ticks: int = 1
+
+    decode = msgspec.json.Decoder(Row).decode
+    rows = 0
+    with open(trace, "rb") as handle:
+        handle.readline()
+        while block := handle.read(1 << 20) + handle.readline():
+            lines = block.split(b"\n")
+            lines.pop()
+            rows += len(list(map(decode, lines)))
+    return rows
+
+
+def measure(task: str, trace: Path, repeats: int, clock: str) -> dict:
     best = None
     for _ in range(repeats):
         result = subprocess.run(
@@ -50,15 +97,33 @@ def measure(task: str, trace: Path, repeats: int) -> dict:
             capture_output=True, text=True, check=True,
         )
         figures = json.loads(result.stdout)
+        figures["seconds"] = figures[clock]
         if best is None or figures["seconds"] < best["seconds"]:
             best = figures
     return best
 
 
+def rewrite(source: Path, target: Path, layout: str) -> None:
+    """``source`` (autocop's compact JSONL) row for row in another JSONL layout."""
+    defaults = {"source": "atomic", "event": None, "ticks": 1}
+    with open(source, encoding="utf-8") as lines, open(target, "w", encoding="utf-8") as out:
+        out.write(next(lines))  # the header
+        for line in lines:
+            row = json.loads(line)
+            if layout == "reordered":
+                row = dict(reversed(row.items()))
+            elif layout == "explicit":
+                row = {**row, **{k: row.get(k, v) for k, v in defaults.items()}}
+            out.write(json.dumps(row) + "\n")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--rows", default="100000,1000000", help="trace lengths, comma-separated")
+    parser.add_argument("--rows", type=int, default=1_000_000, help="trace length")
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--layouts", default=",".join(LAYOUTS), help=f"comma-separated, of {', '.join(LAYOUTS)}")
+    parser.add_argument("--clock", choices=("wall", "cpu"), default="wall",
+                        help="seconds of wall-clock time, or of the process's CPU time (on a loaded machine)")
     parser.add_argument("--child", nargs=3, metavar=("TASK", "TRACE", "OUT"), help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
@@ -66,21 +131,34 @@ def main() -> None:
         return
     from autocop_cli.record import record
 
-    print(f"{'rows':>9}  {'parse rows/s':>12}  {'mine rows/s':>11}  {'mine/parse':>10}  "
+    n = args.rows
+    print(f"{n:,} rows, best of {args.repeats}, {args.clock} time; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    print(f"{'layout':>9}  {'reference':>9}  {'parse rows/s':>12}  {'mine rows/s':>11}  {'mine/ref':>8}  "
           f"{'parse peak':>10}  {'mine peak':>9}  options")
     with tempfile.TemporaryDirectory() as tmp:
-        for n in (int(x) for x in args.rows.split(",")):
-            trace = Path(tmp) / f"driving-{n}.jsonl"
-            record("driving", trace, steps=n, seed=0)
-            parse = measure("parse", trace, args.repeats)
-            assert parse["rows"] == n, parse
-            mined = measure("mine", trace, args.repeats)
-            parse_rate, mine_rate = n / parse["seconds"], n / mined["seconds"]
+        compact = Path(tmp) / "compact.jsonl"
+        record("driving", compact, steps=n, seed=0)
+        for layout in args.layouts.split(","):
+            if layout == "compact":
+                trace = compact
+            elif layout == "csv":
+                trace = Path(tmp) / "trace.csv"
+                record("driving", trace, steps=n, seed=0)
+            else:
+                trace = Path(tmp) / f"{layout}.jsonl"
+                rewrite(compact, trace, layout)
+            ref = measure("reference", trace, args.repeats, args.clock)
+            parse = measure("parse", trace, args.repeats, args.clock)
+            assert ref["rows"] == parse["rows"] == n, (ref, parse)
+            mined = measure("mine", trace, args.repeats, args.clock)
+            ref_rate, parse_rate, mine_rate = n / ref["seconds"], n / parse["seconds"], n / mined["seconds"]
             print(
-                f"{n:>9,}  {parse_rate:>12,.0f}  {mine_rate:>11,.0f}  {mine_rate / parse_rate:>10.2f}  "
-                f"{parse['peak_mb']:>8.1f}MB  {mined['peak_mb']:>7.1f}MB  "
-                f"{mined['options']} in {mined['states']} states"
+                f"{layout:>9}  {ref_rate:>9,.0f}  {parse_rate:>12,.0f}  {mine_rate:>11,.0f}  {mine_rate / ref_rate:>8.2f}  "
+                f"{parse['peak_mb']:>8.1f}MB  {mined['peak_mb']:>7.1f}MB  {mined['options']} in {mined['states']} states"
             )
+            if trace != compact:
+                trace.unlink()
+    print(f"load average at the end {os.getloadavg()[0]:.1f}")
 
 
 if __name__ == "__main__":
