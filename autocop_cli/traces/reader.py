@@ -37,7 +37,7 @@ import re
 import warnings
 from collections.abc import Callable, Iterator, Sequence
 from itertools import chain, compress, count, repeat
-from operator import add, attrgetter, itemgetter, lt, methodcaller, ne
+from operator import add, itemgetter, lt, methodcaller, ne
 from typing import Annotated, Any, Union
 
 import msgspec
@@ -76,20 +76,25 @@ _new_row = tuple.__new__  # TraceRow(...) without the named tuple's __new__ (a P
 _Count = Annotated[int, msgspec.Meta(ge=0, le=MAX_INT)]
 _StateValue = Union[Annotated[int, msgspec.Meta(ge=-MAX_INT - 1, le=MAX_INT)], bool, str]
 _Name = Annotated[str, msgspec.Meta(min_length=1)]
+_Ticks = Annotated[int, msgspec.Meta(ge=1, le=MAX_INT)]
 
 
 @functools.cache
-def _row_decoder(width: int | None) -> Callable[[bytes], Any]:
+def _row_decoder(width: int | None, unset: bool = False) -> Callable[[bytes], Any]:
     """msgspec's decoder of a JSONL row whose states hold ``width`` values (any, when None):
-    the fields of ``TraceRow``, in its order, with its defaults (``gc=False``: a row holds no
-    container that could form a cycle)."""
+    the fields of ``TraceRow``, in its order, with its defaults, or UNSET for the optional
+    fields a row leaves out when ``unset`` (``gc=False``: a row holds no container that could
+    form a cycle)."""
     state = Annotated[tuple[_StateValue, ...], msgspec.Meta(min_length=width or 1, max_length=width)]
+    absent = msgspec.UnsetType if unset else None
     row = msgspec.defstruct(
         "JsonRow",
         [
             ("t", _Count), ("episode", _Count), ("state", state), ("action", _Name), ("reward", float),
-            ("next_state", state), ("done", bool), ("source", _Name, DEFAULT_SOURCE),
-            ("event", Union[_Name, None], None), ("ticks", Annotated[int, msgspec.Meta(ge=1, le=MAX_INT)], 1),
+            ("next_state", state), ("done", bool),
+            ("source", Union[_Name, absent] if unset else _Name, msgspec.UNSET if unset else DEFAULT_SOURCE),
+            ("event", Union[_Name, None, absent], msgspec.UNSET if unset else None),
+            ("ticks", Union[_Ticks, absent] if unset else _Ticks, msgspec.UNSET if unset else 1),
         ],
         forbid_unknown_fields=True, gc=False,
     )
@@ -97,15 +102,6 @@ def _row_decoder(width: int | None) -> Callable[[bytes], Any]:
 
 
 _ABSENT = msgspec.Raw(b"")
-
-
-class _Written(msgspec.Struct, gc=False):
-    """Which optional fields a row writes out (``_ABSENT`` where it does not): for a block whose
-    rows write some at their default value (``"event":null``)."""
-
-    source: msgspec.Raw = _ABSENT
-    event: msgspec.Raw = _ABSENT
-    ticks: msgspec.Raw = _ABSENT
 
 
 class _RawRow(msgspec.Struct):
@@ -123,12 +119,10 @@ class _RawRow(msgspec.Struct):
     ticks: msgspec.Raw = _ABSENT
 
 
-_decode_written = msgspec.json.Decoder(_Written).decode
 _decode_raw_row = msgspec.json.Decoder(_RawRow).decode
 _decode_state = msgspec.json.Decoder(Annotated[tuple[_StateValue, ...], msgspec.Meta(min_length=1)]).decode
 _as_tuple = msgspec.structs.astuple
 _DECODE_ERRORS = (msgspec.DecodeError, RecursionError)  # msgspec.ValidationError is a DecodeError
-_WRITTEN = tuple((field, attrgetter(field)) for field in OPTIONAL_FIELDS)
 _T, _STATE, _NEXT_STATE = itemgetter(0), itemgetter(2), itemgetter(5)
 _SOURCE, _EVENT, _TICKS = itemgetter(7), itemgetter(8), itemgetter(9)
 
@@ -201,6 +195,7 @@ class _Reader:
         self.rows = 0
         self.state_width: int | None = None  # values in a state, fixed by the first row
         self.width_line = 0
+        self.written_out = False  # JSONL: the rows write optional fields at their defaults
         self.decode_row = _row_decoder(None)
         self.previous: TraceRow | None = None
         self.memo: dict[str | tuple[str, ...], tuple] = {}  # CSV: row tails by their text
@@ -348,11 +343,22 @@ class _Reader:
             rows = list(map(_new_row, repeat(TraceRow), map(_as_tuple, map(self.decode_row, lines))))
         except _DECODE_ERRORS:
             return self._jsonl_lines(lines, first, open_end)
-        # The quote count: 16 a row (7 keys and an action name) when no optional field is
-        # written and no state holds a string, which is what autocop's atomic rows are.
+        if self.written_out:
+            rows, written = _filled(rows)
+        else:  # an optional field at its default is taken as left out, unless the count disagrees
+            n = len(rows)
+            written = [n - list(map(_SOURCE, rows)).count(DEFAULT_SOURCE), n - list(map(_EVENT, rows)).count(None),
+                       n - list(map(_TICKS, rows)).count(1)]
         quotes = block.count(b'"')
-        if quotes != 16 * len(rows) and not self._quotes_agree(quotes, rows, lines):
-            return self._jsonl_lines(lines, first, open_end)
+        if quotes != 16 * len(rows) and not _quotes_agree(quotes, rows, written):
+            if self.written_out:
+                return self._jsonl_lines(lines, first, open_end)
+            # Rows that write optional fields at their defaults: read this block and the next
+            # ones with the fields they leave out marked as such, so that the count is exact.
+            self.written_out = True
+            self.decode_row = _row_decoder(self.state_width, unset=True)
+            self.line = first
+            return self._jsonl_block(block)
         self.check(rows, range(first, first + len(rows)))
         return rows
 
@@ -366,25 +372,9 @@ class _Reader:
                 except _DECODE_ERRORS:
                     return False
                 self.state_width, self.width_line = len(row.state), line
-                self.decode_row = _row_decoder(len(row.state))
+                self.decode_row = _row_decoder(self.state_width, self.written_out)
                 return True
         return False
-
-    def _quotes_agree(self, quotes: int, rows: list[TraceRow], lines: list[bytes]) -> bool:
-        """Whether ``quotes`` is exactly the count of the rows' keys and strings: per row 7
-        keys and an action name, then each optional field written out (a key; a source also
-        its name, an event its name unless null), then the strings in the states. An optional
-        field at its default counts as not written, unless the count needs the exact answer."""
-        n = len(rows)
-        events = n - list(map(_EVENT, rows)).count(None)
-        written = [n - list(map(_SOURCE, rows)).count(DEFAULT_SOURCE), events, n - list(map(_TICKS, rows)).count(1)]
-        strings = _strings_in(map(_STATE, rows)) + _strings_in(map(_NEXT_STATE, rows))
-        expected = 2 * (8 * n + 2 * written[0] + written[1] + written[2] + events + strings)
-        if quotes == expected:
-            return True
-        present = list(map(_decode_written, lines))
-        written = [n - list(map(getter, present)).count(_ABSENT) for _, getter in _WRITTEN]
-        return quotes == 2 * (8 * n + 2 * written[0] + written[1] + written[2] + events + strings)
 
     def _jsonl_lines(self, lines: list[bytes], first: int, open_end: bool) -> list[TraceRow]:
         """The line-by-line path: every rule applied to each line, the first bad line named."""
@@ -395,7 +385,7 @@ class _Reader:
             if not raw.strip(_JSON_SPACE):  # a blank line
                 continue
             try:
-                decoded = self.decode_row(raw)
+                decoded = _row_decoder(self.state_width)(raw)
             except _DECODE_ERRORS as exc:
                 if rows:  # a fault in an earlier line (a tick going back) is reported first
                     self.check(rows, numbers)
@@ -774,6 +764,31 @@ def _without_gc(convert: Callable[[bytes], list[TraceRow]], block: bytes) -> lis
         return convert(block)
     finally:
         gc.enable()
+
+
+def _quotes_agree(quotes: int, rows: list[TraceRow], written: list[int]) -> bool:
+    """Whether ``quotes`` is exactly the count of the rows' keys and strings: per row 7 keys and
+    an action name, then each optional field ``written`` out (a key; a source also its name, an
+    event its name unless null), then the strings in the states."""
+    n = len(rows)
+    events = n - list(map(_EVENT, rows)).count(None)
+    strings = _strings_in(map(_STATE, rows)) + _strings_in(map(_NEXT_STATE, rows))
+    return quotes == 2 * (8 * n + 2 * written[0] + written[1] + written[2] + events + strings)
+
+
+def _filled(rows: list[TraceRow]) -> tuple[list[TraceRow], list[int]]:
+    """Rows decoded with UNSET for the optional fields they leave out: the rows with the
+    defaults in place, and how many rows write each optional field."""
+    n = len(rows)
+    absent = [list(map(getter, rows)).count(msgspec.UNSET) for getter in (_SOURCE, _EVENT, _TICKS)]
+    if any(absent):
+        defaults = (DEFAULT_SOURCE, None, 1)
+        rows = [
+            _new_row(TraceRow, (*row[:7], *(d if v is msgspec.UNSET else v for v, d in zip(row[7:], defaults))))
+            if msgspec.UNSET in row[7:] else row
+            for row in rows
+        ]
+    return rows, [n - a for a in absent]
 
 
 def _strings_in(states: Iterator[State]) -> int:
