@@ -4,41 +4,41 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: b9b1dc811bf3312900b333f4de75158de608da50f5b73f6cfc60c85fd6d00771
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_40_1_4: the adaptation learned for state (40, 1, 4).
+"""Context_50_0_1: the adaptation learned for state (50, 0, 1).
 
-While the context is active, agent.option() runs speed_up, speed_up, steer_right.
-Learned value -4.010403 (best atomic action: -3.498357); the option was executed 20
+While the context is active, agent.option() runs steer_left, speed_up, steer_right.
+Learned value -5.46573 (best atomic action: -5.529805); the option was executed 13
 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
-STATE = (40, 1, 4)
-ACTIONS = ("speed_up", "speed_up", "steer_right")
+STATE = (50, 0, 1)
+ACTIONS = ("steer_left", "speed_up", "steer_right")
 
 context = Context(
-    "Context_40_1_4",
+    "Context_50_0_1",
     state=STATE,
-    q=-4.010403,
-    best_atomic_q=-3.498357,
-    count=20,
+    q=-5.46573,
+    best_atomic_q=-5.529805,
+    count=13,
 )
 
 
-class BAContext_40_1_4(Trait):
+class BAContext_50_0_1(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.speed_up()
+        self.steer_left()
         self.speed_up()
         self.steer_right()
 
 
-trait = BAContext_40_1_4
+trait = BAContext_50_0_1
 
 
 def install(agent):

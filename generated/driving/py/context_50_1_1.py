@@ -4,41 +4,40 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+#     sha256: b9b1dc811bf3312900b333f4de75158de608da50f5b73f6cfc60c85fd6d00771
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_30_0_4: the adaptation learned for state (30, 0, 4).
+"""Context_50_1_1: the adaptation learned for state (50, 1, 1).
 
-While the context is active, agent.option() runs speed_up, speed_up, speed_up.
-Learned value -4.977062 (best atomic action: -5.649963); the option was executed 21
-times in the trace.
+While the context is active, agent.option() runs speed_up, steer_right. Learned
+value 2.428563 (best atomic action: 2.370422); the option was executed 17 times in
+the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
-STATE = (30, 0, 4)
-ACTIONS = ("speed_up", "speed_up", "speed_up")
+STATE = (50, 1, 1)
+ACTIONS = ("speed_up", "steer_right")
 
 context = Context(
-    "Context_30_0_4",
+    "Context_50_1_1",
     state=STATE,
-    q=-4.977062,
-    best_atomic_q=-5.649963,
-    count=21,
+    q=2.428563,
+    best_atomic_q=2.370422,
+    count=17,
 )
 
 
-class BAContext_30_0_4(Trait):
+class BAContext_50_1_1(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
         self.speed_up()
-        self.speed_up()
-        self.speed_up()
+        self.steer_right()
 
 
-trait = BAContext_30_0_4
+trait = BAContext_50_1_1
 
 
 def install(agent):
