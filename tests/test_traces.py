@@ -243,3 +243,118 @@ def test_cli_rejects_bad_trace_with_one_line_and_writes_nothing(tmp_path):
     ]
     assert not out.exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.jsonl"]
+
+
+# ---- strict reading: every layout alike, every hostile input one error -------------------------
+
+ROW_DICTS = [
+    {"t": r.t, "episode": r.episode, "state": list(r.state), "action": r.action, "reward": r.reward,
+     "next_state": list(r.next_state), "done": r.done, "source": r.source, "event": r.event, "ticks": r.ticks}
+    for r in ROWS
+]
+
+
+@pytest.mark.parametrize("layout", ["dumps defaults", "reordered keys", "optional fields written out", "CRLF and BOM"])
+def test_every_json_layout_reads_the_same_rows(tmp_path, layout):
+    import json
+
+    if layout == "dumps defaults":
+        lines = [json.dumps({k: v for k, v in d.items() if k not in ("source", "event", "ticks") or v != {"source": "atomic", "event": None, "ticks": 1}[k]}) for d in ROW_DICTS]
+    elif layout == "reordered keys":
+        lines = [json.dumps(dict(reversed(d.items())), separators=(",", ":")) for d in ROW_DICTS]
+    else:
+        lines = [json.dumps(d) for d in ROW_DICTS]
+    newline = "\r\n" if layout == "CRLF and BOM" else "\n"
+    data = "".join(line + newline for line in lines).encode()
+    path = write_text(tmp_path, "layout.jsonl", b"\xef\xbb\xbf" + data if layout == "CRLF and BOM" else data)
+    _, rows = all_rows(path, on_warning=lambda m: None)
+    assert rows == ROWS
+
+
+ROW = '{"t":%d,"episode":0,"state":[%d,0],"action":"a","reward":1.0,"next_state":[%d,0],"done":false}'
+
+
+@pytest.mark.parametrize(
+    "name, line, pattern",
+    [
+        ("dup.jsonl", ROW[:-1] % (2, 2, 3) + ',"done":true}', r"dup\.jsonl:3: field 'done': expected each key once"),
+        ("two.jsonl", ROW % (2, 2, 3) + ROW % (3, 3, 4), r"two\.jsonl:3: expected one JSON object per line"),
+        ("split.jsonl", (ROW % (2, 2, 3))[:30] + "\n" + (ROW % (2, 2, 3))[30:], r"split\.jsonl:3: expected a complete JSON object on this line"),
+        ("evnet.jsonl", ROW[:-1] % (2, 2, 3) + ',"evnet":"pickup"}', r"evnet\.jsonl:3: field 'evnet': expected one of the row fields t, episode"),
+        ("nan.jsonl", (ROW % (2, 2, 3)).replace("1.0", "NaN"), r"nan\.jsonl:3: expected a JSON object .*got 'invalid character at: NaN,"),
+        ("inf.jsonl", (ROW % (2, 2, 3)).replace("1.0", "1e400"), r"inf\.jsonl:3: field 'reward': expected a finite number, got '1e400'"),
+        ("big.jsonl", (ROW % (2, 2, 3)).replace('"t":2', '"t":' + "9" * 5000), r"big\.jsonl:3: field 't': expected a tick index \(an integer from 0 to 2\*\*63-1\), got '9999"),
+        ("huge.jsonl", ROW % (2, 10**20, 3), r"huge\.jsonl:3: field 'state': expected a non-empty list of state values: integers \(within 64 bits\)"),
+        ("deep.jsonl", (ROW % (2, 2, 3)).replace("[2,0]", "[" * 100_000 + "]" * 100_000), r"deep\.jsonl:3: field 'state'"),
+        ("list.jsonl", (ROW % (2, 2, 3)).replace("[2,0]", "[[2],0]"), r"list\.jsonl:3: field 'state': .*got \[\[2\], 0\]"),
+        ("float.jsonl", (ROW % (2, 2, 3)).replace("[2,0]", "[2.5,0]"), r"float\.jsonl:3: field 'state'"),
+        ("surrogate.jsonl", (ROW % (2, 2, 3)).replace('"a"', '"\\ud800"'), r"surrogate\.jsonl:3: expected text without lone surrogates"),
+    ],
+)
+def test_hostile_jsonl_lines_are_refused_at_their_line(tmp_path, name, line, pattern):
+    path = write_text(tmp_path, name, ROW % (0, 0, 1) + "\n" + ROW % (1, 1, 2) + "\n" + line + "\n")
+    with pytest.raises(InputError, match=pattern):
+        all_rows(path)
+
+
+CSV_HEAD = "t,episode,state.0,action,reward,next_state.0,done\n"
+
+
+@pytest.mark.parametrize(
+    "name, content, pattern",
+    [
+        ("evnet.csv", "t,episode,state.0,action,reward,next_state.0,done,evnet\n0,0,1,a,1,2,false,x\n",
+         r"evnet\.csv:1: field 'evnet': expected a trace column: t, episode, state, state\.0, .*event, ticks, got 'an unknown column'"),
+        ("missing.csv", "t,episode,state.0,action,next_state.0,done\n0,0,1,a,2,false\n",
+         r"missing\.csv:1: field 'reward': expected a 'reward' column \(the columns are t, episode"),
+        ("twice.csv", "t,episode,state.0,action,reward,reward,next_state.0,done\n", r"twice\.csv:1: field 'reward': expected each column once"),
+        ("quote.csv", CSV_HEAD + "0,0,1,a,1,2,false\n1,0,2,\"a,1,3,false\n" + "".join(f"{t},0,{t + 1},a,1,{t + 2},false\n" for t in range(2, 300)),
+         r"quote\.csv:3: expected each row on one line, got 'a quoted field that is never closed"),
+        ("cr.csv", CSV_HEAD + "0,0,1,a,1,2,false\r1,0,2,a,1,3,false\n", r"cr\.csv:2: expected lines ending in \\n or \\r\\n"),
+        ("limit.csv", CSV_HEAD + "0,0,1," + "a" * 200_000 + ",1,2,false\n", r"limit\.csv:2: expected fields of at most 131072 characters"),
+        ("utf16.csv", (CSV_HEAD + "0,0,1,a,1,2,false\n").encode("utf-16"), r"utf16\.csv:1: expected UTF-8 text, got 'UTF-16 or UTF-32 text"),
+        ("sign.csv", CSV_HEAD + "+0,0,1,a,1,2,false\n", r"sign\.csv:2: field 't': expected a tick index"),
+        ("huge.csv", CSV_HEAD + "0,0," + "9" * 5000 + ",a,1,2,false\n", r"huge\.csv:2: field 'state': expected an integer within 64 bits"),
+    ],
+)
+def test_hostile_csv_is_refused_at_its_line(tmp_path, name, content, pattern):
+    path = write_text(tmp_path, name, content)
+    with pytest.raises(InputError, match=pattern):
+        all_rows(path)
+
+
+def test_a_utf8_byte_order_mark_is_skipped(tmp_path):
+    path = write_text(tmp_path, "bom.csv", b"\xef\xbb\xbf" + (CSV_HEAD + "0,0,1,a,1,2,false\n").encode())
+    assert all_rows(path)[1] == [TraceRow(0, 0, (1,), "a", 1.0, (2,), False)]
+
+
+@pytest.mark.parametrize(
+    "mapping, pattern",
+    [
+        ("{state: [0], action: null, next_state: [2]}", r"map\.yaml: field 'action': expected a column \(the key is missing or null\)"),
+        ("{state: [0], action: 1, next_state: [2], reward: .nan}", r"map\.yaml: field 'reward': expected a finite number"),
+        ("{state: [0], action: 1, next_state: [2], delimiter: '\"'}", r"map\.yaml: field 'delimiter': expected one character, not a quote"),
+        ("{state: [1" + "0" * 5000 + "], action: 1, next_state: [2]}", r"map\.yaml: expected a YAML mapping of short values"),
+    ],
+)
+def test_bad_mapping_files_are_one_error(tmp_path, mapping, pattern):
+    log = write_text(tmp_path, "log.csv", "a,b,c\n1,x,2\n")
+    with pytest.raises(InputError, match=pattern):
+        read_trace(log, mapping=write_text(tmp_path, "map.yaml", mapping))
+
+
+def test_the_csv_memo_is_bounded_in_bytes(tmp_path, monkeypatch):
+    import tracemalloc
+
+    from autocop_cli.traces import reader
+
+    monkeypatch.setattr(reader, "MEMO_BYTES", 1 << 20)
+    path = tmp_path / "wide.csv"
+    path.write_text(CSV_HEAD + "".join(f"{t},0,{t},{'x' * 20_000}{t},1.0,{t + 1},false\n" for t in range(400)))
+    tracemalloc.start()
+    _, batches = read_trace(path, batch_size=10)
+    count = sum(len(batch) for batch in batches)  # rows are dropped as they are read
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert count == 400
+    assert peak < 4 << 20  # 8 MB of distinct rows; the memo keeps about 1 MB of them

@@ -294,7 +294,7 @@ class _Reader:
                 return InputError(self.path, "text without lone surrogates (\\ud800-\\udfff)", line=line, got=message)
             if match := re.search(r"\(byte (\d+)\)", message):  # show where: NaN, a stray comma, ...
                 at = int(match.group(1))
-                message = f"{message.split(' (byte')[0]} at {raw[at:at + 20].decode('utf-8', 'replace')!r}"
+                message = f"{message.split(' (byte')[0]} at: {raw[at:at + 20].decode('utf-8', 'replace')}"
             return InputError(self.path, "a JSON object (one trace row per line, JSON numbers only)", line=line, got=message)
         if match := re.match(r"Object missing required field `(\w+)`", message):
             return InputError(self.path, "a value (the field is missing)", line=line, field=match.group(1))
