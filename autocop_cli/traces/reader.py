@@ -772,8 +772,10 @@ def _quotes_agree(quotes: int, rows: list[TraceRow], written: list[int]) -> bool
     event its name unless null), then the strings in the states."""
     n = len(rows)
     events = n - list(map(_EVENT, rows)).count(None)
-    strings = _strings_in(map(_STATE, rows)) + _strings_in(map(_NEXT_STATE, rows))
-    return quotes == 2 * (8 * n + 2 * written[0] + written[1] + written[2] + events + strings)
+    expected = 2 * (8 * n + 2 * written[0] + written[1] + written[2] + events)
+    if quotes == expected:  # (strings in the states would only add quotes)
+        return True
+    return quotes == expected + 2 * (_strings_in(map(_STATE, rows)) + _strings_in(map(_NEXT_STATE, rows)))
 
 
 def _filled(rows: list[TraceRow]) -> tuple[list[TraceRow], list[int]]:
