@@ -385,18 +385,21 @@ class _Reader:
             if not raw.strip(_JSON_SPACE):  # a blank line
                 continue
             try:
-                decoded = _row_decoder(self.state_width)(raw)
-            except _DECODE_ERRORS as exc:
+                try:
+                    decoded = _row_decoder(self.state_width)(raw)
+                except _DECODE_ERRORS as exc:
+                    raise self.json_error(raw, line, exc, last=open_end and line == last) from None
+                self.strict_json(raw, line)  # a repeated key
+            except InputError:
                 if rows:  # a fault in an earlier line (a tick going back) is reported first
                     self.check(rows, numbers)
-                raise self.json_error(raw, line, exc, last=open_end and line == last) from None
-            self.strict_json(raw, line)  # a repeated key
+                raise
             if self.state_width is None:
                 self._fix_width([raw], line)
                 if len(decoded.next_state) != self.state_width:
                     raise InputError(
                         self.path, f"{self.state_width} state values, like the state on line {line}", line=line,
-                        field="next_state", got=list(decoded.next_state),
+                        field="next_state", got=list(decoded.next_state)[:10],
                     )
             rows.append(_new_row(TraceRow, _as_tuple(decoded)))
             numbers.append(line)
