@@ -332,9 +332,12 @@ def test_a_utf8_byte_order_mark_is_skipped(tmp_path):
     "mapping, pattern",
     [
         ("{state: [0], action: null, next_state: [2]}", r"map\.yaml: field 'action': expected a column \(the key is missing or null\)"),
-        ("{state: [0], action: 1, next_state: [2], reward: .nan}", r"map\.yaml: field 'reward': expected a finite number"),
+        ("{state: [0], action: 1, next_state: [2], reward: .nan}", r"map\.yaml:1: expected a finite number"),
+        ("{state: [0], action: 1, next_state: [2], reward: {constant: 1e400}}", r"map\.yaml(:1)?: .*expected a finite number"),
+        ("a: &a [x, x]\nstate: *a\naction: 1\nnext_state: [2]\n", r"map\.yaml:2: expected no YAML aliases"),
+        ("{state: [0], state: [1], action: 1, next_state: [2]}", r"map\.yaml:1: .*each key once"),
         ("{state: [0], action: 1, next_state: [2], delimiter: '\"'}", r"map\.yaml: field 'delimiter': expected one character, not a quote"),
-        ("{state: [1" + "0" * 5000 + "], action: 1, next_state: [2]}", r"map\.yaml: expected a YAML mapping of short values"),
+        ("{state: [1" + "0" * 5000 + "], action: 1, next_state: [2]}", r"map\.yaml:1: expected an integer of at most 4300 digits"),
     ],
 )
 def test_bad_mapping_files_are_one_error(tmp_path, mapping, pattern):

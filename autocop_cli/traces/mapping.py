@@ -24,9 +24,8 @@ import re
 from dataclasses import dataclass, field
 from typing import Any
 
-import yaml
-
-from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.errors import InputError
+from autocop_cli.fileio import parse_document, read_text
 
 Column = int | str
 
@@ -55,29 +54,18 @@ class TraceMapping:
 
 
 def load_mapping(path: str | os.PathLike[str]) -> TraceMapping:
+    """A mapping file, read by fileio's strict YAML reader (no alias, no repeated key, sizes
+    bounded), then checked."""
     path = str(path)
-    try:
-        with open(path, encoding="utf-8") as handle:
-            document = yaml.safe_load(handle)
-    except FileNotFoundError:
-        raise AutocopError(f"{path}: no such file") from None
-    except UnicodeDecodeError as exc:
-        raise InputError(path, "UTF-8 text", got=f"byte {exc.object[exc.start]:#x}") from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = None if mark is None else mark.line + 1
-        raise InputError(path, "a YAML mapping", line=line, got=str(exc).splitlines()[0]) from None
-    except (ValueError, RecursionError):  # an integer of thousands of digits, deep nesting
-        raise InputError(path, "a YAML mapping of short values") from None
-    return mapping_from_document(document, path)
+    return mapping_from_document(parse_document(path, read_text(path)), path)
 
 
 def mapping_from_document(document: Any, path: str) -> TraceMapping:
     """Check a mapping file's value: every key known, every column a name or an index, each
-    value of its type (an error shows a value only as far as it is short: ``_shown``)."""
+    value of its type."""
     if not isinstance(document, dict):
-        raise InputError(path, "a column mapping (a YAML mapping with state, action, next_state, reward)", got=_shown(document))
-    unknown = sorted(str(_shown(key)) for key in document if key not in _KEYS)
+        raise InputError(path, "a column mapping (a YAML mapping with state, action, next_state, reward)", got=document)
+    unknown = sorted(str(key)[:80] for key in document if key not in _KEYS)
     if unknown:
         raise InputError(path, f"one of {', '.join(_KEYS)}", field=str(unknown[0]), got="an unknown key")
     for key in ("state", "action", "next_state"):
@@ -88,19 +76,19 @@ def mapping_from_document(document: Any, path: str) -> TraceMapping:
         value = document[key]
         value = value if isinstance(value, list) else [value]
         if not value:
-            raise InputError(path, "at least one column", field=key, got=_shown(value))
+            raise InputError(path, "at least one column", field=key, got=value)
         return tuple(column(key, v) for v in value)
 
     def column(key: str, value: Any) -> Column:
         if isinstance(value, bool) or not isinstance(value, (int, str)) or value == "" or not _is_text(value):
-            raise InputError(path, "a column name or a 0-based column index", field=key, got=_shown(value))
+            raise InputError(path, "a column name or a 0-based column index", field=key, got=value)
         if isinstance(value, int) and value < 0:
-            raise InputError(path, "a 0-based column index (>= 0)", field=key, got=_shown(value))
+            raise InputError(path, "a 0-based column index (>= 0)", field=key, got=value)
         return value
 
     state, next_state = columns("state"), columns("next_state")
     if len(state) != len(next_state):
-        raise InputError(path, f"{len(state)} columns, as many as 'state'", field="next_state", got=_shown(list(next_state)))
+        raise InputError(path, f"{len(state)} columns, as many as 'state'", field="next_state", got=list(next_state))
 
     reward = document.get("reward", 0)
     reward_column: Column | None = None
@@ -111,7 +99,7 @@ def mapping_from_document(document: Any, path: str) -> TraceMapping:
         elif set(reward) == {"constant"} and _is_number(reward["constant"]):
             reward_constant = float(reward["constant"])
         else:
-            raise InputError(path, "a finite number, a column name, {column: N} or {constant: X}", field="reward", got=_shown(reward))
+            raise InputError(path, "a finite number, a column name, {column: N} or {constant: X}", field="reward", got=reward)
     elif _is_number(reward):
         reward_constant = float(reward)
     elif isinstance(reward, float):
@@ -125,14 +113,14 @@ def mapping_from_document(document: Any, path: str) -> TraceMapping:
         for k, v in renames.items()
     ):
         raise InputError(
-            path, "a mapping from logged action names (or numbers) to action names", field="actions", got=_shown(renames)
+            path, "a mapping from logged action names (or numbers) to action names", field="actions", got=renames
         )
     header = document.get("header", True)
     if not isinstance(header, bool):
-        raise InputError(path, "true or false", field="header", got=_shown(header))
+        raise InputError(path, "true or false", field="header", got=header)
     delimiter = document.get("delimiter", ",")
     if not isinstance(delimiter, str) or len(delimiter) != 1 or delimiter in '"\r\n\0' or not _is_text(delimiter):
-        raise InputError(path, "one character, not a quote or a line break", field="delimiter", got=_shown(delimiter))
+        raise InputError(path, "one character, not a quote or a line break", field="delimiter", got=delimiter)
     singles = {k: column(k, document[k]) for k in _SINGLE_COLUMNS if document.get(k) is not None}
     return TraceMapping(
         state=state,
@@ -204,17 +192,17 @@ def resolve(mapping: TraceMapping, names: list[str] | None, path: str, mapping_n
     def index(key: str, ref: Column) -> int:
         if isinstance(ref, int):
             if names is not None and ref >= len(names):
-                raise InputError(mapping_name, f"a column index below {len(names)} (the columns of {path})", field=key, got=_shown(ref))
+                raise InputError(mapping_name, f"a column index below {len(names)} (the columns of {path})", field=key, got=ref)
             return ref
         if names is None:
-            raise InputError(mapping_name, f"a 0-based column index ({path} has no header row)", field=key, got=_shown(ref))
+            raise InputError(mapping_name, f"a 0-based column index ({path} has no header row)", field=key, got=ref)
         hits = [i for i, name in enumerate(names) if name == ref]
         if not hits:
-            raise InputError(mapping_name, f"a column of {path} (one of {_cut(', '.join(names), 200)})", field=key, got=_shown(ref))
+            raise InputError(mapping_name, f"a column of {path} (one of {_cut(', '.join(names), 200)})", field=key, got=ref)
         if len(hits) > 1:
             raise InputError(
                 mapping_name, f"an unambiguous column: '{_cut(ref)}' is at indices {hits[:10]}, name one by index",
-                field=key, got=_shown(ref),
+                field=key, got=ref,
             )
         return hits[0]
 
@@ -246,15 +234,3 @@ def _is_text(value: Any) -> bool:
 
 def _cut(text: str, limit: int = 40) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
-def _shown(value: Any) -> Any:
-    """A value as an error may show it: short scalars as they are, a long string cut, a
-    container by its size only (a YAML alias bomb is a small file whose values are huge)."""
-    if isinstance(value, str):
-        return _cut(value.encode("utf-8", "backslashreplace").decode("utf-8"))
-    if isinstance(value, (dict, list, tuple)):
-        return f"a {type(value).__name__} of {len(value)} items"
-    if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 64:
-        return "an integer beyond 64 bits"
-    return value

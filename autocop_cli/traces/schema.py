@@ -60,27 +60,27 @@ class TraceHeader:
     def from_document(cls, document: Any, path: str, line: int = 1) -> TraceHeader:
         """Check and convert a header object read from line ``line`` of ``path``."""
         if not isinstance(document, dict):
-            raise InputError(path, "a trace header object", line=line, got=_kind(document))
+            raise InputError(path, "a trace header object", line=line, got=document)
         if document.get("schema") != TRACE_SCHEMA:
-            raise InputError(path, f"'{TRACE_SCHEMA}'", line=line, field="schema", got=_kind(document.get("schema")))
+            raise InputError(path, f"'{TRACE_SCHEMA}'", line=line, field="schema", got=document.get("schema"))
         sim = document.get("sim")
         if sim is not None and not isinstance(sim, str):
-            raise InputError(path, "a simulator name or null", line=line, field="sim", got=_kind(sim))
+            raise InputError(path, "a simulator name or null", line=line, field="sim", got=sim)
         params = document.get("params") or {}
         if not isinstance(params, dict):
-            raise InputError(path, "a mapping", line=line, field="params", got=_kind(params))
+            raise InputError(path, "a mapping", line=line, field="params", got=params)
         actions = document.get("actions") or []
         if not isinstance(actions, list) or not all(isinstance(a, str) and a for a in actions):
-            raise InputError(path, "a list of action names", line=line, field="actions", got=_kind(actions))
+            raise InputError(path, "a list of action names", line=line, field="actions", got=actions)
         goals = document.get("goal_states") or []
         if not isinstance(goals, list) or not all(_is_state(g) for g in goals):
             raise InputError(
                 path, "a list of states (non-empty lists of integers within 64 bits, booleans or strings)",
-                line=line, field="goal_states", got=_kind(goals),
+                line=line, field="goal_states", got=goals,
             )
         provenance = document.get("provenance") or {}
         if not isinstance(provenance, dict):
-            raise InputError(path, "a mapping", line=line, field="provenance", got=_kind(provenance))
+            raise InputError(path, "a mapping", line=line, field="provenance", got=provenance)
         return cls(sim, params, actions, [tuple(g) for g in goals], provenance)
 
 
@@ -88,12 +88,3 @@ def _is_state(value: Any) -> bool:
     return isinstance(value, list) and bool(value) and all(
         isinstance(v, str) or (isinstance(v, int) and -(2**63) <= v < 2**63) for v in value
     )
-
-
-def _kind(value: Any) -> Any:
-    """A header value as an error shows it: a short scalar as it is, anything else by its type."""
-    if value is None or isinstance(value, (bool, float)) or (isinstance(value, int) and abs(value) < 2**63):
-        return value
-    if isinstance(value, str) and len(value) <= 60:
-        return value
-    return f"a {type(value).__name__}"
