@@ -345,12 +345,8 @@ class _Reader:
             return self._jsonl_lines(lines, first, open_end)
         if self.written_out:
             rows, written = _filled(rows)
-        else:  # an optional field at its default is taken as left out, unless the count disagrees
-            n = len(rows)
-            written = [n - list(map(_SOURCE, rows)).count(DEFAULT_SOURCE), n - list(map(_EVENT, rows)).count(None),
-                       n - list(map(_TICKS, rows)).count(1)]
         quotes = block.count(b'"')
-        if quotes != 16 * len(rows) and not _quotes_agree(quotes, rows, written):
+        if quotes != 16 * len(rows) and not _quotes_agree(quotes, rows, written if self.written_out else _not_default(rows)):
             if self.written_out:
                 return self._jsonl_lines(lines, first, open_end)
             # Rows that write optional fields at their defaults: read this block and the next
@@ -779,6 +775,14 @@ def _quotes_agree(quotes: int, rows: list[TraceRow], written: list[int]) -> bool
     if quotes == expected:  # (strings in the states would only add quotes)
         return True
     return quotes == expected + 2 * (_strings_in(map(_STATE, rows)) + _strings_in(map(_NEXT_STATE, rows)))
+
+
+def _not_default(rows: list[TraceRow]) -> list[int]:
+    """How many rows hold each optional field at another value than its default (a field at
+    its default is taken as left out, unless the quote count disagrees)."""
+    n = len(rows)
+    return [n - list(map(_SOURCE, rows)).count(DEFAULT_SOURCE), n - list(map(_EVENT, rows)).count(None),
+            n - list(map(_TICKS, rows)).count(1)]
 
 
 def _filled(rows: list[TraceRow]) -> tuple[list[TraceRow], list[int]]:
