@@ -16,12 +16,15 @@ How it reads, strictly and fast at once:
   costs the same. msgspec keeps the last of two equal keys (its documented behaviour), so
   duplicates are caught by counting: every ``"`` of valid JSON delimits a key or a string, and a
   block's count must be exactly that of the keys and strings its rows decoded to; a repeated key
-  (or an escaped quote) adds some and sends the block down the line-by-line path.
+  (or an escaped quote) adds some and sends the block down the line-by-line path. (Once a block
+  writes optional fields at their defaults, ``"event":null``, the rows are decoded with the
+  fields they leave out marked UNSET, so that the count stays exact.)
 * CSV: the csv module with a strict dialect; a block must give one record per line, each as wide
   as the header. The part of a row after ``t`` and ``episode`` repeats (a system visits few
   distinct transitions), so it is converted once per distinct text and memoised, the memo
   bounded in bytes (``MEMO_BYTES``); ``t`` and ``episode`` are checked as one string of digits.
-* The checks across rows (ticks increase, gaps) run as C-level ``map``s over a block. The
+* A block's rows are made with the cyclic garbage collector paused (``_without_gc``), and the
+  checks across rows (ticks increase, gaps) run as C-level ``map``s over a block. The
   line-by-line path runs only for a block that fails a fast check: it applies every rule to each
   line and words the error of the first bad one.
 """
@@ -104,22 +107,8 @@ def _row_decoder(width: int | None, unset: bool = False) -> Callable[[bytes], An
 _ABSENT = msgspec.Raw(b"")
 
 
-class _RawRow(msgspec.Struct):
-    """The text of each field of a row, to quote what a bad field holds in its error."""
-
-    t: msgspec.Raw = _ABSENT
-    episode: msgspec.Raw = _ABSENT
-    state: msgspec.Raw = _ABSENT
-    action: msgspec.Raw = _ABSENT
-    reward: msgspec.Raw = _ABSENT
-    next_state: msgspec.Raw = _ABSENT
-    done: msgspec.Raw = _ABSENT
-    source: msgspec.Raw = _ABSENT
-    event: msgspec.Raw = _ABSENT
-    ticks: msgspec.Raw = _ABSENT
-
-
-_decode_raw_row = msgspec.json.Decoder(_RawRow).decode
+# The text of each field of a row, to quote what a bad field holds in its error.
+_decode_raw_row = msgspec.json.Decoder(msgspec.defstruct("RawRow", [(f, msgspec.Raw, _ABSENT) for f in _FIELDS])).decode
 _decode_state = msgspec.json.Decoder(Annotated[tuple[_StateValue, ...], msgspec.Meta(min_length=1)]).decode
 _as_tuple = msgspec.structs.astuple
 _DECODE_ERRORS = (msgspec.DecodeError, RecursionError)  # msgspec.ValidationError is a DecodeError
