@@ -9,7 +9,7 @@ no-regression gate. docs/decision-cost.md has the why and the measured trade-off
 * The action set of a state is its atomic actions plus the options mined from that state (an
   option is available only in the state it was mined from, its start state).
 * The objective is the return minus the decision cost η (``LearnParams.decision_cost``, else
-  the simulator's default, ``DEFAULT_DECISION_COSTS``) at every decision.
+  the simulator's default, ``default_decision_cost``) at every decision.
 * ε-greedy choice (ε 0.2), ties among the greedy values broken by the seeded random stream.
 * An atomic action is one tick and one decision: ``Q(s,a) += α [r − η + γ max_b Q(s',b) − Q(s,a)]``.
 * An option runs its actions open-loop, one tick at a time through ``env.step``, as the paper's
@@ -82,12 +82,12 @@ from typing import Any, Literal
 
 import msgspec
 
-from autocop_cli.agent import QTable, agent_stream, load_qtable, save_qtable, state_sort_key
+from autocop_cli.agent import QParams, QTable, agent_stream, load_qtable, save_qtable, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.fileio import FileHead, atomic_write_text, dump_json, load_document, load_plain, machine_layout, provenance, read_config
-from autocop_cli.mining import Option, OptionSet, read_options
+from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name, text_problem
-from autocop_cli.sims import make
+from autocop_cli.sims import catalog, make
 from autocop_cli.stats import Summary, summarize
 from autocop_cli.tables import text_table
 
@@ -105,32 +105,33 @@ DEFAULT_EPISODES = 600  # the paper's warehouse run
 class LearnParams:
     decisions: int | None = None  # budget of decisions; default 8000 for a continuing task
     episodes: int | None = None  # budget of episodes; default 600 for an episodic task
-    alpha: float = 0.1  # learning rate
-    gamma: float = 0.6  # discount factor
-    epsilon: float = 0.2  # exploration while learning
+    # None: for ``learn_file``, what the trace was recorded with or the catalog's value for the
+    # simulator (sims/catalog.yaml); for ``learn``, the paper's (agent.QParams)
+    alpha: float | None = None  # learning rate
+    gamma: float | None = None  # discount factor
+    epsilon: float | None = None  # exploration while learning
+    epsilon_exploit: float | None = None  # exploration of the policy run and evaluated afterwards
     seed: int = 0  # seeds both the simulator (reset) and the learner's random stream
-    intra_option: bool = True  # primitives run inside an option update their own values
-    match_options: bool = True  # ticks that spell an option update it, whatever chose them
-    option_init: Literal["mean_return", "zero"] = "mean_return"
-    tolerance: float = 0.05  # select="tolerance" only: margin, relative to the largest |atomic Q|
+    # None: as above, the catalog's setting for the simulator (learn_file), else SETTINGS
+    intra_option: bool | None = None  # primitives run inside an option update their own values
+    match_options: bool | None = None  # ticks that spell an option update it, whatever chose them
+    option_init: Literal["mean_return", "zero"] | None = None
+    tolerance: float | None = None  # select="tolerance" only: margin, relative to the largest |atomic Q|
     select: Literal["best-value", "tolerance", "best-option"] = "best-value"
     max_ticks: int | None = None  # truncate the episodes of an episodic task after this many ticks
     decision_cost: float | None = None  # η, in reward units per decision; None: the simulator's default
     gate_rollouts: int = 30  # rollouts per arm of the no-regression gate; 0: no gate
 
     def check(self) -> None:
+        """Every value in its range (a value not given counts as its default)."""
+        self = self.completed()
         if self.decisions is not None and self.episodes is not None:
             raise AutocopError("give a budget of decisions (--steps) or of episodes (--episodes), not both")
         for name in ("decisions", "episodes", "max_ticks"):
             value = getattr(self, name)
             if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
                 raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
-        if not 0.0 < self.alpha <= 1.0:
-            raise AutocopError(f"alpha: expected a number in (0, 1], got {self.alpha!r}")
-        if not 0.0 <= self.gamma <= 1.0:
-            raise AutocopError(f"gamma: expected a number in [0, 1], got {self.gamma!r}")
-        if not 0.0 <= self.epsilon <= 1.0:
-            raise AutocopError(f"epsilon: expected a number in [0, 1], got {self.epsilon!r}")
+        QParams(**{name: getattr(self, name) for name in HYPERPARAMS})  # each in its range
         if not (self.tolerance >= 0.0 and math.isfinite(self.tolerance)):
             raise AutocopError(f"tolerance: expected a number >= 0, got {self.tolerance!r}")
         if self.option_init not in ("mean_return", "zero"):
@@ -147,13 +148,27 @@ class LearnParams:
         ):
             raise AutocopError(f"gate_rollouts: expected 0 (no gate) or an integer >= 2, got {self.gate_rollouts!r}")
 
+    def completed(self) -> LearnParams:
+        """These parameters with the paper's hyperparameters (``agent.QParams``) and the
+        default ``SETTINGS`` where not given."""
+        paper = QParams()
+        return self.with_defaults({**{name: getattr(paper, name) for name in HYPERPARAMS}, **SETTINGS})
+
+    def with_defaults(self, values: Mapping[str, Any]) -> LearnParams:
+        """These parameters with the hyperparameters and settings not given taken from ``values``."""
+        known = (*HYPERPARAMS, *SETTINGS, "decision_cost")
+        return replace(self, **{k: v for k, v in values.items() if k in known and getattr(self, k) is None})
+
 
 SELECTION_RULES = ("best-value", "tolerance", "best-option")
 
-# The decision cost η of each bundled simulator when none is given (docs/decision-cost.md: the
-# trade-off measured by benchmarks/decision_cost.py); any other simulator pays 0, the paper's
-# rule unchanged: an option only where it is worth at least the best atomic action.
-DEFAULT_DECISION_COSTS: dict[str, float] = {"driving": 1.0, "warehouse": 1.0}
+
+def default_decision_cost(spec: str) -> float:
+    """The decision cost η of a simulator when none is given: its catalog entry's
+    (``learning: {decision_cost: ...}``; driving and warehouse: docs/decision-cost.md, the
+    trade-off measured by benchmarks/decision_cost.py); any other simulator pays 0, the paper's
+    rule unchanged: an option only where it is worth at least the best atomic action."""
+    return float(catalog.entry(spec).learning.get("decision_cost", 0.0))
 
 
 def smdp_target(discounted: float, discount: float, next_value: float, terminated: bool, cost: float) -> float:
@@ -168,7 +183,11 @@ def decision_cost(env: Any, params: LearnParams) -> float:
     """η in force: ``params.decision_cost``, else the simulator's default."""
     if params.decision_cost is not None:
         return float(params.decision_cost)
-    return DEFAULT_DECISION_COSTS.get(env.spec, 0.0)
+    return default_decision_cost(env.spec)
+
+
+# The learner's settings a simulator's catalog entry may tune (``learning:``), and their defaults.
+SETTINGS: dict[str, Any] = {"intra_option": True, "match_options": True, "option_init": "mean_return", "tolerance": 0.05}
 
 
 # ---- results --------------------------------------------------------------------------------
@@ -199,6 +218,7 @@ class LearnResult:
     curve: LearningCurve | None = None  # return while learning, per window of ticks or per episode
     decision_cost: float = 0.0  # η in force
     checks: list[GateCheck] = field(default_factory=list)  # the gate's verdict on each selected option
+    params: LearnParams | None = None  # what it learned with (every hyperparameter and setting)
 
     @property
     def rejected(self) -> list[GateCheck]:
@@ -339,6 +359,7 @@ def learn(
     (or episodes, for a budget of episodes) done so far at each point of the learning curve:
     every episode, or every 1000 ticks.
     """
+    params = params.completed()
     params.check()
     decisions_budget, episodes_budget = _budget(env, params)
     actions = tuple(env.actions)
@@ -526,6 +547,7 @@ def learn(
         curve=LearningCurve("episodes" if env.episodic else "ticks", tuple(curve)),
         decision_cost=cost,
         checks=checks,
+        params=params,
     )
 
 
@@ -1034,12 +1056,18 @@ def learn_file(
     qtable_out: str | os.PathLike[str] | None = None,
     in_force: str | os.PathLike[str] | None = None,
     start_from: str | os.PathLike[str] | None = None,
+    hyperparams_file: str | os.PathLike[str] | None = None,
     curve_out: str | os.PathLike[str] | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> LearnResult:
     """``autocop learn``: read options.yaml, learn against the simulator, write adaptations.yaml
     and the Q-table (default ``qtable.json`` beside it), and with ``curve_out`` the learning
     curve (``autocop/learning-curve@1``, for ``autocop report``).
+
+    A hyperparameter ``params`` does not give comes from ``hyperparams_file`` (``--hyperparams``),
+    else from what the options' trace was recorded with, else from the catalog
+    (``sims/catalog.yaml``); a budget not given, from the file or the catalog, else 8000
+    decisions (continuing task) or 600 episodes (episodic). All of them go into the provenance.
 
     ``sim`` defaults to the simulator the options' trace was recorded with, and its parameters
     to the recorded ones (``config``, a YAML file, overrides them). ``in_force`` is an
@@ -1061,6 +1089,16 @@ def learn_file(
     if in_force is not None:
         adaptations_in_force = {a.context: a.actions for a in read_adaptations(in_force).adaptations}
 
+    mined = options.provenance.get("parameters")
+    recorded_hyperparams = mined.get("hyperparams") if isinstance(mined, dict) else None
+    params = params.with_defaults({
+        **catalog.hyperparams(name, user_file=hyperparams_file,
+                              recorded=recorded_hyperparams if isinstance(recorded_hyperparams, dict) else None),
+        **catalog.entry(name, hyperparams_file).learning,
+    }).completed()
+    if params.decisions is None and params.episodes is None:
+        amount = catalog.budget(name, "learn", hyperparams_file)
+        params = replace(params, decisions=amount.get("steps"), episodes=amount.get("episodes"))
     decisions, episodes = _budget(env, params)
     params = replace(  # the budget and η in force, for the provenance
         params,
@@ -1075,7 +1113,7 @@ def learn_file(
 
     output = Path(output)
     qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")
-    inputs = [p for p in (options_path, config, in_force, start_from) if p is not None]
+    inputs = [p for p in (options_path, config, in_force, start_from, hyperparams_file) if p is not None]
     parameters = {"sim": name, **{k: v for k, v in asdict(params).items() if k != "seed" and v is not None}}
     stamp = provenance("learn", inputs, parameters, params.seed)
     described = env.describe()
@@ -1106,9 +1144,10 @@ def selection_document(result: LearnResult, params: LearnParams) -> dict[str, An
     return document
 
 
-def summary(result: LearnResult, sim: str, params: LearnParams = LearnParams()) -> str:
+def summary(result: LearnResult, sim: str) -> str:
     """What ``autocop learn`` prints: the run's figures and the table of winners, in the
     paper's view (state, action sequence, executions) with the values and the paper's choice."""
+    params = result.params or LearnParams().completed()
     with_options = len(result.qtable.options)
     lines = [
         f"learned {sim}: {result.decisions} decisions, {result.ticks} ticks "

@@ -89,18 +89,19 @@ from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_open, atomic_replace_dir, atomic_write_text, parse_document, provenance
 from autocop_cli.learning import (
-    DEFAULT_DECISION_COSTS,
     Adaptation,
     AdaptationsFile,
     choose_option,
+    default_decision_cost,
     selection_margin,
     smdp_target,
     write_adaptations,
 )
-from autocop_cli.mining import Goal, IncrementalMiner, MineParams, write_options
+from autocop_cli.mining import Goal, IncrementalMiner, MineParams, goal_at_termination, write_options
 from autocop_cli.naming import context_name
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.sims import make
+from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
 
 State = tuple[int | bool | str, ...]
@@ -147,6 +148,7 @@ class OnlineParams:
     alpha: float = 0.1
     gamma: float = 0.6
     epsilon: float = 0.2  # exploration: atomic ε-greedy, and pickAnOption(ε) where adapted
+    epsilon_exploit: float = 0.001  # exploration of the policy run and evaluated afterwards
     tolerance: float = 0.05  # contenders' and in-force band's margin, relative to the largest |atomic Q|
     decision_cost: float | None = None  # η per decision; None: the simulator's default (learning)
     max_len: int = 10  # longest option mined
@@ -157,7 +159,7 @@ class OnlineParams:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int) or value < 1:
                 raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
-        for name, low_open in (("alpha", True), ("gamma", False), ("epsilon", False)):
+        for name, low_open in (("alpha", True), ("gamma", False), ("epsilon", False), ("epsilon_exploit", False)):
             value = getattr(self, name)
             if not ((0.0 < value <= 1.0) if low_open else (0.0 <= value <= 1.0)):
                 raise AutocopError(f"{name}: expected a number in {'(0, 1]' if low_open else '[0, 1]'}, got {value!r}")
@@ -760,6 +762,8 @@ def online(
     params: OnlineParams = OnlineParams(),
     on_problem: Callable[[str], None] | None = None,
     on_batch: Callable[[BatchRecord], None] | None = None,
+    hyperparams_file: str | os.PathLike[str] | None = None,
+    goals: Mapping[str, str] | None = None,
 ) -> OnlineResult:
     """Run ``sim`` online for ``steps`` ticks (the last decision completes) from
     ``reset(seed=seed)``: log, mine, learn and regenerate adaptations as it runs (module
@@ -768,14 +772,16 @@ def online(
     ``qtable.json``; and the timeline when ``timeline`` is given (.jsonl or .csv).
 
     ``on_problem(message)`` hears of every module that could not be loaded or that raised;
-    ``on_batch(record)`` sees each timeline record as the loop runs.
+    ``on_batch(record)`` sees each timeline record as the loop runs. ``hyperparams_file`` is the
+    file ``params``' hyperparameters came from (an input of the provenance); ``goals`` (event ->
+    rule) replace a Gymnasium environment's.
     """
     params.check()
     if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
         raise AutocopError(f"steps: expected an integer >= 1, got {steps!r}")
     if timeline is not None:
         timeline_format(timeline)
-    env = make(sim, config, schedule=[c.document() for c in changes])
+    env = make(sim, config, schedule=[c.document() for c in changes], **goal_params(sim, goals))
     problems = [PYTHON.method_problem(a) for a in env.actions]
     if any(problems):
         bad = next(a for a, p in zip(env.actions, problems) if p)
@@ -783,11 +789,13 @@ def online(
     out_dir = Path(out) if out is not None else default_out_dir(env.spec)
     described = env.describe()
     if params.decision_cost is None:  # η in force, for the provenance
-        params = dataclasses.replace(params, decision_cost=DEFAULT_DECISION_COSTS.get(env.spec, 0.0))
+        params = dataclasses.replace(params, decision_cost=default_decision_cost(env.spec))
     parameters: dict[str, Any] = {"sim": env.spec, "steps": steps, **dataclasses.asdict(params)}
     if changes:
         parameters["changes"] = [c.document() for c in changes]
     inputs = [config] if isinstance(config, (str, os.PathLike)) else []
+    if hyperparams_file is not None:
+        inputs.append(hyperparams_file)
     origin = provenance("online", inputs, parameters, seed)
     loop = _Loop(env, out_dir, params, seed, origin, described, on_problem, on_batch)
     header = TraceHeader(
@@ -855,7 +863,8 @@ class _Loop:
             self._on_problem(message)
 
     def _goal(self) -> Goal:
-        return Goal(frozenset(tuple(s) for s in self.env.goal_states()), self.env.goal_event)
+        return Goal(frozenset(tuple(s) for s in self.env.goal_states()), self.env.goal_event,
+                    goal_at_termination(self.described))
 
     def _new_miner(self) -> IncrementalMiner:
         return IncrementalMiner(

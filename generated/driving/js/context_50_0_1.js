@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: d88e95ab839199a07818049929958d29bf8d14a77781ab052ed7c9752404510f
+//     sha256: 545c0effb681a8d5e72b655ce9e7441110460cecf9db8bb3928ea784af254fa9
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"

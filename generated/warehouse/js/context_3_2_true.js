@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 13f5394b347acf5a995e77aef8917fd933a6c777ffd574b03a4dbe4cfc9330eb
+//     sha256: 5c13302f43f7aebf83a617b00a4a7700b2ec4e8e65cdd10c906b336d41ac114f
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
