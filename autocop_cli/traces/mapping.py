@@ -24,9 +24,8 @@ import re
 from dataclasses import dataclass, field
 from typing import Any
 
-import yaml
-
-from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.errors import InputError
+from autocop_cli.fileio import parse_document, read_text
 
 Column = int | str
 
@@ -55,30 +54,23 @@ class TraceMapping:
 
 
 def load_mapping(path: str | os.PathLike[str]) -> TraceMapping:
+    """A mapping file, read by fileio's strict YAML reader (no alias, no repeated key, sizes
+    bounded), then checked."""
     path = str(path)
-    try:
-        with open(path, encoding="utf-8") as handle:
-            document = yaml.safe_load(handle)
-    except FileNotFoundError:
-        raise AutocopError(f"{path}: no such file") from None
-    except UnicodeDecodeError as exc:
-        raise InputError(path, "UTF-8 text", got=f"byte {exc.object[exc.start]:#x}") from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = None if mark is None else mark.line + 1
-        raise InputError(path, "a YAML mapping", line=line, got=str(exc).splitlines()[0]) from None
-    return mapping_from_document(document, path)
+    return mapping_from_document(parse_document(path, read_text(path)), path)
 
 
 def mapping_from_document(document: Any, path: str) -> TraceMapping:
+    """Check a mapping file's value: every key known, every column a name or an index, each
+    value of its type."""
     if not isinstance(document, dict):
         raise InputError(path, "a column mapping (a YAML mapping with state, action, next_state, reward)", got=document)
-    unknown = sorted(set(map(str, document)) - set(_KEYS))
+    unknown = sorted(str(key)[:80] for key in document if key not in _KEYS)
     if unknown:
-        raise InputError(path, f"one of {', '.join(_KEYS)}", field=unknown[0], got="an unknown key")
+        raise InputError(path, f"one of {', '.join(_KEYS)}", field=str(unknown[0]), got="an unknown key")
     for key in ("state", "action", "next_state"):
-        if key not in document:
-            raise InputError(path, "a column (the key is missing)", field=key)
+        if document.get(key) is None:
+            raise InputError(path, "a column (the key is missing or null)", field=key)
 
     def columns(key: str) -> tuple[Column, ...]:
         value = document[key]
@@ -88,7 +80,7 @@ def mapping_from_document(document: Any, path: str) -> TraceMapping:
         return tuple(column(key, v) for v in value)
 
     def column(key: str, value: Any) -> Column:
-        if isinstance(value, bool) or not isinstance(value, (int, str)) or value == "":
+        if isinstance(value, bool) or not isinstance(value, (int, str)) or value == "" or not _is_text(value):
             raise InputError(path, "a column name or a 0-based column index", field=key, got=value)
         if isinstance(value, int) and value < 0:
             raise InputError(path, "a 0-based column index (>= 0)", field=key, got=value)
@@ -107,21 +99,28 @@ def mapping_from_document(document: Any, path: str) -> TraceMapping:
         elif set(reward) == {"constant"} and _is_number(reward["constant"]):
             reward_constant = float(reward["constant"])
         else:
-            raise InputError(path, "a number, a column name, {column: N} or {constant: X}", field="reward", got=reward)
+            raise InputError(path, "a finite number, a column name, {column: N} or {constant: X}", field="reward", got=reward)
     elif _is_number(reward):
         reward_constant = float(reward)
+    elif isinstance(reward, float):
+        raise InputError(path, "a finite number, a column name, {column: N} or {constant: X}", field="reward", got=reward)
     else:
         reward_column = column("reward", reward)
 
     renames = document.get("actions") or {}
-    if not isinstance(renames, dict) or not all(isinstance(v, str) and v for v in renames.values()):
-        raise InputError(path, "a mapping from logged action names to action names", field="actions", got=renames)
+    if not isinstance(renames, dict) or not all(
+        isinstance(k, (str, int)) and not isinstance(k, bool) and _is_text(k) and isinstance(v, str) and v and _is_text(v)
+        for k, v in renames.items()
+    ):
+        raise InputError(
+            path, "a mapping from logged action names (or numbers) to action names", field="actions", got=renames
+        )
     header = document.get("header", True)
     if not isinstance(header, bool):
         raise InputError(path, "true or false", field="header", got=header)
     delimiter = document.get("delimiter", ",")
-    if not isinstance(delimiter, str) or len(delimiter) != 1:
-        raise InputError(path, "one character", field="delimiter", got=delimiter)
+    if not isinstance(delimiter, str) or len(delimiter) != 1 or delimiter in '"\r\n\0' or not _is_text(delimiter):
+        raise InputError(path, "one character, not a quote or a line break", field="delimiter", got=delimiter)
     singles = {k: column(k, document[k]) for k in _SINGLE_COLUMNS if document.get(k) is not None}
     return TraceMapping(
         state=state,
@@ -135,33 +134,46 @@ def mapping_from_document(document: Any, path: str) -> TraceMapping:
     )
 
 
-_STATE_COLUMN = re.compile(r"(next_state|state)\.(\d+)\Z")
+_STATE_COLUMN = re.compile(r"(next_state|state)\.([0-9]+)\Z")
+NATIVE_COLUMNS = ("t", "episode", "state", "action", "reward", "next_state", "done", "source", "event", "ticks")
+_REQUIRED_COLUMNS = ("t", "episode", "action", "reward", "done")
 
 
 def native_mapping(names: list[str], path: str, line: int) -> TraceMapping:
-    """The mapping implied by the header row of an autocop CSV trace (SPEC §4)."""
+    """The mapping implied by the header row of an autocop CSV trace: every column known, none
+    twice, none missing (``t, episode, state, action, reward, next_state, done``; ``source``,
+    ``event``, ``ticks`` optional; a state as one JSON-list column or ``state.0, state.1, ...``)."""
+    known = ", ".join((*NATIVE_COLUMNS[:3], "state.0, state.1, ...", *NATIVE_COLUMNS[3:6], "next_state.0, ...", *NATIVE_COLUMNS[6:]))
     numbered: dict[str, dict[int, int]] = {"state": {}, "next_state": {}}
+    found: dict[str, int] = {}
     for index, name in enumerate(names):
         match = _STATE_COLUMN.match(name)
+        if name in found or (match and int(match.group(2)) in numbered[match.group(1)]):
+            raise InputError(path, "each column once", line=line, field=_cut(name), got=f"a second '{_cut(name)}' column")
         if match:
             numbered[match.group(1)][int(match.group(2))] = index
-    found = {name: i for i, name in reversed(list(enumerate(names)))}
+        elif name in NATIVE_COLUMNS:
+            found[name] = index
+        else:
+            raise InputError(path, f"a trace column: {known}", line=line, field=_cut(name), got="an unknown column")
 
     def state_columns(key: str) -> tuple[tuple[Column, ...], bool]:
-        if key in found:
-            return (found[key],), True
         positions = numbered[key]
+        if key in found:
+            if positions:
+                raise InputError(path, f"either a '{key}' column or {key}.N columns", line=line, field=key, got="both")
+            return (found[key],), True
         if not positions:
-            raise InputError(path, f"a '{key}' column or '{key}.0', '{key}.1', ... columns", line=line, field=key)
+            raise InputError(path, f"a '{key}' column or '{key}.0', '{key}.1', ... columns (the columns are {known})", line=line, field=key, got="none")
         if sorted(positions) != list(range(len(positions))):
-            raise InputError(path, f"columns {key}.0 to {key}.{len(positions) - 1}", line=line, field=key, got=sorted(positions))
+            raise InputError(path, f"columns {key}.0 to {key}.{len(positions) - 1}", line=line, field=key, got=sorted(positions)[:10])
         return tuple(positions[i] for i in range(len(positions))), False
 
+    for key in _REQUIRED_COLUMNS:
+        if key not in found:
+            raise InputError(path, f"a '{key}' column (the columns are {known})", line=line, field=key, got="none")
     state, json_state = state_columns("state")
     next_state, json_next = state_columns("next_state")
-    for key in ("action", "reward"):
-        if key not in found:
-            raise InputError(path, f"a '{key}' column", line=line, field=key)
     if json_state != json_next or len(state) != len(next_state):
         raise InputError(path, "next_state columns shaped like the state columns", line=line, field="next_state")
     return TraceMapping(
@@ -186,10 +198,10 @@ def resolve(mapping: TraceMapping, names: list[str] | None, path: str, mapping_n
             raise InputError(mapping_name, f"a 0-based column index ({path} has no header row)", field=key, got=ref)
         hits = [i for i, name in enumerate(names) if name == ref]
         if not hits:
-            raise InputError(mapping_name, f"a column of {path} (one of {', '.join(names)})", field=key, got=ref)
+            raise InputError(mapping_name, f"a column of {path} (one of {_cut(', '.join(names), 200)})", field=key, got=ref)
         if len(hits) > 1:
             raise InputError(
-                mapping_name, f"an unambiguous column: '{ref}' is at indices {hits}, name one by index",
+                mapping_name, f"an unambiguous column: '{_cut(ref)}' is at indices {hits[:10]}, name one by index",
                 field=key, got=ref,
             )
         return hits[0]
@@ -207,4 +219,18 @@ def resolve(mapping: TraceMapping, names: list[str] | None, path: str, mapping_n
 
 
 def _is_number(value: Any) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool)
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and value - value == 0
+
+
+def _is_text(value: Any) -> bool:
+    """A string that can be written out as UTF-8 (no lone surrogate); any integer."""
+    if isinstance(value, str):
+        try:
+            value.encode("utf-8")
+        except UnicodeEncodeError:
+            return False
+    return True
+
+
+def _cut(text: str, limit: int = 40) -> str:
+    return text if len(text) <= limit else text[: limit - 3] + "..."
