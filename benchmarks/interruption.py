@@ -11,10 +11,10 @@
    used to be generated) is timed beside. Best of R interleaved repeats of ``--calls`` runs.
 2. With ``--evaluate``: ``autocop evaluate`` over 10 seeds on the committed generated/driving
    and generated/warehouse, interrupting and ``--no-interrupt``.
-3. With ``--lake`` (minutes): the slippery FrozenLake-v1 pipeline (record 20,000 episodes, mine
-   the options seen at least 10 times, learn 5,000 episodes, generate; gamma 0.99 through the
-   library, the CLI's 0.6 leaves a reward 14 steps away almost no signal), evaluated over 10
-   seeds of 1,000 episodes, interrupting and not, with the success rate of both arms.
+3. With ``--lake`` (a minute or two): the slippery FrozenLake-v1 pipeline (record 20,000
+   episodes, mine, learn 5,000 episodes with the tolerance selection, generate; gamma 0.99
+   through the library), evaluated over 10 seeds of 1,000 episodes, interrupting and not, with
+   the success rate of both arms.
 """
 
 from __future__ import annotations
@@ -30,6 +30,7 @@ from autocop_cli.runtime import Agent
 
 ROOT = Path(__file__).resolve().parent.parent
 NEXT = {(k, 0): (k + 1, 0) for k in range(1000)}
+MIN_COUNT = 1  # options seen at least this often (FrozenLake: those that reach the gift)
 TOTALS = ("crashes", "crashes_in_adaptations", "interruptions", "adaptations")  # also summed over the seeds
 
 
@@ -145,11 +146,9 @@ def frozen_lake() -> None:
         folder = Path(workdir)
         record(lake, folder / "trace.jsonl", episodes=20000, seed=0, qtable_out=folder / "atomic.json",
                params=QParams(gamma=gamma))
-        # options seen at least 10 times: 1,860 of the 50,145 an exploring agent leaves in 20,000
-        # episodes (matching updates every option below a trie node the ticks leave)
-        mine_trace(folder / "trace.jsonl", folder / "options.yaml", params=MineParams(gamma=gamma, min_count=10))
+        mine_trace(folder / "trace.jsonl", folder / "options.yaml", params=MineParams(gamma=gamma, min_count=MIN_COUNT))
         learned = learn_file(folder / "options.yaml", folder / "adaptations.yaml", start_from=folder / "atomic.json",
-                             params=LearnParams(gamma=gamma, episodes=5000, seed=0))
+                             params=LearnParams(gamma=gamma, episodes=5000, seed=0, select="tolerance"))
         print(f"{lake}: {len(learned.adaptations)} adaptations")
         generate(folder / "adaptations.yaml", "py", folder / "py")
         show(lake, folder, episodes=1000)
