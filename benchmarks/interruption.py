@@ -30,7 +30,6 @@ from autocop_cli.runtime import Agent
 
 ROOT = Path(__file__).resolve().parent.parent
 NEXT = {(k, 0): (k + 1, 0) for k in range(1000)}
-MIN_COUNT = 1  # options seen at least this often (FrozenLake: those that reach the gift)
 TOTALS = ("crashes", "crashes_in_adaptations", "interruptions", "adaptations")  # also summed over the seeds
 
 
@@ -146,7 +145,7 @@ def frozen_lake() -> None:
         folder = Path(workdir)
         record(lake, folder / "trace.jsonl", episodes=20000, seed=0, qtable_out=folder / "atomic.json",
                params=QParams(gamma=gamma))
-        mine_trace(folder / "trace.jsonl", folder / "options.yaml", params=MineParams(gamma=gamma, min_count=MIN_COUNT))
+        mine_trace(folder / "trace.jsonl", folder / "options.yaml", params=MineParams(gamma=gamma))
         learned = learn_file(folder / "options.yaml", folder / "adaptations.yaml", start_from=folder / "atomic.json",
                              params=LearnParams(gamma=gamma, episodes=5000, seed=0, select="tolerance"))
         print(f"{lake}: {len(learned.adaptations)} adaptations")
