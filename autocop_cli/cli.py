@@ -134,14 +134,38 @@ def _goals(goal: list[str] | None) -> dict[str, str] | None:
 
 QUIET_HELP = "Print nothing but warnings and errors: no progress, no summary."
 
+# One vocabulary: -o/--out names what a command writes, --ticks counts primitive actions,
+# --decisions decision points (an adaptation is one decision of several ticks). The spellings
+# they replace (--output, --steps, demo's --workdir) still work, hidden, for one release
+# (docs/commands/README.md).
+_OLD_OUTPUT = typer.Option(None, "--output", hidden=True)
+_OLD_STEPS = typer.Option(None, "--steps", min=1, hidden=True)
+
+
+def _renamed(value, old_value, name: str, old_name: str):
+    """The value of a renamed flag, given under its new name or its old one (not both)."""
+    if old_value is None:
+        return value
+    if value is not None:
+        raise AutocopError(f"{old_name} is the old name of {name}: give one of them")
+    return old_value
+
+
+def _required(value, what: str):
+    if value is None:
+        raise AutocopError(f"missing option: give {what}")
+    return value
+
 
 @app.command("record")
 def record_command(
     sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID (discrete spaces, e.g. gymnasium:Taxi-v4) or package.module:Class."),
-    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Record this many ticks (decisions of the atomic agent) [default: the catalog's budget for the simulator]."),
+    ticks: Optional[int] = typer.Option(None, "--ticks", min=1, help="Record this many ticks (decisions of the atomic agent) [default: the catalog's budget for the simulator]."),
+    steps: Optional[int] = _OLD_STEPS,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Record this many episodes (episodic simulators only) [default: the catalog's budget]."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the agent: the same seed gives the same trace, byte for byte."),
-    output: Path = typer.Option(..., "-o", "--output", metavar="FILE", help="The trace to write: .jsonl or .csv."),
+    output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="The trace to write: .jsonl or .csv (required)."),
+    old_output: Optional[Path] = _OLD_OUTPUT,
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults, e.g. 'speed_limit: 80' or 'packages: [[2, 3], [0, 4]]'."),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Also write the learned atomic Q-table (JSON), the baseline of 'autocop evaluate'."),
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (for environments without a time limit)."),
@@ -158,7 +182,7 @@ def record_command(
     The agent explores with epsilon throughout: the trace is its training run. The
     hyperparameters are the catalog's for the simulator (driving, warehouse: alpha 0.1, gamma
     0.6, epsilon 0.2; Gymnasium's toy-text environments: gamma 0.99, epsilon 0.1) unless flags
-    or --hyperparams say otherwise, and so is the budget when neither --steps nor --episodes is
+    or --hyperparams say otherwise, and so is the budget when neither --ticks nor --episodes is
     given. The trace's first line names the simulator, its parameters (goals included), its goal
     states and the hyperparameters, so later commands need no flags. Prints a summary of the
     simulator's metrics, and a warning when the states do not determine the rewards. Nothing is
@@ -167,6 +191,8 @@ def record_command(
     from autocop_cli.agent import hyperparams_for
     from autocop_cli.record import record
 
+    steps = _renamed(ticks, steps, "--ticks", "--steps")
+    output = _required(_renamed(output, old_output, "-o/--out", "--output"), "-o/--out FILE, the trace to write")
     params = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
     terminal = Terminal(quiet)
     total, unit = (steps, "ticks") if steps is not None else (episodes, "episodes")
@@ -186,7 +212,8 @@ def record_command(
 @app.command("mine")
 def mine_command(
     traces: list[str] = typer.Argument(..., metavar="TRACE...", help="The traces: .jsonl or .csv files written by 'autocop record' (or any delimited log with --mapping), folders of them, or glob patterns such as 'fleet/*.jsonl'. Each file is a stream of its own; their options are merged."),
-    output: Path = typer.Option(Path("options.yaml"), "-o", "--output", help="Where to write the mined options."),
+    output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="Where to write the mined options [default: options.yaml]."),
+    old_output: Optional[Path] = _OLD_OUTPUT,
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v4. Default: the trace's header."),
     goal_state: Optional[list[str]] = typer.Option(None, "--goal-state", metavar="V1,V2,...", help="A goal state as comma-separated values, e.g. 60,0,4 (repeat for several). Overrides the trace header and --sim's goal states."),
     max_len: int = typer.Option(10, "--max-len", help="Longest option, in actions: a sequence that does not reach the goal within it is not an option."),
@@ -208,6 +235,7 @@ def mine_command(
     from autocop_cli.mining import MineParams, expand_traces, mine_traces, parse_state, summary
     from autocop_cli.parallel import engine
 
+    output = _renamed(output, old_output, "-o/--out", "--output") or Path("options.yaml")
     terminal = Terminal(quiet)
     gaps: list[str] = []
     with engine(workers, scheduler) as runner:
@@ -265,10 +293,12 @@ def _announce(runner: object) -> None:
 def learn_command(
     options: Path = typer.Argument(Path("options.yaml"), metavar="OPTIONS_FILE", help="The mined options (written by autocop mine)."),
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator to learn against [default: the one the trace was recorded with, with its parameters]."),
-    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Learn for this many decisions (an option is one decision of several ticks) [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
+    decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Learn for this many decisions (an option is one decision of several ticks) [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
+    steps: Optional[int] = _OLD_STEPS,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Learn for this many episodes (episodic simulators) [default: the catalog's budget, else 600]."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the learner: the same seed gives the same files, byte for byte."),
-    output: Path = typer.Option(Path("adaptations.yaml"), "-o", "--output", metavar="FILE", help="Where to write the adaptations."),
+    output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="Where to write the adaptations [default: adaptations.yaml]."),
+    old_output: Optional[Path] = _OLD_OUTPUT,
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Where to write the learned Q-table (atomic and option values) [default: qtable.json beside the adaptations]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the recorded ones, e.g. 'speed_limit: 80'."),
     decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units: an atomic action pays it every tick, an option once [default: the simulator's, docs/decision-cost.md; 0 for others]."),
@@ -302,6 +332,8 @@ def learn_command(
     """
     from autocop_cli.learning import LearnParams, learn_file, summary
 
+    steps = _renamed(decisions, steps, "--decisions", "--steps")
+    output = _renamed(output, old_output, "-o/--out", "--output") or Path("adaptations.yaml")
     if select not in ("best-value", "tolerance", "best-option"):
         raise AutocopError(f"--select: expected best-value, tolerance or best-option, got {select!r}")
     if gate_rollouts == 1:
@@ -332,7 +364,8 @@ def learn_command(
 def generate_command(
     adaptations: Path = typer.Argument(Path("adaptations.yaml"), metavar="ADAPTATIONS_FILE", help="The learned adaptations (written by autocop learn)."),
     lang: str = typer.Option(..., "--lang", metavar="py|js", help="Target: py (autocop_cli.cop modules) or js (Context Traits, CommonJS)."),
-    output: Optional[Path] = typer.Option(None, "-o", "--output", metavar="DIR", help="Output folder, replaced as a whole [default: generated/<sim>/<lang>]."),
+    output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Output folder, replaced as a whole [default: py/ or js/ beside ADAPTATIONS_FILE]."),
+    old_output: Optional[Path] = _OLD_OUTPUT,
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Generate one COP module per adaptation, plus an index that installs them all.
@@ -346,7 +379,7 @@ def generate_command(
     """
     from autocop_cli.codegen import generate
 
-    result = generate(adaptations, lang, output)
+    result = generate(adaptations, lang, _renamed(output, old_output, "-o/--out", "--output"))
     Terminal(quiet).say(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
 
 
@@ -354,7 +387,8 @@ def generate_command(
 def run_command(
     sim: Optional[str] = _SIM_OF_QTABLE,
     adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
-    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Run this many decision points (an adaptation is one decision of several ticks)."),
+    decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Run this many decision points (an adaptation is one decision of several ticks)."),
+    steps: Optional[int] = _OLD_STEPS,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Run this many episodes (episodic simulators only)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator's traffic and of the policy's exploration."),
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Also write the figures of the run as JSON (schema autocop/run@1)."),
@@ -376,6 +410,8 @@ def run_command(
     """
     from autocop_cli.runtime.control import run
 
+    steps = _renamed(decisions, steps, "--decisions", "--steps")
+
     terminal = Terminal(quiet)
     with terminal.progress("running", steps, "decisions") as update:
         result = run(
@@ -395,7 +431,8 @@ def evaluate_command(
     adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
     seeds: int = typer.Option(10, "--seeds", min=2, help="Number of seeds (runs per arm); the interval needs at least 2."),
     first_seed: int = typer.Option(1, "--first-seed", help="The seeds are FIRST .. FIRST+N-1 (the committed traces were recorded with seed 0)."),
-    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Decision points per run [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
+    decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Decision points per run [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
+    steps: Optional[int] = _OLD_STEPS,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Episodes per run [default: the catalog's budget, else 600 for an episodic task]."),
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table, used by both arms [default: DIR/qtable.json or DIR/../qtable.json]."),
@@ -424,6 +461,8 @@ def evaluate_command(
     """
     from autocop_cli.parallel import engine
     from autocop_cli.runtime.evaluate import evaluate, sweep_decision_costs, write_evaluation, write_sweep
+
+    steps = _renamed(decisions, steps, "--decisions", "--steps")
 
     terminal = Terminal(quiet)
     if decision_costs is not None:
@@ -458,9 +497,10 @@ def evaluate_command(
 @app.command("online")
 def online_command(
     sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID or package.module:Class."),
-    steps: int = typer.Option(..., "--steps", min=1, help="Run this many ticks (primitive actions; the last decision completes)."),
+    ticks: Optional[int] = typer.Option(None, "--ticks", min=1, help="Run this many ticks (primitive actions; the last decision completes) (required)."),
+    steps: Optional[int] = _OLD_STEPS,
     batch_size: int = typer.Option(500, "--batch-size", min=1, help="Decisions between two rounds of mining the new rows, learning and regenerating."),
-    out: Optional[Path] = typer.Option(None, "--out", metavar="DIR", help="Where the trace, the generated modules (DIR/py), adaptations.yaml, options.yaml and qtable.json go [default: online/<sim>]."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Where the trace, the generated modules (DIR/py), adaptations.yaml, options.yaml and qtable.json go [default: online/<sim>]."),
     change: Optional[list[str]] = typer.Option(None, "--change", metavar="TICK:PARAM=VALUE", help="Change a simulator parameter at a tick, e.g. 20000:speed_limit=50 (repeat for several)."),
     timeline: Optional[Path] = typer.Option(None, "--timeline", metavar="FILE", help="Write per batch the tick, the metrics per 1000 ticks and the adaptations created, replaced or withdrawn (.jsonl or .csv)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
@@ -486,6 +526,8 @@ def online_command(
     """
     from autocop_cli.agent import hyperparams_for
     from autocop_cli.online import OnlineParams, online, parse_change
+
+    steps = _required(_renamed(ticks, steps, "--ticks", "--steps"), "--ticks N, how long to run")
 
     changes = [parse_change(text) for text in change or []]
     chosen = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
@@ -544,7 +586,8 @@ def report_command(
 @app.command("demo")
 def demo_command(
     sim: str = typer.Option("all", "--sim", metavar="driving|warehouse|all", help="Which bundled simulator to run the pipeline on."),
-    workdir: Path = typer.Option(Path("autocop-demo"), "--workdir", metavar="DIR", help="Where every file goes (the committed traces/ and generated/ are not touched)."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Where every file goes (the committed traces/ and generated/ are not touched) [default: autocop-demo]."),
+    workdir: Optional[Path] = typer.Option(None, "--workdir", hidden=True),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """The main job: record, mine, learn, generate (Python and JavaScript), evaluate and report.
@@ -556,6 +599,8 @@ def demo_command(
     Needs no network; takes a few seconds.
     """
     from autocop_cli.demo import SIMULATORS, STAGES, demo, report
+
+    workdir = _renamed(out, workdir, "-o/--out", "--workdir") or Path("autocop-demo")
 
     if sim not in (*SIMULATORS, "all"):
         raise AutocopError(f"--sim {sim}: expected driving, warehouse or all")

@@ -16,7 +16,7 @@ the evaluation of SPEC §9 over 10 seeds. Per simulator it writes::
     WORKDIR/<sim>/evaluation.json        atomic vs Auto-COP (evaluate)
     WORKDIR/<sim>/report/report.html     all of it in pictures (report), with the figures as files
 
-so ``autocop run --sim driving --adaptations autocop-demo/driving --steps 8000`` runs the result.
+so ``autocop run --sim driving --adaptations autocop-demo/driving --decisions 8000`` runs the result.
 
 Learning starts from the recorded atomic Q-table (``autocop learn --start-from``): the learner
 refines the atomic values the trace's agent already has and adds the options. Starting from zero
@@ -174,6 +174,6 @@ def report(result: DemoResult) -> str:
     for sim in result.sims:
         parts.append(f"report of {sim.sim}: {sim.report} (open it in a browser)")
     first = result.sims[0]
-    budget = "--episodes 600" if first.sim == "warehouse" else "--steps 8000"
+    budget = "--episodes 600" if first.sim == "warehouse" else "--decisions 8000"
     parts.append(f"next: autocop run --sim {first.sim} --adaptations {first.folder} {budget}")
     return "\n".join(parts)

@@ -126,7 +126,7 @@ class LearnParams:
         """Every value in its range (a value not given counts as its default)."""
         self = self.completed()
         if self.decisions is not None and self.episodes is not None:
-            raise AutocopError("give a budget of decisions (--steps) or of episodes (--episodes), not both")
+            raise AutocopError("give a budget of decisions (--decisions) or of episodes (--episodes), not both")
         for name in ("decisions", "episodes", "max_ticks"):
             value = getattr(self, name)
             if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
@@ -582,7 +582,7 @@ def _budget(env: Any, params: LearnParams) -> tuple[float, float]:
     if not env.episodic and (episodes is not None or params.max_ticks is not None):
         raise AutocopError(
             f"{env.spec} is a continuing task (it has no episodes): give a budget of decisions "
-            "(--steps), without max_ticks"
+            "(--decisions), without max_ticks"
         )
     return (
         math.inf if decisions is None else decisions,

@@ -25,7 +25,7 @@ def main() -> None:
         with tempfile.TemporaryDirectory() as workdir:
             began = time.perf_counter()
             result = subprocess.run(
-                [sys.executable, "-m", "autocop_cli", "demo", "--sim", "all", "--workdir", workdir],
+                [sys.executable, "-m", "autocop_cli", "demo", "--sim", "all", "-o", workdir],
                 capture_output=True, text=True,
             )
             seconds = time.perf_counter() - began

@@ -42,7 +42,7 @@ def main() -> None:
         for seed in range(args.files):
             path = traces / f"car{seed}.jsonl"
             if not path.exists():
-                autocop("record", "--sim", "driving", "--steps", str(args.rows), "--seed", str(seed), "-o", str(path), cwd=folder)
+                autocop("record", "--sim", "driving", "--ticks", str(args.rows), "--seed", str(seed), "-o", str(path), cwd=folder)
         rows = args.files * args.rows
         cases = {"serial": [], "--workers 1": ["--workers", "1"], "--workers 2": ["--workers", "2"]}
         best: dict[str, float] = {}

@@ -4,7 +4,7 @@ by figure, and (with --screenshot) the screenshot of the page that docs/commands
     python benchmarks/report_page.py [--screenshot docs/report-driving.png]
 
 The inputs: `autocop demo --sim driving` (record 8000 ticks, learn 8000 decisions with
---curve, evaluate 10 seeds) and `autocop online --sim driving --steps 40000 --change
+--curve, evaluate 10 seeds) and `autocop online --sim driving --ticks 40000 --change
 20000:speed_limit=50 --timeline`; the report of all of it. The screenshot is headless
 Chromium's (Debian's chromium package), 1100 pixels wide, trimmed below the page's end.
 """

@@ -6,7 +6,7 @@ Each command runs N times in a fresh interpreter (best time kept, like hyperfine
 --baseline, also on another checkout's autocop_cli, the runs interleaved); `python -c pass` is
 the interpreter's own floor, and importing numpy, or typer with pydantic, alone shows what those
 cost. For each command the script also reports whether numpy was imported, and for `autocop run
---steps 1` the import time (``-X importtime``, each module's own time) by group: the CLI
+--decisions 1` the import time (``-X importtime``, each module's own time) by group: the CLI
 framework (typer with click and pydantic), numpy, YAML, Jinja, autocop's own modules and the
 rest. The commands run in the repository's root, on its committed generated/ and traces/
 folders; everything they write goes to a temporary folder.
@@ -23,7 +23,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-TARGET_RUN = 0.25  # seconds for `autocop run --steps 1` (docs/cop.md)
+TARGET_RUN = 0.25  # seconds for `autocop run --decisions 1` (docs/cop.md)
 
 GROUPS = {  # top-level package -> group in the import breakdown
     "typer": "typer, click, pydantic", "click": "typer, click, pydantic",
@@ -49,13 +49,13 @@ def commands(out: Path) -> dict[str, list[str]]:
             *autocop, "generate", "generated/driving/adaptations.yaml", "--lang", "py",
             "-o", str(out / "py"),
         ],
-        "autocop run --steps 1 (driving)": [
+        "autocop run --decisions 1 (driving)": [
             *autocop, "run", "--sim", "driving", "--adaptations", "generated/driving",
-            "--steps", "1",
+            "--decisions", "1",
         ],
-        "autocop run --steps 1 (warehouse)": [
+        "autocop run --decisions 1 (warehouse)": [
             *autocop, "run", "--sim", "warehouse", "--adaptations", "generated/warehouse",
-            "--steps", "1",
+            "--decisions", "1",
         ],
     }  # fmt: skip
 
@@ -113,18 +113,18 @@ def main() -> None:
             figures = "  ".join(f"{best[label, tree] * 1000:5.0f} ms" for tree in envs)
             print(f"{label:<{width}}  {figures}  {'yes' if numpy else 'no'}")
 
-        run = table["autocop run --steps 1 (driving)"]
+        run = table["autocop run --decisions 1 (driving)"]
         groups: dict[str, int] = {}
         for name, microseconds in imports(run):
             group = GROUPS.get(name.split(".")[0], "other (standard library, site)")
             groups[group] = groups.get(group, 0) + microseconds
-    print("\nimports of `autocop run --steps 1` (driving), -X importtime, one process:")
+    print("\nimports of `autocop run --decisions 1` (driving), -X importtime, one process:")
     for group, microseconds in sorted(groups.items(), key=lambda item: -item[1]):
         print(f"  {group:<32} {microseconds / 1000:6.0f} ms")
     print(f"  {'total':<32} {sum(groups.values()) / 1000:6.0f} ms")
     worst = max(best[label, "now"] for label in table if label.startswith("autocop run"))
     verdict = "met" if worst <= TARGET_RUN else "NOT met"
-    print(f"\ntarget: autocop run --steps 1 <= {TARGET_RUN} s: {worst:.3f} s: {verdict}")
+    print(f"\ntarget: autocop run --decisions 1 <= {TARGET_RUN} s: {worst:.3f} s: {verdict}")
     if os.cpu_count() and os.getloadavg()[0] > os.cpu_count():
         load = os.getloadavg()[0]
         print(f"(measured under load: load average {load:.1f} on {os.cpu_count()} cores)")

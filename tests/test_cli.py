@@ -22,3 +22,33 @@ def test_bad_input_is_one_error_line_and_exit_status_1(tmp_path):
         "error: unknown simulator 'nope': expected a known simulator (driving, warehouse, gymnasium:ID or package.module:Class)"
     ]
     assert not list(tmp_path.iterdir())
+
+
+def test_one_vocabulary_and_the_old_spellings_still_work_hidden(tmp_path):
+    new = autocop("record", "--sim", "warehouse", "--ticks", "300", "-o", str(tmp_path / "new.jsonl"))
+    old = autocop("record", "--sim", "warehouse", "--steps", "300", "--output", str(tmp_path / "old.jsonl"))
+    assert new.returncode == old.returncode == 0, new.stderr + old.stderr
+    assert (tmp_path / "new.jsonl").read_bytes() == (tmp_path / "old.jsonl").read_bytes()
+    both = autocop("record", "--sim", "warehouse", "--ticks", "5", "--steps", "5", "-o", str(tmp_path / "x.jsonl"))
+    assert both.returncode == 1
+    assert both.stderr.strip() == "error: --steps is the old name of --ticks: give one of them"
+    missing = autocop("online", "--sim", "driving")
+    assert missing.returncode == 1 and missing.stderr.strip() == "error: missing option: give --ticks N, how long to run"
+    for command, flags in {"record": ("--ticks", "-o, --out"), "learn": ("--decisions", "-o, --out"),
+                           "run": ("--decisions",), "evaluate": ("--decisions",), "online": ("--ticks", "-o, --out"),
+                           "demo": ("-o, --out",), "generate": ("-o, --out",), "mine": ("-o, --out",)}.items():
+        shown = autocop(command, "--help").stdout
+        assert all(flag in shown for flag in flags), command
+        assert "--steps" not in shown and "--output" not in shown and "--workdir" not in shown, command
+
+
+def test_generate_writes_beside_its_input_by_default(tmp_path):
+    import shutil
+    from pathlib import Path
+
+    fixtures = Path(__file__).parent / "js" / "fixtures" / "driving"
+    shutil.copy(fixtures / "adaptations.yaml", tmp_path / "adaptations.yaml")
+    done = subprocess.run([sys.executable, "-m", "autocop_cli", "generate", str(tmp_path / "adaptations.yaml"), "--lang", "js"],
+                          capture_output=True, text=True, cwd=tmp_path.parent)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "js" / "index.js").is_file()

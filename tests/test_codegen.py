@@ -270,12 +270,14 @@ def test_refuses_to_replace_a_folder_autocop_did_not_generate(tmp_path):
     assert snapshot(out) == {"notes.txt": b"mine"}
 
 
-def test_default_output_folder_is_generated_sim_lang(tmp_path, monkeypatch):
+def test_default_output_folder_is_beside_the_adaptations_file(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    shutil.copyfile(WAREHOUSE, tmp_path / "adaptations.yaml")
-    result = generate("adaptations.yaml", "js")
-    assert result.out_dir == Path("generated/warehouse/js")
-    assert (tmp_path / "generated" / "warehouse" / "js" / "context_2_3_false.js").is_file()
+    (tmp_path / "learned").mkdir()
+    shutil.copyfile(WAREHOUSE, tmp_path / "learned" / "adaptations.yaml")
+    result = generate("learned/adaptations.yaml", "js")
+    assert result.out_dir == Path("learned/js")
+    assert (tmp_path / "learned" / "js" / "context_2_3_false.js").is_file()
+    assert not (tmp_path / "generated").exists()  # never into ./generated/ of wherever it runs
 
 
 # ---- untrusted trace contents ---------------------------------------------------------------
@@ -389,7 +391,7 @@ def test_cli_generates_and_reports(tmp_path):
     shutil.copyfile(DRIVING, tmp_path / "adaptations.yaml")
     done = run_cli("--lang", "py", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
-    assert done.stdout.strip() == "wrote generated/driving/py: 3 adaptations, 4 files"
+    assert done.stdout.strip() == "wrote py: 3 adaptations, 4 files"  # beside adaptations.yaml
     done = run_cli("adaptations.yaml", "--lang", "js", "-o", "web", cwd=tmp_path)
     assert done.returncode == 0 and (tmp_path / "web" / "index.js").is_file()
 
@@ -399,6 +401,6 @@ def test_cli_bad_input_is_one_error_line(tmp_path):
     done = run_cli(str(source), "--lang", "js", cwd=tmp_path)
     assert done.returncode == 1
     assert done.stderr.startswith("error: ") and len(done.stderr.strip().splitlines()) == 1
-    assert "Traceback" not in done.stderr and not (tmp_path / "generated").exists()
+    assert "Traceback" not in done.stderr and not (tmp_path / "js").exists()
     done = run_cli("missing.yaml", "--lang", "py", cwd=tmp_path)
     assert done.returncode == 1 and done.stderr.strip() == "error: missing.yaml: no such file"

@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 # The commands of the README's "Sample traces", verbatim after "autocop".
 SAMPLE_COMMANDS = {
-    "driving": "record --sim driving --steps 8000 --seed 0 -o traces/driving.jsonl --qtable-out traces/driving.qtable.json",
+    "driving": "record --sim driving --ticks 8000 --seed 0 -o traces/driving.jsonl --qtable-out traces/driving.qtable.json",
     "warehouse": "record --sim warehouse --episodes 600 --seed 0 -o traces/warehouse.jsonl --qtable-out traces/warehouse.qtable.json",
 }
 

@@ -68,14 +68,9 @@ def check_compiles(language: Language, files: dict[str, str]) -> None:
 
 
 def default_output_dir(source: Source, lang: str) -> Path:
-    """``generated/<sim>/<lang>``; the simulator's name is made safe as one folder name."""
-    sim = source.sim
-    folder = "" if sim is None else re.sub(r"[^A-Za-z0-9_.-]+", "_", sim).strip("._")
-    if not folder:
-        raise AutocopError(
-            f"{source.path}: names no simulator to name the output folder after; pass -o DIR"
-        )
-    return Path("generated") / folder / lang
+    """``py/`` or ``js/`` beside the adaptations file (``generated/driving/adaptations.yaml`` ->
+    ``generated/driving/py``)."""
+    return Path(source.path).parent / lang
 
 
 def _check_replaceable(target: Path, language: Language) -> None:

@@ -257,7 +257,7 @@ def control(
     ``on_decision`` sees every decision; ``progress(decisions)`` is told every 1000.
     """
     if (decisions is None) == (episodes is None):
-        raise AutocopError("give a number of decision points (--steps N) or of episodes (--episodes N), not both")
+        raise AutocopError("give a number of decision points (--decisions N) or of episodes (--episodes N), not both")
     for name, value, least in (("steps", decisions, 1), ("episodes", episodes, 1), ("check_every", check_every, 0)):
         if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < least):
             raise AutocopError(f"{name}: expected an integer >= {least}, got {value!r}")

@@ -10,7 +10,7 @@ The bundled ``catalog.yaml`` (package data) is keyed by simulator (``driving``, 
 * ``learning``: the learner's settings (``learn``'s ``--decision-cost``, ``--tolerance``,
   ``--match-options``, ``--option-init``, ``--intra-option``) tuned for the simulator;
 * ``budget``: per command (``record``, ``learn``, ``evaluate``) ``{steps: N}`` or
-  ``{episodes: N}``, used when the command is given neither ``--steps`` nor ``--episodes``;
+  ``{episodes: N}``, used when the command is given neither ``--ticks`` (``--decisions``) nor ``--episodes``;
 * Gymnasium only: ``actions`` (names in index order), ``state`` (``names`` of the variables an
   integer observation decodes into and their ``radices``: the observation is the mixed-radix
   number ``((v0 * r1 + v1) * r2 + v2) ...``, Taxi's ``encode``), and ``goals`` (goal events,
