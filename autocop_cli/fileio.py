@@ -9,13 +9,19 @@ byte-identical outputs.
 
 from __future__ import annotations
 
+import ctypes
+import errno
+import fcntl
 import hashlib
 import json
 import math
 import os
 import re
 import shutil
+import stat
+import sys
 import tempfile
+import time
 from collections.abc import Iterable, Mapping
 from contextlib import contextmanager
 from pathlib import Path
@@ -59,26 +65,161 @@ def _file_mode() -> int:
 
 _FILE_MODE = _file_mode()
 
+# ---- where an output goes ----------------------------------------------------------------------
+#
+# ``-`` is standard output. A path that names a character device or a FIFO (``/dev/null``,
+# ``/dev/stdout``, a named pipe) is written in place: renaming a temporary file over it would
+# replace the device for every other process. Any other existing non-regular file (a folder, a
+# socket, a block device) is refused. A symbolic link is followed: the temporary file is made
+# beside the file it points to and renamed over that file, so the link stays a link.
+
+STDOUT = "-"
+LOCK_WAIT_SECONDS = 60.0  # how long a writer waits for another autocop process writing the same output
+
+
+def is_stdout(path: str | os.PathLike[str] | None) -> bool:
+    return path is not None and os.fspath(path) == STDOUT
+
+
+def _target(path: str | os.PathLike[str]) -> tuple[str, Path]:
+    """``("stdout", -)``, ``("in place", path)`` or ``("replace", the real path)``."""
+    if is_stdout(path):
+        return "stdout", Path(STDOUT)
+    try:
+        mode = os.stat(path).st_mode  # follows links: /dev/stdout is a link to a pipe or a tty
+    except FileNotFoundError:
+        mode = None
+    except OSError as exc:
+        raise AutocopError(f"{path}: cannot be written ({exc.strerror})") from None
+    if mode is not None and not stat.S_ISREG(mode):
+        if stat.S_ISCHR(mode) or stat.S_ISFIFO(mode):
+            return "in place", Path(path)
+        kind = "a folder" if stat.S_ISDIR(mode) else "not a regular file"
+        raise AutocopError(f"{path}: exists and is {kind}; give a file name")
+    return "replace", Path(os.path.realpath(path))
+
+
+# ---- one writer at a time ------------------------------------------------------------------------
+#
+# A writer holds the lock of its output for as long as it writes: an fcntl lock on
+# ``.NAME.lock`` beside the output (a file or a folder), removed when the writer is done. A
+# second process writing the same output waits for it (``LOCK_WAIT_SECONDS``), or is refused
+# at once (``wait=0``, the online loop, which holds its folder for the whole run). Locks are
+# re-entrant within a process. A lock file left by a killed writer holds no lock: the next
+# writer takes it and removes it.
+
+_held: dict[str, list] = {}  # lock path -> [fd, depth]
+
+
+@contextmanager
+def output_lock(target: str | os.PathLike[str], *, wait: float = LOCK_WAIT_SECONDS) -> Iterator[None]:
+    """Hold the lock of the output ``target`` (a file or folder, followed if it is a link)."""
+    real = Path(os.path.realpath(target))
+    real.parent.mkdir(parents=True, exist_ok=True)
+    lock = str(real.parent / f".{real.name}.lock")
+    held = _held.get(lock)
+    if held is not None:
+        held[1] += 1
+        try:
+            yield
+        finally:
+            held[1] -= 1
+        return
+    fd = _acquire(lock, target, wait)
+    _held[lock] = [fd, 1]
+    try:
+        yield
+    finally:
+        del _held[lock]
+        try:
+            os.unlink(lock)  # while holding it: a waiter re-checks that its file is still the lock
+        except FileNotFoundError:
+            pass
+        os.close(fd)
+
+
+def _acquire(lock: str, target: Any, wait: float) -> int:
+    deadline = time.monotonic() + wait
+    while True:
+        fd = os.open(lock, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            os.close(fd)
+            if time.monotonic() >= deadline:
+                waited = f" (waited {wait:g} s)" if wait else ""
+                raise AutocopError(
+                    f"{target}: another autocop process is writing it{waited}; try again when it has finished"
+                ) from None
+            time.sleep(0.05)
+            continue
+        try:
+            same = os.stat(lock).st_ino == os.fstat(fd).st_ino
+        except FileNotFoundError:
+            same = False
+        if same:
+            return fd
+        os.close(fd)  # the holder removed it as we took it: take the new one
+
+
+_STALE = r"\.{name}\.(?:tmp-[a-z0-9_]{{8}}|stage-[a-z0-9_]{{8}}|old|[a-z0-9_]{{8}}\.tmp)"
+
+
+def _clean_stale(folder: Path, name: str) -> None:
+    """Remove the temporary files and staging folders an interrupted writer of ``name`` left
+    (the caller holds its lock, so no other writer is using them)."""
+    pattern = re.compile(_STALE.format(name=re.escape(name)) + r"\Z")
+    try:
+        entries = list(os.scandir(folder))
+    except FileNotFoundError:
+        return
+    for entry in entries:
+        if pattern.match(entry.name):
+            if entry.is_dir(follow_symlinks=False):
+                shutil.rmtree(entry.path, ignore_errors=True)
+            else:
+                try:
+                    os.unlink(entry.path)
+                except FileNotFoundError:
+                    pass
+
+
+# ---- writing files and folders ---------------------------------------------------------------
+
 
 @contextmanager
 def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[TextIO]:
-    """Open a temporary file beside ``path``; rename it over ``path`` only if the block succeeds."""
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-    try:
-        os.chmod(tmp, _FILE_MODE)  # mkstemp makes 0600; outputs are ordinary files
-        encoding = None if "b" in mode else "utf-8"
-        newline = None if "b" in mode else ""
-        with os.fdopen(fd, mode, encoding=encoding, newline=newline) as handle:
+    """Open a temporary file beside ``path``; rename it over ``path`` only if the block succeeds.
+
+    ``-`` writes to standard output; a device or FIFO is written in place; a link is followed
+    (see "where an output goes" above). The output's lock is held while the block runs."""
+    kind, target = _target(path)
+    encoding = None if "b" in mode else "utf-8"
+    newline = None if "b" in mode else ""
+    if kind == "stdout":
+        stream = sys.stdout.buffer if "b" in mode else sys.stdout
+        yield stream  # type: ignore[misc]
+        stream.flush()
+        return
+    if kind == "in place":
+        with open(target, mode, encoding=encoding, newline=newline) as handle:
             yield handle
-        os.replace(tmp, target)
-    except BaseException:
+        return
+    with output_lock(target):
+        target.parent.mkdir(parents=True, exist_ok=True)
+        _clean_stale(target.parent, target.name)
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.tmp-", dir=target.parent)
         try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
+            os.chmod(tmp, _FILE_MODE)  # mkstemp makes 0600; outputs are ordinary files
+            with os.fdopen(fd, mode, encoding=encoding, newline=newline) as handle:
+                yield handle
+            os.replace(tmp, target)
+        except BaseException:
+            try:
+                os.unlink(tmp)
+            except FileNotFoundError:
+                pass
+            raise
 
 
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
@@ -86,38 +227,103 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
         handle.write(text)
 
 
-def atomic_replace_dir(target: str | os.PathLike[str], files: Mapping[str, str]) -> None:
-    """Replace the folder ``target`` by one holding exactly ``files`` (relative name -> text).
+def atomic_replace_dir(
+    target: str | os.PathLike[str], files: Mapping[str, str], *, manifest: Mapping[str, Any] | None = None
+) -> None:
+    """Replace the folder ``target`` by one holding exactly ``files`` (relative name -> text)
+    and, given ``manifest`` (a provenance block), ``manifest.json`` naming each with its sha256.
 
-    The new folder is built beside the old one and swapped in by renames, so a failure while
-    writing leaves the previous folder exactly as it was.
-    """
-    target = Path(target)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.", dir=target.parent))
-    try:
-        os.chmod(staging, _FILE_MODE | 0o111)  # mkdtemp makes 0700
-        for name, text in files.items():
-            dest = staging / name
-            dest.parent.mkdir(parents=True, exist_ok=True)
-            with open(dest, "w", encoding="utf-8", newline="") as handle:
-                handle.write(text)
-        if target.exists():
-            old = target.with_name(f".{target.name}.old")
-            if old.exists():
-                shutil.rmtree(old)
-            os.replace(target, old)
-            try:
+    The new folder is built beside the old one (``.NAME.stage-*``), its manifest written last,
+    and swapped in by one atomic exchange of the two folders, so a reader or a crash sees the
+    previous folder or the new one, whole. A link to a folder is followed (it stays a link).
+    Staging folders left by an interrupted writer are removed first."""
+    requested = Path(target)
+    if requested.is_symlink() and not requested.is_dir():
+        raise AutocopError(f"{requested}: a link to nothing; give a folder")
+    target = Path(os.path.realpath(requested))
+    with output_lock(target):
+        target.parent.mkdir(parents=True, exist_ok=True)
+        _clean_stale(target.parent, target.name)
+        staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.stage-", dir=target.parent))
+        try:
+            os.chmod(staging, _FILE_MODE | 0o111)  # mkdtemp makes 0700
+            for name, text in files.items():
+                dest = staging / name
+                dest.parent.mkdir(parents=True, exist_ok=True)
+                with open(dest, "w", encoding="utf-8", newline="") as handle:
+                    handle.write(text)
+            if manifest is not None:
+                digests = {name: sha256_text(text) for name, text in files.items()}
+                write_manifest(staging, digests, manifest)
+            if target.exists():
+                _exchange(staging, target)  # staging now holds the previous folder
+            else:
                 os.replace(staging, target)
-            except BaseException:
-                os.replace(old, target)  # put the previous folder back before reporting
-                raise
-            shutil.rmtree(old)
-        else:
-            os.replace(staging, target)
+        finally:
+            shutil.rmtree(staging, ignore_errors=True)
+
+
+_RENAME_EXCHANGE = 2
+_renameat2: Any = None
+
+
+def _exchange(a: Path, b: Path) -> None:
+    """Swap two folders atomically (Linux ``renameat2(RENAME_EXCHANGE)``). Where the system has
+    no such call, two renames: a crash between them leaves ``.NAME.old``, which the next writer
+    removes."""
+    global _renameat2
+    if _renameat2 is None:
+        try:
+            libc = ctypes.CDLL(None, use_errno=True)
+            _renameat2 = libc.renameat2
+            _renameat2.argtypes = [ctypes.c_int, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_uint]
+        except (OSError, AttributeError):
+            _renameat2 = False
+    if _renameat2:
+        at_fdcwd = -100
+        if _renameat2(at_fdcwd, os.fsencode(a), at_fdcwd, os.fsencode(b), _RENAME_EXCHANGE) == 0:
+            return
+        code = ctypes.get_errno()
+        if code not in (errno.ENOSYS, errno.EINVAL, errno.ENOTSUP):
+            raise OSError(code, os.strerror(code), str(b))
+    old = b.with_name(f".{b.name}.old")
+    os.replace(b, old)
+    try:
+        os.replace(a, b)
     except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
+        os.replace(old, b)  # put the previous folder back before reporting
         raise
+    os.replace(old, a)
+
+
+# ---- manifests ---------------------------------------------------------------------------------
+#
+# A generation (a folder of generated modules, an online run's folder) ends with
+# ``manifest.json``: every file of the generation with its sha256 (an append-only file, the
+# online trace, with the length and rows it had), written last. Readers check it before they
+# use the folder (``check_manifest``).
+
+MANIFEST = "manifest.json"
+MANIFEST_SCHEMA = "autocop/manifest@1"
+
+
+def sha256_text(text: str) -> str:
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def manifest_document(
+    digests: Mapping[str, str], origin: Mapping[str, Any], *, growing: Mapping[str, Mapping[str, int]] | None = None,
+    **fields: Any,
+) -> dict[str, Any]:
+    """The manifest of ``digests`` (file name relative to the folder -> sha256) and of the
+    append-only files of ``growing`` (name -> ``{"bytes": N, "rows": R}``)."""
+    files: list[dict[str, Any]] = [{"file": name, "sha256": digests[name]} for name in sorted(digests)]
+    files += [{"file": name, "append_only": True, **dict(size)} for name, size in sorted((growing or {}).items())]
+    return {"schema": MANIFEST_SCHEMA, "provenance": dict(origin), **fields, "files": files}
+
+
+def write_manifest(folder: str | os.PathLike[str], digests: Mapping[str, str], origin: Mapping[str, Any], **fields: Any) -> None:
+    atomic_write_text(Path(folder) / MANIFEST, dump_json(manifest_document(digests, origin, **fields)))
 
 
 # libyaml's loader is about 5x faster on large options files; PyYAML falls back to pure Python.
@@ -201,3 +407,72 @@ def load_document(path: str | os.PathLike[str], schema: str) -> dict[str, Any]:
     if found != f"{schema}@1":
         raise InputError(str(path), f"'{schema}@1'", field="schema", got=found)
     return document
+
+
+def check_manifest(module_folder: str | os.PathLike[str]) -> Path | None:
+    """Check the generation a folder of modules belongs to; return its manifest (None: the
+    folder has none, it was made by hand).
+
+    The manifest is ``DIR/manifest.json`` (a ``generate`` folder) or ``DIR/../manifest.json``
+    when it lists ``DIR``'s files (an online run's ``py/``). Every file it names must have its
+    sha256 (an append-only file at least its length), and every module in the folder must be
+    named: otherwise one error naming the file."""
+    folder = Path(module_folder)
+    for base, prefix in ((folder, ""), (folder.parent, folder.name + "/")):
+        path = base / MANIFEST
+        if not path.is_file():
+            continue
+        document = _read_manifest(path)
+        names = {entry["file"] for entry in document["files"]}
+        if prefix and not any(name.startswith(prefix) for name in names):
+            continue
+        for entry in document["files"]:
+            _check_entry(path, base, entry)
+        for module in sorted(os.listdir(folder)):
+            if module.endswith(".py") and not module.startswith(".") and prefix + module not in names:
+                raise AutocopError(
+                    f"{folder / module}: not in {path}: the folder mixes files of two generations "
+                    "(a run that did not finish, or a module added by hand: delete the manifest to "
+                    "take the folder as made by hand)"
+                )
+        return path
+    return None
+
+
+def _read_manifest(path: Path) -> dict[str, Any]:
+    try:
+        document = json.loads(path.read_bytes())
+    except (OSError, ValueError) as exc:
+        raise InputError(str(path), "a manifest (JSON)", got=str(exc).splitlines()[0]) from None
+    if not isinstance(document, dict) or document.get("schema") != f"{MANIFEST_SCHEMA}":
+        raise InputError(str(path), f"'{MANIFEST_SCHEMA}'", field="schema",
+                         got=document.get("schema") if isinstance(document, dict) else type(document).__name__)
+    files = document.get("files")
+    if not isinstance(files, list) or not all(
+        isinstance(e, dict) and isinstance(e.get("file"), str) and e["file"]
+        and not e["file"].startswith("/") and ".." not in e["file"].split("/")
+        and (isinstance(e.get("sha256"), str) or isinstance(e.get("bytes"), int))
+        for e in files
+    ):
+        raise InputError(str(path), "a list of {file, sha256} (or {file, bytes}) inside the folder", field="files")
+    return document
+
+
+def _check_entry(manifest: Path, base: Path, entry: Mapping[str, Any]) -> None:
+    path = base / entry["file"]
+    problem = None
+    try:
+        info = os.stat(path)
+    except OSError:
+        info = None
+    if info is None or not stat.S_ISREG(info.st_mode):
+        problem = "missing" if info is None else "not a regular file"
+    elif "sha256" in entry and sha256_file(path) != entry["sha256"]:
+        problem = "its content is not the one the manifest names"
+    elif "sha256" not in entry and info.st_size < entry["bytes"]:
+        problem = f"shorter ({info.st_size} bytes) than the manifest's {entry['bytes']}"
+    if problem is not None:
+        raise AutocopError(
+            f"{path}: {problem} ({manifest}): the folder is not one whole generation (a run that "
+            "did not finish, or a file changed by hand); regenerate it, or 'autocop online --resume' a killed run"
+        )

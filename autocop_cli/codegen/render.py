@@ -99,8 +99,9 @@ def generate(
 ) -> GenerateResult:
     """Generate the ``lang`` ("py" or "js") modules of ``adaptations_file`` into ``out_dir``.
 
-    Everything is validated and rendered before the folder is replaced, atomically: on any error
-    the previous folder is left exactly as it was.
+    Everything is validated and rendered before the folder is replaced, atomically, with a
+    ``manifest.json`` naming every file with its sha256: on any error (or a crash) the previous
+    folder is left exactly as it was.
     """
     if lang not in LANGUAGES:
         raise AutocopError(f"unknown language {lang!r}: expected one of {', '.join(LANGUAGES)}")
@@ -111,7 +112,7 @@ def generate(
     check_compiles(language, files)
     target = Path(out_dir) if out_dir is not None else default_output_dir(source, lang)
     _check_replaceable(target, language)
-    fileio.atomic_replace_dir(target, files)
+    fileio.atomic_replace_dir(target, files, manifest=provenance)
     return GenerateResult(
         out_dir=target, language=lang, files=tuple(files), adaptations=len(source.document.adaptations)
     )

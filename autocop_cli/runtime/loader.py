@@ -17,6 +17,21 @@ content hash changed is compiled and executed again. Then:
   version of that file stays in force;
 * a removed file withdraws its adaptation.
 
+The runtime survives what it finds in the folder:
+
+* only regular ``.py`` files are read: a folder named ``x.py``, a FIFO, a device, a dangling link
+  or a link that leads out of the folder is reported once (until it changes) and skipped, and
+  one unreadable entry never stops the others from loading;
+* a new or changed module is first imported in a short-lived child process (a ``fork`` of this
+  one, with a timeout, ``import_timeout``): a module that hangs, exits (``sys.exit``,
+  ``os._exit``) or leaves a thread running at import is refused before it is executed here.
+  Files a caller wrote itself (``refresh(names)``: the online loop, from its own templates) skip
+  that check;
+* when the runtime opens a folder, the generation it belongs to is checked
+  (``fileio.check_manifest``): a folder whose files do not match its ``manifest.json`` is
+  refused, naming the file. Later reloads do not consult the manifest: a module edited by hand
+  in a running system is loaded (after the child check) like a regenerated one.
+
 Modules are compiled from the bytes that were hashed (never from a bytecode cache that could be
 stale when a file is rewritten within the same second with the same size) and executed under a
 module name unique to the folder and the content, registered in ``sys.modules`` only while the
@@ -29,7 +44,12 @@ import hashlib
 import importlib.abc
 import importlib.util
 import os
+import select
+import signal
+import stat
 import sys
+import threading
+import time
 import warnings
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
@@ -38,9 +58,13 @@ from types import ModuleType
 from typing import Any
 
 from autocop_cli.errors import AutocopError
+from autocop_cli.fileio import check_manifest
 from autocop_cli.naming import context_name, is_context_name
 
 State = tuple[int | bool | str, ...]
+
+IMPORT_TIMEOUT = 5.0  # seconds a new module may take to import in the child process
+MAX_MODULE_BYTES = 1 << 22  # a generated module is a few kilobytes
 
 
 class AdaptationLoadWarning(UserWarning):
@@ -80,8 +104,8 @@ class ReloadEvent:
 
 @dataclass
 class _FileRecord:
-    signature: tuple[int, int, int]  # (inode, size, mtime_ns)
-    digest: str
+    signature: tuple[int, int, int, int]  # (inode, size, mtime_ns, mode) of the entry (a link's own)
+    digest: str | None  # None: the entry was refused (reported once, until it changes)
 
 
 class _SourceLoader(importlib.abc.Loader):
@@ -118,11 +142,16 @@ class AdaptationRuntime:
         agent: Any,
         *,
         on_problem: Callable[[str], None] | None = None,
+        check_generation: bool = True,
+        import_timeout: float = IMPORT_TIMEOUT,
     ) -> None:
         self.folder = Path(folder)
         if not self.folder.is_dir():
             raise AutocopError(f"{self.folder}: no such folder of generated adaptations")
+        if check_generation:
+            check_manifest(self.folder)
         self.agent = agent
+        self.import_timeout = import_timeout
         self._on_problem = on_problem or _warn
         self._by_state: dict[State, LoadedAdaptation] = {}
         self._by_file: dict[str, LoadedAdaptation] = {}
@@ -141,36 +170,50 @@ class AdaptationRuntime:
 
     def refresh(self, names: Iterable[str] | None = None) -> list[ReloadEvent]:
         """Check the folder once; load new and changed modules, withdraw removed ones. With
-        ``names``, check only those files of the folder (a caller that wrote them knows)."""
+        ``names``, check only those files of the folder: the caller wrote them (they skip the
+        child-process import)."""
+        vouched = names is not None
         try:
             if names is None:
-                entries = sorted(
-                    (entry.name, entry.stat())
-                    for entry in os.scandir(self.folder)
+                listing = sorted(
+                    entry.name for entry in os.scandir(self.folder)
                     if entry.name.endswith(".py") and not entry.name.startswith(("_", "."))
                 )
-                gone = set(self._seen)
             else:
-                entries, gone = [], set()
-                for name in sorted(set(names)):
-                    try:
-                        entries.append((name, os.stat(self.folder / name)))
-                    except FileNotFoundError:
-                        gone.add(name)
-                if gone and not self.folder.is_dir():
-                    raise FileNotFoundError(self.folder)
+                listing = sorted(set(names))
         except FileNotFoundError:
             # The folder is being swapped by an atomic regeneration, or was removed: keep what
             # is in force and look again at the next check.
             return []
+        gone = set() if vouched else set(self._seen)
         events: list[ReloadEvent] = []
-        for name, stat in entries:
+        changed: list[tuple[str, tuple[int, int, int, int], bytes, str]] = []
+        for name in listing:
+            try:
+                info = os.lstat(self.folder / name)
+            except FileNotFoundError:
+                gone.add(name)
+                continue
+            except OSError as exc:
+                info = exc
             gone.discard(name)
-            signature = (stat.st_ino, stat.st_size, stat.st_mtime_ns)
+            signature = _signature(info)
             seen = self._seen.get(name)
             if seen is not None and seen.signature == signature:
                 continue
-            event = self._consider(name, signature, seen)
+            read = self._read(name, info, signature, seen)
+            if isinstance(read, ReloadEvent):
+                events.append(read)
+            elif read is not None:
+                changed.append((name, signature, *read))
+        if vouched and gone and not self.folder.is_dir():
+            return events
+        problems = {} if vouched or not changed else _import_in_child(
+            [(str(self.folder / name), source) for name, _, source, _ in changed], self.import_timeout
+        )
+        for name, signature, source, digest in changed:
+            self._seen[name] = _FileRecord(signature, digest)
+            event = self._consider(name, source, digest, problems.get(str(self.folder / name)))
             if event is not None:
                 events.append(event)
         for name in sorted(gone & set(self._seen)):
@@ -200,21 +243,42 @@ class AdaptationRuntime:
 
     # ---- internals -----------------------------------------------------------------------
 
-    def _consider(self, name: str, signature: tuple[int, int, int], seen: _FileRecord | None) -> ReloadEvent | None:
+    def _read(
+        self, name: str, info: os.stat_result | OSError, signature: tuple[int, int, int, int], seen: _FileRecord | None
+    ) -> tuple[bytes, str] | ReloadEvent | None:
+        """The bytes and sha256 of a changed entry; None when its content did not change; a
+        ``failed`` event (reported once) when it is not a regular module file of the folder."""
         path = self.folder / name
         try:
-            source = path.read_bytes()
-        except FileNotFoundError:
-            return None  # removed between the listing and the read: the next check withdraws it
+            problem = _entry_problem(self.folder, path, info)
+            source = None if problem else _read_regular(path)
+        except OSError as exc:
+            problem, source = f"cannot be read ({exc.strerror or exc})", None
+        except _NotRegular as exc:
+            problem, source = str(exc), None
+        if source is None:
+            if problem is None:
+                return None  # removed between the listing and the read: the next check withdraws it
+            self._seen[name] = _FileRecord(signature, None)
+            previous = self._by_file.get(name)
+            kept = f"; {previous.name} stays in force" if previous is not None else ""
+            self._on_problem(f"{path}: skipped: {problem}{kept}")
+            return ReloadEvent("failed", name, previous.name if previous else None, message=problem)
         digest = hashlib.sha256(source).hexdigest()
-        self._seen[name] = _FileRecord(signature, digest)
         if seen is not None and seen.digest == digest:
+            self._seen[name] = _FileRecord(signature, digest)
             return None  # touched or rewritten with the same content
+        return source, digest
+
+    def _consider(self, name: str, source: bytes, digest: str, refused: str | None) -> ReloadEvent | None:
+        path = self.folder / name
         previous = self._by_file.get(name)
         try:
+            if refused is not None:
+                raise _Refused(refused)
             candidate = self._load(name, source, digest)
             self._install(candidate, previous)
-        except Exception as exc:  # the generated code is not ours to trust: report, keep the old
+        except (Exception, SystemExit) as exc:  # the generated code is not ours to trust: report, keep the old
             message = _describe(exc)
             kept = f"; {previous.name} stays in force" if previous is not None else ""
             self._on_problem(f"{path}: cannot load: {message}{kept}")
@@ -280,4 +344,139 @@ class AdaptationRuntime:
 def _describe(exc: BaseException) -> str:
     if isinstance(exc, SyntaxError):
         return f"line {exc.lineno}: {exc.msg}"
+    if isinstance(exc, _Refused):
+        return str(exc)
     return f"{type(exc).__name__}: {exc}"
+
+
+class _Refused(Exception):
+    """The child-process import refused a module."""
+
+
+class _NotRegular(Exception):
+    """An entry turned out not to be a regular file once opened."""
+
+
+def _signature(info: os.stat_result | OSError) -> tuple[int, int, int, int]:
+    if isinstance(info, OSError):
+        return (-1, -1, -1, info.errno or -1)
+    return (info.st_ino, info.st_size, info.st_mtime_ns, info.st_mode)
+
+
+def _entry_problem(folder: Path, path: Path, info: os.stat_result | OSError) -> str | None:
+    """Why an entry of the folder is not a module file to read (None: it is one)."""
+    if isinstance(info, OSError):
+        return f"cannot be read ({info.strerror or info})"
+    mode = info.st_mode
+    if stat.S_ISLNK(mode):
+        real = Path(os.path.realpath(path))
+        if real.parent != Path(os.path.realpath(folder)):
+            return f"a link out of the folder (to {os.readlink(path)})"
+        try:
+            mode = os.stat(real).st_mode
+        except OSError:
+            return f"a dangling link (to {os.readlink(path)})"
+    if stat.S_ISREG(mode):
+        return None
+    if stat.S_ISDIR(mode):
+        return "a folder, not a module file"
+    kind = "a FIFO" if stat.S_ISFIFO(mode) else "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else "a socket"
+    return f"{kind}, not a regular file"
+
+
+def _read_regular(path: Path) -> bytes:
+    """The bytes of a regular file, never blocking on a FIFO or device put there in between."""
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+    try:
+        info = os.fstat(fd)
+        if not stat.S_ISREG(info.st_mode):
+            raise _NotRegular("not a regular file")
+        if info.st_size > MAX_MODULE_BYTES:
+            raise _NotRegular(f"{info.st_size} bytes: larger than a module ({MAX_MODULE_BYTES} at most)")
+        chunks = []
+        while chunk := os.read(fd, 1 << 16):
+            chunks.append(chunk)
+        return b"".join(chunks)
+    finally:
+        os.close(fd)
+
+
+def _import_in_child(modules: list[tuple[str, bytes]], timeout: float) -> dict[str, str]:
+    """Import each module in a forked child process, in turn, with ``timeout`` seconds for each;
+    returns path -> why it is refused, for those that hang, exit or leave a thread running at
+    import. (One that raises is left to the real import, which reports it in full.) A module
+    after one that hung is checked in a new child."""
+    refused: dict[str, str] = {}
+    todo = list(modules)
+    while todo:
+        read_fd, write_fd = os.pipe()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", DeprecationWarning)  # fork with threads: the child uses none
+            pid = os.fork()
+        if pid == 0:  # the child: import, report one line per module, never return
+            try:
+                os.close(read_fd)
+                _child_imports(todo, write_fd)
+            finally:
+                os._exit(0)
+        os.close(write_fd)
+        done = 0
+        buffer = b""
+        deadline = time.monotonic() + timeout
+        try:
+            while done < len(todo):
+                wait = deadline - time.monotonic()
+                if wait <= 0 or not select.select([read_fd], [], [], wait)[0]:
+                    refused[todo[done][0]] = f"its import did not finish within {timeout:g} s"
+                    done += 1
+                    break
+                chunk = os.read(read_fd, 4096)
+                if not chunk:  # the child ended without a word: the module ended the process
+                    refused[todo[done][0]] = "it ends the process at import"
+                    done += 1
+                    break
+                buffer += chunk
+                while b"\n" in buffer and done < len(todo):
+                    line, buffer = buffer.split(b"\n", 1)
+                    done += 1
+                    deadline = time.monotonic() + timeout
+                    if line != b"ok":  # the child may be in a bad way: the rest get a new one
+                        refused[todo[done - 1][0]] = line.decode("utf-8", "replace")
+                        break
+                else:
+                    continue
+                break
+        finally:
+            os.close(read_fd)
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            os.waitpid(pid, 0)
+        todo = todo[done:]
+    return refused
+
+
+def _child_imports(modules: list[tuple[str, bytes]], out: int) -> None:
+    devnull = os.open(os.devnull, os.O_RDWR)
+    for fd in (0, 1, 2):
+        os.dup2(devnull, fd)
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    for path, source in modules:
+        verdict = "ok"
+        try:
+            code = compile(source, path, "exec", dont_inherit=True)
+            exec(code, {"__name__": "_autocop_import_check", "__file__": path})
+        except SystemExit as exc:
+            verdict = f"it exits at import (SystemExit {exc.code!r})"
+        except KeyboardInterrupt:
+            verdict = "it raises KeyboardInterrupt at import"
+        except BaseException:
+            pass  # the real import reports it, with its line
+        if verdict == "ok":
+            threads = [t.name for t in threading.enumerate() if t is not threading.main_thread() and not t.daemon]
+            if threads:
+                verdict = f"it starts a thread at import ({', '.join(threads)}), which would keep the system from ending"
+        os.write(out, verdict.encode("utf-8", "replace").replace(b"\n", b" ") + b"\n")
+        if verdict != "ok":
+            return  # the parent checks the next ones in a new child
