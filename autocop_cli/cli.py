@@ -40,6 +40,19 @@ def main() -> None:
         raise SystemExit(130) from None
 
 
+def _echo_beside(*outputs: Optional[Path]):
+    """``typer.echo`` for a command's report: on stderr when one of its outputs is ``-``
+    (standard output carries that file, unmixed)."""
+    to_stderr = any(output is not None and str(output) == "-" for output in outputs)
+    return lambda line: typer.echo(line, err=to_stderr)
+
+
+def _wrote(echo, *outputs: Optional[Path]) -> None:
+    named = [str(o) for o in outputs if o is not None and str(o) != "-"]
+    if named:
+        echo(f"wrote {' and '.join(named)}")
+
+
 def _print_version(value: bool) -> None:
     if value:
         from autocop_cli import __version__
@@ -68,7 +81,7 @@ def record_command(
     steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Record this many ticks (decisions of the atomic agent)."),
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Record this many episodes (episodic simulators only)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the agent: the same seed gives the same trace, byte for byte."),
-    output: Path = typer.Option(..., "-o", "--output", metavar="FILE", help="The trace to write: .jsonl or .csv."),
+    output: Path = typer.Option(..., "-o", "--output", metavar="FILE", help="The trace to write: .jsonl or .csv (- for standard output, JSONL)."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults, e.g. 'speed_limit: 80' or 'packages: [[2, 3], [0, 4]]'."),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Also write the learned atomic Q-table (JSON), the baseline of 'autocop evaluate'."),
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (for environments without a time limit)."),
@@ -98,14 +111,15 @@ def record_command(
             sim, output, steps=steps, episodes=episodes, seed=seed, config=config,
             qtable_out=qtable_out, max_ticks=max_ticks, progress=progress if show else None,
         )
+    echo = _echo_beside(output, qtable_out)
     for line in summary.lines():
-        typer.echo(line)
+        echo(line)
 
 
 @app.command("mine")
 def mine_command(
     trace: Path = typer.Argument(..., metavar="TRACE", help="The trace: a .jsonl or .csv file written by 'autocop record', or any delimited log with --mapping."),
-    output: Path = typer.Option(Path("options.yaml"), "-o", "--output", help="Where to write the mined options."),
+    output: Path = typer.Option(Path("options.yaml"), "-o", "--output", help="Where to write the mined options (- for standard output)."),
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v3. Default: the trace's header."),
     goal_state: Optional[list[str]] = typer.Option(None, "--goal-state", metavar="V1,V2,...", help="A goal state as comma-separated values, e.g. 60,0,4 (repeat for several). Overrides the trace header and --sim's goal states."),
     max_len: int = typer.Option(10, "--max-len", help="Longest option, in actions: a sequence that does not reach the goal within it is not an option."),
@@ -137,8 +151,9 @@ def mine_command(
         typer.echo(f"warning: {message}", err=True)
     if len(gaps) > 5:
         typer.echo(f"warning: {len(gaps) - 5} more gaps in {trace}", err=True)
-    typer.echo(summary(option_set))
-    typer.echo(f"wrote {output}")
+    echo = _echo_beside(output)
+    echo(summary(option_set))
+    _wrote(echo, output)
 
 
 @app.command("learn")
@@ -148,7 +163,7 @@ def learn_command(
     steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Learn for this many decisions (an option is one decision of several ticks) [default for a continuing task: 8000]."),
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Learn for this many episodes (episodic simulators) [default: 600]."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the learner: the same seed gives the same files, byte for byte."),
-    output: Path = typer.Option(Path("adaptations.yaml"), "-o", "--output", metavar="FILE", help="Where to write the adaptations."),
+    output: Path = typer.Option(Path("adaptations.yaml"), "-o", "--output", metavar="FILE", help="Where to write the adaptations (- for standard output)."),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Where to write the learned Q-table (atomic and option values) [default: qtable.json beside the adaptations]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the recorded ones, e.g. 'speed_limit: 80'."),
     tolerance: float = typer.Option(0.05, "--tolerance", min=0.0, help="A state gets an adaptation when its best option is within this fraction of the table's largest |atomic Q| of its best atomic action."),
@@ -183,9 +198,9 @@ def learn_command(
         options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,
         in_force=in_force, start_from=start_from,
     )
-    typer.echo(summary(result, result.qtable.sim["sim"], params))
-    qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
-    typer.echo(f"wrote {output} and {qtable_name}")
+    echo = _echo_beside(output, qtable_out)
+    echo(summary(result, result.qtable.sim["sim"], params))
+    _wrote(echo, output, qtable_out if qtable_out is not None else output.with_name("qtable.json"))
 
 
 @app.command("generate")
@@ -232,7 +247,7 @@ def run_command(
     steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Run this many decision points (an adaptation is one decision of several ticks)."),
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Run this many episodes (episodic simulators only)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator's traffic and of the policy's exploration."),
-    json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Also write the figures of the run as JSON (schema autocop/run@1)."),
+    json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Also write the figures of the run as JSON (schema autocop/run@1; - for standard output)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
     check_every: int = typer.Option(500, "--check-every", min=0, help="Look for changed, new or removed modules every N decisions (0: never)."),
@@ -254,10 +269,10 @@ def run_command(
             config=config, json_out=json_out, check_every=check_every,
             on_problem=lambda message: typer.echo(f"warning: {message}", err=True), progress=update,
         )
+    echo = _echo_beside(json_out)
     for line in result.lines():
-        typer.echo(line)
-    if json_out is not None:
-        typer.echo(f"wrote {json_out}")
+        echo(line)
+    _wrote(echo, json_out)
 
 
 @app.command("evaluate")
@@ -268,7 +283,7 @@ def evaluate_command(
     first_seed: int = typer.Option(1, "--first-seed", help="The seeds are FIRST .. FIRST+N-1 (the committed traces were recorded with seed 0)."),
     steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Decision points per run [default: 8000 for a continuing task]."),
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Episodes per run [default: 600 for an episodic task]."),
-    json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1)."),
+    json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1; - for standard output)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table, used by both arms [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
 ) -> None:
@@ -288,10 +303,11 @@ def evaluate_command(
         qtable=qtable, config=config,
         progress=(lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None,
     )
-    typer.echo(evaluation.table())
+    echo = _echo_beside(json_out)
+    echo(evaluation.table())
     if json_out is not None:
         write_evaluation(json_out, evaluation)
-        typer.echo(f"wrote {json_out}")
+        _wrote(echo, json_out)
 
 
 @app.command("online")
@@ -324,10 +340,10 @@ def online_command(
         params=OnlineParams(batch_size=batch_size, epsilon=epsilon),
         on_problem=lambda message: typer.echo(f"warning: {message}", err=True),
     )
+    echo = _echo_beside(timeline)
     for line in result.lines():
-        typer.echo(line)
-    if timeline is not None:
-        typer.echo(f"wrote {timeline}")
+        echo(line)
+    _wrote(echo, timeline)
     if result.interrupted:
         raise KeyboardInterrupt
 

@@ -41,17 +41,24 @@ def sha256_file(path: str | os.PathLike[str]) -> str:
     return digest.hexdigest()
 
 
+def input_entry(path: str | os.PathLike[str]) -> dict[str, str]:
+    """``{"file": name, "sha256": ...}`` of an input file, as provenance lists it."""
+    return {"file": Path(path).name, "sha256": sha256_file(path)}
+
+
 def provenance(
     command: str,
-    inputs: Iterable[str | os.PathLike[str]] = (),
+    inputs: Iterable[str | os.PathLike[str] | Mapping[str, str]] = (),
     parameters: Mapping[str, Any] | None = None,
     seed: int | None = None,
 ) -> dict[str, Any]:
-    """The provenance block of an output file (SPEC §1)."""
+    """The provenance block of an output file (SPEC §1). An input is a path (hashed now) or an
+    entry ``{"file": name, "sha256": ...}`` hashed when it was read (by a run whose inputs may
+    change or go while it runs)."""
     return {
         "autocop": __version__,
         "command": command,
-        "inputs": [{"file": Path(p).name, "sha256": sha256_file(p)} for p in inputs],
+        "inputs": [dict(p) if isinstance(p, Mapping) else input_entry(p) for p in inputs],
         "parameters": dict(parameters or {}),
         "seed": seed,
     }

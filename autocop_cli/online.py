@@ -649,6 +649,8 @@ def _closure(start: Iterable[str], following: Callable[[str], Iterable[str] | No
 
 
 def timeline_format(path: str | os.PathLike[str]) -> str:
+    if os.fspath(path) == "-":  # standard output
+        return "jsonl"
     suffix = Path(path).suffix.lower()
     if suffix in (".jsonl", ".ndjson"):
         return "jsonl"

@@ -228,6 +228,14 @@ def _fail_while_writing(monkeypatch, fileio, out):
 
 
 def _fail_at_the_swap(monkeypatch, fileio, out):
+    def failing_exchange(staging, target):
+        raise OSError("disk full")
+
+    monkeypatch.setattr(fileio, "_exchange", failing_exchange)
+
+
+def _fail_between_the_two_renames(monkeypatch, fileio, out):
+    """A system without an atomic exchange of two folders: the fallback's second rename fails."""
     real_replace = fileio.os.replace
 
     def failing_replace(src, dst):
@@ -235,6 +243,7 @@ def _fail_at_the_swap(monkeypatch, fileio, out):
             raise OSError("disk full")
         real_replace(src, dst)
 
+    monkeypatch.setattr(fileio, "_renameat2", False)
     monkeypatch.setattr(fileio.os, "replace", failing_replace)
 
 
@@ -243,6 +252,7 @@ def _fail_at_the_swap(monkeypatch, fileio, out):
     [
         _fail_while_writing,
         _fail_at_the_swap,
+        _fail_between_the_two_renames,
     ],
 )
 def test_a_failed_write_leaves_the_previous_folder_as_it_was(tmp_path, monkeypatch, inject):

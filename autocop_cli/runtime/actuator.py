@@ -6,6 +6,10 @@ environment: each action method performs one tick through ``env.step`` and accum
 reward and tick count of the current decision. Once a tick ends the episode (terminated or
 truncated) the remaining actions of the decision do nothing: an option that ends an episode
 stops there.
+
+A decision's option may take at most ``Agent.tick_budget`` ticks (and as many calls once its
+episode is over): an action method called past that raises :class:`OptionOverrun`, so a
+variation that loops over its actions is stopped, and the runtime withdraws it.
 """
 
 from __future__ import annotations
@@ -17,6 +21,12 @@ from autocop_cli.codegen.languages import LANGUAGES
 
 State = tuple[int | bool | str, ...]
 _PYTHON = LANGUAGES["py"]
+TICK_BUDGET = 1000  # ticks (or idle calls after its episode ended) one option may take
+
+
+class OptionOverrun(BaseException):
+    """An option ran past its budget. A ``BaseException``: an ``except Exception`` inside the
+    variation cannot swallow it."""
 
 
 class Agent:
@@ -27,6 +37,8 @@ class Agent:
     """
 
     actions: tuple[str, ...] = ()
+    tick_budget = TICK_BUDGET  # an instance may set its own
+    idle_calls = 0  # action calls since the episode ended (they do nothing)
     # What every tick reads and writes, in slots; "__dict__" holds the variations the COP runtime
     # installs on the instance (which makes the dictionary concrete: attributes in it are slower).
     __slots__ = (
@@ -51,6 +63,7 @@ class Agent:
         self.state, self.info = self.env.reset(seed=seed, state=state)
         if seed is not None:
             self.ticks = 0
+        self.idle_calls = 0
         self.episode_over = False
         self.terminated = False
         return self.state
@@ -108,8 +121,19 @@ def make_agent(env: Any, base: type[Agent] = Agent, *args: Any) -> Agent:
 
 def _action_method(index: int, name: str) -> Any:
     def perform(self: Agent) -> None:
+        if self.decision_ticks >= self.tick_budget or self.episode_over:
+            _check_budget(self)
         self.act(index)
 
     perform.__name__ = perform.__qualname__ = name
     perform.__doc__ = f"One tick of the action '{name}'."
     return perform
+
+
+def _check_budget(agent: Agent) -> None:
+    """An action called by an option at its budget, or after its episode ended (counted)."""
+    if agent.decision_ticks >= agent.tick_budget:
+        raise OptionOverrun(f"it ran past its budget of {agent.tick_budget} ticks")
+    agent.idle_calls += 1
+    if agent.idle_calls > agent.tick_budget:
+        raise OptionOverrun(f"it called more than {agent.tick_budget} actions after its episode ended")

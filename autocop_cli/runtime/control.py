@@ -9,13 +9,21 @@ A decision that runs an adaptation takes as many ticks as its option has actions
 The folder of adaptations is checked for changed files every ``check_every`` decisions (a
 ``stat`` per file; see ``benchmarks/runtime_overhead.py`` for what that costs), so a module
 regenerated while the loop runs is in force from the next check on, without a restart.
+
+An adaptation is code the system did not write: whatever its ``option()`` raises (an exception,
+``SystemExit``, a ``KeyboardInterrupt`` that is not the user's Ctrl-C, an ``OptionOverrun`` when
+it runs past its tick budget or, pure computation that never calls an action, past
+``OPTION_SECONDS``) withdraws it, is reported, and the loop goes on.
 """
 
 from __future__ import annotations
 
 import math
 import os
+import signal
 import textwrap
+import threading
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -23,13 +31,14 @@ from typing import Any
 
 from autocop_cli.agent import AtomicAgent, QParams, QTable, agent_stream, load_qtable
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import atomic_write_text, dump_json, provenance
-from autocop_cli.runtime.actuator import Agent, make_agent
+from autocop_cli.fileio import atomic_write_text, dump_json, input_entry, provenance
+from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import AdaptationRuntime, ReloadEvent
 
 State = tuple[int | bool | str, ...]
 
 DEFAULT_CHECK_EVERY = 500
+OPTION_SECONDS = 2.0  # wall-clock budget of one option() (one that never calls an action)
 DEFAULT_DECISIONS = 8000  # the paper's driving run
 DEFAULT_EPISODES = 600  # the paper's warehouse evaluation
 RUN_SCHEMA = "autocop/run@1"
@@ -170,6 +179,67 @@ def atomic_policy(env: Any, table: QTable, seed: int | None, params: QParams = Q
     return AtomicAgent(env.actions, params, agent_stream(seed), copy)
 
 
+class OptionClock:
+    """Stops an ``option()`` that computes for more than ``seconds`` without returning.
+
+    The caller counts executions in ``serial`` (odd while an option runs: one increment before
+    it, one after). While the clock is entered, a timer signal (SIGALRM, every half budget)
+    looks at it in the main thread, so it can only raise inside the option it timed: it raises
+    :class:`OptionOverrun` once the same execution has been seen running for the budget. It
+    also notes the user's Ctrl-C (``interrupted``), which must end the loop rather than
+    withdraw the adaptation that happened to be running. Outside the main thread it does
+    nothing (signals are the main thread's)."""
+
+    def __init__(self, seconds: float = OPTION_SECONDS) -> None:
+        self.seconds = seconds
+        self.serial = 0
+        self.interrupted = False
+        self._seen = (-1, 0.0)
+        self._previous: tuple[Any, Any] | None = None
+
+    def __enter__(self) -> OptionClock:
+        if threading.current_thread() is threading.main_thread():
+            self._previous = (signal.signal(signal.SIGALRM, self._tick), signal.signal(signal.SIGINT, self._interrupt))
+            signal.setitimer(signal.ITIMER_REAL, self.seconds / 2, self.seconds / 2)
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        if self._previous is not None:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, self._previous[0])
+            signal.signal(signal.SIGINT, self._previous[1])
+            self._previous = None
+
+    def _tick(self, signum: int, frame: Any) -> None:
+        serial = self.serial
+        if not serial & 1:
+            return
+        now = time.monotonic()
+        if self._seen[0] != serial:
+            self._seen = (serial, now)
+        elif now - self._seen[1] >= self.seconds:
+            self._seen = (-1, 0.0)
+            raise OptionOverrun(f"it ran for more than {self.seconds:g} s")
+
+    def _interrupt(self, signum: int, frame: Any) -> None:
+        self.interrupted = True
+        raise KeyboardInterrupt
+
+    def broken(self, exc: BaseException) -> str | None:
+        """Why an adaptation whose option raised ``exc`` is withdrawn; None when ``exc`` is not
+        its doing (the user's Ctrl-C). Call it from the ``except`` of the option's call."""
+        self.serial += self.serial & 1  # the option has ended
+        if isinstance(exc, KeyboardInterrupt) and self.interrupted:
+            return None
+        if isinstance(exc, OptionOverrun):
+            return f"stopped: {exc}"
+        return f"{type(exc).__name__}: {exc}"
+
+
+# What an option may raise that makes it a broken adaptation (rather than the end of the system).
+OPTION_FAILURES = (Exception, SystemExit, KeyboardInterrupt, OptionOverrun)
+
+
 def control(
     env: Any,
     policy: AtomicAgent,
@@ -191,6 +261,15 @@ def control(
     run whose inputs must not change, such as an evaluation).
     ``on_decision`` sees every decision; ``progress(decisions)`` is told every 1000.
     """
+    with OptionClock() as clock:
+        return _control(env, policy, runtime, agent, decisions, episodes, seed, check_every, on_decision, progress, clock)
+
+
+def _control(
+    env: Any, policy: AtomicAgent, runtime: AdaptationRuntime | None, agent: Agent | None, decisions: int | None,
+    episodes: int | None, seed: int | None, check_every: int, on_decision: Callable[[Decision], None] | None,
+    progress: Callable[[int], None] | None, clock: OptionClock,
+) -> RunResult:
     if (decisions is None) == (episodes is None):
         raise AutocopError("give a number of decision points (--steps N) or of episodes (--episodes N), not both")
     for name, value, least in (("steps", decisions, 1), ("episodes", episodes, 1), ("check_every", check_every, 0)):
@@ -223,7 +302,7 @@ def control(
             action = choose(state, False)
             act(action)
         else:
-            _execute(adaptation, agent, runtime, reloads)
+            _execute(adaptation, agent, runtime, reloads, clock)
             adapted += 1
         if not is_goal(state):
             interventions += 1
@@ -249,15 +328,18 @@ def control(
                      ended if env.episodic else 0, env.episodic, env.metrics, tuple(reloads))
 
 
-def _execute(adaptation: Any, agent: Agent, runtime: AdaptationRuntime | None, reloads: list) -> None:
+def _execute(adaptation: Any, agent: Agent, runtime: AdaptationRuntime | None, reloads: list, clock: OptionClock) -> None:
     context = adaptation.context
     context.activate()
     try:
+        clock.serial += 1  # odd while the option runs (the clock may stop it)
         agent.option()
-    except Exception as exc:  # a broken variation: report it, withdraw it, keep the system going
-        if runtime is None:
+        clock.serial += 1
+    except OPTION_FAILURES as exc:  # a broken variation: report it, withdraw it, keep the system going
+        reason = clock.broken(exc)
+        if runtime is None or reason is None:
             raise
-        event = runtime.withdraw(adaptation.state, f"{type(exc).__name__}: {exc}")
+        event = runtime.withdraw(adaptation.state, reason)
         if event is not None:
             reloads.append(event)
     finally:
@@ -281,7 +363,7 @@ def run(
     """``autocop run``: the system ``sim`` with the adaptations of ``adaptations_dir`` (None:
     the atomic policy alone), acting on ``qtable`` (default: the one saved with them), for
     ``decisions`` decision points or ``episodes`` episodes; with ``json_out``, the result is
-    also written there (``autocop/run@1``)."""
+    also written there (``autocop/run@1``; ``-``: standard output)."""
     if adaptations_dir is None and qtable is None:
         raise AutocopError("give a folder of adaptations, a Q-table (--qtable), or both")
     folder = None if adaptations_dir is None else module_folder(adaptations_dir)
@@ -289,12 +371,13 @@ def run(
     table = load_qtable(qtable_path)
     env = make_env(sim, table, config)
     policy = atomic_policy(env, table, seed)
-    inputs: list[Path] = [qtable_path] + ([Path(config)] if config is not None else [])
+    # hashed now: an input changed or removed while the system runs must not lose its results
+    inputs = [input_entry(qtable_path)] + ([input_entry(config)] if config is not None else [])
     if folder is None:
         result = control(env, policy, decisions=decisions, episodes=episodes, seed=seed, progress=progress)
     else:
         runtime = AdaptationRuntime(folder, make_agent(env), on_problem=on_problem)
-        inputs += [folder / name for name in sorted(a.file for a in runtime.adaptations.values())]
+        inputs += [{"file": a.file, "sha256": a.digest} for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)]
         try:
             result = control(env, policy, runtime, decisions=decisions, episodes=episodes, seed=seed,
                              check_every=check_every, progress=progress)

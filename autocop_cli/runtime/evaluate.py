@@ -22,7 +22,7 @@ from typing import Any
 
 from autocop_cli.agent import load_qtable
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import atomic_write_text, dump_json, provenance
+from autocop_cli.fileio import atomic_write_text, dump_json, input_entry, provenance
 from autocop_cli.runtime.actuator import make_agent
 from autocop_cli.runtime.control import (
     DEFAULT_DECISIONS,
@@ -149,6 +149,10 @@ def evaluate(
     budget = {"decisions": decisions} if decisions is not None else {"episodes": episodes}
     agent = make_agent(env)
     runtime = AdaptationRuntime(folder, agent, on_problem=_refuse)
+    # hashed now: an input changed or removed while the arms run must not lose the results
+    inputs = [input_entry(qtable_path)]
+    inputs += [{"file": a.file, "sha256": a.digest} for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)]
+    inputs += [input_entry(config)] if config else []
     seed_list = list(range(first_seed, first_seed + seeds))
     values: dict[str, dict[str, list[float]]] = {arm: {} for arm in ARMS}
     try:
@@ -163,7 +167,6 @@ def evaluate(
             if progress is not None:
                 progress(f"seed {seed} ({i + 1}/{seeds}) done")
         in_force = len(runtime)
-        inputs = [folder / a.file for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)]
     finally:
         runtime.close()
     arms = {arm: {name: summarize(v) for name, v in values[arm].items()} for arm in ARMS}
@@ -173,7 +176,7 @@ def evaluate(
         if name in values["autocop"]
     }
     parameters = {"sim": sim, "seeds": seeds, "first_seed": first_seed, **budget}
-    origin = provenance("evaluate", [qtable_path, *inputs] + ([config] if config else []), parameters, first_seed)
+    origin = provenance("evaluate", inputs, parameters, first_seed)
     evaluation = Evaluation(env.describe(), seed_list, budget, in_force, arms, differences, [], origin)
     evaluation.targets = targets(env.spec, arms, differences)
     atomic = arms["atomic"]

@@ -29,7 +29,9 @@ _CACHE_LIMIT = 100_000
 
 
 def trace_format(path: str | os.PathLike[str]) -> str:
-    """``"jsonl"`` or ``"csv"``, from the file suffix."""
+    """``"jsonl"`` or ``"csv"``, from the file suffix (``-``, standard output: JSONL)."""
+    if os.fspath(path) == "-":
+        return "jsonl"
     suffix = Path(path).suffix.lower()
     if suffix in (".jsonl", ".ndjson", ".json"):
         return "jsonl"
