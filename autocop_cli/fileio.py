@@ -421,18 +421,18 @@ def check_manifest(module_folder: str | os.PathLike[str]) -> Path | None:
     folder has none, it was made by hand).
 
     The manifest is ``DIR/manifest.json`` (a ``generate`` folder) or ``DIR/../manifest.json``
-    when it lists ``DIR``'s files (an online run's ``py/``). Every file it names must have its
-    sha256 (an append-only file at least its length), and every module in the folder must be
-    named: otherwise one error naming the file."""
+    when its ``modules`` field names ``DIR`` (an online run's ``py/``). Every file it names must
+    have its sha256 (an append-only file at least its length), and every module in the folder
+    must be named: otherwise one error naming the file."""
     folder = Path(module_folder)
     for base, prefix in ((folder, ""), (folder.parent, folder.name + "/")):
         path = base / MANIFEST
         if not path.is_file():
             continue
         document = _read_manifest(path)
-        names = {entry["file"] for entry in document["files"]}
-        if prefix and not any(name.startswith(prefix) for name in names):
+        if prefix and document.get("modules") != folder.name:
             continue
+        names = {entry["file"] for entry in document["files"]}
         for entry in document["files"]:
             _check_entry(path, base, entry)
         for module in sorted(os.listdir(folder)):

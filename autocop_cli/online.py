@@ -73,6 +73,7 @@ import os
 import re
 import signal
 import threading
+import time
 from collections.abc import Callable, Collection, Iterable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -84,11 +85,14 @@ import yaml
 from autocop_cli.agent import QTable, agent_stream, save_qtable, state_sort_key
 from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import atomic_open, atomic_replace_dir, atomic_write_text, provenance
+from autocop_cli.fileio import (
+    atomic_open, atomic_replace_dir, atomic_write_text, output_lock, provenance, sha256_file, sha256_text, write_manifest,
+)
 from autocop_cli.learning import Adaptation, AdaptationsFile, choose_option, selection_margin, write_adaptations
 from autocop_cli.mining import Goal, IncrementalMiner, MineParams, write_options
 from autocop_cli.naming import context_name
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
+from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock
 from autocop_cli.sims import make
 from autocop_cli.traces import TraceHeader, TraceWriter
 
@@ -97,6 +101,9 @@ State = tuple[int | bool | str, ...]
 TIMELINE_SCHEMA = "autocop/timeline@1"
 PYTHON = LANGUAGES["py"]
 EXTERNAL_CHECK_BATCHES = 5  # batches between checks of the module folder for edits by hand
+CHECKPOINT_SECONDS = 10.0  # loop time between two checkpoints of the learned files, at least...
+CHECKPOINT_SHARE = 0.02  # ...and long enough that checkpoints take at most this share of it
+RUN_FILES = ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json")
 _CHANGE = re.compile(r"\s*(\d+)\s*:\s*([A-Za-z_][A-Za-z0-9_]*)\s*=(.+)\Z")
 
 
@@ -540,14 +547,58 @@ class _Expansions:
 # ---- generated modules ------------------------------------------------------------------------
 
 
+class _Generation:
+    """``OUT`` as one generation: ``OUT/manifest.json`` names every whole file of the run with
+    its sha256 (the modules, the index, and the learned files as last checkpointed) and the
+    trace with the length and rows it has reached. It is rewritten at the end of every batch
+    that changed a module, at every checkpoint and at the end (``final: true``), after the files
+    it names: a crash between two leaves the previous one, whose files are all still there
+    unless a module changed since (the reader then refuses the folder, naming the module)."""
+
+    def __init__(self, out: Path, origin: dict) -> None:
+        self.out = out
+        self.origin = origin
+        self.digests: dict[str, str] = {}  # file (relative to OUT) -> sha256
+        self.dirty = False  # a module changed since the last manifest
+        self.last_checkpoint = time.monotonic()
+        self.checkpoint_cost = 0.0
+
+    def start(self) -> None:
+        """Take over ``OUT``: first a manifest that names no file (from then on a reader refuses
+        every module of an earlier run), then the files of an earlier run go."""
+        self.commit(None, 0, final=False)
+        for name in RUN_FILES:
+            (self.out / name).unlink(missing_ok=True)
+
+    def wrote(self, name: str, text: str) -> None:
+        self.digests[name] = sha256_text(text)
+        self.dirty = True
+
+    def removed(self, name: str) -> None:
+        self.digests.pop(name, None)
+        self.dirty = True
+
+    def commit(self, writer: TraceWriter | None, batch: int, *, final: bool) -> None:
+        growing = {} if writer is None else {"trace.jsonl": {"bytes": writer.bytes_written, "rows": writer.rows_written}}
+        write_manifest(self.out, self.digests, self.origin, growing=growing, modules="py", batches=batch, final=final)
+        self.dirty = False
+
+    def checkpoint_due(self) -> bool:
+        waited = time.monotonic() - self.last_checkpoint
+        return waited >= CHECKPOINT_SECONDS and waited * CHECKPOINT_SHARE >= self.checkpoint_cost
+
+
 class _ModuleWriter:
     """Keeps ``OUT/py/`` equal to a set of adaptations, one module each, rewriting only the
     modules whose code changes: a changed adaptation, and those whose options run it (their code
-    inlines it). The index (``__init__.py``, to import the folder as a package) and
-    ``adaptations.yaml`` are brought up to date by ``finish``, when the loop ends."""
+    inlines it), and the index (``__init__.py``, to import the folder as a package) when the set
+    of modules changes. ``finish`` writes ``adaptations.yaml`` (at checkpoints and at the end)."""
 
-    def __init__(self, out: Path, actions: Sequence[str], sim: dict, origin: dict, tolerance: float) -> None:
+    def __init__(
+        self, out: Path, actions: Sequence[str], sim: dict, origin: dict, tolerance: float, generation: _Generation
+    ) -> None:
         self.out = out
+        self.generation = generation
         self.folder = out / "py"
         self.actions = tuple(actions)
         self.sim = sim
@@ -555,6 +606,7 @@ class _ModuleWriter:
         self.selection = {"select": "tolerance", "tolerance": tolerance}
         self.wanted: dict[str, tuple[str, ...]] = {}  # context -> actions, as written
         self.files: dict[str, str] = {}  # context -> module file name
+        self.index_stale = False  # a module was removed by forget(): the index still lists it
         self._prepare()
 
     def _prepare(self) -> None:
@@ -573,8 +625,11 @@ class _ModuleWriter:
                     f"{folder}: exists and was not generated by autocop ({PYTHON.index_file} lacks the "
                     f"'{GENERATED_MARK}' mark); choose a new or empty --out folder"
                 )
-        atomic_replace_dir(folder, render(self._plan([], ())))
-        self._write_adaptations([])
+        self.generation.start()
+        files = render(self._plan([], ()))
+        atomic_replace_dir(folder, files)
+        for name, text in files.items():
+            self.generation.wrote(f"py/{name}", text)
 
     def _plan(self, adaptations: Sequence[Adaptation], only: Collection[str]) -> Any:
         document = AdaptationsFile(
@@ -592,7 +647,7 @@ class _ModuleWriter:
         """Bring the modules to ``adaptations``; the names of the files written or removed."""
         adaptations = list(adaptations)
         wanted = {a.context: a.actions for a in adaptations}
-        if wanted == self.wanted:
+        if wanted == self.wanted and not self.index_stale:
             return set()
         touched = {c for c in wanted if self.wanted.get(c) != wanted[c]} | (set(self.wanted) - set(wanted))
         users: dict[str, list[str]] = {}  # context -> the adaptations whose options run it
@@ -609,21 +664,34 @@ class _ModuleWriter:
             subset = self._plan([a for a in adaptations if a.context in needed], regenerate)
             files = render(subset, with_index=False)
             for module in subset.modules:  # new code first, then the removals
-                atomic_write_text(self.folder / module.file_name, files[module.file_name])
+                self._write(module.file_name, files[module.file_name])
                 self.files[module.context] = module.file_name
                 changed.add(module.file_name)
         for context in sorted(set(self.wanted) - set(wanted)):
             name = self.files.pop(context)
-            (self.folder / name).unlink(missing_ok=True)
+            self._remove(name)
             changed.add(name)
+        if wanted.keys() != self.wanted.keys() or self.index_stale:
+            self._write_index(adaptations)
         self.wanted = wanted
         return changed
 
-    def finish(self, adaptations: Sequence[Adaptation]) -> None:
-        """The index of the modules in force, and ``adaptations.yaml`` with their final values."""
+    def _write(self, name: str, text: str) -> None:
+        atomic_write_text(self.folder / name, text)
+        self.generation.wrote(f"py/{name}", text)
+
+    def _remove(self, name: str) -> None:
+        (self.folder / name).unlink(missing_ok=True)
+        self.generation.removed(f"py/{name}")
+
+    def _write_index(self, adaptations: Sequence[Adaptation]) -> None:
+        self.index_stale = False
         full = self._plan(adaptations, ())  # every adaptation, no module: the index
-        files = render(full)
-        atomic_write_text(self.folder / full.index.file_name, files[full.index.file_name])
+        self._write(full.index.file_name, render(full)[full.index.file_name])
+
+    def finish(self, adaptations: Sequence[Adaptation]) -> None:
+        """The index of the modules in force, and ``adaptations.yaml`` with their values now."""
+        self._write_index(adaptations)
         self._write_adaptations(adaptations)
 
     def forget(self, context: str) -> None:
@@ -631,7 +699,8 @@ class _ModuleWriter:
         self.wanted.pop(context, None)
         name = self.files.pop(context, None)
         if name is not None:
-            (self.folder / name).unlink(missing_ok=True)
+            self._remove(name)
+            self.index_stale = True  # the next write() brings the index to what stays
 
 
 def _closure(start: Iterable[str], following: Callable[[str], Iterable[str] | None]) -> set[str]:
@@ -705,16 +774,17 @@ def _json(document: Mapping[str, Any]) -> str:
 
 @contextmanager
 def _stop_on_interrupt() -> Iterator[list[bool]]:
-    """``stop[0]`` becomes True on SIGINT (checked at the end of each batch); a second SIGINT
-    interrupts at once. Only the main thread can receive signals; elsewhere nothing is installed."""
-    stop = [False]
+    """``stop[0]`` becomes True on SIGINT (the loop stops at the end of the batch); a second
+    makes ``stop[1]`` True (the batch ends at the next decision). Neither raises, nor do later
+    ones: the loop always ends with its files written. Only the main thread can receive signals;
+    elsewhere nothing is installed."""
+    stop = [False, False]
     if threading.current_thread() is not threading.main_thread():
         yield stop
         return
 
     def handler(signum: int, frame: Any) -> None:
-        if stop[0]:
-            raise KeyboardInterrupt
+        stop[1] = stop[0]
         stop[0] = True
 
     previous = signal.signal(signal.SIGINT, handler)
@@ -771,17 +841,22 @@ def online(
         parameters["changes"] = [c.document() for c in changes]
     inputs = [config] if isinstance(config, (str, os.PathLike)) else []
     origin = provenance("online", inputs, parameters, seed)
-    loop = _Loop(env, out_dir, params, seed, origin, described, on_problem, on_batch)
     header = TraceHeader(
         sim=env.spec, params=described["params"], actions=list(env.actions),
         goal_states=[tuple(s) for s in env.goal_states()], provenance=origin,
     )
-    try:
-        with TraceWriter(out_dir / "trace.jsonl", header) as writer, _stop_on_interrupt() as stop:
-            loop.run(steps, writer, [c.tick for c in changes], stop)
-        result = loop.finish(timeline)
-    finally:
-        loop.runtime.close()
+    # One run writes a folder at a time (another is refused at once: it would run as long).
+    with output_lock(out_dir, wait=0), output_lock(out_dir / "py", wait=0):
+        loop = _Loop(env, out_dir, params, seed, origin, described, on_problem, on_batch)
+        try:
+            with (
+                OptionClock(interrupts=False) as loop.clock, _stop_on_interrupt() as stop,
+                TraceWriter(out_dir / "trace.jsonl", header, in_place=True) as writer,
+            ):
+                loop.run(steps, writer, [c.tick for c in changes], stop)
+                result = loop.finish(writer, timeline)
+        finally:
+            loop.runtime.close()
     return result
 
 
@@ -806,9 +881,13 @@ class _Loop:
         self.entries: dict[State, list] = {}  # the agent's entry of each state it has been in
         self.agent = make_agent(env, _LearningAgent, self.table, self.entries, params.alpha, params.gamma)
         self.values = _OptionValues(self.table, self.agent.entry, params.alpha)
-        self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance)
+        self.generation = _Generation(out, origin)
+        self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance, self.generation)
+        self.clock = OptionClock(interrupts=False)  # the one running() (online enters it)
         self.pending_events: list[AdaptationEvent] = []
-        self.runtime = AdaptationRuntime(self.modules.folder, self.agent, on_problem=self._problem)
+        # the loop writes this folder: it checks no manifest, and the modules it writes need no
+        # child-process import (refresh(names)); hand edits found by refresh() do
+        self.runtime = AdaptationRuntime(self.modules.folder, self.agent, on_problem=self._problem, check_generation=False)
         self.mine_params = MineParams(max_len=params.max_len, min_len=params.min_len, gamma=params.gamma)
         self.miner = self._new_miner()
         self.alternatives: dict[State, list[tuple[tuple[str, ...], tuple[int, ...]]]] = {}
@@ -895,7 +974,7 @@ class _Loop:
             ticks_before = agent.ticks
             decisions = executed = 0
             logged = self.rows_logged
-            while decisions < batch_size and agent.ticks < steps:
+            while decisions < batch_size and agent.ticks < steps and not stop[1]:
                 decisions += 1
                 t = agent.ticks
                 loaded = in_force.get(state)
@@ -947,9 +1026,13 @@ class _Loop:
             )
             self.records.append(record)
             self.events.extend(events)
+            batch += 1
+            if self.generation.checkpoint_due():
+                self._checkpoint(writer)
+            elif self.generation.dirty:
+                self.generation.commit(writer, batch, final=False)
             if self.on_batch is not None:
                 self.on_batch(record)
-            batch += 1
         self.interrupted = stop[0]
 
     def _execute(self, loaded: Any, state: State) -> tuple[float, float]:
@@ -959,11 +1042,14 @@ class _Loop:
         tick = agent.tick
         tick.discounted, tick.discount, tick.recording = 0.0, 1.0, True  # agent.begin(), inline
         context = loaded.context
+        clock = self.clock
         context.activate()
         try:
+            clock.serial += 1  # odd while the option runs (the clock may stop it)
             agent.option()
-        except Exception as exc:  # a broken variation: report it, withdraw it, keep the system going
-            self._withdraw_broken(loaded, f"{type(exc).__name__}: {exc}")
+            clock.serial += 1
+        except OPTION_FAILURES as exc:  # a broken variation: report it, withdraw it, keep the system going
+            self._withdraw_broken(loaded, clock.broken(exc) or "interrupted")
             return agent.end()
         finally:
             context.deactivate()
@@ -1197,18 +1283,33 @@ class _Loop:
 
     # ---- the end ------------------------------------------------------------------------------
 
-    def finish(self, timeline: str | os.PathLike[str] | None) -> OnlineResult:
-        """Write the final option set, adaptations (with their final values), Q-table, timeline."""
+    def _checkpoint(self, writer: TraceWriter, *, final: bool = False) -> list[Adaptation]:
+        """Write the option set, the adaptations in force (with their values now), the Q-table
+        and the index, then the manifest: a generation ``run``, ``evaluate`` and ``learn`` accept.
+        Returns the adaptations in force."""
+        started = time.monotonic()
         table, values = self.table, self.values
-        final = []
+        in_force = []
         for state, adaptation in sorted(self.runtime.adaptations.items(), key=lambda item: state_sort_key(item[0])):
             q, count = values.records.get(state, {}).get(adaptation.actions, (0.0, 0))
             best_atomic = max(table.atomic.get(state) or [0.0])
-            final.append(Adaptation(adaptation.name, state, adaptation.actions, q, best_atomic, count))
+            in_force.append(Adaptation(adaptation.name, state, adaptation.actions, q, best_atomic, count))
         write_options(self.out / "options.yaml", self.miner.snapshot())
-        self.modules.finish(final)
+        self.modules.finish(in_force)
         values.store()
         save_qtable(self.out / "qtable.json", table, sim=self.described, provenance=self.origin)
+        generation = self.generation
+        for name in ("options.yaml", "adaptations.yaml", "qtable.json"):
+            generation.digests[name] = sha256_file(self.out / name)
+        generation.commit(writer, len(self.records), final=final)
+        generation.last_checkpoint = time.monotonic()
+        generation.checkpoint_cost = generation.last_checkpoint - started
+        return in_force
+
+    def finish(self, writer: TraceWriter, timeline: str | os.PathLike[str] | None) -> OnlineResult:
+        """Write the final generation (options, adaptations with their final values, Q-table,
+        index, manifest) and the timeline."""
+        final = self._checkpoint(writer, final=True)
         result = OnlineResult(
             sim=self.env.spec, seed=self.seed, out_dir=self.out, ticks=self.agent.ticks,
             decisions=self.decisions, episodes=self.episodes if self.env.episodic else 0,

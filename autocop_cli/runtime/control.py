@@ -187,11 +187,13 @@ class OptionClock:
     looks at it in the main thread, so it can only raise inside the option it timed: it raises
     :class:`OptionOverrun` once the same execution has been seen running for the budget. It
     also notes the user's Ctrl-C (``interrupted``), which must end the loop rather than
-    withdraw the adaptation that happened to be running. Outside the main thread it does
-    nothing (signals are the main thread's)."""
+    withdraw the adaptation that happened to be running (``interrupts=False``: the caller
+    handles SIGINT itself, without raising). Outside the main thread it does nothing (signals
+    are the main thread's)."""
 
-    def __init__(self, seconds: float = OPTION_SECONDS) -> None:
+    def __init__(self, seconds: float = OPTION_SECONDS, *, interrupts: bool = True) -> None:
         self.seconds = seconds
+        self.interrupts = interrupts
         self.serial = 0
         self.interrupted = False
         self._seen = (-1, 0.0)
@@ -199,7 +201,8 @@ class OptionClock:
 
     def __enter__(self) -> OptionClock:
         if threading.current_thread() is threading.main_thread():
-            self._previous = (signal.signal(signal.SIGALRM, self._tick), signal.signal(signal.SIGINT, self._interrupt))
+            interrupt = signal.signal(signal.SIGINT, self._interrupt) if self.interrupts else None
+            self._previous = (signal.signal(signal.SIGALRM, self._tick), interrupt)
             signal.setitimer(signal.ITIMER_REAL, self.seconds / 2, self.seconds / 2)
         return self
 
@@ -207,7 +210,8 @@ class OptionClock:
         if self._previous is not None:
             signal.setitimer(signal.ITIMER_REAL, 0)
             signal.signal(signal.SIGALRM, self._previous[0])
-            signal.signal(signal.SIGINT, self._previous[1])
+            if self._previous[1] is not None:
+                signal.signal(signal.SIGINT, self._previous[1])
             self._previous = None
 
     def _tick(self, signum: int, frame: Any) -> None:

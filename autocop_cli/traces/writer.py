@@ -3,7 +3,9 @@
 The format follows the file suffix: ``.jsonl`` (one JSON object a line, the header first) or
 ``.csv`` (a ``# {header JSON}`` line, a header row, states as ``state.0, state.1, ...`` columns).
 The file is written atomically: it appears under its name only when the ``with`` block ends
-without an error.
+without an error. ``in_place=True`` (the online loop) writes it in its final place instead and
+makes every ``write_rows`` reach the file before it returns, so a crash keeps every batch
+written (``bytes_written`` says how far the file is whole).
 
 Speed: the JSON text of each distinct transition is computed once and cached, and rows are
 formatted with f-strings and written in large chunks. Since the cache is keyed by the state
@@ -64,9 +66,10 @@ def _encode_reward(reward: float) -> str:
 class TraceWriter:
     """``with TraceWriter(path, header) as out: out.write_fields(...)``."""
 
-    def __init__(self, path: str | os.PathLike[str], header: TraceHeader | None) -> None:
+    def __init__(self, path: str | os.PathLike[str], header: TraceHeader | None, *, in_place: bool = False) -> None:
         self.path = Path(path)
         self.header = header
+        self.in_place = in_place
         self.format = trace_format(path)
         self._rows_flushed = 0
         self._stack: ExitStack | None = None
@@ -79,7 +82,10 @@ class TraceWriter:
 
     def __enter__(self) -> TraceWriter:
         self._stack = ExitStack()
-        self._handle = self._stack.enter_context(atomic_open(self.path))
+        if self.in_place:
+            self._handle = self._stack.enter_context(open(self.path, "w", encoding="utf-8", newline=""))
+        else:
+            self._handle = self._stack.enter_context(atomic_open(self.path))
         if self.header is not None:
             prefix = "" if self.format == "jsonl" else "# "
             self._handle.write(prefix + json.dumps(self.header.to_document(), separators=(",", ":")) + "\n")
@@ -160,6 +166,15 @@ class TraceWriter:
         self._flush()  # the rows written before these
         self._handle.write("".join(parts))
         self._rows_flushed += len(rows)
+        if self.in_place:
+            self._handle.flush()
+
+    @property
+    def bytes_written(self) -> int:
+        """The length of the file so far (everything written has reached it)."""
+        self._flush()
+        self._handle.flush()
+        return self._handle.tell()
 
     def tick_logger(self, actions: Sequence[str]) -> Callable[..., None]:
         """A ``train_atomic`` ``on_tick`` callback that writes each tick as a row, at the
