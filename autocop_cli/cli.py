@@ -312,8 +312,8 @@ def evaluate_command(
 
 @app.command("online")
 def online_command(
-    sim: str = typer.Option(..., "--sim", metavar="SIM", help="The simulator: driving, warehouse, gymnasium:ID or package.module:Class."),
-    steps: int = typer.Option(..., "--steps", min=1, help="Run this many ticks (primitive actions; the last decision completes)."),
+    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", help="The simulator: driving, warehouse, gymnasium:ID or package.module:Class (required unless --resume)."),
+    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Run this many ticks (primitive actions; the last decision completes; required unless --resume)."),
     batch_size: int = typer.Option(500, "--batch-size", min=1, help="Decisions between two rounds of mining the new rows, learning and regenerating."),
     out: Optional[Path] = typer.Option(None, "--out", metavar="DIR", help="Where the trace, the generated modules (DIR/py), adaptations.yaml, options.yaml and qtable.json go [default: online/<sim>]."),
     change: Optional[list[str]] = typer.Option(None, "--change", metavar="TICK:PARAM=VALUE", help="Change a simulator parameter at a tick, e.g. 20000:speed_limit=50 (repeat for several)."),
@@ -321,6 +321,7 @@ def online_command(
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults."),
     epsilon: float = typer.Option(0.2, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force."),
+    resume: bool = typer.Option(False, "--resume", help="Continue the killed or interrupted run of --out DIR from its last checkpoint, with its own parameters (give only --out and --timeline)."),
 ) -> None:
     """Run the system online (the paper's Listing 1): it acts, logs, mines, learns and
     regenerates its adaptations as it goes, without a restart.
@@ -332,14 +333,21 @@ def online_command(
     follows the new parameters: adaptations that now earn less are replaced or withdrawn.
     Ctrl-C stops at the end of the batch with every file written and consistent.
     """
-    from autocop_cli.online import OnlineParams, online, parse_change
+    from autocop_cli.online import OnlineParams, online, parse_change, resume_online
 
-    changes = [parse_change(text) for text in change or []]
-    result = online(
-        sim, steps, out=out, changes=changes, timeline=timeline, seed=seed, config=config,
-        params=OnlineParams(batch_size=batch_size, epsilon=epsilon),
-        on_problem=lambda message: typer.echo(f"warning: {message}", err=True),
-    )
+    warn = lambda message: typer.echo(f"warning: {message}", err=True)  # noqa: E731
+    if resume:
+        if out is None or sim is not None or steps is not None or change:
+            raise AutocopError("--resume continues the run of --out DIR with its own parameters: give --out (and --timeline), not --sim, --steps or --change")
+        result = resume_online(out, timeline=timeline, on_problem=warn)
+    else:
+        if sim is None or steps is None:
+            raise AutocopError("give the simulator (--sim SIM) and the ticks to run (--steps N), or --resume --out DIR")
+        changes = [parse_change(text) for text in change or []]
+        result = online(
+            sim, steps, out=out, changes=changes, timeline=timeline, seed=seed, config=config,
+            params=OnlineParams(batch_size=batch_size, epsilon=epsilon), on_problem=warn,
+        )
     echo = _echo_beside(timeline)
     for line in result.lines():
         echo(line)

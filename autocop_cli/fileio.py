@@ -483,3 +483,25 @@ def _check_entry(manifest: Path, base: Path, entry: Mapping[str, Any]) -> None:
             f"{path}: {problem} ({manifest}): the folder is not one whole generation (a run that "
             "did not finish, or a file changed by hand); regenerate it, or 'autocop online --resume' a killed run"
         )
+
+
+def check_generation_of(path: str | os.PathLike[str], origin: Mapping[str, Any] | None = None) -> None:
+    """Check a file read on its own (a Q-table) against the generation it was written in: the
+    manifest beside it when that names it (an online run's folder), and the trace its
+    provenance says it was recorded with (``record --qtable-out``), when that trace is beside
+    it. A file that is not what its generation says is one error naming it."""
+    path = Path(path)
+    manifest = path.parent / MANIFEST
+    if manifest.is_file():
+        document = _read_manifest(manifest)
+        if any(entry["file"] == path.name for entry in document["files"]):
+            for entry in document["files"]:
+                _check_entry(manifest, path.parent, entry)
+    trace = (origin or {}).get("trace")
+    if isinstance(trace, Mapping) and isinstance(trace.get("file"), str) and "/" not in trace["file"]:
+        beside = path.parent / trace["file"]
+        if beside.is_file() and sha256_file(beside) != trace.get("sha256"):
+            raise AutocopError(
+                f"{path}: recorded with another {trace['file']} than the one beside it ({beside}): the two "
+                "files are not one recording (a record that did not finish?); record them again"
+            )

@@ -69,7 +69,7 @@ import yaml
 
 from autocop_cli.agent import QTable, agent_stream, load_qtable, save_qtable, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
-from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance, yaml_flow, yaml_scalar
+from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_yaml, load_document, provenance, yaml_flow, yaml_scalar
 from autocop_cli.mining import Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name
 from autocop_cli.sims import make
@@ -756,7 +756,11 @@ def learn_file(
         decisions=None if decisions == math.inf else int(decisions),
         episodes=None if episodes == math.inf else int(episodes),
     )
-    result = learn(options, env, params, adaptations_in_force, None if start_from is None else load_qtable(start_from))
+    start = None
+    if start_from is not None:
+        start = load_qtable(start_from)
+        check_generation_of(start_from, start.provenance)  # not a Q-table of a crashed run
+    result = learn(options, env, params, adaptations_in_force, start)
 
     output = Path(output)
     qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")

@@ -66,10 +66,14 @@ the loop at the end of the current batch: the trace, the modules, ``adaptations.
 
 from __future__ import annotations
 
+import copyreg
 import dataclasses
+import hashlib
+import io
 import json
 import math
 import os
+import pickle
 import re
 import signal
 import threading
@@ -86,14 +90,16 @@ from autocop_cli.agent import QTable, agent_stream, save_qtable, state_sort_key
 from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import (
-    atomic_open, atomic_replace_dir, atomic_write_text, output_lock, provenance, sha256_file, sha256_text, write_manifest,
+    MANIFEST, MANIFEST_SCHEMA, atomic_open, atomic_replace_dir, atomic_write_text, output_lock, provenance, sha256_file,
+    sha256_text, write_manifest,
 )
 from autocop_cli.learning import Adaptation, AdaptationsFile, choose_option, selection_margin, write_adaptations
 from autocop_cli.mining import Goal, IncrementalMiner, MineParams, write_options
 from autocop_cli.naming import context_name
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock
-from autocop_cli.sims import make
+from autocop_cli.sims import NO_INFO, make
+from autocop_cli.sims.base import reduce_random
 from autocop_cli.traces import TraceHeader, TraceWriter
 
 State = tuple[int | bool | str, ...]
@@ -103,7 +109,8 @@ PYTHON = LANGUAGES["py"]
 EXTERNAL_CHECK_BATCHES = 5  # batches between checks of the module folder for edits by hand
 CHECKPOINT_SECONDS = 10.0  # loop time between two checkpoints of the learned files, at least...
 CHECKPOINT_SHARE = 0.02  # ...and long enough that checkpoints take at most this share of it
-RUN_FILES = ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json")
+RESUME_FILE = "resume.pickle"  # the loop's state at the last checkpoint (online --resume)
+RUN_FILES = ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json", RESUME_FILE)
 _CHANGE = re.compile(r"\s*(\d+)\s*:\s*([A-Za-z_][A-Za-z0-9_]*)\s*=(.+)\Z")
 
 
@@ -559,6 +566,7 @@ class _Generation:
         self.out = out
         self.origin = origin
         self.digests: dict[str, str] = {}  # file (relative to OUT) -> sha256
+        self.modules: dict[str, str] = {}  # the text of each file of py/ (a checkpoint saves them)
         self.dirty = False  # a module changed since the last manifest
         self.last_checkpoint = time.monotonic()
         self.checkpoint_cost = 0.0
@@ -571,11 +579,13 @@ class _Generation:
             (self.out / name).unlink(missing_ok=True)
 
     def wrote(self, name: str, text: str) -> None:
-        self.digests[name] = sha256_text(text)
+        self.digests[f"py/{name}"] = sha256_text(text)
+        self.modules[name] = text
         self.dirty = True
 
     def removed(self, name: str) -> None:
-        self.digests.pop(name, None)
+        self.digests.pop(f"py/{name}", None)
+        self.modules.pop(name, None)
         self.dirty = True
 
     def commit(self, writer: TraceWriter | None, batch: int, *, final: bool) -> None:
@@ -607,9 +617,8 @@ class _ModuleWriter:
         self.wanted: dict[str, tuple[str, ...]] = {}  # context -> actions, as written
         self.files: dict[str, str] = {}  # context -> module file name
         self.index_stale = False  # a module was removed by forget(): the index still lists it
-        self._prepare()
 
-    def _prepare(self) -> None:
+    def prepare(self) -> None:
         """An empty folder of modules; a folder autocop did not generate is never replaced."""
         folder = self.folder
         if folder.exists():
@@ -629,7 +638,7 @@ class _ModuleWriter:
         files = render(self._plan([], ()))
         atomic_replace_dir(folder, files)
         for name, text in files.items():
-            self.generation.wrote(f"py/{name}", text)
+            self.generation.wrote(name, text)
 
     def _plan(self, adaptations: Sequence[Adaptation], only: Collection[str]) -> Any:
         document = AdaptationsFile(
@@ -678,11 +687,11 @@ class _ModuleWriter:
 
     def _write(self, name: str, text: str) -> None:
         atomic_write_text(self.folder / name, text)
-        self.generation.wrote(f"py/{name}", text)
+        self.generation.wrote(name, text)
 
     def _remove(self, name: str) -> None:
         (self.folder / name).unlink(missing_ok=True)
-        self.generation.removed(f"py/{name}")
+        self.generation.removed(name)
 
     def _write_index(self, adaptations: Sequence[Adaptation]) -> None:
         self.index_stale = False
@@ -848,16 +857,63 @@ def online(
     # One run writes a folder at a time (another is refused at once: it would run as long).
     with output_lock(out_dir, wait=0), output_lock(out_dir / "py", wait=0):
         loop = _Loop(env, out_dir, params, seed, origin, described, on_problem, on_batch)
-        try:
-            with (
-                OptionClock(interrupts=False) as loop.clock, _stop_on_interrupt() as stop,
-                TraceWriter(out_dir / "trace.jsonl", header, in_place=True) as writer,
-            ):
-                loop.run(steps, writer, [c.tick for c in changes], stop)
-                result = loop.finish(writer, timeline)
-        finally:
-            loop.runtime.close()
-    return result
+        loop.start()
+        return _drive(loop, TraceWriter(out_dir / "trace.jsonl", header, in_place=True), timeline)
+
+
+def resume_online(
+    out: str | os.PathLike[str],
+    *,
+    timeline: str | os.PathLike[str] | None = None,
+    on_problem: Callable[[str], None] | None = None,
+    on_batch: Callable[[BatchRecord], None] | None = None,
+) -> OnlineResult:
+    """Continue the online run of the folder ``out`` (killed, or stopped by Ctrl-C) from its
+    last checkpoint, with its own parameters, to the ticks it was asked for: it ends with the
+    same files, byte for byte, as the run would have written without the interruption (module
+    docstring, "Durability")."""
+    out_dir = Path(out)
+    if timeline is not None:
+        timeline_format(timeline)
+    with output_lock(out_dir, wait=0), output_lock(out_dir / "py", wait=0):
+        saved = _read_checkpoint(out_dir)
+        loop = _Loop.__new__(_Loop)
+        loop.resume(out_dir, saved, on_problem, on_batch)
+        trace = saved["trace"]
+        writer = TraceWriter(out_dir / "trace.jsonl", None, in_place=True, resume=(trace["bytes"], trace["rows"]))
+        return _drive(loop, writer, timeline)
+
+
+def _drive(loop: _Loop, writer: TraceWriter, timeline: str | os.PathLike[str] | None) -> OnlineResult:
+    """Run the loop to its end (or Ctrl-C) and write its final generation and the timeline."""
+    parameters = loop.origin["parameters"]
+    change_ticks = [change["tick"] for change in parameters.get("changes", ())]
+    try:
+        with OptionClock(interrupts=False) as loop.clock, _stop_on_interrupt() as stop, writer:
+            loop.run(parameters["steps"], writer, change_ticks, stop)
+            return loop.finish(writer, timeline)
+    finally:
+        loop.runtime.close()
+
+
+def _read_checkpoint(out: Path) -> dict[str, Any]:
+    """The state the last checkpoint of ``out`` saved, checked against the manifest."""
+    manifest = out / MANIFEST
+    if not manifest.is_file():
+        raise AutocopError(f"{out}: no {MANIFEST}: not the folder of an online run")
+    document = json.loads(manifest.read_bytes())
+    entry = next((e for e in document.get("files", ()) if e.get("file") == RESUME_FILE), None)
+    if document.get("schema") != MANIFEST_SCHEMA or entry is None:
+        raise AutocopError(f"{manifest}: names no {RESUME_FILE}: not the folder of an online run that can be resumed")
+    path = out / RESUME_FILE
+    data = path.read_bytes() if path.is_file() else b""
+    if hashlib.sha256(data).hexdigest() != entry.get("sha256"):
+        raise AutocopError(f"{path}: missing or not the one {manifest} names: the folder cannot be resumed")
+    saved = pickle.loads(data)
+    trace = out / "trace.jsonl"
+    if not trace.is_file() or trace.stat().st_size < saved["trace"]["bytes"]:
+        raise AutocopError(f"{trace}: shorter than at the last checkpoint: the folder cannot be resumed")
+    return saved
 
 
 class _Loop:
@@ -883,11 +939,9 @@ class _Loop:
         self.values = _OptionValues(self.table, self.agent.entry, params.alpha)
         self.generation = _Generation(out, origin)
         self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance, self.generation)
-        self.clock = OptionClock(interrupts=False)  # the one running() (online enters it)
+        self.clock = OptionClock(interrupts=False)  # replaced by the one the run enters
+        self.stream = agent_stream(seed)  # the loop's own random numbers
         self.pending_events: list[AdaptationEvent] = []
-        # the loop writes this folder: it checks no manifest, and the modules it writes need no
-        # child-process import (refresh(names)); hand edits found by refresh() do
-        self.runtime = AdaptationRuntime(self.modules.folder, self.agent, on_problem=self._problem, check_generation=False)
         self.mine_params = MineParams(max_len=params.max_len, min_len=params.min_len, gamma=params.gamma)
         self.miner = self._new_miner()
         self.alternatives: dict[State, list[tuple[tuple[str, ...], tuple[int, ...]]]] = {}
@@ -907,6 +961,78 @@ class _Loop:
         self.events: list[AdaptationEvent] = []
         self.decisions = self.executed = self.episodes = 0
         self.interrupted = False
+
+    def start(self) -> None:
+        """A new run: take over the folder (an empty py/), load nothing yet, and checkpoint the
+        start (a run killed before its next checkpoint resumes from there)."""
+        self.modules.prepare()
+        self._open_runtime()
+        self.resumed = False
+
+    def _open_runtime(self) -> None:
+        # The loop writes this folder: no manifest to check, and the modules it writes need no
+        # child-process import (refresh(names)); hand edits found by refresh() do.
+        self.runtime = AdaptationRuntime(self.modules.folder, self.agent, on_problem=self._problem, check_generation=False)
+
+    # ---- checkpoints --------------------------------------------------------------------------
+    # What a checkpoint saves (RESUME_FILE) is the whole state of the loop: every attribute but
+    # those below (made again on resume), the agent's per-tick attributes, the module writer's
+    # bookkeeping and the text of every file of py/, and how far the trace was written.
+
+    _REMADE = frozenset({"agent", "runtime", "modules", "generation", "clock", "on_batch", "_on_problem"})
+    _AGENT = ("state", "ticks", "decision_ticks", "decision_reward", "decision_event", "episode_over",
+              "terminated", "idle_calls")
+
+    def _state(self, writer: TraceWriter) -> bytes:
+        values, miner, agent = self.values, self.miner, self.agent
+        entry, occurrences = values._entry, miner.on_occurrences  # bound to this loop and agent
+        values._entry = miner.on_occurrences = None  # type: ignore[assignment]
+        try:
+            state = {
+                "loop": {k: v for k, v in vars(self).items() if k not in self._REMADE},
+                "agent": {name: getattr(agent, name) for name in self._AGENT},
+                "tick": {name: getattr(agent.tick, name) for name in _TickState.__slots__},
+                "modules": {name: getattr(self.modules, name) for name in ("wanted", "files", "index_stale")},
+                "py": dict(self.generation.modules),
+                "trace": {"bytes": writer.bytes_written, "rows": writer.rows_written},
+            }
+            buffer = io.BytesIO()
+            pickler = pickle.Pickler(buffer, protocol=pickle.HIGHEST_PROTOCOL)
+            # a simulator keeps its RandomStream's random() alone: pickled where it stands
+            pickler.dispatch_table = {**copyreg.dispatch_table, type(self.stream.random): reduce_random}
+            pickler.dump(state)
+            return buffer.getvalue()
+        finally:
+            values._entry, miner.on_occurrences = entry, occurrences
+
+    def resume(
+        self, out: Path, saved: dict[str, Any], on_problem: Callable[[str], None] | None,
+        on_batch: Callable[[BatchRecord], None] | None,
+    ) -> None:
+        """This loop as the checkpoint ``saved`` left it: its state, a new agent on the saved
+        simulator and values, py/ as it was, the modules loaded again."""
+        vars(self).update(saved["loop"])
+        self.on_batch, self._on_problem = on_batch, on_problem
+        params = self.params
+        agent = self.agent = make_agent(self.env, _LearningAgent, self.table, self.entries, params.alpha, params.gamma)
+        for name, value in saved["agent"].items():
+            setattr(agent, name, value)
+        for name, value in saved["tick"].items():
+            setattr(agent.tick, name, value)  # the agent's act() holds this object
+        agent.info = NO_INFO
+        self.values._entry = agent.entry
+        self.miner.on_occurrences = self._occurrences
+        self.clock = OptionClock(interrupts=False)
+        self.generation = _Generation(out, self.origin)
+        self.modules = _ModuleWriter(out, self.actions, self.described, self.origin, params.tolerance, self.generation)
+        vars(self.modules).update(saved["modules"])
+        atomic_replace_dir(self.modules.folder, saved["py"])
+        for name, text in saved["py"].items():
+            self.generation.wrote(name, text)
+        for name in ("options.yaml", "adaptations.yaml", "qtable.json", RESUME_FILE):
+            self.generation.digests.pop(name, None)  # written again at the next checkpoint
+        self._open_runtime()
+        self.resumed = True
 
     # ---- helpers --------------------------------------------------------------------------
 
@@ -958,14 +1084,16 @@ class _Loop:
         tick = agent.tick
         actions, n_actions = self.actions, len(self.actions)
         in_force = self.runtime.adaptations
-        random = agent_stream(self.seed).random
+        random = self.stream.random
         epsilon = self.params.epsilon
         batch_size = self.params.batch_size
         begin, act = agent.begin_decision, agent.act
         gamma = self.params.gamma
-        state = agent.reset(self.seed)
-        episode = 0
-        batch = 0
+        state = agent.state if self.resumed else agent.reset(self.seed)
+        episode = self.episodes
+        batch = len(self.records)
+        if not self.resumed:
+            self._checkpoint(writer)  # the start: a run killed before the next resumes from here
         metrics = self.env.metrics
         while agent.ticks < steps and not stop[0]:
             rows: list[LoggedRow] = []
@@ -1299,6 +1427,14 @@ class _Loop:
         values.store()
         save_qtable(self.out / "qtable.json", table, sim=self.described, provenance=self.origin)
         generation = self.generation
+        if final and not self.interrupted:  # a finished run has nothing to resume (and a pickle
+            (self.out / RESUME_FILE).unlink(missing_ok=True)  # is not the same bytes twice)
+            generation.digests.pop(RESUME_FILE, None)
+        else:
+            state = self._state(writer)
+            with atomic_open(self.out / RESUME_FILE, "wb") as handle:
+                handle.write(state)
+            generation.digests[RESUME_FILE] = hashlib.sha256(state).hexdigest()
         for name in ("options.yaml", "adaptations.yaml", "qtable.json"):
             generation.digests[name] = sha256_file(self.out / name)
         generation.commit(writer, len(self.records), final=final)

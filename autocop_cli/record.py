@@ -4,7 +4,9 @@ The trace IS the training run: the agent explores with epsilon 0.2 throughout, a
 primitive action it takes becomes a row. The header names the simulator and its parameters, its
 actions and goal states, so that later commands need no flags to know the goal. The learned
 atomic Q-table can be saved beside it (the atomic baseline). Both files are written atomically:
-on an error or Ctrl-C nothing is left behind.
+on an error or Ctrl-C nothing is left behind. They are one generation: the Q-table is written
+after the trace and names it with its sha256 (``provenance.trace``), so a Q-table beside a
+trace it was not recorded with (a record killed between the two) is refused by its readers.
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ from typing import Any
 
 from autocop_cli.agent import QParams, TrainResult, save_qtable, train_atomic
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import provenance
+from autocop_cli.fileio import input_entry, is_stdout, provenance
 from autocop_cli.sims import Environment, make
 from autocop_cli.traces import TraceHeader, TraceWriter
 from autocop_cli.traces.writer import trace_format
@@ -88,17 +90,14 @@ def record(
         goal_states=[tuple(s) for s in env.goal_states()],
         provenance=origin,
     )
-    def train(on_tick: Callable[..., None]) -> TrainResult:
+    with TraceWriter(out_path, header) as writer:
         result = train_atomic(
             env, steps=steps, episodes=episodes, params=params, seed=seed, max_ticks=max_ticks,
-            on_tick=on_tick, progress=progress,
+            on_tick=writer.tick_logger(env.actions), progress=progress,
         )
-        if qtable_out is not None:  # inside the trace's block: a failure here leaves no trace
-            save_qtable(qtable_out, result.agent.table, sim=described, provenance=origin)
-        return result
-
-    with TraceWriter(out_path, header) as writer:
-        result = train(writer.tick_logger(env.actions))
+    if qtable_out is not None:  # last, naming the trace: the two are one generation
+        stamp = origin if is_stdout(out_path) else {**origin, "trace": input_entry(out_path)}
+        save_qtable(qtable_out, result.agent.table, sim=described, provenance=stamp)
     return _summary(env, out_path, qtable_out, result)
 
 

@@ -31,7 +31,7 @@ from typing import Any
 
 from autocop_cli.agent import AtomicAgent, QParams, QTable, agent_stream, load_qtable
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import atomic_write_text, dump_json, input_entry, provenance
+from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, input_entry, provenance
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import AdaptationRuntime, ReloadEvent
 
@@ -373,6 +373,7 @@ def run(
     folder = None if adaptations_dir is None else module_folder(adaptations_dir)
     qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
     table = load_qtable(qtable_path)
+    check_generation_of(qtable_path, table.provenance)
     env = make_env(sim, table, config)
     policy = atomic_policy(env, table, seed)
     # hashed now: an input changed or removed while the system runs must not lose its results

@@ -22,7 +22,7 @@ from typing import Any
 
 from autocop_cli.agent import load_qtable
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import atomic_write_text, dump_json, input_entry, provenance
+from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, input_entry, provenance
 from autocop_cli.runtime.actuator import make_agent
 from autocop_cli.runtime.control import (
     DEFAULT_DECISIONS,
@@ -140,6 +140,7 @@ def evaluate(
     folder = module_folder(adaptations_dir)  # first: a missing folder is the clearest error
     qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
     table = load_qtable(qtable_path)
+    check_generation_of(qtable_path, table.provenance)
     env = make_env(sim, table, config)
     if decisions is None and episodes is None:
         if env.episodic:

@@ -11,6 +11,7 @@ event otherwise. Never mutate it; copy it (``dict(info)``) to keep or extend it.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import os
 import types
@@ -271,12 +272,45 @@ class RandomStream:
         import numpy
 
         rng = numpy.random.default_rng(list(seed) if isinstance(seed, tuple) else seed)
-
-        def numbers() -> typing.Iterator[float]:
-            while True:
-                yield from rng.random(chunk).tolist()
-
-        self.random: typing.Callable[[], float] = numbers().__next__
+        self.random: typing.Callable[[], float] = _numbers(rng, chunk, []).__next__
 
     def integers(self, n: int) -> int:
         return int(self.random() * n)
+
+    def __reduce__(self) -> tuple:
+        """Pickled where it stands (the online loop's checkpoints, for ``online --resume``)."""
+        return (_resumed_stream, _stream_parts(self.random))
+
+
+def _numbers(rng: typing.Any, chunk: int, left: list[float]) -> typing.Iterator[float]:
+    yield from left
+    while True:
+        yield from rng.random(chunk).tolist()
+
+
+def _stream_parts(random: typing.Callable[[], float]) -> tuple[typing.Any, int, list[float]]:
+    """The generator's rng and chunk size, and the numbers of the current chunk not handed out
+    yet, read from a copy of the chunk's iterator (nothing is drawn)."""
+    numbers = getattr(random, "__self__", None)  # the generator (it never ends)
+    if getattr(numbers, "gi_code", None) is not _numbers.__code__:
+        raise TypeError(f"cannot pickle {random!r}")
+    here = numbers.gi_frame.f_locals
+    pending = numbers.gi_yieldfrom  # the iterator of the chunk being handed out (None: not started)
+    left = [] if pending is None else list(copy.copy(pending))
+    return here["rng"], here["chunk"], left
+
+
+def _resumed_stream(rng: typing.Any, chunk: int, left: list[float]) -> RandomStream:
+    stream = RandomStream.__new__(RandomStream)
+    stream.random = _numbers(rng, chunk, left).__next__
+    return stream
+
+
+def _resumed_random(rng: typing.Any, chunk: int, left: list[float]) -> typing.Callable[[], float]:
+    return _resumed_stream(rng, chunk, left).random
+
+
+def reduce_random(random: typing.Callable[[], float]) -> tuple:
+    """For a pickler's ``dispatch_table`` (method wrappers): a ``RandomStream``'s ``random``
+    held on its own, as a simulator holds it, pickled where it stands."""
+    return (_resumed_random, _stream_parts(random))

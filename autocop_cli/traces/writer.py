@@ -5,7 +5,8 @@ The format follows the file suffix: ``.jsonl`` (one JSON object a line, the head
 The file is written atomically: it appears under its name only when the ``with`` block ends
 without an error. ``in_place=True`` (the online loop) writes it in its final place instead and
 makes every ``write_rows`` reach the file before it returns, so a crash keeps every batch
-written (``bytes_written`` says how far the file is whole).
+written (``bytes_written`` says how far the file is whole); with ``resume=(bytes, rows)`` it
+continues such a file from that point (what came after is cut: the online loop's ``--resume``).
 
 Speed: the JSON text of each distinct transition is computed once and cached, and rows are
 formatted with f-strings and written in large chunks. Since the cache is keyed by the state
@@ -66,12 +67,16 @@ def _encode_reward(reward: float) -> str:
 class TraceWriter:
     """``with TraceWriter(path, header) as out: out.write_fields(...)``."""
 
-    def __init__(self, path: str | os.PathLike[str], header: TraceHeader | None, *, in_place: bool = False) -> None:
+    def __init__(
+        self, path: str | os.PathLike[str], header: TraceHeader | None, *, in_place: bool = False,
+        resume: tuple[int, int] | None = None,
+    ) -> None:
         self.path = Path(path)
         self.header = header
-        self.in_place = in_place
+        self.in_place = in_place or resume is not None
+        self.resume = resume
         self.format = trace_format(path)
-        self._rows_flushed = 0
+        self._rows_flushed = 0 if resume is None else resume[1]
         self._stack: ExitStack | None = None
         self._handle: Any = None
         self._buffer: list[str] = []
@@ -82,11 +87,14 @@ class TraceWriter:
 
     def __enter__(self) -> TraceWriter:
         self._stack = ExitStack()
-        if self.in_place:
+        if self.resume is not None:
+            os.truncate(self.path, self.resume[0])
+            self._handle = self._stack.enter_context(open(self.path, "a", encoding="utf-8", newline=""))
+        elif self.in_place:
             self._handle = self._stack.enter_context(open(self.path, "w", encoding="utf-8", newline=""))
         else:
             self._handle = self._stack.enter_context(atomic_open(self.path))
-        if self.header is not None:
+        if self.header is not None and self.resume is None:
             prefix = "" if self.format == "jsonl" else "# "
             self._handle.write(prefix + json.dumps(self.header.to_document(), separators=(",", ":")) + "\n")
         if self.format == "csv":

@@ -6,7 +6,7 @@ provenance:
   - file: options.yaml
     sha256: 53a2c4e3aa688d7230708f5730603b6360097b9ba3588269208db7b23dbb6442
   - file: driving.qtable.json
-    sha256: d52208f30f6f8ac68f60a40e9901c0d0b55275c53f55513046f22f61abfed51d
+    sha256: b751ea26e027ddf0c247e92c4be920fec146c9ff013475a0ae4e77b797bb3718
   parameters:
     sim: driving
     decisions: 8000

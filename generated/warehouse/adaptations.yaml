@@ -6,7 +6,7 @@ provenance:
   - file: options.yaml
     sha256: a43d590097d15fa35f189750f4629e26de7626d9f0423ace4a86cddd565a4e4b
   - file: warehouse.qtable.json
-    sha256: 94a22ccd19ec78c75a6e82943d3b72eaecb1945f16b6d68f6b449b5042d0d1ec
+    sha256: f9094436670288b8843ec587507a352169df8e3f5299d2fc1374bf214e13ae58
   parameters:
     sim: warehouse
     episodes: 600

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: bc3ffa16c1e81bef9012bc296623a88767784602136c0614fb8db70b92bc0efd
+//     sha256: e4ca75889f07b01f4fb2f7c3e0248d3c5029bf644eabcd85cb55d95a3eba130d
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"

@@ -4,7 +4,7 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 8f0418bb4dadca1678e3d14368d5cfe49924efbbf40048866457f006674c02c4
+#     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
