@@ -7,6 +7,7 @@ Errors caused by the input are printed as one line, ``error: ...``, with exit st
 
 from __future__ import annotations
 
+import signal
 import sys
 from pathlib import Path
 from typing import Optional
@@ -36,6 +37,7 @@ def main() -> None:
         print(f"error: {exc}", file=sys.stderr)
         raise SystemExit(1) from None
     except KeyboardInterrupt:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C while ending is no traceback
         print("interrupted", file=sys.stderr)
         raise SystemExit(130) from None
 
@@ -251,6 +253,7 @@ def run_command(
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
     check_every: int = typer.Option(500, "--check-every", min=0, help="Look for changed, new or removed modules every N decisions (0: never)."),
+    import_timeout: float = typer.Option(5.0, "--import-timeout", min=0.01, metavar="SECONDS", help="A new or changed module is first imported in a child process; one that takes longer is refused."),
 ) -> None:
     """Run the system with its generated adaptations, hot-loaded from DIR.
 
@@ -258,7 +261,9 @@ def run_command(
     agent.option() runs the learned option through the COP runtime, and the context is
     deactivated; otherwise the atomic policy (greedy on the Q-table, epsilon 0.001) takes one
     action. Modules regenerated while it runs are reloaded; a module that fails to load is
-    reported and its previous version stays in force; a removed module is withdrawn.
+    reported and its previous version stays in force; a removed module is withdrawn. A folder
+    whose files do not match its manifest.json is refused; a module that hangs or exits at
+    import, or an adaptation that raises, exits or runs past its budget, is reported and withdrawn.
     """
     from autocop_cli.runtime.control import run
 
@@ -266,7 +271,7 @@ def run_command(
     with bar:
         result = run(
             sim, adaptations, decisions=steps, episodes=episodes, seed=seed, qtable=qtable,
-            config=config, json_out=json_out, check_every=check_every,
+            config=config, json_out=json_out, check_every=check_every, import_timeout=import_timeout,
             on_problem=lambda message: typer.echo(f"warning: {message}", err=True), progress=update,
         )
     echo = _echo_beside(json_out)
@@ -321,6 +326,7 @@ def online_command(
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults."),
     epsilon: float = typer.Option(0.2, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force."),
+    checkpoint_seconds: float = typer.Option(10.0, "--checkpoint-seconds", min=0.0, metavar="SECONDS", help="Loop time between two checkpoints at least (what --resume continues from; they take at most 2% of the loop's time)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the killed or interrupted run of --out DIR from its last checkpoint, with its own parameters (give only --out and --timeline)."),
 ) -> None:
     """Run the system online (the paper's Listing 1): it acts, logs, mines, learns and
@@ -333,21 +339,24 @@ def online_command(
     follows the new parameters: adaptations that now earn less are replaced or withdrawn.
     Ctrl-C stops at the end of the batch with every file written and consistent.
     """
-    from autocop_cli.online import OnlineParams, online, parse_change, resume_online
+    from autocop_cli.online import OnlineParams, online, parse_change, resume_online, stop_on_interrupt
 
     warn = lambda message: typer.echo(f"warning: {message}", err=True)  # noqa: E731
     if resume:
         if out is None or sim is not None or steps is not None or change:
             raise AutocopError("--resume continues the run of --out DIR with its own parameters: give --out (and --timeline), not --sim, --steps or --change")
-        result = resume_online(out, timeline=timeline, on_problem=warn)
-    else:
-        if sim is None or steps is None:
-            raise AutocopError("give the simulator (--sim SIM) and the ticks to run (--steps N), or --resume --out DIR")
-        changes = [parse_change(text) for text in change or []]
-        result = online(
-            sim, steps, out=out, changes=changes, timeline=timeline, seed=seed, config=config,
-            params=OnlineParams(batch_size=batch_size, epsilon=epsilon), on_problem=warn,
-        )
+    elif sim is None or steps is None:
+        raise AutocopError("give the simulator (--sim SIM) and the ticks to run (--steps N), or --resume --out DIR")
+    # Ctrl-C stops the loop, which then writes its files; from then on more Ctrl-C are ignored
+    with stop_on_interrupt(after=signal.SIG_IGN) as stop:
+        if resume:
+            result = resume_online(out, timeline=timeline, on_problem=warn, checkpoint_seconds=checkpoint_seconds, stop=stop)
+        else:
+            result = online(
+                sim, steps, out=out, changes=[parse_change(text) for text in change or []], timeline=timeline,
+                seed=seed, config=config, params=OnlineParams(batch_size=batch_size, epsilon=epsilon),
+                on_problem=warn, checkpoint_seconds=checkpoint_seconds, stop=stop,
+            )
     echo = _echo_beside(timeline)
     for line in result.lines():
         echo(line)

@@ -107,7 +107,7 @@ State = tuple[int | bool | str, ...]
 TIMELINE_SCHEMA = "autocop/timeline@1"
 PYTHON = LANGUAGES["py"]
 EXTERNAL_CHECK_BATCHES = 5  # batches between checks of the module folder for edits by hand
-CHECKPOINT_SECONDS = 10.0  # loop time between two checkpoints of the learned files, at least...
+CHECKPOINT_SECONDS = 10.0  # loop time between two checkpoints of the learned files, at least (default)...
 CHECKPOINT_SHARE = 0.02  # ...and long enough that checkpoints take at most this share of it
 RESUME_FILE = "resume.pickle"  # the loop's state at the last checkpoint (online --resume)
 RUN_FILES = ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json", RESUME_FILE)
@@ -562,9 +562,10 @@ class _Generation:
     it names: a crash between two leaves the previous one, whose files are all still there
     unless a module changed since (the reader then refuses the folder, naming the module)."""
 
-    def __init__(self, out: Path, origin: dict) -> None:
+    def __init__(self, out: Path, origin: dict, checkpoint_seconds: float = CHECKPOINT_SECONDS) -> None:
         self.out = out
         self.origin = origin
+        self.checkpoint_seconds = checkpoint_seconds
         self.digests: dict[str, str] = {}  # file (relative to OUT) -> sha256
         self.modules: dict[str, str] = {}  # the text of each file of py/ (a checkpoint saves them)
         self.dirty = False  # a module changed since the last manifest
@@ -595,7 +596,7 @@ class _Generation:
 
     def checkpoint_due(self) -> bool:
         waited = time.monotonic() - self.last_checkpoint
-        return waited >= CHECKPOINT_SECONDS and waited * CHECKPOINT_SHARE >= self.checkpoint_cost
+        return waited >= self.checkpoint_seconds and waited * CHECKPOINT_SHARE >= self.checkpoint_cost
 
 
 class _ModuleWriter:
@@ -782,11 +783,13 @@ def _json(document: Mapping[str, Any]) -> str:
 
 
 @contextmanager
-def _stop_on_interrupt() -> Iterator[list[bool]]:
+def stop_on_interrupt(after: Any = None) -> Iterator[list[bool]]:
     """``stop[0]`` becomes True on SIGINT (the loop stops at the end of the batch); a second
     makes ``stop[1]`` True (the batch ends at the next decision). Neither raises, nor do later
-    ones: the loop always ends with its files written. Only the main thread can receive signals;
-    elsewhere nothing is installed."""
+    ones: the loop always ends with its files written. On leaving, the previous handler is put
+    back, or ``after`` (``signal.SIG_IGN``: a command whose files are written ignores more
+    Ctrl-C until it has exited). Only the main thread can receive signals; elsewhere nothing is
+    installed."""
     stop = [False, False]
     if threading.current_thread() is not threading.main_thread():
         yield stop
@@ -800,7 +803,7 @@ def _stop_on_interrupt() -> Iterator[list[bool]]:
     try:
         yield stop
     finally:
-        signal.signal(signal.SIGINT, previous)
+        signal.signal(signal.SIGINT, previous if after is None else after)
 
 
 # ---- the loop ------------------------------------------------------------------------------
@@ -823,6 +826,8 @@ def online(
     params: OnlineParams = OnlineParams(),
     on_problem: Callable[[str], None] | None = None,
     on_batch: Callable[[BatchRecord], None] | None = None,
+    checkpoint_seconds: float = CHECKPOINT_SECONDS,
+    stop: list[bool] | None = None,
 ) -> OnlineResult:
     """Run ``sim`` online for ``steps`` ticks (the last decision completes) from
     ``reset(seed=seed)``: log, mine, learn and regenerate adaptations as it runs (module
@@ -831,7 +836,10 @@ def online(
     ``qtable.json``; and the timeline when ``timeline`` is given (.jsonl or .csv).
 
     ``on_problem(message)`` hears of every module that could not be loaded or that raised;
-    ``on_batch(record)`` sees each timeline record as the loop runs.
+    ``on_batch(record)`` sees each timeline record as the loop runs. ``checkpoint_seconds`` is
+    the loop time between two checkpoints (what ``resume_online`` continues from) at least.
+    ``stop``: the flags of a ``stop_on_interrupt`` the caller entered (default: one of its own,
+    from here to the end).
     """
     params.check()
     if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
@@ -855,10 +863,12 @@ def online(
         goal_states=[tuple(s) for s in env.goal_states()], provenance=origin,
     )
     # One run writes a folder at a time (another is refused at once: it would run as long).
-    with output_lock(out_dir, wait=0), output_lock(out_dir / "py", wait=0):
+    # Ctrl-C from here on stops the loop (at once if it comes before the first batch).
+    with _interrupts(stop) as stop, output_lock(out_dir, wait=0), output_lock(out_dir / "py", wait=0):
         loop = _Loop(env, out_dir, params, seed, origin, described, on_problem, on_batch)
+        loop.generation.checkpoint_seconds = checkpoint_seconds
         loop.start()
-        return _drive(loop, TraceWriter(out_dir / "trace.jsonl", header, in_place=True), timeline)
+        return _drive(loop, TraceWriter(out_dir / "trace.jsonl", header, in_place=True), timeline, stop)
 
 
 def resume_online(
@@ -867,6 +877,8 @@ def resume_online(
     timeline: str | os.PathLike[str] | None = None,
     on_problem: Callable[[str], None] | None = None,
     on_batch: Callable[[BatchRecord], None] | None = None,
+    checkpoint_seconds: float = CHECKPOINT_SECONDS,
+    stop: list[bool] | None = None,
 ) -> OnlineResult:
     """Continue the online run of the folder ``out`` (killed, or stopped by Ctrl-C) from its
     last checkpoint, with its own parameters, to the ticks it was asked for: it ends with the
@@ -875,21 +887,32 @@ def resume_online(
     out_dir = Path(out)
     if timeline is not None:
         timeline_format(timeline)
-    with output_lock(out_dir, wait=0), output_lock(out_dir / "py", wait=0):
+    with _interrupts(stop) as stop, output_lock(out_dir, wait=0), output_lock(out_dir / "py", wait=0):
         saved = _read_checkpoint(out_dir)
         loop = _Loop.__new__(_Loop)
         loop.resume(out_dir, saved, on_problem, on_batch)
+        loop.generation.checkpoint_seconds = checkpoint_seconds
         trace = saved["trace"]
         writer = TraceWriter(out_dir / "trace.jsonl", None, in_place=True, resume=(trace["bytes"], trace["rows"]))
-        return _drive(loop, writer, timeline)
+        return _drive(loop, writer, timeline, stop)
 
 
-def _drive(loop: _Loop, writer: TraceWriter, timeline: str | os.PathLike[str] | None) -> OnlineResult:
+@contextmanager
+def _interrupts(stop: list[bool] | None) -> Iterator[list[bool]]:
+    """The caller's stop flags, or those of a ``stop_on_interrupt`` of our own."""
+    if stop is not None:
+        yield stop
+        return
+    with stop_on_interrupt() as own:
+        yield own
+
+
+def _drive(loop: _Loop, writer: TraceWriter, timeline: str | os.PathLike[str] | None, stop: list[bool]) -> OnlineResult:
     """Run the loop to its end (or Ctrl-C) and write its final generation and the timeline."""
     parameters = loop.origin["parameters"]
     change_ticks = [change["tick"] for change in parameters.get("changes", ())]
     try:
-        with OptionClock(interrupts=False) as loop.clock, _stop_on_interrupt() as stop, writer:
+        with OptionClock(interrupts=False) as loop.clock, writer:
             loop.run(parameters["steps"], writer, change_ticks, stop)
             return loop.finish(writer, timeline)
     finally:
@@ -902,9 +925,14 @@ def _read_checkpoint(out: Path) -> dict[str, Any]:
     if not manifest.is_file():
         raise AutocopError(f"{out}: no {MANIFEST}: not the folder of an online run")
     document = json.loads(manifest.read_bytes())
+    if document.get("schema") != MANIFEST_SCHEMA or document.get("provenance", {}).get("command") != "online":
+        raise AutocopError(f"{manifest}: not the manifest of an online run")
     entry = next((e for e in document.get("files", ()) if e.get("file") == RESUME_FILE), None)
-    if document.get("schema") != MANIFEST_SCHEMA or entry is None:
-        raise AutocopError(f"{manifest}: names no {RESUME_FILE}: not the folder of an online run that can be resumed")
+    if entry is None:
+        raise AutocopError(
+            f"{out}: the run finished: nothing to resume" if document.get("final") else
+            f"{out}: the run was killed before its first checkpoint: nothing to resume; run it again"
+        )
     path = out / RESUME_FILE
     data = path.read_bytes() if path.is_file() else b""
     if hashlib.sha256(data).hexdigest() != entry.get("sha256"):
@@ -1338,15 +1366,16 @@ class _Loop:
                 why[chosen.pop(state).context] = "it runs an adaptation that was withdrawn"
         changed = self.modules.write(chosen.values())
         self.adaptations = chosen
-        # The runtime checks the files the loop changed, and every few batches the whole folder,
-        # for edits made by hand (that stats every module: it is not free).
+        # The runtime checks the files the loop changed (its own: no child-process import), and
+        # every few batches the whole folder, for edits made by hand (that stats every module:
+        # it is not free).
         self.unchecked_batches += 1
         events = []
+        if changed:
+            events = [self._event(e, why, winning) for e in self.runtime.refresh(changed)]
         if self.unchecked_batches >= EXTERNAL_CHECK_BATCHES:
             self.unchecked_batches = 0
-            events = [self._event(e, why, winning) for e in self.runtime.refresh()]
-        elif changed:
-            events = [self._event(e, why, winning) for e in self.runtime.refresh(changed)]
+            events += [self._event(e, why, winning) for e in self.runtime.refresh()]
         # the alternatives tried where an adaptation is in force (all of them after a change,
         # since an option's expansion depends on the adaptations it runs)
         if events:

@@ -33,7 +33,7 @@ from autocop_cli.agent import AtomicAgent, QParams, QTable, agent_stream, load_q
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, input_entry, provenance
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
-from autocop_cli.runtime.loader import AdaptationRuntime, ReloadEvent
+from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, ReloadEvent
 
 State = tuple[int | bool | str, ...]
 
@@ -363,6 +363,7 @@ def run(
     check_every: int = DEFAULT_CHECK_EVERY,
     on_problem: Callable[[str], None] | None = None,
     progress: Callable[[int], None] | None = None,
+    import_timeout: float = IMPORT_TIMEOUT,
 ) -> RunResult:
     """``autocop run``: the system ``sim`` with the adaptations of ``adaptations_dir`` (None:
     the atomic policy alone), acting on ``qtable`` (default: the one saved with them), for
@@ -381,7 +382,7 @@ def run(
     if folder is None:
         result = control(env, policy, decisions=decisions, episodes=episodes, seed=seed, progress=progress)
     else:
-        runtime = AdaptationRuntime(folder, make_agent(env), on_problem=on_problem)
+        runtime = AdaptationRuntime(folder, make_agent(env), on_problem=on_problem, import_timeout=import_timeout)
         inputs += [{"file": a.file, "sha256": a.digest} for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)]
         try:
             result = control(env, policy, runtime, decisions=decisions, episodes=episodes, seed=seed,
