@@ -112,16 +112,20 @@ def _target(path: str | os.PathLike[str]) -> tuple[str, Path]:
 # ``.NAME.lock`` beside the output (a file or a folder), removed when the writer is done. A
 # second process writing the same output waits for it (``LOCK_WAIT_SECONDS``), or is refused
 # at once (``wait=0``, the online loop, which holds its folder for the whole run). Locks are
-# re-entrant within a process. A lock file left by a killed writer holds no lock: the next
-# writer takes it and removes it.
+# re-entrant within a process, and the lock of a folder covers what is inside it. A lock file
+# left by a killed writer holds no lock: the next writer takes it and removes it.
 
 _held: dict[str, list] = {}  # lock path -> [fd, depth]
+_held_folders: set[Path] = set()  # the outputs whose locks this process holds
 
 
 @contextmanager
 def output_lock(target: str | os.PathLike[str], *, wait: float = LOCK_WAIT_SECONDS) -> Iterator[None]:
     """Hold the lock of the output ``target`` (a file or folder, followed if it is a link)."""
     real = Path(os.path.realpath(target))
+    if not _held_folders.isdisjoint(real.parents):
+        yield  # inside an output this process holds
+        return
     real.parent.mkdir(parents=True, exist_ok=True)
     lock = str(real.parent / f".{real.name}.lock")
     held = _held.get(lock)
@@ -134,9 +138,11 @@ def output_lock(target: str | os.PathLike[str], *, wait: float = LOCK_WAIT_SECON
         return
     fd = _acquire(lock, target, wait)
     _held[lock] = [fd, 1]
+    _held_folders.add(real)
     try:
         yield
     finally:
+        _held_folders.discard(real)
         del _held[lock]
         try:
             os.unlink(lock)  # while holding it: a waiter re-checks that its file is still the lock
@@ -172,9 +178,15 @@ def _acquire(lock: str, target: Any, wait: float) -> int:
 _STALE = r"\.{name}\.(?:tmp-[a-z0-9_]{{8}}|stage-[a-z0-9_]{{8}}|old|[a-z0-9_]{{8}}\.tmp)"
 
 
+_cleaned: set[tuple[Path, str]] = set()  # outputs this process has cleaned (and writes since)
+
+
 def _clean_stale(folder: Path, name: str) -> None:
     """Remove the temporary files and staging folders an interrupted writer of ``name`` left
-    (the caller holds its lock, so no other writer is using them)."""
+    (the caller holds its lock, so no other writer is using them); once per process and output."""
+    if (folder, name) in _cleaned:
+        return
+    _cleaned.add((folder, name))
     pattern = re.compile(_STALE.format(name=re.escape(name)) + r"\Z")
     try:
         entries = list(os.scandir(folder))
