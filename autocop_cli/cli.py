@@ -337,7 +337,9 @@ def online_command(
     regenerated in DIR/py and hot-loaded; from then on the adaptation runs whenever its context
     is sensed (with epsilon exploration among the alternatives). After a --change the goal
     follows the new parameters: adaptations that now earn less are replaced or withdrawn.
-    Ctrl-C stops at the end of the batch with every file written and consistent.
+    Ctrl-C stops at the end of the batch (a second at the next decision) with every file
+    written and consistent; the trace is appended batch by batch, and --resume continues a
+    killed or interrupted run from its last checkpoint to the files of a run never stopped.
     """
     from autocop_cli.online import OnlineParams, online, parse_change, resume_online, stop_on_interrupt
 

@@ -22,7 +22,8 @@ option gets the SMDP update of its whole run: ``Q(s,o) += α [Σ γⁱ rᵢ + γ
 Each decision is one trace row: an atomic action, or an executed adaptation as ONE row whose
 action is its context name (``source: adaptation:NAME``, ``ticks: k``, reward the plain sum); a
 tried option is logged tick by tick, as the atomic actions it is made of. The trace is
-``OUT/trace.jsonl``, written atomically when the loop ends (also on Ctrl-C).
+``OUT/trace.jsonl``, written in its final place: every batch's rows are appended and flushed
+at the batch's end.
 
 ## Every batch (``--batch-size`` decisions)
 
@@ -42,8 +43,9 @@ tried option is logged tick by tick, as the atomic actions it is made of. The tr
 3. Changed modules are regenerated in ``OUT/py/`` (``codegen.plan``/``render`` of those modules;
    each file written atomically, the index when the loop ends), and the runtime's
    ``refresh(names)`` hot-loads them (every 5 batches ``refresh()`` checks the whole folder, for
-   edits by hand); from the next decision on they are in force. ``OUT/adaptations.yaml`` (with
-   the final values), ``options.yaml`` and ``qtable.json`` are written when the loop ends.
+   edits by hand); from the next decision on they are in force. The index follows the set of
+   modules. ``OUT/adaptations.yaml`` (with the values at that time), ``options.yaml`` and
+   ``qtable.json`` are written at every checkpoint and when the loop ends.
 
 ## A changing environment (``--change TICK:PARAM=VALUE``)
 
@@ -58,10 +60,25 @@ re-learned by Q-learning.
 
 ## Robustness
 
-An exception inside an adaptation is reported, that adaptation is withdrawn (its module removed
-and its option never selected again for that state) and the loop goes on. Ctrl-C (SIGINT) stops
-the loop at the end of the current batch: the trace, the modules, ``adaptations.yaml``,
-``qtable.json`` and the timeline are all written, consistent with each other.
+An exception inside an adaptation (or ``SystemExit``, ``KeyboardInterrupt``, or running past its
+tick or time budget) is reported, that adaptation is withdrawn (its module removed and its
+option never selected again for that state) and the loop goes on. Ctrl-C (SIGINT) stops the
+loop at the end of the current batch, a second one at the next decision; any number of them
+end with the trace, the modules, ``adaptations.yaml``, ``qtable.json``, the manifest and the
+timeline all written, consistent with each other.
+
+## Durability (docs/outputs-and-crashes.md)
+
+``OUT`` is one generation at every batch end: ``OUT/manifest.json`` (``_Generation``) names
+every whole file with its sha256 and the trace with the length and rows it has reached; it is
+rewritten after every batch that changed a module, at every checkpoint and at the end. A
+checkpoint (at the start, then after ``checkpoint_seconds`` of loop time at least, when it takes
+at most ``CHECKPOINT_SHARE`` of the loop's time, and at a Ctrl-C) writes the learned files and
+``OUT/resume.pickle``: the whole state of the loop (values, counts, the miner, the simulator and
+every random stream where they stand, the timeline so far) and the text of every module.
+``resume_online(OUT)`` (``online --resume``) loads it, cuts the trace back to the checkpoint's
+length, puts py/ back as it was and runs on: the run ends with the files, byte for byte, of a
+run never stopped. A finished run removes ``resume.pickle`` (nothing is left to resume).
 """
 
 from __future__ import annotations

@@ -401,21 +401,21 @@ class _Lines:
 
 
 def hostile_run(work: Path, count: int, rng: random.Random) -> Tally:
-    """Drop hostile files (``count`` of the 24, the classes in turn) into a running ``autocop run``."""
+    """Drop hostile files (``count`` of the 24, spread over the classes) into a running ``autocop run``."""
     tally = Tally("hostile files")
     gen = work / "gen"
     shutil.copytree(ROOT / "generated" / "driving", gen)
     py = gen / "py"  # whole when the run opens it; what is dropped later is hot-loaded, or refused
     plan = ([("import", n) for n in IMPORT_HOSTILES] + [("entry", k) for k in ENTRY_HOSTILES]
             + [("remove", REMOVED[0])] + [("option", n) for n in OPTION_HOSTILES] + [("remove", REMOVED[1])])
-    plan = plan[:count]
+    plan = [plan[i * len(plan) // count] for i in range(count)] if count < len(plan) else plan
     if any(kind == "option" for kind, _ in plan) and ("remove", REMOVED[0]) not in plan:
-        plan.insert(0, ("remove", REMOVED[0]))
+        plan.insert(plan.index(next(p for p in plan if p[0] == "option")), ("remove", REMOVED[0]))
     # a budget the run reaches by itself well after the last drop (measured on a short run)
     began = time.monotonic()
-    assert autocop("run", "--sim", "driving", "--adaptations", "gen", "--steps", "300000", cwd=work).returncode == 0
-    per_decision = (time.monotonic() - began) / 300000  # start-up included: an overestimate
-    steps = str(int(40.0 / per_decision))
+    assert autocop("run", "--sim", "driving", "--adaptations", "gen", "--steps", "100000", cwd=work).returncode == 0
+    per_decision = (time.monotonic() - began) / 100000  # start-up included: an overestimate
+    steps = str(int((6.0 + 1.0 * len(plan)) / per_decision))
     process = start("run", "--sim", "driving", "--adaptations", "gen", "--steps", steps, "--check-every", "300",
                     "--import-timeout", "1", "--json", "result.json", cwd=work)
     stderr = _Lines(process.stderr)

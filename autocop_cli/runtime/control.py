@@ -191,8 +191,8 @@ class OptionClock:
     handles SIGINT itself, without raising). Outside the main thread it does nothing (signals
     are the main thread's)."""
 
-    def __init__(self, seconds: float = OPTION_SECONDS, *, interrupts: bool = True) -> None:
-        self.seconds = seconds
+    def __init__(self, seconds: float | None = None, *, interrupts: bool = True) -> None:
+        self.seconds = OPTION_SECONDS if seconds is None else seconds
         self.interrupts = interrupts
         self.serial = 0
         self.interrupted = False

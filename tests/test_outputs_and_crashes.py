@@ -1,0 +1,265 @@
+"""Crash-consistent outputs, output paths, locks, and a runtime that survives what it loads.
+
+The long kill and fault counts are ``benchmarks/crash_harness.py``; a short version of it runs
+at the end of this file.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import random
+import shutil
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from autocop_cli import fileio
+from autocop_cli.agent import load_qtable
+from autocop_cli.codegen import generate
+from autocop_cli.errors import AutocopError
+from autocop_cli.online import OnlineParams, online, resume_online
+from autocop_cli.runtime import AdaptationRuntime, make_agent
+from autocop_cli.runtime.control import atomic_policy, control, make_env, run
+from autocop_cli.sims import make
+
+ROOT = Path(__file__).resolve().parent.parent
+DRIVING = ROOT / "generated" / "driving"
+sys.path.insert(0, str(ROOT / "benchmarks"))
+import crash_harness  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).parent))
+from test_runtime import Recorder, write_module  # noqa: E402
+
+
+def autocop(*args: str, cwd: Path) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "autocop_cli", *args], cwd=cwd, capture_output=True, text=True)
+
+
+# ---- output paths --------------------------------------------------------------------------------
+
+
+def test_dash_writes_to_stdout_and_the_report_goes_to_stderr(tmp_path):
+    done = autocop("run", "--sim", "driving", "--adaptations", str(DRIVING), "--steps", "300", "--json", "-", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["schema"] == "autocop/run@1"
+    assert "300 decisions" in done.stderr
+    assert not (tmp_path / "-").exists()
+
+
+def test_a_device_or_fifo_is_written_in_place_and_a_link_is_followed(tmp_path):
+    if not Path(os.devnull).is_char_device():  # (replaced on this machine by an earlier program)
+        pytest.skip(f"{os.devnull} is not a device here")
+    with fileio.atomic_open(os.devnull) as handle:  # a device: written, never renamed over
+        handle.write("x")
+    assert Path(os.devnull).is_char_device()
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    got = []
+    reader = threading.Thread(target=lambda: got.append(fifo.read_text()))
+    reader.start()
+    fileio.atomic_write_text(fifo, "through the pipe\n")
+    reader.join(5)
+    assert got == ["through the pipe\n"] and fifo.is_fifo()
+    real = tmp_path / "real.json"
+    real.write_text("old")
+    link = tmp_path / "link.json"
+    link.symlink_to(real)
+    fileio.atomic_write_text(link, "new")
+    assert link.is_symlink() and real.read_text() == "new"
+    with pytest.raises(AutocopError, match="is a folder"):
+        fileio.atomic_write_text(tmp_path, "x")
+
+
+def test_generate_into_a_linked_folder_keeps_the_link(tmp_path):
+    (tmp_path / "real").mkdir()
+    (tmp_path / "out").symlink_to(tmp_path / "real")
+    for _ in range(2):
+        generate(DRIVING / "adaptations.yaml", "py", tmp_path / "out")
+    assert (tmp_path / "out").is_symlink()
+    assert (tmp_path / "real" / "manifest.json").is_file()
+    assert crash_harness.leftovers(tmp_path) == []
+
+
+def test_stale_temporary_files_of_a_killed_writer_are_removed_by_the_next(tmp_path):
+    stale = [tmp_path / ".result.json.tmp-abcd1234", tmp_path / ".result.json.lock", tmp_path / ".py.stage-abcd_123"]
+    stale[0].write_text("half")
+    stale[1].write_text("")
+    stale[2].mkdir()
+    (tmp_path / ".other.json.tmp-abcd1234").write_text("another output's")
+    fileio.atomic_write_text(tmp_path / "result.json", "{}")
+    generate(DRIVING / "adaptations.yaml", "py", tmp_path / "py")
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".other.json.tmp-abcd1234", "py", "result.json"]
+
+
+def test_a_second_writer_waits_for_the_first_or_is_refused(tmp_path):
+    target = tmp_path / "out.json"
+    script = (
+        "import sys, time; from autocop_cli import fileio\n"
+        "with fileio.output_lock(sys.argv[1]):\n    print('held', flush=True); time.sleep(1.0)\n"
+    )
+    holder = subprocess.Popen([sys.executable, "-c", script, str(target)], stdout=subprocess.PIPE, text=True)
+    assert holder.stdout.readline() == "held\n"
+    with pytest.raises(AutocopError, match="another autocop process is writing it"):
+        with fileio.output_lock(target, wait=0):
+            pass
+    began = time.monotonic()
+    fileio.atomic_write_text(target, "after it")  # waits for the holder
+    assert time.monotonic() - began > 0.3 and target.read_text() == "after it"
+    holder.wait()
+
+
+# ---- manifests -------------------------------------------------------------------------------------
+
+
+def test_a_folder_that_is_not_one_generation_is_refused_naming_the_file(tmp_path):
+    folder = tmp_path / "py"
+    generate(DRIVING / "adaptations.yaml", "py", folder)
+    assert fileio.check_manifest(folder) == folder / "manifest.json"
+    module = folder / "context_60_0_1.py"
+    module.write_text(module.read_text() + "# edited\n")
+    with pytest.raises(AutocopError, match="context_60_0_1.py: its content is not the one the manifest names"):
+        AdaptationRuntime(folder, Recorder())
+    generate(DRIVING / "adaptations.yaml", "py", folder)
+    shutil.copy(folder / "context_60_0_1.py", folder / "context_99_0_1.py")
+    with pytest.raises(AutocopError, match="context_99_0_1.py: not in"):
+        AdaptationRuntime(folder, Recorder())
+    (folder / "manifest.json").unlink()  # a folder made by hand: no manifest to check
+    assert fileio.check_manifest(folder) is None
+
+
+def test_a_qtable_beside_a_trace_it_was_not_recorded_with_is_refused(tmp_path):
+    for name in ("warehouse.jsonl", "warehouse.qtable.json"):
+        shutil.copy(ROOT / "traces" / name, tmp_path / name)
+    qtable = tmp_path / "warehouse.qtable.json"
+    table = load_qtable(qtable)
+    fileio.check_generation_of(qtable, table.provenance)  # one recording
+    shutil.copy(ROOT / "traces" / "driving.jsonl", tmp_path / "warehouse.jsonl")  # as a killed record leaves it
+    with pytest.raises(AutocopError, match="not one recording"):
+        fileio.check_generation_of(qtable, table.provenance)
+    options = tmp_path / "options.yaml"
+    shutil.copy(ROOT / "generated" / "warehouse" / "options.yaml", options)
+    done = autocop("learn", str(options), "--start-from", str(qtable), "-o", str(tmp_path / "a.yaml"), cwd=tmp_path)
+    assert done.returncode == 1 and done.stderr.startswith("error: ") and "not one recording" in done.stderr
+
+
+# ---- the runtime survives what it loads ----------------------------------------------------------
+
+
+def test_hostile_entries_are_reported_once_and_the_others_keep_loading(tmp_path):
+    write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    os.mkfifo(tmp_path / "fifo.py")
+    (tmp_path / "folder.py").mkdir()
+    (tmp_path / "zero.py").symlink_to("/dev/zero")
+    (tmp_path / "dangling.py").symlink_to(tmp_path / "nothing")
+    write_module(tmp_path, (50, 0, 1), ("steer_left",), extra="while True:\n    pass\n")
+    write_module(tmp_path, (50, 0, 2), ("steer_left",), extra="import sys\nsys.exit(3)\n")
+    write_module(tmp_path, (50, 0, 3), ("steer_left",), extra="import os\nos._exit(3)\n")
+    write_module(tmp_path, (50, 0, 4), ("steer_left",), extra="import threading, time\nthreading.Thread(target=time.sleep, args=(60,)).start()\n")
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, Recorder(), on_problem=problems.append, import_timeout=0.5)
+    assert sorted(runtime.adaptations) == [(60, 0, 1)]
+    reasons = {Path(p.split(":")[0]).name: p for p in problems}
+    assert len(problems) == len(reasons) == 8
+    assert "a FIFO" in reasons["fifo.py"] and "a folder" in reasons["folder.py"]
+    assert "out of the folder" in reasons["zero.py"] and "dangling" in reasons["dangling.py"]
+    assert "did not finish within 0.5 s" in reasons["context_50_0_1.py"]
+    assert "exits at import" in reasons["context_50_0_2.py"]
+    assert "ends the process at import" in reasons["context_50_0_3.py"]
+    assert "starts a thread" in reasons["context_50_0_4.py"]
+    assert threading.active_count() == 1  # nothing it imported runs here
+    write_module(tmp_path, (40, 0, 1), ("speed_up",))  # a good new module still loads...
+    events = runtime.refresh()
+    assert [(e.kind, e.file) for e in events] == [("loaded", "context_40_0_1.py")]
+    assert len(problems) == 8  # ...and nothing is reported twice
+
+
+@pytest.mark.parametrize("then, reason", [
+    ("raise SystemExit(2)", "SystemExit"),
+    ("raise KeyboardInterrupt", "KeyboardInterrupt"),
+    ("while True:\n            self.steer_left()", "past its budget"),
+    ("while True:\n            pass", "ran for more than"),
+])
+def test_an_option_that_exits_interrupts_or_runs_forever_is_withdrawn(tmp_path, monkeypatch, then, reason):
+    monkeypatch.setattr(sys.modules["autocop_cli.runtime.control"], "OPTION_SECONDS", 0.3)
+    table = load_qtable(DRIVING / "qtable.json")
+    env = make_env("driving", table)
+    write_module(tmp_path, (60, 0, 2), ("steer_left",), then=then)
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, make_agent(env), on_problem=problems.append)
+    result = control(env, atomic_policy(env, table, 0), runtime, decisions=3000, seed=0)
+    assert result.decisions == 3000
+    assert [e.kind for e in result.reloads] == ["withdrawn"] and reason in result.reloads[0].message
+    assert len(problems) == 1
+
+
+def test_results_are_kept_when_a_module_is_removed_during_the_run(tmp_path):
+    folder = tmp_path / "driving"
+    shutil.copytree(DRIVING, folder)
+
+    def remove(now: int) -> None:
+        if now == 1000:
+            (folder / "py" / "context_60_0_2.py").unlink()
+
+    result = run("driving", folder, decisions=3000, seed=0, check_every=100, json_out=tmp_path / "r.json", progress=remove)
+    document = json.loads((tmp_path / "r.json").read_text())
+    assert any(e.kind == "withdrawn" and e.file == "context_60_0_2.py" for e in result.reloads)
+    assert "context_60_0_2.py" in {entry["file"] for entry in document["provenance"]["inputs"]}
+
+
+# ---- the online loop -----------------------------------------------------------------------------
+
+
+class Crash(Exception):
+    pass
+
+
+def test_a_crashed_online_run_resumes_to_the_files_of_a_run_never_stopped(tmp_path, monkeypatch):
+    monkeypatch.setattr("autocop_cli.online.CHECKPOINT_SHARE", 1e9)  # a checkpoint every batch
+    params = OnlineParams(batch_size=200)
+    online("driving", 12000, out=tmp_path / "whole", seed=2, params=params)
+
+    def crash(record) -> None:
+        if record.batch == 30:
+            raise Crash  # after batch 30's checkpoint: the process dies here
+
+    with pytest.raises(Crash):
+        online("driving", 12000, out=tmp_path / "crashed", seed=2, params=params, on_batch=crash, checkpoint_seconds=0)
+    assert crash_harness._run_accepts(tmp_path / "crashed") is None  # a whole generation, mid-run
+    resume_online(tmp_path / "crashed")
+    assert crash_harness.files(tmp_path / "crashed") == crash_harness.files(tmp_path / "whole")
+    with pytest.raises(AutocopError, match="the run finished: nothing to resume"):
+        resume_online(tmp_path / "crashed")
+
+
+def test_online_over_an_earlier_run_never_leaves_a_mix_that_run_accepts(tmp_path):
+    online("driving", 3000, out=tmp_path / "on", seed=0)
+    seen: list[str | None] = []
+
+    def look(record) -> None:  # a reader of the folder while the new run writes it
+        seen.append(crash_harness._run_accepts(tmp_path / "on"))
+        if seen[-1] is None:
+            assert crash_harness._seeds_of_folder(tmp_path / "on") == {1}
+
+    online("driving", 6000, out=tmp_path / "on", seed=1, on_batch=look)
+    assert seen and crash_harness._seeds_of_folder(tmp_path / "on") == {1}
+
+
+# ---- the short kill and fault harness ------------------------------------------------------------
+
+
+def test_kills_double_ctrl_c_and_hostile_files_short(tmp_path):
+    rng = random.Random(7)
+    tallies = [
+        crash_harness.kill_generate(tmp_path, 2, rng),
+        crash_harness.kill_record(tmp_path, 1, rng),
+        crash_harness.kill_online(tmp_path, 2, rng, steps=30000),
+        crash_harness.interrupt_online(tmp_path, 1, rng),
+        crash_harness.hostile_run(tmp_path, 8, rng),
+    ]
+    assert [t.bad for t in tallies] == [[]] * len(tallies)
+    assert all(t.trials for t in tallies)
