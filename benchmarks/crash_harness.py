@@ -405,7 +405,10 @@ def hostile_run(work: Path, count: int, rng: random.Random) -> Tally:
     tally = Tally("hostile files")
     gen = work / "gen"
     shutil.copytree(ROOT / "generated" / "driving", gen)
-    py = gen / "py"  # whole when the run opens it; what is dropped later is hot-loaded, or refused
+    py = gen / "py"
+    # a folder edited by hand from here on: without its manifest, the run opens it whenever its
+    # start-up (slow on a loaded machine) gets there, even after the first drops
+    (py / "manifest.json").unlink()
     plan = ([("import", n) for n in IMPORT_HOSTILES] + [("entry", k) for k in ENTRY_HOSTILES]
             + [("remove", REMOVED[0])] + [("option", n) for n in OPTION_HOSTILES] + [("remove", REMOVED[1])])
     plan = [plan[i * len(plan) // count] for i in range(count)] if count < len(plan) else plan
