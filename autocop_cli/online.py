@@ -126,6 +126,7 @@ PYTHON = LANGUAGES["py"]
 EXTERNAL_CHECK_BATCHES = 5  # batches between checks of the module folder for edits by hand
 CHECKPOINT_SECONDS = 10.0  # loop time between two checkpoints of the learned files, at least (default)...
 CHECKPOINT_SHARE = 0.02  # ...and long enough that checkpoints take at most this share of it
+MANIFEST_SECONDS = 0.25  # loop time between two manifests (and index) that follow changed modules
 RESUME_FILE = "resume.pickle"  # the loop's state at the last checkpoint (online --resume)
 RUN_FILES = ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json", RESUME_FILE)
 _CHANGE = re.compile(r"\s*(\d+)\s*:\s*([A-Za-z_][A-Za-z0-9_]*)\s*=(.+)\Z")
@@ -574,10 +575,12 @@ class _Expansions:
 class _Generation:
     """``OUT`` as one generation: ``OUT/manifest.json`` names every whole file of the run with
     its sha256 (the modules, the index, and the learned files as last checkpointed) and the
-    trace with the length and rows it has reached. It is rewritten at the end of every batch
-    that changed a module, at every checkpoint and at the end (``final: true``), after the files
-    it names: a crash between two leaves the previous one, whose files are all still there
-    unless a module changed since (the reader then refuses the folder, naming the module)."""
+    trace with the length and rows it has reached. It is rewritten, after the files it names, at
+    the end of a batch that changed a module when ``MANIFEST_SECONDS`` of loop time have passed
+    since the last (each rename over a file costs the file system a flush: one every batch
+    would cost the loop 15 %), at every checkpoint and at the end (``final: true``). A crash
+    leaves the last one, whose files are all still there unless a module changed since: a reader
+    then refuses the folder, naming the module, and ``--resume`` puts it back."""
 
     def __init__(self, out: Path, origin: dict, checkpoint_seconds: float = CHECKPOINT_SECONDS) -> None:
         self.out = out
@@ -586,7 +589,7 @@ class _Generation:
         self.digests: dict[str, str] = {}  # file (relative to OUT) -> sha256
         self.modules: dict[str, str] = {}  # the text of each file of py/ (a checkpoint saves them)
         self.dirty = False  # a module changed since the last manifest
-        self.last_checkpoint = time.monotonic()
+        self.last_commit = self.last_checkpoint = time.monotonic()
         self.checkpoint_cost = 0.0
 
     def start(self) -> None:
@@ -610,6 +613,10 @@ class _Generation:
         growing = {} if writer is None else {"trace.jsonl": {"bytes": writer.bytes_written, "rows": writer.rows_written}}
         write_manifest(self.out, self.digests, self.origin, growing=growing, modules="py", batches=batch, final=final)
         self.dirty = False
+        self.last_commit = time.monotonic()
+
+    def commit_due(self) -> bool:
+        return self.dirty and time.monotonic() - self.last_commit >= MANIFEST_SECONDS
 
     def checkpoint_due(self) -> bool:
         waited = time.monotonic() - self.last_checkpoint
@@ -619,8 +626,9 @@ class _Generation:
 class _ModuleWriter:
     """Keeps ``OUT/py/`` equal to a set of adaptations, one module each, rewriting only the
     modules whose code changes: a changed adaptation, and those whose options run it (their code
-    inlines it), and the index (``__init__.py``, to import the folder as a package) when the set
-    of modules changes. ``finish`` writes ``adaptations.yaml`` (at checkpoints and at the end)."""
+    inlines it). The index (``__init__.py``, to import the folder as a package) follows the set
+    of modules with each manifest (``write_index``); ``finish`` writes it and ``adaptations.yaml``
+    (at checkpoints and at the end)."""
 
     def __init__(
         self, out: Path, actions: Sequence[str], sim: dict, origin: dict, tolerance: float, generation: _Generation
@@ -674,7 +682,7 @@ class _ModuleWriter:
         """Bring the modules to ``adaptations``; the names of the files written or removed."""
         adaptations = list(adaptations)
         wanted = {a.context: a.actions for a in adaptations}
-        if wanted == self.wanted and not self.index_stale:
+        if wanted == self.wanted:
             return set()
         touched = {c for c in wanted if self.wanted.get(c) != wanted[c]} | (set(self.wanted) - set(wanted))
         users: dict[str, list[str]] = {}  # context -> the adaptations whose options run it
@@ -698,8 +706,8 @@ class _ModuleWriter:
             name = self.files.pop(context)
             self._remove(name)
             changed.add(name)
-        if wanted.keys() != self.wanted.keys() or self.index_stale:
-            self._write_index(adaptations)
+        if wanted.keys() != self.wanted.keys():
+            self.index_stale = True  # written with the next manifest
         self.wanted = wanted
         return changed
 
@@ -711,14 +719,14 @@ class _ModuleWriter:
         (self.folder / name).unlink(missing_ok=True)
         self.generation.removed(name)
 
-    def _write_index(self, adaptations: Sequence[Adaptation]) -> None:
+    def write_index(self, adaptations: Sequence[Adaptation]) -> None:
         self.index_stale = False
         full = self._plan(adaptations, ())  # every adaptation, no module: the index
         self._write(full.index.file_name, render(full)[full.index.file_name])
 
     def finish(self, adaptations: Sequence[Adaptation]) -> None:
         """The index of the modules in force, and ``adaptations.yaml`` with their values now."""
-        self._write_index(adaptations)
+        self.write_index(adaptations)
         self._write_adaptations(adaptations)
 
     def forget(self, context: str) -> None:
@@ -727,7 +735,7 @@ class _ModuleWriter:
         name = self.files.pop(context, None)
         if name is not None:
             self._remove(name)
-            self.index_stale = True  # the next write() brings the index to what stays
+            self.index_stale = True  # the next manifest's index lists what stays
 
 
 def _closure(start: Iterable[str], following: Callable[[str], Iterable[str] | None]) -> set[str]:
@@ -1202,7 +1210,9 @@ class _Loop:
             batch += 1
             if self.generation.checkpoint_due():
                 self._checkpoint(writer)
-            elif self.generation.dirty:
+            elif self.generation.commit_due():
+                if self.modules.index_stale:
+                    self.modules.write_index(sorted(self.adaptations.values(), key=lambda a: self._sort_key(a.state)))
                 self.generation.commit(writer, batch, final=False)
             if self.on_batch is not None:
                 self.on_batch(record)
