@@ -126,7 +126,7 @@ PYTHON = LANGUAGES["py"]
 EXTERNAL_CHECK_BATCHES = 5  # batches between checks of the module folder for edits by hand
 CHECKPOINT_SECONDS = 10.0  # loop time between two checkpoints of the learned files, at least (default)...
 CHECKPOINT_SHARE = 0.02  # ...and long enough that checkpoints take at most this share of it
-MANIFEST_SECONDS = 0.25  # loop time between two manifests (and index) that follow changed modules
+MANIFEST_SECONDS = 1.0  # loop time between two manifests (and index) that follow changed modules
 RESUME_FILE = "resume.pickle"  # the loop's state at the last checkpoint (online --resume)
 RUN_FILES = ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json", RESUME_FILE)
 _CHANGE = re.compile(r"\s*(\d+)\s*:\s*([A-Za-z_][A-Za-z0-9_]*)\s*=(.+)\Z")
@@ -578,7 +578,7 @@ class _Generation:
     trace with the length and rows it has reached. It is rewritten, after the files it names, at
     the end of a batch that changed a module when ``MANIFEST_SECONDS`` of loop time have passed
     since the last (each rename over a file costs the file system a flush: one every batch
-    would cost the loop 15 %), at every checkpoint and at the end (``final: true``). A crash
+    would cost the loop 15 % on ext4), at every checkpoint and at the end (``final: true``). A crash
     leaves the last one, whose files are all still there unless a module changed since: a reader
     then refuses the folder, naming the module, and ``--resume`` puts it back."""
 

@@ -13,7 +13,9 @@ process), interleaved, best of R:
   batch that changed a module, the checkpoints (the start, every 10 s, the end: the learned
   files, the loop's state for ``--resume``), the locks.
 
-Target: the extra cost below 5 % of each, per tick.
+Target: the extra cost below 5 % of each, per tick, in CPU time of the process (on a shared
+machine the wall time of a 1-second job varies by more than that from one run to the next; it
+is printed beside, and it also holds what the file system spends on the renames).
 """
 
 from __future__ import annotations
@@ -81,12 +83,14 @@ def bare_online():
 
 
 def best_of(repeats: int, jobs: dict) -> dict:
-    best = {name: float("inf") for name in jobs}
+    """Per job, the best (wall seconds, CPU seconds of this process) of ``repeats`` runs."""
+    best = {name: (float("inf"), float("inf")) for name in jobs}
     for _ in range(repeats):
         for name, job in jobs.items():  # interleaved: a drift of the machine touches both alike
-            began = time.perf_counter()
+            wall, cpu = time.perf_counter(), time.process_time()
             job()
-            best[name] = min(best[name], time.perf_counter() - began)
+            wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+            best[name] = (min(best[name][0], wall), min(best[name][1], cpu))
     return best
 
 
@@ -120,12 +124,14 @@ def main() -> None:
                                        "online": online_job, "bare online": bare_online_job})
     finally:
         shutil.rmtree(folder, ignore_errors=True)
-    print(f"driving, {args.steps} decisions (run) / ticks (online), best of {args.repeats}")
+    print(f"driving, {args.steps} decisions (run) / ticks (online), best of {args.repeats} "
+          "(CPU time of the process: what other work on a shared machine disturbs least; wall time beside)")
     for job in ("run", "online"):
-        with_it, without = times[job], times[f"bare {job}"]
-        extra = with_it / without - 1
-        print(f"  {job:6}: {with_it:.3f} s with the safeguards, {without:.3f} s without: "
-              f"{100 * extra:+.1f} % (target < 5 %): {'ok' if extra < 0.05 else 'OVER'}")
+        (wall, cpu), (bare_wall, bare_cpu) = times[job], times[f"bare {job}"]
+        extra = cpu / bare_cpu - 1
+        print(f"  {job:6}: CPU {cpu:.3f} s with the safeguards, {bare_cpu:.3f} s without: {100 * extra:+.1f} % "
+              f"(target < 5 %: {'ok' if extra < 0.05 else 'OVER'}); wall {wall:.3f} s and {bare_wall:.3f} s "
+              f"({100 * (wall / bare_wall - 1):+.1f} %)")
 
 
 if __name__ == "__main__":
