@@ -25,7 +25,6 @@ from autocop_cli.errors import AutocopError
 from autocop_cli.online import OnlineParams, online, resume_online
 from autocop_cli.runtime import AdaptationRuntime, make_agent
 from autocop_cli.runtime.control import atomic_policy, control, make_env, run
-from autocop_cli.sims import make
 
 ROOT = Path(__file__).resolve().parent.parent
 DRIVING = ROOT / "generated" / "driving"
