@@ -168,8 +168,10 @@ def learn_command(
     output: Path = typer.Option(Path("adaptations.yaml"), "-o", "--output", metavar="FILE", help="Where to write the adaptations (- for standard output)."),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Where to write the learned Q-table (atomic and option values) [default: qtable.json beside the adaptations]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the recorded ones, e.g. 'speed_limit: 80'."),
-    tolerance: float = typer.Option(0.05, "--tolerance", min=0.0, help="A state gets an adaptation when its best option is within this fraction of the table's largest |atomic Q| of its best atomic action."),
-    select: str = typer.Option("tolerance", "--select", metavar="tolerance|best-option", help="tolerance: keep an option only where it is as good as the atomic actions; best-option: keep the best option of every state that has one (the authors' prototype)."),
+    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units: an atomic action pays it every tick, an option once [default: the simulator's, docs/decision-cost.md; 0 for others]."),
+    select: str = typer.Option("best-value", "--select", metavar="best-value|tolerance|best-option", help="best-value: a state gets an adaptation when its best option has the highest value of the state; tolerance: within --tolerance of its best atomic action; best-option: the best option of every state that has one (the authors' prototype)."),
+    tolerance: float = typer.Option(0.05, "--tolerance", min=0.0, help="With --select tolerance: how far below the best atomic value an option may be, as a fraction of the table's largest |atomic Q|."),
+    gate_rollouts: int = typer.Option(30, "--gate-rollouts", min=0, help="Rollouts per arm of the no-regression gate: each selected option against the atomic policy from its state, on the same seeds (0: no gate)."),
     no_intra_option: bool = typer.Option(False, "--no-intra-option", help="Do not update the one-step values of the primitive actions run inside an option."),
     no_match_options: bool = typer.Option(False, "--no-match-options", help="Update an option only when it is chosen, not also when the actions taken spell it."),
     option_init: str = typer.Option("mean-return", "--option-init", metavar="mean-return|zero", help="Start option values from their discounted return in the trace, or from 0."),
@@ -181,20 +183,25 @@ def learn_command(
 
     SMDP Q-learning against the simulator (alpha 0.1, gamma 0.6, epsilon 0.2) over each state's
     atomic actions plus the options mined from it; an option runs open-loop, one tick at a time.
-    A state gets an adaptation when its best option is as good as its best atomic action, within
-    --tolerance; ties go to the option seen most often in the trace, then the shorter one.
-    Prints the winners beside the paper's view; writes adaptations.yaml and the Q-table.
+    Learning maximizes the return minus --decision-cost per decision. A state gets an adaptation
+    when its best option has the highest value of the state; then the gate runs each winner
+    against the atomic policy from its state and rejects the ones that do worse (printed, and
+    listed in adaptations.yaml). Prints the winners beside the paper's view; writes
+    adaptations.yaml and the Q-table.
     """
     from autocop_cli.learning import LearnParams, learn_file, summary
 
-    if select not in ("tolerance", "best-option"):
-        raise AutocopError(f"--select: expected tolerance or best-option, got {select!r}")
+    if select not in ("best-value", "tolerance", "best-option"):
+        raise AutocopError(f"--select: expected best-value, tolerance or best-option, got {select!r}")
+    if gate_rollouts == 1:
+        raise AutocopError("--gate-rollouts: expected 0 (no gate) or at least 2 (an interval needs two runs)")
     if option_init not in ("mean-return", "zero"):
         raise AutocopError(f"--option-init: expected mean-return or zero, got {option_init!r}")
     params = LearnParams(
         decisions=steps, episodes=episodes, seed=seed, tolerance=tolerance, select=select,
         intra_option=not no_intra_option, match_options=not no_match_options,
-        option_init=option_init.replace("-", "_"), max_ticks=max_ticks,
+        option_init=option_init.replace("-", "_"), max_ticks=max_ticks, decision_cost=decision_cost,
+        gate_rollouts=gate_rollouts,
     )
     result = learn_file(
         options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,
@@ -291,6 +298,10 @@ def evaluate_command(
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1; - for standard output)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table, used by both arms [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
+    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="η of the cost-adjusted return (return minus η per decision) [default: the one the adaptations were learned with]."),
+    decision_costs: Optional[str] = typer.Option(None, "--decision-costs", metavar="ETA,ETA,...", help="The trade-off: learn again at each η (e.g. 0,0.5,1,2,4) from the same options, evaluate each, print decisions and return of both arms per η."),
+    options: Optional[Path] = typer.Option(None, "--options", metavar="OPTIONS_FILE", help="With --decision-costs: the options to learn from [default: options.yaml beside the adaptations]."),
+    start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="With --decision-costs: the Q-table learning starts from (as 'autocop learn --start-from')."),
 ) -> None:
     """Compare the atomic policy with Auto-COP (atomic + adaptations), SPEC §9.
 
@@ -299,13 +310,31 @@ def evaluate_command(
     Prints mean and 95% interval (Student's t) per metric beside the paper's figures, and
     whether the targets are met: interventions (decisions in a state whose goal is not met) at
     most half, violation rates per 1000 ticks no worse (driving); 100% deliveries and at most
-    half the decisions per episode (warehouse).
+    half the decisions per episode (warehouse). Every environment reports return, decisions
+    and the cost-adjusted return per tick or per episode, and success rate where it has a goal.
+    With --decision-costs, prints the trade-off table (one learning and evaluation per η).
     """
-    from autocop_cli.runtime.evaluate import evaluate, write_evaluation
+    from autocop_cli.runtime.evaluate import evaluate, sweep_decision_costs, write_evaluation, write_sweep
+
+    if decision_costs is not None:
+        try:
+            costs = [float(text) for text in decision_costs.split(",")]
+        except ValueError:
+            raise AutocopError(f"--decision-costs '{decision_costs}': expected numbers separated by commas, like 0,0.5,1,2,4") from None
+        sweep = sweep_decision_costs(
+            sim, adaptations, costs, options=options, start_from=start_from, seeds=seeds, first_seed=first_seed,
+            decisions=steps, episodes=episodes,
+            progress=(lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None,
+        )
+        typer.echo(sweep.table())
+        if json_out is not None:
+            write_sweep(json_out, sweep)
+            typer.echo(f"wrote {json_out}")
+        return
 
     evaluation = evaluate(
         sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
-        qtable=qtable, config=config,
+        qtable=qtable, config=config, decision_cost=decision_cost,
         progress=(lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None,
     )
     echo = _echo_beside(json_out)
@@ -326,6 +355,7 @@ def online_command(
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults."),
     epsilon: float = typer.Option(0.2, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force."),
+    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units, as in 'autocop learn' [default: the simulator's]."),
     checkpoint_seconds: float = typer.Option(10.0, "--checkpoint-seconds", min=0.0, metavar="SECONDS", help="Loop time between two checkpoints at least (what --resume continues from; they take at most 2% of the loop's time)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the killed or interrupted run of --out DIR from its last checkpoint, with its own parameters (give only --out and --timeline)."),
 ) -> None:
@@ -356,7 +386,7 @@ def online_command(
         else:
             result = online(
                 sim, steps, out=out, changes=[parse_change(text) for text in change or []], timeline=timeline,
-                seed=seed, config=config, params=OnlineParams(batch_size=batch_size, epsilon=epsilon),
+                seed=seed, config=config, params=OnlineParams(batch_size=batch_size, epsilon=epsilon, decision_cost=decision_cost),
                 on_problem=warn, checkpoint_seconds=checkpoint_seconds, stop=stop,
             )
     echo = _echo_beside(timeline)

@@ -261,7 +261,8 @@ class RandomStream:
     """Uniform random numbers from ``numpy.random.default_rng(seed)``, drawn in chunks.
 
     A hot loop needs one number at a time; asking numpy for each costs about a microsecond, so
-    the numbers are drawn 4096 at a time and handed out one by one. ``random()`` is in [0, 1);
+    the numbers are drawn 4096 at a time (64 the first time) and handed out one by one.
+    ``random()`` is in [0, 1);
     ``integers(n)`` is in [0, n) (from the same stream: ``int(random() * n)``). The sequence
     depends only on the seed.
     """
@@ -272,7 +273,7 @@ class RandomStream:
         import numpy
 
         rng = numpy.random.default_rng(list(seed) if isinstance(seed, tuple) else seed)
-        self.random: typing.Callable[[], float] = _numbers(rng, chunk, []).__next__
+        self.random: typing.Callable[[], float] = _numbers(rng, chunk, None).__next__
 
     def integers(self, n: int) -> int:
         return int(self.random() * n)
@@ -282,7 +283,13 @@ class RandomStream:
         return (_resumed_stream, _stream_parts(self.random))
 
 
-def _numbers(rng: typing.Any, chunk: int, left: list[float]) -> typing.Iterator[float]:
+def _numbers(rng: typing.Any, chunk: int, left: list[float] | None) -> typing.Iterator[float]:
+    """The stream's numbers: ``left`` (what a pickled stream had not handed out of its chunk),
+    then chunk after chunk. A new stream (``left`` None) starts with a small chunk: one that lives
+    a few ticks (the learner's gate resets the simulator with a seed for every short rollout) does
+    not pay for 4096 numbers; the sequence does not depend on the chunks."""
+    if left is None:
+        left = rng.random(min(64, chunk)).tolist()
     yield from left
     while True:
         yield from rng.random(chunk).tolist()
@@ -296,17 +303,17 @@ def _stream_parts(random: typing.Callable[[], float]) -> tuple[typing.Any, int, 
         raise TypeError(f"cannot pickle {random!r}")
     here = numbers.gi_frame.f_locals
     pending = numbers.gi_yieldfrom  # the iterator of the chunk being handed out (None: not started)
-    left = [] if pending is None else list(copy.copy(pending))
+    left = None if pending is None else list(copy.copy(pending))
     return here["rng"], here["chunk"], left
 
 
-def _resumed_stream(rng: typing.Any, chunk: int, left: list[float]) -> RandomStream:
+def _resumed_stream(rng: typing.Any, chunk: int, left: list[float] | None) -> RandomStream:
     stream = RandomStream.__new__(RandomStream)
     stream.random = _numbers(rng, chunk, left).__next__
     return stream
 
 
-def _resumed_random(rng: typing.Any, chunk: int, left: list[float]) -> typing.Callable[[], float]:
+def _resumed_random(rng: typing.Any, chunk: int, left: list[float] | None) -> typing.Callable[[], float]:
     return _resumed_stream(rng, chunk, left).random
 
 

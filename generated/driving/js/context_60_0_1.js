@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: e4ca75889f07b01f4fb2f7c3e0248d3c5029bf644eabcd85cb55d95a3eba130d
+//     sha256: 38493b7c08b52ad5b09f1eaee28f5a873ca176d8b7ae2312f78058e5c5cd9974
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,7 +12,7 @@
 // Context_60_0_1: the adaptation learned for state [60, 0, 1].
 //
 // While the context is active, agent.option() runs steerLeft, steerRight.
-// Learned value 5.556584 (best atomic action: 4.910006); the option was
+// Learned value 3.677235 (best atomic action: 2.46238); the option was
 // executed 259 times in the trace.
 "use strict";
 

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: e4ca75889f07b01f4fb2f7c3e0248d3c5029bf644eabcd85cb55d95a3eba130d
+//     sha256: 38493b7c08b52ad5b09f1eaee28f5a873ca176d8b7ae2312f78058e5c5cd9974
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,8 +12,8 @@
 // Context_70_0_2: the adaptation learned for state [70, 0, 2].
 //
 // While the context is active, agent.option() runs slowDown, steerLeft,
-// steerRight. Learned value 2.748495 (best atomic action: 3.199938); the
-// option was executed 5 times in the trace.
+// steerRight. Learned value 1.60563 (best atomic action: 1.053387); the option
+// was executed 5 times in the trace.
 "use strict";
 
 const cop = require("context-traits");

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: e4ca75889f07b01f4fb2f7c3e0248d3c5029bf644eabcd85cb55d95a3eba130d
+//     sha256: 38493b7c08b52ad5b09f1eaee28f5a873ca176d8b7ae2312f78058e5c5cd9974
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
@@ -12,7 +12,7 @@
 // Context_70_1_4: the adaptation learned for state [70, 1, 4].
 //
 // While the context is active, agent.option() runs slowDown, steerRight.
-// Learned value 4.612579 (best atomic action: 4.825491); the option was
+// Learned value 2.945819 (best atomic action: 2.398671); the option was
 // executed 27 times in the trace.
 "use strict";
 

@@ -4,35 +4,30 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: e4ca75889f07b01f4fb2f7c3e0248d3c5029bf644eabcd85cb55d95a3eba130d
+//     sha256: 38493b7c08b52ad5b09f1eaee28f5a873ca176d8b7ae2312f78058e5c5cd9974
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"
 
-// The generated adaptations, one module per context in state order (18).
+// The generated adaptations, one module per context in state order (13).
 //
 // installAll(agent) adapts one agent with all of them.
 "use strict";
 
 const modules = [
-  require("./context_0_0_4"),
-  require("./context_10_0_4"),
-  require("./context_10_1_4"),
-  require("./context_20_0_4"),
   require("./context_20_1_4"),
-  require("./context_30_0_4"),
   require("./context_30_1_4"),
-  require("./context_40_0_4"),
-  require("./context_40_1_4"),
+  require("./context_50_0_1"),
+  require("./context_50_0_2"),
   require("./context_50_0_3"),
+  require("./context_50_1_1"),
   require("./context_50_1_2"),
   require("./context_60_0_1"),
   require("./context_60_0_2"),
   require("./context_60_1_2"),
+  require("./context_70_0_1"),
   require("./context_70_0_2"),
-  require("./context_70_1_1"),
   require("./context_70_1_4"),
-  require("./context_80_0_4"),
 ];
 
 // Adapt agent with every module; each acts while its context is active.

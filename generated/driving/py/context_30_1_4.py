@@ -4,15 +4,15 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: e4ca75889f07b01f4fb2f7c3e0248d3c5029bf644eabcd85cb55d95a3eba130d
+#     sha256: 38493b7c08b52ad5b09f1eaee28f5a873ca176d8b7ae2312f78058e5c5cd9974
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_30_1_4: the adaptation learned for state (30, 1, 4).
 
 While the context is active, agent.option() runs speed_up, speed_up, speed_up,
-steer_right. Learned value -8.716998 (best atomic action: -8.182749); the option was
-executed 12 times in the trace.
+steer_right. Learned value -10.365638 (best atomic action: -11.089459); the option
+was executed 12 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -23,8 +23,8 @@ ACTIONS = ("speed_up", "speed_up", "speed_up", "steer_right")
 context = Context(
     "Context_30_1_4",
     state=STATE,
-    q=-8.716998,
-    best_atomic_q=-8.182749,
+    q=-10.365638,
+    best_atomic_q=-11.089459,
     count=12,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: e4ca75889f07b01f4fb2f7c3e0248d3c5029bf644eabcd85cb55d95a3eba130d
+#     sha256: 38493b7c08b52ad5b09f1eaee28f5a873ca176d8b7ae2312f78058e5c5cd9974
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_60_0_2: the adaptation learned for state (60, 0, 2).
 
 While the context is active, agent.option() runs straight, steer_left, steer_right.
-Learned value 3.289721 (best atomic action: 3.293078); the option was executed 229
+Learned value 1.793425 (best atomic action: 1.254303); the option was executed 229
 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("straight", "steer_left", "steer_right")
 context = Context(
     "Context_60_0_2",
     state=STATE,
-    q=3.289721,
-    best_atomic_q=3.293078,
+    q=1.793425,
+    best_atomic_q=1.254303,
     count=229,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: e4ca75889f07b01f4fb2f7c3e0248d3c5029bf644eabcd85cb55d95a3eba130d
+#     sha256: 38493b7c08b52ad5b09f1eaee28f5a873ca176d8b7ae2312f78058e5c5cd9974
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
 """Context_70_1_4: the adaptation learned for state (70, 1, 4).
 
 While the context is active, agent.option() runs slow_down, steer_right. Learned
-value 4.612579 (best atomic action: 4.825491); the option was executed 27 times in
+value 2.945819 (best atomic action: 2.398671); the option was executed 27 times in
 the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("slow_down", "steer_right")
 context = Context(
     "Context_70_1_4",
     state=STATE,
-    q=4.612579,
-    best_atomic_q=4.825491,
+    q=2.945819,
+    best_atomic_q=2.398671,
     count=27,
 )
 

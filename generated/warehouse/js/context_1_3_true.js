@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+//     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -12,7 +12,7 @@
 // Context_1_3_true: the adaptation learned for state [1, 3, true].
 //
 // While the context is active, agent.option() runs south, pickup. Learned
-// value 5.148988 (best atomic action: 5.149743); the option was executed 35
+// value 3.78976 (best atomic action: 3.18976); the option was executed 35
 // times in the trace.
 "use strict";
 

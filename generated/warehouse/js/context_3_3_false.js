@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+//     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -12,7 +12,7 @@
 // Context_3_3_false: the adaptation learned for state [3, 3, false].
 //
 // While the context is active, agent.option() runs west, west, south, dropoff.
-// Learned value 2.36 (best atomic action: 2.36); the option was executed 304
+// Learned value 1.36 (best atomic action: 0.76); the option was executed 304
 // times in the trace.
 "use strict";
 

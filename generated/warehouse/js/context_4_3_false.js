@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+//     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
@@ -12,7 +12,7 @@
 // Context_4_3_false: the adaptation learned for state [4, 3, false].
 //
 // While the context is active, agent.option() runs west, west, dropoff.
-// Learned value 5.6 (best atomic action: 5.599999); the option was executed 27
+// Learned value 4.6 (best atomic action: 3.999994); the option was executed 27
 // times in the trace.
 "use strict";
 

@@ -4,12 +4,12 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+//     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
 
-// The generated adaptations, one module per context in state order (37).
+// The generated adaptations, one module per context in state order (32).
 //
 // installAll(agent) adapts one agent with all of them.
 "use strict";
@@ -26,8 +26,6 @@ const modules = [
   require("./context_1_2_true"),
   require("./context_1_3_false"),
   require("./context_1_3_true"),
-  require("./context_1_4_false"),
-  require("./context_1_4_true"),
   require("./context_2_0_false"),
   require("./context_2_0_true"),
   require("./context_2_1_false"),
@@ -40,16 +38,13 @@ const modules = [
   require("./context_3_0_false"),
   require("./context_3_0_true"),
   require("./context_3_1_false"),
-  require("./context_3_1_true"),
   require("./context_3_2_false"),
   require("./context_3_2_true"),
   require("./context_3_3_false"),
   require("./context_3_3_true"),
   require("./context_3_4_false"),
-  require("./context_3_4_true"),
   require("./context_4_0_false"),
   require("./context_4_2_false"),
-  require("./context_4_2_true"),
   require("./context_4_3_false"),
   require("./context_4_4_false"),
 ];

@@ -4,11 +4,11 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+#     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
-"""The generated adaptations, one module per context in state order (37).
+"""The generated adaptations, one module per context in state order (32).
 
 install_all(agent) adapts one agent with all of them.
 """
@@ -24,8 +24,6 @@ from . import context_1_2_false
 from . import context_1_2_true
 from . import context_1_3_false
 from . import context_1_3_true
-from . import context_1_4_false
-from . import context_1_4_true
 from . import context_2_0_false
 from . import context_2_0_true
 from . import context_2_1_false
@@ -38,16 +36,13 @@ from . import context_2_4_true
 from . import context_3_0_false
 from . import context_3_0_true
 from . import context_3_1_false
-from . import context_3_1_true
 from . import context_3_2_false
 from . import context_3_2_true
 from . import context_3_3_false
 from . import context_3_3_true
 from . import context_3_4_false
-from . import context_3_4_true
 from . import context_4_0_false
 from . import context_4_2_false
-from . import context_4_2_true
 from . import context_4_3_false
 from . import context_4_4_false
 
@@ -63,8 +58,6 @@ MODULES = [
     context_1_2_true,
     context_1_3_false,
     context_1_3_true,
-    context_1_4_false,
-    context_1_4_true,
     context_2_0_false,
     context_2_0_true,
     context_2_1_false,
@@ -77,16 +70,13 @@ MODULES = [
     context_3_0_false,
     context_3_0_true,
     context_3_1_false,
-    context_3_1_true,
     context_3_2_false,
     context_3_2_true,
     context_3_3_false,
     context_3_3_true,
     context_3_4_false,
-    context_3_4_true,
     context_4_0_false,
     context_4_2_false,
-    context_4_2_true,
     context_4_3_false,
     context_4_4_false,
 ]

@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+#     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_0_2_true: the adaptation learned for state (0, 2, True).
 
-While the context is active, agent.option() runs south, south, east, pickup. Learned
-value 0.244922 (best atomic action: 0.253413); the option was executed 28 times in
+While the context is active, agent.option() runs east, south, south, pickup. Learned
+value -0.875456 (best atomic action: -1.476355); the option was executed 3 times in
 the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (0, 2, True)
-ACTIONS = ("south", "south", "east", "pickup")
+ACTIONS = ("east", "south", "south", "pickup")
 
 context = Context(
     "Context_0_2_true",
     state=STATE,
-    q=0.244922,
-    best_atomic_q=0.253413,
-    count=28,
+    q=-0.875456,
+    best_atomic_q=-1.476355,
+    count=3,
 )
 
 
@@ -33,9 +33,9 @@ class BAContext_0_2_true(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.south()
-        self.south()
         self.east()
+        self.south()
+        self.south()
         self.pickup()
 
 

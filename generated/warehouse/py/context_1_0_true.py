@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+#     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_0_true: the adaptation learned for state (1, 0, True).
 
-While the context is active, agent.option() runs east, east, south, east, pickup.
-Learned value -0.861577 (best atomic action: -0.847777); the option was executed 23
+While the context is active, agent.option() runs east, south, east, east, pickup.
+Learned value -1.925274 (best atomic action: -2.525411); the option was executed 5
 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (1, 0, True)
-ACTIONS = ("east", "east", "south", "east", "pickup")
+ACTIONS = ("east", "south", "east", "east", "pickup")
 
 context = Context(
     "Context_1_0_true",
     state=STATE,
-    q=-0.861577,
-    best_atomic_q=-0.847777,
-    count=23,
+    q=-1.925274,
+    best_atomic_q=-2.525411,
+    count=5,
 )
 
 
@@ -34,8 +34,8 @@ class BAContext_1_0_true(Trait):
 
     def option(self):
         self.east()
-        self.east()
         self.south()
+        self.east()
         self.east()
         self.pickup()
 

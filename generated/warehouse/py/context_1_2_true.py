@@ -4,28 +4,28 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+#     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_2_true: the adaptation learned for state (1, 2, True).
 
-While the context is active, agent.option() runs south, east, pickup. Learned value
-2.089856 (best atomic action: 2.089856); the option was executed 376 times in the
+While the context is active, agent.option() runs east, south, pickup. Learned value
+0.873857 (best atomic action: 0.273856); the option was executed 16 times in the
 trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
 STATE = (1, 2, True)
-ACTIONS = ("south", "east", "pickup")
+ACTIONS = ("east", "south", "pickup")
 
 context = Context(
     "Context_1_2_true",
     state=STATE,
-    q=2.089856,
-    best_atomic_q=2.089856,
-    count=376,
+    q=0.873857,
+    best_atomic_q=0.273856,
+    count=16,
 )
 
 
@@ -33,8 +33,8 @@ class BAContext_1_2_true(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
-        self.south()
         self.east()
+        self.south()
         self.pickup()
 
 

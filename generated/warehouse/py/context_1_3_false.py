@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+#     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_1_3_false: the adaptation learned for state (1, 3, False).
 
 While the context is active, agent.option() runs south, south, west, west, south,
-dropoff. Learned value -0.7504 (best atomic action: -0.754093); the option was
+dropoff. Learned value -1.7504 (best atomic action: -2.787816); the option was
 executed 14 times in the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("south", "south", "west", "west", "south", "dropoff")
 context = Context(
     "Context_1_3_false",
     state=STATE,
-    q=-0.7504,
-    best_atomic_q=-0.754093,
+    q=-1.7504,
+    best_atomic_q=-2.787816,
     count=14,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+#     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_0_true: the adaptation learned for state (2, 0, True).
 
 While the context is active, agent.option() runs east, east, east, pickup. Learned
-value 0.242813 (best atomic action: 0.170732); the option was executed 11 times in
+value -0.875587 (best atomic action: -1.477132); the option was executed 11 times in
 the trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("east", "east", "east", "pickup")
 context = Context(
     "Context_2_0_true",
     state=STATE,
-    q=0.242813,
-    best_atomic_q=0.170732,
+    q=-0.875587,
+    best_atomic_q=-1.477132,
     count=11,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+#     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_1_true: the adaptation learned for state (2, 1, True).
 
 While the context is active, agent.option() runs east, east, pickup. Learned value
-2.08961 (best atomic action: 2.089855); the option was executed 47 times in the
+0.873856 (best atomic action: 0.273856); the option was executed 47 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("east", "east", "pickup")
 context = Context(
     "Context_2_1_true",
     state=STATE,
-    q=2.08961,
-    best_atomic_q=2.089855,
+    q=0.873856,
+    best_atomic_q=0.273856,
     count=47,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+#     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_2_4_true: the adaptation learned for state (2, 4, True).
 
 While the context is active, agent.option() runs west, pickup. Learned value
-5.144046 (best atomic action: 5.139535); the option was executed 18 times in the
+3.927698 (best atomic action: 2.535718); the option was executed 18 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("west", "pickup")
 context = Context(
     "Context_2_4_true",
     state=STATE,
-    q=5.144046,
-    best_atomic_q=5.139535,
+    q=3.927698,
+    best_atomic_q=2.535718,
     count=18,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+#     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_3_1_false: the adaptation learned for state (3, 1, False).
 
-While the context is active, agent.option() runs south, dropoff. Learned value 11.0
-(best atomic action: 11.0); the option was executed 467 times in the trace.
+While the context is active, agent.option() runs south, dropoff. Learned value 10.0
+(best atomic action: 9.4); the option was executed 467 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -22,8 +22,8 @@ ACTIONS = ("south", "dropoff")
 context = Context(
     "Context_3_1_false",
     state=STATE,
-    q=11.0,
-    best_atomic_q=11.0,
+    q=10.0,
+    best_atomic_q=9.4,
     count=467,
 )
 

@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+#     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_3_3_false: the adaptation learned for state (3, 3, False).
 
 While the context is active, agent.option() runs west, west, south, dropoff. Learned
-value 2.36 (best atomic action: 2.36); the option was executed 304 times in the
+value 1.36 (best atomic action: 0.76); the option was executed 304 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("west", "west", "south", "dropoff")
 context = Context(
     "Context_3_3_false",
     state=STATE,
-    q=2.36,
-    best_atomic_q=2.36,
+    q=1.36,
+    best_atomic_q=0.76,
     count=304,
 )
 

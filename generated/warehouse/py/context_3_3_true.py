@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+#     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_3_3_true: the adaptation learned for state (3, 3, True).
 
 While the context is active, agent.option() runs north, pickup. Learned value
-5.144046 (best atomic action: 5.144038); the option was executed 28 times in the
+3.863066 (best atomic action: 2.903076); the option was executed 28 times in the
 trace.
 """
 
@@ -23,8 +23,8 @@ ACTIONS = ("north", "pickup")
 context = Context(
     "Context_3_3_true",
     state=STATE,
-    q=5.144046,
-    best_atomic_q=5.144038,
+    q=3.863066,
+    best_atomic_q=2.903076,
     count=28,
 )
 

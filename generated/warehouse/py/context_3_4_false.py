@@ -4,15 +4,15 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+#     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_3_4_false: the adaptation learned for state (3, 4, False).
 
 While the context is active, agent.option() runs west, west, west, south, dropoff.
-Learned value 0.416 (best atomic action: 0.377103); the option was executed 12 times
-in the trace.
+Learned value -0.584 (best atomic action: -1.728169); the option was executed 12
+times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -23,8 +23,8 @@ ACTIONS = ("west", "west", "west", "south", "dropoff")
 context = Context(
     "Context_3_4_false",
     state=STATE,
-    q=0.416,
-    best_atomic_q=0.377103,
+    q=-0.584,
+    best_atomic_q=-1.728169,
     count=12,
 )
 

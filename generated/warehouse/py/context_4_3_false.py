@@ -4,14 +4,14 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: ad59a91c2ae76c5df0fdd792115a767067391bf163af5b89d61c14044630fdcb
+#     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
 """Context_4_3_false: the adaptation learned for state (4, 3, False).
 
 While the context is active, agent.option() runs west, west, dropoff. Learned value
-5.6 (best atomic action: 5.599999); the option was executed 27 times in the trace.
+4.6 (best atomic action: 3.999994); the option was executed 27 times in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
@@ -22,8 +22,8 @@ ACTIONS = ("west", "west", "dropoff")
 context = Context(
     "Context_4_3_false",
     state=STATE,
-    q=5.6,
-    best_atomic_q=5.599999,
+    q=4.6,
+    best_atomic_q=3.999994,
     count=27,
 )
 

@@ -4,40 +4,40 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: e4ca75889f07b01f4fb2f7c3e0248d3c5029bf644eabcd85cb55d95a3eba130d
+#     sha256: 38493b7c08b52ad5b09f1eaee28f5a873ca176d8b7ae2312f78058e5c5cd9974
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"
-"""Context_40_0_4: the adaptation learned for state (40, 0, 4).
+"""Context_50_1_1: the adaptation learned for state (50, 1, 1).
 
-While the context is active, agent.option() runs speed_up, speed_up. Learned value
-1.023205 (best atomic action: 1.284382); the option was executed 30 times in the
-trace.
+While the context is active, agent.option() runs speed_up, steer_right. Learned
+value 2.428563 (best atomic action: 2.370422); the option was executed 17 times in
+the trace.
 """
 
 from autocop_cli.cop import Context, Trait
 
-STATE = (40, 0, 4)
-ACTIONS = ("speed_up", "speed_up")
+STATE = (50, 1, 1)
+ACTIONS = ("speed_up", "steer_right")
 
 context = Context(
-    "Context_40_0_4",
+    "Context_50_1_1",
     state=STATE,
-    q=1.023205,
-    best_atomic_q=1.284382,
-    count=30,
+    q=2.428563,
+    best_atomic_q=2.370422,
+    count=17,
 )
 
 
-class BAContext_40_0_4(Trait):
+class BAContext_50_1_1(Trait):
     """The behavioral variation: the learned option, one action after the other."""
 
     def option(self):
         self.speed_up()
-        self.speed_up()
+        self.steer_right()
 
 
-trait = BAContext_40_0_4
+trait = BAContext_50_1_1
 
 
 def install(agent):
