@@ -316,7 +316,7 @@ def interrupt_online(work: Path, times: int, rng: random.Random) -> Tally:
 # ---- hostile files -------------------------------------------------------------------------------
 
 
-OPTION_STATE = (60, 0, 2)  # the state a driving run visits most (8% of its decisions)
+BUSIEST = "context_60_0_2.py"  # the adaptation a driving run executes most (8% of its decisions)
 
 IMPORT_HOSTILES: dict[str, str | bytes] = {  # a new module whose import misbehaves
     "loops_at_import.py": "while True:\n    pass\n",
@@ -339,7 +339,6 @@ OPTION_HOSTILES = {  # a module for the busiest state whose option() misbehaves 
     "option_calls_nothing.py": "self.fly()",
 }
 ENTRY_HOSTILES = ("fifo", "folder", "dev_zero", "dangling", "link_out", "socket")
-REMOVED = ("context_60_0_2.py", "context_0_0_4.py")  # the first frees the busiest state
 
 
 def _option_module(original: str, body: str) -> str:
@@ -356,7 +355,7 @@ def _drop(path: Path, content: str | bytes) -> None:
     os.replace(hidden, path)
 
 
-def _drop_entry(folder: Path, kind: str) -> str:
+def _drop_entry(folder: Path, kind: str, module: str) -> str:
     name = f"{kind}.py"
     path = folder / name
     if kind == "fifo":
@@ -369,7 +368,7 @@ def _drop_entry(folder: Path, kind: str) -> str:
         os.symlink(folder / "nothing-here", path)
     elif kind == "link_out":
         outside = folder.parent / "outside.py"
-        outside.write_text((folder / "context_10_0_4.py").read_text())
+        outside.write_text((folder / module).read_text())  # a good module, but outside
         os.symlink(outside, path)
     elif kind == "socket":
         import socket
@@ -406,14 +405,16 @@ def hostile_run(work: Path, count: int, rng: random.Random) -> Tally:
     gen = work / "gen"
     shutil.copytree(ROOT / "generated" / "driving", gen)
     py = gen / "py"
+    others = sorted(p.name for p in py.glob("context_*.py") if p.name != BUSIEST)
+    removed = (BUSIEST, others[0])  # the first frees the busiest state for the option hostiles
     # a folder edited by hand from here on: without its manifest, the run opens it whenever its
     # start-up (slow on a loaded machine) gets there, even after the first drops
     (py / "manifest.json").unlink()
     plan = ([("import", n) for n in IMPORT_HOSTILES] + [("entry", k) for k in ENTRY_HOSTILES]
-            + [("remove", REMOVED[0])] + [("option", n) for n in OPTION_HOSTILES] + [("remove", REMOVED[1])])
+            + [("remove", removed[0])] + [("option", n) for n in OPTION_HOSTILES] + [("remove", removed[1])])
     plan = [plan[i * len(plan) // count] for i in range(count)] if count < len(plan) else plan
-    if any(kind == "option" for kind, _ in plan) and ("remove", REMOVED[0]) not in plan:
-        plan.insert(plan.index(next(p for p in plan if p[0] == "option")), ("remove", REMOVED[0]))
+    if any(kind == "option" for kind, _ in plan) and ("remove", removed[0]) not in plan:
+        plan.insert(plan.index(next(p for p in plan if p[0] == "option")), ("remove", removed[0]))
     # a budget the run reaches by itself well after the last drop (measured on a short run)
     began = time.monotonic()
     assert autocop("run", "--sim", "driving", "--adaptations", "gen", "--steps", "100000", cwd=work).returncode == 0
@@ -423,7 +424,7 @@ def hostile_run(work: Path, count: int, rng: random.Random) -> Tally:
                     "--import-timeout", "1", "--json", "result.json", cwd=work)
     stderr = _Lines(process.stderr)
     time.sleep(2.0)
-    template = (py / "context_60_0_2.py").read_text()
+    template = (py / BUSIEST).read_text()
     dropped: list[str] = []
     for kind, what in plan:
         if process.poll() is not None:
@@ -435,14 +436,14 @@ def hostile_run(work: Path, count: int, rng: random.Random) -> Tally:
         elif kind == "option":
             _drop(py / what, _option_module(template, OPTION_HOSTILES[what]))
         elif kind == "entry":
-            what = _drop_entry(py, what)
+            what = _drop_entry(py, what, others[1])
         else:
             (py / what).unlink()
         dropped.append(what)
         if kind == "option" and not stderr.wait_for(f"/{what}:", 30):  # loaded, run, withdrawn, reported
             tally.bad.append(f"{what}: not reported within 30 s")
         time.sleep(0.2)
-    good = py / "context_80_0_4.py"  # a good module rewritten after them all: it is still reloaded
+    good = py / others[-1]  # a good module rewritten after them all: it is still reloaded
     _drop(good, good.read_text() + "\n# edited by hand\n")
     try:
         process.wait(timeout=300)
@@ -457,7 +458,7 @@ def hostile_run(work: Path, count: int, rng: random.Random) -> Tally:
     reloads = json.loads((work / "result.json").read_text())["reloads"]
     for name in dropped:
         events = [e["kind"] for e in reloads if e["file"] == name]
-        if name in REMOVED:
+        if name in removed:
             handled = events == ["withdrawn"]
         else:
             handled = stderr.count(f"/{name}:") == 1
