@@ -595,8 +595,8 @@ class _Generation:
     its sha256 (the modules, the index, and the learned files as last checkpointed) and the
     trace with the length and rows it has reached. It is rewritten, after the files it names, at
     the end of a batch that changed a module when ``MANIFEST_SECONDS`` of loop time have passed
-    since the last (each rename over a file costs the file system a flush: one every batch
-    would cost the loop 15 % on ext4), at every checkpoint and at the end (``final: true``). A crash
+    since the last (a rename over a file makes ext4 flush it: one every batch would be a
+    noticeable share of the loop), at every checkpoint and at the end (``final: true``). A crash
     leaves the last one, whose files are all still there unless a module changed since: a reader
     then refuses the folder, naming the module, and ``--resume`` puts it back."""
 
