@@ -74,9 +74,9 @@ timeline all written, consistent with each other.
 
 ## Durability (docs/outputs-and-crashes.md)
 
-``OUT`` is one generation at every batch end: ``OUT/manifest.json`` (``_Generation``) names
-every whole file with its sha256 and the trace with the length and rows it has reached; it is
-rewritten after every batch that changed a module, at every checkpoint and at the end. A
+``OUT`` is one generation: ``OUT/manifest.json`` (``_Generation``) names every whole file with
+its sha256 and the trace with the length and rows it has reached; it is rewritten with the
+modules changed, at most once a second of loop time, at every checkpoint and at the end. A
 checkpoint (at the start, then after ``checkpoint_seconds`` of loop time at least, when it takes
 at most ``CHECKPOINT_SHARE`` of the loop's time, and at a Ctrl-C) writes the learned files and
 ``OUT/resume.pickle``: the whole state of the loop (values, counts, the miner, the simulator and
