@@ -17,16 +17,20 @@ from a state that contains the adaptation of that same state would run itself, a
 
 from __future__ import annotations
 
-import math
+import glob
 import os
 from collections import deque
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import asdict, dataclass
+from pathlib import Path
 from typing import Any
 
-from autocop_cli.errors import AutocopError, InputError
-from autocop_cli.fileio import atomic_write_text, dump_yaml, load_document, provenance, yaml_flow
-from autocop_cli.naming import context_name, is_context_name
+import msgspec
+
+from autocop_cli.errors import AutocopError
+from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machine_layout, provenance, sha256_file, yaml_flow
+from autocop_cli.parallel import Engine, Progress
+from autocop_cli.naming import context_name, is_context_name, text_problem
 from autocop_cli.traces.reader import read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
 
@@ -213,21 +217,59 @@ class IncrementalMiner:
                 self._context_names[state] = None
         return self._context_names[state]
 
+    def counts(self) -> OptionCounts:
+        """What the rows fed so far hold, as counts that merge with another stream's."""
+        return OptionCounts(self._stats, self.rows)
+
     def snapshot(self) -> OptionSet:
-        min_count = self.params.min_count
+        return self.counts().option_set(
+            self.params, sim=self.sim, provenance=self.provenance, goal_states=self.goal.states,
+        )
+
+
+@dataclass
+class OptionCounts:
+    """The occurrences one stream of rows holds: per start state, per action sequence,
+    ``[count, sum of discounted returns]``, and the rows read. Counts and sums add, so the
+    counts of several streams (the traces of a fleet, each mined on its own) merge into one:
+    ``merge`` them in a fixed order (the order of the files) and the sums, floats, come out the
+    same bytes however the streams were spread over processes."""
+
+    stats: dict[State, dict[tuple[str, ...], list]]
+    rows: int = 0
+
+    def merge(self, other: OptionCounts) -> None:
+        """Add ``other``'s occurrences to these (in place; ``other`` is left as it is)."""
+        for state, sequences in other.stats.items():
+            mine = self.stats.get(state)
+            if mine is None:
+                self.stats[state] = {sequence: list(entry) for sequence, entry in sequences.items()}
+                continue
+            for sequence, (count, total) in sequences.items():
+                entry = mine.get(sequence)
+                if entry is None:
+                    mine[sequence] = [count, total]
+                else:
+                    entry[0] += count
+                    entry[1] += total
+        self.rows += other.rows
+
+    def option_set(
+        self, params: MineParams, *, sim: dict | None, provenance: dict, goal_states: Iterable[State],
+    ) -> OptionSet:
+        """The options: those seen at least ``min_count`` times, count descending, then actions."""
         result = []
-        for state in sorted(self._stats, key=state_sort_key):
+        for state in sorted(self.stats, key=state_sort_key):
             options = [
                 Option(sequence, count, total / count)
-                for sequence, (count, total) in self._stats[state].items()
-                if count >= min_count
+                for sequence, (count, total) in self.stats[state].items()
+                if count >= params.min_count
             ]
             if options:
                 options.sort(key=lambda o: (-o.count, o.actions))
                 result.append(StateOptions(state, tuple(options)))
         return OptionSet(
-            tuple(result), self.sim, self.params, self.provenance,
-            tuple(sorted(self.goal.states, key=state_sort_key)),
+            tuple(result), sim, params, provenance, tuple(sorted(goal_states, key=state_sort_key)),
         )
 
 
@@ -277,6 +319,15 @@ def goal_for(
 def mine_trace(
     trace: str | os.PathLike[str],
     output: str | os.PathLike[str] | None = None,
+    **options: Any,
+) -> OptionSet:
+    """``mine_traces([trace], output, **options)``: one trace file."""
+    return mine_traces([trace], output, **options)
+
+
+def mine_traces(
+    traces: Sequence[str | os.PathLike[str]],
+    output: str | os.PathLike[str] | None = None,
     *,
     params: MineParams = MineParams(),
     sim: str | None = None,
@@ -284,28 +335,140 @@ def mine_trace(
     batch_size: int = 500,
     mapping: str | os.PathLike[str] | None = None,
     on_warning: Callable[[str], None] | None = None,
+    engine: Engine | None = None,
+    on_done: Progress | None = None,
 ) -> OptionSet:
-    """Read ``trace``, mine its options and write them to ``output`` (when given).
+    """Mine the options of one or more traces and write them to ``output`` (when given).
 
-    The output is written only when the whole trace was read; the batch size does not change it.
+    ``traces`` are files, folders (their ``.jsonl`` and ``.csv`` files; with a mapping, every
+    file) and glob patterns (``fleet/*.jsonl``), expanded by ``expand_traces``. Each file is a
+    stream of its own (no option crosses from one file into another), mined by one task of
+    ``engine`` (default: serially, here); the files' counts are merged in the order of the
+    files, so the result is the same bytes on any engine and does not depend on the batch size.
+    All the files must name the same simulator and goal. The output is written only when every
+    file was read; ``on_warning`` hears of the gaps, file by file; ``on_done(files mined,
+    files)`` as the tasks finish.
     """
-    header, batches = read_trace(trace, batch_size=batch_size, mapping=mapping, on_warning=on_warning)
-    goal, sim_document = goal_for(header, sim, goal_states)
+    files = expand_traces(traces, mapping is not None)
+    tasks = [
+        MineTask(str(path), params, sim, tuple(goal_states or ()), batch_size, None if mapping is None else str(mapping))
+        for path in files
+    ]
+    mined = (engine or Engine()).map(mine_file, tasks, on_done)
+    first = mined[0]
+    counts = OptionCounts({})
+    for result in mined:
+        if (result.sim, result.goal_states) != (first.sim, first.goal_states):
+            raise AutocopError(
+                f"{result.trace}: its goal {_goal_text(result)} is not that of {first.trace}, "
+                f"{_goal_text(first)}: mine together only traces of one simulator and goal"
+            )
+        if on_warning is not None:
+            for message in result.warnings:
+                on_warning(message)
+            if result.gaps > len(result.warnings):
+                on_warning(f"{result.gaps - len(result.warnings)} more gaps in {result.trace}")
+        counts.merge(result.counts)
     parameters: dict[str, Any] = {}
     if sim is not None:
         parameters["sim"] = sim
     if goal_states:
         parameters["goal_states"] = [list(s) for s in goal_states]
     parameters["mining"] = asdict(params)
-    option_set = mine(batches, goal, params, sim=sim_document)
-    inputs = [trace] if mapping is None else [trace, mapping]
-    option_set = OptionSet(
-        option_set.states, option_set.sim, option_set.params,
-        provenance("mine", inputs, parameters), option_set.goal_states,
+    digests = {result.trace: result.sha256 for result in mined}
+    if mapping is not None:
+        digests[str(mapping)] = sha256_file(mapping)
+    option_set = counts.option_set(
+        params, sim=first.sim, provenance=provenance("mine", digests, parameters), goal_states=first.goal_states,
     )
     if output is not None:
         write_options(output, option_set)
     return option_set
+
+
+def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False) -> list[Path]:
+    """The trace files named by paths, folders and glob patterns, in the order given (a folder's
+    and a pattern's files sorted by name), each once. A folder gives its ``.jsonl`` and ``.csv``
+    files (``mapped``: every file whose name does not start with a dot)."""
+    found: dict[Path, None] = {}
+    for given in traces:
+        text = str(given)
+        if any(c in text for c in "*?["):
+            matches = sorted(Path(p) for p in glob.glob(text) if Path(p).is_file())
+            if not matches:
+                raise AutocopError(f"{text}: no trace file matches this pattern")
+        elif Path(text).is_dir():
+            matches = sorted(
+                p for p in Path(text).iterdir()
+                if p.is_file() and not p.name.startswith(".") and (mapped or p.suffix in (".jsonl", ".csv"))
+            )
+            if not matches:
+                raise AutocopError(f"{text}: a folder with no trace file in it (.jsonl or .csv)")
+        else:
+            matches = [Path(text)]
+        for path in matches:
+            found.setdefault(path, None)
+    if not found:
+        raise AutocopError("no trace given")
+    return list(found)
+
+
+@dataclass(frozen=True)
+class MineTask:
+    """One trace file to mine, with everything a worker process needs (plain values)."""
+
+    trace: str
+    params: MineParams
+    sim: str | None  # take the goal from this simulator (else the trace's header)
+    goal_states: tuple[State, ...]  # these goal states (else the simulator's or the header's)
+    batch_size: int
+    mapping: str | None
+
+
+@dataclass
+class MinedFile:
+    """What mining one file gives: its counts, and what the merge checks and records."""
+
+    trace: str
+    counts: OptionCounts
+    sim: dict | None  # the simulator its goal came from: {sim, params}, or None
+    goal_states: tuple[State, ...]
+    sha256: str
+    warnings: list[str]  # the first gap warnings
+    gaps: int  # how many gaps in all
+
+
+_WARNINGS_KEPT = 5
+
+
+def mine_file(task: MineTask) -> MinedFile:
+    """Mine one trace file from its first row to its last (a task of ``mine_traces``)."""
+    warnings: list[str] = []
+    gaps = [0]
+
+    def warn(message: str) -> None:
+        gaps[0] += 1
+        if len(warnings) < _WARNINGS_KEPT:
+            warnings.append(message)
+
+    header, batches = read_trace(task.trace, batch_size=task.batch_size, mapping=task.mapping, on_warning=warn)
+    if header is not None and header.sim is not None:
+        from autocop_cli.sims import check_name
+
+        check_name(header.sim, task.trace, "sim", line=1)  # the header: nothing it names is imported
+    goal, sim_document = goal_for(header, task.sim, task.goal_states or None)
+    miner = IncrementalMiner(goal, task.params)
+    for batch in batches:
+        miner.feed(batch)
+    return MinedFile(
+        task.trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
+        sha256_file(task.trace), warnings, gaps[0],
+    )
+
+
+def _goal_text(mined: MinedFile) -> str:
+    sim = "no simulator" if mined.sim is None else f"simulator {mined.sim.get('sim')} {mined.sim.get('params')}"
+    return f"({sim}, goal states {[list(s) for s in mined.goal_states]})"
 
 
 # ---- options.yaml ------------------------------------------------------------------------------
@@ -313,109 +476,101 @@ def mine_trace(
 
 def options_document(option_set: OptionSet) -> dict[str, Any]:
     """options.yaml as a document (mean returns rounded to 6 decimals, as in the file)."""
-    document = _options_head(option_set)
-    document["states"] = [
-        {
-            "state": list(entry.state),
-            "options": [
-                {"actions": list(o.actions), "count": o.count, "mean_return": round(o.mean_return, 6)}
-                for o in entry.options
-            ],
-        }
-        for entry in option_set.states
-    ]
-    return document
+    return msgspec.json.decode(_options_bytes(_options_file(option_set)))
 
 
-def _options_head(option_set: OptionSet) -> dict[str, Any]:
-    return {
-        "schema": f"{OPTIONS_SCHEMA}@1",
-        "provenance": option_set.provenance,
-        "sim": option_set.sim,
-        "goal_states": [list(s) for s in option_set.goal_states],
-        "mining": asdict(option_set.params),
-    }
+# The file's types: a file exactly as ``_options_bytes`` writes them is read by typed JSON
+# decoding alone (tens of thousands of options in a fraction of a second); a hand-edited one by
+# the strict YAML/JSON path, then checked against the same types.
+
+StateValue = int | bool | float | str
+
+
+class _OptionEntry(msgspec.Struct, forbid_unknown_fields=True):
+    actions: tuple[str, ...]
+    count: int
+    mean_return: float
+
+
+class _StateEntry(msgspec.Struct, forbid_unknown_fields=True):
+    state: tuple[StateValue, ...]
+    options: list[_OptionEntry]
+
+
+class _Mining(msgspec.Struct, forbid_unknown_fields=True):
+    max_len: int
+    min_len: int
+    min_count: int
+    gamma: float
+
+
+class _OptionsFile(FileHead, forbid_unknown_fields=True, kw_only=True):
+    goal_states: list[tuple[StateValue, ...]] = []
+    mining: _Mining
+    states: list[_StateEntry]
+
+
+_encode = msgspec.json.Encoder().encode
+
+
+def _options_file(option_set: OptionSet) -> _OptionsFile:
+    return _OptionsFile(
+        schema=f"{OPTIONS_SCHEMA}@1",
+        provenance=option_set.provenance,
+        sim=option_set.sim,
+        goal_states=[tuple(s) for s in option_set.goal_states],
+        mining=_Mining(**asdict(option_set.params)),
+        states=[
+            _StateEntry(entry.state, [_OptionEntry(o.actions, o.count, round(o.mean_return, 6)) for o in entry.options])
+            for entry in option_set.states
+        ],
+    )
+
+
+def _options_bytes(document: _OptionsFile) -> bytes:
+    """options.yaml in ``machine_layout``, each option on a line of its own."""
+    head = [(name, _encode(getattr(document, name))) for name in ("schema", "provenance", "sim", "goal_states", "mining")]
+    return machine_layout(head, [("states", (
+        b'{"state":' + _encode(entry.state) + b',"options":[' + b",\n".join(map(_encode, entry.options)) + b"]}"
+        for entry in document.states
+    ))])
 
 
 def write_options(path: str | os.PathLike[str], option_set: OptionSet) -> None:
-    """Write options.yaml. The ``states`` list (tens of thousands of options for a long trace)
-    is emitted directly, in the layout ``dump_yaml`` uses: PyYAML takes seconds and a hundred MB
-    for it."""
-    parts = [dump_yaml(_options_head(option_set)), "states:"]
-    if not option_set.states:
-        parts.append(" []")
-    for entry in option_set.states:
-        parts.append(f"\n- state: {yaml_flow(entry.state)}\n  options:")
-        if not entry.options:
-            parts.append(" []")
-        for o in entry.options:
-            parts.append(
-                f"\n  - actions: {yaml_flow(o.actions)}\n    count: {o.count}\n    mean_return: {_decimal(o.mean_return)}"
-            )
-    parts.append("\n")
-    atomic_write_text(path, "".join(parts))
-
-
-def _decimal(value: float) -> str:
-    """Rounded to 6 decimals, always with a dot and never an exponent: -0.2, 3.0."""
-    text = f"{round(value, 6):.6f}".rstrip("0")
-    return text + "0" if text.endswith(".") else text
+    """Write options.yaml (JSON, which is YAML: one option a line)."""
+    try:
+        data = _options_bytes(_options_file(option_set))
+    except UnicodeEncodeError as exc:  # nothing is written
+        raise AutocopError(f"{path}: not written: {text_problem(exc)}") from None
+    atomic_write_text(path, data.decode("utf-8"))
 
 
 def read_options(path: str | os.PathLike[str]) -> OptionSet:
-    path = str(path)
-    document = load_document(path, OPTIONS_SCHEMA)
+    """Read and check options.yaml; a bad field raises ``InputError`` naming its line."""
+    from autocop_cli.sims import check_sim
 
-    def fail(field: str, expected: str, got: Any) -> InputError:
-        return InputError(path, expected, field=field, got=got)
-
-    def state_of(value: Any, field: str) -> State:
-        if not isinstance(value, list) or not value or not all(
-            isinstance(v, (int, float, str)) for v in value
-        ):
-            raise fail(field, "a non-empty list of state values", value)
-        return tuple(value)
-
-    mining = document.get("mining")
-    if not isinstance(mining, dict):
-        raise fail("mining", "a mapping of max_len, min_len, min_count, gamma", mining)
+    document = load_document(path, OPTIONS_SCHEMA, _OptionsFile, machine=_options_bytes)
+    content: _OptionsFile = document.value
     try:
-        params = MineParams(**mining)
-    except TypeError:
-        raise fail("mining", "only the keys max_len, min_len, min_count, gamma", sorted(mining)) from None
-    sim = document.get("sim")
-    if sim is not None and not (isinstance(sim, dict) and isinstance(sim.get("sim"), str)):
-        raise fail("sim", "null or a mapping with 'sim' and 'params'", sim)
-    goals = document.get("goal_states") or []
-    if not isinstance(goals, list):
-        raise fail("goal_states", "a list of states", goals)
-    states_in = document.get("states")
-    if not isinstance(states_in, list):
-        raise fail("states", "a list of {state, options}", states_in)
+        params = MineParams(**msgspec.structs.asdict(content.mining))
+    except AutocopError as exc:
+        raise document.error("mining", "max_len >= min_len >= 1, min_count >= 1, gamma in [0, 1]",
+                             msgspec.structs.asdict(content.mining)) from exc
+    check_sim(document)  # nothing it names is imported
+    for k, goal in enumerate(content.goal_states):
+        if not goal:
+            raise document.error(f"goal_states[{k}]", "a non-empty list of state values", [])
     states = []
-    for i, entry in enumerate(states_in):
-        where = f"states[{i}]"
-        if not isinstance(entry, dict) or not isinstance(entry.get("options"), list):
-            raise fail(where, "a mapping with 'state' and 'options' (a list)", entry)
-        options = []
-        for j, option in enumerate(entry["options"]):
-            at = f"{where}.options[{j}]"
-            if not isinstance(option, dict):
-                raise fail(at, "a mapping with actions, count, mean_return", option)
-            actions, count, mean = option.get("actions"), option.get("count"), option.get("mean_return")
-            if not isinstance(actions, list) or not actions or not all(isinstance(a, str) and a for a in actions):
-                raise fail(f"{at}.actions", "a non-empty list of action names", actions)
-            if isinstance(count, bool) or not isinstance(count, int) or count < 1:
-                raise fail(f"{at}.count", "an integer >= 1", count)
-            if isinstance(mean, bool) or not isinstance(mean, (int, float)) or not math.isfinite(mean):
-                raise fail(f"{at}.mean_return", "a number", mean)
-            options.append(Option(tuple(actions), count, float(mean)))
-        states.append(StateOptions(state_of(entry.get("state"), f"{where}.state"), tuple(options)))
-    provenance_block = document.get("provenance") or {}
-    return OptionSet(
-        tuple(states), sim, params, dict(provenance_block),
-        tuple(state_of(g, f"goal_states[{k}]") for k, g in enumerate(goals)),
-    )
+    for i, entry in enumerate(content.states):
+        if not entry.state:
+            raise document.error(f"states[{i}].state", "a non-empty list of state values", [])
+        for j, o in enumerate(entry.options):
+            if not o.actions or not all(o.actions):
+                raise document.error(f"states[{i}].options[{j}].actions", "a non-empty list of action names", list(o.actions))
+            if o.count < 1:
+                raise document.error(f"states[{i}].options[{j}].count", "an integer >= 1", o.count)
+        states.append(StateOptions(entry.state, tuple(Option(o.actions, o.count, o.mean_return) for o in entry.options)))
+    return OptionSet(tuple(states), content.sim, params, content.provenance, tuple(content.goal_states))
 
 
 def summary(option_set: OptionSet, limit: int = 10) -> str:

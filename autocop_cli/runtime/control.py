@@ -31,7 +31,7 @@ from typing import Any
 
 from autocop_cli.agent import AtomicAgent, QParams, QTable, agent_stream, load_qtable
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, input_entry, provenance
+from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, sha256_file
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, ReloadEvent
 
@@ -398,12 +398,12 @@ def run(
     env = make_env(sim, table, config)
     policy = atomic_policy(env, table, seed)
     # hashed now: an input changed or removed while the system runs must not lose its results
-    inputs = [input_entry(qtable_path)] + ([input_entry(config)] if config is not None else [])
+    inputs = {qtable_path: sha256_file(qtable_path), **({config: sha256_file(config)} if config is not None else {})}
     if folder is None:
         result = control(env, policy, decisions=decisions, episodes=episodes, seed=seed, progress=progress)
     else:
         runtime = AdaptationRuntime(folder, make_agent(env), on_problem=on_problem, import_timeout=import_timeout)
-        inputs += [{"file": a.file, "sha256": a.digest} for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)]
+        inputs.update({folder / a.file: a.digest for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)})
         try:
             result = control(env, policy, runtime, decisions=decisions, episodes=episodes, seed=seed,
                              check_every=check_every, progress=progress)

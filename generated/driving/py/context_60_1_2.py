@@ -4,7 +4,7 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 38493b7c08b52ad5b09f1eaee28f5a873ca176d8b7ae2312f78058e5c5cd9974
+#     sha256: 01365979f5cd53300002081e958a12907ed317a2b25e77a1e332635c9d9be046
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"

@@ -4,7 +4,7 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 054ff6b627e9560af2652b81af0f59a20c9e05eeb608b685a7b9abea18b77b55
+#     sha256: 13b5738dcf355707cc4ceaf0db96ed5c5df16a3449404b877afd20544f2ef370
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "warehouse"
