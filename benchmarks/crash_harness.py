@@ -197,11 +197,11 @@ ONLINE_STEPS = 400_000
 
 def _seeds_of_folder(out: Path) -> set:
     """The seed every file of an online folder says it was made with."""
+    import yaml
+
     seeds = {json.loads((out / "trace.jsonl").open().readline())["provenance"]["seed"]}
-    for name in ("qtable.json",):
-        seeds.add(json.loads((out / name).read_text())["provenance"]["seed"])
-    for name in ("options.yaml", "adaptations.yaml"):
-        seeds.add(int(re.search(r"^  seed: (\d+)$", (out / name).read_text(), re.M).group(1)))
+    for name in ("qtable.json", "options.yaml", "adaptations.yaml"):  # (YAML reads their JSON too)
+        seeds.add(yaml.safe_load((out / name).read_text())["provenance"]["seed"])
     for module in (out / "py").glob("*.py"):
         seeds.add(int(re.search(r"^#   seed: (\d+)$", module.read_text(), re.M).group(1)))
     return seeds

@@ -160,6 +160,7 @@ def test_hostile_entries_are_reported_once_and_the_others_keep_loading(tmp_path)
     write_module(tmp_path, (50, 0, 3), ("steer_left",), extra="import os\nos._exit(3)\n")
     write_module(tmp_path, (50, 0, 4), ("steer_left",), extra="import threading, time\nthreading.Thread(target=time.sleep, args=(60,)).start()\n")
     problems: list[str] = []
+    threads = threading.active_count()
     runtime = AdaptationRuntime(tmp_path, Recorder(), on_problem=problems.append, import_timeout=0.5)
     assert sorted(runtime.adaptations) == [(60, 0, 1)]
     reasons = {Path(p.split(":")[0]).name: p for p in problems}
@@ -170,7 +171,7 @@ def test_hostile_entries_are_reported_once_and_the_others_keep_loading(tmp_path)
     assert "exits at import" in reasons["context_50_0_2.py"]
     assert "ends the process at import" in reasons["context_50_0_3.py"]
     assert "starts a thread" in reasons["context_50_0_4.py"]
-    assert threading.active_count() == 1  # nothing it imported runs here
+    assert threading.active_count() == threads  # nothing it imported runs here
     write_module(tmp_path, (40, 0, 1), ("speed_up",))  # a good new module still loads...
     events = runtime.refresh()
     assert [(e.kind, e.file) for e in events] == [("loaded", "context_40_0_1.py")]

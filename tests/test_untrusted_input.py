@@ -201,7 +201,7 @@ def test_a_thirty_value_state_generates_javascript_that_parses(tmp_path, capsys)
     (tmp_path / "adaptations.yaml").write_text(json.dumps(adaptation_with_state(list(range(30)))))
     status, _ = run_autocop(capsys, "generate", str(tmp_path / "adaptations.yaml"), "--lang", "js", "-o", str(tmp_path / "js"))
     assert status == 0
-    for module in (tmp_path / "js").iterdir():
+    for module in (tmp_path / "js").glob("*.js"):  # (beside them: manifest.json)
         subprocess.run(["node", "--check", str(module)], check=True)
 
 
