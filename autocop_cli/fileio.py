@@ -867,10 +867,7 @@ def check_manifest(module_folder: str | os.PathLike[str]) -> Path | None:
 
 
 def _read_manifest(path: Path) -> dict[str, Any]:
-    try:
-        document = json.loads(path.read_bytes())
-    except (OSError, ValueError) as exc:
-        raise InputError(str(path), "a manifest (JSON)", got=str(exc).splitlines()[0]) from None
+    document = parse_document(path, read_text(path))  # the strict reader
     if not isinstance(document, dict) or document.get("schema") != f"{MANIFEST_SCHEMA}":
         raise InputError(str(path), f"'{MANIFEST_SCHEMA}'", field="schema",
                          got=document.get("schema") if isinstance(document, dict) else type(document).__name__)

@@ -111,7 +111,7 @@ from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import (
     MANIFEST, MANIFEST_SCHEMA, atomic_open, atomic_replace_dir, atomic_write_text, output_lock, parse_document,
-    provenance, sha256_file, sha256_text, write_manifest,
+    provenance, read_text, sha256_file, sha256_text, write_manifest,
 )
 from autocop_cli.learning import (
     DEFAULT_DECISION_COSTS,
@@ -968,10 +968,12 @@ def _read_checkpoint(out: Path) -> dict[str, Any]:
     manifest = out / MANIFEST
     if not manifest.is_file():
         raise AutocopError(f"{out}: no {MANIFEST}: not the folder of an online run")
-    document = json.loads(manifest.read_bytes())
-    if document.get("schema") != MANIFEST_SCHEMA or document.get("provenance", {}).get("command") != "online":
+    document = parse_document(manifest, read_text(manifest))
+    if not isinstance(document, dict) or document.get("schema") != MANIFEST_SCHEMA or not isinstance(
+        document.get("provenance"), dict
+    ) or document["provenance"].get("command") != "online" or not isinstance(document.get("files"), list):
         raise AutocopError(f"{manifest}: not the manifest of an online run")
-    entry = next((e for e in document.get("files", ()) if e.get("file") == RESUME_FILE), None)
+    entry = next((e for e in document["files"] if isinstance(e, dict) and e.get("file") == RESUME_FILE), None)
     if entry is None:
         raise AutocopError(
             f"{out}: the run finished: nothing to resume" if document.get("final") else
