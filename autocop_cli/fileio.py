@@ -117,14 +117,14 @@ def _target(path: str | os.PathLike[str]) -> tuple[str, Path]:
 # left by a killed writer holds no lock: the next writer takes it and removes it.
 
 _held: dict[str, list] = {}  # lock path -> [fd, depth]
-_held_folders: set[Path] = set()  # the outputs whose locks this process holds
+_held_folders: set[str] = set()  # the outputs whose locks this process holds (real paths + "/")
 
 
 @contextmanager
 def output_lock(target: str | os.PathLike[str], *, wait: float = LOCK_WAIT_SECONDS) -> Iterator[None]:
     """Hold the lock of the output ``target`` (a file or folder, followed if it is a link)."""
     real = Path(os.path.realpath(target))
-    if not _held_folders.isdisjoint(real.parents):
+    if _held_folders and any(str(real).startswith(folder) for folder in _held_folders):
         yield  # inside an output this process holds
         return
     real.parent.mkdir(parents=True, exist_ok=True)
@@ -139,11 +139,11 @@ def output_lock(target: str | os.PathLike[str], *, wait: float = LOCK_WAIT_SECON
         return
     fd = _acquire(lock, target, wait)
     _held[lock] = [fd, 1]
-    _held_folders.add(real)
+    _held_folders.add(str(real) + os.sep)
     try:
         yield
     finally:
-        _held_folders.discard(real)
+        _held_folders.discard(str(real) + os.sep)
         del _held[lock]
         try:
             os.unlink(lock)  # while holding it: a waiter re-checks that its file is still the lock
