@@ -1,10 +1,11 @@
 """The ``autocop`` command: a thin layer over the library.
 
 Each command parses its options and calls one library function; heavy modules (numpy, the
-simulators, jinja2) are imported inside the commands so that ``autocop --help`` stays fast.
-Errors caused by the input are printed as one line, ``error: ...``, with exit status 1; so is
-any other failure (a last-resort handler: no traceback reaches the user unless ``--debug`` or
-``AUTOCOP_DEBUG=1`` asks for it, see docs/untrusted-input.md).
+simulators, jinja2, matplotlib) are imported inside the commands so that ``autocop --help``
+stays fast. Errors caused by the input are printed as one line, ``error: ...``, with exit
+status 1; so is any other failure (a last-resort handler: no traceback reaches the user unless
+``--debug`` or ``AUTOCOP_DEBUG=1`` asks for it, see docs/untrusted-input.md). What a command
+shows while it works (progress bars on a terminal, ``--quiet``) is ``terminal.Terminal``'s job.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from typing import Optional
 import typer
 
 from autocop_cli.errors import AutocopError
+from autocop_cli.terminal import Terminal
 
 app = typer.Typer(
     name="autocop",
@@ -27,13 +29,25 @@ app = typer.Typer(
         "and generate COP adaptations that a running system loads."
     ),
     no_args_is_help=True,
-    add_completion=False,
+    add_completion=True,
     pretty_exceptions_enable=False,
     rich_markup_mode=None,
 )
 
 
 _debug = [os.environ.get("AUTOCOP_DEBUG", "") not in ("", "0")]
+
+
+def _terminal(quiet: bool, *outputs: Optional[Path]) -> Terminal:
+    """The command's terminal; its results go to stderr when one of its outputs is ``-``
+    (standard output then carries that file, unmixed)."""
+    return Terminal(quiet, results_on_stderr=any(o is not None and str(o) == "-" for o in outputs))
+
+
+def _wrote(terminal: Terminal, *outputs: Optional[Path], extra: str = "") -> None:
+    named = [str(o) for o in outputs if o is not None and str(o) != "-"]
+    if named:
+        terminal.say(f"wrote {' and '.join(named)}" + extra)
 
 
 def main() -> None:
@@ -81,19 +95,6 @@ def _command_line_sim(value: Optional[str]) -> Optional[str]:
     return import_class(value)
 
 
-def _echo_beside(*outputs: Optional[Path]):
-    """``typer.echo`` for a command's report: on stderr when one of its outputs is ``-``
-    (standard output carries that file, unmixed)."""
-    to_stderr = any(output is not None and str(output) == "-" for output in outputs)
-    return lambda line: typer.echo(line, err=to_stderr)
-
-
-def _wrote(echo, *outputs: Optional[Path]) -> None:
-    named = [str(o) for o in outputs if o is not None and str(o) != "-"]
-    if named:
-        echo(f"wrote {' and '.join(named)}")
-
-
 def _print_version(value: bool) -> None:
     if value:
         from autocop_cli import __version__
@@ -117,7 +118,9 @@ def _root(
 
 # ---- commands ------------------------------------------------------------------------------
 # One function per command, in pipeline order: record, mine, learn, generate, run, evaluate,
-# online, demo. Each parses options and calls one library function.
+# online, report, demo. Each parses options and calls one library function.
+
+QUIET_HELP = "Print nothing but warnings and errors: no progress, no summary."
 
 
 @app.command("record")
@@ -130,6 +133,7 @@ def record_command(
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults, e.g. 'speed_limit: 80' or 'packages: [[2, 3], [0, 4]]'."),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Also write the learned atomic Q-table (JSON), the baseline of 'autocop evaluate'."),
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (for environments without a time limit)."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Record a trace: train the atomic Q-learning agent in a simulator and log every tick.
 
@@ -138,27 +142,18 @@ def record_command(
     parameters and goal states, so later commands need no flags. Prints a summary of the
     simulator's metrics. Nothing is written if the run fails or is interrupted.
     """
-    from contextlib import nullcontext
-
     from autocop_cli.record import record
 
-    total = steps if steps is not None else episodes
-    show = sys.stderr.isatty() and (total or 0) > 1
-    with typer.progressbar(length=total or 1, label="recording", file=sys.stderr) if show else nullcontext() as bar:
-        done = [0]
-
-        def progress(ticks: int, finished_episodes: int) -> None:
-            now = ticks if steps is not None else finished_episodes
-            bar.update(now - done[0])
-            done[0] = now
-
+    terminal = _terminal(quiet, output, qtable_out)
+    total, unit = (steps, "ticks") if steps is not None else (episodes, "episodes")
+    with terminal.progress("recording", total, unit) as update:
         summary = record(
             sim, output, steps=steps, episodes=episodes, seed=seed, config=config,
-            qtable_out=qtable_out, max_ticks=max_ticks, progress=progress if show else None,
+            qtable_out=qtable_out, max_ticks=max_ticks,
+            progress=None if update is None else lambda ticks, ended: update(ticks if steps is not None else ended),
         )
-    echo = _echo_beside(output, qtable_out)
     for line in summary.lines():
-        echo(line)
+        terminal.say(line)
 
 
 @app.command("mine")
@@ -174,6 +169,7 @@ def mine_command(
     mapping: Optional[Path] = typer.Option(None, "--mapping", metavar="MAP.yaml", help="A mapping YAML naming the state, action, next-state and reward columns of a foreign log."),
     workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Mine the files on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the result is the same bytes as serially."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Mine the files on an existing Dask cluster (its workers must see the files at the same paths)."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Mine candidate options: the action sequences that lead from each state to the goal.
 
@@ -181,31 +177,49 @@ def mine_command(
     options.yaml (nothing is written if a trace is rejected). Gaps in a trace (a state that
     is not the previous row's next state) are reported as warnings.
     """
-    from autocop_cli.mining import MineParams, mine_traces, parse_state, summary
+    from autocop_cli.mining import MineParams, expand_traces, mine_traces, parse_state, summary
     from autocop_cli.parallel import engine
 
+    terminal = _terminal(quiet, output)
     gaps: list[str] = []
     with engine(workers, scheduler) as runner:
         _announce(runner)
-        option_set = mine_traces(
-            traces,
-            output,
-            params=MineParams(max_len=max_len, min_len=min_len, min_count=min_count),
-            sim=sim,
-            goal_states=[parse_state(text) for text in goal_state or []],
-            batch_size=batch_size,
-            mapping=mapping,
-            on_warning=gaps.append,
-            engine=runner,
-            on_done=_task_progress("mined", "files"),
-        )
+        # in this process the bar counts rows (the whole estimated from the files' sizes); on Dask, files
+        serial = runner.in_process
+        total = (sum(_rows_in(f) or 0 for f in expand_traces(traces, mapping is not None)) or None) if serial else None
+        with terminal.progress("mining", total, "rows" if serial else "files") as update:
+            option_set = mine_traces(
+                traces,
+                output,
+                params=MineParams(max_len=max_len, min_len=min_len, min_count=min_count),
+                sim=sim,
+                goal_states=[parse_state(text) for text in goal_state or []],
+                batch_size=batch_size,
+                mapping=mapping,
+                on_warning=gaps.append,
+                engine=runner,
+                on_done=None if serial else update,
+                on_rows=update if serial else None,
+            )
     for message in gaps[:5]:
-        typer.echo(f"warning: {message}", err=True)
+        terminal.warn(message)
     if len(gaps) > 5:
-        typer.echo(f"warning: {len(gaps) - 5} more gap warnings", err=True)
-    echo = _echo_beside(output)
-    echo(summary(option_set))
-    _wrote(echo, output)
+        terminal.warn(f"{len(gaps) - 5} more gap warnings")
+    terminal.say(summary(option_set))
+    _wrote(terminal, output)
+
+
+def _rows_in(trace: Path) -> int | None:
+    """About how many rows a trace has, for the bar's time left: its size over the length of its
+    first lines (None when it cannot be read; mining then reports the error)."""
+    try:
+        size = trace.stat().st_size
+        with open(trace, "rb") as handle:
+            head = handle.read(1 << 20)
+    except OSError:
+        return None
+    lines = head.count(b"\n")
+    return max(1, round(size * lines / len(head))) if lines else None
 
 
 def _announce(runner: object) -> None:
@@ -216,20 +230,6 @@ def _announce(runner: object) -> None:
         typer.echo(f"running on {runner.description}", err=True)
         if runner.dashboard:
             typer.echo(f"dashboard: {runner.dashboard}", err=True)
-
-
-def _task_progress(verb: str, unit: str):
-    """``on_done(finished, total)`` that keeps one line of progress on a terminal's stderr (several
-    tasks only; nothing when stderr is not a terminal)."""
-    if not sys.stderr.isatty():
-        return None
-
-    def on_done(finished: int, total: int) -> None:
-        if total > 1:
-            end = "\n" if finished == total else ""
-            print(f"\r{verb} {finished}/{total} {unit}", end=end, file=sys.stderr, flush=True)
-
-    return on_done
 
 
 @app.command("learn")
@@ -252,6 +252,8 @@ def learn_command(
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (episodic environments without a time limit)."),
     in_force: Optional[Path] = typer.Option(None, "--in-force", metavar="ADAPTATIONS_FILE", help="Adaptations in force when the trace was logged: options that contain their context names run their actions."),
     start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="Start from the values of this Q-table, e.g. the atomic one written by 'autocop record --qtable-out' (rarely visited states then keep what the recording agent learned)."),
+    curve: Optional[Path] = typer.Option(None, "--curve", metavar="FILE", help="Also write the learning curve (return per 1000 ticks, or per episode) as JSON, for 'autocop report --learning'."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Learn which mined option to keep in each state, and write the adaptations.
 
@@ -277,13 +279,17 @@ def learn_command(
         option_init=option_init.replace("-", "_"), max_ticks=max_ticks, decision_cost=decision_cost,
         gate_rollouts=gate_rollouts,
     )
-    result = learn_file(
-        options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,
-        in_force=in_force, start_from=start_from,
-    )
-    echo = _echo_beside(output, qtable_out)
-    echo(summary(result, result.qtable.sim["sim"], params))
-    _wrote(echo, output, qtable_out if qtable_out is not None else output.with_name("qtable.json"))
+    terminal = _terminal(quiet, output, qtable_out)
+    unit = "episodes" if episodes else "decisions" if steps else ""  # no budget given: the simulator's, either
+    with terminal.progress("learning", steps or episodes, unit) as update:
+        result = learn_file(
+            options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,
+            in_force=in_force, start_from=start_from, curve_out=curve,
+            progress=update,
+        )
+    terminal.say(summary(result, result.qtable.sim["sim"], params))
+    qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
+    _wrote(terminal, output, qtable_name, extra=f" and {curve}" if curve is not None else "")
 
 
 @app.command("generate")
@@ -291,6 +297,7 @@ def generate_command(
     adaptations: Path = typer.Argument(Path("adaptations.yaml"), metavar="ADAPTATIONS_FILE", help="The learned adaptations (written by autocop learn)."),
     lang: str = typer.Option(..., "--lang", metavar="py|js", help="Target: py (autocop_cli.cop modules) or js (Context Traits, CommonJS)."),
     output: Optional[Path] = typer.Option(None, "-o", "--output", metavar="DIR", help="Output folder, replaced as a whole [default: generated/<sim>/<lang>]."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Generate one COP module per adaptation, plus an index that installs them all.
 
@@ -304,23 +311,7 @@ def generate_command(
     from autocop_cli.codegen import generate
 
     result = generate(adaptations, lang, output)
-    typer.echo(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
-
-
-def _progress_to_stderr(label: str, total: int):
-    """A progress bar on a terminal (nothing when stderr is a file or a pipe): (bar, update)."""
-    from contextlib import nullcontext
-
-    if not sys.stderr.isatty() or total <= 1:
-        return nullcontext(), None
-    bar = typer.progressbar(length=total, label=label, file=sys.stderr)
-    done = [0]
-
-    def update(now: int) -> None:
-        bar.update(now - done[0])
-        done[0] = now
-
-    return bar, update
+    Terminal(quiet).say(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
 
 
 @app.command("run")
@@ -335,6 +326,7 @@ def run_command(
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
     check_every: int = typer.Option(500, "--check-every", min=0, help="Look for changed, new or removed modules every N decisions (0: never)."),
     import_timeout: float = typer.Option(5.0, "--import-timeout", min=0.01, metavar="SECONDS", help="A new or changed module is first imported in a child process; one that takes longer is refused."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Run the system with its generated adaptations, hot-loaded from DIR.
 
@@ -348,17 +340,16 @@ def run_command(
     """
     from autocop_cli.runtime.control import run
 
-    bar, update = _progress_to_stderr("running", steps or 0)
-    with bar:
+    terminal = _terminal(quiet, json_out)
+    with terminal.progress("running", steps, "decisions") as update:
         result = run(
             sim, adaptations, decisions=steps, episodes=episodes, seed=seed, qtable=qtable,
-            config=config, json_out=json_out, check_every=check_every, import_timeout=import_timeout,
-            on_problem=lambda message: typer.echo(f"warning: {message}", err=True), progress=update,
+            config=config, json_out=json_out, check_every=check_every, on_problem=terminal.warn, progress=update,
+            import_timeout=import_timeout,
         )
-    echo = _echo_beside(json_out)
     for line in result.lines():
-        echo(line)
-    _wrote(echo, json_out)
+        terminal.say(line)
+    _wrote(terminal, json_out)
 
 
 @app.command("evaluate")
@@ -378,6 +369,7 @@ def evaluate_command(
     start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="With --decision-costs: the Q-table learning starts from (as 'autocop learn --start-from')."),
     workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Run the seeds (with --decision-costs: the decision costs) on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the figures are the same as serially."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Run them on an existing Dask cluster (its workers must see the adaptations at the same paths)."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Compare the atomic policy with Auto-COP (atomic + adaptations), SPEC §9.
 
@@ -393,35 +385,34 @@ def evaluate_command(
     from autocop_cli.parallel import engine
     from autocop_cli.runtime.evaluate import evaluate, sweep_decision_costs, write_evaluation, write_sweep
 
-    progress = (lambda message: typer.echo(message, err=True)) if sys.stderr.isatty() else None
+    terminal = _terminal(quiet, json_out)
     if decision_costs is not None:
         try:
             costs = [float(text) for text in decision_costs.split(",")]
         except ValueError:
             raise AutocopError(f"--decision-costs '{decision_costs}': expected numbers separated by commas, like 0,0.5,1,2,4") from None
-        with engine(workers, scheduler) as runner:
+        with engine(workers, scheduler) as runner, terminal.progress("learning and evaluating", len(costs), "decision costs") as update:
             _announce(runner)
             sweep = sweep_decision_costs(
                 sim, adaptations, costs, options=options, start_from=start_from, seeds=seeds, first_seed=first_seed,
-                decisions=steps, episodes=episodes, progress=progress, engine=runner,
+                decisions=steps, episodes=episodes, progress=update, engine=runner,
             )
-        typer.echo(sweep.table())
+        terminal.say(sweep.table())
         if json_out is not None:
             write_sweep(json_out, sweep)
-            typer.echo(f"wrote {json_out}")
+            _wrote(terminal, json_out)
         return
 
-    with engine(workers, scheduler) as runner:
+    with engine(workers, scheduler) as runner, terminal.progress("evaluating", seeds, "seeds") as update:
         _announce(runner)
         evaluation = evaluate(
             sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
-            qtable=qtable, config=config, decision_cost=decision_cost, progress=progress, engine=runner,
+            qtable=qtable, config=config, decision_cost=decision_cost, progress=update, engine=runner,
         )
-    echo = _echo_beside(json_out)
-    echo(evaluation.table())
+    terminal.say(evaluation.table())
     if json_out is not None:
         write_evaluation(json_out, evaluation)
-        _wrote(echo, json_out)
+        _wrote(terminal, json_out)
 
 
 @app.command("online")
@@ -438,6 +429,7 @@ def online_command(
     decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units, as in 'autocop learn' [default: the simulator's]."),
     checkpoint_seconds: float = typer.Option(10.0, "--checkpoint-seconds", min=0.0, metavar="SECONDS", help="Loop time between two checkpoints at least (what --resume continues from; they take at most 2% of the loop's time)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the killed or interrupted run of --out DIR from its last checkpoint, with its own parameters (give only --out and --timeline)."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Run the system online (the paper's Listing 1): it acts, logs, mines, learns and
     regenerates its adaptations as it goes, without a restart.
@@ -453,45 +445,93 @@ def online_command(
     """
     from autocop_cli.online import OnlineParams, online, parse_change, resume_online, stop_on_interrupt
 
-    warn = lambda message: typer.echo(f"warning: {message}", err=True)  # noqa: E731
     if resume:
         if out is None or sim is not None or steps is not None or change:
             raise AutocopError("--resume continues the run of --out DIR with its own parameters: give --out (and --timeline), not --sim, --steps or --change")
     elif sim is None or steps is None:
         raise AutocopError("give the simulator (--sim SIM) and the ticks to run (--steps N), or --resume --out DIR")
+    terminal = _terminal(quiet, timeline)
     # Ctrl-C stops the loop, which then writes its files; from then on more Ctrl-C are ignored
-    with stop_on_interrupt(after=signal.SIG_IGN) as stop:
+    with stop_on_interrupt(after=signal.SIG_IGN) as stop, terminal.progress("online", steps, "ticks") as update:
+        on_batch = None if update is None else lambda record: update(min(record.tick, steps))
         if resume:
-            result = resume_online(out, timeline=timeline, on_problem=warn, checkpoint_seconds=checkpoint_seconds, stop=stop)
+            result = resume_online(out, timeline=timeline, on_problem=terminal.warn, checkpoint_seconds=checkpoint_seconds, stop=stop)
         else:
             result = online(
                 sim, steps, out=out, changes=[parse_change(text) for text in change or []], timeline=timeline,
-                seed=seed, config=config, params=OnlineParams(batch_size=batch_size, epsilon=epsilon, decision_cost=decision_cost),
-                on_problem=warn, checkpoint_seconds=checkpoint_seconds, stop=stop,
+                seed=seed, config=config,
+                params=OnlineParams(batch_size=batch_size, epsilon=epsilon, decision_cost=decision_cost),
+                on_problem=terminal.warn, on_batch=on_batch, checkpoint_seconds=checkpoint_seconds, stop=stop,
             )
-    echo = _echo_beside(timeline)
     for line in result.lines():
-        echo(line)
-    _wrote(echo, timeline)
+        terminal.say(line)
+    _wrote(terminal, timeline)
     if result.interrupted:
         raise KeyboardInterrupt
+
+
+@app.command("report")
+def report_command(
+    evaluation: Path = typer.Argument(..., metavar="EVALUATION", help="The evaluation: the JSON file of 'autocop evaluate --json'."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="The report's folder, replaced as a whole (only if it holds a report) [default: report/ beside EVALUATION]."),
+    trace: Optional[Path] = typer.Option(None, "--trace", metavar="FILE", help="The recorded trace (the atomic learner's run), for its learning curve [default: trace.jsonl beside EVALUATION, if there]."),
+    learning: Optional[Path] = typer.Option(None, "--learning", metavar="FILE", help="The learning curve of 'autocop learn --curve' [default: learning-curve.json beside EVALUATION, if there]."),
+    adaptations: Optional[Path] = typer.Option(None, "--adaptations", metavar="FILE", help="The adaptations.yaml to draw, state by state [default: adaptations.yaml beside EVALUATION, if there]."),
+    timeline: Optional[Path] = typer.Option(None, "--timeline", metavar="FILE", help="The timeline of 'autocop online --timeline', for the online loop's figure [default: timeline.jsonl beside EVALUATION, if there]."),
+    sweep: Optional[Path] = typer.Option(None, "--sweep", metavar="FILE", help="The trade-off of 'autocop evaluate --decision-costs ... --json FILE', for decisions against return [default: decision-costs.json beside EVALUATION, if there]."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
+) -> None:
+    """Draw the results as one self-contained HTML page, with each figure as SVG and PNG.
+
+    The page shows the learning curves of both learners (atomic Q-learning, and Q-learning with
+    the options), each metric of the two arms with its 95% interval, decisions against return
+    across decision costs when the evaluation swept them, the online loop batch by batch
+    (adaptations created, replaced, withdrawn; the rates before and after each change of the
+    environment), and which state got which option (the grid, for the warehouse). It needs no
+    network: the figures are inline. Also written: report.json, the plotted numbers.
+    """
+    from autocop_cli.report import build_report
+
+    terminal = Terminal(quiet)
+    with terminal.progress("drawing", None, "figures") as update:
+        result = build_report(
+            evaluation, out, trace=trace, learning=learning, adaptations=adaptations, timeline=timeline, sweep=sweep,
+            progress=update,
+        )
+    terminal.say("read " + ", ".join(f"{key} {path}" for key, path in result.inputs.items()))
+    terminal.say(f"wrote {result.out_dir}: {len(result.figures)} figures ({', '.join(result.figures)}) as SVG and PNG, report.json")
+    terminal.say(f"open {result.page}")
 
 
 @app.command("demo")
 def demo_command(
     sim: str = typer.Option("all", "--sim", metavar="driving|warehouse|all", help="Which bundled simulator to run the pipeline on."),
     workdir: Path = typer.Option(Path("autocop-demo"), "--workdir", metavar="DIR", help="Where every file goes (the committed traces/ and generated/ are not touched)."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
-    """The main job: record, mine, learn, generate (Python and JavaScript) and evaluate.
+    """The main job: record, mine, learn, generate (Python and JavaScript), evaluate and report.
 
     On each bundled simulator, with the paper's budgets (driving: 8000 decisions; warehouse:
-    600 episodes; seed 0), then the evaluation over 10 seeds: atomic policy vs Auto-COP.
-    Prints each stage as it finishes, the comparison tables beside the paper's figures, and
-    the paths of everything it wrote. Needs no network; takes a few seconds.
+    600 episodes; seed 0), then the evaluation over 10 seeds: atomic policy vs Auto-COP, and a
+    report of it in pictures (DIR/<sim>/report/report.html). Prints each stage as it finishes,
+    the comparison tables beside the paper's figures, and the paths of everything it wrote.
+    Needs no network; takes a few seconds.
     """
-    from autocop_cli.demo import SIMULATORS, demo, report
+    from autocop_cli.demo import SIMULATORS, STAGES, demo, report
 
     if sim not in (*SIMULATORS, "all"):
         raise AutocopError(f"--sim {sim}: expected driving, warehouse or all")
-    result = demo(SIMULATORS if sim == "all" else (sim,), workdir, progress=lambda line: typer.echo(line, err=True))
-    typer.echo(report(result))
+    sims = SIMULATORS if sim == "all" else (sim,)
+    terminal = Terminal(quiet)
+    with terminal.progress("demo", STAGES * len(sims), "stages") as update:
+        done = [0]
+
+        def stage(line: str) -> None:
+            terminal.note(line)
+            done[0] += 1
+            if update is not None:
+                update(done[0])
+
+        result = demo(sims, workdir, progress=stage)
+    terminal.say(report(result))
+

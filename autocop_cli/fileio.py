@@ -248,10 +248,11 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
 
 
 def atomic_replace_dir(
-    target: str | os.PathLike[str], files: Mapping[str, str], *, manifest: Mapping[str, Any] | None = None
+    target: str | os.PathLike[str], files: Mapping[str, str | bytes], *, manifest: Mapping[str, Any] | None = None
 ) -> None:
-    """Replace the folder ``target`` by one holding exactly ``files`` (relative name -> text)
-    and, given ``manifest`` (a provenance block), ``manifest.json`` naming each with its sha256.
+    """Replace the folder ``target`` by one holding exactly ``files`` (relative name -> text, or
+    bytes for a binary file such as a PNG) and, given ``manifest`` (a provenance block),
+    ``manifest.json`` naming each with its sha256.
 
     The new folder is built beside the old one (``.NAME.stage-*``), its manifest written last,
     and swapped in by one atomic exchange of the two folders, so a reader or a crash sees the
@@ -267,13 +268,17 @@ def atomic_replace_dir(
         staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.stage-", dir=target.parent))
         try:
             os.chmod(staging, _FILE_MODE | 0o111)  # mkdtemp makes 0700
-            for name, text in files.items():
+            for name, content in files.items():
                 dest = staging / name
                 dest.parent.mkdir(parents=True, exist_ok=True)
+                if isinstance(content, bytes):
+                    dest.write_bytes(content)
+                    continue
                 with open(dest, "w", encoding="utf-8", newline="") as handle:
-                    handle.write(text)
+                    handle.write(content)
             if manifest is not None:
-                digests = {name: sha256_text(text) for name, text in files.items()}
+                digests = {name: hashlib.sha256(c if isinstance(c, bytes) else c.encode("utf-8")).hexdigest()
+                           for name, c in files.items()}
                 write_manifest(staging, digests, manifest)
             if target.exists():
                 _exchange(staging, target)  # staging now holds the previous folder
@@ -793,6 +798,24 @@ def machine_layout(head: Sequence[tuple[str, bytes]], lists: Sequence[tuple[str,
     return b"".join(parts)
 
 
+def load_plain(path: str | os.PathLike[str], schema: str) -> dict[str, Any]:
+    """A small YAML or JSON file of ``schema`` as plain data, parsed strictly
+    (``parse_document``), for a reader that checks the fields it uses and leaves the others
+    alone (``autocop report`` reads evaluations whatever metrics they have)."""
+    return _schema_document(str(path), read_text(path), schema)
+
+
+def _schema_document(where: str, text: str, schema: str) -> dict[str, Any]:
+    """``text`` parsed strictly, checked to be a mapping whose ``schema`` is ``schema@1``."""
+    generic = parse_document(where, text)
+    if not isinstance(generic, dict):
+        raise InputError(where, f"an {schema} document (a mapping)", got=_kind_of(generic))
+    found = generic.get("schema")
+    if found != f"{schema}@1":
+        raise InputError(where, f"'{schema}@1'", line=line_of(where, ("schema",)), field="schema", got=found)
+    return generic
+
+
 def load_document(
     path: str | os.PathLike[str],
     schema: str,
@@ -822,12 +845,7 @@ def load_document(
         if problem is not None:
             raise _decoding_error(where, text, problem)
         raise InputError(where, f"the layout autocop writes (a file over {MAX_GENERIC_BYTES >> 20} MiB is read in no other)")
-    generic = parse_document(where, text)
-    if not isinstance(generic, dict):
-        raise InputError(where, f"an {schema} document (a mapping)", got=_kind_of(generic))
-    found = generic.get("schema")
-    if found != f"{schema}@1":
-        raise InputError(where, f"'{schema}@1'", line=line_of(where, ("schema",)), field="schema", got=found)
+    generic = _schema_document(where, text, schema)
     document = Document(where, None)
     try:
         document.value = msgspec.convert(generic, type=kind)

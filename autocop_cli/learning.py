@@ -83,14 +83,13 @@ from typing import Any, Literal
 import msgspec
 
 from autocop_cli.agent import QTable, agent_stream, load_qtable, save_qtable, state_sort_key
-from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import (
-    FileHead, atomic_write_text, check_generation_of, load_document, machine_layout, provenance, read_config,
-)
+from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config
 from autocop_cli.mining import Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name, text_problem
 from autocop_cli.sims import make
 from autocop_cli.stats import Summary, summarize
+from autocop_cli.tables import text_table
 
 State = tuple[int | bool | str, ...]
 
@@ -197,6 +196,7 @@ class LearnResult:
     options_executed: int
     seconds: float  # learning and the gate
     metrics: dict[str, float] = field(default_factory=dict)  # the simulator's, over the run
+    curve: LearningCurve | None = None  # return while learning, per window of ticks or per episode
     decision_cost: float = 0.0  # η in force
     checks: list[GateCheck] = field(default_factory=list)  # the gate's verdict on each selected option
 
@@ -213,6 +213,60 @@ class LearnResult:
         """Simulator ticks (learning and the gate's rollouts) per second of both."""
         ticks = self.ticks + self.gate_ticks
         return ticks / self.seconds if self.seconds > 0 else float("inf")
+
+
+CURVE_SCHEMA = "autocop/learning-curve@1"
+CURVE_TICKS = 1000  # a continuing task's curve has one point per this many ticks (or a few more)
+
+
+@dataclass(frozen=True)
+class LearningCurve:
+    """Return while learning: one point per episode (an episodic task) or per ``CURVE_TICKS``
+    ticks (a continuing one; a point ends at the first decision boundary past its window).
+
+    ``points`` are ``(ticks, episodes, reward)``: the totals so far at the end of each point, the
+    first one ``(0, 0, 0.0)``; the return of a point is the difference of its reward from the
+    previous point's.
+    """
+
+    unit: Literal["episodes", "ticks"]
+    points: tuple[tuple[int, int, float], ...]
+
+    def returns(self) -> list[tuple[int, float]]:
+        """``(episode or end tick, return)``: per episode, or per 1000 ticks scaled to the
+        window's exact length."""
+        out = []
+        for (t0, e0, r0), (t1, e1, r1) in zip(self.points, self.points[1:]):
+            if self.unit == "episodes":
+                out.append((e1, r1 - r0))
+            elif t1 > t0:
+                out.append((t1, (r1 - r0) * 1000.0 / (t1 - t0)))
+        return out
+
+    def document(self, sim: Mapping[str, Any], origin: Mapping[str, Any]) -> dict[str, Any]:
+        return {
+            "schema": CURVE_SCHEMA, "provenance": dict(origin), "sim": dict(sim), "unit": self.unit,
+            "points": [[t, e, round(r, 6)] for t, e, r in self.points],
+        }
+
+
+def read_learning_curve(path: str | os.PathLike[str]) -> LearningCurve:
+    """A learning curve written by ``learn --curve``; a malformed one raises ``InputError``."""
+    document = load_plain(path, "autocop/learning-curve")
+    unit, points = document.get("unit"), document.get("points")
+    if unit not in ("episodes", "ticks"):
+        raise InputError(str(path), "'episodes' or 'ticks'", field="unit", got=unit)
+    if not isinstance(points, list) or not points:
+        raise InputError(str(path), "a non-empty list of [ticks, episodes, reward]", field="points", got=points)
+    for i, point in enumerate(points):
+        if not (isinstance(point, list) and len(point) == 3 and all(_is_int(v) for v in point[:2])
+                and isinstance(point[2], (int, float)) and not isinstance(point[2], bool)):
+            raise InputError(str(path), "[ticks, episodes, reward]", field=f"points[{i}]", got=point)
+    return LearningCurve(unit, tuple((t, e, float(r)) for t, e, r in points))
+
+
+def _is_int(value: object) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
 
 
 # ---- options as the learner runs them -------------------------------------------------------
@@ -276,11 +330,14 @@ def learn(
     params: LearnParams,
     adaptations_in_force: Mapping[str, Sequence[str]] | None = None,
     start_from: QTable | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> LearnResult:
     """SMDP Q-learning over atomic actions and mined options (module docstring), then selection.
 
     ``start_from`` continues from an earlier Q-table (same actions): its atomic and option values
-    replace the starting ones where it has them.
+    replace the starting ones where it has them. ``progress(done, budget)`` is told the decisions
+    (or episodes, for a budget of episodes) done so far at each point of the learning curve:
+    every episode, or every 1000 ticks.
     """
     params.check()
     decisions_budget, episodes_budget = _budget(env, params)
@@ -325,6 +382,11 @@ def learn(
             row[-1] = max(row)
 
     decisions = ticks = episodes = options_executed = episode_ticks = 0
+    returned = 0.0  # Σ rewards so far, for the learning curve
+    curve = [(0, 0, 0.0)]
+    curve_every = math.inf if env.episodic else CURVE_TICKS  # episodic: a point per episode
+    next_point = curve_every
+    by_decisions = decisions_budget < math.inf  # what progress counts: decisions, or episodes
     # Sequences being followed: [trie node, start row, start samples, Σ γ^i r_i, γ^k]
     active: list[list] = []
     state, _ = env.reset(seed=params.seed)
@@ -397,6 +459,7 @@ def learn(
                         track[0] = node
                         following.append(track)
                 active = following
+            returned += reward
             discounted += discount * reward
             discount *= gamma
             here = next_row
@@ -414,8 +477,15 @@ def learn(
             next_row = get_row(state)
             if next_row is None:
                 next_row = values[state] = zeros.copy()
+        if ended or ticks >= next_point:
+            curve.append((ticks, episodes, returned))
+            next_point = ticks + curve_every
+            if progress is not None:
+                progress(decisions, decisions_budget) if by_decisions else progress(episodes, episodes_budget)
         row = next_row
     seconds = time.perf_counter() - started
+    if not env.episodic and curve[-1][0] != ticks:  # the last window, shorter
+        curve.append((ticks, episodes, returned))
 
     qtable = QTable(list(actions), sim=env.describe())
     for state, row in values.items():
@@ -453,6 +523,7 @@ def learn(
         options_executed=options_executed,
         seconds=seconds,
         metrics=metrics,
+        curve=LearningCurve("episodes" if env.episodic else "ticks", tuple(curve)),
         decision_cost=cost,
         checks=checks,
     )
@@ -963,9 +1034,12 @@ def learn_file(
     qtable_out: str | os.PathLike[str] | None = None,
     in_force: str | os.PathLike[str] | None = None,
     start_from: str | os.PathLike[str] | None = None,
+    curve_out: str | os.PathLike[str] | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> LearnResult:
     """``autocop learn``: read options.yaml, learn against the simulator, write adaptations.yaml
-    and the Q-table (default ``qtable.json`` beside it).
+    and the Q-table (default ``qtable.json`` beside it), and with ``curve_out`` the learning
+    curve (``autocop/learning-curve@1``, for ``autocop report``).
 
     ``sim`` defaults to the simulator the options' trace was recorded with, and its parameters
     to the recorded ones (``config``, a YAML file, overrides them). ``in_force`` is an
@@ -998,7 +1072,7 @@ def learn_file(
     if start_from is not None:
         start = load_qtable(start_from)
         check_generation_of(start_from, start.provenance)  # not a Q-table of a crashed run
-    result = learn(options, env, params, adaptations_in_force, start)
+    result = learn(options, env, params, adaptations_in_force, start, progress=progress)
 
     output = Path(output)
     qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")
@@ -1017,6 +1091,8 @@ def learn_file(
         selection=selection_document(result, params),
         checks=result.checks,
     )
+    if curve_out is not None and result.curve is not None:
+        atomic_write_text(curve_out, dump_json(result.curve.document(described, stamp)))
     return result
 
 
@@ -1052,7 +1128,7 @@ def summary(result: LearnResult, sim: str, params: LearnParams = LearnParams()) 
         lines.append(f"no adaptations: no option is worth more than the best atomic action at decision cost "
                      f"{result.decision_cost:g}" + (" once the gate has checked it" if result.rejected else ""))
     paper = PAPER_ADAPTATIONS.get(sim, {})
-    rows = [("state", "actions", "q", "best atomic q", "count", "paper")]
+    rows = []
     for a in result.adaptations:
         known = paper.get(a.state)
         rows.append((
@@ -1063,14 +1139,8 @@ def summary(result: LearnResult, sim: str, params: LearnParams = LearnParams()) 
             str(a.count),
             "" if known is None else ("same" if known == a.actions else ", ".join(known)),
         ))
-    if len(rows) > 1:
-        widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
-        for row in rows:
-            cells = [
-                cell.rjust(width) if 2 <= i <= 4 else cell.ljust(width)
-                for i, (cell, width) in enumerate(zip(row, widths))
-            ]
-            lines.append("  ".join(cells).rstrip())
+    if rows:
+        lines.append(text_table(("state", "actions", "q", "best atomic q", "count", "paper"), rows, right=(2, 3, 4)))
     return "\n".join(lines)
 
 
