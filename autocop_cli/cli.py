@@ -116,6 +116,32 @@ def _root(
     _debug[0] = _debug[0] or debug
 
 
+# ---- options shared by the commands that learn ------------------------------------------------
+# Hyperparameters RL Zoo style: a flag wins over --hyperparams FILE, which wins over what the
+# trace was recorded with (learn), which wins over the bundled catalog (sims/catalog.yaml).
+
+_ALPHA = typer.Option(None, "--alpha", min=0.0, max=1.0, help="Learning rate in (0, 1] [default: the trace's, else the catalog's for the simulator, else 0.1].")
+_GAMMA = typer.Option(None, "--gamma", min=0.0, max=1.0, help="Discount factor in [0, 1] [default: the trace's, else the catalog's, else 0.6].")
+_EPSILON = typer.Option(None, "--epsilon", min=0.0, max=1.0, help="Exploration while learning: the probability of a random choice [default: the trace's, else the catalog's, else 0.2].")
+_EPSILON_EXPLOIT = typer.Option(None, "--epsilon-exploit", min=0.0, max=1.0, help="Exploration while exploiting, recorded for 'autocop run' and 'evaluate' [default: the trace's, else the catalog's, else 0.001].")
+_HYPERPARAMS = typer.Option(None, "--hyperparams", metavar="FILE.yaml", help="Hyperparameters and budgets keyed by simulator, e.g. 'gymnasium:Taxi-v4: {hyperparams: {gamma: 0.99}, budget: {learn: {episodes: 2000}}}' (the layout of the bundled sims/catalog.yaml).")
+_GOAL = typer.Option(None, "--goal", metavar="EVENT=RULE", help="A goal event of a Gymnasium environment and its rule, e.g. 'goal=terminated and reward > 0' or 'pickup=action == pickup and next.passenger == 4' (repeat for several; replaces the catalog's goals; see docs/gymnasium.md).")
+
+
+_SIM_OF_QTABLE = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator the adaptations were learned on [default: the one their Q-table names, with its parameters; another one is an error].")
+_REGIME = typer.Option("final", "--regime", metavar="final|scheduled", help="After a learning run that changed parameters (online --change): final runs the parameters after the last change from the first tick, scheduled repeats the changes at their ticks.")
+
+
+def _flags(alpha: float | None, gamma: float | None, epsilon: float | None, epsilon_exploit: float | None) -> dict:
+    return {"alpha": alpha, "gamma": gamma, "epsilon": epsilon, "epsilon_exploit": epsilon_exploit}
+
+
+def _goals(goal: list[str] | None) -> dict[str, str] | None:
+    from autocop_cli.sims.rules import parse_goal
+
+    return dict(parse_goal(text) for text in goal) if goal else None
+
+
 # ---- commands ------------------------------------------------------------------------------
 # One function per command, in pipeline order: record, mine, learn, generate, run, evaluate,
 # online, report, demo. Each parses options and calls one library function.
@@ -126,24 +152,36 @@ QUIET_HELP = "Print nothing but warnings and errors: no progress, no summary."
 @app.command("record")
 def record_command(
     sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID (discrete spaces, e.g. gymnasium:Taxi-v4) or package.module:Class."),
-    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Record this many ticks (decisions of the atomic agent)."),
-    episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Record this many episodes (episodic simulators only)."),
+    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Record this many ticks (decisions of the atomic agent) [default: the catalog's budget for the simulator]."),
+    episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Record this many episodes (episodic simulators only) [default: the catalog's budget]."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the agent: the same seed gives the same trace, byte for byte."),
     output: Path = typer.Option(..., "-o", "--output", metavar="FILE", help="The trace to write: .jsonl or .csv (- for standard output, JSONL)."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults, e.g. 'speed_limit: 80' or 'packages: [[2, 3], [0, 4]]'."),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Also write the learned atomic Q-table (JSON), the baseline of 'autocop evaluate'."),
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (for environments without a time limit)."),
+    alpha: Optional[float] = _ALPHA,
+    gamma: Optional[float] = _GAMMA,
+    epsilon: Optional[float] = _EPSILON,
+    epsilon_exploit: Optional[float] = _EPSILON_EXPLOIT,
+    hyperparams: Optional[Path] = _HYPERPARAMS,
+    goal: Optional[list[str]] = _GOAL,
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Record a trace: train the atomic Q-learning agent in a simulator and log every tick.
 
-    The agent explores with epsilon 0.2 (alpha 0.1, gamma 0.6): the trace is its training run.
-    Give exactly one of --steps and --episodes. The trace's first line names the simulator, its
-    parameters and goal states, so later commands need no flags. Prints a summary of the
-    simulator's metrics. Nothing is written if the run fails or is interrupted.
+    The agent explores with epsilon throughout: the trace is its training run. The
+    hyperparameters are the catalog's for the simulator (driving, warehouse: alpha 0.1, gamma
+    0.6, epsilon 0.2; Gymnasium's toy-text environments: gamma 0.99, epsilon 0.1) unless flags
+    or --hyperparams say otherwise, and so is the budget when neither --steps nor --episodes is
+    given. The trace's first line names the simulator, its parameters (goals included), its goal
+    states and the hyperparameters, so later commands need no flags. Prints a summary of the
+    simulator's metrics, and a warning when the states do not determine the rewards. Nothing is
+    written if the run fails or is interrupted.
     """
+    from autocop_cli.agent import hyperparams_for
     from autocop_cli.record import record
 
+    params = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
     terminal = _terminal(quiet, output, qtable_out)
     total, unit = (steps, "ticks") if steps is not None else (episodes, "episodes")
     with terminal.progress("recording", total, unit) as update:
@@ -151,9 +189,12 @@ def record_command(
             sim, output, steps=steps, episodes=episodes, seed=seed, config=config,
             qtable_out=qtable_out, max_ticks=max_ticks,
             progress=None if update is None else lambda ticks, ended: update(ticks if steps is not None else ended),
+            params=params, hyperparams_file=hyperparams, goals=_goals(goal),
         )
     for line in summary.lines():
         terminal.say(line)
+    for message in summary.warnings:
+        terminal.warn(message)
 
 
 @app.command("mine")
@@ -167,6 +208,7 @@ def mine_command(
     min_count: int = typer.Option(1, "--min-count", help="Keep an option only if it occurs at least this many times from its state."),
     batch_size: int = typer.Option(500, "--batch-size", help="Rows read per batch (the result does not depend on it)."),
     mapping: Optional[Path] = typer.Option(None, "--mapping", metavar="MAP.yaml", help="A mapping YAML naming the state, action, next-state and reward columns of a foreign log."),
+    gamma: Optional[float] = typer.Option(None, "--gamma", min=0.0, max=1.0, help="Discount of the options' mean returns [default: the one the trace was recorded with, else 0.6]."),
     workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Mine the files on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the result is the same bytes as serially."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Mine the files on an existing Dask cluster (its workers must see the files at the same paths)."),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
@@ -197,6 +239,7 @@ def mine_command(
                 batch_size=batch_size,
                 mapping=mapping,
                 on_warning=gaps.append,
+                gamma=gamma,
                 engine=runner,
                 on_done=None if serial else update,
                 on_rows=update if serial else None,
@@ -236,29 +279,35 @@ def _announce(runner: object) -> None:
 def learn_command(
     options: Path = typer.Argument(Path("options.yaml"), metavar="OPTIONS_FILE", help="The mined options (written by autocop mine)."),
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator to learn against [default: the one the trace was recorded with, with its parameters]."),
-    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Learn for this many decisions (an option is one decision of several ticks) [default for a continuing task: 8000]."),
-    episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Learn for this many episodes (episodic simulators) [default: 600]."),
+    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Learn for this many decisions (an option is one decision of several ticks) [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
+    episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Learn for this many episodes (episodic simulators) [default: the catalog's budget, else 600]."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the learner: the same seed gives the same files, byte for byte."),
     output: Path = typer.Option(Path("adaptations.yaml"), "-o", "--output", metavar="FILE", help="Where to write the adaptations (- for standard output)."),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Where to write the learned Q-table (atomic and option values) [default: qtable.json beside the adaptations]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the recorded ones, e.g. 'speed_limit: 80'."),
     decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units: an atomic action pays it every tick, an option once [default: the simulator's, docs/decision-cost.md; 0 for others]."),
     select: str = typer.Option("best-value", "--select", metavar="best-value|tolerance|best-option", help="best-value: a state gets an adaptation when its best option has the highest value of the state; tolerance: within --tolerance of its best atomic action; best-option: the best option of every state that has one (the authors' prototype)."),
-    tolerance: float = typer.Option(0.05, "--tolerance", min=0.0, help="With --select tolerance: how far below the best atomic value an option may be, as a fraction of the table's largest |atomic Q|."),
+    tolerance: Optional[float] = typer.Option(None, "--tolerance", min=0.0, help="With --select tolerance: how far below the best atomic value an option may be, as a fraction of the table's largest |atomic Q| [default: the catalog's for the simulator, else 0.05]."),
     gate_rollouts: int = typer.Option(30, "--gate-rollouts", min=0, help="Rollouts per arm of the no-regression gate: each selected option against the atomic policy from its state, on the same seeds (0: no gate)."),
-    no_intra_option: bool = typer.Option(False, "--no-intra-option", help="Do not update the one-step values of the primitive actions run inside an option."),
-    no_match_options: bool = typer.Option(False, "--no-match-options", help="Update an option only when it is chosen, not also when the actions taken spell it."),
-    option_init: str = typer.Option("mean-return", "--option-init", metavar="mean-return|zero", help="Start option values from their discounted return in the trace, or from 0."),
+    intra_option: Optional[bool] = typer.Option(None, "--intra-option/--no-intra-option", help="Update (or not) the one-step values of the primitive actions run inside an option [default: the catalog's for the simulator, else update]."),
+    match_options: Optional[bool] = typer.Option(None, "--match-options/--no-match-options", help="Update an option also when the actions taken spell it, or only when it is chosen (right for a stochastic environment, where what spelled it chose each action seeing the state) [default: the catalog's, else also]."),
+    option_init: Optional[str] = typer.Option(None, "--option-init", metavar="mean-return|zero", help="Start option values from their discounted return in the trace, or from 0 (in a stochastic environment the trace's returns are those of the runs that reached the goal) [default: the catalog's, else mean-return]."),
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (episodic environments without a time limit)."),
     in_force: Optional[Path] = typer.Option(None, "--in-force", metavar="ADAPTATIONS_FILE", help="Adaptations in force when the trace was logged: options that contain their context names run their actions."),
     start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="Start from the values of this Q-table, e.g. the atomic one written by 'autocop record --qtable-out' (rarely visited states then keep what the recording agent learned)."),
+    alpha: Optional[float] = _ALPHA,
+    gamma: Optional[float] = _GAMMA,
+    epsilon: Optional[float] = _EPSILON,
+    epsilon_exploit: Optional[float] = _EPSILON_EXPLOIT,
+    hyperparams: Optional[Path] = _HYPERPARAMS,
     curve: Optional[Path] = typer.Option(None, "--curve", metavar="FILE", help="Also write the learning curve (return per 1000 ticks, or per episode) as JSON, for 'autocop report --learning'."),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Learn which mined option to keep in each state, and write the adaptations.
 
-    SMDP Q-learning against the simulator (alpha 0.1, gamma 0.6, epsilon 0.2) over each state's
-    atomic actions plus the options mined from it; an option runs open-loop, one tick at a time.
+    SMDP Q-learning against the simulator, with the hyperparameters the trace was recorded with
+    (flags and --hyperparams override them), over each state's atomic actions plus the options
+    mined from it; an option runs open-loop, one tick at a time.
     Learning maximizes the return minus --decision-cost per decision. A state gets an adaptation
     when its best option has the highest value of the state; then the gate runs each winner
     against the atomic policy from its state and rejects the ones that do worse (printed, and
@@ -271,13 +320,14 @@ def learn_command(
         raise AutocopError(f"--select: expected best-value, tolerance or best-option, got {select!r}")
     if gate_rollouts == 1:
         raise AutocopError("--gate-rollouts: expected 0 (no gate) or at least 2 (an interval needs two runs)")
-    if option_init not in ("mean-return", "zero"):
+    if option_init not in (None, "mean-return", "zero"):
         raise AutocopError(f"--option-init: expected mean-return or zero, got {option_init!r}")
     params = LearnParams(
         decisions=steps, episodes=episodes, seed=seed, tolerance=tolerance, select=select,
-        intra_option=not no_intra_option, match_options=not no_match_options,
-        option_init=option_init.replace("-", "_"), max_ticks=max_ticks, decision_cost=decision_cost,
-        gate_rollouts=gate_rollouts,
+        intra_option=intra_option, match_options=match_options,
+        option_init=None if option_init is None else option_init.replace("-", "_"), max_ticks=max_ticks,
+        decision_cost=decision_cost, gate_rollouts=gate_rollouts,
+        **_flags(alpha, gamma, epsilon, epsilon_exploit),
     )
     terminal = _terminal(quiet, output, qtable_out)
     unit = "episodes" if episodes else "decisions" if steps else ""  # no budget given: the simulator's, either
@@ -285,9 +335,9 @@ def learn_command(
         result = learn_file(
             options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,
             in_force=in_force, start_from=start_from, curve_out=curve,
-            progress=update,
+            progress=update, hyperparams_file=hyperparams,
         )
-    terminal.say(summary(result, result.qtable.sim["sim"], params))
+    terminal.say(summary(result, result.qtable.sim["sim"]))
     qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
     _wrote(terminal, output, qtable_name, extra=f" and {curve}" if curve is not None else "")
 
@@ -316,7 +366,7 @@ def generate_command(
 
 @app.command("run")
 def run_command(
-    sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator the adaptations were learned on: driving, warehouse, gymnasium:ID or package.module:Class."),
+    sim: Optional[str] = _SIM_OF_QTABLE,
     adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
     steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Run this many decision points (an adaptation is one decision of several ticks)."),
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Run this many episodes (episodic simulators only)."),
@@ -326,17 +376,20 @@ def run_command(
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
     check_every: int = typer.Option(500, "--check-every", min=0, help="Look for changed, new or removed modules every N decisions (0: never)."),
     import_timeout: float = typer.Option(5.0, "--import-timeout", min=0.01, metavar="SECONDS", help="A new or changed module is first imported in a child process; one that takes longer is refused."),
+    regime: str = _REGIME,
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Run the system with its generated adaptations, hot-loaded from DIR.
 
     At each decision point: if the state has an adaptation, its context is activated,
     agent.option() runs the learned option through the COP runtime, and the context is
-    deactivated; otherwise the atomic policy (greedy on the Q-table, epsilon 0.001) takes one
-    action. Modules regenerated while it runs are reloaded; a module that fails to load is
-    reported and its previous version stays in force; a removed module is withdrawn. A folder
-    whose files do not match its manifest.json is refused; a module that hangs or exits at
-    import, or an adaptation that raises, exits or runs past its budget, is reported and withdrawn.
+    deactivated; otherwise the atomic policy (greedy on the Q-table, with the epsilon_exploit
+    it was learned with, 0.001 by default) takes one action. The simulator and its parameters
+    are those the Q-table was learned on. Modules regenerated while it runs are reloaded; a
+    module that fails to load is reported and its previous version stays in force; a removed
+    module is withdrawn. A folder whose files do not match its manifest.json is refused; a
+    module that hangs or exits at import, or an adaptation that raises, exits or runs past its
+    budget, is reported and withdrawn.
     """
     from autocop_cli.runtime.control import run
 
@@ -346,6 +399,7 @@ def run_command(
             sim, adaptations, decisions=steps, episodes=episodes, seed=seed, qtable=qtable,
             config=config, json_out=json_out, check_every=check_every, on_problem=terminal.warn, progress=update,
             import_timeout=import_timeout,
+            regime=regime,
         )
     for line in result.lines():
         terminal.say(line)
@@ -354,15 +408,16 @@ def run_command(
 
 @app.command("evaluate")
 def evaluate_command(
-    sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator the adaptations were learned on."),
+    sim: Optional[str] = _SIM_OF_QTABLE,
     adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
     seeds: int = typer.Option(10, "--seeds", min=2, help="Number of seeds (runs per arm); the interval needs at least 2."),
     first_seed: int = typer.Option(1, "--first-seed", help="The seeds are FIRST .. FIRST+N-1 (the committed traces were recorded with seed 0)."),
-    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Decision points per run [default: 8000 for a continuing task]."),
-    episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Episodes per run [default: 600 for an episodic task]."),
+    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Decision points per run [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
+    episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Episodes per run [default: the catalog's budget, else 600 for an episodic task]."),
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1; - for standard output)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table, used by both arms [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
+    regime: str = _REGIME,
     decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="η of the cost-adjusted return (return minus η per decision) [default: the one the adaptations were learned with]."),
     decision_costs: Optional[str] = typer.Option(None, "--decision-costs", metavar="ETA,ETA,...", help="The trade-off: learn again at each η (e.g. 0,0.5,1,2,4) from the same options, evaluate each, print decisions and return of both arms per η."),
     options: Optional[Path] = typer.Option(None, "--options", metavar="OPTIONS_FILE", help="With --decision-costs: the options to learn from [default: options.yaml beside the adaptations]."),
@@ -371,10 +426,12 @@ def evaluate_command(
     scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Run them on an existing Dask cluster (its workers must see the adaptations at the same paths)."),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
-    """Compare the atomic policy with Auto-COP (atomic + adaptations), SPEC §9.
+    """Compare the atomic policy with Auto-COP (atomic + adaptations).
 
     Both arms act on the same Q-table for the same number of decision points (or episodes), on
-    the same seeds, so they meet the same traffic; the only difference is the adaptations.
+    the same seeds, so they meet the same traffic; the only difference is the adaptations. The
+    simulator, its parameters and the budget are those the Q-table was learned on and the
+    catalog's; after an online run with --change, a note says which regime was evaluated.
     Prints mean and 95% interval (Student's t) per metric beside the paper's figures, and
     whether the targets are met: interventions (decisions in a state whose goal is not met) at
     most half, violation rates per 1000 ticks no worse (driving); 100% deliveries and at most
@@ -407,7 +464,7 @@ def evaluate_command(
         _announce(runner)
         evaluation = evaluate(
             sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
-            qtable=qtable, config=config, decision_cost=decision_cost, progress=update, engine=runner,
+            qtable=qtable, config=config, regime=regime, decision_cost=decision_cost, progress=update, engine=runner,
         )
     terminal.say(evaluation.table())
     if json_out is not None:
@@ -425,8 +482,13 @@ def online_command(
     timeline: Optional[Path] = typer.Option(None, "--timeline", metavar="FILE", help="Write per batch the tick, the metrics per 1000 ticks and the adaptations created, replaced or withdrawn (.jsonl or .csv)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults."),
-    epsilon: float = typer.Option(0.2, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force."),
+    epsilon: Optional[float] = typer.Option(None, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force [default: the catalog's for the simulator, else 0.2]."),
     decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units, as in 'autocop learn' [default: the simulator's]."),
+    alpha: Optional[float] = _ALPHA,
+    gamma: Optional[float] = _GAMMA,
+    epsilon_exploit: Optional[float] = _EPSILON_EXPLOIT,
+    hyperparams: Optional[Path] = _HYPERPARAMS,
+    goal: Optional[list[str]] = _GOAL,
     checkpoint_seconds: float = typer.Option(10.0, "--checkpoint-seconds", min=0.0, metavar="SECONDS", help="Loop time between two checkpoints at least (what --resume continues from; they take at most 2% of the loop's time)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the killed or interrupted run of --out DIR from its last checkpoint, with its own parameters (give only --out and --timeline)."),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
@@ -443,6 +505,7 @@ def online_command(
     written and consistent; the trace is appended batch by batch, and --resume continues a
     killed or interrupted run from its last checkpoint to the files of a run never stopped.
     """
+    from autocop_cli.agent import hyperparams_for
     from autocop_cli.online import OnlineParams, online, parse_change, resume_online, stop_on_interrupt
 
     if resume:
@@ -457,11 +520,15 @@ def online_command(
         if resume:
             result = resume_online(out, timeline=timeline, on_problem=terminal.warn, checkpoint_seconds=checkpoint_seconds, stop=stop)
         else:
+            chosen = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
             result = online(
                 sim, steps, out=out, changes=[parse_change(text) for text in change or []], timeline=timeline,
                 seed=seed, config=config,
-                params=OnlineParams(batch_size=batch_size, epsilon=epsilon, decision_cost=decision_cost),
-                on_problem=terminal.warn, on_batch=on_batch, checkpoint_seconds=checkpoint_seconds, stop=stop,
+                params=OnlineParams(batch_size=batch_size, alpha=chosen.alpha, gamma=chosen.gamma,
+                                    epsilon=chosen.epsilon, epsilon_exploit=chosen.epsilon_exploit,
+                                    decision_cost=decision_cost),
+                on_problem=terminal.warn, on_batch=on_batch, hyperparams_file=hyperparams, goals=_goals(goal),
+                checkpoint_seconds=checkpoint_seconds, stop=stop,
             )
     for line in result.lines():
         terminal.say(line)

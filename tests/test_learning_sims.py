@@ -14,11 +14,12 @@ from pathlib import Path
 import pytest
 
 from autocop_cli import sims
+from autocop_cli.agent import QParams
 from autocop_cli.learning import LearnParams, learn, selection_margin
 from autocop_cli.mining import mine_trace
 
 TRACES = Path(__file__).resolve().parent.parent / "traces"
-GAMMA = LearnParams().gamma
+GAMMA = QParams().gamma
 PAPER_OVERTAKES = {  # the paper's Table 1 and SPEC §3.1
     (60, 0, 1): ("steer_left", "steer_right"),
     (60, 0, 2): ("straight", "steer_left", "steer_right"),
@@ -67,7 +68,7 @@ def test_every_adaptation_reaches_the_goal_safely_and_is_among_the_best_options(
     result = learned(sim)
     assert result.adaptations, "no adaptation learned"
     env = sims.make(sim)
-    margin = selection_margin(result.qtable, LearnParams().tolerance)
+    margin = selection_margin(result.qtable, LearnParams().completed().tolerance)
     by_state = {entry.state: entry.options for entry in mined(sim).states}
     for adaptation in result.adaptations:
         visited, rewards, event, terminated, metrics = replay(sim, adaptation.state, adaptation.actions)

@@ -1,5 +1,5 @@
 {"schema":"autocop/adaptations@1",
-"provenance":{"autocop":"0.1.0","command":"learn","inputs":[{"file":"options.yaml","sha256":"eed98beb022a4f34cbc607355fb7aa37ae47c7ef75cd32ce23c1842ae9ec07e9"},{"file":"warehouse.qtable.json","sha256":"f9094436670288b8843ec587507a352169df8e3f5299d2fc1374bf214e13ae58"}],"parameters":{"sim":"warehouse","episodes":600,"alpha":0.1,"gamma":0.6,"epsilon":0.2,"intra_option":true,"match_options":true,"option_init":"mean_return","tolerance":0.05,"select":"best-value","decision_cost":1.0,"gate_rollouts":30},"seed":0},
+"provenance":{"autocop":"0.1.0","command":"learn","inputs":[{"file":"options.yaml","sha256":"6923538be995fe8f4f88071333cf677e90966c9256c0a52efea1ad98aa5473e3"},{"file":"warehouse.qtable.json","sha256":"5c2bcb3978294d5b0662b33bfff210064d60552d8f935c93ad1b44b4a97a7bac"}],"parameters":{"sim":"warehouse","episodes":600,"alpha":0.1,"gamma":0.6,"epsilon":0.2,"epsilon_exploit":0.001,"intra_option":true,"match_options":true,"option_init":"mean_return","tolerance":0.05,"select":"best-value","decision_cost":1.0,"gate_rollouts":30},"seed":0},
 "sim":{"sim":"warehouse","params":{"size":5,"start":[0,0],"packages":[[2,3]],"desk":[4,1],"walls":[],"max_ticks":200,"reward_delivery":20.0,"reward_pickup":10.0,"reward_wrong":-10.0,"reward_step":-1.0}},
 "actions":["north","south","east","west","pickup","dropoff"],
 "qtable":"qtable.json",

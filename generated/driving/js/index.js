@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 01365979f5cd53300002081e958a12907ed317a2b25e77a1e332635c9d9be046
+//     sha256: 0e5f6c199f23d2eb25384a69c0dbf4d7d33b3dfe2bca41b2124544e33fa9379a
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "driving"

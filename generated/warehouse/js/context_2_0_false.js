@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 13b5738dcf355707cc4ceaf0db96ed5c5df16a3449404b877afd20544f2ef370
+//     sha256: 725cd5cb12104066132b4268585cde8347aa9e4a9a2b2bdbc3dabf6c529abac8
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
