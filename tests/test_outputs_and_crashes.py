@@ -24,7 +24,7 @@ from autocop_cli.codegen import generate
 from autocop_cli.errors import AutocopError
 from autocop_cli.online import OnlineParams, online, resume_online
 from autocop_cli.runtime import AdaptationRuntime, make_agent
-from autocop_cli.runtime.control import atomic_policy, control, make_env, run
+from autocop_cli.runtime.control import atomic_policy, control, make_system, run
 
 ROOT = Path(__file__).resolve().parent.parent
 DRIVING = ROOT / "generated" / "driving"
@@ -187,7 +187,7 @@ def test_hostile_entries_are_reported_once_and_the_others_keep_loading(tmp_path)
 def test_an_option_that_exits_interrupts_or_runs_forever_is_withdrawn(tmp_path, monkeypatch, then, reason):
     monkeypatch.setattr(sys.modules["autocop_cli.runtime.control"], "OPTION_SECONDS", 0.3)
     table = load_qtable(DRIVING / "qtable.json")
-    env = make_env("driving", table)
+    env = make_system("driving", table).env
     write_module(tmp_path, (60, 0, 2), ("steer_left",), then=then)
     problems: list[str] = []
     runtime = AdaptationRuntime(tmp_path, make_agent(env), on_problem=problems.append)
