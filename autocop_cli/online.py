@@ -1066,6 +1066,34 @@ class _Loop:
               "terminated", "idle_calls")
 
     def _state(self, writer: TraceWriter) -> bytes:
+        """The pickle of the loop's state, made in a forked child: pickling reads the objects'
+        ``__dict__``, which in CPython makes every later attribute read of those objects slower
+        (the simulator's, once a tick, by about a tenth of the loop); the child's copies take it."""
+        trace = {"bytes": writer.bytes_written, "rows": writer.rows_written}
+        if not hasattr(os, "fork"):
+            return self._pickle(trace)
+        read_fd, write_fd = os.pipe()
+        pid = os.fork()
+        if pid == 0:  # the child: pickle, send, end without running anything of the parent's
+            try:
+                os.close(read_fd)
+                data = memoryview(self._pickle(trace))
+                while data:
+                    data = data[os.write(write_fd, data):]
+            finally:
+                os._exit(0)
+        os.close(write_fd)
+        chunks = []
+        with os.fdopen(read_fd, "rb") as pipe:
+            while chunk := pipe.read(1 << 20):
+                chunks.append(chunk)
+        os.waitpid(pid, 0)
+        data = b"".join(chunks)
+        if not data:
+            raise AutocopError("internal error: the loop's state could not be saved for --resume")
+        return data
+
+    def _pickle(self, trace: dict[str, int]) -> bytes:
         values, miner, agent = self.values, self.miner, self.agent
         entry, occurrences = values._entry, miner.on_occurrences  # bound to this loop and agent
         values._entry = miner.on_occurrences = None  # type: ignore[assignment]
@@ -1076,7 +1104,7 @@ class _Loop:
                 "tick": {name: getattr(agent.tick, name) for name in _TickState.__slots__},
                 "modules": {name: getattr(self.modules, name) for name in ("wanted", "files", "index_stale")},
                 "py": dict(self.generation.modules),
-                "trace": {"bytes": writer.bytes_written, "rows": writer.rows_written},
+                "trace": trace,
             }
             buffer = io.BytesIO()
             pickler = pickle.Pickler(buffer, protocol=pickle.HIGHEST_PROTOCOL)

@@ -16,6 +16,7 @@ import dataclasses
 import os
 import types
 import typing
+import weakref
 from collections.abc import Mapping
 from typing import Any, Protocol, runtime_checkable
 
@@ -254,7 +255,7 @@ class RandomStream:
         import numpy
 
         rng = numpy.random.default_rng(list(seed) if isinstance(seed, tuple) else seed)
-        self.random: typing.Callable[[], float] = _numbers(rng, chunk, None).__next__
+        self.random: typing.Callable[[], float] = _start(rng, chunk, None)
 
     def integers(self, n: int) -> int:
         return int(self.random() * n)
@@ -276,21 +277,32 @@ def _numbers(rng: typing.Any, chunk: int, left: list[float] | None) -> typing.It
         yield from rng.random(chunk).tolist()
 
 
-def _stream_parts(random: typing.Callable[[], float]) -> tuple[typing.Any, int, list[float]]:
+# each stream's generator -> its rng and chunk size (read from here, not from the generator's
+# frame: a generator whose frame was looked at resumes slower, once a tick)
+_STREAMS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _start(rng: typing.Any, chunk: int, left: list[float] | None) -> typing.Callable[[], float]:
+    numbers = _numbers(rng, chunk, left)
+    _STREAMS[numbers] = (rng, chunk)
+    return numbers.__next__
+
+
+def _stream_parts(random: typing.Callable[[], float]) -> tuple[typing.Any, int, list[float] | None]:
     """The generator's rng and chunk size, and the numbers of the current chunk not handed out
     yet, read from a copy of the chunk's iterator (nothing is drawn)."""
     numbers = getattr(random, "__self__", None)  # the generator (it never ends)
-    if getattr(numbers, "gi_code", None) is not _numbers.__code__:
+    parts = _STREAMS.get(numbers) if getattr(numbers, "gi_code", None) is _numbers.__code__ else None
+    if parts is None:
         raise TypeError(f"cannot pickle {random!r}")
-    here = numbers.gi_frame.f_locals
     pending = numbers.gi_yieldfrom  # the iterator of the chunk being handed out (None: not started)
     left = None if pending is None else list(copy.copy(pending))
-    return here["rng"], here["chunk"], left
+    return (*parts, left)
 
 
 def _resumed_stream(rng: typing.Any, chunk: int, left: list[float] | None) -> RandomStream:
     stream = RandomStream.__new__(RandomStream)
-    stream.random = _numbers(rng, chunk, left).__next__
+    stream.random = _start(rng, chunk, left)
     return stream
 
 
