@@ -70,13 +70,13 @@ class TraceHeader:
         if not isinstance(params, dict):
             raise InputError(path, "a mapping", line=line, field="params", got=params)
         actions = document.get("actions") or []
-        if not isinstance(actions, list) or not all(isinstance(a, str) for a in actions):
+        if not isinstance(actions, list) or not all(isinstance(a, str) and a for a in actions):
             raise InputError(path, "a list of action names", line=line, field="actions", got=actions)
         goals = document.get("goal_states") or []
         if not isinstance(goals, list) or not all(_is_state(g) for g in goals):
             raise InputError(
-                path, "a list of states (lists of ints, booleans or strings)", line=line,
-                field="goal_states", got=goals,
+                path, "a list of states (non-empty lists of integers within 64 bits, booleans or strings)",
+                line=line, field="goal_states", got=goals,
             )
         provenance = document.get("provenance") or {}
         if not isinstance(provenance, dict):
@@ -85,4 +85,6 @@ class TraceHeader:
 
 
 def _is_state(value: Any) -> bool:
-    return isinstance(value, list) and all(isinstance(v, (int, str)) for v in value)
+    return isinstance(value, list) and bool(value) and all(
+        isinstance(v, str) or (isinstance(v, int) and -(2**63) <= v < 2**63) for v in value
+    )
