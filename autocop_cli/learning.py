@@ -84,7 +84,7 @@ import msgspec
 
 from autocop_cli.agent import QParams, QTable, agent_stream, load_qtable, save_qtable, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
-from autocop_cli.fileio import FileHead, atomic_write_text, dump_json, load_document, load_plain, machine_layout, provenance, read_config
+from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name, text_problem
 from autocop_cli.sims import catalog, make
@@ -1106,10 +1106,11 @@ def learn_file(
         episodes=None if episodes == math.inf else int(episodes),
         decision_cost=decision_cost(env, params),
     )
-    result = learn(
-        options, env, params, adaptations_in_force, None if start_from is None else load_qtable(start_from),
-        progress=progress,
-    )
+    start = None
+    if start_from is not None:
+        start = load_qtable(start_from)
+        check_generation_of(start_from, start.provenance)  # not a Q-table of a crashed run
+    result = learn(options, env, params, adaptations_in_force, start, progress=progress)
 
     output = Path(output)
     qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")

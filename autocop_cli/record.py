@@ -5,7 +5,9 @@ value for the simulator from the command line) throughout, and every primitive a
 becomes a row. The header names the simulator and its parameters, its
 actions and goal states, so that later commands need no flags to know the goal. The learned
 atomic Q-table can be saved beside it (the atomic baseline). Both files are written atomically:
-on an error or Ctrl-C nothing is left behind.
+on an error or Ctrl-C nothing is left behind. They are one generation: the Q-table is written
+after the trace and names it with its sha256 (``provenance.trace``), so a Q-table beside a
+trace it was not recorded with (a record killed between the two) is refused by its readers.
 
 For an environment autocop does not bundle, the trace is checked as it is written: a transition
 (state, action, next state) seen with different rewards means the reward depends on something the
@@ -23,7 +25,7 @@ from typing import Any
 
 from autocop_cli.agent import QParams, TrainResult, hyperparams_for, save_qtable, train_atomic
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import provenance
+from autocop_cli.fileio import input_entry, is_stdout, provenance
 from autocop_cli.sims import BUNDLED, Environment, catalog, make
 from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
@@ -112,19 +114,16 @@ def record(
         goal_states=[tuple(s) for s in env.goal_states()],
         provenance=origin,
     )
-    def train(on_tick: Callable[..., None]) -> TrainResult:
-        result = train_atomic(
-            env, steps=steps, episodes=episodes, params=params, seed=seed, max_ticks=max_ticks,
-            on_tick=on_tick, progress=progress,
-        )
-        if qtable_out is not None:  # inside the trace's block: a failure here leaves no trace
-            save_qtable(qtable_out, result.agent.table, sim=described, provenance=origin)
-        return result
-
     check = None if env.spec in BUNDLED else RewardCheck()
     with TraceWriter(out_path, header) as writer:
         log = writer.tick_logger(env.actions)
-        result = train(log if check is None else check.watching(log))
+        result = train_atomic(
+            env, steps=steps, episodes=episodes, params=params, seed=seed, max_ticks=max_ticks,
+            on_tick=log if check is None else check.watching(log), progress=progress,
+        )
+    if qtable_out is not None:  # last, naming the trace: the two are one generation
+        stamp = origin if is_stdout(out_path) else {**origin, "trace": input_entry(out_path)}
+        save_qtable(qtable_out, result.agent.table, sim=described, provenance=stamp)
     warnings = () if check is None else tuple(filter(None, [check.warning(env.actions)]))
     return _summary(env, out_path, qtable_out, result, warnings)
 

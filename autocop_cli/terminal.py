@@ -19,14 +19,15 @@ SHOW_AFTER_SECONDS = 1.0  # a bar appears only once the work has lasted this lon
 
 
 class Terminal:
-    def __init__(self, quiet: bool = False) -> None:
+    def __init__(self, quiet: bool = False, *, results_on_stderr: bool = False) -> None:
         self.quiet = quiet
         self.interactive = not quiet and sys.stderr.isatty()
+        self.results_on_stderr = results_on_stderr  # stdout carries a file (an output given as -)
 
     def say(self, text: str) -> None:
-        """A result line on stdout (nothing with ``--quiet``)."""
+        """A result line on stdout, or stderr when stdout carries a file (nothing with ``--quiet``)."""
         if not self.quiet:
-            print(text, flush=True)
+            print(text, file=sys.stderr if self.results_on_stderr else sys.stdout, flush=True)
 
     def note(self, text: str) -> None:
         """A line about the work on stderr (nothing with ``--quiet``)."""

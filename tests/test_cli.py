@@ -33,7 +33,8 @@ def test_one_vocabulary_and_the_old_spellings_still_work_hidden(tmp_path):
     assert both.returncode == 1
     assert both.stderr.strip() == "error: --steps is the old name of --ticks: give one of them"
     missing = autocop("online", "--sim", "driving")
-    assert missing.returncode == 1 and missing.stderr.strip() == "error: missing option: give --ticks N, how long to run"
+    assert missing.returncode == 1 and missing.stderr.strip() == (
+        "error: give the simulator (--sim SIM) and the ticks to run (--ticks N), or --resume -o DIR")
     for command, flags in {"record": ("--ticks", "-o, --out"), "learn": ("--decisions", "-o, --out"),
                            "run": ("--decisions",), "evaluate": ("--decisions",), "online": ("--ticks", "-o, --out"),
                            "demo": ("-o, --out",), "generate": ("-o, --out",), "mine": ("-o, --out",)}.items():

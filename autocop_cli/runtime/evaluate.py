@@ -33,7 +33,7 @@ from typing import Any
 
 from autocop_cli.agent import load_qtable
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import atomic_write_text, dump_json, provenance
+from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, sha256_file
 from autocop_cli.parallel import Engine
 from autocop_cli.runtime.actuator import make_agent
 from autocop_cli.runtime.control import (
@@ -170,6 +170,9 @@ def evaluate(
     folder = module_folder(adaptations_dir)  # first: a missing folder is the clearest error
     qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
     table = load_qtable(qtable_path)
+    check_generation_of(qtable_path, table.provenance)
+    # hashed now: an input changed or removed while the arms run must not lose the results
+    read = {qtable_path: sha256_file(qtable_path)}, ({config: sha256_file(config)} if config else {})
     system = make_system(sim, table, config, regime)
     env = system.env
     if decisions is None and episodes is None:
@@ -205,7 +208,7 @@ def evaluate(
                 values[arm].setdefault(name, []).extend(series)
         goal_seen += result.goal_reached
     in_force = finished[0].in_force
-    inputs = [folder / name for name in finished[0].files]
+    inputs = {**read[0], **{folder / name: digest for name, digest in finished[0].files.items()}, **read[1]}
     if decision_cost is None:
         decision_cost = learned_decision_cost(table, env.spec)
     notes = []
@@ -229,7 +232,7 @@ def evaluate(
     }
     parameters = {"sim": env.spec, "seeds": seeds, "first_seed": first_seed, **budget, "decision_cost": decision_cost,
                   **({"regime": regime} if system.regime else {})}
-    origin = provenance("evaluate", [qtable_path, *inputs] + ([config] if config else []), parameters, first_seed)
+    origin = provenance("evaluate", inputs, parameters, first_seed)
     notes.extend(system.notes(int(max(values["atomic"]["actions"] + values["autocop"]["actions"]))))
     evaluation = Evaluation(env.describe(), seed_list, budget, in_force, arms, differences, [], origin, notes,
                             decision_cost)
@@ -265,7 +268,7 @@ class SeedFigures:
     figures: dict[str, dict[str, list[float]]]
     goal_reached: list[bool]  # per seed and arm: whether a goal was ever reached
     in_force: int  # adaptations loaded
-    files: list[str]  # their module files, sorted
+    files: dict[str, str]  # their module files, sorted, with the sha256 each was loaded with
 
 
 def run_seeds(run: SeedRun, on_seed: Callable[[int], None] | None = None) -> SeedFigures:
@@ -291,7 +294,7 @@ def run_seeds(run: SeedRun, on_seed: Callable[[int], None] | None = None) -> See
                 goal_reached.append(result.goal_reached)
             if on_seed is not None:
                 on_seed(seed)
-        files = sorted(a.file for a in runtime.adaptations.values())
+        files = {a.file: a.digest for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)}
         return SeedFigures(figures, goal_reached, len(runtime), files)
     finally:
         runtime.close()

@@ -11,10 +11,12 @@ event otherwise. Never mutate it; copy it (``dict(info)``) to keep or extend it.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import os
 import types
 import typing
+import weakref
 from collections.abc import Mapping
 from typing import Any, Protocol, runtime_checkable
 
@@ -253,16 +255,62 @@ class RandomStream:
         import numpy
 
         rng = numpy.random.default_rng(list(seed) if isinstance(seed, tuple) else seed)
-
-        def numbers() -> typing.Iterator[float]:
-            # a small first chunk: a stream that lives a few ticks (the learner's gate resets
-            # the simulator with a seed for every short rollout) does not pay for 4096 numbers;
-            # the sequence does not depend on the chunks
-            yield from rng.random(min(64, chunk)).tolist()
-            while True:
-                yield from rng.random(chunk).tolist()
-
-        self.random: typing.Callable[[], float] = numbers().__next__
+        self.random: typing.Callable[[], float] = _start(rng, chunk, None)
 
     def integers(self, n: int) -> int:
         return int(self.random() * n)
+
+    def __reduce__(self) -> tuple:
+        """Pickled where it stands (the online loop's checkpoints, for ``online --resume``)."""
+        return (_resumed_stream, _stream_parts(self.random))
+
+
+def _numbers(rng: typing.Any, chunk: int, left: list[float] | None) -> typing.Iterator[float]:
+    """The stream's numbers: ``left`` (what a pickled stream had not handed out of its chunk),
+    then chunk after chunk. A new stream (``left`` None) starts with a small chunk: one that lives
+    a few ticks (the learner's gate resets the simulator with a seed for every short rollout) does
+    not pay for 4096 numbers; the sequence does not depend on the chunks."""
+    if left is None:
+        left = rng.random(min(64, chunk)).tolist()
+    yield from left
+    while True:
+        yield from rng.random(chunk).tolist()
+
+
+# each stream's generator -> its rng and chunk size (read from here, not from the generator's
+# frame: a generator whose frame was looked at resumes slower, once a tick)
+_STREAMS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _start(rng: typing.Any, chunk: int, left: list[float] | None) -> typing.Callable[[], float]:
+    numbers = _numbers(rng, chunk, left)
+    _STREAMS[numbers] = (rng, chunk)
+    return numbers.__next__
+
+
+def _stream_parts(random: typing.Callable[[], float]) -> tuple[typing.Any, int, list[float] | None]:
+    """The generator's rng and chunk size, and the numbers of the current chunk not handed out
+    yet, read from a copy of the chunk's iterator (nothing is drawn)."""
+    numbers = getattr(random, "__self__", None)  # the generator (it never ends)
+    parts = _STREAMS.get(numbers) if getattr(numbers, "gi_code", None) is _numbers.__code__ else None
+    if parts is None:
+        raise TypeError(f"cannot pickle {random!r}")
+    pending = numbers.gi_yieldfrom  # the iterator of the chunk being handed out (None: not started)
+    left = None if pending is None else list(copy.copy(pending))
+    return (*parts, left)
+
+
+def _resumed_stream(rng: typing.Any, chunk: int, left: list[float] | None) -> RandomStream:
+    stream = RandomStream.__new__(RandomStream)
+    stream.random = _start(rng, chunk, left)
+    return stream
+
+
+def _resumed_random(rng: typing.Any, chunk: int, left: list[float] | None) -> typing.Callable[[], float]:
+    return _resumed_stream(rng, chunk, left).random
+
+
+def reduce_random(random: typing.Callable[[], float]) -> tuple:
+    """For a pickler's ``dispatch_table`` (method wrappers): a ``RandomStream``'s ``random``
+    held on its own, as a simulator holds it, pickled where it stands."""
+    return (_resumed_random, _stream_parts(random))

@@ -4,7 +4,7 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 545c0effb681a8d5e72b655ce9e7441110460cecf9db8bb3928ea784af254fa9
+#     sha256: 0e5f6c199f23d2eb25384a69c0dbf4d7d33b3dfe2bca41b2124544e33fa9379a
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 5c13302f43f7aebf83a617b00a4a7700b2ec4e8e65cdd10c906b336d41ac114f
+//     sha256: 725cd5cb12104066132b4268585cde8347aa9e4a9a2b2bdbc3dabf6c529abac8
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
