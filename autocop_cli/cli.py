@@ -11,6 +11,7 @@ shows while it works (progress bars on a terminal, ``--quiet``) is ``terminal.Te
 from __future__ import annotations
 
 import os
+import signal
 import sys
 from pathlib import Path
 from typing import Optional
@@ -37,10 +38,23 @@ app = typer.Typer(
 _debug = [os.environ.get("AUTOCOP_DEBUG", "") not in ("", "0")]
 
 
+def _terminal(quiet: bool, *outputs: Optional[Path]) -> Terminal:
+    """The command's terminal; its results go to stderr when one of its outputs is ``-``
+    (standard output then carries that file, unmixed)."""
+    return Terminal(quiet, results_on_stderr=any(o is not None and str(o) == "-" for o in outputs))
+
+
+def _wrote(terminal: Terminal, *outputs: Optional[Path], extra: str = "") -> None:
+    named = [str(o) for o in outputs if o is not None and str(o) != "-"]
+    if named:
+        terminal.say(f"wrote {' and '.join(named)}" + extra)
+
+
 def main() -> None:
     try:
         app()
     except KeyboardInterrupt:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C while ending is no traceback
         print("interrupted", file=sys.stderr)
         raise SystemExit(130) from None
     except BrokenPipeError:  # the reader of our output went away (| head): nothing to report
@@ -134,14 +148,38 @@ def _goals(goal: list[str] | None) -> dict[str, str] | None:
 
 QUIET_HELP = "Print nothing but warnings and errors: no progress, no summary."
 
+# One vocabulary: -o/--out names what a command writes, --ticks counts primitive actions,
+# --decisions decision points (an adaptation is one decision of several ticks). The spellings
+# they replace (--output, --steps, demo's --workdir) still work, hidden, for one release
+# (docs/commands/README.md).
+_OLD_OUTPUT = typer.Option(None, "--output", hidden=True)
+_OLD_STEPS = typer.Option(None, "--steps", min=1, hidden=True)
+
+
+def _renamed(value, old_value, name: str, old_name: str):
+    """The value of a renamed flag, given under its new name or its old one (not both)."""
+    if old_value is None:
+        return value
+    if value is not None:
+        raise AutocopError(f"{old_name} is the old name of {name}: give one of them")
+    return old_value
+
+
+def _required(value, what: str):
+    if value is None:
+        raise AutocopError(f"missing option: give {what}")
+    return value
+
 
 @app.command("record")
 def record_command(
     sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID (discrete spaces, e.g. gymnasium:Taxi-v4) or package.module:Class."),
-    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Record this many ticks (decisions of the atomic agent) [default: the catalog's budget for the simulator]."),
+    ticks: Optional[int] = typer.Option(None, "--ticks", min=1, help="Record this many ticks (decisions of the atomic agent) [default: the catalog's budget for the simulator]."),
+    steps: Optional[int] = _OLD_STEPS,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Record this many episodes (episodic simulators only) [default: the catalog's budget]."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the agent: the same seed gives the same trace, byte for byte."),
-    output: Path = typer.Option(..., "-o", "--output", metavar="FILE", help="The trace to write: .jsonl or .csv."),
+    output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="The trace to write: .jsonl or .csv (- for standard output, JSONL) (required)."),
+    old_output: Optional[Path] = _OLD_OUTPUT,
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults, e.g. 'speed_limit: 80' or 'packages: [[2, 3], [0, 4]]'."),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Also write the learned atomic Q-table (JSON), the baseline of 'autocop evaluate'."),
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (for environments without a time limit)."),
@@ -158,7 +196,7 @@ def record_command(
     The agent explores with epsilon throughout: the trace is its training run. The
     hyperparameters are the catalog's for the simulator (driving, warehouse: alpha 0.1, gamma
     0.6, epsilon 0.2; Gymnasium's toy-text environments: gamma 0.99, epsilon 0.1) unless flags
-    or --hyperparams say otherwise, and so is the budget when neither --steps nor --episodes is
+    or --hyperparams say otherwise, and so is the budget when neither --ticks nor --episodes is
     given. The trace's first line names the simulator, its parameters (goals included), its goal
     states and the hyperparameters, so later commands need no flags. Prints a summary of the
     simulator's metrics, and a warning when the states do not determine the rewards. Nothing is
@@ -167,8 +205,10 @@ def record_command(
     from autocop_cli.agent import hyperparams_for
     from autocop_cli.record import record
 
+    steps = _renamed(ticks, steps, "--ticks", "--steps")
+    output = _required(_renamed(output, old_output, "-o/--out", "--output"), "-o/--out FILE, the trace to write")
     params = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
-    terminal = Terminal(quiet)
+    terminal = _terminal(quiet, output, qtable_out)
     total, unit = (steps, "ticks") if steps is not None else (episodes, "episodes")
     with terminal.progress("recording", total, unit) as update:
         summary = record(
@@ -186,7 +226,8 @@ def record_command(
 @app.command("mine")
 def mine_command(
     traces: list[str] = typer.Argument(..., metavar="TRACE...", help="The traces: .jsonl or .csv files written by 'autocop record' (or any delimited log with --mapping), folders of them, or glob patterns such as 'fleet/*.jsonl'. Each file is a stream of its own; their options are merged."),
-    output: Path = typer.Option(Path("options.yaml"), "-o", "--output", help="Where to write the mined options."),
+    output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="Where to write the mined options (- for standard output) [default: options.yaml]."),
+    old_output: Optional[Path] = _OLD_OUTPUT,
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v4. Default: the trace's header."),
     goal_state: Optional[list[str]] = typer.Option(None, "--goal-state", metavar="V1,V2,...", help="A goal state as comma-separated values, e.g. 60,0,4 (repeat for several). Overrides the trace header and --sim's goal states."),
     max_len: int = typer.Option(10, "--max-len", help="Longest option, in actions: a sequence that does not reach the goal within it is not an option."),
@@ -208,7 +249,8 @@ def mine_command(
     from autocop_cli.mining import MineParams, expand_traces, mine_traces, parse_state, summary
     from autocop_cli.parallel import engine
 
-    terminal = Terminal(quiet)
+    output = _renamed(output, old_output, "-o/--out", "--output") or Path("options.yaml")
+    terminal = _terminal(quiet, output)
     gaps: list[str] = []
     with engine(workers, scheduler) as runner:
         _announce(runner)
@@ -235,7 +277,7 @@ def mine_command(
     if len(gaps) > 5:
         terminal.warn(f"{len(gaps) - 5} more gap warnings")
     terminal.say(summary(option_set))
-    terminal.say(f"wrote {output}")
+    _wrote(terminal, output)
 
 
 def _rows_in(trace: Path) -> int | None:
@@ -265,10 +307,12 @@ def _announce(runner: object) -> None:
 def learn_command(
     options: Path = typer.Argument(Path("options.yaml"), metavar="OPTIONS_FILE", help="The mined options (written by autocop mine)."),
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator to learn against [default: the one the trace was recorded with, with its parameters]."),
-    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Learn for this many decisions (an option is one decision of several ticks) [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
+    decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Learn for this many decisions (an option is one decision of several ticks) [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
+    steps: Optional[int] = _OLD_STEPS,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Learn for this many episodes (episodic simulators) [default: the catalog's budget, else 600]."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the learner: the same seed gives the same files, byte for byte."),
-    output: Path = typer.Option(Path("adaptations.yaml"), "-o", "--output", metavar="FILE", help="Where to write the adaptations."),
+    output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="Where to write the adaptations (- for standard output) [default: adaptations.yaml]."),
+    old_output: Optional[Path] = _OLD_OUTPUT,
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Where to write the learned Q-table (atomic and option values) [default: qtable.json beside the adaptations]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the recorded ones, e.g. 'speed_limit: 80'."),
     decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units: an atomic action pays it every tick, an option once [default: the simulator's, docs/decision-cost.md; 0 for others]."),
@@ -304,6 +348,8 @@ def learn_command(
     """
     from autocop_cli.learning import LearnParams, learn_file, summary
 
+    steps = _renamed(decisions, steps, "--decisions", "--steps")
+    output = _renamed(output, old_output, "-o/--out", "--output") or Path("adaptations.yaml")
     if select not in ("best-value", "tolerance", "best-option"):
         raise AutocopError(f"--select: expected best-value, tolerance or best-option, got {select!r}")
     if gate_rollouts == 1:
@@ -317,7 +363,7 @@ def learn_command(
         decision_cost=decision_cost, gate_rollouts=gate_rollouts, interrupt=not no_interrupt,
         **_flags(alpha, gamma, epsilon, epsilon_exploit),
     )
-    terminal = Terminal(quiet)
+    terminal = _terminal(quiet, output, qtable_out)
     unit = "episodes" if episodes else "decisions" if steps else ""  # no budget given: the simulator's, either
     with terminal.progress("learning", steps or episodes, unit) as update:
         result = learn_file(
@@ -327,14 +373,15 @@ def learn_command(
         )
     terminal.say(summary(result, result.qtable.sim["sim"]))
     qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
-    terminal.say(f"wrote {output} and {qtable_name}" + (f" and {curve}" if curve is not None else ""))
+    _wrote(terminal, output, qtable_name, extra=f" and {curve}" if curve is not None else "")
 
 
 @app.command("generate")
 def generate_command(
     adaptations: Path = typer.Argument(Path("adaptations.yaml"), metavar="ADAPTATIONS_FILE", help="The learned adaptations (written by autocop learn)."),
     lang: str = typer.Option(..., "--lang", metavar="py|js", help="Target: py (autocop_cli.cop modules) or js (Context Traits, CommonJS)."),
-    output: Optional[Path] = typer.Option(None, "-o", "--output", metavar="DIR", help="Output folder, replaced as a whole [default: generated/<sim>/<lang>]."),
+    output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Output folder, replaced as a whole [default: py/ or js/ beside ADAPTATIONS_FILE]."),
+    old_output: Optional[Path] = _OLD_OUTPUT,
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Options that run all their actions open-loop, without comparing the state with their path."),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
@@ -350,7 +397,7 @@ def generate_command(
     """
     from autocop_cli.codegen import generate
 
-    result = generate(adaptations, lang, output, interrupt=not no_interrupt)
+    result = generate(adaptations, lang, _renamed(output, old_output, "-o/--out", "--output"), interrupt=not no_interrupt)
     Terminal(quiet).say(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
 
 
@@ -358,13 +405,15 @@ def generate_command(
 def run_command(
     sim: Optional[str] = _SIM_OF_QTABLE,
     adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
-    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Run this many decision points (an adaptation is one decision of several ticks)."),
+    decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Run this many decision points (an adaptation is one decision of several ticks)."),
+    steps: Optional[int] = _OLD_STEPS,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Run this many episodes (episodic simulators only)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator's traffic and of the policy's exploration."),
-    json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Also write the figures of the run as JSON (schema autocop/run@1)."),
+    json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Also write the figures of the run as JSON (schema autocop/run@1; - for standard output)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
     check_every: int = typer.Option(500, "--check-every", min=0, help="Look for changed, new or removed modules every N decisions (0: never)."),
+    import_timeout: float = typer.Option(5.0, "--import-timeout", min=0.01, metavar="SECONDS", help="A new or changed module is first imported in a child process; one that takes longer is refused."),
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run every adaptation to its end, open-loop, even where the world leaves its path."),
     regime: str = _REGIME,
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
@@ -377,21 +426,24 @@ def run_command(
     it was learned with, 0.001 by default) takes one action. The simulator and its parameters
     are those the Q-table was learned on. Modules regenerated while it runs are reloaded; a
     module that fails to load is reported and its previous version stays in force; a removed
-    module is withdrawn.
+    module is withdrawn. A folder whose files do not match its manifest.json is refused; a
+    module that hangs or exits at import, or an adaptation that raises, exits or runs past its
+    budget, is reported and withdrawn.
     """
     from autocop_cli.runtime.control import run
 
-    terminal = Terminal(quiet)
+    steps = _renamed(decisions, steps, "--decisions", "--steps")
+    terminal = _terminal(quiet, json_out)
     with terminal.progress("running", steps, "decisions") as update:
         result = run(
             sim, adaptations, decisions=steps, episodes=episodes, seed=seed, qtable=qtable,
             config=config, json_out=json_out, check_every=check_every, on_problem=terminal.warn, progress=update,
+            import_timeout=import_timeout,
             regime=regime, interrupt=not no_interrupt,
         )
     for line in result.lines():
         terminal.say(line)
-    if json_out is not None:
-        terminal.say(f"wrote {json_out}")
+    _wrote(terminal, json_out)
 
 
 @app.command("evaluate")
@@ -400,9 +452,10 @@ def evaluate_command(
     adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
     seeds: int = typer.Option(10, "--seeds", min=2, help="Number of seeds (runs per arm); the interval needs at least 2."),
     first_seed: int = typer.Option(1, "--first-seed", help="The seeds are FIRST .. FIRST+N-1 (the committed traces were recorded with seed 0)."),
-    steps: Optional[int] = typer.Option(None, "--steps", min=1, help="Decision points per run [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
+    decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Decision points per run [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
+    steps: Optional[int] = _OLD_STEPS,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Episodes per run [default: the catalog's budget, else 600 for an episodic task]."),
-    json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1)."),
+    json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1; - for standard output)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table, used by both arms [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run every adaptation to its end, open-loop (to compare with the interrupting default)."),
@@ -431,7 +484,8 @@ def evaluate_command(
     from autocop_cli.parallel import engine
     from autocop_cli.runtime.evaluate import evaluate, sweep_decision_costs, write_evaluation, write_sweep
 
-    terminal = Terminal(quiet)
+    steps = _renamed(decisions, steps, "--decisions", "--steps")
+    terminal = _terminal(quiet, json_out)
     if decision_costs is not None:
         try:
             costs = [float(text) for text in decision_costs.split(",")]
@@ -446,7 +500,7 @@ def evaluate_command(
         terminal.say(sweep.table())
         if json_out is not None:
             write_sweep(json_out, sweep)
-            terminal.say(f"wrote {json_out}")
+            _wrote(terminal, json_out)
         return
 
     with engine(workers, scheduler) as runner, terminal.progress("evaluating", seeds, "seeds") as update:
@@ -459,15 +513,16 @@ def evaluate_command(
     terminal.say(evaluation.table())
     if json_out is not None:
         write_evaluation(json_out, evaluation)
-        terminal.say(f"wrote {json_out}")
+        _wrote(terminal, json_out)
 
 
 @app.command("online")
 def online_command(
-    sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID or package.module:Class."),
-    steps: int = typer.Option(..., "--steps", min=1, help="Run this many ticks (primitive actions; the last decision completes)."),
+    sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID or package.module:Class (required unless --resume)."),
+    ticks: Optional[int] = typer.Option(None, "--ticks", min=1, help="Run this many ticks (primitive actions; the last decision completes; required unless --resume)."),
+    steps: Optional[int] = _OLD_STEPS,
     batch_size: int = typer.Option(500, "--batch-size", min=1, help="Decisions between two rounds of mining the new rows, learning and regenerating."),
-    out: Optional[Path] = typer.Option(None, "--out", metavar="DIR", help="Where the trace, the generated modules (DIR/py), adaptations.yaml, options.yaml and qtable.json go [default: online/<sim>]."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Where the trace, the generated modules (DIR/py), adaptations.yaml, options.yaml and qtable.json go [default: online/<sim>]."),
     change: Optional[list[str]] = typer.Option(None, "--change", metavar="TICK:PARAM=VALUE", help="Change a simulator parameter at a tick, e.g. 20000:speed_limit=50 (repeat for several)."),
     timeline: Optional[Path] = typer.Option(None, "--timeline", metavar="FILE", help="Write per batch the tick, the metrics per 1000 ticks and the adaptations created, replaced or withdrawn (.jsonl or .csv)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
@@ -480,6 +535,8 @@ def online_command(
     epsilon_exploit: Optional[float] = _EPSILON_EXPLOIT,
     hyperparams: Optional[Path] = _HYPERPARAMS,
     goal: Optional[list[str]] = _GOAL,
+    checkpoint_seconds: float = typer.Option(10.0, "--checkpoint-seconds", min=0.0, metavar="SECONDS", help="Loop time between two checkpoints at least (what --resume continues from; they take at most 2% of the loop's time)."),
+    resume: bool = typer.Option(False, "--resume", help="Continue the killed or interrupted run of --out DIR from its last checkpoint, with its own parameters (give only --out and --timeline)."),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Run the system online (the paper's Listing 1): it acts, logs, mines, learns and
@@ -490,28 +547,39 @@ def online_command(
     regenerated in DIR/py and hot-loaded; from then on the adaptation runs whenever its context
     is sensed (with epsilon exploration among the alternatives). After a --change the goal
     follows the new parameters: adaptations that now earn less are replaced or withdrawn.
-    Ctrl-C stops at the end of the batch with every file written and consistent.
+    Ctrl-C stops at the end of the batch (a second at the next decision) with every file
+    written and consistent; the trace is appended batch by batch, and --resume continues a
+    killed or interrupted run from its last checkpoint to the files of a run never stopped.
     """
     from autocop_cli.agent import hyperparams_for
-    from autocop_cli.online import OnlineParams, online, parse_change
+    from autocop_cli.online import OnlineParams, online, parse_change, resume_online, stop_on_interrupt
 
-    changes = [parse_change(text) for text in change or []]
-    chosen = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
-    terminal = Terminal(quiet)
-    with terminal.progress("online", steps, "ticks") as update:
-        result = online(
-            sim, steps, out=out, changes=changes, timeline=timeline, seed=seed, config=config,
-            params=OnlineParams(batch_size=batch_size, alpha=chosen.alpha, gamma=chosen.gamma,
-                                epsilon=chosen.epsilon, epsilon_exploit=chosen.epsilon_exploit,
-                                decision_cost=decision_cost, interrupt=not no_interrupt),
-            on_problem=terminal.warn,
-            on_batch=None if update is None else lambda record: update(min(record.tick, steps)),
-            hyperparams_file=hyperparams, goals=_goals(goal),
-        )
+    steps = _renamed(ticks, steps, "--ticks", "--steps")
+    if resume:
+        if out is None or sim is not None or steps is not None or change:
+            raise AutocopError("--resume continues the run of --out DIR with its own parameters: give -o/--out (and --timeline), not --sim, --ticks or --change")
+    elif sim is None or steps is None:
+        raise AutocopError("give the simulator (--sim SIM) and the ticks to run (--ticks N), or --resume -o DIR")
+    terminal = _terminal(quiet, timeline)
+    # Ctrl-C stops the loop, which then writes its files; from then on more Ctrl-C are ignored
+    with stop_on_interrupt(after=signal.SIG_IGN) as stop, terminal.progress("online", steps, "ticks") as update:
+        on_batch = None if update is None else lambda record: update(min(record.tick, steps))
+        if resume:
+            result = resume_online(out, timeline=timeline, on_problem=terminal.warn, checkpoint_seconds=checkpoint_seconds, stop=stop)
+        else:
+            chosen = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
+            result = online(
+                sim, steps, out=out, changes=[parse_change(text) for text in change or []], timeline=timeline,
+                seed=seed, config=config,
+                params=OnlineParams(batch_size=batch_size, alpha=chosen.alpha, gamma=chosen.gamma,
+                                    epsilon=chosen.epsilon, epsilon_exploit=chosen.epsilon_exploit,
+                                    decision_cost=decision_cost, interrupt=not no_interrupt),
+                on_problem=terminal.warn, on_batch=on_batch, hyperparams_file=hyperparams, goals=_goals(goal),
+                checkpoint_seconds=checkpoint_seconds, stop=stop,
+            )
     for line in result.lines():
         terminal.say(line)
-    if timeline is not None:
-        terminal.say(f"wrote {timeline}")
+    _wrote(terminal, timeline)
     if result.interrupted:
         raise KeyboardInterrupt
 
@@ -552,7 +620,8 @@ def report_command(
 @app.command("demo")
 def demo_command(
     sim: str = typer.Option("all", "--sim", metavar="driving|warehouse|all", help="Which bundled simulator to run the pipeline on."),
-    workdir: Path = typer.Option(Path("autocop-demo"), "--workdir", metavar="DIR", help="Where every file goes (the committed traces/ and generated/ are not touched)."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Where every file goes (the committed traces/ and generated/ are not touched) [default: autocop-demo]."),
+    workdir: Optional[Path] = typer.Option(None, "--workdir", hidden=True),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """The main job: record, mine, learn, generate (Python and JavaScript), evaluate and report.
@@ -564,6 +633,8 @@ def demo_command(
     Needs no network; takes a few seconds.
     """
     from autocop_cli.demo import SIMULATORS, STAGES, demo, report
+
+    workdir = _renamed(out, workdir, "-o/--out", "--workdir") or Path("autocop-demo")
 
     if sim not in (*SIMULATORS, "all"):
         raise AutocopError(f"--sim {sim}: expected driving, warehouse or all")

@@ -89,7 +89,7 @@ import msgspec
 from autocop_cli.agent import QParams, QTable, agent_stream, load_qtable, save_qtable, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
-from autocop_cli.fileio import FileHead, atomic_write_text, dump_json, load_document, load_plain, machine_layout, provenance, read_config
+from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name, text_problem
 from autocop_cli.sims import catalog, make
@@ -133,7 +133,7 @@ class LearnParams:
         """Every value in its range (a value not given counts as its default)."""
         self = self.completed()
         if self.decisions is not None and self.episodes is not None:
-            raise AutocopError("give a budget of decisions (--steps) or of episodes (--episodes), not both")
+            raise AutocopError("give a budget of decisions (--decisions) or of episodes (--episodes), not both")
         for name in ("decisions", "episodes", "max_ticks"):
             value = getattr(self, name)
             if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
@@ -647,7 +647,7 @@ def _budget(env: Any, params: LearnParams) -> tuple[float, float]:
     if not env.episodic and (episodes is not None or params.max_ticks is not None):
         raise AutocopError(
             f"{env.spec} is a continuing task (it has no episodes): give a budget of decisions "
-            "(--steps), without max_ticks"
+            "(--decisions), without max_ticks"
         )
     return (
         math.inf if decisions is None else decisions,
@@ -1249,10 +1249,11 @@ def learn_file(
         episodes=None if episodes == math.inf else int(episodes),
         decision_cost=decision_cost(env, params),
     )
-    result = learn(
-        options, env, params, adaptations_in_force, None if start_from is None else load_qtable(start_from),
-        progress=progress,
-    )
+    start = None
+    if start_from is not None:
+        start = load_qtable(start_from)
+        check_generation_of(start_from, start.provenance)  # not a Q-table of a crashed run
+    result = learn(options, env, params, adaptations_in_force, start, progress=progress)
 
     output = Path(output)
     qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")

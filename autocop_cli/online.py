@@ -28,7 +28,8 @@ does each occurrence the miner counts.
 Each decision is one trace row: an atomic action, or an executed adaptation as ONE row whose
 action is its context name (``source: adaptation:NAME``, ``ticks: k``, reward the plain sum); a
 tried option is logged tick by tick, as the atomic actions it is made of. The trace is
-``OUT/trace.jsonl``, written atomically when the loop ends (also on Ctrl-C).
+``OUT/trace.jsonl``, written in its final place: every batch's rows are appended and flushed
+at the batch's end.
 
 ## Every batch (``--batch-size`` decisions)
 
@@ -50,8 +51,9 @@ tried option is logged tick by tick, as the atomic actions it is made of. The tr
 3. Changed modules are regenerated in ``OUT/py/`` (``codegen.plan``/``render`` of those modules;
    each file written atomically, the index when the loop ends), and the runtime's
    ``refresh(names)`` hot-loads them (every 5 batches ``refresh()`` checks the whole folder, for
-   edits by hand); from the next decision on they are in force. ``OUT/adaptations.yaml`` (with
-   the final values), ``options.yaml`` and ``qtable.json`` are written when the loop ends.
+   edits by hand); from the next decision on they are in force. The index follows the set of
+   modules. ``OUT/adaptations.yaml`` (with the values at that time), ``options.yaml`` and
+   ``qtable.json`` are written at every checkpoint and when the loop ends.
 
 ## A changing environment (``--change TICK:PARAM=VALUE``)
 
@@ -66,21 +68,41 @@ re-learned by Q-learning.
 
 ## Robustness
 
-An exception inside an adaptation is reported, that adaptation is withdrawn (its module removed
-and its option never selected again for that state) and the loop goes on. Ctrl-C (SIGINT) stops
-the loop at the end of the current batch: the trace, the modules, ``adaptations.yaml``,
-``qtable.json`` and the timeline are all written, consistent with each other.
+An exception inside an adaptation (or ``SystemExit``, ``KeyboardInterrupt``, or running past its
+tick or time budget) is reported, that adaptation is withdrawn (its module removed and its
+option never selected again for that state) and the loop goes on. Ctrl-C (SIGINT) stops the
+loop at the end of the current batch, a second one at the next decision; any number of them
+end with the trace, the modules, ``adaptations.yaml``, ``qtable.json``, the manifest and the
+timeline all written, consistent with each other.
+
+## Durability (docs/outputs-and-crashes.md)
+
+``OUT`` is one generation: ``OUT/manifest.json`` (``_Generation``) names every whole file with
+its sha256 and the trace with the length and rows it has reached; it is rewritten with the
+modules changed, at most once a second of loop time, at every checkpoint and at the end. A
+checkpoint (at the start, then after ``checkpoint_seconds`` of loop time at least, when it takes
+at most ``CHECKPOINT_SHARE`` of the loop's time, and at a Ctrl-C) writes the learned files and
+``OUT/resume.pickle``: the whole state of the loop (values, counts, the miner, the simulator and
+every random stream where they stand, the timeline so far) and the text of every module.
+``resume_online(OUT)`` (``online --resume``) loads it, cuts the trace back to the checkpoint's
+length, puts py/ back as it was and runs on: the run ends with the files, byte for byte, of a
+run never stopped. A finished run removes ``resume.pickle`` (nothing is left to resume).
 """
 
 from __future__ import annotations
 
+import copyreg
 import dataclasses
+import hashlib
+import io
 import json
 import math
 import os
+import pickle
 import re
 import signal
 import threading
+import time
 from collections.abc import Callable, Collection, Iterable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -91,7 +113,10 @@ from autocop_cli.agent import QTable, agent_stream, save_qtable, state_sort_key
 from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
 from autocop_cli.errors import AutocopError
 from autocop_cli.execution import stop_reason, worth_continuing
-from autocop_cli.fileio import atomic_open, atomic_replace_dir, atomic_write_text, parse_document, provenance
+from autocop_cli.fileio import (
+    MANIFEST, MANIFEST_SCHEMA, atomic_open, atomic_replace_dir, atomic_write_text, output_lock, parse_document,
+    provenance, read_text, sha256_file, sha256_text, write_manifest,
+)
 from autocop_cli.learning import (
     Adaptation,
     AdaptationsFile,
@@ -104,8 +129,10 @@ from autocop_cli.learning import (
 )
 from autocop_cli.mining import Goal, IncrementalMiner, MineParams, goal_at_termination, write_options
 from autocop_cli.naming import context_name
-from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent, run_adaptation
-from autocop_cli.sims import make
+from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
+from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock, run_adaptation
+from autocop_cli.sims import NO_INFO, make
+from autocop_cli.sims.base import reduce_random
 from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
 
@@ -114,6 +141,11 @@ State = tuple[int | bool | str, ...]
 TIMELINE_SCHEMA = "autocop/timeline@1"
 PYTHON = LANGUAGES["py"]
 EXTERNAL_CHECK_BATCHES = 5  # batches between checks of the module folder for edits by hand
+CHECKPOINT_SECONDS = 10.0  # loop time between two checkpoints of the learned files, at least (default)...
+CHECKPOINT_SHARE = 0.02  # ...and long enough that checkpoints take at most this share of it
+MANIFEST_SECONDS = 1.0  # loop time between two manifests (and index) that follow changed modules
+RESUME_FILE = "resume.pickle"  # the loop's state at the last checkpoint (online --resume)
+RUN_FILES = ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json", RESUME_FILE)
 _CHANGE = re.compile(r"\s*(\d+)\s*:\s*([A-Za-z_][A-Za-z0-9_]*)\s*=(.+)\Z")
 
 
@@ -566,17 +598,71 @@ class _Expansions:
 # ---- generated modules ------------------------------------------------------------------------
 
 
+class _Generation:
+    """``OUT`` as one generation: ``OUT/manifest.json`` names every whole file of the run with
+    its sha256 (the modules, the index, and the learned files as last checkpointed) and the
+    trace with the length and rows it has reached. It is rewritten, after the files it names, at
+    the end of a batch that changed a module when ``MANIFEST_SECONDS`` of loop time have passed
+    since the last (a rename over a file makes ext4 flush it: one every batch would be a
+    noticeable share of the loop), at every checkpoint and at the end (``final: true``). A crash
+    leaves the last one, whose files are all still there unless a module changed since: a reader
+    then refuses the folder, naming the module, and ``--resume`` puts it back."""
+
+    def __init__(self, out: Path, origin: dict, checkpoint_seconds: float = CHECKPOINT_SECONDS) -> None:
+        self.out = out
+        self.origin = origin
+        self.checkpoint_seconds = checkpoint_seconds
+        self.digests: dict[str, str] = {}  # file (relative to OUT) -> sha256
+        self.modules: dict[str, str] = {}  # the text of each file of py/ (a checkpoint saves them)
+        self.dirty = False  # a module changed since the last manifest
+        self.last_commit = self.last_checkpoint = time.monotonic()
+        self.checkpoint_cost = 0.0
+
+    def start(self) -> None:
+        """Take over ``OUT``: first a manifest that names no file (from then on a reader refuses
+        every module of an earlier run), then the files of an earlier run go."""
+        self.commit(None, 0, final=False)
+        for name in RUN_FILES:
+            (self.out / name).unlink(missing_ok=True)
+
+    def wrote(self, name: str, text: str) -> None:
+        self.digests[f"py/{name}"] = sha256_text(text)
+        self.modules[name] = text
+        self.dirty = True
+
+    def removed(self, name: str) -> None:
+        self.digests.pop(f"py/{name}", None)
+        self.modules.pop(name, None)
+        self.dirty = True
+
+    def commit(self, writer: TraceWriter | None, batch: int, *, final: bool) -> None:
+        growing = {} if writer is None else {"trace.jsonl": {"bytes": writer.bytes_written, "rows": writer.rows_written}}
+        write_manifest(self.out, self.digests, self.origin, growing=growing, modules="py", batches=batch, final=final)
+        self.dirty = False
+        self.last_commit = time.monotonic()
+
+    def commit_due(self) -> bool:
+        return self.dirty and time.monotonic() - self.last_commit >= MANIFEST_SECONDS
+
+    def checkpoint_due(self) -> bool:
+        waited = time.monotonic() - self.last_checkpoint
+        return waited >= self.checkpoint_seconds and waited * CHECKPOINT_SHARE >= self.checkpoint_cost
+
+
 class _ModuleWriter:
     """Keeps ``OUT/py/`` equal to a set of adaptations, one module each, rewriting only the
     modules whose code changes: a changed adaptation, and those whose options run it (their code
-    inlines it). The index (``__init__.py``, to import the folder as a package) and
-    ``adaptations.yaml`` are brought up to date by ``finish``, when the loop ends."""
+    inlines it). The index (``__init__.py``, to import the folder as a package) follows the set
+    of modules with each manifest (``write_index``); ``finish`` writes it and ``adaptations.yaml``
+    (at checkpoints and at the end)."""
 
     def __init__(
         self, out: Path, actions: Sequence[str], sim: dict, origin: dict, tolerance: float, cost: float,
+        generation: _Generation,
         path_of: Callable[[State, tuple[int, ...]], tuple[State, ...] | None],
     ) -> None:
         self.out = out
+        self.generation = generation
         self.folder = out / "py"
         self.actions = tuple(actions)
         self.index = {name: i for i, name in enumerate(self.actions)}
@@ -586,9 +672,9 @@ class _ModuleWriter:
         self.selection = {"select": "best-value", "decision_cost": cost, "tolerance": tolerance}
         self.wanted: dict[str, tuple[str, ...]] = {}  # context -> actions, as written
         self.files: dict[str, str] = {}  # context -> module file name
-        self._prepare()
+        self.index_stale = False  # a module was removed by forget(): the index still lists it
 
-    def _prepare(self) -> None:
+    def prepare(self) -> None:
         """An empty folder of modules; a folder autocop did not generate is never replaced."""
         folder = self.folder
         if folder.exists():
@@ -604,8 +690,11 @@ class _ModuleWriter:
                     f"{folder}: exists and was not generated by autocop ({PYTHON.index_file} lacks the "
                     f"'{GENERATED_MARK}' mark); choose a new or empty --out folder"
                 )
-        atomic_replace_dir(folder, render(self._plan([], ())))
-        self._write_adaptations([])
+        self.generation.start()
+        files = render(self._plan([], ()))
+        atomic_replace_dir(folder, files)
+        for name, text in files.items():
+            self.generation.wrote(name, text)
 
     def _with_paths(self, adaptations: Sequence[Adaptation]) -> list[Adaptation]:
         """The adaptations with the paths their options expect (none where it is unknown: that
@@ -651,21 +740,34 @@ class _ModuleWriter:
             subset = self._plan([a for a in adaptations if a.context in needed], regenerate)
             files = render(subset, with_index=False)
             for module in subset.modules:  # new code first, then the removals
-                atomic_write_text(self.folder / module.file_name, files[module.file_name])
+                self._write(module.file_name, files[module.file_name])
                 self.files[module.context] = module.file_name
                 changed.add(module.file_name)
         for context in sorted(set(self.wanted) - set(wanted)):
             name = self.files.pop(context)
-            (self.folder / name).unlink(missing_ok=True)
+            self._remove(name)
             changed.add(name)
+        if wanted.keys() != self.wanted.keys():
+            self.index_stale = True  # written with the next manifest
         self.wanted = wanted
         return changed
 
-    def finish(self, adaptations: Sequence[Adaptation]) -> None:
-        """The index of the modules in force, and ``adaptations.yaml`` with their final values."""
+    def _write(self, name: str, text: str) -> None:
+        atomic_write_text(self.folder / name, text)
+        self.generation.wrote(name, text)
+
+    def _remove(self, name: str) -> None:
+        (self.folder / name).unlink(missing_ok=True)
+        self.generation.removed(name)
+
+    def write_index(self, adaptations: Sequence[Adaptation]) -> None:
+        self.index_stale = False
         full = self._plan(adaptations, ())  # every adaptation, no module: the index
-        files = render(full)
-        atomic_write_text(self.folder / full.index.file_name, files[full.index.file_name])
+        self._write(full.index.file_name, render(full)[full.index.file_name])
+
+    def finish(self, adaptations: Sequence[Adaptation]) -> None:
+        """The index of the modules in force, and ``adaptations.yaml`` with their values now."""
+        self.write_index(adaptations)
         self._write_adaptations(self._with_paths(adaptations))
 
     def forget(self, context: str) -> None:
@@ -673,7 +775,8 @@ class _ModuleWriter:
         self.wanted.pop(context, None)
         name = self.files.pop(context, None)
         if name is not None:
-            (self.folder / name).unlink(missing_ok=True)
+            self._remove(name)
+            self.index_stale = True  # the next manifest's index lists what stays
 
 
 def _closure(start: Iterable[str], following: Callable[[str], Iterable[str] | None]) -> set[str]:
@@ -691,6 +794,8 @@ def _closure(start: Iterable[str], following: Callable[[str], Iterable[str] | No
 
 
 def timeline_format(path: str | os.PathLike[str]) -> str:
+    if os.fspath(path) == "-":  # standard output
+        return "jsonl"
     suffix = Path(path).suffix.lower()
     if suffix in (".jsonl", ".ndjson"):
         return "jsonl"
@@ -744,24 +849,27 @@ def _json(document: Mapping[str, Any]) -> str:
 
 
 @contextmanager
-def _stop_on_interrupt() -> Iterator[list[bool]]:
-    """``stop[0]`` becomes True on SIGINT (checked at the end of each batch); a second SIGINT
-    interrupts at once. Only the main thread can receive signals; elsewhere nothing is installed."""
-    stop = [False]
+def stop_on_interrupt(after: Any = None) -> Iterator[list[bool]]:
+    """``stop[0]`` becomes True on SIGINT (the loop stops at the end of the batch); a second
+    makes ``stop[1]`` True (the batch ends at the next decision). Neither raises, nor do later
+    ones: the loop always ends with its files written. On leaving, the previous handler is put
+    back, or ``after`` (``signal.SIG_IGN``: a command whose files are written ignores more
+    Ctrl-C until it has exited). Only the main thread can receive signals; elsewhere nothing is
+    installed."""
+    stop = [False, False]
     if threading.current_thread() is not threading.main_thread():
         yield stop
         return
 
     def handler(signum: int, frame: Any) -> None:
-        if stop[0]:
-            raise KeyboardInterrupt
+        stop[1] = stop[0]
         stop[0] = True
 
     previous = signal.signal(signal.SIGINT, handler)
     try:
         yield stop
     finally:
-        signal.signal(signal.SIGINT, previous)
+        signal.signal(signal.SIGINT, previous if after is None else after)
 
 
 # ---- the loop ------------------------------------------------------------------------------
@@ -786,6 +894,8 @@ def online(
     on_batch: Callable[[BatchRecord], None] | None = None,
     hyperparams_file: str | os.PathLike[str] | None = None,
     goals: Mapping[str, str] | None = None,
+    checkpoint_seconds: float = CHECKPOINT_SECONDS,
+    stop: list[bool] | None = None,
 ) -> OnlineResult:
     """Run ``sim`` online for ``steps`` ticks (the last decision completes) from
     ``reset(seed=seed)``: log, mine, learn and regenerate adaptations as it runs (module
@@ -796,7 +906,9 @@ def online(
     ``on_problem(message)`` hears of every module that could not be loaded or that raised;
     ``on_batch(record)`` sees each timeline record as the loop runs. ``hyperparams_file`` is the
     file ``params``' hyperparameters came from (an input of the provenance); ``goals`` (event ->
-    rule) replace a Gymnasium environment's.
+    rule) replace a Gymnasium environment's. ``checkpoint_seconds`` is the loop time between two
+    checkpoints (what ``resume_online`` continues from) at least. ``stop``: the flags of a
+    ``stop_on_interrupt`` the caller entered (default: one of its own, from here to the end).
     """
     params.check()
     if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
@@ -819,18 +931,92 @@ def online(
     if hyperparams_file is not None:
         inputs.append(hyperparams_file)
     origin = provenance("online", inputs, parameters, seed)
-    loop = _Loop(env, out_dir, params, seed, origin, described, on_problem, on_batch)
     header = TraceHeader(
         sim=env.spec, params=described["params"], actions=list(env.actions),
         goal_states=[tuple(s) for s in env.goal_states()], provenance=origin,
     )
+    # One run writes a folder at a time (another is refused at once: it would run as long).
+    # Ctrl-C from here on stops the loop (at once if it comes before the first batch).
+    with _interrupts(stop) as stop, output_lock(out_dir, wait=0), output_lock(out_dir / "py", wait=0):
+        loop = _Loop(env, out_dir, params, seed, origin, described, on_problem, on_batch)
+        loop.generation.checkpoint_seconds = checkpoint_seconds
+        loop.start()
+        return _drive(loop, TraceWriter(out_dir / "trace.jsonl", header, in_place=True), timeline, stop)
+
+
+def resume_online(
+    out: str | os.PathLike[str],
+    *,
+    timeline: str | os.PathLike[str] | None = None,
+    on_problem: Callable[[str], None] | None = None,
+    on_batch: Callable[[BatchRecord], None] | None = None,
+    checkpoint_seconds: float = CHECKPOINT_SECONDS,
+    stop: list[bool] | None = None,
+) -> OnlineResult:
+    """Continue the online run of the folder ``out`` (killed, or stopped by Ctrl-C) from its
+    last checkpoint, with its own parameters, to the ticks it was asked for: it ends with the
+    same files, byte for byte, as the run would have written without the interruption (module
+    docstring, "Durability")."""
+    out_dir = Path(out)
+    if timeline is not None:
+        timeline_format(timeline)
+    with _interrupts(stop) as stop, output_lock(out_dir, wait=0), output_lock(out_dir / "py", wait=0):
+        saved = _read_checkpoint(out_dir)
+        loop = _Loop.__new__(_Loop)
+        loop.resume(out_dir, saved, on_problem, on_batch)
+        loop.generation.checkpoint_seconds = checkpoint_seconds
+        trace = saved["trace"]
+        writer = TraceWriter(out_dir / "trace.jsonl", None, in_place=True, resume=(trace["bytes"], trace["rows"]))
+        return _drive(loop, writer, timeline, stop)
+
+
+@contextmanager
+def _interrupts(stop: list[bool] | None) -> Iterator[list[bool]]:
+    """The caller's stop flags, or those of a ``stop_on_interrupt`` of our own."""
+    if stop is not None:
+        yield stop
+        return
+    with stop_on_interrupt() as own:
+        yield own
+
+
+def _drive(loop: _Loop, writer: TraceWriter, timeline: str | os.PathLike[str] | None, stop: list[bool]) -> OnlineResult:
+    """Run the loop to its end (or Ctrl-C) and write its final generation and the timeline."""
+    parameters = loop.origin["parameters"]
+    change_ticks = [change["tick"] for change in parameters.get("changes", ())]
     try:
-        with TraceWriter(out_dir / "trace.jsonl", header) as writer, _stop_on_interrupt() as stop:
-            loop.run(steps, writer, [c.tick for c in changes], stop)
-        result = loop.finish(timeline)
+        with OptionClock(interrupts=False) as loop.clock, writer:
+            loop.run(parameters["steps"], writer, change_ticks, stop)
+            return loop.finish(writer, timeline)
     finally:
         loop.runtime.close()
-    return result
+
+
+def _read_checkpoint(out: Path) -> dict[str, Any]:
+    """The state the last checkpoint of ``out`` saved, checked against the manifest."""
+    manifest = out / MANIFEST
+    if not manifest.is_file():
+        raise AutocopError(f"{out}: no {MANIFEST}: not the folder of an online run")
+    document = parse_document(manifest, read_text(manifest))
+    if not isinstance(document, dict) or document.get("schema") != MANIFEST_SCHEMA or not isinstance(
+        document.get("provenance"), dict
+    ) or document["provenance"].get("command") != "online" or not isinstance(document.get("files"), list):
+        raise AutocopError(f"{manifest}: not the manifest of an online run")
+    entry = next((e for e in document["files"] if isinstance(e, dict) and e.get("file") == RESUME_FILE), None)
+    if entry is None:
+        raise AutocopError(
+            f"{out}: the run finished: nothing to resume" if document.get("final") else
+            f"{out}: the run was killed before its first checkpoint: nothing to resume; run it again"
+        )
+    path = out / RESUME_FILE
+    data = path.read_bytes() if path.is_file() else b""
+    if hashlib.sha256(data).hexdigest() != entry.get("sha256"):
+        raise AutocopError(f"{path}: missing or not the one {manifest} names: the folder cannot be resumed")
+    saved = pickle.loads(data)
+    trace = out / "trace.jsonl"
+    if not trace.is_file() or trace.stat().st_size < saved["trace"]["bytes"]:
+        raise AutocopError(f"{trace}: shorter than at the last checkpoint: the folder cannot be resumed")
+    return saved
 
 
 class _Loop:
@@ -860,11 +1046,12 @@ class _Loop:
         self.paths: dict[tuple[State, tuple[int, ...]], tuple[State, ...] | None] = {}
         self._judge()
         self.stopped_early = 0  # adaptations and tried options the interruption rule stopped
-        self.modules = _ModuleWriter(
-            out, self.actions, described, origin, params.tolerance, self.cost, self._path
-        )
+        self.generation = _Generation(out, origin)
+        self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance, self.cost, self.generation,
+                                     self._path)
+        self.clock = OptionClock(interrupts=False)  # replaced by the one the run enters
+        self.stream = agent_stream(seed)  # the loop's own random numbers
         self.pending_events: list[AdaptationEvent] = []
-        self.runtime = AdaptationRuntime(self.modules.folder, self.agent, on_problem=self._problem)
         self.mine_params = MineParams(max_len=params.max_len, min_len=params.min_len, gamma=params.gamma)
         self.miner = self._new_miner()
         self.alternatives: dict[State, list[tuple[tuple[str, ...], tuple[int, ...]]]] = {}
@@ -884,6 +1071,112 @@ class _Loop:
         self.events: list[AdaptationEvent] = []
         self.decisions = self.executed = self.episodes = 0
         self.interrupted = False
+
+    def start(self) -> None:
+        """A new run: take over the folder (an empty py/), load nothing yet, and checkpoint the
+        start (a run killed before its next checkpoint resumes from there)."""
+        self.modules.prepare()
+        self._open_runtime()
+        self.resumed = False
+
+    def _open_runtime(self) -> None:
+        # The loop writes this folder: no manifest to check, and the modules it writes need no
+        # child-process import (refresh(names)); hand edits found by refresh() do.
+        self.runtime = AdaptationRuntime(self.modules.folder, self.agent, on_problem=self._problem, check_generation=False)
+
+    # ---- checkpoints --------------------------------------------------------------------------
+    # What a checkpoint saves (RESUME_FILE) is the whole state of the loop: every attribute but
+    # those below (made again on resume), the agent's per-tick attributes, the module writer's
+    # bookkeeping and the text of every file of py/, and how far the trace was written.
+
+    _REMADE = frozenset({"agent", "runtime", "modules", "generation", "clock", "on_batch", "_on_problem", "find_path"})
+    _AGENT = ("state", "ticks", "decision_ticks", "decision_reward", "decision_event", "episode_over",
+              "terminated", "idle_calls")
+
+    def _state(self, writer: TraceWriter) -> bytes:
+        """The pickle of the loop's state, made in a forked child: pickling reads the objects'
+        ``__dict__``, which in CPython makes every later attribute read of those objects slower
+        (the simulator's, once a tick, by about a tenth of the loop); the child's copies take it."""
+        trace = {"bytes": writer.bytes_written, "rows": writer.rows_written}
+        if not hasattr(os, "fork"):
+            return self._pickle(trace)
+        read_fd, write_fd = os.pipe()
+        pid = os.fork()
+        if pid == 0:  # the child: pickle, send, end without running anything of the parent's
+            try:
+                os.close(read_fd)
+                data = memoryview(self._pickle(trace))
+                while data:
+                    data = data[os.write(write_fd, data):]
+            finally:
+                os._exit(0)
+        os.close(write_fd)
+        chunks = []
+        with os.fdopen(read_fd, "rb") as pipe:
+            while chunk := pipe.read(1 << 20):
+                chunks.append(chunk)
+        os.waitpid(pid, 0)
+        data = b"".join(chunks)
+        if not data:
+            raise AutocopError("internal error: the loop's state could not be saved for --resume")
+        return data
+
+    def _pickle(self, trace: dict[str, int]) -> bytes:
+        values, miner, agent = self.values, self.miner, self.agent
+        entry, occurrences = values._entry, miner.on_occurrences  # bound to this loop and agent
+        values._entry = miner.on_occurrences = None  # type: ignore[assignment]
+        try:
+            state = {
+                "loop": {k: v for k, v in vars(self).items() if k not in self._REMADE},
+                "agent": {name: getattr(agent, name) for name in self._AGENT},
+                "tick": {name: getattr(agent.tick, name) for name in _TickState.__slots__},
+                "modules": {name: getattr(self.modules, name) for name in ("wanted", "files", "index_stale")},
+                "py": dict(self.generation.modules),
+                "trace": trace,
+            }
+            buffer = io.BytesIO()
+            pickler = pickle.Pickler(buffer, protocol=pickle.HIGHEST_PROTOCOL)
+            # a simulator keeps its RandomStream's random() alone: pickled where it stands
+            pickler.dispatch_table = {**copyreg.dispatch_table, type(self.stream.random): reduce_random}
+            pickler.dump(state)
+            return buffer.getvalue()
+        finally:
+            values._entry, miner.on_occurrences = entry, occurrences
+
+    def resume(
+        self, out: Path, saved: dict[str, Any], on_problem: Callable[[str], None] | None,
+        on_batch: Callable[[BatchRecord], None] | None,
+    ) -> None:
+        """This loop as the checkpoint ``saved`` left it: its state, a new agent on the saved
+        simulator and values, py/ as it was, the modules loaded again."""
+        vars(self).update(saved["loop"])
+        self.on_batch, self._on_problem = on_batch, on_problem
+        params = self.params
+        agent = self.agent = make_agent(
+            self.env, _LearningAgent, self.table, self.entries, params.alpha, params.gamma, self.cost
+        )
+        for name, value in saved["agent"].items():
+            setattr(agent, name, value)
+        for name, value in saved["tick"].items():
+            setattr(agent.tick, name, value)  # the agent's act() holds this object
+        agent.info = NO_INFO
+        self.values._entry = agent.entry
+        self.miner.on_occurrences = self._occurrences
+        self.clock = OptionClock(interrupts=False)
+        self.find_path = path_finder(self.env) if params.interrupt else None  # a closure: made again
+        self._judge()
+        self.generation = _Generation(out, self.origin)
+        self.modules = _ModuleWriter(
+            out, self.actions, self.described, self.origin, params.tolerance, self.cost, self.generation, self._path
+        )
+        vars(self.modules).update(saved["modules"])
+        atomic_replace_dir(self.modules.folder, saved["py"])
+        for name, text in saved["py"].items():
+            self.generation.wrote(name, text)
+        for name in ("options.yaml", "adaptations.yaml", "qtable.json", RESUME_FILE):
+            self.generation.digests.pop(name, None)  # written again at the next checkpoint
+        self._open_runtime()
+        self.resumed = True
 
     # ---- helpers --------------------------------------------------------------------------
 
@@ -959,14 +1252,16 @@ class _Loop:
         tick = agent.tick
         actions, n_actions = self.actions, len(self.actions)
         in_force = self.runtime.adaptations
-        random = agent_stream(self.seed).random
+        random = self.stream.random
         epsilon = self.params.epsilon
         batch_size = self.params.batch_size
         begin, act = agent.begin_decision, agent.act
         gamma = self.params.gamma
-        state = agent.reset(self.seed)
-        episode = 0
-        batch = 0
+        state = agent.state if self.resumed else agent.reset(self.seed)
+        episode = self.episodes
+        batch = len(self.records)
+        if not self.resumed:
+            self._checkpoint(writer)  # the start: a run killed before the next resumes from here
         metrics = self.env.metrics
         while agent.ticks < steps and not stop[0]:
             rows: list[LoggedRow] = []
@@ -975,7 +1270,7 @@ class _Loop:
             ticks_before = agent.ticks
             decisions = executed = 0
             logged = self.rows_logged
-            while decisions < batch_size and agent.ticks < steps:
+            while decisions < batch_size and agent.ticks < steps and not stop[1]:
                 decisions += 1
                 t = agent.ticks
                 loaded = in_force.get(state)
@@ -1027,9 +1322,15 @@ class _Loop:
             )
             self.records.append(record)
             self.events.extend(events)
+            batch += 1
+            if self.generation.checkpoint_due():
+                self._checkpoint(writer)
+            elif self.generation.commit_due():
+                if self.modules.index_stale:
+                    self.modules.write_index(sorted(self.adaptations.values(), key=lambda a: self._sort_key(a.state)))
+                self.generation.commit(writer, batch, final=False)
             if self.on_batch is not None:
                 self.on_batch(record)
-            batch += 1
         self.interrupted = stop[0]
 
     def _execute(self, loaded: Any, state: State) -> tuple[float, float]:
@@ -1039,9 +1340,9 @@ class _Loop:
         tick = agent.tick
         tick.discounted, tick.discount, tick.recording = 0.0, 1.0, True  # agent.begin(), inline
         try:
-            stopped = run_adaptation(loaded, agent)
-        except Exception as exc:  # a broken variation: report it, withdraw it, keep the system going
-            self._withdraw_broken(loaded, f"{type(exc).__name__}: {exc}")
+            stopped = run_adaptation(loaded, agent, self.clock)
+        except OPTION_FAILURES as exc:  # a broken variation: report it, withdraw it, keep the system going
+            self._withdraw_broken(loaded, self.clock.broken(exc) or "interrupted")
             return agent.end()
         if stopped is not None and not agent.episode_over:
             self.stopped_early += 1  # its value is that of the ticks it ran, ending where it stopped
@@ -1207,15 +1508,16 @@ class _Loop:
                 why[chosen.pop(state).context] = "it runs an adaptation that was withdrawn"
         changed = self.modules.write(chosen.values())
         self.adaptations = chosen
-        # The runtime checks the files the loop changed, and every few batches the whole folder,
-        # for edits made by hand (that stats every module: it is not free).
+        # The runtime checks the files the loop changed (its own: no child-process import), and
+        # every few batches the whole folder, for edits made by hand (that stats every module:
+        # it is not free).
         self.unchecked_batches += 1
         events = []
+        if changed:
+            events = [self._event(e, why, winning) for e in self.runtime.refresh(changed)]
         if self.unchecked_batches >= EXTERNAL_CHECK_BATCHES:
             self.unchecked_batches = 0
-            events = [self._event(e, why, winning) for e in self.runtime.refresh()]
-        elif changed:
-            events = [self._event(e, why, winning) for e in self.runtime.refresh(changed)]
+            events += [self._event(e, why, winning) for e in self.runtime.refresh()]
         # the alternatives tried where an adaptation is in force (all of them after a change,
         # since an option's expansion depends on the adaptations it runs)
         if events:
@@ -1280,18 +1582,41 @@ class _Loop:
 
     # ---- the end ------------------------------------------------------------------------------
 
-    def finish(self, timeline: str | os.PathLike[str] | None) -> OnlineResult:
-        """Write the final option set, adaptations (with their final values), Q-table, timeline."""
+    def _checkpoint(self, writer: TraceWriter, *, final: bool = False) -> list[Adaptation]:
+        """Write the option set, the adaptations in force (with their values now), the Q-table
+        and the index, then the manifest: a generation ``run``, ``evaluate`` and ``learn`` accept.
+        Returns the adaptations in force."""
+        started = time.monotonic()
         table, values = self.table, self.values
-        final = []
+        in_force = []
         for state, adaptation in sorted(self.runtime.adaptations.items(), key=lambda item: state_sort_key(item[0])):
             q, count = values.records.get(state, {}).get(adaptation.actions, (0.0, 0))
             best_atomic = max(table.atomic.get(state) or [0.0])
-            final.append(Adaptation(adaptation.name, state, adaptation.actions, q, best_atomic, count))
+            in_force.append(Adaptation(adaptation.name, state, adaptation.actions, q, best_atomic, count))
         write_options(self.out / "options.yaml", self.miner.snapshot())
-        self.modules.finish(final)
+        self.modules.finish(in_force)
         values.store()
         save_qtable(self.out / "qtable.json", table, sim=self.described, provenance=self.origin)
+        generation = self.generation
+        if final and not self.interrupted:  # a finished run has nothing to resume (and a pickle
+            (self.out / RESUME_FILE).unlink(missing_ok=True)  # is not the same bytes twice)
+            generation.digests.pop(RESUME_FILE, None)
+        else:
+            state = self._state(writer)
+            with atomic_open(self.out / RESUME_FILE, "wb") as handle:
+                handle.write(state)
+            generation.digests[RESUME_FILE] = hashlib.sha256(state).hexdigest()
+        for name in ("options.yaml", "adaptations.yaml", "qtable.json"):
+            generation.digests[name] = sha256_file(self.out / name)
+        generation.commit(writer, len(self.records), final=final)
+        generation.last_checkpoint = time.monotonic()
+        generation.checkpoint_cost = generation.last_checkpoint - started
+        return in_force
+
+    def finish(self, writer: TraceWriter, timeline: str | os.PathLike[str] | None) -> OnlineResult:
+        """Write the final generation (options, adaptations with their final values, Q-table,
+        index, manifest) and the timeline."""
+        final = self._checkpoint(writer, final=True)
         result = OnlineResult(
             sim=self.env.spec, seed=self.seed, out_dir=self.out, ticks=self.agent.ticks,
             decisions=self.decisions, episodes=self.episodes if self.env.episodic else 0,

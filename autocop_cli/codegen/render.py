@@ -71,14 +71,9 @@ def check_compiles(language: Language, files: dict[str, str]) -> None:
 
 
 def default_output_dir(source: Source, lang: str) -> Path:
-    """``generated/<sim>/<lang>``; the simulator's name is made safe as one folder name."""
-    sim = source.sim
-    folder = "" if sim is None else re.sub(r"[^A-Za-z0-9_.-]+", "_", sim).strip("._")
-    if not folder:
-        raise AutocopError(
-            f"{source.path}: names no simulator to name the output folder after; pass -o DIR"
-        )
-    return Path("generated") / folder / lang
+    """``py/`` or ``js/`` beside the adaptations file (``generated/driving/adaptations.yaml`` ->
+    ``generated/driving/py``)."""
+    return Path(source.path).parent / lang
 
 
 def _check_replaceable(target: Path, language: Language) -> None:
@@ -111,8 +106,9 @@ def generate(
     """Generate the ``lang`` ("py" or "js") modules of ``adaptations_file`` into ``out_dir``
     (``interrupt=False``: options that run open-loop, ``--no-interrupt``).
 
-    Everything is validated and rendered before the folder is replaced, atomically: on any error
-    the previous folder is left exactly as it was.
+    Everything is validated and rendered before the folder is replaced, atomically, with a
+    ``manifest.json`` naming every file with its sha256: on any error (or a crash) the previous
+    folder is left exactly as it was.
     """
     if lang not in LANGUAGES:
         raise AutocopError(f"unknown language {lang!r}: expected one of {', '.join(LANGUAGES)}")
@@ -128,7 +124,7 @@ def generate(
     check_compiles(language, files)
     target = Path(out_dir) if out_dir is not None else default_output_dir(source, lang)
     _check_replaceable(target, language)
-    fileio.atomic_replace_dir(target, files)
+    fileio.atomic_replace_dir(target, files, manifest=provenance)
     return GenerateResult(
         out_dir=target, language=lang, files=tuple(files), adaptations=len(source.document.adaptations)
     )

@@ -4,7 +4,7 @@
 #   autocop: "0.1.0"
 #   command: "generate"
 #   input: "adaptations.yaml"
-#     sha256: 97a84e5842f7f9ba363536a9623302422718f73d58403bffc3ad91465f2a3795
+#     sha256: 73f80e6476c28f42e360e5c1720d967303ed911fef5308e683cd65368e476bb5
 #   parameters: {"lang": "py"}
 #   seed: null
 # simulator: "driving"

@@ -4,7 +4,7 @@
 //   autocop: "0.1.0"
 //   command: "generate"
 //   input: "adaptations.yaml"
-//     sha256: 4a29ff84eeed9f68cb2b7215b688c23967c58af6df6e9fc2773f0b5baca36ddd
+//     sha256: 52be71c5b545705d625ae52efa169a71f2e3fe7db21e2e307e6c16a1968ebb1a
 //   parameters: {"lang": "js"}
 //   seed: null
 // simulator: "warehouse"
