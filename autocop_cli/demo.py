@@ -4,7 +4,7 @@
 its own (default ``./autocop-demo/``; the committed ``traces/`` and ``generated/`` are never
 touched unless that folder is given), with the paper's budgets: a driving trace of 8000
 decisions and a warehouse trace of 600 episodes (seed 0), learning over the same budgets, and
-the evaluation of SPEC §9 over 10 seeds. Per simulator it writes::
+the evaluation protocol (docs/commands/evaluate.md) over 10 seeds. Per simulator it writes::
 
     WORKDIR/<sim>/trace.jsonl            the atomic agent's run (record)
     WORKDIR/<sim>/atomic-qtable.json     its Q-table (the atomic baseline)

@@ -1,4 +1,4 @@
-"""Learning which mined option to keep (the paper's ADAPTATION GENERATION; SPEC §6).
+"""Learning which mined option to keep (the paper's ADAPTATION GENERATION).
 
 SMDP Q-learning against a simulator, over the atomic actions plus the options mined for each
 state, then the selection of one option per state as that state's adaptation, then the
@@ -1032,7 +1032,7 @@ def _read_adaptation(document: Any, entry: _AdaptationEntry, at: str) -> Adaptat
 # ---- the command ----------------------------------------------------------------------------
 
 # The adaptations the paper reports (Table 1, Listings 4-5; the robot's path in §4.2) and the
-# (60,0,2) overtake of SPEC §3.1, shown beside the learned ones.
+# (60,0,2) overtake of docs/simulators.md, shown beside the learned ones.
 PAPER_ADAPTATIONS: dict[str, dict[State, tuple[str, ...]]] = {
     "driving": {
         (50, 0, 1): ("steer_left", "speed_up", "steer_right"),

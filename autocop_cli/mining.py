@@ -1,4 +1,4 @@
-"""Option mining (SPEC §5; the paper's Listing 1, OPTION EXTRACTION).
+"""Option mining (the paper's Listing 1, OPTION EXTRACTION).
 
 For each trace row whose state is not a goal, the candidate option is the sequence of actions of
 that row and the following ones up to the first row that ends it: its next state is a goal, a

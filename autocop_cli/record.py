@@ -1,4 +1,4 @@
-"""Record a trace: train the atomic agent in a simulator and log every tick (SPEC §4).
+"""Record a trace: train the atomic agent in a simulator and log every tick (docs/traces.md).
 
 The trace IS the training run: the agent explores with epsilon (0.2 by default; the catalog's
 value for the simulator from the command line) throughout, and every primitive action it takes

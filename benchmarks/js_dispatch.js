@@ -1,6 +1,6 @@
 "use strict";
 // Cost of a call through the Context Traits runtime in js/, in nanoseconds per call (best of
-// several repeats). SPEC §2 quotes ~950 ns for the original library with one adaptation and
+// several repeats). The original library was measured at ~950 ns with one adaptation and
 // proceed on Node 20.
 //
 //     node benchmarks/js_dispatch.js [CALLS] [REPEATS]

@@ -1,4 +1,4 @@
-"""autocop generate: Python and JavaScript modules from adaptations.yaml (SPEC §7).
+"""autocop generate: Python and JavaScript modules from adaptations.yaml (docs/commands/generate.md).
 
 The inputs are the hand-written fixtures in tests/js/fixtures/<sim>/adaptations.yaml (driving:
 (60,0,1) -> steer_left, steer_right; (50,0,1) -> steer_left, speed_up, steer_right; (40,0,1) ->

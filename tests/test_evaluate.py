@@ -1,4 +1,4 @@
-"""The evaluation protocol (SPEC §9): intervals, the JSON document, the targets, the CLI."""
+"""The evaluation protocol (docs/commands/evaluate.md): intervals, the JSON document, the targets, the CLI."""
 
 from __future__ import annotations
 

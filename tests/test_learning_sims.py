@@ -20,7 +20,7 @@ from autocop_cli.mining import mine_trace
 
 TRACES = Path(__file__).resolve().parent.parent / "traces"
 GAMMA = QParams().gamma
-PAPER_OVERTAKES = {  # the paper's Table 1 and SPEC §3.1
+PAPER_OVERTAKES = {  # the paper's Table 1 and docs/simulators.md
     (60, 0, 1): ("steer_left", "steer_right"),
     (60, 0, 2): ("straight", "steer_left", "steer_right"),
     (50, 0, 1): ("steer_left", "speed_up", "steer_right"),

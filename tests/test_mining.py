@@ -1,4 +1,4 @@
-"""Option mining: the extraction rule (SPEC §5), batch independence, options.yaml, the command."""
+"""Option mining: the extraction rule (docs/commands/mine.md), batch independence, options.yaml, the command."""
 
 from __future__ import annotations
 
@@ -164,7 +164,7 @@ def test_params_are_checked():
 
 
 def reference_mine(rows, goal_states, params):
-    """SPEC §5 read literally: for each row, scan forward; no incremental state at all."""
+    """The extraction rule read literally: for each row, scan forward; no incremental state at all."""
     found = defaultdict(lambda: [0, 0.0])
     for i, start in enumerate(rows):
         if start.state in goal_states:

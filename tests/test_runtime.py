@@ -1,4 +1,4 @@
-"""The hot-loading runtime and the control loop (SPEC §8), against hand-written modules."""
+"""The hot-loading runtime and the control loop (docs/commands/run.md), against hand-written modules."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The driving simulator's rules (SPEC §3.1): overtakes, crashes, traffic, rewards, metrics."""
+"""The driving simulator's rules (docs/simulators.md): overtakes, crashes, traffic, rewards, metrics."""
 
 import pytest
 

@@ -1,4 +1,4 @@
-"""The warehouse robot's rules (SPEC §3.2): moves, pickups, dropoffs, episodes, configuration."""
+"""The warehouse robot's rules (docs/simulators.md): moves, pickups, dropoffs, episodes, configuration."""
 
 import pytest
 

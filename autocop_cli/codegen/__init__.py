@@ -1,4 +1,4 @@
-"""Code generation (SPEC §7): adaptations -> model -> Jinja render of Python and JS modules.
+"""Code generation (docs/commands/generate.md): adaptations -> model -> Jinja render of Python and JS modules.
 
 ``generate(adaptations_file, lang, out_dir=None)`` is the whole stage: ``read_source`` parses
 the input (``learning.read_adaptations``), ``plan`` checks it against the target language and

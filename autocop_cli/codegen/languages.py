@@ -1,6 +1,6 @@
 """What each target language allows: method names, reserved words, literals, comments, layout.
 
-Trace contents are untrusted (SPEC §7). Every piece of trace text that reaches generated code
+Trace contents are untrusted (docs/commands/generate.md). Every piece of trace text that reaches generated code
 passes through here: an action becomes a method name only if it is a plain ASCII identifier that
 is not reserved in the target language, and every other value is written as a literal by
 ``literal`` (numbers, booleans, and strings JSON-escaped to ASCII, which is valid in both

@@ -1,7 +1,7 @@
 """From adaptations to a render model: every decision about the generated code is made here.
 
 ``plan(source, language, provenance)`` validates what the file says against what the
-target language allows (SPEC §7: trace contents are untrusted), then fixes names, literals,
+target language allows (trace contents are untrusted), then fixes names, literals,
 order, file names and line layout in plain dataclasses. The templates only place these strings.
 All checks run before anything is rendered, so a rejected input writes nothing.
 """
@@ -130,7 +130,7 @@ def _expand(
     outer: tuple[str, ...],
 ) -> tuple[str, ...]:
     """The atomic actions ``context`` runs: an action that is itself an adaptation is expanded
-    in place (options within options, SPEC §5); a cycle is an error."""
+    in place (options within options); a cycle is an error."""
     i, adaptation = by_context[context]
     atomic: list[str] = []
     for j, action in enumerate(adaptation.actions):

@@ -3,8 +3,8 @@
     loader     AdaptationRuntime: a folder of generated modules installed on an agent, reloaded
                as files change (a broken module is reported, the previous version stays)
     actuator   make_agent(env): the object whose methods are the simulator's actions
-    control    control(...) / run(...): the decision loop of SPEC §8
-    evaluate   evaluate(...): atomic vs Auto-COP over the same seeds (SPEC §9)
+    control    control(...) / run(...): the decision loop of docs/commands/run.md
+    evaluate   evaluate(...): atomic vs Auto-COP over the same seeds (docs/commands/evaluate.md)
 """
 
 from autocop_cli.runtime.actuator import Agent, make_agent

@@ -1,4 +1,4 @@
-"""The control loop of a running system with adaptations (SPEC §8).
+"""The control loop of a running system with adaptations (docs/commands/run.md).
 
 At each decision point: if the current state has an adaptation, activate its context, call
 ``agent.option()`` (the behavioral variation, through the COP runtime) and deactivate it;
@@ -49,7 +49,7 @@ PER_1000_TICKS = ("interventions", "crashes", "wrong_lane", "over_limit", "too_s
 
 @dataclass(frozen=True)
 class Decision:
-    """One decision point, as the online loop logs it (an adaptation is one row, SPEC §4)."""
+    """One decision point, as the online loop logs it (an adaptation is one row)."""
 
     episode: int
     state: State

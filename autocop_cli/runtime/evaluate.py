@@ -1,4 +1,4 @@
-"""The evaluation protocol (SPEC §9): the atomic policy against the Auto-COP policy.
+"""The evaluation protocol (docs/commands/evaluate.md): the atomic policy against the Auto-COP policy.
 
 Both arms act on the same Q-table over the same budget (decision points for a continuing task,
 episodes for an episodic one), on the same seeds: the simulator is reset with the seed and draws
@@ -55,7 +55,7 @@ ARMS = ("atomic", "autocop")
 
 # The paper's figures (atomic, Auto-COP) for its two case studies, shown beside ours. The
 # authors' prototype counted violations at decision points only and ran the arms at different
-# traffic densities (SPEC §9): they are a reference, not a bar.
+# traffic densities: they are a reference, not a bar.
 PAPER: dict[str, dict[str, tuple[float, float]]] = {
     "driving": {
         "decisions": (8000, 8000),

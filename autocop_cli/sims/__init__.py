@@ -2,7 +2,7 @@
 
 ``spec`` names an environment:
 
-* ``driving``, ``warehouse``: the bundled simulators (SPEC §3), parameters checked against their
+* ``driving``, ``warehouse``: the bundled simulators (docs/simulators.md), parameters checked against their
   dataclass (``DrivingParams``, ``WarehouseParams``);
 * ``gymnasium:ID``: an environment of Gymnasium's registry with discrete observation and action
   spaces; parameters are checked against the arguments of its constructor (plus ``max_ticks``,

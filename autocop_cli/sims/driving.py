@@ -1,4 +1,4 @@
-"""The driving assistant (``driving``): a car on a two-lane highway, a continuing task (SPEC §3.1).
+"""The driving assistant (``driving``): a car on a two-lane highway, a continuing task.
 
 The agent keeps the speed limit in the right lane and overtakes the slow vehicles it meets.
 

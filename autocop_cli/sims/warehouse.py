@@ -1,4 +1,4 @@
-"""The warehouse delivery robot (``warehouse``): an episodic task inspired by Taxi-v3 (SPEC §3.2).
+"""The warehouse delivery robot (``warehouse``): an episodic task inspired by Taxi-v3.
 
 The robot fetches a package on an n × n grid and delivers it to the front desk.
 

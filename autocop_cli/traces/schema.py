@@ -1,4 +1,4 @@
-"""The trace: one row per primitive action (SPEC §4), and the header a trace written by autocop
+"""The trace: one row per primitive action (docs/traces.md), and the header a trace written by autocop
 starts with.
 
 A header names the simulator that produced the trace (enough to rebuild it with ``sims.make``),
