@@ -1,4 +1,4 @@
-"""The control loop of a running system with adaptations (SPEC §8).
+"""The control loop of a running system with adaptations (docs/commands/run.md).
 
 At each decision point: if the current state has an adaptation, activate its context, call
 ``agent.option()`` (the behavioral variation, through the COP runtime) and deactivate it;
@@ -60,7 +60,7 @@ INTERRUPT_TOLERANCE = 0.05  # learning's default selection tolerance: the value 
 
 @dataclass(frozen=True)
 class Decision:
-    """One decision point, as the online loop logs it (an adaptation is one row, SPEC §4)."""
+    """One decision point, as the online loop logs it (an adaptation is one row)."""
 
     episode: int
     state: State
