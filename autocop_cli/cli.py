@@ -50,6 +50,23 @@ def _wrote(terminal: Terminal, *outputs: Optional[Path], extra: str = "") -> Non
         terminal.say(f"wrote {' and '.join(named)}" + extra)
 
 
+_JSON_HELP = "Also write the command's result as JSON (schema autocop/result@1; - for standard output)."
+
+
+def _json_option():
+    return typer.Option(None, "--json", metavar="FILE", help=_JSON_HELP)
+
+
+def _write_result(json_out: Optional[Path], command: str, result: dict) -> None:
+    """``--json FILE``: the command's result as one JSON document, machine-readable (``-``: standard
+    output, where the command's own lines then do not go)."""
+    if json_out is None:
+        return
+    from autocop_cli.fileio import atomic_write_text, dump_json
+
+    atomic_write_text(json_out, dump_json({"schema": "autocop/result@1", "command": command, **result}))
+
+
 def main() -> None:
     try:
         app()
@@ -189,6 +206,7 @@ def record_command(
     epsilon_exploit: Optional[float] = _EPSILON_EXPLOIT,
     hyperparams: Optional[Path] = _HYPERPARAMS,
     goal: Optional[list[str]] = _GOAL,
+    json_out: Optional[Path] = _json_option(),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Record a trace: train the atomic Q-learning agent in a simulator and log every tick.
@@ -208,7 +226,7 @@ def record_command(
     steps = _renamed(ticks, steps, "--ticks", "--steps")
     output = _required(_renamed(output, old_output, "-o/--out", "--output"), "-o/--out FILE, the trace to write")
     params = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
-    terminal = _terminal(quiet, output, qtable_out)
+    terminal = _terminal(quiet, output, qtable_out, json_out)
     total, unit = (steps, "ticks") if steps is not None else (episodes, "episodes")
     with terminal.progress("recording", total, unit) as update:
         summary = record(
@@ -221,6 +239,11 @@ def record_command(
         terminal.say(line)
     for message in summary.warnings:
         terminal.warn(message)
+    _write_result(json_out, "record", {
+        "sim": summary.sim, "trace": str(output), "qtable": None if qtable_out is None else str(qtable_out),
+        "ticks": summary.ticks, "episodes": summary.episodes, "metrics": summary.metrics,
+        "warnings": list(summary.warnings),
+    })
 
 
 @app.command("mine")
@@ -238,6 +261,7 @@ def mine_command(
     gamma: Optional[float] = typer.Option(None, "--gamma", min=0.0, max=1.0, help="Discount of the options' mean returns [default: the one the trace was recorded with, else 0.6]."),
     workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Mine the files on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the result is the same bytes as serially."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Mine the files on an existing Dask cluster (its workers must see the files at the same paths)."),
+    json_out: Optional[Path] = _json_option(),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Mine candidate options: the action sequences that lead from each state to the goal.
@@ -250,7 +274,7 @@ def mine_command(
     from autocop_cli.parallel import engine
 
     output = _renamed(output, old_output, "-o/--out", "--output") or Path("options.yaml")
-    terminal = _terminal(quiet, output)
+    terminal = _terminal(quiet, output, json_out)
     gaps: list[str] = []
     with engine(workers, scheduler) as runner:
         _announce(runner)
@@ -278,6 +302,11 @@ def mine_command(
         terminal.warn(f"{len(gaps) - 5} more gap warnings")
     terminal.say(summary(option_set))
     _wrote(terminal, output)
+    _write_result(json_out, "mine", {
+        "options_file": str(output), "options": option_set.option_count, "states": len(option_set.states),
+        "top": [{"state": list(s.state), "actions": list(s.options[0].actions), "count": s.options[0].count}
+                for s in option_set.states if s.options],
+    })
 
 
 def _rows_in(trace: Path) -> int | None:
@@ -332,6 +361,7 @@ def learn_command(
     epsilon_exploit: Optional[float] = _EPSILON_EXPLOIT,
     hyperparams: Optional[Path] = _HYPERPARAMS,
     curve: Optional[Path] = typer.Option(None, "--curve", metavar="FILE", help="Also write the learning curve (return per 1000 ticks, or per episode) as JSON, for 'autocop report --learning'."),
+    json_out: Optional[Path] = _json_option(),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Learn which mined option to keep in each state, and write the adaptations.
@@ -363,7 +393,7 @@ def learn_command(
         decision_cost=decision_cost, gate_rollouts=gate_rollouts, interrupt=not no_interrupt,
         **_flags(alpha, gamma, epsilon, epsilon_exploit),
     )
-    terminal = _terminal(quiet, output, qtable_out)
+    terminal = _terminal(quiet, output, qtable_out, json_out)
     unit = "episodes" if episodes else "decisions" if steps else ""  # no budget given: the simulator's, either
     with terminal.progress("learning", steps or episodes, unit) as update:
         result = learn_file(
@@ -374,6 +404,14 @@ def learn_command(
     terminal.say(summary(result, result.qtable.sim["sim"]))
     qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
     _wrote(terminal, output, qtable_name, extra=f" and {curve}" if curve is not None else "")
+    _write_result(json_out, "learn", {
+        "adaptations_file": str(output), "qtable": str(qtable_name), "decisions": result.decisions,
+        "ticks": result.ticks, "episodes": result.episodes, "options_executed": result.options_executed,
+        "decision_cost": result.decision_cost,
+        "adaptations": [{"context": a.context, "state": list(a.state), "actions": list(a.actions), "q": a.q,
+                         "best_atomic_q": a.best_atomic_q, "count": a.count} for a in result.adaptations],
+        "rejected": [check.adaptation.context for check in result.rejected],
+    })
 
 
 @app.command("generate")
@@ -383,6 +421,7 @@ def generate_command(
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Output folder, replaced as a whole [default: py/ or js/ beside ADAPTATIONS_FILE]."),
     old_output: Optional[Path] = _OLD_OUTPUT,
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Options that run all their actions open-loop, without comparing the state with their path."),
+    json_out: Optional[Path] = _json_option(),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Generate one COP module per adaptation, plus an index that installs them all.
@@ -398,7 +437,11 @@ def generate_command(
     from autocop_cli.codegen import generate
 
     result = generate(adaptations, lang, _renamed(output, old_output, "-o/--out", "--output"), interrupt=not no_interrupt)
-    Terminal(quiet).say(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
+    _terminal(quiet, json_out).say(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
+    _write_result(json_out, "generate", {
+        "out": str(result.out_dir), "language": result.language, "adaptations": result.adaptations,
+        "files": list(result.files),
+    })
 
 
 @app.command("run")
@@ -537,6 +580,7 @@ def online_command(
     goal: Optional[list[str]] = _GOAL,
     checkpoint_seconds: float = typer.Option(10.0, "--checkpoint-seconds", min=0.0, metavar="SECONDS", help="Loop time between two checkpoints at least (what --resume continues from; they take at most 2% of the loop's time)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the killed or interrupted run of --out DIR from its last checkpoint, with its own parameters (give only --out and --timeline)."),
+    json_out: Optional[Path] = _json_option(),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Run the system online (the paper's Listing 1): it acts, logs, mines, learns and
@@ -560,7 +604,7 @@ def online_command(
             raise AutocopError("--resume continues the run of --out DIR with its own parameters: give -o/--out (and --timeline), not --sim, --ticks or --change")
     elif sim is None or steps is None:
         raise AutocopError("give the simulator (--sim SIM) and the ticks to run (--ticks N), or --resume -o DIR")
-    terminal = _terminal(quiet, timeline)
+    terminal = _terminal(quiet, timeline, json_out)
     # Ctrl-C stops the loop, which then writes its files; from then on more Ctrl-C are ignored
     with stop_on_interrupt(after=signal.SIG_IGN) as stop, terminal.progress("online", steps, "ticks") as update:
         on_batch = None if update is None else lambda record: update(min(record.tick, steps))
@@ -580,6 +624,7 @@ def online_command(
     for line in result.lines():
         terminal.say(line)
     _wrote(terminal, timeline)
+    _write_result(json_out, "online", result.summary())
     if result.interrupted:
         raise KeyboardInterrupt
 
@@ -593,6 +638,7 @@ def report_command(
     adaptations: Optional[Path] = typer.Option(None, "--adaptations", metavar="FILE", help="The adaptations.yaml to draw, state by state [default: adaptations.yaml beside EVALUATION, if there]."),
     timeline: Optional[Path] = typer.Option(None, "--timeline", metavar="FILE", help="The timeline of 'autocop online --timeline', for the online loop's figure [default: timeline.jsonl beside EVALUATION, if there]."),
     sweep: Optional[Path] = typer.Option(None, "--sweep", metavar="FILE", help="The trade-off of 'autocop evaluate --decision-costs ... --json FILE', for decisions against return [default: decision-costs.json beside EVALUATION, if there]."),
+    json_out: Optional[Path] = _json_option(),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """Draw the results as one self-contained HTML page, with each figure as SVG and PNG.
@@ -606,7 +652,7 @@ def report_command(
     """
     from autocop_cli.report import build_report
 
-    terminal = Terminal(quiet)
+    terminal = _terminal(quiet, json_out)
     with terminal.progress("drawing", None, "figures") as update:
         result = build_report(
             evaluation, out, trace=trace, learning=learning, adaptations=adaptations, timeline=timeline, sweep=sweep,
@@ -615,6 +661,10 @@ def report_command(
     terminal.say("read " + ", ".join(f"{key} {path}" for key, path in result.inputs.items()))
     terminal.say(f"wrote {result.out_dir}: {len(result.figures)} figures ({', '.join(result.figures)}) as SVG and PNG, report.json")
     terminal.say(f"open {result.page}")
+    _write_result(json_out, "report", {
+        "out": str(result.out_dir), "page": str(result.page), "figures": list(result.figures),
+        "inputs": {key: str(path) for key, path in result.inputs.items()},
+    })
 
 
 @app.command("demo")
@@ -622,6 +672,7 @@ def demo_command(
     sim: str = typer.Option("all", "--sim", metavar="driving|warehouse|all", help="Which bundled simulator to run the pipeline on."),
     out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Where every file goes (the committed traces/ and generated/ are not touched) [default: autocop-demo]."),
     workdir: Optional[Path] = typer.Option(None, "--workdir", hidden=True),
+    json_out: Optional[Path] = _json_option(),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
     """The main job: record, mine, learn, generate (Python and JavaScript), evaluate and report.
@@ -639,7 +690,7 @@ def demo_command(
     if sim not in (*SIMULATORS, "all"):
         raise AutocopError(f"--sim {sim}: expected driving, warehouse or all")
     sims = SIMULATORS if sim == "all" else (sim,)
-    terminal = Terminal(quiet)
+    terminal = _terminal(quiet, json_out)
     with terminal.progress("demo", STAGES * len(sims), "stages") as update:
         done = [0]
 
@@ -651,4 +702,10 @@ def demo_command(
 
         result = demo(sims, workdir, progress=stage)
     terminal.say(report(result))
+    _write_result(json_out, "demo", {
+        "workdir": str(result.workdir),
+        "simulators": [{"sim": d.sim, "folder": str(d.folder), "adaptations": d.adaptations,
+                        "evaluation": d.evaluation.document(), "report": str(d.report),
+                        "files": [str(f) for f in d.files]} for d in result.sims],
+    })
 

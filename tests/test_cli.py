@@ -53,3 +53,34 @@ def test_generate_writes_beside_its_input_by_default(tmp_path):
                           capture_output=True, text=True, cwd=tmp_path.parent)
     assert done.returncode == 0, done.stderr
     assert (tmp_path / "js" / "index.js").is_file()
+
+
+def test_json_dash_on_every_command_prints_one_json_document_on_stdout(tmp_path):
+    import json
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    fixture = root / "tests" / "js" / "fixtures" / "driving" / "adaptations.yaml"
+
+    def result(*args: str) -> dict:
+        done = subprocess.run([sys.executable, "-m", "autocop_cli", *args, "--json", "-"], capture_output=True,
+                              text=True, cwd=tmp_path)
+        assert done.returncode == 0, done.stderr
+        document = json.loads(done.stdout)  # nothing else on stdout
+        assert document["schema"] == "autocop/result@1"
+        return document
+
+    recorded = result("record", "--sim", "warehouse", "--episodes", "40", "-o", "w.jsonl", "--qtable-out", "q.json")
+    assert recorded["command"] == "record" and recorded["episodes"] == 40
+    mined = result("mine", "w.jsonl", "-o", "options.yaml")
+    assert mined["options"] > 0 and mined["options_file"] == "options.yaml"
+    learned = result("learn", "options.yaml", "--episodes", "40", "--gate-rollouts", "0", "-o", "a.yaml")
+    assert learned["adaptations_file"] == "a.yaml" and isinstance(learned["adaptations"], list)
+    (tmp_path / "d").mkdir()
+    (tmp_path / "d" / "adaptations.yaml").write_bytes(fixture.read_bytes())
+    generated = result("generate", "d/adaptations.yaml", "--lang", "js")
+    assert generated["out"] == "d/js" and generated["files"][-1] == "index.js"
+    ran = result("online", "--sim", "warehouse", "--ticks", "2000", "-o", "on")
+    assert ran["ticks"] >= 2000 and "in_force" in ran
+    for document in (recorded, mined, learned, generated, ran):
+        assert set(document) >= {"schema", "command"}
