@@ -504,10 +504,11 @@ def evaluate_command(
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run every adaptation to its end, open-loop (to compare with the interrupting default)."),
     regime: str = _REGIME,
     decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="η of the cost-adjusted return (return minus η per decision) [default: the one the adaptations were learned with]."),
-    decision_costs: Optional[str] = typer.Option(None, "--decision-costs", metavar="ETA,ETA,...", help="The trade-off: learn again at each η (e.g. 0,0.5,1,2,4) from the same options, evaluate each, print decisions and return of both arms per η."),
-    options: Optional[Path] = typer.Option(None, "--options", metavar="OPTIONS_FILE", help="With --decision-costs: the options to learn from [default: options.yaml beside the adaptations]."),
-    start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="With --decision-costs: the Q-table learning starts from (as 'autocop learn --start-from')."),
-    workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Run the seeds (with --decision-costs: the decision costs) on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the figures are the same as serially."),
+    decision_costs: Optional[str] = typer.Option(None, "--decision-costs", metavar="ETA,ETA,...", help="The trade-off: learn again at each η (e.g. 0,0.5,1,2,4) from the same options, evaluate each, print decisions and return of both arms per η (--sweep decision_cost=...)."),
+    sweep_spec: Optional[str] = typer.Option(None, "--sweep", metavar="NAME=V,V,...", help="Learn again with each value of a learning parameter (e.g. alpha=0.05,0.1,0.2; gamma, epsilon, episodes, select, ...: the fields of 'autocop learn'), evaluate each, print the trade-off table."),
+    options: Optional[Path] = typer.Option(None, "--options", metavar="OPTIONS_FILE", help="With --sweep or --decision-costs: the options to learn from [default: options.yaml beside the adaptations]."),
+    start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="With --sweep or --decision-costs: the Q-table learning starts from (as 'autocop learn --start-from')."),
+    workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Run the seeds (with a sweep: each learning, and each value's seeds) on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the figures are the same as serially."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Run them on an existing Dask cluster (its workers must see the adaptations at the same paths)."),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
@@ -522,27 +523,36 @@ def evaluate_command(
     most half, violation rates per 1000 ticks no worse (driving); 100% deliveries and at most
     half the decisions per episode (warehouse). Every environment reports return, decisions
     and the cost-adjusted return per tick or per episode, and success rate where it has a goal.
-    With --decision-costs, prints the trade-off table (one learning and evaluation per η).
+    With --decision-costs or --sweep, prints the trade-off table (one learning per value, then
+    one evaluation per value and seed).
     """
+    from functools import partial
+
     from autocop_cli.parallel import engine
-    from autocop_cli.runtime.evaluate import evaluate, sweep_decision_costs, write_evaluation, write_sweep
+    from autocop_cli.runtime.evaluate import evaluate, parse_sweep, sweep, sweep_decision_costs, write_evaluation, write_sweep
 
     steps = _renamed(decisions, steps, "--decisions", "--steps")
     terminal = _terminal(quiet, json_out)
-    if decision_costs is not None:
-        try:
-            costs = [float(text) for text in decision_costs.split(",")]
-        except ValueError:
-            raise AutocopError(f"--decision-costs '{decision_costs}': expected numbers separated by commas, like 0,0.5,1,2,4") from None
-        with engine(workers, scheduler) as runner, terminal.progress("learning and evaluating", len(costs), "decision costs") as update:
+    if decision_costs is not None or sweep_spec is not None:
+        if decision_costs is not None and sweep_spec is not None:
+            raise AutocopError("give --decision-costs or --sweep (one parameter per sweep), not both")
+        if decision_costs is not None:
+            try:
+                values: list = [float(text) for text in decision_costs.split(",")]
+            except ValueError:
+                raise AutocopError(f"--decision-costs '{decision_costs}': expected numbers separated by commas, like 0,0.5,1,2,4") from None
+            run = partial(sweep_decision_costs, sim, adaptations, values)
+        else:
+            parameter, values = parse_sweep(sweep_spec)
+            run = partial(sweep, sim, adaptations, parameter, values)
+        tasks = len(values) * (seeds + 1)  # per value: its learning, then one task per seed
+        with engine(workers, scheduler) as runner, terminal.progress("learning and evaluating", tasks, "tasks") as update:
             _announce(runner)
-            sweep = sweep_decision_costs(
-                sim, adaptations, costs, options=options, start_from=start_from, seeds=seeds, first_seed=first_seed,
-                decisions=steps, episodes=episodes, progress=update, engine=runner,
-            )
-        terminal.say(sweep.table())
+            swept = run(options=options, start_from=start_from, seeds=seeds, first_seed=first_seed,
+                        decisions=steps, episodes=episodes, progress=update, engine=runner)
+        terminal.say(swept.table())
         if json_out is not None:
-            write_sweep(json_out, sweep)
+            write_sweep(json_out, swept)
             _wrote(terminal, json_out)
         return
 

@@ -798,20 +798,21 @@ def machine_layout(head: Sequence[tuple[str, bytes]], lists: Sequence[tuple[str,
     return b"".join(parts)
 
 
-def load_plain(path: str | os.PathLike[str], schema: str) -> dict[str, Any]:
+def load_plain(path: str | os.PathLike[str], schema: str, older: tuple[str, ...] = ()) -> dict[str, Any]:
     """A small YAML or JSON file of ``schema`` as plain data, parsed strictly
     (``parse_document``), for a reader that checks the fields it uses and leaves the others
-    alone (``autocop report`` reads evaluations whatever metrics they have)."""
-    return _schema_document(str(path), read_text(path), schema)
+    alone (``autocop report`` reads evaluations whatever metrics they have). ``older``: the
+    schemas (with their version) of earlier files it also reads."""
+    return _schema_document(str(path), read_text(path), schema, older)
 
 
-def _schema_document(where: str, text: str, schema: str) -> dict[str, Any]:
-    """``text`` parsed strictly, checked to be a mapping whose ``schema`` is ``schema@1``."""
+def _schema_document(where: str, text: str, schema: str, older: tuple[str, ...] = ()) -> dict[str, Any]:
+    """``text`` parsed strictly, checked to be a mapping whose ``schema`` is ``schema@1`` (or one of ``older``)."""
     generic = parse_document(where, text)
     if not isinstance(generic, dict):
         raise InputError(where, f"an {schema} document (a mapping)", got=_kind_of(generic))
     found = generic.get("schema")
-    if found != f"{schema}@1":
+    if found != f"{schema}@1" and found not in older:
         raise InputError(where, f"'{schema}@1'", line=line_of(where, ("schema",)), field="schema", got=found)
     return generic
 

@@ -79,6 +79,8 @@ from __future__ import annotations
 import math
 import os
 import time
+import types
+import typing
 from collections.abc import Callable, Hashable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
@@ -160,6 +162,39 @@ class LearnParams:
         default ``SETTINGS`` where not given."""
         paper = QParams()
         return self.with_defaults({**{name: getattr(paper, name) for name in HYPERPARAMS}, **SETTINGS})
+
+    @staticmethod
+    def parse(name: str, text: str) -> Any:
+        """The value of the field ``name`` that ``text`` spells (``--sweep alpha=0.05,0.1``): an
+        integer, a number, true/false or one of a field's choices, as its type says; the range
+        is ``check``'s."""
+        hints = typing.get_type_hints(LearnParams)
+        if name not in hints:
+            raise AutocopError(f"'{name}' is not a learning parameter; one of {', '.join(hints)}")
+        hint = hints[name]
+        union = typing.get_origin(hint) in (typing.Union, types.UnionType)
+        kinds = [kind for kind in (typing.get_args(hint) if union else (hint,)) if kind is not type(None)]
+        text = text.strip()
+        for kind in kinds:
+            if typing.get_origin(kind) is Literal:
+                if text in typing.get_args(kind):
+                    return text
+                expected = "one of " + ", ".join(typing.get_args(kind))
+            elif kind is bool:
+                if text.lower() in ("true", "false"):
+                    return text.lower() == "true"
+                expected = "true or false"
+            else:
+                try:
+                    value = kind(text)
+                except ValueError:
+                    expected = "an integer" if kind is int else "a number"
+                    continue
+                if kind is float and not math.isfinite(value):
+                    expected = "a finite number"
+                    continue
+                return value
+        raise AutocopError(f"{name}: expected {expected}, got '{text}'")
 
     def with_defaults(self, values: Mapping[str, Any]) -> LearnParams:
         """These parameters with the hyperparameters and settings not given taken from ``values``."""

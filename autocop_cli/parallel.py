@@ -28,6 +28,8 @@ from autocop_cli.errors import AutocopError
 
 Item = TypeVar("Item")
 Result = TypeVar("Result")
+Follow = TypeVar("Follow")
+FollowResult = TypeVar("FollowResult")
 # on_done(finished, total): called as each task finishes
 Progress = Callable[[int, int], None]
 
@@ -48,6 +50,34 @@ class Engine:
                 on_done(len(results), len(items))
         return results
 
+    def map_then(
+        self,
+        task: Callable[[Item], Result],
+        items: Sequence[Item],
+        then: Callable[[Result, Follow], FollowResult],
+        follows: Sequence[Sequence[Follow]],
+        on_done: Progress | None = None,
+    ) -> list[tuple[Result, list[FollowResult]]]:
+        """A graph of two stages: ``task(items[i])``, then ``then(its result, f)`` for each ``f``
+        of ``follows[i]``, each a task of its own that waits only for its ``items[i]``. Returns
+        per item its result and its follow-ups' results, in order; serially, in that order."""
+        total = len(items) + sum(len(fan) for fan in follows)
+        done = 0
+        results = []
+        for item, fan in zip(items, follows, strict=True):
+            first = task(item)
+            done += 1
+            if on_done is not None:
+                on_done(done, total)
+            after = []
+            for follow in fan:
+                after.append(then(first, follow))
+                done += 1
+                if on_done is not None:
+                    on_done(done, total)
+            results.append((first, after))
+        return results
+
 
 class DaskEngine(Engine):
     """Tasks submitted to a Dask client; results gathered in the order of the items."""
@@ -60,19 +90,45 @@ class DaskEngine(Engine):
         self.in_process = False
 
     def map(self, task: Callable[[Item], Result], items: Sequence[Item], on_done: Progress | None = None) -> list[Result]:
-        from dask.distributed import as_completed
-
         futures = self.client.map(task, list(items), pure=False)
         try:
-            for finished, future in enumerate(as_completed(futures), 1):
-                if future.status == "error":
-                    break  # gather below raises the task's own exception
-                if on_done is not None:
-                    on_done(finished, len(futures))
+            self._wait(futures, on_done)
             return self.client.gather(futures)
         finally:
             for future in futures:
                 future.release()
+
+    def map_then(
+        self,
+        task: Callable[[Item], Result],
+        items: Sequence[Item],
+        then: Callable[[Result, Follow], FollowResult],
+        follows: Sequence[Sequence[Follow]],
+        on_done: Progress | None = None,
+    ) -> list[tuple[Result, list[FollowResult]]]:
+        # a follow-up gets its item's future as argument: Dask runs it once that one is done,
+        # on any worker (the result moves to it), while the other items are still running
+        firsts = self.client.map(task, list(items), pure=False)
+        afters = [[self.client.submit(then, first, follow, pure=False) for follow in fan]
+                  for first, fan in zip(firsts, follows, strict=True)]
+        every = firsts + [future for fan in afters for future in fan]
+        try:
+            self._wait(every, on_done)
+            return list(zip(self.client.gather(firsts), self.client.gather(afters)))
+        finally:
+            for future in every:
+                future.release()
+
+    @staticmethod
+    def _wait(futures: list[Any], on_done: Progress | None) -> None:
+        """Until every future is done or one failed (gathering then raises the task's own exception)."""
+        from dask.distributed import as_completed
+
+        for finished, future in enumerate(as_completed(futures), 1):
+            if future.status == "error":
+                return
+            if on_done is not None:
+                on_done(finished, len(futures))
 
 
 @contextmanager

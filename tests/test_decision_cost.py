@@ -194,9 +194,10 @@ def test_the_trade_off_table_learns_at_each_cost(tmp_path):
     assert lines[1].split()[:4] == ["η", "adaptations", "decisions_per_episode", "atomic"]
     assert [line.split()[0] for line in lines[2:4]] == ["0", "2"]
     document = json.loads((tmp_path / "sweep.json").read_text())
-    assert document["schema"] == "autocop/decision-costs@1"
+    assert document["schema"] == "autocop/sweep@1"
+    assert (document["parameter"], document["values"]) == ("decision_cost", [0.0, 2.0])
     rows = document["rows"]
-    assert [row["decision_cost"] for row in rows] == [0.0, 2.0]
+    assert [(row["value"], row["decision_cost"]) for row in rows] == [(0.0, 0.0), (2.0, 2.0)]
     for row in rows:
         for arm in ("atomic", "autocop"):
             for metric in ("return_per_episode", "decisions_per_episode", "success_rate", "cost_adjusted_return_per_episode"):
@@ -206,6 +207,33 @@ def test_the_trade_off_table_learns_at_each_cost(tmp_path):
     atomic = rows[1]["arms"]["atomic"]
     assert atomic["cost_adjusted_return_per_episode"]["mean"] == pytest.approx(
         atomic["return_per_episode"]["mean"] - 2 * atomic["decisions_per_episode"]["mean"], abs=1e-3)
+
+
+def test_a_sweep_of_a_learning_parameter_names_it_and_a_bad_one_is_one_error_line(tmp_path):
+    warehouse = str(ROOT / "generated" / "warehouse")
+    result = run_cli(
+        "evaluate", "--adaptations", warehouse, "--sweep", "select=best-value,best-option",
+        "--start-from", str(ROOT / "traces" / "warehouse.qtable.json"), "--seeds", "2", "--episodes", "30",
+        "--json", "sweep.json", cwd=tmp_path,
+    )
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()
+    assert lines[0].startswith("warehouse: the trade-off of select, 2 seeds")
+    assert [line.split()[0] for line in lines[2:4]] == ["best-value", "best-option"]
+    document = json.loads((tmp_path / "sweep.json").read_text())
+    assert (document["parameter"], [row["value"] for row in document["rows"]]) == ("select", ["best-value", "best-option"])
+    assert document["provenance"]["parameters"]["values"] == ["best-value", "best-option"]
+    for bad, message in {
+        "learning_rate=0.1": "--sweep 'learning_rate=0.1': 'learning_rate' is not a learning parameter; one of decisions,",
+        "alpha=0.1,fast": "--sweep 'alpha=0.1,fast': alpha: expected a number, got 'fast'",
+        "alpha=0.1,2": "--sweep alpha=2: learning parameter 'alpha': expected a number in (0, 1]",
+        "gate_rollouts=1.5": "--sweep 'gate_rollouts=1.5': gate_rollouts: expected an integer, got '1.5'",
+        "alpha": "--sweep 'alpha': expected NAME=VALUE,VALUE,...",
+    }.items():
+        refused = run_cli("evaluate", "--adaptations", warehouse, "--sweep", bad, "--json", "bad.json", cwd=tmp_path)
+        assert refused.returncode == 1 and refused.stderr.startswith(f"error: {message}"), refused.stderr
+        assert len(refused.stderr.strip().splitlines()) == 1
+        assert not (tmp_path / "bad.json").exists()
 
 
 def test_learn_says_so_when_no_option_is_worth_its_cost():

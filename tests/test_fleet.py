@@ -189,11 +189,46 @@ def test_a_real_cluster_started_with_dask_scheduler_and_dask_worker(fleet, tmp_p
         serial = autocop("mine", str(fleet / "traces"), "-o", str(tmp_path / "serial.yaml"), cwd=fleet)
         assert (tmp_path / "cluster.yaml").read_bytes() == (tmp_path / "serial.yaml").read_bytes()
         assert serial.returncode == 0
+        # a sweep of a hyperparameter: each learning a task, each (value, seed) a task after it
+        sweeps = {}
+        for name, flags in {"serial": [], "cluster": ["--scheduler", address]}.items():
+            done = autocop("evaluate", "--sim", "warehouse", "--adaptations", str(ROOT / "generated" / "warehouse"),
+                           "--sweep", "gamma=0.9,0.99", "--start-from", str(ROOT / "traces" / "warehouse.qtable.json"),
+                           "--seeds", "2", "--episodes", "30", "--json", str(tmp_path / f"{name}-sweep.json"), *flags,
+                           cwd=tmp_path)
+            assert done.returncode == 0, done.stderr
+            sweeps[name] = (tmp_path / f"{name}-sweep.json").read_bytes()
+        assert sweeps["cluster"] == sweeps["serial"]
+        assert json.loads(sweeps["serial"])["values"] == [0.9, 0.99]
     finally:
         for process in reversed(processes):
             process.terminate()
         for process in processes:
             process.wait(timeout=30)
+
+
+def test_a_graph_of_two_stages_runs_each_follow_up_after_its_item_serially_and_on_dask():
+    from autocop_cli.parallel import Engine
+
+    calls = []
+
+    def first(item: int) -> int:
+        calls.append(("first", item))
+        return item * 10
+
+    def then(result: int, follow: int) -> int:
+        calls.append(("then", result, follow))
+        return result + follow
+
+    expected = [(10, [11, 12]), (20, [21])]
+    assert Engine().map_then(first, [1, 2], then, [[1, 2], [1]]) == expected
+    # serially: each item, then its follow-ups, in order (as a sweep learns a value, then its seeds)
+    assert calls == [("first", 1), ("then", 10, 1), ("then", 10, 2), ("first", 2), ("then", 20, 1)]
+    seen = []
+    with engine(workers=2) as runner:
+        assert runner.map_then(lambda item: item * 10, [1, 2], lambda result, follow: result + follow,
+                               [[1, 2], [1]], lambda done, total: seen.append((done, total))) == expected
+    assert seen == [(done, 5) for done in range(1, 6)]  # five tasks: two items, three follow-ups
 
 
 def test_an_unreachable_scheduler_and_two_engines_at_once_are_one_error_line(fleet):
@@ -236,3 +271,4 @@ def test_a_decision_cost_sweep_on_two_workers_writes_the_serial_table(tmp_path):
     serial, spread = sweep("serial.json"), sweep("dask.json", "--workers", "2")
     assert serial.returncode == 0 and spread.returncode == 0, spread.stderr
     assert (tmp_path / "serial.json").read_bytes() == (tmp_path / "dask.json").read_bytes()
+    assert spread.stdout.replace("dask.json", "serial.json") == serial.stdout

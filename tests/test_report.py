@@ -79,7 +79,7 @@ def test_every_figure_is_drawn_and_its_numbers_are_the_evaluations(results):
         for name, summary in metrics.items():
             assert plotted[name][arm] == {"mean": summary["mean"], "ci95": summary["ci95"]}, (arm, name)
     sweep = data["figures"]["decision-costs"]
-    assert [p["cost"] for p in sweep["points"]] == [0, 0.5, 1]
+    assert [p["value"] for p in sweep["points"]] == [0, 0.5, 1]
     assert sweep["points"][2]["arms"]["autocop"] == [900, -1.1]
 
     adaptations = data["figures"]["adaptations"]["adaptations"]
@@ -135,11 +135,33 @@ def test_the_trade_off_of_evaluate_decision_costs_is_drawn(results, tmp_path):
     rows = json.loads((tmp_path / "decision-costs.json").read_text())["rows"]
     plotted = embedded_data(built.page)["figures"]["decision-costs"]
     assert plotted["decisions"] == "decisions_per_1000_ticks" and plotted["returns"] == "return_per_tick"
-    assert [p["cost"] for p in plotted["points"]] == [row["decision_cost"] for row in rows]
+    assert [p["value"] for p in plotted["points"]] == [row["decision_cost"] for row in rows]
     for point, row in zip(plotted["points"], rows):
         for arm in ("atomic", "autocop"):
             metrics = row["arms"][arm]
             assert point["arms"][arm] == [metrics["decisions_per_1000_ticks"]["mean"], metrics["return_per_tick"]["mean"]]
+
+
+def test_a_sweep_of_a_learning_parameter_is_drawn_by_its_values_and_an_older_sweep_file_still_reads(results, tmp_path):
+    from autocop_cli.report.model import read_sweep
+    from autocop_cli.runtime.evaluate import sweep, write_sweep
+
+    workdir, _ = results
+    folder = workdir / "driving"
+    write_sweep(tmp_path / "alpha.json", sweep(
+        "driving", folder, "alpha", [0.2, 0.05], start_from=folder / "atomic-qtable.json", seeds=2, decisions=300))
+    built = build_report(folder / "evaluation.json", tmp_path / "report", sweep=tmp_path / "alpha.json")
+    plotted = embedded_data(built.page)["figures"]["decision-costs"]
+    assert plotted["parameter"] == "alpha"
+    assert [p["value"] for p in plotted["points"]] == [0.05, 0.2]  # numbers in their order
+    assert "Decisions against return at each alpha" in built.page.read_text()
+    # a file of the earlier schema, one row per η under decision_cost, is read as before
+    document = json.loads((tmp_path / "alpha.json").read_text())
+    older = {"schema": "autocop/decision-costs@1", "provenance": {}, "sim": "driving",
+             "rows": [{k: v for k, v in row.items() if k != "value"} for row in document["rows"]]}
+    (tmp_path / "older.json").write_text(json.dumps(older))
+    read = read_sweep(tmp_path / "older.json")
+    assert read.parameter == "decision_cost" and [p.value for p in read.points] == [row["decision_cost"] for row in older["rows"]]
 
 
 def test_a_folder_that_is_not_a_report_is_never_replaced(results, tmp_path):

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from autocop_cli.learning import _value_text
+from autocop_cli.runtime.evaluate import _value as swept_value
 from autocop_cli.report.model import (
     ARM_LABELS,
     Adaptations,
@@ -209,29 +210,33 @@ def _metric_panel(axes: Any, row: MetricRow, arms: Sequence[str]) -> None:
 
 
 def draw_sweep(sweep: Sweep, arms: Sequence[str]) -> Figure:
+    name = "η" if sweep.parameter == "decision_cost" else sweep.parameter
+    label = "decision cost η" if sweep.parameter == "decision_cost" else sweep.parameter
+
     def draw(figure: Any) -> None:
         axes = figure.add_subplot()
         for arm in arms:
-            points = [(p.cost, *p.arms[arm]) for p in sweep.points if arm in p.arms]
+            points = [(p.value, *p.arms[arm]) for p in sweep.points if arm in p.arms]
             if not points:
                 continue
             axes.plot([x for _, x, _ in points], [y for _, _, y in points], marker="o", color=_arm_colour(arm),
                       label=_arm_label(arm))
-            for cost, x, y in points:
-                axes.annotate(f"η={cost:g}", (x, y), textcoords="offset points", xytext=(4, 4), fontsize=8)
+            for value, x, y in points:
+                axes.annotate(f"{name}={swept_value(value)}", (x, y), textcoords="offset points", xytext=(4, 4), fontsize=8)
         axes.set_xlabel(sweep.decisions.replace("_", " "))
         axes.set_ylabel(sweep.returns.replace("_", " "))
         axes.legend(frameon=False)
 
     caption = (
-        "Decisions against return at each decision cost η (learning at each η from the same options): "
+        f"Decisions against return at each {label} (learning with each from the same options): "
         "up and to the left is better."
     )
     data = {
-        "decisions": sweep.decisions, "returns": sweep.returns,
-        "points": [{"cost": p.cost, "arms": {a: list(v) for a, v in p.arms.items()}} for p in sweep.points],
+        "parameter": sweep.parameter, "decisions": sweep.decisions, "returns": sweep.returns,
+        "points": [{"value": p.value, "arms": {a: list(v) for a, v in p.arms.items()}} for p in sweep.points],
     }
-    return _render("decision-costs", "Decisions against return across decision costs", caption, data, (6.5, 4), draw)
+    title = "decision costs" if sweep.parameter == "decision_cost" else f"values of {sweep.parameter}"
+    return _render("decision-costs", f"Decisions against return across {title}", caption, data, (6.5, 4), draw)
 
 
 # ---- the online timeline ----------------------------------------------------------------------

@@ -44,7 +44,7 @@ class MetricRow:
 
 @dataclass(frozen=True)
 class SweepPoint:
-    cost: float
+    value: Any  # of the parameter swept: η, or a learning parameter's (a number, true/false, a choice)
     arms: dict[str, tuple[float, float]]  # arm -> (decisions, return)
 
 
@@ -53,6 +53,7 @@ class Sweep:
     decisions: str  # the metric on the x axis, e.g. decisions_per_1000_ticks
     returns: str  # the metric on the y axis, e.g. return_per_tick
     points: tuple[SweepPoint, ...]
+    parameter: str = "decision_cost"  # what was swept (a field of learning.LearnParams)
 
 
 @dataclass(frozen=True)
@@ -185,7 +186,12 @@ def _number_or_null(value: Any) -> bool:
 def _sweep(document: dict[str, Any]) -> tuple[Sweep | None, str | None]:
     """The sweep of decision costs, if the evaluation has one: a list of entries, each with its
     cost (``decision_cost``) and ``arms.<arm>.<metric>.mean`` like the evaluation's own; and
-    what was expected, when a sweep is there in another shape."""
+    what was expected, when a sweep is there in another shape. A sweep document
+    (``autocop/sweep@1``) names its ``parameter``, and each row its ``value``."""
+    parameter = document.get("parameter")
+    swept = isinstance(parameter, str) and bool(parameter)
+    value_keys = ("value",) if swept else COST_KEYS
+
     def looks_swept(value: Any) -> bool:
         return isinstance(value, list) and bool(value) and all(
             isinstance(e, dict) and "arms" in e and any(k in e for k in COST_KEYS) for e in value)
@@ -202,9 +208,10 @@ def _sweep(document: dict[str, Any]) -> tuple[Sweep | None, str | None]:
         return None, expected
     points, axes = [], None
     for entry in entries:
-        cost = next((entry.get(key) for key in COST_KEYS if isinstance(entry, dict) and key in entry), None)
+        value = next((entry.get(key) for key in value_keys if isinstance(entry, dict) and key in entry), None)
         arms = entry.get("arms") if isinstance(entry, dict) else None
-        if not _number_or_null(cost) or cost is None or not isinstance(arms, dict) or not arms:
+        acceptable = _number_or_null(value) or (swept and isinstance(value, (str, bool)))  # a choice, true/false
+        if not acceptable or value is None or not isinstance(arms, dict) or not arms:
             return None, expected
         found = {}
         for arm, metrics in arms.items():
@@ -219,15 +226,18 @@ def _sweep(document: dict[str, Any]) -> tuple[Sweep | None, str | None]:
             if not (_number_or_null(x) and _number_or_null(y)) or x is None or y is None:
                 return None, expected
             found[arm] = (float(x), float(y))
-        points.append(SweepPoint(float(cost), found))
+        points.append(SweepPoint(value if isinstance(value, (str, bool)) else float(value), found))
     assert axes is not None
-    return Sweep(axes[0], axes[1], tuple(sorted(points, key=lambda p: p.cost))), None
+    if all(isinstance(p.value, float) for p in points):  # numbers in their order, others as listed
+        points.sort(key=lambda p: p.value)
+    return Sweep(axes[0], axes[1], tuple(points), parameter if swept else "decision_cost"), None
 
 
 def read_sweep(path: str | os.PathLike[str]) -> Sweep:
-    """The trade-off written by ``autocop evaluate --decision-costs ... --json FILE``
-    (``autocop/decision-costs@1``: one row per η, each an evaluation)."""
-    document = load_plain(path, "autocop/decision-costs")
+    """The trade-off written by ``autocop evaluate --sweep/--decision-costs ... --json FILE``
+    (``autocop/sweep@1``: one row per value, each an evaluation; or the older
+    ``autocop/decision-costs@1``, one row per η)."""
+    document = load_plain(path, "autocop/sweep", older=("autocop/decision-costs@1",))
     sweep, problem = _sweep(document)
     if sweep is None:
         raise InputError(str(path), problem or "a list of rows, one per decision cost", field="rows")

@@ -25,7 +25,9 @@ from __future__ import annotations
 
 import math
 import os
-from collections.abc import Callable, Mapping
+import tempfile
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from functools import partial
 from pathlib import Path
@@ -177,31 +179,12 @@ def evaluate(
     whichever process ran it. ``progress(done, seeds)`` is told as the seeds are done. ``interrupt=False`` runs the
     adaptations open-loop (``--no-interrupt``).
     """
-    if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 2:
-        raise AutocopError(f"seeds: expected an integer >= 2 (an interval needs two runs), got {seeds!r}")
-    folder = module_folder(adaptations_dir)  # first: a missing folder is the clearest error
-    qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
-    table = load_qtable(qtable_path)
-    check_generation_of(qtable_path, table.provenance)
-    # hashed now: an input changed or removed while the arms run must not lose the results
-    read = {qtable_path: sha256_file(qtable_path)}, ({config: sha256_file(config)} if config else {})
-    system = make_system(sim, table, config, regime)
-    env = system.env
-    if decisions is None and episodes is None:
-        amount = catalog.budget(env.spec, "evaluate")
-        decisions, episodes = amount.get("steps"), amount.get("episodes")
-    if decisions is None and episodes is None:
-        if env.episodic:
-            episodes = DEFAULT_EPISODES
-        else:
-            decisions = DEFAULT_DECISIONS
-    budget = {"decisions": decisions} if decisions is not None else {"episodes": episodes}
-    seed_list = list(range(first_seed, first_seed + seeds))
+    plan = _plan(sim, adaptations_dir, seeds, first_seed, decisions, episodes, qtable, config, regime)
     runner = engine or Engine()
     runs = [
-        SeedRun(sim, str(folder), str(qtable_path), None if config is None else str(config), tuple(chunk), decisions,
-                episodes, regime, interrupt)
-        for chunk in _contiguous(seed_list, runner.slots)
+        SeedRun(sim, str(plan.folder), str(plan.qtable), None if config is None else str(config), tuple(chunk),
+                plan.decisions, plan.episodes, regime, interrupt)
+        for chunk in _contiguous(plan.seeds, runner.slots)
     ]
 
     def on_seed(seed: int) -> None:
@@ -212,6 +195,65 @@ def evaluate(
     finished = runner.map(task, runs, None if runner.in_process or progress is None else (
         lambda done, total: progress(done * seeds // total, seeds)  # runs of seeds finish whole
     ))
+    return _summarize(plan, finished, decision_cost, regime, interrupt)
+
+
+@dataclass
+class _Plan:
+    """What an evaluation runs on, settled before any seed runs."""
+
+    folder: Path  # the modules
+    qtable: Path
+    table: Any  # agent.QTable
+    system: Any  # control.System
+    # hashed when the plan is made: an input changed or removed while the arms run must not lose the results
+    qtable_digest: str
+    config_read: dict[Any, str]  # the config file, if any, with its sha256
+    seeds: list[int]
+    decisions: int | None
+    episodes: int | None
+
+    @property
+    def budget(self) -> dict[str, int]:
+        return {"decisions": self.decisions} if self.decisions is not None else {"episodes": self.episodes}
+
+
+def _plan(
+    sim: str | None, adaptations_dir: str | os.PathLike[str], seeds: int, first_seed: int, decisions: int | None,
+    episodes: int | None, qtable: str | os.PathLike[str] | None, config: str | os.PathLike[str] | None, regime: str,
+) -> _Plan:
+    if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 2:
+        raise AutocopError(f"seeds: expected an integer >= 2 (an interval needs two runs), got {seeds!r}")
+    folder = module_folder(adaptations_dir)  # first: a missing folder is the clearest error
+    qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
+    table = load_qtable(qtable_path)
+    check_generation_of(qtable_path, table.provenance)
+    digest, config_read = sha256_file(qtable_path), ({config: sha256_file(config)} if config else {})
+    system = make_system(sim, table, config, regime)
+    decisions, episodes = _budget(system.env, decisions, episodes)
+    return _Plan(folder, qtable_path, table, system, digest, config_read, list(range(first_seed, first_seed + seeds)),
+                 decisions, episodes)
+
+
+def _budget(env: Any, decisions: int | None, episodes: int | None) -> tuple[int | None, int | None]:
+    """(decisions, episodes) per run: those given, else the catalog's for the simulator, else
+    the paper's: 8000 decisions for a continuing task, 600 episodes for an episodic one."""
+    if decisions is None and episodes is None:
+        amount = catalog.budget(env.spec, "evaluate")
+        decisions, episodes = amount.get("steps"), amount.get("episodes")
+    if decisions is None and episodes is None:
+        if env.episodic:
+            episodes = DEFAULT_EPISODES
+        else:
+            decisions = DEFAULT_DECISIONS
+    return decisions, episodes
+
+
+def _summarize(
+    plan: _Plan, finished: list[SeedFigures], decision_cost: float | None, regime: str, interrupt: bool,
+) -> Evaluation:
+    """The evaluation of ``plan`` from the figures of its seeds (``finished``, in seed order)."""
+    system, env, table = plan.system, plan.system.env, plan.table
     values: dict[str, dict[str, list[float]]] = {arm: {} for arm in ARMS}
     interrupted_at: dict[str, dict[int, int]] = {arm: {} for arm in ARMS}
     goal_seen: list[bool] = []
@@ -224,7 +266,8 @@ def evaluate(
             for step, count in result.interrupted_at[arm].items():
                 interrupted_at[arm][step] = interrupted_at[arm].get(step, 0) + count
     in_force = finished[0].in_force
-    inputs = {**read[0], **{folder / name: digest for name, digest in finished[0].files.items()}, **read[1]}
+    modules = {plan.folder / name: digest for name, digest in finished[0].files.items()}
+    inputs = {plan.qtable: plan.qtable_digest, **modules, **plan.config_read}
     if decision_cost is None:
         decision_cost = learned_decision_cost(table, env.spec)
     notes = []
@@ -246,11 +289,12 @@ def evaluate(
         for name in values["atomic"]
         if name in values["autocop"]
     }
-    parameters = {"sim": env.spec, "seeds": seeds, "first_seed": first_seed, **budget, "decision_cost": decision_cost,
+    seeds, budget = plan.seeds, plan.budget
+    parameters = {"sim": env.spec, "seeds": len(seeds), "first_seed": seeds[0], **budget, "decision_cost": decision_cost,
                   **({"regime": regime} if system.regime else {}), "interrupt": interrupt}
-    origin = provenance("evaluate", inputs, parameters, first_seed)
+    origin = provenance("evaluate", inputs, parameters, seeds[0])
     notes.extend(system.notes(int(max(values["atomic"]["actions"] + values["autocop"]["actions"]))))
-    evaluation = Evaluation(env.describe(), seed_list, budget, in_force, arms, differences, [], origin, notes,
+    evaluation = Evaluation(env.describe(), seeds, budget, in_force, arms, differences, [], origin, notes,
                             decision_cost, interrupted_at)
     evaluation.targets = targets(env.spec, arms, differences, env.episodic)
     atomic = arms["atomic"]
@@ -296,6 +340,7 @@ def run_seeds(run: SeedRun, on_seed: Callable[[int], None] | None = None) -> See
     table = load_qtable(run.qtable)
     system = make_system(run.sim, table, run.config, run.regime)
     env = system.env
+    decisions, episodes = _budget(env, run.decisions, run.episodes)
     agent = make_agent(env)
     runtime = AdaptationRuntime(Path(run.folder), agent, on_problem=_refuse)
     figures: dict[str, dict[str, list[float]]] = {arm: {} for arm in ARMS}
@@ -306,7 +351,7 @@ def run_seeds(run: SeedRun, on_seed: Callable[[int], None] | None = None) -> See
             for arm in ARMS:
                 result = control(
                     env, atomic_policy(env, table, seed, system.exploit), runtime if arm == "autocop" else None,
-                    agent=agent, decisions=run.decisions, episodes=run.episodes, seed=seed, check_every=0,
+                    agent=agent, decisions=decisions, episodes=episodes, seed=seed, check_every=0,
                     interrupt=run.interrupt,
                 )
                 for name, value in result.figures().items():
@@ -430,20 +475,22 @@ def _ratio(b: float, a: float) -> str:
     return f"{b / a:.2f}x" if a else "n/a"
 
 
-# ---- the trade-off: one evaluation per decision cost -------------------------------------------
+# ---- sweeps: one learning and one evaluation per value of a learning parameter ----------------
 
-SWEEP_SCHEMA = "autocop/decision-costs@1"
+SWEEP_SCHEMA = "autocop/sweep@1"  # autocop/decision-costs@1 before: a sweep of η only
 
 
 @dataclass
-class CostSweep:
-    """``evaluate --decision-costs``: per η, what learning from the same options made of it and
-    its evaluation (both arms act on the Q-table learned at that η)."""
+class Sweep:
+    """``evaluate --sweep NAME=V,V,...`` (``--decision-costs`` sweeps η): per value of the
+    learning parameter ``parameter``, what learning from the same options made of it and its
+    evaluation (both arms act on the Q-table learned with that value)."""
 
     sim: str
+    parameter: str  # a field of learning.LearnParams
     episodic: bool
-    costs: list[float]
-    learned: list[tuple[int, int]]  # per η: (adaptations written, rejected by the gate)
+    values: list[Any]
+    learned: list[tuple[int, int]]  # per value: (adaptations written, rejected by the gate)
     evaluations: list[Evaluation]
     provenance: dict[str, Any] = field(default_factory=dict)
 
@@ -454,7 +501,7 @@ class CostSweep:
         return decisions, f"return_per_{per}", f"cost_adjusted_return_per_{per}"
 
     def pareto(self) -> list[bool]:
-        """Per η: whether no other η gives Auto-COP both fewer decisions and a higher return."""
+        """Per value: whether no other value gives Auto-COP both fewer decisions and a higher return."""
         decisions, ret, _ = self.names
         points = [(e.arms["autocop"][decisions].mean, e.arms["autocop"][ret].mean) for e in self.evaluations]
         return [
@@ -465,13 +512,15 @@ class CostSweep:
     def table(self) -> str:
         decisions, ret, adjusted = self.names
         seeds = self.evaluations[0].seeds if self.evaluations else []
-        head = f"{self.sim}: the trade-off of the decision cost η, {len(seeds)} seeds; mean [95% interval]"
-        rows = [("η", "adaptations", f"{decisions} atomic", "Auto-COP", f"{ret} atomic", "Auto-COP",
+        what = "the decision cost η" if self.parameter == "decision_cost" else self.parameter
+        head = f"{self.sim}: the trade-off of {what}, {len(seeds)} seeds; mean [95% interval]"
+        rows = [("η" if self.parameter == "decision_cost" else self.parameter, "adaptations",
+                 f"{decisions} atomic", "Auto-COP", f"{ret} atomic", "Auto-COP",
                  "Auto-COP - atomic", f"{adjusted} Auto-COP - atomic", "Pareto")]
-        for cost, (kept, rejected), evaluation, front in zip(self.costs, self.learned, self.evaluations, self.pareto()):
+        for value, (kept, rejected), evaluation, front in zip(self.values, self.learned, self.evaluations, self.pareto()):
             atomic, autocop, diff = evaluation.arms["atomic"], evaluation.arms["autocop"], evaluation.differences
             rows.append((
-                f"{cost:g}", f"{kept} ({rejected} rejected)",
+                _value(value), f"{kept} ({rejected} rejected)",
                 _interval(atomic[decisions]), _interval(autocop[decisions]),
                 _interval(atomic[ret]), _interval(autocop[ret]), _interval(diff[ret]), _interval(diff[adjusted]),
                 "yes" if front else "",
@@ -483,18 +532,34 @@ class CostSweep:
             "schema": SWEEP_SCHEMA,
             "provenance": self.provenance,
             "sim": self.sim,
+            "parameter": self.parameter,
+            "values": list(self.values),
             "rows": [
-                {"decision_cost": cost, "adaptations": kept, "rejected": rejected, "pareto": front,
+                {"value": value, "adaptations": kept, "rejected": rejected, "pareto": front,
                  **{k: v for k, v in evaluation.document().items() if k not in ("schema", "provenance")}}
-                for cost, (kept, rejected), evaluation, front in zip(self.costs, self.learned, self.evaluations, self.pareto())
+                for value, (kept, rejected), evaluation, front in zip(self.values, self.learned, self.evaluations, self.pareto())
             ],
         }
 
 
-def sweep_decision_costs(
+def parse_sweep(text: str) -> tuple[str, list[Any]]:
+    """``--sweep NAME=V,V,...``: the learning parameter and its values, each of the field's type."""
+    from autocop_cli.learning import LearnParams
+
+    name, equals, values = text.partition("=")
+    if not equals or not name.strip() or not values.strip():
+        raise AutocopError(f"--sweep '{text}': expected NAME=VALUE,VALUE,..., like alpha=0.05,0.1,0.2")
+    try:
+        return name.strip(), [LearnParams.parse(name.strip(), value) for value in values.split(",")]
+    except AutocopError as exc:
+        raise AutocopError(f"--sweep '{text}': {exc}") from None
+
+
+def sweep(
     sim: str | None,
     adaptations_dir: str | os.PathLike[str],
-    costs: list[float],
+    parameter: str,
+    values: list[Any],
     *,
     options: str | os.PathLike[str] | None = None,
     start_from: str | os.PathLike[str] | None = None,
@@ -504,19 +569,25 @@ def sweep_decision_costs(
     episodes: int | None = None,
     progress: Callable[[int, int], None] | None = None,
     engine: Engine | None = None,
-) -> CostSweep:
-    """Learn again at each decision cost in ``costs`` from the options the adaptations of
-    ``adaptations_dir`` were learned from (``options``, default the options.yaml beside their
-    adaptations.yaml), with the same learning parameters and seed (their provenance) and
-    ``start_from``, generate the Python modules and evaluate them (``evaluate``) at that η.
-    Each decision cost is one task of ``engine`` (``sweep_cell``; default: here, in turn);
-    ``progress(done, costs)`` is told as they finish."""
+) -> Sweep:
+    """Learn again with each value of the learning parameter ``parameter`` (a field of
+    ``learning.LearnParams``) from the options the adaptations of ``adaptations_dir`` were
+    learned from (``options``, default the options.yaml beside their adaptations.yaml), with
+    their other learning parameters and seed (their provenance) and ``start_from``, generate
+    the Python modules and evaluate them on seeds ``first_seed ..`` (as ``evaluate``).
+
+    The cells are tasks of ``engine`` (default: here, in turn): per value one learning
+    (``learn_value``), then per seed one evaluation of both arms (``evaluate_seed``) that
+    depends on it alone. Every cell is a pure function of its value and seed, so the sweep is
+    the same whatever ran it. ``progress(done, tasks)`` is told as the tasks finish."""
     from dataclasses import fields, replace
 
     from autocop_cli.learning import LearnParams, read_adaptations
 
-    if not costs or any(not (math.isfinite(c) and c >= 0) for c in costs):
-        raise AutocopError(f"--decision-costs: expected a list of numbers >= 0, like 0,0.5,1,2,4; got {costs!r}")
+    if not values:
+        raise AutocopError(f"--sweep {parameter}: expected at least one value")
+    if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 2:
+        raise AutocopError(f"seeds: expected an integer >= 2 (an interval needs two runs), got {seeds!r}")
     found = _beside(adaptations_dir, "adaptations.yaml")
     options_path = Path(options) if options is not None else _beside(adaptations_dir, "options.yaml")
     adaptations_file = read_adaptations(found)
@@ -526,46 +597,80 @@ def sweep_decision_costs(
     base = LearnParams(seed=learned.get("seed") or 0, **{
         f.name: recorded[f.name] for f in fields(LearnParams) if f.name in recorded and f.name != "seed"
     })
-    cells = [
-        SweepCell(sim, str(options_path), None if start_from is None else str(start_from), replace(base, decision_cost=cost),
-                  seeds, first_seed, decisions, episodes)
-        for cost in costs
-    ]
+    known = [f.name for f in fields(LearnParams)]
+    if parameter not in known:
+        raise AutocopError(f"--sweep {parameter}: not a learning parameter; one of {', '.join(known)}")
+    cells = []
+    for value in values:
+        params = replace(base, **{parameter: value})
+        try:
+            params.check()  # every value before any learning
+        except AutocopError as exc:
+            raise AutocopError(f"--sweep {parameter}={_value(value)}: {exc}") from None
+        cells.append(LearnCell(sim, str(options_path), None if start_from is None else str(start_from), params))
+    seed_list = list(range(first_seed, first_seed + seeds))
+    runs = [SeedRun(sim, "", "", None, (seed,), decisions, episodes) for seed in seed_list]  # the folder: the task's
     runner = engine or Engine()
+    done = runner.map_then(learn_value, cells, evaluate_seed, [runs] * len(cells), progress)
 
-
-    sweep = CostSweep(sim, False, [], [], [])
-    for cost, (adaptations, rejected, evaluation) in zip(costs, runner.map(sweep_cell, cells, progress)):
-        sweep.costs.append(cost)
-        sweep.learned.append((adaptations, rejected))
-        sweep.evaluations.append(evaluation)
-        sweep.episodic = "episodes" in evaluation.budget
+    result = Sweep(sim, parameter, False, list(values), [], [])
+    for cell, (learned_value, figures) in zip(cells, done):
+        with learned_value.unpacked() as folder:
+            plan = _plan(sim, folder, seeds, first_seed, decisions, episodes, None, None, "final")
+            evaluation = _summarize(plan, figures, cell.params.decision_cost, "final", True)
+        result.learned.append((learned_value.adaptations, learned_value.rejected))
+        result.evaluations.append(evaluation)
+        result.episodic = plan.system.env.episodic
     inputs = [options_path, found] + ([Path(start_from)] if start_from is not None else [])
-    parameters = {"sim": sim, "decision_costs": list(costs), "seeds": seeds, "first_seed": first_seed,
+    parameters = {"sim": sim, "parameter": parameter, "values": list(values), "seeds": seeds, "first_seed": first_seed,
                   **({"decisions": decisions} if decisions else {}), **({"episodes": episodes} if episodes else {})}
-    sweep.provenance = provenance("evaluate", inputs, parameters, first_seed)
-    return sweep
+    result.provenance = provenance("evaluate", inputs, parameters, first_seed)
+    return result
+
+
+def sweep_decision_costs(
+    sim: str | None, adaptations_dir: str | os.PathLike[str], costs: list[float], **kwargs: Any,
+) -> Sweep:
+    """``evaluate --decision-costs``: the sweep of η (``sweep`` of ``decision_cost``)."""
+    if not costs or any(isinstance(c, bool) or not (math.isfinite(c) and c >= 0) for c in costs):
+        raise AutocopError(f"--decision-costs: expected a list of numbers >= 0, like 0,0.5,1,2,4; got {costs!r}")
+    return sweep(sim, adaptations_dir, "decision_cost", [float(c) for c in costs], **kwargs)
 
 
 @dataclass(frozen=True)
-class SweepCell:
-    """One decision cost of a sweep: learn at it, generate, evaluate (what one task runs)."""
+class LearnCell:
+    """One value of a sweep: what its learning task runs."""
 
     sim: str
     options: str
     start_from: str | None
-    params: Any  # learning.LearnParams, with the cell's decision cost
-    seeds: int
-    first_seed: int
-    decisions: int | None
-    episodes: int | None
+    params: Any  # learning.LearnParams, with the cell's value
 
 
-def sweep_cell(cell: SweepCell) -> tuple[int, int, Evaluation]:
-    """(adaptations learned, rejected by the gate, their evaluation) at ``cell``'s decision
-    cost, in a scratch folder of the process that runs it."""
-    import tempfile
+@dataclass(frozen=True)
+class Learned:
+    """What a learning task made: its counts, and the files of its folder (adaptations.yaml,
+    qtable.json, the Python modules) as bytes, so that a task on another machine can evaluate
+    them."""
 
+    adaptations: int
+    rejected: int
+    files: dict[str, bytes]  # path relative to the folder -> contents
+
+    @contextmanager
+    def unpacked(self) -> Iterator[Path]:
+        """The files in a scratch folder of this process, removed afterwards."""
+        with tempfile.TemporaryDirectory(prefix="autocop-sweep-") as work:
+            folder = Path(work)
+            for name, contents in self.files.items():
+                (folder / name).parent.mkdir(parents=True, exist_ok=True)
+                (folder / name).write_bytes(contents)
+            yield folder
+
+
+def learn_value(cell: LearnCell) -> Learned:
+    """Learn with ``cell``'s parameters and generate the Python modules, in a scratch folder
+    of the process that runs it (a task of ``sweep``)."""
     from autocop_cli.codegen import generate
     from autocop_cli.learning import learn_file
 
@@ -574,9 +679,23 @@ def sweep_cell(cell: SweepCell) -> tuple[int, int, Evaluation]:
         result = learn_file(cell.options, folder / "adaptations.yaml", sim=cell.sim, params=cell.params,
                             start_from=cell.start_from)
         generate(folder / "adaptations.yaml", "py", folder / "py")
-        evaluation = evaluate(cell.sim, folder, seeds=cell.seeds, first_seed=cell.first_seed, decisions=cell.decisions,
-                              episodes=cell.episodes, decision_cost=cell.params.decision_cost)
-    return len(result.adaptations), len(result.rejected), evaluation
+        files = {path.relative_to(folder).as_posix(): path.read_bytes()
+                 for path in sorted(folder.rglob("*")) if path.is_file()}
+    return Learned(len(result.adaptations), len(result.rejected), files)
+
+
+def evaluate_seed(learned: Learned, run: SeedRun) -> SeedFigures:
+    """Both arms on ``run``'s seed with what ``learned`` holds (a task of ``sweep``)."""
+    from dataclasses import replace
+
+    with learned.unpacked() as folder:
+        return run_seeds(replace(run, folder=str(module_folder(folder)), qtable=str(find_qtable(folder))))
+
+
+def _value(value: Any) -> str:
+    if isinstance(value, bool):
+        return str(value).lower()
+    return f"{value:g}" if isinstance(value, float) else str(value)
 
 
 def _beside(adaptations_dir: str | os.PathLike[str], name: str) -> Path:
@@ -588,5 +707,5 @@ def _beside(adaptations_dir: str | os.PathLike[str], name: str) -> Path:
     raise AutocopError(f"{folder}: no {name} in this folder or the one above it")
 
 
-def write_sweep(path: str | os.PathLike[str], sweep: CostSweep) -> None:
-    atomic_write_text(path, dump_json(sweep.document()))
+def write_sweep(path: str | os.PathLike[str], swept: Sweep) -> None:
+    atomic_write_text(path, dump_json(swept.document()))
