@@ -3,7 +3,9 @@
 A command that has many independent pieces of work (the trace files of a fleet, the seeds of an
 evaluation) hands them to an ``Engine``: ``engine.map(task, items)`` returns the results in the
 order of ``items``, whatever order they finished in, so that a caller that combines them in that
-order gets the same bytes serially and on any number of workers.
+order gets the same bytes serially and on any number of workers. ``engine.map_then(task, items,
+then, follows)`` is a graph of two stages (a sweep: per value its learning, then per seed an
+evaluation that needs it), each follow-up a task that waits for its own item only.
 
 * ``engine()`` (no workers, no scheduler): the serial engine, a plain loop in this process.
 * ``engine(workers=N)``: a Dask ``LocalCluster`` of N worker processes (one thread each) on this

@@ -45,7 +45,7 @@ def trade_off(sim: str, costs: list[float], seeds: int) -> None:
     )
     print(sweep.table())
     if not sweep.episodic:
-        for cost, evaluation in zip(sweep.costs, sweep.evaluations):
+        for cost, evaluation in zip(sweep.values, sweep.evaluations):
             a, b = (evaluation.arms[arm]["interventions_per_1000_ticks"] for arm in ("atomic", "autocop"))
             print(f"  η {cost:g}: interventions per 1000 ticks {b.mean:.1f} vs atomic {a.mean:.1f} ({b.mean / a.mean:.2f}x)")
     print()
