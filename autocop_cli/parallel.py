@@ -144,7 +144,7 @@ def engine(workers: int | None = None, scheduler: str | None = None) -> Iterator
     if workers is not None and (isinstance(workers, bool) or workers < 1):
         raise AutocopError(f"--workers: expected an integer >= 1, got {workers!r}")
     try:
-        from dask.distributed import Client, LocalCluster
+        from dask.distributed import Client
     except ImportError:
         raise AutocopError(
             "--workers and --scheduler run on Dask, which is not installed: pip install 'autocop[dask]'"
@@ -159,11 +159,25 @@ def engine(workers: int | None = None, scheduler: str | None = None) -> Iterator
             workers_seen = len(client.scheduler_info().get("workers", {}))
             yield DaskEngine(client, f"Dask cluster at {scheduler} ({workers_seen} workers)")
         return
-    with LocalCluster(
-        n_workers=workers, threads_per_worker=1, processes=True,
-        dashboard_address=":0" if _has_dashboard() else None, silence_logs=logging.ERROR,
-    ) as cluster, Client(cluster) as client:
+    with _local_cluster(workers) as cluster, Client(cluster) as client:
         yield DaskEngine(client, f"Dask local cluster ({workers} worker processes)")
+
+
+def _local_cluster(workers: int) -> Any:
+    """A ``LocalCluster`` of ``workers`` processes of one thread each, whose workers do not run
+    Dask's statistical profiler: it samples the task's stack every 10 ms from a thread of the
+    worker, which takes the GIL from the task (mining ran 15-20 % slower in such a worker than in
+    this process, 5 % without it: benchmarks/fleet_overhead.py), for a dashboard page that a
+    command of a few seconds is not watched on. The nannies keep the setting for the workers they
+    start again after a crash."""
+    import dask
+    from dask.distributed import LocalCluster
+
+    with dask.config.set({"distributed.worker.profile.enabled": False}):
+        return LocalCluster(
+            n_workers=workers, threads_per_worker=1, processes=True,
+            dashboard_address=":0" if _has_dashboard() else None, silence_logs=logging.ERROR,
+        )
 
 
 def _check_reachable(address: str) -> None:
