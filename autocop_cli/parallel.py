@@ -92,13 +92,7 @@ class DaskEngine(Engine):
         self.in_process = False
 
     def map(self, task: Callable[[Item], Result], items: Sequence[Item], on_done: Progress | None = None) -> list[Result]:
-        futures = self.client.map(task, list(items), pure=False)
-        try:
-            self._wait(futures, on_done)
-            return self.client.gather(futures)
-        finally:
-            for future in futures:
-                future.release()
+        return self._results(self.client.map(task, list(items), pure=False), on_done)
 
     def map_then(
         self,
@@ -113,24 +107,30 @@ class DaskEngine(Engine):
         firsts = self.client.map(task, list(items), pure=False)
         afters = [[self.client.submit(then, first, follow, pure=False) for follow in fan]
                   for first, fan in zip(firsts, follows, strict=True)]
-        every = firsts + [future for fan in afters for future in fan]
-        try:
-            self._wait(every, on_done)
-            return list(zip(self.client.gather(firsts), self.client.gather(afters)))
-        finally:
-            for future in every:
-                future.release()
+        results = iter(self._results(firsts + [future for fan in afters for future in fan], on_done))
+        first_results = [next(results) for _ in firsts]
+        return [(first, [next(results) for _ in fan]) for first, fan in zip(first_results, afters)]
 
     @staticmethod
-    def _wait(futures: list[Any], on_done: Progress | None) -> None:
-        """Until every future is done or one failed (gathering then raises the task's own exception)."""
+    def _results(futures: list[Any], on_done: Progress | None) -> list[Any]:
+        """The futures' results in their order, each fetched as soon as it is done: the transfer of
+        one (pickled by its worker, unpickled here) overlaps the tasks still running, rather than
+        all of them coming at the end. A task's exception is raised here."""
         from dask.distributed import as_completed
 
-        for finished, future in enumerate(as_completed(futures), 1):
-            if future.status == "error":
-                return
-            if on_done is not None:
-                on_done(finished, len(futures))
+        place = {future.key: index for index, future in enumerate(futures)}
+        results: list[Any] = [None] * len(futures)
+        try:
+            finished = as_completed(futures, with_results=True, raise_errors=True)
+            for done, (future, result) in enumerate(finished, 1):
+                results[place[future.key]] = result
+                future.release()  # the worker may forget it
+                if on_done is not None:
+                    on_done(done, len(futures))
+            return results
+        finally:
+            for future in futures:
+                future.release()
 
 
 @contextmanager
@@ -176,7 +176,8 @@ def _local_cluster(workers: int) -> Any:
     with dask.config.set({"distributed.worker.profile.enabled": False}):
         return LocalCluster(
             n_workers=workers, threads_per_worker=1, processes=True,
-            dashboard_address=":0" if _has_dashboard() else None, silence_logs=logging.ERROR,
+            dashboard_address=":0" if _has_dashboard() else None,
+            silence_logs=logging.CRITICAL,  # a task's exception reaches the user as its error line, once
         )
 
 
