@@ -176,7 +176,7 @@ def _local_cluster(workers: int) -> Any:
     with dask.config.set({"distributed.worker.profile.enabled": False}):
         return LocalCluster(
             n_workers=workers, threads_per_worker=1, processes=True,
-            dashboard_address=":0" if _has_dashboard() else None,
+            dashboard_address=":0",  # any free port: another cluster may hold 8787
             silence_logs=logging.CRITICAL,  # a task's exception reaches the user as its error line, once
         )
 
