@@ -25,7 +25,8 @@ from autocop_cli.sims.base import RandomStream, State
 
 __all__ = [
     "AtomicAgent", "QParams", "QTable", "RandomStream", "TrainResult", "agent_stream",
-    "hyperparams_for", "load_qtable", "save_qtable", "state_sort_key", "train_atomic",
+    "hyperparams_for", "load_qtable", "save_qtable", "selection_margin", "state_sort_key",
+    "train_atomic",
 ]
 
 QTABLE_SCHEMA = "autocop/qtable@1"
@@ -94,6 +95,17 @@ class QTable:
         if values is None:
             values = self.atomic[state] = [0.0] * len(self.actions)
         return values
+
+
+# in agent, not learning: the runtime's interruption check needs it without the learner
+def selection_margin(qtable: QTable, tolerance: float) -> float:
+    """How far below the best atomic value an option may be and still count as as good:
+    ``tolerance`` times the largest absolute atomic value in the table."""
+    # as the max of the rows' maxima and minus the min of their minima: the online loop asks
+    # every batch
+    rows = [row for row in qtable.atomic.values() if row]
+    largest = max(max(map(max, rows)), -min(map(min, rows))) if rows else 0.0
+    return tolerance * abs(largest)
 
 
 class AtomicAgent:

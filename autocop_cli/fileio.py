@@ -9,9 +9,9 @@ byte-identical outputs.
 
 from __future__ import annotations
 
-import ctypes
 import errno
 import fcntl
+import functools
 import hashlib
 import json
 import math
@@ -20,7 +20,6 @@ import re
 import shutil
 import stat
 import sys
-import tempfile
 import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from contextlib import contextmanager
@@ -28,7 +27,6 @@ from pathlib import Path
 from typing import Any, Iterator, TextIO
 
 import msgspec
-import yaml
 
 from autocop_cli import __version__
 from autocop_cli.errors import AutocopError, InputError
@@ -228,6 +226,8 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[TextI
     with output_lock(target):
         target.parent.mkdir(parents=True, exist_ok=True)
         _clean_stale(target.parent, target.name)
+        import tempfile  # here, not with the module: a command that writes nothing does not load it
+
         fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.tmp-", dir=target.parent)
         try:
             os.chmod(tmp, _FILE_MODE)  # mkstemp makes 0600; outputs are ordinary files
@@ -265,6 +265,8 @@ def atomic_replace_dir(
     with output_lock(target):
         target.parent.mkdir(parents=True, exist_ok=True)
         _clean_stale(target.parent, target.name)
+        import tempfile
+
         staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.stage-", dir=target.parent))
         try:
             os.chmod(staging, _FILE_MODE | 0o111)  # mkdtemp makes 0700
@@ -297,6 +299,8 @@ def _exchange(a: Path, b: Path) -> None:
     no such call, two renames: a crash between them leaves ``.NAME.old``, which the next writer
     removes."""
     global _renameat2
+    import ctypes  # here, not with the module: a command that writes nothing does not load it
+
     if _renameat2 is None:
         try:
             libc = ctypes.CDLL(None, use_errno=True)
@@ -351,27 +355,38 @@ def write_manifest(folder: str | os.PathLike[str], digests: Mapping[str, str], o
     atomic_write_text(Path(folder) / MANIFEST, dump_json(manifest_document(digests, origin, **fields)))
 
 
-# libyaml parses about 5x faster than pure-Python PyYAML (the strict reader below uses its events).
-_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+# PyYAML is imported by the functions that read or write YAML, not with this module: it takes
+# about 50 ms, and the files `autocop run` reads are JSON (docs/startup.md).
 
 
-class _Dumper(yaml.SafeDumper):
-    """Block style for mappings, flow style for short lists of scalars (states, action lists)."""
+def _yaml_loader(yaml: Any) -> Any:
+    """libyaml's loader: it parses about 5x faster than pure-Python PyYAML (the strict reader
+    below uses its events)."""
+    return getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
-def _represent_list(dumper: yaml.SafeDumper, data: list[Any]) -> yaml.Node:
-    flow = all(isinstance(item, (int, float, str, bool)) or item is None for item in data)
-    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
+@functools.cache
+def _yaml_dumper() -> Any:
+    import yaml
 
+    class Dumper(yaml.SafeDumper):
+        """Block style for mappings, flow style for short lists of scalars (states, action lists)."""
 
-_Dumper.add_representer(list, _represent_list)
-_Dumper.add_representer(tuple, _represent_list)
+    def represent_list(dumper: yaml.SafeDumper, data: list[Any]) -> yaml.Node:
+        flow = all(isinstance(item, (int, float, str, bool)) or item is None for item in data)
+        return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
+
+    Dumper.add_representer(list, represent_list)
+    Dumper.add_representer(tuple, represent_list)
+    return Dumper
 
 
 def dump_yaml(document: Mapping[str, Any]) -> str:
     """Deterministic YAML: keys in insertion order, lists of scalars on one line."""
+    import yaml
+
     return yaml.dump(
-        dict(document), Dumper=_Dumper, sort_keys=False, allow_unicode=True, width=100
+        dict(document), Dumper=_yaml_dumper(), sort_keys=False, allow_unicode=True, width=100
     )
 
 
@@ -577,6 +592,8 @@ def _parse_yaml(where: str, text: str) -> Any:
     """A YAML text built from the parser's events, so that nothing is expanded: an alias, a
     duplicate key, a non-string key, an unknown tag, a non-finite number or a second document is
     refused with its line."""
+    import yaml
+
     constructor = yaml.constructor.SafeConstructor()
     resolver = yaml.resolver.Resolver()
     stack: list[list[Any]] = []  # open containers: [dict, pending key] or [list]
@@ -608,7 +625,7 @@ def _parse_yaml(where: str, text: str) -> Any:
             top[1] = _NO_KEY
 
     try:
-        for event in yaml.parse(text, Loader=_Loader):
+        for event in yaml.parse(text, Loader=_yaml_loader(yaml)):
             kind = type(event)
             if kind is yaml.AliasEvent:
                 raise fail(event, "no YAML aliases (*name): autocop's files do not expand them", got=UnquotedText(f"*{_cut(event.anchor)}"))
@@ -642,11 +659,13 @@ def _locate(text: str, want: tuple[str | int, ...]) -> int | None:
     """The line of the field ``want`` in a YAML or JSON text, or of the deepest field on its path
     that is there; None when none is. Only the parser's events are looked at (nothing is built),
     and it stops as soon as it has left the deepest match."""
+    import yaml
+
     stack: list[list[Any]] = []  # open containers: [is a mapping, expects a key, items so far]
     path: list[Any] = []
     best, best_depth = None, -1
     try:
-        for event in yaml.parse(text, Loader=_Loader):
+        for event in yaml.parse(text, Loader=_yaml_loader(yaml)):
             kind = type(event)
             if kind in (yaml.MappingEndEvent, yaml.SequenceEndEvent):
                 stack.pop()
@@ -686,6 +705,8 @@ _NO_KEY = object()
 
 
 def _scalar(constructor: Any, resolver: Any, event: Any, fail: Callable[..., InputError]) -> Any:
+    import yaml
+
     tag = event.tag
     if tag is None or tag == "!":
         tag = resolver.resolve(yaml.ScalarNode, event.value, event.implicit)

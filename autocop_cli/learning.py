@@ -86,7 +86,7 @@ from typing import Any, Literal
 
 import msgspec
 
-from autocop_cli.agent import QParams, QTable, agent_stream, load_qtable, save_qtable, state_sort_key
+from autocop_cli.agent import QParams, QTable, agent_stream, load_qtable, save_qtable, selection_margin, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config
@@ -888,16 +888,6 @@ def _one_per_maneuver(
         count = sum(option.count for option, _ in members)
         merged.append((replace(written, count=count), q))
     return merged
-
-
-def selection_margin(qtable: QTable, tolerance: float) -> float:
-    """How far below the best atomic value an option may be and still count as as good:
-    ``tolerance`` times the largest absolute atomic value in the table."""
-    # as the max of the rows' maxima and minus the min of their minima: the online loop asks
-    # every batch
-    rows = [row for row in qtable.atomic.values() if row]
-    largest = max(max(map(max, rows)), -min(map(min, rows))) if rows else 0.0
-    return tolerance * abs(largest)
 
 
 # ---- the no-regression gate ------------------------------------------------------------------

@@ -1,9 +1,15 @@
 """The atomic Q-learning agent: random stream, update rule, ties, training, Q-table files."""
 
 import json
+import pickle
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from autocop_cli import sims
 from autocop_cli.agent import (
@@ -17,6 +23,9 @@ from autocop_cli.agent import (
     train_atomic,
 )
 from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.sims import pcg64
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_random_stream_is_numpys_default_rng_across_chunks():
@@ -25,6 +34,71 @@ def test_random_stream_is_numpys_default_rng_across_chunks():
     stream = RandomStream(1)
     values = [stream.integers(6) for _ in range(6000)]
     assert set(values) == set(range(6)) and min(values.count(v) for v in range(6)) > 850
+
+
+SEEDS = [0, 1, 7, 42, 2**31, 2**32 - 1, 2**32, 2**64 - 1, 2**64 + 5, 2**200 + 3, [0], [3, 1], [7, 1],
+         [2**40, 0, 9], [1, 2, 3, 4, 5, 6], [2**70, 2**33, 0, 0, 1]]  # fmt: skip
+
+
+@pytest.mark.parametrize("seed", SEEDS, ids=str)
+def test_python_numbers_are_numpys_across_the_switch_to_numpy(seed, monkeypatch):
+    """The first numbers computed in Python, the rest by numpy from the handed-over state: the
+    same sequence as numpy's default_rng, wherever the switch falls."""
+    expected = numpy.random.default_rng(seed).random(300).tolist()
+    for budget in (0, 1, 5, 64, 299):
+        monkeypatch.setattr(pcg64, "_pure_left", budget)
+        numbers = pcg64.Numbers(seed, in_python=True)
+        drawn = numbers.draw(min(64, budget) or 1)
+        while len(drawn) < 300:
+            drawn += numbers.draw(min(37, 300 - len(drawn)))
+        assert drawn == expected, (seed, budget)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    seed=st.one_of(st.integers(0, 2**130), st.lists(st.integers(0, 2**70), min_size=1, max_size=9)),
+    first=st.integers(1, 64), then=st.integers(1, 200),
+)
+def test_python_numbers_are_numpys_for_any_seed(seed, first, then):
+    numbers = pcg64.Numbers(seed, in_python=True)
+    pcg64_left = pcg64._pure_left
+    try:
+        pcg64._pure_left = first  # the first draw in Python, the next by numpy
+        drawn = numbers.draw(first) + numbers.draw(then)
+    finally:
+        pcg64._pure_left = pcg64_left
+    assert drawn == numpy.random.default_rng(seed).random(first + then).tolist()
+
+
+def test_python_numbers_pickle_where_they_stand(monkeypatch):
+    monkeypatch.setattr(pcg64, "_pure_left", 100)
+    expected = numpy.random.default_rng([5, 1]).random(200).tolist()
+    numbers = pcg64.Numbers([5, 1], in_python=True)
+    head = numbers.draw(30)
+    copy = pickle.loads(pickle.dumps(numbers))  # still in Python: resumed without numpy's state
+    assert copy._numpy is None
+    assert head + copy.draw(60) + copy.draw(110) == expected  # 60 in Python, then numpy
+    assert head + numbers.draw(60) + pickle.loads(pickle.dumps(numbers)).draw(110) == expected
+
+
+def test_a_random_stream_pickles_where_it_stands_in_its_first_chunk():
+    stream = RandomStream((11, 1))
+    expected = numpy.random.default_rng([11, 1]).random(5000).tolist()
+    head = [stream.random() for _ in range(10)]
+    resumed = pickle.loads(pickle.dumps(stream))
+    assert head + [resumed.random() for _ in range(4990)] == expected
+    assert head + [stream.random() for _ in range(4990)] == expected
+
+
+def test_a_short_run_does_not_import_numpy():
+    """`autocop run --decisions 1` computes its few random numbers without numpy (docs/startup.md)."""
+    code = (
+        "import sys; from autocop_cli.cli import main; sys.argv = ['autocop', 'run', '--sim', 'driving',"
+        " '--adaptations', 'generated/driving', '--decisions', '1']\n"
+        "try:\n    main()\nexcept SystemExit as exit:\n    assert not exit.code, exit.code\n"
+        "assert 'numpy' not in sys.modules, 'numpy imported'"
+    )
+    subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True)
 
 
 def test_the_update_rule():

@@ -7,7 +7,7 @@ otherwise take one atomic action of the learned atomic policy (greedy on the Q-t
 A decision that runs an adaptation takes as many ticks as its option ran actions: the option
 stops early where the world leaves its path (``autocop_cli.execution``), and the next decision is
 an ordinary one of the system. The agent answers the options' value hook from the Q-table's
-atomic values with the selection margin (``learning.selection_margin``, tolerance 0.05), unless
+atomic values with the selection margin (``agent.selection_margin``, tolerance 0.05), unless
 the run is open-loop (``interrupt=False``). The run counts the interruptions (by the step they
 happened at) and, separately, the simulator's violations during adaptations and during atomic
 decisions.
@@ -35,11 +35,10 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from autocop_cli.agent import AtomicAgent, QParams, QTable, agent_stream, load_qtable
+from autocop_cli.agent import AtomicAgent, QParams, QTable, agent_stream, load_qtable, selection_margin
 from autocop_cli.errors import AutocopError
 from autocop_cli.execution import NOT_WORTH_IT, Interruption
 from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, sha256_file
-from autocop_cli.learning import selection_margin
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, LoadedAdaptation, ReloadEvent
 

@@ -41,7 +41,6 @@ module body runs, so no stale version lingers there.
 from __future__ import annotations
 
 import hashlib
-import importlib.abc
 import importlib.util
 import os
 import select
@@ -108,8 +107,10 @@ class _FileRecord:
     digest: str | None  # None: the entry was refused (reported once, until it changes)
 
 
-class _SourceLoader(importlib.abc.Loader):
-    """Executes a module from source bytes already read (and hashed) by the runtime."""
+class _SourceLoader:
+    """Executes a module from source bytes already read (and hashed) by the runtime. (A loader
+    by its two methods: the ``importlib.abc.Loader`` base would import importlib.resources and
+    tempfile with it, tens of milliseconds at start-up.)"""
 
     def __init__(self, source: bytes, path: str) -> None:
         self._source = source

@@ -22,6 +22,7 @@ from typing import Any, Protocol, runtime_checkable
 
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.fileio import FieldLines, read_config
+from autocop_cli.sims.pcg64 import Numbers
 
 
 def param(default: Any, doc: str, expected: str | None = None, valid: Any = None) -> Any:
@@ -243,7 +244,9 @@ class RandomStream:
     """Uniform random numbers from ``numpy.random.default_rng(seed)``, drawn in chunks.
 
     A hot loop needs one number at a time; asking numpy for each costs about a microsecond, so
-    the numbers are drawn 4096 at a time (64 the first time) and handed out one by one.
+    the numbers are drawn 4096 at a time (64 the first time) and handed out one by one. The first
+    chunk is computed in Python (``sims.pcg64``: the same numbers), so that a short command does
+    not import numpy.
     ``random()`` is in [0, 1);
     ``integers(n)`` is in [0, n) (from the same stream: ``int(random() * n)``). The sequence
     depends only on the seed.
@@ -252,9 +255,7 @@ class RandomStream:
     __slots__ = ("random",)
 
     def __init__(self, seed: int | list[int] | tuple[int, ...] | None, chunk: int = 4096) -> None:
-        import numpy
-
-        rng = numpy.random.default_rng(list(seed) if isinstance(seed, tuple) else seed)
+        rng = Numbers(list(seed) if isinstance(seed, tuple) else seed)
         self.random: typing.Callable[[], float] = _start(rng, chunk, None)
 
     def integers(self, n: int) -> int:
@@ -265,16 +266,16 @@ class RandomStream:
         return (_resumed_stream, _stream_parts(self.random))
 
 
-def _numbers(rng: typing.Any, chunk: int, left: list[float] | None) -> typing.Iterator[float]:
+def _numbers(rng: Numbers, chunk: int, left: list[float] | None) -> typing.Iterator[float]:
     """The stream's numbers: ``left`` (what a pickled stream had not handed out of its chunk),
     then chunk after chunk. A new stream (``left`` None) starts with a small chunk: one that lives
     a few ticks (the learner's gate resets the simulator with a seed for every short rollout) does
     not pay for 4096 numbers; the sequence does not depend on the chunks."""
     if left is None:
-        left = rng.random(min(64, chunk)).tolist()
+        left = rng.draw(min(64, chunk))
     yield from left
     while True:
-        yield from rng.random(chunk).tolist()
+        yield from rng.draw(chunk)
 
 
 # each stream's generator -> its rng and chunk size (read from here, not from the generator's
@@ -282,13 +283,13 @@ def _numbers(rng: typing.Any, chunk: int, left: list[float] | None) -> typing.It
 _STREAMS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
-def _start(rng: typing.Any, chunk: int, left: list[float] | None) -> typing.Callable[[], float]:
+def _start(rng: Numbers, chunk: int, left: list[float] | None) -> typing.Callable[[], float]:
     numbers = _numbers(rng, chunk, left)
     _STREAMS[numbers] = (rng, chunk)
     return numbers.__next__
 
 
-def _stream_parts(random: typing.Callable[[], float]) -> tuple[typing.Any, int, list[float] | None]:
+def _stream_parts(random: typing.Callable[[], float]) -> tuple[Numbers, int, list[float] | None]:
     """The generator's rng and chunk size, and the numbers of the current chunk not handed out
     yet, read from a copy of the chunk's iterator (nothing is drawn)."""
     numbers = getattr(random, "__self__", None)  # the generator (it never ends)
@@ -300,13 +301,13 @@ def _stream_parts(random: typing.Callable[[], float]) -> tuple[typing.Any, int, 
     return (*parts, left)
 
 
-def _resumed_stream(rng: typing.Any, chunk: int, left: list[float] | None) -> RandomStream:
+def _resumed_stream(rng: Numbers, chunk: int, left: list[float] | None) -> RandomStream:
     stream = RandomStream.__new__(RandomStream)
     stream.random = _start(rng, chunk, left)
     return stream
 
 
-def _resumed_random(rng: typing.Any, chunk: int, left: list[float] | None) -> typing.Callable[[], float]:
+def _resumed_random(rng: Numbers, chunk: int, left: list[float] | None) -> typing.Callable[[], float]:
     return _resumed_stream(rng, chunk, left).random
 
 
