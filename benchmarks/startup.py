@@ -3,17 +3,17 @@
     python benchmarks/startup.py [--runs N] [--baseline DIR] [--baseline-python PYTHON]
 
 Each command runs N times in a fresh interpreter (best time kept, like hyperfine's minimum), and
-as often on a baseline when one is given (the runs interleaved): another checkout's autocop_cli
-(--baseline), under another environment's interpreter (--baseline-python: a venv with another
-typer), or both. For each run it keeps the wall time and the
-CPU time (user + system, of the process: less inflated than the wall time when other processes
-share the cores). `python -c pass` is the interpreter's own floor, and importing numpy, or typer,
-alone shows what those cost. For each command the script also reports whether numpy was
-imported, and for `autocop run --decisions 1` the import time (``-X importtime``, each module's
-own time) by group: the CLI framework (typer with click, and pydantic where typer imports it),
-numpy, YAML, Jinja, msgspec, autocop's own modules and the rest. The commands run in the
-repository's root, on its committed generated/ and traces/ folders; everything they write goes to
-a temporary folder.
+as often on a baseline when one is given, the runs interleaved: another checkout (--baseline
+DIR), under another environment's interpreter (--baseline-python: a venv with another typer), or
+both. Every run keeps its wall time and its CPU time (user + system, of the process: less
+inflated than the wall time when other processes share the cores). `python -c pass` is the
+interpreter's own floor, and importing numpy, or typer, alone shows what those cost. For each
+command the script also reports whether numpy was imported, and for `autocop run --decisions 1`
+the import time (``-X importtime``, each module's own time) by group: the CLI framework (typer
+with click, and pydantic where typer imports it), numpy, YAML, Jinja, msgspec, autocop's own
+modules and the rest. The commands run in each checkout's root (so that ``python -m
+autocop_cli`` imports that checkout's package), on its committed generated/ and traces/ folders;
+everything they write goes to a temporary folder.
 
 autocop's modules are compiled first (``compileall``), as a pip install compiles them: with
 PYTHONDONTWRITEBYTECODE set, a fresh process would otherwise compile every source it imports
@@ -70,10 +70,10 @@ def commands(out: Path) -> dict[str, list[str]]:
     }  # fmt: skip
 
 
-def timed(argv: list[str], env: dict) -> tuple[float, float]:
-    """(wall seconds, CPU seconds: user + system) of one run of ``argv``."""
+def timed(argv: list[str], tree: Path) -> tuple[float, float]:
+    """(wall seconds, CPU seconds: user + system) of one run of ``argv`` in ``tree``."""
     start = time.perf_counter()
-    process = subprocess.Popen(argv, cwd=ROOT, env=env, stdout=subprocess.DEVNULL)
+    process = subprocess.Popen(argv, cwd=tree, stdout=subprocess.DEVNULL)
     _, status, usage = os.wait4(process.pid, 0)
     wall = time.perf_counter() - start
     process.returncode = os.waitstatus_to_exitcode(status)
@@ -82,24 +82,24 @@ def timed(argv: list[str], env: dict) -> tuple[float, float]:
     return wall, usage.ru_utime + usage.ru_stime
 
 
-def best_times(table: dict[str, list[str]], runs: int, setups: dict[str, tuple[str, dict]]) -> dict:
+def best_times(table: dict[str, list[str]], runs: int, setups: dict[str, tuple[str, Path]]) -> dict:
     """{(command, setup): (best wall seconds, best CPU seconds)}, the runs of every command and
-    setup (interpreter, environment) interleaved, so that a drift in the machine's speed touches
+    setup (interpreter, checkout) interleaved, so that a drift in the machine's speed touches
     them alike."""
     best: dict[tuple[str, str], tuple[float, float]] = {}
     for _ in range(runs):
         for label, arguments in table.items():
-            for tree, (python, env) in setups.items():
-                wall, cpu = timed([python, *arguments], env)
-                best_wall, best_cpu = best.get((label, tree), (wall, cpu))
-                best[label, tree] = (min(best_wall, wall), min(best_cpu, cpu))
+            for setup, (python, tree) in setups.items():
+                wall, cpu = timed([python, *arguments], tree)
+                best_wall, best_cpu = best.get((label, setup), (wall, cpu))
+                best[label, setup] = (min(best_wall, wall), min(best_cpu, cpu))
     return best
 
 
-def imports(python: str, arguments: list[str], env: dict) -> list[tuple[str, int]]:
+def imports(python: str, arguments: list[str]) -> list[tuple[str, int]]:
     """(module, microseconds spent in its own body) of every import the command makes."""
     result = subprocess.run(
-        [python, "-X", "importtime", *arguments], cwd=ROOT, env=env, check=True,
+        [python, "-X", "importtime", *arguments], cwd=ROOT, check=True,
         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
     )  # fmt: skip
     rows = []
@@ -115,42 +115,38 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=10, help="fresh processes per command")
     parser.add_argument(
         "--baseline", metavar="DIR", type=Path,
-        help="also time the commands on the autocop_cli of another checkout (PYTHONPATH=DIR)",
+        help="also time the commands on another checkout (run in DIR: `python -m autocop_cli` imports its autocop_cli)",
     )  # fmt: skip
     parser.add_argument(
         "--baseline-python", metavar="PYTHON",
         help="run the baseline under this interpreter (another venv: its packages)",
     )  # fmt: skip
     options = parser.parse_args()
-    setups = {"now": (sys.executable, dict(os.environ))}
-    trees = [ROOT]
+    setups = {"now": (sys.executable, ROOT)}
     if options.baseline is not None or options.baseline_python is not None:
-        baseline_env = dict(os.environ)
-        if options.baseline is not None:
-            baseline_env["PYTHONPATH"] = str(options.baseline.resolve())
-            trees.append(options.baseline.resolve())
-        setups = {"baseline": (options.baseline_python or sys.executable, baseline_env), **setups}
-    for tree in trees:  # the bytecode a pip install has
+        baseline = (options.baseline_python or sys.executable, (options.baseline or ROOT).resolve())
+        setups = {"baseline": baseline, **setups}
+    for _, tree in setups.values():  # the bytecode a pip install has
         subprocess.run([sys.executable, "-m", "compileall", "-q", str(tree / "autocop_cli")], check=True)
 
     with tempfile.TemporaryDirectory() as scratch:
         table = commands(Path(scratch))
         for arguments in table.values():  # once first, so that the files are in the page cache
-            for python, env in setups.values():
-                subprocess.run([python, *arguments], cwd=ROOT, env=env, check=True, stdout=subprocess.DEVNULL)
+            for python, tree in setups.values():
+                subprocess.run([python, *arguments], cwd=tree, check=True, stdout=subprocess.DEVNULL)
         best = best_times(table, options.runs, setups)
         width = max(map(len, table))
         columns = [f"{setup} {clock}" for setup in setups for clock in ("wall", "cpu")]
         print(f"{'command':<{width}}  " + "  ".join(f"{column:>13}" for column in columns) + "  numpy")
-        python, env = setups["now"]
+        python = sys.executable
         for label, arguments in table.items():
-            numpy = any(name.split(".")[0] == "numpy" for name, _ in imports(python, arguments, env))
+            numpy = any(name.split(".")[0] == "numpy" for name, _ in imports(python, arguments))
             figures = "  ".join(f"{seconds * 1000:10.0f} ms" for setup in setups for seconds in best[label, setup])
             print(f"{label:<{width}}  {figures}  {'yes' if numpy else 'no'}")
 
         run = table["autocop run --decisions 1 (driving)"]
         groups: dict[str, int] = {}
-        for name, microseconds in imports(python, run, env):
+        for name, microseconds in imports(python, run):
             group = GROUPS.get(name.split(".")[0], "other (standard library, site)")
             groups[group] = groups.get(group, 0) + microseconds
     print("\nimports of `autocop run --decisions 1` (driving), -X importtime, one process:")

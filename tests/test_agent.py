@@ -90,15 +90,19 @@ def test_a_random_stream_pickles_where_it_stands_in_its_first_chunk():
     assert head + [stream.random() for _ in range(4990)] == expected
 
 
-def test_a_short_run_does_not_import_numpy():
-    """`autocop run --decisions 1` computes its few random numbers without numpy (docs/startup.md)."""
+def test_a_short_run_imports_only_what_it_needs():
+    """`autocop run --decisions 1` computes its few random numbers without numpy, reads no YAML,
+    and its CLI layer does not import pydantic (typer < 0.29) nor the learner (docs/startup.md)."""
     code = (
         "import sys; from autocop_cli.cli import main; sys.argv = ['autocop', 'run', '--sim', 'driving',"
         " '--adaptations', 'generated/driving', '--decisions', '1']\n"
         "try:\n    main()\nexcept SystemExit as exit:\n    assert not exit.code, exit.code\n"
-        "assert 'numpy' not in sys.modules, 'numpy imported'"
+        "print(*sorted({name.split('.')[0] for name in sys.modules} | set(sys.modules)))"
     )
-    subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True)
+    result = subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True, text=True)
+    loaded = set(result.stdout.splitlines()[-1].split())
+    assert "autocop_cli.runtime.control" in loaded
+    assert not loaded & {"numpy", "yaml", "pydantic", "jinja2", "autocop_cli.learning", "autocop_cli.mining"}
 
 
 def test_the_update_rule():

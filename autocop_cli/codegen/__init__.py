@@ -3,12 +3,34 @@
 ``generate(adaptations_file, lang, out_dir=None)`` is the whole stage: ``read_source`` parses
 the input (``learning.read_adaptations``), ``plan`` checks it against the target language and
 decides every name, literal and line, and ``render`` fills the templates.
+
+The runtime imports ``codegen.languages`` for the method-naming rule, which runs this file: the
+planner and the renderer are imported when one of their names is first asked for, so that
+``autocop run`` does not load them (docs/startup.md).
 """
 
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
 from autocop_cli.codegen.languages import LANGUAGES, Language, camel_case, snake_case
-from autocop_cli.codegen.plan import GENERATED_MARK, Plan, plan
-from autocop_cli.codegen.render import GenerateResult, default_output_dir, generate, render
-from autocop_cli.codegen.source import Source, read_source
+
+_GENERATOR = {  # name -> the module that defines it
+    "GENERATED_MARK": "plan", "Plan": "plan", "plan": "plan",
+    "GenerateResult": "render", "default_output_dir": "render", "generate": "render", "render": "render",
+    "Source": "source", "read_source": "source",
+}  # fmt: skip
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _GENERATOR:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    modules = {module: importlib.import_module(f"{__name__}.{module}") for module in set(_GENERATOR.values())}
+    # bound all at once, after the imports: importing the submodules plan and render sets this
+    # package's `plan` and `render` to them, and the names are the functions
+    globals().update({export: getattr(modules[module], export) for export, module in _GENERATOR.items()})
+    return globals()[name]
 
 
 def method_name(action: str, lang: str) -> str:
