@@ -61,12 +61,12 @@ def test_python_numbers_are_numpys_across_the_switch_to_numpy(seed, monkeypatch)
 )
 def test_python_numbers_are_numpys_for_any_seed(seed, first, then):
     numbers = pcg64.Numbers(seed, in_python=True)
-    pcg64_left = pcg64._pure_left
+    saved_budget = pcg64._pure_left
     try:
         pcg64._pure_left = first  # the first draw in Python, the next by numpy
         drawn = numbers.draw(first) + numbers.draw(then)
     finally:
-        pcg64._pure_left = pcg64_left
+        pcg64._pure_left = saved_budget
     assert drawn == numpy.random.default_rng(seed).random(first + then).tolist()
 
 

@@ -13,8 +13,8 @@ Importing numpy costs about 0.2 s, more than a short command does otherwise (``a
 ``Numbers(seed).draw(n)`` computes them in Python while the budget of this process lasts, then
 hands its exact state to a numpy ``PCG64`` and lets numpy continue: the numbers are the same
 either way (``tests/test_agent.py`` compares them with numpy's over many seeds, lengths and
-switch points). Python is about four times slower than numpy per stream, so it is used only
-for the first ``PURE_BUDGET`` numbers of a process, and not at all once numpy is imported.
+switch points). Python is several times slower than numpy per stream, so it is used only for
+the first ``PURE_BUDGET`` numbers of a process, and not at all once numpy is imported.
 """
 
 from __future__ import annotations
