@@ -57,7 +57,7 @@ _EXTENT: ContextVar[_Extent | None] = ContextVar("autocop_cop_extent", default=N
 _current_extent = _EXTENT.get
 
 _ABSENT = object()
-_ANY_EXTENT = object()  # a cached chain that holds in every extent (no `with` block matters)
+_ANY_EXTENT = object()  # a key that holds in every extent (no `with` block of the entries is open)
 _IMMUTABLE_TYPE = 1 << 8  # Py_TPFLAGS_IMMUTABLETYPE: built-in and extension classes
 _MEMO_LIMIT = 4096  # chains memoised per method (beyond two per context) before it starts again
 _VARIADIC = 0x04 | 0x08  # CO_VARARGS | CO_VARKEYWORDS
@@ -129,14 +129,14 @@ class Context:
         global _clock
         _acquire()
         try:
-            self._count += 1
-            if self._count == 1:
+            count = self._count
+            self._count = count + 1
+            if not count:
                 _clock += 1
                 self._stamp = _clock
                 _globally_active[self] = None
-                became_live = not self._open_extents
                 for slot in self._adapted:
-                    slot.global_started(self, became_live)
+                    slot.global_started(self)
         finally:
             _release()
 
@@ -151,12 +151,11 @@ class Context:
                     else "; every deactivate() must pair with an earlier activate()"
                 )
                 raise CopError(f"cannot deactivate context {self.name!r}: it is not active{hint}")
-            self._count -= 1
-            if not self._count:
+            count = self._count = self._count - 1
+            if not count:
                 del _globally_active[self]
-                became_idle = not self._open_extents
                 for slot in self._adapted:
-                    slot.global_ended(self, became_idle)
+                    slot.global_ended(self)
         finally:
             _release()
 
@@ -212,7 +211,8 @@ class Context:
             for name, function in trait.methods.items():
                 slot = _slots.get((id(target), name))
                 if slot is None:
-                    slot = _slots[(id(target), name)] = _Slot(target, name)
+                    kind = _ClassSlot if isinstance(target, type) else _Slot
+                    slot = _slots[(id(target), name)] = kind(target, name)
                 slot.entries[self] = function
                 self._adapted[slot] = None
                 slot.entries_changed(self, function, 1)
@@ -275,7 +275,8 @@ class _BaseEnd:
 
 
 class _Slot:
-    """The variations of one method of one target, and the dispatcher that runs them.
+    """The variations of one method of one target, and the dispatcher that runs them (this
+    class for an object, `_ClassSlot` for a class).
 
     Mutated under the lock only. `global_key`, `memo` and `cache` are replaced rather than
     changed in place (the memo excepted, which only grows), so a dispatcher reads them without
@@ -284,7 +285,7 @@ class _Slot:
 
     __slots__ = (
         "target", "name", "is_class", "label", "entries", "live", "global_key", "blocks",
-        "version", "cache", "memo", "base_source", "signatures", "signature", "dispatcher",
+        "in_force", "version", "cache", "memo", "base_source", "signatures", "signature", "dispatcher",
         "installable", "installed_value", "original", "end",
     )  # fmt: skip
 
@@ -297,8 +298,11 @@ class _Slot:
         self.live = 0  # entries whose context is active somewhere (globally or in a block)
         self.global_key: tuple[Context, ...] = ()  # globally active entries, youngest first
         self.blocks = 0  # open `with` blocks of entries, in all threads and tasks
+        # The chain of every call while no `with` block of the entries is open anywhere, when
+        # memoised; else None, and a call looks in `cache`, then resolves.
+        self.in_force: tuple | None = None
         self.version = 0  # bumped on every change of what a call here may resolve to
-        self.cache: tuple = (-1, None, ())  # (version, extent or _ANY_EXTENT, chain)
+        self.cache: tuple = (-1, None, ())  # (version, the extent it holds in, chain)
         self.memo: dict[tuple[Context, ...], tuple] = {}  # active entries -> chain
         self.base_source: object = _ABSENT  # what the memoised chains' base was made from
         self.signatures: dict[tuple[str, ...] | None, int] = {}  # of the entries, counted
@@ -311,39 +315,39 @@ class _Slot:
 
     # --- changes (under the lock) ------------------------------------------------------------
 
-    def global_started(self, context: Context, became_live: bool) -> None:
+    def global_started(self, context: Context) -> None:
+        self.version += 1
+        if not self.live:  # the control loop's case, kept short: `context` alone, nowhere else
+            self.live = 1
+            key = self.global_key = (context,)
+            self._install()
+            self.in_force = self.memo.get(key)  # the next call finds its chain
+            return
         key = self.global_key = (context,) + self.global_key
-        version = self.version = self.version + 1
-        if became_live:
+        if not context._open_extents:  # it becomes active somewhere only now
             self.live += 1
-            if self.installed_value is None:
-                self._install()
         if not self.blocks:  # only global activations matter: the next call finds its chain
-            chain = self.memo.get(key)
-            if chain is not None:
-                self.cache = (version, _ANY_EXTENT, chain)
+            self.in_force = self.memo.get(key)
 
-    def global_ended(self, context: Context, became_idle: bool) -> None:
+    def global_ended(self, context: Context) -> None:
+        self.version += 1
+        if self.live == 1 and not context._open_extents:  # `context` was alone: none is left
+            self.live = 0
+            self.global_key = ()
+            self._uninstall()
+            self.in_force = None  # (a dispatcher kept somewhere and called resolves)
+            return
         key = self.global_key
-        if len(key) == 1:
-            key = ()
-        else:
-            at = key.index(context)
-            key = key[:at] + key[at + 1 :]
-        self.global_key = key
-        version = self.version = self.version + 1
-        if became_idle:
+        at = key.index(context)
+        key = self.global_key = key[:at] + key[at + 1 :]
+        if not context._open_extents:  # it is active nowhere now
             self.live -= 1
-            if not self.live:
-                self._uninstall()
-                return
         if not self.blocks:
-            chain = self.memo.get(key)
-            if chain is not None:
-                self.cache = (version, _ANY_EXTENT, chain)
+            self.in_force = self.memo.get(key)
 
     def block_opened(self, node: _Extent, became_live: bool) -> None:
         self.blocks += 1
+        self.in_force = None  # the chain depends on the extent of the call now
         version = self.version = self.version + 1
         if became_live:
             self._count_live(1)
@@ -354,17 +358,15 @@ class _Slot:
 
     def block_closed(self, became_idle: bool) -> None:
         self.blocks -= 1
-        version = self.version = self.version + 1
+        self.version += 1
         if became_idle:
             self._count_live(-1)
-        if not self.blocks and self.installed_value is not None:
-            chain = self.memo.get(self.global_key)
-            if chain is not None:
-                self.cache = (version, _ANY_EXTENT, chain)
+        if not self.blocks:
+            self.in_force = self.memo.get(self.global_key)
 
     def entries_changed(self, context: Context, function: FunctionType, change: int) -> None:
         """`context` was added to (+1) or removed from (-1) the entries, with `function`."""
-        self.memo = {}
+        self._forget_chains()
         signature = _signature(function)
         self.signatures[signature] = self.signatures.get(signature, 0) + change
         if not self.signatures[signature]:
@@ -375,18 +377,21 @@ class _Slot:
                 others.append(context)
             self.global_key = tuple(sorted(others, key=lambda ctx: -ctx._stamp))
         self.blocks += change * context._open_extents
-        self.version += 1
         self._choose_dispatcher()
         if context._count or context._open_extents:
             self._count_live(change)
 
     def policy_changed(self) -> None:
-        self.memo = {}
-        self.version += 1
+        self._forget_chains()
 
     def base_changed(self) -> None:
         """A class under this target now has or lacks a dispatcher of the same method."""
+        self._forget_chains()
+
+    def _forget_chains(self) -> None:
+        """The memoised chains no longer hold (the variations, the policy or the base changed)."""
         self.memo = {}
+        self.in_force = None
         self.version += 1
 
     def _count_live(self, change: int) -> None:
@@ -417,70 +422,49 @@ class _Slot:
                 self.target.__dict__[self.name] = self.installable
 
     def _install(self) -> None:
-        target, name = self.target, self.name
-        own = target.__dict__
-        source = self.original = own.get(name, _ABSENT)
-        if source is _ABSENT:  # the base is inherited, if any
-            if self.is_class:
-                source = self.inherited()
-            elif self.base_source is not _ABSENT:  # (else a `_Missing` looks when reached)
-                source = getattr(type(target), name, _ABSENT)  # a C lookup the type caches
+        """Put the dispatcher in the instance's `__dict__`, over its own attribute if any
+        (written directly: a custom or frozen `__setattr__` is not involved)."""
+        own = self.target.__dict__
+        source = self.original = own.get(self.name, _ABSENT)
+        if source is _ABSENT and self.base_source is not _ABSENT:  # (else `_Missing` looks)
+            source = getattr(type(self.target), self.name, _ABSENT)  # a lookup the type caches
         if source is not self.base_source:  # the base changed while nothing was active
-            self.base_source = source
-            self.memo = {}
-            self._choose_dispatcher()
-        self.installed_value = self.installable
-        if self.is_class:
-            setattr(target, name, self.installable)
-            self._forget_dependents()
-        else:
-            # Written into __dict__ directly: a custom or frozen __setattr__ is not involved.
-            own[name] = self.installable
+            self._base_is(source)
+        own[self.name] = self.installed_value = self.installable
 
     def _uninstall(self) -> None:
-        target, name = self.target, self.name
-        # If the user replaced the attribute meanwhile, their value stays.
-        own = target.__dict__
-        if own.get(name) is self.installed_value:
-            if self.is_class:
-                if self.original is _ABSENT:
-                    delattr(target, name)
-                else:
-                    setattr(target, name, self.original)
-            elif self.original is _ABSENT:
-                del own[name]
+        own = self.target.__dict__
+        if own.get(self.name) is self.installed_value:  # (if the user replaced it, theirs stays)
+            if self.original is _ABSENT:
+                del own[self.name]
             else:
-                own[name] = self.original
+                own[self.name] = self.original
         self.installed_value = None
         self.original = _ABSENT
-        if self.is_class:
-            self._forget_dependents()
 
-    def _forget_dependents(self) -> None:
-        """This class's attribute changed: the chains of the same method on its instances and
-        subclasses may end with it as their base."""
-        for slot in _slots.values():
-            if slot is not self and slot.name == self.name and (
-                issubclass(slot.target, self.target)
-                if slot.is_class
-                else isinstance(slot.target, self.target)
-            ):
-                slot.base_changed()
+    def _base_is(self, source: object) -> None:
+        self.base_source = source
+        self._forget_chains()
+        self._choose_dispatcher()
 
     # --- resolution --------------------------------------------------------------------------
 
     def resolve(self) -> tuple:
-        """The chain for a call here, memoised by the active entries; cached for the next call."""
+        """The chain for a call here, memoised by the active entries; put in `in_force` when
+        no `with` block matters, else cached with the extent for the next call here."""
         version = self.version  # read first: a change made meanwhile invalidates what we store
         extent, key = self._key_here()
         chain = self.memo.get(key)
-        if chain is None:
+        if chain is None or extent is _ANY_EXTENT:  # `in_force` is written under the lock only
             with _lock:
                 version = self.version
                 extent, key = self._key_here()
                 chain = self.memo.get(key)
                 if chain is None:
                     chain = self._build(key, extent)
+                if extent is _ANY_EXTENT:
+                    self.in_force = chain
+                    return chain
         self.cache = (version, extent, chain)
         return chain
 
@@ -563,10 +547,48 @@ class _Slot:
                 # As `_install` compares it: the class attribute as looked up on the class.
                 source = inherited if self.is_class else getattr(type(self.target), self.name)
         if source is not self.base_source:
-            self.base_source = source
-            self.memo = {}
-            self._choose_dispatcher()
+            self._base_is(source)
         return call
+
+
+class _ClassSlot(_Slot):
+    """The slot of a method adapted on a class: the dispatcher is a class attribute, and putting
+    it in or out changes the base of the same method's slots on its instances and subclasses."""
+
+    __slots__ = ()
+
+    def _install(self) -> None:
+        target, name = self.target, self.name
+        source = self.original = target.__dict__.get(name, _ABSENT)
+        if source is _ABSENT:  # the base is inherited, if any
+            source = self.inherited()
+        if source is not self.base_source:  # the base changed while nothing was active
+            self._base_is(source)
+        setattr(target, name, self.installable)
+        self.installed_value = self.installable
+        self._forget_dependents()
+
+    def _uninstall(self) -> None:
+        target, name = self.target, self.name
+        if target.__dict__.get(name) is self.installed_value:  # (if replaced, theirs stays)
+            if self.original is _ABSENT:
+                delattr(target, name)
+            else:
+                setattr(target, name, self.original)
+        self.installed_value = None
+        self.original = _ABSENT
+        self._forget_dependents()
+
+    def _forget_dependents(self) -> None:
+        """This class's attribute changed: the chains of the same method on its instances and
+        subclasses may end with it as their base."""
+        for slot in _slots.values():
+            if slot is not self and slot.name == self.name and (
+                issubclass(slot.target, self.target)
+                if slot.is_class
+                else isinstance(slot.target, self.target)
+            ):
+                slot.base_changed()
 
 
 def _signature(function: object) -> tuple[str, ...] | None:
@@ -591,11 +613,11 @@ def _make_dispatcher(slot: _Slot, signature: tuple[str, ...] | None) -> Function
     if signature is None:
 
         def dispatch(self, *args, **kwargs):
-            version, extent, chain = slot.cache
-            if version != slot.version or (
-                extent is not _ANY_EXTENT and extent is not _current_extent()
-            ):
-                chain = slot.resolve()
+            chain = slot.in_force
+            if chain is None:  # a `with` block matters, or the chain is not memoised yet
+                version, extent, chain = slot.cache
+                if version != slot.version or extent is not _current_extent():
+                    chain = slot.resolve()
             stack = _calls.stack
             stack.append((chain, 0, self, args, kwargs))
             try:
@@ -627,11 +649,11 @@ def _fixed_dispatcher(arity: int) -> Callable[[_Slot], FunctionType]:
     source = f"""
 def make(slot):
     def dispatch({params}):
-        version, extent, chain = slot.cache
-        if version != slot.version or (
-            extent is not _ANY_EXTENT and extent is not _current_extent()
-        ):
-            chain = slot.resolve()
+        chain = slot.in_force
+        if chain is None:  # a `with` block matters, or the chain is not memoised yet
+            version, extent, chain = slot.cache
+            if version != slot.version or extent is not _current_extent():
+                chain = slot.resolve()
         stack = _calls.stack
         stack.append((chain, 0, p0, ({rest}{"," if rest else ""}), _NO_KEYWORDS))
         try:
