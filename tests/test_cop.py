@@ -225,6 +225,33 @@ def test_variation_in_force_only_while_active_and_withdrawn_completely():
     assert agent.drive(1) == ["base", 1, 0]
 
 
+def test_a_method_kept_while_active_follows_later_activations():
+    """A bound method taken while a variation is in force (a callback, say) runs what a call
+    would run at the time it is called, not what was in force when it was taken."""
+    agent, first, second = Agent(), Context("A"), Context("B")
+    original = Agent.__dict__["drive"]
+    first.adapt(agent, tagging("A"))
+    second.adapt(Agent, tagging("B"))
+    first.activate()
+    kept = agent.drive
+    assert kept(1) == ["A", "base", 1, 0]
+    first.deactivate()
+    assert kept(2) == ["base", 2, 0]  # nothing active: the base, as a fresh call
+    second.activate()
+    assert kept(3) == ["B", "base", 3, 0]
+    first.activate()
+    assert kept(4) == ["A", "B", "base", 4, 0]
+    with first:
+        assert kept(5) == ["A", "B", "base", 5, 0]
+    second.deactivate()
+    assert kept(6) == ["A", "base", 6, 0]
+    first.deactivate()
+    with second:
+        assert kept(7) == ["B", "base", 7, 0]
+    assert kept(8) == ["base", 8, 0]
+    assert "drive" not in vars(agent) and Agent.__dict__["drive"] is original
+
+
 def test_an_instance_attribute_under_the_variation_is_restored():
     agent, ctx = Agent(), Context("A")
     own = lambda speed, lane=0: ["own", speed]  # noqa: E731

@@ -144,14 +144,15 @@ class Context:
         """Undo one `activate()`; the last one withdraws the variations. Unpaired: `CopError`."""
         _acquire()
         try:
-            if not self._count:
+            count = self._count
+            if not count:
                 hint = (
                     " globally; its activation by a `with` block ends with the block"
                     if self.is_active
                     else "; every deactivate() must pair with an earlier activate()"
                 )
                 raise CopError(f"cannot deactivate context {self.name!r}: it is not active{hint}")
-            count = self._count = self._count - 1
+            count = self._count = count - 1
             if not count:
                 del _globally_active[self]
                 for slot in self._adapted:
@@ -301,7 +302,11 @@ class _Slot:
         # The chain of every call while no `with` block of the entries is open anywhere, when
         # memoised; else None, and a call looks in `cache`, then resolves.
         self.in_force: tuple | None = None
-        self.version = 0  # bumped on every change of what a call here may resolve to
+        # Bumped on every change of what a call may resolve to while a `with` block of the
+        # entries is open, when one opens or closes, and when the memo is forgotten: `cache`
+        # entries are checked against it. (While no block is open none is stored with the
+        # version in force, so a global (de)activation then needs no bump.)
+        self.version = 0
         self.cache: tuple = (-1, None, ())  # (version, the extent it holds in, chain)
         self.memo: dict[tuple[Context, ...], tuple] = {}  # active entries -> chain
         self.base_source: object = _ABSENT  # what the memoised chains' base was made from
@@ -316,7 +321,6 @@ class _Slot:
     # --- changes (under the lock) ------------------------------------------------------------
 
     def global_started(self, context: Context) -> None:
-        self.version += 1
         if not self.live:  # the control loop's case, kept short: `context` alone, nowhere else
             self.live = 1
             key = self.global_key = (context,)
@@ -326,11 +330,12 @@ class _Slot:
         key = self.global_key = (context,) + self.global_key
         if not context._open_extents:  # it becomes active somewhere only now
             self.live += 1
-        if not self.blocks:  # only global activations matter: the next call finds its chain
+        if self.blocks:
+            self.version += 1
+        else:  # only global activations matter: the next call finds its chain
             self.in_force = self.memo.get(key)
 
     def global_ended(self, context: Context) -> None:
-        self.version += 1
         if self.live == 1 and not context._open_extents:  # `context` was alone: none is left
             self.live = 0
             self.global_key = ()
@@ -342,7 +347,9 @@ class _Slot:
         key = self.global_key = key[:at] + key[at + 1 :]
         if not context._open_extents:  # it is active nowhere now
             self.live -= 1
-        if not self.blocks:
+        if self.blocks:
+            self.version += 1
+        else:
             self.in_force = self.memo.get(key)
 
     def block_opened(self, node: _Extent, became_live: bool) -> None:
