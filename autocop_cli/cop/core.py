@@ -11,13 +11,16 @@ How a call is dispatched, and why it is cheap:
 * A slot memoises its resolved chains (the ordered variation functions, then the base) by the
   tuple of its contexts active at the call, youngest first: the policy runs once per set of
   active contexts, not once per activation. An activation, a `with` block or an adaptation
-  changes only the slots of the context concerned (their `version`); other methods keep their
-  chains.
-* The dispatcher keeps the last chain with the slot's version and, when a `with` block of one of
-  its contexts is open somewhere, the `with` extent it was resolved for. A hit costs a tuple
-  unpack and two comparisons. When only global activations are in force, the activation itself
-  puts the memoised chain in place (so the following call hits); a miss resolves the key from
-  immutable snapshots without the lock, and takes the lock only to build a chain the memo lacks.
+  changes only the slots of the context concerned; other methods keep their chains.
+* While no `with` block of a slot's contexts is open anywhere, the chain of every call is the
+  slot's `in_force`, which an activation or deactivation sets from the memo under the lock: the
+  dispatcher reads one attribute. Otherwise (or before the chain is memoised) it keeps the last
+  chain with the slot's `version` and the `with` extent it was resolved for; a miss resolves
+  the key from immutable snapshots without the lock, and takes the lock to build a chain the
+  memo lacks or to set `in_force`.
+* A context alone on a method (the control loop's activate, `option()`, deactivate) takes a
+  short path: nothing else adapting the method is active anywhere, so the activation puts the
+  dispatcher and the memoised chain in place without merging keys or bumping versions.
 * `proceed` finds where it is from a per-thread stack of frames; each call level pushes one
   tuple and pops it in a `finally`, so an exception never leaves the stack or the chain changed.
 
@@ -279,15 +282,15 @@ class _Slot:
     """The variations of one method of one target, and the dispatcher that runs them (this
     class for an object, `_ClassSlot` for a class).
 
-    Mutated under the lock only. `global_key`, `memo` and `cache` are replaced rather than
-    changed in place (the memo excepted, which only grows), so a dispatcher reads them without
-    the lock; `version` tells a dispatcher that what it resolved meanwhile is already stale.
+    Mutated under the lock only. `global_key`, `in_force`, `memo` and `cache` are replaced rather
+    than changed in place (the memo excepted, which only grows), so a dispatcher reads them
+    without the lock; `version` tells a dispatcher that what it resolved meanwhile is stale.
     """
 
     __slots__ = (
         "target", "name", "is_class", "label", "entries", "live", "global_key", "blocks",
-        "in_force", "version", "cache", "memo", "base_source", "signatures", "signature", "dispatcher",
-        "installable", "installed_value", "original", "end",
+        "in_force", "version", "cache", "memo", "base_source", "signatures", "signature",
+        "dispatcher", "installable", "installed_value", "original", "end",
     )  # fmt: skip
 
     def __init__(self, target: object, name: str) -> None:
@@ -353,22 +356,27 @@ class _Slot:
             self.in_force = self.memo.get(key)
 
     def block_opened(self, node: _Extent, became_live: bool) -> None:
-        self.blocks += 1
+        blocks = self.blocks = self.blocks + 1
         self.in_force = None  # the chain depends on the extent of the call now
         version = self.version = self.version + 1
         if became_live:
-            self._count_live(1)
-        if self.blocks == 1 and not self.global_key:  # in `node`, its context alone is active
+            self.live += 1
+            if self.installed_value is None:
+                self._install()
+        if blocks == 1 and not self.global_key:  # in `node`, its context alone is active
             chain = self.memo.get((node.context,))
             if chain is not None:
                 self.cache = (version, node, chain)
 
     def block_closed(self, became_idle: bool) -> None:
-        self.blocks -= 1
+        blocks = self.blocks = self.blocks - 1
         self.version += 1
         if became_idle:
-            self._count_live(-1)
-        if not self.blocks:
+            self.live -= 1
+            if not self.live:
+                self._uninstall()
+                return  # (`in_force` is None since a block opened)
+        if not blocks:
             self.in_force = self.memo.get(self.global_key)
 
     def entries_changed(self, context: Context, function: FunctionType, change: int) -> None:
@@ -571,8 +579,8 @@ class _ClassSlot(_Slot):
             source = self.inherited()
         if source is not self.base_source:  # the base changed while nothing was active
             self._base_is(source)
-        setattr(target, name, self.installable)
         self.installed_value = self.installable
+        setattr(target, name, self.installable)
         self._forget_dependents()
 
     def _uninstall(self) -> None:
