@@ -693,6 +693,42 @@ def test_concurrent_with_blocks_in_many_threads_leave_nothing_behind():
     assert "drive" not in vars(agent)
 
 
+def test_concurrent_activations_of_contexts_adapting_one_method_stay_consistent():
+    """Threads activate their own context on the same method, globally or in `with` blocks, so
+    the method goes from no active context to one, several and back, from every thread at once:
+    each thread's calls see its context exactly while it is active."""
+    agent = Agent()
+    contexts = [Context(f"C{i}") for i in range(4)]
+    for ctx in contexts:
+        ctx.adapt(agent, tagging(ctx.name))
+    wrong: list[object] = []
+
+    def check(result: list, index: int, mine: Context, active: bool) -> None:
+        if result[-3:] != ["base", index, 0] or (mine.name in result) != active:
+            wrong.append((mine.name, active, result))
+
+    def worker(index: int) -> None:
+        mine = contexts[index]
+        for _ in range(300):
+            if index % 2:
+                with mine:
+                    check(agent.drive(index), index, mine, True)
+            else:
+                mine.activate()
+                check(agent.drive(index), index, mine, True)
+                mine.deactivate()
+            check(agent.drive(index), index, mine, False)
+
+    threads = [threading.Thread(target=worker, args=(i,)) for i in range(len(contexts))]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(60)
+    assert wrong == []
+    assert "drive" not in vars(agent)
+    assert agent.drive(1) == ["base", 1, 0]
+
+
 def test_with_block_is_isolated_per_asyncio_task():
     agent, ctx = Agent(), Context("A")
     ctx.adapt(agent, tagging("A"))
