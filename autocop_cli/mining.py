@@ -7,7 +7,10 @@ goal event fires (the row's ``event``, or the goal's event function), or its epi
 events say what reaches the goal: there a termination without one, a failure, ends no option). A candidate that needs more than ``max_len`` actions is not an option, and none
 crosses an episode boundary (a truncated episode's unfinished sequences are dropped, and so are
 they at a gap in the trace). Identical sequences from the same start state are counted, with the
-mean of their discounted returns ``sum(gamma**k * r_k)``.
+mean of their discounted returns ``sum(gamma**k * r_k)``. The returns are summed exactly (as
+whole multiples of 2**-1074, which every float is), so the mean is the correctly rounded mean of
+the occurrences' returns whatever order they were added in: a trace mined in pieces, on any
+number of processes, gives the bytes of a trace mined in one go.
 
 Mining is incremental: ``IncrementalMiner.feed`` takes the rows batch after batch, keeping the
 unfinished sequences (at most ``max_len`` rows) between batches, so the result does not depend on
@@ -20,10 +23,12 @@ from __future__ import annotations
 
 import functools
 import glob
+import itertools
 import os
 from collections import deque
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass, replace
+from operator import attrgetter
 from pathlib import Path
 from typing import Any
 
@@ -34,7 +39,7 @@ from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machi
 from autocop_cli.parallel import Engine, Progress
 from autocop_cli.naming import context_name, is_context_name, text_problem
 from autocop_cli.tables import text_table
-from autocop_cli.traces.reader import read_trace, typed_value
+from autocop_cli.traces.reader import TraceSpan, read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
 
 OPTIONS_SCHEMA = "autocop/options"
@@ -112,6 +117,14 @@ def state_sort_key(state: Sequence[Any]) -> tuple:
 
 
 _NESTED_CACHE_LIMIT = 100_000
+_EXACT_CACHE_LIMIT = 100_000
+EXACT_BITS = 1074  # every finite float is a whole multiple of 2**-1074
+
+
+def exact_sum_term(value: float) -> int:
+    """``value * 2**EXACT_BITS``, exactly: sums of these are exact, so they add in any order."""
+    numerator, denominator = value.as_integer_ratio()
+    return numerator << (EXACT_BITS + 1 - denominator.bit_length())
 
 # on_occurrences([(start_state, sequence), ...], end_row): the occurrences that end_row completes,
 # shortest first
@@ -138,7 +151,7 @@ class IncrementalMiner:
         self.sim = sim
         self.provenance = dict(provenance or {})
         self.rows = 0
-        # start state -> action sequence -> [count, sum of discounted returns]
+        # start state -> action sequence -> [count, sum of discounted returns (exact_sum_term)]
         self._stats: dict[State, dict[tuple[str, ...], list]] = {}
         # The unfinished sequences: the rows since the last end, at most max_len of them.
         self._states: deque[State] = deque(maxlen=params.max_len)
@@ -149,6 +162,10 @@ class IncrementalMiner:
         self._context_names: dict[State, str | None] = {}
         # whether a window's actions name an adaptation (a run repeats the same few windows)
         self._nested: dict[tuple[str, ...], bool] = {}
+        self._exact: dict[float, int] = {}  # returns as exact_sum_term (a run repeats a few)
+        # rows fed after the end of a span of a trace (feed_after): the occurrences that start
+        # in them are the next span's
+        self._past_end = 0
 
     def feed(self, batch: Sequence[TraceRow]) -> None:
         goals = self.goal.states
@@ -187,6 +204,19 @@ class IncrementalMiner:
         self._episode, self._expected = episode, expected
         self.rows += len(batch)
 
+    def feed_after(self, rows: Sequence[TraceRow]) -> None:
+        """Rows that follow the rows fed so far but are not theirs (those past the end of a span
+        of a file): finish the sequences that start in the rows fed so far, count none that
+        starts in these (the next span counts those). Needs at most ``max_len - 1`` rows."""
+        fed = self.rows
+        for past_end, row in enumerate(rows, 1):
+            if len(self._states) < past_end:  # the window holds no row of ours any more
+                break
+            self._past_end = past_end
+            self.feed((row,))
+        self._past_end = 0
+        self.rows = fed
+
     def _record(
         self, states: Sequence[State], actions: tuple[str, ...], rewards: Sequence[float], end: TraceRow
     ) -> None:
@@ -199,12 +229,13 @@ class IncrementalMiner:
             if len(self._nested) >= _NESTED_CACHE_LIMIT:
                 self._nested.clear()
             nested = self._nested[actions] = any(map(is_context_name, actions))
-        stats = self._stats
+        stats, exact = self._stats, self._exact
         length = len(actions)
+        ours = length - self._past_end  # the window's first rows, where our sequences start
         discounted = 0.0
         for k in range(length - 1, -1, -1):
             discounted = rewards[k] + gamma * discounted
-            if length - k < min_len:
+            if length - k < min_len or k >= ours:
                 continue
             sequence = actions[k:]
             start = states[k]
@@ -213,16 +244,30 @@ class IncrementalMiner:
             per_state = stats.get(start)
             if per_state is None:
                 per_state = stats[start] = {}
+            term = exact.get(discounted)
+            if term is None:
+                term = self._exact_term(discounted)
             entry = per_state.get(sequence)
             if entry is None:
-                per_state[sequence] = [1, discounted]
+                per_state[sequence] = [1, term]
             else:
                 entry[0] += 1
-                entry[1] += discounted
+                entry[1] += term
             if found is not None:
                 found.append((start, sequence))
         if found:
             self.on_occurrences(found, end)
+
+    def _exact_term(self, discounted: float) -> int:
+        if len(self._exact) >= _EXACT_CACHE_LIMIT:
+            self._exact.clear()
+        try:
+            term = self._exact[discounted] = exact_sum_term(discounted)
+        except (OverflowError, ValueError):  # rewards near a float's limit: the sum overflows
+            raise AutocopError(
+                f"a discounted return beyond a float's range ({discounted}): rewards of at most about 1e307 are mined"
+            ) from None
+        return term
 
     def _context_of(self, state: State) -> str | None:
         if state not in self._context_names:
@@ -245,10 +290,10 @@ class IncrementalMiner:
 @dataclass
 class OptionCounts:
     """The occurrences one stream of rows holds: per start state, per action sequence,
-    ``[count, sum of discounted returns]``, and the rows read. Counts and sums add, so the
-    counts of several streams (the traces of a fleet, each mined on its own) merge into one:
-    ``merge`` them in a fixed order (the order of the files) and the sums, floats, come out the
-    same bytes however the streams were spread over processes."""
+    ``[count, sum of discounted returns]`` (the sum exact, in units of 2**-EXACT_BITS), and the
+    rows read. Counts and sums add, exactly, so the counts of several streams (the traces of a
+    fleet, the spans of a large file, each mined on its own) merge into one in any grouping:
+    the same bytes however the streams were spread over processes."""
 
     stats: dict[State, dict[tuple[str, ...], list]]
     rows: int = 0
@@ -276,7 +321,7 @@ class OptionCounts:
         result = []
         for state in sorted(self.stats, key=state_sort_key):
             options = [
-                Option(sequence, count, total / count)
+                Option(sequence, count, total / (count << EXACT_BITS))  # correctly rounded
                 for sequence, (count, total) in self.stats[state].items()
                 if count >= params.min_count
             ]
@@ -374,14 +419,17 @@ def mine_traces(
     engine: Engine | None = None,
     on_done: Progress | None = None,
     on_rows: Callable[[int], None] | None = None,
+    span_bytes: int | None = None,
 ) -> OptionSet:
     """Mine the options of one or more traces and write them to ``output`` (when given).
 
     ``traces`` are files, folders (their ``.jsonl`` and ``.csv`` files; with a mapping, every
     file) and glob patterns (``fleet/*.jsonl``), expanded by ``expand_traces``. Each file is a
-    stream of its own (no option crosses from one file into another), mined by one task of
-    ``engine`` (default: serially, here); the files' counts are merged in the order of the
-    files, so the result is the same bytes on any engine and does not depend on the batch size.
+    stream of its own (no option crosses from one file into another), mined by tasks of
+    ``engine`` (default: serially, here): one per file, or, when the engine runs several tasks
+    at once, one per span of ``span_bytes`` of a large file (by default a slot's share of all
+    the bytes, at least ``MIN_SPAN_BYTES``; mapped logs are not split). The counts add exactly,
+    so the result is the same bytes on any engine, for any split, and for any batch size.
     All the files must name the same simulator and goal. The output is written only when every
     file was read; ``on_warning`` hears of the gaps, file by file; ``on_done(files mined,
     files)`` as the tasks finish; ``on_rows(rows)`` the rows read so far, batch by batch, when the
@@ -395,12 +443,15 @@ def mine_traces(
     files = expand_traces(traces, mapping is not None)
     if gamma is not None:
         params = replace(params, gamma=gamma)
-    tasks = [
-        MineTask(str(path), params, sim, tuple(goal_states or ()), batch_size, None if mapping is None else str(mapping),
-                 gamma_from_trace=gamma is None)
-        for path in files
-    ]
     runner = engine or Engine()
+    sizes = [os.path.getsize(path) for path in files]
+    if span_bytes is None and runner.slots > 1:
+        span_bytes = max(MIN_SPAN_BYTES, -(-sum(sizes) // runner.slots))
+    tasks = []
+    for path, size in zip(files, sizes):
+        whole = MineTask(str(path), params, sim, tuple(goal_states or ()), batch_size,
+                         None if mapping is None else str(mapping), gamma_from_trace=gamma is None)
+        tasks += [whole] if span_bytes is None or mapping is not None else split_tasks(whole, size, span_bytes)
     task = mine_file
     if on_rows is not None and runner.in_process:  # the tasks run here: rows can be counted
         rows = [0]
@@ -410,7 +461,8 @@ def mine_traces(
             on_rows(rows[0])
 
         task = functools.partial(mine_file, on_rows=counted)
-    mined = runner.map(task, tasks, on_done)
+    pieces = runner.map(task, tasks, on_done)
+    mined = [merge_spans(list(spans)) for _, spans in itertools.groupby(pieces, key=attrgetter("trace"))]
     first = mined[0]
     counts = OptionCounts({})
     for result in mined:
@@ -478,7 +530,8 @@ def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False
 
 @dataclass(frozen=True)
 class MineTask:
-    """One trace file to mine, with everything a worker process needs (plain values)."""
+    """One trace file, or a byte range of one, to mine, with everything a worker process needs
+    (plain values)."""
 
     trace: str
     params: MineParams
@@ -487,6 +540,12 @@ class MineTask:
     batch_size: int
     mapping: str | None
     gamma_from_trace: bool = True  # discount with the gamma the trace was recorded with
+    span: tuple[int, int] | None = None  # the bytes [start, end) of the file (else all of it)
+
+    @property
+    def hashes_file(self) -> bool:
+        """Whether this task gives the file's sha256: the whole file's, or its first span's."""
+        return self.span is None or self.span[0] == 0
 
 
 @dataclass
@@ -497,7 +556,7 @@ class MinedFile:
     counts: OptionCounts
     sim: dict | None  # the simulator its goal came from: {sim, params}, or None
     goal_states: tuple[State, ...]
-    sha256: str
+    sha256: str | None  # None from the spans of a file but its first
     warnings: list[str]  # the first gap warnings
     gaps: int  # how many gaps in all
     params: MineParams  # what it was mined with (the trace's gamma)
@@ -508,8 +567,9 @@ _WARNINGS_KEPT = 5
 
 
 def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> MinedFile:
-    """Mine one trace file from its first row to its last (a task of ``mine_traces``);
-    ``on_rows(rows)`` hears how many rows each batch had."""
+    """Mine one trace file from its first row to its last, or the rows of a span of it (a task
+    of ``mine_traces``): the occurrences that start in the span, those that end past it read on
+    to their end; ``on_rows(rows)`` hears how many rows each batch had."""
     warnings: list[str] = []
     gaps = [0]
 
@@ -518,7 +578,8 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
         if len(warnings) < _WARNINGS_KEPT:
             warnings.append(message)
 
-    header, batches = read_trace(task.trace, batch_size=task.batch_size, mapping=task.mapping, on_warning=warn)
+    span = None if task.span is None else TraceSpan(*task.span, after=max(1, task.params.max_len - 1))
+    header, batches = read_trace(task.trace, batch_size=task.batch_size, mapping=task.mapping, on_warning=warn, span=span)
     if header is not None and header.sim is not None:
         from autocop_cli.sims import check_name
 
@@ -533,10 +594,37 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
         miner.feed(batch)
         if on_rows is not None:
             on_rows(len(batch))
+    if span is not None:
+        miner.feed_after(batches.after)
     return MinedFile(
         task.trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
-        sha256_file(task.trace), warnings, gaps[0], params, recorded,
+        sha256_file(task.trace) if task.hashes_file else None, warnings, gaps[0], params, recorded,
     )
+
+
+def merge_spans(parts: Sequence[MinedFile]) -> MinedFile:
+    """The spans of one file, mined each on its own, as the file mined in one go: their
+    counts added, their warnings in the order of the file, the first span's sha256."""
+    first = parts[0]
+    counts = OptionCounts({})
+    warnings: list[str] = []
+    for part in parts:
+        counts.merge(part.counts)
+        warnings += part.warnings
+    return replace(first, counts=counts, warnings=warnings[:_WARNINGS_KEPT], gaps=sum(part.gaps for part in parts))
+
+
+MIN_SPAN_BYTES = 8 << 20  # a smaller piece of a file costs more to start than it saves
+
+
+def split_tasks(task: MineTask, size: int, span_bytes: int) -> list[MineTask]:
+    """``task`` (a whole file of ``size`` bytes) as tasks of spans of at most ``span_bytes``
+    bytes, in the order of the file (one task, the file, when it is no larger)."""
+    pieces = -(-size // span_bytes)
+    if pieces <= 1:
+        return [task]
+    cuts = [size * k // pieces for k in range(pieces + 1)]
+    return [replace(task, span=(start, end)) for start, end in zip(cuts, cuts[1:])]
 
 
 def _goal_text(mined: MinedFile) -> str:

@@ -31,6 +31,7 @@ How it reads, strictly and fast at once:
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import functools
 import gc
@@ -41,7 +42,7 @@ import warnings
 from collections.abc import Callable, Iterator, Sequence
 from itertools import chain, compress, count, repeat
 from operator import add, itemgetter, lt, methodcaller, ne
-from typing import Annotated, Any, Union
+from typing import Annotated, Any, NamedTuple, Union
 
 import msgspec
 
@@ -121,13 +122,15 @@ def read_trace(
     batch_size: int = 500,
     mapping: TraceMapping | str | os.PathLike[str] | None = None,
     on_warning: Callable[[str], None] | None = None,
+    span: TraceSpan | None = None,
 ) -> tuple[TraceHeader | None, Batches]:
     """Open a trace: its header (None when it has none) and an iterator over batches of rows.
 
     The header (and an empty file) is checked at once; the rows are read as the iterator is
     consumed, and a bad row raises ``InputError`` then. ``mapping`` (a ``TraceMapping`` or the
     path of a mapping YAML) reads a delimited foreign log. ``on_warning`` receives each warning
-    (default: ``warnings.warn``).
+    (default: ``warnings.warn``). With ``span``, only the rows of a byte range of the file are
+    yielded, and the iterator is a ``SpanBatches`` (see ``TraceSpan``).
     """
     path = str(path)
     if isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1:
@@ -148,18 +151,56 @@ def read_trace(
     try:
         reader = _Reader(path, handle, on_warning)
         if fmt == "jsonl":
-            header, blocks = reader.open_jsonl()
+            header, convert, first = reader.open_jsonl()
         else:
-            header, blocks = reader.open_delimited(mapping, mapping_name)
+            header, convert, first = reader.open_delimited(mapping, mapping_name)
     except BaseException:
         handle.close()
         raise
-    return header, _batches(handle, blocks, batch_size)
+    if span is not None:
+        return header, SpanBatches(reader, convert, first, span, batch_size)
+    return header, _batches(handle, reader.file_rows(convert, first), batch_size)
+
+
+class TraceSpan(NamedTuple):
+    """A byte range of a trace file, to read it in pieces that add up to the whole file.
+
+    The span owns the rows whose lines start at a byte offset in ``[start, end)`` (the header
+    lines belong to no span), so that spans that tile the file own each row exactly once. Its
+    rows are numbered and checked as in a read of the whole file: the lines before it are
+    counted (a newline count, at memory speed), the states' width is taken from the file's
+    first row, and ``after`` rows past its end are read as well (``SpanBatches.after``), which
+    checks the boundary (the next row's tick and gap, warned here since the next span cannot
+    see the row before its first) and lets a miner finish the sequences that start in the span.
+    """
+
+    start: int
+    end: int
+    after: int = 1
+
+
+class SpanBatches:
+    """The batches of the rows a span owns; once they are consumed, ``after`` holds the rows
+    read past its end (at most ``span.after``, fewer at the end of the file)."""
+
+    def __init__(self, reader: _Reader, convert: Callable[[bytes], list[TraceRow]],
+                 first: Sequence[bytes], span: TraceSpan, batch_size: int) -> None:
+        self.reader, self.convert, self.first, self.span, self.batch_size = reader, convert, first, span, batch_size
+        self.after: list[TraceRow] = []
+
+    def __iter__(self) -> Batches:
+        reader = self.reader
+        with reader.handle:
+            yield from _batches(None, reader.span_rows(self.convert, self.first, self.span), self.batch_size)
+            self.after = reader.rows_after(self.convert, self.span.after)
+            if reader.span_at_data_start:  # the span that starts the file says when it has no row
+                reader.finish()
 
 
 def _batches(handle: Any, blocks: Iterator[list[TraceRow]], batch_size: int) -> Batches:
-    """The rows of each block, regrouped into batches of ``batch_size`` (the last one shorter)."""
-    with handle:
+    """The rows of each block, regrouped into batches of ``batch_size`` (the last one shorter);
+    ``handle`` (when given) is closed at the end."""
+    with handle or contextlib.nullcontext():
         pending: list[TraceRow] = []
         for rows in blocks:
             pending += rows
@@ -181,7 +222,11 @@ class _Reader:
         self.handle = handle
         self.warn = on_warning or (lambda message: warnings.warn(message, stacklevel=2))
         self.line = 1  # the number of the next line to read
-        self.rows = 0
+        self.rows = 0  # rows checked so far
+        self.warn_rows = MAX_INT  # the rows checked beyond this many are not warned of
+        self.data_start = 0  # the byte offset and line number of the first line after the header
+        self.data_line = 1
+        self.span_at_data_start = False
         self.state_width: int | None = None  # values in a state, fixed by the first row
         self.width_line = 0
         self.written_out = False  # JSONL: the rows write optional fields at their defaults
@@ -202,6 +247,7 @@ class _Reader:
             raise InputError(self.path, "UTF-8 text", line=1, got="UTF-16 or UTF-32 text (it starts with a byte order mark)")
         if first.startswith(b"\xef\xbb\xbf"):
             first = first[3:]
+            self.data_start = 3
         elif first[0] == 0 or first[1:2] == b"\0":
             raise InputError(self.path, "UTF-8 text", line=1, got="UTF-16 or UTF-32 text (NUL bytes between the characters)")
         self.check_length(first)
@@ -305,19 +351,17 @@ class _Reader:
 
     # ---- JSONL ---------------------------------------------------------------------------------
 
-    def open_jsonl(self) -> tuple[TraceHeader | None, Iterator[list[TraceRow]]]:
+    def open_jsonl(self) -> tuple[TraceHeader | None, Callable[[bytes], list[TraceRow]], Sequence[bytes]]:
+        """The header, the function that makes a block's rows, and the lines already read that
+        hold rows (the first, when it is not a header)."""
         first = self.first_line("a header line")
         if first.lstrip()[:1] == b"{" and b'"schema"' in first:
             document = self.strict_json(first, 1)
             if isinstance(document, dict) and "schema" in document:
-                return TraceHeader.from_document(document, self.path), self._jsonl_blocks(())
+                self.mark_data_start()
+                return TraceHeader.from_document(document, self.path), self._jsonl_block, ()
         self.line = 1
-        return None, self._jsonl_blocks((first,))
-
-    def _jsonl_blocks(self, first: Sequence[bytes]) -> Iterator[list[TraceRow]]:
-        for block in chain(first, self.blocks()):
-            yield _without_gc(self._jsonl_block, block)
-        self.finish()
+        return None, self._jsonl_block, (first,)
 
     def _jsonl_block(self, block: bytes) -> list[TraceRow]:
         lines = block.split(b"\n")
@@ -396,7 +440,8 @@ class _Reader:
 
     def open_delimited(
         self, mapping: TraceMapping | None, mapping_name: str | None
-    ) -> tuple[TraceHeader | None, Iterator[list[TraceRow]]]:
+    ) -> tuple[TraceHeader | None, Callable[[bytes], list[TraceRow]], Sequence[bytes]]:
+        """As ``open_jsonl``, for a CSV trace or a mapped delimited log."""
         native = mapping is None
         first = self.first_line("a header row")
         header = None
@@ -421,11 +466,88 @@ class _Reader:
                 raise InputError(self.path, "a header row of column names", line=self.line - 1, got=str(exc)) from None
             if native:
                 mapping = native_mapping(names, self.path, self.line - 1)
+            self.mark_data_start()
         else:
             self.line = 1
             pending = (first,)
         columns = resolve(mapping, names, self.path, mapping_name or self.path)
-        return header, _Delimited(self, mapping, columns, names, dialect).blocks(pending)
+        return header, _Delimited(self, mapping, columns, names, dialect).block, pending
+
+    # ---- the whole file, or a span of it ---------------------------------------------------------
+
+    def mark_data_start(self) -> None:
+        """The header lines are read: the rows start here."""
+        self.data_start, self.data_line = self.handle.tell(), self.line
+
+    def file_rows(self, convert: Callable[[bytes], list[TraceRow]], first: Sequence[bytes]) -> Iterator[list[TraceRow]]:
+        """The rows of every block of the file."""
+        for block in chain(first, self.blocks()):
+            yield _without_gc(convert, block)
+        self.finish()
+
+    def span_rows(self, convert: Callable[[bytes], list[TraceRow]], first: Sequence[bytes], span: TraceSpan) -> Iterator[list[TraceRow]]:
+        """The rows of the lines that start in the span, numbered as in the whole file."""
+        start = self.data_start
+        if span.start > start:
+            # What the file's first row fixes (the states' width, a headerless log's field
+            # count) holds for every span: read it, then forget the rows read.
+            for block in chain(first, self.blocks()):
+                if _without_gc(convert, block):
+                    break
+            self.previous, self.rows = None, 0
+            start = max(start, self.line_start(span.start))
+            self.line = self.data_line + self.newlines(self.data_start, start)
+            self.handle.seek(start)
+            first = ()
+        else:
+            self.span_at_data_start = True
+        offset = start  # of the next block
+        for block in chain(first, self.blocks()):
+            if offset + len(block) > span.end:  # the block holds the first line past the span
+                cut = 0
+                if span.end > offset:  # after the newline that ends the line holding byte end-1
+                    cut = block.find(b"\n", span.end - offset - 1) + 1 or len(block)
+                    yield _without_gc(convert, block[:cut])
+                self.handle.seek(offset + cut)
+                return
+            yield _without_gc(convert, block)
+            offset += len(block)
+
+    def line_start(self, offset: int) -> int:
+        """The offset of the first line that starts at ``offset`` or after (the file's size
+        when none does)."""
+        self.handle.seek(offset - 1)
+        while piece := self.handle.read(BLOCK_BYTES):
+            newline = piece.find(b"\n")
+            if newline >= 0:
+                return self.handle.tell() - len(piece) + newline + 1
+        return self.handle.tell()
+
+    def newlines(self, start: int, end: int) -> int:
+        self.handle.seek(start)
+        lines = 0
+        while start < end and (piece := self.handle.read(min(1 << 20, end - start))):
+            lines += piece.count(b"\n")
+            start += len(piece)
+        return lines
+
+    def rows_after(self, convert: Callable[[bytes], list[TraceRow]], wanted: int) -> list[TraceRow]:
+        """Up to ``wanted`` rows after a span (blank lines skipped), checked against the span's
+        last row; only the first of them is warned of (a gap between it and the span's last row
+        is the span's to see; the next span warns of the rest)."""
+        rows: list[TraceRow] = []
+        self.warn_rows = self.rows + 1
+        while len(rows) < wanted:
+            lines = []
+            while len(lines) < wanted - len(rows) and (line := self.handle.readline(LINE_LIMIT + 1)):
+                if len(line) > LINE_LIMIT:
+                    self.line += len(lines)
+                    raise self.long_line()
+                lines.append(line)
+            if not lines:
+                break
+            rows += _without_gc(convert, b"".join(lines))
+        return rows
 
     # ---- shared checks -------------------------------------------------------------------------
 
@@ -440,7 +562,7 @@ class _Reader:
             raise InputError(self.path, f"a tick index greater than the previous row's ({before})", line=lines[i], field="t", got=rows[i][0])
         for i in compress(count(), map(ne, map(_STATE, rows), chain((previous[5],), map(_NEXT_STATE, rows)))):
             before = rows[i - 1] if i else previous
-            if rows[i][1] == before[1] and not before[6]:
+            if rows[i][1] == before[1] and not before[6] and self.rows + i < self.warn_rows:
                 self.warn(
                     f"{self.path}:{lines[i]}: gap in the trace: state {list(rows[i][2])} is not the "
                     f"previous row's next_state {list(before[5])}"
@@ -477,11 +599,6 @@ class _Delimited:
         leading = [columns[k] for k in ("t", "episode") if columns[k] is not None]
         self.lead = len(leading) if leading == list(range(len(leading))) else None
         self.split = methodcaller("split", dialect["delimiter"], self.lead)
-
-    def blocks(self, first: Sequence[bytes]) -> Iterator[list[TraceRow]]:
-        for block in chain(first, self.reader.blocks()):
-            yield _without_gc(self.block, block)
-        self.reader.finish()
 
     def block(self, block: bytes) -> list[TraceRow]:
         reader = self.reader
