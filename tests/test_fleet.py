@@ -12,11 +12,14 @@ import time
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from autocop_cli.errors import AutocopError
-from autocop_cli.mining import MineParams, expand_traces, mine_file, mine_traces, MineTask, OptionCounts
+from autocop_cli.mining import MineParams, expand_traces, merge_spans, mine_file, mine_traces, MineTask, OptionCounts
 from autocop_cli.parallel import engine
 from autocop_cli.record import record
+from autocop_cli.traces.schema import TraceHeader, TraceRow
+from autocop_cli.traces.writer import TraceWriter
 
 ROOT = Path(__file__).resolve().parent.parent
 HEADER = {"schema": "autocop/trace@1", "sim": None, "params": {}, "actions": ["a", "b"],
@@ -236,3 +239,123 @@ def test_a_decision_cost_sweep_on_two_workers_writes_the_serial_table(tmp_path):
     serial, spread = sweep("serial.json"), sweep("dask.json", "--workers", "2")
     assert serial.returncode == 0 and spread.returncode == 0, spread.stderr
     assert (tmp_path / "serial.json").read_bytes() == (tmp_path / "dask.json").read_bytes()
+
+
+# ---- a large file in spans -----------------------------------------------------------------------
+
+LAYOUTS = ("compact", "json.dumps", "reordered", "csv")
+
+
+def random_rows(rng, rows: int) -> list[TraceRow]:
+    """Rows that exercise what makes mining non-local: episodes (some ended by ``done``), gaps,
+    goal rows (state 9) and the rows after them, goal events, rewards of every bit pattern."""
+    out, t, episode, state = [], 0, 0, rng.randrange(6)
+    for _ in range(rows):
+        roll = rng.random()
+        if roll < 0.05:
+            episode, state = episode + rng.randrange(1, 3), rng.randrange(10)
+        elif roll < 0.08:
+            state = rng.randrange(10)  # a gap
+        next_state = 9 if rng.random() < 0.12 else rng.randrange(6)
+        reward = rng.choice([1.0, -2.5, rng.uniform(-10, 10), rng.uniform(-1e6, 1e6)])
+        done, event = rng.random() < 0.04, "pickup" if rng.random() < 0.03 else None
+        out.append(TraceRow(t, episode, (state,), rng.choice("abc"), reward, (next_state,), done, "atomic", event, 1))
+        t += rng.randrange(1, 3)
+        state = next_state
+        if done:
+            episode += 1
+    return out
+
+
+def write_layout(path: Path, rows: list[TraceRow], layout: str, rng) -> Path:
+    """The rows in one of the layouts a user's file may have (JSONL with a blank line here and
+    there, or autocop's CSV)."""
+    header = TraceHeader.from_document(HEADER, str(path))
+    if layout == "csv":
+        path = path.with_suffix(".csv")
+        with TraceWriter(path, header) as out:
+            for row in rows:
+                out.write(row)
+        return path
+    lines = [json.dumps(HEADER, separators=(",", ":"))]
+    for row in rows:
+        fields = {"t": row.t, "episode": row.episode, "state": list(row.state), "action": row.action,
+                  "reward": row.reward, "next_state": list(row.next_state), "done": row.done}
+        if row.event is not None:
+            fields["event"] = row.event
+        if layout == "reordered":
+            fields = dict(reversed(fields.items()))
+        lines.append(json.dumps(fields, separators=(",", ":") if layout == "compact" else None))
+        if rng.random() < 0.02:
+            lines.append("")
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def cut_at(size: int, rng) -> list[tuple[int, int]]:
+    cuts = sorted({0, size, *(rng.randrange(size) for _ in range(rng.randrange(1, 7)))})
+    return list(zip(cuts, cuts[1:]))
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), layout=st.sampled_from(LAYOUTS))
+def test_a_file_mined_in_spans_cut_anywhere_gives_the_counts_and_bytes_of_one_pass(tmp_path_factory, seed, layout):
+    import random
+
+    rng = random.Random(seed)
+    folder = tmp_path_factory.mktemp("spans")
+    path = write_layout(folder / "trace.jsonl", random_rows(rng, rng.randrange(1, 400)), layout, rng)
+    max_len = rng.randrange(1, 7)
+    params = MineParams(max_len=max_len, min_len=rng.randrange(1, max_len + 1))
+    whole = MineTask(str(path), params, None, (), rng.randrange(1, 60), None)
+    one_pass = mine_file(whole)
+    spans = cut_at(path.stat().st_size, rng)
+    pieces = merge_spans([mine_file(MineTask(str(path), params, None, (), whole.batch_size, None, span=span)) for span in spans])
+    assert pieces.counts == one_pass.counts  # every occurrence once, the sums exact
+    assert (pieces.warnings, pieces.gaps, pieces.sha256) == (one_pass.warnings, one_pass.gaps, one_pass.sha256)
+    serial = mine_traces([path], folder / "serial.yaml", params=params, on_warning=lambda message: None)
+    split = mine_traces([path], folder / "split.yaml", params=params, on_warning=lambda message: None,
+                        span_bytes=rng.randrange(1, path.stat().st_size + 1))
+    assert (folder / "split.yaml").read_bytes() == (folder / "serial.yaml").read_bytes()
+    assert split == serial
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), layout=st.sampled_from(LAYOUTS))
+def test_a_bad_row_is_named_at_its_line_however_the_file_is_cut(tmp_path_factory, seed, layout):
+    import random
+
+    rng = random.Random(seed)
+    folder = tmp_path_factory.mktemp("bad")
+    path = write_layout(folder / "trace.jsonl", random_rows(rng, rng.randrange(2, 200)), layout, rng)
+    lines = path.read_text().split("\n")
+    first_row = 2 if layout != "csv" else 3
+    bad = rng.randrange(first_row, len(lines) - 1)
+    while not lines[bad]:
+        bad -= 1
+    if rng.random() < 0.5:  # a tick that goes back: seen only with the row before
+        lines[bad] = lines[bad].replace('"t":', '"t":-1, "x":', 1) if layout != "csv" else "0" + lines[bad][lines[bad].index(","):]
+        lines[bad] = lines[bad] if layout == "csv" or bad == first_row else lines[bad]
+    else:
+        lines[bad] = lines[bad].replace("pickup", "").replace("atomic", "") + ("," if layout == "csv" else "}")
+    path.write_text("\n".join(lines))
+    with pytest.raises(AutocopError) as serial:
+        mine_traces([path])
+    with pytest.raises(AutocopError) as split:
+        mine_traces([path], span_bytes=rng.randrange(1, path.stat().st_size + 1))
+    assert str(split.value) == str(serial.value)
+    assert f"{path}:{bad + 1}:" in str(serial.value) or f"{path}:{bad}:" in str(serial.value)
+
+
+def test_a_large_file_on_two_workers_is_mined_in_spans_with_the_serial_bytes(tmp_path):
+    path = tmp_path / "car.jsonl"
+    record("driving", path, steps=30_000, seed=3)
+    serial = mine_traces([path], tmp_path / "serial.yaml")
+    tasks = []
+    with engine(workers=2) as runner:
+        assert runner.slots == 2
+        spread = mine_traces([path], tmp_path / "dask.yaml", engine=runner, span_bytes=-(-path.stat().st_size // 5),
+                             on_done=lambda finished, total: tasks.append(total))
+    assert tasks and set(tasks) == {5}  # five spans, one task each
+    assert spread == serial
+    assert (tmp_path / "dask.yaml").read_bytes() == (tmp_path / "serial.yaml").read_bytes()

@@ -490,11 +490,13 @@ class _Reader:
         start = self.data_start
         if span.start > start:
             # What the file's first row fixes (the states' width, a headerless log's field
-            # count) holds for every span: read it, then forget the rows read.
+            # count) holds for every span: read it (its gaps are the first span's to warn of),
+            # then forget the rows read.
+            self.warn_rows = 0
             for block in chain(first, self.blocks()):
                 if _without_gc(convert, block):
                     break
-            self.previous, self.rows = None, 0
+            self.previous, self.rows, self.warn_rows = None, 0, MAX_INT
             start = max(start, self.line_start(span.start))
             self.line = self.data_line + self.newlines(self.data_start, start)
             self.handle.seek(start)
