@@ -278,10 +278,11 @@ def mine_command(
     gaps: list[str] = []
     with engine(workers, scheduler) as runner:
         _announce(runner)
-        # in this process the bar counts rows (the whole estimated from the files' sizes); on Dask, files
+        # in this process the bar counts rows (the whole estimated from the files' sizes); on Dask,
+        # tasks (files, and the spans of the large ones)
         serial = runner.in_process
         total = (sum(_rows_in(f) or 0 for f in expand_traces(traces, mapping is not None)) or None) if serial else None
-        with terminal.progress("mining", total, "rows" if serial else "files") as update:
+        with terminal.progress("mining", total, "rows" if serial else "tasks") as update:
             option_set = mine_traces(
                 traces,
                 output,

@@ -264,9 +264,7 @@ class IncrementalMiner:
         try:
             term = self._exact[discounted] = exact_sum_term(discounted)
         except (OverflowError, ValueError):  # rewards near a float's limit: the sum overflows
-            raise AutocopError(
-                f"a discounted return beyond a float's range ({discounted}): rewards of at most about 1e307 are mined"
-            ) from None
+            raise AutocopError("a discounted return beyond a float's range: rewards up to about 1e307 can be mined") from None
         return term
 
     def _context_of(self, state: State) -> str | None:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -333,18 +334,18 @@ def test_a_bad_row_is_named_at_its_line_however_the_file_is_cut(tmp_path_factory
     bad = rng.randrange(first_row, len(lines) - 1)
     while not lines[bad]:
         bad -= 1
-    if rng.random() < 0.5:  # a tick that goes back: seen only with the row before
-        lines[bad] = lines[bad].replace('"t":', '"t":-1, "x":', 1) if layout != "csv" else "0" + lines[bad][lines[bad].index(","):]
-        lines[bad] = lines[bad] if layout == "csv" or bad == first_row else lines[bad]
-    else:
-        lines[bad] = lines[bad].replace("pickup", "").replace("atomic", "") + ("," if layout == "csv" else "}")
+    if bad > first_row and rng.random() < 0.5:  # a tick back to 0: seen only with the row before
+        cells = lines[bad].split(",", 1)
+        lines[bad] = f"0,{cells[1]}" if layout == "csv" else re.sub(r'"t": ?[0-9]+', '"t": 0', lines[bad])
+    else:  # more after the object, or a field too many
+        lines[bad] += "," if layout == "csv" else "}"
     path.write_text("\n".join(lines))
     with pytest.raises(AutocopError) as serial:
         mine_traces([path])
+    assert str(serial.value).startswith(f"{path}:{bad + 1}: ")
     with pytest.raises(AutocopError) as split:
         mine_traces([path], span_bytes=rng.randrange(1, path.stat().st_size + 1))
     assert str(split.value) == str(serial.value)
-    assert f"{path}:{bad + 1}:" in str(serial.value) or f"{path}:{bad}:" in str(serial.value)
 
 
 def test_a_large_file_on_two_workers_is_mined_in_spans_with_the_serial_bytes(tmp_path):
