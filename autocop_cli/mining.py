@@ -604,6 +604,8 @@ def merge_spans(parts: Sequence[MinedFile]) -> MinedFile:
     """The spans of one file, mined each on its own, as the file mined in one go: their
     counts added, their warnings in the order of the file, the first span's sha256."""
     first = parts[0]
+    if len(parts) == 1:
+        return first
     counts = OptionCounts({})
     warnings: list[str] = []
     for part in parts:

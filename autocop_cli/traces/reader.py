@@ -129,10 +129,12 @@ def read_trace(
     The header (and an empty file) is checked at once; the rows are read as the iterator is
     consumed, and a bad row raises ``InputError`` then. ``mapping`` (a ``TraceMapping`` or the
     path of a mapping YAML) reads a delimited foreign log. ``on_warning`` receives each warning
-    (default: ``warnings.warn``). With ``span``, only the rows of a byte range of the file are
-    yielded, and the iterator is a ``SpanBatches`` (see ``TraceSpan``).
+    (default: ``warnings.warn``). With ``span`` (JSONL and autocop's CSV), only the rows of a
+    byte range of the file are yielded, and the iterator is a ``SpanBatches`` (see ``TraceSpan``).
     """
     path = str(path)
+    if span is not None and mapping is not None:  # (a log without t numbers its ticks from the start)
+        raise AutocopError(f"{path}: a span is read of a JSONL or CSV trace, not of a mapped log")
     if isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1:
         raise AutocopError(f"batch size {batch_size!r}: expected a positive integer")
     mapping_name = None
