@@ -11,7 +11,7 @@ and 2 workers (one task per file); for the large file, serially and on 2 workers
 into spans (a slot's share of the bytes each) mined at once. Targets: --workers 2 at least 1.2x
 serial on a 2-core machine (two processes of a pure CPU loop give 1.1-1.4x here); --workers 1
 within 15 % of serial. The cluster's start (about a second) is part of what a user waits for, so
-it is part of the figures. --large-rows 0 skips the large file.
+it is part of the figures. --files 0 skips the fleet, --large-rows 0 the large file.
 """
 
 from __future__ import annotations
@@ -40,17 +40,19 @@ def main() -> None:
     parser.add_argument("--keep", type=Path, help="a folder to keep the recorded traces in (and reuse)")
     args = parser.parse_args()
 
-    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores", flush=True)
     with tempfile.TemporaryDirectory() as scratch:
         folder = args.keep or Path(scratch)
-        traces = folder / f"fleet-{args.files}x{args.rows}"
-        traces.mkdir(parents=True, exist_ok=True)
-        for seed in range(args.files):
-            path = traces / f"car{seed}.jsonl"
-            if not path.exists():
-                autocop("record", "--sim", "driving", "--ticks", str(args.rows), "--seed", str(seed), "-o", str(path), cwd=folder)
-        cases = {"serial": [], "--workers 1": ["--workers", "1"], "--workers 2": ["--workers", "2"]}
-        identical = compare(f"{args.files} traces x {args.rows:,} rows", traces, args.files * args.rows, cases, args.repeats, Path(scratch))
+        identical = True
+        if args.files:
+            traces = folder / f"fleet-{args.files}x{args.rows}"
+            traces.mkdir(parents=True, exist_ok=True)
+            for seed in range(args.files):
+                path = traces / f"car{seed}.jsonl"
+                if not path.exists():
+                    autocop("record", "--sim", "driving", "--ticks", str(args.rows), "--seed", str(seed), "-o", str(path), cwd=folder)
+            cases = {"serial": [], "--workers 1": ["--workers", "1"], "--workers 2": ["--workers", "2"]}
+            identical = compare(f"{args.files} traces x {args.rows:,} rows", traces, args.files * args.rows, cases, args.repeats, Path(scratch))
         if args.large_rows:
             large = folder / f"car-{args.large_rows}.jsonl"
             if not large.exists():
