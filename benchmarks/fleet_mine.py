@@ -60,9 +60,32 @@ def main() -> None:
             cases = {"serial": [], "--workers 2": ["--workers", "2"]}
             identical &= compare(f"one trace of {args.large_rows:,} rows ({large.stat().st_size / 1e6:.0f} MB)", large,
                                  args.large_rows, cases, args.repeats, Path(scratch))
+            whole, halves = span_cost(large)
+            print(f"CPU seconds in this process: one pass {whole:.2f}, two spans one after the other {halves:.2f} "
+                  f"({halves / whole:.3f}x: what cutting the file costs, whatever the load)")
         print(f"load average at the end {os.getloadavg()[0]:.1f}")
         if not identical:
             raise SystemExit(1)
+
+
+def span_cost(trace: Path) -> tuple[float, float]:
+    """CPU seconds to mine ``trace`` in one pass and as the two spans --workers 2 cuts it into,
+    here, one after the other (the spans' extra work: the header and first rows read again, the
+    newlines before the second span counted, the rows read past the first span's end)."""
+    from dataclasses import replace
+
+    from autocop_cli.mining import MineParams, MineTask, merge_spans, mine_file, split_tasks
+
+    task = MineTask(str(trace), MineParams(), None, (), 500, None)
+    size = trace.stat().st_size
+    start = time.process_time()
+    one = mine_file(task)
+    whole = time.process_time() - start
+    start = time.process_time()
+    two = merge_spans([mine_file(piece) for piece in split_tasks(task, size, -(-size // 2))])
+    halves = time.process_time() - start
+    assert two.counts == one.counts and replace(two, counts=None) == replace(one, counts=None)
+    return whole, halves
 
 
 def compare(title: str, traces: Path, rows: int, cases: dict[str, list[str]], repeats: int, scratch: Path) -> bool:
