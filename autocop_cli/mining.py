@@ -442,7 +442,7 @@ def mine_traces(
     if gamma is not None:
         params = replace(params, gamma=gamma)
     runner = engine or Engine()
-    sizes = [os.path.getsize(path) for path in files]
+    sizes = [_size(path) for path in files]
     if span_bytes is None and runner.slots > 1:
         span_bytes = max(MIN_SPAN_BYTES, -(-sum(sizes) // runner.slots))
     tasks = []
@@ -497,6 +497,14 @@ def mine_traces(
     if output is not None:
         write_options(output, option_set)
     return option_set
+
+
+def _size(path: Path) -> int:
+    """A file's size, to cut it into spans (0 when it cannot be read: its task says why)."""
+    try:
+        return path.stat().st_size
+    except OSError:
+        return 0
 
 
 def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False) -> list[Path]:

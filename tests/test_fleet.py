@@ -360,3 +360,8 @@ def test_a_large_file_on_two_workers_is_mined_in_spans_with_the_serial_bytes(tmp
     assert tasks and set(tasks) == {5}  # five spans, one task each
     assert spread == serial
     assert (tmp_path / "dask.yaml").read_bytes() == (tmp_path / "serial.yaml").read_bytes()
+
+
+def test_a_missing_file_is_named_by_the_reader_when_files_are_cut_into_spans(tmp_path):
+    with pytest.raises(AutocopError, match=r"missing.jsonl: no such file$"):
+        mine_traces([tmp_path / "missing.jsonl"], span_bytes=100)
