@@ -12,8 +12,10 @@ once ``learn`` has run, option values too.
 from __future__ import annotations
 
 import os
+from bisect import bisect_left, insort
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from heapq import heapify, heappop, heappush, heapreplace
 from typing import Any
 
 import msgspec
@@ -24,7 +26,7 @@ from autocop_cli.naming import text_problem
 from autocop_cli.sims.base import RandomStream, State
 
 __all__ = [
-    "AtomicAgent", "QParams", "QTable", "RandomStream", "TrainResult", "agent_stream",
+    "AtomicAgent", "QParams", "QTable", "RandomStream", "TrainResult", "ValueRow", "agent_stream",
     "hyperparams_for", "load_qtable", "save_qtable", "state_sort_key", "train_atomic",
 ]
 
@@ -94,6 +96,99 @@ class QTable:
         if values is None:
             values = self.atomic[state] = [0.0] * len(self.actions)
         return values
+
+
+class ValueRow:
+    """One state's values (``values``: its atomic actions, then its options) with their maximum
+    (``best``) and the columns that hold it (``tied``, ascending), kept exact under any sequence
+    of updates without scanning the row: a greedy choice and the bootstrap ``max_b Q(s′, b)``
+    cost the same with 5 values or 5,000.
+
+    The other columns sit in a max-heap (``heap``, entries ``(−value, column)``) that is lazy
+    both ways: an entry only bounds its column's value from above. A value that falls (the
+    common case where rewards are costs) leaves its entry as it is; one that rises pushes a new
+    entry. When the last tied column falls, the top entries are popped until one matches its
+    column's value (each one that is too high is pushed again with the value it has): that is
+    the new maximum, and every column holding it joins ``tied``. Each update pushes at most one
+    entry and the heap is rebuilt when it holds twice as many entries as the row has values,
+    so an update costs O(log n) comparisons in C (``heapq``; the lower bound of a max under
+    arbitrary decreases) and O(1) Python steps, amortised.
+
+    A tie among the greedy values is broken by ``greedy(draw)``: the ``draw(k)``-th of the ``k``
+    tied columns in column order (no draw when one column holds the maximum)."""
+
+    __slots__ = ("values", "best", "tied", "heap")
+
+    def __init__(self, values: list[float]) -> None:
+        self.values = values  # updated in place: a caller may hold the list
+        self._rebuild()
+
+    def _rebuild(self) -> None:
+        values = self.values
+        best = self.best = max(values)
+        self.tied = [column for column, value in enumerate(values) if value == best]
+        self.heap = [(-value, column) for column, value in enumerate(values) if value != best]
+        heapify(self.heap)
+
+    def greedy(self, draw: Callable[[int], int]) -> int:
+        """A column holding the maximum; ``draw(k)`` in [0, k) picks one of ``k`` tied columns."""
+        tied = self.tied
+        return tied[draw(len(tied))] if len(tied) > 1 else tied[0]
+
+    def move_towards(self, column: int, target: float, rate: float) -> None:
+        """``values[column] += rate × (target − values[column])``, the maximum kept."""
+        values = self.values
+        old = values[column]
+        new = values[column] = old + rate * (target - old)
+        best = self.best
+        if new < best and old < best:  # below the maximum before and after: the common case
+            if new > old:
+                heappush(self.heap, (-new, column))
+                if len(self.heap) > 2 * len(values):
+                    self._rebuild()
+        elif new > best:  # a new maximum: the columns that held the old one go to the heap
+            heap = self.heap
+            for other in self.tied:
+                if other != column:
+                    heappush(heap, (-best, other))
+            self.best = new
+            self.tied = [column]
+            if len(heap) > 2 * len(values):
+                self._rebuild()
+        elif new == best:
+            if old != best:
+                insort(self.tied, column)
+        else:  # a column that held the maximum fell below it
+            tied = self.tied
+            del tied[bisect_left(tied, column)]
+            heappush(self.heap, (-new, column))
+            if not tied:
+                self._refill()
+
+    def _refill(self) -> None:
+        """The maximum of the heap's columns, and every column holding it, into ``tied``."""
+        heap, values = self.heap, self.values
+        while True:  # pop the entries above their column's value until the top holds its value
+            bound, column = heap[0]
+            value = values[column]
+            if value == -bound:
+                break
+            if value < -bound:
+                heapreplace(heap, (-value, column))
+            else:  # an older entry of a column that rose since: its newer entry bounds it
+                heappop(heap)
+        best = self.best = -bound
+        tied = self.tied
+        while heap and heap[0][0] == bound:  # entries equal to the top come out in column order
+            _, column = heappop(heap)
+            value = values[column]
+            if value == best:
+                if not tied or tied[-1] != column:  # one column may have several equal entries
+                    tied.append(column)
+            elif value < best:
+                heappush(heap, (-value, column))
+        if len(heap) > 2 * len(values):
+            self._rebuild()
 
 
 class AtomicAgent:

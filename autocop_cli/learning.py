@@ -86,7 +86,7 @@ from typing import Any, Literal
 
 import msgspec
 
-from autocop_cli.agent import QParams, QTable, agent_stream, load_qtable, save_qtable, state_sort_key
+from autocop_cli.agent import QParams, QTable, ValueRow, agent_stream, load_qtable, save_qtable, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config
@@ -380,18 +380,18 @@ def learn(
     cost = decision_cost(env, params)
     mined = {entry.state: entry.options for entry in options.states}
 
-    # One list per state: the atomic values, then the state's options in mined order (its
-    # "columns"), then the largest of them, kept up to date by ``update`` so that the bootstrap
-    # max_b Q(s', b) of a tick is one lookup, not a scan of up to hundreds of options.
-    values: dict[State, list[float]] = {}
+    # One row per state: the atomic values, then the state's options in mined order (its
+    # "columns"), with their maximum and the columns holding it kept by ``ValueRow``: the
+    # bootstrap max_b Q(s', b) of a tick is one lookup and a greedy choice one draw, however many
+    # options the state has.
+    starts: dict[State, list[float]] = {}
     for state, opts in mined.items():
         start = [o.mean_return - cost if params.option_init == "mean_return" else 0.0 for o in opts]
-        values[state] = [0.0] * n_atomic + start
+        starts[state] = [0.0] * n_atomic + start
     if start_from is not None:
-        _warm_start(values, mined, start_from, actions, _cost_shift(start_from, cost, params.gamma))
-    for row in values.values():
-        row.append(max(row))
-    zeros = [0.0] * (n_atomic + 1)
+        _warm_start(starts, mined, start_from, actions, _cost_shift(start_from, cost, params.gamma))
+    values = {state: ValueRow(start) for state, start in starts.items()}
+    zeros = [0.0] * n_atomic
     samples = {state: [0] * (n_atomic + len(opts)) for state, opts in mined.items()}
     finder = path_of or path_finder(env)
     find_path = finder if params.interrupt else None
@@ -415,17 +415,7 @@ def learn(
     get_row = values.get
     get_trie = tries.get
     cap = params.max_ticks or 0  # 0: never reached, episode ticks start at 1
-    minus_infinity = -math.inf
     margin = 0.0  # the selection margin of the values so far, for the interruption rule
-
-    def update(row: list[float], column: int, target: float) -> None:
-        old = row[column]
-        new = row[column] = old + alpha * (target - old)
-        if new > row[-1]:
-            row[-1] = new
-        elif new < old == row[-1]:  # the best value went down: find the best again
-            row[-1] = minus_infinity
-            row[-1] = max(row)
 
     decisions = ticks = episodes = options_executed = episode_ticks = 0
     returned = 0.0  # Σ rewards so far, for the learning curve
@@ -438,21 +428,13 @@ def learn(
     state, _ = env.reset(seed=params.seed)
     row = get_row(state)
     if row is None:
-        row = values[state] = zeros.copy()
+        row = values[state] = ValueRow(zeros.copy())
     started = time.perf_counter()
     while decisions < decisions_budget and episodes < episodes_budget:
         if find_path is not None and decisions % MARGIN_EVERY == 0:
-            margin = params.tolerance * max((abs(q) for r in values.values() for q in r[:n_atomic]), default=0.0)
+            margin = params.tolerance * max((abs(q) for r in values.values() for q in r.values[:n_atomic]), default=0.0)
         # ε-greedy over the state's atomic actions and options, ties broken by the stream
-        if random() < epsilon:
-            choice = below(len(row) - 1)
-        else:
-            best = row[-1]
-            choice = row.index(best)
-            tied = row.count(best) - 1
-            if tied > 1:
-                for _ in range(below(tied)):
-                    choice = row.index(best, choice + 1)
+        choice = below(len(row.values)) if random() < epsilon else row.greedy(below)
         decisions += 1
         path = None
         if choice < n_atomic:
@@ -474,7 +456,8 @@ def learn(
         # episode end, and where the interruption rule says so)
         for i, action in enumerate(sequence):
             if i and path is not None:
-                stopped = stop_reason(state, path[i], here[action], max(here[:n_atomic]), margin)
+                atomic = here.values
+                stopped = stop_reason(state, path[i], atomic[action], max(atomic[:n_atomic]), margin)
                 if stopped is not None:
                     break
             if match:
@@ -488,10 +471,10 @@ def learn(
                 truncated = True
             next_row = get_row(state)
             if next_row is None:
-                next_row = values[state] = zeros.copy()
-            bootstrap = 0.0 if terminated else next_row[-1]
+                next_row = values[state] = ValueRow(zeros.copy())
+            bootstrap = 0.0 if terminated else next_row.best
             if one_step:  # deciding this action here costs a decision
-                update(here, action, reward - cost + gamma * bootstrap)  # smdp_target, k = 1
+                here.move_towards(action, reward - cost + gamma * bootstrap, alpha)  # smdp_target, k = 1
                 if here_samples is not None:
                     here_samples[action] += 1
             ended = terminated or truncated
@@ -515,9 +498,9 @@ def learn(
                     columns = node[2] if ended or off_path else node[1]
                     if columns:  # the option would have been one decision
                         target = track[3] + track[4] * bootstrap - cost  # smdp_target
-                        origin, counts = track[1], track[2]
+                        move, counts = track[1].move_towards, track[2]
                         for column in columns:
-                            update(origin, column, target)
+                            move(column, target, alpha)
                             counts[column] += 1
                     if node[0] and not ended and not off_path:
                         track[0] = node
@@ -534,7 +517,7 @@ def learn(
         # an option learns from the ticks it ran, ending where it stopped (matching has done that
         # unless the value check stopped it, on its path)
         if choice >= n_atomic and (not match or stopped == NOT_WORTH_IT):
-            update(start_row, choice, smdp_target(discounted, discount, bootstrap, False, cost))
+            start_row.move_towards(choice, smdp_target(discounted, discount, bootstrap, False, cost), alpha)
             start_samples[choice] += 1
         if ended:
             episodes += 1
@@ -542,7 +525,7 @@ def learn(
             state, _ = env.reset()
             next_row = get_row(state)
             if next_row is None:
-                next_row = values[state] = zeros.copy()
+                next_row = values[state] = ValueRow(zeros.copy())
         if ended or ticks >= next_point:
             curve.append((ticks, episodes, returned))
             next_point = ticks + curve_every
@@ -555,10 +538,10 @@ def learn(
 
     qtable = QTable(list(actions), sim=env.describe())
     for state, row in values.items():
-        qtable.atomic[state] = row[:n_atomic]
+        qtable.atomic[state] = row.values[:n_atomic]
         opts = mined.get(state)
         if opts:
-            qtable.options[state] = {o.actions: q for o, q in zip(opts, row[n_atomic:-1])}
+            qtable.options[state] = {o.actions: q for o, q in zip(opts, row.values[n_atomic:])}
     option_samples = {
         state: {o.actions: n for o, n in zip(opts, samples[state][n_atomic:])} for state, opts in mined.items()
     }
@@ -622,16 +605,23 @@ def _sequence_tries(
     """
     tries = {}
     for state, state_sequences in sequences.items():
-        root: list = [{}, (), (), None, None]
+        root: list = [{}, [], [], None, None]
+        nodes = []
         for i, sequence in enumerate(state_sequences):
             column = n_atomic + i
             node = root
             for k, action in enumerate(sequence):
-                node = node[0].setdefault(action, [{}, (), (), None, None])
-                node[2] += (column,)
+                child = node[0].get(action)
+                if child is None:
+                    child = node[0][action] = [{}, [], [], None, None]
+                    nodes.append(child)
+                node = child
+                node[2].append(column)
                 if interrupt and k + 1 < len(sequence) and node[4] is None:
                     node[3], node[4] = UNRESOLVED, (state, i, k + 1)
-            node[1] += (column,)
+            node[1].append(column)
+        for node in nodes:  # built as lists (appending to a tuple copies it), followed as tuples
+            node[1], node[2] = tuple(node[1]), tuple(node[2])
         tries[state] = root
     return tries
 
