@@ -76,10 +76,12 @@ state. ``LearnResult.checks`` has every verdict; adaptations.yaml lists the reje
 
 from __future__ import annotations
 
+import gc
 import math
 import os
 import time
-from collections.abc import Callable, Hashable, Mapping, Sequence
+from collections.abc import Callable, Hashable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
@@ -405,7 +407,8 @@ def learn(
             found_paths[key] = find_path(state, sequences[state][i])
         return found_paths[key]
 
-    tries = _sequence_tries(sequences, n_atomic, find_path is not None)
+    with _collector_paused():
+        tries = _sequence_tries(sequences, n_atomic, find_path is not None)
 
     alpha, gamma, epsilon = params.alpha, params.gamma, params.epsilon
     intra, match = params.intra_option, params.match_options
@@ -590,6 +593,22 @@ def learn(
 UNRESOLVED = object()  # a trie node's expected state, not looked up yet
 
 
+@contextmanager
+def _collector_paused() -> Iterator[None]:
+    """The cyclic garbage collector paused while the tries are built: their nodes are millions
+    of lists and dicts where states have thousands of options, none garbage, and the collections
+    their making triggers cost 8x the building itself (12.9 s instead of 1.4 s for 81,516
+    options of up to 24 actions). It resumes even if building fails."""
+    if not gc.isenabled():
+        yield
+        return
+    gc.disable()
+    try:
+        yield
+    finally:
+        gc.enable()
+
+
 def _sequence_tries(
     sequences: Mapping[State, tuple[tuple[int, ...], ...]], n_atomic: int, interrupt: bool
 ) -> dict[State, list]:
@@ -718,18 +737,23 @@ def select_adaptations(
         ]
         if not candidates or atomic is None:
             continue
-        if same_maneuver is not None:
-            candidates = _one_per_maneuver(state, candidates, same_maneuver, learned, qtable.actions)
         counts = atomic_samples.get(state) if atomic_samples is not None else None
         learned_atomic = [q for i, q in enumerate(atomic) if counts is None or counts[i] > 0]
+        if select != "best-option":
+            if not learned_atomic:
+                continue  # nothing to compare the options with
+            best_atomic = max(learned_atomic)
+            # A maneuver is worth one of its options' values, so when no option reaches the
+            # rule's bar the state gets nothing, whatever the maneuvers: no replay to find them.
+            if max(q for _, q in candidates) < best_atomic - margin:
+                continue
+        if same_maneuver is not None:
+            candidates = _one_per_maneuver(state, candidates, same_maneuver, learned, qtable.actions)
         ranked = [(option.actions, option.count, q) for option, q in candidates]
         if select == "best-option":
             best_atomic = max(learned_atomic or atomic)
             picked = _most_seen(ranked, max(q for _, _, q in ranked))
         else:
-            if not learned_atomic:
-                continue  # nothing to compare the options with
-            best_atomic = max(learned_atomic)
             picked = choose_option(ranked, best_atomic, margin)
             if picked is None:
                 continue
