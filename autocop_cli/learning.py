@@ -373,6 +373,21 @@ def learn(
     told the decisions (or episodes, for a budget of episodes) done so far at each point of the
     learning curve: every episode, or every 1000 ticks.
     """
+    with _collector_spared() as built:
+        return _learn(options, env, params, adaptations_in_force, start_from, path_of, progress, built)
+
+
+def _learn(
+    options: OptionSet,
+    env: Any,
+    params: LearnParams,
+    adaptations_in_force: Mapping[str, Sequence[str]] | None,
+    start_from: QTable | None,
+    path_of: Callable[[State, Sequence[int | str]], tuple[State, ...] | None] | None,
+    progress: Callable[[int, int], None] | None,
+    built: Callable[[], None],
+) -> LearnResult:
+    """``learn``'s work; ``built()`` is called once the learner's tables are made (``_collector_spared``)."""
     params = params.completed()
     params.check()
     decisions_budget, episodes_budget = _budget(env, params)
@@ -407,8 +422,8 @@ def learn(
             found_paths[key] = find_path(state, sequences[state][i])
         return found_paths[key]
 
-    with _collector_paused():
-        tries = _sequence_tries(sequences, n_atomic, find_path is not None)
+    tries = _sequence_tries(sequences, n_atomic, find_path is not None)
+    built()  # from here on, collections leave the tables made so far alone
 
     alpha, gamma, epsilon = params.alpha, params.gamma, params.epsilon
     intra, match = params.intra_option, params.match_options
@@ -594,19 +609,33 @@ UNRESOLVED = object()  # a trie node's expected state, not looked up yet
 
 
 @contextmanager
-def _collector_paused() -> Iterator[None]:
-    """The cyclic garbage collector paused while the tries are built: their nodes are millions
-    of lists and dicts where states have thousands of options, none garbage, and the collections
-    their making triggers cost 8x the building itself (12.9 s instead of 1.4 s for 81,516
-    options of up to 24 actions). It resumes even if building fails."""
-    if not gc.isenabled():
-        yield
-        return
+def _collector_spared() -> Iterator[Callable[[], None]]:
+    """Keep the cyclic garbage collector off the learner's tables. Where states have thousands
+    of options the option tries are millions of lists and dicts (81,516 options of up to 24
+    actions: 600,000 nodes), none of them garbage, and every collection that traverses them
+    costs seconds: building them with the collector on took 9x as long (12.9 s of CPU against
+    1.4 s), and learning on them spent most of its time in collections. So the collector is
+    paused while the tables are built; then (``built()``) ``gc.freeze()`` moves every object
+    alive into the permanent generation, which collections never traverse, and the collector
+    runs again for what learning makes. When learning ends the objects are unfrozen; the tables
+    hold no cycles and go by reference counting. A caller that froze objects itself keeps them
+    frozen: nothing is frozen or unfrozen then."""
+    enabled, caller_froze = gc.isenabled(), gc.get_freeze_count() > 0
     gc.disable()
+
+    def built() -> None:
+        if not caller_froze:
+            gc.freeze()
+        if enabled:
+            gc.enable()
+
     try:
-        yield
+        yield built
     finally:
-        gc.enable()
+        if not caller_froze:
+            gc.unfreeze()
+        if enabled:
+            gc.enable()
 
 
 def _sequence_tries(

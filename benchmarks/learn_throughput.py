@@ -3,7 +3,7 @@ options mined from the committed traces) against `autocop record` (simulator + a
 Q-learning + trace writing) on the same simulator, for the same number of ticks.
 Target: learning at least half as fast as recording.
 
-    python benchmarks/learn_throughput.py [--ticks N] [--repeats R]
+    python benchmarks/learn_throughput.py [--ticks N] [--repeats R] [--wide | --wide-only] [--wide-out DIR]
 
 Learning runs a budget of decisions (an option is one decision of several ticks), so its tick
 count is close to, not exactly, N. Each figure is the best of R runs (the machine is shared; the
@@ -14,6 +14,15 @@ too. Also shown: learning without the gate (`--gate-rollouts 0`) and with option
 (`--no-match-options`: an option learns only when it is chosen). The last rows are the
 committed pipeline's budget (`autocop learn` as the README runs it, from the recording agent's
 Q-table: 8000 decisions / 600 episodes) against `record` of as many ticks.
+
+Options a state (`--wide`, or `--wide-only` for these rows alone): the growth of learning's cost
+with the options of a state. A long, exploring driving trace (`--wide-ticks`, 400,000 ticks at
+ε 0.5, seed 0) is mined with a large maximum length (24): in it seven states have more than
+5,000 options, ten more than 2,000. Each state then keeps its first 50, 500 or 5,000 (its most
+seen), and `learn` runs about `--ticks` ticks on each, without the gate; as "no match" with
+option matching off, as "open-loop" with matching and interruption off (what is left is the
+choice and the one-step update of each tick). The option set of 5,000 is written to
+`OUT/wide-options.yaml` with `--wide-out OUT`, for `autocop learn` to run on.
 """
 
 from __future__ import annotations
@@ -21,12 +30,13 @@ from __future__ import annotations
 import argparse
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 from autocop_cli import sims
-from autocop_cli.agent import load_qtable
+from autocop_cli.agent import QParams, load_qtable
 from autocop_cli.learning import LearnParams, learn
-from autocop_cli.mining import mine_trace
+from autocop_cli.mining import MineParams, OptionSet, mine_trace, write_options
 from autocop_cli.record import record
 
 TRACES = Path(__file__).resolve().parent.parent / "traces"
@@ -54,28 +64,77 @@ def learn_run(sim: str, ticks: int | None, match_options: bool = True, gate_roll
     return result.ticks / result.seconds, result.ticks_per_second, result.ticks, sum(len(e.options) for e in options.states)
 
 
+WIDE_SIZES = (50, 500, 5000)  # options kept a state
+
+
+def wide_options(ticks: int, folder: Path) -> OptionSet:
+    """The options of a long exploring driving trace, mined with a maximum length of 24."""
+    trace = folder / "wide.jsonl"
+    record("driving", trace, steps=ticks, seed=0, params=QParams(epsilon=0.5))
+    return mine_trace(trace, params=MineParams(max_len=24))
+
+
+def first_options(options: OptionSet, per_state: int) -> OptionSet:
+    """``options`` with each state's first ``per_state`` options (the most seen)."""
+    return replace(options, states=tuple(replace(entry, options=entry.options[:per_state]) for entry in options.states))
+
+
+def wide_rows(args: argparse.Namespace, folder: Path) -> None:
+    pool = wide_options(args.wide_ticks, folder)
+    print(f"\noptions a state: {len(pool.states)} states, {pool.option_count:,} options mined, "
+          f"largest state {max(len(e.options) for e in pool.states):,}; learning ticks/s, best of {args.repeats}")
+    print(f"{'per state':>9} {'largest':>8} {'options':>8} {'ticks':>8} {'learn t/s':>10} {'no match':>9} {'open-loop':>10}")
+    for per_state in WIDE_SIZES:
+        options = first_options(pool, per_state)
+        if per_state == WIDE_SIZES[-1] and args.wide_out is not None:
+            write_options(Path(args.wide_out) / "wide-options.yaml", options)
+        figures = []
+        for settings in ({}, {"match_options": False}, {"match_options": False, "interrupt": False}):
+            probe = learn(options, sims.make("driving"), LearnParams(decisions=5000, gate_rollouts=0, **settings))
+            decisions = max(1, round(args.ticks * probe.decisions / probe.ticks))
+            runs = [learn(options, sims.make("driving"), LearnParams(decisions=decisions, gate_rollouts=0, **settings))
+                    for _ in range(args.repeats)]
+            figures.append(max(r.ticks / r.seconds for r in runs))
+            if not settings:
+                ran = runs[0].ticks
+        print(f"{per_state:>9,} {max(len(e.options) for e in options.states):>8,} {options.option_count:>8,} {ran:>8} "
+              f"{figures[0]:>10,.0f} {figures[1]:>9,.0f} {figures[2]:>10,.0f}")
+    print("target: learn >= 300,000 ticks/s with 5,000 options a state")
+
+
+def committed_rows(args: argparse.Namespace, folder: Path) -> None:
+    print(f"{'simulator':<10} {'ticks':>8} {'record t/s':>11} {'learn t/s':>10} {'ratio':>6} {'+gate ticks':>12} "
+          f"{'ratio':>6} {'no gate':>9} {'no match':>9}  options")
+    for sim in ("driving", "warehouse"):
+        for ticks in (args.ticks, None):
+            runs = [learn_run(sim, ticks) for _ in range(args.repeats)]
+            learned, with_gate, ran, n_options = max(runs)
+            recorded = max(record_ticks_per_second(sim, ran, folder) for _ in range(args.repeats))
+            no_gate = max(learn_run(sim, ticks, gate_rollouts=0)[0] for _ in range(args.repeats))
+            unmatched = (
+                f"{max(learn_run(sim, ticks, False)[0] for _ in range(args.repeats)):>9,.0f}" if ticks else f"{'':>9}"
+            )
+            print(
+                f"{sim:<10} {ran:>8} {recorded:>11,.0f} {learned:>10,.0f} {learned / recorded:>6.2f} "
+                f"{with_gate:>12,.0f} {with_gate / recorded:>6.2f} {no_gate:>9,.0f} {unmatched}  {n_options}"
+            )
+    print("target: ratio >= 0.5")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--ticks", type=int, default=200_000)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--wide", action="store_true", help="also the rows of 50, 500 and 5,000 options a state")
+    parser.add_argument("--wide-only", action="store_true", help="only those rows")
+    parser.add_argument("--wide-ticks", type=int, default=400_000, help="ticks of the trace the wide options are mined from")
+    parser.add_argument("--wide-out", help="a folder to write the option set of 5,000 a state in")
     args = parser.parse_args()
-    print(f"{'simulator':<10} {'ticks':>8} {'record t/s':>11} {'learn t/s':>10} {'ratio':>6} {'+gate ticks':>12} "
-          f"{'ratio':>6} {'no gate':>9} {'no match':>9}  options")
     with tempfile.TemporaryDirectory() as tmp:
-        for sim in ("driving", "warehouse"):
-            for ticks in (args.ticks, None):
-                runs = [learn_run(sim, ticks) for _ in range(args.repeats)]
-                learned, with_gate, ran, n_options = max(runs)
-                recorded = max(record_ticks_per_second(sim, ran, Path(tmp)) for _ in range(args.repeats))
-                no_gate = max(learn_run(sim, ticks, gate_rollouts=0)[0] for _ in range(args.repeats))
-                unmatched = (
-                    f"{max(learn_run(sim, ticks, False)[0] for _ in range(args.repeats)):>9,.0f}" if ticks else f"{'':>9}"
-                )
-                print(
-                    f"{sim:<10} {ran:>8} {recorded:>11,.0f} {learned:>10,.0f} {learned / recorded:>6.2f} "
-                    f"{with_gate:>12,.0f} {with_gate / recorded:>6.2f} {no_gate:>9,.0f} {unmatched}  {n_options}"
-                )
-    print("target: ratio >= 0.5")
+        if not args.wide_only:
+            committed_rows(args, Path(tmp))
+        if args.wide or args.wide_only:
+            wide_rows(args, Path(tmp))
 
 
 if __name__ == "__main__":
