@@ -10,7 +10,13 @@ no-regression gate. docs/decision-cost.md has the why and the measured trade-off
   option is available only in the state it was mined from, its start state).
 * The objective is the return minus the decision cost η (``LearnParams.decision_cost``, else
   the simulator's default, ``default_decision_cost``) at every decision.
-* ε-greedy choice (ε 0.2), ties among the greedy values broken by the seeded random stream.
+* ε-greedy choice (ε 0.2), from the seeded random stream: exploring, ``below(n)`` over the
+  state's n actions and options in column order (atomic actions, then options in mined order);
+  otherwise, of the k columns holding the state's largest value, the ``below(k)``-th in column
+  order, with no draw when k = 1. Each state's values are an ``agent.ValueRow``, which keeps
+  the largest value and the columns holding it through every update: a decision and the
+  bootstrap ``max_b Q(s′,b)`` of a tick cost the same whatever the number of options
+  (benchmarks/learn_throughput.py --wide).
 * An atomic action is one tick and one decision: ``Q(s,a) += α [r − η + γ max_b Q(s',b) − Q(s,a)]``.
 * An option runs its actions one tick at a time through ``env.step``, as the generated
   adaptation does (``autocop_cli.execution``): before each action after the first it stops when
