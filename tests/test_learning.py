@@ -248,6 +248,28 @@ def test_best_option_selection_keeps_every_state_with_an_option():
     assert winner.actions == ("left", "left") and winner.best_atomic_q == 5.0
 
 
+def test_maneuvers_are_replayed_only_where_an_option_can_win():
+    """Grouping options into maneuvers replays each (``same_maneuver``); a state where no option
+    reaches the rule's bar gets nothing whatever the grouping, so its options are not replayed,
+    and the choice is the one made with every state replayed."""
+    t = table({
+        (0,): ([10.0, 0.0, 0.0], [(("right", "right"), 3, 10.5), (("stay", "right", "right"), 2, 10.5)]),
+        (1,): ([5.0, 0.0, 0.0], [(("right", "left"), 3, 4.0), (("left", "right"), 9, 4.9)]),  # below 5.0
+    })
+    replayed = []
+
+    def same_maneuver(state, actions):
+        replayed.append(state)
+        return tuple(a for a in actions if a != "stay")  # staying first changes nothing here
+
+    (winner,) = select_adaptations(*t, same_maneuver=same_maneuver)
+    assert winner.state == (0,) and winner.actions == ("right", "right") and winner.count == 5
+    assert replayed == [(0,), (0,)]
+    replayed.clear()  # the tolerance rule's bar is lower: (1,) is within 0.05 × 10 of its best
+    assert [a.state for a in select_adaptations(*t, select="tolerance", same_maneuver=same_maneuver)] == [(0,), (1,)]
+    assert replayed == [(0,), (0,), (1,), (1,)]
+
+
 def test_an_option_never_tried_while_learning_is_not_chosen():
     qtable, options = table({(0,): ([0.0, 0.0, 0.0], [(("right", "right"), 3, 9.0)])})
     samples = {(0,): {("right", "right"): 0}}
