@@ -625,7 +625,9 @@ def _collector_spared() -> Iterator[Callable[[], None]]:
     alive into the permanent generation, which collections never traverse, and the collector
     runs again for what learning makes. When learning ends the objects are unfrozen; the tables
     hold no cycles and go by reference counting. A caller that froze objects itself keeps them
-    frozen: nothing is frozen or unfrozen then."""
+    frozen: nothing is frozen or unfrozen then. The collector is process-wide: learning in
+    several threads at once (a sweep's workers) ends with it enabled as found, whatever the
+    order; only the sparing may be lost for a thread."""
     enabled, caller_froze = gc.isenabled(), gc.get_freeze_count() > 0
     gc.disable()
 
