@@ -63,9 +63,15 @@ def smdp_return(result, visited, rewards, terminated) -> float:
     return sum(GAMMA**i * r for i, r in enumerate(rewards)) + GAMMA ** len(rewards) * tail
 
 
-@pytest.mark.parametrize("sim", ["driving", "warehouse"])
-def test_every_adaptation_reaches_the_goal_safely_and_is_among_the_best_options(sim):
-    result = learned(sim)
+# A state the warehouse's episodes seldom reach may see its best option never tried in the
+# default 600 episodes (seed 0: (3, 0, false), whose best option keeps its starting guess and so
+# takes no part in selection); with twice the budget every seed tried here finds it.
+BEST_OPTION_BUDGET = {"driving": {}, "warehouse": {"episodes": 1200}}
+
+
+@pytest.mark.parametrize("sim, seed", [("driving", 0), ("warehouse", 0), ("warehouse", 1)])
+def test_every_adaptation_reaches_the_goal_safely_and_is_among_the_best_options(sim, seed):
+    result = learn(mined(sim), sims.make(sim), LearnParams(seed=seed, **BEST_OPTION_BUDGET[sim]))
     assert result.adaptations, "no adaptation learned"
     env = sims.make(sim)
     margin = selection_margin(result.qtable, LearnParams().completed().tolerance)
