@@ -9,8 +9,9 @@ on an error or Ctrl-C nothing is left behind. They are one generation: the Q-tab
 after the trace and names it with its sha256 (``provenance.trace``), so a Q-table beside a
 trace it was not recorded with (a record killed between the two) is refused by its readers.
 
-For an environment autocop does not bundle, the trace is checked as it is written: a transition
-(state, action, next state) seen with different rewards means the reward depends on something the
+For an environment autocop does not bundle, the trace is checked as it is written (each distinct
+row once, as the writer first formats it): a transition (state, action, next state) seen with
+different rewards means the reward depends on something the
 state does not show (or is random), and options learned over such states may not repeat what
 they earned; the summary warns about it.
 """
@@ -116,47 +117,41 @@ def record(
     )
     check = None if env.spec in BUNDLED else RewardCheck()
     with TraceWriter(out_path, header) as writer:
-        log = writer.tick_logger(env.actions)
+        log = writer.tick_logger(env.actions, on_new_row=None if check is None else check.see)
         result = train_atomic(
             env, steps=steps, episodes=episodes, params=params, seed=seed, max_ticks=max_ticks,
-            on_tick=log if check is None else check.watching(log), progress=progress,
+            on_tick=log, progress=progress,
         )
     if qtable_out is not None:  # last, naming the trace: the two are one generation
         stamp = origin if is_stdout(out_path) else {**origin, "trace": input_entry(out_path)}
         save_qtable(qtable_out, result.agent.table, sim=described, provenance=stamp)
-    warnings = () if check is None else tuple(filter(None, [check.warning(env.actions)]))
+    warnings = () if check is None else tuple(filter(None, [check.warning()]))
     return _summary(env, out_path, qtable_out, result, warnings)
 
 
 class RewardCheck:
     """Whether the states of a trace determine its rewards: the first reward of each transition
-    (state, action, next state), and the transitions met again with another one."""
+    (state, action, next state), and the transitions met again with another one. It is told
+    of each distinct row as the writer first writes it (``tick_logger(on_new_row=...)``), in
+    order, which finds the same transitions and the same first example as every tick would."""
 
     def __init__(self) -> None:
         self.first: dict[tuple, float] = {}
         self.differing: dict[tuple, tuple[float, float]] = {}
 
-    def watching(self, on_tick: Callable[..., None]) -> Callable[..., None]:
-        """``on_tick`` with each transition checked first (one dictionary lookup a tick)."""
-        first, differing = self.first, self.differing
+    def see(self, state: Any, action: str, reward: float, next_state: Any) -> None:
+        key = (state, action, next_state)
+        seen = self.first.setdefault(key, reward)
+        if seen != reward and key not in self.differing:
+            self.differing[key] = (seen, reward)
 
-        def checked(t: int, episode: int, state: Any, action: int, reward: float, next_state: Any,
-                    terminated: bool, info: Any) -> None:
-            key = (state, action, next_state)
-            seen = first.setdefault(key, reward)
-            if seen != reward and key not in differing:
-                differing[key] = (seen, reward)
-            on_tick(t, episode, state, action, reward, next_state, terminated, info)
-
-        return checked
-
-    def warning(self, actions: list[str]) -> str | None:
+    def warning(self) -> str | None:
         if not self.differing:
             return None
         (state, action, next_state), (one, other) = next(iter(self.differing.items()))
         return (
             f"{len(self.differing)} of {len(self.first)} transitions gave different rewards, e.g. "
-            f"{list(state)} --{actions[action]}--> {list(next_state)} gave {one:g} and {other:g}: the "
+            f"{list(state)} --{action}--> {list(next_state)} gave {one:g} and {other:g}: the "
             "state does not show everything the reward depends on (or the reward is random), so "
             "an option may not earn again what it earned in the trace"
         )

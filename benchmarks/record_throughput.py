@@ -1,16 +1,25 @@
-"""Ticks per second of `autocop record` (simulator + Q-learning + trace writing) for both
-bundled simulators, against a textbook tabular Q-learning loop over Gymnasium's Taxi for the
-same number of steps (`gym.make`, Python lists for Q, epsilon-greedy with
-`env.action_space.sample()`, no trace written). Target: record >= 5x the Gymnasium loop.
+"""Ticks per second of `autocop record` (simulator + Q-learning + trace writing), against a
+textbook tabular Q-learning loop over Gymnasium (`gym.make`, Python lists for Q, epsilon-greedy
+with `env.action_space.sample()`, no trace written) for the same number of steps.
 
-    python benchmarks/record_throughput.py [--steps N] [--repeats R]
+Two comparisons, in one run:
 
-Each figure is the best of R runs (the machine is shared; the best run is the least disturbed).
+- `record` on the bundled simulators (JSONL and CSV) against the textbook loop on Taxi.
+  Target: record >= 5x the Gymnasium loop.
+- `record gymnasium:ID` against the textbook loop on the same environment's `env.step`, for
+  Taxi, FrozenLake and CliffWalking. Target: record >= 1.0x the textbook loop on each.
+
+    python benchmarks/record_throughput.py [--steps N] [--repeats R] [--clock wall|cpu]
+
+Each figure is the best of R runs (the machine is shared; the best run is the least disturbed),
+the textbook loop and `record` interleaved so that a drift in the machine's speed touches both.
+``--clock cpu`` counts the process's CPU time instead of the wall clock (on a loaded machine).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import random
 import tempfile
 import time
@@ -18,11 +27,19 @@ from pathlib import Path
 
 from autocop_cli.record import record
 
+GYMNASIUM_ENVS = ("Taxi", "FrozenLake", "CliffWalking")
+CLOCKS = {"wall": time.perf_counter, "cpu": time.process_time}
 
-def gymnasium_taxi_steps_per_second(steps: int) -> tuple[str, float]:
+
+def newest(gym, family: str) -> str:
+    """The newest registered version of an environment family (``Taxi`` -> ``Taxi-v4``)."""
+    versions = [name for name in gym.registry if name.rsplit("-v", 1)[0] == family]
+    return max(versions, key=lambda name: int(name.rsplit("-v", 1)[1]))
+
+
+def textbook_steps_per_second(env_id: str, steps: int, clock) -> float:
     import gymnasium as gym
 
-    env_id = "Taxi-v4" if "Taxi-v4" in gym.registry else "Taxi-v3"
     env = gym.make(env_id)
     n_states, n_actions = env.observation_space.n, env.action_space.n
     q = [[0.0] * n_actions for _ in range(n_states)]
@@ -30,7 +47,7 @@ def gymnasium_taxi_steps_per_second(steps: int) -> tuple[str, float]:
     random.seed(0)
     env.action_space.seed(0)
     state, _ = env.reset(seed=0)
-    start = time.perf_counter()
+    start = clock()
     for _ in range(steps):
         if random.random() < epsilon:
             action = env.action_space.sample()
@@ -43,34 +60,59 @@ def gymnasium_taxi_steps_per_second(steps: int) -> tuple[str, float]:
         state = next_state
         if terminated or truncated:
             state, _ = env.reset()
-    return env_id, steps / (time.perf_counter() - start)
+    return steps / (clock() - start)
 
 
-def record_ticks_per_second(sim: str, steps: int, folder: Path, suffix: str) -> float:
-    start = time.perf_counter()
-    summary = record(sim, folder / f"{sim}{suffix}", steps=steps, seed=0)
-    return summary.ticks / (time.perf_counter() - start)
+def record_ticks_per_second(sim: str, steps: int, out: Path, clock) -> float:
+    start = clock()
+    summary = record(sim, out, steps=steps, seed=0)
+    return summary.ticks / (clock() - start)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=200_000)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--clock", choices=tuple(CLOCKS), default="wall",
+                        help="seconds of wall-clock time, or of the process's CPU time (on a loaded machine)")
     args = parser.parse_args()
+    import gymnasium as gym
+
+    clock = CLOCKS[args.clock]
+    env_ids = [newest(gym, family) for family in GYMNASIUM_ENVS]
+    best: dict[str, float] = {}
+
+    def keep(key: str, rate: float) -> None:
+        best[key] = max(best.get(key, 0.0), rate)
+
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        figures = {}
         for _ in range(args.repeats):
-            env_id, gym_rate = gymnasium_taxi_steps_per_second(args.steps)
-            figures[f"gymnasium {env_id} textbook loop"] = max(figures.get(f"gymnasium {env_id} textbook loop", 0), gym_rate)
+            for env_id in env_ids:
+                keep(f"textbook {env_id}", textbook_steps_per_second(env_id, args.steps, clock))
+                keep(f"record gymnasium:{env_id}",
+                     record_ticks_per_second(f"gymnasium:{env_id}", args.steps, folder / "gym.jsonl", clock))
             for sim in ("driving", "warehouse"):
-                for suffix in (".jsonl", ".csv"):
-                    key = f"record {sim} ({suffix[1:]})"
-                    figures[key] = max(figures.get(key, 0.0), record_ticks_per_second(sim, args.steps, folder, suffix))
-    baseline = figures[f"gymnasium {env_id} textbook loop"]
-    print(f"{args.steps} steps, best of {args.repeats}")
-    for name, rate in figures.items():
-        print(f"{name:40s} {rate:>10,.0f} ticks/s  {rate / baseline:5.2f}x")
+                for suffix in ("jsonl", "csv"):
+                    keep(f"record {sim} ({suffix})",
+                         record_ticks_per_second(sim, args.steps, folder / f"{sim}.{suffix}", clock))
+    print(f"{args.steps:,} steps, best of {args.repeats}, {args.clock} time; "
+          f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    taxi = best[f"textbook {env_ids[0]}"]
+    print(f"\nbundled simulators against the textbook loop on {env_ids[0]} (target >= 5x)")
+    print(f"{'textbook ' + env_ids[0]:40s} {taxi:>10,.0f} ticks/s  1.00x")
+    for sim in ("driving", "warehouse"):
+        for suffix in ("jsonl", "csv"):
+            rate = best[f"record {sim} ({suffix})"]
+            print(f"{f'record {sim} ({suffix})':40s} {rate:>10,.0f} ticks/s  {rate / taxi:5.2f}x")
+    print("\nrecord gymnasium:ID against the textbook loop on the same env.step (target >= 1.0x)")
+    ratios = []
+    for env_id in env_ids:
+        textbook, recorded = best[f"textbook {env_id}"], best[f"record gymnasium:{env_id}"]
+        ratios.append(recorded / textbook)
+        print(f"{env_id:18s} textbook {textbook:>9,.0f} ticks/s  record {recorded:>9,.0f} ticks/s  {recorded / textbook:5.2f}x")
+    verdict = "met" if min(ratios) >= 1.0 else "not met"
+    print(f"target record >= 1.0x the textbook loop: {verdict} (lowest {min(ratios):.2f}x)")
 
 
 if __name__ == "__main__":

@@ -24,7 +24,18 @@ episodes terminate.
 ## Episodes
 
 Episodes end at the environment's own time limit, or after ``max_ticks`` ticks (default: the
-registered ``max_episode_steps``, else 1000), so that recording always makes progress. The
+registered ``max_episode_steps``, else 1000), so that recording always makes progress.
+
+## Steps
+
+When the wrappers ``gymnasium.make`` put around the environment are only the standard ones
+(``TimeLimit``, ``OrderEnforcing``, ``PassiveEnvChecker``), a step calls the unwrapped
+environment directly once the first two steps have gone through the wrappers: those two are all
+the checker looks at, and a step before the first ``reset`` is refused there as ever. The time
+limit is counted here, with the same result as the wrapper (``truncated`` once the episode has
+``max_episode_steps`` ticks). Any other wrapper (a ``render_mode`` that records frames, an
+environment's own) keeps every step going through the whole chain. What a tick reports (the states
+decoded, the goal rules worked out) is worked out once per distinct transition and remembered. The
 toy-text environments can start in a given state (``reset(state=...)``, decoded like the states
 they report).
 """
@@ -41,6 +52,8 @@ from autocop_cli.sims.base import NO_INFO, State, action_index, event_info
 from autocop_cli.sims.rules import parse_rule
 
 DEFAULT_MAX_TICKS = 1000
+_CHECKED_STEPS = 2  # PassiveEnvChecker looks at the first step and at the data reuse of the second
+_OUTCOME_CACHE_LIMIT = 1 << 16  # distinct transitions remembered (rewards that never repeat)
 
 
 class GymnasiumEnv:
@@ -95,8 +108,16 @@ class GymnasiumEnv:
             for event, text in goals.items()
         ]
         self._states: dict[int, State] = {}
+        # (obs, action, reward, next obs, terminated) as the environment gave them -> the tick's
+        # (next state, reward, terminated, info) as reported, the info if the tick is not truncated
+        self._outcomes: dict[tuple, tuple[State, float, bool, Mapping[str, Any]]] = {}
+        self._time_limit, self._direct_step = _standard_wrappers(env)
+        self._truncate_at = min(max_ticks, self._time_limit)
+        self._step = self._checked_step
+        self._wrapped_steps = 0
         self._zero_metrics()
         self._episode_ticks = 0
+        self._obs_now = self._first_observation
         self._state_now: State = self._state(self._first_observation)
 
     def _layout(self, known: catalog.Entry) -> tuple[tuple[str, ...], tuple[int, ...] | None]:
@@ -114,6 +135,8 @@ class GymnasiumEnv:
     def reset(self, seed: int | None = None, state: State | None = None) -> tuple[State, Mapping]:
         if seed is not None:
             self._zero_metrics()
+        else:
+            self._ticks += self._episode_ticks
         obs, _ = self._env.reset(seed=seed)
         if state is not None:
             inner = self._env.unwrapped
@@ -122,35 +145,65 @@ class GymnasiumEnv:
                 raise AutocopError(f"{self.spec}: cannot start in state {state!r}")
             inner.s = obs = encoded
         self._episode_ticks = 0
+        self._obs_now = obs
         self._state_now = self._state(obs)
         return self._state_now, NO_INFO
 
     def step(self, action: int | str) -> tuple[State, float, bool, bool, Mapping]:
         if action.__class__ is not int:
             action = action_index(self.actions, action)
-        obs, reward, terminated, truncated, _ = self._env.step(action + self._offset)
-        self._episode_ticks += 1
-        terminated = bool(terminated)
-        truncated = bool(truncated) or (not terminated and self._episode_ticks >= self._max_ticks)
-        reward = float(reward)
-        self._ticks += 1
+        obs, reward, terminated, truncated, _ = self._step(action + self._offset)
+        key = (self._obs_now, action, reward, obs, terminated)
+        next_state, reward, terminated, info = self._outcomes.get(key) or self._outcome(key)
+        self._obs_now = obs
+        self._state_now = next_state
         self._reward += reward
+        episode_ticks = self._episode_ticks = self._episode_ticks + 1
+        if terminated or truncated or episode_ticks >= self._truncate_at:
+            truncated = self._episode_end(episode_ticks, terminated, truncated)
+            if truncated and not terminated:
+                info = NO_INFO  # a time limit is not the task: no goal fires
+        else:
+            truncated = False
+        if info is not NO_INFO:
+            self._events += 1
+            self._successes += terminated
+        return next_state, reward, terminated, truncated, info
+
+    def _outcome(self, key: tuple) -> tuple[State, float, bool, Mapping[str, Any]]:
+        """What a tick reports, worked out once per distinct transition: the states decoded, the
+        goal event of the first rule that fires (the info of the tick unless it is truncated)."""
+        obs_before, action, reward, obs, terminated = key
+        state, next_state = self._state(obs_before), self._state(obs)
+        reward, terminated = float(reward), bool(terminated)
+        transition = (state, self.actions[action], reward, next_state, terminated)
+        info = next((event for event, rule in self._rules if rule.fires(transition)), NO_INFO)
+        if len(self._outcomes) >= _OUTCOME_CACHE_LIMIT:
+            self._outcomes.clear()
+        outcome = self._outcomes[key] = (next_state, reward, terminated, info)
+        return outcome
+
+    def _episode_end(self, episode_ticks: int, terminated: bool, truncated: Any) -> bool:
+        """Whether a tick that may end the episode truncates it (the environment's own time
+        limit, or ``max_ticks`` when it does not terminate); counts the episode if it ends."""
+        truncated = (
+            bool(truncated)
+            or episode_ticks >= self._time_limit
+            or (not terminated and episode_ticks >= self._max_ticks)
+        )
         if terminated or truncated:
             self._episodes += 1
             self._terminated += terminated
-        state = self._state_now
-        next_state = self._state_now = self._states.get(obs) or self._state(obs)
-        info = NO_INFO
-        if self._rules and (terminated or not truncated):
-            transition = (state, self.actions[action], reward, next_state, terminated)
-            for event_info_, rule in self._rules:
-                if rule.fires(transition):
-                    info = event_info_
-                    self._events += 1
-                    if terminated:
-                        self._successes += 1
-                    break
-        return next_state, reward, terminated, truncated, info
+        return truncated
+
+    def _checked_step(self, action: int) -> tuple:
+        """A step through the whole wrapper chain; after the ones the checker reads, the
+        unwrapped environment's own step when the wrappers are the standard ones."""
+        result = self._env.step(action)
+        self._wrapped_steps += 1
+        if self._direct_step and self._wrapped_steps == _CHECKED_STEPS:
+            self._step = self._env.unwrapped.step
+        return result
 
     def _state(self, obs: Any) -> State:
         state = self._states.get(obs)
@@ -198,7 +251,8 @@ class GymnasiumEnv:
 
     @property
     def metrics(self) -> dict[str, float]:
-        metrics = {"episodes": self._episodes, "terminated": self._terminated, "ticks": self._ticks, "reward": self._reward}
+        metrics = {"episodes": self._episodes, "terminated": self._terminated,
+                   "ticks": self._ticks + self._episode_ticks, "reward": self._reward}
         if self._rules:
             metrics.update(goal_events=self._events, successes=self._successes)
         return metrics
@@ -209,3 +263,20 @@ class GymnasiumEnv:
     def _zero_metrics(self) -> None:
         self._episodes = self._terminated = self._ticks = self._events = self._successes = 0
         self._reward = 0.0
+
+
+def _standard_wrappers(env: Any) -> tuple[float, bool]:
+    """The time limit of ``env``'s wrappers (``inf``: none) and whether they are only the
+    standard ones ``gymnasium.make`` adds, so that a step can skip them."""
+    from gymnasium.wrappers import OrderEnforcing, PassiveEnvChecker, TimeLimit
+
+    time_limit = math.inf
+    standard = True
+    layer = env
+    while layer is not env.unwrapped:
+        if isinstance(layer, TimeLimit):
+            time_limit = min(time_limit, layer._max_episode_steps)
+        elif not isinstance(layer, (OrderEnforcing, PassiveEnvChecker)):
+            standard = False
+        layer = layer.env
+    return time_limit, standard

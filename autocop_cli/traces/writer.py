@@ -184,14 +184,22 @@ class TraceWriter:
         self._handle.flush()
         return self._handle.tell()
 
-    def tick_logger(self, actions: Sequence[str]) -> Callable[..., None]:
+    def tick_logger(self, actions: Sequence[str],
+                    on_new_row: Callable[[State, str, float, State], None] | None = None) -> Callable[..., None]:
         """A ``train_atomic`` ``on_tick`` callback that writes each tick as a row, at the
-        recorder's speed (the same text as ``write_fields``)."""
+        recorder's speed (the same text as ``write_fields``).
+
+        ``on_new_row(state, action, reward, next_state)`` is told of every row whose text is
+        not already cached, in order: each distinct row at least once, so a check over
+        distinct transitions (``record``'s reward check) costs nothing on the ticks that
+        repeat one. CSV rows are not cached: it is told of every row."""
         if self._csv is not None:
             write = self.write_fields
 
             def on_csv_tick(t: int, episode: int, state: State, action: int, reward: float,
                             next_state: State, terminated: bool, info: Mapping[str, Any]) -> None:
+                if on_new_row is not None:
+                    on_new_row(state, actions[action], reward, next_state)
                 write(t, episode, state, actions[action], reward, next_state, terminated,
                       event=info.get("goal_event"))
 
@@ -202,7 +210,12 @@ class TraceWriter:
                     next_state: State, terminated: bool, info: Mapping[str, Any]) -> None:
             key = (state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE,
                    info.get("goal_event") if info else None, 1)
-            buffer.append(f'{{"t":{t},"episode":{episode}{tails.get(key) or tail_of(key)}')
+            tail = tails.get(key)
+            if tail is None:
+                tail = tail_of(key)
+                if on_new_row is not None:
+                    on_new_row(state, actions[action], reward, next_state)
+            buffer.append(f'{{"t":{t},"episode":{episode}{tail}')
             if len(buffer) >= _CHUNK_ROWS:
                 flush()
 
