@@ -173,8 +173,11 @@ def test_record_warns_when_the_states_do_not_determine_the_rewards(tmp_path):
             reward = float(self.coin % 2) if action in (0, "go") else 0.0
             return (0,), reward, self.coin >= 4, False, {}
 
-    summary = record(sims._Completed(Hidden(), "hidden", {}), tmp_path / "h.jsonl", episodes=20, seed=0)
-    assert len(summary.warnings) == 1 and "[0] --go--> [0] gave" in summary.warnings[0]
+    for name in ("h.jsonl", "h.csv"):  # JSONL tells the check of distinct rows only, CSV of every row
+        summary = record(sims._Completed(Hidden(), "hidden", {}), tmp_path / name, episodes=20, seed=0)
+        assert summary.warnings == ("1 of 2 transitions gave different rewards, e.g. [0] --go--> [0] gave 1 and 0: "
+                                    "the state does not show everything the reward depends on (or the reward is "
+                                    "random), so an option may not earn again what it earned in the trace",)
     assert record("gymnasium:Taxi-v4", tmp_path / "t.jsonl", episodes=20, seed=0).warnings == ()
 
 
@@ -212,3 +215,19 @@ def test_cli_bad_input_is_one_error_line_and_no_file(tmp_path, args, message):
 def test_unknown_trace_suffix(tmp_path):
     with pytest.raises(AutocopError, match="unknown trace format"):
         record("driving", tmp_path / "t.txt", steps=5)
+
+
+def test_gymnasium_steps_skip_the_standard_wrappers_and_keep_their_rules(tmp_path):
+    import gymnasium
+
+    env = sims.make("gymnasium:FrozenLake-v1", {"max_ticks": 500, "is_slippery": False})
+    with pytest.raises(gymnasium.error.ResetNeeded):  # OrderEnforcing: no step before a reset
+        env.step(0)
+    env.reset(seed=0)
+    for tick in range(1, 101):  # "left" at the start: the lake never ends the episode
+        _, _, terminated, truncated, _ = env.step("left")
+        assert not terminated and truncated == (tick == 100)  # the registered limit, under max_ticks
+    assert env._step == env._env.unwrapped.step  # past the checked steps, the unwrapped env's own
+    env.reset()
+    assert [env.step("left")[3] for _ in range(100)].count(True) == 1
+    assert env.metrics["ticks"] == 200 and env.metrics["episodes"] == 2
