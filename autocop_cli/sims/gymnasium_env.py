@@ -118,7 +118,6 @@ class GymnasiumEnv:
         self._zero_metrics()
         self._episode_ticks = 0
         self._obs_now = self._first_observation
-        self._state_now: State = self._state(self._first_observation)
 
     def _layout(self, known: catalog.Entry) -> tuple[tuple[str, ...], tuple[int, ...] | None]:
         """The state variables and the radices an observation decodes with (None: ``(obs,)``)."""
@@ -146,8 +145,7 @@ class GymnasiumEnv:
             inner.s = obs = encoded
         self._episode_ticks = 0
         self._obs_now = obs
-        self._state_now = self._state(obs)
-        return self._state_now, NO_INFO
+        return self._state(obs), NO_INFO
 
     def step(self, action: int | str) -> tuple[State, float, bool, bool, Mapping]:
         if action.__class__ is not int:
@@ -156,7 +154,6 @@ class GymnasiumEnv:
         key = (self._obs_now, action, reward, obs, terminated)
         next_state, reward, terminated, info = self._outcomes.get(key) or self._outcome(key)
         self._obs_now = obs
-        self._state_now = next_state
         self._reward += reward
         episode_ticks = self._episode_ticks = self._episode_ticks + 1
         if terminated or truncated or episode_ticks >= self._truncate_at:

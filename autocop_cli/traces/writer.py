@@ -205,9 +205,11 @@ class TraceWriter:
 
             return on_csv_tick
         tails, tail_of, buffer, flush = self._tails, self._tail, self._buffer, self._flush
+        episode_now, episode_text = -1, ""  # the episode's field, formatted once an episode
 
         def on_tick(t: int, episode: int, state: State, action: int, reward: float,
                     next_state: State, terminated: bool, info: Mapping[str, Any]) -> None:
+            nonlocal episode_now, episode_text
             key = (state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE,
                    info.get("goal_event") if info else None, 1)
             tail = tails.get(key)
@@ -215,7 +217,9 @@ class TraceWriter:
                 tail = tail_of(key)
                 if on_new_row is not None:
                     on_new_row(state, actions[action], reward, next_state)
-            buffer.append(f'{{"t":{t},"episode":{episode}{tail}')
+            if episode != episode_now:
+                episode_now, episode_text = episode, f',"episode":{episode}'
+            buffer.append(f'{{"t":{t}{episode_text}{tail}')
             if len(buffer) >= _CHUNK_ROWS:
                 flush()
 
