@@ -81,6 +81,7 @@ class TraceWriter:
         self._handle: Any = None
         self._buffer: list[str] = []
         self._tails: dict[tuple, str] = {}  # JSONL: transition -> row text after t, episode
+        self._state_texts: dict[State, str] = {}  # JSONL: state tuple -> its JSON (a tail's parts)
         self._cells: dict[State, tuple[str, ...]] = {}  # CSV: state tuple -> cells
         self._csv: Any = None
         self._width: int | None = None
@@ -246,8 +247,8 @@ class TraceWriter:
         if not isinstance(action, str) or not action:
             raise AutocopError(f"trace action {action!r}: expected a non-empty action name")
         tail = (
-            f',"state":{_state_json(state)},"action":{json.dumps(action, ensure_ascii=False)},'
-            f'"reward":{_encode_reward(reward)},"next_state":{_state_json(next_state)},'
+            f',"state":{self._state_text(state)},"action":{json.dumps(action, ensure_ascii=False)},'
+            f'"reward":{_encode_reward(reward)},"next_state":{self._state_text(next_state)},'
             f'"done":{"true" if done else "false"}'
         )
         if source != DEFAULT_SOURCE:
@@ -258,8 +259,16 @@ class TraceWriter:
             tail += f',"ticks":{int(ticks)}'
         if len(self._tails) >= _CACHE_LIMIT:
             self._tails.clear()
+            self._state_texts.clear()
         tail = self._tails[key] = tail + "}\n"
         return tail
+
+    def _state_text(self, state: State) -> str:
+        """A state's JSON, made once per state: the transitions a run meets share few states."""
+        text = self._state_texts.get(state)
+        if text is None:
+            text = self._state_texts[state] = _state_json(state)
+        return text
 
     def _state_cells(self, state: State) -> tuple[str, ...]:
         try:
