@@ -4,17 +4,20 @@
 (SMDP) and atomic values, regenerates and hot-reloads modules. `autocop run` (the runtime's
 control loop) only acts: the atomic policy on a Q-table plus the adaptations of a folder, through
 the same COP runtime. The run here uses what the online run ended with (its py/ folder and
-qtable.json), so both execute adaptations. Target: online time per tick <= 2x run's.
+qtable.json), so both execute adaptations. Target: online time per tick <= 1.6x run's at a
+million ticks (issue 18; it was 2x).
 
-    python benchmarks/online_overhead.py [--sim driving] [--steps N] [--repeats R]
+    python benchmarks/online_overhead.py [--sim driving] [--steps N] [--repeats R] [--clock wall|cpu]
 
 Each figure is the best of R runs (the machine is shared; the best run is the least disturbed),
-the three kinds of run interleaved.
+the three kinds of run interleaved. ``--clock cpu`` counts the process's CPU time instead of the
+wall clock (on a loaded machine).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
 import tempfile
 import time
@@ -24,10 +27,14 @@ from autocop_cli.online import OnlineParams, online
 from autocop_cli.runtime.control import run
 
 
-def timed(job):  # -> (seconds, result)
-    start = time.perf_counter()
+TARGET = 1.6
+CLOCKS = {"wall": time.perf_counter, "cpu": time.process_time}
+
+
+def timed(job, clock):  # -> (seconds, result)
+    start = clock()
     result = job()
-    return time.perf_counter() - start, result
+    return clock() - start, result
 
 
 def best(a, b):
@@ -40,7 +47,10 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=100_000, help="ticks of the online run")
     parser.add_argument("--batch-size", type=int, default=OnlineParams().batch_size)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--clock", choices=tuple(CLOCKS), default="wall",
+                        help="seconds of wall-clock time, or of the process's CPU time (on a loaded machine)")
     args = parser.parse_args()
+    clock = CLOCKS[args.clock]
 
     folder = Path(tempfile.mkdtemp(prefix="autocop-online-bench-"))
     try:
@@ -55,14 +65,14 @@ def main() -> None:
         online_best = run_best = atomic_best = None
         decisions = 0
         for _ in range(args.repeats):
-            online_best = best(online_best, timed(online_job))
+            online_best = best(online_best, timed(online_job, clock))
             result = online_best[1]
             if not decisions:  # the decisions that make (about) the same number of ticks
                 probe = run(args.sim, out, decisions=10_000, seed=0, check_every=0)
                 decisions = max(1, round(10_000 * result.ticks / probe.ticks))
-            run_best = best(run_best, timed(lambda: run(args.sim, out, decisions=decisions, seed=0)))
+            run_best = best(run_best, timed(lambda: run(args.sim, out, decisions=decisions, seed=0), clock))
             atomic_best = best(atomic_best, timed(
-                lambda: run(args.sim, None, decisions=result.ticks, seed=0, qtable=out / "qtable.json")
+                lambda: run(args.sim, None, decisions=result.ticks, seed=0, qtable=out / "qtable.json"), clock
             ))
         (online_seconds, result), (run_seconds, ran), (atomic_seconds, atomic) = online_best, run_best, atomic_best
     finally:
@@ -74,7 +84,8 @@ def main() -> None:
     online_us = per_tick(online_seconds, result.ticks)
     run_us = per_tick(run_seconds, ran.ticks)
     atomic_us = per_tick(atomic_seconds, atomic.ticks)
-    print(f"{args.sim}, batch size {args.batch_size}, best of {args.repeats}")
+    print(f"{args.sim}, batch size {args.batch_size}, best of {args.repeats}, {args.clock} time; "
+          f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     print(f"  online : {result.ticks:>8} ticks {online_seconds:7.3f} s  {online_us:6.2f} us/tick  "
           f"({result.batches} batches, {result.executed} adaptations executed, "
           f"{len(result.in_force)} in force at the end)")
@@ -82,7 +93,7 @@ def main() -> None:
           f"({ran.adaptations} adaptations executed, the online run's final folder and Q-table)")
     print(f"  run, atomic policy only: {atomic.ticks:>8} ticks {atomic_seconds:7.3f} s  {atomic_us:6.2f} us/tick")
     ratio = online_us / run_us
-    print(f"  overhead: online / run = {ratio:.2f}x per tick (target <= 2x): {'ok' if ratio <= 2 else 'OVER'}")
+    print(f"  overhead: online / run = {ratio:.2f}x per tick (target <= {TARGET}x): {'met' if ratio <= TARGET else 'not met'}")
 
 
 if __name__ == "__main__":
