@@ -227,7 +227,7 @@ def test_gymnasium_steps_skip_the_standard_wrappers_and_keep_their_rules(tmp_pat
     for tick in range(1, 101):  # "left" at the start: the lake never ends the episode
         _, _, terminated, truncated, _ = env.step("left")
         assert not terminated and truncated == (tick == 100)  # the registered limit, under max_ticks
-    assert env._step == env._env.unwrapped.step  # past the checked steps, the unwrapped env's own
+    assert (env._step, env._reset) == (env._env.unwrapped.step, env._env.unwrapped.reset)  # past the checked steps
     env.reset()
     assert [env.step("left")[3] for _ in range(100)].count(True) == 1
     assert env.metrics["ticks"] == 200 and env.metrics["episodes"] == 2

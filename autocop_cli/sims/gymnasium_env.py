@@ -24,20 +24,21 @@ episodes terminate.
 ## Episodes
 
 Episodes end at the environment's own time limit, or after ``max_ticks`` ticks (default: the
-registered ``max_episode_steps``, else 1000), so that recording always makes progress.
+registered ``max_episode_steps``, else 1000), so that recording always makes progress. The
+toy-text environments can start in a given state (``reset(state=...)``, decoded like the states
+they report).
 
 ## Steps
 
 When the wrappers ``gymnasium.make`` put around the environment are only the standard ones
 (``TimeLimit``, ``OrderEnforcing``, ``PassiveEnvChecker``), a step calls the unwrapped
 environment directly once the first two steps have gone through the wrappers: those two are all
-the checker looks at, and a step before the first ``reset`` is refused there as ever. The time
-limit is counted here, with the same result as the wrapper (``truncated`` once the episode has
+the checker looks at, and a step before the first ``reset`` is refused there as ever. From then
+on a reset, too, calls the unwrapped environment's (the checker reads the first one only). The
+time limit is counted here, with the same result as the wrapper (``truncated`` once the episode has
 ``max_episode_steps`` ticks). Any other wrapper (a ``render_mode`` that records frames, an
 environment's own) keeps every step going through the whole chain. What a tick reports (the states
-decoded, the goal rules worked out) is worked out once per distinct transition and remembered. The
-toy-text environments can start in a given state (``reset(state=...)``, decoded like the states
-they report).
+decoded, the goal rules worked out) is worked out once per distinct transition and remembered.
 """
 
 from __future__ import annotations
@@ -113,7 +114,7 @@ class GymnasiumEnv:
         self._outcomes: dict[tuple, tuple[State, float, bool, Mapping[str, Any]]] = {}
         self._time_limit, self._direct_step = _standard_wrappers(env)
         self._truncate_at = min(max_ticks, self._time_limit)
-        self._step = self._checked_step
+        self._step, self._reset = self._checked_step, env.reset
         self._wrapped_steps = 0
         self._zero_metrics()
         self._episode_ticks = 0
@@ -136,7 +137,7 @@ class GymnasiumEnv:
             self._zero_metrics()
         else:
             self._ticks += self._episode_ticks
-        obs, _ = self._env.reset(seed=seed)
+        obs, _ = self._reset(seed=seed)
         if state is not None:
             inner = self._env.unwrapped
             encoded = self._encode(state)
@@ -195,11 +196,11 @@ class GymnasiumEnv:
 
     def _checked_step(self, action: int) -> tuple:
         """A step through the whole wrapper chain; after the ones the checker reads, the
-        unwrapped environment's own step when the wrappers are the standard ones."""
+        unwrapped environment's own step and reset when the wrappers are the standard ones."""
         result = self._env.step(action)
         self._wrapped_steps += 1
         if self._direct_step and self._wrapped_steps == _CHECKED_STEPS:
-            self._step = self._env.unwrapped.step
+            self._step, self._reset = self._env.unwrapped.step, self._env.unwrapped.reset
         return result
 
     def _state(self, obs: Any) -> State:
