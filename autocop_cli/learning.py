@@ -10,7 +10,13 @@ no-regression gate. docs/decision-cost.md has the why and the measured trade-off
   option is available only in the state it was mined from, its start state).
 * The objective is the return minus the decision cost η (``LearnParams.decision_cost``, else
   the simulator's default, ``default_decision_cost``) at every decision.
-* ε-greedy choice (ε 0.2), ties among the greedy values broken by the seeded random stream.
+* ε-greedy choice (ε 0.2), from the seeded random stream: exploring, ``below(n)`` over the
+  state's n actions and options in column order (atomic actions, then options in mined order);
+  otherwise, of the k columns holding the state's largest value, the ``below(k)``-th in column
+  order, with no draw when k = 1. Each state's values are an ``agent.ValueRow``, which keeps
+  the largest value and the columns holding it through every update: a decision and the
+  bootstrap ``max_b Q(s′,b)`` of a tick cost the same whatever the number of options
+  (benchmarks/learn_throughput.py --wide).
 * An atomic action is one tick and one decision: ``Q(s,a) += α [r − η + γ max_b Q(s',b) − Q(s,a)]``.
 * An option runs its actions one tick at a time through ``env.step``, as the generated
   adaptation does (``autocop_cli.execution``): before each action after the first it stops when
@@ -76,17 +82,19 @@ state. ``LearnResult.checks`` has every verdict; adaptations.yaml lists the reje
 
 from __future__ import annotations
 
+import gc
 import math
 import os
 import time
-from collections.abc import Callable, Hashable, Mapping, Sequence
+from collections.abc import Callable, Hashable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
 
 import msgspec
 
-from autocop_cli.agent import QParams, QTable, agent_stream, load_qtable, save_qtable, selection_margin, state_sort_key
+from autocop_cli.agent import QParams, QTable, ValueRow, agent_stream, load_qtable, save_qtable, selection_margin, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config
@@ -371,6 +379,21 @@ def learn(
     told the decisions (or episodes, for a budget of episodes) done so far at each point of the
     learning curve: every episode, or every 1000 ticks.
     """
+    with _collector_spared() as built:
+        return _learn(options, env, params, adaptations_in_force, start_from, path_of, progress, built)
+
+
+def _learn(
+    options: OptionSet,
+    env: Any,
+    params: LearnParams,
+    adaptations_in_force: Mapping[str, Sequence[str]] | None,
+    start_from: QTable | None,
+    path_of: Callable[[State, Sequence[int | str]], tuple[State, ...] | None] | None,
+    progress: Callable[[int, int], None] | None,
+    built: Callable[[], None],
+) -> LearnResult:
+    """``learn``'s work; ``built()`` is called once the learner's tables are made (``_collector_spared``)."""
     params = params.completed()
     params.check()
     decisions_budget, episodes_budget = _budget(env, params)
@@ -380,18 +403,18 @@ def learn(
     cost = decision_cost(env, params)
     mined = {entry.state: entry.options for entry in options.states}
 
-    # One list per state: the atomic values, then the state's options in mined order (its
-    # "columns"), then the largest of them, kept up to date by ``update`` so that the bootstrap
-    # max_b Q(s', b) of a tick is one lookup, not a scan of up to hundreds of options.
-    values: dict[State, list[float]] = {}
+    # One row per state: the atomic values, then the state's options in mined order (its
+    # "columns"), with their maximum and the columns holding it kept by ``ValueRow``: the
+    # bootstrap max_b Q(s', b) of a tick is one lookup and a greedy choice one draw, however many
+    # options the state has.
+    starts: dict[State, list[float]] = {}
     for state, opts in mined.items():
         start = [o.mean_return - cost if params.option_init == "mean_return" else 0.0 for o in opts]
-        values[state] = [0.0] * n_atomic + start
+        starts[state] = [0.0] * n_atomic + start
     if start_from is not None:
-        _warm_start(values, mined, start_from, actions, _cost_shift(start_from, cost, params.gamma))
-    for row in values.values():
-        row.append(max(row))
-    zeros = [0.0] * (n_atomic + 1)
+        _warm_start(starts, mined, start_from, actions, _cost_shift(start_from, cost, params.gamma))
+    values = {state: ValueRow(start) for state, start in starts.items()}
+    zeros = [0.0] * n_atomic
     samples = {state: [0] * (n_atomic + len(opts)) for state, opts in mined.items()}
     finder = path_of or path_finder(env)
     find_path = finder if params.interrupt else None
@@ -406,6 +429,7 @@ def learn(
         return found_paths[key]
 
     tries = _sequence_tries(sequences, n_atomic, find_path is not None)
+    built()  # from here on, collections leave the tables made so far alone
 
     alpha, gamma, epsilon = params.alpha, params.gamma, params.epsilon
     intra, match = params.intra_option, params.match_options
@@ -415,17 +439,7 @@ def learn(
     get_row = values.get
     get_trie = tries.get
     cap = params.max_ticks or 0  # 0: never reached, episode ticks start at 1
-    minus_infinity = -math.inf
     margin = 0.0  # the selection margin of the values so far, for the interruption rule
-
-    def update(row: list[float], column: int, target: float) -> None:
-        old = row[column]
-        new = row[column] = old + alpha * (target - old)
-        if new > row[-1]:
-            row[-1] = new
-        elif new < old == row[-1]:  # the best value went down: find the best again
-            row[-1] = minus_infinity
-            row[-1] = max(row)
 
     decisions = ticks = episodes = options_executed = episode_ticks = 0
     returned = 0.0  # Σ rewards so far, for the learning curve
@@ -438,21 +452,13 @@ def learn(
     state, _ = env.reset(seed=params.seed)
     row = get_row(state)
     if row is None:
-        row = values[state] = zeros.copy()
+        row = values[state] = ValueRow(zeros.copy())
     started = time.perf_counter()
     while decisions < decisions_budget and episodes < episodes_budget:
         if find_path is not None and decisions % MARGIN_EVERY == 0:
-            margin = params.tolerance * max((abs(q) for r in values.values() for q in r[:n_atomic]), default=0.0)
+            margin = params.tolerance * max((abs(q) for r in values.values() for q in r.values[:n_atomic]), default=0.0)
         # ε-greedy over the state's atomic actions and options, ties broken by the stream
-        if random() < epsilon:
-            choice = below(len(row) - 1)
-        else:
-            best = row[-1]
-            choice = row.index(best)
-            tied = row.count(best) - 1
-            if tied > 1:
-                for _ in range(below(tied)):
-                    choice = row.index(best, choice + 1)
+        choice = below(len(row.values)) if random() < epsilon else row.greedy(below)
         decisions += 1
         path = None
         if choice < n_atomic:
@@ -474,7 +480,8 @@ def learn(
         # episode end, and where the interruption rule says so)
         for i, action in enumerate(sequence):
             if i and path is not None:
-                stopped = stop_reason(state, path[i], here[action], max(here[:n_atomic]), margin)
+                atomic = here.values
+                stopped = stop_reason(state, path[i], atomic[action], max(atomic[:n_atomic]), margin)
                 if stopped is not None:
                     break
             if match:
@@ -488,10 +495,10 @@ def learn(
                 truncated = True
             next_row = get_row(state)
             if next_row is None:
-                next_row = values[state] = zeros.copy()
-            bootstrap = 0.0 if terminated else next_row[-1]
+                next_row = values[state] = ValueRow(zeros.copy())
+            bootstrap = 0.0 if terminated else next_row.best
             if one_step:  # deciding this action here costs a decision
-                update(here, action, reward - cost + gamma * bootstrap)  # smdp_target, k = 1
+                here.move_towards(action, reward - cost + gamma * bootstrap, alpha)  # smdp_target, k = 1
                 if here_samples is not None:
                     here_samples[action] += 1
             ended = terminated or truncated
@@ -515,9 +522,9 @@ def learn(
                     columns = node[2] if ended or off_path else node[1]
                     if columns:  # the option would have been one decision
                         target = track[3] + track[4] * bootstrap - cost  # smdp_target
-                        origin, counts = track[1], track[2]
+                        move, counts = track[1].move_towards, track[2]
                         for column in columns:
-                            update(origin, column, target)
+                            move(column, target, alpha)
                             counts[column] += 1
                     if node[0] and not ended and not off_path:
                         track[0] = node
@@ -534,7 +541,7 @@ def learn(
         # an option learns from the ticks it ran, ending where it stopped (matching has done that
         # unless the value check stopped it, on its path)
         if choice >= n_atomic and (not match or stopped == NOT_WORTH_IT):
-            update(start_row, choice, smdp_target(discounted, discount, bootstrap, False, cost))
+            start_row.move_towards(choice, smdp_target(discounted, discount, bootstrap, False, cost), alpha)
             start_samples[choice] += 1
         if ended:
             episodes += 1
@@ -542,7 +549,7 @@ def learn(
             state, _ = env.reset()
             next_row = get_row(state)
             if next_row is None:
-                next_row = values[state] = zeros.copy()
+                next_row = values[state] = ValueRow(zeros.copy())
         if ended or ticks >= next_point:
             curve.append((ticks, episodes, returned))
             next_point = ticks + curve_every
@@ -555,10 +562,10 @@ def learn(
 
     qtable = QTable(list(actions), sim=env.describe())
     for state, row in values.items():
-        qtable.atomic[state] = row[:n_atomic]
+        qtable.atomic[state] = row.values[:n_atomic]
         opts = mined.get(state)
         if opts:
-            qtable.options[state] = {o.actions: q for o, q in zip(opts, row[n_atomic:-1])}
+            qtable.options[state] = {o.actions: q for o, q in zip(opts, row.values[n_atomic:])}
     option_samples = {
         state: {o.actions: n for o, n in zip(opts, samples[state][n_atomic:])} for state, opts in mined.items()
     }
@@ -607,6 +614,38 @@ def learn(
 UNRESOLVED = object()  # a trie node's expected state, not looked up yet
 
 
+@contextmanager
+def _collector_spared() -> Iterator[Callable[[], None]]:
+    """Keep the cyclic garbage collector off the learner's tables. Where states have thousands
+    of options the option tries are millions of lists and dicts (81,516 options of up to 24
+    actions: 600,000 nodes), none of them garbage, and every collection that traverses them
+    costs seconds: building them with the collector on took 9x as long (12.9 s of CPU against
+    1.4 s), and learning on them spent most of its time in collections. So the collector is
+    paused while the tables are built; then (``built()``) ``gc.freeze()`` moves every object
+    alive into the permanent generation, which collections never traverse, and the collector
+    runs again for what learning makes. When learning ends the objects are unfrozen; the tables
+    hold no cycles and go by reference counting. A caller that froze objects itself keeps them
+    frozen: nothing is frozen or unfrozen then. The collector is process-wide: learning in
+    several threads at once (a sweep's workers) ends with it enabled as found, whatever the
+    order; only the sparing may be lost for a thread."""
+    enabled, caller_froze = gc.isenabled(), gc.get_freeze_count() > 0
+    gc.disable()
+
+    def built() -> None:
+        if not caller_froze:
+            gc.freeze()
+        if enabled:
+            gc.enable()
+
+    try:
+        yield built
+    finally:
+        if not caller_froze:
+            gc.unfreeze()
+        if enabled:
+            gc.enable()
+
+
 def _sequence_tries(
     sequences: Mapping[State, tuple[tuple[int, ...], ...]], n_atomic: int, interrupt: bool
 ) -> dict[State, list]:
@@ -622,16 +661,23 @@ def _sequence_tries(
     """
     tries = {}
     for state, state_sequences in sequences.items():
-        root: list = [{}, (), (), None, None]
+        root: list = [{}, [], [], None, None]
+        nodes = []
         for i, sequence in enumerate(state_sequences):
             column = n_atomic + i
             node = root
             for k, action in enumerate(sequence):
-                node = node[0].setdefault(action, [{}, (), (), None, None])
-                node[2] += (column,)
+                child = node[0].get(action)
+                if child is None:
+                    child = node[0][action] = [{}, [], [], None, None]
+                    nodes.append(child)
+                node = child
+                node[2].append(column)
                 if interrupt and k + 1 < len(sequence) and node[4] is None:
                     node[3], node[4] = UNRESOLVED, (state, i, k + 1)
-            node[1] += (column,)
+            node[1].append(column)
+        for node in nodes:  # built as lists (appending to a tuple copies it), followed as tuples
+            node[1], node[2] = tuple(node[1]), tuple(node[2])
         tries[state] = root
     return tries
 
@@ -728,18 +774,23 @@ def select_adaptations(
         ]
         if not candidates or atomic is None:
             continue
-        if same_maneuver is not None:
-            candidates = _one_per_maneuver(state, candidates, same_maneuver, learned, qtable.actions)
         counts = atomic_samples.get(state) if atomic_samples is not None else None
         learned_atomic = [q for i, q in enumerate(atomic) if counts is None or counts[i] > 0]
+        if select != "best-option":
+            if not learned_atomic:
+                continue  # nothing to compare the options with
+            best_atomic = max(learned_atomic)
+            # A maneuver is worth one of its options' values, so when no option reaches the
+            # rule's bar the state gets nothing, whatever the maneuvers: no replay to find them.
+            if max(q for _, q in candidates) < best_atomic - margin:
+                continue
+        if same_maneuver is not None:
+            candidates = _one_per_maneuver(state, candidates, same_maneuver, learned, qtable.actions)
         ranked = [(option.actions, option.count, q) for option, q in candidates]
         if select == "best-option":
             best_atomic = max(learned_atomic or atomic)
             picked = _most_seen(ranked, max(q for _, _, q in ranked))
         else:
-            if not learned_atomic:
-                continue  # nothing to compare the options with
-            best_atomic = max(learned_atomic)
             picked = choose_option(ranked, best_atomic, margin)
             if picked is None:
                 continue
