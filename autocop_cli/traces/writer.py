@@ -81,6 +81,7 @@ class TraceWriter:
         self._handle: Any = None
         self._buffer: list[str] = []
         self._tails: dict[tuple, str] = {}  # JSONL: transition -> row text after t, episode
+        self._state_texts: dict[State, str] = {}  # JSONL: state tuple -> its JSON (a tail's parts)
         self._cells: dict[State, tuple[str, ...]] = {}  # CSV: state tuple -> cells
         self._csv: Any = None
         self._width: int | None = None
@@ -184,25 +185,42 @@ class TraceWriter:
         self._handle.flush()
         return self._handle.tell()
 
-    def tick_logger(self, actions: Sequence[str]) -> Callable[..., None]:
+    def tick_logger(self, actions: Sequence[str],
+                    on_new_row: Callable[[State, str, float, State], None] | None = None) -> Callable[..., None]:
         """A ``train_atomic`` ``on_tick`` callback that writes each tick as a row, at the
-        recorder's speed (the same text as ``write_fields``)."""
+        recorder's speed (the same text as ``write_fields``).
+
+        ``on_new_row(state, action, reward, next_state)`` is told of every row whose text is
+        not already cached, in order: each distinct row at least once, so a check over
+        distinct transitions (``record``'s reward check) costs nothing on the ticks that
+        repeat one. CSV rows are not cached: it is told of every row."""
         if self._csv is not None:
             write = self.write_fields
 
             def on_csv_tick(t: int, episode: int, state: State, action: int, reward: float,
                             next_state: State, terminated: bool, info: Mapping[str, Any]) -> None:
+                if on_new_row is not None:
+                    on_new_row(state, actions[action], reward, next_state)
                 write(t, episode, state, actions[action], reward, next_state, terminated,
                       event=info.get("goal_event"))
 
             return on_csv_tick
         tails, tail_of, buffer, flush = self._tails, self._tail, self._buffer, self._flush
+        episode_now, episode_text = -1, ""  # the episode's field, formatted once an episode
 
         def on_tick(t: int, episode: int, state: State, action: int, reward: float,
                     next_state: State, terminated: bool, info: Mapping[str, Any]) -> None:
+            nonlocal episode_now, episode_text
             key = (state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE,
                    info.get("goal_event") if info else None, 1)
-            buffer.append(f'{{"t":{t},"episode":{episode}{tails.get(key) or tail_of(key)}')
+            tail = tails.get(key)
+            if tail is None:
+                tail = tail_of(key)
+                if on_new_row is not None:
+                    on_new_row(state, actions[action], reward, next_state)
+            if episode != episode_now:
+                episode_now, episode_text = episode, f',"episode":{episode}'
+            buffer.append(f'{{"t":{t}{episode_text}{tail}')
             if len(buffer) >= _CHUNK_ROWS:
                 flush()
 
@@ -229,8 +247,8 @@ class TraceWriter:
         if not isinstance(action, str) or not action:
             raise AutocopError(f"trace action {action!r}: expected a non-empty action name")
         tail = (
-            f',"state":{_state_json(state)},"action":{json.dumps(action, ensure_ascii=False)},'
-            f'"reward":{_encode_reward(reward)},"next_state":{_state_json(next_state)},'
+            f',"state":{self._state_text(state)},"action":{json.dumps(action, ensure_ascii=False)},'
+            f'"reward":{_encode_reward(reward)},"next_state":{self._state_text(next_state)},'
             f'"done":{"true" if done else "false"}'
         )
         if source != DEFAULT_SOURCE:
@@ -241,8 +259,16 @@ class TraceWriter:
             tail += f',"ticks":{int(ticks)}'
         if len(self._tails) >= _CACHE_LIMIT:
             self._tails.clear()
+            self._state_texts.clear()
         tail = self._tails[key] = tail + "}\n"
         return tail
+
+    def _state_text(self, state: State) -> str:
+        """A state's JSON, made once per state: the transitions a run meets share few states."""
+        text = self._state_texts.get(state)
+        if text is None:
+            text = self._state_texts[state] = _state_json(state)
+        return text
 
     def _state_cells(self, state: State) -> tuple[str, ...]:
         try:
