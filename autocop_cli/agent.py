@@ -176,6 +176,8 @@ class ValueRow:
             heappush(self.heap, (-new, column))
             if not tied:
                 self._refill()
+            elif len(self.heap) > 2 * len(values):
+                self._rebuild()
 
     def _refill(self) -> None:
         """The maximum of the heap's columns, and every column holding it, into ``tied``."""
