@@ -256,6 +256,8 @@ def kill_online(work: Path, kills: int, rng: random.Random, steps: int = ONLINE_
                 tally.bad.append(f"trial {trial}: the killed trace is not a prefix of the run's trace")
             elif not trace.endswith(b"\n"):
                 tally.torn += 1
+            elif trace.count(b"\n") == 1:
+                pass  # killed between the header and the first batch: the reader says it has no rows
             elif _trace_seed(out / "trace.jsonl") is None:
                 tally.bad.append(f"trial {trial}: the trace reader rejects the killed trace")
         # the next run: every other one resumes the killed run, and must end as a run never killed
