@@ -11,6 +11,7 @@ once ``learn`` has run, option values too.
 
 from __future__ import annotations
 
+import math
 import os
 from bisect import bisect_left, insort
 from collections.abc import Callable, Mapping, Sequence
@@ -116,20 +117,26 @@ class ValueRow:
     of updates without scanning the row: a greedy choice and the bootstrap ``max_b Q(s′, b)``
     cost the same with 5 values or 5,000.
 
-    The other columns sit in a max-heap (``heap``, entries ``(−value, column)``) that is lazy
-    both ways: an entry only bounds its column's value from above. A value that falls (the
-    common case where rewards are costs) leaves its entry as it is; one that rises pushes a new
-    entry. When the last tied column falls, the top entries are popped until one matches its
-    column's value (each one that is too high is pushed again with the value it has): that is
-    the new maximum, and every column holding it joins ``tied``. Each update pushes at most one
-    entry and the heap is rebuilt when it holds twice as many entries as the row has values,
-    so an update costs O(log n) comparisons in C (``heapq``; the lower bound of a max under
-    arbitrary decreases) and O(1) Python steps, amortised.
+    The other columns sit in a max-heap (``heap``) that is lazy both ways: an entry only bounds
+    values from above. A column's entry is ``(−value, column)``; a group's, ``(−bound, GROUP,
+    columns)``, bounds every column of a ``move_all`` that rose (one entry for the lot: the
+    learner moves hundreds of a state's options towards one target at once). A value that falls
+    (the common case where rewards are costs) leaves its entry as it is; one that rises pushes a
+    new entry, or raises its group's bound. When the last tied column falls, the top entries are
+    popped until one matches its column's value (each one that is too high is pushed again with
+    the value it has; a group, as one entry per column): that is the new maximum, and every
+    column holding it joins ``tied``. Each update pushes at most one entry and the heap is
+    rebuilt when it holds twice as many entries as the row has values, so an update costs
+    O(log n) comparisons in C (``heapq``; the lower bound of a max under arbitrary decreases)
+    and O(1) Python steps, amortised (a group's expansion is paid for by the updates that made
+    it, one entry each).
 
     A tie among the greedy values is broken by ``greedy(draw)``: the ``draw(k)``-th of the ``k``
     tied columns in column order (no draw when one column holds the maximum)."""
 
     __slots__ = ("values", "best", "tied", "heap")
+
+    GROUP = -1  # the second item of a group's heap entry: below every column, so never confused
 
     def __init__(self, values: list[float]) -> None:
         self.values = values  # updated in place: a caller may hold the list
@@ -155,17 +162,50 @@ class ValueRow:
         best = self.best
         if new < best and old < best:  # below the maximum before and after: the common case
             if new > old:
-                heappush(self.heap, (-new, column))
-                if len(self.heap) > 2 * len(values):
-                    self._rebuild()
-        elif new > best:  # a new maximum: the columns that held the old one go to the heap
+                self._push((-new, column))
+        else:
+            self._moved_at_the_top(column, old, new)
+
+    def move_all(self, columns: Sequence[int], target: float, rate: float) -> None:
+        """``move_towards(column, target, rate)`` for each of ``columns`` in turn (the same
+        values, the same maximum), the columns that rise below the maximum bounded by one
+        group entry rather than one entry each."""
+        values = self.values
+        best = self.best
+        risen = -math.inf  # the highest value a column below the maximum rose to
+        for column in columns:
+            old = values[column]
+            new = values[column] = old + rate * (target - old)
+            if new < best and old < best:
+                if new > old and new > risen:
+                    risen = new
+            else:  # the heap must bound the columns risen so far before the maximum moves
+                if risen != -math.inf:
+                    self._push((-risen, self.GROUP, columns))
+                    risen = -math.inf
+                self._moved_at_the_top(column, old, new)
+                best = self.best
+        if risen != -math.inf:
+            self._push((-risen, self.GROUP, columns))
+
+    def _push(self, entry: tuple) -> None:
+        heap = self.heap
+        heappush(heap, entry)
+        if len(heap) > 2 * len(self.values):
+            self._rebuild()
+
+    def _moved_at_the_top(self, column: int, old: float, new: float) -> None:
+        """The maximum kept after ``column`` moved from ``old`` to ``new``, one of them at
+        least the maximum."""
+        best = self.best
+        if new > best:  # a new maximum: the columns that held the old one go to the heap
             heap = self.heap
             for other in self.tied:
                 if other != column:
                     heappush(heap, (-best, other))
             self.best = new
             self.tied = [column]
-            if len(heap) > 2 * len(values):
+            if len(heap) > 2 * len(self.values):
                 self._rebuild()
         elif new == best:
             if old != best:
@@ -173,34 +213,45 @@ class ValueRow:
         else:  # a column that held the maximum fell below it
             tied = self.tied
             del tied[bisect_left(tied, column)]
-            heappush(self.heap, (-new, column))
-            if not tied:
+            if tied:
+                self._push((-new, column))
+            else:
+                heappush(self.heap, (-new, column))
                 self._refill()
-            elif len(self.heap) > 2 * len(values):
-                self._rebuild()
 
     def _refill(self) -> None:
         """The maximum of the heap's columns, and every column holding it, into ``tied``."""
         heap, values = self.heap, self.values
         while True:  # pop the entries above their column's value until the top holds its value
-            bound, column = heap[0]
+            top = heap[0]
+            bound, column = top[0], top[1]
+            if column == self.GROUP:  # a group: an entry for each of its columns instead
+                heappop(heap)
+                for member in top[2]:
+                    heappush(heap, (-values[member], member))
+                continue
             value = values[column]
             if value == -bound:
                 break
             if value < -bound:
                 heapreplace(heap, (-value, column))
-            else:  # an older entry of a column that rose since: its newer entry bounds it
+            else:  # an older entry of a column that rose since: a newer entry bounds it
                 heappop(heap)
         best = self.best = -bound
-        tied = self.tied
-        while heap and heap[0][0] == bound:  # entries equal to the top come out in column order
-            _, column = heappop(heap)
+        tied = []
+        while heap and heap[0][0] == bound:  # every entry holding the maximum, columns or groups
+            top = heappop(heap)
+            column = top[1]
+            if column == self.GROUP:
+                for member in top[2]:
+                    heappush(heap, (-values[member], member))
+                continue
             value = values[column]
             if value == best:
-                if not tied or tied[-1] != column:  # one column may have several equal entries
-                    tied.append(column)
+                tied.append(column)
             elif value < best:
                 heappush(heap, (-value, column))
+        self.tied = sorted(set(tied))  # a column may have had several entries, groups come unordered
         if len(heap) > 2 * len(values):
             self._rebuild()
 

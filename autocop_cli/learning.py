@@ -482,8 +482,8 @@ def _learn(
     curve_every = math.inf if env.episodic else CURVE_TICKS  # episodic: a point per episode
     next_point = curve_every
     by_decisions = decisions_budget < math.inf  # what progress counts: decisions, or episodes
-    # Sequences being followed: [trie node, start row, start samples, Σ γ^i r_i, γ^k]
-    active: list[list] = []
+    active: list[_Track] = []  # the sequences being followed, one per tick they started at
+    matched: list[tuple[_TrieNode, list[int]]] = []  # the nodes matching has updated, with their row's counts
     state, _ = env.reset(seed=params.seed)
     row = get_row(state)
     if row is None:
@@ -522,7 +522,7 @@ def _learn(
             if match:
                 trie = get_trie(state)
                 if trie is not None:
-                    active.append([trie, here, samples[state], 0.0, 1.0])
+                    active.append(_Track(trie, here, samples[state]))
             state, reward, terminated, truncated, _ = step(action)
             ticks += 1
             episode_ticks += 1
@@ -542,28 +542,32 @@ def _learn(
                 # gets an SMDP update (on an episode end: every option cut short there)
                 following = []
                 for track in active:
-                    node = track[0][0].get(action)
+                    node = track.node.children.get(action)
                     if node is None:
                         continue
-                    track[3] += track[4] * reward
-                    track[4] *= gamma
+                    track.discounted += track.discount * reward
+                    track.discount *= gamma
                     # off the path, the options below this node stop here: each gets these ticks
-                    expected = node[3]
+                    expected = node.expected
                     if expected is UNRESOLVED:
-                        start, option_index, depth = node[4]
+                        start, option_index, depth = node.lookup
                         found = path_of_option(start, option_index)
-                        expected = node[3] = None if found is None else found[depth]
-                    off_path = expected is not None and state != expected
-                    columns = node[2] if ended or off_path else node[1]
-                    if columns:  # the option would have been one decision
-                        target = track[3] + track[4] * bootstrap - cost  # smdp_target
-                        move, counts = track[1].move_towards, track[2]
-                        for column in columns:
-                            move(column, target, alpha)
-                            counts[column] += 1
-                    if node[0] and not ended and not off_path:
-                        track[0] = node
-                        following.append(track)
+                        expected = node.expected = None if found is None else found[depth]
+                    if ended or (expected is not None and state != expected):
+                        # the option would have been one decision: smdp_target
+                        track.row.move_all(node.below, track.discounted + track.discount * bootstrap - cost, alpha)
+                        if not (node.below_updates or node.ending_updates):
+                            matched.append((node, track.counts))
+                        node.below_updates += 1
+                    else:
+                        if node.ending:
+                            track.row.move_all(node.ending, track.discounted + track.discount * bootstrap - cost, alpha)
+                            if not (node.below_updates or node.ending_updates):
+                                matched.append((node, track.counts))
+                            node.ending_updates += 1
+                        if node.children:
+                            track.node = node
+                            following.append(track)
                 active = following
             returned += reward
             discounted += discount * reward
@@ -601,6 +605,11 @@ def _learn(
         opts = mined.get(state)
         if opts:
             qtable.options[state] = {o.actions: q for o, q in zip(opts, row.values[n_atomic:])}
+    for node, counts in matched:  # the updates each node gave, to each of its columns
+        for column in node.ending:
+            counts[column] += node.ending_updates
+        for column in node.below:
+            counts[column] += node.below_updates
     option_samples = {
         state: {o.actions: n for o, n in zip(opts, samples[state][n_atomic:])} for state, opts in mined.items()
     }
@@ -681,38 +690,69 @@ def _collector_spared() -> Iterator[Callable[[], None]]:
             gc.enable()
 
 
+class _TrieNode:
+    """A node of a state's option trie, reached by the actions on its way from the root.
+
+    ``ending``: the columns (``n_atomic`` + option index) of the options that end here;
+    ``below``: those that end here or further down. ``expected``: the state expected after
+    these actions, before the next action of the options below (their paths agree on a shared
+    start: they are replays of the same actions from the same state): ``UNRESOLVED`` until
+    looked up in the path of ``lookup`` = (start state, option index, depth), None when not
+    checked (no option continues below, no path, or interruption off). ``ending_updates`` and
+    ``below_updates`` count the SMDP updates matching gave ``ending`` and ``below`` (each
+    column's count is the sum over its way, added when learning ends)."""
+
+    __slots__ = ("children", "ending", "below", "expected", "lookup", "ending_updates", "below_updates")
+
+    def __init__(self) -> None:
+        self.children: dict[int, _TrieNode] = {}
+        self.ending: Sequence[int] = []
+        self.below: Sequence[int] = []
+        self.expected: Any = None
+        self.lookup: tuple[State, int, int] | None = None
+        self.ending_updates = self.below_updates = 0
+
+
+class _Track:
+    """A sequence of ticks being followed through a state's trie, from the tick it began at:
+    the node its actions reach, the row of the state it began in and its update counts, and
+    Σ γⁱ rᵢ and γᵏ so far."""
+
+    __slots__ = ("node", "row", "counts", "discounted", "discount")
+
+    def __init__(self, node: _TrieNode, row: ValueRow, counts: list[int]) -> None:
+        self.node = node
+        self.row = row
+        self.counts = counts
+        self.discounted = 0.0
+        self.discount = 1.0
+
+
 def _sequence_tries(
     sequences: Mapping[State, tuple[tuple[int, ...], ...]], n_atomic: int, interrupt: bool
-) -> dict[State, list]:
-    """Per state, its options' action sequences as a trie, to follow the ticks as they run.
-
-    A node is ``[children by action, columns of the options that end here, columns of the
-    options that end here or below, the state expected after these actions, where to find
-    it]``; an option's column is ``n_atomic + its index``. The expected state is the one
-    before the next action of the options below (their paths agree on a shared start: they are
-    replays of the same actions from the same state): ``UNRESOLVED`` until looked up in the
-    path of ``(start state, option index, depth)``, None when not checked (no option continues
-    below, no path, or ``interrupt`` off).
-    """
+) -> dict[State, _TrieNode]:
+    """Per state, its options' action sequences as a trie (``_TrieNode``), to follow the ticks
+    as they run. With ``interrupt``, each node that options continue below is told where to
+    find the state expected there: in the path of the first option through it."""
     tries = {}
     for state, state_sequences in sequences.items():
-        root: list = [{}, [], [], None, None]
+        root = _TrieNode()
         nodes = []
         for i, sequence in enumerate(state_sequences):
             column = n_atomic + i
             node = root
             for k, action in enumerate(sequence):
-                child = node[0].get(action)
+                child = node.children.get(action)
                 if child is None:
-                    child = node[0][action] = [{}, [], [], None, None]
+                    child = node.children[action] = _TrieNode()
                     nodes.append(child)
                 node = child
-                node[2].append(column)
-                if interrupt and k + 1 < len(sequence) and node[4] is None:
-                    node[3], node[4] = UNRESOLVED, (state, i, k + 1)
-            node[1].append(column)
+                node.below.append(column)
+                if interrupt and k + 1 < len(sequence) and node.lookup is None:
+                    node.expected, node.lookup = UNRESOLVED, (state, i, k + 1)
+            node.ending.append(column)
         for node in nodes:  # built as lists (appending to a tuple copies it), followed as tuples
-            node[1], node[2] = tuple(node[1]), tuple(node[2])
+            node.ending, node.below = tuple(node.ending), tuple(node.below)
         tries[state] = root
     return tries
 
