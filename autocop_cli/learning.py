@@ -542,7 +542,10 @@ def _learn(
                 # gets an SMDP update (on an episode end: every option cut short there)
                 following = []
                 for track in active:
-                    node = track.node.children.get(action)
+                    children = track.node.children
+                    if children is None:
+                        children = track.node.grow()
+                    node = children.get(action)
                     if node is None:
                         continue
                     track.discounted += track.discount * reward
@@ -565,7 +568,7 @@ def _learn(
                             if not (node.below_updates or node.ending_updates):
                                 matched.append((node, track.counts))
                             node.ending_updates += 1
-                        if node.children:
+                        if node.continues:
                             track.node = node
                             following.append(track)
                 active = following
@@ -661,9 +664,10 @@ UNRESOLVED = object()  # a trie node's expected state, not looked up yet
 @contextmanager
 def _collector_spared() -> Iterator[Callable[[], None]]:
     """Keep the cyclic garbage collector off the learner's tables. Where states have thousands
-    of options the option tries are millions of lists and dicts (81,516 options of up to 24
-    actions: 600,000 nodes), none of them garbage, and every collection that traverses them
-    costs seconds: building them with the collector on took 9x as long (12.9 s of CPU against
+    of options the tables are hundreds of thousands of containers (81,516 options of up to 24
+    actions: their sequences, and the trie nodes learning reaches; built whole, the tries were
+    600,000 nodes), none of them garbage, and every collection that traverses them costs
+    seconds: building whole tries with the collector on took 9x as long (12.9 s of CPU against
     1.4 s), and learning on them spent most of its time in collections. So the collector is
     paused while the tables are built; then (``built()``) ``gc.freeze()`` moves every object
     alive into the permanent generation, which collections never traverse, and the collector
@@ -690,27 +694,67 @@ def _collector_spared() -> Iterator[Callable[[], None]]:
             gc.enable()
 
 
+class _StateOptions(typing.NamedTuple):
+    """What every node of one state's trie shares: the state, its options' action sequences
+    (column = ``n_atomic`` + index), and whether nodes look their expected state up."""
+
+    state: State
+    sequences: tuple[tuple[int, ...], ...]
+    n_atomic: int
+    interrupt: bool
+
+
 class _TrieNode:
-    """A node of a state's option trie, reached by the actions on its way from the root.
+    """A node of a state's option trie, reached by the ``depth`` actions on its way from the
+    root; its children (by next action) are made the first time a track asks for them
+    (``grow``): of a trie's nodes, learning reaches few (81,516 options of up to 24 actions have
+    600,000; 100,000 ticks reach some thousands).
 
     ``ending``: the columns (``n_atomic`` + option index) of the options that end here;
-    ``below``: those that end here or further down. ``expected``: the state expected after
-    these actions, before the next action of the options below (their paths agree on a shared
-    start: they are replays of the same actions from the same state): ``UNRESOLVED`` until
-    looked up in the path of ``lookup`` = (start state, option index, depth), None when not
-    checked (no option continues below, no path, or interruption off). ``ending_updates`` and
-    ``below_updates`` count the SMDP updates matching gave ``ending`` and ``below`` (each
-    column's count is the sum over its way, added when learning ends)."""
+    ``below``: those that end here or further down, in column order; ``continues``: whether
+    some go further. ``expected``: the state expected after these actions, before the next
+    action of the options below (their paths agree on a shared start: they are replays of the
+    same actions from the same state): ``UNRESOLVED`` until looked up in the path of ``lookup``
+    = (start state, option index, depth), that of the first option through here that goes
+    further; None when not checked (no option continues below, or interruption off).
+    ``ending_updates`` and ``below_updates`` count the SMDP updates matching gave ``ending``
+    and ``below`` (each column's count is the sum over its way, added when learning ends)."""
 
-    __slots__ = ("children", "ending", "below", "expected", "lookup", "ending_updates", "below_updates")
+    __slots__ = ("options", "depth", "children", "ending", "below", "continues", "expected", "lookup",
+                 "ending_updates", "below_updates")
 
-    def __init__(self) -> None:
-        self.children: dict[int, _TrieNode] = {}
-        self.ending: Sequence[int] = []
-        self.below: Sequence[int] = []
+    def __init__(self, options: _StateOptions, depth: int, ending: tuple[int, ...], below: tuple[int, ...]) -> None:
+        self.options = options
+        self.depth = depth
+        self.children: dict[int, _TrieNode] | None = None  # not made yet
+        self.ending = ending
+        self.below = below
+        self.continues = len(below) > len(ending)
         self.expected: Any = None
         self.lookup: tuple[State, int, int] | None = None
         self.ending_updates = self.below_updates = 0
+
+    def grow(self) -> dict[int, _TrieNode]:
+        """The children, made now: the columns below grouped by their next action."""
+        options, depth = self.options, self.depth
+        ending: dict[int, list[int]] = {}
+        below: dict[int, list[int]] = {}
+        further: dict[int, int] = {}  # by action, the first option that goes past the child
+        for column in self.below:
+            sequence = options.sequences[column - options.n_atomic]
+            if len(sequence) > depth:
+                action = sequence[depth]
+                below.setdefault(action, []).append(column)
+                if len(sequence) == depth + 1:
+                    ending.setdefault(action, []).append(column)
+                elif action not in further:
+                    further[action] = column - options.n_atomic
+        children = self.children = {}
+        for action, columns in below.items():
+            child = children[action] = _TrieNode(options, depth + 1, tuple(ending.get(action, ())), tuple(columns))
+            if options.interrupt and action in further:
+                child.expected, child.lookup = UNRESOLVED, (options.state, further[action], depth + 1)
+        return children
 
 
 class _Track:
@@ -731,29 +775,13 @@ class _Track:
 def _sequence_tries(
     sequences: Mapping[State, tuple[tuple[int, ...], ...]], n_atomic: int, interrupt: bool
 ) -> dict[State, _TrieNode]:
-    """Per state, its options' action sequences as a trie (``_TrieNode``), to follow the ticks
-    as they run. With ``interrupt``, each node that options continue below is told where to
-    find the state expected there: in the path of the first option through it."""
+    """Per state, the root of its options' trie (``_TrieNode``), to follow the ticks as they
+    run. With ``interrupt``, each node that options continue below is told where to find the
+    state expected there: in the path of the first option through it."""
     tries = {}
     for state, state_sequences in sequences.items():
-        root = _TrieNode()
-        nodes = []
-        for i, sequence in enumerate(state_sequences):
-            column = n_atomic + i
-            node = root
-            for k, action in enumerate(sequence):
-                child = node.children.get(action)
-                if child is None:
-                    child = node.children[action] = _TrieNode()
-                    nodes.append(child)
-                node = child
-                node.below.append(column)
-                if interrupt and k + 1 < len(sequence) and node.lookup is None:
-                    node.expected, node.lookup = UNRESOLVED, (state, i, k + 1)
-            node.ending.append(column)
-        for node in nodes:  # built as lists (appending to a tuple copies it), followed as tuples
-            node.ending, node.below = tuple(node.ending), tuple(node.below)
-        tries[state] = root
+        options = _StateOptions(state, state_sequences, n_atomic, interrupt)
+        tries[state] = _TrieNode(options, 0, (), tuple(range(n_atomic, n_atomic + len(state_sequences))))
     return tries
 
 
