@@ -175,14 +175,16 @@ class ValueRow:
         risen = -math.inf  # the highest value a column below the maximum rose to
         for column in columns:
             old = values[column]
-            new = values[column] = old + rate * (target - old)
+            new = old + rate * (target - old)
             if new < best and old < best:
+                values[column] = new
                 if new > old and new > risen:
                     risen = new
             else:  # the heap must bound the columns risen so far before the maximum moves
-                if risen != -math.inf:
+                if risen != -math.inf:  # (a rebuild now sees this column as it was)
                     self._push((-risen, self.GROUP, columns))
                     risen = -math.inf
+                values[column] = new
                 self._moved_at_the_top(column, old, new)
                 best = self.best
         if risen != -math.inf:

@@ -386,7 +386,10 @@ def expand_options(
     for entry in options.states:
         sequences = []
         for option in entry.options:
-            sequence = sum((expand_token(a, ()) for a in option.actions), ())
+            try:  # atomic actions only, the common case
+                sequence = tuple([index[a] for a in option.actions])
+            except KeyError:  # an adaptation token among them
+                sequence = sum((expand_token(a, ()) for a in option.actions), ())
             if not sequence:
                 raise AutocopError(f"option {list(option.actions)} of state {list(entry.state)} runs no action")
             sequences.append(sequence)
@@ -976,7 +979,8 @@ def path_finder(env: Any) -> Callable[[State, Sequence[int | str]], tuple[State,
     """The path an option expects (``execution``): the state before each of its atomic actions,
     from its open-loop replay in a copy of ``env`` where no new traffic arrives (seeded once,
     then reset in the option's state for each run: a seeded reset costs more than a short
-    replay). When three runs agree, that is the path (a deterministic simulator). Otherwise the
+    replay). When three runs agree, that is the path (a deterministic simulator; one run where
+    the copy says it is, ``deterministic``: the others could only agree). Otherwise the
     outcome is random (a slippery lake): the copy is reset with seed 0 and the path is built
     step by step from ``PATH_REPLAYS`` runs, each state the most common one among the runs that
     followed the path so far (the first seen on a tie), which depends on the option alone. A
@@ -989,6 +993,7 @@ def path_finder(env: Any) -> Callable[[State, Sequence[int | str]], tuple[State,
         replay.reset(seed=0)
     except Exception:
         return None
+    checked = not getattr(replay, "deterministic", False)  # are runs compared
 
     def run(state: State, actions: Sequence[int | str], seed: int | None = None) -> list[State]:
         path = [replay.reset(seed=seed, state=state)[0]]
@@ -1002,7 +1007,7 @@ def path_finder(env: Any) -> Callable[[State, Sequence[int | str]], tuple[State,
     def find(state: State, actions: Sequence[int | str]) -> tuple[State, ...] | None:
         try:
             first = run(state, actions)
-            if first == run(state, actions) == run(state, actions):
+            if not checked or first == run(state, actions) == run(state, actions):
                 return tuple(first)
             runs = [run(state, actions, 0)] + [run(state, actions) for _ in range(1, PATH_REPLAYS)]
         except Exception:  # cannot start there

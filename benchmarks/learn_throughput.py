@@ -23,19 +23,27 @@ seen), and `learn` runs about `--ticks` ticks on each, without the gate; as "no 
 option matching off, as "open-loop" with matching and interruption off (what is left is the
 choice and the one-step update of each tick). The option set of 5,000 is written to
 `OUT/wide-options.yaml` with `--wide-out OUT`, for `autocop learn` to run on.
+
+With the defaults, a run's one-time costs are shown apart from its ticks: "replays" is the time
+the loop spent finding paths (each option run or matched the first time is replayed in a copy
+of the simulator, `learning.path_finder`), "2nd half" the ticks/s of the run's later half
+(most options met by then have their paths), "no replays" the loop's ticks/s without the
+replays' time, and "outside" the seconds of the `learn` call outside the loop (expanding the
+options, the rows and tries, the selection and its replays).
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import tempfile
 import time
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from autocop_cli import sims
 from autocop_cli.agent import QParams, load_qtable
-from autocop_cli.learning import LearnParams, learn
+from autocop_cli.learning import LearnParams, learn, path_finder
 from autocop_cli.mining import MineParams, OptionSet, mine_trace, write_options
 from autocop_cli.record import record
 
@@ -79,11 +87,50 @@ def first_options(options: OptionSet, per_state: int) -> OptionSet:
     return replace(options, states=tuple(replace(entry, options=entry.options[:per_state]) for entry in options.states))
 
 
+@dataclass
+class TimedRun:
+    """One learning run with its one-time costs apart (``wide_rows``)."""
+
+    ticks: int
+    loop_seconds: float  # learning's loop (LearnResult.seconds: no gate here)
+    replay_seconds: float  # of which finding paths
+    replays: int  # paths found
+    outside_seconds: float  # the learn call outside the loop
+    later_half: float  # ticks/s over the run's later half of ticks
+
+    @property
+    def ticks_per_second(self) -> float:
+        return self.ticks / self.loop_seconds
+
+
+def timed_learn(options: OptionSet, params: LearnParams) -> TimedRun:
+    env = sims.make("driving")
+    finder = path_finder(env)
+    replay = [0.0, 0]  # seconds, paths
+
+    def path_of(state, actions):
+        start = time.perf_counter()
+        path = finder(state, actions)
+        replay[0] += time.perf_counter() - start
+        replay[1] += 1
+        return path
+
+    marks: list[float] = []  # the time of each point of the learning curve (progress is told then)
+    start = time.perf_counter()
+    result = learn(options, env, params, path_of=path_of, progress=lambda done, budget: marks.append(time.perf_counter()))
+    outside = time.perf_counter() - start - result.seconds
+    points = [ticks for ticks, _, _ in result.curve.points[1:len(marks) + 1]]
+    half = next(k for k, ticks in enumerate(points) if ticks >= result.ticks / 2)
+    later = (points[-1] - points[half]) / (marks[len(points) - 1] - marks[half]) if len(points) - 1 > half else math.nan
+    return TimedRun(result.ticks, result.seconds, replay[0], replay[1], outside, later)
+
+
 def wide_rows(args: argparse.Namespace, folder: Path) -> None:
     pool = wide_options(args.wide_ticks, folder)
     print(f"\noptions a state: {len(pool.states)} states, {pool.option_count:,} options mined, "
           f"largest state {max(len(e.options) for e in pool.states):,}; learning ticks/s, best of {args.repeats}")
-    print(f"{'per state':>9} {'largest':>8} {'options':>8} {'ticks':>8} {'learn t/s':>10} {'no match':>9} {'open-loop':>10}")
+    print(f"{'per state':>9} {'largest':>8} {'options':>8} {'ticks':>8} {'learn t/s':>10} {'2nd half':>9} "
+          f"{'replays':>15} {'no replays':>11} {'outside':>8} {'no match':>9} {'open-loop':>10}")
     for per_state in WIDE_SIZES:
         options = first_options(pool, per_state)
         if per_state == WIDE_SIZES[-1] and args.wide_out is not None:
@@ -92,13 +139,18 @@ def wide_rows(args: argparse.Namespace, folder: Path) -> None:
         for settings in ({}, {"match_options": False}, {"match_options": False, "interrupt": False}):
             probe = learn(options, sims.make("driving"), LearnParams(decisions=5000, gate_rollouts=0, **settings))
             decisions = max(1, round(args.ticks * probe.decisions / probe.ticks))
-            runs = [learn(options, sims.make("driving"), LearnParams(decisions=decisions, gate_rollouts=0, **settings))
-                    for _ in range(args.repeats)]
-            figures.append(max(r.ticks / r.seconds for r in runs))
+            params = LearnParams(decisions=decisions, gate_rollouts=0, **settings)
             if not settings:
-                ran = runs[0].ticks
-        print(f"{per_state:>9,} {max(len(e.options) for e in options.states):>8,} {options.option_count:>8,} {ran:>8} "
-              f"{figures[0]:>10,.0f} {figures[1]:>9,.0f} {figures[2]:>10,.0f}")
+                best = max((timed_learn(options, params) for _ in range(args.repeats)), key=lambda r: r.ticks_per_second)
+                figures.append(best.ticks_per_second)
+            else:
+                figures.append(max(r.ticks / r.seconds for r in (learn(options, sims.make("driving"), params)
+                                                                for _ in range(args.repeats))))
+        replays = f"{best.replays:,} in {best.replay_seconds:.2f} s"
+        print(f"{per_state:>9,} {max(len(e.options) for e in options.states):>8,} {options.option_count:>8,} {best.ticks:>8} "
+              f"{figures[0]:>10,.0f} {best.later_half:>9,.0f} {replays:>15} "
+              f"{best.ticks / (best.loop_seconds - best.replay_seconds):>11,.0f} {best.outside_seconds:>7.2f}s "
+              f"{figures[1]:>9,.0f} {figures[2]:>10,.0f}")
     print("target: learn >= 300,000 ticks/s with 5,000 options a state")
 
 

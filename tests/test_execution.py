@@ -288,3 +288,39 @@ def test_paths_come_from_the_replay_and_are_most_likely_where_the_outcome_is_ran
     path = path_finder(env)(start, ("right", "right", "down"))
     assert len(path) == 3 and path[0] == start
     assert path == path_finder(make("gymnasium:FrozenLake-v1"))(start, ("right", "right", "down"))  # reproducible
+
+
+def test_a_replay_that_says_it_is_deterministic_is_run_once_a_path(monkeypatch):
+    """Three runs of a deterministic replay can only agree: a simulator that says so
+    (``deterministic``: driving without traffic, the warehouse) is replayed once, and the path
+    is the one three runs give."""
+    from autocop_cli import learning
+
+    assert make("driving", traffic=False).deterministic and make("warehouse").deterministic
+    assert not make("driving").deterministic and make("driving", spawn_probability=0.0).deterministic
+    scheduled = make("driving", traffic=False)
+    scheduled.schedule_change(100, "traffic", True)
+    assert not scheduled.deterministic  # a change may bring vehicles
+
+    class Unsaid:
+        """The driving replay, its runs counted, with or without saying it is deterministic."""
+
+        def __init__(self, env, says):
+            self.env, self.says, self.runs = env, says, 0
+
+        def __getattr__(self, name):
+            if name == "deterministic" and not self.says:
+                raise AttributeError(name)
+            return getattr(self.env, name)
+
+        def reset(self, seed=None, state=None):
+            self.runs += state is not None
+            return self.env.reset(seed=seed, state=state)
+
+    paths = {}
+    for says in (True, False):
+        replay = Unsaid(make("driving", traffic=False), says)
+        monkeypatch.setattr(learning, "_replay_env", lambda env: replay)
+        paths[says] = path_finder(make("driving"))((60, 0, 2), (0, 3, 2, 4))
+        assert replay.runs == (1 if says else 3)
+    assert paths[True] == paths[False] == ((60, 0, 2), (60, 0, 1), (60, 1, 4), (70, 1, 4))

@@ -46,6 +46,32 @@ def test_the_maximum_and_its_columns_are_those_of_a_scan_after_any_updates(start
         check(row)
 
 
+@settings(max_examples=300, deadline=None)
+@given(
+    st.lists(VALUES, min_size=1, max_size=12),
+    st.lists(st.tuples(st.lists(st.integers(0, 11), max_size=8), VALUES, RATES), max_size=60),
+    st.lists(st.tuples(st.integers(0, 11), VALUES, RATES), max_size=60),
+)
+def test_moving_many_columns_at_once_is_moving_each_in_turn(start, batches, singles):
+    """``move_all`` (the learner's matched options, hundreds a tick) gives the values and the
+    maximum of ``move_towards`` column after column, and later updates (which may find the
+    maximum among the columns a batch bounded by one heap entry) still agree with a scan."""
+    row, one_by_one = ValueRow(list(start)), ValueRow(list(start))
+    for (columns, target, rate), single in zip(batches, singles + [None] * len(batches)):
+        columns = tuple(column % len(start) for column in columns)
+        row.move_all(columns, target, rate)
+        for column in columns:
+            one_by_one.move_towards(column, target, rate)
+        assert row.values == one_by_one.values
+        check(row)
+        if single is not None:  # a column moved alone, after the batch
+            column, target, rate = single
+            row.move_towards(column % len(start), target, rate)
+            one_by_one.move_towards(column % len(start), target, rate)
+            assert row.values == one_by_one.values
+            check(row)
+
+
 @settings(max_examples=200, deadline=None)
 @given(st.lists(VALUES, min_size=2, max_size=8), st.integers(0, 2**32 - 1))
 def test_a_falling_maximum_hands_over_to_the_next_value_each_time(start, seed):

@@ -222,6 +222,13 @@ class DrivingEnv:
             NO_INFO,
         )
 
+    @property
+    def deterministic(self) -> bool:
+        """Whether the same actions after ``reset(state=S)`` always give the same ticks: when no
+        vehicle can appear (the tick's random number then changes nothing), and no scheduled
+        change may make one appear."""
+        return self._spawn_probability <= 0.0 and not self.schedule.changes
+
     def is_goal(self, state: State) -> bool:
         return state == self._goal
 

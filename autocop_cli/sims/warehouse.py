@@ -205,6 +205,10 @@ class WarehouseEnv:
             self._truncated += truncated
         return self._states[(cell * 2 + carrying) * self._k + self._drawn], reward, terminated, truncated, info
 
+    # The same actions after ``reset(state=S)`` always give the same ticks: only a reset
+    # without a state draws (the package, the start cell).
+    deterministic = True
+
     def is_goal(self, state: State) -> bool:
         """No state is a goal in itself: the goals are the pickup and dropoff events."""
         return False
