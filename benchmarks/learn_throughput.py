@@ -42,7 +42,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from autocop_cli import sims
-from autocop_cli.agent import QParams, load_qtable
+from autocop_cli.agent import QParams, load_qtable, train_atomic
 from autocop_cli.learning import LearnParams, learn, path_finder
 from autocop_cli.mining import MineParams, OptionSet, mine_trace, write_options
 from autocop_cli.record import record
@@ -151,7 +151,27 @@ def wide_rows(args: argparse.Namespace, folder: Path) -> None:
               f"{figures[0]:>10,.0f} {best.later_half:>9,.0f} {replays:>15} "
               f"{best.ticks / (best.loop_seconds - best.replay_seconds):>11,.0f} {best.outside_seconds:>7.2f}s "
               f"{figures[1]:>9,.0f} {figures[2]:>10,.0f}")
+    print(f"floors on driving, {args.ticks:,} ticks: env.step alone {step_ticks_per_second(args.ticks):,.0f} ticks/s, "
+          f"atomic Q-learning (agent.train_atomic) {atomic_ticks_per_second(args.ticks):,.0f}")
     print("target: learn >= 300,000 ticks/s with 5,000 options a state")
+
+
+def step_ticks_per_second(ticks: int) -> float:
+    """The simulator alone: the most any learner of its ticks can reach."""
+    env = sims.make("driving")
+    env.reset(seed=0)
+    step = env.step
+    start = time.perf_counter()
+    for t in range(ticks):
+        step(t % 5)
+    return ticks / (time.perf_counter() - start)
+
+
+def atomic_ticks_per_second(ticks: int) -> float:
+    """The textbook ε-greedy Q-learning loop over the atomic actions (record's, without the trace)."""
+    start = time.perf_counter()
+    train_atomic(sims.make("driving"), steps=ticks, seed=0)
+    return ticks / (time.perf_counter() - start)
 
 
 def committed_rows(args: argparse.Namespace, folder: Path) -> None:
