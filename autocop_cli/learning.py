@@ -950,16 +950,19 @@ def _replay_env(env: Any) -> Any | None:
 def replay_signature(env: Any) -> Callable[[State, tuple[str, ...]], Hashable] | None:
     """What an option does, to tell options that are one maneuver apart: the ticks (next state,
     reward, termination, goal event) of its open-loop run from its state in a copy of ``env``
-    where no new traffic arrives. ``None`` when the environment cannot be rebuilt or started in
-    a given state (then every option stands on its own)."""
+    where no new traffic arrives, reset with seed 0 (without a seed where the copy is
+    ``deterministic``: the seed would change nothing, and a seeded reset costs more than a
+    short run). ``None`` when the environment cannot be rebuilt or started in a given state
+    (then every option stands on its own)."""
     replay = _replay_env(env)
     if replay is None:
         return None
+    seed = None if getattr(replay, "deterministic", False) else 0
 
     def signature(state: State, actions: tuple[str, ...]) -> Hashable:
         ticks = []
         try:
-            replay.reset(seed=0, state=state)
+            replay.reset(seed=seed, state=state)
             for action in actions:
                 next_state, reward, terminated, truncated, info = replay.step(action)
                 ticks.append((next_state, reward, terminated, info.get("goal_event")))

@@ -361,3 +361,38 @@ def test_max_ticks_truncates_an_episode_inside_an_option():
     env = Chain(terminal=True)
     result = learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION, max_ticks=2))
     assert env.log == [(0, 0), (1, 0)] and result.episodes == 1
+
+
+def test_a_deterministic_replay_tells_maneuvers_apart_as_a_seeded_one_does(monkeypatch):
+    """Selection replays every candidate option; where the copy of the simulator says it is
+    deterministic the replays skip the seeded reset, and each option's signature (hence the
+    maneuvers, hence the selection) is the one the seeded replay gives."""
+    from autocop_cli import learning
+    from autocop_cli.sims import make
+
+    class Seeded:
+        """A copy that does not say it is deterministic: its replays are seeded."""
+
+        def __init__(self, env):
+            self.env, self.seeds = env, []
+
+        def reset(self, seed=None, state=None):
+            self.seeds.append(seed)
+            return self.env.reset(seed=seed, state=state)
+
+        def step(self, action):
+            return self.env.step(action)
+
+    options = [("straight", "steer_left", "steer_right"), ("steer_right", "steer_left", "steer_right"),
+               ("speed_up", "speed_up"), ("steer_left",) * 3, ("slow_down", "steer_left")]
+    for spec, state in (("driving", (60, 0, 1)), ("driving", (60, 0, 4)), ("warehouse", (0, 0, True))):
+        said = learning.replay_signature(make(spec))
+        seeded = Seeded(learning._replay_env(make(spec)))
+        monkeypatch.setattr(learning, "_replay_env", lambda env: seeded)
+        unsaid = learning.replay_signature(make(spec))
+        monkeypatch.undo()
+        actions = options if spec == "driving" else [("east", "south"), ("south", "east"), ("pickup", "east")]
+        assert [said(state, a) for a in actions] == [unsaid(state, a) for a in actions]
+        assert seeded.seeds == [0] * len(actions)
+    same = learning.replay_signature(make("driving"))
+    assert same((60, 0, 1), options[0]) == same((60, 0, 1), options[1])  # steering right in lane 0 is idle
