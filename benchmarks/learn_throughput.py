@@ -29,12 +29,14 @@ the loop spent finding paths (each option run or matched the first time is repla
 of the simulator, `learning.path_finder`), "2nd half" the ticks/s of the run's later half
 (most options met by then have their paths), "no replays" the loop's ticks/s without the
 replays' time, and "outside" the seconds of the `learn` call outside the loop (expanding the
-options, the rows and tries, the selection and its replays).
+options, the rows and tries, the selection and its replays), and "digest" a digest of what the run learned (values, update counts, curve,
+adaptations): two versions of the learner that agree on it learned the same, byte for byte.
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import math
 import tempfile
 import time
@@ -97,6 +99,7 @@ class TimedRun:
     replays: int  # paths found
     outside_seconds: float  # the learn call outside the loop
     later_half: float  # ticks/s over the run's later half of ticks
+    digest: str  # of what it learned: two versions of the learner agree when their digests do
 
     @property
     def ticks_per_second(self) -> float:
@@ -122,7 +125,19 @@ def timed_learn(options: OptionSet, params: LearnParams) -> TimedRun:
     points = [ticks for ticks, _, _ in result.curve.points[1:len(marks) + 1]]
     half = next(k for k, ticks in enumerate(points) if ticks >= result.ticks / 2)
     later = (points[-1] - points[half]) / (marks[len(points) - 1] - marks[half]) if len(points) - 1 > half else math.nan
-    return TimedRun(result.ticks, result.seconds, replay[0], replay[1], outside, later)
+    return TimedRun(result.ticks, result.seconds, replay[0], replay[1], outside, later, learned_digest(result))
+
+
+def learned_digest(result) -> str:
+    """The first 12 hex digits of a SHA-256 of the values, update counts, learning curve and
+    adaptations a run learned (``repr`` of floats is exact)."""
+    table = result.qtable
+    learned = (
+        sorted(table.atomic.items()), sorted((s, sorted(o.items())) for s, o in table.options.items()),
+        sorted((s, sorted(n.items())) for s, n in result.samples.items()), sorted(result.atomic_samples.items()),
+        result.curve.points, result.adaptations,
+    )
+    return hashlib.sha256(repr(learned).encode()).hexdigest()[:12]
 
 
 def wide_rows(args: argparse.Namespace, folder: Path) -> None:
@@ -130,7 +145,7 @@ def wide_rows(args: argparse.Namespace, folder: Path) -> None:
     print(f"\noptions a state: {len(pool.states)} states, {pool.option_count:,} options mined, "
           f"largest state {max(len(e.options) for e in pool.states):,}; learning ticks/s, best of {args.repeats}")
     print(f"{'per state':>9} {'largest':>8} {'options':>8} {'ticks':>8} {'learn t/s':>10} {'2nd half':>9} "
-          f"{'replays':>15} {'no replays':>11} {'outside':>8} {'no match':>9} {'open-loop':>10}")
+          f"{'replays':>15} {'no replays':>11} {'outside':>8} {'no match':>9} {'open-loop':>10}  digest")
     for per_state in WIDE_SIZES:
         options = first_options(pool, per_state)
         if per_state == WIDE_SIZES[-1] and args.wide_out is not None:
@@ -150,7 +165,7 @@ def wide_rows(args: argparse.Namespace, folder: Path) -> None:
         print(f"{per_state:>9,} {max(len(e.options) for e in options.states):>8,} {options.option_count:>8,} {best.ticks:>8} "
               f"{figures[0]:>10,.0f} {best.later_half:>9,.0f} {replays:>15} "
               f"{best.ticks / (best.loop_seconds - best.replay_seconds):>11,.0f} {best.outside_seconds:>7.2f}s "
-              f"{figures[1]:>9,.0f} {figures[2]:>10,.0f}")
+              f"{figures[1]:>9,.0f} {figures[2]:>10,.0f}  {best.digest}")
     print(f"floors on driving, {args.ticks:,} ticks: env.step alone {step_ticks_per_second(args.ticks):,.0f} ticks/s, "
           f"atomic Q-learning (agent.train_atomic) {atomic_ticks_per_second(args.ticks):,.0f}")
     print("target: learn >= 300,000 ticks/s with 5,000 options a state")
