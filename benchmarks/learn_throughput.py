@@ -24,7 +24,8 @@ option matching off, as "open-loop" with matching and interruption off (what is 
 choice and the one-step update of each tick). The option set of 5,000 is written to
 `OUT/wide-options.yaml` with `--wide-out OUT`, for `autocop learn` to run on.
 
-With the defaults, a run's one-time costs are shown apart from its ticks: "replays" is the time
+With the defaults, "updates" is the SMDP updates of options a tick (chosen or matched), and a
+run's one-time costs are shown apart from its ticks: "replays" is the time
 the loop spent finding paths (each option run or matched the first time is replayed in a copy
 of the simulator, `learning.path_finder`), "2nd half" the ticks/s of the run's later half
 (most options met by then have their paths), "no replays" the loop's ticks/s without the
@@ -100,6 +101,7 @@ class TimedRun:
     outside_seconds: float  # the learn call outside the loop
     later_half: float  # ticks/s over the run's later half of ticks
     digest: str  # of what it learned: two versions of the learner agree when their digests do
+    option_updates: int  # SMDP updates of options (chosen or matched)
 
     @property
     def ticks_per_second(self) -> float:
@@ -125,7 +127,8 @@ def timed_learn(options: OptionSet, params: LearnParams) -> TimedRun:
     points = [ticks for ticks, _, _ in result.curve.points[1:len(marks) + 1]]
     half = next(k for k, ticks in enumerate(points) if ticks >= result.ticks / 2)
     later = (points[-1] - points[half]) / (marks[len(points) - 1] - marks[half]) if len(points) - 1 > half else math.nan
-    return TimedRun(result.ticks, result.seconds, replay[0], replay[1], outside, later, learned_digest(result))
+    return TimedRun(result.ticks, result.seconds, replay[0], replay[1], outside, later, learned_digest(result),
+                    sum(n for counts in result.samples.values() for n in counts.values()))
 
 
 def learned_digest(result) -> str:
@@ -144,7 +147,7 @@ def wide_rows(args: argparse.Namespace, folder: Path) -> None:
     pool = wide_options(args.wide_ticks, folder)
     print(f"\noptions a state: {len(pool.states)} states, {pool.option_count:,} options mined, "
           f"largest state {max(len(e.options) for e in pool.states):,}; learning ticks/s, best of {args.repeats}")
-    print(f"{'per state':>9} {'largest':>8} {'options':>8} {'ticks':>8} {'learn t/s':>10} {'2nd half':>9} "
+    print(f"{'per state':>9} {'largest':>8} {'options':>8} {'ticks':>8} {'updates':>8} {'learn t/s':>10} {'2nd half':>9} "
           f"{'replays':>15} {'no replays':>11} {'outside':>8} {'no match':>9} {'open-loop':>10}  digest")
     for per_state in WIDE_SIZES:
         options = first_options(pool, per_state)
@@ -163,7 +166,7 @@ def wide_rows(args: argparse.Namespace, folder: Path) -> None:
                                                                 for _ in range(args.repeats))))
         replays = f"{best.replays:,} in {best.replay_seconds:.2f} s"
         print(f"{per_state:>9,} {max(len(e.options) for e in options.states):>8,} {options.option_count:>8,} {best.ticks:>8} "
-              f"{figures[0]:>10,.0f} {best.later_half:>9,.0f} {replays:>15} "
+              f"{best.option_updates / best.ticks:>8.2f} {figures[0]:>10,.0f} {best.later_half:>9,.0f} {replays:>15} "
               f"{best.ticks / (best.loop_seconds - best.replay_seconds):>11,.0f} {best.outside_seconds:>7.2f}s "
               f"{figures[1]:>9,.0f} {figures[2]:>10,.0f}  {best.digest}")
     print(f"floors on driving, {args.ticks:,} ticks: env.step alone {step_ticks_per_second(args.ticks):,.0f} ticks/s, "
