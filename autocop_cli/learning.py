@@ -486,7 +486,6 @@ def _learn(
     next_point = curve_every
     by_decisions = decisions_budget < math.inf  # what progress counts: decisions, or episodes
     active: list[_Track] = []  # the sequences being followed, one per tick they started at
-    matched: list[tuple[_TrieNode, list[int]]] = []  # the nodes matching has updated, with their row's counts
     state, _ = env.reset(seed=params.seed)
     row = get_row(state)
     if row is None:
@@ -525,7 +524,7 @@ def _learn(
             if match:
                 trie = get_trie(state)
                 if trie is not None:
-                    active.append(_Track(trie, here, samples[state]))
+                    active.append(_Track(trie, here))
             state, reward, terminated, truncated, _ = step(action)
             ticks += 1
             episode_ticks += 1
@@ -562,14 +561,10 @@ def _learn(
                     if ended or (expected is not None and state != expected):
                         # the option would have been one decision: smdp_target
                         track.row.move_all(node.below, track.discounted + track.discount * bootstrap - cost, alpha)
-                        if not (node.below_updates or node.ending_updates):
-                            matched.append((node, track.counts))
                         node.below_updates += 1
                     else:
                         if node.ending:
                             track.row.move_all(node.ending, track.discounted + track.discount * bootstrap - cost, alpha)
-                            if not (node.below_updates or node.ending_updates):
-                                matched.append((node, track.counts))
                             node.ending_updates += 1
                         if node.continues:
                             track.node = node
@@ -611,11 +606,8 @@ def _learn(
         opts = mined.get(state)
         if opts:
             qtable.options[state] = {o.actions: q for o, q in zip(opts, row.values[n_atomic:])}
-    for node, counts in matched:  # the updates each node gave, to each of its columns
-        for column in node.ending:
-            counts[column] += node.ending_updates
-        for column in node.below:
-            counts[column] += node.below_updates
+    for state, trie in tries.items():
+        trie.count_updates(samples[state])
     option_samples = {
         state: {o.actions: n for o, n in zip(opts, samples[state][n_atomic:])} for state, opts in mined.items()
     }
@@ -721,7 +713,8 @@ class _TrieNode:
     = (start state, option index, depth), that of the first option through here that goes
     further; None when not checked (no option continues below, or interruption off).
     ``ending_updates`` and ``below_updates`` count the SMDP updates matching gave ``ending``
-    and ``below`` (each column's count is the sum over its way, added when learning ends)."""
+    and ``below`` (each column's count is the sum over its way, added when learning ends:
+    ``count_updates``)."""
 
     __slots__ = ("options", "depth", "children", "ending", "below", "continues", "expected", "lookup",
                  "ending_updates", "below_updates")
@@ -759,18 +752,31 @@ class _TrieNode:
                 child.expected, child.lookup = UNRESOLVED, (options.state, further[action], depth + 1)
         return children
 
+    def count_updates(self, counts: list[int]) -> None:
+        """Add to ``counts`` (the row's updates, by column) those matching gave the options of
+        the nodes made below this one (only those can have any)."""
+        made = [self]
+        while made:
+            node = made.pop()
+            if node.children is not None:
+                made.extend(node.children.values())
+            if node.ending_updates:
+                for column in node.ending:
+                    counts[column] += node.ending_updates
+            if node.below_updates:
+                for column in node.below:
+                    counts[column] += node.below_updates
+
 
 class _Track:
     """A sequence of ticks being followed through a state's trie, from the tick it began at:
-    the node its actions reach, the row of the state it began in and its update counts, and
-    Σ γⁱ rᵢ and γᵏ so far."""
+    the node its actions reach, the row of the state it began in, and Σ γⁱ rᵢ and γᵏ so far."""
 
-    __slots__ = ("node", "row", "counts", "discounted", "discount")
+    __slots__ = ("node", "row", "discounted", "discount")
 
-    def __init__(self, node: _TrieNode, row: ValueRow, counts: list[int]) -> None:
+    def __init__(self, node: _TrieNode, row: ValueRow) -> None:
         self.node = node
         self.row = row
-        self.counts = counts
         self.discounted = 0.0
         self.discount = 1.0
 
