@@ -39,7 +39,10 @@ no-regression gate. docs/decision-cost.md has the why and the measured trade-off
   options: on the driving trace the overtake from (60,0,1) is tried 3 times in 8000 decisions).
   An option cut short by an episode end is updated with what it would have got: the same ticks;
   so is every option whose path the ticks leave (it would have stopped there). The target is
-  that of choosing the option: one η, however many decisions chose the ticks.
+  that of choosing the option: one η, however many decisions chose the ticks. The ticks are
+  followed through a trie of each state's options (made as they reach it), and the options of
+  a node that get one target move together (``ValueRow.move_all``: the same arithmetic option
+  after option, one heap entry for the lot), their update counts kept by the node.
 * An option may contain adaptation tokens (context names, ``Context_60_0_1``: an adaptation that
   was executed when the trace was logged). They expand, recursively, into the actions of the
   adaptations in force (``adaptations_in_force``); an unknown token or a cycle is an error before
