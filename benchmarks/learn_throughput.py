@@ -28,8 +28,9 @@ With the defaults, "updates" is the SMDP updates of options a tick (chosen or ma
 run's one-time costs are shown apart from its ticks: "replays" is the time
 the loop spent finding paths (each option run or matched the first time is replayed in a copy
 of the simulator, `learning.path_finder`), "2nd half" the ticks/s of the run's later half
-(most options met by then have their paths), "no replays" the loop's ticks/s without the
-replays' time, and "outside" the seconds of the `learn` call outside the loop (expanding the
+(most options met by then have their paths) and "cpu t/s" the whole loop's, both per second
+of CPU time (from the first point of the learning curve, 1,000 ticks in, to the last), "no
+replays" the loop's ticks/s (wall clock) without the replays' time, and "outside" the seconds of the `learn` call outside the loop (expanding the
 options, the rows and tries, the selection and its replays), and "digest" a digest of what the run learned (values, update counts, curve,
 adaptations): two versions of the learner that agree on it learned the same, byte for byte.
 """
@@ -99,7 +100,8 @@ class TimedRun:
     replay_seconds: float  # of which finding paths
     replays: int  # paths found
     outside_seconds: float  # the learn call outside the loop
-    later_half: float  # ticks/s over the run's later half of ticks
+    cpu: float  # ticks per second of CPU time over the loop (from its first point of the curve to its last)
+    later_half: float  # the same over the run's later half of ticks
     digest: str  # of what it learned: two versions of the learner agree when their digests do
     option_updates: int  # SMDP updates of options (chosen or matched)
 
@@ -120,14 +122,18 @@ def timed_learn(options: OptionSet, params: LearnParams) -> TimedRun:
         replay[1] += 1
         return path
 
-    marks: list[float] = []  # the time of each point of the learning curve (progress is told then)
+    marks: list[float] = []  # the CPU time at each point of the learning curve (progress is told then)
     start = time.perf_counter()
-    result = learn(options, env, params, path_of=path_of, progress=lambda done, budget: marks.append(time.perf_counter()))
+    result = learn(options, env, params, path_of=path_of, progress=lambda done, budget: marks.append(time.process_time()))
     outside = time.perf_counter() - start - result.seconds
     points = [ticks for ticks, _, _ in result.curve.points[1:len(marks) + 1]]
     half = next(k for k, ticks in enumerate(points) if ticks >= result.ticks / 2)
-    later = (points[-1] - points[half]) / (marks[len(points) - 1] - marks[half]) if len(points) - 1 > half else math.nan
-    return TimedRun(result.ticks, result.seconds, replay[0], replay[1], outside, later, learned_digest(result),
+
+    def rate(first: int) -> float:
+        last = len(points) - 1
+        return (points[last] - points[first]) / (marks[last] - marks[first]) if last > first else math.nan
+
+    return TimedRun(result.ticks, result.seconds, replay[0], replay[1], outside, rate(0), rate(half), learned_digest(result),
                     sum(n for counts in result.samples.values() for n in counts.values()))
 
 
@@ -147,7 +153,7 @@ def wide_rows(args: argparse.Namespace, folder: Path) -> None:
     pool = wide_options(args.wide_ticks, folder)
     print(f"\noptions a state: {len(pool.states)} states, {pool.option_count:,} options mined, "
           f"largest state {max(len(e.options) for e in pool.states):,}; learning ticks/s, best of {args.repeats}")
-    print(f"{'per state':>9} {'largest':>8} {'options':>8} {'ticks':>8} {'updates':>8} {'learn t/s':>10} {'2nd half':>9} "
+    print(f"{'per state':>9} {'largest':>8} {'options':>8} {'ticks':>8} {'updates':>8} {'learn t/s':>10} {'cpu t/s':>8} {'2nd half':>9} "
           f"{'replays':>15} {'no replays':>11} {'outside':>8} {'no match':>9} {'open-loop':>10}  digest")
     for per_state in WIDE_SIZES:
         options = first_options(pool, per_state)
@@ -166,10 +172,10 @@ def wide_rows(args: argparse.Namespace, folder: Path) -> None:
                                                                 for _ in range(args.repeats))))
         replays = f"{best.replays:,} in {best.replay_seconds:.2f} s"
         print(f"{per_state:>9,} {max(len(e.options) for e in options.states):>8,} {options.option_count:>8,} {best.ticks:>8} "
-              f"{best.option_updates / best.ticks:>8.2f} {figures[0]:>10,.0f} {best.later_half:>9,.0f} {replays:>15} "
+              f"{best.option_updates / best.ticks:>8.2f} {figures[0]:>10,.0f} {best.cpu:>8,.0f} {best.later_half:>9,.0f} {replays:>15} "
               f"{best.ticks / (best.loop_seconds - best.replay_seconds):>11,.0f} {best.outside_seconds:>7.2f}s "
               f"{figures[1]:>9,.0f} {figures[2]:>10,.0f}  {best.digest}")
-    print(f"floors on driving, {args.ticks:,} ticks: env.step alone {step_ticks_per_second(args.ticks):,.0f} ticks/s, "
+    print(f"floors on driving, {args.ticks:,} ticks per CPU second: env.step alone {step_ticks_per_second(args.ticks):,.0f} ticks/s, "
           f"atomic Q-learning (agent.train_atomic) {atomic_ticks_per_second(args.ticks):,.0f}")
     print("target: learn >= 300,000 ticks/s with 5,000 options a state")
 
@@ -179,17 +185,17 @@ def step_ticks_per_second(ticks: int) -> float:
     env = sims.make("driving")
     env.reset(seed=0)
     step = env.step
-    start = time.perf_counter()
+    start = time.process_time()
     for t in range(ticks):
         step(t % 5)
-    return ticks / (time.perf_counter() - start)
+    return ticks / (time.process_time() - start)
 
 
 def atomic_ticks_per_second(ticks: int) -> float:
     """The textbook ε-greedy Q-learning loop over the atomic actions (record's, without the trace)."""
-    start = time.perf_counter()
+    start = time.process_time()
     train_atomic(sims.make("driving"), steps=ticks, seed=0)
-    return ticks / (time.perf_counter() - start)
+    return ticks / (time.process_time() - start)
 
 
 def committed_rows(args: argparse.Namespace, folder: Path) -> None:
