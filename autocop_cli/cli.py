@@ -10,6 +10,7 @@ shows while it works (progress bars on a terminal, ``--quiet``) is ``terminal.Te
 
 from __future__ import annotations
 
+import copy
 import os
 import signal
 import sys
@@ -69,7 +70,7 @@ def _write_result(json_out: Optional[Path], command: str, result: dict) -> None:
 
 def main() -> None:
     try:
-        app()
+        _app_for(sys.argv[1:])()
     except KeyboardInterrupt:
         signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C while ending is no traceback
         print("interrupted", file=sys.stderr)
@@ -82,6 +83,21 @@ def main() -> None:
             raise
         print(f"error: {_error_line(exc)}", file=sys.stderr)
         raise SystemExit(1) from None
+
+
+def _app_for(args: list[str]) -> typer.Typer:
+    """The application with only the command ``args`` name: typer turns every registered
+    command's signature into click parameters on each call (about a tenth of a short command's
+    start-up), and only the invoked one is used. Its help, usage and errors are the same; without
+    a command name (``--help``, ``--version``), with an unknown one (click suggests the near
+    names) or when the shell asks for completions, the whole application."""
+    name = next((arg for arg in args if not arg.startswith("-")), None)  # the root's options are flags
+    invoked = [command for command in app.registered_commands if command.name == name]
+    if not invoked or f"_{app.info.name.upper()}_COMPLETE" in os.environ:
+        return app
+    narrowed = copy.copy(app)
+    narrowed.registered_commands = invoked
+    return narrowed
 
 
 def _error_line(exc: Exception) -> str:

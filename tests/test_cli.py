@@ -84,3 +84,23 @@ def test_json_dash_on_every_command_prints_one_json_document_on_stdout(tmp_path)
     assert ran["ticks"] >= 2000 and "in_force" in ran
     for document in (recorded, mined, learned, generated, ran):
         assert set(document) >= {"schema", "command"}
+
+
+def test_the_invoked_command_alone_is_built_and_behaves_as_in_the_whole_application():
+    # the start-up shortcut builds only the command the arguments name; its help, usage and
+    # errors must be those of the whole application (which completion also gets)
+    from typer.testing import CliRunner
+
+    from autocop_cli.cli import _app_for, app
+
+    runner = CliRunner()
+    for args in (["run", "--help"], ["--debug", "mine", "--bogus"], ["generate"], ["learn", "x", "--gamma", "2"]):
+        narrowed = _app_for(args)
+        assert [c.name for c in narrowed.registered_commands] == [args[0] if args[0] != "--debug" else "mine"]
+        alone, whole = runner.invoke(narrowed, args), runner.invoke(app, args)
+        assert (alone.exit_code, alone.output) == (whole.exit_code, whole.output)
+        assert alone.exit_code != 0 or "Usage: autocop" in alone.output
+    for args in ([], ["--help"], ["--version"], ["runn"]):
+        assert _app_for(args) is app
+    near = autocop("runn")
+    assert near.returncode == 2 and "Did you mean 'run'?" in near.stderr

@@ -32,8 +32,9 @@ The runtime survives what it finds in the folder:
   refused, naming the file. Later reloads do not consult the manifest: a module edited by hand
   in a running system is loaded (after the child check) like a regenerated one.
 
-Modules are compiled from the bytes that were hashed (never from a bytecode cache that could be
-stale when a file is rewritten within the same second with the same size) and executed under a
+Modules are compiled once, from the bytes that were hashed (never from a bytecode cache that
+could be stale when a file is rewritten within the same second with the same size; the child
+process runs the same code objects), and executed under a
 module name unique to the folder and the content, registered in ``sys.modules`` only while the
 module body runs, so no stale version lingers there.
 """
@@ -53,7 +54,7 @@ import warnings
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from types import ModuleType
+from types import CodeType, ModuleType
 from typing import Any
 
 from autocop_cli.errors import AutocopError
@@ -107,21 +108,31 @@ class _FileRecord:
     digest: str | None  # None: the entry was refused (reported once, until it changes)
 
 
-class _SourceLoader:
-    """Executes a module from source bytes already read (and hashed) by the runtime. (A loader
-    by its two methods: the ``importlib.abc.Loader`` base would import importlib.resources and
-    tempfile with it, tens of milliseconds at start-up.)"""
+class _CodeLoader:
+    """Executes a module's code, compiled from the source bytes the runtime read and hashed (or
+    raises why they did not compile). (A loader by its two methods: the ``importlib.abc.Loader``
+    base would import importlib.resources and tempfile with it, tens of milliseconds at
+    start-up.)"""
 
-    def __init__(self, source: bytes, path: str) -> None:
-        self._source = source
-        self._path = path
+    def __init__(self, code: CodeType | Exception) -> None:
+        self._code = code
 
     def create_module(self, spec: Any) -> None:
         return None
 
     def exec_module(self, module: ModuleType) -> None:
-        code = compile(self._source, self._path, "exec", dont_inherit=True)
-        exec(code, module.__dict__)
+        if isinstance(self._code, Exception):
+            raise self._code
+        exec(self._code, module.__dict__)
+
+
+def _compiled(source: bytes, path: str) -> CodeType | Exception:
+    """The code of a module's source, or why it does not compile (a syntax error, null bytes,
+    nesting too deep), reported when the module is loaded."""
+    try:
+        return compile(source, path, "exec", dont_inherit=True)
+    except Exception as exc:
+        return exc
 
 
 def _warn(message: str) -> None:
@@ -209,12 +220,16 @@ class AdaptationRuntime:
                 changed.append((name, signature, *read))
         if vouched and gone and not self.folder.is_dir():
             return events
-        problems = {} if vouched or not changed else _import_in_child(
-            [(str(self.folder / name), source) for name, _, source, _ in changed], self.import_timeout
+        # compiled once, here: the child process checks the same code objects (a fork shares them)
+        compiled = [(name, signature, digest, _compiled(source, str(self.folder / name)))
+                    for name, signature, source, digest in changed]
+        problems = {} if vouched or not compiled else _import_in_child(
+            [(str(self.folder / name), code) for name, _, _, code in compiled if isinstance(code, CodeType)],
+            self.import_timeout,
         )
-        for name, signature, source, digest in changed:
+        for name, signature, digest, code in compiled:
             self._seen[name] = _FileRecord(signature, digest)
-            event = self._consider(name, source, digest, problems.get(str(self.folder / name)))
+            event = self._consider(name, code, digest, problems.get(str(self.folder / name)))
             if event is not None:
                 events.append(event)
         for name in sorted(gone & set(self._seen)):
@@ -271,13 +286,13 @@ class AdaptationRuntime:
             return None  # touched or rewritten with the same content
         return source, digest
 
-    def _consider(self, name: str, source: bytes, digest: str, refused: str | None) -> ReloadEvent | None:
+    def _consider(self, name: str, code: CodeType | Exception, digest: str, refused: str | None) -> ReloadEvent | None:
         path = self.folder / name
         previous = self._by_file.get(name)
         try:
             if refused is not None:
                 raise _Refused(refused)
-            candidate = self._load(name, source, digest)
+            candidate = self._load(name, code, digest)
             self._install(candidate, previous)
         except (Exception, SystemExit) as exc:  # the generated code is not ours to trust: report, keep the old
             message = _describe(exc)
@@ -291,10 +306,10 @@ class AdaptationRuntime:
         kind = "reloaded" if (previous.state, previous.actions) == (candidate.state, candidate.actions) else "replaced"
         return ReloadEvent(kind, name, candidate.name, old_actions=previous.actions, new_actions=candidate.actions)
 
-    def _load(self, name: str, source: bytes, digest: str) -> LoadedAdaptation:
+    def _load(self, name: str, code: CodeType | Exception, digest: str) -> LoadedAdaptation:
         path = str(self.folder / name)
         module_name = f"{self._module_prefix}.{Path(name).stem}_{digest[:12]}"
-        spec = importlib.util.spec_from_loader(module_name, _SourceLoader(source, path), origin=path)
+        spec = importlib.util.spec_from_loader(module_name, _CodeLoader(code), origin=path)
         module = importlib.util.module_from_spec(spec)
         module.__file__ = path
         sys.modules[module_name] = module
@@ -402,8 +417,8 @@ def _read_regular(path: Path) -> bytes:
         os.close(fd)
 
 
-def _import_in_child(modules: list[tuple[str, bytes]], timeout: float) -> dict[str, str]:
-    """Import each module in a forked child process, in turn, with ``timeout`` seconds for each;
+def _import_in_child(modules: list[tuple[str, CodeType]], timeout: float) -> dict[str, str]:
+    """Run each module's code in a forked child process, in turn, with ``timeout`` seconds for each;
     returns path -> why it is refused, for those that hang, exit or leave a thread running at
     import. (One that raises is left to the real import, which reports it in full.) A module
     after one that hung is checked in a new child."""
@@ -458,15 +473,14 @@ def _import_in_child(modules: list[tuple[str, bytes]], timeout: float) -> dict[s
     return refused
 
 
-def _child_imports(modules: list[tuple[str, bytes]], out: int) -> None:
+def _child_imports(modules: list[tuple[str, CodeType]], out: int) -> None:
     devnull = os.open(os.devnull, os.O_RDWR)
     for fd in (0, 1, 2):
         os.dup2(devnull, fd)
     signal.signal(signal.SIGINT, signal.SIG_DFL)
-    for path, source in modules:
+    for path, code in modules:
         verdict = "ok"
         try:
-            code = compile(source, path, "exec", dont_inherit=True)
             exec(code, {"__name__": "_autocop_import_check", "__file__": path})
         except SystemExit as exc:
             verdict = f"it exits at import (SystemExit {exc.code!r})"
