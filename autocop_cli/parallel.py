@@ -163,17 +163,31 @@ def engine(workers: int | None = None, scheduler: str | None = None) -> Iterator
         yield DaskEngine(client, f"Dask local cluster ({workers} worker processes)")
 
 
+# What the workers of a local cluster change from Dask's defaults: each wakes the worker's event
+# loop thread, which then takes the GIL from the task (benchmarks/fleet_overhead.py measures the
+# CPU that a worker's other threads spend while it mines: 6.5 % of the task's with Dask's
+# defaults less the profiler, 1 % with these).
+LOCAL_WORKER_SETTINGS = {
+    # the statistical profiler samples the task's stack every 10 ms, for a dashboard page that a
+    # command of a few seconds is not watched on (with it, mining ran 15-20 % slower in a worker)
+    "distributed.worker.profile.enabled": False,
+    # the event loop's health check, 50 times a second by default: it warns of a loop blocked
+    # for more than 3 s (admin.tick.limit), which a check every second still sees
+    "distributed.admin.tick.interval": "1s",
+    # the memory check (pause, spill, and the nanny's restart of a worker past 95 % of its
+    # limit), 10 times a second by default: a task's memory does not grow by gigabytes a second
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+
+
 def _local_cluster(workers: int) -> Any:
-    """A ``LocalCluster`` of ``workers`` processes of one thread each, whose workers do not run
-    Dask's statistical profiler: it samples the task's stack every 10 ms from a thread of the
-    worker, which takes the GIL from the task (mining ran 15-20 % slower in such a worker than in
-    this process, 5 % without it: benchmarks/fleet_overhead.py), for a dashboard page that a
-    command of a few seconds is not watched on. The nannies keep the setting for the workers they
-    start again after a crash."""
+    """A ``LocalCluster`` of ``workers`` processes of one thread each, with
+    ``LOCAL_WORKER_SETTINGS`` (the nannies keep them for the workers they start again after a
+    crash)."""
     import dask
     from dask.distributed import LocalCluster
 
-    with dask.config.set({"distributed.worker.profile.enabled": False}):
+    with dask.config.set(LOCAL_WORKER_SETTINGS):
         return LocalCluster(
             n_workers=workers, threads_per_worker=1, processes=True,
             dashboard_address=":0",  # any free port: another cluster may hold 8787

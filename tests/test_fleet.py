@@ -17,7 +17,7 @@ from hypothesis import given, settings, strategies as st
 
 from autocop_cli.errors import AutocopError
 from autocop_cli.mining import MineParams, expand_traces, merge_spans, mine_file, mine_traces, MineTask, OptionCounts
-from autocop_cli.parallel import engine
+from autocop_cli.parallel import LOCAL_WORKER_SETTINGS, engine
 from autocop_cli.record import record
 from autocop_cli.traces.schema import TraceHeader, TraceRow
 from autocop_cli.traces.writer import TraceWriter
@@ -413,3 +413,11 @@ def test_a_large_file_on_two_workers_is_mined_in_spans_with_the_serial_bytes(tmp
 def test_a_missing_file_is_named_by_the_reader_when_files_are_cut_into_spans(tmp_path):
     with pytest.raises(AutocopError, match=r"missing.jsonl: no such file$"):
         mine_traces([tmp_path / "missing.jsonl"], span_bytes=100)
+
+
+def test_a_local_clusters_workers_run_without_the_timers_that_take_the_gil_from_a_task():
+    import dask
+
+    with engine(workers=1) as runner:
+        seen = list(runner.client.run(lambda: {key: dask.config.get(key) for key in LOCAL_WORKER_SETTINGS}).values())
+    assert seen == [LOCAL_WORKER_SETTINGS]
