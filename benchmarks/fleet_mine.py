@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -25,10 +26,14 @@ import time
 from pathlib import Path
 
 
-def autocop(*args: str, cwd: Path) -> float:
+def autocop(*args: str, cwd: Path) -> tuple[float, float]:
+    """(wall seconds, CPU seconds of the command and every process it started: user + system)."""
+    cpu = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     subprocess.run([sys.executable, "-m", "autocop_cli", *args], cwd=cwd, check=True, capture_output=True)
-    return time.perf_counter() - start
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, after.ru_utime + after.ru_stime - cpu.ru_utime - cpu.ru_stime
 
 
 def main() -> None:
@@ -91,19 +96,21 @@ def span_cost(trace: Path) -> tuple[float, float]:
 def compare(title: str, traces: Path, rows: int, cases: dict[str, list[str]], repeats: int, scratch: Path) -> bool:
     """Time `autocop mine TRACES` under each case's flags; print the table; whether every case
     wrote the serial bytes."""
-    best: dict[str, float] = {}
+    best: dict[str, tuple[float, float]] = {}
     outputs: dict[str, bytes] = {}
     for _ in range(repeats):  # interleaved, so that a drift of the machine touches all alike
         for name, flags in cases.items():
             out = scratch / f"{name.strip('-').replace(' ', '')}.yaml"
-            seconds = autocop("mine", str(traces), *flags, "-o", str(out), cwd=scratch)
-            best[name] = min(best.get(name, seconds), seconds)
+            timing = autocop("mine", str(traces), *flags, "-o", str(out), cwd=scratch)
+            best[name] = min(best.get(name, timing), timing)
             outputs[name] = out.read_bytes()
     identical = all(text == outputs["serial"] for text in outputs.values())
-    print(f"{title}, best of {repeats}:")
-    print(f"{'run':<12} {'seconds':>8} {'rows/s':>11} {'vs serial':>10}")
-    for name, seconds in best.items():
-        print(f"{name:<12} {seconds:8.2f} {rows / seconds:11,.0f} {best['serial'] / seconds:9.2f}x")
+    serial, serial_cpu = best["serial"]
+    print(f"{title}, best of {repeats} (CPU: of all the command's processes, of the same run):")
+    print(f"{'run':<12} {'seconds':>8} {'rows/s':>11} {'vs serial':>10} {'CPU s':>7} {'CPU vs serial':>14}")
+    for name, (seconds, cpu) in best.items():
+        print(f"{name:<12} {seconds:8.2f} {rows / seconds:11,.0f} {serial / seconds:9.2f}x {cpu:7.2f} "
+              f"{cpu / serial_cpu - 1:+13.1%}")
     print(f"options.yaml byte-identical across runs: {identical}")
     return identical
 
