@@ -447,8 +447,10 @@ def mine_traces(
         span_bytes = max(MIN_SPAN_BYTES, -(-sum(sizes) // runner.slots))
     tasks = []
     for path, size in zip(files, sizes):
+        location = runner.located(path)
         whole = MineTask(str(path), params, sim, tuple(goal_states or ()), batch_size,
-                         None if mapping is None else str(mapping), gamma_from_trace=gamma is None)
+                         None if mapping is None else runner.located(mapping), gamma_from_trace=gamma is None,
+                         location=None if location == str(path) else location)
         tasks += [whole] if span_bytes is None or mapping is not None else split_tasks(whole, size, span_bytes)
     task = mine_file
     if on_rows is not None and runner.in_process:  # the tasks run here: rows can be counted
@@ -539,7 +541,7 @@ class MineTask:
     """One trace file, or a byte range of one, to mine, with everything a worker process needs
     (plain values)."""
 
-    trace: str
+    trace: str  # the file as the command was given it (in the output and the merge's messages)
     params: MineParams
     sim: str | None  # take the goal from this simulator (else the trace's header)
     goal_states: tuple[State, ...]  # these goal states (else the simulator's or the header's)
@@ -547,6 +549,12 @@ class MineTask:
     mapping: str | None
     gamma_from_trace: bool = True  # discount with the gamma the trace was recorded with
     span: tuple[int, int] | None = None  # the bytes [start, end) of the file (else all of it)
+    location: str | None = None  # where the task's process opens the file, when not at ``trace``
+
+    @property
+    def path(self) -> str:
+        """The file as the process that runs the task opens it (``Engine.located``)."""
+        return self.location or self.trace
 
     @property
     def hashes_file(self) -> bool:
@@ -585,11 +593,11 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
             warnings.append(message)
 
     span = None if task.span is None else TraceSpan(*task.span, after=max(1, task.params.max_len - 1))
-    header, batches = read_trace(task.trace, batch_size=task.batch_size, mapping=task.mapping, on_warning=warn, span=span)
+    header, batches = read_trace(task.path, batch_size=task.batch_size, mapping=task.mapping, on_warning=warn, span=span)
     if header is not None and header.sim is not None:
         from autocop_cli.sims import check_name
 
-        check_name(header.sim, task.trace, "sim", line=1)  # the header: nothing it names is imported
+        check_name(header.sim, task.path, "sim", line=1)  # the header: nothing it names is imported
     goal, sim_document = goal_for(header, task.sim, task.goal_states or None)
     recorded = recorded_hyperparams(header)
     params = task.params
@@ -604,7 +612,7 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
         miner.feed_after(batches.after)
     return MinedFile(
         task.trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
-        sha256_file(task.trace) if task.hashes_file else None, warnings, gaps[0], params, recorded,
+        sha256_file(task.path) if task.hashes_file else None, warnings, gaps[0], params, recorded,
     )
 
 

@@ -22,6 +22,7 @@ every task is a pure function of its item the result does not change.
 from __future__ import annotations
 
 import logging
+import os
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from typing import Any, TypeVar
@@ -43,6 +44,10 @@ class Engine:
     dashboard: str | None = None
     slots = 1  # tasks that run at once
     in_process = True  # tasks run here: they may call back into the caller
+
+    def located(self, path: str | os.PathLike[str]) -> str:
+        """``path`` as a task of this engine opens it: as it is, here."""
+        return os.fspath(path)
 
     def map(self, task: Callable[[Item], Result], items: Sequence[Item], on_done: Progress | None = None) -> list[Result]:
         results = []
@@ -90,6 +95,11 @@ class DaskEngine(Engine):
         self.dashboard = _dashboard_link(client)
         self.slots = max(1, sum(w.get("nthreads", 1) for w in client.scheduler_info().get("workers", {}).values()))
         self.in_process = False
+
+    def located(self, path: str | os.PathLike[str]) -> str:
+        """``path`` as a worker opens it: absolute, since a worker's working folder may be
+        another than this command's (a ``dask worker`` started elsewhere)."""
+        return os.path.abspath(path)
 
     def map(self, task: Callable[[Item], Result], items: Sequence[Item], on_done: Progress | None = None) -> list[Result]:
         return self._results(self.client.map(task, list(items), pure=False), on_done)

@@ -178,28 +178,31 @@ def test_a_real_cluster_started_with_dask_scheduler_and_dask_worker(fleet, tmp_p
         while not address_file.exists() and time.monotonic() < deadline:
             time.sleep(0.1)
         address = json.loads(address_file.read_text())["address"]
+        elsewhere = tmp_path / "elsewhere"  # the workers' working folder is not the command's
+        elsewhere.mkdir()
         for _ in range(2):
             processes.append(subprocess.Popen(
                 [dask, "worker", "--scheduler-file", str(address_file), "--nthreads", "1", "--no-dashboard"],
-                cwd=fleet, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                cwd=elsewhere, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
             ))
         from dask.distributed import Client
 
         with Client(address, timeout="30s") as client:
             client.wait_for_workers(2, timeout=60)
-        done = autocop("mine", str(fleet / "traces"), "--scheduler", address, "-o", str(tmp_path / "cluster.yaml"), cwd=fleet)
+        # paths relative to the command's folder: the workers are given them absolute
+        done = autocop("mine", "traces", "--scheduler", address, "-o", str(tmp_path / "cluster.yaml"), cwd=fleet)
         assert done.returncode == 0, done.stderr
         assert f"Dask cluster at {address} (2 workers)" in done.stderr
-        serial = autocop("mine", str(fleet / "traces"), "-o", str(tmp_path / "serial.yaml"), cwd=fleet)
+        serial = autocop("mine", "traces", "-o", str(tmp_path / "serial.yaml"), cwd=fleet)
         assert (tmp_path / "cluster.yaml").read_bytes() == (tmp_path / "serial.yaml").read_bytes()
         assert serial.returncode == 0
         # a sweep of a hyperparameter: each learning a task, each (value, seed) a task after it
         sweeps = {}
         for name, flags in {"serial": [], "cluster": ["--scheduler", address]}.items():
-            done = autocop("evaluate", "--sim", "warehouse", "--adaptations", str(ROOT / "generated" / "warehouse"),
-                           "--sweep", "gamma=0.9,0.99", "--start-from", str(ROOT / "traces" / "warehouse.qtable.json"),
+            done = autocop("evaluate", "--sim", "warehouse", "--adaptations", "generated/warehouse",
+                           "--sweep", "gamma=0.9,0.99", "--start-from", "traces/warehouse.qtable.json",
                            "--seeds", "2", "--episodes", "30", "--json", str(tmp_path / f"{name}-sweep.json"), *flags,
-                           cwd=tmp_path)
+                           cwd=ROOT)
             assert done.returncode == 0, done.stderr
             sweeps[name] = (tmp_path / f"{name}-sweep.json").read_bytes()
         assert sweeps["cluster"] == sweeps["serial"]

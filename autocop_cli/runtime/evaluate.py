@@ -182,7 +182,8 @@ def evaluate(
     plan = _plan(sim, adaptations_dir, seeds, first_seed, decisions, episodes, qtable, config, regime)
     runner = engine or Engine()
     runs = [
-        SeedRun(sim, str(plan.folder), str(plan.qtable), None if config is None else str(config), tuple(chunk),
+        SeedRun(sim, runner.located(plan.folder), runner.located(plan.qtable),
+                None if config is None else runner.located(config), tuple(chunk),
                 plan.decisions, plan.episodes, regime, interrupt)
         for chunk in _contiguous(plan.seeds, runner.slots)
     ]
@@ -600,6 +601,7 @@ def sweep(
     known = [f.name for f in fields(LearnParams)]
     if parameter not in known:
         raise AutocopError(f"--sweep {parameter}: not a learning parameter; one of {', '.join(known)}")
+    runner = engine or Engine()
     cells = []
     for value in values:
         params = replace(base, **{parameter: value})
@@ -607,10 +609,10 @@ def sweep(
             params.check()  # every value before any learning
         except AutocopError as exc:
             raise AutocopError(f"--sweep {parameter}={_value(value)}: {exc}") from None
-        cells.append(LearnCell(sim, str(options_path), None if start_from is None else str(start_from), params))
+        cells.append(LearnCell(sim, runner.located(options_path),
+                               None if start_from is None else runner.located(start_from), params))
     seed_list = list(range(first_seed, first_seed + seeds))
     runs = [SeedRun(sim, "", "", None, (seed,), decisions, episodes) for seed in seed_list]  # the folder: the task's
-    runner = engine or Engine()
     done = runner.map_then(learn_value, cells, evaluate_seed, [runs] * len(cells), progress)
 
     result = Sweep(sim, parameter, False, list(values), [], [])
