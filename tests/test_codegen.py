@@ -433,3 +433,13 @@ def test_cli_bad_input_is_one_error_line(tmp_path):
     assert "Traceback" not in done.stderr and not (tmp_path / "js").exists()
     done = run_cli("missing.yaml", "--lang", "py", cwd=tmp_path)
     assert done.returncode == 1 and done.stderr.strip() == "error: missing.yaml: no such file"
+
+
+def test_the_package_names_are_the_functions_whichever_module_was_imported_first():
+    # a submodule's import binds its name on the package: the stages' functions must not be
+    # shadowed by modules of the same name
+    check = ("import autocop_cli.codegen.rendering, autocop_cli.codegen.planning\n"
+             "from autocop_cli.codegen import plan, render, generate\n"
+             "assert all(callable(f) and not isinstance(f, type(sys)) for f in (plan, render, generate)), (plan, render)\n")
+    done = subprocess.run([sys.executable, "-c", "import sys\n" + check], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr

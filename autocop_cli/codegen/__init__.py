@@ -17,8 +17,8 @@ from typing import Any
 from autocop_cli.codegen.languages import LANGUAGES, Language, camel_case, snake_case
 
 _GENERATOR = {  # name -> the module that defines it
-    "GENERATED_MARK": "plan", "Plan": "plan", "plan": "plan",
-    "GenerateResult": "render", "default_output_dir": "render", "generate": "render", "render": "render",
+    "GENERATED_MARK": "planning", "Plan": "planning", "plan": "planning",
+    "GenerateResult": "rendering", "default_output_dir": "rendering", "generate": "rendering", "render": "rendering",
     "Source": "source", "read_source": "source",
 }  # fmt: skip
 
@@ -26,11 +26,9 @@ _GENERATOR = {  # name -> the module that defines it
 def __getattr__(name: str) -> Any:
     if name not in _GENERATOR:
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    modules = {module: importlib.import_module(f"{__name__}.{module}") for module in set(_GENERATOR.values())}
-    # bound all at once, after the imports: importing the submodules plan and render sets this
-    # package's `plan` and `render` to them, and the names are the functions
-    globals().update({export: getattr(modules[module], export) for export, module in _GENERATOR.items()})
-    return globals()[name]
+    value = getattr(importlib.import_module(f"{__name__}.{_GENERATOR[name]}"), name)
+    globals()[name] = value  # asked once
+    return value
 
 
 def method_name(action: str, lang: str) -> str:

@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 
 from autocop_cli import fileio
 from autocop_cli.codegen.languages import LANGUAGES, Language
-from autocop_cli.codegen.plan import GENERATED_MARK, Plan, missing_paths, plan
+from autocop_cli.codegen.planning import GENERATED_MARK, Plan, missing_paths, plan
 from autocop_cli.codegen.source import Source, read_source
 from autocop_cli.errors import AutocopError
 
