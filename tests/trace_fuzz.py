@@ -28,6 +28,7 @@ from typing import Any
 
 from autocop_cli.errors import AutocopError
 from autocop_cli.traces import TraceRow, read_trace
+from autocop_cli.traces.reader import TraceSpan
 
 FIELDS = ("t", "episode", "state", "action", "reward", "next_state", "done", "source", "event", "ticks")
 DEFAULTS = {"source": "atomic", "event": None, "ticks": 1}
@@ -48,7 +49,8 @@ class Case:
 class Outcome:
     case: Case
     ok: bool
-    detail: str
+    detail: str  # why it failed; else the error line, or how many rows were read
+    rows: list[TraceRow] | None = None  # the rows read, when the file was
 
 
 # ---- valid traces --------------------------------------------------------------------------------
@@ -426,7 +428,50 @@ def make_case(rng: random.Random, folder: Path, index: int) -> Case:
 
 
 def run_case(case: Case) -> Outcome:
-    """Read the case and judge the outcome against the three rules."""
+    """Read the case whole and judge the outcome against the three rules; then, for a trace
+    (not a mapped log, which is never cut), read it again in spans cut at seeded byte offsets
+    (``_in_spans``)."""
+    whole = _run_whole(case)
+    if not whole.ok or case.mapping is not None:
+        return whole
+    return _in_spans(case, whole)
+
+
+def _in_spans(case: Case, whole: Outcome) -> Outcome:
+    """The trace read as ``mine --workers`` reads a large file: in two or three spans cut at
+    random byte offsets (seeded by the file's bytes), each read on its own. The spans must give
+    what the whole read gives: its rows, in order, each owned by one span; or, for a refused
+    file, the same error line from the first span that fails (a span reads the header, and the
+    rows just past its end, again)."""
+    data = case.path.read_bytes()
+    rng = random.Random(data)
+    cuts = sorted({0, len(data), *(rng.randrange(len(data) + 1) for _ in range(rng.choice((1, 2))))})
+    rows: list[TraceRow] = []
+    for start, end in zip(cuts, cuts[1:]):
+        try:
+            _, batches = read_trace(case.path, batch_size=7, on_warning=lambda message: None,
+                                    span=TraceSpan(start, end, after=3))
+            rows += [row for batch in batches for row in batch]
+        except AutocopError as error:
+            if whole.rows is not None:
+                return Outcome(case, False, f"the span [{start}, {end}) of a valid file refused: {str(error)[:200]}")
+            if str(error) != whole.detail:
+                return Outcome(case, False, f"the span [{start}, {end}) refused with {str(error)[:200]!r}, "
+                                            f"the whole file with {whole.detail[:200]!r}")
+            return whole
+        except Exception as error:  # noqa: BLE001 - the point: no other exception may escape
+            return Outcome(case, False, f"{type(error).__name__} escaped from the span [{start}, {end}): {str(error)[:200]}")
+    if whole.rows is None:
+        return Outcome(case, False, f"refused whole ({whole.detail[:200]}), read in spans {cuts}")
+    if rows != whole.rows:
+        first = next((i for i, (a, b) in enumerate(zip(rows, whole.rows)) if a != b), min(len(rows), len(whole.rows)))
+        return Outcome(case, False, f"the spans {cuts} misread from row {first}: {rows[first:first + 1]} "
+                                    f"!= {whole.rows[first:first + 1]} ({len(rows)} rows, {len(whole.rows)} whole)")
+    return whole
+
+
+def _run_whole(case: Case) -> Outcome:
+    """Read the case in one go and judge the outcome against the three rules."""
     target = case.mapping if case.mapping is not None and case.path == case.mapping else case.path
     log = case.path if case.mapping is None or case.path != case.mapping else case.path.with_suffix(".log")
     try:
@@ -450,4 +495,4 @@ def run_case(case: Case) -> Outcome:
     if case.expect == "rows" and rows != case.rows:
         first = next((i for i, (a, b) in enumerate(zip(rows, case.rows)) if a != b), min(len(rows), len(case.rows)))
         return Outcome(case, False, f"rows misread from row {first}: {rows[first:first + 1]} != {case.rows[first:first + 1]}")
-    return Outcome(case, True, f"{len(rows)} rows")
+    return Outcome(case, True, f"{len(rows)} rows", rows)
