@@ -86,12 +86,15 @@ def test_json_dash_on_every_command_prints_one_json_document_on_stdout(tmp_path)
         assert set(document) >= {"schema", "command"}
 
 
-def test_the_invoked_command_alone_is_built_and_behaves_as_in_the_whole_application():
+def test_the_invoked_command_alone_is_built_and_behaves_as_in_the_whole_application(monkeypatch):
     # the start-up shortcut builds only the command the arguments name; its help, usage and
     # errors must be those of the whole application (which completion also gets)
     from typer.testing import CliRunner
 
+    from autocop_cli import cli
     from autocop_cli.cli import _app_for, app
+
+    monkeypatch.setattr(cli, "_debug", [False])  # --debug below must not outlive the test
 
     runner = CliRunner()
     for args in (["run", "--help"], ["--debug", "mine", "--bogus"], ["generate"], ["learn", "x", "--gamma", "2"]):
