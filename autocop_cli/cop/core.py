@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import functools
 import threading
+import time
 from collections.abc import Callable
 from contextvars import ContextVar
 from dataclasses import dataclass
@@ -49,10 +50,34 @@ from autocop_cli.cop.errors import CopError
 from autocop_cli.cop.policies import ActivationAgePolicy, ActiveContext, Policy
 from autocop_cli.cop.traits import Trait, as_trait
 
-_lock = threading.RLock()  # guards every mutation; a call takes it only to build a new chain
-_acquire, _release = _lock.acquire, _lock.release  # cheaper than `with _lock` on the hot paths
+
+
+class _Token:
+    """The right to change the runtime's state: held by one thread at a time.
+
+    Whoever holds it is the only writer. `free` is set while nobody holds it; taking it is
+    ``del _token.free``, one bytecode, which the GIL makes atomic: of two threads, one deletes
+    the attribute and the other gets `AttributeError`. It costs a fraction of a lock's
+    acquire and release (two C calls), so the activation of a context alone on its method
+    takes it and nothing else (`Context.activate`). Every other change takes `_lock` first and
+    then the token, waiting while a fast path holds it (a few bytecodes, no user code).
+    """
+
+    __slots__ = ("free",)
+
+
+_token = _Token()
+_token.free = True
+_lock = threading.RLock()  # orders the changes that are not fast paths; reentrant (policies)
+_acquire, _release = _lock.acquire, _lock.release
+_lock_depth = 0  # how deep the thread holding `_lock` is in it (it takes the token once)
 _clock = 0  # activation stamps: a larger stamp is a younger activation
 _policy: Policy = ActivationAgePolicy()
+# Contexts activated globally, a superset of those active now: activate()'s short path puts
+# its context in and deactivate()'s leaves it (a store of an existing key, instead of a
+# deletion and an insertion that make the dict grow and rebuild every few rounds). An entry
+# with no count is inactive; `_view` and `unadapt` drop those, and a context the short path
+# leaves is one its slot holds anyway.
 _globally_active: dict[Context, None] = {}
 _slots: dict[tuple[int, str], _Slot] = {}  # (id(target), method name) -> slot
 
@@ -69,13 +94,56 @@ _MAX_FIXED = 4  # parameters (the object included) up to which a dispatcher has 
 
 
 class _Calls(threading.local):
-    """Per-thread stack of (chain, index, object, args, kwargs) frames read by `proceed`."""
+    """Per-thread stack of [chain, index, object, args, kwargs] frames, one per dispatched call:
+    `proceed` runs the link after `index` and moves the frame there while it runs."""
 
     def __init__(self) -> None:
-        self.stack: list[tuple] = []
+        self.stack: list[list] = []
 
 
 _calls = _Calls()
+
+
+def _take() -> None:
+    """Take `_lock`, then the token (once however deep this thread is in `_lock`), waiting
+    for a fast path that holds it to finish."""
+    global _lock_depth
+    _acquire()
+    try:
+        while not _lock_depth:
+            try:
+                del _token.free
+                break
+            except AttributeError:  # a fast path holds it for a few bytecodes: let it run
+                time.sleep(0)
+    except BaseException:
+        _release()
+        raise
+    _lock_depth += 1
+
+
+def _give() -> None:
+    """Undo one `_take()`."""
+    global _lock_depth
+    _lock_depth -= 1
+    if not _lock_depth:
+        _token.free = True
+    _release()
+
+
+class _Exclusive:
+    """``with _exclusive:``: `_take()` and `_give()` around a block."""
+
+    __slots__ = ()
+
+    def __enter__(self) -> None:
+        _take()
+
+    def __exit__(self, exc_type: object, exc: object, traceback: object) -> None:
+        _give()
+
+
+_exclusive = _Exclusive()
 
 
 @dataclass(frozen=True, slots=True)
@@ -107,7 +175,10 @@ class Context:
     the current thread or asyncio task. Contexts compare by identity.
     """
 
-    __slots__ = ("name", "metadata", "_count", "_stamp", "_open_extents", "_adapted", "__weakref__")
+    __slots__ = (
+        "name", "metadata", "_count", "_stamp", "_open_extents", "_adapted", "_solo", "_alone",
+        "__weakref__",
+    )  # fmt: skip
 
     def __init__(self, name: str, **metadata: Any) -> None:
         if not isinstance(name, str) or not name:
@@ -118,6 +189,10 @@ class Context:
         self._stamp = 0  # when the global activation began
         self._open_extents = 0  # open `with` blocks in all threads and tasks
         self._adapted: dict[_Slot, None] = {}
+        # The one slot this context adapts when it adapts one method of one object (as generated
+        # adaptations do): activate() and deactivate() take a short path for it.
+        self._solo: _Slot | None = None
+        self._alone = (self,)  # the slots' key while this context alone is active
 
     def __repr__(self) -> str:
         return f"Context({self.name!r})"
@@ -130,7 +205,40 @@ class Context:
     def activate(self) -> None:
         """Activate globally (all threads); nested calls count and need as many `deactivate()`."""
         global _clock
-        _acquire()
+        slot = self._solo
+        if slot is not None:
+            # The base the dispatcher goes over, looked up before the token is taken: a class
+            # attribute's lookup may run a descriptor, and no user code runs while it is held.
+            name = slot.name
+            base = _ABSENT if slot.base_source is _ABSENT else getattr(type(slot.target), name, _ABSENT)
+            try:
+                del _token.free
+            except AttributeError:  # another thread is changing activations: the locked path
+                pass
+            else:
+                try:
+                    # The control loop's case: this context alone on its method, first activated,
+                    # the base as the memoised chains have it. Nothing else is live on the slot,
+                    # so nothing but this context's own state and the slot's say who is active.
+                    own = slot.target.__dict__
+                    if (slot is self._solo and not slot.live and base is slot.base_source
+                            and name not in own):
+                        _clock += 1
+                        self._count = 1
+                        self._stamp = _clock
+                        _globally_active[self] = None
+                        slot.live = 1
+                        slot.global_key = self._alone
+                        slot.in_force = slot.memo.get(self._alone)  # (None: the call resolves)
+                        own[name] = slot.installed_value = slot.installable
+                        return
+                finally:
+                    _token.free = True
+        self._activate_locked()
+
+    def _activate_locked(self) -> None:
+        global _clock
+        _take()
         try:
             count = self._count
             self._count = count + 1
@@ -141,11 +249,36 @@ class Context:
                 for slot in self._adapted:
                     slot.global_started(self)
         finally:
-            _release()
+            _give()
 
     def deactivate(self) -> None:
         """Undo one `activate()`; the last one withdraws the variations. Unpaired: `CopError`."""
-        _acquire()
+        try:
+            del _token.free
+        except AttributeError:  # another thread is changing activations: the locked path
+            pass
+        else:
+            try:
+                # The reverse of activate()'s short path: the last activation of this context,
+                # alone on its method, over no attribute of the target's own.
+                slot = self._solo
+                if (slot is not None and self._count == 1 and slot.live == 1 and not slot.blocks
+                        and slot.original is _ABSENT):
+                    self._count = 0  # (it stays in `_globally_active`)
+                    slot.live = 0
+                    slot.global_key = ()
+                    slot.in_force = None
+                    own = slot.target.__dict__
+                    if own.get(slot.name) is slot.installed_value:  # (if replaced, theirs stays)
+                        del own[slot.name]
+                    slot.installed_value = None
+                    return
+            finally:
+                _token.free = True
+        self._deactivate_locked()
+
+    def _deactivate_locked(self) -> None:
+        _take()
         try:
             count = self._count
             if not count:
@@ -161,11 +294,11 @@ class Context:
                 for slot in self._adapted:
                     slot.global_ended(self)
         finally:
-            _release()
+            _give()
 
     def __enter__(self) -> Context:
         global _clock
-        _acquire()
+        _take()
         try:
             _clock += 1
             node = _Extent(self, _clock, _current_extent())
@@ -174,7 +307,7 @@ class Context:
             for slot in self._adapted:
                 slot.block_opened(node, became_live)
         finally:
-            _release()
+            _give()
         _EXTENT.set(node)
         return self
 
@@ -185,7 +318,7 @@ class Context:
                 f"`with` block of context {self.name!r} ended out of order (blocks must nest)"
             )
         _EXTENT.set(node.parent)
-        _acquire()
+        _take()
         try:
             node.open = False
             self._open_extents -= 1
@@ -193,7 +326,7 @@ class Context:
             for slot in self._adapted:
                 slot.block_closed(became_idle)
         finally:
-            _release()
+            _give()
 
     def adapt(self, target: object, trait: Trait | type[Trait]) -> None:
         """Associate `trait` with `target` (an object, or a class: all its instances).
@@ -204,7 +337,7 @@ class Context:
         """
         trait = as_trait(trait)
         _check_target(target, trait)
-        with _lock:
+        with _exclusive:
             for name in trait.methods:
                 slot = _slots.get((id(target), name))
                 if slot is not None and self in slot.entries:
@@ -220,11 +353,12 @@ class Context:
                 slot.entries[self] = function
                 self._adapted[slot] = None
                 slot.entries_changed(self, function, 1)
+            self._solo_changed()
 
     def unadapt(self, target: object, trait: Trait | type[Trait]) -> None:
         """Withdraw the association made by `adapt(target, trait)` (for instance on hot reload)."""
         trait = as_trait(trait)
-        with _lock:
+        with _exclusive:
             found = []
             for name, function in trait.methods.items():
                 slot = _slots.get((id(target), name))
@@ -234,12 +368,20 @@ class Context:
                 raise CopError(
                     f"context {self.name!r} has no adaptation of {_describe(target)} by {trait!r}"
                 )
+            if not self._count:  # (an entry deactivate()'s short path left)
+                _globally_active.pop(self, None)
             for slot in found:
                 function = slot.entries.pop(self)
                 del self._adapted[slot]
                 slot.entries_changed(self, function, -1)
                 if not slot.entries:
                     del _slots[(id(slot.target), slot.name)]
+            self._solo_changed()
+
+    def _solo_changed(self) -> None:
+        """Set `_solo` after the slots this context adapts changed (under the lock)."""
+        solo = next(iter(self._adapted)) if len(self._adapted) == 1 else None
+        self._solo = None if solo is None or solo.is_class else solo
 
 
 class _Missing:
@@ -471,7 +613,7 @@ class _Slot:
         extent, key = self._key_here()
         chain = self.memo.get(key)
         if chain is None or extent is _ANY_EXTENT:  # `in_force` is written under the lock only
-            with _lock:
+            with _exclusive:
                 version = self.version
                 extent, key = self._key_here()
                 chain = self.memo.get(key)
@@ -634,7 +776,7 @@ def _make_dispatcher(slot: _Slot, signature: tuple[str, ...] | None) -> Function
                 if version != slot.version or extent is not _current_extent():
                     chain = slot.resolve()
             stack = _calls.stack
-            stack.append((chain, 0, self, args, kwargs))
+            stack.append([chain, 0, self, args, kwargs])
             try:
                 if kwargs:
                     return chain[0](self, *args, **kwargs)
@@ -670,7 +812,7 @@ def make(slot):
             if version != slot.version or extent is not _current_extent():
                 chain = slot.resolve()
         stack = _calls.stack
-        stack.append((chain, 0, p0, ({rest}{"," if rest else ""}), _NO_KEYWORDS))
+        stack.append([chain, 0, p0, ({rest}{"," if rest else ""}), _NO_KEYWORDS])
         try:
             return chain[0]({params})
         finally:
@@ -690,27 +832,33 @@ def proceed(*args: Any, **kwargs: Any) -> Any:
     a variation, from a base method, or past the last variation of a method that has no base, it
     raises `CopError`.
     """
-    stack = _calls.stack
     try:
-        chain, index, obj, current_args, current_kwargs = stack[-1]
+        frame = _calls.stack[-1]
     except IndexError:  # (a `try` costs nothing until it catches)
         raise CopError("proceed() called outside a behavioral variation") from None
-    index += 1
-    if not (args or kwargs):
-        args, kwargs = current_args, current_kwargs
-    stack.append((chain, index, obj, args, kwargs))
+    # The call's frame moves on to the next link while it runs, and back after: no frame to
+    # make and push for each level.
+    chain, index, obj, current_args, current_kwargs = frame
+    after = index + 1
+    if args or kwargs:  # the rest of the chain gets these arguments
+        frame[1:] = after, obj, args, kwargs
+        try:
+            return chain[after](obj, *args, **kwargs)
+        finally:
+            frame[1:] = index, obj, current_args, current_kwargs
+    frame[1] = after
     try:
-        if kwargs:
-            return chain[index](obj, *args, **kwargs)
+        if current_kwargs:
+            return chain[after](obj, *current_args, **current_kwargs)
         # Explicit arguments for the usual arities: a call with *args costs several times more.
-        count = len(args)
+        count = len(current_args)
         if count == 1:
-            return chain[index](obj, args[0])
+            return chain[after](obj, current_args[0])
         if not count:
-            return chain[index](obj)
-        return chain[index](obj, *args)
+            return chain[after](obj)
+        return chain[after](obj, *current_args)
     finally:
-        stack.pop()
+        frame[1] = index
 
 
 def _is_active_in(context: Context, extent: _Extent | None) -> bool:
@@ -725,6 +873,8 @@ def _is_active_in(context: Context, extent: _Extent | None) -> bool:
 
 def _view(extent: _Extent | None) -> dict[Context, list[int]]:
     """Contexts active here -> [stamp when their activation here began, activation count]."""
+    for ctx in [ctx for ctx in _globally_active if not ctx._count]:
+        del _globally_active[ctx]
     view = {ctx: [ctx._stamp, ctx._count] for ctx in _globally_active}
     node = extent
     while node is not None:
@@ -741,7 +891,7 @@ def _view(extent: _Extent | None) -> dict[Context, list[int]]:
 
 def active_contexts() -> list[ActiveContext]:
     """The contexts active in the current thread or task, youngest activation first."""
-    with _lock:
+    with _exclusive:
         view = _view(_current_extent())
         return [
             ActiveContext(ctx, _clock - stamp, count)
@@ -755,7 +905,7 @@ def resolved_chain(target: object, method_name: str) -> list[ChainLink]:
     Instance variations come first, then those of its class and of the class's parents, each
     level ordered by the policy. The list has no base link when the method has no base.
     """
-    with _lock:
+    with _exclusive:
         view = _view(_current_extent())
         links: list[ChainLink] = []
         if isinstance(target, type):
@@ -789,7 +939,7 @@ def set_policy(policy: Policy) -> Policy:
     global _policy
     if not callable(getattr(policy, "order", None)):
         raise CopError(f"a policy needs an order(method, candidates) method, got {policy!r}")
-    with _lock:
+    with _exclusive:
         previous, _policy = _policy, policy
         for slot in _slots.values():
             slot.policy_changed()
