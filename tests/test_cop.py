@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import asyncio
+import sys
 import threading
 
 import pytest
@@ -54,6 +55,16 @@ def clean_runtime():
             ctx.deactivate()
     set_policy(ActivationAgePolicy())
     assert not leftovers, f"test left contexts active: {leftovers}"
+
+
+@pytest.fixture
+def switching_often():
+    """Threads switch every microsecond instead of every 5 ms, so that a race between them is
+    likely to happen within a test, not once in a while."""
+    before = sys.getswitchinterval()
+    sys.setswitchinterval(1e-6)
+    yield
+    sys.setswitchinterval(before)
 
 
 # --- contexts and activation ---------------------------------------------------------------
@@ -494,6 +505,53 @@ def test_a_base_replaced_while_nothing_is_active_is_the_base_next_time():
         assert car.option() == "defined since"
 
 
+def test_a_context_alone_on_a_method_sees_its_base_change_between_activations():
+    """The short path of activate() (one context on one method of one object) checks the base
+    as the locked path does: a class method replaced, or an instance attribute set, while the
+    context is inactive is what `proceed()` reaches at its next activation."""
+
+    class Car:
+        def drive(self, speed):
+            return ["old", speed]
+
+    car, ctx = Car(), Context("A")
+    ctx.adapt(car, Trait({"drive": lambda self, speed: ["A"] + proceed()}))
+    for expected in (["A", "old", 1], ["A", "old", 1]):
+        ctx.activate()
+        assert car.drive(1) == expected
+        ctx.deactivate()
+    Car.drive = lambda self, speed: ["new", speed]
+    ctx.activate()
+    assert car.drive(1) == ["A", "new", 1]
+    ctx.deactivate()
+    own = lambda speed: ["own", speed]  # noqa: E731
+    car.drive = own
+    ctx.activate()
+    assert car.drive(1) == ["A", "own", 1]
+    ctx.deactivate()
+    assert vars(car)["drive"] is own
+    del car.drive
+    ctx.activate()
+    assert car.drive(1) == ["A", "new", 1]
+    ctx.deactivate()
+    assert "drive" not in vars(car) and car.drive(2) == ["new", 2]
+
+
+def test_a_context_alone_on_a_method_is_withdrawn_even_if_the_program_replaced_it():
+    agent, ctx = Agent(), Context("A")
+    ctx.adapt(agent, tagging("A"))
+    ctx.activate()
+    mine = lambda speed, lane=0: ["mine", speed]  # noqa: E731
+    agent.drive = mine  # replaces the dispatcher while the context is active: theirs stays
+    assert agent.drive(1) == ["mine", 1]
+    ctx.deactivate()
+    assert vars(agent)["drive"] is mine
+    del agent.drive
+    with ctx:
+        assert agent.drive(1) == ["A", "base", 1, 0]
+    assert "drive" not in vars(agent)
+
+
 # --- policies ------------------------------------------------------------------------------
 
 
@@ -667,7 +725,7 @@ def test_threads_in_the_middle_of_a_chain_do_not_disturb_each_other():
     assert results["fast"] == [["A", "base", 2, 0]] * 3
 
 
-def test_concurrent_with_blocks_in_many_threads_leave_nothing_behind():
+def test_concurrent_with_blocks_in_many_threads_leave_nothing_behind(switching_often):
     agent, contexts = Agent(), [Context("A"), Context("B")]
     for ctx in contexts:
         ctx.adapt(agent, tagging(ctx.name))
@@ -693,7 +751,7 @@ def test_concurrent_with_blocks_in_many_threads_leave_nothing_behind():
     assert "drive" not in vars(agent)
 
 
-def test_concurrent_activations_of_contexts_adapting_one_method_stay_consistent():
+def test_concurrent_activations_of_contexts_adapting_one_method_stay_consistent(switching_often):
     """Threads activate their own context on the same method, globally or in `with` blocks, so
     the method goes from no active context to one, several and back, from every thread at once:
     each thread's calls see its context exactly while it is active."""
@@ -727,6 +785,119 @@ def test_concurrent_activations_of_contexts_adapting_one_method_stay_consistent(
     assert wrong == []
     assert "drive" not in vars(agent)
     assert agent.drive(1) == ["base", 1, 0]
+
+
+def test_threads_activating_one_context_globally_count_together(switching_often):
+    """Global activations of one context from several threads at once add up: a thread's calls
+    see the variation while its own activation holds, and the last deactivation anywhere
+    withdraws it (the first and last go the short path, the others take the lock)."""
+    agent, ctx = Agent(), Context("A")
+    ctx.adapt(agent, tagging("A"))
+    wrong: list[object] = []
+
+    def worker(index: int) -> None:
+        for _ in range(3000):
+            ctx.activate()
+            result = agent.drive(index)
+            if result != ["A", "base", index, 0]:
+                wrong.append(result)
+            ctx.deactivate()
+
+    threads = [threading.Thread(target=worker, args=(i,)) for i in range(4)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(60)
+    assert wrong == []
+    assert not ctx.is_active and active_contexts() == []
+    assert "drive" not in vars(agent) and agent.drive(1) == ["base", 1, 0]
+
+
+def test_short_activations_and_locked_changes_in_other_threads_stay_consistent(switching_often):
+    """Threads running the control loop's step (a context alone on its method: the short path)
+    while another thread opens `with` blocks on the same method, changes the policy and hot
+    reloads another method's trait: every call sees exactly what is active for it, nothing
+    waits for ever, and nothing is left installed."""
+    agents = [Agent() for _ in range(3)]
+    steps = [Context(f"step{i}") for i in range(3)]
+    for agent, ctx in zip(agents, steps):
+        ctx.adapt(agent, tagging(ctx.name))
+    scoped, reloaded = Context("scoped"), Context("reloaded")
+    scoped.adapt(agents[0], tagging("scoped"))
+    wrong: list[object] = []
+    done = threading.Event()
+
+    def loop(index: int) -> None:
+        agent, ctx = agents[index], steps[index]
+        for _ in range(400):
+            ctx.activate()
+            result = agent.drive(index)
+            ctx.deactivate()
+            if result != [ctx.name, "base", index, 0]:
+                wrong.append(result)
+            if agent.drive(index) != ["base", index, 0]:
+                wrong.append(("after", index))
+
+    def changer() -> None:
+        trait = Trait({"steer_left": lambda self: proceed()})
+        while not done.is_set():
+            with scoped:  # (step0 may be active too, globally: before or after it)
+                result = agents[0].drive(9)
+                if "scoped" not in result or result[-3:] != ["base", 9, 0]:
+                    wrong.append(("scoped", result))
+            set_policy(PriorityPolicy())
+            reloaded.adapt(agents[1], trait)
+            reloaded.unadapt(agents[1], trait)
+            set_policy(ActivationAgePolicy())
+
+    other = threading.Thread(target=changer)
+    other.start()
+    threads = [threading.Thread(target=loop, args=(i,)) for i in range(3)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(60)
+    done.set()
+    other.join(60)
+    assert not other.is_alive() and not any(thread.is_alive() for thread in threads)
+    assert wrong == []
+    for agent in agents:
+        assert "drive" not in vars(agent) and "steer_left" not in vars(agent)
+
+
+def test_a_policy_that_activates_a_context_while_ordering_does_not_wait_for_itself():
+    """A policy runs while the runtime is held (the chain is being built); if it activates a
+    context (alone on its method: the short path), that activation takes the locked path the
+    thread already holds, instead of waiting for itself."""
+    agent, helper_agent = Agent(), Agent()
+    ctx, helper = Context("A"), Context("helper")
+    ctx.adapt(agent, tagging("A"))
+    helper.adapt(helper_agent, Trait({"steer_left": lambda self: "helper"}))
+    seen: list[object] = []
+
+    class Curious(ActivationAgePolicy):
+        def order(self, method, candidates):
+            if method.endswith(".drive"):
+                helper.activate()
+                seen.append(helper_agent.steer_left())
+                helper.deactivate()
+            return super().order(method, candidates)
+
+    set_policy(Curious())
+    finished: list[object] = []
+
+    def run() -> None:
+        ctx.activate()
+        finished.append(agent.drive(1))
+        ctx.deactivate()
+
+    thread = threading.Thread(target=run, daemon=True)
+    thread.start()
+    thread.join(10)
+    assert not thread.is_alive(), "the activation inside the policy waited for itself"
+    assert finished == [["A", "base", 1, 0]]
+    assert seen == ["helper"]
+    assert "drive" not in vars(agent) and "steer_left" not in vars(helper_agent)
 
 
 def test_with_block_is_isolated_per_asyncio_task():
