@@ -298,10 +298,44 @@ class Context:
 
     def __enter__(self) -> Context:
         global _clock
+        node = _Extent(self, 0, _current_extent())  # stamped when the block is counted
+        slot = self._solo
+        if slot is not None:
+            # activate()'s short path for a block. What it stores is made before the token is
+            # taken: no object the garbage collector tracks is made while it is held (a
+            # collection could run a finalizer, and one that activates would wait for ever).
+            name = slot.name
+            base = _ABSENT if slot.base_source is _ABSENT else getattr(type(slot.target), name, _ABSENT)
+            version = slot.version + 1
+            cache = (version, node, slot.memo.get(self._alone))  # (the chain may not be made yet)
+            try:
+                del _token.free
+            except AttributeError:  # another thread is changing activations: the locked path
+                pass
+            else:
+                try:
+                    own = slot.target.__dict__
+                    short = (slot is self._solo and not slot.live and base is slot.base_source
+                             and name not in own and slot.version + 1 == version)
+                    if short:
+                        _clock += 1
+                        node.stamp = _clock
+                        self._open_extents = 1
+                        slot.blocks = 1
+                        slot.live = 1
+                        slot.version = version
+                        if cache[2] is not None:  # the block's chain, for its calls to find
+                            slot.cache = cache
+                        own[name] = slot.installed_value = slot.installable
+                finally:
+                    _token.free = True
+                if short:
+                    _EXTENT.set(node)
+                    return self
         _take()
         try:
             _clock += 1
-            node = _Extent(self, _clock, _current_extent())
+            node.stamp = _clock
             self._open_extents += 1
             became_live = self._open_extents == 1 and not self._count
             for slot in self._adapted:
@@ -318,6 +352,29 @@ class Context:
                 f"`with` block of context {self.name!r} ended out of order (blocks must nest)"
             )
         _EXTENT.set(node.parent)
+        try:
+            del _token.free
+        except AttributeError:  # another thread is changing activations: the locked path
+            pass
+        else:
+            try:
+                # The reverse of __enter__'s short path: this block was all that was active on
+                # the context's one method.
+                slot = self._solo
+                if (slot is not None and slot.live == 1 and slot.blocks == 1 and not self._count
+                        and self._open_extents == 1 and slot.original is _ABSENT):
+                    node.open = False
+                    self._open_extents = 0
+                    slot.blocks = 0
+                    slot.version += 1
+                    slot.live = 0
+                    own = slot.target.__dict__
+                    if own.get(slot.name) is slot.installed_value:  # (if replaced, theirs stays)
+                        del own[slot.name]
+                    slot.installed_value = None
+                    return
+            finally:
+                _token.free = True
         _take()
         try:
             node.open = False
