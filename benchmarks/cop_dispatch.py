@@ -1,6 +1,6 @@
 """Cost of a call through the COP runtime, in nanoseconds per call, next to ContextPy3.
 
-    python benchmarks/cop_dispatch.py [--calls N] [--repeats R]
+    python benchmarks/cop_dispatch.py [--calls N] [--repeats R] [--baseline CHECKOUT [--turns T]]
 
 Each figure times N calls (or N activation rounds) in a loop with `time.perf_counter_ns`. The
 figures are measured in turns, one repeat of each after the other, and each keeps the fastest of
@@ -12,23 +12,36 @@ instance, as generated adaptations are; each figure has its own objects and cont
 ContextPy3 (``pip install contextpy3``, or ``pip install -e '.[bench]'``) is the reference: a
 layer-based COP library for Python whose `around` advice and `proceed` match ours. When it is
 not installed its rows are left out.
+
+``--baseline CHECKOUT`` compares with another version of the runtime (a checkout or an
+extracted tree holding `autocop_cli/`, first on the path of its processes): T processes of each
+version in turns, baseline first, each figure the fastest of all its processes.
+
+The targets were set on a machine where a plain call took 36 ns; on another machine the ratio
+to the plain call measured in the same run says the same (1,000 ns there is about 28x a plain
+call), so the script prints both verdicts.
 """
 
 from __future__ import annotations
 
 import argparse
 import gc
+import json
+import os
+import subprocess
+import sys
 import threading
 import time
 from collections.abc import Callable
 
 from autocop_cli.cop import Context, Trait, proceed
 
-TARGETS = {  # the figures the COP runtime promises (docs/cop.md)
+TARGETS = {  # the figures the COP runtime promises (docs/cop.md): (unit, limit)
     "activate + option() + deactivate": ("ns", 1000.0),
     "1 active variation + proceed": ("ns", 450.0),
     "adapted, nothing active, after activations": ("x plain", 1.1),
 }
+TARGET_PLAIN_NS = 36.0  # a plain call on the machine the targets in ns were set on
 REFERENCE_FACTOR = 5.0  # ... and each at least this many times faster than ContextPy3
 
 
@@ -147,6 +160,43 @@ def with_block_call() -> Callable[[], None]:
     return step
 
 
+def lock_pair() -> Callable[[], None]:
+    """What a locked activation pays for its lock: `threading.RLock` taken and given back."""
+    lock = threading.RLock()
+    acquire, release = lock.acquire, lock.release
+
+    def step() -> None:
+        acquire()
+        try:
+            pass
+        finally:
+            release()
+
+    return step
+
+
+class _Token:
+    __slots__ = ("free",)
+
+
+def token_pair() -> Callable[[], None]:
+    """What a short path pays instead: the runtime's token (a slot attribute) deleted and set."""
+    token = _Token()
+    token.free = True
+
+    def step() -> None:
+        try:
+            del token.free
+        except AttributeError:
+            return
+        try:
+            pass
+        finally:
+            token.free = True
+
+    return step
+
+
 def contextpy3_figures(cp: object) -> dict[str, Callable[[int], int]]:
     """The same situations written with ContextPy3 layers and `around` advice."""
     layers = [cp.Layer(f"L{i}") for i in range(3)]
@@ -226,12 +276,8 @@ def measure(figures: dict[str, Callable[[int], int]], calls: int, repeats: int) 
     return best
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--calls", type=int, default=1_000, help="calls per repeat")
-    parser.add_argument("--repeats", type=int, default=300, help="repeats; the fastest counts")
-    options = parser.parse_args()
-
+def measured_here(calls: int, repeats: int) -> dict[str, float]:
+    """Every figure (ContextPy3's prefixed, when installed), from the runtime imported here."""
     elsewhere, end_elsewhere = active_elsewhere()
     figures = {
         "plain method": _calls_of_drive(Agent()),
@@ -243,25 +289,91 @@ def main() -> None:
         "activate + option() + deactivate": _rounds(activate_call_deactivate()),
         "the same, 100 contexts adapt option()": _rounds(activate_call_deactivate(100)),
         "with ctx: option()": _rounds(with_block_call()),
+        "building block: RLock acquire + release": _rounds(lock_pair()),
+        "building block: the token taken + given back": _rounds(token_pair()),
     }
     try:
         import contextpy3
     except ImportError:
         reference = {}
-        print("ContextPy3 is not installed (pip install contextpy3): its column is left out\n")
     else:
         reference = {f"ContextPy3: {k}": run for k, run in contextpy3_figures(contextpy3).items()}
     try:
-        best = measure({**figures, **reference}, options.calls, options.repeats)
+        return measure({**figures, **reference}, calls, repeats)
     finally:
         end_elsewhere()
 
+
+def in_processes(checkout: str, options: argparse.Namespace) -> dict[str, float]:
+    """The figures of one process whose `autocop_cli` is the one in `checkout`."""
+    env = {**os.environ, "PYTHONPATH": os.path.abspath(checkout)}
+    command = [sys.executable, __file__, "--calls", str(options.calls),
+               "--repeats", str(options.repeats), "--json"]
+    done = subprocess.run(command, env=env, check=True, capture_output=True, text=True)
+    report = json.loads(done.stdout)
+    expected = os.path.join(os.path.abspath(checkout), "autocop_cli")
+    if not report["runtime"].startswith(expected):
+        sys.exit(f"the process under {checkout} imported autocop_cli from {report['runtime']}")
+    return report["best"]
+
+
+def fastest(runs: list[dict[str, float]]) -> dict[str, float]:
+    return {label: min(run[label] for run in runs) for label in runs[0]}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--calls", type=int, default=1_000, help="calls per repeat")
+    parser.add_argument("--repeats", type=int, default=300, help="repeats; the fastest counts")
+    parser.add_argument("--baseline", metavar="CHECKOUT",
+                        help="also measure the runtime of this checkout, in turns with this one")
+    parser.add_argument("--turns", type=int, default=2,
+                        help="with --baseline: processes of each version, alternated")
+    parser.add_argument("--json", action="store_true", help="print the figures as JSON")
+    options = parser.parse_args()
+
+    import autocop_cli.cop.core as runtime
+
+    if options.json:
+        best = measured_here(options.calls, options.repeats)
+        print(json.dumps({"runtime": runtime.__file__, "best": best}))
+        return
+    before = None
+    if options.baseline:
+        here = os.path.dirname(os.path.dirname(os.path.dirname(runtime.__file__)))
+        runs: dict[str, list[dict[str, float]]] = {"before": [], "now": []}
+        for _ in range(options.turns):
+            runs["before"].append(in_processes(options.baseline, options))
+            runs["now"].append(in_processes(here, options))
+        before, best = fastest(runs["before"]), fastest(runs["now"])
+        print(f"before: {options.baseline}; now: {here} ({options.turns} processes each)\n")
+    else:
+        best = measured_here(options.calls, options.repeats)
+    if not any(label.startswith("ContextPy3: ") for label in best):
+        print("ContextPy3 is not installed (pip install contextpy3): its column is left out\n")
+    report(best, before)
+
+
+def report(best: dict[str, float], before: dict[str, float] | None) -> None:
+    figures = [label for label in best if not label.startswith("ContextPy3: ")]
     plain = best["plain method"]
     width = max(len(label) for label in figures)
-    print(f"{'':<{width}}  {'autocop':>10}  {'x plain':>7}  {'ContextPy3':>10}  {'faster':>6}")
+    head = f"{'':<{width}}  "
+    if before is not None:
+        head += f"{'before':>10}  "
+    head += f"{'autocop':>10}  "
+    if before is not None:
+        head += f"{'/ before':>8}  "
+    print(head + f"{'x plain':>7}  {'ContextPy3':>10}  {'faster':>6}")
     for label in figures:
         ns = best[label]
-        line = f"{label:<{width}}  {ns:7.1f} ns  {ns / plain:6.2f}x"
+        line = f"{label:<{width}}  "
+        if before is not None:
+            line += f"{before[label]:7.1f} ns  "
+        line += f"{ns:7.1f} ns  "
+        if before is not None:
+            line += f"{ns / before[label]:7.2f}x  "
+        line += f"{ns / plain:6.2f}x"
         ref = best.get(f"ContextPy3: {label}")
         if ref is not None:
             line += f"  {ref:7.1f} ns  {ref / ns:5.1f}x"
@@ -271,7 +383,12 @@ def main() -> None:
     for label, (unit, limit) in TARGETS.items():
         value = best[label] if unit == "ns" else best[label] / plain
         verdict = "met" if value <= limit else "NOT met"
-        print(f"  {label}: {value:.2f} {unit} (target <= {limit:g} {unit}): {verdict}")
+        line = f"  {label}: {value:.2f} {unit} (target <= {limit:g} {unit}): {verdict}"
+        if unit == "ns":  # the same target as a ratio to the plain call
+            ratio, ratio_limit = value / plain, limit / TARGET_PLAIN_NS
+            verdict = "met" if ratio <= ratio_limit else "NOT met"
+            line += f"; {ratio:.1f}x plain (<= {ratio_limit:.1f}x): {verdict}"
+        print(line)
     for label in figures:
         ref = best.get(f"ContextPy3: {label}")
         if ref is not None:

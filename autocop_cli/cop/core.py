@@ -13,16 +13,21 @@ How a call is dispatched, and why it is cheap:
   active contexts, not once per activation. An activation, a `with` block or an adaptation
   changes only the slots of the context concerned; other methods keep their chains.
 * While no `with` block of a slot's contexts is open anywhere, the chain of every call is the
-  slot's `in_force`, which an activation or deactivation sets from the memo under the lock: the
-  dispatcher reads one attribute. Otherwise (or before the chain is memoised) it keeps the last
-  chain with the slot's `version` and the `with` extent it was resolved for; a miss resolves
-  the key from immutable snapshots without the lock, and takes the lock to build a chain the
-  memo lacks or to set `in_force`.
-* A context alone on a method (the control loop's activate, `option()`, deactivate) takes a
-  short path: nothing else adapting the method is active anywhere, so the activation puts the
-  dispatcher and the memoised chain in place without merging keys or bumping versions.
-* `proceed` finds where it is from a per-thread stack of frames; each call level pushes one
-  tuple and pops it in a `finally`, so an exception never leaves the stack or the chain changed.
+  slot's `in_force`, which an activation or deactivation sets from the memo: the dispatcher
+  reads one attribute. Otherwise (or before the chain is memoised) it keeps the last chain with
+  the slot's `version` and the `with` extent it was resolved for; a miss resolves the key from
+  immutable snapshots, and takes the lock to build a chain the memo lacks or to set `in_force`.
+* Whoever changes the runtime's state holds the token (`_Token`), taken by one atomic bytecode.
+  A context alone on its method of one object (the control loop's activate, `option()`,
+  deactivate, or a `with` block) takes only the token: nothing else adapting the method is
+  active anywhere, so the activation counts the context, puts the dispatcher and the memoised
+  chain in place, and gives the token back, without the lock, merging keys or bumping versions.
+  Every other change takes the lock, then the token. A reader never sees a half-made change:
+  what it reads (`in_force`, `cache`, the target's attribute) is replaced by one store each,
+  and a missing chain sends it to the locked path.
+* `proceed` finds where it is from a per-thread stack of frames: each dispatched call pushes one
+  and pops it in a `finally`; `proceed` moves the frame on to the next link while that runs and
+  back in a `finally`, so an exception never leaves the stack or the chain changed.
 
 Activations made with `with ctx:` live in a `contextvars` chain of `_Extent` nodes, so they are
 seen only by the thread or asyncio task that entered the block (and by tasks it starts while the
@@ -51,16 +56,18 @@ from autocop_cli.cop.policies import ActivationAgePolicy, ActiveContext, Policy
 from autocop_cli.cop.traits import Trait, as_trait
 
 
-
 class _Token:
     """The right to change the runtime's state: held by one thread at a time.
 
     Whoever holds it is the only writer. `free` is set while nobody holds it; taking it is
     ``del _token.free``, one bytecode, which the GIL makes atomic: of two threads, one deletes
-    the attribute and the other gets `AttributeError`. It costs a fraction of a lock's
-    acquire and release (two C calls), so the activation of a context alone on its method
-    takes it and nothing else (`Context.activate`). Every other change takes `_lock` first and
-    then the token, waiting while a fast path holds it (a few bytecodes, no user code).
+    the attribute and the other gets `AttributeError`. It costs a fraction of a lock's acquire
+    and release (two C calls), so the short paths of `Context.activate`, `deactivate` and a
+    `with` block take it and nothing else; one that finds it taken takes the locked path.
+    Every other change takes `_lock` first and then the token (`_take`), waiting while a short
+    path holds it. While a short path holds it, no user code runs and no object the garbage
+    collector tracks is made (a collection could run a finalizer): nothing this thread does
+    then can wait for the token it holds. A short path gives it back in a `finally`.
     """
 
     __slots__ = ("free",)
@@ -209,8 +216,11 @@ class Context:
         if slot is not None:
             # The base the dispatcher goes over, looked up before the token is taken: a class
             # attribute's lookup may run a descriptor, and no user code runs while it is held.
-            name = slot.name
-            base = _ABSENT if slot.base_source is _ABSENT else getattr(type(slot.target), name, _ABSENT)
+            # (So is the object's `__dict__`, which its first reading makes.)
+            name, own = slot.name, slot.target.__dict__
+            base = slot.base_source
+            if base is not _ABSENT:  # (else `_Missing` looks the method up when reached)
+                base = getattr(type(slot.target), name, _ABSENT)
             try:
                 del _token.free
             except AttributeError:  # another thread is changing activations: the locked path
@@ -220,7 +230,6 @@ class Context:
                     # The control loop's case: this context alone on its method, first activated,
                     # the base as the memoised chains have it. Nothing else is live on the slot,
                     # so nothing but this context's own state and the slot's say who is active.
-                    own = slot.target.__dict__
                     if (slot is self._solo and not slot.live and base is slot.base_source
                             and name not in own):
                         _clock += 1
@@ -304,8 +313,10 @@ class Context:
             # activate()'s short path for a block. What it stores is made before the token is
             # taken: no object the garbage collector tracks is made while it is held (a
             # collection could run a finalizer, and one that activates would wait for ever).
-            name = slot.name
-            base = _ABSENT if slot.base_source is _ABSENT else getattr(type(slot.target), name, _ABSENT)
+            name, own = slot.name, slot.target.__dict__
+            base = slot.base_source
+            if base is not _ABSENT:  # (else `_Missing` looks the method up when reached)
+                base = getattr(type(slot.target), name, _ABSENT)
             version = slot.version + 1
             cache = (version, node, slot.memo.get(self._alone))  # (the chain may not be made yet)
             try:
@@ -314,7 +325,6 @@ class Context:
                 pass
             else:
                 try:
-                    own = slot.target.__dict__
                     short = (slot is self._solo and not slot.live and base is slot.base_source
                              and name not in own and slot.version + 1 == version)
                     if short:
