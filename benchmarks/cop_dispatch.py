@@ -15,7 +15,9 @@ not installed its rows are left out.
 
 ``--baseline CHECKOUT`` compares with another version of the runtime (a checkout or an
 extracted tree holding `autocop_cli/`, first on the path of its processes): T processes of each
-version in turns, baseline first, each figure the fastest of all its processes.
+version in turns, baseline first. Each figure in nanoseconds is the fastest of its processes;
+each ratio (to the plain call, ContextPy3 to autocop) is taken within a process, the median of
+the processes: the plain call itself differs by several percent from one process to the next.
 
 The targets were set on a machine where a plain call took 36 ns; on another machine the ratio
 to the plain call measured in the same run says the same (1,000 ns there is about 28x a plain
@@ -28,6 +30,7 @@ import argparse
 import gc
 import json
 import os
+import statistics
 import subprocess
 import sys
 import threading
@@ -318,7 +321,14 @@ def in_processes(checkout: str, options: argparse.Namespace) -> dict[str, float]
 
 
 def fastest(runs: list[dict[str, float]]) -> dict[str, float]:
+    """Each figure's fastest over processes (nanoseconds)."""
     return {label: min(run[label] for run in runs) for label in runs[0]}
+
+
+def within(runs: list[dict[str, float]], numerator: str, denominator: str) -> float:
+    """The ratio of two figures measured in the same process, the median over processes (the
+    plain call itself differs by several percent from one process to the next)."""
+    return statistics.median(run[numerator] / run[denominator] for run in runs)
 
 
 def main() -> None:
@@ -341,22 +351,23 @@ def main() -> None:
     before = None
     if options.baseline:
         here = os.path.dirname(os.path.dirname(os.path.dirname(runtime.__file__)))
-        runs: dict[str, list[dict[str, float]]] = {"before": [], "now": []}
+        before, now = [], []
         for _ in range(options.turns):
-            runs["before"].append(in_processes(options.baseline, options))
-            runs["now"].append(in_processes(here, options))
-        before, best = fastest(runs["before"]), fastest(runs["now"])
-        print(f"before: {options.baseline}; now: {here} ({options.turns} processes each)\n")
+            before.append(in_processes(options.baseline, options))
+            now.append(in_processes(here, options))
+        print(f"before: {options.baseline}; now: {here} ({options.turns} processes each; "
+              f"ns: the fastest of them, ratios: their median)\n")
     else:
-        best = measured_here(options.calls, options.repeats)
-    if not any(label.startswith("ContextPy3: ") for label in best):
+        now = [measured_here(options.calls, options.repeats)]
+    if not any(label.startswith("ContextPy3: ") for label in now[0]):
         print("ContextPy3 is not installed (pip install contextpy3): its column is left out\n")
-    report(best, before)
+    report(now, before)
 
 
-def report(best: dict[str, float], before: dict[str, float] | None) -> None:
+def report(now: list[dict[str, float]], before: list[dict[str, float]] | None) -> None:
+    best = fastest(now)
     figures = [label for label in best if not label.startswith("ContextPy3: ")]
-    plain = best["plain method"]
+    plain = "plain method"
     width = max(len(label) for label in figures)
     head = f"{'':<{width}}  "
     if before is not None:
@@ -369,30 +380,30 @@ def report(best: dict[str, float], before: dict[str, float] | None) -> None:
         ns = best[label]
         line = f"{label:<{width}}  "
         if before is not None:
-            line += f"{before[label]:7.1f} ns  "
+            line += f"{fastest(before)[label]:7.1f} ns  "
         line += f"{ns:7.1f} ns  "
         if before is not None:
-            line += f"{ns / before[label]:7.2f}x  "
-        line += f"{ns / plain:6.2f}x"
-        ref = best.get(f"ContextPy3: {label}")
-        if ref is not None:
-            line += f"  {ref:7.1f} ns  {ref / ns:5.1f}x"
+            line += f"{ns / fastest(before)[label]:7.2f}x  "
+        line += f"{within(now, label, plain):6.2f}x"
+        reference = f"ContextPy3: {label}"
+        if reference in best:
+            line += f"  {best[reference]:7.1f} ns  {within(now, reference, label):5.1f}x"
         print(line)
 
     print("\ntargets:")
     for label, (unit, limit) in TARGETS.items():
-        value = best[label] if unit == "ns" else best[label] / plain
+        value = best[label] if unit == "ns" else within(now, label, plain)
         verdict = "met" if value <= limit else "NOT met"
         line = f"  {label}: {value:.2f} {unit} (target <= {limit:g} {unit}): {verdict}"
         if unit == "ns":  # the same target as a ratio to the plain call
-            ratio, ratio_limit = value / plain, limit / TARGET_PLAIN_NS
+            ratio, ratio_limit = within(now, label, plain), limit / TARGET_PLAIN_NS
             verdict = "met" if ratio <= ratio_limit else "NOT met"
             line += f"; {ratio:.1f}x plain (<= {ratio_limit:.1f}x): {verdict}"
         print(line)
     for label in figures:
-        ref = best.get(f"ContextPy3: {label}")
-        if ref is not None:
-            factor = ref / best[label]
+        reference = f"ContextPy3: {label}"
+        if reference in best:
+            factor = within(now, reference, label)
             verdict = "met" if factor >= REFERENCE_FACTOR else "NOT met"
             print(f"  {label} vs ContextPy3: {factor:.1f}x faster "
                   f"(target >= {REFERENCE_FACTOR:g}x): {verdict}")
