@@ -57,6 +57,10 @@ def _variation(self, speed):
     return proceed()
 
 
+def _direct_variation(self, speed):  # (what `proceed` costs: the figure with it, less this one)
+    return speed
+
+
 def _calls_of_drive(agent: object) -> Callable[[int], int]:
     """A timed loop of `agent.drive(1)`, the attribute lookup included as in user code."""
 
@@ -84,12 +88,12 @@ def _rounds(step: Callable[[], None]) -> Callable[[int], int]:
     return run
 
 
-def adapted(contexts: int, active: int) -> Agent:
+def adapted(contexts: int, active: int, variation: Callable[..., object] = _variation) -> Agent:
     """An agent whose `drive` `contexts` contexts adapt, the first `active` of them active."""
     agent = Agent()
     made = [Context(f"Context_{i}") for i in range(contexts)]
     for ctx in made:
-        ctx.adapt(agent, Trait({"drive": _variation}))
+        ctx.adapt(agent, Trait({"drive": variation}))
     for ctx in made[:active]:
         ctx.activate()
     return agent
@@ -150,6 +154,26 @@ def activate_call_deactivate(others: int = 0) -> Callable[[], None]:
         deactivate()
 
     return step
+
+
+def round_parts() -> dict[str, Callable[[int], int]]:
+    """The control loop's step in parts: the activation and deactivation without the call, and
+    the call of `option()` while its context stays active (each a round, as the step is)."""
+    agent, ctx = Agent(), Context("Context_parts")
+    ctx.adapt(agent, Trait({"option": lambda self: self.drive(1)}))
+    activate, deactivate, active = ctx.activate, ctx.deactivate, Context("Context_active")
+    active.adapt(held := Agent(), Trait({"option": lambda self: self.drive(1)}))
+    active.activate()
+
+    def switch() -> None:
+        activate()
+        deactivate()
+
+    def call() -> None:
+        held.option()
+
+    return {"part: activate() + deactivate()": _rounds(switch),
+            "part: option() while active": _rounds(call)}
 
 
 def with_block_call() -> Callable[[], None]:
@@ -291,7 +315,9 @@ def measured_here(calls: int, repeats: int) -> dict[str, float]:
         "3 stacked variations + proceed": _calls_of_drive(adapted(3, 3)),
         "activate + option() + deactivate": _rounds(activate_call_deactivate()),
         "the same, 100 contexts adapt option()": _rounds(activate_call_deactivate(100)),
+        **round_parts(),
         "with ctx: option()": _rounds(with_block_call()),
+        "1 active variation, no proceed": _calls_of_drive(adapted(1, 1, _direct_variation)),
         "building block: RLock acquire + release": _rounds(lock_pair()),
         "building block: the token taken + given back": _rounds(token_pair()),
     }

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import asyncio
+import signal
+import subprocess
 import sys
 import threading
 
@@ -898,6 +900,52 @@ def test_a_policy_that_activates_a_context_while_ordering_does_not_wait_for_itse
     assert finished == [["A", "base", 1, 0]]
     assert seen == ["helper"]
     assert "drive" not in vars(agent) and "steer_left" not in vars(helper_agent)
+
+
+SIGNAL_PROGRAM = """
+import signal, sys
+from autocop_cli.cop import Context, Trait
+
+class Agent:
+    def drive(self, speed):
+        return speed
+
+agent, other = Agent(), Agent()
+ctx, handler_ctx = Context("A"), Context("handler")
+ctx.adapt(agent, Trait({"option": lambda self: self.drive(1)}))
+handler_ctx.adapt(other, Trait({"option": lambda self: self.drive(2)}))
+handled = []
+
+def on_alarm(signum, frame):  # a signal handler that activates a context of its own
+    handler_ctx.activate()
+    handled.append(other.option())
+    handler_ctx.deactivate()
+
+signal.signal(signal.SIGALRM, on_alarm)
+signal.setitimer(signal.ITIMER_REAL, 1e-4, 1e-4)
+for _ in range(30_000):
+    ctx.activate()
+    assert agent.option() == 1
+    ctx.deactivate()
+    with ctx:
+        assert agent.option() == 1
+signal.setitimer(signal.ITIMER_REAL, 0)
+assert handled and set(handled) == {2}, handled
+print("ok", len(handled) > 0)
+"""
+
+
+@pytest.mark.skipif(not hasattr(signal, "setitimer"), reason="needs signal.setitimer")
+def test_a_signal_handler_that_activates_a_context_never_waits_for_the_interrupted_one():
+    """The interpreter runs a signal handler between two bytecodes of the main thread, maybe in
+    the middle of an activation. The short paths call nothing while they hold the runtime's
+    token, so a handler never runs inside one: if it activates a context itself, nothing waits
+    for a token its own thread holds. (In a child process: a hang fails the test.)"""
+    done = subprocess.run(
+        [sys.executable, "-c", SIGNAL_PROGRAM], capture_output=True, text=True, timeout=120
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["ok", "True"]
 
 
 def test_with_block_is_isolated_per_asyncio_task():

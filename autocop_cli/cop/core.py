@@ -66,8 +66,10 @@ class _Token:
     `with` block take it and nothing else; one that finds it taken takes the locked path.
     Every other change takes `_lock` first and then the token (`_take`), waiting while a short
     path holds it. While a short path holds it, no user code runs and no object the garbage
-    collector tracks is made (a collection could run a finalizer): nothing this thread does
-    then can wait for the token it holds. A short path gives it back in a `finally`.
+    collector tracks is made (a collection could run a finalizer), and no function is called
+    (the interpreter runs signal handlers and switches threads only at calls and loops): nothing
+    this thread does then can wait for the token it holds. A short path gives it back in a
+    `finally`.
     """
 
     __slots__ = ("free",)
@@ -216,11 +218,12 @@ class Context:
         if slot is not None:
             # The base the dispatcher goes over, looked up before the token is taken: a class
             # attribute's lookup may run a descriptor, and no user code runs while it is held.
-            # (So is the object's `__dict__`, which its first reading makes.)
-            name, own = slot.name, slot.target.__dict__
+            # (So are the object's `__dict__`, which its first reading makes, and the chain.)
+            name, own, memo = slot.name, slot.target.__dict__, slot.memo
             base = slot.base_source
             if base is not _ABSENT:  # (else `_Missing` looks the method up when reached)
                 base = getattr(type(slot.target), name, _ABSENT)
+            chain = memo.get(self._alone)  # (None: the first call resolves it)
             try:
                 del _token.free
             except AttributeError:  # another thread is changing activations: the locked path
@@ -231,14 +234,14 @@ class Context:
                     # the base as the memoised chains have it. Nothing else is live on the slot,
                     # so nothing but this context's own state and the slot's say who is active.
                     if (slot is self._solo and not slot.live and base is slot.base_source
-                            and name not in own):
+                            and memo is slot.memo and name not in own):
                         _clock += 1
                         self._count = 1
                         self._stamp = _clock
                         _globally_active[self] = None
                         slot.live = 1
                         slot.global_key = self._alone
-                        slot.in_force = slot.memo.get(self._alone)  # (None: the call resolves)
+                        slot.in_force = chain
                         own[name] = slot.installed_value = slot.installable
                         return
                 finally:
@@ -277,9 +280,9 @@ class Context:
                     slot.live = 0
                     slot.global_key = ()
                     slot.in_force = None
-                    own = slot.target.__dict__
-                    if own.get(slot.name) is slot.installed_value:  # (if replaced, theirs stays)
-                        del own[slot.name]
+                    own, name = slot.target.__dict__, slot.name
+                    if name in own and own[name] is slot.installed_value:  # (else theirs stays)
+                        del own[name]
                     slot.installed_value = None
                     return
             finally:
@@ -378,9 +381,9 @@ class Context:
                     slot.blocks = 0
                     slot.version += 1
                     slot.live = 0
-                    own = slot.target.__dict__
-                    if own.get(slot.name) is slot.installed_value:  # (if replaced, theirs stays)
-                        del own[slot.name]
+                    own, name = slot.target.__dict__, slot.name
+                    if name in own and own[name] is slot.installed_value:  # (else theirs stays)
+                        del own[name]
                     slot.installed_value = None
                     return
             finally:
