@@ -77,7 +77,7 @@ class _Token:
 
 _token = _Token()
 _token.free = True
-_lock = threading.RLock()  # orders the changes that are not fast paths; reentrant (policies)
+_lock = threading.RLock()  # orders the changes that are not short paths; reentrant (policies)
 _acquire, _release = _lock.acquire, _lock.release
 _lock_depth = 0  # how deep the thread holding `_lock` is in it (it takes the token once)
 _clock = 0  # activation stamps: a larger stamp is a younger activation
@@ -115,7 +115,7 @@ _calls = _Calls()
 
 def _take() -> None:
     """Take `_lock`, then the token (once however deep this thread is in `_lock`), waiting
-    for a fast path that holds it to finish."""
+    for a short path that holds it to finish."""
     global _lock_depth
     _acquire()
     try:
@@ -123,7 +123,7 @@ def _take() -> None:
             try:
                 del _token.free
                 break
-            except AttributeError:  # a fast path holds it for a few bytecodes: let it run
+            except AttributeError:  # a short path holds it for a few bytecodes: let it run
                 time.sleep(0)
     except BaseException:
         _release()
@@ -199,7 +199,7 @@ class Context:
         self._open_extents = 0  # open `with` blocks in all threads and tasks
         self._adapted: dict[_Slot, None] = {}
         # The one slot this context adapts when it adapts one method of one object (as generated
-        # adaptations do): activate() and deactivate() take a short path for it.
+        # adaptations do): activate(), deactivate() and `with` take a short path for it.
         self._solo: _Slot | None = None
         self._alone = (self,)  # the slots' key while this context alone is active
 
@@ -313,9 +313,9 @@ class Context:
         node = _Extent(self, 0, _current_extent())  # stamped when the block is counted
         slot = self._solo
         if slot is not None:
-            # activate()'s short path for a block. What it stores is made before the token is
-            # taken: no object the garbage collector tracks is made while it is held (a
-            # collection could run a finalizer, and one that activates would wait for ever).
+            # activate()'s short path for a block. What it stores is made, and what it reads
+            # looked up, before the token is taken (see `_Token`: nothing is made or called
+            # while it is held).
             name, own = slot.name, slot.target.__dict__
             base = slot.base_source
             if base is not _ABSENT:  # (else `_Missing` looks the method up when reached)
