@@ -1,6 +1,6 @@
 """Cost of a call through the COP runtime, in nanoseconds per call, next to ContextPy3.
 
-    python benchmarks/cop_dispatch.py [--calls N] [--repeats R]
+    python benchmarks/cop_dispatch.py [--calls N] [--repeats R] [--baseline CHECKOUT [--turns T]]
 
 Each figure times N calls (or N activation rounds) in a loop with `time.perf_counter_ns`. The
 figures are measured in turns, one repeat of each after the other, and each keeps the fastest of
@@ -12,23 +12,39 @@ instance, as generated adaptations are; each figure has its own objects and cont
 ContextPy3 (``pip install contextpy3``, or ``pip install -e '.[bench]'``) is the reference: a
 layer-based COP library for Python whose `around` advice and `proceed` match ours. When it is
 not installed its rows are left out.
+
+``--baseline CHECKOUT`` compares with another version of the runtime (a checkout or an
+extracted tree holding `autocop_cli/`, first on the path of its processes): T processes of each
+version in turns, baseline first. Each figure in nanoseconds is the fastest of its processes;
+each ratio (to the plain call, ContextPy3 to autocop) is taken within a process, the median of
+the processes: the plain call itself differs by several percent from one process to the next.
+
+The targets were set on a machine where a plain call took 36 ns; on another machine the ratio
+to the plain call measured in the same run says the same (1,000 ns there is about 28x a plain
+call), so the script prints both verdicts.
 """
 
 from __future__ import annotations
 
 import argparse
 import gc
+import json
+import os
+import statistics
+import subprocess
+import sys
 import threading
 import time
 from collections.abc import Callable
 
 from autocop_cli.cop import Context, Trait, proceed
 
-TARGETS = {  # the figures the COP runtime promises (docs/cop.md)
+TARGETS = {  # the figures the COP runtime promises (docs/cop.md): (unit, limit)
     "activate + option() + deactivate": ("ns", 1000.0),
     "1 active variation + proceed": ("ns", 450.0),
     "adapted, nothing active, after activations": ("x plain", 1.1),
 }
+TARGET_PLAIN_NS = 36.0  # a plain call on the machine the targets in ns were set on
 REFERENCE_FACTOR = 5.0  # ... and each at least this many times faster than ContextPy3
 
 
@@ -39,6 +55,10 @@ class Agent:
 
 def _variation(self, speed):
     return proceed()
+
+
+def _direct_variation(self, speed):  # (what `proceed` costs: the figure with it, less this one)
+    return speed
 
 
 def _calls_of_drive(agent: object) -> Callable[[int], int]:
@@ -68,12 +88,12 @@ def _rounds(step: Callable[[], None]) -> Callable[[int], int]:
     return run
 
 
-def adapted(contexts: int, active: int) -> Agent:
+def adapted(contexts: int, active: int, variation: Callable[..., object] = _variation) -> Agent:
     """An agent whose `drive` `contexts` contexts adapt, the first `active` of them active."""
     agent = Agent()
     made = [Context(f"Context_{i}") for i in range(contexts)]
     for ctx in made:
-        ctx.adapt(agent, Trait({"drive": _variation}))
+        ctx.adapt(agent, Trait({"drive": variation}))
     for ctx in made[:active]:
         ctx.activate()
     return agent
@@ -136,6 +156,26 @@ def activate_call_deactivate(others: int = 0) -> Callable[[], None]:
     return step
 
 
+def round_parts() -> dict[str, Callable[[int], int]]:
+    """The control loop's step in parts: the activation and deactivation without the call, and
+    the call of `option()` while its context stays active (each a round, as the step is)."""
+    agent, ctx = Agent(), Context("Context_parts")
+    ctx.adapt(agent, Trait({"option": lambda self: self.drive(1)}))
+    activate, deactivate, active = ctx.activate, ctx.deactivate, Context("Context_active")
+    active.adapt(held := Agent(), Trait({"option": lambda self: self.drive(1)}))
+    active.activate()
+
+    def switch() -> None:
+        activate()
+        deactivate()
+
+    def call() -> None:
+        held.option()
+
+    return {"part: activate() + deactivate()": _rounds(switch),
+            "part: option() while active": _rounds(call)}
+
+
 def with_block_call() -> Callable[[], None]:
     agent, ctx = Agent(), Context("Context_with")
     ctx.adapt(agent, Trait({"option": lambda self: self.drive(1)}))
@@ -143,6 +183,43 @@ def with_block_call() -> Callable[[], None]:
     def step() -> None:
         with ctx:
             agent.option()
+
+    return step
+
+
+def lock_pair() -> Callable[[], None]:
+    """What a locked activation pays for its lock: `threading.RLock` taken and given back."""
+    lock = threading.RLock()
+    acquire, release = lock.acquire, lock.release
+
+    def step() -> None:
+        acquire()
+        try:
+            pass
+        finally:
+            release()
+
+    return step
+
+
+class _Token:
+    __slots__ = ("free",)
+
+
+def token_pair() -> Callable[[], None]:
+    """What a short path pays instead: the runtime's token (a slot attribute) deleted and set."""
+    token = _Token()
+    token.free = True
+
+    def step() -> None:
+        try:
+            del token.free
+        except AttributeError:
+            return
+        try:
+            pass
+        finally:
+            token.free = True
 
     return step
 
@@ -226,12 +303,8 @@ def measure(figures: dict[str, Callable[[int], int]], calls: int, repeats: int) 
     return best
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--calls", type=int, default=1_000, help="calls per repeat")
-    parser.add_argument("--repeats", type=int, default=300, help="repeats; the fastest counts")
-    options = parser.parse_args()
-
+def measured_here(calls: int, repeats: int) -> dict[str, float]:
+    """Every figure (ContextPy3's prefixed, when installed), from the runtime imported here."""
     elsewhere, end_elsewhere = active_elsewhere()
     figures = {
         "plain method": _calls_of_drive(Agent()),
@@ -242,40 +315,121 @@ def main() -> None:
         "3 stacked variations + proceed": _calls_of_drive(adapted(3, 3)),
         "activate + option() + deactivate": _rounds(activate_call_deactivate()),
         "the same, 100 contexts adapt option()": _rounds(activate_call_deactivate(100)),
+        **round_parts(),
         "with ctx: option()": _rounds(with_block_call()),
+        "1 active variation, no proceed": _calls_of_drive(adapted(1, 1, _direct_variation)),
+        "building block: RLock acquire + release": _rounds(lock_pair()),
+        "building block: the token taken + given back": _rounds(token_pair()),
     }
     try:
         import contextpy3
     except ImportError:
         reference = {}
-        print("ContextPy3 is not installed (pip install contextpy3): its column is left out\n")
     else:
         reference = {f"ContextPy3: {k}": run for k, run in contextpy3_figures(contextpy3).items()}
     try:
-        best = measure({**figures, **reference}, options.calls, options.repeats)
+        return measure({**figures, **reference}, calls, repeats)
     finally:
         end_elsewhere()
 
-    plain = best["plain method"]
+
+def in_processes(checkout: str, options: argparse.Namespace) -> dict[str, float]:
+    """The figures of one process whose `autocop_cli` is the one in `checkout`."""
+    env = {**os.environ, "PYTHONPATH": os.path.abspath(checkout)}
+    command = [sys.executable, __file__, "--calls", str(options.calls),
+               "--repeats", str(options.repeats), "--json"]
+    done = subprocess.run(command, env=env, check=True, capture_output=True, text=True)
+    report = json.loads(done.stdout)
+    expected = os.path.join(os.path.abspath(checkout), "autocop_cli")
+    if not report["runtime"].startswith(expected):
+        sys.exit(f"the process under {checkout} imported autocop_cli from {report['runtime']}")
+    return report["best"]
+
+
+def fastest(runs: list[dict[str, float]]) -> dict[str, float]:
+    """Each figure's fastest over processes (nanoseconds)."""
+    return {label: min(run[label] for run in runs) for label in runs[0]}
+
+
+def within(runs: list[dict[str, float]], numerator: str, denominator: str) -> float:
+    """The ratio of two figures measured in the same process, the median over processes (the
+    plain call itself differs by several percent from one process to the next)."""
+    return statistics.median(run[numerator] / run[denominator] for run in runs)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--calls", type=int, default=1_000, help="calls per repeat")
+    parser.add_argument("--repeats", type=int, default=300, help="repeats; the fastest counts")
+    parser.add_argument("--baseline", metavar="CHECKOUT",
+                        help="also measure the runtime of this checkout, in turns with this one")
+    parser.add_argument("--turns", type=int, default=2,
+                        help="with --baseline: processes of each version, alternated")
+    parser.add_argument("--json", action="store_true", help="print the figures as JSON")
+    options = parser.parse_args()
+
+    import autocop_cli.cop.core as runtime
+
+    if options.json:
+        best = measured_here(options.calls, options.repeats)
+        print(json.dumps({"runtime": runtime.__file__, "best": best}))
+        return
+    before = None
+    if options.baseline:
+        here = os.path.dirname(os.path.dirname(os.path.dirname(runtime.__file__)))
+        before, now = [], []
+        for _ in range(options.turns):
+            before.append(in_processes(options.baseline, options))
+            now.append(in_processes(here, options))
+        print(f"before: {options.baseline}; now: {here} ({options.turns} processes each; "
+              f"ns: the fastest of them, ratios: their median)\n")
+    else:
+        now = [measured_here(options.calls, options.repeats)]
+    if not any(label.startswith("ContextPy3: ") for label in now[0]):
+        print("ContextPy3 is not installed (pip install contextpy3): its column is left out\n")
+    report(now, before)
+
+
+def report(now: list[dict[str, float]], before: list[dict[str, float]] | None) -> None:
+    best = fastest(now)
+    figures = [label for label in best if not label.startswith("ContextPy3: ")]
+    plain = "plain method"
     width = max(len(label) for label in figures)
-    print(f"{'':<{width}}  {'autocop':>10}  {'x plain':>7}  {'ContextPy3':>10}  {'faster':>6}")
+    head = f"{'':<{width}}  "
+    if before is not None:
+        head += f"{'before':>10}  "
+    head += f"{'autocop':>10}  "
+    if before is not None:
+        head += f"{'/ before':>8}  "
+    print(head + f"{'x plain':>7}  {'ContextPy3':>10}  {'faster':>6}")
     for label in figures:
         ns = best[label]
-        line = f"{label:<{width}}  {ns:7.1f} ns  {ns / plain:6.2f}x"
-        ref = best.get(f"ContextPy3: {label}")
-        if ref is not None:
-            line += f"  {ref:7.1f} ns  {ref / ns:5.1f}x"
+        line = f"{label:<{width}}  "
+        if before is not None:
+            line += f"{fastest(before)[label]:7.1f} ns  "
+        line += f"{ns:7.1f} ns  "
+        if before is not None:
+            line += f"{ns / fastest(before)[label]:7.2f}x  "
+        line += f"{within(now, label, plain):6.2f}x"
+        reference = f"ContextPy3: {label}"
+        if reference in best:
+            line += f"  {best[reference]:7.1f} ns  {within(now, reference, label):5.1f}x"
         print(line)
 
     print("\ntargets:")
     for label, (unit, limit) in TARGETS.items():
-        value = best[label] if unit == "ns" else best[label] / plain
+        value = best[label] if unit == "ns" else within(now, label, plain)
         verdict = "met" if value <= limit else "NOT met"
-        print(f"  {label}: {value:.2f} {unit} (target <= {limit:g} {unit}): {verdict}")
+        line = f"  {label}: {value:.2f} {unit} (target <= {limit:g} {unit}): {verdict}"
+        if unit == "ns":  # the same target as a ratio to the plain call
+            ratio, ratio_limit = within(now, label, plain), limit / TARGET_PLAIN_NS
+            verdict = "met" if ratio <= ratio_limit else "NOT met"
+            line += f"; {ratio:.1f}x plain (<= {ratio_limit:.1f}x): {verdict}"
+        print(line)
     for label in figures:
-        ref = best.get(f"ContextPy3: {label}")
-        if ref is not None:
-            factor = ref / best[label]
+        reference = f"ContextPy3: {label}"
+        if reference in best:
+            factor = within(now, reference, label)
             verdict = "met" if factor >= REFERENCE_FACTOR else "NOT met"
             print(f"  {label} vs ContextPy3: {factor:.1f}x faster "
                   f"(target >= {REFERENCE_FACTOR:g}x): {verdict}")
