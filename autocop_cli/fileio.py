@@ -24,7 +24,7 @@ import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any, Iterator, TextIO
+from typing import Any, Iterator, NamedTuple, TextIO
 
 import msgspec
 
@@ -876,9 +876,16 @@ def load_document(
     return document
 
 
-def check_manifest(module_folder: str | os.PathLike[str]) -> Path | None:
-    """Check the generation a folder of modules belongs to; return its manifest (None: the
-    folder has none, it was made by hand).
+class Generation(NamedTuple):
+    """A folder of modules found to be one whole generation (``check_manifest``)."""
+
+    manifest: Path
+    digests: dict[str, str]  # each module of the folder (its file name) -> its sha256, as checked
+
+
+def check_manifest(module_folder: str | os.PathLike[str]) -> Generation | None:
+    """Check the generation a folder of modules belongs to; return its manifest and the sha256
+    of each of its modules (None: the folder has none, it was made by hand).
 
     The manifest is ``DIR/manifest.json`` (a ``generate`` folder) or ``DIR/../manifest.json``
     when its ``modules`` field names ``DIR`` (an online run's ``py/``). Every file it names must
@@ -902,7 +909,9 @@ def check_manifest(module_folder: str | os.PathLike[str]) -> Path | None:
                     "(a run that did not finish, or a module added by hand: delete the manifest to "
                     "take the folder as made by hand)"
                 )
-        return path
+        digests = {entry["file"][len(prefix):]: entry["sha256"] for entry in document["files"]
+                   if "sha256" in entry and entry["file"].startswith(prefix) and "/" not in entry["file"][len(prefix):]}
+        return Generation(path, digests)
     return None
 
 

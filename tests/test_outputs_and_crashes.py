@@ -118,7 +118,9 @@ def test_a_second_writer_waits_for_the_first_or_is_refused(tmp_path):
 def test_a_folder_that_is_not_one_generation_is_refused_naming_the_file(tmp_path):
     folder = tmp_path / "py"
     generate(DRIVING / "adaptations.yaml", "py", folder)
-    assert fileio.check_manifest(folder) == folder / "manifest.json"
+    generation = fileio.check_manifest(folder)
+    assert generation.manifest == folder / "manifest.json"
+    assert generation.digests == {p.name: fileio.sha256_file(p) for p in folder.glob("*.py")}
     module = folder / "context_60_0_1.py"
     module.write_text(module.read_text() + "# edited\n")
     with pytest.raises(AutocopError, match="context_60_0_1.py: its content is not the one the manifest names"):

@@ -351,3 +351,27 @@ def test_regenerating_the_folder_with_autocop_generate_replaces_what_changed(tmp
         agent.option()
     assert agent.state == (60, 0, 4)
     runtime.close()
+
+
+def test_modules_as_their_manifest_names_them_skip_the_child_process_check_an_edited_one_does_not(tmp_path, monkeypatch):
+    import shutil
+
+    from autocop_cli.runtime import loader
+
+    checked: list[list[str]] = []
+    real = loader._import_in_child
+
+    def recorded(modules, timeout):
+        checked.append(sorted(Path(path).name for path, _ in modules))
+        return real(modules, timeout)
+
+    monkeypatch.setattr(loader, "_import_in_child", recorded)
+    folder = tmp_path / "py"
+    shutil.copytree(Path(__file__).resolve().parent.parent / "generated" / "driving" / "py", folder)
+    runtime = AdaptationRuntime(folder, make_agent(make("driving")))
+    assert len(runtime) == 16 and checked == [[]]  # autocop generate's own modules: none checked
+    module = folder / "context_60_0_1.py"
+    module.write_text(module.read_text().replace("Learned value", "Edited: learned value"))
+    runtime.refresh()
+    assert checked[-1] == ["context_60_0_1.py"]  # an edited module is checked in a child first
+    assert runtime.adaptations[(60, 0, 1)].module.__doc__.count("Edited") == 1

@@ -25,8 +25,9 @@ The runtime survives what it finds in the folder:
 * a new or changed module is first imported in a short-lived child process (a ``fork`` of this
   one, with a timeout, ``import_timeout``): a module that hangs, exits (``sys.exit``,
   ``os._exit``) or leaves a thread running at import is refused before it is executed here.
-  Files a caller wrote itself (``refresh(names)``: the online loop, from its own templates) skip
-  that check;
+  Files a caller wrote itself (``refresh(names)``: the online loop, from its own templates) and
+  modules exactly as the folder's manifest names them (``autocop generate`` wrote them from its
+  own templates: a module edited by accident no longer matches) skip that check;
 * when the runtime opens a folder, the generation it belongs to is checked
   (``fileio.check_manifest``): a folder whose files do not match its ``manifest.json`` is
   refused, naming the file. Later reloads do not consult the manifest: a module edited by hand
@@ -160,8 +161,9 @@ class AdaptationRuntime:
         self.folder = Path(folder)
         if not self.folder.is_dir():
             raise AutocopError(f"{self.folder}: no such folder of generated adaptations")
-        if check_generation:
-            check_manifest(self.folder)
+        generation = check_manifest(self.folder) if check_generation else None
+        # the modules as the generation wrote them (name -> sha256): no child-process check
+        self._generated: dict[str, str] = generation.digests if generation is not None else {}
         self.agent = agent
         self.import_timeout = import_timeout
         self._on_problem = on_problem or _warn
@@ -224,7 +226,8 @@ class AdaptationRuntime:
         compiled = [(name, signature, digest, _compiled(source, str(self.folder / name)))
                     for name, signature, source, digest in changed]
         problems = {} if vouched or not compiled else _import_in_child(
-            [(str(self.folder / name), code) for name, _, _, code in compiled if isinstance(code, CodeType)],
+            [(str(self.folder / name), code) for name, _, digest, code in compiled
+             if isinstance(code, CodeType) and self._generated.get(name) != digest],
             self.import_timeout,
         )
         for name, signature, digest, code in compiled:
