@@ -112,7 +112,7 @@ from typing import Any
 from autocop_cli.agent import QTable, agent_stream, save_qtable, state_sort_key
 from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
 from autocop_cli.errors import AutocopError
-from autocop_cli.execution import stop_reason, worth_continuing
+from autocop_cli.execution import stop_reason
 from autocop_cli.fileio import (
     MANIFEST, MANIFEST_SCHEMA, atomic_open, atomic_replace_dir, atomic_write_text, output_lock, parse_document,
     provenance, read_text, sha256_file, sha256_text, write_manifest,
@@ -1192,7 +1192,9 @@ class _Loop:
 
         def worth(method: str) -> bool:
             entry = tick.current  # the agent's entry of the state it is in
-            return worth_continuing(entry[0][methods[method]], entry[1], values.margin)
+            # execution.worth_continuing(next value, best atomic value, margin), inlined: asked
+            # before every step of every option (a call more was 2 % of the loop's time)
+            return entry[0][methods[method]] >= entry[1] - values.margin
 
         agent.worth_continuing = worth
 

@@ -4,10 +4,15 @@ with `env.action_space.sample()`, no trace written) for the same number of steps
 
 Two comparisons, in one run:
 
-- `record` on the bundled simulators (JSONL and CSV) against the textbook loop on Taxi.
-  Target: record >= 5x the Gymnasium loop.
+- `record` on the bundled simulators (JSONL and CSV) against the textbook loop on Taxi
+  (alpha 0.1, gamma 0.6, epsilon 0.2). Target: record >= 5x the Gymnasium loop.
 - `record gymnasium:ID` against the textbook loop on the same environment's `env.step`, for
-  Taxi, FrozenLake and CliffWalking. Target: record >= 1.0x the textbook loop on each.
+  Taxi, FrozenLake and CliffWalking, the loop learning with the alpha, gamma and epsilon
+  `record` uses for that environment (the catalog's): two learners with other rates explore
+  differently and end different numbers of episodes, and a reset costs several steps (Taxi:
+  8,691 episodes in 200,000 ticks at gamma 0.99 and epsilon 0.1, 4,699 at 0.6 and 0.2), which
+  would be compared instead of what `record` adds to a tick. Target: record >= 1.0x the
+  textbook loop on each.
 
     python benchmarks/record_throughput.py [--steps N] [--repeats R] [--clock wall|cpu]
 
@@ -25,6 +30,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from autocop_cli.agent import QParams, hyperparams_for
 from autocop_cli.record import record
 
 GYMNASIUM_ENVS = ("Taxi", "FrozenLake", "CliffWalking")
@@ -37,13 +43,16 @@ def newest(gym, family: str) -> str:
     return max(versions, key=lambda name: int(name.rsplit("-v", 1)[1]))
 
 
-def textbook_steps_per_second(env_id: str, steps: int, clock) -> float:
+TEXTBOOK = QParams(alpha=0.1, gamma=0.6, epsilon=0.2)
+
+
+def textbook_steps_per_second(env_id: str, steps: int, clock, params: QParams = TEXTBOOK) -> float:
     import gymnasium as gym
 
     env = gym.make(env_id)
     n_states, n_actions = env.observation_space.n, env.action_space.n
     q = [[0.0] * n_actions for _ in range(n_states)]
-    alpha, gamma, epsilon = 0.1, 0.6, 0.2
+    alpha, gamma, epsilon = params.alpha, params.gamma, params.epsilon
     random.seed(0)
     env.action_space.seed(0)
     state, _ = env.reset(seed=0)
@@ -90,6 +99,8 @@ def main() -> None:
         for _ in range(args.repeats):
             for env_id in env_ids:
                 keep(f"textbook {env_id}", textbook_steps_per_second(env_id, args.steps, clock))
+                keep(f"textbook {env_id}, record's rates", textbook_steps_per_second(
+                    env_id, args.steps, clock, hyperparams_for(f"gymnasium:{env_id}")))
                 keep(f"record gymnasium:{env_id}",
                      record_ticks_per_second(f"gymnasium:{env_id}", args.steps, folder / "gym.jsonl", clock))
             for sim in ("driving", "warehouse"):
@@ -105,12 +116,15 @@ def main() -> None:
         for suffix in ("jsonl", "csv"):
             rate = best[f"record {sim} ({suffix})"]
             print(f"{f'record {sim} ({suffix})':40s} {rate:>10,.0f} ticks/s  {rate / taxi:5.2f}x")
-    print("\nrecord gymnasium:ID against the textbook loop on the same env.step (target >= 1.0x)")
+    print("\nrecord gymnasium:ID against the textbook loop on the same env.step, learning with record's "
+          "rates (target >= 1.0x);\nin brackets the loop with the textbook's rates (alpha 0.1, gamma 0.6, epsilon 0.2)")
     ratios = []
     for env_id in env_ids:
-        textbook, recorded = best[f"textbook {env_id}"], best[f"record gymnasium:{env_id}"]
+        textbook, recorded = best[f"textbook {env_id}, record's rates"], best[f"record gymnasium:{env_id}"]
+        own = best[f"textbook {env_id}"]
         ratios.append(recorded / textbook)
-        print(f"{env_id:18s} textbook {textbook:>9,.0f} ticks/s  record {recorded:>9,.0f} ticks/s  {recorded / textbook:5.2f}x")
+        print(f"{env_id:18s} textbook {textbook:>9,.0f} ticks/s  record {recorded:>9,.0f} ticks/s  "
+              f"{recorded / textbook:5.2f}x  (textbook's rates: {own:,.0f} ticks/s, {recorded / own:.2f}x)")
     verdict = "met" if min(ratios) >= 1.0 else "not met"
     print(f"target record >= 1.0x the textbook loop: {verdict} (lowest {min(ratios):.2f}x)")
 
