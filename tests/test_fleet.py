@@ -17,7 +17,7 @@ from hypothesis import given, settings, strategies as st
 
 from autocop_cli.errors import AutocopError
 from autocop_cli.mining import MineParams, expand_traces, merge_spans, mine_file, mine_traces, MineTask, OptionCounts
-from autocop_cli.parallel import engine
+from autocop_cli.parallel import LOCAL_WORKER_SETTINGS, engine
 from autocop_cli.record import record
 from autocop_cli.traces.schema import TraceHeader, TraceRow
 from autocop_cli.traces.writer import TraceWriter
@@ -178,28 +178,31 @@ def test_a_real_cluster_started_with_dask_scheduler_and_dask_worker(fleet, tmp_p
         while not address_file.exists() and time.monotonic() < deadline:
             time.sleep(0.1)
         address = json.loads(address_file.read_text())["address"]
+        elsewhere = tmp_path / "elsewhere"  # the workers' working folder is not the command's
+        elsewhere.mkdir()
         for _ in range(2):
             processes.append(subprocess.Popen(
                 [dask, "worker", "--scheduler-file", str(address_file), "--nthreads", "1", "--no-dashboard"],
-                cwd=fleet, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                cwd=elsewhere, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
             ))
         from dask.distributed import Client
 
         with Client(address, timeout="30s") as client:
             client.wait_for_workers(2, timeout=60)
-        done = autocop("mine", str(fleet / "traces"), "--scheduler", address, "-o", str(tmp_path / "cluster.yaml"), cwd=fleet)
+        # paths relative to the command's folder: the workers are given them absolute
+        done = autocop("mine", "traces", "--scheduler", address, "-o", str(tmp_path / "cluster.yaml"), cwd=fleet)
         assert done.returncode == 0, done.stderr
         assert f"Dask cluster at {address} (2 workers)" in done.stderr
-        serial = autocop("mine", str(fleet / "traces"), "-o", str(tmp_path / "serial.yaml"), cwd=fleet)
+        serial = autocop("mine", "traces", "-o", str(tmp_path / "serial.yaml"), cwd=fleet)
         assert (tmp_path / "cluster.yaml").read_bytes() == (tmp_path / "serial.yaml").read_bytes()
         assert serial.returncode == 0
         # a sweep of a hyperparameter: each learning a task, each (value, seed) a task after it
         sweeps = {}
         for name, flags in {"serial": [], "cluster": ["--scheduler", address]}.items():
-            done = autocop("evaluate", "--sim", "warehouse", "--adaptations", str(ROOT / "generated" / "warehouse"),
-                           "--sweep", "gamma=0.9,0.99", "--start-from", str(ROOT / "traces" / "warehouse.qtable.json"),
+            done = autocop("evaluate", "--sim", "warehouse", "--adaptations", "generated/warehouse",
+                           "--sweep", "gamma=0.9,0.99", "--start-from", "traces/warehouse.qtable.json",
                            "--seeds", "2", "--episodes", "30", "--json", str(tmp_path / f"{name}-sweep.json"), *flags,
-                           cwd=tmp_path)
+                           cwd=ROOT)
             assert done.returncode == 0, done.stderr
             sweeps[name] = (tmp_path / f"{name}-sweep.json").read_bytes()
         assert sweeps["cluster"] == sweeps["serial"]
@@ -413,3 +416,11 @@ def test_a_large_file_on_two_workers_is_mined_in_spans_with_the_serial_bytes(tmp
 def test_a_missing_file_is_named_by_the_reader_when_files_are_cut_into_spans(tmp_path):
     with pytest.raises(AutocopError, match=r"missing.jsonl: no such file$"):
         mine_traces([tmp_path / "missing.jsonl"], span_bytes=100)
+
+
+def test_a_local_clusters_workers_run_without_the_timers_that_take_the_gil_from_a_task():
+    import dask
+
+    with engine(workers=1) as runner:
+        seen = list(runner.client.run(lambda: {key: dask.config.get(key) for key in LOCAL_WORKER_SETTINGS}).values())
+    assert seen == [LOCAL_WORKER_SETTINGS]
