@@ -1192,8 +1192,8 @@ class _Loop:
 
         def worth(method: str) -> bool:
             entry = tick.current  # the agent's entry of the state it is in
-            # execution.worth_continuing(next value, best atomic value, margin), inlined: asked
-            # before every step of every option (a call more was 2 % of the loop's time)
+            # execution.worth_continuing(next value, best atomic value, margin), inlined: it is
+            # asked before every step of every option
             return entry[0][methods[method]] >= entry[1] - values.margin
 
         agent.worth_continuing = worth
