@@ -11,8 +11,8 @@ Two comparisons, in one run:
   `record` uses for that environment (the catalog's): two learners with other rates explore
   differently and end different numbers of episodes, and a reset costs several steps (Taxi:
   8,691 episodes in 200,000 ticks at gamma 0.99 and epsilon 0.1, 4,699 at 0.6 and 0.2), which
-  would be compared instead of what `record` adds to a tick. Target: record >= 1.0x the
-  textbook loop on each.
+  would be compared instead of what `record` adds to a tick (the loop with the textbook's own
+  rates is printed beside it). Target: record >= 1.0x the textbook loop on each.
 
     python benchmarks/record_throughput.py [--steps N] [--repeats R] [--clock wall|cpu]
 
