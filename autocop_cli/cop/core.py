@@ -13,16 +13,21 @@ How a call is dispatched, and why it is cheap:
   active contexts, not once per activation. An activation, a `with` block or an adaptation
   changes only the slots of the context concerned; other methods keep their chains.
 * While no `with` block of a slot's contexts is open anywhere, the chain of every call is the
-  slot's `in_force`, which an activation or deactivation sets from the memo under the lock: the
-  dispatcher reads one attribute. Otherwise (or before the chain is memoised) it keeps the last
-  chain with the slot's `version` and the `with` extent it was resolved for; a miss resolves
-  the key from immutable snapshots without the lock, and takes the lock to build a chain the
-  memo lacks or to set `in_force`.
-* A context alone on a method (the control loop's activate, `option()`, deactivate) takes a
-  short path: nothing else adapting the method is active anywhere, so the activation puts the
-  dispatcher and the memoised chain in place without merging keys or bumping versions.
-* `proceed` finds where it is from a per-thread stack of frames; each call level pushes one
-  tuple and pops it in a `finally`, so an exception never leaves the stack or the chain changed.
+  slot's `in_force`, which an activation or deactivation sets from the memo: the dispatcher
+  reads one attribute. Otherwise (or before the chain is memoised) it keeps the last chain with
+  the slot's `version` and the `with` extent it was resolved for; a miss resolves the key from
+  immutable snapshots, and takes the lock to build a chain the memo lacks or to set `in_force`.
+* Whoever changes the runtime's state holds the token (`_Token`), taken by one atomic bytecode.
+  A context alone on its method of one object (the control loop's activate, `option()`,
+  deactivate, or a `with` block) takes only the token: nothing else adapting the method is
+  active anywhere, so the activation counts the context, puts the dispatcher and the memoised
+  chain in place, and gives the token back, without the lock, merging keys or bumping versions.
+  Every other change takes the lock, then the token. A reader never sees a half-made change:
+  what it reads (`in_force`, `cache`, the target's attribute) is replaced by one store each,
+  and a missing chain sends it to the locked path.
+* `proceed` finds where it is from a per-thread stack of frames: each dispatched call pushes one
+  and pops it in a `finally`; `proceed` moves the frame on to the next link while that runs and
+  back in a `finally`, so an exception never leaves the stack or the chain changed.
 
 Activations made with `with ctx:` live in a `contextvars` chain of `_Extent` nodes, so they are
 seen only by the thread or asyncio task that entered the block (and by tasks it starts while the
@@ -39,6 +44,7 @@ from __future__ import annotations
 
 import functools
 import threading
+import time
 from collections.abc import Callable
 from contextvars import ContextVar
 from dataclasses import dataclass
@@ -49,10 +55,38 @@ from autocop_cli.cop.errors import CopError
 from autocop_cli.cop.policies import ActivationAgePolicy, ActiveContext, Policy
 from autocop_cli.cop.traits import Trait, as_trait
 
-_lock = threading.RLock()  # guards every mutation; a call takes it only to build a new chain
-_acquire, _release = _lock.acquire, _lock.release  # cheaper than `with _lock` on the hot paths
+
+class _Token:
+    """The right to change the runtime's state: held by one thread at a time.
+
+    Whoever holds it is the only writer. `free` is set while nobody holds it; taking it is
+    ``del _token.free``, one bytecode, which the GIL makes atomic: of two threads, one deletes
+    the attribute and the other gets `AttributeError`. It costs a fraction of a lock's acquire
+    and release (two C calls), so the short paths of `Context.activate`, `deactivate` and a
+    `with` block take it and nothing else; one that finds it taken takes the locked path.
+    Every other change takes `_lock` first and then the token (`_take`), waiting while a short
+    path holds it. While a short path holds it, no user code runs and no object the garbage
+    collector tracks is made (a collection could run a finalizer), and no function is called
+    (the interpreter runs signal handlers and switches threads only at calls and loops): nothing
+    this thread does then can wait for the token it holds. A short path gives it back in a
+    `finally`.
+    """
+
+    __slots__ = ("free",)
+
+
+_token = _Token()
+_token.free = True
+_lock = threading.RLock()  # orders the changes that are not short paths; reentrant (policies)
+_acquire, _release = _lock.acquire, _lock.release
+_lock_depth = 0  # how deep the thread holding `_lock` is in it (it takes the token once)
 _clock = 0  # activation stamps: a larger stamp is a younger activation
 _policy: Policy = ActivationAgePolicy()
+# Contexts activated globally, a superset of those active now: activate()'s short path puts
+# its context in and deactivate()'s leaves it (a store of an existing key, instead of a
+# deletion and an insertion that make the dict grow and rebuild every few rounds). An entry
+# with no count is inactive; `_view` and `unadapt` drop those, and a context the short path
+# leaves is one its slot holds anyway.
 _globally_active: dict[Context, None] = {}
 _slots: dict[tuple[int, str], _Slot] = {}  # (id(target), method name) -> slot
 
@@ -69,13 +103,56 @@ _MAX_FIXED = 4  # parameters (the object included) up to which a dispatcher has 
 
 
 class _Calls(threading.local):
-    """Per-thread stack of (chain, index, object, args, kwargs) frames read by `proceed`."""
+    """Per-thread stack of [chain, index, object, args, kwargs] frames, one per dispatched call:
+    `proceed` runs the link after `index` and moves the frame there while it runs."""
 
     def __init__(self) -> None:
-        self.stack: list[tuple] = []
+        self.stack: list[list] = []
 
 
 _calls = _Calls()
+
+
+def _take() -> None:
+    """Take `_lock`, then the token (once however deep this thread is in `_lock`), waiting
+    for a short path that holds it to finish."""
+    global _lock_depth
+    _acquire()
+    try:
+        while not _lock_depth:
+            try:
+                del _token.free
+                break
+            except AttributeError:  # a short path holds it for a few bytecodes: let it run
+                time.sleep(0)
+    except BaseException:
+        _release()
+        raise
+    _lock_depth += 1
+
+
+def _give() -> None:
+    """Undo one `_take()`."""
+    global _lock_depth
+    _lock_depth -= 1
+    if not _lock_depth:
+        _token.free = True
+    _release()
+
+
+class _Exclusive:
+    """``with _exclusive:``: `_take()` and `_give()` around a block."""
+
+    __slots__ = ()
+
+    def __enter__(self) -> None:
+        _take()
+
+    def __exit__(self, exc_type: object, exc: object, traceback: object) -> None:
+        _give()
+
+
+_exclusive = _Exclusive()
 
 
 @dataclass(frozen=True, slots=True)
@@ -107,7 +184,10 @@ class Context:
     the current thread or asyncio task. Contexts compare by identity.
     """
 
-    __slots__ = ("name", "metadata", "_count", "_stamp", "_open_extents", "_adapted", "__weakref__")
+    __slots__ = (
+        "name", "metadata", "_count", "_stamp", "_open_extents", "_adapted", "_solo", "_alone",
+        "__weakref__",
+    )  # fmt: skip
 
     def __init__(self, name: str, **metadata: Any) -> None:
         if not isinstance(name, str) or not name:
@@ -118,6 +198,10 @@ class Context:
         self._stamp = 0  # when the global activation began
         self._open_extents = 0  # open `with` blocks in all threads and tasks
         self._adapted: dict[_Slot, None] = {}
+        # The one slot this context adapts when it adapts one method of one object (as generated
+        # adaptations do): activate(), deactivate() and `with` take a short path for it.
+        self._solo: _Slot | None = None
+        self._alone = (self,)  # the slots' key while this context alone is active
 
     def __repr__(self) -> str:
         return f"Context({self.name!r})"
@@ -130,7 +214,43 @@ class Context:
     def activate(self) -> None:
         """Activate globally (all threads); nested calls count and need as many `deactivate()`."""
         global _clock
-        _acquire()
+        slot = self._solo
+        if slot is not None:
+            # The base the dispatcher goes over, looked up before the token is taken: a class
+            # attribute's lookup may run a descriptor, and no user code runs while it is held.
+            # (So are the object's `__dict__`, which its first reading makes, and the chain.)
+            name, own, memo = slot.name, slot.target.__dict__, slot.memo
+            base = slot.base_source
+            if base is not _ABSENT:  # (else `_Missing` looks the method up when reached)
+                base = getattr(type(slot.target), name, _ABSENT)
+            chain = memo.get(self._alone)  # (None: the first call resolves it)
+            try:
+                del _token.free
+            except AttributeError:  # another thread is changing activations: the locked path
+                pass
+            else:
+                try:
+                    # The control loop's case: this context alone on its method, first activated,
+                    # the base as the memoised chains have it. Nothing else is live on the slot,
+                    # so nothing but this context's own state and the slot's say who is active.
+                    if (slot is self._solo and not slot.live and base is slot.base_source
+                            and memo is slot.memo and name not in own):
+                        _clock += 1
+                        self._count = 1
+                        self._stamp = _clock
+                        _globally_active[self] = None
+                        slot.live = 1
+                        slot.global_key = self._alone
+                        slot.in_force = chain
+                        own[name] = slot.installed_value = slot.installable
+                        return
+                finally:
+                    _token.free = True
+        self._activate_locked()
+
+    def _activate_locked(self) -> None:
+        global _clock
+        _take()
         try:
             count = self._count
             self._count = count + 1
@@ -141,11 +261,36 @@ class Context:
                 for slot in self._adapted:
                     slot.global_started(self)
         finally:
-            _release()
+            _give()
 
     def deactivate(self) -> None:
         """Undo one `activate()`; the last one withdraws the variations. Unpaired: `CopError`."""
-        _acquire()
+        try:
+            del _token.free
+        except AttributeError:  # another thread is changing activations: the locked path
+            pass
+        else:
+            try:
+                # The reverse of activate()'s short path: the last activation of this context,
+                # alone on its method, over no attribute of the target's own.
+                slot = self._solo
+                if (slot is not None and self._count == 1 and slot.live == 1 and not slot.blocks
+                        and slot.original is _ABSENT):
+                    self._count = 0  # (it stays in `_globally_active`)
+                    slot.live = 0
+                    slot.global_key = ()
+                    slot.in_force = None
+                    own, name = slot.target.__dict__, slot.name
+                    if name in own and own[name] is slot.installed_value:  # (else theirs stays)
+                        del own[name]
+                    slot.installed_value = None
+                    return
+            finally:
+                _token.free = True
+        self._deactivate_locked()
+
+    def _deactivate_locked(self) -> None:
+        _take()
         try:
             count = self._count
             if not count:
@@ -161,20 +306,55 @@ class Context:
                 for slot in self._adapted:
                     slot.global_ended(self)
         finally:
-            _release()
+            _give()
 
     def __enter__(self) -> Context:
         global _clock
-        _acquire()
+        node = _Extent(self, 0, _current_extent())  # stamped when the block is counted
+        slot = self._solo
+        if slot is not None:
+            # activate()'s short path for a block. What it stores is made, and what it reads
+            # looked up, before the token is taken (see `_Token`: nothing is made or called
+            # while it is held).
+            name, own = slot.name, slot.target.__dict__
+            base = slot.base_source
+            if base is not _ABSENT:  # (else `_Missing` looks the method up when reached)
+                base = getattr(type(slot.target), name, _ABSENT)
+            version = slot.version + 1
+            cache = (version, node, slot.memo.get(self._alone))  # (the chain may not be made yet)
+            try:
+                del _token.free
+            except AttributeError:  # another thread is changing activations: the locked path
+                pass
+            else:
+                try:
+                    short = (slot is self._solo and not slot.live and base is slot.base_source
+                             and name not in own and slot.version + 1 == version)
+                    if short:
+                        _clock += 1
+                        node.stamp = _clock
+                        self._open_extents = 1
+                        slot.blocks = 1
+                        slot.live = 1
+                        slot.version = version
+                        if cache[2] is not None:  # the block's chain, for its calls to find
+                            slot.cache = cache
+                        own[name] = slot.installed_value = slot.installable
+                finally:
+                    _token.free = True
+                if short:
+                    _EXTENT.set(node)
+                    return self
+        _take()
         try:
             _clock += 1
-            node = _Extent(self, _clock, _current_extent())
+            node.stamp = _clock
             self._open_extents += 1
             became_live = self._open_extents == 1 and not self._count
             for slot in self._adapted:
                 slot.block_opened(node, became_live)
         finally:
-            _release()
+            _give()
         _EXTENT.set(node)
         return self
 
@@ -185,7 +365,30 @@ class Context:
                 f"`with` block of context {self.name!r} ended out of order (blocks must nest)"
             )
         _EXTENT.set(node.parent)
-        _acquire()
+        try:
+            del _token.free
+        except AttributeError:  # another thread is changing activations: the locked path
+            pass
+        else:
+            try:
+                # The reverse of __enter__'s short path: this block was all that was active on
+                # the context's one method.
+                slot = self._solo
+                if (slot is not None and slot.live == 1 and slot.blocks == 1 and not self._count
+                        and self._open_extents == 1 and slot.original is _ABSENT):
+                    node.open = False
+                    self._open_extents = 0
+                    slot.blocks = 0
+                    slot.version += 1
+                    slot.live = 0
+                    own, name = slot.target.__dict__, slot.name
+                    if name in own and own[name] is slot.installed_value:  # (else theirs stays)
+                        del own[name]
+                    slot.installed_value = None
+                    return
+            finally:
+                _token.free = True
+        _take()
         try:
             node.open = False
             self._open_extents -= 1
@@ -193,7 +396,7 @@ class Context:
             for slot in self._adapted:
                 slot.block_closed(became_idle)
         finally:
-            _release()
+            _give()
 
     def adapt(self, target: object, trait: Trait | type[Trait]) -> None:
         """Associate `trait` with `target` (an object, or a class: all its instances).
@@ -204,7 +407,7 @@ class Context:
         """
         trait = as_trait(trait)
         _check_target(target, trait)
-        with _lock:
+        with _exclusive:
             for name in trait.methods:
                 slot = _slots.get((id(target), name))
                 if slot is not None and self in slot.entries:
@@ -220,11 +423,12 @@ class Context:
                 slot.entries[self] = function
                 self._adapted[slot] = None
                 slot.entries_changed(self, function, 1)
+            self._solo_changed()
 
     def unadapt(self, target: object, trait: Trait | type[Trait]) -> None:
         """Withdraw the association made by `adapt(target, trait)` (for instance on hot reload)."""
         trait = as_trait(trait)
-        with _lock:
+        with _exclusive:
             found = []
             for name, function in trait.methods.items():
                 slot = _slots.get((id(target), name))
@@ -234,12 +438,20 @@ class Context:
                 raise CopError(
                     f"context {self.name!r} has no adaptation of {_describe(target)} by {trait!r}"
                 )
+            if not self._count:  # (an entry deactivate()'s short path left)
+                _globally_active.pop(self, None)
             for slot in found:
                 function = slot.entries.pop(self)
                 del self._adapted[slot]
                 slot.entries_changed(self, function, -1)
                 if not slot.entries:
                     del _slots[(id(slot.target), slot.name)]
+            self._solo_changed()
+
+    def _solo_changed(self) -> None:
+        """Set `_solo` after the slots this context adapts changed (under the lock)."""
+        solo = next(iter(self._adapted)) if len(self._adapted) == 1 else None
+        self._solo = None if solo is None or solo.is_class else solo
 
 
 class _Missing:
@@ -471,7 +683,7 @@ class _Slot:
         extent, key = self._key_here()
         chain = self.memo.get(key)
         if chain is None or extent is _ANY_EXTENT:  # `in_force` is written under the lock only
-            with _lock:
+            with _exclusive:
                 version = self.version
                 extent, key = self._key_here()
                 chain = self.memo.get(key)
@@ -634,7 +846,7 @@ def _make_dispatcher(slot: _Slot, signature: tuple[str, ...] | None) -> Function
                 if version != slot.version or extent is not _current_extent():
                     chain = slot.resolve()
             stack = _calls.stack
-            stack.append((chain, 0, self, args, kwargs))
+            stack.append([chain, 0, self, args, kwargs])
             try:
                 if kwargs:
                     return chain[0](self, *args, **kwargs)
@@ -670,7 +882,7 @@ def make(slot):
             if version != slot.version or extent is not _current_extent():
                 chain = slot.resolve()
         stack = _calls.stack
-        stack.append((chain, 0, p0, ({rest}{"," if rest else ""}), _NO_KEYWORDS))
+        stack.append([chain, 0, p0, ({rest}{"," if rest else ""}), _NO_KEYWORDS])
         try:
             return chain[0]({params})
         finally:
@@ -690,27 +902,33 @@ def proceed(*args: Any, **kwargs: Any) -> Any:
     a variation, from a base method, or past the last variation of a method that has no base, it
     raises `CopError`.
     """
-    stack = _calls.stack
     try:
-        chain, index, obj, current_args, current_kwargs = stack[-1]
+        frame = _calls.stack[-1]
     except IndexError:  # (a `try` costs nothing until it catches)
         raise CopError("proceed() called outside a behavioral variation") from None
-    index += 1
-    if not (args or kwargs):
-        args, kwargs = current_args, current_kwargs
-    stack.append((chain, index, obj, args, kwargs))
+    # The call's frame moves on to the next link while it runs, and back after: no frame to
+    # make and push for each level.
+    chain, index, obj, current_args, current_kwargs = frame
+    after = index + 1
+    if args or kwargs:  # the rest of the chain gets these arguments
+        frame[1:] = after, obj, args, kwargs
+        try:
+            return chain[after](obj, *args, **kwargs)
+        finally:
+            frame[1:] = index, obj, current_args, current_kwargs
+    frame[1] = after
     try:
-        if kwargs:
-            return chain[index](obj, *args, **kwargs)
+        if current_kwargs:
+            return chain[after](obj, *current_args, **current_kwargs)
         # Explicit arguments for the usual arities: a call with *args costs several times more.
-        count = len(args)
+        count = len(current_args)
         if count == 1:
-            return chain[index](obj, args[0])
+            return chain[after](obj, current_args[0])
         if not count:
-            return chain[index](obj)
-        return chain[index](obj, *args)
+            return chain[after](obj)
+        return chain[after](obj, *current_args)
     finally:
-        stack.pop()
+        frame[1] = index
 
 
 def _is_active_in(context: Context, extent: _Extent | None) -> bool:
@@ -725,6 +943,8 @@ def _is_active_in(context: Context, extent: _Extent | None) -> bool:
 
 def _view(extent: _Extent | None) -> dict[Context, list[int]]:
     """Contexts active here -> [stamp when their activation here began, activation count]."""
+    for ctx in [ctx for ctx in _globally_active if not ctx._count]:
+        del _globally_active[ctx]
     view = {ctx: [ctx._stamp, ctx._count] for ctx in _globally_active}
     node = extent
     while node is not None:
@@ -741,7 +961,7 @@ def _view(extent: _Extent | None) -> dict[Context, list[int]]:
 
 def active_contexts() -> list[ActiveContext]:
     """The contexts active in the current thread or task, youngest activation first."""
-    with _lock:
+    with _exclusive:
         view = _view(_current_extent())
         return [
             ActiveContext(ctx, _clock - stamp, count)
@@ -755,7 +975,7 @@ def resolved_chain(target: object, method_name: str) -> list[ChainLink]:
     Instance variations come first, then those of its class and of the class's parents, each
     level ordered by the policy. The list has no base link when the method has no base.
     """
-    with _lock:
+    with _exclusive:
         view = _view(_current_extent())
         links: list[ChainLink] = []
         if isinstance(target, type):
@@ -789,7 +1009,7 @@ def set_policy(policy: Policy) -> Policy:
     global _policy
     if not callable(getattr(policy, "order", None)):
         raise CopError(f"a policy needs an order(method, candidates) method, got {policy!r}")
-    with _lock:
+    with _exclusive:
         previous, _policy = _policy, policy
         for slot in _slots.values():
             slot.policy_changed()
