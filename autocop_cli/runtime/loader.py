@@ -202,9 +202,10 @@ class AdaptationRuntime:
         gone = set() if vouched else set(self._seen)
         events: list[ReloadEvent] = []
         changed: list[tuple[str, tuple[int, int, int, int], bytes, str]] = []
+        folder = os.fspath(self.folder)  # joined as text: a Path per file was most of a check
         for name in listing:
             try:
-                info = os.lstat(self.folder / name)
+                info = os.lstat(os.path.join(folder, name))
             except FileNotFoundError:
                 gone.add(name)
                 continue
