@@ -727,6 +727,20 @@ def test_threads_in_the_middle_of_a_chain_do_not_disturb_each_other():
     assert results["fast"] == [["A", "base", 2, 0]] * 3
 
 
+def test_a_call_through_a_dispatcher_looked_up_in_an_earlier_block_does_not_hide_the_next_block():
+    # what another thread does between a lookup of `agent.drive` and the call: the block ends
+    # (the dispatcher leaves the instance) and the call then finds no block; the next block's
+    # calls must still run its variation
+    agent, ctx = Agent(), Context("A")
+    ctx.adapt(agent, tagging("A"))
+    with ctx:
+        looked_up = agent.drive
+    assert looked_up(1) == ["base", 1, 0]
+    with ctx:
+        assert agent.drive(1) == ["A", "base", 1, 0]
+    assert agent.drive(1) == ["base", 1, 0] and "drive" not in vars(agent)
+
+
 def test_concurrent_with_blocks_in_many_threads_leave_nothing_behind(switching_often):
     agent, contexts = Agent(), [Context("A"), Context("B")]
     for ctx in contexts:

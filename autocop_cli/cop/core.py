@@ -336,6 +336,9 @@ class Context:
                         self._open_extents = 1
                         slot.blocks = 1
                         slot.live = 1
+                        # (a call that looked the dispatcher up before the last block closed
+                        # may have put the chain of no block there since: blocks matter now)
+                        slot.in_force = None
                         slot.version = version
                         if cache[2] is not None:  # the block's chain, for its calls to find
                             slot.cache = cache
