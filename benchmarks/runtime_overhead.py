@@ -38,9 +38,11 @@ def best(repeats: int, action) -> float:
 
 
 def inert_agent(actions: list[str]) -> object:
-    """A stand-in agent whose actions do nothing (to time the dispatch alone)."""
-    methods = {name: (lambda self: None) for name in actions}
+    """A stand-in agent whose actions do nothing (to time the dispatch alone): it has no state
+    to check, so an option runs its steps open-loop."""
+    methods: dict[str, object] = {name: (lambda self: None) for name in actions}
     methods["has_action"] = lambda self, name: name in actions
+    methods["interruptible"] = False
     return type("Inert", (), methods)()
 
 
