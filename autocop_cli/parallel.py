@@ -175,8 +175,8 @@ def engine(workers: int | None = None, scheduler: str | None = None) -> Iterator
 
 # What the workers of a local cluster change from Dask's defaults: each wakes the worker's event
 # loop thread, which then takes the GIL from the task (benchmarks/fleet_overhead.py measures the
-# CPU that a worker's other threads spend while it mines: 6.5 % of the task's with Dask's
-# defaults less the profiler, 1 % with these).
+# CPU that a worker's other threads spend while it mines: at a load average of 3, 4.8 % of the
+# task's with Dask's defaults less the profiler, 0.8 % with these; 2.1 % and 1.4 % when quiet).
 LOCAL_WORKER_SETTINGS = {
     # the statistical profiler samples the task's stack every 10 ms, for a dashboard page that a
     # command of a few seconds is not watched on (with it, mining ran 15-20 % slower in a worker)
