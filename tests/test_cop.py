@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import asyncio
+import gc
 import signal
 import subprocess
 import sys
 import threading
+import weakref
 
 import pytest
 
@@ -24,6 +26,7 @@ from autocop_cli.cop import (
     resolved_chain,
     set_policy,
 )
+from autocop_cli.cop import core as cop_core
 from autocop_cli.errors import AutocopError
 
 
@@ -131,6 +134,51 @@ def test_with_block_is_nestable_and_reentrant():
         assert ctx.is_active
         assert agent.drive(1) == ["A", "base", 1, 0]
     assert not ctx.is_active
+    assert agent.drive(1) == ["base", 1, 0]
+
+
+def test_with_blocks_that_end_out_of_order_raise_and_the_others_still_end():
+    agent, outer, inner = Agent(), Context("outer"), Context("inner")
+    outer.adapt(agent, tagging("outer"))
+    inner.adapt(agent, tagging("inner"))
+    outer.__enter__()
+    inner.__enter__()
+    with pytest.raises(CopError, match="ended out of order"):
+        outer.__exit__(None, None, None)
+    assert agent.drive(1) == ["inner", "outer", "base", 1, 0]
+    inner.__exit__(None, None, None)
+    with pytest.raises(CopError, match="ended out of order"):
+        inner.__exit__(None, None, None)
+    assert agent.drive(1) == ["outer", "base", 1, 0]
+    outer.__exit__(None, None, None)
+    assert not outer.is_active and not inner.is_active
+    assert "drive" not in vars(agent)
+
+
+def test_ended_with_blocks_keep_no_context_alive_and_do_not_pile_up():
+    # a block's end leaves its closed node as the thread's current extent (cheaper than
+    # resetting the context variable): it must hold no context, and the next block must not
+    # be chained under it
+    agent, ctx = Agent(), Context("A")
+    ctx.adapt(agent, tagging("A"))
+
+    def nodes_after(blocks: int) -> int:
+        for _ in range(blocks):
+            with ctx:
+                with ctx:
+                    assert agent.drive(1) == ["A", "base", 1, 0]
+        gc.collect()
+        return sum(isinstance(obj, cop_core._Extent) for obj in gc.get_objects())
+
+    assert nodes_after(1000) == nodes_after(1)
+    passing = Context("passing")
+    with passing:
+        assert passing.is_active
+    assert not passing.is_active
+    collected = weakref.ref(passing)
+    del passing
+    gc.collect()
+    assert collected() is None
     assert agent.drive(1) == ["base", 1, 0]
 
 
@@ -985,6 +1033,41 @@ def test_with_block_is_isolated_per_asyncio_task():
     inside, outside = asyncio.run(main())
     assert inside == ["A", "base", 1, 0]
     assert outside == ["base", 1, 0]
+
+
+def test_a_task_started_in_a_with_block_sees_neither_later_blocks_nor_ended_ones():
+    agent, ctx = Agent(), Context("A")
+    ctx.adapt(agent, tagging("A"))
+
+    async def child(first_closed: asyncio.Event, second_open: asyncio.Event, seen: list):
+        await first_closed.wait()
+        await second_open.wait()
+        seen.append(agent.drive(1))  # the parent is in a second block, begun after this task
+        with ctx:
+            seen.append(agent.drive(2))
+            await asyncio.sleep(0)  # the parent calls in the middle of this task's block
+        seen.append(agent.drive(3))
+
+    async def main():
+        first_closed, second_open, seen = asyncio.Event(), asyncio.Event(), []
+        with ctx:
+            task = asyncio.create_task(child(first_closed, second_open, seen))
+            await asyncio.sleep(0)
+        first_closed.set()
+        parent = [agent.drive(0)]
+        with ctx:
+            second_open.set()
+            await asyncio.sleep(0)
+            await asyncio.sleep(0)
+            parent.append(agent.drive(4))
+        parent.append(agent.drive(5))
+        await task
+        return seen, parent
+
+    seen, parent = asyncio.run(main())
+    assert seen == [["base", 1, 0], ["A", "base", 2, 0], ["base", 3, 0]]
+    assert parent == [["base", 0, 0], ["A", "base", 4, 0], ["base", 5, 0]]
+    assert "drive" not in vars(agent)
 
 
 def test_a_task_started_in_a_with_block_sees_it_only_while_the_block_is_open():

@@ -102,15 +102,18 @@ _NO_KEYWORDS: dict[str, Any] = {}  # the keyword arguments of a call without any
 _MAX_FIXED = 4  # parameters (the object included) up to which a dispatcher has the method's own
 
 
-class _Calls(threading.local):
-    """Per-thread stack of [chain, index, object, args, kwargs] frames, one per dispatched call:
-    `proceed` runs the link after `index` and moves the frame there while it runs."""
+# `_calls.stack`: this thread's stack of [chain, index, object, args, kwargs] frames, one per
+# dispatched call; `proceed` runs the link after `index` and moves the frame there while it runs.
+# A plain `threading.local`, whose attributes are read from the thread's dict directly (those of
+# a subclass are looked up on its type first, at every call and every `proceed`); a thread's
+# first dispatched call makes its stack.
+_calls = threading.local()
 
-    def __init__(self) -> None:
-        self.stack: list[list] = []
 
-
-_calls = _Calls()
+def _new_stack() -> list[list]:
+    """This thread's stack of frames, made by its first dispatched call."""
+    stack = _calls.stack = []
+    return stack
 
 
 def _take() -> None:
@@ -164,15 +167,19 @@ class ChainLink:
 
 
 class _Extent:
-    """One open `with ctx:` block in the current thread or task, linked to the enclosing one."""
+    """One `with ctx:` block in the current thread or task, linked to the enclosing one.
+
+    `Context.__enter__` makes it field by field (an `__init__` is one more Python call, which
+    costs more than the stores) and stamps it when the block is counted. The block's end closes
+    it and drops its context, but leaves it the current extent (a `ContextVar.set` costs more
+    than the rest of the end): readers skip nodes that are not open, and the next block is made
+    the child of the innermost open one.
+    """
 
     __slots__ = ("context", "stamp", "parent", "open")
 
-    def __init__(self, context: Context, stamp: int, parent: _Extent | None) -> None:
-        self.context = context
-        self.stamp = stamp
-        self.parent = parent
-        self.open = True
+
+_new_extent = object.__new__  # `_new_extent(_Extent)`: a node whose fields are not set yet
 
 
 class Context:
@@ -310,7 +317,11 @@ class Context:
 
     def __enter__(self) -> Context:
         global _clock
-        node = _Extent(self, 0, _current_extent())  # stamped when the block is counted
+        parent = _current_extent()
+        while parent is not None and not parent.open:  # (a block ended here leaves its node)
+            parent = parent.parent
+        node = _new_extent(_Extent)  # stamped when the block is counted
+        node.context, node.parent, node.open = self, parent, True
         slot = self._solo
         if slot is not None:
             # activate()'s short path for a block. What it stores is made, and what it reads
@@ -363,11 +374,12 @@ class Context:
 
     def __exit__(self, exc_type: object, exc: object, traceback: object) -> None:
         node = _current_extent()
-        if node is None or node.context is not self or not node.open:
+        while node is not None and not node.open:  # blocks ended inside this one
+            node = node.parent
+        if node is None or node.context is not self:
             raise CopError(
                 f"`with` block of context {self.name!r} ended out of order (blocks must nest)"
             )
-        _EXTENT.set(node.parent)
         try:
             del _token.free
         except AttributeError:  # another thread is changing activations: the locked path
@@ -380,6 +392,7 @@ class Context:
                 if (slot is not None and slot.live == 1 and slot.blocks == 1 and not self._count
                         and self._open_extents == 1 and slot.original is _ABSENT):
                     node.open = False
+                    node.context = None  # (the node may stay current: it keeps nothing alive)
                     self._open_extents = 0
                     slot.blocks = 0
                     slot.version += 1
@@ -394,6 +407,7 @@ class Context:
         _take()
         try:
             node.open = False
+            node.context = None
             self._open_extents -= 1
             became_idle = not self._open_extents and not self._count
             for slot in self._adapted:
@@ -848,7 +862,10 @@ def _make_dispatcher(slot: _Slot, signature: tuple[str, ...] | None) -> Function
                 version, extent, chain = slot.cache
                 if version != slot.version or extent is not _current_extent():
                     chain = slot.resolve()
-            stack = _calls.stack
+            try:
+                stack = _calls.stack
+            except AttributeError:  # (a `try` costs nothing until it catches)
+                stack = _new_stack()
             stack.append([chain, 0, self, args, kwargs])
             try:
                 if kwargs:
@@ -884,7 +901,10 @@ def make(slot):
             version, extent, chain = slot.cache
             if version != slot.version or extent is not _current_extent():
                 chain = slot.resolve()
-        stack = _calls.stack
+        try:
+            stack = _calls.stack
+        except AttributeError:  # the thread's first dispatched call
+            stack = _new_stack()
         stack.append([chain, 0, p0, ({rest}{"," if rest else ""}), _NO_KEYWORDS])
         try:
             return chain[0]({params})
@@ -907,7 +927,7 @@ def proceed(*args: Any, **kwargs: Any) -> Any:
     """
     try:
         frame = _calls.stack[-1]
-    except IndexError:  # (a `try` costs nothing until it catches)
+    except (AttributeError, IndexError):  # (a `try` costs nothing until it catches)
         raise CopError("proceed() called outside a behavioral variation") from None
     # The call's frame moves on to the next link while it runs, and back after: no frame to
     # make and push for each level.
