@@ -36,6 +36,7 @@ import sys
 import threading
 import time
 from collections.abc import Callable
+from contextvars import ContextVar
 
 from autocop_cli.cop import Context, Trait, proceed
 
@@ -224,6 +225,56 @@ def token_pair() -> Callable[[], None]:
     return step
 
 
+def context_variable_sets() -> Callable[[], None]:
+    """What a `with` block pays for being seen by its thread or task alone: a `ContextVar` set
+    (a new mapping and a token each time), twice a round as the block's start and its end paid
+    before the end stopped resetting it."""
+    variable = ContextVar("cop_dispatch_building_block", default=None)
+    set_value, first, second = variable.set, object(), object()
+
+    def step() -> None:
+        set_value(first)
+        set_value(second)
+
+    return step
+
+
+def thread_local_read() -> Callable[[], None]:
+    """What the dispatcher and `proceed` each pay to find the thread's stack of frames."""
+    calls = threading.local()
+    calls.stack = []
+
+    def step() -> None:
+        calls.stack
+
+    return step
+
+
+def _takes_anything(*args, **kwargs):  # (as `proceed` does)
+    return args
+
+
+def _takes_nothing():
+    return None
+
+
+def variadic_call() -> Callable[[], None]:
+    """What `proceed()` pays for its signature: a call of a function of (*args, **kwargs),
+    which makes a new keyword dict every time (the next row calls a function of no parameters)."""
+
+    def step() -> None:
+        _takes_anything()
+
+    return step
+
+
+def plain_function_call() -> Callable[[], None]:
+    def step() -> None:
+        _takes_nothing()
+
+    return step
+
+
 def contextpy3_figures(cp: object) -> dict[str, Callable[[int], int]]:
     """The same situations written with ContextPy3 layers and `around` advice."""
     layers = [cp.Layer(f"L{i}") for i in range(3)]
@@ -320,6 +371,10 @@ def measured_here(calls: int, repeats: int) -> dict[str, float]:
         "1 active variation, no proceed": _calls_of_drive(adapted(1, 1, _direct_variation)),
         "building block: RLock acquire + release": _rounds(lock_pair()),
         "building block: the token taken + given back": _rounds(token_pair()),
+        "building block: two ContextVar.set": _rounds(context_variable_sets()),
+        "building block: a threading.local read": _rounds(thread_local_read()),
+        "building block: call of f(*args, **kwargs)": _rounds(variadic_call()),
+        "building block: call of f()": _rounds(plain_function_call()),
     }
     try:
         import contextpy3

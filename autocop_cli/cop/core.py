@@ -32,7 +32,9 @@ How a call is dispatched, and why it is cheap:
 Activations made with `with ctx:` live in a `contextvars` chain of `_Extent` nodes, so they are
 seen only by the thread or asyncio task that entered the block (and by tasks it starts while the
 block is open). When the block ends its node is closed: a task that outlived the block no
-longer sees the activation.
+longer sees the activation. The end does not reset the context variable (its start's
+`ContextVar.set` is the dearest step of a block): the closed node stays current until the next
+block, which goes under the innermost open node; readers skip closed nodes.
 
 A policy's order is memoised per tuple of active contexts: it must depend on the candidates'
 order of age and on the contexts (their metadata), not on the age values or counts alone. The
