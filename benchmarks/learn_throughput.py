@@ -33,13 +33,24 @@ of CPU time (from the first point of the learning curve, 1,000 ticks in, to the 
 replays" the loop's ticks/s (wall clock) without the replays' time, and "outside" the seconds of the `learn` call outside the loop (expanding the
 options, the rows and tries, the selection and its replays), and "digest" a digest of what the run learned (values, update counts, curve,
 adaptations): two versions of the learner that agree on it learned the same, byte for byte.
+
+`--baseline CHECKOUT` also learns each of these option sets with another version of autocop (a
+checkout, imported through `PYTHONPATH`, in a fresh process: "baseline t/s", its defaults,
+best of R). The target was set beside the figures of autocop at 2fe3c34 on the machine it was
+set on (`TARGETS_MACHINE`: 565,000 ticks/s with 49 options a state, 70,000 with 5,449); with
+that checkout as the baseline, its rate here over its rate there is this machine's speed on
+that work, and the target is printed at that speed ("target here").
 """
 
 from __future__ import annotations
 
 import argparse
 import hashlib
+import json
 import math
+import os
+import subprocess
+import sys
 import tempfile
 import time
 from dataclasses import dataclass, replace
@@ -52,6 +63,38 @@ from autocop_cli.mining import MineParams, OptionSet, mine_trace, write_options
 from autocop_cli.record import record
 
 TRACES = Path(__file__).resolve().parent.parent / "traces"
+WIDE_TARGET = 300_000  # ticks/s with 5,000 options a state
+# Learning's ticks/s with autocop at 2fe3c34 on the machine the target was set on (the issue
+# that set it), by options a state.
+TARGETS_MACHINE = {49: 565_000, 5_449: 70_000}
+
+# Run by another checkout's interpreter (--baseline): only what every version has (read_options,
+# learn, LearnParams(decisions=...), the result's ticks, decisions and seconds), the gate off
+# where there is one. argv: options file, ticks, repeats. Prints {"ticks", "ticks_per_second"}.
+BASELINE_CHILD = """
+import dataclasses, json, sys
+from autocop_cli import sims
+from autocop_cli.learning import LearnParams, learn
+from autocop_cli.mining import read_options
+options, ticks, repeats = read_options(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3])
+no_gate = {"gate_rollouts": 0} if "gate_rollouts" in {f.name for f in dataclasses.fields(LearnParams)} else {}
+probe = learn(options, sims.make("driving"), LearnParams(decisions=5000, **no_gate))
+params = LearnParams(decisions=max(1, round(ticks * probe.decisions / probe.ticks)), **no_gate)
+runs = [learn(options, sims.make("driving"), params) for _ in range(repeats)]
+best = max(runs, key=lambda run: run.ticks / run.seconds)
+print(json.dumps({"ticks": best.ticks, "ticks_per_second": best.ticks / best.seconds}))
+"""
+
+
+def baseline_rate(checkout: str, options: OptionSet, folder: Path, ticks: int, repeats: int) -> float:
+    """Learning's ticks/s on ``options`` with the autocop of ``checkout`` (``BASELINE_CHILD``)."""
+    path = folder / "baseline-options.yaml"
+    write_options(path, options)
+    done = subprocess.run(
+        [sys.executable, "-c", BASELINE_CHILD, str(path), str(ticks), str(repeats)],
+        env={**os.environ, "PYTHONPATH": os.path.abspath(checkout)}, capture_output=True, text=True, check=True,
+    )
+    return json.loads(done.stdout.splitlines()[-1])["ticks_per_second"]
 
 
 def record_ticks_per_second(sim: str, ticks: int, folder: Path) -> float:
@@ -154,7 +197,9 @@ def wide_rows(args: argparse.Namespace, folder: Path) -> None:
     print(f"\noptions a state: {len(pool.states)} states, {pool.option_count:,} options mined, "
           f"largest state {max(len(e.options) for e in pool.states):,}; learning ticks/s, best of {args.repeats}")
     print(f"{'per state':>9} {'largest':>8} {'options':>8} {'ticks':>8} {'updates':>8} {'learn t/s':>10} {'cpu t/s':>8} {'2nd half':>9} "
-          f"{'replays':>15} {'no replays':>11} {'outside':>8} {'no match':>9} {'open-loop':>10}  digest")
+          f"{'replays':>15} {'no replays':>11} {'outside':>8} {'no match':>9} {'open-loop':>10}  digest"
+          + (f" {'baseline t/s':>12} {'now/baseline':>12}" if args.baseline else ""))
+    baselines = {}
     for per_state in WIDE_SIZES:
         options = first_options(pool, per_state)
         if per_state == WIDE_SIZES[-1] and args.wide_out is not None:
@@ -174,10 +219,21 @@ def wide_rows(args: argparse.Namespace, folder: Path) -> None:
         print(f"{per_state:>9,} {max(len(e.options) for e in options.states):>8,} {options.option_count:>8,} {best.ticks:>8} "
               f"{best.option_updates / best.ticks:>8.2f} {figures[0]:>10,.0f} {best.cpu:>8,.0f} {best.later_half:>9,.0f} {replays:>15} "
               f"{best.ticks / (best.loop_seconds - best.replay_seconds):>11,.0f} {best.outside_seconds:>7.2f}s "
-              f"{figures[1]:>9,.0f} {figures[2]:>10,.0f}  {best.digest}")
+              f"{figures[1]:>9,.0f} {figures[2]:>10,.0f}  {best.digest}", end="")
+        if args.baseline:
+            baselines[per_state] = baseline_rate(args.baseline, options, folder, args.ticks, args.repeats)
+            print(f" {baselines[per_state]:>12,.0f} {figures[0] / baselines[per_state]:>12.2f}", end="")
+        print()
+        if per_state == WIDE_SIZES[-1]:
+            widest = figures[0]
     print(f"floors on driving, {args.ticks:,} ticks per CPU second: env.step alone {step_ticks_per_second(args.ticks):,.0f} ticks/s, "
           f"atomic Q-learning (agent.train_atomic) {atomic_ticks_per_second(args.ticks):,.0f}")
-    print("target: learn >= 300,000 ticks/s with 5,000 options a state")
+    print(f"target: learn >= {WIDE_TARGET:,} ticks/s with 5,000 options a state")
+    if args.baseline:
+        for (there_options, there), here_options in zip(TARGETS_MACHINE.items(), (WIDE_SIZES[0], WIDE_SIZES[-1])):
+            speed = baselines[here_options] / there
+            print(f"the baseline here at {here_options:,} options a state / there at {there_options:,}: {speed:.2f}; "
+                  f"target here {WIDE_TARGET * speed:,.0f} ticks/s; now at 5,000: {widest / (WIDE_TARGET * speed):.2f} of it")
 
 
 def step_ticks_per_second(ticks: int) -> float:
@@ -225,6 +281,8 @@ def main() -> None:
     parser.add_argument("--wide-only", action="store_true", help="only those rows")
     parser.add_argument("--wide-ticks", type=int, default=400_000, help="ticks of the trace the wide options are mined from")
     parser.add_argument("--wide-out", help="a folder to write the option set of 5,000 a state in")
+    parser.add_argument("--baseline", metavar="CHECKOUT",
+                        help="also learn the wide option sets with the autocop of this checkout (2fe3c34: the target at this machine's speed)")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         if not args.wide_only:

@@ -15,6 +15,13 @@ measured in the same run, is the figure that survives load (the load average is 
 ``--clock cpu`` counts the process's CPU time instead of the wall clock.
 Targets: mine >= 600,000 rows/s end to end (reading, mining, writing options.yaml) on every JSONL
 layout, >= 500,000 on CSV, peak memory < 100 MB.
+
+``--baseline CHECKOUT`` also parses and mines each file with another version of autocop (a
+checkout, imported through ``PYTHONPATH``) in the same run. The targets were set beside the
+figures of autocop at 2fe3c34 on the machine they were set on (``TARGETS_MACHINE``: rows/s of
+parsing alone); with that checkout as the baseline, its parse rate here over its rate there is
+this machine's speed on that work, and the table prints each target at that speed
+("target here"), beside what the current version mines.
 """
 
 from __future__ import annotations
@@ -30,6 +37,10 @@ import time
 from pathlib import Path
 
 LAYOUTS = ("compact", "default", "reordered", "explicit", "csv")
+TARGETS = {"compact": 600_000, "default": 600_000, "reordered": 600_000, "explicit": 600_000, "csv": 500_000}
+# Rows/s of parsing 1M rows with autocop at 2fe3c34 on the machine the targets were set on
+# (the issue that set them; it did not measure the explicit layout).
+TARGETS_MACHINE = {"compact": 1_040_000, "default": 180_000, "reordered": 206_000, "csv": 387_000}
 
 
 def child(task: str, trace: str, out: str) -> None:
@@ -89,12 +100,15 @@ def reference(trace: str) -> int:
     return rows
 
 
-def measure(task: str, trace: Path, repeats: int, clock: str) -> dict:
+def measure(task: str, trace: Path, repeats: int, clock: str, checkout: str | None = None) -> dict:
+    """The best of ``repeats`` fresh processes doing ``task`` on ``trace``, with the autocop of
+    ``checkout`` when given (else this one)."""
+    env = None if checkout is None else {**os.environ, "PYTHONPATH": os.path.abspath(checkout)}
     best = None
     for _ in range(repeats):
         result = subprocess.run(
             [sys.executable, __file__, "--child", task, str(trace), str(trace.with_suffix(".options.yaml"))],
-            capture_output=True, text=True, check=True,
+            capture_output=True, text=True, check=True, env=env,
         )
         figures = json.loads(result.stdout)
         figures["seconds"] = figures[clock]
@@ -124,6 +138,8 @@ def main() -> None:
     parser.add_argument("--layouts", default=",".join(LAYOUTS), help=f"comma-separated, of {', '.join(LAYOUTS)}")
     parser.add_argument("--clock", choices=("wall", "cpu"), default="wall",
                         help="seconds of wall-clock time, or of the process's CPU time (on a loaded machine)")
+    parser.add_argument("--baseline", metavar="CHECKOUT",
+                        help="also parse and mine with the autocop of this checkout (2fe3c34: the targets at this machine's speed)")
     parser.add_argument("--child", nargs=3, metavar=("TASK", "TRACE", "OUT"), help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
@@ -135,6 +151,7 @@ def main() -> None:
     print(f"{n:,} rows, best of {args.repeats}, {args.clock} time; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     print(f"{'layout':>9}  {'reference':>9}  {'parse rows/s':>12}  {'mine rows/s':>11}  {'mine/ref':>8}  "
           f"{'parse peak':>10}  {'mine peak':>9}  options")
+    calibrated = []
     with tempfile.TemporaryDirectory() as tmp:
         compact = Path(tmp) / "compact.jsonl"
         record("driving", compact, steps=n, seed=0)
@@ -156,8 +173,24 @@ def main() -> None:
                 f"{layout:>9}  {ref_rate:>9,.0f}  {parse_rate:>12,.0f}  {mine_rate:>11,.0f}  {mine_rate / ref_rate:>8.2f}  "
                 f"{parse['peak_mb']:>8.1f}MB  {mined['peak_mb']:>7.1f}MB  {mined['options']} in {mined['states']} states"
             )
+            if args.baseline:
+                old_parse = measure("parse", trace, args.repeats, args.clock, args.baseline)
+                old_mine = measure("mine", trace, args.repeats, args.clock, args.baseline)
+                calibrated.append((layout, n / old_parse["seconds"], n / old_mine["seconds"], mine_rate))
             if trace != compact:
                 trace.unlink()
+    if calibrated:
+        print(f"\nbaseline {args.baseline} in the same run; 'target here' = target x baseline parse here / "
+              "baseline parse on the targets' machine")
+        print(f"{'layout':>9}  {'baseline parse':>14}  {'baseline mine':>13}  {'mine now':>9}  {'now/baseline':>12}  "
+              f"{'machine speed':>13}  {'target here':>11}  {'now/target here':>15}")
+        for layout, old_parse_rate, old_mine_rate, mine_rate in calibrated:
+            there = TARGETS_MACHINE.get(layout)
+            speed = f"{old_parse_rate / there:>13.2f}" if there else f"{'-':>13}"
+            target = f"{TARGETS[layout] * old_parse_rate / there:>11,.0f}" if there else f"{'-':>11}"
+            versus = f"{mine_rate / (TARGETS[layout] * old_parse_rate / there):>15.2f}" if there else f"{'-':>15}"
+            print(f"{layout:>9}  {old_parse_rate:>14,.0f}  {old_mine_rate:>13,.0f}  {mine_rate:>9,.0f}  "
+                  f"{mine_rate / old_mine_rate:>12.2f}  {speed}  {target}  {versus}")
     print(f"load average at the end {os.getloadavg()[0]:.1f}")
 
 
