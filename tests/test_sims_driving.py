@@ -1,10 +1,13 @@
 """The driving simulator's rules (docs/simulators.md): overtakes, crashes, traffic, rewards, metrics."""
 
+import random
+
 import pytest
 
 from autocop_cli import sims
 from autocop_cli.agent import train_atomic
 from autocop_cli.errors import AutocopError
+from autocop_cli.sims.base import metric_reader
 
 
 def run(env, actions):
@@ -162,6 +165,29 @@ def test_metrics_are_counted_every_tick():
     assert metrics["over_limit"] == 2  # (70, 1) and (70, 0)
     assert metrics["too_slow"] == 1
     assert metrics["distance"] == 10 * (60 + 60 + 70 + 70 + 60 + 50)
+
+
+def test_one_metric_read_alone_is_the_metrics_value():
+    # The control loop reads crashes around every adaptation through metric_reader; it must
+    # agree with the whole mapping, counters and visit-based counts alike, across a change.
+    env = sims.make("driving")
+    env.schedule_change(300, "speed_limit", 80)
+    env.reset(seed=3)
+    read = metric_reader(env)
+    choices = random.Random(2)
+    for t in range(600):
+        env.step(choices.randrange(5))
+        if t % 97 == 0 or t == 599:
+            metrics = env.metrics
+            assert {name: read(name) for name in metrics} == metrics
+    assert env.metrics["crashes"] > 0 and env.metrics["over_limit"] > 0
+
+
+def test_an_environment_without_metric_is_read_through_its_metrics():
+    class Counting:
+        metrics = {"crashes": 4}
+
+    assert metric_reader(Counting())("crashes") == 4
 
 
 def test_reset_can_start_in_every_state_that_can_arise():

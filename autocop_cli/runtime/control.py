@@ -41,6 +41,7 @@ from autocop_cli.execution import NOT_WORTH_IT, Interruption
 from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, sha256_file
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, LoadedAdaptation, ReloadEvent
+from autocop_cli.sims.base import metric_reader
 
 State = tuple[int | bool | str, ...]
 
@@ -416,6 +417,7 @@ def _control(
     goal_reached = False
     interrupted_at: dict[int, int] = {}
     split = [name for name in BY_CHOOSER if name in env.metrics] if in_force else []
+    metric = metric_reader(env)
     in_adaptations = dict.fromkeys(split, 0)
     state = agent.reset(seed)
     while done != limit:
@@ -425,17 +427,15 @@ def _control(
             action = choose(state, False)
             act(action)
         else:
-            before = env.metrics if split else None
+            before = [metric(name) for name in split]
             stopped = _execute(adaptation, agent, runtime, reloads, clock)
             adapted += 1
             if stopped is not None and not agent.episode_over:
                 interruptions += 1
                 value_stops += stopped.reason == NOT_WORTH_IT
                 interrupted_at[stopped.step] = interrupted_at.get(stopped.step, 0) + 1
-            if before is not None:
-                after = env.metrics
-                for name in split:
-                    in_adaptations[name] += after[name] - before[name]
+            for name, value in zip(split, before):
+                in_adaptations[name] += metric(name) - value
         if not is_goal(state):
             interventions += 1
         done += 1

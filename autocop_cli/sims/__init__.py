@@ -271,6 +271,8 @@ class _Completed:
         self.describe = getattr(env, "describe", lambda: {"sim": self.spec, "params": params})
         if hasattr(env, "schedule_change"):
             self.schedule_change = env.schedule_change
+        if callable(getattr(env, "metric", None)):
+            self.metric = env.metric
 
     @property
     def metrics(self) -> dict[str, float]:

@@ -69,6 +69,14 @@ class Environment(Protocol):
     def describe(self) -> dict[str, Any]: ...
 
 
+def metric_reader(env: Any) -> typing.Callable[[str], float]:
+    """A function reading one of ``env``'s metrics now: the environment's own ``metric(name)``
+    where it has one (optional: a read of one counter, where ``metrics`` works out the whole
+    mapping), else ``env.metrics[name]``."""
+    own = getattr(env, "metric", None)
+    return own if callable(own) else (lambda name: env.metrics[name])
+
+
 def action_index(actions: list[str], action: int | str) -> int:
     """The index of ``action`` (a name or an index) in ``actions``; an unknown one is an error."""
     if isinstance(action, str):

@@ -250,6 +250,17 @@ class DrivingEnv:
         metrics["overtaken"] = self._overtaken
         return metrics
 
+    def metric(self, name: str) -> float:
+        """``metrics[name]``; the counters without working out the metrics of the visits (the
+        control loop reads ``crashes`` before and after every adaptation)."""
+        if name == "crashes":
+            return self._crashes
+        if name == "vehicles":
+            return self._vehicles
+        if name == "overtaken":
+            return self._overtaken
+        return self.metrics[name]
+
     def describe(self) -> dict[str, Any]:
         document: dict[str, Any] = {"sim": self.spec, "params": params_document(self.initial_params)}
         if self.schedule.changes:
