@@ -866,7 +866,7 @@ def _make_dispatcher(slot: _Slot, signature: tuple[str, ...] | None) -> Function
                     chain = slot.resolve()
             try:
                 stack = _calls.stack
-            except AttributeError:  # (a `try` costs nothing until it catches)
+            except AttributeError:  # the thread's first dispatched call
                 stack = _new_stack()
             stack.append([chain, 0, self, args, kwargs])
             try:
