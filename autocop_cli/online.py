@@ -467,7 +467,8 @@ class _OptionValues:
     option -> ``[q, count]``, one look-up per sample; ``store`` writes the values into the
     Q-table), and per state the contenders: the options whose value was, when last updated,
     within the selection margin of the state's best atomic action (the only ones selection can
-    pick, and the alternatives tried)."""
+    pick, and the alternatives tried). ``reshaped`` names the states whose set of contenders
+    changed since selection last listed them (selection keeps each state's list until then)."""
 
     def __init__(self, table: QTable, entry: Callable[[State], list], alpha: float) -> None:
         self.table = table
@@ -477,6 +478,7 @@ class _OptionValues:
         self.contenders: dict[State, set[tuple[str, ...]]] = {}
         self.margin = 0.0
         self.dirty: set[State] = set()  # states whose option values changed since the last selection
+        self.reshaped: set[State] = set()  # states whose contenders changed since selection listed them
         self.banned: set[tuple[State, tuple[str, ...]]] = set()
         # per state: its records, contenders and the agent's entry (one look-up per sample)
         self._tables: dict[State, tuple[dict, set, list]] = {}
@@ -503,11 +505,14 @@ class _OptionValues:
             if occurrence:
                 record[1] += 1
         if q >= entry[1] - self.margin and not (self.banned and (state, option) in self.banned):
-            contenders.add(option)
+            if option not in contenders:
+                contenders.add(option)
+                self.reshaped.add(state)
             if q > entry[2]:
                 entry[2] = q
-        else:
+        elif option in contenders:
             contenders.discard(option)
+            self.reshaped.add(state)
 
     def rescan(self, state: State, keep: tuple[str, ...] | None) -> None:
         """Drop the contenders that fell out of the margin (``keep``, the option in force, stays)
@@ -526,11 +531,13 @@ class _OptionValues:
                 dropped.append(option)
         if dropped:
             contenders.difference_update(dropped)
+            self.reshaped.add(state)
         entry[2] = best
 
     def forget_all_but(self, kept: Mapping[State, tuple[str, ...]]) -> None:
         """A new goal: drop every option value except those of the adaptations in force."""
         self._tables.clear()
+        self.reshaped.update(self.contenders)
         for state in list(self.records):
             option = kept.get(state)
             record = None if option is None else self.records[state].get(option)
@@ -578,12 +585,14 @@ class _Expansions:
         self.index = index
         self.in_force: Mapping[str, Sequence[str]] = {}
         self._cache: dict[tuple[tuple[str, ...], str], tuple[int, ...] | None] = {}
+        self.generation = 0  # counts the changes of ``in_force`` (what was expanded before is stale)
 
     def use(self, in_force: Mapping[str, Sequence[str]]) -> None:
         """Expand through ``in_force`` (context name -> option) from now on."""
         if in_force != self.in_force:
             self.in_force = in_force
             self._cache.clear()
+            self.generation += 1
 
     def of(self, option: tuple[str, ...], context: str) -> tuple[int, ...] | None:
         """The atomic indices ``option`` runs for ``context`` (None: it cannot run there)."""
@@ -1056,6 +1065,11 @@ class _Loop:
         self.miner = self._new_miner()
         self.alternatives: dict[State, list[tuple[tuple[str, ...], tuple[int, ...]]]] = {}
         self.expansions = _Expansions(self.index)
+        # selection's lists of each state's runnable contenders (_runnable), and what each
+        # state's alternatives were made from
+        self._runs: dict[State, tuple[str, list[tuple[tuple[str, ...], tuple[int, ...]]]]] = {}
+        self._runs_generation = 0
+        self._alternatives_of: dict[State, tuple[list, tuple[str, ...]]] = {}
         self.adaptations: dict[State, Adaptation] = {}  # what was generated, by state
         self._names: dict[State, str | None] = {}
         self._sort_keys: dict[State, tuple] = {}
@@ -1391,6 +1405,7 @@ class _Loop:
         event = self.runtime.withdraw(loaded.state, reason)
         self.values.banned.add((loaded.state, loaded.actions))
         self.values.contenders.get(loaded.state, set()).discard(loaded.actions)
+        self.values.reshaped.add(loaded.state)
         self.adaptations.pop(loaded.state, None)
         self.modules.forget(loaded.name)
         if event is not None:
@@ -1439,10 +1454,8 @@ class _Loop:
         expansions.use({adaptation.name: adaptation.actions for adaptation in loaded.values()})
         evaluated = sorted(values.dirty, key=self._sort_key)
         values.dirty = set()
-        # per state, the contenders it can run (in order) with their atomic actions, and as
-        # (option, count, q)
+        # per state, the contenders it can run (in order) with their atomic actions
         runnable: dict[State, list[tuple[tuple[str, ...], tuple[int, ...]]]] = {}
-        by_state: dict[State, list[tuple[tuple[str, ...], int, float]]] = {}
         named: dict[str, State] = {}  # the evaluated states by context name
         for state in evaluated:
             values.rescan(state, current.get(state))
@@ -1450,17 +1463,17 @@ class _Loop:
             if own is None:
                 continue
             named[own] = state
-            records = values.records.get(state, {})
-            runs = runnable[state] = self._runnable(state, own)
-            by_state[state] = [(option, records[option][1], records[option][0]) for option, _ in runs]
+            runnable[state] = self._runnable(state, own)
         winners: dict[State, Adaptation | None] = {}
 
         def winner_of(state: State) -> Adaptation | None:
             """Learning's selection rule for an evaluated state (asked only where it decides
             something: an adaptation in force that stays needs none)."""
             if state not in winners:
-                candidates, atomic, winner = by_state.get(state), table.atomic.get(state), None
-                if candidates and atomic is not None:
+                runs, atomic, winner = runnable.get(state), table.atomic.get(state), None
+                if runs and atomic is not None:
+                    records = values.records[state]
+                    candidates = [(option, records[option][1], records[option][0]) for option, _ in runs]
                     best_atomic = max(atomic)
                     picked = choose_option(candidates, best_atomic)
                     if picked is not None:
@@ -1479,7 +1492,8 @@ class _Loop:
                     chosen[state] = winner
                 continue
             q, count = record
-            best = max((value for _, _, value in by_state.get(state, ())), default=-math.inf)
+            records = values.records[state]
+            best = max([records[option][0] for option, _ in runnable.get(state, ())], default=-math.inf)
             best = max(best, *table.atomic[state])
             if q >= best - 2 * margin:  # an adaptation in force stays within twice the margin
                 chosen[state] = Adaptation(self._name(state), state, actions, q, max(table.atomic[state]), count)
@@ -1530,22 +1544,34 @@ class _Loop:
             if adaptation is None:
                 self.alternatives.pop(state, None)
                 continue
-            runs = None if events else runnable.get(state)
-            if runs is None:
-                runs = self._runnable(state, adaptation.name)
-            self.alternatives[state] = [(option, indices) for option, indices in runs if option != adaptation.actions]
+            runs = self._runnable(state, adaptation.name)
+            # made again only from a new list of contenders, or for another option in force
+            made = self._alternatives_of.get(state)
+            if made is None or made[0] is not runs or made[1] != adaptation.actions or state not in self.alternatives:
+                self.alternatives[state] = [(option, indices) for option, indices in runs if option != adaptation.actions]
+                self._alternatives_of[state] = (runs, adaptation.actions)
         return events
 
     def _runnable(self, state: State, context: str) -> list[tuple[tuple[str, ...], tuple[int, ...]]]:
         """The contenders of ``state`` that its context can run (not banned), in order, with the
-        atomic actions each runs."""
-        banned, expansions = self.values.banned, self.expansions
+        atomic actions each runs; the same list as long as neither the state's contenders nor
+        the adaptations in force (what options expand through) change."""
+        values, expansions = self.values, self.expansions
+        if self._runs_generation != expansions.generation:
+            self._runs.clear()
+            self._runs_generation = expansions.generation
+        made = self._runs.get(state)
+        if made is not None and made[0] == context and state not in values.reshaped:
+            return made[1]
+        banned = values.banned
         runs = []
-        for option in sorted(self.values.contenders.get(state, ())):
+        for option in sorted(values.contenders.get(state, ())):
             if not (banned and (state, option) in banned):
                 indices = expansions.of(option, context)
                 if indices is not None:
                     runs.append((option, indices))
+        self._runs[state] = (context, runs)
+        values.reshaped.discard(state)
         return runs
 
     def _sort_key(self, state: State) -> tuple:
