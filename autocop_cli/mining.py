@@ -117,6 +117,7 @@ def state_sort_key(state: Sequence[Any]) -> tuple:
 
 
 _NESTED_CACHE_LIMIT = 100_000
+_WINDOW_CACHE_LIMIT = 100_000
 _EXACT_CACHE_LIMIT = 100_000
 EXACT_BITS = 1074  # every finite float is a whole multiple of 2**-1074
 
@@ -127,7 +128,8 @@ def exact_sum_term(value: float) -> int:
     return numerator << (EXACT_BITS + 1 - denominator.bit_length())
 
 # on_occurrences([(start_state, sequence), ...], end_row): the occurrences that end_row completes,
-# shortest first
+# shortest first (a list the miner hands out again for the same window: read it, do not keep or
+# change it)
 OccurrencesCallback = Callable[[list[tuple[State, tuple[str, ...]]], TraceRow], None]
 
 
@@ -163,6 +165,9 @@ class IncrementalMiner:
         # whether a window's actions name an adaptation (a run repeats the same few windows)
         self._nested: dict[tuple[str, ...], bool] = {}
         self._exact: dict[float, int] = {}  # returns as exact_sum_term (a run repeats a few)
+        # what a window counts, by its states, actions and rewards (a run repeats the same few
+        # windows): the [count, sum] entries with the term each adds, and the occurrences
+        self._windows: dict[tuple, tuple[tuple[tuple[list, int], ...], list | None]] = {}
         # rows fed after the end of a span of a trace (feed_after): the occurrences that start
         # in them are the next span's
         self._past_end = 0
@@ -221,9 +226,23 @@ class IncrementalMiner:
         self, states: Sequence[State], actions: tuple[str, ...], rewards: Sequence[float], end: TraceRow
     ) -> None:
         """Count the sequences from each start in the window to its end (the last row). The
-        window is read in place (``feed`` clears it afterwards)."""
+        window is read in place (``feed`` clears it afterwards). A window seen before adds what
+        it added then."""
+        key = None
+        if not self._past_end:
+            key = (tuple(states), actions, tuple(rewards))
+            seen = self._windows.get(key)
+            if seen is not None:
+                added, occurrences = seen
+                for entry, term in added:
+                    entry[0] += 1
+                    entry[1] += term
+                if occurrences and self.on_occurrences is not None:
+                    self.on_occurrences(occurrences, end)
+                return
         gamma, min_len = self.params.gamma, self.params.min_len
-        found: list[tuple[State, tuple[str, ...]]] | None = [] if self.on_occurrences is not None else None
+        found: list[tuple[State, tuple[str, ...]]] = []
+        added: list[tuple[list, int]] = []
         nested = self._nested.get(actions)
         if nested is None:
             if len(self._nested) >= _NESTED_CACHE_LIMIT:
@@ -249,13 +268,17 @@ class IncrementalMiner:
                 term = self._exact_term(discounted)
             entry = per_state.get(sequence)
             if entry is None:
-                per_state[sequence] = [1, term]
+                entry = per_state[sequence] = [1, term]
             else:
                 entry[0] += 1
                 entry[1] += term
-            if found is not None:
-                found.append((start, sequence))
-        if found:
+            added.append((entry, term))
+            found.append((start, sequence))
+        if key is not None:
+            if len(self._windows) >= _WINDOW_CACHE_LIMIT:
+                self._windows.clear()
+            self._windows[key] = (tuple(added), found)
+        if found and self.on_occurrences is not None:
             self.on_occurrences(found, end)
 
     def _exact_term(self, discounted: float) -> int:

@@ -61,6 +61,24 @@ def test_on_occurrences_hears_each_counted_occurrence_once_shortest_first_with_i
     assert counted == {occurrence: 1 for occurrence in heard[0][0]}
 
 
+def test_a_window_seen_again_is_counted_and_heard_again_with_its_own_end_row():
+    heard = []
+    miner = IncrementalMiner(GOAL, on_occurrences=lambda found, end: heard.append((list(found), end)))
+    again = rows_of(*[(r.state, r.action, r.reward, r.next_state) for r in OVERTAKE], start_t=5)
+    miner.feed(OVERTAKE)
+    miner.feed(again)  # the same window, later (what the online loop feeds a repeated maneuver)
+    assert [found for found, _ in heard] == [heard[0][0], heard[0][0]]
+    assert [end for _, end in heard] == [OVERTAKE[3], again[3]]
+    assert {(s.state, o.actions): o.count for s in miner.snapshot().states for o in s.options} == {
+        occurrence: 2 for occurrence in heard[0][0]
+    }
+    other = rows_of(*[(r.state, r.action, 2 * r.reward, r.next_state) for r in OVERTAKE], start_t=10)
+    miner.feed(other)  # the same states and actions, other rewards: their own returns
+    means = {(s.state, o.actions): o.mean_return for s in miner.snapshot().states for o in s.options}
+    overtake = -5 + 0.6 * 8  # the return of steer_left, steer_right (gamma 0.6)
+    assert means[(60, 0, 1), ("steer_left", "steer_right")] == pytest.approx((overtake + overtake + 2 * overtake) / 3)
+
+
 def test_every_non_goal_row_starts_a_candidate_that_ends_at_the_goal():
     result = mine([OVERTAKE], GOAL)
     assert options_by_state(result) == {
