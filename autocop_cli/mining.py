@@ -117,7 +117,7 @@ def state_sort_key(state: Sequence[Any]) -> tuple:
 
 
 _NESTED_CACHE_LIMIT = 100_000
-_WINDOW_CACHE_LIMIT = 100_000
+_WINDOW_CACHE_LIMIT = 4096  # windows (about 1.6 kB each)
 _EXACT_CACHE_LIMIT = 100_000
 EXACT_BITS = 1074  # every finite float is a whole multiple of 2**-1074
 
@@ -140,12 +140,16 @@ class IncrementalMiner:
     ``goal`` may be replaced between two ``feed`` calls (a changing environment).
     ``on_occurrences``, when given, hears of the occurrences the miner counts, once per row that
     completes some, while ``feed`` reads it (the online loop learns option values from them).
+    ``remember_windows``: for rows that repeat the same few windows (a running system's, fed
+    batch by batch), what each window added is kept (up to ``_WINDOW_CACHE_LIMIT`` windows) and
+    added again when it comes again; a recorded trace holds too many distinct windows for that
+    to pay (it would only cost memory).
     """
 
     def __init__(
         self, goal: Goal, params: MineParams = MineParams(), *,
         sim: dict | None = None, provenance: dict | None = None,
-        on_occurrences: OccurrencesCallback | None = None,
+        on_occurrences: OccurrencesCallback | None = None, remember_windows: bool = False,
     ) -> None:
         self.goal = goal
         self.on_occurrences = on_occurrences
@@ -165,9 +169,9 @@ class IncrementalMiner:
         # whether a window's actions name an adaptation (a run repeats the same few windows)
         self._nested: dict[tuple[str, ...], bool] = {}
         self._exact: dict[float, int] = {}  # returns as exact_sum_term (a run repeats a few)
-        # what a window counts, by its states, actions and rewards (a run repeats the same few
-        # windows): the [count, sum] entries with the term each adds, and the occurrences
-        self._windows: dict[tuple, tuple[tuple[tuple[list, int], ...], list | None]] = {}
+        # remember_windows: what a window counts, by its states, actions and rewards: the
+        # [count, sum] entries with the term each adds, and the occurrences
+        self._windows: dict[tuple, tuple[tuple[tuple[list, int], ...], list]] | None = {} if remember_windows else None
         # rows fed after the end of a span of a trace (feed_after): the occurrences that start
         # in them are the next span's
         self._past_end = 0
@@ -229,7 +233,7 @@ class IncrementalMiner:
         window is read in place (``feed`` clears it afterwards). A window seen before adds what
         it added then."""
         key = None
-        if not self._past_end:
+        if self._windows is not None and not self._past_end:
             key = (tuple(states), actions, tuple(rewards))
             seen = self._windows.get(key)
             if seen is not None:

@@ -1230,7 +1230,7 @@ class _Loop:
     def _new_miner(self) -> IncrementalMiner:
         return IncrementalMiner(
             self._goal(), self.mine_params, sim=self.described, provenance=self.origin,
-            on_occurrences=self._occurrences,
+            on_occurrences=self._occurrences, remember_windows=True,
         )
 
     def _occurrences(self, found: list[tuple[State, tuple[str, ...]]], end_row: LoggedRow) -> None:

@@ -63,7 +63,9 @@ def test_on_occurrences_hears_each_counted_occurrence_once_shortest_first_with_i
 
 def test_a_window_seen_again_is_counted_and_heard_again_with_its_own_end_row():
     heard = []
-    miner = IncrementalMiner(GOAL, on_occurrences=lambda found, end: heard.append((list(found), end)))
+    miner = IncrementalMiner(
+        GOAL, on_occurrences=lambda found, end: heard.append((list(found), end)), remember_windows=True
+    )
     again = rows_of(*[(r.state, r.action, r.reward, r.next_state) for r in OVERTAKE], start_t=5)
     miner.feed(OVERTAKE)
     miner.feed(again)  # the same window, later (what the online loop feeds a repeated maneuver)
@@ -233,6 +235,10 @@ def test_result_is_independent_of_batch_size_and_matches_the_rule(rows, batch_si
     whole = mine([rows], goal, params)
     batched = mine((rows[k : k + batch_size] for k in range(0, len(rows), batch_size)), goal, params)
     assert batched == whole
+    remembering = IncrementalMiner(goal, params, remember_windows=True)  # the online loop's miner
+    for k in range(0, len(rows), batch_size):
+        remembering.feed(rows[k : k + batch_size])
+    assert remembering.snapshot().states == whole.states
     got = {(s.state, o.actions): (o.count, o.mean_return) for s in whole.states for o in s.options}
     expected = {
         key: value for key, value in reference_mine(rows, goal.states, params).items()
