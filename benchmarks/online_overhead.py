@@ -75,6 +75,8 @@ def main() -> None:
                 lambda: run(args.sim, None, decisions=result.ticks, seed=0, qtable=out / "qtable.json"), clock
             ))
         (online_seconds, result), (run_seconds, ran), (atomic_seconds, atomic) = online_best, run_best, atomic_best
+        with open(out / "trace.jsonl", "rb") as trace:  # after the timing: what the online run logged
+            rows = sum(1 for _ in trace) - 1  # the header
     finally:
         shutil.rmtree(folder, ignore_errors=True)
 
@@ -89,6 +91,8 @@ def main() -> None:
     print(f"  online : {result.ticks:>8} ticks {online_seconds:7.3f} s  {online_us:6.2f} us/tick  "
           f"({result.batches} batches, {result.executed} adaptations executed, "
           f"{len(result.in_force)} in force at the end)")
+    print(f"           trace: {rows} rows, {result.decisions} decisions ({rows - result.decisions} more rows "
+          f"from options tried tick by tick), {result.ticks / result.decisions:.2f} ticks a decision")
     print(f"  run    : {ran.ticks:>8} ticks {run_seconds:7.3f} s  {run_us:6.2f} us/tick  "
           f"({ran.adaptations} adaptations executed, the online run's final folder and Q-table)")
     print(f"  run, atomic policy only: {atomic.ticks:>8} ticks {atomic_seconds:7.3f} s  {atomic_us:6.2f} us/tick")
