@@ -117,7 +117,7 @@ def state_sort_key(state: Sequence[Any]) -> tuple:
 
 
 _NESTED_CACHE_LIMIT = 100_000
-_WINDOW_CACHE_LIMIT = 4096  # windows (about 1.6 kB each)
+_WINDOW_CACHE_LIMIT = 4096  # windows remembered (about 2 kB each)
 _EXACT_CACHE_LIMIT = 100_000
 EXACT_BITS = 1074  # every finite float is a whole multiple of 2**-1074
 
