@@ -117,6 +117,7 @@ def state_sort_key(state: Sequence[Any]) -> tuple:
 
 
 _NESTED_CACHE_LIMIT = 100_000
+_WINDOW_CACHE_LIMIT = 4096  # windows remembered (about 2 kB each)
 _EXACT_CACHE_LIMIT = 100_000
 EXACT_BITS = 1074  # every finite float is a whole multiple of 2**-1074
 
@@ -127,7 +128,8 @@ def exact_sum_term(value: float) -> int:
     return numerator << (EXACT_BITS + 1 - denominator.bit_length())
 
 # on_occurrences([(start_state, sequence), ...], end_row): the occurrences that end_row completes,
-# shortest first
+# shortest first (a list the miner hands out again for the same window: read it, do not keep or
+# change it)
 OccurrencesCallback = Callable[[list[tuple[State, tuple[str, ...]]], TraceRow], None]
 
 
@@ -138,12 +140,16 @@ class IncrementalMiner:
     ``goal`` may be replaced between two ``feed`` calls (a changing environment).
     ``on_occurrences``, when given, hears of the occurrences the miner counts, once per row that
     completes some, while ``feed`` reads it (the online loop learns option values from them).
+    ``remember_windows``: for rows that repeat the same few windows (a running system's, fed
+    batch by batch), what each window added is kept (up to ``_WINDOW_CACHE_LIMIT`` windows) and
+    added again when it comes again; a recorded trace holds too many distinct windows for that
+    to pay (it would only cost memory).
     """
 
     def __init__(
         self, goal: Goal, params: MineParams = MineParams(), *,
         sim: dict | None = None, provenance: dict | None = None,
-        on_occurrences: OccurrencesCallback | None = None,
+        on_occurrences: OccurrencesCallback | None = None, remember_windows: bool = False,
     ) -> None:
         self.goal = goal
         self.on_occurrences = on_occurrences
@@ -163,6 +169,9 @@ class IncrementalMiner:
         # whether a window's actions name an adaptation (a run repeats the same few windows)
         self._nested: dict[tuple[str, ...], bool] = {}
         self._exact: dict[float, int] = {}  # returns as exact_sum_term (a run repeats a few)
+        # remember_windows: what a window counts, by its states, actions and rewards: the
+        # [count, sum] entries with the term each adds, and the occurrences
+        self._windows: dict[tuple, tuple[tuple[tuple[list, int], ...], list]] | None = {} if remember_windows else None
         # rows fed after the end of a span of a trace (feed_after): the occurrences that start
         # in them are the next span's
         self._past_end = 0
@@ -221,9 +230,23 @@ class IncrementalMiner:
         self, states: Sequence[State], actions: tuple[str, ...], rewards: Sequence[float], end: TraceRow
     ) -> None:
         """Count the sequences from each start in the window to its end (the last row). The
-        window is read in place (``feed`` clears it afterwards)."""
+        window is read in place (``feed`` clears it afterwards). A window seen before adds what
+        it added then."""
+        key = None
+        if self._windows is not None and not self._past_end:
+            key = (tuple(states), actions, tuple(rewards))
+            seen = self._windows.get(key)
+            if seen is not None:
+                added, occurrences = seen
+                for entry, term in added:
+                    entry[0] += 1
+                    entry[1] += term
+                if occurrences and self.on_occurrences is not None:
+                    self.on_occurrences(occurrences, end)
+                return
         gamma, min_len = self.params.gamma, self.params.min_len
-        found: list[tuple[State, tuple[str, ...]]] | None = [] if self.on_occurrences is not None else None
+        found: list[tuple[State, tuple[str, ...]]] = []
+        added: list[tuple[list, int]] = []
         nested = self._nested.get(actions)
         if nested is None:
             if len(self._nested) >= _NESTED_CACHE_LIMIT:
@@ -249,13 +272,17 @@ class IncrementalMiner:
                 term = self._exact_term(discounted)
             entry = per_state.get(sequence)
             if entry is None:
-                per_state[sequence] = [1, term]
+                entry = per_state[sequence] = [1, term]
             else:
                 entry[0] += 1
                 entry[1] += term
-            if found is not None:
-                found.append((start, sequence))
-        if found:
+            added.append((entry, term))
+            found.append((start, sequence))
+        if key is not None:
+            if len(self._windows) >= _WINDOW_CACHE_LIMIT:
+                self._windows.clear()
+            self._windows[key] = (tuple(added), found)
+        if found and self.on_occurrences is not None:
             self.on_occurrences(found, end)
 
     def _exact_term(self, discounted: float) -> int:
