@@ -308,8 +308,10 @@ class TrainResult:
     metrics: dict[str, float]
 
 
-# on_tick(t, episode, state, action, reward, next_state, terminated, info)
-TickCallback = Callable[[int, int, State, int, float, State, bool, Mapping], None]
+# one transition as train_atomic hands it on: (t, episode, state, action index, reward,
+# next_state, terminated, info)
+Tick = tuple[int, int, State, int, float, State, bool, Mapping]
+TICKS_PER_BATCH = 4096  # ticks handed to on_ticks at a time (and between progress reports)
 
 
 def train_atomic(
@@ -321,16 +323,19 @@ def train_atomic(
     seed: int | None = 0,
     max_ticks: int | None = None,
     agent: AtomicAgent | None = None,
-    on_tick: TickCallback | None = None,
+    on_ticks: Callable[[list[Tick]], None] | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> TrainResult:
     """Train an ``AtomicAgent`` (epsilon = ``params.epsilon`` throughout) for ``steps`` ticks or
     ``episodes`` episodes, from ``env.reset(seed=seed)``.
 
-    ``on_tick`` sees every transition, in order; ``progress(ticks, episodes)`` is told the totals
-    done so far every few thousand ticks and at the end. ``max_ticks`` truncates the episodes of an episodic
-    environment after that many ticks. For a continuing task (``env.episodic`` false) only
-    ``steps`` makes sense.
+    ``on_ticks(ticks)`` sees every transition (a ``Tick``), in order, ``TICKS_PER_BATCH`` at a
+    time and the rest at the end: a call per tick would cost more than the bookkeeping of a
+    batch, and between the environment's steps (a Gymnasium step is tens of microseconds of
+    NumPy) a callback's code runs cold, several times slower than in a loop over a batch.
+    ``progress(ticks, episodes)`` is told the totals done so far after each batch and at the
+    end. ``max_ticks`` truncates the episodes of an episodic environment after that many ticks.
+    For a continuing task (``env.episodic`` false) only ``steps`` makes sense.
     """
     if (steps is None) == (episodes is None):
         raise AutocopError("give either a number of steps or a number of episodes")
@@ -355,11 +360,20 @@ def train_atomic(
     cap = max_ticks or 0
     limit = steps if steps is not None else -1
     target_episodes = episodes if episodes is not None else -1
+    ticks: list[Tick] = []  # the batch on_ticks has not seen yet
+    keep = ticks.append if on_ticks is not None else None
+
+    def hand_on(t: int, episode: int) -> None:  # (arguments: the loop's own stay fast locals)
+        if on_ticks is not None and ticks:
+            on_ticks(ticks)
+            ticks.clear()
+        if progress is not None:
+            progress(t, episode)
 
     state, _ = env.reset(seed=seed)
     values = row(state)
     t = episode = episode_ticks = 0
-    reported = 0
+    batch_end = TICKS_PER_BATCH
     while t != limit:
         if random() < epsilon:
             action = int(random() * n_actions)
@@ -378,12 +392,12 @@ def train_atomic(
             values[action] += alpha * (reward - values[action])
         else:
             values[action] += alpha * (reward + gamma * max(next_values) - values[action])
-        if on_tick is not None:
-            on_tick(t, episode, state, action, reward, next_state, terminated, info)
+        if keep is not None:
+            keep((t, episode, state, action, reward, next_state, terminated, info))
         t += 1
-        if progress is not None and t - reported >= 4096:
-            progress(t, episode)
-            reported = t
+        if t == batch_end:
+            hand_on(t, episode)
+            batch_end += TICKS_PER_BATCH
         episode_ticks += 1
         if terminated or truncated or episode_ticks == cap:
             episode += 1
@@ -395,8 +409,7 @@ def train_atomic(
         else:
             state = next_state
             values = next_values
-    if progress is not None:
-        progress(t, episode)
+    hand_on(t, episode)
     return TrainResult(agent, t, episode if env.episodic else 0, env.metrics)
 
 

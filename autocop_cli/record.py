@@ -120,7 +120,7 @@ def record(
         log = writer.tick_logger(env.actions, on_new_row=None if check is None else check.see)
         result = train_atomic(
             env, steps=steps, episodes=episodes, params=params, seed=seed, max_ticks=max_ticks,
-            on_tick=log, progress=progress,
+            on_ticks=log, progress=progress,
         )
     if qtable_out is not None:  # last, naming the trace: the two are one generation
         stamp = origin if is_stdout(out_path) else {**origin, "trace": input_entry(out_path)}

@@ -196,7 +196,7 @@ def test_actions_by_name_or_index_and_unknown_actions():
 def test_the_same_seed_gives_the_same_run():
     def trajectory(seed):
         rows = []
-        train_atomic(sims.make("driving"), steps=3000, seed=seed, on_tick=lambda *row: rows.append(row[:7]))
+        train_atomic(sims.make("driving"), steps=3000, seed=seed, on_ticks=lambda ticks: rows.extend(tick[:7] for tick in ticks))
         return rows
 
     assert trajectory(3) == trajectory(3)

@@ -186,9 +186,11 @@ class TraceWriter:
         return self._handle.tell()
 
     def tick_logger(self, actions: Sequence[str],
-                    on_new_row: Callable[[State, str, float, State], None] | None = None) -> Callable[..., None]:
-        """A ``train_atomic`` ``on_tick`` callback that writes each tick as a row, at the
-        recorder's speed (the same text as ``write_fields``).
+                    on_new_row: Callable[[State, str, float, State], None] | None = None
+                    ) -> Callable[[Sequence[tuple]], None]:
+        """A ``train_atomic`` ``on_ticks`` callback that writes each of a batch of ticks
+        ``(t, episode, state, action index, reward, next_state, terminated, info)`` as a row,
+        at the recorder's speed (the same text and cache as ``write_fields``).
 
         ``on_new_row(state, action, reward, next_state)`` is told of every row whose text is
         not already cached, in order: each distinct row at least once, so a check over
@@ -197,34 +199,35 @@ class TraceWriter:
         if self._csv is not None:
             write = self.write_fields
 
-            def on_csv_tick(t: int, episode: int, state: State, action: int, reward: float,
-                            next_state: State, terminated: bool, info: Mapping[str, Any]) -> None:
-                if on_new_row is not None:
-                    on_new_row(state, actions[action], reward, next_state)
-                write(t, episode, state, actions[action], reward, next_state, terminated,
-                      event=info.get("goal_event"))
+            def on_csv_ticks(ticks: Sequence[tuple]) -> None:
+                for t, episode, state, action, reward, next_state, terminated, info in ticks:
+                    if on_new_row is not None:
+                        on_new_row(state, actions[action], reward, next_state)
+                    write(t, episode, state, actions[action], reward, next_state, terminated,
+                          event=info.get("goal_event"))
 
-            return on_csv_tick
-        tails, tail_of, buffer, flush = self._tails, self._tail, self._buffer, self._flush
+            return on_csv_ticks
+        tails, tail_of, flush = self._tails, self._tail, self._flush
         episode_now, episode_text = -1, ""  # the episode's field, formatted once an episode
 
-        def on_tick(t: int, episode: int, state: State, action: int, reward: float,
-                    next_state: State, terminated: bool, info: Mapping[str, Any]) -> None:
+        def on_ticks(ticks: Sequence[tuple]) -> None:
             nonlocal episode_now, episode_text
-            key = (state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE,
-                   info.get("goal_event") if info else None, 1)
-            tail = tails.get(key)
-            if tail is None:
-                tail = tail_of(key)
-                if on_new_row is not None:
-                    on_new_row(state, actions[action], reward, next_state)
-            if episode != episode_now:
-                episode_now, episode_text = episode, f',"episode":{episode}'
-            buffer.append(f'{{"t":{t}{episode_text}{tail}')
-            if len(buffer) >= _CHUNK_ROWS:
-                flush()
+            buffer = self._buffer
+            append = buffer.append
+            for t, episode, state, action, reward, next_state, terminated, info in ticks:
+                key = (state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE,
+                       info.get("goal_event") if info else None, 1)
+                tail = tails.get(key)
+                if tail is None:
+                    tail = tail_of(key)
+                    if on_new_row is not None:
+                        on_new_row(state, actions[action], reward, next_state)
+                if episode != episode_now:
+                    episode_now, episode_text = episode, f',"episode":{episode}'
+                append(f'{{"t":{t}{episode_text}{tail}')
+            flush()
 
-        return on_tick
+        return on_ticks
 
     @property
     def rows_written(self) -> int:
