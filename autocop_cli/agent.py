@@ -311,7 +311,11 @@ class TrainResult:
 # one transition as train_atomic hands it on: (t, episode, state, action index, reward,
 # next_state, terminated, info)
 Tick = tuple[int, int, State, int, float, State, bool, Mapping]
-TICKS_PER_BATCH = 4096  # ticks handed to on_ticks at a time (and between progress reports)
+# Ticks handed to on_ticks at a time: fewer than the collector's first threshold (700 new
+# container objects), so a batch is freed before it triggers a garbage collection that would
+# traverse it (and promote it, for later full collections to traverse again).
+TICKS_PER_BATCH = 512
+PROGRESS_EVERY = 8 * TICKS_PER_BATCH  # ticks between progress reports
 
 
 def train_atomic(
@@ -333,8 +337,8 @@ def train_atomic(
     time and the rest at the end: a call per tick would cost more than the bookkeeping of a
     batch, and between the environment's steps (a Gymnasium step is tens of microseconds of
     NumPy) a callback's code runs cold, several times slower than in a loop over a batch.
-    ``progress(ticks, episodes)`` is told the totals done so far after each batch and at the
-    end. ``max_ticks`` truncates the episodes of an episodic environment after that many ticks.
+    ``progress(ticks, episodes)`` is told the totals done so far every ``PROGRESS_EVERY``
+    ticks and at the end. ``max_ticks`` truncates the episodes of an episodic environment after that many ticks.
     For a continuing task (``env.episodic`` false) only ``steps`` makes sense.
     """
     if (steps is None) == (episodes is None):
@@ -363,11 +367,11 @@ def train_atomic(
     ticks: list[Tick] = []  # the batch on_ticks has not seen yet
     keep = ticks.append if on_ticks is not None else None
 
-    def hand_on(t: int, episode: int) -> None:  # (arguments: the loop's own stay fast locals)
+    def hand_on(t: int, episode: int, report: bool) -> None:  # (arguments: the loop's own stay fast locals)
         if on_ticks is not None and ticks:
             on_ticks(ticks)
             ticks.clear()
-        if progress is not None:
+        if report and progress is not None:
             progress(t, episode)
 
     state, _ = env.reset(seed=seed)
@@ -396,7 +400,7 @@ def train_atomic(
             keep((t, episode, state, action, reward, next_state, terminated, info))
         t += 1
         if t == batch_end:
-            hand_on(t, episode)
+            hand_on(t, episode, t % PROGRESS_EVERY == 0)
             batch_end += TICKS_PER_BATCH
         episode_ticks += 1
         if terminated or truncated or episode_ticks == cap:
@@ -409,7 +413,7 @@ def train_atomic(
         else:
             state = next_state
             values = next_values
-    hand_on(t, episode)
+    hand_on(t, episode, True)
     return TrainResult(agent, t, episode if env.episodic else 0, env.metrics)
 
 

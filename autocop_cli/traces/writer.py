@@ -207,19 +207,23 @@ class TraceWriter:
                           event=info.get("goal_event"))
 
             return on_csv_ticks
-        tails, tail_of, flush = self._tails, self._tail, self._flush
+        tail_of, flush = self._tail, self._flush
+        # (state, action index, reward, next_state, terminated, event) -> the row's text after t
+        # and episode (``_tail``'s): a shorter key than write_fields', hashed every tick
+        tails: dict[tuple, str] = {}
         episode_now, episode_text = -1, ""  # the episode's field, formatted once an episode
 
         def on_ticks(ticks: Sequence[tuple]) -> None:
             nonlocal episode_now, episode_text
-            buffer = self._buffer
-            append = buffer.append
+            append = self._buffer.append
             for t, episode, state, action, reward, next_state, terminated, info in ticks:
-                key = (state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE,
-                       info.get("goal_event") if info else None, 1)
+                key = (state, action, reward, next_state, terminated, info.get("goal_event") if info else None)
                 tail = tails.get(key)
                 if tail is None:
-                    tail = tail_of(key)
+                    tail = tail_of((state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE, key[5], 1))
+                    if len(tails) >= _CACHE_LIMIT:
+                        tails.clear()
+                    tails[key] = tail
                     if on_new_row is not None:
                         on_new_row(state, actions[action], reward, next_state)
                 if episode != episode_now:
