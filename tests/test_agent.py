@@ -16,6 +16,7 @@ from autocop_cli.agent import (
     AtomicAgent,
     QParams,
     QTable,
+    TICKS_PER_BATCH,
     RandomStream,
     agent_stream,
     load_qtable,
@@ -182,6 +183,22 @@ def test_train_atomic_counts_and_caps():
         train_atomic(sims.make("driving"), episodes=3)
     with pytest.raises(AutocopError, match="steps: expected an integer >= 1"):
         train_atomic(env, steps=0)
+
+
+def test_on_ticks_sees_every_tick_in_order_in_bounded_batches():
+    batches = []
+    result = train_atomic(sims.make("warehouse"), episodes=40, seed=0,
+                          on_ticks=lambda ticks: batches.append(list(ticks)))
+    ticks = [tick for batch in batches for tick in batch]
+    assert [tick[0] for tick in ticks] == list(range(result.ticks))
+    assert all(0 < len(batch) <= TICKS_PER_BATCH for batch in batches)
+    assert [len(batch) for batch in batches[:-1]] == [TICKS_PER_BATCH] * (len(batches) - 1)
+    assert ticks[-1][1] == result.episodes - 1 == 39
+    for (_, episode, _, _, _, next_state, terminated, _), (_, next_episode, state, *_) in zip(ticks, ticks[1:]):
+        if next_episode == episode:  # within an episode a tick starts where the last one ended
+            assert state == next_state and not terminated
+        else:
+            assert next_episode == episode + 1
 
 
 def test_progress_reports_totals():
