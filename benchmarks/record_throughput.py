@@ -14,7 +14,11 @@ Two comparisons, in one run:
   would be compared instead of what `record` adds to a tick (the loop with the textbook's own
   rates is printed beside it). Target: record >= 1.0x the textbook loop on each.
 
-    python benchmarks/record_throughput.py [--steps N] [--repeats R] [--clock wall|cpu]
+    python benchmarks/record_throughput.py [--steps N] [--repeats R] [--clock wall|cpu] [--parts ID]
+
+``--parts ID`` (e.g. ``Taxi-v4``) takes ``record gymnasium:ID`` apart instead, in microseconds a
+tick: the textbook loop, ``train_atomic`` on the adapter without a trace, the same with the
+trace writer's tick logger, and ``record`` itself.
 
 Each figure is the best of R runs (the machine is shared; the best run is the least disturbed),
 the textbook loop and `record` interleaved so that a drift in the machine's speed touches both.
@@ -24,14 +28,17 @@ the textbook loop and `record` interleaved so that a drift in the machine's spee
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import random
 import tempfile
 import time
 from pathlib import Path
 
-from autocop_cli.agent import QParams, hyperparams_for
+from autocop_cli.agent import QParams, hyperparams_for, train_atomic
 from autocop_cli.record import record
+from autocop_cli.sims import make
+from autocop_cli.traces import TraceHeader, TraceWriter
 
 GYMNASIUM_ENVS = ("Taxi", "FrozenLake", "CliffWalking")
 CLOCKS = {"wall": time.perf_counter, "cpu": time.process_time}
@@ -78,16 +85,60 @@ def record_ticks_per_second(sim: str, steps: int, out: Path, clock) -> float:
     return summary.ticks / (clock() - start)
 
 
+def train_seconds(env_id: str, steps: int, out: Path | None, clock) -> float:
+    """``train_atomic`` on the Gymnasium adapter with record's rates, writing the trace to
+    ``out`` with the writer's tick logger (None: no trace)."""
+    env = make(f"gymnasium:{env_id}")
+    params = hyperparams_for(env.spec)
+    if out is None:
+        start = clock()
+        train_atomic(env, steps=steps, params=params, seed=0)
+        return clock() - start
+    header = TraceHeader(env.spec, {}, list(env.actions), [], {})
+    start = clock()
+    with TraceWriter(out, header) as writer:
+        train_atomic(env, steps=steps, params=params, seed=0, on_ticks=writer.tick_logger(env.actions))
+    return clock() - start
+
+
+def print_parts(env_id: str, steps: int, repeats: int, clock, folder: Path) -> None:
+    rates = hyperparams_for(f"gymnasium:{env_id}")
+    parts = {
+        "textbook loop (record's rates)": lambda: steps / textbook_steps_per_second(env_id, steps, clock, rates),
+        "train_atomic, no trace": lambda: train_seconds(env_id, steps, None, clock),
+        "train_atomic + tick logger": lambda: train_seconds(env_id, steps, folder / "parts.jsonl", clock),
+        "record": lambda: steps / record_ticks_per_second(f"gymnasium:{env_id}", steps, folder / "gym.jsonl", clock),
+    }
+    best: dict[str, float] = {}
+    for _ in range(repeats):  # interleaved, best of the repeats
+        for name, seconds in parts.items():
+            best[name] = min(best.get(name, math.inf), seconds())
+    print(f"{env_id}: {steps:,} steps, best of {repeats}, {clock_name(clock)} time; "
+          f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    for name, seconds in best.items():
+        print(f"{name:34s} {seconds / steps * 1e6:6.2f} us a tick")
+
+
+def clock_name(clock) -> str:
+    return next(name for name, function in CLOCKS.items() if function is clock)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=200_000)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--clock", choices=tuple(CLOCKS), default="wall",
                         help="seconds of wall-clock time, or of the process's CPU time (on a loaded machine)")
+    parser.add_argument("--parts", metavar="ID",
+                        help="take record gymnasium:ID apart (us a tick) instead of the comparisons")
     args = parser.parse_args()
     import gymnasium as gym
 
     clock = CLOCKS[args.clock]
+    if args.parts:
+        with tempfile.TemporaryDirectory() as tmp:
+            print_parts(args.parts, args.steps, args.repeats, clock, Path(tmp))
+        return
     env_ids = [newest(gym, family) for family in GYMNASIUM_ENVS]
     best: dict[str, float] = {}
 
