@@ -979,9 +979,15 @@ handler_ctx.adapt(other, Trait({"option": lambda self: self.drive(2)}))
 handled = []
 
 def on_alarm(signum, frame):  # a signal handler that activates a context of its own
-    handler_ctx.activate()
-    handled.append(other.option())
-    handler_ctx.deactivate()
+    # The next alarm waits until this handler is done (a handler that changes contexts is not
+    # itself re-entrant: one inside another would find its own change half made).
+    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGALRM})
+    try:
+        handler_ctx.activate()
+        handled.append(other.option())
+        handler_ctx.deactivate()
+    finally:
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGALRM})
 
 signal.signal(signal.SIGALRM, on_alarm)
 signal.setitimer(signal.ITIMER_REAL, 1e-4, 1e-4)
@@ -997,7 +1003,7 @@ print("ok", len(handled) > 0)
 """
 
 
-@pytest.mark.skipif(not hasattr(signal, "setitimer"), reason="needs signal.setitimer")
+@pytest.mark.skipif(not hasattr(signal, "setitimer"), reason="needs signal.setitimer and pthread_sigmask")
 def test_a_signal_handler_that_activates_a_context_never_waits_for_the_interrupted_one():
     """The interpreter runs a signal handler between two bytecodes of the main thread, maybe in
     the middle of an activation. The short paths call nothing while they hold the runtime's
