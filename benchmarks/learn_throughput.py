@@ -93,6 +93,7 @@ def baseline_rate(checkout: str, options: OptionSet, folder: Path, ticks: int, r
     done = subprocess.run(
         [sys.executable, "-c", BASELINE_CHILD, str(path), str(ticks), str(repeats)],
         env={**os.environ, "PYTHONPATH": os.path.abspath(checkout)}, capture_output=True, text=True, check=True,
+        cwd=os.path.abspath(checkout),  # `python -c` puts the working folder first on the path
     )
     return json.loads(done.stdout.splitlines()[-1])["ticks_per_second"]
 
