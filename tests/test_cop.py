@@ -1003,7 +1003,8 @@ print("ok", len(handled) > 0)
 """
 
 
-@pytest.mark.skipif(not hasattr(signal, "setitimer"), reason="needs signal.setitimer and pthread_sigmask")
+@pytest.mark.skipif(not (hasattr(signal, "setitimer") and hasattr(signal, "pthread_sigmask")),
+                    reason="POSIX only: needs signal.setitimer and signal.pthread_sigmask (absent on Windows)")
 def test_a_signal_handler_that_activates_a_context_never_waits_for_the_interrupted_one():
     """The interpreter runs a signal handler between two bytecodes of the main thread, maybe in
     the middle of an activation. The short paths call nothing while they hold the runtime's
