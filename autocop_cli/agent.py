@@ -376,13 +376,15 @@ def train_atomic(
 
     state, _ = env.reset(seed=seed)
     values = row(state)
+    # max(values), for the greedy choice: the bootstrap's max of the next state's row carries
+    # over to the next tick (max() costs more than the rest of the choice)
+    best = max(values)
     t = episode = episode_ticks = 0
     batch_end = TICKS_PER_BATCH
     while t != limit:
         if random() < epsilon:
             action = int(random() * n_actions)
         else:
-            best = max(values)
             if values.count(best) == 1:
                 action = values.index(best)
             else:
@@ -395,7 +397,8 @@ def train_atomic(
         if terminated:
             values[action] += alpha * (reward - values[action])
         else:
-            values[action] += alpha * (reward + gamma * max(next_values) - values[action])
+            next_best = max(next_values)
+            values[action] += alpha * (reward + gamma * next_best - values[action])
         if keep is not None:
             keep((t, episode, state, action, reward, next_state, terminated, info))
         t += 1
@@ -410,8 +413,11 @@ def train_atomic(
                 break
             state, _ = env.reset()
             values = row(state)
+            best = max(values)
         else:
             state = next_state
+            # a tick that stayed in its state changed the row after next_best was taken
+            best = next_best if next_values is not values else max(next_values)
             values = next_values
     hand_on(t, episode, True)
     return TrainResult(agent, t, episode if env.episodic else 0, env.metrics)
