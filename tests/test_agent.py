@@ -152,6 +152,53 @@ def test_train_atomic_follows_the_agents_own_rules():
     assert agent.table.atomic == trained
 
 
+class _Corridor:
+    """Cells 0..3 in a row, ``left``/``right``/``stay``; a move into the wall, and ``stay``,
+    keep the agent where it is. Every step costs 1; reaching cell 3 ends the episode."""
+
+    spec = "corridor"
+    actions = ["left", "right", "stay"]
+    episodic = True
+    metrics: dict = {}
+
+    def reset(self, seed=None, state=None):
+        self.cell = 0
+        return (0,), {}
+
+    def step(self, action):
+        self.cell = min(3, max(0, self.cell + (-1, 1, 0)[action]))
+        return (self.cell,), -1.0, self.cell == 3, False, {}
+
+
+def test_train_atomic_chooses_greedily_after_a_tick_that_stayed_in_its_state():
+    """A tick that stays in its state changes the row the next greedy choice reads: the choice
+    must see the updated values, not the maximum taken before the update. Here the best action
+    of cell 0 (``stay``, which keeps the agent there) falls below the others after one tick."""
+    params = QParams(alpha=0.5, gamma=0.9, epsilon=0.0)
+    start = {(0,): [-0.3, -0.8, -0.1], (1,): [-0.5, -0.2, -0.9], (2,): [-0.9, -0.1, -0.5]}
+
+    def agent():
+        table = QTable(_Corridor.actions, {state: list(row) for state, row in start.items()})
+        return AtomicAgent(_Corridor.actions, params, agent_stream(3), table)
+
+    trained = train_atomic(_Corridor(), episodes=30, params=params, agent=agent()).agent.table.atomic
+
+    env, replayed = _Corridor(), agent()
+    taken = []
+    for _ in range(30):
+        state, _ = env.reset()
+        terminated = False
+        while not terminated:
+            action = replayed.act(state)
+            taken.append(action)
+            next_state, reward, terminated, _, _ = env.step(action)
+            replayed.update(state, action, reward, next_state, terminated)
+            state = next_state
+    assert taken[:2] == [2, 0]  # stay (-0.1 -> -0.595), then left (-0.3), the best once stay fell
+    assert trained.pop((3,)) == [0.0, 0.0, 0.0]  # the end cell: met, never left
+    assert trained == replayed.table.atomic
+
+
 def test_the_agent_learns_the_warehouse_delivery():
     env = sims.make("warehouse")
     agent = train_atomic(env, episodes=600, seed=0).agent
