@@ -130,6 +130,7 @@ from autocop_cli.learning import (
 from autocop_cli.mining import Goal, IncrementalMiner, MineParams, goal_at_termination, write_options
 from autocop_cli.naming import context_name
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
+from autocop_cli.runtime.actuator import check_budget
 from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock, run_adaptation
 from autocop_cli.sims import NO_INFO, make
 from autocop_cli.sims.base import reduce_random
@@ -349,16 +350,22 @@ class _LearningAgent(Agent):
     ``begin()`` and ``end()`` (an adaptation or a tried option) the discounted return of the ticks
     accumulates; an atomic decision's is its reward, so the other ticks skip it.
 
-    Its ``act`` is ``Agent.act`` with the update in the same call, a closure over what it uses:
-    it runs every tick. The agent is the only writer of atomic values, so it keeps each row's
-    maximum beside it, with the best contending option's value (``_OptionValues`` writes it):
-    V(s′) every tick and the greedy choice every decision read them with one look-up. An entry is
-    ``[row, max(row), best option or -inf, a position of the max, max of the other values]``;
-    the last two keep the max exact without a scan when the best action's value drops (every
-    tick, where rewards are costs), unless it drops below the second best, and give the greedy
-    action when it is the only best one (second < max)."""
+    A tick is a closure per action, ``action_ticks[index]``, over what it uses: ``Agent.act``
+    with the update in the same call, behind the budget check of the action methods generated
+    code calls (``actuator.check_budget``). The closures are the instance's action methods too
+    (in its ``__dict__``, which takes precedence over the class's): an option's step is then one
+    Python call, where the class's method (a bound method made at every call) calls ``act``, a
+    second one. ``act(index)`` is the same tick without the budget, like ``Agent.act``.
 
-    __slots__ = ("tick", "act")  # in slots like Agent's (see there)
+    The agent is the only writer of atomic values, so it keeps each row's maximum beside it,
+    with the best contending option's value (``_OptionValues`` writes it): V(s′) every tick and
+    the greedy choice every decision read them with one look-up. An entry is ``[row, max(row),
+    best option or -inf, a position of the max, max of the other values]``; the last two keep
+    the max exact without a scan when the best action's value drops (every tick, where rewards
+    are costs), unless it drops below the second best, and give the greedy action when it is
+    the only best one (second < max)."""
+
+    __slots__ = ("tick", "action_ticks", "act")  # in slots like Agent's (see there)
 
     def __init__(
         self, env: Any, table: QTable, rows: dict[State, list], alpha: float, gamma: float, cost: float
@@ -367,7 +374,19 @@ class _LearningAgent(Agent):
         self._row = table.row
         self._rows = rows  # state -> its entry (the row is the table's list)
         self.tick = _TickState()
-        self.act = self._learning_act(env.step, alpha, gamma, cost)  # type: ignore[method-assign]
+        indices = range(len(env.actions))
+        self.action_ticks = [self._learning_tick(index, True, env.step, alpha, gamma, cost) for index in indices]
+        methods = vars(self)
+        for name, tick in zip(self.actions, self.action_ticks):
+            method = PYTHON.method_name(name)
+            if method in type(self).__dict__:  # the actions generated code can call (make_agent)
+                methods[method] = tick
+        unbudgeted = [self._learning_tick(index, False, env.step, alpha, gamma, cost) for index in indices]
+
+        def act(index: int) -> None:
+            unbudgeted[index]()
+
+        self.act = act  # type: ignore[method-assign]
 
     def begin(self) -> None:
         tick = self.tick
@@ -401,12 +420,19 @@ class _LearningAgent(Agent):
             return 0.0
         return entry[2] if entry[2] > entry[1] else entry[1]
 
-    def _learning_act(self, step: Callable, alpha: float, gamma: float, cost: float) -> Callable[[int], None]:
+    def _learning_tick(
+        self, index: int, budgeted: bool, step: Callable, alpha: float, gamma: float, cost: float
+    ) -> Callable[[], None]:
+        """One tick of action ``index`` (nothing once the episode is over); ``budgeted``: as an
+        action method, which also keeps the budget and counts idle calls."""
         agent, tick, add, entry_of = self, self.tick, self.entry, self._rows.get
 
-        def act(index: int) -> None:
-            if agent.episode_over:
-                return
+        def perform() -> None:
+            if agent.decision_ticks >= agent.tick_budget or agent.episode_over:
+                if budgeted:
+                    check_budget(agent)  # raises past the budget; counts an idle call
+                if agent.episode_over:
+                    return
             next_state, reward, terminated, truncated, info = step(index)
             current = tick.current
             following = entry_of(next_state)
@@ -447,7 +473,8 @@ class _LearningAgent(Agent):
                 agent.episode_over = True
                 agent.terminated = terminated
 
-        return act
+        perform.__name__ = perform.__qualname__ = PYTHON.method_name(self.actions[index])
+        return perform
 
 
 def _rescan(entry: list) -> None:
@@ -1271,7 +1298,7 @@ class _Loop:
         random = self.stream.random
         epsilon = self.params.epsilon
         batch_size = self.params.batch_size
-        begin, act = agent.begin_decision, agent.act
+        begin, tick_of = agent.begin_decision, agent.action_ticks
         gamma = self.params.gamma
         state = agent.state if self.resumed else agent.reset(self.seed)
         episode = self.episodes
@@ -1307,7 +1334,7 @@ class _Loop:
                     else:
                         action = int(random() * (n_actions + (len(alternatives) if alternatives else 0)))
                     if action < n_actions:
-                        act(action)
+                        tick_of[action]()
                         reward = agent.decision_reward
                         add((t, episode, state, actions[action], reward, agent.state, agent.terminated,
                              "atomic", agent.decision_event, 1, reward, gamma, logged + len(rows)))
@@ -1389,7 +1416,7 @@ class _Loop:
                     self.stopped_early += 1
                     break
             agent.begin_decision()
-            agent.act(action)
+            agent.action_ticks[action]()
             reward = agent.decision_reward
             add((agent.ticks - 1, episode, here, names[action], reward, agent.state, agent.terminated,
                  "atomic", agent.decision_event, 1, reward, gamma, index))

@@ -233,3 +233,48 @@ def test_the_learning_agent_keeps_each_rows_max_exact() -> None:
     for values, top, _, at, second in rows.values():
         assert top == max(values) == values[at]
         assert second == sorted(values)[-2]
+
+
+def test_the_learning_agents_action_methods_learn_and_keep_the_tick_budget() -> None:
+    """What generated code calls (``agent.a()``) is the learning tick, with the budget and the
+    idle calls of every agent's action methods."""
+    from autocop_cli.learning import QTable
+    from autocop_cli.online import _LearningAgent
+    from autocop_cli.runtime.actuator import OptionOverrun
+
+    def learner(seed_env: _CoinEnv) -> tuple:
+        table = QTable(list(seed_env.actions))
+        agent = make_agent(seed_env, _LearningAgent, table, {}, 0.5, 0.9, 0.25)
+        agent.reset(0)
+        return agent, table
+
+    by_method, methods_table = learner(_CoinEnv())
+    by_index, index_table = learner(_CoinEnv())
+    for i in range(300):
+        for agent in (by_method, by_index):
+            agent.begin_decision()
+        getattr(by_method, "abc"[i % 3])()
+        by_index.act(i % 3)
+        for agent in (by_method, by_index):
+            if agent.episode_over:
+                agent.reset()
+    assert by_method.ticks == by_index.ticks == 300
+    assert methods_table.atomic == index_table.atomic and any(any(row) for row in methods_table.atomic.values())
+
+    agent, _ = learner(_CoinEnv())
+    agent.tick_budget = 3
+    agent.begin_decision()
+    for _ in range(3):
+        agent.b()
+    assert agent.decision_ticks == 3
+    with pytest.raises(OptionOverrun, match="past its budget of 3 ticks"):
+        agent.b()
+    assert agent.ticks == 3  # the call past the budget did not tick
+
+    agent.episode_over = True  # calls after the end of an episode do nothing, and are counted
+    agent.begin_decision()
+    for _ in range(3):
+        agent.c()
+    assert agent.ticks == 3 and agent.idle_calls == 3
+    with pytest.raises(OptionOverrun, match="more than 3 actions after its episode ended"):
+        agent.c()

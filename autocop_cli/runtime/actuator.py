@@ -144,7 +144,7 @@ def make_agent(env: Any, base: type[Agent] = Agent, *args: Any) -> Agent:
 def _action_method(index: int, name: str) -> Any:
     def perform(self: Agent) -> None:
         if self.decision_ticks >= self.tick_budget or self.episode_over:
-            _check_budget(self)
+            check_budget(self)
         self.act(index)
 
     perform.__name__ = perform.__qualname__ = name
@@ -152,7 +152,7 @@ def _action_method(index: int, name: str) -> Any:
     return perform
 
 
-def _check_budget(agent: Agent) -> None:
+def check_budget(agent: Agent) -> None:
     """An action called by an option at its budget, or after its episode ended (counted)."""
     if agent.decision_ticks >= agent.tick_budget:
         raise OptionOverrun(f"it ran past its budget of {agent.tick_budget} ticks")
