@@ -17,6 +17,7 @@ from bisect import bisect_left, insort
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from heapq import heapify, heappop, heappush, heapreplace
+from itertools import chain
 from typing import Any
 
 import msgspec
@@ -104,10 +105,10 @@ class QTable:
 def selection_margin(qtable: QTable, tolerance: float) -> float:
     """How far below the best atomic value an option may be and still count as as good:
     ``tolerance`` times the largest absolute atomic value in the table."""
-    # as the max of the rows' maxima and minus the min of their minima: the online loop asks
-    # every batch
-    rows = [row for row in qtable.atomic.values() if row]
-    largest = max(max(map(max, rows)), -min(map(min, rows))) if rows else 0.0
+    # one pass of max and one of min over every value in a list (C loops): the online loop
+    # asks every batch
+    values = list(chain.from_iterable(qtable.atomic.values()))
+    largest = max(max(values), -min(values)) if values else 0.0
     return tolerance * abs(largest)
 
 

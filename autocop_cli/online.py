@@ -365,12 +365,15 @@ class _LearningAgent(Agent):
     are costs), unless it drops below the second best, and give the greedy action when it is
     the only best one (second < max)."""
 
-    __slots__ = ("tick", "action_ticks", "act")  # in slots like Agent's (see there)
+    # in slots like Agent's (see there); the budget too, read every tick (Agent's is a class
+    # attribute, read through the instance's dictionary)
+    __slots__ = ("tick", "action_ticks", "act", "tick_budget")
 
     def __init__(
         self, env: Any, table: QTable, rows: dict[State, list], alpha: float, gamma: float, cost: float
     ) -> None:
         super().__init__(env)
+        self.tick_budget = Agent.tick_budget
         self._row = table.row
         self._rows = rows  # state -> its entry (the row is the table's list)
         self.tick = _TickState()
@@ -1392,7 +1395,8 @@ class _Loop:
         tick.recording = False  # agent.end(), inline
         discounted, discount = tick.discounted, tick.discount
         here = tick.current  # V of where the option ended: the agent's entry of its state
-        target = smdp_target(discounted, discount, here[2] if here[2] > here[1] else here[1], agent.terminated, self.cost)
+        # learning.smdp_target, inlined (once a decision): Σ γⁱ rᵢ − η + γᵏ V(s′), no bootstrap after a termination
+        target = discounted - self.cost + (0.0 if agent.terminated else discount * (here[2] if here[2] > here[1] else here[1]))
         self.values.update(state, loaded.actions, target, False)
         return discounted, discount
 
