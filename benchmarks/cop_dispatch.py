@@ -62,6 +62,14 @@ def _direct_variation(self, speed):  # (what `proceed` costs: the figure with it
     return speed
 
 
+def _own_code(run: Callable[[int], int]) -> Callable[[int], int]:
+    """`run` with a code object of its own. CPython specialises each call site for what it
+    meets there and keeps that in the code object: a loop shared by every figure would run each
+    figure with the sites specialised (or given up on) by the figure before it."""
+    run.__code__ = run.__code__.replace()
+    return run
+
+
 def _calls_of_drive(agent: object) -> Callable[[int], int]:
     """A timed loop of `agent.drive(1)`, the attribute lookup included as in user code."""
 
@@ -73,7 +81,7 @@ def _calls_of_drive(agent: object) -> Callable[[int], int]:
             agent.drive(1); agent.drive(1); agent.drive(1); agent.drive(1); agent.drive(1)  # noqa
         return time.perf_counter_ns() - start
 
-    return run
+    return _own_code(run)
 
 
 def _rounds(step: Callable[[], None]) -> Callable[[int], int]:
@@ -86,7 +94,7 @@ def _rounds(step: Callable[[], None]) -> Callable[[int], int]:
             step()
         return (time.perf_counter_ns() - start) * 10
 
-    return run
+    return _own_code(run)
 
 
 def adapted(contexts: int, active: int, variation: Callable[..., object] = _variation) -> Agent:

@@ -102,6 +102,7 @@ _MEMO_LIMIT = 4096  # chains memoised per method (beyond two per context) before
 _VARIADIC = 0x04 | 0x08  # CO_VARARGS | CO_VARKEYWORDS
 _NO_KEYWORDS: dict[str, Any] = {}  # the keyword arguments of a call without any (never changed)
 _MAX_FIXED = 4  # parameters (the object included) up to which a dispatcher has the method's own
+_UNSHARING_KEY = object()  # a key that is not a string: see `_unshare`
 
 
 # `_calls.stack`: this thread's stack of [chain, index, object, args, kwargs] frames, one per
@@ -171,17 +172,14 @@ class ChainLink:
 class _Extent:
     """One `with ctx:` block in the current thread or task, linked to the enclosing one.
 
-    `Context.__enter__` makes it field by field (an `__init__` is one more Python call, which
-    costs more than the stores) and stamps it when the block is counted. The block's end closes
-    it and drops its context, but leaves it the current extent (a `ContextVar.set` costs more
-    than the rest of the end): readers skip nodes that are not open, and the next block is made
+    `Context.__enter__` makes it (a class without `__init__`: its call costs less than
+    `object.__new__` called by name) and stamps it when the block is counted. The block's end
+    closes it, setting `context` to None, and leaves it the current extent (a `ContextVar.set`
+    costs more than the rest of the end): readers skip closed nodes, and the next block is made
     the child of the innermost open one.
     """
 
-    __slots__ = ("context", "stamp", "parent", "open")
-
-
-_new_extent = object.__new__  # `_new_extent(_Extent)`: a node whose fields are not set yet
+    __slots__ = ("context", "stamp", "parent")
 
 
 class Context:
@@ -320,10 +318,11 @@ class Context:
     def __enter__(self) -> Context:
         global _clock
         parent = _current_extent()
-        while parent is not None and not parent.open:  # (a block ended here leaves its node)
+        while parent is not None and parent.context is None:  # (an ended block leaves its node)
             parent = parent.parent
-        node = _new_extent(_Extent)  # stamped when the block is counted
-        node.context, node.parent, node.open = self, parent, True
+        node = _Extent()  # stamped when the block is counted
+        node.context = self
+        node.parent = parent
         slot = self._solo
         if slot is not None:
             # activate()'s short path for a block. What it stores is made, and what it reads
@@ -376,7 +375,7 @@ class Context:
 
     def __exit__(self, exc_type: object, exc: object, traceback: object) -> None:
         node = _current_extent()
-        while node is not None and not node.open:  # blocks ended inside this one
+        while node is not None and node.context is None:  # blocks ended inside this one
             node = node.parent
         if node is None or node.context is not self:
             raise CopError(
@@ -393,8 +392,7 @@ class Context:
                 slot = self._solo
                 if (slot is not None and slot.live == 1 and slot.blocks == 1 and not self._count
                         and self._open_extents == 1 and slot.original is _ABSENT):
-                    node.open = False
-                    node.context = None  # (the node may stay current: it keeps nothing alive)
+                    node.context = None  # closed (the node may stay current: it keeps nothing alive)
                     self._open_extents = 0
                     slot.blocks = 0
                     slot.version += 1
@@ -408,7 +406,6 @@ class Context:
                 _token.free = True
         _take()
         try:
-            node.open = False
             node.context = None
             self._open_extents -= 1
             became_idle = not self._open_extents and not self._count
@@ -551,6 +548,8 @@ class _Slot:
         self.installed_value: object = None
         self.original: object = _ABSENT  # the target's own attribute under the dispatcher
         self.end = _BaseEnd(self.label)
+        if not self.is_class:
+            _unshare(target.__dict__)
 
     # --- changes (under the lock) ------------------------------------------------------------
 
@@ -724,7 +723,7 @@ class _Slot:
         node = extent
         while node is not None:
             ctx = node.context
-            if node.open and ctx in entries:
+            if ctx in entries:  # (None, a closed node's, is in no entries)
                 start = starts.get(ctx)
                 if start is None or node.stamp < start:
                     starts[ctx] = node.stamp
@@ -835,6 +834,23 @@ class _ClassSlot(_Slot):
                 else isinstance(slot.target, self.target)
             ):
                 slot.base_changed()
+
+
+def _unshare(own: dict[str, Any]) -> None:
+    """Give an adapted object's `__dict__` a table of its own, before the dispatcher's name is
+    first stored in it.
+
+    CPython (3.11) keeps the instances' dicts of a class "split": one table of names shared by
+    all of them. A name stored in one instance's split dict joins that shared table, and from
+    then on the interpreter no longer specialises that method's lookup on any instance of the
+    class (a plain call of `drive` on every other `Agent` costs about 1.6x what it did, measured
+    by `benchmarks/cop_dispatch.py`); reading the dict, as adapting does, makes attribute reads on
+    the object itself several times slower while its dict stays split. Storing a key that is not
+    a string turns the dict into an ordinary one of its own (same object, same contents); the key
+    is removed at once.
+    """
+    own[_UNSHARING_KEY] = None
+    del own[_UNSHARING_KEY]
 
 
 def _signature(function: object) -> tuple[str, ...] | None:
@@ -960,7 +976,7 @@ def _is_active_in(context: Context, extent: _Extent | None) -> bool:
     if context._count:
         return True
     while extent is not None:
-        if extent.context is context and extent.open:
+        if extent.context is context:
             return True
         extent = extent.parent
     return False
@@ -973,7 +989,7 @@ def _view(extent: _Extent | None) -> dict[Context, list[int]]:
     view = {ctx: [ctx._stamp, ctx._count] for ctx in _globally_active}
     node = extent
     while node is not None:
-        if node.open:
+        if node.context is not None:
             record = view.get(node.context)
             if record is None:
                 view[node.context] = [node.stamp, 1]
