@@ -47,9 +47,19 @@ TARGETS = {  # the figures the COP runtime promises (docs/cop.md): (unit, limit)
 }
 TARGET_PLAIN_NS = 36.0  # a plain call on the machine the targets in ns were set on
 REFERENCE_FACTOR = 5.0  # ... and each at least this many times faster than ContextPy3
+REFERENCE = "ContextPy3: "  # the prefix of ContextPy3's figures, as released (1.0)
+REFERENCE_FIXED = "ContextPy3, cache fixed: "  # ... and with its chain cache keyed as meant
 
 
 class Agent:
+    def drive(self, speed):
+        return speed
+
+
+class Unadapted:
+    """A class no context adapts: its plain call is the reference for `Agent`'s, an instance of
+    a class whose other instances are adapted."""
+
     def drive(self, speed):
         return speed
 
@@ -196,6 +206,40 @@ def with_block_call() -> Callable[[], None]:
     return step
 
 
+class _EmptyBlock:
+    __slots__ = ()
+
+    def __enter__(self) -> None:
+        pass
+
+    def __exit__(self, exc_type: object, exc: object, traceback: object) -> None:
+        pass
+
+
+class _SettingBlock(_EmptyBlock):
+    """A block whose start only sets a context variable to a new object, as a `with ctx:`
+    block's start does at least (the end of ours sets nothing)."""
+
+    __slots__ = ()
+    variable: ContextVar = ContextVar("cop_dispatch_block", default=None)
+
+    def __enter__(self) -> None:
+        self.variable.set([self])
+
+
+def empty_with_block(block: _EmptyBlock) -> Callable[[], None]:
+    """What the `with` statement costs around the round's call of `option()` (a plain method
+    here) with `__enter__` and `__exit__` of Python that do nothing, or only the set."""
+    agent = Agent()
+    agent.option = Unadapted().drive
+
+    def step() -> None:
+        with block:
+            agent.option(1)
+
+    return step
+
+
 def lock_pair() -> Callable[[], None]:
     """What a locked activation pays for its lock: `threading.RLock` taken and given back."""
     lock = threading.RLock()
@@ -283,8 +327,25 @@ def plain_function_call() -> Callable[[], None]:
     return step
 
 
-def contextpy3_figures(cp: object) -> dict[str, Callable[[int], int]]:
-    """The same situations written with ContextPy3 layers and `around` advice."""
+def _key_cache_by_layers(descriptor: object) -> None:
+    """Make one ContextPy3 layered method keep its chains by the active layers.
+
+    ContextPy3 1.0 looks a chain up by the tuple of active layers but stores it under the
+    function `active_layers` (``self._cache[active_layers] = ...`` in `cache_methods`), so every
+    call of a layered method builds its chain again. This stores each chain under the layers it
+    was built for as well, as the lookup expects: the reference without that bug."""
+    build = type(descriptor).cache_methods
+
+    def cache_methods(layers: tuple) -> object:
+        chain = descriptor._cache[layers] = build(descriptor, layers)
+        return chain
+
+    descriptor.cache_methods = cache_methods  # (found on the instance before the class)
+
+
+def contextpy3_figures(cp: object, cache_fixed: bool = False) -> dict[str, Callable[[int], int]]:
+    """The same situations written with ContextPy3 layers and `around` advice (with
+    `cache_fixed`, each layered method keeps its chains, see `_key_cache_by_layers`)."""
     layers = [cp.Layer(f"L{i}") for i in range(3)]
     first, second, third = layers
 
@@ -312,6 +373,9 @@ def contextpy3_figures(cp: object) -> dict[str, Callable[[int], int]]:
         def option(self):
             return self.plain_drive(1)
 
+    if cache_fixed:
+        _key_cache_by_layers(Cp3Agent.__dict__["drive"])
+        _key_cache_by_layers(Cp3Agent.__dict__["option"])
     agent = Cp3Agent()
 
     def stacked(count: int) -> Callable[[int], int]:
@@ -367,6 +431,7 @@ def measured_here(calls: int, repeats: int) -> dict[str, float]:
     elsewhere, end_elsewhere = active_elsewhere()
     figures = {
         "plain method": _calls_of_drive(Agent()),
+        "plain method, a class nothing adapts": _calls_of_drive(Unadapted()),
         "adapted, nothing active": _calls_of_drive(adapted(3, 0)),
         "adapted, nothing active, after activations": _calls_of_drive(after_activations()),
         "adapted, active elsewhere only": _calls_of_drive(elsewhere),
@@ -377,6 +442,8 @@ def measured_here(calls: int, repeats: int) -> dict[str, float]:
         **round_parts(),
         "with ctx: option()": _rounds(with_block_call()),
         "1 active variation, no proceed": _calls_of_drive(adapted(1, 1, _direct_variation)),
+        "building block: with, enter and exit empty": _rounds(empty_with_block(_EmptyBlock())),
+        "building block: with, enter sets a ContextVar": _rounds(empty_with_block(_SettingBlock())),
         "building block: RLock acquire + release": _rounds(lock_pair()),
         "building block: the token taken + given back": _rounds(token_pair()),
         "building block: two ContextVar.set": _rounds(context_variable_sets()),
@@ -389,7 +456,9 @@ def measured_here(calls: int, repeats: int) -> dict[str, float]:
     except ImportError:
         reference = {}
     else:
-        reference = {f"ContextPy3: {k}": run for k, run in contextpy3_figures(contextpy3).items()}
+        reference = {f"{REFERENCE}{k}": run for k, run in contextpy3_figures(contextpy3).items()}
+        reference.update({f"{REFERENCE_FIXED}{k}": run
+                          for k, run in contextpy3_figures(contextpy3, cache_fixed=True).items()})
     try:
         return measure({**figures, **reference}, calls, repeats)
     finally:
@@ -448,14 +517,15 @@ def main() -> None:
               f"ns: the fastest of them, ratios: their median)\n")
     else:
         now = [measured_here(options.calls, options.repeats)]
-    if not any(label.startswith("ContextPy3: ") for label in now[0]):
+    if not any(label.startswith(REFERENCE) for label in now[0]):
         print("ContextPy3 is not installed (pip install contextpy3): its column is left out\n")
     report(now, before)
 
 
 def report(now: list[dict[str, float]], before: list[dict[str, float]] | None) -> None:
     best = fastest(now)
-    figures = [label for label in best if not label.startswith("ContextPy3: ")]
+    figures = [label for label in best
+               if not label.startswith((REFERENCE, REFERENCE_FIXED))]
     plain = "plain method"
     width = max(len(label) for label in figures)
     head = f"{'':<{width}}  "
@@ -464,7 +534,8 @@ def report(now: list[dict[str, float]], before: list[dict[str, float]] | None) -
     head += f"{'autocop':>10}  "
     if before is not None:
         head += f"{'/ before':>8}  "
-    print(head + f"{'x plain':>7}  {'ContextPy3':>10}  {'faster':>6}")
+    print(head + f"{'x plain':>7}  {'ContextPy3':>10}  {'faster':>6}  "
+                 f"{'cache fixed':>11}  {'faster':>6}")
     for label in figures:
         ns = best[label]
         line = f"{label:<{width}}  "
@@ -474,9 +545,10 @@ def report(now: list[dict[str, float]], before: list[dict[str, float]] | None) -
         if before is not None:
             line += f"{ns / fastest(before)[label]:7.2f}x  "
         line += f"{within(now, label, plain):6.2f}x"
-        reference = f"ContextPy3: {label}"
-        if reference in best:
-            line += f"  {best[reference]:7.1f} ns  {within(now, reference, label):5.1f}x"
+        for prefix in (REFERENCE, REFERENCE_FIXED):
+            reference = prefix + label
+            if reference in best:
+                line += f"  {best[reference]:8.1f} ns  {within(now, reference, label):5.1f}x"
         print(line)
 
     print("\ntargets:")
@@ -490,12 +562,15 @@ def report(now: list[dict[str, float]], before: list[dict[str, float]] | None) -
             line += f"; {ratio:.1f}x plain (<= {ratio_limit:.1f}x): {verdict}"
         print(line)
     for label in figures:
-        reference = f"ContextPy3: {label}"
+        reference = REFERENCE + label
         if reference in best:
             factor = within(now, reference, label)
             verdict = "met" if factor >= REFERENCE_FACTOR else "NOT met"
-            print(f"  {label} vs ContextPy3: {factor:.1f}x faster "
-                  f"(target >= {REFERENCE_FACTOR:g}x): {verdict}")
+            line = (f"  {label} vs ContextPy3: {factor:.1f}x faster "
+                    f"(target >= {REFERENCE_FACTOR:g}x): {verdict}")
+            fixed = within(now, REFERENCE_FIXED + label, label)
+            verdict = "met" if fixed >= REFERENCE_FACTOR else "NOT met"
+            print(f"{line}; {fixed:.1f}x its cache fixed: {verdict}")
 
 
 if __name__ == "__main__":

@@ -323,6 +323,23 @@ def test_an_instance_attribute_under_the_variation_is_restored():
     assert vars(agent)["drive"] is own
 
 
+
+def test_adapting_and_activating_keep_the_objects_own_dict_and_its_contents():
+    # The runtime gives the dict a table of its own (a key that is not a string, stored and
+    # removed at once): the object keeps the same dict, the same attributes in the same order.
+    agent, ctx = Agent(), Context("A")
+    agent.mood = "calm"
+    own, before = vars(agent), list(vars(agent).items())
+    ctx.adapt(agent, tagging("A"))
+    assert vars(agent) is own and list(own.items()) == before
+    with ctx:
+        assert agent.drive(2) == ["A", "base", 2, 0]
+        assert list(own)[:-1] == ["log", "mood"] and "drive" in own
+    ctx.activate()
+    ctx.deactivate()
+    assert vars(agent) is own and list(own.items()) == before
+    assert Agent().drive(3) == ["base", 3, 0]  # (another instance: the class is untouched)
+
 def test_a_trait_can_add_a_method_and_proceed_past_it_raises():
     agent, ctx = Agent(), Context("Context_60_0_1")
 
