@@ -550,6 +550,59 @@ def test_a_method_with_plain_parameters_keeps_its_signature_through_the_chain():
     assert "steer" not in vars(car)
 
 
+def test_proceed_with_keywords_through_a_method_of_plain_parameters_and_back():
+    # The dispatcher of `steer(self, angle)` passes no keyword dict; a variation that proceeds
+    # with keywords hands them down the chain, and its next proceed() has its own arguments back.
+    class Car:
+        def steer(self, angle):
+            return ["base", angle]
+
+    car, outer, inner = Car(), Context("outer"), Context("inner")
+    inner.adapt(car, Trait({"steer": lambda self, angle: ["inner", angle] + proceed()}))
+    outer.adapt(car, Trait({"steer": lambda self, angle: proceed(angle=angle + 1) + proceed()}))
+    with inner, outer:
+        assert car.steer(1) == ["inner", 2, "base", 2, "inner", 1, "base", 1]
+        assert car.steer(angle=5) == ["inner", 6, "base", 6, "inner", 5, "base", 5]
+
+
+def test_proceed_of_a_method_without_arguments_through_stacked_variations():
+    agent, contexts = Agent(), [Context(name) for name in "AB"]
+    for ctx in contexts:
+        ctx.adapt(agent, Trait({"steer_left": lambda self, tag=ctx.name: [tag] + proceed()}))
+    agent.steer_left = lambda: ["own"]  # (the base: the object's own attribute)
+    with contexts[0]:
+        contexts[1].activate()
+        assert agent.steer_left() == ["B", "A", "own"]
+        contexts[1].deactivate()
+    assert agent.steer_left() == ["own"]
+
+
+def test_proceed_in_many_threads_passes_each_its_own_arguments(switching_often):
+    class Car:
+        def steer(self, angle):
+            return angle
+
+    car, outer, inner = Car(), Context("outer"), Context("inner")
+    inner.adapt(car, Trait({"steer": lambda self, angle: proceed() * 10}))
+    outer.adapt(car, Trait({"steer": lambda self, angle: proceed(angle=angle + 1) + proceed()}))
+    wrong: list[tuple[int, int]] = []
+
+    def steer_many(first: int) -> None:
+        with inner, outer:
+            for angle in range(first, first + 300):
+                result = car.steer(angle)
+                if result != (angle + 1) * 10 + angle * 10:
+                    wrong.append((angle, result))
+
+    threads = [threading.Thread(target=steer_many, args=(1000 * i,)) for i in range(4)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(30)
+    assert not wrong
+    assert "steer" not in vars(car)
+
+
 def proceed_only(self):
     return proceed()
 

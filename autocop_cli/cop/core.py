@@ -100,13 +100,13 @@ _ANY_EXTENT = object()  # a key that holds in every extent (no `with` block of t
 _IMMUTABLE_TYPE = 1 << 8  # Py_TPFLAGS_IMMUTABLETYPE: built-in and extension classes
 _MEMO_LIMIT = 4096  # chains memoised per method (beyond two per context) before it starts again
 _VARIADIC = 0x04 | 0x08  # CO_VARARGS | CO_VARKEYWORDS
-_NO_KEYWORDS: dict[str, Any] = {}  # the keyword arguments of a call without any (never changed)
 _MAX_FIXED = 4  # parameters (the object included) up to which a dispatcher has the method's own
 _UNSHARING_KEY = object()  # a key that is not a string: see `_unshare`
 
 
 # `_calls.stack`: this thread's stack of [chain, index, object, args, kwargs] frames, one per
-# dispatched call; `proceed` runs the link after `index` and moves the frame there while it runs.
+# dispatched call (kwargs None from a dispatcher of the method's own parameters); `proceed` runs
+# the link after `index` and moves the frame there while it runs.
 # A plain `threading.local`, whose attributes are read from the thread's dict directly (those of
 # a subclass are looked up on its type first, at every call and every `proceed`); a thread's
 # first dispatched call makes its stack.
@@ -923,7 +923,7 @@ def make(slot):
             stack = _calls.stack
         except AttributeError:  # the thread's first dispatched call
             stack = _new_stack()
-        stack.append([chain, 0, p0, ({rest}{"," if rest else ""}), _NO_KEYWORDS])
+        stack.append([chain, 0, p0, ({rest}{"," if rest else ""}), None])
         try:
             return chain[0]({params})
         finally:
@@ -951,23 +951,22 @@ def proceed(*args: Any, **kwargs: Any) -> Any:
     # make and push for each level.
     chain, index, obj, current_args, current_kwargs = frame
     after = index + 1
-    if args or kwargs:  # the rest of the chain gets these arguments
-        frame[1:] = after, obj, args, kwargs
-        try:
-            return chain[after](obj, *args, **kwargs)
-        finally:
-            frame[1:] = index, obj, current_args, current_kwargs
     frame[1] = after
     try:
+        if args or kwargs:  # the rest of the chain gets these arguments
+            frame[3:] = args, kwargs
+            try:
+                return chain[after](obj, *args, **kwargs)
+            finally:
+                frame[3:] = current_args, current_kwargs
         if current_kwargs:
             return chain[after](obj, *current_args, **current_kwargs)
         # Explicit arguments for the usual arities: a call with *args costs several times more.
-        count = len(current_args)
-        if count == 1:
+        if len(current_args) == 1:
             return chain[after](obj, current_args[0])
-        if not count:
-            return chain[after](obj)
-        return chain[after](obj, *current_args)
+        if current_args:
+            return chain[after](obj, *current_args)
+        return chain[after](obj)
     finally:
         frame[1] = index
 
