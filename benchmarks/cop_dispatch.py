@@ -94,6 +94,26 @@ def _calls_of_drive(agent: object) -> Callable[[int], int]:
     return _own_code(run)
 
 
+def _reads_of_speed(agent: object) -> Callable[[int], int]:
+    """A timed loop of reads of the attribute `agent.speed` (user code reading the object)."""
+
+    def run(calls: int) -> int:
+        loop = range(calls // 10)
+        start = time.perf_counter_ns()
+        for _ in loop:
+            agent.speed; agent.speed; agent.speed; agent.speed; agent.speed  # noqa
+            agent.speed; agent.speed; agent.speed; agent.speed; agent.speed  # noqa
+        return time.perf_counter_ns() - start
+
+    return _own_code(run)
+
+
+def having_speed(agent: Agent) -> Agent:
+    """`agent` with an attribute of its own, `speed`, for the reads."""
+    agent.speed = 1
+    return agent
+
+
 def _rounds(step: Callable[[], None]) -> Callable[[int], int]:
     """A timed loop of `step()`, one call per round (the N of the figures divided by 10)."""
 
@@ -120,7 +140,7 @@ def adapted(contexts: int, active: int, variation: Callable[..., object] = _vari
 
 def after_activations() -> Agent:
     """Three contexts adapt `drive`, were active (globally and in `with` blocks), are not now."""
-    agent = Agent()
+    agent = having_speed(Agent())
     made = [Context(f"Context_{i}") for i in range(3)]
     for ctx in made:
         ctx.adapt(agent, Trait({"drive": _variation}))
@@ -434,6 +454,8 @@ def measured_here(calls: int, repeats: int) -> dict[str, float]:
         "plain method, a class nothing adapts": _calls_of_drive(Unadapted()),
         "adapted, nothing active": _calls_of_drive(adapted(3, 0)),
         "adapted, nothing active, after activations": _calls_of_drive(after_activations()),
+        "attribute read, an object nothing adapts": _reads_of_speed(having_speed(Agent())),
+        "attribute read, the object after activations": _reads_of_speed(after_activations()),
         "adapted, active elsewhere only": _calls_of_drive(elsewhere),
         "1 active variation + proceed": _calls_of_drive(adapted(3, 1)),
         "3 stacked variations + proceed": _calls_of_drive(adapted(3, 3)),

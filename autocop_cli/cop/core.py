@@ -102,6 +102,7 @@ _MEMO_LIMIT = 4096  # chains memoised per method (beyond two per context) before
 _VARIADIC = 0x04 | 0x08  # CO_VARARGS | CO_VARKEYWORDS
 _MAX_FIXED = 4  # parameters (the object included) up to which a dispatcher has the method's own
 _UNSHARING_KEY = object()  # a key that is not a string: see `_unshare`
+_MANAGED_DICT = 1 << 4  # Py_TPFLAGS_MANAGED_DICT: instances whose dicts may share a key table
 
 
 # `_calls.stack`: this thread's stack of [chain, index, object, args, kwargs] frames, one per
@@ -549,7 +550,7 @@ class _Slot:
         self.original: object = _ABSENT  # the target's own attribute under the dispatcher
         self.end = _BaseEnd(self.label)
         if not self.is_class:
-            _unshare(target.__dict__)
+            _unshare(target)
 
     # --- changes (under the lock) ------------------------------------------------------------
 
@@ -836,21 +837,23 @@ class _ClassSlot(_Slot):
                 slot.base_changed()
 
 
-def _unshare(own: dict[str, Any]) -> None:
+def _unshare(target: object) -> None:
     """Give an adapted object's `__dict__` a table of its own, before the dispatcher's name is
     first stored in it.
 
-    CPython (3.11) keeps the instances' dicts of a class "split": one table of names shared by
-    all of them. A name stored in one instance's split dict joins that shared table, and from
-    then on the interpreter no longer specialises that method's lookup on any instance of the
-    class (a plain call of `drive` on every other `Agent` costs about 1.6x what it did, measured
-    by `benchmarks/cop_dispatch.py`); reading the dict, as adapting does, makes attribute reads on
-    the object itself several times slower while its dict stays split. Storing a key that is not
-    a string turns the dict into an ordinary one of its own (same object, same contents); the key
-    is removed at once.
+    CPython keeps the dicts of a class's instances "split": one table of names shared by all of
+    them. A name stored in one instance's split dict joins that shared table, and from then on
+    the interpreter no longer specialises the lookup of that method on any instance of the class
+    (in `benchmarks/cop_dispatch.py`, a plain call on another instance of the adapted class cost
+    1.6x a call on a class nothing adapts). Storing a key that is not a string makes the dict an
+    ordinary one of its own (the same object, the same contents); the key is removed at once.
+    Only instances of classes whose dicts may be split (not a module's, say, whose globals would
+    lose their specialised lookups) and plain dicts are touched.
     """
-    own[_UNSHARING_KEY] = None
-    del own[_UNSHARING_KEY]
+    own = target.__dict__
+    if type(target).__flags__ & _MANAGED_DICT and type(own) is dict:
+        own[_UNSHARING_KEY] = None
+        del own[_UNSHARING_KEY]
 
 
 def _signature(function: object) -> tuple[str, ...] | None:
