@@ -7,11 +7,15 @@ figures are measured in turns, one repeat of each after the other, and each keep
 its R repeats. The windows are short (a millisecond or so) and many: on a shared machine most
 windows are interrupted, the fastest of many is not, so the figures and their ratios hold under
 load. The loop's own cost is included in every figure alike. The variations are adapted on the
-instance, as generated adaptations are; each figure has its own objects and contexts.
+instance, as generated adaptations are; each figure has its own objects and contexts, and its
+timed loop its own code object (CPython specialises call sites per code object). The plain
+call is measured on an `Agent` (other instances of the class are adapted) and on a class
+nothing adapts.
 
 ContextPy3 (``pip install contextpy3``, or ``pip install -e '.[bench]'``) is the reference: a
-layer-based COP library for Python whose `around` advice and `proceed` match ours. When it is
-not installed its rows are left out.
+layer-based COP library for Python whose `around` advice and `proceed` match ours, measured as
+released (1.0) and with its chain cache keyed as its lookup expects (`_key_cache_by_layers`).
+When it is not installed its rows are left out.
 
 ``--baseline CHECKOUT`` compares with another version of the runtime (a checkout or an
 extracted tree holding `autocop_cli/`, first on the path of its processes): T processes of each
