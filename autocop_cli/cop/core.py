@@ -393,7 +393,7 @@ class Context:
                 slot = self._solo
                 if (slot is not None and slot.live == 1 and slot.blocks == 1 and not self._count
                         and self._open_extents == 1 and slot.original is _ABSENT):
-                    node.context = None  # closed (the node may stay current: it keeps nothing alive)
+                    node.context = None  # closed (it may stay current: it keeps nothing alive)
                     self._open_extents = 0
                     slot.blocks = 0
                     slot.version += 1
@@ -845,7 +845,7 @@ def _unshare(target: object) -> None:
     them. A name stored in one instance's split dict joins that shared table, and from then on
     the interpreter no longer specialises the lookup of that method on any instance of the class
     (in `benchmarks/cop_dispatch.py`, a plain call on another instance of the adapted class cost
-    1.6x a call on a class nothing adapts). Storing a key that is not a string makes the dict an
+    1.7x a call on a class nothing adapts). Storing a key that is not a string makes the dict an
     ordinary one of its own (the same object, the same contents); the key is removed at once.
     Only instances of classes whose dicts may be split (not a module's, say, whose globals would
     lose their specialised lookups) and plain dicts are touched.
@@ -991,10 +991,11 @@ def _view(extent: _Extent | None) -> dict[Context, list[int]]:
     view = {ctx: [ctx._stamp, ctx._count] for ctx in _globally_active}
     node = extent
     while node is not None:
-        if node.context is not None:
-            record = view.get(node.context)
+        ctx = node.context
+        if ctx is not None:  # (None: a closed node)
+            record = view.get(ctx)
             if record is None:
-                view[node.context] = [node.stamp, 1]
+                view[ctx] = [node.stamp, 1]
             else:
                 record[0] = min(record[0], node.stamp)
                 record[1] += 1
