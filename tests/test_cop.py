@@ -323,6 +323,23 @@ def test_an_instance_attribute_under_the_variation_is_restored():
     assert vars(agent)["drive"] is own
 
 
+
+def test_adapting_and_activating_keep_the_objects_own_dict_and_its_contents():
+    # The runtime gives the dict a table of its own (a key that is not a string, stored and
+    # removed at once): the object keeps the same dict, the same attributes in the same order.
+    agent, ctx = Agent(), Context("A")
+    agent.mood = "calm"
+    own, before = vars(agent), list(vars(agent).items())
+    ctx.adapt(agent, tagging("A"))
+    assert vars(agent) is own and list(own.items()) == before
+    with ctx:
+        assert agent.drive(2) == ["A", "base", 2, 0]
+        assert list(own)[:-1] == ["log", "mood"] and "drive" in own
+    ctx.activate()
+    ctx.deactivate()
+    assert vars(agent) is own and list(own.items()) == before
+    assert Agent().drive(3) == ["base", 3, 0]  # (another instance: the class is untouched)
+
 def test_a_trait_can_add_a_method_and_proceed_past_it_raises():
     agent, ctx = Agent(), Context("Context_60_0_1")
 
@@ -530,6 +547,59 @@ def test_a_method_with_plain_parameters_keeps_its_signature_through_the_chain():
         with second:
             assert car.steer(angle=5) == ["second", "first", "base", 10]
         assert car.steer(angle=6) == ["first", "base", 6]
+    assert "steer" not in vars(car)
+
+
+def test_proceed_with_keywords_through_a_method_of_plain_parameters_and_back():
+    # The dispatcher of `steer(self, angle)` passes no keyword dict; a variation that proceeds
+    # with keywords hands them down the chain, and its next proceed() has its own arguments back.
+    class Car:
+        def steer(self, angle):
+            return ["base", angle]
+
+    car, outer, inner = Car(), Context("outer"), Context("inner")
+    inner.adapt(car, Trait({"steer": lambda self, angle: ["inner", angle] + proceed()}))
+    outer.adapt(car, Trait({"steer": lambda self, angle: proceed(angle=angle + 1) + proceed()}))
+    with inner, outer:
+        assert car.steer(1) == ["inner", 2, "base", 2, "inner", 1, "base", 1]
+        assert car.steer(angle=5) == ["inner", 6, "base", 6, "inner", 5, "base", 5]
+
+
+def test_proceed_of_a_method_without_arguments_through_stacked_variations():
+    agent, contexts = Agent(), [Context(name) for name in "AB"]
+    for ctx in contexts:
+        ctx.adapt(agent, Trait({"steer_left": lambda self, tag=ctx.name: [tag] + proceed()}))
+    agent.steer_left = lambda: ["own"]  # (the base: the object's own attribute)
+    with contexts[0]:
+        contexts[1].activate()
+        assert agent.steer_left() == ["B", "A", "own"]
+        contexts[1].deactivate()
+    assert agent.steer_left() == ["own"]
+
+
+def test_proceed_in_many_threads_passes_each_its_own_arguments(switching_often):
+    class Car:
+        def steer(self, angle):
+            return angle
+
+    car, outer, inner = Car(), Context("outer"), Context("inner")
+    inner.adapt(car, Trait({"steer": lambda self, angle: proceed() * 10}))
+    outer.adapt(car, Trait({"steer": lambda self, angle: proceed(angle=angle + 1) + proceed()}))
+    wrong: list[tuple[int, int]] = []
+
+    def steer_many(first: int) -> None:
+        with inner, outer:
+            for angle in range(first, first + 300):
+                result = car.steer(angle)
+                if result != (angle + 1) * 10 + angle * 10:
+                    wrong.append((angle, result))
+
+    threads = [threading.Thread(target=steer_many, args=(1000 * i,)) for i in range(4)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(30)
+    assert not wrong
     assert "steer" not in vars(car)
 
 
