@@ -100,12 +100,14 @@ _ANY_EXTENT = object()  # a key that holds in every extent (no `with` block of t
 _IMMUTABLE_TYPE = 1 << 8  # Py_TPFLAGS_IMMUTABLETYPE: built-in and extension classes
 _MEMO_LIMIT = 4096  # chains memoised per method (beyond two per context) before it starts again
 _VARIADIC = 0x04 | 0x08  # CO_VARARGS | CO_VARKEYWORDS
-_NO_KEYWORDS: dict[str, Any] = {}  # the keyword arguments of a call without any (never changed)
 _MAX_FIXED = 4  # parameters (the object included) up to which a dispatcher has the method's own
+_UNSHARING_KEY = object()  # a key that is not a string: see `_unshare`
+_MANAGED_DICT = 1 << 4  # Py_TPFLAGS_MANAGED_DICT: instances whose dicts may share a key table
 
 
 # `_calls.stack`: this thread's stack of [chain, index, object, args, kwargs] frames, one per
-# dispatched call; `proceed` runs the link after `index` and moves the frame there while it runs.
+# dispatched call (kwargs None from a dispatcher of the method's own parameters); `proceed` runs
+# the link after `index` and moves the frame there while it runs.
 # A plain `threading.local`, whose attributes are read from the thread's dict directly (those of
 # a subclass are looked up on its type first, at every call and every `proceed`); a thread's
 # first dispatched call makes its stack.
@@ -171,17 +173,14 @@ class ChainLink:
 class _Extent:
     """One `with ctx:` block in the current thread or task, linked to the enclosing one.
 
-    `Context.__enter__` makes it field by field (an `__init__` is one more Python call, which
-    costs more than the stores) and stamps it when the block is counted. The block's end closes
-    it and drops its context, but leaves it the current extent (a `ContextVar.set` costs more
-    than the rest of the end): readers skip nodes that are not open, and the next block is made
+    `Context.__enter__` makes it (a class without `__init__`: its call costs less than
+    `object.__new__` called by name) and stamps it when the block is counted. The block's end
+    closes it, setting `context` to None, and leaves it the current extent (a `ContextVar.set`
+    costs more than the rest of the end): readers skip closed nodes, and the next block is made
     the child of the innermost open one.
     """
 
-    __slots__ = ("context", "stamp", "parent", "open")
-
-
-_new_extent = object.__new__  # `_new_extent(_Extent)`: a node whose fields are not set yet
+    __slots__ = ("context", "stamp", "parent")
 
 
 class Context:
@@ -320,10 +319,11 @@ class Context:
     def __enter__(self) -> Context:
         global _clock
         parent = _current_extent()
-        while parent is not None and not parent.open:  # (a block ended here leaves its node)
+        while parent is not None and parent.context is None:  # (an ended block leaves its node)
             parent = parent.parent
-        node = _new_extent(_Extent)  # stamped when the block is counted
-        node.context, node.parent, node.open = self, parent, True
+        node = _Extent()  # stamped when the block is counted
+        node.context = self
+        node.parent = parent
         slot = self._solo
         if slot is not None:
             # activate()'s short path for a block. What it stores is made, and what it reads
@@ -376,7 +376,7 @@ class Context:
 
     def __exit__(self, exc_type: object, exc: object, traceback: object) -> None:
         node = _current_extent()
-        while node is not None and not node.open:  # blocks ended inside this one
+        while node is not None and node.context is None:  # blocks ended inside this one
             node = node.parent
         if node is None or node.context is not self:
             raise CopError(
@@ -393,8 +393,7 @@ class Context:
                 slot = self._solo
                 if (slot is not None and slot.live == 1 and slot.blocks == 1 and not self._count
                         and self._open_extents == 1 and slot.original is _ABSENT):
-                    node.open = False
-                    node.context = None  # (the node may stay current: it keeps nothing alive)
+                    node.context = None  # closed (it may stay current: it keeps nothing alive)
                     self._open_extents = 0
                     slot.blocks = 0
                     slot.version += 1
@@ -408,7 +407,6 @@ class Context:
                 _token.free = True
         _take()
         try:
-            node.open = False
             node.context = None
             self._open_extents -= 1
             became_idle = not self._open_extents and not self._count
@@ -551,6 +549,8 @@ class _Slot:
         self.installed_value: object = None
         self.original: object = _ABSENT  # the target's own attribute under the dispatcher
         self.end = _BaseEnd(self.label)
+        if not self.is_class:
+            _unshare(target)
 
     # --- changes (under the lock) ------------------------------------------------------------
 
@@ -724,7 +724,7 @@ class _Slot:
         node = extent
         while node is not None:
             ctx = node.context
-            if node.open and ctx in entries:
+            if ctx in entries:  # (None, a closed node's, is in no entries)
                 start = starts.get(ctx)
                 if start is None or node.stamp < start:
                     starts[ctx] = node.stamp
@@ -837,6 +837,25 @@ class _ClassSlot(_Slot):
                 slot.base_changed()
 
 
+def _unshare(target: object) -> None:
+    """Give an adapted object's `__dict__` a table of its own, before the dispatcher's name is
+    first stored in it.
+
+    CPython keeps the dicts of a class's instances "split": one table of names shared by all of
+    them. A name stored in one instance's split dict joins that shared table, and from then on
+    the interpreter no longer specialises the lookup of that method on any instance of the class
+    (in `benchmarks/cop_dispatch.py`, a plain call on another instance of the adapted class cost
+    1.7x a call on a class nothing adapts). Storing a key that is not a string makes the dict an
+    ordinary one of its own (the same object, the same contents); the key is removed at once.
+    Only instances of classes whose dicts may be split (not a module's, say, whose globals would
+    lose their specialised lookups) and plain dicts are touched.
+    """
+    own = target.__dict__
+    if type(target).__flags__ & _MANAGED_DICT and type(own) is dict:
+        own[_UNSHARING_KEY] = None
+        del own[_UNSHARING_KEY]
+
+
 def _signature(function: object) -> tuple[str, ...] | None:
     """The parameter names of a plain function whose parameters are all positional-or-keyword,
     without defaults, at most `_MAX_FIXED` (the object included); else None."""
@@ -907,7 +926,7 @@ def make(slot):
             stack = _calls.stack
         except AttributeError:  # the thread's first dispatched call
             stack = _new_stack()
-        stack.append([chain, 0, p0, ({rest}{"," if rest else ""}), _NO_KEYWORDS])
+        stack.append([chain, 0, p0, ({rest}{"," if rest else ""}), None])
         try:
             return chain[0]({params})
         finally:
@@ -935,23 +954,22 @@ def proceed(*args: Any, **kwargs: Any) -> Any:
     # make and push for each level.
     chain, index, obj, current_args, current_kwargs = frame
     after = index + 1
-    if args or kwargs:  # the rest of the chain gets these arguments
-        frame[1:] = after, obj, args, kwargs
-        try:
-            return chain[after](obj, *args, **kwargs)
-        finally:
-            frame[1:] = index, obj, current_args, current_kwargs
     frame[1] = after
     try:
+        if args or kwargs:  # the rest of the chain gets these arguments
+            frame[3:] = args, kwargs
+            try:
+                return chain[after](obj, *args, **kwargs)
+            finally:
+                frame[3:] = current_args, current_kwargs
         if current_kwargs:
             return chain[after](obj, *current_args, **current_kwargs)
         # Explicit arguments for the usual arities: a call with *args costs several times more.
-        count = len(current_args)
-        if count == 1:
+        if len(current_args) == 1:
             return chain[after](obj, current_args[0])
-        if not count:
-            return chain[after](obj)
-        return chain[after](obj, *current_args)
+        if current_args:
+            return chain[after](obj, *current_args)
+        return chain[after](obj)
     finally:
         frame[1] = index
 
@@ -960,7 +978,7 @@ def _is_active_in(context: Context, extent: _Extent | None) -> bool:
     if context._count:
         return True
     while extent is not None:
-        if extent.context is context and extent.open:
+        if extent.context is context:
             return True
         extent = extent.parent
     return False
@@ -973,10 +991,11 @@ def _view(extent: _Extent | None) -> dict[Context, list[int]]:
     view = {ctx: [ctx._stamp, ctx._count] for ctx in _globally_active}
     node = extent
     while node is not None:
-        if node.open:
-            record = view.get(node.context)
+        ctx = node.context
+        if ctx is not None:  # (None: a closed node)
+            record = view.get(ctx)
             if record is None:
-                view[node.context] = [node.stamp, 1]
+                view[ctx] = [node.stamp, 1]
             else:
                 record[0] = min(record[0], node.stamp)
                 record[1] += 1
