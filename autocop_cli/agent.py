@@ -392,8 +392,9 @@ def train_atomic(
                 ties = [i for i, v in enumerate(values) if v == best]
                 action = ties[int(random() * len(ties))]
         next_state, reward, terminated, truncated, info = step(action)
-        next_values = table.get(next_state)
-        if next_values is None:
+        try:  # (a subscript costs less than a call of get: the state is almost always there)
+            next_values = table[next_state]
+        except KeyError:
             next_values = row(next_state)
         if terminated:
             values[action] += alpha * (reward - values[action])

@@ -149,11 +149,16 @@ class GymnasiumEnv:
         return self._state(obs), NO_INFO
 
     def step(self, action: int | str) -> tuple[State, float, bool, bool, Mapping]:
-        if action.__class__ is not int:
+        if type(action) is not int:  # (cheaper than action.__class__, an attribute look-up)
             action = action_index(self.actions, action)
-        obs, reward, terminated, truncated, _ = self._step(action + self._offset)
+        step = self._step  # (read, then called: a call of self._step, a bound method the
+        # instance holds, would look it up in the class first, every tick)
+        obs, reward, terminated, truncated, _ = step(action + self._offset)
         key = (self._obs_now, action, reward, obs, terminated)
-        next_state, reward, terminated, info = self._outcomes.get(key) or self._outcome(key)
+        try:  # (a subscript costs less than a call of get: most ticks repeat a transition)
+            next_state, reward, terminated, info = self._outcomes[key]
+        except KeyError:
+            next_state, reward, terminated, info = self._outcome(key)
         self._obs_now = obs
         self._reward += reward
         episode_ticks = self._episode_ticks = self._episode_ticks + 1

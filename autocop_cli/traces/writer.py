@@ -218,8 +218,9 @@ class TraceWriter:
             append = self._buffer.append
             for t, episode, state, action, reward, next_state, terminated, info in ticks:
                 key = (state, action, reward, next_state, terminated, info.get("goal_event") if info else None)
-                tail = tails.get(key)
-                if tail is None:
+                try:  # (a subscript costs less than a call of get: most rows repeat a transition)
+                    tail = tails[key]
+                except KeyError:
                     tail = tail_of((state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE, key[5], 1))
                     if len(tails) >= _CACHE_LIMIT:
                         tails.clear()
