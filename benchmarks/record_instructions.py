@@ -3,7 +3,7 @@ trace, and of the textbook Q loop on the same environment (record's rates), coun
 Valgrind's cachegrind: a count that a loaded machine does not disturb, where the CPU-time
 figures of `record_throughput.py` move by several percent from run to run.
 
-    python benchmarks/record_instructions.py [--env Taxi-v4] [--steps 20000,60000]
+    python benchmarks/record_instructions.py [--env Taxi-v4] [--steps 20000,60000] [--loops textbook,train,record]
 
 Each loop runs in a process of its own under `valgrind --tool=cachegrind` for the two numbers of
 steps; the difference of the two counts over the difference of the steps is the cost of a tick
@@ -64,6 +64,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--env", default="Taxi-v4")
     parser.add_argument("--steps", default="20000,60000", help="the two numbers of steps, FEW,MANY")
+    parser.add_argument("--loops", default=",".join(LOOPS), help="which loops to count (default: all three)")
     parser.add_argument("--loop", choices=tuple(LOOPS), help=argparse.SUPPRESS)  # the counted process
     args = parser.parse_args()
     if args.loop:
@@ -73,11 +74,17 @@ def main() -> None:
         raise SystemExit("record_instructions.py needs valgrind (apt-get install valgrind)")
     few, many = (int(n) for n in args.steps.split(","))
     print(f"{args.env}: instructions a tick, from {few:,} to {many:,} steps (cachegrind)")
+    loops = args.loops.split(",")
+    unknown = set(loops) - set(LOOPS)
+    if unknown:
+        raise SystemExit(f"--loops: unknown {', '.join(sorted(unknown))}: expected some of {', '.join(LOOPS)}")
     counts = {}
-    for loop, name in LOOPS.items():
+    for loop in loops:
         counts[loop] = (instructions(loop, args.env, many) - instructions(loop, args.env, few)) / (many - few)
-        print(f"{name:34s} {counts[loop]:9,.0f}  {counts[loop] / counts['textbook']:5.3f}x the textbook loop's")
-    print(f"the trace (record - train_atomic)   {counts['record'] - counts['train']:9,.0f}")
+        against = f"  {counts[loop] / counts['textbook']:5.3f}x the textbook loop's" if "textbook" in counts else ""
+        print(f"{LOOPS[loop]:34s} {counts[loop]:9,.0f}{against}")
+    if "record" in counts and "train" in counts:
+        print(f"{'the trace (record - train_atomic)':34s} {counts['record'] - counts['train']:9,.0f}")
 
 
 if __name__ == "__main__":
