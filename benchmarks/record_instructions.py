@@ -72,12 +72,12 @@ def main() -> None:
         return
     if shutil.which("valgrind") is None:
         raise SystemExit("record_instructions.py needs valgrind (apt-get install valgrind)")
-    few, many = (int(n) for n in args.steps.split(","))
-    print(f"{args.env}: instructions a tick, from {few:,} to {many:,} steps (cachegrind)")
     loops = args.loops.split(",")
     unknown = set(loops) - set(LOOPS)
     if unknown:
         raise SystemExit(f"--loops: unknown {', '.join(sorted(unknown))}: expected some of {', '.join(LOOPS)}")
+    few, many = (int(n) for n in args.steps.split(","))
+    print(f"{args.env}: instructions a tick, from {few:,} to {many:,} steps (cachegrind)")
     counts = {}
     for loop in loops:
         counts[loop] = (instructions(loop, args.env, many) - instructions(loop, args.env, few)) / (many - few)
