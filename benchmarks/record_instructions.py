@@ -9,7 +9,9 @@ Each loop runs in a process of its own under `valgrind --tool=cachegrind` for th
 steps; the difference of the two counts over the difference of the steps is the cost of a tick
 without the start-up (imports, `gym.make`, the header), and with the distinct transitions that
 the first steps meet already made (the row texts and outcomes made once per transition). NumPy's
-threads are held to one (OPENBLAS_NUM_THREADS=1): a waiting thread's spinning would be counted.
+threads are held to one (OPENBLAS_NUM_THREADS=1: a waiting thread's spinning would be counted)
+and the string hashes seeded alike (PYTHONHASHSEED=0: dictionaries laid out alike in every
+process; with random seeds two counts of the same loop differ by a few hundred a tick).
 Needs `valgrind` on the PATH (Debian's package `valgrind`).
 """
 
@@ -53,7 +55,7 @@ def instructions(loop: str, env_id: str, steps: int) -> int:
                "--cachegrind-out-file=/dev/null", sys.executable, __file__, "--loop", loop,
                "--env", env_id, "--steps", str(steps)]
     done = subprocess.run(command, capture_output=True, text=True,
-                          env={**os.environ, "OPENBLAS_NUM_THREADS": "1"}, check=True)
+                          env={**os.environ, "OPENBLAS_NUM_THREADS": "1", "PYTHONHASHSEED": "0"}, check=True)
     found = re.search(r"I\s+refs:\s+([\d,]+)", done.stderr)
     if found is None:
         raise SystemExit(f"no instruction count in valgrind's output:\n{done.stderr[-2000:]}")
