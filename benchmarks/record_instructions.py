@@ -10,8 +10,8 @@ steps; the difference of the two counts over the difference of the steps is the 
 without the start-up (imports, `gym.make`, the header), and with the distinct transitions that
 the first steps meet already made (the row texts and outcomes made once per transition). NumPy's
 threads are held to one (OPENBLAS_NUM_THREADS=1: a waiting thread's spinning would be counted)
-and the string hashes seeded alike (PYTHONHASHSEED=0: dictionaries laid out alike in every
-process; with random seeds two counts of the same loop differ by a few hundred a tick).
+and the string hashes seeded alike (PYTHONHASHSEED=0), so that dictionaries are laid out alike
+in every process.
 Needs `valgrind` on the PATH (Debian's package `valgrind`).
 """
 
