@@ -8,6 +8,13 @@ atomic ones with their ticks) and rows. The clock costs about a microsecond a ca
 development machine: it adds that to every execution of an adaptation (the run is slower than
 unwrapped by a few per cent).
 
+Then ``autocop run`` on the folder the online run wrote, for about as many ticks (as in
+online_overhead.py), on the same clock: the ratio online / run, and what it would be if the
+loop's work at the end of a batch (mining, learning from the occurrences, selection,
+regeneration) and the writing of the rows cost nothing. That is the floor of the ratio for
+any speed-up of those parts: what is left is the ticks' learning, the executions' SMDP
+updates, the tried options and the decisions.
+
     python benchmarks/online_phases.py [--sim warehouse] [--steps N]
 """
 
@@ -24,6 +31,7 @@ from typing import Any
 
 from autocop_cli import online as online_module
 from autocop_cli.mining import IncrementalMiner
+from autocop_cli.runtime.control import run
 from autocop_cli.traces import TraceWriter
 
 # (owner, method, what it is)
@@ -54,6 +62,25 @@ def timed(owner: type, name: str, totals: dict[str, list[int]]) -> None:
     setattr(owner, name, wrapper)
 
 
+class _Probe:
+    def call(self) -> None:
+        pass
+
+
+def clock_cost(calls: int = 200_000) -> float:
+    """Seconds the wrapper adds to one call (a wrapped method against the same unwrapped)."""
+    probe = _Probe()
+    started = time.thread_time()
+    for _ in range(calls):
+        probe.call()
+    plain = time.thread_time() - started
+    timed(_Probe, "call", {})
+    started = time.thread_time()
+    for _ in range(calls):
+        probe.call()
+    return max(0.0, (time.thread_time() - started - plain) / calls)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sim", default="warehouse")
@@ -74,13 +101,22 @@ def main() -> None:
         collections["full"] += info["generation"] == 2
 
     folder = Path(tempfile.mkdtemp(prefix="autocop-online-phases-"))
-    gc.callbacks.append(on_collection)
     try:
+        gc.callbacks.append(on_collection)
+        try:
+            started = time.thread_time()
+            result = online_module.online(args.sim, args.steps, out=folder / "online")
+            seconds = time.thread_time() - started
+        finally:
+            gc.callbacks.remove(on_collection)
+        # `autocop run` on what the online run ended with, for about as many ticks (the decisions
+        # that make them, from a probe); none of the wrapped methods is on its path
+        probe = run(args.sim, folder / "online", decisions=10_000, seed=0, check_every=0)
+        decisions = max(1, round(10_000 * result.ticks / probe.ticks))
         started = time.thread_time()
-        result = online_module.online(args.sim, args.steps, out=folder / "online")
-        seconds = time.thread_time() - started
+        ran = run(args.sim, folder / "online", decisions=decisions, seed=0)
+        run_seconds = time.thread_time() - started
     finally:
-        gc.callbacks.remove(on_collection)
         shutil.rmtree(folder, ignore_errors=True)
     ticks = result.ticks
     print(f"{args.sim}: {ticks} ticks, {result.decisions} decisions, {seconds:.2f} s CPU "
@@ -96,6 +132,17 @@ def main() -> None:
           f"{100 * outside / seconds:5.1f}%")
     print(f"  garbage collection {collections['ns'] / 1e9:.3f} s ({collections['count']} collections, "
           f"{collections['full']} full)")
+    online_us, run_us = seconds / ticks * 1e6, run_seconds / ran.ticks * 1e6
+    batch_end, writing = totals["_end_batch"][0], totals["write_rows"][0]
+    # the clock's cost, from the calls of the outer phases (those inside _end_batch are in its time)
+    clock = clock_cost() * sum(totals[name][1] for _, name, title in PHASES if not title.startswith("  "))
+    unwrapped_us = (seconds - clock) / ticks * 1e6
+    floor_us = (seconds - clock - (batch_end + writing) / 1e9) / ticks * 1e6
+    print(f"autocop run on the folder: {ran.ticks} ticks, {run_us:.2f} us a tick; online / run = "
+          f"{online_us / run_us:.2f}x, {unwrapped_us / run_us:.2f}x without the clock's cost "
+          f"({clock / ticks * 1e6:.2f} us a tick)")
+    print(f"  with the end of a batch and the writing at no cost as well: {floor_us:.2f} us a tick, "
+          f"{floor_us / run_us:.2f}x run")
 
 
 if __name__ == "__main__":
