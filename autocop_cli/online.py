@@ -50,8 +50,8 @@ at the batch's end.
    withdrawn with it; one that contains a replaced one is regenerated (its code inlines it).
 3. Changed modules are regenerated in ``OUT/py/`` (``codegen.plan``/``render`` of those modules;
    each file written atomically, the index when the loop ends), and the runtime's
-   ``refresh(names)`` hot-loads them (once a second of loop time ``refresh()`` checks the whole
-   folder, for edits by hand); from the next decision on they are in force. The index follows the set of
+   ``refresh(names)`` hot-loads them (every 5 batches ``refresh()`` checks the whole folder, for
+   edits by hand); from the next decision on they are in force. The index follows the set of
    modules. ``OUT/adaptations.yaml`` (with the values at that time), ``options.yaml`` and
    ``qtable.json`` are written at every checkpoint and when the loop ends.
 
@@ -141,9 +141,7 @@ State = tuple[int | bool | str, ...]
 
 TIMELINE_SCHEMA = "autocop/timeline@1"
 PYTHON = LANGUAGES["py"]
-# loop time between two checks of the module folder for edits by hand (each stats every
-# module: every 5 batches, that was about 1% of an online run on the driving simulator)
-EXTERNAL_CHECK_SECONDS = 1.0
+EXTERNAL_CHECK_BATCHES = 5  # batches between checks of the module folder for edits by hand
 CHECKPOINT_SECONDS = 10.0  # loop time between two checkpoints of the learned files, at least (default)...
 CHECKPOINT_SHARE = 0.02  # ...and long enough that checkpoints take at most this share of it
 MANIFEST_SECONDS = 1.0  # loop time between two manifests (and index) that follow changed modules
@@ -1110,7 +1108,7 @@ class _Loop:
         # there), then the batch's
         self.window: list[LoggedRow] = []
         self.first_row = 0  # global index of window[0]
-        self.folder_checked = time.monotonic()  # when the runtime last checked the module folder
+        self.unchecked_batches = 0  # batches since the runtime last checked the module folder
         self.tried: dict[int, tuple[str, ...]] = {}  # first row of a tried option -> the option
         self.rows_logged = 0
         self.records: list[BatchRecord] = []
@@ -1197,7 +1195,6 @@ class _Loop:
         simulator and values, py/ as it was, the modules loaded again."""
         vars(self).update(saved["loop"])
         self.on_batch, self._on_problem = on_batch, on_problem
-        self.folder_checked = time.monotonic()  # (the saved time is another process's clock)
         params = self.params
         agent = self.agent = make_agent(
             self.env, _LearningAgent, self.table, self.entries, params.alpha, params.gamma, self.cost
@@ -1559,13 +1556,14 @@ class _Loop:
         changed = self.modules.write(chosen.values())
         self.adaptations = chosen
         # The runtime checks the files the loop changed (its own: no child-process import), and
-        # once a second of loop time the whole folder, for edits made by hand (that stats every
-        # module: it is not free).
+        # every few batches the whole folder, for edits made by hand (that stats every module:
+        # it is not free).
+        self.unchecked_batches += 1
         events = []
         if changed:
             events = [self._event(e, why, winning) for e in self.runtime.refresh(changed)]
-        if time.monotonic() - self.folder_checked >= EXTERNAL_CHECK_SECONDS:
-            self.folder_checked = time.monotonic()
+        if self.unchecked_batches >= EXTERNAL_CHECK_BATCHES:
+            self.unchecked_batches = 0
             events += [self._event(e, why, winning) for e in self.runtime.refresh()]
         # the alternatives tried where an adaptation is in force (all of them after a change,
         # since an option's expansion depends on the adaptations it runs)
