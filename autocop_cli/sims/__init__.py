@@ -28,6 +28,7 @@ import importlib
 import inspect
 import os
 import re
+import sys
 from collections.abc import Mapping
 from typing import Any
 
@@ -73,15 +74,28 @@ def import_class(spec: str) -> str:
     if not _CLASS_PATH.match(spec):
         raise AutocopError(f"simulator '{spec}': expected {EXPECTED}")
     module_name, _, class_name = spec.partition(":")
+    _search_current_folder()
     try:
         module = importlib.import_module(module_name)
     except ImportError as exc:
-        raise AutocopError(f"simulator '{spec}': cannot import module '{module_name}': {exc}") from None
+        raise AutocopError(
+            f"simulator '{spec}': cannot import module '{module_name}' from the current folder or the import path "
+            f"(PYTHONPATH, installed packages): {exc}"
+        ) from None
     cls = getattr(module, class_name, None)
     if not isinstance(cls, type):
         raise AutocopError(f"simulator '{spec}': module '{module_name}' has no class '{class_name}'")
     IMPORTED[spec] = cls
     return spec
+
+
+def _search_current_folder() -> None:
+    """Let ``--sim my_env:Env`` find ``my_env.py`` in the current folder, as ``python -m`` would:
+    the ``autocop`` script's own folder is first on ``sys.path``, not the user's. The folder goes
+    last, so that a file there never shadows an installed package autocop imports later."""
+    here = os.getcwd()
+    if here not in sys.path and "" not in sys.path:
+        sys.path.append(here)
 
 
 def check_name(spec: object, where: str, field: str = "sim", line: int | None = None) -> str:

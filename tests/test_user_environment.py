@@ -1,0 +1,118 @@
+"""A user's own environment class through the whole pipeline, as docs/gymnasium.md ("Your own
+environment") and docs/library.md tell a user to write one: the user's module sits in the folder
+the commands run in, and every command that reads a file naming the class takes --sim."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import textwrap
+
+import pytest
+
+from autocop_cli import sims
+from autocop_cli.cli import main
+
+# A thermostat: keep a room at 21 degrees with the window shut; an episode ends there.
+THERMOSTAT = '''
+import random
+from types import MappingProxyType
+
+NO_INFO = MappingProxyType({})
+COMFORT = MappingProxyType({"goal_event": "comfortable"})
+
+
+class Thermostat:
+    actions = ["heat", "cool", "wait", "open_window"]
+    episodic = True
+
+    def __init__(self, target=21):
+        self.target = target
+        self.rng = random.Random(0)
+        self.temp, self.window = 18, False
+
+    @property
+    def metrics(self):
+        return {}
+
+    def reset(self, seed=None, state=None):
+        if seed is not None:
+            self.rng = random.Random(seed)
+        if state is not None:
+            self.temp, self.window = int(state[0]), bool(state[1])
+        else:
+            self.temp, self.window = self.rng.randint(16, 26), self.rng.random() < 0.5
+        return (self.temp, self.window), NO_INFO
+
+    def step(self, action):
+        action = self.actions[action] if isinstance(action, int) else action
+        self.temp += {"heat": 1, "cool": -1}.get(action, 0)
+        self.window ^= action == "open_window"
+        if self.rng.random() < (0.5 if self.window else 0.2):
+            self.temp -= 1
+        self.temp = max(10, min(30, self.temp))
+        state = (self.temp, self.window)
+        if self.is_goal(state):
+            return state, 10.0, True, False, COMFORT
+        return state, -abs(self.temp - self.target) - (action != "wait"), False, False, NO_INFO
+
+    def goal_states(self):
+        return [(self.target, False)]
+
+    def is_goal(self, state):
+        return tuple(state) == (self.target, False)
+
+    def goal_event(self, state, action_name, next_state):
+        return "comfortable" if self.is_goal(next_state) else None
+
+    def describe(self):
+        return {"sim": "thermo:Thermostat", "params": {"target": self.target}}
+'''
+SPEC = "thermo:Thermostat"
+
+
+@pytest.fixture()
+def user_folder(tmp_path, monkeypatch):
+    """The user's folder, holding thermo.py; the commands run there."""
+    (tmp_path / "thermo.py").write_text(textwrap.dedent(THERMOSTAT))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))  # --sim adds the current folder to it
+    yield tmp_path
+    sims.IMPORTED.pop(SPEC, None)
+    sys.modules.pop("thermo", None)
+
+
+def autocop(capsys, *args: str) -> tuple[int, str]:
+    """The CLI's main() in this process: exit status and stderr."""
+    argv, sys.argv = sys.argv, ["autocop", *args]
+    try:
+        main()
+        status = 0
+    except SystemExit as stop:
+        status = stop.code if isinstance(stop.code, int) else 1
+    finally:
+        sys.argv = argv
+    return status, capsys.readouterr().err
+
+
+def test_the_autocop_script_imports_a_class_from_the_current_folder(user_folder, tmp_path_factory):
+    """`autocop record --sim thermo:Thermostat` in the folder of thermo.py: the installed script
+    has its own folder first on sys.path, not the current one (a script elsewhere stands for it)."""
+    script = tmp_path_factory.mktemp("bin") / "autocop"
+    script.write_text("import sys\nfrom autocop_cli.cli import main\nsys.exit(main())\n")
+    env = {k: v for k, v in __import__("os").environ.items() if k != "PYTHONPATH"}
+    result = subprocess.run(
+        [sys.executable, str(script), "record", "--sim", SPEC, "--episodes", "20", "-o", "t.jsonl", "--quiet"],
+        cwd=user_folder, capture_output=True, text=True, env=env,
+    )
+    assert result.returncode == 0, result.stderr
+    assert json.loads((user_folder / "t.jsonl").read_text().splitlines()[0])["sim"] == SPEC
+
+
+def test_a_missing_module_names_where_it_was_looked_for(user_folder, capsys):
+    status, err = autocop(capsys, "record", "--sim", "thermo_missing:Thermostat", "-o", "t.jsonl")
+    assert status == 1 and err.count("\n") == 1
+    assert err.startswith("error: simulator 'thermo_missing:Thermostat': cannot import module 'thermo_missing' "
+                          "from the current folder or the import path")
+    assert not (user_folder / "t.jsonl").exists()
