@@ -162,6 +162,7 @@ _GOAL = typer.Option(None, "--goal", metavar="EVENT=RULE", help="A goal event of
 
 
 _SIM_OF_QTABLE = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator the adaptations were learned on [default: the one their Q-table names, with its parameters; another one is an error].")
+_SIM_NAMED = typer.Option(None, "--sim", metavar="package.module:Class", callback=_command_line_sim, help="Your own environment class, when the file was made with one: a file never makes autocop import code, so the class is accepted (and imported) only when the command line names it.")
 _REGIME = typer.Option("final", "--regime", metavar="final|scheduled", help="After a learning run that changed parameters (online --change): final runs the parameters after the last change from the first tick, scheduled repeats the changes at their ticks.")
 
 
@@ -438,6 +439,7 @@ def generate_command(
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Output folder, replaced as a whole [default: py/ or js/ beside ADAPTATIONS_FILE]."),
     old_output: Optional[Path] = _OLD_OUTPUT,
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Options that run all their actions open-loop, without comparing the state with their path."),
+    sim: Optional[str] = _SIM_NAMED,
     json_out: Optional[Path] = _json_option(),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
@@ -665,6 +667,7 @@ def report_command(
     adaptations: Optional[Path] = typer.Option(None, "--adaptations", metavar="FILE", help="The adaptations.yaml to draw, state by state [default: adaptations.yaml beside EVALUATION, if there]."),
     timeline: Optional[Path] = typer.Option(None, "--timeline", metavar="FILE", help="The timeline of 'autocop online --timeline', for the online loop's figure [default: timeline.jsonl beside EVALUATION, if there]."),
     sweep: Optional[Path] = typer.Option(None, "--sweep", metavar="FILE", help="The trade-off of 'autocop evaluate --decision-costs ... --json FILE', for decisions against return [default: decision-costs.json beside EVALUATION, if there]."),
+    sim: Optional[str] = _SIM_NAMED,
     json_out: Optional[Path] = _json_option(),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:

@@ -116,3 +116,41 @@ def test_a_missing_module_names_where_it_was_looked_for(user_folder, capsys):
     assert err.startswith("error: simulator 'thermo_missing:Thermostat': cannot import module 'thermo_missing' "
                           "from the current folder or the import path")
     assert not (user_folder / "t.jsonl").exists()
+
+
+def record_mine_learn(capsys) -> None:
+    for args in (
+        ["record", "--sim", SPEC, "--episodes", "300", "--seed", "0", "-o", "t.jsonl", "--qtable-out", "tq.json"],
+        ["mine", "t.jsonl", "--sim", SPEC, "-o", "options.yaml"],
+        ["learn", "options.yaml", "--sim", SPEC, "--episodes", "200", "--seed", "0", "--start-from", "tq.json",
+         "--gate-rollouts", "4", "-o", "adaptations.yaml"],
+    ):
+        status, err = autocop(capsys, *args, "--quiet")
+        assert status == 0, (args, err)
+
+
+def test_generate_and_report_take_the_class_from_the_command_line(user_folder, capsys):
+    """A file naming a class is refused unless --sim names it: generate and report too."""
+    record_mine_learn(capsys)
+    sims.IMPORTED.pop(SPEC)  # a new command: nothing registered yet
+    status, err = autocop(capsys, "generate", "adaptations.yaml", "--lang", "py")
+    assert status == 1 and "field 'sim.sim': expected a registered simulator" in err and "--sim" in err
+    for lang in ("py", "js"):
+        status, err = autocop(capsys, "generate", "adaptations.yaml", "--lang", lang, "--sim", SPEC)
+        assert status == 0, err
+    adaptations = json.loads((user_folder / "adaptations.yaml").read_text())["adaptations"]
+    assert adaptations, "the thermostat should get adaptations"
+    module = (user_folder / "py" / f"{adaptations[0]['context'].lower()}.py").read_text()
+    assert f'# simulator: "{SPEC}"' in module
+    assert (user_folder / "js" / "index.js").exists()
+
+    status, err = autocop(capsys, "evaluate", "--sim", SPEC, "--adaptations", ".", "--seeds", "2",
+                          "--episodes", "20", "--json", "evaluation.json", "--quiet")
+    assert status == 0, err
+    sims.IMPORTED.pop(SPEC)
+    status, err = autocop(capsys, "report", "evaluation.json", "--quiet")  # adaptations.yaml beside it
+    assert status == 1 and "adaptations.yaml" in err and "registered simulator" in err
+    status, err = autocop(capsys, "report", "evaluation.json", "--sim", SPEC, "--quiet")
+    assert status == 0, err
+    figures = json.loads((user_folder / "report" / "report.json").read_text())["figures"]
+    assert "adaptations" in figures
