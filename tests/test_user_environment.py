@@ -154,3 +154,18 @@ def test_generate_and_report_take_the_class_from_the_command_line(user_folder, c
     assert status == 0, err
     figures = json.loads((user_folder / "report" / "report.json").read_text())["figures"]
     assert "adaptations" in figures
+
+
+def test_no_untrained_note_on_an_episodic_task_that_ends_at_its_goal(user_folder, capsys):
+    """Every decision of an episode that ends at its goal state is taken away from the goal: that
+    says nothing about the Q-table, so the note of a continuing task does not apply."""
+    record_mine_learn(capsys)
+    status, err = autocop(capsys, "generate", "adaptations.yaml", "--lang", "py", "--sim", SPEC, "--quiet")
+    assert status == 0, err
+    status, err = autocop(capsys, "evaluate", "--sim", SPEC, "--adaptations", ".", "--seeds", "2",
+                          "--episodes", "20", "--json", "evaluation.json", "--quiet")
+    assert status == 0, err
+    evaluation = json.loads((user_folder / "evaluation.json").read_text())
+    atomic = evaluation["arms"]["atomic"]
+    assert atomic["interventions"]["mean"] > 0.9 * atomic["decisions"]["mean"]  # away from the goal
+    assert not any("untrained" in note for note in evaluation["notes"]), evaluation["notes"]

@@ -299,7 +299,9 @@ def _summarize(
                             decision_cost, interrupted_at)
     evaluation.targets = targets(env.spec, arms, differences, env.episodic)
     atomic = arms["atomic"]
-    if env.goal_states() and atomic["interventions"].mean > 0.9 * atomic["decisions"].mean:
+    # Only a continuing task can sit at its goal: an episode that ends at its goal state takes
+    # every decision away from it, however well trained the policy.
+    if not env.episodic and env.goal_states() and atomic["interventions"].mean > 0.9 * atomic["decisions"].mean:
         evaluation.notes.append(
             "the atomic policy spent over 90% of its decisions away from the goal: its "
             "Q-table's atomic values look untrained (learning from scratch leaves rarely visited states at their starting "
