@@ -336,6 +336,11 @@ CSV_HEAD = "t,episode,state.0,action,reward,next_state.0,done\n"
     [
         ("evnet.csv", "t,episode,state.0,action,reward,next_state.0,done,evnet\n0,0,1,a,1,2,false,x\n",
          r"evnet\.csv:1: field 'evnet': expected a trace column: t, episode, state, state\.0, .*event, ticks, got 'an unknown column'"),
+        ("pandas_index.csv", ",t,episode,state.0,action,reward,next_state.0,done\n0,0,0,1,a,1,2,False\n",
+         r"pandas_index\.csv:1: field 'column 1': expected a named trace column \(pandas writes its index there: "
+         r"to_csv\(index=False\) leaves it out\), got 'a column with no name'"),
+        ("unnamed.csv", "t,episode,state.0,,action,reward,next_state.0,done\n",
+         r"unnamed\.csv:1: field 'column 4': expected a named trace column, got 'a column with no name'"),
         ("missing.csv", "t,episode,state.0,action,next_state.0,done\n0,0,1,a,2,false\n",
          r"missing\.csv:1: field 'reward': expected a 'reward' column \(the columns are t, episode"),
         ("twice.csv", "t,episode,state.0,action,reward,reward,next_state.0,done\n", r"twice\.csv:1: field 'reward': expected each column once"),

@@ -154,6 +154,11 @@ def native_mapping(names: list[str], path: str, line: int) -> TraceMapping:
             numbered[match.group(1)][int(match.group(2))] = index
         elif name in NATIVE_COLUMNS:
             found[name] = index
+        elif not name:
+            # What pandas writes first by default: its index, which a trace has no use for.
+            hint = " (pandas writes its index there: to_csv(index=False) leaves it out)" if index == 0 else ""
+            raise InputError(path, f"a named trace column{hint}", line=line, field=f"column {index + 1}",
+                             got="a column with no name")
         else:
             raise InputError(path, f"a trace column: {known}", line=line, field=_cut(name), got="an unknown column")
 
