@@ -169,3 +169,75 @@ def test_no_untrained_note_on_an_episodic_task_that_ends_at_its_goal(user_folder
     atomic = evaluation["arms"]["atomic"]
     assert atomic["interventions"]["mean"] > 0.9 * atomic["decisions"]["mean"]  # away from the goal
     assert not any("untrained" in note for note in evaluation["notes"]), evaluation["notes"]
+
+
+# Slips a user makes in their own class: each is one line naming the class and what was expected.
+SLIPS = '''
+class Corridor:
+    actions = ["left", "right"]
+
+    def __init__(self):
+        self.x = 0
+
+    def reset(self, seed=None, state=None):
+        self.x = 0
+        return (self.x,), {}
+
+    def step(self, action):
+        self.x += 1 if action in (1, "right") else -1
+        return (self.x,), -1.0, self.x >= 3, False, {}
+
+
+class ListState(Corridor):
+    def reset(self, seed=None, state=None):
+        return [super().reset()[0][0]], {}
+
+
+class StateOnly(Corridor):
+    def reset(self, seed=None, state=None):
+        return super().reset()[0]
+
+
+class OldGym(Corridor):  # gym's step: (obs, reward, done, info)
+    def step(self, action):
+        state, reward, terminated, _, info = super().step(action)
+        return state, reward, terminated, info
+
+
+class NoReward(Corridor):
+    def step(self, action):
+        state, _, terminated, truncated, info = super().step(action)
+        return state, None, terminated, truncated, info
+
+
+class SensorFails(Corridor):
+    def step(self, action):
+        raise ValueError("sensor offline")
+'''
+
+
+@pytest.mark.parametrize("cls, expected", [
+    ("ListState", "expected reset() to return a state that is a non-empty tuple of Python ints, booleans or strings, got [0]"),
+    ("StateOnly", "expected reset() to return (state, info), got (0)"),
+    ("OldGym", "expected step() to return (state, reward, terminated, truncated, info), got ((1), -1.0, False, {})"),
+    ("NoReward", "expected step() to return a reward that is a number, got None"),
+])
+def test_a_class_that_breaks_the_protocol_is_one_error_line(tmp_path, monkeypatch, capsys, cls, expected):
+    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    try:
+        status, err = autocop(capsys, "record", "--sim", f"slips:{cls}", "--episodes", "5", "-o", "t.jsonl")
+    finally:
+        sims.IMPORTED.pop(f"slips:{cls}", None)
+        sys.modules.pop("slips", None)
+    assert status == 1 and err == f"error: simulator 'slips:{cls}': {expected}\n"
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name != "__pycache__") == ["slips.py"]
+
+
+def test_online_on_your_own_class_checkpoints_and_ends_with_a_folder_run_accepts(user_folder, capsys):
+    status, err = autocop(capsys, "online", "--sim", SPEC, "--ticks", "3000", "-o", "online", "--quiet")
+    assert status == 0, err
+    assert (user_folder / "online" / "manifest.json").exists()
+    status, err = autocop(capsys, "run", "--sim", SPEC, "--adaptations", "online", "--episodes", "10", "--quiet")
+    assert status == 0, err

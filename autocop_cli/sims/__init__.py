@@ -277,8 +277,9 @@ class _Completed:
         self.spec = getattr(env, "spec", None) if isinstance(getattr(env, "spec", None), str) else spec
         self.actions = list(env.actions)
         self.episodic = bool(getattr(env, "episodic", True))
-        self.reset = env.reset
-        self.step = env.step
+        self.reset = self._first_reset
+        self.step = self._first_step
+        self._step_checked = False
         self.is_goal = getattr(env, "is_goal", lambda state: False)
         self.goal_event = getattr(env, "goal_event", lambda state, action, next_state: None)
         self.goal_states = getattr(env, "goal_states", lambda: [])
@@ -291,3 +292,42 @@ class _Completed:
     @property
     def metrics(self) -> dict[str, float]:
         return dict(getattr(self.env, "metrics", {}))
+
+    # The protocol is checked on the first reset and the first step, so that a user's slip (a
+    # list for a state, Gymnasium's old four-value step) is one line naming it, not an error
+    # deep in the learner; then the user's own bound methods take over. A caller that took
+    # ``env.step`` before the first step keeps this one: one call more a tick, on a user's
+    # own environment only.
+
+    def _first_reset(self, seed: int | None = None, state: State | None = None) -> tuple[State, Mapping]:
+        result = self.env.reset(seed=seed, state=state)
+        if not (isinstance(result, tuple) and len(result) == 2):
+            raise self._broken("reset() to return (state, info)", result)
+        self._check_state("reset()", result[0])
+        self.reset = self.env.reset
+        return result
+
+    def _first_step(self, action: int | str) -> tuple[State, float, bool, bool, Mapping]:
+        result = self.env.step(action)
+        if not self._step_checked:
+            self._check_step(result)
+            self._step_checked = True
+            self.step = self.env.step
+        return result
+
+    def _check_step(self, result: Any) -> None:
+        if not (isinstance(result, tuple) and len(result) == 5):
+            raise self._broken("step() to return (state, reward, terminated, truncated, info)", result)
+        state, reward, _, _, info = result
+        self._check_state("step()", state)
+        if isinstance(reward, bool) or not isinstance(reward, (int, float)):
+            raise self._broken("step() to return a reward that is a number", reward)
+        if not isinstance(info, Mapping):
+            raise self._broken("step() to return an info that is a mapping", info)
+
+    def _check_state(self, method: str, state: Any) -> None:
+        if not (isinstance(state, tuple) and state and all(type(v) in (int, bool, str) for v in state)):
+            raise self._broken(f"{method} to return a state that is a non-empty tuple of Python ints, booleans or strings", state)
+
+    def _broken(self, expected: str, got: Any) -> AutocopError:
+        return AutocopError(f"simulator '{self.spec}': expected {expected}, got {short(got)}")
