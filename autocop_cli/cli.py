@@ -109,8 +109,35 @@ def _error_line(exc: Exception) -> str:
         return "input nested too deeply"
     if isinstance(exc, MemoryError):
         return "out of memory"
+    raised = f"{type(exc).__name__}: {_one_line(str(exc))}"
+    where = _raised_outside(exc)
+    if where is not None:  # the user's own code (an environment named by --sim) raised it
+        return f"{raised} (raised at {where}); run again with --debug for the traceback"
     # the last resort: a bug or an input nobody foresaw
-    return f"internal error ({type(exc).__name__}: {_one_line(str(exc))}); run again with --debug for the traceback"
+    return f"internal error ({raised}); run again with --debug for the traceback"
+
+
+def _raised_outside(exc: BaseException) -> Optional[str]:
+    """``FILE:LINE in FUNCTION`` where ``exc`` was raised, when autocop's last call before it
+    was into the module of a class the command line named (``--sim package.module:Class``),
+    else None."""
+    sims = sys.modules.get("autocop_cli.sims")
+    user_files = {
+        os.path.abspath(getattr(sys.modules.get(cls.__module__), "__file__", None) or "")
+        for cls in (sims.IMPORTED.values() if sims is not None else ())
+    }
+    ours = os.path.dirname(os.path.abspath(__file__)) + os.sep
+    called, tb = None, exc.__traceback__
+    while tb is not None:
+        file = os.path.abspath(tb.tb_frame.f_code.co_filename)
+        if file.startswith(ours):
+            called = None
+        elif called is None:
+            called = file
+        last, tb = tb, tb.tb_next
+    if called is None or called not in user_files:
+        return None
+    return f"{os.path.abspath(last.tb_frame.f_code.co_filename)}:{last.tb_lineno} in {last.tb_frame.f_code.co_name}"
 
 
 def _one_line(message: str, limit: int = 300) -> str:

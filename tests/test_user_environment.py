@@ -241,3 +241,19 @@ def test_online_on_your_own_class_checkpoints_and_ends_with_a_folder_run_accepts
     assert (user_folder / "online" / "manifest.json").exists()
     status, err = autocop(capsys, "run", "--sim", SPEC, "--adaptations", "online", "--episodes", "10", "--quiet")
     assert status == 0, err
+
+
+def test_an_exception_of_the_users_own_code_says_where_it_was_raised(tmp_path, monkeypatch, capsys):
+    """Not 'internal error': the error is the user's environment's, and the line says where."""
+    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    try:
+        status, err = autocop(capsys, "record", "--sim", "slips:SensorFails", "--episodes", "5", "-o", "t.jsonl")
+    finally:
+        sims.IMPORTED.pop("slips:SensorFails", None)
+        sys.modules.pop("slips", None)
+    line = next(n for n, text in enumerate(textwrap.dedent(SLIPS).splitlines(), 1) if "sensor offline" in text)
+    assert status == 1 and err == (f"error: ValueError: sensor offline (raised at {tmp_path / 'slips.py'}:{line} in step); "
+                                   "run again with --debug for the traceback\n")
+    assert not (tmp_path / "t.jsonl").exists()
