@@ -883,9 +883,9 @@ def select_adaptations(
         known = qtable.options.get(state, {})
         atomic = qtable.atomic.get(state)
         learned = samples.get(state, {}) if samples is not None else None
-        candidates = [
+        candidates = [  # (the updates first: most options of a wide state have none)
             (option, known[option.actions]) for option in entry.options
-            if option.actions in known and (learned is None or learned.get(option.actions, 0) > 0)
+            if (learned is None or learned.get(option.actions, 0) > 0) and option.actions in known
         ]
         if not candidates or atomic is None:
             continue
@@ -967,13 +967,19 @@ def replay_signature(env: Any) -> Callable[[State, tuple[str, ...]], Hashable] |
     if replay is None:
         return None
     seed = None if getattr(replay, "deterministic", False) else 0
+    # names stepped as indices, as `step` would look them up (the first of a name): a name costs
+    # each step that look-up; one the environment does not have is stepped as it is, and fails there
+    first_index: dict[str, int] = {}
+    for i, name in enumerate(replay.actions):
+        first_index.setdefault(name, i)
+    index_of = first_index.get
 
     def signature(state: State, actions: tuple[str, ...]) -> Hashable:
         ticks = []
         try:
             replay.reset(seed=seed, state=state)
             for action in actions:
-                next_state, reward, terminated, truncated, info = replay.step(action)
+                next_state, reward, terminated, truncated, info = replay.step(index_of(action, action))
                 ticks.append((next_state, reward, terminated, info.get("goal_event")))
                 if terminated or truncated:
                     break
@@ -1054,6 +1060,9 @@ def _one_per_maneuver(
         groups.setdefault(same_maneuver(state, option.actions), []).append((option, q))
     merged = []
     for members in groups.values():
+        if len(members) == 1:  # its own maneuver: it stands as it is (most groups, on a wide state)
+            merged.append(members[0])
+            continue
         written = min(members, key=lambda oq: [index.get(a, len(index)) for a in oq[0].actions])[0]
         _, q = max(members, key=lambda oq: (learned or {}).get(oq[0].actions, 0))
         count = sum(option.count for option, _ in members)

@@ -374,7 +374,7 @@ def test_a_deterministic_replay_tells_maneuvers_apart_as_a_seeded_one_does(monke
         """A copy that does not say it is deterministic: its replays are seeded."""
 
         def __init__(self, env):
-            self.env, self.seeds = env, []
+            self.env, self.seeds, self.actions = env, [], env.actions
 
         def reset(self, seed=None, state=None):
             self.seeds.append(seed)
@@ -396,3 +396,19 @@ def test_a_deterministic_replay_tells_maneuvers_apart_as_a_seeded_one_does(monke
         assert seeded.seeds == [0] * len(actions)
     same = learning.replay_signature(make("driving"))
     assert same((60, 0, 1), options[0]) == same((60, 0, 1), options[1])  # steering right in lane 0 is idle
+
+
+def test_a_replay_signature_steps_names_and_leaves_an_unknown_one_its_own_maneuver():
+    """The replay steps an option's actions by index, as the simulator would look the names up;
+    an action the simulator lacks (an adaptation's name in a composed option) makes the option
+    a maneuver of its own, whatever came before it."""
+    from autocop_cli import learning
+    from autocop_cli.sims import make
+
+    signature = learning.replay_signature(make("driving"))
+    replay = learning._replay_env(make("driving"))
+    replay.reset(state=(60, 0, 4))
+    by_name = tuple(replay.step(name)[:3] + (None,) for name in ("speed_up", "slow_down", "steer_left"))
+    assert signature((60, 0, 4), ("speed_up", "slow_down", "steer_left")) == by_name
+    composed = ("straight", "Context_60_0_1")
+    assert signature((60, 0, 4), composed) is composed
