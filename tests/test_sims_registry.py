@@ -204,3 +204,13 @@ def test_a_users_class_with_a_params_dataclass_is_validated(user_module):
 def test_bad_user_classes(user_module, spec, message):
     with pytest.raises(AutocopError, match=message):
         sims.make(sims.import_class(spec))
+
+
+def test_an_unknown_parameter_of_a_users_class_is_named_with_its_line(user_module, tmp_path):
+    config = tmp_path / "corridor.yaml"
+    config.write_text("length: 4\nlenght: 5\n")
+    with pytest.raises(InputError) as caught:
+        sims.make(sims.import_class(f"{user_module}:Corridor"), config)
+    assert str(caught.value) == f"{config}:2: field 'lenght': expected a parameter of my_envs:Corridor (length)"
+    config.write_text("length: 4\n")
+    assert sims.make(f"{user_module}:Corridor", config, length=2).describe()["params"] == {"length": 2}

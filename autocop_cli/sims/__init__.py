@@ -251,8 +251,15 @@ def _user_env(spec: str, cls: type, config: Any, params: Mapping[str, Any]) -> E
     else:
         where, values, lines = _read_source(config)
         values = {**values, **params}
+        signature = inspect.signature(cls)
+        accepted = [p.name for p in signature.parameters.values() if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)]
+        if not any(p.kind is p.VAR_KEYWORD for p in signature.parameters.values()):
+            for key in values:
+                if key not in accepted:  # a file's key is named with its line
+                    raise InputError(where, f"a parameter of {spec} ({', '.join(accepted) or 'it takes none'})",
+                                     line=lines.get(key), field=key)
         try:
-            inspect.signature(cls).bind(**values)
+            signature.bind(**values)
         except TypeError as exc:
             raise AutocopError(f"simulator '{spec}': bad parameters: {exc}") from None
         for key, value in values.items():
