@@ -163,7 +163,7 @@ def test_a_refresh_of_named_files_checks_only_those(tmp_path):
     assert (event.kind, event.context) == ("replaced", "Context_60_0_1")
     assert sorted(runtime.adaptations) == [(50, 0, 1), (60, 0, 1)]  # the others: not looked at
     assert [(e.kind, e.context) for e in runtime.refresh([second.name, new.name, first.name])] == [
-        ("loaded", "Context_40_0_1"), ("withdrawn", "Context_50_0_1"),
+        ("withdrawn", "Context_50_0_1"), ("loaded", "Context_40_0_1"),
     ]
     assert sorted(runtime.adaptations) == [(40, 0, 1), (60, 0, 1)]
     assert runtime.refresh() == []  # the whole folder: nothing else changed
@@ -177,6 +177,37 @@ def test_two_modules_for_one_state_keep_the_first(tmp_path):
     problems: list[str] = []
     runtime = AdaptationRuntime(tmp_path, Recorder(), on_problem=problems.append)
     assert len(runtime) == 1 and "already has an adaptation" in problems[0]
+    runtime.close()
+
+
+def test_a_module_moved_to_another_file_stays_in_force(tmp_path):
+    path = write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    agent = Recorder()
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, agent, on_problem=problems.append)
+    path.rename(tmp_path / "context_60_0_1_renamed.py")  # sorts after the old name
+    assert [(e.kind, e.file) for e in runtime.refresh()] == [
+        ("withdrawn", "context_60_0_1.py"), ("loaded", "context_60_0_1_renamed.py"),
+    ]
+    assert problems == []
+    assert run_option(runtime, agent, (60, 0, 1)) == ["steer_left", "steer_right"]
+    runtime.close()
+
+
+def test_a_module_refused_for_a_taken_state_is_loaded_once_that_state_is_free(tmp_path):
+    first = write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    (tmp_path / "context_60_0_1_copy.py").write_text(first.read_text().replace("'steer_right'", "'straight'")
+                                                     .replace("self.steer_right()", "self.straight()"))
+    agent = Recorder()
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, agent, on_problem=problems.append)
+    assert len(problems) == 1 and "already has an adaptation, in context_60_0_1.py" in problems[0]
+    assert runtime.refresh() == [] and len(problems) == 1  # reported once
+    first.unlink()
+    assert [(e.kind, e.file) for e in runtime.refresh()] == [
+        ("withdrawn", "context_60_0_1.py"), ("loaded", "context_60_0_1_copy.py"),
+    ]
+    assert run_option(runtime, agent, (60, 0, 1)) == ["steer_left", "straight"]
     runtime.close()
 
 

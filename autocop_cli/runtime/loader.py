@@ -15,7 +15,9 @@ content hash changed is compiled and executed again. Then:
   unadapted, the new one installed);
 * a module that fails to compile, execute or pass the checks below is reported and the previous
   version of that file stays in force;
-* a removed file withdraws its adaptation.
+* a removed file withdraws its adaptation, before the changed files are loaded: a module moved to
+  another file name stays in force, and a module refused because another file's module held its
+  state is loaded once that file is removed.
 
 The runtime survives what it finds in the folder:
 
@@ -170,6 +172,8 @@ class AdaptationRuntime:
         self._by_state: dict[State, LoadedAdaptation] = {}
         self._by_file: dict[str, LoadedAdaptation] = {}
         self._seen: dict[str, _FileRecord] = {}
+        self._waiting: dict[str, State] = {}  # file -> the state another file's module holds
+        self._folder_text = os.fspath(self.folder)  # joined as text: a Path per file was most of a check
         # Module names unique to this folder (two runtimes on two folders never collide).
         key = hashlib.sha256(str(self.folder.resolve()).encode()).hexdigest()[:10]
         self._module_prefix = f"_autocop_generated_{key}"
@@ -202,27 +206,28 @@ class AdaptationRuntime:
         gone = set() if vouched else set(self._seen)
         events: list[ReloadEvent] = []
         changed: list[tuple[str, tuple[int, int, int, int], bytes, str]] = []
-        folder = os.fspath(self.folder)  # joined as text: a Path per file was most of a check
         for name in listing:
-            try:
-                info = os.lstat(os.path.join(folder, name))
-            except FileNotFoundError:
+            if self._check(name, events, changed):
+                gone.discard(name)
+            else:
                 gone.add(name)
-                continue
-            except OSError as exc:
-                info = exc
-            gone.discard(name)
-            signature = _signature(info)
-            seen = self._seen.get(name)
-            if seen is not None and seen.signature == signature:
-                continue
-            read = self._read(name, info, signature, seen)
-            if isinstance(read, ReloadEvent):
-                events.append(read)
-            elif read is not None:
-                changed.append((name, signature, *read))
         if vouched and gone and not self.folder.is_dir():
             return events
+        # Removed files are withdrawn first: a module moved to another file name, or one refused
+        # because the removed one held its state, then finds the state free.
+        freed = set()
+        for name in sorted(gone & set(self._seen)):
+            del self._seen[name]
+            self._waiting.pop(name, None)
+            loaded = self._by_file.pop(name, None)
+            if loaded is not None:
+                self._withdraw(loaded)
+                freed.add(loaded.state)
+                events.append(ReloadEvent("withdrawn", name, loaded.name, old_actions=loaded.actions))
+        checked = {name for name, *_ in changed}
+        for name in sorted(n for n, state in self._waiting.items() if state in freed and n not in checked):
+            del self._seen[name]  # read again, though unchanged
+            self._check(name, events, changed)
         # compiled once, here: the child process checks the same code objects (a fork shares them)
         compiled = [(name, signature, digest, _compiled(source, str(self.folder / name)))
                     for name, signature, source, digest in changed]
@@ -236,13 +241,27 @@ class AdaptationRuntime:
             event = self._consider(name, code, digest, problems.get(str(self.folder / name)))
             if event is not None:
                 events.append(event)
-        for name in sorted(gone & set(self._seen)):
-            del self._seen[name]
-            loaded = self._by_file.pop(name, None)
-            if loaded is not None:
-                self._withdraw(loaded)
-                events.append(ReloadEvent("withdrawn", name, loaded.name, old_actions=loaded.actions))
         return events
+
+    def _check(self, name: str, events: list[ReloadEvent], changed: list) -> bool:
+        """Look at one file of the folder: a changed module's (name, signature, bytes, sha256)
+        go to ``changed``, an entry that cannot be a module to ``events``. False: it is gone."""
+        try:
+            info = os.lstat(os.path.join(self._folder_text, name))
+        except FileNotFoundError:
+            return False
+        except OSError as exc:
+            info = exc
+        signature = _signature(info)
+        seen = self._seen.get(name)
+        if seen is not None and seen.signature == signature:
+            return True
+        read = self._read(name, info, signature, seen)
+        if isinstance(read, ReloadEvent):
+            events.append(read)
+        elif read is not None:
+            changed.append((name, signature, *read))
+        return True
 
     def withdraw(self, state: State, reason: str) -> ReloadEvent | None:
         """Take the adaptation of ``state`` out of force until its file changes (e.g. it raised)."""
@@ -260,6 +279,7 @@ class AdaptationRuntime:
             self._withdraw(loaded)
         self._by_file.clear()
         self._seen.clear()
+        self._waiting.clear()
 
     # ---- internals -----------------------------------------------------------------------
 
@@ -293,12 +313,15 @@ class AdaptationRuntime:
     def _consider(self, name: str, code: CodeType | Exception, digest: str, refused: str | None) -> ReloadEvent | None:
         path = self.folder / name
         previous = self._by_file.get(name)
+        self._waiting.pop(name, None)
         try:
             if refused is not None:
                 raise _Refused(refused)
             candidate = self._load(name, code, digest)
             self._install(candidate, previous)
         except (Exception, SystemExit) as exc:  # the generated code is not ours to trust: report, keep the old
+            if isinstance(exc, _StateTaken):
+                self._waiting[name] = exc.state  # loaded once that state's file is removed
             message = _describe(exc)
             kept = f"; {previous.name} stays in force" if previous is not None else ""
             self._on_problem(f"{path}: cannot load: {message}{kept}")
@@ -339,7 +362,7 @@ class AdaptationRuntime:
                 raise AutocopError(f"unknown action(s) {', '.join(unknown)} for this agent")
         owner = self._by_state.get(state)
         if owner is not None and owner.file != name:
-            raise AutocopError(f"state {list(state)} already has an adaptation, in {owner.file}")
+            raise _StateTaken(state, owner.file)
         return LoadedAdaptation(name, state, module.context, module.trait, actions, digest, module)
 
     def _install(self, candidate: LoadedAdaptation, previous: LoadedAdaptation | None) -> None:
@@ -364,9 +387,17 @@ class AdaptationRuntime:
 def _describe(exc: BaseException) -> str:
     if isinstance(exc, SyntaxError):
         return f"line {exc.lineno}: {exc.msg}"
-    if isinstance(exc, _Refused):
+    if isinstance(exc, (_Refused, _StateTaken)):
         return str(exc)
     return f"{type(exc).__name__}: {exc}"
+
+
+class _StateTaken(AutocopError):
+    """Another file's module holds the state of this one."""
+
+    def __init__(self, state: State, owner: str) -> None:
+        super().__init__(f"state {list(state)} already has an adaptation, in {owner}")
+        self.state = state
 
 
 class _Refused(Exception):
