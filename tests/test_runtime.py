@@ -180,6 +180,49 @@ def test_two_modules_for_one_state_keep_the_first(tmp_path):
     runtime.close()
 
 
+@pytest.mark.parametrize("activation", ["global", "with"])
+def test_a_module_whose_context_is_active_changes_only_once_it_ends(tmp_path, activation):
+    """A system that activates a context while its state is sensed and checks the folder
+    meanwhile keeps the variation it activated; the new file applies at the check after."""
+    path = write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    agent = Recorder()
+    runtime = AdaptationRuntime(tmp_path, agent)
+
+    def while_active(body):  # the context of the state's adaptation in force, sensed
+        sensed = runtime.adaptations[(60, 0, 1)]
+        if activation == "global":
+            sensed.context.activate()
+            try:
+                return body()
+            finally:
+                sensed.context.deactivate()
+        with sensed.context:
+            return body()
+
+    def change_and_run():
+        write_module(tmp_path, (60, 0, 1), ("straight",))
+        assert runtime.refresh() == []
+        agent.calls.clear()
+        agent.option()
+        return list(agent.calls)
+
+    assert while_active(change_and_run) == ["steer_left", "steer_right"]
+    assert [e.kind for e in runtime.refresh()] == ["replaced"]
+    assert run_option(runtime, agent, (60, 0, 1)) == ["straight"]
+
+    def remove_and_run():
+        path.unlink()
+        assert runtime.refresh() == [] and runtime.refresh() == []
+        agent.calls.clear()
+        agent.option()
+        return list(agent.calls)
+
+    assert while_active(remove_and_run) == ["straight"]
+    assert [e.kind for e in runtime.refresh()] == ["withdrawn"]
+    assert runtime.adaptations == {}
+    runtime.close()
+
+
 def test_a_module_moved_to_another_file_stays_in_force(tmp_path):
     path = write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
     agent = Recorder()

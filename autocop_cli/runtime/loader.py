@@ -15,6 +15,9 @@ content hash changed is compiled and executed again. Then:
   unadapted, the new one installed);
 * a module that fails to compile, execute or pass the checks below is reported and the previous
   version of that file stays in force;
+* a module whose context is active when the check runs (globally, or in a ``with`` block of
+  the thread or task that calls it) is neither replaced nor withdrawn: its file is looked at
+  again at each later check, and the change applies at the first one after the context ends;
 * a removed file withdraws its adaptation, before the changed files are loaded: a module moved to
   another file name stays in force, and a module refused because another file's module held its
   state is loaded once that file is removed.
@@ -217,6 +220,8 @@ class AdaptationRuntime:
         # because the removed one held its state, then finds the state free.
         freed = set()
         for name in sorted(gone & set(self._seen)):
+            if self._in_use(name):
+                continue
             del self._seen[name]
             self._waiting.pop(name, None)
             loaded = self._by_file.pop(name, None)
@@ -254,7 +259,7 @@ class AdaptationRuntime:
             info = exc
         signature = _signature(info)
         seen = self._seen.get(name)
-        if seen is not None and seen.signature == signature:
+        if seen is not None and seen.signature == signature or self._in_use(name):
             return True
         read = self._read(name, info, signature, seen)
         if isinstance(read, ReloadEvent):
@@ -262,6 +267,13 @@ class AdaptationRuntime:
         elif read is not None:
             changed.append((name, signature, *read))
         return True
+
+    def _in_use(self, name: str) -> bool:
+        """Whether the module in force from file ``name`` has its context active here (globally,
+        or in a ``with`` block of this thread or task): a change to its file waits until it ends,
+        so the activation in force keeps the variation it was made for."""
+        loaded = self._by_file.get(name)
+        return loaded is not None and getattr(loaded.context, "is_active", False) is True
 
     def withdraw(self, state: State, reason: str) -> ReloadEvent | None:
         """Take the adaptation of ``state`` out of force until its file changes (e.g. it raised)."""
