@@ -133,6 +133,18 @@ def test_a_broken_module_is_reported_and_the_previous_version_stays(tmp_path, br
     runtime.close()
 
 
+def test_a_module_of_binary_bytes_is_reported_without_a_line_number(tmp_path):
+    write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, Recorder(), on_problem=problems.append)
+    (tmp_path / "context_60_0_1.py").write_bytes(b"\xff\xfe\x00garbage")
+    (event,) = runtime.refresh()
+    assert event.kind == "failed" and event.message == "source code string cannot contain null bytes"
+    assert problems == [f"{tmp_path / 'context_60_0_1.py'}: cannot load: source code string cannot "
+                        "contain null bytes; Context_60_0_1 stays in force"]
+    runtime.close()
+
+
 def test_a_broken_new_module_warns_by_default(tmp_path):
     (tmp_path / "context_1.py").write_text("this is not python\n")
     with pytest.warns(UserWarning, match="context_1.py: cannot load"):

@@ -397,8 +397,8 @@ class AdaptationRuntime:
 
 
 def _describe(exc: BaseException) -> str:
-    if isinstance(exc, SyntaxError):
-        return f"line {exc.lineno}: {exc.msg}"
+    if isinstance(exc, SyntaxError):  # (null bytes: a SyntaxError of no line)
+        return exc.msg if exc.lineno is None else f"line {exc.lineno}: {exc.msg}"
     if isinstance(exc, (_Refused, _StateTaken)):
         return str(exc)
     return f"{type(exc).__name__}: {exc}"
