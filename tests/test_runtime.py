@@ -145,6 +145,17 @@ def test_a_module_of_binary_bytes_is_reported_without_a_line_number(tmp_path):
     runtime.close()
 
 
+def test_a_module_whose_steps_change_is_replaced_one_whose_text_alone_changes_is_reloaded(tmp_path):
+    steps = "STEPS = (((60, 0, 1), 'steer_left'), ((60, 1, 4), 'steer_right'))\n"
+    path = write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"), extra=steps)
+    runtime = AdaptationRuntime(tmp_path, Recorder())
+    path.write_text("# a new header\n" + path.read_text())
+    assert [e.kind for e in runtime.refresh()] == ["reloaded"]
+    path.write_text(path.read_text().replace("(60, 1, 4)", "(60, 1, 3)"))  # another path, same actions
+    assert [e.kind for e in runtime.refresh()] == ["replaced"]
+    runtime.close()
+
+
 def test_a_broken_new_module_warns_by_default(tmp_path):
     (tmp_path / "context_1.py").write_text("this is not python\n")
     with pytest.warns(UserWarning, match="context_1.py: cannot load"):

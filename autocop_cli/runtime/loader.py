@@ -97,7 +97,7 @@ class LoadedAdaptation:
 @dataclass(frozen=True)
 class ReloadEvent:
     """What a refresh changed: ``kind`` is ``loaded`` (a new module), ``replaced`` (its option
-    changed), ``reloaded`` (new text, same option), ``withdrawn`` (file removed, or the variation
+    changed: its state, actions or ``STEPS``), ``reloaded`` (new text, same option), ``withdrawn`` (file removed, or the variation
     raised) or ``failed`` (not loaded; the previous version stays)."""
 
     kind: str
@@ -341,8 +341,9 @@ class AdaptationRuntime:
         if previous is None:
             return ReloadEvent("loaded", name, candidate.name, new_actions=candidate.actions)
         # A regenerated file whose option is the same (its header names the new input file) is
-        # "reloaded"; "replaced" means the adaptation's behaviour changed.
-        kind = "reloaded" if (previous.state, previous.actions) == (candidate.state, candidate.actions) else "replaced"
+        # "reloaded"; "replaced" means the adaptation's behaviour changed: its state, its actions,
+        # or the steps it runs (the path it expects, where it stops).
+        kind = "reloaded" if _option_of(previous) == _option_of(candidate) else "replaced"
         return ReloadEvent(kind, name, candidate.name, old_actions=previous.actions, new_actions=candidate.actions)
 
     def _load(self, name: str, code: CodeType | Exception, digest: str) -> LoadedAdaptation:
@@ -394,6 +395,10 @@ class AdaptationRuntime:
         if self._by_state.get(loaded.state) is loaded:
             del self._by_state[loaded.state]
         loaded.context.unadapt(self.agent, loaded.trait)
+
+
+def _option_of(loaded: LoadedAdaptation) -> tuple[Any, ...]:
+    return loaded.state, loaded.actions, getattr(loaded.module, "STEPS", None)
 
 
 def _describe(exc: BaseException) -> str:
