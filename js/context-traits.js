@@ -19,7 +19,9 @@
  * - adapting a property twice in one context throws at adapt().
  * Deliberate differences: withdrawing an adaptation removes what it deployed (the original only
  * redeploys the youngest remaining trait, which can leave a withdrawn method in place or reset
- * data properties); proceed() reaches a base method inherited from a prototype; namespaces and
+ * data properties); a method the program puts on an adapted object in place of its own is its
+ * base from then on (the original puts the one recorded at adapt() back at the next
+ * activation); proceed() reaches a base method inherited from a prototype; namespaces and
  * the browser loader of context modules are not provided.
  */
 
@@ -80,7 +82,7 @@ class Manager {
   constructor() {
     this.active = new WeakMap(); // object -> its deployed adaptations, in deployment order
     this.chains = new WeakMap(); // object -> cache: ordered chain and methods by name
-    this.deployed = new WeakMap(); // object -> names of the properties this runtime deployed
+    this.deployed = new WeakMap(); // object -> Map: property this runtime deployed -> its value
     this.invocations = []; // [name, args, method] of every traced method still running
     this.policy = new ActivationAgePolicy();
     this.totalActivations = 0;
@@ -120,6 +122,7 @@ class Manager {
   // what a withdrawn adaptation had deployed and no remaining one provides.
   updateBehaviorOf(object) {
     this.chains.delete(object);
+    adoptReplacedMethods(object, this.deployed.get(object));
     const winners = new Map();
     for (const adaptation of this.adaptationChainFor(object)) {
       for (const name of Object.getOwnPropertyNames(adaptation.trait)) {
@@ -129,15 +132,17 @@ class Manager {
         }
       }
     }
-    for (const name of this.deployed.get(object) || []) {
+    for (const name of (this.deployed.get(object) || new Map()).keys()) {
       if (!winners.has(name)) {
         delete object[name];
       }
     }
+    const deployed = new Map();
     winners.forEach((descriptor, name) => {
       Object.defineProperty(object, name, deployable(descriptor));
+      deployed.set(name, descriptor.value);
     });
-    this.deployed.set(object, new Set(winners.keys()));
+    this.deployed.set(object, deployed);
     return this;
   }
 
@@ -158,6 +163,23 @@ class Manager {
       cache.methods.set(name, methods);
     }
     return methods;
+  }
+}
+
+// A method the program put on the object in place of one this runtime deployed (an action
+// re-bound after adapt) is the object's own method from then on: the default context's record
+// of its base behaviour takes it, so that no later activation puts the earlier one back.
+function adoptReplacedMethods(object, deployed) {
+  const replaced = {};
+  (deployed || new Map()).forEach((value, name) => {
+    const own = Object.getOwnPropertyDescriptor(object, name);
+    if (own !== undefined && own.value !== value && _.isFunction(own.value)) {
+      replaced[name] = own.value;
+    }
+  });
+  if (!_.isEmpty(replaced)) {
+    const base = contexts.Default.adaptationFor(object);
+    base.trait = Trait.override(traceableTrait(Trait(replaced)), base.trait);
   }
 }
 
@@ -254,7 +276,7 @@ const strategies = {
 
 // The object's own methods, except what this runtime deployed: its base behaviour.
 function baseTrait(object) {
-  const deployed = manager.deployed.get(object) || new Set();
+  const deployed = manager.deployed.get(object) || new Map();
   const record = {};
   for (const name of Object.getOwnPropertyNames(object)) {
     const descriptor = Object.getOwnPropertyDescriptor(object, name);

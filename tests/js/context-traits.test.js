@@ -155,6 +155,27 @@ test("methods inherited from a class are the base that proceed reaches", () => {
   assert.equal(Object.prototype.hasOwnProperty.call(car, "drive"), false);
 });
 
+test("a method the program replaces on the object after adapt is its base from then on", () => {
+  const log = [];
+  const agent = {
+    steerLeft() { log.push("old"); },
+    option() { return "base"; },
+  };
+  const ctx = new Context({ name: "Overtake" });
+  ctx.adapt(agent, Trait({ option: function () { this.steerLeft(); return `adapted ${this.proceed()}`; } }));
+  agent.steerLeft = function () { log.push("new"); }; // the system re-binds an action
+  ctx.activate();
+  assert.equal(agent.option(), "adapted base");
+  ctx.deactivate();
+  agent.steerLeft();
+  assert.deepEqual(log, ["new", "new"]);
+  agent.option = function () { return "new base"; };
+  ctx.activate();
+  assert.equal(agent.option(), "adapted new base");
+  ctx.deactivate();
+  assert.equal(agent.option(), "new base");
+});
+
 test("adapt refuses values that are not objects and variations that are not traits", () => {
   const ctx = new Context({ name: "Strict" });
   assert.throws(() => ctx.adapt(42, Trait({})), /Values of type number cannot be adapted/);
