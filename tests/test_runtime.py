@@ -156,6 +156,50 @@ def test_a_module_whose_steps_change_is_replaced_one_whose_text_alone_changes_is
     runtime.close()
 
 
+@pytest.mark.parametrize(
+    "install",
+    [
+        "def install(agent):\n    pass\n",  # adapts nothing
+        "def install(agent):\n    context.adapt(agent, cop.Trait({'option': lambda self: None}))\n",  # another trait
+        "def install(agent):\n    context.adapt(type(agent), trait)\n",  # the class, not the agent
+        "def install(agent):\n    context.adapt(agent, trait)\n    raise ValueError('half done')\n",
+    ],
+    ids=["nothing", "another-trait", "the-class", "raises-after-adapting"],
+)
+def test_a_module_whose_install_does_not_adapt_the_agent_is_refused(tmp_path, install):
+    """The runtime could not withdraw it: refused at load, the previous version kept, nothing
+    of it left on the agent, and the runtime still replaces and closes."""
+    write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    agent = Recorder()
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, agent, on_problem=problems.append)
+    write_module(tmp_path, (60, 0, 1), ("straight",), extra="from autocop_cli import cop\n" + install)
+    assert [e.kind for e in runtime.refresh()] == ["failed"]
+    assert "stays in force" in problems[-1]
+    assert run_option(runtime, agent, (60, 0, 1)) == ["steer_left", "steer_right"]
+    context = runtime.adaptations[(60, 0, 1)].context
+    with context:
+        assert [link.context for link in cop.resolved_chain(agent, "option")] == [context]
+    write_module(tmp_path, (60, 0, 1), ("speed_up",))
+    assert [e.kind for e in runtime.refresh()] == ["replaced"]
+    assert run_option(runtime, agent, (60, 0, 1)) == ["speed_up"]
+    runtime.close()
+    assert cop.resolved_chain(agent, "option") == []
+    assert cop.resolved_chain(type(agent), "option") == []
+
+
+def test_an_adaptation_that_undid_its_own_association_is_still_withdrawn(tmp_path):
+    write_module(tmp_path, (60, 0, 1), ("steer_left",), then="context.unadapt(self, trait)")
+    agent = Recorder()
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, agent, on_problem=problems.append)
+    run_option(runtime, agent, (60, 0, 1))
+    event = runtime.withdraw((60, 0, 1), "it raised")
+    assert event.kind == "withdrawn" and runtime.adaptations == {}
+    assert "withdrawn, but CopError" in problems[0]
+    runtime.close()
+
+
 def test_a_broken_new_module_warns_by_default(tmp_path):
     (tmp_path / "context_1.py").write_text("this is not python\n")
     with pytest.warns(UserWarning, match="context_1.py: cannot load"):

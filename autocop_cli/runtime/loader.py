@@ -15,6 +15,8 @@ content hash changed is compiled and executed again. Then:
   unadapted, the new one installed);
 * a module that fails to compile, execute or pass the checks below is reported and the previous
   version of that file stays in force;
+* a module whose ``install(agent)`` does not adapt the agent with its ``trait`` in its ``context``
+  (what withdrawing it undoes) is refused the same way;
 * a module whose context is active when the check runs (globally, or in a ``with`` block of
   the thread or task that calls it) is neither replaced nor withdrawn: its file is looked at
   again at each later check, and the change applies at the first one after the context ends;
@@ -383,7 +385,15 @@ class AdaptationRuntime:
             self._withdraw(previous)
         try:
             candidate.module.install(self.agent)
+            # What withdrawing it will do, done once now: a module whose install() did not adapt
+            # the agent with its trait in its context could never be taken out of force.
+            try:
+                candidate.context.unadapt(self.agent, candidate.trait)
+            except Exception as exc:
+                raise AutocopError(f"install(agent) did not adapt the agent with its trait in its context ({exc})")
+            candidate.context.adapt(self.agent, candidate.trait)
         except BaseException:
+            self._unadapt(candidate)  # what it did adapt, if anything
             if previous is not None:
                 previous.module.install(self.agent)
                 self._by_state[previous.state] = previous
@@ -394,7 +404,17 @@ class AdaptationRuntime:
     def _withdraw(self, loaded: LoadedAdaptation) -> None:
         if self._by_state.get(loaded.state) is loaded:
             del self._by_state[loaded.state]
-        loaded.context.unadapt(self.agent, loaded.trait)
+        problem = self._unadapt(loaded)
+        if problem is not None:  # (its own code undid the association since): it is out of force
+            self._on_problem(f"{self.folder / loaded.file}: {loaded.name}: withdrawn, but {problem}")
+
+    def _unadapt(self, loaded: LoadedAdaptation) -> str | None:
+        """Take the module's trait off the agent; why that failed, or None."""
+        try:
+            loaded.context.unadapt(self.agent, loaded.trait)
+        except Exception as exc:
+            return f"{type(exc).__name__}: {exc}"
+        return None
 
 
 def _option_of(loaded: LoadedAdaptation) -> tuple[Any, ...]:
