@@ -126,6 +126,11 @@ def test_a_broken_module_is_reported_and_the_previous_version_stays(tmp_path, br
     assert run_option(runtime, agent, (60, 0, 1)) == ["steer_left", "steer_right"]
     # Reported once per broken version, not at every check.
     assert runtime.refresh() == [] and len(problems) == 1
+    # Putting back the version in force changes nothing.
+    path = write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    assert runtime.refresh() == [] and len(problems) == 1
+    path.write_text(path.read_text() + breakage)
+    assert [e.kind for e in runtime.refresh()] == ["failed"]
     # Fixing the file loads the fix.
     write_module(tmp_path, (60, 0, 1), ("speed_up", "steer_right"))
     assert [e.kind for e in runtime.refresh()] == ["replaced"]

@@ -319,9 +319,10 @@ class AdaptationRuntime:
             self._on_problem(f"{path}: skipped: {problem}{kept}")
             return ReloadEvent("failed", name, previous.name if previous else None, message=problem)
         digest = hashlib.sha256(source).hexdigest()
-        if seen is not None and seen.digest == digest:
+        in_force = self._by_file.get(name)
+        if seen is not None and seen.digest == digest or in_force is not None and in_force.digest == digest:
             self._seen[name] = _FileRecord(signature, digest)
-            return None  # touched or rewritten with the same content
+            return None  # touched, rewritten with the same content, or put back after a failed edit
         return source, digest
 
     def _consider(self, name: str, code: CodeType | Exception, digest: str, refused: str | None) -> ReloadEvent | None:
