@@ -24,7 +24,8 @@ calls of the open-loop option; so does an agent whose ``interruptible`` is False
 This module is the one definition of the rule: generated Python calls :func:`run_steps`; the
 learner (``learning.learn``) and the online loop apply :func:`stop_reason` in their own loops,
 which run options tick by tick without the COP runtime; the generated JavaScript implements the
-same function (``templates/js/module.js.j2``; a Node test checks it against this one's cases).
+same function (``templates/js/steps.js.j2``, written as ``steps.js`` beside the modules; a test
+runs the generated Python and JavaScript on the same random paths as this one).
 It imports nothing else of autocop: generated code depends on it.
 """
 

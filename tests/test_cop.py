@@ -461,6 +461,25 @@ def test_adapt_rejects_static_methods_properties_and_slots():
         ctx.adapt(WithProperty(), Trait({"speed": lambda self: 2}))
 
 
+def test_an_instance_variation_may_shadow_a_static_or_class_method_of_its_class():
+    class Tools:
+        @staticmethod
+        def tool():
+            return "static"
+
+        @classmethod
+        def kind(cls):
+            return cls.__name__
+
+    tools = Tools()
+    ctx = Context("A")
+    ctx.adapt(tools, Trait({"tool": lambda self: ("adapted", proceed()), "kind": lambda self: ("adapted", proceed())}))
+    with ctx:
+        assert (tools.tool(), tools.kind()) == (("adapted", "static"), ("adapted", "Tools"))
+    assert (tools.tool(), tools.kind(), Tools.tool()) == ("static", "Tools", "static")
+    assert "tool" not in vars(tools)
+
+
 # --- composition and proceed ---------------------------------------------------------------
 
 
