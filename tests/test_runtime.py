@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 import sys
 import textwrap
 from pathlib import Path
@@ -202,6 +203,26 @@ def test_an_adaptation_that_undid_its_own_association_is_still_withdrawn(tmp_pat
     event = runtime.withdraw((60, 0, 1), "it raised")
     assert event.kind == "withdrawn" and runtime.adaptations == {}
     assert "withdrawn, but CopError" in problems[0]
+    runtime.close()
+
+
+def test_the_child_process_check_works_in_a_system_that_ignores_sigchld(tmp_path):
+    """A daemon that sets SIGCHLD to SIG_IGN has its children reaped for it: the check's
+    waitpid finds none, and must not take the system down."""
+    write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    agent = Recorder()
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, agent, on_problem=problems.append, import_timeout=0.5)
+    previous = signal.signal(signal.SIGCHLD, signal.SIG_IGN)
+    try:
+        write_module(tmp_path, (60, 0, 1), ("straight",))
+        assert [e.kind for e in runtime.refresh()] == ["replaced"]
+        write_module(tmp_path, (60, 0, 1), ("speed_up",), extra="while True:\n    pass\n")
+        assert [e.kind for e in runtime.refresh()] == ["failed"]
+        assert "did not finish within 0.5 s" in problems[-1]
+    finally:
+        signal.signal(signal.SIGCHLD, previous)
+    assert run_option(runtime, agent, (60, 0, 1)) == ["straight"]
     runtime.close()
 
 

@@ -541,7 +541,10 @@ def _import_in_child(modules: list[tuple[str, CodeType]], timeout: float) -> dic
                 os.kill(pid, signal.SIGKILL)
             except ProcessLookupError:
                 pass
-            os.waitpid(pid, 0)
+            try:
+                os.waitpid(pid, 0)
+            except ChildProcessError:
+                pass  # reaped already: the system ignores SIGCHLD, or its handler waits for every child
         todo = todo[done:]
     return refused
 
