@@ -113,6 +113,10 @@ def test_changed_file_replaces_the_adaptation_and_leaves_no_module_behind(tmp_pa
         ("raise RuntimeError('boom')\n", "RuntimeError: boom"),
         ("ACTIONS = ('fly',)\n", "unknown action(s) fly"),
         ("del install\n", "no 'install'"),
+        ("raise GeneratorExit('at import')\n", "GeneratorExit: at import"),
+        ("class Boom(BaseException):\n    pass\nraise Boom('at import')\n", "Boom: at import"),
+        ("def install(agent):\n    context.adapt(agent, trait)\n    raise GeneratorExit('in install')\n",
+         "GeneratorExit: in install"),
     ],
 )
 def test_a_broken_module_is_reported_and_the_previous_version_stays(tmp_path, breakage, expected):

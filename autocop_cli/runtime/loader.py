@@ -334,7 +334,9 @@ class AdaptationRuntime:
                 raise _Refused(refused)
             candidate = self._load(name, code, digest)
             self._install(candidate, previous)
-        except (Exception, SystemExit) as exc:  # the generated code is not ours to trust: report, keep the old
+        except KeyboardInterrupt:
+            raise  # (the user's Ctrl-C; a module that raises it is refused in the child process)
+        except BaseException as exc:  # the generated code is not ours to trust: report, keep the old
             if isinstance(exc, _StateTaken):
                 self._waiting[name] = exc.state  # loaded once that state's file is removed
             message = _describe(exc)
