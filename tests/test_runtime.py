@@ -450,15 +450,23 @@ def test_running_loop_picks_up_a_regenerated_module(tmp_path):
     assert [e.kind for e in result.reloads] == ["loaded"]
 
 
-def test_an_adaptation_that_raises_is_withdrawn_and_the_loop_goes_on(tmp_path):
+@pytest.mark.parametrize(
+    "raised, reported",
+    [
+        ("RuntimeError('boom')", "RuntimeError: boom"),
+        ("GeneratorExit('boom')", "GeneratorExit: boom"),  # a BaseException, not an Exception
+        ("type('Boom', (BaseException,), {})('boom')", "Boom: boom"),
+    ],
+)
+def test_an_adaptation_that_raises_is_withdrawn_and_the_loop_goes_on(tmp_path, raised, reported):
     env = make("driving")
-    write_module(tmp_path, (60, 0, 2), ("straight",), then="raise RuntimeError('boom')")
+    write_module(tmp_path, (60, 0, 2), ("straight",), then=f"raise {raised}")
     problems: list[str] = []
     runtime = AdaptationRuntime(tmp_path, make_agent(env), on_problem=problems.append)
     _, policy = driving_policy(env)
     result = control(env, policy, runtime, decisions=300, seed=1)
     assert result.decisions == 300 and result.adaptations >= 1
-    assert runtime.adaptations == {} and "withdrawn: RuntimeError: boom" in problems[0]
+    assert runtime.adaptations == {} and f"withdrawn: {reported}" in problems[0]
     assert [e.kind for e in result.reloads] == ["withdrawn"]
 
 

@@ -346,8 +346,10 @@ class OptionClock:
         return f"{type(exc).__name__}: {exc}"
 
 
-# What an option may raise that makes it a broken adaptation (rather than the end of the system).
-OPTION_FAILURES = (Exception, SystemExit, KeyboardInterrupt, OptionOverrun)
+# What an option may raise that makes it a broken adaptation (rather than the end of the system):
+# anything (GeneratorExit, a BaseException of its own, OptionOverrun...); the user's Ctrl-C is
+# told apart by OptionClock.broken.
+OPTION_FAILURES = (BaseException,)
 
 
 def control(
