@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import signal
 import sys
 import textwrap
@@ -529,6 +530,38 @@ def test_regenerating_the_folder_with_autocop_generate_replaces_what_changed(tmp
     with runtime.adaptations[(60, 0, 2)].context:
         agent.option()
     assert agent.state == (60, 0, 4)
+    runtime.close()
+
+
+def test_a_folder_swapped_in_the_middle_of_a_check_is_never_half_taken(tmp_path, monkeypatch):
+    """`generate` exchanges the whole folder: a check that lists the old folder and reads the
+    new one's files must not leave the system with some modules of each generation."""
+    folder, staged = tmp_path / "py", tmp_path / "staged"
+    folder.mkdir()
+    staged.mkdir()
+    write_module(folder, (60, 0, 1), ("steer_left", "steer_right"))
+    write_module(folder, (50, 0, 1), ("speed_up",))
+    write_module(staged, (60, 0, 1), ("straight",))
+    write_module(staged, (40, 0, 1), ("steer_left",))
+    agent = Recorder()
+    runtime = AdaptationRuntime(folder, agent)
+    lstat = os.lstat
+
+    def swapping_lstat(path, *args, **kwargs):  # the exchange lands after the listing
+        if not (tmp_path / "old").exists():
+            folder.rename(tmp_path / "old")
+            staged.rename(folder)
+        return lstat(path, *args, **kwargs)
+
+    monkeypatch.setattr(os, "lstat", swapping_lstat)
+    runtime.refresh()
+    monkeypatch.setattr(os, "lstat", lstat)
+    generations = ({(60, 0, 1): ["steer_left", "steer_right"], (50, 0, 1): ["speed_up"]},
+                   {(60, 0, 1): ["straight"], (40, 0, 1): ["steer_left"]})
+    in_force = {state: run_option(runtime, agent, state) for state in runtime.adaptations}
+    assert in_force in generations
+    runtime.refresh()
+    assert {state: run_option(runtime, agent, state) for state in runtime.adaptations} == generations[1]
     runtime.close()
 
 

@@ -20,6 +20,9 @@ content hash changed is compiled and executed again. Then:
 * a module whose context is active when the check runs (globally, or in a ``with`` block of
   the thread or task that calls it) is neither replaced nor withdrawn: its file is looked at
   again at each later check, and the change applies at the first one after the context ends;
+* a check during which another folder took the folder's place (``generate`` exchanges the whole
+  folder) applies nothing: the next check reads the new folder whole, so the system never runs
+  some modules of each generation;
 * a removed file withdraws its adaptation, before the changed files are loaded: a module moved to
   another file name stays in force, and a module refused because another file's module held its
   state is loaded once that file is removed.
@@ -197,6 +200,7 @@ class AdaptationRuntime:
         child-process import)."""
         vouched = names is not None
         try:
+            folder = _identity(self._folder_text)
             if names is None:
                 listing = sorted(
                     entry.name for entry in os.scandir(self.folder)
@@ -216,6 +220,10 @@ class AdaptationRuntime:
                 gone.discard(name)
             else:
                 gone.add(name)
+        if (changed or gone & set(self._seen)) and _identity(self._folder_text) != folder:
+            # Another folder took its place while it was looked at (`generate` exchanges the whole
+            # folder): what was read may mix both. Apply nothing; the next check reads the new one.
+            return events
         if vouched and gone and not self.folder.is_dir():
             return events
         # Removed files are withdrawn first: a module moved to another file name, or one refused
@@ -446,6 +454,15 @@ class _Refused(Exception):
 
 class _NotRegular(Exception):
     """An entry turned out not to be a regular file once opened."""
+
+
+def _identity(folder: str) -> tuple[int, int] | None:
+    """Which directory the folder's path leads to now (None: none)."""
+    try:
+        info = os.stat(folder)
+    except FileNotFoundError:
+        return None
+    return info.st_dev, info.st_ino
 
 
 def _signature(info: os.stat_result | OSError) -> tuple[int, int, int, int]:
