@@ -119,7 +119,7 @@ if (original) {
 for (const [runtime, place, cop] of runtimes) for (const generated of generatedFolders()) {
   const folder = place(generated);
   const label = `${path.relative(root, generated)} on ${runtime}`;
-  // Where the original differs (README): it names a context made with { name } by that object,
+  // Where the original differs (docs/commands/generate.md): it names a context made with { name } by that object,
   // leaves a withdrawn method in place, and lets the same trait adapt an object again.
   const ours = runtime === "js/";
 
