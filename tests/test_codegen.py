@@ -324,10 +324,6 @@ HOSTILE_ACTIONS = [
     "",
     "option",  # would make option() call itself
     "proceed",
-    "state",  # what option() reads on the agent between its steps: no method of that name
-    "interruptible",
-    "worth_continuing",
-    "worthContinuing",
 ]
 
 

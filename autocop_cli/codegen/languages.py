@@ -22,9 +22,6 @@ from collections.abc import Sequence
 ACTION_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]{0,63}")
 # The methods the COP runtimes themselves use on an adapted object.
 COP_METHODS = frozenset({"option", "proceed"})
-# What a generated option reads on the agent between its steps (autocop_cli.execution, steps.js),
-# in snake_case: an action of one of these names could not be a method beside it.
-AGENT_ATTRIBUTES = ("state", "interruptible", "worth_continuing")
 _LINE_BREAKS = frozenset("\r\n\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029")
 
 JS_RESERVED = frozenset(
@@ -119,9 +116,6 @@ class Language(ABC):
             return f"an action name that is not reserved in {self.title} ('{method}' is)"
         if method in COP_METHODS:
             return f"an action name other than {sorted(COP_METHODS)} (used by the COP runtime)"
-        attributes = [self.method_name(name) for name in AGENT_ATTRIBUTES]
-        if method in attributes:
-            return f"an action name other than {attributes} (what a generated option reads on the agent)"
         return None
 
     def _scalar(self, value: object, true: str, false: str) -> str:
