@@ -361,6 +361,24 @@ def test_a_reserved_word_of_the_target_language_is_rejected(tmp_path, lang, rese
     assert not (tmp_path / "out").exists()
 
 
+@pytest.mark.parametrize("action", ["act", "reset", "state", "Ticks"])
+def test_an_action_named_like_an_attribute_of_the_runtime_agent_is_rejected(tmp_path, action):
+    """`self.reset()` in a module would call the runtime agent's own reset, so `run` could never
+    load it: refused when generating, not at every load of a running system."""
+    source = write_variant(tmp_path, DRIVING, set_action(action))
+    with pytest.raises(InputError, match=r"not an attribute of the runtime's agent \('(act|reset|state|ticks)' is"):
+        generate(source, "py", tmp_path / "out")
+    assert not (tmp_path / "out").exists()
+    generate(source, "js", tmp_path / "js")  # a JavaScript agent is the user's own object
+
+
+def test_the_agent_attributes_codegen_refuses_are_those_of_the_runtime_agent():
+    from autocop_cli.codegen.languages import PY_AGENT_ATTRIBUTES
+    from autocop_cli.runtime.actuator import Agent
+
+    assert PY_AGENT_ATTRIBUTES == {name for name in dir(Agent) if not name.startswith("_")}
+
+
 @pytest.mark.parametrize(
     "edit, field",
     [

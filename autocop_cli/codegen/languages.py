@@ -34,6 +34,16 @@ JS_RESERVED = frozenset(
     """.split()
 )
 PY_RESERVED = frozenset(keyword.kwlist)
+# The attributes of the agent autocop's runtime builds (autocop_cli.runtime.Agent) beside its
+# action methods: an action with one of these names could not be a method of it, so a module
+# calling it would never load (tests/test_codegen.py keeps this set equal to the class's).
+PY_AGENT_ATTRIBUTES = frozenset(
+    """
+    act actions begin_decision decision_event decision_reward decision_ticks env episode_over
+    has_action idle_calls info interruptible judge_by reset state terminated tick_budget ticks
+    worth_continuing
+    """.split()
+)
 
 
 def snake_case(name: str) -> str:
@@ -60,6 +70,7 @@ class Language(ABC):
     line_length: int
     indent: str
     reserved: frozenset[str]
+    agent_attributes: frozenset[str] = frozenset()  # what the language's runtime agent holds itself
     null: str  # the literal of no value
 
     @abstractmethod
@@ -116,6 +127,8 @@ class Language(ABC):
             return f"an action name that is not reserved in {self.title} ('{method}' is)"
         if method in COP_METHODS:
             return f"an action name other than {sorted(COP_METHODS)} (used by the COP runtime)"
+        if method in self.agent_attributes:
+            return f"an action name that is not an attribute of the runtime's agent ('{method}' is; rename the action)"
         return None
 
     def _scalar(self, value: object, true: str, false: str) -> str:
@@ -144,6 +157,7 @@ class Python(Language):
     line_length = 88
     indent = "    "
     reserved = PY_RESERVED
+    agent_attributes = PY_AGENT_ATTRIBUTES
     null = "None"
 
     def method_name(self, action: str) -> str:
