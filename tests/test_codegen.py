@@ -369,7 +369,21 @@ def test_an_action_named_like_an_attribute_of_the_runtime_agent_is_rejected(tmp_
     with pytest.raises(InputError, match=r"not an attribute of the runtime's agent \('(act|reset|state|ticks)' is"):
         generate(source, "py", tmp_path / "out")
     assert not (tmp_path / "out").exists()
-    generate(source, "js", tmp_path / "js")  # a JavaScript agent is the user's own object
+    if action == "state":  # what a generated option reads on any agent between its steps
+        with pytest.raises(InputError, match="'state' is"):
+            generate(source, "js", tmp_path / "js")
+    else:
+        generate(source, "js", tmp_path / "js")  # a JavaScript agent is the user's own object
+
+
+@pytest.mark.parametrize("action", ["state", "interruptible", "worth_continuing", "worthContinuing"])
+def test_an_action_named_like_what_a_javascript_option_reads_on_its_agent_is_rejected(tmp_path, action):
+    """steps.js reads agent.state, agent.interruptible and agent.worthContinuing between the
+    steps: an action method of one of those names would take that attribute's place."""
+    source = write_variant(tmp_path, DRIVING, set_action(action))
+    with pytest.raises(InputError, match="field 'adaptations\\[2\\]\\.actions\\[1\\]'"):
+        generate(source, "js", tmp_path / "js")
+    assert not (tmp_path / "js").exists()
 
 
 def test_the_agent_attributes_codegen_refuses_are_those_of_the_runtime_agent():

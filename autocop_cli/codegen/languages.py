@@ -208,6 +208,9 @@ class JavaScript(Language):
     line_length = 80
     indent = "  "
     reserved = JS_RESERVED
+    # What a generated option reads on the agent between its steps (steps.js): a method of one of
+    # these names could not be beside it (an action "state" made every option stop at step 1).
+    agent_attributes = frozenset({"state", "interruptible", "worthContinuing"})
     null = "null"
 
     def method_name(self, action: str) -> str:
