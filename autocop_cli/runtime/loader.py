@@ -102,8 +102,9 @@ class LoadedAdaptation:
 @dataclass(frozen=True)
 class ReloadEvent:
     """What a refresh changed: ``kind`` is ``loaded`` (a new module), ``replaced`` (its option
-    changed: its state, actions or ``STEPS``), ``reloaded`` (new text, same option), ``withdrawn`` (file removed, or the variation
-    raised) or ``failed`` (not loaded; the previous version stays)."""
+    changed: its state, actions or ``STEPS``), ``reloaded`` (new text, same option),
+    ``withdrawn`` (file removed, or the variation raised) or ``failed`` (not loaded; the previous
+    version stays)."""
 
     kind: str
     file: str
@@ -228,7 +229,7 @@ class AdaptationRuntime:
             return events
         # Removed files are withdrawn first: a module moved to another file name, or one refused
         # because the removed one held its state, then finds the state free.
-        freed = set()
+        freed: set[State] = set()
         for name in sorted(gone & set(self._seen)):
             if self._in_use(name):
                 continue
