@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+import signal
 import sys
 import textwrap
 from pathlib import Path
@@ -112,6 +114,10 @@ def test_changed_file_replaces_the_adaptation_and_leaves_no_module_behind(tmp_pa
         ("raise RuntimeError('boom')\n", "RuntimeError: boom"),
         ("ACTIONS = ('fly',)\n", "unknown action(s) fly"),
         ("del install\n", "no 'install'"),
+        ("raise GeneratorExit('at import')\n", "GeneratorExit: at import"),
+        ("class Boom(BaseException):\n    pass\nraise Boom('at import')\n", "Boom: at import"),
+        ("def install(agent):\n    context.adapt(agent, trait)\n    raise GeneratorExit('in install')\n",
+         "GeneratorExit: in install"),
     ],
 )
 def test_a_broken_module_is_reported_and_the_previous_version_stays(tmp_path, breakage, expected):
@@ -126,10 +132,102 @@ def test_a_broken_module_is_reported_and_the_previous_version_stays(tmp_path, br
     assert run_option(runtime, agent, (60, 0, 1)) == ["steer_left", "steer_right"]
     # Reported once per broken version, not at every check.
     assert runtime.refresh() == [] and len(problems) == 1
+    # Putting back the version in force changes nothing.
+    path = write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    assert runtime.refresh() == [] and len(problems) == 1
+    path.write_text(path.read_text() + breakage)
+    assert [e.kind for e in runtime.refresh()] == ["failed"]
     # Fixing the file loads the fix.
     write_module(tmp_path, (60, 0, 1), ("speed_up", "steer_right"))
     assert [e.kind for e in runtime.refresh()] == ["replaced"]
     assert run_option(runtime, agent, (60, 0, 1)) == ["speed_up", "steer_right"]
+    runtime.close()
+
+
+def test_a_module_of_binary_bytes_is_reported_without_a_line_number(tmp_path):
+    write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, Recorder(), on_problem=problems.append)
+    (tmp_path / "context_60_0_1.py").write_bytes(b"\xff\xfe\x00garbage")
+    (event,) = runtime.refresh()
+    assert event.kind == "failed" and event.message == "source code string cannot contain null bytes"
+    assert problems == [f"{tmp_path / 'context_60_0_1.py'}: cannot load: source code string cannot "
+                        "contain null bytes; Context_60_0_1 stays in force"]
+    runtime.close()
+
+
+def test_a_module_whose_steps_change_is_replaced_one_whose_text_alone_changes_is_reloaded(tmp_path):
+    steps = "STEPS = (((60, 0, 1), 'steer_left'), ((60, 1, 4), 'steer_right'))\n"
+    path = write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"), extra=steps)
+    runtime = AdaptationRuntime(tmp_path, Recorder())
+    path.write_text("# a new header\n" + path.read_text())
+    assert [e.kind for e in runtime.refresh()] == ["reloaded"]
+    path.write_text(path.read_text().replace("(60, 1, 4)", "(60, 1, 3)"))  # another path, same actions
+    assert [e.kind for e in runtime.refresh()] == ["replaced"]
+    runtime.close()
+
+
+@pytest.mark.parametrize(
+    "install",
+    [
+        "def install(agent):\n    pass\n",  # adapts nothing
+        "def install(agent):\n    context.adapt(agent, cop.Trait({'option': lambda self: None}))\n",  # another trait
+        "def install(agent):\n    context.adapt(type(agent), trait)\n",  # the class, not the agent
+        "def install(agent):\n    context.adapt(agent, trait)\n    raise ValueError('half done')\n",
+    ],
+    ids=["nothing", "another-trait", "the-class", "raises-after-adapting"],
+)
+def test_a_module_whose_install_does_not_adapt_the_agent_is_refused(tmp_path, install):
+    """The runtime could not withdraw it: refused at load, the previous version kept, nothing
+    of it left on the agent, and the runtime still replaces and closes."""
+    write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    agent = Recorder()
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, agent, on_problem=problems.append)
+    write_module(tmp_path, (60, 0, 1), ("straight",), extra="from autocop_cli import cop\n" + install)
+    assert [e.kind for e in runtime.refresh()] == ["failed"]
+    assert "stays in force" in problems[-1]
+    assert run_option(runtime, agent, (60, 0, 1)) == ["steer_left", "steer_right"]
+    context = runtime.adaptations[(60, 0, 1)].context
+    with context:
+        assert [link.context for link in cop.resolved_chain(agent, "option")] == [context]
+    write_module(tmp_path, (60, 0, 1), ("speed_up",))
+    assert [e.kind for e in runtime.refresh()] == ["replaced"]
+    assert run_option(runtime, agent, (60, 0, 1)) == ["speed_up"]
+    runtime.close()
+    assert cop.resolved_chain(agent, "option") == []
+    assert cop.resolved_chain(type(agent), "option") == []
+
+
+def test_an_adaptation_that_undid_its_own_association_is_still_withdrawn(tmp_path):
+    write_module(tmp_path, (60, 0, 1), ("steer_left",), then="context.unadapt(self, trait)")
+    agent = Recorder()
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, agent, on_problem=problems.append)
+    run_option(runtime, agent, (60, 0, 1))
+    event = runtime.withdraw((60, 0, 1), "it raised")
+    assert event.kind == "withdrawn" and runtime.adaptations == {}
+    assert "withdrawn, but CopError" in problems[0]
+    runtime.close()
+
+
+def test_the_child_process_check_works_in_a_system_that_ignores_sigchld(tmp_path):
+    """A daemon that sets SIGCHLD to SIG_IGN has its children reaped for it: the check's
+    waitpid finds none, and must not take the system down."""
+    write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    agent = Recorder()
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, agent, on_problem=problems.append, import_timeout=0.5)
+    previous = signal.signal(signal.SIGCHLD, signal.SIG_IGN)
+    try:
+        write_module(tmp_path, (60, 0, 1), ("straight",))
+        assert [e.kind for e in runtime.refresh()] == ["replaced"]
+        write_module(tmp_path, (60, 0, 1), ("speed_up",), extra="while True:\n    pass\n")
+        assert [e.kind for e in runtime.refresh()] == ["failed"]
+        assert "did not finish within 0.5 s" in problems[-1]
+    finally:
+        signal.signal(signal.SIGCHLD, previous)
+    assert run_option(runtime, agent, (60, 0, 1)) == ["straight"]
     runtime.close()
 
 
@@ -163,7 +261,7 @@ def test_a_refresh_of_named_files_checks_only_those(tmp_path):
     assert (event.kind, event.context) == ("replaced", "Context_60_0_1")
     assert sorted(runtime.adaptations) == [(50, 0, 1), (60, 0, 1)]  # the others: not looked at
     assert [(e.kind, e.context) for e in runtime.refresh([second.name, new.name, first.name])] == [
-        ("loaded", "Context_40_0_1"), ("withdrawn", "Context_50_0_1"),
+        ("withdrawn", "Context_50_0_1"), ("loaded", "Context_40_0_1"),
     ]
     assert sorted(runtime.adaptations) == [(40, 0, 1), (60, 0, 1)]
     assert runtime.refresh() == []  # the whole folder: nothing else changed
@@ -177,6 +275,80 @@ def test_two_modules_for_one_state_keep_the_first(tmp_path):
     problems: list[str] = []
     runtime = AdaptationRuntime(tmp_path, Recorder(), on_problem=problems.append)
     assert len(runtime) == 1 and "already has an adaptation" in problems[0]
+    runtime.close()
+
+
+@pytest.mark.parametrize("activation", ["global", "with"])
+def test_a_module_whose_context_is_active_changes_only_once_it_ends(tmp_path, activation):
+    """A system that activates a context while its state is sensed and checks the folder
+    meanwhile keeps the variation it activated; the new file applies at the check after."""
+    path = write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    agent = Recorder()
+    runtime = AdaptationRuntime(tmp_path, agent)
+
+    def while_active(body):  # the context of the state's adaptation in force, sensed
+        sensed = runtime.adaptations[(60, 0, 1)]
+        if activation == "global":
+            sensed.context.activate()
+            try:
+                return body()
+            finally:
+                sensed.context.deactivate()
+        with sensed.context:
+            return body()
+
+    def change_and_run():
+        write_module(tmp_path, (60, 0, 1), ("straight",))
+        assert runtime.refresh() == []
+        agent.calls.clear()
+        agent.option()
+        return list(agent.calls)
+
+    assert while_active(change_and_run) == ["steer_left", "steer_right"]
+    assert [e.kind for e in runtime.refresh()] == ["replaced"]
+    assert run_option(runtime, agent, (60, 0, 1)) == ["straight"]
+
+    def remove_and_run():
+        path.unlink()
+        assert runtime.refresh() == [] and runtime.refresh() == []
+        agent.calls.clear()
+        agent.option()
+        return list(agent.calls)
+
+    assert while_active(remove_and_run) == ["straight"]
+    assert [e.kind for e in runtime.refresh()] == ["withdrawn"]
+    assert runtime.adaptations == {}
+    runtime.close()
+
+
+def test_a_module_moved_to_another_file_stays_in_force(tmp_path):
+    path = write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    agent = Recorder()
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, agent, on_problem=problems.append)
+    path.rename(tmp_path / "context_60_0_1_renamed.py")  # sorts after the old name
+    assert [(e.kind, e.file) for e in runtime.refresh()] == [
+        ("withdrawn", "context_60_0_1.py"), ("loaded", "context_60_0_1_renamed.py"),
+    ]
+    assert problems == []
+    assert run_option(runtime, agent, (60, 0, 1)) == ["steer_left", "steer_right"]
+    runtime.close()
+
+
+def test_a_module_refused_for_a_taken_state_is_loaded_once_that_state_is_free(tmp_path):
+    first = write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    (tmp_path / "context_60_0_1_copy.py").write_text(first.read_text().replace("'steer_right'", "'straight'")
+                                                     .replace("self.steer_right()", "self.straight()"))
+    agent = Recorder()
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, agent, on_problem=problems.append)
+    assert len(problems) == 1 and "already has an adaptation, in context_60_0_1.py" in problems[0]
+    assert runtime.refresh() == [] and len(problems) == 1  # reported once
+    first.unlink()
+    assert [(e.kind, e.file) for e in runtime.refresh()] == [
+        ("withdrawn", "context_60_0_1.py"), ("loaded", "context_60_0_1_copy.py"),
+    ]
+    assert run_option(runtime, agent, (60, 0, 1)) == ["steer_left", "straight"]
     runtime.close()
 
 
@@ -279,15 +451,23 @@ def test_running_loop_picks_up_a_regenerated_module(tmp_path):
     assert [e.kind for e in result.reloads] == ["loaded"]
 
 
-def test_an_adaptation_that_raises_is_withdrawn_and_the_loop_goes_on(tmp_path):
+@pytest.mark.parametrize(
+    "raised, reported",
+    [
+        ("RuntimeError('boom')", "RuntimeError: boom"),
+        ("GeneratorExit('boom')", "GeneratorExit: boom"),  # a BaseException, not an Exception
+        ("type('Boom', (BaseException,), {})('boom')", "Boom: boom"),
+    ],
+)
+def test_an_adaptation_that_raises_is_withdrawn_and_the_loop_goes_on(tmp_path, raised, reported):
     env = make("driving")
-    write_module(tmp_path, (60, 0, 2), ("straight",), then="raise RuntimeError('boom')")
+    write_module(tmp_path, (60, 0, 2), ("straight",), then=f"raise {raised}")
     problems: list[str] = []
     runtime = AdaptationRuntime(tmp_path, make_agent(env), on_problem=problems.append)
     _, policy = driving_policy(env)
     result = control(env, policy, runtime, decisions=300, seed=1)
     assert result.decisions == 300 and result.adaptations >= 1
-    assert runtime.adaptations == {} and "withdrawn: RuntimeError: boom" in problems[0]
+    assert runtime.adaptations == {} and f"withdrawn: {reported}" in problems[0]
     assert [e.kind for e in result.reloads] == ["withdrawn"]
 
 
@@ -350,6 +530,38 @@ def test_regenerating_the_folder_with_autocop_generate_replaces_what_changed(tmp
     with runtime.adaptations[(60, 0, 2)].context:
         agent.option()
     assert agent.state == (60, 0, 4)
+    runtime.close()
+
+
+def test_a_folder_swapped_in_the_middle_of_a_check_is_never_half_taken(tmp_path, monkeypatch):
+    """`generate` exchanges the whole folder: a check that lists the old folder and reads the
+    new one's files must not leave the system with some modules of each generation."""
+    folder, staged = tmp_path / "py", tmp_path / "staged"
+    folder.mkdir()
+    staged.mkdir()
+    write_module(folder, (60, 0, 1), ("steer_left", "steer_right"))
+    write_module(folder, (50, 0, 1), ("speed_up",))
+    write_module(staged, (60, 0, 1), ("straight",))
+    write_module(staged, (40, 0, 1), ("steer_left",))
+    agent = Recorder()
+    runtime = AdaptationRuntime(folder, agent)
+    lstat = os.lstat
+
+    def swapping_lstat(path, *args, **kwargs):  # the exchange lands after the listing
+        if not (tmp_path / "old").exists():
+            folder.rename(tmp_path / "old")
+            staged.rename(folder)
+        return lstat(path, *args, **kwargs)
+
+    monkeypatch.setattr(os, "lstat", swapping_lstat)
+    runtime.refresh()
+    monkeypatch.setattr(os, "lstat", lstat)
+    generations = ({(60, 0, 1): ["steer_left", "steer_right"], (50, 0, 1): ["speed_up"]},
+                   {(60, 0, 1): ["straight"], (40, 0, 1): ["steer_left"]})
+    in_force = {state: run_option(runtime, agent, state) for state in runtime.adaptations}
+    assert in_force in generations
+    runtime.refresh()
+    assert {state: run_option(runtime, agent, state) for state in runtime.adaptations} == generations[1]
     runtime.close()
 
 

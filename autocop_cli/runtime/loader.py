@@ -15,7 +15,17 @@ content hash changed is compiled and executed again. Then:
   unadapted, the new one installed);
 * a module that fails to compile, execute or pass the checks below is reported and the previous
   version of that file stays in force;
-* a removed file withdraws its adaptation.
+* a module whose ``install(agent)`` does not adapt the agent with its ``trait`` in its ``context``
+  (what withdrawing it undoes) is refused the same way;
+* a module whose context is active when the check runs (globally, or in a ``with`` block of
+  the thread or task that calls it) is neither replaced nor withdrawn: its file is looked at
+  again at each later check, and the change applies at the first one after the context ends;
+* a check during which another folder took the folder's place (``generate`` exchanges the whole
+  folder) applies nothing: the next check reads the new folder whole, so the system never runs
+  some modules of each generation;
+* a removed file withdraws its adaptation, before the changed files are loaded: a module moved to
+  another file name stays in force, and a module refused because another file's module held its
+  state is loaded once that file is removed.
 
 The runtime survives what it finds in the folder:
 
@@ -92,8 +102,9 @@ class LoadedAdaptation:
 @dataclass(frozen=True)
 class ReloadEvent:
     """What a refresh changed: ``kind`` is ``loaded`` (a new module), ``replaced`` (its option
-    changed), ``reloaded`` (new text, same option), ``withdrawn`` (file removed, or the variation
-    raised) or ``failed`` (not loaded; the previous version stays)."""
+    changed: its state, actions or ``STEPS``), ``reloaded`` (new text, same option),
+    ``withdrawn`` (file removed, or the variation raised) or ``failed`` (not loaded; the previous
+    version stays)."""
 
     kind: str
     file: str
@@ -170,6 +181,8 @@ class AdaptationRuntime:
         self._by_state: dict[State, LoadedAdaptation] = {}
         self._by_file: dict[str, LoadedAdaptation] = {}
         self._seen: dict[str, _FileRecord] = {}
+        self._waiting: dict[str, State] = {}  # file -> the state another file's module holds
+        self._folder_text = os.fspath(self.folder)  # joined as text: a Path per file was most of a check
         # Module names unique to this folder (two runtimes on two folders never collide).
         key = hashlib.sha256(str(self.folder.resolve()).encode()).hexdigest()[:10]
         self._module_prefix = f"_autocop_generated_{key}"
@@ -188,6 +201,7 @@ class AdaptationRuntime:
         child-process import)."""
         vouched = names is not None
         try:
+            folder = _identity(self._folder_text)
             if names is None:
                 listing = sorted(
                     entry.name for entry in os.scandir(self.folder)
@@ -202,27 +216,34 @@ class AdaptationRuntime:
         gone = set() if vouched else set(self._seen)
         events: list[ReloadEvent] = []
         changed: list[tuple[str, tuple[int, int, int, int], bytes, str]] = []
-        folder = os.fspath(self.folder)  # joined as text: a Path per file was most of a check
         for name in listing:
-            try:
-                info = os.lstat(os.path.join(folder, name))
-            except FileNotFoundError:
+            if self._check(name, events, changed):
+                gone.discard(name)
+            else:
                 gone.add(name)
-                continue
-            except OSError as exc:
-                info = exc
-            gone.discard(name)
-            signature = _signature(info)
-            seen = self._seen.get(name)
-            if seen is not None and seen.signature == signature:
-                continue
-            read = self._read(name, info, signature, seen)
-            if isinstance(read, ReloadEvent):
-                events.append(read)
-            elif read is not None:
-                changed.append((name, signature, *read))
+        if (changed or gone & set(self._seen)) and _identity(self._folder_text) != folder:
+            # Another folder took its place while it was looked at (`generate` exchanges the whole
+            # folder): what was read may mix both. Apply nothing; the next check reads the new one.
+            return events
         if vouched and gone and not self.folder.is_dir():
             return events
+        # Removed files are withdrawn first: a module moved to another file name, or one refused
+        # because the removed one held its state, then finds the state free.
+        freed: set[State] = set()
+        for name in sorted(gone & set(self._seen)):
+            if self._in_use(name):
+                continue
+            del self._seen[name]
+            self._waiting.pop(name, None)
+            loaded = self._by_file.pop(name, None)
+            if loaded is not None:
+                self._withdraw(loaded)
+                freed.add(loaded.state)
+                events.append(ReloadEvent("withdrawn", name, loaded.name, old_actions=loaded.actions))
+        checked = {name for name, *_ in changed}
+        for name in sorted(n for n, state in self._waiting.items() if state in freed and n not in checked):
+            del self._seen[name]  # read again, though unchanged
+            self._check(name, events, changed)
         # compiled once, here: the child process checks the same code objects (a fork shares them)
         compiled = [(name, signature, digest, _compiled(source, str(self.folder / name)))
                     for name, signature, source, digest in changed]
@@ -236,13 +257,34 @@ class AdaptationRuntime:
             event = self._consider(name, code, digest, problems.get(str(self.folder / name)))
             if event is not None:
                 events.append(event)
-        for name in sorted(gone & set(self._seen)):
-            del self._seen[name]
-            loaded = self._by_file.pop(name, None)
-            if loaded is not None:
-                self._withdraw(loaded)
-                events.append(ReloadEvent("withdrawn", name, loaded.name, old_actions=loaded.actions))
         return events
+
+    def _check(self, name: str, events: list[ReloadEvent], changed: list) -> bool:
+        """Look at one file of the folder: a changed module's (name, signature, bytes, sha256)
+        go to ``changed``, an entry that cannot be a module to ``events``. False: it is gone."""
+        try:
+            info = os.lstat(os.path.join(self._folder_text, name))
+        except FileNotFoundError:
+            return False
+        except OSError as exc:
+            info = exc
+        signature = _signature(info)
+        seen = self._seen.get(name)
+        if seen is not None and seen.signature == signature or self._in_use(name):
+            return True
+        read = self._read(name, info, signature, seen)
+        if isinstance(read, ReloadEvent):
+            events.append(read)
+        elif read is not None:
+            changed.append((name, signature, *read))
+        return True
+
+    def _in_use(self, name: str) -> bool:
+        """Whether the module in force from file ``name`` has its context active here (globally,
+        or in a ``with`` block of this thread or task): a change to its file waits until it ends,
+        so the activation in force keeps the variation it was made for."""
+        loaded = self._by_file.get(name)
+        return loaded is not None and getattr(loaded.context, "is_active", False) is True
 
     def withdraw(self, state: State, reason: str) -> ReloadEvent | None:
         """Take the adaptation of ``state`` out of force until its file changes (e.g. it raised)."""
@@ -260,6 +302,7 @@ class AdaptationRuntime:
             self._withdraw(loaded)
         self._by_file.clear()
         self._seen.clear()
+        self._waiting.clear()
 
     # ---- internals -----------------------------------------------------------------------
 
@@ -285,20 +328,26 @@ class AdaptationRuntime:
             self._on_problem(f"{path}: skipped: {problem}{kept}")
             return ReloadEvent("failed", name, previous.name if previous else None, message=problem)
         digest = hashlib.sha256(source).hexdigest()
-        if seen is not None and seen.digest == digest:
+        in_force = self._by_file.get(name)
+        if seen is not None and seen.digest == digest or in_force is not None and in_force.digest == digest:
             self._seen[name] = _FileRecord(signature, digest)
-            return None  # touched or rewritten with the same content
+            return None  # touched, rewritten with the same content, or put back after a failed edit
         return source, digest
 
     def _consider(self, name: str, code: CodeType | Exception, digest: str, refused: str | None) -> ReloadEvent | None:
         path = self.folder / name
         previous = self._by_file.get(name)
+        self._waiting.pop(name, None)
         try:
             if refused is not None:
                 raise _Refused(refused)
             candidate = self._load(name, code, digest)
             self._install(candidate, previous)
-        except (Exception, SystemExit) as exc:  # the generated code is not ours to trust: report, keep the old
+        except KeyboardInterrupt:
+            raise  # (the user's Ctrl-C; a module that raises it is refused in the child process)
+        except BaseException as exc:  # the generated code is not ours to trust: report, keep the old
+            if isinstance(exc, _StateTaken):
+                self._waiting[name] = exc.state  # loaded once that state's file is removed
             message = _describe(exc)
             kept = f"; {previous.name} stays in force" if previous is not None else ""
             self._on_problem(f"{path}: cannot load: {message}{kept}")
@@ -306,8 +355,9 @@ class AdaptationRuntime:
         if previous is None:
             return ReloadEvent("loaded", name, candidate.name, new_actions=candidate.actions)
         # A regenerated file whose option is the same (its header names the new input file) is
-        # "reloaded"; "replaced" means the adaptation's behaviour changed.
-        kind = "reloaded" if (previous.state, previous.actions) == (candidate.state, candidate.actions) else "replaced"
+        # "reloaded"; "replaced" means the adaptation's behaviour changed: its state, its actions,
+        # or the steps it runs (the path it expects, where it stops).
+        kind = "reloaded" if _option_of(previous) == _option_of(candidate) else "replaced"
         return ReloadEvent(kind, name, candidate.name, old_actions=previous.actions, new_actions=candidate.actions)
 
     def _load(self, name: str, code: CodeType | Exception, digest: str) -> LoadedAdaptation:
@@ -339,7 +389,7 @@ class AdaptationRuntime:
                 raise AutocopError(f"unknown action(s) {', '.join(unknown)} for this agent")
         owner = self._by_state.get(state)
         if owner is not None and owner.file != name:
-            raise AutocopError(f"state {list(state)} already has an adaptation, in {owner.file}")
+            raise _StateTaken(state, owner.file)
         return LoadedAdaptation(name, state, module.context, module.trait, actions, digest, module)
 
     def _install(self, candidate: LoadedAdaptation, previous: LoadedAdaptation | None) -> None:
@@ -347,7 +397,15 @@ class AdaptationRuntime:
             self._withdraw(previous)
         try:
             candidate.module.install(self.agent)
+            # What withdrawing it will do, done once now: a module whose install() did not adapt
+            # the agent with its trait in its context could never be taken out of force.
+            try:
+                candidate.context.unadapt(self.agent, candidate.trait)
+            except Exception as exc:
+                raise AutocopError(f"install(agent) did not adapt the agent with its trait in its context ({exc})")
+            candidate.context.adapt(self.agent, candidate.trait)
         except BaseException:
+            self._unadapt(candidate)  # what it did adapt, if anything
             if previous is not None:
                 previous.module.install(self.agent)
                 self._by_state[previous.state] = previous
@@ -358,15 +416,37 @@ class AdaptationRuntime:
     def _withdraw(self, loaded: LoadedAdaptation) -> None:
         if self._by_state.get(loaded.state) is loaded:
             del self._by_state[loaded.state]
-        loaded.context.unadapt(self.agent, loaded.trait)
+        problem = self._unadapt(loaded)
+        if problem is not None:  # (its own code undid the association since): it is out of force
+            self._on_problem(f"{self.folder / loaded.file}: {loaded.name}: withdrawn, but {problem}")
+
+    def _unadapt(self, loaded: LoadedAdaptation) -> str | None:
+        """Take the module's trait off the agent; why that failed, or None."""
+        try:
+            loaded.context.unadapt(self.agent, loaded.trait)
+        except Exception as exc:
+            return f"{type(exc).__name__}: {exc}"
+        return None
+
+
+def _option_of(loaded: LoadedAdaptation) -> tuple[Any, ...]:
+    return loaded.state, loaded.actions, getattr(loaded.module, "STEPS", None)
 
 
 def _describe(exc: BaseException) -> str:
-    if isinstance(exc, SyntaxError):
-        return f"line {exc.lineno}: {exc.msg}"
-    if isinstance(exc, _Refused):
+    if isinstance(exc, SyntaxError):  # (null bytes: a SyntaxError of no line)
+        return exc.msg if exc.lineno is None else f"line {exc.lineno}: {exc.msg}"
+    if isinstance(exc, (_Refused, _StateTaken)):
         return str(exc)
     return f"{type(exc).__name__}: {exc}"
+
+
+class _StateTaken(AutocopError):
+    """Another file's module holds the state of this one."""
+
+    def __init__(self, state: State, owner: str) -> None:
+        super().__init__(f"state {list(state)} already has an adaptation, in {owner}")
+        self.state = state
 
 
 class _Refused(Exception):
@@ -375,6 +455,15 @@ class _Refused(Exception):
 
 class _NotRegular(Exception):
     """An entry turned out not to be a regular file once opened."""
+
+
+def _identity(folder: str) -> tuple[int, int] | None:
+    """Which directory the folder's path leads to now (None: none)."""
+    try:
+        info = os.stat(folder)
+    except FileNotFoundError:
+        return None
+    return info.st_dev, info.st_ino
 
 
 def _signature(info: os.stat_result | OSError) -> tuple[int, int, int, int]:
@@ -472,7 +561,10 @@ def _import_in_child(modules: list[tuple[str, CodeType]], timeout: float) -> dic
                 os.kill(pid, signal.SIGKILL)
             except ProcessLookupError:
                 pass
-            os.waitpid(pid, 0)
+            try:
+                os.waitpid(pid, 0)
+            except ChildProcessError:
+                pass  # reaped already: the system ignores SIGCHLD, or its handler waits for every child
         todo = todo[done:]
     return refused
 
