@@ -237,10 +237,13 @@ def record_command(
     written if the run fails or is interrupted.
     """
     from autocop_cli.agent import hyperparams_for
+    from autocop_cli.fileio import check_outputs
     from autocop_cli.record import record
 
     steps = _renamed(ticks, steps, "--ticks", "--steps")
     output = _required(_renamed(output, old_output, "-o/--out", "--output"), "-o/--out FILE, the trace to write")
+    check_outputs([("-o/--out", output), ("--qtable-out", qtable_out), ("--json", json_out)],
+                  reads=[("--config", config), ("--hyperparams", hyperparams)])
     params = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
     terminal = _terminal(quiet, output, qtable_out, json_out)
     total, unit = (steps, "ticks") if steps is not None else (episodes, "episodes")
@@ -286,10 +289,14 @@ def mine_command(
     options.yaml (nothing is written if a trace is rejected). Gaps in a trace (a state that
     is not the previous row's next state) are reported as warnings.
     """
+    from autocop_cli.fileio import check_outputs
     from autocop_cli.mining import MineParams, expand_traces, mine_traces, parse_state, summary
     from autocop_cli.parallel import engine
 
     output = _renamed(output, old_output, "-o/--out", "--output") or Path("options.yaml")
+    trace_files = expand_traces(traces, mapping is not None)
+    check_outputs([("-o/--out", output), ("--json", json_out)],
+                  reads=[*(("the trace", path) for path in trace_files), ("--mapping", mapping)])
     terminal = _terminal(quiet, output, json_out)
     gaps: list[str] = []
     with engine(workers, scheduler) as runner:
@@ -297,7 +304,7 @@ def mine_command(
         # in this process the bar counts rows (the whole estimated from the files' sizes); on Dask,
         # tasks (files, and the spans of the large ones)
         serial = runner.in_process
-        total = (sum(_rows_in(f) or 0 for f in expand_traces(traces, mapping is not None)) or None) if serial else None
+        total = (sum(_rows_in(f) or 0 for f in trace_files) or None) if serial else None
         with terminal.progress("mining", total, "rows" if serial else "tasks") as update:
             option_set = mine_traces(
                 traces,
@@ -337,6 +344,17 @@ def _rows_in(trace: Path) -> int | None:
         return None
     lines = head.count(b"\n")
     return max(1, round(size * lines / len(head))) if lines else None
+
+
+def _saved_qtable(adaptations: Path) -> Path | None:
+    """The Q-table ``run`` and ``evaluate`` will read from the folder of adaptations (None when
+    there is none: the command then says so)."""
+    from autocop_cli.runtime.control import find_qtable
+
+    try:
+        return find_qtable(adaptations)
+    except AutocopError:
+        return None
 
 
 def _announce(runner: object) -> None:
@@ -393,10 +411,16 @@ def learn_command(
     listed in adaptations.yaml). Prints the winners beside the paper's view; writes
     adaptations.yaml and the Q-table.
     """
+    from autocop_cli.fileio import check_outputs
     from autocop_cli.learning import LearnParams, learn_file, summary
 
     steps = _renamed(decisions, steps, "--decisions", "--steps")
     output = _renamed(output, old_output, "-o/--out", "--output") or Path("adaptations.yaml")
+    qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
+    qtable_flag = "--qtable-out" if qtable_out is not None else "--qtable-out (by default qtable.json beside -o/--out)"
+    check_outputs([("-o/--out", output), (qtable_flag, qtable_name), ("--curve", curve), ("--json", json_out)],
+                  reads=[("OPTIONS_FILE", options), ("--in-force", in_force), ("--start-from", start_from),
+                         ("--config", config), ("--hyperparams", hyperparams)])
     if select not in ("best-value", "tolerance", "best-option"):
         raise AutocopError(f"--select: expected best-value, tolerance or best-option, got {select!r}")
     if gate_rollouts == 1:
@@ -419,7 +443,6 @@ def learn_command(
             progress=update, hyperparams_file=hyperparams,
         )
     terminal.say(summary(result, result.qtable.sim["sim"]))
-    qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
     _wrote(terminal, output, qtable_name, extra=f" and {curve}" if curve is not None else "")
     _write_result(json_out, "learn", {
         "adaptations_file": str(output), "qtable": str(qtable_name), "decisions": result.decisions,
@@ -451,9 +474,13 @@ def generate_command(
     action that is not a plain identifier of the language is rejected and nothing is written.
     The folder is replaced atomically; a folder autocop did not generate is never replaced.
     """
-    from autocop_cli.codegen import generate
+    from autocop_cli.codegen import default_output_dir, generate
+    from autocop_cli.fileio import check_outputs
 
-    result = generate(adaptations, lang, _renamed(output, old_output, "-o/--out", "--output"), interrupt=not no_interrupt)
+    output = _renamed(output, old_output, "-o/--out", "--output")
+    check_outputs([("--json", json_out)], reads=[("ADAPTATIONS_FILE", adaptations)],
+                  folders=[("-o/--out", output if output is not None else default_output_dir(adaptations, lang))])
+    result = generate(adaptations, lang, output, interrupt=not no_interrupt)
     _terminal(quiet, json_out).say(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
     _write_result(json_out, "generate", {
         "out": str(result.out_dir), "language": result.language, "adaptations": result.adaptations,
@@ -490,9 +517,11 @@ def run_command(
     module that hangs or exits at import, or an adaptation that raises, exits or runs past its
     budget, is reported and withdrawn.
     """
+    from autocop_cli.fileio import check_outputs
     from autocop_cli.runtime.control import run
 
     steps = _renamed(decisions, steps, "--decisions", "--steps")
+    check_outputs([("--json", json_out)], reads=[("the Q-table", qtable or _saved_qtable(adaptations)), ("--config", config)])
     terminal = _terminal(quiet, json_out)
     with terminal.progress("running", steps, "decisions") as update:
         result = run(
@@ -545,10 +574,13 @@ def evaluate_command(
     """
     from functools import partial
 
+    from autocop_cli.fileio import check_outputs
     from autocop_cli.parallel import engine
     from autocop_cli.runtime.evaluate import evaluate, parse_sweep, sweep, sweep_decision_costs, write_evaluation, write_sweep
 
     steps = _renamed(decisions, steps, "--decisions", "--steps")
+    check_outputs([("--json", json_out)], reads=[("the Q-table", qtable or _saved_qtable(adaptations)), ("--config", config),
+                                                 ("--options", options), ("--start-from", start_from)])
     terminal = _terminal(quiet, json_out)
     if decision_costs is not None or sweep_spec is not None:
         if decision_costs is not None and sweep_spec is not None:
@@ -623,7 +655,8 @@ def online_command(
     killed or interrupted run from its last checkpoint to the files of a run never stopped.
     """
     from autocop_cli.agent import hyperparams_for
-    from autocop_cli.online import OnlineParams, online, parse_change, resume_online, stop_on_interrupt
+    from autocop_cli.fileio import check_outputs
+    from autocop_cli.online import RUN_FILES, OnlineParams, default_out_dir, online, parse_change, resume_online, stop_on_interrupt
 
     steps = _renamed(ticks, steps, "--ticks", "--steps")
     if resume:
@@ -631,6 +664,10 @@ def online_command(
             raise AutocopError("--resume continues the run of --out DIR with its own parameters: give -o/--out (and --timeline), not --sim, --ticks or --change")
     elif sim is None or steps is None:
         raise AutocopError("give the simulator (--sim SIM) and the ticks to run (--ticks N), or --resume -o DIR")
+    out_dir = out if out is not None else default_out_dir(sim)
+    check_outputs([*(("-o/--out", out_dir / name) for name in (*RUN_FILES, "manifest.json")),
+                   ("--timeline", timeline), ("--json", json_out)],
+                  reads=[("--config", config), ("--hyperparams", hyperparams)], folders=[("-o/--out", out_dir / "py")])
     terminal = _terminal(quiet, timeline, json_out)
     # Ctrl-C stops the loop, which then writes its files; from then on more Ctrl-C are ignored
     with stop_on_interrupt(after=signal.SIG_IGN) as stop, terminal.progress("online", steps, "ticks") as update:
@@ -677,8 +714,13 @@ def report_command(
     environment), and which state got which option (the grid, for the warehouse). It needs no
     network: the figures are inline. Also written: report.json, the plotted numbers.
     """
-    from autocop_cli.report import build_report
+    from autocop_cli.fileio import check_outputs
+    from autocop_cli.report import build_report, default_inputs, default_report_dir
 
+    named = {"trace": trace, "learning": learning, "adaptations": adaptations, "timeline": timeline, "sweep": sweep}
+    read = default_inputs(evaluation) | {key: path for key, path in named.items() if path is not None}
+    check_outputs([("--json", json_out)], reads=[("EVALUATION", evaluation), *((f"--{key}", path) for key, path in read.items())],
+                  folders=[("-o/--out", out if out is not None else default_report_dir(evaluation))])
     terminal = _terminal(quiet, json_out)
     with terminal.progress("drawing", None, "figures") as update:
         result = build_report(

@@ -105,6 +105,40 @@ def _target(path: str | os.PathLike[str]) -> tuple[str, Path]:
     return "replace", Path(os.path.realpath(path))
 
 
+Named = Iterable[tuple[str, "str | os.PathLike[str] | None"]]  # (what the user called it, path)
+
+
+def check_outputs(files: Named, *, reads: Named = (), folders: Named = ()) -> None:
+    """Refuse, before a command reads or writes anything, the outputs that would lose data or
+    leave a command half done: a file to write that is a file the command reads, that another
+    output writes too (two on standard output included), that is an existing folder, or that
+    lies inside a folder the command replaces. Each pair is ``(name, path)``, the name as the
+    user gave it (``-o/--out``, ``--json``); a path of None is not given. Devices and FIFOs
+    (``/dev/null``) may take several outputs."""
+    read = {os.path.realpath(path): name for name, path in reads if path is not None and not is_stdout(path)}
+    replaced = [(name, path, Path(os.path.realpath(path))) for name, path in folders if path is not None]
+    written: dict[str, str] = {}
+    for name, path in files:
+        if path is None:
+            continue
+        kind, target = _target(path)  # an existing folder is refused here
+        if kind == "in place":
+            continue
+        key = str(target)
+        if key in written:
+            if kind == "stdout":
+                raise AutocopError(f"{written[key]} and {name} both write to standard output; give one of them a file")
+            raise AutocopError(f"{path}: given to both {written[key]} and {name}; give each output its own file")
+        written[key] = name
+        if key in read:
+            raise AutocopError(f"{path}: {name} would overwrite {read[key]}, which the command reads; give another file")
+        for folder_name, given, folder in replaced:
+            if kind != "stdout" and (folder == target or folder in target.parents):
+                raise AutocopError(
+                    f"{path}: {name} is inside {folder_name} ({given}), which the command replaces; give a file outside it"
+                )
+
+
 # ---- one writer at a time ------------------------------------------------------------------------
 #
 # A writer holds the lock of its output for as long as it writes: an fcntl lock on

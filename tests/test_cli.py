@@ -107,3 +107,62 @@ def test_the_invoked_command_alone_is_built_and_behaves_as_in_the_whole_applicat
         assert _app_for(args) is app
     near = autocop("runn")
     assert near.returncode == 2 and "Did you mean 'run'?" in near.stderr
+
+
+def _sample_folder(tmp_path):
+    """A copy of the committed driving adaptations (adaptations.yaml, options.yaml, qtable.json, py/)."""
+    import shutil
+    from pathlib import Path
+
+    folder = tmp_path / "driving"
+    shutil.copytree(Path(__file__).parent.parent / "generated" / "driving", folder)
+    return folder
+
+
+def _contents(folder):
+    return {path: path.read_bytes() for path in sorted(folder.rglob("*")) if path.is_file()}
+
+
+def test_an_output_that_is_an_input_or_another_output_is_refused_before_anything_is_written(tmp_path):
+    """An output path equal to an input (or to another output, or inside a folder the command
+    replaces) would lose the user's file: one error line naming both, exit 1, every file as it was."""
+    import shutil
+    from pathlib import Path
+
+    g = _sample_folder(tmp_path)
+    shutil.copy(Path(__file__).parent.parent / "traces" / "driving.jsonl", tmp_path / "trace.jsonl")
+    shutil.copy(g / "qtable.json", tmp_path / "qtable.json")
+    evaluated = autocop("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "50", "--quiet",
+                        "--json", str(tmp_path / "evaluation.json"))
+    assert evaluated.returncode == 0, evaluated.stderr
+    before = _contents(tmp_path)
+    t, o, q = str(tmp_path / "trace.jsonl"), str(g / "options.yaml"), str(g / "qtable.json")
+    refused = {
+        ("mine", t, "-o", t): f"error: {t}: -o/--out would overwrite the trace, which the command reads; give another file",
+        ("learn", o, "-o", o): f"error: {o}: -o/--out would overwrite OPTIONS_FILE, which the command reads; give another file",
+        ("learn", o, "-o", str(tmp_path / "a.yaml"), "--start-from", str(tmp_path / "qtable.json")):
+            f"error: {tmp_path / 'qtable.json'}: --qtable-out (by default qtable.json beside -o/--out) would overwrite --start-from, which the command reads; give another file",
+        ("learn", o, "-o", str(tmp_path / "a.yaml"), "--curve", str(tmp_path / "c.json"), "--json", str(tmp_path / "c.json")):
+            f"error: {tmp_path / 'c.json'}: given to both --curve and --json; give each output its own file",
+        ("record", "--sim", "driving", "--ticks", "5", "-o", t, "--qtable-out", t):
+            f"error: {t}: given to both -o/--out and --qtable-out; give each output its own file",
+        ("record", "--sim", "driving", "--ticks", "5", "-o", "-", "--json", "-"):
+            "error: -o/--out and --json both write to standard output; give one of them a file",
+        ("record", "--sim", "driving", "--ticks", "5", "-o", str(tmp_path / "new.jsonl"), "--json", str(g)):
+            f"error: {g}: exists and is a folder; give a file name",
+        ("run", "--adaptations", str(g), "--decisions", "5", "--json", q):
+            f"error: {q}: --json would overwrite the Q-table, which the command reads; give another file",
+        ("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--json", q):
+            f"error: {q}: --json would overwrite the Q-table, which the command reads; give another file",
+        ("generate", str(g / "adaptations.yaml"), "--lang", "py", "--json", str(g / "py" / "manifest.json")):
+            f"error: {g / 'py' / 'manifest.json'}: --json is inside -o/--out ({g / 'py'}), which the command replaces; give a file outside it",
+        ("online", "--sim", "driving", "--ticks", "50", "-o", str(tmp_path / "on"), "--timeline", str(tmp_path / "on" / "trace.jsonl")):
+            f"error: {tmp_path / 'on' / 'trace.jsonl'}: given to both -o/--out and --timeline; give each output its own file",
+        ("report", str(tmp_path / "evaluation.json"), "--json", str(tmp_path / "trace.jsonl")):
+            f"error: {t}: --json would overwrite --trace, which the command reads; give another file",
+    }
+    for args, line in refused.items():
+        result = autocop(*args)
+        assert (result.returncode, result.stderr.strip(), result.stdout) == (1, line, ""), args
+    assert _contents(tmp_path) == before
+

@@ -70,10 +70,10 @@ def check_compiles(language: Language, files: dict[str, str]) -> None:
             raise AutocopError(f"internal error: generated {name} does not compile: {exc}") from exc
 
 
-def default_output_dir(source: Source, lang: str) -> Path:
+def default_output_dir(adaptations_file: str | os.PathLike[str], lang: str) -> Path:
     """``py/`` or ``js/`` beside the adaptations file (``generated/driving/adaptations.yaml`` ->
     ``generated/driving/py``)."""
-    return Path(source.path).parent / lang
+    return Path(adaptations_file).parent / lang
 
 
 def _check_replaceable(target: Path, language: Language) -> None:
@@ -122,7 +122,7 @@ def generate(
     provenance = fileio.provenance("generate", inputs=[adaptations_file], parameters=parameters)
     files = render(plan(source, language, provenance, interrupt=interrupt))
     check_compiles(language, files)
-    target = Path(out_dir) if out_dir is not None else default_output_dir(source, lang)
+    target = Path(out_dir) if out_dir is not None else default_output_dir(adaptations_file, lang)
     _check_replaceable(target, language)
     fileio.atomic_replace_dir(target, files, manifest=provenance)
     return GenerateResult(

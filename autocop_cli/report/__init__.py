@@ -15,6 +15,7 @@ The pipeline: ``model`` reads the files into plain data, ``figures`` draws it, `
 and writes.
 """
 
-from autocop_cli.report.page import REPORT_SCHEMA, ReportResult, build_report
+from autocop_cli.report.model import default_inputs
+from autocop_cli.report.page import REPORT_SCHEMA, ReportResult, build_report, default_report_dir
 
-__all__ = ["REPORT_SCHEMA", "ReportResult", "build_report"]
+__all__ = ["REPORT_SCHEMA", "ReportResult", "build_report", "default_inputs", "default_report_dir"]

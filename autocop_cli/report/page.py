@@ -72,7 +72,7 @@ def build_report(
         key: Path(path) if path is not None else found[key]
         for key, path in named.items() if path is not None or key in found
     }
-    out_dir = Path(out) if out is not None else evaluation.parent / "report"
+    out_dir = Path(out) if out is not None else default_report_dir(evaluation)
     _check_replaceable(out_dir)
     model = ReportModel(read_evaluation(evaluation))
     if "sweep" in inputs and model.evaluation.sweep is None:
@@ -106,6 +106,11 @@ def build_report(
     files[PAGE] = _template().render(page=_page_view(model, drawn, origin, data_text))
     atomic_replace_dir(out_dir, files)
     return ReportResult(out_dir, out_dir / PAGE, tuple(f.name for f in drawn), tuple(files), inputs)
+
+
+def default_report_dir(evaluation: str | os.PathLike[str]) -> Path:
+    """Where the report of ``evaluation`` goes unless told: ``report/`` beside it."""
+    return Path(evaluation).parent / "report"
 
 
 def _figures(model: ReportModel, progress: Callable[[int, int], None] | None) -> list[draw.Figure]:
