@@ -151,6 +151,8 @@ class LearnParams:
             value = getattr(self, name)
             if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
                 raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
+            raise AutocopError(f"seed: expected an integer >= 0, got {self.seed!r}")
         QParams(**{name: getattr(self, name) for name in HYPERPARAMS})  # each in its range
         if not (self.tolerance >= 0.0 and math.isfinite(self.tolerance)):
             raise AutocopError(f"tolerance: expected a number >= 0, got {self.tolerance!r}")

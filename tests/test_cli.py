@@ -166,3 +166,19 @@ def test_an_output_that_is_an_input_or_another_output_is_refused_before_anything
         assert (result.returncode, result.stderr.strip(), result.stdout) == (1, line, ""), args
     assert _contents(tmp_path) == before
 
+
+def test_a_negative_seed_is_refused_as_out_of_range_not_an_internal_error(tmp_path):
+    g = _sample_folder(tmp_path)
+    for args, flag in {
+        ("record", "--sim", "driving", "--ticks", "5", "--seed", "-1", "-o", str(tmp_path / "t.jsonl")): "--seed",
+        ("learn", str(g / "options.yaml"), "--seed", "-1", "-o", str(tmp_path / "a.yaml")): "--seed",
+        ("run", "--adaptations", str(g), "--decisions", "5", "--seed", "-1"): "--seed",
+        ("evaluate", "--adaptations", str(g), "--decisions", "5", "--first-seed", "-1"): "--first-seed",
+        ("online", "--sim", "driving", "--ticks", "5", "--seed", "-1", "-o", str(tmp_path / "on")): "--seed",
+    }.items():
+        result = autocop(*args)
+        assert result.returncode == 2, args
+        assert result.stderr.strip().splitlines()[-1] == f"Error: Invalid value for '{flag}': -1 is not in the range x>=0.", args
+    swept = autocop("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--sweep", "seed=-1")
+    assert (swept.returncode, swept.stderr.strip()) == (1, "error: --sweep seed=-1: seed: expected an integer >= 0, got -1")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]
