@@ -631,7 +631,11 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
     if task.gamma_from_trace and "gamma" in recorded:
         params = replace(params, gamma=recorded["gamma"])
     miner = IncrementalMiner(goal, params)
+    unchecked = list(task.goal_states)  # the goal states given: checked against the first row's state
     for batch in batches:
+        if unchecked and batch:
+            _check_goal_lengths(unchecked, batch[0][2], task.path)
+            unchecked = []
         miner.feed(batch)
         if on_rows is not None:
             on_rows(len(batch))
@@ -641,6 +645,17 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
         task.trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
         sha256_file(task.path) if task.hashes_file else None, warnings, gaps[0], params, recorded,
     )
+
+
+def _check_goal_lengths(goal_states: Sequence[State], state: State, path: str) -> None:
+    """A goal state given with another number of values than the trace's states is never met:
+    the user mistyped it (the trace's states all have one length, ``traces.md``)."""
+    for goal in goal_states:
+        if len(goal) != len(state):
+            raise AutocopError(
+                f"goal state {list(goal)}: {len(goal)} values, but the states of {path} have {len(state)}, "
+                f"like {list(state)}"
+            )
 
 
 def merge_spans(parts: Sequence[MinedFile]) -> MinedFile:

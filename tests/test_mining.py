@@ -331,6 +331,16 @@ def test_cli_goal_state_for_a_headerless_trace_and_no_goal_is_an_error(tmp_path)
     assert states == {(60, 0, 4), (60, 0, 2), (60, 0, 1)}  # each reaches (60,1,4) by steer_left
 
 
+def test_cli_goal_state_of_another_length_than_the_trace_states_is_an_error(tmp_path):
+    """A mistyped --goal-state (two values for three-valued states) can never be met: it used to
+    give "0 options in 0 states" and exit 0."""
+    write_trace(tmp_path / "plain.jsonl", OVERTAKE, header=None)
+    result = run_cli("plain.jsonl", "--goal-state", "60,1", "-o", "o.yaml", cwd=tmp_path)
+    assert result.returncode == 1
+    assert result.stderr.strip() == "error: goal state [60, 1]: 2 values, but the states of plain.jsonl have 3, like [60, 0, 4]"
+    assert not (tmp_path / "o.yaml").exists()
+
+
 def test_cli_mines_the_issue_foreign_log_with_a_sim_goal(tmp_path):
     log = tmp_path / "cars.log"
     log.write_text(
