@@ -581,6 +581,8 @@ def evaluate_command(
     steps = _renamed(decisions, steps, "--decisions", "--steps")
     check_outputs([("--json", json_out)], reads=[("the Q-table", qtable or _saved_qtable(adaptations)), ("--config", config),
                                                  ("--options", options), ("--start-from", start_from)])
+    if decision_costs is None and sweep_spec is None and (options is not None or start_from is not None):
+        raise AutocopError("--options and --start-from say what a sweep learns from: give them with --sweep or --decision-costs")
     terminal = _terminal(quiet, json_out)
     if decision_costs is not None or sweep_spec is not None:
         if decision_costs is not None and sweep_spec is not None:

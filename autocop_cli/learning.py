@@ -810,7 +810,7 @@ def _budget(env: Any, params: LearnParams) -> tuple[float, float]:
     if not env.episodic and (episodes is not None or params.max_ticks is not None):
         raise AutocopError(
             f"{env.spec} is a continuing task (it has no episodes): give a budget of decisions "
-            "(--decisions), without max_ticks"
+            "(--decisions), without --max-ticks"
         )
     return (
         math.inf if decisions is None else decisions,

@@ -182,3 +182,24 @@ def test_a_negative_seed_is_refused_as_out_of_range_not_an_internal_error(tmp_pa
     swept = autocop("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--sweep", "seed=-1")
     assert (swept.returncode, swept.stderr.strip()) == (1, "error: --sweep seed=-1: seed: expected an integer >= 0, got -1")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]
+
+
+def test_budget_errors_name_the_flags_and_a_sweep_only_flag_alone_is_an_error(tmp_path):
+    """The budget errors spoke of "steps" (the old name) and run's said "not both" when neither
+    was given; evaluate ignored --options and --start-from without a sweep."""
+    g = _sample_folder(tmp_path)
+    for args, line in {
+        ("run", "--adaptations", str(g)):
+            "error: give one budget: a number of decision points (--decisions N) or of episodes (--episodes N)",
+        ("run", "--adaptations", str(g), "--episodes", "2"):
+            "error: driving is a continuing task (it has no episodes): give a number of decision points (--decisions N)",
+        ("record", "--sim", "driving", "--ticks", "5", "--episodes", "2", "-o", str(tmp_path / "t.jsonl")):
+            "error: give one budget: a number of ticks (--ticks N) or of episodes (--episodes N)",
+        ("record", "--sim", "driving", "--episodes", "2", "-o", str(tmp_path / "t.jsonl")):
+            "error: driving is a continuing task (it has no episodes): give a number of ticks (--ticks N), without --max-ticks",
+        ("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--options", str(g / "options.yaml")):
+            "error: --options and --start-from say what a sweep learns from: give them with --sweep or --decision-costs",
+    }.items():
+        result = autocop(*args)
+        assert (result.returncode, result.stderr.strip(), result.stdout) == (1, line, ""), args
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]

@@ -385,12 +385,12 @@ def _control(
     progress: Callable[[int], None] | None, clock: OptionClock, interrupt: bool,
 ) -> RunResult:
     if (decisions is None) == (episodes is None):
-        raise AutocopError("give a number of decision points (--decisions N) or of episodes (--episodes N), not both")
+        raise AutocopError("give one budget: a number of decision points (--decisions N) or of episodes (--episodes N)")
     for name, value, least in (("steps", decisions, 1), ("episodes", episodes, 1), ("check_every", check_every, 0)):
         if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < least):
             raise AutocopError(f"{name}: expected an integer >= {least}, got {value!r}")
     if episodes is not None and not env.episodic:
-        raise AutocopError(f"{env.spec} is a continuing task (it has no episodes): give a number of steps")
+        raise AutocopError(f"{env.spec} is a continuing task (it has no episodes): give a number of decision points (--decisions N)")
     if agent is None:
         if runtime is not None:
             agent = runtime.agent
