@@ -224,7 +224,7 @@ def test_train_atomic_counts_and_caps():
     assert result.episodes == 10 and result.ticks == 30
     result = train_atomic(sims.make("driving"), steps=123, seed=0)
     assert (result.ticks, result.episodes, result.metrics["ticks"]) == (123, 0, 123)
-    with pytest.raises(AutocopError, match="either"):
+    with pytest.raises(AutocopError, match="one budget"):
         train_atomic(env)
     with pytest.raises(AutocopError, match="continuing task"):
         train_atomic(sims.make("driving"), episodes=3)
