@@ -58,14 +58,24 @@ def _json_option():
     return typer.Option(None, "--json", metavar="FILE", help=_JSON_HELP)
 
 
-def _write_result(json_out: Optional[Path], command: str, result: dict) -> None:
+_NOT_PARAMETERS = {"json_out", "quiet", "traces"}  # where the result goes, how it is shown, the inputs (hashed)
+
+
+def _write_result(ctx: typer.Context, json_out: Optional[Path], command: str, result: dict, reads=()) -> None:
     """``--json FILE``: the command's result as one JSON document, machine-readable (``-``: standard
-    output, where the command's own lines then do not go)."""
+    output, where the command's own lines then do not go). Its provenance names the files the
+    command read (``reads``, as given to ``check_outputs``) with their sha256, and the options
+    of the command line (paths as given; each file it wrote has its own provenance)."""
     if json_out is None:
         return
-    from autocop_cli.fileio import atomic_write_text, dump_json
+    from autocop_cli.fileio import atomic_write_text, dump_json, provenance
 
-    atomic_write_text(json_out, dump_json({"schema": "autocop/result@1", "command": command, **result}))
+    given = ctx.params
+    parameters = {name: value for name, value in sorted(given.items())
+                  if name not in _NOT_PARAMETERS and value is not None and value != ()}
+    inputs = [path for _, path in reads if path is not None and str(path) != "-" and Path(path).is_file()]
+    origin = provenance(command, list(dict.fromkeys(inputs)), parameters, given.get("seed"))
+    atomic_write_text(json_out, dump_json({"schema": "autocop/result@1", "command": command, "provenance": origin, **result}))
 
 
 def main() -> None:
@@ -206,6 +216,7 @@ def _required(value, what: str):
 
 @app.command("record")
 def record_command(
+    ctx: typer.Context,
     sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID (discrete spaces, e.g. gymnasium:Taxi-v4) or package.module:Class."),
     ticks: Optional[int] = typer.Option(None, "--ticks", min=1, help="Record this many ticks (decisions of the atomic agent) [default: the catalog's budget for the simulator]."),
     steps: Optional[int] = _OLD_STEPS,
@@ -242,8 +253,8 @@ def record_command(
 
     steps = _renamed(ticks, steps, "--ticks", "--steps")
     output = _required(_renamed(output, old_output, "-o/--out", "--output"), "-o/--out FILE, the trace to write")
-    check_outputs([("-o/--out", output), ("--qtable-out", qtable_out), ("--json", json_out)],
-                  reads=[("--config", config), ("--hyperparams", hyperparams)])
+    reads = [("--config", config), ("--hyperparams", hyperparams)]
+    check_outputs([("-o/--out", output), ("--qtable-out", qtable_out), ("--json", json_out)], reads=reads)
     params = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
     terminal = _terminal(quiet, output, qtable_out, json_out)
     total, unit = (steps, "ticks") if steps is not None else (episodes, "episodes")
@@ -258,15 +269,16 @@ def record_command(
         terminal.say(line)
     for message in summary.warnings:
         terminal.warn(message)
-    _write_result(json_out, "record", {
+    _write_result(ctx, json_out, "record", {
         "sim": summary.sim, "trace": str(output), "qtable": None if qtable_out is None else str(qtable_out),
         "ticks": summary.ticks, "episodes": summary.episodes, "metrics": summary.metrics,
         "warnings": list(summary.warnings),
-    })
+    }, reads)
 
 
 @app.command("mine")
 def mine_command(
+    ctx: typer.Context,
     traces: list[str] = typer.Argument(..., metavar="TRACE...", help="The traces: .jsonl or .csv files written by 'autocop record' (or any delimited log with --mapping), folders of them, or glob patterns such as 'fleet/*.jsonl'. Each file is a stream of its own; their options are merged."),
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="Where to write the mined options (- for standard output) [default: options.yaml]."),
     old_output: Optional[Path] = _OLD_OUTPUT,
@@ -295,8 +307,8 @@ def mine_command(
 
     output = _renamed(output, old_output, "-o/--out", "--output") or Path("options.yaml")
     trace_files = expand_traces(traces, mapping is not None)
-    check_outputs([("-o/--out", output), ("--json", json_out)],
-                  reads=[*(("the trace", path) for path in trace_files), ("--mapping", mapping)])
+    reads = [*(("the trace", path) for path in trace_files), ("--mapping", mapping)]
+    check_outputs([("-o/--out", output), ("--json", json_out)], reads=reads)
     terminal = _terminal(quiet, output, json_out)
     gaps: list[str] = []
     with engine(workers, scheduler) as runner:
@@ -326,11 +338,11 @@ def mine_command(
         terminal.warn(f"{len(gaps) - 5} more gap warnings")
     terminal.say(summary(option_set))
     _wrote(terminal, output)
-    _write_result(json_out, "mine", {
+    _write_result(ctx, json_out, "mine", {
         "options_file": str(output), "options": option_set.option_count, "states": len(option_set.states),
         "top": [{"state": list(s.state), "actions": list(s.options[0].actions), "count": s.options[0].count}
                 for s in option_set.states if s.options],
-    })
+    }, reads)
 
 
 def _rows_in(trace: Path) -> int | None:
@@ -369,6 +381,7 @@ def _announce(runner: object) -> None:
 
 @app.command("learn")
 def learn_command(
+    ctx: typer.Context,
     options: Path = typer.Argument(Path("options.yaml"), metavar="OPTIONS_FILE", help="The mined options (written by autocop mine)."),
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator to learn against [default: the one the trace was recorded with, with its parameters]."),
     decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Learn for this many decisions (an option is one decision of several ticks) [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
@@ -418,9 +431,9 @@ def learn_command(
     output = _renamed(output, old_output, "-o/--out", "--output") or Path("adaptations.yaml")
     qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
     qtable_flag = "--qtable-out" if qtable_out is not None else "--qtable-out (by default qtable.json beside -o/--out)"
-    check_outputs([("-o/--out", output), (qtable_flag, qtable_name), ("--curve", curve), ("--json", json_out)],
-                  reads=[("OPTIONS_FILE", options), ("--in-force", in_force), ("--start-from", start_from),
-                         ("--config", config), ("--hyperparams", hyperparams)])
+    reads = [("OPTIONS_FILE", options), ("--in-force", in_force), ("--start-from", start_from),
+             ("--config", config), ("--hyperparams", hyperparams)]
+    check_outputs([("-o/--out", output), (qtable_flag, qtable_name), ("--curve", curve), ("--json", json_out)], reads=reads)
     if select not in ("best-value", "tolerance", "best-option"):
         raise AutocopError(f"--select: expected best-value, tolerance or best-option, got {select!r}")
     if gate_rollouts == 1:
@@ -444,18 +457,19 @@ def learn_command(
         )
     terminal.say(summary(result, result.qtable.sim["sim"]))
     _wrote(terminal, output, qtable_name, extra=f" and {curve}" if curve is not None else "")
-    _write_result(json_out, "learn", {
+    _write_result(ctx, json_out, "learn", {
         "adaptations_file": str(output), "qtable": str(qtable_name), "decisions": result.decisions,
         "ticks": result.ticks, "episodes": result.episodes, "options_executed": result.options_executed,
         "decision_cost": result.decision_cost,
         "adaptations": [{"context": a.context, "state": list(a.state), "actions": list(a.actions), "q": a.q,
                          "best_atomic_q": a.best_atomic_q, "count": a.count} for a in result.adaptations],
         "rejected": [check.adaptation.context for check in result.rejected],
-    })
+    }, reads)
 
 
 @app.command("generate")
 def generate_command(
+    ctx: typer.Context,
     adaptations: Path = typer.Argument(Path("adaptations.yaml"), metavar="ADAPTATIONS_FILE", help="The learned adaptations (written by autocop learn)."),
     lang: str = typer.Option(..., "--lang", metavar="py|js", help="Target: py (autocop_cli.cop modules) or js (Context Traits, CommonJS)."),
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Output folder, replaced as a whole [default: py/ or js/ beside ADAPTATIONS_FILE]."),
@@ -478,14 +492,15 @@ def generate_command(
     from autocop_cli.fileio import check_outputs
 
     output = _renamed(output, old_output, "-o/--out", "--output")
-    check_outputs([("--json", json_out)], reads=[("ADAPTATIONS_FILE", adaptations)],
+    reads = [("ADAPTATIONS_FILE", adaptations)]
+    check_outputs([("--json", json_out)], reads=reads,
                   folders=[("-o/--out", output if output is not None else default_output_dir(adaptations, lang))])
     result = generate(adaptations, lang, output, interrupt=not no_interrupt)
     _terminal(quiet, json_out).say(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
-    _write_result(json_out, "generate", {
+    _write_result(ctx, json_out, "generate", {
         "out": str(result.out_dir), "language": result.language, "adaptations": result.adaptations,
         "files": list(result.files),
-    })
+    }, reads)
 
 
 @app.command("run")
@@ -622,6 +637,7 @@ def evaluate_command(
 
 @app.command("online")
 def online_command(
+    ctx: typer.Context,
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID or package.module:Class (required unless --resume)."),
     ticks: Optional[int] = typer.Option(None, "--ticks", min=1, help="Run this many ticks (primitive actions; the last decision completes; required unless --resume)."),
     steps: Optional[int] = _OLD_STEPS,
@@ -667,9 +683,9 @@ def online_command(
     elif sim is None or steps is None:
         raise AutocopError("give the simulator (--sim SIM) and the ticks to run (--ticks N), or --resume -o DIR")
     out_dir = out if out is not None else default_out_dir(sim)
+    reads = [("--config", config), ("--hyperparams", hyperparams)]
     check_outputs([*(("-o/--out", out_dir / name) for name in (*RUN_FILES, "manifest.json")),
-                   ("--timeline", timeline), ("--json", json_out)],
-                  reads=[("--config", config), ("--hyperparams", hyperparams)], folders=[("-o/--out", out_dir / "py")])
+                   ("--timeline", timeline), ("--json", json_out)], reads=reads, folders=[("-o/--out", out_dir / "py")])
     terminal = _terminal(quiet, timeline, json_out)
     # Ctrl-C stops the loop, which then writes its files; from then on more Ctrl-C are ignored
     with stop_on_interrupt(after=signal.SIG_IGN) as stop, terminal.progress("online", steps, "ticks") as update:
@@ -690,13 +706,14 @@ def online_command(
     for line in result.lines():
         terminal.say(line)
     _wrote(terminal, timeline)
-    _write_result(json_out, "online", result.summary())
+    _write_result(ctx, json_out, "online", result.summary(), reads)
     if result.interrupted:
         raise KeyboardInterrupt
 
 
 @app.command("report")
 def report_command(
+    ctx: typer.Context,
     evaluation: Path = typer.Argument(..., metavar="EVALUATION", help="The evaluation: the JSON file of 'autocop evaluate --json'."),
     out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="The report's folder, replaced as a whole (only if it holds a report) [default: report/ beside EVALUATION]."),
     trace: Optional[Path] = typer.Option(None, "--trace", metavar="FILE", help="The recorded trace (the atomic learner's run), for its learning curve [default: trace.jsonl beside EVALUATION, if there]."),
@@ -721,7 +738,8 @@ def report_command(
 
     named = {"trace": trace, "learning": learning, "adaptations": adaptations, "timeline": timeline, "sweep": sweep}
     read = default_inputs(evaluation) | {key: path for key, path in named.items() if path is not None}
-    check_outputs([("--json", json_out)], reads=[("EVALUATION", evaluation), *((f"--{key}", path) for key, path in read.items())],
+    reads = [("EVALUATION", evaluation), *((f"--{key}", path) for key, path in read.items())]
+    check_outputs([("--json", json_out)], reads=reads,
                   folders=[("-o/--out", out if out is not None else default_report_dir(evaluation))])
     terminal = _terminal(quiet, json_out)
     with terminal.progress("drawing", None, "figures") as update:
@@ -732,14 +750,15 @@ def report_command(
     terminal.say("read " + ", ".join(f"{key} {path}" for key, path in result.inputs.items()))
     terminal.say(f"wrote {result.out_dir}: {len(result.figures)} figures ({', '.join(result.figures)}) as SVG and PNG, report.json")
     terminal.say(f"open {result.page}")
-    _write_result(json_out, "report", {
+    _write_result(ctx, json_out, "report", {
         "out": str(result.out_dir), "page": str(result.page), "figures": list(result.figures),
         "inputs": {key: str(path) for key, path in result.inputs.items()},
-    })
+    }, list(result.inputs.items()))
 
 
 @app.command("demo")
 def demo_command(
+    ctx: typer.Context,
     sim: str = typer.Option("all", "--sim", metavar="driving|warehouse|all", help="Which bundled simulator to run the pipeline on."),
     out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Where every file goes (the committed traces/ and generated/ are not touched) [default: autocop-demo]."),
     workdir: Optional[Path] = typer.Option(None, "--workdir", hidden=True),
@@ -773,7 +792,7 @@ def demo_command(
 
         result = demo(sims, workdir, progress=stage)
     terminal.say(report(result))
-    _write_result(json_out, "demo", {
+    _write_result(ctx, json_out, "demo", {
         "workdir": str(result.workdir),
         "simulators": [{"sim": d.sim, "folder": str(d.folder), "adaptations": d.adaptations,
                         "evaluation": d.evaluation.document(), "report": str(d.report),

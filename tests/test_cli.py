@@ -83,7 +83,14 @@ def test_json_dash_on_every_command_prints_one_json_document_on_stdout(tmp_path)
     ran = result("online", "--sim", "warehouse", "--ticks", "2000", "-o", "on")
     assert ran["ticks"] >= 2000 and "in_force" in ran
     for document in (recorded, mined, learned, generated, ran):
-        assert set(document) >= {"schema", "command"}
+        assert set(document) >= {"schema", "command", "provenance"}
+        assert document["provenance"]["command"] == document["command"]
+    # the provenance names what was read, with its sha256, and the options given
+    import hashlib
+
+    assert mined["provenance"]["inputs"] == [{"file": "w.jsonl", "sha256": hashlib.sha256((tmp_path / "w.jsonl").read_bytes()).hexdigest()}]
+    assert recorded["provenance"]["parameters"]["episodes"] == 40 and recorded["provenance"]["seed"] == 0
+    assert learned["provenance"]["inputs"][0]["file"] == "options.yaml" and learned["provenance"]["parameters"]["gate_rollouts"] == 0
 
 
 def test_the_invoked_command_alone_is_built_and_behaves_as_in_the_whole_application(monkeypatch):
