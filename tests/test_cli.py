@@ -210,3 +210,12 @@ def test_budget_errors_name_the_flags_and_a_sweep_only_flag_alone_is_an_error(tm
         result = autocop(*args)
         assert (result.returncode, result.stderr.strip(), result.stdout) == (1, line, ""), args
     assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]
+
+
+def test_evaluate_names_a_missing_or_folder_config_as_run_does(tmp_path):
+    g = _sample_folder(tmp_path)
+    for config, line in ((tmp_path / "nofile.yaml", f"error: {tmp_path / 'nofile.yaml'}: no such file"),
+                         (g, f"error: {g}: expected a file, got a folder")):
+        for command in ("run", "evaluate"):
+            result = autocop(command, "--adaptations", str(g), "--decisions", "5", "--config", str(config))
+            assert (result.returncode, result.stderr.strip()) == (1, line), command

@@ -229,8 +229,8 @@ def _plan(
     qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
     table = load_qtable(qtable_path)
     check_generation_of(qtable_path, table.provenance)
+    system = make_system(sim, table, config, regime)  # before the config is hashed: it says what is wrong with it
     digest, config_read = sha256_file(qtable_path), ({config: sha256_file(config)} if config else {})
-    system = make_system(sim, table, config, regime)
     decisions, episodes = _budget(system.env, decisions, episodes)
     return _Plan(folder, qtable_path, table, system, digest, config_read, list(range(first_seed, first_seed + seeds)),
                  decisions, episodes)
