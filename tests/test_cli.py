@@ -219,3 +219,21 @@ def test_evaluate_names_a_missing_or_folder_config_as_run_does(tmp_path):
         for command in ("run", "evaluate"):
             result = autocop(command, "--adaptations", str(g), "--decisions", "5", "--config", str(config))
             assert (result.returncode, result.stderr.strip()) == (1, line), command
+
+
+def test_a_folder_given_for_an_input_file_is_named_as_such(tmp_path):
+    """--hyperparams printed Python's '[Errno 21] Is a directory', report's --trace 'no such file'."""
+    g = _sample_folder(tmp_path)
+    evaluated = autocop("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "20", "--quiet",
+                        "--json", str(tmp_path / "evaluation.json"))
+    assert evaluated.returncode == 0, evaluated.stderr
+    for args, line in {
+        ("record", "--sim", "driving", "--ticks", "5", "-o", str(tmp_path / "t.jsonl"), "--hyperparams", str(g)):
+            f"error: {g}: expected a file, got a folder",
+        ("learn", str(g / "options.yaml"), "-o", str(tmp_path / "a.yaml"), "--hyperparams", str(g)):
+            f"error: {g}: expected a file, got a folder",
+        ("report", str(tmp_path / "evaluation.json"), "--trace", str(g)): f"error: {g}: expected a file, got a folder (--trace)",
+    }.items():
+        result = autocop(*args)
+        assert (result.returncode, result.stderr.strip()) == (1, line), args
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["driving", "evaluation.json"]

@@ -66,7 +66,8 @@ def build_report(
     named = {"trace": trace, "learning": learning, "adaptations": adaptations, "timeline": timeline, "sweep": sweep}
     for key, path in named.items():
         if path is not None and not Path(path).is_file():
-            raise AutocopError(f"{path}: no such file (--{key})")
+            problem = "expected a file, got a folder" if Path(path).is_dir() else "no such file"
+            raise AutocopError(f"{path}: {problem} (--{key})")
     found = default_inputs(evaluation) if evaluation.is_file() else {}
     inputs = {"evaluation": evaluation} | {
         key: Path(path) if path is not None else found[key]

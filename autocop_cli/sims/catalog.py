@@ -34,6 +34,7 @@ from typing import Any
 import yaml
 
 from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.fileio import read_text
 
 HYPERPARAMS = ("alpha", "gamma", "epsilon", "epsilon_exploit")
 COMMANDS = ("record", "learn", "evaluate")
@@ -110,15 +111,10 @@ def _bundled() -> dict[str, Entry]:
 def read_catalog(path: str | os.PathLike[str], sections: tuple[str, ...] = _USER_SECTIONS) -> dict[str, Entry]:
     """Read a catalog file; a bad key or value raises ``InputError`` with its line."""
     where = str(path)
+    text = read_text(path)  # a missing file, a folder, bad bytes: one line each
     try:
-        with open(path, encoding="utf-8") as handle:
-            text = handle.read()
         node = yaml.compose(text, Loader=yaml.SafeLoader)
         document = yaml.safe_load(text)
-    except FileNotFoundError:
-        raise AutocopError(f"{where}: no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise AutocopError(f"{where}: cannot read the file: {exc}") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         raise InputError(where, "valid YAML", line=None if mark is None else mark.line + 1,
