@@ -135,7 +135,7 @@ class LearnParams:
     intra_option: bool | None = None  # primitives run inside an option update their own values
     match_options: bool | None = None  # ticks that spell an option update it, whatever chose them
     option_init: Literal["mean_return", "zero"] | None = None
-    tolerance: float | None = None  # select="tolerance" only: margin, relative to the largest |atomic Q|
+    tolerance: float | None = None  # the selection margin, relative to the largest |atomic Q|: select="tolerance" and the value check (interruption)
     select: Literal["best-value", "tolerance", "best-option"] = "best-value"
     max_ticks: int | None = None  # truncate the episodes of an episodic task after this many ticks
     decision_cost: float | None = None  # η, in reward units per decision; None: the simulator's default
