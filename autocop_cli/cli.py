@@ -685,7 +685,8 @@ def online_command(
     out_dir = out if out is not None else default_out_dir(sim)
     reads = [("--config", config), ("--hyperparams", hyperparams)]
     check_outputs([*(("-o/--out", out_dir / name) for name in (*RUN_FILES, "manifest.json")),
-                   ("--timeline", timeline), ("--json", json_out)], reads=reads, folders=[("-o/--out", out_dir / "py")])
+                   ("--timeline", timeline), ("--json", json_out)],
+                  reads=reads, folders=[("-o/--out", out_dir / "py")], into=[("-o/--out", out_dir)])
     terminal = _terminal(quiet, timeline, json_out)
     # Ctrl-C stops the loop, which then writes its files; from then on more Ctrl-C are ignored
     with stop_on_interrupt(after=signal.SIG_IGN) as stop, terminal.progress("online", steps, "ticks") as update:
@@ -774,12 +775,14 @@ def demo_command(
     Needs no network; takes a few seconds.
     """
     from autocop_cli.demo import SIMULATORS, STAGES, demo, report
+    from autocop_cli.fileio import check_outputs
 
     workdir = _renamed(out, workdir, "-o/--out", "--workdir") or Path("autocop-demo")
 
     if sim not in (*SIMULATORS, "all"):
         raise AutocopError(f"--sim {sim}: expected driving, warehouse or all")
     sims = SIMULATORS if sim == "all" else (sim,)
+    check_outputs([("--json", json_out)], into=[("-o/--out", workdir)])
     terminal = _terminal(quiet, json_out)
     with terminal.progress("demo", STAGES * len(sims), "stages") as update:
         done = [0]

@@ -108,13 +108,17 @@ def _target(path: str | os.PathLike[str]) -> tuple[str, Path]:
 Named = Iterable[tuple[str, "str | os.PathLike[str] | None"]]  # (what the user called it, path)
 
 
-def check_outputs(files: Named, *, reads: Named = (), folders: Named = ()) -> None:
+def check_outputs(files: Named, *, reads: Named = (), folders: Named = (), into: Named = ()) -> None:
     """Refuse, before a command reads or writes anything, the outputs that would lose data or
     leave a command half done: a file to write that is a file the command reads, that another
     output writes too (two on standard output included), that is an existing folder, or that
-    lies inside a folder the command replaces. Each pair is ``(name, path)``, the name as the
-    user gave it (``-o/--out``, ``--json``); a path of None is not given. Devices and FIFOs
-    (``/dev/null``) may take several outputs."""
+    lies inside a folder the command replaces (``folders``); a folder to replace or to write
+    files into (``into``) that exists as something else. Each pair is ``(name, path)``, the
+    name as the user gave it (``-o/--out``, ``--json``); a path of None is not given. Devices
+    and FIFOs (``/dev/null``) may take several outputs."""
+    for name, path in (*folders, *into):
+        if path is not None and os.path.exists(path) and not os.path.isdir(path):
+            raise AutocopError(f"{path}: exists and is not a folder; give {name} a folder")
     read = {os.path.realpath(path): name for name, path in reads if path is not None and not is_stdout(path)}
     replaced = [(name, path, Path(os.path.realpath(path))) for name, path in folders if path is not None]
     written: dict[str, str] = {}

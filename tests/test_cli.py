@@ -237,3 +237,17 @@ def test_a_folder_given_for_an_input_file_is_named_as_such(tmp_path):
         result = autocop(*args)
         assert (result.returncode, result.stderr.strip()) == (1, line), args
     assert sorted(p.name for p in tmp_path.iterdir()) == ["driving", "evaluation.json"]
+
+
+def test_a_file_given_where_a_folder_is_written_is_one_error_line(tmp_path):
+    """online and demo said 'FILE/manifest.json: cannot be written (Not a directory)' and
+    'FILE/driving: Not a directory'."""
+    g = _sample_folder(tmp_path)
+    taken = tmp_path / "taken.txt"
+    taken.write_text("mine\n")
+    for args in (("online", "--sim", "driving", "--ticks", "10", "-o", str(taken)),
+                 ("demo", "--sim", "driving", "-o", str(taken)),
+                 ("generate", str(g / "adaptations.yaml"), "--lang", "py", "-o", str(taken))):
+        result = autocop(*args)
+        assert (result.returncode, result.stderr.strip()) == (1, f"error: {taken}: exists and is not a folder; give -o/--out a folder"), args
+    assert taken.read_text() == "mine\n" and sorted(p.name for p in tmp_path.iterdir()) == ["driving", "taken.txt"]
