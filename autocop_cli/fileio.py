@@ -113,12 +113,16 @@ def check_outputs(files: Named, *, reads: Named = (), folders: Named = (), into:
     leave a command half done: a file to write that is a file the command reads, that another
     output writes too (two on standard output included), that is an existing folder, or that
     lies inside a folder the command replaces (``folders``); a folder to replace or to write
-    files into (``into``) that exists as something else. Each pair is ``(name, path)``, the
-    name as the user gave it (``-o/--out``, ``--json``); a path of None is not given. Devices
-    and FIFOs (``/dev/null``) may take several outputs."""
-    for name, path in (*folders, *into):
+    files into (``into``) that exists as something else; an output that cannot be created
+    where it goes (a read-only or missing place: tried with a file made and removed there, so
+    that a long run does not fail at its end). Each pair is ``(name, path)``, the name as the
+    user gave it (``-o/--out``, ``--json``); a path of None is not given. Devices and FIFOs
+    (``/dev/null``) may take several outputs."""
+    for name, path in (*into, *folders):
         if path is not None and os.path.exists(path) and not os.path.isdir(path):
             raise AutocopError(f"{path}: exists and is not a folder; give {name} a folder")
+        if path is not None:
+            _check_writable(path, Path(os.path.realpath(path)).parent)
     read = {os.path.realpath(path): name for name, path in reads if path is not None and not is_stdout(path)}
     replaced = [(name, path, Path(os.path.realpath(path))) for name, path in folders if path is not None]
     written: dict[str, str] = {}
@@ -134,6 +138,8 @@ def check_outputs(files: Named, *, reads: Named = (), folders: Named = (), into:
                 raise AutocopError(f"{written[key]} and {name} both write to standard output; give one of them a file")
             raise AutocopError(f"{path}: given to both {written[key]} and {name}; give each output its own file")
         written[key] = name
+        if kind == "replace":
+            _check_writable(path, target.parent)
         if key in read:
             raise AutocopError(f"{path}: {name} would overwrite {read[key]}, which the command reads; give another file")
         for folder_name, given, folder in replaced:
@@ -141,6 +147,20 @@ def check_outputs(files: Named, *, reads: Named = (), folders: Named = (), into:
                 raise AutocopError(
                     f"{path}: {name} is inside {folder_name} ({given}), which the command replaces; give a file outside it"
                 )
+
+
+def _check_writable(path: str | os.PathLike[str], folder: Path) -> None:
+    """Whether ``path``, to be made in ``folder`` (and the folders above it that do not exist
+    yet), can be written: a file is made and removed in the nearest folder that exists."""
+    existing = next(p for p in (folder, *folder.parents) if os.path.lexists(p))
+    import tempfile
+
+    try:
+        fd, probe = tempfile.mkstemp(prefix=".autocop-probe-", dir=existing)
+    except OSError as exc:
+        raise AutocopError(f"{path}: cannot be written ({exc.strerror})") from None
+    os.close(fd)
+    os.unlink(probe)
 
 
 # ---- one writer at a time ------------------------------------------------------------------------
@@ -191,7 +211,10 @@ def output_lock(target: str | os.PathLike[str], *, wait: float = LOCK_WAIT_SECON
 def _acquire(lock: str, target: Any, wait: float) -> int:
     deadline = time.monotonic() + wait
     while True:
-        fd = os.open(lock, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+        try:
+            fd = os.open(lock, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+        except OSError as exc:  # the output's folder is read-only, or not a folder
+            raise AutocopError(f"{target}: cannot be written ({exc.strerror})") from None
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:

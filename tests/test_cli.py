@@ -251,3 +251,22 @@ def test_a_file_given_where_a_folder_is_written_is_one_error_line(tmp_path):
         result = autocop(*args)
         assert (result.returncode, result.stderr.strip()) == (1, f"error: {taken}: exists and is not a folder; give -o/--out a folder"), args
     assert taken.read_text() == "mine\n" and sorted(p.name for p in tmp_path.iterdir()) == ["driving", "taken.txt"]
+
+
+def test_an_output_that_cannot_be_written_is_refused_before_the_work(tmp_path):
+    """An unwritable --json was found after the whole evaluation (or, for mine, after -o was
+    written), and the error named the lock file ('/proc/.e.json.lock: ...')."""
+    g = _sample_folder(tmp_path)
+    nowhere = "/proc/autocop-no-such-folder"  # no process may create anything in /proc
+    for args, flag_path in {
+        ("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--json", f"{nowhere}/e.json"): f"{nowhere}/e.json",
+        ("mine", str(tmp_path / "t.jsonl"), "-o", str(tmp_path / "o.yaml"), "--json", f"{nowhere}/m.json"): f"{nowhere}/m.json",
+        ("record", "--sim", "driving", "--ticks", "5", "-o", f"{nowhere}/t.jsonl"): f"{nowhere}/t.jsonl",
+        ("online", "--sim", "driving", "--ticks", "5", "-o", f"{nowhere}/on"): f"{nowhere}/on",
+    }.items():
+        if args[0] == "mine":
+            autocop("record", "--sim", "driving", "--ticks", "50", "-o", str(tmp_path / "t.jsonl"))
+        result = autocop(*args)
+        assert result.returncode == 1 and result.stdout == "", args
+        assert result.stderr.startswith(f"error: {flag_path}: cannot be written (") and len(result.stderr.splitlines()) == 1, result.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["driving", "t.jsonl"]
