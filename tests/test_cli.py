@@ -257,6 +257,7 @@ def test_an_output_that_cannot_be_written_is_refused_before_the_work(tmp_path):
     """An unwritable --json was found after the whole evaluation (or, for mine, after -o was
     written), and the error named the lock file ('/proc/.e.json.lock: ...')."""
     g = _sample_folder(tmp_path)
+    assert autocop("record", "--sim", "driving", "--ticks", "50", "-o", str(tmp_path / "t.jsonl")).returncode == 0
     nowhere = "/proc/autocop-no-such-folder"  # no process may create anything in /proc
     for args, flag_path in {
         ("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--json", f"{nowhere}/e.json"): f"{nowhere}/e.json",
@@ -264,8 +265,6 @@ def test_an_output_that_cannot_be_written_is_refused_before_the_work(tmp_path):
         ("record", "--sim", "driving", "--ticks", "5", "-o", f"{nowhere}/t.jsonl"): f"{nowhere}/t.jsonl",
         ("online", "--sim", "driving", "--ticks", "5", "-o", f"{nowhere}/on"): f"{nowhere}/on",
     }.items():
-        if args[0] == "mine":
-            autocop("record", "--sim", "driving", "--ticks", "50", "-o", str(tmp_path / "t.jsonl"))
         result = autocop(*args)
         assert result.returncode == 1 and result.stdout == "", args
         assert result.stderr.startswith(f"error: {flag_path}: cannot be written (") and len(result.stderr.splitlines()) == 1, result.stderr
