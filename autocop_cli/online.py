@@ -919,6 +919,11 @@ def default_out_dir(spec: str) -> Path:
     return Path("online") / (re.sub(r"[^A-Za-z0-9_.-]+", "_", spec).strip("._") or "sim")
 
 
+def _check_checkpoint_seconds(seconds: float) -> None:
+    if not seconds >= 0:  # NaN fails too (inf: never after the first)
+        raise AutocopError(f"checkpoint_seconds: expected a number of seconds >= 0, got {seconds!r}")
+
+
 def online(
     sim: str,
     steps: int,
@@ -950,6 +955,7 @@ def online(
     ``stop_on_interrupt`` the caller entered (default: one of its own, from here to the end).
     """
     params.check()
+    _check_checkpoint_seconds(checkpoint_seconds)
     if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
         raise AutocopError(f"steps: expected an integer >= 1, got {steps!r}")
     if timeline is not None:
@@ -996,6 +1002,7 @@ def resume_online(
     last checkpoint, with its own parameters, to the ticks it was asked for: it ends with the
     same files, byte for byte, as the run would have written without the interruption (module
     docstring, "Durability")."""
+    _check_checkpoint_seconds(checkpoint_seconds)
     out_dir = Path(out)
     if timeline is not None:
         timeline_format(timeline)

@@ -269,3 +269,20 @@ def test_an_output_that_cannot_be_written_is_refused_before_the_work(tmp_path):
         assert result.returncode == 1 and result.stdout == "", args
         assert result.stderr.startswith(f"error: {flag_path}: cannot be written (") and len(result.stderr.splitlines()) == 1, result.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["driving", "t.jsonl"]
+
+
+def test_nan_passes_no_range_check(tmp_path):
+    """click's range lets NaN through (every comparison is false): evaluate printed 'decision
+    cost nan' and n/a, run and online ran with a timeout and checkpoint interval of NaN."""
+    g = _sample_folder(tmp_path)
+    for args, line in {
+        ("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--decision-cost", "nan"):
+            "error: decision_cost: expected a number >= 0, got nan",
+        ("run", "--adaptations", str(g), "--decisions", "5", "--import-timeout", "nan"):
+            "error: import_timeout: expected a number of seconds > 0, got nan",
+        ("online", "--sim", "driving", "--ticks", "5", "-o", str(tmp_path / "on"), "--checkpoint-seconds", "nan"):
+            "error: checkpoint_seconds: expected a number of seconds >= 0, got nan",
+    }.items():
+        result = autocop(*args)
+        assert (result.returncode, result.stderr.strip(), result.stdout) == (1, line, ""), args
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]

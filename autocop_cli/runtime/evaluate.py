@@ -179,6 +179,8 @@ def evaluate(
     whichever process ran it. ``progress(done, seeds)`` is told as the seeds are done. ``interrupt=False`` runs the
     adaptations open-loop (``--no-interrupt``).
     """
+    if decision_cost is not None and not 0.0 <= decision_cost < math.inf:  # NaN fails too
+        raise AutocopError(f"decision_cost: expected a number >= 0, got {decision_cost!r}")
     plan = _plan(sim, adaptations_dir, seeds, first_seed, decisions, episodes, qtable, config, regime)
     runner = engine or Engine()
     runs = [

@@ -158,6 +158,8 @@ class AdaptationRuntime:
         check_generation: bool = True,
         import_timeout: float = IMPORT_TIMEOUT,
     ) -> None:
+        if not import_timeout > 0:  # NaN fails too
+            raise AutocopError(f"import_timeout: expected a number of seconds > 0, got {import_timeout!r}")
         self.folder = Path(folder)
         if not self.folder.is_dir():
             raise AutocopError(f"{self.folder}: no such folder of generated adaptations")
