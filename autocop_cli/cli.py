@@ -61,7 +61,10 @@ def _json_option():
 _NOT_PARAMETERS = {"json_out", "quiet", "traces"}  # where the result goes, how it is shown, the inputs (hashed)
 
 
-def _write_result(ctx: typer.Context, json_out: Optional[Path], command: str, result: dict, reads=()) -> None:
+def _write_result(
+    ctx: typer.Context, json_out: Optional[Path], command: str, result: dict,
+    reads: list[tuple[str, Optional[Path]]] | tuple = (),
+) -> None:
     """``--json FILE``: the command's result as one JSON document, machine-readable (``-``: standard
     output, where the command's own lines then do not go). Its provenance names the files the
     command read (``reads``, as given to ``check_outputs``) with their sha256, and the options
