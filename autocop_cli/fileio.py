@@ -118,11 +118,13 @@ def check_outputs(files: Named, *, reads: Named = (), folders: Named = (), into:
     that a long run does not fail at its end). Each pair is ``(name, path)``, the name as the
     user gave it (``-o/--out``, ``--json``); a path of None is not given. Devices and FIFOs
     (``/dev/null``) may take several outputs."""
-    for name, path in (*into, *folders):
-        if path is not None and os.path.exists(path) and not os.path.isdir(path):
+    for replaced_whole, (name, path) in (*((False, pair) for pair in into), *((True, pair) for pair in folders)):
+        if path is None:
+            continue
+        if os.path.exists(path) and not os.path.isdir(path):
             raise AutocopError(f"{path}: exists and is not a folder; give {name} a folder")
-        if path is not None:
-            _check_writable(path, Path(os.path.realpath(path)).parent)
+        real = Path(os.path.realpath(path))
+        _check_writable(path, real.parent if replaced_whole else real)  # a replaced folder is built beside it
     read = {os.path.realpath(path): name for name, path in reads if path is not None and not is_stdout(path)}
     replaced = [(name, path, Path(os.path.realpath(path))) for name, path in folders if path is not None]
     written: dict[str, str] = {}
