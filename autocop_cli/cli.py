@@ -58,14 +58,27 @@ def _json_option():
     return typer.Option(None, "--json", metavar="FILE", help=_JSON_HELP)
 
 
-def _write_result(json_out: Optional[Path], command: str, result: dict) -> None:
+_NOT_PARAMETERS = {"json_out", "quiet", "traces"}  # where the result goes, how it is shown, the inputs (hashed)
+
+
+def _write_result(
+    ctx: typer.Context, json_out: Optional[Path], command: str, result: dict,
+    reads: list[tuple[str, Optional[Path]]] | tuple = (),
+) -> None:
     """``--json FILE``: the command's result as one JSON document, machine-readable (``-``: standard
-    output, where the command's own lines then do not go)."""
+    output, where the command's own lines then do not go). Its provenance names the files the
+    command read (``reads``, as given to ``check_outputs``) with their sha256, and the options
+    of the command line (paths as given; each file it wrote has its own provenance)."""
     if json_out is None:
         return
-    from autocop_cli.fileio import atomic_write_text, dump_json
+    from autocop_cli.fileio import atomic_write_text, dump_json, provenance
 
-    atomic_write_text(json_out, dump_json({"schema": "autocop/result@1", "command": command, **result}))
+    given = ctx.params
+    parameters = {name: value for name, value in sorted(given.items())
+                  if name not in _NOT_PARAMETERS and value is not None and value != ()}
+    inputs = [path for _, path in reads if path is not None and str(path) != "-" and Path(path).is_file()]
+    origin = provenance(command, list(dict.fromkeys(inputs)), parameters, given.get("seed"))
+    atomic_write_text(json_out, dump_json({"schema": "autocop/result@1", "command": command, "provenance": origin, **result}))
 
 
 def main() -> None:
@@ -234,11 +247,12 @@ def _required(value, what: str):
 
 @app.command("record")
 def record_command(
+    ctx: typer.Context,
     sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID (discrete spaces, e.g. gymnasium:Taxi-v4) or package.module:Class."),
     ticks: Optional[int] = typer.Option(None, "--ticks", min=1, help="Record this many ticks (decisions of the atomic agent) [default: the catalog's budget for the simulator]."),
     steps: Optional[int] = _OLD_STEPS,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Record this many episodes (episodic simulators only) [default: the catalog's budget]."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the agent: the same seed gives the same trace, byte for byte."),
+    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the simulator and the agent: the same seed gives the same trace, byte for byte."),
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="The trace to write: .jsonl or .csv (- for standard output, JSONL) (required)."),
     old_output: Optional[Path] = _OLD_OUTPUT,
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults, e.g. 'speed_limit: 80' or 'packages: [[2, 3], [0, 4]]'."),
@@ -265,10 +279,13 @@ def record_command(
     written if the run fails or is interrupted.
     """
     from autocop_cli.agent import hyperparams_for
+    from autocop_cli.fileio import check_outputs
     from autocop_cli.record import record
 
     steps = _renamed(ticks, steps, "--ticks", "--steps")
     output = _required(_renamed(output, old_output, "-o/--out", "--output"), "-o/--out FILE, the trace to write")
+    reads = [("--config", config), ("--hyperparams", hyperparams)]
+    check_outputs([("-o/--out", output), ("--qtable-out", qtable_out), ("--json", json_out)], reads=reads)
     params = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
     terminal = _terminal(quiet, output, qtable_out, json_out)
     total, unit = (steps, "ticks") if steps is not None else (episodes, "episodes")
@@ -283,15 +300,16 @@ def record_command(
         terminal.say(line)
     for message in summary.warnings:
         terminal.warn(message)
-    _write_result(json_out, "record", {
+    _write_result(ctx, json_out, "record", {
         "sim": summary.sim, "trace": str(output), "qtable": None if qtable_out is None else str(qtable_out),
         "ticks": summary.ticks, "episodes": summary.episodes, "metrics": summary.metrics,
         "warnings": list(summary.warnings),
-    })
+    }, reads)
 
 
 @app.command("mine")
 def mine_command(
+    ctx: typer.Context,
     traces: list[str] = typer.Argument(..., metavar="TRACE...", help="The traces: .jsonl or .csv files written by 'autocop record' (or any delimited log with --mapping), folders of them, or glob patterns such as 'fleet/*.jsonl'. Each file is a stream of its own; their options are merged."),
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="Where to write the mined options (- for standard output) [default: options.yaml]."),
     old_output: Optional[Path] = _OLD_OUTPUT,
@@ -314,10 +332,14 @@ def mine_command(
     options.yaml (nothing is written if a trace is rejected). Gaps in a trace (a state that
     is not the previous row's next state) are reported as warnings.
     """
+    from autocop_cli.fileio import check_outputs
     from autocop_cli.mining import MineParams, expand_traces, mine_traces, parse_state, summary
     from autocop_cli.parallel import engine
 
     output = _renamed(output, old_output, "-o/--out", "--output") or Path("options.yaml")
+    trace_files = expand_traces(traces, mapping is not None)
+    reads = [*(("the trace", path) for path in trace_files), ("--mapping", mapping)]
+    check_outputs([("-o/--out", output), ("--json", json_out)], reads=reads)
     terminal = _terminal(quiet, output, json_out)
     gaps: list[str] = []
     with engine(workers, scheduler) as runner:
@@ -325,7 +347,7 @@ def mine_command(
         # in this process the bar counts rows (the whole estimated from the files' sizes); on Dask,
         # tasks (files, and the spans of the large ones)
         serial = runner.in_process
-        total = (sum(_rows_in(f) or 0 for f in expand_traces(traces, mapping is not None)) or None) if serial else None
+        total = (sum(_rows_in(f) or 0 for f in trace_files) or None) if serial else None
         with terminal.progress("mining", total, "rows" if serial else "tasks") as update:
             option_set = mine_traces(
                 traces,
@@ -347,11 +369,11 @@ def mine_command(
         terminal.warn(f"{len(gaps) - 5} more gap warnings")
     terminal.say(summary(option_set))
     _wrote(terminal, output)
-    _write_result(json_out, "mine", {
+    _write_result(ctx, json_out, "mine", {
         "options_file": str(output), "options": option_set.option_count, "states": len(option_set.states),
         "top": [{"state": list(s.state), "actions": list(s.options[0].actions), "count": s.options[0].count}
                 for s in option_set.states if s.options],
-    })
+    }, reads)
 
 
 def _rows_in(trace: Path) -> int | None:
@@ -367,6 +389,17 @@ def _rows_in(trace: Path) -> int | None:
     return max(1, round(size * lines / len(head))) if lines else None
 
 
+def _saved_qtable(adaptations: Path) -> Path | None:
+    """The Q-table ``run`` and ``evaluate`` will read from the folder of adaptations (None when
+    there is none: the command then says so)."""
+    from autocop_cli.runtime.control import find_qtable
+
+    try:
+        return find_qtable(adaptations)
+    except AutocopError:
+        return None
+
+
 def _announce(runner: object) -> None:
     """Say on stderr where the tasks of a distributed run go (nothing for a serial run)."""
     from autocop_cli.parallel import DaskEngine
@@ -379,19 +412,20 @@ def _announce(runner: object) -> None:
 
 @app.command("learn")
 def learn_command(
+    ctx: typer.Context,
     options: Path = typer.Argument(Path("options.yaml"), metavar="OPTIONS_FILE", help="The mined options (written by autocop mine)."),
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator to learn against [default: the one the trace was recorded with, with its parameters]."),
     decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Learn for this many decisions (an option is one decision of several ticks) [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
     steps: Optional[int] = _OLD_STEPS,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Learn for this many episodes (episodic simulators) [default: the catalog's budget, else 600]."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the simulator and the learner: the same seed gives the same files, byte for byte."),
+    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the simulator and the learner: the same seed gives the same files, byte for byte."),
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="Where to write the adaptations (- for standard output) [default: adaptations.yaml]."),
     old_output: Optional[Path] = _OLD_OUTPUT,
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Where to write the learned Q-table (atomic and option values) [default: qtable.json beside the adaptations]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the recorded ones, e.g. 'speed_limit: 80'."),
     decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units: an atomic action pays it every tick, an option once [default: the simulator's, docs/decision-cost.md; 0 for others]."),
     select: str = typer.Option("best-value", "--select", metavar="best-value|tolerance|best-option", help="best-value: a state gets an adaptation when its best option has the highest value of the state; tolerance: within --tolerance of its best atomic action; best-option: the best option of every state that has one (the authors' prototype)."),
-    tolerance: Optional[float] = typer.Option(None, "--tolerance", min=0.0, help="With --select tolerance: how far below the best atomic value an option may be, as a fraction of the table's largest |atomic Q| [default: the catalog's for the simulator, else 0.05]."),
+    tolerance: Optional[float] = typer.Option(None, "--tolerance", min=0.0, help="The selection margin, as a fraction of the table's largest |atomic Q|: how far below the best atomic value an option may be with --select tolerance, and below which an option's next action stops it while learning and in the gate (docs/interruption.md) [default: the catalog's for the simulator, else 0.05]."),
     gate_rollouts: int = typer.Option(30, "--gate-rollouts", min=0, help="Rollouts per arm of the no-regression gate: each selected option against the atomic policy from its state, on the same seeds (0: no gate)."),
     intra_option: Optional[bool] = typer.Option(None, "--intra-option/--no-intra-option", help="Update (or not) the one-step values of the primitive actions run inside an option [default: the catalog's for the simulator, else update]."),
     match_options: Optional[bool] = typer.Option(None, "--match-options/--no-match-options", help="Update an option also when the actions taken spell it, or only when it is chosen (right for a stochastic environment, where what spelled it chose each action seeing the state) [default: the catalog's, else also]."),
@@ -421,10 +455,16 @@ def learn_command(
     listed in adaptations.yaml). Prints the winners beside the paper's view; writes
     adaptations.yaml and the Q-table.
     """
+    from autocop_cli.fileio import check_outputs
     from autocop_cli.learning import LearnParams, learn_file, summary
 
     steps = _renamed(decisions, steps, "--decisions", "--steps")
     output = _renamed(output, old_output, "-o/--out", "--output") or Path("adaptations.yaml")
+    qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
+    qtable_flag = "--qtable-out" if qtable_out is not None else "--qtable-out (by default qtable.json beside -o/--out)"
+    reads = [("OPTIONS_FILE", options), ("--in-force", in_force), ("--start-from", start_from),
+             ("--config", config), ("--hyperparams", hyperparams)]
+    check_outputs([("-o/--out", output), (qtable_flag, qtable_name), ("--curve", curve), ("--json", json_out)], reads=reads)
     if select not in ("best-value", "tolerance", "best-option"):
         raise AutocopError(f"--select: expected best-value, tolerance or best-option, got {select!r}")
     if gate_rollouts == 1:
@@ -447,20 +487,20 @@ def learn_command(
             progress=update, hyperparams_file=hyperparams,
         )
     terminal.say(summary(result, result.qtable.sim["sim"]))
-    qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
     _wrote(terminal, output, qtable_name, extra=f" and {curve}" if curve is not None else "")
-    _write_result(json_out, "learn", {
+    _write_result(ctx, json_out, "learn", {
         "adaptations_file": str(output), "qtable": str(qtable_name), "decisions": result.decisions,
         "ticks": result.ticks, "episodes": result.episodes, "options_executed": result.options_executed,
         "decision_cost": result.decision_cost,
         "adaptations": [{"context": a.context, "state": list(a.state), "actions": list(a.actions), "q": a.q,
                          "best_atomic_q": a.best_atomic_q, "count": a.count} for a in result.adaptations],
         "rejected": [check.adaptation.context for check in result.rejected],
-    })
+    }, reads)
 
 
 @app.command("generate")
 def generate_command(
+    ctx: typer.Context,
     adaptations: Path = typer.Argument(Path("adaptations.yaml"), metavar="ADAPTATIONS_FILE", help="The learned adaptations (written by autocop learn)."),
     lang: str = typer.Option(..., "--lang", metavar="py|js", help="Target: py (autocop_cli.cop modules) or js (Context Traits, CommonJS)."),
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Output folder, replaced as a whole [default: py/ or js/ beside ADAPTATIONS_FILE]."),
@@ -480,14 +520,19 @@ def generate_command(
     action that is not a plain identifier of the language is rejected and nothing is written.
     The folder is replaced atomically; a folder autocop did not generate is never replaced.
     """
-    from autocop_cli.codegen import generate
+    from autocop_cli.codegen import default_output_dir, generate
+    from autocop_cli.fileio import check_outputs
 
-    result = generate(adaptations, lang, _renamed(output, old_output, "-o/--out", "--output"), interrupt=not no_interrupt)
+    output = _renamed(output, old_output, "-o/--out", "--output")
+    reads = [("ADAPTATIONS_FILE", adaptations)]
+    check_outputs([("--json", json_out)], reads=reads,
+                  folders=[("-o/--out", output if output is not None else default_output_dir(adaptations, lang))])
+    result = generate(adaptations, lang, output, interrupt=not no_interrupt)
     _terminal(quiet, json_out).say(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
-    _write_result(json_out, "generate", {
+    _write_result(ctx, json_out, "generate", {
         "out": str(result.out_dir), "language": result.language, "adaptations": result.adaptations,
         "files": list(result.files),
-    })
+    }, reads)
 
 
 @app.command("run")
@@ -497,7 +542,7 @@ def run_command(
     decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Run this many decision points (an adaptation is one decision of several ticks)."),
     steps: Optional[int] = _OLD_STEPS,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Run this many episodes (episodic simulators only)."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the simulator's traffic and of the policy's exploration."),
+    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the simulator's traffic and of the policy's exploration."),
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Also write the figures of the run as JSON (schema autocop/run@1; - for standard output)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
@@ -519,9 +564,11 @@ def run_command(
     module that hangs or exits at import, or an adaptation that raises, exits or runs past its
     budget, is reported and withdrawn.
     """
+    from autocop_cli.fileio import check_outputs
     from autocop_cli.runtime.control import run
 
     steps = _renamed(decisions, steps, "--decisions", "--steps")
+    check_outputs([("--json", json_out)], reads=[("the Q-table", qtable or _saved_qtable(adaptations)), ("--config", config)])
     terminal = _terminal(quiet, json_out)
     with terminal.progress("running", steps, "decisions") as update:
         result = run(
@@ -540,7 +587,7 @@ def evaluate_command(
     sim: Optional[str] = _SIM_OF_QTABLE,
     adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
     seeds: int = typer.Option(10, "--seeds", min=2, help="Number of seeds (runs per arm); the interval needs at least 2."),
-    first_seed: int = typer.Option(1, "--first-seed", help="The seeds are FIRST .. FIRST+N-1 (the committed traces were recorded with seed 0)."),
+    first_seed: int = typer.Option(1, "--first-seed", min=0, help="The seeds are FIRST .. FIRST+N-1 (the committed traces were recorded with seed 0)."),
     decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Decision points per run [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
     steps: Optional[int] = _OLD_STEPS,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Episodes per run [default: the catalog's budget, else 600 for an episodic task]."),
@@ -574,10 +621,15 @@ def evaluate_command(
     """
     from functools import partial
 
+    from autocop_cli.fileio import check_outputs
     from autocop_cli.parallel import engine
     from autocop_cli.runtime.evaluate import evaluate, parse_sweep, sweep, sweep_decision_costs, write_evaluation, write_sweep
 
     steps = _renamed(decisions, steps, "--decisions", "--steps")
+    check_outputs([("--json", json_out)], reads=[("the Q-table", qtable or _saved_qtable(adaptations)), ("--config", config),
+                                                 ("--options", options), ("--start-from", start_from)])
+    if decision_costs is None and sweep_spec is None and (options is not None or start_from is not None):
+        raise AutocopError("--options and --start-from say what a sweep learns from: give them with --sweep or --decision-costs")
     terminal = _terminal(quiet, json_out)
     if decision_costs is not None or sweep_spec is not None:
         if decision_costs is not None and sweep_spec is not None:
@@ -617,6 +669,7 @@ def evaluate_command(
 
 @app.command("online")
 def online_command(
+    ctx: typer.Context,
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID or package.module:Class (required unless --resume)."),
     ticks: Optional[int] = typer.Option(None, "--ticks", min=1, help="Run this many ticks (primitive actions; the last decision completes; required unless --resume)."),
     steps: Optional[int] = _OLD_STEPS,
@@ -624,7 +677,7 @@ def online_command(
     out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Where the trace, the generated modules (DIR/py), adaptations.yaml, options.yaml and qtable.json go [default: online/<sim>]."),
     change: Optional[list[str]] = typer.Option(None, "--change", metavar="TICK:PARAM=VALUE", help="Change a simulator parameter at a tick, e.g. 20000:speed_limit=50 (repeat for several)."),
     timeline: Optional[Path] = typer.Option(None, "--timeline", metavar="FILE", help="Write per batch the tick, the metrics per 1000 ticks and the adaptations created, replaced or withdrawn (.jsonl or .csv)."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
+    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults."),
     epsilon: Optional[float] = typer.Option(None, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force [default: the catalog's for the simulator, else 0.2]."),
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run adaptations and tried options to their end, open-loop, and generate open-loop modules."),
@@ -652,7 +705,8 @@ def online_command(
     killed or interrupted run from its last checkpoint to the files of a run never stopped.
     """
     from autocop_cli.agent import hyperparams_for
-    from autocop_cli.online import OnlineParams, online, parse_change, resume_online, stop_on_interrupt
+    from autocop_cli.fileio import check_outputs
+    from autocop_cli.online import RUN_FILES, OnlineParams, default_out_dir, online, parse_change, resume_online, stop_on_interrupt
 
     steps = _renamed(ticks, steps, "--ticks", "--steps")
     if resume:
@@ -660,6 +714,11 @@ def online_command(
             raise AutocopError("--resume continues the run of --out DIR with its own parameters: give -o/--out (and --timeline), not --sim, --ticks or --change")
     elif sim is None or steps is None:
         raise AutocopError("give the simulator (--sim SIM) and the ticks to run (--ticks N), or --resume -o DIR")
+    out_dir = out if out is not None else default_out_dir(sim)
+    reads = [("--config", config), ("--hyperparams", hyperparams)]
+    check_outputs([*(("-o/--out", out_dir / name) for name in (*RUN_FILES, "manifest.json")),
+                   ("--timeline", timeline), ("--json", json_out)],
+                  reads=reads, folders=[("-o/--out", out_dir / "py")], into=[("-o/--out", out_dir)])
     terminal = _terminal(quiet, timeline, json_out)
     # Ctrl-C stops the loop, which then writes its files; from then on more Ctrl-C are ignored
     with stop_on_interrupt(after=signal.SIG_IGN) as stop, terminal.progress("online", steps, "ticks") as update:
@@ -680,13 +739,14 @@ def online_command(
     for line in result.lines():
         terminal.say(line)
     _wrote(terminal, timeline)
-    _write_result(json_out, "online", result.summary())
+    _write_result(ctx, json_out, "online", result.summary(), reads)
     if result.interrupted:
         raise KeyboardInterrupt
 
 
 @app.command("report")
 def report_command(
+    ctx: typer.Context,
     evaluation: Path = typer.Argument(..., metavar="EVALUATION", help="The evaluation: the JSON file of 'autocop evaluate --json'."),
     out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="The report's folder, replaced as a whole (only if it holds a report) [default: report/ beside EVALUATION]."),
     trace: Optional[Path] = typer.Option(None, "--trace", metavar="FILE", help="The recorded trace (the atomic learner's run), for its learning curve [default: trace.jsonl beside EVALUATION, if there]."),
@@ -707,8 +767,14 @@ def report_command(
     environment), and which state got which option (the grid, for the warehouse). It needs no
     network: the figures are inline. Also written: report.json, the plotted numbers.
     """
-    from autocop_cli.report import build_report
+    from autocop_cli.fileio import check_outputs
+    from autocop_cli.report import build_report, default_inputs, default_report_dir
 
+    named = {"trace": trace, "learning": learning, "adaptations": adaptations, "timeline": timeline, "sweep": sweep}
+    read = default_inputs(evaluation) | {key: path for key, path in named.items() if path is not None}
+    reads = [("EVALUATION", evaluation), *((f"--{key}", path) for key, path in read.items())]
+    check_outputs([("--json", json_out)], reads=reads,
+                  folders=[("-o/--out", out if out is not None else default_report_dir(evaluation))])
     terminal = _terminal(quiet, json_out)
     with terminal.progress("drawing", None, "figures") as update:
         result = build_report(
@@ -718,14 +784,15 @@ def report_command(
     terminal.say("read " + ", ".join(f"{key} {path}" for key, path in result.inputs.items()))
     terminal.say(f"wrote {result.out_dir}: {len(result.figures)} figures ({', '.join(result.figures)}) as SVG and PNG, report.json")
     terminal.say(f"open {result.page}")
-    _write_result(json_out, "report", {
+    _write_result(ctx, json_out, "report", {
         "out": str(result.out_dir), "page": str(result.page), "figures": list(result.figures),
         "inputs": {key: str(path) for key, path in result.inputs.items()},
-    })
+    }, list(result.inputs.items()))
 
 
 @app.command("demo")
 def demo_command(
+    ctx: typer.Context,
     sim: str = typer.Option("all", "--sim", metavar="driving|warehouse|all", help="Which bundled simulator to run the pipeline on."),
     out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Where every file goes (the committed traces/ and generated/ are not touched) [default: autocop-demo]."),
     workdir: Optional[Path] = typer.Option(None, "--workdir", hidden=True),
@@ -741,12 +808,14 @@ def demo_command(
     Needs no network; takes a few seconds.
     """
     from autocop_cli.demo import SIMULATORS, STAGES, demo, report
+    from autocop_cli.fileio import check_outputs
 
     workdir = _renamed(out, workdir, "-o/--out", "--workdir") or Path("autocop-demo")
 
     if sim not in (*SIMULATORS, "all"):
         raise AutocopError(f"--sim {sim}: expected driving, warehouse or all")
     sims = SIMULATORS if sim == "all" else (sim,)
+    check_outputs([("--json", json_out)], into=[("-o/--out", workdir)])
     terminal = _terminal(quiet, json_out)
     with terminal.progress("demo", STAGES * len(sims), "stages") as update:
         done = [0]
@@ -759,7 +828,7 @@ def demo_command(
 
         result = demo(sims, workdir, progress=stage)
     terminal.say(report(result))
-    _write_result(json_out, "demo", {
+    _write_result(ctx, json_out, "demo", {
         "workdir": str(result.workdir),
         "simulators": [{"sim": d.sim, "folder": str(d.folder), "adaptations": d.adaptations,
                         "evaluation": d.evaluation.document(), "report": str(d.report),

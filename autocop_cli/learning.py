@@ -135,7 +135,7 @@ class LearnParams:
     intra_option: bool | None = None  # primitives run inside an option update their own values
     match_options: bool | None = None  # ticks that spell an option update it, whatever chose them
     option_init: Literal["mean_return", "zero"] | None = None
-    tolerance: float | None = None  # select="tolerance" only: margin, relative to the largest |atomic Q|
+    tolerance: float | None = None  # the selection margin, relative to the largest |atomic Q|: select="tolerance" and the value check (interruption)
     select: Literal["best-value", "tolerance", "best-option"] = "best-value"
     max_ticks: int | None = None  # truncate the episodes of an episodic task after this many ticks
     decision_cost: float | None = None  # η, in reward units per decision; None: the simulator's default
@@ -151,6 +151,8 @@ class LearnParams:
             value = getattr(self, name)
             if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
                 raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
+            raise AutocopError(f"seed: expected an integer >= 0, got {self.seed!r}")
         QParams(**{name: getattr(self, name) for name in HYPERPARAMS})  # each in its range
         if not (self.tolerance >= 0.0 and math.isfinite(self.tolerance)):
             raise AutocopError(f"tolerance: expected a number >= 0, got {self.tolerance!r}")
@@ -808,7 +810,7 @@ def _budget(env: Any, params: LearnParams) -> tuple[float, float]:
     if not env.episodic and (episodes is not None or params.max_ticks is not None):
         raise AutocopError(
             f"{env.spec} is a continuing task (it has no episodes): give a budget of decisions "
-            "(--decisions), without max_ticks"
+            "(--decisions), without --max-ticks"
         )
     return (
         math.inf if decisions is None else decisions,

@@ -83,7 +83,14 @@ def test_json_dash_on_every_command_prints_one_json_document_on_stdout(tmp_path)
     ran = result("online", "--sim", "warehouse", "--ticks", "2000", "-o", "on")
     assert ran["ticks"] >= 2000 and "in_force" in ran
     for document in (recorded, mined, learned, generated, ran):
-        assert set(document) >= {"schema", "command"}
+        assert set(document) >= {"schema", "command", "provenance"}
+        assert document["provenance"]["command"] == document["command"]
+    # the provenance names what was read, with its sha256, and the options given
+    import hashlib
+
+    assert mined["provenance"]["inputs"] == [{"file": "w.jsonl", "sha256": hashlib.sha256((tmp_path / "w.jsonl").read_bytes()).hexdigest()}]
+    assert recorded["provenance"]["parameters"]["episodes"] == 40 and recorded["provenance"]["seed"] == 0
+    assert learned["provenance"]["inputs"][0]["file"] == "options.yaml" and learned["provenance"]["parameters"]["gate_rollouts"] == 0
 
 
 def test_the_invoked_command_alone_is_built_and_behaves_as_in_the_whole_application(monkeypatch):
@@ -107,3 +114,175 @@ def test_the_invoked_command_alone_is_built_and_behaves_as_in_the_whole_applicat
         assert _app_for(args) is app
     near = autocop("runn")
     assert near.returncode == 2 and "Did you mean 'run'?" in near.stderr
+
+
+def _sample_folder(tmp_path):
+    """A copy of the committed driving adaptations (adaptations.yaml, options.yaml, qtable.json, py/)."""
+    import shutil
+    from pathlib import Path
+
+    folder = tmp_path / "driving"
+    shutil.copytree(Path(__file__).parent.parent / "generated" / "driving", folder)
+    return folder
+
+
+def _contents(folder):
+    return {path: path.read_bytes() for path in sorted(folder.rglob("*")) if path.is_file()}
+
+
+def test_an_output_that_is_an_input_or_another_output_is_refused_before_anything_is_written(tmp_path):
+    """An output path equal to an input (or to another output, or inside a folder the command
+    replaces) would lose the user's file: one error line naming both, exit 1, every file as it was."""
+    import shutil
+    from pathlib import Path
+
+    g = _sample_folder(tmp_path)
+    shutil.copy(Path(__file__).parent.parent / "traces" / "driving.jsonl", tmp_path / "trace.jsonl")
+    shutil.copy(g / "qtable.json", tmp_path / "qtable.json")
+    evaluated = autocop("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "50", "--quiet",
+                        "--json", str(tmp_path / "evaluation.json"))
+    assert evaluated.returncode == 0, evaluated.stderr
+    before = _contents(tmp_path)
+    t, o, q = str(tmp_path / "trace.jsonl"), str(g / "options.yaml"), str(g / "qtable.json")
+    refused = {
+        ("mine", t, "-o", t): f"error: {t}: -o/--out would overwrite the trace, which the command reads; give another file",
+        ("learn", o, "-o", o): f"error: {o}: -o/--out would overwrite OPTIONS_FILE, which the command reads; give another file",
+        ("learn", o, "-o", str(tmp_path / "a.yaml"), "--start-from", str(tmp_path / "qtable.json")):
+            f"error: {tmp_path / 'qtable.json'}: --qtable-out (by default qtable.json beside -o/--out) would overwrite --start-from, which the command reads; give another file",
+        ("learn", o, "-o", str(tmp_path / "a.yaml"), "--curve", str(tmp_path / "c.json"), "--json", str(tmp_path / "c.json")):
+            f"error: {tmp_path / 'c.json'}: given to both --curve and --json; give each output its own file",
+        ("record", "--sim", "driving", "--ticks", "5", "-o", t, "--qtable-out", t):
+            f"error: {t}: given to both -o/--out and --qtable-out; give each output its own file",
+        ("record", "--sim", "driving", "--ticks", "5", "-o", "-", "--json", "-"):
+            "error: -o/--out and --json both write to standard output; give one of them a file",
+        ("record", "--sim", "driving", "--ticks", "5", "-o", str(tmp_path / "new.jsonl"), "--json", str(g)):
+            f"error: {g}: exists and is a folder; give a file name",
+        ("run", "--adaptations", str(g), "--decisions", "5", "--json", q):
+            f"error: {q}: --json would overwrite the Q-table, which the command reads; give another file",
+        ("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--json", q):
+            f"error: {q}: --json would overwrite the Q-table, which the command reads; give another file",
+        ("generate", str(g / "adaptations.yaml"), "--lang", "py", "--json", str(g / "py" / "manifest.json")):
+            f"error: {g / 'py' / 'manifest.json'}: --json is inside -o/--out ({g / 'py'}), which the command replaces; give a file outside it",
+        ("online", "--sim", "driving", "--ticks", "50", "-o", str(tmp_path / "on"), "--timeline", str(tmp_path / "on" / "trace.jsonl")):
+            f"error: {tmp_path / 'on' / 'trace.jsonl'}: given to both -o/--out and --timeline; give each output its own file",
+        ("report", str(tmp_path / "evaluation.json"), "--json", str(tmp_path / "trace.jsonl")):
+            f"error: {t}: --json would overwrite --trace, which the command reads; give another file",
+    }
+    for args, line in refused.items():
+        result = autocop(*args)
+        assert (result.returncode, result.stderr.strip(), result.stdout) == (1, line, ""), args
+    assert _contents(tmp_path) == before
+
+
+def test_a_negative_seed_is_refused_as_out_of_range_not_an_internal_error(tmp_path):
+    g = _sample_folder(tmp_path)
+    for args, flag in {
+        ("record", "--sim", "driving", "--ticks", "5", "--seed", "-1", "-o", str(tmp_path / "t.jsonl")): "--seed",
+        ("learn", str(g / "options.yaml"), "--seed", "-1", "-o", str(tmp_path / "a.yaml")): "--seed",
+        ("run", "--adaptations", str(g), "--decisions", "5", "--seed", "-1"): "--seed",
+        ("evaluate", "--adaptations", str(g), "--decisions", "5", "--first-seed", "-1"): "--first-seed",
+        ("online", "--sim", "driving", "--ticks", "5", "--seed", "-1", "-o", str(tmp_path / "on")): "--seed",
+    }.items():
+        result = autocop(*args)
+        assert result.returncode == 2, args
+        assert result.stderr.strip().splitlines()[-1] == f"Error: Invalid value for '{flag}': -1 is not in the range x>=0.", args
+    swept = autocop("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--sweep", "seed=-1")
+    assert (swept.returncode, swept.stderr.strip()) == (1, "error: --sweep seed=-1: seed: expected an integer >= 0, got -1")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]
+
+
+def test_budget_errors_name_the_flags_and_a_sweep_only_flag_alone_is_an_error(tmp_path):
+    """The budget errors spoke of "steps" (the old name) and run's said "not both" when neither
+    was given; evaluate ignored --options and --start-from without a sweep."""
+    g = _sample_folder(tmp_path)
+    for args, line in {
+        ("run", "--adaptations", str(g)):
+            "error: give one budget: a number of decision points (--decisions N) or of episodes (--episodes N)",
+        ("run", "--adaptations", str(g), "--episodes", "2"):
+            "error: driving is a continuing task (it has no episodes): give a number of decision points (--decisions N)",
+        ("record", "--sim", "driving", "--ticks", "5", "--episodes", "2", "-o", str(tmp_path / "t.jsonl")):
+            "error: give one budget: a number of ticks (--ticks N) or of episodes (--episodes N)",
+        ("record", "--sim", "driving", "--episodes", "2", "-o", str(tmp_path / "t.jsonl")):
+            "error: driving is a continuing task (it has no episodes): give a number of ticks (--ticks N), without --max-ticks",
+        ("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--options", str(g / "options.yaml")):
+            "error: --options and --start-from say what a sweep learns from: give them with --sweep or --decision-costs",
+    }.items():
+        result = autocop(*args)
+        assert (result.returncode, result.stderr.strip(), result.stdout) == (1, line, ""), args
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]
+
+
+def test_evaluate_names_a_missing_or_folder_config_as_run_does(tmp_path):
+    g = _sample_folder(tmp_path)
+    for config, line in ((tmp_path / "nofile.yaml", f"error: {tmp_path / 'nofile.yaml'}: no such file"),
+                         (g, f"error: {g}: expected a file, got a folder")):
+        for command in ("run", "evaluate"):
+            result = autocop(command, "--adaptations", str(g), "--decisions", "5", "--config", str(config))
+            assert (result.returncode, result.stderr.strip()) == (1, line), command
+
+
+def test_a_folder_given_for_an_input_file_is_named_as_such(tmp_path):
+    """--hyperparams printed Python's '[Errno 21] Is a directory', report's --trace 'no such file'."""
+    g = _sample_folder(tmp_path)
+    evaluated = autocop("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "20", "--quiet",
+                        "--json", str(tmp_path / "evaluation.json"))
+    assert evaluated.returncode == 0, evaluated.stderr
+    for args, line in {
+        ("record", "--sim", "driving", "--ticks", "5", "-o", str(tmp_path / "t.jsonl"), "--hyperparams", str(g)):
+            f"error: {g}: expected a file, got a folder",
+        ("learn", str(g / "options.yaml"), "-o", str(tmp_path / "a.yaml"), "--hyperparams", str(g)):
+            f"error: {g}: expected a file, got a folder",
+        ("report", str(tmp_path / "evaluation.json"), "--trace", str(g)): f"error: {g}: expected a file, got a folder (--trace)",
+    }.items():
+        result = autocop(*args)
+        assert (result.returncode, result.stderr.strip()) == (1, line), args
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["driving", "evaluation.json"]
+
+
+def test_a_file_given_where_a_folder_is_written_is_one_error_line(tmp_path):
+    """online and demo said 'FILE/manifest.json: cannot be written (Not a directory)' and
+    'FILE/driving: Not a directory'."""
+    g = _sample_folder(tmp_path)
+    taken = tmp_path / "taken.txt"
+    taken.write_text("mine\n")
+    for args in (("online", "--sim", "driving", "--ticks", "10", "-o", str(taken)),
+                 ("demo", "--sim", "driving", "-o", str(taken)),
+                 ("generate", str(g / "adaptations.yaml"), "--lang", "py", "-o", str(taken))):
+        result = autocop(*args)
+        assert (result.returncode, result.stderr.strip()) == (1, f"error: {taken}: exists and is not a folder; give -o/--out a folder"), args
+    assert taken.read_text() == "mine\n" and sorted(p.name for p in tmp_path.iterdir()) == ["driving", "taken.txt"]
+
+
+def test_an_output_that_cannot_be_written_is_refused_before_the_work(tmp_path):
+    """An unwritable --json was found after the whole evaluation (or, for mine, after -o was
+    written), and the error named the lock file ('/proc/.e.json.lock: ...')."""
+    g = _sample_folder(tmp_path)
+    assert autocop("record", "--sim", "driving", "--ticks", "50", "-o", str(tmp_path / "t.jsonl")).returncode == 0
+    nowhere = "/proc/autocop-no-such-folder"  # no process may create anything in /proc
+    for args, flag_path in {
+        ("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--json", f"{nowhere}/e.json"): f"{nowhere}/e.json",
+        ("mine", str(tmp_path / "t.jsonl"), "-o", str(tmp_path / "o.yaml"), "--json", f"{nowhere}/m.json"): f"{nowhere}/m.json",
+        ("record", "--sim", "driving", "--ticks", "5", "-o", f"{nowhere}/t.jsonl"): f"{nowhere}/t.jsonl",
+        ("online", "--sim", "driving", "--ticks", "5", "-o", f"{nowhere}/on"): f"{nowhere}/on",
+    }.items():
+        result = autocop(*args)
+        assert result.returncode == 1 and result.stdout == "", args
+        assert result.stderr.startswith(f"error: {flag_path}: cannot be written (") and len(result.stderr.splitlines()) == 1, result.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["driving", "t.jsonl"]
+
+
+def test_nan_passes_no_range_check(tmp_path):
+    """click's range lets NaN through (every comparison is false): evaluate printed 'decision
+    cost nan' and n/a, run and online ran with a timeout and checkpoint interval of NaN."""
+    g = _sample_folder(tmp_path)
+    for args, line in {
+        ("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--decision-cost", "nan"):
+            "error: decision_cost: expected a number >= 0, got nan",
+        ("run", "--adaptations", str(g), "--decisions", "5", "--import-timeout", "nan"):
+            "error: import_timeout: expected a number of seconds > 0, got nan",
+        ("online", "--sim", "driving", "--ticks", "5", "-o", str(tmp_path / "on"), "--checkpoint-seconds", "nan"):
+            "error: checkpoint_seconds: expected a number of seconds >= 0, got nan",
+    }.items():
+        result = autocop(*args)
+        assert (result.returncode, result.stderr.strip(), result.stdout) == (1, line, ""), args
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]

@@ -66,13 +66,14 @@ def build_report(
     named = {"trace": trace, "learning": learning, "adaptations": adaptations, "timeline": timeline, "sweep": sweep}
     for key, path in named.items():
         if path is not None and not Path(path).is_file():
-            raise AutocopError(f"{path}: no such file (--{key})")
+            problem = "expected a file, got a folder" if Path(path).is_dir() else "no such file"
+            raise AutocopError(f"{path}: {problem} (--{key})")
     found = default_inputs(evaluation) if evaluation.is_file() else {}
     inputs = {"evaluation": evaluation} | {
         key: Path(path) if path is not None else found[key]
         for key, path in named.items() if path is not None or key in found
     }
-    out_dir = Path(out) if out is not None else evaluation.parent / "report"
+    out_dir = Path(out) if out is not None else default_report_dir(evaluation)
     _check_replaceable(out_dir)
     model = ReportModel(read_evaluation(evaluation))
     if "sweep" in inputs and model.evaluation.sweep is None:
@@ -106,6 +107,11 @@ def build_report(
     files[PAGE] = _template().render(page=_page_view(model, drawn, origin, data_text))
     atomic_replace_dir(out_dir, files)
     return ReportResult(out_dir, out_dir / PAGE, tuple(f.name for f in drawn), tuple(files), inputs)
+
+
+def default_report_dir(evaluation: str | os.PathLike[str]) -> Path:
+    """Where the report of ``evaluation`` goes unless told: ``report/`` beside it."""
+    return Path(evaluation).parent / "report"
 
 
 def _figures(model: ReportModel, progress: Callable[[int, int], None] | None) -> list[draw.Figure]:

@@ -179,6 +179,8 @@ def evaluate(
     whichever process ran it. ``progress(done, seeds)`` is told as the seeds are done. ``interrupt=False`` runs the
     adaptations open-loop (``--no-interrupt``).
     """
+    if decision_cost is not None and not 0.0 <= decision_cost < math.inf:  # NaN fails too
+        raise AutocopError(f"decision_cost: expected a number >= 0, got {decision_cost!r}")
     plan = _plan(sim, adaptations_dir, seeds, first_seed, decisions, episodes, qtable, config, regime)
     runner = engine or Engine()
     runs = [
@@ -229,8 +231,8 @@ def _plan(
     qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
     table = load_qtable(qtable_path)
     check_generation_of(qtable_path, table.provenance)
+    system = make_system(sim, table, config, regime)  # before the config is hashed: it says what is wrong with it
     digest, config_read = sha256_file(qtable_path), ({config: sha256_file(config)} if config else {})
-    system = make_system(sim, table, config, regime)
     decisions, episodes = _budget(system.env, decisions, episodes)
     return _Plan(folder, qtable_path, table, system, digest, config_read, list(range(first_seed, first_seed + seeds)),
                  decisions, episodes)
