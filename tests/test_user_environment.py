@@ -243,6 +243,21 @@ def test_online_on_your_own_class_checkpoints_and_ends_with_a_folder_run_accepts
     assert status == 0, err
 
 
+def test_online_checkpoints_a_class_that_leaves_the_optional_methods_out(tmp_path, monkeypatch, capsys):
+    """A class with only actions, reset and step gets autocop's defaults for the rest, and the
+    online loop can still save its state for --resume (it pickles the environment)."""
+    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    try:
+        status, err = autocop(capsys, "online", "--sim", "slips:Corridor", "--ticks", "3000", "-o", "online", "--quiet")
+    finally:
+        sims.IMPORTED.pop("slips:Corridor", None)
+        sys.modules.pop("slips", None)
+    assert status == 0, err
+    assert (tmp_path / "online" / "manifest.json").exists()
+
+
 def test_an_exception_of_the_users_own_code_says_where_it_was_raised(tmp_path, monkeypatch, capsys):
     """Not 'internal error': the error is the user's environment's, and the line says where."""
     (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))

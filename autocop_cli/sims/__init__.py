@@ -276,7 +276,9 @@ def _user_env(spec: str, cls: type, config: Any, params: Mapping[str, Any]) -> E
 class _Completed:
     """A user's environment with neutral defaults for what it does not define.
 
-    ``reset`` and ``step`` are the user's own bound methods (no extra call per tick).
+    ``reset`` and ``step`` check the first reset and the first step (below), then are the user's
+    own bound methods. Every default is a module function or a method, not a lambda: the online
+    loop pickles the environment for ``--resume``.
     """
 
     def __init__(self, env: Any, spec: str, params: dict[str, Any]) -> None:
@@ -287,10 +289,11 @@ class _Completed:
         self.reset = self._first_reset
         self.step = self._first_step
         self._step_checked = False
-        self.is_goal = getattr(env, "is_goal", lambda state: False)
-        self.goal_event = getattr(env, "goal_event", lambda state, action, next_state: None)
-        self.goal_states = getattr(env, "goal_states", lambda: [])
-        self.describe = getattr(env, "describe", lambda: {"sim": self.spec, "params": params})
+        self._params = params
+        self.is_goal = getattr(env, "is_goal", _no_goal)
+        self.goal_event = getattr(env, "goal_event", _no_goal_event)
+        self.goal_states = getattr(env, "goal_states", _no_goal_states)
+        self.describe = getattr(env, "describe", self._described)
         if hasattr(env, "schedule_change"):
             self.schedule_change = env.schedule_change
         if callable(getattr(env, "metric", None)):
@@ -299,6 +302,9 @@ class _Completed:
     @property
     def metrics(self) -> dict[str, float]:
         return dict(getattr(self.env, "metrics", {}))
+
+    def _described(self) -> dict[str, Any]:
+        return {"sim": self.spec, "params": self._params}
 
     # The protocol is checked on the first reset and the first step, so that a user's slip (a
     # list for a state, Gymnasium's old four-value step) is one line naming it, not an error
@@ -338,3 +344,15 @@ class _Completed:
 
     def _broken(self, expected: str, got: Any) -> AutocopError:
         return AutocopError(f"simulator '{self.spec}': expected {expected}, got {short(got)}")
+
+
+def _no_goal(state: State) -> bool:
+    return False
+
+
+def _no_goal_event(state: State, action: str, next_state: State) -> None:
+    return None
+
+
+def _no_goal_states() -> list[State]:
+    return []
