@@ -960,6 +960,7 @@ def online(
         raise AutocopError(f"steps: expected an integer >= 1, got {steps!r}")
     if timeline is not None:
         timeline_format(timeline)
+    _check_changes(changes, steps)
     env = make(sim, config, schedule=[c.document() for c in changes], **goal_params(sim, goals))
     problems = [PYTHON.method_problem(a) for a in env.actions]
     if any(problems):
@@ -987,6 +988,19 @@ def online(
         loop.generation.checkpoint_seconds = checkpoint_seconds
         loop.start()
         return _drive(loop, TraceWriter(out_dir / "trace.jsonl", header, in_place=True), timeline, stop)
+
+
+def _check_changes(changes: Sequence[Change], steps: int) -> None:
+    """A change must fall inside the run, and a parameter change once a tick: either mistake
+    would otherwise be silent (the change never applied, or the last value taken)."""
+    given: set[tuple[int, str]] = set()
+    for change in changes:
+        text = f"{change.tick}:{change.param}"
+        if change.tick >= steps:
+            raise AutocopError(f"--change {text}: expected a tick before the run's end (0..{steps - 1}), got {change.tick}")
+        if (change.tick, change.param) in given:
+            raise AutocopError(f"--change {text}: given twice; expected one value of a parameter a tick")
+        given.add((change.tick, change.param))
 
 
 def resume_online(

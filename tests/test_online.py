@@ -166,6 +166,19 @@ def test_parse_change() -> None:
             parse_change(bad)
 
 
+def test_a_change_that_would_never_apply_or_is_given_twice_is_refused_before_the_run(tmp_path: Path) -> None:
+    """A change past the run's last tick would be silently ignored, a second value of a
+    parameter at one tick silently preferred: both are refused, and nothing is written."""
+    out = tmp_path / "out"
+    with pytest.raises(AutocopError, match=r"--change 1000:speed_limit: expected a tick before the run's end \(0\.\.999\), got 1000"):
+        online("driving", 1000, out=out, changes=[Change(1000, "speed_limit", 50)])
+    with pytest.raises(AutocopError, match="--change 500:speed_limit: given twice"):
+        online("driving", 1000, out=out, changes=[Change(500, "speed_limit", 50), Change(500, "speed_limit", 40)])
+    assert not out.exists()
+    online("driving", 1000, out=out, changes=[Change(999, "speed_limit", 50), Change(999, "spawn_probability", 0.1)])
+    assert (out / "manifest.json").exists()
+
+
 def test_cli_online_and_its_errors(tmp_path: Path) -> None:
     runner = CliRunner()
     out = tmp_path / "out"
