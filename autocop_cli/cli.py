@@ -126,8 +126,18 @@ def _error_line(exc: Exception) -> str:
     where = _raised_outside(exc)
     if where is not None:  # the user's own code (an environment named by --sim) raised it
         return f"{raised} (raised at {where}); run again with --debug for the traceback"
+    named = _named_classes()
+    if named:  # a slip in the user's class (a list for a state, a 4-value step) ends up here too
+        return (f"internal error ({raised}) while running {named}: check that it follows the environment "
+                "protocol (docs/gymnasium.md, 'Your own environment'); run again with --debug for the traceback")
     # the last resort: a bug or an input nobody foresaw
     return f"internal error ({raised}); run again with --debug for the traceback"
+
+
+def _named_classes() -> str:
+    """The classes the command line named (``--sim package.module:Class``), if any."""
+    sims = sys.modules.get("autocop_cli.sims")
+    return ", ".join(sorted(sims.IMPORTED)) if sims is not None else ""
 
 
 def _raised_outside(exc: BaseException) -> Optional[str]:

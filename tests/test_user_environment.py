@@ -213,6 +213,30 @@ class NoReward(Corridor):
 class SensorFails(Corridor):
     def step(self, action):
         raise ValueError("sensor offline")
+
+
+class CompleteListState(Corridor):  # every optional method: autocop runs it unwrapped
+    spec = "slips:CompleteListState"
+    episodic = True
+    metrics = {}
+
+    def reset(self, seed=None, state=None):
+        return [0], {}
+
+    def step(self, action):
+        return [1], -1.0, True, False, {}
+
+    def is_goal(self, state):
+        return False
+
+    def goal_event(self, state, action, next_state):
+        return None
+
+    def goal_states(self):
+        return []
+
+    def describe(self):
+        return {"sim": "slips:CompleteListState", "params": {}}
 '''
 
 
@@ -241,6 +265,23 @@ def test_online_on_your_own_class_checkpoints_and_ends_with_a_folder_run_accepts
     assert (user_folder / "online" / "manifest.json").exists()
     status, err = autocop(capsys, "run", "--sim", SPEC, "--adaptations", "online", "--episodes", "10", "--quiet")
     assert status == 0, err
+
+
+def test_an_internal_error_while_a_named_class_runs_points_at_the_protocol(tmp_path, monkeypatch, capsys):
+    """A class with every method is run as it is (no check of its first step): a slip in it
+    fails inside autocop, and the line says which class ran and what to check."""
+    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    try:
+        status, err = autocop(capsys, "record", "--sim", "slips:CompleteListState", "--episodes", "5", "-o", "t.jsonl")
+    finally:
+        sims.IMPORTED.pop("slips:CompleteListState", None)
+        sys.modules.pop("slips", None)
+    assert status == 1 and err.startswith("error: internal error (TypeError: ")
+    assert err.endswith(") while running slips:CompleteListState: check that it follows the environment protocol "
+                        "(docs/gymnasium.md, 'Your own environment'); run again with --debug for the traceback\n")
+    assert not (tmp_path / "t.jsonl").exists()
 
 
 def test_online_checkpoints_a_class_that_leaves_the_optional_methods_out(tmp_path, monkeypatch, capsys):
