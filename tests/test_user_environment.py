@@ -240,6 +240,19 @@ class CompleteListState(Corridor):  # every optional method: autocop runs it unw
 '''
 
 
+def on_slips(tmp_path, monkeypatch, capsys, cls: str, command: str, *args: str) -> tuple[int, str]:
+    """``autocop COMMAND --sim slips:CLS ARGS`` in ``tmp_path``, beside the module of SLIPS; the
+    class and module are forgotten afterwards (each test imports its own)."""
+    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    try:
+        return autocop(capsys, command, "--sim", f"slips:{cls}", *args)
+    finally:
+        sims.IMPORTED.pop(f"slips:{cls}", None)
+        sys.modules.pop("slips", None)
+
+
 @pytest.mark.parametrize("cls, expected", [
     ("ListState", "expected reset() to return a state that is a non-empty tuple of Python ints, booleans or strings, got [0]"),
     ("StateOnly", "expected reset() to return (state, info), got (0)"),
@@ -247,14 +260,7 @@ class CompleteListState(Corridor):  # every optional method: autocop runs it unw
     ("NoReward", "expected step() to return a reward that is a number, got None"),
 ])
 def test_a_class_that_breaks_the_protocol_is_one_error_line(tmp_path, monkeypatch, capsys, cls, expected):
-    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
-    monkeypatch.chdir(tmp_path)
-    monkeypatch.setattr(sys, "path", list(sys.path))
-    try:
-        status, err = autocop(capsys, "record", "--sim", f"slips:{cls}", "--episodes", "5", "-o", "t.jsonl")
-    finally:
-        sims.IMPORTED.pop(f"slips:{cls}", None)
-        sys.modules.pop("slips", None)
+    status, err = on_slips(tmp_path, monkeypatch, capsys, cls, "record", "--episodes", "5", "-o", "t.jsonl")
     assert status == 1 and err == f"error: simulator 'slips:{cls}': {expected}\n"
     assert sorted(p.name for p in tmp_path.iterdir() if p.name != "__pycache__") == ["slips.py"]
 
@@ -270,14 +276,7 @@ def test_online_on_your_own_class_checkpoints_and_ends_with_a_folder_run_accepts
 def test_an_internal_error_while_a_named_class_runs_points_at_the_protocol(tmp_path, monkeypatch, capsys):
     """A class with every method is run as it is (no check of its first step): a slip in it
     fails inside autocop, and the line says which class ran and what to check."""
-    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
-    monkeypatch.chdir(tmp_path)
-    monkeypatch.setattr(sys, "path", list(sys.path))
-    try:
-        status, err = autocop(capsys, "record", "--sim", "slips:CompleteListState", "--episodes", "5", "-o", "t.jsonl")
-    finally:
-        sims.IMPORTED.pop("slips:CompleteListState", None)
-        sys.modules.pop("slips", None)
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "CompleteListState", "record", "--episodes", "5", "-o", "t.jsonl")
     assert status == 1 and err.startswith("error: internal error (TypeError: ")
     assert err.endswith(") while running slips:CompleteListState: check that it follows the environment protocol "
                         "(docs/gymnasium.md, 'Your own environment'); run again with --debug for the traceback\n")
@@ -287,28 +286,14 @@ def test_an_internal_error_while_a_named_class_runs_points_at_the_protocol(tmp_p
 def test_online_checkpoints_a_class_that_leaves_the_optional_methods_out(tmp_path, monkeypatch, capsys):
     """A class with only actions, reset and step gets autocop's defaults for the rest, and the
     online loop can still save its state for --resume (it pickles the environment)."""
-    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
-    monkeypatch.chdir(tmp_path)
-    monkeypatch.setattr(sys, "path", list(sys.path))
-    try:
-        status, err = autocop(capsys, "online", "--sim", "slips:Corridor", "--ticks", "3000", "-o", "online", "--quiet")
-    finally:
-        sims.IMPORTED.pop("slips:Corridor", None)
-        sys.modules.pop("slips", None)
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "Corridor", "online", "--ticks", "3000", "-o", "online", "--quiet")
     assert status == 0, err
     assert (tmp_path / "online" / "manifest.json").exists()
 
 
 def test_an_exception_of_the_users_own_code_says_where_it_was_raised(tmp_path, monkeypatch, capsys):
     """Not 'internal error': the error is the user's environment's, and the line says where."""
-    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
-    monkeypatch.chdir(tmp_path)
-    monkeypatch.setattr(sys, "path", list(sys.path))
-    try:
-        status, err = autocop(capsys, "record", "--sim", "slips:SensorFails", "--episodes", "5", "-o", "t.jsonl")
-    finally:
-        sims.IMPORTED.pop("slips:SensorFails", None)
-        sys.modules.pop("slips", None)
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "SensorFails", "record", "--episodes", "5", "-o", "t.jsonl")
     line = next(n for n, text in enumerate(textwrap.dedent(SLIPS).splitlines(), 1) if "sensor offline" in text)
     assert status == 1 and err == (f"error: ValueError: sensor offline (raised at {tmp_path / 'slips.py'}:{line} in step); "
                                    "run again with --debug for the traceback\n")
