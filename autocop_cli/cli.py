@@ -82,6 +82,7 @@ def _write_result(
 
 
 def main() -> None:
+    _named_classes.clear()
     try:
         _app_for(sys.argv[1:])()
     except KeyboardInterrupt:
@@ -126,18 +127,12 @@ def _error_line(exc: Exception) -> str:
     where = _raised_outside(exc)
     if where is not None:  # the user's own code (an environment named by --sim) raised it
         return f"{raised} (raised at {where}); run again with --debug for the traceback"
-    named = _named_classes()
-    if named:  # a slip in the user's class (a list for a state, a 4-value step) ends up here too
-        return (f"internal error ({raised}) while running {named}: check that it follows the environment "
+    if _named_classes:  # a slip in the user's class (a list for a state, a 4-value step) ends up here too
+        return (f"internal error ({raised}) while running {', '.join(_named_classes)}: check that it follows the environment "
                 "protocol (docs/gymnasium.md, 'Your own environment'); run again with --debug for the traceback")
     # the last resort: a bug or an input nobody foresaw
     return f"internal error ({raised}); run again with --debug for the traceback"
 
-
-def _named_classes() -> str:
-    """The classes the command line named (``--sim package.module:Class``), if any."""
-    sims = sys.modules.get("autocop_cli.sims")
-    return ", ".join(sorted(sims.IMPORTED)) if sims is not None else ""
 
 
 def _raised_outside(exc: BaseException) -> Optional[str]:
@@ -168,6 +163,9 @@ def _one_line(message: str, limit: int = 300) -> str:
     return first if len(first) <= limit else first[: limit - 3] + "..."
 
 
+_named_classes: list[str] = []  # the classes this command's line named (--sim package.module:Class)
+
+
 def _command_line_sim(value: Optional[str]) -> Optional[str]:
     """--sim may name a Python class (package.module:Class): the command line is the one place
     that may ask autocop to import code (a file never can)."""
@@ -175,7 +173,8 @@ def _command_line_sim(value: Optional[str]) -> Optional[str]:
         return value
     from autocop_cli.sims import import_class
 
-    return import_class(value)
+    _named_classes.append(import_class(value))
+    return value
 
 
 def _print_version(value: bool) -> None:
