@@ -134,7 +134,6 @@ def _error_line(exc: Exception) -> str:
     return f"internal error ({raised}); run again with --debug for the traceback"
 
 
-
 def _raised_outside(exc: BaseException) -> Optional[str]:
     """``FILE:LINE in FUNCTION`` where ``exc`` was raised, when autocop's last call before it
     was into the module of a class the command line named (``--sim package.module:Class``),
