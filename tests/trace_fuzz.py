@@ -127,11 +127,12 @@ class Refused(Exception):
 
 def reference_jsonl(data: bytes) -> list[TraceRow]:
     """The rows of a header-less JSONL trace, or ``Refused(line)``: one JSON object per line
-    (blank lines skipped), each key once, known fields, each of its type and range."""
+    (blank lines skipped), each key once, known fields, each of its type and range, every state
+    holding at each position the kind of value (boolean, integer, string) the first row's does."""
     if data.startswith(b"\xef\xbb\xbf"):
         data = data[3:]
     rows: list[TraceRow] = []
-    width = None
+    kinds = None
     lines = data.split(b"\n")
     for number, raw in enumerate(lines, 1):
         if len(raw) > (1 << 20):
@@ -152,9 +153,11 @@ def reference_jsonl(data: bytes) -> list[TraceRow]:
             and _name(row["action"]) and _name(row["source"]) and (row["event"] is None or _name(row["event"]))
             and _number(row["reward"]) and isinstance(row["done"], bool)
         )
-        if not ok or (width is not None and len(row["state"]) != width) or (rows and row["t"] <= rows[-1].t):
+        if ok and kinds is None:
+            kinds = [type(v) for v in row["state"]]
+        if not ok or [type(v) for v in row["state"]] != kinds or [type(v) for v in row["next_state"]] != kinds \
+                or (rows and row["t"] <= rows[-1].t):
             raise Refused(number)
-        width = len(row["state"])
         rows.append(as_trace_rows([row])[0])
     if not rows:
         raise Refused(None)
@@ -224,11 +227,20 @@ JSONL_BREAKS = {
     "list inside a state": lambda line, rng: json.dumps({**json.loads(line), "state": [[1]] * len(json.loads(line)["state"])}),
     "lone surrogate": lambda line, rng: json.dumps({**json.loads(line), "action": "x"}).replace('"action": "x"', '"action": "\\ud800"'),
     "float in a state": lambda line, rng: json.dumps({**json.loads(line), "state": [0.5] * len(json.loads(line)["state"])}),
+    "another kind of state value": lambda line, rng: json.dumps({**json.loads(line), "state": _other_kind(json.loads(line)["state"])}),
     "wrong type": lambda line, rng: json.dumps({**json.loads(line), rng.choice(("t", "done", "reward", "episode")): "1"}),
     "empty state": lambda line, rng: json.dumps({**json.loads(line), "state": []}),
     "not an object": lambda line, rng: "[1, 2, 3]",
     "invalid UTF-8": lambda line, rng: json.dumps({**json.loads(line), "action": "x"}).replace('"action": "x"', '"action": "\udcff"'),
 }
+
+
+def _other_kind(state: list[Any]) -> list[Any]:
+    """``state`` with its first value of another kind, equal in Python where it can be
+    (``True`` for 1, which a dict would merge with it), else spelled alike (``"1"`` for 1)."""
+    value = state[0]
+    other = int(value) if isinstance(value, bool) else (value == 1 if value in (0, 1) else str(value)) if isinstance(value, int) else 1
+    return [other, *state[1:]]
 
 
 def jsonl_cases(rng: random.Random, folder: Path, index: int) -> Case:

@@ -47,6 +47,7 @@ from typing import Annotated, Any, NamedTuple, Union
 import msgspec
 
 from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.states import first_mismatch, kind_expected, kind_got, kinds_of
 from autocop_cli.traces.mapping import TraceMapping, load_mapping, native_mapping, resolve
 from autocop_cli.traces.schema import DEFAULT_SOURCE, OPTIONAL_FIELDS, ROW_FIELDS, State, TraceHeader, TraceRow
 from autocop_cli.traces.writer import trace_format
@@ -78,18 +79,26 @@ EXPECTED = {
 
 _new_row = tuple.__new__  # TraceRow(...) without the named tuple's __new__ (a Python function)
 _Count = Annotated[int, msgspec.Meta(ge=0, le=MAX_INT)]
-_StateValue = Union[Annotated[int, msgspec.Meta(ge=-MAX_INT - 1, le=MAX_INT)], bool, str]
+_StateInt = Annotated[int, msgspec.Meta(ge=-MAX_INT - 1, le=MAX_INT)]
+_StateValue = Union[_StateInt, bool, str]
 _Name = Annotated[str, msgspec.Meta(min_length=1)]
 _Ticks = Annotated[int, msgspec.Meta(ge=1, le=MAX_INT)]
 
 
+_KIND_TYPES = {bool: bool, int: _StateInt, str: str}  # a state value of each kind, as msgspec types it
+
+
 @functools.cache
-def _row_decoder(width: int | None, unset: bool = False) -> Callable[[bytes], Any]:
-    """msgspec's decoder of a JSONL row whose states hold ``width`` values (any, when None):
-    the fields of ``TraceRow``, in its order, with its defaults, or UNSET for the optional
-    fields a row leaves out when ``unset`` (``gc=False``: a row holds no container that could
-    form a cycle)."""
-    state = Annotated[tuple[_StateValue, ...], msgspec.Meta(min_length=width or 1, max_length=width)]
+def _row_decoder(kinds: tuple[type, ...] | None, unset: bool = False) -> Callable[[bytes], Any]:
+    """msgspec's decoder of a JSONL row whose states hold a value of each of ``kinds`` (the
+    first row's; any state values, when None): the fields of ``TraceRow``, in its order, with
+    its defaults, or UNSET for the optional fields a row leaves out when ``unset``
+    (``gc=False``: a row holds no container that could form a cycle). A state of fixed kinds
+    is a fixed-length tuple type, so msgspec itself refuses a value of another kind."""
+    if kinds is None:
+        state = Annotated[tuple[_StateValue, ...], msgspec.Meta(min_length=1)]
+    else:
+        state = tuple[tuple(_KIND_TYPES[kind] for kind in kinds)]
     absent = msgspec.UnsetType if unset else None
     row = msgspec.defstruct(
         "JsonRow",
@@ -229,8 +238,9 @@ class _Reader:
         self.data_start = 0  # the byte offset and line number of the first line after the header
         self.data_line = 1
         self.span_at_data_start = False
-        self.state_width: int | None = None  # values in a state, fixed by the first row
-        self.width_line = 0
+        self.state_kinds: tuple[type, ...] | None = None  # the kind of each value of a state, fixed by the first row
+        self.width_line = 0  # the first row's line
+        self.goal_states: Sequence[State] = ()  # the header's, checked against the first row's kinds
         self.written_out = False  # JSONL: the rows write optional fields at their defaults
         self.decode_row = _row_decoder(None)
         self.previous: TraceRow | None = None
@@ -337,7 +347,7 @@ class _Reader:
             return InputError(self.path, "a value (the field is missing)", line=line, field=match.group(1))
         if match := re.match(r"Object contains unknown field `(.*)`", message):
             return InputError(self.path, f"one of the row fields {', '.join(_FIELDS)}", line=line, field=_cut(match.group(1)), got="an unknown field")
-        match = re.search(r" - at `\$\.(\w+)", message)
+        match = re.search(r" - at `\$\.(\w+)(?:\[(\d+)\])?", message)
         if match is None:  # the line is not an object
             return InputError(self.path, "a JSON object (a trace row)", line=line, got=_value_text(raw.strip()))
         field = match.group(1)
@@ -346,9 +356,13 @@ class _Reader:
         except _DECODE_ERRORS:
             value = _ABSENT
         got = _value_text(bytes(value)) if value else None
-        if field in ("state", "next_state") and "of length" in message and self.state_width is not None:
-            expected = f"{self.state_width} state values, like the state on line {self.width_line}"
-            return InputError(self.path, expected, line=line, field=field, got=got)
+        if field in ("state", "next_state") and self.state_kinds is not None:
+            if "of length" in message:
+                expected = f"{len(self.state_kinds)} state values, like the state on line {self.width_line}"
+                return InputError(self.path, expected, line=line, field=field, got=got)
+            if match.group(2) is not None and re.search(r", got `(bool|int|str)`", message):
+                position = int(match.group(2))
+                return self.kind_error(field, position, msgspec.json.decode(bytes(value))[position], line)
         return InputError(self.path, EXPECTED[field], line=line, field=field, got=got)
 
     # ---- JSONL ---------------------------------------------------------------------------------
@@ -361,7 +375,9 @@ class _Reader:
             document = self.strict_json(first, 1)
             if isinstance(document, dict) and "schema" in document:
                 self.mark_data_start()
-                return TraceHeader.from_document(document, self.path), self._jsonl_block, ()
+                header = TraceHeader.from_document(document, self.path)
+                self.goal_states = header.goal_states
+                return header, self._jsonl_block, ()
         self.line = 1
         return None, self._jsonl_block, (first,)
 
@@ -372,7 +388,7 @@ class _Reader:
             lines.pop()
         first = self.line
         self.line += len(lines)
-        if self.state_width is None and not self._fix_width(lines, first):
+        if self.state_kinds is None and not self._fix_kinds(lines, first):
             return self._jsonl_lines(lines, first, open_end)
         try:
             rows = list(map(_new_row, repeat(TraceRow), map(_as_tuple, map(self.decode_row, lines))))
@@ -387,23 +403,24 @@ class _Reader:
             # Rows that write optional fields at their defaults: read this block and the next
             # ones with the fields they leave out marked as such, so that the count is exact.
             self.written_out = True
-            self.decode_row = _row_decoder(self.state_width, unset=True)
+            self.decode_row = _row_decoder(self.state_kinds, unset=True)
             self.line = first
             return self._jsonl_block(block)
         self.check(rows, range(first, first + len(rows)))
         return rows
 
-    def _fix_width(self, lines: list[bytes], first: int) -> bool:
-        """Take the states' width from the first row (False when that row is not readable:
-        the line-by-line path then says why)."""
+    def _fix_kinds(self, lines: list[bytes], first: int) -> bool:
+        """Take the states' width and kinds from the first row (False when that row is not
+        readable: the line-by-line path then says why). Every row is then decoded with its
+        states typed by these kinds (the first row's next_state too)."""
         for line, raw in enumerate(lines, first):
             if raw.strip(_JSON_SPACE):
                 try:
                     row = self.decode_row(raw)
                 except _DECODE_ERRORS:
                     return False
-                self.state_width, self.width_line = len(row.state), line
-                self.decode_row = _row_decoder(self.state_width, self.written_out)
+                self.fix_kinds(row.state, line)
+                self.decode_row = _row_decoder(self.state_kinds, self.written_out)
                 return True
         return False
 
@@ -416,8 +433,10 @@ class _Reader:
             if not raw.strip(_JSON_SPACE):  # a blank line
                 continue
             try:
+                if self.state_kinds is None:  # the first row fixes the kinds its next_state must hold
+                    self._fix_kinds([raw], line)
                 try:
-                    decoded = _row_decoder(self.state_width)(raw)
+                    decoded = _row_decoder(self.state_kinds)(raw)
                 except _DECODE_ERRORS as exc:
                     raise self.json_error(raw, line, exc, last=open_end and line == last) from None
                 self.strict_json(raw, line)  # a repeated key
@@ -425,13 +444,6 @@ class _Reader:
                 if rows:  # a fault in an earlier line (a tick going back) is reported first
                     self.check(rows, numbers)
                 raise
-            if self.state_width is None:
-                self._fix_width([raw], line)
-                if len(decoded.next_state) != self.state_width:
-                    raise InputError(
-                        self.path, f"{self.state_width} state values, like the state on line {line}", line=line,
-                        field="next_state", got=list(decoded.next_state)[:10],
-                    )
             rows.append(_new_row(TraceRow, _as_tuple(decoded)))
             numbers.append(line)
         if rows:
@@ -450,6 +462,7 @@ class _Reader:
         names_line = first
         if native and first.startswith(b"#"):
             header = TraceHeader.from_document(self.strict_json(first[1:], 1), self.path)
+            self.goal_states = header.goal_states
             names_line = self.handle.readline(LINE_LIMIT + 1)
             self.check_length(names_line)
             if not names_line.strip():
@@ -554,6 +567,20 @@ class _Reader:
         return rows
 
     # ---- shared checks -------------------------------------------------------------------------
+
+    def fix_kinds(self, state: State, line: int) -> None:
+        """The first row's state fixes the width and the kind of each value of every state of
+        the file (states.py: why); the header's goal states must hold the same kinds."""
+        self.state_kinds, self.width_line = kinds_of(state), line
+        for k, goal in enumerate(self.goal_states):
+            position = first_mismatch(self.state_kinds, goal)
+            if position is not None:
+                raise self.kind_error(f"goal_states[{k}]", position, goal[position], 1)
+
+    def kind_error(self, field: str, position: int, value: Any, line: int) -> InputError:
+        """A state value of another kind than the first row's at its position."""
+        expected = kind_expected(self.state_kinds[position], position, f"the state on line {self.width_line}")
+        return InputError(self.path, expected, line=line, field=f"{field}[{position}]", got=kind_got(value))
 
     def check(self, rows: list[TraceRow], lines: Sequence[int]) -> None:
         """Ticks increase; a gap within an episode (a state that is not the previous row's next
@@ -822,11 +849,15 @@ class _Delimited:
                 if not cell.strip() or isinstance(value, float):
                     raise InputError(self.path, f"state values: {_STATE_VALUES}", line=line, field=field, got=_cut(cell))
         reader = self.reader
-        if reader.state_width is None:
-            reader.state_width, reader.width_line = len(state), line
-        elif len(state) != reader.state_width:
-            expected = f"{reader.state_width} state values, like the state on line {reader.width_line}"
+        if reader.state_kinds is None:
+            reader.fix_kinds(state, line)
+        elif len(state) != len(reader.state_kinds):
+            expected = f"{len(reader.state_kinds)} state values, like the state on line {reader.width_line}"
             raise InputError(self.path, expected, line=line, field=field, got=list(state)[:10])
+        # (a state is converted once per distinct text of its row's tail: this costs nothing per row)
+        position = first_mismatch(reader.state_kinds, state)
+        if position is not None:
+            raise reader.kind_error(field, position, state[position], line)
         return state
 
 
