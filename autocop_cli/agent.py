@@ -26,6 +26,7 @@ from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import FileHead, atomic_write_text, load_document
 from autocop_cli.naming import text_problem
 from autocop_cli.sims.base import RandomStream, State
+from autocop_cli.states import check_file_kinds
 
 __all__ = [
     "AtomicAgent", "QParams", "QTable", "RandomStream", "TrainResult", "ValueRow", "agent_stream",
@@ -499,6 +500,7 @@ def load_qtable(path: str | os.PathLike[str]) -> QTable:
     check_sim(document)  # nothing it names is imported
     table = QTable(list(actions), sim=content.sim, provenance=content.provenance)
     width = len(actions)
+    check_file_kinds(document, [entry.state for entry in content.states], lambda i: f"states[{i}].state")
     for i, entry in enumerate(content.states):
         if not entry.state:
             raise document.error(f"states[{i}].state", "a non-empty list of ints, booleans or strings", [])

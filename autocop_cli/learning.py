@@ -105,6 +105,7 @@ from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name, text_problem
+from autocop_cli.states import check_file_kinds
 from autocop_cli.sims import catalog, make
 from autocop_cli.stats import Summary, summarize
 from autocop_cli.tables import text_table
@@ -1306,6 +1307,10 @@ def read_adaptations(path: str | os.PathLike[str]) -> AdaptationsFile:
     if not content.actions:
         raise document.error("actions", "a non-empty list of action names", content.actions)
     check_sim(document)  # nothing it names is imported
+    named = [(f"{key}[{i}].state", entry.state) for key in ("adaptations", "rejected") for i, entry in enumerate(getattr(content, key))]
+    named += [(f"{key}[{i}].path[{k}]", state) for key in ("adaptations", "rejected")
+              for i, entry in enumerate(getattr(content, key)) for k, state in enumerate(entry.path)]
+    check_file_kinds(document, [state for _, state in named], lambda i: named[i][0])
     lists = {
         key: tuple(_read_adaptation(document, entry, f"{key}[{i}]") for i, entry in enumerate(getattr(content, key)))
         for key in ("adaptations", "rejected")

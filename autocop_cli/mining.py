@@ -38,6 +38,7 @@ from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machine_layout, provenance, sha256_file, yaml_flow
 from autocop_cli.parallel import Engine, Progress
 from autocop_cli.naming import context_name, is_context_name, text_problem
+from autocop_cli.states import KIND_NAMES, check_file_kinds, first_mismatch, kind_got, kinds_of
 from autocop_cli.tables import text_table
 from autocop_cli.traces.reader import TraceSpan, read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
@@ -369,14 +370,19 @@ def mine(
 
 
 def parse_state(text: str) -> State:
-    """``"60,0,4"`` -> ``(60, 0, 4)``; values typed like trace cells (int, number, true/false, text)."""
+    """``"60,0,4"`` -> ``(60, 0, 4)``; values typed like the cells of a CSV trace's state
+    (integer, true/false, else text; a number such as 1.5 is no state value)."""
     cells = [c.strip() for c in text.split(",")]
     if not text.strip() or not all(cells):
         raise AutocopError(f"goal state '{text}': expected comma-separated values, like 60,0,4")
     try:
-        return tuple(typed_value(c) for c in cells)
+        state = tuple(typed_value(c) for c in cells)
     except ValueError as exc:
         raise AutocopError(f"goal state '{text[:60]}': expected {exc}") from None
+    for value in state:
+        if isinstance(value, float):
+            raise AutocopError(f"goal state '{text[:60]}': expected integers, true/false or text, got the number {value!r}")
+    return state
 
 
 def goal_for(
@@ -649,12 +655,20 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
 
 def _check_goal_lengths(goal_states: Sequence[State], state: State, path: str) -> None:
     """A goal state given with another number of values than the trace's states is never met:
-    the user mistyped it (the trace's states all have one length, ``traces.md``)."""
+    the user mistyped it (the trace's states all have one length, ``traces.md``); one with
+    another kind of value at a position would be met by the wrong states (``True == 1``) or
+    by none (``"1"``)."""
     for goal in goal_states:
         if len(goal) != len(state):
             raise AutocopError(
                 f"goal state {list(goal)}: {len(goal)} values, but the states of {path} have {len(state)}, "
                 f"like {list(state)}"
+            )
+        position = first_mismatch(kinds_of(state), goal)
+        if position is not None:
+            raise AutocopError(
+                f"goal state {list(goal)}: position {position} holds {kind_got(goal[position])}, but the states of "
+                f"{path} hold {KIND_NAMES[type(state[position])]} there, like {list(state)}"
             )
 
 
@@ -702,7 +716,7 @@ def options_document(option_set: OptionSet) -> dict[str, Any]:
 # decoding alone (tens of thousands of options in a fraction of a second); a hand-edited one by
 # the strict YAML/JSON path, then checked against the same types.
 
-StateValue = int | bool | float | str
+StateValue = int | bool | str  # as in a trace: no numbers (a tabular state is discrete)
 
 
 class _OptionEntry(msgspec.Struct, forbid_unknown_fields=True):
@@ -779,10 +793,17 @@ def read_options(path: str | os.PathLike[str]) -> OptionSet:
     for k, goal in enumerate(content.goal_states):
         if not goal:
             raise document.error(f"goal_states[{k}]", "a non-empty list of state values", [])
+    goals = len(content.goal_states)
+    check_file_kinds(document, [*content.goal_states, *(entry.state for entry in content.states)],
+                     lambda i: f"goal_states[{i}]" if i < goals else f"states[{i - goals}].state")
     states = []
+    seen: set[State] = set()
     for i, entry in enumerate(content.states):
         if not entry.state:
             raise document.error(f"states[{i}].state", "a non-empty list of state values", [])
+        if entry.state in seen:  # (learn keeps one entry a state: the others would be dropped)
+            raise document.error(f"states[{i}].state", "each state once", list(entry.state))
+        seen.add(entry.state)
         for j, o in enumerate(entry.options):
             if not o.actions or not all(o.actions):
                 raise document.error(f"states[{i}].options[{j}].actions", "a non-empty list of action names", list(o.actions))

@@ -284,7 +284,7 @@ def test_adaptations_file_round_trip_sorted_by_state(tmp_path):
     path = tmp_path / "adaptations.yaml"
     adaptations = [
         Adaptation("Context_60_0_1", (60, 0, 1), ("steer_left", "steer_right"), 7.25, 7.3, 656),
-        Adaptation("Context_2_3_false", (2, 3, False), ("south", "dropoff"), 1.0, 1.0, 4),
+        Adaptation("Context_2_3_1", (2, 3, 1), ("south", "dropoff"), 1.0, 1.0, 4),
     ]
     write_adaptations(path, adaptations, actions=["a", "b"], sim={"sim": "driving", "params": {}},
                       qtable="qtable.json", provenance={"seed": 0}, selection={"select": "tolerance"})

@@ -372,15 +372,15 @@ def test_committed_driving_trace_yields_the_paper_overtakes():
 def test_options_file_is_the_yaml_of_its_document(tmp_path):
     import yaml
 
-    states = (
-        StateOptions((2, 3, False), (Option(("east", "Context_2_4_false"), 3, -1e-7), Option(("on", "60"), 1, 12.5))),
-        StateOptions(("x y", 1.5e-7, -4), (Option(("a b", 'q"uote'), 2, 1 / 3),)),
+    states = (  # (each position of a state holds one kind of value: states.py)
+        StateOptions(("east", 3, False), (Option(("east", "Context_2_4_false"), 3, -1e-7), Option(("on", "60"), 1, 12.5))),
+        StateOptions(("x y", -4, True), (Option(("a b", 'q"uote'), 2, 1 / 3),)),
     )
-    option_set = OptionSet(states, None, MineParams(), {"command": "mine"}, ((4, 1, True),))
+    option_set = OptionSet(states, None, MineParams(), {"command": "mine"}, (("goal", 1, True),))
     path = tmp_path / "options.yaml"
     write_options(path, option_set)
     assert json.loads(path.read_text()) == options_document(option_set)
-    assert yaml.safe_load(path.read_text().replace("1.5e-7", "1.5e-07")) == options_document(option_set)
+    assert yaml.safe_load(path.read_text()) == options_document(option_set)
     assert '{"actions":["east","Context_2_4_false"],"count":3,"mean_return":-0.0}' in path.read_text()
     assert read_options(path).states[1].options[0].mean_return == round(1 / 3, 6)
     empty = OptionSet((), None, MineParams(), {}, ())

@@ -397,3 +397,99 @@ def test_the_csv_memo_is_bounded_in_bytes(tmp_path, monkeypatch):
     tracemalloc.stop()
     assert count == 400
     assert peak < 4 << 20  # 8 MB of distinct rows; the memo keeps about 1 MB of them
+
+
+# ---- one kind of value at each position of a state (autocop_cli/states.py) ---------------------
+
+KIND_RULE = "(each position of a state holds one kind of value: boolean, integer or string)"
+
+
+def kind_row(t: int, state: str, next_state: str | None = None) -> str:
+    return (f'{{"t":{t},"episode":0,"state":{state},"action":"a","reward":1.0,'
+            f'"next_state":{next_state or state},"done":false}}\n')
+
+
+@pytest.mark.parametrize("name, text, expected", [
+    # True == 1 and hash(True) == hash(1): read as is, [true,2] and [1,2] would be one state
+    ("a boolean where an integer was", kind_row(0, "[1,2]") + kind_row(1, "[true,2]"),
+     "t.jsonl:2: field 'state[0]': expected an integer like position 0 of the state on line 1 "
+     f"{KIND_RULE}, got a boolean: true"),
+    ("an integer where a boolean was", kind_row(0, "[true,2]") + kind_row(1, "[true,2]", "[1,2]"),
+     "t.jsonl:2: field 'next_state[0]': expected a boolean like position 0 of the state on line 1"),
+    # [1,"2"] and [1,2] are two states that name one context, Context_1_2
+    ("a string where an integer was", kind_row(0, "[1,2]") + kind_row(1, '[1,"2"]'),
+     """t.jsonl:2: field 'state[1]': expected an integer like position 1 of the state on line 1 """
+     f"""{KIND_RULE}, got a string: "2\""""),
+    ("the first row's own next_state", kind_row(0, '["a",2]', '["a",false]'),
+     "t.jsonl:1: field 'next_state[1]': expected an integer like position 1 of the state on line 1"),
+    ("after a blank line and past the first block", "\n" + kind_row(0, "[1,2]") + "".join(
+        kind_row(t, "[1,2]") for t in range(1, 2000)) + kind_row(2000, "[1,false]"),
+     "t.jsonl:2002: field 'state[1]': expected an integer like position 1 of the state on line 2"),
+    ("a header goal state", '{"schema":"autocop/trace@1","sim":null,"goal_states":[[true,2]]}\n' + kind_row(0, "[1,2]"),
+     "t.jsonl:1: field 'goal_states[0][0]': expected an integer like position 0 of the state on line 2"),
+])
+def test_a_state_value_of_another_kind_than_the_first_rows_is_refused(tmp_path, name, text, expected):
+    path = write_text(tmp_path, "t.jsonl", text)
+    with pytest.raises(InputError) as caught:
+        all_rows(path, on_warning=lambda m: None)
+    assert str(caught.value).startswith(f"{tmp_path}/{expected}")
+
+
+@pytest.mark.parametrize("name, suffix, text, mapping, expected", [
+    ("a text cell in a numbered integer column", "csv",
+     "t,episode,state.0,state.1,action,reward,next_state.0,next_state.1,done\n"
+     "0,0,1,2,a,1,1,2,false\n1,0,1,idle,a,1,1,2,false\n", None,
+     """:3: field 'state[1]': expected an integer like position 1 of the state on line 2 """
+     f"""{KIND_RULE}, got a string: "idle\""""),
+    ("a boolean in a JSON list state", "csv",
+     't,episode,state,action,reward,next_state,done\n0,0,"[1,2]",a,1,"[1,2]",false\n1,0,"[1,2]",a,1,"[1,true]",false\n', None,
+     ":3: field 'next_state[1]': expected an integer like position 1 of the state on line 2"),
+    ("a quoted number is a number in CSV", "csv",  # (CSV has no types: a cell is typed by what it holds)
+     't,episode,state.0,action,reward,next_state.0,done\n0,0,x,a,1,x,false\n1,0,"7",a,1,x,false\n', None,
+     ":3: field 'state[0]': expected a string like position 0 of the state on line 2"),
+    ("a mapped log", "log", "speed,act,next\n60,L,60\nfast,L,60\n", "{state: [speed], action: act, next_state: [next]}",
+     ":3: field 'state[0]': expected an integer like position 0 of the state on line 2"),
+])
+def test_csv_and_mapped_cells_hold_one_kind_a_position(tmp_path, name, suffix, text, mapping, expected):
+    path = write_text(tmp_path, f"t.{suffix}", text)
+    kwargs = {}
+    if mapping is not None:
+        kwargs["mapping"] = write_text(tmp_path, "map.yaml", mapping)
+    with pytest.raises(InputError) as caught:
+        all_rows(path, on_warning=lambda m: None, **kwargs)
+    assert str(caught.value).startswith(f"{path}{expected}")
+
+
+def test_states_of_one_kind_a_position_read_as_before(tmp_path):
+    text = kind_row(0, '[1,true,"x"]') + kind_row(1, '[-5,false,"7"]')
+    header, rows = all_rows(write_text(tmp_path, "t.jsonl", text), on_warning=lambda m: None)
+    assert [row.state for row in rows] == [(1, True, "x"), (-5, False, "7")]
+    csv_text = "t,episode,state.0,state.1,action,reward,next_state.0,next_state.1,done\n0,0,1,True,a,1,2,false,false\n"
+    header, rows = all_rows(write_text(tmp_path, "t.csv", csv_text))
+    assert rows[0].state == (1, True) and rows[0].next_state == (2, False)
+
+
+def test_a_span_judges_kinds_by_the_files_first_row(tmp_path):
+    from autocop_cli.traces.reader import TraceSpan
+
+    text = kind_row(0, "[1,2]") + "".join(kind_row(t, "[1,2]") for t in range(1, 3000)) + kind_row(3000, "[true,2]")
+    path = write_text(tmp_path, "t.jsonl", text)
+    start = len(text) // 2
+    header, batches = read_trace(path, on_warning=lambda m: None, span=TraceSpan(start, len(text)))
+    with pytest.raises(InputError, match=r"t.jsonl:3001: field 'state\[0\]': expected an integer like position 0 of the state on line 1 "):
+        list(batches)
+
+
+def test_mine_refuses_a_trace_whose_states_change_kind_and_writes_nothing(tmp_path):
+    path = write_text(tmp_path, "mixed.jsonl", kind_row(0, "[1,2]") + kind_row(1, "[1,2]", "[true,2]"))
+    out = tmp_path / "options.yaml"
+    result = subprocess.run(
+        [sys.executable, "-m", "autocop_cli", "mine", str(path), "--goal-state", "1,3", "-o", str(out)],
+        capture_output=True, text=True,
+    )
+    assert result.returncode == 1
+    assert result.stderr.strip().splitlines() == [
+        f"error: {path}:2: field 'next_state[0]': expected an integer like position 0 of the state on line 1 "
+        f"{KIND_RULE}, got a boolean: true"
+    ]
+    assert not out.exists()

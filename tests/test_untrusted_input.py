@@ -270,3 +270,77 @@ def test_a_machine_file_reads_the_same_in_any_layout_and_a_repeated_key_is_refus
     (tmp_path / name).write_text(text[:first] + '"actions":["x"],' + text[first:])
     with pytest.raises(InputError, match="expected each key once, got 'actions' a second time"):
         read(tmp_path / name)
+
+
+# ---- states: one kind of value at each position, each state once (autocop_cli/states.py) -------
+
+KIND_RULE = "(each position of a state holds one kind of value: boolean, integer or string)"
+OPTION = {"actions": ["a", "a"], "count": 2, "mean_return": 1.0}
+
+
+def options_with_states(path, states, goal_states=()) -> None:
+    """An options file that is not in autocop's layout (so read by the strict reader): the
+    goal states on line 1, each state on a line of its own from line 4."""
+    path.write_text(
+        f'{{"schema": "autocop/options@1", "sim": null, "goal_states": {json.dumps(list(goal_states))},\n'
+        '"mining": {"max_len": 10, "min_len": 2, "min_count": 1, "gamma": 0.6},\n"states": [\n'
+        + ",\n".join(json.dumps({"state": state, "options": [OPTION]}) for state in states) + "\n]}\n"
+    )
+
+
+@pytest.mark.parametrize("name, states, goal_states, expected", [
+    # (True, 2) == (1, 2): learn's tables would hold them as one state
+    ("a boolean where an integer was", [[1, 2], [True, 2]], [],
+     f":5: field 'states[1].state[0]': expected an integer like position 0 of states[0].state on line 4 {KIND_RULE}, "
+     "got a boolean: true"),
+    ("a goal state of another kind", [[1, 2]], [[True, 2]],
+     ":4: field 'states[0].state[0]': expected a boolean like position 0 of goal_states[0] on line 1"),
+    ("a state twice", [[1, 2], [1, 2]], [], ":5: field 'states[1].state': expected each state once, got [1, 2]"),
+    ("a number in a state", [[1.0, 2]], [], ":4: field 'states[0].state[0]': expected true or false, an integer or a string, got 1.0"),
+])
+def test_options_states_never_merge(tmp_path, name, states, goal_states, expected):
+    from autocop_cli.errors import InputError
+    from autocop_cli.mining import read_options
+
+    path = tmp_path / "options.yaml"
+    options_with_states(path, states, goal_states)
+    with pytest.raises(InputError) as caught:
+        read_options(path)
+    assert str(caught.value).startswith(f"{path}{expected}")
+
+
+def test_a_qtable_state_of_another_kind_is_refused_not_taken_for_a_repeat(tmp_path, capsys):
+    path = tmp_path / "qtable.json"
+    path.write_text('{"schema": "autocop/qtable@1", "provenance": {}, "sim": null, "actions": ["a"], "states": [\n'
+                    '{"state": [1, 2], "atomic": [0.5]},\n{"state": ["1", 2], "atomic": [0.0]},\n'
+                    '{"state": [true, 2], "atomic": [0.0]}]}\n')
+    status, lines = run_autocop(capsys, "evaluate", "--adaptations", str(tmp_path), "--qtable", str(path), "--sim", "driving")
+    assert status == 1
+    assert lines == [f"error: {path}:3: field 'states[1].state[0]': expected an integer like position 0 of "
+                     f"states[0].state on line 2 {KIND_RULE}, got a string: \"1\""]
+
+
+def test_adaptations_states_and_paths_hold_one_kind_a_position(tmp_path):
+    from autocop_cli.errors import InputError
+    from autocop_cli.learning import read_adaptations
+
+    entry = {"context": "Context_60_0_1", "state": [60, 0, 1], "actions": ["a", "a"], "q": 1.0, "best_atomic_q": 0.5,
+             "count": 3, "path": [[60, 0, 1], [60, False, 1]]}
+    path = tmp_path / "adaptations.yaml"
+    path.write_text(json.dumps({"schema": "autocop/adaptations@1", "sim": None, "actions": ["a"], "adaptations": [entry]}))
+    with pytest.raises(InputError, match=r"field 'adaptations\[0\]\.path\[1\]\[1\]': expected an integer like position 1 of "
+                                         r"adaptations\[0\]\.state on line 1 .*got a boolean: false"):
+        read_adaptations(path)
+
+
+@pytest.mark.parametrize("goal, expected", [
+    ("true,2", "error: goal state [True, 2]: position 0 holds a boolean: true, but the states of {trace} hold an integer there, like [1, 2]"),
+    ("1.0,2", "error: goal state '1.0,2': expected integers, true/false or text, got the number 1.0"),
+])
+def test_a_goal_state_of_another_kind_than_the_traces_is_refused(tmp_path, capsys, goal, expected):
+    trace = tmp_path / "t.jsonl"
+    trace.write_text('{"t":0,"episode":0,"state":[1,2],"action":"a","reward":1,"next_state":[1,2],"done":false}\n')
+    out = tmp_path / "options.yaml"
+    status, lines = run_autocop(capsys, "mine", str(trace), "--goal-state", goal, "-o", str(out))
+    assert (status, lines) == (1, [expected.format(trace=trace)])
+    assert not out.exists()
