@@ -14,6 +14,7 @@ from collections.abc import Collection, Sequence
 def text_table(header: Sequence[str], rows: Sequence[Sequence[str]], right: Collection[int] = ()) -> str:
     """``header`` and ``rows`` as aligned columns, two spaces apart; the columns in ``right`` (their
     indices) are right-aligned, the others left-aligned."""
+    from rich.cells import cell_len
     from rich.console import Console
     from rich.table import Table
 
@@ -22,6 +23,10 @@ def text_table(header: Sequence[str], rows: Sequence[Sequence[str]], right: Coll
         table.add_column(name, justify="right" if i in right else "left", no_wrap=True)
     for row in rows:
         table.add_row(*row)
+    # As wide as the widest row: a console narrower than a row makes Rich squeeze the other
+    # columns, down to nothing (a top option of long action names would hide its state).
+    widths = [max(map(cell_len, column)) for column in zip(header, *rows)]
+    width = max(10_000, sum(widths) + 2 * len(widths))
     out = io.StringIO()
-    Console(file=out, width=10_000, color_system=None, force_terminal=False, legacy_windows=False).print(table)
+    Console(file=out, width=width, color_system=None, force_terminal=False, legacy_windows=False).print(table)
     return "\n".join(line.rstrip() for line in out.getvalue().splitlines() if line.strip())

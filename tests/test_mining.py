@@ -405,3 +405,19 @@ def test_sim_goal_events_on_a_foreign_log_match_the_recorded_events(tmp_path):
     from_sim = mine_trace(plain, sim="warehouse")
     assert from_sim.sim["sim"] == "warehouse"
     assert from_sim.states == recorded.states and len(recorded.states) > 10
+
+
+def test_the_summary_keeps_every_column_whatever_the_length_of_the_action_names():
+    """A top option of 5,000-character action names used to squeeze the state column out of
+    the table (Rich fits a table to its console's width)."""
+    from autocop_cli.mining import summary
+
+    name = "a" * 5000
+    option_set = OptionSet(
+        (StateOptions((0, 0), (Option((name, name + "b"), 3, -1.0),)), StateOptions((1, 0), (Option((name,) * 3, 2, -2.0),))),
+        None, MineParams(), {}, (),
+    )
+    lines = summary(option_set).splitlines()
+    assert lines[1].split() == ["state", "executions", "top", "option"]
+    assert lines[2] == f"[0, 0]           3  {name}, {name}b"
+    assert lines[3] == f"[1, 0]           2  {name}, {name}, {name}"
