@@ -1483,7 +1483,9 @@ def summary(result: LearnResult, sim: str) -> str:
         + ")",
     ]
     lines += [c.line() for c in result.checks if c.verdict != "kept"]
-    if not result.adaptations:
+    if not with_options:
+        lines.append("no adaptations: the options file holds no option to choose (autocop mine found none)")
+    elif not result.adaptations:
         lines.append(f"no adaptations: no option is worth more than the best atomic action at decision cost "
                      f"{result.decision_cost:g}" + (" once the gate has checked it" if result.rejected else ""))
     paper = PAPER_ADAPTATIONS.get(sim, {})

@@ -421,3 +421,23 @@ def test_the_summary_keeps_every_column_whatever_the_length_of_the_action_names(
     assert lines[1].split() == ["state", "executions", "top", "option"]
     assert lines[2] == f"[0, 0]           3  {name}, {name}b"
     assert lines[3] == f"[1, 0]           2  {name}, {name}, {name}"
+
+
+def test_mining_no_option_says_why_and_learn_does_not_blame_the_values(tmp_path):
+    """A trace whose one episode never reaches the goal: mine says what no sequence reached,
+    and learn that there was nothing to choose (it said no option was worth more than the best
+    atomic action)."""
+    rows = [TraceRow(t, 0, (t % 4, 0), "east", -1.0, ((t + 1) % 4, 0), False) for t in range(40)]
+    write_trace(tmp_path / "t.jsonl", rows, header=None)
+    result = run_cli("t.jsonl", "--goal-state", "9,9", "-o", "o.yaml", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.splitlines()[:2] == [
+        "0 options in 0 states",
+        "no option: no sequence of 2 to 10 actions ends at a goal state ([9, 9]), a goal event or an episode's termination",
+    ]
+    learned = subprocess.run(
+        [sys.executable, "-m", "autocop_cli", "learn", "o.yaml", "--sim", "warehouse", "--episodes", "2", "-o", "a.yaml"],
+        cwd=tmp_path, capture_output=True, text=True,
+    )
+    assert learned.returncode == 0, learned.stderr
+    assert "no adaptations: the options file holds no option to choose (autocop mine found none)" in learned.stdout.splitlines()
