@@ -493,3 +493,27 @@ def test_mine_refuses_a_trace_whose_states_change_kind_and_writes_nothing(tmp_pa
         f"{KIND_RULE}, got a boolean: true"
     ]
     assert not out.exists()
+
+
+# ---- files as users' tools write them --------------------------------------------------------
+
+SPREADSHEET_ROWS = "t;episode;state.0;action;reward;next_state.0;done\r\n0;0;1;a;1;2;false\r\n"
+
+
+@pytest.mark.parametrize("name, data, expected", [
+    # European spreadsheets save CSV with ';' (the error named the whole header row an unknown column)
+    ("separated by ';'", "\ufeff" + SPREADSHEET_ROWS,
+     "expected columns separated by ',' (these seem separated by ';', as some spreadsheets write CSV: save it "
+     "with ',', or read it with --mapping and delimiter: ';')"),
+    ("separated by tabs", SPREADSHEET_ROWS.replace(";", "\t"), "expected columns separated by ',' (these seem separated by '\\t'"),
+    # autocop's CSV opened and saved again by a program that quotes the '# {...}' line and splits it at its commas
+    ("the header line saved again", '\ufeff"# {""schema"":""autocop/trace@1""","sim:""driving"""\r\nt,episode\r\n',
+     "expected the column names (line 1 is autocop's '# {header JSON}' line, split into cells by a program that "
+     "saved the file again: remove it, or put it back as autocop wrote it)"),
+])
+def test_a_csv_another_program_saved_is_refused_saying_what_happened(tmp_path, name, data, expected):
+    path = write_text(tmp_path, "t.csv", data.encode("utf-8"))
+    with pytest.raises(InputError) as caught:
+        all_rows(path)
+    message = str(caught.value)
+    assert message.startswith(f"{path}:1: field '") and f"': {expected}" in message

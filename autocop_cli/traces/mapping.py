@@ -160,7 +160,8 @@ def native_mapping(names: list[str], path: str, line: int) -> TraceMapping:
             raise InputError(path, f"a named trace column{hint}", line=line, field=f"column {index + 1}",
                              got="a column with no name")
         else:
-            raise InputError(path, f"a trace column: {known}", line=line, field=_cut(name), got="an unknown column")
+            expected = _misread(names, index) or f"a trace column: {known}"
+            raise InputError(path, expected, line=line, field=_cut(name), got="an unknown column")
 
     def state_columns(key: str) -> tuple[tuple[Column, ...], bool]:
         positions = numbered[key]
@@ -189,6 +190,22 @@ def native_mapping(names: list[str], path: str, line: int) -> TraceMapping:
         json_states=json_state,
         **{k: found[k] for k in ("done", "t", "episode", "source", "event", "ticks") if k in found},
     )
+
+
+def _misread(names: list[str], index: int) -> str | None:
+    """What the header row should be, when its first name shows what another program did to
+    the file (None: nothing to say but the known columns)."""
+    if index != 0:
+        return None
+    if names[0].startswith("#"):
+        return ("the column names (line 1 is autocop's '# {header JSON}' line, split into cells by a program that "
+                "saved the file again: remove it, or put it back as autocop wrote it)")
+    separator = next((c for c in ";\t|" if c in names[0]), None)
+    if len(names) > 1 or separator is None:
+        return None
+    shown = "\\t" if separator == "\t" else separator
+    return (f"columns separated by ',' (these seem separated by '{shown}', as some spreadsheets write CSV: "
+            f"save it with ',', or read it with --mapping and delimiter: '{shown}')")
 
 
 def resolve(mapping: TraceMapping, names: list[str] | None, path: str, mapping_name: str) -> dict[str, Any]:
