@@ -38,7 +38,7 @@ from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machine_layout, provenance, sha256_file, yaml_flow
 from autocop_cli.parallel import Engine, Progress
 from autocop_cli.naming import context_name, is_context_name, text_problem
-from autocop_cli.states import KIND_NAMES, check_file_kinds, first_mismatch, kind_got, kinds_of
+from autocop_cli.states import check_file_kinds, state_mismatch, state_text
 from autocop_cli.tables import text_table
 from autocop_cli.traces.reader import TraceSpan, read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
@@ -659,17 +659,9 @@ def _check_goal_lengths(goal_states: Sequence[State], state: State, path: str) -
     another kind of value at a position would be met by the wrong states (``True == 1``) or
     by none (``"1"``)."""
     for goal in goal_states:
-        if len(goal) != len(state):
-            raise AutocopError(
-                f"goal state {list(goal)}: {len(goal)} values, but the states of {path} have {len(state)}, "
-                f"like {list(state)}"
-            )
-        position = first_mismatch(kinds_of(state), goal)
-        if position is not None:
-            raise AutocopError(
-                f"goal state {list(goal)}: position {position} holds {kind_got(goal[position])}, but the states of "
-                f"{path} hold {KIND_NAMES[type(state[position])]} there, like {list(state)}"
-            )
+        problem = state_mismatch(goal, state)
+        if problem is not None:
+            raise AutocopError(f"goal state {state_text(goal)}: " + problem.format(source=f"the states of {path}"))
 
 
 def merge_spans(parts: Sequence[MinedFile]) -> MinedFile:

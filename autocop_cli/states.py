@@ -98,3 +98,23 @@ def check_file_kinds(document: Document, states: Sequence[Sequence[Any]], field_
     kind = type(states[mismatch.first][mismatch.position])
     raise document.error(f"{field_of(mismatch.index)}[{mismatch.position}]",
                          kind_expected(kind, mismatch.position, first_seen), kind_got(states[mismatch.index][mismatch.position]))
+
+
+def state_mismatch(state: Sequence[Any], reference: Sequence[Any]) -> str | None:
+    """How ``state`` differs in shape from ``reference`` (a state of the trace or simulator it
+    should match): ``"2 values"`` or ``"a boolean: true at position 0"``, with what the
+    reference holds (None: the same width and kinds). A state of another width is never met; one
+    of other kinds is met by the wrong states (``True == 1``) or by none (``"1"``)."""
+    if len(state) != len(reference):
+        return f"{len(state)} values, but {{source}} have {len(reference)}, like {state_text(reference)}"
+    position = first_mismatch(kinds_of(reference), state)
+    if position is None:
+        return None
+    return (f"position {position} holds {kind_got(state[position])}, but {{source}} hold "
+            f"{KIND_NAMES[type(reference[position])]} there, like {state_text(reference)}")
+
+
+def state_text(state: Sequence[Any]) -> str:
+    """A state as a message shows it: as JSON (``[0, 0, true]``), its start only when long."""
+    text = json.dumps(list(state[:20]))
+    return text if len(state) <= 20 else text[:-1] + ", ...]"

@@ -275,7 +275,7 @@ def test_a_machine_file_reads_the_same_in_any_layout_and_a_repeated_key_is_refus
 # ---- states: one kind of value at each position, each state once (autocop_cli/states.py) -------
 
 KIND_RULE = "(each position of a state holds one kind of value: boolean, integer or string)"
-OPTION = {"actions": ["a", "a"], "count": 2, "mean_return": 1.0}
+OPTION = {"actions": ["east", "east"], "count": 2, "mean_return": 1.0}
 
 
 def options_with_states(path, states, goal_states=()) -> None:
@@ -334,7 +334,7 @@ def test_adaptations_states_and_paths_hold_one_kind_a_position(tmp_path):
 
 
 @pytest.mark.parametrize("goal, expected", [
-    ("true,2", "error: goal state [True, 2]: position 0 holds a boolean: true, but the states of {trace} hold an integer there, like [1, 2]"),
+    ("true,2", "error: goal state [true, 2]: position 0 holds a boolean: true, but the states of {trace} hold an integer there, like [1, 2]"),
     ("1.0,2", "error: goal state '1.0,2': expected integers, true/false or text, got the number 1.0"),
 ])
 def test_a_goal_state_of_another_kind_than_the_traces_is_refused(tmp_path, capsys, goal, expected):
@@ -344,3 +344,19 @@ def test_a_goal_state_of_another_kind_than_the_traces_is_refused(tmp_path, capsy
     status, lines = run_autocop(capsys, "mine", str(trace), "--goal-state", goal, "-o", str(out))
     assert (status, lines) == (1, [expected.format(trace=trace)])
     assert not out.exists()
+
+
+@pytest.mark.parametrize("state, expected", [
+    # mined from another system's log: never met, and learn said that no option was worth it
+    ([0, 0], "error: options: state [0, 0]: 2 values, but the states of warehouse have 3, like [0, 0, true]"),
+    # (0, 0, 1) == (0, 0, True): the option would run in the warehouse's state (0, 0, True)
+    ([0, 0, 1], "error: options: state [0, 0, 1]: position 2 holds an integer: 1, but the states of warehouse hold "
+                "a boolean there, like [0, 0, true]"),
+])
+def test_learn_refuses_options_whose_states_are_not_shaped_like_the_simulators(tmp_path, capsys, state, expected):
+    path = tmp_path / "options.yaml"
+    options_with_states(path, [state])
+    out = tmp_path / "out" / "adaptations.yaml"
+    status, lines = run_autocop(capsys, "learn", str(path), "--sim", "warehouse", "--episodes", "2", "-o", str(out))
+    assert (status, lines) == (1, [expected])
+    assert not out.parent.exists() or not any(out.parent.iterdir())
