@@ -20,6 +20,7 @@ from typing import Any, NamedTuple
 from autocop_cli.fileio import Document, UnquotedText, field_path, line_of
 
 KIND_NAMES = {bool: "a boolean", int: "an integer", str: "a string"}
+_OTHER_NAMES = {float: "a number", list: "a list", dict: "an object"}  # what no state holds
 RULE = "each position of a state holds one kind of value: boolean, integer or string"
 
 
@@ -37,7 +38,10 @@ def kind_expected(kind: type, position: int, first_seen: str) -> str:
 def kind_got(value: Any) -> UnquotedText:
     """A value of the wrong kind as an error line shows it: its kind, then its JSON text
     (``a string: "2"``; cut to a line's length by the error)."""
-    return UnquotedText(f"{KIND_NAMES.get(type(value), 'a value')}: {json.dumps(value)[:200]}")
+    if value is None:
+        return UnquotedText("null")
+    name = KIND_NAMES.get(type(value)) or _OTHER_NAMES.get(type(value), "a value")
+    return UnquotedText(f"{name}: {json.dumps(value)[:200]}")
 
 
 def first_mismatch(kinds: Sequence[type], state: Sequence[Any]) -> int | None:

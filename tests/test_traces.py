@@ -317,8 +317,8 @@ ROW = '{"t":%d,"episode":0,"state":[%d,0],"action":"a","reward":1.0,"next_state"
         ("big.jsonl", (ROW % (2, 2, 3)).replace('"t":2', '"t":' + "9" * 5000), r"big\.jsonl:3: field 't': expected a tick index \(an integer from 0 to 2\*\*63-1\), got '9999"),
         ("huge.jsonl", ROW % (2, 10**20, 3), r"huge\.jsonl:3: field 'state': expected a non-empty list of state values: integers \(within 64 bits\)"),
         ("deep.jsonl", (ROW % (2, 2, 3)).replace("[2,0]", "[" * 100_000 + "]" * 100_000), r"deep\.jsonl:3: field 'state'"),
-        ("list.jsonl", (ROW % (2, 2, 3)).replace("[2,0]", "[[2],0]"), r"list\.jsonl:3: field 'state': .*got \[\[2\], 0\]"),
-        ("float.jsonl", (ROW % (2, 2, 3)).replace("[2,0]", "[2.5,0]"), r"float\.jsonl:3: field 'state'"),
+        ("list.jsonl", (ROW % (2, 2, 3)).replace("[2,0]", "[[2],0]"), r"list\.jsonl:3: field 'state\[0\]': expected a state value \(an integer .*got a list: \[2\]"),
+        ("float.jsonl", (ROW % (2, 2, 3)).replace("[2,0]", "[2.5,0]"), r"float\.jsonl:3: field 'state\[0\]': expected a state value .*got a number: 2\.5"),
         ("surrogate.jsonl", (ROW % (2, 2, 3)).replace('"a"', '"\\ud800"'), r"surrogate\.jsonl:3: expected text without lone surrogates"),
     ],
 )
@@ -517,3 +517,37 @@ def test_a_csv_another_program_saved_is_refused_saying_what_happened(tmp_path, n
         all_rows(path)
     message = str(caught.value)
     assert message.startswith(f"{path}:1: field '") and f"': {expected}" in message
+
+
+CSV_HEAD = "t,episode,state.0,state.1,action,reward,next_state.0,next_state.1,done\n"
+
+
+@pytest.mark.parametrize("name, suffix, data, expected", [
+    # pandas' to_csv of a column of lists writes str(list): Python's spelling, not JSON
+    ("a column of Python lists", "csv", 't,episode,state,action,reward,next_state,done\n0,0,"[0, 0, True]",west,-1.0,"[0, 1, True]",False\n',
+     ":2: field 'state': expected a JSON list of state values: integers (within 64 bits), booleans or strings (this is a "
+     "Python list: JSON writes true, false, null and \"text\"; write each state with json.dumps), got '[0, 0, True]'"),
+    # pandas writes an integer column that has a missing value as floats, and the gap as an empty cell
+    ("an integer column written as floats", "csv", CSV_HEAD + "0,0,0.0,1,a,1.0,1.0,1,False\n",
+     ":2: field 'state[0]': expected a state value (an integer within 64 bits, a boolean or a string; 0.0 is a number: "
+     "write 0), got a number: 0.0"),
+    ("an empty state cell", "csv", CSV_HEAD + "0,0,,1,a,1.0,1,1,False\n",
+     ":2: field 'state[0]': expected a state value (an integer within 64 bits, a boolean or a string), got an empty cell"),
+    ("null in a state", "jsonl", kind_row(0, "[1,2]") + kind_row(1, "[null,2]", "[1,2]"),
+     ":2: field 'state[0]': expected a state value (an integer within 64 bits, a boolean or a string), got null"),
+    ("a whole number with a point", "jsonl", kind_row(0, "[1,2]") + kind_row(1, "[1,2]", "[1,2.0]"),
+     ":2: field 'next_state[1]': expected a state value (an integer within 64 bits, a boolean or a string; 2.0 is a "
+     "number: write 2), got a number: 2.0"),
+    ("a nested list", "jsonl", kind_row(0, "[[1,2],3]"),
+     ":1: field 'state[0]': expected a state value (an integer within 64 bits, a boolean or a string), got a list: [1, 2]"),
+    # an empty sheet saved as CSV UTF-8 is its byte order mark (the error said a 't' column was missing, "got 'none'")
+    ("only a byte order mark", "csv", b"\xef\xbb\xbf", ": expected a trace: a header row and rows, found an empty file (only a byte order mark)"),
+    # (the error said the file held only a header)
+    ("only blank lines", "jsonl", "\n \n\r\n", ": expected at least one trace row, found none (the file holds only blank lines)"),
+    ("only a header row", "csv", CSV_HEAD.replace("\n", "\r\n"), ": expected at least one trace row, found none (the file holds only a header)"),
+])
+def test_users_files_are_refused_naming_the_value_and_what_to_write(tmp_path, name, suffix, data, expected):
+    path = write_text(tmp_path, f"t.{suffix}", data)
+    with pytest.raises(InputError) as caught:
+        all_rows(path, on_warning=lambda m: None)
+    assert str(caught.value) == f"{path}{expected}"

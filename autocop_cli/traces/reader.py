@@ -47,6 +47,7 @@ from typing import Annotated, Any, NamedTuple, Union
 import msgspec
 
 from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.fileio import UnquotedText
 from autocop_cli.states import first_mismatch, kind_expected, kind_got, kinds_of
 from autocop_cli.traces.mapping import TraceMapping, load_mapping, native_mapping, resolve
 from autocop_cli.traces.schema import DEFAULT_SOURCE, OPTIONAL_FIELDS, ROW_FIELDS, State, TraceHeader, TraceRow
@@ -260,6 +261,8 @@ class _Reader:
         if first.startswith(b"\xef\xbb\xbf"):
             first = first[3:]
             self.data_start = 3
+            if not first:  # (what a spreadsheet saves for an empty sheet)
+                raise InputError(self.path, f"a trace: {what} and rows, found an empty file (only a byte order mark)")
         elif first[0] == 0 or first[1:2] == b"\0":
             raise InputError(self.path, "UTF-8 text", line=1, got="UTF-16 or UTF-32 text (NUL bytes between the characters)")
         self.check_length(first)
@@ -360,9 +363,15 @@ class _Reader:
             if "of length" in message:
                 expected = f"{len(self.state_kinds)} state values, like the state on line {self.width_line}"
                 return InputError(self.path, expected, line=line, field=field, got=got)
-            if match.group(2) is not None and re.search(r", got `(bool|int|str)`", message):
-                position = int(match.group(2))
-                return self.kind_error(field, position, msgspec.json.decode(bytes(value))[position], line)
+        if field in ("state", "next_state") and match.group(2) is not None and ", got `" in message:
+            position = int(match.group(2))
+            try:
+                held = msgspec.json.decode(bytes(value))[position]
+            except _DECODE_ERRORS:  # (nested too deep to decode generically)
+                return InputError(self.path, EXPECTED[field], line=line, field=field, got=got)
+            if self.state_kinds is not None and re.search(r", got `(bool|int|str)`", message):
+                return self.kind_error(field, position, held, line)
+            return self.not_a_state_value(f"{field}[{position}]", held, line)  # a number, null, a list, an object
         return InputError(self.path, EXPECTED[field], line=line, field=field, got=got)
 
     # ---- JSONL ---------------------------------------------------------------------------------
@@ -577,6 +586,14 @@ class _Reader:
             if position is not None:
                 raise self.kind_error(f"goal_states[{k}]", position, goal[position], 1)
 
+    def not_a_state_value(self, field: str, value: Any, line: int, empty: bool = False) -> InputError:
+        """A value no state holds (a number, null, a list, or an ``empty`` CSV cell)."""
+        written = ""
+        if isinstance(value, float) and value.is_integer():  # (pandas writes an integer column with a gap as floats)
+            written = f"; {value!r} is a number: write {int(value)}"
+        expected = f"a state value (an integer within 64 bits, a boolean or a string{written})"
+        return InputError(self.path, expected, line=line, field=field, got=UnquotedText("an empty cell") if empty else kind_got(value))
+
     def kind_error(self, field: str, position: int, value: Any, line: int) -> InputError:
         """A state value of another kind than the first row's at its position."""
         expected = kind_expected(self.state_kinds[position], position, f"the state on line {self.width_line}")
@@ -603,7 +620,8 @@ class _Reader:
 
     def finish(self) -> None:
         if self.previous is None:
-            raise InputError(self.path, "at least one trace row, found none (the file holds only a header)")
+            holds = "only a header" if self.data_line > 1 else "only blank lines"
+            raise InputError(self.path, f"at least one trace row, found none (the file holds {holds})")
 
 
 class _Delimited:
@@ -842,12 +860,16 @@ class _Delimited:
             try:
                 state = _decode_state(cells[0].strip())
             except _DECODE_ERRORS:
-                raise InputError(self.path, f"a JSON list of state values: {_STATE_VALUES}", line=line, field=field, got=_cut(cells[0])) from None
+                hint = ""
+                if _PYTHON_LIST.search(cells[0]):  # pandas' to_csv of a column of lists writes str(list)
+                    hint = " (this is a Python list: JSON writes true, false, null and \"text\"; write each state with json.dumps)"
+                raise InputError(self.path, f"a JSON list of state values: {_STATE_VALUES}{hint}", line=line, field=field,
+                                 got=_cut(cells[0])) from None
         else:
             state = tuple(_typed_cell(cell, self.path, line, field) for cell in cells)
-            for cell, value in zip(cells, state):
+            for position, (cell, value) in enumerate(zip(cells, state)):
                 if not cell.strip() or isinstance(value, float):
-                    raise InputError(self.path, f"state values: {_STATE_VALUES}", line=line, field=field, got=_cut(cell))
+                    raise self.reader.not_a_state_value(f"{field}[{position}]", value, line, empty=not cell.strip())
         reader = self.reader
         if reader.state_kinds is None:
             reader.fix_kinds(state, line)
@@ -861,6 +883,7 @@ class _Delimited:
         return state
 
 
+_PYTHON_LIST = re.compile(r"\b(True|False|None)\b|'")
 _INT = re.compile(r"-?[0-9]+\Z")
 _FLOAT = re.compile(r"-?([0-9]+\.[0-9]*|\.[0-9]+|[0-9]+)([eE][-+]?[0-9]+)?\Z")
 
