@@ -176,6 +176,22 @@ def _command_line_sim(value: Optional[str]) -> Optional[str]:
     return value
 
 
+def _in_unit_interval(low_open: bool):
+    """The callback of a learning parameter's flag: typer's ranges are closed and let NaN through;
+    QParams' own check (a rate of 0 learns nothing) would exit 1, not as a usage error."""
+    interval = "0<x<=1" if low_open else "0<=x<=1"
+
+    def check(value: Optional[float]) -> Optional[float]:
+        if value is None:
+            return None
+        above_low = 0.0 < value if low_open else 0.0 <= value
+        if not (above_low and value <= 1.0):  # NaN fails both comparisons
+            raise typer.BadParameter(f"{value} is not in the range {interval}.")
+        return value
+
+    return check
+
+
 def _print_version(value: bool) -> None:
     if value:
         from autocop_cli import __version__
@@ -201,10 +217,10 @@ def _root(
 # Hyperparameters RL Zoo style: a flag wins over --hyperparams FILE, which wins over what the
 # trace was recorded with (learn), which wins over the bundled catalog (sims/catalog.yaml).
 
-_ALPHA = typer.Option(None, "--alpha", min=0.0, max=1.0, help="Learning rate in (0, 1] [default: the trace's, else the catalog's for the simulator, else 0.1].")
-_GAMMA = typer.Option(None, "--gamma", min=0.0, max=1.0, help="Discount factor in [0, 1] [default: the trace's, else the catalog's, else 0.6].")
-_EPSILON = typer.Option(None, "--epsilon", min=0.0, max=1.0, help="Exploration while learning: the probability of a random choice [default: the trace's, else the catalog's, else 0.2].")
-_EPSILON_EXPLOIT = typer.Option(None, "--epsilon-exploit", min=0.0, max=1.0, help="Exploration while exploiting, recorded for 'autocop run' and 'evaluate' [default: the trace's, else the catalog's, else 0.001].")
+_ALPHA = typer.Option(None, "--alpha", callback=_in_unit_interval(low_open=True), help="Learning rate in (0, 1] [default: the trace's, else the catalog's for the simulator, else 0.1].")
+_GAMMA = typer.Option(None, "--gamma", callback=_in_unit_interval(low_open=False), help="Discount factor in [0, 1] [default: the trace's, else the catalog's, else 0.6].")
+_EPSILON = typer.Option(None, "--epsilon", callback=_in_unit_interval(low_open=False), help="Exploration while learning: the probability of a random choice [default: the trace's, else the catalog's, else 0.2].")
+_EPSILON_EXPLOIT = typer.Option(None, "--epsilon-exploit", callback=_in_unit_interval(low_open=False), help="Exploration while exploiting, recorded for 'autocop run' and 'evaluate' [default: the trace's, else the catalog's, else 0.001].")
 _HYPERPARAMS = typer.Option(None, "--hyperparams", metavar="FILE.yaml", help="Hyperparameters and budgets keyed by simulator, e.g. 'gymnasium:Taxi-v4: {hyperparams: {gamma: 0.99}, budget: {learn: {episodes: 2000}}}' (the layout of the bundled sims/catalog.yaml).")
 _GOAL = typer.Option(None, "--goal", metavar="EVENT=RULE", help="A goal event of a Gymnasium environment and its rule, e.g. 'goal=terminated and reward > 0' or 'pickup=action == pickup and next.passenger == 4' (repeat for several; replaces the catalog's goals; see docs/gymnasium.md).")
 

@@ -286,3 +286,38 @@ def test_nan_passes_no_range_check(tmp_path):
         result = autocop(*args)
         assert (result.returncode, result.stderr.strip(), result.stdout) == (1, line, ""), args
     assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]
+
+
+def test_a_learning_parameter_out_of_its_interval_is_a_usage_error(tmp_path):
+    """``--alpha 0`` passed the flag's closed range and the library refused it (exit 1); NaN
+    passed every range. Each is a usage error, exit 2, naming the flag and its interval."""
+    g = _sample_folder(tmp_path)
+    for flag, value, interval in (("--alpha", "0", "0<x<=1"), ("--alpha", "nan", "0<x<=1"), ("--gamma", "nan", "0<=x<=1"),
+                                  ("--epsilon", "1.5", "0<=x<=1"), ("--epsilon-exploit", "-0.1", "0<=x<=1")):
+        result = autocop("learn", str(g / "options.yaml"), flag, value, "-o", str(tmp_path / "a.yaml"))
+        assert result.returncode == 2, flag
+        assert result.stderr.strip().splitlines()[-1] == f"Error: Invalid value for '{flag}': {float(value)} is not in the range {interval}.", flag
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]
+    learned = autocop("learn", str(g / "options.yaml"), "--alpha", "1", "--gamma", "0", "-o", str(tmp_path / "a.yaml"))
+    assert learned.returncode == 0, learned.stderr
+
+
+def test_a_folder_without_adaptations_says_the_atomic_policy_runs_alone_and_whose(tmp_path):
+    """A mistyped --adaptations (an empty folder beside some other qtable.json) ran the atomic
+    policy of the Q-table above it without a word."""
+    import json
+    import shutil
+
+    g = _sample_folder(tmp_path)
+    empty = tmp_path / "driving" / "empty"
+    empty.mkdir()
+    ran = autocop("run", "--adaptations", str(empty), "--decisions", "5")
+    assert ran.returncode == 0, ran.stderr
+    assert ran.stderr.splitlines() == [f"warning: {empty}: no adaptation loaded: the atomic policy of {g / 'qtable.json'} runs alone"]
+    assert "0 adaptations executed" in ran.stdout
+    evaluated = autocop("evaluate", "--adaptations", str(empty), "--decisions", "5", "--seeds", "2", "--json", "-")
+    assert evaluated.returncode == 0, evaluated.stderr
+    assert json.loads(evaluated.stdout)["notes"][0] == f"{empty} holds no adaptation: both arms ran the atomic policy of {g / 'qtable.json'}"
+    shutil.rmtree(empty)
+    with_modules = autocop("run", "--adaptations", str(g), "--decisions", "5")
+    assert with_modules.returncode == 0 and "no adaptation loaded" not in with_modules.stderr

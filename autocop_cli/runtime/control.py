@@ -543,6 +543,8 @@ def run(
                          interrupt=interrupt)
     else:
         runtime = AdaptationRuntime(folder, make_agent(env), on_problem=on_problem, import_timeout=import_timeout)
+        if not runtime.adaptations and on_problem is not None:  # a mistyped folder would otherwise go unnoticed
+            on_problem(f"{folder}: no adaptation loaded: the atomic policy of {qtable_path} runs alone")
         inputs.update({folder / a.file: a.digest for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)})
         try:
             result = control(env, policy, runtime, decisions=decisions, episodes=episodes, seed=seed,

@@ -273,7 +273,7 @@ def _summarize(
     inputs = {plan.qtable: plan.qtable_digest, **modules, **plan.config_read}
     if decision_cost is None:
         decision_cost = learned_decision_cost(table, env.spec)
-    notes = []
+    notes = [] if modules else [f"{plan.folder} holds no adaptation: both arms ran the atomic policy of {plan.qtable}"]
     per = "episode" if env.episodic else "tick"
     for arm in ARMS:
         figures = values[arm]
