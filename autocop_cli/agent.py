@@ -71,6 +71,12 @@ def hyperparams_for(
     return QParams(**catalog.hyperparams(spec, user_file=user_file, recorded=recorded, flags=flags))
 
 
+def check_seed(seed: object, name: str = "seed") -> None:
+    """Refuse a seed numpy's generators would refuse with a bare ValueError (or take a bool as)."""
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise AutocopError(f"{name}: expected an integer >= 0, got {seed!r}")
+
+
 def agent_stream(seed: int | None) -> RandomStream:
     """The agent's random stream for a run seeded ``seed`` (independent of the simulator's,
     which is seeded with ``seed`` itself)."""

@@ -99,7 +99,7 @@ from typing import Any, Literal
 
 import msgspec
 
-from autocop_cli.agent import QParams, QTable, ValueRow, agent_stream, load_qtable, save_qtable, selection_margin, state_sort_key
+from autocop_cli.agent import QParams, QTable, ValueRow, agent_stream, check_seed, load_qtable, save_qtable, selection_margin, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config
@@ -151,8 +151,7 @@ class LearnParams:
             value = getattr(self, name)
             if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
                 raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise AutocopError(f"seed: expected an integer >= 0, got {self.seed!r}")
+        check_seed(self.seed)
         QParams(**{name: getattr(self, name) for name in HYPERPARAMS})  # each in its range
         if not (self.tolerance >= 0.0 and math.isfinite(self.tolerance)):
             raise AutocopError(f"tolerance: expected a number >= 0, got {self.tolerance!r}")

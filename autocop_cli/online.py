@@ -109,7 +109,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from autocop_cli.agent import QTable, agent_stream, save_qtable, state_sort_key
+from autocop_cli.agent import QTable, agent_stream, check_seed, save_qtable, state_sort_key
 from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
 from autocop_cli.errors import AutocopError
 from autocop_cli.execution import stop_reason
@@ -955,6 +955,7 @@ def online(
     ``stop_on_interrupt`` the caller entered (default: one of its own, from here to the end).
     """
     params.check()
+    check_seed(seed)
     _check_checkpoint_seconds(checkpoint_seconds)
     if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
         raise AutocopError(f"steps: expected an integer >= 1, got {steps!r}")

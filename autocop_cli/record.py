@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from autocop_cli.agent import QParams, TrainResult, hyperparams_for, save_qtable, train_atomic
+from autocop_cli.agent import QParams, TrainResult, check_seed, hyperparams_for, save_qtable, train_atomic
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import input_entry, is_stdout, provenance
 from autocop_cli.sims import BUNDLED, Environment, catalog, make
@@ -87,6 +87,7 @@ def record(
     is the file's or the catalog's. ``goals`` (event -> rule) replace a Gymnasium environment's.
     """
     trace_format(out_path)  # an unknown suffix is an error before any work is done
+    check_seed(seed)
     if not isinstance(sim, str) and config is not None:
         raise AutocopError("a config applies to a simulator named by its spec, not to an environment object")
     env = make(sim, config, **goal_params(sim, goals)) if isinstance(sim, str) else sim

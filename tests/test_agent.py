@@ -297,3 +297,25 @@ def test_malformed_qtable_files_name_the_field(tmp_path, states, field):
 def test_a_qtable_for_other_actions_is_refused():
     with pytest.raises(AutocopError, match="do not match"):
         AtomicAgent(["a", "b"], table=QTable(["a", "c"]))
+
+
+def test_the_library_refuses_a_negative_or_boolean_seed_in_words_before_any_work(tmp_path):
+    """record() and run() raised numpy's bare "ValueError: expected non-negative integer"."""
+    from autocop_cli.errors import AutocopError
+    from autocop_cli.online import online
+    from autocop_cli.record import record
+    from autocop_cli.runtime.control import run
+    from autocop_cli.runtime.evaluate import evaluate
+
+    generated = Path(__file__).parent.parent / "generated" / "driving"
+    calls = {
+        "seed: expected an integer >= 0, got -1": lambda: record("driving", tmp_path / "t.jsonl", steps=5, seed=-1),
+        "seed: expected an integer >= 0, got -2": lambda: run(None, generated, decisions=5, seed=-2),
+        "first_seed: expected an integer >= 0, got -3": lambda: evaluate(None, generated, seeds=2, first_seed=-3, decisions=5),
+        "seed: expected an integer >= 0, got True": lambda: online("driving", 5, out=tmp_path / "on", seed=True),
+    }
+    for message, call in calls.items():
+        with pytest.raises(AutocopError) as refused:
+            call()
+        assert str(refused.value) == message
+    assert list(tmp_path.iterdir()) == []

@@ -35,7 +35,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from autocop_cli.agent import AtomicAgent, QParams, QTable, agent_stream, load_qtable, selection_margin
+from autocop_cli.agent import AtomicAgent, QParams, QTable, agent_stream, check_seed, load_qtable, selection_margin
 from autocop_cli.errors import AutocopError
 from autocop_cli.execution import NOT_WORTH_IT, Interruption
 from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, sha256_file
@@ -529,6 +529,7 @@ def run(
     (``autocop/run@1``; ``-``: standard output)."""
     if adaptations_dir is None and qtable is None:
         raise AutocopError("give a folder of adaptations, a Q-table (--qtable), or both")
+    check_seed(seed)
     folder = None if adaptations_dir is None else module_folder(adaptations_dir)
     qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
     table = load_qtable(qtable_path)

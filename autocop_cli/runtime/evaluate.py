@@ -33,7 +33,7 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
-from autocop_cli.agent import load_qtable
+from autocop_cli.agent import check_seed, load_qtable
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, sha256_file
 from autocop_cli.parallel import Engine
@@ -227,6 +227,7 @@ def _plan(
 ) -> _Plan:
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 2:
         raise AutocopError(f"seeds: expected an integer >= 2 (an interval needs two runs), got {seeds!r}")
+    check_seed(first_seed, "first_seed")
     folder = module_folder(adaptations_dir)  # first: a missing folder is the clearest error
     qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
     table = load_qtable(qtable_path)
