@@ -318,7 +318,7 @@ def record_command(
             sim, output, steps=steps, episodes=episodes, seed=seed, config=config,
             qtable_out=qtable_out, max_ticks=max_ticks,
             progress=None if update is None else lambda ticks, ended: update(ticks if steps is not None else ended),
-            params=params, hyperparams_file=hyperparams, goals=_goals(goal),
+            params=params, hyperparams_file=hyperparams, goals=_goals(goal), on_problem=terminal.warn,
         )
     for line in summary.lines():
         terminal.say(line)

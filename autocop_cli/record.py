@@ -76,12 +76,15 @@ def record(
     params: QParams | None = None,
     hyperparams_file: str | os.PathLike[str] | None = None,
     goals: Mapping[str, str] | None = None,
+    on_problem: Callable[[str], None] | None = None,
 ) -> RecordSummary:
     """Train the atomic agent in ``sim`` (a spec for ``sims.make`` with ``config``, or an
     environment) for ``steps`` ticks or ``episodes`` episodes from ``seed``, writing the trace
     to ``out_path`` (JSONL or CSV by suffix) and, with ``qtable_out``, the learned Q-table.
 
     ``progress(ticks, episodes)`` is called with the totals every few thousand ticks.
+    ``on_problem(message)`` hears, while the run goes on, of an episode that has run
+    ``LONG_EPISODE`` ticks without ending when the budget is in episodes and ``max_ticks`` unset.
     ``params`` default to the hyperparameters in force for the simulator (``hyperparams_file``,
     then the catalog: ``agent.hyperparams_for``); without ``steps`` and ``episodes`` the budget
     is the file's or the catalog's. ``goals`` (event -> rule) replace a Gymnasium environment's.
@@ -119,6 +122,8 @@ def record(
     check = None if env.spec in BUNDLED else RewardCheck()
     with TraceWriter(out_path, header) as writer:
         log = writer.tick_logger(env.actions, on_new_row=None if check is None else check.see)
+        if episodes is not None and max_ticks is None and on_problem is not None:
+            progress = LongEpisodeWatch(progress, on_problem)
         result = train_atomic(
             env, steps=steps, episodes=episodes, params=params, seed=seed, max_ticks=max_ticks,
             on_ticks=log, progress=progress,
@@ -128,6 +133,36 @@ def record(
         save_qtable(qtable_out, result.agent.table, sim=described, provenance=stamp)
     warnings = () if check is None else tuple(filter(None, [check.warning()]))
     return _summary(env, out_path, qtable_out, result, warnings)
+
+
+LONG_EPISODE = 100_000  # ticks in one episode before record says it may never end
+
+
+class LongEpisodeWatch:
+    """A progress callback that also tells ``warn``, once, of an episode that has run
+    ``LONG_EPISODE`` ticks: an environment whose episodes never end would otherwise keep
+    ``record --episodes`` running without a word. It sees the totals every few thousand ticks,
+    so it costs the loop nothing."""
+
+    __slots__ = ("progress", "warn", "episodes", "episode_start", "warned")
+
+    def __init__(self, progress: Callable[[int, int], None] | None, warn: Callable[[str], None]) -> None:
+        self.progress = progress
+        self.warn = warn
+        self.episodes = 0  # the episodes ended at the last report
+        self.episode_start = 0  # the tick at which one was last seen to end (a bound on the current one's start)
+        self.warned = False
+
+    def __call__(self, ticks: int, episodes: int) -> None:
+        if episodes != self.episodes:
+            self.episodes, self.episode_start = episodes, ticks
+        elif not self.warned and ticks - self.episode_start >= LONG_EPISODE:
+            self.warned = True
+            self.warn(f"episode {episodes + 1} has run over {LONG_EPISODE:,} ticks without ending: if this "
+                      "environment's episodes never end, stop (Ctrl-C: nothing is written) and record again with "
+                      "--max-ticks N to truncate each after N ticks, or with --ticks N")
+        if self.progress is not None:
+            self.progress(ticks, episodes)
 
 
 class RewardCheck:

@@ -298,3 +298,46 @@ def test_an_exception_of_the_users_own_code_says_where_it_was_raised(tmp_path, m
     assert status == 1 and err == (f"error: ValueError: sensor offline (raised at {tmp_path / 'slips.py'}:{line} in step); "
                                    "run again with --debug for the traceback\n")
     assert not (tmp_path / "t.jsonl").exists()
+
+
+LONG_WALK = '''
+class LongWalk:
+    """Episodes of LENGTH ticks, whatever the agent does."""
+
+    actions = ["left", "right"]
+    episodic = True
+    LENGTH = 20_000
+
+    def reset(self, seed=None, state=None):
+        self.t = 0
+        return (0,), {}
+
+    def step(self, action):
+        self.t += 1
+        return (self.t % 3,), -1.0, self.t == self.LENGTH, False, {}
+'''
+
+
+def test_record_says_while_it_runs_that_an_episode_may_never_end(tmp_path, monkeypatch, capsys):
+    """A class whose episodes never end kept ``record --episodes`` running without a word (user
+    classes have no time limit). A long episode is now named while the run goes on; --max-ticks
+    or a budget of ticks is what it suggests, and a run given either is not warned."""
+    from autocop_cli import record
+
+    monkeypatch.setattr(record, "LONG_EPISODE", 10_000)
+    (tmp_path / "walk.py").write_text(textwrap.dedent(LONG_WALK))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    try:
+        status, err = autocop(capsys, "record", "--sim", "walk:LongWalk", "--episodes", "2", "-o", "t.jsonl", "--quiet")
+        assert status == 0, err
+        assert err.splitlines() == [
+            "warning: episode 1 has run over 10,000 ticks without ending: if this environment's episodes never end, "
+            "stop (Ctrl-C: nothing is written) and record again with --max-ticks N to truncate each after N ticks, "
+            "or with --ticks N"]
+        for budget in (["--episodes", "2", "--max-ticks", "15000"], ["--ticks", "30000"]):
+            status, err = autocop(capsys, "record", "--sim", "walk:LongWalk", *budget, "-o", "u.jsonl", "--quiet")
+            assert (status, err) == (0, ""), budget
+    finally:
+        sims.IMPORTED.pop("walk:LongWalk", None)
+        sys.modules.pop("walk", None)
