@@ -815,7 +815,7 @@ def summary(option_set: OptionSet, limit: int = 10) -> str:
     if busiest:
         rows = [(yaml_flow(s.state), str(s.options[0].count), ", ".join(s.options[0].actions)) for s in busiest]
         lines.append(text_table(("state", "executions", "top option"), rows, right=(1,)))
-    else:  # (learn has nothing to choose from: say why)
+    if not option_set.states:  # (learn has nothing to choose from: say why)
         p = option_set.params
         goals = ", ".join(yaml_flow(s) for s in option_set.goal_states) or "none"
         lines.append(f"no option: no sequence of {p.min_len} to {p.max_len} actions ends at a goal state ({goals}), "
