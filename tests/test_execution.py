@@ -185,7 +185,7 @@ def test_a_hostile_state_in_a_path_is_refused_like_a_hostile_name(tmp_path):
     hostile = source.replace("  - [50, 1, 4]\n", '  - [50, 1, "x\\"); os.system(1) #"]\n', 1)
     assert hostile != source
     (tmp_path / "adaptations.yaml").write_text(hostile)
-    with pytest.raises(InputError, match=r"field 'adaptations\[0\]\.path\[2\]'"):
+    with pytest.raises(InputError, match=r"field 'adaptations\[0\]\.path\[2\]"):  # ([2]: a string where an integer was)
         read_adaptations(tmp_path / "adaptations.yaml")
     short = source.replace("  - [60, 1, 4]\n", "", 1)
     (tmp_path / "adaptations.yaml").write_text(short)
