@@ -519,7 +519,7 @@ def test_a_csv_another_program_saved_is_refused_saying_what_happened(tmp_path, n
     assert message.startswith(f"{path}:1: field '") and f"': {expected}" in message
 
 
-CSV_HEAD = "t,episode,state.0,state.1,action,reward,next_state.0,next_state.1,done\n"
+TWO_VALUE_HEAD = "t,episode,state.0,state.1,action,reward,next_state.0,next_state.1,done\n"
 
 
 @pytest.mark.parametrize("name, suffix, data, expected", [
@@ -528,10 +528,10 @@ CSV_HEAD = "t,episode,state.0,state.1,action,reward,next_state.0,next_state.1,do
      ":2: field 'state': expected a JSON list of state values: integers (within 64 bits), booleans or strings (this is a "
      "Python list: JSON writes true, false, null and \"text\"; write each state with json.dumps), got '[0, 0, True]'"),
     # pandas writes an integer column that has a missing value as floats, and the gap as an empty cell
-    ("an integer column written as floats", "csv", CSV_HEAD + "0,0,0.0,1,a,1.0,1.0,1,False\n",
+    ("an integer column written as floats", "csv", TWO_VALUE_HEAD + "0,0,0.0,1,a,1.0,1.0,1,False\n",
      ":2: field 'state[0]': expected a state value (an integer within 64 bits, a boolean or a string; 0.0 is a number: "
      "write 0), got a number: 0.0"),
-    ("an empty state cell", "csv", CSV_HEAD + "0,0,,1,a,1.0,1,1,False\n",
+    ("an empty state cell", "csv", TWO_VALUE_HEAD + "0,0,,1,a,1.0,1,1,False\n",
      ":2: field 'state[0]': expected a state value (an integer within 64 bits, a boolean or a string), got an empty cell"),
     ("null in a state", "jsonl", kind_row(0, "[1,2]") + kind_row(1, "[null,2]", "[1,2]"),
      ":2: field 'state[0]': expected a state value (an integer within 64 bits, a boolean or a string), got null"),
@@ -544,7 +544,7 @@ CSV_HEAD = "t,episode,state.0,state.1,action,reward,next_state.0,next_state.1,do
     ("only a byte order mark", "csv", b"\xef\xbb\xbf", ": expected a trace: a header row and rows, found an empty file (only a byte order mark)"),
     # (the error said the file held only a header)
     ("only blank lines", "jsonl", "\n \n\r\n", ": expected at least one trace row, found none (the file holds only blank lines)"),
-    ("only a header row", "csv", CSV_HEAD.replace("\n", "\r\n"), ": expected at least one trace row, found none (the file holds only a header)"),
+    ("only a header row", "csv", TWO_VALUE_HEAD.replace("\n", "\r\n"), ": expected at least one trace row, found none (the file holds only a header)"),
 ])
 def test_users_files_are_refused_naming_the_value_and_what_to_write(tmp_path, name, suffix, data, expected):
     path = write_text(tmp_path, f"t.{suffix}", data)
