@@ -106,9 +106,10 @@ def check_file_kinds(document: Document, states: Sequence[Sequence[Any]], field_
 
 def state_mismatch(state: Sequence[Any], reference: Sequence[Any]) -> str | None:
     """How ``state`` differs in shape from ``reference`` (a state of the trace or simulator it
-    should match): ``"2 values"`` or ``"a boolean: true at position 0"``, with what the
-    reference holds (None: the same width and kinds). A state of another width is never met; one
-    of other kinds is met by the wrong states (``True == 1``) or by none (``"1"``)."""
+    should match), as ``"2 values, but {source} have 3, like [0, 0, true]"`` or ``"position 2
+    holds an integer: 1, but {source} hold a boolean there, ..."`` (``{source}`` for the caller
+    to fill in; None: the same width and kinds). A state of another width is never met; one of
+    other kinds is met by the wrong states (``True == 1``) or by none (``"1"``)."""
     if len(state) != len(reference):
         return f"{len(state)} values, but {{source}} have {len(reference)}, like {state_text(reference)}"
     position = first_mismatch(kinds_of(reference), state)
