@@ -63,8 +63,9 @@ goal and the miner is replaced by a fresh one for the new goal. Options mined un
 are dropped with it (an option is a sequence that reaches the goal, and theirs reach a state that
 no longer is one), and so are their values. The adaptations in force are kept as candidates of
 their states: they keep running, their values fall as they now earn less, and they are replaced by
-options mined under the new goal, or withdrawn, once selection says so. Atomic values are kept and
-re-learned by Q-learning.
+options mined under the new goal, or withdrawn, once selection says so; their values then go too
+(unless mined again since), so that a value of the old goal never brings one back. Atomic values
+are kept and re-learned by Q-learning.
 
 ## Robustness
 
@@ -510,6 +511,9 @@ class _OptionValues:
         self.dirty: set[State] = set()  # states whose option values changed since the last selection
         self.reshaped: set[State] = set()  # states whose contenders changed since selection listed them
         self.banned: set[tuple[State, tuple[str, ...]]] = set()
+        # the adaptations in force at the last change of goal, with their occurrence counts then:
+        # options of the old goal, whose values go once they leave force (unless mined since)
+        self.carried: dict[tuple[State, tuple[str, ...]], int] = {}
         # per state: its records, contenders and the agent's entry (one look-up per sample)
         self._tables: dict[State, tuple[dict, set, list]] = {}
 
@@ -565,9 +569,11 @@ class _OptionValues:
         entry[2] = best
 
     def forget_all_but(self, kept: Mapping[State, tuple[str, ...]]) -> None:
-        """A new goal: drop every option value except those of the adaptations in force."""
+        """A new goal: drop every option value except those of the adaptations in force (until
+        they leave it: ``left_force``)."""
         self._tables.clear()
         self.reshaped.update(self.contenders)
+        self.carried = {}
         for state in list(self.records):
             option = kept.get(state)
             record = None if option is None else self.records[state].get(option)
@@ -579,6 +585,22 @@ class _OptionValues:
             self.records[state] = {option: record}
             self.contenders[state] = {option}
             self._entry(state)[2] = record[0]
+            self.carried[state, option] = record[1]
+
+    def left_force(self, state: State, option: tuple[str, ...]) -> None:
+        """The adaptation ``option`` of ``state`` was withdrawn or replaced. One kept through a
+        change of goal and not mined since is an option of the old goal: its value goes with it
+        (kept, a value earned under the old goal could bring it back, on no evidence of the new
+        one, once the state's atomic values fall below it)."""
+        count = self.carried.pop((state, option), None)
+        records = self.records.get(state, {})
+        if count is None or option not in records or records[option][1] != count:
+            return
+        del records[option]
+        if option in self.contenders[state]:
+            self.contenders[state].discard(option)
+            self.reshaped.add(state)
+        self.rescan(state, None)
 
     def store(self) -> None:
         """Write the option values into the Q-table."""
@@ -1574,6 +1596,10 @@ class _Loop:
                 break
             for state in broken:
                 why[chosen.pop(state).context] = "it runs an adaptation that was withdrawn"
+        if values.carried:
+            for state, actions in current.items():
+                if state not in chosen or chosen[state].actions != actions:
+                    values.left_force(state, actions)
         changed = self.modules.write(chosen.values())
         self.adaptations = chosen
         # The runtime checks the files the loop changed (its own: no child-process import), and

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import signal
+import sys
 from pathlib import Path
 
 import pytest
@@ -291,3 +292,85 @@ def test_the_learning_agents_action_methods_learn_and_keep_the_tick_budget() -> 
     assert agent.ticks == 3 and agent.idle_calls == 3
     with pytest.raises(OptionOverrun, match="more than 3 actions after its episode ended"):
         agent.c()
+
+
+# A user's own continuing task whose goal moves (docs/gymnasium.md, "Your own environment"; it
+# implements schedule_change, so --change applies to it): a corridor of 8 cells, +5 a tick on
+# the target cell, -1 elsewhere; a move fails one time in ten.
+CORRIDOR = '''
+import random
+
+
+class MovingTarget:
+    actions = ["left", "right", "stay"]
+    episodic = False
+
+    def __init__(self, target=6):
+        self.original, self.target, self.changes = target, target, []
+        self.rng, self.pos, self.t = random.Random(0), 0, 0
+        self.metrics = {"on_target": 0}
+
+    def describe(self):
+        return {"sim": "corridor_goal:MovingTarget", "params": {"target": self.original},
+                "schedule": [{"tick": t, "param": p, "value": v} for t, p, v in self.changes]}
+
+    def schedule_change(self, tick, param, value):
+        assert param == "target" and value in range(8)
+        self.changes.append((tick, param, value))
+
+    def reset(self, seed=None, state=None):
+        if seed is not None:
+            self.rng, self.t, self.target = random.Random(seed), 0, self.original
+            self.metrics = {"on_target": 0}
+        self.pos = 0 if state is None else state[0]
+        return (self.pos,), {}
+
+    def step(self, action):
+        self.target = next((v for t, _, v in self.changes if t == self.t), self.target)
+        move = 0 if self.rng.random() < 0.1 else (-1, 1, 0)[action]
+        self.pos = min(7, max(0, self.pos + move))
+        self.t += 1
+        self.metrics["on_target"] += self.pos == self.target
+        return (self.pos,), 5.0 if self.pos == self.target else -1.0, False, False, {}
+
+    def is_goal(self, state):
+        return state[0] == self.target
+
+    def goal_states(self):
+        return [(self.target,)]
+'''
+
+
+@pytest.fixture()
+def moving_target(tmp_path, monkeypatch) -> str:
+    from autocop_cli.sims import import_class
+
+    (tmp_path / "corridor_goal.py").write_text(CORRIDOR)
+    monkeypatch.setattr(sys, "path", [str(tmp_path), *sys.path])
+    return import_class("corridor_goal:MovingTarget")
+
+
+def _expanded(actions, in_force) -> list[str]:
+    return [a for token in actions for a in (_expanded(in_force[token], in_force) if token in in_force else [token])]
+
+
+def test_an_option_of_the_old_goal_leaves_with_its_value_once_out_of_force(tmp_path: Path, moving_target: str) -> None:
+    """The target moves from cell 6 to cell 1. Options mined under the old goal are dropped with
+    their values; the adaptations in force stay candidates until selection withdraws or replaces
+    them, and then their old values go too: a value earned under the old goal, kept, would bring
+    back (once the state's atomic values fall) an adaptation that walks away from the new target,
+    on no evidence of the new environment."""
+    out = tmp_path / "out"
+    result = online(moving_target, 4000, out=out, seed=0, changes=[Change(2000, "target", 1)],
+                    params=OnlineParams(batch_size=100))
+    left = [e for r in result.timeline if r.tick - r.ticks >= 2000 for e in r.events if e.kind in ("withdrawn", "replaced")]
+    assert left  # some adaptation of the old goal left force after the change
+    in_force = {a.context: a.actions for a in read_adaptations(out / "adaptations.yaml").adaptations}
+    table = json.loads((out / "qtable.json").read_text())
+    for entry in table["states"]:
+        cell = entry["state"][0]
+        for option in entry["options"]:
+            if in_force.get(f"Context_{cell}") == tuple(option["actions"]):
+                continue
+            # any option that reaches cell 1 from this cell has at least that many moves left
+            assert _expanded(option["actions"], in_force).count("left") >= cell - 1, (cell, option)
