@@ -696,7 +696,7 @@ def online_command(
     hyperparams: Optional[Path] = _HYPERPARAMS,
     goal: Optional[list[str]] = _GOAL,
     checkpoint_seconds: float = typer.Option(10.0, "--checkpoint-seconds", min=0.0, metavar="SECONDS", help="Loop time between two checkpoints at least (what --resume continues from; they take at most 2% of the loop's time)."),
-    resume: bool = typer.Option(False, "--resume", help="Continue the killed or interrupted run of --out DIR from its last checkpoint, with its own parameters (give only --out and --timeline)."),
+    resume: bool = typer.Option(False, "--resume", help="Continue the killed or interrupted run of --out DIR from its last checkpoint, with its own parameters (give --out, and --timeline, --json, --checkpoint-seconds, --quiet; --sim to import a class of your own)."),
     json_out: Optional[Path] = _json_option(),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
@@ -718,8 +718,13 @@ def online_command(
 
     steps = _renamed(ticks, steps, "--ticks", "--steps")
     if resume:
-        if out is None or sim is not None or steps is not None or change:
-            raise AutocopError("--resume continues the run of --out DIR with its own parameters: give -o/--out (and --timeline), not --sim, --ticks or --change")
+        given = _given_flags(ctx, besides=_RESUME_FLAGS)
+        if out is None or given:
+            raise AutocopError(
+                "--resume continues the run of --out DIR with its own parameters: give -o/--out (and --timeline, "
+                "--json, --checkpoint-seconds, --quiet; --sim to import a class of your own)"
+                f"{', not ' + given[0] if given else ''}"
+            )
     elif sim is None or steps is None:
         raise AutocopError("give the simulator (--sim SIM) and the ticks to run (--ticks N), or --resume -o DIR")
     out_dir = out if out is not None else default_out_dir(sim)
@@ -732,7 +737,7 @@ def online_command(
     with stop_on_interrupt(after=signal.SIG_IGN) as stop, terminal.progress("online", steps, "ticks") as update:
         on_batch = None if update is None else lambda record: update(min(record.tick, steps))
         if resume:
-            result = resume_online(out, timeline=timeline, on_problem=terminal.warn, checkpoint_seconds=checkpoint_seconds, stop=stop)
+            result = resume_online(out, sim=sim, timeline=timeline, on_problem=terminal.warn, checkpoint_seconds=checkpoint_seconds, stop=stop)
         else:
             chosen = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
             result = online(
@@ -750,6 +755,19 @@ def online_command(
     _write_result(ctx, json_out, "online", result.summary(), reads)
     if result.interrupted:
         raise KeyboardInterrupt
+
+
+# what --resume takes: the folder, what does not change the run's files, and the run's own --sim
+_RESUME_FLAGS = frozenset({"resume", "out", "sim", "timeline", "json_out", "checkpoint_seconds", "quiet"})
+
+
+def _given_flags(ctx: typer.Context, besides: frozenset[str]) -> list[str]:
+    """The flags given on the command line (not left to their defaults) other than ``besides``,
+    each as its first spelling (``--seed``)."""
+    return [  # by the source's name: typer carries its own copy of click's enum
+        max(param.opts, key=len) for param in ctx.command.params
+        if param.name not in besides and getattr(ctx.get_parameter_source(param.name), "name", None) == "COMMANDLINE"
+    ]
 
 
 @app.command("report")

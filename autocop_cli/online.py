@@ -133,7 +133,7 @@ from autocop_cli.naming import context_name
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.runtime.actuator import check_budget
 from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock, run_adaptation
-from autocop_cli.sims import NO_INFO, make
+from autocop_cli.sims import NO_INFO, make, unregistered
 from autocop_cli.sims.base import reduce_random
 from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
@@ -1028,6 +1028,7 @@ def _check_changes(changes: Sequence[Change], steps: int) -> None:
 def resume_online(
     out: str | os.PathLike[str],
     *,
+    sim: str | None = None,
     timeline: str | os.PathLike[str] | None = None,
     on_problem: Callable[[str], None] | None = None,
     on_batch: Callable[[BatchRecord], None] | None = None,
@@ -1037,13 +1038,14 @@ def resume_online(
     """Continue the online run of the folder ``out`` (killed, or stopped by Ctrl-C) from its
     last checkpoint, with its own parameters, to the ticks it was asked for: it ends with the
     same files, byte for byte, as the run would have written without the interruption (module
-    docstring, "Durability")."""
+    docstring, "Durability"). ``sim``, when given, must be the run's simulator; a run of a
+    class of the user's own needs it registered (``sims.import_class``, the CLI's ``--sim``)."""
     _check_checkpoint_seconds(checkpoint_seconds)
     out_dir = Path(out)
     if timeline is not None:
         timeline_format(timeline)
     with _interrupts(stop) as stop, output_lock(out_dir, wait=0), output_lock(out_dir / "py", wait=0):
-        saved = _read_checkpoint(out_dir)
+        saved = _read_checkpoint(out_dir, sim)
         loop = _Loop.__new__(_Loop)
         loop.resume(out_dir, saved, on_problem, on_batch)
         loop.generation.checkpoint_seconds = checkpoint_seconds
@@ -1074,9 +1076,12 @@ def _drive(loop: _Loop, writer: TraceWriter, timeline: str | os.PathLike[str] | 
         loop.runtime.close()
 
 
-def _read_checkpoint(out: Path) -> dict[str, Any]:
-    """The state the last checkpoint of ``out`` saved, checked against the manifest."""
+def _read_checkpoint(out: Path, sim: str | None) -> dict[str, Any]:
+    """The state the last checkpoint of ``out`` saved, checked against the manifest (and the
+    run's simulator against ``sim``, when given)."""
     manifest = out / MANIFEST
+    if not out.is_dir():
+        raise AutocopError(f"{out}: no such folder: nothing to resume")
     if not manifest.is_file():
         raise AutocopError(f"{out}: no {MANIFEST}: not the folder of an online run")
     document = parse_document(manifest, read_text(manifest))
@@ -1090,6 +1095,7 @@ def _read_checkpoint(out: Path) -> dict[str, Any]:
             f"{out}: the run finished: nothing to resume" if document.get("final") else
             f"{out}: the run was killed before its first checkpoint: nothing to resume; run it again"
         )
+    _check_run_sim(out, document["provenance"].get("parameters"), sim)
     path = out / RESUME_FILE
     data = path.read_bytes() if path.is_file() else b""
     if hashlib.sha256(data).hexdigest() != entry.get("sha256"):
@@ -1099,6 +1105,22 @@ def _read_checkpoint(out: Path) -> dict[str, Any]:
     if not trace.is_file() or trace.stat().st_size < saved["trace"]["bytes"]:
         raise AutocopError(f"{trace}: shorter than at the last checkpoint: the folder cannot be resumed")
     return saved
+
+
+def _check_run_sim(out: Path, parameters: Any, sim: str | None) -> None:
+    """The checkpoint holds the simulator's objects: its class must be imported before it is
+    read, and a class of the user's own only where the command line names it."""
+    run_sim = parameters.get("sim") if isinstance(parameters, dict) else None
+    if not isinstance(run_sim, str):
+        raise AutocopError(f"{out / MANIFEST}: not the manifest of an online run (no parameters.sim)")
+    if sim is not None and sim != run_sim:
+        raise AutocopError(f"{out}: the run is of {run_sim}, not {sim}")
+    problem = unregistered(run_sim)
+    if problem is None:
+        return
+    if ":" in run_sim and not run_sim.startswith("gymnasium:"):
+        raise AutocopError(f"{out}: the run is of {run_sim}, a class of your own: give --sim {run_sim} with --resume to import it")
+    raise AutocopError(f"{out}: the run is of {run_sim}: expected {problem}")
 
 
 class _Loop:

@@ -374,3 +374,34 @@ def test_an_option_of_the_old_goal_leaves_with_its_value_once_out_of_force(tmp_p
                 continue
             # any option that reaches cell 1 from this cell has at least that many moves left
             assert _expanded(option["actions"], in_force).count("left") >= cell - 1, (cell, option)
+
+
+def test_resume_refuses_the_flags_of_a_new_run_rather_than_ignoring_them(tmp_path: Path, monkeypatch) -> None:
+    """A resumed run goes on with its own parameters: a flag that would change them (a seed, an
+    exploration, a batch size...) is refused, naming it, and the folder stays resumable."""
+    monkeypatch.setattr("autocop_cli.online.CHECKPOINT_SHARE", 1e9)  # a checkpoint every batch
+    out = tmp_path / "out"
+
+    def crash(record) -> None:
+        if record.batch == 3:
+            raise RuntimeError("killed")
+
+    with pytest.raises(RuntimeError):
+        online("warehouse", 3000, out=out, params=OnlineParams(batch_size=100), on_batch=crash, checkpoint_seconds=0)
+    runner = CliRunner()
+    before = (out / "resume.pickle").read_bytes()
+    for flags, named in ((["--seed", "5"], "--seed"), (["--epsilon", "0.5"], "--epsilon"),
+                         (["--batch-size", "7"], "--batch-size"), (["--no-interrupt"], "--no-interrupt"),
+                         (["--decision-cost", "1"], "--decision-cost"), (["--goal", "x=terminated"], "--goal"),
+                         (["--ticks", "10"], "--ticks")):
+        refused = runner.invoke(app, ["online", "--resume", "-o", str(out), *flags])
+        assert refused.exit_code != 0
+        message = str(refused.exception) + refused.output
+        assert f"not {named}" in message and "with its own parameters" in message, message
+        assert (out / "resume.pickle").read_bytes() == before
+    other = runner.invoke(app, ["online", "--resume", "-o", str(out), "--sim", "driving"])
+    assert other.exit_code != 0 and "the run is of warehouse, not driving" in str(other.exception) + other.output
+    done = runner.invoke(app, ["online", "--resume", "-o", str(out), "--sim", "warehouse", "--checkpoint-seconds", "5",
+                               "--quiet"])
+    assert done.exit_code == 0, done.output
+    assert not (out / "resume.pickle").exists()

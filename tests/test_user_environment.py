@@ -273,6 +273,40 @@ def test_online_on_your_own_class_checkpoints_and_ends_with_a_folder_run_accepts
     assert status == 0, err
 
 
+def test_online_resume_of_your_own_class_takes_it_from_the_command_line(user_folder, capsys, monkeypatch):
+    """A checkpoint holds the class's objects: a new process must import the class before it
+    reads one, and only the command line may ask for that. Without --sim the user is told what
+    to give; with it the run ends with the files of a run never stopped."""
+    from autocop_cli.online import OnlineParams, online
+
+    monkeypatch.setattr("autocop_cli.online.CHECKPOINT_SHARE", 1e9)  # a checkpoint every batch
+    sims.import_class(SPEC)
+    params = OnlineParams(batch_size=100)
+    online(SPEC, 3000, out=user_folder / "whole", params=params)
+
+    def crash(record) -> None:
+        if record.batch == 5:
+            raise RuntimeError("killed")
+
+    with pytest.raises(RuntimeError):
+        online(SPEC, 3000, out=user_folder / "on", params=params, on_batch=crash, checkpoint_seconds=0)
+    sims.IMPORTED.pop(SPEC)  # a new process: neither the class nor its module imported
+    sys.modules.pop("thermo")
+    monkeypatch.setattr(sys, "path", [p for p in sys.path if p not in ("", str(user_folder))])
+    status, err = autocop(capsys, "online", "--resume", "-o", "on")
+    assert status == 1 and err == (f"error: on: the run is of {SPEC}, a class of your own: give --sim {SPEC} "
+                                   "with --resume to import it\n")
+    status, err = autocop(capsys, "online", "--resume", "-o", "on", "--sim", "warehouse")
+    assert status == 1 and err == f"error: on: the run is of {SPEC}, not warehouse\n"
+    status, err = autocop(capsys, "online", "--resume", "-o", "on", "--sim", SPEC, "--quiet")
+    assert status == 0, err
+    whole = sorted(p.relative_to(user_folder / "whole") for p in (user_folder / "whole").rglob("*") if p.is_file())
+    resumed = sorted(p.relative_to(user_folder / "on") for p in (user_folder / "on").rglob("*") if p.is_file())
+    assert resumed == whole
+    for name in whole:
+        assert (user_folder / "on" / name).read_bytes() == (user_folder / "whole" / name).read_bytes(), name
+
+
 def test_an_internal_error_while_a_named_class_runs_points_at_the_protocol(tmp_path, monkeypatch, capsys):
     """A class with every method is run as it is (no check of its first step): a slip in it
     fails inside autocop, and the line says which class ran and what to check."""
