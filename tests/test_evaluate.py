@@ -173,3 +173,21 @@ def test_an_untrained_atomic_policy_is_pointed_out(tmp_path):
     evaluation = evaluate("driving", tmp_path, seeds=2, decisions=300)
     assert "over 90% of its decisions away from the goal" in evaluation.table()
     assert not evaluation.targets_met
+
+
+def test_a_goal_never_reached_is_a_success_rate_of_zero_not_a_missing_goal(tmp_path):
+    """An untrained warehouse policy picks nothing up and delivers nothing: its success rate is 0 and
+    the delivery target is not met (it was an internal error, and a Gymnasium environment whose
+    goal rules never fired was said to name no goal)."""
+    from autocop_cli.agent import QTable
+
+    env = make("warehouse")
+    save_qtable(tmp_path / "qtable.json", QTable(list(env.actions)), sim=env.describe())
+    write_module(tmp_path, (4, 4, False), ("west", "dropoff"))  # carrying: never, without a pickup
+    evaluation = evaluate("warehouse", tmp_path, seeds=2, first_seed=9, episodes=1)
+    for arm in ("atomic", "autocop"):
+        assert evaluation.arms[arm]["success_rate"].values == (0.0, 0.0)
+        assert evaluation.arms[arm]["deliveries"].values == (0.0, 0.0)
+    assert not any("names no goal" in note for note in evaluation.notes)
+    delivery = next(t for t in evaluation.targets if "delivers in 100%" in t.name)
+    assert not delivery.met and delivery.detail == "lowest success rate over the seeds 0"

@@ -41,7 +41,7 @@ from autocop_cli.execution import NOT_WORTH_IT, Interruption
 from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, sha256_file
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, LoadedAdaptation, ReloadEvent
-from autocop_cli.sims.base import metric_reader
+from autocop_cli.sims.base import metric_reader, names_goal
 
 State = tuple[int | bool | str, ...]
 
@@ -466,7 +466,7 @@ def _control(
         progress(done)
     return RunResult(env.spec, seed, done, agent.ticks, adapted, interventions,
                      ended if env.episodic else 0, env.episodic, env.metrics, tuple(reloads),
-                     total_reward, successes, goal_reached or bool(env.goal_states()),
+                     total_reward, successes, goal_reached or names_goal(env),
                      interruptions=interruptions, value_stops=value_stops, interrupted_at=interrupted_at,
                      in_adaptations=in_adaptations)
 

@@ -293,6 +293,7 @@ class _Completed:
         self.is_goal = getattr(env, "is_goal", _no_goal)
         self.goal_event = getattr(env, "goal_event", _no_goal_event)
         self.goal_states = getattr(env, "goal_states", _no_goal_states)
+        self.names_goal = self.goal_event is not _no_goal_event or self.is_goal is not _no_goal  # sims.base.names_goal
         self.describe = getattr(env, "describe", self._described)
         if hasattr(env, "schedule_change"):
             self.schedule_change = env.schedule_change

@@ -77,6 +77,14 @@ def metric_reader(env: Any) -> typing.Callable[[str], float]:
     return own if callable(own) else (lambda name: env.metrics[name])
 
 
+def names_goal(env: Any) -> bool:
+    """Whether ``env`` names a goal, reached or not (a run that never reaches it has a success
+    rate of 0): goal states, or the optional ``names_goal`` attribute, True where goal events
+    can fire (the warehouse's pickup and dropoff, a Gymnasium environment's goal rules, a class
+    with its own ``goal_event``). Elsewhere a goal is known only once an event fires."""
+    return getattr(env, "names_goal", None) is True or bool(env.goal_states())
+
+
 def action_index(actions: list[str], action: int | str) -> int:
     """The index of ``action`` (a name or an index) in ``actions``; an unknown one is an error."""
     if isinstance(action, str):

@@ -253,6 +253,11 @@ class GymnasiumEnv:
         return []
 
     @property
+    def names_goal(self) -> bool:
+        """Goal rules name the task's goal (sims.base.names_goal)."""
+        return bool(self._rules)
+
+    @property
     def metrics(self) -> dict[str, float]:
         metrics = {"episodes": self._episodes, "terminated": self._terminated,
                    "ticks": self._ticks + self._episode_ticks, "reward": self._reward}

@@ -117,6 +117,7 @@ class WarehouseEnv:
     spec = "warehouse"
     actions = ACTIONS
     episodic = True
+    names_goal = True  # its goals are the pickup and dropoff events (sims.base.names_goal)
 
     def __init__(self, params: WarehouseParams | None = None) -> None:
         self.params = p = params or WarehouseParams()
