@@ -191,3 +191,20 @@ def test_a_goal_never_reached_is_a_success_rate_of_zero_not_a_missing_goal(tmp_p
     assert not any("names no goal" in note for note in evaluation.notes)
     delivery = next(t for t in evaluation.targets if "delivers in 100%" in t.name)
     assert not delivery.met and delivery.detail == "lowest success rate over the seeds 0"
+
+
+def test_an_episodic_budget_too_small_to_end_an_episode_says_so(tmp_path):
+    """3 decisions of the warehouse: the atomic arm ends no episode, so its per-episode figures
+    are undefined: the table says n/a (never 'nan') and a note says why and what to give."""
+    from autocop_cli.runtime.evaluate import evaluate
+
+    env = make("warehouse")
+    from autocop_cli.agent import QTable
+
+    save_qtable(tmp_path / "qtable.json", QTable(list(env.actions)), sim=env.describe())
+    write_module(tmp_path, (0, 0, True), ("east", "east", "east", "south", "south", "pickup"))
+    evaluation = evaluate("warehouse", tmp_path, seeds=2, decisions=3)
+    text = evaluation.table()
+    assert "nan" not in text.lower().replace("n/a", "")
+    assert ("note: a run of the atomic arm ended no episode in its 3 decisions: its per-episode figures are "
+            "undefined (n/a); evaluate by --episodes") in text

@@ -282,6 +282,11 @@ def _summarize(
             (r - decision_cost * d) / e if e else math.nan
             for r, d, e in zip(figures["return"], figures["decisions"], exposure)
         ]
+    if env.episodic and plan.decisions is not None:
+        for arm, label in zip(ARMS, ("atomic", "Auto-COP")):
+            if 0 in values[arm]["episodes"]:
+                notes.append(f"a run of the {label} arm ended no episode in its {plan.decisions} decisions: its "
+                             "per-episode figures are undefined (n/a); evaluate by --episodes")
     if env.episodic and not any(goal_seen):
         for arm in ARMS:
             del values[arm]["successes"], values[arm]["success_rate"]
@@ -471,13 +476,13 @@ def _number(value: float) -> str:
 
 
 def _interval(summary: Summary) -> str:
-    if summary.low == summary.high:
+    if summary.low == summary.high or math.isnan(summary.mean):
         return _number(summary.mean)
     return f"{_number(summary.mean)} [{_number(summary.low)}, {_number(summary.high)}]"
 
 
 def _ratio(b: float, a: float) -> str:
-    return f"{b / a:.2f}x" if a else "n/a"
+    return f"{b / a:.2f}x" if a and math.isfinite(b / a) else "n/a"
 
 
 # ---- sweeps: one learning and one evaluation per value of a learning parameter ----------------
