@@ -82,12 +82,14 @@ timeline all written, consistent with each other.
 its sha256 and the trace with the length and rows it has reached; it is rewritten with the
 modules changed, at most once a second of loop time, at every checkpoint and at the end. A
 checkpoint (at the start, then after ``checkpoint_seconds`` of loop time at least, when it takes
-at most ``CHECKPOINT_SHARE`` of the loop's time, and at a Ctrl-C) writes the learned files and
-``OUT/resume.pickle``: the whole state of the loop (values, counts, the miner, the simulator and
-every random stream where they stand, the timeline so far) and the text of every module.
-``resume_online(OUT)`` (``online --resume``) loads it, cuts the trace back to the checkpoint's
-length, puts py/ back as it was and runs on: the run ends with the files, byte for byte, of a
-run never stopped. A finished run removes ``resume.pickle`` (nothing is left to resume).
+at most ``CHECKPOINT_SHARE`` of the loop's time, and at a Ctrl-C that ends a whole batch) writes
+the learned files and ``OUT/resume.pickle``: the whole state of the loop (values, counts, the
+miner, the simulator and every random stream where they stand, the timeline so far) and the
+text of every module. ``resume_online(OUT)`` (``online --resume``) loads it, cuts the trace back
+to the checkpoint's length, puts py/ back as it was and runs on: the run ends with the files,
+byte for byte, of a run never stopped. The checkpoint it resumed from (and the learned files
+written with it) stays the folder's until its next one. A finished run removes
+``resume.pickle`` (nothing is left to resume).
 """
 
 from __future__ import annotations
@@ -147,7 +149,8 @@ CHECKPOINT_SECONDS = 10.0  # loop time between two checkpoints of the learned fi
 CHECKPOINT_SHARE = 0.02  # ...and long enough that checkpoints take at most this share of it
 MANIFEST_SECONDS = 1.0  # loop time between two manifests (and index) that follow changed modules
 RESUME_FILE = "resume.pickle"  # the loop's state at the last checkpoint (online --resume)
-RUN_FILES = ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json", RESUME_FILE)
+LEARNED_FILES = ("options.yaml", "adaptations.yaml", "qtable.json")  # written at every checkpoint
+RUN_FILES = ("trace.jsonl", *LEARNED_FILES, RESUME_FILE)
 _CHANGE = re.compile(r"\s*(\d+)\s*:\s*([A-Za-z_][A-Za-z0-9_]*)\s*=(.+)\Z")
 
 
@@ -1101,6 +1104,7 @@ def _read_checkpoint(out: Path, sim: str | None) -> dict[str, Any]:
     if hashlib.sha256(data).hexdigest() != entry.get("sha256"):
         raise AutocopError(f"{path}: missing or not the one {manifest} names: the folder cannot be resumed")
     saved = pickle.loads(data)
+    saved["digest"] = entry["sha256"]
     trace = out / "trace.jsonl"
     if not trace.is_file() or trace.stat().st_size < saved["trace"]["bytes"]:
         raise AutocopError(f"{trace}: shorter than at the last checkpoint: the folder cannot be resumed")
@@ -1180,6 +1184,7 @@ class _Loop:
         self.events: list[AdaptationEvent] = []
         self.decisions = self.executed = self.episodes = 0
         self.interrupted = False
+        self.cut_short = False  # the last batch ended before its decisions (a second Ctrl-C)
 
     def start(self) -> None:
         """A new run: take over the folder (an empty py/), load nothing yet, and checkpoint the
@@ -1241,6 +1246,7 @@ class _Loop:
                 "tick": {name: getattr(agent.tick, name) for name in _TickState.__slots__},
                 "modules": {name: getattr(self.modules, name) for name in ("wanted", "files", "index_stale")},
                 "py": dict(self.generation.modules),
+                "learned": {name: self.generation.digests[name] for name in LEARNED_FILES},
                 "trace": trace,
             }
             buffer = io.BytesIO()
@@ -1282,8 +1288,13 @@ class _Loop:
         atomic_replace_dir(self.modules.folder, saved["py"])
         for name, text in saved["py"].items():
             self.generation.wrote(name, text)
-        for name in ("options.yaml", "adaptations.yaml", "qtable.json", RESUME_FILE):
-            self.generation.digests.pop(name, None)  # written again at the next checkpoint
+        # The checkpoint resumed from stays the folder's until the next one (a crash before it
+        # resumes from it again), with the learned files it was written with, where they are
+        # still those (a crash may have come in the middle of writing the next ones).
+        self.generation.digests[RESUME_FILE] = saved["digest"]
+        for name, digest in saved["learned"].items():
+            if (out / name).is_file() and sha256_file(out / name) == digest:
+                self.generation.digests[name] = digest
         self._open_runtime()
         self.resumed = True
 
@@ -1420,6 +1431,7 @@ class _Loop:
                     episode += 1
                     agent.reset()
                 state = agent.state
+            self.cut_short = decisions < batch_size and agent.ticks < steps
             self.decisions += decisions
             self.executed += executed
             self.episodes = episode
@@ -1726,16 +1738,16 @@ class _Loop:
         values.store()
         save_qtable(self.out / "qtable.json", table, sim=self.described, provenance=self.origin)
         generation = self.generation
+        for name in LEARNED_FILES:
+            generation.digests[name] = sha256_file(self.out / name)
         if final and not self.interrupted:  # a finished run has nothing to resume (and a pickle
             (self.out / RESUME_FILE).unlink(missing_ok=True)  # is not the same bytes twice)
             generation.digests.pop(RESUME_FILE, None)
-        else:
+        elif not (final and self.cut_short):  # a batch cut short resumes from the last checkpoint
             state = self._state(writer)
             with atomic_open(self.out / RESUME_FILE, "wb") as handle:
                 handle.write(state)
             generation.digests[RESUME_FILE] = hashlib.sha256(state).hexdigest()
-        for name in ("options.yaml", "adaptations.yaml", "qtable.json"):
-            generation.digests[name] = sha256_file(self.out / name)
         generation.commit(writer, len(self.records), final=final)
         generation.last_checkpoint = time.monotonic()
         generation.checkpoint_cost = generation.last_checkpoint - started

@@ -238,6 +238,61 @@ def test_a_crashed_online_run_resumes_to_the_files_of_a_run_never_stopped(tmp_pa
         resume_online(tmp_path / "crashed")
 
 
+def test_a_resumed_run_killed_before_its_next_checkpoint_resumes_again(tmp_path, monkeypatch):
+    """The checkpoint a run resumed from stays its checkpoint until the next one: the manifests
+    written in between name it (and the learned files it was written with), so a second crash
+    there resumes again (it said "killed before its first checkpoint: nothing to resume")."""
+    monkeypatch.setattr("autocop_cli.online.CHECKPOINT_SHARE", 1e9)  # a checkpoint every batch...
+    monkeypatch.setattr("autocop_cli.online.MANIFEST_SECONDS", 0.0)  # ...and a manifest whenever a module changes
+    params = OnlineParams(batch_size=200)
+    online("driving", 8000, out=tmp_path / "whole", seed=2, params=params)
+
+    def crash_at(batch: int):
+        def crash(record) -> None:
+            if record.batch == batch:
+                raise Crash
+        return crash
+
+    with pytest.raises(Crash):
+        online("driving", 8000, out=tmp_path / "crashed", seed=2, params=params, on_batch=crash_at(3), checkpoint_seconds=0)
+    with pytest.raises(Crash):  # no checkpoint after the resume: the manifests follow the modules only
+        resume_online(tmp_path / "crashed", on_batch=crash_at(20), checkpoint_seconds=1e9)
+    manifest = json.loads((tmp_path / "crashed" / "manifest.json").read_text())
+    assert manifest["batches"] > 4
+    named = {entry["file"] for entry in manifest["files"]}
+    assert {"resume.pickle", "options.yaml", "adaptations.yaml", "qtable.json"} <= named
+    resume_online(tmp_path / "crashed")
+    assert crash_harness.files(tmp_path / "crashed") == crash_harness.files(tmp_path / "whole")
+
+
+def test_a_run_stopped_mid_batch_resumes_to_the_files_of_a_run_never_stopped(tmp_path, monkeypatch):
+    """A second Ctrl-C ends the batch at the next decision: the files are written, but that short
+    batch is not where a run never stopped would have mined and selected. Its --resume starts
+    from the last checkpoint at a batch's end (it started from the short batch, and ended with
+    other files than a run never stopped)."""
+    from autocop_cli.sims import WarehouseEnv
+
+    params = OnlineParams(batch_size=200)
+    online("warehouse", 6000, out=tmp_path / "whole", seed=3, params=params, timeline=tmp_path / "whole.jsonl")
+    stop = [False, False]
+    step, calls = WarehouseEnv.step, [0]
+
+    def step_then_ctrl_c_twice(self, action):
+        calls[0] += 1
+        if calls[0] == 2500:  # inside a batch
+            stop[0] = stop[1] = True
+        return step(self, action)
+
+    monkeypatch.setattr(WarehouseEnv, "step", step_then_ctrl_c_twice)
+    result = online("warehouse", 6000, out=tmp_path / "stopped", seed=3, params=params, stop=stop,
+                    timeline=tmp_path / "stopped.jsonl", checkpoint_seconds=0)
+    monkeypatch.setattr(WarehouseEnv, "step", step)
+    assert result.interrupted and result.decisions % 200  # the last batch was cut short
+    resume_online(tmp_path / "stopped", timeline=tmp_path / "stopped.jsonl")
+    assert crash_harness.files(tmp_path / "stopped") == crash_harness.files(tmp_path / "whole")
+    assert (tmp_path / "stopped.jsonl").read_bytes() == (tmp_path / "whole.jsonl").read_bytes()
+
+
 def test_online_over_an_earlier_run_never_leaves_a_mix_that_run_accepts(tmp_path):
     online("driving", 3000, out=tmp_path / "on", seed=0)
     seen: list[str | None] = []
