@@ -323,6 +323,7 @@ Tick = tuple[int, int, State, int, float, State, bool, Mapping]
 # traverse it (and promote it, for later full collections to traverse again).
 TICKS_PER_BATCH = 512
 PROGRESS_EVERY = 8 * TICKS_PER_BATCH  # ticks between progress reports
+LONG_EPISODE = 100_000  # ticks in one episode before record and learn say it may never end
 
 
 def train_atomic(

@@ -508,7 +508,7 @@ def learn_command(
         result = learn_file(
             options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,
             in_force=in_force, start_from=start_from, curve_out=curve,
-            progress=update, hyperparams_file=hyperparams,
+            progress=update, hyperparams_file=hyperparams, on_warning=terminal.warn,
         )
     terminal.say(summary(result, result.qtable.sim["sim"]))
     _wrote(terminal, output, qtable_name, extra=f" and {curve}" if curve is not None else "")

@@ -99,7 +99,7 @@ from typing import Any, Literal
 
 import msgspec
 
-from autocop_cli.agent import QParams, QTable, ValueRow, agent_stream, check_seed, load_qtable, save_qtable, selection_margin, state_sort_key
+from autocop_cli.agent import LONG_EPISODE, QParams, QTable, ValueRow, agent_stream, check_seed, load_qtable, save_qtable, selection_margin, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config
@@ -412,6 +412,7 @@ def learn(
     start_from: QTable | None = None,
     path_of: Callable[[State, Sequence[int | str]], tuple[State, ...] | None] | None = None,
     progress: Callable[[int, int], None] | None = None,
+    on_warning: Callable[[str], None] | None = None,
 ) -> LearnResult:
     """SMDP Q-learning over atomic actions and mined options (module docstring), then selection.
 
@@ -419,10 +420,12 @@ def learn(
     replace the starting ones where it has them. ``path_of(state, actions)`` is the path an
     option expects (default: ``path_finder(env)``, its replay). ``progress(done, budget)`` is
     told the decisions (or episodes, for a budget of episodes) done so far at each point of the
-    learning curve: every episode, or every 1000 ticks.
+    learning curve: every episode, or every 1000 ticks. ``on_warning(message)`` hears, as
+    learning goes on, of an episode that has run ``LONG_EPISODE`` ticks without ending (no
+    ``max_ticks``): an environment whose episodes never end would keep learning going silently.
     """
     with _collector_spared() as built:
-        return _learn(options, env, params, adaptations_in_force, start_from, path_of, progress, built)
+        return _learn(options, env, params, adaptations_in_force, start_from, path_of, progress, on_warning, built)
 
 
 def _learn(
@@ -433,6 +436,7 @@ def _learn(
     start_from: QTable | None,
     path_of: Callable[[State, Sequence[int | str]], tuple[State, ...] | None] | None,
     progress: Callable[[int, int], None] | None,
+    on_warning: Callable[[str], None] | None,
     built: Callable[[], None],
 ) -> LearnResult:
     """``learn``'s work; ``built()`` is called once the learner's tables are made (``_collector_spared``)."""
@@ -480,7 +484,9 @@ def _learn(
     step = env.step
     get_row = values.get
     get_trie = tries.get
-    cap = params.max_ticks or 0  # 0: never reached, episode ticks start at 1
+    # the episode cap; without one, the tick count at which a long episode is reported instead
+    # (checked where the cap is, so the loop pays nothing more; 0: never reached)
+    cap = params.max_ticks or (LONG_EPISODE if on_warning is not None and env.episodic else 0)
     margin = 0.0  # the selection margin of the values so far, for the interruption rule
 
     decisions = ticks = episodes = options_executed = episode_ticks = 0
@@ -533,7 +539,13 @@ def _learn(
             ticks += 1
             episode_ticks += 1
             if episode_ticks == cap:
-                truncated = True
+                if params.max_ticks is not None:
+                    truncated = True
+                else:
+                    on_warning(f"episode {episodes + 1} has run {LONG_EPISODE:,} ticks without ending: if this "
+                               "environment's episodes never end, stop (Ctrl-C) and learn again with --max-ticks N "
+                               "to truncate each after N ticks")
+                    cap = 0
             next_row = get_row(state)
             if next_row is None:
                 next_row = values[state] = ValueRow(zeros.copy())
@@ -1373,6 +1385,7 @@ def learn_file(
     hyperparams_file: str | os.PathLike[str] | None = None,
     curve_out: str | os.PathLike[str] | None = None,
     progress: Callable[[int, int], None] | None = None,
+    on_warning: Callable[[str], None] | None = None,
 ) -> LearnResult:
     """``autocop learn``: read options.yaml, learn against the simulator, write adaptations.yaml
     and the Q-table (default ``qtable.json`` beside it), and with ``curve_out`` the learning
@@ -1381,7 +1394,9 @@ def learn_file(
     A hyperparameter ``params`` does not give comes from ``hyperparams_file`` (``--hyperparams``),
     else from what the options' trace was recorded with, else from the catalog
     (``sims/catalog.yaml``); a budget not given, from the file or the catalog, else 8000
-    decisions (continuing task) or 600 episodes (episodic). All of them go into the provenance.
+    decisions (continuing task) or 600 episodes (episodic); an episode cap (``max_ticks``) not
+    given, the one the trace was recorded with (``record --max-ticks``). All of them go into the
+    provenance.
 
     ``sim`` defaults to the simulator the options' trace was recorded with, and its parameters
     to the recorded ones (``config``, a YAML file, overrides them). ``in_force`` is an
@@ -1410,6 +1425,9 @@ def learn_file(
                               recorded=recorded_hyperparams if isinstance(recorded_hyperparams, dict) else None),
         **catalog.entry(name, hyperparams_file).learning,
     }).completed()
+    recorded_cap = mined.get("max_ticks") if isinstance(mined, dict) else None
+    if params.max_ticks is None and isinstance(recorded_cap, int) and not isinstance(recorded_cap, bool) and recorded_cap >= 1:
+        params = replace(params, max_ticks=recorded_cap)
     if params.decisions is None and params.episodes is None:
         amount = catalog.budget(name, "learn", hyperparams_file)
         params = replace(params, decisions=amount.get("steps"), episodes=amount.get("episodes"))
@@ -1424,7 +1442,7 @@ def learn_file(
     if start_from is not None:
         start = load_qtable(start_from)
         check_generation_of(start_from, start.provenance)  # not a Q-table of a crashed run
-    result = learn(options, env, params, adaptations_in_force, start, progress=progress)
+    result = learn(options, env, params, adaptations_in_force, start, progress=progress, on_warning=on_warning)
 
     output = Path(output)
     qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")

@@ -407,18 +407,27 @@ def goal_for(
 HYPERPARAMS = ("alpha", "gamma", "epsilon", "epsilon_exploit")
 
 
-def recorded_hyperparams(header: TraceHeader | None) -> dict[str, float]:
-    """The hyperparameters a trace written by ``autocop record`` was recorded with (from its
-    header's provenance), or ``{}``."""
+def _record_parameters(header: TraceHeader | None) -> dict:
+    """The parameters of the ``autocop record`` (or ``online``) run that wrote a trace, from its
+    header's provenance, or ``{}``."""
     if header is None or header.provenance.get("command") not in ("record", "online"):
         return {}
     parameters = header.provenance.get("parameters")
-    if not isinstance(parameters, dict):
-        return {}
+    return parameters if isinstance(parameters, dict) else {}
+
+
+def recorded_hyperparams(header: TraceHeader | None) -> dict[str, float]:
+    """The hyperparameters a trace written by ``autocop record`` was recorded with, or ``{}``."""
     return {
-        k: float(v) for k, v in parameters.items()
+        k: float(v) for k, v in _record_parameters(header).items()
         if k in HYPERPARAMS and isinstance(v, (int, float)) and not isinstance(v, bool) and 0 <= v <= 1
     }
+
+
+def recorded_max_ticks(header: TraceHeader | None) -> int | None:
+    """The episode cap a trace was recorded with (``record --max-ticks``), or None."""
+    value = _record_parameters(header).get("max_ticks")
+    return value if isinstance(value, int) and not isinstance(value, bool) and value >= 1 else None
 
 
 def mine_trace(
@@ -462,8 +471,8 @@ def mine_traces(
 
     The discounted returns use ``gamma``, by default the discount the traces were recorded with
     (else ``params.gamma``); the hyperparameters they were recorded with (when the files agree)
-    are passed on in the provenance (``parameters.hyperparams``), for ``learn`` to continue with
-    them.
+    are passed on in the provenance (``parameters.hyperparams``), and so is the episode cap they
+    were recorded with (``parameters.max_ticks``), for ``learn`` to continue with them.
     """
     files = expand_traces(traces, mapping is not None)
     if gamma is not None:
@@ -517,6 +526,8 @@ def mine_traces(
     parameters["mining"] = asdict(first.params)
     if first.hyperparams and all(result.hyperparams == first.hyperparams for result in mined):
         parameters["hyperparams"] = first.hyperparams
+    if first.max_ticks is not None and all(result.max_ticks == first.max_ticks for result in mined):
+        parameters["max_ticks"] = first.max_ticks  # learn truncates its episodes as the trace's were
     digests = {result.trace: result.sha256 for result in mined}
     if mapping is not None:
         digests[str(mapping)] = sha256_file(mapping)
@@ -602,6 +613,7 @@ class MinedFile:
     gaps: int  # how many gaps in all
     params: MineParams  # what it was mined with (the trace's gamma)
     hyperparams: dict[str, float]  # what the trace was recorded with (recorded_hyperparams)
+    max_ticks: int | None  # the episode cap it was recorded with (recorded_max_ticks)
 
 
 _WARNINGS_KEPT = 5
@@ -644,6 +656,7 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
     return MinedFile(
         task.trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
         sha256_file(task.path) if task.hashes_file else None, warnings, gaps[0], params, recorded,
+        recorded_max_ticks(header),
     )
 
 

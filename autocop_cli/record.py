@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from autocop_cli.agent import QParams, TrainResult, check_seed, hyperparams_for, save_qtable, train_atomic
+from autocop_cli.agent import LONG_EPISODE, QParams, TrainResult, check_seed, hyperparams_for, save_qtable, train_atomic
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import input_entry, is_stdout, provenance
 from autocop_cli.sims import BUNDLED, Environment, catalog, make
@@ -133,9 +133,6 @@ def record(
         save_qtable(qtable_out, result.agent.table, sim=described, provenance=stamp)
     warnings = () if check is None else tuple(filter(None, [check.warning()]))
     return _summary(env, out_path, qtable_out, result, warnings)
-
-
-LONG_EPISODE = 100_000  # ticks in one episode before record says it may never end
 
 
 class LongEpisodeWatch:

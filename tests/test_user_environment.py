@@ -318,6 +318,58 @@ class LongWalk:
 '''
 
 
+ENDLESS = '''
+class Endless:
+    """A walk on 0..4 that never ends an episode (a goal the user forgot to terminate at)."""
+
+    actions = ["left", "right"]
+    episodic = True
+
+    def reset(self, seed=None, state=None):
+        self.x = 0 if state is None else state[0]
+        return (self.x,), {}
+
+    def step(self, action):
+        self.x = max(0, min(4, self.x + (1 if action in (1, "right") else -1)))
+        return (self.x,), -1.0, False, False, {}
+'''
+
+
+def test_learn_truncates_episodes_as_the_trace_was_recorded_and_says_when_one_never_ends(tmp_path, monkeypatch, capsys):
+    """``record --max-ticks`` made a trace of an environment whose episodes never end; ``learn``
+    on its options then ran forever in silence. It now takes the trace's cap (in the options'
+    provenance, and its own), and without one names a long episode while it runs."""
+    from autocop_cli import learning
+
+    monkeypatch.setattr(learning, "LONG_EPISODE", 5_000)
+    (tmp_path / "endless.py").write_text(textwrap.dedent(ENDLESS))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    sim = ("--sim", "endless:Endless")
+    try:
+        for args in (("record", *sim, "--episodes", "3", "--max-ticks", "50", "-o", "t.jsonl"),
+                     ("mine", "t.jsonl", *sim, "--goal-state", "4", "-o", "o.yaml"),
+                     ("learn", "o.yaml", *sim, "--episodes", "40", "-o", "a.yaml", "--json", "learned.json")):
+            status, err = autocop(capsys, *args, "--quiet")
+            assert (status, err) == (0, ""), args
+        assert json.loads((tmp_path / "o.yaml").read_text())["provenance"]["parameters"]["max_ticks"] == 50
+        learned = json.loads((tmp_path / "learned.json").read_text())
+        assert learned["episodes"] == 40 and learned["ticks"] <= 40 * 50
+        assert json.loads((tmp_path / "a.yaml").read_text())["provenance"]["parameters"]["max_ticks"] == 50
+
+        for args in (("record", *sim, "--ticks", "300", "-o", "t2.jsonl"),
+                     ("mine", "t2.jsonl", *sim, "--goal-state", "4", "-o", "o2.yaml")):
+            assert autocop(capsys, *args, "--quiet") == (0, ""), args
+        status, err = autocop(capsys, "learn", "o2.yaml", *sim, "--decisions", "4000", "-o", "a2.yaml", "--quiet")
+        assert status == 0
+        assert err.splitlines() == [
+            "warning: episode 1 has run 5,000 ticks without ending: if this environment's episodes never end, stop "
+            "(Ctrl-C) and learn again with --max-ticks N to truncate each after N ticks"]
+    finally:
+        sims.IMPORTED.pop("endless:Endless", None)
+        sys.modules.pop("endless", None)
+
+
 def test_record_says_while_it_runs_that_an_episode_may_never_end(tmp_path, monkeypatch, capsys):
     """A class whose episodes never end kept ``record --episodes`` running without a word (user
     classes have no time limit). A long episode is now named while the run goes on; --max-ticks
