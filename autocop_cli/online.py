@@ -63,8 +63,9 @@ goal and the miner is replaced by a fresh one for the new goal. Options mined un
 are dropped with it (an option is a sequence that reaches the goal, and theirs reach a state that
 no longer is one), and so are their values. The adaptations in force are kept as candidates of
 their states: they keep running, their values fall as they now earn less, and they are replaced by
-options mined under the new goal, or withdrawn, once selection says so. Atomic values are kept and
-re-learned by Q-learning.
+options mined under the new goal, or withdrawn, once selection says so; their values then go too
+(unless mined again since), so that a value of the old goal never brings one back. Atomic values
+are kept and re-learned by Q-learning.
 
 ## Robustness
 
@@ -81,12 +82,14 @@ timeline all written, consistent with each other.
 its sha256 and the trace with the length and rows it has reached; it is rewritten with the
 modules changed, at most once a second of loop time, at every checkpoint and at the end. A
 checkpoint (at the start, then after ``checkpoint_seconds`` of loop time at least, when it takes
-at most ``CHECKPOINT_SHARE`` of the loop's time, and at a Ctrl-C) writes the learned files and
-``OUT/resume.pickle``: the whole state of the loop (values, counts, the miner, the simulator and
-every random stream where they stand, the timeline so far) and the text of every module.
-``resume_online(OUT)`` (``online --resume``) loads it, cuts the trace back to the checkpoint's
-length, puts py/ back as it was and runs on: the run ends with the files, byte for byte, of a
-run never stopped. A finished run removes ``resume.pickle`` (nothing is left to resume).
+at most ``CHECKPOINT_SHARE`` of the loop's time, and at a Ctrl-C that ends a whole batch) writes
+the learned files and ``OUT/resume.pickle``: the whole state of the loop (values, counts, the
+miner, the simulator and every random stream where they stand, the timeline so far) and the
+text of every module. ``resume_online(OUT)`` (``online --resume``) loads it, cuts the trace back
+to the checkpoint's length, puts py/ back as it was and runs on: the run ends with the files,
+byte for byte, of a run never stopped. The checkpoint it resumed from (and the learned files
+written with it) stays the folder's until its next one. A finished run removes
+``resume.pickle`` (nothing is left to resume).
 """
 
 from __future__ import annotations
@@ -132,7 +135,7 @@ from autocop_cli.naming import context_name
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.runtime.actuator import check_budget
 from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock, run_adaptation
-from autocop_cli.sims import NO_INFO, make
+from autocop_cli.sims import NO_INFO, make, unregistered
 from autocop_cli.sims.base import reduce_random
 from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
@@ -146,7 +149,8 @@ CHECKPOINT_SECONDS = 10.0  # loop time between two checkpoints of the learned fi
 CHECKPOINT_SHARE = 0.02  # ...and long enough that checkpoints take at most this share of it
 MANIFEST_SECONDS = 1.0  # loop time between two manifests (and index) that follow changed modules
 RESUME_FILE = "resume.pickle"  # the loop's state at the last checkpoint (online --resume)
-RUN_FILES = ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json", RESUME_FILE)
+LEARNED_FILES = ("options.yaml", "adaptations.yaml", "qtable.json")  # written at every checkpoint
+RUN_FILES = ("trace.jsonl", *LEARNED_FILES, RESUME_FILE)
 _CHANGE = re.compile(r"\s*(\d+)\s*:\s*([A-Za-z_][A-Za-z0-9_]*)\s*=(.+)\Z")
 
 
@@ -510,6 +514,9 @@ class _OptionValues:
         self.dirty: set[State] = set()  # states whose option values changed since the last selection
         self.reshaped: set[State] = set()  # states whose contenders changed since selection listed them
         self.banned: set[tuple[State, tuple[str, ...]]] = set()
+        # the adaptations in force at the last change of goal, with their occurrence counts then:
+        # options of the old goal, whose values go once they leave force (unless mined since)
+        self.carried: dict[tuple[State, tuple[str, ...]], int] = {}
         # per state: its records, contenders and the agent's entry (one look-up per sample)
         self._tables: dict[State, tuple[dict, set, list]] = {}
 
@@ -565,9 +572,11 @@ class _OptionValues:
         entry[2] = best
 
     def forget_all_but(self, kept: Mapping[State, tuple[str, ...]]) -> None:
-        """A new goal: drop every option value except those of the adaptations in force."""
+        """A new goal: drop every option value except those of the adaptations in force (until
+        they leave it: ``left_force``)."""
         self._tables.clear()
         self.reshaped.update(self.contenders)
+        self.carried = {}
         for state in list(self.records):
             option = kept.get(state)
             record = None if option is None else self.records[state].get(option)
@@ -579,6 +588,22 @@ class _OptionValues:
             self.records[state] = {option: record}
             self.contenders[state] = {option}
             self._entry(state)[2] = record[0]
+            self.carried[state, option] = record[1]
+
+    def left_force(self, state: State, option: tuple[str, ...]) -> None:
+        """The adaptation ``option`` of ``state`` was withdrawn or replaced. One kept through a
+        change of goal and not mined since is an option of the old goal: its value goes with it
+        (kept, a value earned under the old goal could bring it back, on no evidence of the new
+        one, once the state's atomic values fall below it)."""
+        count = self.carried.pop((state, option), None)
+        records = self.records.get(state, {})
+        if count is None or option not in records or records[option][1] != count:
+            return
+        del records[option]
+        if option in self.contenders[state]:
+            self.contenders[state].discard(option)
+            self.reshaped.add(state)
+        self.rescan(state, None)
 
     def store(self) -> None:
         """Write the option values into the Q-table."""
@@ -1007,6 +1032,7 @@ def _check_changes(changes: Sequence[Change], steps: int) -> None:
 def resume_online(
     out: str | os.PathLike[str],
     *,
+    sim: str | None = None,
     timeline: str | os.PathLike[str] | None = None,
     on_problem: Callable[[str], None] | None = None,
     on_batch: Callable[[BatchRecord], None] | None = None,
@@ -1016,13 +1042,14 @@ def resume_online(
     """Continue the online run of the folder ``out`` (killed, or stopped by Ctrl-C) from its
     last checkpoint, with its own parameters, to the ticks it was asked for: it ends with the
     same files, byte for byte, as the run would have written without the interruption (module
-    docstring, "Durability")."""
+    docstring, "Durability"). ``sim``, when given, must be the run's simulator; a run of a
+    class of the user's own needs it registered (``sims.import_class``, the CLI's ``--sim``)."""
     _check_checkpoint_seconds(checkpoint_seconds)
     out_dir = Path(out)
     if timeline is not None:
         timeline_format(timeline)
     with _interrupts(stop) as stop, output_lock(out_dir, wait=0), output_lock(out_dir / "py", wait=0):
-        saved = _read_checkpoint(out_dir)
+        saved = _read_checkpoint(out_dir, sim)
         loop = _Loop.__new__(_Loop)
         loop.resume(out_dir, saved, on_problem, on_batch)
         loop.generation.checkpoint_seconds = checkpoint_seconds
@@ -1053,9 +1080,12 @@ def _drive(loop: _Loop, writer: TraceWriter, timeline: str | os.PathLike[str] | 
         loop.runtime.close()
 
 
-def _read_checkpoint(out: Path) -> dict[str, Any]:
-    """The state the last checkpoint of ``out`` saved, checked against the manifest."""
+def _read_checkpoint(out: Path, sim: str | None) -> dict[str, Any]:
+    """The state the last checkpoint of ``out`` saved, checked against the manifest (and the
+    run's simulator against ``sim``, when given)."""
     manifest = out / MANIFEST
+    if not out.is_dir():
+        raise AutocopError(f"{out}: no such folder: nothing to resume")
     if not manifest.is_file():
         raise AutocopError(f"{out}: no {MANIFEST}: not the folder of an online run")
     document = parse_document(manifest, read_text(manifest))
@@ -1069,15 +1099,33 @@ def _read_checkpoint(out: Path) -> dict[str, Any]:
             f"{out}: the run finished: nothing to resume" if document.get("final") else
             f"{out}: the run was killed before its first checkpoint: nothing to resume; run it again"
         )
+    _check_run_sim(out, document["provenance"].get("parameters"), sim)
     path = out / RESUME_FILE
     data = path.read_bytes() if path.is_file() else b""
     if hashlib.sha256(data).hexdigest() != entry.get("sha256"):
         raise AutocopError(f"{path}: missing or not the one {manifest} names: the folder cannot be resumed")
     saved = pickle.loads(data)
+    saved["digest"] = entry["sha256"]
     trace = out / "trace.jsonl"
     if not trace.is_file() or trace.stat().st_size < saved["trace"]["bytes"]:
         raise AutocopError(f"{trace}: shorter than at the last checkpoint: the folder cannot be resumed")
     return saved
+
+
+def _check_run_sim(out: Path, parameters: Any, sim: str | None) -> None:
+    """The checkpoint holds the simulator's objects: its class must be imported before it is
+    read, and a class of the user's own only where the command line names it."""
+    run_sim = parameters.get("sim") if isinstance(parameters, dict) else None
+    if not isinstance(run_sim, str):
+        raise AutocopError(f"{out / MANIFEST}: not the manifest of an online run (no parameters.sim)")
+    if sim is not None and sim != run_sim:
+        raise AutocopError(f"{out}: the run is of {run_sim}, not {sim}")
+    problem = unregistered(run_sim)
+    if problem is None:
+        return
+    if ":" in run_sim and not run_sim.startswith("gymnasium:"):
+        raise AutocopError(f"{out}: the run is of {run_sim}, a class of your own: give --sim {run_sim} with --resume to import it")
+    raise AutocopError(f"{out}: the run is of {run_sim}: expected {problem}")
 
 
 class _Loop:
@@ -1137,6 +1185,7 @@ class _Loop:
         self.events: list[AdaptationEvent] = []
         self.decisions = self.executed = self.episodes = 0
         self.interrupted = False
+        self.cut_short = False  # the last batch ended before its decisions (a second Ctrl-C)
 
     def start(self) -> None:
         """A new run: take over the folder (an empty py/), load nothing yet, and checkpoint the
@@ -1198,6 +1247,7 @@ class _Loop:
                 "tick": {name: getattr(agent.tick, name) for name in _TickState.__slots__},
                 "modules": {name: getattr(self.modules, name) for name in ("wanted", "files", "index_stale")},
                 "py": dict(self.generation.modules),
+                "learned": {name: self.generation.digests[name] for name in LEARNED_FILES},
                 "trace": trace,
             }
             buffer = io.BytesIO()
@@ -1239,8 +1289,13 @@ class _Loop:
         atomic_replace_dir(self.modules.folder, saved["py"])
         for name, text in saved["py"].items():
             self.generation.wrote(name, text)
-        for name in ("options.yaml", "adaptations.yaml", "qtable.json", RESUME_FILE):
-            self.generation.digests.pop(name, None)  # written again at the next checkpoint
+        # The checkpoint resumed from stays the folder's until the next one (a crash before it
+        # resumes from it again), with the learned files it was written with, where they are
+        # still those (a crash may have come in the middle of writing the next ones).
+        self.generation.digests[RESUME_FILE] = saved["digest"]
+        for name, digest in saved["learned"].items():
+            if (out / name).is_file() and sha256_file(out / name) == digest:
+                self.generation.digests[name] = digest
         self._open_runtime()
         self.resumed = True
 
@@ -1377,6 +1432,7 @@ class _Loop:
                     episode += 1
                     agent.reset()
                 state = agent.state
+            self.cut_short = decisions < batch_size and agent.ticks < steps
             self.decisions += decisions
             self.executed += executed
             self.episodes = episode
@@ -1575,6 +1631,10 @@ class _Loop:
                 break
             for state in broken:
                 why[chosen.pop(state).context] = "it runs an adaptation that was withdrawn"
+        if values.carried:
+            for state, actions in current.items():
+                if state not in chosen or chosen[state].actions != actions:
+                    values.left_force(state, actions)
         changed = self.modules.write(chosen.values())
         self.adaptations = chosen
         # The runtime checks the files the loop changed (its own: no child-process import), and
@@ -1679,16 +1739,16 @@ class _Loop:
         values.store()
         save_qtable(self.out / "qtable.json", table, sim=self.described, provenance=self.origin)
         generation = self.generation
+        for name in LEARNED_FILES:
+            generation.digests[name] = sha256_file(self.out / name)
         if final and not self.interrupted:  # a finished run has nothing to resume (and a pickle
             (self.out / RESUME_FILE).unlink(missing_ok=True)  # is not the same bytes twice)
             generation.digests.pop(RESUME_FILE, None)
-        else:
+        elif not (final and self.cut_short):  # a batch cut short resumes from the last checkpoint
             state = self._state(writer)
             with atomic_open(self.out / RESUME_FILE, "wb") as handle:
                 handle.write(state)
             generation.digests[RESUME_FILE] = hashlib.sha256(state).hexdigest()
-        for name in ("options.yaml", "adaptations.yaml", "qtable.json"):
-            generation.digests[name] = sha256_file(self.out / name)
         generation.commit(writer, len(self.records), final=final)
         generation.last_checkpoint = time.monotonic()
         generation.checkpoint_cost = generation.last_checkpoint - started

@@ -273,6 +273,40 @@ def test_online_on_your_own_class_checkpoints_and_ends_with_a_folder_run_accepts
     assert status == 0, err
 
 
+def test_online_resume_of_your_own_class_takes_it_from_the_command_line(user_folder, capsys, monkeypatch):
+    """A checkpoint holds the class's objects: a new process must import the class before it
+    reads one, and only the command line may ask for that. Without --sim the user is told what
+    to give; with it the run ends with the files of a run never stopped."""
+    from autocop_cli.online import OnlineParams, online
+
+    monkeypatch.setattr("autocop_cli.online.CHECKPOINT_SHARE", 1e9)  # a checkpoint every batch
+    sims.import_class(SPEC)
+    params = OnlineParams(batch_size=100)
+    online(SPEC, 3000, out=user_folder / "whole", params=params)
+
+    def crash(record) -> None:
+        if record.batch == 5:
+            raise RuntimeError("killed")
+
+    with pytest.raises(RuntimeError):
+        online(SPEC, 3000, out=user_folder / "on", params=params, on_batch=crash, checkpoint_seconds=0)
+    sims.IMPORTED.pop(SPEC)  # a new process: neither the class nor its module imported
+    sys.modules.pop("thermo")
+    monkeypatch.setattr(sys, "path", [p for p in sys.path if p not in ("", str(user_folder))])
+    status, err = autocop(capsys, "online", "--resume", "-o", "on")
+    assert status == 1 and err == (f"error: on: the run is of {SPEC}, a class of your own: give --sim {SPEC} "
+                                   "with --resume to import it\n")
+    status, err = autocop(capsys, "online", "--resume", "-o", "on", "--sim", "warehouse")
+    assert status == 1 and err == f"error: on: the run is of {SPEC}, not warehouse\n"
+    status, err = autocop(capsys, "online", "--resume", "-o", "on", "--sim", SPEC, "--quiet")
+    assert status == 0, err
+    whole = sorted(p.relative_to(user_folder / "whole") for p in (user_folder / "whole").rglob("*") if p.is_file())
+    resumed = sorted(p.relative_to(user_folder / "on") for p in (user_folder / "on").rglob("*") if p.is_file())
+    assert resumed == whole
+    for name in whole:
+        assert (user_folder / "on" / name).read_bytes() == (user_folder / "whole" / name).read_bytes(), name
+
+
 def test_an_internal_error_while_a_named_class_runs_points_at_the_protocol(tmp_path, monkeypatch, capsys):
     """A class with every method is run as it is (no check of its first step): a slip in it
     fails inside autocop, and the line says which class ran and what to check."""
@@ -316,6 +350,58 @@ class LongWalk:
         self.t += 1
         return (self.t % 3,), -1.0, self.t == self.LENGTH, False, {}
 '''
+
+
+ENDLESS = '''
+class Endless:
+    """A walk on 0..4 that never ends an episode (a goal the user forgot to terminate at)."""
+
+    actions = ["left", "right"]
+    episodic = True
+
+    def reset(self, seed=None, state=None):
+        self.x = 0 if state is None else state[0]
+        return (self.x,), {}
+
+    def step(self, action):
+        self.x = max(0, min(4, self.x + (1 if action in (1, "right") else -1)))
+        return (self.x,), -1.0, False, False, {}
+'''
+
+
+def test_learn_truncates_episodes_as_the_trace_was_recorded_and_says_when_one_never_ends(tmp_path, monkeypatch, capsys):
+    """``record --max-ticks`` made a trace of an environment whose episodes never end; ``learn``
+    on its options then ran forever in silence. It now takes the trace's cap (in the options'
+    provenance, and its own), and without one names a long episode while it runs."""
+    from autocop_cli import learning
+
+    monkeypatch.setattr(learning, "LONG_EPISODE", 5_000)
+    (tmp_path / "endless.py").write_text(textwrap.dedent(ENDLESS))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    sim = ("--sim", "endless:Endless")
+    try:
+        for args in (("record", *sim, "--episodes", "3", "--max-ticks", "50", "-o", "t.jsonl"),
+                     ("mine", "t.jsonl", *sim, "--goal-state", "4", "-o", "o.yaml"),
+                     ("learn", "o.yaml", *sim, "--episodes", "40", "-o", "a.yaml", "--json", "learned.json")):
+            status, err = autocop(capsys, *args, "--quiet")
+            assert (status, err) == (0, ""), args
+        assert json.loads((tmp_path / "o.yaml").read_text())["provenance"]["parameters"]["max_ticks"] == 50
+        learned = json.loads((tmp_path / "learned.json").read_text())
+        assert learned["episodes"] == 40 and learned["ticks"] <= 40 * 50
+        assert json.loads((tmp_path / "a.yaml").read_text())["provenance"]["parameters"]["max_ticks"] == 50
+
+        for args in (("record", *sim, "--ticks", "300", "-o", "t2.jsonl"),
+                     ("mine", "t2.jsonl", *sim, "--goal-state", "4", "-o", "o2.yaml")):
+            assert autocop(capsys, *args, "--quiet") == (0, ""), args
+        status, err = autocop(capsys, "learn", "o2.yaml", *sim, "--decisions", "4000", "-o", "a2.yaml", "--quiet")
+        assert status == 0
+        assert err.splitlines() == [
+            "warning: episode 1 has run 5,000 ticks without ending: if this environment's episodes never end, stop "
+            "(Ctrl-C) and learn again with --max-ticks N to truncate each after N ticks"]
+    finally:
+        sims.IMPORTED.pop("endless:Endless", None)
+        sys.modules.pop("endless", None)
 
 
 def test_record_says_while_it_runs_that_an_episode_may_never_end(tmp_path, monkeypatch, capsys):
