@@ -123,8 +123,8 @@ def test_warehouse_figures_per_episode(tmp_path):
 
 
 def test_a_warehouse_policy_that_never_delivers_is_a_target_not_met_not_a_crash(tmp_path):
-    """No episode of either arm delivers (a policy that walks north): the success rate is left
-    out, and the warehouse's delivery target is reported as not met (it was a KeyError)."""
+    """No episode of either arm delivers (a policy that walks north): a success rate of 0, and
+    the warehouse's delivery target not met (it was a KeyError: the success rate was left out)."""
     from autocop_cli.agent import QTable
 
     env = make("warehouse")
@@ -133,10 +133,9 @@ def test_a_warehouse_policy_that_never_delivers_is_a_target_not_met_not_a_crash(
     save_qtable(tmp_path / "qtable.json", QTable(list(env.actions), {s: list(north) for s in states}), sim=env.describe())
     write_module(tmp_path, (4, 4, False), ("west", "dropoff"))  # never reached
     evaluation = evaluate("warehouse", tmp_path, seeds=2, episodes=1)
-    assert "success_rate" not in evaluation.arms["autocop"]
+    assert evaluation.arms["autocop"]["success_rate"].values == (0.0, 0.0)
     delivers = next(t for t in evaluation.targets if "delivers" in t.name)
     assert not delivers.met and "lowest success rate over the seeds 0" in evaluation.table()
-    assert any("no episode of either arm reached a goal of warehouse" in note for note in evaluation.notes)
 
 
 def test_bad_evaluations_are_one_clear_error(driving_folder, tmp_path):

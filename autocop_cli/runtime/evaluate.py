@@ -291,8 +291,7 @@ def _summarize(
     if env.episodic and not any(goal_seen):
         for arm in ARMS:
             del values[arm]["successes"], values[arm]["success_rate"]
-        notes.append(f"no episode of either arm reached a goal of {env.spec} (a goal state or a goal event; it may name "
-                     "none): no success rate; its return is reported")
+        notes.append(f"{env.spec} names no goal (no goal state, no goal event): no success rate; its return is reported")
     arms = {arm: {name: _summary(name, v, values[arm]) for name, v in values[arm].items()} for arm in ARMS}
     differences = {
         name: summarize([b - a for a, b in zip(values["atomic"][name], values["autocop"][name])])
@@ -450,8 +449,7 @@ def targets(
             f"{_number(autocop['actions_per_decision'].mean)}",
         ))
     elif sim == "warehouse":
-        rates = autocop.get("success_rate")  # absent when no episode of either arm delivered
-        lowest = 0.0 if rates is None else min(rates.values)
+        lowest = min(autocop["success_rate"].values)
         found.append(Target("Auto-COP delivers in 100% of the episodes", lowest == 1.0,
                             f"lowest success rate over the seeds {_number(lowest)}"))
         a, b = atomic["decisions_per_episode"].mean, autocop["decisions_per_episode"].mean
