@@ -70,18 +70,36 @@ def stop_reason(observed: State, expected: State, next_value: float, best_atomic
 def run_steps(agent: Any, steps: Sequence[Step], interrupt: bool = True) -> Interruption | None:
     """Run an option's ``steps`` on ``agent`` (``getattr(agent, method)()`` each, through the COP
     runtime like any call), stopping by the rule of the module docstring; None when it ran to
-    its end. ``interrupt=False``, or ``agent.interruptible`` False, runs every step open-loop."""
+    its end. ``interrupt=False``, or ``agent.interruptible`` False, runs every step open-loop.
+
+    What the agent holds is checked as it is read, by the same rule as the generated JavaScript
+    (``steps.js``): ``interruptible`` True, False or absent; ``worth_continuing`` a callable, None
+    or absent; ``state`` a tuple, or None (no state now: the option stops). Anything else is a
+    TypeError, not a guess (0 for False, a list for a tuple that never equals the path)."""
     getattr(agent, steps[0][1])()
-    if not interrupt or not getattr(agent, "interruptible", True):
+    if not interrupt or not _interruptible(agent):
         for _, method in steps[1:]:
             getattr(agent, method)()
         return None
     worth = getattr(agent, "worth_continuing", None)
+    if worth is not None and not callable(worth):
+        raise TypeError(f"agent.worth_continuing must be a function of the next method (or None), got {worth!r:.60}")
     for k, (expected, method) in enumerate(steps[1:], 1):
         observed = agent.state
         if observed != expected:
+            if observed is not None and not isinstance(observed, tuple):
+                raise TypeError(
+                    f"agent.state must be a tuple (the state, as in STATE) or None, got {observed!r:.60}"
+                )
             return Interruption(k, expected, observed, STATE_CHANGED)
         if worth is not None and not worth(method):
             return Interruption(k, expected, observed, NOT_WORTH_IT)
         getattr(agent, method)()
     return None
+
+
+def _interruptible(agent: Any) -> bool:
+    flag = getattr(agent, "interruptible", True)
+    if flag is not True and flag is not False:
+        raise TypeError(f"agent.interruptible must be True or False (or absent: True), got {flag!r:.60}")
+    return flag

@@ -9,6 +9,7 @@ dropoff), or variations of them written by the tests.
 from __future__ import annotations
 
 import copy
+import json
 
 import importlib.util
 import shutil
@@ -19,7 +20,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from autocop_cli.codegen import generate, method_name
+from autocop_cli.codegen import GENERATED_MARK, generate, method_name
 from autocop_cli.errors import AutocopError, InputError
 
 FIXTURES = Path(__file__).parent / "js" / "fixtures"
@@ -194,10 +195,23 @@ def test_javascript_targets_the_context_traits_api(tmp_path):
     assert 'const cop = require("context-traits");' in text
     assert 'const Context_60_0_1 = new cop.Context({ name: "Context_60_0_1" });' in text
     assert "const BAContext_60_0_1 = Trait({\n  option: function () {\n    return runSteps(this, STEPS, true);\n  },\n});" in text
-    assert 'const STEPS = Object.freeze([\n  [[60, 0, 1], "steerLeft"],\n  [[60, 1, 4], "steerRight"],\n]);' in text
+    assert 'const STEPS = frozenSteps([\n  [[60, 0, 1], "steerLeft"],\n  [[60, 1, 4], "steerRight"],\n]);' in text
     assert "Context_60_0_1.adapt(agent, BAContext_60_0_1);" in text
     index = (tmp_path / "js" / "index.js").read_text(encoding="utf-8")
     assert 'require("./context_40_0_1"),' in index and "module.exports = { modules, installAll };" in index
+
+
+def test_a_javascript_folder_says_its_modules_are_commonjs(tmp_path):
+    """Node reads a .js file as an ES module when the nearest package.json says "type":
+    "module": a program of that kind would find require undefined in every module (and no
+    export of the index) unless the folder has a package.json of its own saying CommonJS."""
+    result = generate(DRIVING, "js", tmp_path / "js")
+    assert "package.json" in result.files
+    package = json.loads((tmp_path / "js" / "package.json").read_text(encoding="utf-8"))
+    assert package["type"] == "commonjs" and package["//"].startswith(GENERATED_MARK)
+    manifest = json.loads((tmp_path / "js" / "manifest.json").read_text(encoding="utf-8"))
+    assert "package.json" in {entry["file"] for entry in manifest["files"]}
+    assert not (generate(DRIVING, "py", tmp_path / "py").out_dir / "package.json").exists()
 
 
 def test_javascript_output_parses_under_node(tmp_path):

@@ -180,6 +180,94 @@ process.stdout.write(JSON.stringify(out));
     assert json.loads(ran.stdout) == expected
 
 
+# What a host's agent may hold, and what each language does with it: the same outcome in both
+# ("error": a TypeError naming the attribute; else the stop reason, or None when every step ran).
+# "path" is the state the path expects, as the language holds a state (a tuple, an array).
+SLIPS = [
+    *[("interruptible", value, "error") for value in (0, 1, None, "", "no", [], {})],
+    ("interruptible", True, "state"), ("interruptible", False, None),
+    *[("worth", value, "error") for value in (True, 0, "yes")],
+    ("worth", None, "state"),
+    ("state", "path", None), ("state", None, "state"), ("state", "60,1,4", "error"), ("state", {}, "error"),
+]
+
+
+LANDINGS = {"path": (60, 1, 4), "off": (0, 0, 0)}
+
+
+class Slip:
+    """An agent on Context_60_0_1's two steps whose first step lands on ``state`` (``"path"``:
+    the expected one; ``"off"`` for the interruptible and worth cases: off the path)."""
+
+    def __init__(self, attribute, value):
+        self.attribute, self.value, self.calls = attribute, value, []
+        if attribute == "interruptible":
+            self.interruptible = value
+        if attribute == "worth":
+            self.worth_continuing = value
+        self.state = (60, 0, 1)
+
+    def steer_left(self):
+        self.calls.append("steer_left")
+        landing = self.value if self.attribute == "state" else "off"
+        self.state = LANDINGS.get(landing, landing) if isinstance(landing, str) else landing
+
+    def steer_right(self):
+        self.calls.append("steer_right")
+
+
+def python_outcome(attribute, value):
+    agent = Slip(attribute, value)
+    try:
+        stopped = run_steps(agent, (((60, 0, 1), "steer_left"), ((60, 1, 4), "steer_right")))
+    except TypeError as exc:
+        assert str(exc).startswith(f"agent.{'worth_continuing' if attribute == 'worth' else attribute} must be"), exc
+        return "error"
+    return None if stopped is None else stopped.reason
+
+
+def test_python_and_javascript_take_an_agent_s_slips_alike():
+    """A non-boolean interruptible (0, None, "no"), a value hook that is not a function, a state
+    that is neither the language's sequence nor None: a TypeError in both languages, never a
+    guess that differs between them (JavaScript used to watch the path on interruptible 0 where
+    Python ran open-loop, and to ignore a hook that was not a function)."""
+    assert [python_outcome(attribute, value) for attribute, value, _ in SLIPS] == [o for _, _, o in SLIPS]
+    agent = Slip("state", "path")
+    agent.state = [60, 0, 1]
+    agent.steer_left = lambda: setattr(agent, "state", [60, 1, 4])
+    with pytest.raises(TypeError, match=r"agent\.state must be a tuple .* got \[60, 1, 4\]"):
+        run_steps(agent, (((60, 0, 1), "steer_left"), ((60, 1, 4), "steer_right")))
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("no node to run the generated JavaScript")
+    script = """
+const { runSteps } = require(process.argv[1]);
+const steps = [[[60, 0, 1], "steerLeft"], [[60, 1, 4], "steerRight"]];
+const out = JSON.parse(process.argv[2]).map(([attribute, value]) => {
+  const agent = { state: [60, 0, 1], steerRight() {} };
+  if (attribute === "interruptible") agent.interruptible = value;
+  if (attribute === "worth") agent.worthContinuing = value;
+  const landing = attribute === "state" ? value : "off";
+  agent.steerLeft = function () {
+    this.state = landing === "path" ? [60, 1, 4] : landing === "off" ? [0, 0, 0] : landing;
+  };
+  try {
+    const stopped = runSteps(agent, steps, true);
+    return stopped === undefined ? null : stopped.reason;
+  } catch (error) {
+    const name = attribute === "worth" ? "worthContinuing" : attribute;
+    return error instanceof TypeError && error.message.startsWith(`agent.${name} must be`) ? "error" : error.message;
+  }
+});
+process.stdout.write(JSON.stringify(out));
+"""
+    steps_js = ROOT / "tests/js/fixtures/driving/js/steps.js"
+    ran = subprocess.run([node, "-e", script, str(steps_js), json.dumps([[a, v] for a, v, _ in SLIPS])],
+                         capture_output=True, text=True)
+    assert ran.returncode == 0, ran.stderr
+    assert json.loads(ran.stdout) == [o for _, _, o in SLIPS]
+
+
 def test_a_hostile_state_in_a_path_is_refused_like_a_hostile_name(tmp_path):
     source = (ROOT / "tests/js/fixtures/driving/adaptations.yaml").read_text()
     hostile = source.replace("  - [50, 1, 4]\n", '  - [50, 1, "x\\"); os.system(1) #"]\n', 1)

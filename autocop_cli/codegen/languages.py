@@ -202,7 +202,10 @@ class JavaScript(Language):
     title = "JavaScript"
     extension = ".js"
     index_file = "index.js"
-    support_files = ("steps.js",)  # runSteps: Context Traits has no library of autocop's
+    # steps.js: runSteps (Context Traits has no library of autocop's); package.json: "type":
+    # "commonjs", or a program whose package.json says "type": "module" reads the modules as ES
+    # modules, in which require is not defined
+    support_files = ("steps.js", "package.json")
     install_all = "installAll(agent)"
     comment_prefix = "//"
     line_length = 80
@@ -237,7 +240,8 @@ class JavaScript(Language):
         return self.sequence(f"const {name} = Object.freeze(", items, ");")
 
     def steps(self, name: str, items: Sequence[str]) -> str:
-        return self.listing(f"const {name} = Object.freeze([", items, "]);")
+        # frozenSteps (steps.js) freezes each step and its expected state too, as Python's tuples are
+        return self.listing(f"const {name} = frozenSteps([", items, "]);")
 
     def docs(self, lines: Sequence[str]) -> str:
         return "\n".join(self.comment(line) for line in lines)

@@ -51,7 +51,8 @@ def render(code_plan: Plan, *, with_index: bool = True) -> dict[str, str]:
     files = {view.file_name: module.render(m=view) for view in code_plan.modules}
     if with_index:
         for name in language.support_files:
-            files[name] = env.get_template(f"{language.name}/{name}.j2").render(header=code_plan.index.header)
+            support = env.get_template(f"{language.name}/{name}.j2")
+            files[name] = support.render(header=code_plan.index.header, mark=GENERATED_MARK)
         index = env.get_template(f"{language.name}/index{language.extension}.j2")
         files[code_plan.index.file_name] = index.render(index=code_plan.index)
     return files

@@ -19,7 +19,7 @@
 "use strict";
 
 const cop = require("context-traits");
-const { runSteps } = require("./steps");
+const { runSteps, frozenSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([10, 0, 4]);
@@ -31,7 +31,7 @@ const ACTIONS = Object.freeze([
   "speed_up",
 ]);
 // Before each step: the state the option expects, and the method it calls.
-const STEPS = Object.freeze([
+const STEPS = frozenSteps([
   [[10, 0, 4], "speedUp"],
   [[20, 0, 4], "speedUp"],
   [[30, 0, 4], "speedUp"],

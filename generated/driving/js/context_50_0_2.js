@@ -19,13 +19,13 @@
 "use strict";
 
 const cop = require("context-traits");
-const { runSteps } = require("./steps");
+const { runSteps, frozenSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([50, 0, 2]);
 const ACTIONS = Object.freeze(["steer_left", "speed_up", "steer_right"]);
 // Before each step: the state the option expects, and the method it calls.
-const STEPS = Object.freeze([
+const STEPS = frozenSteps([
   [[50, 0, 2], "steerLeft"],
   [[50, 1, 1], "speedUp"],
   [[60, 1, 4], "steerRight"],

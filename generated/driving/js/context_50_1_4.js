@@ -18,13 +18,13 @@
 "use strict";
 
 const cop = require("context-traits");
-const { runSteps } = require("./steps");
+const { runSteps, frozenSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([50, 1, 4]);
 const ACTIONS = Object.freeze(["speed_up", "steer_right"]);
 // Before each step: the state the option expects, and the method it calls.
-const STEPS = Object.freeze([
+const STEPS = frozenSteps([
   [[50, 1, 4], "speedUp"],
   [[60, 1, 4], "steerRight"],
 ]);

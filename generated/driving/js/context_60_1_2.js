@@ -19,13 +19,13 @@
 "use strict";
 
 const cop = require("context-traits");
-const { runSteps } = require("./steps");
+const { runSteps, frozenSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([60, 1, 2]);
 const ACTIONS = Object.freeze(["steer_right", "steer_left", "steer_right"]);
 // Before each step: the state the option expects, and the method it calls.
-const STEPS = Object.freeze([
+const STEPS = frozenSteps([
   [[60, 1, 2], "steerRight"],
   [[60, 0, 1], "steerLeft"],
   [[60, 1, 4], "steerRight"],

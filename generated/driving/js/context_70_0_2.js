@@ -19,13 +19,13 @@
 "use strict";
 
 const cop = require("context-traits");
-const { runSteps } = require("./steps");
+const { runSteps, frozenSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([70, 0, 2]);
 const ACTIONS = Object.freeze(["slow_down", "steer_left", "steer_right"]);
 // Before each step: the state the option expects, and the method it calls.
-const STEPS = Object.freeze([
+const STEPS = frozenSteps([
   [[70, 0, 2], "slowDown"],
   [[60, 0, 1], "steerLeft"],
   [[60, 1, 4], "steerRight"],

@@ -18,13 +18,13 @@
 "use strict";
 
 const cop = require("context-traits");
-const { runSteps } = require("./steps");
+const { runSteps, frozenSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([80, 0, 4]);
 const ACTIONS = Object.freeze(["slow_down", "slow_down"]);
 // Before each step: the state the option expects, and the method it calls.
-const STEPS = Object.freeze([
+const STEPS = frozenSteps([
   [[80, 0, 4], "slowDown"],
   [[70, 0, 4], "slowDown"],
 ]);

@@ -14,13 +14,15 @@
 // it stops when agent.state is not the expected one, or when
 // agent.worthContinuing(method), if the agent has it, says no: the rule of
 // autocop_cli/execution.py. Returns undefined when all steps ran, else why it
-// stopped ({ step, expected, observed, reason }).
+// stopped ({ step, expected, observed, reason }). A slip of the agent's (a
+// missing method, an interruptible that is not a boolean, a state that is not
+// an array or null) is a TypeError, as in the generated Python.
 "use strict";
 
 function runSteps(agent, steps, interrupt) {
-  agent[steps[0][1]]();
-  const watch = interrupt && agent.interruptible !== false;
-  const valued = watch && typeof agent.worthContinuing === "function";
+  act(agent, steps[0][1]);
+  const watch = interrupt && interruptible(agent);
+  const worth = watch ? valueHook(agent) : undefined;
   for (let k = 1; k < steps.length; k++) {
     const [expected, method] = steps[k];
     if (watch) {
@@ -28,17 +30,65 @@ function runSteps(agent, steps, interrupt) {
       if (!sameState(observed, expected)) {
         return { step: k, expected, observed: copy(observed), reason: "state" };
       }
-      if (valued && !agent.worthContinuing(method)) {
+      if (worth !== undefined && !worth.call(agent, method)) {
         return { step: k, expected, observed: copy(observed), reason: "value" };
       }
     }
-    agent[method]();
+    act(agent, method);
   }
   return undefined;
 }
 
+function act(agent, method) {
+  const action = agent[method];
+  if (typeof action !== "function") {
+    throw new TypeError(
+      `the agent has no method ${method}(), which this option calls: ` +
+        "give it one method per action",
+    );
+  }
+  action.call(agent);
+}
+
+function interruptible(agent) {
+  const flag = agent.interruptible;
+  if (flag === undefined) {
+    return true;
+  }
+  if (typeof flag !== "boolean") {
+    throw new TypeError(
+      "agent.interruptible must be true or false (or absent: true), " +
+        `got ${shown(flag)}`,
+    );
+  }
+  return flag;
+}
+
+function valueHook(agent) {
+  const hook = agent.worthContinuing;
+  if (hook === undefined || hook === null) {
+    return undefined;
+  }
+  if (typeof hook !== "function") {
+    throw new TypeError(
+      "agent.worthContinuing must be a function of the next method " +
+        `(or absent), got ${shown(hook)}`,
+    );
+  }
+  return hook;
+}
+
 function sameState(observed, expected) {
-  if (!Array.isArray(observed) || observed.length !== expected.length) {
+  if (!Array.isArray(observed)) {
+    if (observed === null) {
+      return false; // no state now: the option stops
+    }
+    throw new TypeError(
+      "agent.state must be an array (the state, as in STATE) or null, " +
+        `got ${shown(observed)}`,
+    );
+  }
+  if (observed.length !== expected.length) {
     return false;
   }
   return expected.every((value, i) => observed[i] === value);
@@ -48,4 +98,26 @@ function copy(observed) {
   return Array.isArray(observed) ? observed.slice() : observed;
 }
 
-module.exports = { runSteps };
+// What a value is, in an error message, cut short.
+function shown(value) {
+  let text;
+  try {
+    text = JSON.stringify(value);
+  } catch {
+    text = undefined; // a cycle, a BigInt
+  }
+  text = text === undefined ? String(value) : text;
+  return text.length > 60 ? `${text.slice(0, 57)}...` : text;
+}
+
+// STEPS of a module: frozen all the way down, so that neither the program nor
+// an interruption's expected state (the same array) can rewrite the path.
+function frozenSteps(steps) {
+  for (const step of steps) {
+    Object.freeze(step[0]);
+    Object.freeze(step);
+  }
+  return Object.freeze(steps);
+}
+
+module.exports = { runSteps, frozenSteps };

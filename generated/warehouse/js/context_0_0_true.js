@@ -19,7 +19,7 @@
 "use strict";
 
 const cop = require("context-traits");
-const { runSteps } = require("./steps");
+const { runSteps, frozenSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([0, 0, true]);
@@ -32,7 +32,7 @@ const ACTIONS = Object.freeze([
   "pickup",
 ]);
 // Before each step: the state the option expects, and the method it calls.
-const STEPS = Object.freeze([
+const STEPS = frozenSteps([
   [[0, 0, true], "east"],
   [[0, 1, true], "south"],
   [[1, 1, true], "east"],

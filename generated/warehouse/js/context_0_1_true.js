@@ -18,13 +18,13 @@
 "use strict";
 
 const cop = require("context-traits");
-const { runSteps } = require("./steps");
+const { runSteps, frozenSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([0, 1, true]);
 const ACTIONS = Object.freeze(["south", "east", "east", "south", "pickup"]);
 // Before each step: the state the option expects, and the method it calls.
-const STEPS = Object.freeze([
+const STEPS = frozenSteps([
   [[0, 1, true], "south"],
   [[1, 1, true], "east"],
   [[1, 2, true], "east"],

@@ -18,13 +18,13 @@
 "use strict";
 
 const cop = require("context-traits");
-const { runSteps } = require("./steps");
+const { runSteps, frozenSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([0, 3, true]);
 const ACTIONS = Object.freeze(["south", "south", "pickup"]);
 // Before each step: the state the option expects, and the method it calls.
-const STEPS = Object.freeze([
+const STEPS = frozenSteps([
   [[0, 3, true], "south"],
   [[1, 3, true], "south"],
   [[2, 3, true], "pickup"],

@@ -18,13 +18,13 @@
 "use strict";
 
 const cop = require("context-traits");
-const { runSteps } = require("./steps");
+const { runSteps, frozenSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([1, 0, true]);
 const ACTIONS = Object.freeze(["south", "east", "east", "east", "pickup"]);
 // Before each step: the state the option expects, and the method it calls.
-const STEPS = Object.freeze([
+const STEPS = frozenSteps([
   [[1, 0, true], "south"],
   [[2, 0, true], "east"],
   [[2, 1, true], "east"],

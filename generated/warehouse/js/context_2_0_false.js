@@ -18,13 +18,13 @@
 "use strict";
 
 const cop = require("context-traits");
-const { runSteps } = require("./steps");
+const { runSteps, frozenSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([2, 0, false]);
 const ACTIONS = Object.freeze(["east", "south", "south", "dropoff"]);
 // Before each step: the state the option expects, and the method it calls.
-const STEPS = Object.freeze([
+const STEPS = frozenSteps([
   [[2, 0, false], "east"],
   [[2, 1, false], "south"],
   [[3, 1, false], "south"],

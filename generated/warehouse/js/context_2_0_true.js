@@ -18,13 +18,13 @@
 "use strict";
 
 const cop = require("context-traits");
-const { runSteps } = require("./steps");
+const { runSteps, frozenSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([2, 0, true]);
 const ACTIONS = Object.freeze(["east", "east", "east", "pickup"]);
 // Before each step: the state the option expects, and the method it calls.
-const STEPS = Object.freeze([
+const STEPS = frozenSteps([
   [[2, 0, true], "east"],
   [[2, 1, true], "east"],
   [[2, 2, true], "east"],

@@ -19,7 +19,7 @@
 "use strict";
 
 const cop = require("context-traits");
-const { runSteps } = require("./steps");
+const { runSteps, frozenSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([2, 4, false]);
@@ -32,7 +32,7 @@ const ACTIONS = Object.freeze([
   "dropoff",
 ]);
 // Before each step: the state the option expects, and the method it calls.
-const STEPS = Object.freeze([
+const STEPS = frozenSteps([
   [[2, 4, false], "west"],
   [[2, 3, false], "south"],
   [[3, 3, false], "west"],

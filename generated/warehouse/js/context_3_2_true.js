@@ -18,13 +18,13 @@
 "use strict";
 
 const cop = require("context-traits");
-const { runSteps } = require("./steps");
+const { runSteps, frozenSteps } = require("./steps");
 const Trait = cop.Trait;
 
 const STATE = Object.freeze([3, 2, true]);
 const ACTIONS = Object.freeze(["east", "north", "pickup"]);
 // Before each step: the state the option expects, and the method it calls.
-const STEPS = Object.freeze([
+const STEPS = frozenSteps([
   [[3, 2, true], "east"],
   [[3, 3, true], "north"],
   [[2, 3, true], "pickup"],
