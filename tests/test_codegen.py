@@ -400,6 +400,16 @@ def test_an_action_named_like_what_a_javascript_option_reads_on_its_agent_is_rej
     assert not (tmp_path / "js").exists()
 
 
+def test_an_action_named_then_is_refused_in_javascript_only(tmp_path):
+    """A JavaScript agent with a then() method is a thenable: `await agent`, or an async
+    function that returns it, calls the action and never resolves to the agent."""
+    source = write_variant(tmp_path, DRIVING, set_action("then"))
+    with pytest.raises(InputError, match=r"field 'adaptations\[2\]\.actions\[1\]': expected an action name other than 'then'"):
+        generate(source, "js", tmp_path / "js")
+    assert not (tmp_path / "js").exists()
+    generate(source, "py", tmp_path / "py")
+
+
 def test_the_agent_attributes_codegen_refuses_are_those_of_the_runtime_agent():
     from autocop_cli.codegen.languages import PY_AGENT_ATTRIBUTES
     from autocop_cli.runtime.actuator import Agent

@@ -219,6 +219,14 @@ class JavaScript(Language):
     def method_name(self, action: str) -> str:
         return camel_case(action)
 
+    def method_problem(self, action: str) -> str | None:
+        problem = super().method_problem(action)
+        if problem is None and self.method_name(action) == "then":
+            # An object with a then() method is a thenable: a program that awaits its agent, or
+            # returns it from an async function, would call the action and never get the agent.
+            return "an action name other than 'then' (an agent with a then() method is a thenable: awaiting it calls it)"
+        return problem
+
     def literal(self, value: object) -> str:
         if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 2**53 - 1:
             raise ValueError(f"{value} is not exactly representable as a JavaScript number")

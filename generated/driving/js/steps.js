@@ -24,7 +24,10 @@ function runSteps(agent, steps, interrupt) {
   const watch = interrupt && interruptible(agent);
   const worth = watch ? valueHook(agent) : undefined;
   for (let k = 1; k < steps.length; k++) {
-    const [expected, method] = steps[k];
+    // indexed, not destructured: a frozen array is slow to destructure in V8
+    const step = steps[k];
+    const expected = step[0];
+    const method = step[1];
     if (watch) {
       const observed = agent.state;
       if (!sameState(observed, expected)) {
@@ -91,7 +94,12 @@ function sameState(observed, expected) {
   if (observed.length !== expected.length) {
     return false;
   }
-  return expected.every((value, i) => observed[i] === value);
+  for (let i = 0; i < expected.length; i++) {
+    if (observed[i] !== expected[i]) {
+      return false;
+    }
+  }
+  return true;
 }
 
 function copy(observed) {
