@@ -77,7 +77,10 @@ def run_steps(agent: Any, steps: Sequence[Step], interrupt: bool = True) -> Inte
     or absent; ``state`` a tuple, or None (no state now: the option stops). Anything else is a
     TypeError, not a guess (0 for False, a list for a tuple that never equals the path)."""
     getattr(agent, steps[0][1])()
-    if not interrupt or not _interruptible(agent):
+    interruptible = getattr(agent, "interruptible", True)  # (inline: once per option run, on the hot path)
+    if interruptible is not True and interruptible is not False:
+        raise TypeError(f"agent.interruptible must be True or False (or absent: True), got {interruptible!r:.60}")
+    if not interrupt or not interruptible:
         for _, method in steps[1:]:
             getattr(agent, method)()
         return None
@@ -96,10 +99,3 @@ def run_steps(agent: Any, steps: Sequence[Step], interrupt: bool = True) -> Inte
             return Interruption(k, expected, observed, NOT_WORTH_IT)
         getattr(agent, method)()
     return None
-
-
-def _interruptible(agent: Any) -> bool:
-    flag = getattr(agent, "interruptible", True)
-    if flag is not True and flag is not False:
-        raise TypeError(f"agent.interruptible must be True or False (or absent: True), got {flag!r:.60}")
-    return flag
