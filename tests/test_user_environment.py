@@ -118,6 +118,27 @@ def test_a_missing_module_names_where_it_was_looked_for(user_folder, capsys):
     assert not (user_folder / "t.jsonl").exists()
 
 
+def test_a_folder_that_shadows_the_module_is_named_with_the_way_out(tmp_path, monkeypatch, capsys):
+    """Run beside a folder named like the module (``lift/`` holding ``lift.py``), Python imports
+    the folder as a namespace package, and the error said the module "has no class"."""
+    (tmp_path / "lift").mkdir()
+    (tmp_path / "lift" / "lift.py").write_text(textwrap.dedent(THERMOSTAT).replace("class Thermostat", "class Lift").replace(SPEC, "lift.lift:Lift"))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    try:
+        status, err = autocop(capsys, "record", "--sim", "lift:Lift", "--episodes", "2", "-o", "t.jsonl")
+        assert status == 1
+        assert err == (f"error: simulator 'lift:Lift': 'lift' is the folder {tmp_path / 'lift'} (imported as a namespace "
+                       "package), not a module: run in the folder that holds lift.py, or name the module by its dotted "
+                       "path (--sim lift.lift:Lift for lift/lift.py)\n")
+        status, err = autocop(capsys, "record", "--sim", "lift.lift:Lift", "--episodes", "2", "-o", "t.jsonl", "--quiet")
+        assert (status, err) == (0, "")
+    finally:
+        sims.IMPORTED.pop("lift.lift:Lift", None)
+        for name in ("lift", "lift.lift"):
+            sys.modules.pop(name, None)
+
+
 def record_mine_learn(capsys) -> None:
     for args in (
         ["record", "--sim", SPEC, "--episodes", "300", "--seed", "0", "-o", "t.jsonl", "--qtable-out", "tq.json"],

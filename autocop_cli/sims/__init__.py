@@ -84,6 +84,13 @@ def import_class(spec: str) -> str:
         ) from None
     cls = getattr(module, class_name, None)
     if not isinstance(cls, type):
+        if getattr(module, "__file__", None) is None:  # a folder without __init__.py shadows a module of that name
+            where = ", ".join(getattr(module, "__path__", [])) or "a folder"
+            leaf = module_name.rpartition(".")[2]
+            raise AutocopError(
+                f"simulator '{spec}': '{module_name}' is the folder {where} (imported as a namespace package), not a "
+                f"module: run in the folder that holds {leaf}.py, or name the module by its dotted path "
+                f"(--sim {module_name}.{leaf}:{class_name} for {module_name.replace('.', '/')}/{leaf}.py)")
         raise AutocopError(f"simulator '{spec}': module '{module_name}' has no class '{class_name}'")
     IMPORTED[spec] = cls
     return spec
