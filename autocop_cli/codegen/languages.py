@@ -202,7 +202,10 @@ class JavaScript(Language):
     title = "JavaScript"
     extension = ".js"
     index_file = "index.js"
-    support_files = ("steps.js",)  # runSteps: Context Traits has no library of autocop's
+    # steps.js: runSteps (Context Traits has no library of autocop's); package.json: "type":
+    # "commonjs", or a program whose package.json says "type": "module" reads the modules as ES
+    # modules, in which require is not defined
+    support_files = ("steps.js", "package.json")
     install_all = "installAll(agent)"
     comment_prefix = "//"
     line_length = 80
@@ -215,6 +218,14 @@ class JavaScript(Language):
 
     def method_name(self, action: str) -> str:
         return camel_case(action)
+
+    def method_problem(self, action: str) -> str | None:
+        problem = super().method_problem(action)
+        if problem is None and self.method_name(action) == "then":
+            # An object with a then() method is a thenable: a program that awaits its agent, or
+            # returns it from an async function, would call the action and never get the agent.
+            return "an action name other than 'then' (an agent with a then() method is a thenable: awaiting it calls it)"
+        return problem
 
     def literal(self, value: object) -> str:
         if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 2**53 - 1:
@@ -237,7 +248,8 @@ class JavaScript(Language):
         return self.sequence(f"const {name} = Object.freeze(", items, ");")
 
     def steps(self, name: str, items: Sequence[str]) -> str:
-        return self.listing(f"const {name} = Object.freeze([", items, "]);")
+        # frozenSteps (steps.js) freezes each step and its expected state too, as Python's tuples are
+        return self.listing(f"const {name} = frozenSteps([", items, "]);")
 
     def docs(self, lines: Sequence[str]) -> str:
         return "\n".join(self.comment(line) for line in lines)
