@@ -142,8 +142,7 @@ def test_generated_python_and_javascript_follow_the_library_on_random_paths(tmp_
         assert (None if stopped is None else (stopped.step, stopped.reason)) == expected
         outcomes.append({"calls": [c.replace("_", "") for c in calls], "stop": expected})
     node = shutil.which("node")
-    if node is None:
-        pytest.skip("no node to run the generated JavaScript")
+    assert node is not None, "Node.js is needed for the JavaScript tests (see the README's Quick start)"
     script = """
 const fs = require("fs");
 const path = require("path");
@@ -238,8 +237,7 @@ def test_python_and_javascript_take_an_agent_s_slips_alike():
     with pytest.raises(TypeError, match=r"agent\.state must be a tuple .* got \[60, 1, 4\]"):
         run_steps(agent, (((60, 0, 1), "steer_left"), ((60, 1, 4), "steer_right")))
     node = shutil.which("node")
-    if node is None:
-        pytest.skip("no node to run the generated JavaScript")
+    assert node is not None, "Node.js is needed for the JavaScript tests (see the README's Quick start)"
     script = """
 const { runSteps } = require(process.argv[1]);
 const steps = [[[60, 0, 1], "steerLeft"], [[60, 1, 4], "steerRight"]];
