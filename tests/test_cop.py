@@ -1066,34 +1066,43 @@ ctx, handler_ctx = Context("A"), Context("handler")
 ctx.adapt(agent, Trait({"option": lambda self: self.drive(1)}))
 handler_ctx.adapt(other, Trait({"option": lambda self: self.drive(2)}))
 handled = []
+alarms = [False]  # True while the run goes on: each handler arms the next alarm
 
 def on_alarm(signum, frame):  # a signal handler that activates a context of its own
-    # The next alarm waits until this handler is done (a handler that changes contexts is not
-    # itself re-entrant: one inside another would find its own change half made).
-    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGALRM})
-    try:
-        handler_ctx.activate()
-        handled.append(other.option())
-        handler_ctx.deactivate()
-    finally:
-        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGALRM})
+    handler_ctx.activate()
+    handled.append(other.option())
+    handler_ctx.deactivate()
+    if alarms[0]:
+        # one alarm at a time, the next once this handler is done: a handler that changes contexts
+        # must not run inside itself (it would find its own change half made), and on a loaded
+        # machine a periodic timer's alarms pile up faster than its handlers end
+        signal.setitimer(signal.ITIMER_REAL, 1e-4)
 
-signal.signal(signal.SIGALRM, on_alarm)
-signal.setitimer(signal.ITIMER_REAL, 1e-4, 1e-4)
-for _ in range(30_000):
+def round_of_both():
     ctx.activate()
     assert agent.option() == 1
     ctx.deactivate()
     with ctx:
         assert agent.option() == 1
+
+# The first activations build the chains and the dispatchers on the slow paths, which a
+# handler may not enter (docs/cop.md); from then on every round takes the short paths.
+round_of_both()
+on_alarm(None, None)
+handled.clear()
+alarms[0] = True
+signal.signal(signal.SIGALRM, on_alarm)
+signal.setitimer(signal.ITIMER_REAL, 1e-4)
+for _ in range(30_000):
+    round_of_both()
+alarms[0] = False
 signal.setitimer(signal.ITIMER_REAL, 0)
 assert handled and set(handled) == {2}, handled
 print("ok", len(handled) > 0)
 """
 
 
-@pytest.mark.skipif(not (hasattr(signal, "setitimer") and hasattr(signal, "pthread_sigmask")),
-                    reason="POSIX only: needs signal.setitimer and signal.pthread_sigmask (absent on Windows)")
+@pytest.mark.skipif(not hasattr(signal, "setitimer"), reason="POSIX only: needs signal.setitimer (absent on Windows)")
 def test_a_signal_handler_that_activates_a_context_never_waits_for_the_interrupted_one():
     """The interpreter runs a signal handler between two bytecodes of the main thread, maybe in
     the middle of an activation. The short paths call nothing while they hold the runtime's
