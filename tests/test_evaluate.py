@@ -120,6 +120,12 @@ def test_warehouse_figures_per_episode(tmp_path):
     assert atomic["decisions_per_episode"].mean == pytest.approx(11, abs=0.2)
     assert autocop["ticks_per_episode"].mean == 11
     assert all(t.met for t in evaluation.targets), evaluation.table()
+    assert evaluation.table().startswith("warehouse: 2 seeds (1..2), 50 episodes per run, 2 adaptations in force,")
+    single = evaluate("warehouse", tmp_path, seeds=2, episodes=1)  # one of a kind is said in the singular
+    assert single.table().startswith("warehouse: 2 seeds (1..2), 1 episode per run, 2 adaptations in force,")
+    (tmp_path / "context_2_3_false.py").unlink()
+    alone = evaluate("warehouse", tmp_path, seeds=2, episodes=1)
+    assert alone.table().startswith("warehouse: 2 seeds (1..2), 1 episode per run, 1 adaptation in force,")
 
 
 def test_a_warehouse_policy_that_never_delivers_is_a_target_not_met_not_a_crash(tmp_path):

@@ -118,9 +118,10 @@ class Evaluation:
         """The comparison a user reads: mean [95% interval] per arm, beside the paper's figures."""
         sim = self.sim["sim"]
         paper = PAPER.get(sim, {})
-        budget = ", ".join(f"{v} {k}" for k, v in self.budget.items())
+        budget = ", ".join(f"{v} {k.removesuffix('s') if v == 1 else k}" for k, v in self.budget.items())
+        in_force = f"{self.adaptations} adaptation{'' if self.adaptations == 1 else 's'} in force"
         head = [f"{sim}: {len(self.seeds)} seeds ({self.seeds[0]}..{self.seeds[-1]}), {budget} per run, "
-                f"{self.adaptations} adaptations in force, decision cost {self.decision_cost:g}; "
+                f"{in_force}, decision cost {self.decision_cost:g}; "
                 "mean [95% interval]"]
         rows = []
         for metric in self.arms["atomic"]:
