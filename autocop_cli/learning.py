@@ -105,7 +105,7 @@ from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name, text_problem
-from autocop_cli.states import check_file_kinds, state_mismatch, state_text
+from autocop_cli.states import check_file_kinds, check_states_like
 from autocop_cli.sims import catalog, make
 from autocop_cli.stats import Summary, summarize
 from autocop_cli.tables import text_table
@@ -836,11 +836,9 @@ def _check_states_match(first: State, spec: str, mined: Mapping[State, Any], sta
     kinds (its first state's): options mined from another system's log would never run, or run
     in the wrong states (``True == 1``), and learn would say that none is worth it."""
     source = f"the states of {spec}"
-    for what, states in (("options", mined), ("the Q-table to start from", start_from.atomic if start_from else {})):
-        for state in states:
-            problem = state_mismatch(state, first)
-            if problem is not None:
-                raise AutocopError(f"{what}: state {state_text(state)}: " + problem.format(source=source))
+    check_states_like(mined, first, "options", source)
+    if start_from is not None:
+        check_states_like(start_from.atomic, first, "the Q-table to start from", source)
 
 
 def _warm_start(

@@ -13,10 +13,11 @@ position").
 from __future__ import annotations
 
 import json
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Collection, Iterable, Sequence
 from itertools import repeat
 from typing import Any, NamedTuple
 
+from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import Document, UnquotedText, field_path, line_of
 
 KIND_NAMES = {bool: "a boolean", int: "an integer", str: "a string"}
@@ -117,6 +118,22 @@ def state_mismatch(state: Sequence[Any], reference: Sequence[Any]) -> str | None
         return None
     return (f"position {position} holds {kind_got(state[position])}, but {{source}} hold "
             f"{KIND_NAMES[type(reference[position])]} there, like {state_text(reference)}")
+
+
+def check_states_like(states: Collection[Sequence[Any]], reference: Sequence[Any], what: str, source: str) -> None:
+    """Refuse the first of ``states`` that has another width or other kinds than ``reference``,
+    the first state of the simulator they are to be met in: ``"{what}: state [0, 0]: 2 values,
+    but {source} have 3, like [0, 0, true]"`` (``state_mismatch``). What holds such states
+    (options, a Q-table, adaptations learned on another system, or on a class whose state has
+    since changed) would never fire, or fire in the wrong states, without a word. One C-level
+    pass over ``states`` when they all match (a second, in Python, finds the one that does not)."""
+    expected = kinds_of(reference)
+    if set(map(tuple, map(map, repeat(type), states))) <= {expected}:
+        return
+    for state in states:
+        problem = state_mismatch(state, reference)
+        if problem is not None:
+            raise AutocopError(f"{what}: state {state_text(state)}: " + problem.format(source=source))
 
 
 def state_text(state: Sequence[Any]) -> str:

@@ -360,3 +360,48 @@ def test_learn_refuses_options_whose_states_are_not_shaped_like_the_simulators(t
     status, lines = run_autocop(capsys, "learn", str(path), "--sim", "warehouse", "--episodes", "2", "-o", str(out))
     assert (status, lines) == (1, [expected])
     assert not out.parent.exists() or not any(out.parent.iterdir())
+
+
+# ---- run and evaluate: the Q-table's and the adaptations' states are the simulator's -----------
+
+WAREHOUSE = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", "generated", "warehouse"))
+TWO_PACKAGES = {"packages": [[2, 3], [0, 4]]}  # the warehouse's states gain a fourth value, the package
+
+
+def warehouse_qtable(path, states, params=None) -> None:
+    """A Q-table of the warehouse (with ``params``) holding ``states``, as a hand or another tool writes it."""
+    path.write_text(json.dumps({
+        "schema": "autocop/qtable@1", "provenance": {}, "sim": {"sim": "warehouse", "params": params or {}},
+        "actions": ["north", "south", "east", "west", "pickup", "dropoff"],
+        "states": [{"state": state, "atomic": [0.0] * 6, "options": []} for state in states],
+    }))
+
+
+@pytest.mark.parametrize("command", [["run", "--episodes", "3"], ["evaluate", "--episodes", "3", "--seeds", "2"]])
+@pytest.mark.parametrize("inputs, expected", [
+    # learned on the warehouse of one package cell, run on one of two: its states were never met,
+    # the atomic policy never found them and no adaptation fired
+    (["--qtable", "{warehouse}/qtable.json", "--config", "{tmp_path}/two.yaml"],
+     "error: {warehouse}/qtable.json: state [0, 0, false]: 3 values, but the states of warehouse have 4, "
+     "like [0, 0, true, 1]"),
+    # a Q-table edited by hand (or written by another tool) that holds 1 where the warehouse holds true
+    (["--qtable", "{tmp_path}/edited.json"],
+     "error: {tmp_path}/edited.json: state [0, 0, 1]: position 2 holds an integer: 1, but the states of warehouse "
+     "hold a boolean there, like [0, 0, true]"),
+    # the adaptations of the one-package warehouse with a Q-table of the two-package one
+    (["--qtable", "{tmp_path}/four.json"],
+     "error: {warehouse}/py/context_0_0_true.py: state [0, 0, true]: 3 values, but the states of warehouse have 4, "
+     "like [0, 0, true, 1]"),
+])
+def test_run_and_evaluate_refuse_a_qtable_or_adaptations_not_shaped_like_the_simulators_states(
+    tmp_path, capsys, command, inputs, expected
+):
+    (tmp_path / "two.yaml").write_text(json.dumps(TWO_PACKAGES))
+    warehouse_qtable(tmp_path / "edited.json", [[0, 0, 1], [0, 1, 1]])
+    warehouse_qtable(tmp_path / "four.json", [[0, 0, True, 0], [0, 0, True, 1]], TWO_PACKAGES)
+    out = tmp_path / "result.json"
+    where = {"warehouse": WAREHOUSE, "tmp_path": tmp_path}
+    flags = [flag.format(**where) for flag in inputs]
+    status, lines = run_autocop(capsys, *command, "--adaptations", WAREHOUSE, *flags, "--json", str(out))
+    assert (status, lines) == (1, [expected.format(**where)])
+    assert not out.exists()

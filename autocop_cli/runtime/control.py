@@ -42,6 +42,7 @@ from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, LoadedAdaptation, ReloadEvent
 from autocop_cli.sims.base import metric_reader, names_goal
+from autocop_cli.states import check_states_like
 
 State = tuple[int | bool | str, ...]
 
@@ -283,6 +284,21 @@ def atomic_policy(env: Any, table: QTable, seed: int | None, params: QParams = Q
     # A copy: exploiting leaves the saved table as it was (row() adds unseen states).
     copy = QTable(list(table.actions), {s: list(v) for s, v in table.atomic.items()})
     return AtomicAgent(env.actions, params, agent_stream(seed), copy)
+
+
+def check_states(env: Any, seed: int | None, table: QTable, qtable_path: str | os.PathLike[str],
+                 runtime: AdaptationRuntime | None = None) -> None:
+    """Refuse a Q-table, or loaded adaptations, whose states have another width or other kinds
+    than the simulator's (``states.check_states_like``), naming the file: learned on another
+    system, or on a class whose state has since changed, its atomic policy would never find its
+    states and the adaptations would never fire, without a word. The simulator's first state is
+    that of a reset with the run's seed, which the run's own first reset repeats."""
+    first, _ = env.reset(seed=seed)
+    source = f"the states of {env.spec}"
+    check_states_like(table.atomic, first, os.fspath(qtable_path), source)
+    if runtime is not None:
+        for adaptation in sorted(runtime.adaptations.values(), key=lambda a: a.file):
+            check_states_like((adaptation.state,), first, os.fspath(runtime.folder / adaptation.file), source)
 
 
 class OptionClock:
@@ -540,6 +556,7 @@ def run(
     # hashed now: an input changed or removed while the system runs must not lose its results
     inputs = {qtable_path: sha256_file(qtable_path), **({config: sha256_file(config)} if config is not None else {})}
     if folder is None:
+        check_states(env, seed, table, qtable_path)
         result = control(env, policy, decisions=decisions, episodes=episodes, seed=seed, progress=progress,
                          interrupt=interrupt)
     else:
@@ -548,6 +565,7 @@ def run(
             on_problem(f"{folder}: no adaptation loaded: the atomic policy of {qtable_path} runs alone")
         inputs.update({folder / a.file: a.digest for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)})
         try:
+            check_states(env, seed, table, qtable_path, runtime)
             result = control(env, policy, runtime, decisions=decisions, episodes=episodes, seed=seed,
                              check_every=check_every, progress=progress, interrupt=interrupt)
         finally:

@@ -42,6 +42,7 @@ from autocop_cli.runtime.control import (
     DEFAULT_DECISIONS,
     DEFAULT_EPISODES,
     atomic_policy,
+    check_states,
     control,
     find_qtable,
     make_system,
@@ -359,6 +360,7 @@ def run_seeds(run: SeedRun, on_seed: Callable[[int], None] | None = None) -> See
     interrupted_at: dict[str, dict[int, int]] = {arm: {} for arm in ARMS}
     goal_reached: list[bool] = []
     try:
+        check_states(env, run.seeds[0], table, run.qtable, runtime)
         for seed in run.seeds:
             for arm in ARMS:
                 result = control(
