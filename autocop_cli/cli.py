@@ -386,6 +386,7 @@ def mine_command(
                 engine=runner,
                 on_done=None if serial else update,
                 on_rows=update if serial else None,
+                on_problem=terminal.warn,
             )
     for message in gaps[:5]:
         terminal.warn(message)

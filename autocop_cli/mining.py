@@ -37,7 +37,7 @@ import msgspec
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machine_layout, provenance, sha256_file, yaml_flow
 from autocop_cli.parallel import Engine, Progress
-from autocop_cli.naming import context_name, is_context_name, text_problem
+from autocop_cli.naming import action_warning, context_name, is_context_name, text_problem
 from autocop_cli.states import check_file_kinds, state_mismatch, state_text
 from autocop_cli.tables import text_table
 from autocop_cli.traces.reader import TraceSpan, read_trace, typed_value
@@ -460,6 +460,7 @@ def mine_traces(
     on_done: Progress | None = None,
     on_rows: Callable[[int], None] | None = None,
     span_bytes: int | None = None,
+    on_problem: Callable[[str], None] | None = None,
 ) -> OptionSet:
     """Mine the options of one or more traces and write them to ``output`` (when given).
 
@@ -471,7 +472,9 @@ def mine_traces(
     the bytes, at least ``MIN_SPAN_BYTES``; mapped logs are not split). The counts add exactly,
     so the result is the same bytes on any engine, for any split, and for any batch size.
     All the files must name the same simulator and goal. The output is written only when every
-    file was read; ``on_warning`` hears of the gaps, file by file; ``on_done(files mined,
+    file was read; ``on_warning`` hears of the gaps, file by file; ``on_problem``, once each, of
+    the actions (those the headers list, then those of the options) that generated code could
+    not call (``naming.action_warning``); ``on_done(files mined,
     files)`` as the tasks finish; ``on_rows(rows)`` the rows read so far, batch by batch, when the
     files are mined in this process (the serial engine: a Dask worker cannot call back).
 
@@ -540,9 +543,21 @@ def mine_traces(
     option_set = counts.option_set(
         first.params, sim=first.sim, provenance=provenance("mine", digests, parameters), goal_states=first.goal_states,
     )
+    if on_problem is not None:
+        for warning in filter(None, map(action_warning, _actions_named(mined, option_set))):
+            on_problem(warning)
     if output is not None:
         write_options(output, option_set)
     return option_set
+
+
+def _actions_named(mined: Sequence[MinedFile], option_set: OptionSet) -> list[str]:
+    """The actions the traces' headers list, then those their options take that no header
+    lists (a log without a header), each once."""
+    named = dict.fromkeys(action for result in mined for action in result.actions)
+    taken = dict.fromkeys(itertools.chain.from_iterable(o.actions for s in option_set.states for o in s.options))
+    named.update(dict.fromkeys(token for token in taken if not is_context_name(token)))
+    return list(named)
 
 
 def _size(path: Path) -> int:
@@ -620,6 +635,7 @@ class MinedFile:
     params: MineParams  # what it was mined with (the trace's gamma)
     hyperparams: dict[str, float]  # what the trace was recorded with (recorded_hyperparams)
     max_ticks: int | None  # the episode cap it was recorded with (recorded_max_ticks)
+    actions: tuple[str, ...] = ()  # the actions its header lists
 
 
 _WARNINGS_KEPT = 5
@@ -662,7 +678,7 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
     return MinedFile(
         task.trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
         sha256_file(task.path) if task.hashes_file else None, warnings, gaps[0], params, recorded,
-        recorded_max_ticks(header),
+        recorded_max_ticks(header), tuple(header.actions) if header is not None else (),
     )
 
 

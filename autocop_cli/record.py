@@ -27,6 +27,7 @@ from typing import Any
 from autocop_cli.agent import LONG_EPISODE, QParams, TrainResult, check_seed, hyperparams_for, save_qtable, train_atomic
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import input_entry, is_stdout, provenance
+from autocop_cli.naming import action_warning
 from autocop_cli.sims import BUNDLED, Environment, catalog, make
 from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
@@ -83,7 +84,8 @@ def record(
     to ``out_path`` (JSONL or CSV by suffix) and, with ``qtable_out``, the learned Q-table.
 
     ``progress(ticks, episodes)`` is called with the totals every few thousand ticks.
-    ``on_problem(message)`` hears, while the run goes on, of an episode that has run
+    ``on_problem(message)`` hears, before the run, of each action that generated code could not
+    call (``naming.action_warning``), and while the run goes on, of an episode that has run
     ``LONG_EPISODE`` ticks without ending when the budget is in episodes and ``max_ticks`` unset.
     ``params`` default to the hyperparameters in force for the simulator (``hyperparams_file``,
     then the catalog: ``agent.hyperparams_for``); without ``steps`` and ``episodes`` the budget
@@ -94,6 +96,10 @@ def record(
     if not isinstance(sim, str) and config is not None:
         raise AutocopError("a config applies to a simulator named by its spec, not to an environment object")
     env = make(sim, config, **goal_params(sim, goals)) if isinstance(sim, str) else sim
+    if on_problem is not None:  # now, not once generate refuses them after minutes of learning
+        named = [action for action in env.actions if isinstance(action, str)]  # the writer refuses the others
+        for warning in filter(None, map(action_warning, named)):
+            on_problem(warning)
     if params is None:
         params = hyperparams_for(env.spec, user_file=hyperparams_file)
     if steps is None and episodes is None:

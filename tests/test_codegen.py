@@ -411,7 +411,7 @@ def test_an_action_named_then_is_refused_in_javascript_only(tmp_path):
 
 
 def test_the_agent_attributes_codegen_refuses_are_those_of_the_runtime_agent():
-    from autocop_cli.codegen.languages import PY_AGENT_ATTRIBUTES
+    from autocop_cli.naming import PY_AGENT_ATTRIBUTES
     from autocop_cli.runtime.actuator import Agent
 
     assert PY_AGENT_ATTRIBUTES == {name for name in dir(Agent) if not name.startswith("_")}
@@ -499,3 +499,20 @@ def test_the_package_names_are_the_functions_whichever_module_was_imported_first
              "assert all(callable(f) and not isinstance(f, type(sys)) for f in (plan, render, generate)), (plan, render)\n")
     done = subprocess.run([sys.executable, "-c", "import sys\n" + check], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
+
+
+@pytest.mark.parametrize("action", ["steer_left", "steerLeft", "dréta", "_private", "class", "then", "toString",
+                                    "option", "state", "reset", "worth_continuing", "a" * 65])
+def test_record_and_mine_warn_of_exactly_the_actions_generate_refuses(action):
+    """One rule: the warning names an action if and only if some language refuses it, says which
+    (when not every language does) and what each will expect."""
+    from autocop_cli.codegen import LANGUAGES
+    from autocop_cli.naming import action_warning
+
+    refused = {lang: problem for lang, language in LANGUAGES.items() if (problem := language.method_problem(action))}
+    warning = action_warning(action)
+    assert (warning is None) == (not refused)
+    for problem in refused.values():
+        assert problem in warning
+    if len(refused) == 1:
+        assert f"generate --lang {next(iter(refused))} will refuse" in warning

@@ -448,3 +448,52 @@ def test_record_says_while_it_runs_that_an_episode_may_never_end(tmp_path, monke
     finally:
         sims.IMPORTED.pop("walk:LongWalk", None)
         sys.modules.pop("walk", None)
+
+
+# A corridor walked in Catalan: "dréta" (right) is not an ASCII identifier, which generated code
+# needs for a method name; the atomic policy takes it by its index all the same.
+CATALAN = '''
+class Passadis:
+    actions = ["esquerra", "dréta"]
+    episodic = True
+
+    def reset(self, seed=None, state=None):
+        self.x = 0 if state is None else state[0]
+        return (self.x,), {}
+
+    def step(self, action):
+        self.x = max(0, min(4, self.x + (1 if action in (1, "dréta") else -1)))
+        return (self.x,), (10.0 if self.x == 4 else -1.0), self.x == 4, False, {}
+
+    def is_goal(self, state):
+        return state[0] == 4
+'''
+EXPECTED_NAME = "an action name made of ASCII letters, digits and '_', starting with a letter"
+
+
+def test_an_action_generate_will_refuse_is_said_by_record_and_mine_not_only_by_generate(tmp_path, monkeypatch, capsys):
+    """Only ``generate``, the last step, refused an action that cannot be a method, after the
+    user had recorded, mined and learned for minutes. ``record`` (which knows a class's actions)
+    and ``mine`` (a trace's header, or the options of a log without one) now warn of it once,
+    naming it and what generate will expect; the run goes on: the atomic policy still works."""
+    (tmp_path / "catala.py").write_text(textwrap.dedent(CATALAN))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    sim = ("--sim", "catala:Passadis")
+    warning = (f"warning: action 'dréta' cannot become a method of generated code (the atomic policy still takes it, "
+               f"by its index): generate will refuse an adaptation that runs it, expecting {EXPECTED_NAME}")
+    try:
+        status, err = autocop(capsys, "record", *sim, "--episodes", "30", "-o", "t.jsonl", "--quiet")
+        assert (status, err.splitlines()) == (0, [warning])
+        status, err = autocop(capsys, "mine", "t.jsonl", "-o", "o.yaml", "--quiet")
+        assert (status, err.splitlines()) == (0, [warning])
+        # a log without a header: the action is known from the options mined
+        (tmp_path / "log.jsonl").write_text("".join((tmp_path / "t.jsonl").read_text().splitlines(True)[1:]))
+        status, err = autocop(capsys, "mine", "log.jsonl", "--goal-state", "4", "-o", "o2.yaml", "--quiet")
+        assert (status, err.splitlines()) == (0, [warning])
+        assert autocop(capsys, "learn", "o.yaml", *sim, "--episodes", "50", "-o", "a.yaml", "--quiet") == (0, "")
+        status, err = autocop(capsys, "generate", "a.yaml", "--lang", "py", *sim, "--quiet")
+        assert status == 1 and f"expected {EXPECTED_NAME}, got 'dréta'" in err  # what the warnings said it would
+    finally:
+        sims.IMPORTED.pop("catala:Passadis", None)
+        sys.modules.pop("catala", None)

@@ -14,7 +14,8 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
-from autocop_cli.codegen.languages import LANGUAGES, Language, camel_case, snake_case
+from autocop_cli.codegen.languages import LANGUAGES, Language
+from autocop_cli.naming import camel_case, snake_case
 
 _GENERATOR = {  # name -> the module that defines it
     "GENERATED_MARK": "planning", "Plan": "planning", "plan": "planning",

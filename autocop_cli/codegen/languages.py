@@ -2,7 +2,8 @@
 
 Trace contents are untrusted (docs/commands/generate.md). Every piece of trace text that reaches generated code
 passes through here: an action becomes a method name only if it is a plain ASCII identifier that
-is not reserved in the target language, and every other value is written as a literal by
+is not reserved in the target language (the rule is ``naming.MethodNames``, which ``record`` and
+``mine`` warn by), and every other value is written as a literal by
 ``literal`` (numbers, booleans, and strings JSON-escaped to ASCII, which is valid in both
 languages). Layout decisions (where a sequence is split over lines) are made here too, so that
 the output is formatted by construction: black's style for Python, prettier's for JavaScript.
@@ -11,50 +12,13 @@ the output is formatted by construction: black's style for Python, prettier's fo
 from __future__ import annotations
 
 import json
-import keyword
 import math
-import re
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
 
-# An action name as it may appear in a trace: letters first (no leading underscore, so no
-# dunder or private names), then letters, digits and underscores; ASCII only.
-ACTION_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]{0,63}")
-# The methods the COP runtimes themselves use on an adapted object.
-COP_METHODS = frozenset({"option", "proceed"})
+from autocop_cli.naming import METHOD_NAMES, MethodNames
+
 _LINE_BREAKS = frozenset("\r\n\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029")
-
-JS_RESERVED = frozenset(
-    """
-    arguments await break case catch class const continue debugger default delete do else enum
-    eval export extends false finally for function if implements import in instanceof interface
-    let new null package private protected public return static super switch this throw true try
-    typeof var void while with yield undefined NaN Infinity
-    constructor hasOwnProperty isPrototypeOf propertyIsEnumerable toLocaleString toString valueOf
-    """.split()
-)
-PY_RESERVED = frozenset(keyword.kwlist)
-# The attributes of the agent autocop's runtime builds (autocop_cli.runtime.Agent) beside its
-# action methods: an action with one of these names could not be a method of it, so a module
-# calling it would never load (tests/test_codegen.py keeps this set equal to the class's).
-PY_AGENT_ATTRIBUTES = frozenset(
-    """
-    act actions begin_decision decision_event decision_reward decision_ticks env episode_over
-    has_action idle_calls info interruptible judge_by reset state terminated tick_budget ticks
-    worth_continuing
-    """.split()
-)
-
-
-def snake_case(name: str) -> str:
-    """``steerLeft`` -> ``steer_left``; a snake_case name is returned unchanged."""
-    return re.sub(r"(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])", "_", name).lower()
-
-
-def camel_case(name: str) -> str:
-    """``steer_left`` -> ``steerLeft``; derived from the snake_case form, so both agree."""
-    first, *rest = [part for part in snake_case(name).split("_") if part]
-    return first + "".join(part[0].upper() + part[1:] for part in rest)
 
 
 class Language(ABC):
@@ -69,12 +33,15 @@ class Language(ABC):
     comment_prefix: str
     line_length: int
     indent: str
-    reserved: frozenset[str]
-    agent_attributes: frozenset[str] = frozenset()  # what the language's runtime agent holds itself
+    names: MethodNames  # how it names the method of an action, and which it cannot name
     null: str  # the literal of no value
 
-    @abstractmethod
-    def method_name(self, action: str) -> str: ...
+    def method_name(self, action: str) -> str:
+        return self.names.method_name(action)
+
+    def method_problem(self, action: str) -> str | None:
+        """Why ``action`` cannot become a method in this language, or None if it can."""
+        return self.names.method_problem(action)
 
     @abstractmethod
     def literal(self, value: object) -> str: ...
@@ -118,19 +85,6 @@ class Language(ABC):
         assert not _LINE_BREAKS.intersection(text), text
         return f"{self.comment_prefix} {text}".rstrip()
 
-    def method_problem(self, action: str) -> str | None:
-        """Why ``action`` cannot become a method in this language, or None if it can."""
-        if not ACTION_NAME.fullmatch(action):
-            return "an action name made of ASCII letters, digits and '_', starting with a letter"
-        method = self.method_name(action)
-        if method in self.reserved:
-            return f"an action name that is not reserved in {self.title} ('{method}' is)"
-        if method in COP_METHODS:
-            return f"an action name other than {sorted(COP_METHODS)} (used by the COP runtime)"
-        if method in self.agent_attributes:
-            return f"an action name that is not an attribute of the runtime's agent ('{method}' is; rename the action)"
-        return None
-
     def _scalar(self, value: object, true: str, false: str) -> str:
         if isinstance(value, bool):
             return true if value else false
@@ -156,12 +110,8 @@ class Python(Language):
     comment_prefix = "#"
     line_length = 88
     indent = "    "
-    reserved = PY_RESERVED
-    agent_attributes = PY_AGENT_ATTRIBUTES
+    names = METHOD_NAMES["py"]
     null = "None"
-
-    def method_name(self, action: str) -> str:
-        return snake_case(action)
 
     def literal(self, value: object) -> str:
         return self._scalar(value, "True", "False")
@@ -210,22 +160,8 @@ class JavaScript(Language):
     comment_prefix = "//"
     line_length = 80
     indent = "  "
-    reserved = JS_RESERVED
-    # What a generated option reads on the agent between its steps (steps.js): a method of one of
-    # these names could not be beside it (an action "state" made every option stop at step 1).
-    agent_attributes = frozenset({"state", "interruptible", "worthContinuing"})
+    names = METHOD_NAMES["js"]
     null = "null"
-
-    def method_name(self, action: str) -> str:
-        return camel_case(action)
-
-    def method_problem(self, action: str) -> str | None:
-        problem = super().method_problem(action)
-        if problem is None and self.method_name(action) == "then":
-            # An object with a then() method is a thenable: a program that awaits its agent, or
-            # returns it from an async function, would call the action and never get the agent.
-            return "an action name other than 'then' (an agent with a then() method is a thenable: awaiting it calls it)"
-        return problem
 
     def literal(self, value: object) -> str:
         if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 2**53 - 1:
