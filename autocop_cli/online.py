@@ -85,7 +85,8 @@ checkpoint (at the start, then after ``checkpoint_seconds`` of loop time at leas
 at most ``CHECKPOINT_SHARE`` of the loop's time, and at a Ctrl-C that ends a whole batch) writes
 the learned files and ``OUT/resume.pickle``: the whole state of the loop (values, counts, the
 miner, the simulator and every random stream where they stand, the timeline so far) and the
-text of every module. ``resume_online(OUT)`` (``online --resume``) loads it, cuts the trace back
+text of every module. ``resume_online(OUT)`` (``online --resume``) loads it, checks the trace's
+header against the digest the checkpoint recorded (an edited one is refused), cuts the trace back
 to the checkpoint's length, puts py/ back as it was and runs on: the run ends with the files,
 byte for byte, of a run never stopped. The checkpoint it resumed from (and the learned files
 written with it) stays the folder's until its next one. A finished run removes
@@ -1082,7 +1083,8 @@ def _drive(loop: _Loop, writer: TraceWriter, timeline: str | os.PathLike[str] | 
 
 def _read_checkpoint(out: Path, sim: str | None) -> dict[str, Any]:
     """The state the last checkpoint of ``out`` saved, checked against the manifest (and the
-    run's simulator against ``sim``, when given)."""
+    run's simulator against ``sim``, when given), with the trace it goes on: its header the
+    checkpoint's (its digest), and at least as long."""
     manifest = out / MANIFEST
     if not out.is_dir():
         raise AutocopError(f"{out}: no such folder: nothing to resume")
@@ -1106,10 +1108,26 @@ def _read_checkpoint(out: Path, sim: str | None) -> dict[str, Any]:
         raise AutocopError(f"{path}: missing or not the one {manifest} names: the folder cannot be resumed")
     saved = pickle.loads(data)
     saved["digest"] = entry["sha256"]
+    header = saved["trace"].get("header")
+    if header is None:
+        raise AutocopError(f"{path}: a checkpoint of an earlier autocop, which did not record the trace's header: "
+                           "the folder cannot be resumed; run it again")
     trace = out / "trace.jsonl"
+    if trace.is_file() and _header_digest(trace, header["bytes"]) != header:  # first: an edit may shorten the file
+        raise AutocopError(f"{trace}: line 1, the header, is not the one of the last checkpoint (edited since): the "
+                           "resumed run would append its rows to the trace of another system; the folder cannot be resumed")
     if not trace.is_file() or trace.stat().st_size < saved["trace"]["bytes"]:
         raise AutocopError(f"{trace}: shorter than at the last checkpoint: the folder cannot be resumed")
     return saved
+
+
+def _header_digest(trace: Path, length: int | None = None) -> dict[str, Any]:
+    """The trace's first line, its header, as a checkpoint records it (its length in bytes and
+    sha256), or, given its ``length``, as many bytes from the start: any edit of the line
+    changes them (``online --resume`` would otherwise mix two systems' rows in one trace)."""
+    with open(trace, "rb") as handle:
+        head = handle.readline() if length is None else handle.read(length)
+    return {"bytes": len(head), "sha256": hashlib.sha256(head).hexdigest()}
 
 
 def _check_run_sim(out: Path, parameters: Any, sim: str | None) -> None:
@@ -1212,7 +1230,7 @@ class _Loop:
         """The pickle of the loop's state, made in a forked child: pickling reads the objects'
         ``__dict__``, which in CPython makes every later attribute read of those objects slower
         (the simulator's, once a tick, by about a tenth of the loop); the child's copies take it."""
-        trace = {"bytes": writer.bytes_written, "rows": writer.rows_written}
+        trace = {"bytes": writer.bytes_written, "rows": writer.rows_written, "header": _header_digest(writer.path)}
         if not hasattr(os, "fork"):
             return self._pickle(trace)
         read_fd, write_fd = os.pipe()

@@ -293,6 +293,73 @@ def test_a_run_stopped_mid_batch_resumes_to_the_files_of_a_run_never_stopped(tmp
     assert (tmp_path / "stopped.jsonl").read_bytes() == (tmp_path / "whole.jsonl").read_bytes()
 
 
+def _checkpointed_warehouse_run(out: Path, monkeypatch) -> None:
+    """A warehouse run killed after a checkpoint at the end of its third batch."""
+    monkeypatch.setattr("autocop_cli.online.CHECKPOINT_SHARE", 1e9)  # a checkpoint every batch
+
+    def crash(record) -> None:
+        if record.batch == 3:
+            raise Crash
+
+    with pytest.raises(Crash):
+        online("warehouse", 3000, out=out, params=OnlineParams(batch_size=100), on_batch=crash, checkpoint_seconds=0)
+
+
+@pytest.mark.parametrize("edit", [
+    ('"packages":[[2,3]]', '"packages":[[0,4]]'),  # another system, the line as long as before
+    ('"max_ticks":200', '"max_ticks":2000'),  # a longer line: the trace is no shorter than at the checkpoint
+    ('"max_ticks":200', '"max_ticks":50'),  # a shorter one
+])
+def test_resume_refuses_a_trace_whose_header_was_edited_after_the_checkpoint(tmp_path, monkeypatch, edit):
+    """``--resume`` checked the trace by its length only: a header edited after the crash
+    resumed without a word, and the trace then held the rows of two systems under one header.
+    The checkpoint now records the header's digest; resuming an edited one is one error line,
+    exit status 1, and the folder is left as it was (still resumable once the header is back)."""
+    out = tmp_path / "out"
+    _checkpointed_warehouse_run(out, monkeypatch)
+    trace = out / "trace.jsonl"
+    original = trace.read_bytes()
+    header, rest = original.split(b"\n", 1)
+    assert edit[0].encode() in header
+    trace.write_bytes(header.replace(edit[0].encode(), edit[1].encode()) + b"\n" + rest)
+    before = crash_harness.files(out)
+    done = autocop("online", "--resume", "-o", str(out), cwd=tmp_path)
+    assert done.returncode == 1
+    assert done.stderr.splitlines() == [
+        f"error: {out}/trace.jsonl: line 1, the header, is not the one of the last checkpoint (edited since): the "
+        "resumed run would append its rows to the trace of another system; the folder cannot be resumed"]
+    assert crash_harness.files(out) == before and crash_harness.leftovers(out) == []
+    trace.write_bytes(original)
+    resumed = autocop("online", "--resume", "-o", str(out), "--quiet", cwd=tmp_path)
+    assert resumed.returncode == 0, resumed.stderr
+
+
+def test_resume_refuses_a_checkpoint_of_an_earlier_autocop_that_cannot_vouch_for_the_header(tmp_path, monkeypatch):
+    """A checkpoint written before checkpoints recorded the trace's header cannot tell an edited
+    header from the run's own: it is refused, saying so, rather than resumed unchecked."""
+    import hashlib
+    import pickle
+
+    out = tmp_path / "out"
+    _checkpointed_warehouse_run(out, monkeypatch)
+    saved = pickle.loads((out / "resume.pickle").read_bytes())
+    del saved["trace"]["header"]
+    old = pickle.dumps(saved)
+    (out / "resume.pickle").write_bytes(old)
+    manifest = json.loads((out / "manifest.json").read_text())
+    for entry in manifest["files"]:
+        if entry["file"] == "resume.pickle":
+            entry["sha256"] = hashlib.sha256(old).hexdigest()
+    (out / "manifest.json").write_text(json.dumps(manifest))
+    before = crash_harness.files(out)
+    done = autocop("online", "--resume", "-o", str(out), cwd=tmp_path)
+    assert done.returncode == 1
+    assert done.stderr.splitlines() == [
+        f"error: {out}/resume.pickle: a checkpoint of an earlier autocop, which did not record the trace's header: "
+        "the folder cannot be resumed; run it again"]
+    assert crash_harness.files(out) == before
+
+
 def test_online_over_an_earlier_run_never_leaves_a_mix_that_run_accepts(tmp_path):
     online("driving", 3000, out=tmp_path / "on", seed=0)
     seen: list[str | None] = []
