@@ -227,6 +227,7 @@ _GOAL = typer.Option(None, "--goal", metavar="EVENT=RULE", help="A goal event of
 
 _SIM_OF_QTABLE = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator the adaptations were learned on [default: the one their Q-table names, with its parameters; another one is an error].")
 _SIM_NAMED = typer.Option(None, "--sim", metavar="package.module:Class", callback=_command_line_sim, help="Your own environment class, when the file was made with one: a file never makes autocop import code, so the class is accepted (and imported) only when the command line names it.")
+_RUN_MAX_TICKS = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (episodic environments without a time limit) [default: the cap the Q-table was learned with, if any].")
 _REGIME = typer.Option("final", "--regime", metavar="final|scheduled", help="After a learning run that changed parameters (online --change): final runs the parameters after the last change from the first tick, scheduled repeats the changes at their ticks.")
 
 
@@ -573,6 +574,7 @@ def run_command(
     check_every: int = typer.Option(500, "--check-every", min=0, help="Look for changed, new or removed modules every N decisions (0: never)."),
     import_timeout: float = typer.Option(5.0, "--import-timeout", min=0.01, metavar="SECONDS", help="A new or changed module is first imported in a child process; one that takes longer is refused."),
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run every adaptation to its end, open-loop, even where the world leaves its path."),
+    max_ticks: Optional[int] = _RUN_MAX_TICKS,
     regime: str = _REGIME,
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
 ) -> None:
@@ -599,7 +601,7 @@ def run_command(
             sim, adaptations, decisions=steps, episodes=episodes, seed=seed, qtable=qtable,
             config=config, json_out=json_out, check_every=check_every, on_problem=terminal.warn, progress=update,
             import_timeout=import_timeout,
-            regime=regime, interrupt=not no_interrupt,
+            regime=regime, interrupt=not no_interrupt, max_ticks=max_ticks,
         )
     for line in result.lines():
         terminal.say(line)
@@ -619,6 +621,7 @@ def evaluate_command(
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table, used by both arms [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run every adaptation to its end, open-loop (to compare with the interrupting default)."),
+    max_ticks: Optional[int] = _RUN_MAX_TICKS,
     regime: str = _REGIME,
     decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="η of the cost-adjusted return (return minus η per decision) [default: the one the adaptations were learned with]."),
     decision_costs: Optional[str] = typer.Option(None, "--decision-costs", metavar="ETA,ETA,...", help="The trade-off: learn again at each η (e.g. 0,0.5,1,2,4) from the same options, evaluate each, print decisions and return of both arms per η (--sweep decision_cost=...)."),
@@ -656,6 +659,9 @@ def evaluate_command(
         raise AutocopError("--options and --start-from say what a sweep learns from: give them with --sweep or --decision-costs")
     terminal = _terminal(quiet, json_out)
     if decision_costs is not None or sweep_spec is not None:
+        if max_ticks is not None:
+            raise AutocopError("with a sweep, each value's episodes are truncated as it learned them: sweep "
+                               "max_ticks=N,... to change the cap, and leave out --max-ticks")
         if decision_costs is not None and sweep_spec is not None:
             raise AutocopError("give --decision-costs or --sweep (one parameter per sweep), not both")
         if decision_costs is not None:
@@ -683,7 +689,7 @@ def evaluate_command(
         evaluation = evaluate(
             sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
             qtable=qtable, config=config, regime=regime, decision_cost=decision_cost, progress=update, engine=runner,
-            interrupt=not no_interrupt,
+            interrupt=not no_interrupt, max_ticks=max_ticks, on_warning=terminal.warn,
         )
     terminal.say(evaluation.table())
     if json_out is not None:

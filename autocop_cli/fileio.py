@@ -63,6 +63,14 @@ def provenance(
     }
 
 
+def recorded_max_ticks(origin: Mapping[str, Any] | None) -> int | None:
+    """The episode cap (``--max-ticks``) a provenance block's parameters name, or None: the
+    cap a trace was recorded with, or a Q-table learned with, passes on to the next command."""
+    parameters = origin.get("parameters") if isinstance(origin, Mapping) else None
+    value = parameters.get("max_ticks") if isinstance(parameters, Mapping) else None
+    return value if isinstance(value, int) and not isinstance(value, bool) and value >= 1 else None
+
+
 def _file_mode() -> int:
     mask = os.umask(0)
     os.umask(mask)

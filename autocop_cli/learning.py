@@ -102,7 +102,7 @@ import msgspec
 from autocop_cli.agent import LONG_EPISODE, QParams, QTable, ValueRow, agent_stream, check_seed, load_qtable, save_qtable, selection_margin, state_sort_key
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
-from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config
+from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config, recorded_max_ticks
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, is_context_name, text_problem
 from autocop_cli.states import check_file_kinds, state_mismatch, state_text
@@ -1443,9 +1443,8 @@ def learn_file(
                               recorded=recorded_hyperparams if isinstance(recorded_hyperparams, dict) else None),
         **catalog.entry(name, hyperparams_file).learning,
     }).completed()
-    recorded_cap = mined.get("max_ticks") if isinstance(mined, dict) else None
-    if params.max_ticks is None and isinstance(recorded_cap, int) and not isinstance(recorded_cap, bool) and recorded_cap >= 1:
-        params = replace(params, max_ticks=recorded_cap)
+    if params.max_ticks is None:
+        params = replace(params, max_ticks=recorded_max_ticks(options.provenance))
     if params.decisions is None and params.episodes is None:
         amount = catalog.budget(name, "learn", hyperparams_file)
         params = replace(params, decisions=amount.get("steps"), episodes=amount.get("episodes"))

@@ -35,7 +35,7 @@ from typing import Any
 import msgspec
 
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machine_layout, provenance, sha256_file, yaml_flow
+from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machine_layout, provenance, recorded_max_ticks, sha256_file, yaml_flow
 from autocop_cli.parallel import Engine, Progress
 from autocop_cli.naming import context_name, is_context_name, text_problem
 from autocop_cli.states import check_file_kinds, state_mismatch, state_text
@@ -430,12 +430,6 @@ def recorded_hyperparams(header: TraceHeader | None) -> dict[str, float]:
     }
 
 
-def recorded_max_ticks(header: TraceHeader | None) -> int | None:
-    """The episode cap a trace was recorded with (``record --max-ticks``), or None."""
-    value = _record_parameters(header).get("max_ticks")
-    return value if isinstance(value, int) and not isinstance(value, bool) and value >= 1 else None
-
-
 def mine_trace(
     trace: str | os.PathLike[str],
     output: str | os.PathLike[str] | None = None,
@@ -619,7 +613,7 @@ class MinedFile:
     gaps: int  # how many gaps in all
     params: MineParams  # what it was mined with (the trace's gamma)
     hyperparams: dict[str, float]  # what the trace was recorded with (recorded_hyperparams)
-    max_ticks: int | None  # the episode cap it was recorded with (recorded_max_ticks)
+    max_ticks: int | None  # the episode cap it was recorded with (record --max-ticks)
 
 
 _WARNINGS_KEPT = 5
@@ -662,7 +656,7 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
     return MinedFile(
         task.trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
         sha256_file(task.path) if task.hashes_file else None, warnings, gaps[0], params, recorded,
-        recorded_max_ticks(header),
+        recorded_max_ticks({"parameters": _record_parameters(header)}),
     )
 
 

@@ -425,6 +425,96 @@ def test_learn_truncates_episodes_as_the_trace_was_recorded_and_says_when_one_ne
         sys.modules.pop("endless", None)
 
 
+def test_run_and_evaluate_truncate_episodes_as_the_q_table_learned_them(tmp_path, monkeypatch, capsys):
+    """``run --episodes`` and ``evaluate`` (600 episodes by default) on an environment whose
+    episodes never end ran forever, even after ``learn`` had truncated its episodes at the trace's
+    cap. They now truncate each episode where the Q-table was learned to (a note says so), or
+    where ``--max-ticks`` says, in the middle of an option if need be."""
+    (tmp_path / "endless.py").write_text(textwrap.dedent(ENDLESS))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    sim = ("--sim", "endless:Endless")
+    try:
+        for args in (("record", *sim, "--episodes", "3", "--max-ticks", "50", "-o", "t.jsonl"),
+                     ("mine", "t.jsonl", *sim, "--goal-state", "4", "-o", "o.yaml"),
+                     ("learn", "o.yaml", *sim, "--episodes", "40", "-o", "a.yaml"),
+                     ("generate", "a.yaml", "--lang", "py", *sim)):
+            assert autocop(capsys, *args, "--quiet") == (0, ""), args
+        note = "each episode was truncated after 50 ticks, the cap qtable.json was learned with (--max-ticks)"
+        for flags, cap in (((), 50), (("--max-ticks", "7"), 7)):
+            status, err = autocop(capsys, "run", *sim, "--adaptations", "py", "--episodes", "5", "--json", "run.json",
+                                  "--quiet", *flags)
+            assert (status, err) == (0, "")
+            ran = json.loads((tmp_path / "run.json").read_text())
+            figures = ran["figures"]
+            assert figures["episodes"] == 5 and figures["actions"] == 5 * cap and figures["adaptations"] > 0
+            assert ran["provenance"]["parameters"]["max_ticks"] == cap
+            assert (note in ran["notes"]) == (cap == 50)
+
+            status, err = autocop(capsys, "evaluate", *sim, "--adaptations", "py", "--episodes", "3", "--seeds", "2",
+                                  "--json", "evaluation.json", "--quiet", *flags)
+            assert (status, err) == (0, "")
+            evaluation = json.loads((tmp_path / "evaluation.json").read_text())
+            for arm in ("atomic", "autocop"):
+                assert evaluation["arms"][arm]["ticks_per_episode"]["mean"] == cap
+            assert evaluation["provenance"]["parameters"]["max_ticks"] == cap
+            assert (note in evaluation["notes"]) == (cap == 50)
+    finally:
+        sims.IMPORTED.pop("endless:Endless", None)
+        sys.modules.pop("endless", None)
+
+
+def test_run_and_evaluate_say_while_they_run_that_an_episode_may_never_end(tmp_path, monkeypatch, capsys):
+    """Without a cap, a long episode is named while the run goes on, as record and learn do; an
+    evaluation also notes it, for the runs of workers that cannot say it as it happens."""
+    import importlib
+
+    for name in ("autocop_cli.runtime.control", "autocop_cli.runtime.evaluate"):  # (the package's names are functions)
+        monkeypatch.setattr(importlib.import_module(name), "LONG_EPISODE", 5_000)
+    (tmp_path / "endless.py").write_text(textwrap.dedent(ENDLESS) + textwrap.dedent('''
+        class Slow(Endless):
+            """Episodes of 20,000 ticks."""
+
+            def reset(self, seed=None, state=None):
+                self.t = 0
+                return super().reset(seed, state)
+
+            def step(self, action):
+                self.t += 1
+                state, reward, _, _, info = super().step(action)
+                return state, reward, self.t == 20_000, False, info
+        '''))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    sim = ("--sim", "endless:Slow")
+    try:
+        for args in (("record", *sim, "--ticks", "40000", "-o", "t.jsonl"),
+                     ("mine", "t.jsonl", *sim, "--goal-state", "4", "-o", "o.yaml"),
+                     ("learn", "o.yaml", *sim, "--episodes", "2", "-o", "a.yaml"),
+                     ("generate", "a.yaml", "--lang", "py", *sim)):
+            assert autocop(capsys, *args, "--quiet") == (0, ""), args
+        says = ("episode 1 has run over 5,000 ticks without ending: if this environment's episodes never end, stop "
+                "(Ctrl-C) and run again with --max-ticks N to truncate each after N ticks, or give a budget of "
+                "--decisions N")
+        status, err = autocop(capsys, "run", *sim, "--adaptations", "py", "--episodes", "2", "--quiet")
+        assert (status, err.splitlines()) == (0, [f"warning: {says}"])  # once a run
+        status, err = autocop(capsys, "evaluate", *sim, "--adaptations", "py", "--episodes", "1", "--seeds", "2",
+                              "--json", "evaluation.json", "--quiet")
+        assert status == 0
+        assert err.splitlines() == [f"warning: seed {seed}, {arm} arm: {says}"
+                                    for seed in (1, 2) for arm in ("atomic", "Auto-COP")]
+        assert json.loads((tmp_path / "evaluation.json").read_text())["notes"][0] == (
+            "4 run(s) had an episode of over 5,000 ticks (the first: seed 1, atomic arm): if the episodes of "
+            "endless:Slow never end, evaluate with --max-ticks N or --decisions N")
+        for command in (("run", "--adaptations", "py", "--episodes", "1", "--max-ticks", "30000"),
+                        ("evaluate", "--adaptations", "py", "--episodes", "1", "--seeds", "2", "--max-ticks", "30000"),
+                        ("run", "--adaptations", "py", "--decisions", "6000")):
+            assert autocop(capsys, *command[:1], *sim, *command[1:], "--quiet") == (0, ""), command
+    finally:
+        sims.IMPORTED.pop("endless:Slow", None)
+        sys.modules.pop("endless", None)
+
+
 def test_record_says_while_it_runs_that_an_episode_may_never_end(tmp_path, monkeypatch, capsys):
     """A class whose episodes never end kept ``record --episodes`` running without a word (user
     classes have no time limit). A long episode is now named while the run goes on; --max-ticks

@@ -40,8 +40,8 @@ PY_RESERVED = frozenset(keyword.kwlist)
 PY_AGENT_ATTRIBUTES = frozenset(
     """
     act actions begin_decision decision_event decision_reward decision_ticks env episode_over
-    has_action idle_calls info interruptible judge_by reset state terminated tick_budget ticks
-    worth_continuing
+    has_action idle_calls info interruptible judge_by max_ticks reset state terminated tick_budget
+    ticks truncate_at worth_continuing
     """.split()
 )
 

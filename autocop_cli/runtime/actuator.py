@@ -4,8 +4,8 @@ A generated module adapts an agent with a variation whose ``option()`` calls act
 order (``self.steer_left(); self.steer_right()``). :func:`make_agent` builds that agent around an
 environment: each action method performs one tick through ``env.step`` and accumulates the
 reward and tick count of the current decision. Once a tick ends the episode (terminated or
-truncated) the remaining actions of the decision do nothing: an option that ends an episode
-stops there.
+truncated, by the environment or by the agent's own cap, ``max_ticks``) the remaining actions of
+the decision do nothing: an option that ends an episode stops there.
 
 A decision's option may take at most ``Agent.tick_budget`` ticks (and as many calls once its
 episode is over): an action method called past that raises :class:`OptionOverrun`, so a
@@ -44,7 +44,7 @@ class Agent:
     # installs on the instance (which makes the dictionary concrete: attributes in it are slower).
     __slots__ = (
         "env", "state", "info", "ticks", "decision_ticks", "decision_reward", "decision_event",
-        "episode_over", "terminated", "interruptible", "worth_continuing", "__dict__",
+        "episode_over", "terminated", "interruptible", "worth_continuing", "max_ticks", "truncate_at", "__dict__",
     )  # fmt: skip
 
     def __init__(self, env: Any) -> None:
@@ -61,6 +61,10 @@ class Agent:
         # watches its path at all (--no-interrupt: False), and the value hook, when one is set
         self.interruptible = True
         self.worth_continuing: Callable[[str], bool] | None = None
+        # the episode cap (0: none, the environment's episodes end by themselves), and the value
+        # of ``ticks`` at which the current episode is truncated (-1: never)
+        self.max_ticks = 0
+        self.truncate_at = -1
 
     def judge_by(self, values: Mapping[State, Sequence[float]], margin: float) -> None:
         """Answer generated options' ``worth_continuing(method)`` from the atomic ``values`` of
@@ -81,10 +85,12 @@ class Agent:
 
     def reset(self, seed: int | None = None, state: State | None = None) -> State:
         """Start an episode (in ``state``, when given); a seeded reset also restarts the tick
-        count, like the simulator's metrics."""
+        count, like the simulator's metrics. The episode is truncated after ``max_ticks`` ticks
+        when that is set."""
         self.state, self.info = self.env.reset(seed=seed, state=state)
         if seed is not None:
             self.ticks = 0
+        self.truncate_at = self.ticks + self.max_ticks if self.max_ticks else -1
         self.idle_calls = 0
         self.episode_over = False
         self.terminated = False
@@ -106,7 +112,7 @@ class Agent:
         self.decision_reward += reward
         self.decision_ticks += 1
         self.ticks += 1
-        if terminated or truncated:
+        if terminated or truncated or self.ticks == self.truncate_at:
             self.episode_over = True
             self.terminated = terminated
 

@@ -35,10 +35,10 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from autocop_cli.agent import AtomicAgent, QParams, QTable, agent_stream, check_seed, load_qtable, selection_margin
+from autocop_cli.agent import LONG_EPISODE, AtomicAgent, QParams, QTable, agent_stream, check_seed, load_qtable, selection_margin
 from autocop_cli.errors import AutocopError
 from autocop_cli.execution import NOT_WORTH_IT, Interruption
-from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, sha256_file
+from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, recorded_max_ticks, sha256_file
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, LoadedAdaptation, ReloadEvent
 from autocop_cli.sims.base import metric_reader, names_goal
@@ -46,6 +46,7 @@ from autocop_cli.sims.base import metric_reader, names_goal
 State = tuple[int | bool | str, ...]
 
 DEFAULT_CHECK_EVERY = 500
+LONG_EPISODE_CHECK = 1000  # decisions between two looks at the length of the current episode
 OPTION_SECONDS = 2.0  # wall-clock budget of one option() (one that never calls an action)
 DEFAULT_DECISIONS = 8000  # the paper's driving run
 DEFAULT_EPISODES = 600  # the paper's warehouse evaluation
@@ -181,11 +182,26 @@ class RunResult:
                 {k: (list(v) if isinstance(v, tuple) else v) for k, v in vars(e).items() if v is not None}
                 for e in self.reloads
             ],
+            "notes": list(self.notes),
         }
 
 
 def _short(value: float) -> str:
     return str(int(value)) if float(value).is_integer() else f"{value:.4g}"
+
+
+def episode_cap(env: Any, table: QTable, max_ticks: int | None) -> int | None:
+    """The ticks after which a run truncates each episode: ``max_ticks`` when given, else, for an
+    episodic task, the cap its Q-table was learned (or recorded) with, so that the system runs
+    as it learned; None: the episodes end by themselves."""
+    if max_ticks is not None or not env.episodic:
+        return max_ticks
+    return recorded_max_ticks(table.provenance)
+
+
+def cap_note(cap: int, qtable_path: Path) -> str:
+    """What a run whose episode cap came from its Q-table says about it."""
+    return f"each episode was truncated after {cap:,} ticks, the cap {qtable_path} was learned with (--max-ticks)"
 
 
 def find_qtable(adaptations_dir: str | os.PathLike[str]) -> Path:
@@ -365,9 +381,14 @@ def control(
     on_decision: Callable[[Decision], None] | None = None,
     progress: Callable[[int], None] | None = None,
     interrupt: bool = True,
+    max_ticks: int | None = None,
+    on_warning: Callable[[str], None] | None = None,
 ) -> RunResult:
     """Run the system from ``env.reset(seed=seed)`` for ``decisions`` decision points or
     ``episodes`` episodes, with the adaptations of ``runtime`` (None: the atomic policy alone).
+    ``max_ticks`` truncates each episode after that many ticks, in the middle of an option if
+    need be (``Agent.max_ticks``); without it, ``on_warning`` is told once when an episode of a
+    run by episodes has gone ``LONG_EPISODE`` ticks without ending (it may never end).
 
     ``agent`` is the object the runtime's adaptations are installed on (default: a new one).
     The runtime's folder is checked for changes every ``check_every`` decisions (0: never, for a
@@ -378,21 +399,25 @@ def control(
     """
     with OptionClock() as clock:
         return _control(env, policy, runtime, agent, decisions, episodes, seed, check_every, on_decision, progress, clock,
-                        interrupt)
+                        interrupt, max_ticks, on_warning)
 
 
 def _control(
     env: Any, policy: AtomicAgent, runtime: AdaptationRuntime | None, agent: Agent | None, decisions: int | None,
     episodes: int | None, seed: int | None, check_every: int, on_decision: Callable[[Decision], None] | None,
-    progress: Callable[[int], None] | None, clock: OptionClock, interrupt: bool,
+    progress: Callable[[int], None] | None, clock: OptionClock, interrupt: bool, max_ticks: int | None,
+    on_warning: Callable[[str], None] | None,
 ) -> RunResult:
     if (decisions is None) == (episodes is None):
         raise AutocopError("give one budget: a number of decision points (--decisions N) or of episodes (--episodes N)")
-    for name, value, least in (("steps", decisions, 1), ("episodes", episodes, 1), ("check_every", check_every, 0)):
+    for name, value, least in (("steps", decisions, 1), ("episodes", episodes, 1), ("check_every", check_every, 0),
+                               ("max_ticks", max_ticks, 1)):
         if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < least):
             raise AutocopError(f"{name}: expected an integer >= {least}, got {value!r}")
     if episodes is not None and not env.episodic:
         raise AutocopError(f"{env.spec} is a continuing task (it has no episodes): give a number of decision points (--decisions N)")
+    if max_ticks is not None and not env.episodic:
+        raise AutocopError(f"{env.spec} is a continuing task (it has no episodes to truncate): leave out --max-ticks")
     if agent is None:
         if runtime is not None:
             agent = runtime.agent
@@ -401,6 +426,7 @@ def _control(
     elif runtime is not None and runtime.agent is not agent:
         raise AutocopError("the runtime's adaptations are installed on another agent")
 
+    agent.max_ticks = max_ticks or 0
     agent.interruptible = interrupt
     if interrupt:
         agent.judge_by(policy.table.atomic, selection_margin(policy.table, INTERRUPT_TOLERANCE))
@@ -421,7 +447,10 @@ def _control(
     split = [name for name in BY_CHOOSER if name in env.metrics] if in_force else []
     metric = metric_reader(env)
     in_adaptations = dict.fromkeys(split, 0)
+    # an episode that may never end is said once, from the ticks at the start of the episode
+    long_watch = on_warning is not None and episodes is not None and max_ticks is None
     state = agent.reset(seed)
+    episode_start = agent.ticks
     while done != limit:
         begin()
         adaptation = in_force.get(state)
@@ -457,6 +486,12 @@ def _control(
             if ended == episode_limit:
                 break
             agent.reset()
+            episode_start = agent.ticks
+        elif long_watch and done % LONG_EPISODE_CHECK == 0 and agent.ticks - episode_start >= LONG_EPISODE:
+            on_warning(f"episode {ended + 1} has run over {LONG_EPISODE:,} ticks without ending: if this environment's "
+                       "episodes never end, stop (Ctrl-C) and run again with --max-ticks N to truncate each after N "
+                       "ticks, or give a budget of --decisions N")
+            long_watch = False
         state = agent.state
         if watch and done % check_every == 0:
             reloads.extend(runtime.refresh())
@@ -521,12 +556,15 @@ def run(
     regime: str = "final",
     import_timeout: float = IMPORT_TIMEOUT,
     interrupt: bool = True,
+    max_ticks: int | None = None,
 ) -> RunResult:
     """``autocop run``: the system ``sim`` (default: the one the Q-table names, see
     ``make_system``) with the adaptations of ``adaptations_dir`` (None: the atomic policy
     alone), acting on ``qtable`` (default: the one saved with them), for ``decisions`` decision
-    points or ``episodes`` episodes; with ``json_out``, the result is also written there
-    (``autocop/run@1``; ``-``: standard output)."""
+    points or ``episodes`` episodes, each truncated after ``max_ticks`` ticks (default: the cap
+    the Q-table was learned with, ``episode_cap``); with ``json_out``, the result is also
+    written there (``autocop/run@1``; ``-``: standard output). ``on_problem`` is told of
+    adaptations that do not load or are withdrawn, and of an episode that may never end."""
     if adaptations_dir is None and qtable is None:
         raise AutocopError("give a folder of adaptations, a Q-table (--qtable), or both")
     check_seed(seed)
@@ -537,11 +575,12 @@ def run(
     system = make_system(sim, table, config, regime)
     env = system.env
     policy = atomic_policy(env, table, seed, system.exploit)
+    cap = episode_cap(env, table, max_ticks)
     # hashed now: an input changed or removed while the system runs must not lose its results
     inputs = {qtable_path: sha256_file(qtable_path), **({config: sha256_file(config)} if config is not None else {})}
     if folder is None:
         result = control(env, policy, decisions=decisions, episodes=episodes, seed=seed, progress=progress,
-                         interrupt=interrupt)
+                         interrupt=interrupt, max_ticks=cap, on_warning=on_problem)
     else:
         runtime = AdaptationRuntime(folder, make_agent(env), on_problem=on_problem, import_timeout=import_timeout)
         if not runtime.adaptations and on_problem is not None:  # a mistyped folder would otherwise go unnoticed
@@ -549,14 +588,18 @@ def run(
         inputs.update({folder / a.file: a.digest for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)})
         try:
             result = control(env, policy, runtime, decisions=decisions, episodes=episodes, seed=seed,
-                             check_every=check_every, progress=progress, interrupt=interrupt)
+                             check_every=check_every, progress=progress, interrupt=interrupt, max_ticks=cap,
+                             on_warning=on_problem)
         finally:
             runtime.close()
-    if system.regime is not None:
-        result = replace(result, notes=system.notes(result.ticks))
+    notes = system.notes(result.ticks)
+    if cap is not None and max_ticks is None:
+        notes += (cap_note(cap, qtable_path),)
+    result = replace(result, notes=notes)
     if json_out is not None:
         budget = {"decisions": decisions} if decisions is not None else {"episodes": episodes}
-        origin = provenance("run", inputs, {"sim": env.spec, **budget, "check_every": check_every,
+        origin = provenance("run", inputs, {"sim": env.spec, **budget, **({"max_ticks": cap} if cap else {}),
+                                            "check_every": check_every,
                                             **({"regime": regime} if system.regime else {}),
                                             "interrupt": interrupt}, seed)
         atomic_write_text(json_out, dump_json(result.document(origin)))

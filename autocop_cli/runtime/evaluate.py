@@ -33,7 +33,7 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
-from autocop_cli.agent import check_seed, load_qtable
+from autocop_cli.agent import LONG_EPISODE, check_seed, load_qtable
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, sha256_file
 from autocop_cli.parallel import Engine
@@ -42,7 +42,9 @@ from autocop_cli.runtime.control import (
     DEFAULT_DECISIONS,
     DEFAULT_EPISODES,
     atomic_policy,
+    cap_note,
     control,
+    episode_cap,
     find_qtable,
     make_system,
     module_folder,
@@ -54,6 +56,7 @@ from autocop_cli.tables import text_table
 
 EVALUATION_SCHEMA = "autocop/evaluation@1"
 ARMS = ("atomic", "autocop")
+ARM_LABELS = {"atomic": "atomic", "autocop": "Auto-COP"}
 
 # The paper's figures (atomic, Auto-COP) for its two case studies, shown beside ours. The
 # authors' prototype counted violations at decision points only and ran the arms at different
@@ -165,6 +168,8 @@ def evaluate(
     regime: str = "final",
     engine: Engine | None = None,
     interrupt: bool = True,
+    max_ticks: int | None = None,
+    on_warning: Callable[[str], None] | None = None,
 ) -> Evaluation:
     """Run both arms on seeds ``first_seed .. first_seed + seeds - 1`` and summarize them.
 
@@ -178,16 +183,19 @@ def evaluate(
     simulator's default. ``engine`` spreads the seeds over its workers in contiguous runs
     (``parallel``; default: all of them here, in turn); each seed's figures are the same
     whichever process ran it. ``progress(done, seeds)`` is told as the seeds are done. ``interrupt=False`` runs the
-    adaptations open-loop (``--no-interrupt``).
+    adaptations open-loop (``--no-interrupt``). ``max_ticks`` truncates every episode after that
+    many ticks (default: the cap the Q-table was learned with, ``control.episode_cap``); without
+    a cap, an episode that runs ``LONG_EPISODE`` ticks is told to ``on_warning`` as it happens
+    (in this process) and noted in the evaluation.
     """
     if decision_cost is not None and not 0.0 <= decision_cost < math.inf:  # NaN fails too
         raise AutocopError(f"decision_cost: expected a number >= 0, got {decision_cost!r}")
-    plan = _plan(sim, adaptations_dir, seeds, first_seed, decisions, episodes, qtable, config, regime)
+    plan = _plan(sim, adaptations_dir, seeds, first_seed, decisions, episodes, qtable, config, regime, max_ticks)
     runner = engine or Engine()
     runs = [
         SeedRun(sim, runner.located(plan.folder), runner.located(plan.qtable),
                 None if config is None else runner.located(config), tuple(chunk),
-                plan.decisions, plan.episodes, regime, interrupt)
+                plan.decisions, plan.episodes, regime, interrupt, plan.max_ticks)
         for chunk in _contiguous(plan.seeds, runner.slots)
     ]
 
@@ -195,7 +203,7 @@ def evaluate(
         if progress is not None:
             progress(seed - first_seed + 1, seeds)
 
-    task = partial(run_seeds, on_seed=on_seed) if runner.in_process else run_seeds
+    task = partial(run_seeds, on_seed=on_seed, on_warning=on_warning) if runner.in_process else run_seeds
     finished = runner.map(task, runs, None if runner.in_process or progress is None else (
         lambda done, total: progress(done * seeds // total, seeds)  # runs of seeds finish whole
     ))
@@ -216,15 +224,22 @@ class _Plan:
     seeds: list[int]
     decisions: int | None
     episodes: int | None
+    max_ticks: int | None  # the episode cap given (None: the Q-table's, if any)
 
     @property
     def budget(self) -> dict[str, int]:
         return {"decisions": self.decisions} if self.decisions is not None else {"episodes": self.episodes}
 
+    @property
+    def cap(self) -> int | None:
+        """The episode cap in force."""
+        return episode_cap(self.system.env, self.table, self.max_ticks)
+
 
 def _plan(
     sim: str | None, adaptations_dir: str | os.PathLike[str], seeds: int, first_seed: int, decisions: int | None,
     episodes: int | None, qtable: str | os.PathLike[str] | None, config: str | os.PathLike[str] | None, regime: str,
+    max_ticks: int | None = None,
 ) -> _Plan:
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 2:
         raise AutocopError(f"seeds: expected an integer >= 2 (an interval needs two runs), got {seeds!r}")
@@ -237,7 +252,7 @@ def _plan(
     digest, config_read = sha256_file(qtable_path), ({config: sha256_file(config)} if config else {})
     decisions, episodes = _budget(system.env, decisions, episodes)
     return _Plan(folder, qtable_path, table, system, digest, config_read, list(range(first_seed, first_seed + seeds)),
-                 decisions, episodes)
+                 decisions, episodes, max_ticks)
 
 
 def _budget(env: Any, decisions: int | None, episodes: int | None) -> tuple[int | None, int | None]:
@@ -284,8 +299,16 @@ def _summarize(
             (r - decision_cost * d) / e if e else math.nan
             for r, d, e in zip(figures["return"], figures["decisions"], exposure)
         ]
+    if plan.cap is not None and plan.max_ticks is None:
+        notes.append(cap_note(plan.cap, plan.qtable))
+    long_episodes = [where for result in finished for where in result.long_episodes]
+    if long_episodes:
+        seed, arm = long_episodes[0]
+        notes.append(f"{len(long_episodes)} run(s) had an episode of over {LONG_EPISODE:,} ticks (the first: seed {seed}, "
+                     f"{ARM_LABELS[arm]} arm): if the episodes of {env.spec} never end, evaluate with --max-ticks N "
+                     "or --decisions N")
     if env.episodic and plan.decisions is not None:
-        for arm, label in zip(ARMS, ("atomic", "Auto-COP")):
+        for arm, label in ARM_LABELS.items():
             if 0 in values[arm]["episodes"]:
                 notes.append(f"a run of the {label} arm ended no episode in its {plan.decisions} decisions: its "
                              "per-episode figures are undefined (n/a); evaluate by --episodes")
@@ -300,7 +323,8 @@ def _summarize(
         if name in values["autocop"]
     }
     seeds, budget = plan.seeds, plan.budget
-    parameters = {"sim": env.spec, "seeds": len(seeds), "first_seed": seeds[0], **budget, "decision_cost": decision_cost,
+    parameters = {"sim": env.spec, "seeds": len(seeds), "first_seed": seeds[0], **budget,
+                  **({"max_ticks": plan.cap} if plan.cap is not None else {}), "decision_cost": decision_cost,
                   **({"regime": regime} if system.regime else {}), "interrupt": interrupt}
     origin = provenance("evaluate", inputs, parameters, seeds[0])
     notes.extend(system.notes(int(max(values["atomic"]["actions"] + values["autocop"]["actions"]))))
@@ -332,6 +356,7 @@ class SeedRun:
     episodes: int | None
     regime: str = "final"  # see control.make_system
     interrupt: bool = True  # False: the adaptations run open-loop
+    max_ticks: int | None = None  # the episode cap; None: the Q-table's (control.episode_cap)
 
 
 @dataclass
@@ -343,16 +368,22 @@ class SeedFigures:
     in_force: int  # adaptations loaded
     files: dict[str, str]  # their module files, sorted, with the sha256 each was loaded with
     interrupted_at: dict[str, dict[int, int]]  # per arm: interrupted executions by step, over its seeds
+    long_episodes: list[tuple[int, str]] = field(default_factory=list)  # (seed, arm) of a run with an endless-looking episode
 
 
-def run_seeds(run: SeedRun, on_seed: Callable[[int], None] | None = None) -> SeedFigures:
+def run_seeds(
+    run: SeedRun, on_seed: Callable[[int], None] | None = None, on_warning: Callable[[str], None] | None = None,
+) -> SeedFigures:
     """Both arms on each seed of ``run``: the atomic policy alone, then with the adaptations
     loaded from ``run.folder`` (a task of ``evaluate``; a worker builds its own simulator, agent
-    and runtime)."""
+    and runtime). An episode that may never end is told to ``on_warning`` (when this runs in the
+    caller's process) and kept in the figures."""
     table = load_qtable(run.qtable)
     system = make_system(run.sim, table, run.config, run.regime)
     env = system.env
     decisions, episodes = _budget(env, run.decisions, run.episodes)
+    cap = episode_cap(env, table, run.max_ticks)
+    long_episodes: list[tuple[int, str]] = []
     agent = make_agent(env)
     runtime = AdaptationRuntime(Path(run.folder), agent, on_problem=_refuse)
     figures: dict[str, dict[str, list[float]]] = {arm: {} for arm in ARMS}
@@ -361,10 +392,15 @@ def run_seeds(run: SeedRun, on_seed: Callable[[int], None] | None = None) -> See
     try:
         for seed in run.seeds:
             for arm in ARMS:
+                def warn(text: str, seed: int = seed, arm: str = arm) -> None:
+                    long_episodes.append((seed, arm))
+                    if on_warning is not None:
+                        on_warning(f"seed {seed}, {ARM_LABELS[arm]} arm: {text}")
+
                 result = control(
                     env, atomic_policy(env, table, seed, system.exploit), runtime if arm == "autocop" else None,
                     agent=agent, decisions=decisions, episodes=episodes, seed=seed, check_every=0,
-                    interrupt=run.interrupt,
+                    interrupt=run.interrupt, max_ticks=cap, on_warning=warn,
                 )
                 for name, value in result.figures().items():
                     figures[arm].setdefault(name, []).append(value)
@@ -374,7 +410,7 @@ def run_seeds(run: SeedRun, on_seed: Callable[[int], None] | None = None) -> See
             if on_seed is not None:
                 on_seed(seed)
         files = {a.file: a.digest for a in sorted(runtime.adaptations.values(), key=lambda a: a.file)}
-        return SeedFigures(figures, goal_reached, len(runtime), files, interrupted_at)
+        return SeedFigures(figures, goal_reached, len(runtime), files, interrupted_at, long_episodes)
     finally:
         runtime.close()
 
