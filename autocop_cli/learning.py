@@ -463,7 +463,7 @@ def _learn(
     values = {state: ValueRow(start) for state, start in starts.items()}
     zeros = [0.0] * n_atomic
     samples = {state: [0] * (n_atomic + len(opts)) for state, opts in mined.items()}
-    finder = path_of or path_finder(env)
+    finder = path_of or path_finder(env, on_warning)
     find_path = finder if params.interrupt else None
     # each option's expected path (None: not known, it runs open-loop), found when first needed:
     # most mined options never run
@@ -1004,7 +1004,7 @@ def replay_signature(env: Any) -> Callable[[State, tuple[str, ...]], Hashable] |
     def signature(state: State, actions: tuple[str, ...]) -> Hashable:
         ticks = []
         try:
-            replay.reset(seed=seed, state=state)
+            start_in(replay, seed, state)
             for action in actions:
                 next_state, reward, terminated, truncated, info = replay.step(index_of(action, action))
                 ticks.append((next_state, reward, terminated, info.get("goal_event")))
@@ -1020,7 +1020,23 @@ def replay_signature(env: Any) -> Callable[[State, tuple[str, ...]], Hashable] |
 PATH_REPLAYS = 32  # replays of an option whose outcome is random, for its most likely path
 
 
-def path_finder(env: Any) -> Callable[[State, Sequence[int | str]], tuple[State, ...] | None] | None:
+def start_in(env: Any, seed: int | None, state: State) -> State:
+    """``env.reset(seed=seed, state=state)``, refused when the episode starts elsewhere: a class
+    that ignores ``state`` would give every replay from that state another one's path (which
+    ``generate`` then refuses) and every gate rollout another state's returns."""
+    start = env.reset(seed=seed, state=state)[0]
+    if start != state:
+        raise StartedElsewhere(f"reset(state={list(state)}) started in {list(start)}")
+    return start
+
+
+class StartedElsewhere(AutocopError):
+    """``reset(state=S)`` started an episode in another state than S."""
+
+
+def path_finder(
+    env: Any, on_started_elsewhere: Callable[[str], None] | None = None,
+) -> Callable[[State, Sequence[int | str]], tuple[State, ...] | None] | None:
     """The path an option expects (``execution``): the state before each of its atomic actions,
     from its open-loop replay in a copy of ``env`` where no new traffic arrives (seeded once,
     then reset in the option's state for each run: a seeded reset costs more than a short
@@ -1030,7 +1046,8 @@ def path_finder(env: Any) -> Callable[[State, Sequence[int | str]], tuple[State,
     step by step from ``PATH_REPLAYS`` runs, each state the most common one among the runs that
     followed the path so far (the first seen on a tie), which depends on the option alone. A
     run whose episode ends before the last action expects its last state from there on. The finder answers None for an option it cannot replay (a state the simulator cannot
-    start in); ``path_finder`` is None when the environment cannot be rebuilt."""
+    start in, or whose reset starts elsewhere: ``on_started_elsewhere`` hears of it, once);
+    ``path_finder`` is None when the environment cannot be rebuilt."""
     replay = _replay_env(env)
     if replay is None:
         return None
@@ -1039,9 +1056,10 @@ def path_finder(env: Any) -> Callable[[State, Sequence[int | str]], tuple[State,
     except Exception:
         return None
     checked = not getattr(replay, "deterministic", False)  # are runs compared
+    tell = on_started_elsewhere
 
     def run(state: State, actions: Sequence[int | str], seed: int | None = None) -> list[State]:
-        path = [replay.reset(seed=seed, state=state)[0]]
+        path = [start_in(replay, seed, state)]
         for action in actions[:-1]:
             following, _, terminated, truncated, _ = replay.step(action)
             path.append(following)
@@ -1055,6 +1073,14 @@ def path_finder(env: Any) -> Callable[[State, Sequence[int | str]], tuple[State,
             if not checked or first == run(state, actions) == run(state, actions):
                 return tuple(first)
             runs = [run(state, actions, 0)] + [run(state, actions) for _ in range(1, PATH_REPLAYS)]
+        except StartedElsewhere as exc:
+            nonlocal tell
+            if tell is not None:
+                tell(f"simulator '{env.spec}': {exc}: an environment must start in the state it is given (or "
+                     "raise); the options of such states have no path to follow (generate them with --no-interrupt), and the "
+                     "gate cannot check them")
+                tell = None
+            return None
         except Exception:  # cannot start there
             return None
         path: list[State] = []
@@ -1170,7 +1196,7 @@ def check_adaptation(
         try:
             for seed in range(len(with_option), target):
                 for scores, first in ((with_option, sequence), (without, ())):
-                    here, _ = env.reset(seed=seed, state=state)
+                    here = start_in(env, seed, state)
                     score, run = _rollout(env.step, here, first, atomic, horizon, cost, path, margin)
                     scores.append(score)
                     ticks += run

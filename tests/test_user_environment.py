@@ -515,6 +515,37 @@ def test_run_and_evaluate_say_while_they_run_that_an_episode_may_never_end(tmp_p
         sys.modules.pop("endless", None)
 
 
+def test_a_class_whose_reset_ignores_the_state_is_told_and_its_adaptations_still_generate(tmp_path, monkeypatch, capsys):
+    """``LongWalk.reset`` ignores ``state``: learning replayed every option from the wrong state,
+    wrote paths that begin elsewhere than their adaptation's state, and ``generate`` then
+    refused the file it had just written, naming a path but not why. ``learn`` now names the slip
+    once; the options of such states have no path, and generate them open-loop."""
+    (tmp_path / "walk.py").write_text(textwrap.dedent(LONG_WALK))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    sim = ("--sim", "walk:LongWalk")
+    try:
+        for args in (("record", *sim, "--ticks", "40000", "-o", "t.jsonl"),
+                     ("mine", "t.jsonl", *sim, "--goal-state", "0", "-o", "o.yaml")):
+            assert autocop(capsys, *args, "--quiet") == (0, ""), args
+        status, err = autocop(capsys, "learn", "o.yaml", *sim, "--episodes", "2", "--decision-cost", "1", "-o",
+                              "a.yaml", "--quiet")
+        assert status == 0
+        assert err.splitlines() == [
+            "warning: simulator 'walk:LongWalk': reset(state=[1]) started in [0]: an environment must start in the "
+            "state it is given (or raise); the options of such states have no path to follow (generate them with "
+            "--no-interrupt), and the gate cannot check them"]
+        learned = json.loads((tmp_path / "a.yaml").read_text())
+        assert learned["adaptations"] and all(a.get("path") is None for a in learned["adaptations"])
+        assert learned["unchecked"] == [a["context"] for a in learned["adaptations"]]
+        status, err = autocop(capsys, "generate", "a.yaml", "--lang", "py", *sim, "--quiet")
+        assert status == 1 and "expected a path" in err and "--no-interrupt" in err
+        assert autocop(capsys, "generate", "a.yaml", "--lang", "py", "--no-interrupt", *sim, "--quiet") == (0, "")
+    finally:
+        sims.IMPORTED.pop("walk:LongWalk", None)
+        sys.modules.pop("walk", None)
+
+
 def test_record_says_while_it_runs_that_an_episode_may_never_end(tmp_path, monkeypatch, capsys):
     """A class whose episodes never end kept ``record --episodes`` running without a word (user
     classes have no time limit). A long episode is now named while the run goes on; --max-ticks
