@@ -8,74 +8,24 @@ import json
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import pytest
 
 from autocop_cli import sims
 from autocop_cli.cli import main
 
-# A thermostat: keep a room at 21 degrees with the window shut; an episode ends there.
-THERMOSTAT = '''
-import random
-from types import MappingProxyType
-
-NO_INFO = MappingProxyType({})
-COMFORT = MappingProxyType({"goal_event": "comfortable"})
-
-
-class Thermostat:
-    actions = ["heat", "cool", "wait", "open_window"]
-    episodic = True
-
-    def __init__(self, target=21):
-        self.target = target
-        self.rng = random.Random(0)
-        self.temp, self.window = 18, False
-
-    @property
-    def metrics(self):
-        return {}
-
-    def reset(self, seed=None, state=None):
-        if seed is not None:
-            self.rng = random.Random(seed)
-        if state is not None:
-            self.temp, self.window = int(state[0]), bool(state[1])
-        else:
-            self.temp, self.window = self.rng.randint(16, 26), self.rng.random() < 0.5
-        return (self.temp, self.window), NO_INFO
-
-    def step(self, action):
-        action = self.actions[action] if isinstance(action, int) else action
-        self.temp += {"heat": 1, "cool": -1}.get(action, 0)
-        self.window ^= action == "open_window"
-        if self.rng.random() < (0.5 if self.window else 0.2):
-            self.temp -= 1
-        self.temp = max(10, min(30, self.temp))
-        state = (self.temp, self.window)
-        if self.is_goal(state):
-            return state, 10.0, True, False, COMFORT
-        return state, -abs(self.temp - self.target) - (action != "wait"), False, False, NO_INFO
-
-    def goal_states(self):
-        return [(self.target, False)]
-
-    def is_goal(self, state):
-        return tuple(state) == (self.target, False)
-
-    def goal_event(self, state, action_name, next_state):
-        return "comfortable" if self.is_goal(next_state) else None
-
-    def describe(self):
-        return {"sim": "thermo:Thermostat", "params": {"target": self.target}}
-'''
+# A thermostat: keep a room at 21 degrees with the window shut; an episode ends there. The class
+# the docs show a user (docs/gymnasium.md, "Your own environment").
+EXAMPLE = Path(__file__).resolve().parent.parent / "docs" / "examples" / "thermo.py"
+THERMOSTAT = EXAMPLE.read_text()
 SPEC = "thermo:Thermostat"
 
 
 @pytest.fixture()
 def user_folder(tmp_path, monkeypatch):
     """The user's folder, holding thermo.py; the commands run there."""
-    (tmp_path / "thermo.py").write_text(textwrap.dedent(THERMOSTAT))
+    (tmp_path / "thermo.py").write_text(THERMOSTAT)
     monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(sys, "path", list(sys.path))  # --sim adds the current folder to it
     yield tmp_path
@@ -94,6 +44,26 @@ def autocop(capsys, *args: str) -> tuple[int, str]:
     finally:
         sys.argv = argv
     return status, capsys.readouterr().err
+
+
+def test_the_docs_commands_run_on_the_docs_example_class(user_folder, capsys):
+    """The commands docs/gymnasium.md gives for a class of your own, as they stand there, in a
+    folder holding the example it points at: each one succeeds, and the evaluation it ends with
+    meets its targets."""
+    import shlex
+
+    page = (EXAMPLE.parent.parent / "gymnasium.md").read_text()
+    section = page[page.index("## Your own environment"):]
+    block = section[section.index("```bash\n") + len("```bash\n"):]
+    commands = [shlex.split(line) for line in block[:block.index("```")].splitlines() if line.strip()]
+    assert [c[:2] for c in commands] == [["autocop", name] for name in
+                                         ("record", "mine", "learn", "generate", "evaluate", "report")]
+    for command in commands:
+        status, err = autocop(capsys, *command[1:], "--quiet")
+        assert (status, err) == (0, ""), command
+    evaluation = json.loads((user_folder / "evaluation.json").read_text())
+    assert evaluation["targets"] and all(target["met"] for target in evaluation["targets"])
+    assert (user_folder / "report" / "report.html").exists()
 
 
 def test_the_autocop_script_imports_a_class_from_the_current_folder(user_folder, tmp_path_factory):
@@ -122,7 +92,7 @@ def test_a_folder_that_shadows_the_module_is_named_with_the_way_out(tmp_path, mo
     """Run beside a folder named like the module (``lift/`` holding ``lift.py``), Python imports
     the folder as a namespace package, and the error said the module "has no class"."""
     (tmp_path / "lift").mkdir()
-    (tmp_path / "lift" / "lift.py").write_text(textwrap.dedent(THERMOSTAT).replace("class Thermostat", "class Lift").replace(SPEC, "lift.lift:Lift"))
+    (tmp_path / "lift" / "lift.py").write_text(THERMOSTAT.replace("class Thermostat", "class Lift").replace(SPEC, "lift.lift:Lift"))
     monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(sys, "path", list(sys.path))
     try:
