@@ -8,74 +8,24 @@ import json
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import pytest
 
 from autocop_cli import sims
 from autocop_cli.cli import main
 
-# A thermostat: keep a room at 21 degrees with the window shut; an episode ends there.
-THERMOSTAT = '''
-import random
-from types import MappingProxyType
-
-NO_INFO = MappingProxyType({})
-COMFORT = MappingProxyType({"goal_event": "comfortable"})
-
-
-class Thermostat:
-    actions = ["heat", "cool", "wait", "open_window"]
-    episodic = True
-
-    def __init__(self, target=21):
-        self.target = target
-        self.rng = random.Random(0)
-        self.temp, self.window = 18, False
-
-    @property
-    def metrics(self):
-        return {}
-
-    def reset(self, seed=None, state=None):
-        if seed is not None:
-            self.rng = random.Random(seed)
-        if state is not None:
-            self.temp, self.window = int(state[0]), bool(state[1])
-        else:
-            self.temp, self.window = self.rng.randint(16, 26), self.rng.random() < 0.5
-        return (self.temp, self.window), NO_INFO
-
-    def step(self, action):
-        action = self.actions[action] if isinstance(action, int) else action
-        self.temp += {"heat": 1, "cool": -1}.get(action, 0)
-        self.window ^= action == "open_window"
-        if self.rng.random() < (0.5 if self.window else 0.2):
-            self.temp -= 1
-        self.temp = max(10, min(30, self.temp))
-        state = (self.temp, self.window)
-        if self.is_goal(state):
-            return state, 10.0, True, False, COMFORT
-        return state, -abs(self.temp - self.target) - (action != "wait"), False, False, NO_INFO
-
-    def goal_states(self):
-        return [(self.target, False)]
-
-    def is_goal(self, state):
-        return tuple(state) == (self.target, False)
-
-    def goal_event(self, state, action_name, next_state):
-        return "comfortable" if self.is_goal(next_state) else None
-
-    def describe(self):
-        return {"sim": "thermo:Thermostat", "params": {"target": self.target}}
-'''
+# A thermostat: keep a room at 21 degrees with the window shut; an episode ends there. The class
+# the docs show a user (docs/gymnasium.md, "Your own environment").
+EXAMPLE = Path(__file__).resolve().parent.parent / "docs" / "examples" / "thermo.py"
+THERMOSTAT = EXAMPLE.read_text()
 SPEC = "thermo:Thermostat"
 
 
 @pytest.fixture()
 def user_folder(tmp_path, monkeypatch):
     """The user's folder, holding thermo.py; the commands run there."""
-    (tmp_path / "thermo.py").write_text(textwrap.dedent(THERMOSTAT))
+    (tmp_path / "thermo.py").write_text(THERMOSTAT)
     monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(sys, "path", list(sys.path))  # --sim adds the current folder to it
     yield tmp_path
@@ -94,6 +44,26 @@ def autocop(capsys, *args: str) -> tuple[int, str]:
     finally:
         sys.argv = argv
     return status, capsys.readouterr().err
+
+
+def test_the_docs_commands_run_on_the_docs_example_class(user_folder, capsys):
+    """The commands docs/gymnasium.md gives for a class of your own, as they stand there, in a
+    folder holding the example it points at: each one succeeds, and the evaluation it ends with
+    meets its targets."""
+    import shlex
+
+    page = (EXAMPLE.parent.parent / "gymnasium.md").read_text()
+    section = page[page.index("## Your own environment"):]
+    block = section[section.index("```bash\n") + len("```bash\n"):]
+    commands = [shlex.split(line) for line in block[:block.index("```")].splitlines() if line.strip()]
+    assert [c[:2] for c in commands] == [["autocop", name] for name in
+                                         ("record", "mine", "learn", "generate", "evaluate", "report")]
+    for command in commands:
+        status, err = autocop(capsys, *command[1:], "--quiet")
+        assert (status, err) == (0, ""), command
+    evaluation = json.loads((user_folder / "evaluation.json").read_text())
+    assert evaluation["targets"] and all(target["met"] for target in evaluation["targets"])
+    assert (user_folder / "report" / "report.html").exists()
 
 
 def test_the_autocop_script_imports_a_class_from_the_current_folder(user_folder, tmp_path_factory):
@@ -122,7 +92,7 @@ def test_a_folder_that_shadows_the_module_is_named_with_the_way_out(tmp_path, mo
     """Run beside a folder named like the module (``lift/`` holding ``lift.py``), Python imports
     the folder as a namespace package, and the error said the module "has no class"."""
     (tmp_path / "lift").mkdir()
-    (tmp_path / "lift" / "lift.py").write_text(textwrap.dedent(THERMOSTAT).replace("class Thermostat", "class Lift").replace(SPEC, "lift.lift:Lift"))
+    (tmp_path / "lift" / "lift.py").write_text(THERMOSTAT.replace("class Thermostat", "class Lift").replace(SPEC, "lift.lift:Lift"))
     monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(sys, "path", list(sys.path))
     try:
@@ -423,6 +393,127 @@ def test_learn_truncates_episodes_as_the_trace_was_recorded_and_says_when_one_ne
     finally:
         sims.IMPORTED.pop("endless:Endless", None)
         sys.modules.pop("endless", None)
+
+
+def test_run_and_evaluate_truncate_episodes_as_the_q_table_learned_them(tmp_path, monkeypatch, capsys):
+    """``run --episodes`` and ``evaluate`` (600 episodes by default) on an environment whose
+    episodes never end ran forever, even after ``learn`` had truncated its episodes at the trace's
+    cap. They now truncate each episode where the Q-table was learned to (a note says so), or
+    where ``--max-ticks`` says, in the middle of an option if need be."""
+    (tmp_path / "endless.py").write_text(textwrap.dedent(ENDLESS))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    sim = ("--sim", "endless:Endless")
+    try:
+        for args in (("record", *sim, "--episodes", "3", "--max-ticks", "50", "-o", "t.jsonl"),
+                     ("mine", "t.jsonl", *sim, "--goal-state", "4", "-o", "o.yaml"),
+                     ("learn", "o.yaml", *sim, "--episodes", "40", "-o", "a.yaml"),
+                     ("generate", "a.yaml", "--lang", "py", *sim)):
+            assert autocop(capsys, *args, "--quiet") == (0, ""), args
+        note = "each episode was truncated after 50 ticks, the cap qtable.json was learned with (--max-ticks)"
+        for flags, cap in (((), 50), (("--max-ticks", "7"), 7)):
+            status, err = autocop(capsys, "run", *sim, "--adaptations", "py", "--episodes", "5", "--json", "run.json",
+                                  "--quiet", *flags)
+            assert (status, err) == (0, "")
+            ran = json.loads((tmp_path / "run.json").read_text())
+            figures = ran["figures"]
+            assert figures["episodes"] == 5 and figures["actions"] == 5 * cap and figures["adaptations"] > 0
+            assert ran["provenance"]["parameters"]["max_ticks"] == cap
+            assert (note in ran["notes"]) == (cap == 50)
+
+            status, err = autocop(capsys, "evaluate", *sim, "--adaptations", "py", "--episodes", "3", "--seeds", "2",
+                                  "--json", "evaluation.json", "--quiet", *flags)
+            assert (status, err) == (0, "")
+            evaluation = json.loads((tmp_path / "evaluation.json").read_text())
+            for arm in ("atomic", "autocop"):
+                assert evaluation["arms"][arm]["ticks_per_episode"]["mean"] == cap
+            assert evaluation["provenance"]["parameters"]["max_ticks"] == cap
+            assert (note in evaluation["notes"]) == (cap == 50)
+    finally:
+        sims.IMPORTED.pop("endless:Endless", None)
+        sys.modules.pop("endless", None)
+
+
+def test_run_and_evaluate_say_while_they_run_that_an_episode_may_never_end(tmp_path, monkeypatch, capsys):
+    """Without a cap, a long episode is named while the run goes on, as record and learn do; an
+    evaluation also notes it, for the runs of workers that cannot say it as it happens."""
+    import importlib
+
+    for name in ("autocop_cli.runtime.control", "autocop_cli.runtime.evaluate"):  # (the package's names are functions)
+        monkeypatch.setattr(importlib.import_module(name), "LONG_EPISODE", 5_000)
+    (tmp_path / "endless.py").write_text(textwrap.dedent(ENDLESS) + textwrap.dedent('''
+        class Slow(Endless):
+            """Episodes of 20,000 ticks."""
+
+            def reset(self, seed=None, state=None):
+                self.t = 0
+                return super().reset(seed, state)
+
+            def step(self, action):
+                self.t += 1
+                state, reward, _, _, info = super().step(action)
+                return state, reward, self.t == 20_000, False, info
+        '''))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    sim = ("--sim", "endless:Slow")
+    try:
+        for args in (("record", *sim, "--ticks", "40000", "-o", "t.jsonl"),
+                     ("mine", "t.jsonl", *sim, "--goal-state", "4", "-o", "o.yaml"),
+                     ("learn", "o.yaml", *sim, "--episodes", "2", "-o", "a.yaml"),
+                     ("generate", "a.yaml", "--lang", "py", *sim)):
+            assert autocop(capsys, *args, "--quiet") == (0, ""), args
+        says = ("episode 1 has run over 5,000 ticks without ending: if this environment's episodes never end, stop "
+                "(Ctrl-C) and run again with --max-ticks N to truncate each after N ticks, or give a budget of "
+                "--decisions N")
+        status, err = autocop(capsys, "run", *sim, "--adaptations", "py", "--episodes", "2", "--quiet")
+        assert (status, err.splitlines()) == (0, [f"warning: {says}"])  # once a run
+        status, err = autocop(capsys, "evaluate", *sim, "--adaptations", "py", "--episodes", "1", "--seeds", "2",
+                              "--json", "evaluation.json", "--quiet")
+        assert status == 0
+        assert err.splitlines() == [f"warning: seed {seed}, {arm} arm: {says}"
+                                    for seed in (1, 2) for arm in ("atomic", "Auto-COP")]
+        assert json.loads((tmp_path / "evaluation.json").read_text())["notes"][0] == (
+            "4 run(s) had an episode of over 5,000 ticks (the first: seed 1, atomic arm): if the episodes of "
+            "endless:Slow never end, evaluate with --max-ticks N or --decisions N")
+        for command in (("run", "--adaptations", "py", "--episodes", "1", "--max-ticks", "30000"),
+                        ("evaluate", "--adaptations", "py", "--episodes", "1", "--seeds", "2", "--max-ticks", "30000"),
+                        ("run", "--adaptations", "py", "--decisions", "6000")):
+            assert autocop(capsys, *command[:1], *sim, *command[1:], "--quiet") == (0, ""), command
+    finally:
+        sims.IMPORTED.pop("endless:Slow", None)
+        sys.modules.pop("endless", None)
+
+
+def test_a_class_whose_reset_ignores_the_state_is_told_and_its_adaptations_still_generate(tmp_path, monkeypatch, capsys):
+    """``LongWalk.reset`` ignores ``state``: learning replayed every option from the wrong state,
+    wrote paths that begin elsewhere than their adaptation's state, and ``generate`` then
+    refused the file it had just written, naming a path but not why. ``learn`` now names the slip
+    once; the options of such states have no path, and generate them open-loop."""
+    (tmp_path / "walk.py").write_text(textwrap.dedent(LONG_WALK))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    sim = ("--sim", "walk:LongWalk")
+    try:
+        for args in (("record", *sim, "--ticks", "40000", "-o", "t.jsonl"),
+                     ("mine", "t.jsonl", *sim, "--goal-state", "0", "-o", "o.yaml")):
+            assert autocop(capsys, *args, "--quiet") == (0, ""), args
+        status, err = autocop(capsys, "learn", "o.yaml", *sim, "--episodes", "2", "--decision-cost", "1", "-o",
+                              "a.yaml", "--quiet")
+        assert status == 0
+        assert err.splitlines() == [
+            "warning: simulator 'walk:LongWalk': reset(state=[1]) started in [0]: an environment must start in the "
+            "state it is given (or raise); the options of such states have no path to follow (generate them with "
+            "--no-interrupt), and the gate cannot check them"]
+        learned = json.loads((tmp_path / "a.yaml").read_text())
+        assert learned["adaptations"] and all(a.get("path") is None for a in learned["adaptations"])
+        assert learned["unchecked"] == [a["context"] for a in learned["adaptations"]]
+        status, err = autocop(capsys, "generate", "a.yaml", "--lang", "py", *sim, "--quiet")
+        assert status == 1 and "expected a path" in err and "--no-interrupt" in err
+        assert autocop(capsys, "generate", "a.yaml", "--lang", "py", "--no-interrupt", *sim, "--quiet") == (0, "")
+    finally:
+        sims.IMPORTED.pop("walk:LongWalk", None)
+        sys.modules.pop("walk", None)
 
 
 def test_record_says_while_it_runs_that_an_episode_may_never_end(tmp_path, monkeypatch, capsys):
