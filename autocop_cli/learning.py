@@ -463,7 +463,8 @@ def _learn(
     values = {state: ValueRow(start) for state, start in starts.items()}
     zeros = [0.0] * n_atomic
     samples = {state: [0] * (n_atomic + len(opts)) for state, opts in mined.items()}
-    finder = path_of or path_finder(env, on_warning)
+    finder = path_of or path_finder(env, None if on_warning is None else (
+        lambda message: on_warning(f"{message}: generate them with --no-interrupt; the gate cannot check them")))
     find_path = finder if params.interrupt else None
     # each option's expected path (None: not known, it runs open-loop), found when first needed:
     # most mined options never run
@@ -1046,7 +1047,7 @@ def path_finder(
     step by step from ``PATH_REPLAYS`` runs, each state the most common one among the runs that
     followed the path so far (the first seen on a tie), which depends on the option alone. A
     run whose episode ends before the last action expects its last state from there on. The finder answers None for an option it cannot replay (a state the simulator cannot
-    start in, or whose reset starts elsewhere: ``on_started_elsewhere`` hears of it, once);
+    start in, or whose reset starts elsewhere: ``on_started_elsewhere`` hears of that, once);
     ``path_finder`` is None when the environment cannot be rebuilt."""
     replay = _replay_env(env)
     if replay is None:
@@ -1077,8 +1078,7 @@ def path_finder(
             nonlocal tell
             if tell is not None:
                 tell(f"simulator '{env.spec}': {exc}: an environment must start in the state it is given (or "
-                     "raise); the options of such states have no path to follow (generate them with --no-interrupt), and the "
-                     "gate cannot check them")
+                     "raise); the options of such states have no path to follow")
                 tell = None
             return None
         except Exception:  # cannot start there

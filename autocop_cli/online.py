@@ -1151,7 +1151,7 @@ class _Loop:
         self.agent = make_agent(env, _LearningAgent, self.table, self.entries, params.alpha, params.gamma, self.cost)
         self.values = _OptionValues(self.table, self.agent.entry, params.alpha)
         # the path each option expects (learning.path_finder), by start state and atomic actions
-        self.find_path = path_finder(env) if params.interrupt else None
+        self.find_path = path_finder(env, self._open_loop) if params.interrupt else None
         self.paths: dict[tuple[State, tuple[int, ...]], tuple[State, ...] | None] = {}
         self._judge()
         self.stopped_early = 0  # adaptations and tried options the interruption rule stopped
@@ -1279,7 +1279,7 @@ class _Loop:
         self.values._entry = agent.entry
         self.miner.on_occurrences = self._occurrences
         self.clock = OptionClock(interrupts=False)
-        self.find_path = path_finder(self.env) if params.interrupt else None  # a closure: made again
+        self.find_path = path_finder(self.env, self._open_loop) if params.interrupt else None  # a closure: made again
         self._judge()
         self.generation = _Generation(out, self.origin)
         self.modules = _ModuleWriter(
@@ -1329,6 +1329,9 @@ class _Loop:
     def _problem(self, message: str) -> None:
         if self._on_problem is not None:
             self._on_problem(message)
+
+    def _open_loop(self, message: str) -> None:  # (the path finder's: a state it cannot start in)
+        self._problem(f"{message}: their modules run open-loop")
 
     def _goal(self) -> Goal:
         return Goal(frozenset(tuple(s) for s in self.env.goal_states()), self.env.goal_event,

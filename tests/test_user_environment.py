@@ -503,14 +503,19 @@ def test_a_class_whose_reset_ignores_the_state_is_told_and_its_adaptations_still
         assert status == 0
         assert err.splitlines() == [
             "warning: simulator 'walk:LongWalk': reset(state=[1]) started in [0]: an environment must start in the "
-            "state it is given (or raise); the options of such states have no path to follow (generate them with "
-            "--no-interrupt), and the gate cannot check them"]
+            "state it is given (or raise); the options of such states have no path to follow: generate them with "
+            "--no-interrupt; the gate cannot check them"]
         learned = json.loads((tmp_path / "a.yaml").read_text())
         assert learned["adaptations"] and all(a.get("path") is None for a in learned["adaptations"])
         assert learned["unchecked"] == [a["context"] for a in learned["adaptations"]]
         status, err = autocop(capsys, "generate", "a.yaml", "--lang", "py", *sim, "--quiet")
         assert status == 1 and "expected a path" in err and "--no-interrupt" in err
         assert autocop(capsys, "generate", "a.yaml", "--lang", "py", "--no-interrupt", *sim, "--quiet") == (0, "")
+        status, err = autocop(capsys, "online", *sim, "--ticks", "30000", "--decision-cost", "1", "-o", "online", "--quiet")
+        assert (status, err.splitlines()) == (0, [
+            "warning: simulator 'walk:LongWalk': reset(state=[1]) started in [0]: an environment must start in the "
+            "state it is given (or raise); the options of such states have no path to follow: their modules run "
+            "open-loop"])
     finally:
         sims.IMPORTED.pop("walk:LongWalk", None)
         sys.modules.pop("walk", None)
