@@ -66,6 +66,8 @@ def short(value: object, limit: int = 60) -> str:
                     walk(key)
                     put(": ")
                 walk(member)
+            if type(item) is tuple and len(item) == 1:
+                put(",")  # (2,), as repr writes a tuple of one
             put(closing)
         elif isinstance(item, str):
             put(repr(item[: budget[0]]) if len(item) > budget[0] else repr(item))

@@ -10,6 +10,7 @@ import sys
 import textwrap
 from pathlib import Path
 
+import numpy
 import pytest
 
 from autocop_cli import sims
@@ -201,6 +202,40 @@ class NoReward(Corridor):
         return state, None, terminated, truncated, info
 
 
+class NumpyReward(Corridor):  # NumPy environments often return NumPy scalars
+    def step(self, action):
+        import numpy
+
+        state, reward, terminated, truncated, info = super().step(action)
+        return state, numpy.float32(reward), terminated, truncated, info
+
+
+class NumpyState(Corridor):
+    def reset(self, seed=None, state=None):
+        import numpy
+
+        return (numpy.int64(super().reset()[0][0]),), {}
+
+
+class NumberedActions(Corridor):
+    actions = [0, 1]
+
+
+class SameNameTwice(Corridor):
+    actions = ["left", "left"]
+
+
+class LateNaN(Corridor):  # a bad value long after the first step (which autocop checks)
+    def reset(self, seed=None, state=None):
+        self.t = 0
+        return super().reset(seed, state)
+
+    def step(self, action):
+        self.t += 1
+        state, reward, terminated, truncated, info = super().step(action)
+        return state, float("nan") if self.t == 3 else reward, terminated, truncated, info
+
+
 class SensorFails(Corridor):
     def step(self, action):
         raise ValueError("sensor offline")
@@ -246,13 +281,30 @@ def on_slips(tmp_path, monkeypatch, capsys, cls: str, command: str, *args: str) 
 
 @pytest.mark.parametrize("cls, expected", [
     ("ListState", "expected reset() to return a state that is a non-empty tuple of Python ints, booleans or strings, got [0]"),
-    ("StateOnly", "expected reset() to return (state, info), got (0)"),
-    ("OldGym", "expected step() to return (state, reward, terminated, truncated, info), got ((1), -1.0, False, {})"),
-    ("NoReward", "expected step() to return a reward that is a number, got None"),
+    ("StateOnly", "expected reset() to return (state, info), got (0,)"),
+    ("OldGym", "expected step() to return (state, reward, terminated, truncated, info), got ((1,), -1.0, False, {})"),
+    ("NoReward", "expected step() to return a reward that is a Python int or float, got None"),
+    ("NumpyReward", "expected step() to return a reward that is a Python int or float (a NumPy scalar is not one: "
+                    f"return float(reward)), got {numpy.float32(-1.0)!r}"),  # (NumPy 1 writes -1.0)
+    ("NumpyState", "expected reset() to return a state that is a non-empty tuple of Python ints, booleans or strings "
+                   f"(NumPy scalars are not: convert each with int(), bool() or str()), got ({numpy.int64(0)!r},)"),
+    ("NumberedActions", "expected actions to be a non-empty list of names (strings), got [0, 1]"),
+    ("SameNameTwice", "expected actions to be distinct names, got ['left', 'left']"),
 ])
 def test_a_class_that_breaks_the_protocol_is_one_error_line(tmp_path, monkeypatch, capsys, cls, expected):
     status, err = on_slips(tmp_path, monkeypatch, capsys, cls, "record", "--episodes", "5", "-o", "t.jsonl")
     assert status == 1 and err == f"error: simulator 'slips:{cls}': {expected}\n"
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name != "__pycache__") == ["slips.py"]
+
+
+@pytest.mark.parametrize("suffix", ["jsonl", "csv"])
+def test_a_bad_value_after_the_first_step_names_the_tick_and_the_class(tmp_path, monkeypatch, capsys, suffix):
+    """autocop checks a class's first step; a NaN reward at a later tick was then refused by the
+    trace writer as "trace reward nan", without the class or the tick."""
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "LateNaN", "record", "--episodes", "5", "-o", f"t.{suffix}")
+    assert status == 1
+    assert err.startswith("error: simulator 'slips:LateNaN', tick 2 (action '")
+    assert err.endswith("): trace reward nan: expected a finite number\n") and err.count("\n") == 1
     assert sorted(p.name for p in tmp_path.iterdir() if p.name != "__pycache__") == ["slips.py"]
 
 

@@ -291,7 +291,12 @@ class _Completed:
     def __init__(self, env: Any, spec: str, params: dict[str, Any]) -> None:
         self.env = env
         self.spec = getattr(env, "spec", None) if isinstance(getattr(env, "spec", None), str) else spec
-        self.actions = list(env.actions)
+        self.actions = list(env.actions) if isinstance(env.actions, (list, tuple)) else env.actions
+        if not (isinstance(self.actions, list) and self.actions
+                and all(isinstance(name, str) and name for name in self.actions)):
+            raise self._broken("actions to be a non-empty list of names (strings)", env.actions)
+        if len(set(self.actions)) < len(self.actions):
+            raise self._broken("actions to be distinct names", env.actions)
         self.episodic = bool(getattr(env, "episodic", True))
         self.reset = self._first_reset
         self.step = self._first_step
@@ -342,16 +347,25 @@ class _Completed:
         state, reward, _, _, info = result
         self._check_state("step()", state)
         if isinstance(reward, bool) or not isinstance(reward, (int, float)):
-            raise self._broken("step() to return a reward that is a number", reward)
+            hint = " (a NumPy scalar is not one: return float(reward))" if _from_numpy(reward) else ""
+            raise self._broken("step() to return a reward that is a Python int or float" + hint, reward)
         if not isinstance(info, Mapping):
             raise self._broken("step() to return an info that is a mapping", info)
 
     def _check_state(self, method: str, state: Any) -> None:
         if not (isinstance(state, tuple) and state and all(type(v) in (int, bool, str) for v in state)):
-            raise self._broken(f"{method} to return a state that is a non-empty tuple of Python ints, booleans or strings", state)
+            numpy = isinstance(state, tuple) and any(map(_from_numpy, state))
+            hint = " (NumPy scalars are not: convert each with int(), bool() or str())" if numpy else ""
+            raise self._broken(f"{method} to return a state that is a non-empty tuple of Python ints, booleans or "
+                               f"strings{hint}", state)
 
     def _broken(self, expected: str, got: Any) -> AutocopError:
         return AutocopError(f"simulator '{self.spec}': expected {expected}, got {short(got)}")
+
+
+def _from_numpy(value: Any) -> bool:
+    """Whether ``value`` is a NumPy scalar (``np.int64(3)``), which environments often return."""
+    return type(value).__module__ == "numpy"
 
 
 def _no_goal(state: State) -> bool:

@@ -23,7 +23,7 @@ from pathlib import Path
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any
 
-from autocop_cli.errors import AutocopError
+from autocop_cli.errors import AutocopError, short
 from autocop_cli.fileio import atomic_open
 from autocop_cli.traces.schema import DEFAULT_SOURCE, State, TraceHeader, TraceRow
 
@@ -200,11 +200,14 @@ class TraceWriter:
             write = self.write_fields
 
             def on_csv_ticks(ticks: Sequence[tuple]) -> None:
-                for t, episode, state, action, reward, next_state, terminated, info in ticks:
-                    if on_new_row is not None:
-                        on_new_row(state, actions[action], reward, next_state)
-                    write(t, episode, state, actions[action], reward, next_state, terminated,
-                          event=info.get("goal_event"))
+                try:
+                    for t, episode, state, action, reward, next_state, terminated, info in ticks:
+                        if on_new_row is not None:
+                            on_new_row(state, actions[action], reward, next_state)
+                        write(t, episode, state, actions[action], reward, next_state, terminated,
+                              event=info.get("goal_event"))
+                except AutocopError as exc:
+                    raise self._bad_tick(t, state, actions[action], exc) from None
 
             return on_csv_ticks
         tail_of, flush = self._tail, self._flush
@@ -221,7 +224,10 @@ class TraceWriter:
                 try:  # (a subscript costs less than a call of get: most rows repeat a transition)
                     tail = tails[key]
                 except KeyError:
-                    tail = tail_of((state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE, key[5], 1))
+                    try:
+                        tail = tail_of((state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE, key[5], 1))
+                    except AutocopError as exc:
+                        raise self._bad_tick(t, state, actions[action], exc) from None
                     if len(tails) >= _CACHE_LIMIT:
                         tails.clear()
                     tails[key] = tail
@@ -245,6 +251,13 @@ class TraceWriter:
             self._handle.write("".join(self._buffer))
             self._rows_flushed += len(self._buffer)
             self._buffer.clear()
+
+    def _bad_tick(self, t: int, state: Any, action: Any, problem: AutocopError) -> AutocopError:
+        """A tick the environment returned that cannot be a row, said with the tick, where it
+        happened and the environment: a user's class may return a bad value long after its
+        first step (which autocop checks)."""
+        sim = f"simulator '{self.header.sim}', " if self.header is not None else ""
+        return AutocopError(f"{sim}tick {t} (action {short(action)} in state {short(list(state))}): {problem}")
 
     def _tail(self, key: tuple) -> str:
         """The JSONL text of a row after ``t`` and ``episode``: a function of the transition
