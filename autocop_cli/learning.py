@@ -449,6 +449,7 @@ def _learn(
     sequences = expand_options(options, actions, adaptations_in_force)
     cost = decision_cost(env, params)
     mined = {entry.state: entry.options for entry in options.states}
+    _tell_unnamed(mined, on_warning)
 
     # One row per state: the atomic values, then the state's options in mined order (its
     # "columns"), with their maximum and the columns holding it kept by ``ValueRow``: the
@@ -651,9 +652,17 @@ def _learn(
         selected = [c.adaptation for c in checks if c.verdict != "rejected"]
         seconds += time.perf_counter() - gate_started
     if finder is not None:  # the adaptations' paths, even if learned open-loop
-        for i, a in enumerate(selected):
+        walked = []
+        for a in selected:
             sequence = sequences[a.state][[o.actions for o in mined[a.state]].index(a.actions)]
-            selected[i] = replace(a, path=finder(a.state, sequence) or ())
+            path = finder(a.state, sequence) or ()
+            unnamed = next((state for state in path if _context_or_none(state) is None), None)
+            if unnamed is None:
+                walked.append(replace(a, path=path))
+            elif on_warning is not None:  # a path's states are held to the rule of names (docs/commands/generate.md)
+                on_warning(f"left out the adaptation of state {state_text(a.state)}: its path passes through state "
+                           f"{state_text(unnamed)}, which no context can be named after")
+        selected = walked
     return LearnResult(
         qtable=qtable,
         samples=option_samples,
@@ -908,6 +917,9 @@ def select_adaptations(
     chosen: list[Adaptation] = []
     for entry in sorted(options.states, key=lambda e: state_sort_key(e.state)):
         state = entry.state
+        context = _context_or_none(state)
+        if context is None:
+            continue  # no adaptation can be named after it (learn says so before learning)
         known = qtable.options.get(state, {})
         atomic = qtable.atomic.get(state)
         learned = samples.get(state, {}) if samples is not None else None
@@ -938,8 +950,30 @@ def select_adaptations(
             if picked is None:
                 continue
         actions, count, q = picked
-        chosen.append(Adaptation(context_name(state), state, actions, q, best_atomic, count))
+        chosen.append(Adaptation(context, state, actions, q, best_atomic, count))
     return chosen
+
+
+def _context_or_none(state: State) -> str | None:
+    """The name of ``state``'s context, or None when no context can be named after it."""
+    try:
+        return context_name(state)
+    except AutocopError:
+        return None
+
+
+def _tell_unnamed(mined: Mapping[State, Any], on_warning: Callable[[str], None] | None) -> None:
+    """Say, before learning, that states with options no context can be named after will get no
+    adaptation (else learning ran to its end, then refused to name the first)."""
+    unnamed = [state for state in mined if _context_or_none(state) is None]
+    if unnamed and on_warning is not None:
+        first = sorted(unnamed, key=state_sort_key)[0]
+        try:
+            context_name(first)
+        except AutocopError as exc:
+            problem = str(exc)
+        on_warning(f"{len(unnamed)} state(s) with options can have no adaptation, as no context can be named after "
+                   f"them; the first: {problem}")
 
 
 Ranked = tuple[tuple[str, ...], int, float]  # an option of a state: (actions, count, q)
@@ -1541,8 +1575,16 @@ def summary(result: LearnResult, sim: str) -> str:
     if not with_options:
         lines.append("no adaptations: the options file holds no option to choose (autocop mine found none)")
     elif not result.adaptations:
-        lines.append(f"no adaptations: no option is worth more than the best atomic action at decision cost "
-                     f"{result.decision_cost:g}" + (" once the gate has checked it" if result.rejected else ""))
+        unnamed = sum(_context_or_none(state) is None for state in result.qtable.options)
+        if unnamed == with_options:
+            lines.append("no adaptations: no context can be named after a state with options (a state's values must "
+                         "be integers, booleans or strings of ASCII letters and digits)")
+        else:
+            named = with_options - unnamed
+            lines.append(f"no adaptations: no option is worth more than the best atomic action at decision cost "
+                         f"{result.decision_cost:g}" + (" once the gate has checked it" if result.rejected else "")
+                         + (f" in the {named} state{'' if named == 1 else 's'} a context can be named after"
+                            if unnamed else ""))
     paper = PAPER_ADAPTATIONS.get(sim, {})
     rows = []
     for a in result.adaptations:

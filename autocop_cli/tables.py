@@ -28,5 +28,7 @@ def text_table(header: Sequence[str], rows: Sequence[Sequence[str]], right: Coll
     widths = [max(map(cell_len, column)) for column in zip(header, *rows)]
     width = max(10_000, sum(widths) + 2 * len(widths))
     out = io.StringIO()
-    Console(file=out, width=width, color_system=None, force_terminal=False, legacy_windows=False).print(table)
+    # cells are plain text: a state like ["bold"] or an action ":smile:" is not markup nor an emoji code
+    Console(file=out, width=width, color_system=None, force_terminal=False, legacy_windows=False, markup=False,
+            emoji=False, highlight=False).print(table)
     return "\n".join(line.rstrip() for line in out.getvalue().splitlines() if line.strip())

@@ -130,3 +130,17 @@ def test_quiet_leaves_warnings_on_stderr(tmp_path, quiet):
     assert result.returncode == 0
     assert result.stderr.startswith("warning: ")
     assert (result.stdout == "") == quiet
+
+
+def test_tables_show_cells_as_they_are_not_as_rich_markup():
+    """learn's table writes a state of strings as [cafe]: Rich took it for a style tag and showed
+    an empty cell (and [bold] would have styled the rest); an action ':smile:' is no emoji."""
+    from autocop_cli.tables import text_table
+
+    table = text_table(["state", "actions"], [["[cafe]", "go, go"], ["[bold]", ":smile:"], ["[20, false]", "wait"]])
+    assert table.splitlines() == [
+        "state        actions",
+        "[cafe]       go, go",
+        "[bold]       :smile:",
+        "[20, false]  wait",
+    ]

@@ -573,6 +573,61 @@ def test_a_class_whose_reset_ignores_the_state_is_told_and_its_adaptations_still
         sys.modules.pop("walk", None)
 
 
+WORDS = '''
+class Words:
+    """A walk home -> cafe -> park -> done; staying at the cafe leads aside, to 'a-b', a value
+    no context can be named after (a dash), and any action there back to the cafe."""
+
+    actions = ["go", "stay"]
+    episodic = True
+    ROAD = ["home", "cafe", "park", "done"]
+
+    def reset(self, seed=None, state=None):
+        self.place = "home" if state is None else state[0]
+        return (self.place,), {}
+
+    def step(self, action):
+        go = action in (0, "go")
+        if self.place == "a-b":
+            self.place = "cafe"
+        elif self.place == "cafe" and not go:
+            self.place = "a-b"
+        elif go:
+            self.place = self.ROAD[self.ROAD.index(self.place) + 1]
+        return (self.place,), -1.0, self.place == "done", False, {}
+'''
+
+
+def test_states_no_context_can_be_named_after_are_said_before_learning_and_get_no_adaptation(
+        tmp_path, monkeypatch, capsys):
+    """A state value like 'a-b' cannot name a context: learn learned to its end, then refused to
+    write anything. It now says so before learning, and leaves out the adaptations of those
+    states and those whose path passes through one; the others are written, and generate."""
+    (tmp_path / "words.py").write_text(WORDS)
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    sim = ("--sim", "words:Words")
+    try:
+        for args in (("record", *sim, "--episodes", "300", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
+                     ("mine", "t.jsonl", *sim, "--goal-state", "done", "-o", "o.yaml")):
+            assert autocop(capsys, *args, "--quiet")[0] == 0, args
+        status, err = autocop(capsys, "learn", "o.yaml", *sim, "--episodes", "300", "--decision-cost", "1",
+                              "--start-from", "atomic.json", "-o", "a.yaml", "--quiet")
+        lines = err.splitlines()
+        assert status == 0 and lines[0] == (
+            "warning: 1 state(s) with options can have no adaptation, as no context can be named after them; the "
+            "first: state value 'a-b' cannot name a context: expected an integer, a boolean, or a string of ASCII "
+            "letters and digits")
+        assert all(line.startswith("warning: left out the adaptation of state [") and line.endswith(
+            ": its path passes through state [\"a-b\"], which no context can be named after") for line in lines[1:])
+        adaptations = json.loads((tmp_path / "a.yaml").read_text())["adaptations"]
+        assert adaptations and all("a-b" not in [s[0] for s in [a["state"], *a["path"]]] for a in adaptations)
+        assert autocop(capsys, "generate", "a.yaml", "--lang", "py", *sim, "--quiet") == (0, "")
+    finally:
+        sims.IMPORTED.pop("words:Words", None)
+        sys.modules.pop("words", None)
+
+
 def test_record_says_while_it_runs_that_an_episode_may_never_end(tmp_path, monkeypatch, capsys):
     """A class whose episodes never end kept ``record --episodes`` running without a word (user
     classes have no time limit). A long episode is now named while the run goes on; --max-ticks
