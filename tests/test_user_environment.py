@@ -236,6 +236,22 @@ class LateNaN(Corridor):  # a bad value long after the first step (which autocop
         return state, float("nan") if self.t == 3 else reward, terminated, truncated, info
 
 
+class NumberEvent(Corridor):  # info["goal_event"] must be a name: readers refuse anything else
+    def step(self, action):
+        state, reward, terminated, truncated, info = super().step(action)
+        return state, reward, terminated, truncated, {"goal_event": 7} if terminated else info
+
+
+class DescribedByName(Corridor):
+    def describe(self):
+        return "corridor"
+
+
+class GoalStatesFlat(Corridor):
+    def goal_states(self):
+        return [3]
+
+
 class SensorFails(Corridor):
     def step(self, action):
         raise ValueError("sensor offline")
@@ -290,6 +306,9 @@ def on_slips(tmp_path, monkeypatch, capsys, cls: str, command: str, *args: str) 
                    f"(NumPy scalars are not: convert each with int(), bool() or str()), got ({numpy.int64(0)!r},)"),
     ("NumberedActions", "expected actions to be a non-empty list of names (strings), got [0, 1]"),
     ("SameNameTwice", "expected actions to be distinct names, got ['left', 'left']"),
+    ("DescribedByName", 'expected describe() to return {"sim": its name, "params": {...}}, got \'corridor\''),
+    ("GoalStatesFlat", "expected goal_states() to return a state that is a non-empty tuple of Python ints, booleans "
+                       "or strings, got 3"),
 ])
 def test_a_class_that_breaks_the_protocol_is_one_error_line(tmp_path, monkeypatch, capsys, cls, expected):
     status, err = on_slips(tmp_path, monkeypatch, capsys, cls, "record", "--episodes", "5", "-o", "t.jsonl")
@@ -298,13 +317,19 @@ def test_a_class_that_breaks_the_protocol_is_one_error_line(tmp_path, monkeypatc
 
 
 @pytest.mark.parametrize("suffix", ["jsonl", "csv"])
-def test_a_bad_value_after_the_first_step_names_the_tick_and_the_class(tmp_path, monkeypatch, capsys, suffix):
+@pytest.mark.parametrize("cls, tick, problem", [
+    ("LateNaN", 2, "trace reward nan: expected a finite number"),
+    ("NumberEvent", None, "trace goal event 7: expected an event name (a non-empty string) or none"),
+])
+def test_a_bad_value_after_the_first_step_names_the_tick_and_the_class(tmp_path, monkeypatch, capsys, suffix, cls,
+                                                                       tick, problem):
     """autocop checks a class's first step; a NaN reward at a later tick was then refused by the
-    trace writer as "trace reward nan", without the class or the tick."""
-    status, err = on_slips(tmp_path, monkeypatch, capsys, "LateNaN", "record", "--episodes", "5", "-o", f"t.{suffix}")
+    trace writer as "trace reward nan", without the class or the tick, and a goal event that is
+    no name was written, for mine to refuse the trace."""
+    status, err = on_slips(tmp_path, monkeypatch, capsys, cls, "record", "--episodes", "5", "-o", f"t.{suffix}")
     assert status == 1
-    assert err.startswith("error: simulator 'slips:LateNaN', tick 2 (action '")
-    assert err.endswith("): trace reward nan: expected a finite number\n") and err.count("\n") == 1
+    assert err.startswith(f"error: simulator 'slips:{cls}', tick {'' if tick is None else tick}")
+    assert f" (action '" in err and err.endswith(f"): {problem}\n") and err.count("\n") == 1
     assert sorted(p.name for p in tmp_path.iterdir() if p.name != "__pycache__") == ["slips.py"]
 
 

@@ -304,9 +304,9 @@ class _Completed:
         self._params = params
         self.is_goal = getattr(env, "is_goal", _no_goal)
         self.goal_event = getattr(env, "goal_event", _no_goal_event)
-        self.goal_states = getattr(env, "goal_states", _no_goal_states)
+        self.goal_states = self._checked_goal_states if hasattr(env, "goal_states") else _no_goal_states
         self.names_goal = self.goal_event is not _no_goal_event or self.is_goal is not _no_goal  # sims.base.names_goal
-        self.describe = getattr(env, "describe", self._described)
+        self.describe = self._checked_describe if hasattr(env, "describe") else self._described
         if hasattr(env, "schedule_change"):
             self.schedule_change = env.schedule_change
         if callable(getattr(env, "metric", None)):
@@ -318,6 +318,24 @@ class _Completed:
 
     def _described(self) -> dict[str, Any]:
         return {"sim": self.spec, "params": self._params}
+
+    # What a command asks once (not per tick), checked each time: a slip there surfaced as an
+    # internal error far from the class.
+
+    def _checked_describe(self) -> Mapping[str, Any]:
+        described = self.env.describe()
+        if not (isinstance(described, Mapping) and isinstance(described.get("sim"), str)
+                and isinstance(described.get("params"), Mapping)):
+            raise self._broken('describe() to return {"sim": its name, "params": {...}}', described)
+        return described
+
+    def _checked_goal_states(self) -> list[State]:
+        states = self.env.goal_states()
+        if not isinstance(states, (list, tuple)):
+            raise self._broken("goal_states() to return a list of states", states)
+        for state in states:
+            self._check_state("goal_states()", state)
+        return list(states)
 
     # The protocol is checked on the first reset and the first step, so that a user's slip (a
     # list for a state, Gymnasium's old four-value step) is one line naming it, not an error

@@ -64,6 +64,13 @@ def _encode_reward(reward: float) -> str:
     return repr(value)
 
 
+def _check_event(event: object) -> None:
+    """A goal event is a name (what ``info["goal_event"]`` holds), or None; a reader refuses
+    anything else, so the writer does not write it."""
+    if event is not None and not (isinstance(event, str) and event):
+        raise AutocopError(f"trace goal event {short(event)}: expected an event name (a non-empty string) or none")
+
+
 class TraceWriter:
     """``with TraceWriter(path, header) as out: out.write_fields(...)``."""
 
@@ -267,6 +274,7 @@ class TraceWriter:
         state, action, reward, next_state, done, source, event, ticks = key
         if not isinstance(action, str) or not action:
             raise AutocopError(f"trace action {action!r}: expected a non-empty action name")
+        _check_event(event)
         tail = (
             f',"state":{self._state_text(state)},"action":{json.dumps(action, ensure_ascii=False)},'
             f'"reward":{_encode_reward(reward)},"next_state":{self._state_text(next_state)},'
@@ -326,6 +334,8 @@ class TraceWriter:
     ) -> None:
         if not isinstance(action, str) or not action:
             raise AutocopError(f"trace action {action!r}: expected a non-empty action name")
+        if event is not None:  # (a row's event is most often none: no call)
+            _check_event(event)
         self._csv.writerow(
             (
                 int(t), int(episode), *self._state_cells(state), action, _encode_reward(reward),
