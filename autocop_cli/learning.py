@@ -449,6 +449,7 @@ def _learn(
     sequences = expand_options(options, actions, adaptations_in_force)
     cost = decision_cost(env, params)
     mined = {entry.state: entry.options for entry in options.states}
+    _tell_unnamed(mined, on_warning)
 
     # One row per state: the atomic values, then the state's options in mined order (its
     # "columns"), with their maximum and the columns holding it kept by ``ValueRow``: the
@@ -463,7 +464,8 @@ def _learn(
     values = {state: ValueRow(start) for state, start in starts.items()}
     zeros = [0.0] * n_atomic
     samples = {state: [0] * (n_atomic + len(opts)) for state, opts in mined.items()}
-    finder = path_of or path_finder(env, on_warning)
+    finder = path_of or path_finder(env, None if on_warning is None else (
+        lambda message: on_warning(f"{message}: generate them with --no-interrupt; the gate cannot check them")))
     find_path = finder if params.interrupt else None
     # each option's expected path (None: not known, it runs open-loop), found when first needed:
     # most mined options never run
@@ -650,9 +652,17 @@ def _learn(
         selected = [c.adaptation for c in checks if c.verdict != "rejected"]
         seconds += time.perf_counter() - gate_started
     if finder is not None:  # the adaptations' paths, even if learned open-loop
-        for i, a in enumerate(selected):
+        walked = []
+        for a in selected:
             sequence = sequences[a.state][[o.actions for o in mined[a.state]].index(a.actions)]
-            selected[i] = replace(a, path=finder(a.state, sequence) or ())
+            path = finder(a.state, sequence) or ()
+            unnamed = next((state for state in path if _context_or_none(state) is None), None)
+            if unnamed is None:
+                walked.append(replace(a, path=path))
+            elif on_warning is not None:  # a path's states are held to the rule of names (docs/commands/generate.md)
+                on_warning(f"left out the adaptation of state {state_text(a.state)}: its path passes through state "
+                           f"{state_text(unnamed)}, which no context can be named after")
+        selected = walked
     return LearnResult(
         qtable=qtable,
         samples=option_samples,
@@ -905,6 +915,9 @@ def select_adaptations(
     chosen: list[Adaptation] = []
     for entry in sorted(options.states, key=lambda e: state_sort_key(e.state)):
         state = entry.state
+        context = _context_or_none(state)
+        if context is None:
+            continue  # no adaptation can be named after it (learn says so before learning)
         known = qtable.options.get(state, {})
         atomic = qtable.atomic.get(state)
         learned = samples.get(state, {}) if samples is not None else None
@@ -935,8 +948,30 @@ def select_adaptations(
             if picked is None:
                 continue
         actions, count, q = picked
-        chosen.append(Adaptation(context_name(state), state, actions, q, best_atomic, count))
+        chosen.append(Adaptation(context, state, actions, q, best_atomic, count))
     return chosen
+
+
+def _context_or_none(state: State) -> str | None:
+    """The name of ``state``'s context, or None when no context can be named after it."""
+    try:
+        return context_name(state)
+    except AutocopError:
+        return None
+
+
+def _tell_unnamed(mined: Mapping[State, Any], on_warning: Callable[[str], None] | None) -> None:
+    """Say, before learning, that states with options no context can be named after will get no
+    adaptation (else learning ran to its end, then refused to name the first)."""
+    unnamed = [state for state in mined if _context_or_none(state) is None]
+    if unnamed and on_warning is not None:
+        first = sorted(unnamed, key=state_sort_key)[0]
+        try:
+            context_name(first)
+        except AutocopError as exc:
+            problem = str(exc)
+        on_warning(f"{len(unnamed)} state(s) with options can have no adaptation, as no context can be named after "
+                   f"them; the first: {problem}")
 
 
 Ranked = tuple[tuple[str, ...], int, float]  # an option of a state: (actions, count, q)
@@ -1044,7 +1079,7 @@ def path_finder(
     step by step from ``PATH_REPLAYS`` runs, each state the most common one among the runs that
     followed the path so far (the first seen on a tie), which depends on the option alone. A
     run whose episode ends before the last action expects its last state from there on. The finder answers None for an option it cannot replay (a state the simulator cannot
-    start in, or whose reset starts elsewhere: ``on_started_elsewhere`` hears of it, once);
+    start in, or whose reset starts elsewhere: ``on_started_elsewhere`` hears of that, once);
     ``path_finder`` is None when the environment cannot be rebuilt."""
     replay = _replay_env(env)
     if replay is None:
@@ -1075,8 +1110,7 @@ def path_finder(
             nonlocal tell
             if tell is not None:
                 tell(f"simulator '{env.spec}': {exc}: an environment must start in the state it is given (or "
-                     "raise); the options of such states have no path to follow (generate them with --no-interrupt), and the "
-                     "gate cannot check them")
+                     "raise); the options of such states have no path to follow")
                 tell = None
             return None
         except Exception:  # cannot start there
@@ -1539,8 +1573,16 @@ def summary(result: LearnResult, sim: str) -> str:
     if not with_options:
         lines.append("no adaptations: the options file holds no option to choose (autocop mine found none)")
     elif not result.adaptations:
-        lines.append(f"no adaptations: no option is worth more than the best atomic action at decision cost "
-                     f"{result.decision_cost:g}" + (" once the gate has checked it" if result.rejected else ""))
+        unnamed = sum(_context_or_none(state) is None for state in result.qtable.options)
+        if unnamed == with_options:
+            lines.append("no adaptations: no context can be named after a state with options (a state's values must "
+                         "be integers, booleans or strings of ASCII letters and digits)")
+        else:
+            named = with_options - unnamed
+            lines.append(f"no adaptations: no option is worth more than the best atomic action at decision cost "
+                         f"{result.decision_cost:g}" + (" once the gate has checked it" if result.rejected else "")
+                         + (f" in the {named} state{'' if named == 1 else 's'} a context can be named after"
+                            if unnamed else ""))
     paper = PAPER_ADAPTATIONS.get(sim, {})
     rows = []
     for a in result.adaptations:

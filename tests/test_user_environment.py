@@ -10,6 +10,7 @@ import sys
 import textwrap
 from pathlib import Path
 
+import numpy
 import pytest
 
 from autocop_cli import sims
@@ -201,6 +202,56 @@ class NoReward(Corridor):
         return state, None, terminated, truncated, info
 
 
+class NumpyReward(Corridor):  # NumPy environments often return NumPy scalars
+    def step(self, action):
+        import numpy
+
+        state, reward, terminated, truncated, info = super().step(action)
+        return state, numpy.float32(reward), terminated, truncated, info
+
+
+class NumpyState(Corridor):
+    def reset(self, seed=None, state=None):
+        import numpy
+
+        return (numpy.int64(super().reset()[0][0]),), {}
+
+
+class NumberedActions(Corridor):
+    actions = [0, 1]
+
+
+class SameNameTwice(Corridor):
+    actions = ["left", "left"]
+
+
+class LateNaN(Corridor):  # a bad value long after the first step (which autocop checks)
+    def reset(self, seed=None, state=None):
+        self.t = 0
+        return super().reset(seed, state)
+
+    def step(self, action):
+        self.t += 1
+        state, reward, terminated, truncated, info = super().step(action)
+        return state, float("nan") if self.t == 3 else reward, terminated, truncated, info
+
+
+class NumberEvent(Corridor):  # info["goal_event"] must be a name: readers refuse anything else
+    def step(self, action):
+        state, reward, terminated, truncated, info = super().step(action)
+        return state, reward, terminated, truncated, {"goal_event": 7} if terminated else info
+
+
+class DescribedByName(Corridor):
+    def describe(self):
+        return "corridor"
+
+
+class GoalStatesFlat(Corridor):
+    def goal_states(self):
+        return [3]
+
+
 class SensorFails(Corridor):
     def step(self, action):
         raise ValueError("sensor offline")
@@ -246,13 +297,39 @@ def on_slips(tmp_path, monkeypatch, capsys, cls: str, command: str, *args: str) 
 
 @pytest.mark.parametrize("cls, expected", [
     ("ListState", "expected reset() to return a state that is a non-empty tuple of Python ints, booleans or strings, got [0]"),
-    ("StateOnly", "expected reset() to return (state, info), got (0)"),
-    ("OldGym", "expected step() to return (state, reward, terminated, truncated, info), got ((1), -1.0, False, {})"),
-    ("NoReward", "expected step() to return a reward that is a number, got None"),
+    ("StateOnly", "expected reset() to return (state, info), got (0,)"),
+    ("OldGym", "expected step() to return (state, reward, terminated, truncated, info), got ((1,), -1.0, False, {})"),
+    ("NoReward", "expected step() to return a reward that is a Python int or float, got None"),
+    ("NumpyReward", "expected step() to return a reward that is a Python int or float (a NumPy scalar is not one: "
+                    f"return float(reward)), got {numpy.float32(-1.0)!r}"),  # (NumPy 1 writes -1.0)
+    ("NumpyState", "expected reset() to return a state that is a non-empty tuple of Python ints, booleans or strings "
+                   f"(NumPy scalars are not: convert each with int(), bool() or str()), got ({numpy.int64(0)!r},)"),
+    ("NumberedActions", "expected actions to be a non-empty list of names (strings), got [0, 1]"),
+    ("SameNameTwice", "expected actions to be distinct names, got ['left', 'left']"),
+    ("DescribedByName", 'expected describe() to return {"sim": its name, "params": {...}}, got \'corridor\''),
+    ("GoalStatesFlat", "expected goal_states() to return a state that is a non-empty tuple of Python ints, booleans "
+                       "or strings, got 3"),
 ])
 def test_a_class_that_breaks_the_protocol_is_one_error_line(tmp_path, monkeypatch, capsys, cls, expected):
     status, err = on_slips(tmp_path, monkeypatch, capsys, cls, "record", "--episodes", "5", "-o", "t.jsonl")
     assert status == 1 and err == f"error: simulator 'slips:{cls}': {expected}\n"
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name != "__pycache__") == ["slips.py"]
+
+
+@pytest.mark.parametrize("suffix", ["jsonl", "csv"])
+@pytest.mark.parametrize("cls, tick, problem", [
+    ("LateNaN", 2, "trace reward nan: expected a finite number"),
+    ("NumberEvent", None, "trace goal event 7: expected an event name (a non-empty string) or none"),
+])
+def test_a_bad_value_after_the_first_step_names_the_tick_and_the_class(tmp_path, monkeypatch, capsys, suffix, cls,
+                                                                       tick, problem):
+    """autocop checks a class's first step; a NaN reward at a later tick was then refused by the
+    trace writer as "trace reward nan", without the class or the tick, and a goal event that is
+    no name was written, for mine to refuse the trace."""
+    status, err = on_slips(tmp_path, monkeypatch, capsys, cls, "record", "--episodes", "5", "-o", f"t.{suffix}")
+    assert status == 1
+    assert err.startswith(f"error: simulator 'slips:{cls}', tick {'' if tick is None else tick}")
+    assert f" (action '" in err and err.endswith(f"): {problem}\n") and err.count("\n") == 1
     assert sorted(p.name for p in tmp_path.iterdir() if p.name != "__pycache__") == ["slips.py"]
 
 
@@ -503,17 +580,77 @@ def test_a_class_whose_reset_ignores_the_state_is_told_and_its_adaptations_still
         assert status == 0
         assert err.splitlines() == [
             "warning: simulator 'walk:LongWalk': reset(state=[1]) started in [0]: an environment must start in the "
-            "state it is given (or raise); the options of such states have no path to follow (generate them with "
-            "--no-interrupt), and the gate cannot check them"]
+            "state it is given (or raise); the options of such states have no path to follow: generate them with "
+            "--no-interrupt; the gate cannot check them"]
         learned = json.loads((tmp_path / "a.yaml").read_text())
         assert learned["adaptations"] and all(a.get("path") is None for a in learned["adaptations"])
         assert learned["unchecked"] == [a["context"] for a in learned["adaptations"]]
         status, err = autocop(capsys, "generate", "a.yaml", "--lang", "py", *sim, "--quiet")
         assert status == 1 and "expected a path" in err and "--no-interrupt" in err
         assert autocop(capsys, "generate", "a.yaml", "--lang", "py", "--no-interrupt", *sim, "--quiet") == (0, "")
+        status, err = autocop(capsys, "online", *sim, "--ticks", "30000", "--decision-cost", "1", "-o", "online", "--quiet")
+        assert (status, err.splitlines()) == (0, [
+            "warning: simulator 'walk:LongWalk': reset(state=[1]) started in [0]: an environment must start in the "
+            "state it is given (or raise); the options of such states have no path to follow: their modules run "
+            "open-loop"])
     finally:
         sims.IMPORTED.pop("walk:LongWalk", None)
         sys.modules.pop("walk", None)
+
+
+WORDS = '''
+class Words:
+    """A walk home -> cafe -> park -> done; staying at the cafe leads aside, to 'a-b', a value
+    no context can be named after (a dash), and any action there back to the cafe."""
+
+    actions = ["go", "stay"]
+    episodic = True
+    ROAD = ["home", "cafe", "park", "done"]
+
+    def reset(self, seed=None, state=None):
+        self.place = "home" if state is None else state[0]
+        return (self.place,), {}
+
+    def step(self, action):
+        go = action in (0, "go")
+        if self.place == "a-b":
+            self.place = "cafe"
+        elif self.place == "cafe" and not go:
+            self.place = "a-b"
+        elif go:
+            self.place = self.ROAD[self.ROAD.index(self.place) + 1]
+        return (self.place,), -1.0, self.place == "done", False, {}
+'''
+
+
+def test_states_no_context_can_be_named_after_are_said_before_learning_and_get_no_adaptation(
+        tmp_path, monkeypatch, capsys):
+    """A state value like 'a-b' cannot name a context: learn learned to its end, then refused to
+    write anything. It now says so before learning, and leaves out the adaptations of those
+    states and those whose path passes through one; the others are written, and generate."""
+    (tmp_path / "words.py").write_text(WORDS)
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    sim = ("--sim", "words:Words")
+    try:
+        for args in (("record", *sim, "--episodes", "300", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
+                     ("mine", "t.jsonl", *sim, "--goal-state", "done", "-o", "o.yaml")):
+            assert autocop(capsys, *args, "--quiet")[0] == 0, args
+        status, err = autocop(capsys, "learn", "o.yaml", *sim, "--episodes", "300", "--decision-cost", "1",
+                              "--start-from", "atomic.json", "-o", "a.yaml", "--quiet")
+        lines = err.splitlines()
+        assert status == 0 and lines[0] == (
+            "warning: 1 state(s) with options can have no adaptation, as no context can be named after them; the "
+            "first: state value 'a-b' cannot name a context: expected an integer, a boolean, or a string of ASCII "
+            "letters and digits")
+        assert all(line.startswith("warning: left out the adaptation of state [") and line.endswith(
+            ": its path passes through state [\"a-b\"], which no context can be named after") for line in lines[1:])
+        adaptations = json.loads((tmp_path / "a.yaml").read_text())["adaptations"]
+        assert adaptations and all("a-b" not in [s[0] for s in [a["state"], *a["path"]]] for a in adaptations)
+        assert autocop(capsys, "generate", "a.yaml", "--lang", "py", *sim, "--quiet") == (0, "")
+    finally:
+        sims.IMPORTED.pop("words:Words", None)
+        sys.modules.pop("words", None)
 
 
 def test_record_says_while_it_runs_that_an_episode_may_never_end(tmp_path, monkeypatch, capsys):

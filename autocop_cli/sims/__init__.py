@@ -291,7 +291,12 @@ class _Completed:
     def __init__(self, env: Any, spec: str, params: dict[str, Any]) -> None:
         self.env = env
         self.spec = getattr(env, "spec", None) if isinstance(getattr(env, "spec", None), str) else spec
-        self.actions = list(env.actions)
+        self.actions = list(env.actions) if isinstance(env.actions, (list, tuple)) else env.actions
+        if not (isinstance(self.actions, list) and self.actions
+                and all(isinstance(name, str) and name for name in self.actions)):
+            raise self._broken("actions to be a non-empty list of names (strings)", env.actions)
+        if len(set(self.actions)) < len(self.actions):
+            raise self._broken("actions to be distinct names", env.actions)
         self.episodic = bool(getattr(env, "episodic", True))
         self.reset = self._first_reset
         self.step = self._first_step
@@ -299,9 +304,9 @@ class _Completed:
         self._params = params
         self.is_goal = getattr(env, "is_goal", _no_goal)
         self.goal_event = getattr(env, "goal_event", _no_goal_event)
-        self.goal_states = getattr(env, "goal_states", _no_goal_states)
+        self.goal_states = self._checked_goal_states if hasattr(env, "goal_states") else _no_goal_states
         self.names_goal = self.goal_event is not _no_goal_event or self.is_goal is not _no_goal  # sims.base.names_goal
-        self.describe = getattr(env, "describe", self._described)
+        self.describe = self._checked_describe if hasattr(env, "describe") else self._described
         if hasattr(env, "schedule_change"):
             self.schedule_change = env.schedule_change
         if callable(getattr(env, "metric", None)):
@@ -313,6 +318,24 @@ class _Completed:
 
     def _described(self) -> dict[str, Any]:
         return {"sim": self.spec, "params": self._params}
+
+    # What a command asks once (not per tick), checked each time: a slip there surfaced as an
+    # internal error far from the class.
+
+    def _checked_describe(self) -> Mapping[str, Any]:
+        described = self.env.describe()
+        if not (isinstance(described, Mapping) and isinstance(described.get("sim"), str)
+                and isinstance(described.get("params"), Mapping)):
+            raise self._broken('describe() to return {"sim": its name, "params": {...}}', described)
+        return described
+
+    def _checked_goal_states(self) -> list[State]:
+        states = self.env.goal_states()
+        if not isinstance(states, (list, tuple)):
+            raise self._broken("goal_states() to return a list of states", states)
+        for state in states:
+            self._check_state("goal_states()", state)
+        return list(states)
 
     # The protocol is checked on the first reset and the first step, so that a user's slip (a
     # list for a state, Gymnasium's old four-value step) is one line naming it, not an error
@@ -342,16 +365,25 @@ class _Completed:
         state, reward, _, _, info = result
         self._check_state("step()", state)
         if isinstance(reward, bool) or not isinstance(reward, (int, float)):
-            raise self._broken("step() to return a reward that is a number", reward)
+            hint = " (a NumPy scalar is not one: return float(reward))" if _from_numpy(reward) else ""
+            raise self._broken("step() to return a reward that is a Python int or float" + hint, reward)
         if not isinstance(info, Mapping):
             raise self._broken("step() to return an info that is a mapping", info)
 
     def _check_state(self, method: str, state: Any) -> None:
         if not (isinstance(state, tuple) and state and all(type(v) in (int, bool, str) for v in state)):
-            raise self._broken(f"{method} to return a state that is a non-empty tuple of Python ints, booleans or strings", state)
+            numpy = isinstance(state, tuple) and any(map(_from_numpy, state))
+            hint = " (NumPy scalars are not: convert each with int(), bool() or str())" if numpy else ""
+            raise self._broken(f"{method} to return a state that is a non-empty tuple of Python ints, booleans or "
+                               f"strings{hint}", state)
 
     def _broken(self, expected: str, got: Any) -> AutocopError:
         return AutocopError(f"simulator '{self.spec}': expected {expected}, got {short(got)}")
+
+
+def _from_numpy(value: Any) -> bool:
+    """Whether ``value`` is a NumPy scalar (``np.int64(3)``), which environments often return."""
+    return type(value).__module__ == "numpy"
 
 
 def _no_goal(state: State) -> bool:

@@ -23,7 +23,7 @@ from pathlib import Path
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any
 
-from autocop_cli.errors import AutocopError
+from autocop_cli.errors import AutocopError, short
 from autocop_cli.fileio import atomic_open
 from autocop_cli.traces.schema import DEFAULT_SOURCE, State, TraceHeader, TraceRow
 
@@ -62,6 +62,13 @@ def _encode_reward(reward: float) -> str:
     if value - value != 0.0:  # NaN or infinite: not representable in JSON
         raise AutocopError(f"trace reward {reward!r}: expected a finite number")
     return repr(value)
+
+
+def _check_event(event: object) -> None:
+    """A goal event is a name (what ``info["goal_event"]`` holds), or None; a reader refuses
+    anything else, so the writer does not write it."""
+    if event is not None and not (isinstance(event, str) and event):
+        raise AutocopError(f"trace goal event {short(event)}: expected an event name (a non-empty string) or none")
 
 
 class TraceWriter:
@@ -200,11 +207,14 @@ class TraceWriter:
             write = self.write_fields
 
             def on_csv_ticks(ticks: Sequence[tuple]) -> None:
-                for t, episode, state, action, reward, next_state, terminated, info in ticks:
-                    if on_new_row is not None:
-                        on_new_row(state, actions[action], reward, next_state)
-                    write(t, episode, state, actions[action], reward, next_state, terminated,
-                          event=info.get("goal_event"))
+                try:
+                    for t, episode, state, action, reward, next_state, terminated, info in ticks:
+                        if on_new_row is not None:
+                            on_new_row(state, actions[action], reward, next_state)
+                        write(t, episode, state, actions[action], reward, next_state, terminated,
+                              event=info.get("goal_event"))
+                except AutocopError as exc:
+                    raise self._bad_tick(t, state, actions[action], exc) from None
 
             return on_csv_ticks
         tail_of, flush = self._tail, self._flush
@@ -221,7 +231,10 @@ class TraceWriter:
                 try:  # (a subscript costs less than a call of get: most rows repeat a transition)
                     tail = tails[key]
                 except KeyError:
-                    tail = tail_of((state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE, key[5], 1))
+                    try:
+                        tail = tail_of((state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE, key[5], 1))
+                    except AutocopError as exc:
+                        raise self._bad_tick(t, state, actions[action], exc) from None
                     if len(tails) >= _CACHE_LIMIT:
                         tails.clear()
                     tails[key] = tail
@@ -246,6 +259,13 @@ class TraceWriter:
             self._rows_flushed += len(self._buffer)
             self._buffer.clear()
 
+    def _bad_tick(self, t: int, state: Any, action: Any, problem: AutocopError) -> AutocopError:
+        """A tick the environment returned that cannot be a row, said with the tick, where it
+        happened and the environment: a user's class may return a bad value long after its
+        first step (which autocop checks)."""
+        sim = f"simulator '{self.header.sim}', " if self.header is not None else ""
+        return AutocopError(f"{sim}tick {t} (action {short(action)} in state {short(list(state))}): {problem}")
+
     def _tail(self, key: tuple) -> str:
         """The JSONL text of a row after ``t`` and ``episode``: a function of the transition
         alone, and a run repeats the same few hundred transitions, so it is made once per
@@ -254,6 +274,7 @@ class TraceWriter:
         state, action, reward, next_state, done, source, event, ticks = key
         if not isinstance(action, str) or not action:
             raise AutocopError(f"trace action {action!r}: expected a non-empty action name")
+        _check_event(event)
         tail = (
             f',"state":{self._state_text(state)},"action":{json.dumps(action, ensure_ascii=False)},'
             f'"reward":{_encode_reward(reward)},"next_state":{self._state_text(next_state)},'
@@ -313,6 +334,8 @@ class TraceWriter:
     ) -> None:
         if not isinstance(action, str) or not action:
             raise AutocopError(f"trace action {action!r}: expected a non-empty action name")
+        if event is not None:  # (a row's event is most often none: no call)
+            _check_event(event)
         self._csv.writerow(
             (
                 int(t), int(episode), *self._state_cells(state), action, _encode_reward(reward),
