@@ -104,7 +104,7 @@ from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config, recorded_max_ticks
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
-from autocop_cli.naming import context_name, is_context_name, text_problem
+from autocop_cli.naming import context_name, context_or_none, is_context_name, text_problem, unnamed_warning
 from autocop_cli.states import check_file_kinds, check_states_like
 from autocop_cli.sims import catalog, make
 from autocop_cli.stats import Summary, summarize
@@ -449,7 +449,9 @@ def _learn(
     sequences = expand_options(options, actions, adaptations_in_force)
     cost = decision_cost(env, params)
     mined = {entry.state: entry.options for entry in options.states}
-    _tell_unnamed(mined, on_warning)
+    unnamed = unnamed_warning(mined)  # said before learning: learning ran to its end, then refused the first
+    if unnamed is not None and on_warning is not None:
+        on_warning(unnamed)
 
     # One row per state: the atomic values, then the state's options in mined order (its
     # "columns"), with their maximum and the columns holding it kept by ``ValueRow``: the
@@ -656,7 +658,7 @@ def _learn(
         for a in selected:
             sequence = sequences[a.state][[o.actions for o in mined[a.state]].index(a.actions)]
             path = finder(a.state, sequence) or ()
-            unnamed = next((state for state in path if _context_or_none(state) is None), None)
+            unnamed = next((state for state in path if context_or_none(state) is None), None)
             if unnamed is None:
                 walked.append(replace(a, path=path))
             elif on_warning is not None:  # a path's states are held to the rule of names (docs/commands/generate.md)
@@ -915,7 +917,7 @@ def select_adaptations(
     chosen: list[Adaptation] = []
     for entry in sorted(options.states, key=lambda e: state_sort_key(e.state)):
         state = entry.state
-        context = _context_or_none(state)
+        context = context_or_none(state)
         if context is None:
             continue  # no adaptation can be named after it (learn says so before learning)
         known = qtable.options.get(state, {})
@@ -952,26 +954,6 @@ def select_adaptations(
     return chosen
 
 
-def _context_or_none(state: State) -> str | None:
-    """The name of ``state``'s context, or None when no context can be named after it."""
-    try:
-        return context_name(state)
-    except AutocopError:
-        return None
-
-
-def _tell_unnamed(mined: Mapping[State, Any], on_warning: Callable[[str], None] | None) -> None:
-    """Say, before learning, that states with options no context can be named after will get no
-    adaptation (else learning ran to its end, then refused to name the first)."""
-    unnamed = [state for state in mined if _context_or_none(state) is None]
-    if unnamed and on_warning is not None:
-        first = sorted(unnamed, key=state_sort_key)[0]
-        try:
-            context_name(first)
-        except AutocopError as exc:
-            problem = str(exc)
-        on_warning(f"{len(unnamed)} state(s) with options can have no adaptation, as no context can be named after "
-                   f"them; the first: {problem}")
 
 
 Ranked = tuple[tuple[str, ...], int, float]  # an option of a state: (actions, count, q)
@@ -1573,7 +1555,7 @@ def summary(result: LearnResult, sim: str) -> str:
     if not with_options:
         lines.append("no adaptations: the options file holds no option to choose (autocop mine found none)")
     elif not result.adaptations:
-        unnamed = sum(_context_or_none(state) is None for state in result.qtable.options)
+        unnamed = sum(context_or_none(state) is None for state in result.qtable.options)
         if unnamed == with_options:
             lines.append("no adaptations: no context can be named after a state with options (a state's values must "
                          "be integers, booleans or strings of ASCII letters and digits)")

@@ -37,7 +37,7 @@ import msgspec
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machine_layout, provenance, recorded_max_ticks, sha256_file, yaml_flow
 from autocop_cli.parallel import Engine, Progress
-from autocop_cli.naming import action_warning, context_name, is_context_name, text_problem
+from autocop_cli.naming import action_warning, context_or_none, is_context_name, text_problem, unnamed_warning
 from autocop_cli.states import check_file_kinds, state_mismatch, state_text
 from autocop_cli.tables import text_table
 from autocop_cli.traces.reader import TraceSpan, read_trace, typed_value
@@ -297,10 +297,7 @@ class IncrementalMiner:
 
     def _context_of(self, state: State) -> str | None:
         if state not in self._context_names:
-            try:
-                self._context_names[state] = context_name(state)
-            except AutocopError:  # a state no adaptation can be named after
-                self._context_names[state] = None
+            self._context_names[state] = context_or_none(state)  # None: no adaptation can be named after it
         return self._context_names[state]
 
     def counts(self) -> OptionCounts:
@@ -540,6 +537,9 @@ def mine_traces(
     if on_problem is not None:
         for warning in filter(None, map(action_warning, _actions_named(mined, option_set))):
             on_problem(warning)
+        unnamed = unnamed_warning(entry.state for entry in option_set.states)
+        if unnamed is not None:
+            on_problem(unnamed)
     if output is not None:
         write_options(output, option_set)
     return option_set

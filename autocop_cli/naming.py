@@ -57,6 +57,29 @@ def context_name(state: Sequence[object]) -> str:
     return name
 
 
+def context_or_none(state: Sequence[object]) -> str | None:
+    """``context_name(state)``, or None for a state no context can be named after."""
+    try:
+        return context_name(state)
+    except AutocopError:
+        return None
+
+
+def unnamed_warning(states: Iterable[Sequence[object]]) -> str | None:
+    """What to say of the states with options no context can be named after, or None when there
+    is none: each runs and learns, but can have no adaptation (``mine`` and ``learn`` say it
+    before ``generate`` would refuse it)."""
+    unnamed = [state for state in states if context_or_none(state) is None]
+    if not unnamed:
+        return None
+    try:
+        context_name(unnamed[0])
+    except AutocopError as exc:
+        problem = str(exc)
+    return (f"{len(unnamed)} state(s) with options can have no adaptation, as no context can be named after them; "
+            f"the first: {problem}")
+
+
 def text_problem(exc: UnicodeEncodeError) -> str:
     """What is wrong with a name that cannot be written as UTF-8 (a lone surrogate, which a
     ``\\udc80`` escape in a JSON or YAML file can make)."""

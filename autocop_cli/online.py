@@ -132,7 +132,7 @@ from autocop_cli.learning import (
     write_adaptations,
 )
 from autocop_cli.mining import Goal, IncrementalMiner, MineParams, goal_at_termination, write_options
-from autocop_cli.naming import context_name
+from autocop_cli.naming import context_or_none
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.runtime.actuator import check_budget
 from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock, run_adaptation
@@ -1719,11 +1719,7 @@ class _Loop:
         """The context name of ``state`` (cached), None for a state no context can be named after."""
         name = self._names.get(state, "")
         if name == "":
-            try:
-                name = context_name(state)
-            except AutocopError:
-                name = None
-            self._names[state] = name
+            name = self._names[state] = context_or_none(state)
         return name
 
     @staticmethod

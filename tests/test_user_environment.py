@@ -626,23 +626,24 @@ class Words:
 def test_states_no_context_can_be_named_after_are_said_before_learning_and_get_no_adaptation(
         tmp_path, monkeypatch, capsys):
     """A state value like 'a-b' cannot name a context: learn learned to its end, then refused to
-    write anything. It now says so before learning, and leaves out the adaptations of those
+    write anything. mine and learn now say so before learning, and learn leaves out the adaptations of those
     states and those whose path passes through one; the others are written, and generate."""
     (tmp_path / "words.py").write_text(WORDS)
     monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(sys, "path", list(sys.path))
     sim = ("--sim", "words:Words")
     try:
-        for args in (("record", *sim, "--episodes", "300", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
-                     ("mine", "t.jsonl", *sim, "--goal-state", "done", "-o", "o.yaml")):
-            assert autocop(capsys, *args, "--quiet")[0] == 0, args
+        said = ("warning: 1 state(s) with options can have no adaptation, as no context can be named after them; the "
+                "first: state value 'a-b' cannot name a context: expected an integer, a boolean, or a string of ASCII "
+                "letters and digits")
+        assert autocop(capsys, "record", *sim, "--episodes", "300", "-o", "t.jsonl", "--qtable-out", "atomic.json",
+                       "--quiet") == (0, "")
+        status, err = autocop(capsys, "mine", "t.jsonl", *sim, "--goal-state", "done", "-o", "o.yaml", "--quiet")
+        assert (status, err.splitlines()) == (0, [said])
         status, err = autocop(capsys, "learn", "o.yaml", *sim, "--episodes", "300", "--decision-cost", "1",
                               "--start-from", "atomic.json", "-o", "a.yaml", "--quiet")
         lines = err.splitlines()
-        assert status == 0 and lines[0] == (
-            "warning: 1 state(s) with options can have no adaptation, as no context can be named after them; the "
-            "first: state value 'a-b' cannot name a context: expected an integer, a boolean, or a string of ASCII "
-            "letters and digits")
+        assert status == 0 and lines[0] == said
         assert all(line.startswith("warning: left out the adaptation of state [") and line.endswith(
             ": its path passes through state [\"a-b\"], which no context can be named after") for line in lines[1:])
         adaptations = json.loads((tmp_path / "a.yaml").read_text())["adaptations"]

@@ -433,7 +433,7 @@ def _contiguous(items: list[int], parts: int) -> list[list[int]]:
 # (Counts bounded by the episodes, such as deliveries, are not Poisson: they keep Student's t.)
 COUNT_METRICS = frozenset({
     "crashes", "wrong_lane", "over_limit", "too_slow", "vehicles", "overtaken", "wrong_pickups", "wrong_dropoffs",
-    "interruptions", "crashes_in_adaptations", "crashes_in_atomic",
+    "interruptions", "value_stops", "crashes_in_adaptations", "crashes_in_atomic",
 })
 
 
