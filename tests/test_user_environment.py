@@ -67,6 +67,24 @@ def test_the_docs_commands_run_on_the_docs_example_class(user_folder, capsys):
     assert (user_folder / "report" / "report.html").exists()
 
 
+def test_the_docs_python_program_runs_the_generated_modules_on_its_own_agent(user_folder, capsys, monkeypatch):
+    """docs/commands/generate.md's program, as it stands there: its own agent (not autocop's),
+    the modules of the docs' example class, run_adaptation at its decision points."""
+    record_mine_learn(capsys)
+    assert autocop(capsys, "generate", "adaptations.yaml", "--lang", "py", "--sim", SPEC, "--quiet") == (0, "")
+    page = (EXAMPLE.parent.parent / "commands" / "generate.md").read_text()
+    section = page[page.index("**In your own Python program.**"):]
+    program = section[section.index("```python\n") + len("```python\n"):]
+    program = program[:program.index("```")]
+    monkeypatch.syspath_prepend(str(user_folder))
+    namespace: dict = {}
+    exec(compile(program, "generate.md", "exec"), namespace)
+    assert namespace["executed"] > 0
+    assert capsys.readouterr().out == ""  # on_problem=print: no module refused
+    room = namespace["room"]
+    assert "option" not in vars(room) and not hasattr(room, "option")  # close() withdrew them all
+
+
 def test_the_autocop_script_imports_a_class_from_the_current_folder(user_folder, tmp_path_factory):
     """`autocop record --sim thermo:Thermostat` in the folder of thermo.py: the installed script
     has its own folder first on sys.path, not the current one (a script elsewhere stands for it)."""
