@@ -144,6 +144,31 @@ def test_a_broken_module_is_reported_and_the_previous_version_stays(tmp_path, br
     runtime.close()
 
 
+def test_a_module_loaded_while_the_system_runs_is_held_to_the_shape_of_its_states(tmp_path):
+    """run checks the folder's states against the simulator's when it starts; a module written
+    later with a state of another width (or other kinds) loaded without a word, and never fired.
+    It is refused, and the version in force stays."""
+    write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
+    problems: list[str] = []
+    agent = Recorder()
+    runtime = AdaptationRuntime(tmp_path, agent, on_problem=problems.append)
+    runtime.states_like = ((0, 0, 4), "the states of driving")
+    write_module(tmp_path, (60, 0), ("speed_up",))
+    write_module(tmp_path, (60, 0, True), ("speed_up",))
+    events = runtime.refresh()
+    assert sorted(e.kind for e in events) == ["failed", "failed"]
+    assert sorted(problems) == [
+        f"{tmp_path / 'context_60_0.py'}: cannot load: STATE [60, 0]: 2 values, but the states of driving have 3, "
+        "like [0, 0, 4]",
+        f"{tmp_path / 'context_60_0_true.py'}: cannot load: STATE [60, 0, true]: position 2 holds a boolean: true, "
+        "but the states of driving hold an integer there, like [0, 0, 4]",
+    ]
+    assert list(runtime.adaptations) == [(60, 0, 1)]
+    write_module(tmp_path, (60, 1, 2), ("speed_up",))
+    assert [e.kind for e in runtime.refresh()] == ["loaded"]
+    runtime.close()
+
+
 def test_a_module_of_binary_bytes_is_reported_without_a_line_number(tmp_path):
     write_module(tmp_path, (60, 0, 1), ("steer_left", "steer_right"))
     problems: list[str] = []

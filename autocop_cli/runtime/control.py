@@ -308,13 +308,16 @@ def check_states(env: Any, seed: int | None, table: QTable, qtable_path: str | o
     than the simulator's (``states.check_states_like``), naming the file: learned on another
     system, or on a class whose state has since changed, its atomic policy would never find its
     states and the adaptations would never fire, without a word. The simulator's first state is
-    that of a reset with the run's seed, which the run's own first reset repeats."""
+    that of a reset with the run's seed, which the run's own first reset repeats. A module the
+    runtime loads later (a reload while the system runs) is held to the same shape: refused,
+    the previous version kept."""
     first, _ = env.reset(seed=seed)
     source = f"the states of {env.spec}"
     check_states_like(table.atomic, first, os.fspath(qtable_path), source)
     if runtime is not None:
         for adaptation in sorted(runtime.adaptations.values(), key=lambda a: a.file):
             check_states_like((adaptation.state,), first, os.fspath(runtime.folder / adaptation.file), source)
+        runtime.states_like = (first, source)  # and the modules it loads from now on
 
 
 class OptionClock:

@@ -71,6 +71,7 @@ from typing import Any
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import check_manifest
 from autocop_cli.naming import context_name, is_context_name
+from autocop_cli.states import state_mismatch, state_text
 
 State = tuple[int | bool | str, ...]
 
@@ -184,6 +185,9 @@ class AdaptationRuntime:
         self._by_file: dict[str, LoadedAdaptation] = {}
         self._seen: dict[str, _FileRecord] = {}
         self._waiting: dict[str, State] = {}  # file -> the state another file's module holds
+        # A state of the system once it is known (control.check_states): a module loaded later
+        # whose STATE has another width or other kinds would never fire, and is refused.
+        self.states_like: tuple[State, str] | None = None  # (the state, what it is the state of)
         self._folder_text = os.fspath(self.folder)  # joined as text: a Path per file was most of a check
         # Module names unique to this folder (two runtimes on two folders never collide).
         key = hashlib.sha256(str(self.folder.resolve()).encode()).hexdigest()[:10]
@@ -381,6 +385,11 @@ class AdaptationRuntime:
             raise AutocopError(f"STATE must be a non-empty tuple, got {state!r}")
         if not isinstance(actions, tuple) or not all(isinstance(a, str) for a in actions):
             raise AutocopError(f"ACTIONS must be a tuple of action names, got {actions!r}")
+        if self.states_like is not None:
+            reference, source = self.states_like
+            problem = state_mismatch(state, reference)
+            if problem is not None:
+                raise AutocopError(f"STATE {state_text(state)}: " + problem.format(source=source))
         expected = context_name(state)
         if getattr(module.context, "name", None) != expected:
             raise AutocopError(f"the context of STATE {list(state)} must be named {expected}")
@@ -438,7 +447,7 @@ def _option_of(loaded: LoadedAdaptation) -> tuple[Any, ...]:
 def _describe(exc: BaseException) -> str:
     if isinstance(exc, SyntaxError):  # (null bytes: a SyntaxError of no line)
         return exc.msg if exc.lineno is None else f"line {exc.lineno}: {exc.msg}"
-    if isinstance(exc, (_Refused, _StateTaken)):
+    if isinstance(exc, (_Refused, AutocopError)):  # the runtime's own checks say what they refuse
         return str(exc)
     return f"{type(exc).__name__}: {exc}"
 
