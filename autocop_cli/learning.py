@@ -106,7 +106,7 @@ from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of,
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, context_or_none, is_context_name, text_problem, unnamed_warning
 from autocop_cli.states import check_file_kinds, check_states_like
-from autocop_cli.sims import catalog, make
+from autocop_cli.sims import catalog, class_file, make
 from autocop_cli.stats import Summary, summarize
 from autocop_cli.tables import text_table
 
@@ -1503,7 +1503,8 @@ def learn_file(
 
     output = Path(output)
     qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")
-    inputs = [p for p in (options_path, config, in_force, start_from, hyperparams_file) if p is not None]
+    inputs = [p for p in (options_path, config, in_force, start_from, hyperparams_file, class_file(env.spec))
+              if p is not None]
     parameters = {"sim": name, **{k: v for k, v in asdict(params).items() if k != "seed" and v is not None}}
     stamp = provenance("learn", inputs, parameters, params.seed)
     described = env.describe()

@@ -531,6 +531,12 @@ def mine_traces(
     digests = {result.trace: result.sha256 for result in mined}
     if mapping is not None:
         digests[str(mapping)] = sha256_file(mapping)
+    if sim is not None:  # a class of your own: its goal decides where the options end
+        from autocop_cli.sims import class_file  # (here: mine imports no simulator otherwise)
+
+        source = class_file(sim)
+        if source is not None:
+            digests[str(source)] = sha256_file(source)
     option_set = counts.option_set(
         first.params, sim=first.sim, provenance=provenance("mine", digests, parameters), goal_states=first.goal_states,
     )

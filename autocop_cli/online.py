@@ -136,7 +136,7 @@ from autocop_cli.naming import context_or_none
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.runtime.actuator import check_budget
 from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock, run_adaptation
-from autocop_cli.sims import NO_INFO, make, unregistered
+from autocop_cli.sims import NO_INFO, class_file, make, unregistered
 from autocop_cli.sims.base import reduce_random
 from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
@@ -1003,6 +1003,7 @@ def online(
     inputs = [config] if isinstance(config, (str, os.PathLike)) else []
     if hyperparams_file is not None:
         inputs.append(hyperparams_file)
+    inputs += filter(None, [class_file(env.spec)])
     origin = provenance("online", inputs, parameters, seed)
     header = TraceHeader(
         sim=env.spec, params=described["params"], actions=list(env.actions),
@@ -1102,6 +1103,7 @@ def _read_checkpoint(out: Path, sim: str | None) -> dict[str, Any]:
             f"{out}: the run was killed before its first checkpoint: nothing to resume; run it again"
         )
     _check_run_sim(out, document["provenance"].get("parameters"), sim)
+    _check_class_unchanged(document["provenance"])
     path = out / RESUME_FILE
     data = path.read_bytes() if path.is_file() else b""
     if hashlib.sha256(data).hexdigest() != entry.get("sha256"):
@@ -1128,6 +1130,20 @@ def _header_digest(trace: Path, length: int | None = None) -> dict[str, Any]:
     with open(trace, "rb") as handle:
         head = handle.readline() if length is None else handle.read(length)
     return {"bytes": len(head), "sha256": hashlib.sha256(head).hexdigest()}
+
+
+def _check_class_unchanged(origin: dict[str, Any]) -> None:
+    """A run of a class of your own goes on only with the code it started with (the file its
+    provenance lists): the checkpoint holds the class's objects, and what the class does makes
+    the trace and the adaptations."""
+    source = class_file(origin["parameters"]["sim"])
+    if source is None:
+        return
+    recorded = {e.get("file"): e.get("sha256") for e in origin.get("inputs") or () if isinstance(e, dict)}
+    if recorded.get(source.name) != sha256_file(source):
+        raise AutocopError(f"{source}: not the code the run started with (its sha256 is not the one the run's "
+                           "provenance lists): the resumed run would go on with another system; the folder cannot be "
+                           "resumed")
 
 
 def _check_run_sim(out: Path, parameters: Any, sim: str | None) -> None:

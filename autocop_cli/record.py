@@ -28,7 +28,7 @@ from autocop_cli.agent import LONG_EPISODE, QParams, TrainResult, check_seed, hy
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import input_entry, is_stdout, provenance
 from autocop_cli.naming import action_warning
-from autocop_cli.sims import BUNDLED, Environment, catalog, make
+from autocop_cli.sims import BUNDLED, Environment, catalog, class_file, make
 from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
 from autocop_cli.traces.writer import trace_format
@@ -117,6 +117,7 @@ def record(
     inputs = [config] if isinstance(config, (str, os.PathLike)) else []
     if hyperparams_file is not None:
         inputs.append(hyperparams_file)
+    inputs += filter(None, [class_file(env.spec)])
     origin = provenance("record", inputs, parameters, seed)
     header = TraceHeader(
         sim=env.spec,

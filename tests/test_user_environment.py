@@ -4,6 +4,7 @@ the commands run in, and every command that reads a file naming the class takes 
 
 from __future__ import annotations
 
+import hashlib
 import json
 import subprocess
 import sys
@@ -76,7 +77,7 @@ def test_the_docs_python_program_runs_the_generated_modules_on_its_own_agent(use
     section = page[page.index("**In your own Python program.**"):]
     program = section[section.index("```python\n") + len("```python\n"):]
     program = program[:program.index("```")]
-    monkeypatch.syspath_prepend(str(user_folder))
+    monkeypatch.setattr(sys, "path", [str(user_folder), *sys.path])  # (syspath_prepend leaks into later tests)
     namespace: dict = {}
     exec(compile(program, "generate.md", "exec"), namespace)
     assert namespace["executed"] > 0
@@ -376,6 +377,8 @@ def test_online_resume_of_your_own_class_takes_it_from_the_command_line(user_fol
 
     with pytest.raises(RuntimeError):
         online(SPEC, 3000, out=user_folder / "on", params=params, on_batch=crash, checkpoint_seconds=0)
+    inputs = json.loads((user_folder / "on" / "trace.jsonl").read_text().splitlines()[0])["provenance"]["inputs"]
+    assert inputs == [{"file": "thermo.py", "sha256": hashlib.sha256(THERMOSTAT.encode()).hexdigest()}]
     sims.IMPORTED.pop(SPEC)  # a new process: neither the class nor its module imported
     sys.modules.pop("thermo")
     monkeypatch.setattr(sys, "path", [p for p in sys.path if p not in ("", str(user_folder))])
@@ -384,6 +387,18 @@ def test_online_resume_of_your_own_class_takes_it_from_the_command_line(user_fol
                                    "with --resume to import it\n")
     status, err = autocop(capsys, "online", "--resume", "-o", "on", "--sim", "warehouse")
     assert status == 1 and err == f"error: on: the run is of {SPEC}, not warehouse\n"
+    # the class's code changed since the run started: resuming would go on with another system
+    source = user_folder / "thermo.py"
+    source.write_text(THERMOSTAT.replace("1 in 5", "1 in 4").replace("else 0.2", "else 0.25"))
+    before = {p: p.read_bytes() for p in (user_folder / "on").rglob("*") if p.is_file()}
+    status, err = autocop(capsys, "online", "--resume", "-o", "on", "--sim", SPEC, "--quiet")
+    assert status == 1 and err == (
+        f"error: {source}: not the code the run started with (its sha256 is not the one the run's provenance "
+        "lists): the resumed run would go on with another system; the folder cannot be resumed\n")
+    assert {p: p.read_bytes() for p in (user_folder / "on").rglob("*") if p.is_file()} == before
+    source.write_text(THERMOSTAT)
+    sims.IMPORTED.pop(SPEC)
+    sys.modules.pop("thermo")
     status, err = autocop(capsys, "online", "--resume", "-o", "on", "--sim", SPEC, "--quiet")
     assert status == 0, err
     whole = sorted(p.relative_to(user_folder / "whole") for p in (user_folder / "whole").rglob("*") if p.is_file())

@@ -41,6 +41,7 @@ from autocop_cli.execution import NOT_WORTH_IT, Interruption
 from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, recorded_max_ticks, sha256_file
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, LoadedAdaptation, ReloadEvent
+from autocop_cli.sims import class_file
 from autocop_cli.sims.base import metric_reader, names_goal
 from autocop_cli.states import check_states_like
 
@@ -596,7 +597,7 @@ def run(
     policy = atomic_policy(env, table, seed, system.exploit)
     cap = episode_cap(env, table, max_ticks)
     # hashed now: an input changed or removed while the system runs must not lose its results
-    inputs = {qtable_path: sha256_file(qtable_path), **({config: sha256_file(config)} if config is not None else {})}
+    inputs = {path: sha256_file(path) for path in (qtable_path, config, class_file(env.spec)) if path is not None}
     if folder is None:
         check_states(env, seed, table, qtable_path)
         result = control(env, policy, decisions=decisions, episodes=episodes, seed=seed, progress=progress,

@@ -51,7 +51,7 @@ from autocop_cli.runtime.control import (
     module_folder,
 )
 from autocop_cli.runtime.loader import AdaptationRuntime
-from autocop_cli.sims import catalog
+from autocop_cli.sims import catalog, class_file
 from autocop_cli.stats import Summary, summarize, summarize_counts
 from autocop_cli.tables import text_table
 
@@ -221,7 +221,7 @@ class _Plan:
     system: Any  # control.System
     # hashed when the plan is made: an input changed or removed while the arms run must not lose the results
     qtable_digest: str
-    config_read: dict[Any, str]  # the config file, if any, with its sha256
+    others_read: dict[Any, str]  # the config file and the class of your own, if any, with their sha256
     seeds: list[int]
     decisions: int | None
     episodes: int | None
@@ -250,9 +250,10 @@ def _plan(
     table = load_qtable(qtable_path)
     check_generation_of(qtable_path, table.provenance)
     system = make_system(sim, table, config, regime)  # before the config is hashed: it says what is wrong with it
-    digest, config_read = sha256_file(qtable_path), ({config: sha256_file(config)} if config else {})
+    digest = sha256_file(qtable_path)
+    others_read = {path: sha256_file(path) for path in (config, class_file(system.env.spec)) if path}
     decisions, episodes = _budget(system.env, decisions, episodes)
-    return _Plan(folder, qtable_path, table, system, digest, config_read, list(range(first_seed, first_seed + seeds)),
+    return _Plan(folder, qtable_path, table, system, digest, others_read, list(range(first_seed, first_seed + seeds)),
                  decisions, episodes, max_ticks)
 
 
@@ -288,7 +289,7 @@ def _summarize(
                 interrupted_at[arm][step] = interrupted_at[arm].get(step, 0) + count
     in_force = finished[0].in_force
     modules = {plan.folder / name: digest for name, digest in finished[0].files.items()}
-    inputs = {plan.qtable: plan.qtable_digest, **modules, **plan.config_read}
+    inputs = {plan.qtable: plan.qtable_digest, **modules, **plan.others_read}
     if decision_cost is None:
         decision_cost = learned_decision_cost(table, env.spec)
     notes = [] if modules else [f"{plan.folder} holds no adaptation: both arms ran the atomic policy of {plan.qtable}"]

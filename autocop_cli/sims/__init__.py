@@ -30,6 +30,7 @@ import os
 import re
 import sys
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
 
 from autocop_cli.errors import AutocopError, InputError, short
@@ -94,6 +95,16 @@ def import_class(spec: str) -> str:
         raise AutocopError(f"simulator '{spec}': module '{module_name}' has no class '{class_name}'")
     IMPORTED[spec] = cls
     return spec
+
+
+def class_file(spec: str) -> Path | None:
+    """The source file of the class of your own registered as ``spec`` (None for a bundled or
+    Gymnasium simulator, or a class without one): a command that runs it lists the file among
+    its inputs, with its sha256, since the class's code makes what the command writes."""
+    cls = IMPORTED.get(spec)
+    module = sys.modules.get(cls.__module__) if cls is not None else None
+    path = getattr(module, "__file__", None)
+    return Path(path) if isinstance(path, str) and os.path.isfile(path) else None
 
 
 def _search_current_folder() -> None:
