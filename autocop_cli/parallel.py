@@ -25,6 +25,7 @@ import logging
 import os
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
+from functools import partial
 from typing import Any, TypeVar
 
 from autocop_cli.errors import AutocopError
@@ -102,7 +103,7 @@ class DaskEngine(Engine):
         return os.path.abspath(path)
 
     def map(self, task: Callable[[Item], Result], items: Sequence[Item], on_done: Progress | None = None) -> list[Result]:
-        return self._results(self.client.map(task, list(items), pure=False), on_done)
+        return self._results(self.client.map(_portable(task), list(items), pure=False), on_done)
 
     def map_then(
         self,
@@ -114,6 +115,7 @@ class DaskEngine(Engine):
     ) -> list[tuple[Result, list[FollowResult]]]:
         # a follow-up gets its item's future as argument: Dask runs it once that one is done,
         # on any worker (the result moves to it), while the other items are still running
+        task, then = _portable(task), _portable(then)
         firsts = self.client.map(task, list(items), pure=False)
         afters = [[self.client.submit(then, first, follow, pure=False) for follow in fan]
                   for first, fan in zip(firsts, follows, strict=True)]
@@ -141,6 +143,23 @@ class DaskEngine(Engine):
         finally:
             for future in futures:
                 future.release()
+
+
+def _portable(task: Callable[..., Result]) -> Callable[..., Result]:
+    """``task`` as a worker runs it: the classes of your own this command imported (``--sim
+    package.module:Class``) imported there first. A worker is another process, which knows only
+    what it imports, and a file naming the class never makes it import one."""
+    from autocop_cli.sims import IMPORTED
+
+    return partial(_with_classes, tuple(IMPORTED), task) if IMPORTED else task
+
+
+def _with_classes(specs: tuple[str, ...], task: Callable[..., Result], *args: Any) -> Result:
+    from autocop_cli.sims import import_class
+
+    for spec in specs:  # (once a process: a class imported before is registered)
+        import_class(spec)
+    return task(*args)
 
 
 @contextmanager

@@ -271,6 +271,29 @@ def test_evaluate_on_two_workers_gives_each_seed_the_serial_figures(tmp_path):
     assert spread.stdout == serial.stdout.replace("serial.json", "dask.json")
 
 
+def test_a_class_of_your_own_runs_on_workers_with_the_serial_bytes(tmp_path):
+    """A worker is another process: it had not imported the class the command line named, and
+    mine, evaluate and a sweep on --workers refused the user's files ("expected a registered
+    simulator"). The workers now import it first."""
+    shutil.copy(ROOT / "docs" / "examples" / "thermo.py", tmp_path / "thermo.py")
+    sim = ("--sim", "thermo:Thermostat")
+    for args in (("record", *sim, "--episodes", "300", "-o", "trace.jsonl", "--qtable-out", "atomic.json"),
+                 ("mine", "trace.jsonl", *sim, "-o", "options.yaml"),
+                 ("learn", "options.yaml", *sim, "--start-from", "atomic.json", "--episodes", "200"),
+                 ("generate", "adaptations.yaml", "--lang", "py", *sim)):
+        done = autocop(*args, "--quiet", cwd=tmp_path)
+        assert done.returncode == 0, (args, done.stderr)
+    for name, args in (("mined", ("mine", "trace.jsonl", *sim, "-o")),
+                       ("evaluated", ("evaluate", "--adaptations", ".", *sim, "--seeds", "2", "--episodes", "30",
+                                      "--json")),
+                       ("swept", ("evaluate", "--adaptations", ".", *sim, "--seeds", "2", "--episodes", "20",
+                                  "--sweep", "alpha=0.1,0.2", "--json"))):
+        serial = autocop(*args, f"{name}.serial", "--quiet", cwd=tmp_path)
+        spread = autocop(*args, f"{name}.dask", "--workers", "2", "--quiet", cwd=tmp_path)
+        assert serial.returncode == 0 and spread.returncode == 0, (name, serial.stderr, spread.stderr)
+        assert (tmp_path / f"{name}.serial").read_bytes() == (tmp_path / f"{name}.dask").read_bytes(), name
+
+
 def test_seeds_are_cut_into_contiguous_runs_one_per_worker():
     from autocop_cli.runtime.evaluate import _contiguous
 
