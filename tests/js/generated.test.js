@@ -214,15 +214,13 @@ for (const [runtime, place, cop] of runtimes) for (const generated of generatedF
   });
 }
 
-// The generator itself (Python) must refuse hostile names before writing anything; run it when
-// a Python with autocop is at hand (CI: the activated virtual environment).
-test("a hostile action name is rejected and no JavaScript is written", (t) => {
+// The generator itself (Python) must refuse hostile names before writing anything. It needs a
+// Python with autocop: the README's test command runs this in the virtual environment it
+// installed (PYTHON names another); without one the test fails, it is not skipped.
+test("a hostile action name is rejected and no JavaScript is written", () => {
   const python = process.env.PYTHON || "python";
   const probe = spawnSync(python, ["-m", "autocop_cli", "--version"], { encoding: "utf8" });
-  if (probe.status !== 0) {
-    t.skip(`no Python with autocop (${python}); set PYTHON`);
-    return;
-  }
+  assert.equal(probe.status, 0, `no Python with autocop (${python}): activate the virtual environment or set PYTHON`);
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), "autocop-hostile-"));
   const source = fs.readFileSync(path.join(fixtures, "driving", "adaptations.yaml"), "utf8");
   const hostile = "x(); require('child_process').execSync('touch pwned')";
