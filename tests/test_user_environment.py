@@ -271,6 +271,14 @@ class GoalStatesFlat(Corridor):
         return [3]
 
 
+class GlobalRandom(Corridor):  # the random module's stream: no seed restarts it
+    def step(self, action):
+        import random
+
+        state, reward, terminated, truncated, info = super().step(random.choice(self.actions))
+        return state, reward, terminated, truncated, info
+
+
 class SensorFails(Corridor):
     def step(self, action):
         raise ValueError("sensor offline")
@@ -317,7 +325,7 @@ def on_slips(tmp_path, monkeypatch, capsys, cls: str, command: str, *args: str) 
 @pytest.mark.parametrize("cls, expected", [
     ("ListState", "expected reset() to return a state that is a non-empty tuple of Python ints, booleans or strings, got [0]"),
     ("StateOnly", "expected reset() to return (state, info), got (0,)"),
-    ("OldGym", "expected step() to return (state, reward, terminated, truncated, info), got ((1,), -1.0, False, {})"),
+    ("OldGym", "expected step() to return (state, reward, terminated, truncated, info), got ((-1,), -1.0, False, {})"),
     ("NoReward", "expected step() to return a reward that is a Python int or float, got None"),
     ("NumpyReward", "expected step() to return a reward that is a Python int or float (a NumPy scalar is not one: "
                     f"return float(reward)), got {numpy.float32(-1.0)!r}"),  # (NumPy 1 writes -1.0)
@@ -333,6 +341,19 @@ def test_a_class_that_breaks_the_protocol_is_one_error_line(tmp_path, monkeypatc
     status, err = on_slips(tmp_path, monkeypatch, capsys, cls, "record", "--episodes", "5", "-o", "t.jsonl")
     assert status == 1 and err == f"error: simulator 'slips:{cls}': {expected}\n"
     assert sorted(p.name for p in tmp_path.iterdir() if p.name != "__pycache__") == ["slips.py"]
+
+
+def test_a_class_whose_seed_does_not_fix_its_ticks_is_told_before_record_runs(tmp_path, monkeypatch, capsys):
+    """The same seed gave another trace every time, without a word: two short runs from the
+    seed now tell it, and a class seeded as the docs say is not warned."""
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "GlobalRandom", "record", "--episodes", "5", "-o", "t.jsonl",
+                           "--quiet")
+    assert status == 0 and err.startswith(
+        "warning: simulator 'slips:GlobalRandom': two runs from reset(seed=0) with the same actions differ at tick ")
+    assert err.endswith("it draws from a random stream its seed does not restart (the random module's own?), so "
+                        "the same seed will not give the same trace again\n") and err.count("\n") == 1
+    assert on_slips(tmp_path, monkeypatch, capsys, "Corridor", "record", "--episodes", "5", "-o", "t.jsonl",
+                    "--quiet") == (0, "")
 
 
 @pytest.mark.parametrize("suffix", ["jsonl", "csv"])
