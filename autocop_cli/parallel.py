@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import logging
 import os
+import sys
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from functools import partial
@@ -38,6 +39,25 @@ FollowResult = TypeVar("FollowResult")
 Progress = Callable[[int, int], None]
 
 
+WARNING_TOPIC = "autocop-warning"  # what a task on a worker says to the command, as it runs
+
+
+def tell_command(text: str) -> bool:
+    """Say ``text`` to the command that submitted the running task, when it runs on a Dask
+    worker (``Engine.hear`` passes it on as it comes); False elsewhere (a task in the command's
+    own process has the command's callbacks)."""
+    if "distributed" not in sys.modules:  # (no worker imports nothing of Dask)
+        return False
+    from distributed import get_worker
+
+    try:
+        worker = get_worker()
+    except ValueError:  # not in a worker
+        return False
+    worker.log_event(WARNING_TOPIC, text)
+    return True
+
+
 class Engine:
     """The serial engine: each task in turn, in this process."""
 
@@ -49,6 +69,10 @@ class Engine:
     def located(self, path: str | os.PathLike[str]) -> str:
         """``path`` as a task of this engine opens it: as it is, here."""
         return os.fspath(path)
+
+    def hear(self, on_warning: Callable[[str], None]) -> None:
+        """Pass on to ``on_warning`` what the tasks say as they run (``tell_command``). A task
+        here calls the command's own callbacks instead."""
 
     def map(self, task: Callable[[Item], Result], items: Sequence[Item], on_done: Progress | None = None) -> list[Result]:
         results = []
@@ -101,6 +125,9 @@ class DaskEngine(Engine):
         """``path`` as a worker opens it: absolute, since a worker's working folder may be
         another than this command's (a ``dask worker`` started elsewhere)."""
         return os.path.abspath(path)
+
+    def hear(self, on_warning: Callable[[str], None]) -> None:
+        self.client.subscribe_topic(WARNING_TOPIC, lambda event: on_warning(event[1]))  # event: (time, text)
 
     def map(self, task: Callable[[Item], Result], items: Sequence[Item], on_done: Progress | None = None) -> list[Result]:
         return self._results(self.client.map(_portable(task), list(items), pure=False), on_done)

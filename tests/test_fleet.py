@@ -294,6 +294,48 @@ def test_a_class_of_your_own_runs_on_workers_with_the_serial_bytes(tmp_path):
         assert (tmp_path / f"{name}.serial").read_bytes() == (tmp_path / f"{name}.dask").read_bytes(), name
 
 
+LONG = '''
+class Long:
+    """A walk on 0..4 whose episodes end after 150,000 ticks: long enough to be warned of."""
+
+    actions = ["left", "right"]
+    episodic = True
+
+    def reset(self, seed=None, state=None):
+        self.t, self.x = 0, 0 if state is None else state[0]
+        return (self.x,), {}
+
+    def step(self, action):
+        self.t += 1
+        self.x = max(0, min(4, self.x + (1 if action in (1, "right") else -1)))
+        return (self.x,), -1.0, self.t == 150_000, False, {}
+'''
+
+
+def test_a_run_on_a_worker_says_as_it_runs_that_an_episode_may_never_end(tmp_path):
+    """In the command's process a long episode is warned of as it runs; a worker could not call
+    back, and an evaluation whose episodes never end hung there without a word. The workers'
+    runs now tell the command (a Dask event), which warns as they do."""
+    (tmp_path / "longw.py").write_text(LONG)
+    sim = ("--sim", "longw:Long")
+    for args in (("record", *sim, "--ticks", "20000", "-o", "t.jsonl"),
+                 ("mine", "t.jsonl", *sim, "--goal-state", "4", "-o", "o.yaml"),
+                 ("learn", "o.yaml", *sim, "--decisions", "5000", "--decision-cost", "1", "-o", "a.yaml"),
+                 ("generate", "a.yaml", "--lang", "py", *sim)):
+        done = autocop(*args, "--quiet", cwd=tmp_path)
+        assert done.returncode == 0, (args, done.stderr)
+    done = autocop("evaluate", *sim, "--adaptations", "py", "--episodes", "1", "--seeds", "2", "--workers", "2",
+                   "--json", "e.json", "--quiet", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    said = ("episode 1 has run over 100,000 ticks without ending: if this environment's episodes never end, stop "
+            "(Ctrl-C) and run again with --max-ticks N to truncate each after N ticks, or give a budget of --decisions N")
+    assert sorted(done.stderr.splitlines()) == sorted([  # (in the order the workers said them)
+        "running on Dask local cluster (2 worker processes)",
+        *(f"warning: seed {seed}, {arm} arm: {said}" for seed in (1, 2) for arm in ("atomic", "Auto-COP"))])
+    assert json.loads((tmp_path / "e.json").read_text())["notes"][0].startswith(
+        "4 run(s) had an episode of over 100,000 ticks (the first: seed 1, atomic arm)")
+
+
 def test_seeds_are_cut_into_contiguous_runs_one_per_worker():
     from autocop_cli.runtime.evaluate import _contiguous
 

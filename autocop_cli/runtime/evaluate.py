@@ -36,7 +36,7 @@ from typing import Any
 from autocop_cli.agent import LONG_EPISODE, check_seed, load_qtable
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, sha256_file
-from autocop_cli.parallel import Engine
+from autocop_cli.parallel import Engine, tell_command
 from autocop_cli.runtime.actuator import make_agent
 from autocop_cli.runtime.control import (
     DEFAULT_DECISIONS,
@@ -187,7 +187,7 @@ def evaluate(
     adaptations open-loop (``--no-interrupt``). ``max_ticks`` truncates every episode after that
     many ticks (default: the cap the Q-table was learned with, ``control.episode_cap``); without
     a cap, an episode that runs ``LONG_EPISODE`` ticks is told to ``on_warning`` as it happens
-    (in this process) and noted in the evaluation.
+    (from a worker through ``Engine.hear``) and noted in the evaluation.
     """
     if decision_cost is not None and not 0.0 <= decision_cost < math.inf:  # NaN fails too
         raise AutocopError(f"decision_cost: expected a number >= 0, got {decision_cost!r}")
@@ -204,6 +204,8 @@ def evaluate(
         if progress is not None:
             progress(seed - first_seed + 1, seeds)
 
+    if on_warning is not None and not runner.in_process:
+        runner.hear(on_warning)  # what the seeds' runs on workers say, as they say it
     task = partial(run_seeds, on_seed=on_seed, on_warning=on_warning) if runner.in_process else run_seeds
     finished = runner.map(task, runs, None if runner.in_process or progress is None else (
         lambda done, total: progress(done * seeds // total, seeds)  # runs of seeds finish whole
@@ -378,8 +380,8 @@ def run_seeds(
 ) -> SeedFigures:
     """Both arms on each seed of ``run``: the atomic policy alone, then with the adaptations
     loaded from ``run.folder`` (a task of ``evaluate``; a worker builds its own simulator, agent
-    and runtime). An episode that may never end is told to ``on_warning`` (when this runs in the
-    caller's process) and kept in the figures."""
+    and runtime). An episode that may never end is told to ``on_warning`` (in the caller's
+    process; on a worker, to the command: ``parallel.tell_command``) and kept in the figures."""
     table = load_qtable(run.qtable)
     system = make_system(run.sim, table, run.config, run.regime)
     env = system.env
@@ -397,8 +399,11 @@ def run_seeds(
             for arm in ARMS:
                 def warn(text: str, seed: int = seed, arm: str = arm) -> None:
                     long_episodes.append((seed, arm))
+                    said = f"seed {seed}, {ARM_LABELS[arm]} arm: {text}"
                     if on_warning is not None:
-                        on_warning(f"seed {seed}, {ARM_LABELS[arm]} arm: {text}")
+                        on_warning(said)
+                    else:
+                        tell_command(said)  # on a worker: to the command, as it runs
 
                 result = control(
                     env, atomic_policy(env, table, seed, system.exploit), runtime if arm == "autocop" else None,
