@@ -29,6 +29,7 @@ from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import input_entry, is_stdout, provenance
 from autocop_cli.naming import action_warning
 from autocop_cli.sims import BUNDLED, Environment, catalog, class_file, make
+from autocop_cli.sims.base import seed_problem
 from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
 from autocop_cli.traces.writer import trace_format
@@ -171,34 +172,6 @@ class LongEpisodeWatch:
                       "--max-ticks N to truncate each after N ticks, or with --ticks N")
         if self.progress is not None:
             self.progress(ticks, episodes)
-
-
-SEED_PROBE_TICKS = 50  # ticks of each of the two runs that tell whether a seed fixes what follows
-
-
-def seed_problem(env: Environment, seed: int) -> str | None:
-    """Whether two runs from ``reset(seed=seed)``, the same actions in turn, give the same ticks;
-    what differs when they do not: an environment that draws from a random stream its seed does
-    not restart gives another trace each time, and its outputs cannot be reproduced. (The run
-    itself starts from a seeded reset after these, as it would without them.)"""
-    runs = []
-    for _ in range(2):
-        state, _ = env.reset(seed=seed)
-        ticks = [state]
-        for t in range(SEED_PROBE_TICKS):
-            state, reward, terminated, truncated, _ = env.step(t % len(env.actions))
-            ticks.append((state, reward if reward == reward else "NaN", terminated))  # (NaN != NaN: the writer refuses it)
-            if terminated or truncated:
-                break
-        runs.append(ticks)
-    first, second = runs
-    if first == second:
-        return None
-    tick = next((i for i, (a, b) in enumerate(zip(first, second)) if a != b), min(len(first), len(second)))
-    where = "their first states" if tick == 0 else f"tick {tick - 1}"
-    return (f"simulator '{env.spec}': two runs from reset(seed={seed}) with the same actions differ at {where}: it "
-            "draws from a random stream its seed does not restart (the random module's own?), so the same seed will "
-            "not give the same trace again")
 
 
 class RewardCheck:

@@ -345,7 +345,7 @@ def test_a_class_that_breaks_the_protocol_is_one_error_line(tmp_path, monkeypatc
 
 def test_a_class_whose_seed_does_not_fix_its_ticks_is_told_before_record_runs(tmp_path, monkeypatch, capsys):
     """The same seed gave another trace every time, without a word: two short runs from the
-    seed now tell it, and a class seeded as the docs say is not warned."""
+    seed now tell it, in record and online, and a class seeded as the docs say is not warned."""
     status, err = on_slips(tmp_path, monkeypatch, capsys, "GlobalRandom", "record", "--episodes", "5", "-o", "t.jsonl",
                            "--quiet")
     assert status == 0 and err.startswith(
@@ -354,6 +354,9 @@ def test_a_class_whose_seed_does_not_fix_its_ticks_is_told_before_record_runs(tm
                         "the same seed will not give the same trace again\n") and err.count("\n") == 1
     assert on_slips(tmp_path, monkeypatch, capsys, "Corridor", "record", "--episodes", "5", "-o", "t.jsonl",
                     "--quiet") == (0, "")
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "GlobalRandom", "online", "--ticks", "200", "-o", "online",
+                           "--quiet")  # online too
+    assert status == 0 and err.startswith("warning: simulator 'slips:GlobalRandom': two runs from reset(seed=0) ")
 
 
 @pytest.mark.parametrize("suffix", ["jsonl", "csv"])

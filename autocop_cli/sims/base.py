@@ -85,6 +85,34 @@ def names_goal(env: Any) -> bool:
     return getattr(env, "names_goal", None) is True or bool(env.goal_states())
 
 
+SEED_PROBE_TICKS = 50  # ticks of each of the two runs that tell whether a seed fixes what follows
+
+
+def seed_problem(env: Any, seed: int) -> str | None:
+    """Whether two runs from ``reset(seed=seed)``, the same actions in turn, give the same ticks;
+    what differs when they do not: an environment that draws from a random stream its seed does
+    not restart gives another trace each time, and its outputs cannot be reproduced. (The run
+    itself starts from a seeded reset after these, as it would without them.)"""
+    runs = []
+    for _ in range(2):
+        state, _ = env.reset(seed=seed)
+        ticks = [state]
+        for t in range(SEED_PROBE_TICKS):
+            state, reward, terminated, truncated, _ = env.step(t % len(env.actions))
+            ticks.append((state, reward if reward == reward else "NaN", terminated))  # (NaN != NaN: the writer refuses it)
+            if terminated or truncated:
+                break
+        runs.append(ticks)
+    first, second = runs
+    if first == second:
+        return None
+    tick = next((i for i, (a, b) in enumerate(zip(first, second)) if a != b), min(len(first), len(second)))
+    where = "their first states" if tick == 0 else f"tick {tick - 1}"
+    return (f"simulator '{env.spec}': two runs from reset(seed={seed}) with the same actions differ at {where}: it "
+            "draws from a random stream its seed does not restart (the random module's own?), so the same seed will "
+            "not give the same trace again")
+
+
 def action_index(actions: list[str], action: int | str) -> int:
     """The index of ``action`` (a name or an index) in ``actions``; an unknown one is an error."""
     if isinstance(action, str):
