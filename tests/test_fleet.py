@@ -319,19 +319,22 @@ def test_a_run_on_a_worker_says_as_it_runs_that_an_episode_may_never_end(tmp_pat
     (tmp_path / "longw.py").write_text(LONG)
     sim = ("--sim", "longw:Long")
     for args in (("record", *sim, "--ticks", "20000", "-o", "t.jsonl"),
-                 ("mine", "t.jsonl", *sim, "--goal-state", "4", "-o", "o.yaml"),
-                 ("learn", "o.yaml", *sim, "--decisions", "5000", "--decision-cost", "1", "-o", "a.yaml"),
-                 ("generate", "a.yaml", "--lang", "py", *sim)):
+                 ("mine", "t.jsonl", *sim, "--goal-state", "4", "-o", "options.yaml"),
+                 ("learn", "options.yaml", *sim, "--decisions", "5000", "--decision-cost", "1"),
+                 ("generate", "adaptations.yaml", "--lang", "py", *sim)):
         done = autocop(*args, "--quiet", cwd=tmp_path)
         assert done.returncode == 0, (args, done.stderr)
-    done = autocop("evaluate", *sim, "--adaptations", "py", "--episodes", "1", "--seeds", "2", "--workers", "2",
-                   "--json", "e.json", "--quiet", cwd=tmp_path)
-    assert done.returncode == 0, done.stderr
     said = ("episode 1 has run over 100,000 ticks without ending: if this environment's episodes never end, stop "
             "(Ctrl-C) and run again with --max-ticks N to truncate each after N ticks, or give a budget of --decisions N")
-    assert sorted(done.stderr.splitlines()) == sorted([  # (in the order the workers said them)
-        "running on Dask local cluster (2 worker processes)",
-        *(f"warning: seed {seed}, {arm} arm: {said}" for seed in (1, 2) for arm in ("atomic", "Auto-COP"))])
+    warnings = [f"warning: seed {seed}, {arm} arm: {said}" for seed in (1, 2) for arm in ("atomic", "Auto-COP")]
+    on_workers = ["running on Dask local cluster (2 worker processes)"]
+    evaluation = ("evaluate", *sim, "--adaptations", "py", "--episodes", "1", "--seeds", "2", "--quiet")
+    for flags, said_first in ((("--workers", "2", "--json", "e.json"), on_workers),
+                              (("--sweep", "alpha=0.1"), []),  # a sweep's evaluations, here and on workers
+                              (("--sweep", "alpha=0.1", "--workers", "2"), on_workers)):
+        done = autocop(*evaluation, *flags, cwd=tmp_path)
+        assert done.returncode == 0, done.stderr
+        assert sorted(done.stderr.splitlines()) == sorted(said_first + warnings), flags  # (as the workers say them)
     assert json.loads((tmp_path / "e.json").read_text())["notes"][0].startswith(
         "4 run(s) had an episode of over 100,000 ticks (the first: seed 1, atomic arm)")
 

@@ -625,6 +625,7 @@ def sweep(
     episodes: int | None = None,
     progress: Callable[[int, int], None] | None = None,
     engine: Engine | None = None,
+    on_warning: Callable[[str], None] | None = None,
 ) -> Sweep:
     """Learn again with each value of the learning parameter ``parameter`` (a field of
     ``learning.LearnParams``) from the options the adaptations of ``adaptations_dir`` were
@@ -635,7 +636,8 @@ def sweep(
     The cells are tasks of ``engine`` (default: here, in turn): per value one learning
     (``learn_value``), then per seed one evaluation of both arms (``evaluate_seed``) that
     depends on it alone. Every cell is a pure function of its value and seed, so the sweep is
-    the same whatever ran it. ``progress(done, tasks)`` is told as the tasks finish."""
+    the same whatever ran it. ``progress(done, tasks)`` is told as the tasks finish, and
+    ``on_warning`` of an episode that may never end, as in ``evaluate``."""
     from dataclasses import fields, replace
 
     from autocop_cli.learning import LearnParams, read_adaptations
@@ -668,7 +670,13 @@ def sweep(
                                None if start_from is None else runner.located(start_from), params))
     seed_list = list(range(first_seed, first_seed + seeds))
     runs = [SeedRun(sim, "", "", None, (seed,), decisions, episodes) for seed in seed_list]  # the folder: the task's
-    done = runner.map_then(learn_value, cells, evaluate_seed, [runs] * len(cells), progress)
+    evaluate_one = evaluate_seed
+    if on_warning is not None:
+        if runner.in_process:
+            evaluate_one = partial(evaluate_seed, on_warning=on_warning)
+        else:
+            runner.hear(on_warning)
+    done = runner.map_then(learn_value, cells, evaluate_one, [runs] * len(cells), progress)
 
     result = Sweep(sim, parameter, False, list(values), [], [])
     for cell, (learned_value, figures) in zip(cells, done):
@@ -741,12 +749,13 @@ def learn_value(cell: LearnCell) -> Learned:
     return Learned(len(result.adaptations), len(result.rejected), files)
 
 
-def evaluate_seed(learned: Learned, run: SeedRun) -> SeedFigures:
+def evaluate_seed(learned: Learned, run: SeedRun, on_warning: Callable[[str], None] | None = None) -> SeedFigures:
     """Both arms on ``run``'s seed with what ``learned`` holds (a task of ``sweep``)."""
     from dataclasses import replace
 
     with learned.unpacked() as folder:
-        return run_seeds(replace(run, folder=str(module_folder(folder)), qtable=str(find_qtable(folder))))
+        return run_seeds(replace(run, folder=str(module_folder(folder)), qtable=str(find_qtable(folder))),
+                         on_warning=on_warning)
 
 
 def _value(value: Any) -> str:
