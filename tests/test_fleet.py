@@ -334,7 +334,8 @@ def test_a_run_on_a_worker_says_as_it_runs_that_an_episode_may_never_end(tmp_pat
                               (("--sweep", "alpha=0.1", "--workers", "2"), on_workers)):
         done = autocop(*evaluation, *flags, cwd=tmp_path)
         assert done.returncode == 0, done.stderr
-        assert sorted(done.stderr.splitlines()) == sorted(said_first + warnings), flags  # (as the workers say them)
+        labelled = [w.replace("warning: ", "warning: alpha=0.1, ") if "--sweep" in flags else w for w in warnings]
+        assert sorted(done.stderr.splitlines()) == sorted(said_first + labelled), flags  # (as the workers say them)
     assert json.loads((tmp_path / "e.json").read_text())["notes"][0].startswith(
         "4 run(s) had an episode of over 100,000 ticks (the first: seed 1, atomic arm)")
 

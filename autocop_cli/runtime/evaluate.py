@@ -361,6 +361,7 @@ class SeedRun:
     regime: str = "final"  # see control.make_system
     interrupt: bool = True  # False: the adaptations run open-loop
     max_ticks: int | None = None  # the episode cap; None: the Q-table's (control.episode_cap)
+    label: str = ""  # what its warnings start with (a sweep's value)
 
 
 @dataclass
@@ -399,7 +400,7 @@ def run_seeds(
             for arm in ARMS:
                 def warn(text: str, seed: int = seed, arm: str = arm) -> None:
                     long_episodes.append((seed, arm))
-                    said = f"seed {seed}, {ARM_LABELS[arm]} arm: {text}"
+                    said = f"{run.label}seed {seed}, {ARM_LABELS[arm]} arm: {text}"
                     if on_warning is not None:
                         on_warning(said)
                     else:
@@ -676,7 +677,8 @@ def sweep(
             evaluate_one = partial(evaluate_seed, on_warning=on_warning)
         else:
             runner.hear(on_warning)
-    done = runner.map_then(learn_value, cells, evaluate_one, [runs] * len(cells), progress)
+    follows = [[replace(run, label=f"{parameter}={_value(value)}, ") for run in runs] for value in values]
+    done = runner.map_then(learn_value, cells, evaluate_one, follows, progress)
 
     result = Sweep(sim, parameter, False, list(values), [], [])
     for cell, (learned_value, figures) in zip(cells, done):
