@@ -46,7 +46,7 @@ def tell_command(text: str) -> bool:
     """Say ``text`` to the command that submitted the running task, when it runs on a Dask
     worker (``Engine.hear`` passes it on as it comes); False elsewhere (a task in the command's
     own process has the command's callbacks)."""
-    if "distributed" not in sys.modules:  # (no worker imports nothing of Dask)
+    if "distributed" not in sys.modules:  # (a process that imported nothing of Dask is no worker)
         return False
     from distributed import get_worker
 
