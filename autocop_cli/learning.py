@@ -106,7 +106,7 @@ from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of,
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, context_or_none, is_context_name, text_problem, unnamed_warning
 from autocop_cli.states import check_file_kinds, check_states_like
-from autocop_cli.sims import catalog, class_file, make
+from autocop_cli.sims import catalog, class_file, make, tell_seed_problem
 from autocop_cli.stats import Summary, summarize
 from autocop_cli.tables import text_table
 
@@ -1499,6 +1499,7 @@ def learn_file(
     if start_from is not None:
         start = load_qtable(start_from)
         check_generation_of(start_from, start.provenance)  # not a Q-table of a crashed run
+    tell_seed_problem(env, params.seed, on_warning)  # as record does: the same seed, the same files?
     result = learn(options, env, params, adaptations_in_force, start, progress=progress, on_warning=on_warning)
 
     output = Path(output)

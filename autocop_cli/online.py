@@ -136,8 +136,8 @@ from autocop_cli.naming import context_or_none
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.runtime.actuator import check_budget
 from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock, run_adaptation
-from autocop_cli.sims import BUNDLED, NO_INFO, class_file, make, unregistered
-from autocop_cli.sims.base import reduce_random, seed_problem
+from autocop_cli.sims import NO_INFO, class_file, make, tell_seed_problem, unregistered
+from autocop_cli.sims.base import reduce_random
 from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
 
@@ -990,10 +990,7 @@ def online(
         timeline_format(timeline)
     _check_changes(changes, steps)
     env = make(sim, config, schedule=[c.document() for c in changes], **goal_params(sim, goals))
-    if on_problem is not None and env.spec not in BUNDLED:  # as record does: the same seed, the same files?
-        differs = seed_problem(env, seed)
-        if differs is not None:
-            on_problem(differs)
+    tell_seed_problem(env, seed, on_problem)
     problems = [PYTHON.method_problem(a) for a in env.actions]
     if any(problems):
         bad = next(a for a, p in zip(env.actions, problems) if p)

@@ -28,8 +28,7 @@ from autocop_cli.agent import LONG_EPISODE, QParams, TrainResult, check_seed, hy
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import input_entry, is_stdout, provenance
 from autocop_cli.naming import action_warning
-from autocop_cli.sims import BUNDLED, Environment, catalog, class_file, make
-from autocop_cli.sims.base import seed_problem
+from autocop_cli.sims import BUNDLED, Environment, catalog, class_file, make, tell_seed_problem
 from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
 from autocop_cli.traces.writer import trace_format
@@ -101,10 +100,7 @@ def record(
         named = [action for action in env.actions if isinstance(action, str)]  # the writer refuses the others
         for warning in filter(None, map(action_warning, named)):
             on_problem(warning)
-        if env.spec not in BUNDLED:
-            differs = seed_problem(env, seed)
-            if differs is not None:
-                on_problem(differs)
+    tell_seed_problem(env, seed, on_problem)
     if params is None:
         params = hyperparams_for(env.spec, user_file=hyperparams_file)
     if steps is None and episodes is None:

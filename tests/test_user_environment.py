@@ -284,7 +284,13 @@ class SensorFails(Corridor):
         raise ValueError("sensor offline")
 
 
-class CompleteListState(Corridor):  # every optional method: autocop runs it unwrapped
+class LateListValue(Corridor):  # past the first step: a state whose value is a list
+    def step(self, action):
+        state, reward, terminated, truncated, info = super().step(action)
+        return (state if self.x < 2 else ([self.x],)), reward, terminated, truncated, info
+
+
+class CompleteListState(Corridor):  # every optional method: checked all the same
     spec = "slips:CompleteListState"
     episodic = True
     metrics = {}
@@ -343,15 +349,26 @@ def test_a_class_that_breaks_the_protocol_is_one_error_line(tmp_path, monkeypatc
     assert sorted(p.name for p in tmp_path.iterdir() if p.name != "__pycache__") == ["slips.py"]
 
 
-def test_a_class_whose_seed_does_not_fix_its_ticks_is_told_before_record_runs(tmp_path, monkeypatch, capsys):
-    """The same seed gave another trace every time, without a word: two short runs from the
-    seed now tell it, in record and online, and a class seeded as the docs say is not warned."""
-    status, err = on_slips(tmp_path, monkeypatch, capsys, "GlobalRandom", "record", "--episodes", "5", "-o", "t.jsonl",
-                           "--quiet")
+def test_a_class_whose_seed_does_not_fix_its_ticks_is_told_before_a_command_runs_it(tmp_path, monkeypatch, capsys):
+    """The same seed gave another trace, other Q-values, arms that met other chance events,
+    without a word: two short runs from the seed now tell it, in record, learn, evaluate and
+    online, and a class seeded as the docs say is not warned."""
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "GlobalRandom", "record", "--episodes", "20", "-o", "t.jsonl",
+                           "--max-ticks", "30", "--quiet")
     assert status == 0 and err.startswith(
         "warning: simulator 'slips:GlobalRandom': two runs from reset(seed=0) with the same actions differ at tick ")
     assert err.endswith("it draws from a random stream its seed does not restart (the random module's own?), so "
-                        "the same seed will not give the same trace again\n") and err.count("\n") == 1
+                        "the same seed will not give the same outputs again\n") and err.count("\n") == 1
+    assert on_slips(tmp_path, monkeypatch, capsys, "GlobalRandom", "mine", "t.jsonl", "--quiet")[0] == 0
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "GlobalRandom", "learn", "options.yaml", "--episodes", "20",
+                           "--quiet")
+    assert status == 0 and err.startswith("warning: simulator 'slips:GlobalRandom': two runs from reset(seed=0) ")
+    assert err.count("two runs from reset") == 1
+    assert on_slips(tmp_path, monkeypatch, capsys, "GlobalRandom", "generate", "adaptations.yaml", "--lang", "py",
+                    "--no-interrupt")[0] == 0  # (its reset ignores the state: no paths)
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "GlobalRandom", "evaluate", "--adaptations", ".",
+                           "--seeds", "2", "--episodes", "5", "--quiet")
+    assert status == 0 and err.startswith("warning: simulator 'slips:GlobalRandom': two runs from reset(seed=1) ")
     assert on_slips(tmp_path, monkeypatch, capsys, "Corridor", "record", "--episodes", "5", "-o", "t.jsonl",
                     "--quiet") == (0, "")
     status, err = on_slips(tmp_path, monkeypatch, capsys, "GlobalRandom", "online", "--ticks", "200", "-o", "online",
@@ -432,12 +449,21 @@ def test_online_resume_of_your_own_class_takes_it_from_the_command_line(user_fol
         assert (user_folder / "on" / name).read_bytes() == (user_folder / "whole" / name).read_bytes(), name
 
 
-def test_an_internal_error_while_a_named_class_runs_points_at_the_protocol(tmp_path, monkeypatch, capsys):
-    """A class with every method is run as it is (no check of its first step): a slip in it
-    fails inside autocop, and the line says which class ran and what to check."""
+def test_a_class_that_defines_the_whole_protocol_is_checked_too(tmp_path, monkeypatch, capsys):
+    """Defining every optional method does not skip the checks: the slip is one line naming the
+    class, as it is for a class that leaves methods out."""
     status, err = on_slips(tmp_path, monkeypatch, capsys, "CompleteListState", "record", "--episodes", "5", "-o", "t.jsonl")
-    assert status == 1 and err.startswith("error: internal error (TypeError: ")
-    assert err.endswith(") while running slips:CompleteListState: check that it follows the environment protocol "
+    assert status == 1 and err == ("error: simulator 'slips:CompleteListState': expected reset() to return a state that "
+                                   "is a non-empty tuple of Python ints, booleans or strings, got [0]\n")
+    assert not (tmp_path / "t.jsonl").exists()
+
+
+def test_an_internal_error_while_a_named_class_runs_points_at_the_protocol(tmp_path, monkeypatch, capsys):
+    """What the checks cannot see (a list in a state after the first step) fails inside autocop,
+    and the line says which class ran and what to check."""
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "LateListValue", "record", "--episodes", "5", "-o", "t.jsonl")
+    assert status == 1 and err.startswith("error: internal error (")
+    assert err.endswith(") while running slips:LateListValue: check that it follows the environment protocol "
                         "(docs/gymnasium.md, 'Your own environment'); run again with --debug for the traceback\n")
     assert not (tmp_path / "t.jsonl").exists()
 

@@ -51,7 +51,7 @@ from autocop_cli.runtime.control import (
     module_folder,
 )
 from autocop_cli.runtime.loader import AdaptationRuntime
-from autocop_cli.sims import catalog, class_file
+from autocop_cli.sims import catalog, class_file, tell_seed_problem
 from autocop_cli.stats import Summary, summarize, summarize_counts
 from autocop_cli.tables import text_table
 
@@ -192,6 +192,7 @@ def evaluate(
     if decision_cost is not None and not 0.0 <= decision_cost < math.inf:  # NaN fails too
         raise AutocopError(f"decision_cost: expected a number >= 0, got {decision_cost!r}")
     plan = _plan(sim, adaptations_dir, seeds, first_seed, decisions, episodes, qtable, config, regime, max_ticks)
+    tell_seed_problem(plan.system.env, first_seed, on_warning)  # the arms meet the same chance events only if it fixes them
     runner = engine or Engine()
     runs = [
         SeedRun(sim, runner.located(plan.folder), runner.located(plan.qtable),

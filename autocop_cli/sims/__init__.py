@@ -29,7 +29,7 @@ import inspect
 import os
 import re
 import sys
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -45,6 +45,7 @@ from autocop_cli.sims.base import (
     event_info,
     load_params,
     params_document,
+    seed_problem,
 )
 from autocop_cli.sims.driving import DrivingEnv, DrivingParams
 from autocop_cli.sims.warehouse import WarehouseEnv, WarehouseParams
@@ -56,7 +57,7 @@ EXPECTED = "driving, warehouse, gymnasium:ID or package.module:Class"
 __all__ = [
     "BUNDLED", "NO_INFO", "DrivingEnv", "DrivingParams", "Environment", "RandomStream", "State",
     "WarehouseEnv", "WarehouseParams", "action_index", "check_name", "check_sim", "event_info",
-    "import_class", "load_params", "make", "params_document", "unregistered",
+    "import_class", "load_params", "make", "params_document", "tell_seed_problem", "unregistered",
 ]
 
 _CLASS_PATH = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*:[A-Za-z_][A-Za-z0-9_]*\Z")
@@ -206,6 +207,17 @@ def make(
     return env
 
 
+def tell_seed_problem(env: Any, seed: int, on_problem: Callable[[str], None] | None) -> None:
+    """Tell ``on_problem`` when two short runs of ``env`` from ``reset(seed=seed)`` differ
+    (``base.seed_problem``): the commands whose outputs the seed fixes (record, learn,
+    evaluate, online) warn before they run. Bundled simulators are not probed: their seeds
+    fix their ticks."""
+    if on_problem is not None and env.spec not in BUNDLED:
+        differs = seed_problem(env, seed)
+        if differs is not None:
+            on_problem(differs)
+
+
 def _schedule(schedule: Any) -> list[Mapping[str, Any]]:
     """A schedule as ``describe()`` gives it: a list of ``{tick, param, value}``."""
     changes = list(schedule or ())
@@ -288,12 +300,14 @@ def _user_env(spec: str, cls: type, config: Any, params: Mapping[str, Any]) -> E
     missing = [name for name in ("actions", "reset", "step") if not hasattr(env, name)]
     if missing:
         raise AutocopError(f"simulator '{spec}': expected an environment, missing {', '.join(missing)}")
-    return env if isinstance(env, Environment) else _Completed(env, spec, described)
+    return _Completed(env, spec, described)
 
 
 class _Completed:
-    """A user's environment with neutral defaults for what it does not define.
+    """A user's environment, checked, with neutral defaults for what it does not define.
 
+    Every class is wrapped, one that defines the whole protocol too: a slip there (a list for a
+    state, a NumPy reward) is then one line naming the class, not an error deep in the learner.
     ``reset`` and ``step`` check the first reset and the first step (below), then are the user's
     own bound methods. Every default is a module function or a method, not a lambda: the online
     loop pickles the environment for ``--resume``.
@@ -316,7 +330,8 @@ class _Completed:
         self.is_goal = getattr(env, "is_goal", _no_goal)
         self.goal_event = getattr(env, "goal_event", _no_goal_event)
         self.goal_states = self._checked_goal_states if hasattr(env, "goal_states") else _no_goal_states
-        self.names_goal = self.goal_event is not _no_goal_event or self.is_goal is not _no_goal  # sims.base.names_goal
+        self.names_goal = (getattr(env, "names_goal", None) is True  # sims.base.names_goal
+                           or self.goal_event is not _no_goal_event or self.is_goal is not _no_goal)
         self.describe = self._checked_describe if hasattr(env, "describe") else self._described
         if hasattr(env, "schedule_change"):
             self.schedule_change = env.schedule_change

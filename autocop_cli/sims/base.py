@@ -110,7 +110,7 @@ def seed_problem(env: Any, seed: int) -> str | None:
     where = "their first states" if tick == 0 else f"tick {tick - 1}"
     return (f"simulator '{env.spec}': two runs from reset(seed={seed}) with the same actions differ at {where}: it "
             "draws from a random stream its seed does not restart (the random module's own?), so the same seed will "
-            "not give the same trace again")
+            "not give the same outputs again")
 
 
 def action_index(actions: list[str], action: int | str) -> int:
