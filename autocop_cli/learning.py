@@ -106,7 +106,7 @@ from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of,
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, context_or_none, is_context_name, text_problem, unnamed_warning
 from autocop_cli.states import check_file_kinds, check_states_like
-from autocop_cli.sims import catalog, class_file, make, tell_seed_problem
+from autocop_cli.sims import catalog, class_file, environment, make, tell_seed_problem
 from autocop_cli.stats import Summary, summarize
 from autocop_cli.tables import text_table
 
@@ -409,24 +409,48 @@ def learn(
     options: OptionSet,
     env: Any,
     params: LearnParams,
-    adaptations_in_force: Mapping[str, Sequence[str]] | None = None,
-    start_from: QTable | None = None,
+    adaptations_in_force: Mapping[str, Sequence[str]] | AdaptationsFile | str | os.PathLike[str] | None = None,
+    start_from: QTable | str | os.PathLike[str] | None = None,
     path_of: Callable[[State, Sequence[int | str]], tuple[State, ...] | None] | None = None,
     progress: Callable[[int, int], None] | None = None,
     on_warning: Callable[[str], None] | None = None,
 ) -> LearnResult:
     """SMDP Q-learning over atomic actions and mined options (module docstring), then selection.
 
-    ``start_from`` continues from an earlier Q-table (same actions): its atomic and option values
-    replace the starting ones where it has them. ``path_of(state, actions)`` is the path an
+    ``adaptations_in_force`` expands the adaptation tokens of options: ``{context: actions}``,
+    an ``AdaptationsFile`` (``read_adaptations``) or the path of one. ``start_from`` continues
+    from an earlier Q-table (same actions), a ``QTable`` or its file: its atomic and option
+    values replace the starting ones where it has them. ``path_of(state, actions)`` is the path an
     option expects (default: ``path_finder(env)``, its replay). ``progress(done, budget)`` is
     told the decisions (or episodes, for a budget of episodes) done so far at each point of the
     learning curve: every episode, or every 1000 ticks. ``on_warning(message)`` hears, as
     learning goes on, of an episode that has run ``LONG_EPISODE`` ticks without ending (no
     ``max_ticks``): an environment whose episodes never end would keep learning going silently.
     """
+    env = environment(env)  # an object of a class of your own, completed as make() completes one
+    adaptations_in_force = _in_force(adaptations_in_force)
+    start_from = _start(start_from)
     with _collector_spared() as built:
         return _learn(options, env, params, adaptations_in_force, start_from, path_of, progress, on_warning, built)
+
+
+def _in_force(given: Mapping[str, Sequence[str]] | AdaptationsFile | str | os.PathLike[str] | None,
+              ) -> Mapping[str, Sequence[str]] | None:
+    """The adaptations in force as ``{context: actions}``, from any of the forms ``learn`` takes."""
+    if isinstance(given, (str, os.PathLike)):
+        given = read_adaptations(given)
+    if isinstance(given, AdaptationsFile):
+        return {a.context: a.actions for a in given.adaptations}
+    return given
+
+
+def _start(given: QTable | str | os.PathLike[str] | None) -> QTable | None:
+    """The Q-table learning starts from, read when a file is named (not one of a crashed run)."""
+    if not isinstance(given, (str, os.PathLike)):
+        return given
+    table = load_qtable(given)
+    check_generation_of(given, table.provenance)
+    return table
 
 
 def _learn(
@@ -1472,9 +1496,6 @@ def learn_file(
         overridden = read_config(config)  # a bad file is reported here, before anything is built
         base = {k: v for k, v in base.items() if k not in overridden}
     env = make(name, config, **base)
-    adaptations_in_force = None
-    if in_force is not None:
-        adaptations_in_force = {a.context: a.actions for a in read_adaptations(in_force).adaptations}
 
     mined = options.provenance.get("parameters")
     recorded_hyperparams = mined.get("hyperparams") if isinstance(mined, dict) else None
@@ -1495,12 +1516,8 @@ def learn_file(
         episodes=None if episodes == math.inf else int(episodes),
         decision_cost=decision_cost(env, params),
     )
-    start = None
-    if start_from is not None:
-        start = load_qtable(start_from)
-        check_generation_of(start_from, start.provenance)  # not a Q-table of a crashed run
     tell_seed_problem(env, params.seed, on_warning)  # as record does: the same seed, the same files?
-    result = learn(options, env, params, adaptations_in_force, start, progress=progress, on_warning=on_warning)
+    result = learn(options, env, params, in_force, start_from, progress=progress, on_warning=on_warning)
 
     output = Path(output)
     qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")

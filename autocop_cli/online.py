@@ -107,6 +107,7 @@ import re
 import signal
 import threading
 import time
+import types
 from collections.abc import Callable, Collection, Iterable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -137,7 +138,7 @@ from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.runtime.actuator import check_budget
 from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock, run_adaptation
 from autocop_cli.sims import NO_INFO, class_file, make, tell_seed_problem, unregistered
-from autocop_cli.sims.base import reduce_random
+from autocop_cli.sims.base import reduce_info, reduce_random
 from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
 
@@ -1288,8 +1289,10 @@ class _Loop:
             }
             buffer = io.BytesIO()
             pickler = pickle.Pickler(buffer, protocol=pickle.HIGHEST_PROTOCOL)
-            # a simulator keeps its RandomStream's random() alone: pickled where it stands
-            pickler.dispatch_table = {**copyreg.dispatch_table, type(self.stream.random): reduce_random}
+            # a simulator keeps its RandomStream's random() alone: pickled where it stands; and
+            # Gymnasium's adapter, its ticks' read-only infos
+            pickler.dispatch_table = {**copyreg.dispatch_table, type(self.stream.random): reduce_random,
+                                      types.MappingProxyType: reduce_info}
             pickler.dump(state)
             return buffer.getvalue()
         finally:

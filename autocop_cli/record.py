@@ -28,7 +28,7 @@ from autocop_cli.agent import LONG_EPISODE, QParams, TrainResult, check_seed, hy
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import input_entry, is_stdout, provenance
 from autocop_cli.naming import action_warning
-from autocop_cli.sims import BUNDLED, Environment, catalog, class_file, make, tell_seed_problem
+from autocop_cli.sims import BUNDLED, Environment, catalog, class_file, environment, make, tell_seed_problem
 from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
 from autocop_cli.traces.writer import trace_format
@@ -95,7 +95,7 @@ def record(
     check_seed(seed)
     if not isinstance(sim, str) and config is not None:
         raise AutocopError("a config applies to a simulator named by its spec, not to an environment object")
-    env = make(sim, config, **goal_params(sim, goals)) if isinstance(sim, str) else sim
+    env = make(sim, config, **goal_params(sim, goals)) if isinstance(sim, str) else environment(sim)
     if on_problem is not None:  # now, not once generate refuses them after minutes of learning
         named = [action for action in env.actions if isinstance(action, str)]  # the writer refuses the others
         for warning in filter(None, map(action_warning, named)):

@@ -405,3 +405,27 @@ def test_resume_refuses_the_flags_of_a_new_run_rather_than_ignoring_them(tmp_pat
                                "--quiet"])
     assert done.exit_code == 0, done.output
     assert not (out / "resume.pickle").exists()
+
+
+def test_a_gymnasium_run_checkpoints_and_resumes_to_the_files_of_a_run_never_stopped(tmp_path: Path, monkeypatch) -> None:
+    """``online`` on a Gymnasium environment: its checkpoint pickles the adapter (its goal rules
+    are closures and its infos read-only mappings, which pickle refused: every Gymnasium run was
+    an internal error at its first checkpoint), and a run killed at a batch and resumed ends with
+    the files of a run never killed."""
+    from autocop_cli.online import resume_online
+
+    monkeypatch.setattr("autocop_cli.online.CHECKPOINT_SHARE", 1e9)  # a checkpoint every batch
+    whole = online("gymnasium:FrozenLake-v1", 800, out=tmp_path / "whole", params=OnlineParams(batch_size=50))
+
+    def crash(record) -> None:
+        if record.batch == 4:
+            raise RuntimeError("killed")
+
+    out = tmp_path / "resumed"
+    with pytest.raises(RuntimeError):
+        online("gymnasium:FrozenLake-v1", 800, out=out, params=OnlineParams(batch_size=50), on_batch=crash,
+               checkpoint_seconds=0)
+    resumed = resume_online(out)
+    assert resumed.ticks == whole.ticks and resumed.metrics == whole.metrics
+    for name in ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json", "manifest.json"):
+        assert (out / name).read_bytes() == (tmp_path / "whole" / name).read_bytes(), name

@@ -41,7 +41,7 @@ from autocop_cli.execution import NOT_WORTH_IT, Interruption
 from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, recorded_max_ticks, sha256_file
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, LoadedAdaptation, ReloadEvent
-from autocop_cli.sims import class_file
+from autocop_cli.sims import class_file, environment
 from autocop_cli.sims.base import metric_reader, names_goal
 from autocop_cli.states import check_states_like
 
@@ -417,6 +417,7 @@ def control(
     ``interrupt=False`` runs every option open-loop (``--no-interrupt``); else the agent judges
     its options' steps by ``policy``'s Q-table (module docstring).
     """
+    env = environment(env)  # an object of a class of your own, completed as make() completes one
     with OptionClock() as clock:
         return _control(env, policy, runtime, agent, decisions, episodes, seed, check_every, on_decision, progress, clock,
                         interrupt, max_ticks, on_warning)

@@ -56,7 +56,7 @@ EXPECTED = "driving, warehouse, gymnasium:ID or package.module:Class"
 
 __all__ = [
     "BUNDLED", "NO_INFO", "DrivingEnv", "DrivingParams", "Environment", "RandomStream", "State",
-    "WarehouseEnv", "WarehouseParams", "action_index", "check_name", "check_sim", "event_info",
+    "WarehouseEnv", "WarehouseParams", "action_index", "check_name", "check_sim", "environment", "event_info",
     "import_class", "load_params", "make", "params_document", "tell_seed_problem", "unregistered",
 ]
 
@@ -207,6 +207,24 @@ def make(
     return env
 
 
+def environment(env: Any) -> Environment:
+    """``env``, an environment object a program hands to the library (``record``, ``learn``,
+    ``train_atomic``, ``control``, ``make_agent``), ready for it: autocop's own (a bundled
+    simulator, the Gymnasium adapter, what ``make`` built) as it is; an object of a class of your
+    own completed and checked as ``make`` completes the classes it builds, named by its ``spec``
+    or else ``module:Class``. That class is registered under that name, as ``import_class`` would
+    register it, so that the files those functions write (which name it) resolve to it in this
+    process; nothing is imported."""
+    cls = type(env)
+    if cls.__module__.startswith("autocop_cli.") or isinstance(env, tuple(BUNDLED.values())):
+        return env
+    own = getattr(env, "spec", None)
+    spec = own if isinstance(own, str) else f"{cls.__module__}:{cls.__qualname__}"
+    if _CLASS_PATH.match(spec) and spec not in BUNDLED and not spec.startswith("gymnasium:"):
+        IMPORTED.setdefault(spec, cls)
+    return _Completed(env, spec, {})
+
+
 def tell_seed_problem(env: Any, seed: int, on_problem: Callable[[str], None] | None) -> None:
     """Tell ``on_problem`` when two short runs of ``env`` from ``reset(seed=seed)`` differ
     (``base.seed_problem``): the commands whose outputs the seed fixes (record, learn,
@@ -297,9 +315,6 @@ def _user_env(spec: str, cls: type, config: Any, params: Mapping[str, Any]) -> E
                 raise InputError(where, "a number, string, boolean or list", line=lines.get(key), field=key, got=value)
         env = cls(**values)
         described = values
-    missing = [name for name in ("actions", "reset", "step") if not hasattr(env, name)]
-    if missing:
-        raise AutocopError(f"simulator '{spec}': expected an environment, missing {', '.join(missing)}")
     return _Completed(env, spec, described)
 
 
@@ -316,6 +331,9 @@ class _Completed:
     def __init__(self, env: Any, spec: str, params: dict[str, Any]) -> None:
         self.env = env
         self.spec = getattr(env, "spec", None) if isinstance(getattr(env, "spec", None), str) else spec
+        missing = [name for name in ("actions", "reset", "step") if not hasattr(env, name)]
+        if missing:
+            raise AutocopError(f"simulator '{self.spec}': expected an environment, missing {', '.join(missing)}")
         self.actions = list(env.actions) if isinstance(env.actions, (list, tuple)) else env.actions
         if not (isinstance(self.actions, list) and self.actions
                 and all(isinstance(name, str) and name for name in self.actions)):
@@ -323,6 +341,7 @@ class _Completed:
         if len(set(self.actions)) < len(self.actions):
             raise self._broken("actions to be distinct names", env.actions)
         self.episodic = bool(getattr(env, "episodic", True))
+        self.deterministic = bool(getattr(env, "deterministic", False))  # learning.path_finder replays once
         self.reset = self._first_reset
         self.step = self._first_step
         self._step_checked = False

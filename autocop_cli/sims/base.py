@@ -359,3 +359,18 @@ def reduce_random(random: typing.Callable[[], float]) -> tuple:
     """For a pickler's ``dispatch_table`` (method wrappers): a ``RandomStream``'s ``random``
     held on its own, as a simulator holds it, pickled where it stands."""
     return (_resumed_random, _stream_parts(random))
+
+
+def reduce_info(info: Mapping[str, Any]) -> tuple:
+    """For a pickler's ``dispatch_table``: a tick's ``info`` (a ``types.MappingProxyType``, which
+    pickle refuses) as a simulator keeps it (Gymnasium's adapter holds its goal events' and the
+    outcomes of its transitions), ``NO_INFO`` unpickled as itself: a simulator tells it by identity."""
+    return (_no_info, ()) if info is NO_INFO else (_read_only, (dict(info),))
+
+
+def _no_info() -> Mapping[str, Any]:
+    return NO_INFO
+
+
+def _read_only(items: dict[str, Any]) -> Mapping[str, Any]:
+    return types.MappingProxyType(items)

@@ -104,10 +104,7 @@ class GymnasiumEnv:
         names = list(known.actions or ()) or ([str(m) for m in meanings()] if callable(meanings) else [])
         self.actions = names if len(names) == n and len(set(names)) == n else [f"a{i}" for i in range(n)]
         self.state_names, self._radices = self._layout(known)
-        self._rules = [
-            (event_info(event), parse_rule(text, self.state_names, self.actions, f"{self.spec}: goal '{event}'"))
-            for event, text in goals.items()
-        ]
+        self._rules = self._goal_rules(goals)
         self._states: dict[int, State] = {}
         # (obs, action, reward, next obs, terminated) as the environment gave them -> the tick's
         # (next state, reward, terminated, info) as reported, the info if the tick is not truncated
@@ -119,6 +116,23 @@ class GymnasiumEnv:
         self._zero_metrics()
         self._episode_ticks = 0
         self._obs_now = self._first_observation
+
+    def _goal_rules(self, goals: Mapping[str, str]) -> list[tuple[Mapping[str, Any], Any]]:
+        """Each goal event's info and its rule (``sims.rules``), in the order given."""
+        return [
+            (event_info(event), parse_rule(text, self.state_names, self.actions, f"{self.spec}: goal '{event}'"))
+            for event, text in goals.items()
+        ]
+
+    # Pickled (the online loop's checkpoints, for ``online --resume``) without the rules, which are
+    # closures pickle refuses: they are parsed again from the goals.
+
+    def __getstate__(self) -> dict[str, Any]:
+        return {name: value for name, value in vars(self).items() if name != "_rules"}
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        vars(self).update(state)
+        self._rules = self._goal_rules(self._params["goals"])
 
     def _layout(self, known: catalog.Entry) -> tuple[tuple[str, ...], tuple[int, ...] | None]:
         """The state variables and the radices an observation decodes with (None: ``(obs,)``)."""

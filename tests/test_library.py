@@ -1,0 +1,115 @@
+"""autocop as a Python library, the way a user's own program calls it (docs/library.md): objects
+where the CLI has names, the result of one function handed straight to the next, paths as
+``str`` or ``Path``. Each test is a call a program would make that once failed with an internal
+error or gave another result than the command for the same inputs and seed."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+
+from autocop_cli import sims
+from autocop_cli.agent import load_qtable
+from autocop_cli.learning import LearnParams, learn, learn_file, path_finder, read_adaptations
+from autocop_cli.mining import mine_trace, read_options
+from autocop_cli.record import record
+from autocop_cli.runtime import atomic_policy, control
+
+EXAMPLE = Path(__file__).resolve().parent.parent / "docs" / "examples" / "thermo.py"
+SPEC = "thermo:Thermostat"
+
+
+@pytest.fixture()
+def thermo(tmp_path, monkeypatch):
+    """The docs' example class, imported by the user's program from its own folder (not named
+    to autocop by a spec): the class."""
+    (tmp_path / "thermo.py").write_text(EXAMPLE.read_text())
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", [str(tmp_path), *sys.path])
+    import thermo as module
+
+    yield module.Thermostat
+    sims.IMPORTED.pop(SPEC, None)
+    sys.modules.pop("thermo", None)
+
+
+def test_an_object_of_a_class_of_your_own_records_the_trace_its_spec_records(thermo, tmp_path):
+    """``record(Thermostat(), ...)``: the object goes through as make() completes the class (it
+    has no ``spec``: that was an AttributeError), and the trace is the one the spec records."""
+    by_object = record(thermo(), tmp_path / "object.jsonl", episodes=20, seed=3)
+    sims.IMPORTED.pop(SPEC)
+    by_spec = record(sims.import_class(SPEC), tmp_path / "spec.jsonl", episodes=20, seed=3)
+    assert by_object.sim == by_spec.sim == SPEC
+    assert (tmp_path / "object.jsonl").read_bytes() == (tmp_path / "spec.jsonl").read_bytes()
+
+
+def test_an_object_of_a_class_of_your_own_goes_through_learn_and_control(thermo, tmp_path):
+    """The pipeline a program writes with its own objects in one process: the trace that record
+    wrote names the class, and mine and learn_file resolve it (record registered the class); learn
+    and control take objects of it, with no ``spec`` of their own."""
+    record(thermo(), "t.jsonl", episodes=40, seed=0, qtable_out="q.json")
+    mine_trace("t.jsonl", "options.yaml")
+    learned = learn(read_options("options.yaml"), thermo(), LearnParams(episodes=40, seed=0, gate_rollouts=0))
+    assert learned.adaptations
+    by_file = learn_file("options.yaml", "adaptations.yaml", params=LearnParams(episodes=40, seed=0, gate_rollouts=0))
+    assert by_file.adaptations == learned.adaptations  # the library's defaults are the paper's, as the file's here
+    env = thermo()
+    result = control(env, atomic_policy(env, load_qtable("q.json"), seed=1), None, episodes=5, seed=1)
+    assert (result.sim, result.episodes) == (SPEC, 5)
+
+
+def test_an_object_that_is_no_environment_is_one_error_line(thermo):
+    from autocop_cli.errors import AutocopError
+
+    with pytest.raises(AutocopError, match="expected an environment, missing reset, step"):
+        record(type("Robot", (), {"actions": ["go"]})(), "t.jsonl", steps=10)
+
+
+def test_a_class_that_says_it_is_deterministic_is_replayed_once(tmp_path, monkeypatch):
+    """``deterministic = True`` on a class of your own (docs/library.md): make() keeps it, and
+    learning replays an option once to find its path (it was dropped by make's completion, and
+    every option was replayed three times)."""
+    (tmp_path / "one_way.py").write_text(
+        "class Line:\n"
+        "    actions = ['left', 'right']\n"
+        "    deterministic = True\n"
+        "    steps = 0\n"
+        "    def reset(self, seed=None, state=None):\n"
+        "        self.x = state[0] if state else 0\n"
+        "        return (self.x,), {}\n"
+        "    def step(self, action):\n"
+        "        Line.steps += 1\n"
+        "        self.x = min(4, self.x + 1)\n"
+        "        return (self.x,), 1.0, self.x == 4, False, {}\n"
+    )
+    monkeypatch.syspath_prepend(str(tmp_path))
+    try:
+        env = sims.make(sims.import_class("one_way:Line"))
+        assert env.deterministic is True
+        find = path_finder(env)
+        cls = sims.IMPORTED["one_way:Line"]
+        cls.steps = 0
+        assert find((0,), ("right", "right", "right")) == ((0,), (1,), (2,))
+        assert cls.steps == 2  # one replay, to the state before the last action
+    finally:
+        sims.IMPORTED.pop("one_way:Line", None)
+        sys.modules.pop("one_way", None)
+
+
+def test_learn_takes_the_files_and_the_objects_the_other_functions_give(tmp_path, monkeypatch):
+    """``learn(..., adaptations_in_force=read_adaptations(path) | path, start_from=path)``: what
+    learn_file reads for its ``in_force``/``start_from`` files, learn now reads too (a TypeError,
+    a ValueError and an AttributeError before), to the result learn_file gets from the files."""
+    monkeypatch.chdir(tmp_path)
+    record("warehouse", "w.jsonl", episodes=30, seed=0, qtable_out="q.json")
+    mine_trace("w.jsonl", "options.yaml")
+    params = LearnParams(episodes=20, seed=0, gate_rollouts=0)
+    learn_file("options.yaml", "in_force.yaml", params=params)
+    options = read_options("options.yaml")
+    by_file = learn_file(Path("options.yaml"), "a.yaml", params=params, in_force=Path("in_force.yaml"), start_from="q.json")
+    for in_force in ("in_force.yaml", Path("in_force.yaml"), read_adaptations("in_force.yaml")):
+        for start in ("q.json", Path("q.json"), load_qtable("q.json")):
+            result = learn(options, sims.make("warehouse"), by_file.params, adaptations_in_force=in_force, start_from=start)
+            assert (result.qtable.atomic, result.adaptations) == (by_file.qtable.atomic, by_file.adaptations)
