@@ -735,7 +735,6 @@ def online_command(
     written and consistent; the trace is appended batch by batch, and --resume continues a
     killed or interrupted run from its last checkpoint to the files of a run never stopped.
     """
-    from autocop_cli.agent import hyperparams_for
     from autocop_cli.fileio import check_outputs
     from autocop_cli.online import RUN_FILES, OnlineParams, default_out_dir, online, parse_change, resume_online, stop_on_interrupt
 
@@ -762,13 +761,12 @@ def online_command(
         if resume:
             result = resume_online(out, sim=sim, timeline=timeline, on_problem=terminal.warn, checkpoint_seconds=checkpoint_seconds, stop=stop)
         else:
-            chosen = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
             result = online(
                 sim, steps, out=out, changes=[parse_change(text) for text in change or []], timeline=timeline,
                 seed=seed, config=config,
-                params=OnlineParams(batch_size=batch_size, alpha=chosen.alpha, gamma=chosen.gamma,
-                                    epsilon=chosen.epsilon, epsilon_exploit=chosen.epsilon_exploit,
-                                    decision_cost=decision_cost, interrupt=not no_interrupt),
+                params=OnlineParams(batch_size=batch_size, alpha=alpha, gamma=gamma, epsilon=epsilon,
+                                    epsilon_exploit=epsilon_exploit, decision_cost=decision_cost,
+                                    interrupt=not no_interrupt),
                 on_problem=terminal.warn, on_batch=on_batch, hyperparams_file=hyperparams, goals=_goals(goal),
                 checkpoint_seconds=checkpoint_seconds, stop=stop,
             )

@@ -114,7 +114,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from autocop_cli.agent import QTable, agent_stream, check_seed, save_qtable, state_sort_key
+from autocop_cli.agent import QTable, agent_stream, check_seed, hyperparams_for, save_qtable, state_sort_key
 from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
 from autocop_cli.errors import AutocopError
 from autocop_cli.execution import stop_reason
@@ -189,15 +189,23 @@ def parse_change(text: str) -> Change:
 @dataclass(frozen=True)
 class OnlineParams:
     batch_size: int = 500  # decisions between two rounds of mining, learning and generation
-    alpha: float = 0.1
-    gamma: float = 0.6
-    epsilon: float = 0.2  # exploration: atomic ε-greedy, and pickAnOption(ε) where adapted
-    epsilon_exploit: float = 0.001  # exploration of the policy run and evaluated afterwards
+    # the hyperparameters; None: the simulator's (online's hyperparams_file, else the catalog's)
+    alpha: float | None = None
+    gamma: float | None = None
+    epsilon: float | None = None  # exploration: atomic ε-greedy, and pickAnOption(ε) where adapted
+    epsilon_exploit: float | None = None  # exploration of the policy run and evaluated afterwards
     tolerance: float = 0.05  # contenders' and in-force band's margin, relative to the largest |atomic Q|
     decision_cost: float | None = None  # η per decision; None: the simulator's default (learning)
     max_len: int = 10  # longest option mined
     min_len: int = 2  # shortest option mined
     interrupt: bool = True  # options stop where the world leaves their path (autocop_cli.execution)
+
+    def completed(self, spec: str, hyperparams_file: str | os.PathLike[str] | None = None) -> OnlineParams:
+        """These parameters, each hyperparameter left None the one in force for the simulator
+        ``spec``: ``hyperparams_file``'s, else the catalog's (``agent.hyperparams_for``), as
+        ``autocop record`` and ``autocop online`` take them."""
+        given = {name: getattr(self, name) for name in ("alpha", "gamma", "epsilon", "epsilon_exploit")}
+        return dataclasses.replace(self, **dataclasses.asdict(hyperparams_for(spec, user_file=hyperparams_file, **given)))
 
     def check(self) -> None:
         for name in ("batch_size", "max_len", "min_len"):
@@ -206,13 +214,13 @@ class OnlineParams:
                 raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
         for name, low_open in (("alpha", True), ("gamma", False), ("epsilon", False), ("epsilon_exploit", False)):
             value = getattr(self, name)
-            if not ((0.0 < value <= 1.0) if low_open else (0.0 <= value <= 1.0)):
+            if value is not None and not ((0.0 < value <= 1.0) if low_open else (0.0 <= value <= 1.0)):
                 raise AutocopError(f"{name}: expected a number in {'(0, 1]' if low_open else '[0, 1]'}, got {value!r}")
         if not (self.tolerance >= 0.0 and math.isfinite(self.tolerance)):
             raise AutocopError(f"tolerance: expected a number >= 0, got {self.tolerance!r}")
         if self.decision_cost is not None and not (self.decision_cost >= 0.0 and math.isfinite(self.decision_cost)):
             raise AutocopError(f"decision_cost: expected a number >= 0, got {self.decision_cost!r}")
-        MineParams(max_len=self.max_len, min_len=self.min_len, gamma=self.gamma)
+        MineParams(max_len=self.max_len, min_len=self.min_len)  # their bounds (gamma is checked above)
 
 
 # ---- results --------------------------------------------------------------------------------
@@ -976,15 +984,17 @@ def online(
 
     ``on_problem(message)`` hears of every module that could not be loaded or that raised, and,
     before the run, of an environment whose seed does not fix its ticks (``sims.base.seed_problem``);
-    ``on_batch(record)`` sees each timeline record as the loop runs. ``hyperparams_file`` is the
-    file ``params``' hyperparameters came from (an input of the provenance); ``goals`` (event ->
+    ``on_batch(record)`` sees each timeline record as the loop runs. The hyperparameters
+    ``params`` leaves None are ``hyperparams_file``'s, else the catalog's for the simulator
+    (``OnlineParams.completed``); the file is an input of the provenance. ``goals`` (event ->
     rule) replace a Gymnasium environment's. ``checkpoint_seconds`` is the loop time between two
     checkpoints (what ``resume_online`` continues from) at least. ``stop``: the flags of a
     ``stop_on_interrupt`` the caller entered (default: one of its own, from here to the end).
     """
-    params.check()
+    params.check()  # what was given, before a hyperparameters file is read
     check_seed(seed)
     _check_checkpoint_seconds(checkpoint_seconds)
+    params = params.completed(sim, hyperparams_file)
     if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
         raise AutocopError(f"steps: expected an integer >= 1, got {steps!r}")
     if timeline is not None:
@@ -1174,7 +1184,7 @@ class _Loop:
     ) -> None:
         self.env = env
         self.out = out
-        self.params = params
+        self.params = params = params.completed(env.spec)  # online() completed them; a loop built on its own too
         self.seed = seed
         self.origin = origin
         self.described = described

@@ -16,6 +16,7 @@ from autocop_cli.learning import LearnParams, learn, learn_file, path_finder, re
 from autocop_cli.mining import mine_trace, read_options
 from autocop_cli.record import record
 from autocop_cli.runtime import atomic_policy, control
+from autocop_cli.traces import read_trace
 
 EXAMPLE = Path(__file__).resolve().parent.parent / "docs" / "examples" / "thermo.py"
 SPEC = "thermo:Thermostat"
@@ -113,3 +114,27 @@ def test_learn_takes_the_files_and_the_objects_the_other_functions_give(tmp_path
         for start in ("q.json", Path("q.json"), load_qtable("q.json")):
             result = learn(options, sims.make("warehouse"), by_file.params, adaptations_in_force=in_force, start_from=start)
             assert (result.qtable.atomic, result.adaptations) == (by_file.qtable.atomic, by_file.adaptations)
+
+
+def test_online_takes_the_simulators_hyperparameters_as_the_command_does(tmp_path, monkeypatch):
+    """``online(sim, ticks, hyperparams_file=...)`` learns with the file's hyperparameters and,
+    where neither the file nor ``params`` gives one, the catalog's, as ``autocop online`` does:
+    the same files for the same inputs and seed (the library's run took the paper's, the file
+    being only an input of its provenance)."""
+    from typer.testing import CliRunner
+
+    from autocop_cli.cli import app
+    from autocop_cli.online import OnlineParams, online
+
+    monkeypatch.chdir(tmp_path)
+    Path("h.yaml").write_text("warehouse:\n  hyperparams: {epsilon: 0.4, gamma: 0.9}\n")
+    by_library = online("warehouse", 1500, out="library", hyperparams_file="h.yaml", params=OnlineParams(alpha=0.2))
+    command = CliRunner().invoke(app, ["online", "--sim", "warehouse", "--ticks", "1500", "-o", "cli",
+                                       "--hyperparams", "h.yaml", "--alpha", "0.2", "--quiet"])
+    assert command.exit_code == 0, command.output
+    header = read_trace("library/trace.jsonl")[0]
+    chosen = {name: header.provenance["parameters"][name] for name in ("alpha", "gamma", "epsilon", "epsilon_exploit")}
+    assert chosen == {"alpha": 0.2, "gamma": 0.9, "epsilon": 0.4, "epsilon_exploit": 0.001}
+    for name in ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json"):
+        assert Path("library", name).read_bytes() == Path("cli", name).read_bytes(), name
+    assert by_library.ticks >= 1500
