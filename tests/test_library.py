@@ -138,3 +138,17 @@ def test_online_takes_the_simulators_hyperparameters_as_the_command_does(tmp_pat
     for name in ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json"):
         assert Path("library", name).read_bytes() == Path("cli", name).read_bytes(), name
     assert by_library.ticks >= 1500
+
+
+def test_codegen_takes_a_language_by_the_name_generate_takes():
+    """``plan(source, "py", ...)`` and ``method_name(action, "rust")``: the name generate takes
+    works for plan too (an AttributeError, 'str' has no 'literal'), and an unknown one is the
+    error line generate gives (a KeyError from method_name)."""
+    from autocop_cli.codegen import LANGUAGES, method_name, plan, read_source, render
+    from autocop_cli.errors import AutocopError
+
+    source = read_source(Path(__file__).resolve().parent.parent / "generated" / "driving" / "adaptations.yaml")
+    assert render(plan(source, "js", {})) == render(plan(source, LANGUAGES["js"], {}))
+    for call in (lambda: plan(source, "rust", {}), lambda: method_name("steer_left", "rust")):
+        with pytest.raises(AutocopError, match="unknown language 'rust': expected one of py, js"):
+            call()

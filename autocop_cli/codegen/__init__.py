@@ -14,7 +14,7 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
-from autocop_cli.codegen.languages import LANGUAGES, Language
+from autocop_cli.codegen.languages import LANGUAGES, Language, language_named
 from autocop_cli.naming import camel_case, snake_case
 
 _GENERATOR = {  # name -> the module that defines it
@@ -34,7 +34,7 @@ def __getattr__(name: str) -> Any:
 
 def method_name(action: str, lang: str) -> str:
     """The method an agent must have for ``action`` in ``lang``: ``steer_left`` / ``steerLeft``."""
-    return LANGUAGES[lang].method_name(action)
+    return language_named(lang).method_name(action)
 
 
 __all__ = [

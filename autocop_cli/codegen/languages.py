@@ -16,6 +16,7 @@ import math
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
 
+from autocop_cli.errors import AutocopError
 from autocop_cli.naming import METHOD_NAMES, MethodNames
 
 _LINE_BREAKS = frozenset("\r\n\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029")
@@ -198,3 +199,12 @@ class JavaScript(Language):
 
 
 LANGUAGES: dict[str, Language] = {language.name: language for language in (Python(), JavaScript())}
+
+
+def language_named(lang: str | Language) -> Language:
+    """The target language ``lang`` names ("py", "js"; a ``Language`` as it is), else one error line."""
+    if isinstance(lang, Language):
+        return lang
+    if lang not in LANGUAGES:
+        raise AutocopError(f"unknown language {lang!r}: expected one of {', '.join(LANGUAGES)}")
+    return LANGUAGES[lang]

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 from autocop_cli import naming
 from autocop_cli.agent import state_sort_key
-from autocop_cli.codegen.languages import Language
+from autocop_cli.codegen.languages import Language, language_named
 from autocop_cli.codegen.source import FieldPath, Source
 from autocop_cli.errors import AutocopError
 if TYPE_CHECKING:  # the runtime imports codegen's naming rules without the learner
@@ -63,18 +63,20 @@ class Plan:
 
 def plan(
     source: Source,
-    language: Language,
+    language: Language | str,
     provenance: Mapping[str, Any],
     *,
     only: Collection[str] | None = None,
     interrupt: bool = True,
 ) -> Plan:
-    """Check the adaptations of ``source`` for ``language``; decide the text of every file, or,
+    """Check the adaptations of ``source`` for ``language`` (a ``Language``, or its name: "py",
+    "js"); decide the text of every file, or,
     with ``only``, of the modules of those contexts (and the index): every adaptation is still
     checked, and the others are there for the options that run them (the online loop).
     ``interrupt=False`` makes options that run open-loop (``generate --no-interrupt``); else an
     adaptation with a path (one state per step) watches it, one without runs open-loop
     (``generate`` refuses those: ``missing_paths``)."""
+    language = language_named(language)
     entries = sorted(
         enumerate(source.document.adaptations), key=lambda item: state_sort_key(item[1].state)
     )

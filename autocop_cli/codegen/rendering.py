@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from autocop_cli import fileio
-from autocop_cli.codegen.languages import LANGUAGES, Language
+from autocop_cli.codegen.languages import Language, language_named
 from autocop_cli.codegen.planning import GENERATED_MARK, Plan, missing_paths, plan
 from autocop_cli.codegen.source import Source, read_source
 from autocop_cli.errors import AutocopError
@@ -111,9 +111,7 @@ def generate(
     ``manifest.json`` naming every file with its sha256: on any error (or a crash) the previous
     folder is left exactly as it was.
     """
-    if lang not in LANGUAGES:
-        raise AutocopError(f"unknown language {lang!r}: expected one of {', '.join(LANGUAGES)}")
-    language = LANGUAGES[lang]
+    language = language_named(lang)
     source = read_source(adaptations_file)
     if interrupt:
         missing_paths(source)
