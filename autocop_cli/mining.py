@@ -36,7 +36,7 @@ import msgspec
 
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machine_layout, provenance, recorded_max_ticks, sha256_file, yaml_flow
-from autocop_cli.parallel import Engine, Progress
+from autocop_cli.parallel import Engine, Progress, runner_of
 from autocop_cli.naming import action_warning, context_or_none, is_context_name, text_problem, unnamed_warning
 from autocop_cli.states import check_file_kinds, state_mismatch, state_text
 from autocop_cli.tables import text_table
@@ -477,7 +477,7 @@ def mine_traces(
     files = expand_traces(traces, mapping is not None)
     if gamma is not None:
         params = replace(params, gamma=gamma)
-    runner = engine or Engine()
+    runner = runner_of(engine)
     sizes = [_size(path) for path in files]
     if span_bytes is None and runner.slots > 1:
         span_bytes = max(MIN_SPAN_BYTES, -(-sum(sizes) // runner.slots))

@@ -189,6 +189,18 @@ def _with_classes(specs: tuple[str, ...], task: Callable[..., Result], *args: An
     return task(*args)
 
 
+def runner_of(given: Engine | None) -> Engine:
+    """The engine a function's ``engine=`` argument names (None: serial). ``engine(...)`` itself
+    is a context manager, not one: a program enters it (``with engine(workers=2) as runner``)
+    and passes ``runner``."""
+    if given is None:
+        return Engine()
+    if not isinstance(given, Engine):
+        hint = " (enter it first: with parallel.engine(...) as runner, then engine=runner)" if hasattr(given, "__enter__") else ""
+        raise AutocopError(f"engine: expected a parallel.Engine{hint}, got {type(given).__name__}")
+    return given
+
+
 @contextmanager
 def engine(workers: int | None = None, scheduler: str | None = None) -> Iterator[Engine]:
     """The engine for ``--workers N`` / ``--scheduler ADDRESS`` (neither: serial)."""

@@ -152,3 +152,20 @@ def test_codegen_takes_a_language_by_the_name_generate_takes():
     for call in (lambda: plan(source, "rust", {}), lambda: method_name("steer_left", "rust")):
         with pytest.raises(AutocopError, match="unknown language 'rust': expected one of py, js"):
             call()
+
+
+def test_an_engine_not_entered_is_one_error_line(tmp_path):
+    """``engine=parallel.engine(workers=2)``, as a reader of ``engine=: a parallel.engine(...)``
+    would pass it: the context manager, not the engine it yields. One error line that says to
+    enter it (an AttributeError, 'slots', deep in evaluate or mining) before any work."""
+    from autocop_cli import parallel
+    from autocop_cli.errors import AutocopError
+    from autocop_cli.runtime.evaluate import evaluate
+
+    repo = Path(__file__).resolve().parent.parent
+    calls = (lambda: evaluate(None, repo / "generated" / "warehouse", seeds=2, episodes=1, engine=parallel.engine()),
+             lambda: mine_trace(repo / "traces" / "warehouse.jsonl", tmp_path / "o.yaml", engine=parallel.engine()))
+    for call in calls:
+        with pytest.raises(AutocopError, match="enter it first: with parallel.engine"):
+            call()
+    assert not (tmp_path / "o.yaml").exists()

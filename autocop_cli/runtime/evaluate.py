@@ -36,7 +36,7 @@ from typing import Any
 from autocop_cli.agent import LONG_EPISODE, check_seed, load_qtable
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, sha256_file
-from autocop_cli.parallel import Engine, tell_command
+from autocop_cli.parallel import Engine, runner_of, tell_command
 from autocop_cli.runtime.actuator import make_agent
 from autocop_cli.runtime.control import (
     DEFAULT_DECISIONS,
@@ -193,7 +193,7 @@ def evaluate(
         raise AutocopError(f"decision_cost: expected a number >= 0, got {decision_cost!r}")
     plan = _plan(sim, adaptations_dir, seeds, first_seed, decisions, episodes, qtable, config, regime, max_ticks)
     tell_seed_problem(plan.system.env, first_seed, on_warning)  # the arms meet the same chance events only if it fixes them
-    runner = engine or Engine()
+    runner = runner_of(engine)
     runs = [
         SeedRun(sim, runner.located(plan.folder), runner.located(plan.qtable),
                 None if config is None else runner.located(config), tuple(chunk),
@@ -660,7 +660,7 @@ def sweep(
     known = [f.name for f in fields(LearnParams)]
     if parameter not in known:
         raise AutocopError(f"--sweep {parameter}: not a learning parameter; one of {', '.join(known)}")
-    runner = engine or Engine()
+    runner = runner_of(engine)
     cells = []
     for value in values:
         params = replace(base, **{parameter: value})
