@@ -169,3 +169,17 @@ def test_an_engine_not_entered_is_one_error_line(tmp_path):
         with pytest.raises(AutocopError, match="enter it first: with parallel.engine"):
             call()
     assert not (tmp_path / "o.yaml").exists()
+
+
+def test_a_gymnasium_step_with_an_index_out_of_range_is_one_error_line():
+    """``env.step(9)`` on a Gymnasium environment of 6 actions: the error a name out of the list
+    gives (it was the environment's own KeyError)."""
+    from autocop_cli.errors import AutocopError
+
+    env = sims.make("gymnasium:Taxi-v4")
+    env.reset(seed=0)
+    for action in (9, -1):
+        with pytest.raises(AutocopError, match=f"action index {action} out of range: expected 0..5"):
+            env.step(action)
+    env.step(1)
+    env.step("north")  # a valid index and a name still step

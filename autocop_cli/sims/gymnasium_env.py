@@ -167,7 +167,11 @@ class GymnasiumEnv:
             action = action_index(self.actions, action)
         step = self._step  # (read, then called: a call of self._step, a bound method the
         # instance holds, would look it up in the class first, every tick)
-        obs, reward, terminated, truncated, _ = step(action + self._offset)
+        try:  # (a try costs a tick nothing)
+            obs, reward, terminated, truncated, _ = step(action + self._offset)
+        except Exception:
+            action_index(self.actions, action)  # an index out of range is one error line, not the env's KeyError
+            raise
         key = (self._obs_now, action, reward, obs, terminated)
         try:  # (a subscript costs less than a call of get: most ticks repeat a transition)
             next_state, reward, terminated, info = self._outcomes[key]
