@@ -183,3 +183,17 @@ def test_a_gymnasium_step_with_an_index_out_of_range_is_one_error_line():
             env.step(action)
     env.step(1)
     env.step("north")  # a valid index and a name still step
+
+
+def test_run_and_evaluate_given_an_environment_object_say_what_they_take():
+    """run and evaluate rebuild the system from the Q-table, by name: an object says so and points
+    at control (it was "learned on the simulator 'warehouse', not '<...WarehouseEnv object at 0x...>'")."""
+    from autocop_cli.errors import AutocopError
+    from autocop_cli.runtime import run
+    from autocop_cli.runtime.evaluate import evaluate
+
+    folder = Path(__file__).resolve().parent.parent / "generated" / "warehouse"
+    for call in (lambda: run(sims.make("warehouse"), folder, episodes=1),
+                 lambda: evaluate(sims.make("warehouse"), folder, seeds=2, episodes=1)):
+        with pytest.raises(AutocopError, match=r"sim: expected the simulator's name .*got WarehouseEnv.*control\(\)"):
+            call()

@@ -267,6 +267,9 @@ def make_system(
 
     if regime not in REGIMES:
         raise AutocopError(f"regime: expected final or scheduled, got {regime!r}")
+    if sim is not None and not isinstance(sim, str):  # an environment object: control() takes one
+        raise AutocopError(f"sim: expected the simulator's name (or None: the Q-table's), got {type(sim).__name__}: "
+                           "the system is rebuilt from the Q-table; control() runs an environment object")
     recorded = table.sim or {}
     name = sim or recorded.get("sim")
     if name is None:
