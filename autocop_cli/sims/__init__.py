@@ -158,7 +158,7 @@ def unregistered(spec: object) -> str | None:
     if ":" in spec:
         return (
             "a registered simulator (a Python class is imported only when the command line "
-            "names it, --sim package.module:Class, never because a file does)"
+            "names it, --sim package.module:Class, or a program, sims.import_class, never because a file does)"
         )
     return f"a known simulator ({EXPECTED})"
 
