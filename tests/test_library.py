@@ -62,10 +62,18 @@ def test_an_object_of_a_class_of_your_own_goes_through_learn_and_control(thermo,
 
 
 def test_an_object_that_is_no_environment_is_one_error_line(thermo):
+    """An object without the protocol, or Gymnasium's own environment object (which autocop
+    adapts when it is named): one error line each, and nothing registered or written."""
+    import gymnasium
+
     from autocop_cli.errors import AutocopError
 
     with pytest.raises(AutocopError, match="expected an environment, missing reset, step"):
         record(type("Robot", (), {"actions": ["go"]})(), "t.jsonl", steps=10)
+    with pytest.raises(AutocopError, match=r"a Gymnasium environment object .*name it, sims.make\('gymnasium:ID'\)"):
+        record(gymnasium.make("Taxi-v4"), "t.jsonl", steps=10)
+    assert not any(spec.endswith(":Robot") or spec.startswith("gymnasium.") for spec in sims.IMPORTED)
+    assert not Path("t.jsonl").exists()
 
 
 def test_a_class_that_says_it_is_deterministic_is_replayed_once(tmp_path, monkeypatch):

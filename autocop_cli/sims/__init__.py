@@ -218,11 +218,15 @@ def environment(env: Any) -> Environment:
     cls = type(env)
     if cls.__module__.startswith("autocop_cli.") or isinstance(env, tuple(BUNDLED.values())):
         return env
+    if cls.__module__.split(".")[0] == "gymnasium":
+        raise AutocopError(f"a Gymnasium environment object ({short(env)}): name it, sims.make('gymnasium:ID'), "
+                           "which adapts its spaces, actions and goals")
     own = getattr(env, "spec", None)
     spec = own if isinstance(own, str) else f"{cls.__module__}:{cls.__qualname__}"
+    completed = _Completed(env, spec, {})
     if _CLASS_PATH.match(spec) and spec not in BUNDLED and not spec.startswith("gymnasium:"):
         IMPORTED.setdefault(spec, cls)
-    return _Completed(env, spec, {})
+    return completed
 
 
 def tell_seed_problem(env: Any, seed: int, on_problem: Callable[[str], None] | None) -> None:
