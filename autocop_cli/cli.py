@@ -506,11 +506,11 @@ def learn_command(
     )
     terminal = _terminal(quiet, output, qtable_out, json_out)
     unit = "episodes" if episodes else "decisions" if steps else ""  # no budget given: the simulator's, either
-    with terminal.progress("learning", steps or episodes, unit) as update:
+    with terminal.stages(("learning", steps or episodes, unit), ("checking adaptations", None, "adaptations")) as (update, gate):
         result = learn_file(
             options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,
             in_force=in_force, start_from=start_from, curve_out=curve,
-            progress=update, hyperparams_file=hyperparams, on_warning=terminal.warn,
+            progress=update, gate_progress=gate, hyperparams_file=hyperparams, on_warning=terminal.warn,
         )
     terminal.say(summary(result, result.qtable.sim["sim"]))
     _wrote(terminal, output, qtable_name, extra=f" and {curve}" if curve is not None else "")

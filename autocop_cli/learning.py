@@ -414,6 +414,7 @@ def learn(
     path_of: Callable[[State, Sequence[int | str]], tuple[State, ...] | None] | None = None,
     progress: Callable[[int, int], None] | None = None,
     on_warning: Callable[[str], None] | None = None,
+    gate_progress: Callable[[int, int], None] | None = None,
 ) -> LearnResult:
     """SMDP Q-learning over atomic actions and mined options (module docstring), then selection.
 
@@ -424,9 +425,13 @@ def learn(
     learning curve: every episode, or every 1000 ticks. ``on_warning(message)`` hears, as
     learning goes on, of an episode that has run ``LONG_EPISODE`` ticks without ending (no
     ``max_ticks``): an environment whose episodes never end would keep learning going silently.
+    ``gate_progress(checked, selected)`` is told as the gate checks the selected adaptations,
+    from ``(0, selected)`` on: on a simulator whose step is slow, the gate's rollouts can take
+    longer than learning.
     """
     with _collector_spared() as built:
-        return _learn(options, env, params, adaptations_in_force, start_from, path_of, progress, on_warning, built)
+        return _learn(options, env, params, adaptations_in_force, start_from, path_of, progress, on_warning,
+                      gate_progress, built)
 
 
 def _learn(
@@ -438,6 +443,7 @@ def _learn(
     path_of: Callable[[State, Sequence[int | str]], tuple[State, ...] | None] | None,
     progress: Callable[[int, int], None] | None,
     on_warning: Callable[[str], None] | None,
+    gate_progress: Callable[[int, int], None] | None,
     built: Callable[[], None],
 ) -> LearnResult:
     """``learn``'s work; ``built()`` is called once the learner's tables are made (``_collector_spared``)."""
@@ -644,13 +650,15 @@ def _learn(
         gate_started = time.perf_counter()
         runs = {state: dict(zip((o.actions for o in mined[state]), sequences[state])) for state in mined}
         margin = selection_margin(qtable, params.tolerance)
-        checks = [
-            check_adaptation(
+        for a in selected:
+            if gate_progress is not None:
+                gate_progress(len(checks), len(selected))
+            checks.append(check_adaptation(
                 env, qtable, a, runs[a.state][a.actions], params.gate_rollouts, cost,
                 None if find_path is None else find_path(a.state, runs[a.state][a.actions]), margin,
-            )
-            for a in selected
-        ]
+            ))
+        if gate_progress is not None:
+            gate_progress(len(checks), len(selected))
         selected = [c.adaptation for c in checks if c.verdict != "rejected"]
         seconds += time.perf_counter() - gate_started
     if finder is not None:  # the adaptations' paths, even if learned open-loop
@@ -1444,6 +1452,7 @@ def learn_file(
     curve_out: str | os.PathLike[str] | None = None,
     progress: Callable[[int, int], None] | None = None,
     on_warning: Callable[[str], None] | None = None,
+    gate_progress: Callable[[int, int], None] | None = None,
 ) -> LearnResult:
     """``autocop learn``: read options.yaml, learn against the simulator, write adaptations.yaml
     and the Q-table (default ``qtable.json`` beside it), and with ``curve_out`` the learning
@@ -1460,7 +1469,7 @@ def learn_file(
     to the recorded ones (``config``, a YAML file, overrides them). ``in_force`` is an
     adaptations.yaml whose adaptations expand the adaptation tokens found in options.
     ``start_from`` is a Q-table file (e.g. the atomic one ``autocop record --qtable-out`` wrote)
-    whose values learning starts from.
+    whose values learning starts from. ``progress`` and ``gate_progress`` are ``learn``'s.
     """
     options = read_options(options_path)
     recorded = options.sim or {}
@@ -1500,7 +1509,8 @@ def learn_file(
         start = load_qtable(start_from)
         check_generation_of(start_from, start.provenance)  # not a Q-table of a crashed run
     tell_seed_problem(env, params.seed, on_warning)  # as record does: the same seed, the same files?
-    result = learn(options, env, params, adaptations_in_force, start, progress=progress, on_warning=on_warning)
+    result = learn(options, env, params, adaptations_in_force, start, progress=progress, on_warning=on_warning,
+                   gate_progress=gate_progress)
 
     output = Path(output)
     qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")

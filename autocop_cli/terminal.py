@@ -44,14 +44,35 @@ class Terminal:
         ``update(done, total=None)`` (the amount done so far, and the whole when the work knows it
         better), or None when no bar can be shown, so a library call can skip its reports: pass
         it as the call's ``progress``."""
+        with self.stages((label, total, unit)) as (update,):
+            yield update
+
+    @contextmanager
+    def stages(self, *stages: tuple[str, float | None, str]) -> Iterator[tuple[Callable[..., None] | None, ...]]:
+        """``progress`` for the stages of one piece of work, one bar after another (learning, then
+        the gate): a callback per ``(label, total, unit)``; a stage's first report ends the bar
+        of the stage before, full, and its own bar appears once it has gone on for a second."""
         if not self.interactive:
-            yield None
+            yield (None,) * len(stages)
             return
-        bar = _LazyBar(label, total, unit)
+        current: list[_LazyBar] = []  # the stage that reported last
+
+        def reporter(bar: _LazyBar) -> Callable[..., None]:
+            def update(done: float, total: float | None = None) -> None:
+                if not current or current[-1] is not bar:
+                    if current:
+                        current[-1].finish()
+                    current.append(bar)
+                    bar.started = time.perf_counter()
+                bar.update(done, total)
+
+            return update
+
         try:
-            yield bar.update
+            yield tuple(reporter(_LazyBar(*stage)) for stage in stages)
         finally:
-            bar.finish()
+            if current:
+                current[-1].finish()
 
 
 class _LazyBar:

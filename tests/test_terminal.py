@@ -107,9 +107,31 @@ def test_the_long_loops_report_their_progress_up_to_the_whole():
     assert learned and all(t == 3000 for _, t in learned) and [d for d, _ in learned] == sorted(d for d, _ in learned)
 
     episodes: list[tuple[int, int]] = []
+    checked: list[tuple[int, int]] = []
     warehouse = mine_trace(TRACES / "warehouse.jsonl")
-    learn(warehouse, sims.make("warehouse"), LearnParams(episodes=40), progress=lambda d, t: episodes.append((d, t)))
+    result = learn(warehouse, sims.make("warehouse"), LearnParams(episodes=40), progress=lambda d, t: episodes.append((d, t)),
+                   gate_progress=lambda d, t: checked.append((d, t)))
     assert episodes == [(e, 40) for e in range(1, 41)]  # one report per episode
+    selected = len(result.checks)  # the gate's rollouts can take longer than learning: they report too
+    assert selected and checked == [(n, selected) for n in range(selected + 1)]
+
+
+def test_the_stages_of_a_command_show_one_bar_after_another(monkeypatch, capsys):
+    """learn's bar stood full while the gate's rollouts went on, for longer than learning on a
+    slow simulator: each stage now has its bar, the one before ending full when the next starts."""
+    from autocop_cli import terminal
+
+    monkeypatch.setattr(terminal, "SHOW_AFTER_SECONDS", 0.0)
+    shown = terminal.Terminal()
+    shown.interactive = True  # (what a terminal on stderr gives; Rich prints each bar's last state here)
+    with shown.stages(("learning", 40, "episodes"), ("checking adaptations", None, "adaptations")) as (learned, checked):
+        for episode in range(1, 30):  # a budget the work ends before: the bar still ends full
+            learned(episode)
+        for n in range(4):
+            checked(n, 3)
+    words = capsys.readouterr().err.split()  # (Rich wraps a bar at the console's width)
+    assert words[0] == "learning" and words.index("40/40") < words.index("checking") < words.index("3/3")
+    assert words[words.index("checking") + 1] == "adaptations" and "29/40" not in words
 
 
 def test_evaluation_reports_each_seed(tmp_path):
