@@ -45,6 +45,7 @@ def test_the_taxi_pipeline_reads_like_the_domain_and_needs_no_repeated_flag(tmp_
     assert ends <= {"pickup", "dropoff"}  # options end at the goal events
 
     autocop("learn", "gen/options.yaml", "--episodes", "50", "--start-from", "taxi.qtable.json",
+            "--gate-rollouts", "4",  # (the default's 30 pairs on Taxi's step are most of a minute: the gate has tests of its own)
             "-o", "gen/adaptations.yaml", cwd=tmp_path)
     learned = yaml.safe_load((tmp_path / "gen/adaptations.yaml").read_text())
     assert learned["provenance"]["parameters"].items() >= {"gamma": 0.99, "epsilon": 0.1, "episodes": 50,
