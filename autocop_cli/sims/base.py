@@ -91,17 +91,18 @@ SEED_PROBE_TICKS = 50  # ticks of each of the two runs that tell whether a seed 
 def seed_problem(env: Any, seed: int) -> str | None:
     """Whether two runs from ``reset(seed=seed)``, the same actions in turn, give the same ticks;
     what differs when they do not: an environment that draws from a random stream its seed does
-    not restart gives another trace each time, and its outputs cannot be reproduced. (The run
-    itself starts from a seeded reset after these, as it would without them.)"""
+    not restart gives another trace each time, and its outputs cannot be reproduced. Each run
+    goes on through the episodes that follow (``reset()``, as a recording does) for all its
+    ticks: two short episodes can be the same by chance, a run of them hardly. (The run itself
+    starts from a seeded reset after these, as it would without them.)"""
     runs = []
     for _ in range(2):
         state, _ = env.reset(seed=seed)
-        ticks = [state]
+        ticks: list[Any] = [state]
         for t in range(SEED_PROBE_TICKS):
             state, reward, terminated, truncated, _ = env.step(t % len(env.actions))
-            ticks.append((state, reward if reward == reward else "NaN", terminated))  # (NaN != NaN: the writer refuses it)
-            if terminated or truncated:
-                break
+            started = env.reset()[0] if terminated or truncated else None  # the next episode's first state
+            ticks.append((state, reward if reward == reward else "NaN", terminated, started))  # (NaN != NaN: the writer refuses it)
         runs.append(ticks)
     first, second = runs
     if first == second:
