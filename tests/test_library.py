@@ -179,18 +179,21 @@ def test_an_engine_not_entered_is_one_error_line(tmp_path):
     assert not (tmp_path / "o.yaml").exists()
 
 
-def test_a_gymnasium_step_with_an_index_out_of_range_is_one_error_line():
-    """``env.step(9)`` on a Gymnasium environment of 6 actions: the error a name out of the list
-    gives (it was the environment's own KeyError)."""
+@pytest.mark.parametrize("spec, last, name", [("gymnasium:Taxi-v4", 5, "north"), ("driving", 4, "speed_up"),
+                                              ("warehouse", 5, "north")])
+def test_a_step_with_an_index_out_of_range_is_one_error_line(spec, last, name):
+    """``env.step(9)``: the error a name out of the list gives. It was the Gymnasium
+    environment's own KeyError; the driving simulator drove straight on, and the warehouse took
+    9 for a dropoff and -1 for a move west."""
     from autocop_cli.errors import AutocopError
 
-    env = sims.make("gymnasium:Taxi-v4")
+    env = sims.make(spec)
     env.reset(seed=0)
-    for action in (9, -1):
-        with pytest.raises(AutocopError, match=f"action index {action} out of range: expected 0..5"):
+    for action in (last + 1, 9, -1):
+        with pytest.raises(AutocopError, match=f"action index {action} out of range: expected 0..{last}"):
             env.step(action)
     env.step(1)
-    env.step("north")  # a valid index and a name still step
+    env.step(name)  # a valid index and a name still step
 
 
 def test_run_and_evaluate_given_an_environment_object_say_what_they_take():

@@ -77,6 +77,7 @@ from autocop_cli.sims.base import (
 
 SPEEDS = tuple(range(0, 90, 10))
 ACTIONS = ["straight", "slow_down", "speed_up", "steer_left", "steer_right"]
+N_ACTIONS = len(ACTIONS)
 NO_VEHICLE = 4
 
 
@@ -162,7 +163,7 @@ class DrivingEnv:
         return self._states[_state_index(self._speed, self._lane, self._proximity())], NO_INFO
 
     def step(self, action: int | str) -> tuple[State, float, bool, bool, Mapping]:
-        if action.__class__ is not int:
+        if action.__class__ is not int or not 0 <= action < N_ACTIONS:  # a name, or an index out of range: refused
             action = action_index(self.actions, action)
         tick = self._tick
         if tick == self.schedule.next_tick:

@@ -72,6 +72,7 @@ from autocop_cli.sims.base import (
 )
 
 ACTIONS = ["north", "south", "east", "west", "pickup", "dropoff"]
+N_ACTIONS = len(ACTIONS)
 _MOVES = ((-1, 0), (1, 0), (0, 1), (0, -1))
 PICKUP_INFO = event_info("pickup")
 DROPOFF_INFO = event_info("dropoff")
@@ -167,7 +168,7 @@ class WarehouseEnv:
         return self._states[(self._cell * 2 + self._carrying) * self._k + self._drawn], NO_INFO
 
     def step(self, action: int | str) -> tuple[State, float, bool, bool, Mapping]:
-        if action.__class__ is not int:
+        if action.__class__ is not int or not 0 <= action < N_ACTIONS:  # a name, or an index out of range: refused
             action = action_index(self.actions, action)
         cell = self._cell
         carrying = self._carrying
