@@ -19,7 +19,8 @@ from autocop_cli.cli import main
 
 # A thermostat: keep a room at 21 degrees with the window shut; an episode ends there. The class
 # the docs show a user (docs/gymnasium.md, "Your own environment").
-EXAMPLE = Path(__file__).resolve().parent.parent / "docs" / "examples" / "thermo.py"
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLE = ROOT / "docs" / "examples" / "thermo.py"
 THERMOSTAT = EXAMPLE.read_text()
 SPEC = "thermo:Thermostat"
 
@@ -809,3 +810,17 @@ def test_an_action_generate_will_refuse_is_said_by_record_and_mine_not_only_by_g
     finally:
         sims.IMPORTED.pop("catala:Passadis", None)
         sys.modules.pop("catala", None)
+
+
+def test_a_folder_of_learned_adaptations_not_generated_yet_is_refused_not_imported(tmp_path, monkeypatch, capsys):
+    """``run --adaptations .`` in a folder where ``learn`` wrote but ``generate`` has not: the
+    folder was taken for one of modules, and every script in it imported (in a child process)
+    as an adaptation. It is now one line saying to generate them first."""
+    for name in ("adaptations.yaml", "qtable.json"):
+        (tmp_path / name).write_bytes((ROOT / "generated" / "warehouse" / name).read_bytes())
+    (tmp_path / "probe.py").write_text("open('imported', 'w').close()\n")  # a user's script beside them
+    monkeypatch.chdir(tmp_path)
+    expected = "error: .: no generated Python modules (py): generate them first (autocop generate adaptations.yaml --lang py)\n"
+    assert autocop(capsys, "run", "--adaptations", ".", "--decisions", "10") == (1, expected)
+    assert autocop(capsys, "evaluate", "--adaptations", ".", "--seeds", "2", "--episodes", "2") == (1, expected)
+    assert not (tmp_path / "imported").exists()

@@ -220,11 +220,18 @@ def find_qtable(adaptations_dir: str | os.PathLike[str]) -> Path:
 
 
 def module_folder(adaptations_dir: str | os.PathLike[str]) -> Path:
-    """The folder of Python modules: ``DIR/py`` when DIR is a ``generated/<sim>`` folder, else DIR."""
+    """The folder of Python modules: ``DIR/py`` when DIR is a ``generated/<sim>`` folder, else DIR
+    (a folder of modules). A folder of ``learn``'s outputs whose modules were not generated yet
+    is an error: taken for a folder of modules, its scripts would be imported as adaptations."""
     folder = Path(adaptations_dir)
     if not folder.is_dir():
         raise AutocopError(f"{folder}: no such folder of generated adaptations")
-    return folder / "py" if (folder / "py").is_dir() else folder
+    if (folder / "py").is_dir():
+        return folder / "py"
+    if (folder / "adaptations.yaml").is_file():
+        raise AutocopError(f"{folder}: no generated Python modules ({folder / 'py'}): generate them first "
+                           f"(autocop generate {folder / 'adaptations.yaml'} --lang py)")
+    return folder
 
 
 REGIMES = ("final", "scheduled")
