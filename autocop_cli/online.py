@@ -1264,23 +1264,30 @@ class _Loop:
             return self._pickle(trace)
         read_fd, write_fd = os.pipe()
         pid = os.fork()
-        if pid == 0:  # the child: pickle, send, end without running anything of the parent's
+        if pid == 0:  # the child: pickle, send (or say why not), end without running anything of the parent's
+            status = 1
             try:
                 os.close(read_fd)
-                data = memoryview(self._pickle(trace))
+                try:
+                    data = memoryview(self._pickle(trace))
+                    status = 0
+                except Exception as exc:  # (an environment of your own may hold what pickle refuses)
+                    data = memoryview(f"{type(exc).__name__}: {exc}".encode("utf-8", "replace"))
                 while data:
                     data = data[os.write(write_fd, data):]
             finally:
-                os._exit(0)
+                os._exit(status)
         os.close(write_fd)
         chunks = []
         with os.fdopen(read_fd, "rb") as pipe:
             while chunk := pipe.read(1 << 20):
                 chunks.append(chunk)
-        os.waitpid(pid, 0)
+        _, status = os.waitpid(pid, 0)
         data = b"".join(chunks)
-        if not data:
-            raise AutocopError("internal error: the loop's state could not be saved for --resume")
+        if os.waitstatus_to_exitcode(status) != 0 or not data:
+            cause = data.decode("utf-8", "replace") if data else "the process saving it ended without a word"
+            raise AutocopError(f"the loop's state could not be saved for --resume ({cause}): the environment must "
+                               "pickle (a class of your own: no open file, lock or lambda among its attributes)")
         return data
 
     def _pickle(self, trace: dict[str, int]) -> bytes:

@@ -291,6 +291,14 @@ class LateListValue(Corridor):  # past the first step: a state whose value is a 
         return (state if self.x < 2 else ([self.x],)), reward, terminated, truncated, info
 
 
+class HoldsALock(Corridor):  # what pickle refuses, and the online loop's checkpoints pickle the environment
+    def __init__(self):
+        import threading
+
+        super().__init__()
+        self.lock = threading.Lock()
+
+
 class CompleteListState(Corridor):  # every optional method: checked all the same
     spec = "slips:CompleteListState"
     episodic = True
@@ -475,6 +483,17 @@ def test_online_checkpoints_a_class_that_leaves_the_optional_methods_out(tmp_pat
     status, err = on_slips(tmp_path, monkeypatch, capsys, "Corridor", "online", "--ticks", "3000", "-o", "online", "--quiet")
     assert status == 0, err
     assert (tmp_path / "online" / "manifest.json").exists()
+
+
+def test_online_on_a_class_pickle_refuses_says_why_it_cannot_checkpoint(tmp_path, monkeypatch, capsys):
+    """The checkpoint is pickled in a child process, which kept the cause to itself: the line
+    said only "internal error: the loop's state could not be saved"."""
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "HoldsALock", "online", "--ticks", "3000", "-o", "online",
+                           "--quiet")
+    assert status == 1 and err == ("error: the loop's state could not be saved for --resume (TypeError: cannot pickle "
+                                   "'_thread.lock' object): the environment must pickle (a class of your own: no open "
+                                   "file, lock or lambda among its attributes)\n")
+    assert not (tmp_path / "online" / "resume.pickle").exists()  # the first checkpoint: nothing to resume
 
 
 def test_an_exception_of_the_users_own_code_says_where_it_was_raised(tmp_path, monkeypatch, capsys):
