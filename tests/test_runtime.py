@@ -570,17 +570,19 @@ def test_a_folder_swapped_in_the_middle_of_a_check_is_never_half_taken(tmp_path,
     write_module(staged, (40, 0, 1), ("steer_left",))
     agent = Recorder()
     runtime = AdaptationRuntime(folder, agent)
-    lstat = os.lstat
+    stat = os.stat
+    swapped = []
 
-    def swapping_lstat(path, *args, **kwargs):  # the exchange lands after the listing
-        if not (tmp_path / "old").exists():
+    def swapping_stat(path, *args, **kwargs):  # the exchange lands after the listing
+        if not swapped:
+            swapped.append(True)
             folder.rename(tmp_path / "old")
             staged.rename(folder)
-        return lstat(path, *args, **kwargs)
+        return stat(path, *args, **kwargs)
 
-    monkeypatch.setattr(os, "lstat", swapping_lstat)
+    monkeypatch.setattr(os, "stat", swapping_stat)
     runtime.refresh()
-    monkeypatch.setattr(os, "lstat", lstat)
+    monkeypatch.setattr(os, "stat", stat)
     generations = ({(60, 0, 1): ["steer_left", "steer_right"], (50, 0, 1): ["speed_up"]},
                    {(60, 0, 1): ["straight"], (40, 0, 1): ["steer_left"]})
     in_force = {state: run_option(runtime, agent, state) for state in runtime.adaptations}
@@ -612,3 +614,28 @@ def test_modules_as_their_manifest_names_them_skip_the_child_process_check_an_ed
     runtime.refresh()
     assert checked[-1] == ["context_60_0_1.py"]  # an edited module is checked in a child first
     assert runtime.adaptations[(60, 0, 1)].module.__doc__.count("Edited") == 1
+
+
+def test_a_check_of_a_large_folder_reads_only_the_files_that_changed(tmp_path, monkeypatch):
+    """A check looks at every file of the folder (one stat each, through the folder it opened),
+    reads none that is unchanged, and finds an edit in place and a removal among many modules."""
+    from autocop_cli.runtime import loader
+
+    states = [(speed, lane, 1) for speed in range(0, 100, 10) for lane in range(20)]
+    for state in states:
+        write_module(tmp_path, state, ("steer_left",))
+    agent = Recorder()
+    runtime = AdaptationRuntime(tmp_path, agent)
+    assert len(runtime) == len(states)
+    read = []
+    real_read = loader._read_regular
+    monkeypatch.setattr(loader, "_read_regular", lambda path: read.append(Path(path).name) or real_read(path))
+    assert runtime.refresh() == [] and read == []
+    edited = write_module(tmp_path, (50, 3, 1), ("speed_up", "steer_right"))  # in place: same name
+    (tmp_path / "context_90_19_1.py").unlink()
+    events = runtime.refresh()
+    assert [(e.kind, e.context) for e in events] == [("withdrawn", "Context_90_19_1"), ("replaced", "Context_50_3_1")]
+    assert read == [edited.name]
+    assert run_option(runtime, agent, (50, 3, 1)) == ["speed_up", "steer_right"]
+    assert (90, 19, 1) not in runtime.adaptations and len(runtime) == len(states) - 1
+    runtime.close()

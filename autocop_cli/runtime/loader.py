@@ -188,7 +188,7 @@ class AdaptationRuntime:
         # A state of the system once it is known (control.check_states): a module loaded later
         # whose STATE has another width or other kinds would never fire, and is refused.
         self.states_like: tuple[State, str] | None = None  # (the state, what it is the state of)
-        self._folder_text = os.fspath(self.folder)  # joined as text: a Path per file was most of a check
+        self._folder_text = os.fspath(self.folder)
         # Module names unique to this folder (two runtimes on two folders never collide).
         key = hashlib.sha256(str(self.folder.resolve()).encode()).hexdigest()[:10]
         self._module_prefix = f"_autocop_generated_{key}"
@@ -205,25 +205,36 @@ class AdaptationRuntime:
         """Check the folder once; load new and changed modules, withdraw removed ones. With
         ``names``, check only those files of the folder: the caller wrote them (they skip the
         child-process import)."""
-        vouched = names is not None
         try:
-            folder = _identity(self._folder_text)
-            if names is None:
-                listing = sorted(
-                    entry.name for entry in os.scandir(self.folder)
-                    if entry.name.endswith(".py") and not entry.name.startswith(("_", "."))
-                )
-            else:
-                listing = sorted(set(names))
-        except FileNotFoundError:
+            # One descriptor for the whole check: every file is looked up in the folder it
+            # opened (no path joined and walked per file: with 20,000 modules that was most
+            # of a check, docs/benchmarks.md "Many adaptations").
+            folder_fd = os.open(self._folder_text, os.O_RDONLY | os.O_DIRECTORY | os.O_CLOEXEC)
+        except (FileNotFoundError, NotADirectoryError):
             # The folder is being swapped by an atomic regeneration, or was removed: keep what
             # is in force and look again at the next check.
             return []
+        try:
+            return self._refresh(folder_fd, names)
+        finally:
+            os.close(folder_fd)
+
+    def _refresh(self, folder_fd: int, names: Iterable[str] | None) -> list[ReloadEvent]:
+        vouched = names is not None
+        info = os.fstat(folder_fd)
+        folder = info.st_dev, info.st_ino
+        if names is None:
+            listing = sorted(
+                entry.name for entry in os.scandir(folder_fd)
+                if entry.name.endswith(".py") and not entry.name.startswith(("_", "."))
+            )
+        else:
+            listing = sorted(set(names))
         gone = set() if vouched else set(self._seen)
         events: list[ReloadEvent] = []
         changed: list[tuple[str, tuple[int, int, int, int], bytes, str]] = []
         for name in listing:
-            if self._check(name, events, changed):
+            if self._check(folder_fd, name, events, changed):
                 gone.discard(name)
             else:
                 gone.add(name)
@@ -249,7 +260,7 @@ class AdaptationRuntime:
         checked = {name for name, *_ in changed}
         for name in sorted(n for n, state in self._waiting.items() if state in freed and n not in checked):
             del self._seen[name]  # read again, though unchanged
-            self._check(name, events, changed)
+            self._check(folder_fd, name, events, changed)
         # compiled once, here: the child process checks the same code objects (a fork shares them)
         compiled = [(name, signature, digest, _compiled(source, str(self.folder / name)))
                     for name, signature, source, digest in changed]
@@ -265,11 +276,12 @@ class AdaptationRuntime:
                 events.append(event)
         return events
 
-    def _check(self, name: str, events: list[ReloadEvent], changed: list) -> bool:
-        """Look at one file of the folder: a changed module's (name, signature, bytes, sha256)
-        go to ``changed``, an entry that cannot be a module to ``events``. False: it is gone."""
+    def _check(self, folder_fd: int, name: str, events: list[ReloadEvent], changed: list) -> bool:
+        """Look at one file of the folder open as ``folder_fd``: a changed module's (name,
+        signature, bytes, sha256) go to ``changed``, an entry that cannot be a module to
+        ``events``. False: it is gone."""
         try:
-            info = os.lstat(os.path.join(self._folder_text, name))
+            info = os.stat(name, dir_fd=folder_fd, follow_symlinks=False)
         except FileNotFoundError:
             return False
         except OSError as exc:
