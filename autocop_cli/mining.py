@@ -386,14 +386,17 @@ def goal_for(
     header: TraceHeader | None, sim: str | None = None, goal_states: Sequence[State] | None = None
 ) -> tuple[Goal, dict | None]:
     """The goal of a trace and the simulator it names: ``goal_states`` if given, else those of
-    the simulator ``sim`` (with its goal events), else those in the trace header."""
+    the simulator ``sim`` (with its goal events), else those in the trace header. A ``sim`` that
+    is the header's own simulator is made with the header's parameters (a class of your own is
+    named on the command line to be imported: the trace says how it was configured)."""
     sim_document = None if header is None or header.sim is None else {"sim": header.sim, "params": dict(header.params)}
     event = None
     states: list[State] | None = list(goal_states) if goal_states else None
     if sim is not None:
         from autocop_cli import sims
 
-        env = sims.make(sim)
+        recorded = sim_document["params"] if sim_document is not None and sim_document["sim"] == sim else None
+        env = sims.make(sim, recorded)
         sim_document = env.describe()
         event = env.goal_event
         if states is None:

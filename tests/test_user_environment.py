@@ -140,6 +140,21 @@ def record_mine_learn(capsys) -> None:
         assert status == 0, (args, err)
 
 
+def test_mine_takes_your_class_as_the_trace_recorded_it_configured(user_folder, capsys):
+    """`record --config` a parameter of your own class, then `mine --sim` it (named to be
+    imported): the goal and the simulator learn rebuilds are the recorded ones, not the class's
+    defaults (a room kept at 23 degrees, not 21)."""
+    (user_folder / "warm.yaml").write_text("target: 23\n")
+    for args in (["record", "--sim", SPEC, "--config", "warm.yaml", "--episodes", "60", "-o", "t.jsonl"],
+                 ["mine", "t.jsonl", "--sim", SPEC, "-o", "options.yaml"]):
+        status, err = autocop(capsys, *args, "--quiet")
+        assert status == 0, (args, err)
+    options = json.loads((user_folder / "options.yaml").read_text())
+    assert options["sim"] == {"sim": SPEC, "params": {"target": 23}}
+    assert options["goal_states"] == [[23, False]]
+    assert [23, False] not in [entry["state"] for entry in options["states"]]  # no option starts at the goal
+
+
 def test_generate_and_report_take_the_class_from_the_command_line(user_folder, capsys):
     """A file naming a class is refused unless --sim names it: generate and report too."""
     record_mine_learn(capsys)
