@@ -506,11 +506,11 @@ def learn_command(
     )
     terminal = _terminal(quiet, output, qtable_out, json_out)
     unit = "episodes" if episodes else "decisions" if steps else ""  # no budget given: the simulator's, either
-    with terminal.progress("learning", steps or episodes, unit) as update:
+    with terminal.stages(("learning", steps or episodes, unit), ("checking adaptations", None, "adaptations")) as (update, gate):
         result = learn_file(
             options, output, sim=sim, config=config, params=params, qtable_out=qtable_out,
             in_force=in_force, start_from=start_from, curve_out=curve,
-            progress=update, hyperparams_file=hyperparams, on_warning=terminal.warn,
+            progress=update, gate_progress=gate, hyperparams_file=hyperparams, on_warning=terminal.warn,
         )
     terminal.say(summary(result, result.qtable.sim["sim"]))
     _wrote(terminal, output, qtable_name, extra=f" and {curve}" if curve is not None else "")
@@ -735,7 +735,6 @@ def online_command(
     written and consistent; the trace is appended batch by batch, and --resume continues a
     killed or interrupted run from its last checkpoint to the files of a run never stopped.
     """
-    from autocop_cli.agent import hyperparams_for
     from autocop_cli.fileio import check_outputs
     from autocop_cli.online import RUN_FILES, OnlineParams, default_out_dir, online, parse_change, resume_online, stop_on_interrupt
 
@@ -762,13 +761,12 @@ def online_command(
         if resume:
             result = resume_online(out, sim=sim, timeline=timeline, on_problem=terminal.warn, checkpoint_seconds=checkpoint_seconds, stop=stop)
         else:
-            chosen = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))
             result = online(
                 sim, steps, out=out, changes=[parse_change(text) for text in change or []], timeline=timeline,
                 seed=seed, config=config,
-                params=OnlineParams(batch_size=batch_size, alpha=chosen.alpha, gamma=chosen.gamma,
-                                    epsilon=chosen.epsilon, epsilon_exploit=chosen.epsilon_exploit,
-                                    decision_cost=decision_cost, interrupt=not no_interrupt),
+                params=OnlineParams(batch_size=batch_size, alpha=alpha, gamma=gamma, epsilon=epsilon,
+                                    epsilon_exploit=epsilon_exploit, decision_cost=decision_cost,
+                                    interrupt=not no_interrupt),
                 on_problem=terminal.warn, on_batch=on_batch, hyperparams_file=hyperparams, goals=_goals(goal),
                 checkpoint_seconds=checkpoint_seconds, stop=stop,
             )

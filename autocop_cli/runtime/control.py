@@ -41,7 +41,7 @@ from autocop_cli.execution import NOT_WORTH_IT, Interruption
 from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, recorded_max_ticks, sha256_file
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, LoadedAdaptation, ReloadEvent
-from autocop_cli.sims import class_file
+from autocop_cli.sims import class_file, environment
 from autocop_cli.sims.base import metric_reader, names_goal
 from autocop_cli.states import check_states_like
 
@@ -220,11 +220,18 @@ def find_qtable(adaptations_dir: str | os.PathLike[str]) -> Path:
 
 
 def module_folder(adaptations_dir: str | os.PathLike[str]) -> Path:
-    """The folder of Python modules: ``DIR/py`` when DIR is a ``generated/<sim>`` folder, else DIR."""
+    """The folder of Python modules: ``DIR/py`` when DIR is a ``generated/<sim>`` folder, else DIR
+    (a folder of modules). A folder of ``learn``'s outputs whose modules were not generated yet
+    is an error: taken for a folder of modules, its scripts would be imported as adaptations."""
     folder = Path(adaptations_dir)
     if not folder.is_dir():
         raise AutocopError(f"{folder}: no such folder of generated adaptations")
-    return folder / "py" if (folder / "py").is_dir() else folder
+    if (folder / "py").is_dir():
+        return folder / "py"
+    if (folder / "adaptations.yaml").is_file():
+        raise AutocopError(f"{folder}: no generated Python modules ({folder / 'py'}): generate them first "
+                           f"(autocop generate {folder / 'adaptations.yaml'} --lang py)")
+    return folder
 
 
 REGIMES = ("final", "scheduled")
@@ -267,6 +274,9 @@ def make_system(
 
     if regime not in REGIMES:
         raise AutocopError(f"regime: expected final or scheduled, got {regime!r}")
+    if sim is not None and not isinstance(sim, str):  # an environment object: control() takes one
+        raise AutocopError(f"sim: expected the simulator's name (or None: the Q-table's), got {type(sim).__name__}: "
+                           "the system is rebuilt from the Q-table; control() runs an environment object")
     recorded = table.sim or {}
     name = sim or recorded.get("sim")
     if name is None:
@@ -417,6 +427,7 @@ def control(
     ``interrupt=False`` runs every option open-loop (``--no-interrupt``); else the agent judges
     its options' steps by ``policy``'s Q-table (module docstring).
     """
+    env = environment(env)  # an object of a class of your own, completed as make() completes one
     with OptionClock() as clock:
         return _control(env, policy, runtime, agent, decisions, episodes, seed, check_every, on_decision, progress, clock,
                         interrupt, max_ticks, on_warning)
