@@ -572,7 +572,7 @@ def run_command(
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Also write the figures of the run as JSON (schema autocop/run@1; - for standard output)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table [default: DIR/qtable.json or DIR/../qtable.json]."),
     config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
-    check_every: int = typer.Option(500, "--check-every", min=0, help="Look for changed, new or removed modules every N decisions (0: never)."),
+    check_every: Optional[int] = typer.Option(None, "--check-every", min=0, help="Look for changed, new or removed modules every N decisions (0: never) [default: every 500, less often where a check would take over a twentieth of the run: a folder of thousands of modules]."),
     import_timeout: float = typer.Option(5.0, "--import-timeout", min=0.01, metavar="SECONDS", help="A new or changed module is first imported in a child process; one that takes longer is refused."),
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run every adaptation to its end, open-loop, even where the world leaves its path."),
     max_ticks: Optional[int] = _RUN_MAX_TICKS,

@@ -11,7 +11,7 @@ event, reward 10) every 4 cells, -1 a tick elsewhere, a start cell drawn from it
     record --episodes 0.9*SIZE^2 --max-ticks 20, mine --max-len 4,
     learn --select best-option --gate-rollouts 0 --episodes 8/3*SIZE^2 --max-ticks 10,
     generate --lang py, generate --lang js, run --decisions 1, run --decisions N
-    (--check-every 500, the default, and 0), evaluate --seeds 2 --decisions 2000
+    evaluate --seeds 2 --decisions 2000
 
 each as its own process (``python -m autocop_cli``, bytecode compiled first as a pip install
 has it), and prints per stage the wall time, the CPU time and the peak memory of that process
@@ -20,8 +20,9 @@ of loading (``run --decisions 1``): a cost per adaptation that stays flat from s
 linear. Then, in this process and in CPU time (a single short process's figures vary by more
 than the effects on a shared machine): one check of the unchanged folder
 (``AdaptationRuntime.refresh``) and ``run``'s control loop over N decisions (``--decisions``),
-per decision and per tick, with the folder checked every 500 decisions (the default) and never. The default sizes give about 900, 5,300 and 19,500
-adaptations.
+per decision and per tick, with the folder checked every 500 decisions (``--check-every 500``),
+every 500 paced (the default: a check waits twenty times the last one's cost) and never. The
+default sizes give about 900, 5,300 and 19,500 adaptations.
 """
 
 from __future__ import annotations
@@ -119,10 +120,14 @@ def folder_size(folder: Path) -> tuple[int, int]:
     return len(files), sum(p.stat().st_size for p in files)
 
 
+LOOPS = {"checked": 500, "paced": None, "unchecked": 0}  # label -> run's check_every
+
+
 def in_process(folder: Path, decisions: int, repeats: int = 3) -> dict[str, float]:
     """In this process, in CPU time (best of ``repeats``, interleaved): one check of the
     unchanged folder (``AdaptationRuntime.refresh``), and ``run``'s control loop per decision
-    and per tick with the folder checked every 500 decisions (the default) and never."""
+    and per tick with the folder checked every 500 decisions, every 500 paced (the default) and
+    never."""
     sys.path.insert(0, str(folder))
     try:
         from autocop_cli.agent import load_qtable
@@ -137,20 +142,20 @@ def in_process(folder: Path, decisions: int, repeats: int = 3) -> dict[str, floa
         env = system.env
         runtime = AdaptationRuntime(folder / "py", make_agent(env))
         cap = episode_cap(env, table, None)
-        best = {"check": math.inf, "checked": math.inf, "unchecked": math.inf}
+        best = {"check": math.inf, **{label: math.inf for label in LOOPS}}
         ticks = 0
         for _ in range(repeats):
             start = time.process_time()
             assert runtime.refresh() == []
             best["check"] = min(best["check"], time.process_time() - start)
-            for label, every in (("checked", 500), ("unchecked", 0)):
+            for label, every in LOOPS.items():
                 policy = atomic_policy(env, table, 0, system.exploit)
                 start = time.process_time()
                 result = control(env, policy, runtime, decisions=decisions, seed=0, check_every=every, max_ticks=cap)
                 best[label] = min(best[label], time.process_time() - start)
                 ticks = result.ticks
         runtime.close()
-        return {"check": best["check"], "ticks": ticks, **{label: best[label] for label in ("checked", "unchecked")}}
+        return {"ticks": ticks, **best}
     finally:
         sys.path.remove(str(folder))
         sys.modules.pop("gridwalk", None)
@@ -187,8 +192,8 @@ def one_size(work: Path, size: int, decisions: int) -> None:
     print(f"  per adaptation (CPU ms): generate py {figures['generate py']['cpu'] * per:.2f}, "
           f"generate js {figures['generate js']['cpu'] * per:.2f}, load (run 1) {figures['run 1']['cpu'] * per:.2f}")
     loop = in_process(folder, decisions)
-    for label in ("checked", "unchecked"):
-        what = "folder checked every 500 decisions" if label == "checked" else "never checked"
+    for label, what in (("checked", "folder checked every 500 decisions"),
+                        ("paced", "every 500 paced (the default)"), ("unchecked", "never checked")):
         print(f"  run's loop, {what}: {loop[label] / decisions * 1e6:.1f} us CPU per decision, "
               f"{loop[label] / loop['ticks'] * 1e6:.1f} us per tick ({decisions} decisions, {loop['ticks']} ticks)")
     print(f"  one check of the unchanged folder: {loop['check'] * 1000:.1f} ms CPU "

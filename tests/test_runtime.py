@@ -476,6 +476,31 @@ def test_running_loop_picks_up_a_regenerated_module(tmp_path):
     assert [e.kind for e in result.reloads] == ["loaded"]
 
 
+def test_the_default_check_waits_twenty_times_its_cost_and_a_period_given_is_kept(tmp_path, monkeypatch):
+    """A check stats every module: with 18,000 of them, 150 ms every 500 decisions made a run ten
+    times slower. By default a check now waits, after the one before, twenty times what that
+    one cost; ``check_every`` given is kept exactly."""
+    import time
+
+    env = make("driving")
+    runtime = AdaptationRuntime(tmp_path, make_agent(env))
+    _, policy = driving_policy(env)
+    checks = []
+
+    def slow_check(names=None):  # what a check of a very large folder costs
+        checks.append(names)
+        time.sleep(0.05)
+        return []
+
+    monkeypatch.setattr(runtime, "refresh", slow_check)
+    control(env, policy, runtime, decisions=5000, seed=1, check_every=500)
+    assert len(checks) == 10
+    checks.clear()
+    result = control(env, policy, runtime, decisions=5000, seed=1)  # 5000 decisions take far less than 1 s
+    runtime.close()
+    assert len(checks) == 1 and result.decisions == 5000
+
+
 @pytest.mark.parametrize(
     "raised, reported",
     [

@@ -14,7 +14,11 @@ decisions.
 
 The folder of adaptations is checked for changed files every ``check_every`` decisions (a
 ``stat`` per file; see ``benchmarks/runtime_overhead.py`` for what that costs), so a module
-regenerated while the loop runs is in force from the next check on, without a restart.
+regenerated while the loop runs is in force from the next check on, without a restart. By
+default every ``DEFAULT_CHECK_EVERY`` decisions, paced (``_FolderWatch``): a check waits, after
+the one before, at least ``CHECK_SPACING`` times what that one cost, so checks take at most
+about 1/``CHECK_SPACING`` of the run however large the folder (a stat per file of 18,000
+modules is about 150 ms).
 
 An adaptation is code the system did not write: whatever its ``option()`` raises (an exception,
 ``SystemExit``, a ``KeyboardInterrupt`` that is not the user's Ctrl-C, an ``OptionOverrun`` when
@@ -48,6 +52,7 @@ from autocop_cli.states import check_states_like
 State = tuple[int | bool | str, ...]
 
 DEFAULT_CHECK_EVERY = 500
+CHECK_SPACING = 20  # a paced check waits at least this many times the last check's cost
 LONG_EPISODE_CHECK = 1000  # decisions between two looks at the length of the current episode
 OPTION_SECONDS = 2.0  # wall-clock budget of one option() (one that never calls an action)
 DEFAULT_DECISIONS = 8000  # the paper's driving run
@@ -407,7 +412,7 @@ def control(
     decisions: int | None = None,
     episodes: int | None = None,
     seed: int | None = 0,
-    check_every: int = DEFAULT_CHECK_EVERY,
+    check_every: int | None = None,
     on_decision: Callable[[Decision], None] | None = None,
     progress: Callable[[int], None] | None = None,
     interrupt: bool = True,
@@ -422,7 +427,8 @@ def control(
 
     ``agent`` is the object the runtime's adaptations are installed on (default: a new one).
     The runtime's folder is checked for changes every ``check_every`` decisions (0: never, for a
-    run whose inputs must not change, such as an evaluation).
+    run whose inputs must not change, such as an evaluation; None: every ``DEFAULT_CHECK_EVERY``,
+    paced so that checks take at most about 1/``CHECK_SPACING`` of the run).
     ``on_decision`` sees every decision; ``progress(decisions)`` is told every 1000.
     ``interrupt=False`` runs every option open-loop (``--no-interrupt``); else the agent judges
     its options' steps by ``policy``'s Q-table (module docstring).
@@ -435,7 +441,7 @@ def control(
 
 def _control(
     env: Any, policy: AtomicAgent, runtime: AdaptationRuntime | None, agent: Agent | None, decisions: int | None,
-    episodes: int | None, seed: int | None, check_every: int, on_decision: Callable[[Decision], None] | None,
+    episodes: int | None, seed: int | None, check_every: int | None, on_decision: Callable[[Decision], None] | None,
     progress: Callable[[int], None] | None, clock: OptionClock, interrupt: bool, max_ticks: int | None,
     on_warning: Callable[[str], None] | None,
 ) -> RunResult:
@@ -466,7 +472,8 @@ def _control(
     limit = decisions if decisions is not None else -1
     episode_limit = episodes if episodes is not None else -1
     in_force = runtime.adaptations if runtime is not None else {}
-    watch = runtime is not None and check_every > 0
+    watch = _FolderWatch(runtime, check_every is None) if runtime is not None and check_every != 0 else None
+    period = check_every or DEFAULT_CHECK_EVERY
     choose = policy.act
     is_goal = env.is_goal
     begin, act = agent.begin_decision, agent.act
@@ -524,8 +531,8 @@ def _control(
                        "ticks, or give a budget of --decisions N")
             long_watch = False
         state = agent.state
-        if watch and done % check_every == 0:
-            reloads.extend(runtime.refresh())
+        if watch is not None and done % period == 0:
+            watch.check(reloads)
         if progress is not None and done % 1000 == 0:
             progress(done)
     if progress is not None:
@@ -535,6 +542,31 @@ def _control(
                      total_reward, successes, goal_reached or names_goal(env),
                      interruptions=interruptions, value_stops=value_stops, interrupted_at=interrupted_at,
                      in_adaptations=in_adaptations)
+
+
+class _FolderWatch:
+    """The checks of a running system's folder of adaptations. Paced (the default period), a
+    check is skipped until ``CHECK_SPACING`` times the cost of the one before has passed since
+    it ended: with a large folder, a stat per file every few hundred decisions would cost many
+    times the decisions themselves. A period given is kept exactly."""
+
+    __slots__ = ("runtime", "paced", "not_before")
+
+    def __init__(self, runtime: AdaptationRuntime, paced: bool) -> None:
+        self.runtime = runtime
+        self.paced = paced
+        self.not_before = 0.0  # (time.perf_counter): the first check is never deferred
+
+    def check(self, reloads: list[ReloadEvent]) -> None:
+        if not self.paced:
+            reloads.extend(self.runtime.refresh())
+            return
+        started = time.perf_counter()
+        if started < self.not_before:
+            return
+        reloads.extend(self.runtime.refresh())
+        ended = time.perf_counter()
+        self.not_before = ended + CHECK_SPACING * (ended - started)
 
 
 def run_adaptation(adaptation: LoadedAdaptation, agent: Any, clock: OptionClock | None = None) -> Interruption | None:
@@ -581,7 +613,7 @@ def run(
     qtable: str | os.PathLike[str] | None = None,
     config: str | os.PathLike[str] | None = None,
     json_out: str | os.PathLike[str] | None = None,
-    check_every: int = DEFAULT_CHECK_EVERY,
+    check_every: int | None = None,
     on_problem: Callable[[str], None] | None = None,
     progress: Callable[[int], None] | None = None,
     regime: str = "final",
@@ -594,7 +626,8 @@ def run(
     alone), acting on ``qtable`` (default: the one saved with them), for ``decisions`` decision
     points or ``episodes`` episodes, each truncated after ``max_ticks`` ticks (default: the cap
     the Q-table was learned with, ``episode_cap``); with ``json_out``, the result is also
-    written there (``autocop/run@1``; ``-``: standard output). ``on_problem`` is told of
+    written there (``autocop/run@1``; ``-``: standard output). ``check_every`` is ``control``'s
+    (None: paced, the default). ``on_problem`` is told of
     adaptations that do not load or are withdrawn, and of an episode that may never end."""
     if adaptations_dir is None and qtable is None:
         raise AutocopError("give a folder of adaptations, a Q-table (--qtable), or both")
@@ -632,7 +665,8 @@ def run(
     if json_out is not None:
         budget = {"decisions": decisions} if decisions is not None else {"episodes": episodes}
         origin = provenance("run", inputs, {"sim": env.spec, **budget, **({"max_ticks": cap} if cap else {}),
-                                            "check_every": check_every,
+                                            "check_every": DEFAULT_CHECK_EVERY if check_every is None else check_every,
+                                            **({"check_paced": True} if check_every is None else {}),
                                             **({"regime": regime} if system.regime else {}),
                                             "interrupt": interrupt}, seed)
         atomic_write_text(json_out, dump_json(result.document(origin)))
