@@ -137,6 +137,7 @@ from autocop_cli.naming import context_or_none
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.runtime.actuator import check_budget
 from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock, run_adaptation
+from autocop_cli.runtime.loader import fork_child
 from autocop_cli.sims import NO_INFO, class_file, make, tell_seed_problem, unregistered
 from autocop_cli.sims.base import reduce_info, reduce_random
 from autocop_cli.sims.rules import goal_params
@@ -1263,7 +1264,7 @@ class _Loop:
         if not hasattr(os, "fork"):
             return self._pickle(trace)
         read_fd, write_fd = os.pipe()
-        pid = os.fork()
+        pid = fork_child()
         if pid == 0:  # the child: pickle, send (or say why not), end without running anything of the parent's
             status = 1
             try:

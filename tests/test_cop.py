@@ -1197,3 +1197,84 @@ def test_a_task_started_in_a_with_block_sees_it_only_while_the_block_is_open():
     assert after == ["base", 1, 0]
     assert not still_active
     assert "drive" not in vars(agent)
+
+
+# A free-threaded CPython (python3.13t) says so by `sys._is_gil_enabled()`; this machine's
+# builds all have the GIL, so the child process says it for them, before the runtime's import.
+WITHOUT_GIL_PROGRAM = r"""
+import sys, threading
+sys._is_gil_enabled = lambda: False
+sys.setswitchinterval(1e-6)
+from autocop_cli.cop import Context, Trait, proceed
+from autocop_cli.cop import core
+
+acquired = [0]
+acquire = core._acquire
+def counting_acquire(*args):
+    acquired[0] += 1
+    return acquire(*args)
+core._acquire = counting_acquire
+
+class Agent:
+    def option(self):
+        return ["base"]
+
+wrong = []
+def loop(index):
+    agent, ctx = Agent(), Context(f"step{index}")
+    ctx.adapt(agent, Trait({"option": lambda self: [ctx.name] + proceed()}))
+    for _ in range(500):
+        ctx.activate()
+        result = agent.option()
+        ctx.deactivate()
+        with ctx:
+            in_block = agent.option()
+        if result != in_block or result != [ctx.name, "base"] or agent.option() != ["base"]:
+            wrong.append(result)
+    if "option" in vars(agent):
+        wrong.append("left installed")
+
+before = acquired[0]
+threads = [threading.Thread(target=loop, args=(i,)) for i in range(4)]
+for thread in threads:
+    thread.start()
+for thread in threads:
+    thread.join(60)
+assert not any(thread.is_alive() for thread in threads)
+assert wrong == [], wrong[:3]
+assert not hasattr(core._token, "free")  # never free: no short path ever ran
+print(core._SHORT_PATHS, acquired[0] - before >= 4 * 500 * 4)
+"""
+
+
+def test_without_the_gil_every_change_takes_the_lock():
+    """On a CPython without the GIL the short paths are off (docs/cop.md): each activation,
+    deactivation and `with` block takes the lock, and threads doing the control loop's step
+    side by side each see their own variation, and leave nothing installed."""
+    done = subprocess.run(
+        [sys.executable, "-c", WITHOUT_GIL_PROGRAM], capture_output=True, text=True, timeout=120
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["False", "True"]
+
+
+def test_with_the_gil_the_control_loops_step_takes_no_lock(monkeypatch):
+    """The short paths are on where the GIL is (every build this suite has run on): the
+    control loop's step (activate, call, deactivate; a `with` block) never takes the lock."""
+    agent, ctx = Agent(), Context("A")
+    ctx.adapt(agent, tagging("A"))
+    ctx.activate()  # the first activation and calls build the chains (locked)
+    agent.drive(1)
+    ctx.deactivate()
+    with ctx:
+        agent.drive(1)
+    acquired = []
+    acquire = cop_core._acquire
+    monkeypatch.setattr(cop_core, "_acquire", lambda *args: acquired.append(1) or acquire(*args))
+    for _ in range(10):
+        ctx.activate()
+        assert agent.drive(1) == ["A", "base", 1, 0]
+        ctx.deactivate()
+        with ctx:
+            assert agent.drive(2) == ["A", "base", 2, 0]
+    assert cop_core._SHORT_PATHS is True and acquired == []

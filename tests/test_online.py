@@ -429,3 +429,25 @@ def test_a_gymnasium_run_checkpoints_and_resumes_to_the_files_of_a_run_never_sto
     assert resumed.ticks == whole.ticks and resumed.metrics == whole.metrics
     for name in ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json", "manifest.json"):
         assert (out / name).read_bytes() == (tmp_path / "whole" / name).read_bytes(), name
+
+
+def test_a_checkpoint_taken_while_other_threads_run_warns_nothing(tmp_path: Path, monkeypatch) -> None:
+    """A checkpoint pickles the loop's state in a forked child. CPython 3.12 and later warn
+    (DeprecationWarning) at a fork while the process has other threads, as it does when Rich's
+    progress bar refreshes or a program runs the loop beside its own threads: the child starts
+    none and ends by `os._exit`, so the warning says nothing of use and is not given."""
+    import threading
+    import warnings
+
+    monkeypatch.setattr("autocop_cli.online.CHECKPOINT_SHARE", 1e9)  # a checkpoint every batch
+    stop = threading.Event()
+    other = threading.Thread(target=stop.wait)
+    other.start()
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            online("warehouse", 300, out=tmp_path / "out", params=OnlineParams(batch_size=100), checkpoint_seconds=0)
+    finally:
+        stop.set()
+        other.join()
+    assert [str(w.message) for w in caught if issubclass(w.category, DeprecationWarning)] == []

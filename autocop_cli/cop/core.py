@@ -45,6 +45,7 @@ replaced on the target or its classes while nothing adapting it is active is see
 from __future__ import annotations
 
 import functools
+import sys
 import threading
 import time
 from collections.abc import Callable
@@ -72,13 +73,23 @@ class _Token:
     (the interpreter runs signal handlers and switches threads only at calls and loops): nothing
     this thread does then can wait for the token it holds. A short path gives it back in a
     `finally`.
+
+    Without the GIL (a free-threaded CPython, ``python3.13t``, ``sys._is_gil_enabled()`` false
+    when this module is imported) other threads run beside a short path, not only at its calls,
+    and would see it half done: there the token is never free, every short path finds it taken
+    and takes the locked path, whose changes other threads may see half made under the GIL too
+    (they call functions), and `_lock` alone orders the changes.
     """
 
     __slots__ = ("free",)
 
 
+# Whether the short paths may run: the GIL was on when the runtime was imported. (A build without
+# it may turn it on later, when an extension that needs it is imported; never off again.)
+_SHORT_PATHS = getattr(sys, "_is_gil_enabled", lambda: True)()
 _token = _Token()
-_token.free = True
+if _SHORT_PATHS:
+    _token.free = True
 _lock = threading.RLock()  # orders the changes that are not short paths; reentrant (policies)
 _acquire, _release = _lock.acquire, _lock.release
 _lock_depth = 0  # how deep the thread holding `_lock` is in it (it takes the token once)
@@ -126,7 +137,7 @@ def _take() -> None:
     global _lock_depth
     _acquire()
     try:
-        while not _lock_depth:
+        while _SHORT_PATHS and not _lock_depth:
             try:
                 del _token.free
                 break
@@ -142,7 +153,7 @@ def _give() -> None:
     """Undo one `_take()`."""
     global _lock_depth
     _lock_depth -= 1
-    if not _lock_depth:
+    if _SHORT_PATHS and not _lock_depth:
         _token.free = True
     _release()
 

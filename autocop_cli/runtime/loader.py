@@ -533,6 +533,16 @@ def _read_regular(path: Path) -> bytes:
         os.close(fd)
 
 
+def fork_child() -> int:
+    """`os.fork()`, without the DeprecationWarning that CPython 3.12 and later give when the
+    process has other threads (Rich's progress bars refresh in one; a program may run its own).
+    autocop's children each do one task of their own (a module's import here, under a timeout;
+    the online loop's pickle), start no thread, write only to their pipe and end by `os._exit`."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        return os.fork()
+
+
 def _import_in_child(modules: list[tuple[str, CodeType]], timeout: float) -> dict[str, str]:
     """Run each module's code in a forked child process, in turn, with ``timeout`` seconds for each;
     returns path -> why it is refused, for those that hang, exit or leave a thread running at
@@ -542,9 +552,7 @@ def _import_in_child(modules: list[tuple[str, CodeType]], timeout: float) -> dic
     todo = list(modules)
     while todo:
         read_fd, write_fd = os.pipe()
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", DeprecationWarning)  # fork with threads: the child uses none
-            pid = os.fork()
+        pid = fork_child()
         if pid == 0:  # the child: import, report one line per module, never return
             try:
                 os.close(read_fd)
