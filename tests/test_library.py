@@ -162,6 +162,38 @@ def test_codegen_takes_a_language_by_the_name_generate_takes():
             call()
 
 
+def test_plan_only_takes_context_names_not_their_letters():
+    """``plan(..., only="Context_10_0_4")`` took the string for a collection: it planned every
+    context whose name is part of it (``"Context_1" in "Context_10_0_4"``), and a name no
+    adaptation has was silently dropped."""
+    from autocop_cli.codegen import plan, read_source
+    from autocop_cli.errors import AutocopError
+
+    source = read_source(Path(__file__).resolve().parent.parent / "generated" / "driving" / "adaptations.yaml")
+    contexts = sorted(a.context for a in source.document.adaptations)
+    one = plan(source, "py", {}, only=contexts[0])
+    assert [module.context for module in one.modules] == [contexts[0]]
+    assert plan(source, "py", {}, only=contexts[:2]).modules == plan(source, "py", {}, only=set(contexts[:2])).modules
+    with pytest.raises(AutocopError, match="no adaptation has the context .Context_9_9_9. asked for"):
+        plan(source, "py", {}, only=[contexts[0], "Context_9_9_9"])
+
+
+@pytest.mark.parametrize(("action", "lang", "expected"), [
+    ("steer-left", "py", "ASCII letters, digits and '_'"),
+    ("class", "py", "not reserved in Python"),
+    ("new", "js", "not reserved in JavaScript"),
+])
+def test_method_name_refuses_an_action_that_cannot_be_a_method(action, lang, expected):
+    """``method_name("steer-left", "py")`` returned "steer-left", a method no agent can have;
+    it now says what ``generate`` says of that action."""
+    from autocop_cli.codegen import method_name
+    from autocop_cli.errors import AutocopError
+
+    with pytest.raises(AutocopError, match=f"action '{action}' cannot be a .* method: expected .*{expected}"):
+        method_name(action, lang)
+    assert method_name("steer_left", "js") == "steerLeft"
+
+
 def test_an_engine_not_entered_is_one_error_line(tmp_path):
     """``engine=parallel.engine(workers=2)``, as a reader of ``engine=: a parallel.engine(...)``
     would pass it: the context manager, not the engine it yields. One error line that says to

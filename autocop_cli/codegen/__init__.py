@@ -15,6 +15,7 @@ import importlib
 from typing import Any
 
 from autocop_cli.codegen.languages import LANGUAGES, Language, language_named
+from autocop_cli.errors import AutocopError
 from autocop_cli.naming import camel_case, snake_case
 
 _GENERATOR = {  # name -> the module that defines it
@@ -33,8 +34,14 @@ def __getattr__(name: str) -> Any:
 
 
 def method_name(action: str, lang: str) -> str:
-    """The method an agent must have for ``action`` in ``lang``: ``steer_left`` / ``steerLeft``."""
-    return language_named(lang).method_name(action)
+    """The method an agent must have for ``action`` in ``lang``: ``steer_left`` / ``steerLeft``.
+    An action that cannot be a method there (``steer-left``, a reserved word) is one error line,
+    as ``generate`` says it."""
+    language = language_named(lang)
+    problem = language.method_problem(action)
+    if problem is not None:
+        raise AutocopError(f"action {action!r} cannot be a {language.title} method: expected {problem}")
+    return language.method_name(action)
 
 
 __all__ = [

@@ -66,13 +66,14 @@ def plan(
     language: Language | str,
     provenance: Mapping[str, Any],
     *,
-    only: Collection[str] | None = None,
+    only: str | Collection[str] | None = None,
     interrupt: bool = True,
 ) -> Plan:
     """Check the adaptations of ``source`` for ``language`` (a ``Language``, or its name: "py",
     "js"); decide the text of every file, or,
-    with ``only``, of the modules of those contexts (and the index): every adaptation is still
-    checked, and the others are there for the options that run them (the online loop).
+    with ``only`` (a context's name, or several), of the modules of those contexts (and the
+    index): every adaptation is still checked, and the others are there for the options that run
+    them (the online loop). A name no adaptation has is one error line.
     ``interrupt=False`` makes options that run open-loop (``generate --no-interrupt``); else an
     adaptation with a path (one state per step) watches it, one without runs open-loop
     (``generate`` refuses those: ``missing_paths``)."""
@@ -89,6 +90,14 @@ def plan(
                 "one adaptation per state", ("adaptations", i, "state"), list(adaptation.state)
             )
         by_context[adaptation.context] = (i, adaptation)
+    if only is not None:
+        only = {only} if isinstance(only, str) else set(only)  # (not `in` a string)
+        unknown = sorted(only - by_context.keys())
+        if unknown:
+            raise AutocopError(
+                f"{source.path}: no adaptation has the context {', '.join(map(repr, unknown))}"
+                " asked for"
+            )
     expanded = {
         context: _expand(source, language, by_context, context, ()) for context in by_context
     }
