@@ -873,7 +873,7 @@ def demo_command(
             if update is not None:
                 update(done[0])
 
-        result = demo(sims, workdir, progress=stage)
+        result = demo(sims, workdir, progress=stage, on_warning=terminal.warn)
     terminal.say(report(result))
     _write_result(ctx, json_out, "demo", {
         "workdir": str(result.workdir),

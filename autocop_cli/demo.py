@@ -32,7 +32,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from autocop_cli.errors import AutocopError
+from autocop_cli.errors import AutocopError, warn
 
 SIMULATORS = ("driving", "warehouse")
 STAGES = 6  # record, mine, learn, generate, evaluate, report: one progress line each
@@ -84,11 +84,12 @@ def demo(
     quick: bool = False,
     seed: int = 0,
     progress: Callable[[str], None] | None = None,
+    on_warning: Callable[[str], None] | None = warn,
 ) -> DemoResult:
     """Run the whole pipeline for each simulator in ``sims`` inside ``workdir``.
 
     ``quick`` uses small budgets (for tests: the same stages, the same code). ``progress`` is
-    told what each stage did as it finishes.
+    told what each stage did as it finishes, ``on_warning`` what its stages warn of.
     """
     unknown = [s for s in sims if s not in SIMULATORS]
     if unknown or not sims:
@@ -96,11 +97,14 @@ def demo(
     say = progress or (lambda message: None)
     budgets = QUICK if quick else FULL
     started = time.perf_counter()
-    results = [_one(sim, Path(workdir) / sim, budgets[sim], seed, say) for sim in sims]
+    results = [_one(sim, Path(workdir) / sim, budgets[sim], seed, say, on_warning) for sim in sims]
     return DemoResult(Path(workdir), results, time.perf_counter() - started)
 
 
-def _one(sim: str, folder: Path, budget: Budget, seed: int, say: Callable[[str], None]) -> SimDemo:
+def _one(
+    sim: str, folder: Path, budget: Budget, seed: int, say: Callable[[str], None],
+    on_warning: Callable[[str], None] | None,
+) -> SimDemo:
     from autocop_cli.codegen import generate
     from autocop_cli.learning import LearnParams, learn_file
     from autocop_cli.mining import mine_trace, summary
@@ -121,14 +125,14 @@ def _one(sim: str, folder: Path, budget: Budget, seed: int, say: Callable[[str],
     began = time.perf_counter()
     trace, atomic = folder / "trace.jsonl", folder / "atomic-qtable.json"
     recorded = record(
-        env, trace, seed=seed, qtable_out=atomic,
+        env, trace, seed=seed, qtable_out=atomic, on_problem=on_warning,
         **({"episodes": budget.record} if episodic else {"steps": budget.record}),
     )
     stage(1, "record", began, f"{recorded.ticks} ticks" + (f" in {recorded.episodes} episodes" if episodic else "") + f" -> {trace}")
 
     began = time.perf_counter()
     options_file = folder / "options.yaml"
-    options = mine_trace(trace, options_file)
+    options = mine_trace(trace, options_file, on_warning=on_warning, on_problem=on_warning)
     stage(2, "mine", began, f"{summary(options, limit=0)} -> {options_file}")
 
     began = time.perf_counter()
@@ -137,6 +141,7 @@ def _one(sim: str, folder: Path, budget: Budget, seed: int, say: Callable[[str],
     params = LearnParams(seed=seed, **({"episodes": budget.learn} if episodic else {"decisions": budget.learn}))
     learned = learn_file(
         options_file, adaptations_file, params=params, qtable_out=qtable_file, start_from=atomic, curve_out=curve_file,
+        on_warning=on_warning,
     )
     stage(3, "learn", began, f"{len(learned.adaptations)} adaptations -> {adaptations_file}")
 
@@ -147,7 +152,8 @@ def _one(sim: str, folder: Path, budget: Budget, seed: int, say: Callable[[str],
     began = time.perf_counter()
     evaluation_file = folder / "evaluation.json"
     evaluation = evaluate(
-        sim, folder, seeds=budget.seeds, **({"episodes": budget.evaluate} if episodic else {"decisions": budget.evaluate}),
+        sim, folder, seeds=budget.seeds, on_warning=on_warning,
+        **({"episodes": budget.evaluate} if episodic else {"decisions": budget.evaluate}),
     )
     write_evaluation(evaluation_file, evaluation)
     stage(5, "evaluate", began, f"{budget.seeds} seeds x 2 arms x {budget.evaluate} {unit} -> {evaluation_file}")

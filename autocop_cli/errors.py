@@ -1,10 +1,29 @@
-"""The one error type a user sees: a message naming the file, line and field at fault."""
+"""The one error type a user sees: a message naming the file, line and field at fault; and the
+one warning category autocop's functions warn with when their caller gave no callback."""
 
 from __future__ import annotations
+
+import warnings
 
 
 class AutocopError(Exception):
     """An error caused by the user's input or setup, reported as one line without a traceback."""
+
+
+class AutocopWarning(UserWarning):
+    """What a library function tells when its caller gave no ``on_warning``/``on_problem``: a gap
+    in a trace, an action generated code could not call, an episode that may never end. The
+    command-line tool passes its own callback, which prints ``warning: ...``."""
+
+
+def warn(message: str) -> None:
+    """The default of every ``on_warning``/``on_problem`` callback: ``warnings.warn`` with
+    ``AutocopWarning`` (a caller passes ``None`` to hear nothing)."""
+    warnings.warn(message, AutocopWarning, stacklevel=2)
+
+
+def ignore(message: str) -> None:
+    """What a callback given as ``None`` becomes: nothing is heard."""
 
 
 class InputError(AutocopError):

@@ -100,7 +100,7 @@ from typing import Any, Literal
 import msgspec
 
 from autocop_cli.agent import LONG_EPISODE, QParams, QTable, ValueRow, agent_stream, check_seed, load_qtable, save_qtable, selection_margin, state_sort_key
-from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.errors import AutocopError, InputError, warn
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config, recorded_max_ticks
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
@@ -413,7 +413,7 @@ def learn(
     start_from: QTable | str | os.PathLike[str] | None = None,
     path_of: Callable[[State, Sequence[int | str]], tuple[State, ...] | None] | None = None,
     progress: Callable[[int, int], None] | None = None,
-    on_warning: Callable[[str], None] | None = None,
+    on_warning: Callable[[str], None] | None = warn,
     gate_progress: Callable[[int, int], None] | None = None,
 ) -> LearnResult:
     """SMDP Q-learning over atomic actions and mined options (module docstring), then selection.
@@ -1475,7 +1475,7 @@ def learn_file(
     hyperparams_file: str | os.PathLike[str] | None = None,
     curve_out: str | os.PathLike[str] | None = None,
     progress: Callable[[int, int], None] | None = None,
-    on_warning: Callable[[str], None] | None = None,
+    on_warning: Callable[[str], None] | None = warn,
     gate_progress: Callable[[int, int], None] | None = None,
 ) -> LearnResult:
     """``autocop learn``: read options.yaml, learn against the simulator, write adaptations.yaml

@@ -34,7 +34,7 @@ from typing import Any
 
 import msgspec
 
-from autocop_cli.errors import AutocopError
+from autocop_cli.errors import AutocopError, warn
 from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machine_layout, provenance, recorded_max_ticks, sha256_file, yaml_flow
 from autocop_cli.parallel import Engine, Progress, runner_of
 from autocop_cli.naming import action_warning, context_or_none, is_context_name, text_problem, unnamed_warning
@@ -448,13 +448,13 @@ def mine_traces(
     goal_states: Sequence[State] | None = None,
     batch_size: int = 500,
     mapping: str | os.PathLike[str] | None = None,
-    on_warning: Callable[[str], None] | None = None,
+    on_warning: Callable[[str], None] | None = warn,
     gamma: float | None = None,
     engine: Engine | None = None,
     on_done: Progress | None = None,
     on_rows: Callable[[int], None] | None = None,
     span_bytes: int | None = None,
-    on_problem: Callable[[str], None] | None = None,
+    on_problem: Callable[[str], None] | None = warn,
 ) -> OptionSet:
     """Mine the options of one or more traces and write them to ``output`` (when given).
 
@@ -651,13 +651,13 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
     warnings: list[str] = []
     gaps = [0]
 
-    def warn(message: str) -> None:
+    def keep_warning(message: str) -> None:
         gaps[0] += 1
         if len(warnings) < _WARNINGS_KEPT:
             warnings.append(message)
 
     span = None if task.span is None else TraceSpan(*task.span, after=max(1, task.params.max_len - 1))
-    header, batches = read_trace(task.path, batch_size=task.batch_size, mapping=task.mapping, on_warning=warn, span=span)
+    header, batches = read_trace(task.path, batch_size=task.batch_size, mapping=task.mapping, on_warning=keep_warning, span=span)
     if header is not None and header.sim is not None:
         from autocop_cli.sims import check_name
 

@@ -116,7 +116,7 @@ from typing import Any
 
 from autocop_cli.agent import QTable, agent_stream, check_seed, hyperparams_for, save_qtable, state_sort_key
 from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
-from autocop_cli.errors import AutocopError
+from autocop_cli.errors import AutocopError, warn
 from autocop_cli.execution import stop_reason
 from autocop_cli.fileio import (
     MANIFEST, MANIFEST_SCHEMA, atomic_open, atomic_replace_dir, atomic_write_text, output_lock, parse_document,
@@ -969,7 +969,7 @@ def online(
     seed: int = 0,
     config: str | os.PathLike[str] | Mapping[str, Any] | None = None,
     params: OnlineParams = OnlineParams(),
-    on_problem: Callable[[str], None] | None = None,
+    on_problem: Callable[[str], None] | None = warn,
     on_batch: Callable[[BatchRecord], None] | None = None,
     hyperparams_file: str | os.PathLike[str] | None = None,
     goals: Mapping[str, str] | None = None,
@@ -1049,7 +1049,7 @@ def resume_online(
     *,
     sim: str | None = None,
     timeline: str | os.PathLike[str] | None = None,
-    on_problem: Callable[[str], None] | None = None,
+    on_problem: Callable[[str], None] | None = warn,
     on_batch: Callable[[BatchRecord], None] | None = None,
     checkpoint_seconds: float = CHECKPOINT_SECONDS,
     stop: list[bool] | None = None,

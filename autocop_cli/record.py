@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from autocop_cli.agent import LONG_EPISODE, QParams, TrainResult, check_seed, hyperparams_for, save_qtable, train_atomic
-from autocop_cli.errors import AutocopError
+from autocop_cli.errors import AutocopError, warn
 from autocop_cli.fileio import input_entry, is_stdout, provenance
 from autocop_cli.naming import action_warning
 from autocop_cli.sims import BUNDLED, Environment, catalog, class_file, environment, make, tell_seed_problem
@@ -77,7 +77,7 @@ def record(
     params: QParams | None = None,
     hyperparams_file: str | os.PathLike[str] | None = None,
     goals: Mapping[str, str] | None = None,
-    on_problem: Callable[[str], None] | None = None,
+    on_problem: Callable[[str], None] | None = warn,
 ) -> RecordSummary:
     """Train the atomic agent in ``sim`` (a spec for ``sims.make`` with ``config``, or an
     environment) for ``steps`` ticks or ``episodes`` episodes from ``seed``, writing the trace

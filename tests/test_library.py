@@ -5,6 +5,7 @@ error or gave another result than the command for the same inputs and seed."""
 
 from __future__ import annotations
 
+import json
 import sys
 from pathlib import Path
 
@@ -192,6 +193,45 @@ def test_method_name_refuses_an_action_that_cannot_be_a_method(action, lang, exp
     with pytest.raises(AutocopError, match=f"action '{action}' cannot be a .* method: expected .*{expected}"):
         method_name(action, lang)
     assert method_name("steer_left", "js") == "steerLeft"
+
+
+def test_what_a_function_warns_of_is_a_python_warning_unless_it_is_given_a_callback(tmp_path):
+    """``read_trace`` warned of a gap through ``warnings.warn``, but ``mine_trace`` given no
+    ``on_warning`` dropped it, and ``record`` said nothing of an action generated code cannot
+    call: a program heard only what it asked for. Every callback now defaults to an
+    ``AutocopWarning``; ``None`` hears nothing."""
+    import warnings
+
+    from autocop_cli.errors import AutocopWarning
+
+    lines = (Path(__file__).resolve().parent.parent / "traces" / "warehouse.jsonl").read_text().splitlines(True)
+    rows = [json.loads(line) for line in lines[1:400]]
+    moved = next(i for i, row in enumerate(rows) if row["state"] != row["next_state"] and not row["done"])
+    gappy = tmp_path / "gappy.jsonl"
+    gappy.write_text("".join(lines[:moved + 1] + lines[moved + 2:400]))  # a move left out: a gap
+    with pytest.warns(AutocopWarning, match="gap in the trace"):
+        mine_trace(gappy)
+    heard: list[str] = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        mine_trace(gappy, on_warning=heard.append)
+        mine_trace(gappy, on_warning=None)
+    assert len(heard) == 1 and "gap in the trace" in heard[0]
+
+    class Named:
+        actions = ["go-left", "stay"]
+
+        def reset(self, seed=None, state=None):
+            return (0,), {}
+
+        def step(self, action):
+            return (0,), 0.0, True, False, {}
+
+    with pytest.warns(AutocopWarning, match="go-left"):
+        record(Named(), tmp_path / "t.jsonl", steps=5)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        record(Named(), tmp_path / "u.jsonl", steps=5, on_problem=None)
 
 
 def test_an_engine_not_entered_is_one_error_line(tmp_path):

@@ -40,7 +40,7 @@ from pathlib import Path
 from typing import Any
 
 from autocop_cli.agent import LONG_EPISODE, AtomicAgent, QParams, QTable, agent_stream, check_seed, load_qtable, selection_margin
-from autocop_cli.errors import AutocopError
+from autocop_cli.errors import AutocopError, warn
 from autocop_cli.execution import NOT_WORTH_IT, Interruption
 from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, recorded_max_ticks, sha256_file
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
@@ -417,7 +417,7 @@ def control(
     progress: Callable[[int], None] | None = None,
     interrupt: bool = True,
     max_ticks: int | None = None,
-    on_warning: Callable[[str], None] | None = None,
+    on_warning: Callable[[str], None] | None = warn,
 ) -> RunResult:
     """Run the system from ``env.reset(seed=seed)`` for ``decisions`` decision points or
     ``episodes`` episodes, with the adaptations of ``runtime`` (None: the atomic policy alone).
@@ -614,7 +614,7 @@ def run(
     config: str | os.PathLike[str] | None = None,
     json_out: str | os.PathLike[str] | None = None,
     check_every: int | None = None,
-    on_problem: Callable[[str], None] | None = None,
+    on_problem: Callable[[str], None] | None = warn,
     progress: Callable[[int], None] | None = None,
     regime: str = "final",
     import_timeout: float = IMPORT_TIMEOUT,

@@ -34,7 +34,7 @@ from pathlib import Path
 from typing import Any
 
 from autocop_cli.agent import LONG_EPISODE, check_seed, load_qtable
-from autocop_cli.errors import AutocopError
+from autocop_cli.errors import AutocopError, warn
 from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, sha256_file
 from autocop_cli.parallel import Engine, runner_of, tell_command
 from autocop_cli.runtime.actuator import make_agent
@@ -170,7 +170,7 @@ def evaluate(
     engine: Engine | None = None,
     interrupt: bool = True,
     max_ticks: int | None = None,
-    on_warning: Callable[[str], None] | None = None,
+    on_warning: Callable[[str], None] | None = warn,
 ) -> Evaluation:
     """Run both arms on seeds ``first_seed .. first_seed + seeds - 1`` and summarize them.
 
@@ -399,7 +399,7 @@ def run_seeds(
         check_states(env, run.seeds[0], table, run.qtable, runtime)
         for seed in run.seeds:
             for arm in ARMS:
-                def warn(text: str, seed: int = seed, arm: str = arm) -> None:
+                def tell(text: str, seed: int = seed, arm: str = arm) -> None:
                     long_episodes.append((seed, arm))
                     said = f"{run.label}seed {seed}, {ARM_LABELS[arm]} arm: {text}"
                     if on_warning is not None:
@@ -410,7 +410,7 @@ def run_seeds(
                 result = control(
                     env, atomic_policy(env, table, seed, system.exploit), runtime if arm == "autocop" else None,
                     agent=agent, decisions=decisions, episodes=episodes, seed=seed, check_every=0,
-                    interrupt=run.interrupt, max_ticks=cap, on_warning=warn,
+                    interrupt=run.interrupt, max_ticks=cap, on_warning=tell,
                 )
                 for name, value in result.figures().items():
                     figures[arm].setdefault(name, []).append(value)
@@ -627,7 +627,7 @@ def sweep(
     episodes: int | None = None,
     progress: Callable[[int, int], None] | None = None,
     engine: Engine | None = None,
-    on_warning: Callable[[str], None] | None = None,
+    on_warning: Callable[[str], None] | None = warn,
 ) -> Sweep:
     """Learn again with each value of the learning parameter ``parameter`` (a field of
     ``learning.LearnParams``) from the options the adaptations of ``adaptations_dir`` were
@@ -745,7 +745,7 @@ def learn_value(cell: LearnCell) -> Learned:
     with tempfile.TemporaryDirectory(prefix="autocop-sweep-") as work:
         folder = Path(work)
         result = learn_file(cell.options, folder / "adaptations.yaml", sim=cell.sim, params=cell.params,
-                            start_from=cell.start_from)
+                            start_from=cell.start_from, on_warning=None)  # (as many cells, as many times: silent)
         generate(folder / "adaptations.yaml", "py", folder / "py")
         files = {path.relative_to(folder).as_posix(): path.read_bytes()
                  for path in sorted(folder.rglob("*")) if path.is_file()}

@@ -68,7 +68,7 @@ from pathlib import Path
 from types import CodeType, ModuleType
 from typing import Any
 
-from autocop_cli.errors import AutocopError
+from autocop_cli.errors import AutocopError, AutocopWarning, ignore
 from autocop_cli.fileio import check_manifest
 from autocop_cli.naming import context_name, is_context_name
 from autocop_cli.states import state_mismatch, state_text
@@ -79,7 +79,7 @@ IMPORT_TIMEOUT = 5.0  # seconds a new module may take to import in the child pro
 MAX_MODULE_BYTES = 1 << 22  # a generated module is a few kilobytes
 
 
-class AdaptationLoadWarning(UserWarning):
+class AdaptationLoadWarning(AutocopWarning):
     """A generated module could not be loaded; the previous version of the file stays in force."""
 
 
@@ -157,7 +157,7 @@ class AdaptationRuntime:
 
     ``adaptations`` maps each state to its :class:`LoadedAdaptation`; read it, do not modify
     it. ``on_problem(message)`` is called for every module that cannot be loaded (default: a
-    :class:`AdaptationLoadWarning`). ``has_action(name)`` on the agent, when present, is used
+    :class:`AdaptationLoadWarning`, an ``AutocopWarning``; None: nothing). ``has_action(name)`` on the agent, when present, is used
     to reject a module that calls an action the agent does not have.
     """
 
@@ -166,7 +166,7 @@ class AdaptationRuntime:
         folder: str | os.PathLike[str],
         agent: Any,
         *,
-        on_problem: Callable[[str], None] | None = None,
+        on_problem: Callable[[str], None] | None = _warn,
         check_generation: bool = True,
         import_timeout: float = IMPORT_TIMEOUT,
     ) -> None:
@@ -180,7 +180,7 @@ class AdaptationRuntime:
         self._generated: dict[str, str] = generation.digests if generation is not None else {}
         self.agent = agent
         self.import_timeout = import_timeout
-        self._on_problem = on_problem or _warn
+        self._on_problem = on_problem or ignore
         self._by_state: dict[State, LoadedAdaptation] = {}
         self._by_file: dict[str, LoadedAdaptation] = {}
         self._seen: dict[str, _FileRecord] = {}

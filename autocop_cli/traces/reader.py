@@ -38,7 +38,6 @@ import gc
 import json
 import os
 import re
-import warnings
 from collections.abc import Callable, Iterator, Sequence
 from itertools import chain, compress, count, repeat
 from operator import add, itemgetter, lt, methodcaller, ne
@@ -46,7 +45,7 @@ from typing import Annotated, Any, NamedTuple, Union
 
 import msgspec
 
-from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.errors import AutocopError, InputError, ignore, warn
 from autocop_cli.fileio import UnquotedText
 from autocop_cli.states import first_mismatch, kind_expected, kind_got, kinds_of
 from autocop_cli.traces.mapping import TraceMapping, load_mapping, native_mapping, resolve
@@ -131,7 +130,7 @@ def read_trace(
     path: str | os.PathLike[str],
     batch_size: int = 500,
     mapping: TraceMapping | str | os.PathLike[str] | None = None,
-    on_warning: Callable[[str], None] | None = None,
+    on_warning: Callable[[str], None] | None = warn,
     span: TraceSpan | None = None,
 ) -> tuple[TraceHeader | None, Batches]:
     """Open a trace: its header (None when it has none) and an iterator over batches of rows.
@@ -139,7 +138,7 @@ def read_trace(
     The header (and an empty file) is checked at once; the rows are read as the iterator is
     consumed, and a bad row raises ``InputError`` then. ``mapping`` (a ``TraceMapping`` or the
     path of a mapping YAML) reads a delimited foreign log. ``on_warning`` receives each warning
-    (default: ``warnings.warn``). With ``span`` (JSONL and autocop's CSV), only the rows of a
+    (default ``errors.warn``: ``warnings.warn`` with ``AutocopWarning``; None: none). With ``span`` (JSONL and autocop's CSV), only the rows of a
     byte range of the file are yielded, and the iterator is a ``SpanBatches`` (see ``TraceSpan``).
     """
     path = str(path)
@@ -232,7 +231,7 @@ class _Reader:
     def __init__(self, path: str, handle: Any, on_warning: Callable[[str], None] | None) -> None:
         self.path = path
         self.handle = handle
-        self.warn = on_warning or (lambda message: warnings.warn(message, stacklevel=2))
+        self.warn = on_warning or ignore
         self.line = 1  # the number of the next line to read
         self.rows = 0  # rows checked so far
         self.warn_rows = MAX_INT  # the rows checked beyond this many are not warned of
