@@ -19,7 +19,7 @@ from typing import Optional
 
 import typer
 
-from autocop_cli.errors import AutocopError
+from autocop_cli.errors import DISK_REFUSED, AutocopError
 from autocop_cli.terminal import Terminal
 
 app = typer.Typer(
@@ -119,6 +119,8 @@ def _error_line(exc: Exception) -> str:
         return _one_line(str(exc))
     if isinstance(exc, OSError) and exc.filename is not None:
         return f"{exc.filename}: {exc.strerror or type(exc).__name__}"
+    if isinstance(exc, OSError) and exc.errno in DISK_REFUSED:  # a write no output helper saw
+        return f"{exc.strerror}: a write the disk refused"
     if isinstance(exc, RecursionError):
         return "input nested too deeply"
     if isinstance(exc, MemoryError):

@@ -3,6 +3,8 @@ one warning category autocop's functions warn with when their caller gave no cal
 
 from __future__ import annotations
 
+import errno
+import os
 import warnings
 
 
@@ -98,3 +100,16 @@ def short(value: object, limit: int = 60) -> str:
     walk(value)
     text = "".join(parts)
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+DISK_REFUSED = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EFBIG})  # full, over quota, too large
+
+
+def refused_write(exc: BaseException, path: str | os.PathLike[str], kept: bool) -> AutocopError | None:
+    """The error line for a write to ``path`` the disk refused (``exc`` an ``OSError`` of
+    ``DISK_REFUSED``, which names no file), or None for any other error. ``kept``: the file
+    before the write is still there, as it was (a write through a temporary file)."""
+    if not (isinstance(exc, OSError) and exc.errno in DISK_REFUSED and exc.filename is None):
+        return None
+    tail = "; what was there before is as it was" if kept else ""
+    return AutocopError(f"{path}: {os.strerror(exc.errno)} while writing it{tail}")

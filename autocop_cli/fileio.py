@@ -29,7 +29,7 @@ from typing import Any, Iterator, NamedTuple, TextIO
 import msgspec
 
 from autocop_cli import __version__
-from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.errors import AutocopError, InputError, refused_write
 
 
 def sha256_file(path: str | os.PathLike[str]) -> str:
@@ -277,6 +277,19 @@ def _clean_stale(folder: Path, name: str) -> None:
 
 
 @contextmanager
+def refusals_named(target: Path, kept: bool) -> Iterator[None]:
+    """A write the disk refuses in the block (full, over quota) as one line naming ``target``:
+    the ``OSError`` of a write names no file."""
+    try:
+        yield
+    except OSError as exc:
+        refused = refused_write(exc, target, kept)
+        if refused is not None:
+            raise refused from exc
+        raise
+
+
+@contextmanager
 def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[TextIO]:
     """Open a temporary file beside ``path``; rename it over ``path`` only if the block succeeds.
 
@@ -291,10 +304,10 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[TextI
         stream.flush()
         return
     if kind == "in place":
-        with open(target, mode, encoding=encoding, newline=newline) as handle:
+        with refusals_named(target, kept=False), open(target, mode, encoding=encoding, newline=newline) as handle:
             yield handle
         return
-    with output_lock(target):
+    with output_lock(target), refusals_named(target, kept=True):
         target.parent.mkdir(parents=True, exist_ok=True)
         _clean_stale(target.parent, target.name)
         import tempfile  # here, not with the module: a command that writes nothing does not load it
@@ -333,7 +346,7 @@ def atomic_replace_dir(
     if requested.is_symlink() and not requested.is_dir():
         raise AutocopError(f"{requested}: a link to nothing; give a folder")
     target = Path(os.path.realpath(requested))
-    with output_lock(target):
+    with output_lock(target), refusals_named(target, kept=True):
         target.parent.mkdir(parents=True, exist_ok=True)
         _clean_stale(target.parent, target.name)
         import tempfile

@@ -6,6 +6,7 @@ at the end of this file.
 
 from __future__ import annotations
 
+import errno
 import json
 import os
 import random
@@ -72,6 +73,68 @@ def test_a_device_or_fifo_is_written_in_place_and_a_link_is_followed(tmp_path):
     assert link.is_symlink() and real.read_text() == "new"
     with pytest.raises(AutocopError, match="is a folder"):
         fileio.atomic_write_text(tmp_path, "x")
+
+
+class _FullDisk:
+    """A file the disk has no room for: every write fails as a full disk's does (no file named)."""
+
+    def __init__(self, handle):
+        self.handle = handle
+
+    def write(self, text):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.handle.close()
+
+    def __getattr__(self, name):
+        return getattr(self.handle, name)
+
+
+def _in_process(capsys, *args: str) -> tuple[int, str]:
+    from autocop_cli.cli import main
+
+    argv, sys.argv = sys.argv, ["autocop", *args]
+    try:
+        main()
+        status = 0
+    except SystemExit as stop:
+        status = stop.code if isinstance(stop.code, int) else 1
+    finally:
+        sys.argv = argv
+    return status, capsys.readouterr().err
+
+
+def test_a_write_the_disk_refuses_is_one_line_naming_the_file_and_the_old_one_stays(tmp_path, monkeypatch, capsys):
+    """A full disk was "internal error (OSError: [Errno 28] No space left on device)": a write's
+    error names no file. Through a temporary file (a trace, options, a generated folder) and in
+    place (a device; the online loop's trace), the line now names the output."""
+    trace, options, folder = tmp_path / "t.jsonl", tmp_path / "options.yaml", tmp_path / "py"
+    trace.write_text("the trace before\n")
+    options.write_text("the options before\n")
+    assert _in_process(capsys, "generate", str(DRIVING / "adaptations.yaml"), "--lang", "py", "-o", str(folder))[0] == 0
+    before = {path.name: path.read_bytes() for path in folder.iterdir()}
+    real_fdopen, real_open = os.fdopen, open
+    monkeypatch.setattr(os, "fdopen", lambda *a, **k: _FullDisk(real_fdopen(*a, **k)))
+    monkeypatch.setattr(fileio, "open", lambda *a, **k: _FullDisk(real_open(*a, **k)), raising=False)
+    for args, target in [
+        (("record", "--sim", "warehouse", "--episodes", "5", "-o", str(trace)), trace),
+        (("mine", str(ROOT / "traces" / "driving.jsonl"), "-o", str(options)), options),
+        (("generate", str(DRIVING / "adaptations.yaml"), "--lang", "py", "-o", str(folder)), folder),
+    ]:
+        status, err = _in_process(capsys, *args)
+        assert (status, err) == (1, f"error: {target}: No space left on device while writing it; "
+                                    "what was there before is as it was\n")
+    assert trace.read_text() == "the trace before\n" and options.read_text() == "the options before\n"
+    assert {path.name: path.read_bytes() for path in folder.iterdir()} == before
+    assert sorted(path.name for path in tmp_path.iterdir()) == ["options.yaml", "py", "t.jsonl"]  # no temporary left
+    monkeypatch.undo()
+    if Path("/dev/full").is_char_device():  # in place: a device (Linux's /dev/full refuses every write)
+        status, err = _in_process(capsys, "mine", str(ROOT / "traces" / "driving.jsonl"), "-o", "/dev/full")
+        assert (status, err) == (1, "error: /dev/full: No space left on device while writing it\n")
 
 
 def test_generate_into_a_linked_folder_keeps_the_link(tmp_path):

@@ -24,7 +24,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any
 
 from autocop_cli.errors import AutocopError, short
-from autocop_cli.fileio import atomic_open
+from autocop_cli.fileio import atomic_open, refusals_named
 from autocop_cli.traces.schema import DEFAULT_SOURCE, State, TraceHeader, TraceRow
 
 _CHUNK_ROWS = 4096
@@ -94,19 +94,22 @@ class TraceWriter:
         self._width: int | None = None
 
     def __enter__(self) -> TraceWriter:
-        self._stack = ExitStack()
-        if self.resume is not None:
-            os.truncate(self.path, self.resume[0])
-            self._handle = self._stack.enter_context(open(self.path, "a", encoding="utf-8", newline=""))
-        elif self.in_place:
-            self._handle = self._stack.enter_context(open(self.path, "w", encoding="utf-8", newline=""))
-        else:
-            self._handle = self._stack.enter_context(atomic_open(self.path))
-        if self.header is not None and self.resume is None:
-            prefix = "" if self.format == "jsonl" else "# "
-            self._handle.write(prefix + json.dumps(self.header.to_document(), separators=(",", ":")) + "\n")
-        if self.format == "csv":
-            self._csv = csv.writer(self._handle, lineterminator="\n")
+        with ExitStack() as stack:  # (a failed header write closes what was opened: no temporary left)
+            if self.in_place:  # (atomic_open names the file of a write the disk refuses itself)
+                stack.enter_context(refusals_named(self.path, kept=False))
+            if self.resume is not None:
+                os.truncate(self.path, self.resume[0])
+                self._handle = stack.enter_context(open(self.path, "a", encoding="utf-8", newline=""))
+            elif self.in_place:
+                self._handle = stack.enter_context(open(self.path, "w", encoding="utf-8", newline=""))
+            else:
+                self._handle = stack.enter_context(atomic_open(self.path))
+            if self.header is not None and self.resume is None:
+                prefix = "" if self.format == "jsonl" else "# "
+                self._handle.write(prefix + json.dumps(self.header.to_document(), separators=(",", ":")) + "\n")
+            if self.format == "csv":
+                self._csv = csv.writer(self._handle, lineterminator="\n")
+            self._stack = stack.pop_all()
         return self
 
     def __exit__(self, exc_type: Any, exc: Any, tb: Any) -> bool:
