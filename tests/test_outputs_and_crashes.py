@@ -34,6 +34,7 @@ import crash_harness  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).parent))
 from test_runtime import Recorder, write_module  # noqa: E402
+from test_user_environment import autocop as _in_process  # noqa: E402  (main() in this process)
 
 
 def autocop(*args: str, cwd: Path) -> subprocess.CompletedProcess:
@@ -92,20 +93,6 @@ class _FullDisk:
 
     def __getattr__(self, name):
         return getattr(self.handle, name)
-
-
-def _in_process(capsys, *args: str) -> tuple[int, str]:
-    from autocop_cli.cli import main
-
-    argv, sys.argv = sys.argv, ["autocop", *args]
-    try:
-        main()
-        status = 0
-    except SystemExit as stop:
-        status = stop.code if isinstance(stop.code, int) else 1
-    finally:
-        sys.argv = argv
-    return status, capsys.readouterr().err
 
 
 def test_a_write_the_disk_refuses_is_one_line_naming_the_file_and_the_old_one_stays(tmp_path, monkeypatch, capsys):
