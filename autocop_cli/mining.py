@@ -42,6 +42,7 @@ from autocop_cli.states import check_file_kinds, state_mismatch, state_text
 from autocop_cli.tables import text_table
 from autocop_cli.traces.reader import TraceSpan, read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
+from autocop_cli.traces.writer import COMPRESSED
 
 OPTIONS_SCHEMA = "autocop/options"
 
@@ -490,7 +491,8 @@ def mine_traces(
         whole = MineTask(str(path), params, sim, tuple(goal_states or ()), batch_size,
                          None if mapping is None else runner.located(mapping), gamma_from_trace=gamma is None,
                          location=None if location == str(path) else location)
-        tasks += [whole] if span_bytes is None or mapping is not None else split_tasks(whole, size, span_bytes)
+        whole_only = span_bytes is None or mapping is not None or path.suffix.lower() == COMPRESSED  # (read from its start)
+        tasks += [whole] if whole_only else split_tasks(whole, size, span_bytes)
     task = mine_file
     if on_rows is not None and runner.in_process:  # the tasks run here: rows can be counted
         rows = [0]
@@ -574,7 +576,7 @@ def _size(path: Path) -> int:
 def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False) -> list[Path]:
     """The trace files named by paths, folders and glob patterns, in the order given (a folder's
     and a pattern's files sorted by name), each once. A folder gives its ``.jsonl`` and ``.csv``
-    files (``mapped``: every file whose name does not start with a dot)."""
+    files, plain or ``.gz`` (``mapped``: every file whose name does not start with a dot)."""
     found: dict[Path, None] = {}
     for given in traces:
         text = str(given)
@@ -585,10 +587,10 @@ def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False
         elif Path(text).is_dir():
             matches = sorted(
                 p for p in Path(text).iterdir()
-                if p.is_file() and not p.name.startswith(".") and (mapped or p.suffix in (".jsonl", ".csv"))
+                if p.is_file() and not p.name.startswith(".") and (mapped or _named_as_trace(p))
             )
             if not matches:
-                raise AutocopError(f"{text}: a folder with no trace file in it (.jsonl or .csv)")
+                raise AutocopError(f"{text}: a folder with no trace file in it (.jsonl or .csv, or either .gz)")
         else:
             matches = [Path(text)]
         for path in matches:
@@ -596,6 +598,12 @@ def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False
     if not found:
         raise AutocopError("no trace given")
     return list(found)
+
+
+def _named_as_trace(path: Path) -> bool:
+    """A file a folder of traces gives: ``.jsonl`` and ``.csv``, plain or gzip-compressed."""
+    plain = path.with_suffix("") if path.suffix == COMPRESSED else path
+    return plain.suffix in (".jsonl", ".csv")
 
 
 @dataclass(frozen=True)

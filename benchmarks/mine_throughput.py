@@ -2,13 +2,15 @@
 file may have, beside a same-run reference: msgspec's typed decoding alone for JSONL, the csv
 module alone for CSV.
 
-    python benchmarks/mine_throughput.py [--rows 1000000] [--repeats 3] [--layouts compact,default,reordered,explicit,csv]
+    python benchmarks/mine_throughput.py [--rows 1000000] [--repeats 3] [--layouts compact,default,reordered,explicit,csv,jsonl.gz,csv.gz]
 
 The trace is recorded with the driving simulator (`autocop record`: Q-learning, epsilon 0.2, so
 it holds the exploring agent's detours as well as its overtakes) and rewritten, row for row, in
 each layout: ``compact`` (autocop's own), ``default`` (Python's ``json.dumps`` defaults, ``", "``
 and ``": "``), ``reordered`` (the keys in reverse order), ``explicit`` (the optional fields
-written out at their defaults) and ``csv`` (autocop's CSV). Each measurement runs in a fresh
+written out at their defaults) and ``csv`` (autocop's CSV), then ``jsonl.gz`` and ``csv.gz``
+(the compact and CSV files gzip-compressed at gzip's default level, as a log rotation leaves
+them; their reference reads them through ``gzip.open``). Each measurement runs in a fresh
 subprocess so that its peak resident memory (``ru_maxrss``, interpreter included) is its own;
 each figure is the best of R runs. The machine may be shared: the ratio to the reference,
 measured in the same run, is the figure that survives load (the load average is printed), and
@@ -36,7 +38,7 @@ import tempfile
 import time
 from pathlib import Path
 
-LAYOUTS = ("compact", "default", "reordered", "explicit", "csv")
+LAYOUTS = ("compact", "default", "reordered", "explicit", "csv", "jsonl.gz", "csv.gz")
 TARGETS = {"compact": 600_000, "default": 600_000, "reordered": 600_000, "explicit": 600_000, "csv": 500_000}
 # Rows/s of parsing 1M rows with autocop at 2fe3c34 on the machine the targets were set on
 # (the issue that set them; it did not measure the explicit layout).
@@ -68,10 +70,14 @@ def child(task: str, trace: str, out: str) -> None:
 def reference(trace: str) -> int:
     """The same file's rows through the parser alone: the csv module, or msgspec decoding each
     JSONL line into a Struct of the row's fields."""
-    if trace.endswith(".csv"):
+    import gzip
+
+    compressed = trace.endswith(".gz")
+    if trace.removesuffix(".gz").endswith(".csv"):
         import csv
 
-        with open(trace, encoding="utf-8", newline="") as handle:
+        with (gzip.open(trace, "rt", encoding="utf-8", newline="") if compressed
+              else open(trace, encoding="utf-8", newline="")) as handle:
             handle.readline()
             handle.readline()
             return sum(1 for _ in csv.reader(handle))
@@ -91,7 +97,7 @@ def reference(trace: str) -> int:
 
     decode = msgspec.json.Decoder(Row).decode
     rows = 0
-    with open(trace, "rb") as handle:
+    with gzip.open(trace, "rb") if compressed else open(trace, "rb") as handle:
         handle.readline()
         while block := handle.read(1 << 20) + handle.readline():
             lines = block.split(b"\n")
@@ -107,7 +113,7 @@ def measure(task: str, trace: Path, repeats: int, clock: str, checkout: str | No
     best = None
     for _ in range(repeats):
         result = subprocess.run(
-            [sys.executable, __file__, "--child", task, str(trace), str(trace.with_suffix(".options.yaml"))],
+            [sys.executable, __file__, "--child", task, str(trace), str(trace.with_name(trace.name + ".options.yaml"))],
             capture_output=True, text=True, check=True, env=env,
         )
         figures = json.loads(result.stdout)
@@ -129,6 +135,19 @@ def rewrite(source: Path, target: Path, layout: str) -> None:
             elif layout == "explicit":
                 row = {**row, **{k: row.get(k, v) for k, v in defaults.items()}}
             out.write(json.dumps(row) + "\n")
+
+
+def compressed(trace: Path, keep: bool = False) -> Path:
+    """``trace`` gzip-compressed beside it, at the default level of the gzip command (6)."""
+    import gzip
+    import shutil
+
+    target = trace.with_name(trace.name + ".gz")
+    with open(trace, "rb") as plain, gzip.open(target, "wb", compresslevel=6) as packed:
+        shutil.copyfileobj(plain, packed)
+    if not keep:
+        trace.unlink()
+    return target
 
 
 def main() -> None:
@@ -158,9 +177,13 @@ def main() -> None:
         for layout in args.layouts.split(","):
             if layout == "compact":
                 trace = compact
-            elif layout == "csv":
+            elif layout in ("csv", "csv.gz"):
                 trace = Path(tmp) / "trace.csv"
                 record("driving", trace, steps=n, seed=0)
+                if layout == "csv.gz":
+                    trace = compressed(trace)
+            elif layout == "jsonl.gz":
+                trace = compressed(compact, keep=True)
             else:
                 trace = Path(tmp) / f"{layout}.jsonl"
                 rewrite(compact, trace, layout)

@@ -551,3 +551,50 @@ def test_users_files_are_refused_naming_the_value_and_what_to_write(tmp_path, na
     with pytest.raises(InputError) as caught:
         all_rows(path, on_warning=lambda m: None)
     assert str(caught.value) == f"{path}{expected}"
+
+
+# ---- gzip-compressed traces -----------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("suffix", [".jsonl", ".csv"])
+def test_a_gzip_compressed_trace_reads_as_the_file_it_compresses(tmp_path, suffix):
+    """Logs are kept compressed (a rotation leaves NAME.jsonl.gz): the reader takes one as it is,
+    rows, header and warnings alike, and mine gives the same options from it (its provenance
+    names the compressed file and that file's digest), from a folder of them too, split or not."""
+    import gzip
+
+    from autocop_cli.mining import mine_traces
+
+    plain = tmp_path / f"t{suffix}"
+    with TraceWriter(plain, HEADER) as out:
+        for row in ROWS:
+            out.write(row)
+    packed = tmp_path / "logs" / f"t{suffix}.gz"
+    packed.parent.mkdir()
+    packed.write_bytes(gzip.compress(plain.read_bytes()))
+    assert all_rows(packed) == all_rows(plain)
+    options = [mine_traces([path], span_bytes=span).states for path in (plain, packed, packed.parent)
+               for span in (None, 64)]
+    assert all(states == options[0] for states in options)
+
+
+def test_a_damaged_or_cut_gzip_trace_is_one_error_line_and_a_trace_is_written_plain(tmp_path):
+    import gzip
+
+    from autocop_cli.record import record
+
+    whole = gzip.compress("".join(GOOD % (t, t, t + 1) for t in range(20_000)).encode())
+    cut = write_text(tmp_path, "cut.jsonl.gz", whole[: len(whole) // 2])
+    with pytest.raises(InputError, match=r"cut.jsonl.gz: expected a whole gzip-compressed trace \(its name ends in "
+                                         r"\.gz\), got a stream cut short$"):
+        all_rows(cut)
+    damaged = write_text(tmp_path, "damaged.csv.gz", b"not gzip at all\n")
+    with pytest.raises(InputError, match=r"damaged.csv.gz: expected a whole gzip-compressed trace .*, got damaged data"):
+        all_rows(damaged)
+    with pytest.raises(AutocopError, match=r"t.jsonl.gz: a trace is written uncompressed: expected a .jsonl or .csv "
+                                           r"file name \(compress it afterwards: autocop reads .jsonl.gz and .csv.gz\)"):
+        record("warehouse", tmp_path / "t.jsonl.gz", steps=10)
+    assert not (tmp_path / "t.jsonl.gz").exists()
+    with pytest.raises(AutocopError, match=r"t.txt.gz: unknown trace format '.txt.gz': expected a .jsonl or .csv "
+                                           r"file name, then .gz"):
+        all_rows(write_text(tmp_path, "t.txt.gz", gzip.compress(b"x")))

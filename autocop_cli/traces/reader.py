@@ -1,7 +1,7 @@
 """Reading a trace as a stream of batches of ``TraceRow``: strictly, fast, in bounded memory.
 
 ``read_trace`` reads the JSONL and CSV traces autocop writes and, through a column mapping, the
-delimited logs of other systems. Whatever the file holds, it either yields exactly the rows the
+delimited logs of other systems, plain or gzip-compressed (``NAME.jsonl.gz``). Whatever the file holds, it either yields exactly the rows the
 file means or raises one ``InputError`` naming the file, the line and the field; a gap (a row
 whose state is not the previous row's next state, within one episode) is only a warning, since
 real logs have gaps. docs/traces.md states the formats and every rule enforced here.
@@ -50,7 +50,7 @@ from autocop_cli.fileio import UnquotedText
 from autocop_cli.states import first_mismatch, kind_expected, kind_got, kinds_of
 from autocop_cli.traces.mapping import TraceMapping, load_mapping, native_mapping, resolve
 from autocop_cli.traces.schema import DEFAULT_SOURCE, OPTIONAL_FIELDS, ROW_FIELDS, State, TraceHeader, TraceRow
-from autocop_cli.traces.writer import trace_format
+from autocop_cli.traces.writer import COMPRESSED, read_format
 
 Batches = Iterator[list[TraceRow]]
 
@@ -150,9 +150,14 @@ def read_trace(
     if mapping is not None and not isinstance(mapping, TraceMapping):
         mapping_name = str(mapping)
         mapping = load_mapping(mapping)
-    fmt = "delimited" if mapping is not None else trace_format(path)
+    if mapping is not None:
+        fmt, compressed = "delimited", path.lower().endswith(COMPRESSED)
+    else:
+        fmt, compressed = read_format(path)
+    if span is not None and compressed:
+        raise AutocopError(f"{path}: a span is read of an uncompressed trace (a compressed one is read whole)")
     try:
-        handle = open(path, "rb")
+        handle = _Decompressed(path) if compressed else open(path, "rb")
     except FileNotFoundError:
         raise AutocopError(f"{path}: no such file") from None
     except IsADirectoryError:
@@ -171,6 +176,48 @@ def read_trace(
     if span is not None:
         return header, SpanBatches(reader, convert, first, span, batch_size)
     return header, _batches(handle, reader.file_rows(convert, first), batch_size)
+
+
+class _Decompressed:
+    """A gzip-compressed trace read as the file it compresses (``read``, ``readline``, ``tell``:
+    what the reader asks of a file). A damaged or cut stream is one error line: the reader
+    cannot say which line, only the file."""
+
+    def __init__(self, path: str) -> None:
+        import gzip  # here: a command reading plain traces does not load them
+        import zlib
+
+        self.path = path
+        self.file = gzip.open(path, "rb")
+        self.damaged = (gzip.BadGzipFile, EOFError, zlib.error)
+
+    def read(self, size: int = -1) -> bytes:
+        try:
+            return self.file.read(size)
+        except self.damaged as exc:
+            raise self._damage(exc) from None
+
+    def readline(self, size: int = -1) -> bytes:
+        try:
+            return self.file.readline(size)
+        except self.damaged as exc:
+            raise self._damage(exc) from None
+
+    def _damage(self, exc: Exception) -> InputError:
+        got = "a stream cut short" if isinstance(exc, EOFError) else f"damaged data ({exc})"
+        return InputError(self.path, "a whole gzip-compressed trace (its name ends in .gz)", got=UnquotedText(got))
+
+    def tell(self) -> int:
+        return self.file.tell()
+
+    def close(self) -> None:
+        self.file.close()
+
+    def __enter__(self) -> _Decompressed:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.file.close()
 
 
 class TraceSpan(NamedTuple):

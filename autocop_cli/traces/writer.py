@@ -31,16 +31,39 @@ _CHUNK_ROWS = 4096
 _CACHE_LIMIT = 100_000
 
 
+COMPRESSED = ".gz"  # a trace read gzip-compressed: NAME.jsonl.gz, NAME.csv.gz (written plain)
+
+
 def trace_format(path: str | os.PathLike[str]) -> str:
-    """``"jsonl"`` or ``"csv"``, from the file suffix (``-``, standard output: JSONL)."""
+    """``"jsonl"`` or ``"csv"``, from the file suffix (``-``, standard output: JSONL): the format
+    a trace is written in."""
     if os.fspath(path) == "-":
         return "jsonl"
     suffix = Path(path).suffix.lower()
+    if suffix == COMPRESSED:
+        raise AutocopError(f"{path}: a trace is written uncompressed: expected a .jsonl or .csv file name "
+                           "(compress it afterwards: autocop reads .jsonl.gz and .csv.gz)")
+    return _format_of(path, suffix)
+
+
+def read_format(path: str | os.PathLike[str]) -> tuple[str, bool]:
+    """The format of a trace to read, from its name, and whether it is gzip-compressed:
+    ``t.jsonl`` is ``("jsonl", False)``, ``t.csv.gz`` ``("csv", True)``."""
+    if os.fspath(path) == "-":
+        return "jsonl", False
+    name = Path(path)
+    if name.suffix.lower() != COMPRESSED:
+        return _format_of(path, name.suffix.lower()), False
+    return _format_of(path, name.with_suffix("").suffix.lower(), COMPRESSED), True
+
+
+def _format_of(path: str | os.PathLike[str], suffix: str, compressed: str = "") -> str:
     if suffix in (".jsonl", ".ndjson", ".json"):
         return "jsonl"
     if suffix == ".csv":
         return "csv"
-    raise AutocopError(f"{path}: unknown trace format '{suffix}': expected a .jsonl or .csv file name")
+    expected = "a .jsonl or .csv file name" + (", then .gz" if compressed else "")
+    raise AutocopError(f"{path}: unknown trace format '{suffix}{compressed}': expected {expected}")
 
 
 def _check_state(state: State) -> None:
