@@ -24,23 +24,46 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any
 
 from autocop_cli.errors import AutocopError, short
-from autocop_cli.fileio import atomic_open
+from autocop_cli.fileio import atomic_open, refusals_named
 from autocop_cli.traces.schema import DEFAULT_SOURCE, State, TraceHeader, TraceRow
 
 _CHUNK_ROWS = 4096
 _CACHE_LIMIT = 100_000
 
 
+COMPRESSED = ".gz"  # a trace read gzip-compressed: NAME.jsonl.gz, NAME.csv.gz (written plain)
+
+
 def trace_format(path: str | os.PathLike[str]) -> str:
-    """``"jsonl"`` or ``"csv"``, from the file suffix (``-``, standard output: JSONL)."""
+    """``"jsonl"`` or ``"csv"``, from the file suffix (``-``, standard output: JSONL): the format
+    a trace is written in."""
     if os.fspath(path) == "-":
         return "jsonl"
     suffix = Path(path).suffix.lower()
+    if suffix == COMPRESSED:
+        raise AutocopError(f"{path}: a trace is written uncompressed: expected a .jsonl or .csv file name "
+                           "(compress it afterwards: autocop reads .jsonl.gz and .csv.gz)")
+    return _format_of(path, suffix)
+
+
+def read_format(path: str | os.PathLike[str]) -> tuple[str, bool]:
+    """The format of a trace to read, from its name, and whether it is gzip-compressed:
+    ``t.jsonl`` is ``("jsonl", False)``, ``t.csv.gz`` ``("csv", True)``."""
+    if os.fspath(path) == "-":
+        return "jsonl", False
+    name = Path(path)
+    if name.suffix.lower() != COMPRESSED:
+        return _format_of(path, name.suffix.lower()), False
+    return _format_of(path, name.with_suffix("").suffix.lower(), COMPRESSED), True
+
+
+def _format_of(path: str | os.PathLike[str], suffix: str, compressed: str = "") -> str:
     if suffix in (".jsonl", ".ndjson", ".json"):
         return "jsonl"
     if suffix == ".csv":
         return "csv"
-    raise AutocopError(f"{path}: unknown trace format '{suffix}': expected a .jsonl or .csv file name")
+    expected = "a .jsonl or .csv file name" + (", then .gz" if compressed else "")
+    raise AutocopError(f"{path}: unknown trace format '{suffix}{compressed}': expected {expected}")
 
 
 def _check_state(state: State) -> None:
@@ -94,19 +117,22 @@ class TraceWriter:
         self._width: int | None = None
 
     def __enter__(self) -> TraceWriter:
-        self._stack = ExitStack()
-        if self.resume is not None:
-            os.truncate(self.path, self.resume[0])
-            self._handle = self._stack.enter_context(open(self.path, "a", encoding="utf-8", newline=""))
-        elif self.in_place:
-            self._handle = self._stack.enter_context(open(self.path, "w", encoding="utf-8", newline=""))
-        else:
-            self._handle = self._stack.enter_context(atomic_open(self.path))
-        if self.header is not None and self.resume is None:
-            prefix = "" if self.format == "jsonl" else "# "
-            self._handle.write(prefix + json.dumps(self.header.to_document(), separators=(",", ":")) + "\n")
-        if self.format == "csv":
-            self._csv = csv.writer(self._handle, lineterminator="\n")
+        with ExitStack() as stack:  # (a failed header write closes what was opened: no temporary left)
+            if self.in_place:  # (atomic_open names the file of a write the disk refuses itself)
+                stack.enter_context(refusals_named(self.path, kept=False))
+            if self.resume is not None:
+                os.truncate(self.path, self.resume[0])
+                self._handle = stack.enter_context(open(self.path, "a", encoding="utf-8", newline=""))
+            elif self.in_place:
+                self._handle = stack.enter_context(open(self.path, "w", encoding="utf-8", newline=""))
+            else:
+                self._handle = stack.enter_context(atomic_open(self.path))
+            if self.header is not None and self.resume is None:
+                prefix = "" if self.format == "jsonl" else "# "
+                self._handle.write(prefix + json.dumps(self.header.to_document(), separators=(",", ":")) + "\n")
+            if self.format == "csv":
+                self._csv = csv.writer(self._handle, lineterminator="\n")
+            self._stack = stack.pop_all()
         return self
 
     def __exit__(self, exc_type: Any, exc: Any, tb: Any) -> bool:
