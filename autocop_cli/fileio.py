@@ -954,15 +954,18 @@ class Generation(NamedTuple):
     digests: dict[str, str]  # each module of the folder (its file name) -> its sha256, as checked
 
 
-def check_manifest(module_folder: str | os.PathLike[str]) -> Generation | None:
+def check_manifest(module_folder: str | os.PathLike[str], hashed: Mapping[str, str] | None = None) -> Generation | None:
     """Check the generation a folder of modules belongs to; return its manifest and the sha256
     of each of its modules (None: the folder has none, it was made by hand).
 
     The manifest is ``DIR/manifest.json`` (a ``generate`` folder) or ``DIR/../manifest.json``
     when its ``modules`` field names ``DIR`` (an online run's ``py/``). Every file it names must
     have its sha256 (an append-only file at least its length), and every module in the folder
-    must be named: otherwise one error naming the file."""
+    must be named: otherwise one error naming the file. ``hashed`` holds the sha256 of the files
+    of the folder the caller has read itself (file name -> sha256 of the bytes it read: the
+    loader, which executes those bytes): they are compared with the manifest, not read again."""
     folder = Path(module_folder)
+    hashed = hashed or {}
     for base, prefix in ((folder, ""), (folder.parent, folder.name + "/")):
         path = base / MANIFEST
         if not path.is_file():
@@ -972,7 +975,8 @@ def check_manifest(module_folder: str | os.PathLike[str]) -> Generation | None:
             continue
         names = {entry["file"] for entry in document["files"]}
         for entry in document["files"]:
-            _check_entry(path, base, entry)
+            name = entry["file"][len(prefix):] if entry["file"].startswith(prefix) else None
+            _check_entry(path, base, entry, hashed.get(name))
         for module in sorted(os.listdir(folder)):
             if module.endswith(".py") and not module.startswith(".") and prefix + module not in names:
                 raise AutocopError(
@@ -1002,24 +1006,36 @@ def _read_manifest(path: Path) -> dict[str, Any]:
     return document
 
 
-def _check_entry(manifest: Path, base: Path, entry: Mapping[str, Any]) -> None:
+def _check_entry(manifest: Path, base: Path, entry: Mapping[str, Any], read: str | None = None) -> None:
+    """Check one file the manifest names; ``read``: the sha256 of the bytes the caller read from
+    it (a regular file), compared without reading it again."""
     path = base / entry["file"]
     problem = None
-    try:
-        info = os.stat(path)
-    except OSError:
-        info = None
-    if info is None or not stat.S_ISREG(info.st_mode):
-        problem = "missing" if info is None else "not a regular file"
-    elif "sha256" in entry and sha256_file(path) != entry["sha256"]:
-        problem = "its content is not the one the manifest names"
-    elif "sha256" not in entry and info.st_size < entry["bytes"]:
-        problem = f"shorter ({info.st_size} bytes) than the manifest's {entry['bytes']}"
+    if read is not None and "sha256" in entry:
+        if read != entry["sha256"]:
+            problem = "its content is not the one the manifest names"
+    else:
+        problem = _entry_problem(path, entry)
     if problem is not None:
         raise AutocopError(
             f"{path}: {problem} ({manifest}): the folder is not one whole generation (a run that "
             "did not finish, or a file changed by hand); regenerate it, or 'autocop online --resume' a killed run"
         )
+
+
+def _entry_problem(path: Path, entry: Mapping[str, Any]) -> str | None:
+    """What is wrong with a file the manifest names, read here (None: nothing)."""
+    try:
+        info = os.stat(path)
+    except OSError:
+        return "missing"
+    if not stat.S_ISREG(info.st_mode):
+        return "not a regular file"
+    if "sha256" in entry:
+        return None if sha256_file(path) == entry["sha256"] else "its content is not the one the manifest names"
+    if info.st_size < entry["bytes"]:
+        return f"shorter ({info.st_size} bytes) than the manifest's {entry['bytes']}"
+    return None
 
 
 def check_generation_of(path: str | os.PathLike[str], origin: Mapping[str, Any] | None = None) -> None:

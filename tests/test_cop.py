@@ -385,6 +385,33 @@ def test_adapt_and_unadapt_while_active_take_effect_at_once():
         Context("B").unadapt(agent, trait)
 
 
+def test_adapts_tells_whether_an_adaptation_is_in_force_and_changes_nothing():
+    """What the loader checks a module's install() by: the context adapts the object itself
+    with every method of the trait, each by the trait's own function."""
+    agent, ctx = Agent(), Context("A")
+    both = Trait({"drive": lambda self, speed, lane=0: ["both"] + proceed(), "option": lambda self: "option"})
+    assert not ctx.adapts(agent, both)
+    ctx.adapt(agent, both)
+    memo = cop_core._slots[(id(agent), "drive")].memo
+    assert ctx.adapts(agent, both)
+    assert cop_core._slots[(id(agent), "drive")].memo is memo  # (no chain forgotten: nothing changed)
+    assert ctx.adapts(agent, Trait({"drive": both.methods["drive"]}))  # a part of it, by the same function
+    assert not ctx.adapts(agent, tagging("A"))  # another function for the same method
+    assert not Context("B").adapts(agent, both)  # another context
+    assert not ctx.adapts(Agent(), both) and not ctx.adapts(Agent, both)  # another object, the class
+    assert not ctx.adapts(agent, Trait({}))  # a trait of no method adapts nothing
+    with ctx:
+        assert agent.drive(1) == ["both", "base", 1, 0] and agent.option() == "option"
+    ctx.unadapt(agent, both)
+    assert not ctx.adapts(agent, both)
+    on_class = Context("C")
+    on_class.adapt(Agent, both)
+    assert on_class.adapts(Agent, both) and not on_class.adapts(agent, both)  # the class's, not the object's
+    on_class.unadapt(Agent, both)
+    with pytest.raises(CopError, match="expected a Trait"):
+        ctx.adapts(agent, object())
+
+
 def test_adapting_a_class_affects_all_its_instances_and_subclasses():
     class Car(Agent):
         pass

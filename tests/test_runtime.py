@@ -14,7 +14,7 @@ from autocop_cli import cop
 from autocop_cli.agent import QTable, save_qtable
 from autocop_cli.errors import AutocopError
 from autocop_cli.runtime import AdaptationRuntime, control, make_agent
-from autocop_cli.runtime.control import atomic_policy, find_qtable, module_folder, run
+from autocop_cli.runtime.control import atomic_policy, find_qtable, module_folder, run, run_adaptation
 from autocop_cli.sims import make
 
 
@@ -639,6 +639,106 @@ def test_modules_as_their_manifest_names_them_skip_the_child_process_check_an_ed
     runtime.refresh()
     assert checked[-1] == ["context_60_0_1.py"]  # an edited module is checked in a child first
     assert runtime.adaptations[(60, 0, 1)].module.__doc__.count("Edited") == 1
+
+
+def test_opening_a_generated_folder_reads_each_module_once_and_adapts_the_agent_once(tmp_path, monkeypatch):
+    """The manifest is checked against the bytes the loader read and executes (no module is
+    hashed twice), and the install check adapts nothing again (docs/benchmarks.md "Many
+    adaptations": both were a share of loading 18,000 modules)."""
+    import shutil
+
+    from autocop_cli import fileio
+    from autocop_cli.runtime import loader
+
+    folder = tmp_path / "py"
+    shutil.copytree(Path(__file__).resolve().parent.parent / "generated" / "driving" / "py", folder)
+    modules = sorted(p.name for p in folder.glob("context_*.py"))
+    read, hashed, changes = [], [], []
+    real_read, real_hash = loader._read_regular, fileio.sha256_file
+    monkeypatch.setattr(loader, "_read_regular", lambda path: read.append(Path(path).name) or real_read(path))
+    monkeypatch.setattr(fileio, "sha256_file", lambda path: hashed.append(Path(path).name) or real_hash(path))
+    for name in ("adapt", "unadapt"):
+        real = getattr(cop.Context, name)
+        monkeypatch.setattr(cop.Context, name, lambda self, *args, real=real, name=name: changes.append(name) or real(self, *args))
+    runtime = AdaptationRuntime(folder, make_agent(make("driving")))
+    assert len(runtime) == 16
+    assert read == modules and hashed == ["__init__.py"]  # (the index: in the manifest, not loaded)
+    assert changes == ["adapt"] * 16
+    runtime.close()
+
+
+def test_a_folder_is_opened_with_the_bytes_its_manifest_names_even_when_edited_meanwhile(tmp_path, monkeypatch):
+    """A module edited while the folder is being opened: what runs is what the manifest names
+    (the very bytes checked), and the edit is a hand edit the next check loads."""
+    import shutil
+
+    from autocop_cli.runtime import loader
+
+    folder = tmp_path / "py"
+    shutil.copytree(Path(__file__).resolve().parent.parent / "generated" / "driving" / "py", folder)
+    module = folder / "context_60_0_1.py"
+    real = loader.check_manifest
+
+    def checked_then_edited(*args, **kwargs):
+        generation = real(*args, **kwargs)
+        if "Edited" not in module.read_text():
+            module.write_text(module.read_text().replace("Learned value", "Edited: learned value"))
+        return generation
+
+    monkeypatch.setattr(loader, "check_manifest", checked_then_edited)
+    runtime = AdaptationRuntime(folder, make_agent(make("driving")))
+    assert "Edited" not in runtime.adaptations[(60, 0, 1)].module.__doc__
+    assert [(e.kind, e.file) for e in runtime.refresh()] == [("reloaded", "context_60_0_1.py")]
+    assert "Edited" in runtime.adaptations[(60, 0, 1)].module.__doc__
+    runtime.close()
+
+
+def test_a_folder_that_is_not_one_generation_is_one_error_and_no_warning(tmp_path):
+    """What the loader finds wrong with the entries of a folder it refuses whole is not told
+    beside the error (the manifest is checked after the modules are read)."""
+    import shutil
+
+    folder = tmp_path / "py"
+    shutil.copytree(Path(__file__).resolve().parent.parent / "generated" / "driving" / "py", folder)
+    module = folder / "context_60_0_1.py"
+    module.write_text(module.read_text() + "# edited\n")
+    os.mkfifo(folder / "context_99_0_1.py")  # skipped by the loader, and in no manifest
+    problems: list[str] = []
+    with pytest.raises(AutocopError, match="context_60_0_1.py: its content is not the one the manifest names"):
+        AdaptationRuntime(folder, Recorder(), on_problem=problems.append)
+    assert problems == []
+    module.write_text(module.read_text().replace("# edited\n", ""))
+    with pytest.raises(AutocopError, match="context_99_0_1.py: not in"):
+        AdaptationRuntime(folder, Recorder(), on_problem=problems.append)
+    assert problems == []
+
+
+def test_a_module_whose_context_is_of_another_kind_is_checked_by_withdrawing_it_once(tmp_path):
+    """A context that is not a ``cop.Context`` (one that wraps it) has no ``adapts``: its
+    install is checked as withdrawing it will do, and a module that adapts nothing is refused."""
+    wrapper = textwrap.dedent(
+        """\
+        class Wrapped:
+            def __init__(self, inner):
+                self.inner, self.name = inner, inner.name
+
+            def __getattr__(self, name):
+                return getattr(self.inner, name)
+
+
+        context = Wrapped(context)
+        """
+    )
+    write_module(tmp_path, (60, 0, 1), ("steer_left",), extra=wrapper)
+    write_module(tmp_path, (70, 0, 1), ("steer_left",), extra=wrapper + "install = lambda agent: None\n")
+    agent = Recorder()
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, agent, on_problem=problems.append)
+    assert list(runtime.adaptations) == [(60, 0, 1)]
+    assert run_adaptation(runtime.adaptations[(60, 0, 1)], agent) is None and agent.calls == ["steer_left"]
+    assert len(problems) == 1 and "install(agent) did not adapt the agent with its trait in its context (" in problems[0]
+    runtime.close()
+    assert cop.resolved_chain(agent, "option") == []
 
 
 def test_a_check_of_a_large_folder_reads_only_the_files_that_changed(tmp_path, monkeypatch):

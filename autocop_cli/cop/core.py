@@ -465,6 +465,18 @@ class Context:
                     del _slots[(id(slot.target), slot.name)]
             self._solo_changed()
 
+    def adapts(self, target: object, trait: Trait | type[Trait]) -> bool:
+        """Whether `adapt(target, trait)` is in force: this context associates every method of
+        `trait` (one at least) with `target` itself (not its class), each by the trait's own
+        function. `unadapt(target, trait)` then withdraws it whole. Found without changing
+        anything (the loader checks each module's `install` by it)."""
+        trait = as_trait(trait)
+        with _exclusive:
+            return bool(trait.methods) and all(
+                (slot := _slots.get((id(target), name))) is not None and slot.entries.get(self) is function
+                for name, function in trait.methods.items()
+            )
+
     def _solo_changed(self) -> None:
         """Set `_solo` after the slots this context adapts changed (under the lock)."""
         solo = next(iter(self._adapted)) if len(self._adapted) == 1 else None

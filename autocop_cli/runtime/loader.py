@@ -68,6 +68,7 @@ from pathlib import Path
 from types import CodeType, ModuleType
 from typing import Any
 
+from autocop_cli.cop import Context
 from autocop_cli.errors import AutocopError
 from autocop_cli.fileio import check_manifest
 from autocop_cli.naming import context_name, is_context_name
@@ -175,9 +176,14 @@ class AdaptationRuntime:
         self.folder = Path(folder)
         if not self.folder.is_dir():
             raise AutocopError(f"{self.folder}: no such folder of generated adaptations")
-        generation = check_manifest(self.folder) if check_generation else None
+        # The folder's generation is checked by the first check that reads it, against the
+        # bytes it read (each module read and hashed once, docs/benchmarks.md "Many adaptations")
+        self._generation_unchecked = check_generation
         # the modules as the generation wrote them (name -> sha256): no child-process check
-        self._generated: dict[str, str] = generation.digests if generation is not None else {}
+        self._generated: dict[str, str] = {}
+        # what a check finds wrong before the generation is checked, told once it is (a folder
+        # that is not one generation is one error, not warnings and an error)
+        self._held: list[str] | None = None
         self.agent = agent
         self.import_timeout = import_timeout
         self._on_problem = on_problem or _warn
@@ -189,6 +195,7 @@ class AdaptationRuntime:
         # whose STATE has another width or other kinds would never fire, and is refused.
         self.states_like: tuple[State, str] | None = None  # (the state, what it is the state of)
         self._folder_text = os.fspath(self.folder)
+        self._prefix = "" if self._folder_text == "." else os.path.join(self._folder_text, "")  # as `Path /` joins
         # Module names unique to this folder (two runtimes on two folders never collide).
         key = hashlib.sha256(str(self.folder.resolve()).encode()).hexdigest()[:10]
         self._module_prefix = f"_autocop_generated_{key}"
@@ -231,6 +238,8 @@ class AdaptationRuntime:
         else:
             listing = sorted(set(names))
         gone = set() if vouched else set(self._seen)
+        if self._generation_unchecked:
+            self._held = []
         events: list[ReloadEvent] = []
         changed: list[tuple[str, tuple[int, int, int, int], bytes, str]] = []
         for name in listing:
@@ -238,12 +247,13 @@ class AdaptationRuntime:
                 gone.discard(name)
             else:
                 gone.add(name)
-        if (changed or gone & set(self._seen)) and _identity(self._folder_text) != folder:
+        if ((changed or gone & set(self._seen)) and _identity(self._folder_text) != folder
+                or vouched and gone and not self.folder.is_dir()):
             # Another folder took its place while it was looked at (`generate` exchanges the whole
             # folder): what was read may mix both. Apply nothing; the next check reads the new one.
-            return events
-        if vouched and gone and not self.folder.is_dir():
-            return events
+            return self._applied_nothing(events)
+        if self._generation_unchecked:
+            self._check_generation(changed)
         # Removed files are withdrawn first: a module moved to another file name, or one refused
         # because the removed one held its state, then finds the state free.
         freed: set[State] = set()
@@ -262,19 +272,51 @@ class AdaptationRuntime:
             del self._seen[name]  # read again, though unchanged
             self._check(folder_fd, name, events, changed)
         # compiled once, here: the child process checks the same code objects (a fork shares them)
-        compiled = [(name, signature, digest, _compiled(source, str(self.folder / name)))
-                    for name, signature, source, digest in changed]
+        compiled = [(name, path, signature, digest, _compiled(source, path))
+                    for name, signature, source, digest in changed for path in [self._path(name)]]
         problems = {} if vouched or not compiled else _import_in_child(
-            [(str(self.folder / name), code) for name, _, digest, code in compiled
+            [(path, code) for name, path, _, digest, code in compiled
              if isinstance(code, CodeType) and self._generated.get(name) != digest],
             self.import_timeout,
         )
-        for name, signature, digest, code in compiled:
+        for name, path, signature, digest, code in compiled:
             self._seen[name] = _FileRecord(signature, digest)
-            event = self._consider(name, code, digest, problems.get(str(self.folder / name)))
+            event = self._consider(name, path, code, digest, problems.get(path))
             if event is not None:
                 events.append(event)
         return events
+
+    def _check_generation(self, changed: list[tuple[str, tuple[int, int, int, int], bytes, str]]) -> None:
+        """Before the first check applies anything: the folder must be one whole generation
+        (``fileio.check_manifest``, one error naming the file), the modules read compared by
+        the sha256 of the very bytes that will be executed. Then what the check found wrong
+        with the folder's entries is told."""
+        generation = check_manifest(self.folder, {name: digest for name, _, _, digest in changed})
+        self._generated = generation.digests if generation is not None else {}
+        self._generation_unchecked = False
+        held, self._held = self._held or [], None
+        for message in held:
+            self._on_problem(message)
+
+    def _applied_nothing(self, events: list[ReloadEvent]) -> list[ReloadEvent]:
+        """A check that applies nothing: before the generation is checked, it also forgets the
+        entries it refused (to be read, and told, by the check that applies)."""
+        if not self._generation_unchecked:
+            return events
+        self._held = None
+        self._seen.clear()  # (nothing was applied yet: only this check's refused entries)
+        return []
+
+    def _path(self, name: str) -> str:
+        """The path of a file of the folder (a string: made for every module of a large folder,
+        where a ``Path`` costs more than reading the module)."""
+        return self._prefix + name
+
+    def _tell(self, message: str) -> None:
+        if self._held is not None:
+            self._held.append(message)
+        else:
+            self._on_problem(message)
 
     def _check(self, folder_fd: int, name: str, events: list[ReloadEvent], changed: list) -> bool:
         """Look at one file of the folder open as ``folder_fd``: a changed module's (name,
@@ -329,9 +371,9 @@ class AdaptationRuntime:
     ) -> tuple[bytes, str] | ReloadEvent | None:
         """The bytes and sha256 of a changed entry; None when its content did not change; a
         ``failed`` event (reported once) when it is not a regular module file of the folder."""
-        path = self.folder / name
+        path = self._path(name)
         try:
-            problem = _entry_problem(self.folder, path, info)
+            problem = _entry_problem(self._folder_text, path, info)
             source = None if problem else _read_regular(path)
         except OSError as exc:
             problem, source = f"cannot be read ({exc.strerror or exc})", None
@@ -343,7 +385,7 @@ class AdaptationRuntime:
             self._seen[name] = _FileRecord(signature, None)
             previous = self._by_file.get(name)
             kept = f"; {previous.name} stays in force" if previous is not None else ""
-            self._on_problem(f"{path}: skipped: {problem}{kept}")
+            self._tell(f"{path}: skipped: {problem}{kept}")
             return ReloadEvent("failed", name, previous.name if previous else None, message=problem)
         digest = hashlib.sha256(source).hexdigest()
         in_force = self._by_file.get(name)
@@ -352,14 +394,13 @@ class AdaptationRuntime:
             return None  # touched, rewritten with the same content, or put back after a failed edit
         return source, digest
 
-    def _consider(self, name: str, code: CodeType | Exception, digest: str, refused: str | None) -> ReloadEvent | None:
-        path = self.folder / name
+    def _consider(self, name: str, path: str, code: CodeType | Exception, digest: str, refused: str | None) -> ReloadEvent | None:
         previous = self._by_file.get(name)
         self._waiting.pop(name, None)
         try:
             if refused is not None:
                 raise _Refused(refused)
-            candidate = self._load(name, code, digest)
+            candidate = self._load(name, path, code, digest)
             self._install(candidate, previous)
         except KeyboardInterrupt:
             raise  # (the user's Ctrl-C; a module that raises it is refused in the child process)
@@ -378,8 +419,7 @@ class AdaptationRuntime:
         kind = "reloaded" if _option_of(previous) == _option_of(candidate) else "replaced"
         return ReloadEvent(kind, name, candidate.name, old_actions=previous.actions, new_actions=candidate.actions)
 
-    def _load(self, name: str, code: CodeType | Exception, digest: str) -> LoadedAdaptation:
-        path = str(self.folder / name)
+    def _load(self, name: str, path: str, code: CodeType | Exception, digest: str) -> LoadedAdaptation:
         module_name = f"{self._module_prefix}.{Path(name).stem}_{digest[:12]}"
         spec = importlib.util.spec_from_loader(module_name, _CodeLoader(code), origin=path)
         module = importlib.util.module_from_spec(spec)
@@ -420,13 +460,12 @@ class AdaptationRuntime:
             self._withdraw(previous)
         try:
             candidate.module.install(self.agent)
-            # What withdrawing it will do, done once now: a module whose install() did not adapt
+            # What withdrawing it will undo must be there: a module whose install() did not adapt
             # the agent with its trait in its context could never be taken out of force.
-            try:
-                candidate.context.unadapt(self.agent, candidate.trait)
-            except Exception as exc:
-                raise AutocopError(f"install(agent) did not adapt the agent with its trait in its context ({exc})")
-            candidate.context.adapt(self.agent, candidate.trait)
+            problem = _not_installed(candidate.context, self.agent, candidate.trait)
+            if problem is not None:
+                detail = f" ({problem})" if problem else ""
+                raise AutocopError(f"install(agent) did not adapt the agent with its trait in its context{detail}")
         except BaseException:
             self._unadapt(candidate)  # what it did adapt, if anything
             if previous is not None:
@@ -450,6 +489,20 @@ class AdaptationRuntime:
         except Exception as exc:
             return f"{type(exc).__name__}: {exc}"
         return None
+
+
+def _not_installed(context: Any, agent: Any, trait: Any) -> str | None:
+    """Why ``context`` does not adapt ``agent`` with ``trait`` as ``unadapt`` withdraws it (None:
+    it does; "": no more to say). A ``cop.Context`` tells without a change (``Context.adapts``);
+    a context of another kind is withdrawn and adapted again, once."""
+    try:
+        if isinstance(context, Context):
+            return None if context.adapts(agent, trait) else ""
+        context.unadapt(agent, trait)
+        context.adapt(agent, trait)
+    except Exception as exc:
+        return str(exc)
+    return None
 
 
 def _option_of(loaded: LoadedAdaptation) -> tuple[Any, ...]:
@@ -495,7 +548,7 @@ def _signature(info: os.stat_result | OSError) -> tuple[int, int, int, int]:
     return (info.st_ino, info.st_size, info.st_mtime_ns, info.st_mode)
 
 
-def _entry_problem(folder: Path, path: Path, info: os.stat_result | OSError) -> str | None:
+def _entry_problem(folder: str, path: str, info: os.stat_result | OSError) -> str | None:
     """Why an entry of the folder is not a module file to read (None: it is one)."""
     if isinstance(info, OSError):
         return f"cannot be read ({info.strerror or info})"
@@ -516,7 +569,7 @@ def _entry_problem(folder: Path, path: Path, info: os.stat_result | OSError) -> 
     return f"{kind}, not a regular file"
 
 
-def _read_regular(path: Path) -> bytes:
+def _read_regular(path: str) -> bytes:
     """The bytes of a regular file, never blocking on a FIFO or device put there in between."""
     fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
     try:
