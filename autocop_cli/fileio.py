@@ -1009,16 +1009,13 @@ def _read_manifest(path: Path) -> dict[str, Any]:
 def _check_entry(manifest: Path, base: Path, entry: Mapping[str, Any], read: str | None = None) -> None:
     """Check one file the manifest names; ``read``: the sha256 of the bytes the caller read from
     it (a regular file), compared without reading it again."""
-    path = base / entry["file"]
-    problem = None
     if read is not None and "sha256" in entry:
-        if read != entry["sha256"]:
-            problem = "its content is not the one the manifest names"
+        problem = None if read == entry["sha256"] else "its content is not the one the manifest names"
     else:
-        problem = _entry_problem(path, entry)
+        problem = _entry_problem(base / entry["file"], entry)
     if problem is not None:
         raise AutocopError(
-            f"{path}: {problem} ({manifest}): the folder is not one whole generation (a run that "
+            f"{base / entry['file']}: {problem} ({manifest}): the folder is not one whole generation (a run that "
             "did not finish, or a file changed by hand); regenerate it, or 'autocop online --resume' a killed run"
         )
 

@@ -21,8 +21,10 @@ linear. Then, in this process and in CPU time (a single short process's figures 
 than the effects on a shared machine): one check of the unchanged folder
 (``AdaptationRuntime.refresh``) and ``run``'s control loop over N decisions (``--decisions``),
 per decision and per tick, with the folder checked every 500 decisions (``--check-every 500``),
-every 500 paced (the default: a check waits twenty times the last one's cost) and never. The
-default sizes give about 900, 5,300 and 19,500 adaptations.
+every 500 paced (the default: a check waits twenty times the last one's cost) and never; and
+one ``run_adaptation`` cycling through 1,000 of the adaptations, then through all of them (the
+same calls and instructions, on a working set that no longer fits the CPU's caches). The
+default sizes give about 1,800, 6,200 and 18,100 adaptations.
 """
 
 from __future__ import annotations
@@ -31,6 +33,7 @@ import argparse
 import compileall
 import math
 import os
+import random
 import subprocess
 import sys
 import tempfile
@@ -140,7 +143,8 @@ def in_process(folder: Path, decisions: int, repeats: int = 3) -> dict[str, floa
         table = load_qtable(folder / "qtable.json")
         system = make_system("gridwalk:GridWalk", table, None, "final")
         env = system.env
-        runtime = AdaptationRuntime(folder / "py", make_agent(env))
+        agent = make_agent(env)
+        runtime = AdaptationRuntime(folder / "py", agent)
         cap = episode_cap(env, table, None)
         best = {"check": math.inf, **{label: math.inf for label in LOOPS}}
         ticks = 0
@@ -154,11 +158,42 @@ def in_process(folder: Path, decisions: int, repeats: int = 3) -> dict[str, floa
                 result = control(env, policy, runtime, decisions=decisions, seed=0, check_every=every, max_ticks=cap)
                 best[label] = min(best[label], time.process_time() - start)
                 ticks = result.ticks
+        cycled = working_set(runtime, agent, repeats)
         runtime.close()
-        return {"ticks": ticks, **best}
+        return {"ticks": ticks, **best, **cycled}
     finally:
         sys.path.remove(str(folder))
         sys.modules.pop("gridwalk", None)
+
+
+FEW = 1000  # adaptations cycled through, against all of them
+
+
+def working_set(runtime, agent, repeats: int) -> dict[str, float]:
+    """CPU seconds of one ``run_adaptation`` (the control loop's way to run one), best of
+    ``repeats``: cycling through FEW adaptations of the folder (a seeded sample), and through
+    all of them, as many calls each. Each call starts from its adaptation's state
+    (``agent.reset(state=...)``, whose cost, measured alone on the same states, is taken off)."""
+    from autocop_cli.runtime.control import run_adaptation
+
+    everything = list(runtime.adaptations.values())
+    random.Random(0).shuffle(everything)
+    orders = {"few": everything[:FEW] * max(1, len(everything) // FEW), "all": everything}
+    best = {label: math.inf for label in orders}
+    for _ in range(repeats):
+        for label, order in orders.items():
+            start = time.process_time()
+            for loaded in order:
+                agent.reset(state=loaded.state)
+                agent.begin_decision()
+                run_adaptation(loaded, agent)
+            middle = time.process_time()
+            for loaded in order:
+                agent.reset(state=loaded.state)
+                agent.begin_decision()
+            resets = time.process_time() - middle
+            best[label] = min(best[label], (middle - start - resets) / len(order))
+    return best
 
 
 def one_size(work: Path, size: int, decisions: int) -> None:
@@ -196,6 +231,8 @@ def one_size(work: Path, size: int, decisions: int) -> None:
                         ("paced", "every 500 paced (the default)"), ("unchecked", "never checked")):
         print(f"  run's loop, {what}: {loop[label] / decisions * 1e6:.1f} us CPU per decision, "
               f"{loop[label] / loop['ticks'] * 1e6:.1f} us per tick ({decisions} decisions, {loop['ticks']} ticks)")
+    print(f"  run_adaptation: {loop['few'] * 1e6:.1f} us CPU cycling through {min(FEW, adaptations)} of the "
+          f"adaptations, {loop['all'] * 1e6:.1f} us through all {adaptations} (ratio {loop['all'] / loop['few']:.2f})")
     print(f"  one check of the unchanged folder: {loop['check'] * 1000:.1f} ms CPU "
           f"({loop['check'] / adaptations * 1e6:.1f} us per module; every 500 decisions: "
           f"{loop['check'] / 500 * 1e6:.1f} us per decision)")

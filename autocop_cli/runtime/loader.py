@@ -16,7 +16,7 @@ content hash changed is compiled and executed again. Then:
 * a module that fails to compile, execute or pass the checks below is reported and the previous
   version of that file stays in force;
 * a module whose ``install(agent)`` does not adapt the agent with its ``trait`` in its ``context``
-  (what withdrawing it undoes) is refused the same way;
+  (what withdrawing it undoes: ``cop.Context.adapts``, which changes nothing) is refused the same way;
 * a module whose context is active when the check runs (globally, or in a ``with`` block of
   the thread or task that calls it) is neither replaced nor withdrawn: its file is looked at
   again at each later check, and the change applies at the first one after the context ends;
@@ -40,8 +40,10 @@ The runtime survives what it finds in the folder:
   own templates: a module edited by accident no longer matches) skip that check;
 * when the runtime opens a folder, the generation it belongs to is checked
   (``fileio.check_manifest``): a folder whose files do not match its ``manifest.json`` is
-  refused, naming the file. Later reloads do not consult the manifest: a module edited by hand
-  in a running system is loaded (after the child check) like a regenerated one.
+  refused, naming the file. The first check reads and hashes each module once, and the manifest
+  is compared with those hashes before any module is executed: the bytes that run are the bytes
+  checked. Later reloads do not consult the manifest: a module edited by hand in a running
+  system is loaded (after the child check) like a regenerated one.
 
 Modules are compiled once, from the bytes that were hashed (never from a bytecode cache that
 could be stale when a file is rewritten within the same second with the same size; the child
@@ -420,7 +422,7 @@ class AdaptationRuntime:
         return ReloadEvent(kind, name, candidate.name, old_actions=previous.actions, new_actions=candidate.actions)
 
     def _load(self, name: str, path: str, code: CodeType | Exception, digest: str) -> LoadedAdaptation:
-        module_name = f"{self._module_prefix}.{Path(name).stem}_{digest[:12]}"
+        module_name = f"{self._module_prefix}.{os.path.splitext(name)[0]}_{digest[:12]}"
         spec = importlib.util.spec_from_loader(module_name, _CodeLoader(code), origin=path)
         module = importlib.util.module_from_spec(spec)
         module.__file__ = path
