@@ -13,8 +13,9 @@ can rely on:
 For JSONL, validity and the line at fault come from ``reference_jsonl``: an independent, slow
 statement of the rules on top of Python's ``json`` module, so random byte mutations are judged
 too. For CSV and mapped logs, the cases are built with a known outcome, and random byte
-mutations are only checked for the third rule. ``tests/test_trace_fuzz.py`` runs a few hundred
-cases; ``benchmarks/fuzz_traces.py`` runs thousands, with limits on time and memory.
+mutations are only checked for the third rule. Each trace is also read gzip-compressed and in
+spans (``run_case``). ``tests/test_trace_fuzz.py`` runs a few hundred cases;
+``benchmarks/fuzz_traces.py`` runs thousands, with limits on time and memory.
 """
 
 from __future__ import annotations
@@ -446,7 +447,32 @@ def run_case(case: Case) -> Outcome:
     whole = _run_whole(case)
     if not whole.ok or case.mapping is not None:
         return whole
-    return _in_spans(case, whole)
+    compressed = _compressed(case, whole)
+    return compressed if not compressed.ok else _in_spans(case, whole)
+
+
+def _compressed(case: Case, whole: Outcome) -> Outcome:
+    """The trace read gzip-compressed (``NAME.jsonl.gz``): the same rows, or the same error line
+    with the compressed file's name."""
+    import gzip
+
+    packed = case.path.with_name(case.path.name + ".gz")
+    packed.write_bytes(gzip.compress(case.path.read_bytes(), mtime=0))
+    try:
+        _, batches = read_trace(packed, batch_size=7, on_warning=lambda message: None)
+        rows = [row for batch in batches for row in batch]
+    except AutocopError as error:
+        said = str(error).replace(str(packed), str(case.path), 1)
+        if whole.rows is not None or said != whole.detail:
+            return Outcome(case, False, f"compressed, refused with {str(error)[:200]!r}, plain with {whole.detail[:200]!r}")
+        return whole
+    except Exception as error:  # noqa: BLE001 - the point: no other exception may escape
+        return Outcome(case, False, f"{type(error).__name__} escaped from the compressed file: {str(error)[:200]}")
+    finally:
+        packed.unlink()
+    if rows != whole.rows:
+        return Outcome(case, False, f"compressed, {len(rows)} rows read against {len(whole.rows or ())} plain")
+    return whole
 
 
 def _in_spans(case: Case, whole: Outcome) -> Outcome:
