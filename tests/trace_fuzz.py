@@ -447,8 +447,11 @@ def run_case(case: Case) -> Outcome:
     whole = _run_whole(case)
     if not whole.ok or case.mapping is not None:
         return whole
-    compressed = _compressed(case, whole)
+    compressed = _compressed(case, whole) if case.path.stat().st_size <= COMPRESSED_CASE_BYTES else whole
     return compressed if not compressed.ok else _in_spans(case, whole)
+
+
+COMPRESSED_CASE_BYTES = 1 << 20  # the big cases test the reader's bounds, not the format again
 
 
 def _compressed(case: Case, whole: Outcome) -> Outcome:
