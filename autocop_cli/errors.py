@@ -1,10 +1,31 @@
-"""The one error type a user sees: a message naming the file, line and field at fault."""
+"""The one error type a user sees: a message naming the file, line and field at fault; and the
+one warning category autocop's functions warn with when their caller gave no callback."""
 
 from __future__ import annotations
+
+import errno
+import os
+import warnings
 
 
 class AutocopError(Exception):
     """An error caused by the user's input or setup, reported as one line without a traceback."""
+
+
+class AutocopWarning(UserWarning):
+    """What a library function tells when its caller gave no ``on_warning``/``on_problem``: a gap
+    in a trace, an action generated code could not call, an episode that may never end. The
+    command-line tool passes its own callback, which prints ``warning: ...``."""
+
+
+def warn(message: str) -> None:
+    """The default of every ``on_warning``/``on_problem`` callback: ``warnings.warn`` with
+    ``AutocopWarning`` (a caller passes ``None`` to hear nothing)."""
+    warnings.warn(message, AutocopWarning, stacklevel=2)
+
+
+def ignore(message: str) -> None:
+    """What a callback given as ``None`` becomes: nothing is heard."""
 
 
 class InputError(AutocopError):
@@ -79,3 +100,16 @@ def short(value: object, limit: int = 60) -> str:
     walk(value)
     text = "".join(parts)
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+DISK_REFUSED = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EFBIG})  # full, over quota, too large
+
+
+def refused_write(exc: BaseException, path: str | os.PathLike[str], kept: bool) -> AutocopError | None:
+    """The error line for a write to ``path`` the disk refused (``exc`` an ``OSError`` of
+    ``DISK_REFUSED``, which names no file), or None for any other error. ``kept``: the file
+    before the write is still there, as it was (a write through a temporary file)."""
+    if not (isinstance(exc, OSError) and exc.errno in DISK_REFUSED and exc.filename is None):
+        return None
+    tail = "; what was there before is as it was" if kept else ""
+    return AutocopError(f"{path}: {os.strerror(exc.errno)} while writing it{tail}")

@@ -34,7 +34,7 @@ from typing import Any
 
 import msgspec
 
-from autocop_cli.errors import AutocopError
+from autocop_cli.errors import AutocopError, warn
 from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machine_layout, provenance, recorded_max_ticks, sha256_file, yaml_flow
 from autocop_cli.parallel import Engine, Progress, runner_of
 from autocop_cli.naming import action_warning, context_or_none, is_context_name, text_problem, unnamed_warning
@@ -42,6 +42,7 @@ from autocop_cli.states import check_file_kinds, state_mismatch, state_text
 from autocop_cli.tables import text_table
 from autocop_cli.traces.reader import TraceSpan, read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
+from autocop_cli.traces.writer import COMPRESSED
 
 OPTIONS_SCHEMA = "autocop/options"
 
@@ -448,13 +449,13 @@ def mine_traces(
     goal_states: Sequence[State] | None = None,
     batch_size: int = 500,
     mapping: str | os.PathLike[str] | None = None,
-    on_warning: Callable[[str], None] | None = None,
+    on_warning: Callable[[str], None] | None = warn,
     gamma: float | None = None,
     engine: Engine | None = None,
     on_done: Progress | None = None,
     on_rows: Callable[[int], None] | None = None,
     span_bytes: int | None = None,
-    on_problem: Callable[[str], None] | None = None,
+    on_problem: Callable[[str], None] | None = warn,
 ) -> OptionSet:
     """Mine the options of one or more traces and write them to ``output`` (when given).
 
@@ -490,7 +491,8 @@ def mine_traces(
         whole = MineTask(str(path), params, sim, tuple(goal_states or ()), batch_size,
                          None if mapping is None else runner.located(mapping), gamma_from_trace=gamma is None,
                          location=None if location == str(path) else location)
-        tasks += [whole] if span_bytes is None or mapping is not None else split_tasks(whole, size, span_bytes)
+        whole_only = span_bytes is None or mapping is not None or path.suffix.lower() == COMPRESSED  # (read from its start)
+        tasks += [whole] if whole_only else split_tasks(whole, size, span_bytes)
     task = mine_file
     if on_rows is not None and runner.in_process:  # the tasks run here: rows can be counted
         rows = [0]
@@ -574,7 +576,7 @@ def _size(path: Path) -> int:
 def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False) -> list[Path]:
     """The trace files named by paths, folders and glob patterns, in the order given (a folder's
     and a pattern's files sorted by name), each once. A folder gives its ``.jsonl`` and ``.csv``
-    files (``mapped``: every file whose name does not start with a dot)."""
+    files, plain or ``.gz`` (``mapped``: every file whose name does not start with a dot)."""
     found: dict[Path, None] = {}
     for given in traces:
         text = str(given)
@@ -585,10 +587,10 @@ def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False
         elif Path(text).is_dir():
             matches = sorted(
                 p for p in Path(text).iterdir()
-                if p.is_file() and not p.name.startswith(".") and (mapped or p.suffix in (".jsonl", ".csv"))
+                if p.is_file() and not p.name.startswith(".") and (mapped or _named_as_trace(p))
             )
             if not matches:
-                raise AutocopError(f"{text}: a folder with no trace file in it (.jsonl or .csv)")
+                raise AutocopError(f"{text}: a folder with no trace file in it (.jsonl or .csv, or either .gz)")
         else:
             matches = [Path(text)]
         for path in matches:
@@ -596,6 +598,12 @@ def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False
     if not found:
         raise AutocopError("no trace given")
     return list(found)
+
+
+def _named_as_trace(path: Path) -> bool:
+    """A file a folder of traces gives: ``.jsonl`` and ``.csv``, plain or gzip-compressed."""
+    plain = path.with_suffix("") if path.suffix == COMPRESSED else path
+    return plain.suffix in (".jsonl", ".csv")
 
 
 @dataclass(frozen=True)
@@ -651,13 +659,13 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
     warnings: list[str] = []
     gaps = [0]
 
-    def warn(message: str) -> None:
+    def keep_warning(message: str) -> None:
         gaps[0] += 1
         if len(warnings) < _WARNINGS_KEPT:
             warnings.append(message)
 
     span = None if task.span is None else TraceSpan(*task.span, after=max(1, task.params.max_len - 1))
-    header, batches = read_trace(task.path, batch_size=task.batch_size, mapping=task.mapping, on_warning=warn, span=span)
+    header, batches = read_trace(task.path, batch_size=task.batch_size, mapping=task.mapping, on_warning=keep_warning, span=span)
     if header is not None and header.sim is not None:
         from autocop_cli.sims import check_name
 

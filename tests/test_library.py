@@ -5,6 +5,7 @@ error or gave another result than the command for the same inputs and seed."""
 
 from __future__ import annotations
 
+import json
 import sys
 from pathlib import Path
 
@@ -160,6 +161,77 @@ def test_codegen_takes_a_language_by_the_name_generate_takes():
     for call in (lambda: plan(source, "rust", {}), lambda: method_name("steer_left", "rust")):
         with pytest.raises(AutocopError, match="unknown language 'rust': expected one of py, js"):
             call()
+
+
+def test_plan_only_takes_context_names_not_their_letters():
+    """``plan(..., only="Context_10_0_4")`` took the string for a collection: it planned every
+    context whose name is part of it (``"Context_1" in "Context_10_0_4"``), and a name no
+    adaptation has was silently dropped."""
+    from autocop_cli.codegen import plan, read_source
+    from autocop_cli.errors import AutocopError
+
+    source = read_source(Path(__file__).resolve().parent.parent / "generated" / "driving" / "adaptations.yaml")
+    contexts = sorted(a.context for a in source.document.adaptations)
+    one = plan(source, "py", {}, only=contexts[0])
+    assert [module.context for module in one.modules] == [contexts[0]]
+    assert plan(source, "py", {}, only=contexts[:2]).modules == plan(source, "py", {}, only=set(contexts[:2])).modules
+    with pytest.raises(AutocopError, match="no adaptation has the context .Context_9_9_9. asked for"):
+        plan(source, "py", {}, only=[contexts[0], "Context_9_9_9"])
+
+
+@pytest.mark.parametrize(("action", "lang", "expected"), [
+    ("steer-left", "py", "ASCII letters, digits and '_'"),
+    ("class", "py", "not reserved in Python"),
+    ("new", "js", "not reserved in JavaScript"),
+])
+def test_method_name_refuses_an_action_that_cannot_be_a_method(action, lang, expected):
+    """``method_name("steer-left", "py")`` returned "steer-left", a method no agent can have;
+    it now says what ``generate`` says of that action."""
+    from autocop_cli.codegen import method_name
+    from autocop_cli.errors import AutocopError
+
+    with pytest.raises(AutocopError, match=f"action '{action}' cannot be a .* method: expected .*{expected}"):
+        method_name(action, lang)
+    assert method_name("steer_left", "js") == "steerLeft"
+
+
+def test_what_a_function_warns_of_is_a_python_warning_unless_it_is_given_a_callback(tmp_path):
+    """``read_trace`` warned of a gap through ``warnings.warn``, but ``mine_trace`` given no
+    ``on_warning`` dropped it, and ``record`` said nothing of an action generated code cannot
+    call: a program heard only what it asked for. Every callback now defaults to an
+    ``AutocopWarning``; ``None`` hears nothing."""
+    import warnings
+
+    from autocop_cli.errors import AutocopWarning
+
+    lines = (Path(__file__).resolve().parent.parent / "traces" / "warehouse.jsonl").read_text().splitlines(True)
+    rows = [json.loads(line) for line in lines[1:400]]
+    moved = next(i for i, row in enumerate(rows) if row["state"] != row["next_state"] and not row["done"])
+    gappy = tmp_path / "gappy.jsonl"
+    gappy.write_text("".join(lines[:moved + 1] + lines[moved + 2:400]))  # a move left out: a gap
+    with pytest.warns(AutocopWarning, match="gap in the trace"):
+        mine_trace(gappy)
+    heard: list[str] = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        mine_trace(gappy, on_warning=heard.append)
+        mine_trace(gappy, on_warning=None)
+    assert len(heard) == 1 and "gap in the trace" in heard[0]
+
+    class Named:
+        actions = ["go-left", "stay"]
+
+        def reset(self, seed=None, state=None):
+            return (0,), {}
+
+        def step(self, action):
+            return (0,), 0.0, True, False, {}
+
+    with pytest.warns(AutocopWarning, match="go-left"):
+        record(Named(), tmp_path / "t.jsonl", steps=5)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        record(Named(), tmp_path / "u.jsonl", steps=5, on_problem=None)
 
 
 def test_an_engine_not_entered_is_one_error_line(tmp_path):
