@@ -252,7 +252,8 @@ class AdaptationRuntime:
         if ((changed or gone & set(self._seen)) and _identity(self._folder_text) != folder
                 or vouched and gone and not self.folder.is_dir()):
             # Another folder took its place while it was looked at (`generate` exchanges the whole
-            # folder): what was read may mix both. Apply nothing; the next check reads the new one.
+            # folder), or it is gone: what was read may mix both. Apply nothing; the next check
+            # reads the new one.
             return self._applied_nothing(events)
         if self._generation_unchecked:
             self._check_generation(changed)
