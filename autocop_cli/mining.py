@@ -491,7 +491,8 @@ def mine_traces(
         whole = MineTask(str(path), params, sim, tuple(goal_states or ()), batch_size,
                          None if mapping is None else runner.located(mapping), gamma_from_trace=gamma is None,
                          location=None if location == str(path) else location)
-        whole_only = span_bytes is None or mapping is not None or path.suffix.lower() == COMPRESSED  # (read from its start)
+        # a compressed file is read from its start: never cut into spans
+        whole_only = span_bytes is None or mapping is not None or path.suffix.lower() == COMPRESSED
         tasks += [whole] if whole_only else split_tasks(whole, size, span_bytes)
     task = mine_file
     if on_rows is not None and runner.in_process:  # the tasks run here: rows can be counted

@@ -160,8 +160,9 @@ class AdaptationRuntime:
 
     ``adaptations`` maps each state to its :class:`LoadedAdaptation`; read it, do not modify
     it. ``on_problem(message)`` is called for every module that cannot be loaded (default: a
-    :class:`AdaptationLoadWarning`, an ``AutocopWarning``; None: nothing). ``has_action(name)`` on the agent, when present, is used
-    to reject a module that calls an action the agent does not have.
+    :class:`AdaptationLoadWarning`, an ``AutocopWarning``; None: nothing). ``has_action(name)``
+    on the agent, when present, is used to reject a module that calls an action the agent does
+    not have.
     """
 
     def __init__(

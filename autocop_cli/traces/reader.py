@@ -1,10 +1,10 @@
 """Reading a trace as a stream of batches of ``TraceRow``: strictly, fast, in bounded memory.
 
 ``read_trace`` reads the JSONL and CSV traces autocop writes and, through a column mapping, the
-delimited logs of other systems, plain or gzip-compressed (``NAME.jsonl.gz``). Whatever the file holds, it either yields exactly the rows the
-file means or raises one ``InputError`` naming the file, the line and the field; a gap (a row
-whose state is not the previous row's next state, within one episode) is only a warning, since
-real logs have gaps. docs/traces.md states the formats and every rule enforced here.
+delimited logs of other systems, plain or gzip-compressed (``NAME.jsonl.gz``). Whatever the
+file holds, it either yields exactly the rows the file means or raises one ``InputError``
+naming the file, the line and the field; a gap (a row whose state is not the previous row's
+next state, within one episode) is only a warning, since real logs have gaps. docs/traces.md states the formats and every rule enforced here.
 
 How it reads, strictly and fast at once:
 
@@ -138,8 +138,9 @@ def read_trace(
     The header (and an empty file) is checked at once; the rows are read as the iterator is
     consumed, and a bad row raises ``InputError`` then. ``mapping`` (a ``TraceMapping`` or the
     path of a mapping YAML) reads a delimited foreign log. ``on_warning`` receives each warning
-    (default ``errors.warn``: ``warnings.warn`` with ``AutocopWarning``; None: none). With ``span`` (JSONL and autocop's CSV), only the rows of a
-    byte range of the file are yielded, and the iterator is a ``SpanBatches`` (see ``TraceSpan``).
+    (default ``errors.warn``: ``warnings.warn`` with ``AutocopWarning``; None: none). With
+    ``span`` (JSONL and autocop's CSV), only the rows of a byte range of the file are yielded,
+    and the iterator is a ``SpanBatches`` (see ``TraceSpan``).
     """
     path = str(path)
     if span is not None and mapping is not None:  # (a log without t numbers its ticks from the start)
