@@ -71,6 +71,7 @@ class Adaptation {
     this.context = context;
     this.object = object;
     this.trait = trait; // property name -> descriptor (methods traced, proceed included)
+    this.parts = []; // {trait, traced} of each adapt(object, trait), composed into `trait`
   }
 
   toString() {
@@ -193,6 +194,7 @@ function deployable(descriptor) {
 // ---- traced methods and proceed ----------------------------------------------------------
 
 const inheritedWrappers = new WeakMap(); // prototype method -> its traced wrapper
+const tracedMethods = new WeakMap(); // traced wrapper -> the method it calls
 
 function traceableMethod(name, method) {
   const wrapper = function () {
@@ -204,6 +206,7 @@ function traceableMethod(name, method) {
       invocations.pop();
     }
   };
+  tracedMethods.set(wrapper, method);
   return wrapper;
 }
 
@@ -273,6 +276,29 @@ const strategies = {
   // The default context recording an object's own methods: what it already has stays.
   preserve: (adaptation, trait) => Trait.override(adaptation.trait, trait),
 };
+
+// When the last context adapting `object` unadapts it: its own methods go back in place of
+// the traced ones the default context deployed, what the runtime added (proceed) goes, and the
+// default context forgets it.
+function releaseObject(object) {
+  const base = contexts.Default.adaptationFor(object);
+  (manager.deployed.get(object) || new Map()).forEach((value, name) => {
+    const own = Object.getOwnPropertyDescriptor(object, name);
+    if (own === undefined || own.value !== value) {
+      return; // the program put its own value there: it stays
+    }
+    const descriptor = base.trait[name];
+    if (descriptor !== undefined && name !== "proceed" && tracedMethods.has(descriptor.value)) {
+      object[name] = tracedMethods.get(descriptor.value);
+    } else {
+      delete object[name];
+    }
+  });
+  contexts.Default.adaptations.splice(contexts.Default.adaptations.indexOf(base), 1);
+  manager.active.delete(object);
+  manager.chains.delete(object);
+  manager.deployed.delete(object);
+}
 
 // The object's own methods, except what this runtime deployed: its base behaviour.
 function baseTrait(object) {
@@ -352,8 +378,13 @@ class Context {
     if (!isTrait(trait)) {
       throw new TypeError(`${this}: adapt(object, trait) expects a trait made with Trait({...})`);
     }
+    const first = this.adaptationFor(object) === undefined;
     contexts.Default.addAdaptation(object, baseTrait(object), strategies.preserve);
-    return this.addAdaptation(object, trait, strategies.compose);
+    this.addAdaptation(object, trait, strategies.compose);
+    if (first) {
+      adaptingContexts.set(object, (adaptingContexts.get(object) || 0) + 1);
+    }
+    return this;
   }
 
   addAdaptation(object, trait, strategy) {
@@ -361,16 +392,50 @@ class Context {
     let adaptation = this.adaptationFor(object);
     if (adaptation) {
       adaptation.trait = strategy(adaptation, traced);
+      adaptation.parts.push({ trait, traced });
       if (this.isActive()) {
         this.manager.updateBehaviorOf(object);
       }
     } else {
       adaptation = new Adaptation(this, object, null);
       adaptation.trait = withoutConflicts(Trait.compose(traced, Extensible), adaptation);
+      adaptation.parts.push({ trait, traced });
       this.adaptations.push(adaptation);
       if (this.isActive()) {
         this.manager.deployAdaptation(adaptation);
       }
+    }
+    return this;
+  }
+
+  // Undo adapt(object, trait): the trait's variations leave the object (at once if this
+  // context is active), and once no context adapts the object any more it has its own methods
+  // back and the runtime keeps no reference to it.
+  unadapt(object, trait) {
+    const adaptation = this.adaptationFor(object);
+    const at = adaptation === undefined ? -1 : adaptation.parts.findIndex((part) => part.trait === trait);
+    if (at === -1) {
+      throw new Error(`${this} does not adapt that object with that trait (unadapt undoes one adapt(object, trait))`);
+    }
+    adaptation.parts.splice(at, 1);
+    if (adaptation.parts.length > 0) {
+      const traced = adaptation.parts.map((part) => part.traced);
+      adaptation.trait = withoutConflicts(Trait.compose(...traced, Extensible), adaptation);
+      if (this.isActive()) {
+        this.manager.updateBehaviorOf(object);
+      }
+      return this;
+    }
+    this.adaptations.splice(this.adaptations.indexOf(adaptation), 1);
+    if (this.isActive()) {
+      this.manager.withdrawAdaptation(adaptation);
+    }
+    const adapting = adaptingContexts.get(object) - 1;
+    if (adapting > 0) {
+      adaptingContexts.set(object, adapting);
+    } else {
+      adaptingContexts.delete(object);
+      releaseObject(object);
     }
     return this;
   }
@@ -383,6 +448,7 @@ class Context {
 // One manager coordinates all contexts; the default context holds the base behaviour of every
 // adapted object and is always active.
 const manager = new Manager();
+const adaptingContexts = new WeakMap(); // object -> how many contexts besides the default adapt it
 const contexts = { Default: new Context("default") };
 contexts.Default.activate();
 

@@ -9,18 +9,21 @@ dropoff), or variations of them written by the tests.
 from __future__ import annotations
 
 import copy
+import gc
 import json
 
 import importlib.util
 import shutil
 import subprocess
 import sys
+import weakref
 from pathlib import Path
 
 import pytest
 import yaml
 
 from autocop_cli.codegen import GENERATED_MARK, generate, method_name
+from autocop_cli.cop import CopError
 from autocop_cli.errors import AutocopError, InputError
 
 FIXTURES = Path(__file__).parent / "js" / "fixtures"
@@ -143,6 +146,41 @@ def test_python_option_runs_the_actions_in_order_only_while_active(tmp_path):
     assert package.context_40_0_1.STEPS[1] == ((50, 0, 1), "steer_left")  # the nested path
 
 
+def test_an_agent_a_program_is_done_with_is_uninstalled_and_collected(tmp_path):
+    """A program that makes a new agent for each episode and installs the modules on it: the
+    contexts keep every agent they adapt (an activation updates each), so before
+    ``uninstall_all`` every agent of 200 episodes stayed alive; after it, only the current one
+    is adapted, its own attributes are as before, and the others are collected."""
+    generate(DRIVING, "py", tmp_path / "py")
+    package = load_package(tmp_path / "py", "gen_driving_episodes")
+    module = package.context_60_0_1
+
+    def episodes(uninstall: bool) -> list[weakref.ref]:
+        agents = []
+        for _ in range(200):
+            agent = Recorder()
+            package.install_all(agent)
+            agent.follow(module)
+            with module.context:
+                assert agent.option() is None
+            assert agent.calls == ["steer_left", "steer_right"]
+            if uninstall:
+                package.uninstall_all(agent)
+                assert not module.context.adapts(agent, module.trait)
+                assert sorted(vars(agent)) == ["calls", "script", "state"]
+            agents.append(weakref.ref(agent))
+        gc.collect()
+        return agents
+
+    assert sum(ref() is not None for ref in episodes(uninstall=True)) == 0
+    kept = episodes(uninstall=False)
+    assert sum(ref() is not None for ref in kept) == 200  # adapted: held by the contexts
+    for ref in kept:
+        package.uninstall_all(ref())
+    with pytest.raises(CopError, match="has no adaptation"):
+        package.uninstall_all(Recorder())
+
+
 def test_warehouse_state_with_a_boolean(tmp_path):
     generate(WAREHOUSE, "py", tmp_path / "py")
     package = load_package(tmp_path / "py", "gen_warehouse")
@@ -198,7 +236,7 @@ def test_javascript_targets_the_context_traits_api(tmp_path):
     assert 'const STEPS = frozenSteps([\n  [[60, 0, 1], "steerLeft"],\n  [[60, 1, 4], "steerRight"],\n]);' in text
     assert "Context_60_0_1.adapt(agent, BAContext_60_0_1);" in text
     index = (tmp_path / "js" / "index.js").read_text(encoding="utf-8")
-    assert 'require("./context_40_0_1"),' in index and "module.exports = { modules, installAll };" in index
+    assert 'require("./context_40_0_1"),' in index and "module.exports = { modules, installAll, uninstallAll };" in index
 
 
 def test_a_javascript_folder_says_its_modules_are_commonjs(tmp_path):

@@ -31,6 +31,7 @@ class Language(ABC):
     index_file: str
     support_files: tuple[str, ...]  # fixed files the modules need beside them (a template each)
     install_all: str
+    uninstall_all: str
     comment_prefix: str
     line_length: int
     indent: str
@@ -108,6 +109,7 @@ class Python(Language):
     index_file = "__init__.py"
     support_files = ()  # the modules import autocop_cli.execution
     install_all = "install_all(agent)"
+    uninstall_all = "uninstall_all(agent)"
     comment_prefix = "#"
     line_length = 88
     indent = "    "
@@ -158,6 +160,7 @@ class JavaScript(Language):
     # modules, in which require is not defined
     support_files = ("steps.js", "package.json")
     install_all = "installAll(agent)"
+    uninstall_all = "uninstallAll(agent)"
     comment_prefix = "//"
     line_length = 80
     indent = "  "

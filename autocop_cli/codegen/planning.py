@@ -125,7 +125,8 @@ def plan(
             [
                 f"The generated adaptations, one module per context in state order ({len(names)}).",
                 "",
-                f"{language.install_all} adapts one agent with all of them.",
+                f"{language.install_all} adapts one agent with all of them; until",
+                f"{language.uninstall_all} undoes it, their contexts keep the agent alive.",
             ]
         ),
         imports=language.index_imports(names),

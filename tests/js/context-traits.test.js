@@ -188,3 +188,62 @@ test("contexts are named by { name } or a string, and the default context is act
   assert.equal(new Context().name(), "anonymous");
   assert.equal(cop.contexts.Default.isActive(), true);
 });
+
+test("unadapt undoes one adapt: the object's own methods are back, its other traits stay", () => {
+  const log = [];
+  const agent = makeAgent(log);
+  const ownGreet = agent.greet;
+  const first = new Context({ name: "First" });
+  const second = new Context({ name: "Second" });
+  const option = Trait({ option: function () { return "option"; } });
+  const greet = Trait({ greet: function (who) { return `first ${this.proceed(who)}`; } });
+  const secondGreet = Trait({ greet: function (who) { return `second ${this.proceed(who)}`; } });
+  first.adapt(agent, option);
+  first.adapt(agent, greet);
+  second.adapt(agent, secondGreet);
+  first.activate();
+  first.unadapt(agent, option); // while active: withdrawn at once, its other trait stays
+  assert.equal(agent.option, undefined);
+  assert.equal(agent.greet("ann"), "first hello ann");
+  first.deactivate();
+  first.unadapt(agent, greet);
+  second.activate();
+  assert.equal(agent.greet("bo"), "second hello bo");
+  second.activate(); // (counted: unadapt while active twice over)
+  assert.throws(() => first.unadapt(agent, greet), /First context does not adapt that object with that trait/);
+  second.unadapt(agent, secondGreet);
+  second.deactivate();
+  second.deactivate();
+  // No context adapts it: its own method, not a traced copy, and nothing the runtime added.
+  assert.equal(agent.greet, ownGreet);
+  assert.deepEqual(Object.keys(agent).sort(), ["greet", "speed"]);
+  first.activate();
+  assert.equal(agent.greet("cy"), "hello cy");
+  first.deactivate();
+  assert.deepEqual(log, ["base:ann", "base:bo", "base:cy"]);
+});
+
+test("an object every context has unadapted is no longer kept alive by the runtime", async () => {
+  require("node:v8").setFlagsFromString("--expose-gc");
+  const collect = require("node:vm").runInNewContext("gc");
+  const ctx = new Context({ name: "Episode" });
+  const option = Trait({ option: function () { return 1; } });
+  const refs = { released: [], kept: [] };
+  for (const kind of ["released", "kept"]) {
+    for (let i = 0; i < 3; i += 1) {
+      const agent = makeAgent([]);
+      ctx.adapt(agent, option);
+      ctx.activate();
+      agent.option();
+      ctx.deactivate();
+      if (kind === "released") {
+        ctx.unadapt(agent, option);
+      }
+      refs[kind].push(new WeakRef(agent));
+    }
+  }
+  await new Promise((resolve) => setImmediate(resolve));
+  collect();
+  assert.equal(refs.released.filter((ref) => ref.deref() !== undefined).length, 0);
+  assert.equal(refs.kept.filter((ref) => ref.deref() !== undefined).length, 3); // adapted: held
+});

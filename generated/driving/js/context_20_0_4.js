@@ -44,6 +44,11 @@ function install(agent) {
   Context_20_0_4.adapt(agent, BAContext_20_0_4);
 }
 
+// Undo install(agent): the context no longer adapts agent nor holds it.
+function uninstall(agent) {
+  Context_20_0_4.unadapt(agent, BAContext_20_0_4);
+}
+
 module.exports = {
   name: "Context_20_0_4",
   context: Context_20_0_4,
@@ -52,4 +57,5 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
+  uninstall,
 };

@@ -42,6 +42,11 @@ function install(agent) {
   Context_50_1_2.adapt(agent, BAContext_50_1_2);
 }
 
+// Undo install(agent): the context no longer adapts agent nor holds it.
+function uninstall(agent) {
+  Context_50_1_2.unadapt(agent, BAContext_50_1_2);
+}
+
 module.exports = {
   name: "Context_50_1_2",
   context: Context_50_1_2,
@@ -50,4 +55,5 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
+  uninstall,
 };

@@ -10,7 +10,8 @@
 # simulator: "driving"
 """The generated adaptations, one module per context in state order (16).
 
-install_all(agent) adapts one agent with all of them.
+install_all(agent) adapts one agent with all of them; until
+uninstall_all(agent) undoes it, their contexts keep the agent alive.
 """
 
 from . import context_0_0_4
@@ -54,3 +55,9 @@ def install_all(agent):
     """Adapt ``agent`` with every module; each acts while its context is active."""
     for module in MODULES:
         module.install(agent)
+
+
+def uninstall_all(agent):
+    """Undo ``install_all(agent)``: no context adapts ``agent`` or holds it any more."""
+    for module in MODULES:
+        module.uninstall(agent)

@@ -43,6 +43,11 @@ function install(agent) {
   Context_2_1_true.adapt(agent, BAContext_2_1_true);
 }
 
+// Undo install(agent): the context no longer adapts agent nor holds it.
+function uninstall(agent) {
+  Context_2_1_true.unadapt(agent, BAContext_2_1_true);
+}
+
 module.exports = {
   name: "Context_2_1_true",
   context: Context_2_1_true,
@@ -51,4 +56,5 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
+  uninstall,
 };

@@ -11,7 +11,8 @@
 
 // The generated adaptations, one module per context in state order (27).
 //
-// installAll(agent) adapts one agent with all of them.
+// installAll(agent) adapts one agent with all of them; until
+// uninstallAll(agent) undoes it, their contexts keep the agent alive.
 "use strict";
 
 const modules = [
@@ -51,4 +52,11 @@ function installAll(agent) {
   }
 }
 
-module.exports = { modules, installAll };
+// Undo installAll(agent): no context adapts agent or holds it any more.
+function uninstallAll(agent) {
+  for (const adaptation of modules) {
+    adaptation.uninstall(agent);
+  }
+}
+
+module.exports = { modules, installAll, uninstallAll };
