@@ -332,11 +332,12 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
 
 
 def atomic_replace_dir(
-    target: str | os.PathLike[str], files: Mapping[str, str | bytes], *, manifest: Mapping[str, Any] | None = None
+    target: str | os.PathLike[str], files: Mapping[str, str | bytes], *, manifest: Mapping[str, Any] | None = None,
+    manifest_fields: Mapping[str, Any] | None = None,
 ) -> None:
     """Replace the folder ``target`` by one holding exactly ``files`` (relative name -> text, or
     bytes for a binary file such as a PNG) and, given ``manifest`` (a provenance block),
-    ``manifest.json`` naming each with its sha256.
+    ``manifest.json`` naming each with its sha256 (and ``manifest_fields``, e.g. the simulator).
 
     The new folder is built beside the old one (``.NAME.stage-*``), its manifest written last,
     and swapped in by one atomic exchange of the two folders, so a reader or a crash sees the
@@ -365,7 +366,7 @@ def atomic_replace_dir(
             if manifest is not None:
                 digests = {name: hashlib.sha256(c if isinstance(c, bytes) else c.encode("utf-8")).hexdigest()
                            for name, c in files.items()}
-                write_manifest(staging, digests, manifest)
+                write_manifest(staging, digests, manifest, **(manifest_fields or {}))
             if target.exists():
                 _exchange(staging, target)  # staging now holds the previous folder
             else:
@@ -979,28 +980,47 @@ def check_manifest(module_folder: str | os.PathLike[str], hashed: Mapping[str, s
     loader, which executes those bytes): they are compared with the manifest, not read again."""
     folder = Path(module_folder)
     hashed = hashed or {}
+    found = _manifest_of(folder)
+    if found is None:
+        return None
+    path, document, prefix = found
+    base = path.parent
+    names = {entry["file"] for entry in document["files"]}
+    for entry in document["files"]:
+        name = entry["file"][len(prefix):] if entry["file"].startswith(prefix) else None
+        _check_entry(path, base, entry, hashed.get(name))
+    for module in sorted(os.listdir(folder)):
+        if module.endswith(".py") and not module.startswith(".") and prefix + module not in names:
+            raise AutocopError(
+                f"{folder / module}: not in {path}: the folder mixes files of two generations "
+                "(a run that did not finish, or a module added by hand: delete the manifest to "
+                "take the folder as made by hand)"
+            )
+    digests = {entry["file"][len(prefix):]: entry["sha256"] for entry in document["files"]
+               if "sha256" in entry and entry["file"].startswith(prefix) and "/" not in entry["file"][len(prefix):]}
+    return Generation(path, digests)
+
+
+def _manifest_of(folder: Path) -> tuple[Path, dict[str, Any], str] | None:
+    """The manifest of a folder of modules, read strictly, and the prefix of the modules' names
+    in it: ``DIR/manifest.json`` (``""``), or ``DIR/../manifest.json`` when its ``modules``
+    field names ``DIR`` (an online run's ``py/``: ``"py/"``); None when there is none."""
     for base, prefix in ((folder, ""), (folder.parent, folder.name + "/")):
         path = base / MANIFEST
-        if not path.is_file():
-            continue
-        document = _read_manifest(path)
-        if prefix and document.get("modules") != folder.name:
-            continue
-        names = {entry["file"] for entry in document["files"]}
-        for entry in document["files"]:
-            name = entry["file"][len(prefix):] if entry["file"].startswith(prefix) else None
-            _check_entry(path, base, entry, hashed.get(name))
-        for module in sorted(os.listdir(folder)):
-            if module.endswith(".py") and not module.startswith(".") and prefix + module not in names:
-                raise AutocopError(
-                    f"{folder / module}: not in {path}: the folder mixes files of two generations "
-                    "(a run that did not finish, or a module added by hand: delete the manifest to "
-                    "take the folder as made by hand)"
-                )
-        digests = {entry["file"][len(prefix):]: entry["sha256"] for entry in document["files"]
-                   if "sha256" in entry and entry["file"].startswith(prefix) and "/" not in entry["file"][len(prefix):]}
-        return Generation(path, digests)
+        if path.is_file():
+            document = _read_manifest(path)
+            if not prefix or document.get("modules") == folder.name:
+                return path, document, prefix
     return None
+
+
+def generated_for(module_folder: str | os.PathLike[str]) -> tuple[str, Path] | None:
+    """(the simulator a folder of modules was generated for, its manifest), as the manifest's
+    ``sim`` names it; None for a folder without a manifest or one written before the field."""
+    found = _manifest_of(Path(module_folder))
+    if found is None or not isinstance(found[1].get("sim"), str):
+        return None
+    return found[1]["sim"], found[0]
 
 
 def _read_manifest(path: Path) -> dict[str, Any]:
@@ -1016,6 +1036,9 @@ def _read_manifest(path: Path) -> dict[str, Any]:
         for e in files
     ):
         raise InputError(str(path), "a list of {file, sha256} (or {file, bytes}) inside the folder", field="files")
+    if "sim" in document and not (isinstance(document["sim"], str) and document["sim"]):
+        raise InputError(str(path), "the name of the simulator the modules were generated for", field="sim",
+                         got=document["sim"])
     return document
 
 

@@ -683,9 +683,10 @@ class _Generation:
     leaves the last one, whose files are all still there unless a module changed since: a reader
     then refuses the folder, naming the module, and ``--resume`` puts it back."""
 
-    def __init__(self, out: Path, origin: dict, checkpoint_seconds: float = CHECKPOINT_SECONDS) -> None:
+    def __init__(self, out: Path, origin: dict, sim: str, checkpoint_seconds: float = CHECKPOINT_SECONDS) -> None:
         self.out = out
         self.origin = origin
+        self.sim = sim  # the simulator the modules are generated for, as the Q-table names it
         self.checkpoint_seconds = checkpoint_seconds
         self.digests: dict[str, str] = {}  # file (relative to OUT) -> sha256
         self.modules: dict[str, str] = {}  # the text of each file of py/ (a checkpoint saves them)
@@ -712,7 +713,8 @@ class _Generation:
 
     def commit(self, writer: TraceWriter | None, batch: int, *, final: bool) -> None:
         growing = {} if writer is None else {"trace.jsonl": {"bytes": writer.bytes_written, "rows": writer.rows_written}}
-        write_manifest(self.out, self.digests, self.origin, growing=growing, modules="py", batches=batch, final=final)
+        write_manifest(self.out, self.digests, self.origin, growing=growing, sim=self.sim, modules="py", batches=batch,
+                       final=final)
         self.dirty = False
         self.last_commit = time.monotonic()
 
@@ -1203,7 +1205,7 @@ class _Loop:
         self.paths: dict[tuple[State, tuple[int, ...]], tuple[State, ...] | None] = {}
         self._judge()
         self.stopped_early = 0  # adaptations and tried options the interruption rule stopped
-        self.generation = _Generation(out, origin)
+        self.generation = _Generation(out, origin, described["sim"])
         self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance, self.cost, self.generation,
                                      self._path)
         self.clock = OptionClock(interrupts=False)  # replaced by the one the run enters
@@ -1338,7 +1340,7 @@ class _Loop:
         self.clock = OptionClock(interrupts=False)
         self.find_path = path_finder(self.env, self._open_loop) if params.interrupt else None  # a closure: made again
         self._judge()
-        self.generation = _Generation(out, self.origin)
+        self.generation = _Generation(out, self.origin, self.described["sim"])
         self.modules = _ModuleWriter(
             out, self.actions, self.described, self.origin, params.tolerance, self.cost, self.generation, self._path
         )

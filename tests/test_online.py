@@ -177,7 +177,7 @@ def test_a_change_that_would_never_apply_or_is_given_twice_is_refused_before_the
         online("driving", 1000, out=out, changes=[Change(500, "speed_limit", 50), Change(500, "speed_limit", 40)])
     assert not out.exists()
     online("driving", 1000, out=out, changes=[Change(999, "speed_limit", 50), Change(999, "spawn_probability", 0.1)])
-    assert (out / "manifest.json").exists()
+    assert json.loads((out / "manifest.json").read_text())["sim"] == "driving"  # what run checks its Q-table by
 
 
 def test_cli_online_and_its_errors(tmp_path: Path) -> None:

@@ -764,3 +764,37 @@ def test_a_check_of_a_large_folder_reads_only_the_files_that_changed(tmp_path, m
     assert run_option(runtime, agent, (50, 3, 1)) == ["speed_up", "steer_right"]
     assert (90, 19, 1) not in runtime.adaptations and len(runtime) == len(states) - 1
     runtime.close()
+
+
+def test_a_folder_generated_for_another_simulator_than_the_qtable_is_refused(tmp_path, capsys):
+    """A wrong --qtable ran the atomic policy of the other simulator with every module refused
+    as warnings (exit 0), and where the two simulators share their actions and the shape of
+    their states (FrozenLake and CliffWalking) the modules ran on the wrong one unnoticed. The
+    manifest now names the simulator, and run and evaluate compare it with the Q-table's."""
+    import json
+    import shutil
+
+    from test_user_environment import autocop
+
+    root = Path(__file__).resolve().parent.parent
+    folder = tmp_path / "driving"
+    shutil.copytree(root / "generated" / "driving", folder)
+    manifest = json.loads((folder / "py" / "manifest.json").read_text())
+    assert manifest["sim"] == "driving"
+    wrong = root / "generated" / "warehouse" / "qtable.json"
+    expected = (f"error: {folder / 'py'}: generated for the simulator 'driving' (its manifest.json), but the Q-table "
+                f"{wrong} was learned on 'warehouse': give the one learned with these adaptations (--qtable)\n")
+    for command in (("run", "--decisions", "10"), ("evaluate", "--seeds", "2", "--decisions", "10")):
+        status, err = autocop(capsys, *command, "--adaptations", str(folder), "--qtable", str(wrong))
+        assert (status, err) == (1, expected), command
+    assert run(None, folder, decisions=10).decisions == 10  # its own Q-table: it runs
+
+    # A manifest written before it named the simulator is not checked; one that names it wrongly
+    # is an error naming the field.
+    del manifest["sim"]
+    (folder / "py" / "manifest.json").write_text(json.dumps(manifest))
+    assert run(None, folder, decisions=10, qtable=wrong, on_problem=None).adaptations == 0
+    manifest["sim"] = 7
+    (folder / "py" / "manifest.json").write_text(json.dumps(manifest))
+    with pytest.raises(AutocopError, match="field 'sim': expected the name of the simulator the modules were generated for, got 7"):
+        run(None, folder, decisions=10)

@@ -123,7 +123,8 @@ def generate(
     check_compiles(language, files)
     target = Path(out_dir) if out_dir is not None else default_output_dir(adaptations_file, lang)
     _check_replaceable(target, language)
-    fileio.atomic_replace_dir(target, files, manifest=provenance)
+    fields = {} if source.sim is None else {"sim": source.sim}  # what run and evaluate check a Q-table by
+    fileio.atomic_replace_dir(target, files, manifest=provenance, manifest_fields=fields)
     return GenerateResult(
         out_dir=target, language=lang, files=tuple(files), adaptations=len(source.document.adaptations)
     )

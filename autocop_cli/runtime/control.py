@@ -42,7 +42,9 @@ from typing import Any
 from autocop_cli.agent import LONG_EPISODE, AtomicAgent, QParams, QTable, agent_stream, check_seed, load_qtable, selection_margin
 from autocop_cli.errors import AutocopError, warn
 from autocop_cli.execution import NOT_WORTH_IT, Interruption
-from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, recorded_max_ticks, sha256_file
+from autocop_cli.fileio import (
+    atomic_write_text, check_generation_of, dump_json, generated_for, provenance, recorded_max_ticks, sha256_file,
+)
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, LoadedAdaptation, ReloadEvent
 from autocop_cli.sims import class_file, environment
@@ -237,6 +239,21 @@ def module_folder(adaptations_dir: str | os.PathLike[str]) -> Path:
         raise AutocopError(f"{folder}: no generated Python modules ({folder / 'py'}): generate them first "
                            f"(autocop generate {folder / 'adaptations.yaml'} --lang py)")
     return folder
+
+
+def check_generated_for(folder: Path, table: QTable, qtable_path: Path) -> None:
+    """Refuse a folder of modules generated for another simulator than the one the Q-table was
+    learned on (as their manifest and the Q-table name them): the modules of one environment
+    can load and run on another with the same actions and states (FrozenLake's on
+    CliffWalking), and a wrong ``--qtable`` would then go unnoticed."""
+    found = generated_for(folder)
+    learned_on = (table.sim or {}).get("sim")
+    if found is None or learned_on is None or found[0] == learned_on:
+        return
+    raise AutocopError(
+        f"{folder}: generated for the simulator '{found[0]}' (its {found[1].name}), but the Q-table {qtable_path} "
+        f"was learned on '{learned_on}': give the one learned with these adaptations (--qtable)"
+    )
 
 
 REGIMES = ("final", "scheduled")
@@ -636,6 +653,8 @@ def run(
     qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
     table = load_qtable(qtable_path)
     check_generation_of(qtable_path, table.provenance)
+    if folder is not None:
+        check_generated_for(folder, table, qtable_path)
     system = make_system(sim, table, config, regime)
     env = system.env
     policy = atomic_policy(env, table, seed, system.exploit)

@@ -43,6 +43,7 @@ from autocop_cli.runtime.control import (
     DEFAULT_EPISODES,
     atomic_policy,
     cap_note,
+    check_generated_for,
     check_states,
     control,
     episode_cap,
@@ -252,6 +253,7 @@ def _plan(
     qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
     table = load_qtable(qtable_path)
     check_generation_of(qtable_path, table.provenance)
+    check_generated_for(folder, table, qtable_path)
     system = make_system(sim, table, config, regime)  # before the config is hashed: it says what is wrong with it
     digest = sha256_file(qtable_path)
     others_read = {path: sha256_file(path) for path in (config, class_file(system.env.spec)) if path}
