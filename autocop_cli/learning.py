@@ -309,6 +309,7 @@ class LearningCurve:
 
     unit: Literal["episodes", "ticks"]
     points: tuple[tuple[int, int, float], ...]
+    sim: str | None = None  # the simulator of the run, when the file read names it
 
     def returns(self) -> list[tuple[int, float]]:
         """``(episode or end tick, return)``: per episode, or per 1000 ticks scaled to the
@@ -340,7 +341,9 @@ def read_learning_curve(path: str | os.PathLike[str]) -> LearningCurve:
         if not (isinstance(point, list) and len(point) == 3 and all(_is_int(v) for v in point[:2])
                 and isinstance(point[2], (int, float)) and not isinstance(point[2], bool)):
             raise InputError(str(path), "[ticks, episodes, reward]", field=f"points[{i}]", got=point)
-    return LearningCurve(unit, tuple((t, e, float(r)) for t, e, r in points))
+    sim = document.get("sim")
+    named = sim.get("sim") if isinstance(sim, dict) else None
+    return LearningCurve(unit, tuple((t, e, float(r)) for t, e, r in points), named if isinstance(named, str) else None)
 
 
 def _is_int(value: object) -> bool:

@@ -164,6 +164,25 @@ def test_a_sweep_of_a_learning_parameter_is_drawn_by_its_values_and_an_older_swe
     assert read.parameter == "decision_cost" and [p.value for p in read.points] == [row["decision_cost"] for row in older["rows"]]
 
 
+def test_an_input_of_another_simulator_than_the_evaluation_is_refused(results, tmp_path):
+    """A driving evaluation drawn with the warehouse's trace, learning curve or adaptations made
+    a page of two systems without a word; each input that names its simulator must name the
+    evaluation's, and nothing is written otherwise."""
+    workdir, _ = results
+    evaluation = workdir / "driving" / "evaluation.json"
+    for flag, name, what in (("trace", "trace.jsonl", "trace"), ("learning", "learning-curve.json", "learning curve"),
+                             ("adaptations", "adaptations.yaml", "set of adaptations")):
+        other = workdir / "warehouse" / name
+        with pytest.raises(AutocopError) as caught:
+            build_report(evaluation, tmp_path / "report", **{flag: other})
+        assert str(caught.value) == (f"{other}: a {what} of the simulator 'warehouse', but the evaluation {evaluation} "
+                                     "is of 'driving': a report draws the runs of one system")
+    timeline = workdir / "timeline.jsonl"  # the online run's, on driving
+    with pytest.raises(AutocopError, match=f"{timeline}: a timeline of the simulator 'driving', but the evaluation"):
+        build_report(workdir / "warehouse" / "evaluation.json", tmp_path / "report", timeline=timeline)
+    assert not (tmp_path / "report").exists()
+
+
 def test_a_folder_that_is_not_a_report_is_never_replaced(results, tmp_path):
     workdir, _ = results
     (tmp_path / "notes.txt").write_text("mine")

@@ -9,6 +9,7 @@ reader of the page (or a test) can compare every plotted number with its source.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 import math
 import os
@@ -54,6 +55,7 @@ class Sweep:
     returns: str  # the metric on the y axis, e.g. return_per_tick
     points: tuple[SweepPoint, ...]
     parameter: str = "decision_cost"  # what was swept (a field of learning.LearnParams)
+    sim: str | None = None  # the simulator, as a sweep's own file names it
 
 
 @dataclass(frozen=True)
@@ -78,6 +80,7 @@ class Curve:
     label: str
     unit: str  # "episodes" or "ticks"
     points: tuple[tuple[int, float], ...]  # (episode or end tick, return per episode or per 1000 ticks)
+    sim: str | None = None  # the simulator of the run, as its file names it
 
 
 @dataclass(frozen=True)
@@ -102,6 +105,7 @@ class Timeline:
     batches: tuple[TimelineBatch, ...]
     changes: tuple[ChangeWindow, ...]
     totals: dict[str, int]  # created, replaced, withdrawn, failed
+    sim: str | None = None  # the simulator of the online run, as its provenance names it
 
 
 @dataclass(frozen=True)
@@ -241,7 +245,7 @@ def read_sweep(path: str | os.PathLike[str]) -> Sweep:
     sweep, problem = _sweep(document)
     if sweep is None:
         raise InputError(str(path), problem or "a list of rows, one per decision cost", field="rows")
-    return sweep
+    return dataclasses.replace(sweep, sim=_sim_name(document.get("sim")))
 
 
 # ---- learning curves --------------------------------------------------------------------------
@@ -252,7 +256,7 @@ def curve_from_file(path: str | os.PathLike[str], label: str) -> Curve:
     from autocop_cli.learning import read_learning_curve
 
     curve = read_learning_curve(path)
-    return Curve(label, curve.unit, tuple(curve.returns()))
+    return Curve(label, curve.unit, tuple(curve.returns()), curve.sim)
 
 
 TRACE_LABELS = {"record": "atomic Q-learning (the recorded trace)", "online": "the online loop (its trace)"}
@@ -296,7 +300,7 @@ def curve_from_trace(path: str | os.PathLike[str]) -> Curve:
         if not windows or windows[-1][0] != ticks:
             windows.append((ticks, episodes, total))
         curve = LearningCurve("ticks", tuple(points + windows))
-    return Curve(label, curve.unit, tuple(curve.returns()))
+    return Curve(label, curve.unit, tuple(curve.returns()), None if header is None else header.sim)
 
 
 # ---- the online timeline ----------------------------------------------------------------------
@@ -334,7 +338,7 @@ def read_timeline(path: str | os.PathLike[str]) -> Timeline:
     changes = [c for c in parameters.get("changes") or [] if isinstance(c, dict) and isinstance(c.get("tick"), int)]
     windows = _change_windows(batches, changes)
     totals = {kind: int(summary.get(kind, 0) or 0) for kind in ("created", "replaced", "withdrawn", "failed")}
-    return Timeline(tuple(batches), tuple(windows), totals)
+    return Timeline(tuple(batches), tuple(windows), totals, _sim_name(parameters.get("sim")))
 
 
 def _timeline_jsonl(where: str, lines: list[str]) -> tuple[dict, list[tuple[int, dict]], dict]:
@@ -399,6 +403,12 @@ def _change_windows(batches: list[TimelineBatch], changes: list[dict]) -> list[C
         ChangeWindow(c["tick"], f"{c.get('param')}={c.get('value')}", rates(bounds[i], bounds[i + 1]), rates(bounds[i + 1], bounds[i + 2]))
         for i, c in enumerate(ordered)
     ]
+
+
+def _sim_name(sim: Any) -> str | None:
+    """The simulator's name from a file's ``sim`` (a name, or ``{sim: NAME, params}``)."""
+    name = sim.get("sim") if isinstance(sim, dict) else sim
+    return name if isinstance(name, str) else None
 
 
 # ---- the adaptations --------------------------------------------------------------------------

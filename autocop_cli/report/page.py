@@ -76,21 +76,24 @@ def build_report(
     out_dir = Path(out) if out is not None else default_report_dir(evaluation)
     _check_replaceable(out_dir)
     model = ReportModel(read_evaluation(evaluation))
+    system = _OneSystem(evaluation, model.evaluation.sim)
     if "sweep" in inputs and model.evaluation.sweep is None:
-        model.evaluation = dataclasses.replace(model.evaluation, sweep=read_sweep(inputs["sweep"]), sweep_problem=None)
+        sweep = system.check(inputs["sweep"], "sweep", read_sweep(inputs["sweep"]))
+        model.evaluation = dataclasses.replace(model.evaluation, sweep=sweep, sweep_problem=None)
     if "trace" in inputs:
-        model.curves.append(curve_from_trace(inputs["trace"]))
+        model.curves.append(system.check(inputs["trace"], "trace", curve_from_trace(inputs["trace"])))
     if "learning" in inputs:
-        model.curves.append(curve_from_file(inputs["learning"], "Q-learning with options (learn)"))
+        curve = curve_from_file(inputs["learning"], "Q-learning with options (learn)")
+        model.curves.append(system.check(inputs["learning"], "learning curve", curve))
     if len({c.unit for c in model.curves}) > 1:
         raise AutocopError(
             f"{inputs['trace']} and {inputs['learning']}: one counts episodes, the other ticks: "
             "they are not runs of the same simulator"
         )
     if "timeline" in inputs:
-        model.timeline = read_timeline(inputs["timeline"])
+        model.timeline = system.check(inputs["timeline"], "timeline", read_timeline(inputs["timeline"]))
     if "adaptations" in inputs:
-        model.adaptations = read_adaptation_views(inputs["adaptations"])
+        model.adaptations = system.check(inputs["adaptations"], "set of adaptations", read_adaptation_views(inputs["adaptations"]))
 
     drawn = _figures(model, progress)
     origin = provenance("report", inputs.values(), {k: Path(v).name for k, v in inputs.items()})
@@ -107,6 +110,24 @@ def build_report(
     files[PAGE] = _template().render(page=_page_view(model, drawn, origin, data_text))
     atomic_replace_dir(out_dir, files)
     return ReportResult(out_dir, out_dir / PAGE, tuple(f.name for f in drawn), tuple(files), inputs)
+
+
+@dataclass(frozen=True)
+class _OneSystem:
+    """A report draws the runs of one system: each input that names its simulator must name the
+    evaluation's (a trace or adaptations of another one drew on the page unnoticed)."""
+
+    evaluation: Path
+    sim: str
+
+    def check(self, path: Path, what: str, read: Any) -> Any:
+        """``read`` (what ``path`` holds), or an error when it names another simulator."""
+        if read.sim is not None and read.sim != self.sim:
+            raise AutocopError(
+                f"{path}: a {what} of the simulator '{read.sim}', but the evaluation {self.evaluation} is of "
+                f"'{self.sim}': a report draws the runs of one system"
+            )
+        return read
 
 
 def default_report_dir(evaluation: str | os.PathLike[str]) -> Path:
