@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import errno
 import os
+import sys
 import warnings
 
 
@@ -18,10 +19,17 @@ class AutocopWarning(UserWarning):
     command-line tool passes its own callback, which prints ``warning: ...``."""
 
 
-def warn(message: str) -> None:
+_PACKAGE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "")
+
+
+def warn(message: str, category: type[AutocopWarning] = AutocopWarning) -> None:
     """The default of every ``on_warning``/``on_problem`` callback: ``warnings.warn`` with
-    ``AutocopWarning`` (a caller passes ``None`` to hear nothing)."""
-    warnings.warn(message, AutocopWarning, stacklevel=2)
+    ``AutocopWarning`` (a caller passes ``None`` to hear nothing), attributed to the line of the
+    caller's program that called into autocop, as Python shows a warning, not to autocop's own."""
+    frame, level = sys._getframe(1), 2
+    while frame is not None and frame.f_code.co_filename.startswith(_PACKAGE):
+        frame, level = frame.f_back, level + 1
+    warnings.warn(message, category, stacklevel=level)
 
 
 def ignore(message: str) -> None:

@@ -209,8 +209,11 @@ def test_what_a_function_warns_of_is_a_python_warning_unless_it_is_given_a_callb
     moved = next(i for i, row in enumerate(rows) if row["state"] != row["next_state"] and not row["done"])
     gappy = tmp_path / "gappy.jsonl"
     gappy.write_text("".join(lines[:moved + 1] + lines[moved + 2:400]))  # a move left out: a gap
-    with pytest.warns(AutocopWarning, match="gap in the trace"):
+    with pytest.warns(AutocopWarning, match="gap in the trace") as caught:
         mine_trace(gappy)
+    # Shown at the program's own line that called autocop, not at a line of autocop's (as Python
+    # shows every warning): it said autocop_cli/traces/reader.py before.
+    assert [(w.filename, w.lineno) for w in caught] == [(__file__, sys._getframe().f_lineno - 3)]
     heard: list[str] = []
     with warnings.catch_warnings():
         warnings.simplefilter("error")

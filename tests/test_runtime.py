@@ -382,6 +382,23 @@ def test_a_missing_folder_is_one_clear_error(tmp_path):
         AdaptationRuntime(tmp_path / "nope", Recorder())
 
 
+def test_an_agent_that_cannot_hold_variations_is_one_error_and_a_missing_action_is_named_once(tmp_path):
+    """A slotted agent without a __dict__ was one warning per module, each saying to adapt its
+    class (which a generated module never does); an unknown action was named once per step."""
+    write_module(tmp_path, (60, 0, 1), ("steer_left", "fly", "fly"))
+
+    class Slotted:
+        __slots__ = ("state",)
+
+    with pytest.raises(AutocopError) as caught:
+        AdaptationRuntime(tmp_path, Slotted())
+    assert str(caught.value) == ("the agent (a Slotted object) has no __dict__: the adaptations are installed on the agent "
+                                 "object itself (if its class has __slots__, add '__dict__' to them)")
+    heard: list[str] = []
+    AdaptationRuntime(tmp_path, Recorder(), on_problem=heard.append)
+    assert len(heard) == 1 and heard[0].endswith(": cannot load: unknown action(s) fly for this agent")
+
+
 # ---- the agent and the control loop ---------------------------------------------------------
 
 

@@ -71,7 +71,7 @@ from types import CodeType, ModuleType
 from typing import Any
 
 from autocop_cli.cop import Context
-from autocop_cli.errors import AutocopError, AutocopWarning, ignore
+from autocop_cli.errors import AutocopError, AutocopWarning, ignore, warn
 from autocop_cli.fileio import check_manifest
 from autocop_cli.naming import context_name, is_context_name
 from autocop_cli.states import state_mismatch, state_text
@@ -152,7 +152,7 @@ def _compiled(source: bytes, path: str) -> CodeType | Exception:
 
 
 def _warn(message: str) -> None:
-    warnings.warn(message, AdaptationLoadWarning, stacklevel=3)
+    warn(message, AdaptationLoadWarning)
 
 
 class AdaptationRuntime:
@@ -179,6 +179,11 @@ class AdaptationRuntime:
         self.folder = Path(folder)
         if not self.folder.is_dir():
             raise AutocopError(f"{self.folder}: no such folder of generated adaptations")
+        if not isinstance(getattr(agent, "__dict__", None), dict):  # (else every module fails alike)
+            raise AutocopError(
+                f"the agent (a {type(agent).__name__} object) has no __dict__: the adaptations are installed on "
+                "the agent object itself (if its class has __slots__, add '__dict__' to them)"
+            )
         # The folder's generation is checked by the first check that reads it, against the
         # bytes it read (each module read and hashed once, docs/benchmarks.md "Many adaptations")
         self._generation_unchecked = check_generation
@@ -451,7 +456,7 @@ class AdaptationRuntime:
             raise AutocopError(f"the context of STATE {list(state)} must be named {expected}")
         has_action = getattr(self.agent, "has_action", None)
         if has_action is not None:
-            unknown = [a for a in actions if not is_context_name(a) and not has_action(a)]
+            unknown = list(dict.fromkeys(a for a in actions if not is_context_name(a) and not has_action(a)))
             if unknown:
                 raise AutocopError(f"unknown action(s) {', '.join(unknown)} for this agent")
         owner = self._by_state.get(state)
