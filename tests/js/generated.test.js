@@ -160,6 +160,33 @@ for (const [runtime, place, cop] of runtimes) for (const generated of generatedF
     }
   });
 
+  test(`${label}: uninstallAll undoes installAll: the agent is as it was, and installs again`, (t) => {
+    if (!ours) {
+      t.skip("the original Context Traits has no unadapt");
+      return;
+    }
+    const index = require(folder);
+    const byName = new Map(index.modules.map((module) => [module.name, module]));
+    const methods = new Set(index.modules.flatMap((module) => expectedCalls(byName, module.ACTIONS)));
+    const agent = recordingAgent(methods);
+    const own = Object.fromEntries(Object.entries(agent));
+    index.installAll(agent);
+    index.uninstallAll(agent);
+    assert.deepEqual(Object.fromEntries(Object.entries(agent)), own);
+    for (const module of index.modules) {
+      module.context.activate();
+      assert.equal(agent.option, undefined); // no longer adapted
+      module.context.deactivate();
+    }
+    assert.throws(() => index.modules[0].uninstall(agent), /does not adapt that object/);
+    index.installAll(agent);
+    for (const module of index.modules) {
+      assert.equal(runOption(module, agent), undefined);
+      assert.deepEqual(agent.calls, expectedCalls(byName, module.ACTIONS));
+    }
+    index.uninstallAll(agent);
+  });
+
   test(`${label}: option() stops where the world leaves its path, unless told not to`, () => {
     const index = require(folder);
     const byName = new Map(index.modules.map((module) => [module.name, module]));
