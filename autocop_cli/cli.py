@@ -86,9 +86,11 @@ def main() -> None:
     try:
         _app_for(sys.argv[1:])()
     except KeyboardInterrupt:
-        signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C while ending is no traceback
-        print("interrupted", file=sys.stderr)
-        raise SystemExit(130) from None
+        _interrupted()
+    except SystemExit as stop:
+        if _caused_by_interrupt(stop):  # typer turns Ctrl-C into a silent exit with status 130
+            _interrupted()
+        raise
     except BrokenPipeError:  # the reader of our output went away (| head): nothing to report
         sys.stdout = open(os.devnull, "w")  # no second error while Python flushes at exit
         raise SystemExit(1) from None
@@ -112,6 +114,21 @@ def _app_for(args: list[str]) -> typer.Typer:
     narrowed = copy.copy(app)
     narrowed.registered_commands = invoked
     return narrowed
+
+
+def _interrupted() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C while ending is no traceback
+    print("interrupted", file=sys.stderr)
+    raise SystemExit(130) from None
+
+
+def _caused_by_interrupt(exc: BaseException | None) -> bool:
+    """Whether a ``KeyboardInterrupt`` is in the chain of exceptions that led to ``exc``."""
+    while exc is not None:
+        if isinstance(exc, KeyboardInterrupt):
+            return True
+        exc = exc.__cause__ or exc.__context__
+    return False
 
 
 def _error_line(exc: Exception) -> str:

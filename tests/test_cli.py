@@ -321,3 +321,22 @@ def test_a_folder_without_adaptations_says_the_atomic_policy_runs_alone_and_whos
     shutil.rmtree(empty)
     with_modules = autocop("run", "--adaptations", str(g), "--decisions", "5")
     assert with_modules.returncode == 0 and "no adaptation loaded" not in with_modules.stderr
+
+
+def test_ctrl_c_says_interrupted_exits_130_and_writes_nothing(tmp_path):
+    """typer turned Ctrl-C into a silent exit 130, so a command stopped by the user said nothing
+    (the handler that prints "interrupted" never ran)."""
+    import signal
+    import time
+
+    out = tmp_path / "t.jsonl"
+    command = [sys.executable, "-m", "autocop_cli", "record", "--sim", "driving", "--ticks", "100000000", "-o", str(out)]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    while not any(p.name.startswith(".t.jsonl") for p in tmp_path.iterdir()):  # recording: its temporary file is there
+        assert process.poll() is None, process.communicate()
+        time.sleep(0.01)
+    process.send_signal(signal.SIGINT)
+    _, err = process.communicate(timeout=60)
+    assert (process.returncode, err) == (130, "interrupted\n")
+    assert list(tmp_path.iterdir()) == []  # neither the trace nor its temporary file
