@@ -581,6 +581,9 @@ def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False
     found: dict[Path, None] = {}
     for given in traces:
         text = str(given)
+        if text == "-":
+            raise AutocopError("-: traces are read from files, not from standard input: write the trace to a file "
+                               "and mine that (record -o FILE)")
         if any(c in text for c in "*?["):
             matches = sorted(Path(p) for p in glob.glob(text) if Path(p).is_file())
             if not matches:

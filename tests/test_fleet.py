@@ -112,6 +112,9 @@ def test_folders_and_patterns_expand_to_their_trace_files_sorted_each_once(tmp_p
     (tmp_path / "empty").mkdir()
     with pytest.raises(AutocopError, match="no trace file in it"):
         expand_traces([tmp_path / "empty"])
+    # `record -o -` writes to a pipe; `mine -` said "-: no such file"
+    with pytest.raises(AutocopError, match=r"^-: traces are read from files, not from standard input: write the trace"):
+        expand_traces(["-"])
 
 
 def test_traces_of_different_goals_are_not_mined_together(tmp_path):
