@@ -355,6 +355,15 @@ def test_learning_can_continue_from_an_earlier_table():
     assert result.qtable.atomic[(0,)][1:] == [2.0, 3.0]
     with pytest.raises(AutocopError, match="actions"):
         learn(OPTIONS, env, LearnParams(decisions=1), start_from=QTable(["up", "down"]))
+    # A table of another simulator with the same actions and states (FrozenLake's 8x8 for its 4x4)
+    # is taken, and said: it was taken without a word.
+    heard: list[str] = []
+    elsewhere = QTable(list(Chain.actions), atomic={(0,): [1.0, 2.0, 3.0]}, sim={"sim": "elsewhere", "params": {}})
+    learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION), start_from=elsewhere, on_warning=heard.append)
+    assert heard == [f"the Q-table to start from was learned on 'elsewhere', and learning runs on '{env.spec}'"]
+    heard.clear()
+    learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION), start_from=earlier, on_warning=heard.append)
+    assert heard == []  # a table that names no simulator, or this one
 
 
 def test_max_ticks_truncates_an_episode_inside_an_option():
