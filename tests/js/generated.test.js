@@ -178,7 +178,8 @@ for (const [runtime, place, cop] of runtimes) for (const generated of generatedF
       assert.equal(agent.option, undefined); // no longer adapted
       module.context.deactivate();
     }
-    assert.throws(() => index.modules[0].uninstall(agent), /does not adapt that object/);
+    const [first] = index.modules;
+    assert.throws(() => first.context.unadapt(agent, first.trait), /does not adapt that object/);
     index.installAll(agent);
     for (const module of index.modules) {
       assert.equal(runOption(module, agent), undefined);

@@ -54,11 +54,6 @@ function install(agent) {
   Context_0_0_4.adapt(agent, BAContext_0_0_4);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_0_0_4.unadapt(agent, BAContext_0_0_4);
-}
-
 module.exports = {
   name: "Context_0_0_4",
   context: Context_0_0_4,
@@ -67,5 +62,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -52,11 +52,6 @@ function install(agent) {
   Context_10_0_4.adapt(agent, BAContext_10_0_4);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_10_0_4.unadapt(agent, BAContext_10_0_4);
-}
-
 module.exports = {
   name: "Context_10_0_4",
   context: Context_10_0_4,
@@ -65,5 +60,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

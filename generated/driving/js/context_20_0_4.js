@@ -44,11 +44,6 @@ function install(agent) {
   Context_20_0_4.adapt(agent, BAContext_20_0_4);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_20_0_4.unadapt(agent, BAContext_20_0_4);
-}
-
 module.exports = {
   name: "Context_20_0_4",
   context: Context_20_0_4,
@@ -57,5 +52,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -43,11 +43,6 @@ function install(agent) {
   Context_30_0_4.adapt(agent, BAContext_30_0_4);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_30_0_4.unadapt(agent, BAContext_30_0_4);
-}
-
 module.exports = {
   name: "Context_30_0_4",
   context: Context_30_0_4,
@@ -56,5 +51,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -44,11 +44,6 @@ function install(agent) {
   Context_50_0_3.adapt(agent, BAContext_50_0_3);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_50_0_3.unadapt(agent, BAContext_50_0_3);
-}
-
 module.exports = {
   name: "Context_50_0_3",
   context: Context_50_0_3,
@@ -57,5 +52,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

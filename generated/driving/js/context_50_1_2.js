@@ -42,11 +42,6 @@ function install(agent) {
   Context_50_1_2.adapt(agent, BAContext_50_1_2);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_50_1_2.unadapt(agent, BAContext_50_1_2);
-}
-
 module.exports = {
   name: "Context_50_1_2",
   context: Context_50_1_2,
@@ -55,5 +50,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

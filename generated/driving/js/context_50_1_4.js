@@ -42,11 +42,6 @@ function install(agent) {
   Context_50_1_4.adapt(agent, BAContext_50_1_4);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_50_1_4.unadapt(agent, BAContext_50_1_4);
-}
-
 module.exports = {
   name: "Context_50_1_4",
   context: Context_50_1_4,
@@ -55,5 +50,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -42,11 +42,6 @@ function install(agent) {
   Context_60_1_1.adapt(agent, BAContext_60_1_1);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_60_1_1.unadapt(agent, BAContext_60_1_1);
-}
-
 module.exports = {
   name: "Context_60_1_1",
   context: Context_60_1_1,
@@ -55,5 +50,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

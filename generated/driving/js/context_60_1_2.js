@@ -44,11 +44,6 @@ function install(agent) {
   Context_60_1_2.adapt(agent, BAContext_60_1_2);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_60_1_2.unadapt(agent, BAContext_60_1_2);
-}
-
 module.exports = {
   name: "Context_60_1_2",
   context: Context_60_1_2,
@@ -57,5 +52,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -44,11 +44,6 @@ function install(agent) {
   Context_70_0_1.adapt(agent, BAContext_70_0_1);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_70_0_1.unadapt(agent, BAContext_70_0_1);
-}
-
 module.exports = {
   name: "Context_70_0_1",
   context: Context_70_0_1,
@@ -57,5 +52,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

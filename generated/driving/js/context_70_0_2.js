@@ -44,11 +44,6 @@ function install(agent) {
   Context_70_0_2.adapt(agent, BAContext_70_0_2);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_70_0_2.unadapt(agent, BAContext_70_0_2);
-}
-
 module.exports = {
   name: "Context_70_0_2",
   context: Context_70_0_2,
@@ -57,5 +52,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

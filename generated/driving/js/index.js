@@ -44,7 +44,7 @@ function installAll(agent) {
 // Undo installAll(agent): no context adapts agent or holds it any more.
 function uninstallAll(agent) {
   for (const adaptation of modules) {
-    adaptation.uninstall(agent);
+    adaptation.context.unadapt(agent, adaptation.trait);
   }
 }
 

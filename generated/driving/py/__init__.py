@@ -60,4 +60,4 @@ def install_all(agent):
 def uninstall_all(agent):
     """Undo ``install_all(agent)``: no context adapts ``agent`` or holds it any more."""
     for module in MODULES:
-        module.uninstall(agent)
+        module.context.unadapt(agent, module.trait)

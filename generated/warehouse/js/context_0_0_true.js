@@ -54,11 +54,6 @@ function install(agent) {
   Context_0_0_true.adapt(agent, BAContext_0_0_true);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_0_0_true.unadapt(agent, BAContext_0_0_true);
-}
-
 module.exports = {
   name: "Context_0_0_true",
   context: Context_0_0_true,
@@ -67,5 +62,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

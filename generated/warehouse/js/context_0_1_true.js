@@ -45,11 +45,6 @@ function install(agent) {
   Context_0_1_true.adapt(agent, BAContext_0_1_true);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_0_1_true.unadapt(agent, BAContext_0_1_true);
-}
-
 module.exports = {
   name: "Context_0_1_true",
   context: Context_0_1_true,
@@ -58,5 +53,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -44,11 +44,6 @@ function install(agent) {
   Context_0_2_true.adapt(agent, BAContext_0_2_true);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_0_2_true.unadapt(agent, BAContext_0_2_true);
-}
-
 module.exports = {
   name: "Context_0_2_true",
   context: Context_0_2_true,
@@ -57,5 +52,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -43,11 +43,6 @@ function install(agent) {
   Context_0_3_true.adapt(agent, BAContext_0_3_true);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_0_3_true.unadapt(agent, BAContext_0_3_true);
-}
-
 module.exports = {
   name: "Context_0_3_true",
   context: Context_0_3_true,
@@ -56,5 +51,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -45,11 +45,6 @@ function install(agent) {
   Context_1_0_true.adapt(agent, BAContext_1_0_true);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_1_0_true.unadapt(agent, BAContext_1_0_true);
-}
-
 module.exports = {
   name: "Context_1_0_true",
   context: Context_1_0_true,
@@ -58,5 +53,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -44,11 +44,6 @@ function install(agent) {
   Context_1_1_true.adapt(agent, BAContext_1_1_true);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_1_1_true.unadapt(agent, BAContext_1_1_true);
-}
-
 module.exports = {
   name: "Context_1_1_true",
   context: Context_1_1_true,
@@ -57,5 +52,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

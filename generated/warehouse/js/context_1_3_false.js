@@ -54,11 +54,6 @@ function install(agent) {
   Context_1_3_false.adapt(agent, BAContext_1_3_false);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_1_3_false.unadapt(agent, BAContext_1_3_false);
-}
-
 module.exports = {
   name: "Context_1_3_false",
   context: Context_1_3_false,
@@ -67,5 +62,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

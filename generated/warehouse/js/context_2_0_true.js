@@ -44,11 +44,6 @@ function install(agent) {
   Context_2_0_true.adapt(agent, BAContext_2_0_true);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_2_0_true.unadapt(agent, BAContext_2_0_true);
-}
-
 module.exports = {
   name: "Context_2_0_true",
   context: Context_2_0_true,
@@ -57,5 +52,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

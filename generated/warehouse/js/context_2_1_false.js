@@ -43,11 +43,6 @@ function install(agent) {
   Context_2_1_false.adapt(agent, BAContext_2_1_false);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_2_1_false.unadapt(agent, BAContext_2_1_false);
-}
-
 module.exports = {
   name: "Context_2_1_false",
   context: Context_2_1_false,
@@ -56,5 +51,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -43,11 +43,6 @@ function install(agent) {
   Context_2_1_true.adapt(agent, BAContext_2_1_true);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_2_1_true.unadapt(agent, BAContext_2_1_true);
-}
-
 module.exports = {
   name: "Context_2_1_true",
   context: Context_2_1_true,
@@ -56,5 +51,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

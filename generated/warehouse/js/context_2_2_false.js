@@ -44,11 +44,6 @@ function install(agent) {
   Context_2_2_false.adapt(agent, BAContext_2_2_false);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_2_2_false.unadapt(agent, BAContext_2_2_false);
-}
-
 module.exports = {
   name: "Context_2_2_false",
   context: Context_2_2_false,
@@ -57,5 +52,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

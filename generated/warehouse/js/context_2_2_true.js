@@ -42,11 +42,6 @@ function install(agent) {
   Context_2_2_true.adapt(agent, BAContext_2_2_true);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_2_2_true.unadapt(agent, BAContext_2_2_true);
-}
-
 module.exports = {
   name: "Context_2_2_true",
   context: Context_2_2_true,
@@ -55,5 +50,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

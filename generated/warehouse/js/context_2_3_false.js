@@ -45,11 +45,6 @@ function install(agent) {
   Context_2_3_false.adapt(agent, BAContext_2_3_false);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_2_3_false.unadapt(agent, BAContext_2_3_false);
-}
-
 module.exports = {
   name: "Context_2_3_false",
   context: Context_2_3_false,
@@ -58,5 +53,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -54,11 +54,6 @@ function install(agent) {
   Context_2_4_false.adapt(agent, BAContext_2_4_false);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_2_4_false.unadapt(agent, BAContext_2_4_false);
-}
-
 module.exports = {
   name: "Context_2_4_false",
   context: Context_2_4_false,
@@ -67,5 +62,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -43,11 +43,6 @@ function install(agent) {
   Context_3_0_false.adapt(agent, BAContext_3_0_false);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_3_0_false.unadapt(agent, BAContext_3_0_false);
-}
-
 module.exports = {
   name: "Context_3_0_false",
   context: Context_3_0_false,
@@ -56,5 +51,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -42,11 +42,6 @@ function install(agent) {
   Context_3_1_false.adapt(agent, BAContext_3_1_false);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_3_1_false.unadapt(agent, BAContext_3_1_false);
-}
-
 module.exports = {
   name: "Context_3_1_false",
   context: Context_3_1_false,
@@ -55,5 +50,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

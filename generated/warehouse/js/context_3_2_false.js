@@ -43,11 +43,6 @@ function install(agent) {
   Context_3_2_false.adapt(agent, BAContext_3_2_false);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_3_2_false.unadapt(agent, BAContext_3_2_false);
-}
-
 module.exports = {
   name: "Context_3_2_false",
   context: Context_3_2_false,
@@ -56,5 +51,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -43,11 +43,6 @@ function install(agent) {
   Context_3_2_true.adapt(agent, BAContext_3_2_true);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_3_2_true.unadapt(agent, BAContext_3_2_true);
-}
-
 module.exports = {
   name: "Context_3_2_true",
   context: Context_3_2_true,
@@ -56,5 +51,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -44,11 +44,6 @@ function install(agent) {
   Context_3_3_false.adapt(agent, BAContext_3_3_false);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_3_3_false.unadapt(agent, BAContext_3_3_false);
-}
-
 module.exports = {
   name: "Context_3_3_false",
   context: Context_3_3_false,
@@ -57,5 +52,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

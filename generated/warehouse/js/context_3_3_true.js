@@ -42,11 +42,6 @@ function install(agent) {
   Context_3_3_true.adapt(agent, BAContext_3_3_true);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_3_3_true.unadapt(agent, BAContext_3_3_true);
-}
-
 module.exports = {
   name: "Context_3_3_true",
   context: Context_3_3_true,
@@ -55,5 +50,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

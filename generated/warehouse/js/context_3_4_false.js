@@ -45,11 +45,6 @@ function install(agent) {
   Context_3_4_false.adapt(agent, BAContext_3_4_false);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_3_4_false.unadapt(agent, BAContext_3_4_false);
-}
-
 module.exports = {
   name: "Context_3_4_false",
   context: Context_3_4_false,
@@ -58,5 +53,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -42,11 +42,6 @@ function install(agent) {
   Context_4_2_false.adapt(agent, BAContext_4_2_false);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_4_2_false.unadapt(agent, BAContext_4_2_false);
-}
-
 module.exports = {
   name: "Context_4_2_false",
   context: Context_4_2_false,
@@ -55,5 +50,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

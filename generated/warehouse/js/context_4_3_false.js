@@ -43,11 +43,6 @@ function install(agent) {
   Context_4_3_false.adapt(agent, BAContext_4_3_false);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_4_3_false.unadapt(agent, BAContext_4_3_false);
-}
-
 module.exports = {
   name: "Context_4_3_false",
   context: Context_4_3_false,
@@ -56,5 +51,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

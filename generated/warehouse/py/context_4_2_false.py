@@ -50,8 +50,3 @@ trait = BAContext_4_2_false
 def install(agent):
     """Adapt ``agent``: while ``context`` is active, ``option()`` runs the option."""
     context.adapt(agent, trait)
-
-
-def uninstall(agent):
-    """Undo ``install(agent)``: ``context`` no longer adapts ``agent`` nor holds it."""
-    context.unadapt(agent, trait)
