@@ -343,7 +343,8 @@ def read_learning_curve(path: str | os.PathLike[str]) -> LearningCurve:
             raise InputError(str(path), "[ticks, episodes, reward]", field=f"points[{i}]", got=point)
     sim = document.get("sim")
     named = sim.get("sim") if isinstance(sim, dict) else None
-    return LearningCurve(unit, tuple((t, e, float(r)) for t, e, r in points), named if isinstance(named, str) else None)
+    sim_name = named if isinstance(named, str) else None
+    return LearningCurve(unit, tuple((t, e, float(r)) for t, e, r in points), sim_name)
 
 
 def _is_int(value: object) -> bool:

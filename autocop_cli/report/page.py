@@ -93,7 +93,8 @@ def build_report(
     if "timeline" in inputs:
         model.timeline = system.check(inputs["timeline"], "timeline", read_timeline(inputs["timeline"]))
     if "adaptations" in inputs:
-        model.adaptations = system.check(inputs["adaptations"], "set of adaptations", read_adaptation_views(inputs["adaptations"]))
+        views = read_adaptation_views(inputs["adaptations"])
+        model.adaptations = system.check(inputs["adaptations"], "set of adaptations", views)
 
     drawn = _figures(model, progress)
     origin = provenance("report", inputs.values(), {k: Path(v).name for k, v in inputs.items()})
