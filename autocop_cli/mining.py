@@ -519,6 +519,9 @@ def mine_traces(
                 f"{first.params.gamma}: mine them together with --gamma G"
             )
         if on_warning is not None:
+            if sim is not None and result.recorded_on not in (None, sim):  # allowed, but said: a wrong --sim mines nothing
+                on_warning(f"{result.trace}: recorded on '{result.recorded_on}'; its options end at the goal of '{sim}' "
+                           "(--sim)")
             for message in result.warnings:
                 on_warning(message)
             if result.gaps > len(result.warnings):
@@ -651,6 +654,7 @@ class MinedFile:
     hyperparams: dict[str, float]  # what the trace was recorded with (recorded_hyperparams)
     max_ticks: int | None  # the episode cap it was recorded with (record --max-ticks)
     actions: tuple[str, ...] = ()  # the actions its header lists
+    recorded_on: str | None = None  # the simulator its header names
 
 
 _WARNINGS_KEPT = 5
@@ -694,6 +698,7 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
         task.trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
         sha256_file(task.path) if task.hashes_file else None, warnings, gaps[0], params, recorded,
         recorded_max_ticks({"parameters": _record_parameters(header)}), tuple(header.actions) if header is not None else (),
+        None if header is None else header.sim,
     )
 
 

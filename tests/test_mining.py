@@ -401,10 +401,16 @@ def test_sim_goal_events_on_a_foreign_log_match_the_recorded_events(tmp_path):
     rows = [json.loads(line) for line in lines]
     assert any("event" in row for row in rows)
     plain.write_text("".join(json.dumps({k: v for k, v in row.items() if k != "event"}) + "\n" for row in rows))
-    recorded = mine_trace(with_events)
-    from_sim = mine_trace(plain, sim="warehouse")
+    heard: list[str] = []
+    recorded = mine_trace(with_events, sim="warehouse", on_warning=heard.append)  # its own simulator: nothing said
+    from_sim = mine_trace(plain, sim="warehouse", on_warning=heard.append)  # no header: nothing to compare
     assert from_sim.sim["sim"] == "warehouse"
     assert from_sim.states == recorded.states and len(recorded.states) > 10
+    assert heard == []
+    # another simulator than the header's is allowed (a model's goal for a system's log), and said:
+    # the driving goal on the warehouse's log was taken without a word
+    mine_trace(with_events, sim="driving", on_warning=heard.append)
+    assert heard == [f"{with_events}: recorded on 'warehouse'; its options end at the goal of 'driving' (--sim)"]
 
 
 def test_the_summary_keeps_every_column_whatever_the_length_of_the_action_names():
