@@ -486,9 +486,13 @@ def _learn(
     unnamed = unnamed_warning(mined)  # said before learning: learning ran to its end, then refused the first
     if unnamed is not None and on_warning is not None:
         on_warning(unnamed)
-    started_on = None if start_from is None else (start_from.sim or {}).get("sim")
-    if started_on not in (None, env.spec) and on_warning is not None:  # (transfer is allowed; a wrong file is said)
-        on_warning(f"the Q-table to start from was learned on '{started_on}', and learning runs on '{env.spec}'")
+    if on_warning is not None:  # learning on another simulator is allowed (a model of the system), and said
+        mined_on = (options.sim or {}).get("sim")
+        if mined_on not in (None, env.spec):
+            on_warning(f"the options were mined from a trace of '{mined_on}', and learning runs on '{env.spec}'")
+        started_on = None if start_from is None else (start_from.sim or {}).get("sim")
+        if started_on not in (None, env.spec):
+            on_warning(f"the Q-table to start from was learned on '{started_on}', and learning runs on '{env.spec}'")
 
     # One row per state: the atomic values, then the state's options in mined order (its
     # "columns"), with their maximum and the columns holding it kept by ``ValueRow``: the

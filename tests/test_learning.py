@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import re
 
@@ -364,6 +365,10 @@ def test_learning_can_continue_from_an_earlier_table():
     heard.clear()
     learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION), start_from=earlier, on_warning=heard.append)
     assert heard == []  # a table that names no simulator, or this one
+    # so are options mined from a trace of another simulator (learn --sim: a model of the system)
+    mined_elsewhere = dataclasses.replace(OPTIONS, sim={"sim": "elsewhere", "params": {}})
+    learn(mined_elsewhere, env, LearnParams(**ONE_GREEDY_DECISION), on_warning=heard.append)
+    assert heard == [f"the options were mined from a trace of 'elsewhere', and learning runs on '{env.spec}'"]
 
 
 def test_max_ticks_truncates_an_episode_inside_an_option():
