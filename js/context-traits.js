@@ -21,8 +21,10 @@
  * redeploys the youngest remaining trait, which can leave a withdrawn method in place or reset
  * data properties); a method the program puts on an adapted object in place of its own is its
  * base from then on (the original puts the one recorded at adapt() back at the next
- * activation); proceed() reaches a base method inherited from a prototype; namespaces and
- * the browser loader of context modules are not provided.
+ * activation); proceed() reaches a base method inherited from a prototype; adapt() refuses,
+ * before it changes anything, an object that cannot take the properties deploying defines (not
+ * extensible, or an own method that is not configurable), and takes one without a prototype;
+ * namespaces and the browser loader of context modules are not provided.
  */
 
 const _ = require("underscore");
@@ -74,7 +76,7 @@ class Adaptation {
   }
 
   toString() {
-    return `Adaptation for ${this.object} in ${this.context}`;
+    return `Adaptation for ${described(this.object)} in ${this.context}`;
   }
 }
 
@@ -110,7 +112,7 @@ class Manager {
     if (cache === undefined) {
       const relevant = this.active.get(object) || [];
       if (relevant.length === 0) {
-        throw new Error(`No adaptations found for ${object}`);
+        throw new Error(`No adaptations found for ${described(object)}`);
       }
       cache = { chain: this.policy.order(relevant), methods: new Map() };
       this.chains.set(object, cache);
@@ -261,7 +263,7 @@ const Extensible = Trait({
 function withoutConflicts(trait, adaptation) {
   for (const name of Object.getOwnPropertyNames(trait)) {
     if (trait[name].conflict) {
-      throw new Error(`Property '${name}' already adapted for ${adaptation.object} in ${adaptation.context}`);
+      throw new Error(`Property '${name}' already adapted for ${described(adaptation.object)} in ${adaptation.context}`);
     }
   }
   return trait;
@@ -295,6 +297,51 @@ function isTrait(value) {
       return _.isObject(descriptor) && ("value" in descriptor || "get" in descriptor || "set" in descriptor);
     })
   );
+}
+
+// An object or a function: what can be adapted (one without a prototype too, which is not an
+// instanceof Object).
+function isObject(value) {
+  return (typeof value === "object" && value !== null) || typeof value === "function";
+}
+
+// Why deploying on object would fail half-way (Object.defineProperty's TypeError after some
+// properties were defined), or undefined: deploying defines proceed() at adapt, the trait's
+// properties at activation, and the object's own methods again, traced.
+function adaptationProblem(object, trait) {
+  if (!Object.isExtensible(object)) {
+    return "it is not extensible (frozen, sealed or Object.preventExtensions)";
+  }
+  const redefined = Object.getOwnPropertyNames(object).filter((name) =>
+    _.isFunction(Object.getOwnPropertyDescriptor(object, name).value),
+  );
+  for (const name of _.union(redefined, Object.getOwnPropertyNames(trait), ["proceed"])) {
+    const own = Object.getOwnPropertyDescriptor(object, name);
+    if (own !== undefined && !own.configurable) {
+      return `its own property ${name} is not configurable`;
+    }
+  }
+  return undefined;
+}
+
+// An object, in an error message: its own text if it has one, else what class it is an instance
+// of (an object without a prototype has no toString at all).
+function described(object) {
+  const prototype = Object.getPrototypeOf(object);
+  if (prototype === null) {
+    return "an object without a prototype";
+  }
+  if (typeof object === "function") {
+    return `function ${object.name || "(anonymous)"}`;
+  }
+  if (object.toString !== Object.prototype.toString) {
+    return String(object);
+  }
+  const name = prototype.constructor && prototype.constructor.name;
+  if (!name || name === "Object") {
+    return "an object";
+  }
+  return `${/^[AEIOU]/i.test(name) ? "an" : "a"} ${name}`;
 }
 
 // ---- contexts ----------------------------------------------------------------------------
@@ -346,11 +393,18 @@ class Context {
   }
 
   adapt(object, trait) {
-    if (!(object instanceof Object)) {
-      throw new Error(`Values of type ${typeof object} cannot be adapted.`);
+    if (!isObject(object)) {
+      throw new Error(`Values of type ${object === null ? "null" : typeof object} cannot be adapted.`);
     }
     if (!isTrait(trait)) {
       throw new TypeError(`${this}: adapt(object, trait) expects a trait made with Trait({...})`);
+    }
+    const problem = adaptationProblem(object, trait);
+    if (problem !== undefined) {
+      throw new TypeError(
+        `${this} cannot adapt ${described(object)}: ${problem}; ` +
+          "the runtime defines the variation's methods and proceed() on the object itself",
+      );
     }
     contexts.Default.addAdaptation(object, baseTrait(object), strategies.preserve);
     return this.addAdaptation(object, trait, strategies.compose);

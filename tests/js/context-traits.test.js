@@ -180,6 +180,65 @@ test("adapt refuses values that are not objects and variations that are not trai
   const ctx = new Context({ name: "Strict" });
   assert.throws(() => ctx.adapt(42, Trait({})), /Values of type number cannot be adapted/);
   assert.throws(() => ctx.adapt({}, { option() {} }), TypeError);
+  assert.throws(() => ctx.adapt(null, Trait({})), /Values of type null cannot be adapted/);
+});
+
+// Deploying defines properties on the object itself (proceed() at adapt, the variation's at
+// activation, the object's own methods again): an object that cannot take them is refused at
+// adapt with what to change, and nothing is recorded for it (no context holds on to it).
+test("adapt refuses a frozen, sealed or non-extensible object, or a method it cannot redefine", () => {
+  class Car {
+    steerLeft() {}
+  }
+  const variation = Trait({ option: function () { return "adapted"; } });
+  const cases = [
+    ["frozen", Object.freeze(new Car()), "it is not extensible (frozen, sealed or Object.preventExtensions)"],
+    ["sealed", Object.seal(new Car()), "it is not extensible (frozen, sealed or Object.preventExtensions)"],
+    ["closed", Object.preventExtensions(new Car()), "it is not extensible (frozen, sealed or Object.preventExtensions)"],
+    [
+      "fixed method",
+      Object.defineProperty(new Car(), "steerLeft", { value() {}, enumerable: true }),
+      "its own property steerLeft is not configurable",
+    ],
+    [
+      "fixed option",
+      Object.defineProperty(new Car(), "option", { value() {}, enumerable: true }),
+      "its own property option is not configurable",
+    ],
+  ];
+  for (const [label, agent, problem] of cases) {
+    const ctx = new Context({ name: "Context_60_0_1" });
+    const before = Object.getOwnPropertyNames(agent);
+    assert.throws(() => ctx.adapt(agent, variation), {
+      name: "TypeError",
+      message:
+        `Context_60_0_1 context cannot adapt a Car: ${problem}; ` +
+        "the runtime defines the variation's methods and proceed() on the object itself",
+    }, label);
+    assert.deepEqual(Object.getOwnPropertyNames(agent), before, label);
+    assert.equal(cop.contexts.Default.adaptationFor(agent), undefined, label);
+    assert.equal(ctx.adaptationFor(agent), undefined, label);
+  }
+});
+
+test("an object without a prototype can be adapted, and errors about it name it", () => {
+  const agent = Object.create(null);
+  agent.greet = function () { return "base"; };
+  const ctx = new Context({ name: "Bare" });
+  ctx.adapt(agent, Trait({ greet: function () { return `adapted ${this.proceed()}`; } }));
+  ctx.activate();
+  assert.equal(agent.greet(), "adapted base");
+  ctx.deactivate();
+  assert.equal(agent.greet(), "base");
+  assert.throws(() => ctx.adapt(agent, Trait({ greet: function () {} })), {
+    message: "Property 'greet' already adapted for an object without a prototype in Bare context",
+  });
+  class Car {}
+  const car = new Car();
+  ctx.adapt(car, Trait({ greet: function () {} }));
+  assert.throws(() => ctx.adapt(car, Trait({ greet: function () {} })), {
+    message: "Property 'greet' already adapted for a Car in Bare context",
+  });
 });
 
 test("contexts are named by { name } or a string, and the default context is active", () => {
