@@ -117,6 +117,38 @@ test("an agent's state is an array, or null (the option stops); none, or another
   }
 });
 
+// An option runs its steps synchronously and reads the state right after each: an async action
+// (or value hook) would hand back a promise before its work is done, and the option would
+// judge a state that has not changed yet (or a promise, always true). It is one TypeError.
+test("an action or worthContinuing that returns a promise is an error, not a step half-done", async () => {
+  const pending = [];
+  const agent = agentOn(lanes, {
+    steerLeft: async function () {
+      this.calls.push("steerLeft");
+      pending.push(new Promise((resolve) => setImmediate(resolve)));
+      await pending[pending.length - 1];
+      this.state = [60, 1, 4];
+    },
+  });
+  assert.throws(() => option(lanes, agent), {
+    name: "TypeError",
+    message:
+      "agent.steerLeft() returned a promise: an option runs its steps one after the other, " +
+      "synchronously, and reads agent.state right after each; give the agent synchronous methods",
+  });
+  assert.deepEqual(agent.calls, ["steerLeft"]);
+  assert.equal(lanes.context.isActive(), false);
+  for (const [label, hook] of [["async", async () => false], ["then", () => ({ then() {} })]]) {
+    const hooked = agentOn(lanes, { worthContinuing: hook });
+    assert.throws(() => option(lanes, hooked), {
+      name: "TypeError",
+      message: "agent.worthContinuing(\"steerRight\") returned a promise: return true or false, synchronously",
+    }, label);
+    assert.deepEqual(hooked.calls, ["steerLeft"], label);
+  }
+  await Promise.all(pending);
+});
+
 // Node reads a .js file as an ES module when the nearest package.json says "type": "module";
 // the generated folder says it is CommonJS, so it loads there too, by import or require.
 test("the folder loads from a program whose package is an ES module", () => {

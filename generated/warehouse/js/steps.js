@@ -16,7 +16,8 @@
 // autocop_cli/execution.py. Returns undefined when all steps ran, else why it
 // stopped ({ step, expected, observed, reason }). A slip of the agent's (a
 // missing method, an interruptible that is not a boolean, a state that is not
-// an array or null) is a TypeError, as in the generated Python.
+// an array or null) is a TypeError, as in the generated Python; so is an action
+// or a worthContinuing that returns a promise (the steps run synchronously).
 "use strict";
 
 function runSteps(agent, steps, interrupt) {
@@ -33,7 +34,7 @@ function runSteps(agent, steps, interrupt) {
       if (!sameState(observed, expected)) {
         return { step: k, expected, observed: copy(observed), reason: "state" };
       }
-      if (worth !== undefined && !worth.call(agent, method)) {
+      if (worth !== undefined && !answer(worth.call(agent, method), method)) {
         return { step: k, expected, observed: copy(observed), reason: "value" };
       }
     }
@@ -50,7 +51,33 @@ function act(agent, method) {
         "give it one method per action",
     );
   }
-  action.call(agent);
+  if (isThenable(action.call(agent))) {
+    throw new TypeError(
+      `agent.${method}() returned a promise: an option runs its steps one ` +
+        "after the other, synchronously, and reads agent.state right after " +
+        "each; give the agent synchronous methods",
+    );
+  }
+}
+
+// What worthContinuing(method) said, as a truth value; a promise is a slip.
+function answer(said, method) {
+  if (isThenable(said)) {
+    throw new TypeError(
+      `agent.worthContinuing(${JSON.stringify(method)}) returned a promise: ` +
+        "return true or false, synchronously",
+    );
+  }
+  return said;
+}
+
+function isThenable(value) {
+  return (
+    value !== undefined &&
+    value !== null &&
+    (typeof value === "object" || typeof value === "function") &&
+    typeof value.then === "function"
+  );
 }
 
 function interruptible(agent) {
