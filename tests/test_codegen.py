@@ -193,7 +193,7 @@ def test_javascript_targets_the_context_traits_api(tmp_path):
     assert result.files[-1] == "index.js"
     text = (tmp_path / "js" / "context_60_0_1.js").read_text(encoding="utf-8")
     assert 'const cop = require("context-traits");' in text
-    assert 'const Context_60_0_1 = new cop.Context({ name: "Context_60_0_1" });' in text
+    assert 'const NAME = "Context_60_0_1";\nconst Context_60_0_1 = new cop.Context({ name: NAME });' in text
     assert "const BAContext_60_0_1 = Trait({\n  option: function () {\n    return runSteps(this, STEPS, true);\n  },\n});" in text
     assert 'const STEPS = frozenSteps([\n  [[60, 0, 1], "steerLeft"],\n  [[60, 1, 4], "steerRight"],\n]);' in text
     assert "Context_60_0_1.adapt(agent, BAContext_60_0_1);" in text

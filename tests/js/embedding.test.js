@@ -149,31 +149,41 @@ test("an action or worthContinuing that returns a promise is an error, not a ste
   await Promise.all(pending);
 });
 
-// Node reads a .js file as an ES module when the nearest package.json says "type": "module";
-// the generated folder says it is CommonJS, so it loads there too, by import or require.
-test("the folder loads from a program whose package is an ES module", () => {
-  const host = fs.mkdtempSync(path.join(os.tmpdir(), "autocop-esm-"));
-  try {
-    fs.writeFileSync(path.join(host, "package.json"), JSON.stringify({ type: "module" }));
-    fs.cpSync(folder, path.join(host, "adaptations"), { recursive: true });
-    fs.mkdirSync(path.join(host, "node_modules"));
-    fs.symlinkSync(path.join(root, "js"), path.join(host, "node_modules", "context-traits"));
-    const program = [
-      'import adaptations, { installAll, modules } from "./adaptations/index.js";',
-      'import { createRequire } from "node:module";',
-      'const required = createRequire(import.meta.url)("./adaptations");',
-      "const agent = { state: modules[0].STATE };",
-      "installAll(agent);",
-      "console.log(modules.length, adaptations.modules === modules, required.modules === modules);",
-    ].join("\n");
-    fs.writeFileSync(path.join(host, "main.js"), program);
-    const ran = spawnSync(process.execPath, ["main.js"], {
-      cwd: host,
-      encoding: "utf8",
-    });
-    assert.equal(ran.stderr, "");
-    assert.equal(ran.stdout, `${index.modules.length} true true\n`);
-  } finally {
-    fs.rmSync(host, { recursive: true, force: true });
-  }
-});
+// Node reads a .js file as an ES module when the nearest package.json says "type": "module",
+// and a .mjs file always; the generated folder says it is CommonJS, so it loads there too, by
+// import or require, with its exports by name (Node reads them from the CommonJS source).
+for (const [label, pkg, main] of [
+  ['a package that says "type": "module"', { type: "module" }, "main.js"],
+  ["a .mjs file of a package with no type", {}, "main.mjs"],
+]) {
+  test(`the folder loads from an ES module: ${label}`, () => {
+    const host = fs.mkdtempSync(path.join(os.tmpdir(), "autocop-esm-"));
+    try {
+      fs.writeFileSync(path.join(host, "package.json"), JSON.stringify(pkg));
+      fs.cpSync(folder, path.join(host, "adaptations"), { recursive: true });
+      fs.mkdirSync(path.join(host, "node_modules"));
+      fs.symlinkSync(path.join(root, "js"), path.join(host, "node_modules", "context-traits"));
+      const program = [
+        'import adaptations, { installAll, modules } from "./adaptations/index.js";',
+        "import { name, context, trait, STATE, ACTIONS, STEPS, install }",
+        '  from "./adaptations/context_60_0_1.js";',
+        'import { runSteps, frozenSteps } from "./adaptations/steps.js";',
+        'import { createRequire } from "node:module";',
+        'const required = createRequire(import.meta.url)("./adaptations");',
+        "const agent = { state: modules[0].STATE };",
+        "installAll(agent);",
+        "console.log(modules.length, adaptations.modules === modules, required.modules === modules);",
+        "const lanes = modules.find((module) => module.name === name);",
+        "const named = { name, context, trait, STATE, ACTIONS, STEPS, install };",
+        "console.log(Object.entries(named).every(([key, value]) => lanes[key] === value));",
+        "console.log(typeof runSteps, typeof frozenSteps);",
+      ].join("\n");
+      fs.writeFileSync(path.join(host, main), program);
+      const ran = spawnSync(process.execPath, [main], { cwd: host, encoding: "utf8" });
+      assert.equal(ran.stderr, "");
+      assert.equal(ran.stdout, `${index.modules.length} true true\ntrue\nfunction function\n`);
+    } finally {
+      fs.rmSync(host, { recursive: true, force: true });
+    }
+  });
+}

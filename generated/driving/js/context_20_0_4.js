@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[50, 0, 4], "speedUp"],
 ]);
 
-const Context_20_0_4 = new cop.Context({ name: "Context_20_0_4" });
+const NAME = "Context_20_0_4";
+const Context_20_0_4 = new cop.Context({ name: NAME });
 
 const BAContext_20_0_4 = Trait({
   option: function () {
@@ -44,8 +45,10 @@ function install(agent) {
   Context_20_0_4.adapt(agent, BAContext_20_0_4);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_20_0_4",
+  name: NAME,
   context: Context_20_0_4,
   trait: BAContext_20_0_4,
   STATE,

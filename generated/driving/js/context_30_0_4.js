@@ -30,7 +30,8 @@ const STEPS = frozenSteps([
   [[50, 0, 4], "speedUp"],
 ]);
 
-const Context_30_0_4 = new cop.Context({ name: "Context_30_0_4" });
+const NAME = "Context_30_0_4";
+const Context_30_0_4 = new cop.Context({ name: NAME });
 
 const BAContext_30_0_4 = Trait({
   option: function () {
@@ -43,8 +44,10 @@ function install(agent) {
   Context_30_0_4.adapt(agent, BAContext_30_0_4);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_30_0_4",
+  name: NAME,
   context: Context_30_0_4,
   trait: BAContext_30_0_4,
   STATE,

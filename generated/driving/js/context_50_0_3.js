@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[60, 1, 4], "steerRight"],
 ]);
 
-const Context_50_0_3 = new cop.Context({ name: "Context_50_0_3" });
+const NAME = "Context_50_0_3";
+const Context_50_0_3 = new cop.Context({ name: NAME });
 
 const BAContext_50_0_3 = Trait({
   option: function () {
@@ -44,8 +45,10 @@ function install(agent) {
   Context_50_0_3.adapt(agent, BAContext_50_0_3);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_50_0_3",
+  name: NAME,
   context: Context_50_0_3,
   trait: BAContext_50_0_3,
   STATE,

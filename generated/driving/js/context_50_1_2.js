@@ -29,7 +29,8 @@ const STEPS = frozenSteps([
   [[60, 1, 4], "steerRight"],
 ]);
 
-const Context_50_1_2 = new cop.Context({ name: "Context_50_1_2" });
+const NAME = "Context_50_1_2";
+const Context_50_1_2 = new cop.Context({ name: NAME });
 
 const BAContext_50_1_2 = Trait({
   option: function () {
@@ -42,8 +43,10 @@ function install(agent) {
   Context_50_1_2.adapt(agent, BAContext_50_1_2);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_50_1_2",
+  name: NAME,
   context: Context_50_1_2,
   trait: BAContext_50_1_2,
   STATE,

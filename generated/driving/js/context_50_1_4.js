@@ -29,7 +29,8 @@ const STEPS = frozenSteps([
   [[60, 1, 4], "steerRight"],
 ]);
 
-const Context_50_1_4 = new cop.Context({ name: "Context_50_1_4" });
+const NAME = "Context_50_1_4";
+const Context_50_1_4 = new cop.Context({ name: NAME });
 
 const BAContext_50_1_4 = Trait({
   option: function () {
@@ -42,8 +43,10 @@ function install(agent) {
   Context_50_1_4.adapt(agent, BAContext_50_1_4);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_50_1_4",
+  name: NAME,
   context: Context_50_1_4,
   trait: BAContext_50_1_4,
   STATE,

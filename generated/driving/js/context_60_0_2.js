@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[60, 1, 4], "steerRight"],
 ]);
 
-const Context_60_0_2 = new cop.Context({ name: "Context_60_0_2" });
+const NAME = "Context_60_0_2";
+const Context_60_0_2 = new cop.Context({ name: NAME });
 
 const BAContext_60_0_2 = Trait({
   option: function () {
@@ -44,8 +45,10 @@ function install(agent) {
   Context_60_0_2.adapt(agent, BAContext_60_0_2);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_60_0_2",
+  name: NAME,
   context: Context_60_0_2,
   trait: BAContext_60_0_2,
   STATE,

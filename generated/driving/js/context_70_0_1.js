@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[60, 1, 4], "steerRight"],
 ]);
 
-const Context_70_0_1 = new cop.Context({ name: "Context_70_0_1" });
+const NAME = "Context_70_0_1";
+const Context_70_0_1 = new cop.Context({ name: NAME });
 
 const BAContext_70_0_1 = Trait({
   option: function () {
@@ -44,8 +45,10 @@ function install(agent) {
   Context_70_0_1.adapt(agent, BAContext_70_0_1);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_70_0_1",
+  name: NAME,
   context: Context_70_0_1,
   trait: BAContext_70_0_1,
   STATE,

@@ -29,7 +29,8 @@ const STEPS = frozenSteps([
   [[70, 0, 4], "slowDown"],
 ]);
 
-const Context_80_0_4 = new cop.Context({ name: "Context_80_0_4" });
+const NAME = "Context_80_0_4";
+const Context_80_0_4 = new cop.Context({ name: NAME });
 
 const BAContext_80_0_4 = Trait({
   option: function () {
@@ -42,8 +43,10 @@ function install(agent) {
   Context_80_0_4.adapt(agent, BAContext_80_0_4);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_80_0_4",
+  name: NAME,
   context: Context_80_0_4,
   trait: BAContext_80_0_4,
   STATE,

@@ -32,7 +32,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_0_1_true = new cop.Context({ name: "Context_0_1_true" });
+const NAME = "Context_0_1_true";
+const Context_0_1_true = new cop.Context({ name: NAME });
 
 const BAContext_0_1_true = Trait({
   option: function () {
@@ -45,8 +46,10 @@ function install(agent) {
   Context_0_1_true.adapt(agent, BAContext_0_1_true);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_0_1_true",
+  name: NAME,
   context: Context_0_1_true,
   trait: BAContext_0_1_true,
   STATE,

@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_0_2_true = new cop.Context({ name: "Context_0_2_true" });
+const NAME = "Context_0_2_true";
+const Context_0_2_true = new cop.Context({ name: NAME });
 
 const BAContext_0_2_true = Trait({
   option: function () {
@@ -44,8 +45,10 @@ function install(agent) {
   Context_0_2_true.adapt(agent, BAContext_0_2_true);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_0_2_true",
+  name: NAME,
   context: Context_0_2_true,
   trait: BAContext_0_2_true,
   STATE,

@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_2_0_true = new cop.Context({ name: "Context_2_0_true" });
+const NAME = "Context_2_0_true";
+const Context_2_0_true = new cop.Context({ name: NAME });
 
 const BAContext_2_0_true = Trait({
   option: function () {
@@ -44,8 +45,10 @@ function install(agent) {
   Context_2_0_true.adapt(agent, BAContext_2_0_true);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_2_0_true",
+  name: NAME,
   context: Context_2_0_true,
   trait: BAContext_2_0_true,
   STATE,

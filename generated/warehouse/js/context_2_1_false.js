@@ -30,7 +30,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_2_1_false = new cop.Context({ name: "Context_2_1_false" });
+const NAME = "Context_2_1_false";
+const Context_2_1_false = new cop.Context({ name: NAME });
 
 const BAContext_2_1_false = Trait({
   option: function () {
@@ -43,8 +44,10 @@ function install(agent) {
   Context_2_1_false.adapt(agent, BAContext_2_1_false);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_2_1_false",
+  name: NAME,
   context: Context_2_1_false,
   trait: BAContext_2_1_false,
   STATE,

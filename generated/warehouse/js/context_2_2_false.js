@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_2_2_false = new cop.Context({ name: "Context_2_2_false" });
+const NAME = "Context_2_2_false";
+const Context_2_2_false = new cop.Context({ name: NAME });
 
 const BAContext_2_2_false = Trait({
   option: function () {
@@ -44,8 +45,10 @@ function install(agent) {
   Context_2_2_false.adapt(agent, BAContext_2_2_false);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_2_2_false",
+  name: NAME,
   context: Context_2_2_false,
   trait: BAContext_2_2_false,
   STATE,

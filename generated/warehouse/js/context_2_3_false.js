@@ -32,7 +32,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_2_3_false = new cop.Context({ name: "Context_2_3_false" });
+const NAME = "Context_2_3_false";
+const Context_2_3_false = new cop.Context({ name: NAME });
 
 const BAContext_2_3_false = Trait({
   option: function () {
@@ -45,8 +46,10 @@ function install(agent) {
   Context_2_3_false.adapt(agent, BAContext_2_3_false);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_2_3_false",
+  name: NAME,
   context: Context_2_3_false,
   trait: BAContext_2_3_false,
   STATE,

@@ -30,7 +30,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_3_0_false = new cop.Context({ name: "Context_3_0_false" });
+const NAME = "Context_3_0_false";
+const Context_3_0_false = new cop.Context({ name: NAME });
 
 const BAContext_3_0_false = Trait({
   option: function () {
@@ -43,8 +44,10 @@ function install(agent) {
   Context_3_0_false.adapt(agent, BAContext_3_0_false);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_3_0_false",
+  name: NAME,
   context: Context_3_0_false,
   trait: BAContext_3_0_false,
   STATE,

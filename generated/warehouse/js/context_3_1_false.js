@@ -29,7 +29,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_3_1_false = new cop.Context({ name: "Context_3_1_false" });
+const NAME = "Context_3_1_false";
+const Context_3_1_false = new cop.Context({ name: NAME });
 
 const BAContext_3_1_false = Trait({
   option: function () {
@@ -42,8 +43,10 @@ function install(agent) {
   Context_3_1_false.adapt(agent, BAContext_3_1_false);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_3_1_false",
+  name: NAME,
   context: Context_3_1_false,
   trait: BAContext_3_1_false,
   STATE,

@@ -29,7 +29,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_3_3_true = new cop.Context({ name: "Context_3_3_true" });
+const NAME = "Context_3_3_true";
+const Context_3_3_true = new cop.Context({ name: NAME });
 
 const BAContext_3_3_true = Trait({
   option: function () {
@@ -42,8 +43,10 @@ function install(agent) {
   Context_3_3_true.adapt(agent, BAContext_3_3_true);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_3_3_true",
+  name: NAME,
   context: Context_3_3_true,
   trait: BAContext_3_3_true,
   STATE,

@@ -30,7 +30,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_4_3_false = new cop.Context({ name: "Context_4_3_false" });
+const NAME = "Context_4_3_false";
+const Context_4_3_false = new cop.Context({ name: NAME });
 
 const BAContext_4_3_false = Trait({
   option: function () {
@@ -43,8 +44,10 @@ function install(agent) {
   Context_4_3_false.adapt(agent, BAContext_4_3_false);
 }
 
+// Each value an identifier: Node reads these names from the source for an ES
+// module's named imports, and stops at the first value that is not one.
 module.exports = {
-  name: "Context_4_3_false",
+  name: NAME,
   context: Context_4_3_false,
   trait: BAContext_4_3_false,
   STATE,
