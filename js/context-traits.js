@@ -374,7 +374,9 @@ class Context {
 
   deactivate() {
     if (this.activationCount === 0) {
-      throw new Error("Cannot deactivate inactive context");
+      throw new Error(
+        `Cannot deactivate inactive context ${this.name()}: every deactivate() must pair with an earlier activate()`,
+      );
     }
     if (--this.activationCount === 0) {
       this.adaptations.forEach((adaptation) => this.manager.withdrawAdaptation(adaptation));

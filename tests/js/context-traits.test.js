@@ -41,7 +41,9 @@ test("activations are counted: only the last deactivate withdraws, one more thro
   ctx.deactivate();
   assert.equal(ctx.isActive(), false);
   assert.equal(agent.greet("x"), "hello x");
-  assert.throws(() => ctx.deactivate(), /Cannot deactivate inactive context/);
+  assert.throws(() => ctx.deactivate(), {
+    message: "Cannot deactivate inactive context Counted: every deactivate() must pair with an earlier activate()",
+  });
 });
 
 test("the youngest activation runs first; re-activating makes a context young again", () => {
