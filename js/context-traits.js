@@ -23,7 +23,8 @@
  * base from then on (the original puts the one recorded at adapt() back at the next
  * activation); proceed() reaches a base method inherited from a prototype; adapt() refuses,
  * before it changes anything, an object that cannot take the properties deploying defines (not
- * extensible, or an own method that is not configurable), and takes one without a prototype;
+ * extensible, or an own method that is not configurable) or that has a proceed of its own or
+ * its class's (which proceed() would hide), and takes one without a prototype;
  * namespaces and the browser loader of context modules are not provided.
  */
 
@@ -312,6 +313,11 @@ function adaptationProblem(object, trait) {
   if (!Object.isExtensible(object)) {
     return "it is not extensible (frozen, sealed or Object.preventExtensions)";
   }
+  const owner = ownerOf(object, "proceed");
+  if (owner !== null && !(manager.deployed.get(owner) || new Map()).has("proceed")) {
+    const where = owner === object ? "" : " (inherited)";
+    return `it has a property proceed${where}, which the runtime's proceed() would hide: rename it`;
+  }
   const redefined = Object.getOwnPropertyNames(object).filter((name) =>
     _.isFunction(Object.getOwnPropertyDescriptor(object, name).value),
   );
@@ -322,6 +328,15 @@ function adaptationProblem(object, trait) {
     }
   }
   return undefined;
+}
+
+// The object on object's prototype chain that holds the property name itself, or null.
+function ownerOf(object, name) {
+  let holder = object;
+  while (holder !== null && !Object.prototype.hasOwnProperty.call(holder, name)) {
+    holder = Object.getPrototypeOf(holder);
+  }
+  return holder;
 }
 
 // An object, in an error message: its own text if it has one, else what class it is an instance

@@ -223,6 +223,32 @@ test("adapt refuses a frozen, sealed or non-extensible object, or a method it ca
   }
 });
 
+// proceed() is the runtime's on every adapted object: a proceed of the program's (own, or its
+// class's) would be hidden by it for good, so such an object is refused; adapting an object a
+// second time, or one that inherits from an adapted object, meets the runtime's own.
+test("adapt refuses an object with a proceed of its own or of its class", () => {
+  class Walker {
+    proceed() { return "a step"; }
+  }
+  const variation = Trait({ option: function () { return "adapted"; } });
+  for (const [agent, where] of [[new Walker(), " (inherited)"], [{ proceed() {} }, ""]]) {
+    const ctx = new Context({ name: "Context_60_0_1" });
+    assert.throws(() => ctx.adapt(agent, variation), {
+      name: "TypeError",
+      message:
+        `Context_60_0_1 context cannot adapt ${where ? "a Walker" : "an object"}: it has a property proceed${where}, ` +
+        "which the runtime's proceed() would hide: rename it; " +
+        "the runtime defines the variation's methods and proceed() on the object itself",
+    });
+    assert.equal(cop.contexts.Default.adaptationFor(agent), undefined);
+  }
+  const agent = { greet() { return "base"; } };
+  new Context("First").adapt(agent, variation);
+  new Context("Second").adapt(agent, variation);
+  const child = Object.create(agent);
+  new Context("Third").adapt(child, variation);
+});
+
 test("an object without a prototype can be adapted, and errors about it name it", () => {
   const agent = Object.create(null);
   agent.greet = function () { return "base"; };
