@@ -24,7 +24,8 @@
  * activation); proceed() reaches a base method inherited from a prototype; adapt() refuses,
  * before it changes anything, an object that cannot take the properties deploying defines (not
  * extensible, or an own method that is not configurable) or that has a proceed of its own or
- * its class's (which proceed() would hide), and takes one without a prototype;
+ * its class's (which proceed() would hide), and takes one without a prototype; an activate()
+ * that cannot deploy (an object frozen after adapt) is undone whole before it throws;
  * namespaces and the browser loader of context modules are not provided.
  */
 
@@ -92,6 +93,13 @@ class Manager {
   }
 
   deployAdaptation(adaptation) {
+    if (!Object.isExtensible(adaptation.object)) {
+      // adapt() refused such an object: it was frozen (sealed, closed) after that
+      throw new TypeError(
+        `${adaptation.context} cannot deploy its variations on ${described(adaptation.object)}: ` +
+          "it is not extensible (frozen, sealed or Object.preventExtensions) since it was adapted",
+      );
+    }
     const list = this.active.get(adaptation.object) || [];
     list.push(adaptation);
     this.active.set(adaptation.object, list);
@@ -382,7 +390,19 @@ class Context {
   activate() {
     if (++this.activationCount === 1) {
       this.activationStamp = ++this.manager.totalActivations;
-      this.adaptations.forEach((adaptation) => this.manager.deployAdaptation(adaptation));
+      const deployed = [];
+      try {
+        for (const adaptation of this.adaptations) {
+          this.manager.deployAdaptation(adaptation);
+          deployed.push(adaptation);
+        }
+      } catch (error) {
+        // all or nothing: the context stays inactive and no object keeps a variation of it
+        deployed.reverse().forEach((adaptation) => this.manager.withdrawAdaptation(adaptation));
+        this.activationCount = 0;
+        delete this.activationStamp;
+        throw error;
+      }
     }
     return this;
   }

@@ -223,6 +223,32 @@ test("adapt refuses a frozen, sealed or non-extensible object, or a method it ca
   }
 });
 
+// An object frozen after adapt cannot take its variations: activate() says so, and leaves the
+// context inactive and every other object it adapts as it was, so that the program's finally
+// (or none) has nothing to undo.
+test("activating a context whose object was frozen after adapt fails whole, with what happened", () => {
+  class Car {
+    greet() { return "base"; }
+  }
+  const variation = Trait({ greet: function () { return "adapted"; } });
+  const ctx = new Context({ name: "Context_60_0_1" });
+  const other = new Car();
+  const frozen = new Car();
+  ctx.adapt(other, variation);
+  ctx.adapt(frozen, variation);
+  Object.freeze(frozen);
+  assert.throws(() => ctx.activate(), {
+    name: "TypeError",
+    message:
+      "Context_60_0_1 context cannot deploy its variations on a Car: it is not extensible " +
+      "(frozen, sealed or Object.preventExtensions) since it was adapted",
+  });
+  assert.equal(ctx.isActive(), false);
+  assert.equal(other.greet(), "base");
+  assert.equal(frozen.greet(), "base");
+  assert.throws(() => ctx.deactivate(), /Cannot deactivate inactive context/);
+});
+
 // proceed() is the runtime's on every adapted object: a proceed of the program's (own, or its
 // class's) would be hidden by it for good, so such an object is refused; adapting an object a
 // second time, or one that inherits from an adapted object, meets the runtime's own.
