@@ -187,3 +187,36 @@ for (const [label, pkg, main] of [
     }
   });
 }
+
+// A program requires the folder by its path from any working directory; through a symbolic
+// link Node loads the folder's real files (one module cache entry each) and looks for
+// context-traits from their real place up, so a link to a folder outside the program's package
+// finds none.
+test("the folder loads from any working directory, and through a symbolic link from its real place", () => {
+  const host = fs.realpathSync(fs.mkdtempSync(path.join(os.tmpdir(), "autocop-link-"))); // macOS: /tmp is a link
+  try {
+    const program = path.join(host, "program");
+    fs.mkdirSync(path.join(program, "node_modules"), { recursive: true });
+    fs.symlinkSync(path.join(root, "js"), path.join(program, "node_modules", "context-traits"));
+    fs.cpSync(folder, path.join(program, "generated", "adaptations"), { recursive: true });
+    fs.symlinkSync(path.join(program, "generated", "adaptations"), path.join(program, "adaptations"));
+    fs.cpSync(folder, path.join(host, "outside"), { recursive: true });
+    fs.symlinkSync(path.join(host, "outside"), path.join(program, "linked-outside"));
+    const check = [
+      `const linked = require(${JSON.stringify(path.join(program, "adaptations"))});`,
+      `const real = require(${JSON.stringify(path.join(program, "generated", "adaptations"))});`,
+      "console.log(linked.modules.length, linked === real);",
+      `require(${JSON.stringify(path.join(program, "linked-outside"))});`,
+    ].join("\n");
+    const ran = spawnSync(process.execPath, ["-e", check], {
+      cwd: os.tmpdir(),
+      encoding: "utf8",
+      env: { ...process.env, NODE_PATH: "" },
+    });
+    assert.equal(ran.stdout, `${index.modules.length} true\n`);
+    assert.match(ran.stderr, /Error: Cannot find module 'context-traits'/);
+    assert.match(ran.stderr, new RegExp(`- ${path.join(host, "outside", "context_40_0_1.js")}`));
+  } finally {
+    fs.rmSync(host, { recursive: true, force: true });
+  }
+});
