@@ -31,6 +31,7 @@ It imports nothing else of autocop: generated code depends on it.
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Sequence
 from typing import Any, NamedTuple
 
@@ -76,13 +77,17 @@ def run_steps(agent: Any, steps: Sequence[Step], interrupt: bool = True) -> Inte
     (``steps.js``): ``interruptible`` True, False or absent; ``worth_continuing`` a callable, None
     or absent; ``state`` a tuple, or None (no state now: the option stops). Anything else is a
     TypeError, not a guess (0 for False, a list for a tuple that never equals the path)."""
-    getattr(agent, steps[0][1])()
+    done = getattr(agent, steps[0][1])()
+    if done is not None:
+        _check_result(done, steps[0][1])
     interruptible = getattr(agent, "interruptible", True)  # (inline: once per option run, on the hot path)
     if interruptible is not True and interruptible is not False:
         raise TypeError(f"agent.interruptible must be True or False (or absent: True), got {interruptible!r:.60}")
     if not interrupt or not interruptible:
         for _, method in steps[1:]:
-            getattr(agent, method)()
+            done = getattr(agent, method)()
+            if done is not None:
+                _check_result(done, method)
         return None
     worth = getattr(agent, "worth_continuing", None)
     if worth is not None and not callable(worth):
@@ -95,7 +100,37 @@ def run_steps(agent: Any, steps: Sequence[Step], interrupt: bool = True) -> Inte
                     f"agent.state must be a tuple (the state, as in STATE) or None, got {observed!r:.60}"
                 )
             return Interruption(k, expected, observed, STATE_CHANGED)
-        if worth is not None and not worth(method):
-            return Interruption(k, expected, observed, NOT_WORTH_IT)
-        getattr(agent, method)()
+        if worth is not None:
+            answer = worth(method)
+            if not answer:
+                return Interruption(k, expected, observed, NOT_WORTH_IT)
+            if answer is not True and _awaitable(answer):
+                _close(answer)
+                raise TypeError(f"agent.worth_continuing({method!r}) returned an awaitable: "
+                                "return True or False, synchronously")
+        done = getattr(agent, method)()
+        if done is not None:
+            _check_result(done, method)
     return None
+
+
+def _awaitable(value: Any) -> bool:
+    return hasattr(type(value), "__await__")
+
+
+def _close(awaitable: Any) -> None:
+    """A coroutine that an error abandons is closed: it has not run, and no 'never awaited'
+    warning follows the error."""
+    if inspect.iscoroutine(awaitable):
+        awaitable.close()
+
+
+def _check_result(result: Any, method: str) -> None:
+    """An action's result (not None) means nothing, unless it is an awaitable (an ``async def``
+    action's coroutine, which has not run): the steps are synchronous, and the state would be
+    read before the action did anything."""
+    if not _awaitable(result):
+        return
+    _close(result)
+    raise TypeError(f"agent.{method}() returned an awaitable: an option runs its steps one after the other, "
+                    "synchronously, and reads agent.state right after each; give the agent synchronous methods")

@@ -3,10 +3,12 @@ that follow it, and the loops that run adaptations with it (control, learn)."""
 
 from __future__ import annotations
 
+import gc
 import json
 import random
 import shutil
 import subprocess
+import warnings
 from pathlib import Path
 
 import pytest
@@ -264,6 +266,60 @@ process.stdout.write(JSON.stringify(out));
                          capture_output=True, text=True)
     assert ran.returncode == 0, ran.stderr
     assert json.loads(ran.stdout) == [o for _, _, o in SLIPS]
+
+
+def test_an_action_or_value_hook_that_returns_an_awaitable_is_an_error_as_in_javascript():
+    """An option runs its steps synchronously and reads the state right after each: an ``async
+    def`` action would hand back a coroutine that never runs (the option then stopped, or in
+    open loop ran nothing at all, with only a 'never awaited' warning), and an async value hook's
+    coroutine is true. A TypeError naming the method, as steps.js throws for a promise
+    (tests/js/embedding.test.js); the coroutine is closed, so no warning follows it."""
+    steps = (((60, 0, 1), "steer_left"), ((60, 1, 4), "steer_right"))
+
+    class Lanes:
+        interruptible = True
+
+        def __init__(self):
+            self.state, self.calls = (60, 0, 1), []
+
+        def steer_left(self):
+            self.calls.append("steer_left")
+            self.state = (60, 1, 4)
+
+        def steer_right(self):
+            self.calls.append("steer_right")
+
+    async def later(self):
+        self.calls.append("ran")
+
+    for interruptible in (True, False):
+        agent = Lanes()
+        agent.interruptible = interruptible
+        agent.steer_right = later.__get__(agent)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # a coroutine left unawaited would warn when collected
+            with pytest.raises(TypeError) as raised:
+                run_steps(agent, steps)
+            gc.collect()
+        assert str(raised.value) == (
+            "agent.steer_right() returned an awaitable: an option runs its steps one after the "
+            "other, synchronously, and reads agent.state right after each; give the agent "
+            "synchronous methods"
+        )
+        assert agent.calls == ["steer_left"]
+
+    async def answer(method):
+        return False
+
+    agent = Lanes()
+    agent.worth_continuing = answer
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(TypeError, match=r"^agent\.worth_continuing\('steer_right'\) returned an awaitable: "
+                                            r"return True or False, synchronously$"):
+            run_steps(agent, steps)
+        gc.collect()
+    assert agent.calls == ["steer_left"]
 
 
 def test_a_hostile_state_in_a_path_is_refused_like_a_hostile_name(tmp_path):
