@@ -6,6 +6,9 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
+import re
+import shutil
 import subprocess
 import sys
 import textwrap
@@ -85,6 +88,31 @@ def test_the_docs_python_program_runs_the_generated_modules_on_its_own_agent(use
     assert capsys.readouterr().out == ""  # on_problem=print: no module refused
     room = namespace["room"]
     assert "option" not in vars(room) and not hasattr(room, "option")  # close() withdrew them all
+
+
+def test_the_docs_node_program_runs_the_generated_modules_on_its_own_agent(user_folder, capsys):
+    """docs/commands/generate.md's Node program, as it stands there: its own agent (a room of
+    its own), the JavaScript modules of the docs' example class, a context activated around each
+    option() call; the runtime installed in the folder as the page says (a link stands for
+    npm install --install-links)."""
+    node = shutil.which("node")
+    assert node is not None, "Node.js is needed for the JavaScript tests (see the README's Quick start)"
+    record_mine_learn(capsys)
+    assert autocop(capsys, "generate", "adaptations.yaml", "--lang", "js", "--sim", SPEC, "--quiet") == (0, "")
+    page = (EXAMPLE.parent.parent / "commands" / "generate.md").read_text()
+    section = page[page.index("**In your own Node program.**"):]
+    program = section[section.index("```js\n") + len("```js\n"):]
+    (user_folder / "main.js").write_text(program[:program.index("```")])
+    (user_folder / "node_modules").mkdir()
+    (user_folder / "node_modules" / "context-traits").symlink_to(ROOT / "js")
+    ran = subprocess.run([node, "main.js"], cwd=user_folder, capture_output=True, text=True,
+                         env={**os.environ, "NODE_PATH": ""})
+    assert (ran.returncode, ran.stderr) == (0, "")
+    printed = re.fullmatch(r"(\d+) adaptations executed, (\d+) interrupted\n", ran.stdout)
+    assert printed is not None, ran.stdout
+    shown = re.search(r"`(\d+) adaptations executed, (\d+)\s+interrupted`", section)
+    assert printed.groups() == shown.groups()  # the figures the page quotes
+    assert int(printed[1]) > int(printed[2]) > 0
 
 
 def test_the_autocop_script_imports_a_class_from_the_current_folder(user_folder, tmp_path_factory):
