@@ -25,7 +25,8 @@
  * before it changes anything, an object that cannot take the properties deploying defines (not
  * extensible, or an own method that is not configurable) or that has a proceed of its own or
  * its class's (which proceed() would hide), and takes one without a prototype; an activate()
- * that cannot deploy (an object frozen after adapt) is undone whole before it throws;
+ * that cannot deploy (an object frozen after adapt) is undone whole before it throws; a
+ * context holds the objects it adapts weakly, so that one the program drops is collected;
  * namespaces and the browser loader of context modules are not provided.
  */
 
@@ -373,7 +374,13 @@ class Context {
   // `new Context({ name: "..." })` (the form the generated code uses) or `new Context("...")`.
   constructor(spec) {
     this.activationCount = 0;
-    this.adaptations = [];
+    // What the context adapts, held weakly: an object the program drops is collected, and no
+    // later activation deploys on it. A WeakRef per object, to deploy on at activation (the
+    // dead ones swept as they are met, and whenever the set has doubled since the last sweep),
+    // and the adaptation of each, by object.
+    this.adaptedObjects = new Set();
+    this.adaptationOf = new WeakMap();
+    this.sizeAtSweep = 0;
     this.manager = manager;
     const name = _.isString(spec) ? spec : spec != null ? spec.name : undefined;
     this.contextName = name == null ? "anonymous" : String(name);
@@ -392,7 +399,13 @@ class Context {
       this.activationStamp = ++this.manager.totalActivations;
       const deployed = [];
       try {
-        for (const adaptation of this.adaptations) {
+        for (const reference of this.adaptedObjects) {
+          const object = reference.deref();
+          if (object === undefined) {
+            this.adaptedObjects.delete(reference); // collected: nothing to deploy on
+            continue;
+          }
+          const adaptation = this.adaptationOf.get(object);
           this.manager.deployAdaptation(adaptation);
           deployed.push(adaptation);
         }
@@ -414,7 +427,12 @@ class Context {
       );
     }
     if (--this.activationCount === 0) {
-      this.adaptations.forEach((adaptation) => this.manager.withdrawAdaptation(adaptation));
+      for (const reference of this.adaptedObjects) {
+        const object = reference.deref();
+        if (object !== undefined) {
+          this.manager.withdrawAdaptation(this.adaptationOf.get(object));
+        }
+      }
       delete this.activationStamp;
     }
     return this;
@@ -458,7 +476,16 @@ class Context {
     } else {
       adaptation = new Adaptation(this, object, null);
       adaptation.trait = withoutConflicts(Trait.compose(traced, Extensible), adaptation);
-      this.adaptations.push(adaptation);
+      this.adaptationOf.set(object, adaptation);
+      this.adaptedObjects.add(new WeakRef(object));
+      if (this.adaptedObjects.size > Math.max(64, 2 * this.sizeAtSweep)) {
+        for (const reference of this.adaptedObjects) {
+          if (reference.deref() === undefined) {
+            this.adaptedObjects.delete(reference);
+          }
+        }
+        this.sizeAtSweep = this.adaptedObjects.size;
+      }
       if (this.isActive()) {
         this.manager.deployAdaptation(adaptation);
       }
@@ -467,7 +494,7 @@ class Context {
   }
 
   adaptationFor(object) {
-    return _.find(this.adaptations, (adaptation) => adaptation.object === object);
+    return this.adaptationOf.get(object);
   }
 }
 

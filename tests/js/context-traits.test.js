@@ -4,6 +4,7 @@
 
 const test = require("node:test");
 const assert = require("node:assert/strict");
+const { spawnSync } = require("node:child_process");
 const cop = require("context-traits");
 const { Context, Trait } = cop;
 
@@ -300,4 +301,41 @@ test("contexts are named by { name } or a string, and the default context is act
   assert.equal(String(new Context("Plain")), "Plain context");
   assert.equal(new Context().name(), "anonymous");
   assert.equal(cop.contexts.Default.isActive(), true);
+});
+
+// A program that makes agents as it goes (one per episode, per vehicle) and drops them: the
+// contexts hold what they adapt weakly, so a dropped agent is collected and no later activation
+// pays for it (every agent ever adapted was kept, and updated by each activation of its context).
+test("an adapted object the program drops is collected, and activations stop paying for it", () => {
+  const script = `
+    const { Context, Trait } = require("context-traits");
+    const ctx = new Context({ name: "Context_60_0_1" });
+    const variation = Trait({ option: function () { return "adapted"; } });
+    const dropped = [];
+    for (let i = 0; i < 200; i++) {
+      const agent = { greet() { return "base"; } };
+      ctx.adapt(agent, variation);
+      dropped.push(new WeakRef(agent));
+    }
+    ctx.activate();
+    ctx.deactivate();
+    const kept = { greet() { return "base"; } };
+    ctx.adapt(kept, variation);
+    const alive = () => dropped.filter((ref) => ref.deref() !== undefined).length;
+    (async () => {
+      // a collection may leave an object or two for the next one: a few rounds, each in a
+      // task of its own (a WeakRef keeps its object for the rest of the task that made it)
+      for (let round = 0; round < 10 && alive() > 0; round++) {
+        await new Promise((resolve) => setImmediate(resolve));
+        global.gc();
+      }
+      ctx.activate();
+      const option = kept.option();
+      ctx.deactivate();
+      console.log(alive(), option, kept.option);
+    })();
+  `;
+  const ran = spawnSync(process.execPath, ["--expose-gc", "-e", script], { cwd: __dirname, encoding: "utf8" });
+  assert.equal(ran.stderr, "");
+  assert.equal(ran.stdout, "0 adapted undefined\n");
 });
