@@ -117,6 +117,25 @@ test("an agent's state is an array, or null (the option stops); none, or another
   }
 });
 
+// A context is its module's, one for the program: installed on two agents, its activation
+// adapts both, and each runs the option on its own state (the first step is never checked:
+// the program sensed the context on the agent it calls).
+test("two agents installed, one context active: both are adapted, each runs on its own state", () => {
+  const sensed = agentOn(lanes);
+  const other = agentOn(lanes, { leaves: true }); // its world does not follow the path
+  other.state = [10, 0, 4];
+  lanes.context.activate();
+  try {
+    assert.equal(typeof other.option, "function");
+    assert.equal(sensed.option(), undefined);
+    assert.deepEqual(other.option(), { step: 1, expected: [60, 1, 4], observed: ["off the path"], reason: "state" });
+  } finally {
+    lanes.context.deactivate();
+  }
+  assert.deepEqual([sensed.calls, other.calls], [["steerLeft", "steerRight"], ["steerLeft"]]);
+  assert.equal(other.option, undefined);
+});
+
 // An option runs its steps synchronously and reads the state right after each: an async action
 // (or value hook) would hand back a promise before its work is done, and the option would
 // judge a state that has not changed yet (or a promise, always true). It is one TypeError.
