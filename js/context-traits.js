@@ -23,8 +23,9 @@
  * base from then on (the original puts the one recorded at adapt() back at the next
  * activation); proceed() reaches a base method inherited from a prototype; adapt() refuses,
  * before it changes anything, an object that cannot take the properties deploying defines (not
- * extensible, or an own method that is not configurable) or that has a proceed of its own or
- * its class's (which proceed() would hide), and takes one without a prototype; an activate()
+ * extensible, or an own method that is not configurable), that has a proceed of its own or
+ * its class's (which proceed() would hide) or that another copy of this runtime adapted, and
+ * takes one without a prototype; an activate()
  * that cannot deploy (an object frozen after adapt) is undone whole before it throws; a
  * context holds the objects it adapts weakly, so that one the program drops is collected;
  * namespaces and the browser loader of context modules are not provided.
@@ -249,6 +250,10 @@ function inheritedMethod(object, name) {
   return wrapper;
 }
 
+// Marks the proceed() of every copy of this runtime (a registered symbol is the same in each),
+// so that one copy tells an object another copy adapted from one with a proceed of its own.
+const RUNTIME_PROCEED = Symbol.for("context-traits: proceed");
+
 const Extensible = Trait({
   proceed: function () {
     const invocations = manager.invocations;
@@ -267,6 +272,7 @@ const Extensible = Trait({
     return alternatives[index + 1].apply(this, arguments.length === 0 ? args : arguments);
   },
 });
+Object.defineProperty(Extensible.proceed.value, RUNTIME_PROCEED, { value: true });
 
 // ---- composition strategies --------------------------------------------------------------
 
@@ -324,6 +330,13 @@ function adaptationProblem(object, trait) {
   }
   const owner = ownerOf(object, "proceed");
   if (owner !== null && !(manager.deployed.get(owner) || new Map()).has("proceed")) {
+    const proceed = Object.getOwnPropertyDescriptor(owner, "proceed").value;
+    if (_.isFunction(proceed) && proceed[RUNTIME_PROCEED] === true) {
+      return (
+        "it is adapted by another copy of context-traits (two folders each with their own): " +
+        "have the program and the generated folders require one"
+      );
+    }
     const where = owner === object ? "" : " (inherited)";
     return `it has a property proceed${where}, which the runtime's proceed() would hide: rename it`;
   }

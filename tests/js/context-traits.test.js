@@ -276,6 +276,25 @@ test("adapt refuses an object with a proceed of its own or of its class", () => 
   new Context("Third").adapt(child, variation);
 });
 
+// Two copies of the runtime (a generated folder that finds another context-traits than the
+// program's own) would each keep the object's base behaviour and put its own proceed() on it:
+// the second is refused, and told why, not to rename a method the program never wrote.
+test("an object adapted by another copy of the runtime is refused with what to do", () => {
+  const file = require.resolve("context-traits");
+  const source = require("node:fs").readFileSync(file, "utf8");
+  const other = { exports: {} };
+  new Function("module", "exports", "require", source)(other, other.exports, require("node:module").createRequire(file));
+  const agent = { greet() { return "base"; } };
+  new other.exports.Context("Mine").adapt(agent, other.exports.Trait({ greet: function () { return "mine"; } }));
+  assert.throws(() => new Context({ name: "Context_60_0_1" }).adapt(agent, Trait({ option: function () {} })), {
+    name: "TypeError",
+    message:
+      "Context_60_0_1 context cannot adapt an object: it is adapted by another copy of context-traits " +
+      "(two folders each with their own): have the program and the generated folders require one; " +
+      "the runtime defines the variation's methods and proceed() on the object itself",
+  });
+});
+
 test("an object without a prototype can be adapted, and errors about it name it", () => {
   const agent = Object.create(null);
   agent.greet = function () { return "base"; };
