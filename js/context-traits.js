@@ -77,6 +77,8 @@ class Adaptation {
     this.context = context;
     this.object = object;
     this.trait = trait; // property name -> descriptor (methods traced, proceed included)
+    this.parts = []; // {trait, traced} of each adapt(object, trait), composed into `trait`
+    this.reference = null; // a WeakRef of object: how its context holds it
   }
 
   toString() {
@@ -206,6 +208,7 @@ function deployable(descriptor) {
 // ---- traced methods and proceed ----------------------------------------------------------
 
 const inheritedWrappers = new WeakMap(); // prototype method -> its traced wrapper
+const tracedMethods = new WeakMap(); // traced wrapper -> the method it calls
 
 function traceableMethod(name, method) {
   const wrapper = function () {
@@ -217,6 +220,7 @@ function traceableMethod(name, method) {
       invocations.pop();
     }
   };
+  tracedMethods.set(wrapper, method);
   return wrapper;
 }
 
@@ -291,6 +295,29 @@ const strategies = {
   // The default context recording an object's own methods: what it already has stays.
   preserve: (adaptation, trait) => Trait.override(adaptation.trait, trait),
 };
+
+// When the last context adapting `object` unadapts it: its own methods go back in place of
+// the traced ones the default context deployed, what the runtime added (proceed) goes, and the
+// default context forgets it.
+function releaseObject(object) {
+  const base = contexts.Default.adaptationFor(object);
+  (manager.deployed.get(object) || new Map()).forEach((value, name) => {
+    const own = Object.getOwnPropertyDescriptor(object, name);
+    if (own === undefined || own.value !== value) {
+      return; // the program put its own value there: it stays
+    }
+    const descriptor = base.trait[name];
+    if (descriptor !== undefined && name !== "proceed" && tracedMethods.has(descriptor.value)) {
+      object[name] = tracedMethods.get(descriptor.value);
+    } else {
+      delete object[name];
+    }
+  });
+  contexts.Default.forget(base);
+  manager.active.delete(object);
+  manager.chains.delete(object);
+  manager.deployed.delete(object);
+}
 
 // The object's own methods, except what this runtime deployed: its base behaviour.
 function baseTrait(object) {
@@ -474,8 +501,13 @@ class Context {
           "the runtime defines the variation's methods and proceed() on the object itself",
       );
     }
+    const first = this.adaptationFor(object) === undefined;
     contexts.Default.addAdaptation(object, baseTrait(object), strategies.preserve);
-    return this.addAdaptation(object, trait, strategies.compose);
+    this.addAdaptation(object, trait, strategies.compose);
+    if (first) {
+      adaptingContexts.set(object, (adaptingContexts.get(object) || 0) + 1);
+    }
+    return this;
   }
 
   addAdaptation(object, trait, strategy) {
@@ -483,14 +515,17 @@ class Context {
     let adaptation = this.adaptationFor(object);
     if (adaptation) {
       adaptation.trait = strategy(adaptation, traced);
+      adaptation.parts.push({ trait, traced });
       if (this.isActive()) {
         this.manager.updateBehaviorOf(object);
       }
     } else {
       adaptation = new Adaptation(this, object, null);
       adaptation.trait = withoutConflicts(Trait.compose(traced, Extensible), adaptation);
+      adaptation.parts.push({ trait, traced });
+      adaptation.reference = new WeakRef(object);
       this.adaptationOf.set(object, adaptation);
-      this.adaptedObjects.add(new WeakRef(object));
+      this.adaptedObjects.add(adaptation.reference);
       if (this.adaptedObjects.size > Math.max(64, 2 * this.sizeAtSweep)) {
         for (const reference of this.adaptedObjects) {
           if (reference.deref() === undefined) {
@@ -506,14 +541,53 @@ class Context {
     return this;
   }
 
+  // Undo adapt(object, trait): the trait's variations leave the object (at once if this
+  // context is active), and once no context adapts the object any more it has its own methods
+  // back and the runtime keeps no reference to it.
+  unadapt(object, trait) {
+    const adaptation = this.adaptationFor(object);
+    const at = adaptation === undefined ? -1 : adaptation.parts.findIndex((part) => part.trait === trait);
+    if (at === -1) {
+      throw new Error(`${this} does not adapt that object with that trait (unadapt undoes one adapt(object, trait))`);
+    }
+    adaptation.parts.splice(at, 1);
+    if (adaptation.parts.length > 0) {
+      const traced = adaptation.parts.map((part) => part.traced);
+      adaptation.trait = withoutConflicts(Trait.compose(...traced, Extensible), adaptation);
+      if (this.isActive()) {
+        this.manager.updateBehaviorOf(object);
+      }
+      return this;
+    }
+    this.forget(adaptation);
+    if (this.isActive()) {
+      this.manager.withdrawAdaptation(adaptation);
+    }
+    const adapting = adaptingContexts.get(object) - 1;
+    if (adapting > 0) {
+      adaptingContexts.set(object, adapting);
+    } else {
+      adaptingContexts.delete(object);
+      releaseObject(object);
+    }
+    return this;
+  }
+
   adaptationFor(object) {
     return this.adaptationOf.get(object);
+  }
+
+  // The context holds nothing of the adaptation's object any more.
+  forget(adaptation) {
+    this.adaptedObjects.delete(adaptation.reference);
+    this.adaptationOf.delete(adaptation.object);
   }
 }
 
 // One manager coordinates all contexts; the default context holds the base behaviour of every
 // adapted object and is always active.
 const manager = new Manager();
+const adaptingContexts = new WeakMap(); // object -> how many contexts besides the default adapt it
 const contexts = { Default: new Context("default") };
 contexts.Default.activate();
 

@@ -382,6 +382,23 @@ def test_a_missing_folder_is_one_clear_error(tmp_path):
         AdaptationRuntime(tmp_path / "nope", Recorder())
 
 
+def test_an_agent_that_cannot_hold_variations_is_one_error_and_a_missing_action_is_named_once(tmp_path):
+    """A slotted agent without a __dict__ was one warning per module, each saying to adapt its
+    class (which a generated module never does); an unknown action was named once per step."""
+    write_module(tmp_path, (60, 0, 1), ("steer_left", "fly", "fly"))
+
+    class Slotted:
+        __slots__ = ("state",)
+
+    with pytest.raises(AutocopError) as caught:
+        AdaptationRuntime(tmp_path, Slotted())
+    assert str(caught.value) == ("the agent (a Slotted object) has no __dict__: the adaptations are installed on the agent "
+                                 "object itself (if its class has __slots__, add '__dict__' to them)")
+    heard: list[str] = []
+    AdaptationRuntime(tmp_path, Recorder(), on_problem=heard.append)
+    assert len(heard) == 1 and heard[0].endswith(": cannot load: unknown action(s) fly for this agent")
+
+
 # ---- the agent and the control loop ---------------------------------------------------------
 
 
@@ -764,3 +781,37 @@ def test_a_check_of_a_large_folder_reads_only_the_files_that_changed(tmp_path, m
     assert run_option(runtime, agent, (50, 3, 1)) == ["speed_up", "steer_right"]
     assert (90, 19, 1) not in runtime.adaptations and len(runtime) == len(states) - 1
     runtime.close()
+
+
+def test_a_folder_generated_for_another_simulator_than_the_qtable_is_refused(tmp_path, capsys):
+    """A wrong --qtable ran the atomic policy of the other simulator with every module refused
+    as warnings (exit 0), and where the two simulators share their actions and the shape of
+    their states (FrozenLake and CliffWalking) the modules ran on the wrong one unnoticed. The
+    manifest now names the simulator, and run and evaluate compare it with the Q-table's."""
+    import json
+    import shutil
+
+    from test_user_environment import autocop
+
+    root = Path(__file__).resolve().parent.parent
+    folder = tmp_path / "driving"
+    shutil.copytree(root / "generated" / "driving", folder)
+    manifest = json.loads((folder / "py" / "manifest.json").read_text())
+    assert manifest["sim"] == "driving"
+    wrong = root / "generated" / "warehouse" / "qtable.json"
+    expected = (f"error: {folder / 'py'}: generated for the simulator 'driving' (its manifest.json), but the Q-table "
+                f"{wrong} was learned on 'warehouse': give the one learned with these adaptations (--qtable)\n")
+    for command in (("run", "--decisions", "10"), ("evaluate", "--seeds", "2", "--decisions", "10")):
+        status, err = autocop(capsys, *command, "--adaptations", str(folder), "--qtable", str(wrong))
+        assert (status, err) == (1, expected), command
+    assert run(None, folder, decisions=10).decisions == 10  # its own Q-table: it runs
+
+    # A manifest written before it named the simulator is not checked; one that names it wrongly
+    # is an error naming the field.
+    del manifest["sim"]
+    (folder / "py" / "manifest.json").write_text(json.dumps(manifest))
+    assert run(None, folder, decisions=10, qtable=wrong, on_problem=None).adaptations == 0
+    manifest["sim"] = 7
+    (folder / "py" / "manifest.json").write_text(json.dumps(manifest))
+    with pytest.raises(AutocopError, match="field 'sim': expected the name of the simulator the modules were generated for, got 7"):
+        run(None, folder, decisions=10)

@@ -53,6 +53,11 @@ function install(agent) {
   Context_10_0_4.adapt(agent, BAContext_10_0_4);
 }
 
+// Undo install(agent): the context no longer adapts agent nor holds it.
+function uninstall(agent) {
+  Context_10_0_4.unadapt(agent, BAContext_10_0_4);
+}
+
 // Each value an identifier: Node reads these names from the source for an ES
 // module's named imports, and stops at the first value that is not one.
 module.exports = {
@@ -63,4 +68,5 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
+  uninstall,
 };

@@ -43,6 +43,11 @@ function install(agent) {
   Context_60_1_1.adapt(agent, BAContext_60_1_1);
 }
 
+// Undo install(agent): the context no longer adapts agent nor holds it.
+function uninstall(agent) {
+  Context_60_1_1.unadapt(agent, BAContext_60_1_1);
+}
+
 // Each value an identifier: Node reads these names from the source for an ES
 // module's named imports, and stops at the first value that is not one.
 module.exports = {
@@ -53,4 +58,5 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
+  uninstall,
 };

@@ -45,6 +45,11 @@ function install(agent) {
   Context_70_0_1.adapt(agent, BAContext_70_0_1);
 }
 
+// Undo install(agent): the context no longer adapts agent nor holds it.
+function uninstall(agent) {
+  Context_70_0_1.unadapt(agent, BAContext_70_0_1);
+}
+
 // Each value an identifier: Node reads these names from the source for an ES
 // module's named imports, and stops at the first value that is not one.
 module.exports = {
@@ -55,4 +60,5 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
+  uninstall,
 };

@@ -46,6 +46,11 @@ function install(agent) {
   Context_1_0_true.adapt(agent, BAContext_1_0_true);
 }
 
+// Undo install(agent): the context no longer adapts agent nor holds it.
+function uninstall(agent) {
+  Context_1_0_true.unadapt(agent, BAContext_1_0_true);
+}
+
 // Each value an identifier: Node reads these names from the source for an ES
 // module's named imports, and stops at the first value that is not one.
 module.exports = {
@@ -56,4 +61,5 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
+  uninstall,
 };

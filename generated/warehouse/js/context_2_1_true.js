@@ -44,6 +44,11 @@ function install(agent) {
   Context_2_1_true.adapt(agent, BAContext_2_1_true);
 }
 
+// Undo install(agent): the context no longer adapts agent nor holds it.
+function uninstall(agent) {
+  Context_2_1_true.unadapt(agent, BAContext_2_1_true);
+}
+
 // Each value an identifier: Node reads these names from the source for an ES
 // module's named imports, and stops at the first value that is not one.
 module.exports = {
@@ -54,4 +59,5 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
+  uninstall,
 };

@@ -43,6 +43,11 @@ function install(agent) {
   Context_2_2_true.adapt(agent, BAContext_2_2_true);
 }
 
+// Undo install(agent): the context no longer adapts agent nor holds it.
+function uninstall(agent) {
+  Context_2_2_true.unadapt(agent, BAContext_2_2_true);
+}
+
 // Each value an identifier: Node reads these names from the source for an ES
 // module's named imports, and stops at the first value that is not one.
 module.exports = {
@@ -53,4 +58,5 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
+  uninstall,
 };

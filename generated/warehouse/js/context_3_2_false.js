@@ -44,6 +44,11 @@ function install(agent) {
   Context_3_2_false.adapt(agent, BAContext_3_2_false);
 }
 
+// Undo install(agent): the context no longer adapts agent nor holds it.
+function uninstall(agent) {
+  Context_3_2_false.unadapt(agent, BAContext_3_2_false);
+}
+
 // Each value an identifier: Node reads these names from the source for an ES
 // module's named imports, and stops at the first value that is not one.
 module.exports = {
@@ -54,4 +59,5 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
+  uninstall,
 };
