@@ -183,17 +183,18 @@ for (const [label, pkg, main] of [
       fs.mkdirSync(path.join(host, "node_modules"));
       fs.symlinkSync(path.join(root, "js"), path.join(host, "node_modules", "context-traits"));
       const program = [
-        'import adaptations, { installAll, modules } from "./adaptations/index.js";',
-        "import { name, context, trait, STATE, ACTIONS, STEPS, install }",
+        'import adaptations, { installAll, uninstallAll, modules } from "./adaptations/index.js";',
+        "import { name, context, trait, STATE, ACTIONS, STEPS, install, uninstall }",
         '  from "./adaptations/context_60_0_1.js";',
         'import { runSteps, frozenSteps } from "./adaptations/steps.js";',
         'import { createRequire } from "node:module";',
         'const required = createRequire(import.meta.url)("./adaptations");',
         "const agent = { state: modules[0].STATE };",
         "installAll(agent);",
+        "uninstallAll(agent);",
         "console.log(modules.length, adaptations.modules === modules, required.modules === modules);",
         "const lanes = modules.find((module) => module.name === name);",
-        "const named = { name, context, trait, STATE, ACTIONS, STEPS, install };",
+        "const named = { name, context, trait, STATE, ACTIONS, STEPS, install, uninstall };",
         "console.log(Object.entries(named).every(([key, value]) => lanes[key] === value));",
         "console.log(typeof runSteps, typeof frozenSteps);",
       ].join("\n");
