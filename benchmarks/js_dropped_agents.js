@@ -38,7 +38,8 @@ const turn = () => new Promise((resolve) => setImmediate(resolve));
 
 async function main() {
   if (typeof global.gc !== "function") {
-    throw new Error("run with node --expose-gc");
+    console.error("error: run it as node --expose-gc benchmarks/js_dropped_agents.js");
+    process.exit(2);
   }
   const kept = new Car();
   installAll(kept);
