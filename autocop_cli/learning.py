@@ -343,7 +343,8 @@ def read_learning_curve(path: str | os.PathLike[str]) -> LearningCurve:
             raise InputError(str(path), "[ticks, episodes, reward]", field=f"points[{i}]", got=point)
     sim = document.get("sim")
     named = sim.get("sim") if isinstance(sim, dict) else None
-    return LearningCurve(unit, tuple((t, e, float(r)) for t, e, r in points), named if isinstance(named, str) else None)
+    sim_name = named if isinstance(named, str) else None
+    return LearningCurve(unit, tuple((t, e, float(r)) for t, e, r in points), sim_name)
 
 
 def _is_int(value: object) -> bool:
@@ -485,6 +486,9 @@ def _learn(
     unnamed = unnamed_warning(mined)  # said before learning: learning ran to its end, then refused the first
     if unnamed is not None and on_warning is not None:
         on_warning(unnamed)
+    started_on = None if start_from is None else (start_from.sim or {}).get("sim")
+    if started_on not in (None, env.spec) and on_warning is not None:  # (transfer is allowed; a wrong file is said)
+        on_warning(f"the Q-table to start from was learned on '{started_on}', and learning runs on '{env.spec}'")
 
     # One row per state: the atomic values, then the state's options in mined order (its
     # "columns"), with their maximum and the columns holding it kept by ``ValueRow``: the

@@ -184,7 +184,7 @@ for (const [label, pkg, main] of [
       fs.symlinkSync(path.join(root, "js"), path.join(host, "node_modules", "context-traits"));
       const program = [
         'import adaptations, { installAll, uninstallAll, modules } from "./adaptations/index.js";',
-        "import { name, context, trait, STATE, ACTIONS, STEPS, install, uninstall }",
+        "import { name, context, trait, STATE, ACTIONS, STEPS, install }",
         '  from "./adaptations/context_60_0_1.js";',
         'import { runSteps, frozenSteps } from "./adaptations/steps.js";',
         'import { createRequire } from "node:module";',
@@ -194,7 +194,7 @@ for (const [label, pkg, main] of [
         "uninstallAll(agent);",
         "console.log(modules.length, adaptations.modules === modules, required.modules === modules);",
         "const lanes = modules.find((module) => module.name === name);",
-        "const named = { name, context, trait, STATE, ACTIONS, STEPS, install, uninstall };",
+        "const named = { name, context, trait, STATE, ACTIONS, STEPS, install };",
         "console.log(Object.entries(named).every(([key, value]) => lanes[key] === value));",
         "console.log(typeof runSteps, typeof frozenSteps);",
       ].join("\n");

@@ -44,13 +44,6 @@ function install(agent) {
   Context_30_0_4.adapt(agent, BAContext_30_0_4);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_30_0_4.unadapt(agent, BAContext_30_0_4);
-}
-
-// Each value an identifier: Node reads these names from the source for an ES
-// module's named imports, and stops at the first value that is not one.
 module.exports = {
   name: NAME,
   context: Context_30_0_4,
@@ -59,5 +52,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -43,13 +43,6 @@ function install(agent) {
   Context_60_0_1.adapt(agent, BAContext_60_0_1);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_60_0_1.unadapt(agent, BAContext_60_0_1);
-}
-
-// Each value an identifier: Node reads these names from the source for an ES
-// module's named imports, and stops at the first value that is not one.
 module.exports = {
   name: NAME,
   context: Context_60_0_1,
@@ -58,5 +51,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -45,13 +45,6 @@ function install(agent) {
   Context_70_0_2.adapt(agent, BAContext_70_0_2);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_70_0_2.unadapt(agent, BAContext_70_0_2);
-}
-
-// Each value an identifier: Node reads these names from the source for an ES
-// module's named imports, and stops at the first value that is not one.
 module.exports = {
   name: NAME,
   context: Context_70_0_2,
@@ -60,5 +53,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -44,13 +44,6 @@ function install(agent) {
   Context_1_2_true.adapt(agent, BAContext_1_2_true);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_1_2_true.unadapt(agent, BAContext_1_2_true);
-}
-
-// Each value an identifier: Node reads these names from the source for an ES
-// module's named imports, and stops at the first value that is not one.
 module.exports = {
   name: NAME,
   context: Context_1_2_true,
@@ -59,5 +52,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

@@ -45,13 +45,6 @@ function install(agent) {
   Context_2_0_true.adapt(agent, BAContext_2_0_true);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_2_0_true.unadapt(agent, BAContext_2_0_true);
-}
-
-// Each value an identifier: Node reads these names from the source for an ES
-// module's named imports, and stops at the first value that is not one.
 module.exports = {
   name: NAME,
   context: Context_2_0_true,
@@ -60,5 +53,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

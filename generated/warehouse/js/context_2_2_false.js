@@ -45,13 +45,6 @@ function install(agent) {
   Context_2_2_false.adapt(agent, BAContext_2_2_false);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_2_2_false.unadapt(agent, BAContext_2_2_false);
-}
-
-// Each value an identifier: Node reads these names from the source for an ES
-// module's named imports, and stops at the first value that is not one.
 module.exports = {
   name: NAME,
   context: Context_2_2_false,
@@ -60,5 +53,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };

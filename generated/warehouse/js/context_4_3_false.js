@@ -44,13 +44,6 @@ function install(agent) {
   Context_4_3_false.adapt(agent, BAContext_4_3_false);
 }
 
-// Undo install(agent): the context no longer adapts agent nor holds it.
-function uninstall(agent) {
-  Context_4_3_false.unadapt(agent, BAContext_4_3_false);
-}
-
-// Each value an identifier: Node reads these names from the source for an ES
-// module's named imports, and stops at the first value that is not one.
 module.exports = {
   name: NAME,
   context: Context_4_3_false,
@@ -59,5 +52,4 @@ module.exports = {
   ACTIONS,
   STEPS,
   install,
-  uninstall,
 };
