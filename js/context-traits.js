@@ -21,8 +21,14 @@
  * redeploys the youngest remaining trait, which can leave a withdrawn method in place or reset
  * data properties); a method the program puts on an adapted object in place of its own is its
  * base from then on (the original puts the one recorded at adapt() back at the next
- * activation); proceed() reaches a base method inherited from a prototype; namespaces and
- * the browser loader of context modules are not provided.
+ * activation); proceed() reaches a base method inherited from a prototype; adapt() refuses,
+ * before it changes anything, an object that cannot take the properties deploying defines (not
+ * extensible, or an own method that is not configurable), that has a proceed of its own or
+ * its class's (which proceed() would hide) or that another copy of this runtime adapted, and
+ * takes one without a prototype; an activate()
+ * that cannot deploy (an object frozen after adapt) is undone whole before it throws; a
+ * context holds the objects it adapts weakly, so that one the program drops is collected;
+ * namespaces and the browser loader of context modules are not provided.
  */
 
 const _ = require("underscore");
@@ -72,10 +78,11 @@ class Adaptation {
     this.object = object;
     this.trait = trait; // property name -> descriptor (methods traced, proceed included)
     this.parts = []; // {trait, traced} of each adapt(object, trait), composed into `trait`
+    this.reference = null; // a WeakRef of object: how its context holds it
   }
 
   toString() {
-    return `Adaptation for ${this.object} in ${this.context}`;
+    return `Adaptation for ${described(this.object)} in ${this.context}`;
   }
 }
 
@@ -90,6 +97,13 @@ class Manager {
   }
 
   deployAdaptation(adaptation) {
+    if (!Object.isExtensible(adaptation.object)) {
+      // adapt() refused such an object: it was frozen (sealed, closed) after that
+      throw new TypeError(
+        `${adaptation.context} cannot deploy its variations on ${described(adaptation.object)}: ` +
+          "it is not extensible (frozen, sealed or Object.preventExtensions) since it was adapted",
+      );
+    }
     const list = this.active.get(adaptation.object) || [];
     list.push(adaptation);
     this.active.set(adaptation.object, list);
@@ -111,7 +125,7 @@ class Manager {
     if (cache === undefined) {
       const relevant = this.active.get(object) || [];
       if (relevant.length === 0) {
-        throw new Error(`No adaptations found for ${object}`);
+        throw new Error(`No adaptations found for ${described(object)}`);
       }
       cache = { chain: this.policy.order(relevant), methods: new Map() };
       this.chains.set(object, cache);
@@ -240,6 +254,10 @@ function inheritedMethod(object, name) {
   return wrapper;
 }
 
+// Marks the proceed() of every copy of this runtime (a registered symbol is the same in each),
+// so that one copy tells an object another copy adapted from one with a proceed of its own.
+const RUNTIME_PROCEED = Symbol.for("context-traits: proceed");
+
 const Extensible = Trait({
   proceed: function () {
     const invocations = manager.invocations;
@@ -258,13 +276,14 @@ const Extensible = Trait({
     return alternatives[index + 1].apply(this, arguments.length === 0 ? args : arguments);
   },
 });
+Object.defineProperty(Extensible.proceed.value, RUNTIME_PROCEED, { value: true });
 
 // ---- composition strategies --------------------------------------------------------------
 
 function withoutConflicts(trait, adaptation) {
   for (const name of Object.getOwnPropertyNames(trait)) {
     if (trait[name].conflict) {
-      throw new Error(`Property '${name}' already adapted for ${adaptation.object} in ${adaptation.context}`);
+      throw new Error(`Property '${name}' already adapted for ${described(adaptation.object)} in ${adaptation.context}`);
     }
   }
   return trait;
@@ -294,7 +313,7 @@ function releaseObject(object) {
       delete object[name];
     }
   });
-  contexts.Default.adaptations.splice(contexts.Default.adaptations.indexOf(base), 1);
+  contexts.Default.forget(base);
   manager.active.delete(object);
   manager.chains.delete(object);
   manager.deployed.delete(object);
@@ -323,13 +342,85 @@ function isTrait(value) {
   );
 }
 
+// An object or a function: what can be adapted (one without a prototype too, which is not an
+// instanceof Object).
+function isObject(value) {
+  return (typeof value === "object" && value !== null) || typeof value === "function";
+}
+
+// Why deploying on object would fail half-way (Object.defineProperty's TypeError after some
+// properties were defined), or undefined: deploying defines proceed() at adapt, the trait's
+// properties at activation, and the object's own methods again, traced.
+function adaptationProblem(object, trait) {
+  if (!Object.isExtensible(object)) {
+    return "it is not extensible (frozen, sealed or Object.preventExtensions)";
+  }
+  const owner = ownerOf(object, "proceed");
+  if (owner !== null && !(manager.deployed.get(owner) || new Map()).has("proceed")) {
+    const proceed = Object.getOwnPropertyDescriptor(owner, "proceed").value;
+    if (_.isFunction(proceed) && proceed[RUNTIME_PROCEED] === true) {
+      return (
+        "it is adapted by another copy of context-traits (two folders each with their own): " +
+        "have the program and the generated folders require one"
+      );
+    }
+    const where = owner === object ? "" : " (inherited)";
+    return `it has a property proceed${where}, which the runtime's proceed() would hide: rename it`;
+  }
+  const redefined = Object.getOwnPropertyNames(object).filter((name) =>
+    _.isFunction(Object.getOwnPropertyDescriptor(object, name).value),
+  );
+  for (const name of _.union(redefined, Object.getOwnPropertyNames(trait), ["proceed"])) {
+    const own = Object.getOwnPropertyDescriptor(object, name);
+    if (own !== undefined && !own.configurable) {
+      return `its own property ${name} is not configurable`;
+    }
+  }
+  return undefined;
+}
+
+// The object on object's prototype chain that holds the property name itself, or null.
+function ownerOf(object, name) {
+  let holder = object;
+  while (holder !== null && !Object.prototype.hasOwnProperty.call(holder, name)) {
+    holder = Object.getPrototypeOf(holder);
+  }
+  return holder;
+}
+
+// An object, in an error message: its own text if it has one, else what class it is an instance
+// of (an object without a prototype has no toString at all).
+function described(object) {
+  const prototype = Object.getPrototypeOf(object);
+  if (prototype === null) {
+    return "an object without a prototype";
+  }
+  if (typeof object === "function") {
+    return `function ${object.name || "(anonymous)"}`;
+  }
+  if (object.toString !== Object.prototype.toString) {
+    return String(object);
+  }
+  const name = prototype.constructor && prototype.constructor.name;
+  if (!name || name === "Object") {
+    return "an object";
+  }
+  return `${/^[AEIOU]/i.test(name) ? "an" : "a"} ${name}`;
+}
+
 // ---- contexts ----------------------------------------------------------------------------
 
 class Context {
   // `new Context({ name: "..." })` (the form the generated code uses) or `new Context("...")`.
   constructor(spec) {
     this.activationCount = 0;
-    this.adaptations = [];
+    // What the context adapts, held weakly: an object the program drops is collected, and no
+    // later activation deploys on it. A WeakRef per object, to deploy on at activation (the
+    // dead ones swept as they are met, and whenever the set has doubled since the last sweep),
+    // and the adaptation of each, by object.
+    this.adaptedObjects = new Set();
+    this.adaptationOf = new WeakMap();
+    this.sizeAtSweep = 0;
     this.manager = manager;
     const name = _.isString(spec) ? spec : spec != null ? spec.name : undefined;
     this.contextName = name == null ? "anonymous" : String(name);
@@ -346,17 +437,42 @@ class Context {
   activate() {
     if (++this.activationCount === 1) {
       this.activationStamp = ++this.manager.totalActivations;
-      this.adaptations.forEach((adaptation) => this.manager.deployAdaptation(adaptation));
+      const deployed = [];
+      try {
+        for (const reference of this.adaptedObjects) {
+          const object = reference.deref();
+          if (object === undefined) {
+            this.adaptedObjects.delete(reference); // collected: nothing to deploy on
+            continue;
+          }
+          const adaptation = this.adaptationOf.get(object);
+          this.manager.deployAdaptation(adaptation);
+          deployed.push(adaptation);
+        }
+      } catch (error) {
+        // all or nothing: the context stays inactive and no object keeps a variation of it
+        deployed.reverse().forEach((adaptation) => this.manager.withdrawAdaptation(adaptation));
+        this.activationCount = 0;
+        delete this.activationStamp;
+        throw error;
+      }
     }
     return this;
   }
 
   deactivate() {
     if (this.activationCount === 0) {
-      throw new Error("Cannot deactivate inactive context");
+      throw new Error(
+        `Cannot deactivate inactive context ${this.name()}: every deactivate() must pair with an earlier activate()`,
+      );
     }
     if (--this.activationCount === 0) {
-      this.adaptations.forEach((adaptation) => this.manager.withdrawAdaptation(adaptation));
+      for (const reference of this.adaptedObjects) {
+        const object = reference.deref();
+        if (object !== undefined) {
+          this.manager.withdrawAdaptation(this.adaptationOf.get(object));
+        }
+      }
       delete this.activationStamp;
     }
     return this;
@@ -372,11 +488,18 @@ class Context {
   }
 
   adapt(object, trait) {
-    if (!(object instanceof Object)) {
-      throw new Error(`Values of type ${typeof object} cannot be adapted.`);
+    if (!isObject(object)) {
+      throw new Error(`Values of type ${object === null ? "null" : typeof object} cannot be adapted.`);
     }
     if (!isTrait(trait)) {
       throw new TypeError(`${this}: adapt(object, trait) expects a trait made with Trait({...})`);
+    }
+    const problem = adaptationProblem(object, trait);
+    if (problem !== undefined) {
+      throw new TypeError(
+        `${this} cannot adapt ${described(object)}: ${problem}; ` +
+          "the runtime defines the variation's methods and proceed() on the object itself",
+      );
     }
     const first = this.adaptationFor(object) === undefined;
     contexts.Default.addAdaptation(object, baseTrait(object), strategies.preserve);
@@ -400,7 +523,17 @@ class Context {
       adaptation = new Adaptation(this, object, null);
       adaptation.trait = withoutConflicts(Trait.compose(traced, Extensible), adaptation);
       adaptation.parts.push({ trait, traced });
-      this.adaptations.push(adaptation);
+      adaptation.reference = new WeakRef(object);
+      this.adaptationOf.set(object, adaptation);
+      this.adaptedObjects.add(adaptation.reference);
+      if (this.adaptedObjects.size > Math.max(64, 2 * this.sizeAtSweep)) {
+        for (const reference of this.adaptedObjects) {
+          if (reference.deref() === undefined) {
+            this.adaptedObjects.delete(reference);
+          }
+        }
+        this.sizeAtSweep = this.adaptedObjects.size;
+      }
       if (this.isActive()) {
         this.manager.deployAdaptation(adaptation);
       }
@@ -426,7 +559,7 @@ class Context {
       }
       return this;
     }
-    this.adaptations.splice(this.adaptations.indexOf(adaptation), 1);
+    this.forget(adaptation);
     if (this.isActive()) {
       this.manager.withdrawAdaptation(adaptation);
     }
@@ -441,7 +574,13 @@ class Context {
   }
 
   adaptationFor(object) {
-    return _.find(this.adaptations, (adaptation) => adaptation.object === object);
+    return this.adaptationOf.get(object);
+  }
+
+  // The context holds nothing of the adaptation's object any more.
+  forget(adaptation) {
+    this.adaptedObjects.delete(adaptation.reference);
+    this.adaptationOf.delete(adaptation.object);
   }
 }
 

@@ -4,6 +4,7 @@
 
 const test = require("node:test");
 const assert = require("node:assert/strict");
+const { spawnSync } = require("node:child_process");
 const cop = require("context-traits");
 const { Context, Trait } = cop;
 
@@ -41,7 +42,9 @@ test("activations are counted: only the last deactivate withdraws, one more thro
   ctx.deactivate();
   assert.equal(ctx.isActive(), false);
   assert.equal(agent.greet("x"), "hello x");
-  assert.throws(() => ctx.deactivate(), /Cannot deactivate inactive context/);
+  assert.throws(() => ctx.deactivate(), {
+    message: "Cannot deactivate inactive context Counted: every deactivate() must pair with an earlier activate()",
+  });
 });
 
 test("the youngest activation runs first; re-activating makes a context young again", () => {
@@ -180,6 +183,136 @@ test("adapt refuses values that are not objects and variations that are not trai
   const ctx = new Context({ name: "Strict" });
   assert.throws(() => ctx.adapt(42, Trait({})), /Values of type number cannot be adapted/);
   assert.throws(() => ctx.adapt({}, { option() {} }), TypeError);
+  assert.throws(() => ctx.adapt(null, Trait({})), /Values of type null cannot be adapted/);
+});
+
+// Deploying defines properties on the object itself (proceed() at adapt, the variation's at
+// activation, the object's own methods again): an object that cannot take them is refused at
+// adapt with what to change, and nothing is recorded for it (no context holds on to it).
+test("adapt refuses a frozen, sealed or non-extensible object, or a method it cannot redefine", () => {
+  class Car {
+    steerLeft() {}
+  }
+  const variation = Trait({ option: function () { return "adapted"; } });
+  const cases = [
+    ["frozen", Object.freeze(new Car()), "it is not extensible (frozen, sealed or Object.preventExtensions)"],
+    ["sealed", Object.seal(new Car()), "it is not extensible (frozen, sealed or Object.preventExtensions)"],
+    ["closed", Object.preventExtensions(new Car()), "it is not extensible (frozen, sealed or Object.preventExtensions)"],
+    [
+      "fixed method",
+      Object.defineProperty(new Car(), "steerLeft", { value() {}, enumerable: true }),
+      "its own property steerLeft is not configurable",
+    ],
+    [
+      "fixed option",
+      Object.defineProperty(new Car(), "option", { value() {}, enumerable: true }),
+      "its own property option is not configurable",
+    ],
+  ];
+  for (const [label, agent, problem] of cases) {
+    const ctx = new Context({ name: "Context_60_0_1" });
+    const before = Object.getOwnPropertyNames(agent);
+    assert.throws(() => ctx.adapt(agent, variation), {
+      name: "TypeError",
+      message:
+        `Context_60_0_1 context cannot adapt a Car: ${problem}; ` +
+        "the runtime defines the variation's methods and proceed() on the object itself",
+    }, label);
+    assert.deepEqual(Object.getOwnPropertyNames(agent), before, label);
+    assert.equal(cop.contexts.Default.adaptationFor(agent), undefined, label);
+    assert.equal(ctx.adaptationFor(agent), undefined, label);
+  }
+});
+
+// An object frozen after adapt cannot take its variations: activate() says so, and leaves the
+// context inactive and every other object it adapts as it was, so that the program's finally
+// (or none) has nothing to undo.
+test("activating a context whose object was frozen after adapt fails whole, with what happened", () => {
+  class Car {
+    greet() { return "base"; }
+  }
+  const variation = Trait({ greet: function () { return "adapted"; } });
+  const ctx = new Context({ name: "Context_60_0_1" });
+  const other = new Car();
+  const frozen = new Car();
+  ctx.adapt(other, variation);
+  ctx.adapt(frozen, variation);
+  Object.freeze(frozen);
+  assert.throws(() => ctx.activate(), {
+    name: "TypeError",
+    message:
+      "Context_60_0_1 context cannot deploy its variations on a Car: it is not extensible " +
+      "(frozen, sealed or Object.preventExtensions) since it was adapted",
+  });
+  assert.equal(ctx.isActive(), false);
+  assert.equal(other.greet(), "base");
+  assert.equal(frozen.greet(), "base");
+  assert.throws(() => ctx.deactivate(), /Cannot deactivate inactive context/);
+});
+
+// proceed() is the runtime's on every adapted object: a proceed of the program's (own, or its
+// class's) would be hidden by it for good, so such an object is refused; adapting an object a
+// second time, or one that inherits from an adapted object, meets the runtime's own.
+test("adapt refuses an object with a proceed of its own or of its class", () => {
+  class Walker {
+    proceed() { return "a step"; }
+  }
+  const variation = Trait({ option: function () { return "adapted"; } });
+  for (const [agent, where] of [[new Walker(), " (inherited)"], [{ proceed() {} }, ""]]) {
+    const ctx = new Context({ name: "Context_60_0_1" });
+    assert.throws(() => ctx.adapt(agent, variation), {
+      name: "TypeError",
+      message:
+        `Context_60_0_1 context cannot adapt ${where ? "a Walker" : "an object"}: it has a property proceed${where}, ` +
+        "which the runtime's proceed() would hide: rename it; " +
+        "the runtime defines the variation's methods and proceed() on the object itself",
+    });
+    assert.equal(cop.contexts.Default.adaptationFor(agent), undefined);
+  }
+  const agent = { greet() { return "base"; } };
+  new Context("First").adapt(agent, variation);
+  new Context("Second").adapt(agent, variation);
+  const child = Object.create(agent);
+  new Context("Third").adapt(child, variation);
+});
+
+// Two copies of the runtime (a generated folder that finds another context-traits than the
+// program's own) would each keep the object's base behaviour and put its own proceed() on it:
+// the second is refused, and told why, not to rename a method the program never wrote.
+test("an object adapted by another copy of the runtime is refused with what to do", () => {
+  const file = require.resolve("context-traits");
+  const source = require("node:fs").readFileSync(file, "utf8");
+  const other = { exports: {} };
+  new Function("module", "exports", "require", source)(other, other.exports, require("node:module").createRequire(file));
+  const agent = { greet() { return "base"; } };
+  new other.exports.Context("Mine").adapt(agent, other.exports.Trait({ greet: function () { return "mine"; } }));
+  assert.throws(() => new Context({ name: "Context_60_0_1" }).adapt(agent, Trait({ option: function () {} })), {
+    name: "TypeError",
+    message:
+      "Context_60_0_1 context cannot adapt an object: it is adapted by another copy of context-traits " +
+      "(two folders each with their own): have the program and the generated folders require one; " +
+      "the runtime defines the variation's methods and proceed() on the object itself",
+  });
+});
+
+test("an object without a prototype can be adapted, and errors about it name it", () => {
+  const agent = Object.create(null);
+  agent.greet = function () { return "base"; };
+  const ctx = new Context({ name: "Bare" });
+  ctx.adapt(agent, Trait({ greet: function () { return `adapted ${this.proceed()}`; } }));
+  ctx.activate();
+  assert.equal(agent.greet(), "adapted base");
+  ctx.deactivate();
+  assert.equal(agent.greet(), "base");
+  assert.throws(() => ctx.adapt(agent, Trait({ greet: function () {} })), {
+    message: "Property 'greet' already adapted for an object without a prototype in Bare context",
+  });
+  class Car {}
+  const car = new Car();
+  ctx.adapt(car, Trait({ greet: function () {} }));
+  assert.throws(() => ctx.adapt(car, Trait({ greet: function () {} })), {
+    message: "Property 'greet' already adapted for a Car in Bare context",
+  });
 });
 
 test("contexts are named by { name } or a string, and the default context is active", () => {
@@ -187,6 +320,43 @@ test("contexts are named by { name } or a string, and the default context is act
   assert.equal(String(new Context("Plain")), "Plain context");
   assert.equal(new Context().name(), "anonymous");
   assert.equal(cop.contexts.Default.isActive(), true);
+});
+
+// A program that makes agents as it goes (one per episode, per vehicle) and drops them: the
+// contexts hold what they adapt weakly, so a dropped agent is collected and no later activation
+// pays for it (every agent ever adapted was kept, and updated by each activation of its context).
+test("an adapted object the program drops is collected, and activations stop paying for it", () => {
+  const script = `
+    const { Context, Trait } = require("context-traits");
+    const ctx = new Context({ name: "Context_60_0_1" });
+    const variation = Trait({ option: function () { return "adapted"; } });
+    const dropped = [];
+    for (let i = 0; i < 200; i++) {
+      const agent = { greet() { return "base"; } };
+      ctx.adapt(agent, variation);
+      dropped.push(new WeakRef(agent));
+    }
+    ctx.activate();
+    ctx.deactivate();
+    const kept = { greet() { return "base"; } };
+    ctx.adapt(kept, variation);
+    const alive = () => dropped.filter((ref) => ref.deref() !== undefined).length;
+    (async () => {
+      // a collection may leave an object or two for the next one: a few rounds, each in a
+      // task of its own (a WeakRef keeps its object for the rest of the task that made it)
+      for (let round = 0; round < 10 && alive() > 0; round++) {
+        await new Promise((resolve) => setImmediate(resolve));
+        global.gc();
+      }
+      ctx.activate();
+      const option = kept.option();
+      ctx.deactivate();
+      console.log(alive(), option, kept.option);
+    })();
+  `;
+  const ran = spawnSync(process.execPath, ["--expose-gc", "-e", script], { cwd: __dirname, encoding: "utf8" });
+  assert.equal(ran.stderr, "");
+  assert.equal(ran.stdout, "0 adapted undefined\n");
 });
 
 test("unadapt undoes one adapt: the object's own methods are back, its other traits stay", () => {
@@ -228,22 +398,31 @@ test("an object every context has unadapted is no longer kept alive by the runti
   const collect = require("node:vm").runInNewContext("gc");
   const ctx = new Context({ name: "Episode" });
   const option = Trait({ option: function () { return 1; } });
-  const refs = { released: [], kept: [] };
-  for (const kind of ["released", "kept"]) {
-    for (let i = 0; i < 3; i += 1) {
-      const agent = makeAgent([]);
-      ctx.adapt(agent, option);
-      ctx.activate();
-      agent.option();
-      ctx.deactivate();
-      if (kind === "released") {
-        ctx.unadapt(agent, option);
+  // (made in a function of its own: a suspended async function can keep its last agent)
+  const refs = (() => {
+    const made = { released: [], kept: [] };
+    for (const kind of ["released", "kept"]) {
+      for (let i = 0; i < 3; i += 1) {
+        const agent = makeAgent([]);
+        ctx.adapt(agent, option);
+        ctx.activate();
+        agent.option();
+        ctx.deactivate();
+        if (kind === "released") {
+          ctx.unadapt(agent, option);
+        }
+        made[kind].push(new WeakRef(agent));
       }
-      refs[kind].push(new WeakRef(agent));
     }
+    return made;
+  })();
+  const alive = (kind) => refs[kind].filter((ref) => ref.deref() !== undefined).length;
+  // a few collections, each in a task of its own (a WeakRef keeps its object for the rest of
+  // the task that made it; a collection may leave an object for the next one)
+  for (let round = 0; round < 10 && alive("released") + alive("kept") > 0; round++) {
+    await new Promise((resolve) => setImmediate(resolve));
+    collect();
   }
-  await new Promise((resolve) => setImmediate(resolve));
-  collect();
-  assert.equal(refs.released.filter((ref) => ref.deref() !== undefined).length, 0);
-  assert.equal(refs.kept.filter((ref) => ref.deref() !== undefined).length, 3); // adapted: held
+  assert.equal(alive("released"), 0);
+  assert.equal(alive("kept"), 0); // still adapted, but dropped by the program: contexts hold it weakly
 });

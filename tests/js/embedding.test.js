@@ -117,30 +117,125 @@ test("an agent's state is an array, or null (the option stops); none, or another
   }
 });
 
-// Node reads a .js file as an ES module when the nearest package.json says "type": "module";
-// the generated folder says it is CommonJS, so it loads there too, by import or require.
-test("the folder loads from a program whose package is an ES module", () => {
-  const host = fs.mkdtempSync(path.join(os.tmpdir(), "autocop-esm-"));
+// A context is its module's, one for the program: installed on two agents, its activation
+// adapts both, and each runs the option on its own state (the first step is never checked:
+// the program sensed the context on the agent it calls).
+test("two agents installed, one context active: both are adapted, each runs on its own state", () => {
+  const sensed = agentOn(lanes);
+  const other = agentOn(lanes, { leaves: true }); // its world does not follow the path
+  other.state = [10, 0, 4];
+  lanes.context.activate();
   try {
-    fs.writeFileSync(path.join(host, "package.json"), JSON.stringify({ type: "module" }));
-    fs.cpSync(folder, path.join(host, "adaptations"), { recursive: true });
-    fs.mkdirSync(path.join(host, "node_modules"));
-    fs.symlinkSync(path.join(root, "js"), path.join(host, "node_modules", "context-traits"));
-    const program = [
-      'import adaptations, { installAll, modules } from "./adaptations/index.js";',
-      'import { createRequire } from "node:module";',
-      'const required = createRequire(import.meta.url)("./adaptations");',
-      "const agent = { state: modules[0].STATE };",
-      "installAll(agent);",
-      "console.log(modules.length, adaptations.modules === modules, required.modules === modules);",
+    assert.equal(typeof other.option, "function");
+    assert.equal(sensed.option(), undefined);
+    assert.deepEqual(other.option(), { step: 1, expected: [60, 1, 4], observed: ["off the path"], reason: "state" });
+  } finally {
+    lanes.context.deactivate();
+  }
+  assert.deepEqual([sensed.calls, other.calls], [["steerLeft", "steerRight"], ["steerLeft"]]);
+  assert.equal(other.option, undefined);
+});
+
+// An option runs its steps synchronously and reads the state right after each: an async action
+// (or value hook) would hand back a promise before its work is done, and the option would
+// judge a state that has not changed yet (or a promise, always true). It is one TypeError.
+test("an action or worthContinuing that returns a promise is an error, not a step half-done", async () => {
+  const pending = [];
+  const agent = agentOn(lanes, {
+    steerLeft: async function () {
+      this.calls.push("steerLeft");
+      pending.push(new Promise((resolve) => setImmediate(resolve)));
+      await pending[pending.length - 1];
+      this.state = [60, 1, 4];
+    },
+  });
+  assert.throws(() => option(lanes, agent), {
+    name: "TypeError",
+    message:
+      "agent.steerLeft() returned a promise: an option runs its steps one after the other, " +
+      "synchronously, and reads agent.state right after each; give the agent synchronous methods",
+  });
+  assert.deepEqual(agent.calls, ["steerLeft"]);
+  assert.equal(lanes.context.isActive(), false);
+  for (const [label, hook] of [["async", async () => false], ["then", () => ({ then() {} })]]) {
+    const hooked = agentOn(lanes, { worthContinuing: hook });
+    assert.throws(() => option(lanes, hooked), {
+      name: "TypeError",
+      message: "agent.worthContinuing(\"steerRight\") returned a promise: return true or false, synchronously",
+    }, label);
+    assert.deepEqual(hooked.calls, ["steerLeft"], label);
+  }
+  await Promise.all(pending);
+});
+
+// Node reads a .js file as an ES module when the nearest package.json says "type": "module",
+// and a .mjs file always; the generated folder says it is CommonJS, so it loads there too, by
+// import or require, with its exports by name (Node reads them from the CommonJS source).
+for (const [label, pkg, main] of [
+  ['a package that says "type": "module"', { type: "module" }, "main.js"],
+  ["a .mjs file of a package with no type", {}, "main.mjs"],
+]) {
+  test(`the folder loads from an ES module: ${label}`, () => {
+    const host = fs.mkdtempSync(path.join(os.tmpdir(), "autocop-esm-"));
+    try {
+      fs.writeFileSync(path.join(host, "package.json"), JSON.stringify(pkg));
+      fs.cpSync(folder, path.join(host, "adaptations"), { recursive: true });
+      fs.mkdirSync(path.join(host, "node_modules"));
+      fs.symlinkSync(path.join(root, "js"), path.join(host, "node_modules", "context-traits"));
+      const program = [
+        'import adaptations, { installAll, uninstallAll, modules } from "./adaptations/index.js";',
+        "import { name, context, trait, STATE, ACTIONS, STEPS, install }",
+        '  from "./adaptations/context_60_0_1.js";',
+        'import { runSteps, frozenSteps } from "./adaptations/steps.js";',
+        'import { createRequire } from "node:module";',
+        'const required = createRequire(import.meta.url)("./adaptations");',
+        "const agent = { state: modules[0].STATE };",
+        "installAll(agent);",
+        "uninstallAll(agent);",
+        "console.log(modules.length, adaptations.modules === modules, required.modules === modules);",
+        "const lanes = modules.find((module) => module.name === name);",
+        "const named = { name, context, trait, STATE, ACTIONS, STEPS, install };",
+        "console.log(Object.entries(named).every(([key, value]) => lanes[key] === value));",
+        "console.log(typeof runSteps, typeof frozenSteps);",
+      ].join("\n");
+      fs.writeFileSync(path.join(host, main), program);
+      const ran = spawnSync(process.execPath, [main], { cwd: host, encoding: "utf8" });
+      assert.equal(ran.stderr, "");
+      assert.equal(ran.stdout, `${index.modules.length} true true\ntrue\nfunction function\n`);
+    } finally {
+      fs.rmSync(host, { recursive: true, force: true });
+    }
+  });
+}
+
+// A program requires the folder by its path from any working directory; through a symbolic
+// link Node loads the folder's real files (one module cache entry each) and looks for
+// context-traits from their real place up, so a link to a folder outside the program's package
+// finds none.
+test("the folder loads from any working directory, and through a symbolic link from its real place", () => {
+  const host = fs.realpathSync(fs.mkdtempSync(path.join(os.tmpdir(), "autocop-link-"))); // macOS: /tmp is a link
+  try {
+    const program = path.join(host, "program");
+    fs.mkdirSync(path.join(program, "node_modules"), { recursive: true });
+    fs.symlinkSync(path.join(root, "js"), path.join(program, "node_modules", "context-traits"));
+    fs.cpSync(folder, path.join(program, "generated", "adaptations"), { recursive: true });
+    fs.symlinkSync(path.join(program, "generated", "adaptations"), path.join(program, "adaptations"));
+    fs.cpSync(folder, path.join(host, "outside"), { recursive: true });
+    fs.symlinkSync(path.join(host, "outside"), path.join(program, "linked-outside"));
+    const check = [
+      `const linked = require(${JSON.stringify(path.join(program, "adaptations"))});`,
+      `const real = require(${JSON.stringify(path.join(program, "generated", "adaptations"))});`,
+      "console.log(linked.modules.length, linked === real);",
+      `require(${JSON.stringify(path.join(program, "linked-outside"))});`,
     ].join("\n");
-    fs.writeFileSync(path.join(host, "main.js"), program);
-    const ran = spawnSync(process.execPath, ["main.js"], {
-      cwd: host,
+    const ran = spawnSync(process.execPath, ["-e", check], {
+      cwd: os.tmpdir(),
       encoding: "utf8",
+      env: { ...process.env, NODE_PATH: "" },
     });
-    assert.equal(ran.stderr, "");
-    assert.equal(ran.stdout, `${index.modules.length} true true\n`);
+    assert.equal(ran.stdout, `${index.modules.length} true\n`);
+    assert.match(ran.stderr, /Error: Cannot find module 'context-traits'/);
+    assert.match(ran.stderr, new RegExp(`- ${path.join(host, "outside", "context_40_0_1.js")}`));
   } finally {
     fs.rmSync(host, { recursive: true, force: true });
   }

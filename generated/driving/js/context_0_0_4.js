@@ -41,7 +41,8 @@ const STEPS = frozenSteps([
   [[50, 0, 4], "speedUp"],
 ]);
 
-const Context_0_0_4 = new cop.Context({ name: "Context_0_0_4" });
+const NAME = "Context_0_0_4";
+const Context_0_0_4 = new cop.Context({ name: NAME });
 
 const BAContext_0_0_4 = Trait({
   option: function () {
@@ -55,7 +56,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_0_0_4",
+  name: NAME,
   context: Context_0_0_4,
   trait: BAContext_0_0_4,
   STATE,

@@ -39,7 +39,8 @@ const STEPS = frozenSteps([
   [[50, 0, 4], "speedUp"],
 ]);
 
-const Context_10_0_4 = new cop.Context({ name: "Context_10_0_4" });
+const NAME = "Context_10_0_4";
+const Context_10_0_4 = new cop.Context({ name: NAME });
 
 const BAContext_10_0_4 = Trait({
   option: function () {
@@ -53,7 +54,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_10_0_4",
+  name: NAME,
   context: Context_10_0_4,
   trait: BAContext_10_0_4,
   STATE,

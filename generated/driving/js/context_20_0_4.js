@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[50, 0, 4], "speedUp"],
 ]);
 
-const Context_20_0_4 = new cop.Context({ name: "Context_20_0_4" });
+const NAME = "Context_20_0_4";
+const Context_20_0_4 = new cop.Context({ name: NAME });
 
 const BAContext_20_0_4 = Trait({
   option: function () {
@@ -45,7 +46,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_20_0_4",
+  name: NAME,
   context: Context_20_0_4,
   trait: BAContext_20_0_4,
   STATE,

@@ -30,7 +30,8 @@ const STEPS = frozenSteps([
   [[50, 0, 4], "speedUp"],
 ]);
 
-const Context_30_0_4 = new cop.Context({ name: "Context_30_0_4" });
+const NAME = "Context_30_0_4";
+const Context_30_0_4 = new cop.Context({ name: NAME });
 
 const BAContext_30_0_4 = Trait({
   option: function () {
@@ -44,7 +45,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_30_0_4",
+  name: NAME,
   context: Context_30_0_4,
   trait: BAContext_30_0_4,
   STATE,

@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[60, 1, 4], "steerRight"],
 ]);
 
-const Context_50_0_2 = new cop.Context({ name: "Context_50_0_2" });
+const NAME = "Context_50_0_2";
+const Context_50_0_2 = new cop.Context({ name: NAME });
 
 const BAContext_50_0_2 = Trait({
   option: function () {
@@ -45,7 +46,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_50_0_2",
+  name: NAME,
   context: Context_50_0_2,
   trait: BAContext_50_0_2,
   STATE,

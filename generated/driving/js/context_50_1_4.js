@@ -29,7 +29,8 @@ const STEPS = frozenSteps([
   [[60, 1, 4], "steerRight"],
 ]);
 
-const Context_50_1_4 = new cop.Context({ name: "Context_50_1_4" });
+const NAME = "Context_50_1_4";
+const Context_50_1_4 = new cop.Context({ name: NAME });
 
 const BAContext_50_1_4 = Trait({
   option: function () {
@@ -43,7 +44,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_50_1_4",
+  name: NAME,
   context: Context_50_1_4,
   trait: BAContext_50_1_4,
   STATE,

@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[60, 1, 4], "steerRight"],
 ]);
 
-const Context_60_1_2 = new cop.Context({ name: "Context_60_1_2" });
+const NAME = "Context_60_1_2";
+const Context_60_1_2 = new cop.Context({ name: NAME });
 
 const BAContext_60_1_2 = Trait({
   option: function () {
@@ -45,7 +46,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_60_1_2",
+  name: NAME,
   context: Context_60_1_2,
   trait: BAContext_60_1_2,
   STATE,

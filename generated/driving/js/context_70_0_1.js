@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[60, 1, 4], "steerRight"],
 ]);
 
-const Context_70_0_1 = new cop.Context({ name: "Context_70_0_1" });
+const NAME = "Context_70_0_1";
+const Context_70_0_1 = new cop.Context({ name: NAME });
 
 const BAContext_70_0_1 = Trait({
   option: function () {
@@ -45,7 +46,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_70_0_1",
+  name: NAME,
   context: Context_70_0_1,
   trait: BAContext_70_0_1,
   STATE,

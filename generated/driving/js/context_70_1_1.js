@@ -29,7 +29,8 @@ const STEPS = frozenSteps([
   [[60, 1, 4], "steerRight"],
 ]);
 
-const Context_70_1_1 = new cop.Context({ name: "Context_70_1_1" });
+const NAME = "Context_70_1_1";
+const Context_70_1_1 = new cop.Context({ name: NAME });
 
 const BAContext_70_1_1 = Trait({
   option: function () {
@@ -43,7 +44,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_70_1_1",
+  name: NAME,
   context: Context_70_1_1,
   trait: BAContext_70_1_1,
   STATE,

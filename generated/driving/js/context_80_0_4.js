@@ -29,7 +29,8 @@ const STEPS = frozenSteps([
   [[70, 0, 4], "slowDown"],
 ]);
 
-const Context_80_0_4 = new cop.Context({ name: "Context_80_0_4" });
+const NAME = "Context_80_0_4";
+const Context_80_0_4 = new cop.Context({ name: NAME });
 
 const BAContext_80_0_4 = Trait({
   option: function () {
@@ -43,7 +44,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_80_0_4",
+  name: NAME,
   context: Context_80_0_4,
   trait: BAContext_80_0_4,
   STATE,

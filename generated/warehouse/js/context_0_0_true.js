@@ -41,7 +41,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_0_0_true = new cop.Context({ name: "Context_0_0_true" });
+const NAME = "Context_0_0_true";
+const Context_0_0_true = new cop.Context({ name: NAME });
 
 const BAContext_0_0_true = Trait({
   option: function () {
@@ -55,7 +56,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_0_0_true",
+  name: NAME,
   context: Context_0_0_true,
   trait: BAContext_0_0_true,
   STATE,

@@ -32,7 +32,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_0_1_true = new cop.Context({ name: "Context_0_1_true" });
+const NAME = "Context_0_1_true";
+const Context_0_1_true = new cop.Context({ name: NAME });
 
 const BAContext_0_1_true = Trait({
   option: function () {
@@ -46,7 +47,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_0_1_true",
+  name: NAME,
   context: Context_0_1_true,
   trait: BAContext_0_1_true,
   STATE,

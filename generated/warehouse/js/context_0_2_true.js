@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_0_2_true = new cop.Context({ name: "Context_0_2_true" });
+const NAME = "Context_0_2_true";
+const Context_0_2_true = new cop.Context({ name: NAME });
 
 const BAContext_0_2_true = Trait({
   option: function () {
@@ -45,7 +46,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_0_2_true",
+  name: NAME,
   context: Context_0_2_true,
   trait: BAContext_0_2_true,
   STATE,

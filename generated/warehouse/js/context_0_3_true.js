@@ -30,7 +30,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_0_3_true = new cop.Context({ name: "Context_0_3_true" });
+const NAME = "Context_0_3_true";
+const Context_0_3_true = new cop.Context({ name: NAME });
 
 const BAContext_0_3_true = Trait({
   option: function () {
@@ -44,7 +45,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_0_3_true",
+  name: NAME,
   context: Context_0_3_true,
   trait: BAContext_0_3_true,
   STATE,

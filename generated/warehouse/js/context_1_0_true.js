@@ -32,7 +32,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_1_0_true = new cop.Context({ name: "Context_1_0_true" });
+const NAME = "Context_1_0_true";
+const Context_1_0_true = new cop.Context({ name: NAME });
 
 const BAContext_1_0_true = Trait({
   option: function () {
@@ -46,7 +47,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_1_0_true",
+  name: NAME,
   context: Context_1_0_true,
   trait: BAContext_1_0_true,
   STATE,

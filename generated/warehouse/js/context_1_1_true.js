@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_1_1_true = new cop.Context({ name: "Context_1_1_true" });
+const NAME = "Context_1_1_true";
+const Context_1_1_true = new cop.Context({ name: NAME });
 
 const BAContext_1_1_true = Trait({
   option: function () {
@@ -45,7 +46,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_1_1_true",
+  name: NAME,
   context: Context_1_1_true,
   trait: BAContext_1_1_true,
   STATE,

@@ -41,7 +41,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_1_3_false = new cop.Context({ name: "Context_1_3_false" });
+const NAME = "Context_1_3_false";
+const Context_1_3_false = new cop.Context({ name: NAME });
 
 const BAContext_1_3_false = Trait({
   option: function () {
@@ -55,7 +56,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_1_3_false",
+  name: NAME,
   context: Context_1_3_false,
   trait: BAContext_1_3_false,
   STATE,

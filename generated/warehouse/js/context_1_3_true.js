@@ -29,7 +29,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_1_3_true = new cop.Context({ name: "Context_1_3_true" });
+const NAME = "Context_1_3_true";
+const Context_1_3_true = new cop.Context({ name: NAME });
 
 const BAContext_1_3_true = Trait({
   option: function () {
@@ -43,7 +44,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_1_3_true",
+  name: NAME,
   context: Context_1_3_true,
   trait: BAContext_1_3_true,
   STATE,

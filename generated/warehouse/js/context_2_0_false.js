@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_2_0_false = new cop.Context({ name: "Context_2_0_false" });
+const NAME = "Context_2_0_false";
+const Context_2_0_false = new cop.Context({ name: NAME });
 
 const BAContext_2_0_false = Trait({
   option: function () {
@@ -45,7 +46,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_2_0_false",
+  name: NAME,
   context: Context_2_0_false,
   trait: BAContext_2_0_false,
   STATE,

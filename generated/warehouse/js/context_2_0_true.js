@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_2_0_true = new cop.Context({ name: "Context_2_0_true" });
+const NAME = "Context_2_0_true";
+const Context_2_0_true = new cop.Context({ name: NAME });
 
 const BAContext_2_0_true = Trait({
   option: function () {
@@ -45,7 +46,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_2_0_true",
+  name: NAME,
   context: Context_2_0_true,
   trait: BAContext_2_0_true,
   STATE,

@@ -30,7 +30,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_2_1_false = new cop.Context({ name: "Context_2_1_false" });
+const NAME = "Context_2_1_false";
+const Context_2_1_false = new cop.Context({ name: NAME });
 
 const BAContext_2_1_false = Trait({
   option: function () {
@@ -44,7 +45,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_2_1_false",
+  name: NAME,
   context: Context_2_1_false,
   trait: BAContext_2_1_false,
   STATE,

@@ -30,7 +30,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_2_1_true = new cop.Context({ name: "Context_2_1_true" });
+const NAME = "Context_2_1_true";
+const Context_2_1_true = new cop.Context({ name: NAME });
 
 const BAContext_2_1_true = Trait({
   option: function () {
@@ -44,7 +45,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_2_1_true",
+  name: NAME,
   context: Context_2_1_true,
   trait: BAContext_2_1_true,
   STATE,

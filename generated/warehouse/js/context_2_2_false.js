@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_2_2_false = new cop.Context({ name: "Context_2_2_false" });
+const NAME = "Context_2_2_false";
+const Context_2_2_false = new cop.Context({ name: NAME });
 
 const BAContext_2_2_false = Trait({
   option: function () {
@@ -45,7 +46,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_2_2_false",
+  name: NAME,
   context: Context_2_2_false,
   trait: BAContext_2_2_false,
   STATE,

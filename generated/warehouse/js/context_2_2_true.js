@@ -29,7 +29,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_2_2_true = new cop.Context({ name: "Context_2_2_true" });
+const NAME = "Context_2_2_true";
+const Context_2_2_true = new cop.Context({ name: NAME });
 
 const BAContext_2_2_true = Trait({
   option: function () {
@@ -43,7 +44,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_2_2_true",
+  name: NAME,
   context: Context_2_2_true,
   trait: BAContext_2_2_true,
   STATE,

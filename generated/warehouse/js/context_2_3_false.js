@@ -32,7 +32,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_2_3_false = new cop.Context({ name: "Context_2_3_false" });
+const NAME = "Context_2_3_false";
+const Context_2_3_false = new cop.Context({ name: NAME });
 
 const BAContext_2_3_false = Trait({
   option: function () {
@@ -46,7 +47,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_2_3_false",
+  name: NAME,
   context: Context_2_3_false,
   trait: BAContext_2_3_false,
   STATE,

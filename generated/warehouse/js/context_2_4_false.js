@@ -41,7 +41,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_2_4_false = new cop.Context({ name: "Context_2_4_false" });
+const NAME = "Context_2_4_false";
+const Context_2_4_false = new cop.Context({ name: NAME });
 
 const BAContext_2_4_false = Trait({
   option: function () {
@@ -55,7 +56,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_2_4_false",
+  name: NAME,
   context: Context_2_4_false,
   trait: BAContext_2_4_false,
   STATE,

@@ -30,7 +30,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_3_0_false = new cop.Context({ name: "Context_3_0_false" });
+const NAME = "Context_3_0_false";
+const Context_3_0_false = new cop.Context({ name: NAME });
 
 const BAContext_3_0_false = Trait({
   option: function () {
@@ -44,7 +45,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_3_0_false",
+  name: NAME,
   context: Context_3_0_false,
   trait: BAContext_3_0_false,
   STATE,

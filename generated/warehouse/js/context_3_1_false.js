@@ -29,7 +29,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_3_1_false = new cop.Context({ name: "Context_3_1_false" });
+const NAME = "Context_3_1_false";
+const Context_3_1_false = new cop.Context({ name: NAME });
 
 const BAContext_3_1_false = Trait({
   option: function () {
@@ -43,7 +44,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_3_1_false",
+  name: NAME,
   context: Context_3_1_false,
   trait: BAContext_3_1_false,
   STATE,

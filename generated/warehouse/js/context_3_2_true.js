@@ -30,7 +30,8 @@ const STEPS = frozenSteps([
   [[2, 3, true], "pickup"],
 ]);
 
-const Context_3_2_true = new cop.Context({ name: "Context_3_2_true" });
+const NAME = "Context_3_2_true";
+const Context_3_2_true = new cop.Context({ name: NAME });
 
 const BAContext_3_2_true = Trait({
   option: function () {
@@ -44,7 +45,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_3_2_true",
+  name: NAME,
   context: Context_3_2_true,
   trait: BAContext_3_2_true,
   STATE,

@@ -31,7 +31,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_3_3_false = new cop.Context({ name: "Context_3_3_false" });
+const NAME = "Context_3_3_false";
+const Context_3_3_false = new cop.Context({ name: NAME });
 
 const BAContext_3_3_false = Trait({
   option: function () {
@@ -45,7 +46,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_3_3_false",
+  name: NAME,
   context: Context_3_3_false,
   trait: BAContext_3_3_false,
   STATE,

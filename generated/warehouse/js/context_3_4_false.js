@@ -32,7 +32,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_3_4_false = new cop.Context({ name: "Context_3_4_false" });
+const NAME = "Context_3_4_false";
+const Context_3_4_false = new cop.Context({ name: NAME });
 
 const BAContext_3_4_false = Trait({
   option: function () {
@@ -46,7 +47,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_3_4_false",
+  name: NAME,
   context: Context_3_4_false,
   trait: BAContext_3_4_false,
   STATE,

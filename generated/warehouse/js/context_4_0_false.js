@@ -29,7 +29,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_4_0_false = new cop.Context({ name: "Context_4_0_false" });
+const NAME = "Context_4_0_false";
+const Context_4_0_false = new cop.Context({ name: NAME });
 
 const BAContext_4_0_false = Trait({
   option: function () {
@@ -43,7 +44,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_4_0_false",
+  name: NAME,
   context: Context_4_0_false,
   trait: BAContext_4_0_false,
   STATE,

@@ -30,7 +30,8 @@ const STEPS = frozenSteps([
   [[4, 1, false], "dropoff"],
 ]);
 
-const Context_4_3_false = new cop.Context({ name: "Context_4_3_false" });
+const NAME = "Context_4_3_false";
+const Context_4_3_false = new cop.Context({ name: NAME });
 
 const BAContext_4_3_false = Trait({
   option: function () {
@@ -44,7 +45,7 @@ function install(agent) {
 }
 
 module.exports = {
-  name: "Context_4_3_false",
+  name: NAME,
   context: Context_4_3_false,
   trait: BAContext_4_3_false,
   STATE,
