@@ -132,8 +132,8 @@ def _caused_by_interrupt(exc: BaseException | None) -> bool:
 
 
 def _error_line(exc: Exception) -> str:
-    if isinstance(exc, AutocopError):
-        return _one_line(str(exc))
+    if isinstance(exc, AutocopError):  # autocop's own words, whose values are cut already
+        return _one_line(str(exc), limit=1000, keep_end=True)
     if isinstance(exc, OSError) and exc.filename is not None:
         return f"{exc.filename}: {exc.strerror or type(exc).__name__}"
     if isinstance(exc, OSError) and exc.errno in DISK_REFUSED:  # a write no output helper saw
@@ -176,9 +176,15 @@ def _raised_outside(exc: BaseException) -> Optional[str]:
     return f"{os.path.abspath(last.tb_frame.f_code.co_filename)}:{last.tb_lineno} in {last.tb_frame.f_code.co_name}"
 
 
-def _one_line(message: str, limit: int = 300) -> str:
+def _one_line(message: str, limit: int = 300, keep_end: bool = False) -> str:
+    """A message's first line, at most ``limit`` characters; ``keep_end``: cut in the middle,
+    keeping the end of one of autocop's errors (what to do) however long its paths are."""
     first = message.strip().splitlines()[0] if message.strip() else ""
-    return first if len(first) <= limit else first[: limit - 3] + "..."
+    if len(first) <= limit:
+        return first
+    if keep_end:
+        return first[: limit // 2 - 2] + " ... " + first[-(limit - limit // 2 - 3):]
+    return first[: limit - 3] + "..."
 
 
 _named_classes: list[str] = []  # the classes this command's line named (--sim package.module:Class)

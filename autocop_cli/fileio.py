@@ -1014,13 +1014,28 @@ def _manifest_of(folder: Path) -> tuple[Path, dict[str, Any], str] | None:
     return None
 
 
-def generated_for(module_folder: str | os.PathLike[str]) -> tuple[str, Path] | None:
-    """(the simulator a folder of modules was generated for, its manifest), as the manifest's
-    ``sim`` names it; None for a folder without a manifest or one written before the field."""
+class GeneratedBy(NamedTuple):
+    """What a folder of modules' manifest says of the command that wrote it."""
+
+    manifest: Path
+    sim: str | None  # the simulator the modules were generated for; None before the field
+    command: str | None  # the command of its provenance ("generate", "online")
+    inputs: dict[str, str]  # each input file's name -> its sha256, as the provenance lists them
+
+
+def generated_by(module_folder: str | os.PathLike[str]) -> GeneratedBy | None:
+    """The manifest of a folder of modules, as ``GeneratedBy``; None for a folder without one."""
     found = _manifest_of(Path(module_folder))
-    if found is None or not isinstance(found[1].get("sim"), str):
+    if found is None:
         return None
-    return found[1]["sim"], found[0]
+    path, document = found[0], found[1]
+    origin = document.get("provenance")
+    origin = origin if isinstance(origin, dict) else {}
+    command = origin.get("command")
+    inputs = {entry["file"]: entry["sha256"] for entry in origin.get("inputs") or ()
+              if isinstance(entry, dict) and isinstance(entry.get("file"), str)
+              and isinstance(entry.get("sha256"), str)}
+    return GeneratedBy(path, document.get("sim"), command if isinstance(command, str) else None, inputs)
 
 
 def _read_manifest(path: Path) -> dict[str, Any]:

@@ -323,6 +323,21 @@ def test_a_folder_without_adaptations_says_the_atomic_policy_runs_alone_and_whos
     assert with_modules.returncode == 0 and "no adaptation loaded" not in with_modules.stderr
 
 
+def test_an_error_naming_long_paths_keeps_its_end(tmp_path, capsys):
+    """An error line was cut at 300 characters: with a deep folder, what to do (the end of the
+    line) was lost. autocop's own errors are cut in the middle only past 1000 characters."""
+    from test_user_environment import autocop
+
+    deep = tmp_path.joinpath(*["d" * 120] * 4, "missing")
+    status, err = autocop(capsys, "run", "--adaptations", str(deep), "--decisions", "1")
+    assert (status, err) == (1, f"error: {deep}: no such folder of generated adaptations\n")
+    deeper = tmp_path.joinpath(*["d" * 200] * 6, "missing")
+    status, err = autocop(capsys, "run", "--adaptations", str(deeper), "--decisions", "1")
+    assert status == 1 and len(err) == len("error: ") + 1000 + 1
+    assert err.startswith(f"error: {tmp_path}") and " ... " in err
+    assert err.endswith("/missing: no such folder of generated adaptations\n")
+
+
 def test_ctrl_c_says_interrupted_exits_130_and_writes_nothing(tmp_path):
     """typer turned Ctrl-C into a silent exit 130, so a command stopped by the user said nothing
     (the handler that prints "interrupted" never ran)."""

@@ -815,3 +815,34 @@ def test_a_folder_generated_for_another_simulator_than_the_qtable_is_refused(tmp
     (folder / "py" / "manifest.json").write_text(json.dumps(manifest))
     with pytest.raises(AutocopError, match="field 'sim': expected the name of the simulator the modules were generated for, got 7"):
         run(None, folder, decisions=10)
+
+
+def test_modules_not_generated_again_after_learning_again_are_refused(tmp_path, capsys):
+    """learn writes adaptations.yaml and qtable.json again; modules generated from the previous
+    adaptations.yaml ran with the new Q-table's atomic policy without a word. Their manifest
+    names the adaptations file they were generated from (its sha256), and run and evaluate
+    refuse them while another file of that name lies beside them."""
+    import shutil
+
+    from test_user_environment import autocop
+
+    root = Path(__file__).resolve().parent.parent
+    folder = tmp_path / "driving"
+    shutil.copytree(root / "generated" / "driving", folder)
+    adaptations = folder / "adaptations.yaml"
+    assert autocop(capsys, "learn", str(folder / "options.yaml"), "--sim", "driving", "-o", str(adaptations),
+                   "--seed", "1", "--decisions", "2000", "-q")[0] == 0
+    expected = (f"error: {folder / 'py'}: generated from another adaptations.yaml than {adaptations} (its "
+                f"manifest.json says): learned again since? generate the modules again (autocop generate "
+                f"{adaptations} --lang py)\n")
+    for command in (("run", "--decisions", "10"), ("evaluate", "--seeds", "2", "--decisions", "10")):
+        status, err = autocop(capsys, *command, "--adaptations", str(folder))
+        assert (status, err) == (1, expected), command
+    assert autocop(capsys, "generate", str(adaptations), "--lang", "py", "-q")[0] == 0
+    assert run(None, folder, decisions=10).decisions == 10
+
+    # Copied without the adaptations file, the folder of modules is not compared with anything.
+    alone = tmp_path / "alone"
+    (alone / "py").parent.mkdir()
+    shutil.copytree(folder / "py", alone / "py")
+    assert run(None, alone / "py", decisions=10, qtable=folder / "qtable.json").decisions == 10

@@ -43,7 +43,7 @@ from autocop_cli.agent import LONG_EPISODE, AtomicAgent, QParams, QTable, agent_
 from autocop_cli.errors import AutocopError, warn
 from autocop_cli.execution import NOT_WORTH_IT, Interruption
 from autocop_cli.fileio import (
-    atomic_write_text, check_generation_of, dump_json, generated_for, provenance, recorded_max_ticks, sha256_file,
+    atomic_write_text, check_generation_of, dump_json, generated_by, provenance, recorded_max_ticks, sha256_file,
 )
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, LoadedAdaptation, ReloadEvent
@@ -242,18 +242,31 @@ def module_folder(adaptations_dir: str | os.PathLike[str]) -> Path:
 
 
 def check_generated_for(folder: Path, table: QTable, qtable_path: Path) -> None:
-    """Refuse a folder of modules generated for another simulator than the one the Q-table was
-    learned on (as their manifest and the Q-table name them): the modules of one environment
-    can load and run on another with the same actions and states (FrozenLake's on
-    CliffWalking), and a wrong ``--qtable`` would then go unnoticed."""
-    found = generated_for(folder)
-    learned_on = (table.sim or {}).get("sim")
-    if found is None or learned_on is None or found[0] == learned_on:
+    """Refuse a folder of modules that is not of the Q-table's learning run, as far as their
+    manifest says: generated for another simulator than the one the Q-table was learned on (the
+    modules of one environment can load and run on another with the same actions and states,
+    FrozenLake's on CliffWalking, and a wrong ``--qtable`` would then go unnoticed), or
+    generated from another adaptations file than the one of that name beside the folder (``learn``
+    wrote it again, with its Q-table, and the modules were not generated again: the run would mix
+    the adaptations of one learning run with the atomic policy of another)."""
+    found = generated_by(folder)
+    if found is None:
         return
-    raise AutocopError(
-        f"{folder}: generated for the simulator '{found[0]}' (its {found[1].name}), but the Q-table {qtable_path} "
-        f"was learned on '{learned_on}': give the one learned with these adaptations (--qtable)"
-    )
+    learned_on = (table.sim or {}).get("sim")
+    if found.sim is not None and learned_on is not None and found.sim != learned_on:
+        raise AutocopError(
+            f"{folder}: generated for the simulator '{found.sim}' (its {found.manifest.name}), but the Q-table "
+            f"{qtable_path} was learned on '{learned_on}': give the one learned with these adaptations (--qtable)"
+        )
+    if found.command != "generate":  # an online run's folder is checked whole by its own manifest
+        return
+    for name, recorded in found.inputs.items():  # generate's one input: the adaptations file
+        beside = folder.parent / name
+        if beside.is_file() and sha256_file(beside) != recorded:
+            raise AutocopError(
+                f"{folder}: generated from another {name} than {beside} (its {found.manifest.name} says): "
+                f"learned again since? generate the modules again (autocop generate {beside} --lang py)"
+            )
 
 
 REGIMES = ("final", "scheduled")
