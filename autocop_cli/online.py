@@ -752,7 +752,9 @@ class _ModuleWriter:
         self.index_stale = False  # a module was removed by forget(): the index still lists it
 
     def prepare(self) -> None:
-        """An empty folder of modules; a folder autocop did not generate is never replaced."""
+        """An empty folder of modules; a folder autocop did not generate is never replaced, nor
+        are the files of ``OUT`` that an online run did not write (``_check_takeover``)."""
+        _check_takeover(self.out)
         folder = self.folder
         if folder.exists():
             if not folder.is_dir():
@@ -854,6 +856,27 @@ class _ModuleWriter:
         if name is not None:
             self._remove(name)
             self.index_stale = True  # the next manifest's index lists what stays
+
+
+def _check_takeover(out: Path) -> None:
+    """Refuse an ``OUT`` that holds a file a new run would replace (the trace, the learned files,
+    the checkpoint, the manifest) unless it is an earlier online run's folder, as its manifest
+    says: ``online -o .`` in a project must not overwrite the options.yaml, adaptations.yaml and
+    qtable.json of ``mine`` and ``learn``, nor a ``generate`` folder's manifest."""
+    found = [name for name in (*RUN_FILES, MANIFEST) if os.path.lexists(out / name)]
+    if not found:
+        return
+    try:
+        document = parse_document(out / MANIFEST, read_text(out / MANIFEST))
+    except AutocopError:
+        document = None
+    provenance_ = document.get("provenance") if isinstance(document, dict) else None
+    if isinstance(provenance_, dict) and provenance_.get("command") == "online":
+        return
+    raise AutocopError(
+        f"{out}: holds {found[0]}, which an online run did not write (no {MANIFEST} of one): a run "
+        "would replace it; give -o/--out a new folder, or an earlier online run's"
+    )
 
 
 def _closure(start: Iterable[str], following: Callable[[str], Iterable[str] | None]) -> set[str]:
