@@ -205,7 +205,7 @@ def test_cli_online_and_its_errors(tmp_path: Path) -> None:
     assert refused.exit_code != 0 and (mine / "py" / "keep.py").exists()
 
 
-def test_online_does_not_overwrite_the_files_of_mine_and_learn_in_its_out_folder(tmp_path: Path) -> None:
+def test_online_leaves_the_files_of_mine_and_learn_in_its_out_folder(tmp_path: Path) -> None:
     """`online -o .` in a folder holding `mine`'s and `learn`'s files (options.yaml,
     adaptations.yaml, qtable.json) replaced them without a word; they are not an online run's,
     so the run is refused, naming one, and the folder is left as it was. An earlier online run's
@@ -216,14 +216,15 @@ def test_online_does_not_overwrite_the_files_of_mine_and_learn_in_its_out_folder
     for name in ("options.yaml", "adaptations.yaml", "qtable.json"):
         (project / name).write_text(f"mine: {name}\n")
     before = {p.name: p.read_bytes() for p in project.iterdir()}
-    refused = runner.invoke(app, ["online", "--sim", "driving", "--ticks", "100", "-o", str(project)])
+    new_run = ["online", "--sim", "driving", "--ticks", "100", "-q", "-o"]
+    refused = runner.invoke(app, [*new_run, str(project)])
     assert refused.exit_code == 1
     message = str(refused.exception) + refused.output
     assert "holds options.yaml, which an online run did not write" in message
     assert {p.name: p.read_bytes() for p in project.iterdir()} == before
     run = tmp_path / "run"
     for _ in range(2):  # a new run over an earlier online run's folder
-        ok = runner.invoke(app, ["online", "--sim", "driving", "--ticks", "100", "-o", str(run), "-q"])
+        ok = runner.invoke(app, [*new_run, str(run)])
         assert ok.exit_code == 0, ok.output
 
 
