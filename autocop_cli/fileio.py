@@ -914,6 +914,7 @@ def load_plain(path: str | os.PathLike[str], schema: str, older: tuple[str, ...]
 
 def _schema_document(where: str, text: str, schema: str, older: tuple[str, ...] = ()) -> dict[str, Any]:
     """``text`` parsed strictly, checked to be a mapping whose ``schema`` is ``schema@1`` (or one of ``older``)."""
+    _check_lines_schema(where, text, schema, older)
     generic = parse_document(where, text)
     if not isinstance(generic, dict):
         raise InputError(where, f"an {schema} document (a mapping)", got=_kind_of(generic))
@@ -921,6 +922,21 @@ def _schema_document(where: str, text: str, schema: str, older: tuple[str, ...] 
     if found != f"{schema}@1" and found not in older:
         raise InputError(where, f"'{schema}@1'", line=line_of(where, ("schema",)), field="schema", got=found)
     return generic
+
+
+def _check_lines_schema(where: str, text: str, schema: str, older: tuple[str, ...] = ()) -> None:
+    """A JSON Lines file of another schema (a trace, where options or a Q-table are expected)
+    is refused by the ``schema`` of its first line, not by the YAML parse of its second."""
+    first, newline, rest = text.partition("\n")
+    if not newline or not rest.strip() or not first.lstrip().startswith("{"):
+        return
+    try:
+        head = json.loads(first)
+    except ValueError:
+        return  # not one JSON object a line (autocop's own layout is one field a line)
+    found = head.get("schema") if isinstance(head, dict) else None
+    if isinstance(found, str) and found != f"{schema}@1" and found not in older:
+        raise InputError(where, f"'{schema}@1'", line=1, field="schema", got=found)
 
 
 def load_document(
@@ -949,6 +965,7 @@ def load_document(
             if machine is not None and typed.schema == f"{schema}@1" and machine(typed) == text.encode("utf-8"):
                 return Document(where, typed)
     if len(text) > MAX_GENERIC_BYTES:  # too large for the generic parse
+        _check_lines_schema(where, text, schema)
         if problem is not None:
             raise _decoding_error(where, text, problem)
         raise InputError(where, f"the layout autocop writes (a file over {MAX_GENERIC_BYTES >> 20} MiB is read in no other)")

@@ -190,6 +190,25 @@ def test_utf16_and_byte_order_marks_are_named(tmp_path):
         read_config(path)
 
 
+@pytest.mark.parametrize("args, expected", [
+    (["learn", "t.jsonl"], "autocop/options@1"),
+    (["generate", "t.jsonl", "--lang", "py"], "autocop/adaptations@1"),
+    (["run", "--adaptations", ".", "--qtable", "t.jsonl", "--decisions", "1"], "autocop/qtable@1"),
+    (["report", "t.jsonl"], "autocop/evaluation@1"),
+])
+def test_a_trace_given_for_a_document_is_named_by_its_schema(tmp_path, capsys, monkeypatch, args, expected):
+    """A trace (JSON Lines) given where a YAML or JSON document is expected was refused by the
+    YAML parse of its second line (`t.jsonl:2: expected valid YAML or JSON, got did not find
+    expected <document start>`); its first line's schema names what it is."""
+    monkeypatch.chdir(tmp_path)
+    trace_file(tmp_path / "t.jsonl", "driving", {})
+    status, lines = run_autocop(capsys, *args)
+    assert status == 1 and lines == [
+        f"error: t.jsonl:1: field 'schema': expected '{expected}', got 'autocop/trace@1'"
+    ], lines
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["t.jsonl"]
+
+
 def adaptation_with_state(state: list) -> dict:
     context = "Context_" + "_".join(map(str, state))
     return {"schema": "autocop/adaptations@1", "actions": ["straight"], "sim": None, "adaptations": [
