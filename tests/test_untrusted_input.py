@@ -196,7 +196,9 @@ def test_utf16_and_byte_order_marks_are_named(tmp_path):
     (["run", "--adaptations", ".", "--qtable", "t.jsonl", "--decisions", "1"], "autocop/qtable@1"),
     (["report", "t.jsonl"], "autocop/evaluation@1"),
 ])
-def test_a_trace_given_for_a_document_is_named_by_its_schema(tmp_path, capsys, monkeypatch, args, expected):
+def test_a_trace_given_for_a_document_is_named_by_its_schema(
+    tmp_path, capsys, monkeypatch, args, expected
+):
     """A trace (JSON Lines) given where a YAML or JSON document is expected was refused by the
     YAML parse of its second line (`t.jsonl:2: expected valid YAML or JSON, got did not find
     expected <document start>`); its first line's schema names what it is."""
