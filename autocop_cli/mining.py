@@ -598,6 +598,9 @@ def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False
             )
             if not matches:
                 raise AutocopError(f"{text}: a folder with no trace file in it (.jsonl or .csv, or either .gz)")
+        elif not mapped and not os.path.lexists(text) and not _named_as_trace(Path(text)):
+            # a mistyped folder (or a file without its suffix), not a format to name
+            raise AutocopError(f"{text}: no such file or folder")
         else:
             matches = [Path(text)]
         for path in matches:
