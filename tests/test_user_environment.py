@@ -886,3 +886,22 @@ def test_a_folder_of_learned_adaptations_not_generated_yet_is_refused_not_import
     assert autocop(capsys, "run", "--adaptations", ".", "--decisions", "10") == (1, expected)
     assert autocop(capsys, "evaluate", "--adaptations", ".", "--seeds", "2", "--episodes", "2") == (1, expected)
     assert not (tmp_path / "imported").exists()
+
+
+def test_a_file_or_a_javascript_folder_given_as_adaptations_is_refused(tmp_path, monkeypatch, capsys):
+    """``run --adaptations generated/driving/adaptations.yaml`` said "no such folder" of a file
+    that is there, and ``--adaptations generated/driving/js`` ran the atomic policy alone with a
+    warning (``evaluate``: both arms the same) as if the folder were empty: the modules are
+    JavaScript, which the Python runtime does not load."""
+    shutil.copytree(ROOT / "generated" / "driving", tmp_path / "driving")
+    monkeypatch.chdir(tmp_path)
+    for given, expected in (
+        ("driving/adaptations.yaml",
+         "driving/adaptations.yaml: expected a folder of generated adaptations, got a file"),
+        ("driving/js", "driving/js: JavaScript modules (index.js), which the Python runtime "
+                       "does not load: give the folder of the --lang py modules"),
+    ):
+        error = (1, f"error: {expected}\n")
+        assert autocop(capsys, "run", "--adaptations", given, "--decisions", "10") == error
+        evaluate = ["evaluate", "--adaptations", given, "--seeds", "2", "--decisions", "10"]
+        assert autocop(capsys, *evaluate) == error

@@ -231,6 +231,8 @@ def module_folder(adaptations_dir: str | os.PathLike[str]) -> Path:
     (a folder of modules). A folder of ``learn``'s outputs whose modules were not generated yet
     is an error: taken for a folder of modules, its scripts would be imported as adaptations."""
     folder = Path(adaptations_dir)
+    if folder.is_file():  # adaptations.yaml, say
+        raise AutocopError(f"{folder}: expected a folder of generated adaptations, got a file")
     if not folder.is_dir():
         raise AutocopError(f"{folder}: no such folder of generated adaptations")
     if (folder / "py").is_dir():
@@ -238,6 +240,9 @@ def module_folder(adaptations_dir: str | os.PathLike[str]) -> Path:
     if (folder / "adaptations.yaml").is_file():
         raise AutocopError(f"{folder}: no generated Python modules ({folder / 'py'}): generate them first "
                            f"(autocop generate {folder / 'adaptations.yaml'} --lang py)")
+    if (folder / "index.js").is_file() and not any(folder.glob("*.py")):  # generated/driving/js
+        raise AutocopError(f"{folder}: JavaScript modules (index.js), which the Python runtime "
+                           "does not load: give the folder of the --lang py modules")
     return folder
 
 
