@@ -888,7 +888,7 @@ def test_a_folder_of_learned_adaptations_not_generated_yet_is_refused_not_import
     assert not (tmp_path / "imported").exists()
 
 
-def test_a_file_or_a_javascript_folder_given_as_adaptations_is_refused(tmp_path, monkeypatch, capsys):
+def test_a_file_or_a_javascript_folder_as_adaptations_is_refused(tmp_path, monkeypatch, capsys):
     """``run --adaptations generated/driving/adaptations.yaml`` said "no such folder" of a file
     that is there, and ``--adaptations generated/driving/js`` ran the atomic policy alone with a
     warning (``evaluate``: both arms the same) as if the folder were empty: the modules are
