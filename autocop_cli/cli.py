@@ -299,7 +299,11 @@ def record_command(
     seed: int = typer.Option(0, "--seed", min=0, help="Seed of the simulator and the agent: the same seed gives the same trace, byte for byte."),
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="The trace to write: .jsonl or .csv (- for standard output, JSONL) (required)."),
     old_output: Optional[Path] = _OLD_OUTPUT,
-    config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults, e.g. 'speed_limit: 80' or 'packages: [[2, 3], [0, 4]]'."),
+    config: Optional[Path] = typer.Option(
+        None, "--config", metavar="YAML",
+        help="A YAML file of simulator parameters overriding the defaults, e.g. one holding "
+        "'speed_limit: 80' or 'packages: [[2, 3], [0, 4]]'.",
+    ),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Also write the learned atomic Q-table (JSON), the baseline of 'autocop evaluate'."),
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (for environments without a time limit)."),
     alpha: Optional[float] = _ALPHA,
@@ -467,7 +471,11 @@ def learn_command(
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="Where to write the adaptations (- for standard output) [default: adaptations.yaml]."),
     old_output: Optional[Path] = _OLD_OUTPUT,
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Where to write the learned Q-table (atomic and option values) [default: qtable.json beside the adaptations]."),
-    config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the recorded ones, e.g. 'speed_limit: 80'."),
+    config: Optional[Path] = typer.Option(
+        None, "--config", metavar="YAML",
+        help="A YAML file of simulator parameters overriding the recorded ones, e.g. one "
+        "holding 'speed_limit: 80'.",
+    ),
     decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units: an atomic action pays it every tick, an option once [default: the simulator's, docs/decision-cost.md; 0 for others]."),
     select: str = typer.Option("best-value", "--select", metavar="best-value|tolerance|best-option", help="best-value: a state gets an adaptation when its best option has the highest value of the state; tolerance: within --tolerance of its best atomic action; best-option: the best option of every state that has one (the authors' prototype)."),
     tolerance: Optional[float] = typer.Option(None, "--tolerance", min=0.0, help="The selection margin, as a fraction of the table's largest |atomic Q|: how far below the best atomic value an option may be with --select tolerance, and below which an option's next action stops it while learning and in the gate (docs/interruption.md) [default: the catalog's for the simulator, else 0.05]."),
@@ -590,7 +598,11 @@ def run_command(
     seed: int = typer.Option(0, "--seed", min=0, help="Seed of the simulator's traffic and of the policy's exploration."),
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Also write the figures of the run as JSON (schema autocop/run@1; - for standard output)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table [default: DIR/qtable.json or DIR/../qtable.json]."),
-    config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
+    config: Optional[Path] = typer.Option(
+        None, "--config", metavar="YAML",
+        help="A YAML file of simulator parameters over the defaults [default: those the "
+        "Q-table was learned with].",
+    ),
     check_every: Optional[int] = typer.Option(None, "--check-every", min=0, help="Look for changed, new or removed modules every N decisions (0: never) [default: every 500, less often where a check would take over a twentieth of the run: a folder of thousands of modules]."),
     import_timeout: float = typer.Option(5.0, "--import-timeout", min=0.01, metavar="SECONDS", help="A new or changed module is first imported in a child process; one that takes longer is refused."),
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run every adaptation to its end, open-loop, even where the world leaves its path."),
@@ -639,7 +651,11 @@ def evaluate_command(
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Episodes per run [default: the catalog's budget, else 600 for an episodic task]."),
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1; - for standard output)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table, used by both arms [default: DIR/qtable.json or DIR/../qtable.json]."),
-    config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters over the defaults [default: those the Q-table was learned with]."),
+    config: Optional[Path] = typer.Option(
+        None, "--config", metavar="YAML",
+        help="A YAML file of simulator parameters over the defaults [default: those the "
+        "Q-table was learned with].",
+    ),
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run every adaptation to its end, open-loop (to compare with the interrupting default)."),
     max_ticks: Optional[int] = _RUN_MAX_TICKS,
     regime: str = _REGIME,
@@ -728,7 +744,10 @@ def online_command(
     change: Optional[list[str]] = typer.Option(None, "--change", metavar="TICK:PARAM=VALUE", help="Change a simulator parameter at a tick, e.g. 20000:speed_limit=50 (repeat for several)."),
     timeline: Optional[Path] = typer.Option(None, "--timeline", metavar="FILE", help="Write per batch the tick, the metrics per 1000 ticks and the adaptations created, replaced or withdrawn (.jsonl or .csv)."),
     seed: int = typer.Option(0, "--seed", min=0, help="Seed of the simulator and of the learner: the same seed gives the same files, byte for byte."),
-    config: Optional[Path] = typer.Option(None, "--config", metavar="YAML", help="Simulator parameters overriding the defaults."),
+    config: Optional[Path] = typer.Option(
+        None, "--config", metavar="YAML",
+        help="A YAML file of simulator parameters overriding the defaults.",
+    ),
     epsilon: Optional[float] = typer.Option(None, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force [default: the catalog's for the simulator, else 0.2]."),
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run adaptations and tried options to their end, open-loop, and generate open-loop modules."),
     decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units, as in 'autocop learn' [default: the simulator's]."),

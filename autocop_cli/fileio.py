@@ -865,6 +865,9 @@ class Document:
 def read_config(path: str | os.PathLike[str]) -> dict[str, Any]:
     """A ``--config`` file: a YAML mapping of parameter names to values, read strictly
     (``{}`` for an empty file)."""
+    if ":" in str(path) and not os.path.lexists(path):  # --config 'speed_limit: 80'
+        raise AutocopError(f"{path}: no such file (--config names a YAML file of parameters, not "
+                           "the parameters themselves: write them into a file)")
     values = parse_document(path, read_text(path))
     if values is None:
         return {}

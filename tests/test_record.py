@@ -196,6 +196,9 @@ def test_cli_records_and_prints_a_summary(tmp_path):
         (["--sim", "driving", "--steps", "5", "--episodes", "5"], "one budget"),
         (["--sim", "gymnasium:CartPole-v1", "--steps", "5"], "expected a Discrete observation space"),
         (["--sim", "driving", "--steps", "5", "--config", "CONFIG"], "field 'speed_limit'"),
+        # the parameters themselves, as the help's example reads: named as such, not just missing
+        (["--sim", "driving", "--steps", "5", "--config", "speed_limit: 80"],
+         "speed_limit: 80: no such file (--config names a YAML file of parameters, not the"),
         (["--sim", "gymnasium:CliffWalkingSlippery-v1"], "the catalog has no budget for gymnasium:CliffWalkingSlippery-v1"),
         (["--sim", "driving", "--steps", "5", "--goal", "g=terminated"], "driving defines its own goals"),
         (["--sim", "gymnasium:Taxi-v4", "--steps", "5", "--goal", "g=passenger > pickup"], "cannot compare a number with a text"),
