@@ -110,6 +110,25 @@ def test_the_ellipsis_stands_for_any_text_and_nothing_else_is_loose() -> None:
     assert not matches("656 options", "655 options")
 
 
+def test_the_adaptation_learn_md_quotes_is_the_one_its_example_writes(tmp_path: Path) -> None:
+    """learn.md quotes an entry of adaptations.yaml in prose (no shown output checks it): it
+    said q 3.677 and best_atomic_q 2.462 where its own example writes 3.726 and 3.213."""
+    import json
+
+    import yaml
+
+    page = ROOT / "docs" / "commands" / "learn.md"
+    quoted = re.search(r"`(\{context: Context_60_0_1,.*?\})`", page.read_text(encoding="utf-8"), re.DOTALL)
+    assert quoted is not None, "learn.md no longer quotes the adaptation of (60, 0, 1)"
+    folder = scratch(tmp_path)
+    for example in examples(page):
+        run(example.command, folder)
+    written = json.loads((folder / "adaptations.yaml").read_text(encoding="utf-8"))["adaptations"]
+    entry = next(a for a in written if a["context"] == "Context_60_0_1")
+    rounded = {**entry, "q": round(entry["q"], 3), "best_atomic_q": round(entry["best_atomic_q"], 3)}
+    assert yaml.safe_load(" ".join(quoted.group(1).split())) == rounded
+
+
 def simulators_doc() -> str:
     from autocop_cli.sims import driving, warehouse
 
