@@ -118,14 +118,15 @@ def test_the_adaptation_learn_md_quotes_is_the_one_its_example_writes(tmp_path: 
     import yaml
 
     page = ROOT / "docs" / "commands" / "learn.md"
-    quoted = re.search(r"`(\{context: Context_60_0_1,.*?\})`", page.read_text(encoding="utf-8"), re.DOTALL)
+    text = page.read_text(encoding="utf-8")
+    quoted = re.search(r"`(\{context: Context_60_0_1,.*?\})`", text, re.DOTALL)
     assert quoted is not None, "learn.md no longer quotes the adaptation of (60, 0, 1)"
     folder = scratch(tmp_path)
     for example in examples(page):
         run(example.command, folder)
     written = json.loads((folder / "adaptations.yaml").read_text(encoding="utf-8"))["adaptations"]
     entry = next(a for a in written if a["context"] == "Context_60_0_1")
-    rounded = {**entry, "q": round(entry["q"], 3), "best_atomic_q": round(entry["best_atomic_q"], 3)}
+    rounded = {**entry, **{key: round(entry[key], 3) for key in ("q", "best_atomic_q")}}
     assert yaml.safe_load(" ".join(quoted.group(1).split())) == rounded
 
 
