@@ -110,6 +110,33 @@ def test_the_ellipsis_stands_for_any_text_and_nothing_else_is_loose() -> None:
     assert not matches("656 options", "655 options")
 
 
+def synopsis(page: Path) -> str:
+    """The first fenced block of a command's page: its usage lines."""
+    return page.read_text(encoding="utf-8").split("```")[1]
+
+
+COMMAND_PAGES = sorted(p for p in (ROOT / "docs/commands").glob("*.md") if p.name != "README.md")
+
+
+@pytest.mark.parametrize("page", COMMAND_PAGES, ids=lambda p: p.stem)
+def test_the_synopsis_of_a_command_page_names_every_option_of_its_help(page: Path) -> None:
+    """generate.md's usage line left out --sim, which its own prose uses (`generate
+    adaptations.yaml --lang py --sim thermo:Thermostat`)."""
+    import typer
+
+    from autocop_cli.cli import app
+
+    command = typer.main.get_command(app).commands[page.stem]
+    usage = synopsis(page)
+    missing = [
+        "/".join(option.opts) for option in command.params
+        if option.param_type_name == "option" and not option.hidden
+        and not any(re.search(rf"(?<![\w-]){re.escape(o)}(?![\w-])", usage)
+                    for o in (*option.opts, *option.secondary_opts))
+    ]
+    assert not missing, f"{page.relative_to(ROOT)}: the usage lines do not name {missing}"
+
+
 def test_the_adaptation_learn_md_quotes_is_the_one_its_example_writes(tmp_path: Path) -> None:
     """learn.md quotes an entry of adaptations.yaml in prose (no shown output checks it): it
     said q 3.677 and best_atomic_q 2.462 where its own example writes 3.726 and 3.213."""
