@@ -222,6 +222,21 @@ def test_a_bad_evaluation_is_one_error_line(tmp_path):
     assert not (tmp_path / "report").exists()
 
 
+def test_a_sweep_given_as_the_evaluation_says_where_it_goes(tmp_path):
+    """`report sweep.json` (what `evaluate --decision-costs ... --json` wrote) said only that
+    it expected an evaluation; it now says a sweep is drawn from --sweep."""
+    sweep = tmp_path / "sweep.json"
+    sweep.write_text(json.dumps({"schema": "autocop/sweep@1", "sim": {"sim": "driving"}, "rows": []}))
+    result = subprocess.run([sys.executable, "-m", "autocop_cli", "report", str(sweep)],
+                            capture_output=True, text=True)
+    assert result.returncode == 1
+    assert result.stderr == (
+        f"error: {sweep}:1: field 'schema': expected 'autocop/evaluation@1' (a sweep is drawn from "
+        "--sweep FILE, beside an evaluation), got 'autocop/sweep@1'\n"
+    )
+    assert not (tmp_path / "report").exists()
+
+
 def test_grid_worlds_draw_each_option_as_the_path_it_is_meant_to_take():
     warehouse = grid_world("warehouse", {"size": 5, "walls": [[1, 1]], "desk": [4, 1], "packages": [[2, 3]]})
     # east into the wall stays put, then south twice; pickup does not move

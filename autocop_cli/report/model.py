@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from autocop_cli.errors import InputError
-from autocop_cli.fileio import load_plain
+from autocop_cli.fileio import line_of, load_plain
 
 ARM_LABELS = {"atomic": "atomic", "autocop": "Auto-COP"}
 SWEEP_KEYS = ("decision_costs", "sweep")  # where an evaluation keeps its sweep of decision costs
@@ -135,7 +135,12 @@ class ReportModel:
 
 def read_evaluation(path: str | os.PathLike[str]) -> Evaluation:
     where = str(path)
-    document = load_plain(path, "autocop/evaluation")
+    sweeps = ("autocop/sweep@1", "autocop/decision-costs@1")
+    document = load_plain(path, "autocop/evaluation", older=sweeps)
+    if document["schema"] in sweeps:  # evaluate --decision-costs/--sweep --json FILE
+        raise InputError(where, "'autocop/evaluation@1' (a sweep is drawn from --sweep FILE, beside an "
+                         "evaluation)", line=line_of(where, ("schema",)), field="schema",
+                         got=document["schema"])
     sim = document.get("sim")
     if not isinstance(sim, dict) or not isinstance(sim.get("sim"), str):
         raise InputError(where, "a mapping {sim: NAME, params: {...}}", field="sim", got=sim)
