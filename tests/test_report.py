@@ -226,7 +226,7 @@ def test_a_sweep_given_as_the_evaluation_says_where_it_goes(tmp_path):
     """`report sweep.json` (what `evaluate --decision-costs ... --json` wrote) said only that
     it expected an evaluation; it now says a sweep is drawn from --sweep."""
     sweep = tmp_path / "sweep.json"
-    sweep.write_text(json.dumps({"schema": "autocop/sweep@1", "sim": {"sim": "driving"}, "rows": []}))
+    sweep.write_text(json.dumps({"schema": "autocop/sweep@1", "sim": {"sim": "driving"}}))
     result = subprocess.run([sys.executable, "-m", "autocop_cli", "report", str(sweep)],
                             capture_output=True, text=True)
     assert result.returncode == 1

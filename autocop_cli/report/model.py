@@ -138,8 +138,8 @@ def read_evaluation(path: str | os.PathLike[str]) -> Evaluation:
     sweeps = ("autocop/sweep@1", "autocop/decision-costs@1")
     document = load_plain(path, "autocop/evaluation", older=sweeps)
     if document["schema"] in sweeps:  # evaluate --decision-costs/--sweep --json FILE
-        raise InputError(where, "'autocop/evaluation@1' (a sweep is drawn from --sweep FILE, beside an "
-                         "evaluation)", line=line_of(where, ("schema",)), field="schema",
+        raise InputError(where, "'autocop/evaluation@1' (a sweep is drawn from --sweep FILE, "
+                         "beside an evaluation)", line=line_of(where, ("schema",)), field="schema",
                          got=document["schema"])
     sim = document.get("sim")
     if not isinstance(sim, dict) or not isinstance(sim.get("sim"), str):
