@@ -586,6 +586,10 @@ def parse_document(path: str | os.PathLike[str], text: str) -> Any:
             return _parse_json(where, text)
         except _NotJson:
             pass  # a YAML flow document (comments, unquoted words): the YAML path judges it
+        lined = _lines_schema(text)
+        if lined is not None:  # a trace given for a --config file or a mapping
+            raise InputError(where, "one YAML or JSON document", line=1,
+                             got=UnquotedText(f"the JSON Lines of {lined}"))
     return _parse_yaml(where, text)
 
 
@@ -927,18 +931,25 @@ def _schema_document(where: str, text: str, schema: str, older: tuple[str, ...] 
     return generic
 
 
-def _check_lines_schema(where: str, text: str, schema: str, older: tuple[str, ...] = ()) -> None:
-    """A JSON Lines file of another schema (a trace, where options or a Q-table are expected)
-    is refused by the ``schema`` of its first line, not by the YAML parse of its second."""
+def _lines_schema(text: str) -> str | None:
+    """The ``schema`` a JSON Lines file (a trace, a timeline) names on its first line, when the
+    line is a whole JSON object and more lines follow it; else None."""
     first, newline, rest = text.partition("\n")
     if not newline or not rest.strip() or not first.lstrip().startswith("{"):
-        return
+        return None
     try:
         head = json.loads(first)
     except ValueError:
-        return  # not one JSON object a line (autocop's own layout is one field a line)
+        return None  # not one JSON object a line (autocop's own layout is one field a line)
     found = head.get("schema") if isinstance(head, dict) else None
-    if isinstance(found, str) and found != f"{schema}@1" and found not in older:
+    return found if isinstance(found, str) else None
+
+
+def _check_lines_schema(where: str, text: str, schema: str, older: tuple[str, ...] = ()) -> None:
+    """A JSON Lines file of another schema (a trace, where options or a Q-table are expected)
+    is refused by the ``schema`` of its first line, not by the YAML parse of its second."""
+    found = _lines_schema(text)
+    if found is not None and found != f"{schema}@1" and found not in older:
         raise InputError(where, f"'{schema}@1'", line=1, field="schema", got=found)
 
 

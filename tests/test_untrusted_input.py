@@ -211,6 +211,22 @@ def test_a_trace_given_for_a_document_is_named_by_its_schema(
     assert sorted(p.name for p in tmp_path.iterdir()) == ["t.jsonl"]
 
 
+@pytest.mark.parametrize("args", [
+    ["record", "--sim", "driving", "--ticks", "1", "--config", "t.jsonl", "-o", "r.jsonl"],
+    ["mine", "cars.log", "--mapping", "t.jsonl", "--sim", "driving", "-o", "o.yaml"],
+])
+def test_a_trace_given_for_a_config_or_a_mapping_is_named(tmp_path, capsys, monkeypatch, args):
+    """The same for the files without a schema: it said `t.jsonl:2: expected valid YAML or
+    JSON, got did not find expected <document start>`."""
+    monkeypatch.chdir(tmp_path)
+    trace_file(tmp_path / "t.jsonl", "driving", {})
+    (tmp_path / "cars.log").write_text("s,a,n\n0,straight,0\n")
+    status, lines = run_autocop(capsys, *args)
+    expected = "t.jsonl:1: expected one YAML or JSON document, got the JSON Lines of autocop/trace@1"
+    assert status == 1 and lines == [f"error: {expected}"], lines
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cars.log", "t.jsonl"]
+
+
 def adaptation_with_state(state: list) -> dict:
     context = "Context_" + "_".join(map(str, state))
     return {"schema": "autocop/adaptations@1", "actions": ["straight"], "sim": None, "adaptations": [
