@@ -283,9 +283,11 @@ def _renamed(value, old_value, name: str, old_name: str):
     return old_value
 
 
-def _required(value, what: str):
+def _required(value, what: str, ctx: typer.Context):
+    """``value``, or the usage error of a missing option (exit 2, as click's own), for an option
+    that is required under either of its names (``-o/--out`` or the old ``--output``)."""
     if value is None:
-        raise AutocopError(f"missing option: give {what}")
+        ctx.fail(f"Missing option {what}.")
     return value
 
 
@@ -331,7 +333,8 @@ def record_command(
     from autocop_cli.record import record
 
     steps = _renamed(ticks, steps, "--ticks", "--steps")
-    output = _required(_renamed(output, old_output, "-o/--out", "--output"), "-o/--out FILE, the trace to write")
+    given = _renamed(output, old_output, "-o/--out", "--output")
+    output = _required(given, "'-o' / '--out' (the trace to write)", ctx)
     reads = [("--config", config), ("--hyperparams", hyperparams)]
     check_outputs([("-o/--out", output), ("--qtable-out", qtable_out), ("--json", json_out)], reads=reads)
     params = hyperparams_for(sim, user_file=hyperparams, **_flags(alpha, gamma, epsilon, epsilon_exploit))

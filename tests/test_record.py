@@ -215,6 +215,19 @@ def test_cli_bad_input_is_one_error_line_and_no_file(tmp_path, args, message):
     assert not out.exists() and sorted(p.name for p in tmp_path.iterdir()) == ["bad.yaml"]
 
 
+def test_a_missing_out_is_a_usage_error_as_every_missing_option(tmp_path):
+    """`record` without -o was `error: missing option: ...`, exit 1, where every other missing
+    option (generate's --lang, run's --adaptations) is click's usage error, exit 2, as the
+    README says of a missing flag."""
+    result = autocop("record", "--sim", "driving", "--ticks", "5", cwd=tmp_path)
+    assert result.returncode == 2 and result.stdout == ""
+    assert result.stderr.startswith("Usage: ") and " record [OPTIONS]\n" in result.stderr
+    assert result.stderr.strip().splitlines()[-1] == (
+        "Error: Missing option '-o' / '--out' (the trace to write)."
+    )
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_unknown_trace_suffix(tmp_path):
     with pytest.raises(AutocopError, match="unknown trace format"):
         record("driving", tmp_path / "t.txt", steps=5)
