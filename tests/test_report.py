@@ -222,6 +222,26 @@ def test_a_bad_evaluation_is_one_error_line(tmp_path):
     assert not (tmp_path / "report").exists()
 
 
+def test_the_learning_curve_report_md_quotes_is_the_demos(tmp_path):
+    """report.md quotes the first points of the demo's driving learning curve, and their
+    returns in prose: they were stale (3038 in the first 1000 ticks, where learning from the
+    committed options and the recorded Q-table gives 4452)."""
+    root = Path(__file__).resolve().parents[1]
+    curve = tmp_path / "learning-curve.json"
+    learned = subprocess.run(
+        [sys.executable, "-m", "autocop_cli", "learn", str(root / "generated/driving/options.yaml"),
+         "--seed", "0", "--start-from", str(root / "traces/driving.qtable.json"),
+         "--curve", str(curve), "-o", str(tmp_path / "adaptations.yaml"), "-q"],
+        capture_output=True, text=True)
+    assert learned.returncode == 0, learned.stderr
+    points = json.loads(curve.read_text())["points"]
+    page = (root / "docs/commands/report.md").read_text()
+    quoted = re.search(r'"points":\[(\[.*?\]),\.\.\.\]', page).group(1)
+    assert json.loads(f"[{quoted}]") == points[:4]
+    first, second = points[1][2] - points[0][2], points[2][2] - points[1][2]
+    assert f"{first:.0f} in the\nfirst 1000 ticks, {second:.0f} in the next" in page
+
+
 def test_a_sweep_given_as_the_evaluation_says_where_it_goes(tmp_path):
     """`report sweep.json` (what `evaluate --decision-costs ... --json` wrote) said only that
     it expected an evaluation; it now says a sweep is drawn from --sweep."""
