@@ -137,6 +137,23 @@ def test_the_synopsis_of_a_command_page_names_every_option_of_its_help(page: Pat
     assert not missing, f"{page.relative_to(ROOT)}: the usage lines do not name {missing}"
 
 
+def test_the_renamed_flags_work_where_the_vocabulary_says(tmp_path: Path) -> None:
+    """docs/commands/README.md said `--output` still works as `-o/--out`, which `online` and
+    `report` refuse (they never had it): it names the commands that take it."""
+    import typer
+
+    from autocop_cli.cli import app
+
+    text = (ROOT / "docs/commands/README.md").read_text(encoding="utf-8")
+    renamed = re.search(r"`--output` \(now `-o/--out` on (.*?);", " ".join(text.split()))
+    assert renamed is not None
+    named = set(re.findall(r"`(\w+)`", renamed.group(1)))
+    commands = typer.main.get_command(app).commands
+    taking = {name for name, command in commands.items()
+              if any("--output" in param.opts for param in command.params)}
+    assert named == taking
+
+
 def test_the_adaptation_learn_md_quotes_is_the_one_its_example_writes(tmp_path: Path) -> None:
     """learn.md quotes an entry of adaptations.yaml in prose (no shown output checks it): it
     said q 3.677 and best_atomic_q 2.462 where its own example writes 3.726 and 3.213."""
