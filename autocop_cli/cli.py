@@ -583,7 +583,7 @@ def generate_command(
     reads = [("ADAPTATIONS_FILE", adaptations)]
     check_outputs([("--json", json_out)], reads=reads,
                   folders=[("-o/--out", output if output is not None else default_output_dir(adaptations, lang))])
-    result = generate(adaptations, lang, output, interrupt=not no_interrupt)
+    result = generate(adaptations, lang, output, interrupt=not no_interrupt, sim=sim)
     _terminal(quiet, json_out).say(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
     _write_result(ctx, json_out, "generate", {
         "out": str(result.out_dir), "language": result.language, "adaptations": result.adaptations,
@@ -867,7 +867,7 @@ def report_command(
     with terminal.progress("drawing", None, "figures") as update:
         result = build_report(
             evaluation, out, trace=trace, learning=learning, adaptations=adaptations, timeline=timeline, sweep=sweep,
-            progress=update,
+            progress=update, sim=sim,
         )
     terminal.say("read " + ", ".join(f"{key} {path}" for key, path in result.inputs.items()))
     terminal.say(f"wrote {result.out_dir}: {len(result.figures)} figures ({', '.join(result.figures)}) as SVG and PNG, report.json")

@@ -368,6 +368,17 @@ def test_the_refusal_says_why_a_folder_is_not_replaced(tmp_path):
     assert snapshot(tmp_path / "js") == before
 
 
+def test_a_sim_that_is_not_the_files_is_refused(tmp_path):
+    """`generate --sim drivng` (a typo) or `--sim warehouse` on driving's adaptations wrote the
+    modules without a word: --sim names the file's class of your own, nothing else."""
+    for sim in ("drivng", "warehouse"):
+        expected = f"^--sim {sim}: .*adaptations.yaml holds adaptations of 'driving'$"
+        with pytest.raises(AutocopError, match=expected):
+            generate(DRIVING, "py", tmp_path / "py", sim=sim)
+    assert list(tmp_path.iterdir()) == []
+    generate(DRIVING, "py", tmp_path / "py", sim="driving")
+
+
 def test_default_output_folder_is_beside_the_adaptations_file(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     (tmp_path / "learned").mkdir()

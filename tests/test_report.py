@@ -242,6 +242,16 @@ def test_the_learning_curve_report_md_quotes_is_the_demos(tmp_path):
     assert f"{first:.0f} in the\nfirst 1000 ticks, {second:.0f} in the next" in page
 
 
+def test_a_sim_that_is_not_the_evaluations_is_refused(results, tmp_path):
+    """`report --sim drivng` drew the report without a word."""
+    workdir, _ = results
+    evaluation = workdir / "driving" / "evaluation.json"
+    expected = "^--sim drivng: .*evaluation.json is an evaluation of 'driving'$"
+    with pytest.raises(AutocopError, match=expected):
+        build_report(evaluation, tmp_path / "report", sim="drivng")
+    assert not (tmp_path / "report").exists()
+
+
 def test_a_sweep_given_as_the_evaluation_says_where_it_goes(tmp_path):
     """`report sweep.json` (what `evaluate --decision-costs ... --json` wrote) said only that
     it expected an evaluation; it now says a sweep is drawn from --sweep."""

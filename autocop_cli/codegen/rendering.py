@@ -115,9 +115,11 @@ def generate(
     out_dir: str | os.PathLike[str] | None = None,
     *,
     interrupt: bool = True,
+    sim: str | None = None,
 ) -> GenerateResult:
     """Generate the ``lang`` ("py" or "js") modules of ``adaptations_file`` into ``out_dir``
-    (``interrupt=False``: options that run open-loop, ``--no-interrupt``).
+    (``interrupt=False``: options that run open-loop, ``--no-interrupt``). ``sim``, the
+    simulator the command line names (``--sim``), must be the one the file names.
 
     Everything is validated and rendered before the folder is replaced, atomically, with a
     ``manifest.json`` naming every file with its sha256: on any error (or a crash) the previous
@@ -125,6 +127,8 @@ def generate(
     """
     language = language_named(lang)
     source = read_source(adaptations_file)
+    if sim is not None and source.sim is not None and sim != source.sim:  # a typo is no class
+        raise AutocopError(f"--sim {sim}: {adaptations_file} holds adaptations of '{source.sim}'")
     if interrupt:
         missing_paths(source)
     parameters: dict[str, object] = {"lang": lang}

@@ -54,6 +54,7 @@ def build_report(
     timeline: str | os.PathLike[str] | None = None,
     sweep: str | os.PathLike[str] | None = None,
     progress: Callable[[int, int], None] | None = None,
+    sim: str | None = None,
 ) -> ReportResult:
     """Write the report of ``evaluation`` to the folder ``out`` (default: ``report/`` beside the
     evaluation), replaced as a whole. An input not named is taken from beside the evaluation when a
@@ -61,7 +62,8 @@ def build_report(
     ``adaptations.yaml``, ``timeline.jsonl``, ``decision-costs.json``), else left out with its
     figure. ``sweep`` (``evaluate --decision-costs --json``) draws the trade-off when the evaluation
     has none of its own. ``progress(done,
-    figures)`` is told after each figure is drawn."""
+    figures)`` is told after each figure is drawn. ``sim``, the simulator the command line
+    names (``--sim``), must be the evaluation's."""
     evaluation = Path(evaluation)
     named = {"trace": trace, "learning": learning, "adaptations": adaptations, "timeline": timeline, "sweep": sweep}
     for key, path in named.items():
@@ -76,6 +78,10 @@ def build_report(
     out_dir = Path(out) if out is not None else default_report_dir(evaluation)
     _check_replaceable(out_dir)
     model = ReportModel(read_evaluation(evaluation))
+    if sim is not None and sim != model.evaluation.sim:  # a typo is no class
+        raise AutocopError(
+            f"--sim {sim}: {evaluation} is an evaluation of '{model.evaluation.sim}'"
+        )
     system = _OneSystem(evaluation, model.evaluation.sim)
     if "sweep" in inputs and model.evaluation.sweep is None:
         sweep = system.check(inputs["sweep"], "sweep", read_sweep(inputs["sweep"]))
