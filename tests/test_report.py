@@ -252,6 +252,19 @@ def test_a_sim_that_is_not_the_evaluations_is_refused(results, tmp_path):
     assert not (tmp_path / "report").exists()
 
 
+def test_a_csv_trace_given_as_the_timeline_is_named_by_its_schema(tmp_path):
+    """`report --timeline trace.csv` said `trace.csv:3: expected a batch row with rates and
+    events`: the CSV reader looked at the rows before the header's schema (as JSONL did not)."""
+    from autocop_cli.record import record
+    from autocop_cli.report.model import read_timeline
+
+    trace = tmp_path / "trace.csv"
+    record("warehouse", trace, episodes=2, seed=0)
+    expected = "trace.csv:1: field 'schema': expected 'autocop/timeline@1', got 'autocop/trace@1'"
+    with pytest.raises(AutocopError, match=expected):
+        read_timeline(trace)
+
+
 def test_a_sweep_given_as_the_evaluation_says_where_it_goes(tmp_path):
     """`report sweep.json` (what `evaluate --decision-costs ... --json` wrote) said only that
     it expected an evaluation; it now says a sweep is drawn from --sweep."""

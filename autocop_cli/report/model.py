@@ -326,7 +326,7 @@ def read_timeline(path: str | os.PathLike[str]) -> Timeline:
     if timeline_format(path) == "jsonl":
         head, records, summary = _timeline_jsonl(where, lines)
     else:
-        head, records, summary = _timeline_csv(where, lines)
+        head, records, summary = _timeline_csv(where, lines, TIMELINE_SCHEMA)
     if head.get("schema") != TIMELINE_SCHEMA:
         raise InputError(where, f"'{TIMELINE_SCHEMA}'", line=1, field="schema", got=head.get("schema"))
     batches = []
@@ -366,7 +366,9 @@ def _timeline_jsonl(where: str, lines: list[str]) -> tuple[dict, list[tuple[int,
     return head, records, summary if isinstance(summary, dict) else {}
 
 
-def _timeline_csv(where: str, lines: list[str]) -> tuple[dict, list[tuple[int, dict]], dict]:
+def _timeline_csv(
+    where: str, lines: list[str], schema: str
+) -> tuple[dict, list[tuple[int, dict]], dict]:
     if not lines or not lines[0].startswith("# "):
         raise InputError(where, "a '# {header}' first line", line=1)
     try:
@@ -374,6 +376,8 @@ def _timeline_csv(where: str, lines: list[str]) -> tuple[dict, list[tuple[int, d
         summary = json.loads(lines[-1][len("# summary "):]) if lines[-1].startswith("# summary ") else {}
     except json.JSONDecodeError as exc:
         raise InputError(where, "a JSON header and summary", got=str(exc)) from None
+    if isinstance(head, dict) and head.get("schema") != schema:  # before the rows: a CSV trace's
+        raise InputError(where, f"'{schema}'", line=1, field="schema", got=head.get("schema"))
     body = [line for line in lines[1:] if not line.startswith("#")]
     records = []
     for number, row in enumerate(csv.DictReader(body), 3):
