@@ -42,7 +42,7 @@ from autocop_cli.states import check_file_kinds, state_mismatch, state_text
 from autocop_cli.tables import text_table
 from autocop_cli.traces.reader import TraceSpan, read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
-from autocop_cli.traces.writer import COMPRESSED
+from autocop_cli.traces.writer import COMPRESSED, read_format
 
 OPTIONS_SCHEMA = "autocop/options"
 
@@ -602,12 +602,24 @@ def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False
             # a mistyped folder (or a file without its suffix), not a format to name
             raise AutocopError(f"{text}: no such file or folder")
         else:
+            if not mapped and os.path.isfile(text):
+                _check_trace_format(text)
             matches = [Path(text)]
         for path in matches:
             found.setdefault(path, None)
     if not found:
         raise AutocopError("no trace given")
     return list(found)
+
+
+def _check_trace_format(path: str) -> None:
+    """A file named on the command line must be a trace by its name; another log (``cars.log``)
+    is mined through a mapping, which the error says."""
+    try:
+        read_format(path)
+    except AutocopError as exc:
+        hint = "another log is mined through a mapping: --mapping MAP.yaml"
+        raise AutocopError(f"{exc} ({hint})") from None
 
 
 def _named_as_trace(path: Path) -> bool:

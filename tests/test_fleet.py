@@ -127,6 +127,16 @@ def test_a_missing_folder_is_named_as_missing_not_as_a_trace_format(tmp_path):
     assert expand_traces([tmp_path / "cars.log"], mapped=True) == [tmp_path / "cars.log"]
 
 
+def test_a_log_named_without_its_mapping_says_to_give_one(tmp_path):
+    """`mine cars.log` (the --mapping forgotten) named the format only."""
+    (tmp_path / "cars.log").write_text("speed,lane\n")
+    expected = (r"cars.log: unknown trace format '.log': expected a .jsonl or .csv file name "
+                r"\(another log is mined through a mapping: --mapping MAP.yaml\)$")
+    with pytest.raises(AutocopError, match=expected):
+        expand_traces([tmp_path / "cars.log"])
+    assert expand_traces([tmp_path / "cars.log"], mapped=True) == [tmp_path / "cars.log"]
+
+
 def test_traces_of_different_goals_are_not_mined_together(tmp_path):
     driving = tmp_path / "d.jsonl"
     record("driving", driving, steps=200, seed=0)
