@@ -379,9 +379,11 @@ def expand_options(
             raise AutocopError(f"adaptation cycle: {cycle}: an adaptation cannot contain itself")
         if token not in in_force:
             kind = "adaptation" if is_context_name(token) else "action"
+            given = "" if in_force else " (none given: --in-force ADAPTATIONS_FILE names them)"
+            nor = f" nor an adaptation in force{given}" if kind == "adaptation" else ""
             raise AutocopError(
                 f"option action '{token}' is not an atomic action of the simulator "
-                f"({', '.join(actions)})" + (" nor an adaptation in force" if kind == "adaptation" else "")
+                f"({', '.join(actions)}){nor}"
             )
         result: tuple[int, ...] = ()
         for inner in in_force[token]:

@@ -191,6 +191,13 @@ def test_an_unknown_action_or_adaptation_is_rejected():
         expand_options(option_set({(0,): [(("jump", "right"), 1, 0.0)]}), Chain.actions)
     with pytest.raises(AutocopError, match="nor an adaptation in force"):
         expand_options(option_set({(0,): [(("Context_9", "right"), 1, 0.0)]}), Chain.actions)
+    # options mined from an online trace, learned without --in-force: the flag is named
+    none_given = r"in force \(none given: --in-force ADAPTATIONS_FILE names them\)$"
+    with pytest.raises(AutocopError, match=none_given):
+        expand_options(option_set({(0,): [(("Context_9", "right"), 1, 0.0)]}), Chain.actions)
+    with pytest.raises(AutocopError, match="nor an adaptation in force$"):
+        expand_options(option_set({(0,): [(("Context_9", "right"), 1, 0.0)]}), Chain.actions,
+                       adaptations_in_force={"Context_1": ("right",)})
 
 
 def test_budgets():
