@@ -384,12 +384,14 @@ def parse_state(text: str) -> State:
 
 
 def goal_for(
-    header: TraceHeader | None, sim: str | None = None, goal_states: Sequence[State] | None = None
+    header: TraceHeader | None, sim: str | None = None, goal_states: Sequence[State] | None = None,
+    where: str | None = None,
 ) -> tuple[Goal, dict | None]:
     """The goal of a trace and the simulator it names: ``goal_states`` if given, else those of
     the simulator ``sim`` (with its goal events), else those in the trace header. A ``sim`` that
     is the header's own simulator is made with the header's parameters (a class of your own is
-    named on the command line to be imported: the trace says how it was configured)."""
+    named on the command line to be imported: the trace says how it was configured). ``where``,
+    the trace's file, heads the error of a trace without a goal."""
     sim_document = None if header is None or header.sim is None else {"sim": header.sim, "params": dict(header.params)}
     event = None
     states: list[State] | None = list(goal_states) if goal_states else None
@@ -406,7 +408,8 @@ def goal_for(
         states = list(header.goal_states)
     if states is None:
         raise AutocopError(
-            "no goal: the trace has no autocop header naming one; give --sim SIM or --goal-state V1,V2,..."
+            ("" if where is None else f"{where}: ") + "no goal: the trace has no autocop header "
+            "naming one; give --sim SIM or --goal-state V1,V2,..."
         )
     return Goal(frozenset(states), event, goal_at_termination(sim_document)), sim_document
 
@@ -693,7 +696,7 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
         from autocop_cli.sims import check_name
 
         check_name(header.sim, task.path, "sim", line=1)  # the header: nothing it names is imported
-    goal, sim_document = goal_for(header, task.sim, task.goal_states or None)
+    goal, sim_document = goal_for(header, task.sim, task.goal_states or None, where=task.trace)
     recorded = recorded_hyperparams(header)
     params = task.params
     if task.gamma_from_trace and "gamma" in recorded:

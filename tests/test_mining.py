@@ -324,7 +324,9 @@ def test_cli_goal_state_for_a_headerless_trace_and_no_goal_is_an_error(tmp_path)
     write_trace(tmp_path / "plain.jsonl", OVERTAKE, header=None)
     result = run_cli("plain.jsonl", cwd=tmp_path)
     assert result.returncode == 1
-    assert result.stderr.startswith("error: no goal: ") and not (tmp_path / "options.yaml").exists()
+    # the file is named (of several traces, which has no goal?)
+    assert result.stderr.startswith("error: plain.jsonl: no goal: ")
+    assert not (tmp_path / "options.yaml").exists()
     result = run_cli("plain.jsonl", "--goal-state", "60,1,4", "-o", "o.yaml", "--min-len", "1", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     states = {s.state for s in read_options(tmp_path / "o.yaml").states}
