@@ -586,6 +586,10 @@ def parse_document(path: str | os.PathLike[str], text: str) -> Any:
             return _parse_json(where, text)
         except _NotJson:
             pass  # a YAML flow document (comments, unquoted words): the YAML path judges it
+        lined = _lines_schema(text)
+        if lined is not None:  # a trace given for a --config file or a mapping
+            raise InputError(where, "one YAML or JSON document", line=1,
+                             got=UnquotedText(f"the JSON Lines of {lined}"))
     return _parse_yaml(where, text)
 
 
@@ -865,6 +869,9 @@ class Document:
 def read_config(path: str | os.PathLike[str]) -> dict[str, Any]:
     """A ``--config`` file: a YAML mapping of parameter names to values, read strictly
     (``{}`` for an empty file)."""
+    if ":" in str(path) and not os.path.lexists(path):  # --config 'speed_limit: 80'
+        raise AutocopError(f"{path}: no such file (--config names a YAML file of parameters, not "
+                           "the parameters themselves: write them into a file)")
     values = parse_document(path, read_text(path))
     if values is None:
         return {}
@@ -914,6 +921,7 @@ def load_plain(path: str | os.PathLike[str], schema: str, older: tuple[str, ...]
 
 def _schema_document(where: str, text: str, schema: str, older: tuple[str, ...] = ()) -> dict[str, Any]:
     """``text`` parsed strictly, checked to be a mapping whose ``schema`` is ``schema@1`` (or one of ``older``)."""
+    _check_lines_schema(where, text, schema, older)
     generic = parse_document(where, text)
     if not isinstance(generic, dict):
         raise InputError(where, f"an {schema} document (a mapping)", got=_kind_of(generic))
@@ -921,6 +929,28 @@ def _schema_document(where: str, text: str, schema: str, older: tuple[str, ...] 
     if found != f"{schema}@1" and found not in older:
         raise InputError(where, f"'{schema}@1'", line=line_of(where, ("schema",)), field="schema", got=found)
     return generic
+
+
+def _lines_schema(text: str) -> str | None:
+    """The ``schema`` a JSON Lines file (a trace, a timeline) names on its first line, when the
+    line is a whole JSON object and more lines follow it; else None."""
+    first, newline, rest = text.partition("\n")
+    if not newline or not rest.strip() or not first.lstrip().startswith("{"):
+        return None
+    try:
+        head = json.loads(first)
+    except ValueError:
+        return None  # not one JSON object a line (autocop's own layout is one field a line)
+    found = head.get("schema") if isinstance(head, dict) else None
+    return found if isinstance(found, str) else None
+
+
+def _check_lines_schema(where: str, text: str, schema: str, older: tuple[str, ...] = ()) -> None:
+    """A JSON Lines file of another schema (a trace, where options or a Q-table are expected)
+    is refused by the ``schema`` of its first line, not by the YAML parse of its second."""
+    found = _lines_schema(text)
+    if found is not None and found != f"{schema}@1" and found not in older:
+        raise InputError(where, f"'{schema}@1'", line=1, field="schema", got=found)
 
 
 def load_document(
@@ -949,6 +979,7 @@ def load_document(
             if machine is not None and typed.schema == f"{schema}@1" and machine(typed) == text.encode("utf-8"):
                 return Document(where, typed)
     if len(text) > MAX_GENERIC_BYTES:  # too large for the generic parse
+        _check_lines_schema(where, text, schema)
         if problem is not None:
             raise _decoding_error(where, text, problem)
         raise InputError(where, f"the layout autocop writes (a file over {MAX_GENERIC_BYTES >> 20} MiB is read in no other)")

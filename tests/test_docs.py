@@ -110,6 +110,70 @@ def test_the_ellipsis_stands_for_any_text_and_nothing_else_is_loose() -> None:
     assert not matches("656 options", "655 options")
 
 
+def synopsis(page: Path) -> str:
+    """The first fenced block of a command's page: its usage lines."""
+    return page.read_text(encoding="utf-8").split("```")[1]
+
+
+COMMAND_PAGES = sorted(p for p in (ROOT / "docs/commands").glob("*.md") if p.name != "README.md")
+
+
+@pytest.mark.parametrize("page", COMMAND_PAGES, ids=lambda p: p.stem)
+def test_the_synopsis_of_a_command_page_names_every_option_of_its_help(page: Path) -> None:
+    """generate.md's usage line left out --sim, which its own prose uses (`generate
+    adaptations.yaml --lang py --sim thermo:Thermostat`)."""
+    import typer
+
+    from autocop_cli.cli import app
+
+    command = typer.main.get_command(app).commands[page.stem]
+    usage = synopsis(page)
+    missing = [
+        "/".join(option.opts) for option in command.params
+        if option.param_type_name == "option" and not option.hidden
+        and not any(re.search(rf"(?<![\w-]){re.escape(o)}(?![\w-])", usage)
+                    for o in (*option.opts, *option.secondary_opts))
+    ]
+    assert not missing, f"{page.relative_to(ROOT)}: the usage lines do not name {missing}"
+
+
+def test_the_renamed_flags_work_where_the_vocabulary_says(tmp_path: Path) -> None:
+    """docs/commands/README.md said `--output` still works as `-o/--out`, which `online` and
+    `report` refuse (they never had it): it names the commands that take it."""
+    import typer
+
+    from autocop_cli.cli import app
+
+    text = (ROOT / "docs/commands/README.md").read_text(encoding="utf-8")
+    renamed = re.search(r"`--output` \(now `-o/--out` on (.*?);", " ".join(text.split()))
+    assert renamed is not None
+    named = set(re.findall(r"`(\w+)`", renamed.group(1)))
+    commands = typer.main.get_command(app).commands
+    taking = {name for name, command in commands.items()
+              if any("--output" in param.opts for param in command.params)}
+    assert named == taking
+
+
+def test_the_adaptation_learn_md_quotes_is_the_one_its_example_writes(tmp_path: Path) -> None:
+    """learn.md quotes an entry of adaptations.yaml in prose (no shown output checks it): it
+    said q 3.677 and best_atomic_q 2.462 where its own example writes 3.726 and 3.213."""
+    import json
+
+    import yaml
+
+    page = ROOT / "docs" / "commands" / "learn.md"
+    text = page.read_text(encoding="utf-8")
+    quoted = re.search(r"`(\{context: Context_60_0_1,.*?\})`", text, re.DOTALL)
+    assert quoted is not None, "learn.md no longer quotes the adaptation of (60, 0, 1)"
+    folder = scratch(tmp_path)
+    for example in examples(page):
+        run(example.command, folder)
+    written = json.loads((folder / "adaptations.yaml").read_text(encoding="utf-8"))["adaptations"]
+    entry = next(a for a in written if a["context"] == "Context_60_0_1")
+    rounded = {**entry, **{key: round(entry[key], 3) for key in ("q", "best_atomic_q")}}
+    assert yaml.safe_load(" ".join(quoted.group(1).split())) == rounded
+
+
 def simulators_doc() -> str:
     from autocop_cli.sims import driving, warehouse
 

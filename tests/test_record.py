@@ -196,6 +196,9 @@ def test_cli_records_and_prints_a_summary(tmp_path):
         (["--sim", "driving", "--steps", "5", "--episodes", "5"], "one budget"),
         (["--sim", "gymnasium:CartPole-v1", "--steps", "5"], "expected a Discrete observation space"),
         (["--sim", "driving", "--steps", "5", "--config", "CONFIG"], "field 'speed_limit'"),
+        # the parameters themselves, as the help's example reads: named as such, not just missing
+        (["--sim", "driving", "--steps", "5", "--config", "speed_limit: 80"],
+         "speed_limit: 80: no such file (--config names a YAML file of parameters, not the"),
         (["--sim", "gymnasium:CliffWalkingSlippery-v1"], "the catalog has no budget for gymnasium:CliffWalkingSlippery-v1"),
         (["--sim", "driving", "--steps", "5", "--goal", "g=terminated"], "driving defines its own goals"),
         (["--sim", "gymnasium:Taxi-v4", "--steps", "5", "--goal", "g=passenger > pickup"], "cannot compare a number with a text"),
@@ -210,6 +213,19 @@ def test_cli_bad_input_is_one_error_line_and_no_file(tmp_path, args, message):
     assert result.stderr.startswith("error: ") and message in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
     assert not out.exists() and sorted(p.name for p in tmp_path.iterdir()) == ["bad.yaml"]
+
+
+def test_a_missing_out_is_a_usage_error_as_every_missing_option(tmp_path):
+    """`record` without -o was `error: missing option: ...`, exit 1, where every other missing
+    option (generate's --lang, run's --adaptations) is click's usage error, exit 2, as the
+    README says of a missing flag."""
+    result = autocop("record", "--sim", "driving", "--ticks", "5", cwd=tmp_path)
+    assert result.returncode == 2 and result.stdout == ""
+    assert result.stderr.startswith("Usage: ") and " record [OPTIONS]\n" in result.stderr
+    assert result.stderr.strip().splitlines()[-1] == (
+        "Error: Missing option '-o' / '--out' (the trace to write)."
+    )
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_unknown_trace_suffix(tmp_path):

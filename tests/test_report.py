@@ -222,6 +222,64 @@ def test_a_bad_evaluation_is_one_error_line(tmp_path):
     assert not (tmp_path / "report").exists()
 
 
+def test_the_learning_curve_report_md_quotes_is_the_demos(tmp_path):
+    """report.md quotes the first points of the demo's driving learning curve, and their
+    returns in prose: they were stale (3038 in the first 1000 ticks, where learning from the
+    committed options and the recorded Q-table gives 4452)."""
+    root = Path(__file__).resolve().parents[1]
+    curve = tmp_path / "learning-curve.json"
+    learned = subprocess.run(
+        [sys.executable, "-m", "autocop_cli", "learn", str(root / "generated/driving/options.yaml"),
+         "--seed", "0", "--start-from", str(root / "traces/driving.qtable.json"),
+         "--curve", str(curve), "-o", str(tmp_path / "adaptations.yaml"), "-q"],
+        capture_output=True, text=True)
+    assert learned.returncode == 0, learned.stderr
+    points = json.loads(curve.read_text())["points"]
+    page = (root / "docs/commands/report.md").read_text()
+    quoted = re.search(r'"points":\[(\[.*?\]),\.\.\.\]', page).group(1)
+    assert json.loads(f"[{quoted}]") == points[:4]
+    first, second = points[1][2] - points[0][2], points[2][2] - points[1][2]
+    assert f"{first:.0f} in the\nfirst 1000 ticks, {second:.0f} in the next" in page
+
+
+def test_a_sim_that_is_not_the_evaluations_is_refused(results, tmp_path):
+    """`report --sim drivng` drew the report without a word."""
+    workdir, _ = results
+    evaluation = workdir / "driving" / "evaluation.json"
+    expected = "^--sim drivng: .*evaluation.json is an evaluation of 'driving'$"
+    with pytest.raises(AutocopError, match=expected):
+        build_report(evaluation, tmp_path / "report", sim="drivng")
+    assert not (tmp_path / "report").exists()
+
+
+def test_a_csv_trace_given_as_the_timeline_is_named_by_its_schema(tmp_path):
+    """`report --timeline trace.csv` said `trace.csv:3: expected a batch row with rates and
+    events`: the CSV reader looked at the rows before the header's schema (as JSONL did not)."""
+    from autocop_cli.record import record
+    from autocop_cli.report.model import read_timeline
+
+    trace = tmp_path / "trace.csv"
+    record("warehouse", trace, episodes=2, seed=0)
+    expected = "trace.csv:1: field 'schema': expected 'autocop/timeline@1', got 'autocop/trace@1'"
+    with pytest.raises(AutocopError, match=expected):
+        read_timeline(trace)
+
+
+def test_a_sweep_given_as_the_evaluation_says_where_it_goes(tmp_path):
+    """`report sweep.json` (what `evaluate --decision-costs ... --json` wrote) said only that
+    it expected an evaluation; it now says a sweep is drawn from --sweep."""
+    sweep = tmp_path / "sweep.json"
+    sweep.write_text(json.dumps({"schema": "autocop/sweep@1", "sim": {"sim": "driving"}}))
+    result = subprocess.run([sys.executable, "-m", "autocop_cli", "report", str(sweep)],
+                            capture_output=True, text=True)
+    assert result.returncode == 1
+    assert result.stderr == (
+        f"error: {sweep}:1: field 'schema': expected 'autocop/evaluation@1' (a sweep is drawn from "
+        "--sweep FILE, beside an evaluation), got 'autocop/sweep@1'\n"
+    )
+    assert not (tmp_path / "report").exists()
+
+
 def test_grid_worlds_draw_each_option_as_the_path_it_is_meant_to_take():
     warehouse = grid_world("warehouse", {"size": 5, "walls": [[1, 1]], "desk": [4, 1], "packages": [[2, 3]]})
     # east into the wall stays put, then south twice; pickup does not move

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from autocop_cli.errors import InputError
-from autocop_cli.fileio import load_plain
+from autocop_cli.fileio import line_of, load_plain
 
 ARM_LABELS = {"atomic": "atomic", "autocop": "Auto-COP"}
 SWEEP_KEYS = ("decision_costs", "sweep")  # where an evaluation keeps its sweep of decision costs
@@ -135,7 +135,12 @@ class ReportModel:
 
 def read_evaluation(path: str | os.PathLike[str]) -> Evaluation:
     where = str(path)
-    document = load_plain(path, "autocop/evaluation")
+    sweeps = ("autocop/sweep@1", "autocop/decision-costs@1")
+    document = load_plain(path, "autocop/evaluation", older=sweeps)
+    if document["schema"] in sweeps:  # evaluate --decision-costs/--sweep --json FILE
+        raise InputError(where, "'autocop/evaluation@1' (a sweep is drawn from --sweep FILE, "
+                         "beside an evaluation)", line=line_of(where, ("schema",)), field="schema",
+                         got=document["schema"])
     sim = document.get("sim")
     if not isinstance(sim, dict) or not isinstance(sim.get("sim"), str):
         raise InputError(where, "a mapping {sim: NAME, params: {...}}", field="sim", got=sim)
@@ -321,7 +326,7 @@ def read_timeline(path: str | os.PathLike[str]) -> Timeline:
     if timeline_format(path) == "jsonl":
         head, records, summary = _timeline_jsonl(where, lines)
     else:
-        head, records, summary = _timeline_csv(where, lines)
+        head, records, summary = _timeline_csv(where, lines, TIMELINE_SCHEMA)
     if head.get("schema") != TIMELINE_SCHEMA:
         raise InputError(where, f"'{TIMELINE_SCHEMA}'", line=1, field="schema", got=head.get("schema"))
     batches = []
@@ -361,7 +366,9 @@ def _timeline_jsonl(where: str, lines: list[str]) -> tuple[dict, list[tuple[int,
     return head, records, summary if isinstance(summary, dict) else {}
 
 
-def _timeline_csv(where: str, lines: list[str]) -> tuple[dict, list[tuple[int, dict]], dict]:
+def _timeline_csv(
+    where: str, lines: list[str], schema: str
+) -> tuple[dict, list[tuple[int, dict]], dict]:
     if not lines or not lines[0].startswith("# "):
         raise InputError(where, "a '# {header}' first line", line=1)
     try:
@@ -369,6 +376,8 @@ def _timeline_csv(where: str, lines: list[str]) -> tuple[dict, list[tuple[int, d
         summary = json.loads(lines[-1][len("# summary "):]) if lines[-1].startswith("# summary ") else {}
     except json.JSONDecodeError as exc:
         raise InputError(where, "a JSON header and summary", got=str(exc)) from None
+    if isinstance(head, dict) and head.get("schema") != schema:  # before the rows: a CSV trace's
+        raise InputError(where, f"'{schema}'", line=1, field="schema", got=head.get("schema"))
     body = [line for line in lines[1:] if not line.startswith("#")]
     records = []
     for number, row in enumerate(csv.DictReader(body), 3):
