@@ -369,6 +369,13 @@ def expand_options(
     in_force = dict(adaptations_in_force or {})
     flat: dict[str, tuple[int, ...]] = {}
 
+    def expected(token: str, alternative: str = "or") -> str:
+        atomic = f"an atomic action of the simulator ({', '.join(actions)})"
+        if not is_context_name(token):
+            return atomic
+        given = "" if in_force else " (none given: --in-force ADAPTATIONS_FILE names them)"
+        return f"{atomic} {alternative} an adaptation in force{given}"
+
     def expand_token(token: str, path: tuple[str, ...]) -> tuple[int, ...]:
         if token in index:
             return (index[token],)
@@ -378,13 +385,7 @@ def expand_options(
             cycle = " -> ".join(path[path.index(token):] + (token,))
             raise AutocopError(f"adaptation cycle: {cycle}: an adaptation cannot contain itself")
         if token not in in_force:
-            kind = "adaptation" if is_context_name(token) else "action"
-            given = "" if in_force else " (none given: --in-force ADAPTATIONS_FILE names them)"
-            nor = f" nor an adaptation in force{given}" if kind == "adaptation" else ""
-            raise AutocopError(
-                f"option action '{token}' is not an atomic action of the simulator "
-                f"({', '.join(actions)}){nor}"
-            )
+            raise AutocopError(f"option action '{token}' is not {expected(token, 'nor')}")
         result: tuple[int, ...] = ()
         for inner in in_force[token]:
             result += expand_token(inner, path + (token,))
@@ -394,13 +395,18 @@ def expand_options(
     for name in in_force:  # reject a cycle among the adaptations even if no option uses it
         expand_token(name, ())
     expanded = {}
-    for entry in options.states:
+    for i, entry in enumerate(options.states):
         sequences = []
-        for option in entry.options:
+        for j, option in enumerate(entry.options):
             try:  # atomic actions only, the common case
                 sequence = tuple([index[a] for a in option.actions])
-            except KeyError:  # an adaptation token among them
-                sequence = sum((expand_token(a, ()) for a in option.actions), ())
+            except KeyError:  # an adaptation token among them, or a slip of the file's
+                sequence = ()
+                for k, token in enumerate(option.actions):
+                    if token not in index and token not in in_force and options.source is not None:
+                        raise InputError(options.source, expected(token), field=f"states[{i}].options[{j}].actions[{k}]",
+                                         got=token) from None
+                    sequence += expand_token(token, ())
             if not sequence:
                 raise AutocopError(f"option {list(option.actions)} of state {list(entry.state)} runs no action")
             sequences.append(sequence)

@@ -27,7 +27,7 @@ import itertools
 import os
 from collections import deque
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, dataclass, field, replace
 from operator import attrgetter
 from pathlib import Path
 from typing import Any
@@ -104,6 +104,7 @@ class OptionSet:
     params: MineParams
     provenance: dict
     goal_states: tuple[State, ...] = ()
+    source: str | None = field(default=None, compare=False)  # the file read (read_options), for its errors
 
     @property
     def option_count(self) -> int:
@@ -869,7 +870,7 @@ def read_options(path: str | os.PathLike[str]) -> OptionSet:
             if o.count < 1:
                 raise document.error(f"states[{i}].options[{j}].count", "an integer >= 1", o.count)
         states.append(StateOptions(entry.state, tuple(Option(o.actions, o.count, o.mean_return) for o in entry.options)))
-    return OptionSet(tuple(states), content.sim, params, content.provenance, tuple(content.goal_states))
+    return OptionSet(tuple(states), content.sim, params, content.provenance, tuple(content.goal_states), str(path))
 
 
 def summary(option_set: OptionSet, limit: int = 10) -> str:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -68,7 +69,13 @@ def test_best_option_selection_keeps_more_states(options_dir):
     "args, message",
     [
         (["options.yaml", "--episodes", "3"], "error: driving is a continuing task"),
-        (["options.yaml", "--sim", "warehouse"], "error: option action 'speed_up' is not an atomic action"),
+        (["options.yaml", "--sim", "warehouse"],
+         "error: options.yaml: field 'states[0].options[0].actions[0]': expected an atomic action of the simulator "
+         "(north, south, east, west, pickup, dropoff), got 'speed_up'"),
+        # An options file edited by hand: the slip is named by the file and the field (it was
+        # 'error: option action ... is not an atomic action', naming no file).
+        (["typo.yaml"], "error: typo.yaml: field 'states[0].options[0].actions[1]': expected an atomic action of the "
+                        "simulator (straight, slow_down, speed_up, steer_left, steer_right), got 'speed_upp'"),
         (["options.yaml", "--select", "best"], "error: --select: expected best-value, tolerance or best-option"),
         (["missing.yaml"], "error: missing.yaml: no such file"),
         (["options.yaml", "--config", "bad.yaml"], "error: bad.yaml:1: field 'speed_limt'"),
@@ -76,6 +83,9 @@ def test_best_option_selection_keeps_more_states(options_dir):
 )
 def test_bad_input_is_one_error_line_and_nothing_written(options_dir, args, message):
     (options_dir / "bad.yaml").write_text("speed_limt: 50\n")
+    document = json.loads((options_dir / "options.yaml").read_text())
+    document["states"][0]["options"][0]["actions"][1] = "speed_upp"
+    (options_dir / "typo.yaml").write_text(json.dumps(document))
     result = run_cli(*args, "-o", "never.yaml", cwd=options_dir)
     assert result.returncode == 1
     assert result.stderr.startswith(message) and result.stderr.count("\n") == 1, result.stderr
