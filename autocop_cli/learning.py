@@ -498,9 +498,6 @@ def _learn(
         mined_on = (options.sim or {}).get("sim")
         if mined_on not in (None, env.spec):
             on_warning(f"the options were mined from a trace of '{mined_on}', and learning runs on '{env.spec}'")
-        started_on = None if start_from is None else (start_from.sim or {}).get("sim")
-        if started_on not in (None, env.spec):
-            on_warning(f"the Q-table to start from was learned on '{started_on}', and learning runs on '{env.spec}'")
 
     # One row per state: the atomic values, then the state's options in mined order (its
     # "columns"), with their maximum and the columns holding it kept by ``ValueRow``: the
@@ -512,6 +509,9 @@ def _learn(
         starts[state] = [0.0] * n_atomic + start
     if start_from is not None:
         _warm_start(starts, mined, start_from, actions, _cost_shift(start_from, cost, params.gamma))
+        started_on = (start_from.sim or {}).get("sim")  # said once it fits: a Q-table that does not is one error
+        if on_warning is not None and started_on not in (None, env.spec):
+            on_warning(f"the Q-table to start from was learned on '{started_on}', and learning runs on '{env.spec}'")
     values = {state: ValueRow(start) for state, start in starts.items()}
     zeros = [0.0] * n_atomic
     samples = {state: [0] * (n_atomic + len(opts)) for state, opts in mined.items()}

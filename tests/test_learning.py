@@ -370,6 +370,11 @@ def test_learning_can_continue_from_an_earlier_table():
     learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION), start_from=elsewhere, on_warning=heard.append)
     assert heard == [f"the Q-table to start from was learned on 'elsewhere', and learning runs on '{env.spec}'"]
     heard.clear()
+    # One that does not fit is the error alone (the warning came first: two lines for one slip).
+    other = QTable(["up", "down"], sim={"sim": "elsewhere", "params": {}})
+    with pytest.raises(AutocopError, match="actions"):
+        learn(OPTIONS, env, LearnParams(decisions=1), start_from=other, on_warning=heard.append)
+    assert heard == []
     learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION), start_from=earlier, on_warning=heard.append)
     assert heard == []  # a table that names no simulator, or this one
     # so are options mined from a trace of another simulator (learn --sim: a model of the system)
