@@ -15,7 +15,7 @@ import os
 import signal
 import sys
 from pathlib import Path
-from typing import Optional
+from typing import Any, NamedTuple, Optional
 
 import typer
 
@@ -242,10 +242,34 @@ def _root(
 # Hyperparameters RL Zoo style: a flag wins over --hyperparams FILE, which wins over what the
 # trace was recorded with (learn), which wins over the bundled catalog (sims/catalog.yaml).
 
-_ALPHA = typer.Option(None, "--alpha", callback=_in_unit_interval(low_open=True), help="Learning rate in (0, 1] [default: the trace's, else the catalog's for the simulator, else 0.1].")
-_GAMMA = typer.Option(None, "--gamma", callback=_in_unit_interval(low_open=False), help="Discount factor in [0, 1] [default: the trace's, else the catalog's, else 0.6].")
-_EPSILON = typer.Option(None, "--epsilon", callback=_in_unit_interval(low_open=False), help="Exploration while learning: the probability of a random choice [default: the trace's, else the catalog's, else 0.2].")
-_EPSILON_EXPLOIT = typer.Option(None, "--epsilon-exploit", callback=_in_unit_interval(low_open=False), help="Exploration while exploiting, recorded for 'autocop run' and 'evaluate' [default: the trace's, else the catalog's, else 0.001].")
+class _Rates(NamedTuple):
+    """The hyperparameter flags of a command that learns."""
+
+    alpha: Any
+    gamma: Any
+    epsilon: Any
+    epsilon_exploit: Any
+
+
+def _rates(from_trace: bool) -> _Rates:
+    """The flags as ``agent.hyperparams_for`` takes them: a value not given is the --hyperparams
+    file's, else (``learn``) the one the trace was recorded with, else the catalog's."""
+    first = "the --hyperparams file's, else " + ("the trace's (its options file says), else " if from_trace else "")
+
+    def rate(flag: str, low_open: bool, what: str, fallback: str) -> Any:
+        return typer.Option(None, flag, callback=_in_unit_interval(low_open=low_open),
+                            help=f"{what} [default: {first}the catalog's for the simulator, else {fallback}].")
+
+    return _Rates(
+        rate("--alpha", True, "Learning rate in (0, 1]", "0.1"),
+        rate("--gamma", False, "Discount factor in [0, 1]", "0.6"),
+        rate("--epsilon", False, "Exploration while learning: the probability of a random choice", "0.2"),
+        rate("--epsilon-exploit", False, "Exploration while exploiting, recorded for 'autocop run' and 'evaluate'",
+             "0.001"),
+    )
+
+
+_RECORDING_RATES, _LEARNING_RATES = _rates(from_trace=False), _rates(from_trace=True)
 _HYPERPARAMS = typer.Option(None, "--hyperparams", metavar="FILE.yaml", help="Hyperparameters and budgets keyed by simulator, e.g. 'gymnasium:Taxi-v4: {hyperparams: {gamma: 0.99}, budget: {learn: {episodes: 2000}}}' (the layout of the bundled sims/catalog.yaml).")
 _GOAL = typer.Option(None, "--goal", metavar="EVENT=RULE", help="A goal event of a Gymnasium environment and its rule, e.g. 'goal=terminated and reward > 0' or 'pickup=action == pickup and next.passenger == 4' (repeat for several; replaces the catalog's goals; see docs/gymnasium.md).")
 
@@ -314,10 +338,10 @@ def record_command(
     ),
     qtable_out: Optional[Path] = typer.Option(None, "--qtable-out", metavar="FILE", help="Also write the learned atomic Q-table (JSON), the baseline of 'autocop evaluate'."),
     max_ticks: Optional[int] = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (for environments without a time limit)."),
-    alpha: Optional[float] = _ALPHA,
-    gamma: Optional[float] = _GAMMA,
-    epsilon: Optional[float] = _EPSILON,
-    epsilon_exploit: Optional[float] = _EPSILON_EXPLOIT,
+    alpha: Optional[float] = _RECORDING_RATES.alpha,
+    gamma: Optional[float] = _RECORDING_RATES.gamma,
+    epsilon: Optional[float] = _RECORDING_RATES.epsilon,
+    epsilon_exploit: Optional[float] = _RECORDING_RATES.epsilon_exploit,
     hyperparams: Optional[Path] = _HYPERPARAMS,
     goal: Optional[list[str]] = _GOAL,
     json_out: Optional[Path] = _json_option(),
@@ -496,10 +520,10 @@ def learn_command(
     in_force: Optional[Path] = typer.Option(None, "--in-force", metavar="ADAPTATIONS_FILE", help="Adaptations in force when the trace was logged: options that contain their context names run their actions."),
     start_from: Optional[Path] = typer.Option(None, "--start-from", metavar="QTABLE", help="Start from the values of this Q-table, e.g. the atomic one written by 'autocop record --qtable-out' (rarely visited states then keep what the recording agent learned)."),
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run the options open-loop while learning (to their end, even where the world leaves their path), as before interruption."),
-    alpha: Optional[float] = _ALPHA,
-    gamma: Optional[float] = _GAMMA,
-    epsilon: Optional[float] = _EPSILON,
-    epsilon_exploit: Optional[float] = _EPSILON_EXPLOIT,
+    alpha: Optional[float] = _LEARNING_RATES.alpha,
+    gamma: Optional[float] = _LEARNING_RATES.gamma,
+    epsilon: Optional[float] = _LEARNING_RATES.epsilon,
+    epsilon_exploit: Optional[float] = _LEARNING_RATES.epsilon_exploit,
     hyperparams: Optional[Path] = _HYPERPARAMS,
     curve: Optional[Path] = typer.Option(None, "--curve", metavar="FILE", help="Also write the learning curve (return per 1000 ticks, or per episode) as JSON, for 'autocop report --learning'."),
     json_out: Optional[Path] = _json_option(),
@@ -760,9 +784,9 @@ def online_command(
     epsilon: Optional[float] = typer.Option(None, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force [default: the catalog's for the simulator, else 0.2]."),
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run adaptations and tried options to their end, open-loop, and generate open-loop modules."),
     decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units, as in 'autocop learn' [default: the simulator's]."),
-    alpha: Optional[float] = _ALPHA,
-    gamma: Optional[float] = _GAMMA,
-    epsilon_exploit: Optional[float] = _EPSILON_EXPLOIT,
+    alpha: Optional[float] = _RECORDING_RATES.alpha,
+    gamma: Optional[float] = _RECORDING_RATES.gamma,
+    epsilon_exploit: Optional[float] = _RECORDING_RATES.epsilon_exploit,
     hyperparams: Optional[Path] = _HYPERPARAMS,
     goal: Optional[list[str]] = _GOAL,
     checkpoint_seconds: float = typer.Option(10.0, "--checkpoint-seconds", min=0.0, metavar="SECONDS", help="Loop time between two checkpoints at least (what --resume continues from; they take at most 2% of the loop's time)."),

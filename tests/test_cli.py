@@ -43,6 +43,19 @@ def test_one_vocabulary_and_the_old_spellings_still_work_hidden(tmp_path):
         assert "--steps" not in shown and "--output" not in shown and "--workdir" not in shown, command
 
 
+def test_each_command_says_where_its_learning_rates_come_from():
+    """record's and online's help said '[default: the trace's, ...]': neither has a trace to take
+    them from. learn takes them from the trace its options were mined from, after the
+    --hyperparams file (agent.hyperparams_for)."""
+    source = {"record": "the --hyperparams file's, else the catalog's",
+              "online": "the --hyperparams file's, else the catalog's",
+              "learn": "the --hyperparams file's, else the trace's (its options file says), else the catalog's"}
+    for command, first in source.items():
+        shown = " ".join(autocop(command, "--help").stdout.split())
+        assert f"Learning rate in (0, 1] [default: {first} for the simulator, else 0.1]" in shown, command
+        assert f"Discount factor in [0, 1] [default: {first} for the simulator, else 0.6]" in shown, command
+
+
 def test_generate_writes_beside_its_input_by_default(tmp_path):
     import shutil
     from pathlib import Path
