@@ -45,10 +45,11 @@ def _terminal(quiet: bool, *outputs: Optional[Path]) -> Terminal:
     return Terminal(quiet, results_on_stderr=any(o is not None and str(o) == "-" for o in outputs))
 
 
-def _wrote(terminal: Terminal, *outputs: Optional[Path], extra: str = "") -> None:
+def _wrote(terminal: Terminal, *outputs: Optional[Path]) -> None:
     named = [str(o) for o in outputs if o is not None and str(o) != "-"]
     if named:
-        terminal.say(f"wrote {' and '.join(named)}" + extra)
+        listed = named[0] if len(named) == 1 else f"{', '.join(named[:-1])} and {named[-1]}"
+        terminal.say(f"wrote {listed}")
 
 
 _JSON_HELP = "Also write the command's result as JSON (schema autocop/result@1; - for standard output)."
@@ -573,7 +574,7 @@ def learn_command(
             progress=update, gate_progress=gate, hyperparams_file=hyperparams, on_warning=terminal.warn,
         )
     terminal.say(summary(result, result.qtable.sim["sim"]))
-    _wrote(terminal, output, qtable_name, extra=f" and {curve}" if curve is not None else "")
+    _wrote(terminal, output, qtable_name, curve)
     _write_result(ctx, json_out, "learn", {
         "adaptations_file": str(output), "qtable": str(qtable_name), "decisions": result.decisions,
         "ticks": result.ticks, "episodes": result.episodes, "options_executed": result.options_executed,

@@ -105,7 +105,7 @@ from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config, recorded_max_ticks
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, context_or_none, is_context_name, text_problem, unnamed_warning
-from autocop_cli.states import check_file_kinds, check_states_like
+from autocop_cli.states import check_file_kinds, check_states_like, width_text
 from autocop_cli.sims import catalog, class_file, environment, make, tell_seed_problem
 from autocop_cli.stats import Summary, summarize
 from autocop_cli.tables import text_table
@@ -1453,7 +1453,7 @@ def _read_adaptation(document: Any, entry: _AdaptationEntry, at: str) -> Adaptat
     for k, expected in enumerate(path):
         where = f"{at}.path[{k}]"
         if len(expected) != len(entry.state):
-            raise document.error(where, f"a state of {len(entry.state)} values", list(expected))
+            raise document.error(where, f"a state of {width_text(len(entry.state))}", list(expected))
         try:
             context_name(expected)  # what naming refuses, a path refuses too
         except AutocopError:

@@ -25,6 +25,11 @@ _OTHER_NAMES = {float: "a number", list: "a list", dict: "an object"}  # what no
 RULE = "each position of a state holds one kind of value: boolean, integer or string"
 
 
+def width_text(count: int) -> str:
+    """``"1 value"``, ``"3 values"``: a state's width in words."""
+    return f"{count} value" if count == 1 else f"{count} values"
+
+
 def kinds_of(state: Sequence[Any]) -> tuple[type, ...]:
     """The kind of each value of ``state`` (``type(True)`` is ``bool``, not ``int``)."""
     return tuple(map(type, state))
@@ -112,7 +117,7 @@ def state_mismatch(state: Sequence[Any], reference: Sequence[Any]) -> str | None
     to fill in; None: the same width and kinds). A state of another width is never met; one of
     other kinds is met by the wrong states (``True == 1``) or by none (``"1"``)."""
     if len(state) != len(reference):
-        return f"{len(state)} values, but {{source}} have {len(reference)}, like {state_text(reference)}"
+        return f"{width_text(len(state))}, but {{source}} have {len(reference)}, like {state_text(reference)}"
     position = first_mismatch(kinds_of(reference), state)
     if position is None:
         return None

@@ -341,6 +341,8 @@ def test_cli_goal_state_of_another_length_than_the_trace_states_is_an_error(tmp_
     assert result.returncode == 1
     assert result.stderr.strip() == "error: goal state [60, 1]: 2 values, but the states of plain.jsonl have 3, like [60, 0, 4]"
     assert not (tmp_path / "o.yaml").exists()
+    result = run_cli("plain.jsonl", "--goal-state", "60", "-o", "o.yaml", cwd=tmp_path)  # it said "1 values"
+    assert result.stderr.strip() == "error: goal state [60]: 1 value, but the states of plain.jsonl have 3, like [60, 0, 4]"
 
 
 def test_cli_mines_the_issue_foreign_log_with_a_sim_goal(tmp_path):

@@ -25,6 +25,7 @@ from typing import Any
 
 from autocop_cli.errors import AutocopError, short
 from autocop_cli.fileio import atomic_open, refusals_named
+from autocop_cli.states import width_text
 from autocop_cli.traces.schema import DEFAULT_SOURCE, State, TraceHeader, TraceRow
 
 _CHUNK_ROWS = 4096
@@ -337,7 +338,7 @@ class TraceWriter:
                 self._write_csv_header(len(state))
             if len(state) != self._width:
                 raise AutocopError(
-                    f"trace state {state!r}: expected {self._width} values like the first row's state"
+                    f"trace state {state!r}: expected {width_text(self._width)} like the first row's state"
                 )
             cells = tuple(("true" if v else "false") if isinstance(v, bool) else str(v) for v in state)
             self._cells[state] = cells
