@@ -42,6 +42,25 @@ def test_bad_parameter_files_give_one_line_naming_file_line_and_field(tmp_path, 
     assert str(caught.value).startswith(str(tmp_path / message)) and "\n" not in str(caught.value)
 
 
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        # A wall on a cell the user did not give (the start's default, [0, 0]) named 'start'.
+        ("walls: [[0, 0]]\n", "grid.yaml:1: field 'walls': expected cells that leave the start [0, 0] free, got [0, 0]"),
+        ("packages: [[1, 1]]\nwalls: [[1, 1]]\n",
+         "grid.yaml:2: field 'walls': expected cells that leave a package [1, 1] free, got [1, 1]"),
+        ("walls: [[9, 9]]\n", "grid.yaml:1: field 'walls': expected cells inside the 5 × 5 grid, got [9, 9]"),
+        ("start: [7, 0]\n", "grid.yaml:1: field 'start': expected cells inside the 5 × 5 grid, got [7, 0]"),
+    ],
+)
+def test_warehouse_cells_that_clash_name_the_field_the_user_gave(tmp_path, text, message):
+    config = tmp_path / "grid.yaml"
+    config.write_text(text)
+    with pytest.raises(InputError) as caught:
+        sims.load_params(sims.WarehouseEnv, config)
+    assert str(caught.value) == str(tmp_path / message)
+
+
 def test_missing_parameter_file():
     with pytest.raises(AutocopError, match="no such file"):
         sims.make("warehouse", "/nonexistent/robot.yaml")
