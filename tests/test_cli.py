@@ -336,6 +336,29 @@ def test_a_folder_without_adaptations_says_the_atomic_policy_runs_alone_and_whos
     assert with_modules.returncode == 0 and "no adaptation loaded" not in with_modules.stderr
 
 
+def test_a_ctrl_c_during_the_numpy_import_arrives_after_it():
+    """numpy is imported inside a command's loop (once the numbers computed in Python run out),
+    and CPython can lose a KeyboardInterrupt raised inside an import: about one Ctrl-C in 40
+    pressed as `record` started was lost (the recording went on) or killed the process at exit.
+    The import holds SIGINT back; the Ctrl-C arrives in autocop's code once numpy is in."""
+    child = """
+import os, signal, sys
+class Interrupting:  # a Ctrl-C in the middle of numpy.random's import
+    def find_spec(self, name, path=None, target=None):
+        if name == "numpy.random._generator":
+            os.kill(os.getpid(), signal.SIGINT)
+        return None
+sys.meta_path.insert(0, Interrupting())
+from autocop_cli.sims import pcg64
+try:
+    pcg64._numpy_pcg64(1, 1)  # where a stream hands over to numpy
+except KeyboardInterrupt:
+    print("interrupted after the import:", "numpy.random._generator" in sys.modules)
+"""
+    done = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True, timeout=120)
+    assert (done.returncode, done.stdout) == (0, "interrupted after the import: True\n"), done.stderr
+
+
 def test_an_error_naming_long_paths_keeps_its_end(tmp_path, capsys):
     """An error line was cut at 300 characters: with a deep folder, what to do (the end of the
     line) was lost. autocop's own errors are cut in the middle only past 1000 characters."""

@@ -56,9 +56,7 @@ class Numbers:
             in_python = "numpy" not in sys.modules
         words = _seed_words(seed) if in_python else None
         if words is None:  # numpy's own, or a seed only numpy understands
-            import numpy
-
-            self._numpy: Any = numpy.random.default_rng(seed)
+            self._numpy: Any = _import_numpy().random.default_rng(seed)
         else:
             self._state, self._increment = _pcg64_seed(words)
             self._numpy = None
@@ -105,14 +103,36 @@ def _from_numpy(generator: Any) -> Numbers:
 
 def _numpy_pcg64(state: int, increment: int) -> Any:
     """A numpy generator that continues exactly where the Python one stands."""
-    import numpy
-
+    numpy = _import_numpy()
     bit_generator = numpy.random.PCG64()
     bit_generator.state = {
         "bit_generator": "PCG64", "state": {"state": state, "inc": increment},
         "has_uint32": 0, "uinteger": 0,
     }  # fmt: skip
     return numpy.random.Generator(bit_generator)
+
+
+def _import_numpy() -> Any:
+    """numpy and numpy.random, imported with Ctrl-C held back until they are: the import happens
+    inside a command's loop (once the Python budget is spent), and CPython can lose a
+    ``KeyboardInterrupt`` raised inside an import (in importlib's weakref callbacks, in an ABC's
+    ``__subclasscheck__`` called from C): the command then went on as if Ctrl-C had not been
+    pressed, or died of SIGINT at exit after saying "interrupted". Held back, SIGINT arrives once
+    the import is done, in autocop's code."""
+    if "numpy.random" in sys.modules:
+        return sys.modules["numpy"]
+    import signal
+
+    held = None
+    if hasattr(signal, "pthread_sigmask"):
+        held = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        import numpy
+        import numpy.random
+    finally:
+        if held is not None:
+            signal.pthread_sigmask(signal.SIG_SETMASK, held)
+    return numpy
 
 
 def _uint32_words(value: int) -> list[int]:
