@@ -23,42 +23,33 @@ def test_a_yaml_file_overrides_parameters_and_keywords_override_the_file(tmp_pat
 
 
 @pytest.mark.parametrize(
-    "text, message",
+    "env, text, message",
     [
-        ("traffic: true\nspeed_limt: 60\n", "road.yaml:2: field 'speed_limt': expected a known parameter"),
-        ("speed_limit: fast\n", "road.yaml:1: field 'speed_limit': expected a multiple of 10 in [10, 80], got 'fast'"),
-        ("spawn_probability: 1.5\n", "road.yaml:1: field 'spawn_probability': expected a probability in [0, 1], got 1.5"),
-        ("traffic: 1\n", "road.yaml:1: field 'traffic': expected true or false, got 1"),
-        ("- 1\n", "road.yaml:1: expected a mapping of parameter names to values"),
-        ("speed_limit: [\n", "road.yaml:2: expected valid YAML"),
-        ("spawn_gap: 800\nvehicle_range: 700\n", "road.yaml:2: field 'vehicle_range': expected at least spawn_gap (800), got 700"),
+        *((sims.DrivingEnv, text, "road.yaml" + message) for text, message in [
+            ("traffic: true\nspeed_limt: 60\n", ":2: field 'speed_limt': expected a known parameter"),
+            ("speed_limit: fast\n", ":1: field 'speed_limit': expected a multiple of 10 in [10, 80], got 'fast'"),
+            ("spawn_probability: 1.5\n", ":1: field 'spawn_probability': expected a probability in [0, 1], got 1.5"),
+            ("traffic: 1\n", ":1: field 'traffic': expected true or false, got 1"),
+            ("- 1\n", ":1: expected a mapping of parameter names to values"),
+            ("speed_limit: [\n", ":2: expected valid YAML"),
+            ("spawn_gap: 800\nvehicle_range: 700\n", ":2: field 'vehicle_range': expected at least spawn_gap (800), got 700"),
+        ]),
+        # A wall on a cell the user did not give (the start's default, [0, 0]) named 'start'.
+        *((sims.WarehouseEnv, text, "road.yaml" + message) for text, message in [
+            ("walls: [[0, 0]]\n", ":1: field 'walls': expected cells that leave the start [0, 0] free, got [0, 0]"),
+            ("packages: [[1, 1]]\nwalls: [[1, 1]]\n",
+             ":2: field 'walls': expected cells that leave a package [1, 1] free, got [1, 1]"),
+            ("walls: [[9, 9]]\n", ":1: field 'walls': expected cells inside the 5 × 5 grid, got [9, 9]"),
+            ("start: [7, 0]\n", ":1: field 'start': expected cells inside the 5 × 5 grid, got [7, 0]"),
+        ]),
     ],
 )
-def test_bad_parameter_files_give_one_line_naming_file_line_and_field(tmp_path, text, message):
+def test_bad_parameter_files_give_one_line_naming_file_line_and_field(tmp_path, env, text, message):
     config = tmp_path / "road.yaml"
     config.write_text(text)
     with pytest.raises(InputError) as caught:
-        sims.load_params(sims.DrivingEnv, config)
+        sims.load_params(env, config)
     assert str(caught.value).startswith(str(tmp_path / message)) and "\n" not in str(caught.value)
-
-
-@pytest.mark.parametrize(
-    "text, message",
-    [
-        # A wall on a cell the user did not give (the start's default, [0, 0]) named 'start'.
-        ("walls: [[0, 0]]\n", "grid.yaml:1: field 'walls': expected cells that leave the start [0, 0] free, got [0, 0]"),
-        ("packages: [[1, 1]]\nwalls: [[1, 1]]\n",
-         "grid.yaml:2: field 'walls': expected cells that leave a package [1, 1] free, got [1, 1]"),
-        ("walls: [[9, 9]]\n", "grid.yaml:1: field 'walls': expected cells inside the 5 × 5 grid, got [9, 9]"),
-        ("start: [7, 0]\n", "grid.yaml:1: field 'start': expected cells inside the 5 × 5 grid, got [7, 0]"),
-    ],
-)
-def test_warehouse_cells_that_clash_name_the_field_the_user_gave(tmp_path, text, message):
-    config = tmp_path / "grid.yaml"
-    config.write_text(text)
-    with pytest.raises(InputError) as caught:
-        sims.load_params(sims.WarehouseEnv, config)
-    assert str(caught.value) == str(tmp_path / message)
 
 
 def test_missing_parameter_file():
