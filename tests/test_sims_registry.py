@@ -34,13 +34,14 @@ def test_a_yaml_file_overrides_parameters_and_keywords_override_the_file(tmp_pat
             ("speed_limit: [\n", ":2: expected valid YAML"),
             ("spawn_gap: 800\nvehicle_range: 700\n", ":2: field 'vehicle_range': expected at least spawn_gap (800), got 700"),
         ]),
-        # A wall on a cell the user did not give (the start's default, [0, 0]) named 'start'.
+        # A wall on a cell the file does not give (the start's default, [0, 0]) named 'start' alone.
         *((sims.WarehouseEnv, text, "road.yaml" + message) for text, message in [
-            ("walls: [[0, 0]]\n", ":1: field 'walls': expected cells that leave the start [0, 0] free, got [0, 0]"),
+            ("walls: [[0, 0]]\n", ":1: field 'start': expected cells inside the 5 × 5 grid, not on a wall (it is the "
+                                   "default: the parameters given do not set it), got [0, 0]"),
             ("packages: [[1, 1]]\nwalls: [[1, 1]]\n",
-             ":2: field 'walls': expected cells that leave a package [1, 1] free, got [1, 1]"),
+             ":1: field 'packages': expected cells inside the 5 × 5 grid, not on a wall, got [1, 1]"),
             ("walls: [[9, 9]]\n", ":1: field 'walls': expected cells inside the 5 × 5 grid, got [9, 9]"),
-            ("start: [7, 0]\n", ":1: field 'start': expected cells inside the 5 × 5 grid, got [7, 0]"),
+            ("start: [7, 0]\n", ":1: field 'start': expected cells inside the 5 × 5 grid, not on a wall, got [7, 0]"),
         ]),
     ],
 )

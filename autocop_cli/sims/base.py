@@ -167,6 +167,8 @@ def load_params(cls: type, source: str | os.PathLike[str] | Mapping[str, Any] | 
     problem = check() if check is not None else None
     if problem is not None:
         key, expected, got = problem
+        if key not in values and values:  # a default the given values clash with (a wall on the start)
+            expected += " (it is the default: the parameters given do not set it)"
         raise InputError(where, expected, line=lines.get(key), field=key, got=got)
     return result
 

@@ -98,14 +98,13 @@ class WarehouseParams:
         for cell in self.walls:
             if not self._inside(cell):
                 return "walls", inside, list(cell)
-        cells = [("desk", "the desk", self.desk)] + [("packages", "a package", c) for c in self.packages]
+        free = f"{inside}, not on a wall"
+        cells = [("desk", self.desk)] + [("packages", c) for c in self.packages]
         if self.start != "random":
-            cells.append(("start", "the start", self.start))
-        for name, what, cell in cells:
-            if not self._inside(cell):
-                return name, inside, list(cell)
-            if cell in self.walls:  # named as walls: a wall put on a default cell (the start's [0, 0])
-                return "walls", f"cells that leave {what} {list(cell)} free", list(cell)
+            cells.append(("start", self.start))
+        for name, cell in cells:
+            if not self._inside(cell) or cell in self.walls:
+                return name, free, list(cell)
         return None
 
     def _inside(self, cell: Cell) -> bool:
