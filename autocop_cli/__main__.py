@@ -1,3 +1,25 @@
-from autocop_cli.cli import main
+"""The ``autocop`` command's entry point (the console script and ``python -m autocop_cli``).
 
-main()
+A Ctrl-C pressed while the command starts (importing typer, click and autocop's CLI, about a
+tenth of a second) would be a ``KeyboardInterrupt`` traceback, or be lost inside an import:
+SIGINT is held back until ``cli.main``'s handler is in place, and arrives there. Once the command
+is done, it is held back again: pressed while Python shuts down (after the command wrote its
+files and said so), it would kill the process with SIGINT, whose status (130) says interrupted,
+or be dropped, by chance; held, the process ends with the status of what the command did.
+"""
+
+from autocop_cli import interrupts
+
+
+def main() -> None:
+    held = interrupts.hold()
+    from autocop_cli import cli
+
+    try:
+        cli.main(held_interrupts=held)
+    finally:
+        interrupts.hold()
+
+
+if __name__ == "__main__":
+    main()

@@ -19,6 +19,7 @@ from typing import Any, NamedTuple, Optional
 
 import typer
 
+from autocop_cli import interrupts
 from autocop_cli.errors import DISK_REFUSED, AutocopError
 from autocop_cli.terminal import Terminal
 
@@ -82,9 +83,12 @@ def _write_result(
     atomic_write_text(json_out, dump_json({"schema": "autocop/result@1", "command": command, "provenance": origin, **result}))
 
 
-def main() -> None:
+def main(held_interrupts: Optional[set[int]] = None) -> None:
+    """Run the command ``sys.argv`` names. ``held_interrupts``: the signal mask to restore once
+    the handler below is in place, when the entry point held Ctrl-C back while it started."""
     _named_classes.clear()
     try:
+        interrupts.release(held_interrupts)
         _app_for(sys.argv[1:])()
     except KeyboardInterrupt:
         _interrupted()
@@ -96,6 +100,8 @@ def main() -> None:
         sys.stdout = open(os.devnull, "w")  # no second error while Python flushes at exit
         raise SystemExit(1) from None
     except Exception as exc:  # whatever it is, one line (the traceback only with --debug)
+        if _caused_by_interrupt(exc):  # CPython 3.11 wraps one raised in __set_name__ (RuntimeError)
+            _interrupted()
         if _debug[0]:
             raise
         print(f"error: {_error_line(exc)}", file=sys.stderr)

@@ -359,6 +359,66 @@ except KeyboardInterrupt:
     assert (done.returncode, done.stdout) == (0, "interrupted after the import: True\n"), done.stderr
 
 
+def test_a_ctrl_c_while_the_command_starts_says_interrupted():
+    """A Ctrl-C in the first tenth of a second of any command (typer and autocop's CLI being
+    imported) was a KeyboardInterrupt traceback. The entry point holds SIGINT back until
+    the command's handler is in place: it says interrupted, status 130."""
+    child = """
+import os, signal, sys
+class Interrupting:  # a Ctrl-C in the middle of the CLI's imports
+    def find_spec(self, name, path=None, target=None):
+        if name == "typer":
+            os.kill(os.getpid(), signal.SIGINT)
+        return None
+sys.meta_path.insert(0, Interrupting())
+sys.argv = ["autocop", "mine", "--help"]
+from autocop_cli.__main__ import main
+main()
+"""
+    done = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True, timeout=120)
+    assert (done.returncode, done.stdout, done.stderr) == (130, "", "interrupted\n")
+
+
+def test_a_ctrl_c_inside_a_class_definition_says_interrupted(tmp_path):
+    """A Ctrl-C while the driving simulator's module was imported, in a descriptor's
+    __set_name__, reached autocop as CPython's RuntimeError("Error calling __set_name__ ...")
+    and was reported as an internal error, status 1."""
+    child = """
+import os, signal, sys
+import dataclasses
+set_name = dataclasses.Field.__set_name__
+def interrupted(field, owner, name):
+    if name == "speed_limit":
+        os.kill(os.getpid(), signal.SIGINT)
+    return set_name(field, owner, name)
+dataclasses.Field.__set_name__ = interrupted
+sys.argv = ["autocop", "record", "--sim", "driving", "--ticks", "10", "-o", "t.jsonl"]
+from autocop_cli.__main__ import main
+main()
+"""
+    done = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    assert (done.returncode, done.stdout, done.stderr) == (130, "", "interrupted\n")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_ctrl_c_once_the_command_is_done_leaves_its_status():
+    """Pressed as Python shut down, after the command had written its files and said so, a
+    Ctrl-C killed the process with SIGINT (status 130, as if interrupted) or was reported as an
+    ignored KeyboardInterrupt, by chance. Once the command is done, it is held back."""
+    child = """
+import atexit, os, signal, sys, time
+def ctrl_c_at_exit():
+    os.kill(os.getpid(), signal.SIGINT)
+    time.sleep(0.05)
+atexit.register(ctrl_c_at_exit)
+sys.argv = ["autocop", "--version"]
+from autocop_cli.__main__ import main
+main()
+"""
+    done = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True, timeout=120)
+    assert (done.returncode, done.stdout, done.stderr) == (0, "autocop 0.1.0\n", "")
+
+
 def test_an_error_naming_long_paths_keeps_its_end(tmp_path, capsys):
     """An error line was cut at 300 characters: with a deep folder, what to do (the end of the
     line) was lost. autocop's own errors are cut in the middle only past 1000 characters."""

@@ -119,7 +119,7 @@ def test_the_autocop_script_imports_a_class_from_the_current_folder(user_folder,
     """`autocop record --sim thermo:Thermostat` in the folder of thermo.py: the installed script
     has its own folder first on sys.path, not the current one (a script elsewhere stands for it)."""
     script = tmp_path_factory.mktemp("bin") / "autocop"
-    script.write_text("import sys\nfrom autocop_cli.cli import main\nsys.exit(main())\n")
+    script.write_text("import sys\nfrom autocop_cli.__main__ import main\nsys.exit(main())\n")
     env = {k: v for k, v in __import__("os").environ.items() if k != "PYTHONPATH"}
     result = subprocess.run(
         [sys.executable, str(script), "record", "--sim", SPEC, "--episodes", "20", "-o", "t.jsonl", "--quiet"],

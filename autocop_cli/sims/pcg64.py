@@ -113,25 +113,16 @@ def _numpy_pcg64(state: int, increment: int) -> Any:
 
 
 def _import_numpy() -> Any:
-    """numpy and numpy.random, imported with Ctrl-C held back until they are: the import happens
-    inside a command's loop (once the Python budget is spent), and CPython can lose a
-    ``KeyboardInterrupt`` raised inside an import (in importlib's weakref callbacks, in an ABC's
-    ``__subclasscheck__`` called from C): the command then went on as if Ctrl-C had not been
-    pressed, or died of SIGINT at exit after saying "interrupted". Held back, SIGINT arrives once
-    the import is done, in autocop's code."""
+    """numpy and numpy.random, imported with Ctrl-C held back until they are (``interrupts``):
+    the import happens inside a command's loop, once the Python budget is spent, where a lost
+    Ctrl-C let the command go on as if it had not been pressed."""
     if "numpy.random" in sys.modules:
         return sys.modules["numpy"]
-    import signal
+    from autocop_cli import interrupts
 
-    held = None
-    if hasattr(signal, "pthread_sigmask"):
-        held = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
+    with interrupts.held():
         import numpy
         import numpy.random
-    finally:
-        if held is not None:
-            signal.pthread_sigmask(signal.SIG_SETMASK, held)
     return numpy
 
 
