@@ -22,6 +22,11 @@ Learning starts from the recorded atomic Q-table (``autocop learn --start-from``
 refines the atomic values the trace's agent already has and adds the options. Starting from zero
 instead leaves the rarely visited states (the low speeds after a crash or at the start) with
 untrained atomic values, and a greedy policy on them stalls at 0 km/h.
+
+Before any stage writes, every file and folder of that list that exists is checked to be one an
+earlier demo could have written: a file whose provenance names the command that writes it
+(``WRITERS``), a ``py/`` or ``js/`` folder of generated modules, a report folder. Anything else
+(a file written by hand, a folder of one's own) is refused, and nothing is written.
 """
 
 from __future__ import annotations
@@ -37,6 +42,12 @@ from autocop_cli.errors import AutocopError, warn
 SIMULATORS = ("driving", "warehouse")
 STAGES = 6  # record, mine, learn, generate, evaluate, report: one progress line each
 DEFAULT_WORKDIR = Path("autocop-demo")
+# Each file a demo writes in WORKDIR/<sim>/ -> the command its provenance names.
+WRITERS = {
+    "trace.jsonl": "record", "atomic-qtable.json": "record", "options.yaml": "mine",
+    "adaptations.yaml": "learn", "qtable.json": "learn", "learning-curve.json": "learn",
+    "evaluation.json": "evaluate",
+}
 
 
 @dataclass(frozen=True)
@@ -96,9 +107,31 @@ def demo(
         raise AutocopError(f"demo simulator {', '.join(unknown) or '(none)'}: expected driving, warehouse or all")
     say = progress or (lambda message: None)
     budgets = QUICK if quick else FULL
+    for sim in sims:
+        _check_replaceable(Path(workdir) / sim)
     started = time.perf_counter()
     results = [_one(sim, Path(workdir) / sim, budgets[sim], seed, say, on_warning) for sim in sims]
     return DemoResult(Path(workdir), results, time.perf_counter() - started)
+
+
+def _check_replaceable(folder: Path) -> None:
+    """Refuse a ``folder`` holding a file or folder the demo would replace that is not one an
+    earlier demo could have written (its provenance names another command, or none)."""
+    from autocop_cli.codegen import LANGUAGES, check_replaceable as check_modules
+    from autocop_cli.fileio import check_outputs, written_by
+    from autocop_cli.report.page import check_replaceable as check_report
+
+    check_outputs([(name, folder / name) for name in WRITERS], into=[("-o/--out", folder)])
+    for name, command in WRITERS.items():
+        path = folder / name
+        if path.exists() and written_by(path) != command:
+            raise AutocopError(
+                f"{path}: not written by autocop {command} (its provenance does not say so), and "
+                "demo would replace it: move it away, or give -o/--out another folder"
+            )
+    for lang in ("py", "js"):
+        check_modules(folder / lang, LANGUAGES[lang])
+    check_report(folder / "report")
 
 
 def _one(

@@ -63,6 +63,21 @@ def provenance(
     }
 
 
+def written_by(path: str | os.PathLike[str]) -> str | None:
+    """The command the provenance of an existing file names (``"record"``, ``"learn"``), or
+    None when it names none: a file autocop did not write (made by hand, or not in a format of
+    autocop's). A JSON Lines file (a trace) is read by its first line."""
+    try:
+        text = read_text(path)
+        lines = _lines_schema(text) is not None  # a trace: its header line
+        head = json.loads(text.partition("\n")[0]) if lines else parse_document(path, text)
+    except (AutocopError, ValueError, RecursionError):
+        return None
+    origin = head.get("provenance") if isinstance(head, dict) else None
+    command = origin.get("command") if isinstance(origin, dict) else None
+    return command if isinstance(command, str) else None
+
+
 def recorded_max_ticks(origin: Mapping[str, Any] | None) -> int | None:
     """The episode cap (``--max-ticks``) a provenance block's parameters name, or None: the
     cap a trace was recorded with, or a Q-table learned with, passes on to the next command."""

@@ -20,7 +20,8 @@ from autocop_cli.naming import camel_case, snake_case
 
 _GENERATOR = {  # name -> the module that defines it
     "GENERATED_MARK": "planning", "Plan": "planning", "plan": "planning",
-    "GenerateResult": "rendering", "default_output_dir": "rendering", "generate": "rendering", "render": "rendering",
+    "GenerateResult": "rendering", "check_replaceable": "rendering",
+    "default_output_dir": "rendering", "generate": "rendering", "render": "rendering",
     "Source": "source", "read_source": "source",
 }  # fmt: skip
 
@@ -52,6 +53,7 @@ __all__ = [
     "Plan",
     "Source",
     "camel_case",
+    "check_replaceable",
     "default_output_dir",
     "generate",
     "method_name",

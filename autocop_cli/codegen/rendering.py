@@ -77,7 +77,7 @@ def default_output_dir(adaptations_file: str | os.PathLike[str], lang: str) -> P
     return Path(adaptations_file).parent / lang
 
 
-def _check_replaceable(target: Path, language: Language) -> None:
+def check_replaceable(target: Path, language: Language) -> None:
     """Refuse to replace a folder that autocop did not generate (``-o .`` must not wipe a project)."""
     if not target.exists():
         return
@@ -138,7 +138,7 @@ def generate(
     files = render(plan(source, language, provenance, interrupt=interrupt))
     check_compiles(language, files)
     target = Path(out_dir) if out_dir is not None else default_output_dir(adaptations_file, lang)
-    _check_replaceable(target, language)
+    check_replaceable(target, language)
     fields = {} if source.sim is None else {"sim": source.sim}  # what run and evaluate check a Q-table by
     fileio.atomic_replace_dir(target, files, manifest=provenance, manifest_fields=fields)
     return GenerateResult(

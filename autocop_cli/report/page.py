@@ -76,7 +76,7 @@ def build_report(
         for key, path in named.items() if path is not None or key in found
     }
     out_dir = Path(out) if out is not None else default_report_dir(evaluation)
-    _check_replaceable(out_dir)
+    check_replaceable(out_dir)
     model = ReportModel(read_evaluation(evaluation))
     if sim is not None and sim != model.evaluation.sim:  # a typo is no class
         raise AutocopError(
@@ -163,7 +163,7 @@ def _figures(model: ReportModel, progress: Callable[[int, int], None] | None) ->
     return drawn
 
 
-def _check_replaceable(out_dir: Path) -> None:
+def check_replaceable(out_dir: Path) -> None:
     """Replace only a report: a folder autocop did not write is never swept away."""
     if not out_dir.exists():
         return
