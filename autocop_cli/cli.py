@@ -322,6 +322,16 @@ def _required(value, what: str, ctx: typer.Context):
     return value
 
 
+def _one_budget(ctx: typer.Context, count, episodes, flag: str, *, required: bool = False) -> None:
+    """The usage error (exit 2, as click's own) of a budget given twice (``flag`` and
+    ``--episodes``) or, for a command with no default budget (``required``), not given."""
+    if count is not None and episodes is not None:
+        ctx.fail(f"give one budget, {flag} N or --episodes N, not both.")
+    if required and count is None and episodes is None:
+        ctx.fail(f"Missing option '{flag}' or '--episodes': "
+                 f"give one budget, {flag} N or --episodes N.")
+
+
 @app.command("record")
 def record_command(
     ctx: typer.Context,
@@ -364,6 +374,7 @@ def record_command(
     from autocop_cli.record import record
 
     steps = _renamed(ticks, steps, "--ticks", "--steps")
+    _one_budget(ctx, steps, episodes, "--ticks")
     given = _renamed(output, old_output, "-o/--out", "--output")
     output = _required(given, "'-o' / '--out' (the trace to write)", ctx)
     reads = [("--config", config), ("--hyperparams", hyperparams)]
@@ -546,6 +557,7 @@ def learn_command(
     from autocop_cli.learning import LearnParams, learn_file, summary
 
     steps = _renamed(decisions, steps, "--decisions", "--steps")
+    _one_budget(ctx, steps, episodes, "--decisions")
     output = _renamed(output, old_output, "-o/--out", "--output") or Path("adaptations.yaml")
     qtable_name = qtable_out if qtable_out is not None else output.with_name("qtable.json")
     qtable_flag = "--qtable-out" if qtable_out is not None else "--qtable-out (by default qtable.json beside -o/--out)"
@@ -624,6 +636,7 @@ def generate_command(
 
 @app.command("run")
 def run_command(
+    ctx: typer.Context,
     sim: Optional[str] = _SIM_OF_QTABLE,
     adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
     decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Run this many decision points (an adaptation is one decision of several ticks)."),
@@ -660,6 +673,7 @@ def run_command(
     from autocop_cli.runtime.control import run
 
     steps = _renamed(decisions, steps, "--decisions", "--steps")
+    _one_budget(ctx, steps, episodes, "--decisions", required=True)
     check_outputs([("--json", json_out)], reads=[("the Q-table", qtable or _saved_qtable(adaptations)), ("--config", config)])
     terminal = _terminal(quiet, json_out)
     with terminal.progress("running", steps, "decisions") as update:
@@ -676,6 +690,7 @@ def run_command(
 
 @app.command("evaluate")
 def evaluate_command(
+    ctx: typer.Context,
     sim: Optional[str] = _SIM_OF_QTABLE,
     adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
     seeds: int = typer.Option(10, "--seeds", min=2, help="Number of seeds (runs per arm); the interval needs at least 2."),
@@ -723,6 +738,7 @@ def evaluate_command(
     from autocop_cli.runtime.evaluate import evaluate, parse_sweep, sweep, sweep_decision_costs, write_evaluation, write_sweep
 
     steps = _renamed(decisions, steps, "--decisions", "--steps")
+    _one_budget(ctx, steps, episodes, "--decisions")
     check_outputs([("--json", json_out)], reads=[("the Q-table", qtable or _saved_qtable(adaptations)), ("--config", config),
                                                  ("--options", options), ("--start-from", start_from)])
     if decision_costs is None and sweep_spec is None and (options is not None or start_from is not None):
@@ -820,7 +836,8 @@ def online_command(
                 f"{', not ' + given[0] if given else ''}"
             )
     elif sim is None or steps is None:
-        raise AutocopError("give the simulator (--sim SIM) and the ticks to run (--ticks N), or --resume -o DIR")
+        ctx.fail("give the simulator (--sim SIM) and the ticks to run (--ticks N), "
+                 "or --resume -o DIR.")
     out_dir = out if out is not None else default_out_dir(sim)
     reads = [("--config", config), ("--hyperparams", hyperparams)]
     check_outputs([*(("-o/--out", out_dir / name) for name in (*RUN_FILES, "manifest.json")),

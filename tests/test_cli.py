@@ -32,9 +32,10 @@ def test_one_vocabulary_and_the_old_spellings_still_work_hidden(tmp_path):
     both = autocop("record", "--sim", "warehouse", "--ticks", "5", "--steps", "5", "-o", str(tmp_path / "x.jsonl"))
     assert both.returncode == 1
     assert both.stderr.strip() == "error: --steps is the old name of --ticks: give one of them"
-    missing = autocop("online", "--sim", "driving")
-    assert missing.returncode == 1 and missing.stderr.strip() == (
-        "error: give the simulator (--sim SIM) and the ticks to run (--ticks N), or --resume -o DIR")
+    missing = autocop("online", "--sim", "driving")  # a usage error, as click's own
+    assert missing.returncode == 2 and missing.stderr.strip().splitlines()[-1] == (
+        "Error: give the simulator (--sim SIM) and the ticks to run (--ticks N), "
+        "or --resume -o DIR.")
     for command, flags in {"record": ("--ticks", "-o, --out"), "learn": ("--decisions", "-o, --out"),
                            "run": ("--decisions",), "evaluate": ("--decisions",), "online": ("--ticks", "-o, --out"),
                            "demo": ("-o, --out",), "generate": ("-o, --out",), "mine": ("-o, --out",)}.items():
@@ -204,17 +205,41 @@ def test_a_negative_seed_is_refused_as_out_of_range_not_an_internal_error(tmp_pa
     assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]
 
 
-def test_budget_errors_name_the_flags_and_a_sweep_only_flag_alone_is_an_error(tmp_path):
-    """The budget errors spoke of "steps" (the old name) and run's said "not both" when neither
-    was given; evaluate ignored --options and --start-from without a sweep."""
+def test_a_budget_missing_or_given_twice_is_a_usage_error(tmp_path):
+    """It exited 1 as a bad input does; a command line that cannot run is click's usage error."""
     g = _sample_folder(tmp_path)
     for args, line in {
         ("run", "--adaptations", str(g)):
-            "error: give one budget: a number of decision points (--decisions N) or of episodes (--episodes N)",
+            "Missing option '--decisions' or '--episodes': "
+            "give one budget, --decisions N or --episodes N.",
+        ("run", "--adaptations", str(g), "--decisions", "5", "--episodes", "2"):
+            "give one budget, --decisions N or --episodes N, not both.",
+        ("evaluate", "--adaptations", str(g), "--decisions", "5", "--episodes", "2"):
+            "give one budget, --decisions N or --episodes N, not both.",
+        ("learn", str(g / "options.yaml"), "--decisions", "5", "--episodes", "2",
+         "-o", str(tmp_path / "a.yaml")):
+            "give one budget, --decisions N or --episodes N, not both.",
+        ("record", "--sim", "driving", "--ticks", "5", "--episodes", "2",
+         "-o", str(tmp_path / "t.jsonl")):
+            "give one budget, --ticks N or --episodes N, not both.",
+        ("online", "--ticks", "5", "-o", str(tmp_path / "on")):
+            "give the simulator (--sim SIM) and the ticks to run (--ticks N), or --resume -o DIR.",
+    }.items():
+        result = autocop(*args)
+        assert result.returncode == 2, (args, result.stderr)
+        usage = result.stderr.splitlines()[0]
+        assert usage.startswith("Usage: ") and f" {args[0]} [OPTIONS]" in usage, args
+        assert result.stderr.strip().splitlines()[-1] == f"Error: {line}", args
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]
+
+
+def test_budget_errors_name_the_flags_and_a_sweep_only_flag_alone_is_an_error(tmp_path):
+    """The budget errors spoke of "steps" (the old name); evaluate ignored --options and
+    --start-from without a sweep."""
+    g = _sample_folder(tmp_path)
+    for args, line in {
         ("run", "--adaptations", str(g), "--episodes", "2"):
             "error: driving is a continuing task (it has no episodes): give a number of decision points (--decisions N)",
-        ("record", "--sim", "driving", "--ticks", "5", "--episodes", "2", "-o", str(tmp_path / "t.jsonl")):
-            "error: give one budget: a number of ticks (--ticks N) or of episodes (--episodes N)",
         ("record", "--sim", "driving", "--episodes", "2", "-o", str(tmp_path / "t.jsonl")):
             "error: driving is a continuing task (it has no episodes): give a number of ticks (--ticks N), without --max-ticks",
         ("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--options", str(g / "options.yaml")):

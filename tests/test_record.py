@@ -193,7 +193,6 @@ def test_cli_records_and_prints_a_summary(tmp_path):
     [
         (["--sim", "racing", "--steps", "5"], "unknown simulator 'racing'"),
         (["--sim", "driving", "--episodes", "5"], "continuing task"),
-        (["--sim", "driving", "--steps", "5", "--episodes", "5"], "one budget"),
         (["--sim", "gymnasium:CartPole-v1", "--steps", "5"], "expected a Discrete observation space"),
         (["--sim", "driving", "--steps", "5", "--config", "CONFIG"], "field 'speed_limit'"),
         # the parameters themselves, as the help's example reads: named as such, not just missing
