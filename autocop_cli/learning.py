@@ -102,7 +102,10 @@ import msgspec
 from autocop_cli.agent import LONG_EPISODE, QParams, QTable, ValueRow, agent_stream, check_seed, load_qtable, save_qtable, selection_margin, state_sort_key
 from autocop_cli.errors import AutocopError, InputError, warn
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
-from autocop_cli.fileio import FileHead, atomic_write_text, check_generation_of, dump_json, load_document, load_plain, machine_layout, provenance, read_config, recorded_max_ticks
+from autocop_cli.fileio import (
+    FileHead, atomic_write_text, check_generation_of, dump_json, line_of, load_document, load_plain,
+    machine_layout, provenance, read_config, recorded_max_ticks,
+)
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, context_or_none, is_context_name, text_problem, unnamed_warning
 from autocop_cli.states import check_file_kinds, check_states_like, width_text
@@ -445,10 +448,10 @@ def learn(
     """
     env = environment(env)  # an object of a class of your own, completed as make() completes one
     adaptations_in_force = _in_force(adaptations_in_force)
-    start_from = _start(start_from)
+    start_from, start_file = _start(start_from)
     with _collector_spared() as built:
-        return _learn(options, env, params, adaptations_in_force, start_from, path_of, progress, on_warning,
-                      gate_progress, built)
+        return _learn(options, env, params, adaptations_in_force, start_from, start_file, path_of,
+                      progress, on_warning, gate_progress, built)
 
 
 def _in_force(given: Mapping[str, Sequence[str]] | AdaptationsFile | str | os.PathLike[str] | None,
@@ -461,13 +464,17 @@ def _in_force(given: Mapping[str, Sequence[str]] | AdaptationsFile | str | os.Pa
     return given
 
 
-def _start(given: QTable | str | os.PathLike[str] | None) -> QTable | None:
-    """The Q-table learning starts from, read when a file is named (not one of a crashed run)."""
+START_FROM = "the Q-table to start from"  # what an error calls a Q-table given as an object
+
+
+def _start(given: QTable | str | os.PathLike[str] | None) -> tuple[QTable | None, str | None]:
+    """The Q-table learning starts from, read when a file is named (not one of a crashed run),
+    and that file (None: the table was given)."""
     if not isinstance(given, (str, os.PathLike)):
-        return given
+        return given, None
     table = load_qtable(given)
     check_generation_of(given, table.provenance)
-    return table
+    return table, os.fspath(given)
 
 
 def _learn(
@@ -476,6 +483,7 @@ def _learn(
     params: LearnParams,
     adaptations_in_force: Mapping[str, Sequence[str]] | None,
     start_from: QTable | None,
+    start_file: str | None,
     path_of: Callable[[State, Sequence[int | str]], tuple[State, ...] | None] | None,
     progress: Callable[[int, int], None] | None,
     on_warning: Callable[[str], None] | None,
@@ -508,7 +516,8 @@ def _learn(
         start = [o.mean_return - cost if params.option_init == "mean_return" else 0.0 for o in opts]
         starts[state] = [0.0] * n_atomic + start
     if start_from is not None:
-        _warm_start(starts, mined, start_from, actions, _cost_shift(start_from, cost, params.gamma))
+        shift = _cost_shift(start_from, cost, params.gamma)
+        _warm_start(starts, mined, start_from, start_file, actions, shift)
         started_on = (start_from.sim or {}).get("sim")  # said once it fits: a Q-table that does not is one error
         if on_warning is not None and started_on not in (None, env.spec):
             on_warning(f"the Q-table to start from was learned on '{started_on}', and learning runs on '{env.spec}'")
@@ -551,7 +560,7 @@ def _learn(
     by_decisions = decisions_budget < math.inf  # what progress counts: decisions, or episodes
     active: list[_Track] = []  # the sequences being followed, one per tick they started at
     state, _ = env.reset(seed=params.seed)
-    _check_states_match(state, env.spec, mined, start_from)
+    _check_states_match(state, env.spec, mined, start_from, start_file)
     row = get_row(state)
     if row is None:
         row = values[state] = ValueRow(zeros.copy())
@@ -894,29 +903,34 @@ def _budget(env: Any, params: LearnParams) -> tuple[float, float]:
     )
 
 
-def _check_states_match(first: State, spec: str, mined: Mapping[State, Any], start_from: QTable | None) -> None:
-    """The states of the options and of the Q-table to start from have the simulator's width and
-    kinds (its first state's): options mined from another system's log would never run, or run
-    in the wrong states (``True == 1``), and learn would say that none is worth it."""
+def _check_states_match(
+    first: State, spec: str, mined: Mapping[State, Any], start_from: QTable | None,
+    start_file: str | None,
+) -> None:
+    """The states of the options and of the Q-table to start from (read from ``start_file``) have
+    the simulator's width and kinds (its first state's): options mined from another system's log
+    would never run, or run in the wrong states (``True == 1``), and learn would say that none is
+    worth it."""
     source = f"the states of {spec}"
     check_states_like(mined, first, "options", source)
     if start_from is not None:
-        check_states_like(start_from.atomic, first, "the Q-table to start from", source)
+        check_states_like(start_from.atomic, first, start_file or START_FROM, source)
 
 
 def _warm_start(
     values: dict[State, list[float]],
     mined: Mapping[State, tuple[Option, ...]],
     start_from: QTable,
+    start_file: str | None,
     actions: tuple[str, ...],
     shift: float,
 ) -> None:
-    """Start from ``start_from``'s values, its atomic ones moved by ``shift`` (``_cost_shift``)."""
+    """Start from ``start_from``'s values (read from ``start_file``), its atomic ones moved by
+    ``shift`` (``_cost_shift``)."""
     if tuple(start_from.actions) != actions:
-        raise AutocopError(
-            f"the Q-table to start from has the actions {list(start_from.actions)}, "
-            f"the simulator {list(actions)}"
-        )
+        line = None if start_file is None else line_of(start_file, ("actions",))
+        raise InputError(start_file or START_FROM, f"the simulator's actions {list(actions)}",
+                         line=line, field="actions", got=list(start_from.actions))
     n_atomic = len(actions)
     for state, atomic in start_from.atomic.items():
         row = values.setdefault(state, [0.0] * n_atomic)

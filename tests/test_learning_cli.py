@@ -3,17 +3,20 @@
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 
-from autocop_cli.agent import load_qtable
+from autocop_cli.agent import QTable, load_qtable, save_qtable
 from autocop_cli.learning import read_adaptations
 from autocop_cli.mining import mine_trace
 
-TRACES = Path(__file__).resolve().parent.parent / "traces"
+ROOT = Path(__file__).resolve().parent.parent
+TRACES = ROOT / "traces"
+ACTIONS = ("straight", "slow_down", "speed_up", "steer_left", "steer_right")
 
 
 def run_cli(*args, cwd):
@@ -79,6 +82,13 @@ def test_best_option_selection_keeps_more_states(options_dir):
         (["options.yaml", "--select", "best"], "error: --select: expected best-value, tolerance or best-option"),
         (["missing.yaml"], "error: missing.yaml: no such file"),
         (["options.yaml", "--config", "bad.yaml"], "error: bad.yaml:1: field 'speed_limt'"),
+        # A Q-table to start from that does not fit is named by its path (it was 'the Q-table
+        # to start from has the actions ...', naming no file).
+        (["options.yaml", "--start-from", "warehouse-q.json"],
+         "error: warehouse-q.json:1: field 'actions': expected the simulator's actions "
+         "['straight', 'slow_down', 'speed_up', 'steer_left', 'steer_right'], got ['north', "),
+        (["options.yaml", "--start-from", "narrow-q.json"],
+         "error: narrow-q.json: state [60, 0]: 2 values, but the states of driving have 3, like "),
     ],
 )
 def test_bad_input_is_one_error_line_and_nothing_written(options_dir, args, message):
@@ -86,6 +96,9 @@ def test_bad_input_is_one_error_line_and_nothing_written(options_dir, args, mess
     document = json.loads((options_dir / "options.yaml").read_text())
     document["states"][0]["options"][0]["actions"][1] = "speed_upp"
     (options_dir / "typo.yaml").write_text(json.dumps(document))
+    shutil.copy(ROOT / "generated" / "warehouse" / "qtable.json", options_dir / "warehouse-q.json")
+    narrow = QTable(list(ACTIONS), {(60, 0): [0.0] * len(ACTIONS)})
+    save_qtable(options_dir / "narrow-q.json", narrow)
     result = run_cli(*args, "-o", "never.yaml", cwd=options_dir)
     assert result.returncode == 1
     assert result.stderr.startswith(message) and result.stderr.count("\n") == 1, result.stderr
