@@ -103,8 +103,8 @@ from autocop_cli.agent import LONG_EPISODE, QParams, QTable, ValueRow, agent_str
 from autocop_cli.errors import AutocopError, InputError, warn
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import (
-    FileHead, atomic_write_text, check_generation_of, dump_json, line_of, load_document, load_plain,
-    machine_layout, provenance, read_config, recorded_max_ticks,
+    Document, FileHead, atomic_write_text, check_generation_of, dump_json, line_of, load_document,
+    load_plain, machine_layout, provenance, read_config, recorded_max_ticks,
 )
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, context_or_none, is_context_name, text_problem, unnamed_warning
@@ -407,8 +407,9 @@ def expand_options(
                 sequence = ()
                 for k, token in enumerate(option.actions):
                     if token not in index and token not in in_force and options.source is not None:
-                        raise InputError(options.source, expected(token), field=f"states[{i}].options[{j}].actions[{k}]",
-                                         got=token) from None
+                        at = f"states[{i}].options[{j}].actions[{k}]"
+                        bad = Document(options.source, None)  # the file's error, with its line
+                        raise bad.error(at, expected(token), token) from None
                     sequence += expand_token(token, ())
             if not sequence:
                 raise AutocopError(f"option {list(option.actions)} of state {list(entry.state)} runs no action")

@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import yaml
 
 from autocop_cli.agent import QTable, load_qtable, save_qtable
 from autocop_cli.learning import read_adaptations
@@ -73,12 +74,15 @@ def test_best_option_selection_keeps_more_states(options_dir):
     [
         (["options.yaml", "--episodes", "3"], "error: driving is a continuing task"),
         (["options.yaml", "--sim", "warehouse"],
-         "error: options.yaml: field 'states[0].options[0].actions[0]': expected an atomic action of the simulator "
-         "(north, south, east, west, pickup, dropoff), got 'speed_up'"),
-        # An options file edited by hand: the slip is named by the file and the field (it was
-        # 'error: option action ... is not an atomic action', naming no file).
-        (["typo.yaml"], "error: typo.yaml: field 'states[0].options[0].actions[1]': expected an atomic action of the "
-                        "simulator (straight, slow_down, speed_up, steer_left, steer_right), got 'speed_upp'"),
+         "error: options.yaml:7: field 'states[0].options[0].actions[0]': "
+         "expected an atomic action of the simulator (north, south, east, west, pickup, dropoff), "
+         "got 'speed_up'"),
+        # An options file edited by hand: the slip is named by the file, its line and the field
+        # (it was 'error: option action ... is not an atomic action', naming no file; then no line).
+        (["typo.yaml"],
+         "error: typo.yaml:LINE: field 'states[0].options[0].actions[1]': expected an atomic "
+         "action of the simulator (straight, slow_down, speed_up, steer_left, steer_right), "
+         "got 'speed_upp'"),
         (["options.yaml", "--select", "best"], "error: --select: expected best-value, tolerance or best-option"),
         (["missing.yaml"], "error: missing.yaml: no such file"),
         (["options.yaml", "--config", "bad.yaml"], "error: bad.yaml:1: field 'speed_limt'"),
@@ -95,7 +99,9 @@ def test_bad_input_is_one_error_line_and_nothing_written(options_dir, args, mess
     (options_dir / "bad.yaml").write_text("speed_limt: 50\n")
     document = json.loads((options_dir / "options.yaml").read_text())
     document["states"][0]["options"][0]["actions"][1] = "speed_upp"
-    (options_dir / "typo.yaml").write_text(json.dumps(document))
+    typo = yaml.safe_dump(document, sort_keys=False)  # a YAML file, one value a line
+    (options_dir / "typo.yaml").write_text(typo)
+    message = message.replace("LINE", str(typo.splitlines().index("    - speed_upp") + 1))
     shutil.copy(ROOT / "generated" / "warehouse" / "qtable.json", options_dir / "warehouse-q.json")
     narrow = QTable(list(ACTIONS), {(60, 0): [0.0] * len(ACTIONS)})
     save_qtable(options_dir / "narrow-q.json", narrow)
