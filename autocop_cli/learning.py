@@ -607,9 +607,9 @@ def _learn(
                 if params.max_ticks is not None:
                     truncated = True
                 else:
-                    on_warning(f"episode {episodes + 1} has run {LONG_EPISODE:,} ticks without ending: if this "
-                               "environment's episodes never end, stop (Ctrl-C) and learn again with --max-ticks N "
-                               "to truncate each after N ticks")
+                    on_warning(f"episode {episodes + 1} has run {LONG_EPISODE:,} ticks without "
+                               "ending: if this environment's episodes never end, stop (Ctrl-C) "
+                               "and learn again with max_ticks=N to truncate each after N ticks")
                     cap = 0
             next_row = get_row(state)
             if next_row is None:

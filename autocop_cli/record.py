@@ -163,9 +163,10 @@ class LongEpisodeWatch:
             self.episodes, self.episode_start = episodes, ticks
         elif not self.warned and ticks - self.episode_start >= LONG_EPISODE:
             self.warned = True
-            self.warn(f"episode {episodes + 1} has run over {LONG_EPISODE:,} ticks without ending: if this "
-                      "environment's episodes never end, stop (Ctrl-C: nothing is written) and record again with "
-                      "--max-ticks N to truncate each after N ticks, or with --ticks N")
+            self.warn(f"episode {episodes + 1} has run over {LONG_EPISODE:,} ticks without ending: "
+                      "if this environment's episodes never end, stop (Ctrl-C: nothing is written) "
+                      "and record again with max_ticks=N to truncate each after N ticks, or with "
+                      "steps=N")
         if self.progress is not None:
             self.progress(ticks, episodes)
 

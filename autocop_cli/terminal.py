@@ -9,6 +9,7 @@ results on stdout, warnings and errors on stderr. Rich is imported only once a b
 
 from __future__ import annotations
 
+import re
 import sys
 import time
 from collections.abc import Callable, Iterator
@@ -16,6 +17,15 @@ from contextlib import contextmanager
 from typing import Any
 
 SHOW_AFTER_SECONDS = 1.0  # a bar appears only once the work has lasted this long
+# A library warning names the parameter a caller can give (``max_ticks=N``); the command says its
+# option instead (``--max-ticks N``).
+OPTION_OF = {"max_ticks": "--max-ticks", "decisions": "--decisions", "steps": "--ticks"}
+_PARAMETER = re.compile(r"\b(" + "|".join(OPTION_OF) + r")=N\b")
+
+
+def in_options(text: str) -> str:
+    """``text`` with each ``parameter=N`` it advises as the command's ``--option N``."""
+    return _PARAMETER.sub(lambda found: f"{OPTION_OF[found[1]]} N", text)
 
 
 class Terminal:
@@ -36,7 +46,7 @@ class Terminal:
 
     def warn(self, text: str) -> None:
         """A warning on stderr, shown even with ``--quiet``."""
-        print(f"warning: {text}", file=sys.stderr, flush=True)
+        print(f"warning: {in_options(text)}", file=sys.stderr, flush=True)
 
     @contextmanager
     def progress(self, label: str, total: float | None, unit: str) -> Iterator[Callable[..., None] | None]:

@@ -825,6 +825,39 @@ def test_record_says_while_it_runs_that_an_episode_may_never_end(tmp_path, monke
         sys.modules.pop("walk", None)
 
 
+def test_a_python_caller_is_told_of_a_long_episode_in_its_parameters(tmp_path, monkeypatch):
+    """record, learn and control, called from Python, said to give --max-ticks N (or --ticks N,
+    --decisions N): options of the command line, which a Python caller has not. They name the
+    parameters now; the commands still say their options (the tests above)."""
+    import importlib
+
+    from autocop_cli.agent import AtomicAgent
+    from autocop_cli.learning import LearnParams, learn
+    from autocop_cli.mining import mine_trace
+    from autocop_cli.record import record
+    from autocop_cli.runtime import control
+
+    for name in ("record", "learning", "runtime.control"):  # (the package's names are functions)
+        monkeypatch.setattr(importlib.import_module(f"autocop_cli.{name}"), "LONG_EPISODE", 5_000)
+    namespace: dict = {}
+    exec(textwrap.dedent(LONG_WALK), namespace)
+    walk = namespace["LongWalk"]
+    heard: list[str] = []
+    record(walk(), tmp_path / "t.jsonl", episodes=1, on_problem=heard.append)
+    options = mine_trace(tmp_path / "t.jsonl", goal_states=[(0,)], on_warning=None)
+    learn(options, walk(), LearnParams(episodes=1), on_warning=heard.append)
+    control(walk(), AtomicAgent(walk.actions), episodes=1, on_warning=heard.append)
+    said = ": if this environment's episodes never end, "
+    advice = [message.partition(said)[2] for message in heard if "without ending" in message]
+    assert advice == [
+        "stop (Ctrl-C: nothing is written) and record again with max_ticks=N to truncate each "
+        "after N ticks, or with steps=N",
+        "stop (Ctrl-C) and learn again with max_ticks=N to truncate each after N ticks",
+        "stop (Ctrl-C) and run again with max_ticks=N to truncate each after N ticks, or give a "
+        "budget of decisions=N",
+    ]
+
+
 # A corridor walked in Catalan: "dréta" (right) is not an ASCII identifier, which generated code
 # needs for a method name; the atomic policy takes it by its index all the same.
 CATALAN = '''

@@ -561,9 +561,10 @@ def _control(
             agent.reset()
             episode_start = agent.ticks
         elif long_watch and done % LONG_EPISODE_CHECK == 0 and agent.ticks - episode_start >= LONG_EPISODE:
-            on_warning(f"episode {ended + 1} has run over {LONG_EPISODE:,} ticks without ending: if this environment's "
-                       "episodes never end, stop (Ctrl-C) and run again with --max-ticks N to truncate each after N "
-                       "ticks, or give a budget of --decisions N")
+            on_warning(f"episode {ended + 1} has run over {LONG_EPISODE:,} ticks without ending: "
+                       "if this environment's episodes never end, stop (Ctrl-C) and run again with "
+                       "max_ticks=N to truncate each after N ticks, or give a budget of "
+                       "decisions=N")
             long_watch = False
         state = agent.state
         if watch is not None and done % period == 0:
