@@ -3,17 +3,21 @@
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+import yaml
 
-from autocop_cli.agent import load_qtable
+from autocop_cli.agent import QTable, load_qtable, save_qtable
 from autocop_cli.learning import read_adaptations
 from autocop_cli.mining import mine_trace
 
-TRACES = Path(__file__).resolve().parent.parent / "traces"
+ROOT = Path(__file__).resolve().parent.parent
+TRACES = ROOT / "traces"
+ACTIONS = ("straight", "slow_down", "speed_up", "steer_left", "steer_right")
 
 
 def run_cli(*args, cwd):
@@ -70,22 +74,37 @@ def test_best_option_selection_keeps_more_states(options_dir):
     [
         (["options.yaml", "--episodes", "3"], "error: driving is a continuing task"),
         (["options.yaml", "--sim", "warehouse"],
-         "error: options.yaml: field 'states[0].options[0].actions[0]': expected an atomic action of the simulator "
-         "(north, south, east, west, pickup, dropoff), got 'speed_up'"),
-        # An options file edited by hand: the slip is named by the file and the field (it was
-        # 'error: option action ... is not an atomic action', naming no file).
-        (["typo.yaml"], "error: typo.yaml: field 'states[0].options[0].actions[1]': expected an atomic action of the "
-                        "simulator (straight, slow_down, speed_up, steer_left, steer_right), got 'speed_upp'"),
+         "error: options.yaml:7: field 'states[0].options[0].actions[0]': "
+         "expected an atomic action of the simulator (north, south, east, west, pickup, dropoff), "
+         "got 'speed_up'"),
+        # An options file edited by hand: the slip is named by the file, its line and the field
+        # (it was 'error: option action ... is not an atomic action', naming no file; then no line).
+        (["typo.yaml"],
+         "error: typo.yaml:LINE: field 'states[0].options[0].actions[1]': expected an atomic "
+         "action of the simulator (straight, slow_down, speed_up, steer_left, steer_right), "
+         "got 'speed_upp'"),
         (["options.yaml", "--select", "best"], "error: --select: expected best-value, tolerance or best-option"),
         (["missing.yaml"], "error: missing.yaml: no such file"),
         (["options.yaml", "--config", "bad.yaml"], "error: bad.yaml:1: field 'speed_limt'"),
+        # A Q-table to start from that does not fit is named by its path (it was 'the Q-table
+        # to start from has the actions ...', naming no file).
+        (["options.yaml", "--start-from", "warehouse-q.json"],
+         "error: warehouse-q.json:1: field 'actions': expected the simulator's actions "
+         "['straight', 'slow_down', 'speed_up', 'steer_left', 'steer_right'], got ['north', "),
+        (["options.yaml", "--start-from", "narrow-q.json"],
+         "error: narrow-q.json: state [60, 0]: 2 values, but the states of driving have 3, like "),
     ],
 )
 def test_bad_input_is_one_error_line_and_nothing_written(options_dir, args, message):
     (options_dir / "bad.yaml").write_text("speed_limt: 50\n")
     document = json.loads((options_dir / "options.yaml").read_text())
     document["states"][0]["options"][0]["actions"][1] = "speed_upp"
-    (options_dir / "typo.yaml").write_text(json.dumps(document))
+    typo = yaml.safe_dump(document, sort_keys=False)  # a YAML file, one value a line
+    (options_dir / "typo.yaml").write_text(typo)
+    message = message.replace("LINE", str(typo.splitlines().index("    - speed_upp") + 1))
+    shutil.copy(ROOT / "generated" / "warehouse" / "qtable.json", options_dir / "warehouse-q.json")
+    narrow = QTable(list(ACTIONS), {(60, 0): [0.0] * len(ACTIONS)})
+    save_qtable(options_dir / "narrow-q.json", narrow)
     result = run_cli(*args, "-o", "never.yaml", cwd=options_dir)
     assert result.returncode == 1
     assert result.stderr.startswith(message) and result.stderr.count("\n") == 1, result.stderr
