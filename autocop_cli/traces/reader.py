@@ -1,8 +1,9 @@
 """Reading a trace as a stream of batches of ``TraceRow``: strictly, fast, in bounded memory.
 
 ``read_trace`` reads the JSONL and CSV traces autocop writes and, through a column mapping, the
-delimited logs of other systems, plain or gzip-compressed (``NAME.jsonl.gz``). Whatever the
-file holds, it either yields exactly the rows the file means or raises one ``InputError``
+delimited logs of other systems, plain or gzip-compressed (``NAME.jsonl.gz``), from a file or
+from standard input (``-``, its format told by its first bytes). Whatever the file holds, it
+either yields exactly the rows the file means or raises one ``InputError``
 naming the file, the line and the field; a gap (a row whose state is not the previous row's
 next state, within one episode) is only a warning, since real logs have gaps. docs/traces.md states the formats and every rule enforced here.
 
@@ -35,9 +36,11 @@ import contextlib
 import csv
 import functools
 import gc
+import io
 import json
 import os
 import re
+import sys
 from collections.abc import Callable, Iterator, Sequence
 from itertools import chain, compress, count, repeat
 from operator import add, itemgetter, lt, methodcaller, ne
@@ -61,6 +64,9 @@ MAX_INT = 2**63 - 1  # integers in a trace (ticks, episodes, state values) fit i
 _MEMO_ENTRY_BYTES = 400  # a memo entry's own objects (key tuple, tail tuple, states), roughly
 _GOT_LIMIT = 60  # characters of a bad value quoted in an error
 _JSON_SPACE = b" \t\r"  # JSON's whitespace, but the newline that ends a line
+STDIN = "-"  # the path that names standard input
+STDIN_NAME = "<stdin>"  # standard input, as errors, warnings and provenance name it
+_GZIP_MAGIC = b"\x1f\x8b"  # the first two bytes of a gzip stream
 
 _FIELDS = ROW_FIELDS + OPTIONAL_FIELDS
 _STATE_VALUES = "integers (within 64 bits), booleans or strings"
@@ -132,6 +138,7 @@ def read_trace(
     mapping: TraceMapping | str | os.PathLike[str] | None = None,
     on_warning: Callable[[str], None] | None = warn,
     span: TraceSpan | None = None,
+    digest: Any = None,
 ) -> tuple[TraceHeader | None, Batches]:
     """Open a trace: its header (None when it has none) and an iterator over batches of rows.
 
@@ -141,55 +148,127 @@ def read_trace(
     (default ``errors.warn``: ``warnings.warn`` with ``AutocopWarning``; None: none). With
     ``span`` (JSONL and autocop's CSV), only the rows of a byte range of the file are yielded,
     and the iterator is a ``SpanBatches`` (see ``TraceSpan``).
+
+    ``path`` ``-`` (``STDIN``) reads standard input, named ``<stdin>`` in errors: gzip-compressed
+    when it starts with gzip's two magic bytes, then (without a mapping) JSONL when its first
+    line starts with ``{`` or is blank, else CSV. ``digest`` (a ``hashlib`` object, standard input
+    only) is fed every byte read from it, as it is read: a pipe cannot be read a second time to
+    hash it, and a whole read reads it to its end.
     """
     path = str(path)
+    piped = path == STDIN
     if span is not None and mapping is not None:  # (a log without t numbers its ticks from the start)
         raise AutocopError(f"{path}: a span is read of a JSONL or CSV trace, not of a mapped log")
+    if piped and span is not None:
+        raise AutocopError("-: a span is read of a file, not of standard input (it is read whole)")
+    if digest is not None and not piped:
+        raise AutocopError(f"{path}: a digest is taken of standard input (-) as it is read; "
+                           "hash a file on its own")
     if isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1:
         raise AutocopError(f"batch size {batch_size!r}: expected a positive integer")
     mapping_name = None
     if mapping is not None and not isinstance(mapping, TraceMapping):
         mapping_name = str(mapping)
         mapping = load_mapping(mapping)
-    if mapping is not None:
-        fmt, compressed = "delimited", path.lower().endswith(COMPRESSED)
+    if piped:
+        handle = _standard_input(digest)
+        fmt = "delimited" if mapping is not None else None  # JSONL or CSV: told by its first line
+        path = STDIN_NAME
     else:
-        fmt, compressed = read_format(path)
-    if span is not None and compressed:
-        raise AutocopError(f"{path}: a span is read of an uncompressed trace (a compressed one is read whole)")
+        if mapping is not None:
+            fmt, compressed = "delimited", path.lower().endswith(COMPRESSED)
+        else:
+            fmt, compressed = read_format(path)
+        if span is not None and compressed:
+            raise AutocopError(f"{path}: a span is read of an uncompressed trace "
+                               "(a compressed one is read whole)")
+        handle = _open_file(path, compressed)
     try:
-        handle = _Decompressed(path) if compressed else open(path, "rb")
+        reader = _Reader(path, handle, on_warning)
+        first = None
+        if fmt is None:
+            first = reader.first_line("a header line or row",
+                                      empty="nothing (standard input is empty)")
+            fmt = "jsonl" if first.lstrip(_JSON_SPACE + b"\n")[:1] in (b"{", b"") else "delimited"
+        if fmt == "jsonl":
+            header, convert, pending = reader.open_jsonl(first)
+        else:
+            header, convert, pending = reader.open_delimited(mapping, mapping_name, first)
+    except BaseException:
+        handle.close()
+        raise
+    if span is not None:
+        return header, SpanBatches(reader, convert, pending, span, batch_size)
+    return header, _batches(handle, reader.file_rows(convert, pending), batch_size)
+
+
+def _open_file(path: str, compressed: bool) -> Any:
+    try:
+        return _Decompressed(path) if compressed else open(path, "rb")
     except FileNotFoundError:
         raise AutocopError(f"{path}: no such file") from None
     except IsADirectoryError:
         raise AutocopError(f"{path}: is a folder, expected a trace file") from None
     except OSError as exc:
         raise AutocopError(f"{path}: cannot read the file: {exc.strerror}") from None
-    try:
-        reader = _Reader(path, handle, on_warning)
-        if fmt == "jsonl":
-            header, convert, first = reader.open_jsonl()
+
+
+def _standard_input(digest: Any) -> Any:
+    """Standard input as the reader reads a file, decompressed when it starts as gzip does."""
+    if sys.stdin is None:  # (a process started with its standard input closed)
+        raise AutocopError("-: there is no standard input (it is closed): pipe a trace into it")
+    if sys.stdin.isatty():
+        raise AutocopError("-: standard input is a terminal: pipe a trace into it "
+                           "(gunzip -c t.jsonl.gz | ...)")
+    raw = _Piped(sys.stdin.buffer, digest)
+    handle = io.BufferedReader(raw, BLOCK_BYTES)
+    if raw.head == _GZIP_MAGIC:
+        return _Decompressed(STDIN_NAME, handle, "it starts with gzip's magic bytes, 1f 8b")
+    return handle
+
+
+class _Piped(io.RawIOBase):
+    """Standard input under the reader's buffer: read once, front to back, each byte fed to
+    ``digest`` (when given) as it is read; ``tell`` counts the bytes read. Its first two bytes
+    (``head``) are read ahead, to tell a gzip stream, and handed out first."""
+
+    def __init__(self, source: Any, digest: Any) -> None:
+        self.source, self.digest, self.offset = source, digest, 0
+        self.head = source.read(2)  # (2 bytes, or fewer at the end of the input)
+        if digest is not None:
+            digest.update(self.head)
+        self.ahead = self.head
+
+    def readable(self) -> bool:
+        return True
+
+    def readinto(self, buffer: Any) -> int:
+        if self.ahead:
+            size = min(len(buffer), len(self.ahead))
+            buffer[:size], self.ahead = self.ahead[:size], self.ahead[size:]
         else:
-            header, convert, first = reader.open_delimited(mapping, mapping_name)
-    except BaseException:
-        handle.close()
-        raise
-    if span is not None:
-        return header, SpanBatches(reader, convert, first, span, batch_size)
-    return header, _batches(handle, reader.file_rows(convert, first), batch_size)
+            size = self.source.readinto(buffer)
+            if self.digest is not None:
+                self.digest.update(memoryview(buffer)[:size])
+        self.offset += size
+        return size
+
+    def tell(self) -> int:
+        return self.offset
 
 
 class _Decompressed:
     """A gzip-compressed trace read as the file it compresses (``read``, ``readline``, ``tell``:
-    what the reader asks of a file). A damaged or cut stream is one error line: the reader
-    cannot say which line, only the file."""
+    what the reader asks of a file), from its ``path`` or from an open ``stream`` (standard
+    input), which ``told`` says how it was known to be gzip. A damaged or cut stream is one
+    error line: the reader cannot say which line, only the file."""
 
-    def __init__(self, path: str) -> None:
+    def __init__(self, path: str, stream: Any = None, told: str = "its name ends in .gz") -> None:
         import gzip  # here: a command reading plain traces does not load them
         import zlib
 
-        self.path = path
-        self.file = gzip.open(path, "rb")
+        self.path, self.told = path, told
+        self.file = gzip.open(path if stream is None else stream, "rb")
         self.damaged = (gzip.BadGzipFile, EOFError, zlib.error)
 
     def read(self, size: int = -1) -> bytes:
@@ -206,7 +285,8 @@ class _Decompressed:
 
     def _damage(self, exc: Exception) -> InputError:
         got = "a stream cut short" if isinstance(exc, EOFError) else f"damaged data ({exc})"
-        return InputError(self.path, "a whole gzip-compressed trace (its name ends in .gz)", got=UnquotedText(got))
+        expected = f"a whole gzip-compressed trace ({self.told})"
+        return InputError(self.path, expected, got=UnquotedText(got))
 
     def tell(self) -> int:
         return self.file.tell()
@@ -297,12 +377,12 @@ class _Reader:
 
     # ---- the file: encoding, lines, blocks -----------------------------------------------------
 
-    def first_line(self, what: str) -> bytes:
+    def first_line(self, what: str, empty: str = "an empty file") -> bytes:
         """Line 1, after checking that the file is UTF-8 text (a UTF-8 byte order mark is
         skipped: spreadsheets write one)."""
         first = self.handle.readline(LINE_LIMIT + 1)
         if not first:
-            raise InputError(self.path, f"a trace: {what} and rows, found an empty file")
+            raise InputError(self.path, f"a trace: {what} and rows, found {empty}")
         if first.startswith((b"\xff\xfe", b"\xfe\xff")):
             raise InputError(self.path, "UTF-8 text", line=1, got="UTF-16 or UTF-32 text (it starts with a byte order mark)")
         if first.startswith(b"\xef\xbb\xbf"):
@@ -423,10 +503,14 @@ class _Reader:
 
     # ---- JSONL ---------------------------------------------------------------------------------
 
-    def open_jsonl(self) -> tuple[TraceHeader | None, Callable[[bytes], list[TraceRow]], Sequence[bytes]]:
+    def open_jsonl(
+        self, first: bytes | None = None
+    ) -> tuple[TraceHeader | None, Callable[[bytes], list[TraceRow]], Sequence[bytes]]:
         """The header, the function that makes a block's rows, and the lines already read that
-        hold rows (the first, when it is not a header)."""
-        first = self.first_line("a header line")
+        hold rows (the first, when it is not a header). ``first``: line 1, when it was read
+        already (to tell the format of standard input)."""
+        if first is None:
+            first = self.first_line("a header line")
         if first.lstrip()[:1] == b"{" and b'"schema"' in first:
             document = self.strict_json(first, 1)
             if isinstance(document, dict) and "schema" in document:
@@ -509,11 +593,12 @@ class _Reader:
     # ---- CSV and mapped delimited logs ---------------------------------------------------------
 
     def open_delimited(
-        self, mapping: TraceMapping | None, mapping_name: str | None
+        self, mapping: TraceMapping | None, mapping_name: str | None, first: bytes | None = None
     ) -> tuple[TraceHeader | None, Callable[[bytes], list[TraceRow]], Sequence[bytes]]:
         """As ``open_jsonl``, for a CSV trace or a mapped delimited log."""
         native = mapping is None
-        first = self.first_line("a header row")
+        if first is None:
+            first = self.first_line("a header row")
         header = None
         names_line = first
         if native and first.startswith(b"#"):

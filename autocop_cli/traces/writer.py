@@ -49,9 +49,8 @@ def trace_format(path: str | os.PathLike[str]) -> str:
 
 def read_format(path: str | os.PathLike[str]) -> tuple[str, bool]:
     """The format of a trace to read, from its name, and whether it is gzip-compressed:
-    ``t.jsonl`` is ``("jsonl", False)``, ``t.csv.gz`` ``("csv", True)``."""
-    if os.fspath(path) == "-":
-        return "jsonl", False
+    ``t.jsonl`` is ``("jsonl", False)``, ``t.csv.gz`` ``("csv", True)``. (Standard input,
+    ``-``, is told by its first bytes: ``reader.read_trace``.)"""
     name = Path(path)
     if name.suffix.lower() != COMPRESSED:
         return _format_of(path, name.suffix.lower()), False
