@@ -64,21 +64,29 @@ _NOT_PARAMETERS = {"json_out", "quiet", "traces"}  # where the result goes, how 
 
 def _write_result(
     ctx: typer.Context, json_out: Optional[Path], command: str, result: dict,
-    reads: list[tuple[str, Optional[Path]]] | tuple = (),
+    reads: list[tuple[str, Optional[Path]]] | tuple = (), stdin_sha256: str | None = None,
 ) -> None:
     """``--json FILE``: the command's result as one JSON document, machine-readable (``-``: standard
     output, where the command's own lines then do not go). Its provenance names the files the
-    command read (``reads``, as given to ``check_outputs``) with their sha256, and the options
-    of the command line (paths as given; each file it wrote has its own provenance)."""
+    command read (``reads``, as given to ``check_outputs``) with their sha256, standard input
+    (a read ``-``) as ``<stdin>`` with ``stdin_sha256`` (the bytes the command read: it cannot be
+    read again), and the options of the command line (paths as given; each file it wrote has its
+    own provenance)."""
     if json_out is None:
         return
-    from autocop_cli.fileio import atomic_write_text, dump_json, provenance
+    from autocop_cli.fileio import atomic_write_text, dump_json, provenance, sha256_file
+    from autocop_cli.traces.reader import STDIN, STDIN_NAME
 
     given = ctx.params
     parameters = {name: value for name, value in sorted(given.items())
                   if name not in _NOT_PARAMETERS and value is not None and value != ()}
-    inputs = [path for _, path in reads if path is not None and str(path) != "-" and Path(path).is_file()]
-    origin = provenance(command, list(dict.fromkeys(inputs)), parameters, given.get("seed"))
+    inputs: dict[str | Path, str] = {}
+    for _, path in reads:
+        if path is not None and str(path) == STDIN and stdin_sha256 is not None:
+            inputs[STDIN_NAME] = stdin_sha256
+        elif path is not None and str(path) != STDIN and Path(path).is_file():
+            inputs.setdefault(path, sha256_file(path))
+    origin = provenance(command, inputs, parameters, given.get("seed"))
     atomic_write_text(json_out, dump_json({"schema": "autocop/result@1", "command": command, "provenance": origin, **result}))
 
 
@@ -392,7 +400,11 @@ def record_command(
 @app.command("mine")
 def mine_command(
     ctx: typer.Context,
-    traces: list[str] = typer.Argument(..., metavar="TRACE...", help="The traces: .jsonl or .csv files written by 'autocop record' (or any delimited log with --mapping), folders of them, or glob patterns such as 'fleet/*.jsonl'. Each file is a stream of its own; their options are merged."),
+    traces: list[str] = typer.Argument(..., metavar="TRACE...", help=(
+        "The traces: .jsonl or .csv files written by 'autocop record' (or any delimited log with "
+        "--mapping), folders of them, glob patterns such as 'fleet/*.jsonl', or - for standard "
+        "input (JSONL or CSV, plain or gzip, told by its first bytes). Each file is a stream of "
+        "its own; their options are merged.")),
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="Where to write the mined options (- for standard output) [default: options.yaml]."),
     old_output: Optional[Path] = _OLD_OUTPUT,
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v4. Default: the trace's header."),
@@ -415,11 +427,16 @@ def mine_command(
     is not the previous row's next state) are reported as warnings.
     """
     from autocop_cli.fileio import check_outputs
-    from autocop_cli.mining import MineParams, expand_traces, mine_traces, parse_state, summary
+    from autocop_cli.mining import (
+        MineParams, check_stdin_here, expand_traces, mine_traces, parse_state, summary,
+    )
     from autocop_cli.parallel import engine
+    from autocop_cli.traces.reader import STDIN_NAME
 
     output = _renamed(output, old_output, "-o/--out", "--output") or Path("options.yaml")
     trace_files = expand_traces(traces, mapping is not None)
+    # (before a cluster starts)
+    check_stdin_here(trace_files, in_process=workers is None and scheduler is None)
     reads = [*(("the trace", path) for path in trace_files), ("--mapping", mapping)]
     check_outputs([("-o/--out", output), ("--json", json_out)], reads=reads)
     terminal = _terminal(quiet, output, json_out)
@@ -452,16 +469,21 @@ def mine_command(
         terminal.warn(f"{len(gaps) - 5} more gap warnings")
     terminal.say(summary(option_set))
     _wrote(terminal, output)
+    inputs = option_set.provenance["inputs"]
+    piped = next((e["sha256"] for e in inputs if e["file"] == STDIN_NAME), None)
     _write_result(ctx, json_out, "mine", {
         "options_file": str(output), "options": option_set.option_count, "states": len(option_set.states),
         "top": [{"state": list(s.state), "actions": list(s.options[0].actions), "count": s.options[0].count}
                 for s in option_set.states if s.options],
-    }, reads)
+    }, reads, stdin_sha256=piped)
 
 
 def _rows_in(trace: Path) -> int | None:
     """About how many rows a trace has, for the bar's time left: its size over the length of its
-    first lines (None when it cannot be read; mining then reports the error)."""
+    first lines (None when it cannot be read, mining then reports the error; or is standard
+    input, which has no size)."""
+    if str(trace) == "-":
+        return None
     try:
         size = trace.stat().st_size
         with open(trace, "rb") as handle:

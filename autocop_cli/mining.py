@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import functools
 import glob
+import hashlib
 import itertools
 import os
 from collections import deque
@@ -40,7 +41,7 @@ from autocop_cli.parallel import Engine, Progress, runner_of
 from autocop_cli.naming import action_warning, context_or_none, is_context_name, text_problem, unnamed_warning
 from autocop_cli.states import check_file_kinds, state_mismatch, state_text
 from autocop_cli.tables import text_table
-from autocop_cli.traces.reader import TraceSpan, read_trace, typed_value
+from autocop_cli.traces.reader import STDIN, STDIN_NAME, TraceSpan, read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
 from autocop_cli.traces.writer import COMPRESSED, read_format
 
@@ -486,6 +487,7 @@ def mine_traces(
     if gamma is not None:
         params = replace(params, gamma=gamma)
     runner = runner_of(engine)
+    check_stdin_here(files, runner.in_process)
     sizes = [_size(path) for path in files]
     if span_bytes is None and runner.slots > 1:
         span_bytes = max(MIN_SPAN_BYTES, -(-sum(sizes) // runner.slots))
@@ -495,8 +497,9 @@ def mine_traces(
         whole = MineTask(str(path), params, sim, tuple(goal_states or ()), batch_size,
                          None if mapping is None else runner.located(mapping), gamma_from_trace=gamma is None,
                          location=None if location == str(path) else location)
-        # a compressed file is read from its start: never cut into spans
-        whole_only = span_bytes is None or mapping is not None or path.suffix.lower() == COMPRESSED
+        # a compressed file is read from its start, standard input once: never cut into spans
+        whole_only = (span_bytes is None or mapping is not None or path.suffix.lower() == COMPRESSED
+                      or str(path) == STDIN)
         tasks += [whole] if whole_only else split_tasks(whole, size, span_bytes)
     task = mine_file
     if on_rows is not None and runner.in_process:  # the tasks run here: rows can be counted
@@ -574,7 +577,10 @@ def _actions_named(mined: Sequence[MinedFile], option_set: OptionSet) -> list[st
 
 
 def _size(path: Path) -> int:
-    """A file's size, to cut it into spans (0 when it cannot be read: its task says why)."""
+    """A file's size, to cut it into spans (0 when it cannot be read: its task says why; and
+    for standard input, which is read whole)."""
+    if str(path) == STDIN:
+        return 0
     try:
         return path.stat().st_size
     except OSError:
@@ -584,13 +590,18 @@ def _size(path: Path) -> int:
 def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False) -> list[Path]:
     """The trace files named by paths, folders and glob patterns, in the order given (a folder's
     and a pattern's files sorted by name), each once. A folder gives its ``.jsonl`` and ``.csv``
-    files, plain or ``.gz`` (``mapped``: every file whose name does not start with a dot)."""
+    files, plain or ``.gz`` (``mapped``: every file whose name does not start with a dot). ``-``
+    is standard input (``Path("-")``, once at most); a file named ``-`` is given as ``./-``, and
+    comes back as its absolute path."""
     found: dict[Path, None] = {}
     for given in traces:
         text = str(given)
-        if text == "-":
-            raise AutocopError("-: traces are read from files, not from standard input: write the trace to a file "
-                               "and mine that (record -o FILE)")
+        if text == STDIN:
+            if Path(STDIN) in found:
+                raise AutocopError("-: standard input is given twice; it holds one trace, "
+                                   "read once")
+            found[Path(STDIN)] = None
+            continue
         if any(c in text for c in "*?["):
             matches = sorted(Path(p) for p in glob.glob(text) if Path(p).is_file())
             if not matches:
@@ -610,10 +621,17 @@ def expand_traces(traces: Sequence[str | os.PathLike[str]], mapped: bool = False
                 _check_trace_format(text)
             matches = [Path(text)]
         for path in matches:
-            found.setdefault(path, None)
+            found.setdefault(Path(os.path.abspath(path)) if str(path) == STDIN else path, None)
     if not found:
         raise AutocopError("no trace given")
     return list(found)
+
+
+def check_stdin_here(files: Sequence[Path], in_process: bool) -> None:
+    """Standard input is read by this process: not on an engine whose tasks run elsewhere."""
+    if not in_process and Path(STDIN) in files:
+        raise AutocopError("-: standard input is read by this process, not by a Dask worker: "
+                           "mine it without --workers and --scheduler")
 
 
 def _check_trace_format(path: str) -> None:
@@ -637,7 +655,8 @@ class MineTask:
     """One trace file, or a byte range of one, to mine, with everything a worker process needs
     (plain values)."""
 
-    trace: str  # the file as the command was given it (in the output and the merge's messages)
+    # the file as the command was given it (in the output and the merge's messages; - is stdin)
+    trace: str
     params: MineParams
     sim: str | None  # take the goal from this simulator (else the trace's header)
     goal_states: tuple[State, ...]  # these goal states (else the simulator's or the header's)
@@ -692,12 +711,16 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
             warnings.append(message)
 
     span = None if task.span is None else TraceSpan(*task.span, after=max(1, task.params.max_len - 1))
-    header, batches = read_trace(task.path, batch_size=task.batch_size, mapping=task.mapping, on_warning=keep_warning, span=span)
+    piped = task.trace == STDIN
+    digest = hashlib.sha256() if piped else None  # of the bytes as read: a pipe is read once
+    path, trace = (STDIN_NAME, STDIN_NAME) if piped else (task.path, task.trace)
+    header, batches = read_trace(task.path, batch_size=task.batch_size, mapping=task.mapping,
+                                 on_warning=keep_warning, span=span, digest=digest)
     if header is not None and header.sim is not None:
         from autocop_cli.sims import check_name
 
-        check_name(header.sim, task.path, "sim", line=1)  # the header: nothing it names is imported
-    goal, sim_document = goal_for(header, task.sim, task.goal_states or None, where=task.trace)
+        check_name(header.sim, path, "sim", line=1)  # the header: nothing it names is imported
+    goal, sim_document = goal_for(header, task.sim, task.goal_states or None, where=trace)
     recorded = recorded_hyperparams(header)
     params = task.params
     if task.gamma_from_trace and "gamma" in recorded:
@@ -706,16 +729,17 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
     unchecked = list(task.goal_states)  # the goal states given: checked against the first row's state
     for batch in batches:
         if unchecked and batch:
-            _check_goal_lengths(unchecked, batch[0][2], task.path)
+            _check_goal_lengths(unchecked, batch[0][2], path)
             unchecked = []
         miner.feed(batch)
         if on_rows is not None:
             on_rows(len(batch))
     if span is not None:
         miner.feed_after(batches.after)
+    sha256 = digest.hexdigest() if piped else sha256_file(task.path) if task.hashes_file else None
     return MinedFile(
-        task.trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
-        sha256_file(task.path) if task.hashes_file else None, warnings, gaps[0], params, recorded,
+        trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
+        sha256, warnings, gaps[0], params, recorded,
         recorded_max_ticks({"parameters": _record_parameters(header)}), tuple(header.actions) if header is not None else (),
         None if header is None else header.sim,
     )

@@ -99,7 +99,7 @@ def test_counts_merge_as_a_monoid_in_the_order_of_the_files(tmp_path):
     assert mine_traces(paths).option_count == sum(len(d) for d in left.stats.values())
 
 
-def test_folders_and_patterns_expand_to_their_trace_files_sorted_each_once(tmp_path):
+def test_folders_and_patterns_expand_to_their_trace_files_sorted_each_once(tmp_path, monkeypatch):
     fleet = tmp_path / "fleet"
     fleet.mkdir()
     for name in ("r2.jsonl", "r1.jsonl", "r3.csv", "notes.txt", ".r0.jsonl.tmp"):
@@ -112,9 +112,13 @@ def test_folders_and_patterns_expand_to_their_trace_files_sorted_each_once(tmp_p
     (tmp_path / "empty").mkdir()
     with pytest.raises(AutocopError, match="no trace file in it"):
         expand_traces([tmp_path / "empty"])
-    # `record -o -` writes to a pipe; `mine -` said "-: no such file"
-    with pytest.raises(AutocopError, match=r"^-: traces are read from files, not from standard input: write the trace"):
-        expand_traces(["-"])
+    # `-` is standard input, once, in its place among the files; a file named - is ./-
+    assert expand_traces([fleet / "r2.jsonl", "-"]) == [fleet / "r2.jsonl", Path("-")]
+    with pytest.raises(AutocopError, match=r"^-: standard input is given twice; it holds one"):
+        expand_traces(["-", fleet / "r1.jsonl", "-"])
+    (fleet / "-").write_text("")
+    monkeypatch.chdir(fleet)
+    assert expand_traces(["./-", "-"], mapped=True) == [fleet / "-", Path("-")]
 
 
 def test_a_missing_folder_is_named_as_missing_not_as_a_trace_format(tmp_path):

@@ -303,9 +303,114 @@ def test_mine_trace_output_is_byte_identical_whatever_the_batch_size(tmp_path):
     assert '"file":"trace.jsonl"' in text and str(tmp_path) not in text
 
 
-def run_cli(*args, cwd):
-    return subprocess.run([sys.executable, "-m", "autocop_cli", "mine", *map(str, args)],
-                          capture_output=True, text=True, cwd=cwd)
+def run_cli(*args, cwd, stdin=None):
+    """``autocop mine ARGS`` in ``cwd``, fed ``stdin`` (bytes) on its standard input."""
+    result = subprocess.run([sys.executable, "-m", "autocop_cli", "mine", *map(str, args)],
+                            capture_output=True, input=stdin, cwd=cwd)
+    return subprocess.CompletedProcess(result.args, result.returncode, result.stdout.decode(),
+                                       result.stderr.decode())
+
+
+def _recorded(tmp_path, kind):
+    """A short driving trace written by ``autocop record`` as trace.jsonl, trace.csv or either
+    gzip-compressed."""
+    import gzip
+
+    from autocop_cli.record import record
+
+    plain = tmp_path / ("trace.csv" if kind.startswith("csv") else "trace.jsonl")
+    record("driving", plain, steps=1500, seed=0)
+    if not kind.endswith(".gz"):
+        return plain
+    packed = plain.with_name(plain.name + ".gz")
+    packed.write_bytes(gzip.compress(plain.read_bytes(), mtime=0))
+    return packed
+
+
+@pytest.mark.parametrize("kind", ["jsonl", "csv", "jsonl.gz", "csv.gz"])
+def test_cli_mines_standard_input_as_it_mines_the_same_file(tmp_path, kind):
+    """`gunzip -c t.jsonl.gz | autocop mine -`, `ssh robot cat t.csv | autocop mine -`: the
+    format is told by the first bytes; the options are the file's, byte for byte, but for the
+    input's name in the provenance, <stdin>, whose sha256 is that of the bytes piped in."""
+    import hashlib
+
+    trace = _recorded(tmp_path, kind)
+    data = trace.read_bytes()
+    from_file = run_cli(trace.name, "-o", "file.yaml", cwd=tmp_path)
+    piped = run_cli("-", "-o", "piped.yaml", "--json", "piped.json", cwd=tmp_path, stdin=data)
+    assert from_file.returncode == piped.returncode == 0, from_file.stderr + piped.stderr
+    # the summary, all but "wrote ..."
+    assert piped.stdout.splitlines()[:-1] == from_file.stdout.splitlines()[:-1]
+    digest = hashlib.sha256(data).hexdigest()
+    entry = {"file": "<stdin>", "sha256": digest}
+    assert read_options(tmp_path / "piped.yaml").provenance["inputs"] == [entry]
+    assert json.loads((tmp_path / "piped.json").read_text())["provenance"]["inputs"] == [entry]
+    named = f'{{"file":"{trace.name}","sha256":"{digest}"}}'
+    assert named in (tmp_path / "file.yaml").read_text()
+    assert (tmp_path / "piped.yaml").read_text() == (tmp_path / "file.yaml").read_text().replace(
+        named, f'{{"file":"<stdin>","sha256":"{digest}"}}')
+
+
+def test_cli_standard_input_among_files_is_one_stream_of_them(tmp_path):
+    """`-` is one trace of several (a stream of its own), given once: it is read once."""
+    trace = _recorded(tmp_path, "jsonl")
+    (tmp_path / "copy.csv").write_bytes(_recorded(tmp_path, "csv").read_bytes())
+    files = run_cli("trace.jsonl", "copy.csv", "-o", "files.yaml", cwd=tmp_path)
+    mixed = run_cli("-", "copy.csv", "-o", "mixed.yaml", cwd=tmp_path, stdin=trace.read_bytes())
+    assert files.returncode == mixed.returncode == 0, files.stderr + mixed.stderr
+    mixed_options = read_options(tmp_path / "mixed.yaml")
+    assert [e["file"] for e in mixed_options.provenance["inputs"]] == ["<stdin>", "copy.csv"]
+    assert mixed_options.states == read_options(tmp_path / "files.yaml").states
+    data = trace.read_bytes()
+    twice = run_cli("-", "-", "-o", "twice.yaml", cwd=tmp_path, stdin=data)
+    assert (twice.returncode, twice.stderr) == (
+        1, "error: -: standard input is given twice; it holds one trace, read once\n")
+    on_workers = run_cli("-", "--workers", "2", "-o", "dask.yaml", cwd=tmp_path, stdin=data)
+    assert (on_workers.returncode, on_workers.stderr) == (
+        1, "error: -: standard input is read by this process, not by a Dask worker: "
+           "mine it without --workers and --scheduler\n")
+    assert not any((tmp_path / name).exists() for name in ("twice.yaml", "dask.yaml"))
+
+
+def test_cli_a_bad_row_on_standard_input_is_named_at_its_line_and_nothing_is_written(tmp_path):
+    import gzip
+    import re
+
+    good = _recorded(tmp_path, "jsonl").read_bytes()
+    lines = good.splitlines(keepends=True)
+    lines[4] = re.sub(rb'"reward":[^,]*', b'"reward":"x"', lines[4])
+    csv_lines = _recorded(tmp_path, "csv").read_bytes().splitlines(keepends=True)
+    csv_lines[6] = csv_lines[6].replace(b",", b",,", 1)
+    cases = {
+        b"".join(lines): "error: <stdin>:5: field 'reward': expected a finite number, got 'x'",
+        b"".join(csv_lines): "error: <stdin>:7: expected 14 fields, got '15 fields'",
+        gzip.compress(good)[:-30]: "error: <stdin>: expected a whole gzip-compressed trace (it "
+                                   "starts with gzip's magic bytes, 1f 8b), got a stream cut short",
+        b"": "error: <stdin>: expected a trace: a header line or row and rows, found nothing "
+             "(standard input is empty)",
+    }
+    for data, error in cases.items():
+        result = run_cli("-", "-o", "options.yaml", cwd=tmp_path, stdin=data)
+        assert (result.returncode, result.stderr.splitlines()) == (1, [error])
+        assert not (tmp_path / "options.yaml").exists()
+
+
+def test_cli_standard_input_from_a_terminal_is_refused_not_waited_for(tmp_path):
+    """`autocop mine -` typed without a pipe would wait for a trace typed in: it says how to
+    give one."""
+    import os
+    import pty
+
+    leader, follower = pty.openpty()
+    try:
+        result = subprocess.run([sys.executable, "-m", "autocop_cli", "mine", "-"], stdin=follower,
+                                capture_output=True, text=True, cwd=tmp_path, timeout=60)
+    finally:
+        os.close(leader)
+        os.close(follower)
+    assert result.returncode == 1
+    assert result.stderr == ("error: -: standard input is a terminal: pipe a trace into it "
+                             "(gunzip -c t.jsonl.gz | ...)\n")
 
 
 def test_cli_mines_a_recorded_trace_with_no_other_flag(tmp_path):
