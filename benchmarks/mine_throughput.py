@@ -11,7 +11,7 @@ and ``": "``), ``reordered`` (the keys in reverse order), ``explicit`` (the opti
 written out at their defaults) and ``csv`` (autocop's CSV), then ``jsonl.gz`` and ``csv.gz``
 (the compact and CSV files gzip-compressed at gzip's default level, as a log rotation leaves
 them; their reference reads them through ``gzip.open``). Each measurement runs in a fresh
-subprocess so that its peak resident memory (``ru_maxrss``, interpreter included) is its own;
+subprocess so that its peak resident memory (``VmHWM``, interpreter included) is its own;
 each figure is the best of R runs. The machine may be shared: the ratio to the reference,
 measured in the same run, is the figure that survives load (the load average is printed), and
 ``--clock cpu`` counts the process's CPU time instead of the wall clock.
@@ -63,8 +63,18 @@ def child(task: str, trace: str, out: str) -> None:
     else:
         rows = reference(trace)
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
-    peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    print(json.dumps({"rows": rows, "wall": wall, "cpu": cpu, "peak_mb": peak_mb, **extra}))
+    print(json.dumps({"rows": rows, "wall": wall, "cpu": cpu, "peak_mb": own_peak_mb(), **extra}))
+
+
+def own_peak_mb() -> float:
+    """This process's peak resident memory since it started, in MB: Linux's ``VmHWM``, since its
+    ``ru_maxrss`` is at least the parent's peak at the ``exec`` (the parent that recorded the
+    trace); elsewhere ``ru_maxrss``."""
+    try:
+        with open("/proc/self/status") as status:
+            return next(int(line.split()[1]) for line in status if line.startswith("VmHWM:")) / 1024
+    except (OSError, StopIteration):
+        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
 def reference(trace: str) -> int:
