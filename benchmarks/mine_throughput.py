@@ -3,6 +3,7 @@ file may have, beside a same-run reference: msgspec's typed decoding alone for J
 module alone for CSV.
 
     python benchmarks/mine_throughput.py [--rows 1000000] [--repeats 3] [--layouts compact,default,reordered,explicit,csv,jsonl.gz,csv.gz]
+        [--clock wall|cpu] [--stdin] [--baseline CHECKOUT]
 
 The trace is recorded with the driving simulator (`autocop record`: Q-learning, epsilon 0.2, so
 it holds the exploring agent's detours as well as its overtakes) and rewritten, row for row, in
@@ -17,6 +18,12 @@ measured in the same run, is the figure that survives load (the load average is 
 ``--clock cpu`` counts the process's CPU time instead of the wall clock.
 Targets: mine >= 600,000 rows/s end to end (reading, mining, writing options.yaml) on every JSONL
 layout, >= 500,000 on CSV, peak memory < 100 MB.
+
+``--stdin`` times the command line instead, the way a user runs it: ``autocop mine FILE -q``
+against ``cat FILE | autocop mine - -q`` (standard input, its format told by its first bytes,
+hashed as it is read; docs/traces.md, "Standard input"), each the CLI's ``main()`` in a fresh
+process, timed from before its import; the two options files must be the same bytes but for
+the input's name.
 
 ``--baseline CHECKOUT`` also parses and mines each file with another version of autocop (a
 checkout, imported through ``PYTHONPATH``) in the same run. The targets were set beside the
@@ -60,6 +67,15 @@ def child(task: str, trace: str, out: str) -> None:
 
         _, batches = read_trace(trace, on_warning=lambda message: None)
         rows = sum(len(batch) for batch in batches)
+    elif task in ("cli", "cli-stdin"):  # the command line, as main() runs it
+        from autocop_cli.cli import main
+
+        sys.argv = ["autocop", "mine", "-" if task == "cli-stdin" else trace, "-o", out, "-q"]
+        try:
+            main()
+        except SystemExit as stop:
+            assert not stop.code, stop.code
+        rows = None
     else:
         rows = reference(trace)
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
@@ -133,6 +149,29 @@ def measure(task: str, trace: Path, repeats: int, clock: str, checkout: str | No
     return best
 
 
+def command_line(trace: Path, piped: bool, repeats: int, clock: str) -> dict:
+    """The best of ``repeats`` runs of ``autocop mine TRACE`` (``piped``: ``cat TRACE | autocop
+    mine -``), each in a fresh process (``child``), and the options file it wrote."""
+    out = trace.with_name(trace.name + ".options.yaml")
+    best = None
+    for _ in range(repeats):
+        cat = subprocess.Popen(["cat", str(trace)], stdout=subprocess.PIPE) if piped else None
+        task = "cli-stdin" if piped else "cli"
+        result = subprocess.run([sys.executable, __file__, "--child", task, str(trace), str(out)],
+                                stdin=cat.stdout if cat else subprocess.DEVNULL, capture_output=True,
+                                text=True, check=True)
+        if cat:
+            cat.stdout.close()
+            cat.wait()
+        figures = json.loads(result.stdout)
+        figures["seconds"] = figures[clock]
+        if best is None or figures["seconds"] < best["seconds"]:
+            best = figures
+    best["options"] = out.read_text()
+    out.unlink()
+    return best
+
+
 def rewrite(source: Path, target: Path, layout: str) -> None:
     """``source`` (autocop's compact JSONL) row for row in another JSONL layout."""
     defaults = {"source": "atomic", "event": None, "ticks": 1}
@@ -169,17 +208,24 @@ def main() -> None:
                         help="seconds of wall-clock time, or of the process's CPU time (on a loaded machine)")
     parser.add_argument("--baseline", metavar="CHECKOUT",
                         help="also parse and mine with the autocop of this checkout (2fe3c34: the targets at this machine's speed)")
+    parser.add_argument("--stdin", action="store_true",
+                        help="time `autocop mine FILE` against `cat FILE | autocop mine -` instead")
     parser.add_argument("--child", nargs=3, metavar=("TASK", "TRACE", "OUT"), help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
         child(*args.child)
         return
+    from autocop_cli.fileio import sha256_file
     from autocop_cli.record import record
 
     n = args.rows
     print(f"{n:,} rows, best of {args.repeats}, {args.clock} time; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
-    print(f"{'layout':>9}  {'reference':>9}  {'parse rows/s':>12}  {'mine rows/s':>11}  {'mine/ref':>8}  "
-          f"{'parse peak':>10}  {'mine peak':>9}  options")
+    if args.stdin:
+        print(f"{'layout':>9}  {'mine FILE rows/s':>16}  {'cat FILE | mine - rows/s':>24}  "
+              f"{'stdin/file':>10}  {'peak (file)':>11}  {'peak (stdin)':>12}")
+    else:
+        print(f"{'layout':>9}  {'reference':>9}  {'parse rows/s':>12}  {'mine rows/s':>11}  "
+              f"{'mine/ref':>8}  {'parse peak':>10}  {'mine peak':>9}  options")
     calibrated = []
     with tempfile.TemporaryDirectory() as tmp:
         compact = Path(tmp) / "compact.jsonl"
@@ -197,6 +243,20 @@ def main() -> None:
             else:
                 trace = Path(tmp) / f"{layout}.jsonl"
                 rewrite(compact, trace, layout)
+            if args.stdin:
+                named = command_line(trace, False, args.repeats, args.clock)
+                piped = command_line(trace, True, args.repeats, args.clock)
+                digest = f'"sha256":"{sha256_file(trace)}"'
+                as_named = named["options"].replace(f'"file":"{trace.name}",{digest}',
+                                                    f'"file":"<stdin>",{digest}')
+                assert piped["options"] == as_named, layout
+                file_rate, stdin_rate = n / named["seconds"], n / piped["seconds"]
+                print(f"{layout:>9}  {file_rate:>16,.0f}  {stdin_rate:>24,.0f}  "
+                      f"{stdin_rate / file_rate:>10.2f}  {named['peak_mb']:>9.1f}MB  "
+                      f"{piped['peak_mb']:>10.1f}MB")
+                if trace != compact:
+                    trace.unlink()
+                continue
             ref = measure("reference", trace, args.repeats, args.clock)
             parse = measure("parse", trace, args.repeats, args.clock)
             assert ref["rows"] == parse["rows"] == n, (ref, parse)
