@@ -43,6 +43,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from operator import itemgetter
 from pathlib import Path
 
 LAYOUTS = ("compact", "default", "reordered", "explicit", "csv", "jsonl.gz", "csv.gz")
@@ -149,27 +150,23 @@ def measure(task: str, trace: Path, repeats: int, clock: str, checkout: str | No
     return best
 
 
-def command_line(trace: Path, piped: bool, repeats: int, clock: str) -> dict:
-    """The best of ``repeats`` runs of ``autocop mine TRACE`` (``piped``: ``cat TRACE | autocop
-    mine -``), each in a fresh process (``child``), and the options file it wrote."""
+def command_line(trace: Path, piped: bool, clock: str) -> dict:
+    """One run of ``autocop mine TRACE`` (``piped``: ``cat TRACE | autocop mine -``) in a fresh
+    process (``child``): its figures, and the options file it wrote."""
     out = trace.with_name(trace.name + ".options.yaml")
-    best = None
-    for _ in range(repeats):
-        cat = subprocess.Popen(["cat", str(trace)], stdout=subprocess.PIPE) if piped else None
-        task = "cli-stdin" if piped else "cli"
-        result = subprocess.run([sys.executable, __file__, "--child", task, str(trace), str(out)],
-                                stdin=cat.stdout if cat else subprocess.DEVNULL, capture_output=True,
-                                text=True, check=True)
-        if cat:
-            cat.stdout.close()
-            cat.wait()
-        figures = json.loads(result.stdout)
-        figures["seconds"] = figures[clock]
-        if best is None or figures["seconds"] < best["seconds"]:
-            best = figures
-    best["options"] = out.read_text()
+    cat = subprocess.Popen(["cat", str(trace)], stdout=subprocess.PIPE) if piped else None
+    task = "cli-stdin" if piped else "cli"
+    result = subprocess.run([sys.executable, __file__, "--child", task, str(trace), str(out)],
+                            stdin=cat.stdout if cat else subprocess.DEVNULL, capture_output=True,
+                            text=True, check=True)
+    if cat:
+        cat.stdout.close()
+        cat.wait()
+    figures = json.loads(result.stdout)
+    figures["seconds"] = figures[clock]
+    figures["options"] = out.read_text()
     out.unlink()
-    return best
+    return figures
 
 
 def rewrite(source: Path, target: Path, layout: str) -> None:
@@ -243,13 +240,15 @@ def main() -> None:
             else:
                 trace = Path(tmp) / f"{layout}.jsonl"
                 rewrite(compact, trace, layout)
-            if args.stdin:
-                named = command_line(trace, False, args.repeats, args.clock)
-                piped = command_line(trace, True, args.repeats, args.clock)
+            if args.stdin:  # the two in turn, so that a change of the machine's load hits both
+                runs = [[command_line(trace, piped, args.clock) for piped in (False, True)]
+                        for _ in range(args.repeats)]
+                named, piped = (min(column, key=itemgetter("seconds")) for column in zip(*runs))
                 digest = f'"sha256":"{sha256_file(trace)}"'
                 as_named = named["options"].replace(f'"file":"{trace.name}",{digest}',
                                                     f'"file":"<stdin>",{digest}')
-                assert piped["options"] == as_named, layout
+                assert {run[0]["options"] for run in runs} == {named["options"]}, layout
+                assert {run[1]["options"] for run in runs} == {as_named}, layout
                 file_rate, stdin_rate = n / named["seconds"], n / piped["seconds"]
                 print(f"{layout:>9}  {file_rate:>16,.0f}  {stdin_rate:>24,.0f}  "
                       f"{stdin_rate / file_rate:>10.2f}  {named['peak_mb']:>9.1f}MB  "
