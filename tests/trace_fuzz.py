@@ -13,8 +13,8 @@ can rely on:
 For JSONL, validity and the line at fault come from ``reference_jsonl``: an independent, slow
 statement of the rules on top of Python's ``json`` module, so random byte mutations are judged
 too. For CSV and mapped logs, the cases are built with a known outcome, and random byte
-mutations are only checked for the third rule. Each trace is also read gzip-compressed and in
-spans (``run_case``). ``tests/test_trace_fuzz.py`` runs a few hundred cases;
+mutations are only checked for the third rule. Each trace is also read gzip-compressed, from
+standard input (plain and gzip-compressed) and in spans (``run_case``). ``tests/test_trace_fuzz.py`` runs a few hundred cases;
 ``benchmarks/fuzz_traces.py`` runs thousands, with limits on time and memory.
 """
 
@@ -447,8 +447,11 @@ def run_case(case: Case) -> Outcome:
     whole = _run_whole(case)
     if not whole.ok or case.mapping is not None:
         return whole
-    compressed = _compressed(case, whole) if case.path.stat().st_size <= COMPRESSED_CASE_BYTES else whole
-    return compressed if not compressed.ok else _in_spans(case, whole)
+    for other in (_compressed, _piped):
+        outcome = other(case, whole) if case.path.stat().st_size <= COMPRESSED_CASE_BYTES else whole
+        if not outcome.ok:
+            return outcome
+    return _in_spans(case, whole)
 
 
 COMPRESSED_CASE_BYTES = 1 << 20  # the big cases test the reader's bounds, not the format again
@@ -475,6 +478,44 @@ def _compressed(case: Case, whole: Outcome) -> Outcome:
         packed.unlink()
     if rows != whole.rows:
         return Outcome(case, False, f"compressed, {len(rows)} rows read against {len(whole.rows or ())} plain")
+    return whole
+
+
+def _piped(case: Case, whole: Outcome) -> Outcome:
+    """The trace read from standard input (``-``), as it is and gzip-compressed: the rows of the
+    file, with the sha256 of the bytes piped in; or an error line naming ``<stdin>``, the file's
+    own when the first bytes tell the file's format (a broken JSONL line 1 may read as CSV)."""
+    import gzip
+    import hashlib
+    import io
+    import sys
+    from types import SimpleNamespace
+
+    data = case.path.read_bytes()
+    first = data.removeprefix(b"\xef\xbb\xbf").split(b"\n", 1)[0]
+    as_file = (first.lstrip(b" \t\r")[:1] in (b"{", b"")) == (case.path.suffix == ".jsonl")
+    for piped in (data, gzip.compress(data, mtime=0)):
+        digest = hashlib.sha256()
+        given, sys.stdin = sys.stdin, SimpleNamespace(buffer=io.BytesIO(piped), isatty=lambda: False)
+        try:
+            _, batches = read_trace("-", batch_size=7, on_warning=lambda message: None, digest=digest)
+            rows = [row for batch in batches for row in batch]
+        except AutocopError as error:
+            said = str(error).replace("<stdin>", str(case.path), 1)
+            if whole.rows is not None or "\n" in said or not str(error).startswith("<stdin>"):
+                return Outcome(case, False, f"from stdin, refused with {str(error)[:200]!r}, "
+                                            f"the file with {whole.detail[:200]!r}")
+            if as_file and said != whole.detail:
+                return Outcome(case, False, f"from stdin, refused with {str(error)[:200]!r}, "
+                                            f"the file with {whole.detail[:200]!r}")
+            continue
+        except Exception as error:  # noqa: BLE001 - the point: no other exception may escape
+            return Outcome(case, False, f"{type(error).__name__} escaped from stdin: {str(error)[:200]}")
+        finally:
+            sys.stdin = given
+        if rows != whole.rows or digest.digest() != hashlib.sha256(piped).digest():
+            return Outcome(case, False, f"from stdin, {len(rows)} rows read against "
+                                        f"{len(whole.rows or ())} from the file (or another sha256)")
     return whole
 
 
