@@ -577,10 +577,7 @@ def _actions_named(mined: Sequence[MinedFile], option_set: OptionSet) -> list[st
 
 
 def _size(path: Path) -> int:
-    """A file's size, to cut it into spans (0 when it cannot be read: its task says why; and
-    for standard input, which is read whole)."""
-    if str(path) == STDIN:
-        return 0
+    """A file's size, to cut it into spans (0 when it cannot be read: its task says why)."""
     try:
         return path.stat().st_size
     except OSError:
