@@ -14,7 +14,8 @@ For JSONL, validity and the line at fault come from ``reference_jsonl``: an inde
 statement of the rules on top of Python's ``json`` module, so random byte mutations are judged
 too. For CSV and mapped logs, the cases are built with a known outcome, and random byte
 mutations are only checked for the third rule. Each trace is also read gzip-compressed, from
-standard input (plain and gzip-compressed) and in spans (``run_case``). ``tests/test_trace_fuzz.py`` runs a few hundred cases;
+standard input (plain and gzip-compressed) and in spans (``run_case``).
+``tests/test_trace_fuzz.py`` runs a few hundred cases;
 ``benchmarks/fuzz_traces.py`` runs thousands, with limits on time and memory.
 """
 
@@ -496,9 +497,10 @@ def _piped(case: Case, whole: Outcome) -> Outcome:
     as_file = (first.lstrip(b" \t\r")[:1] in (b"{", b"")) == (case.path.suffix == ".jsonl")
     for piped in (data, gzip.compress(data, mtime=0)):
         digest = hashlib.sha256()
-        given, sys.stdin = sys.stdin, SimpleNamespace(buffer=io.BytesIO(piped), isatty=lambda: False)
+        given = sys.stdin
+        sys.stdin = SimpleNamespace(buffer=io.BytesIO(piped), isatty=lambda: False)
         try:
-            _, batches = read_trace("-", batch_size=7, on_warning=lambda message: None, digest=digest)
+            _, batches = read_trace("-", batch_size=7, on_warning=lambda m: None, digest=digest)
             rows = [row for batch in batches for row in batch]
         except AutocopError as error:
             said = str(error).replace("<stdin>", str(case.path), 1)
@@ -510,12 +512,13 @@ def _piped(case: Case, whole: Outcome) -> Outcome:
                                             f"the file with {whole.detail[:200]!r}")
             continue
         except Exception as error:  # noqa: BLE001 - the point: no other exception may escape
-            return Outcome(case, False, f"{type(error).__name__} escaped from stdin: {str(error)[:200]}")
+            escaped = f"{type(error).__name__} escaped from stdin: {str(error)[:200]}"
+            return Outcome(case, False, escaped)
         finally:
             sys.stdin = given
         if rows != whole.rows or digest.digest() != hashlib.sha256(piped).digest():
             return Outcome(case, False, f"from stdin, {len(rows)} rows read against "
-                                        f"{len(whole.rows or ())} from the file (or another sha256)")
+                                        f"{len(whole.rows or ())} from the file, or another sha256")
     return whole
 
 
