@@ -395,9 +395,9 @@ def test_cli_a_bad_row_on_standard_input_is_named_at_its_line_and_nothing_is_wri
         assert not (tmp_path / "options.yaml").exists()
 
 
-def test_cli_standard_input_from_a_terminal_is_refused_not_waited_for(tmp_path):
+def test_cli_standard_input_from_a_terminal_or_closed_is_refused_not_waited_for(tmp_path):
     """`autocop mine -` typed without a pipe would wait for a trace typed in: it says how to
-    give one."""
+    give one; so does `autocop mine - <&-` (no standard input at all)."""
     import os
     import pty
 
@@ -411,6 +411,10 @@ def test_cli_standard_input_from_a_terminal_is_refused_not_waited_for(tmp_path):
     assert result.returncode == 1
     assert result.stderr == ("error: -: standard input is a terminal: pipe a trace into it "
                              "(gunzip -c t.jsonl.gz | ...)\n")
+    closed = subprocess.run([sys.executable, "-m", "autocop_cli", "mine", "-"], capture_output=True,
+                            text=True, cwd=tmp_path, timeout=60, preexec_fn=lambda: os.close(0))
+    assert (closed.returncode, closed.stderr) == (
+        1, "error: -: there is no standard input (it is closed): pipe a trace into it\n")
 
 
 def test_cli_mines_a_recorded_trace_with_no_other_flag(tmp_path):
