@@ -347,6 +347,13 @@ CSV_HEAD = "t,episode,state.0,action,reward,next_state.0,done\n"
         ("quote.csv", CSV_HEAD + "0,0,1,a,1,2,false\n1,0,2,\"a,1,3,false\n" + "".join(f"{t},0,{t + 1},a,1,{t + 2},false\n" for t in range(2, 300)),
          r"quote\.csv:3: expected each row on one line, got 'a quoted field that is never closed"),
         ("cr.csv", CSV_HEAD + "0,0,1,a,1,2,false\r1,0,2,a,1,3,false\n", r"cr\.csv:2: expected lines ending in \\n or \\r\\n"),
+        # the first fault is named, whether or not a later line holds a bare \r or a NUL
+        ("cr_later.csv", CSV_HEAD + "0,0,1,a,1,2,false\n1,0,2,a,1,3,maybe\n2,0,3,a\r,1,4,false\n",
+         r"cr_later\.csv:3: field 'done': expected true or false"),
+        ("nul_later.csv", CSV_HEAD + "0,0,1,a,1,2,false\n1,0,2,a,1,3,maybe\n2,0,3,a\0,1,4,false\n",
+         r"nul_later\.csv:3: field 'done': expected true or false"),
+        ("nul_then_cr.csv", CSV_HEAD + "0,0,1,a\0,1,2,false\n1,0,2,a\r,1,3,false\n",
+         r"nul_then_cr\.csv:2: expected text without NUL characters"),
         ("limit.csv", CSV_HEAD + "0,0,1," + "a" * 200_000 + ",1,2,false\n", r"limit\.csv:2: expected fields of at most 131072 characters"),
         ("utf16.csv", (CSV_HEAD + "0,0,1,a,1,2,false\n").encode("utf-16"), r"utf16\.csv:1: expected UTF-8 text, got 'UTF-16 or UTF-32 text"),
         ("sign.csv", CSV_HEAD + "+0,0,1,a,1,2,false\n", r"sign\.csv:2: field 't': expected a tick index"),

@@ -756,6 +756,18 @@ class _Reader:
             raise InputError(self.path, f"at least one trace row, found none (the file holds {holds})")
 
 
+def _character_fault(text: str) -> tuple[int, str, str] | None:
+    """The first character a delimited log's lines may not hold: a bare \\r or a NUL, as (its
+    offset, what was expected, what was found); None when there is neither."""
+    faults = []
+    if "\r" in text and text.count("\r") != text.count("\r\n"):
+        faults.append((re.search(r"\r(?!\n)", text).start(), "lines ending in \\n or \\r\\n",
+                       "a bare \\r inside the line"))
+    if "\0" in text:
+        faults.append((text.index("\0"), "text without NUL characters", "a NUL"))
+    return min(faults, default=None)
+
+
 class _Delimited:
     """The rows of a CSV trace or a mapped delimited log, block by block.
 
@@ -784,12 +796,19 @@ class _Delimited:
     def block(self, block: bytes) -> list[TraceRow]:
         reader = self.reader
         text = reader.text(block)
+        fault = _character_fault(text)
+        if fault is None:
+            return self.text_block(text)
+        at, expected, got = fault
+        before = text[:text.rfind("\n", 0, at) + 1]
+        if before:  # the lines before the fault's are read first: a fault of theirs comes first
+            self.text_block(before)
+        raise InputError(self.path, expected, line=reader.line, got=got)
+
+    def text_block(self, text: str) -> list[TraceRow]:
+        """The rows of a block's lines, once they hold neither a bare \\r nor a NUL."""
+        reader = self.reader
         first = reader.line
-        if "\r" in text and text.count("\r") != text.count("\r\n"):
-            line = first + text.count("\n", 0, re.search(r"\r(?!\n)", text).start())
-            raise InputError(self.path, "lines ending in \\n or \\r\\n", line=line, got="a bare \\r inside the line")
-        if "\0" in text:
-            raise InputError(self.path, "text without NUL characters", line=first + text.count("\n", 0, text.index("\0")), got="a NUL")
         lines = text.split("\n")
         if not lines[-1]:
             lines.pop()
