@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -55,6 +56,32 @@ def test_demo_outputs_are_reproducible(quick_demo, tmp_path):
     for name in ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json", "learning-curve.json",
                  "evaluation.json", "py/__init__.py", *report):
         assert (first / name).read_bytes() == (second / name).read_bytes(), name
+
+
+def test_no_output_depends_on_the_string_hash_seed(tmp_path):
+    """Python iterates a set (and orders a dict built from one) of strings by their hashes, which
+    PYTHONHASHSEED decides, at random for each process: an output built that way would differ
+    from run to run with the same inputs and seed. The quick demo (every stage, both simulators,
+    Python and JavaScript) and the online loop, under two hash seeds, write the same bytes."""
+    script = (
+        "import sys\n"
+        "from autocop_cli.demo import demo\n"
+        "demo(('driving', 'warehouse'), 'demo', quick=True)\n"
+        "from autocop_cli.__main__ import main\n"
+        "sys.argv = ['autocop', 'online', '--sim', 'warehouse', '--ticks', '4000', '--seed', '1', '-o', 'online', '-q']\n"
+        "main()\n"
+    )
+    runs = {}
+    for hash_seed in ("1", "2"):
+        folder = tmp_path / hash_seed
+        folder.mkdir()
+        env = {**os.environ, "PYTHONHASHSEED": hash_seed}
+        done = subprocess.run([sys.executable, "-c", script], cwd=folder, env=env, capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+        runs[hash_seed] = {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+    assert len(runs["1"]) > 60 and any(name.startswith("online/") for name in runs["1"])
+    assert runs["1"].keys() == runs["2"].keys()
+    assert [name for name in runs["1"] if runs["1"][name] != runs["2"][name]] == []
 
 
 def test_demo_runs_again_over_its_own_output(quick_demo, tmp_path):
