@@ -6,6 +6,7 @@ SIGINT is held back until ``cli.main``'s handler is in place, and arrives there.
 is done, it is held back again: pressed while Python shuts down (after the command wrote its
 files and said so), it would kill the process with SIGINT, whose status (130) says interrupted,
 or be dropped, by chance; held, the process ends with the status of what the command did.
+Not while a thread that Python waits for at exit runs: Ctrl-C must still end that wait.
 """
 
 from autocop_cli import interrupts
@@ -18,7 +19,16 @@ def main() -> None:
     try:
         cli.main(held_interrupts=held)
     finally:
-        interrupts.hold()
+        if not _threads_to_wait_for():  # else Ctrl-C must still end Python's wait for them
+            interrupts.hold()
+
+
+def _threads_to_wait_for() -> bool:
+    """Whether a thread Python waits for at exit is running (a user's simulator may leave one)."""
+    import threading
+
+    return any(thread.is_alive() and not thread.daemon for thread in threading.enumerate()
+               if thread is not threading.main_thread())
 
 
 if __name__ == "__main__":

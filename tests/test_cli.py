@@ -404,6 +404,33 @@ main()
     assert (done.returncode, done.stdout, done.stderr) == (130, "", "interrupted\n")
 
 
+def test_a_ctrl_c_still_ends_the_wait_for_a_thread_left_running():
+    """Ctrl-C is held back once the command is done, but not while Python waits at exit for a
+    thread something left running (a user's simulator may): that wait must stay stoppable."""
+    import signal
+
+    child = """
+import sys, threading
+threading.Thread(target=threading.Event().wait, args=(120,)).start()
+sys.argv = ["autocop", "--version"]
+from autocop_cli.__main__ import main
+main()
+"""
+    process = subprocess.Popen([sys.executable, "-c", child], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    assert process.stdout.readline() == "autocop 0.1.0\n"  # the command is done; Python waits
+    for _ in range(60):  # Ctrl-C pressed again and again (one may come while the command still ends)
+        process.send_signal(signal.SIGINT)
+        try:
+            process.communicate(timeout=1)
+            break
+        except subprocess.TimeoutExpired:
+            continue
+    else:
+        process.kill()
+        raise AssertionError("Ctrl-C did not end the wait for the thread")
+
+
 def test_a_ctrl_c_inside_a_class_definition_says_interrupted(tmp_path):
     """A Ctrl-C while the driving simulator's module was imported, in a descriptor's
     __set_name__, reached autocop as CPython's RuntimeError("Error calling __set_name__ ...")
