@@ -885,7 +885,7 @@ def online_command(
                                     epsilon_exploit=epsilon_exploit, decision_cost=decision_cost,
                                     interrupt=not no_interrupt),
                 on_problem=terminal.warn, on_batch=on_batch, hyperparams_file=hyperparams, goals=_goals(goal),
-                checkpoint_seconds=checkpoint_seconds, stop=stop,
+                checkpoint_seconds=checkpoint_seconds, stop=stop, keep_timeline=False,
             )
     for line in result.lines():
         terminal.say(line)

@@ -1003,6 +1003,7 @@ def online(
     goals: Mapping[str, str] | None = None,
     checkpoint_seconds: float = CHECKPOINT_SECONDS,
     stop: list[bool] | None = None,
+    keep_timeline: bool = True,
 ) -> OnlineResult:
     """Run ``sim`` online for ``steps`` ticks (the last decision completes) from
     ``reset(seed=seed)``: log, mine, learn and regenerate adaptations as it runs (module
@@ -1018,6 +1019,10 @@ def online(
     rule) replace a Gymnasium environment's. ``checkpoint_seconds`` is the loop time between two
     checkpoints (what ``resume_online`` continues from) at least. ``stop``: the flags of a
     ``stop_on_interrupt`` the caller entered (default: one of its own, from here to the end).
+    ``keep_timeline=False``: the result's ``timeline`` is empty, and the loop keeps no record of
+    its batches (``on_batch`` still sees each), so that its memory and its checkpoints do not
+    grow with the run; a ``timeline`` file to write keeps them all the same (it is written at
+    the end, from them).
     """
     params.check()  # what was given, before a hyperparameters file is read
     check_seed(seed)
@@ -1053,7 +1058,8 @@ def online(
     # One run writes a folder at a time (another is refused at once: it would run as long).
     # Ctrl-C from here on stops the loop (at once if it comes before the first batch).
     with _interrupts(stop) as stop, output_lock(out_dir, wait=0), output_lock(out_dir / "py", wait=0):
-        loop = _Loop(env, out_dir, params, seed, origin, described, on_problem, on_batch)
+        loop = _Loop(env, out_dir, params, seed, origin, described, on_problem, on_batch,
+                     keep_timeline or timeline is not None)
         loop.generation.checkpoint_seconds = checkpoint_seconds
         loop.start()
         return _drive(loop, TraceWriter(out_dir / "trace.jsonl", header, in_place=True), timeline, stop)
@@ -1093,6 +1099,10 @@ def resume_online(
         timeline_format(timeline)
     with _interrupts(stop) as stop, output_lock(out_dir, wait=0), output_lock(out_dir / "py", wait=0):
         saved = _read_checkpoint(out_dir, sim)
+        if timeline is not None and saved["loop"]["records"] is None:
+            raise AutocopError(
+                f"{out_dir}: the run was started without a timeline, so the records of its batches "
+                "were not kept: resume it without one (the trace has every tick)")
         loop = _Loop.__new__(_Loop)
         loop.resume(out_dir, saved, on_problem, on_batch)
         loop.generation.checkpoint_seconds = checkpoint_seconds
@@ -1155,6 +1165,9 @@ def _read_checkpoint(out: Path, sim: str | None) -> dict[str, Any]:
     if header is None:
         raise AutocopError(f"{path}: a checkpoint of an earlier autocop, which did not record the trace's header: "
                            "the folder cannot be resumed; run it again")
+    if "batches" not in saved["loop"]:
+        raise AutocopError(f"{path}: a checkpoint of an earlier autocop, which did not count its batches: "
+                           "the folder cannot be resumed; run it again")
     trace = out / "trace.jsonl"
     if trace.is_file() and _header_digest(trace, header["bytes"]) != header:  # first: an edit may shorten the file
         raise AutocopError(f"{trace}: line 1, the header, is not the one of the last checkpoint (edited since): the "
@@ -1209,6 +1222,7 @@ class _Loop:
     def __init__(
         self, env: Any, out: Path, params: OnlineParams, seed: int, origin: dict, described: dict,
         on_problem: Callable[[str], None] | None, on_batch: Callable[[BatchRecord], None] | None,
+        keep_timeline: bool = True,
     ) -> None:
         self.env = env
         self.out = out
@@ -1256,7 +1270,10 @@ class _Loop:
         self.unchecked_batches = 0  # batches since the runtime last checked the module folder
         self.tried: dict[int, tuple[str, ...]] = {}  # first row of a tried option -> the option
         self.rows_logged = 0
-        self.records: list[BatchRecord] = []
+        # every batch's record (the timeline), or None when nothing asks for them: they are
+        # about half a KB a batch, and a checkpoint pickles them all
+        self.records: list[BatchRecord] | None = [] if keep_timeline else None
+        self.batches = 0
         self.events: list[AdaptationEvent] = []
         self.decisions = self.executed = self.episodes = 0
         self.interrupted = False
@@ -1469,7 +1486,6 @@ class _Loop:
         gamma = self.params.gamma
         state = agent.state if self.resumed else agent.reset(self.seed)
         episode = self.episodes
-        batch = len(self.records)
         if not self.resumed:
             self._checkpoint(writer)  # the start: a run killed before the next resumes from here
         metrics = self.env.metrics
@@ -1527,19 +1543,20 @@ class _Loop:
             events = self._end_batch(rows, change_ticks, ticks_before)
             metrics = self.env.metrics
             record = BatchRecord(
-                batch, agent.ticks, agent.ticks - ticks_before, decisions, executed,
+                self.batches, agent.ticks, agent.ticks - ticks_before, decisions, executed,
                 _rates(metrics, metrics_before, agent.ticks - ticks_before),
                 tuple(sorted(self.miner.goal.states, key=repr)), len(in_force), tuple(events),
             )
-            self.records.append(record)
+            if self.records is not None:
+                self.records.append(record)
             self.events.extend(events)
-            batch += 1
+            self.batches += 1
             if self.generation.checkpoint_due():
                 self._checkpoint(writer)
             elif self.generation.commit_due():
                 if self.modules.index_stale:
                     self.modules.write_index(sorted(self.adaptations.values(), key=lambda a: self._sort_key(a.state)))
-                self.generation.commit(writer, batch, final=False)
+                self.generation.commit(writer, self.batches, final=False)
             if self.on_batch is not None:
                 self.on_batch(record)
         self.interrupted = stop[0]
@@ -1832,7 +1849,7 @@ class _Loop:
             with atomic_open(self.out / RESUME_FILE, "wb") as handle:
                 handle.write(state)
             generation.digests[RESUME_FILE] = hashlib.sha256(state).hexdigest()
-        generation.commit(writer, len(self.records), final=final)
+        generation.commit(writer, self.batches, final=final)
         generation.last_checkpoint = time.monotonic()
         generation.checkpoint_cost = generation.last_checkpoint - started
         return in_force
@@ -1844,9 +1861,9 @@ class _Loop:
         result = OnlineResult(
             sim=self.env.spec, seed=self.seed, out_dir=self.out, ticks=self.agent.ticks,
             decisions=self.decisions, episodes=self.episodes if self.env.episodic else 0,
-            batches=len(self.records), executed=self.executed, in_force=tuple(final),
+            batches=self.batches, executed=self.executed, in_force=tuple(final),
             events=tuple(self.events), metrics=dict(self.env.metrics), interrupted=self.interrupted,
-            timeline=tuple(self.records), stopped_early=self.stopped_early,
+            timeline=tuple(self.records or ()), stopped_early=self.stopped_early,
         )
         if timeline is not None:
             write_timeline(timeline, self.records, result.summary(), self.origin)

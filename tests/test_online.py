@@ -113,6 +113,35 @@ def test_same_seed_same_files(tmp_path: Path) -> None:
     assert (tmp_path / "a.csv").read_bytes() == (tmp_path / "b.csv").read_bytes()
 
 
+def test_a_loop_that_keeps_no_timeline_holds_no_record_of_its_batches(tmp_path: Path) -> None:
+    """Each batch's record is about half a KB, and every checkpoint pickled them all: `autocop
+    online` kept them all (77 MB after 10M ticks of driving, 63 MB without them:
+    benchmarks/online_memory.py). With keep_timeline=False, what the command runs, none is kept:
+    the run writes the same bytes, and on_batch still sees every batch. A run that kept none cannot be resumed with a timeline."""
+    from autocop_cli.online import resume_online
+
+    params = OnlineParams(batch_size=200)
+    kept = online("driving", 6000, out=tmp_path / "kept", seed=3, params=params)
+    seen: list = []
+    stop = [False, False]
+
+    def ctrl_c_at_the_tenth(record) -> None:
+        seen.append(record)
+        stop[0] = len(seen) == 10
+
+    lean = online("driving", 6000, out=tmp_path / "lean", seed=3, params=params, keep_timeline=False,
+                  on_batch=ctrl_c_at_the_tenth, stop=stop)
+    assert lean.interrupted and lean.timeline == () and lean.batches == 10
+    with pytest.raises(AutocopError, match="started without a timeline, so the records of its batches were not kept"):
+        resume_online(tmp_path / "lean", timeline=tmp_path / "t.jsonl")
+    resumed = resume_online(tmp_path / "lean", on_batch=seen.append)
+    assert resumed.timeline == () and resumed.batches == kept.batches == len(seen)
+    assert seen == list(kept.timeline)
+    files = sorted(p.relative_to(tmp_path / "kept") for p in (tmp_path / "kept").rglob("*") if p.is_file())
+    assert [p for p in files if (tmp_path / "kept" / p).read_bytes() != (tmp_path / "lean" / p).read_bytes()] == []
+    assert not (tmp_path / "t.jsonl").exists()
+
+
 def test_an_adaptation_that_raises_is_withdrawn_and_the_loop_goes_on(tmp_path: Path) -> None:
     out = tmp_path / "out"
     sabotaged: list[str] = []
