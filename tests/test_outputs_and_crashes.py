@@ -384,16 +384,22 @@ def test_resume_refuses_a_trace_whose_header_was_edited_after_the_checkpoint(tmp
     assert resumed.returncode == 0, resumed.stderr
 
 
-def test_resume_refuses_a_checkpoint_of_an_earlier_autocop_that_cannot_vouch_for_the_header(tmp_path, monkeypatch):
+@pytest.mark.parametrize(("part", "field", "lacking"), [
+    ("trace", "header", "did not record the trace's header"),
+    ("loop", "batches", "did not count its batches"),
+])
+def test_resume_refuses_a_checkpoint_of_an_earlier_autocop_that_lacks_what_it_needs(tmp_path, monkeypatch, part, field, lacking):
     """A checkpoint written before checkpoints recorded the trace's header cannot tell an edited
-    header from the run's own: it is refused, saying so, rather than resumed unchecked."""
+    header from the run's own, and one from before the loop counted its batches (it counted its
+    records, which a run without a timeline no longer keeps) would number them from 0: it is
+    refused, saying so, rather than resumed wrong."""
     import hashlib
     import pickle
 
     out = tmp_path / "out"
     _checkpointed_warehouse_run(out, monkeypatch)
     saved = pickle.loads((out / "resume.pickle").read_bytes())
-    del saved["trace"]["header"]
+    del saved[part][field]
     old = pickle.dumps(saved)
     (out / "resume.pickle").write_bytes(old)
     manifest = json.loads((out / "manifest.json").read_text())
@@ -405,7 +411,7 @@ def test_resume_refuses_a_checkpoint_of_an_earlier_autocop_that_cannot_vouch_for
     done = autocop("online", "--resume", "-o", str(out), cwd=tmp_path)
     assert done.returncode == 1
     assert done.stderr.splitlines() == [
-        f"error: {out}/resume.pickle: a checkpoint of an earlier autocop, which did not record the trace's header: "
+        f"error: {out}/resume.pickle: a checkpoint of an earlier autocop, which {lacking}: "
         "the folder cannot be resumed; run it again"]
     assert crash_harness.files(out) == before
 
