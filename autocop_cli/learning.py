@@ -431,6 +431,7 @@ def learn(
     progress: Callable[[int, int], None] | None = None,
     on_warning: Callable[[str], None] | None = warn,
     gate_progress: Callable[[int, int], None] | None = None,
+    keep_curve: bool = True,
 ) -> LearnResult:
     """SMDP Q-learning over atomic actions and mined options (module docstring), then selection.
 
@@ -445,14 +446,15 @@ def learn(
     ``max_ticks``): an environment whose episodes never end would keep learning going silently.
     ``gate_progress(checked, selected)`` is told as the gate checks the selected adaptations,
     from ``(0, selected)`` on: on a simulator whose step is slow, the gate's rollouts can take
-    longer than learning.
+    longer than learning. ``keep_curve=False``: the result has no ``curve``, whose points (one
+    an episode, about 150 bytes each) would otherwise grow with the budget.
     """
     env = environment(env)  # an object of a class of your own, completed as make() completes one
     adaptations_in_force = _in_force(adaptations_in_force)
     start_from, start_file = _start(start_from)
     with _collector_spared() as built:
         return _learn(options, env, params, adaptations_in_force, start_from, start_file, path_of,
-                      progress, on_warning, gate_progress, built)
+                      progress, on_warning, gate_progress, built, keep_curve)
 
 
 def _in_force(given: Mapping[str, Sequence[str]] | AdaptationsFile | str | os.PathLike[str] | None,
@@ -490,6 +492,7 @@ def _learn(
     on_warning: Callable[[str], None] | None,
     gate_progress: Callable[[int, int], None] | None,
     built: Callable[[], None],
+    keep_curve: bool,
 ) -> LearnResult:
     """``learn``'s work; ``built()`` is called once the learner's tables are made (``_collector_spared``)."""
     params = params.completed()
@@ -555,7 +558,7 @@ def _learn(
 
     decisions = ticks = episodes = options_executed = episode_ticks = 0
     returned = 0.0  # Σ rewards so far, for the learning curve
-    curve = [(0, 0, 0.0)]
+    curve: list[tuple[int, int, float]] | None = [(0, 0, 0.0)] if keep_curve else None
     curve_every = math.inf if env.episodic else CURVE_TICKS  # episodic: a point per episode
     next_point = curve_every
     by_decisions = decisions_budget < math.inf  # what progress counts: decisions, or episodes
@@ -672,13 +675,14 @@ def _learn(
             if next_row is None:
                 next_row = values[state] = ValueRow(zeros.copy())
         if ended or ticks >= next_point:
-            curve.append((ticks, episodes, returned))
+            if curve is not None:
+                curve.append((ticks, episodes, returned))
             next_point = ticks + curve_every
             if progress is not None:
                 progress(decisions, decisions_budget) if by_decisions else progress(episodes, episodes_budget)
         row = next_row
     seconds = time.perf_counter() - started
-    if not env.episodic and curve[-1][0] != ticks:  # the last window, shorter
+    if curve is not None and not env.episodic and curve[-1][0] != ticks:  # the last window, shorter
         curve.append((ticks, episodes, returned))
 
     qtable = QTable(list(actions), sim=env.describe())
@@ -737,7 +741,7 @@ def _learn(
         options_executed=options_executed,
         seconds=seconds,
         metrics=metrics,
-        curve=LearningCurve("episodes" if env.episodic else "ticks", tuple(curve)),
+        curve=None if curve is None else LearningCurve("episodes" if env.episodic else "ticks", tuple(curve)),
         decision_cost=cost,
         checks=checks,
         params=params,
@@ -1561,7 +1565,7 @@ def learn_file(
     )
     tell_seed_problem(env, params.seed, on_warning)  # as record does: the same seed, the same files?
     result = learn(options, env, params, in_force, start_from, progress=progress, on_warning=on_warning,
-                   gate_progress=gate_progress)
+                   gate_progress=gate_progress, keep_curve=curve_out is not None)
 
     output = Path(output)
     qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")

@@ -168,6 +168,24 @@ def test_same_seed_same_table_and_another_seed_another_run():
     assert run(3) != run(4)
 
 
+def test_a_learner_that_keeps_no_curve_learns_the_same_and_holds_no_point_an_episode():
+    """The curve has a point an episode (about 150 bytes): `autocop learn` kept them all, asked
+    for or not (115 MB after a million decisions on the warehouse, 47 MB without:
+    benchmarks/learn_memory.py). keep_curve=False, what the command runs without --curve, keeps
+    none and learns the same values; the progress callback still hears every episode."""
+    options = option_set({(0,): [(("right", "right", "right"), 5, 0.0), (("stay", "right"), 1, 0.0)]})
+    heard: dict[bool, list[int]] = {True: [], False: []}
+
+    def run(keep: bool):
+        return learn(options, Chain(terminal=True), LearnParams(episodes=50, seed=3), keep_curve=keep,
+                     progress=lambda done, budget: heard[keep].append(done))
+
+    kept, lean = run(True), run(False)
+    assert lean.curve is None and len(kept.curve.points) == 51
+    assert (lean.qtable.atomic, lean.qtable.options) == (kept.qtable.atomic, kept.qtable.options)
+    assert heard[False] == heard[True] == list(range(1, 51))
+
+
 def test_adaptation_tokens_expand_recursively_when_they_run():
     options = option_set({(0,): [(("Context_1", "right"), 2, 9.0)]})
     in_force = {"Context_1": ("Context_2", "right"), "Context_2": ("right",)}
