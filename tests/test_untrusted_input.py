@@ -119,7 +119,10 @@ def test_learn_from_a_hostile_options_file_spawns_nothing_end_to_end(tmp_path):
     result = subprocess.run([sys.executable, "-m", "autocop_cli", "learn", "options.yaml"],
                             cwd=tmp_path, capture_output=True, text=True)
     assert result.returncode == 1 and not (tmp_path / "PWNED").exists()
-    assert result.stderr.startswith("error: options.yaml:4: field 'sim.sim': expected a registered simulator")
+    assert result.stderr == (
+        "error: options.yaml:4: field 'sim.sim': expected a registered simulator (a Python class is imported only "
+        "when the command line names it, --sim package.module:Class, or a program, sims.import_class, never "
+        "because a file does), got 'subprocess:Popen'\n")  # no module of that name here: no flag to give is named
     assert sorted(p.name for p in tmp_path.iterdir()) == ["options.yaml"]
 
 

@@ -189,7 +189,8 @@ def test_generate_and_report_take_the_class_from_the_command_line(user_folder, c
     record_mine_learn(capsys)
     sims.IMPORTED.pop(SPEC)  # a new command: nothing registered yet
     status, err = autocop(capsys, "generate", "adaptations.yaml", "--lang", "py")
-    assert status == 1 and "field 'sim.sim': expected a registered simulator" in err and "--sim" in err
+    assert status == 1 and "field 'sim.sim': expected a registered simulator" in err
+    assert f"(if {SPEC} is your class, in thermo.py here, give --sim {SPEC};" in err  # the flag to give
     for lang in ("py", "js"):
         status, err = autocop(capsys, "generate", "adaptations.yaml", "--lang", lang, "--sim", SPEC)
         assert status == 0, err

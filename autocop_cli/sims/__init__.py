@@ -155,12 +155,31 @@ def unregistered(spec: object) -> str | None:
         return None
     if spec.startswith("gymnasium:"):
         return _unregistered_gymnasium(spec.partition(":")[2])
+    beside = _module_file_here(spec)
+    if beside is not None:  # most likely the user's own class: say which flag imports it
+        return (
+            f"a registered simulator: a class is imported only when the command line names it, never because "
+            f"a file does (if {spec} is your class, in {beside} here, give --sim {spec}; a program calls sims.import_class)"
+        )
     if ":" in spec:
         return (
             "a registered simulator (a Python class is imported only when the command line "
             "names it, --sim package.module:Class, or a program, sims.import_class, never because a file does)"
         )
     return f"a known simulator ({EXPECTED})"
+
+
+def _module_file_here(spec: str) -> str | None:
+    """The file of the current folder that ``--sim spec`` would import (``thermo.py`` for
+    ``thermo:Thermostat``), or None: a name of identifiers only (``_CLASS_PATH``), looked for,
+    never imported."""
+    if not _CLASS_PATH.match(spec):
+        return None
+    module = spec.partition(":")[0].replace(".", "/")
+    for candidate in (f"{module}.py", f"{module}/__init__.py"):
+        if os.path.isfile(candidate):
+            return candidate
+    return None
 
 
 def _unregistered_gymnasium(env_id: str) -> str | None:
