@@ -345,7 +345,7 @@ CSV_HEAD = "t,episode,state.0,action,reward,next_state.0,done\n"
          r"missing\.csv:1: field 'reward': expected a 'reward' column \(the columns are t, episode"),
         ("twice.csv", "t,episode,state.0,action,reward,reward,next_state.0,done\n", r"twice\.csv:1: field 'reward': expected each column once"),
         ("quote.csv", CSV_HEAD + "0,0,1,a,1,2,false\n1,0,2,\"a,1,3,false\n" + "".join(f"{t},0,{t + 1},a,1,{t + 2},false\n" for t in range(2, 300)),
-         r"quote\.csv:3: expected each row on one line, got 'a quoted field that is never closed"),
+         r"quote\.csv:3: expected each row on one line, got 'a quoted field that does not end on its line"),
         ("cr.csv", CSV_HEAD + "0,0,1,a,1,2,false\r1,0,2,a,1,3,false\n", r"cr\.csv:2: expected lines ending in \\n or \\r\\n"),
         # the first fault is named, whether or not a later line holds a bare \r or a NUL
         ("cr_later.csv", CSV_HEAD + "0,0,1,a,1,2,false\n1,0,2,a,1,3,maybe\n2,0,3,a\r,1,4,false\n",
@@ -474,6 +474,23 @@ def test_states_of_one_kind_a_position_read_as_before(tmp_path):
     csv_text = "t,episode,state.0,state.1,action,reward,next_state.0,next_state.1,done\n0,0,1,True,a,1,2,false,false\n"
     header, rows = all_rows(write_text(tmp_path, "t.csv", csv_text))
     assert rows[0].state == (1, True) and rows[0].next_state == (2, False)
+
+
+def test_a_quote_left_open_is_named_alike_read_whole_or_in_a_span(tmp_path):
+    """The fuzzer's case413.csv (seed 11): a quoted field opened on line 2 closes on line 3, the
+    last line, which has no newline. Read whole, line 2 was a block of its own ("never
+    closed"); the span [0, 56) held both lines ("running to line 3"). One wording now."""
+    from autocop_cli.traces.reader import TraceSpan
+
+    text = CSV_HEAD + '0,0,"[1]",a7,1.0,"\n[2]",false,atomic'
+    path = write_text(tmp_path, "open.csv", text)
+    said = []
+    for span in (None, TraceSpan(0, len(text) - 5, after=3)):
+        with pytest.raises(InputError) as caught:
+            all_rows(path) if span is None else [row for batch in read_trace(path, span=span)[1] for row in batch]
+        said.append(str(caught.value))
+    assert said[0] == said[1]
+    assert said[0].startswith(f"{path}:2: expected each row on one line, got 'a quoted field that does not end on its line")
 
 
 def test_a_span_judges_kinds_by_the_files_first_row(tmp_path):

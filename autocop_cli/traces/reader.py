@@ -768,6 +768,12 @@ def _character_fault(text: str) -> tuple[int, str, str] | None:
     return min(faults, default=None)
 
 
+# A quote that opens a field which does not close on its line: the same words whether the
+# field closes on a later line or never (a read sees only its block of lines: whether the quote
+# closes depends on where the block ends, which a span of the file moves).
+OPEN_QUOTE = "a quoted field that does not end on its line (a stray '\"'?)"
+
+
 class _Delimited:
     """The rows of a CSV trace or a mapped delimited log, block by block.
 
@@ -924,10 +930,7 @@ class _Delimited:
             if cells is None:
                 break
             if first + records.line_num - 1 != start:
-                raise InputError(
-                    self.path, "each row on one line", line=start,
-                    got=f"a quoted field running to line {first + records.line_num - 1} (a stray '\"'?)",
-                )
+                raise InputError(self.path, "each row on one line", line=start, got=OPEN_QUOTE)
             if not cells:  # a blank line
                 continue
             if self.fields is None:
@@ -947,7 +950,7 @@ class _Delimited:
         if "field larger than field limit" in message:
             return InputError(self.path, f"fields of at most {csv.field_size_limit()} characters", line=line, got="a longer field")
         if "unexpected end of data" in message:
-            return InputError(self.path, "each row on one line", line=line, got="a quoted field that is never closed (a stray '\"'?)")
+            return InputError(self.path, "each row on one line", line=line, got=OPEN_QUOTE)
         return InputError(self.path, "a delimited row (strict CSV quoting)", line=line, got=message)
 
     def count(self, cells: list[str], field: str, line: int) -> int:
