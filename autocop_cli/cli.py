@@ -426,10 +426,10 @@ def mine_command(
     old_output: Optional[Path] = _OLD_OUTPUT,
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="Take the goal (goal states and goal events) from this simulator, e.g. driving, warehouse, gymnasium:Taxi-v4. Default: the trace's header."),
     goal_state: Optional[list[str]] = typer.Option(None, "--goal-state", metavar="V1,V2,...", help="A goal state as comma-separated values, e.g. 60,0,4 (repeat for several). Overrides the trace header and --sim's goal states."),
-    max_len: int = typer.Option(10, "--max-len", help="Longest option, in actions: a sequence that does not reach the goal within it is not an option."),
-    min_len: int = typer.Option(2, "--min-len", help="Shortest option kept (a 1-action option is just an atomic action)."),
-    min_count: int = typer.Option(1, "--min-count", help="Keep an option only if it occurs at least this many times from its state."),
-    batch_size: int = typer.Option(500, "--batch-size", help="Rows read per batch (the result does not depend on it)."),
+    max_len: int = typer.Option(10, "--max-len", min=1, help="Longest option, in actions: a sequence that does not reach the goal within it is not an option."),
+    min_len: int = typer.Option(2, "--min-len", min=1, help="Shortest option kept (a 1-action option is just an atomic action)."),
+    min_count: int = typer.Option(1, "--min-count", min=1, help="Keep an option only if it occurs at least this many times from its state."),
+    batch_size: int = typer.Option(500, "--batch-size", min=1, help="Rows read per batch (the result does not depend on it)."),
     mapping: Optional[Path] = typer.Option(None, "--mapping", metavar="MAP.yaml", help="A mapping YAML naming the state, action, next-state and reward columns of a foreign log."),
     gamma: Optional[float] = typer.Option(None, "--gamma", min=0.0, max=1.0, help="Discount of the options' mean returns [default: the one the trace was recorded with, else 0.6]."),
     workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Mine the files on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the result is the same bytes as serially."),
@@ -454,6 +454,9 @@ def mine_command(
     trace_files = expand_traces(traces, mapping is not None)
     # (before a cluster starts)
     check_stdin_here(trace_files, in_process=workers is None and scheduler is None)
+    if min_len > max_len:
+        raise AutocopError(f"--min-len {min_len} is above --max-len {max_len}: an option has from --min-len "
+                           "to --max-len actions")
     reads = [*(("the trace", path) for path in trace_files), ("--mapping", mapping)]
     check_outputs([("-o/--out", output), ("--json", json_out)], reads=reads)
     terminal = _terminal(quiet, output, json_out)

@@ -205,6 +205,24 @@ def test_a_negative_seed_is_refused_as_out_of_range_not_an_internal_error(tmp_pa
     assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]
 
 
+def test_mining_bounds_are_checked_on_the_command_line_naming_their_flags(tmp_path):
+    """--max-len 0 said "mining parameter max_len = 0" (the library's name) with status 1; a
+    value out of a flag's range is a usage error, and bounds that contradict each other name
+    both flags."""
+    from pathlib import Path
+
+    trace = Path(__file__).parent.parent / "traces" / "driving.jsonl"
+    out = str(tmp_path / "o.yaml")
+    for flag in ("--max-len", "--min-len", "--min-count", "--batch-size"):
+        result = autocop("mine", str(trace), flag, "0", "-o", out)
+        assert result.returncode == 2, flag
+        assert result.stderr.strip().splitlines()[-1] == f"Error: Invalid value for '{flag}': 0 is not in the range x>=1.", flag
+    crossed = autocop("mine", str(trace), "--min-len", "5", "--max-len", "3", "-o", out)
+    assert (crossed.returncode, crossed.stderr.strip()) == (
+        1, "error: --min-len 5 is above --max-len 3: an option has from --min-len to --max-len actions")
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_a_budget_missing_or_given_twice_is_a_usage_error(tmp_path):
     """It exited 1 as a bad input does; a command line that cannot run is click's usage error."""
     g = _sample_folder(tmp_path)
