@@ -63,6 +63,13 @@ def _json_option():
 _NOT_PARAMETERS = {"json_out", "quiet", "traces"}  # where the result goes, how it is shown, the inputs (hashed)
 
 
+def _piped_sha256(origin: dict) -> str | None:
+    """The sha256 an output's provenance gives standard input (an input named ``<stdin>``)."""
+    from autocop_cli.fileio import STDIN_NAME
+
+    return next((entry["sha256"] for entry in origin.get("inputs", ()) if entry["file"] == STDIN_NAME), None)
+
+
 def _write_result(
     ctx: typer.Context, json_out: Optional[Path], command: str, result: dict,
     reads: list[tuple[str, Optional[Path]]] | tuple = (), stdin_sha256: str | None = None,
@@ -76,7 +83,7 @@ def _write_result(
     if json_out is None:
         return
     from autocop_cli.fileio import atomic_write_text, dump_json, provenance, sha256_file
-    from autocop_cli.traces.reader import STDIN, STDIN_NAME
+    from autocop_cli.fileio import STDIN, STDIN_NAME
 
     given = ctx.params
     parameters = {name: value for name, value in sorted(given.items())
@@ -448,7 +455,6 @@ def mine_command(
         MineParams, check_stdin_here, expand_traces, mine_traces, parse_state, summary,
     )
     from autocop_cli.parallel import engine
-    from autocop_cli.traces.reader import STDIN_NAME
 
     output = _renamed(output, old_output, "-o/--out", "--output") or Path("options.yaml")
     trace_files = expand_traces(traces, mapping is not None)
@@ -489,13 +495,11 @@ def mine_command(
         terminal.warn(f"{len(gaps) - 5} more gap warnings")
     terminal.say(summary(option_set))
     _wrote(terminal, output)
-    inputs = option_set.provenance["inputs"]
-    piped = next((e["sha256"] for e in inputs if e["file"] == STDIN_NAME), None)
     _write_result(ctx, json_out, "mine", {
         "options_file": str(output), "options": option_set.option_count, "states": len(option_set.states),
         "top": [{"state": list(s.state), "actions": list(s.options[0].actions), "count": s.options[0].count}
                 for s in option_set.states if s.options],
-    }, reads, stdin_sha256=piped)
+    }, reads, stdin_sha256=_piped_sha256(option_set.provenance))
 
 
 def _rows_in(trace: Path) -> int | None:
@@ -538,7 +542,7 @@ def _announce(runner: object) -> None:
 @app.command("learn")
 def learn_command(
     ctx: typer.Context,
-    options: Path = typer.Argument(Path("options.yaml"), metavar="OPTIONS_FILE", help="The mined options (written by autocop mine)."),
+    options: Path = typer.Argument(Path("options.yaml"), metavar="OPTIONS_FILE", help="The mined options (written by autocop mine), or - for standard input (autocop mine t.jsonl -o - | autocop learn -)."),
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator to learn against [default: the one the trace was recorded with, with its parameters]."),
     decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Learn for this many decisions (an option is one decision of several ticks) [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
     steps: Optional[int] = _OLD_STEPS,
@@ -625,7 +629,7 @@ def learn_command(
         "adaptations": [{"context": a.context, "state": list(a.state), "actions": list(a.actions), "q": a.q,
                          "best_atomic_q": a.best_atomic_q, "count": a.count} for a in result.adaptations],
         "rejected": [check.adaptation.context for check in result.rejected],
-    }, reads)
+    }, reads, stdin_sha256=_piped_sha256(result.provenance))
 
 
 @app.command("generate")

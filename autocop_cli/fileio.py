@@ -536,6 +536,8 @@ def dump_json(document: Mapping[str, Any]) -> str:
 # at most MAX_GENERIC_BYTES; a larger file is read only in autocop's layout.
 # docs/untrusted-input.md states these rules.
 
+STDIN = "-"  # the path that names standard input
+STDIN_NAME = "<stdin>"  # standard input, as errors, warnings and provenance name it
 MAX_DOCUMENT_BYTES = 64 << 20
 MAX_GENERIC_BYTES = 8 << 20
 MAX_DEPTH = 64
@@ -549,10 +551,30 @@ _JSON_NAMES = {"int": "an integer", "float": "a number", "str": "a string", "boo
                "array": "a list", "object": "a mapping", "null": "null"}
 
 
+# The document read from standard input (``read_piped_document``), by the name it is reported
+# as: read again by name, as a file is, when an error looks up its line.
+_piped: dict[str, str] = {}
+
+
+def read_piped_document(what: str) -> tuple[str, str]:
+    """Read standard input whole, as the document ``what`` (``"options"``): its name for every
+    reader that takes a path (``STDIN_NAME``: ``read_text``, errors naming lines) and the
+    sha256 of the bytes read. A terminal or a closed standard input is refused."""
+    if sys.stdin is None:
+        raise AutocopError(f"-: there is no standard input (it is closed): pipe the {what} into it")
+    if sys.stdin.isatty():
+        raise AutocopError(f"-: standard input is a terminal: pipe the {what} into it (autocop mine t.jsonl -o - | ...)")
+    data = sys.stdin.buffer.read(MAX_DOCUMENT_BYTES + 1)
+    _piped[STDIN_NAME] = _document_text(STDIN_NAME, data)
+    return STDIN_NAME, hashlib.sha256(data).hexdigest()
+
+
 def read_text(path: str | os.PathLike[str]) -> str:
     """The text of a UTF-8 file autocop reads (a UTF-8 byte order mark is skipped); a missing,
     oversized, UTF-16 or non-UTF-8 file is one ``InputError`` naming it."""
     where = str(path)
+    if where in _piped:
+        return _piped[where]
     try:
         with open(path, "rb") as handle:
             data = handle.read(MAX_DOCUMENT_BYTES + 1)
@@ -562,6 +584,10 @@ def read_text(path: str | os.PathLike[str]) -> str:
         raise AutocopError(f"{where}: expected a file, got a folder") from None
     except OSError as exc:
         raise AutocopError(f"{where}: cannot read the file: {exc.strerror}") from None
+    return _document_text(where, data)
+
+
+def _document_text(where: str, data: bytes) -> str:
     if len(data) > MAX_DOCUMENT_BYTES:
         raise InputError(where, f"a file of at most {MAX_DOCUMENT_BYTES >> 20} MiB")
     if data.startswith((b"\xff\xfe", b"\xfe\xff")):
@@ -840,7 +866,8 @@ def line_of(path: str | os.PathLike[str], field: tuple[str | int, ...]) -> int |
     what holds it), or None (also for a file over MAX_GENERIC_BYTES: too long to scan for an
     error line). Only called to report an error, so the file is parsed again."""
     try:
-        if os.path.getsize(path) > MAX_GENERIC_BYTES:
+        piped = _piped.get(str(path))
+        if (os.path.getsize(path) if piped is None else len(piped)) > MAX_GENERIC_BYTES:
             return None
         return _locate(read_text(path), tuple(field))
     except (AutocopError, OSError):

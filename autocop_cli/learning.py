@@ -103,8 +103,8 @@ from autocop_cli.agent import LONG_EPISODE, QParams, QTable, ValueRow, agent_str
 from autocop_cli.errors import AutocopError, InputError, warn
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import (
-    Document, FileHead, atomic_write_text, check_generation_of, dump_json, line_of, load_document,
-    load_plain, machine_layout, provenance, read_config, recorded_max_ticks,
+    STDIN, Document, FileHead, atomic_write_text, check_generation_of, dump_json, line_of, load_document,
+    load_plain, machine_layout, provenance, read_config, read_piped_document, recorded_max_ticks, sha256_file,
 )
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, context_or_none, is_context_name, text_problem, unnamed_warning
@@ -280,6 +280,7 @@ class LearnResult:
     decision_cost: float = 0.0  # η in force
     checks: list[GateCheck] = field(default_factory=list)  # the gate's verdict on each selected option
     params: LearnParams | None = None  # what it learned with (every hyperparameter and setting)
+    provenance: dict[str, Any] = field(default_factory=dict)  # the files' (learn_file's), inputs hashed
 
     @property
     def rejected(self) -> list[GateCheck]:
@@ -1516,9 +1517,11 @@ def learn_file(
     on_warning: Callable[[str], None] | None = warn,
     gate_progress: Callable[[int, int], None] | None = None,
 ) -> LearnResult:
-    """``autocop learn``: read options.yaml, learn against the simulator, write adaptations.yaml
-    and the Q-table (default ``qtable.json`` beside it), and with ``curve_out`` the learning
-    curve (``autocop/learning-curve@1``, for ``autocop report``).
+    """``autocop learn``: read options.yaml (``"-"``: standard input, named ``<stdin>`` in errors
+    and in the provenance, with the sha256 of the bytes read), learn against the simulator, write
+    adaptations.yaml and the Q-table (default ``qtable.json`` beside it), and with ``curve_out``
+    the learning curve (``autocop/learning-curve@1``, for ``autocop report``). The result's
+    ``provenance`` is the files'.
 
     A hyperparameter ``params`` does not give comes from ``hyperparams_file`` (``--hyperparams``),
     else from what the options' trace was recorded with, else from the catalog
@@ -1533,6 +1536,9 @@ def learn_file(
     ``start_from`` is a Q-table file (e.g. the atomic one ``autocop record --qtable-out`` wrote)
     whose values learning starts from. ``progress`` and ``gate_progress`` are ``learn``'s.
     """
+    piped = None  # the sha256 of the options read from standard input (options_path "-")
+    if str(options_path) == STDIN:
+        options_path, piped = read_piped_document("options")
     options = read_options(options_path)
     recorded = options.sim or {}
     name = sim or recorded.get("sim")
@@ -1569,8 +1575,9 @@ def learn_file(
 
     output = Path(output)
     qtable_path = Path(qtable_out) if qtable_out is not None else output.with_name("qtable.json")
-    inputs = [p for p in (options_path, config, in_force, start_from, hyperparams_file, class_file(env.spec))
-              if p is not None]
+    inputs = {options_path: piped if piped is not None else sha256_file(options_path)}
+    inputs.update((p, sha256_file(p)) for p in (config, in_force, start_from, hyperparams_file, class_file(env.spec))
+                  if p is not None)
     parameters = {"sim": name, **{k: v for k, v in asdict(params).items() if k != "seed" and v is not None}}
     stamp = provenance("learn", inputs, parameters, params.seed)
     described = env.describe()
@@ -1587,6 +1594,7 @@ def learn_file(
     )
     if curve_out is not None and result.curve is not None:
         atomic_write_text(curve_out, dump_json(result.curve.document(described, stamp)))
+    result.provenance = stamp
     return result
 
 

@@ -20,9 +20,9 @@ TRACES = ROOT / "traces"
 ACTIONS = ("straight", "slow_down", "speed_up", "steer_left", "steer_right")
 
 
-def run_cli(*args, cwd):
+def run_cli(*args, cwd, stdin=None):
     return subprocess.run([sys.executable, "-m", "autocop_cli", "learn", *map(str, args)],
-                          capture_output=True, text=True, cwd=cwd)
+                          capture_output=True, text=True, cwd=cwd, input=stdin)
 
 
 @pytest.fixture(scope="module")
@@ -31,6 +31,53 @@ def options_dir(tmp_path_factory):
     mine_trace(TRACES / "driving.jsonl", folder / "options.yaml")
     mine_trace(TRACES / "warehouse.jsonl", folder / "warehouse.yaml")
     return folder
+
+
+def test_learn_reads_the_options_from_standard_input_as_from_their_file(options_dir, tmp_path):
+    """`autocop mine t.jsonl -o - | autocop learn -`: the same adaptations and Q-table, byte for
+    byte, but for the input's name in the provenance, <stdin>, with the sha256 of the bytes read
+    (also in --json's); a bad field on standard input is named at its line, as in a file."""
+    import hashlib
+
+    text = (options_dir / "options.yaml").read_text()
+    budget = ("--decisions", "1500", "--gate-rollouts", "4")
+    from_file = run_cli(options_dir / "options.yaml", "-o", "file/adaptations.yaml", *budget, cwd=tmp_path)
+    piped = run_cli("-", "-o", "piped/adaptations.yaml", "--json", "piped.json", *budget, cwd=tmp_path, stdin=text)
+    assert from_file.returncode == piped.returncode == 0, from_file.stderr + piped.stderr
+    digest = hashlib.sha256(text.encode()).hexdigest()
+    assert json.loads((tmp_path / "piped.json").read_text())["provenance"]["inputs"] == [
+        {"file": "<stdin>", "sha256": digest}]
+    for name in ("adaptations.yaml", "qtable.json"):
+        named = (tmp_path / "file" / name).read_text()
+        assert '{"file":"options.yaml","sha256":"%s"}' % digest in named, name
+        assert (tmp_path / "piped" / name).read_text() == named.replace(
+            '{"file":"options.yaml"', '{"file":"<stdin>"'), name
+    document = yaml.safe_load(text)
+    document["states"][2]["options"][0]["count"] = -3
+    block = yaml.safe_dump(document)
+    line = next(i for i, row in enumerate(block.splitlines(), 1) if row.strip() == "count: -3")
+    bad = run_cli("-", "-o", "bad.yaml", cwd=tmp_path, stdin=block)
+    assert (bad.returncode, bad.stderr.strip()) == (
+        1, f"error: <stdin>:{line}: field 'states[2].options[0].count': expected an integer >= 1, got -3")
+    empty = run_cli("-", "-o", "bad.yaml", cwd=tmp_path, stdin="")
+    assert (empty.returncode, empty.stderr.strip()) == (
+        1, "error: <stdin>: expected an autocop/options document (a mapping), got an empty document")
+    assert not (tmp_path / "bad.yaml").exists()
+
+
+def test_learn_refuses_a_terminal_for_standard_input(monkeypatch, tmp_path):
+    """`autocop learn -` typed with no pipe would wait on the keyboard: refused at once."""
+    from types import SimpleNamespace
+
+    from autocop_cli.errors import AutocopError
+    from autocop_cli.learning import learn_file
+
+    monkeypatch.setattr(sys, "stdin", SimpleNamespace(isatty=lambda: True))
+    with pytest.raises(AutocopError, match=r"^-: standard input is a terminal: pipe the options into it"):
+        learn_file("-", tmp_path / "a.yaml")
+    monkeypatch.setattr(sys, "stdin", None)
+    with pytest.raises(AutocopError, match=r"^-: there is no standard input \(it is closed\)"):
+        learn_file("-", tmp_path / "a.yaml")
 
 
 def test_learn_writes_adaptations_and_qtable_byte_identically_for_a_seed(options_dir):

@@ -49,7 +49,7 @@ from typing import Annotated, Any, NamedTuple, Union
 import msgspec
 
 from autocop_cli.errors import AutocopError, InputError, ignore, warn
-from autocop_cli.fileio import UnquotedText
+from autocop_cli.fileio import STDIN, STDIN_NAME, UnquotedText
 from autocop_cli.states import first_mismatch, kind_expected, kind_got, kinds_of
 from autocop_cli.traces.mapping import TraceMapping, load_mapping, native_mapping, resolve
 from autocop_cli.traces.schema import DEFAULT_SOURCE, OPTIONAL_FIELDS, ROW_FIELDS, State, TraceHeader, TraceRow
@@ -64,8 +64,6 @@ MAX_INT = 2**63 - 1  # integers in a trace (ticks, episodes, state values) fit i
 _MEMO_ENTRY_BYTES = 400  # a memo entry's own objects (key tuple, tail tuple, states), roughly
 _GOT_LIMIT = 60  # characters of a bad value quoted in an error
 _JSON_SPACE = b" \t\r"  # JSON's whitespace, but the newline that ends a line
-STDIN = "-"  # the path that names standard input
-STDIN_NAME = "<stdin>"  # standard input, as errors, warnings and provenance name it
 _GZIP_MAGIC = b"\x1f\x8b"  # the first two bytes of a gzip stream
 
 _FIELDS = ROW_FIELDS + OPTIONAL_FIELDS
