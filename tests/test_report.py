@@ -222,6 +222,60 @@ def test_a_bad_evaluation_is_one_error_line(tmp_path):
     assert not (tmp_path / "report").exists()
 
 
+def _evaluation(**changes):
+    document = {
+        "schema": "autocop/evaluation@1", "sim": {"sim": "driving", "params": {}}, "seeds": [1, 2],
+        "arms": {"atomic": {"return": {"mean": 1.0, "ci95": [0.5, 1.5]}},
+                 "autocop": {"return": {"mean": 2.0, "ci95": [1.5, 2.5]}}},
+    }
+    return {**document, **changes}
+
+
+@pytest.mark.parametrize("changes, field", [
+    # a mutation fuzzer of `autocop report`'s inputs found each as an internal error (matplotlib's
+    # ValueError for a negative error bar, its overflow near a float's limit, a TypeError)
+    ({"arms": {"atomic": {"return": {"mean": 1.0, "ci95": [1e30, 1.5]}}}}, "arms.atomic.return"),
+    ({"arms": {"atomic": {"return": {"mean": 1e308, "ci95": [1e308, 1e308]}}}}, "arms.atomic.return"),
+    ({"notes": 1e308}, "notes"),
+    ({"budget": [1, 2]}, "budget"),
+    ({"provenance": "by hand"}, "provenance"),
+    ({"sim": {"sim": "driving", "params": [80]}}, "sim.params"),
+])
+def test_an_evaluation_a_report_cannot_draw_is_refused_naming_the_field(tmp_path, changes, field):
+    path = tmp_path / "evaluation.json"
+    path.write_text(json.dumps(_evaluation(**changes)))
+    with pytest.raises(AutocopError, match=rf"^{re.escape(str(path))}(:\d+)?: field '{re.escape(field)}': expected "):
+        read_evaluation(path)
+
+
+def test_a_timeline_a_report_cannot_draw_is_refused_at_its_line(results, tmp_path):
+    """The same fuzzer on timelines: a tick of 1e308 (matplotlib's axis arithmetic failed), a
+    rate beyond what a plot draws, an event that is not a mapping, a provenance that is text
+    (an AttributeError), a CSV header that is not an object. Each is one error at its line,
+    and the file as `online --timeline` wrote it still reads."""
+    from autocop_cli.report.model import read_timeline
+
+    workdir, _ = results
+    lines = (workdir / "timeline.jsonl").read_text().splitlines()
+    assert read_timeline(workdir / "timeline.jsonl").batches
+    head, batch = json.loads(lines[0]), json.loads(lines[1])
+    mutants = {
+        "tick": (1, {**batch, "tick": 1e308}), "rate": (1, {**batch, "per_1000_ticks": {"crashes": 1e308}}),
+        "event": (1, {**batch, "events": ["created"]}), "provenance": (0, {**head, "provenance": "by hand"}),
+    }
+    for name, (index, document) in mutants.items():
+        path = tmp_path / f"{name}.jsonl"
+        path.write_text("\n".join(json.dumps(document) if i == index else line for i, line in enumerate(lines)) + "\n")
+        where = f"{path}:{index + 1}: " if index else f"{path}: field 'provenance': "
+        with pytest.raises(AutocopError) as caught:
+            read_timeline(path)
+        assert str(caught.value).startswith(where), (name, str(caught.value))
+    csv_head = tmp_path / "head.csv"
+    csv_head.write_text("# [1, 2]\nbatch,tick\n# summary {}\n")
+    with pytest.raises(AutocopError, match=rf"^{re.escape(str(csv_head))}:1: expected a '# {{header}}' first line"):
+        read_timeline(csv_head)
+
+
 def test_the_learning_curve_report_md_quotes_is_the_demos(tmp_path):
     """report.md quotes the first points of the demo's driving learning curve, and their
     returns in prose: they were stale (3038 in the first 1000 ticks, where learning from the

@@ -24,6 +24,9 @@ ARM_LABELS = {"atomic": "atomic", "autocop": "Auto-COP"}
 SWEEP_KEYS = ("decision_costs", "sweep")  # where an evaluation keeps its sweep of decision costs
 # (or under any other key: a list of entries that each have a cost and arms)
 COST_KEYS = ("decision_cost", "eta", "cost")  # the name of an entry's decision cost
+# The largest magnitude a plotted number may have: the plotting library's axis arithmetic
+# overflows near a float's limit, and no metric of a run comes near this.
+MAX_PLOTTED = 1e15
 
 
 @dataclass(frozen=True)
@@ -144,6 +147,12 @@ def read_evaluation(path: str | os.PathLike[str]) -> Evaluation:
     sim = document.get("sim")
     if not isinstance(sim, dict) or not isinstance(sim.get("sim"), str):
         raise InputError(where, "a mapping {sim: NAME, params: {...}}", field="sim", got=sim)
+    params, budget, origin = (_mapping(where, holder.get(key), name) for holder, key, name in
+                              ((sim, "params", "sim.params"), (document, "budget", "budget"),
+                               (document, "provenance", "provenance")))
+    notes = document.get("notes") or []
+    if not (isinstance(notes, list) and all(isinstance(note, str) for note in notes)):
+        raise InputError(where, "a list of texts", field="notes", got=notes)
     arms_document = document.get("arms")
     if not isinstance(arms_document, dict) or not arms_document:
         raise InputError(where, "a mapping of arms to their metrics", field="arms", got=arms_document)
@@ -170,26 +179,39 @@ def read_evaluation(path: str | os.PathLike[str]) -> Evaluation:
     sweep, problem = _sweep(document)
     seeds = document.get("seeds") if isinstance(document.get("seeds"), list) else []
     return Evaluation(
-        sim=sim["sim"], params=dict(sim.get("params") or {}), seeds=seeds,
-        budget=dict(document.get("budget") or {}), adaptations_in_force=document.get("adaptations_in_force"),
+        sim=sim["sim"], params=params, seeds=seeds,
+        budget=budget, adaptations_in_force=document.get("adaptations_in_force"),
         decision_cost=cost if _number_or_null(cost := document.get("decision_cost")) else None, arms=arms, metrics=tuple(rows), targets=targets,
-        notes=tuple(str(n) for n in document.get("notes") or []), sweep=sweep, sweep_problem=problem,
-        provenance=dict(document.get("provenance") or {}),
+        notes=tuple(notes), sweep=sweep, sweep_problem=problem, provenance=origin,
     )
 
 
+def _mapping(where: str, value: Any, name: str) -> dict[str, Any]:
+    """The field ``name``'s ``value`` as a mapping (absent or null: an empty one); else the ``InputError``."""
+    if value is None:
+        return {}
+    if not isinstance(value, dict):
+        raise InputError(where, "a mapping", field=name, got=value)
+    return dict(value)
+
+
 def _interval(where: str, name: str, entry: Any) -> Interval:
-    expected = "{mean: number or null, ci95: [low, high]}"
+    expected = f"{{mean: number or null, ci95: [low, high]}}, low <= mean <= high, each within ±{MAX_PLOTTED:g}"
     if not isinstance(entry, dict) or "mean" not in entry:
         raise InputError(where, expected, field=name, got=entry)
     mean, ci95 = entry["mean"], entry.get("ci95", [entry["mean"], entry["mean"]])
     if not (_number_or_null(mean) and isinstance(ci95, list) and len(ci95) == 2 and all(map(_number_or_null, ci95))):
         raise InputError(where, expected, field=name, got=entry)
+    numbers = [v for v in (ci95[0], mean, ci95[1]) if v is not None]
+    if numbers != sorted(numbers):
+        raise InputError(where, expected, field=name, got=entry)
     return Interval(*(None if v is None else float(v) for v in (mean, *ci95)))
 
 
 def _number_or_null(value: Any) -> bool:
-    return value is None or (isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value))
+    """None, or a number (not a bool) a plot can draw: finite, within ±MAX_PLOTTED."""
+    return value is None or (isinstance(value, (int, float)) and not isinstance(value, bool)
+                             and abs(value) <= MAX_PLOTTED)
 
 
 def _sweep(document: dict[str, Any]) -> tuple[Sweep | None, str | None]:
@@ -329,21 +351,41 @@ def read_timeline(path: str | os.PathLike[str]) -> Timeline:
         head, records, summary = _timeline_csv(where, lines, TIMELINE_SCHEMA)
     if head.get("schema") != TIMELINE_SCHEMA:
         raise InputError(where, f"'{TIMELINE_SCHEMA}'", line=1, field="schema", got=head.get("schema"))
-    batches = []
-    for line, record in records:
-        try:
-            events: dict[str, int] = {}
-            for event in record["events"]:
-                events[event["kind"]] = events.get(event["kind"], 0) + 1
-            rates = {str(k): float(v) for k, v in record["per_1000_ticks"].items()}
-            batches.append(TimelineBatch(int(record["tick"]), int(record["ticks"]), int(record["adaptations"]), rates, events))
-        except (KeyError, TypeError, ValueError, AttributeError):
-            raise InputError(where, "a batch record {tick, ticks, adaptations, per_1000_ticks, events}", line=line) from None
-    parameters = (head.get("provenance") or {}).get("parameters") or {}
-    changes = [c for c in parameters.get("changes") or [] if isinstance(c, dict) and isinstance(c.get("tick"), int)]
+    batches = [_batch(where, line, record) for line, record in records]
+    origin = _mapping(where, head.get("provenance"), "provenance")
+    parameters = _mapping(where, origin.get("parameters"), "provenance.parameters")
+    given = parameters.get("changes") or []
+    changes = [c for c in given if isinstance(c, dict) and _count(c.get("tick"))] if isinstance(given, list) else []
     windows = _change_windows(batches, changes)
-    totals = {kind: int(summary.get(kind, 0) or 0) for kind in ("created", "replaced", "withdrawn", "failed")}
+    totals = {}
+    for kind in ("created", "replaced", "withdrawn", "failed"):
+        total = summary.get(kind) or 0
+        if not _count(total):
+            raise InputError(where, "a count (an integer >= 0)", field=f"summary.{kind}", got=total)
+        totals[kind] = total
     return Timeline(tuple(batches), tuple(windows), totals, _sim_name(parameters.get("sim")))
+
+
+def _count(value: Any) -> bool:
+    """An integer (not a bool) from 0 to MAX_PLOTTED."""
+    return isinstance(value, int) and not isinstance(value, bool) and 0 <= value <= MAX_PLOTTED
+
+
+def _batch(where: str, line: int, record: dict[str, Any]) -> TimelineBatch:
+    """One batch's record of a timeline, each field checked: a count, a rate a plot can draw."""
+    expected = ("a batch record {tick, ticks, adaptations: integers >= 0, per_1000_ticks: {metric: "
+                f"number within ±{MAX_PLOTTED:g}}}, events: [{{kind}}, ...]}}")
+    counts = [record.get(key) for key in ("tick", "ticks", "adaptations")]
+    rates = record.get("per_1000_ticks")
+    events = record.get("events")
+    if not (all(map(_count, counts)) and isinstance(rates, dict) and isinstance(events, list)
+            and all(_number_or_null(v) and v is not None for v in rates.values())
+            and all(isinstance(e, dict) and isinstance(e.get("kind"), str) for e in events)):
+        raise InputError(where, expected, line=line)
+    kinds: dict[str, int] = {}
+    for event in events:
+        kinds[event["kind"]] = kinds.get(event["kind"], 0) + 1
+    return TimelineBatch(*counts, {str(k): float(v) for k, v in rates.items()}, kinds)
 
 
 def _timeline_jsonl(where: str, lines: list[str]) -> tuple[dict, list[tuple[int, dict]], dict]:
@@ -376,7 +418,11 @@ def _timeline_csv(
         summary = json.loads(lines[-1][len("# summary "):]) if lines[-1].startswith("# summary ") else {}
     except json.JSONDecodeError as exc:
         raise InputError(where, "a JSON header and summary", got=str(exc)) from None
-    if isinstance(head, dict) and head.get("schema") != schema:  # before the rows: a CSV trace's
+    if not isinstance(head, dict):
+        raise InputError(where, "a '# {header}' first line (a JSON object)", line=1, got=head)
+    if not isinstance(summary, dict):
+        raise InputError(where, "a '# summary {...}' last line (a JSON object)", line=len(lines), got=summary)
+    if head.get("schema") != schema:  # before the rows: a CSV trace's
         raise InputError(where, f"'{schema}'", line=1, field="schema", got=head.get("schema"))
     body = [line for line in lines[1:] if not line.startswith("#")]
     records = []
@@ -386,8 +432,9 @@ def _timeline_csv(
             events = json.loads(row["events"])
         except (KeyError, ValueError, TypeError):
             raise InputError(where, "a batch row with rates and events", line=number) from None
-        records.append((number, {"tick": row.get("tick"), "ticks": row.get("ticks"),
-                                 "adaptations": row.get("adaptations"), "per_1000_ticks": rates, "events": events}))
+        counts = {key: int(cell) if isinstance(cell := row.get(key), str) and cell.isascii() and cell.isdigit() else cell
+                  for key in ("tick", "ticks", "adaptations")}
+        records.append((number, {**counts, "per_1000_ticks": rates, "events": events}))
     return head, records, summary
 
 
