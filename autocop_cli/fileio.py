@@ -575,16 +575,23 @@ def read_text(path: str | os.PathLike[str]) -> str:
     where = str(path)
     if where in _piped:
         return _piped[where]
+    with reading(where), open(path, "rb") as handle:
+        data = handle.read(MAX_DOCUMENT_BYTES + 1)
+    return _document_text(where, data)
+
+
+@contextmanager
+def reading(where: str, folder: str = "expected a file, got a folder") -> Iterator[None]:
+    """Around opening or reading the file ``where``: an ``OSError`` becomes one ``AutocopError``
+    naming it (``folder``: what is said when ``where`` is a folder)."""
     try:
-        with open(path, "rb") as handle:
-            data = handle.read(MAX_DOCUMENT_BYTES + 1)
+        yield
     except FileNotFoundError:
         raise AutocopError(f"{where}: no such file") from None
     except IsADirectoryError:
-        raise AutocopError(f"{where}: expected a file, got a folder") from None
+        raise AutocopError(f"{where}: {folder}") from None
     except OSError as exc:
         raise AutocopError(f"{where}: cannot read the file: {exc.strerror}") from None
-    return _document_text(where, data)
 
 
 def _document_text(where: str, data: bytes) -> str:

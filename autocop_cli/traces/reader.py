@@ -49,7 +49,7 @@ from typing import Annotated, Any, NamedTuple, Union
 import msgspec
 
 from autocop_cli.errors import AutocopError, InputError, ignore, warn
-from autocop_cli.fileio import STDIN, STDIN_NAME, UnquotedText
+from autocop_cli.fileio import STDIN, STDIN_NAME, UnquotedText, reading
 from autocop_cli.states import first_mismatch, kind_expected, kind_got, kinds_of
 from autocop_cli.traces.mapping import TraceMapping, load_mapping, native_mapping, resolve
 from autocop_cli.traces.schema import DEFAULT_SOURCE, OPTIONAL_FIELDS, ROW_FIELDS, State, TraceHeader, TraceRow
@@ -201,14 +201,8 @@ def read_trace(
 
 
 def _open_file(path: str, compressed: bool) -> Any:
-    try:
+    with reading(path, folder="is a folder, expected a trace file"):
         return _Decompressed(path) if compressed else open(path, "rb")
-    except FileNotFoundError:
-        raise AutocopError(f"{path}: no such file") from None
-    except IsADirectoryError:
-        raise AutocopError(f"{path}: is a folder, expected a trace file") from None
-    except OSError as exc:
-        raise AutocopError(f"{path}: cannot read the file: {exc.strerror}") from None
 
 
 def _standard_input(digest: Any) -> Any:
