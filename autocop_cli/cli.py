@@ -209,17 +209,31 @@ def _one_line(message: str, limit: int = 300, keep_end: bool = False) -> str:
     return first[: limit - 3] + "..."
 
 
-_named_classes: list[str] = []  # the classes this command's line named (--sim package.module:Class)
+_named_classes: list[str] = []  # the classes this command runs, as its line names them (--sim package.module:Class)
+
+
+def _import_named(value: Optional[str]) -> Optional[str]:
+    """--sim may name a Python class (package.module:Class): the command line is the one place
+    that may ask autocop to import code (a file never can). Imports it; its name, or None."""
+    if value is None or ":" not in value or value.startswith("gymnasium:"):
+        return None
+    from autocop_cli.sims import import_class
+
+    return import_class(value)
+
+
+def _command_line_class(value: Optional[str]) -> Optional[str]:
+    """--sim of a command that only needs the class's name (generate, report) and never runs it."""
+    _import_named(value)
+    return value
 
 
 def _command_line_sim(value: Optional[str]) -> Optional[str]:
-    """--sim may name a Python class (package.module:Class): the command line is the one place
-    that may ask autocop to import code (a file never can)."""
-    if value is None or ":" not in value or value.startswith("gymnasium:"):
-        return value
-    from autocop_cli.sims import import_class
-
-    _named_classes.append(import_class(value))
+    """--sim of a command that runs the simulator: an internal error then points at the
+    protocol of the class it names (`_error_line`)."""
+    named = _import_named(value)
+    if named is not None:
+        _named_classes.append(named)
     return value
 
 
@@ -297,7 +311,7 @@ _GOAL = typer.Option(None, "--goal", metavar="EVENT=RULE", help="A goal event of
 
 
 _SIM_OF_QTABLE = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator the adaptations were learned on [default: the one their Q-table names, with its parameters; another one is an error].")
-_SIM_NAMED = typer.Option(None, "--sim", metavar="package.module:Class", callback=_command_line_sim, help="Your own environment class, when the file was made with one: a file never makes autocop import code, so the class is accepted (and imported) only when the command line names it.")
+_SIM_NAMED = typer.Option(None, "--sim", metavar="package.module:Class", callback=_command_line_class, help="Your own environment class, when the file was made with one: a file never makes autocop import code, so the class is accepted (and imported) only when the command line names it.")
 _RUN_MAX_TICKS = typer.Option(None, "--max-ticks", min=1, help="Truncate every episode after this many ticks (episodic environments without a time limit) [default: the cap the Q-table was learned with, if any].")
 _REGIME = typer.Option("final", "--regime", metavar="final|scheduled", help="After a learning run that changed parameters (online --change): final runs the parameters after the last change from the first tick, scheduled repeats the changes at their ticks.")
 

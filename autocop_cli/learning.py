@@ -299,6 +299,7 @@ class LearnResult:
 
 CURVE_SCHEMA = "autocop/learning-curve@1"
 CURVE_TICKS = 1000  # a continuing task's curve has one point per this many ticks (or a few more)
+CURVE_POINTS = 10_000  # (even) beyond this many points a curve keeps every other one: see `CurveKeeper`
 
 
 @dataclass(frozen=True)
@@ -316,12 +317,13 @@ class LearningCurve:
     sim: str | None = None  # the simulator of the run, when the file read names it
 
     def returns(self) -> list[tuple[int, float]]:
-        """``(episode or end tick, return)``: per episode, or per 1000 ticks scaled to the
-        window's exact length."""
+        """``(episode or end tick, return)``: per episode (the mean of the point's episodes), or
+        per 1000 ticks scaled to the window's exact length."""
         out = []
         for (t0, e0, r0), (t1, e1, r1) in zip(self.points, self.points[1:]):
             if self.unit == "episodes":
-                out.append((e1, r1 - r0))
+                if e1 > e0:
+                    out.append((e1, (r1 - r0) / (e1 - e0)))
             elif t1 > t0:
                 out.append((t1, (r1 - r0) * 1000.0 / (t1 - t0)))
         return out
@@ -331,6 +333,49 @@ class LearningCurve:
             "schema": CURVE_SCHEMA, "provenance": dict(origin), "sim": dict(sim), "unit": self.unit,
             "points": [[t, e, round(r, 6)] for t, e, r in self.points],
         }
+
+
+class CurveKeeper:
+    """The points of a learning curve as a run adds them, at most ``CURVE_POINTS`` and the first.
+
+    A point is added at every episode end, or every ``CURVE_TICKS`` ticks. Once the curve would
+    hold more than ``CURVE_POINTS``, every other point is dropped and from then on only every
+    second point added is kept, and so on: a run of any length keeps between ``CURVE_POINTS / 2``
+    and ``CURVE_POINTS`` evenly spaced points (of 1, 2, 4, ... episodes or windows each), so
+    neither its memory nor its file grows with the budget. The totals are exact at every point
+    kept, and the last point is the run's end.
+    """
+
+    __slots__ = ("points", "every", "skipped", "last")
+
+    def __init__(self) -> None:
+        self.points: list[tuple[int, int, float]] = [(0, 0, 0.0)]
+        self.every = 1  # a point kept per this many added
+        self.skipped = 0  # added since the last one kept
+        self.last: tuple[int, int, float] | None = None  # the last added, if not kept
+
+    def add(self, ticks: int, episodes: int, reward: float) -> None:
+        """The totals so far at the end of a point (an episode, or a window of ticks)."""
+        self.skipped += 1
+        if self.skipped < self.every:
+            self.last = (ticks, episodes, reward)
+            return
+        self.skipped = 0
+        self.last = None
+        points = self.points
+        points.append((ticks, episodes, reward))
+        if len(points) > CURVE_POINTS:  # the first and every second one after it stay
+            del points[1::2]
+            self.every *= 2
+
+    def curve(self, unit: Literal["episodes", "ticks"], end: tuple[int, int, float] | None = None) -> LearningCurve:
+        """The curve, ending with the last point added and then ``end`` (the run's totals, for
+        a continuing task's last window, shorter), where they are not its last point already."""
+        points = list(self.points)
+        for point in (self.last, end):
+            if point is not None and point[0] != points[-1][0]:
+                points.append(point)
+        return LearningCurve(unit, tuple(points))
 
 
 def read_learning_curve(path: str | os.PathLike[str]) -> LearningCurve:
@@ -559,7 +604,7 @@ def _learn(
 
     decisions = ticks = episodes = options_executed = episode_ticks = 0
     returned = 0.0  # Σ rewards so far, for the learning curve
-    curve: list[tuple[int, int, float]] | None = [(0, 0, 0.0)] if keep_curve else None
+    curve = CurveKeeper() if keep_curve else None
     curve_every = math.inf if env.episodic else CURVE_TICKS  # episodic: a point per episode
     next_point = curve_every
     by_decisions = decisions_budget < math.inf  # what progress counts: decisions, or episodes
@@ -677,14 +722,12 @@ def _learn(
                 next_row = values[state] = ValueRow(zeros.copy())
         if ended or ticks >= next_point:
             if curve is not None:
-                curve.append((ticks, episodes, returned))
+                curve.add(ticks, episodes, returned)
             next_point = ticks + curve_every
             if progress is not None:
                 progress(decisions, decisions_budget) if by_decisions else progress(episodes, episodes_budget)
         row = next_row
     seconds = time.perf_counter() - started
-    if curve is not None and not env.episodic and curve[-1][0] != ticks:  # the last window, shorter
-        curve.append((ticks, episodes, returned))
 
     qtable = QTable(list(actions), sim=env.describe())
     for state, row in values.items():
@@ -742,7 +785,8 @@ def _learn(
         options_executed=options_executed,
         seconds=seconds,
         metrics=metrics,
-        curve=None if curve is None else LearningCurve("episodes" if env.episodic else "ticks", tuple(curve)),
+        curve=None if curve is None else (
+            curve.curve("episodes") if env.episodic else curve.curve("ticks", (ticks, episodes, returned))),
         decision_cost=cost,
         checks=checks,
         params=params,

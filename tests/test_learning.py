@@ -8,9 +8,11 @@ import re
 
 import pytest
 
+from autocop_cli import learning
 from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.learning import (
     Adaptation,
+    CurveKeeper,
     LearnParams,
     expand_options,
     learn,
@@ -184,6 +186,34 @@ def test_a_learner_that_keeps_no_curve_learns_the_same_and_holds_no_point_an_epi
     assert lean.curve is None and len(kept.curve.points) == 51
     assert (lean.qtable.atomic, lean.qtable.options) == (kept.qtable.atomic, kept.qtable.options)
     assert heard[False] == heard[True] == list(range(1, 51))
+
+
+def test_a_long_run_keeps_a_bounded_curve_whose_totals_stay_exact(monkeypatch):
+    """A point an episode made `learn --curve` hold 188 MB after a million warehouse decisions,
+    and write a file that grows with the budget (about 25 bytes an episode: `report` refuses a
+    document over 64 MB). Beyond CURVE_POINTS the curve keeps every other point, then every
+    fourth... (here 10, to see it): the points stay evenly spaced, their totals exact, the last
+    one the run's end, and a point's return is the mean of its episodes'."""
+    monkeypatch.setattr(learning, "CURVE_POINTS", 10)
+    options = option_set({(0,): [(("right", "right", "right"), 5, 0.0), (("stay", "right"), 1, 0.0)]})
+    every = learn(options, Chain(terminal=True), LearnParams(episodes=50, seed=3), keep_curve=True)
+    monkeypatch.setattr(learning, "CURVE_POINTS", 1_000)
+    full = learn(options, Chain(terminal=True), LearnParams(episodes=50, seed=3), keep_curve=True).curve
+    monkeypatch.setattr(learning, "CURVE_POINTS", 10)
+    kept = every.curve
+    assert len(full.points) == 51 and full.points[-1] == kept.points[-1]  # the run's end
+    assert 6 <= len(kept.points) <= 11 and set(kept.points) <= set(full.points)
+    assert [e for _, e, _ in kept.points] == [0, 8, 16, 24, 32, 40, 48, 50]  # 8 a point, then the rest
+    by_episode = dict(full.returns())
+    for (_, e0, _), (end, mean) in zip(kept.points, kept.returns()):
+        assert mean == pytest.approx(sum(by_episode[e] for e in range(e0 + 1, end + 1)) / (end - e0))
+
+    keeper = CurveKeeper()  # a continuing task's windows: the run's end is its last point
+    for window in range(1, 24):
+        keeper.add(1000 * window, 0, 2.0 * window)
+    ticks = keeper.curve("ticks", (23_500, 0, 47.0))
+    assert [t for t, _, _ in ticks.points] == [0, 4000, 8000, 12000, 16000, 20000, 23000, 23500]
+    assert ticks.returns()[0] == (4000, 2.0) and ticks.returns()[-1] == (23500, 2.0)
 
 
 def test_adaptation_tokens_expand_recursively_when_they_run():

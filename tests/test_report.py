@@ -13,11 +13,12 @@ from pathlib import Path
 
 import pytest
 
+from autocop_cli import learning
 from autocop_cli.demo import demo
 from autocop_cli.errors import AutocopError
 from autocop_cli.online import Change, online
 from autocop_cli.report import build_report
-from autocop_cli.report.figures import draw_adaptations, grid_world
+from autocop_cli.report.figures import draw_adaptations, draw_learning_curves, grid_world
 from autocop_cli.report.model import AdaptationView, Adaptations, curve_from_trace, read_evaluation
 from autocop_cli.traces import read_trace
 
@@ -105,6 +106,28 @@ def test_the_learning_curve_of_a_trace_adds_up_to_its_rewards(results):
             assert [round(r, 6) for _, r in curve.points] == [round(r, 6) for r in expected]
     plotted = embedded_data(full.page)["figures"]["learning-curve"]["series"][0]["points"]
     assert plotted == [list(p) for p in curve_from_trace(workdir / "driving" / "trace.jsonl").points]
+
+
+def test_a_trace_of_many_episodes_is_drawn_from_a_bounded_curve_that_says_so(results, monkeypatch):
+    """A point per episode of a long recorded run made the report hold, plot and embed them all.
+    Beyond CURVE_POINTS (here 60) a trace's curve keeps fewer points, each the mean return of
+    its episodes (learning.CurveKeeper), and the caption says what a point is."""
+    workdir, _ = results
+    trace = workdir / "warehouse" / "trace.jsonl"
+    every = curve_from_trace(trace)
+    monkeypatch.setattr(learning, "CURVE_POINTS", 60)
+    kept = curve_from_trace(trace)
+    assert len(every.points) == 200 and 30 <= len(kept.points) <= 61
+    returns = dict(every.points)
+    start = 0
+    for end, mean in kept.points:
+        assert mean == pytest.approx(sum(returns[e] for e in range(start + 1, end + 1)) / (end - start))
+        start = end
+    assert kept.points[-1][0] == every.points[-1][0]
+    caption = draw_learning_curves([kept]).caption
+    step = kept.points[1][0] - kept.points[0][0]
+    assert f"a point is the mean return of the episodes since the one before (up to {step}" in caption
+    assert "moving means over" in draw_learning_curves([every]).caption and "a point is" not in draw_learning_curves([every]).caption
 
 
 def test_the_online_timeline_shows_each_batch_and_the_rates_around_the_change(results):

@@ -521,6 +521,28 @@ def test_an_internal_error_while_a_named_class_runs_points_at_the_protocol(tmp_p
     assert not (tmp_path / "t.jsonl").exists()
 
 
+@pytest.mark.parametrize("command", ["report", "generate"])
+def test_an_internal_error_of_a_command_that_only_names_the_class_does_not_blame_it(tmp_path, monkeypatch, capsys, command):
+    """`report` and `generate` import a class --sim names for its name and never run it: an
+    internal error there said "while running slips:Corridor: check that it follows the
+    environment protocol", sending the user to a class that had nothing to do with it."""
+    def broken(*args, **kwargs):
+        raise TypeError("a slip of autocop's own")
+
+    if command == "report":
+        import autocop_cli.report
+        monkeypatch.setattr(autocop_cli.report, "build_report", broken)
+        (tmp_path / "evaluation.json").write_text("{}")
+        args = ("evaluation.json",)
+    else:
+        import autocop_cli.codegen
+        monkeypatch.setattr(autocop_cli.codegen, "generate", broken)
+        args = ("adaptations.yaml", "--lang", "py")
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "Corridor", command, *args)
+    assert status == 1 and err == ("error: internal error (TypeError: a slip of autocop's own); "
+                                   "run again with --debug for the traceback\n")
+
+
 def test_online_checkpoints_a_class_that_leaves_the_optional_methods_out(tmp_path, monkeypatch, capsys):
     """A class with only actions, reset and step gets autocop's defaults for the rest, and the
     online loop can still save its state for --resume (it pickles the environment)."""

@@ -14,7 +14,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from autocop_cli.learning import _value_text
+from autocop_cli.learning import CURVE_POINTS, _value_text
 from autocop_cli.runtime.evaluate import _value as swept_value
 from autocop_cli.report.model import (
     ARM_LABELS,
@@ -131,10 +131,15 @@ def draw_learning_curves(curves: Sequence[Curve]) -> Figure:
         axes.set_ylabel(ylabel)
         axes.legend(loc="lower right", frameon=False)
 
+    # Episodes a point: 1, or more where a long run kept every other point (learning.CurveKeeper).
+    per_point = max((b[0] - a[0] for c in curves for a, b in zip(c.points, c.points[1:])), default=1)
     caption = (
         f"The {ylabel} while each learner trains"
         + (f"; the thick lines are moving means over {window} episodes (the axis fits them: the faint "
-           "single episodes may leave it)" if window > 1 else "")
+           "single episodes may leave it)" if window > 1 and per_point <= 1 else "")
+        + (f"; a point is the mean return of the episodes since the one before (up to {per_point}: a run of "
+           f"more than {CURVE_POINTS:,} episodes keeps fewer points), the thick lines moving means over "
+           f"{window} points (the axis fits them)" if window > 1 and per_point > 1 else "")
         + "."
     )
     data = {"unit": unit, "series": [{"label": c.label, "points": [list(p) for p in c.points]} for c in curves]}

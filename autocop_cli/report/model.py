@@ -293,40 +293,34 @@ def curve_from_trace(path: str | os.PathLike[str]) -> Curve:
     """The learning curve of the run a trace logged (``autocop record``'s trace is the atomic
     agent's training run, ``autocop online``'s the online loop's): its return per episode when
     the trace has episode ends, else per 1000 ticks, as ``learn --curve`` counts them."""
-    from autocop_cli.learning import CURVE_TICKS, LearningCurve
+    from autocop_cli.learning import CURVE_TICKS, CurveKeeper
     from autocop_cli.traces import read_trace
 
     header, batches = read_trace(path, batch_size=5000)
     command = header.provenance.get("command") if header is not None else None
     label = TRACE_LABELS.get(command, f"the run of {Path(path).name}")
-    points = [(0, 0, 0.0)]
     ticks = episodes = 0
     total = 0.0
     next_point = CURVE_TICKS
     episode_of_row = None
-    ends: list[tuple[int, int, float]] = []  # a point per episode end
-    windows: list[tuple[int, int, float]] = []  # a point per CURVE_TICKS
+    ends = CurveKeeper()  # a point per episode end
+    windows = CurveKeeper()  # a point per CURVE_TICKS
     for batch in batches:
         for row in batch:
             if episode_of_row is not None and row.episode != episode_of_row:  # truncated: ended
                 episodes += 1
-                ends.append((ticks, episodes, total))
+                ends.add(ticks, episodes, total)
             ticks += row.ticks
             total += row.reward
             episode_of_row = row.episode
             if row.done:
                 episodes += 1
-                ends.append((ticks, episodes, total))
+                ends.add(ticks, episodes, total)
                 episode_of_row = None
             if ticks >= next_point:
-                windows.append((ticks, episodes, total))
+                windows.add(ticks, episodes, total)
                 next_point = ticks + CURVE_TICKS
-    if ends:
-        curve = LearningCurve("episodes", tuple(points + ends))
-    else:
-        if not windows or windows[-1][0] != ticks:
-            windows.append((ticks, episodes, total))
-        curve = LearningCurve("ticks", tuple(points + windows))
+    curve = ends.curve("episodes") if episodes else windows.curve("ticks", (ticks, episodes, total))
     return Curve(label, curve.unit, tuple(curve.returns()), None if header is None else header.sim)
 
 
