@@ -1081,7 +1081,7 @@ def choose_option(candidates: Sequence[Ranked], best_atomic: float, margin: floa
     the most seen, then the shortest. With a margin (the tolerance rule): None when the best is
     below ``best_atomic − margin``; else, of those within the margin of the best value (option
     or atomic), the most seen, then the shortest."""
-    best_option = max([candidate[2] for candidate in candidates])
+    best_option = max([q for _, _, q in candidates])
     if best_option < best_atomic - margin:
         return None
     return _most_seen(candidates, max(best_atomic, best_option) - margin)
@@ -1093,8 +1093,9 @@ def _most_seen(candidates: Sequence[Ranked], floor: float) -> Ranked:
     chosen: Ranked | None = None
     chosen_key: tuple = ()
     for candidate in candidates:
-        if candidate[2] >= floor:
-            key = (-candidate[1], len(candidate[0]), -candidate[2], candidate[0])
+        actions, count, q = candidate
+        if q >= floor:
+            key = (-count, len(actions), -q, actions)
             if chosen is None or key < chosen_key:
                 chosen, chosen_key = candidate, key
     assert chosen is not None  # the best candidate is at least the floor

@@ -152,6 +152,9 @@ CHECKPOINT_SECONDS = 10.0  # loop time between two checkpoints of the learned fi
 CHECKPOINT_SHARE = 0.02  # ...and long enough that checkpoints take at most this share of it
 MANIFEST_SECONDS = 1.0  # loop time between two manifests (and index) that follow changed modules
 RESUME_FILE = "resume.pickle"  # the loop's state at the last checkpoint (online --resume)
+# The layout of the objects a checkpoint pickles, raised when it changes: a checkpoint of another
+# layout is refused (2: the agent's values of a state a _StateEntry, an option's an _OptionRecord).
+RESUME_LAYOUT = 2
 LEARNED_FILES = ("options.yaml", "adaptations.yaml", "qtable.json")  # written at every checkpoint
 RUN_FILES = ("trace.jsonl", *LEARNED_FILES, RESUME_FILE)
 _CHANGE = re.compile(r"\s*(\d+)\s*:\s*([A-Za-z_][A-Za-z0-9_]*)\s*=(.+)\Z")
@@ -345,6 +348,38 @@ _DISCOUNTED, _DISCOUNT, _POSITION = 10, 11, 12
 # ---- the system as the loop runs it -------------------------------------------------------------
 
 
+class _StateEntry:
+    """The learning agent's values of one state, read every tick (V(s′)) and every decision (the
+    greedy action) with one look-up. ``best_at`` and ``second`` keep ``best`` exact without a
+    scan when the best action's value drops (every tick, where rewards are costs), unless it
+    drops below the second best, and give the greedy action when it is the only best one
+    (``second < best``)."""
+
+    __slots__ = ("values", "best", "best_option", "best_at", "second")
+
+    def __init__(self, values: list[float]) -> None:
+        self.values = values  # the atomic values: the Q-table's row of the state
+        self.best = 0.0  # max(values)
+        self.best_option = -math.inf  # the best contending option's value (_OptionValues writes it)
+        self.best_at = 0  # a position of the max
+        self.second = 0.0  # the max of the other values (-inf: a single action)
+        if values:
+            self.rescan()
+
+    @property
+    def value(self) -> float:
+        """V(s): the best atomic value, or the best contending option's when higher."""
+        return self.best_option if self.best_option > self.best else self.best
+
+    def rescan(self) -> None:
+        """Recompute ``best``, ``best_at`` and ``second`` from the values."""
+        values = self.values
+        ordered = sorted(values)
+        top = self.best = ordered[-1]
+        self.best_at = values.index(top)
+        self.second = ordered[-2] if len(ordered) > 1 else -math.inf
+
+
 class _TickState:
     """What every tick of the learning agent reads and writes, in slots: the agent's own
     attributes live in the dictionary that adapting it (the COP runtime) made concrete, which
@@ -353,7 +388,7 @@ class _TickState:
     __slots__ = ("current", "recording", "discounted", "discount")
 
     def __init__(self) -> None:
-        self.current: list = [[], 0.0, -math.inf]  # the agent's entry of the state the simulator is in
+        self.current = _StateEntry([])  # the agent's entry of the state the simulator is in
         self.recording = False
         self.discounted = 0.0  # Σ γⁱ rᵢ over the ticks since begin()
         self.discount = 1.0  # γᵏ after its k ticks
@@ -373,19 +408,14 @@ class _LearningAgent(Agent):
     second one. ``act(index)`` is the same tick without the budget, like ``Agent.act``.
 
     The agent is the only writer of atomic values, so it keeps each row's maximum beside it,
-    with the best contending option's value (``_OptionValues`` writes it): V(s′) every tick and
-    the greedy choice every decision read them with one look-up. An entry is ``[row, max(row),
-    best option or -inf, a position of the max, max of the other values]``; the last two keep
-    the max exact without a scan when the best action's value drops (every tick, where rewards
-    are costs), unless it drops below the second best, and give the greedy action when it is
-    the only best one (second < max)."""
+    with the best contending option's value: a `_StateEntry` per state."""
 
     # in slots like Agent's (see there); the budget too, read every tick (Agent's is a class
     # attribute, read through the instance's dictionary)
     __slots__ = ("tick", "action_ticks", "act", "tick_budget")
 
     def __init__(
-        self, env: Any, table: QTable, rows: dict[State, list], alpha: float, gamma: float, cost: float
+        self, env: Any, table: QTable, rows: dict[State, _StateEntry], alpha: float, gamma: float, cost: float
     ) -> None:
         super().__init__(env)
         self.tick_budget = Agent.tick_budget
@@ -423,20 +453,17 @@ class _LearningAgent(Agent):
         self.tick.current = self.entry(start)
         return start
 
-    def entry(self, state: State) -> list:
-        """``[atomic values, their max, best contending option, ...]`` of ``state``, made on first use."""
+    def entry(self, state: State) -> _StateEntry:
+        """The values of ``state``, made on first use."""
         entry = self._rows.get(state)
         if entry is None:
-            entry = self._rows[state] = [self._row(state), 0.0, -math.inf, 0, 0.0]
-            _rescan(entry)
+            entry = self._rows[state] = _StateEntry(self._row(state))
         return entry
 
     def value(self, state: State) -> float:
         """V(s): the best atomic value, or the best contending option's when higher."""
         entry = self._rows.get(state)
-        if entry is None:
-            return 0.0
-        return entry[2] if entry[2] > entry[1] else entry[1]
+        return 0.0 if entry is None else entry.value
 
     def _learning_tick(
         self, index: int, budgeted: bool, step: Callable, alpha: float, gamma: float, cost: float
@@ -459,22 +486,22 @@ class _LearningAgent(Agent):
             if terminated:  # learning.smdp_target with k = 1: the tick's action pays η
                 target = reward - cost
             else:
-                best, option = following[1], following[2]
+                best, option = following.best, following.best_option  # V(s′), `value` inlined
                 target = reward - cost + gamma * (option if option > best else best)
-            values = current[0]
+            values = current.values
             old = values[index]
             new = values[index] = old + alpha * (target - old)
-            if index == current[3]:  # the best action
-                if new >= current[4]:
-                    current[1] = new
+            if index == current.best_at:  # the best action
+                if new >= current.second:
+                    current.best = new
                 else:
-                    _rescan(current)
-            elif new > current[1]:  # a new best action
-                current[1], current[3], current[4] = new, index, current[1]
-            elif new >= current[4]:
-                current[4] = new
-            elif old == current[4]:  # the second best may have dropped
-                _rescan(current)
+                    current.rescan()
+            elif new > current.best:  # a new best action
+                current.best, current.best_at, current.second = new, index, current.best
+            elif new >= current.second:
+                current.second = new
+            elif old == current.second:  # the second best may have dropped
+                current.rescan()
             if tick.recording:
                 tick.discounted += tick.discount * reward
                 tick.discount *= gamma
@@ -495,31 +522,32 @@ class _LearningAgent(Agent):
         return perform
 
 
-def _rescan(entry: list) -> None:
-    """Recompute an entry's max, a position of it and the max of the other values."""
-    values = entry[0]
-    ordered = sorted(values)
-    top = entry[1] = ordered[-1]
-    entry[3] = values.index(top)
-    entry[4] = ordered[-2] if len(ordered) > 1 else -math.inf
-
-
 # ---- option values ------------------------------------------------------------------------------
+
+
+class _OptionRecord:
+    """Q(s, o) of one option of a state, and the occurrences of it the miner counted."""
+
+    __slots__ = ("q", "count")
+
+    def __init__(self, q: float, count: int) -> None:
+        self.q = q
+        self.count = count
 
 
 class _OptionValues:
     """Q(s, o) for the mined options with their occurrence counts (``records``: per state,
-    option -> ``[q, count]``, one look-up per sample; ``store`` writes the values into the
+    option -> its `_OptionRecord`, one look-up per sample; ``store`` writes the values into the
     Q-table), and per state the contenders: the options whose value was, when last updated,
     within the selection margin of the state's best atomic action (the only ones selection can
     pick, and the alternatives tried). ``reshaped`` names the states whose set of contenders
     changed since selection last listed them (selection keeps each state's list until then)."""
 
-    def __init__(self, table: QTable, entry: Callable[[State], list], alpha: float) -> None:
+    def __init__(self, table: QTable, entry: Callable[[State], _StateEntry], alpha: float) -> None:
         self.table = table
-        self._entry = entry  # the agent's [atomic values, their max, best contender, ...] of a state
+        self._entry = entry  # the agent's values of a state
         self.alpha = alpha
-        self.records: dict[State, dict[tuple[str, ...], list]] = {}
+        self.records: dict[State, dict[tuple[str, ...], _OptionRecord]] = {}
         self.contenders: dict[State, set[tuple[str, ...]]] = {}
         self.margin = 0.0
         self.dirty: set[State] = set()  # states whose option values changed since the last selection
@@ -529,7 +557,7 @@ class _OptionValues:
         # options of the old goal, whose values go once they leave force (unless mined since)
         self.carried: dict[tuple[State, tuple[str, ...]], int] = {}
         # per state: its records, contenders and the agent's entry (one look-up per sample)
-        self._tables: dict[State, tuple[dict, set, list]] = {}
+        self._tables: dict[State, tuple[dict, set, _StateEntry]] = {}
 
     def update(self, state: State, option: tuple[str, ...], target: float, occurrence: bool) -> None:
         tables = self._tables.get(state)
@@ -546,18 +574,18 @@ class _OptionValues:
         record = records.get(option)
         if record is None:
             q = target
-            records[option] = [q, 1 if occurrence else 0]
+            records[option] = _OptionRecord(q, 1 if occurrence else 0)
         else:
-            old = record[0]
-            q = record[0] = old + self.alpha * (target - old)
+            old = record.q
+            q = record.q = old + self.alpha * (target - old)
             if occurrence:
-                record[1] += 1
-        if q >= entry[1] - self.margin and not (self.banned and (state, option) in self.banned):
+                record.count += 1
+        if q >= entry.best - self.margin and not (self.banned and (state, option) in self.banned):
             if option not in contenders:
                 contenders.add(option)
                 self.reshaped.add(state)
-            if q > entry[2]:
-                entry[2] = q
+            if q > entry.best_option:
+                entry.best_option = q
         elif option in contenders:
             contenders.discard(option)
             self.reshaped.add(state)
@@ -567,11 +595,11 @@ class _OptionValues:
         and recompute the state's best contender."""
         records = self.records.get(state, {})
         entry = self._entry(state)  # a state with option values was visited: its entry exists
-        floor = entry[1] - self.margin
+        floor = entry.best - self.margin
         contenders = self.contenders.get(state, set())
         best, dropped = -math.inf, []
         for option in contenders:
-            q = records[option][0]
+            q = records[option].q
             if q >= floor or option == keep:
                 if q > best:
                     best = q
@@ -580,7 +608,7 @@ class _OptionValues:
         if dropped:
             contenders.difference_update(dropped)
             self.reshaped.add(state)
-        entry[2] = best
+        entry.best_option = best
 
     def forget_all_but(self, kept: Mapping[State, tuple[str, ...]]) -> None:
         """A new goal: drop every option value except those of the adaptations in force (until
@@ -594,12 +622,12 @@ class _OptionValues:
             if record is None:
                 del self.records[state]
                 self.contenders.pop(state, None)
-                self._entry(state)[2] = -math.inf
+                self._entry(state).best_option = -math.inf
                 continue
             self.records[state] = {option: record}
             self.contenders[state] = {option}
-            self._entry(state)[2] = record[0]
-            self.carried[state, option] = record[1]
+            self._entry(state).best_option = record.q
+            self.carried[state, option] = record.count
 
     def left_force(self, state: State, option: tuple[str, ...]) -> None:
         """The adaptation ``option`` of ``state`` was withdrawn or replaced. One kept through a
@@ -608,7 +636,7 @@ class _OptionValues:
         one, once the state's atomic values fall below it)."""
         count = self.carried.pop((state, option), None)
         records = self.records.get(state, {})
-        if count is None or option not in records or records[option][1] != count:
+        if count is None or option not in records or records[option].count != count:
             return
         del records[option]
         if option in self.contenders[state]:
@@ -620,7 +648,7 @@ class _OptionValues:
         """Write the option values into the Q-table."""
         self.table.options.clear()
         for state, records in self.records.items():
-            self.table.options[state] = {option: record[0] for option, record in records.items()}
+            self.table.options[state] = {option: record.q for option, record in records.items()}
 
 
 def _expand(
@@ -1168,6 +1196,9 @@ def _read_checkpoint(out: Path, sim: str | None) -> dict[str, Any]:
     if "batches" not in saved["loop"]:
         raise AutocopError(f"{path}: a checkpoint of an earlier autocop, which did not count its batches: "
                            "the folder cannot be resumed; run it again")
+    if saved.get("layout") != RESUME_LAYOUT:
+        raise AutocopError(f"{path}: a checkpoint of an earlier autocop, which kept the loop's values in another layout: "
+                           "the folder cannot be resumed; run it again")
     trace = out / "trace.jsonl"
     if trace.is_file() and _header_digest(trace, header["bytes"]) != header:  # first: an edit may shorten the file
         raise AutocopError(f"{trace}: line 1, the header, is not the one of the last checkpoint (edited since): the "
@@ -1235,7 +1266,7 @@ class _Loop:
         self.actions = list(env.actions)
         self.index = {name: i for i, name in enumerate(self.actions)}
         self.table = QTable(self.actions)
-        self.entries: dict[State, list] = {}  # the agent's entry of each state it has been in
+        self.entries: dict[State, _StateEntry] = {}  # the agent's values of each state it has been in
         self.cost = params.decision_cost or 0.0  # resolved by online()
         self.agent = make_agent(env, _LearningAgent, self.table, self.entries, params.alpha, params.gamma, self.cost)
         self.values = _OptionValues(self.table, self.agent.entry, params.alpha)
@@ -1348,6 +1379,7 @@ class _Loop:
                 "py": dict(self.generation.modules),
                 "learned": {name: self.generation.digests[name] for name in LEARNED_FILES},
                 "trace": trace,
+                "layout": RESUME_LAYOUT,
             }
             buffer = io.BytesIO()
             pickler = pickle.Pickler(buffer, protocol=pickle.HIGHEST_PROTOCOL)
@@ -1416,7 +1448,7 @@ class _Loop:
             entry = tick.current  # the agent's entry of the state it is in
             # execution.worth_continuing(next value, best atomic value, margin), inlined: it is
             # asked before every step of every option
-            return entry[0][methods[method]] >= entry[1] - values.margin
+            return entry.values[methods[method]] >= entry.best - values.margin
 
         agent.worth_continuing = worth
 
@@ -1469,7 +1501,7 @@ class _Loop:
             length = len(option)
             if tried and tried.get(first + offset) == option:
                 continue  # a tried option: its run was learned from when it ran
-            target = smdp_target(total, discount, here[2] if here[2] > here[1] else here[1], terminated, cost)
+            target = smdp_target(total, discount, here.value, terminated, cost)
             update(start, option, target, True)
 
     # ---- deciding ----------------------------------------------------------------------------
@@ -1508,11 +1540,11 @@ class _Loop:
                             action = int(random() * n_actions)
                         else:
                             current = tick.current  # the agent's entry of `state`
-                            best = current[1]
-                            if current[4] < best:  # a single best action
-                                action = current[3]
+                            best = current.best
+                            if current.second < best:  # a single best action
+                                action = current.best_at
                             else:
-                                ties = [i for i, v in enumerate(current[0]) if v == best]
+                                ties = [i for i, v in enumerate(current.values) if v == best]
                                 action = ties[int(random() * len(ties))]
                     else:
                         action = int(random() * (n_actions + (len(alternatives) if alternatives else 0)))
@@ -1578,7 +1610,7 @@ class _Loop:
         discounted, discount = tick.discounted, tick.discount
         here = tick.current  # V of where the option ended: the agent's entry of its state
         # learning.smdp_target, inlined (once a decision): Σ γⁱ rᵢ − η + γᵏ V(s′), no bootstrap after a termination
-        target = discounted - self.cost + (0.0 if agent.terminated else discount * (here[2] if here[2] > here[1] else here[1]))
+        target = discounted - self.cost + (0.0 if agent.terminated else discount * here.value)
         self.values.update(state, loaded.actions, target, False)
         return discounted, discount
 
@@ -1598,7 +1630,7 @@ class _Loop:
         for k, action in enumerate(indices):
             if k and path is not None:
                 entry = tick.current  # the agent's entry of `here`
-                if stop_reason(here, path[k], entry[0][action], entry[1], margin) is not None:
+                if stop_reason(here, path[k], entry.values[action], entry.best, margin) is not None:
                     self.stopped_early += 1
                     break
             agent.begin_decision()
@@ -1686,11 +1718,12 @@ class _Loop:
                 runs, atomic, winner = runnable.get(state), table.atomic.get(state), None
                 if runs and atomic is not None:
                     records = values.records[state]
-                    candidates = [(option, records[option][1], records[option][0]) for option, _ in runs]
+                    candidates = [(option, records[option].count, records[option].q) for option, _ in runs]
                     best_atomic = max(atomic)
                     picked = choose_option(candidates, best_atomic)
                     if picked is not None:
-                        winner = Adaptation(self._name(state), state, picked[0], picked[2], best_atomic, picked[1])
+                        actions, count, q = picked
+                        winner = Adaptation(self._name(state), state, actions, q, best_atomic, count)
                 winners[state] = winner
             return winners[state]
 
@@ -1704,9 +1737,9 @@ class _Loop:
                 if winner is not None:
                     chosen[state] = winner
                 continue
-            q, count = record
+            q, count = record.q, record.count
             records = values.records[state]
-            best = max([records[option][0] for option, _ in runnable.get(state, ())], default=-math.inf)
+            best = max([records[option].q for option, _ in runnable.get(state, ())], default=-math.inf)
             best = max(best, *table.atomic[state])
             if q >= best - 2 * margin:  # an adaptation in force stays within twice the margin
                 chosen[state] = Adaptation(self._name(state), state, actions, q, max(table.atomic[state]), count)
@@ -1831,7 +1864,8 @@ class _Loop:
         table, values = self.table, self.values
         in_force = []
         for state, adaptation in sorted(self.runtime.adaptations.items(), key=lambda item: state_sort_key(item[0])):
-            q, count = values.records.get(state, {}).get(adaptation.actions, (0.0, 0))
+            record = values.records.get(state, {}).get(adaptation.actions)
+            q, count = (0.0, 0) if record is None else (record.q, record.count)
             best_atomic = max(table.atomic.get(state) or [0.0])
             in_force.append(Adaptation(adaptation.name, state, adaptation.actions, q, best_atomic, count))
         write_options(self.out / "options.yaml", self.miner.snapshot())

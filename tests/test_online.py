@@ -298,9 +298,10 @@ def test_the_learning_agent_keeps_each_rows_max_exact() -> None:
         if agent.episode_over:
             agent.reset()
     assert len(rows) == 5
-    for values, top, _, at, second in rows.values():
-        assert top == max(values) == values[at]
-        assert second == sorted(values)[-2]
+    for entry in rows.values():
+        values = entry.values
+        assert entry.best == max(values) == values[entry.best_at]
+        assert entry.second == sorted(values)[-2]
 
 
 def test_the_learning_agents_action_methods_learn_and_keep_the_tick_budget() -> None:

@@ -387,19 +387,22 @@ def test_resume_refuses_a_trace_whose_header_was_edited_after_the_checkpoint(tmp
 @pytest.mark.parametrize(("part", "field", "lacking"), [
     ("trace", "header", "did not record the trace's header"),
     ("loop", "batches", "did not count its batches"),
+    (None, "layout", "kept the loop's values in another layout"),
 ])
 def test_resume_refuses_a_checkpoint_of_an_earlier_autocop_that_lacks_what_it_needs(tmp_path, monkeypatch, part, field, lacking):
     """A checkpoint written before checkpoints recorded the trace's header cannot tell an edited
     header from the run's own, and one from before the loop counted its batches (it counted its
     records, which a run without a timeline no longer keeps) would number them from 0: it is
-    refused, saying so, rather than resumed wrong."""
+    refused, saying so, rather than resumed wrong. So is one that kept the agent's values of a
+    state and an option's value in lists (before they were named fields): it would resume and
+    then fail at its first tick."""
     import hashlib
     import pickle
 
     out = tmp_path / "out"
     _checkpointed_warehouse_run(out, monkeypatch)
     saved = pickle.loads((out / "resume.pickle").read_bytes())
-    del saved[part][field]
+    del (saved if part is None else saved[part])[field]
     old = pickle.dumps(saved)
     (out / "resume.pickle").write_bytes(old)
     manifest = json.loads((out / "manifest.json").read_text())
