@@ -319,6 +319,28 @@ def test_the_learning_curve_report_md_quotes_is_the_demos(tmp_path):
     assert f"{first:.0f} in the\nfirst 1000 ticks, {second:.0f} in the next" in page
 
 
+def test_a_curve_whose_sums_a_plot_cannot_draw_is_one_error_naming_the_file(results, tmp_path):
+    """`benchmarks/fuzz_report.py --seed 1` found a learning curve with a reward of 1e308: its
+    return per 1000 ticks overflowed to inf, and the report failed writing the page's data
+    (`ValueError: Out of range float values are not JSON compliant`). A trace's rewards of
+    1e308 made the same inf. Each is now one error naming the file, and the point."""
+    from autocop_cli.report.model import curve_from_file
+
+    workdir, _ = results
+    curve = json.loads((workdir / "driving" / "learning-curve.json").read_text())
+    curve["points"][1][2] = 1e308
+    path = tmp_path / "learning-curve.json"
+    path.write_text(json.dumps(curve))
+    with pytest.raises(AutocopError, match=rf"^{re.escape(str(path))}: field 'points\[1\]': expected \[ticks, episodes, reward\]"):
+        curve_from_file(path, "learn")
+    lines = (workdir / "warehouse" / "trace.jsonl").read_text().splitlines()
+    huge = [lines[0]] + [re.sub(r'"reward":[-0-9.e]+', '"reward":1e308', line) for line in lines[1:4]] + lines[4:]
+    trace = tmp_path / "trace.jsonl"
+    trace.write_text("\n".join(huge) + "\n")
+    with pytest.raises(AutocopError, match=rf"^{re.escape(str(trace))}: the rewards add up to inf in the first \d+ ticks"):
+        curve_from_trace(trace)
+
+
 def test_a_sim_that_is_not_the_evaluations_is_refused(results, tmp_path):
     """`report --sim drivng` drew the report without a word."""
     workdir, _ = results

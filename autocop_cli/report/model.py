@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from autocop_cli.errors import InputError
+from autocop_cli.errors import AutocopError, InputError
 from autocop_cli.fileio import line_of, load_plain
 
 ARM_LABELS = {"atomic": "atomic", "autocop": "Auto-COP"}
@@ -283,6 +283,11 @@ def curve_from_file(path: str | os.PathLike[str], label: str) -> Curve:
     from autocop_cli.learning import read_learning_curve
 
     curve = read_learning_curve(path)
+    for i, point in enumerate(curve.points):
+        ticks, episodes, reward = point
+        if not (_count(ticks) and _count(episodes) and abs(reward) <= MAX_PLOTTED):
+            raise InputError(str(path), f"[ticks, episodes, reward]: counts from 0 to {MAX_PLOTTED:g}, a reward within "
+                             f"±{MAX_PLOTTED:g} (what a plot can draw)", field=f"points[{i}]", got=list(point))
     return Curve(label, curve.unit, tuple(curve.returns()), curve.sim)
 
 
@@ -321,6 +326,10 @@ def curve_from_trace(path: str | os.PathLike[str]) -> Curve:
                 windows.add(ticks, episodes, total)
                 next_point = ticks + CURVE_TICKS
     curve = ends.curve("episodes") if episodes else windows.curve("ticks", (ticks, episodes, total))
+    beyond = next((point for point in curve.points if not abs(point[2]) <= MAX_PLOTTED), None)  # (NaN too)
+    if beyond is not None:
+        raise AutocopError(f"{path}: the rewards add up to {beyond[2]:.6g} in the first {beyond[0]} ticks: "
+                           f"a learning curve is drawn from sums within ±{MAX_PLOTTED:g}")
     return Curve(label, curve.unit, tuple(curve.returns()), None if header is None else header.sim)
 
 
