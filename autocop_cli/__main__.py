@@ -6,7 +6,8 @@ SIGINT is held back until ``cli.main``'s handler is in place, and arrives there.
 is done, it is held back again: pressed while Python shuts down (after the command wrote its
 files and said so), it would kill the process with SIGINT, whose status (130) says interrupted,
 or be dropped, by chance; held, the process ends with the status of what the command did.
-Not while a thread that Python waits for at exit runs: Ctrl-C must still end that wait.
+Not while a thread that Python waits for at exit runs: Ctrl-C must still end that wait, and
+does, with status 130 (even after a Ctrl-C that ended the command, which ignores a second one).
 """
 
 from autocop_cli import interrupts
@@ -19,7 +20,9 @@ def main() -> None:
     try:
         cli.main(held_interrupts=held)
     finally:
-        if not _threads_to_wait_for():  # else Ctrl-C must still end Python's wait for them
+        if _threads_to_wait_for():  # Ctrl-C must still end Python's wait for them
+            interrupts.end_at_interrupt()
+        else:
             interrupts.hold()
 
 

@@ -14,6 +14,8 @@ from __future__ import annotations
 # The C module, loaded with Python: importing `signal` builds its enums for some milliseconds,
 # during which a Ctrl-C of the starting command would not yet be held back.
 import _signal
+import os
+import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
 
@@ -39,3 +41,20 @@ def held() -> Iterator[None]:
         yield
     finally:
         release(previous)
+
+
+def end_at_interrupt() -> None:
+    """From now on a Ctrl-C ends the process at once, status 130, without a traceback: for the
+    wait at exit for a thread something left running, once the command is done. (Python's own
+    handler would print an ignored ``KeyboardInterrupt`` from its shutdown; after a Ctrl-C that
+    ended the command, SIGINT is ignored, and the wait could not be stopped at all.)"""
+
+    def end(signum: int, frame: object) -> None:
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):  # (closed, or a reader gone)
+                pass
+        os._exit(130)
+
+    _signal.signal(_signal.SIGINT, end)

@@ -1,6 +1,8 @@
 import subprocess
 import sys
 
+import pytest
+
 COMMANDS = ["record", "mine", "learn", "generate", "run", "evaluate", "online", "report", "demo"]
 
 
@@ -422,31 +424,43 @@ main()
     assert (done.returncode, done.stdout, done.stderr) == (130, "", "interrupted\n")
 
 
-def test_a_ctrl_c_still_ends_the_wait_for_a_thread_left_running():
+@pytest.mark.parametrize("interrupted", [False, True])
+def test_a_ctrl_c_still_ends_the_wait_for_a_thread_left_running(interrupted):
     """Ctrl-C is held back once the command is done, but not while Python waits at exit for a
-    thread something left running (a user's simulator may): that wait must stay stoppable."""
+    thread something left running (a user's simulator may): that wait must stay stoppable, and
+    end with status 130 and no traceback. After a Ctrl-C that ended the command itself (which
+    ignores a second one while the command ends) the wait could not be stopped at all: this test
+    failed whenever its first Ctrl-C came while `--version` was still ending."""
     import signal
 
-    child = """
+    child = f"""
 import sys, threading
 threading.Thread(target=threading.Event().wait, args=(120,)).start()
 sys.argv = ["autocop", "--version"]
+from autocop_cli import cli
+if {interrupted}:  # the command ends by a Ctrl-C: 'interrupted'
+    def stopped():
+        print("started", flush=True)
+        raise KeyboardInterrupt
+    cli._app_for = lambda args: stopped
 from autocop_cli.__main__ import main
 main()
 """
     process = subprocess.Popen([sys.executable, "-c", child], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                                preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    assert process.stdout.readline() == "autocop 0.1.0\n"  # the command is done; Python waits
+    assert process.stdout.readline() == ("started\n" if interrupted else "autocop 0.1.0\n")  # Python waits
     for _ in range(60):  # Ctrl-C pressed again and again (one may come while the command still ends)
         process.send_signal(signal.SIGINT)
         try:
-            process.communicate(timeout=1)
+            _, err = process.communicate(timeout=1)
             break
         except subprocess.TimeoutExpired:
             continue
     else:
         process.kill()
         raise AssertionError("Ctrl-C did not end the wait for the thread")
+    assert process.returncode == 130 and "Traceback" not in err and "KeyboardInterrupt" not in err, err
+    assert err in ("", "interrupted\n"), err
 
 
 def test_a_ctrl_c_inside_a_class_definition_says_interrupted(tmp_path):
