@@ -187,7 +187,9 @@ class IncrementalMiner:
         states, actions, rewards = self._states, self._actions, self._rewards
         episode, expected = self._episode, self._expected
         min_len = self.params.min_len
-        for row in batch:  # TraceRow's items by index (any tuple that starts like one)
+        # TraceRow's items by index (any tuple that starts like one): 1 episode, 2 state, 3 action,
+        # 4 reward, 5 next_state, 6 done, 8 event
+        for row in batch:
             state = row[2]
             if row[1] != episode or (state is not expected and state != expected):
                 # A new episode or a gap: no pending sequence continues through it.

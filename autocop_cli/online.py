@@ -978,22 +978,32 @@ def _json(document: Mapping[str, Any]) -> str:
 # ---- Ctrl-C ------------------------------------------------------------------------------------
 
 
+class StopRequest:
+    """What Ctrl-C asked of the online loop: the first, to stop at the end of the batch
+    (``after_batch``); a second, to end the batch at the next decision (``now``)."""
+
+    __slots__ = ("after_batch", "now")
+
+    def __init__(self) -> None:
+        self.after_batch = False
+        self.now = False
+
+
 @contextmanager
-def stop_on_interrupt(after: Any = None) -> Iterator[list[bool]]:
-    """``stop[0]`` becomes True on SIGINT (the loop stops at the end of the batch); a second
-    makes ``stop[1]`` True (the batch ends at the next decision). Neither raises, nor do later
-    ones: the loop always ends with its files written. On leaving, the previous handler is put
-    back, or ``after`` (``signal.SIG_IGN``: a command whose files are written ignores more
-    Ctrl-C until it has exited). Only the main thread can receive signals; elsewhere nothing is
-    installed."""
-    stop = [False, False]
+def stop_on_interrupt(after: Any = None) -> Iterator[StopRequest]:
+    """A `StopRequest` that SIGINT sets: the first sets ``after_batch``, a second ``now``.
+    Neither raises, nor do later ones: the loop always ends with its files written. On leaving,
+    the previous handler is put back, or ``after`` (``signal.SIG_IGN``: a command whose files
+    are written ignores more Ctrl-C until it has exited). Only the main thread can receive
+    signals; elsewhere nothing is installed."""
+    stop = StopRequest()
     if threading.current_thread() is not threading.main_thread():
         yield stop
         return
 
     def handler(signum: int, frame: Any) -> None:
-        stop[1] = stop[0]
-        stop[0] = True
+        stop.now = stop.after_batch
+        stop.after_batch = True
 
     previous = signal.signal(signal.SIGINT, handler)
     try:
@@ -1030,7 +1040,7 @@ def online(
     hyperparams_file: str | os.PathLike[str] | None = None,
     goals: Mapping[str, str] | None = None,
     checkpoint_seconds: float = CHECKPOINT_SECONDS,
-    stop: list[bool] | None = None,
+    stop: StopRequest | None = None,
     keep_timeline: bool = True,
 ) -> OnlineResult:
     """Run ``sim`` online for ``steps`` ticks (the last decision completes) from
@@ -1045,7 +1055,7 @@ def online(
     ``params`` leaves None are ``hyperparams_file``'s, else the catalog's for the simulator
     (``OnlineParams.completed``); the file is an input of the provenance. ``goals`` (event ->
     rule) replace a Gymnasium environment's. ``checkpoint_seconds`` is the loop time between two
-    checkpoints (what ``resume_online`` continues from) at least. ``stop``: the flags of a
+    checkpoints (what ``resume_online`` continues from) at least. ``stop``: the `StopRequest` of a
     ``stop_on_interrupt`` the caller entered (default: one of its own, from here to the end).
     ``keep_timeline=False``: the result's ``timeline`` is empty, and the loop keeps no record of
     its batches (``on_batch`` still sees each), so that its memory and its checkpoints do not
@@ -1114,7 +1124,7 @@ def resume_online(
     on_problem: Callable[[str], None] | None = warn,
     on_batch: Callable[[BatchRecord], None] | None = None,
     checkpoint_seconds: float = CHECKPOINT_SECONDS,
-    stop: list[bool] | None = None,
+    stop: StopRequest | None = None,
 ) -> OnlineResult:
     """Continue the online run of the folder ``out`` (killed, or stopped by Ctrl-C) from its
     last checkpoint, with its own parameters, to the ticks it was asked for: it ends with the
@@ -1140,7 +1150,7 @@ def resume_online(
 
 
 @contextmanager
-def _interrupts(stop: list[bool] | None) -> Iterator[list[bool]]:
+def _interrupts(stop: StopRequest | None) -> Iterator[StopRequest]:
     """The caller's stop flags, or those of a ``stop_on_interrupt`` of our own."""
     if stop is not None:
         yield stop
@@ -1149,7 +1159,7 @@ def _interrupts(stop: list[bool] | None) -> Iterator[list[bool]]:
         yield own
 
 
-def _drive(loop: _Loop, writer: TraceWriter, timeline: str | os.PathLike[str] | None, stop: list[bool]) -> OnlineResult:
+def _drive(loop: _Loop, writer: TraceWriter, timeline: str | os.PathLike[str] | None, stop: StopRequest) -> OnlineResult:
     """Run the loop to its end (or Ctrl-C) and write its final generation and the timeline."""
     parameters = loop.origin["parameters"]
     change_ticks = [change["tick"] for change in parameters.get("changes", ())]
@@ -1506,7 +1516,7 @@ class _Loop:
 
     # ---- deciding ----------------------------------------------------------------------------
 
-    def run(self, steps: int, writer: TraceWriter, change_ticks: list[int], stop: list[bool]) -> None:
+    def run(self, steps: int, writer: TraceWriter, change_ticks: list[int], stop: StopRequest) -> None:
         agent = self.agent
         tick = agent.tick
         actions, n_actions = self.actions, len(self.actions)
@@ -1521,14 +1531,14 @@ class _Loop:
         if not self.resumed:
             self._checkpoint(writer)  # the start: a run killed before the next resumes from here
         metrics = self.env.metrics
-        while agent.ticks < steps and not stop[0]:
+        while agent.ticks < steps and not stop.after_batch:
             rows: list[LoggedRow] = []
             add = rows.append
             metrics_before = metrics  # nothing ticks between two batches
             ticks_before = agent.ticks
             decisions = executed = 0
             logged = self.rows_logged
-            while decisions < batch_size and agent.ticks < steps and not stop[1]:
+            while decisions < batch_size and agent.ticks < steps and not stop.now:
                 decisions += 1
                 t = agent.ticks
                 loaded = in_force.get(state)
@@ -1591,7 +1601,7 @@ class _Loop:
                 self.generation.commit(writer, self.batches, final=False)
             if self.on_batch is not None:
                 self.on_batch(record)
-        self.interrupted = stop[0]
+        self.interrupted = stop.after_batch
 
     def _execute(self, loaded: Any, state: State) -> tuple[float, float]:
         """Run an adaptation through the COP runtime and learn its value (SMDP); returns the

@@ -118,16 +118,16 @@ def test_a_loop_that_keeps_no_timeline_holds_no_record_of_its_batches(tmp_path: 
     online` kept them all (77 MB after 10M ticks of driving, 63 MB without them:
     benchmarks/online_memory.py). With keep_timeline=False, what the command runs, none is kept:
     the run writes the same bytes, and on_batch still sees every batch. A run that kept none cannot be resumed with a timeline."""
-    from autocop_cli.online import resume_online
+    from autocop_cli.online import StopRequest, resume_online
 
     params = OnlineParams(batch_size=200)
     kept = online("driving", 6000, out=tmp_path / "kept", seed=3, params=params)
     seen: list = []
-    stop = [False, False]
+    stop = StopRequest()
 
     def ctrl_c_at_the_tenth(record) -> None:
         seen.append(record)
-        stop[0] = len(seen) == 10
+        stop.after_batch = len(seen) == 10
 
     lean = online("driving", 6000, out=tmp_path / "lean", seed=3, params=params, keep_timeline=False,
                   on_batch=ctrl_c_at_the_tenth, stop=stop)

@@ -320,17 +320,18 @@ def test_a_run_stopped_mid_batch_resumes_to_the_files_of_a_run_never_stopped(tmp
     batch is not where a run never stopped would have mined and selected. Its --resume starts
     from the last checkpoint at a batch's end (it started from the short batch, and ended with
     other files than a run never stopped)."""
+    from autocop_cli.online import StopRequest
     from autocop_cli.sims import WarehouseEnv
 
     params = OnlineParams(batch_size=200)
     online("warehouse", 6000, out=tmp_path / "whole", seed=3, params=params, timeline=tmp_path / "whole.jsonl")
-    stop = [False, False]
+    stop = StopRequest()
     step, calls = WarehouseEnv.step, [0]
 
     def step_then_ctrl_c_twice(self, action):
         calls[0] += 1
         if calls[0] == 2500:  # inside a batch
-            stop[0] = stop[1] = True
+            stop.after_batch = stop.now = True
         return step(self, action)
 
     monkeypatch.setattr(WarehouseEnv, "step", step_then_ctrl_c_twice)
