@@ -1679,7 +1679,7 @@ class _Loop:
         else:
             # Rows logged before the change are mined with the goal they were logged under.
             crossed = [t for t in change_ticks if ticks_before <= t <= self.agent.ticks]
-            split = next((i for i, r in enumerate(rows) if r[0] >= crossed[-1]), len(rows)) if crossed else 0
+            split = next((i for i, row in enumerate(rows) if row[0] >= crossed[-1]), len(rows)) if crossed else 0  # row[0]: t
             self._mine(rows[:split])
             self.miner = self._new_miner()
             self.values.forget_all_but({s: a.actions for s, a in self.runtime.adaptations.items()})
@@ -1806,8 +1806,8 @@ class _Loop:
                 continue
             runs = self._runnable(state, adaptation.name)
             # made again only from a new list of contenders, or for another option in force
-            made = self._alternatives_of.get(state)
-            if made is None or made[0] is not runs or made[1] != adaptation.actions or state not in self.alternatives:
+            made = self._alternatives_of.get(state)  # (the contenders, the option in force) they were made for
+            if made != (runs, adaptation.actions) or state not in self.alternatives:
                 self.alternatives[state] = [(option, indices) for option, indices in runs if option != adaptation.actions]
                 self._alternatives_of[state] = (runs, adaptation.actions)
         return events
@@ -1820,9 +1820,9 @@ class _Loop:
         if self._runs_generation != expansions.generation:
             self._runs.clear()
             self._runs_generation = expansions.generation
-        made = self._runs.get(state)
-        if made is not None and made[0] == context and state not in values.reshaped:
-            return made[1]
+        made_for, made = self._runs.get(state, (None, None))  # (the context, its list)
+        if made_for == context and state not in values.reshaped:
+            return made
         banned = values.banned
         runs = []
         for option in sorted(values.contenders.get(state, ())):
