@@ -124,9 +124,10 @@ def test_a_trace_of_many_episodes_is_drawn_from_a_bounded_curve_that_says_so(res
         assert mean == pytest.approx(sum(returns[e] for e in range(start + 1, end + 1)) / (end - start))
         start = end
     assert kept.points[-1][0] == every.points[-1][0]
-    caption = draw_learning_curves([kept]).caption
+    drawn = draw_learning_curves([kept])
     step = kept.points[1][0] - kept.points[0][0]
-    assert f"a point is the mean return of the episodes since the one before (up to {step}" in caption
+    assert f"a point is the mean return of the episodes since the one before (up to {step}" in drawn.caption
+    assert re.search(r"\(mean of \d+ points\)", drawn.svg)  # the legend: the moving mean is over points, not episodes
     assert "moving means over" in draw_learning_curves([every]).caption and "a point is" not in draw_learning_curves([every]).caption
 
 

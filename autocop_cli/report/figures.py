@@ -108,6 +108,9 @@ def draw_learning_curves(curves: Sequence[Curve]) -> Figure:
     ylabel = "return per episode" if unit == "episodes" else "return per 1000 ticks"
     xlabel = "episode" if unit == "episodes" else "tick"
     window = _smoothing(max(len(c.points) for c in curves)) if unit == "episodes" else 1
+    # Episodes a point: 1, or more where a long run kept every other point (learning.CurveKeeper).
+    per_point = max((b[0] - a[0] for c in curves for a, b in zip(c.points, c.points[1:])), default=1) if window > 1 else 1
+    means_of = f"{window} points" if per_point > 1 else f"{window}"
 
     def draw(figure: Any) -> None:
         axes = figure.add_subplot()
@@ -120,7 +123,7 @@ def draw_learning_curves(curves: Sequence[Curve]) -> Figure:
                 means = _moving_mean(ys, window)
                 smoothed += means
                 axes.plot(xs, ys, color=colour, alpha=0.2, linewidth=0.8)
-                axes.plot(xs[window - 1:], means, color=colour, linewidth=1.8, label=f"{curve.label} (mean of {window})")
+                axes.plot(xs[window - 1:], means, color=colour, linewidth=1.8, label=f"{curve.label} (mean of {means_of})")
             else:
                 axes.plot(xs, ys, color=colour, linewidth=1.8, marker="o", markersize=3, label=curve.label)
         if smoothed:  # the scale of the means: a few disastrous early episodes would flatten them
@@ -131,15 +134,13 @@ def draw_learning_curves(curves: Sequence[Curve]) -> Figure:
         axes.set_ylabel(ylabel)
         axes.legend(loc="lower right", frameon=False)
 
-    # Episodes a point: 1, or more where a long run kept every other point (learning.CurveKeeper).
-    per_point = max((b[0] - a[0] for c in curves for a, b in zip(c.points, c.points[1:])), default=1)
     caption = (
         f"The {ylabel} while each learner trains"
         + (f"; the thick lines are moving means over {window} episodes (the axis fits them: the faint "
-           "single episodes may leave it)" if window > 1 and per_point <= 1 else "")
+           "single episodes may leave it)" if window > 1 and per_point == 1 else "")
         + (f"; a point is the mean return of the episodes since the one before (up to {per_point}: a run of "
            f"more than {CURVE_POINTS:,} episodes keeps fewer points), the thick lines moving means over "
-           f"{window} points (the axis fits them)" if window > 1 and per_point > 1 else "")
+           f"{window} points (the axis fits them)" if per_point > 1 else "")
         + "."
     )
     data = {"unit": unit, "series": [{"label": c.label, "points": [list(p) for p in c.points]} for c in curves]}
