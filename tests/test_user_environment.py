@@ -316,6 +316,11 @@ class GoalStatesFlat(Corridor):
         return [3]
 
 
+class ListedGoal(Corridor):  # goal states, and no is_goal of its own
+    def goal_states(self):
+        return [(3,)]
+
+
 class GlobalRandom(Corridor):  # the random module's stream: no seed restarts it
     def step(self, action):
         import random
@@ -541,6 +546,41 @@ def test_an_internal_error_of_a_command_that_only_names_the_class_does_not_blame
     status, err = on_slips(tmp_path, monkeypatch, capsys, "Corridor", command, *args)
     assert status == 1 and err == ("error: internal error (TypeError: a slip of autocop's own); "
                                    "run again with --debug for the traceback\n")
+
+
+def test_a_class_that_lists_its_goal_states_and_defines_no_is_goal_has_those_goals(tmp_path, monkeypatch, capsys):
+    """`is_goal` defaulted to "never" when a class defined goal_states() but not is_goal: `run`
+    counted no success (every episode ends at its goal state here) and `evaluate` printed
+    "target met: success_rate no worse ... 0 vs 0". The states the class lists are its goals."""
+    from autocop_cli import sims
+
+    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", [str(tmp_path), *sys.path])
+    try:
+        sims.import_class("slips:ListedGoal")
+        sims.import_class("slips:Corridor")
+        env = sims.make("slips:ListedGoal")
+        assert env.is_goal((3,)) and not env.is_goal((2,))
+        assert not sims.make("slips:Corridor").is_goal((3,))  # no goal states, no is_goal: no goal
+        status, err = autocop(capsys, "record", "--sim", "slips:ListedGoal", "--episodes", "40", "-o", "t.jsonl")
+        assert status == 0, err
+        status, err = autocop(capsys, "mine", "t.jsonl", "--sim", "slips:ListedGoal", "-o", "options.yaml")
+        assert status == 0, err
+        status, err = autocop(capsys, "learn", "options.yaml", "--sim", "slips:ListedGoal", "-o", "a/adaptations.yaml")
+        assert status == 0, err
+        status, err = autocop(capsys, "generate", "a/adaptations.yaml", "--lang", "py", "--sim", "slips:ListedGoal")
+        assert status == 0, err
+        status, err = autocop(capsys, "evaluate", "--sim", "slips:ListedGoal", "--adaptations", "a", "--seeds", "2",
+                              "--episodes", "20", "--json", "e.json")
+        assert status == 0, err
+        evaluation = json.loads((tmp_path / "e.json").read_text())
+        for arm in ("atomic", "autocop"):
+            assert evaluation["arms"][arm]["success_rate"]["mean"] == 1.0, arm
+    finally:
+        sims.IMPORTED.pop("slips:ListedGoal", None)
+        sims.IMPORTED.pop("slips:Corridor", None)
+        sys.modules.pop("slips", None)
 
 
 def test_online_checkpoints_a_class_that_leaves_the_optional_methods_out(tmp_path, monkeypatch, capsys):

@@ -369,11 +369,14 @@ class _Completed:
         self.step = self._first_step
         self._step_checked = False
         self._params = params
-        self.is_goal = getattr(env, "is_goal", _no_goal)
+        own_is_goal = getattr(env, "is_goal", None)
         self.goal_event = getattr(env, "goal_event", _no_goal_event)
         self.goal_states = self._checked_goal_states if hasattr(env, "goal_states") else _no_goal_states
+        # a class that lists its goal states and defines no is_goal: the states it lists are its goals
+        self.is_goal = (own_is_goal if own_is_goal is not None
+                        else self._listed_as_goal if hasattr(env, "goal_states") else _no_goal)
         self.names_goal = (getattr(env, "names_goal", None) is True  # sims.base.names_goal
-                           or self.goal_event is not _no_goal_event or self.is_goal is not _no_goal)
+                           or self.goal_event is not _no_goal_event or own_is_goal is not None)
         self.describe = self._checked_describe if hasattr(env, "describe") else self._described
         if hasattr(env, "schedule_change"):
             self.schedule_change = env.schedule_change
@@ -396,6 +399,10 @@ class _Completed:
                 and isinstance(described.get("params"), Mapping)):
             raise self._broken('describe() to return {"sim": its name, "params": {...}}', described)
         return described
+
+    def _listed_as_goal(self, state: State) -> bool:
+        """``is_goal`` of a class without one: ``state`` is one of its ``goal_states()`` now."""
+        return state in self._checked_goal_states()
 
     def _checked_goal_states(self) -> list[State]:
         states = self.env.goal_states()
