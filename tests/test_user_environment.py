@@ -321,6 +321,15 @@ class ListedGoal(Corridor):  # goal states, and no is_goal of its own
         return [(3,)]
 
 
+class MetricsMethod(Corridor):  # metrics as a method, not a property
+    def metrics(self):
+        return {"steps": 5}
+
+
+class MetricsList(Corridor):
+    metrics = [("steps", 5)]
+
+
 class GlobalRandom(Corridor):  # the random module's stream: no seed restarts it
     def step(self, action):
         import random
@@ -546,6 +555,19 @@ def test_an_internal_error_of_a_command_that_only_names_the_class_does_not_blame
     status, err = on_slips(tmp_path, monkeypatch, capsys, "Corridor", command, *args)
     assert status == 1 and err == ("error: internal error (TypeError: a slip of autocop's own); "
                                    "run again with --debug for the traceback\n")
+
+
+def test_metrics_defined_as_a_method_are_read_and_any_other_shape_is_one_line(tmp_path, monkeypatch, capsys):
+    """`metrics` written as a method, not a property, was an internal error ("TypeError:
+    'method' object is not iterable ... check that it follows the environment protocol"): it
+    is now called; metrics that are not a mapping of names to numbers are one line naming the
+    class."""
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "MetricsMethod", "record", "--episodes", "5", "-o", "t.jsonl")
+    assert status == 0, err
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "MetricsList", "record", "--episodes", "5", "-o", "u.jsonl")
+    assert status == 1 and err == ("error: simulator 'slips:MetricsList': expected metrics to be a mapping of names to "
+                                   "numbers (a property, or a method that returns one), got [('steps', 5)]\n")
+    assert not (tmp_path / "u.jsonl").exists()
 
 
 def test_a_class_that_lists_its_goal_states_and_defines_no_is_goal_has_those_goals(tmp_path, monkeypatch, capsys):

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import importlib
 import inspect
+import numbers
 import os
 import re
 import sys
@@ -385,7 +386,14 @@ class _Completed:
 
     @property
     def metrics(self) -> dict[str, float]:
-        return dict(getattr(self.env, "metrics", {}))
+        metrics = getattr(self.env, "metrics", {})
+        if callable(metrics):  # a method rather than a property: what it returns
+            metrics = metrics()
+        if not (isinstance(metrics, Mapping) and all(isinstance(name, str) and isinstance(value, numbers.Real)
+                                                     for name, value in metrics.items())):
+            raise self._broken("metrics to be a mapping of names to numbers (a property, or a method that returns one)",
+                               metrics)
+        return dict(metrics)
 
     def _described(self) -> dict[str, Any]:
         return {"sim": self.spec, "params": self._params}
