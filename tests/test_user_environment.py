@@ -330,6 +330,14 @@ class MetricsList(Corridor):
     metrics = [("steps", 5)]
 
 
+class GoalStatesList(Corridor):  # an attribute, not a method
+    goal_states = [(3,)]
+
+
+class IsGoalTrue(Corridor):
+    is_goal = True
+
+
 class GlobalRandom(Corridor):  # the random module's stream: no seed restarts it
     def step(self, action):
         import random
@@ -568,6 +576,17 @@ def test_metrics_defined_as_a_method_are_read_and_any_other_shape_is_one_line(tm
     assert status == 1 and err == ("error: simulator 'slips:MetricsList': expected metrics to be a mapping of names to "
                                    "numbers (a property, or a method that returns one), got [('steps', 5)]\n")
     assert not (tmp_path / "u.jsonl").exists()
+
+
+def test_goal_states_as_a_list_are_read_and_an_is_goal_that_is_no_method_is_one_line(tmp_path, monkeypatch, capsys):
+    """`goal_states = [(3,)]`, a list where the protocol has a method, was an internal error
+    ("'list' object is not callable"); it reads as the method would. `is_goal = True` passed
+    `record` and failed `run` with an internal error; it is one line as the class is made."""
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "GoalStatesList", "record", "--episodes", "5", "-o", "t.jsonl")
+    assert status == 0, err
+    assert json.loads((tmp_path / "t.jsonl").read_text().splitlines()[0])["goal_states"] == [[3]]
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "IsGoalTrue", "record", "--episodes", "5", "-o", "u.jsonl")
+    assert status == 1 and err == "error: simulator 'slips:IsGoalTrue': expected is_goal to be a method, got True\n"
 
 
 def test_a_class_that_lists_its_goal_states_and_defines_no_is_goal_has_those_goals(tmp_path, monkeypatch, capsys):

@@ -370,6 +370,9 @@ class _Completed:
         self.step = self._first_step
         self._step_checked = False
         self._params = params
+        for name in ("is_goal", "goal_event"):
+            if hasattr(env, name) and not callable(getattr(env, name)):
+                raise self._broken(f"{name} to be a method", getattr(env, name))
         own_is_goal = getattr(env, "is_goal", None)
         self.goal_event = getattr(env, "goal_event", _no_goal_event)
         self.goal_states = self._checked_goal_states if hasattr(env, "goal_states") else _no_goal_states
@@ -413,7 +416,9 @@ class _Completed:
         return state in self._checked_goal_states()
 
     def _checked_goal_states(self) -> list[State]:
-        states = self.env.goal_states()
+        states = self.env.goal_states
+        if callable(states):  # (a method, as documented; a list attribute reads the same)
+            states = states()
         if not isinstance(states, (list, tuple)):
             raise self._broken("goal_states() to return a list of states", states)
         for state in states:
