@@ -326,10 +326,10 @@ def curve_from_trace(path: str | os.PathLike[str]) -> Curve:
                 windows.add(ticks, episodes, total)
                 next_point = ticks + CURVE_TICKS
     curve = ends.curve("episodes") if episodes else windows.curve("ticks", (ticks, episodes, total))
-    beyond = next((point for point in curve.points if not abs(point[2]) <= MAX_PLOTTED), None)  # (NaN too)
-    if beyond is not None:
-        raise AutocopError(f"{path}: the rewards add up to {beyond[2]:.6g} in the first {beyond[0]} ticks: "
-                           f"a learning curve is drawn from sums within ±{MAX_PLOTTED:g}")
+    for ticks_so_far, _, rewards_so_far in curve.points:
+        if not abs(rewards_so_far) <= MAX_PLOTTED:  # (NaN too)
+            raise AutocopError(f"{path}: the rewards add up to {rewards_so_far:.6g} in the first {ticks_so_far} ticks: "
+                               f"a learning curve is drawn from sums within ±{MAX_PLOTTED:g}")
     return Curve(label, curve.unit, tuple(curve.returns()), None if header is None else header.sim)
 
 
