@@ -379,6 +379,7 @@ class _Completed:
         # a class that lists its goal states and defines no is_goal: the states it lists are its goals
         self.is_goal = (own_is_goal if own_is_goal is not None
                         else self._listed_as_goal if hasattr(env, "goal_states") else _no_goal)
+        self._goals_checked: tuple[list | None, frozenset] = (None, frozenset())  # (goal_states() last checked, as a set)
         self.names_goal = (getattr(env, "names_goal", None) is True  # sims.base.names_goal
                            or self.goal_event is not _no_goal_event or own_is_goal is not None)
         self.describe = self._checked_describe if hasattr(env, "describe") else self._described
@@ -412,8 +413,13 @@ class _Completed:
         return described
 
     def _listed_as_goal(self, state: State) -> bool:
-        """``is_goal`` of a class without one: ``state`` is one of its ``goal_states()`` now."""
-        return state in self._checked_goal_states()
+        """``is_goal`` of a class without one: ``state`` is one of its ``goal_states()`` now.
+        (``run`` asks every decision: a list equal to the last one checked is not checked again.)"""
+        listed = self.env.goal_states
+        listed = listed() if callable(listed) else listed
+        if listed != self._goals_checked[0]:
+            self._goals_checked = (list(listed), frozenset(self._checked_goal_states()))
+        return state in self._goals_checked[1]
 
     def _checked_goal_states(self) -> list[State]:
         states = self.env.goal_states
