@@ -417,9 +417,11 @@ class _Completed:
         (``run`` asks every decision: a list equal to the last one checked is not checked again.)"""
         listed = self.env.goal_states
         listed = listed() if callable(listed) else listed
-        if listed != self._goals_checked[0]:
-            self._goals_checked = (list(listed), frozenset(self._checked_goal_states()))
-        return state in self._goals_checked[1]
+        checked, goals = self._goals_checked
+        if listed != checked:
+            goals = frozenset(self._checked_goal_states())
+            self._goals_checked = (list(listed), goals)
+        return state in goals
 
     def _checked_goal_states(self) -> list[State]:
         states = self.env.goal_states
