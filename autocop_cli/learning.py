@@ -110,6 +110,7 @@ from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, context_or_none, is_context_name, text_problem, unnamed_warning
 from autocop_cli.states import check_file_kinds, check_states_like, width_text
 from autocop_cli.sims import catalog, class_file, environment, make, tell_seed_problem
+from autocop_cli.sims.base import BadReward, bad_reward
 from autocop_cli.stats import Summary, summarize
 from autocop_cli.tables import text_table
 
@@ -649,7 +650,10 @@ def _learn(
                 trie = get_trie(state)
                 if trie is not None:
                     active.append(_Track(trie, here))
-            state, reward, terminated, truncated, _ = step(action)
+            next_state, reward, terminated, truncated, _ = step(action)
+            if reward - reward != 0.0:
+                raise bad_reward(env, f"tick {ticks} of learning", state, action, reward)
+            state = next_state
             ticks += 1
             episode_ticks += 1
             if episode_ticks == cap:
@@ -1327,9 +1331,11 @@ def check_adaptation(
             for seed in range(len(with_option), target):
                 for scores, first in ((with_option, sequence), (without, ())):
                     here = start_in(env, seed, state)
-                    score, run = _rollout(env.step, here, first, atomic, horizon, cost, path, margin)
+                    score, run = _rollout(env, here, first, atomic, horizon, cost, path, margin)
                     scores.append(score)
                     ticks += run
+        except BadReward:  # not a state the simulator cannot start in: the run's error
+            raise
         except (AutocopError, TypeError, ValueError, NotImplementedError) as exc:
             detail = str(exc) if isinstance(exc, AutocopError) else f"{type(exc).__name__}: {exc}"
             return GateCheck(adaptation, "unchecked", reason=f"the simulator cannot start in state {list(state)} ({detail})", ticks=ticks)
@@ -1343,7 +1349,7 @@ def check_adaptation(
 
 
 def _rollout(
-    step: Callable, here: State, first: Sequence[int], atomic: Mapping[State, list[float]], horizon: int, cost: float,
+    env: Any, here: State, first: Sequence[int], atomic: Mapping[State, list[float]], horizon: int, cost: float,
     path: Sequence[State] | None = None, margin: float = 0.0,
 ) -> tuple[float, int]:
     """The return minus η per decision of ``first`` (one decision: open-loop, or stopped by the
@@ -1351,6 +1357,7 @@ def _rollout(
     for ``horizon`` ticks; and the ticks it ran."""
     total = -cost  # the first decision
     option = len(first)  # the ticks the option runs
+    start, step = here, env.step
     for t in range(horizon):
         if 0 < t < option and path is not None:
             row = atomic.get(here)
@@ -1363,7 +1370,10 @@ def _rollout(
                 total -= cost
             row = atomic.get(here)
             action = row.index(max(row)) if row else 0
-        here, reward, terminated, truncated, _ = step(action)
+        following, reward, terminated, truncated, _ = step(action)
+        if reward - reward != 0.0:
+            raise bad_reward(env, f"tick {t} of a gate rollout from state {list(start)}", here, action, reward)
+        here = following
         total += reward
         if terminated or truncated:
             return total, t + 1

@@ -24,6 +24,7 @@ from autocop_cli.learning import (
 )
 from autocop_cli.mining import read_options
 from autocop_cli.sims import make
+from autocop_cli.sims.base import BadReward
 from autocop_cli.stats import poisson_interval, summarize_counts
 from tests.test_learning import OPTIONS, THREE_RIGHTS, Chain, option_set, table
 
@@ -118,6 +119,12 @@ class NoStartChain(Chain):
         return super().reset(seed)
 
 
+class NaNChain(Chain):
+    def step(self, action):
+        state, reward, terminated, truncated, info = super().step(action)
+        return state, float("nan") if state == (3,) else reward, terminated, truncated, info
+
+
 def _chain_table() -> QTable:
     qtable = QTable(list(Chain.actions))  # the greedy atomic policy goes right, to (3,)
     for position in range(5):
@@ -140,6 +147,16 @@ def test_the_gate_says_when_the_simulator_cannot_start_in_the_state():
     adaptation = Adaptation("Context_1", (1,), ("right", "right"), 9.0, 1.0, 1)
     check = check_adaptation(NoStartChain(terminal=True), _chain_table(), adaptation, (0, 0), 5, 0.0)
     assert check.verdict == "unchecked" and check.line().startswith("unchecked Context_1: the simulator cannot start")
+
+
+def test_a_reward_that_is_not_a_number_in_a_gate_rollout_is_the_runs_error_not_an_unchecked_verdict():
+    """The gate's rollouts sum rewards: a NaN made the verdict a comparison with NaN. It is the
+    error the learner's own ticks give, and not "the simulator cannot start in state" either."""
+    adaptation = Adaptation("Context_1", (1,), ("right", "right"), 9.0, 1.0, 1)
+    with pytest.raises(BadReward) as raised:
+        check_adaptation(NaNChain(terminal=True), _chain_table(), adaptation, (0, 0), 5, 0.0)
+    assert str(raised.value) == ("simulator 'chain', tick 1 of a gate rollout from state [1] "
+                                 "(action 'right' in state [2]): reward nan: expected a finite number")
 
 
 def test_learn_prints_and_records_what_the_gate_rejects(tmp_path):

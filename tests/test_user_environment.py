@@ -357,6 +357,19 @@ class LateListValue(Corridor):  # past the first step: a state whose value is a 
         return (state if self.x < 2 else ([self.x],)), reward, terminated, truncated, info
 
 
+BAD_REWARD, BAD_FROM = None, 0  # a test sets them: LateReward's reward from its BAD_FROM-th step on
+
+
+class LateReward(Corridor):  # past the first step: a reward that is not a finite number
+    steps = 0
+
+    def step(self, action):
+        state, reward, terminated, truncated, info = super().step(action)
+        self.steps += 1
+        late = BAD_REWARD is not None and self.steps >= BAD_FROM
+        return state, BAD_REWARD if late else reward, terminated, truncated, info
+
+
 class HoldsALock(Corridor):  # what pickle refuses, and the online loop's checkpoints pickle the environment
     def __init__(self):
         import threading
@@ -541,6 +554,46 @@ def test_an_internal_error_while_a_named_class_runs_points_at_the_protocol(tmp_p
     assert err.endswith(") while running slips:LateListValue: check that it follows the environment protocol "
                         "(docs/gymnasium.md, 'Your own environment'); run again with --debug for the traceback\n")
     assert not (tmp_path / "t.jsonl").exists()
+
+
+@pytest.mark.parametrize("reward", ["nan", "inf", "-inf"])
+def test_a_reward_that_is_not_a_finite_number_is_one_line_in_every_command_that_runs_the_class(
+    tmp_path, monkeypatch, capsys, reward
+):
+    """Only the first step's reward is checked when a class is made. A NaN later on was an
+    internal error in `learn` (the learner's maximum broken: "IndexError: list assignment index
+    out of range ... check that it follows the environment protocol"), a "return nan" that `run`
+    printed and exited 0 on, and in `online` a generated adaptation withdrawn as broken while the
+    loop went on. Each command that runs the class now stops at the tick, one line saying where."""
+    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", [str(tmp_path), *sys.path])
+    spec = "slips:LateReward"
+    try:
+        for command in (("record", "--episodes", "60", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
+                        ("mine", "t.jsonl", "-o", "options.yaml"),
+                        ("learn", "options.yaml", "--start-from", "atomic.json", "-o", "a/adaptations.yaml",
+                         "--decision-cost", "1"),
+                        ("generate", "a/adaptations.yaml", "--lang", "py", "--no-interrupt")):
+            status, err = autocop(capsys, *command, "--sim", spec)
+            assert status == 0, err
+        assert len(list((tmp_path / "a" / "py").glob("context_*.py"))) >= 2  # an option runs from [0]
+        monkeypatch.setattr(sys.modules["slips"], "BAD_REWARD", float(reward))
+        for command, late, where, *args in (
+            ("learn", 0, "tick 0 of learning", "options.yaml", "-o", "b/adaptations.yaml"),
+            ("run", 0, "tick 0 of the run", "--adaptations", "a", "--decisions", "50"),  # in the option of [0]
+            ("evaluate", 0, "tick 0 of the run", "--adaptations", "a", "--seeds", "2", "--json", "e.json"),
+            ("online", 3000, r"tick \d+", "--ticks", "6000", "-o", "on"),  # adaptations run by then
+        ):
+            monkeypatch.setattr(sys.modules["slips"], "BAD_FROM", late)
+            status, err = autocop(capsys, command, *args, "--sim", spec)
+            assert status == 1 and re.fullmatch(
+                rf"error: simulator '{spec}', {where} \(action '(left|right)' in state \[-?\d+\]\): "
+                rf"reward {float(reward)!r}: expected a finite number\n", err), (command, err)
+        assert not (tmp_path / "b").exists() and not (tmp_path / "e.json").exists()
+    finally:
+        sims.IMPORTED.pop(spec, None)
+        sys.modules.pop("slips", None)
 
 
 @pytest.mark.parametrize("command", ["report", "generate"])

@@ -19,6 +19,7 @@ from typing import Any
 
 from autocop_cli.codegen.languages import LANGUAGES
 from autocop_cli.execution import worth_continuing
+from autocop_cli.sims.base import bad_reward
 
 State = tuple[int | bool | str, ...]
 _PYTHON = LANGUAGES["py"]
@@ -105,7 +106,10 @@ class Agent:
         """One tick of action ``index`` (nothing once the episode is over)."""
         if self.episode_over:
             return
-        self.state, reward, terminated, truncated, info = self.env.step(index)
+        state, reward, terminated, truncated, info = self.env.step(index)
+        if reward - reward != 0.0:
+            raise bad_reward(self.env, f"tick {self.ticks} of the run", self.state, index, reward)
+        self.state = state
         self.info = info
         if info:  # the shared empty info on most ticks
             self.decision_event = info.get("goal_event", self.decision_event)

@@ -20,7 +20,7 @@ import weakref
 from collections.abc import Mapping
 from typing import Any, Protocol, runtime_checkable
 
-from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.errors import AutocopError, InputError, short
 from autocop_cli.fileio import FieldLines, read_config
 from autocop_cli.sims.pcg64 import Numbers
 
@@ -112,6 +112,23 @@ def seed_problem(env: Any, seed: int) -> str | None:
     return (f"simulator '{env.spec}': two runs from reset(seed={seed}) with the same actions differ at {where}: it "
             "draws from a random stream its seed does not restart (the random module's own?), so the same seed will "
             "not give the same outputs again")
+
+
+class BadReward(AutocopError):
+    """A step's reward that is not a finite number (``bad_reward``)."""
+
+
+def bad_reward(env: Any, where: str, state: State, action: int | str, reward: object) -> BadReward:
+    """The error for a step whose reward is not a finite number (NaN or an infinity), said with
+    where it happened (``where``: "tick 3000 of learning", say). Only the first step's reward is
+    checked when a class is made, and a user's class may return NaN long after: every value
+    learned from it and every return summed with it would be NaN, and the learner's maximum
+    would no longer be one. The loops that use rewards check each (``reward - reward != 0.0``
+    is true of NaN and the infinities alone); a trace's writer refuses such a row in its own
+    words."""
+    name = action if isinstance(action, str) else env.actions[action]
+    return BadReward(f"simulator '{env.spec}', {where} (action {short(name)} in state {short(list(state))}): "
+                     f"reward {reward!r}: expected a finite number")
 
 
 def action_index(actions: list[str], action: int | str) -> int:
