@@ -139,7 +139,7 @@ from autocop_cli.runtime.actuator import check_budget
 from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock, run_adaptation
 from autocop_cli.runtime.loader import fork_child
 from autocop_cli.sims import NO_INFO, class_file, make, tell_seed_problem, unregistered
-from autocop_cli.sims.base import BadReward, bad_reward, reduce_info, reduce_random
+from autocop_cli.sims.base import bad_reward, from_simulator, mark_raised_by_step, reduce_info, reduce_random
 from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceWriter
 
@@ -478,7 +478,11 @@ class _LearningAgent(Agent):
                     check_budget(agent)  # raises past the budget; counts an idle call
                 if agent.episode_over:
                     return
-            next_state, reward, terminated, truncated, info = step(index)
+            try:
+                next_state, reward, terminated, truncated, info = step(index)
+            except Exception as exc:  # (free until raised) the simulator's, not an option's: see from_simulator
+                mark_raised_by_step(exc)
+                raise
             if reward - reward != 0.0:
                 raise bad_reward(agent.env, f"tick {agent.ticks}", agent.state, index, reward)
             current = tick.current
@@ -1613,9 +1617,9 @@ class _Loop:
         tick.discounted, tick.discount, tick.recording = 0.0, 1.0, True  # agent.begin(), inline
         try:
             stopped = run_adaptation(loaded, agent, self.clock)
-        except BadReward:  # the simulator's doing, not the option's: the run ends
-            raise
         except OPTION_FAILURES as exc:  # a broken variation: report it, withdraw it, keep the system going
+            if from_simulator(exc):  # the simulator's doing, not the option's: the run ends
+                raise
             self._withdraw_broken(loaded, self.clock.broken(exc) or "interrupted")
             return agent.end()
         if stopped is not None and not agent.episode_over:

@@ -370,6 +370,31 @@ class LateReward(Corridor):  # past the first step: a reward that is not a finit
         return state, BAD_REWARD if late else reward, terminated, truncated, info
 
 
+FAIL_AT = None  # a test sets it: FailsLate's step raises at its FAIL_AT-th call
+IN_OPTION = []  # the calls of FailsLate's step made by a generated option()
+
+
+def called_by_an_option():
+    import sys
+
+    frame = sys._getframe(2)
+    while frame is not None and frame.f_code.co_name != "option":
+        frame = frame.f_back
+    return frame is not None
+
+
+class FailsLate(Corridor):
+    steps = 0
+
+    def step(self, action):
+        self.steps += 1
+        if called_by_an_option():
+            IN_OPTION.append(self.steps)
+        if self.steps == FAIL_AT:
+            raise ValueError("sensor offline")
+        return super().step(action)
+
+
 class HoldsALock(Corridor):  # what pickle refuses, and the online loop's checkpoints pickle the environment
     def __init__(self):
         import threading
@@ -594,6 +619,103 @@ def test_a_reward_that_is_not_a_finite_number_is_one_line_in_every_command_that_
     finally:
         sims.IMPORTED.pop(spec, None)
         sys.modules.pop("slips", None)
+
+
+def test_an_exception_of_the_simulators_step_inside_an_option_ends_the_run_and_does_not_withdraw_the_adaptation(
+    tmp_path, monkeypatch, capsys
+):
+    """Raised on an atomic action's tick, an exception of the user's `step` ends `run` with one
+    line saying where; raised on a tick of an option, it withdrew the adaptation as broken
+    ("withdrawn context_0.py (ValueError: sensor offline)") and the run went on without it,
+    the adaptation of every episode's first state here: `evaluate` then compared an arm that had
+    lost it. The option did nothing wrong; the run ends the same way in both cases."""
+    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", [str(tmp_path), *sys.path])
+    spec = "slips:FailsLate"
+    try:
+        for command in (("record", "--episodes", "60", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
+                        ("mine", "t.jsonl", "-o", "options.yaml"),
+                        ("learn", "options.yaml", "--start-from", "atomic.json", "-o", "a/adaptations.yaml",
+                         "--decision-cost", "1"),
+                        ("generate", "a/adaptations.yaml", "--lang", "py", "--no-interrupt")):
+            status, err = autocop(capsys, *command, "--sim", spec)
+            assert status == 0, err
+        lines = textwrap.dedent(SLIPS).splitlines()
+        start = lines.index("class FailsLate(Corridor):")
+        line = next(n for n, text in enumerate(lines[start:], start + 1) if "sensor offline" in text)
+        expected = (f"error: ValueError: sensor offline (raised at {tmp_path / 'slips.py'}:{line} in step); "
+                    "run again with --debug for the traceback\n")
+        # every episode starts in [0], whose option goes right to the goal: past the start-up
+        # checks, every tick of `run` is an option's
+        module = sys.modules["slips"]
+        monkeypatch.setattr(module, "FAIL_AT", 150)
+        for command in (("run", "--adaptations", "a", "--decisions", "200"),
+                        ("evaluate", "--adaptations", "a", "--seeds", "2", "--json", "e.json")):
+            module.IN_OPTION.clear()
+            status, err = autocop(capsys, *command, "--sim", spec)
+            assert (status, err) == (1, expected), command
+            if command[0] == "run":  # (evaluate's runs are in processes of their own)
+                assert module.IN_OPTION[-1] == 150  # the case: raised under an option
+        assert not (tmp_path / "e.json").exists()
+    finally:
+        sims.IMPORTED.pop(spec, None)
+        sys.modules.pop("slips", None)
+
+
+FAILING_THERMOSTAT = """
+
+FAIL_AT = None
+IN_OPTION = []
+
+
+class FailingThermostat(Thermostat):
+    steps = 0
+
+    def step(self, action):
+        import sys
+
+        self.steps += 1
+        frame = sys._getframe(1)
+        while frame is not None and frame.f_code.co_name != "option":
+            frame = frame.f_back
+        if frame is not None:
+            IN_OPTION.append(self.steps)
+        if self.steps == FAIL_AT:
+            raise ValueError("sensor offline")
+        return super().step(action)
+
+    def describe(self):
+        return {"sim": "thermo:FailingThermostat", "params": {"target": self.target}}
+"""
+
+
+def test_an_exception_of_the_simulators_step_inside_an_option_of_the_online_loop_ends_it(tmp_path, monkeypatch, capsys):
+    """The online loop's adaptations are withdrawn when their option raises, as `run`'s are;
+    an exception of the environment's `step` under one withdrew it as broken and the loop went on."""
+    example = Path(__file__).resolve().parent.parent / "docs" / "examples" / "thermo.py"
+    (tmp_path / "thermo.py").write_text(example.read_text() + FAILING_THERMOSTAT)
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", [str(tmp_path), *sys.path])
+    spec = "thermo:FailingThermostat"
+    try:
+        # a first run finds a tick an option ran (the seed makes the second take the same steps)
+        status, err = autocop(capsys, "online", "--ticks", "6000", "-o", "first", "--sim", spec)
+        assert status == 0, err
+        module = sys.modules["thermo"]
+        assert module.IN_OPTION, "no option ran"
+        fail_at = module.IN_OPTION[len(module.IN_OPTION) // 2]
+        module.IN_OPTION.clear()
+        monkeypatch.setattr(module, "FAIL_AT", fail_at)
+        status, err = autocop(capsys, "online", "--ticks", "6000", "-o", "second", "--sim", spec)
+        lines = (tmp_path / "thermo.py").read_text().splitlines()
+        line = lines.index('            raise ValueError("sensor offline")') + 1
+        assert (status, err) == (1, f"error: ValueError: sensor offline (raised at {tmp_path / 'thermo.py'}:{line} "
+                                    "in step); run again with --debug for the traceback\n")
+        assert module.IN_OPTION[-1] == fail_at
+    finally:
+        sims.IMPORTED.pop(spec, None)
+        sys.modules.pop("thermo", None)
 
 
 @pytest.mark.parametrize("command", ["report", "generate"])

@@ -19,7 +19,7 @@ from typing import Any
 
 from autocop_cli.codegen.languages import LANGUAGES
 from autocop_cli.execution import worth_continuing
-from autocop_cli.sims.base import bad_reward
+from autocop_cli.sims.base import bad_reward, mark_raised_by_step
 
 State = tuple[int | bool | str, ...]
 _PYTHON = LANGUAGES["py"]
@@ -106,7 +106,11 @@ class Agent:
         """One tick of action ``index`` (nothing once the episode is over)."""
         if self.episode_over:
             return
-        state, reward, terminated, truncated, info = self.env.step(index)
+        try:
+            state, reward, terminated, truncated, info = self.env.step(index)
+        except Exception as exc:  # (free until raised) the simulator's, not an option's: see from_simulator
+            mark_raised_by_step(exc)
+            raise
         if reward - reward != 0.0:
             raise bad_reward(self.env, f"tick {self.ticks} of the run", self.state, index, reward)
         self.state = state

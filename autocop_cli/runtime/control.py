@@ -48,7 +48,7 @@ from autocop_cli.fileio import (
 from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, LoadedAdaptation, ReloadEvent
 from autocop_cli.sims import class_file, environment
-from autocop_cli.sims.base import BadReward, metric_reader, names_goal
+from autocop_cli.sims.base import from_simulator, metric_reader, names_goal
 from autocop_cli.states import check_states_like
 
 State = tuple[int | bool | str, ...]
@@ -629,9 +629,9 @@ def _execute(
 ) -> Interruption | None:
     try:
         return run_adaptation(adaptation, agent, clock)
-    except BadReward:  # the simulator's doing, not the option's: the run ends
-        raise
     except OPTION_FAILURES as exc:  # a broken variation: report it, withdraw it, keep the system going
+        if from_simulator(exc):  # the simulator's doing, not the option's: the run ends
+            raise
         reason = clock.broken(exc)
         if runtime is None or reason is None:
             raise

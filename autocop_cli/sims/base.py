@@ -118,6 +118,22 @@ class BadReward(AutocopError):
     """A step's reward that is not a finite number (``bad_reward``)."""
 
 
+_RAISED_BY_STEP = "autocop_raised_by_step"  # the attribute that marks an exception `step` raised
+
+
+def mark_raised_by_step(exc: Exception) -> None:
+    """Mark ``exc`` as raised by the environment's ``step`` (where an action's tick calls it)."""
+    setattr(exc, _RAISED_BY_STEP, True)
+
+
+def from_simulator(exc: BaseException) -> bool:
+    """Whether ``exc`` is the environment's doing: raised by its ``step`` during a tick
+    (``mark_raised_by_step``), or a reward it returned that is not a finite number. An option
+    that meets one ends the run, as a tick of an atomic action does; an exception of the
+    option's own code withdraws its adaptation, which did something wrong."""
+    return isinstance(exc, BadReward) or getattr(exc, _RAISED_BY_STEP, False) is True
+
+
 def bad_reward(env: Any, where: str, state: State, action: int | str, reward: object) -> BadReward:
     """The error for a step whose reward is not a finite number (NaN or an infinity), said with
     where it happened (``where``: "tick 3000 of learning", say). Only the first step's reward is
