@@ -135,7 +135,7 @@ from autocop_cli.learning import (
 from autocop_cli.mining import Goal, IncrementalMiner, MineParams, goal_at_termination, write_options
 from autocop_cli.naming import context_or_none
 from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
-from autocop_cli.runtime.actuator import check_budget
+from autocop_cli.runtime.actuator import TICK_CODES, check_budget
 from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock, run_adaptation
 from autocop_cli.runtime.loader import fork_child
 from autocop_cli.sims import NO_INFO, class_file, make, tell_seed_problem, unregistered
@@ -525,6 +525,7 @@ class _LearningAgent(Agent):
                 agent.terminated = terminated
 
         perform.__name__ = perform.__qualname__ = PYTHON.method_name(self.actions[index])
+        TICK_CODES.add(perform.__code__)  # (one code for every action's tick)
         return perform
 
 

@@ -249,6 +249,28 @@ def test_an_option_that_exits_interrupts_or_runs_forever_is_withdrawn(tmp_path, 
     assert len(problems) == 1
 
 
+def test_the_time_the_simulator_takes_to_step_is_not_the_options_computing(tmp_path, monkeypatch):
+    """The budget in seconds is for an option's own computing: a system that takes longer than
+    it to run an option's ticks (a real one, a second a step) had every adaptation of more than a
+    tick or two withdrawn ("ran for more than 2 s"), the timer's exception raised inside its step."""
+    monkeypatch.setattr(sys.modules["autocop_cli.runtime.control"], "OPTION_SECONDS", 0.2)
+    table = load_qtable(DRIVING / "qtable.json")
+    env = make_system("driving", table).env
+    step = env.step
+
+    def slow_step(action):
+        time.sleep(0.12)
+        return step(action)
+
+    env.step = slow_step
+    first, _ = env.reset(seed=0)
+    write_module(tmp_path, first, ("steer_left",) * 5)  # 0.6 s of ticks, 3 budgets
+    problems: list[str] = []
+    runtime = AdaptationRuntime(tmp_path, make_agent(env), on_problem=problems.append)
+    result = control(env, atomic_policy(env, table, 0), runtime, decisions=1, seed=0)
+    assert (result.adaptations, result.ticks, result.reloads, problems) == (1, 5, (), [])
+
+
 def test_results_are_kept_when_a_module_is_removed_during_the_run(tmp_path):
     folder = tmp_path / "driving"
     shutil.copytree(DRIVING, folder)

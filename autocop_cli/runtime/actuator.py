@@ -15,6 +15,7 @@ variation that loops over its actions is stopped, and the runtime withdraws it.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
+from types import CodeType
 from typing import Any
 
 from autocop_cli.codegen.languages import LANGUAGES
@@ -131,6 +132,12 @@ class Agent:
     def __repr__(self) -> str:
         return f"<{type(self).__name__} state={list(self.state)}>"
 
+
+# The code of the functions that run a tick of the environment: `Agent.act`, and the online
+# loop's (it adds its own). The option clock (runtime.control.OptionClock) finds one of them on
+# the stack when the simulator is stepping: that time is not the option's computing, and an
+# option stopped there would leave the simulator and the agent a tick apart.
+TICK_CODES: set[CodeType] = {Agent.act.__code__}
 
 _CLASSES: dict[tuple[tuple[str, ...], type[Agent]], type[Agent]] = {}
 

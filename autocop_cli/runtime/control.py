@@ -45,7 +45,7 @@ from autocop_cli.execution import NOT_WORTH_IT, Interruption
 from autocop_cli.fileio import (
     atomic_write_text, check_generation_of, dump_json, generated_by, provenance, recorded_max_ticks, sha256_file,
 )
-from autocop_cli.runtime.actuator import Agent, OptionOverrun, make_agent
+from autocop_cli.runtime.actuator import TICK_CODES, Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, LoadedAdaptation, ReloadEvent
 from autocop_cli.sims import class_file, environment
 from autocop_cli.sims.base import from_simulator, metric_reader, names_goal
@@ -56,7 +56,7 @@ State = tuple[int | bool | str, ...]
 DEFAULT_CHECK_EVERY = 500
 CHECK_SPACING = 20  # a paced check waits at least this many times the last check's cost
 LONG_EPISODE_CHECK = 1000  # decisions between two looks at the length of the current episode
-OPTION_SECONDS = 2.0  # wall-clock budget of one option() (one that never calls an action)
+OPTION_SECONDS = 2.0  # wall-clock budget of an option()'s own computing, between two of its actions
 DEFAULT_DECISIONS = 8000  # the paper's driving run
 DEFAULT_EPISODES = 600  # the paper's warehouse evaluation
 RUN_SCHEMA = "autocop/run@1"
@@ -372,12 +372,15 @@ def check_states(env: Any, seed: int | None, table: QTable, qtable_path: str | o
 
 
 class OptionClock:
-    """Stops an ``option()`` that computes for more than ``seconds`` without returning.
+    """Stops an ``option()`` that computes for more than ``seconds`` without returning or
+    taking an action: the simulator's steps are not its computing (a real system may take a
+    second a step), and it is never stopped inside one.
 
     The caller counts executions in ``serial`` (odd while an option runs: one increment before
     it, one after). While the clock is entered, a timer signal (SIGALRM, every half budget)
     looks at it in the main thread, so it can only raise inside the option it timed: it raises
-    :class:`OptionOverrun` once the same execution has been seen running for the budget. It
+    :class:`OptionOverrun` once the same execution has been seen running for the budget with
+    no tick of the environment seen between (a look inside one starts the budget again). It
     also notes the user's Ctrl-C (``interrupted``), which must end the loop rather than
     withdraw the adaptation that happened to be running (``interrupts=False``: the caller
     handles SIGINT itself, without raising). Outside the main thread it does nothing (signals
@@ -411,7 +414,8 @@ class OptionClock:
         if not serial & 1:
             return
         now = time.monotonic()
-        if self._seen[0] != serial:
+        if self._seen[0] != serial or _in_a_tick(frame):
+            # (a tick is the simulator's time: the option's computing is timed again after it)
             self._seen = (serial, now)
         elif now - self._seen[1] >= self.seconds:
             self._seen = (-1, 0.0)
@@ -430,6 +434,16 @@ class OptionClock:
         if isinstance(exc, OptionOverrun):
             return f"stopped: {exc}"
         return f"{type(exc).__name__}: {exc}"
+
+
+def _in_a_tick(frame: Any) -> bool:
+    """Whether the main thread, interrupted in ``frame``, is running a tick of the environment
+    (a function of ``actuator.TICK_CODES`` is on its stack)."""
+    while frame is not None:
+        if frame.f_code in TICK_CODES:
+            return True
+        frame = frame.f_back
+    return False
 
 
 # What an option may raise that makes it a broken adaptation (rather than the end of the system):
