@@ -604,16 +604,17 @@ def test_a_reward_that_is_not_a_finite_number_is_one_line_in_every_command_that_
             assert status == 0, err
         assert len(list((tmp_path / "a" / "py").glob("context_*.py"))) >= 2  # an option runs from [0]
         monkeypatch.setattr(sys.modules["slips"], "BAD_REWARD", float(reward))
-        for command, late, where, *args in (
-            ("learn", 0, "tick 0 of learning", "options.yaml", "-o", "b/adaptations.yaml"),
-            ("run", 0, "tick 0 of the run", "--adaptations", "a", "--decisions", "50"),  # in the option of [0]
-            ("evaluate", 0, "tick 0 of the run", "--adaptations", "a", "--seeds", "2", "--json", "e.json"),
-            ("online", 3000, r"tick \d+", "--ticks", "6000", "-o", "on"),  # adaptations run by then
+        for command, late, run, where, *args in (
+            ("learn", 0, "", "tick 0 of learning", "options.yaml", "-o", "b/adaptations.yaml"),
+            ("run", 0, "", "tick 0 of the run", "--adaptations", "a", "--decisions", "50"),  # in the option of [0]
+            ("evaluate", 0, "seed 1, atomic arm: ", "tick 0 of the run", "--adaptations", "a", "--seeds", "2",
+             "--json", "e.json"),
+            ("online", 3000, "", r"tick \d+", "--ticks", "6000", "-o", "on"),  # adaptations run by then
         ):
             monkeypatch.setattr(sys.modules["slips"], "BAD_FROM", late)
             status, err = autocop(capsys, command, *args, "--sim", spec)
             assert status == 1 and re.fullmatch(
-                rf"error: simulator '{spec}', {where} \(action '(left|right)' in state \[-?\d+\]\): "
+                rf"error: {run}simulator '{spec}', {where} \(action '(left|right)' in state \[-?\d+\]\): "
                 rf"reward {float(reward)!r}: expected a finite number\n", err), (command, err)
         assert not (tmp_path / "b").exists() and not (tmp_path / "e.json").exists()
     finally:

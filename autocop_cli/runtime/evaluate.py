@@ -53,6 +53,7 @@ from autocop_cli.runtime.control import (
 )
 from autocop_cli.runtime.loader import AdaptationRuntime
 from autocop_cli.sims import catalog, class_file, tell_seed_problem
+from autocop_cli.sims.base import BadReward
 from autocop_cli.stats import Summary, summarize, summarize_counts
 from autocop_cli.tables import text_table
 
@@ -409,11 +410,14 @@ def run_seeds(
                     else:
                         tell_command(said)  # on a worker: to the command, as it runs
 
-                result = control(
-                    env, atomic_policy(env, table, seed, system.exploit), runtime if arm == "autocop" else None,
-                    agent=agent, decisions=decisions, episodes=episodes, seed=seed, check_every=0,
-                    interrupt=run.interrupt, max_ticks=cap, on_warning=tell,
-                )
+                try:
+                    result = control(
+                        env, atomic_policy(env, table, seed, system.exploit), runtime if arm == "autocop" else None,
+                        agent=agent, decisions=decisions, episodes=episodes, seed=seed, check_every=0,
+                        interrupt=run.interrupt, max_ticks=cap, on_warning=tell,
+                    )
+                except BadReward as exc:  # which of the runs met it
+                    raise BadReward(f"{run.label}seed {seed}, {ARM_LABELS[arm]} arm: {exc}") from None
                 for name, value in result.figures().items():
                     figures[arm].setdefault(name, []).append(value)
                 for step, count in result.interrupted_at.items():
