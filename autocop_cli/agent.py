@@ -317,8 +317,9 @@ class TrainResult:
 
 
 # one transition as train_atomic hands it on: (t, episode, state, action index, reward,
-# next_state, terminated, info)
-Tick = tuple[int, int, State, int, float, State, bool, Mapping]
+# next_state, terminated, goal event or None). The event is read from the tick's info as the
+# tick happens: an environment may hand the same info mapping back every step, changed.
+Tick = tuple[int, int, State, int, float, State, bool, str | None]
 # Ticks handed to on_ticks at a time: fewer than the collector's first threshold (700 new
 # container objects), so a batch is freed before it triggers a garbage collection that would
 # traverse it (and promote it, for later full collections to traverse again).
@@ -410,7 +411,7 @@ def train_atomic(
             next_best = max(next_values)
             values[action] += alpha * (reward + gamma * next_best - values[action])
         if keep is not None:
-            keep((t, episode, state, action, reward, next_state, terminated, info))
+            keep((t, episode, state, action, reward, next_state, terminated, info.get("goal_event") if info else None))
         t += 1
         if t == batch_end:
             hand_on(t, episode, t % PROGRESS_EVERY == 0)

@@ -65,17 +65,14 @@ def test_jsonl_rows_carry_optional_fields_only_when_not_default(tmp_path):
 def test_tick_logger_writes_what_write_fields_writes(tmp_path, suffix):
     """record's batched tick logger and write_fields give the same bytes, rows repeated across
     batches and episodes included, and the logger tells of each new row once, in order."""
-    from types import MappingProxyType
-
     actions = HEADER.actions
-    no_info, dropoff = MappingProxyType({}), MappingProxyType({"goal_event": "dropoff"})
     ticks = [
-        (0, 0, (60, 0, 4), 0, 8.0, (60, 0, 2), False, no_info),
-        (1, 0, (60, 0, 2), 0, 0.0, (60, 0, 1), False, no_info),
-        (2, 0, (60, 0, 1), 4, -6.0, (60, 0, 4), True, dropoff),
-        (3, 1, (60, 0, 4), 0, 8.0, (60, 0, 2), False, no_info),  # a repeated transition
-        (4, 1, (60, 0, 2), 0, 0.5, (60, 0, 1), False, no_info),  # the same one, another reward
-        (5, 2, (60, 0, 1), 4, -6.0, (60, 0, 4), True, no_info),  # the same one, no event
+        (0, 0, (60, 0, 4), 0, 8.0, (60, 0, 2), False, None),
+        (1, 0, (60, 0, 2), 0, 0.0, (60, 0, 1), False, None),
+        (2, 0, (60, 0, 1), 4, -6.0, (60, 0, 4), True, "dropoff"),
+        (3, 1, (60, 0, 4), 0, 8.0, (60, 0, 2), False, None),  # a repeated transition
+        (4, 1, (60, 0, 2), 0, 0.5, (60, 0, 1), False, None),  # the same one, another reward
+        (5, 2, (60, 0, 1), 4, -6.0, (60, 0, 4), True, None),  # the same one, no event
     ]
     logged, written = tmp_path / f"logged.{suffix}", tmp_path / f"written.{suffix}"
     new_rows = []
@@ -84,9 +81,8 @@ def test_tick_logger_writes_what_write_fields_writes(tmp_path, suffix):
         log(ticks[:4])
         log(ticks[4:])
     with TraceWriter(written, HEADER) as out:
-        for t, episode, state, action, reward, next_state, terminated, info in ticks:
-            out.write_fields(t, episode, state, actions[action], reward, next_state, terminated,
-                             event=info.get("goal_event"))
+        for t, episode, state, action, reward, next_state, terminated, event in ticks:
+            out.write_fields(t, episode, state, actions[action], reward, next_state, terminated, event=event)
     assert logged.read_bytes() == written.read_bytes()
     seen = [(s, actions[a], r, n) for _, _, s, a, r, n, _, _ in ticks]
     assert new_rows == (seen if suffix == "csv" else [seen[0], seen[1], seen[2], seen[4], seen[5]])

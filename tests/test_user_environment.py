@@ -370,6 +370,17 @@ class LateReward(Corridor):  # past the first step: a reward that is not a finit
         return state, BAD_REWARD if late else reward, terminated, truncated, info
 
 
+class SharedInfo(Corridor):  # one info mapping, handed back changed at every step
+    def __init__(self):
+        super().__init__()
+        self.info = {"goal_event": None}
+
+    def step(self, action):
+        state, reward, terminated, truncated, _ = super().step(action)
+        self.info["goal_event"] = "arrived" if terminated else None
+        return state, reward, terminated, truncated, self.info
+
+
 FAIL_AT = None  # a test sets it: FailsLate's step raises at its FAIL_AT-th call
 IN_OPTION = []  # the calls of FailsLate's step made by a generated option()
 
@@ -620,6 +631,23 @@ def test_a_reward_that_is_not_a_finite_number_is_one_line_in_every_command_that_
     finally:
         sims.IMPORTED.pop(spec, None)
         sys.modules.pop("slips", None)
+
+
+@pytest.mark.parametrize("trace", ["t.jsonl", "t.csv"])
+def test_an_info_mapping_the_class_hands_back_changed_every_step_gives_each_row_its_own_event(
+    tmp_path, monkeypatch, capsys, trace
+):
+    """`record` read each tick's goal event when it wrote the batch of ticks, hundreds of ticks
+    later: a class that returns the same info dict every step, changed, had every row of a batch
+    carry the event of the batch's last tick (486 rows of 486 "arrived", for 50 arrivals)."""
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "SharedInfo", "record", "--episodes", "50", "-o", trace)
+    assert status == 0, err
+    from autocop_cli.traces import read_trace
+
+    _, batches = read_trace(tmp_path / trace)
+    rows = [row for batch in batches for row in batch]
+    assert [row.event for row in rows] == ["arrived" if row.done else None for row in rows]
+    assert sum(row.done for row in rows) == 50
 
 
 def test_an_exception_of_the_simulators_step_inside_an_option_ends_the_run_and_does_not_withdraw_the_adaptation(

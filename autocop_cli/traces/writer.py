@@ -222,7 +222,7 @@ class TraceWriter:
                     on_new_row: Callable[[State, str, float, State], None] | None = None
                     ) -> Callable[[Sequence[tuple]], None]:
         """A ``train_atomic`` ``on_ticks`` callback that writes each of a batch of ticks
-        ``(t, episode, state, action index, reward, next_state, terminated, info)`` as a row,
+        ``(t, episode, state, action index, reward, next_state, terminated, event)`` as a row,
         at the recorder's speed (the same text and cache as ``write_fields``).
 
         ``on_new_row(state, action, reward, next_state)`` is told of every row whose text is
@@ -234,11 +234,10 @@ class TraceWriter:
 
             def on_csv_ticks(ticks: Sequence[tuple]) -> None:
                 try:
-                    for t, episode, state, action, reward, next_state, terminated, info in ticks:
+                    for t, episode, state, action, reward, next_state, terminated, event in ticks:
                         if on_new_row is not None:
                             on_new_row(state, actions[action], reward, next_state)
-                        write(t, episode, state, actions[action], reward, next_state, terminated,
-                              event=info.get("goal_event"))
+                        write(t, episode, state, actions[action], reward, next_state, terminated, event=event)
                 except AutocopError as exc:
                     raise self._bad_tick(t, state, actions[action], exc) from None
 
@@ -252,13 +251,13 @@ class TraceWriter:
         def on_ticks(ticks: Sequence[tuple]) -> None:
             nonlocal episode_now, episode_text
             append = self._buffer.append
-            for t, episode, state, action, reward, next_state, terminated, info in ticks:
-                key = (state, action, reward, next_state, terminated, info.get("goal_event") if info else None)
+            for t, episode, state, action, reward, next_state, terminated, event in ticks:
+                key = (state, action, reward, next_state, terminated, event)
                 try:  # (a subscript costs less than a call of get: most rows repeat a transition)
                     tail = tails[key]
                 except KeyError:
                     try:
-                        tail = tail_of((state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE, key[5], 1))
+                        tail = tail_of((state, actions[action], reward, next_state, terminated, DEFAULT_SOURCE, event, 1))
                     except AutocopError as exc:
                         raise self._bad_tick(t, state, actions[action], exc) from None
                     if len(tails) >= _CACHE_LIMIT:
