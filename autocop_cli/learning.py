@@ -109,7 +109,7 @@ from autocop_cli.fileio import (
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import context_name, context_or_none, is_context_name, text_problem, unnamed_warning
 from autocop_cli.states import check_file_kinds, check_states_like, width_text
-from autocop_cli.sims import catalog, class_file, environment, make, tell_seed_problem
+from autocop_cli.sims import catalog, class_changed_since, class_file, environment, make, tell_seed_problem
 from autocop_cli.sims.base import BadReward, bad_reward
 from autocop_cli.stats import Summary, summarize
 from autocop_cli.tables import text_table
@@ -557,6 +557,10 @@ def _learn(
         mined_on = (options.sim or {}).get("sim")
         if mined_on not in (None, env.spec):
             on_warning(f"the options were mined from a trace of '{mined_on}', and learning runs on '{env.spec}'")
+        changed = class_changed_since(env.spec, options.provenance)
+        if changed is not None:
+            on_warning(f"{changed}: changed since the options were mined with it (their provenance records another "
+                       "sha256): they come from the class as it was; mine again if it behaves otherwise now")
 
     # One row per state: the atomic values, then the state's options in mined order (its
     # "columns"), with their maximum and the columns holding it kept by ``ValueRow``: the
@@ -572,6 +576,10 @@ def _learn(
         started_on = (start_from.sim or {}).get("sim")  # said once it fits: a Q-table that does not is one error
         if on_warning is not None and started_on not in (None, env.spec):
             on_warning(f"the Q-table to start from was learned on '{started_on}', and learning runs on '{env.spec}'")
+        changed = class_changed_since(env.spec, start_from.provenance)
+        if changed is not None and on_warning is not None:
+            on_warning(f"{changed}: changed since {start_file or 'the Q-table to start from'} was written with it (its "
+                       "provenance records another sha256): its values come from the class as it was")
     values = {state: ValueRow(start) for state, start in starts.items()}
     zeros = [0.0] * n_atomic
     samples = {state: [0] * (n_atomic + len(opts)) for state, opts in mined.items()}

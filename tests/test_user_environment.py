@@ -633,6 +633,51 @@ def test_a_reward_that_is_not_a_finite_number_is_one_line_in_every_command_that_
         sys.modules.pop("slips", None)
 
 
+def test_a_class_file_changed_since_the_files_were_made_with_it_is_said_by_learn_run_and_evaluate(
+    tmp_path, monkeypatch, capsys
+):
+    """The provenance of each file lists the class's file with its sha256, yet nothing read it:
+    adaptations learned on the class as it was ran on a changed one without a word. Each command
+    that runs the class says which file was made with another version of it, and goes on."""
+    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", [str(tmp_path), *sys.path])
+    spec = "slips:Corridor"
+    steps = (("record", "--episodes", "40", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
+             ("mine", "t.jsonl", "-o", "options.yaml"),
+             ("learn", "options.yaml", "--start-from", "atomic.json", "-o", "a/adaptations.yaml"),
+             ("generate", "a/adaptations.yaml", "--lang", "py"),
+             ("run", "--adaptations", "a", "--decisions", "50"),
+             ("evaluate", "--adaptations", "a", "--seeds", "2", "--episodes", "5"))
+
+    def said(command: tuple[str, ...]) -> list[str]:
+        status, err = autocop(capsys, *command, "--sim", spec)
+        assert status == 0, err
+        return [line for line in err.splitlines() if "changed since" in line]
+
+    try:
+        for command in steps:
+            assert said(command) == [], command  # the same class throughout: nothing to say
+        with open(tmp_path / "slips.py", "a") as module:
+            module.write("# edited\n")
+        changed = f"warning: {tmp_path / 'slips.py'}: changed since "
+        assert said(("learn", "options.yaml", "--start-from", "atomic.json", "-o", "b/adaptations.yaml")) == [
+            changed + "the options were mined with it (their provenance records another sha256): they come from the "
+            "class as it was; mine again if it behaves otherwise now",
+            changed + "atomic.json was written with it (its provenance records another sha256): its values come "
+            "from the class as it was",
+        ]
+        for command in steps[4:]:
+            assert said(command) == [
+                changed + f"{Path('a') / 'qtable.json'} was written with it (its provenance records another "
+                "sha256): the atomic policy, and the adaptations learned with it, come from the class as it was; "
+                "learn again if it behaves otherwise now"
+            ], command
+    finally:
+        sims.IMPORTED.pop(spec, None)
+        sys.modules.pop("slips", None)
+
+
 @pytest.mark.parametrize("trace", ["t.jsonl", "t.csv"])
 def test_an_info_mapping_the_class_hands_back_changed_every_step_gives_each_row_its_own_event(
     tmp_path, monkeypatch, capsys, trace

@@ -47,7 +47,7 @@ from autocop_cli.fileio import (
 )
 from autocop_cli.runtime.actuator import TICK_CODES, Agent, OptionOverrun, make_agent
 from autocop_cli.runtime.loader import IMPORT_TIMEOUT, AdaptationRuntime, LoadedAdaptation, ReloadEvent
-from autocop_cli.sims import class_file, environment
+from autocop_cli.sims import class_changed_since, class_file, environment
 from autocop_cli.sims.base import from_simulator, metric_reader, names_goal
 from autocop_cli.states import check_states_like
 
@@ -272,6 +272,16 @@ def check_generated_for(folder: Path, table: QTable, qtable_path: Path) -> None:
                 f"{folder}: generated from another {name} than {beside} (its {found.manifest.name} says): "
                 f"learned again since? generate the modules again (autocop generate {beside} --lang py)"
             )
+
+
+def tell_class_changed(env: Any, table: QTable, qtable_path: Path, on_warning: Callable[[str], None] | None) -> None:
+    """Tell ``on_warning`` when the file of the class of your own that runs now is not the one
+    the Q-table was written with (``sims.class_changed_since``)."""
+    changed = class_changed_since(env.spec, table.provenance)
+    if changed is not None and on_warning is not None:
+        on_warning(f"{changed}: changed since {qtable_path} was written with it (its provenance records another "
+                   "sha256): the atomic policy, and the adaptations learned with it, come from the class as it was; "
+                   "learn again if it behaves otherwise now")
 
 
 REGIMES = ("final", "scheduled")
@@ -692,6 +702,7 @@ def run(
         check_generated_for(folder, table, qtable_path)
     system = make_system(sim, table, config, regime)
     env = system.env
+    tell_class_changed(env, table, qtable_path, on_problem)
     policy = atomic_policy(env, table, seed, system.exploit)
     cap = episode_cap(env, table, max_ticks)
     # hashed now: an input changed or removed while the system runs must not lose its results

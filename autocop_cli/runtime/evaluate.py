@@ -44,6 +44,7 @@ from autocop_cli.runtime.control import (
     atomic_policy,
     cap_note,
     check_generated_for,
+    tell_class_changed,
     check_states,
     control,
     episode_cap,
@@ -194,6 +195,7 @@ def evaluate(
     if decision_cost is not None and not 0.0 <= decision_cost < math.inf:  # NaN fails too
         raise AutocopError(f"decision_cost: expected a number >= 0, got {decision_cost!r}")
     plan = _plan(sim, adaptations_dir, seeds, first_seed, decisions, episodes, qtable, config, regime, max_ticks)
+    tell_class_changed(plan.system.env, plan.table, plan.qtable, on_warning)
     tell_seed_problem(plan.system.env, first_seed, on_warning)  # the arms meet the same chance events only if it fixes them
     runner = runner_of(engine)
     runs = [

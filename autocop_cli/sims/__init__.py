@@ -35,7 +35,7 @@ from pathlib import Path
 from typing import Any
 
 from autocop_cli.errors import AutocopError, InputError, short
-from autocop_cli.fileio import Document
+from autocop_cli.fileio import Document, sha256_file
 from autocop_cli.sims.base import (
     NO_INFO,
     Environment,
@@ -107,6 +107,19 @@ def class_file(spec: str) -> Path | None:
     module = sys.modules.get(cls.__module__) if cls is not None else None
     path = getattr(module, "__file__", None)
     return Path(path) if isinstance(path, str) and os.path.isfile(path) else None
+
+
+def class_changed_since(spec: str, provenance: Any) -> Path | None:
+    """The file of the class of your own ``spec`` when a file's ``provenance`` lists it among
+    its inputs (by name) with another sha256 than the file has now: what that file holds was
+    made by the class as it was then, and on a class that behaves otherwise it may do worse
+    without a word. None when it does not (a bundled simulator, a file that does not list it)."""
+    path = class_file(spec)
+    inputs = provenance.get("inputs") if isinstance(provenance, Mapping) else None
+    if path is None or not isinstance(inputs, list):
+        return None
+    recorded = [entry.get("sha256") for entry in inputs if isinstance(entry, Mapping) and entry.get("file") == path.name]
+    return path if recorded and sha256_file(path) not in recorded else None
 
 
 def _search_current_folder() -> None:
