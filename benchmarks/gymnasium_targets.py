@@ -8,6 +8,7 @@ the targets are about, beside them:
   the atomic policy's; the whole pipeline under 60 s;
 * CliffWalking-v1: return no worse than the atomic policy's, decisions <= 0.4x;
 * FrozenLake-v1 and FrozenLake8x8-v1 (slippery): success rate no worse than the atomic's;
+* Blackjack-v1 (its observation a tuple): return no worse than the atomic policy's;
 * and the bundled warehouse with two package cells (``packages: [[2, 3], [0, 4]]``, the package
   in the state): Auto-COP delivers in every episode.
 
@@ -31,6 +32,7 @@ ENVIRONMENTS = {
     "CliffWalking-v1": ("gymnasium:CliffWalking-v1", None),
     "FrozenLake-v1": ("gymnasium:FrozenLake-v1", None),
     "FrozenLake8x8-v1": ("gymnasium:FrozenLake8x8-v1", None),
+    "Blackjack-v1": ("gymnasium:Blackjack-v1", None),
     "warehouse-two-packages": ("warehouse", "packages: [[2, 3], [0, 4]]\n"),
 }
 

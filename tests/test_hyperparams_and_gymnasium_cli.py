@@ -62,6 +62,100 @@ def test_the_taxi_pipeline_reads_like_the_domain_and_needs_no_repeated_flag(tmp_
     assert set(document["arms"]["autocop"]) >= {"success_rate", "return_per_episode", "decisions_per_episode"}
 
 
+def test_blackjack_whose_observation_is_a_tuple_runs_the_pipeline_with_its_variables_named(tmp_path):
+    """Gymnasium's fourth toy-text environment: its observation is a Tuple of Discrete spaces
+    (it was refused: "expected a Discrete observation space, got Tuple"). A state is the tuple's
+    values; the catalog names them. It starts in a given state by a deal of that hand, so the
+    options have their paths and the gate its rollouts."""
+    autocop("record", "--sim", "gymnasium:Blackjack-v1", "--episodes", "3000", "-o", "bj.jsonl",
+            "--qtable-out", "bj.qtable.json", cwd=tmp_path)
+    head = header(tmp_path / "bj.jsonl")
+    assert head["actions"] == ["stick", "hit"]
+    rows = [json.loads(line) for line in (tmp_path / "bj.jsonl").read_text().splitlines()[1:]]
+    assert all(len(row["state"]) == 3 and all(type(v) is int for v in row["state"]) for row in rows)
+    assert {row.get("event") for row in rows} == {None, "win"}
+    assert all(row["done"] and row["reward"] > 0 for row in rows if row.get("event") == "win")
+    autocop("mine", "bj.jsonl", "-o", "gen/options.yaml", cwd=tmp_path)
+    learned = autocop("learn", "gen/options.yaml", "--episodes", "2000", "--start-from", "bj.qtable.json",
+                      "--gate-rollouts", "4", "-o", "gen/adaptations.yaml", cwd=tmp_path)
+    assert "unchecked" not in learned.stdout and learned.stderr == ""
+    adaptations = yaml.safe_load((tmp_path / "gen/adaptations.yaml").read_text())["adaptations"]
+    assert adaptations and all(a["context"].count("_") == 3 for a in adaptations)  # Context_SUM_CARD_ACE
+    assert all(a["path"][0] == a["state"] for a in adaptations)
+    autocop("generate", "gen/adaptations.yaml", "--lang", "py", cwd=tmp_path)
+    autocop("evaluate", "--adaptations", "gen", "--seeds", "2", "--episodes", "200", "--json", "e.json", cwd=tmp_path)
+    document = json.loads((tmp_path / "e.json").read_text())
+    assert document["sim"]["sim"] == "gymnasium:Blackjack-v1" and "success_rate" in document["arms"]["autocop"]
+
+
+VECTOR_ENVIRONMENT = """
+import gymnasium
+import numpy
+from gymnasium.spaces import Discrete, MultiDiscrete
+
+
+class Grid(gymnasium.Env):
+    \"\"\"A 3 x 4 grid, the position observed as a vector (MultiDiscrete([3, 4])); the goal is (2, 3).\"\"\"
+
+    observation_space = MultiDiscrete([3, 4])
+    action_space = Discrete(2)  # 0: down, 1: right
+
+    def reset(self, seed=None, options=None):
+        super().reset(seed=seed)
+        self.position = numpy.array([0, 0], dtype=numpy.int64)
+        return self.position.copy(), {}
+
+    def step(self, action):
+        axis = 0 if action == 0 else 1
+        self.position[axis] = min(self.position[axis] + 1, (2, 3)[axis])
+        done = bool((self.position == (2, 3)).all())
+        return self.position.copy(), (1.0 if done else -0.1), done, False, {}
+
+
+gymnasium.register("AutocopGrid-v0", entry_point=Grid, max_episode_steps=50)
+"""
+
+
+def test_blackjack_starts_in_every_state_a_deal_shows_with_a_hand_of_that_sum_and_ace():
+    from gymnasium.envs.toy_text.blackjack import sum_hand, usable_ace
+
+    from autocop_cli import sims
+
+    env = sims.make("gymnasium:Blackjack-v1")
+    started = 0
+    for state in [(total, shown, ace) for total in range(0, 24) for shown in range(0, 12) for ace in (0, 1)]:
+        try:
+            assert env.reset(seed=started, state=state)[0] == state
+        except AutocopError as error:
+            assert str(error) == f"gymnasium:Blackjack-v1: cannot start in state {state!r}"
+            continue
+        inner = env._env.unwrapped
+        assert (sum_hand(inner.player), inner.dealer[0], usable_ace(inner.player)) == state
+        started += 1
+    assert started == 18 * 10 + 10 * 10  # sums 4..21 without a usable ace, 12..21 with one; cards 1..10
+
+
+def test_an_environment_observed_as_a_vector_has_states_of_its_values(tmp_path):
+    """A one-dimensional MultiDiscrete observation (a NumPy array) is a state of its values, its
+    variables named observation_0, observation_1 (a goal rule can read them); it was refused."""
+    from autocop_cli import sims
+
+    (tmp_path / "grid_env.py").write_text(VECTOR_ENVIRONMENT)
+    sys.path.insert(0, str(tmp_path))
+    try:
+        import grid_env  # noqa: F401  (registers AutocopGrid-v0)
+
+        env = sims.make("gymnasium:AutocopGrid-v0", goals={"arrived": "next.observation_0 == 2 and next.observation_1 == 3"})
+        assert env.state_names == ("observation_0", "observation_1") and env.reset(seed=0)[0] == (0, 0)
+        ticks = [env.step(action) for action in (1, 1, 0, 1, 0)]
+        assert [state for state, *_ in ticks] == [(0, 1), (0, 2), (1, 2), (1, 3), (2, 3)]
+        assert all(type(v) is int for state, *_ in ticks for v in state)
+        assert ticks[-1][2] and ticks[-1][4] == {"goal_event": "arrived"} and not any(t[4] for t in ticks[:-1])
+    finally:
+        sys.path.remove(str(tmp_path))
+        sys.modules.pop("grid_env", None)
+
+
 def test_flags_override_the_file_which_overrides_the_catalog_and_learn_keeps_the_traces(tmp_path):
     (tmp_path / "hp.yaml").write_text(textwrap.dedent("""\
         warehouse:
@@ -102,7 +196,7 @@ def test_a_bad_hyperparams_file_is_one_error_with_its_line(tmp_path, text, messa
 
 def test_the_bundled_catalog_is_package_data_with_every_environment_of_the_issue():
     for spec in ("driving", "warehouse", "gymnasium:Taxi-v4", "gymnasium:FrozenLake-v1",
-                 "gymnasium:FrozenLake8x8-v1", "gymnasium:CliffWalking-v1"):
+                 "gymnasium:FrozenLake8x8-v1", "gymnasium:CliffWalking-v1", "gymnasium:Blackjack-v1"):
         entry = catalog.entry(spec)
         assert set(entry.hyperparams) == set(catalog.HYPERPARAMS) and set(entry.budget) == set(catalog.COMMANDS), spec
     assert catalog.entry("driving").hyperparams == {"alpha": 0.1, "gamma": 0.6, "epsilon": 0.2, "epsilon_exploit": 0.001}

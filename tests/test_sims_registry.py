@@ -134,7 +134,8 @@ def test_gymnasium_episodes_are_capped_by_max_ticks():
 @pytest.mark.parametrize(
     "spec, message",
     [
-        ("gymnasium:CartPole-v1", "expected a Discrete observation space, got Box"),
+        ("gymnasium:CartPole-v1", r"expected a Discrete observation space \(or a Tuple of Discrete spaces, or a "
+                                  r"one-dimensional MultiDiscrete\), got Box"),
         ("gymnasium:NoSuchEnv-v0", "'gymnasium:NoSuchEnv-v0': expected an id in Gymnasium's registry"),
     ],
 )

@@ -68,3 +68,16 @@ gymnasium:CliffWalking-v1:
   state: {names: [row, col], radices: [4, 12]}
   goals:
     goal: terminated
+
+gymnasium:Blackjack-v1:
+  hyperparams: {alpha: 0.05, gamma: 1.0, epsilon: 0.1, epsilon_exploit: 0.001}
+  # the cards are drawn at random: only an option's own runs say what it earns
+  learning: {match_options: false, option_init: zero}
+  budget:
+    record: {episodes: 100000}
+    learn: {episodes: 50000}
+    evaluate: {episodes: 2000}
+  actions: [stick, hit]
+  state: {names: [player_sum, dealer_card, usable_ace], radices: [32, 11, 2]}
+  goals:
+    win: terminated and reward > 0

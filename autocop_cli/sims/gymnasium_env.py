@@ -1,5 +1,9 @@
 """Gymnasium environments with discrete observation and action spaces (``gymnasium:ID``).
 
+The action space is a ``Discrete`` one; the observation space a ``Discrete`` one, a ``Tuple``
+of ``Discrete`` spaces (Blackjack's ``(player_sum, dealer_card, usable_ace)``) or a
+one-dimensional ``MultiDiscrete`` one: a state is the observation's values as integers.
+
 ## Names
 
 Action names and state variables come from the catalog (``sims/catalog.yaml``) where it knows
@@ -7,7 +11,8 @@ the environment: Taxi's actions are ``south, north, east, west, pickup, dropoff`
 observation decodes into ``(row, col, passenger, destination)``; FrozenLake's are ``left, down,
 right, up`` and ``(row, col)``; CliffWalking's ``up, right, down, left`` and ``(row, col)``.
 Otherwise action names come from the environment (``get_action_meanings()``) or are
-``a0, a1, ...``, and an integer observation is the 1-tuple state ``(obs,)``.
+``a0, a1, ...``, an integer observation is the 1-tuple state ``(obs,)`` and a tuple or a vector
+of them the state of their values, ``(observation_0, observation_1, ...)``.
 
 ## Goals
 
@@ -26,7 +31,10 @@ episodes terminate.
 Episodes end at the environment's own time limit, or after ``max_ticks`` ticks (default: the
 registered ``max_episode_steps``, else 1000), so that recording always makes progress. The
 toy-text environments can start in a given state (``reset(state=...)``, decoded like the states
-they report).
+they report): those with an integer observation by setting it, Blackjack by dealing the player
+a hand of that sum and usable ace (the deck is infinite: the game's future depends on nothing
+else) and showing that dealer's card, the hidden one dealt by the reset. Another environment
+whose observation is a tuple or a vector cannot (there is no general way to set it).
 
 ## Steps
 
@@ -63,7 +71,7 @@ class GymnasiumEnv:
     def __init__(self, env_id: str, params: Mapping[str, Any] | None = None) -> None:
         try:
             import gymnasium
-            from gymnasium.spaces import Discrete
+            from gymnasium.spaces import Discrete, MultiDiscrete, Tuple
         except ImportError:
             raise AutocopError(
                 f"gymnasium:{env_id} needs gymnasium, which is not installed: pip install 'autocop[gym]'"
@@ -82,11 +90,21 @@ class GymnasiumEnv:
             raise AutocopError(f"gymnasium:{env_id}: {exc}") from None
         except TypeError as exc:
             raise AutocopError(f"gymnasium:{env_id}: bad parameter: {exc}") from None
-        for name, space in (("observation", env.observation_space), ("action", env.action_space)):
-            if not isinstance(space, Discrete):
+        observation = env.observation_space
+        # the sizes of the values of an observation that is a tuple or a vector of integers (None: an integer)
+        self._sizes = (tuple(int(space.n) for space in observation.spaces)
+                       if isinstance(observation, Tuple) and observation.spaces
+                       and all(isinstance(space, Discrete) for space in observation.spaces)
+                       else tuple(int(n) for n in observation.nvec)
+                       if isinstance(observation, MultiDiscrete) and len(observation.shape) == 1 else None)
+        self._vector = isinstance(observation, MultiDiscrete)  # a NumPy array: made a tuple as it arrives
+        for name, space, ok in (("observation", observation, isinstance(observation, Discrete) or self._sizes),
+                                ("action", env.action_space, isinstance(env.action_space, Discrete))):
+            if not ok:
                 env.close()
+                also = " (or a Tuple of Discrete spaces, or a one-dimensional MultiDiscrete)" if name == "observation" else ""
                 raise AutocopError(
-                    f"gymnasium:{env_id}: expected a Discrete {name} space, got {type(space).__name__}: "
+                    f"gymnasium:{env_id}: expected a Discrete {name} space{also}, got {type(space).__name__}: "
                     "autocop learns tabular policies over discrete states and actions"
                 )
         if max_ticks is None:
@@ -97,8 +115,8 @@ class GymnasiumEnv:
         self._params = dict(kwargs, max_ticks=max_ticks, goals=dict(goals))
         self._max_ticks = max_ticks
         self._offset = int(env.action_space.start)
-        self._observations = int(env.observation_space.n)
-        self._first_observation = int(env.observation_space.start)
+        self._observations = int(observation.n) if self._sizes is None else math.prod(self._sizes)
+        self._first_observation = int(observation.start) if self._sizes is None else None
         n = int(env.action_space.n)
         meanings = getattr(env.unwrapped, "get_action_meanings", None)
         names = list(known.actions or ()) or ([str(m) for m in meanings()] if callable(meanings) else [])
@@ -135,7 +153,15 @@ class GymnasiumEnv:
         self._rules = self._goal_rules(self._params["goals"])
 
     def _layout(self, known: catalog.Entry) -> tuple[tuple[str, ...], tuple[int, ...] | None]:
-        """The state variables and the radices an observation decodes with (None: ``(obs,)``)."""
+        """The state variables and the radices an observation decodes with (None: ``(obs,)``, or
+        the values of a tuple or a vector)."""
+        if self._sizes is not None:
+            if known.radices is None:
+                return tuple(f"observation_{i}" for i in range(len(self._sizes))), None
+            if known.radices != self._sizes:
+                raise AutocopError(f"{self.spec}: its observations are values of sizes {list(self._sizes)}, but the "
+                                   f"catalog names ({', '.join(known.state_names or ())}) of sizes {list(known.radices)}")
+            return tuple(known.state_names or ()), None
         if known.radices is None:
             return ("observation",), None
         if math.prod(known.radices) != self._observations or self._first_observation != 0:
@@ -152,12 +178,12 @@ class GymnasiumEnv:
         else:
             self._ticks += self._episode_ticks
         obs, _ = self._reset(seed=seed)
+        if self._vector:
+            obs = tuple(obs.tolist())
         if state is not None:
-            inner = self._env.unwrapped
-            encoded = self._encode(state)
-            if not hasattr(inner, "s") or encoded is None:
+            obs = self._start(state)
+            if obs is None:
                 raise AutocopError(f"{self.spec}: cannot start in state {state!r}")
-            inner.s = obs = encoded
         self._episode_ticks = 0
         self._obs_now = obs
         return self._state(obs), NO_INFO
@@ -172,6 +198,8 @@ class GymnasiumEnv:
         except Exception:
             action_index(self.actions, action)  # an index out of range is one error line, not the env's KeyError
             raise
+        if self._vector:  # (a NumPy array: unhashable)
+            obs = tuple(obs.tolist())
         key = (self._obs_now, action, reward, obs, terminated)
         try:  # (a subscript costs less than a call of get: most ticks repeat a transition)
             next_state, reward, terminated, info = self._outcomes[key]
@@ -229,6 +257,9 @@ class GymnasiumEnv:
     def _state(self, obs: Any) -> State:
         state = self._states.get(obs)
         if state is None:
+            if self._sizes is not None:
+                state = self._states[obs] = tuple(int(value) for value in obs)
+                return state
             value = int(obs)
             if self._radices is None:
                 state = (value,)
@@ -241,8 +272,22 @@ class GymnasiumEnv:
             state = self._states[obs] = state
         return state
 
+    def _start(self, state: State) -> Any:
+        """Put the environment, just reset, in ``state``: its observation there, or None when it
+        cannot be put there."""
+        inner = self._env.unwrapped
+        if type(inner).__module__ == "gymnasium.envs.toy_text.blackjack":
+            return _deal_blackjack(inner, state)
+        encoded = self._encode(state)
+        if encoded is None or not hasattr(inner, "s"):
+            return None
+        inner.s = encoded
+        return encoded
+
     def _encode(self, state: State) -> int | None:
-        """The observation of a state this environment reports, or None."""
+        """The integer observation of a state this environment reports, or None."""
+        if self._sizes is not None:  # (a tuple or a vector: no general way to set it)
+            return None
         if self._radices is None:
             ok = len(state) == 1 and self._env.observation_space.contains(state[0])
             return int(state[0]) if ok else None
@@ -289,6 +334,25 @@ class GymnasiumEnv:
     def _zero_metrics(self) -> None:
         self._episodes = self._terminated = self._ticks = self._events = self._successes = 0
         self._reward = 0.0
+
+
+def _deal_blackjack(inner: Any, state: State) -> tuple[int, int, int] | None:
+    """Gymnasium's Blackjack, just reset, in ``state`` = (player_sum, dealer_card, usable_ace):
+    the player holds a hand of that sum and usable ace, the dealer shows that card and keeps the
+    hidden one the reset dealt; None for a state no deal shows (a sum past 21, say)."""
+    if len(state) != 3 or not all(type(value) is int for value in state):
+        return None
+    total, shown, ace = state
+    if not 1 <= shown <= 10 or ace not in (0, 1) or not (12 if ace else 4) <= total <= 21:
+        return None
+    if ace:  # an ace counted as 11, and the rest
+        hand = [1, total - 11] if total > 12 else [1, 1]
+    elif total == 21:  # no usable ace: an ace counted as 1
+        hand = [10, 10, 1]
+    else:
+        hand = [min(10, total - 2), total - min(10, total - 2)]
+    inner.player, inner.dealer = hand, [shown, inner.dealer[1]]
+    return (total, shown, ace)
 
 
 def _standard_wrappers(env: Any) -> tuple[float, bool]:
