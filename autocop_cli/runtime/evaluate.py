@@ -44,13 +44,13 @@ from autocop_cli.runtime.control import (
     atomic_policy,
     cap_note,
     check_generated_for,
-    tell_class_changed,
     check_states,
     control,
     episode_cap,
     find_qtable,
     make_system,
     module_folder,
+    tell_class_changed,
 )
 from autocop_cli.runtime.loader import AdaptationRuntime
 from autocop_cli.sims import catalog, class_file, tell_seed_problem

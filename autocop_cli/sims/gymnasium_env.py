@@ -71,7 +71,7 @@ class GymnasiumEnv:
     def __init__(self, env_id: str, params: Mapping[str, Any] | None = None) -> None:
         try:
             import gymnasium
-            from gymnasium.spaces import Discrete, MultiDiscrete, Tuple
+            from gymnasium.spaces import Discrete, MultiDiscrete
         except ImportError:
             raise AutocopError(
                 f"gymnasium:{env_id} needs gymnasium, which is not installed: pip install 'autocop[gym]'"
@@ -91,12 +91,7 @@ class GymnasiumEnv:
         except TypeError as exc:
             raise AutocopError(f"gymnasium:{env_id}: bad parameter: {exc}") from None
         observation = env.observation_space
-        # the sizes of the values of an observation that is a tuple or a vector of integers (None: an integer)
-        self._sizes = (tuple(int(space.n) for space in observation.spaces)
-                       if isinstance(observation, Tuple) and observation.spaces
-                       and all(isinstance(space, Discrete) for space in observation.spaces)
-                       else tuple(int(n) for n in observation.nvec)
-                       if isinstance(observation, MultiDiscrete) and len(observation.shape) == 1 else None)
+        self._sizes = _value_sizes(observation)
         self._vector = isinstance(observation, MultiDiscrete)  # a NumPy array: made a tuple as it arrives
         for name, space, ok in (("observation", observation, isinstance(observation, Discrete) or self._sizes),
                                 ("action", env.action_space, isinstance(env.action_space, Discrete))):
@@ -334,6 +329,18 @@ class GymnasiumEnv:
     def _zero_metrics(self) -> None:
         self._episodes = self._terminated = self._ticks = self._events = self._successes = 0
         self._reward = 0.0
+
+
+def _value_sizes(space: Any) -> tuple[int, ...] | None:
+    """The sizes of the values of an observation that is a tuple (a ``Tuple`` of ``Discrete``
+    spaces) or a vector (a one-dimensional ``MultiDiscrete``) of integers; None otherwise."""
+    from gymnasium.spaces import Discrete, MultiDiscrete, Tuple
+
+    if isinstance(space, Tuple) and space.spaces and all(isinstance(s, Discrete) for s in space.spaces):
+        return tuple(int(s.n) for s in space.spaces)
+    if isinstance(space, MultiDiscrete) and len(space.shape) == 1:
+        return tuple(int(n) for n in space.nvec)
+    return None
 
 
 def _deal_blackjack(inner: Any, state: State) -> tuple[int, int, int] | None:
