@@ -150,10 +150,9 @@ def missing_paths(source: Source) -> None:
     for i, adaptation in enumerate(source.document.adaptations):
         if not adaptation.path:
             raise source.error(
-                "a path (the state expected before each step, written by autocop learn), "
-                "or generate with --no-interrupt",
+                f"a path for {adaptation.context} (the state expected before each step, which autocop learn "
+                "writes when the simulator can start in the adaptation's state), or generate with --no-interrupt",
                 ("adaptations", i),
-                adaptation.context,
             )
 
 
