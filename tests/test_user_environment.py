@@ -592,56 +592,64 @@ def test_an_internal_error_while_a_named_class_runs_points_at_the_protocol(tmp_p
     assert not (tmp_path / "t.jsonl").exists()
 
 
+@pytest.fixture
+def slips_folder(tmp_path, monkeypatch):
+    """The current folder, holding SLIPS as slips.py; its classes are forgotten afterwards."""
+    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", [str(tmp_path), *sys.path])
+    yield tmp_path
+    for spec in [spec for spec in sims.IMPORTED if spec.startswith("slips:")]:
+        sims.IMPORTED.pop(spec)
+    sys.modules.pop("slips", None)
+
+
+def adaptations_of(capsys, spec: str) -> None:
+    """record, mine, learn (η = 1) and generate (open-loop: these classes ignore the state
+    `reset` is given) in the current folder: the trace and options there, the adaptations in a/."""
+    for command in (("record", "--episodes", "60", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
+                    ("mine", "t.jsonl", "-o", "options.yaml"),
+                    ("learn", "options.yaml", "--start-from", "atomic.json", "-o", "a/adaptations.yaml",
+                     "--decision-cost", "1"),
+                    ("generate", "a/adaptations.yaml", "--lang", "py", "--no-interrupt")):
+        status, err = autocop(capsys, *command, "--sim", spec)
+        assert status == 0, err
+
+
 @pytest.mark.parametrize("reward", ["nan", "inf", "-inf"])
 def test_a_reward_that_is_not_a_finite_number_is_one_line_in_every_command_that_runs_the_class(
-    tmp_path, monkeypatch, capsys, reward
+    slips_folder, monkeypatch, capsys, reward
 ):
     """Only the first step's reward is checked when a class is made. A NaN later on was an
     internal error in `learn` (the learner's maximum broken: "IndexError: list assignment index
     out of range ... check that it follows the environment protocol"), a "return nan" that `run`
     printed and exited 0 on, and in `online` a generated adaptation withdrawn as broken while the
     loop went on. Each command that runs the class now stops at the tick, one line saying where."""
-    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
-    monkeypatch.chdir(tmp_path)
-    monkeypatch.setattr(sys, "path", [str(tmp_path), *sys.path])
     spec = "slips:LateReward"
-    try:
-        for command in (("record", "--episodes", "60", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
-                        ("mine", "t.jsonl", "-o", "options.yaml"),
-                        ("learn", "options.yaml", "--start-from", "atomic.json", "-o", "a/adaptations.yaml",
-                         "--decision-cost", "1"),
-                        ("generate", "a/adaptations.yaml", "--lang", "py", "--no-interrupt")):
-            status, err = autocop(capsys, *command, "--sim", spec)
-            assert status == 0, err
-        assert len(list((tmp_path / "a" / "py").glob("context_*.py"))) >= 2  # an option runs from [0]
-        monkeypatch.setattr(sys.modules["slips"], "BAD_REWARD", float(reward))
-        for command, late, run, where, *args in (
-            ("learn", 0, "", "tick 0 of learning", "options.yaml", "-o", "b/adaptations.yaml"),
-            ("run", 0, "", "tick 0 of the run", "--adaptations", "a", "--decisions", "50"),  # in the option of [0]
-            ("evaluate", 0, "seed 1, atomic arm: ", "tick 0 of the run", "--adaptations", "a", "--seeds", "2",
-             "--json", "e.json"),
-            ("online", 3000, "", r"tick \d+", "--ticks", "6000", "-o", "on"),  # adaptations run by then
-        ):
-            monkeypatch.setattr(sys.modules["slips"], "BAD_FROM", late)
-            status, err = autocop(capsys, command, *args, "--sim", spec)
-            assert status == 1 and re.fullmatch(
-                rf"error: {run}simulator '{spec}', {where} \(action '(left|right)' in state \[-?\d+\]\): "
-                rf"reward {float(reward)!r}: expected a finite number\n", err), (command, err)
-        assert not (tmp_path / "b").exists() and not (tmp_path / "e.json").exists()
-    finally:
-        sims.IMPORTED.pop(spec, None)
-        sys.modules.pop("slips", None)
+    adaptations_of(capsys, spec)
+    assert len(list((slips_folder / "a" / "py").glob("context_*.py"))) >= 2  # an option runs from [0]
+    monkeypatch.setattr(sys.modules["slips"], "BAD_REWARD", float(reward))
+    for command, late, run, where, *args in (
+        ("learn", 0, "", "tick 0 of learning", "options.yaml", "-o", "b/adaptations.yaml"),
+        ("run", 0, "", "tick 0 of the run", "--adaptations", "a", "--decisions", "50"),  # in the option of [0]
+        ("evaluate", 0, "seed 1, atomic arm: ", "tick 0 of the run", "--adaptations", "a", "--seeds", "2",
+         "--json", "e.json"),
+        ("online", 3000, "", r"tick \d+", "--ticks", "6000", "-o", "on"),  # adaptations run by then
+    ):
+        monkeypatch.setattr(sys.modules["slips"], "BAD_FROM", late)
+        status, err = autocop(capsys, command, *args, "--sim", spec)
+        assert status == 1 and re.fullmatch(
+            rf"error: {run}simulator '{spec}', {where} \(action '(left|right)' in state \[-?\d+\]\): "
+            rf"reward {float(reward)!r}: expected a finite number\n", err), (command, err)
+    assert not (slips_folder / "b").exists() and not (slips_folder / "e.json").exists()
 
 
 def test_a_class_file_changed_since_the_files_were_made_with_it_is_said_by_learn_run_and_evaluate(
-    tmp_path, monkeypatch, capsys
+    slips_folder, capsys
 ):
     """The provenance of each file lists the class's file with its sha256, yet nothing read it:
     adaptations learned on the class as it was ran on a changed one without a word. Each command
     that runs the class says which file was made with another version of it, and goes on."""
-    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
-    monkeypatch.chdir(tmp_path)
-    monkeypatch.setattr(sys, "path", [str(tmp_path), *sys.path])
     spec = "slips:Corridor"
     steps = (("record", "--episodes", "40", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
              ("mine", "t.jsonl", "-o", "options.yaml"),
@@ -655,27 +663,23 @@ def test_a_class_file_changed_since_the_files_were_made_with_it_is_said_by_learn
         assert status == 0, err
         return [line for line in err.splitlines() if "changed since" in line]
 
-    try:
-        for command in steps:
-            assert said(command) == [], command  # the same class throughout: nothing to say
-        with open(tmp_path / "slips.py", "a") as module:
-            module.write("# edited\n")
-        changed = f"warning: {tmp_path / 'slips.py'}: changed since "
-        assert said(("learn", "options.yaml", "--start-from", "atomic.json", "-o", "b/adaptations.yaml")) == [
-            changed + "the options were mined with it (their provenance records another sha256): they come from the "
-            "class as it was; mine again if it behaves otherwise now",
-            changed + "atomic.json was written with it (its provenance records another sha256): its values come "
-            "from the class as it was",
-        ]
-        for command in steps[4:]:
-            assert said(command) == [
-                changed + f"{Path('a') / 'qtable.json'} was written with it (its provenance records another "
-                "sha256): the atomic policy, and the adaptations learned with it, come from the class as it was; "
-                "learn again if it behaves otherwise now"
-            ], command
-    finally:
-        sims.IMPORTED.pop(spec, None)
-        sys.modules.pop("slips", None)
+    for command in steps:
+        assert said(command) == [], command  # the same class throughout: nothing to say
+    with open(slips_folder / "slips.py", "a") as module:
+        module.write("# edited\n")
+    changed = f"warning: {slips_folder / 'slips.py'}: changed since "
+    assert said(("learn", "options.yaml", "--start-from", "atomic.json", "-o", "b/adaptations.yaml")) == [
+        changed + "the options were mined with it (their provenance records another sha256): they come from the "
+        "class as it was; mine again if it behaves otherwise now",
+        changed + "atomic.json was written with it (its provenance records another sha256): its values come "
+        "from the class as it was",
+    ]
+    for command in steps[4:]:
+        assert said(command) == [
+            changed + f"{Path('a') / 'qtable.json'} was written with it (its provenance records another "
+            "sha256): the atomic policy, and the adaptations learned with it, come from the class as it was; "
+            "learn again if it behaves otherwise now"
+        ], command
 
 
 @pytest.mark.parametrize("trace", ["t.jsonl", "t.csv"])
@@ -696,45 +700,32 @@ def test_an_info_mapping_the_class_hands_back_changed_every_step_gives_each_row_
 
 
 def test_an_exception_of_the_simulators_step_inside_an_option_ends_the_run_and_does_not_withdraw_the_adaptation(
-    tmp_path, monkeypatch, capsys
+    slips_folder, monkeypatch, capsys
 ):
     """Raised on an atomic action's tick, an exception of the user's `step` ends `run` with one
     line saying where; raised on a tick of an option, it withdrew the adaptation as broken
     ("withdrawn context_0.py (ValueError: sensor offline)") and the run went on without it,
     the adaptation of every episode's first state here: `evaluate` then compared an arm that had
     lost it. The option did nothing wrong; the run ends the same way in both cases."""
-    (tmp_path / "slips.py").write_text(textwrap.dedent(SLIPS))
-    monkeypatch.chdir(tmp_path)
-    monkeypatch.setattr(sys, "path", [str(tmp_path), *sys.path])
     spec = "slips:FailsLate"
-    try:
-        for command in (("record", "--episodes", "60", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
-                        ("mine", "t.jsonl", "-o", "options.yaml"),
-                        ("learn", "options.yaml", "--start-from", "atomic.json", "-o", "a/adaptations.yaml",
-                         "--decision-cost", "1"),
-                        ("generate", "a/adaptations.yaml", "--lang", "py", "--no-interrupt")):
-            status, err = autocop(capsys, *command, "--sim", spec)
-            assert status == 0, err
-        lines = textwrap.dedent(SLIPS).splitlines()
-        start = lines.index("class FailsLate(Corridor):")
-        line = next(n for n, text in enumerate(lines[start:], start + 1) if "sensor offline" in text)
-        expected = (f"error: ValueError: sensor offline (raised at {tmp_path / 'slips.py'}:{line} in step); "
-                    "run again with --debug for the traceback\n")
-        # every episode starts in [0], whose option goes right to the goal: past the start-up
-        # checks, every tick of `run` is an option's
-        module = sys.modules["slips"]
-        monkeypatch.setattr(module, "FAIL_AT", 150)
-        for command in (("run", "--adaptations", "a", "--decisions", "200"),
-                        ("evaluate", "--adaptations", "a", "--seeds", "2", "--json", "e.json")):
-            module.IN_OPTION.clear()
-            status, err = autocop(capsys, *command, "--sim", spec)
-            assert (status, err) == (1, expected), command
-            if command[0] == "run":  # (evaluate's runs are in processes of their own)
-                assert module.IN_OPTION[-1] == 150  # the case: raised under an option
-        assert not (tmp_path / "e.json").exists()
-    finally:
-        sims.IMPORTED.pop(spec, None)
-        sys.modules.pop("slips", None)
+    adaptations_of(capsys, spec)
+    lines = textwrap.dedent(SLIPS).splitlines()
+    start = lines.index("class FailsLate(Corridor):")
+    line = next(n for n, text in enumerate(lines[start:], start + 1) if "sensor offline" in text)
+    expected = (f"error: ValueError: sensor offline (raised at {slips_folder / 'slips.py'}:{line} in step); "
+                "run again with --debug for the traceback\n")
+    # every episode starts in [0], whose option goes right to the goal: past the start-up
+    # checks, every tick of `run` is an option's
+    module = sys.modules["slips"]
+    monkeypatch.setattr(module, "FAIL_AT", 150)
+    for command in (("run", "--adaptations", "a", "--decisions", "200"),
+                    ("evaluate", "--adaptations", "a", "--seeds", "2", "--json", "e.json")):
+        module.IN_OPTION.clear()
+        status, err = autocop(capsys, *command, "--sim", spec)
+        assert (status, err) == (1, expected), command
+        if command[0] == "run":  # (evaluate's runs are in processes of their own)
+            assert module.IN_OPTION[-1] == 150  # the case: raised under an option
+    assert not (slips_folder / "e.json").exists()
 
 
 FAILING_THERMOSTAT = """
