@@ -1672,6 +1672,9 @@ def selection_document(result: LearnResult, params: LearnParams) -> dict[str, An
     return document
 
 
+UNCHECKED_SHOWN = 3  # unchecked adaptations learn's summary names one by one
+
+
 def summary(result: LearnResult, sim: str) -> str:
     """What ``autocop learn`` prints: the run's figures and the table of winners, in the
     paper's view (state, action sequence, executions) with the values and the paper's choice."""
@@ -1689,7 +1692,12 @@ def summary(result: LearnResult, sim: str) -> str:
         + (f"; gate: {params.gate_rollouts} rollouts, {len(result.rejected)} rejected" if params.gate_rollouts else "; no gate")
         + ")",
     ]
-    lines += [c.line() for c in result.checks if c.verdict != "kept"]
+    lines += [c.line() for c in result.rejected]
+    unchecked = [c for c in result.checks if c.verdict == "unchecked"]
+    lines += [c.line() for c in unchecked[:UNCHECKED_SHOWN]]
+    if len(unchecked) > UNCHECKED_SHOWN:  # (a simulator that cannot start in a state: one line each would bury the rest)
+        lines.append(f"... and {len(unchecked) - UNCHECKED_SHOWN} more unchecked, kept (adaptations.yaml lists each "
+                     "under 'unchecked')")
     if not with_options:
         lines.append("no adaptations: the options file holds no option to choose (autocop mine found none)")
     elif not result.adaptations:

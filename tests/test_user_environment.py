@@ -39,8 +39,8 @@ def user_folder(tmp_path, monkeypatch):
     sys.modules.pop("thermo", None)
 
 
-def autocop(capsys, *args: str) -> tuple[int, str]:
-    """The CLI's main() in this process: exit status and stderr."""
+def autocop(capsys, *args: str, stream: str = "err") -> tuple[int, str]:
+    """The CLI's main() in this process: exit status and stderr (``stream="out"``: stdout)."""
     argv, sys.argv = sys.argv, ["autocop", *args]
     try:
         main()
@@ -49,7 +49,7 @@ def autocop(capsys, *args: str) -> tuple[int, str]:
         status = stop.code if isinstance(stop.code, int) else 1
     finally:
         sys.argv = argv
-    return status, capsys.readouterr().err
+    return status, getattr(capsys.readouterr(), stream)
 
 
 def test_the_docs_commands_run_on_the_docs_example_class(user_folder, capsys):
@@ -614,6 +614,19 @@ def adaptations_of(capsys, spec: str) -> None:
                     ("generate", "a/adaptations.yaml", "--lang", "py", "--no-interrupt")):
         status, err = autocop(capsys, *command, "--sim", spec)
         assert status == 0, err
+
+
+def test_learn_names_three_unchecked_adaptations_and_counts_the_rest(slips_folder, capsys):
+    """A class that starts nowhere but at its start has every other adaptation unchecked, and
+    learn printed a line for each (45 lines on Blackjack before it could start in a state)."""
+    adaptations_of(capsys, "slips:Corridor")
+    unchecked = json.loads((slips_folder / "a" / "adaptations.yaml").read_text())["unchecked"]
+    assert len(unchecked) == 4
+    status, out = autocop(capsys, "learn", "options.yaml", "--start-from", "atomic.json", "-o", "b/adaptations.yaml",
+                          "--decision-cost", "1", "--sim", "slips:Corridor", stream="out")
+    lines = [line for line in out.splitlines() if "unchecked" in line]
+    assert status == 0 and [line.split(":")[0] for line in lines[:3]] == [f"unchecked {c}" for c in unchecked[:3]]
+    assert lines[3:] == ["... and 1 more unchecked, kept (adaptations.yaml lists each under 'unchecked')"]
 
 
 @pytest.mark.parametrize("reward", ["nan", "inf", "-inf"])
