@@ -100,14 +100,14 @@ from typing import Any, Literal
 import msgspec
 
 from autocop_cli.agent import LONG_EPISODE, QParams, QTable, ValueRow, agent_stream, check_seed, load_qtable, save_qtable, selection_margin, state_sort_key
-from autocop_cli.errors import AutocopError, InputError, warn
+from autocop_cli.errors import AutocopError, InputError, short, warn
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import (
     STDIN, Document, FileHead, atomic_write_text, check_generation_of, dump_json, line_of, load_document,
     load_plain, machine_layout, provenance, read_config, read_piped_document, recorded_max_ticks, sha256_file,
 )
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
-from autocop_cli.naming import context_name, context_or_none, is_context_name, text_problem, unnamed_warning
+from autocop_cli.naming import MAX_NAME_LENGTH, context_name, context_or_none, is_context_name, text_problem, unnamed_warning
 from autocop_cli.states import check_file_kinds, check_states_like, width_text
 from autocop_cli.sims import catalog, class_changed_since, class_file, environment, make, tell_seed_problem
 from autocop_cli.sims.base import BadReward, bad_reward
@@ -1169,7 +1169,7 @@ def start_in(env: Any, seed: int | None, state: State) -> State:
     ``generate`` then refuses) and every gate rollout another state's returns."""
     start = env.reset(seed=seed, state=state)[0]
     if start != state:
-        raise StartedElsewhere(f"reset(state={list(state)}) started in {list(start)}")
+        raise StartedElsewhere(f"reset(state={short(list(state))}) started in {short(list(start))}")
     return start
 
 
@@ -1346,7 +1346,7 @@ def check_adaptation(
             raise
         except (AutocopError, TypeError, ValueError, NotImplementedError) as exc:
             detail = str(exc) if isinstance(exc, AutocopError) else f"{type(exc).__name__}: {exc}"
-            return GateCheck(adaptation, "unchecked", reason=f"the simulator cannot start in state {list(state)} ({detail})", ticks=ticks)
+            return GateCheck(adaptation, "unchecked", reason=f"the simulator cannot start in state {short(list(state))} ({detail})", ticks=ticks)
         difference = summarize([a - b for a, b in zip(with_option, without)])
         noise = 1e-9 * max(1.0, abs(difference.mean))
         if difference.high < -noise or difference.mean >= -noise or target >= GATE_MORE_ROLLOUTS * rollouts:
@@ -1704,7 +1704,8 @@ def summary(result: LearnResult, sim: str) -> str:
         unnamed = sum(context_or_none(state) is None for state in result.qtable.options)
         if unnamed == with_options:
             lines.append("no adaptations: no context can be named after a state with options (a state's values must "
-                         "be integers, booleans or strings of ASCII letters and digits)")
+                         "be integers, booleans or strings of ASCII letters and digits, and the name at most "
+                         f"{MAX_NAME_LENGTH} characters)")
         else:
             named = with_options - unnamed
             lines.append(f"no adaptations: no option is worth more than the best atomic action at decision cost "

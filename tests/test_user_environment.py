@@ -381,6 +381,15 @@ class SharedInfo(Corridor):  # one info mapping, handed back changed at every st
         return state, reward, terminated, truncated, self.info
 
 
+class WideState(Corridor):  # 81 values a state: no context name can be that long
+    def reset(self, seed=None, state=None):
+        return (super().reset()[0][0], *range(100, 180)), {}
+
+    def step(self, action):
+        state, reward, terminated, truncated, info = super().step(action)
+        return (state[0], *range(100, 180)), reward, terminated, truncated, info
+
+
 FAIL_AT = None  # a test sets it: FailsLate's step raises at its FAIL_AT-th call
 IN_OPTION = []  # the calls of FailsLate's step made by a generated option()
 
@@ -614,6 +623,21 @@ def adaptations_of(capsys, spec: str) -> None:
                     ("generate", "a/adaptations.yaml", "--lang", "py", "--no-interrupt")):
         status, err = autocop(capsys, *command, "--sim", spec)
         assert status == 0, err
+
+
+def test_learn_on_states_too_wide_to_name_a_context_says_why_in_short_lines(slips_folder, capsys):
+    """A state of 81 values names no context (over 200 characters): learn said so, and then
+    printed each state whole, twice, in its warning that the class does not start where told,
+    and its summary gave the kinds of values as the reason, not the length."""
+    for command in (("record", "--episodes", "30", "-o", "t.jsonl"), ("mine", "t.jsonl", "-o", "options.yaml")):
+        assert autocop(capsys, *command, "--sim", "slips:WideState")[0] == 0
+    argv = ("learn", "options.yaml", "--decision-cost", "1", "-o", "a/adaptations.yaml", "--sim", "slips:WideState")
+    out_status, out = autocop(capsys, *argv, stream="out")
+    status, err = autocop(capsys, *argv)
+    assert out_status == status == 0
+    assert err and all(len(line) < 400 for line in err.splitlines()), err
+    assert ("no adaptations: no context can be named after a state with options (a state's values must be integers, "
+            "booleans or strings of ASCII letters and digits, and the name at most 200 characters)") in out
 
 
 def test_learn_names_three_unchecked_adaptations_and_counts_the_rest(slips_folder, capsys):
