@@ -390,6 +390,18 @@ class WideState(Corridor):  # 81 values a state: no context name can be that lon
         return (state[0], *range(100, 180)), reward, terminated, truncated, info
 
 
+class GrowingState(Corridor):  # past a step, a state of two values (a sensor added)
+    def step(self, action):
+        state, reward, terminated, truncated, info = super().step(action)
+        return (state if self.x < 2 else (self.x, 0)), reward, terminated, truncated, info
+
+
+class TurningState(Corridor):  # past a step, a string where an integer was
+    def step(self, action):
+        state, reward, terminated, truncated, info = super().step(action)
+        return (state if self.x < 2 else ("far",)), reward, terminated, truncated, info
+
+
 FAIL_AT = None  # a test sets it: FailsLate's step raises at its FAIL_AT-th call
 IN_OPTION = []  # the calls of FailsLate's step made by a generated option()
 
@@ -638,6 +650,23 @@ def test_learn_on_states_too_wide_to_name_a_context_says_why_in_short_lines(slip
     assert err and all(len(line) < 400 for line in err.splitlines()), err
     assert ("no adaptations: no context can be named after a state with options (a state's values must be integers, "
             "booleans or strings of ASCII letters and digits, and the name at most 200 characters)") in out
+
+
+@pytest.mark.parametrize("cls, problem", [
+    ("GrowingState", "trace state [2, 0]: 2 values, but the states before it have 1, like [0]"),
+    ("TurningState", 'trace state ["far"]: position 0 holds a string: "far", but the states before it hold an '
+                     "integer there, like [0]"),
+])
+@pytest.mark.parametrize("trace", ["t.jsonl", "t.csv"])
+def test_record_refuses_at_its_tick_a_state_of_another_shape_than_the_states_before(
+    slips_folder, capsys, cls, problem, trace
+):
+    """`record` wrote such a trace, which `mine` then refused at its row ("expected 1 state
+    values, like the state on line 2"): the recording was for nothing. It stops at the tick."""
+    status, err = autocop(capsys, "record", "--sim", f"slips:{cls}", "--episodes", "5", "-o", trace)
+    assert status == 1 and re.fullmatch(rf"error: simulator 'slips:{cls}', tick \d+ \(action 'right' in state "
+                                        rf"\[1\]\): {re.escape(problem)}\n", err), err
+    assert not (slips_folder / trace).exists()
 
 
 def test_learn_names_three_unchecked_adaptations_and_counts_the_rest(slips_folder, capsys):

@@ -25,7 +25,7 @@ from typing import Any
 
 from autocop_cli.errors import AutocopError, short
 from autocop_cli.fileio import atomic_open, refusals_named
-from autocop_cli.states import width_text
+from autocop_cli.states import state_mismatch, state_text
 from autocop_cli.traces.schema import DEFAULT_SOURCE, State, TraceHeader, TraceRow
 
 _CHUNK_ROWS = 4096
@@ -115,6 +115,7 @@ class TraceWriter:
         self._cells: dict[State, tuple[str, ...]] = {}  # CSV: state tuple -> cells
         self._csv: Any = None
         self._width: int | None = None
+        self._first_state: State | None = None  # the shape every state must have (``_check_shape``)
 
     def __enter__(self) -> TraceWriter:
         with ExitStack() as stack:  # (a failed header write closes what was opened: no temporary left)
@@ -321,8 +322,21 @@ class TraceWriter:
         """A state's JSON, made once per state: the transitions a run meets share few states."""
         text = self._state_texts.get(state)
         if text is None:
-            text = self._state_texts[state] = _state_json(state)
+            text = _state_json(state)
+            self._check_shape(state)
+            self._state_texts[state] = text
         return text
+
+    def _check_shape(self, state: State) -> None:
+        """Refuse a state of another width or other kinds of values than the first one written
+        (checked once per distinct state): a reader refuses such a trace at its row, so it is
+        refused here, at the tick, rather than written for nothing."""
+        if self._first_state is None:
+            self._first_state = state
+            return
+        problem = state_mismatch(state, self._first_state)
+        if problem is not None:
+            raise AutocopError(f"trace state {state_text(state)}: {problem.format(source='the states before it')}")
 
     def _state_cells(self, state: State) -> tuple[str, ...]:
         try:
@@ -334,10 +348,7 @@ class TraceWriter:
             _check_state(state)
             if self._width is None:
                 self._write_csv_header(len(state))
-            if len(state) != self._width:
-                raise AutocopError(
-                    f"trace state {state!r}: expected {width_text(self._width)} like the first row's state"
-                )
+            self._check_shape(state)
             cells = tuple(("true" if v else "false") if isinstance(v, bool) else str(v) for v in state)
             self._cells[state] = cells
         return cells
