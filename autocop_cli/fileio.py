@@ -327,17 +327,22 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[TextI
         _clean_stale(target.parent, target.name)
         import tempfile  # here, not with the module: a command that writes nothing does not load it
 
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.tmp-", dir=target.parent)
+        tmp = None
         try:
+            fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.tmp-", dir=target.parent)
             os.chmod(tmp, _FILE_MODE)  # mkstemp makes 0600; outputs are ordinary files
             with os.fdopen(fd, mode, encoding=encoding, newline=newline) as handle:
                 yield handle
             os.replace(tmp, target)
         except BaseException:
-            try:
-                os.unlink(tmp)
-            except FileNotFoundError:
-                pass
+            if tmp is None:  # a Ctrl-C inside mkstemp, after it made the file: under the lock, every one is ours
+                _cleaned.discard((target.parent, target.name))
+                _clean_stale(target.parent, target.name)
+            else:
+                try:
+                    os.unlink(tmp)
+                except FileNotFoundError:
+                    pass
             raise
 
 

@@ -145,6 +145,24 @@ def test_stale_temporary_files_of_a_killed_writer_are_removed_by_the_next(tmp_pa
     assert sorted(p.name for p in tmp_path.iterdir()) == [".other.json.tmp-abcd1234", "py", "result.json"]
 
 
+def test_a_ctrl_c_while_the_temporary_file_is_made_leaves_none(tmp_path, monkeypatch):
+    """A Ctrl-C that arrives as the temporary file is made (after mkstemp made it, before it said
+    its name) left it behind: the test of record's Ctrl-C found one under load."""
+    import tempfile
+
+    made = tempfile.mkstemp
+
+    def interrupted(*args, **kwargs):
+        fd, _ = made(*args, **kwargs)
+        os.close(fd)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(tempfile, "mkstemp", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        fileio.atomic_write_text(tmp_path / "result.json", "{}")
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_a_second_writer_waits_for_the_first_or_is_refused(tmp_path):
     target = tmp_path / "out.json"
     script = (
