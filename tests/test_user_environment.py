@@ -664,9 +664,12 @@ def test_record_refuses_at_its_tick_a_state_of_another_shape_than_the_states_bef
     """`record` wrote such a trace, which `mine` then refused at its row ("expected 1 state
     values, like the state on line 2"): the recording was for nothing. It stops at the tick."""
     status, err = autocop(capsys, "record", "--sim", f"slips:{cls}", "--episodes", "5", "-o", trace)
-    assert status == 1 and re.fullmatch(rf"error: simulator 'slips:{cls}', tick \d+ \(action 'right' in state "
-                                        rf"\[1\]\): {re.escape(problem)}\n", err), err
+    line = rf"error: simulator 'slips:{cls}', tick \d+ \(action 'right' in state \[1\]\): {re.escape(problem)}\n"
+    assert status == 1 and re.fullmatch(line, err), err
     assert not (slips_folder / trace).exists()
+    if trace.endswith(".jsonl"):  # the online loop writes a trace too, and says the same
+        status, err = autocop(capsys, "online", "--sim", f"slips:{cls}", "--ticks", "2000", "-o", "on")
+        assert status == 1 and re.fullmatch(line, err), err
 
 
 def test_learn_names_three_unchecked_adaptations_and_counts_the_rest(slips_folder, capsys):

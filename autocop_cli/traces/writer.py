@@ -188,7 +188,10 @@ class TraceWriter:
         rows' text goes to the file in one piece."""
         if self._csv is not None:
             for row in rows:
-                self._write_csv(*row[:10])
+                try:
+                    self._write_csv(*row[:10])
+                except AutocopError as exc:
+                    raise self._bad_tick(row[0], row[2], row[3], exc) from None
             return
         tails, tail_of = self._tails, self._tail
         parts: list[str] = []
@@ -202,6 +205,8 @@ class TraceWriter:
                 _check_state(key[0])
                 _check_state(key[3])
                 raise
+            except AutocopError as exc:
+                raise self._bad_tick(row[0], key[0], key[1], exc) from None
             if row[1] != episode:
                 episode = row[1]
                 episode_text = f',"episode":{episode}'
