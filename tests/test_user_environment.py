@@ -311,6 +311,16 @@ class DescribedByName(Corridor):
         return "corridor"
 
 
+class DescribesASet(Corridor):  # every file's header holds the params: a set is no JSON
+    def describe(self):
+        return {"sim": "slips:DescribesASet", "params": {"doors": {1, 2}}}
+
+
+class DescribesNaN(Corridor):  # ... and NaN is not JSON either (a header of "NaN" mine refused)
+    def describe(self):
+        return {"sim": "slips:DescribesNaN", "params": {"rate": float("nan")}}
+
+
 class GoalStatesFlat(Corridor):
     def goal_states(self):
         return [3]
@@ -485,6 +495,10 @@ def on_slips(tmp_path, monkeypatch, capsys, cls: str, command: str, *args: str) 
     ("NumberedActions", "expected actions to be a non-empty list of names (strings), got [0, 1]"),
     ("SameNameTwice", "expected actions to be distinct names, got ['left', 'left']"),
     ("DescribedByName", 'expected describe() to return {"sim": its name, "params": {...}}, got \'corridor\''),
+    ("DescribesASet", "expected describe() to return params that are JSON values (finite numbers, strings, "
+                      "booleans, None, and lists and mappings with string keys of them), got {'doors': {1, 2}}"),
+    ("DescribesNaN", "expected describe() to return params that are JSON values (finite numbers, strings, "
+                     "booleans, None, and lists and mappings with string keys of them), got {'rate': nan}"),
     ("GoalStatesFlat", "expected goal_states() to return a state that is a non-empty tuple of Python ints, booleans "
                        "or strings, got 3"),
 ])

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import importlib
 import inspect
+import math
 import numbers
 import os
 import re
@@ -423,6 +424,9 @@ class _Completed:
         if not (isinstance(described, Mapping) and isinstance(described.get("sim"), str)
                 and isinstance(described.get("params"), Mapping)):
             raise self._broken('describe() to return {"sim": its name, "params": {...}}', described)
+        if not _is_json(described["params"]):  # (they go into every file's header as they are)
+            raise self._broken("describe() to return params that are JSON values (finite numbers, strings, booleans, "
+                               "None, and lists and mappings with string keys of them)", described["params"])
         return described
 
     def _listed_as_goal(self, state: State) -> bool:
@@ -488,6 +492,19 @@ class _Completed:
 
     def _broken(self, expected: str, got: Any) -> AutocopError:
         return AutocopError(f"simulator '{self.spec}': expected {expected}, got {short(got)}")
+
+
+def _is_json(value: Any, depth: int = 0) -> bool:
+    """Whether ``value`` is written as JSON as it stands (no set, no NaN, no NumPy scalar)."""
+    if value is None or isinstance(value, (str, bool, int)):
+        return True
+    if isinstance(value, float):
+        return math.isfinite(value)
+    if depth < 100 and isinstance(value, Mapping):
+        return all(isinstance(key, str) and _is_json(item, depth + 1) for key, item in value.items())
+    if depth < 100 and isinstance(value, (list, tuple)):
+        return all(_is_json(item, depth + 1) for item in value)
+    return False
 
 
 def _from_numpy(value: Any) -> bool:
