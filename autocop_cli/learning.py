@@ -108,7 +108,7 @@ from autocop_cli.fileio import (
 )
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
 from autocop_cli.naming import MAX_NAME_LENGTH, context_name, context_or_none, is_context_name, text_problem, unnamed_warning
-from autocop_cli.states import check_file_kinds, check_states_like, width_text
+from autocop_cli.states import check_file_kinds, check_states_like, state_text, width_text
 from autocop_cli.sims import catalog, class_changed_since, class_file, environment, make, tell_seed_problem
 from autocop_cli.sims.base import BadReward, bad_reward
 from autocop_cli.stats import Summary, summarize

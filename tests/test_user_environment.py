@@ -412,6 +412,19 @@ class TurningState(Corridor):  # past a step, a string where an integer was
         return (state if self.x < 2 else ("far",)), reward, terminated, truncated, info
 
 
+class LabelledCorridor(Corridor):  # one state's label names no context (a space): (2, "bad label")
+    def reset(self, seed=None, state=None):
+        self.x = 0 if state is None else state[0]
+        return self.labelled(), {}
+
+    def labelled(self):
+        return (self.x, "bad label" if self.x == 2 else "ok")
+
+    def step(self, action):
+        _, reward, terminated, truncated, info = super().step(action)
+        return self.labelled(), reward, terminated, truncated, info
+
+
 FAIL_AT = None  # a test sets it: FailsLate's step raises at its FAIL_AT-th call
 IN_OPTION = []  # the calls of FailsLate's step made by a generated option()
 
@@ -684,6 +697,22 @@ def test_record_refuses_at_its_tick_a_state_of_another_shape_than_the_states_bef
     if trace.endswith(".jsonl"):  # the online loop writes a trace too, and says the same
         status, err = autocop(capsys, "online", "--sim", f"slips:{cls}", "--ticks", "2000", "-o", "on")
         assert status == 1 and re.fullmatch(line, err), err
+
+
+def test_an_adaptation_whose_path_passes_a_state_no_context_names_is_left_out_with_a_warning(slips_folder, capsys):
+    """The warning's own text named a function the module had not imported: learn ended in an
+    internal error (NameError: name 'state_text' is not defined) instead of saying it."""
+    spec = "slips:LabelledCorridor"
+    for command in (("record", "--episodes", "60", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
+                    ("mine", "t.jsonl", "-o", "options.yaml")):
+        assert autocop(capsys, *command, "--sim", spec)[0] == 0
+    status, err = autocop(capsys, "learn", "options.yaml", "--start-from", "atomic.json", "--decision-cost", "1",
+                          "-o", "a/adaptations.yaml", "--sim", spec)
+    assert status == 0, err
+    assert ('warning: left out the adaptation of state [0, "ok"]: its path passes through state [2, "bad label"], '
+            "which no context can be named after") in err.splitlines()
+    adaptations = json.loads((slips_folder / "a" / "adaptations.yaml").read_text())["adaptations"]
+    assert all(["bad label"] not in [state[1:] for state in a["path"]] for a in adaptations)
 
 
 def test_learn_names_three_unchecked_adaptations_and_counts_the_rest(slips_folder, capsys):
