@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import functools
 import os
-import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -12,7 +11,7 @@ from typing import TYPE_CHECKING
 from autocop_cli import fileio
 from autocop_cli.codegen.languages import LANGUAGES, Language, language_named
 from autocop_cli.codegen.planning import GENERATED_MARK, Plan, missing_paths, plan
-from autocop_cli.codegen.source import Source, read_source
+from autocop_cli.codegen.source import read_source
 from autocop_cli.errors import AutocopError
 
 if TYPE_CHECKING:

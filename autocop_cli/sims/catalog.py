@@ -33,7 +33,7 @@ from typing import Any
 
 import yaml
 
-from autocop_cli.errors import AutocopError, InputError
+from autocop_cli.errors import InputError
 from autocop_cli.fileio import read_text
 
 HYPERPARAMS = ("alpha", "gamma", "epsilon", "epsilon_exploit")

@@ -819,7 +819,7 @@ class _Delimited:
 
     def rows_by_line(self, lines: list[str], first: int) -> list[TraceRow] | None:
         """The fast path (None when it does not apply to this block)."""
-        reader, lead, memo = self.reader, self.lead, self.reader.memo
+        lead, memo = self.lead, self.reader.memo
         if lead:
             parts = list(map(self.split, lines))
             try:

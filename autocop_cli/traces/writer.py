@@ -20,7 +20,7 @@ import json
 import os
 from contextlib import ExitStack
 from pathlib import Path
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from autocop_cli.errors import AutocopError, short
