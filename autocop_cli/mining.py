@@ -139,7 +139,7 @@ OccurrencesCallback = Callable[[list[tuple[State, tuple[str, ...]]], TraceRow], 
 
 class IncrementalMiner:
     """Candidate options from rows fed batch by batch; ``snapshot()`` at any time. A row is a
-    ``TraceRow`` or any tuple that starts with its ten items (it is read by index).
+    ``TraceRow``, or a named tuple whose first ten fields are its (it is read by field name).
 
     ``goal`` may be replaced between two ``feed`` calls (a changing environment).
     ``on_occurrences``, when given, hears of the occurrences the miner counts, once per row that
@@ -187,28 +187,26 @@ class IncrementalMiner:
         states, actions, rewards = self._states, self._actions, self._rewards
         episode, expected = self._episode, self._expected
         min_len = self.params.min_len
-        # TraceRow's items by index (any tuple that starts like one): 1 episode, 2 state, 3 action,
-        # 4 reward, 5 next_state, 6 done, 8 event
         for row in batch:
-            state = row[2]
-            if row[1] != episode or (state is not expected and state != expected):
+            state = row.state
+            if row.episode != episode or (state is not expected and state != expected):
                 # A new episode or a gap: no pending sequence continues through it.
-                episode = row[1]
+                episode = row.episode
                 if states:
                     states.clear()
                     actions.clear()
                     rewards.clear()
-            next_state = expected = row[5]
+            next_state = expected = row.next_state
             if goals and state in goals:  # (an empty set of goal states still hashes the state)
                 # Nothing is pending here (the row before ended in this goal state, or a gap
                 # cleared the window) and a goal state starts no option.
                 continue
             states.append(state)
-            action = row[3]
+            action = row.action
             actions.append(action)
-            rewards.append(row[4])
+            rewards.append(row.reward)
             if (
-                (goals and next_state in goals) or row[8] is not None or (row[6] and at_termination)
+                (goals and next_state in goals) or row.event is not None or (row.done and at_termination)
                 or (goal_event is not None and goal_event(state, action, next_state) is not None)
             ):
                 if len(states) >= min_len:  # a shorter window holds no option

@@ -112,7 +112,7 @@ from collections.abc import Callable, Collection, Iterable, Iterator, Mapping, S
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 from autocop_cli.agent import QTable, agent_stream, check_seed, hyperparams_for, save_qtable, state_sort_key
 from autocop_cli.codegen import GENERATED_MARK, LANGUAGES, Source, plan, render
@@ -337,12 +337,30 @@ def _rates(now: Mapping[str, float], before: Mapping[str, float], ticks: int) ->
     }
 
 
-# A row of the trace as the loop hands it to the writer and the miner: a plain tuple (the loop
-# makes one per decision, five times cheaper than an object) of TraceRow's ten items, then the
-# exact discounting of its ticks, for the SMDP samples of the occurrences it is part of
-# (Σ γⁱ rᵢ over them, and γᵏ after its k ticks), and its place in the whole log.
-LoggedRow = tuple
-_DISCOUNTED, _DISCOUNT, _POSITION = 10, 11, 12
+class LoggedRow(NamedTuple):
+    """A row of the trace as the loop hands it to the writer and the miner: ``TraceRow``'s ten
+    fields, by the same names in the same order (both read it as one), then the exact
+    discounting of its ticks, for the SMDP samples of the occurrences it is part of, and its
+    place in the whole log. The loop makes one per decision with ``tuple.__new__`` (``_logged``),
+    as the trace reader makes its rows: the named tuple's own ``__new__`` is a Python function,
+    twice as slow."""
+
+    t: int
+    episode: int
+    state: State
+    action: str
+    reward: float
+    next_state: State
+    done: bool
+    source: str
+    event: str | None
+    ticks: int
+    discounted: float  # Σ γⁱ rᵢ over its ticks (an atomic row: its reward)
+    discount: float  # γᵏ after its k ticks (an atomic row: γ)
+    position: int  # its index in the whole trace
+
+
+_logged = tuple.__new__  # _logged(LoggedRow, (t, ..., position)): LoggedRow(t, ..., position), faster
 
 
 # ---- the system as the loop runs it -------------------------------------------------------------
@@ -1496,8 +1514,8 @@ class _Loop:
     def _occurrences(self, found: list[tuple[State, tuple[str, ...]]], end_row: LoggedRow) -> None:
         """The occurrences the miner counted, ending at the row it is reading (shortest first):
         SMDP samples. The return of each is the previous one's, one row further back."""
-        last = end_row[_POSITION] - self.first_row
-        end, terminated = end_row[5], end_row[6]  # next_state, done
+        last = end_row.position - self.first_row
+        end, terminated = end_row.next_state, end_row.done
         window, tried, offset = self.window, self.tried, self.first_row
         update, cost = self.values.update, self.cost
         # V(end) from the agent's entry of the end state (it has been there), read for each
@@ -1508,13 +1526,13 @@ class _Loop:
             first = last - len(option) + 1
             if length and len(option) == length + 1:
                 row = window[first]
-                total = row[_DISCOUNTED] + row[_DISCOUNT] * total
-                discount = row[_DISCOUNT] * discount
+                total = row.discounted + row.discount * total
+                discount = row.discount * discount
             else:
                 total, discount = 0.0, 1.0
                 for row in window[first:last + 1]:
-                    total += discount * row[_DISCOUNTED]
-                    discount *= row[_DISCOUNT]
+                    total += discount * row.discounted
+                    discount *= row.discount
             length = len(option)
             if tried and tried.get(first + offset) == option:
                 continue  # a tried option: its run was learned from when it ran
@@ -1568,8 +1586,8 @@ class _Loop:
                     if action < n_actions:
                         tick_of[action]()
                         reward = agent.decision_reward
-                        add((t, episode, state, actions[action], reward, agent.state, agent.terminated,
-                             "atomic", agent.decision_event, 1, reward, gamma, logged + len(rows)))
+                        add(_logged(LoggedRow, (t, episode, state, actions[action], reward, agent.state, agent.terminated,
+                                                "atomic", agent.decision_event, 1, reward, gamma, logged + len(rows))))
                     else:
                         self._try(state, alternatives[action - n_actions], t, episode, rows)
                 else:
@@ -1577,9 +1595,9 @@ class _Loop:
                     executed += 1
                     if agent.decision_ticks:
                         name = loaded.context.name
-                        add((t, episode, state, name, agent.decision_reward, agent.state, agent.terminated,
-                             "adaptation:" + name, agent.decision_event, agent.decision_ticks,
-                             discounted, discount, logged + len(rows)))
+                        add(_logged(LoggedRow, (t, episode, state, name, agent.decision_reward, agent.state,
+                                                agent.terminated, "adaptation:" + name, agent.decision_event,
+                                                agent.decision_ticks, discounted, discount, logged + len(rows))))
                 if agent.episode_over:
                     episode += 1
                     agent.reset()
@@ -1655,8 +1673,8 @@ class _Loop:
             agent.begin_decision()
             agent.action_ticks[action]()
             reward = agent.decision_reward
-            add((agent.ticks - 1, episode, here, names[action], reward, agent.state, agent.terminated,
-                 "atomic", agent.decision_event, 1, reward, gamma, index))
+            add(_logged(LoggedRow, (agent.ticks - 1, episode, here, names[action], reward, agent.state,
+                                    agent.terminated, "atomic", agent.decision_event, 1, reward, gamma, index)))
             index += 1
             here = agent.state
             if agent.episode_over:
@@ -1688,7 +1706,7 @@ class _Loop:
         else:
             # Rows logged before the change are mined with the goal they were logged under.
             crossed = [t for t in change_ticks if ticks_before <= t <= self.agent.ticks]
-            split = next((i for i, row in enumerate(rows) if row[0] >= crossed[-1]), len(rows)) if crossed else 0  # row[0]: t
+            split = next((i for i, row in enumerate(rows) if row.t >= crossed[-1]), len(rows)) if crossed else 0
             self._mine(rows[:split])
             self.miner = self._new_miner()
             self.values.forget_all_but({s: a.actions for s, a in self.runtime.adaptations.items()})

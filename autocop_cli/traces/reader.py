@@ -126,8 +126,9 @@ _decode_raw_row = msgspec.json.Decoder(msgspec.defstruct("RawRow", [(f, msgspec.
 _decode_state = msgspec.json.Decoder(Annotated[tuple[_StateValue, ...], msgspec.Meta(min_length=1)]).decode
 _as_tuple = msgspec.structs.astuple
 _DECODE_ERRORS = (msgspec.DecodeError, RecursionError)  # msgspec.ValidationError is a DecodeError
-_T, _STATE, _NEXT_STATE = itemgetter(0), itemgetter(2), itemgetter(5)
-_SOURCE, _EVENT, _TICKS = itemgetter(7), itemgetter(8), itemgetter(9)
+# a field of every row, by name (C-level over a block's rows)
+_T, _STATE, _NEXT_STATE, _SOURCE, _EVENT, _TICKS = (
+    itemgetter(TraceRow._fields.index(name)) for name in ("t", "state", "next_state", "source", "event", "ticks"))
 
 
 def read_trace(
@@ -727,17 +728,17 @@ class _Reader:
         """Ticks increase; a gap within an episode (a state that is not the previous row's next
         state) is a warning. C-level over the rows; Python only at a fault."""
         # Before the first row: a row that ended its episode in the first row's state.
-        previous = self.previous or (-1, None, None, None, None, rows[0][2], True)
-        if not all(map(lt, chain((previous[0],), map(_T, rows)), map(_T, rows))):
-            i = next(i for i, row in enumerate(rows) if row[0] <= (rows[i - 1] if i else previous)[0])
-            before = (rows[i - 1] if i else previous)[0]
-            raise InputError(self.path, f"a tick index greater than the previous row's ({before})", line=lines[i], field="t", got=rows[i][0])
-        for i in compress(count(), map(ne, map(_STATE, rows), chain((previous[5],), map(_NEXT_STATE, rows)))):
-            before = rows[i - 1] if i else previous
-            if rows[i][1] == before[1] and not before[6] and self.rows + i < self.warn_rows:
+        previous = self.previous or TraceRow(-1, -1, (), "", 0.0, rows[0].state, True)
+        if not all(map(lt, chain((previous.t,), map(_T, rows)), map(_T, rows))):
+            i = next(i for i, row in enumerate(rows) if row.t <= (rows[i - 1] if i else previous).t)
+            before = (rows[i - 1] if i else previous).t
+            raise InputError(self.path, f"a tick index greater than the previous row's ({before})", line=lines[i], field="t", got=rows[i].t)
+        for i in compress(count(), map(ne, map(_STATE, rows), chain((previous.next_state,), map(_NEXT_STATE, rows)))):
+            row, before = rows[i], rows[i - 1] if i else previous
+            if row.episode == before.episode and not before.done and self.rows + i < self.warn_rows:
                 self.warn(
-                    f"{self.path}:{lines[i]}: gap in the trace: state {list(rows[i][2])} is not the "
-                    f"previous row's next_state {list(before[5])}"
+                    f"{self.path}:{lines[i]}: gap in the trace: state {list(row.state)} is not the "
+                    f"previous row's next_state {list(before.next_state)}"
                 )
         self.previous = rows[-1]
         self.rows += len(rows)

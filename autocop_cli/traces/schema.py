@@ -21,9 +21,10 @@ DEFAULT_SOURCE = "atomic"
 
 
 class TraceRow(NamedTuple):
-    """One row of a trace. A tuple, in this field order: readers and the online loop make one
-    per row, and the hot loops that read them (mining, writing) index them; a tuple that starts
-    with these ten items (the online loop's rows add three) reads like a row there."""
+    """One row of a trace, a named tuple: readers make one per row (with ``tuple.__new__``, the
+    named tuple's ``__new__`` being a Python function). Whatever reads rows (mining, writing)
+    reads these fields by name, so a named tuple whose first ten fields are these, in this
+    order, reads as a row too (the online loop's ``LoggedRow`` adds three)."""
 
     t: int
     episode: int

@@ -29,6 +29,8 @@ from autocop_cli.states import state_mismatch, state_text
 from autocop_cli.traces.schema import DEFAULT_SOURCE, State, TraceHeader, TraceRow
 
 _CHUNK_ROWS = 4096
+_ROW_ITEMS = len(TraceRow._fields)
+_TRANSITION = slice(TraceRow._fields.index("state"), _ROW_ITEMS)  # a row's fields from state to ticks
 _CACHE_LIMIT = 100_000
 
 
@@ -182,35 +184,36 @@ class TraceWriter:
         if len(buffer) >= _CHUNK_ROWS:
             self._flush()
 
-    def write_rows(self, rows: Sequence[Sequence[Any]]) -> None:
-        """Write rows: ``TraceRow`` or any tuple that starts like one (the online loop's rows).
-        Items 2 to 9 are the transition, the key of the text cache, taken in one slice; the
-        rows' text goes to the file in one piece."""
+    def write_rows(self, rows: Sequence[TraceRow]) -> None:
+        """Write rows: ``TraceRow``s, or named tuples whose first ten fields are its (the online
+        loop's). The fields after ``t`` and ``episode`` (``state`` to ``ticks``) are the
+        transition, the key of the text cache, taken in one slice; the rows' text goes to the
+        file in one piece."""
         if self._csv is not None:
             for row in rows:
                 try:
-                    self._write_csv(*row[:10])
+                    self._write_csv(*row[:_ROW_ITEMS])
                 except AutocopError as exc:
-                    raise self._bad_tick(row[0], row[2], row[3], exc) from None
+                    raise self._bad_tick(row.t, row.state, row.action, exc) from None
             return
         tails, tail_of = self._tails, self._tail
         parts: list[str] = []
         extend = parts.extend  # the pieces of each line, joined once (cheaper than a string a row)
         episode, episode_text = None, ""  # the text of the episode number, made once per episode
         for row in rows:
-            key = row[2:10]
+            key = row[_TRANSITION]
             try:
                 tail = tails.get(key) or tail_of(key)
             except TypeError:  # an unhashable state (a list)
-                _check_state(key[0])
-                _check_state(key[3])
+                _check_state(row.state)
+                _check_state(row.next_state)
                 raise
             except AutocopError as exc:
-                raise self._bad_tick(row[0], key[0], key[1], exc) from None
-            if row[1] != episode:
-                episode = row[1]
+                raise self._bad_tick(row.t, row.state, row.action, exc) from None
+            if row.episode != episode:
+                episode = row.episode
                 episode_text = f',"episode":{episode}'
-            extend(('{"t":', str(row[0]), episode_text, tail))
+            extend(('{"t":', str(row.t), episode_text, tail))
         self._flush()  # the rows written before these
         self._handle.write("".join(parts))
         self._rows_flushed += len(rows)
