@@ -653,7 +653,10 @@ def generate_command(
     lang: str = typer.Option(..., "--lang", metavar="py|js", help="Target: py (autocop_cli.cop modules) or js (Context Traits, CommonJS)."),
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Output folder, replaced as a whole [default: py/ or js/ beside ADAPTATIONS_FILE]."),
     old_output: Optional[Path] = _OLD_OUTPUT,
-    no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Options that run all their actions open-loop, without comparing the state with their path."),
+    interrupt: Optional[bool] = typer.Option(
+        None, "--interrupt/--no-interrupt", show_default=False,
+        help="Options that stop where the state leaves their path, or (--no-interrupt) that run all their actions "
+             "open-loop [default: as they were learned: open-loop after learn --no-interrupt or online --no-interrupt]."),
     sim: Optional[str] = _SIM_NAMED,
     json_out: Optional[Path] = _json_option(),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),
@@ -675,7 +678,7 @@ def generate_command(
     reads = [("ADAPTATIONS_FILE", adaptations)]
     check_outputs([("--json", json_out)], reads=reads,
                   folders=[("-o/--out", output if output is not None else default_output_dir(adaptations, lang))])
-    result = generate(adaptations, lang, output, interrupt=not no_interrupt, sim=sim)
+    result = generate(adaptations, lang, output, interrupt=interrupt, sim=sim)
     _terminal(quiet, json_out).say(f"wrote {result.out_dir}: {result.adaptations} adaptations, {len(result.files)} files")
     _write_result(ctx, json_out, "generate", {
         "out": str(result.out_dir), "language": result.language, "adaptations": result.adaptations,

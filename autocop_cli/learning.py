@@ -1407,7 +1407,7 @@ class AdaptationsFile:
     actions: tuple[str, ...]  # the simulator's atomic actions
     sim: dict | None  # {sim, params}: enough to rebuild the simulator with sims.make
     qtable: str | None  # file name of the Q-table, beside the adaptations file
-    selection: dict  # {select, decision_cost, gate_rollouts[, tolerance, margin]}
+    selection: dict  # {select, decision_cost, gate_rollouts[, tolerance, margin][, interrupt]}
     provenance: dict
     rejected: tuple[Adaptation, ...] = ()  # selected, then rejected by the gate
 
@@ -1663,12 +1663,14 @@ def learn_file(
 
 def selection_document(result: LearnResult, params: LearnParams) -> dict[str, Any]:
     """adaptations.yaml's ``selection``: the rule, η, the gate's rollouts (and the margin of the
-    tolerance rule)."""
+    tolerance rule; ``interrupt: false`` when the options were learned open-loop)."""
     document: dict[str, Any] = {"select": params.select, "decision_cost": result.decision_cost}
     if params.select == "tolerance":
         document["tolerance"] = params.tolerance
         document["margin"] = round(selection_margin(result.qtable, params.tolerance), 6)
     document["gate_rollouts"] = params.gate_rollouts
+    if not params.interrupt:  # what generate makes when not told (codegen.planning.learned_interrupt)
+        document["interrupt"] = False
     return document
 
 

@@ -787,7 +787,7 @@ class _ModuleWriter:
     (at checkpoints and at the end)."""
 
     def __init__(
-        self, out: Path, actions: Sequence[str], sim: dict, origin: dict, tolerance: float, cost: float,
+        self, out: Path, actions: Sequence[str], sim: dict, origin: dict, selection: dict[str, Any],
         generation: _Generation,
         path_of: Callable[[State, tuple[int, ...]], tuple[State, ...] | None],
     ) -> None:
@@ -799,7 +799,7 @@ class _ModuleWriter:
         self.path_of = path_of  # the path an option expects, from its state and atomic actions
         self.sim = sim
         self.origin = origin
-        self.selection = {"select": "best-value", "decision_cost": cost, "tolerance": tolerance}
+        self.selection = selection  # adaptations.yaml's
         self.wanted: dict[str, tuple[str, ...]] = {}  # context -> actions, as written
         self.files: dict[str, str] = {}  # context -> module file name
         self.index_stale = False  # a module was removed by forget(): the index still lists it
@@ -1311,7 +1311,7 @@ class _Loop:
         self._judge()
         self.stopped_early = 0  # adaptations and tried options the interruption rule stopped
         self.generation = _Generation(out, origin, described["sim"])
-        self.modules = _ModuleWriter(out, self.actions, described, origin, params.tolerance, self.cost, self.generation,
+        self.modules = _ModuleWriter(out, self.actions, described, origin, self._selection(), self.generation,
                                      self._path)
         self.clock = OptionClock(interrupts=False)  # replaced by the one the run enters
         self.stream = agent_stream(seed)  # the loop's own random numbers
@@ -1451,7 +1451,7 @@ class _Loop:
         self._judge()
         self.generation = _Generation(out, self.origin, self.described["sim"])
         self.modules = _ModuleWriter(
-            out, self.actions, self.described, self.origin, params.tolerance, self.cost, self.generation, self._path
+            out, self.actions, self.described, self.origin, self._selection(), self.generation, self._path
         )
         vars(self.modules).update(saved["modules"])
         atomic_replace_dir(self.modules.folder, saved["py"])
@@ -1497,6 +1497,14 @@ class _Loop:
     def _problem(self, message: str) -> None:
         if self._on_problem is not None:
             self._on_problem(message)
+
+    def _selection(self) -> dict[str, Any]:
+        """adaptations.yaml's ``selection`` (``learning.selection_document``'s fields): the loop
+        selects by value, and generate makes open-loop modules of a run without interruption."""
+        selection = {"select": "best-value", "decision_cost": self.cost, "tolerance": self.params.tolerance}
+        if not self.params.interrupt:
+            selection["interrupt"] = False
+        return selection
 
     def _open_loop(self, message: str) -> None:  # (the path finder's: a state it cannot start in)
         self._problem(f"{message}: their modules run open-loop")

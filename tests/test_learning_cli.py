@@ -156,3 +156,50 @@ def test_bad_input_is_one_error_line_and_nothing_written(options_dir, args, mess
     assert result.returncode == 1
     assert result.stderr.startswith(message) and result.stderr.count("\n") == 1, result.stderr
     assert not (options_dir / "never.yaml").exists()
+
+
+def generate_cli(*args, cwd):
+    return subprocess.run([sys.executable, "-m", "autocop_cli", "generate", *map(str, args)],
+                          capture_output=True, text=True, cwd=cwd)
+
+
+def test_generate_makes_the_modules_run_as_the_options_were_learned(options_dir, tmp_path):
+    """learn --no-interrupt learned (and gated) the options open-loop: generate, told nothing,
+    makes open-loop modules; --interrupt makes them watch their paths; the default learn's
+    file gives modules that watch them, as before."""
+    shutil.copy(options_dir / "warehouse.yaml", tmp_path / "options.yaml")
+    learned = run_cli("options.yaml", "--sim", "warehouse", "--episodes", "200", "--no-interrupt", "-o", "open.yaml",
+                      "-q", cwd=tmp_path)
+    assert learned.returncode == 0, learned.stderr
+    assert read_adaptations(tmp_path / "open.yaml").selection["interrupt"] is False
+    assert all(a.path for a in read_adaptations(tmp_path / "open.yaml").adaptations)  # (it could watch them)
+    for flags, literal, recorded in (((), "interrupt=False", '"interrupt": false'),
+                                     (("--interrupt",), "interrupt=True", '"interrupt": true'),
+                                     (("--no-interrupt",), "interrupt=False", '"interrupt": false')):
+        done = generate_cli("open.yaml", "--lang", "py", "-o", "py", "-q", *flags, cwd=tmp_path)
+        assert done.returncode == 0, done.stderr
+        modules = [p.read_text() for p in sorted((tmp_path / "py").glob("context_*.py"))]
+        assert modules and all(f"run_steps(self, STEPS, {literal})" in text and recorded in text for text in modules)
+
+    assert run_cli("options.yaml", "--sim", "warehouse", "--episodes", "200", "-o", "closed.yaml", "-q",
+                   cwd=tmp_path).returncode == 0
+    assert "interrupt" not in read_adaptations(tmp_path / "closed.yaml").selection
+    assert generate_cli("closed.yaml", "--lang", "py", "-o", "py", "-q", cwd=tmp_path).returncode == 0
+    modules = [p.read_text() for p in sorted((tmp_path / "py").glob("context_*.py"))]
+    assert modules and all("run_steps(self, STEPS, interrupt=True)" in text and "interrupt\": " not in text
+                           for text in modules)
+
+
+def test_a_selection_interrupt_that_is_not_a_boolean_is_one_error_line(options_dir, tmp_path):
+    shutil.copy(options_dir / "warehouse.yaml", tmp_path / "options.yaml")
+    assert run_cli("options.yaml", "--sim", "warehouse", "--episodes", "100", "--no-interrupt", "-o", "a.yaml", "-q",
+                   cwd=tmp_path).returncode == 0
+    lines = (tmp_path / "a.yaml").read_text().splitlines(keepends=True)
+    line = next(i for i, row in enumerate(lines, 1) if row.startswith('"selection":'))
+    assert lines[line - 1].endswith('"interrupt":false},\n')
+    lines[line - 1] = lines[line - 1].replace('"interrupt":false}', '"interrupt":"no"}')
+    (tmp_path / "a.yaml").write_text("".join(lines))
+    done = generate_cli("a.yaml", "--lang", "js", "-o", "js", cwd=tmp_path)
+    assert done.returncode == 1 and not (tmp_path / "js").exists()
+    assert done.stderr == (f"error: a.yaml:{line}: field 'selection.interrupt': expected true or false (whether the "
+                           "options were learned interrupting), got 'no'\n")

@@ -145,6 +145,17 @@ def _check_literals(
     _literal(source, language, adaptation.count, ("adaptations", i, "count"))
 
 
+def learned_interrupt(source: Source) -> bool:
+    """Whether the options were learned stopping where the world leaves their path: the file's
+    ``selection.interrupt`` (written false by ``learn --no-interrupt`` and ``online
+    --no-interrupt``; absent: true). What ``generate`` makes when not told."""
+    interrupt = source.document.selection.get("interrupt", True)
+    if not isinstance(interrupt, bool):
+        raise source.error("true or false (whether the options were learned interrupting)",
+                           ("selection", "interrupt"), interrupt)
+    return interrupt
+
+
 def missing_paths(source: Source) -> None:
     """Refuse adaptations without a path: their options could not watch it."""
     for i, adaptation in enumerate(source.document.adaptations):

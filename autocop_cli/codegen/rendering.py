@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 
 from autocop_cli import fileio
 from autocop_cli.codegen.languages import LANGUAGES, Language, language_named
-from autocop_cli.codegen.planning import GENERATED_MARK, Plan, missing_paths, plan
+from autocop_cli.codegen.planning import GENERATED_MARK, Plan, learned_interrupt, missing_paths, plan
 from autocop_cli.codegen.source import read_source
 from autocop_cli.errors import AutocopError
 
@@ -113,12 +113,13 @@ def generate(
     lang: str,
     out_dir: str | os.PathLike[str] | None = None,
     *,
-    interrupt: bool = True,
+    interrupt: bool | None = None,
     sim: str | None = None,
 ) -> GenerateResult:
     """Generate the ``lang`` ("py" or "js") modules of ``adaptations_file`` into ``out_dir``
-    (``interrupt=False``: options that run open-loop, ``--no-interrupt``). ``sim``, the
-    simulator the command line names (``--sim``), must be the one the file names.
+    (``interrupt=False``: options that run open-loop, ``--no-interrupt``; True: options that stop
+    where the world leaves their path; None: as the options were learned, ``learned_interrupt``).
+    ``sim``, the simulator the command line names (``--sim``), must be the one the file names.
 
     Everything is validated and rendered before the folder is replaced, atomically, with a
     ``manifest.json`` naming every file with its sha256: on any error (or a crash) the previous
@@ -128,11 +129,14 @@ def generate(
     source = read_source(adaptations_file)
     if sim is not None and source.sim is not None and sim != source.sim:  # a typo is no class
         raise AutocopError(f"--sim {sim}: {adaptations_file} holds adaptations of '{source.sim}'")
+    learned = learned_interrupt(source)
+    if interrupt is None:
+        interrupt = learned
     if interrupt:
         missing_paths(source)
     parameters: dict[str, object] = {"lang": lang}
-    if not interrupt:
-        parameters["interrupt"] = False
+    if not (interrupt and learned):  # (recorded unless both are the default)
+        parameters["interrupt"] = interrupt
     provenance = fileio.provenance("generate", inputs=[adaptations_file], parameters=parameters)
     files = render(plan(source, language, provenance, interrupt=interrupt))
     check_compiles(language, files)
