@@ -523,3 +523,11 @@ def test_a_checkpoint_taken_while_other_threads_run_warns_nothing(tmp_path: Path
         stop.set()
         other.join()
     assert [str(w.message) for w in caught if issubclass(w.category, DeprecationWarning)] == []
+
+
+def test_the_loops_rows_are_trace_rows_to_the_writer_and_the_miner() -> None:
+    """Both read a row's fields by name: the loop's rows must have TraceRow's, in its order."""
+    from autocop_cli.online import LoggedRow
+    from autocop_cli.traces import TraceRow
+
+    assert LoggedRow._fields[:len(TraceRow._fields)] == TraceRow._fields
