@@ -459,7 +459,7 @@ def expand_options(
                         raise bad.error(at, expected(token), token) from None
                     sequence += expand_token(token, ())
             if not sequence:
-                raise AutocopError(f"option {list(option.actions)} of state {list(entry.state)} runs no action")
+                raise AutocopError(f"option {list(option.actions)} of state {state_text(entry.state)} runs no action")
             sequences.append(sequence)
         expanded[entry.state] = tuple(sequences)
     return expanded
@@ -1346,7 +1346,7 @@ def check_adaptation(
             raise
         except (AutocopError, TypeError, ValueError, NotImplementedError) as exc:
             detail = str(exc) if isinstance(exc, AutocopError) else f"{type(exc).__name__}: {exc}"
-            return GateCheck(adaptation, "unchecked", reason=f"the simulator cannot start in state {short(list(state))} ({detail})", ticks=ticks)
+            return GateCheck(adaptation, "unchecked", reason=f"the simulator cannot start in state {state_text(state)} ({detail})", ticks=ticks)
         difference = summarize([a - b for a, b in zip(with_option, without)])
         noise = 1e-9 * max(1.0, abs(difference.mean))
         if difference.high < -noise or difference.mean >= -noise or target >= GATE_MORE_ROLLOUTS * rollouts:
@@ -1380,7 +1380,7 @@ def _rollout(
             action = row.index(max(row)) if row else 0
         following, reward, terminated, truncated, _ = step(action)
         if reward - reward != 0.0:
-            raise bad_reward(env, f"tick {t} of a gate rollout from state {list(start)}", here, action, reward)
+            raise bad_reward(env, f"tick {t} of a gate rollout from state {state_text(start)}", here, action, reward)
         here = following
         total += reward
         if terminated or truncated:

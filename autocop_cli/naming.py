@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 
 from autocop_cli.errors import AutocopError, short
+from autocop_cli.states import state_text
 
 CONTEXT_PREFIX = "Context_"
 MAX_NAME_LENGTH = 200  # file names are limited to 255 bytes; the module adds a prefix and suffix
@@ -51,7 +52,7 @@ def context_name(state: Sequence[object]) -> str:
     name = CONTEXT_PREFIX + "_".join(state_token(v) for v in state)
     if len(name) > MAX_NAME_LENGTH:
         raise AutocopError(
-            f"state {short(list(state))} cannot name a context: expected a name of at most "
+            f"state {state_text(state)} cannot name a context: expected a name of at most "
             f"{MAX_NAME_LENGTH} characters, got {len(name)}"
         )
     return name

@@ -30,6 +30,7 @@ from autocop_cli.fileio import input_entry, is_stdout, provenance
 from autocop_cli.naming import action_warning
 from autocop_cli.sims import BUNDLED, Environment, catalog, class_file, environment, make, tell_seed_problem
 from autocop_cli.sims.rules import goal_params
+from autocop_cli.states import state_text
 from autocop_cli.traces import TraceHeader, TraceWriter
 from autocop_cli.traces.writer import trace_format
 
@@ -193,7 +194,7 @@ class RewardCheck:
         (state, action, next_state), (one, other) = next(iter(self.differing.items()))
         return (
             f"{len(self.differing)} of {len(self.first)} transitions gave different rewards, e.g. "
-            f"{list(state)} --{action}--> {list(next_state)} gave {one:g} and {other:g}: the "
+            f"{state_text(state)} --{action}--> {state_text(next_state)} gave {one:g} and {other:g}: the "
             "state does not show everything the reward depends on (or the reward is random), so "
             "an option may not earn again what it earned in the trace"
         )

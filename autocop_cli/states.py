@@ -142,6 +142,7 @@ def check_states_like(states: Collection[Sequence[Any]], reference: Sequence[Any
 
 
 def state_text(state: Sequence[Any]) -> str:
-    """A state as a message shows it: as JSON (``[0, 0, true]``), its start only when long."""
-    text = json.dumps(list(state[:20]))
+    """A state as a message shows it, as a trace holds it: JSON (``[0, 0, true]``), its start
+    only when long; a value JSON cannot write (a simulator's bad state) shows as its repr."""
+    text = json.dumps(list(state[:20]), default=repr)
     return text if len(state) <= 20 else text[:-1] + ", ...]"

@@ -412,6 +412,15 @@ class TurningState(Corridor):  # past a step, a string where an integer was
         return (state if self.x < 2 else ("far",)), reward, terminated, truncated, info
 
 
+class FlaggedTurningState(Corridor):  # TurningState with a flag: a boolean in every state
+    def reset(self, seed=None, state=None):
+        return (super().reset(seed, state)[0][0], True), {}
+
+    def step(self, action):
+        state, reward, terminated, truncated, info = super().step(action)
+        return ((state[0] if self.x < 2 else "far"), True), reward, terminated, truncated, info
+
+
 class LabelledCorridor(Corridor):  # one state's label names no context (a space): (2, "bad label")
     def reset(self, seed=None, state=None):
         self.x = 0 if state is None else state[0]
@@ -679,19 +688,22 @@ def test_learn_on_states_too_wide_to_name_a_context_says_why_in_short_lines(slip
             "booleans or strings of ASCII letters and digits, and the name at most 200 characters)") in out
 
 
-@pytest.mark.parametrize("cls, problem", [
-    ("GrowingState", "trace state [2, 0]: 2 values, but the states before it have 1, like [0]"),
-    ("TurningState", 'trace state ["far"]: position 0 holds a string: "far", but the states before it hold an '
-                     "integer there, like [0]"),
+@pytest.mark.parametrize("cls, before, problem", [
+    ("GrowingState", "[1]", "trace state [2, 0]: 2 values, but the states before it have 1, like [0]"),
+    ("TurningState", "[1]", 'trace state ["far"]: position 0 holds a string: "far", but the states before it hold an '
+                            "integer there, like [0]"),
+    # every state in the line as JSON, as a trace holds it (the tick's state was Python's [1, True])
+    ("FlaggedTurningState", "[1, true]", 'trace state ["far", true]: position 0 holds a string: "far", but the states '
+                                         "before it hold an integer there, like [0, true]"),
 ])
 @pytest.mark.parametrize("trace", ["t.jsonl", "t.csv"])
 def test_record_refuses_at_its_tick_a_state_of_another_shape_than_the_states_before(
-    slips_folder, capsys, cls, problem, trace
+    slips_folder, capsys, cls, before, problem, trace
 ):
     """`record` wrote such a trace, which `mine` then refused at its row ("expected 1 state
     values, like the state on line 2"): the recording was for nothing. It stops at the tick."""
     status, err = autocop(capsys, "record", "--sim", f"slips:{cls}", "--episodes", "5", "-o", trace)
-    line = rf"error: simulator 'slips:{cls}', tick \d+ \(action 'right' in state \[1\]\): {re.escape(problem)}\n"
+    line = rf"error: simulator 'slips:{cls}', tick \d+ \(action 'right' in state {re.escape(before)}\): {re.escape(problem)}\n"
     assert status == 1 and re.fullmatch(line, err), err
     assert not (slips_folder / trace).exists()
     if trace.endswith(".jsonl"):  # the online loop writes a trace too, and says the same

@@ -23,6 +23,7 @@ from typing import Any, Protocol, runtime_checkable
 from autocop_cli.errors import AutocopError, InputError, short
 from autocop_cli.fileio import FieldLines, read_config
 from autocop_cli.sims.pcg64 import Numbers
+from autocop_cli.states import state_text
 
 
 def param(default: Any, doc: str, expected: str | None = None, valid: Any = None) -> Any:
@@ -143,7 +144,7 @@ def bad_reward(env: Any, where: str, state: State, action: int | str, reward: ob
     is true of NaN and the infinities alone); a trace's writer refuses such a row in its own
     words."""
     name = action if isinstance(action, str) else env.actions[action]
-    return BadReward(f"simulator '{env.spec}', {where} (action {short(name)} in state {short(list(state))}): "
+    return BadReward(f"simulator '{env.spec}', {where} (action {short(name)} in state {state_text(state)}): "
                      f"reward {reward!r}: expected a finite number")
 
 

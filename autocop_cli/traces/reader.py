@@ -50,7 +50,7 @@ import msgspec
 
 from autocop_cli.errors import AutocopError, InputError, ignore, warn
 from autocop_cli.fileio import STDIN, STDIN_NAME, UnquotedText, reading
-from autocop_cli.states import first_mismatch, kind_expected, kind_got, kinds_of
+from autocop_cli.states import first_mismatch, kind_expected, kind_got, kinds_of, state_text
 from autocop_cli.traces.mapping import TraceMapping, load_mapping, native_mapping, resolve
 from autocop_cli.traces.schema import DEFAULT_SOURCE, OPTIONAL_FIELDS, ROW_FIELDS, State, TraceHeader, TraceRow
 from autocop_cli.traces.writer import COMPRESSED, read_format
@@ -737,8 +737,8 @@ class _Reader:
             row, before = rows[i], rows[i - 1] if i else previous
             if row.episode == before.episode and not before.done and self.rows + i < self.warn_rows:
                 self.warn(
-                    f"{self.path}:{lines[i]}: gap in the trace: state {list(row.state)} is not the "
-                    f"previous row's next_state {list(before.next_state)}"
+                    f"{self.path}:{lines[i]}: gap in the trace: state {state_text(row.state)} is not the "
+                    f"previous row's next_state {state_text(before.next_state)}"
                 )
         self.previous = rows[-1]
         self.rows += len(rows)

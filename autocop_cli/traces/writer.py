@@ -298,7 +298,7 @@ class TraceWriter:
         happened and the environment: a user's class may return a bad value long after its
         first step (which autocop checks)."""
         sim = f"simulator '{self.header.sim}', " if self.header is not None else ""
-        return AutocopError(f"{sim}tick {t} (action {short(action)} in state {short(list(state))}): {problem}")
+        return AutocopError(f"{sim}tick {t} (action {short(action)} in state {state_text(state)}): {problem}")
 
     def _tail(self, key: tuple) -> str:
         """The JSONL text of a row after ``t`` and ``episode``: a function of the transition
