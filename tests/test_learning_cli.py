@@ -190,16 +190,17 @@ def test_generate_makes_the_modules_run_as_the_options_were_learned(options_dir,
                            for text in modules)
 
 
-def test_a_selection_interrupt_that_is_not_a_boolean_is_one_error_line(options_dir, tmp_path):
+@pytest.mark.parametrize("value, got", [('"no"', 'a string: "no"'), ("null", "null"), ("0", "an integer: 0")])
+def test_a_selection_interrupt_that_is_not_a_boolean_is_one_error_line(options_dir, tmp_path, value, got):
     shutil.copy(options_dir / "warehouse.yaml", tmp_path / "options.yaml")
     assert run_cli("options.yaml", "--sim", "warehouse", "--episodes", "100", "--no-interrupt", "-o", "a.yaml", "-q",
                    cwd=tmp_path).returncode == 0
     lines = (tmp_path / "a.yaml").read_text().splitlines(keepends=True)
     line = next(i for i, row in enumerate(lines, 1) if row.startswith('"selection":'))
     assert lines[line - 1].endswith('"interrupt":false},\n')
-    lines[line - 1] = lines[line - 1].replace('"interrupt":false}', '"interrupt":"no"}')
+    lines[line - 1] = lines[line - 1].replace('"interrupt":false}', f'"interrupt":{value}}}')
     (tmp_path / "a.yaml").write_text("".join(lines))
     done = generate_cli("a.yaml", "--lang", "js", "-o", "js", cwd=tmp_path)
     assert done.returncode == 1 and not (tmp_path / "js").exists()
     assert done.stderr == (f"error: a.yaml:{line}: field 'selection.interrupt': expected true or false (whether the "
-                           "options were learned interrupting), got 'no'\n")
+                           f"options were learned interrupting), got {got}\n")

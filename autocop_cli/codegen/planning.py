@@ -20,6 +20,7 @@ from autocop_cli.agent import state_sort_key
 from autocop_cli.codegen.languages import Language, language_named
 from autocop_cli.codegen.source import FieldPath, Source
 from autocop_cli.errors import AutocopError
+from autocop_cli.states import kind_got
 if TYPE_CHECKING:  # the runtime imports codegen's naming rules without the learner
     from autocop_cli.learning import Adaptation
 
@@ -152,7 +153,7 @@ def learned_interrupt(source: Source) -> bool:
     interrupt = source.document.selection.get("interrupt", True)
     if not isinstance(interrupt, bool):
         raise source.error("true or false (whether the options were learned interrupting)",
-                           ("selection", "interrupt"), interrupt)
+                           ("selection", "interrupt"), kind_got(interrupt))
     return interrupt
 
 
