@@ -583,3 +583,20 @@ def test_record_and_mine_warn_of_exactly_the_actions_generate_refuses(action):
         assert problem in warning
     if len(refused) == 1:
         assert f"generate --lang {next(iter(refused))} will refuse" in warning
+
+
+def test_a_number_of_a_subclass_is_written_as_the_number_it_is():
+    """A value learned from a class's NumPy rewards is a numpy.float64 (a float), whose repr is
+    np.float64(2.0): in a module, a NameError; an IntEnum's str is its member's name."""
+    import enum
+
+    import numpy
+
+    from autocop_cli.codegen.languages import language_named
+
+    class Level(enum.IntEnum):
+        HIGH = 3
+
+    for lang in ("py", "js"):
+        language = language_named(lang)
+        assert [language.literal(v) for v in (numpy.float64(2.0), numpy.float64(-0.1), Level.HIGH)] == ["2.0", "-0.1", "3"]

@@ -281,6 +281,18 @@ class NumpyState(Corridor):
         return (numpy.int64(super().reset()[0][0]),), {}
 
 
+class Float64Reward(Corridor):  # NumPy's float64 is a float: accepted, and its repr is np.float64(-1.0)
+    def reset(self, seed=None, state=None):
+        self.x = 0 if state is None else state[0]
+        return (self.x,), {}
+
+    def step(self, action):
+        import numpy
+
+        state, reward, terminated, truncated, info = super().step(action)
+        return state, numpy.float64(reward if not terminated else 10.0), terminated, truncated, info
+
+
 class NumberedActions(Corridor):
     actions = [0, 1]
 
@@ -319,6 +331,19 @@ class DescribesASet(Corridor):  # every file's header holds the params: a set is
 class DescribesNaN(Corridor):  # ... and NaN is not JSON either (a header of "NaN" mine refused)
     def describe(self):
         return {"sim": "slips:DescribesNaN", "params": {"rate": float("nan")}}
+
+
+class DescribesWhatItIsNotMadeWith(Corridor):  # mine made the class with them, and refused the trace
+    def describe(self):
+        return {"sim": "slips:DescribesWhatItIsNotMadeWith", "params": {"length": 3}}
+
+
+class DescribesAMissingParam(Corridor):  # its one parameter left out
+    def __init__(self, length):
+        super().__init__()
+
+    def describe(self):
+        return {"sim": "slips:DescribesAMissingParam", "params": {}}
 
 
 class GoalStatesFlat(Corridor):
@@ -521,6 +546,9 @@ def on_slips(tmp_path, monkeypatch, capsys, cls: str, command: str, *args: str) 
                       "booleans, None, and lists and mappings with string keys of them), got {'doors': {1, 2}}"),
     ("DescribesNaN", "expected describe() to return params that are JSON values (finite numbers, strings, "
                      "booleans, None, and lists and mappings with string keys of them), got {'rate': nan}"),
+    ("DescribesWhatItIsNotMadeWith", "expected describe() to return params its class is made with (got an unexpected "
+                                     "keyword argument 'length'): every file made with it names them, and the next "
+                                     "command makes the class with them, got {'length': 3}"),
     ("GoalStatesFlat", "expected goal_states() to return a state that is a non-empty tuple of Python ints, booleans "
                        "or strings, got 3"),
 ])
@@ -1406,3 +1434,33 @@ def test_a_file_or_a_javascript_folder_as_adaptations_is_refused(tmp_path, monke
         assert autocop(capsys, "run", "--adaptations", given, "--decisions", "10") == error
         evaluate = ["evaluate", "--adaptations", given, "--seeds", "2", "--decisions", "10"]
         assert autocop(capsys, *evaluate) == error
+
+
+def test_the_online_loop_writes_plain_numbers_in_the_modules_of_a_class_with_float64_rewards(slips_folder, capsys):
+    """Its values were float64s, written as np.float64(5.0) in the modules: none of them loaded
+    (NameError: name 'np' is not defined), and every one was tried again each batch."""
+    status, err = autocop(capsys, "online", "--sim", "slips:Float64Reward", "--ticks", "3000", "-o", "on", "--quiet")
+    assert status == 0 and err == ""
+    modules = sorted((slips_folder / "on" / "py").glob("context_*.py"))
+    assert modules and not any("np." in path.read_text() for path in modules)
+    assert autocop(capsys, "run", "--sim", "slips:Float64Reward", "--adaptations", "on", "--episodes", "5",
+                   "--quiet") == (0, "")
+
+
+def test_an_object_whose_describe_leaves_out_what_its_class_is_made_with_is_refused_before_a_file_is_written(
+    slips_folder
+):
+    """A program hands record an object of its own: the trace's header names describe()'s
+    params, and every later command makes the class with them (here, without its length)."""
+    import slips
+
+    from autocop_cli.errors import AutocopError
+    from autocop_cli.record import record
+
+    with pytest.raises(AutocopError) as caught:
+        record(slips.DescribesAMissingParam(3), slips_folder / "t.jsonl", episodes=5)
+    assert str(caught.value) == (
+        "simulator 'slips:DescribesAMissingParam': expected describe() to return params its class is made with "
+        "(missing a required argument: 'length'): every file made with it names them, and the next command makes "
+        "the class with them, got {}")
+    assert not (slips_folder / "t.jsonl").exists()

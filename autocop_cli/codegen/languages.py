@@ -88,12 +88,14 @@ class Language(ABC):
         return f"{self.comment_prefix} {text}".rstrip()
 
     def _scalar(self, value: object, true: str, false: str) -> str:
+        # A subclass's own repr is not the number's: NumPy's float64 (a float) writes
+        # np.float64(2.0), an IntEnum its member's name; the base class's repr is.
         if isinstance(value, bool):
             return true if value else false
         if isinstance(value, int):
-            return str(value)
+            return int.__repr__(value)
         if isinstance(value, float) and math.isfinite(value):
-            return repr(value)
+            return float.__repr__(value)
         if isinstance(value, str):
             return json.dumps(value, ensure_ascii=True)
         raise TypeError(f"no {self.title} literal for {value!r}")

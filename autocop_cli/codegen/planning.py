@@ -313,8 +313,8 @@ def _module(
         "",
         *textwrap.wrap(
             f"While the context is active, agent.option() runs {', '.join(names)}, {how}. "
-            f"Learned value {adaptation.q!r} (best atomic action: "
-            f"{adaptation.best_atomic_q!r}); the option was executed {adaptation.count} times "
+            f"Learned value {language.literal(adaptation.q)} (best atomic action: "
+            f"{language.literal(adaptation.best_atomic_q)}); the option was executed {adaptation.count} times "
             "in the trace.",
             width=width,
         ),

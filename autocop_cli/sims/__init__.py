@@ -356,6 +356,23 @@ def _user_env(spec: str, cls: type, config: Any, params: Mapping[str, Any]) -> E
     return _Completed(env, spec, described)
 
 
+def _remade_problem(cls: type, params: Mapping[str, Any]) -> str | None:
+    """Why ``cls`` cannot be made with ``params`` (as ``make`` makes it), or None."""
+    if hasattr(cls, "Params"):
+        try:
+            load_params(cls, params)
+        except AutocopError as exc:
+            return str(exc).removeprefix("parameters: ")
+        return None
+    try:
+        inspect.signature(cls).bind(**params)
+    except TypeError as exc:  # "got an unexpected keyword argument 'rooms'"
+        return str(exc)
+    except ValueError:  # no signature to read (a class made in C): whatever it takes
+        return None
+    return None
+
+
 class _Completed:
     """A user's environment, checked, with neutral defaults for what it does not define.
 
@@ -384,6 +401,7 @@ class _Completed:
         self.step = self._first_step
         self._step_checked = False
         self._params = params
+        self._params_checked: dict[str, Any] | None = None  # describe()'s params last found to make the class
         for name in ("is_goal", "goal_event"):
             if hasattr(env, name) and not callable(getattr(env, name)):
                 raise self._broken(f"{name} to be a method", getattr(env, name))
@@ -424,9 +442,17 @@ class _Completed:
         if not (isinstance(described, Mapping) and isinstance(described.get("sim"), str)
                 and isinstance(described.get("params"), Mapping)):
             raise self._broken('describe() to return {"sim": its name, "params": {...}}', described)
-        if not _is_json(described["params"]):  # (they go into every file's header as they are)
+        params = described["params"]
+        if not _is_json(params):  # (they go into every file's header as they are)
             raise self._broken("describe() to return params that are JSON values (finite numbers, strings, booleans, "
-                               "None, and lists and mappings with string keys of them)", described["params"])
+                               "None, and lists and mappings with string keys of them)", params)
+        if params != self._params_checked:  # (asked again by long runs, with the same params)
+            problem = _remade_problem(type(self.env), params)
+            if problem is not None:  # the next command would refuse the file: said before it is written
+                raise self._broken(f"describe() to return params its class is made with ({problem}): every "
+                                   "file made with it names them, and the next command makes the class with them",
+                                   params)
+            self._params_checked = dict(params)
         return described
 
     def _listed_as_goal(self, state: State) -> bool:
