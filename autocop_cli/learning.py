@@ -100,7 +100,7 @@ from typing import Any, Literal
 import msgspec
 
 from autocop_cli.agent import LONG_EPISODE, QParams, QTable, ValueRow, agent_stream, check_seed, load_qtable, save_qtable, selection_margin, state_sort_key
-from autocop_cli.errors import AutocopError, InputError, short, warn
+from autocop_cli.errors import AutocopError, InputError, warn
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import (
     STDIN, Document, FileHead, atomic_write_text, check_generation_of, dump_json, line_of, load_document,
@@ -1169,7 +1169,7 @@ def start_in(env: Any, seed: int | None, state: State) -> State:
     ``generate`` then refuses) and every gate rollout another state's returns."""
     start = env.reset(seed=seed, state=state)[0]
     if start != state:
-        raise StartedElsewhere(f"reset(state={short(list(state))}) started in {short(list(start))}")
+        raise StartedElsewhere(f"reset(state={state_text(state)}) started in {state_text(start)}")
     return start
 
 

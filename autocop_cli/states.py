@@ -141,8 +141,28 @@ def check_states_like(states: Collection[Sequence[Any]], reference: Sequence[Any
             raise AutocopError(f"{what}: state {state_text(state)}: " + problem.format(source=source))
 
 
+STATE_TEXT_LIMIT = 60  # characters of a state's values a message shows
+
+
 def state_text(state: Sequence[Any]) -> str:
-    """A state as a message shows it, as a trace holds it: JSON (``[0, 0, true]``), its start
-    only when long; a value JSON cannot write (a simulator's bad state) shows as its repr."""
-    text = json.dumps(list(state[:20]), default=repr)
-    return text if len(state) <= 20 else text[:-1] + ", ...]"
+    """A state as a message shows it, as a trace holds it: JSON (``[0, 0, true]``); of a long
+    one, the values that fit in ``STATE_TEXT_LIMIT`` characters, then ``...`` (a value longer
+    than that cut too). Built only as far as it is shown: a bad state may be huge. A value JSON
+    cannot write (a simulator's bad state) shows as its repr."""
+    shown: list[str] = []
+    used = 0
+    for value in state:
+        if isinstance(value, str) and len(value) > STATE_TEXT_LIMIT:
+            text = json.dumps(value[:STATE_TEXT_LIMIT])[:-1] + '..."'
+        else:
+            try:
+                text = json.dumps(value, default=repr)
+            except ValueError:  # an integer of more digits than Python writes (4,300)
+                text = f"<an integer of {value.bit_length():,} bits>"
+            if len(text) > STATE_TEXT_LIMIT:
+                text = text[:STATE_TEXT_LIMIT] + "..."
+        if shown and used + len(text) > STATE_TEXT_LIMIT:
+            return "[" + ", ".join(shown) + ", ...]"
+        shown.append(text)
+        used += len(text) + 2
+    return "[" + ", ".join(shown) + "]"

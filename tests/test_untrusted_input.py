@@ -445,3 +445,15 @@ def test_run_and_evaluate_refuse_a_qtable_or_adaptations_not_shaped_like_the_sim
     status, lines = run_autocop(capsys, *command, "--adaptations", WAREHOUSE, *flags, "--json", str(out))
     assert (status, lines) == (1, [expected.format(**where)])
     assert not out.exists()
+
+
+def test_a_state_in_a_message_is_json_and_short_whatever_it_holds():
+    """Messages showed a simulator's state as Python ([19, True]) beside a trace's as JSON, and
+    a wide or hostile state whole (a warning of 81 values printed each state twice)."""
+    from autocop_cli.states import state_text
+
+    assert state_text((19, True, "far")) == '[19, true, "far"]'
+    assert state_text(tuple(range(100, 180))) == "[100, 101, 102, 103, 104, 105, 106, 107, 108, 109, 110, 111, ...]"
+    assert state_text(("x" * 10**6, 1)) == '["' + "x" * 60 + '...", ...]'
+    assert state_text((10**5000,)) == "[<an integer of 16,610 bits>]"  # (Python writes at most 4,300 digits)
+    assert state_text((object,)) == "[\"<class 'object'>\"]"  # a bad state's value: its repr

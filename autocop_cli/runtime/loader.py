@@ -453,7 +453,7 @@ class AdaptationRuntime:
                 raise AutocopError(f"STATE {state_text(state)}: " + problem.format(source=source))
         expected = context_name(state)
         if getattr(module.context, "name", None) != expected:
-            raise AutocopError(f"the context of STATE {list(state)} must be named {expected}")
+            raise AutocopError(f"the context of STATE {state_text(state)} must be named {expected}")
         has_action = getattr(self.agent, "has_action", None)
         if has_action is not None:
             unknown = list(dict.fromkeys(a for a in actions if not is_context_name(a) and not has_action(a)))
@@ -530,7 +530,7 @@ class _StateTaken(AutocopError):
     """Another file's module holds the state of this one."""
 
     def __init__(self, state: State, owner: str) -> None:
-        super().__init__(f"state {list(state)} already has an adaptation, in {owner}")
+        super().__init__(f"state {state_text(state)} already has an adaptation, in {owner}")
         self.state = state
 
 
