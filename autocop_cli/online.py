@@ -141,7 +141,7 @@ from autocop_cli.runtime.loader import fork_child
 from autocop_cli.sims import NO_INFO, class_file, make, tell_seed_problem, unregistered
 from autocop_cli.sims.base import bad_reward, from_simulator, mark_raised_by_step, reduce_info, reduce_random
 from autocop_cli.sims.rules import goal_params
-from autocop_cli.traces import TraceHeader, TraceWriter
+from autocop_cli.traces import TraceHeader, TraceRow, TraceWriter
 
 State = tuple[int | bool | str, ...]
 
@@ -337,27 +337,17 @@ def _rates(now: Mapping[str, float], before: Mapping[str, float], ticks: int) ->
     }
 
 
-class LoggedRow(NamedTuple):
-    """A row of the trace as the loop hands it to the writer and the miner: ``TraceRow``'s ten
-    fields, by the same names in the same order (both read it as one), then the exact
-    discounting of its ticks, for the SMDP samples of the occurrences it is part of, and its
-    place in the whole log. The loop makes one per decision with ``tuple.__new__`` (``_logged``),
-    as the trace reader makes its rows: the named tuple's own ``__new__`` is a Python function,
-    twice as slow."""
-
-    t: int
-    episode: int
-    state: State
-    action: str
-    reward: float
-    next_state: State
-    done: bool
-    source: str
-    event: str | None
-    ticks: int
-    discounted: float  # Σ γⁱ rᵢ over its ticks (an atomic row: its reward)
-    discount: float  # γᵏ after its k ticks (an atomic row: γ)
-    position: int  # its index in the whole trace
+# A row of the trace as the loop hands it to the writer and the miner: TraceRow's ten fields, by
+# the same names in the same order (both read it as one), then the exact discounting of its ticks,
+# for the SMDP samples of the occurrences it is part of, and its place in the whole log. The loop
+# makes one per decision with tuple.__new__ (_logged), as the trace reader makes its rows: the
+# named tuple's own __new__ is a Python function, twice as slow.
+LoggedRow = NamedTuple("LoggedRow", [
+    *TraceRow.__annotations__.items(),
+    ("discounted", float),  # Σ γⁱ rᵢ over its ticks (an atomic row: its reward)
+    ("discount", float),  # γᵏ after its k ticks (an atomic row: γ)
+    ("position", int),  # its index in the whole trace
+])
 
 
 _logged = tuple.__new__  # _logged(LoggedRow, (t, ..., position)): LoggedRow(t, ..., position), faster
