@@ -314,8 +314,8 @@ def _module(
         *textwrap.wrap(
             f"While the context is active, agent.option() runs {', '.join(names)}, {how}. "
             f"Learned value {language.literal(adaptation.q)} (best atomic action: "
-            f"{language.literal(adaptation.best_atomic_q)}); the option was executed {adaptation.count} times "
-            "in the trace.",
+            f"{language.literal(adaptation.best_atomic_q)}); the option was executed {adaptation.count} "
+            f"{'time' if adaptation.count == 1 else 'times'} in the trace.",
             width=width,
         ),
     ]

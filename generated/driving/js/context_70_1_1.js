@@ -14,7 +14,7 @@
 // While the context is active, agent.option() runs slowDown, steerRight, one
 // step after the other, stopping (and handing control back) where the state is
 // not the one its path expects. Learned value 0.222763 (best atomic action:
-// -1.316623); the option was executed 1 times in the trace.
+// -1.316623); the option was executed 1 time in the trace.
 "use strict";
 
 const cop = require("context-traits");

@@ -13,7 +13,7 @@
 While the context is active, agent.option() runs slow_down, slow_down, one step
 after the other, stopping (and handing control back) where the state is not the one
 its path expects. Learned value 0.221554 (best atomic action: -0.143884); the option
-was executed 1 times in the trace.
+was executed 1 time in the trace.
 """
 
 from autocop_cli.cop import Context, Trait

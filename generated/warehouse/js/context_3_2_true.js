@@ -14,7 +14,7 @@
 // While the context is active, agent.option() runs east, north, pickup, one
 // step after the other, stopping (and handing control back) where the state is
 // not the one its path expects. Learned value 0.987386 (best atomic action:
-// -2.447451); the option was executed 1 times in the trace.
+// -2.447451); the option was executed 1 time in the trace.
 "use strict";
 
 const cop = require("context-traits");

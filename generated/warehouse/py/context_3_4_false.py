@@ -13,7 +13,7 @@
 While the context is active, agent.option() runs west, south, west, west, dropoff,
 one step after the other, stopping (and handing control back) where the state is not
 the one its path expects. Learned value -0.584 (best atomic action: -2.105555); the
-option was executed 1 times in the trace.
+option was executed 1 time in the trace.
 """
 
 from autocop_cli.cop import Context, Trait
