@@ -293,6 +293,20 @@ class Float64Reward(Corridor):  # NumPy's float64 is a float: accepted, and its 
         return state, numpy.float64(reward if not terminated else 10.0), terminated, truncated, info
 
 
+class NaNMetric(Corridor):  # a metric not known yet: JSON has no NaN (record --json wrote "ratio":NaN)
+    @property
+    def metrics(self):
+        return {"ratio": float("nan")}
+
+
+class NumpyMetrics(Corridor):  # NumPy scalars are numbers: record --json failed on them, an internal error
+    @property
+    def metrics(self):
+        import numpy
+
+        return {"energy": numpy.float32(0.5), "moves": numpy.int64(self.x)}
+
+
 class NumberedActions(Corridor):
     actions = [0, 1]
 
@@ -549,6 +563,8 @@ def on_slips(tmp_path, monkeypatch, capsys, cls: str, command: str, *args: str) 
     ("DescribesWhatItIsNotMadeWith", "expected describe() to return params its class is made with (got an unexpected "
                                      "keyword argument 'length'): every file made with it names them, and the next "
                                      "command makes the class with them, got {'length': 3}"),
+    ("NaNMetric", "expected metrics to be a mapping of names to finite numbers (a property, or a method that "
+                  "returns one; a value not known yet is left out, as JSON has no NaN), got {'ratio': nan}"),
     ("GoalStatesFlat", "expected goal_states() to return a state that is a non-empty tuple of Python ints, booleans "
                        "or strings, got 3"),
 ])
@@ -966,7 +982,8 @@ def test_metrics_defined_as_a_method_are_read_and_any_other_shape_is_one_line(tm
     assert status == 0, err
     status, err = on_slips(tmp_path, monkeypatch, capsys, "MetricsList", "record", "--episodes", "5", "-o", "u.jsonl")
     assert status == 1 and err == ("error: simulator 'slips:MetricsList': expected metrics to be a mapping of names to "
-                                   "numbers (a property, or a method that returns one), got [('steps', 5)]\n")
+                                   "finite numbers (a property, or a method that returns one; a value not known yet "
+                                   "is left out, as JSON has no NaN), got [('steps', 5)]\n")
     assert not (tmp_path / "u.jsonl").exists()
 
 
@@ -1464,3 +1481,17 @@ def test_an_object_whose_describe_leaves_out_what_its_class_is_made_with_is_refu
         "(missing a required argument: 'length'): every file made with it names them, and the next command makes "
         "the class with them, got {}")
     assert not (slips_folder / "t.jsonl").exists()
+
+
+def test_numpy_metrics_are_written_as_plain_numbers(slips_folder, capsys):
+    """A NumPy scalar is a number (numbers.Real) and no JSON writer's: record --json, run --json
+    and online ended in an internal error (TypeError: Object of type float32 is not JSON
+    serializable)."""
+    spec = "slips:NumpyMetrics"
+    assert autocop(capsys, "record", "--sim", spec, "--episodes", "20", "-o", "t.jsonl", "--json", "r.json",
+                   "--quiet") == (0, "")
+    assert json.loads((slips_folder / "r.json").read_text())["metrics"]["energy"] == 0.5
+    status, err = autocop(capsys, "online", "--sim", spec, "--ticks", "1500", "-o", "on", "--json", "on.json",
+                          "--timeline", "tl.jsonl", "--quiet")
+    assert status == 0, err
+    assert json.loads((slips_folder / "on.json").read_text())["metrics"]["energy"] == 0.5

@@ -426,10 +426,13 @@ class _Completed:
         if callable(metrics):  # a method rather than a property: what it returns
             metrics = metrics()
         if not (isinstance(metrics, Mapping) and all(isinstance(name, str) and isinstance(value, numbers.Real)
-                                                     for name, value in metrics.items())):
-            raise self._broken("metrics to be a mapping of names to numbers (a property, or a method that returns one)",
-                               metrics)
-        return dict(metrics)
+                                                     and math.isfinite(value) for name, value in metrics.items())):
+            raise self._broken("metrics to be a mapping of names to finite numbers (a property, or a method that "
+                               "returns one; a value not known yet is left out, as JSON has no NaN)", metrics)
+        # as Python numbers: a NumPy scalar (or a Fraction) is a number, and no JSON writer's
+        # (metrics go into record's, run's, evaluate's and online's files)
+        return {name: int(value) if isinstance(value, numbers.Integral) else float(value)
+                for name, value in metrics.items()}
 
     def _described(self) -> dict[str, Any]:
         return {"sim": self.spec, "params": self._params}
@@ -494,6 +497,7 @@ class _Completed:
         result = self.env.step(action)
         if not self._step_checked:
             self._check_step(result)
+            self.metrics  # checked (they are read at a command's end: a slip there is said before the run)
             self._step_checked = True
             self.step = self.env.step
         return result
