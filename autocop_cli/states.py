@@ -157,8 +157,9 @@ def state_text(state: Sequence[Any]) -> str:
         else:
             try:
                 text = json.dumps(value, default=repr)
-            except ValueError:  # an integer of more digits than Python writes (4,300)
-                text = f"<an integer of {value.bit_length():,} bits>"
+            except (ValueError, RecursionError):  # more digits than Python writes (4,300), or a cycle
+                text = (f"<an integer of {value.bit_length():,} bits>" if isinstance(value, int)
+                        else f"<a {type(value).__name__}>")
             if len(text) > STATE_TEXT_LIMIT:
                 text = text[:STATE_TEXT_LIMIT] + "..."
         if shown and used + len(text) > STATE_TEXT_LIMIT:

@@ -457,3 +457,6 @@ def test_a_state_in_a_message_is_json_and_short_whatever_it_holds():
     assert state_text(("x" * 10**6, 1)) == '["' + "x" * 60 + '...", ...]'
     assert state_text((10**5000,)) == "[<an integer of 16,610 bits>]"  # (Python writes at most 4,300 digits)
     assert state_text((object,)) == "[\"<class 'object'>\"]"  # a bad state's value: its repr
+    looped: list = []
+    looped.append(looped)
+    assert state_text((looped, 1)) == "[<a list>, 1]"
