@@ -112,7 +112,7 @@ def main() -> None:
     start = [stream.uniform(-10.0, -1.0) for _ in range(args.options)]
     start[0] = 0.0  # the row's maximum, above every moved column: the common case
     scattered = tuple(sorted(stream.sample(range(1, args.options), n)))
-    run = tuple(range(1000, 1000 + n))
+    first = 1000  # the contiguous ways move columns first .. first + n - 1
     row = ValueRow(list(start))
     values = row.values
     gather = itemgetter(*scattered)
@@ -123,11 +123,11 @@ def main() -> None:
             values[column] = old + RATE * (TARGET - old)
 
     def sliced() -> None:
-        values[1000:1000 + n] = [v + RATE * (TARGET - v) for v in values[1000:1000 + n]]
+        values[first:first + n] = [v + RATE * (TARGET - v) for v in values[first:first + n]]
 
     def mapped() -> None:
-        old = values[1000:1000 + n]
-        values[1000:1000 + n] = list(map(add, old, map(mul, repeat(RATE), map(sub, repeat(TARGET), old))))
+        old = values[first:first + n]
+        values[first:first + n] = list(map(add, old, map(mul, repeat(RATE), map(sub, repeat(TARGET), old))))
 
     def gathered() -> None:
         new = [v + RATE * (TARGET - v) for v in gather(values)]
