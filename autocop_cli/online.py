@@ -138,7 +138,9 @@ from autocop_cli.runtime import AdaptationRuntime, Agent, make_agent
 from autocop_cli.runtime.actuator import TICK_CODES, check_budget
 from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock, run_adaptation
 from autocop_cli.runtime.loader import fork_child
-from autocop_cli.sims import NO_INFO, class_file, make, tell_seed_problem, unregistered
+from autocop_cli.sims import (
+    NO_INFO, Environment, apply_schedule, class_file, environment, make, tell_seed_problem, unregistered,
+)
 from autocop_cli.sims.base import bad_reward, from_simulator, mark_raised_by_step, reduce_info, reduce_random
 from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceRow, TraceWriter
@@ -1041,7 +1043,7 @@ def _check_checkpoint_seconds(seconds: float) -> None:
 
 
 def online(
-    sim: str,
+    sim: str | Environment,
     steps: int,
     *,
     out: str | os.PathLike[str] | None = None,
@@ -1058,8 +1060,8 @@ def online(
     stop: StopRequest | None = None,
     keep_timeline: bool = True,
 ) -> OnlineResult:
-    """Run ``sim`` online for ``steps`` ticks (the last decision completes) from
-    ``reset(seed=seed)``: log, mine, learn and regenerate adaptations as it runs (module
+    """Run ``sim`` (a simulator's name, or an environment object, as ``record`` takes them) online
+    for ``steps`` ticks (the last decision completes) from ``reset(seed=seed)``: log, mine, learn and regenerate adaptations as it runs (module
     docstring). Writes ``out`` (default ``online/<sim>``): ``trace.jsonl``, ``py/`` (the modules
     in force), ``adaptations.yaml``, ``options.yaml`` (the options mined under the final goal),
     ``qtable.json``; and the timeline when ``timeline`` is given (.jsonl or .csv).
@@ -1080,13 +1082,23 @@ def online(
     params.check()  # what was given, before a hyperparameters file is read
     check_seed(seed)
     _check_checkpoint_seconds(checkpoint_seconds)
-    params = params.completed(sim, hyperparams_file)
+    given = None  # an environment object, completed
+    if not isinstance(sim, str):
+        if config is not None or goals:
+            raise AutocopError("a config and goals apply to a simulator named by its spec, not to an environment object")
+        given = environment(sim)
+    params = params.completed(sim if given is None else given.spec, hyperparams_file)
     if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
         raise AutocopError(f"steps: expected an integer >= 1, got {steps!r}")
     if timeline is not None:
         timeline_format(timeline)
     _check_changes(changes, steps)
-    env = make(sim, config, schedule=[c.document() for c in changes], **goal_params(sim, goals))
+    schedule = [c.document() for c in changes]
+    if given is None:
+        env = make(sim, config, schedule=schedule, **goal_params(sim, goals))
+    else:
+        env = given
+        apply_schedule(env, schedule)
     tell_seed_problem(env, seed, on_problem)
     problems = [PYTHON.method_problem(a) for a in env.actions]
     if any(problems):

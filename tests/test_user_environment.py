@@ -1495,3 +1495,22 @@ def test_numpy_metrics_are_written_as_plain_numbers(slips_folder, capsys):
                           "--timeline", "tl.jsonl", "--quiet")
     assert status == 0, err
     assert json.loads((slips_folder / "on.json").read_text())["metrics"]["energy"] == 0.5
+
+
+def test_a_program_hands_the_online_loop_an_object_of_its_own_class(slips_folder):
+    """record, learn and control took an environment object; online took only a name ("unknown
+    simulator <slips.Float64Reward object at 0x...>: expected a simulator name")."""
+    import slips
+
+    from autocop_cli.errors import AutocopError
+    from autocop_cli.online import Change, online
+
+    result = online(slips.Float64Reward(), 3000, out=slips_folder / "on", seed=0, on_problem=None)
+    assert result.ticks >= 3000 and result.count("created") > 0  # (the last decision completes)
+    first = (slips_folder / "on" / "trace.jsonl").read_text().splitlines()[0]
+    assert json.loads(first)["sim"] == "slips:Float64Reward"
+    with pytest.raises(AutocopError, match="a config and goals apply to a simulator named by its spec"):
+        online(slips.Float64Reward(), 100, out=slips_folder / "x", config={"length": 3})
+    with pytest.raises(AutocopError, match="simulator 'slips:Float64Reward' does not support scheduled parameter changes"):
+        online(slips.Float64Reward(), 100, out=slips_folder / "x", changes=[Change(50, "length", 3)])
+    assert not (slips_folder / "x").exists()

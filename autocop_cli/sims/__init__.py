@@ -59,7 +59,7 @@ EXPECTED = "driving, warehouse, gymnasium:ID or package.module:Class"
 __all__ = [
     "BUNDLED", "NO_INFO", "DrivingEnv", "DrivingParams", "Environment", "RandomStream", "State",
     "WarehouseEnv", "WarehouseParams", "action_index", "check_name", "check_sim", "environment", "event_info",
-    "import_class", "load_params", "make", "params_document", "tell_seed_problem", "unregistered",
+    "apply_schedule", "import_class", "load_params", "make", "params_document", "tell_seed_problem", "unregistered",
 ]
 
 _CLASS_PATH = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*:[A-Za-z_][A-Za-z0-9_]*\Z")
@@ -234,16 +234,22 @@ def make(
         env = GymnasiumEnv(env_id, _gymnasium_params(env_id, config, params))
     else:
         env = _user_env(spec, IMPORTED[spec], config, params)
+    apply_schedule(env, schedule)
+    return env
+
+
+def apply_schedule(env: Any, schedule: list[Mapping[str, Any]] | None) -> None:
+    """Schedule each ``{tick, param, value}`` change of ``schedule`` on ``env`` (``make``'s, and
+    the online loop's on an environment object a program hands it)."""
     for change in _schedule(schedule):
         if not hasattr(env, "schedule_change"):
-            raise AutocopError(f"simulator '{spec}' does not support scheduled parameter changes")
+            raise AutocopError(f"simulator '{env.spec}' does not support scheduled parameter changes")
         env.schedule_change(change["tick"], change["param"], change["value"])
-    return env
 
 
 def environment(env: Any) -> Environment:
     """``env``, an environment object a program hands to the library (``record``, ``learn``,
-    ``train_atomic``, ``control``, ``make_agent``), ready for it: autocop's own (a bundled
+    ``train_atomic``, ``control``, ``make_agent``, ``online``), ready for it: autocop's own (a bundled
     simulator, the Gymnasium adapter, what ``make`` built) as it is; an object of a class of your
     own completed and checked as ``make`` completes the classes it builds, named by its ``spec``
     or else ``module:Class``. That class is registered under that name, as ``import_class`` would
