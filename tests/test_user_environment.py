@@ -1514,3 +1514,22 @@ def test_a_program_hands_the_online_loop_an_object_of_its_own_class(slips_folder
     with pytest.raises(AutocopError, match="simulator 'slips:Float64Reward' does not support scheduled parameter changes"):
         online(slips.Float64Reward(), 100, out=slips_folder / "x", changes=[Change(50, "length", 3)])
     assert not (slips_folder / "x").exists()
+
+
+def test_run_and_evaluate_say_they_take_a_name_when_a_program_hands_them_an_object(slips_folder, capsys):
+    """They rebuild the system from the Q-table: handed an object of a class the process had not
+    registered, they said the Q-table's simulator was not registered, and nothing of the object."""
+    import slips
+
+    from autocop_cli.errors import AutocopError
+    from autocop_cli.runtime import run
+    from autocop_cli.runtime.evaluate import evaluate
+
+    adaptations_of(capsys, "slips:Corridor")
+    sims.IMPORTED.pop("slips:Corridor")  # (a program that never named the class)
+    expected = ("sim: expected the simulator's name (or None: the Q-table's), got Corridor: the system is rebuilt "
+                "from the Q-table; control() runs an environment object")
+    for call in (lambda: run(slips.Corridor(), "a", episodes=3), lambda: evaluate(slips.Corridor(), "a", episodes=3)):
+        with pytest.raises(AutocopError) as caught:
+            call()
+        assert str(caught.value) == expected

@@ -308,6 +308,15 @@ class System:
         return tuple(notes)
 
 
+def check_named(sim: object) -> None:
+    """Refuse an environment object where ``run`` and ``evaluate`` take a simulator's name: they
+    rebuild the system from the Q-table (said before the Q-table is read: its simulator, a class
+    of the program's own, may not be registered, and that error would say nothing of this)."""
+    if sim is not None and not isinstance(sim, str):  # an environment object: control() takes one
+        raise AutocopError(f"sim: expected the simulator's name (or None: the Q-table's), got {type(sim).__name__}: "
+                           "the system is rebuilt from the Q-table; control() runs an environment object")
+
+
 def make_system(
     sim: str | None,
     table: QTable,
@@ -324,9 +333,7 @@ def make_system(
 
     if regime not in REGIMES:
         raise AutocopError(f"regime: expected final or scheduled, got {regime!r}")
-    if sim is not None and not isinstance(sim, str):  # an environment object: control() takes one
-        raise AutocopError(f"sim: expected the simulator's name (or None: the Q-table's), got {type(sim).__name__}: "
-                           "the system is rebuilt from the Q-table; control() runs an environment object")
+    check_named(sim)
     recorded = table.sim or {}
     name = sim or recorded.get("sim")
     if name is None:
@@ -693,6 +700,7 @@ def run(
     adaptations that do not load or are withdrawn, and of an episode that may never end."""
     if adaptations_dir is None and qtable is None:
         raise AutocopError("give a folder of adaptations, a Q-table (--qtable), or both")
+    check_named(sim)
     check_seed(seed)
     folder = None if adaptations_dir is None else module_folder(adaptations_dir)
     qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)

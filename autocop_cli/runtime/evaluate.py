@@ -44,6 +44,7 @@ from autocop_cli.runtime.control import (
     atomic_policy,
     cap_note,
     check_generated_for,
+    check_named,
     check_states,
     control,
     episode_cap,
@@ -251,6 +252,7 @@ def _plan(
 ) -> _Plan:
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 2:
         raise AutocopError(f"seeds: expected an integer >= 2 (an interval needs two runs), got {seeds!r}")
+    check_named(sim)
     check_seed(first_seed, "first_seed")
     folder = module_folder(adaptations_dir)  # first: a missing folder is the clearest error
     qtable_path = Path(qtable) if qtable is not None else find_qtable(adaptations_dir)
