@@ -1061,10 +1061,11 @@ def online(
     keep_timeline: bool = True,
 ) -> OnlineResult:
     """Run ``sim`` (a simulator's name, or an environment object, as ``record`` takes them) online
-    for ``steps`` ticks (the last decision completes) from ``reset(seed=seed)``: log, mine, learn and regenerate adaptations as it runs (module
-    docstring). Writes ``out`` (default ``online/<sim>``): ``trace.jsonl``, ``py/`` (the modules
-    in force), ``adaptations.yaml``, ``options.yaml`` (the options mined under the final goal),
-    ``qtable.json``; and the timeline when ``timeline`` is given (.jsonl or .csv).
+    for ``steps`` ticks (the last decision completes) from ``reset(seed=seed)``: log, mine, learn
+    and regenerate adaptations as it runs (module docstring). Writes ``out`` (default
+    ``online/<sim>``): ``trace.jsonl``, ``py/`` (the modules in force), ``adaptations.yaml``,
+    ``options.yaml`` (the options mined under the final goal), ``qtable.json``; and the timeline
+    when ``timeline`` is given (.jsonl or .csv).
 
     ``on_problem(message)`` hears of every module that could not be loaded or that raised, and,
     before the run, of an environment whose seed does not fix its ticks (``sims.base.seed_problem``);
