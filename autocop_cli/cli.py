@@ -649,9 +649,9 @@ def learn_command(
 @app.command("generate")
 def generate_command(
     ctx: typer.Context,
-    adaptations: Path = typer.Argument(Path("adaptations.yaml"), metavar="ADAPTATIONS_FILE", help="The learned adaptations (written by autocop learn)."),
+    adaptations: Path = typer.Argument(Path("adaptations.yaml"), metavar="ADAPTATIONS_FILE", help="The learned adaptations (written by autocop learn; - for standard input)."),
     lang: str = typer.Option(..., "--lang", metavar="py|js", help="Target: py (autocop_cli.cop modules) or js (Context Traits, CommonJS)."),
-    output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Output folder, replaced as a whole [default: py/ or js/ beside ADAPTATIONS_FILE]."),
+    output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Output folder, replaced as a whole [default: py/ or js/ beside ADAPTATIONS_FILE, here for -]."),
     old_output: Optional[Path] = _OLD_OUTPUT,
     interrupt: Optional[bool] = typer.Option(
         None, "--interrupt/--no-interrupt", show_default=False,
@@ -683,7 +683,7 @@ def generate_command(
     _write_result(ctx, json_out, "generate", {
         "out": str(result.out_dir), "language": result.language, "adaptations": result.adaptations,
         "files": list(result.files),
-    }, reads)
+    }, reads, stdin_sha256=_piped_sha256(result.provenance))
 
 
 @app.command("run")

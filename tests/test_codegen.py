@@ -389,6 +389,45 @@ def test_default_output_folder_is_beside_the_adaptations_file(tmp_path, monkeypa
     assert not (tmp_path / "generated").exists()  # never into ./generated/ of wherever it runs
 
 
+
+def test_generate_reads_the_adaptations_from_standard_input_as_from_their_file(tmp_path):
+    """`autocop learn -o - | autocop generate - --lang py`: the files of the file, but for the
+    input's name, <stdin> (in each header, the manifest and --json's provenance, with the sha256
+    of the bytes read); the folder, with no -o, in the current one; a bad field on standard
+    input named at its line, as in a file's, and nothing written."""
+    import hashlib
+
+    def generate_cli(*args, stdin=None):
+        return subprocess.run([sys.executable, "-m", "autocop_cli", "generate", *map(str, args)],
+                              capture_output=True, text=True, cwd=tmp_path, input=stdin)
+
+    text = DRIVING.read_text()
+    shutil.copyfile(DRIVING, tmp_path / "adaptations.yaml")
+    from_file = generate_cli("adaptations.yaml", "--lang", "py", "-o", "file")
+    piped = generate_cli("-", "--lang", "py", "--json", "piped.json", stdin=text)
+    assert from_file.returncode == piped.returncode == 0, from_file.stderr + piped.stderr
+    assert piped.stdout == "wrote py: 3 adaptations, 4 files\n"
+    digest = hashlib.sha256(text.encode()).hexdigest()
+    assert json.loads((tmp_path / "piped.json").read_text())["provenance"]["inputs"] == [
+        {"file": "<stdin>", "sha256": digest}]
+    named, from_stdin = snapshot(tmp_path / "file"), snapshot(tmp_path / "py")
+    assert sorted(named) == sorted(from_stdin)
+    for name, content in named.items():
+        if name != "manifest.json":  # (it holds the modules' sha256s, which their headers change)
+            assert from_stdin[name] == content.replace(b'input: "adaptations.yaml"', b'input: "<stdin>"'), name
+    assert json.loads(from_stdin["manifest.json"])["provenance"]["inputs"] == [{"file": "<stdin>", "sha256": digest}]
+
+    lines = text.splitlines(keepends=True)
+    at = lines.index("  actions: [steer_left, steer_right]\n")
+    lines[at] = "  actions: [steer_left, 'x(); import os']\n"
+    bad = generate_cli("-", "--lang", "py", "-o", "bad", stdin="".join(lines))
+    assert bad.returncode == 1 and bad.stderr.startswith(
+        f"error: <stdin>:{at + 1}: field 'adaptations[2].actions[1]': expected "), bad.stderr
+    empty = generate_cli("-", "--lang", "py", "-o", "bad", stdin="")
+    assert (empty.returncode, empty.stderr.strip()) == (
+        1, "error: <stdin>: expected an autocop/adaptations document (a mapping), got an empty document")
+    assert not (tmp_path / "bad").exists()
+
 # ---- untrusted trace contents ---------------------------------------------------------------
 
 HOSTILE_ACTIONS = [

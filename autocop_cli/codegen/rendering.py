@@ -24,6 +24,7 @@ class GenerateResult:
     language: str  # "py" or "js"
     files: tuple[str, ...]  # file names written, the index last
     adaptations: int
+    provenance: dict  # the files' (the manifest's)
 
 
 @functools.cache
@@ -72,7 +73,7 @@ def check_compiles(language: Language, files: dict[str, str]) -> None:
 
 def default_output_dir(adaptations_file: str | os.PathLike[str], lang: str) -> Path:
     """``py/`` or ``js/`` beside the adaptations file (``generated/driving/adaptations.yaml`` ->
-    ``generated/driving/py``)."""
+    ``generated/driving/py``; standard input, ``-``: in the current folder)."""
     return Path(adaptations_file).parent / lang
 
 
@@ -116,8 +117,9 @@ def generate(
     interrupt: bool | None = None,
     sim: str | None = None,
 ) -> GenerateResult:
-    """Generate the ``lang`` ("py" or "js") modules of ``adaptations_file`` into ``out_dir``
-    (``interrupt=False``: options that run open-loop, ``--no-interrupt``; True: options that stop
+    """Generate the ``lang`` ("py" or "js") modules of ``adaptations_file`` (``"-"``: standard
+    input, named ``<stdin>`` in errors and in the provenance, with the sha256 of the bytes read)
+    into ``out_dir`` (``interrupt=False``: options that run open-loop, ``--no-interrupt``; True: options that stop
     where the world leaves their path; None: as the options were learned, ``learned_interrupt``).
     ``sim``, the simulator the command line names (``--sim``), must be the one the file names.
 
@@ -126,6 +128,10 @@ def generate(
     folder is left exactly as it was.
     """
     language = language_named(lang)
+    inputs: list | dict = [adaptations_file]
+    if str(adaptations_file) == fileio.STDIN:
+        adaptations_file, piped = fileio.read_piped_document("adaptations")
+        inputs = {adaptations_file: piped}
     source = read_source(adaptations_file)
     if sim is not None and source.sim is not None and sim != source.sim:  # a typo is no class
         raise AutocopError(f"--sim {sim}: {adaptations_file} holds adaptations of '{source.sim}'")
@@ -137,7 +143,7 @@ def generate(
     parameters: dict[str, object] = {"lang": lang}
     if not (interrupt and learned):  # (recorded unless both are the default)
         parameters["interrupt"] = interrupt
-    provenance = fileio.provenance("generate", inputs=[adaptations_file], parameters=parameters)
+    provenance = fileio.provenance("generate", inputs=inputs, parameters=parameters)
     files = render(plan(source, language, provenance, interrupt=interrupt))
     check_compiles(language, files)
     target = Path(out_dir) if out_dir is not None else default_output_dir(adaptations_file, lang)
@@ -145,5 +151,6 @@ def generate(
     fields = {} if source.sim is None else {"sim": source.sim}  # what run and evaluate check a Q-table by
     fileio.atomic_replace_dir(target, files, manifest=provenance, manifest_fields=fields)
     return GenerateResult(
-        out_dir=target, language=lang, files=tuple(files), adaptations=len(source.document.adaptations)
+        out_dir=target, language=lang, files=tuple(files), adaptations=len(source.document.adaptations),
+        provenance=provenance,
     )
