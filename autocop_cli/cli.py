@@ -340,6 +340,24 @@ _OLD_OUTPUT = typer.Option(None, "--output", hidden=True)
 _OLD_STEPS = typer.Option(None, "--steps", min=1, hidden=True)
 
 
+def _other_unit(flag: str, counted: str):
+    """``flag`` (``--ticks``, ``--decisions``) on a command whose budget counts another unit:
+    hidden, and when given, the usage error (exit 2) of what the command counts, where click
+    would suggest a flag of another meaning (``Possible options: --max-ticks``)."""
+
+    def refuse(ctx: typer.Context, value: Optional[str]) -> None:
+        if value is not None:
+            ctx.fail(f"{ctx.info_name} counts {counted}: give {_BUDGETS[ctx.info_name]}.")
+
+    return typer.Option(None, flag, hidden=True, callback=refuse, expose_value=False)
+
+
+_BUDGETS = {"record": "--ticks N or --episodes N", "online": "--ticks N",
+            **dict.fromkeys(("learn", "run", "evaluate"), "--decisions N or --episodes N")}
+_TICKS_NOT_COUNTED = _other_unit("--ticks", "decisions, not ticks (an option is one decision of several ticks)")
+_DECISIONS_NOT_COUNTED = _other_unit("--decisions", "ticks, not decisions (each tick is one primitive action)")
+
+
 def _renamed(value, old_value, name: str, old_name: str):
     """The value of a renamed flag, given under its new name or its old one (not both)."""
     if old_value is None:
@@ -373,6 +391,7 @@ def record_command(
     sim: str = typer.Option(..., "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID (discrete spaces, e.g. gymnasium:Taxi-v4) or package.module:Class."),
     ticks: Optional[int] = typer.Option(None, "--ticks", min=1, help="Record this many ticks (decisions of the atomic agent) [default: the catalog's budget for the simulator]."),
     steps: Optional[int] = _OLD_STEPS,
+    decisions_not_counted: Optional[str] = _DECISIONS_NOT_COUNTED,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Record this many episodes (episodic simulators only) [default: the catalog's budget]."),
     seed: int = typer.Option(0, "--seed", min=0, help="Seed of the simulator and the agent: the same seed gives the same trace, byte for byte."),
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="The trace to write: .jsonl or .csv (- for standard output, JSONL) (required)."),
@@ -560,6 +579,7 @@ def learn_command(
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator to learn against [default: the one the trace was recorded with, with its parameters]."),
     decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Learn for this many decisions (an option is one decision of several ticks) [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
     steps: Optional[int] = _OLD_STEPS,
+    ticks_not_counted: Optional[str] = _TICKS_NOT_COUNTED,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Learn for this many episodes (episodic simulators) [default: the catalog's budget, else 600]."),
     seed: int = typer.Option(0, "--seed", min=0, help="Seed of the simulator and the learner: the same seed gives the same files, byte for byte."),
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="Where to write the adaptations (- for standard output) [default: adaptations.yaml]."),
@@ -693,6 +713,7 @@ def run_command(
     adaptations: Path = typer.Option(..., "--adaptations", metavar="DIR", help="The generated adaptations: a generated/<sim> folder or its py/ folder."),
     decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Run this many decision points (an adaptation is one decision of several ticks)."),
     steps: Optional[int] = _OLD_STEPS,
+    ticks_not_counted: Optional[str] = _TICKS_NOT_COUNTED,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Run this many episodes (episodic simulators only)."),
     seed: int = typer.Option(0, "--seed", min=0, help="Seed of the simulator's traffic and of the policy's exploration."),
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Also write the figures of the run as JSON (schema autocop/run@1; - for standard output)."),
@@ -749,6 +770,7 @@ def evaluate_command(
     first_seed: int = typer.Option(1, "--first-seed", min=0, help="The seeds are FIRST .. FIRST+N-1 (the committed traces were recorded with seed 0)."),
     decisions: Optional[int] = typer.Option(None, "--decisions", min=1, help="Decision points per run [default: the catalog's budget for the simulator, else 8000 for a continuing task]."),
     steps: Optional[int] = _OLD_STEPS,
+    ticks_not_counted: Optional[str] = _TICKS_NOT_COUNTED,
     episodes: Optional[int] = typer.Option(None, "--episodes", min=1, help="Episodes per run [default: the catalog's budget, else 600 for an episodic task]."),
     json_out: Optional[Path] = typer.Option(None, "--json", metavar="FILE", help="Write the evaluation as JSON (schema autocop/evaluation@1; - for standard output)."),
     qtable: Optional[Path] = typer.Option(None, "--qtable", metavar="FILE", help="The atomic policy's Q-table, used by both arms [default: DIR/qtable.json or DIR/../qtable.json]."),
@@ -841,6 +863,7 @@ def online_command(
     sim: Optional[str] = typer.Option(None, "--sim", metavar="SIM", callback=_command_line_sim, help="The simulator: driving, warehouse, gymnasium:ID or package.module:Class (required unless --resume)."),
     ticks: Optional[int] = typer.Option(None, "--ticks", min=1, help="Run this many ticks (primitive actions; the last decision completes; required unless --resume)."),
     steps: Optional[int] = _OLD_STEPS,
+    decisions_not_counted: Optional[str] = _DECISIONS_NOT_COUNTED,
     batch_size: int = typer.Option(500, "--batch-size", min=1, help="Decisions between two rounds of mining the new rows, learning and regenerating."),
     out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Where the trace, the generated modules (DIR/py), adaptations.yaml, options.yaml and qtable.json go [default: online/<sim>]."),
     change: Optional[list[str]] = typer.Option(None, "--change", metavar="TICK:PARAM=VALUE", help="Change a simulator parameter at a tick, e.g. 20000:speed_limit=50 (repeat for several)."),

@@ -244,6 +244,21 @@ def test_a_budget_missing_or_given_twice_is_a_usage_error(tmp_path):
             "give one budget, --ticks N or --episodes N, not both.",
         ("online", "--ticks", "5", "-o", str(tmp_path / "on")):
             "give the simulator (--sim SIM) and the ticks to run (--ticks N), or --resume -o DIR.",
+        # The budget of the other unit says what the command counts (click said "No such option:
+        # --ticks (Possible options: --max-ticks)", a flag of another meaning).
+        ("run", "--adaptations", str(g), "--ticks", "5"):
+            "run counts decisions, not ticks (an option is one decision of several ticks): "
+            "give --decisions N or --episodes N.",
+        ("evaluate", "--adaptations", str(g), "--ticks", "5"):
+            "evaluate counts decisions, not ticks (an option is one decision of several ticks): "
+            "give --decisions N or --episodes N.",
+        ("learn", str(g / "options.yaml"), "--ticks", "5", "-o", str(tmp_path / "a.yaml")):
+            "learn counts decisions, not ticks (an option is one decision of several ticks): "
+            "give --decisions N or --episodes N.",
+        ("record", "--sim", "driving", "--decisions", "5", "-o", str(tmp_path / "t.jsonl")):
+            "record counts ticks, not decisions (each tick is one primitive action): give --ticks N or --episodes N.",
+        ("online", "--sim", "driving", "--decisions", "5", "-o", str(tmp_path / "on")):
+            "online counts ticks, not decisions (each tick is one primitive action): give --ticks N.",
     }.items():
         result = autocop(*args)
         assert result.returncode == 2, (args, result.stderr)
