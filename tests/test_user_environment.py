@@ -254,6 +254,16 @@ class StateOnly(Corridor):
         return super().reset()[0]
 
 
+class GymnasiumReset(Corridor):  # Gymnasium's reset(seed=None, options=None): it takes no state to start in
+    def reset(self, seed=None, options=None):
+        return super().reset(seed)
+
+
+class Unseeded(Corridor):  # a reset that takes no seed: none makes its ticks the same again
+    def reset(self):
+        return super().reset()
+
+
 class OldGym(Corridor):  # gym's step: (obs, reward, done, info)
     def step(self, action):
         state, reward, terminated, _, info = super().step(action)
@@ -547,6 +557,7 @@ def on_slips(tmp_path, monkeypatch, capsys, cls: str, command: str, *args: str) 
 @pytest.mark.parametrize("cls, expected", [
     ("ListState", "expected reset() to return a state that is a non-empty tuple of Python ints, booleans or strings, got [0]"),
     ("StateOnly", "expected reset() to return (state, info), got (0,)"),
+    ("Unseeded", "expected reset(seed=None, state=None) to take a seed (the same seed gives the same ticks), got reset()"),
     ("OldGym", "expected step() to return (state, reward, terminated, truncated, info), got ((-1,), -1.0, False, {})"),
     ("NoReward", "expected step() to return a reward that is a Python int or float, got None"),
     ("NumpyReward", "expected step() to return a reward that is a Python int or float (a NumPy scalar is not one: "
@@ -782,6 +793,28 @@ def test_learn_names_three_unchecked_adaptations_and_counts_the_rest(slips_folde
     lines = [line for line in out.splitlines() if "unchecked" in line]
     assert status == 0 and [line.split(":")[0] for line in lines[:3]] == [f"unchecked {c}" for c in unchecked[:3]]
     assert lines[3:] == ["... and 1 more unchecked, kept (adaptations.yaml lists each under 'unchecked')"]
+
+
+def test_a_class_whose_reset_takes_no_state_runs_from_its_own_starts_and_is_named_where_a_state_is_asked(
+    slips_folder, capsys
+):
+    """A reset of Gymnasium's shape, reset(seed=None, options=None), made every command end at
+    its first reset: "internal error (TypeError: GymnasiumReset.reset() got an unexpected
+    keyword argument 'state')". It records, mines and learns; the gate names why it cannot
+    start in a state; generate asks for --no-interrupt, as for any class that cannot."""
+    spec = "slips:GymnasiumReset"
+    for command in (("record", "--episodes", "60", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
+                    ("mine", "t.jsonl", "-o", "options.yaml")):
+        status, err = autocop(capsys, *command, "--sim", spec)
+        assert status == 0, err
+    status, out = autocop(capsys, "learn", "options.yaml", "--start-from", "atomic.json", "-o", "a/adaptations.yaml",
+                          "--decision-cost", "1", "--sim", spec, stream="out")
+    unchecked = [line for line in out.splitlines() if line.startswith("unchecked ")]
+    assert status == 0 and unchecked, out
+    assert all(line.endswith(f"(simulator '{spec}': its reset() takes no state argument); kept") for line in unchecked)
+    status, err = autocop(capsys, "generate", "a/adaptations.yaml", "--lang", "py", "--sim", spec)
+    assert status == 1 and err.rstrip().endswith("or generate with --no-interrupt"), err
+    assert autocop(capsys, "generate", "a/adaptations.yaml", "--lang", "py", "--no-interrupt", "--sim", spec)[0] == 0
 
 
 @pytest.mark.parametrize("reward", ["nan", "inf", "-inf"])

@@ -36,7 +36,7 @@ from pathlib import Path
 from typing import Any
 
 from autocop_cli.errors import AutocopError, InputError, short
-from autocop_cli.fileio import Document, sha256_file
+from autocop_cli.fileio import Document, UnquotedText, sha256_file
 from autocop_cli.sims.base import (
     NO_INFO,
     Environment,
@@ -403,6 +403,14 @@ class _Completed:
             raise self._broken("actions to be distinct names", env.actions)
         self.episodic = bool(getattr(env, "episodic", True))
         self.deterministic = bool(getattr(env, "deterministic", False))  # learning.path_finder replays once
+        takes = _keywords_taken(env.reset)
+        if "seed" not in takes:
+            raise self._broken("reset(seed=None, state=None) to take a seed (the same seed gives the same ticks)",
+                               UnquotedText(f"reset{inspect.signature(env.reset)}"))
+        # A reset of Gymnasium's shape, reset(seed=None, options=None), cannot start an episode
+        # in a given state: it says so when asked (as a class that raises does), rather than as
+        # a TypeError, and every run from its own start works.
+        self._reset_in_state = env.reset if "state" in takes else self._reset_without_state
         self.reset = self._first_reset
         self.step = self._first_step
         self._step_checked = False
@@ -492,12 +500,18 @@ class _Completed:
     # own environment only.
 
     def _first_reset(self, seed: int | None = None, state: State | None = None) -> tuple[State, Mapping]:
-        result = self.env.reset(seed=seed, state=state)
+        result = self._reset_in_state(seed=seed, state=state)
         if not (isinstance(result, tuple) and len(result) == 2):
             raise self._broken("reset() to return (state, info)", result)
         self._check_state("reset()", result[0])
-        self.reset = self.env.reset
+        self.reset = self._reset_in_state
         return result
+
+    def _reset_without_state(self, seed: int | None = None, state: State | None = None) -> tuple[State, Mapping]:
+        """``reset`` of a class whose own takes no ``state``."""
+        if state is not None:
+            raise AutocopError(f"simulator '{self.spec}': its reset() takes no state argument")
+        return self.env.reset(seed=seed)
 
     def _first_step(self, action: int | str) -> tuple[State, float, bool, bool, Mapping]:
         result = self.env.step(action)
@@ -528,6 +542,26 @@ class _Completed:
 
     def _broken(self, expected: str, got: Any) -> AutocopError:
         return AutocopError(f"simulator '{self.spec}': expected {expected}, got {short(got)}")
+
+
+def _keywords_taken(method: Callable[..., Any]) -> frozenset[str] | _TakesAny:
+    """The names ``method`` takes as keywords (any, for ``**kwargs`` or a signature Python
+    cannot tell)."""
+    try:
+        parameters = inspect.signature(method).parameters.values()
+    except (TypeError, ValueError):
+        return _TAKES_ANY
+    if any(p.kind is p.VAR_KEYWORD for p in parameters):
+        return _TAKES_ANY
+    return frozenset(p.name for p in parameters if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY))
+
+
+class _TakesAny:
+    def __contains__(self, name: object) -> bool:
+        return True
+
+
+_TAKES_ANY = _TakesAny()
 
 
 def _is_json(value: Any, depth: int = 0) -> bool:
