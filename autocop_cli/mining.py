@@ -80,7 +80,10 @@ class Goal:
 def goal_at_termination(sim_document: Mapping[str, Any] | None) -> bool:
     """Whether a trace's termination is a goal, from the simulator it names: not for a
     Gymnasium environment whose parameters give goal rules."""
-    if not sim_document or not str(sim_document.get("sim", "")).startswith("gymnasium:"):
+    from autocop_cli.sims import takes_goal_rules  # (a class of your own is registered by then)
+
+    sim = sim_document.get("sim") if sim_document else None
+    if not (isinstance(sim, str) and takes_goal_rules(sim)):
         return True
     return not (sim_document.get("params") or {}).get("goals")
 

@@ -139,10 +139,9 @@ from autocop_cli.runtime.actuator import TICK_CODES, check_budget
 from autocop_cli.runtime.control import OPTION_FAILURES, OptionClock, run_adaptation
 from autocop_cli.runtime.loader import fork_child
 from autocop_cli.sims import (
-    NO_INFO, Environment, apply_schedule, class_file, environment, make, tell_seed_problem, unregistered,
+    NO_INFO, Environment, apply_schedule, class_file, environment, goal_params, make, tell_seed_problem, unregistered,
 )
 from autocop_cli.sims.base import bad_reward, from_simulator, mark_raised_by_step, reduce_info, reduce_random
-from autocop_cli.sims.rules import goal_params
 from autocop_cli.traces import TraceHeader, TraceRow, TraceWriter
 
 State = tuple[int | bool | str, ...]

@@ -28,8 +28,7 @@ from autocop_cli.agent import LONG_EPISODE, QParams, TrainResult, check_seed, hy
 from autocop_cli.errors import AutocopError, warn
 from autocop_cli.fileio import input_entry, is_stdout, provenance
 from autocop_cli.naming import action_warning
-from autocop_cli.sims import BUNDLED, Environment, catalog, class_file, environment, make, tell_seed_problem
-from autocop_cli.sims.rules import goal_params
+from autocop_cli.sims import BUNDLED, Environment, catalog, class_file, environment, goal_params, make, tell_seed_problem
 from autocop_cli.states import state_text
 from autocop_cli.traces import TraceHeader, TraceWriter
 from autocop_cli.traces.writer import trace_format

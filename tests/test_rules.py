@@ -5,7 +5,8 @@ from __future__ import annotations
 import pytest
 
 from autocop_cli.errors import AutocopError
-from autocop_cli.sims.rules import goal_params, parse_goal, parse_rule
+from autocop_cli.sims import goal_params
+from autocop_cli.sims.rules import parse_goal, parse_rule
 
 TAXI_STATE = ("row", "col", "passenger", "destination")
 TAXI_ACTIONS = ("south", "north", "east", "west", "pickup", "dropoff")

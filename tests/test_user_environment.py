@@ -1566,3 +1566,99 @@ def test_run_and_evaluate_say_they_take_a_name_when_a_program_hands_them_an_obje
         with pytest.raises(AutocopError) as caught:
             call()
         assert str(caught.value) == expected
+
+
+# A gymnasium.Env class of one's own, as Gymnasium's docs teach writing one: its spaces, not
+# autocop's protocol. It is named as any class is (--sim line:Line), and adapted as gymnasium:ID.
+GYMNASIUM_CLASS = '''
+import gymnasium
+from gymnasium import spaces
+
+
+class Line(gymnasium.Env):
+    """Walk right to the end of a line of `length` cells."""
+
+    def __init__(self, length=5):
+        self.length = length
+        self.observation_space = spaces.Discrete(length + 1)
+        self.action_space = spaces.Discrete(2)
+        self.position = 0
+
+    def get_action_meanings(self):
+        return ["back", "forth"]
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        self.position = int(self.np_random.integers(0, 3))
+        return self.position, {}
+
+    def step(self, action):
+        self.position = max(0, min(self.length, self.position + (1 if action == 1 else -1)))
+        done = self.position == self.length
+        return self.position, 10.0 if done else -1.0, done, False, {}
+
+
+class Plane(Line):  # a Box observation: no table holds it
+    def __init__(self):
+        super().__init__()
+        self.observation_space = spaces.Box(0.0, 1.0, (2,))
+'''
+
+
+@pytest.fixture()
+def gymnasium_folder(tmp_path, monkeypatch):
+    """The current folder, holding GYMNASIUM_CLASS as line.py; its classes are forgotten afterwards."""
+    (tmp_path / "line.py").write_text(GYMNASIUM_CLASS)
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    yield tmp_path
+    for spec in [spec for spec in sims.IMPORTED if spec.startswith("line:")]:
+        sims.IMPORTED.pop(spec)
+    sys.modules.pop("line", None)
+
+
+def test_a_gymnasium_env_class_of_your_own_runs_through_the_pipeline_as_a_registered_one(gymnasium_folder, capsys):
+    """--sim line:Line, a gymnasium.Env subclass, was "expected an environment, missing actions":
+    a class had to follow autocop's protocol, not Gymnasium's. Now its spaces, action meanings,
+    parameters (checked against its constructor) and goal rules are those of gymnasium:ID, and
+    its file is an input of what it makes."""
+    spec = ("--sim", "line:Line")
+    status, err = autocop(capsys, "record", *spec, "--episodes", "200", "--config", "c.yaml", "-o", "t.jsonl",
+                          "--qtable-out", "atomic.json", "--goal", "end=terminated and reward > 0")
+    assert status == 1 and err == "error: c.yaml: no such file\n"
+    (gymnasium_folder / "c.yaml").write_text("lenght: 4\n")
+    status, err = autocop(capsys, "record", *spec, "--episodes", "200", "--config", "c.yaml", "-o", "t.jsonl")
+    assert (status, err) == (1, "error: c.yaml:1: field 'lenght': expected a parameter of line:Line (goals, length, "
+                                "max_ticks)\n")
+    (gymnasium_folder / "c.yaml").write_text("length: 4\n")
+    status, err = autocop(capsys, "record", *spec, "--episodes", "200", "--config", "c.yaml", "-o", "t.jsonl",
+                          "--qtable-out", "atomic.json", "--goal", "end=terminated and reward > 0")
+    assert status == 0, err
+    head, *rows = map(json.loads, (gymnasium_folder / "t.jsonl").read_text().splitlines())
+    assert (head["sim"], head["params"], head["actions"]) == (
+        "line:Line", {"length": 4, "max_ticks": 1000, "goals": {"end": "terminated and reward > 0"}}, ["back", "forth"])
+    assert head["provenance"]["inputs"][-1] == {
+        "file": "line.py", "sha256": hashlib.sha256(GYMNASIUM_CLASS.encode()).hexdigest()}
+    assert {row.get("event") for row in rows if row["done"]} == {"end"}
+    for command in (("mine", "t.jsonl", "-o", "options.yaml"),
+                    ("learn", "options.yaml", "--start-from", "atomic.json", "-o", "a/adaptations.yaml"),
+                    ("generate", "a/adaptations.yaml", "--lang", "py", "--no-interrupt"),
+                    ("run", "--adaptations", "a", "--episodes", "20")):
+        status, err = autocop(capsys, *command, *spec)
+        assert status == 0, (command, err)
+    assert {a["actions"][0] for a in json.loads((gymnasium_folder / "a" / "adaptations.yaml").read_text())[
+        "adaptations"]} == {"forth"}
+    status, err = autocop(capsys, "record", "--sim", "line:Plane", "--episodes", "5", "-o", "p.jsonl")
+    assert status == 1 and err.startswith("error: line:Plane: expected a Discrete observation space"), err
+
+
+def test_a_program_hands_a_gymnasium_env_object_of_its_own_and_is_told_to_name_its_class(gymnasium_folder):
+    from autocop_cli.errors import AutocopError
+    from autocop_cli.record import record
+
+    sys.path.insert(0, str(gymnasium_folder))
+    from line import Line
+
+    with pytest.raises(AutocopError, match=re.escape("name its class, sims.make(sims.import_class('line:Line'))")):
+        record(Line(), gymnasium_folder / "t.jsonl", episodes=5)
+    assert not (gymnasium_folder / "t.jsonl").exists()

@@ -13,7 +13,9 @@
   ``Class(**params)``, with the parameters checked against its constructor's signature. It needs
   ``actions``, ``reset`` and ``step``; what else the protocol asks for (``episodic``,
   ``metrics``, ``is_goal``, ``goal_event``, ``goal_states``, ``describe``) gets a neutral
-  default when it is missing.
+  default when it is missing. A ``gymnasium.Env`` class is not of this protocol but of
+  Gymnasium's: it is adapted as ``gymnasium:ID`` is (``gymnasium_env``), made by
+  ``gymnasium.make`` from a spec of the class, its parameters checked against its constructor.
 
 Data never names code: ``make`` builds only a *registered* simulator (the bundled ones, an id
 already in Gymnasium's registry, a class imported by ``import_class``), so a trace, options,
@@ -231,7 +233,7 @@ def make(
         from autocop_cli.sims.gymnasium_env import GymnasiumEnv
 
         env_id = spec.partition(":")[2]
-        env = GymnasiumEnv(env_id, _gymnasium_params(env_id, config, params))
+        env = GymnasiumEnv(env_id, _gymnasium_params(spec, config, params))
     else:
         env = _user_env(spec, IMPORTED[spec], config, params)
     apply_schedule(env, schedule)
@@ -261,6 +263,10 @@ def environment(env: Any) -> Environment:
     if cls.__module__.split(".")[0] == "gymnasium":
         raise AutocopError(f"a Gymnasium environment object ({short(env)}): name it, sims.make('gymnasium:ID'), "
                            "which adapts its spaces, actions and goals")
+    if is_gymnasium_class(cls):
+        raise AutocopError(f"a Gymnasium environment object ({short(env)}): name its class, "
+                           f"sims.make(sims.import_class('{cls.__module__}:{cls.__qualname__}')), which adapts its "
+                           "spaces, actions and goals")
     own = getattr(env, "spec", None)
     spec = own if isinstance(own, str) else f"{cls.__module__}:{cls.__qualname__}"
     completed = _Completed(env, spec, {})
@@ -300,33 +306,38 @@ def _is_plain(value: Any, depth: int = 0) -> bool:
     return depth < 4 and isinstance(value, (list, tuple)) and all(_is_plain(v, depth + 1) for v in value)
 
 
-def _gymnasium_params(env_id: str, config: Any, params: Mapping[str, Any]) -> dict[str, Any]:
-    """The parameters of a Gymnasium environment, checked against the arguments its registered
-    constructor declares (``render_mode`` excepted: autocop does not render) before it is made."""
-    import gymnasium
-    from gymnasium.envs.registration import load_env_creator
-
+def _gymnasium_params(spec: str, config: Any, params: Mapping[str, Any]) -> dict[str, Any]:
+    """The parameters of a Gymnasium environment (``gymnasium:ID``, or a class of your own
+    registered as ``spec``), checked against the arguments its constructor declares
+    (``render_mode`` excepted: autocop does not render) before it is made."""
     where, values, lines = _read_source(config)
     merged = {**values, **params}
-    entry_point = gymnasium.spec(env_id).entry_point
     declared = {"max_ticks", "goals"}  # autocop's own: the episode cap, the goal rules (sims.rules)
-    if isinstance(entry_point, str):
-        try:
-            entry_point = load_env_creator(entry_point)  # a module of an installed package
-        except Exception as exc:  # an installed package's module, failing its own way (a missing extra)
-            raise AutocopError(f"gymnasium:{env_id}: cannot load its environment: {exc}") from None
+    if spec.startswith("gymnasium:"):
+        import gymnasium
+        from gymnasium.envs.registration import load_env_creator
+
+        registered = gymnasium.spec(spec.partition(":")[2])
+        entry_point = registered.entry_point
+        declared |= set(registered.kwargs)
+        if isinstance(entry_point, str):
+            try:
+                entry_point = load_env_creator(entry_point)  # a module of an installed package
+            except Exception as exc:  # an installed package's module, failing its own way (a missing extra)
+                raise AutocopError(f"{spec}: cannot load its environment: {exc}") from None
+    else:
+        entry_point = IMPORTED[spec]
     if callable(entry_point):
         signature = inspect.signature(entry_point)
         declared |= {
             name for name, p in signature.parameters.items()
             if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY) and name not in ("self", "render_mode")
         }
-        declared |= set(gymnasium.spec(env_id).kwargs)
     for key, value in merged.items():
         line = lines.get(key) if key in values and key not in params else None
         if key not in declared:
             known = ", ".join(sorted(declared))
-            raise InputError(where, f"a parameter of gymnasium:{env_id} ({known})", line=line, field=str(key))
+            raise InputError(where, f"a parameter of {spec} ({known})", line=line, field=str(key))
         if key == "goals":
             if not (isinstance(value, Mapping) and all(isinstance(k, str) and isinstance(v, str) for k, v in value.items())):
                 raise InputError(where, "a mapping of goal events to rules, e.g. {goal: terminated}", line=line,
@@ -337,6 +348,10 @@ def _gymnasium_params(env_id: str, config: Any, params: Mapping[str, Any]) -> di
 
 
 def _user_env(spec: str, cls: type, config: Any, params: Mapping[str, Any]) -> Environment:
+    if is_gymnasium_class(cls):  # its spaces, actions and goals adapted as a gymnasium:ID's
+        from autocop_cli.sims.gymnasium_env import GymnasiumEnv
+
+        return GymnasiumEnv(spec, _gymnasium_params(spec, config, params), entry_point=cls)
     if hasattr(cls, "Params"):
         env = cls(load_params(cls, params, base=load_params(cls, config)))
         described = params_document(env.params) if hasattr(env, "params") else dict(params)
@@ -360,6 +375,31 @@ def _user_env(spec: str, cls: type, config: Any, params: Mapping[str, Any]) -> E
         env = cls(**values)
         described = values
     return _Completed(env, spec, described)
+
+
+def is_gymnasium_class(cls: Any) -> bool:
+    """Whether ``cls`` is a ``gymnasium.Env`` class (told by its classes' names: gymnasium is not
+    imported for a class that is not one)."""
+    return isinstance(cls, type) and any(
+        base.__name__ == "Env" and base.__module__ == "gymnasium.core" for base in cls.__mro__)
+
+
+def takes_goal_rules(spec: str) -> bool:
+    """Whether the simulator ``spec`` takes goal rules (``--goal``, the ``goals`` parameter): a
+    Gymnasium environment, ``gymnasium:ID`` or a ``gymnasium.Env`` class of your own. The bundled
+    simulators and a class of the protocol define their own goals."""
+    return spec.startswith("gymnasium:") or is_gymnasium_class(IMPORTED.get(spec))
+
+
+def goal_params(spec: str, goals: Mapping[str, str] | None) -> dict[str, Any]:
+    """The simulator parameters that replace the goals of ``spec`` by ``goals`` (``--goal``):
+    ``{"goals": {...}}``, or ``{}`` when none are given."""
+    if not goals:
+        return {}
+    if not takes_goal_rules(spec):
+        raise AutocopError(f"--goal: {spec} defines its own goals; goal rules are for Gymnasium environments "
+                           "(gymnasium:ID, or a gymnasium.Env class of your own)")
+    return {"goals": dict(goals)}
 
 
 def _remade_problem(cls: type, params: Mapping[str, Any]) -> str | None:

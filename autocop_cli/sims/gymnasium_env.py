@@ -66,17 +66,23 @@ _OUTCOME_CACHE_LIMIT = 1 << 16  # distinct transitions remembered (rewards that 
 
 
 class GymnasiumEnv:
+    """``gymnasium:ID``, made by ``gymnasium.make(ID)``; or, with ``entry_point``, a
+    ``gymnasium.Env`` class of your own, named ``env_id`` (``package.module:Class``) and made
+    by ``gymnasium.make`` from a spec of that class, with the same wrappers (no time limit but
+    ``max_ticks``)."""
+
     episodic = True
 
-    def __init__(self, env_id: str, params: Mapping[str, Any] | None = None) -> None:
+    def __init__(self, env_id: str, params: Mapping[str, Any] | None = None, entry_point: type | None = None) -> None:
+        self.spec = f"gymnasium:{env_id}" if entry_point is None else env_id
         try:
             import gymnasium
+            from gymnasium.envs.registration import EnvSpec
             from gymnasium.spaces import Discrete, MultiDiscrete
         except ImportError:
             raise AutocopError(
-                f"gymnasium:{env_id} needs gymnasium, which is not installed: pip install 'autocop[gym]'"
+                f"{self.spec} needs gymnasium, which is not installed: pip install 'autocop[gym]'"
             ) from None
-        self.spec = f"gymnasium:{env_id}"
         known = catalog.entry(self.spec)
         kwargs = dict(params or {})
         max_ticks = kwargs.pop("max_ticks", None)
@@ -84,12 +90,13 @@ class GymnasiumEnv:
         goals = dict(known.goals) if goals is None else goals
         if not isinstance(goals, Mapping) or not all(isinstance(k, str) and k.isidentifier() for k in goals):
             raise AutocopError(f"{self.spec}: parameter 'goals': expected a mapping of event names to rules, got {goals!r}")
+        made = env_id if entry_point is None else EnvSpec(env_id, entry_point)
         try:
-            env = gymnasium.make(env_id, **kwargs)
+            env = gymnasium.make(made, **kwargs)
         except gymnasium.error.Error as exc:
-            raise AutocopError(f"gymnasium:{env_id}: {exc}") from None
+            raise AutocopError(f"{self.spec}: {exc}") from None
         except TypeError as exc:
-            raise AutocopError(f"gymnasium:{env_id}: bad parameter: {exc}") from None
+            raise AutocopError(f"{self.spec}: bad parameter: {exc}") from None
         observation = env.observation_space
         self._sizes = _value_sizes(observation)
         self._vector = isinstance(observation, MultiDiscrete)  # a NumPy array: made a tuple as it arrives
@@ -99,13 +106,13 @@ class GymnasiumEnv:
                 env.close()
                 also = " (or a Tuple of Discrete spaces, or a one-dimensional MultiDiscrete)" if name == "observation" else ""
                 raise AutocopError(
-                    f"gymnasium:{env_id}: expected a Discrete {name} space{also}, got {type(space).__name__}: "
+                    f"{self.spec}: expected a Discrete {name} space{also}, got {type(space).__name__}: "
                     "autocop learns tabular policies over discrete states and actions"
                 )
         if max_ticks is None:
             max_ticks = (env.spec.max_episode_steps if env.spec else None) or DEFAULT_MAX_TICKS
         if isinstance(max_ticks, bool) or not isinstance(max_ticks, int) or max_ticks < 1:
-            raise AutocopError(f"gymnasium:{env_id}: parameter 'max_ticks': expected an integer >= 1, got {max_ticks!r}")
+            raise AutocopError(f"{self.spec}: parameter 'max_ticks': expected an integer >= 1, got {max_ticks!r}")
         self._env = env
         self._params = dict(kwargs, max_ticks=max_ticks, goals=dict(goals))
         self._max_ticks = max_ticks

@@ -241,14 +241,3 @@ def parse_goal(text: str) -> tuple[str, str]:
     if not equals or not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name) or not rule.strip() or rule.startswith("="):
         raise AutocopError(f"--goal '{text}': expected EVENT=RULE, like 'goal=terminated and reward > 0'")
     return name, rule.strip()
-
-
-def goal_params(spec: str, goals: Mapping[str, str] | None) -> dict[str, Any]:
-    """The simulator parameters that replace the goals of ``spec`` by ``goals`` (``--goal``):
-    ``{"goals": {...}}``, or ``{}`` when none are given. Only a Gymnasium environment takes
-    goal rules (the bundled simulators and a user's class define their own goals)."""
-    if not goals:
-        return {}
-    if not spec.startswith("gymnasium:"):
-        raise AutocopError(f"--goal: {spec} defines its own goals; goal rules are for gymnasium:ID environments")
-    return {"goals": dict(goals)}
