@@ -1,5 +1,6 @@
 """sims.make: the bundled simulators, parameter files, Gymnasium environments, user classes."""
 
+import re
 import textwrap
 
 import pytest
@@ -136,7 +137,11 @@ def test_gymnasium_episodes_are_capped_by_max_ticks():
     [
         ("gymnasium:CartPole-v1", r"expected a Discrete observation space \(or a Tuple of Discrete spaces, or a "
                                   r"one-dimensional MultiDiscrete\), got Box"),
-        ("gymnasium:NoSuchEnv-v0", "'gymnasium:NoSuchEnv-v0': expected an id in Gymnasium's registry"),
+        ("gymnasium:NoSuchEnv-v0", re.escape("'gymnasium:NoSuchEnv-v0': expected an id in Gymnasium's registry (a "
+                                             "gymnasium.Env class of your own is named by its class: --sim "
+                                             "package.module:Class)")),
+        ("gymnasium:line:Line-v0", re.escape("'gymnasium:line:Line-v0': expected a Gymnasium id (namespace/Name-vN) "
+                                             "without a module to import (a gymnasium.Env class")),
     ],
 )
 def test_gymnasium_errors(spec, message):

@@ -201,13 +201,14 @@ def _module_file_here(spec: str) -> str | None:
 
 def _unregistered_gymnasium(env_id: str) -> str | None:
     if not _GYMNASIUM_ID.match(env_id):
-        return "a Gymnasium id (namespace/Name-vN) without a module to import"
+        return ("a Gymnasium id (namespace/Name-vN) without a module to import (a gymnasium.Env class of your own "
+                "is named by its class: --sim package.module:Class)")
     try:
         import gymnasium
     except ImportError:
         return "gymnasium, which is not installed: pip install 'autocop[gym]'"
     if env_id not in gymnasium.registry:
-        return "an id in Gymnasium's registry"
+        return "an id in Gymnasium's registry (a gymnasium.Env class of your own is named by its class: --sim package.module:Class)"
     return None
 
 
