@@ -2,7 +2,7 @@
 file may have, beside a same-run reference: msgspec's typed decoding alone for JSONL, the csv
 module alone for CSV.
 
-    python benchmarks/mine_throughput.py [--rows 1000000] [--repeats 3] [--layouts compact,default,reordered,explicit,csv,jsonl.gz,csv.gz]
+    python benchmarks/mine_throughput.py [--rows 1000000] [--repeats 3] [--layouts compact,default,reordered,explicit,csv,jsonl.gz,csv.gz,jsonlog]
         [--clock wall|cpu] [--stdin] [--baseline CHECKOUT]
 
 The trace is recorded with the driving simulator (`autocop record`: Q-learning, epsilon 0.2, so
@@ -11,7 +11,10 @@ each layout: ``compact`` (autocop's own), ``default`` (Python's ``json.dumps`` d
 and ``": "``), ``reordered`` (the keys in reverse order), ``explicit`` (the optional fields
 written out at their defaults) and ``csv`` (autocop's CSV), then ``jsonl.gz`` and ``csv.gz``
 (the compact and CSV files gzip-compressed at gzip's default level, as a log rotation leaves
-them; their reference reads them through ``gzip.open``). Each measurement runs in a fresh
+them; their reference reads them through ``gzip.open``), and ``jsonlog``: a foreign system's
+JSON-lines log of the same rows (each a record of its own keys, a timestamp among them, the
+state by its variables), read through a mapping (``--mapping``), its reference msgspec decoding
+each line into Python values. Each measurement runs in a fresh
 subprocess so that its peak resident memory (``VmHWM``, interpreter included) is its own;
 each figure is the best of R runs. The machine may be shared: the ratio to the reference,
 measured in the same run, is the figure that survives load (the load average is printed), and
@@ -46,7 +49,9 @@ import time
 from operator import itemgetter
 from pathlib import Path
 
-LAYOUTS = ("compact", "default", "reordered", "explicit", "csv", "jsonl.gz", "csv.gz")
+LAYOUTS = ("compact", "default", "reordered", "explicit", "csv", "jsonl.gz", "csv.gz", "jsonlog")
+JSON_LOG_MAPPING = ("state: [speed, lane, prox]\naction: cmd\nnext_state: [next_speed, next_lane, next_prox]\n"
+                    "reward: gain\ndone: end\nt: tick\nepisode: run\n")
 TARGETS = {"compact": 600_000, "default": 600_000, "reordered": 600_000, "explicit": 600_000, "csv": 500_000}
 # Rows/s of parsing 1M rows with autocop at 2fe3c34 on the machine the targets were set on
 # (the issue that set them; it did not measure the explicit layout).
@@ -56,17 +61,19 @@ TARGETS_MACHINE = {"compact": 1_040_000, "default": 180_000, "reordered": 206_00
 def child(task: str, trace: str, out: str) -> None:
     """One measurement, in this (fresh) process: prints rows, seconds and peak memory as JSON."""
     extra: dict = {}
+    mapping = mapping_of(trace)
     start, cpu_start = time.perf_counter(), time.process_time()
     if task == "mine":
         from autocop_cli.mining import mine_trace
 
-        option_set = mine_trace(trace, out, on_warning=lambda message: None)
+        option_set = mine_trace(trace, out, on_warning=lambda message: None, mapping=mapping,
+                                sim=None if mapping is None else "driving")  # (a log names no goal)
         rows = None
         extra = {"options": option_set.option_count, "states": len(option_set.states)}
     elif task == "parse":
         from autocop_cli.traces import read_trace
 
-        _, batches = read_trace(trace, on_warning=lambda message: None)
+        _, batches = read_trace(trace, on_warning=lambda message: None, mapping=mapping)
         rows = sum(len(batch) for batch in batches)
     elif task in ("cli", "cli-stdin"):  # the command line, as main() runs it
         from autocop_cli.cli import main
@@ -81,6 +88,12 @@ def child(task: str, trace: str, out: str) -> None:
         rows = reference(trace)
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     print(json.dumps({"rows": rows, "wall": wall, "cpu": cpu, "peak_mb": own_peak_mb(), **extra}))
+
+
+def mapping_of(trace: str | Path) -> str | None:
+    """The mapping a ``jsonlog`` trace is read through (written beside it), else None."""
+    mapping = Path(trace).with_suffix(".map.yaml")
+    return str(mapping) if mapping.exists() else None
 
 
 def own_peak_mb() -> float:
@@ -109,6 +122,11 @@ def reference(trace: str) -> int:
             handle.readline()
             return sum(1 for _ in csv.reader(handle))
     import msgspec
+
+    if mapping_of(trace) is not None:  # a foreign log: no header, its records decoded as they are
+        with open(trace, "rb") as handle:
+            return sum(len(list(map(msgspec.json.decode, block.split(b"\n")[:-1])))
+                       for block in iter(lambda: handle.read(1 << 20) + handle.readline(), b""))
 
     class Row(msgspec.Struct):
         t: int
@@ -173,10 +191,20 @@ def rewrite(source: Path, target: Path, layout: str) -> None:
     """``source`` (autocop's compact JSONL) row for row in another JSONL layout."""
     defaults = {"source": "atomic", "event": None, "ticks": 1}
     with open(source, encoding="utf-8") as lines, open(target, "w", encoding="utf-8") as out:
-        out.write(next(lines))  # the header
+        header = next(lines)
+        if layout == "jsonlog":
+            target.with_suffix(".map.yaml").write_text(JSON_LOG_MAPPING)
+        else:
+            out.write(header)
         for line in lines:
             row = json.loads(line)
-            if layout == "reordered":
+            if layout == "jsonlog":  # as a system's own logger might write it
+                (speed, lane, prox), (next_speed, next_lane, next_prox) = row["state"], row["next_state"]
+                row = {"ts": f"2026-12-25T08:{row['t'] // 60 % 60:02d}:{row['t'] % 60:02d}.{row['t']:06d}",
+                       "run": row["episode"], "tick": row["t"], "speed": speed, "lane": lane, "prox": prox,
+                       "cmd": row["action"], "gain": row["reward"], "next_speed": next_speed,
+                       "next_lane": next_lane, "next_prox": next_prox, "end": row["done"]}
+            elif layout == "reordered":
                 row = dict(reversed(row.items()))
             elif layout == "explicit":
                 row = {**row, **{k: row.get(k, v) for k, v in defaults.items()}}

@@ -187,6 +187,77 @@ def test_mapping_errors_name_the_mapping_and_the_field(tmp_path):
         read_trace(log, mapping=missing)
 
 
+# A JSON-lines log of a system's own (structured logging): named keys, JSON's types, keys in any
+# order and fields a trace does not have; the state by its variables or as one list.
+JSON_LOG = (
+    '{"ts": "10:00:00", "speed": 50, "lane": 0, "prox": 2, "cmd": "straight", "r": -1, '
+    '"speed2": 50, "lane2": 0, "prox2": 1, "run": 3, "tick": 7, "end": false}\n'
+    '\n'
+    '{"cmd": 3, "r": 0.5, "speed": 50, "lane": 0, "prox": 1, "speed2": 50, "lane2": 1, "prox2": 4, '
+    '"run": 3, "tick": 8, "end": 0, "by": null}\r\n'
+    '{"ts": "10:00:02", "speed": 50, "lane": 1, "prox": 4, "cmd": "speed_up", "r": 2, "speed2": 60, '
+    '"lane2": 1, "prox2": 4, "run": 3, "tick": 9, "end": 1, "by": "adaptation:Context_50_1_4", "goal": "limit"}\n'
+)
+JSON_MAPPING = ("state: [speed, lane, prox]\naction: cmd\nnext_state: [speed2, lane2, prox2]\nreward: r\n"
+                "done: end\nt: tick\nepisode: run\nsource: by\nevent: goal\nactions: {'3': steer_left}\n")
+
+
+def test_a_json_lines_log_is_read_through_a_mapping_of_its_keys(tmp_path):
+    """A log of JSON objects was read as a delimited one: its first line the header row of one
+    column ("expected a column of log.jsonl (one of {"ts": ...})"). Its first line being an
+    object, its keys are its columns; each value keeps its JSON type."""
+    log = write_text(tmp_path, "log.jsonl", JSON_LOG)
+    mapping = write_text(tmp_path, "map.yaml", JSON_MAPPING)
+    header, rows = all_rows(log, mapping=mapping)
+    assert header is None
+    assert rows == [
+        TraceRow(7, 3, (50, 0, 2), "straight", -1.0, (50, 0, 1), False),
+        TraceRow(8, 3, (50, 0, 1), "steer_left", 0.5, (50, 1, 4), False),
+        TraceRow(9, 3, (50, 1, 4), "speed_up", 2.0, (60, 1, 4), True, source="adaptation:Context_50_1_4", event="limit"),
+    ]
+    # one key holding the state as a list; no t (the row's place), no episode (0), a constant reward
+    lists = write_text(tmp_path, "lists.jsonl", '{"s": ["idle", true], "a": "go", "n": ["busy", false]}\n'
+                                                '{"s": ["busy", false], "a": "go", "n": ["idle", true]}\n')
+    mapping = write_text(tmp_path, "lists.yaml", "{state: s, action: a, next_state: n, reward: 1}\n")
+    _, rows = all_rows(lists, mapping=mapping)
+    assert rows == [TraceRow(0, 0, ("idle", True), "go", 1.0, ("busy", False), False),
+                    TraceRow(1, 0, ("busy", False), "go", 1.0, ("idle", True), False)]
+
+
+@pytest.mark.parametrize("edit, expected", [
+    (('"r": 2,', '"r": "2",'), "log.jsonl:4: field 'reward': expected a finite number, got a string: \"2\""),
+    (('"prox": 4,', '"prox": 4.0,'), "log.jsonl:4: field 'state[2]': expected a state value (an integer within "
+                                     "64 bits, a boolean or a string; 4.0 is a number: write 4), got a number: 4.0"),
+    (('"prox": 4,', '"prox": "4",'), "log.jsonl:4: field 'state[2]': expected an integer like position 2 of the "
+                                     "state on line 1"),
+    (('"cmd": "speed_up", ', ''), "log.jsonl:4: field 'action': expected an object with the key \"cmd\" (the "
+                                  "mapping's action), got none"),
+    (('"tick": 9', '"tick": 8'), "log.jsonl:4: field 't': expected a tick index greater than the previous row's (8)"),
+    (('"end": 1', '"end": 2'), "log.jsonl:4: field 'done': expected true or false (or 1 or 0), got an integer: 2"),
+    (('"r": 2,', '"r": 2, "r": 3,'), "log.jsonl:4: field 'r': expected each key once in an object, got it twice"),
+    (('"r": 2,', '"r": NaN,'), "log.jsonl:4: expected a JSON object"),
+])
+def test_a_bad_value_of_a_json_lines_log_is_one_line_naming_it(tmp_path, edit, expected):
+    log = write_text(tmp_path, "log.jsonl", JSON_LOG.replace(*edit))
+    mapping = write_text(tmp_path, "map.yaml", JSON_MAPPING)
+    with pytest.raises(InputError) as caught:
+        all_rows(log, mapping=mapping)
+    assert str(caught.value).startswith(f"{tmp_path}/{expected}"), str(caught.value)
+
+
+def test_a_mapping_a_json_lines_log_cannot_be_read_by_is_refused_naming_its_field(tmp_path):
+    log = write_text(tmp_path, "log.jsonl", JSON_LOG)
+    for text, expected in (
+        (JSON_MAPPING.replace("action: cmd", "action: 4"), "map.yaml: field 'action': expected a key of the objects of "),
+        ("header: false\n" + JSON_MAPPING, "map.yaml: field 'header': expected no 'header: false' "),
+        ("delimiter: ';'\n" + JSON_MAPPING, "map.yaml: field 'delimiter': expected no delimiter "),
+    ):
+        mapping = write_text(tmp_path, "map.yaml", text)
+        with pytest.raises(InputError) as caught:
+            read_trace(log, mapping=mapping)
+        assert str(caught.value).startswith(f"{tmp_path}/{expected}"), str(caught.value)
+
+
 # ---- bad input: one error naming file, line and field ------------------------------------------
 
 GOOD = '{"t":%d,"episode":0,"state":[%d,0],"action":"a","reward":1.0,"next_state":[%d,0],"done":false}\n'

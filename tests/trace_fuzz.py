@@ -24,6 +24,7 @@ from __future__ import annotations
 import json
 import math
 import random
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -431,7 +432,58 @@ def mapping_cases(rng: random.Random, folder: Path, index: int) -> Case:
     return Case("mapping: random bytes", mapping, "any", mapping=mapping)
 
 
-KINDS = (jsonl_cases, jsonl_cases, csv_cases, mapping_cases)
+# A JSON-lines log of another system: the rows' fields under its own keys (the state by
+# position, or as one list), keys in any order, a key of its own, optional fields left out or null.
+JSON_LOG_KEYS = {"t": "tick", "episode": "run", "action": "cmd", "reward": "gain", "done": "end",
+                 "source": "by", "event": "what", "ticks": "took"}
+JSON_LOG_BREAKS = {  # name -> how one line is broken (each makes it an invalid record)
+    "missing action": lambda text: text.replace('"cmd"', '"command"', 1),
+    "reward a string": lambda text: re.sub(r'"gain": ?[^,}]+', '"gain": "much"', text, count=1),
+    "done a string": lambda text: re.sub(r'"end": ?(true|false)', '"end": "yes"', text, count=1),
+    "a key twice": lambda text: text.replace("{", '{"gain": 1, ', 1),
+    "not an object": lambda text: "[" + text + "]",
+    "cut short": lambda text: text[: len(text) // 2],
+}
+
+
+def json_log_cases(rng: random.Random, folder: Path, index: int) -> Case:
+    rows = random_rows(rng)
+    width = len(rows[0]["state"])
+    by_position = rng.random() < 0.5
+
+    def record(row: dict[str, Any]) -> dict[str, Any]:
+        fields = {"at": rng.random()}  # a key of the system's own, which the mapping leaves alone
+        for field, key in JSON_LOG_KEYS.items():
+            if field in row:
+                fields[key] = row[field]
+            elif field in ("source", "event", "ticks") and rng.random() < 0.3:
+                fields[key] = None
+        if by_position:
+            fields.update({f"s{i}": v for i, v in enumerate(row["state"])})
+            fields.update({f"n{i}": v for i, v in enumerate(row["next_state"])})
+        else:
+            fields.update(s=row["state"], n=row["next_state"])
+        keys = list(fields)
+        rng.shuffle(keys)
+        return {key: fields[key] for key in keys}
+
+    separators = rng.choice(((",", ":"), (", ", ": ")))
+    lines = [json.dumps(record(row), separators=separators, ensure_ascii=rng.random() < 0.5) for row in rows]
+    states = ([f"s{i}" for i in range(width)], [f"n{i}" for i in range(width)]) if by_position else ("s", "n")
+    mapping = folder / f"case{index}.yaml"
+    mapping.write_text(json.dumps({"state": states[0], "next_state": states[1], **JSON_LOG_KEYS}), encoding="utf-8")
+    log = folder / f"case{index}.jsonl"
+    if rng.random() < 0.5:
+        log.write_text("".join(line + "\n" for line in lines), encoding="utf-8")
+        return Case("JSON-lines log", log, "rows", as_trace_rows(rows), mapping=mapping)
+    name = rng.choice(sorted(JSON_LOG_BREAKS))
+    at = rng.randrange(len(lines))
+    lines[at] = JSON_LOG_BREAKS[name](lines[at])
+    log.write_text("".join(line + "\n" for line in lines), encoding="utf-8")
+    return Case(f"JSON-lines log: {name}", log, "error", line=at + 1, mapping=mapping)
+
+
+KINDS = (jsonl_cases, jsonl_cases, csv_cases, mapping_cases, json_log_cases)
 
 
 def make_case(rng: random.Random, folder: Path, index: int) -> Case:

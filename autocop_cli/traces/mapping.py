@@ -1,4 +1,5 @@
-"""Column mappings: how the columns of a delimited log become trace rows.
+"""Column mappings: how the columns of a delimited log (or the keys of a JSON-lines log's
+objects) become trace rows.
 
 A foreign log (written by another system) is read through a mapping YAML file::
 
@@ -15,6 +16,8 @@ A column is named by its header name or by its 0-based index (an index is needed
 repeats a name). ``reward`` is the exception: a plain number there is a constant reward (the
 paper allows a log without rewards), so a reward column is given by name or as ``{column: N}``.
 An autocop CSV trace is read through the mapping its header row implies (``native_mapping``).
+A log whose first line is a JSON object is JSON lines: the columns are the keys of its objects
+(``json_keys``), by name.
 """
 
 from __future__ import annotations
@@ -238,6 +241,34 @@ def resolve(mapping: TraceMapping, names: list[str] | None, path: str, mapping_n
         ref = getattr(mapping, key)
         columns[key] = None if ref is None else index(key, ref)
     return columns
+
+
+def json_keys(mapping: TraceMapping, path: str, mapping_name: str) -> dict[str, Any]:
+    """``resolve`` for a JSON-lines log: the key of each field of ``mapping`` in the log's
+    objects. An object names its fields, so every column must be a name; ``header: false`` and
+    a ``delimiter``, which say how a delimited log is cut, are refused."""
+    if not mapping.header:
+        raise InputError(mapping_name, f"no 'header: false' ({path} holds JSON lines, whose objects name their fields)",
+                         field="header")
+    if mapping.delimiter != ",":
+        raise InputError(mapping_name, f"no delimiter ({path} holds JSON lines, not delimited records)", field="delimiter")
+
+    def key(field: str, ref: Column) -> str:
+        if isinstance(ref, int):
+            raise InputError(mapping_name, f"a key of the objects of {path} (the objects of a JSON-lines log name "
+                             "their fields; a column index is for a delimited log)", field=field, got=ref)
+        return ref
+
+    keys: dict[str, Any] = {
+        "state": [key("state", c) for c in mapping.state],
+        "next_state": [key("next_state", c) for c in mapping.next_state],
+        "action": key("action", mapping.action),
+        "reward": None if mapping.reward_column is None else key("reward", mapping.reward_column),
+    }
+    for field in ("done", "t", "episode", "source", "event", "ticks"):
+        ref = getattr(mapping, field)
+        keys[field] = None if ref is None else key(field, ref)
+    return keys
 
 
 def _is_number(value: Any) -> bool:

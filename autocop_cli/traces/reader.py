@@ -51,7 +51,7 @@ import msgspec
 from autocop_cli.errors import AutocopError, InputError, ignore, warn
 from autocop_cli.fileio import STDIN, STDIN_NAME, UnquotedText, reading
 from autocop_cli.states import first_mismatch, kind_expected, kind_got, kinds_of, state_text
-from autocop_cli.traces.mapping import TraceMapping, load_mapping, native_mapping, resolve
+from autocop_cli.traces.mapping import TraceMapping, json_keys, load_mapping, native_mapping, resolve
 from autocop_cli.traces.schema import DEFAULT_SOURCE, OPTIONAL_FIELDS, ROW_FIELDS, State, TraceHeader, TraceRow
 from autocop_cli.traces.writer import COMPRESSED, read_format
 
@@ -189,8 +189,15 @@ def read_trace(
             first = reader.first_line("a header line or row",
                                       empty="nothing (standard input is empty)")
             fmt = "jsonl" if first.lstrip(_JSON_SPACE + b"\n")[:1] in (b"{", b"") else "delimited"
+        elif mapping is not None:  # a mapped log: JSON lines when its first line is JSON's object (or list)
+            first = reader.first_line("a header row or a record", empty="nothing (standard input is empty)"
+                                      if piped else "an empty file")
+            if first.lstrip(_JSON_SPACE)[:1] in (b"{", b"["):
+                fmt = "mapped json"
         if fmt == "jsonl":
             header, convert, pending = reader.open_jsonl(first)
+        elif fmt == "mapped json":
+            header, convert, pending = reader.open_mapped_json(mapping, mapping_name, first)
         else:
             header, convert, pending = reader.open_delimited(mapping, mapping_name, first)
     except BaseException:
@@ -442,7 +449,7 @@ class _Reader:
         if len(document) != len(items):
             seen: set[str] = set()
             repeated = next(key for key, _ in items if key in seen or seen.add(key))
-            raise InputError(self.path, "each key once in an object", line=line, field=_cut(repeated), got="it twice")
+            raise InputError(self.path, "each key once in an object", line=line, field=_cut(repeated), got=UnquotedText("it twice"))
         return document
 
     def json_error(self, raw: bytes, line: int, exc: Exception, last: bool) -> InputError:
@@ -607,6 +614,9 @@ class _Reader:
         pending: tuple[bytes, ...] = ()
         if native or mapping.header:
             text = self.text(names_line).rstrip("\r\n")
+            if not text.strip():
+                raise InputError(self.path, "a header row naming the columns", line=self.line - 1,
+                                 got=UnquotedText("a blank line"))
             if "\r" in text:
                 raise InputError(self.path, "lines ending in \\n or \\r\\n", line=self.line - 1, got="a bare \\r inside the line")
             try:
@@ -621,6 +631,15 @@ class _Reader:
             pending = (first,)
         columns = resolve(mapping, names, self.path, mapping_name or self.path)
         return header, _Delimited(self, mapping, columns, names, dialect).block, pending
+
+    def open_mapped_json(
+        self, mapping: TraceMapping, mapping_name: str | None, first: bytes
+    ) -> tuple[None, Callable[[bytes], list[TraceRow]], Sequence[bytes]]:
+        """As ``open_jsonl``, for a JSON-lines foreign log read through a mapping of its keys:
+        no header, line 1 is a row."""
+        keys = json_keys(mapping, self.path, mapping_name or self.path)
+        self.line = 1
+        return None, _MappedJson(self, mapping, keys).block, (first,)
 
     # ---- the whole file, or a span of it ---------------------------------------------------------
 
@@ -718,6 +737,19 @@ class _Reader:
             written = f"; {value!r} is a number: write {int(value)}"
         expected = f"a state value (an integer within 64 bits, a boolean or a string{written})"
         return InputError(self.path, expected, line=line, field=field, got=UnquotedText("an empty cell") if empty else kind_got(value))
+
+    def checked_state(self, state: State, line: int, field: str) -> State:
+        """``state`` of a row, as wide as the first row's and of its kinds at each position
+        (the first row's fixes them)."""
+        if self.state_kinds is None:
+            self.fix_kinds(state, line)
+        elif len(state) != len(self.state_kinds):
+            expected = f"{len(self.state_kinds)} state values, like the state on line {self.width_line}"
+            raise InputError(self.path, expected, line=line, field=field, got=list(state)[:10])
+        position = first_mismatch(self.state_kinds, state)
+        if position is not None:
+            raise self.kind_error(field, position, state[position], line)
+        return state
 
     def kind_error(self, field: str, position: int, value: Any, line: int) -> InputError:
         """A state value of another kind than the first row's at its position."""
@@ -1017,17 +1049,178 @@ class _Delimited:
             for position, (cell, value) in enumerate(zip(cells, state)):
                 if not cell.strip() or isinstance(value, float):
                     raise self.reader.not_a_state_value(f"{field}[{position}]", value, line, empty=not cell.strip())
-        reader = self.reader
-        if reader.state_kinds is None:
-            reader.fix_kinds(state, line)
-        elif len(state) != len(reader.state_kinds):
-            expected = f"{len(reader.state_kinds)} state values, like the state on line {reader.width_line}"
-            raise InputError(self.path, expected, line=line, field=field, got=list(state)[:10])
         # (a state is converted once per distinct text of its row's tail: this costs nothing per row)
-        position = first_mismatch(reader.state_kinds, state)
-        if position is not None:
-            raise reader.kind_error(field, position, state[position], line)
-        return state
+        return self.reader.checked_state(state, line, field)
+
+
+class _MappedJson:
+    """The rows of a JSON-lines foreign log, block by block, through the keys the mapping names
+    (``mapping.json_keys``). Each line is one object, read as strictly as a line of a JSONL
+    trace (``_Reader.strict_json``: no repeated key, no NaN); each field must hold what a trace
+    row's field holds (JSON's types, not a CSV cell's guess), but for an action logged as an
+    integer (renamed by ``actions``, or named by its digits) and ``done`` logged as 1 or 0. A
+    state is the values of its keys, or the list one key holds. ``source``, ``event`` and
+    ``ticks`` missing from an object, or null, take their defaults."""
+
+    def __init__(self, reader: _Reader, mapping: TraceMapping, keys: dict[str, Any]) -> None:
+        self.reader = reader
+        self.path = reader.path
+        self.mapping = mapping
+        self.keys = keys
+        # the keys of what ``transition`` converts, whose values key its memo
+        self.memo_keys = [*keys["state"], keys["action"], *keys["next_state"],
+                          *(keys[field] for field in ("done", "source", "event", "ticks") if keys[field] is not None)]
+        self.memo: dict[tuple, tuple[State, str, tuple]] = {}
+
+    def block(self, block: bytes) -> list[TraceRow]:
+        reader = self.reader
+        lines = block.split(b"\n")
+        if not lines[-1]:
+            lines.pop()
+        first = reader.line
+        reader.line += len(lines)
+        rows: list[TraceRow] = []
+        numbers: list[int] = []
+        for line, raw in enumerate(lines, first):
+            if not raw.strip(_JSON_SPACE):  # a blank line
+                continue
+            try:
+                rows.append(self.row(self.document(raw, line), line, reader.rows + len(rows)))
+            except InputError:
+                if rows:  # a fault in an earlier line (a tick going back) is reported first
+                    reader.check(rows, numbers)
+                raise
+            numbers.append(line)
+        if rows:
+            reader.check(rows, numbers)
+        return rows
+
+    def document(self, raw: bytes, line: int) -> Any:
+        """A line's JSON value, as strictly as ``_Reader.strict_json`` reads it, which rebuilds it
+        in Python: that is done only for a line msgspec refuses, or whose quotes are not exactly
+        those of its keys and strings (a repeated key adds two; an escape may hide one)."""
+        try:
+            document = _decode_json(raw)
+        except _DECODE_ERRORS:
+            return self.reader.strict_json(raw, line)  # (which says what is wrong)
+        if b"\\" in raw or type(document) not in (dict, list) or raw.count(b'"') != 2 * _keys_and_strings(document):
+            return self.reader.strict_json(raw, line)
+        return document
+
+    def row(self, document: Any, line: int, index: int) -> TraceRow:
+        """One object's row (``index``: the row's place in the log, its tick without ``t``). What
+        follows the tick and the episode but the reward is converted once per distinct set of
+        values, each of its type (``True``, ``1`` and ``1.0`` are equal keys, not the same value),
+        and memoised: a log repeats its transitions."""
+        if not isinstance(document, dict):
+            raise InputError(self.path, "a JSON object on each line (one record of the log)", line=line,
+                             got=kind_got(document))
+        keys = self.keys
+        t = index if keys["t"] is None else self.count(document, "t", 0, line)
+        episode = 0 if keys["episode"] is None else self.count(document, "episode", 0, line)
+        reward = self.mapping.reward_constant
+        if keys["reward"] is not None:
+            reward = self.value(document, "reward", keys["reward"], line)
+            if type(reward) not in (int, float) or (type(reward) is int and abs(reward) > MAX_INT):
+                raise InputError(self.path, EXPECTED["reward"], line=line, field="reward", got=kind_got(reward))
+            reward = float(reward)
+        values = tuple(map(document.get, self.memo_keys))
+        key = (values, tuple(map(type, values)))
+        try:
+            state, action, after = self.memo[key]
+        except KeyError:
+            state, action, after = converted = self.transition(document, line)
+            if len(self.memo) >= _JSON_MEMO_ENTRIES:
+                self.memo.clear()
+            self.memo[key] = converted
+        except TypeError:  # a list among the values (a state as one list), which no key holds
+            state, action, after = self.transition(document, line)
+        return _new_row(TraceRow, (t, episode, state, action, reward, *after))
+
+    def transition(self, document: dict[str, Any], line: int) -> tuple[State, str, tuple]:
+        """The state, the action, and the fields after the reward, of one object."""
+        keys = self.keys
+        state = self.state(document, "state", line)
+        action = self.value(document, "action", keys["action"], line)
+        if type(action) is int:  # an action logged by its number
+            action = str(action)
+        if not isinstance(action, str) or not action:
+            raise InputError(self.path, EXPECTED["action"], line=line, field="action", got=kind_got(action))
+        action = self.mapping.actions.get(action, action)
+        next_state = self.state(document, "next_state", line)
+        done = False
+        if keys["done"] is not None:
+            done = self.value(document, "done", keys["done"], line)
+            if type(done) is int and done in (0, 1):
+                done = bool(done)
+            if type(done) is not bool:
+                raise InputError(self.path, "true or false (or 1 or 0)", line=line, field="done", got=kind_got(done))
+        source = self.optional(document, "source", DEFAULT_SOURCE)
+        if type(source) is not str or not source:
+            raise InputError(self.path, EXPECTED["source"], line=line, field="source", got=kind_got(source))
+        event = self.optional(document, "event", None)
+        if event is not None and (type(event) is not str or not event):
+            raise InputError(self.path, EXPECTED["event"], line=line, field="event", got=kind_got(event))
+        ticks = 1 if self.optional(document, "ticks", None) is None else self.count(document, "ticks", 1, line)
+        return state, action, (next_state, done, source, event, ticks)
+
+    def value(self, document: dict[str, Any], field: str, key: str, line: int) -> Any:
+        try:
+            return document[key]
+        except KeyError:
+            raise InputError(self.path, f"an object with the key {json.dumps(_cut(key))} (the mapping's {field})",
+                             line=line, field=field, got=UnquotedText("none")) from None
+
+    def optional(self, document: dict[str, Any], field: str, default: Any) -> Any:
+        """An optional field's value: its default when the mapping names no key for it, or the
+        object lacks the key, or holds null there."""
+        key = self.keys[field]
+        value = None if key is None else document.get(key)
+        return default if value is None else value
+
+    def count(self, document: dict[str, Any], field: str, low: int, line: int) -> int:
+        value = self.value(document, field, self.keys[field], line)
+        if type(value) is not int or not low <= value <= MAX_INT:
+            raise InputError(self.path, EXPECTED[field], line=line, field=field, got=kind_got(value))
+        return value
+
+    def state(self, document: dict[str, Any], field: str, line: int) -> State:
+        try:
+            state = tuple(map(document.__getitem__, self.keys[field]))
+        except KeyError:
+            for key in self.keys[field]:  # (the first key missing, named)
+                self.value(document, field, key, line)
+        if len(state) == 1 and type(state[0]) is list:  # one key holding the whole state
+            state = tuple(state[0])
+        reader = self.reader
+        if tuple(map(type, state)) == reader.state_kinds and not any(map(_beyond_64_bits, state)):
+            return state  # (the usual row: as wide as the first and of its kinds)
+        if not state:
+            raise InputError(self.path, EXPECTED[field], line=line, field=field, got=UnquotedText("an empty list"))
+        for position, value in enumerate(state):
+            if not (type(value) in (bool, str) or (type(value) is int and not _beyond_64_bits(value))):
+                raise reader.not_a_state_value(f"{field}[{position}]", value, line)
+        return reader.checked_state(state, line, field)
+
+
+def _beyond_64_bits(value: Any) -> bool:
+    """An integer (a boolean is one) that a trace's 64 bits cannot hold; any other value: False."""
+    return type(value) is int and not -MAX_INT - 1 <= value <= MAX_INT
+
+
+_decode_json = msgspec.json.decode
+_JSON_MEMO_ENTRIES = MEMO_BYTES // _MEMO_ENTRY_BYTES  # a JSON-lines log's converted transitions, at most
+
+
+def _keys_and_strings(value: Any) -> int:
+    """The keys and strings a JSON value holds at every depth (each is written between two
+    quotes); ``value`` is a dict or a list."""
+    items = value.values() if type(value) is dict else value
+    kinds = list(map(type, items))
+    found = kinds.count(str) + (len(value) if type(value) is dict else 0)
+    if dict in kinds or list in kinds:
+        found += sum(_keys_and_strings(item) for item in items if type(item) in (dict, list))
+    return found
 
 
 _PYTHON_LIST = re.compile(r"\b(True|False|None)\b|'")
