@@ -458,8 +458,8 @@ def record_command(
 def mine_command(
     ctx: typer.Context,
     traces: list[str] = typer.Argument(..., metavar="TRACE...", help=(
-        "The traces: .jsonl or .csv files written by 'autocop record' (or any delimited log with "
-        "--mapping), folders of them, glob patterns such as 'fleet/*.jsonl', or - for standard "
+        "The traces: .jsonl or .csv files written by 'autocop record' (or any delimited or JSON-lines log "
+        "with --mapping), folders of them, glob patterns such as 'fleet/*.jsonl', or - for standard "
         "input (JSONL or CSV, plain or gzip, told by its first bytes). Each file is a stream of "
         "its own; their options are merged.")),
     output: Optional[Path] = typer.Option(None, "-o", "--out", metavar="FILE", help="Where to write the mined options (- for standard output) [default: options.yaml]."),
@@ -470,7 +470,7 @@ def mine_command(
     min_len: int = typer.Option(2, "--min-len", min=1, help="Shortest option kept (a 1-action option is just an atomic action)."),
     min_count: int = typer.Option(1, "--min-count", min=1, help="Keep an option only if it occurs at least this many times from its state."),
     batch_size: int = typer.Option(500, "--batch-size", min=1, help="Rows read per batch (the result does not depend on it)."),
-    mapping: Optional[Path] = typer.Option(None, "--mapping", metavar="MAP.yaml", help="A mapping YAML naming the state, action, next-state and reward columns of a foreign log."),
+    mapping: Optional[Path] = typer.Option(None, "--mapping", metavar="MAP.yaml", help="A mapping YAML naming the state, action, next-state and reward columns of a foreign log (the keys of a JSON-lines log's objects)."),
     gamma: Optional[float] = typer.Option(None, "--gamma", min=0.0, max=1.0, help="Discount of the options' mean returns [default: the one the trace was recorded with, else 0.6]."),
     workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Mine the files on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the result is the same bytes as serially."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Mine the files on an existing Dask cluster (its workers must see the files at the same paths)."),

@@ -224,6 +224,20 @@ def test_a_json_lines_log_is_read_through_a_mapping_of_its_keys(tmp_path):
                     TraceRow(1, 0, ("busy", False), "go", 1.0, ("idle", True), False)]
 
 
+def test_autocop_mine_reads_a_json_lines_log_from_its_file_and_from_standard_input(tmp_path):
+    write_text(tmp_path, "log.jsonl", JSON_LOG)
+    write_text(tmp_path, "map.yaml", JSON_MAPPING)
+    outputs = []
+    for source, piped in (("log.jsonl", None), ("-", JSON_LOG)):
+        done = subprocess.run([sys.executable, "-m", "autocop_cli", "mine", source, "--mapping", "map.yaml",
+                               "--goal-state", "60,1,4", "-o", "-"], capture_output=True, text=True, cwd=tmp_path,
+                              input=piped)
+        assert done.returncode == 0, done.stderr
+        outputs.append(done.stdout.replace('"file":"<stdin>"', '"file":"log.jsonl"'))
+    assert outputs[0] == outputs[1]
+    assert '{"actions":["steer_left","speed_up"],"count":1' in outputs[0]
+
+
 @pytest.mark.parametrize("edit, expected", [
     (('"r": 2,', '"r": "2",'), "log.jsonl:4: field 'reward': expected a finite number, got a string: \"2\""),
     (('"prox": 4,', '"prox": 4.0,'), "log.jsonl:4: field 'state[2]': expected a state value (an integer within "
