@@ -444,14 +444,13 @@ class _Completed:
             raise self._broken("actions to be distinct names", env.actions)
         self.episodic = bool(getattr(env, "episodic", True))
         self.deterministic = bool(getattr(env, "deterministic", False))  # learning.path_finder replays once
-        takes = _keywords_taken(env.reset)
-        if "seed" not in takes:
+        if not _takes_keyword(env.reset, "seed"):
             raise self._broken("reset(seed=None, state=None) to take a seed (the same seed gives the same ticks)",
                                UnquotedText(f"reset{inspect.signature(env.reset)}"))
         # A reset of Gymnasium's shape, reset(seed=None, options=None), cannot start an episode
         # in a given state: it says so when asked (as a class that raises does), rather than as
         # a TypeError, and every run from its own start works.
-        self._reset_in_state = env.reset if "state" in takes else self._reset_without_state
+        self._reset_in_state = env.reset if _takes_keyword(env.reset, "state") else self._reset_without_state
         self.reset = self._first_reset
         self.step = self._first_step
         self._step_checked = False
@@ -585,24 +584,15 @@ class _Completed:
         return AutocopError(f"simulator '{self.spec}': expected {expected}, got {short(got)}")
 
 
-def _keywords_taken(method: Callable[..., Any]) -> frozenset[str] | _TakesAny:
-    """The names ``method`` takes as keywords (any, for ``**kwargs`` or a signature Python
-    cannot tell)."""
+def _takes_keyword(method: Callable[..., Any], name: str) -> bool:
+    """Whether ``method`` takes the keyword argument ``name`` (True for ``**kwargs``, and for a
+    signature Python cannot tell)."""
     try:
         parameters = inspect.signature(method).parameters.values()
     except (TypeError, ValueError):
-        return _TAKES_ANY
-    if any(p.kind is p.VAR_KEYWORD for p in parameters):
-        return _TAKES_ANY
-    return frozenset(p.name for p in parameters if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY))
-
-
-class _TakesAny:
-    def __contains__(self, name: object) -> bool:
         return True
-
-
-_TAKES_ANY = _TakesAny()
+    return any(p.kind is p.VAR_KEYWORD or (p.name == name and p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY))
+               for p in parameters)
 
 
 def _is_json(value: Any, depth: int = 0) -> bool:
