@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import os
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -231,16 +232,7 @@ def resolve(mapping: TraceMapping, names: list[str] | None, path: str, mapping_n
             )
         return hits[0]
 
-    columns: dict[str, Any] = {
-        "state": [index("state", c) for c in mapping.state],
-        "next_state": [index("next_state", c) for c in mapping.next_state],
-        "action": index("action", mapping.action),
-        "reward": None if mapping.reward_column is None else index("reward", mapping.reward_column),
-    }
-    for key in ("done", "t", "episode", "source", "event", "ticks"):
-        ref = getattr(mapping, key)
-        columns[key] = None if ref is None else index(key, ref)
-    return columns
+    return _each_column(mapping, index)
 
 
 def json_keys(mapping: TraceMapping, path: str, mapping_name: str) -> dict[str, Any]:
@@ -259,16 +251,22 @@ def json_keys(mapping: TraceMapping, path: str, mapping_name: str) -> dict[str, 
                              "their fields; a column index is for a delimited log)", field=field, got=ref)
         return ref
 
-    keys: dict[str, Any] = {
-        "state": [key("state", c) for c in mapping.state],
-        "next_state": [key("next_state", c) for c in mapping.next_state],
-        "action": key("action", mapping.action),
-        "reward": None if mapping.reward_column is None else key("reward", mapping.reward_column),
+    return _each_column(mapping, key)
+
+
+def _each_column(mapping: TraceMapping, look_up: Callable[[str, Column], Any]) -> dict[str, Any]:
+    """``look_up(field, column)`` of every column the mapping names, by field (a list for the
+    states; None for a field it names no column for)."""
+    found: dict[str, Any] = {
+        "state": [look_up("state", c) for c in mapping.state],
+        "next_state": [look_up("next_state", c) for c in mapping.next_state],
+        "action": look_up("action", mapping.action),
+        "reward": None if mapping.reward_column is None else look_up("reward", mapping.reward_column),
     }
-    for field in ("done", "t", "episode", "source", "event", "ticks"):
-        ref = getattr(mapping, field)
-        keys[field] = None if ref is None else key(field, ref)
-    return keys
+    for name in ("done", "t", "episode", "source", "event", "ticks"):
+        ref = getattr(mapping, name)
+        found[name] = None if ref is None else look_up(name, ref)
+    return found
 
 
 def _is_number(value: Any) -> bool:
