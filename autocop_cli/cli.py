@@ -501,7 +501,7 @@ def mine_command(
     terminal = _terminal(quiet, output, json_out)
     gaps: list[str] = []
     with engine(workers, scheduler) as runner:
-        _announce(runner)
+        _announce(runner, terminal)
         # in this process the bar counts rows (the whole estimated from the files' sizes); on Dask,
         # tasks (files, and the spans of the large ones)
         serial = runner.in_process
@@ -562,14 +562,15 @@ def _saved_qtable(adaptations: Path) -> Path | None:
         return None
 
 
-def _announce(runner: object) -> None:
-    """Say on stderr where the tasks of a distributed run go (nothing for a serial run)."""
+def _announce(runner: object, terminal: Terminal) -> None:
+    """Say on stderr where the tasks of a distributed run go (nothing for a serial run, or with
+    ``--quiet``)."""
     from autocop_cli.parallel import DaskEngine
 
     if isinstance(runner, DaskEngine):
-        typer.echo(f"running on {runner.description}", err=True)
+        terminal.note(f"running on {runner.description}")
         if runner.dashboard:
-            typer.echo(f"dashboard: {runner.dashboard}", err=True)
+            terminal.note(f"dashboard: {runner.dashboard}")
 
 
 @app.command("learn")
@@ -835,7 +836,7 @@ def evaluate_command(
             run = partial(sweep, sim, adaptations, parameter, values)
         tasks = len(values) * (seeds + 1)  # per value: its learning, then one task per seed
         with engine(workers, scheduler) as runner, terminal.progress("learning and evaluating", tasks, "tasks") as update:
-            _announce(runner)
+            _announce(runner, terminal)
             swept = run(options=options, start_from=start_from, seeds=seeds, first_seed=first_seed,
                         decisions=steps, episodes=episodes, progress=update, engine=runner, on_warning=terminal.warn)
         terminal.say(swept.table())
@@ -845,7 +846,7 @@ def evaluate_command(
         return
 
     with engine(workers, scheduler) as runner, terminal.progress("evaluating", seeds, "seeds") as update:
-        _announce(runner)
+        _announce(runner, terminal)
         evaluation = evaluate(
             sim, adaptations, seeds=seeds, first_seed=first_seed, decisions=steps, episodes=episodes,
             qtable=qtable, config=config, regime=regime, decision_cost=decision_cost, progress=update, engine=runner,

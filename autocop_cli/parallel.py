@@ -228,7 +228,7 @@ def engine(workers: int | None = None, scheduler: str | None = None) -> Iterator
             yield DaskEngine(client, f"Dask cluster at {scheduler} ({workers_seen} workers)")
         return
     with _local_cluster(workers) as cluster, Client(cluster) as client:
-        yield DaskEngine(client, f"Dask local cluster ({workers} worker processes)")
+        yield DaskEngine(client, f"Dask local cluster ({workers} worker process{'es' if workers > 1 else ''})")
 
 
 # What the workers of a local cluster change from Dask's defaults: each wakes the worker's event

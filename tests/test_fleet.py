@@ -173,6 +173,8 @@ def test_mine_on_a_local_dask_cluster_writes_the_serial_bytes(fleet):
     assert "running on Dask local cluster (2 worker processes)" in spread.stderr
     assert (fleet / "dask.yaml").read_bytes() == (fleet / "serial.yaml").read_bytes()
     assert spread.stdout.replace("dask.yaml", "serial.yaml") == serial.stdout
+    quiet = autocop("mine", "traces", "--workers", "2", "-o", "quiet.yaml", "--quiet", cwd=fleet)
+    assert (quiet.returncode, quiet.stdout, quiet.stderr) == (0, "", "")  # (it said where it ran, and Dask's own lines)
 
 
 def test_a_worker_killed_mid_run_has_its_tasks_rerun_and_the_result_is_unchanged(fleet):
@@ -247,7 +249,7 @@ def test_a_bad_file_mined_by_a_worker_is_one_error_line_with_no_log_of_the_worke
     done = autocop("mine", str(bad), "--workers", "1", "-o", "options.yaml", cwd=tmp_path)
     assert done.returncode == 1
     assert done.stderr.splitlines() == [
-        "running on Dask local cluster (1 worker processes)",
+        "running on Dask local cluster (1 worker process)",
         f"error: {bad}:2: expected a JSON object (one trace row per line, JSON numbers only), got 'invalid character at: json'",
     ]
     assert not (tmp_path / "options.yaml").exists()
@@ -354,15 +356,15 @@ def test_a_run_on_a_worker_says_as_it_runs_that_an_episode_may_never_end(tmp_pat
     said = ("episode 1 has run over 100,000 ticks without ending: if this environment's episodes never end, stop "
             "(Ctrl-C) and run again with --max-ticks N to truncate each after N ticks, or give a budget of --decisions N")
     warnings = [f"warning: seed {seed}, {arm} arm: {said}" for seed in (1, 2) for arm in ("atomic", "Auto-COP")]
-    on_workers = ["running on Dask local cluster (2 worker processes)"]
     evaluation = ("evaluate", *sim, "--adaptations", "py", "--episodes", "1", "--seeds", "2", "--quiet")
-    for flags, said_first in ((("--workers", "2", "--json", "e.json"), on_workers),
-                              (("--sweep", "alpha=0.1"), []),  # a sweep's evaluations, here and on workers
-                              (("--sweep", "alpha=0.1", "--workers", "2"), on_workers)):
+    for flags in (("--workers", "2", "--json", "e.json"),
+                  ("--sweep", "alpha=0.1"),  # a sweep's evaluations, here and on workers
+                  ("--sweep", "alpha=0.1", "--workers", "2")):
         done = autocop(*evaluation, *flags, cwd=tmp_path)
         assert done.returncode == 0, done.stderr
         labelled = [w.replace("warning: ", "warning: alpha=0.1, ") if "--sweep" in flags else w for w in warnings]
-        assert sorted(done.stderr.splitlines()) == sorted(said_first + labelled), flags  # (as the workers say them)
+        # the warnings alone (--quiet: not where the tasks ran), as the workers say them
+        assert sorted(done.stderr.splitlines()) == sorted(labelled), flags
     assert json.loads((tmp_path / "e.json").read_text())["notes"][0].startswith(
         "4 run(s) had an episode of over 100,000 ticks (the first: seed 1, atomic arm)")
 
