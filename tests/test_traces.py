@@ -250,6 +250,9 @@ def test_autocop_mine_reads_a_json_lines_log_from_its_file_and_from_standard_inp
     (('"end": 1', '"end": 2'), "log.jsonl:4: field 'done': expected true or false (or 1 or 0), got an integer: 2"),
     (('"r": 2,', '"r": 2, "r": 3,'), "log.jsonl:4: field 'r': expected each key once in an object, got it twice"),
     (('"r": 2,', '"r": NaN,'), "log.jsonl:4: expected a JSON object"),
+    # a value the mapping leaves alone, nested deeper than Python's stack (an internal error)
+    (('"r": 2,', '"r": 2, "deep": ' + "[" * 5000 + "]" * 5000 + ","),
+     "log.jsonl:4: expected JSON nested a few hundred levels deep at most, got deeper nesting"),
 ])
 def test_a_bad_value_of_a_json_lines_log_is_one_line_naming_it(tmp_path, edit, expected):
     log = write_text(tmp_path, "log.jsonl", JSON_LOG.replace(*edit))

@@ -443,6 +443,7 @@ JSON_LOG_BREAKS = {  # name -> how one line is broken (each makes it an invalid 
     "a key twice": lambda text: text.replace("{", '{"gain": 1, ', 1),
     "not an object": lambda text: "[" + text + "]",
     "cut short": lambda text: text[: len(text) // 2],
+    "deep nesting": lambda text: text.replace("{", '{"deep": ' + "[" * 5000 + "]" * 5000 + ", ", 1),
 }
 
 

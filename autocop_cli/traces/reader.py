@@ -457,7 +457,7 @@ class _Reader:
         expected there, the value found (``last``: the file's last line, lacking its newline)."""
         message = str(exc)
         if isinstance(exc, RecursionError):
-            return InputError(self.path, "JSON nested a few hundred levels deep at most", line=line, got="deeper nesting")
+            return InputError(self.path, "JSON nested a few hundred levels deep at most", line=line, got=UnquotedText("deeper nesting"))
         if not isinstance(exc, msgspec.ValidationError):  # malformed JSON
             message = message.removeprefix("JSON is malformed: ")
             if "UTF-8" in message:
@@ -1103,7 +1103,10 @@ class _MappedJson:
             document = _decode_json(raw)
         except _DECODE_ERRORS:
             return self.reader.strict_json(raw, line)  # (which says what is wrong)
-        if b"\\" in raw or type(document) not in (dict, list) or raw.count(b'"') != 2 * _keys_and_strings(document):
+        try:
+            if b"\\" in raw or type(document) not in (dict, list) or raw.count(b'"') != 2 * _keys_and_strings(document):
+                return self.reader.strict_json(raw, line)
+        except RecursionError:  # (a value nested deeper than Python's stack: strict_json names it)
             return self.reader.strict_json(raw, line)
         return document
 
