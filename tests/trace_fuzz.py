@@ -474,9 +474,17 @@ def json_log_cases(rng: random.Random, folder: Path, index: int) -> Case:
     mapping = folder / f"case{index}.yaml"
     mapping.write_text(json.dumps({"state": states[0], "next_state": states[1], **JSON_LOG_KEYS}), encoding="utf-8")
     log = folder / f"case{index}.jsonl"
-    if rng.random() < 0.5:
+    roll = rng.random()
+    if roll < 0.45:
         log.write_text("".join(line + "\n" for line in lines), encoding="utf-8")
         return Case("JSON-lines log", log, "rows", as_trace_rows(rows), mapping=mapping)
+    if roll < 0.6:  # bytes anywhere: read or refused, one line either way
+        data = bytearray("".join(line + "\n" for line in lines).encode("utf-8"))
+        for _ in range(rng.randint(1, 6)):
+            at = rng.randrange(len(data) + 1)
+            data[at:at] = bytes([rng.choice(b'{}[]:,"\\\n\r\t 0123456789-.eEtruefalsn\x00\xff\xc3')])
+        log.write_bytes(bytes(data))
+        return Case("JSON-lines log: random bytes", log, "any", mapping=mapping)
     name = rng.choice(sorted(JSON_LOG_BREAKS))
     at = rng.randrange(len(lines))
     lines[at] = JSON_LOG_BREAKS[name](lines[at])
