@@ -438,6 +438,11 @@ CSV_HEAD = "t,episode,state.0,action,reward,next_state.0,done\n"
          r"nul_later\.csv:3: field 'done': expected true or false"),
         ("nul_then_cr.csv", CSV_HEAD + "0,0,1,a\0,1,2,false\n1,0,2,a\r,1,3,false\n",
          r"nul_then_cr\.csv:2: expected text without NUL characters"),
+        # ... or a byte that is not UTF-8 (the whole read named it; a span ending before it, line 3)
+        ("utf8_later.csv", (CSV_HEAD + "0,0,1,a,1,2,false\n1,0,2,a,1,3,maybe\n").encode() + b"2,0,3,a\xc3,1,4,false\n",
+         r"utf8_later\.csv:3: field 'done': expected true or false"),
+        ("utf8.csv", (CSV_HEAD + "0,0,1,a,1,2,false\n").encode() + b"1,0,2,a\xc3,1,3,false\n",
+         r"utf8\.csv:3: expected UTF-8 text, got 'byte 0xc3'"),
         ("limit.csv", CSV_HEAD + "0,0,1," + "a" * 200_000 + ",1,2,false\n", r"limit\.csv:2: expected fields of at most 131072 characters"),
         ("utf16.csv", (CSV_HEAD + "0,0,1,a,1,2,false\n").encode("utf-16"), r"utf16\.csv:1: expected UTF-8 text, got 'UTF-16 or UTF-32 text"),
         ("sign.csv", CSV_HEAD + "+0,0,1,a,1,2,false\n", r"sign\.csv:2: field 't': expected a tick index"),

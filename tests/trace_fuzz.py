@@ -627,7 +627,9 @@ def _run_whole(case: Case) -> Outcome:
         message = str(error)
         if "\n" in message:
             return Outcome(case, False, f"an error over several lines: {message[:200]!r}")
-        if not message.startswith(str(target) + ":") and not message.startswith(str(log) + ":"):
+        named = [target, log] if case.mapping is None else [target, log, case.mapping]  # (a log's header row
+        # that lacks a mapped column is the mapping's error, whatever garbled that row)
+        if not any(message.startswith(f"{name}:") for name in named):
             return Outcome(case, False, f"an error that does not start with the file name: {message[:200]!r}")
         if case.expect == "rows":
             return Outcome(case, False, f"valid input refused: {message[:200]}")

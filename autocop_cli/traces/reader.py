@@ -826,7 +826,16 @@ class _Delimited:
 
     def block(self, block: bytes) -> list[TraceRow]:
         reader = self.reader
-        text = reader.text(block)
+        try:
+            text = block.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            # The lines before the bad byte's are read first: a fault of theirs comes first (as
+            # in a span of the file that ends before it).
+            before = block[:block.rfind(b"\n", 0, exc.start) + 1]
+            if before:
+                self.block(before)
+            reader.text(block[len(before):])  # raises, naming the bad byte's line
+            raise
         fault = _character_fault(text)
         if fault is None:
             return self.text_block(text)
