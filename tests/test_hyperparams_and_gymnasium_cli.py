@@ -127,7 +127,7 @@ def test_blackjack_starts_in_every_state_a_deal_shows_with_a_hand_of_that_sum_an
         try:
             assert env.reset(seed=started, state=state)[0] == state
         except AutocopError as error:
-            assert str(error) == f"gymnasium:Blackjack-v1: cannot start in state {state!r}"
+            assert str(error) == f"gymnasium:Blackjack-v1: cannot start in state {list(state)}"
             continue
         inner = env._env.unwrapped
         assert (sum_hand(inner.player), inner.dealer[0], usable_ace(inner.player)) == state

@@ -1602,6 +1602,29 @@ class Plane(Line):  # a Box observation: no table holds it
     def __init__(self):
         super().__init__()
         self.observation_space = spaces.Box(0.0, 1.0, (2,))
+
+
+class Stepping(Line):  # an s of its own, which is not its observation
+    def reset(self, *, seed=None, options=None):
+        self.s = 0
+        return super().reset(seed=seed, options=options)
+
+    def step(self, action):
+        self.s += 1
+        return super().step(action)
+
+
+class Toy(Line):  # its observation in s, as Gymnasium's toy-text environments keep it
+    def reset(self, *, seed=None, options=None):
+        observation, info = super().reset(seed=seed, options=options)
+        self.s = self.position
+        return observation, info
+
+    def step(self, action):
+        self.position = self.s
+        observation, *rest = super().step(action)
+        self.s = observation
+        return observation, *rest
 '''
 
 
@@ -1650,6 +1673,19 @@ def test_a_gymnasium_env_class_of_your_own_runs_through_the_pipeline_as_a_regist
         "adaptations"]} == {"forth"}
     status, err = autocop(capsys, "record", "--sim", "line:Plane", "--episodes", "5", "-o", "p.jsonl")
     assert status == 1 and err.startswith("error: line:Plane: expected a Discrete observation space"), err
+
+
+def test_a_gymnasium_class_starts_in_a_state_through_its_s_only_where_s_is_its_observation(gymnasium_folder):
+    """The adapter set a toy-text environment's s to start it in a state; on a class whose s
+    counts its steps, it would have set that counter and said the episode started there."""
+    from autocop_cli.errors import AutocopError
+
+    stepping, toy = (sims.make(sims.import_class(f"line:{name}")) for name in ("Stepping", "Toy"))
+    with pytest.raises(AutocopError, match=re.escape("line:Stepping: cannot start in state [4]")):
+        stepping.reset(seed=0, state=(4,))
+    assert stepping._env.unwrapped.s == 0
+    assert toy.reset(seed=0, state=(4,))[0] == (4,)
+    assert toy.step(1)[0] == (5,)
 
 
 def test_a_program_hands_a_gymnasium_env_object_of_its_own_and_is_told_to_name_its_class(gymnasium_folder):

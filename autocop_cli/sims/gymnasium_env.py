@@ -59,6 +59,7 @@ from autocop_cli.errors import AutocopError
 from autocop_cli.sims import catalog
 from autocop_cli.sims.base import NO_INFO, State, action_index, event_info
 from autocop_cli.sims.rules import parse_rule
+from autocop_cli.states import state_text
 
 DEFAULT_MAX_TICKS = 1000
 _CHECKED_STEPS = 2  # PassiveEnvChecker looks at the first step and at the data reuse of the second
@@ -183,9 +184,9 @@ class GymnasiumEnv:
         if self._vector:
             obs = tuple(obs.tolist())
         if state is not None:
-            obs = self._start(state)
+            obs = self._start(state, obs)
             if obs is None:
-                raise AutocopError(f"{self.spec}: cannot start in state {state!r}")
+                raise AutocopError(f"{self.spec}: cannot start in state {state_text(state)}")
         self._episode_ticks = 0
         self._obs_now = obs
         return self._state(obs), NO_INFO
@@ -274,14 +275,17 @@ class GymnasiumEnv:
             state = self._states[obs] = state
         return state
 
-    def _start(self, state: State) -> Any:
-        """Put the environment, just reset, in ``state``: its observation there, or None when it
-        cannot be put there."""
+    def _start(self, state: State, observed: Any) -> Any:
+        """Put the environment, just reset (to the observation ``observed``), in ``state``: its
+        observation there, or None when it cannot be put there. An environment with an integer
+        observation is put there through its ``s``, as the toy-text ones keep it, when ``s`` is
+        the observation its reset returned: an attribute of that name that holds something else
+        is left alone."""
         inner = self._env.unwrapped
         if type(inner).__module__ == "gymnasium.envs.toy_text.blackjack":
             return _deal_blackjack(inner, state)
         encoded = self._encode(state)
-        if encoded is None or not hasattr(inner, "s"):
+        if encoded is None or getattr(inner, "s", None) is None or inner.s != observed:
             return None
         inner.s = encoded
         return encoded
