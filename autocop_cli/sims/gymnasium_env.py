@@ -31,10 +31,12 @@ episodes terminate.
 Episodes end at the environment's own time limit, or after ``max_ticks`` ticks (default: the
 registered ``max_episode_steps``, else 1000), so that recording always makes progress. The
 toy-text environments can start in a given state (``reset(state=...)``, decoded like the states
-they report): those with an integer observation by setting it, Blackjack by dealing the player
-a hand of that sum and usable ace (the deck is infinite: the game's future depends on nothing
-else) and showing that dealer's card, the hidden one dealt by the reset. Another environment
-whose observation is a tuple or a vector cannot (there is no general way to set it).
+they report): those with an integer observation by setting it (their ``s``), Blackjack by
+dealing the player a hand of that sum and usable ace (the deck is infinite: the game's future
+depends on nothing else) and showing that dealer's card, the hidden one dealt by the reset.
+Another environment with an integer observation can where it keeps it in ``s`` as they do
+(an ``s`` that is not the observation its reset returned is left alone); one whose observation
+is a tuple or a vector cannot (there is no general way to set it).
 
 ## Steps
 
