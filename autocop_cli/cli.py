@@ -356,6 +356,7 @@ _BUDGETS = {"record": "--ticks N or --episodes N", "online": "--ticks N",
             **dict.fromkeys(("learn", "run", "evaluate"), "--decisions N or --episodes N")}
 _TICKS_NOT_COUNTED = _other_unit("--ticks", "decisions, not ticks (an option is one decision of several ticks)")
 _DECISIONS_NOT_COUNTED = _other_unit("--decisions", "ticks, not decisions (each tick is one primitive action)")
+_EPISODES_NOT_COUNTED = _other_unit("--episodes", "ticks, not episodes (it runs on across them, as the system does)")
 
 
 def _renamed(value, old_value, name: str, old_name: str):
@@ -865,6 +866,7 @@ def online_command(
     ticks: Optional[int] = typer.Option(None, "--ticks", min=1, help="Run this many ticks (primitive actions; the last decision completes; required unless --resume)."),
     steps: Optional[int] = _OLD_STEPS,
     decisions_not_counted: Optional[str] = _DECISIONS_NOT_COUNTED,
+    episodes_not_counted: Optional[str] = _EPISODES_NOT_COUNTED,
     batch_size: int = typer.Option(500, "--batch-size", min=1, help="Decisions between two rounds of mining the new rows, learning and regenerating."),
     out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="Where the trace, the generated modules (DIR/py), adaptations.yaml, options.yaml and qtable.json go [default: online/<sim>]."),
     change: Optional[list[str]] = typer.Option(None, "--change", metavar="TICK:PARAM=VALUE", help="Change a simulator parameter at a tick, e.g. 20000:speed_limit=50 (repeat for several)."),

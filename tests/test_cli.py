@@ -259,6 +259,8 @@ def test_a_budget_missing_or_given_twice_is_a_usage_error(tmp_path):
             "record counts ticks, not decisions (each tick is one primitive action): give --ticks N or --episodes N.",
         ("online", "--sim", "driving", "--decisions", "5", "-o", str(tmp_path / "on")):
             "online counts ticks, not decisions (each tick is one primitive action): give --ticks N.",
+        ("online", "--sim", "warehouse", "--episodes", "5", "-o", str(tmp_path / "on")):
+            "online counts ticks, not episodes (it runs on across them, as the system does): give --ticks N.",
     }.items():
         result = autocop(*args)
         assert result.returncode == 2, (args, result.stderr)
