@@ -238,6 +238,26 @@ def test_autocop_mine_reads_a_json_lines_log_from_its_file_and_from_standard_inp
     assert '{"actions":["steer_left","speed_up"],"count":1' in outputs[0]
 
 
+def test_a_dotted_key_names_a_nested_value_of_a_json_lines_log(tmp_path):
+    """What a logger nests (an object of the observation, a list of readings) is named by a path;
+    a key the object has by that name, dots and all, is its own."""
+    log = write_text(tmp_path, "log.jsonl",
+                     '{"obs": {"speed": 50, "near": [2, 7]}, "act": {"name": "straight"}, "obs.lane": 0, '
+                     '"next": {"speed": 50, "near": [1, 7]}, "next.lane": 0}\n'
+                     '{"obs": {"speed": 50, "near": [1, 7]}, "act": {"name": "L"}, "obs.lane": 0, '
+                     '"next": {"speed": 50, "near": [4, 7]}, "next.lane": 1}\n')
+    mapping = write_text(tmp_path, "map.yaml", "state: [obs.speed, obs.lane, obs.near.0]\naction: act.name\n"
+                                               "next_state: [next.speed, next.lane, next.near.0]\nactions: {L: steer_left}\n")
+    _, rows = all_rows(log, mapping=mapping)
+    assert rows == [TraceRow(0, 0, (50, 0, 2), "straight", 0.0, (50, 0, 1), False),
+                    TraceRow(1, 0, (50, 0, 1), "steer_left", 0.0, (50, 1, 4), False)]
+    write_text(tmp_path, "log.jsonl", log.read_text().replace('"near": [1, 7]}, "act"', '"near": []}, "act"'))
+    with pytest.raises(InputError) as caught:  # a path that leads nowhere: the key is missing
+        all_rows(log, mapping=mapping)
+    assert str(caught.value) == (f"{log}:2: field 'state': expected an object with the key \"obs.near.0\" (the "
+                                 "mapping's state), got none")
+
+
 @pytest.mark.parametrize("edit, expected", [
     (('"r": 2,', '"r": "2",'), "log.jsonl:4: field 'reward': expected a finite number, got a string: \"2\""),
     (('"prox": 4,', '"prox": 4.0,'), "log.jsonl:4: field 'state[2]': expected a state value (an integer within "

@@ -451,6 +451,7 @@ def json_log_cases(rng: random.Random, folder: Path, index: int) -> Case:
     rows = random_rows(rng)
     width = len(rows[0]["state"])
     by_position = rng.random() < 0.5
+    nested = by_position and rng.random() < 0.5  # the states' values in objects, named by dotted keys
 
     def record(row: dict[str, Any]) -> dict[str, Any]:
         fields = {"at": rng.random()}  # a key of the system's own, which the mapping leaves alone
@@ -459,7 +460,10 @@ def json_log_cases(rng: random.Random, folder: Path, index: int) -> Case:
                 fields[key] = row[field]
             elif field in ("source", "event", "ticks") and rng.random() < 0.3:
                 fields[key] = None
-        if by_position:
+        if nested:
+            fields.update(obs={f"s{i}": v for i, v in enumerate(row["state"])},
+                          after={"n": list(row["next_state"])})
+        elif by_position:
             fields.update({f"s{i}": v for i, v in enumerate(row["state"])})
             fields.update({f"n{i}": v for i, v in enumerate(row["next_state"])})
         else:
@@ -470,7 +474,8 @@ def json_log_cases(rng: random.Random, folder: Path, index: int) -> Case:
 
     separators = rng.choice(((",", ":"), (", ", ": ")))
     lines = [json.dumps(record(row), separators=separators, ensure_ascii=rng.random() < 0.5) for row in rows]
-    states = ([f"s{i}" for i in range(width)], [f"n{i}" for i in range(width)]) if by_position else ("s", "n")
+    states = (([f"obs.s{i}" for i in range(width)], [f"after.n.{i}" for i in range(width)]) if nested
+              else ([f"s{i}" for i in range(width)], [f"n{i}" for i in range(width)]) if by_position else ("s", "n"))
     mapping = folder / f"case{index}.yaml"
     mapping.write_text(json.dumps({"state": states[0], "next_state": states[1], **JSON_LOG_KEYS}), encoding="utf-8")
     log = folder / f"case{index}.jsonl"

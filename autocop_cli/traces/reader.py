@@ -1069,7 +1069,9 @@ class _MappedJson:
     row's field holds (JSON's types, not a CSV cell's guess), but for an action logged as an
     integer (renamed by ``actions``, or named by its digits) and ``done`` logged as 1 or 0. A
     state is the values of its keys, or the list one key holds. ``source``, ``event`` and
-    ``ticks`` missing from an object, or null, take their defaults."""
+    ``ticks`` missing from an object, or null, take their defaults. A key with dots names a
+    nested value (``obs.speed``: ``speed`` in the object under ``obs``; ``obs.0``: the first
+    item of a list) where the object has no key of that name."""
 
     def __init__(self, reader: _Reader, mapping: TraceMapping, keys: dict[str, Any]) -> None:
         self.reader = reader
@@ -1080,6 +1082,8 @@ class _MappedJson:
         self.memo_keys = [*keys["state"], keys["action"], *keys["next_state"],
                           *(keys[field] for field in ("done", "source", "event", "ticks") if keys[field] is not None)]
         self.memo: dict[tuple, tuple[State, str, tuple]] = {}
+        named = [*keys["state"], *keys["next_state"], *(keys[f] for f in keys if f not in ("state", "next_state"))]
+        self.paths = {key: key.split(".") for key in dict.fromkeys(named) if key is not None and "." in key}
 
     def block(self, block: bytes) -> list[TraceRow]:
         reader = self.reader
@@ -1127,6 +1131,8 @@ class _MappedJson:
         if not isinstance(document, dict):
             raise InputError(self.path, "a JSON object on each line (one record of the log)", line=line,
                              got=kind_got(document))
+        if self.paths:
+            document = self.nested(document)
         keys = self.keys
         t = index if keys["t"] is None else self.count(document, "t", 0, line)
         episode = 0 if keys["episode"] is None else self.count(document, "episode", 0, line)
@@ -1175,6 +1181,25 @@ class _MappedJson:
             raise InputError(self.path, EXPECTED["event"], line=line, field="event", got=kind_got(event))
         ticks = 1 if self.optional(document, "ticks", None) is None else self.count(document, "ticks", 1, line)
         return state, action, (next_state, done, source, event, ticks)
+
+    def nested(self, document: dict[str, Any]) -> dict[str, Any]:
+        """``document`` with the nested values the mapping's dotted keys name, under those keys
+        (a key of that name the object has itself is its own; a path that leads nowhere, none)."""
+        found = {}
+        for key, path in self.paths.items():
+            if key in document:
+                continue
+            value = document
+            for step in path:
+                if type(value) is dict and step in value:
+                    value = value[step]
+                elif type(value) is list and step.isdigit() and int(step) < len(value):
+                    value = value[int(step)]
+                else:
+                    break
+            else:
+                found[key] = value
+        return {**document, **found} if found else document
 
     def value(self, document: dict[str, Any], field: str, key: str, line: int) -> Any:
         try:
