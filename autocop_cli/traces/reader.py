@@ -1224,9 +1224,8 @@ class _MappedJson:
     def state(self, document: dict[str, Any], field: str, line: int) -> State:
         try:
             state = tuple(map(document.__getitem__, self.keys[field]))
-        except KeyError:
-            for key in self.keys[field]:  # (the first key missing, named)
-                self.value(document, field, key, line)
+        except KeyError:  # (the first key missing, named)
+            state = tuple(self.value(document, field, key, line) for key in self.keys[field])
         if len(state) == 1 and type(state[0]) is list:  # one key holding the whole state
             state = tuple(state[0])
         reader = self.reader
