@@ -1604,6 +1604,11 @@ class Plane(Line):  # a Box observation: no table holds it
         self.observation_space = spaces.Box(0.0, 1.0, (2,))
 
 
+class Sized(Line):  # a parameter it cannot be made without
+    def __init__(self, size):
+        super().__init__(length=size)
+
+
 class Stepping(Line):  # an s of its own, which is not its observation
     def reset(self, *, seed=None, options=None):
         self.s = 0
@@ -1673,6 +1678,8 @@ def test_a_gymnasium_env_class_of_your_own_runs_through_the_pipeline_as_a_regist
         "adaptations"]} == {"forth"}
     status, err = autocop(capsys, "record", "--sim", "line:Plane", "--episodes", "5", "-o", "p.jsonl")
     assert status == 1 and err.startswith("error: line:Plane: expected a Discrete observation space"), err
+    status, err = autocop(capsys, "record", "--sim", "line:Sized", "--episodes", "5", "-o", "p.jsonl")
+    assert (status, err) == (1, "error: simulator 'line:Sized': bad parameters: missing a required argument: 'size'\n")
 
 
 def test_a_gymnasium_class_starts_in_a_state_through_its_s_only_where_s_is_its_observation(gymnasium_folder):

@@ -345,6 +345,11 @@ def _gymnasium_params(spec: str, config: Any, params: Mapping[str, Any]) -> dict
                                  field=key, got=value)
         elif not _is_plain(value):
             raise InputError(where, "a number, string, boolean or list", line=line, field=key, got=value)
+    if not spec.startswith("gymnasium:"):  # a class of your own: what its constructor requires, given
+        try:
+            inspect.signature(entry_point).bind(**{k: v for k, v in merged.items() if k not in ("max_ticks", "goals")})
+        except TypeError as exc:
+            raise AutocopError(f"simulator '{spec}': bad parameters: {exc}") from None
     return merged
 
 
