@@ -1604,6 +1604,12 @@ class Plane(Line):  # a Box observation: no table holds it
         self.observation_space = spaces.Box(0.0, 1.0, (2,))
 
 
+class Beyond(Line):  # an observation past its own space (Discrete(6) for a line of 5 cells)
+    def step(self, action):
+        observation, *rest = super().step(action)
+        return observation + 1, *rest
+
+
 class Sized(Line):  # a parameter it cannot be made without
     def __init__(self, size):
         super().__init__(length=size)
@@ -1678,6 +1684,9 @@ def test_a_gymnasium_env_class_of_your_own_runs_through_the_pipeline_as_a_regist
         "adaptations"]} == {"forth"}
     status, err = autocop(capsys, "record", "--sim", "line:Plane", "--episodes", "5", "-o", "p.jsonl")
     assert status == 1 and err.startswith("error: line:Plane: expected a Discrete observation space"), err
+    # a state decoded from an observation its space does not hold was recorded as any other
+    status, err = autocop(capsys, "record", "--sim", "line:Beyond", "--episodes", "5", "-o", "p.jsonl")
+    assert status == 1 and "error: line:Beyond: expected an observation in its observation space Discrete(6), got 6\n" in err
     status, err = autocop(capsys, "record", "--sim", "line:Sized", "--episodes", "5", "-o", "p.jsonl")
     assert (status, err) == (1, "error: simulator 'line:Sized': bad parameters: missing a required argument: 'size'\n")
 

@@ -57,7 +57,7 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-from autocop_cli.errors import AutocopError
+from autocop_cli.errors import AutocopError, short
 from autocop_cli.sims import catalog
 from autocop_cli.sims.base import NO_INFO, State, action_index, event_info
 from autocop_cli.sims.rules import parse_rule
@@ -261,7 +261,11 @@ class GymnasiumEnv:
 
     def _state(self, obs: Any) -> State:
         state = self._states.get(obs)
-        if state is None:
+        if state is None:  # (once per distinct observation)
+            space = self._env.observation_space
+            if not space.contains(obs):  # a state decoded from it would name another one, or none
+                raise AutocopError(f"{self.spec}: expected an observation in its observation space {space}, "
+                                   f"got {short(obs)}")
             if self._sizes is not None:
                 state = self._states[obs] = tuple(int(value) for value in obs)
                 return state
