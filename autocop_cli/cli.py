@@ -11,9 +11,13 @@ shows while it works (progress bars on a terminal, ``--quiet``) is ``terminal.Te
 from __future__ import annotations
 
 import copy
+import functools
 import os
+import re
 import signal
 import sys
+import warnings
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any, NamedTuple, Optional
 
@@ -102,6 +106,8 @@ def main(held_interrupts: Optional[set[int]] = None) -> None:
     """Run the command ``sys.argv`` names. ``held_interrupts``: the signal mask to restore once
     the handler below is in place, when the entry point held Ctrl-C back while it started."""
     _named_classes.clear()
+    shown = warnings.showwarning
+    warnings.showwarning = functools.partial(_one_line_warning, shown)
     try:
         interrupts.release(held_interrupts)
         _app_for(sys.argv[1:])()
@@ -121,6 +127,23 @@ def main(held_interrupts: Optional[set[int]] = None) -> None:
             raise
         print(f"error: {_error_line(exc)}", file=sys.stderr)
         raise SystemExit(1) from None
+    finally:
+        warnings.showwarning = shown
+
+
+_TERMINAL_CODES = re.compile(r"\x1b\[[0-9;]*m")
+
+
+def _one_line_warning(python_s: Callable[..., None], message: Warning | str, category: type[Warning],
+                      filename: str, lineno: int, file: Any = None, line: str | None = None) -> None:
+    """A warning a library raises while a command runs (Gymnasium's environment checker, say),
+    as autocop's own: one ``warning:`` line on stderr, without the library's source line and
+    colour codes (``--debug``: Python's own, with where it was raised)."""
+    if _debug[0]:
+        python_s(message, category, filename, lineno, file, line)
+        return
+    text = " ".join(_TERMINAL_CODES.sub("", str(message)).split()).removeprefix("WARN: ")
+    print(f"warning: {text}", file=sys.stderr if file is None else file, flush=True)
 
 
 def _app_for(args: list[str]) -> typer.Typer:

@@ -1607,7 +1607,7 @@ class Plane(Line):  # a Box observation: no table holds it
 class Beyond(Line):  # an observation past its own space (Discrete(6) for a line of 5 cells)
     def step(self, action):
         observation, *rest = super().step(action)
-        return observation + 1, *rest
+        return observation + 6, *rest
 
 
 class Sized(Line):  # a parameter it cannot be made without
@@ -1686,7 +1686,11 @@ def test_a_gymnasium_env_class_of_your_own_runs_through_the_pipeline_as_a_regist
     assert status == 1 and err.startswith("error: line:Plane: expected a Discrete observation space"), err
     # a state decoded from an observation its space does not hold was recorded as any other
     status, err = autocop(capsys, "record", "--sim", "line:Beyond", "--episodes", "5", "-o", "p.jsonl")
-    assert status == 1 and "error: line:Beyond: expected an observation in its observation space Discrete(6), got 6\n" in err
+    assert status == 1 and re.search(r"^error: line:Beyond: expected an observation in its observation space Discrete\(6\), "
+                                     r"got (6|7|8)$", err, re.M), err
+    # Gymnasium's own checker said so first, in its way (a source line, colour codes); now as a warning of autocop's
+    assert "warning: The obs returned by the `step()` method is not within the observation space.\n" in err, err
+    assert "passive_env_checker" not in err and "\x1b" not in err, err
     status, err = autocop(capsys, "record", "--sim", "line:Sized", "--episodes", "5", "-o", "p.jsonl")
     assert (status, err) == (1, "error: simulator 'line:Sized': bad parameters: missing a required argument: 'size'\n")
 
