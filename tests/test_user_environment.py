@@ -1610,6 +1610,11 @@ class Beyond(Line):  # an observation past its own space (Discrete(6) for a line
         return observation + 6, *rest
 
 
+class OldReset(Line):  # gym's reset: the observation alone
+    def reset(self, *, seed=None, options=None):
+        return super().reset(seed=seed, options=options)[0]
+
+
 class Sized(Line):  # a parameter it cannot be made without
     def __init__(self, size):
         super().__init__(length=size)
@@ -1691,6 +1696,9 @@ def test_a_gymnasium_env_class_of_your_own_runs_through_the_pipeline_as_a_regist
     # Gymnasium's own checker said so first, in its way (a source line, colour codes); now as a warning of autocop's
     assert "warning: The obs returned by the `step()` method is not within the observation space.\n" in err, err
     assert "passive_env_checker" not in err and "\x1b" not in err, err
+    status, err = autocop(capsys, "record", "--sim", "line:OldReset", "--episodes", "5", "-o", "p.jsonl")
+    assert status == 1 and re.search(r"^error: line:OldReset: expected reset\(\) to return \(observation, info\), got [0-2]$",
+                                     err, re.M), err  # (an internal error: cannot unpack non-iterable int object)
     status, err = autocop(capsys, "record", "--sim", "line:Sized", "--episodes", "5", "-o", "p.jsonl")
     assert (status, err) == (1, "error: simulator 'line:Sized': bad parameters: missing a required argument: 'size'\n")
 

@@ -182,7 +182,10 @@ class GymnasiumEnv:
             self._zero_metrics()
         else:
             self._ticks += self._episode_ticks
-        obs, _ = self._reset(seed=seed)
+        reset = self._reset(seed=seed)
+        if type(reset) is not tuple or len(reset) != 2:  # (gym's old reset returned the observation alone)
+            raise AutocopError(f"{self.spec}: expected reset() to return (observation, info), got {short(reset)}")
+        obs = reset[0]
         if self._vector:
             obs = tuple(obs.tolist())
         if state is not None:
@@ -254,6 +257,9 @@ class GymnasiumEnv:
         """A step through the whole wrapper chain; after the ones the checker reads, the
         unwrapped environment's own step and reset when the wrappers are the standard ones."""
         result = self._env.step(action)
+        if type(result) is not tuple or len(result) != 5:  # (gym's old step returned four values)
+            raise AutocopError(f"{self.spec}: expected step() to return (observation, reward, terminated, truncated, "
+                               f"info), got {short(result)}")
         self._wrapped_steps += 1
         if self._direct_step and self._wrapped_steps == _CHECKED_STEPS:
             self._step, self._reset = self._env.unwrapped.step, self._env.unwrapped.reset
