@@ -54,6 +54,7 @@ decoded, the goal rules worked out) is worked out once per distinct transition a
 from __future__ import annotations
 
 import math
+import numbers
 from collections.abc import Mapping
 from typing import Any
 
@@ -297,7 +298,8 @@ class GymnasiumEnv:
         if type(inner).__module__ == "gymnasium.envs.toy_text.blackjack":
             return _deal_blackjack(inner, state)
         encoded = self._encode(state)
-        if encoded is None or getattr(inner, "s", None) is None or inner.s != observed:
+        held = getattr(inner, "s", None)
+        if encoded is None or not isinstance(held, numbers.Integral) or held != observed:
             return None
         inner.s = encoded
         return encoded
