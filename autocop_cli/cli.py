@@ -134,13 +134,13 @@ def main(held_interrupts: Optional[set[int]] = None) -> None:
 _TERMINAL_CODES = re.compile(r"\x1b\[[0-9;]*m")
 
 
-def _one_line_warning(python_s: Callable[..., None], message: Warning | str, category: type[Warning],
+def _one_line_warning(pythons_own: Callable[..., None], message: Warning | str, category: type[Warning],
                       filename: str, lineno: int, file: Any = None, line: str | None = None) -> None:
     """A warning a library raises while a command runs (Gymnasium's environment checker, say),
     as autocop's own: one ``warning:`` line on stderr, without the library's source line and
     colour codes (``--debug``: Python's own, with where it was raised)."""
     if _debug[0]:
-        python_s(message, category, filename, lineno, file, line)
+        pythons_own(message, category, filename, lineno, file, line)
         return
     text = " ".join(_TERMINAL_CODES.sub("", str(message)).split()).removeprefix("WARN: ")
     print(f"warning: {text}", file=sys.stderr if file is None else file, flush=True)
