@@ -1564,6 +1564,9 @@ PAPER_ADAPTATIONS: dict[str, dict[State, tuple[str, ...]]] = {
 }
 
 
+_NOT_JSON = (".csv", ".tsv", ".jsonl", ".yaml", ".yml", ".txt")  # names that promise another format
+
+
 def learn_file(
     options_path: str | os.PathLike[str],
     output: str | os.PathLike[str] = "adaptations.yaml",
@@ -1599,6 +1602,9 @@ def learn_file(
     ``start_from`` is a Q-table file (e.g. the atomic one ``autocop record --qtable-out`` wrote)
     whose values learning starts from. ``progress`` and ``gate_progress`` are ``learn``'s.
     """
+    if curve_out is not None and Path(curve_out).suffix.lower() in _NOT_JSON:  # (said before learning)
+        raise AutocopError(f"--curve {curve_out}: the learning curve is written as JSON (autocop/learning-curve@1, "
+                           "what autocop report --learning reads): name it .json")
     piped = None  # the sha256 of the options read from standard input (options_path "-")
     if str(options_path) == STDIN:
         options_path, piped = read_piped_document("options")

@@ -65,6 +65,15 @@ def test_learn_reads_the_options_from_standard_input_as_from_their_file(options_
     assert not (tmp_path / "bad.yaml").exists()
 
 
+def test_a_learning_curve_named_as_another_format_is_refused_before_learning(options_dir, tmp_path):
+    """`learn --curve curve.csv` learned for minutes, then wrote JSON into curve.csv."""
+    done = run_cli(options_dir / "options.yaml", "-o", "a/adaptations.yaml", "--curve", "curve.csv", cwd=tmp_path)
+    assert (done.returncode, done.stderr.strip()) == (1, "error: --curve curve.csv: the learning curve is written as "
+                                                         "JSON (autocop/learning-curve@1, what autocop report --learning "
+                                                         "reads): name it .json")
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_learn_refuses_a_terminal_for_standard_input(monkeypatch, tmp_path):
     """`autocop learn -` typed with no pipe would wait on the keyboard: refused at once."""
     from types import SimpleNamespace
