@@ -862,6 +862,7 @@ def evaluate_command(
         with engine(workers, scheduler) as runner, terminal.progress("learning and evaluating", tasks, "tasks") as update:
             _announce(runner, terminal)
             swept = run(options=options, start_from=start_from, seeds=seeds, first_seed=first_seed,
+                        interrupt=False if no_interrupt else None,
                         decisions=steps, episodes=episodes, progress=update, engine=runner, on_warning=terminal.warn)
         terminal.say(swept.table())
         if json_out is not None:

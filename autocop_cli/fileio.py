@@ -1106,6 +1106,7 @@ class GeneratedBy(NamedTuple):
     sim: str | None  # the simulator the modules were generated for; None before the field
     command: str | None  # the command of its provenance ("generate", "online")
     inputs: dict[str, str]  # each input file's name -> its sha256, as the provenance lists them
+    interrupt: bool | None  # generate --interrupt / --no-interrupt; None: as the options were learned
 
 
 def generated_by(module_folder: str | os.PathLike[str]) -> GeneratedBy | None:
@@ -1120,7 +1121,10 @@ def generated_by(module_folder: str | os.PathLike[str]) -> GeneratedBy | None:
     inputs = {entry["file"]: entry["sha256"] for entry in origin.get("inputs") or ()
               if isinstance(entry, dict) and isinstance(entry.get("file"), str)
               and isinstance(entry.get("sha256"), str)}
-    return GeneratedBy(path, document.get("sim"), command if isinstance(command, str) else None, inputs)
+    parameters = origin.get("parameters")
+    interrupt = parameters.get("interrupt") if isinstance(parameters, dict) else None
+    return GeneratedBy(path, document.get("sim"), command if isinstance(command, str) else None, inputs,
+                       interrupt if isinstance(interrupt, bool) else None)
 
 
 def _read_manifest(path: Path) -> dict[str, Any]:

@@ -253,6 +253,25 @@ def test_a_sweep_of_a_learning_parameter_names_it_and_a_bad_one_is_one_error_lin
         assert not (tmp_path / "bad.json").exists()
 
 
+def test_a_sweep_with_no_interrupt_generates_open_loop_modules_and_says_so(tmp_path, monkeypatch):
+    """evaluate --no-interrupt was left out of a sweep without a word: its modules interrupted."""
+    from autocop_cli.codegen import rendering
+    from autocop_cli.runtime.evaluate import sweep
+
+    made = []
+    generate = rendering.generate
+    monkeypatch.setattr(rendering, "generate", lambda *args, **kwargs: made.append(kwargs["interrupt"])
+                        or generate(*args, **kwargs))
+    for interrupt in (None, False):
+        swept = sweep(None, ROOT / "generated" / "warehouse", "alpha", [0.1], seeds=2, episodes=30, interrupt=interrupt)
+        assert swept.provenance["parameters"].get("interrupt") is interrupt
+    assert made == [None, False]  # (None: as the folder's modules were generated, which was as learned)
+    result = run_cli("evaluate", "--adaptations", str(ROOT / "generated" / "warehouse"), "--sweep", "alpha=0.1",
+                     "--seeds", "2", "--episodes", "30", "--json", "sweep.json", "--no-interrupt", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert json.loads((tmp_path / "sweep.json").read_text())["provenance"]["parameters"]["interrupt"] is False
+
+
 def test_learn_says_so_when_no_option_is_worth_its_cost():
     from autocop_cli.learning import summary
 

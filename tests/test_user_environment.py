@@ -815,6 +815,11 @@ def test_a_class_whose_reset_takes_no_state_runs_from_its_own_starts_and_is_name
     status, err = autocop(capsys, "generate", "a/adaptations.yaml", "--lang", "py", "--sim", spec)
     assert status == 1 and err.rstrip().endswith("or generate with --no-interrupt"), err
     assert autocop(capsys, "generate", "a/adaptations.yaml", "--lang", "py", "--no-interrupt", "--sim", spec)[0] == 0
+    # a sweep generates its modules as the folder's were (it generated them interrupting, and
+    # ended in that same "or generate with --no-interrupt", which it cannot be given)
+    status, err = autocop(capsys, "evaluate", "--adaptations", "a", "--seeds", "2", "--episodes", "5",
+                          "--sweep", "alpha=0.1,0.2", "--sim", spec)
+    assert status == 0, err
 
 
 @pytest.mark.parametrize("reward", ["nan", "inf", "-inf"])

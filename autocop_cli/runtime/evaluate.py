@@ -35,7 +35,7 @@ from typing import Any
 
 from autocop_cli.agent import LONG_EPISODE, check_seed, load_qtable
 from autocop_cli.errors import AutocopError, warn
-from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, provenance, sha256_file
+from autocop_cli.fileio import atomic_write_text, check_generation_of, dump_json, generated_by, provenance, sha256_file
 from autocop_cli.parallel import Engine, runner_of, tell_command
 from autocop_cli.runtime.actuator import make_agent
 from autocop_cli.runtime.control import (
@@ -638,12 +638,15 @@ def sweep(
     progress: Callable[[int, int], None] | None = None,
     engine: Engine | None = None,
     on_warning: Callable[[str], None] | None = warn,
+    interrupt: bool | None = None,
 ) -> Sweep:
     """Learn again with each value of the learning parameter ``parameter`` (a field of
     ``learning.LearnParams``) from the options the adaptations of ``adaptations_dir`` were
     learned from (``options``, default the options.yaml beside their adaptations.yaml), with
     their other learning parameters and seed (their provenance) and ``start_from``, generate
-    the Python modules and evaluate them on seeds ``first_seed ..`` (as ``evaluate``).
+    the Python modules as the folder's were generated (``generate --no-interrupt`` or
+    ``--interrupt``, as its manifest says; ``interrupt=False``, ``evaluate --no-interrupt``:
+    open-loop) and evaluate them on seeds ``first_seed ..`` (as ``evaluate``).
 
     The cells are tasks of ``engine`` (default: here, in turn): per value one learning
     (``learn_value``), then per seed one evaluation of both arms (``evaluate_seed``) that
@@ -671,6 +674,12 @@ def sweep(
     if parameter not in known:
         raise AutocopError(f"--sweep {parameter}: not a learning parameter; one of {', '.join(known)}")
     runner = runner_of(engine)
+    if parameter == "interrupt":  # each value's modules as it learned them
+        if interrupt is not None:
+            raise AutocopError("--sweep interrupt=...: the modules of each value run as it learned them; leave out --no-interrupt")
+    elif interrupt is None:  # as the folder's modules were generated
+        generated = generated_by(module_folder(adaptations_dir))
+        interrupt = None if generated is None else generated.interrupt
     cells = []
     for value in values:
         params = replace(base, **{parameter: value})
@@ -679,7 +688,7 @@ def sweep(
         except AutocopError as exc:
             raise AutocopError(f"--sweep {parameter}={_value(value)}: {exc}") from None
         cells.append(LearnCell(sim, runner.located(options_path),
-                               None if start_from is None else runner.located(start_from), params))
+                               None if start_from is None else runner.located(start_from), params, interrupt))
     seed_list = list(range(first_seed, first_seed + seeds))
     runs = [SeedRun(sim, "", "", None, (seed,), decisions, episodes) for seed in seed_list]  # the folder: the task's
     evaluate_one = evaluate_seed
@@ -695,13 +704,14 @@ def sweep(
     for cell, (learned_value, figures) in zip(cells, done):
         with learned_value.unpacked() as folder:
             plan = _plan(sim, folder, seeds, first_seed, decisions, episodes, None, None, "final")
-            evaluation = _summarize(plan, figures, cell.params.decision_cost, "final", True)
+            evaluation = _summarize(plan, figures, cell.params.decision_cost, "final", interrupt is not False)
         result.learned.append((learned_value.adaptations, learned_value.rejected))
         result.evaluations.append(evaluation)
         result.episodic = plan.system.env.episodic
     inputs = [options_path, found] + ([Path(start_from)] if start_from is not None else [])
     parameters = {"sim": sim, "parameter": parameter, "values": list(values), "seeds": seeds, "first_seed": first_seed,
-                  **({"decisions": decisions} if decisions else {}), **({"episodes": episodes} if episodes else {})}
+                  **({"decisions": decisions} if decisions else {}), **({"episodes": episodes} if episodes else {}),
+                  **({"interrupt": interrupt} if interrupt is not None else {})}  # (how the modules were generated)
     result.provenance = provenance("evaluate", inputs, parameters, first_seed)
     return result
 
@@ -723,6 +733,7 @@ class LearnCell:
     options: str
     start_from: str | None
     params: Any  # learning.LearnParams, with the cell's value
+    interrupt: bool | None = None  # how its modules are generated (codegen.generate's)
 
 
 @dataclass(frozen=True)
@@ -756,7 +767,7 @@ def learn_value(cell: LearnCell) -> Learned:
         folder = Path(work)
         result = learn_file(cell.options, folder / "adaptations.yaml", sim=cell.sim, params=cell.params,
                             start_from=cell.start_from, on_warning=None)  # (as many cells, as many times: silent)
-        generate(folder / "adaptations.yaml", "py", folder / "py")
+        generate(folder / "adaptations.yaml", "py", folder / "py", interrupt=cell.interrupt)
         files = {path.relative_to(folder).as_posix(): path.read_bytes()
                  for path in sorted(folder.rglob("*")) if path.is_file()}
     return Learned(len(result.adaptations), len(result.rejected), files)
