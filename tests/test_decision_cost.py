@@ -255,13 +255,14 @@ def test_a_sweep_of_a_learning_parameter_names_it_and_a_bad_one_is_one_error_lin
 
 def test_a_sweep_with_no_interrupt_generates_open_loop_modules_and_says_so(tmp_path, monkeypatch):
     """evaluate --no-interrupt was left out of a sweep without a word: its modules interrupted."""
+    from autocop_cli import codegen
     from autocop_cli.codegen import rendering
     from autocop_cli.runtime.evaluate import sweep
 
     made = []
-    generate = rendering.generate
-    monkeypatch.setattr(rendering, "generate", lambda *args, **kwargs: made.append(kwargs["interrupt"])
-                        or generate(*args, **kwargs))
+    # (on the package, where the sweep imports it from: its lazy attribute would keep a patched module's)
+    monkeypatch.setattr(codegen, "generate", lambda *args, **kwargs: made.append(kwargs["interrupt"])
+                        or rendering.generate(*args, **kwargs), raising=False)
     for interrupt in (None, False):
         swept = sweep(None, ROOT / "generated" / "warehouse", "alpha", [0.1], seeds=2, episodes=30, interrupt=interrupt)
         assert swept.provenance["parameters"].get("interrupt") is interrupt
