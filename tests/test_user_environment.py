@@ -1620,6 +1620,12 @@ class OldReset(Line):  # gym's reset: the observation alone
         return super().reset(seed=seed, options=options)[0]
 
 
+class OldStep(Line):  # gym's step: (observation, reward, done, info)
+    def step(self, action):
+        observation, reward, terminated, truncated, info = super().step(action)
+        return observation, reward, terminated or truncated, info
+
+
 class Sized(Line):  # a parameter it cannot be made without
     def __init__(self, size):
         super().__init__(length=size)
@@ -1704,6 +1710,9 @@ def test_a_gymnasium_env_class_of_your_own_runs_through_the_pipeline_as_a_regist
     status, err = autocop(capsys, "record", "--sim", "line:OldReset", "--episodes", "5", "-o", "p.jsonl")
     assert status == 1 and re.search(r"^error: line:OldReset: expected reset\(\) to return \(observation, info\), got [0-2]$",
                                      err, re.M), err  # (an internal error: cannot unpack non-iterable int object)
+    status, err = autocop(capsys, "record", "--sim", "line:OldStep", "--episodes", "5", "-o", "p.jsonl")
+    assert status == 1 and err.endswith("error: line:OldStep: expected step() to return (observation, reward, "
+                                        "terminated, truncated, info), got 4 values\n"), err  # (Gymnasium's ValueError)
     status, err = autocop(capsys, "record", "--sim", "line:Sized", "--episodes", "5", "-o", "p.jsonl")
     assert (status, err) == (1, "error: simulator 'line:Sized': bad parameters: missing a required argument: 'size'\n")
 

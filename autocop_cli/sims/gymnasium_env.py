@@ -55,6 +55,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import re
 from collections.abc import Mapping
 from typing import Any
 
@@ -136,6 +137,7 @@ class GymnasiumEnv:
         self._time_limit, self._direct_step = _standard_wrappers(env)
         self._truncate_at = min(max_ticks, self._time_limit)
         self._step, self._reset = self._checked_step, env.reset
+        self._checker_error = gymnasium.error.Error
         self._wrapped_steps = 0
         self._zero_metrics()
         self._episode_ticks = 0
@@ -257,10 +259,19 @@ class GymnasiumEnv:
     def _checked_step(self, action: int) -> tuple:
         """A step through the whole wrapper chain; after the ones the checker reads, the
         unwrapped environment's own step and reset when the wrappers are the standard ones."""
-        result = self._env.step(action)
+        try:
+            result = self._env.step(action)
+        except ValueError as exc:  # a wrapper unpacking the environment's own step
+            if not _unpacked_by_gymnasium(exc):
+                raise
+            result = exc  # (what the environment returned is lost: said as what went wrong)
+        except self._checker_error as exc:  # what Gymnasium's checker says of a step, one line
+            raise AutocopError(f"{self.spec}: {exc}") from None
         if type(result) is not tuple or len(result) != 5:  # (gym's old step returned four values)
+            got = short(result) if not isinstance(result, ValueError) else \
+                f"{counted[1]} values" if (counted := re.search(r"got (\d+)", str(result))) else "more than 5 values"
             raise AutocopError(f"{self.spec}: expected step() to return (observation, reward, terminated, truncated, "
-                               f"info), got {short(result)}")
+                               f"info), got {got}")
         self._wrapped_steps += 1
         if self._direct_step and self._wrapped_steps == _CHECKED_STEPS:
             self._step, self._reset = self._env.unwrapped.step, self._env.unwrapped.reset
@@ -354,6 +365,16 @@ class GymnasiumEnv:
     def _zero_metrics(self) -> None:
         self._episodes = self._terminated = self._ticks = self._events = self._successes = 0
         self._reward = 0.0
+
+
+def _unpacked_by_gymnasium(exc: ValueError) -> bool:
+    """Whether ``exc`` is a wrapper of Gymnasium's failing to unpack a step's five values (an
+    environment of gym's old API returns four): raised in Gymnasium's own code, saying so."""
+    frame = exc.__traceback__
+    while frame is not None and frame.tb_next is not None:
+        frame = frame.tb_next
+    return (frame is not None and "gymnasium" in frame.tb_frame.f_code.co_filename.replace("\\", "/").split("/")
+            and "values to unpack (expected 5" in str(exc))
 
 
 def _value_sizes(space: Any) -> tuple[int, ...] | None:
