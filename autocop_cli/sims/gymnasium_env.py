@@ -262,10 +262,12 @@ class GymnasiumEnv:
         try:
             result = self._env.step(action)
         except ValueError as exc:  # a wrapper unpacking the environment's own step
-            if not _unpacked_by_gymnasium(exc):
+            if not _raised_in(exc, "gymnasium") or "values to unpack (expected 5" not in str(exc):
                 raise
             result = exc  # (what the environment returned is lost: said as what went wrong)
-        except self._checker_error as exc:  # what Gymnasium's checker says of a step, one line
+        except self._checker_error as exc:  # what Gymnasium's checker says of the step, one line
+            if not _raised_in(exc, "passive_env_checker.py"):  # (a step before a reset: the caller's)
+                raise
             raise AutocopError(f"{self.spec}: {exc}") from None
         if type(result) is not tuple or len(result) != 5:  # (gym's old step returned four values)
             got = short(result) if not isinstance(result, ValueError) else \
@@ -367,14 +369,12 @@ class GymnasiumEnv:
         self._reward = 0.0
 
 
-def _unpacked_by_gymnasium(exc: ValueError) -> bool:
-    """Whether ``exc`` is a wrapper of Gymnasium's failing to unpack a step's five values (an
-    environment of gym's old API returns four): raised in Gymnasium's own code, saying so."""
+def _raised_in(exc: Exception, part: str) -> bool:
+    """Whether ``exc`` was raised in code whose file path has ``part`` (a folder or file name)."""
     frame = exc.__traceback__
     while frame is not None and frame.tb_next is not None:
         frame = frame.tb_next
-    return (frame is not None and "gymnasium" in frame.tb_frame.f_code.co_filename.replace("\\", "/").split("/")
-            and "values to unpack (expected 5" in str(exc))
+    return frame is not None and part in frame.tb_frame.f_code.co_filename.replace("\\", "/").split("/")
 
 
 def _value_sizes(space: Any) -> tuple[int, ...] | None:
