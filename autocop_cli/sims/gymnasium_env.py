@@ -261,23 +261,25 @@ class GymnasiumEnv:
         unwrapped environment's own step and reset when the wrappers are the standard ones."""
         try:
             result = self._env.step(action)
-        except ValueError as exc:  # a wrapper unpacking the environment's own step
+        except ValueError as exc:  # a wrapper unpacking the environment's own step (gym's old four values)
             if not _raised_in(exc, "gymnasium") or "values to unpack (expected 5" not in str(exc):
                 raise
-            result = exc  # (what the environment returned is lost: said as what went wrong)
+            counted = re.search(r"got (\d+)", str(exc))
+            raise self._not_a_step(f"{counted[1]} values" if counted else "more than 5 values") from None
         except self._checker_error as exc:  # what Gymnasium's checker says of the step, one line
             if not _raised_in(exc, "passive_env_checker.py"):  # (a step before a reset: the caller's)
                 raise
             raise AutocopError(f"{self.spec}: {exc}") from None
-        if type(result) is not tuple or len(result) != 5:  # (gym's old step returned four values)
-            got = short(result) if not isinstance(result, ValueError) else \
-                f"{counted[1]} values" if (counted := re.search(r"got (\d+)", str(result))) else "more than 5 values"
-            raise AutocopError(f"{self.spec}: expected step() to return (observation, reward, terminated, truncated, "
-                               f"info), got {got}")
+        if type(result) is not tuple or len(result) != 5:
+            raise self._not_a_step(short(result))
         self._wrapped_steps += 1
         if self._direct_step and self._wrapped_steps == _CHECKED_STEPS:
             self._step, self._reset = self._env.unwrapped.step, self._env.unwrapped.reset
         return result
+
+    def _not_a_step(self, got: str) -> AutocopError:
+        return AutocopError(f"{self.spec}: expected step() to return (observation, reward, terminated, truncated, "
+                            f"info), got {got}")
 
     def _state(self, obs: Any) -> State:
         state = self._states.get(obs)
