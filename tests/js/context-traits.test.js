@@ -342,12 +342,15 @@ test("an adapted object the program drops is collected, and activations stop pay
     ctx.adapt(kept, variation);
     const alive = () => dropped.filter((ref) => ref.deref() !== undefined).length;
     (async () => {
-      // a collection may leave an object or two for the next one: a few rounds, each in a
-      // task of its own (a WeakRef keeps its object for the rest of the task that made it)
-      for (let round = 0; round < 10 && alive() > 0; round++) {
-        await new Promise((resolve) => setImmediate(resolve));
+      // a collection may leave an object or two for the next one (V8's background compiler,
+      // on a loaded machine, can hold the last one for a while): collect, each time in a task
+      // of its own (a WeakRef keeps its object for the rest of the task that made it or
+      // dereferenced it), until none is left or two seconds have passed
+      const deadline = Date.now() + 2000;
+      do {
+        await new Promise((resolve) => setTimeout(resolve, 5));
         global.gc();
-      }
+      } while (alive() > 0 && Date.now() < deadline);
       ctx.activate();
       const option = kept.option();
       ctx.deactivate();
