@@ -420,12 +420,14 @@ test("an object every context has unadapted is no longer kept alive by the runti
     return made;
   })();
   const alive = (kind) => refs[kind].filter((ref) => ref.deref() !== undefined).length;
-  // a few collections, each in a task of its own (a WeakRef keeps its object for the rest of
-  // the task that made it; a collection may leave an object for the next one)
-  for (let round = 0; round < 10 && alive("released") + alive("kept") > 0; round++) {
-    await new Promise((resolve) => setImmediate(resolve));
+  // collections, each in a task of its own (a WeakRef keeps its object for the rest of the
+  // task that made it; a collection may leave an object for the next one), until none is left
+  // or two seconds have passed
+  const deadline = Date.now() + 2000;
+  do {
+    await new Promise((resolve) => setTimeout(resolve, 5));
     collect();
-  }
+  } while (alive("released") + alive("kept") > 0 && Date.now() < deadline);
   assert.equal(alive("released"), 0);
   assert.equal(alive("kept"), 0); // still adapted, but dropped by the program: contexts hold it weakly
 });
