@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 import warnings
@@ -293,6 +294,87 @@ def test_a_mapping_a_json_lines_log_cannot_be_read_by_is_refused_naming_its_fiel
         with pytest.raises(InputError) as caught:
             read_trace(log, mapping=mapping)
         assert str(caught.value).startswith(f"{tmp_path}/{expected}"), str(caught.value)
+
+
+# A log names its episodes as its system does: run ids, sessions (what a logger writes, what
+# pandas quotes when a name holds the delimiter).
+NAMED_RUNS_CSV = (
+    "tick,run,speed,cmd,gain,speed2,end\n"
+    "0,run-a,0,up,0,1,false\n"
+    "1, run-a ,1,up,0,2,false\n"
+    "2,\"run,b\",0,up,0,1,false\n"
+    "3,\"run,b\",1,up,1,2,true\n"
+    "4,17,0,up,0,1,false\n"
+)
+NAMED_RUNS_MAPPING = "{t: tick, episode: run, state: [speed], action: cmd, next_state: [speed2], reward: gain, done: end}\n"
+
+
+def named_runs(runs: int, name) -> list[list[str]]:
+    """The records of ``runs`` episodes of three ticks, episode k named ``name(k)``."""
+    return [["", name(k), str(i), "up", str(int(i == 2)), str(i + 1), str(i == 2).lower()]
+            for k in range(runs) for i in range(3)]
+
+
+def test_an_episode_named_by_text_is_one_episode_a_name_in_csv_and_json_lines(tmp_path):
+    """Episodes named by text ('run-a', a session id) were refused: 'expected an episode number'.
+    A name now stands for one episode, the same number wherever it is met; digits are a number."""
+    mapping = write_text(tmp_path, "map.yaml", NAMED_RUNS_MAPPING)
+    log = write_text(tmp_path, "log.csv", NAMED_RUNS_CSV)
+    episodes = [row.episode for row in all_rows(log, mapping=mapping)[1]]
+    assert episodes[0] == episodes[1] != episodes[2] == episodes[3] != episodes[4] == 17
+    # many episodes (blocks whose rows repeat, read past t and episode), names quoted or not,
+    # the columns in another order, and JSON lines: the same episodes
+    names = (lambda k: f"run-{k}", lambda k: f'"run,{k}"', lambda k: f" s{k} ")
+    records = [[str(tick), *record[1:]] for tick, record in
+               enumerate(record for name in names for record in named_runs(400, name))]
+    header = NAMED_RUNS_CSV.split("\n", 1)[0]
+    log = write_text(tmp_path, "log.csv", "\n".join(map(",".join, [header.split(","), *records])) + "\n")
+    rows = all_rows(log, mapping=mapping)[1]
+    episodes = [row.episode for row in rows]
+    assert len(set(episodes)) == 1200 and all(episodes[i] == episodes[i - i % 3] for i in range(len(rows)))
+    moved = write_text(tmp_path, "moved.csv", "".join(",".join([*cells[2:], *cells[:2]]) + "\n"
+                                                      for cells in [header.split(","), *records]))
+    assert all_rows(moved, mapping=mapping)[1] == rows
+    json_log = write_text(tmp_path, "log.jsonl", "".join(
+        json.dumps({"tick": int(tick), "run": run.strip('"'), "speed": int(speed), "cmd": cmd, "gain": int(gain),
+                    "speed2": int(speed2), "end": end == "true"}) + "\n"
+        for tick, run, speed, cmd, gain, speed2, end in records))
+    assert all_rows(json_log, mapping=mapping)[1] == rows
+    # what is mined from names is what is mined from the same episodes numbered
+    numbered = write_text(tmp_path, "numbered.csv", "\n".join(map(",".join, [
+        header.split(","), *(record[:1] + [str(int(record[0]) // 3)] + record[2:] for record in records)])) + "\n")
+    mined = []
+    for source in ("log.csv", "numbered.csv"):
+        done = subprocess.run([sys.executable, "-m", "autocop_cli", "mine", source, "--mapping", "map.yaml",
+                               "--goal-state", "3", "-o", "-"], capture_output=True, text=True, cwd=tmp_path)
+        assert done.returncode == 0, done.stderr
+        mined.append(done.stdout[done.stdout.index('"states"'):])
+    assert mined[0] == mined[1]
+    assert '{"actions":["up","up","up"],"count":1200' in mined[0]
+
+
+@pytest.mark.parametrize("name, text, mapping, expected", [
+    ("log.csv", NAMED_RUNS_CSV.replace("run-a,0", ",0", 1), NAMED_RUNS_MAPPING,
+     "log.csv:2: field 'episode': expected an episode number (an integer from 0 to 2**63-1) or name (a non-empty "
+     "string, such as a run id), got ''"),
+    ("log.csv", NAMED_RUNS_CSV.replace(",17,", ",99999999999999999999,"), NAMED_RUNS_MAPPING,
+     "log.csv:6: field 'episode': expected an episode number (an integer from 0 to 2**63-1) or name"),
+    ("log.jsonl", '{"s": 1, "a": "up", "n": 2, "run": "r1"}\n{"s": 2, "a": "up", "n": 3, "run": 1.5}\n',
+     "{episode: run, state: [s], action: a, next_state: [n]}\n",
+     "log.jsonl:2: field 'episode': expected an episode number (an integer from 0 to 2**63-1) or name (a non-empty "
+     "string, such as a run id), got a number: 1.5"),
+    ("log.jsonl", '{"s": 1, "a": "up", "n": 2, "run": ""}\n', "{episode: run, state: [s], action: a, next_state: [n]}\n",
+     "log.jsonl:1: field 'episode': expected an episode number"),
+    # autocop's own CSV trace numbers its episodes, as its JSONL does
+    ("trace.csv", "t,episode,state,action,reward,next_state,done\n0,run-a,[0],up,0.0,[1],false\n", None,
+     "trace.csv:2: field 'episode': expected an episode number (an integer from 0 to 2**63-1), got 'run-a'"),
+])
+def test_an_episode_neither_a_number_nor_a_name_is_one_line(tmp_path, name, text, mapping, expected):
+    log = write_text(tmp_path, name, text)
+    kwargs = {} if mapping is None else {"mapping": write_text(tmp_path, "map.yaml", mapping)}
+    with pytest.raises(InputError) as caught:
+        all_rows(log, **kwargs)
+    assert str(caught.value).startswith(f"{tmp_path}/{expected}"), str(caught.value)
 
 
 # ---- bad input: one error naming file, line and field ------------------------------------------

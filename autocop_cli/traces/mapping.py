@@ -55,6 +55,8 @@ class TraceMapping:
     delimiter: str = ","
     # True when state / next_state are single columns holding JSON lists (autocop CSV traces).
     json_states: bool = False
+    # True when an episode may be named by text (a run id): a log's; an autocop trace numbers them.
+    named_episodes: bool = True
 
 
 def load_mapping(path: str | os.PathLike[str]) -> TraceMapping:
@@ -192,6 +194,7 @@ def native_mapping(names: list[str], path: str, line: int) -> TraceMapping:
         next_state=next_state,
         reward_column=found["reward"],
         json_states=json_state,
+        named_episodes=False,
         **{k: found[k] for k in ("done", "t", "episode", "source", "event", "ticks") if k in found},
     )
 

@@ -36,6 +36,7 @@ import contextlib
 import csv
 import functools
 import gc
+import hashlib
 import io
 import json
 import os
@@ -61,6 +62,7 @@ BLOCK_BYTES = 32 << 10  # bytes read at once: a block's rows are still in the CP
 LINE_LIMIT = 1 << 20  # the longest line accepted, in bytes
 MEMO_BYTES = 16 << 20  # CSV: the memo of converted row tails is emptied past this many bytes
 MAX_INT = 2**63 - 1  # integers in a trace (ticks, episodes, state values) fit in 64 bits
+_EPISODE_CELLS = 1 << 16  # a delimited log's memo of episode cells is emptied past this many
 _MEMO_ENTRY_BYTES = 400  # a memo entry's own objects (key tuple, tail tuple, states), roughly
 _GOT_LIMIT = 60  # characters of a bad value quoted in an error
 _JSON_SPACE = b" \t\r"  # JSON's whitespace, but the newline that ends a line
@@ -71,6 +73,7 @@ _STATE_VALUES = "integers (within 64 bits), booleans or strings"
 EXPECTED = {
     "t": "a tick index (an integer from 0 to 2**63-1)",
     "episode": "an episode number (an integer from 0 to 2**63-1)",
+    "named episode": "an episode number (an integer from 0 to 2**63-1) or name (a non-empty string, such as a run id)",
     "state": f"a non-empty list of state values: {_STATE_VALUES}",
     "next_state": f"a non-empty list of state values: {_STATE_VALUES}",
     "action": "an action name (a non-empty string)",
@@ -823,6 +826,7 @@ class _Delimited:
         leading = [columns[k] for k in ("t", "episode") if columns[k] is not None]
         self.lead = len(leading) if leading == list(range(len(leading))) else None
         self.split = methodcaller("split", dialect["delimiter"], self.lead)
+        self.episodes = _EpisodeNumbers()
 
     def block(self, block: bytes) -> list[TraceRow]:
         reader = self.reader
@@ -941,6 +945,9 @@ class _Delimited:
         cells = list(map(itemgetter(index), records))
         joined = "".join(cells)
         if not (joined.isascii() and joined.isdigit()):  # no sign, space, "_" or other digits
+            if field == "episode" and self.mapping.named_episodes and '"' not in joined:  # (a quote: the csv module's)
+                numbers = list(map(self.episodes.__getitem__, cells))
+                return None if None in numbers else numbers
             return None
         try:
             values = list(map(int, cells))
@@ -989,6 +996,11 @@ class _Delimited:
 
     def count(self, cells: list[str], field: str, line: int) -> int:
         cell = cells[self.columns[field]]
+        if field == "episode" and self.mapping.named_episodes:
+            number = self.episodes[cell]
+            if number is None:
+                raise InputError(self.path, EXPECTED["named episode"], line=line, field=field, got=_cut(cell))
+            return number
         value = _typed_cell(cell, self.path, line, field)
         if isinstance(value, bool) or not isinstance(value, int) or value < 0:
             raise InputError(self.path, EXPECTED[field], line=line, field=field, got=_cut(cell))
@@ -1082,6 +1094,7 @@ class _MappedJson:
         self.memo_keys = [*keys["state"], keys["action"], *keys["next_state"],
                           *(keys[field] for field in ("done", "source", "event", "ticks") if keys[field] is not None)]
         self.memo: dict[tuple, tuple[State, str, tuple]] = {}
+        self.episodes = _EpisodeNumbers()
         named = [*keys["state"], *keys["next_state"], *(keys[f] for f in keys if f not in ("state", "next_state"))]
         self.paths = {key: key.split(".") for key in dict.fromkeys(named) if key is not None and "." in key}
 
@@ -1135,7 +1148,7 @@ class _MappedJson:
             document = self.nested(document)
         keys = self.keys
         t = index if keys["t"] is None else self.count(document, "t", 0, line)
-        episode = 0 if keys["episode"] is None else self.count(document, "episode", 0, line)
+        episode = 0 if keys["episode"] is None else self.episode(document, line)
         reward = self.mapping.reward_constant
         if keys["reward"] is not None:
             reward = self.value(document, "reward", keys["reward"], line)
@@ -1221,6 +1234,16 @@ class _MappedJson:
             raise InputError(self.path, EXPECTED[field], line=line, field=field, got=kind_got(value))
         return value
 
+    def episode(self, document: dict[str, Any], line: int) -> int:
+        """The row's episode: a number, or a name (a string) standing for one."""
+        value = self.value(document, "episode", self.keys["episode"], line)
+        if type(value) is int and 0 <= value <= MAX_INT:
+            return value
+        number = self.episodes[value] if type(value) is str else None
+        if number is None:
+            raise InputError(self.path, EXPECTED["named episode"], line=line, field="episode", got=kind_got(value))
+        return number
+
     def state(self, document: dict[str, Any], field: str, line: int) -> State:
         try:
             state = tuple(map(document.__getitem__, self.keys[field]))
@@ -1282,6 +1305,32 @@ def typed_value(cell: str) -> Any:
     if lowered in ("true", "false"):
         return lowered == "true"
     return text
+
+
+def episode_number(cell: str) -> int | None:
+    """What a log's episode cell (or JSON string) stands for: the number its digits write, or,
+    for a name (a run id, a session), the first 63 bits of the name's BLAKE2b digest; None for
+    an empty cell or digits beyond 64 bits. Spaces around it are ignored. Only whether rows share
+    an episode matters (mining, the checks across rows), so a name needs no counter kept across
+    the log, and the same name is the same number in every part of it and every run; two names
+    share a number with odds of 2**-63."""
+    text = cell.strip()
+    if text.isascii() and text.isdigit():
+        return int(text) if len(text) <= 19 and int(text) <= MAX_INT else None
+    if not text:
+        return None
+    return int.from_bytes(hashlib.blake2b(text.encode("utf-8", "surrogatepass"), digest_size=8).digest(), "big") >> 1
+
+
+class _EpisodeNumbers(dict):
+    """The episode cells (or JSON strings) a log's reader has met, each with ``episode_number``
+    of it; emptied past ``_EPISODE_CELLS`` (a log may name a new episode every few rows)."""
+
+    def __missing__(self, cell: str) -> int | None:
+        if len(self) >= _EPISODE_CELLS:
+            self.clear()
+        number = self[cell] = episode_number(cell)
+        return number
 
 
 def _typed_cell(cell: str, path: str, line: int, field: str) -> Any:
