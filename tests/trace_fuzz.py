@@ -31,7 +31,7 @@ from typing import Any
 
 from autocop_cli.errors import AutocopError
 from autocop_cli.traces import TraceRow, read_trace
-from autocop_cli.traces.reader import TraceSpan
+from autocop_cli.traces.reader import TraceSpan, episode_number
 
 FIELDS = ("t", "episode", "state", "action", "reward", "next_state", "done", "source", "event", "ticks")
 DEFAULTS = {"source": "atomic", "event": None, "ticks": 1}
@@ -452,6 +452,9 @@ def json_log_cases(rng: random.Random, folder: Path, index: int) -> Case:
     width = len(rows[0]["state"])
     by_position = rng.random() < 0.5
     nested = by_position and rng.random() < 0.5  # the states' values in objects, named by dotted keys
+    named = rng.random() < 0.3  # episodes named by text, as run ids are
+    if named:
+        rows = [{**row, "episode": f"run-{row['episode']}"} for row in rows]
 
     def record(row: dict[str, Any]) -> dict[str, Any]:
         fields = {"at": rng.random()}  # a key of the system's own, which the mapping leaves alone
@@ -482,6 +485,8 @@ def json_log_cases(rng: random.Random, folder: Path, index: int) -> Case:
     roll = rng.random()
     if roll < 0.45:
         log.write_text("".join(line + "\n" for line in lines), encoding="utf-8")
+        if named:
+            rows = [{**row, "episode": episode_number(row["episode"])} for row in rows]
         return Case("JSON-lines log", log, "rows", as_trace_rows(rows), mapping=mapping)
     if roll < 0.6:  # bytes anywhere: read or refused, one line either way
         data = bytearray("".join(line + "\n" for line in lines).encode("utf-8"))
