@@ -259,6 +259,25 @@ def test_a_dotted_key_names_a_nested_value_of_a_json_lines_log(tmp_path):
                                  "mapping's state), got none")
 
 
+def test_a_json_lines_log_may_write_done_only_where_an_episode_ends(tmp_path):
+    """A logger that writes "end": true on the row an episode ends, and nothing on the others, was
+    refused at line 1 ('expected an object with the key "end"'). An object without the key (or
+    with null) is not done; a log where no object has it is a mapping naming the wrong key."""
+    log = write_text(tmp_path, "log.jsonl", '{"s": 1, "a": "up", "n": 2}\n{"s": 2, "a": "up", "n": 3, "end": null}\n'
+                                            '{"s": 3, "a": "up", "n": 4, "end": true}\n{"s": 1, "a": "up", "n": 2}\n')
+    mapping = write_text(tmp_path, "map.yaml", "{state: [s], action: a, next_state: [n], done: end}\n")
+    assert [row.done for row in all_rows(log, mapping=mapping)[1]] == [False, False, True, False]
+    mistyped = write_text(tmp_path, "mistyped.yaml", "{state: [s], action: a, next_state: [n], done: ended}\n")
+    with pytest.raises(InputError) as caught:
+        all_rows(log, mapping=mistyped, on_warning=None)  # (row 4 is a gap, read as never done)
+    assert str(caught.value) == (
+        f"{log}: field 'done': expected an object with the key \"ended\" at least where an episode ends (the mapping's "
+        "done; leave done out of the mapping if no episode of the log ends), got none in the whole log")
+    # a log that writes false everywhere has the key: no episode ends, and that is read as it is
+    never = write_text(tmp_path, "never.jsonl", '{"s": 1, "a": "up", "n": 2, "end": false}\n{"s": 2, "a": "up", "n": 3}\n')
+    assert [row.done for row in all_rows(never, mapping=mapping)[1]] == [False, False]
+
+
 @pytest.mark.parametrize("edit, expected", [
     (('"r": 2,', '"r": "2",'), "log.jsonl:4: field 'reward': expected a finite number, got a string: \"2\""),
     (('"prox": 4,', '"prox": 4.0,'), "log.jsonl:4: field 'state[2]': expected a state value (an integer within "

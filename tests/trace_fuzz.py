@@ -439,7 +439,8 @@ JSON_LOG_KEYS = {"t": "tick", "episode": "run", "action": "cmd", "reward": "gain
 JSON_LOG_BREAKS = {  # name -> how one line is broken (each makes it an invalid record)
     "missing action": lambda text: text.replace('"cmd"', '"command"', 1),
     "reward a string": lambda text: re.sub(r'"gain": ?[^,}]+', '"gain": "much"', text, count=1),
-    "done a string": lambda text: re.sub(r'"end": ?(true|false)', '"end": "yes"', text, count=1),
+    "done a string": lambda text: (re.sub(r'"end": ?(true|false)', '"end": "yes"', text, count=1) if '"end"' in text
+                                   else text.replace("{", '{"end": "yes", ', 1)),  # (a line may leave done out)
     "a key twice": lambda text: text.replace("{", '{"gain": 1, ', 1),
     "not an object": lambda text: "[" + text + "]",
     "cut short": lambda text: text[: len(text) // 2],
@@ -459,6 +460,8 @@ def json_log_cases(rng: random.Random, folder: Path, index: int) -> Case:
     def record(row: dict[str, Any]) -> dict[str, Any]:
         fields = {"at": rng.random()}  # a key of the system's own, which the mapping leaves alone
         for field, key in JSON_LOG_KEYS.items():
+            if field == "done" and not row["done"] and row is not rows[0] and rng.random() < 0.3:
+                continue  # (written where an episode ends, as some loggers do; the first row has it)
             if field in row:
                 fields[key] = row[field]
             elif field in ("source", "event", "ticks") and rng.random() < 0.3:

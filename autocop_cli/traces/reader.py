@@ -377,6 +377,7 @@ class _Reader:
         self.previous: TraceRow | None = None
         self.memo: dict[str | tuple[str, ...], tuple] = {}  # CSV: row tails by their text
         self.memo_bytes = 0
+        self.at_end: list[Callable[[], None]] = []  # checks of the whole file, once it is read
 
     # ---- the file: encoding, lines, blocks -----------------------------------------------------
 
@@ -782,6 +783,8 @@ class _Reader:
         if self.previous is None:
             holds = "only a header" if self.data_line > 1 else "only blank lines"
             raise InputError(self.path, f"at least one trace row, found none (the file holds {holds})")
+        for check in self.at_end:
+            check()
 
 
 def _character_fault(text: str) -> tuple[int, str, str] | None:
@@ -1095,6 +1098,9 @@ class _MappedJson:
                           *(keys[field] for field in ("done", "source", "event", "ticks") if keys[field] is not None)]
         self.memo: dict[tuple, tuple[State, str, tuple]] = {}
         self.episodes = _EpisodeNumbers()
+        self.done_met = False  # whether an object held the mapping's done key (a log may write it only at an end)
+        if keys["done"] is not None:
+            reader.at_end.append(self.check_done_met)
         named = [*keys["state"], *keys["next_state"], *(keys[f] for f in keys if f not in ("state", "next_state"))]
         self.paths = {key: key.split(".") for key in dict.fromkeys(named) if key is not None and "." in key}
 
@@ -1179,9 +1185,11 @@ class _MappedJson:
             raise InputError(self.path, EXPECTED["action"], line=line, field="action", got=kind_got(action))
         action = self.mapping.actions.get(action, action)
         next_state = self.state(document, "next_state", line)
-        done = False
-        if keys["done"] is not None:
-            done = self.value(document, "done", keys["done"], line)
+        done = self.optional(document, "done", None)
+        if done is None:  # (missing or null: not done)
+            done = False
+        else:
+            self.done_met = True
             if type(done) is int and done in (0, 1):
                 done = bool(done)
             if type(done) is not bool:
@@ -1194,6 +1202,14 @@ class _MappedJson:
             raise InputError(self.path, EXPECTED["event"], line=line, field="event", got=kind_got(event))
         ticks = 1 if self.optional(document, "ticks", None) is None else self.count(document, "ticks", 1, line)
         return state, action, (next_state, done, source, event, ticks)
+
+    def check_done_met(self) -> None:
+        """At the end of the log: an object without the done key is not done, but a log none of
+        whose objects has it is a mapping naming the wrong key."""
+        if not self.done_met:
+            raise InputError(self.path, f"an object with the key {json.dumps(_cut(self.keys['done']))} at least where an "
+                             "episode ends (the mapping's done; leave done out of the mapping if no episode of the log ends)",
+                             field="done", got=UnquotedText("none in the whole log"))
 
     def nested(self, document: dict[str, Any]) -> dict[str, Any]:
         """``document`` with the nested values the mapping's dotted keys name, under those keys
