@@ -1083,8 +1083,9 @@ class _MappedJson:
     trace (``_Reader.strict_json``: no repeated key, no NaN); each field must hold what a trace
     row's field holds (JSON's types, not a CSV cell's guess), but for an action logged as an
     integer (renamed by ``actions``, or named by its digits) and ``done`` logged as 1 or 0. A
-    state is the values of its keys, or the list one key holds. ``source``, ``event`` and
-    ``ticks`` missing from an object, or null, take their defaults. A key with dots names a
+    state is the values of its keys, or the list one key holds. ``done``, ``source``, ``event``
+    and ``ticks`` missing from an object, or null, take their defaults (but some object must
+    hold the done key: ``check_done_met``). An episode may be a name (``episode_number``). A key with dots names a
     nested value (``obs.speed``: ``speed`` in the object under ``obs``; ``obs.0``: the first
     item of a list) where the object has no key of that name."""
 
