@@ -494,7 +494,7 @@ def mine_command(
     min_len: int = typer.Option(2, "--min-len", min=1, help="Shortest option kept (a 1-action option is just an atomic action)."),
     min_count: int = typer.Option(1, "--min-count", min=1, help="Keep an option only if it occurs at least this many times from its state."),
     batch_size: int = typer.Option(500, "--batch-size", min=1, help="Rows read per batch (the result does not depend on it)."),
-    mapping: Optional[Path] = typer.Option(None, "--mapping", metavar="MAP.yaml", help="A mapping YAML naming the state, action, next-state and reward columns of a foreign log (the keys of a JSON-lines log's objects)."),
+    mapping: Optional[Path] = typer.Option(None, "--mapping", metavar="MAP.yaml", help="A mapping YAML naming the state, action, next-state and reward columns of a foreign log (the keys of a JSON-lines log's objects); without next-state columns, a row's next state is the state of the row after it."),
     gamma: Optional[float] = typer.Option(None, "--gamma", min=0.0, max=1.0, help="Discount of the options' mean returns [default: the one the trace was recorded with, else 0.6]."),
     workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Mine the files on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the result is the same bytes as serially."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Mine the files on an existing Dask cluster (its workers must see the files at the same paths)."),

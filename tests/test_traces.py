@@ -372,6 +372,57 @@ def test_an_episode_named_by_text_is_one_episode_a_name_in_csv_and_json_lines(tm
     assert '{"actions":["up","up","up"],"count":1200' in mined[0]
 
 
+def test_a_log_of_one_state_a_line_gives_each_row_the_state_of_the_row_after_it(tmp_path):
+    """A controller's log writes the state it acted in and the action, not the state it led to:
+    its mapping was refused ('next_state: expected a column'). Without next_state, a row's next
+    state is the state of the row after it in its episode; the last row of an episode is left out."""
+    import random
+
+    rng = random.Random(5)
+    transitions, states_a_line = ["tick,run,pos,cmd,gain,pos2"], ["tick,run,pos,cmd,gain"]
+    tick = 0
+    for run in range(400):  # (over 32 KiB: rows paired across the reader's blocks)
+        position = 0
+        for _ in range(rng.randint(1, 8)):
+            step = rng.choice((-1, 1))
+            cells = [str(tick), f"run-{run}", str(position), ("left", "right")[step > 0], str(step)]
+            transitions.append(",".join([*cells, str(position + step)]))
+            states_a_line.append(",".join(cells))
+            position, tick = position + step, tick + 1
+        states_a_line.append(f"{tick},run-{run},{position},stop,0")  # the state the episode ends in
+        tick += 1
+    write_text(tmp_path, "transitions.csv", "\n".join(transitions) + "\n")
+    write_text(tmp_path, "states.csv", "\n".join(states_a_line) + "\n")
+    write_text(tmp_path, "full.yaml", "{t: tick, episode: run, state: [pos], action: cmd, reward: gain, next_state: [pos2]}\n")
+    write_text(tmp_path, "map.yaml", "{t: tick, episode: run, state: [pos], action: cmd, reward: gain}\n")
+    full = all_rows(tmp_path / "transitions.csv", mapping=tmp_path / "full.yaml")[1]
+    rows = all_rows(tmp_path / "states.csv", mapping=tmp_path / "map.yaml")[1]
+    assert rows == full and len(rows) > 1000
+    # the same log as JSON lines, and a done row ending its episode (left out: its next state is not in the log)
+    records = [dict(zip(("tick", "run", "pos", "cmd", "gain"), line.split(","))) for line in states_a_line[1:]]
+    json_log = write_text(tmp_path, "states.jsonl", "".join(
+        json.dumps({**r, "tick": int(r["tick"]), "pos": int(r["pos"]), "gain": int(r["gain"])}) + "\n" for r in records))
+    assert all_rows(json_log, mapping=tmp_path / "map.yaml")[1] == rows
+    ended = write_text(tmp_path, "ended.csv", "pos,cmd,done\n0,right,false\n1,right,true\n0,left,false\n-1,stop,false\n")
+    mapping = write_text(tmp_path, "ended.yaml", "{state: [pos], action: cmd, done: done}\n")
+    assert all_rows(ended, mapping=mapping)[1] == [TraceRow(0, 0, (0,), "right", 0.0, (1,), False),
+                                                  TraceRow(2, 0, (0,), "left", 0.0, (-1,), False)]
+    mined = []
+    for source, mapping in (("transitions.csv", "full.yaml"), ("states.csv", "map.yaml")):
+        done = subprocess.run([sys.executable, "-m", "autocop_cli", "mine", source, "--mapping", mapping,
+                               "--goal-state", "2", "-o", "-"], capture_output=True, text=True, cwd=tmp_path)
+        assert done.returncode == 0, done.stderr
+        mined.append(done.stdout[done.stdout.index('"states"'):])
+    assert mined[0] == mined[1] and '"actions":["right","right"]' in mined[0]
+    # a log none of whose rows is followed by another of its episode holds no transition
+    alone = write_text(tmp_path, "alone.csv", "run,pos,cmd\na,0,right\nb,1,right\n")
+    with pytest.raises(InputError) as caught:
+        all_rows(alone, mapping=write_text(tmp_path, "alone.yaml", "{episode: run, state: [pos], action: cmd}\n"))
+    assert str(caught.value) == (f"{alone}: expected a row followed by another of its episode (the mapping names no "
+                                 "next_state: a row's next state is the state of the row after it), got every row "
+                                 "the last of its episode")
+
+
 @pytest.mark.parametrize("name, text, mapping, expected", [
     ("log.csv", NAMED_RUNS_CSV.replace("run-a,0", ",0", 1), NAMED_RUNS_MAPPING,
      "log.csv:2: field 'episode': expected an episode number (an integer from 0 to 2**63-1) or name (a non-empty "

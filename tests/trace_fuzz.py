@@ -415,11 +415,17 @@ def mapping_cases(rng: random.Random, folder: Path, index: int) -> Case:
     log.write_text("a,b,c,d\n" + "".join(f"{i},{rng.choice('LR')},{i + 1},{i % 3}\n" for i in range(n)), encoding="utf-8")
     roll = rng.random()
     if roll < 0.35:
-        mapping.write_text("{state: [a], action: b, next_state: [c], reward: {column: d}, actions: {L: steer_left}}\n")
+        one_state_a_line = rng.random() < 0.3  # no next_state: each row's is the state of the row after it
+        next_state = "" if one_state_a_line else "next_state: [c], "
+        mapping.write_text(f"{{state: [a], action: b, {next_state}reward: {{column: d}}, actions: {{L: steer_left}}}}\n")
         rows = [TraceRow(i, 0, (i,), "steer_left" if a == "L" else "R", float(d), (i + 1,), False)
                 for i, (a, d) in enumerate((line.split(",")[1], int(line.split(",")[3]))
                                            for line in log.read_text().splitlines()[1:])]
-        return Case("mapped log", log, "rows", rows, mapping=mapping)
+        if not one_state_a_line:
+            return Case("mapped log", log, "rows", rows, mapping=mapping)
+        if n == 1:  # (the one row is the last of its episode)
+            return Case("mapped log of states: one row", log, "error", mapping=mapping)
+        return Case("mapped log of states", log, "rows", rows[:-1], mapping=mapping)
     if roll < 0.85:
         name = rng.choice(sorted(MAPPING_BREAKS))
         mapping.write_text(MAPPING_BREAKS[name], encoding="utf-8")

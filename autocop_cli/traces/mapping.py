@@ -7,7 +7,7 @@ A foreign log (written by another system) is read through a mapping YAML file::
     delimiter: ","               # default ","
     state: [0, 1, 2]             # state columns, by header name or 0-based index
     action: 3
-    next_state: [4, 5, 6]
+    next_state: [4, 5, 6]        # optional: without it, the state of the row after (in its episode)
     reward: 0                    # a number: a constant reward; a name or {column: N}: a column
     done: finished               # optional; also optional: t, episode, source, event, ticks
     actions: {L: steer_left}     # optional renames of action names
@@ -57,6 +57,9 @@ class TraceMapping:
     json_states: bool = False
     # True when an episode may be named by text (a run id): a log's; an autocop trace numbers them.
     named_episodes: bool = True
+    # True when the log has no next-state columns (the mapping names none): a row's next state is
+    # the state of the row after it in its episode; ``next_state`` then repeats ``state``.
+    next_state_follows: bool = False
 
 
 def load_mapping(path: str | os.PathLike[str]) -> TraceMapping:
@@ -74,7 +77,7 @@ def mapping_from_document(document: Any, path: str) -> TraceMapping:
     unknown = sorted(str(key)[:80] for key in document if key not in _KEYS)
     if unknown:
         raise InputError(path, f"one of {', '.join(_KEYS)}", field=str(unknown[0]), got="an unknown key")
-    for key in ("state", "action", "next_state"):
+    for key in ("state", "action"):
         if document.get(key) is None:
             raise InputError(path, "a column (the key is missing or null)", field=key)
 
@@ -92,7 +95,9 @@ def mapping_from_document(document: Any, path: str) -> TraceMapping:
             raise InputError(path, "a 0-based column index (>= 0)", field=key, got=value)
         return value
 
-    state, next_state = columns("state"), columns("next_state")
+    state = columns("state")
+    next_state_follows = document.get("next_state") is None  # (a log of one state a line)
+    next_state = state if next_state_follows else columns("next_state")
     if len(state) != len(next_state):
         raise InputError(path, f"{len(state)} columns, as many as 'state'", field="next_state", got=list(next_state))
 
@@ -136,6 +141,7 @@ def mapping_from_document(document: Any, path: str) -> TraceMapping:
         actions={str(k): v for k, v in renames.items()},
         header=header,
         delimiter=delimiter,
+        next_state_follows=next_state_follows,
         **singles,
     )
 

@@ -208,7 +208,32 @@ def read_trace(
         raise
     if span is not None:
         return header, SpanBatches(reader, convert, pending, span, batch_size)
-    return header, _batches(handle, reader.file_rows(convert, pending), batch_size)
+    blocks = reader.file_rows(convert, pending)
+    if mapping is not None and mapping.next_state_follows:
+        reader.gaps_warned = False
+        blocks = _with_following_states(blocks, path)
+    return header, _batches(handle, blocks, batch_size)
+
+
+def _with_following_states(blocks: Iterator[list[TraceRow]], path: str) -> Iterator[list[TraceRow]]:
+    """The rows of a log of one state a line (its mapping names no ``next_state``; each row's
+    was read as its own state): a row's next state is the state of the row after it in its
+    episode. A row its episode ends with (it is done, the next row is of another episode, or it
+    is the log's last) shows no next state and is left out, so no row is done: such a log says
+    where its episodes go by their states (the goal a state), not by how they end."""
+    held: list[TraceRow] = []  # the last row read, whose next state the next block holds
+    transitions = 0
+    for block in blocks:
+        rows = held + block
+        paired = [_new_row(TraceRow, (row.t, row.episode, row.state, row.action, row.reward, following.state, False,
+                                      row.source, row.event, row.ticks))
+                  for row, following in zip(rows, rows[1:]) if row.episode == following.episode and not row.done]
+        transitions += len(paired)
+        yield paired
+        held = rows[-1:]
+    if not transitions:
+        raise InputError(path, "a row followed by another of its episode (the mapping names no next_state: a row's "
+                         "next state is the state of the row after it)", got=UnquotedText("every row the last of its episode"))
 
 
 def _open_file(path: str, compressed: bool) -> Any:
@@ -378,6 +403,7 @@ class _Reader:
         self.memo: dict[str | tuple[str, ...], tuple] = {}  # CSV: row tails by their text
         self.memo_bytes = 0
         self.at_end: list[Callable[[], None]] = []  # checks of the whole file, once it is read
+        self.gaps_warned = True  # False for a log without next states (a row's is the next row's state)
 
     # ---- the file: encoding, lines, blocks -----------------------------------------------------
 
@@ -769,7 +795,8 @@ class _Reader:
             i = next(i for i, row in enumerate(rows) if row.t <= (rows[i - 1] if i else previous).t)
             before = (rows[i - 1] if i else previous).t
             raise InputError(self.path, f"a tick index greater than the previous row's ({before})", line=lines[i], field="t", got=rows[i].t)
-        for i in compress(count(), map(ne, map(_STATE, rows), chain((previous.next_state,), map(_NEXT_STATE, rows)))):
+        gaps = map(ne, map(_STATE, rows), chain((previous.next_state,), map(_NEXT_STATE, rows))) if self.gaps_warned else ()
+        for i in compress(count(), gaps):
             row, before = rows[i], rows[i - 1] if i else previous
             if row.episode == before.episode and not before.done and self.rows + i < self.warn_rows:
                 self.warn(
