@@ -1363,7 +1363,7 @@ def episode_number(cell: str) -> int | None:
         return int(text) if len(text) <= 19 and int(text) <= MAX_INT else None
     if not text:
         return None
-    return int.from_bytes(hashlib.blake2b(text.encode("utf-8", "surrogatepass"), digest_size=8).digest(), "big") >> 1
+    return int.from_bytes(hashlib.blake2b(text.encode(), digest_size=8).digest(), "big") >> 1
 
 
 class _EpisodeNumbers(dict):
