@@ -987,7 +987,7 @@ def report_command(
     ctx: typer.Context,
     evaluation: Path = typer.Argument(..., metavar="EVALUATION", help="The evaluation: the JSON file of 'autocop evaluate --json'."),
     out: Optional[Path] = typer.Option(None, "-o", "--out", metavar="DIR", help="The report's folder, replaced as a whole (only if it holds a report) [default: report/ beside EVALUATION]."),
-    trace: Optional[Path] = typer.Option(None, "--trace", metavar="FILE", help="The recorded trace (the atomic learner's run), for its learning curve [default: trace.jsonl beside EVALUATION, if there]."),
+    trace: Optional[Path] = typer.Option(None, "--trace", metavar="FILE", help="The recorded trace (the atomic learner's run), for its learning curve; - reads standard input [default: trace.jsonl beside EVALUATION, if there]."),
     learning: Optional[Path] = typer.Option(None, "--learning", metavar="FILE", help="The learning curve of 'autocop learn --curve' [default: learning-curve.json beside EVALUATION, if there]."),
     adaptations: Optional[Path] = typer.Option(None, "--adaptations", metavar="FILE", help="The adaptations.yaml to draw, state by state [default: adaptations.yaml beside EVALUATION, if there]."),
     timeline: Optional[Path] = typer.Option(None, "--timeline", metavar="FILE", help="The timeline of 'autocop online --timeline', for the online loop's figure [default: timeline.jsonl beside EVALUATION, if there]."),

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import re
@@ -106,6 +107,28 @@ def test_the_learning_curve_of_a_trace_adds_up_to_its_rewards(results):
             assert [round(r, 6) for _, r in curve.points] == [round(r, 6) for r in expected]
     plotted = embedded_data(full.page)["figures"]["learning-curve"]["series"][0]["points"]
     assert plotted == [list(p) for p in curve_from_trace(workdir / "driving" / "trace.jsonl").points]
+
+
+def test_the_trace_may_come_from_standard_input(results, tmp_path):
+    """`autocop report EVAL --trace -` said '-: no such file (--trace)', where every other command
+    that reads a trace reads it from a pipe. The page is the file's, but for the input's name."""
+    workdir, _ = results
+    trace, evaluation = workdir / "driving" / "trace.jsonl", workdir / "driving" / "evaluation.json"
+    pages = []
+    for given, piped in ((str(trace), None), ("-", trace.read_bytes())):
+        out = tmp_path / f"report-{len(pages)}"
+        done = subprocess.run([sys.executable, "-m", "autocop_cli", "report", str(evaluation), "--trace", given,
+                               "-o", str(out), "-q"], input=piped, capture_output=True)
+        assert done.returncode == 0, done.stderr
+        pages.append((out / "report.json").read_text())
+    digest = hashlib.sha256(trace.read_bytes()).hexdigest()
+    assert f'{{"file":"<stdin>","sha256":"{digest}"}}' in pages[1]
+    assert pages[1].replace("<stdin>", "trace.jsonl") == pages[0]
+    done = subprocess.run([sys.executable, "-m", "autocop_cli", "report", str(evaluation), "--trace", "-",
+                           "-o", str(tmp_path / "empty")], input=b"", capture_output=True, text=False)
+    assert done.returncode == 1
+    assert done.stderr.decode() == ("error: <stdin>: expected a trace: a header line or row and rows, found nothing "
+                                    "(standard input is empty)\n")
 
 
 def test_a_trace_of_many_episodes_is_drawn_from_a_bounded_curve_that_says_so(results, monkeypatch):

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from autocop_cli.errors import AutocopError, InputError
-from autocop_cli.fileio import line_of, load_plain
+from autocop_cli.fileio import STDIN, STDIN_NAME, line_of, load_plain
 
 ARM_LABELS = {"atomic": "atomic", "autocop": "Auto-COP"}
 SWEEP_KEYS = ("decision_costs", "sweep")  # where an evaluation keeps its sweep of decision costs
@@ -294,14 +294,16 @@ def curve_from_file(path: str | os.PathLike[str], label: str) -> Curve:
 TRACE_LABELS = {"record": "atomic Q-learning (the recorded trace)", "online": "the online loop (its trace)"}
 
 
-def curve_from_trace(path: str | os.PathLike[str]) -> Curve:
+def curve_from_trace(path: str | os.PathLike[str], digest: Any = None) -> Curve:
     """The learning curve of the run a trace logged (``autocop record``'s trace is the atomic
     agent's training run, ``autocop online``'s the online loop's): its return per episode when
-    the trace has episode ends, else per 1000 ticks, as ``learn --curve`` counts them."""
+    the trace has episode ends, else per 1000 ticks, as ``learn --curve`` counts them. ``path``
+    ``-`` reads standard input, fed to ``digest`` as it is read (``read_trace``)."""
     from autocop_cli.learning import CURVE_TICKS, CurveKeeper
     from autocop_cli.traces import read_trace
 
-    header, batches = read_trace(path, batch_size=5000)
+    header, batches = read_trace(path, batch_size=5000, digest=digest)
+    path = STDIN_NAME if str(path) == STDIN else path
     command = header.provenance.get("command") if header is not None else None
     label = TRACE_LABELS.get(command, f"the run of {Path(path).name}")
     ticks = episodes = 0

@@ -5,6 +5,7 @@ from __future__ import annotations
 import base64
 import dataclasses
 import functools
+import hashlib
 import json
 import os
 from collections.abc import Callable
@@ -13,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import atomic_replace_dir, provenance
+from autocop_cli.fileio import STDIN, STDIN_NAME, atomic_replace_dir, provenance, sha256_file
 from autocop_cli.learning import _value_text
 from autocop_cli.report import figures as draw
 from autocop_cli.report.model import (
@@ -67,7 +68,7 @@ def build_report(
     evaluation = Path(evaluation)
     named = {"trace": trace, "learning": learning, "adaptations": adaptations, "timeline": timeline, "sweep": sweep}
     for key, path in named.items():
-        if path is not None and not Path(path).is_file():
+        if path is not None and not (key == "trace" and str(path) == STDIN) and not Path(path).is_file():
             problem = "expected a file, got a folder" if Path(path).is_dir() else "no such file"
             raise AutocopError(f"{path}: {problem} (--{key})")
     found = default_inputs(evaluation) if evaluation.is_file() else {}
@@ -86,8 +87,14 @@ def build_report(
     if "sweep" in inputs and model.evaluation.sweep is None:
         sweep = system.check(inputs["sweep"], "sweep", read_sweep(inputs["sweep"]))
         model.evaluation = dataclasses.replace(model.evaluation, sweep=sweep, sweep_problem=None)
+    digests = {}  # of the inputs, by the name provenance gives them
     if "trace" in inputs:
-        model.curves.append(system.check(inputs["trace"], "trace", curve_from_trace(inputs["trace"])))
+        piped = str(inputs["trace"]) == STDIN  # hashed as it is read: a pipe is read once
+        digest = hashlib.sha256() if piped else None
+        curve = curve_from_trace(inputs["trace"], digest=digest)
+        model.curves.append(system.check(STDIN_NAME if piped else inputs["trace"], "trace", curve))
+        if piped:
+            digests[STDIN_NAME] = digest.hexdigest()
     if "learning" in inputs:
         curve = curve_from_file(inputs["learning"], "Q-learning with options (learn)")
         model.curves.append(system.check(inputs["learning"], "learning curve", curve))
@@ -103,7 +110,9 @@ def build_report(
         model.adaptations = system.check(inputs["adaptations"], "set of adaptations", views)
 
     drawn = _figures(model, progress)
-    origin = provenance("report", inputs.values(), {k: Path(v).name for k, v in inputs.items()})
+    names = {key: STDIN_NAME if str(path) == STDIN else Path(path).name for key, path in inputs.items()}
+    digests = {name: digests[name] if name in digests else sha256_file(inputs[key]) for key, name in names.items()}
+    origin = provenance("report", digests, names)
     data = {
         "schema": REPORT_SCHEMA, "provenance": origin,
         "figures": {figure.name: figure.data for figure in drawn},
