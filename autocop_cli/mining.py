@@ -31,7 +31,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
 from operator import attrgetter
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import msgspec
 
@@ -41,7 +41,8 @@ from autocop_cli.parallel import Engine, Progress, runner_of
 from autocop_cli.naming import action_warning, context_or_none, is_context_name, text_problem, unnamed_warning
 from autocop_cli.states import check_file_kinds, state_mismatch, state_text
 from autocop_cli.tables import text_table
-from autocop_cli.traces.reader import STDIN, STDIN_NAME, TraceSpan, read_trace, typed_value
+from autocop_cli.traces.mapping import load_mapping
+from autocop_cli.traces.reader import OPEN_EPISODES, STDIN, STDIN_NAME, TraceSpan, read_trace, typed_value
 from autocop_cli.traces.schema import State, TraceHeader, TraceRow
 from autocop_cli.traces.writer import COMPRESSED, read_format
 
@@ -134,6 +135,16 @@ def exact_sum_term(value: float) -> int:
     numerator, denominator = value.as_integer_ratio()
     return numerator << (EXACT_BITS + 1 - denominator.bit_length())
 
+class _Window(NamedTuple):
+    """An interleaved episode's unfinished sequences: its rows since its last end (at most
+    max_len), and the state its next row should start in."""
+
+    states: deque
+    actions: deque
+    rewards: deque
+    expected: State | None
+
+
 # on_occurrences([(start_state, sequence), ...], end_row): the occurrences that end_row completes,
 # shortest first (a list the miner hands out again for the same window: read it, do not keep or
 # change it)
@@ -150,13 +161,17 @@ class IncrementalMiner:
     ``remember_windows``: for rows that repeat the same few windows (a running system's, fed
     batch by batch), what each window added is kept (up to ``_WINDOW_CACHE_LIMIT`` windows) and
     added again when it comes again; a recorded trace holds too many distinct windows for that
-    to pay (it would only cost memory).
+    to pay (it would only cost memory). ``interleaved``: the rows of several episodes come
+    interleaved (a fleet's agents logging to one file): each episode's rows are mined as a
+    stream of their own, its pending window kept while other episodes' rows come
+    (``OPEN_EPISODES`` of them at most, the least recently seen dropped first).
     """
 
     def __init__(
         self, goal: Goal, params: MineParams = MineParams(), *,
         sim: dict | None = None, provenance: dict | None = None,
         on_occurrences: OccurrencesCallback | None = None, remember_windows: bool = False,
+        interleaved: bool = False,
     ) -> None:
         self.goal = goal
         self.on_occurrences = on_occurrences
@@ -182,8 +197,45 @@ class IncrementalMiner:
         # rows fed after the end of a span of a trace (feed_after): the occurrences that start
         # in them are the next span's
         self._past_end = 0
+        # interleaved: the episodes whose window holds rows, by episode, least recently seen first
+        self._pending: dict[int, _Window] | None = {} if interleaved else None
 
     def feed(self, batch: Sequence[TraceRow]) -> None:
+        if self._pending is None:
+            self._feed_stream(batch)
+        else:
+            self._feed_interleaved(batch)
+        self.rows += len(batch)
+
+    def _feed_interleaved(self, batch: Sequence[TraceRow]) -> None:
+        """Each episode's rows of ``batch``, in order, as a stream of their own; the rows after
+        a done row of an episode are another episode of that name (a name a log uses again)."""
+        runs: dict[int, list[list[TraceRow]]] = {}
+        for row in batch:
+            of_episode = runs.get(row.episode)
+            if of_episode is None:
+                runs[row.episode] = [[row]]
+            elif of_episode[-1][-1].done:
+                of_episode.append([row])
+            else:
+                of_episode[-1].append(row)
+        pending, max_len = self._pending, self.params.max_len
+        for episode, of_episode in runs.items():
+            for k, rows in enumerate(of_episode):
+                window = pending.pop(episode, None) if k == 0 else None
+                if window is None:
+                    window = _Window(deque(maxlen=max_len), deque(maxlen=max_len), deque(maxlen=max_len), None)
+                self._states, self._actions, self._rewards = window.states, window.actions, window.rewards
+                self._episode, self._expected = episode, window.expected
+                self._feed_stream(rows)
+            if self._states and not rows[-1].done:
+                pending[episode] = _Window(self._states, self._actions, self._rewards, self._expected)
+                if len(pending) > OPEN_EPISODES:
+                    del pending[next(iter(pending))]
+
+    def _feed_stream(self, batch: Sequence[TraceRow]) -> None:
+        """The rows of one stream: a window of the rows since the last end, cleared where the
+        episode changes or a gap comes."""
         goals = self.goal.states
         goal_event = self.goal.event
         at_termination = self.goal.at_termination
@@ -218,7 +270,6 @@ class IncrementalMiner:
                 actions.clear()
                 rewards.clear()
         self._episode, self._expected = episode, expected
-        self.rows += len(batch)
 
     def feed_after(self, rows: Sequence[TraceRow]) -> None:
         """Rows that follow the rows fed so far but are not theirs (those past the end of a span
@@ -725,7 +776,8 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
     params = task.params
     if task.gamma_from_trace and "gamma" in recorded:
         params = replace(params, gamma=recorded["gamma"])
-    miner = IncrementalMiner(goal, params)
+    interleaved = task.mapping is not None and load_mapping(task.mapping).interleaved
+    miner = IncrementalMiner(goal, params, interleaved=interleaved)
     unchecked = list(task.goal_states)  # the goal states given: checked against the first row's state
     for batch in batches:
         if unchecked and batch:

@@ -250,6 +250,46 @@ def test_result_is_independent_of_batch_size_and_matches_the_rule(rows, batch_si
         assert math.isclose(mean, expected[key][1], abs_tol=1e-9)
 
 
+@settings(max_examples=150, deadline=None)
+@given(
+    rows=random_traces(),
+    batch_size=st.integers(1, 40),
+    order=st.randoms(use_true_random=False),
+    params=st.builds(MineParams, max_len=st.integers(2, 6), min_len=st.integers(1, 2), min_count=st.integers(1, 2)),
+)
+def test_interleaved_episodes_mine_as_the_same_episodes_one_after_another(rows, batch_size, order, params):
+    """A fleet's agents logging to one file interleave their episodes' rows: read with
+    ``interleaved``, each episode is mined as it would be alone, whatever the interleaving."""
+    goal = Goal(frozenset({(4,)}))
+    queues = defaultdict(list)
+    for row in rows:
+        queues[row.episode].append(row)
+    mixed = []
+    while queues:  # each episode's rows in order, the episodes' rows shuffled among each other
+        episode = order.choice(sorted(queues))
+        mixed.append(queues[episode].pop(0))
+        if not queues[episode]:
+            del queues[episode]
+    mixed = [row._replace(t=t) for t, row in enumerate(mixed)]
+    miner = IncrementalMiner(goal, params, interleaved=True)
+    for k in range(0, len(mixed), batch_size):
+        miner.feed(mixed[k : k + batch_size])
+    assert miner.snapshot() == mine([rows], goal, params)
+
+
+def test_an_interleaved_episode_name_used_again_after_done_is_another_episode():
+    """A name a log uses for one agent's episodes, one after another: after a done row, the
+    next row of that name starts a new episode (no sequence crosses), as a new name would."""
+    goal = Goal(frozenset({(3,)}), at_termination=False)
+    first = rows_of(((0,), "a", 0, (1,)), ((1,), "a", 0, (2,), True), episode=7)
+    again = rows_of(((2,), "b", 0, (3,)), episode=7, start_t=2)
+    miner = IncrementalMiner(goal, interleaved=True)
+    miner.feed(first + again)
+    assert options_by_state(miner.snapshot()) == {}  # [a, a, b] would cross the done row
+    renamed = [row._replace(episode=8) for row in again]
+    assert miner.snapshot() == mine([first + renamed], goal)
+
+
 def test_snapshot_while_feeding_sees_the_rows_so_far():
     miner = IncrementalMiner(GOAL)
     miner.feed(OVERTAKE[:3])

@@ -423,6 +423,60 @@ def test_a_log_of_one_state_a_line_gives_each_row_the_state_of_the_row_after_it(
                                  "the last of its episode")
 
 
+FLEET_LOG = (  # two robots logging to one file, their rows interleaved
+    "robot,pos,cmd,pos2\n"
+    "r1,0,right,1\n"
+    "r2,5,left,4\n"
+    "r1,1,right,2\n"
+    "r2,4,left,3\n"
+    "r1,2,right,3\n"
+)
+
+
+def test_a_log_of_interleaved_episodes_is_said_and_read_apart_with_interleaved(tmp_path):
+    """The agents of a fleet logging to one file: read as one stream, every change of robot
+    ended the sequences in progress, and mining found nothing, saying only 'no option'. Now the
+    reader says the log seems interleaved, and 'interleaved: true' reads each episode apart:
+    what the robots' own files give."""
+    log = write_text(tmp_path, "fleet.csv", FLEET_LOG)
+    write_text(tmp_path, "one.yaml", "{episode: robot, state: [pos], action: cmd, next_state: [pos2]}\n")
+    write_text(tmp_path, "apart.yaml", "{episode: robot, state: [pos], action: cmd, next_state: [pos2], interleaved: true}\n")
+    warned = []
+    all_rows(log, mapping=tmp_path / "one.yaml", on_warning=warned.append)
+    assert warned == [f"{log}:4: the episode of this row comes back after rows of another (its last row before is "
+                      "line 2): the log's episodes are interleaved? Give 'interleaved: true' in the mapping to read "
+                      "each episode's rows apart, wherever they are"]
+    warned.clear()
+    all_rows(log, mapping=tmp_path / "apart.yaml", on_warning=warned.append)
+    assert warned == []
+    for robot in ("r1", "r2"):
+        lines = FLEET_LOG.splitlines()
+        write_text(tmp_path, f"{robot}.csv", "".join(line + "\n" for line in lines[:1] + lines[1:]
+                                                     if line in lines[:1] or line.startswith(robot + ",")))
+    mined = []
+    for sources, mapping in ((["fleet.csv"], "apart.yaml"), (["r1.csv", "r2.csv"], "one.yaml")):
+        done = subprocess.run([sys.executable, "-m", "autocop_cli", "mine", *sources, "--mapping", mapping,
+                               "--goal-state", "3", "-o", "-"], capture_output=True, text=True, cwd=tmp_path)
+        assert done.returncode == 0, done.stderr
+        mined.append(done.stdout[done.stdout.index('"states"'):])
+    assert mined[0] == mined[1] and '"actions":["right","right","right"]' in mined[0] and '["left","left"]' in mined[0]
+    # a gap within one robot's rows is still a gap; a log of one state a line pairs each row with its robot's next
+    gap = write_text(tmp_path, "gap.csv", FLEET_LOG.replace("r1,1,right,2", "r1,7,right,2"))
+    all_rows(gap, mapping=tmp_path / "apart.yaml", on_warning=warned.append)
+    assert warned == [f"{gap}:4: gap in the trace: state [7] is not the previous row's next_state [1]"]
+    states = write_text(tmp_path, "states.csv", "robot,pos,cmd\nr1,0,right\nr2,5,left\nr1,1,right\nr2,4,stop\n")
+    mapping = write_text(tmp_path, "states.yaml", "{episode: robot, state: [pos], action: cmd, interleaved: true}\n")
+    assert [(row.state, row.action, row.next_state) for row in all_rows(states, mapping=mapping)[1]] == [
+        ((0,), "right", (1,)), ((5,), "left", (4,))]
+    # a robot's episodes one after another (done between them) are not interleaving
+    warned.clear()
+    serial = write_text(tmp_path, "serial.csv", "robot,pos,cmd,pos2,end\nr1,0,right,1,true\nr2,5,left,4,true\n"
+                                                "r1,0,right,1,false\n")
+    all_rows(serial, mapping=write_text(tmp_path, "serial.yaml", "{episode: robot, state: [pos], action: cmd, "
+                                                                 "next_state: [pos2], done: end}\n"), on_warning=warned.append)
+    assert warned == []
+
+
 @pytest.mark.parametrize("name, text, mapping, expected", [
     ("log.csv", NAMED_RUNS_CSV.replace("run-a,0", ",0", 1), NAMED_RUNS_MAPPING,
      "log.csv:2: field 'episode': expected an episode number (an integer from 0 to 2**63-1) or name (a non-empty "
@@ -642,6 +696,10 @@ def test_a_utf8_byte_order_mark_is_skipped(tmp_path):
         ("{state: [0], state: [1], action: 1, next_state: [2]}", r"map\.yaml:1: .*each key once"),
         ("{state: [0], action: 1, next_state: [2], delimiter: '\"'}", r"map\.yaml: field 'delimiter': expected one character, not a quote"),
         ("{state: [1" + "0" * 5000 + "], action: 1, next_state: [2]}", r"map\.yaml:1: expected an integer of at most 4300 digits"),
+        ("{state: [0], action: 1, episode: 3, interleaved: yes please}", r"map\.yaml: field 'interleaved': expected true or false"),
+        ("{state: [0], action: 1, interleaved: true}",
+         r"map\.yaml: field 'episode': expected an episode column with 'interleaved: true' \(it tells the interleaved "
+         r"episodes' rows apart\), got none"),
     ],
 )
 def test_bad_mapping_files_are_one_error(tmp_path, mapping, pattern):

@@ -489,7 +489,9 @@ def json_log_cases(rng: random.Random, folder: Path, index: int) -> Case:
     states = (([f"obs.s{i}" for i in range(width)], [f"after.n.{i}" for i in range(width)]) if nested
               else ([f"s{i}" for i in range(width)], [f"n{i}" for i in range(width)]) if by_position else ("s", "n"))
     mapping = folder / f"case{index}.yaml"
-    mapping.write_text(json.dumps({"state": states[0], "next_state": states[1], **JSON_LOG_KEYS}), encoding="utf-8")
+    interleaved = {"interleaved": True} if rng.random() < 0.2 else {}  # (the rows are the same: one episode at a time)
+    mapping.write_text(json.dumps({"state": states[0], "next_state": states[1], **JSON_LOG_KEYS, **interleaved}),
+                       encoding="utf-8")
     log = folder / f"case{index}.jsonl"
     roll = rng.random()
     if roll < 0.45:

@@ -11,6 +11,7 @@ A foreign log (written by another system) is read through a mapping YAML file::
     reward: 0                    # a number: a constant reward; a name or {column: N}: a column
     done: finished               # optional; also optional: t, episode, source, event, ticks
     actions: {L: steer_left}     # optional renames of action names
+    interleaved: true            # optional: episodes' rows interleaved (a fleet in one log), told apart by episode
 
 A column is named by its header name or by its 0-based index (an index is needed when the header
 repeats a name). ``reward`` is the exception: a plain number there is a constant reward (the
@@ -29,12 +30,12 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from autocop_cli.errors import InputError
-from autocop_cli.fileio import parse_document, read_text
+from autocop_cli.fileio import UnquotedText, parse_document, read_text
 
 Column = int | str
 
 _SINGLE_COLUMNS = ("action", "done", "t", "episode", "source", "event", "ticks")
-_KEYS = ("header", "delimiter", "state", "next_state", "reward", "actions", *_SINGLE_COLUMNS)
+_KEYS = ("header", "delimiter", "state", "next_state", "reward", "actions", "interleaved", *_SINGLE_COLUMNS)
 
 
 @dataclass(frozen=True)
@@ -60,6 +61,9 @@ class TraceMapping:
     # True when the log has no next-state columns (the mapping names none): a row's next state is
     # the state of the row after it in its episode; ``next_state`` then repeats ``state``.
     next_state_follows: bool = False
+    # True when the rows of several episodes come interleaved (the agents of a fleet logging to one
+    # file): an episode's rows are the rows of its episode column, wherever they are.
+    interleaved: bool = False
 
 
 def load_mapping(path: str | os.PathLike[str]) -> TraceMapping:
@@ -133,6 +137,12 @@ def mapping_from_document(document: Any, path: str) -> TraceMapping:
     if not isinstance(delimiter, str) or len(delimiter) != 1 or delimiter in '"\r\n\0' or not _is_text(delimiter):
         raise InputError(path, "one character, not a quote or a line break", field="delimiter", got=delimiter)
     singles = {k: column(k, document[k]) for k in _SINGLE_COLUMNS if document.get(k) is not None}
+    interleaved = document.get("interleaved", False)
+    if not isinstance(interleaved, bool):
+        raise InputError(path, "true or false", field="interleaved", got=interleaved)
+    if interleaved and "episode" not in singles:
+        raise InputError(path, "an episode column with 'interleaved: true' (it tells the interleaved episodes' rows apart)",
+                         field="episode", got=UnquotedText("none"))
     return TraceMapping(
         state=state,
         next_state=next_state,
@@ -142,6 +152,7 @@ def mapping_from_document(document: Any, path: str) -> TraceMapping:
         header=header,
         delimiter=delimiter,
         next_state_follows=next_state_follows,
+        interleaved=interleaved,
         **singles,
     )
 

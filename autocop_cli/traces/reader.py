@@ -63,6 +63,8 @@ LINE_LIMIT = 1 << 20  # the longest line accepted, in bytes
 MEMO_BYTES = 16 << 20  # CSV: the memo of converted row tails is emptied past this many bytes
 MAX_INT = 2**63 - 1  # integers in a trace (ticks, episodes, state values) fit in 64 bits
 _EPISODE_CELLS = 1 << 16  # a delimited log's memo of episode cells is emptied past this many
+OPEN_EPISODES = 1 << 16  # an interleaved log's unfinished episodes kept apart (the least recently seen dropped)
+_RECENT_EPISODES = 1 << 12  # the unfinished episodes a log's reader remembers, to tell a log interleaved
 _MEMO_ENTRY_BYTES = 400  # a memo entry's own objects (key tuple, tail tuple, states), roughly
 _GOT_LIMIT = 60  # characters of a bad value quoted in an error
 _JSON_SPACE = b" \t\r"  # JSON's whitespace, but the newline that ends a line
@@ -130,8 +132,8 @@ _decode_state = msgspec.json.Decoder(Annotated[tuple[_StateValue, ...], msgspec.
 _as_tuple = msgspec.structs.astuple
 _DECODE_ERRORS = (msgspec.DecodeError, RecursionError)  # msgspec.ValidationError is a DecodeError
 # a field of every row, by name (C-level over a block's rows)
-_T, _STATE, _NEXT_STATE, _SOURCE, _EVENT, _TICKS = (
-    itemgetter(TraceRow._fields.index(name)) for name in ("t", "state", "next_state", "source", "event", "ticks"))
+_T, _EPISODE, _STATE, _NEXT_STATE, _SOURCE, _EVENT, _TICKS = (
+    itemgetter(TraceRow._fields.index(name)) for name in ("t", "episode", "state", "next_state", "source", "event", "ticks"))
 
 
 def read_trace(
@@ -209,31 +211,52 @@ def read_trace(
     if span is not None:
         return header, SpanBatches(reader, convert, pending, span, batch_size)
     blocks = reader.file_rows(convert, pending)
-    if mapping is not None and mapping.next_state_follows:
-        reader.gaps_warned = False
-        blocks = _with_following_states(blocks, path)
+    if mapping is not None:  # (a log's own mapping; autocop's CSV has none here)
+        if mapping.interleaved:
+            reader.last_of_episode = {}
+        elif mapping.episode is not None:
+            reader.recent_episodes = {}
+        if mapping.next_state_follows:
+            reader.gaps_warned = False
+            blocks = _with_following_states(blocks, path, mapping.interleaved)
     return header, _batches(handle, blocks, batch_size)
 
 
-def _with_following_states(blocks: Iterator[list[TraceRow]], path: str) -> Iterator[list[TraceRow]]:
+def _with_following_states(blocks: Iterator[list[TraceRow]], path: str, interleaved: bool) -> Iterator[list[TraceRow]]:
     """The rows of a log of one state a line (its mapping names no ``next_state``; each row's
     was read as its own state): a row's next state is the state of the row after it in its
-    episode. A row its episode ends with (it is done, the next row is of another episode, or it
-    is the log's last) shows no next state and is left out, so no row is done: such a log says
-    where its episodes go by their states (the goal a state), not by how they end."""
-    held: list[TraceRow] = []  # the last row read, whose next state the next block holds
+    episode (``interleaved``: the next row of its episode, wherever it is). A row its episode
+    ends with (it is done, the next row is of another episode, or it is the log's last) shows
+    no next state and is left out, so no row is done: such a log says where its episodes go by
+    their states (the goal a state), not by how they end."""
+    held: dict[int, TraceRow] = {}  # by episode, its last row read, whose next state is still to come
     transitions = 0
     for block in blocks:
-        rows = held + block
-        paired = [_new_row(TraceRow, (row.t, row.episode, row.state, row.action, row.reward, following.state, False,
-                                      row.source, row.event, row.ticks))
-                  for row, following in zip(rows, rows[1:]) if row.episode == following.episode and not row.done]
+        if interleaved:
+            paired = []
+            for row in block:
+                before = held.pop(row.episode, None)
+                if before is not None:
+                    paired.append(_with_next_state(before, row.state))
+                if not row.done:
+                    held[row.episode] = row
+                    if len(held) > OPEN_EPISODES:
+                        del held[next(iter(held))]
+        else:
+            rows = [*held.values(), *block]
+            paired = [_with_next_state(row, following.state)
+                      for row, following in zip(rows, rows[1:]) if row.episode == following.episode and not row.done]
+            held = {rows[-1].episode: rows[-1]} if rows else {}
         transitions += len(paired)
         yield paired
-        held = rows[-1:]
     if not transitions:
         raise InputError(path, "a row followed by another of its episode (the mapping names no next_state: a row's "
                          "next state is the state of the row after it)", got=UnquotedText("every row the last of its episode"))
+
+
+def _with_next_state(row: TraceRow, next_state: State) -> TraceRow:
+    return _new_row(TraceRow, (row.t, row.episode, row.state, row.action, row.reward, next_state, False,
+                               row.source, row.event, row.ticks))
 
 
 def _open_file(path: str, compressed: bool) -> Any:
@@ -404,6 +427,12 @@ class _Reader:
         self.memo_bytes = 0
         self.at_end: list[Callable[[], None]] = []  # checks of the whole file, once it is read
         self.gaps_warned = True  # False for a log without next states (a row's is the next row's state)
+        # an interleaved log: the last row of each unfinished episode, least recently seen first
+        self.last_of_episode: dict[int, TraceRow] | None = None
+        # a log's own, not said interleaved: the line of the last row of each recent unfinished
+        # episode, until one comes back (None again once said)
+        self.recent_episodes: dict[int, int] | None = None
+        self.last_line = 0  # the line of the last row checked
 
     # ---- the file: encoding, lines, blocks -----------------------------------------------------
 
@@ -795,16 +824,55 @@ class _Reader:
             i = next(i for i, row in enumerate(rows) if row.t <= (rows[i - 1] if i else previous).t)
             before = (rows[i - 1] if i else previous).t
             raise InputError(self.path, f"a tick index greater than the previous row's ({before})", line=lines[i], field="t", got=rows[i].t)
-        gaps = map(ne, map(_STATE, rows), chain((previous.next_state,), map(_NEXT_STATE, rows))) if self.gaps_warned else ()
-        for i in compress(count(), gaps):
-            row, before = rows[i], rows[i - 1] if i else previous
-            if row.episode == before.episode and not before.done and self.rows + i < self.warn_rows:
-                self.warn(
-                    f"{self.path}:{lines[i]}: gap in the trace: state {state_text(row.state)} is not the "
-                    f"previous row's next_state {state_text(before.next_state)}"
-                )
-        self.previous = rows[-1]
+        if self.last_of_episode is not None:
+            if self.gaps_warned:
+                self.gaps_within_episodes(rows, lines)
+        else:
+            gaps = map(ne, map(_STATE, rows), chain((previous.next_state,), map(_NEXT_STATE, rows))) if self.gaps_warned else ()
+            for i in compress(count(), gaps):
+                row, before = rows[i], rows[i - 1] if i else previous
+                if row.episode == before.episode and not before.done and self.rows + i < self.warn_rows:
+                    self.warn_gap(row, before, lines[i])
+            if self.recent_episodes is not None:
+                self.episodes_back(rows, lines)
+        self.previous, self.last_line = rows[-1], lines[-1]
         self.rows += len(rows)
+
+    def warn_gap(self, row: TraceRow, before: TraceRow, line: int) -> None:
+        self.warn(f"{self.path}:{line}: gap in the trace: state {state_text(row.state)} is not the "
+                  f"previous row's next_state {state_text(before.next_state)}")
+
+    def gaps_within_episodes(self, rows: list[TraceRow], lines: Sequence[int]) -> None:
+        """The gaps of an interleaved log: each row against the last row of its own episode."""
+        last = self.last_of_episode
+        for i, row in enumerate(rows):
+            before = last.pop(row.episode, None)
+            if before is not None and row.state != before.next_state and self.rows + i < self.warn_rows:
+                self.warn_gap(row, before, lines[i])
+            if not row.done:
+                last[row.episode] = row
+                if len(last) > OPEN_EPISODES:
+                    del last[next(iter(last))]
+
+    def episodes_back(self, rows: list[TraceRow], lines: Sequence[int]) -> None:
+        """Said once: a row whose episode comes back after another episode's rows, its own last
+        row not done. Such a log's episodes are interleaved (the agents of a fleet logging to
+        one file), and read as one stream each change of episode ends what was in progress."""
+        recent, previous = self.recent_episodes, self.previous
+        episodes = list(map(_EPISODE, rows))
+        for i in compress(count(), map(ne, episodes, chain((None if previous is None else previous.episode,), episodes))):
+            left, left_line = (rows[i - 1], lines[i - 1]) if i else (previous, self.last_line)
+            if left is not None and not left.done:
+                recent.pop(left.episode, None)
+                recent[left.episode] = left_line
+                if len(recent) > _RECENT_EPISODES:
+                    del recent[next(iter(recent))]
+            if episodes[i] in recent:
+                self.warn(f"{self.path}:{lines[i]}: the episode of this row comes back after rows of another (its "
+                          f"last row before is line {recent[episodes[i]]}): the log's episodes are interleaved? Give "
+                          "'interleaved: true' in the mapping to read each episode's rows apart, wherever they are")
+                self.recent_episodes = None
+                return
 
     def finish(self) -> None:
         if self.previous is None:
