@@ -135,6 +135,7 @@ def exact_sum_term(value: float) -> int:
     numerator, denominator = value.as_integer_ratio()
     return numerator << (EXACT_BITS + 1 - denominator.bit_length())
 
+
 class _Window(NamedTuple):
     """An interleaved episode's unfinished sequences: its rows since its last end (at most
     max_len), and the state its next row should start in."""
