@@ -360,7 +360,7 @@ def test_an_episode_named_by_text_is_one_episode_a_name_in_csv_and_json_lines(tm
         for tick, run, speed, cmd, gain, speed2, end in records))
     assert all_rows(json_log, mapping=mapping)[1] == rows
     # what is mined from names is what is mined from the same episodes numbered
-    numbered = write_text(tmp_path, "numbered.csv", "\n".join(map(",".join, [
+    write_text(tmp_path, "numbered.csv", "\n".join(map(",".join, [
         header.split(","), *(record[:1] + [str(int(record[0]) // 3)] + record[2:] for record in records)])) + "\n")
     mined = []
     for source in ("log.csv", "numbered.csv"):
