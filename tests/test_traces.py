@@ -477,6 +477,47 @@ def test_a_log_of_interleaved_episodes_is_said_and_read_apart_with_interleaved(t
     assert warned == []
 
 
+def test_a_building_log_of_interleaved_rooms_one_state_a_line_mines_as_each_room_alone(tmp_path):
+    """docs/commands/mine.md's example: rooms logging to one JSON-lines file, interleaved, one
+    state a line, each episode named by its room and a count, done only on the row an episode
+    ends in. It mines what the rooms' own files mine, each read as one stream."""
+    import random
+
+    rng = random.Random(3)
+    rooms = {f"room-{k}": {"temp": 18 + k, "window": bool(k % 2), "episode": 0} for k in range(3)}
+    lines, own = [], {name: [] for name in rooms}
+    for _ in range(3000):
+        name = rng.choice(sorted(rooms))
+        room = rooms[name]
+        did = rng.choice(("heat", "cool", "open_window", "wait"))
+        record = {"ts": len(lines), "room": f"{name}/{room['episode']}", "temp": room["temp"], "window": room["window"],
+                  "did": did, "reward": -abs(room["temp"] - 21)}
+        room["temp"] = max(10, min(30, room["temp"] + {"heat": 1, "cool": -1}.get(did, 0)))
+        room["window"] ^= did == "open_window"
+        ended = (room["temp"], room["window"]) == (21, False)
+        records = [record]
+        if ended:  # the state the episode ends in, a row of its own
+            records.append({"ts": len(lines) + 1, "room": record["room"], "temp": 21, "window": False, "did": "stop",
+                            "reward": 0, "over": True})
+            room.update(temp=rng.randint(15, 27), window=rng.random() < 0.5, episode=room["episode"] + 1)
+        for r in records:
+            lines.append(json.dumps(r) + "\n")
+            own[name].append(lines[-1])
+    write_text(tmp_path, "building.jsonl", "".join(lines))
+    for name, room_lines in own.items():
+        write_text(tmp_path, f"{name}.jsonl", "".join(room_lines))
+    mapping = "t: ts\nepisode: room\nstate: [temp, window]\naction: did\nreward: reward\ndone: over\n"
+    write_text(tmp_path, "building.yaml", mapping + "interleaved: true\n")
+    write_text(tmp_path, "room.yaml", mapping)
+    mined = []
+    for sources, mapping_file in ((["building.jsonl"], "building.yaml"), ([f"{name}.jsonl" for name in own], "room.yaml")):
+        done = subprocess.run([sys.executable, "-m", "autocop_cli", "mine", *sources, "--mapping", mapping_file,
+                               "--goal-state", "21,false", "-o", "-", "-q"], capture_output=True, text=True, cwd=tmp_path)
+        assert done.returncode == 0 and done.stderr == "", done.stderr
+        mined.append(done.stdout[done.stdout.index('"states"'):])
+    assert mined[0] == mined[1] and mined[0].count('"state"') >= 10, mined[0].count('"state"')
+
+
 @pytest.mark.parametrize("name, text, mapping, expected", [
     ("log.csv", NAMED_RUNS_CSV.replace("run-a,0", ",0", 1), NAMED_RUNS_MAPPING,
      "log.csv:2: field 'episode': expected an episode number (an integer from 0 to 2**63-1) or name (a non-empty "
