@@ -343,14 +343,14 @@ def test_an_episode_named_by_text_is_one_episode_a_name_in_csv_and_json_lines(tm
     assert episodes[0] == episodes[1] != episodes[2] == episodes[3] != episodes[4] == 17
     # many episodes (blocks whose rows repeat, read past t and episode), names quoted or not,
     # the columns in another order, and JSON lines: the same episodes
-    names = (lambda k: f"run-{k}", lambda k: f'"run,{k}"', lambda k: f" s{k} ")
+    names = (lambda k: f"run-{k}", lambda k: f'"run,{k}"', lambda k: f" s{k} ", lambda k: f"{k}:" + "x" * 300)
     records = [[str(tick), *record[1:]] for tick, record in
                enumerate(record for name in names for record in named_runs(400, name))]
     header = NAMED_RUNS_CSV.split("\n", 1)[0]
     log = write_text(tmp_path, "log.csv", "\n".join(map(",".join, [header.split(","), *records])) + "\n")
     rows = all_rows(log, mapping=mapping)[1]
     episodes = [row.episode for row in rows]
-    assert len(set(episodes)) == 1200 and all(episodes[i] == episodes[i - i % 3] for i in range(len(rows)))
+    assert len(set(episodes)) == 1600 and all(episodes[i] == episodes[i - i % 3] for i in range(len(rows)))
     moved = write_text(tmp_path, "moved.csv", "".join(",".join([*cells[2:], *cells[:2]]) + "\n"
                                                       for cells in [header.split(","), *records]))
     assert all_rows(moved, mapping=mapping)[1] == rows
@@ -369,7 +369,7 @@ def test_an_episode_named_by_text_is_one_episode_a_name_in_csv_and_json_lines(tm
         assert done.returncode == 0, done.stderr
         mined.append(done.stdout[done.stdout.index('"states"'):])
     assert mined[0] == mined[1]
-    assert '{"actions":["up","up","up"],"count":1200' in mined[0]
+    assert '{"actions":["up","up","up"],"count":1600' in mined[0]
 
 
 def test_a_log_of_one_state_a_line_gives_each_row_the_state_of_the_row_after_it(tmp_path):

@@ -62,7 +62,8 @@ BLOCK_BYTES = 32 << 10  # bytes read at once: a block's rows are still in the CP
 LINE_LIMIT = 1 << 20  # the longest line accepted, in bytes
 MEMO_BYTES = 16 << 20  # CSV: the memo of converted row tails is emptied past this many bytes
 MAX_INT = 2**63 - 1  # integers in a trace (ticks, episodes, state values) fit in 64 bits
-_EPISODE_CELLS = 1 << 16  # a delimited log's memo of episode cells is emptied past this many
+_EPISODE_CELLS = 1 << 16  # a log's memo of episode cells is emptied past this many
+_EPISODE_CELL_CHARS = 256  # and holds none longer (at most 16 MB)
 OPEN_EPISODES = 1 << 16  # an interleaved log's unfinished episodes kept apart (the least recently seen dropped)
 _RECENT_EPISODES = 1 << 12  # the unfinished episodes a log's reader remembers, to tell a log interleaved
 _MEMO_ENTRY_BYTES = 400  # a memo entry's own objects (key tuple, tail tuple, states), roughly
@@ -1436,12 +1437,15 @@ def episode_number(cell: str) -> int | None:
 
 class _EpisodeNumbers(dict):
     """The episode cells (or JSON strings) a log's reader has met, each with ``episode_number``
-    of it; emptied past ``_EPISODE_CELLS`` (a log may name a new episode every few rows)."""
+    of it; emptied past ``_EPISODE_CELLS`` (a log may name a new episode every few rows), and
+    holding none longer than ``_EPISODE_CELL_CHARS`` (its memory stays small whatever the log)."""
 
     def __missing__(self, cell: str) -> int | None:
-        if len(self) >= _EPISODE_CELLS:
-            self.clear()
-        number = self[cell] = episode_number(cell)
+        number = episode_number(cell)
+        if len(cell) <= _EPISODE_CELL_CHARS:
+            if len(self) >= _EPISODE_CELLS:
+                self.clear()
+            self[cell] = number
         return number
 
 
