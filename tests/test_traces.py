@@ -372,6 +372,24 @@ def test_an_episode_named_by_text_is_one_episode_a_name_in_csv_and_json_lines(tm
     assert '{"actions":["up","up","up"],"count":1600' in mined[0]
 
 
+@pytest.mark.parametrize("name, text", [
+    ("log.csv", "ts,pos,cmd,pos2\n2026-12-25T10:00:00,0,right,1\n"),
+    ("log.jsonl", '{"ts": 1735120800.25, "pos": 0, "cmd": "right", "pos2": 1}\n'),
+])
+def test_a_timestamp_given_as_the_tick_says_to_leave_t_out(tmp_path, name, text):
+    """A log's time column mapped as t was 'expected a tick index', leaving the user to guess
+    that a timestamp is not one; an integer one (epoch seconds) is, as it increases."""
+    log = write_text(tmp_path, name, text)
+    mapping = write_text(tmp_path, "map.yaml", "{t: ts, state: [pos], action: cmd, next_state: [pos2]}\n")
+    with pytest.raises(InputError) as caught:
+        all_rows(log, mapping=mapping)
+    assert str(caught.value).startswith(
+        f"{log}:{1 + name.endswith('.csv')}: field 't': expected a tick index (an integer from 0 to 2**63-1; a timestamp "
+        "is none: leave t out of the mapping, and a row's place in the log is its tick), got ")
+    write_text(tmp_path, name, text.replace("2026-12-25T10:00:00", "1735120800").replace("1735120800.25", "1735120800"))
+    assert [row.t for row in all_rows(log, mapping=mapping)[1]] == [1735120800]
+
+
 def test_a_log_of_one_state_a_line_gives_each_row_the_state_of_the_row_after_it(tmp_path):
     """A controller's log writes the state it acted in and the action, not the state it led to:
     its mapping was refused ('next_state: expected a column'). Without next_state, a row's next

@@ -76,6 +76,8 @@ _STATE_VALUES = "integers (within 64 bits), booleans or strings"
 EXPECTED = {
     "t": "a tick index (an integer from 0 to 2**63-1)",
     "episode": "an episode number (an integer from 0 to 2**63-1)",
+    "logged t": ("a tick index (an integer from 0 to 2**63-1; a timestamp is none: leave t out of the mapping, and a "
+                 "row's place in the log is its tick)"),
     "named episode": "an episode number (an integer from 0 to 2**63-1) or name (a non-empty string, such as a run id)",
     "state": f"a non-empty list of state values: {_STATE_VALUES}",
     "next_state": f"a non-empty list of state values: {_STATE_VALUES}",
@@ -1102,7 +1104,8 @@ class _Delimited:
             return number
         value = _typed_cell(cell, self.path, line, field)
         if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-            raise InputError(self.path, EXPECTED[field], line=line, field=field, got=_cut(cell))
+            logged = field == "t" and self.mapping.named_episodes and not isinstance(value, int)  # (a log's own column)
+            raise InputError(self.path, EXPECTED["logged t" if logged else field], line=line, field=field, got=_cut(cell))
         return value
 
     def memo_tail(self, key: tuple[str, ...], line: int) -> tuple:
@@ -1344,7 +1347,9 @@ class _MappedJson:
     def count(self, document: dict[str, Any], field: str, low: int, line: int) -> int:
         value = self.value(document, field, self.keys[field], line)
         if type(value) is not int or not low <= value <= MAX_INT:
-            raise InputError(self.path, EXPECTED[field], line=line, field=field, got=kind_got(value))
+            logged = field == "t" and type(value) in (float, str)  # (a timestamp, most likely)
+            raise InputError(self.path, EXPECTED["logged t" if logged else field], line=line, field=field,
+                             got=kind_got(value))
         return value
 
     def episode(self, document: dict[str, Any], line: int) -> int:
