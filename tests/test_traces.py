@@ -286,6 +286,9 @@ def test_a_json_lines_log_may_write_done_only_where_an_episode_ends(tmp_path):
                                      "state on line 1"),
     (('"cmd": "speed_up", ', ''), "log.jsonl:4: field 'action': expected an object with the key \"cmd\" (the "
                                   "mapping's action), got none"),
+    (('"prox": 4,', '"prox": {"near": 4, "far": 9},'),
+     "log.jsonl:4: field 'state[2]': expected a state value (an integer within 64 bits, a boolean or a string; name an "
+     "object's values by dotted keys, state: [prox.near, prox.far]), got an object"),
     (('"tick": 9', '"tick": 8'), "log.jsonl:4: field 't': expected a tick index greater than the previous row's (8)"),
     (('"end": 1', '"end": 2'), "log.jsonl:4: field 'done': expected true or false (or 1 or 0), got an integer: 2"),
     (('"r": 2,', '"r": 2, "r": 3,'), "log.jsonl:4: field 'r': expected each key once in an object, got it twice"),

@@ -792,9 +792,9 @@ class _Reader:
             if position is not None:
                 raise self.kind_error(f"goal_states[{k}]", position, goal[position], 1)
 
-    def not_a_state_value(self, field: str, value: Any, line: int, empty: bool = False) -> InputError:
-        """A value no state holds (a number, null, a list, or an ``empty`` CSV cell)."""
-        written = ""
+    def not_a_state_value(self, field: str, value: Any, line: int, empty: bool = False, written: str = "") -> InputError:
+        """A value no state holds (a number, null, a list, or an ``empty`` CSV cell); ``written``
+        says how to write it."""
         if isinstance(value, float) and value.is_integer():  # (pandas writes an integer column with a gap as floats)
             written = f"; {value!r} is a number: write {int(value)}"
         expected = f"a state value (an integer within 64 bits, a boolean or a string{written})"
@@ -1376,7 +1376,11 @@ class _MappedJson:
             raise InputError(self.path, EXPECTED[field], line=line, field=field, got=UnquotedText("an empty list"))
         for position, value in enumerate(state):
             if not (type(value) in (bool, str) or (type(value) is int and not _beyond_64_bits(value))):
-                raise reader.not_a_state_value(f"{field}[{position}]", value, line)
+                written = ""
+                if type(value) is dict and len(self.keys[field]) == len(state):  # (a logger's object: name its values)
+                    named = ", ".join(f"{self.keys[field][position]}.{key}" for key in list(value)[:3])
+                    written = f"; name an object's values by dotted keys, {field}: [{_cut(named, 120)}]"
+                raise reader.not_a_state_value(f"{field}[{position}]", value, line, written=written)
         return reader.checked_state(state, line, field)
 
 
