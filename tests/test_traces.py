@@ -910,7 +910,8 @@ SPREADSHEET_ROWS = "t;episode;state.0;action;reward;next_state.0;done\r\n0;0;1;a
     ("separated by ';'", "\ufeff" + SPREADSHEET_ROWS,
      "expected columns separated by ',' (these seem separated by ';', as some spreadsheets write CSV: save it "
      "with ',', or read it with --mapping and delimiter: ';')"),
-    ("separated by tabs", SPREADSHEET_ROWS.replace(";", "\t"), "expected columns separated by ',' (these seem separated by '\\t'"),
+    ("separated by tabs", SPREADSHEET_ROWS.replace(";", "\t"), "expected columns separated by ',' (these seem separated by '\\t', "
+     "as some spreadsheets write CSV: save it with ',', or read it with --mapping and delimiter: \"\\t\")"),
     # autocop's CSV opened and saved again by a program that quotes the '# {...}' line and splits it at its commas
     ("the header line saved again", '\ufeff"# {""schema"":""autocop/trace@1""","sim:""driving"""\r\nt,episode\r\n',
      "expected the column names (line 1 is autocop's '# {header JSON}' line, split into cells by a program that "
@@ -922,6 +923,19 @@ def test_a_csv_another_program_saved_is_refused_saying_what_happened(tmp_path, n
         all_rows(path)
     message = str(caught.value)
     assert message.startswith(f"{path}:1: field '") and f"': {expected}" in message
+
+
+def test_a_mapping_for_a_log_cut_by_another_separator_says_which_to_give(tmp_path):
+    """A tab-separated log read through a mapping without its delimiter: the header is one
+    name, and the error said only which columns there are (one of 'pos\\tcmd\\tpos2')."""
+    log = write_text(tmp_path, "log.tsv", "pos\tcmd\tpos2\n0\tright\t1\n")
+    mapping = write_text(tmp_path, "map.yaml", "{state: [pos], action: cmd, next_state: [pos2]}\n")
+    with pytest.raises(InputError) as caught:
+        all_rows(log, mapping=mapping)
+    assert str(caught.value) == (f"{mapping}: field 'state': expected a column of {log} (one of pos\tcmd\tpos2); its "
+                                 "header seems separated by '\\t': give delimiter: \"\\t\", got 'pos'")
+    write_text(tmp_path, "map.yaml", '{state: [pos], action: cmd, next_state: [pos2], delimiter: "\\t"}\n')
+    assert all_rows(log, mapping=mapping)[1] == [TraceRow(0, 0, (0,), "right", 0.0, (1,), False)]
 
 
 TWO_VALUE_HEAD = "t,episode,state.0,state.1,action,reward,next_state.0,next_state.1,done\n"

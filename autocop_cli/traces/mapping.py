@@ -224,12 +224,22 @@ def _misread(names: list[str], index: int) -> str | None:
     if names[0].startswith("#"):
         return ("the column names (line 1 is autocop's '# {header JSON}' line, split into cells by a program that "
                 "saved the file again: remove it, or put it back as autocop wrote it)")
-    separator = next((c for c in ";\t|" if c in names[0]), None)
-    if len(names) > 1 or separator is None:
+    separator = _other_separator(names, ",")
+    if separator is None:
         return None
-    shown = "\\t" if separator == "\t" else separator
+    shown, written = separator
     return (f"columns separated by ',' (these seem separated by '{shown}', as some spreadsheets write CSV: "
-            f"save it with ',', or read it with --mapping and delimiter: '{shown}')")
+            f"save it with ',', or read it with --mapping and delimiter: {written})")
+
+
+def _other_separator(names: list[str], delimiter: str) -> tuple[str, str] | None:
+    """The separator a header row read as one name seems to be cut by, when it is not
+    ``delimiter``: as shown (``\\t`` for a tab) and as a mapping's YAML writes it (``"\\t"``,
+    in double quotes, or ``';'``); else None."""
+    separator = next((c for c in ",;\t|" if c != delimiter and c in names[0]), None) if len(names) == 1 else None
+    if separator is None:
+        return None
+    return ("\\t", '"\\t"') if separator == "\t" else (separator, f"'{separator}'")
 
 
 def resolve(mapping: TraceMapping, names: list[str] | None, path: str, mapping_name: str) -> dict[str, Any]:
@@ -244,7 +254,10 @@ def resolve(mapping: TraceMapping, names: list[str] | None, path: str, mapping_n
             raise InputError(mapping_name, f"a 0-based column index ({path} has no header row)", field=key, got=ref)
         hits = [i for i, name in enumerate(names) if name == ref]
         if not hits:
-            raise InputError(mapping_name, f"a column of {path} (one of {_cut(', '.join(names), 200)})", field=key, got=ref)
+            separator = _other_separator(names, mapping.delimiter)
+            hint = "" if separator is None else f"; its header seems separated by '{separator[0]}': give delimiter: {separator[1]}"
+            raise InputError(mapping_name, f"a column of {path} (one of {_cut(', '.join(names), 200)}){hint}",
+                             field=key, got=ref)
         if len(hits) > 1:
             raise InputError(
                 mapping_name, f"an unambiguous column: '{_cut(ref)}' is at indices {hits[:10]}, name one by index",
