@@ -259,14 +259,22 @@ def test_a_dotted_key_names_a_nested_value_of_a_json_lines_log(tmp_path):
                                  "mapping's state), got none")
 
 
-def test_a_json_lines_log_may_write_done_only_where_an_episode_ends(tmp_path):
+def test_a_json_lines_log_may_write_done_and_reward_only_where_they_are(tmp_path):
     """A logger that writes "end": true on the row an episode ends, and nothing on the others, was
-    refused at line 1 ('expected an object with the key "end"'). An object without the key (or
-    with null) is not done; a log where no object has it is a mapping naming the wrong key."""
+    refused at line 1 ('expected an object with the key "end"'), and so was one that writes a
+    reward only where there is one. An object without the key (or with null) is not done, or
+    has no reward; a log where no object has it is a mapping naming the wrong key."""
     log = write_text(tmp_path, "log.jsonl", '{"s": 1, "a": "up", "n": 2}\n{"s": 2, "a": "up", "n": 3, "end": null}\n'
-                                            '{"s": 3, "a": "up", "n": 4, "end": true}\n{"s": 1, "a": "up", "n": 2}\n')
-    mapping = write_text(tmp_path, "map.yaml", "{state: [s], action: a, next_state: [n], done: end}\n")
-    assert [row.done for row in all_rows(log, mapping=mapping)[1]] == [False, False, True, False]
+                                            '{"s": 3, "a": "up", "n": 4, "end": true, "r": 10}\n{"s": 1, "a": "up", "n": 2}\n')
+    mapping = write_text(tmp_path, "map.yaml", "{state: [s], action: a, next_state: [n], done: end, reward: r}\n")
+    rows = all_rows(log, mapping=mapping)[1]
+    assert [(row.done, row.reward) for row in rows] == [(False, 0.0), (False, 0.0), (True, 10.0), (False, 0.0)]
+    with pytest.raises(InputError) as caught:
+        all_rows(log, mapping=write_text(tmp_path, "gain.yaml", "{state: [s], action: a, next_state: [n], reward: gain}\n"),
+                 on_warning=None)  # (row 4 is a gap, read as never done)
+    assert str(caught.value) == (
+        f"{log}: field 'reward': expected an object with the key \"gain\" at least where a reward is given (the mapping's "
+        "reward; give reward: 0 if the log has no rewards), got none in the whole log")
     mistyped = write_text(tmp_path, "mistyped.yaml", "{state: [s], action: a, next_state: [n], done: ended}\n")
     with pytest.raises(InputError) as caught:
         all_rows(log, mapping=mistyped, on_warning=None)  # (row 4 is a gap, read as never done)
@@ -275,6 +283,7 @@ def test_a_json_lines_log_may_write_done_only_where_an_episode_ends(tmp_path):
         "done; leave done out of the mapping if no episode of the log ends), got none in the whole log")
     # a log that writes false everywhere has the key: no episode ends, and that is read as it is
     never = write_text(tmp_path, "never.jsonl", '{"s": 1, "a": "up", "n": 2, "end": false}\n{"s": 2, "a": "up", "n": 3}\n')
+    mapping = write_text(tmp_path, "done.yaml", "{state: [s], action: a, next_state: [n], done: end}\n")
     assert [row.done for row in all_rows(never, mapping=mapping)[1]] == [False, False]
 
 

@@ -447,7 +447,7 @@ JSON_LOG_BREAKS = {  # name -> how one line is broken (each makes it an invalid 
     "reward a string": lambda text: re.sub(r'"gain": ?[^,}]+', '"gain": "much"', text, count=1),
     "done a string": lambda text: (re.sub(r'"end": ?(true|false)', '"end": "yes"', text, count=1) if '"end"' in text
                                    else text.replace("{", '{"end": "yes", ', 1)),  # (a line may leave done out)
-    "a key twice": lambda text: text.replace("{", '{"gain": 1, ', 1),
+    "a key twice": lambda text: text.replace("{", '{"cmd": "a", ', 1),  # (the action: every line has it)
     "not an object": lambda text: "[" + text + "]",
     "cut short": lambda text: text[: len(text) // 2],
     "deep nesting": lambda text: text.replace("{", '{"deep": ' + "[" * 5000 + "]" * 5000 + ", ", 1),
@@ -466,8 +466,9 @@ def json_log_cases(rng: random.Random, folder: Path, index: int) -> Case:
     def record(row: dict[str, Any]) -> dict[str, Any]:
         fields = {"at": rng.random()}  # a key of the system's own, which the mapping leaves alone
         for field, key in JSON_LOG_KEYS.items():
-            if field == "done" and not row["done"] and row is not rows[0] and rng.random() < 0.3:
-                continue  # (written where an episode ends, as some loggers do; the first row has it)
+            if row is not rows[0] and rng.random() < 0.3 and (
+                    (field == "done" and not row["done"]) or (field == "reward" and row["reward"] == 0)):
+                continue  # (written only where an episode ends, or there is a reward, as some loggers do; the first row has it)
             if field in row:
                 fields[key] = row[field]
             elif field in ("source", "event", "ticks") and rng.random() < 0.3:

@@ -1182,9 +1182,10 @@ class _MappedJson:
     trace (``_Reader.strict_json``: no repeated key, no NaN); each field must hold what a trace
     row's field holds (JSON's types, not a CSV cell's guess), but for an action logged as an
     integer (renamed by ``actions``, or named by its digits) and ``done`` logged as 1 or 0. A
-    state is the values of its keys, or the list one key holds. ``done``, ``source``, ``event``
-    and ``ticks`` missing from an object, or null, take their defaults (but some object must
-    hold the done key: ``check_done_met``). An episode may be a name (``episode_number``). A key with dots names a
+    state is the values of its keys, or the list one key holds. ``reward``, ``done``, ``source``,
+    ``event`` and ``ticks`` missing from an object, or null, take their defaults (0, false, ...;
+    but some object must hold the reward and done keys: ``check_keys_met``). An episode may be a
+    name (``episode_number``). A key with dots names a
     nested value (``obs.speed``: ``speed`` in the object under ``obs``; ``obs.0``: the first
     item of a list) where the object has no key of that name."""
 
@@ -1198,9 +1199,10 @@ class _MappedJson:
                           *(keys[field] for field in ("done", "source", "event", "ticks") if keys[field] is not None)]
         self.memo: dict[tuple, tuple[State, str, tuple]] = {}
         self.episodes = _EpisodeNumbers()
-        self.done_met = False  # whether an object held the mapping's done key (a log may write it only at an end)
-        if keys["done"] is not None:
-            reader.at_end.append(self.check_done_met)
+        # whether an object held the mapping's reward, done key (a log may write them only where they are)
+        self.reward_met = self.done_met = False
+        if keys["reward"] is not None or keys["done"] is not None:
+            reader.at_end.append(self.check_keys_met)
         named = [*keys["state"], *keys["next_state"], *(keys[f] for f in keys if f not in ("state", "next_state"))]
         self.paths = {key: key.split(".") for key in dict.fromkeys(named) if key is not None and "." in key}
 
@@ -1257,10 +1259,14 @@ class _MappedJson:
         episode = 0 if keys["episode"] is None else self.episode(document, line)
         reward = self.mapping.reward_constant
         if keys["reward"] is not None:
-            reward = self.value(document, "reward", keys["reward"], line)
-            if type(reward) not in (int, float) or (type(reward) is int and abs(reward) > MAX_INT):
-                raise InputError(self.path, EXPECTED["reward"], line=line, field="reward", got=kind_got(reward))
-            reward = float(reward)
+            reward = document.get(keys["reward"])
+            if reward is None:  # (missing or null: none on this row)
+                reward = 0.0
+            else:
+                self.reward_met = True
+                if type(reward) not in (int, float) or (type(reward) is int and abs(reward) > MAX_INT):
+                    raise InputError(self.path, EXPECTED["reward"], line=line, field="reward", got=kind_got(reward))
+                reward = float(reward)
         values = tuple(map(document.get, self.memo_keys))
         key = (values, tuple(map(type, values)))
         try:
@@ -1303,13 +1309,18 @@ class _MappedJson:
         ticks = 1 if self.optional(document, "ticks", None) is None else self.count(document, "ticks", 1, line)
         return state, action, (next_state, done, source, event, ticks)
 
-    def check_done_met(self) -> None:
-        """At the end of the log: an object without the done key is not done, but a log none of
-        whose objects has it is a mapping naming the wrong key."""
-        if not self.done_met:
-            raise InputError(self.path, f"an object with the key {json.dumps(_cut(self.keys['done']))} at least where an "
-                             "episode ends (the mapping's done; leave done out of the mapping if no episode of the log ends)",
-                             field="done", got=UnquotedText("none in the whole log"))
+    def check_keys_met(self) -> None:
+        """At the end of the log: an object without the reward key has no reward, one without
+        the done key is not done, but a log none of whose objects has one is a mapping naming
+        the wrong key."""
+        for field, met, where, otherwise in (
+            ("reward", self.reward_met, "a reward is given", "give reward: 0 if the log has no rewards"),
+            ("done", self.done_met, "an episode ends", "leave done out of the mapping if no episode of the log ends"),
+        ):
+            if self.keys[field] is not None and not met:
+                raise InputError(self.path, f"an object with the key {json.dumps(_cut(self.keys[field]))} at least where "
+                                 f"{where} (the mapping's {field}; {otherwise})", field=field,
+                                 got=UnquotedText("none in the whole log"))
 
     def nested(self, document: dict[str, Any]) -> dict[str, Any]:
         """``document`` with the nested values the mapping's dotted keys name, under those keys
