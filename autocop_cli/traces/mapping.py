@@ -56,8 +56,9 @@ class TraceMapping:
     delimiter: str = ","
     # True when state / next_state are single columns holding JSON lists (autocop CSV traces).
     json_states: bool = False
-    # True when an episode may be named by text (a run id): a log's; an autocop trace numbers them.
-    named_episodes: bool = True
+    # True for a foreign log's mapping, False for the one an autocop CSV trace's header implies: a
+    # log's episodes may be named by text (run ids), and its time column is said not to be a tick.
+    foreign: bool = True
     # True when the log has no next-state columns (the mapping names none): a row's next state is
     # the state of the row after it in its episode; ``next_state`` then repeats ``state``.
     next_state_follows: bool = False
@@ -211,7 +212,7 @@ def native_mapping(names: list[str], path: str, line: int) -> TraceMapping:
         next_state=next_state,
         reward_column=found["reward"],
         json_states=json_state,
-        named_episodes=False,
+        foreign=False,
         **{k: found[k] for k in ("done", "t", "episode", "source", "event", "ticks") if k in found},
     )
 

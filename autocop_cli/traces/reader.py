@@ -1046,7 +1046,7 @@ class _Delimited:
         cells = list(map(itemgetter(index), records))
         joined = "".join(cells)
         if not (joined.isascii() and joined.isdigit()):  # no sign, space, "_" or other digits
-            if field == "episode" and self.mapping.named_episodes and '"' not in joined:  # (a quote: the csv module's)
+            if field == "episode" and self.mapping.foreign and '"' not in joined:  # (a quote: the csv module's)
                 numbers = list(map(self.episodes.__getitem__, cells))
                 return None if None in numbers else numbers
             return None
@@ -1097,14 +1097,14 @@ class _Delimited:
 
     def count(self, cells: list[str], field: str, line: int) -> int:
         cell = cells[self.columns[field]]
-        if field == "episode" and self.mapping.named_episodes:
+        if field == "episode" and self.mapping.foreign:
             number = self.episodes[cell]
             if number is None:
                 raise InputError(self.path, EXPECTED["named episode"], line=line, field=field, got=_cut(cell))
             return number
         value = _typed_cell(cell, self.path, line, field)
         if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-            logged = field == "t" and self.mapping.named_episodes and not isinstance(value, int)  # (a log's own column)
+            logged = field == "t" and self.mapping.foreign and not isinstance(value, int)  # (a timestamp, most likely)
             raise InputError(self.path, EXPECTED["logged t" if logged else field], line=line, field=field, got=_cut(cell))
         return value
 
