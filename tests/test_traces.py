@@ -934,6 +934,21 @@ def test_a_csv_another_program_saved_is_refused_saying_what_happened(tmp_path, n
     assert message.startswith(f"{path}:1: field '") and f"': {expected}" in message
 
 
+def test_a_delimited_log_s_one_state_column_of_json_lists_is_the_state(tmp_path):
+    """A log that writes each state as a JSON list in one column (as autocop's CSV does, and
+    pandas quotes it): the state was one string value, '[60, 0, 1]', no context could be named
+    after, and no goal state matched. It is now that list; a Python list is told apart."""
+    log = write_text(tmp_path, "log.csv", 'obs,cmd,next\n"[60, 0, 1]",steer_left,"[60, 1, 4]"\n'
+                                          '"[60, 1, 4]",steer_right,"[60, 0, 4]"\n')
+    mapping = write_text(tmp_path, "map.yaml", "{state: obs, action: cmd, next_state: next}\n")
+    assert [(row.state, row.next_state) for row in all_rows(log, mapping=mapping)[1]] == [
+        ((60, 0, 1), (60, 1, 4)), ((60, 1, 4), (60, 0, 4))]
+    write_text(tmp_path, "log.csv", 'obs,cmd,next\n"[60, True]",go,"[61, False]"\n')
+    with pytest.raises(InputError) as caught:
+        all_rows(log, mapping=mapping)
+    assert "(this is a Python list: JSON writes true, false, null and \"text\"; write each state with json.dumps)" in str(caught.value)
+
+
 def test_a_mapping_for_a_log_cut_by_another_separator_says_which_to_give(tmp_path):
     """A tab-separated log read through a mapping without its delimiter: the header is one
     name, and the error said only which columns there are (one of 'pos\\tcmd\\tpos2')."""

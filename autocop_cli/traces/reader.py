@@ -1158,7 +1158,10 @@ class _Delimited:
         return (state, action, reward, next_state, done, source, event, ticks)
 
     def state(self, cells: tuple[str, ...], line: int, field: str) -> State:
-        if self.mapping.json_states:
+        """The state its cells hold: the JSON list of autocop's CSV (or of a foreign log's one
+        state column whose cell is a list: ``"[60, 0, 4]"``), else each cell a value."""
+        mapping = self.mapping
+        if mapping.json_states or (mapping.foreign and len(cells) == 1 and cells[0].lstrip().startswith("[")):
             try:
                 state = _decode_state(cells[0].strip())
             except _DECODE_ERRORS:
