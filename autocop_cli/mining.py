@@ -586,8 +586,8 @@ def mine_traces(
                            "(--sim)")
             for message in result.warnings:
                 on_warning(message)
-            if result.gaps > len(result.warnings):
-                on_warning(f"{result.gaps - len(result.warnings)} more gaps in {result.trace}")
+            if result.warned > len(result.warnings):
+                on_warning(f"{result.warned - len(result.warnings)} more warnings (gaps) in {result.trace}")
         counts.merge(result.counts)
     parameters: dict[str, Any] = {}
     if sim is not None:
@@ -739,7 +739,7 @@ class MinedFile:
     goal_states: tuple[State, ...]
     sha256: str | None  # None from the spans of a file but its first
     warnings: list[str]  # the first gap warnings
-    gaps: int  # how many gaps in all
+    warned: int  # how many warnings in all (gaps, and once an interleaving)
     params: MineParams  # what it was mined with (the trace's gamma)
     hyperparams: dict[str, float]  # what the trace was recorded with (recorded_hyperparams)
     max_ticks: int | None  # the episode cap it was recorded with (record --max-ticks)
@@ -755,10 +755,10 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
     of ``mine_traces``): the occurrences that start in the span, those that end past it read on
     to their end; ``on_rows(rows)`` hears how many rows each batch had."""
     warnings: list[str] = []
-    gaps = [0]
+    warned = [0]
 
     def keep_warning(message: str) -> None:
-        gaps[0] += 1
+        warned[0] += 1
         if len(warnings) < _WARNINGS_KEPT:
             warnings.append(message)
 
@@ -792,7 +792,7 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
     sha256 = digest.hexdigest() if piped else sha256_file(task.path) if task.hashes_file else None
     return MinedFile(
         trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
-        sha256, warnings, gaps[0], params, recorded,
+        sha256, warnings, warned[0], params, recorded,
         recorded_max_ticks({"parameters": _record_parameters(header)}), tuple(header.actions) if header is not None else (),
         None if header is None else header.sim,
     )
@@ -820,7 +820,7 @@ def merge_spans(parts: Sequence[MinedFile]) -> MinedFile:
     for part in parts:
         counts.merge(part.counts)
         warnings += part.warnings
-    return replace(first, counts=counts, warnings=warnings[:_WARNINGS_KEPT], gaps=sum(part.gaps for part in parts))
+    return replace(first, counts=counts, warnings=warnings[:_WARNINGS_KEPT], warned=sum(part.warned for part in parts))
 
 
 MIN_SPAN_BYTES = 8 << 20  # a smaller piece of a file costs more to start than it saves

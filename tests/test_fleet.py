@@ -462,7 +462,7 @@ def test_a_file_mined_in_spans_cut_anywhere_gives_the_counts_and_bytes_of_one_pa
     spans = cut_at(path.stat().st_size, rng)
     pieces = merge_spans([mine_file(MineTask(str(path), params, None, (), whole.batch_size, None, span=span)) for span in spans])
     assert pieces.counts == one_pass.counts  # every occurrence once, the sums exact
-    assert (pieces.warnings, pieces.gaps, pieces.sha256) == (one_pass.warnings, one_pass.gaps, one_pass.sha256)
+    assert (pieces.warnings, pieces.warned, pieces.sha256) == (one_pass.warnings, one_pass.warned, one_pass.sha256)
     serial = mine_traces([path], folder / "serial.yaml", params=params, on_warning=lambda message: None)
     split = mine_traces([path], folder / "split.yaml", params=params, on_warning=lambda message: None,
                         span_bytes=rng.randrange(1, path.stat().st_size + 1))

@@ -457,6 +457,18 @@ def test_cli_standard_input_from_a_terminal_or_closed_is_refused_not_waited_for(
         1, "error: -: there is no standard input (it is closed): pipe a trace into it\n")
 
 
+def test_the_warnings_past_the_first_five_are_counted_in_one_line(tmp_path):
+    rows = [TraceRow(t, 0, (t % 2,), "a", 0.0, (5,), False) for t in range(8)]  # every row after the first a gap
+    path = tmp_path / "t.jsonl"
+    with TraceWriter(path, TraceHeader(None, {}, ["a"], [(5,)], {})) as out:
+        for row in rows:
+            out.write(row)
+    heard = []
+    mine_trace(path, tmp_path / "options.yaml", on_warning=heard.append)
+    assert len(heard) == 6 and all(": gap in the trace: " in message for message in heard[:5])
+    assert heard[5] == f"2 more warnings (gaps) in {path}"
+
+
 def test_cli_mines_a_recorded_trace_with_no_other_flag(tmp_path):
     write_trace(tmp_path / "trace.jsonl", OVERTAKE)
     result = run_cli("trace.jsonl", cwd=tmp_path)
