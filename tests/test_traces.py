@@ -498,8 +498,13 @@ def test_a_log_of_interleaved_episodes_is_said_and_read_apart_with_interleaved(t
     mapping = write_text(tmp_path, "states.yaml", "{episode: robot, state: [pos], action: cmd, interleaved: true}\n")
     assert [(row.state, row.action, row.next_state) for row in all_rows(states, mapping=mapping)[1]] == [
         ((0,), "right", (1,)), ((5,), "left", (4,))]
-    # a robot's episodes one after another (done between them) are not interleaving
+    # runs put one after another, numbering their episodes again, are not interleaving: an
+    # episode number used again starts elsewhere than where its first use left off
     warned.clear()
+    again = write_text(tmp_path, "again.csv", "robot,pos,cmd,pos2\n0,0,right,1\n1,5,left,4\n0,0,right,1\n1,5,left,4\n")
+    all_rows(again, mapping=tmp_path / "one.yaml", on_warning=warned.append)
+    assert warned == []
+    # a robot's episodes one after another (done between them) are not interleaving
     serial = write_text(tmp_path, "serial.csv", "robot,pos,cmd,pos2,end\nr1,0,right,1,true\nr2,5,left,4,true\n"
                                                 "r1,0,right,1,false\n")
     all_rows(serial, mapping=write_text(tmp_path, "serial.yaml", "{episode: robot, state: [pos], action: cmd, "

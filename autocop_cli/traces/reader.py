@@ -432,9 +432,9 @@ class _Reader:
         self.gaps_warned = True  # False for a log without next states (a row's is the next row's state)
         # an interleaved log: the last row of each unfinished episode, least recently seen first
         self.last_of_episode: dict[int, TraceRow] | None = None
-        # a log's own, not said interleaved: the line of the last row of each recent unfinished
-        # episode, until one comes back (None again once said)
-        self.recent_episodes: dict[int, int] | None = None
+        # a log's own, not said interleaved: the last row of each recent unfinished episode and its
+        # line, until one comes back (None again once said)
+        self.recent_episodes: dict[int, tuple[TraceRow, int]] | None = None
         self.last_line = 0  # the line of the last row checked
 
     # ---- the file: encoding, lines, blocks -----------------------------------------------------
@@ -858,21 +858,24 @@ class _Reader:
                     del last[next(iter(last))]
 
     def episodes_back(self, rows: list[TraceRow], lines: Sequence[int]) -> None:
-        """Said once: a row whose episode comes back after another episode's rows, its own last
-        row not done. Such a log's episodes are interleaved (the agents of a fleet logging to
-        one file), and read as one stream each change of episode ends what was in progress."""
+        """Said once: a row whose episode comes back after another episode's rows, where its
+        own last row (not done) left off: in the state that row went to (a log of one state a
+        line: anywhere). Such a log's episodes are interleaved (the agents of a fleet logging
+        to one file), and read as one stream each change of episode ends what was in progress.
+        An episode number a log uses again (runs put one after another) starts elsewhere."""
         recent, previous = self.recent_episodes, self.previous
         episodes = list(map(_EPISODE, rows))
         for i in compress(count(), map(ne, episodes, chain((None if previous is None else previous.episode,), episodes))):
             left, left_line = (rows[i - 1], lines[i - 1]) if i else (previous, self.last_line)
             if left is not None and not left.done:
                 recent.pop(left.episode, None)
-                recent[left.episode] = left_line
+                recent[left.episode] = (left, left_line)
                 if len(recent) > _RECENT_EPISODES:
                     del recent[next(iter(recent))]
-            if episodes[i] in recent:
+            before = recent.get(episodes[i])
+            if before is not None and (not self.gaps_warned or rows[i].state == before[0].next_state):
                 self.warn(f"{self.path}:{lines[i]}: the episode of this row comes back after rows of another (its "
-                          f"last row before is line {recent[episodes[i]]}): the log's episodes are interleaved? Give "
+                          f"last row before is line {before[1]}): the log's episodes are interleaved? Give "
                           "'interleaved: true' in the mapping to read each episode's rows apart, wherever they are")
                 self.recent_episodes = None
                 return
