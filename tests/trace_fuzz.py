@@ -444,7 +444,8 @@ JSON_LOG_KEYS = {"t": "tick", "episode": "run", "action": "cmd", "reward": "gain
                  "source": "by", "event": "what", "ticks": "took"}
 JSON_LOG_BREAKS = {  # name -> how one line is broken (each makes it an invalid record)
     "missing action": lambda text: text.replace('"cmd"', '"command"', 1),
-    "reward a string": lambda text: re.sub(r'"gain": ?[^,}]+', '"gain": "much"', text, count=1),
+    "reward a string": lambda text: (re.sub(r'"gain": ?[^,}]+', '"gain": "much"', text, count=1) if '"gain"' in text
+                                     else text.replace("{", '{"gain": "much", ', 1)),  # (a line may leave the reward out)
     "done a string": lambda text: (re.sub(r'"end": ?(true|false)', '"end": "yes"', text, count=1) if '"end"' in text
                                    else text.replace("{", '{"end": "yes", ', 1)),  # (a line may leave done out)
     "a key twice": lambda text: text.replace("{", '{"cmd": "a", ', 1),  # (the action: every line has it)
