@@ -23,7 +23,9 @@ version in turns, baseline first. Each figure in nanoseconds is the fastest of i
 each ratio (to the plain call, ContextPy3 to autocop) is taken within a process, the median of
 the processes: the plain call itself differs by several percent from one process to the next.
 
-The targets were set on a machine where a plain call took 36 ns; on another machine the ratio
+The activation rounds call an `option()` marked `without_proceed`, as generated adaptations'
+`option()` is (the dispatcher then calls it without a frame for `proceed`); one row gives the
+round with an option not marked. The targets were set on a machine where a plain call took 36 ns; on another machine the ratio
 to the plain call measured in the same run says the same (1,000 ns there is about 28x a plain
 call), so the script prints both verdicts.
 """
@@ -43,6 +45,12 @@ from collections.abc import Callable
 from contextvars import ContextVar
 
 from autocop_cli.cop import Context, Trait, proceed
+
+try:
+    from autocop_cli.cop import without_proceed
+except ImportError:  # a runtime from before the mark (--baseline): its calls all push a frame
+    def without_proceed(function: Callable[..., object]) -> Callable[..., object]:
+        return function
 
 TARGETS = {  # the figures the COP runtime promises (docs/cop.md): (unit, limit)
     "activate + option() + deactivate": ("ns", 1000.0),
@@ -182,13 +190,17 @@ def active_elsewhere() -> tuple[Agent, Callable[[], None]]:
     return agent, end
 
 
-def activate_call_deactivate(others: int = 0) -> Callable[[], None]:
+def activate_call_deactivate(others: int = 0, marked: bool = True) -> Callable[[], None]:
     """The control loop's step: activate, call the option, deactivate; ``others`` more contexts
-    adapt ``option`` too (one per state, as generated adaptations do) and stay inactive."""
+    adapt ``option`` too (one per state, as generated adaptations do) and stay inactive. The
+    option is marked `without_proceed`, as a generated adaptation's is (``marked`` False: not)."""
     agent, ctx = Agent(), Context("Context_60_0_1")
-    ctx.adapt(agent, Trait({"option": lambda self: self.drive(1)}))
+    option = lambda self: self.drive(1)  # noqa: E731 (a function of its own: the mark is set on it)
+    if marked:
+        without_proceed(option)
+    ctx.adapt(agent, Trait({"option": option}))
     for i in range(others):
-        Context(f"Context_{i}").adapt(agent, Trait({"option": lambda self: self.drive(2)}))
+        Context(f"Context_{i}").adapt(agent, Trait({"option": without_proceed(lambda self: self.drive(2))}))
     activate, deactivate = ctx.activate, ctx.deactivate
 
     def step() -> None:
@@ -203,9 +215,9 @@ def round_parts() -> dict[str, Callable[[int], int]]:
     """The control loop's step in parts: the activation and deactivation without the call, and
     the call of `option()` while its context stays active (each a round, as the step is)."""
     agent, ctx = Agent(), Context("Context_parts")
-    ctx.adapt(agent, Trait({"option": lambda self: self.drive(1)}))
+    ctx.adapt(agent, Trait({"option": without_proceed(lambda self: self.drive(1))}))
     activate, deactivate, active = ctx.activate, ctx.deactivate, Context("Context_active")
-    active.adapt(held := Agent(), Trait({"option": lambda self: self.drive(1)}))
+    active.adapt(held := Agent(), Trait({"option": without_proceed(lambda self: self.drive(1))}))
     active.activate()
 
     def switch() -> None:
@@ -221,7 +233,7 @@ def round_parts() -> dict[str, Callable[[int], int]]:
 
 def with_block_call() -> Callable[[], None]:
     agent, ctx = Agent(), Context("Context_with")
-    ctx.adapt(agent, Trait({"option": lambda self: self.drive(1)}))
+    ctx.adapt(agent, Trait({"option": without_proceed(lambda self: self.drive(1))}))
 
     def step() -> None:
         with ctx:
@@ -465,6 +477,7 @@ def measured_here(calls: int, repeats: int) -> dict[str, float]:
         "3 stacked variations + proceed": _calls_of_drive(adapted(3, 3)),
         "activate + option() + deactivate": _rounds(activate_call_deactivate()),
         "the same, 100 contexts adapt option()": _rounds(activate_call_deactivate(100)),
+        "the same, option() not marked without_proceed": _rounds(activate_call_deactivate(marked=False)),
         **round_parts(),
         "with ctx: option()": _rounds(with_block_call()),
         "1 active variation, no proceed": _calls_of_drive(adapted(1, 1, _direct_variation)),

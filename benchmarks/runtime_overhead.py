@@ -68,7 +68,7 @@ def main() -> None:
         source = next((folder / "py").glob("context_*.py")).read_text()
         for i in range(200):
             (many / f"extra_{i}.py").write_text(source.replace("STATE = (", f"STATE = ({i}, "))
-        wide = AdaptationRuntime(many, object(), on_problem=lambda message: None)
+        wide = AdaptationRuntime(many, make_agent(env), on_problem=lambda message: None)
         check_many = best(args.repeats, lambda: [wide.refresh() for _ in range(200)]) / 200
         print(f"refresh, nothing changed, 200 files: {check_many * 1e6:.1f} us a check")
 

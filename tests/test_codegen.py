@@ -24,6 +24,7 @@ import yaml
 
 from autocop_cli.codegen import GENERATED_MARK, generate, method_name
 from autocop_cli.cop import CopError
+from autocop_cli.cop import core as cop_core
 from autocop_cli.errors import AutocopError, InputError
 
 FIXTURES = Path(__file__).parent / "js" / "fixtures"
@@ -194,6 +195,8 @@ def test_warehouse_state_with_a_boolean(tmp_path):
         agent.option()
     assert agent.calls == ["south", "west", "west", "south", "dropoff"]
     assert module.STEPS[-1] == ((4, 1, False), "dropoff")
+    # The option never proceeds: it is marked so, and a call of it pushes no frame (docs/cop.md).
+    assert getattr(module.trait.option, cop_core._WITHOUT_PROCEED) is True
 
 
 def test_python_output_is_formatted(tmp_path):

@@ -9,6 +9,7 @@ import subprocess
 import sys
 import threading
 import weakref
+from types import FunctionType
 
 import pytest
 
@@ -25,6 +26,7 @@ from autocop_cli.cop import (
     proceed,
     resolved_chain,
     set_policy,
+    without_proceed,
 )
 from autocop_cli.cop import core as cop_core
 from autocop_cli.errors import AutocopError
@@ -621,6 +623,85 @@ def test_proceed_of_a_method_without_arguments_through_stacked_variations():
         assert agent.steer_left() == ["B", "A", "own"]
         contexts[1].deactivate()
     assert agent.steer_left() == ["own"]
+
+
+def _proceeding_helper(self):
+    """A function a variation calls that proceeds on its behalf."""
+    return ["helper"] + proceed()
+
+
+def test_a_variation_marked_without_proceed_runs_without_a_frame_for_it():
+    # Unmarked, a variation may proceed through a function it calls: its call pushed a frame.
+    agent, ctx = Agent(), Context("A")
+    ctx.adapt(agent, Trait({"drive": lambda self, speed, lane=0: _proceeding_helper(self)}))
+    with ctx:
+        assert agent.drive(1) == ["helper", "base", 1, 0]
+    # Marked, it is called without one: the same helper finds none (its promise broken).
+    marked, other = Agent(), Context("B")
+    other.adapt(marked, Trait({"drive": without_proceed(lambda self, speed, lane=0: _proceeding_helper(self))}))
+    with other, pytest.raises(CopError, match="outside a behavioral variation"):
+        marked.drive(1)
+    # A marked variation that keeps its promise returns what it returns, through either
+    # dispatcher (the method's own parameters, or any), by activate() or `with`, and its
+    # exception leaves no frame behind.
+
+    class Car:
+        def steer(self, angle):
+            return ["base", angle]
+
+        def honk(self, *times, loud=False):
+            return ["base honk", times, loud]
+
+    car, quiet = Car(), Context("quiet")
+
+    @without_proceed
+    def steer(self, angle):
+        if angle < 0:
+            raise ValueError("negative angle")
+        return ["marked", angle]
+
+    quiet.adapt(car, Trait({"steer": steer, "honk": without_proceed(lambda self, *times, loud=False: ["no honk", times, loud])}))
+    quiet.activate()
+    assert car.steer(3) == ["marked", 3] and car.steer(angle=4) == ["marked", 4]
+    assert car.honk(1, 2, loud=True) == ["no honk", (1, 2), True]
+    with pytest.raises(ValueError, match="negative angle"):
+        car.steer(-1)
+    quiet.deactivate()
+    with quiet:
+        assert car.steer(5) == ["marked", 5]
+    assert car.steer(6) == ["base", 6]
+    with pytest.raises(CopError, match="outside a behavioral variation"):
+        proceed()  # no frame was left behind
+
+
+def test_a_marked_variation_ends_the_chain_where_it_runs_and_is_reached_by_proceed():
+    agent, first, second = Agent(), Context("first"), Context("second")
+    first.adapt(agent, Trait({"drive": without_proceed(lambda self, speed, lane=0: ["marked", speed])}))
+    second.adapt(agent, tagging("second"))
+    with first:
+        with second:  # the youngest runs first and proceeds to the marked one, which ends it
+            assert agent.drive(2) == ["second", "marked", 2]
+        assert agent.drive(3) == ["marked", 3]
+
+
+def test_only_a_function_that_never_names_proceed_can_be_marked():
+    go_on = proceed
+
+    def with_default(self, step=proceed):
+        return step()
+
+    def nested(self):
+        return [proceed() for _ in range(1)]  # (a comprehension: code of its own on 3.11)
+
+    aliased = lambda self: go_on()  # noqa: E731 (a closure holding proceed)
+    global_alias = FunctionType((lambda self: go()).__code__, {"go": proceed})  # noqa: F821
+    for function in (lambda self: proceed(), nested, with_default, aliased, global_alias,
+                     lambda self: cop_core.proceed()):
+        with pytest.raises(CopError, match="calls proceed"):
+            without_proceed(function)
+    with pytest.raises(CopError, match="expected a plain function"):
+        without_proceed(len)
+    assert without_proceed(_unrelated := lambda self: "ok") is _unrelated
 
 
 def test_proceed_in_many_threads_passes_each_its_own_arguments(switching_often):

@@ -3,9 +3,11 @@
 A program is a random tree of steps over a few contexts: global activate / deactivate, `with`
 blocks (nested), calls, calls where one variation raises, and hot reloads (a context's trait
 unadapted and adapted again while any activations are in force). Each context adapts `drive`
-(which has a base) and `extra` (which it adds), either on the instance or on its class. The
-model keeps, per context, its global count and stamp and the open `with` blocks, and predicts
-each call's chain: instance variations, then class ones, each youngest first, then the base.
+(which has a base) and `extra` (which it adds), either on the instance or on its class, and
+`halt` (which has a base), by a variation marked `without_proceed` for the even contexts (a call
+ends there) and one that proceeds for the odd ones. The model keeps, per context, its global
+count and stamp and the open `with` blocks, and predicts each call's chain: instance variations,
+then class ones, each youngest first, then the base.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ from autocop_cli.cop import (
     proceed,
     resolved_chain,
     set_policy,
+    without_proceed,
 )
 
 N_CONTEXTS = 4
@@ -86,6 +89,9 @@ def make_world(level_of: list[str], priorities: list[int] | None):
         def drive(self, speed):
             return ["base", speed]
 
+        def halt(self):
+            return ["base"]
+
     agent = Agent()
     agent.failing = None
     traits.clear()
@@ -106,8 +112,13 @@ def make_world(level_of: list[str], priorities: list[int] | None):
                 rest = ["end"]  # the last variation: `extra` has no base
             return [name] + rest
 
+        def halt(self, name=ctx.name):
+            return [name] + proceed()
+
+        if i % 2 == 0:  # (a marked variation ends the call: what proceed() would reach is not run)
+            halt = without_proceed(lambda self, name=ctx.name: [name])
         target = agent if level_of[i] == "instance" else Agent
-        trait = Trait({"drive": drive, "extra": extra})
+        trait = Trait({"drive": drive, "extra": extra, "halt": halt})
         ctx.adapt(target, trait)
         traits.append((target, trait))
     return Agent, agent, contexts
@@ -116,6 +127,8 @@ def make_world(level_of: list[str], priorities: list[int] | None):
 def check_calls(model: Model, agent, contexts, level_of) -> None:
     expected = [contexts[i].name for i in model.chain(level_of)]
     assert agent.drive(7) == expected + ["base", 7]
+    ends = [k for k, i in enumerate(model.chain(level_of)) if i % 2 == 0]  # at a marked variation
+    assert agent.halt() == (expected[: ends[0] + 1] if ends else expected + ["base"])
     if expected:
         assert agent.extra() == expected + ["end"]
     else:

@@ -14,7 +14,8 @@
 
 Semantics: activation counting; `with` extents isolated per thread and asyncio task;
 a variation is in force only while its context is active; the most recently activated context
-runs first (pluggable policy); `proceed()` runs the next variation, finally the base method.
+runs first (pluggable policy); `proceed()` runs the next variation, finally the base method; a
+variation marked `@without_proceed` (one that never proceeds) runs without a frame for it.
 How a call is dispatched cheaply: the docstring of `core`, and docs/cop.md.
 """
 
@@ -26,6 +27,7 @@ from autocop_cli.cop.core import (
     proceed,
     resolved_chain,
     set_policy,
+    without_proceed,
 )
 from autocop_cli.cop.errors import CopError
 from autocop_cli.cop.policies import (
@@ -52,4 +54,5 @@ __all__ = [
     "proceed",
     "resolved_chain",
     "set_policy",
+    "without_proceed",
 ]

@@ -28,6 +28,10 @@ How a call is dispatched, and why it is cheap:
 * `proceed` finds where it is from a per-thread stack of frames: each dispatched call pushes one
   and pops it in a `finally`; `proceed` moves the frame on to the next link while that runs and
   back in a `finally`, so an exception never leaves the stack or the chain changed.
+* A chain is ``(direct, first link, ..., base, end)``. ``direct`` is the first link when that is
+  a variation marked `without_proceed` (as generated adaptations' `option()` is), else None: the
+  dispatcher calls it directly, without the frame (finding the thread's stack, making and
+  pushing a frame, popping it), which costs more than the rest of the call.
 
 Activations made with `with ctx:` live in a `contextvars` chain of `_Extent` nodes, so they are
 seen only by the thread or asyncio task that entered the block (and by tasks it starts while the
@@ -51,7 +55,7 @@ import time
 from collections.abc import Callable
 from contextvars import ContextVar
 from dataclasses import dataclass
-from types import FunctionType, MethodType
+from types import CodeType, FunctionType, MethodType
 from typing import Any
 
 from autocop_cli.cop.errors import CopError
@@ -114,11 +118,14 @@ _VARIADIC = 0x04 | 0x08  # CO_VARARGS | CO_VARKEYWORDS
 _MAX_FIXED = 4  # parameters (the object included) up to which a dispatcher has the method's own
 _UNSHARING_KEY = object()  # a key that is not a string: see `_unshare`
 _MANAGED_DICT = 1 << 4  # Py_TPFLAGS_MANAGED_DICT: instances whose dicts may share a key table
+_FIRST = 1  # the index of a chain's first link (chain[0] is the link called without a frame, or None)
+_WITHOUT_PROCEED = "__cop_without_proceed__"  # the attribute `without_proceed` sets on a function
 
 
 # `_calls.stack`: this thread's stack of [chain, index, object, args, kwargs] frames, one per
-# dispatched call (kwargs None from a dispatcher of the method's own parameters); `proceed` runs
-# the link after `index` and moves the frame there while it runs.
+# dispatched call of a chain whose first link may call `proceed` (kwargs None from a dispatcher of
+# the method's own parameters); `proceed` runs the link after `index` and moves the frame there
+# while it runs.
 # A plain `threading.local`, whose attributes are read from the thread's dict directly (those of
 # a subclass are looked up on its type first, at every call and every `proceed`); a thread's
 # first dispatched call makes its stack.
@@ -510,7 +517,7 @@ class _Missing:
         if inherited is not _ABSENT:
             return _as_call(inherited)(obj, *args, **kwargs)
         label = self.slot.label
-        if _calls.stack[-1][1]:  # reached through proceed(), not called directly
+        if _calls.stack[-1][1] != _FIRST:  # reached through proceed(), not called directly
             raise CopError(
                 f"proceed() from the last variation of {label}: there is no base method "
                 f"(the trait adds it to an object that does not define it)"
@@ -760,9 +767,10 @@ class _Slot:
         """Order the active entries by the policy and memoise the chain (under the lock)."""
         view = _view(None if extent is _ANY_EXTENT else extent)
         functions = [self.entries[r.context] for r in self.ordered(view, key)]
+        direct = functions[0] if functions and getattr(functions[0], _WITHOUT_PROCEED, False) else None
         functions.append(self._base_call())
         functions.append(self.end)  # so that proceed() needs no bounds check
-        chain = tuple(functions)
+        chain = (direct, *functions)
         if len(self.memo) >= _MEMO_LIMIT + 2 * len(self.entries):  # each context alone fits
             self.memo = {}
         self.memo[key] = chain
@@ -906,15 +914,18 @@ def _make_dispatcher(slot: _Slot, signature: tuple[str, ...] | None) -> Function
                 version, extent, chain = slot.cache
                 if version != slot.version or extent is not _current_extent():
                     chain = slot.resolve()
+            direct = chain[0]
+            if direct is not None:  # a variation that calls no proceed(): no frame
+                return direct(self, *args, **kwargs)
             try:
                 stack = _calls.stack
             except AttributeError:  # the thread's first dispatched call
                 stack = _new_stack()
-            stack.append([chain, 0, self, args, kwargs])
+            stack.append([chain, _FIRST, self, args, kwargs])
             try:
                 if kwargs:
-                    return chain[0](self, *args, **kwargs)
-                return chain[0](self, *args)  # a call without a dict to copy is faster
+                    return chain[_FIRST](self, *args, **kwargs)
+                return chain[_FIRST](self, *args)  # a call without a dict to copy is faster
             finally:
                 stack.pop()
 
@@ -945,13 +956,16 @@ def make(slot):
             version, extent, chain = slot.cache
             if version != slot.version or extent is not _current_extent():
                 chain = slot.resolve()
+        direct = chain[0]
+        if direct is not None:  # a variation that calls no proceed(): no frame
+            return direct({params})
         try:
             stack = _calls.stack
         except AttributeError:  # the thread's first dispatched call
             stack = _new_stack()
-        stack.append([chain, 0, p0, ({rest}{"," if rest else ""}), None])
+        stack.append([chain, 1, p0, ({rest}{"," if rest else ""}), None])  # (1: _FIRST)
         try:
-            return chain[0]({params})
+            return chain[1]({params})
         finally:
             stack.pop()
     return dispatch
@@ -995,6 +1009,41 @@ def proceed(*args: Any, **kwargs: Any) -> Any:
         return chain[after](obj)
     finally:
         frame[1] = index
+
+
+def without_proceed(function: FunctionType) -> FunctionType:
+    """Mark a variation that never calls `proceed()`, neither in its body nor through a function
+    it calls (``@without_proceed`` over a trait's method, or around a function given in a dict).
+    When it runs first in a call the dispatcher calls it without the frame `proceed` would
+    need, in about 0.6 of the time (docs/cop.md). A `proceed()` it reaches anyway is not its
+    own: outside any other variation it raises `CopError`, inside one it proceeds in that one.
+    A function whose code names `proceed` (or a global, default or closure that is it) is
+    refused."""
+    if not isinstance(function, FunctionType):
+        raise CopError(f"without_proceed: expected a plain function (def or lambda), "
+                       f"got {type(function).__name__}")
+    held = [*(function.__defaults__ or ()), *(function.__kwdefaults__ or {}).values(),
+            *(_cell_value(cell) for cell in function.__closure__ or ())]
+    if _names_proceed(function.__code__, function.__globals__) or any(value is proceed for value in held):
+        raise CopError(f"without_proceed: {function.__qualname__} calls proceed(); only a variation "
+                       f"that never proceeds can be marked")
+    setattr(function, _WITHOUT_PROCEED, True)
+    return function
+
+
+def _cell_value(cell: Any) -> object:
+    try:
+        return cell.cell_contents
+    except ValueError:  # (a cell not filled yet)
+        return None
+
+
+def _names_proceed(code: CodeType, namespace: dict[str, Any]) -> bool:
+    """Whether `code` (or a function or comprehension defined in it) names `proceed`, or a
+    global of `namespace` that is it."""
+    if "proceed" in code.co_names or any(namespace.get(name) is proceed for name in code.co_names):
+        return True
+    return any(type(const) is CodeType and _names_proceed(const, namespace) for const in code.co_consts)
 
 
 def _is_active_in(context: Context, extent: _Extent | None) -> bool:

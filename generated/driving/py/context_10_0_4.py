@@ -16,7 +16,7 @@ where the state is not the one its path expects. Learned value -13.12783 (best
 atomic action: -14.044931); the option was executed 16 times in the trace.
 """
 
-from autocop_cli.cop import Context, Trait
+from autocop_cli.cop import Context, Trait, without_proceed
 from autocop_cli.execution import run_steps
 
 STATE = (10, 0, 4)
@@ -42,6 +42,7 @@ context = Context(
 class BAContext_10_0_4(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
+    @without_proceed  # (it never calls proceed(): it is called without a frame for it)
     def option(self):
         """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)

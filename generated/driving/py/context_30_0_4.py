@@ -16,7 +16,7 @@ one its path expects. Learned value -8.02175 (best atomic action: -8.270089); th
 option was executed 21 times in the trace.
 """
 
-from autocop_cli.cop import Context, Trait
+from autocop_cli.cop import Context, Trait, without_proceed
 from autocop_cli.execution import run_steps
 
 STATE = (30, 0, 4)
@@ -40,6 +40,7 @@ context = Context(
 class BAContext_30_0_4(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
+    @without_proceed  # (it never calls proceed(): it is called without a frame for it)
     def option(self):
         """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)

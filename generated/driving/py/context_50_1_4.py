@@ -16,7 +16,7 @@ its path expects. Learned value 3.287343 (best atomic action: 2.379541); the opt
 was executed 54 times in the trace.
 """
 
-from autocop_cli.cop import Context, Trait
+from autocop_cli.cop import Context, Trait, without_proceed
 from autocop_cli.execution import run_steps
 
 STATE = (50, 1, 4)
@@ -39,6 +39,7 @@ context = Context(
 class BAContext_50_1_4(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
+    @without_proceed  # (it never calls proceed(): it is called without a frame for it)
     def option(self):
         """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)

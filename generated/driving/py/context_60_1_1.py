@@ -16,7 +16,7 @@ its path expects. Learned value 2.867638 (best atomic action: 2.646594); the opt
 was executed 11 times in the trace.
 """
 
-from autocop_cli.cop import Context, Trait
+from autocop_cli.cop import Context, Trait, without_proceed
 from autocop_cli.execution import run_steps
 
 STATE = (60, 1, 1)
@@ -39,6 +39,7 @@ context = Context(
 class BAContext_60_1_1(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
+    @without_proceed  # (it never calls proceed(): it is called without a frame for it)
     def option(self):
         """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)

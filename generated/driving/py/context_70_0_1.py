@@ -16,7 +16,7 @@ the one its path expects. Learned value -5.34303 (best atomic action: -5.354063)
 the option was executed 7 times in the trace.
 """
 
-from autocop_cli.cop import Context, Trait
+from autocop_cli.cop import Context, Trait, without_proceed
 from autocop_cli.execution import run_steps
 
 STATE = (70, 0, 1)
@@ -40,6 +40,7 @@ context = Context(
 class BAContext_70_0_1(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
+    @without_proceed  # (it never calls proceed(): it is called without a frame for it)
     def option(self):
         """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)

@@ -16,7 +16,7 @@ the one its path expects. Learned value 1.590949 (best atomic action: 0.966007);
 option was executed 5 times in the trace.
 """
 
-from autocop_cli.cop import Context, Trait
+from autocop_cli.cop import Context, Trait, without_proceed
 from autocop_cli.execution import run_steps
 
 STATE = (70, 0, 2)
@@ -40,6 +40,7 @@ context = Context(
 class BAContext_70_0_2(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
+    @without_proceed  # (it never calls proceed(): it is called without a frame for it)
     def option(self):
         """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)

@@ -16,7 +16,7 @@ state is not the one its path expects. Learned value -2.555233 (best atomic acti
 -3.155228); the option was executed 228 times in the trace.
 """
 
-from autocop_cli.cop import Context, Trait
+from autocop_cli.cop import Context, Trait, without_proceed
 from autocop_cli.execution import run_steps
 
 STATE = (0, 0, True)
@@ -43,6 +43,7 @@ context = Context(
 class BAContext_0_0_true(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
+    @without_proceed  # (it never calls proceed(): it is called without a frame for it)
     def option(self):
         """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)

@@ -16,7 +16,7 @@ its path expects. Learned value 0.940894 (best atomic action: -1.090578); the op
 was executed 4 times in the trace.
 """
 
-from autocop_cli.cop import Context, Trait
+from autocop_cli.cop import Context, Trait, without_proceed
 from autocop_cli.execution import run_steps
 
 STATE = (0, 3, True)
@@ -40,6 +40,7 @@ context = Context(
 class BAContext_0_3_true(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
+    @without_proceed  # (it never calls proceed(): it is called without a frame for it)
     def option(self):
         """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)

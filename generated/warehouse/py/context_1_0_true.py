@@ -16,7 +16,7 @@ the one its path expects. Learned value -1.925389 (best atomic action: -2.525412
 the option was executed 4 times in the trace.
 """
 
-from autocop_cli.cop import Context, Trait
+from autocop_cli.cop import Context, Trait, without_proceed
 from autocop_cli.execution import run_steps
 
 STATE = (1, 0, True)
@@ -42,6 +42,7 @@ context = Context(
 class BAContext_1_0_true(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
+    @without_proceed  # (it never calls proceed(): it is called without a frame for it)
     def option(self):
         """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)

@@ -16,7 +16,7 @@ path expects. Learned value 0.873856 (best atomic action: 0.273856); the option 
 executed 16 times in the trace.
 """
 
-from autocop_cli.cop import Context, Trait
+from autocop_cli.cop import Context, Trait, without_proceed
 from autocop_cli.execution import run_steps
 
 STATE = (1, 2, True)
@@ -40,6 +40,7 @@ context = Context(
 class BAContext_1_2_true(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
+    @without_proceed  # (it never calls proceed(): it is called without a frame for it)
     def option(self):
         """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)

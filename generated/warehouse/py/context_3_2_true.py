@@ -16,7 +16,7 @@ path expects. Learned value 0.987386 (best atomic action: -2.447451); the option
 executed 1 time in the trace.
 """
 
-from autocop_cli.cop import Context, Trait
+from autocop_cli.cop import Context, Trait, without_proceed
 from autocop_cli.execution import run_steps
 
 STATE = (3, 2, True)
@@ -40,6 +40,7 @@ context = Context(
 class BAContext_3_2_true(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
+    @without_proceed  # (it never calls proceed(): it is called without a frame for it)
     def option(self):
         """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)

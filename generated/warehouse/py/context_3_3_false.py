@@ -16,7 +16,7 @@ one its path expects. Learned value 1.36 (best atomic action: 0.76); the option 
 executed 304 times in the trace.
 """
 
-from autocop_cli.cop import Context, Trait
+from autocop_cli.cop import Context, Trait, without_proceed
 from autocop_cli.execution import run_steps
 
 STATE = (3, 3, False)
@@ -41,6 +41,7 @@ context = Context(
 class BAContext_3_3_false(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
+    @without_proceed  # (it never calls proceed(): it is called without a frame for it)
     def option(self):
         """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)

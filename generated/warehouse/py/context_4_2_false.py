@@ -16,7 +16,7 @@ expects. Learned value 10.0 (best atomic action: 9.377827); the option was execu
 71 times in the trace.
 """
 
-from autocop_cli.cop import Context, Trait
+from autocop_cli.cop import Context, Trait, without_proceed
 from autocop_cli.execution import run_steps
 
 STATE = (4, 2, False)
@@ -39,6 +39,7 @@ context = Context(
 class BAContext_4_2_false(Trait):
     """The behavioral variation: the learned option, one step after the other."""
 
+    @without_proceed  # (it never calls proceed(): it is called without a frame for it)
     def option(self):
         """Run the steps: None when all ran, else why it stopped (an Interruption)."""
         return run_steps(self, STEPS, interrupt=True)
