@@ -77,6 +77,15 @@ class GymnasiumEnv:
     ``max_ticks``)."""
 
     episodic = True
+    # Slots: a step reads and writes a dozen of them, each a slot access (an instance dict of
+    # thirty names is looked up by hint, about twice the time).
+    __slots__ = (
+        "spec", "actions", "state_names", "_env", "_params", "_max_ticks", "_offset", "_sizes",
+        "_vector", "_observations", "_first_observation", "_radices", "_rules", "_states",
+        "_outcomes", "_time_limit", "_direct_step", "_truncate_at", "_step", "_reset",
+        "_checker_error", "_wrapped_steps", "_episodes", "_terminated", "_ticks", "_events",
+        "_successes", "_reward", "_episode_ticks", "_obs_now",
+    )  # fmt: skip
 
     def __init__(self, env_id: str, params: Mapping[str, Any] | None = None, entry_point: type | None = None) -> None:
         self.spec = f"gymnasium:{env_id}" if entry_point is None else env_id
@@ -154,10 +163,11 @@ class GymnasiumEnv:
     # closures pickle refuses: they are parsed again from the goals.
 
     def __getstate__(self) -> dict[str, Any]:
-        return {name: value for name, value in vars(self).items() if name != "_rules"}
+        return {name: getattr(self, name) for name in self.__slots__ if name != "_rules"}
 
     def __setstate__(self, state: dict[str, Any]) -> None:
-        vars(self).update(state)
+        for name, value in state.items():
+            setattr(self, name, value)
         self._rules = self._goal_rules(self._params["goals"])
 
     def _layout(self, known: catalog.Entry) -> tuple[tuple[str, ...], tuple[int, ...] | None]:
