@@ -963,9 +963,9 @@ def make(slot):
             stack = _calls.stack
         except AttributeError:  # the thread's first dispatched call
             stack = _new_stack()
-        stack.append([chain, 1, p0, ({rest}{"," if rest else ""}), None])  # (1: _FIRST)
+        stack.append([chain, {_FIRST}, p0, ({rest}{"," if rest else ""}), None])
         try:
-            return chain[1]({params})
+            return chain[{_FIRST}]({params})
         finally:
             stack.pop()
     return dispatch
