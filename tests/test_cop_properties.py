@@ -112,11 +112,11 @@ def make_world(level_of: list[str], priorities: list[int] | None):
                 rest = ["end"]  # the last variation: `extra` has no base
             return [name] + rest
 
-        def halt(self, name=ctx.name):
+        def proceeding_halt(self, name=ctx.name):
             return [name] + proceed()
 
-        if i % 2 == 0:  # (a marked variation ends the call: what proceed() would reach is not run)
-            halt = without_proceed(lambda self, name=ctx.name: [name])
+        # (a marked variation ends the call: what proceed() would reach is not run)
+        halt = without_proceed(lambda self, name=ctx.name: [name]) if i % 2 == 0 else proceeding_halt
         target = agent if level_of[i] == "instance" else Agent
         trait = Trait({"drive": drive, "extra": extra, "halt": halt})
         ctx.adapt(target, trait)
