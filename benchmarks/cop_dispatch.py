@@ -25,7 +25,9 @@ the processes: the plain call itself differs by several percent from one process
 
 The activation rounds call an `option()` marked `without_proceed`, as generated adaptations'
 `option()` is (the dispatcher then calls it without a frame for `proceed`); one row gives the
-round with an option not marked. The targets were set on a machine where a plain call took 36 ns; on another machine the ratio
+round with an option not marked.
+
+The targets were set on a machine where a plain call took 36 ns; on another machine the ratio
 to the plain call measured in the same run says the same (1,000 ns there is about 28x a plain
 call), so the script prints both verdicts.
 """
