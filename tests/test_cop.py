@@ -639,7 +639,7 @@ def test_a_variation_marked_without_proceed_runs_without_a_frame_for_it():
     # Marked, it is called without one: the same helper finds none (its promise broken).
     marked, other = Agent(), Context("B")
     other.adapt(marked, Trait({"drive": without_proceed(lambda self, speed, lane=0: _proceeding_helper(self))}))
-    with other, pytest.raises(CopError, match="outside a behavioral variation"):
+    with other, pytest.raises(CopError, match=r"outside a behavioral variation: .*<lambda> is marked without_proceed"):
         marked.drive(1)
     # A marked variation that keeps its promise returns what it returns, through either
     # dispatcher (the method's own parameters, or any), by activate() or `with`, and its

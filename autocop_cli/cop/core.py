@@ -52,6 +52,7 @@ import functools
 import sys
 import threading
 import time
+import weakref
 from collections.abc import Callable
 from contextvars import ContextVar
 from dataclasses import dataclass
@@ -120,6 +121,7 @@ _UNSHARING_KEY = object()  # a key that is not a string: see `_unshare`
 _MANAGED_DICT = 1 << 4  # Py_TPFLAGS_MANAGED_DICT: instances whose dicts may share a key table
 _FIRST = 1  # the index of a chain's first link (chain[0] is the link called without a frame, or None)
 _WITHOUT_PROCEED = "__cop_without_proceed__"  # the attribute `without_proceed` sets on a function
+_marked_codes: weakref.WeakSet = weakref.WeakSet()  # their code, for the error of a promise broken
 
 
 # `_calls.stack`: this thread's stack of [chain, index, object, args, kwargs] frames, one per
@@ -986,7 +988,7 @@ def proceed(*args: Any, **kwargs: Any) -> Any:
     try:
         frame = _calls.stack[-1]
     except (AttributeError, IndexError):  # (a `try` costs nothing until it catches)
-        raise CopError("proceed() called outside a behavioral variation") from None
+        raise CopError(_outside_a_variation(sys._getframe(1))) from None
     # The call's frame moves on to the next link while it runs, and back after: no frame to
     # make and push for each level.
     chain, index, obj, current_args, current_kwargs = frame
@@ -1016,7 +1018,8 @@ def without_proceed(function: FunctionType) -> FunctionType:
     it calls (``@without_proceed`` over a trait's method, or around a function given in a dict).
     When it runs first in a call the dispatcher calls it without the frame `proceed` would
     need, in about 0.6 of the time (docs/cop.md). A `proceed()` it reaches anyway is not its
-    own: outside any other variation it raises `CopError`, inside one it proceeds in that one.
+    own: outside any other variation it raises `CopError` (which names the marked function),
+    inside one it proceeds in that one.
     A function whose code names `proceed` (or a global, default or closure that is it) is
     refused."""
     if not isinstance(function, FunctionType):
@@ -1028,7 +1031,20 @@ def without_proceed(function: FunctionType) -> FunctionType:
         raise CopError(f"without_proceed: {function.__qualname__} calls proceed(); only a variation "
                        f"that never proceeds can be marked")
     setattr(function, _WITHOUT_PROCEED, True)
+    _marked_codes.add(function.__code__)
     return function
+
+
+def _outside_a_variation(caller: Any) -> str:
+    """What `proceed()` without a frame says: called from a marked variation (or a function it
+    calls) when one of the callers' code is that of a function marked `without_proceed`."""
+    while caller is not None:
+        if caller.f_code in _marked_codes:
+            return (f"proceed() called outside a behavioral variation: {caller.f_code.co_qualname} is marked "
+                    f"without_proceed, and runs without a frame for it (it promises never to proceed, "
+                    f"through the functions it calls too)")
+        caller = caller.f_back
+    return "proceed() called outside a behavioral variation"
 
 
 def _cell_value(cell: Any) -> object:
