@@ -76,6 +76,40 @@ def test_describe_rebuilds_the_same_environment():
     assert rebuilt.describe() == d
 
 
+def _ticks(env, count, start):
+    """``count`` ticks of a fixed policy (action ``(t * 7) % n`` at tick ``t``), each with the
+    reset without a seed that follows it where an episode ends: the environment's random stream
+    is drawn on both."""
+    ticks = []
+    for t in range(start, start + count):
+        tick = env.step((t * 7) % len(env.actions))
+        ticks.append((tick, env.reset() if tick[2] or tick[3] else None))
+    return ticks
+
+
+@pytest.mark.parametrize("spec", ["driving", "warehouse", "gymnasium:Taxi-v4", "gymnasium:FrozenLake-v1"])
+@pytest.mark.parametrize("how", ["deepcopy", "pickle"])
+def test_a_copy_continues_where_the_simulator_stands_and_apart_from_it(spec, how):
+    """copy.deepcopy or a pickle round trip mid-run gives a simulator that goes on with the same
+    random numbers, ticks and metrics as one never copied, and the original goes on as well:
+    the two share no state (a lookahead or a worker process can use its own copy)."""
+    import copy
+    import pickle
+
+    never_copied = sims.make(spec)
+    never_copied.reset(seed=3)
+    expected = _ticks(never_copied, 300, 0)
+    original = sims.make(spec)
+    original.reset(seed=3)
+    assert _ticks(original, 150, 0) == expected[:150]
+    copied = copy.deepcopy(original) if how == "deepcopy" else pickle.loads(pickle.dumps(original))
+    assert _ticks(copied, 150, 150) == expected[150:]  # the copy first: a shared stream would shift the original's
+    assert _ticks(original, 150, 150) == expected[150:]
+    assert copied.metrics == original.metrics == never_copied.metrics
+    # (an episodic one's resets, and the draws they make, are compared too)
+    assert any(reset is not None for _, reset in expected[150:]) == original.episodic
+
+
 def test_gymnasium_environment_with_discrete_spaces():
     env = sims.make("gymnasium:FrozenLake-v1", is_slippery=False)
     assert env.actions == ["left", "down", "right", "up"] and env.episodic

@@ -392,6 +392,20 @@ def _resumed_random(rng: Numbers, chunk: int, left: list[float] | None) -> typin
     return _resumed_stream(rng, chunk, left).random
 
 
+class ReducedValue:
+    """A stand-in, in a simulator's pickled state, for a value pickle refuses: it pickles as
+    ``reduced`` (a reducer's ``(callable, args)``, e.g. ``reduce_random``'s), so unpickling it,
+    or ``copy.deepcopy``, gives back the value itself."""
+
+    __slots__ = ("reduced",)
+
+    def __init__(self, reduced: tuple) -> None:
+        self.reduced = reduced
+
+    def __reduce__(self) -> tuple:
+        return self.reduced
+
+
 def reduce_random(random: typing.Callable[[], float]) -> tuple:
     """For a pickler's ``dispatch_table`` (method wrappers): a ``RandomStream``'s ``random``
     held on its own, as a simulator holds it, pickled where it stands."""

@@ -68,11 +68,13 @@ from autocop_cli.sims.base import (
     param as _param,
     NO_INFO,
     RandomStream,
+    ReducedValue,
     ScheduledChanges,
     State,
     action_index,
     load_params,
     params_document,
+    reduce_random,
 )
 
 SPEEDS = tuple(range(0, 90, 10))
@@ -222,6 +224,11 @@ class DrivingEnv:
             False,
             NO_INFO,
         )
+
+    def __getstate__(self) -> dict[str, Any]:
+        """Pickled (and copied by ``copy.deepcopy``) where its random stream stands: pickle
+        refuses the stream's ``random`` (a generator's method), so it travels as its parts."""
+        return {**self.__dict__, "_random": ReducedValue(reduce_random(self._random))}
 
     @property
     def deterministic(self) -> bool:

@@ -159,11 +159,15 @@ class GymnasiumEnv:
             for event, text in goals.items()
         ]
 
-    # Pickled (the online loop's checkpoints, for ``online --resume``) without the rules, which are
-    # closures pickle refuses: they are parsed again from the goals.
+    # Pickled (the online loop's checkpoints, for ``online --resume``; ``copy.deepcopy``) without
+    # the rules, which are closures pickle refuses: they are parsed again from the goals. The
+    # outcomes of the transitions seen, a cache whose infos are read-only mappings pickle refuses
+    # too, go empty: they are worked out again as the transitions recur.
 
     def __getstate__(self) -> dict[str, Any]:
-        return {name: getattr(self, name) for name in self.__slots__ if name != "_rules"}
+        state = {name: getattr(self, name) for name in self.__slots__ if name != "_rules"}
+        state["_outcomes"] = {}
+        return state
 
     def __setstate__(self, state: dict[str, Any]) -> None:
         for name, value in state.items():
