@@ -1420,8 +1420,8 @@ class _Loop:
             }
             buffer = io.BytesIO()
             pickler = pickle.Pickler(buffer, protocol=pickle.HIGHEST_PROTOCOL)
-            # a simulator keeps its RandomStream's random() alone: pickled where it stands; and
-            # Gymnasium's adapter, its ticks' read-only infos
+            # a user's simulator may keep a RandomStream's random() alone (pickled where it
+            # stands) or ticks' read-only infos, as the bundled ones do (they pickle theirs)
             pickler.dispatch_table = {**copyreg.dispatch_table, type(self.stream.random): reduce_random,
                                       types.MappingProxyType: reduce_info}
             pickler.dump(state)
