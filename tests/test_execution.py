@@ -16,7 +16,7 @@ import pytest
 from autocop_cli.agent import QTable
 from autocop_cli.codegen import generate
 from autocop_cli.errors import InputError
-from autocop_cli.execution import NOT_WORTH_IT, STATE_CHANGED, Interruption, run_steps, stop_reason
+from autocop_cli.execution import NOT_WORTH_IT, STATE_CHANGED, run_steps, stop_reason
 from autocop_cli.learning import Adaptation, LearnParams, learn, path_finder, read_adaptations, write_adaptations
 from autocop_cli.mining import MineParams, Option, OptionSet, StateOptions
 from autocop_cli.runtime import AdaptationRuntime, control, make_agent
@@ -56,7 +56,7 @@ class Scripted:
 
 def reference(case):
     """The rule read literally from the module docstring: (calls, stop or None)."""
-    steps, start, script = case["steps"], tuple(case["start"]), [tuple(s) for s in case["script"]]
+    steps, script = case["steps"], [tuple(s) for s in case["script"]]
     worth = iter(case["worth"]) if case["worth"] is not None else None
     calls, state = [steps[0][1]], script[0]
     for k in range(1, len(steps)):

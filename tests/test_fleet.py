@@ -124,9 +124,9 @@ def test_folders_and_patterns_expand_to_their_trace_files_sorted_each_once(tmp_p
 def test_a_missing_folder_is_named_as_missing_not_as_a_trace_format(tmp_path):
     """`mine fleet/` with no folder fleet said `fleet: unknown trace format '': expected a
     .jsonl or .csv file name`; a missing trace file keeps the reader's `no such file`."""
-    for given in (f"{tmp_path}/fleet/", f"{tmp_path}/fleet", f"{tmp_path}/run1"):
-        with pytest.raises(AutocopError, match=f"^{given}: no such file or folder$"):
-            expand_traces([given])
+    for missing in (f"{tmp_path}/fleet/", f"{tmp_path}/fleet", f"{tmp_path}/run1"):
+        with pytest.raises(AutocopError, match=f"^{missing}: no such file or folder$"):
+            expand_traces([missing])
     assert expand_traces([tmp_path / "r1.jsonl"]) == [tmp_path / "r1.jsonl"]  # the reader says it
     assert expand_traces([tmp_path / "cars.log"], mapped=True) == [tmp_path / "cars.log"]
 

@@ -625,7 +625,7 @@ def test_a_bad_value_after_the_first_step_names_the_tick_and_the_class(tmp_path,
     status, err = on_slips(tmp_path, monkeypatch, capsys, cls, "record", "--episodes", "5", "-o", f"t.{suffix}")
     assert status == 1
     assert err.startswith(f"error: simulator 'slips:{cls}', tick {'' if tick is None else tick}")
-    assert f" (action '" in err and err.endswith(f"): {problem}\n") and err.count("\n") == 1
+    assert " (action '" in err and err.endswith(f"): {problem}\n") and err.count("\n") == 1
     assert sorted(p.name for p in tmp_path.iterdir() if p.name != "__pycache__") == ["slips.py"]
 
 
