@@ -766,7 +766,8 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
     piped = task.trace == STDIN
     digest = hashlib.sha256() if piped else None  # of the bytes as read: a pipe is read once
     path, trace = (STDIN_NAME, STDIN_NAME) if piped else (task.path, task.trace)
-    header, batches = read_trace(task.path, batch_size=task.batch_size, mapping=task.mapping,
+    mapping = None if task.mapping is None else load_mapping(task.mapping)
+    header, batches = read_trace(task.path, batch_size=task.batch_size, mapping=mapping,
                                  on_warning=keep_warning, span=span, digest=digest)
     if header is not None and header.sim is not None:
         from autocop_cli.sims import check_name
@@ -777,8 +778,7 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
     params = task.params
     if task.gamma_from_trace and "gamma" in recorded:
         params = replace(params, gamma=recorded["gamma"])
-    interleaved = task.mapping is not None and load_mapping(task.mapping).interleaved
-    miner = IncrementalMiner(goal, params, interleaved=interleaved)
+    miner = IncrementalMiner(goal, params, interleaved=mapping is not None and mapping.interleaved)
     unchecked = list(task.goal_states)  # the goal states given: checked against the first row's state
     for batch in batches:
         if unchecked and batch:

@@ -10,7 +10,7 @@ import warnings
 import pytest
 
 from autocop_cli.errors import AutocopError, InputError
-from autocop_cli.traces import TraceHeader, TraceRow, TraceWriter, read_trace
+from autocop_cli.traces import TraceHeader, TraceRow, TraceWriter, load_mapping, read_trace
 
 HEADER = TraceHeader(
     "driving", {"speed_limit": 60}, ["straight", "slow_down", "speed_up", "steer_left", "steer_right"],
@@ -186,6 +186,9 @@ def test_mapping_errors_name_the_mapping_and_the_field(tmp_path):
     missing = write_text(tmp_path, "m.yaml", "{state: [0], action: nope, next_state: [4]}\n")
     with pytest.raises(InputError, match=r"m\.yaml: field 'action': expected a column of"):
         read_trace(log, mapping=missing)
+    # loaded once and handed on (as `mine` does), the mapping still names its file in the error
+    with pytest.raises(InputError, match=r"m\.yaml: field 'action': expected a column of"):
+        read_trace(log, mapping=load_mapping(missing))
 
 
 # A JSON-lines log of a system's own (structured logging): named keys, JSON's types, keys in any

@@ -65,6 +65,8 @@ class TraceMapping:
     # True when the rows of several episodes come interleaved (the agents of a fleet logging to one
     # file): an episode's rows are the rows of its episode column, wherever they are.
     interleaved: bool = False
+    # The mapping file it was read from, named in the errors about its columns (None: made in code).
+    path: str | None = None
 
 
 def load_mapping(path: str | os.PathLike[str]) -> TraceMapping:
@@ -154,6 +156,7 @@ def mapping_from_document(document: Any, path: str) -> TraceMapping:
         delimiter=delimiter,
         next_state_follows=next_state_follows,
         interleaved=interleaved,
+        path=path,
         **singles,
     )
 

@@ -173,10 +173,9 @@ def read_trace(
                            "hash a file on its own")
     if isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1:
         raise AutocopError(f"batch size {batch_size!r}: expected a positive integer")
-    mapping_name = None
     if mapping is not None and not isinstance(mapping, TraceMapping):
-        mapping_name = str(mapping)
         mapping = load_mapping(mapping)
+    mapping_name = None if mapping is None else mapping.path
     if piped:
         handle = _standard_input(digest)
         fmt = "delimited" if mapping is not None else None  # JSONL or CSV: told by its first line
