@@ -352,13 +352,13 @@ def train_atomic(
     For a continuing task (``env.episodic`` false) only ``steps`` makes sense.
     """
     if (steps is None) == (episodes is None):
-        raise AutocopError("give one budget: a number of ticks (--ticks N) or of episodes (--episodes N)")
+        raise AutocopError("give one budget: a number of ticks (steps=N) or of episodes (episodes=N)")
     for name, value in (("steps", steps), ("episodes", episodes), ("max_ticks", max_ticks)):
         if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
             raise AutocopError(f"{name}: expected an integer >= 1, got {value!r}")
     if not env.episodic and (episodes is not None or max_ticks is not None):
         raise AutocopError(
-            f"{env.spec} is a continuing task (it has no episodes): give a number of ticks (--ticks N), without --max-ticks"
+            f"{env.spec} is a continuing task (it has no episodes): give a number of ticks (steps=N), without max_ticks=N"
         )
     agent = agent or AtomicAgent(env.actions, params, agent_stream(seed))
     # The agent's rules (act, greedy, update) inlined: this loop runs hundreds of thousands of

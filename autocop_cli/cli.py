@@ -25,7 +25,7 @@ import typer
 
 from autocop_cli import interrupts
 from autocop_cli.errors import DISK_REFUSED, AutocopError
-from autocop_cli.terminal import Terminal
+from autocop_cli.terminal import Terminal, in_options
 
 app = typer.Typer(
     name="autocop",
@@ -178,7 +178,7 @@ def _caused_by_interrupt(exc: BaseException | None) -> bool:
 
 def _error_line(exc: Exception) -> str:
     if isinstance(exc, AutocopError):  # autocop's own words, whose values are cut already
-        return _one_line(str(exc), limit=1000, keep_end=True)
+        return in_options(_one_line(str(exc), limit=1000, keep_end=True))
     if isinstance(exc, OSError) and exc.filename is not None:
         return f"{exc.filename}: {exc.strerror or type(exc).__name__}"
     if isinstance(exc, OSError) and exc.errno in DISK_REFUSED:  # a write no output helper saw
@@ -845,8 +845,8 @@ def evaluate_command(
     terminal = _terminal(quiet, json_out)
     if decision_costs is not None or sweep_spec is not None:
         if max_ticks is not None:
-            raise AutocopError("with a sweep, each value's episodes are truncated as it learned them: sweep "
-                               "max_ticks=N,... to change the cap, and leave out --max-ticks")
+            raise AutocopError("with a sweep, each value's episodes are truncated as it learned them: sweep the cap "
+                               "(like --sweep max_ticks=100,200) to change it, and leave out --max-ticks")
         if decision_costs is not None and sweep_spec is not None:
             raise AutocopError("give --decision-costs or --sweep (one parameter per sweep), not both")
         if decision_costs is not None:

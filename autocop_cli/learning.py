@@ -151,7 +151,7 @@ class LearnParams:
         """Every value in its range (a value not given counts as its default)."""
         self = self.completed()
         if self.decisions is not None and self.episodes is not None:
-            raise AutocopError("give a budget of decisions (--decisions) or of episodes (--episodes), not both")
+            raise AutocopError("give a budget of decisions (decisions=N) or of episodes (episodes=N), not both")
         for name in ("decisions", "episodes", "max_ticks"):
             value = getattr(self, name)
             if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
@@ -584,7 +584,7 @@ def _learn(
     zeros = [0.0] * n_atomic
     samples = {state: [0] * (n_atomic + len(opts)) for state, opts in mined.items()}
     finder = path_of or path_finder(env, None if on_warning is None else (
-        lambda message: on_warning(f"{message}: generate them with --no-interrupt; the gate cannot check them")))
+        lambda message: on_warning(f"{message}: generate them with interrupt=False; the gate cannot check them")))
     find_path = finder if params.interrupt else None
     # each option's expected path (None: not known, it runs open-loop), found when first needed:
     # most mined options never run
@@ -957,7 +957,7 @@ def _budget(env: Any, params: LearnParams) -> tuple[float, float]:
     if not env.episodic and (episodes is not None or params.max_ticks is not None):
         raise AutocopError(
             f"{env.spec} is a continuing task (it has no episodes): give a budget of decisions "
-            "(--decisions), without --max-ticks"
+            "(decisions=N), without max_ticks=N"
         )
     return (
         math.inf if decisions is None else decisions,
@@ -1612,7 +1612,7 @@ def learn_file(
     recorded = options.sim or {}
     name = sim or recorded.get("sim")
     if name is None:
-        raise AutocopError(f"{options_path}: the options name no simulator (mined from a foreign log): give --sim SIM")
+        raise AutocopError(f"{options_path}: the options name no simulator (mined from a foreign log): give sim=SIM")
     base = dict(recorded.get("params") or {}) if recorded.get("sim") == name else {}
     if config is not None:
         overridden = read_config(config)  # a bad file is reported here, before anything is built

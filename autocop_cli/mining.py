@@ -466,7 +466,7 @@ def goal_for(
     if states is None:
         raise AutocopError(
             ("" if where is None else f"{where}: ") + "no goal: the trace has no autocop header "
-            "naming one; give --sim SIM or --goal-state V1,V2,..."
+            "naming one; give sim=SIM or goal_states=[STATE, ...]"
         )
     return Goal(frozenset(states), event, goal_at_termination(sim_document)), sim_document
 

@@ -106,7 +106,7 @@ def record(
     if steps is None and episodes is None:
         amount = catalog.budget(env.spec, "record", hyperparams_file)
         if not amount:
-            raise AutocopError(f"give a number of ticks (--ticks N) or of episodes (--episodes N): the catalog has no budget for {env.spec}")
+            raise AutocopError(f"give a number of ticks (steps=N) or of episodes (episodes=N): the catalog has no budget for {env.spec}")
         steps, episodes = amount.get("steps"), amount.get("episodes")
     described = env.describe()
     parameters: dict[str, Any] = {"sim": env.spec}

@@ -17,15 +17,19 @@ from contextlib import contextmanager
 from typing import Any
 
 SHOW_AFTER_SECONDS = 1.0  # a bar appears only once the work has lasted this long
-# A library warning names the parameter a caller can give (``max_ticks=N``); the command says its
-# option instead (``--max-ticks N``).
-OPTION_OF = {"max_ticks": "--max-ticks", "decisions": "--decisions", "steps": "--ticks"}
-_PARAMETER = re.compile(r"\b(" + "|".join(OPTION_OF) + r")=N\b")
+# A library warning or error names the parameter a caller can give (``max_ticks=N``); the command
+# says its option instead (``--max-ticks N``).
+OPTION_OF = {
+    "max_ticks=N": "--max-ticks N", "decisions=N": "--decisions N", "episodes=N": "--episodes N",
+    "steps=N": "--ticks N", "sim=SIM": "--sim SIM", "qtable=FILE": "--qtable FILE",
+    "goal_states=[STATE, ...]": "--goal-state V1,V2,...", "interrupt=False": "--no-interrupt",
+}
+_PARAMETER = re.compile(r"(?<![\w-])(" + "|".join(map(re.escape, OPTION_OF)) + r")(?![\w,])")
 
 
 def in_options(text: str) -> str:
-    """``text`` with each ``parameter=N`` it advises as the command's ``--option N``."""
-    return _PARAMETER.sub(lambda found: f"{OPTION_OF[found[1]]} N", text)
+    """``text`` with each parameter it advises (``max_ticks=N``) as the command's option (``--max-ticks N``)."""
+    return _PARAMETER.sub(lambda found: OPTION_OF[found[1]], text)
 
 
 class Terminal:

@@ -224,7 +224,8 @@ def test_train_atomic_counts_and_caps():
     assert result.episodes == 10 and result.ticks == 30
     result = train_atomic(sims.make("driving"), steps=123, seed=0)
     assert (result.ticks, result.episodes, result.metrics["ticks"]) == (123, 0, 123)
-    with pytest.raises(AutocopError, match="one budget"):
+    # the library names its parameters (the commands print their options: tests/test_cli.py)
+    with pytest.raises(AutocopError, match=r"one budget: a number of ticks \(steps=N\) or of episodes \(episodes=N\)\Z"):
         train_atomic(env)
     with pytest.raises(AutocopError, match="continuing task"):
         train_atomic(sims.make("driving"), episodes=3)

@@ -274,13 +274,17 @@ def test_budget_errors_name_the_flags_and_a_sweep_only_flag_alone_is_an_error(tm
     """The budget errors spoke of "steps" (the old name); evaluate ignored --options and
     --start-from without a sweep."""
     g = _sample_folder(tmp_path)
+    rows = g / "rows.jsonl"  # no header: nothing names the goal
+    rows.write_text('{"t": 0, "episode": 0, "state": [1], "action": "go", "reward": 1.0, "next_state": [2], "done": true}\n')
     for args, line in {
         ("run", "--adaptations", str(g), "--episodes", "2"):
             "error: driving is a continuing task (it has no episodes): give a number of decision points (--decisions N)",
         ("record", "--sim", "driving", "--episodes", "2", "-o", str(tmp_path / "t.jsonl")):
-            "error: driving is a continuing task (it has no episodes): give a number of ticks (--ticks N), without --max-ticks",
+            "error: driving is a continuing task (it has no episodes): give a number of ticks (--ticks N), without --max-ticks N",
         ("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--options", str(g / "options.yaml")):
             "error: --options and --start-from say what a sweep learns from: give them with --sweep or --decision-costs",
+        ("mine", str(rows), "-o", str(tmp_path / "o.yaml")):  # the library's "sim=SIM or goal_states=[STATE, ...]"
+            f"error: {rows}: no goal: the trace has no autocop header naming one; give --sim SIM or --goal-state V1,V2,...",
     }.items():
         result = autocop(*args)
         assert (result.returncode, result.stderr.strip(), result.stdout) == (1, line, ""), args

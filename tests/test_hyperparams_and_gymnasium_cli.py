@@ -247,7 +247,7 @@ def test_a_qtable_without_a_simulator_needs_sim(tmp_path):
     from autocop_cli.agent import QTable
     from autocop_cli.runtime.control import make_system
 
-    with pytest.raises(AutocopError, match="names no simulator: give --sim"):
+    with pytest.raises(AutocopError, match="names no simulator: give sim=SIM"):
         make_system(None, QTable(["a"]))
 
 

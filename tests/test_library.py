@@ -283,3 +283,22 @@ def test_run_and_evaluate_given_an_environment_object_say_what_they_take():
                  lambda: evaluate(sims.make("warehouse"), folder, seeds=2, episodes=1)):
         with pytest.raises(AutocopError, match=r"sim: expected the simulator's name .*got WarehouseEnv.*control\(\)"):
             call()
+
+
+def test_the_library_s_errors_name_its_parameters_as_a_program_passes_them():
+    """A program gets the parameter to pass (``decisions=N``), not the command's option
+    (``--decisions N``, which the commands print: tests/test_cli.py); ``control`` called a bad
+    ``decisions`` "steps"."""
+    from autocop_cli.agent import QTable
+    from autocop_cli.errors import AutocopError
+
+    env, continuing = sims.make("warehouse"), sims.make("driving")
+    policy, continuing_policy = (atomic_policy(e, QTable(e.actions), seed=0) for e in (env, continuing))
+    for call, message in (
+        (lambda: control(env, policy, None), r"give one budget: a number of decision points \(decisions=N\) or of episodes \(episodes=N\)\Z"),
+        (lambda: control(env, policy, None, decisions=0), r"decisions: expected an integer >= 1, got 0\Z"),
+        (lambda: control(continuing, continuing_policy, None, episodes=2), r"give a number of decision points \(decisions=N\)\Z"),
+        (lambda: LearnParams(decisions=5, episodes=5).check(), r"of decisions \(decisions=N\) or of episodes \(episodes=N\), not both\Z"),
+    ):
+        with pytest.raises(AutocopError, match=message):
+            call()

@@ -337,7 +337,7 @@ def make_system(
     recorded = table.sim or {}
     name = sim or recorded.get("sim")
     if name is None:
-        raise AutocopError("the Q-table names no simulator: give --sim SIM")
+        raise AutocopError("the Q-table names no simulator: give sim=SIM")
     if recorded.get("sim") not in (None, name):
         raise AutocopError(f"the Q-table was learned on the simulator '{recorded['sim']}', not '{name}'")
     parameters = table.provenance.get("parameters")
@@ -512,15 +512,15 @@ def _control(
     on_warning: Callable[[str], None] | None,
 ) -> RunResult:
     if (decisions is None) == (episodes is None):
-        raise AutocopError("give one budget: a number of decision points (--decisions N) or of episodes (--episodes N)")
-    for name, value, least in (("steps", decisions, 1), ("episodes", episodes, 1), ("check_every", check_every, 0),
+        raise AutocopError("give one budget: a number of decision points (decisions=N) or of episodes (episodes=N)")
+    for name, value, least in (("decisions", decisions, 1), ("episodes", episodes, 1), ("check_every", check_every, 0),
                                ("max_ticks", max_ticks, 1)):
         if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < least):
             raise AutocopError(f"{name}: expected an integer >= {least}, got {value!r}")
     if episodes is not None and not env.episodic:
-        raise AutocopError(f"{env.spec} is a continuing task (it has no episodes): give a number of decision points (--decisions N)")
+        raise AutocopError(f"{env.spec} is a continuing task (it has no episodes): give a number of decision points (decisions=N)")
     if max_ticks is not None and not env.episodic:
-        raise AutocopError(f"{env.spec} is a continuing task (it has no episodes to truncate): leave out --max-ticks")
+        raise AutocopError(f"{env.spec} is a continuing task (it has no episodes to truncate): leave out max_ticks=N")
     if agent is None:
         if runtime is not None:
             agent = runtime.agent
@@ -699,7 +699,7 @@ def run(
     (None: paced, the default). ``on_problem`` is told of
     adaptations that do not load or are withdrawn, and of an episode that may never end."""
     if adaptations_dir is None and qtable is None:
-        raise AutocopError("give a folder of adaptations, a Q-table (--qtable), or both")
+        raise AutocopError("give a folder of adaptations, a Q-table (qtable=FILE), or both")
     check_named(sim)
     check_seed(seed)
     folder = None if adaptations_dir is None else module_folder(adaptations_dir)
