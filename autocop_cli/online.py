@@ -1216,7 +1216,8 @@ def _read_checkpoint(out: Path, sim: str | None) -> dict[str, Any]:
     if entry is None:
         raise AutocopError(
             f"{out}: the run finished: nothing to resume" if document.get("final") else
-            f"{out}: the run was killed before its first checkpoint: nothing to resume; run it again"
+            f"{out}: the run saved no checkpoint (it was killed before its first, or its state could not be "
+            "saved): nothing to resume; run it again"
         )
     _check_run_sim(out, document["provenance"].get("parameters"), sim)
     _check_class_unchanged(document["provenance"])
@@ -1926,7 +1927,13 @@ class _Loop:
             (self.out / RESUME_FILE).unlink(missing_ok=True)  # is not the same bytes twice)
             generation.digests.pop(RESUME_FILE, None)
         elif not (final and self.cut_short):  # a batch cut short resumes from the last checkpoint
-            state = self._state(writer)
+            try:
+                state = self._state(writer)
+            except AutocopError:  # (an environment that does not pickle) the files written so far
+                (self.out / RESUME_FILE).unlink(missing_ok=True)  # are a generation all the same,
+                generation.digests.pop(RESUME_FILE, None)  # one there is no resuming from
+                generation.commit(writer, self.batches, final=False)
+                raise
             with atomic_open(self.out / RESUME_FILE, "wb") as handle:
                 handle.write(state)
             generation.digests[RESUME_FILE] = hashlib.sha256(state).hexdigest()

@@ -110,6 +110,60 @@ def test_writer_refuses_values_a_trace_cannot_hold(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.parametrize("suffix", [".jsonl", ".csv"])
+@pytest.mark.parametrize("state, next_state, action, expected", [
+    ((2**70,), (1,), "a", r"trace state \[1180591620717411303424\]: expected integers within 64 bits"),
+    ((), (1,), "a", r"trace state \(\): expected a non-empty tuple"),
+    (("x\ud800",), ("y",), "a", r"trace state .*: expected text UTF-8 can hold, got a lone surrogate"),
+    (("x",), ("y",), "go\udc00", r"trace action .*: expected text UTF-8 can hold"),
+    (("x" * 1_100_000,), ("y",), "a", r"expected (lines of at most 1,048,576 bytes|a state of at most 131,072 characters)"),
+])
+def test_the_writer_refuses_what_a_reader_would_refuse(tmp_path, suffix, state, next_state, action, expected):
+    """record and online wrote these (a state integer beyond 64 bits, an empty state, text with
+    a lone surrogate, a line beyond the reader's 1 MiB) and mine refused the file, or the write
+    failed with UnicodeEncodeError (an internal error); an empty state shifted a CSV row."""
+    with pytest.raises(AutocopError, match=expected):
+        with TraceWriter(tmp_path / f"t{suffix}", None) as out:
+            out.write_fields(0, 0, state, action, 0.0, next_state, False)
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("suffix", [".jsonl", ".csv"])
+def test_the_writer_refuses_a_tick_that_does_not_increase(tmp_path, suffix):
+    """A reader refuses it (ticks increase through a file); the writer wrote it."""
+    with pytest.raises(AutocopError, match=r"trace row t=3: expected a tick index greater than the previous row's \(5\)"):
+        with TraceWriter(tmp_path / f"a{suffix}", None) as out:
+            out.write_fields(5, 0, (1,), "a", 0.0, (2,), False)
+            out.write_fields(3, 0, (2,), "a", 0.0, (3,), False)
+    rows = [TraceRow(t, 0, (t,), "a", 0.0, (t + 1,), False) for t in (0, 1, 1)]
+    with pytest.raises(AutocopError, match=r"trace row t=1: expected a tick index greater than the previous row's \(1\)"):
+        with TraceWriter(tmp_path / f"b{suffix}", None) as out:
+            out.write_rows(rows)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_csv_states_holding_text_read_back_as_written(tmp_path):
+    """autocop's CSV wrote a state's text as a bare cell, which a reader types by what it holds:
+    "12" came back an integer, "true" a boolean, " e " as "e", and "" or a line break were
+    refused. States that hold text are written as JSON lists; those of integers and booleans in
+    numbered columns, as before."""
+    texts = ["a", "12", "true", " e ", "", "two\nlines", 'say "hi"', "café"]
+    rows = [TraceRow(t, 0, (text, t), "go", -1.0, (texts[(t + 1) % len(texts)], t + 1), False)
+            for t, text in enumerate(texts)]
+    for suffix in (".csv", ".jsonl"):
+        with TraceWriter(tmp_path / f"t{suffix}", None) as out:
+            out.write_rows(rows)
+        _, read = all_rows(tmp_path / f"t{suffix}")
+        assert read == rows, suffix
+    assert (tmp_path / "t.csv").read_text().splitlines()[0] == "t,episode,state,action,reward,next_state,done,source,event,ticks"
+    with TraceWriter(tmp_path / "n.csv", None) as out:
+        out.write_fields(0, 0, (1, True), "go", -1.0, (2, False), False)
+    assert (tmp_path / "n.csv").read_text().splitlines() == [
+        "t,episode,state.0,state.1,action,reward,next_state.0,next_state.1,done,source,event,ticks",
+        "0,0,1,true,go,-1.0,2,false,false,atomic,,1",
+    ]
+
+
 def test_batches_respect_batch_size_and_keep_order(tmp_path):
     path = tmp_path / "trace.jsonl"
     with TraceWriter(path, None) as out:

@@ -1088,6 +1088,13 @@ def test_online_on_a_class_pickle_refuses_says_why_it_cannot_checkpoint(tmp_path
                                    "'_thread.lock' object): the environment must pickle (a class of your own: no open "
                                    "file, lock or lambda among its attributes)\n")
     assert not (tmp_path / "online" / "resume.pickle").exists()  # the first checkpoint: nothing to resume
+    # what that checkpoint wrote is a generation all the same (its manifest lists py/'s index):
+    # run takes the folder, and --resume says there is no checkpoint
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "HoldsALock", "run", "--adaptations", "online", "--episodes",
+                           "2", "--quiet")
+    assert status == 0, err
+    status, err = on_slips(tmp_path, monkeypatch, capsys, "HoldsALock", "online", "--resume", "-o", "online", "--quiet")
+    assert status == 1 and err.startswith("error: online: the run saved no checkpoint"), err
 
 
 def test_an_exception_of_the_users_own_code_says_where_it_was_raised(tmp_path, monkeypatch, capsys):

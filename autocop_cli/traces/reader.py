@@ -53,15 +53,15 @@ from autocop_cli.errors import AutocopError, InputError, ignore, warn
 from autocop_cli.fileio import STDIN, STDIN_NAME, UnquotedText, reading
 from autocop_cli.states import first_mismatch, kind_expected, kind_got, kinds_of, state_text
 from autocop_cli.traces.mapping import TraceMapping, json_keys, load_mapping, native_mapping, resolve
-from autocop_cli.traces.schema import DEFAULT_SOURCE, OPTIONAL_FIELDS, ROW_FIELDS, State, TraceHeader, TraceRow
+from autocop_cli.traces.schema import (
+    DEFAULT_SOURCE, LINE_LIMIT, MAX_INT, OPTIONAL_FIELDS, ROW_FIELDS, State, TraceHeader, TraceRow,
+)
 from autocop_cli.traces.writer import COMPRESSED, read_format
 
 Batches = Iterator[list[TraceRow]]
 
 BLOCK_BYTES = 32 << 10  # bytes read at once: a block's rows are still in the CPU cache when mined
-LINE_LIMIT = 1 << 20  # the longest line accepted, in bytes
 MEMO_BYTES = 16 << 20  # CSV: the memo of converted row tails is emptied past this many bytes
-MAX_INT = 2**63 - 1  # integers in a trace (ticks, episodes, state values) fit in 64 bits
 _EPISODE_CELLS = 1 << 16  # a log's memo of episode cells is emptied past this many
 _EPISODE_CELL_CHARS = 256  # and holds none longer (at most 16 MB)
 OPEN_EPISODES = 1 << 16  # an interleaved log's unfinished episodes kept apart (the least recently seen dropped)

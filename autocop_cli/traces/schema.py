@@ -18,6 +18,9 @@ TRACE_SCHEMA = "autocop/trace@1"
 ROW_FIELDS = ("t", "episode", "state", "action", "reward", "next_state", "done")
 OPTIONAL_FIELDS = ("source", "event", "ticks")
 DEFAULT_SOURCE = "atomic"
+# What a reader accepts, and so what the writer writes no more than:
+LINE_LIMIT = 1 << 20  # the longest line, in bytes
+MAX_INT = 2**63 - 1  # integers (ticks, episodes, state values) fit in 64 bits
 
 
 class TraceRow(NamedTuple):

@@ -1,7 +1,9 @@
 """Writing a trace, fast: the recorder logs hundreds of thousands of rows a second.
 
 The format follows the file suffix: ``.jsonl`` (one JSON object a line, the header first) or
-``.csv`` (a ``# {header JSON}`` line, a header row, states as ``state.0, state.1, ...`` columns).
+``.csv`` (a ``# {header JSON}`` line, a header row, states as ``state.0, state.1, ...`` columns,
+or as JSON lists in ``state`` and ``next_state`` when they hold text). What a reader would refuse
+is refused at the row that holds it (``_check_state``, the line length, ticks that do not increase).
 The file is written atomically: it appears under its name only when the ``with`` block ends
 without an error. ``in_place=True`` (the online loop) writes it in its final place instead and
 makes every ``write_rows`` reach the file before it returns, so a crash keeps every batch
@@ -19,6 +21,8 @@ import csv
 import json
 import os
 from contextlib import ExitStack
+from itertools import chain
+from operator import attrgetter, lt
 from pathlib import Path
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -26,12 +30,15 @@ from typing import Any
 from autocop_cli.errors import AutocopError, short
 from autocop_cli.fileio import atomic_open, refusals_named
 from autocop_cli.states import state_mismatch, state_text
-from autocop_cli.traces.schema import DEFAULT_SOURCE, State, TraceHeader, TraceRow
+from autocop_cli.traces.schema import DEFAULT_SOURCE, LINE_LIMIT, MAX_INT, State, TraceHeader, TraceRow
 
 _CHUNK_ROWS = 4096
 _ROW_ITEMS = len(TraceRow._fields)
 _TRANSITION = slice(TraceRow._fields.index("state"), _ROW_ITEMS)  # a row's fields from state to ticks
 _CACHE_LIMIT = 100_000
+_ROW_HEAD = len('{"t":,"episode":') + 2 * len(str(MAX_INT))  # the most a JSONL row holds before its tail
+_SHORT_TAIL = (LINE_LIMIT - _ROW_HEAD) // 4  # characters of a tail that fits a line whatever they are (UTF-8: 1-4 bytes)
+_T = attrgetter("t")
 
 
 COMPRESSED = ".gz"  # a trace read gzip-compressed: NAME.jsonl.gz, NAME.csv.gz (written plain)
@@ -69,12 +76,29 @@ def _format_of(path: str | os.PathLike[str], suffix: str, compressed: str = "") 
 
 
 def _check_state(state: State) -> None:
-    if not isinstance(state, tuple) or not all(
+    """A state a reader accepts: a non-empty tuple of integers within 64 bits, booleans and
+    strings UTF-8 can hold (checked once per distinct state)."""
+    if not isinstance(state, tuple) or not state or not all(
         isinstance(v, (int, str)) and type(v).__module__ == "builtins" for v in state
     ):
         raise AutocopError(
-            f"trace state {state!r}: expected a tuple of Python ints, booleans or strings"
+            f"trace state {short(state)}: expected a non-empty tuple of Python ints, booleans or strings"
         )
+    if not all(-MAX_INT - 1 <= v <= MAX_INT for v in state if type(v) is int):
+        raise AutocopError(f"trace state {state_text(state)}: expected integers within 64 bits (-2**63 to 2**63-1)")
+    for v in state:
+        if type(v) is str:
+            _check_text(v, f"trace state {state_text(state)}")
+
+
+def _check_text(text: str, what: str) -> None:
+    """Refuse a string that UTF-8 cannot hold (a lone surrogate, as from a bad decoding): the
+    file could not be written, and a reader refuses its escape."""
+    if not text.isascii():
+        try:
+            text.encode("utf-8")
+        except UnicodeEncodeError:
+            raise AutocopError(f"{what}: expected text UTF-8 can hold, got a lone surrogate") from None
 
 
 def _state_json(state: State) -> str:
@@ -94,6 +118,14 @@ def _check_event(event: object) -> None:
     anything else, so the writer does not write it."""
     if event is not None and not (isinstance(event, str) and event):
         raise AutocopError(f"trace goal event {short(event)}: expected an event name (a non-empty string) or none")
+    if event is not None:
+        _check_text(event, f"trace goal event {short(event)}")
+
+
+def _check_action(action: object) -> None:
+    if not isinstance(action, str) or not action:
+        raise AutocopError(f"trace action {action!r}: expected a non-empty action name")
+    _check_text(action, f"trace action {short(action)}")
 
 
 class TraceWriter:
@@ -116,8 +148,9 @@ class TraceWriter:
         self._state_texts: dict[State, str] = {}  # JSONL: state tuple -> its JSON (a tail's parts)
         self._cells: dict[State, tuple[str, ...]] = {}  # CSV: state tuple -> cells
         self._csv: Any = None
-        self._width: int | None = None
+        self._json_states: bool | None = None  # CSV: a state is one JSON-list cell (None: no header row yet)
         self._first_state: State | None = None  # the shape every state must have (``_check_shape``)
+        self._last_t = -1  # the tick of the last row written (-1: none yet, or rows before a resume)
 
     def __enter__(self) -> TraceWriter:
         with ExitStack() as stack:  # (a failed header write closes what was opened: no temporary left)
@@ -142,8 +175,8 @@ class TraceWriter:
         assert self._stack is not None
         try:
             if exc_type is None:
-                if self.format == "csv" and self._width is None:
-                    self._write_csv_header(len(self.header.goal_states[0]) if self.header and self.header.goal_states else 0)
+                if self.format == "csv" and self._json_states is None:
+                    self._write_csv_header(self.header.goal_states[0] if self.header and self.header.goal_states else None)
                 self._flush()
         except BaseException as error:
             self._stack.__exit__(type(error), error, error.__traceback__)
@@ -169,6 +202,9 @@ class TraceWriter:
         event: str | None = None,
         ticks: int = 1,
     ) -> None:
+        if not t > self._last_t:  # (a reader refuses a tick that does not increase)
+            raise AutocopError(f"trace row t={short(t)}: expected a tick index greater than the previous row's ({self._last_t})")
+        self._last_t = t
         if self._csv is not None:
             self._write_csv(t, episode, state, action, reward, next_state, done, source, event, ticks)
             return
@@ -188,7 +224,14 @@ class TraceWriter:
         """Write rows: ``TraceRow``s, or named tuples whose first ten fields are its (the online
         loop's). The fields after ``t`` and ``episode`` (``state`` to ``ticks``) are the
         transition, the key of the text cache, taken in one slice; the rows' text goes to the
-        file in one piece."""
+        file in one piece. Their ticks must increase, from the last row written (checked in C)."""
+        if not rows:
+            return
+        if not all(map(lt, chain((self._last_t,), map(_T, rows)), map(_T, rows))):
+            i = next(i for i, row in enumerate(rows) if not row.t > (rows[i - 1].t if i else self._last_t))
+            raise AutocopError(f"trace row t={short(rows[i].t)}: expected a tick index greater than the previous "
+                               f"row's ({rows[i - 1].t if i else self._last_t})")
+        self._last_t = rows[-1].t
         if self._csv is not None:
             for row in rows:
                 try:
@@ -277,6 +320,8 @@ class TraceWriter:
                 if episode != episode_now:
                     episode_now, episode_text = episode, f',"episode":{episode}'
                 append(f'{{"t":{t}{episode_text}{tail}')
+            if ticks:
+                self._last_t = ticks[-1][0]
             flush()
 
         return on_ticks
@@ -306,9 +351,10 @@ class TraceWriter:
         distinct transition (the cache is cleared past ``_CACHE_LIMIT``, for rewards that never
         repeat)."""
         state, action, reward, next_state, done, source, event, ticks = key
-        if not isinstance(action, str) or not action:
-            raise AutocopError(f"trace action {action!r}: expected a non-empty action name")
+        _check_action(action)
         _check_event(event)
+        if source != DEFAULT_SOURCE:
+            _check_text(source, f"trace source {short(source)}")
         tail = (
             f',"state":{self._state_text(state)},"action":{json.dumps(action, ensure_ascii=False)},'
             f'"reward":{_encode_reward(reward)},"next_state":{self._state_text(next_state)},'
@@ -320,6 +366,9 @@ class TraceWriter:
             tail += f',"event":{json.dumps(event, ensure_ascii=False)}'
         if ticks != 1:
             tail += f',"ticks":{int(ticks)}'
+        if len(tail) > _SHORT_TAIL and len(tail.encode()) > LINE_LIMIT - _ROW_HEAD - 2:  # (2: its "}\n")
+            raise AutocopError(f"trace row of {len(tail.encode()):,} bytes after its t and episode: expected lines of at "
+                               f"most {LINE_LIMIT:,} bytes, the longest a reader accepts (a state, action or source that long)")
         if len(self._tails) >= _CACHE_LIMIT:
             self._tails.clear()
             self._state_texts.clear()
@@ -354,20 +403,30 @@ class TraceWriter:
             raise
         if cells is None:
             _check_state(state)
-            if self._width is None:
-                self._write_csv_header(len(state))
+            if self._json_states is None:
+                self._write_csv_header(state)
             self._check_shape(state)
-            cells = tuple(("true" if v else "false") if isinstance(v, bool) else str(v) for v in state)
+            if self._json_states:
+                cells = (_state_json(state),)
+                if len(cells[0]) > csv.field_size_limit():
+                    raise AutocopError(f"trace state {state_text(state)}: expected a state of at most "
+                                       f"{csv.field_size_limit():,} characters as JSON, the longest CSV field a reader accepts")
+            else:
+                cells = tuple(("true" if v else "false") if isinstance(v, bool) else str(v) for v in state)
             self._cells[state] = cells
         return cells
 
-    def _write_csv_header(self, width: int) -> None:
-        self._width = width
-        if width:
-            state = [f"state.{i}" for i in range(width)]
-            next_state = [f"next_state.{i}" for i in range(width)]
-        else:  # no row and no goal state to size the columns: JSON-list columns
+    def _write_csv_header(self, first: State | None) -> None:
+        """The header row, with state columns for states like ``first``: numbered (``state.0``,
+        ...) for integers and booleans; one JSON-list column when it holds a string (a CSV cell
+        is typed by what it holds: ``12`` would read back as an integer, `` e `` as ``e``), and
+        when there is no state to size the columns. The states after it keep its kinds."""
+        self._json_states = first is None or any(isinstance(v, str) for v in first)
+        if self._json_states:
             state, next_state = ["state"], ["next_state"]
+        else:
+            state = [f"state.{i}" for i in range(len(first))]
+            next_state = [f"next_state.{i}" for i in range(len(first))]
         self._csv.writerow(
             ["t", "episode", *state, "action", "reward", *next_state, "done", "source", "event", "ticks"]
         )
@@ -376,8 +435,7 @@ class TraceWriter:
         self, t: int, episode: int, state: State, action: str, reward: float,
         next_state: State, done: bool, source: str, event: str | None, ticks: int,
     ) -> None:
-        if not isinstance(action, str) or not action:
-            raise AutocopError(f"trace action {action!r}: expected a non-empty action name")
+        _check_action(action)
         if event is not None:  # (a row's event is most often none: no call)
             _check_event(event)
         self._csv.writerow(
