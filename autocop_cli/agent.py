@@ -473,7 +473,18 @@ def save_qtable(
     sim: Mapping[str, Any] | None = None,
     provenance: Mapping[str, Any] | None = None,
 ) -> None:
-    """Write ``table`` as ``autocop/qtable@1`` JSON, one state a line, states sorted."""
+    """Write ``table`` as ``autocop/qtable@1`` JSON, one state a line, states sorted (atomically)."""
+    atomic_write_text(path, qtable_text(path, table, sim=sim, provenance=provenance))
+
+
+def qtable_text(
+    path: str | os.PathLike[str],
+    table: QTable,
+    *,
+    sim: Mapping[str, Any] | None = None,
+    provenance: Mapping[str, Any] | None = None,
+) -> str:
+    """The text ``save_qtable`` writes at ``path`` (named in its error)."""
     states = sorted(set(table.atomic) | set(table.options), key=state_sort_key)
     document = _QTableFile(
         schema=QTABLE_SCHEMA,
@@ -493,7 +504,7 @@ def save_qtable(
         data = _qtable_bytes(document)
     except UnicodeEncodeError as exc:  # nothing is written
         raise AutocopError(f"{path}: not written: {text_problem(exc)}") from None
-    atomic_write_text(path, data.decode("utf-8"))
+    return data.decode("utf-8")
 
 
 def load_qtable(path: str | os.PathLike[str]) -> QTable:

@@ -22,13 +22,13 @@ import stat
 import sys
 import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from contextlib import contextmanager
+from contextlib import ExitStack, contextmanager
 from pathlib import Path
 from typing import Any, Iterator, NamedTuple, TextIO
 
 import msgspec
 
-from autocop_cli import __version__
+from autocop_cli import __version__, interrupts
 from autocop_cli.errors import AutocopError, InputError, refused_write
 
 
@@ -349,6 +349,21 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[TextI
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
     with atomic_open(path) as handle:
         handle.write(text)
+
+
+def atomic_write_texts(texts: Mapping[str | os.PathLike[str], str]) -> None:
+    """Write several files as one output (``learn``'s adaptations and Q-table): each to a
+    temporary file beside it, and only once every one is written, each renamed over its name,
+    with Ctrl-C held back meanwhile. So a write the disk refuses, or a Ctrl-C, leaves every file
+    as it was: a reader never finds the new one of them beside the old other."""
+    held = None
+    try:
+        with ExitStack() as stack:
+            for path, text in texts.items():
+                stack.enter_context(atomic_open(path)).write(text)
+            held = interrupts.hold()  # the renames, as the stack closes
+    finally:
+        interrupts.release(held)
 
 
 def atomic_replace_dir(

@@ -99,11 +99,13 @@ from typing import Any, Literal
 
 import msgspec
 
-from autocop_cli.agent import LONG_EPISODE, QParams, QTable, ValueRow, agent_stream, check_seed, load_qtable, save_qtable, selection_margin, state_sort_key
+from autocop_cli.agent import (
+    LONG_EPISODE, QParams, QTable, ValueRow, agent_stream, check_seed, load_qtable, qtable_text, selection_margin, state_sort_key,
+)
 from autocop_cli.errors import AutocopError, InputError, warn
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import (
-    STDIN, Document, FileHead, atomic_write_text, check_generation_of, dump_json, line_of, load_document,
+    STDIN, Document, FileHead, atomic_write_text, atomic_write_texts, check_generation_of, dump_json, line_of, load_document,
     load_plain, machine_layout, provenance, read_config, read_piped_document, recorded_max_ticks, sha256_file,
 )
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
@@ -1472,6 +1474,22 @@ def write_adaptations(
     """Write adaptations.yaml (schema autocop/adaptations@1), atomically, sorted by state.
     ``checks`` (the gate's verdicts) fill ``rejected`` (each with the returns the gate measured)
     and ``unchecked`` (the contexts kept without a check), after the adaptations."""
+    atomic_write_text(path, adaptations_text(path, adaptations, actions=actions, sim=sim, qtable=qtable,
+                                             provenance=provenance, selection=selection, checks=checks))
+
+
+def adaptations_text(
+    path: str | os.PathLike[str],
+    adaptations: Sequence[Adaptation],
+    *,
+    actions: Sequence[str],
+    sim: Mapping[str, Any] | None,
+    qtable: str | None,
+    provenance: Mapping[str, Any],
+    selection: Mapping[str, Any] | None = None,
+    checks: Sequence[GateCheck] = (),
+) -> str:
+    """The text ``write_adaptations`` writes at ``path`` (named in its error)."""
     by_state = sorted(checks, key=lambda c: state_sort_key(c.adaptation.state))
     document = _AdaptationsFile(
         schema=f"{ADAPTATIONS_SCHEMA}@1",
@@ -1488,7 +1506,7 @@ def write_adaptations(
         data = _adaptations_bytes(document)
     except UnicodeEncodeError as exc:  # nothing is written
         raise AutocopError(f"{path}: not written: {text_problem(exc)}") from None
-    atomic_write_text(path, data.decode("utf-8"))
+    return data.decode("utf-8")
 
 
 def _entry(a: Adaptation) -> _AdaptationEntry:
@@ -1650,19 +1668,22 @@ def learn_file(
     parameters = {"sim": name, **{k: v for k, v in asdict(params).items() if k != "seed" and v is not None}}
     stamp = provenance("learn", inputs, parameters, params.seed)
     described = env.describe()
-    save_qtable(qtable_path, result.qtable, sim=described, provenance=stamp)
-    write_adaptations(
-        output,
-        result.adaptations,
-        actions=env.actions,
-        sim=described,
-        qtable=Path(os.path.relpath(qtable_path, output.parent)).as_posix(),
-        provenance=stamp,
-        selection=selection_document(result, params),
-        checks=result.checks,
-    )
+    outputs = {  # one output: a Ctrl-C or a full disk leaves all of them as they were, never a mix
+        qtable_path: qtable_text(qtable_path, result.qtable, sim=described, provenance=stamp),
+        output: adaptations_text(
+            output,
+            result.adaptations,
+            actions=env.actions,
+            sim=described,
+            qtable=Path(os.path.relpath(qtable_path, output.parent)).as_posix(),
+            provenance=stamp,
+            selection=selection_document(result, params),
+            checks=result.checks,
+        ),
+    }
     if curve_out is not None and result.curve is not None:
-        atomic_write_text(curve_out, dump_json(result.curve.document(described, stamp)))
+        outputs[Path(curve_out)] = dump_json(result.curve.document(described, stamp))
+    atomic_write_texts(outputs)
     result.provenance = stamp
     return result
 

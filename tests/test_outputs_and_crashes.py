@@ -6,6 +6,7 @@ at the end of this file.
 
 from __future__ import annotations
 
+import contextlib
 import errno
 import json
 import os
@@ -122,6 +123,35 @@ def test_a_write_the_disk_refuses_is_one_line_naming_the_file_and_the_old_one_st
     if Path("/dev/full").is_char_device():  # in place: a device (Linux's /dev/full refuses every write)
         status, err = _in_process(capsys, "mine", str(ROOT / "traces" / "driving.jsonl"), "-o", "/dev/full")
         assert (status, err) == (1, "error: /dev/full: No space left on device while writing it\n")
+
+
+@pytest.mark.parametrize("failure", ["full disk", "Ctrl-C"])
+def test_learn_s_adaptations_and_q_table_are_one_output(tmp_path, monkeypatch, capsys, failure):
+    """learn renamed its Q-table into place, then wrote adaptations.yaml: a full disk or a Ctrl-C
+    between the two left the Q-table of one run beside the adaptations of another (which run
+    and evaluate took without a word). Now neither file is replaced unless both are written."""
+    out = tmp_path / "ad"
+    args = ["learn", str(DRIVING / "options.yaml"), "--decisions", "300", "--gate-rollouts", "0",
+            "-o", str(out / "adaptations.yaml"), "--quiet"]
+    assert _in_process(capsys, *args, "--seed", "0")[0] == 0
+    before = {path.name: path.read_bytes() for path in out.iterdir()}
+    real_open = fileio.atomic_open
+
+    @contextlib.contextmanager
+    def failing_second(path, mode="w"):  # the Q-table is written first, then the adaptations
+        with real_open(path, mode) as handle:
+            if Path(path).name != "adaptations.yaml":
+                yield handle
+            elif failure == "full disk":
+                yield _FullDisk(handle)
+            else:
+                raise KeyboardInterrupt
+
+    monkeypatch.setattr(fileio, "atomic_open", failing_second)
+    status, err = _in_process(capsys, *args, "--seed", "7")
+    assert (status, err) == ((1, f"error: {out / 'adaptations.yaml'}: No space left on device while writing it; "
+                                 "what was there before is as it was\n") if failure == "full disk" else (130, "interrupted\n"))
+    assert {path.name: path.read_bytes() for path in out.iterdir()} == before  # both as they were, no temporary left
 
 
 def test_generate_into_a_linked_folder_keeps_the_link(tmp_path):
