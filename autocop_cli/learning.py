@@ -102,14 +102,16 @@ import msgspec
 from autocop_cli.agent import (
     LONG_EPISODE, QParams, QTable, ValueRow, agent_stream, check_seed, load_qtable, qtable_text, selection_margin, state_sort_key,
 )
-from autocop_cli.errors import AutocopError, InputError, warn
+from autocop_cli.errors import AutocopError, InputError, short, warn
 from autocop_cli.execution import NOT_WORTH_IT, stop_reason
 from autocop_cli.fileio import (
     STDIN, Document, FileHead, atomic_write_text, atomic_write_texts, check_generation_of, dump_json, line_of, load_document,
     load_plain, machine_layout, provenance, read_config, read_piped_document, recorded_max_ticks, sha256_file,
 )
 from autocop_cli.mining import HYPERPARAMS, Option, OptionSet, read_options
-from autocop_cli.naming import MAX_NAME_LENGTH, context_name, context_or_none, is_context_name, text_problem, unnamed_warning
+from autocop_cli.naming import (
+    MAX_NAME_LENGTH, METHOD_NAMES, context_name, context_or_none, is_context_name, text_problem, unnamed_warning,
+)
 from autocop_cli.states import check_file_kinds, check_states_like, state_text, width_text
 from autocop_cli.sims import catalog, class_changed_since, class_file, environment, make, tell_seed_problem
 from autocop_cli.sims.base import BadReward, bad_reward
@@ -788,6 +790,9 @@ def _learn(
                 on_warning(f"left out the adaptation of state {state_text(a.state)}: its path passes through state "
                            f"{state_text(unnamed)}, which no context can be named after")
         selected = walked
+    selected = _generatable(selected, on_warning)
+    in_file = {a.context for a in selected}  # the gate's verdicts on adaptations left out since, dropped
+    checks = [c for c in checks if c.verdict == "rejected" or c.adaptation.context in in_file]
     return LearnResult(
         qtable=qtable,
         samples=option_samples,
@@ -805,6 +810,32 @@ def _learn(
         checks=checks,
         params=params,
     )
+
+
+def _generatable(adaptations: Sequence[Adaptation], on_warning: Callable[[str], None] | None) -> list[Adaptation]:
+    """The adaptations ``generate`` can write (the others are left out, and said, as those of a
+    state no context can be named after are, so that the file ``learn`` writes generates): none
+    runs an action that no language names as a method (``go-up``), and no two contexts' file
+    names differ only in case (``Context_idle``, ``Context_Idle``: one file on macOS or Windows;
+    the first in state order is kept). An action that only some languages refuse (a reserved
+    word of one) is left to ``generate --lang`` of those, as ``record`` and ``mine`` warn."""
+    kept: list[Adaptation] = []
+    files: dict[str, str] = {}  # a context's file name, case folded -> the context kept
+    for a in adaptations:
+        unnamable = next((action for action in a.actions
+                          if all(names.method_problem(action) for names in METHOD_NAMES.values())), None)
+        other = files.setdefault(a.context.lower(), a.context) if unnamable is None else None
+        if unnamable is not None:
+            problem = f"it runs action {short(unnamable)}, which no generated code can call (expected " \
+                      f"{METHOD_NAMES['py'].method_problem(unnamable)})"
+        elif other != a.context:
+            problem = f"its context {a.context}'s file name differs from {other}'s only in case"
+        else:
+            kept.append(a)
+            continue
+        if on_warning is not None:
+            on_warning(f"left out the adaptation of state {state_text(a.state)}: {problem}")
+    return kept
 
 
 UNRESOLVED = object()  # a trie node's expected state, not looked up yet

@@ -483,6 +483,22 @@ class LabelledCorridor(Corridor):  # one state's label names no context (a space
         return self.labelled(), reward, terminated, truncated, info
 
 
+class DashedCorridor(Corridor):  # an action no generated code can call (Corridor steps by index)
+    actions = ["left", "go-right"]
+
+
+class CasedCorridor(Corridor):  # ("mid",) and ("Mid",): contexts whose names differ only in case
+    LABELS = ("start", "mid", "Mid", "near", "end")
+
+    def reset(self, seed=None, state=None):
+        self.x = 0 if state is None else self.LABELS.index(state[0])
+        return (self.LABELS[self.x],), {}
+
+    def step(self, action):
+        self.x = max(0, self.x + (1 if action in (1, "right") else -1))
+        return (self.LABELS[self.x],), -1.0, self.x >= 4, False, {}
+
+
 FAIL_AT = None  # a test sets it: FailsLate's step raises at its FAIL_AT-th call
 IN_OPTION = []  # the calls of FailsLate's step made by a generated option()
 
@@ -780,6 +796,31 @@ def test_an_adaptation_whose_path_passes_a_state_no_context_names_is_left_out_wi
             "which no context can be named after") in err.splitlines()
     adaptations = json.loads((slips_folder / "a" / "adaptations.yaml").read_text())["adaptations"]
     assert all(["bad label"] not in [state[1:] for state in a["path"]] for a in adaptations)
+
+
+@pytest.mark.parametrize("cls, problem", [
+    ("DashedCorridor", "it runs action 'go-right', which no generated code can call (expected an action name made of "
+                       "ASCII letters, digits and '_', starting with a letter)"),
+    ("CasedCorridor", "its context Context_mid's file name differs from Context_Mid's only in case"),
+])
+def test_learn_leaves_out_the_adaptations_generate_would_refuse(slips_folder, capsys, cls, problem):
+    """learn wrote them, and generate refused the whole file for one of them: the other
+    adaptations could not be generated without editing the file by hand."""
+    spec = f"slips:{cls}"
+    for command in (("record", "--episodes", "60", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
+                    ("mine", "t.jsonl", "-o", "options.yaml")):
+        assert autocop(capsys, *command, "--sim", spec)[0] == 0
+    status, err = autocop(capsys, "learn", "options.yaml", "--start-from", "atomic.json", "--decision-cost", "1",
+                          "-o", "a/adaptations.yaml", "--sim", spec)
+    assert status == 0, err
+    left_out = [line for line in err.splitlines() if line.startswith("warning: left out")]
+    assert left_out and all(line.endswith(f": {problem}") for line in left_out), err
+    contexts = [a["context"] for a in json.loads((slips_folder / "a" / "adaptations.yaml").read_text())["adaptations"]]
+    if cls == "CasedCorridor":  # the first in state order is kept, and the others of the run
+        assert left_out == [f'warning: left out the adaptation of state ["mid"]: {problem}']
+        assert "Context_Mid" in contexts and "Context_mid" not in contexts and len(contexts) > 1
+    status, err = autocop(capsys, "generate", "a/adaptations.yaml", "--lang", "py", "-o", "py", "--sim", spec)
+    assert status == 0, err
 
 
 def test_learn_names_three_unchecked_adaptations_and_counts_the_rest(slips_folder, capsys):
