@@ -259,3 +259,21 @@ def test_goals_in_a_config_file_are_a_mapping_of_rules(tmp_path):
     (tmp_path / "bad.yaml").write_text("max_ticks: 50\ngoals: [terminated]\n")
     with pytest.raises(InputError, match="bad.yaml:2: field 'goals': expected a mapping of goal events to rules"):
         sims.make("gymnasium:CliffWalking-v1", tmp_path / "bad.yaml")
+
+
+@pytest.mark.parametrize("params, expected", [
+    ({"map_name": "5x5"}, r"gymnasium:FrozenLake-v1: the environment refused its parameters \(map_name='5x5'\): "
+                          r"KeyError: '5x5'\Z"),
+    ({"desc": ["SF", "FFG"]}, r"gymnasium:FrozenLake-v1: the environment refused its parameters \(desc=\['SF', 'FFG'\]\): "
+                              "ValueError: "),
+    ({"is_slippery": "no"}, r"gymnasium:FrozenLake-v1: parameter 'is_slippery': expected true or false \(its default is "
+                            r"True\), got 'no'"),
+    ({"success_rate": "high"}, r"parameter 'success_rate': expected a number \(its default is 0\.3333333333333333\)"),
+])
+def test_a_gymnasium_parameter_the_environment_refuses_is_one_clear_line(params, expected):
+    """An internal error ("KeyError: '5x5'"), and "no" taken for true (Gymnasium checks none)."""
+    from autocop_cli import sims
+
+    with pytest.raises(AutocopError, match=expected):
+        sims.make("gymnasium:FrozenLake-v1", params)
+    assert sims.make("gymnasium:FrozenLake-v1", {"is_slippery": False, "success_rate": 1}).describe()["params"]["is_slippery"] is False

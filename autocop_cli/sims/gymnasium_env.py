@@ -53,6 +53,7 @@ decoded, the goal rules worked out) is worked out once per distinct transition a
 
 from __future__ import annotations
 
+import inspect
 import math
 import numbers
 import re
@@ -105,12 +106,20 @@ class GymnasiumEnv:
         if not isinstance(goals, Mapping) or not all(isinstance(k, str) and k.isidentifier() for k in goals):
             raise AutocopError(f"{self.spec}: parameter 'goals': expected a mapping of event names to rules, got {goals!r}")
         made = env_id if entry_point is None else EnvSpec(env_id, entry_point)
+        if kwargs and entry_point is None:
+            _check_parameter_kinds(self.spec, env_id, kwargs)
         try:
             env = gymnasium.make(made, **kwargs)
         except gymnasium.error.Error as exc:
             raise AutocopError(f"{self.spec}: {exc}") from None
         except TypeError as exc:
             raise AutocopError(f"{self.spec}: bad parameter: {exc}") from None
+        except (KeyError, ValueError, IndexError, AssertionError) as exc:
+            if not kwargs or entry_point is not None:  # (a class of your own: its error says where it was raised)
+                raise
+            given = ", ".join(f"{name}={short(value)}" for name, value in kwargs.items())
+            raise AutocopError(f"{self.spec}: the environment refused its parameters ({given}): "
+                               f"{type(exc).__name__}: {str(exc)[:200]}") from None
         observation = env.observation_space
         self._sizes = _value_sizes(observation)
         self._vector = isinstance(observation, MultiDiscrete)  # a NumPy array: made a tuple as it arrives
@@ -391,6 +400,31 @@ def _raised_in(exc: Exception, part: str) -> bool:
     while frame is not None and frame.tb_next is not None:
         frame = frame.tb_next
     return frame is not None and part in frame.tb_frame.f_code.co_filename.replace("\\", "/").split("/")
+
+
+def _check_parameter_kinds(spec: str, env_id: str, kwargs: Mapping[str, Any]) -> None:
+    """Refuse a parameter whose value is not of the kind of its default in the environment's
+    constructor (a boolean, an integer, a number): Gymnasium does not check them, and
+    ``is_slippery: "no"`` would make a slippery lake."""
+    import gymnasium
+    from gymnasium.envs.registration import load_env_creator
+
+    try:
+        parameters = inspect.signature(load_env_creator(gymnasium.spec(env_id).entry_point)).parameters
+    except (gymnasium.error.Error, TypeError, ValueError, ImportError, AttributeError):
+        return  # (a callable without a signature, or an id make() reports itself)
+    for name, value in kwargs.items():
+        default = parameters[name].default if name in parameters else inspect.Parameter.empty
+        if isinstance(default, bool):
+            ok, kind = isinstance(value, bool), "true or false"
+        elif isinstance(default, int):
+            ok, kind = isinstance(value, int) and not isinstance(value, bool), "an integer"
+        elif isinstance(default, float):
+            ok, kind = isinstance(value, (int, float)) and not isinstance(value, bool), "a number"
+        else:
+            continue
+        if not ok:
+            raise AutocopError(f"{spec}: parameter '{name}': expected {kind} (its default is {default!r}), got {short(value)}")
 
 
 def _value_sizes(space: Any) -> tuple[int, ...] | None:
