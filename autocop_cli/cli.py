@@ -99,7 +99,7 @@ def _write_result(
         elif path is not None and str(path) != STDIN and Path(path).is_file():
             inputs.setdefault(path, sha256_file(path))
     origin = provenance(command, inputs, parameters, given.get("seed"))
-    atomic_write_text(json_out, dump_json({"schema": "autocop/result@1", "command": command, "provenance": origin, **result}))
+    atomic_write_text(json_out, dump_json({"schema": "autocop/result@1", "command": command, "provenance": origin, **result}, json_out))
 
 
 def main(held_interrupts: Optional[set[int]] = None) -> None:

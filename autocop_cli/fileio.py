@@ -472,7 +472,8 @@ def manifest_document(
 
 
 def write_manifest(folder: str | os.PathLike[str], digests: Mapping[str, str], origin: Mapping[str, Any], **fields: Any) -> None:
-    atomic_write_text(Path(folder) / MANIFEST, dump_json(manifest_document(digests, origin, **fields)))
+    path = Path(folder) / MANIFEST
+    atomic_write_text(path, dump_json(manifest_document(digests, origin, **fields), path))
 
 
 # PyYAML is imported by the functions that read or write YAML, not with this module: it takes
@@ -540,8 +541,30 @@ def yaml_scalar(value: Any) -> str:
     return json.dumps(text, ensure_ascii=False)  # a double-quoted YAML scalar
 
 
-def dump_json(document: Mapping[str, Any]) -> str:
-    return json.dumps(document, separators=(",", ":"), ensure_ascii=False) + "\n"
+def dump_json(document: Mapping[str, Any], path: str | os.PathLike[str]) -> str:
+    """``document`` as compact JSON, to be written at ``path``; a number that is not finite
+    (JSON has no NaN nor Infinity, which ``json`` would write) is an error naming the file and
+    the field."""
+    try:
+        return json.dumps(document, separators=(",", ":"), ensure_ascii=False, allow_nan=False) + "\n"
+    except ValueError:
+        field = _not_finite_at(document, ())
+        if field is None:
+            raise
+        raise AutocopError(f"{path}: not written: field '{field_name(field[0])}' is {field[1]!r}, and JSON holds only finite "
+                           "numbers (a sum beyond a float's range: rewards or parameters too large?)") from None
+
+
+def _not_finite_at(value: Any, at: tuple[str | int, ...]) -> tuple[tuple[str | int, ...], float] | None:
+    """The field of the first number in ``value`` that is not finite, and that number."""
+    if isinstance(value, float):
+        return None if math.isfinite(value) else (at, value)
+    items = value.items() if isinstance(value, Mapping) else enumerate(value) if isinstance(value, (list, tuple)) else ()
+    for key, item in items:
+        found = _not_finite_at(item, (*at, key))
+        if found is not None:
+            return found
+    return None
 
 
 # ---- reading -------------------------------------------------------------------------------

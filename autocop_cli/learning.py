@@ -1713,7 +1713,7 @@ def learn_file(
         ),
     }
     if curve_out is not None and result.curve is not None:
-        outputs[Path(curve_out)] = dump_json(result.curve.document(described, stamp))
+        outputs[Path(curve_out)] = dump_json(result.curve.document(described, stamp), curve_out)
     atomic_write_texts(outputs)
     result.provenance = stamp
     return result

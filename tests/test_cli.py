@@ -270,6 +270,19 @@ def test_a_budget_missing_or_given_twice_is_a_usage_error(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]
 
 
+def test_a_json_result_holds_only_finite_numbers(tmp_path):
+    """A reward parameter of 1e308 is finite, the sum of rewards is not: run --json wrote
+    "return":Infinity, which no JSON parser reads."""
+    g = _sample_folder(tmp_path)
+    (tmp_path / "big.yaml").write_text("reward_clear: 1.0e+308\n")
+    result = autocop("run", "--adaptations", str(g), "--config", str(tmp_path / "big.yaml"), "--decisions", "3000",
+                     "--json", str(tmp_path / "r.json"), "--quiet")
+    assert (result.returncode, result.stderr) == (1, f"error: {tmp_path / 'r.json'}: not written: field 'figures.return' is "
+                                                     "inf, and JSON holds only finite numbers (a sum beyond a float's range: "
+                                                     "rewards or parameters too large?)\n")
+    assert not (tmp_path / "r.json").exists()
+
+
 def test_budget_errors_name_the_flags_and_a_sweep_only_flag_alone_is_an_error(tmp_path):
     """The budget errors spoke of "steps" (the old name); evaluate ignored --options and
     --start-from without a sweep."""

@@ -742,5 +742,5 @@ def run(
                                             **({"check_paced": True} if check_every is None else {}),
                                             **({"regime": regime} if system.regime else {}),
                                             "interrupt": interrupt}, seed)
-        atomic_write_text(json_out, dump_json(result.document(origin)))
+        atomic_write_text(json_out, dump_json(result.document(origin), json_out))
     return result

@@ -518,7 +518,7 @@ def targets(
 
 
 def write_evaluation(path: str | os.PathLike[str], evaluation: Evaluation) -> None:
-    atomic_write_text(path, dump_json(evaluation.document()))
+    atomic_write_text(path, dump_json(evaluation.document(), path))
 
 
 def _refuse(message: str) -> None:
@@ -798,4 +798,4 @@ def _beside(adaptations_dir: str | os.PathLike[str], name: str) -> Path:
 
 
 def write_sweep(path: str | os.PathLike[str], swept: Sweep) -> None:
-    atomic_write_text(path, dump_json(swept.document()))
+    atomic_write_text(path, dump_json(swept.document(), path))
