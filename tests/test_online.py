@@ -274,6 +274,13 @@ def test_online_leaves_the_files_of_mine_and_learn_in_its_out_folder(tmp_path: P
     for _ in range(2):  # a new run over an earlier online run's folder
         ok = runner.invoke(app, [*new_run, str(run)])
         assert ok.exit_code == 0, ok.output
+    # ... but not inside its modules' folder (which has no manifest of its own): a run there
+    # left the earlier run's py/ with files its manifest does not list, which run then refused
+    modules = {p.name: p.read_bytes() for p in (run / "py").iterdir()}
+    refused = runner.invoke(app, [*new_run, str(run / "py")])
+    assert refused.exit_code == 1
+    assert f"{run / 'py'}: a folder of generated modules" in str(refused.exception) + refused.output
+    assert {p.name: p.read_bytes() for p in (run / "py").iterdir()} == modules
 
 
 class _CoinEnv:
