@@ -105,6 +105,20 @@ def _write_result(
 def main(held_interrupts: Optional[set[int]] = None) -> None:
     """Run the command ``sys.argv`` names. ``held_interrupts``: the signal mask to restore once
     the handler below is in place, when the entry point held Ctrl-C back while it started."""
+    # Called by the entry point (which held Ctrl-C back), the process ends when this returns:
+    # from the command's end on, a Ctrl-C waits (``ended``), and the process ends with the
+    # command's status. Called in a program's own process, the signal mask is left as it is.
+    ended = interrupts.hold if held_interrupts is not None else lambda: None
+    try:
+        _run_command(held_interrupts, ended)
+    except KeyboardInterrupt:  # in the instant between the command's end and its handler's hold
+        ended()
+        _interrupted()
+
+
+def _run_command(held_interrupts: Optional[set[int]], ended: Callable[[], object]) -> None:
+    """``main``'s work: each way a command ends, as one line and its exit status. Each handler
+    first calls ``ended``, so that a Ctrl-C does not cut its report short."""
     _named_classes.clear()
     shown = warnings.showwarning
     warnings.showwarning = functools.partial(_one_line_warning, shown)
@@ -114,13 +128,16 @@ def main(held_interrupts: Optional[set[int]] = None) -> None:
     except KeyboardInterrupt:
         _interrupted()
     except SystemExit as stop:
+        ended()
         if _caused_by_interrupt(stop):  # typer turns Ctrl-C into a silent exit with status 130
             _interrupted()
         raise
     except BrokenPipeError:  # the reader of our output went away (| head): nothing to report
+        ended()
         sys.stdout = open(os.devnull, "w")  # no second error while Python flushes at exit
         raise SystemExit(1) from None
     except Exception as exc:  # whatever it is, one line (the traceback only with --debug)
+        ended()
         if _caused_by_interrupt(exc):  # CPython 3.11 wraps one raised in __set_name__ (RuntimeError)
             _interrupted()
         if _debug[0]:

@@ -154,6 +154,27 @@ def test_learn_s_adaptations_and_q_table_are_one_output(tmp_path, monkeypatch, c
     assert {path.name: path.read_bytes() for path in out.iterdir()} == before  # both as they were, no temporary left
 
 
+def test_a_ctrl_c_as_a_command_ends_is_one_line_never_a_traceback(tmp_path, monkeypatch, capsys):
+    """A Ctrl-C pressed as the command's last line was printed could land in the handler that
+    reports how it ended: a KeyboardInterrupt traceback, and the process killed by SIGINT. The
+    handler now holds Ctrl-C back first (from the entry point); one that lands before it is the
+    command's `interrupted`, 130."""
+    from autocop_cli import cli
+
+    landed = []
+
+    def ctrl_c_lands_here(exc):  # the handler's first look at how the command ended
+        if not landed:
+            landed.append(exc)
+            raise KeyboardInterrupt
+        return False
+
+    monkeypatch.setattr(cli, "_caused_by_interrupt", ctrl_c_lands_here)
+    status, err = _in_process(capsys, "generate", str(DRIVING / "adaptations.yaml"), "--lang", "py",
+                              "-o", str(tmp_path / "py"), "--quiet")
+    assert (status, err, type(landed[0])) == (130, "interrupted\n", SystemExit)
+
+
 def test_generate_into_a_linked_folder_keeps_the_link(tmp_path):
     (tmp_path / "real").mkdir()
     (tmp_path / "out").symlink_to(tmp_path / "real")
