@@ -579,8 +579,10 @@ def mine_command(
 def _rows_in(trace: Path) -> int | None:
     """About how many rows a trace has, for the bar's time left: its size over the length of its
     first lines (None when it cannot be read, mining then reports the error; or is standard
-    input, which has no size)."""
-    if str(trace) == "-":
+    input or a pipe, which has no size and is read once)."""
+    from autocop_cli.fileio import is_pipe
+
+    if str(trace) == "-" or is_pipe(trace):
         return None
     try:
         size = trace.stat().st_size

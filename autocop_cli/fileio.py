@@ -33,11 +33,30 @@ from autocop_cli.errors import AutocopError, InputError, refused_write
 
 
 def sha256_file(path: str | os.PathLike[str]) -> str:
+    """The sha256 of an input file's bytes; of a pipe's (a FIFO, ``<(...)``), those read from it
+    (``read_text``), since it cannot be read again: one not read so is refused, not hashed empty
+    or waited on."""
+    where = str(path)
+    if where in _piped_digests:
+        return _piped_digests[where]
+    if is_pipe(where):
+        raise AutocopError(f"{where}: a pipe is read once, and this one cannot be hashed for the provenance: "
+                           "give it as - (standard input), or save it to a file")
     digest = hashlib.sha256()
     with open(path, "rb") as handle:
         for chunk in iter(lambda: handle.read(1 << 20), b""):
             digest.update(chunk)
     return digest.hexdigest()
+
+
+def is_pipe(path: str | os.PathLike[str]) -> bool:
+    """Whether ``path`` names something read once, front to back (a FIFO, a process
+    substitution's ``/dev/fd/N``, a device), not a file that can be read again."""
+    try:
+        mode = os.stat(path).st_mode
+    except (OSError, ValueError):
+        return False
+    return not (stat.S_ISREG(mode) or stat.S_ISDIR(mode))
 
 
 def input_entry(path: str | os.PathLike[str]) -> dict[str, str]:
@@ -597,6 +616,7 @@ _JSON_NAMES = {"int": "an integer", "float": "a number", "str": "a string", "boo
 # The document read from standard input (``read_piped_document``), by the name it is reported
 # as: read again by name, as a file is, when an error looks up its line.
 _piped: dict[str, str] = {}
+_piped_digests: dict[str, str] = {}  # ... and of a pipe given by name (``<(...)``), the sha256 of its bytes
 
 
 def read_piped_document(what: str) -> tuple[str, str]:
@@ -620,7 +640,10 @@ def read_text(path: str | os.PathLike[str]) -> str:
         return _piped[where]
     with reading(where), open(path, "rb") as handle:
         data = handle.read(MAX_DOCUMENT_BYTES + 1)
-    return _document_text(where, data)
+    text = _document_text(where, data)
+    if is_pipe(where):  # read once: kept, as standard input is, with the sha256 of its bytes
+        _piped[where], _piped_digests[where] = text, hashlib.sha256(data).hexdigest()
+    return text
 
 
 @contextmanager

@@ -36,7 +36,9 @@ from typing import Any, NamedTuple
 import msgspec
 
 from autocop_cli.errors import AutocopError, warn
-from autocop_cli.fileio import FileHead, atomic_write_text, load_document, machine_layout, provenance, recorded_max_ticks, sha256_file, yaml_flow
+from autocop_cli.fileio import (
+    FileHead, atomic_write_text, is_pipe, load_document, machine_layout, provenance, recorded_max_ticks, sha256_file, yaml_flow,
+)
 from autocop_cli.parallel import Engine, Progress, runner_of
 from autocop_cli.naming import action_warning, context_or_none, is_context_name, text_problem, unnamed_warning
 from autocop_cli.states import check_file_kinds, state_mismatch, state_text
@@ -764,7 +766,8 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
 
     span = None if task.span is None else TraceSpan(*task.span, after=max(1, task.params.max_len - 1))
     piped = task.trace == STDIN
-    digest = hashlib.sha256() if piped else None  # of the bytes as read: a pipe is read once
+    read_once = piped or is_pipe(task.path)  # (standard input, a FIFO)
+    digest = hashlib.sha256() if read_once else None  # of the bytes as read: a pipe is read once
     path, trace = (STDIN_NAME, STDIN_NAME) if piped else (task.path, task.trace)
     mapping = None if task.mapping is None else load_mapping(task.mapping)
     header, batches = read_trace(task.path, batch_size=task.batch_size, mapping=mapping,
@@ -789,7 +792,7 @@ def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> M
             on_rows(len(batch))
     if span is not None:
         miner.feed_after(batches.after)
-    sha256 = digest.hexdigest() if piped else sha256_file(task.path) if task.hashes_file else None
+    sha256 = digest.hexdigest() if read_once else sha256_file(task.path) if task.hashes_file else None
     return MinedFile(
         trace, miner.counts(), sim_document, tuple(sorted(goal.states, key=state_sort_key)),
         sha256, warnings, warned[0], params, recorded,

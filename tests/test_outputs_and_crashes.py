@@ -16,6 +16,7 @@ import subprocess
 import sys
 import threading
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -75,6 +76,50 @@ def test_a_device_or_fifo_is_written_in_place_and_a_link_is_followed(tmp_path):
     assert link.is_symlink() and real.read_text() == "new"
     with pytest.raises(AutocopError, match="is a folder"):
         fileio.atomic_write_text(tmp_path, "x")
+
+
+@contextlib.contextmanager
+def _through_a_fifo(fifo: Path, data: bytes) -> Iterator[None]:
+    """``data`` written into the named pipe ``fifo`` by a thread, once a reader opens it; then
+    nothing, to each reader that opens it again (as a second open of a FIFO whose writer has
+    gone would wait: a reader that opens it twice reads nothing, rather than hanging)."""
+    os.mkfifo(fifo)
+    done = threading.Event()
+
+    def write() -> None:
+        fifo.write_bytes(data)
+        while not done.is_set():
+            fifo.write_bytes(b"")
+
+    writer = threading.Thread(target=write, daemon=True)
+    writer.start()
+    try:
+        yield
+    finally:
+        done.set()
+        os.close(os.open(fifo, os.O_RDONLY | os.O_NONBLOCK))  # the writer's last open returns
+        writer.join(5)
+
+
+def test_an_input_given_as_a_pipe_is_read_once_and_hashed_as_read(tmp_path, capsys):
+    """A FIFO or a process substitution (``<(...)``) was opened twice, once to read it and once to
+    hash it: the second open of a FIFO waited forever, and /dev/fd/N gave the sha256 of nothing
+    to the provenance. Now its bytes are hashed as they are read, for documents and traces."""
+    with _through_a_fifo(tmp_path / "options.pipe", (DRIVING / "options.yaml").read_bytes()):
+        status, err = _in_process(capsys, "learn", str(tmp_path / "options.pipe"), "--decisions", "100",
+                                  "--gate-rollouts", "0", "-o", str(tmp_path / "a.yaml"), "--quiet")
+    assert status == 0, err
+    inputs = json.loads((tmp_path / "a.yaml").read_text())["provenance"]["inputs"]
+    assert inputs[0] == {"file": "options.pipe", "sha256": fileio.sha256_file(DRIVING / "options.yaml")}
+    trace = ROOT / "traces" / "driving.jsonl"
+    with _through_a_fifo(tmp_path / "t.jsonl", trace.read_bytes()):
+        status, err = _in_process(capsys, "mine", str(tmp_path / "t.jsonl"), "-o", str(tmp_path / "o.yaml"), "--quiet")
+    assert status == 0, err
+    inputs = json.loads((tmp_path / "o.yaml").read_text())["provenance"]["inputs"]
+    assert inputs == [{"file": "t.jsonl", "sha256": fileio.sha256_file(trace)}]
+    os.mkfifo(tmp_path / "unread")  # never read: refused, not waited on
+    with pytest.raises(AutocopError, match="unread: a pipe is read once, and this one cannot be hashed"):
+        fileio.sha256_file(tmp_path / "unread")
 
 
 class _FullDisk:

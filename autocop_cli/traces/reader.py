@@ -50,7 +50,7 @@ from typing import Annotated, Any, NamedTuple, Union
 import msgspec
 
 from autocop_cli.errors import AutocopError, InputError, ignore, warn
-from autocop_cli.fileio import STDIN, STDIN_NAME, UnquotedText, reading
+from autocop_cli.fileio import STDIN, STDIN_NAME, UnquotedText, is_pipe, reading
 from autocop_cli.states import first_mismatch, kind_expected, kind_got, kinds_of, state_text
 from autocop_cli.traces.mapping import TraceMapping, json_keys, load_mapping, native_mapping, resolve
 from autocop_cli.traces.schema import (
@@ -168,8 +168,8 @@ def read_trace(
         raise AutocopError(f"{path}: a span is read of a JSONL or CSV trace, not of a mapped log")
     if piped and span is not None:
         raise AutocopError("-: a span is read of a file, not of standard input (it is read whole)")
-    if digest is not None and not piped:
-        raise AutocopError(f"{path}: a digest is taken of standard input (-) as it is read; "
+    if digest is not None and not (piped or is_pipe(path)):
+        raise AutocopError(f"{path}: a digest is taken of standard input (-), or of a pipe, as it is read; "
                            "hash a file on its own")
     if isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1:
         raise AutocopError(f"batch size {batch_size!r}: expected a positive integer")
@@ -188,7 +188,7 @@ def read_trace(
         if span is not None and compressed:
             raise AutocopError(f"{path}: a span is read of an uncompressed trace "
                                "(a compressed one is read whole)")
-        handle = _open_file(path, compressed)
+        handle = _open_file(path, compressed, digest)
     try:
         reader = _Reader(path, handle, on_warning)
         first = None
@@ -261,9 +261,14 @@ def _with_next_state(row: TraceRow, next_state: State) -> TraceRow:
                                row.source, row.event, row.ticks))
 
 
-def _open_file(path: str, compressed: bool) -> Any:
+def _open_file(path: str, compressed: bool, digest: Any = None) -> Any:
+    """The file, read as a trace; with ``digest`` (a pipe's: it is read once), each byte read is
+    fed to it."""
     with reading(path, folder="is a folder, expected a trace file"):
-        return _Decompressed(path) if compressed else open(path, "rb")
+        if digest is None:
+            return _Decompressed(path) if compressed else open(path, "rb")
+        handle = io.BufferedReader(_Piped(open(path, "rb", buffering=0), digest), BLOCK_BYTES)
+        return _Decompressed(path, handle) if compressed else handle
 
 
 def _standard_input(digest: Any) -> Any:
@@ -281,7 +286,7 @@ def _standard_input(digest: Any) -> Any:
 
 
 class _Piped(io.RawIOBase):
-    """Standard input under the reader's buffer: read once, front to back, each byte fed to
+    """Standard input (or a pipe given by name) under the reader's buffer: read once, front to back, each byte fed to
     ``digest`` (when given) as it is read; ``tell`` counts the bytes read. Its first two bytes
     (``head``) are read ahead, to tell a gzip stream, and handed out first."""
 
