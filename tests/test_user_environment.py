@@ -1498,9 +1498,14 @@ def test_an_action_generate_will_refuse_is_said_by_record_and_mine_not_only_by_g
         (tmp_path / "log.jsonl").write_text("".join((tmp_path / "t.jsonl").read_text().splitlines(True)[1:]))
         status, err = autocop(capsys, "mine", "log.jsonl", "--goal-state", "4", "-o", "o2.yaml", "--quiet")
         assert (status, err.splitlines()) == (0, [warning])
-        assert autocop(capsys, "learn", "o.yaml", *sim, "--episodes", "50", "-o", "a.yaml", "--quiet") == (0, "")
+        # learn leaves out each adaptation that runs it (saying so), so that what it writes generates
+        status, err = autocop(capsys, "learn", "o.yaml", *sim, "--episodes", "50", "-o", "a.yaml", "--quiet")
+        assert status == 0 and err and all(
+            re.fullmatch(rf"warning: left out the adaptation of state \[\d+\]: it runs action 'dréta', which no "
+                         rf"generated code can call \(expected {re.escape(EXPECTED_NAME)}\)", line)
+            for line in err.splitlines()), err
         status, err = autocop(capsys, "generate", "a.yaml", "--lang", "py", *sim, "--quiet")
-        assert status == 1 and f"expected {EXPECTED_NAME}, got 'dréta'" in err  # what the warnings said it would
+        assert (status, err) == (0, "")
     finally:
         sims.IMPORTED.pop("catala:Passadis", None)
         sys.modules.pop("catala", None)
