@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import copy
 import functools
+import math
 import os
 import re
 import signal
@@ -293,6 +294,15 @@ def _in_unit_interval(low_open: bool):
     return check
 
 
+def _finite(value: Optional[float]) -> Optional[float]:
+    """The callback of a number's flag: typer's ranges let NaN through (it fails every
+    comparison) and infinity past a lower bound, which the library would refuse later, exit 1,
+    not as a usage error."""
+    if value is not None and not math.isfinite(value):
+        raise typer.BadParameter(f"{value} is not a finite number.")
+    return value
+
+
 def _print_version(value: bool) -> None:
     if value:
         from autocop_cli import __version__
@@ -512,7 +522,7 @@ def mine_command(
     min_count: int = typer.Option(1, "--min-count", min=1, help="Keep an option only if it occurs at least this many times from its state."),
     batch_size: int = typer.Option(500, "--batch-size", min=1, help="Rows read per batch (the result does not depend on it)."),
     mapping: Optional[Path] = typer.Option(None, "--mapping", metavar="MAP.yaml", help="A mapping YAML naming the state, action, next-state and reward columns of a foreign log (the keys of a JSON-lines log's objects); without next-state columns, a row's next state is the state of the row after it."),
-    gamma: Optional[float] = typer.Option(None, "--gamma", min=0.0, max=1.0, help="Discount of the options' mean returns [default: the one the trace was recorded with, else 0.6]."),
+    gamma: Optional[float] = typer.Option(None, "--gamma", min=0.0, max=1.0, callback=_finite, help="Discount of the options' mean returns [default: the one the trace was recorded with, else 0.6]."),
     workers: Optional[int] = typer.Option(None, "--workers", min=1, help="Mine the files on a local Dask cluster of this many worker processes (pip install 'autocop[dask]'); the result is the same bytes as serially."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="tcp://HOST:PORT", help="Mine the files on an existing Dask cluster (its workers must see the files at the same paths)."),
     json_out: Optional[Path] = _json_option(),
@@ -634,9 +644,9 @@ def learn_command(
         help="A YAML file of simulator parameters overriding the recorded ones, e.g. one "
         "holding 'speed_limit: 80'.",
     ),
-    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units: an atomic action pays it every tick, an option once [default: the simulator's, docs/decision-cost.md; 0 for others]."),
+    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, callback=_finite, metavar="ETA", help="What each decision costs, in reward units: an atomic action pays it every tick, an option once [default: the simulator's, docs/decision-cost.md; 0 for others]."),
     select: str = typer.Option("best-value", "--select", metavar="best-value|tolerance|best-option", help="best-value: a state gets an adaptation when its best option has the highest value of the state; tolerance: within --tolerance of its best atomic action; best-option: the best option of every state that has one (the authors' prototype)."),
-    tolerance: Optional[float] = typer.Option(None, "--tolerance", min=0.0, help="The selection margin, as a fraction of the table's largest |atomic Q|: how far below the best atomic value an option may be with --select tolerance, and below which an option's next action stops it while learning and in the gate (docs/interruption.md) [default: the catalog's for the simulator, else 0.05]."),
+    tolerance: Optional[float] = typer.Option(None, "--tolerance", min=0.0, callback=_finite, help="The selection margin, as a fraction of the table's largest |atomic Q|: how far below the best atomic value an option may be with --select tolerance, and below which an option's next action stops it while learning and in the gate (docs/interruption.md) [default: the catalog's for the simulator, else 0.05]."),
     gate_rollouts: int = typer.Option(30, "--gate-rollouts", min=0, help="Rollouts per arm of the no-regression gate: each selected option against the atomic policy from its state, on the same seeds (0: no gate)."),
     intra_option: Optional[bool] = typer.Option(None, "--intra-option/--no-intra-option", help="Update (or not) the one-step values of the primitive actions run inside an option [default: the catalog's for the simulator, else update]."),
     match_options: Optional[bool] = typer.Option(None, "--match-options/--no-match-options", help="Update an option also when the actions taken spell it, or only when it is chosen (right for a stochastic environment, where what spelled it chose each action seeing the state) [default: the catalog's, else also]."),
@@ -768,7 +778,7 @@ def run_command(
         "Q-table was learned with].",
     ),
     check_every: Optional[int] = typer.Option(None, "--check-every", min=0, help="Look for changed, new or removed modules every N decisions (0: never) [default: every 500, less often where a check would take over a twentieth of the run: a folder of thousands of modules]."),
-    import_timeout: float = typer.Option(5.0, "--import-timeout", min=0.01, metavar="SECONDS", help="A new or changed module is first imported in a child process; one that takes longer is refused."),
+    import_timeout: float = typer.Option(5.0, "--import-timeout", min=0.01, callback=_finite, metavar="SECONDS", help="A new or changed module is first imported in a child process; one that takes longer is refused."),
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run every adaptation to its end, open-loop, even where the world leaves its path."),
     max_ticks: Optional[int] = _RUN_MAX_TICKS,
     regime: str = _REGIME,
@@ -826,7 +836,7 @@ def evaluate_command(
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run every adaptation to its end, open-loop (to compare with the interrupting default)."),
     max_ticks: Optional[int] = _RUN_MAX_TICKS,
     regime: str = _REGIME,
-    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="η of the cost-adjusted return (return minus η per decision) [default: the one the adaptations were learned with]."),
+    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, callback=_finite, metavar="ETA", help="η of the cost-adjusted return (return minus η per decision) [default: the one the adaptations were learned with]."),
     decision_costs: Optional[str] = typer.Option(None, "--decision-costs", metavar="ETA,ETA,...", help="The trade-off: learn again at each η (e.g. 0,0.5,1,2,4) from the same options, evaluate each, print decisions and return of both arms per η (--sweep decision_cost=...)."),
     sweep_spec: Optional[str] = typer.Option(None, "--sweep", metavar="NAME=V,V,...", help="Learn again with each value of a learning parameter (e.g. alpha=0.05,0.1,0.2; gamma, epsilon, episodes, select, ...: the fields of 'autocop learn'), evaluate each, print the trade-off table."),
     options: Optional[Path] = typer.Option(None, "--options", metavar="OPTIONS_FILE", help="With --sweep or --decision-costs: the options to learn from [default: options.yaml beside the adaptations]."),
@@ -919,15 +929,15 @@ def online_command(
         None, "--config", metavar="YAML",
         help="A YAML file of simulator parameters overriding the defaults.",
     ),
-    epsilon: Optional[float] = typer.Option(None, "--epsilon", min=0.0, max=1.0, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force [default: the catalog's for the simulator, else 0.2]."),
+    epsilon: Optional[float] = typer.Option(None, "--epsilon", min=0.0, max=1.0, callback=_finite, help="Exploration: of the atomic policy, and among the alternatives where an adaptation is in force [default: the catalog's for the simulator, else 0.2]."),
     no_interrupt: bool = typer.Option(False, "--no-interrupt", help="Run adaptations and tried options to their end, open-loop, and generate open-loop modules."),
-    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, metavar="ETA", help="What each decision costs, in reward units, as in 'autocop learn' [default: the simulator's]."),
+    decision_cost: Optional[float] = typer.Option(None, "--decision-cost", min=0.0, callback=_finite, metavar="ETA", help="What each decision costs, in reward units, as in 'autocop learn' [default: the simulator's]."),
     alpha: Optional[float] = _RECORDING_RATES.alpha,
     gamma: Optional[float] = _RECORDING_RATES.gamma,
     epsilon_exploit: Optional[float] = _RECORDING_RATES.epsilon_exploit,
     hyperparams: Optional[Path] = _HYPERPARAMS,
     goal: Optional[list[str]] = _GOAL,
-    checkpoint_seconds: float = typer.Option(10.0, "--checkpoint-seconds", min=0.0, metavar="SECONDS", help="Loop time between two checkpoints at least (what --resume continues from; they take at most 2% of the loop's time)."),
+    checkpoint_seconds: float = typer.Option(10.0, "--checkpoint-seconds", min=0.0, callback=_finite, metavar="SECONDS", help="Loop time between two checkpoints at least (what --resume continues from; they take at most 2% of the loop's time)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the killed or interrupted run of --out DIR from its last checkpoint, with its own parameters (give --out, and --timeline, --json, --checkpoint-seconds, --quiet; --sim to import a class of your own)."),
     json_out: Optional[Path] = _json_option(),
     quiet: bool = typer.Option(False, "-q", "--quiet", help=QUIET_HELP),

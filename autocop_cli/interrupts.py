@@ -58,3 +58,5 @@ def end_at_interrupt() -> None:
         os._exit(130)
 
     _signal.signal(_signal.SIGINT, end)
+    if hasattr(_signal, "pthread_sigmask"):  # (the command's end held it back)
+        _signal.pthread_sigmask(_signal.SIG_UNBLOCK, {_signal.SIGINT})

@@ -1,5 +1,6 @@
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -364,19 +365,25 @@ def test_an_output_that_cannot_be_written_is_refused_before_the_work(tmp_path):
 
 
 def test_nan_passes_no_range_check(tmp_path):
-    """click's range lets NaN through (every comparison is false): evaluate printed 'decision
-    cost nan' and n/a, run and online ran with a timeout and checkpoint interval of NaN."""
+    """click's range lets NaN through (every comparison is false) and infinity past a lower
+    bound: evaluate printed 'decision cost nan' and n/a, run and online ran with a timeout and
+    checkpoint interval of NaN; then the library refused them, exit 1, where a value out of a
+    flag's range is a usage error, exit 2 (`mine --gamma 1.5`). Now NaN and infinity are too."""
     g = _sample_folder(tmp_path)
-    for args, line in {
-        ("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--decision-cost", "nan"):
-            "error: decision_cost: expected a number >= 0, got nan",
-        ("run", "--adaptations", str(g), "--decisions", "5", "--import-timeout", "nan"):
-            "error: import_timeout: expected a number of seconds > 0, got nan",
-        ("online", "--sim", "driving", "--ticks", "5", "-o", str(tmp_path / "on"), "--checkpoint-seconds", "nan"):
-            "error: checkpoint_seconds: expected a number of seconds >= 0, got nan",
-    }.items():
+    for args in (
+        ("evaluate", "--adaptations", str(g), "--seeds", "2", "--decisions", "5", "--decision-cost", "nan"),
+        ("run", "--adaptations", str(g), "--decisions", "5", "--import-timeout", "nan"),
+        ("online", "--sim", "driving", "--ticks", "5", "-o", str(tmp_path / "on"), "--checkpoint-seconds", "nan"),
+        ("online", "--sim", "driving", "--ticks", "5", "-o", str(tmp_path / "on"), "--epsilon", "nan"),
+        ("mine", str(Path(__file__).resolve().parent.parent / "traces" / "driving.jsonl"), "-o", str(tmp_path / "o.yaml"),
+         "--gamma", "nan"),
+        ("learn", str(g / "options.yaml"), "-o", str(tmp_path / "a.yaml"), "--tolerance", "nan"),
+        ("learn", str(g / "options.yaml"), "-o", str(tmp_path / "a.yaml"), "--decision-cost", "inf"),
+    ):
         result = autocop(*args)
-        assert (result.returncode, result.stderr.strip(), result.stdout) == (1, line, ""), args
+        assert (result.returncode, result.stdout) == (2, ""), args
+        assert result.stderr.strip().splitlines()[-1] == (f"Error: Invalid value for '{args[-2]}': {float(args[-1])} is "
+                                                          "not a finite number."), args
     assert sorted(p.name for p in tmp_path.iterdir()) == ["driving"]
 
 
