@@ -51,7 +51,7 @@ def test_demo_outputs_are_reproducible(quick_demo, tmp_path):
     first, second = result.sims[1].folder, again.sims[0].folder
     report = sorted("report/" + p.name for p in (first / "report").iterdir())
     assert report == ["report/" + name for name in sorted(
-        ("adaptations.png", "adaptations.svg", "learning-curve.png", "learning-curve.svg", "metrics.png",
+        ("adaptations.png", "adaptations.svg", "learning-curve.png", "learning-curve.svg", "manifest.json", "metrics.png",
          "metrics.svg", "report.html", "report.json"))]
     for name in ("trace.jsonl", "options.yaml", "adaptations.yaml", "qtable.json", "learning-curve.json",
                  "evaluation.json", "py/__init__.py", *report):

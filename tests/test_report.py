@@ -74,6 +74,11 @@ def test_every_figure_is_drawn_and_its_numbers_are_the_evaluations(results):
     assert data["schema"] == "autocop/report@1"
     assert {i["file"] for i in data["provenance"]["inputs"]} == {
         "evaluation.json", "trace.jsonl", "learning-curve.json", "adaptations.yaml", "timeline.jsonl"}
+    # the figures hold no provenance of their own: the folder's manifest names each with its sha256
+    manifest = json.loads((full.out_dir / "manifest.json").read_text())
+    assert (manifest["schema"], manifest["provenance"]) == ("autocop/manifest@1", data["provenance"])
+    assert {f["file"]: f["sha256"] for f in manifest["files"]} == {
+        p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in full.out_dir.iterdir() if p.name != "manifest.json"}
 
     evaluation = json.loads((workdir / "swept" / "evaluation.json").read_text())
     plotted = data["figures"]["metrics"]["metrics"]

@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from autocop_cli.errors import AutocopError
-from autocop_cli.fileio import STDIN, STDIN_NAME, atomic_replace_dir, provenance, sha256_file
+from autocop_cli.fileio import MANIFEST, STDIN, STDIN_NAME, atomic_replace_dir, provenance, sha256_file
 from autocop_cli.learning import _value_text
 from autocop_cli.report import figures as draw
 from autocop_cli.report.model import (
@@ -124,8 +124,8 @@ def build_report(
         files[f"{figure.name}.png"] = figure.png
     files[DATA] = data_text
     files[PAGE] = _template().render(page=_page_view(model, drawn, origin, data_text))
-    atomic_replace_dir(out_dir, files)
-    return ReportResult(out_dir, out_dir / PAGE, tuple(f.name for f in drawn), tuple(files), inputs)
+    atomic_replace_dir(out_dir, files, manifest=origin)  # (names the figures, which hold no provenance, with their sha256)
+    return ReportResult(out_dir, out_dir / PAGE, tuple(f.name for f in drawn), (*files, MANIFEST), inputs)
 
 
 @dataclass(frozen=True)
