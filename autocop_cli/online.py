@@ -1016,11 +1016,12 @@ class StopRequest:
 
 @contextmanager
 def stop_on_interrupt(after: Any = None) -> Iterator[StopRequest]:
-    """A `StopRequest` that SIGINT sets: the first sets ``after_batch``, a second ``now``.
-    Neither raises, nor do later ones: the loop always ends with its files written. On leaving,
-    the previous handler is put back, or ``after`` (``signal.SIG_IGN``: a command whose files
-    are written ignores more Ctrl-C until it has exited). Only the main thread can receive
-    signals; elsewhere nothing is installed."""
+    """A `StopRequest` that SIGINT (Ctrl-C) and SIGTERM (a service manager's stop) set: the
+    first sets ``after_batch``, a second ``now``. Neither raises, nor do later ones: the loop
+    always ends with its files written. On leaving, the previous handlers are put back, or
+    SIGINT's is ``after`` (``signal.SIG_IGN``: a command whose files are written ignores more
+    Ctrl-C until it has exited). Only the main thread can receive signals; elsewhere nothing is
+    installed."""
     stop = StopRequest()
     if threading.current_thread() is not threading.main_thread():
         yield stop
@@ -1031,9 +1032,11 @@ def stop_on_interrupt(after: Any = None) -> Iterator[StopRequest]:
         stop.after_batch = True
 
     previous = signal.signal(signal.SIGINT, handler)
+    previous_term = signal.signal(signal.SIGTERM, handler)
     try:
         yield stop
     finally:
+        signal.signal(signal.SIGTERM, previous_term)
         signal.signal(signal.SIGINT, previous if after is None else after)
 
 

@@ -168,12 +168,15 @@ def test_an_adaptation_that_raises_is_withdrawn_and_the_loop_goes_on(tmp_path: P
     assert all(a.next_state == b.state for a, b in zip(rows, rows[1:]))
 
 
-def test_ctrl_c_stops_at_the_end_of_the_batch_with_consistent_files(tmp_path: Path) -> None:
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_ctrl_c_stops_at_the_end_of_the_batch_with_consistent_files(tmp_path: Path, signum: int) -> None:
+    """Ctrl-C, and SIGTERM (what a service manager stops a service with, which killed the loop
+    without its last checkpoint)."""
     out = tmp_path / "out"
 
     def interrupt(record) -> None:
         if record.batch == 5:
-            signal.raise_signal(signal.SIGINT)
+            signal.raise_signal(signum)
 
     result = online("driving", 50000, out=out, timeline=tmp_path / "t.jsonl", seed=0,
                     params=OnlineParams(batch_size=300), on_batch=interrupt)
