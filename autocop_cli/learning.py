@@ -580,6 +580,10 @@ def _learn(
         started_on = (start_from.sim or {}).get("sim")  # said once it fits: a Q-table that does not is one error
         if on_warning is not None and started_on not in (None, env.spec):
             on_warning(f"the Q-table to start from was learned on '{started_on}', and learning runs on '{env.spec}'")
+        elif on_warning is not None and started_on is not None:
+            other = _other_params((start_from.sim or {}).get("params"), env.describe().get("params") or {})
+            if other is not None:  # another regime of the same simulator: its values are that regime's
+                on_warning(f"the Q-table to start from was learned on '{started_on}' with other parameters ({other})")
         changed = class_changed_since(env.spec, start_from.provenance)
         if changed is not None and on_warning is not None:
             on_warning(f"{changed}: changed since {start_file or 'the Q-table to start from'} was written with it (its "
@@ -810,6 +814,18 @@ def _learn(
         checks=checks,
         params=params,
     )
+
+
+def _other_params(recorded: Any, now: Mapping[str, Any]) -> str | None:
+    """The parameters a file's simulator was run with that differ from those it runs with now
+    (``speed_limit 50, now 60``; the first three, and how many more), None when none does."""
+    if not isinstance(recorded, Mapping):
+        return None
+    differ = [f"{name} {short(recorded.get(name))}, now {short(now.get(name))}"
+              for name in sorted(set(recorded) | set(now)) if recorded.get(name) != now.get(name)]
+    if not differ:
+        return None
+    return "; ".join(differ[:3]) + (f"; and {len(differ) - 3} more" if len(differ) > 3 else "")
 
 
 def _generatable(adaptations: Sequence[Adaptation], on_warning: Callable[[str], None] | None) -> list[Adaptation]:

@@ -418,6 +418,17 @@ def test_learning_can_continue_from_an_earlier_table():
     learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION), start_from=elsewhere, on_warning=heard.append)
     assert heard == [f"the Q-table to start from was learned on 'elsewhere', and learning runs on '{env.spec}'"]
     heard.clear()
+    # The same simulator in another regime (other parameters) was taken without a word too.
+    described = env.describe()
+    regimes = QTable(list(Chain.actions), atomic={(0,): [1.0, 2.0, 3.0]},
+                     sim={"sim": described["sim"], "params": {**described["params"], "length": 99}})
+    learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION), start_from=regimes, on_warning=heard.append)
+    now = described["params"].get("length")
+    assert heard == [f"the Q-table to start from was learned on '{env.spec}' with other parameters (length 99, now {now!r})"]
+    heard.clear()
+    same = QTable(list(Chain.actions), atomic={(0,): [1.0, 2.0, 3.0]}, sim=described)
+    learn(OPTIONS, env, LearnParams(**ONE_GREEDY_DECISION), start_from=same, on_warning=heard.append)
+    assert heard == []
     # One that does not fit is the error alone (the warning came first: two lines for one slip).
     other = QTable(["up", "down"], sim={"sim": "elsewhere", "params": {}})
     with pytest.raises(AutocopError, match="actions"):
