@@ -1147,12 +1147,23 @@ def check_manifest(module_folder: str | os.PathLike[str], hashed: Mapping[str, s
     return Generation(path, digests)
 
 
+def _kind_name(path: Path) -> str:
+    """What ``path`` is, when it is not a regular file: a folder, a link to nothing, ..."""
+    if path.is_dir():
+        return "a folder"
+    if path.is_symlink() and not path.exists():
+        return "a link to nothing"
+    return "something that is not a regular file"
+
+
 def _manifest_of(folder: Path) -> tuple[Path, dict[str, Any], str] | None:
     """The manifest of a folder of modules, read strictly, and the prefix of the modules' names
     in it: ``DIR/manifest.json`` (``""``), or ``DIR/../manifest.json`` when its ``modules``
     field names ``DIR`` (an online run's ``py/``: ``"py/"``); None when there is none."""
     for base, prefix in ((folder, ""), (folder.parent, folder.name + "/")):
         path = base / MANIFEST
+        if not prefix and os.path.lexists(path) and not path.is_file():  # (taken for none, the folder for made by hand)
+            raise AutocopError(f"{path}: expected the folder's manifest, a file, got {_kind_name(path)}")
         if path.is_file():
             document = _read_manifest(path)
             if not prefix or document.get("modules") == folder.name:
@@ -1192,7 +1203,7 @@ def _read_manifest(path: Path) -> dict[str, Any]:
     document = parse_document(path, read_text(path))  # the strict reader
     if not isinstance(document, dict) or document.get("schema") != f"{MANIFEST_SCHEMA}":
         raise InputError(str(path), f"'{MANIFEST_SCHEMA}'", field="schema",
-                         got=document.get("schema") if isinstance(document, dict) else type(document).__name__)
+                         got=document.get("schema") if isinstance(document, dict) else _kind_of(document))
     files = document.get("files")
     if not isinstance(files, list) or not all(
         isinstance(e, dict) and isinstance(e.get("file"), str) and e["file"]

@@ -295,6 +295,15 @@ def test_a_folder_that_is_not_one_generation_is_refused_naming_the_file(tmp_path
         AdaptationRuntime(folder, Recorder())
     (folder / "manifest.json").unlink()  # a folder made by hand: no manifest to check
     assert fileio.check_manifest(folder) is None
+    # a manifest that is a folder was taken for none (the folder for one made by hand); an
+    # empty one said "got 'NoneType'"
+    (folder / "manifest.json").mkdir()
+    with pytest.raises(AutocopError, match=r"manifest\.json: expected the folder's manifest, a file, got a folder\Z"):
+        fileio.check_manifest(folder)
+    (folder / "manifest.json").rmdir()
+    (folder / "manifest.json").write_text("")
+    with pytest.raises(AutocopError, match=r"field 'schema': expected 'autocop/manifest@1', got an empty document\Z"):
+        fileio.check_manifest(folder)
 
 
 def test_a_qtable_beside_a_trace_it_was_not_recorded_with_is_refused(tmp_path):
