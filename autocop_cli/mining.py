@@ -944,9 +944,13 @@ def read_options(path: str | os.PathLike[str]) -> OptionSet:
         if entry.state in seen:  # (learn keeps one entry a state: the others would be dropped)
             raise document.error(f"states[{i}].state", "each state once", list(entry.state))
         seen.add(entry.state)
+        sequences: set[tuple[str, ...]] = set()
         for j, o in enumerate(entry.options):
             if not o.actions or not all(o.actions):
                 raise document.error(f"states[{i}].options[{j}].actions", "a non-empty list of action names", list(o.actions))
+            if o.actions in sequences:  # (learning keys an option's value by its actions: one would be lost)
+                raise document.error(f"states[{i}].options[{j}].actions", "each option of a state once", list(o.actions))
+            sequences.add(o.actions)
             if o.count < 1:
                 raise document.error(f"states[{i}].options[{j}].count", "an integer >= 1", o.count)
         states.append(StateOptions(entry.state, tuple(Option(o.actions, o.count, o.mean_return) for o in entry.options)))

@@ -329,6 +329,14 @@ def test_options_yaml_round_trip(tmp_path):
     path.write_text(text.replace('"count":1,', '"count":0,', 1))
     with pytest.raises(InputError, match=r"options.yaml:7: field 'states\[0\]\.options\[0\]\.count': expected an integer >= 1, got 0"):
         read_options(path)
+    # an option twice in its state (learning keys a value by its actions: one was lost)
+    line = next(line for line in text.splitlines() if line.startswith('{"state":[60,0,1],'))
+    entry = json.loads(line.rstrip(","))
+    entry["options"].append(entry["options"][0])
+    path.write_text(text.replace(line, json.dumps(entry, separators=(",", ":")) + ("," if line.endswith(",") else "")))
+    with pytest.raises(InputError, match=rf"field 'states\[0\]\.options\[{len(entry['options']) - 1}\]\.actions': "
+                                         r"expected each option of a state once"):
+        read_options(path)
 
 
 def test_mine_trace_output_is_byte_identical_whatever_the_batch_size(tmp_path):
