@@ -124,6 +124,7 @@ ADAPTATIONS_SCHEMA = "autocop/adaptations"
 DEFAULT_DECISIONS = 8000  # the paper's driving run
 DEFAULT_EPISODES = 600  # the paper's warehouse run
 MARGIN_EVERY = 1000  # decisions between two updates of the margin the interruption rule uses
+MAX_COUNT = 2**63 - 1  # an adaptation's count, as a trace's integers: 64 bits
 
 
 # ---- hyperparameters ------------------------------------------------------------------------
@@ -1595,8 +1596,8 @@ def _read_adaptation(document: Any, entry: _AdaptationEntry, at: str) -> Adaptat
         raise document.error(f"{at}.context", f"'{expected_context}' (the name of its state)", entry.context)
     if not entry.actions:
         raise document.error(f"{at}.actions", "a non-empty list of action names", [])
-    if entry.count < 0:
-        raise document.error(f"{at}.count", "an integer >= 0", entry.count)
+    if not 0 <= entry.count <= MAX_COUNT:  # (a count of hundreds of digits is one word no docstring can wrap)
+        raise document.error(f"{at}.count", "an integer from 0 to 2**63-1", entry.count)
     path = entry.path
     for k, expected in enumerate(path):
         where = f"{at}.path[{k}]"

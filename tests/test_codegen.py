@@ -206,6 +206,7 @@ def test_python_output_is_formatted(tmp_path):
         document["adaptations"][1]["path"] = [[2, 3, False] for _ in range(6)]
         document["adaptations"][0]["actions"] = ["dropoff", "dropoff"]
         document["adaptations"][0]["path"] = [[0, 0, False] for _ in range(2)]
+        document["adaptations"][0]["count"] = 2**63 - 1  # the largest a file holds: one word of the docstring
 
     generate(write_variant(tmp_path, WAREHOUSE, long_option), "py", tmp_path / "py")
     for path in (tmp_path / "py").glob("*.py"):
@@ -215,6 +216,12 @@ def test_python_output_is_formatted(tmp_path):
         assert all(len(line) <= 88 and line == line.rstrip() for line in text.splitlines()), path
     text = (tmp_path / "py" / "context_2_3_false.py").read_text(encoding="utf-8")
     assert 'ACTIONS = (\n    "move_forward_carefully",\n' in text  # split one item a line
+    # a count of hundreds of digits made a 412-column line: counts are integers of 64 bits
+    def huge_count(document):
+        document["adaptations"][0]["count"] = int("9" * 401)
+
+    with pytest.raises(InputError, match=r"field 'adaptations\[0\]\.count': expected an integer from 0 to 2\*\*63-1"):
+        generate(write_variant(tmp_path, WAREHOUSE, huge_count), "py", tmp_path / "huge")
 
 
 def test_method_names_per_language():
