@@ -466,15 +466,9 @@ def _qtable_bytes(document: _QTableFile) -> bytes:
     return head + b',"states":[\n' + states + (b"\n" if document.states else b"") + b"]}\n"
 
 
-def save_qtable(
-    path: str | os.PathLike[str],
-    table: QTable,
-    *,
-    sim: Mapping[str, Any] | None = None,
-    provenance: Mapping[str, Any] | None = None,
-) -> None:
-    """Write ``table`` as ``autocop/qtable@1`` JSON, one state a line, states sorted (atomically)."""
-    atomic_write_text(path, qtable_text(path, table, sim=sim, provenance=provenance))
+def save_qtable(path: str | os.PathLike[str], table: QTable, **fields: Any) -> None:
+    """Write ``table`` atomically: ``qtable_text(path, table, **fields)``."""
+    atomic_write_text(path, qtable_text(path, table, **fields))
 
 
 def qtable_text(
@@ -484,7 +478,8 @@ def qtable_text(
     sim: Mapping[str, Any] | None = None,
     provenance: Mapping[str, Any] | None = None,
 ) -> str:
-    """The text ``save_qtable`` writes at ``path`` (named in its error)."""
+    """``table`` as ``autocop/qtable@1`` JSON, one state a line, states sorted, for ``path``
+    (named in its error); ``sim`` and ``provenance`` default to the table's own."""
     states = sorted(set(table.atomic) | set(table.options), key=state_sort_key)
     document = _QTableFile(
         schema=QTABLE_SCHEMA,

@@ -1508,22 +1508,10 @@ def _adaptations_bytes(document: _AdaptationsFile) -> bytes:
     return machine_layout(head, lists)
 
 
-def write_adaptations(
-    path: str | os.PathLike[str],
-    adaptations: Sequence[Adaptation],
-    *,
-    actions: Sequence[str],
-    sim: Mapping[str, Any] | None,
-    qtable: str | None,
-    provenance: Mapping[str, Any],
-    selection: Mapping[str, Any] | None = None,
-    checks: Sequence[GateCheck] = (),
-) -> None:
-    """Write adaptations.yaml (schema autocop/adaptations@1), atomically, sorted by state.
-    ``checks`` (the gate's verdicts) fill ``rejected`` (each with the returns the gate measured)
-    and ``unchecked`` (the contexts kept without a check), after the adaptations."""
-    atomic_write_text(path, adaptations_text(path, adaptations, actions=actions, sim=sim, qtable=qtable,
-                                             provenance=provenance, selection=selection, checks=checks))
+def write_adaptations(path: str | os.PathLike[str], adaptations: Sequence[Adaptation], **fields: Any) -> None:
+    """Write adaptations.yaml (schema autocop/adaptations@1), atomically, sorted by state:
+    ``adaptations_text(path, adaptations, **fields)``."""
+    atomic_write_text(path, adaptations_text(path, adaptations, **fields))
 
 
 def adaptations_text(
@@ -1537,7 +1525,9 @@ def adaptations_text(
     selection: Mapping[str, Any] | None = None,
     checks: Sequence[GateCheck] = (),
 ) -> str:
-    """The text ``write_adaptations`` writes at ``path`` (named in its error)."""
+    """adaptations.yaml's text, sorted by state, for ``path`` (named in its error). ``checks``
+    (the gate's verdicts) fill ``rejected`` (each with the returns the gate measured) and
+    ``unchecked`` (the contexts kept without a check), after the adaptations."""
     by_state = sorted(checks, key=lambda c: state_sort_key(c.adaptation.state))
     document = _AdaptationsFile(
         schema=f"{ADAPTATIONS_SCHEMA}@1",

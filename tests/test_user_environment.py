@@ -732,16 +732,23 @@ def slips_folder(tmp_path, monkeypatch):
     sys.modules.pop("slips", None)
 
 
-def adaptations_of(capsys, spec: str) -> None:
-    """record, mine, learn (η = 1) and generate (open-loop: these classes ignore the state
-    `reset` is given) in the current folder: the trace and options there, the adaptations in a/."""
+def learned(capsys, spec: str) -> str:
+    """record, mine and learn (η = 1) in the current folder: the trace and options there, the
+    adaptations in a/; what learn said on stderr."""
     for command in (("record", "--episodes", "60", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
                     ("mine", "t.jsonl", "-o", "options.yaml"),
                     ("learn", "options.yaml", "--start-from", "atomic.json", "-o", "a/adaptations.yaml",
-                     "--decision-cost", "1"),
-                    ("generate", "a/adaptations.yaml", "--lang", "py", "--no-interrupt")):
+                     "--decision-cost", "1")):
         status, err = autocop(capsys, *command, "--sim", spec)
         assert status == 0, err
+    return err
+
+
+def adaptations_of(capsys, spec: str) -> None:
+    """``learned``, then generate (open-loop: these classes ignore the state `reset` is given)."""
+    learned(capsys, spec)
+    status, err = autocop(capsys, "generate", "a/adaptations.yaml", "--lang", "py", "--no-interrupt", "--sim", spec)
+    assert status == 0, err
 
 
 def test_learn_on_states_too_wide_to_name_a_context_says_why_in_short_lines(slips_folder, capsys):
@@ -785,13 +792,7 @@ def test_record_refuses_at_its_tick_a_state_of_another_shape_than_the_states_bef
 def test_an_adaptation_whose_path_passes_a_state_no_context_names_is_left_out_with_a_warning(slips_folder, capsys):
     """The warning's own text named a function the module had not imported: learn ended in an
     internal error (NameError: name 'state_text' is not defined) instead of saying it."""
-    spec = "slips:LabelledCorridor"
-    for command in (("record", "--episodes", "60", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
-                    ("mine", "t.jsonl", "-o", "options.yaml")):
-        assert autocop(capsys, *command, "--sim", spec)[0] == 0
-    status, err = autocop(capsys, "learn", "options.yaml", "--start-from", "atomic.json", "--decision-cost", "1",
-                          "-o", "a/adaptations.yaml", "--sim", spec)
-    assert status == 0, err
+    err = learned(capsys, "slips:LabelledCorridor")
     assert ('warning: left out the adaptation of state [0, "ok"]: its path passes through state [2, "bad label"], '
             "which no context can be named after") in err.splitlines()
     adaptations = json.loads((slips_folder / "a" / "adaptations.yaml").read_text())["adaptations"]
@@ -807,12 +808,7 @@ def test_learn_leaves_out_the_adaptations_generate_would_refuse(slips_folder, ca
     """learn wrote them, and generate refused the whole file for one of them: the other
     adaptations could not be generated without editing the file by hand."""
     spec = f"slips:{cls}"
-    for command in (("record", "--episodes", "60", "-o", "t.jsonl", "--qtable-out", "atomic.json"),
-                    ("mine", "t.jsonl", "-o", "options.yaml")):
-        assert autocop(capsys, *command, "--sim", spec)[0] == 0
-    status, err = autocop(capsys, "learn", "options.yaml", "--start-from", "atomic.json", "--decision-cost", "1",
-                          "-o", "a/adaptations.yaml", "--sim", spec)
-    assert status == 0, err
+    err = learned(capsys, spec)
     left_out = [line for line in err.splitlines() if line.startswith("warning: left out")]
     assert left_out and all(line.endswith(f": {problem}") for line in left_out), err
     contexts = [a["context"] for a in json.loads((slips_folder / "a" / "adaptations.yaml").read_text())["adaptations"]]
