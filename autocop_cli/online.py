@@ -804,11 +804,7 @@ class _ModuleWriter:
             if not folder.is_dir():
                 raise AutocopError(f"{folder}: exists and is not a folder")
             index = folder / PYTHON.index_file
-            try:
-                ours = GENERATED_MARK in index.read_text(encoding="utf-8")
-            except (OSError, UnicodeDecodeError):
-                ours = False
-            if any(folder.iterdir()) and not ours:
+            if any(folder.iterdir()) and not _generated_index(folder):
                 why = (f"{PYTHON.index_file} lacks the '{GENERATED_MARK}' mark" if index.exists()
                        else f"it has no {PYTHON.index_file}")
                 raise AutocopError(
@@ -904,18 +900,21 @@ class _ModuleWriter:
             self.index_stale = True  # the next manifest's index lists what stays
 
 
+def _generated_index(folder: Path) -> bool:
+    """Whether ``folder`` holds a module index autocop generated (its mark in ``__init__.py``)."""
+    try:
+        return GENERATED_MARK in (folder / PYTHON.index_file).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return False
+
+
 def _check_takeover(out: Path) -> None:
     """Refuse an ``OUT`` that holds a file a new run would replace (the trace, the learned files,
     the checkpoint, the manifest) unless it is an earlier online run's folder, as its manifest
     says: ``online -o .`` in a project must not overwrite the options.yaml, adaptations.yaml and
     qtable.json of ``mine`` and ``learn``, nor a ``generate`` folder's manifest. A folder of
     generated modules is refused too (an online run's ``py/``)."""
-    index = out / PYTHON.index_file
-    try:
-        generated = index.is_file() and GENERATED_MARK in index.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError):
-        generated = False
-    if generated:  # (an online run's py/, whose manifest is its parent's: a run inside it breaks that one)
+    if _generated_index(out):  # (an online run's py/, whose manifest is its parent's: a run inside it breaks that one)
         raise AutocopError(f"{out}: a folder of generated modules (its {PYTHON.index_file} is autocop's), which a "
                            "running system loads: give -o/--out a new folder, or an earlier online run's")
     found = [name for name in (*RUN_FILES, MANIFEST) if os.path.lexists(out / name)]

@@ -86,19 +86,23 @@ def _check_state(state: State) -> None:
         )
     if not all(-MAX_INT - 1 <= v <= MAX_INT for v in state if type(v) is int):
         raise AutocopError(f"trace state {state_text(state)}: expected integers within 64 bits (-2**63 to 2**63-1)")
-    for v in state:
-        if type(v) is str:
-            _check_text(v, f"trace state {state_text(state)}")
+    if any(type(v) is str and _unencodable(v) for v in state):
+        raise AutocopError(f"trace state {state_text(state)}: {_SURROGATE}")
 
 
-def _check_text(text: str, what: str) -> None:
-    """Refuse a string that UTF-8 cannot hold (a lone surrogate, as from a bad decoding): the
-    file could not be written, and a reader refuses its escape."""
-    if not text.isascii():
-        try:
-            text.encode("utf-8")
-        except UnicodeEncodeError:
-            raise AutocopError(f"{what}: expected text UTF-8 can hold, got a lone surrogate") from None
+_SURROGATE = "expected text UTF-8 can hold, got a lone surrogate"
+
+
+def _unencodable(text: str) -> bool:
+    """Whether UTF-8 cannot hold ``text`` (a lone surrogate, as from a bad decoding): the file
+    could not be written, and a reader refuses its escape."""
+    if text.isascii():
+        return False
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        return True
+    return False
 
 
 def _state_json(state: State) -> str:
@@ -118,14 +122,15 @@ def _check_event(event: object) -> None:
     anything else, so the writer does not write it."""
     if event is not None and not (isinstance(event, str) and event):
         raise AutocopError(f"trace goal event {short(event)}: expected an event name (a non-empty string) or none")
-    if event is not None:
-        _check_text(event, f"trace goal event {short(event)}")
+    if event is not None and _unencodable(event):
+        raise AutocopError(f"trace goal event {short(event)}: {_SURROGATE}")
 
 
 def _check_action(action: object) -> None:
     if not isinstance(action, str) or not action:
         raise AutocopError(f"trace action {action!r}: expected a non-empty action name")
-    _check_text(action, f"trace action {short(action)}")
+    if _unencodable(action):
+        raise AutocopError(f"trace action {short(action)}: {_SURROGATE}")
 
 
 class TraceWriter:
@@ -353,8 +358,8 @@ class TraceWriter:
         state, action, reward, next_state, done, source, event, ticks = key
         _check_action(action)
         _check_event(event)
-        if source != DEFAULT_SOURCE:
-            _check_text(source, f"trace source {short(source)}")
+        if source != DEFAULT_SOURCE and _unencodable(source):
+            raise AutocopError(f"trace source {short(source)}: {_SURROGATE}")
         tail = (
             f',"state":{self._state_text(state)},"action":{json.dumps(action, ensure_ascii=False)},'
             f'"reward":{_encode_reward(reward)},"next_state":{self._state_text(next_state)},'
