@@ -97,8 +97,11 @@ def _through_a_fifo(fifo: Path, data: bytes) -> Iterator[None]:
         yield
     finally:
         done.set()
-        os.close(os.open(fifo, os.O_RDONLY | os.O_NONBLOCK))  # the writer's last open returns
-        writer.join(5)
+        for _ in range(50):  # a reader's open lets the writer's last open return
+            os.close(os.open(fifo, os.O_RDONLY | os.O_NONBLOCK))
+            writer.join(0.1)
+            if not writer.is_alive():
+                break
 
 
 def test_an_input_given_as_a_pipe_is_read_once_and_hashed_as_read(tmp_path, capsys):
