@@ -253,6 +253,22 @@ def test_a_sweep_of_a_learning_parameter_names_it_and_a_bad_one_is_one_error_lin
         assert not (tmp_path / "bad.json").exists()
 
 
+def test_a_sweep_of_the_episode_cap_writes_the_same_bytes_twice(tmp_path):
+    """Each value's note named the scratch folder its Q-table was learned in (a random name),
+    so no two runs of a sweep with an episode cap wrote the same file."""
+    warehouse = str(ROOT / "generated" / "warehouse")
+    for name in ("a.json", "b.json"):
+        result = run_cli(
+            "evaluate", "--adaptations", warehouse, "--sweep", "max_ticks=5,40", "--seeds", "2", "--episodes", "10",
+            "--start-from", str(ROOT / "traces" / "warehouse.qtable.json"), "--json", name, "--quiet", cwd=tmp_path,
+        )
+        assert result.returncode == 0, result.stderr
+    assert (tmp_path / "a.json").read_bytes() == (tmp_path / "b.json").read_bytes()
+    rows = json.loads((tmp_path / "a.json").read_text())["rows"]
+    assert rows[0]["notes"][0] == ("each episode was truncated after 5 ticks, the cap the Q-table of "
+                                                 "max_ticks=5 was learned with (--max-ticks)")
+
+
 def test_a_sweep_with_no_interrupt_generates_open_loop_modules_and_says_so(tmp_path, monkeypatch):
     """evaluate --no-interrupt was left out of a sweep without a word: its modules interrupted."""
     from autocop_cli import codegen

@@ -208,7 +208,7 @@ def episode_cap(env: Any, table: QTable, max_ticks: int | None) -> int | None:
     return recorded_max_ticks(table.provenance)
 
 
-def cap_note(cap: int, qtable_path: Path) -> str:
+def cap_note(cap: int, qtable_path: Path | str) -> str:
     """What a run whose episode cap came from its Q-table says about it."""
     return f"each episode was truncated after {cap:,} ticks, the cap {qtable_path} was learned with (--max-ticks)"
 

@@ -283,9 +283,14 @@ def _budget(env: Any, decisions: int | None, episodes: int | None) -> tuple[int 
 
 def _summarize(
     plan: _Plan, finished: list[SeedFigures], decision_cost: float | None, regime: str, interrupt: bool,
+    learned_here: str | None = None,
 ) -> Evaluation:
-    """The evaluation of ``plan`` from the figures of its seeds (``finished``, in seed order)."""
+    """The evaluation of ``plan`` from the figures of its seeds (``finished``, in seed order).
+    ``learned_here``: how its notes name a folder learned in a scratch folder (a sweep's value),
+    whose path would make the bytes differ from run to run."""
     system, env, table = plan.system, plan.system.env, plan.table
+    folder_name, qtable_name = ((plan.folder, plan.qtable) if learned_here is None else
+                                (f"the folder {learned_here}", f"the Q-table {learned_here}"))
     values: dict[str, dict[str, list[float]]] = {arm: {} for arm in ARMS}
     interrupted_at: dict[str, dict[int, int]] = {arm: {} for arm in ARMS}
     goal_seen: list[bool] = []
@@ -302,7 +307,7 @@ def _summarize(
     inputs = {plan.qtable: plan.qtable_digest, **modules, **plan.others_read}
     if decision_cost is None:
         decision_cost = learned_decision_cost(table, env.spec)
-    notes = [] if modules else [f"{plan.folder} holds no adaptation: both arms ran the atomic policy of {plan.qtable}"]
+    notes = [] if modules else [f"{folder_name} holds no adaptation: both arms ran the atomic policy of {qtable_name}"]
     per = "episode" if env.episodic else "tick"
     for arm in ARMS:
         figures = values[arm]
@@ -312,7 +317,7 @@ def _summarize(
             for r, d, e in zip(figures["return"], figures["decisions"], exposure)
         ]
     if plan.cap is not None and plan.max_ticks is None:
-        notes.append(cap_note(plan.cap, plan.qtable))
+        notes.append(cap_note(plan.cap, qtable_name))
     long_episodes = [where for result in finished for where in result.long_episodes]
     if long_episodes:
         seed, arm = long_episodes[0]
@@ -701,10 +706,11 @@ def sweep(
     done = runner.map_then(learn_value, cells, evaluate_one, follows, progress)
 
     result = Sweep(sim, parameter, False, list(values), [], [])
-    for cell, (learned_value, figures) in zip(cells, done):
+    for cell_value, cell, (learned_value, figures) in zip(values, cells, done):
         with learned_value.unpacked() as folder:
             plan = _plan(sim, folder, seeds, first_seed, decisions, episodes, None, None, "final")
-            evaluation = _summarize(plan, figures, cell.params.decision_cost, "final", interrupt is not False)
+            evaluation = _summarize(plan, figures, cell.params.decision_cost, "final", interrupt is not False,
+                                    learned_here=f"of {parameter}={_value(cell_value)}")
         result.learned.append((learned_value.adaptations, learned_value.rejected))
         result.evaluations.append(evaluation)
         result.episodic = plan.system.env.episodic
