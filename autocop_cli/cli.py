@@ -1049,7 +1049,8 @@ def report_command(
             progress=update, sim=sim,
         )
     terminal.say("read " + ", ".join(f"{key} {path}" for key, path in result.inputs.items()))
-    terminal.say(f"wrote {result.out_dir}: {len(result.figures)} figures ({', '.join(result.figures)}) as SVG and PNG, report.json")
+    figures = f"{len(result.figures)} figure{'s' if len(result.figures) != 1 else ''}"
+    terminal.say(f"wrote {result.out_dir}: {figures} ({', '.join(result.figures)}) as SVG and PNG, report.json")
     terminal.say(f"open {result.page}")
     _write_result(ctx, json_out, "report", {
         "out": str(result.out_dir), "page": str(result.page), "figures": list(result.figures),
