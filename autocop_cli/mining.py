@@ -35,7 +35,7 @@ from typing import Any, NamedTuple
 
 import msgspec
 
-from autocop_cli.errors import AutocopError, warn
+from autocop_cli.errors import AutocopError, InputError, warn
 from autocop_cli.fileio import (
     FileHead, atomic_write_text, is_pipe, load_document, machine_layout, provenance, recorded_max_ticks, sha256_file, yaml_flow,
 )
@@ -755,7 +755,26 @@ _WARNINGS_KEPT = 5
 def mine_file(task: MineTask, on_rows: Callable[[int], None] | None = None) -> MinedFile:
     """Mine one trace file from its first row to its last, or the rows of a span of it (a task
     of ``mine_traces``): the occurrences that start in the span, those that end past it read on
-    to their end; ``on_rows(rows)`` hears how many rows each batch had."""
+    to their end; ``on_rows(rows)`` hears how many rows each batch had. Its errors and warnings
+    name the file as the command was given it, wherever the task's process opened it."""
+    location = task.location
+    if location is None:
+        return _mine_file(task, on_rows)
+    try:
+        mined = _mine_file(task, on_rows)
+    except InputError as exc:
+        if exc.path != location:
+            raise
+        raise InputError(task.trace, exc.expected, line=exc.line, field=exc.field, got=exc.got) from None
+    except AutocopError as exc:
+        if not str(exc).startswith(location):
+            raise
+        raise AutocopError(task.trace + str(exc)[len(location):]) from None
+    return replace(mined, warnings=[w.replace(location, task.trace, 1) for w in mined.warnings])
+
+
+def _mine_file(task: MineTask, on_rows: Callable[[int], None] | None) -> MinedFile:
+    """``mine_file``'s work, naming the file where the process opens it."""
     warnings: list[str] = []
     warned = [0]
 

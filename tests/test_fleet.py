@@ -244,13 +244,14 @@ def test_a_real_cluster_started_with_dask_scheduler_and_dask_worker(fleet, tmp_p
 
 
 def test_a_bad_file_mined_by_a_worker_is_one_error_line_with_no_log_of_the_worker(tmp_path):
-    bad = tmp_path / "bad.jsonl"
-    bad.write_text(json.dumps(HEADER) + "\nnot json\n")
-    done = autocop("mine", str(bad), "--workers", "1", "-o", "options.yaml", cwd=tmp_path)
+    """... naming the file as the command was given it (a worker opens it by its absolute path,
+    which the line named)."""
+    (tmp_path / "bad.jsonl").write_text(json.dumps(HEADER) + "\nnot json\n")
+    done = autocop("mine", "bad.jsonl", "--workers", "1", "-o", "options.yaml", cwd=tmp_path)
     assert done.returncode == 1
     assert done.stderr.splitlines() == [
         "running on Dask local cluster (1 worker process)",
-        f"error: {bad}:2: expected a JSON object (one trace row per line, JSON numbers only), got 'invalid character at: json'",
+        "error: bad.jsonl:2: expected a JSON object (one trace row per line, JSON numbers only), got 'invalid character at: json'",
     ]
     assert not (tmp_path / "options.yaml").exists()
 
