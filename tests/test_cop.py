@@ -140,6 +140,8 @@ def test_with_block_is_nestable_and_reentrant():
 
 
 def test_with_blocks_that_end_out_of_order_raise_and_the_others_still_end():
+    """A block that ends out of order raises, and its activation ends with it: a `with`
+    statement ends its block once, so a block left open (as it was) stayed active for good."""
     agent, outer, inner = Agent(), Context("outer"), Context("inner")
     outer.adapt(agent, tagging("outer"))
     inner.adapt(agent, tagging("inner"))
@@ -147,14 +149,34 @@ def test_with_blocks_that_end_out_of_order_raise_and_the_others_still_end():
     inner.__enter__()
     with pytest.raises(CopError, match="ended out of order"):
         outer.__exit__(None, None, None)
-    assert agent.drive(1) == ["inner", "outer", "base", 1, 0]
+    assert agent.drive(1) == ["inner", "base", 1, 0] and not outer.is_active
     inner.__exit__(None, None, None)
-    with pytest.raises(CopError, match="ended out of order"):
+    with pytest.raises(CopError, match="ended out of order"):  # ended already: nothing to end
         inner.__exit__(None, None, None)
-    assert agent.drive(1) == ["outer", "base", 1, 0]
-    outer.__exit__(None, None, None)
     assert not outer.is_active and not inner.is_active
-    assert "drive" not in vars(agent)
+    assert agent.drive(1) == ["base", 1, 0] and "drive" not in vars(agent)
+
+
+def test_a_block_a_generator_opened_does_not_keep_the_enclosing_block_alive():
+    """A generator started in a block that opens its own block and yields inside it: the outer
+    block's end finds the generator's block current (they share the caller's context), raises,
+    and the outer context stayed active for good, with no way to end it."""
+    agent, outer, inner = Agent(), Context("outer"), Context("inner")
+    outer.adapt(agent, tagging("outer"))
+    inner.adapt(agent, tagging("inner"))
+
+    def steps():
+        with inner:
+            yield agent.drive(1)
+            yield agent.drive(2)
+
+    with pytest.raises(CopError, match="`with` block of context 'outer' ended out of order"):
+        with outer:
+            walk = steps()
+            assert next(walk) == ["inner", "outer", "base", 1, 0]
+    assert not outer.is_active
+    assert list(walk) == [["inner", "base", 2, 0]]
+    assert not inner.is_active and active_contexts() == [] and agent.drive(3) == ["base", 3, 0]
 
 
 def test_ended_with_blocks_keep_no_context_alive_and_do_not_pile_up():

@@ -399,6 +399,10 @@ class Context:
         while node is not None and node.context is None:  # blocks ended inside this one
             node = node.parent
         if node is None or node.context is not self:
+            while node is not None and node.context is not self:
+                node = node.parent
+            if node is not None:  # its activation ends with it all the same (nothing else could end it)
+                self._close_block(node)
             raise CopError(
                 f"`with` block of context {self.name!r} ended out of order (blocks must nest)"
             )
@@ -425,6 +429,10 @@ class Context:
                     return
             finally:
                 _token.free = True
+        self._close_block(node)
+
+    def _close_block(self, node: _Extent) -> None:
+        """End the block of ``node`` (the locked path)."""
         _take()
         try:
             node.context = None
