@@ -6,6 +6,7 @@ import os
 import signal
 import sys
 import textwrap
+import time
 from pathlib import Path
 
 import pytest
@@ -14,7 +15,7 @@ from autocop_cli import cop
 from autocop_cli.agent import QTable, save_qtable
 from autocop_cli.errors import AutocopError
 from autocop_cli.runtime import AdaptationRuntime, control, make_agent
-from autocop_cli.runtime.control import atomic_policy, find_qtable, module_folder, run, run_adaptation
+from autocop_cli.runtime.control import _FolderWatch, atomic_policy, find_qtable, module_folder, run, run_adaptation
 from autocop_cli.sims import make
 
 
@@ -253,6 +254,22 @@ def test_the_child_process_check_works_in_a_system_that_ignores_sigchld(tmp_path
     finally:
         signal.signal(signal.SIGCHLD, previous)
     assert run_option(runtime, agent, (60, 0, 1)) == ["straight"]
+    runtime.close()
+
+
+def test_a_module_that_hangs_at_import_does_not_defer_the_next_check(tmp_path):
+    """The paced checks wait CHECK_SPACING times a check's cost, and the cost counted the wait
+    for a child import that timed out: a module that hangs (5 s by default) deferred the next
+    check, and the sight of its fix, by 100 s. The wait is not the check's cost."""
+    write_module(tmp_path, (60, 0, 1), ("steer_left",))
+    runtime = AdaptationRuntime(tmp_path, Recorder(), on_problem=lambda message: None, import_timeout=0.5)
+    watch = _FolderWatch(runtime, paced=True)
+    write_module(tmp_path, (60, 0, 1), ("speed_up",), extra="while True:\n    pass\n")
+    reloads: list = []
+    watch.check(reloads)
+    assert [e.kind for e in reloads] == ["failed"] and runtime.child_seconds >= 0.5
+    assert watch.not_before - time.perf_counter() < 0.5  # not 20 x 0.5 s
+    assert runtime.refresh() == [] and runtime.child_seconds == 0.0  # unchanged: not imported again
     runtime.close()
 
 

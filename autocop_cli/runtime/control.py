@@ -633,7 +633,11 @@ class _FolderWatch:
             return
         reloads.extend(self.runtime.refresh())
         ended = time.perf_counter()
-        self.not_before = ended + CHECK_SPACING * (ended - started)
+        # the check's own cost, without its wait for a child-process import: a module that hangs
+        # there (refused after import_timeout) would defer the next check, and its fix, twenty
+        # times that
+        cost = max(0.0, ended - started - self.runtime.child_seconds)
+        self.not_before = ended + CHECK_SPACING * cost
 
 
 def run_adaptation(adaptation: LoadedAdaptation, agent: Any, clock: OptionClock | None = None) -> Interruption | None:

@@ -194,6 +194,7 @@ class AdaptationRuntime:
         self._held: list[str] | None = None
         self.agent = agent
         self.import_timeout = import_timeout
+        self.child_seconds = 0.0  # how long the last check waited for its child-process import
         self._on_problem = on_problem or ignore
         self._by_state: dict[State, LoadedAdaptation] = {}
         self._by_file: dict[str, LoadedAdaptation] = {}
@@ -220,6 +221,7 @@ class AdaptationRuntime:
         """Check the folder once; load new and changed modules, withdraw removed ones. With
         ``names``, check only those files of the folder: the caller wrote them (they skip the
         child-process import)."""
+        self.child_seconds = 0.0
         try:
             # One descriptor for the whole check: every file is looked up in the folder it
             # opened (no path joined and walked per file: with 20,000 modules that was most
@@ -283,11 +285,15 @@ class AdaptationRuntime:
         # compiled once, here: the child process checks the same code objects (a fork shares them)
         compiled = [(name, path, signature, digest, _compiled(source, path))
                     for name, signature, source, digest in changed for path in [self._path(name)]]
-        problems = {} if vouched or not compiled else _import_in_child(
-            [(path, code) for name, path, _, digest, code in compiled
-             if isinstance(code, CodeType) and self._generated.get(name) != digest],
-            self.import_timeout,
-        )
+        problems = {}
+        if compiled and not vouched:
+            waited_from = time.perf_counter()
+            problems = _import_in_child(
+                [(path, code) for name, path, _, digest, code in compiled
+                 if isinstance(code, CodeType) and self._generated.get(name) != digest],
+                self.import_timeout,
+            )
+            self.child_seconds = time.perf_counter() - waited_from
         for name, path, signature, digest, code in compiled:
             self._seen[name] = _FileRecord(signature, digest)
             event = self._consider(name, path, code, digest, problems.get(path))
