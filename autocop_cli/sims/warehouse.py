@@ -51,7 +51,10 @@ correct one each), reported in ``info["goal_event"]``.
 ## Metrics (per tick, since the last ``reset(seed=...)``)
 
 ``episodes`` (ended: delivered or truncated), ``deliveries``, ``truncated``, ``pickups``,
-``wrong_pickups``, ``wrong_dropoffs``, ``ticks``.
+``wrong_pickups``, ``wrong_dropoffs``, ``ticks``. They are the simulator's own counts:
+``truncated`` counts the episodes its ``max_ticks`` ended, not those a run's ``--max-ticks``
+cuts shorter (the run resets the simulator there; such an episode counts as ended without
+success, and ``episodes`` of the run's own figures counts it).
 """
 
 from __future__ import annotations
