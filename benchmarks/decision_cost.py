@@ -15,8 +15,9 @@ overtakes at that default.
    evaluated over 10 seeds, whether interventions are halved and the return is no worse.
 3. With ``--gym``: Gymnasium's FrozenLake-v1 (slippery), CliffWalking-v1 and Taxi-v4 through the
    CLI as a user runs them (record 2000 episodes, mine, learn, generate, evaluate 10 seeds ×
-   600 episodes; library defaults: γ 0.6, η 0), then Taxi-v4 at γ 0.99 through the library
-   (the CLI has no --gamma yet): record 5000 episodes, learn 5000 episodes, evaluate by the CLI.
+   600 episodes; the catalog's hyperparameters: γ 0.99, η 1 for Taxi and CliffWalking, 0 for
+   FrozenLake), then Taxi-v4 through the library at γ 0.99 and η 0, with longer runs: record
+   5000 episodes, learn 5000 episodes, evaluate by the CLI.
    Success: FrozenLake pays 1 only at its goal (success rate = return per episode); Taxi and
    CliffWalking terminate only at theirs (success rate = terminated episodes / episodes).
    FrozenLake is also learned without the gate (``--gate-rollouts 0``), to show what it refuses.
@@ -119,7 +120,7 @@ def gymnasium() -> None:
                               "-o", f"{name}/adaptations.yaml", cwd=cwd).splitlines()
             autocop("generate", f"{name}/adaptations.yaml", "--lang", "py", "-o", f"{name}/py", cwd=cwd)
             autocop("evaluate", "--sim", sim, "--adaptations", name, "--json", f"{name}/evaluation.json", cwd=cwd)
-            print(f"{sim} (CLI, γ 0.6):")
+            print(f"{sim} (CLI, the catalog's hyperparameters):")
             print("\n".join(f"  {line}" for line in learned if not line.startswith(("[", "state ", "wrote"))))
             gym_row(name, cwd / name)
             if name == "FrozenLake":  # what the gate prevents there
@@ -145,7 +146,8 @@ def taxi_at_099(cwd: Path) -> None:
                         params=LearnParams(gamma=0.99, episodes=5000), start_from=cwd / "taxi99.q.json")
     generate(cwd / "taxi99" / "adaptations.yaml", "py", cwd / "taxi99" / "py")
     autocop("evaluate", "--sim", "gymnasium:Taxi-v4", "--adaptations", "taxi99", "--json", "taxi99/evaluation.json", cwd=cwd)
-    print(f"gymnasium:Taxi-v4 (library, γ 0.99): {len(result.adaptations)} adaptations, {len(result.rejected)} rejected")
+    print(f"gymnasium:Taxi-v4 (library, γ 0.99, η 0, 5000 episodes): {len(result.adaptations)} adaptations, "
+          f"{len(result.rejected)} rejected")
     gym_row("Taxi-v4", cwd / "taxi99")
 
 
