@@ -25,7 +25,8 @@
  * before it changes anything, an object that cannot take the properties deploying defines (not
  * extensible, or an own method that is not configurable), that has a proceed of its own or
  * its class's (which proceed() would hide) or that another copy of this runtime adapted, and
- * takes one without a prototype; an activate()
+ * takes one without a prototype, and leaves the prototypes of the object's own functions as
+ * they were (a class it holds, a class's constructor; traits freezes them); an activate()
  * that cannot deploy (an object frozen after adapt) is undone whole before it throws; a
  * context holds the objects it adapts weakly, so that one the program drops is collected;
  * namespaces and the browser loader of context modules are not provided.
@@ -320,16 +321,19 @@ function releaseObject(object) {
 }
 
 // The object's own methods, except what this runtime deployed: its base behaviour.
+// The object's own methods as a trait. Not through Trait(): traits freezes the prototype of
+// each function it is given, and these are the program's own (a class the object holds, or,
+// adapting a class's prototype, its constructor, whose prototype is that object itself).
 function baseTrait(object) {
   const deployed = manager.deployed.get(object) || new Map();
-  const record = {};
+  const trait = {};
   for (const name of Object.getOwnPropertyNames(object)) {
     const descriptor = Object.getOwnPropertyDescriptor(object, name);
     if (!deployed.has(name) && _.isFunction(descriptor.value)) {
-      record[name] = descriptor.value;
+      trait[name] = { value: descriptor.value, writable: true, enumerable: true, configurable: true, method: true };
     }
   }
-  return Trait(record);
+  return trait;
 }
 
 function isTrait(value) {

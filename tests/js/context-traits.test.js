@@ -431,3 +431,37 @@ test("an object every context has unadapted is no longer kept alive by the runti
   assert.equal(alive("released"), 0);
   assert.equal(alive("kept"), 0); // still adapted, but dropped by the program: contexts hold it weakly
 });
+
+test("adapt() leaves the prototypes of the object's own functions as they were", () => {
+  // The base trait went through traits' Trait(), which freezes each function's prototype: a
+  // class the object held could no longer take a property, and adapting a class's prototype
+  // froze that prototype itself (through its constructor), then refused it as not extensible.
+  class Sensor {
+    read() {
+      return 1;
+    }
+  }
+  const agent = { Sensor, option() { return "none"; } };
+  const context = new Context({ name: "Context_1" });
+  context.adapt(agent, Trait({ option() { return "adapted"; } }));
+  context.activate();
+  assert.equal(agent.option(), "adapted");
+  context.deactivate();
+  assert.equal(Object.isFrozen(Sensor.prototype), false);
+  const sensor = new Sensor();
+  sensor.read = () => 2;
+  assert.equal(sensor.read(), 2);
+
+  class Robot {
+    move() {
+      return "base";
+    }
+  }
+  const everyRobot = new Context({ name: "Context_2" });
+  everyRobot.adapt(Robot.prototype, Trait({ move() { return "adapted"; } }));
+  everyRobot.activate();
+  assert.equal(new Robot().move(), "adapted");
+  everyRobot.deactivate();
+  assert.equal(new Robot().move(), "base");
+  assert.equal(Object.isFrozen(Robot.prototype), false);
+});
