@@ -330,7 +330,13 @@ function baseTrait(object) {
   for (const name of Object.getOwnPropertyNames(object)) {
     const descriptor = Object.getOwnPropertyDescriptor(object, name);
     if (!deployed.has(name) && _.isFunction(descriptor.value)) {
-      trait[name] = { value: descriptor.value, writable: true, enumerable: true, configurable: true, method: true };
+      trait[name] = {
+        value: descriptor.value,
+        writable: true,
+        enumerable: true,
+        configurable: true,
+        method: true,
+      };
     }
   }
   return trait;
