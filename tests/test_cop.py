@@ -179,6 +179,23 @@ def test_a_block_a_generator_opened_does_not_keep_the_enclosing_block_alive():
     assert not inner.is_active and active_contexts() == [] and agent.drive(3) == ["base", 3, 0]
 
 
+def test_an_active_context_activated_again_keeps_its_age():
+    """What `active_contexts()` says of ages (docs/library.md): activations anywhere since a
+    context's own; activating it again keeps its age and is one of those activations."""
+    ctx, other = Context("ctx"), Context("other")
+    ctx.activate()
+    ctx.activate()
+    try:
+        assert [(r.age, r.count) for r in active_contexts()] == [(0, 2)]
+        with ctx:
+            assert [(r.age, r.count) for r in active_contexts()] == [(1, 3)]
+            with other:
+                assert [(r.context, r.age) for r in active_contexts()] == [(other, 0), (ctx, 2)]
+    finally:
+        ctx.deactivate()
+        ctx.deactivate()
+
+
 def test_ended_with_blocks_keep_no_context_alive_and_do_not_pile_up():
     # a block's end leaves its closed node as the thread's current extent (cheaper than
     # resetting the context variable): it must hold no context, and the next block must not
