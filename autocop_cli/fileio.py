@@ -747,7 +747,9 @@ def _parse_json(where: str, text: str) -> Any:
         _parse_yaml(where, text)  # names the key and its line
         raise InputError(where, "each key once") from None  # in case YAML reads the keys apart
     except _NotFinite as exc:
-        raise InputError(where, "a finite number", got=UnquotedText(str(exc)[:40])) from None
+        field = _not_finite_field(text)
+        raise InputError(where, "a finite number", line=None if field is None else line_of(where, field),
+                         field=None if field is None else field_name(field), got=UnquotedText(str(exc)[:40])) from None
     except _TooLong:
         raise InputError(where, f"an integer of at most {MAX_INT_DIGITS} digits") from None
     except RecursionError:
@@ -758,6 +760,16 @@ def _parse_json(where: str, text: str) -> Any:
 
 class _NotFinite(Exception):
     pass
+
+
+def _not_finite_field(text: str) -> tuple[str | int, ...] | None:
+    """Where the first number that is not finite is in a JSON text ``_parse_json`` refused for
+    it (read again, loosely: only to name the field), or None."""
+    try:
+        found = _not_finite_at(json.loads(text), ())
+    except (ValueError, RecursionError):
+        return None
+    return None if found is None else found[0]
 
 
 class _TooLong(Exception):

@@ -155,8 +155,9 @@ QTABLE = {"schema": "autocop/qtable@1", "actions": ["a", "b"], "states": [{"stat
         ("road.yaml", "speed_limit: 60\n---\nspeed_limit: 70\n", "road.yaml:2: expected one YAML document"),
         ("road.yaml", "speed_limit: " + "[" * 200 + "]" * 200 + "\n", "road.yaml:1: expected at most 64 levels of nesting"),
         ("road.yaml", "speed_limit: " + "9" * 5000 + "\n", "road.yaml:1: expected an integer of at most 4300 digits"),
-        ("q.json", json.dumps(QTABLE).replace("2.0", "NaN"), "q.json: expected a finite number, got NaN"),
-        ("q.json", json.dumps(QTABLE).replace("2.0", "1e999"), "q.json: expected a finite number, got 1e999"),
+        # (the field is found by reading the file again, loosely: the strict parse stops at the token)
+        ("q.json", json.dumps(QTABLE).replace("2.0", "NaN"), "q.json:1: field 'states[0].atomic[1]': expected a finite number, got NaN"),
+        ("q.json", json.dumps(QTABLE).replace("2.0", "1e999"), "q.json:1: field 'states[0].atomic[1]': expected a finite number, got 1e999"),
         ("q.json", json.dumps(QTABLE).replace('"atomic"', '"atomic": [0, 0], "atomic"'),
          "q.json:1: field 'states[0]': expected each key once, got 'atomic' a second time"),
         ("q.json", json.dumps(QTABLE).replace('"b"', '"b\\udc80"'),
