@@ -292,6 +292,10 @@ def _evaluation(**changes):
     ({"budget": [1, 2]}, "budget"),
     ({"provenance": "by hand"}, "provenance"),
     ({"sim": {"sim": "driving", "params": [80]}}, "sim.params"),
+    # taken without a word: the targets section dropped, "0 seeds" shown
+    ({"targets": "x"}, "targets"),
+    ({"targets": [5]}, "targets"),
+    ({"seeds": "abc"}, "seeds"),
 ])
 def test_an_evaluation_a_report_cannot_draw_is_refused_naming_the_field(tmp_path, changes, field):
     path = tmp_path / "evaluation.json"

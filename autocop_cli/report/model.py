@@ -175,13 +175,19 @@ def read_evaluation(path: str | os.PathLike[str]) -> Evaluation:
         difference = differences.get(name)
         paired = _interval(where, f"differences.{name}", difference) if isinstance(difference, dict) and "mean" in difference else None
         rows.append(MetricRow(name, per_arm, paired))
-    targets = tuple(t for t in document.get("targets") or [] if isinstance(t, dict))
+    targets = document.get("targets") or []
+    if not (isinstance(targets, list) and all(isinstance(t, dict) for t in targets)):  # (was: the section dropped)
+        raise InputError(where, "a list of {name, met, detail}", line=line_of(where, ("targets",)), field="targets",
+                         got=targets)
     sweep, problem = _sweep(document)
-    seeds = document.get("seeds") if isinstance(document.get("seeds"), list) else []
+    seeds = document.get("seeds") or []
+    if not (isinstance(seeds, list) and all(isinstance(s, int) and not isinstance(s, bool) for s in seeds)):
+        raise InputError(where, "a list of seeds (integers)", line=line_of(where, ("seeds",)), field="seeds", got=seeds)
     return Evaluation(
         sim=sim["sim"], params=params, seeds=seeds,
         budget=budget, adaptations_in_force=document.get("adaptations_in_force"),
-        decision_cost=cost if _number_or_null(cost := document.get("decision_cost")) else None, arms=arms, metrics=tuple(rows), targets=targets,
+        decision_cost=cost if _number_or_null(cost := document.get("decision_cost")) else None, arms=arms, metrics=tuple(rows),
+        targets=tuple(targets),
         notes=tuple(notes), sweep=sweep, sweep_problem=problem, provenance=origin,
     )
 
