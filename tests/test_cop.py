@@ -181,7 +181,8 @@ def test_a_block_a_generator_opened_does_not_keep_the_enclosing_block_alive():
 
 def test_an_active_context_activated_again_keeps_its_age():
     """What `active_contexts()` says of ages (docs/library.md): activations anywhere since a
-    context's own; activating it again keeps its age and is one of those activations."""
+    context's own; activating it again keeps its age, and a block of it (not a second
+    `activate()`) is one of those activations."""
     ctx, other = Context("ctx"), Context("other")
     ctx.activate()
     ctx.activate()

@@ -21,9 +21,9 @@ class ActiveContext:
     """A context active in the current thread or task.
 
     `age` counts the context activations (anywhere) since this one was activated: the
-    youngest has the smallest, 0 when none came since. Activating an active context again
-    (a second `activate()`, a block of it) keeps its age and counts as one of those
-    activations: a context alone, active globally and in a block, has age 1. `count` is how
+    youngest has the smallest, 0 when none came since. Activating an active context again keeps
+    its age; a `with` block of it counts as one of those activations (a second `activate()`
+    does not), so a context alone, active globally and in a block, has age 1. `count` is how
     many activations are in force here (global `activate()` calls plus enclosing `with` blocks).
     """
 
